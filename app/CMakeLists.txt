@@ -1,0 +1,20 @@
+# The `previs` executable: command line, headless render and bench, the GLFW + Dear ImGui window.
+add_executable(previs
+  main.cpp
+  bench_command.cpp
+  frame_size.cpp
+  orbit_camera.cpp
+  render_command.cpp
+  window_app.cpp
+)
+target_link_libraries(previs PRIVATE previs::core previs::io previs::render CLI11::CLI11 glfw
+                      imgui_backends)
+target_compile_definitions(previs PRIVATE PREVIS_DATA_DIR="${PREVIS_DATA_DIR}")
+
+# Debian's libimgui-dev: one static library with the core and every backend; we use the GLFW
+# and OpenGL 3 backends, untouched. pkg-config brings its stb dependency; its OpenGL loader opens
+# libGL at run time.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(imgui_backends INTERFACE)
+target_include_directories(imgui_backends SYSTEM INTERFACE ${IMGUI_INCLUDEDIR} ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(imgui_backends INTERFACE PkgConfig::IMGUI ${CMAKE_DL_LIBS})

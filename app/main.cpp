@@ -1,0 +1,73 @@
+// previs: stage-lighting previsualisation. Parses the command line and hands over to a command.
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+
+#include "commands.hpp"
+#include "frame_size.hpp"
+
+namespace {
+
+// CLI11 validator for "WxH".
+struct FrameSizeValidator : CLI::Validator {
+    FrameSizeValidator() {
+        name_ = "WxH";
+        func_ = [](std::string& text) -> std::string {
+            return previs::app::parse_frame_size(text) ? "" : "expected WxH (e.g. 1280x720), got \"" + text + "\"";
+        };
+    }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace previs::app;
+    CLI::App cli{"previs: stage-lighting previsualisation. Without a command, opens the window on "
+                 "SHOW (the demo show when none is given)."};
+    cli.require_subcommand(0, 1);
+    const FrameSizeValidator frame_size;
+
+    bool gl_info = false;
+    cli.add_flag("--gl-info", gl_info, "Print the OpenGL vendor, renderer and version, then exit");
+    WindowOptions window;
+    cli.add_option("show", window.show, "Show file (JSON)")->check(CLI::ExistingFile);
+    cli.add_option("--frames", window.frames, "Render this many frames, then exit")->check(CLI::PositiveNumber);
+    cli.add_option("--screenshot", window.screenshot, "With --frames: save the last frame here");
+
+    RenderOptions render;
+    std::string render_size = "1280x720";
+    CLI::App* render_cmd = cli.add_subcommand("render", "Render one still of a show, headless");
+    render_cmd->add_option("show", render.show, "Show file (JSON)")->required();
+    render_cmd->add_option("--camera", render.camera, "Named camera (default: the show's first)");
+    render_cmd->add_option("--size", render_size, "Image size")->check(frame_size);
+    render_cmd->add_option("--view", render.view, "What to show: the lit picture or a projection step")
+        ->check(CLI::IsMember({"lit", "uv", "gobo", "clip"}));
+    render_cmd->add_option("--spot", render.spot, "The spot shown by the uv, gobo and clip views");
+    render_cmd->add_option("--out", render.out, "Output image: .png, .jpg or .exr")->required();
+
+    BenchOptions bench;
+    std::string bench_size = "1280x720";
+    CLI::App* bench_cmd = cli.add_subcommand("bench", "Time headless frames (median and p95)");
+    bench_cmd->add_option("show", bench.show, "Show file (default: the demo)");
+    bench_cmd->add_option("--size", bench_size, "Frame size")->check(frame_size);
+    bench_cmd->add_option("--frames", bench.frames, "Frames to time")->check(CLI::PositiveNumber);
+
+    CLI11_PARSE(cli, argc, argv);
+
+    if (gl_info) return print_gl_info();
+    if (*render_cmd) {
+        render.size = *parse_frame_size(render_size);
+        return run_render(render);
+    }
+    if (*bench_cmd) {
+        bench.size = *parse_frame_size(bench_size);
+        if (bench.show.empty()) bench.show = demo_show();
+        return run_bench(bench);
+    }
+    if (!window.screenshot.empty() && window.frames == 0) {
+        std::cerr << "previs: --screenshot needs --frames N\n";
+        return EXIT_FAILURE;
+    }
+    if (window.show.empty()) window.show = demo_show();
+    return run_window(window);
+}

@@ -1,0 +1,99 @@
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "commands.hpp"
+#include "headless.hpp"
+#include "previs/core/exposure.hpp"
+#include "previs/io/image_file.hpp"
+#include "previs/io/show_file.hpp"
+
+namespace previs::app {
+
+namespace {
+
+int failure(const std::string& message) {
+    std::cerr << "previs: " << message << "\n";
+    return EXIT_FAILURE;
+}
+
+std::string camera_names(const Show& show) {
+    std::string names;
+    for (const Camera& c : show.venue.cameras) names += (names.empty() ? "" : ", ") + c.name;
+    return names;
+}
+
+}  // namespace
+
+std::filesystem::path demo_show() {
+    if (const char* dir = std::getenv("PREVIS_DATA_DIR")) return std::filesystem::path(dir) / "venues/demo/show.json";
+    return std::filesystem::path(PREVIS_DATA_DIR) / "venues/demo/show.json";
+}
+
+Result<Headless> open_headless(const std::filesystem::path& show_file) {
+    auto show = io::load_show(show_file);
+    if (!show) return std::unexpected(show.error());
+    auto context = gl::create_headless_context();
+    if (!context) return std::unexpected(context.error());
+    gl::enable_debug_output();
+    auto renderer = gl::Renderer::create();
+    if (!renderer) return std::unexpected(renderer.error());
+    renderer->load(*show);
+    return Headless{std::move(*show), std::move(*context), std::move(*renderer)};
+}
+
+int run_render(const RenderOptions& options) {
+    // Check everything that can be wrong with the request before any work is done.
+    const auto encoding = io::encoding_for(options.out);
+    if (!encoding) return failure(encoding.error().message);
+    const auto view = gl::parse_view_mode(options.view);
+    if (!view) return failure("--view: unknown view \"" + options.view + "\" (lit, uv, gobo or clip)");
+    auto headless = open_headless(options.show);
+    if (!headless) return failure(headless.error().message);
+    const Show& show = headless->show;
+
+    std::size_t camera = 0;
+    if (!options.camera.empty()) {
+        const auto found = show.find_camera(options.camera);
+        if (!found)
+            return failure(options.show.string() + ": unknown camera \"" + options.camera +
+                           "\" (cameras: " + camera_names(show) + ")");
+        camera = *found;
+    }
+    gl::FrameSettings settings{.size = options.size, .view = *view};
+    if (!options.spot.empty()) {
+        std::size_t i = 0;
+        while (i < show.spots.size() && show.spots[i].name != options.spot) ++i;
+        if (i == show.spots.size())
+            return failure(options.show.string() + ": unknown spot \"" + options.spot + "\"");
+        settings.debug_spot = i;
+    }
+
+    gl::OffscreenTarget target(options.size);
+    headless->renderer.render(show, show.venue.cameras[camera], settings, target.framebuffer());
+    Image image;
+    if (*encoding == io::ImageEncoding::display8) {
+        image = target.read();
+    } else {
+        // EXR stays linear: the lit view is exposed (1.0 = display white before the tone curve).
+        image = headless->renderer.read_scene();
+        if (*view == gl::ViewMode::lit) {
+            const float exposure = exposure_from_ev100(show.exposure_ev100);
+            for (float& v : image.pixels) v *= exposure;
+        }
+    }
+    if (auto saved = io::save_image(options.out, image); !saved) return failure(saved.error().message);
+    std::cout << options.out.string() << "\n";
+    return EXIT_SUCCESS;
+}
+
+int print_gl_info() {
+    auto context = gl::create_headless_context();
+    if (!context) return failure(context.error().message);
+    const gl::Info info = gl::info();
+    std::cout << "platform: " << (*context)->platform() << "\nvendor: " << info.vendor
+              << "\nrenderer: " << info.renderer << "\nversion: " << info.version << "\n";
+    return EXIT_SUCCESS;
+}
+
+}  // namespace previs::app

@@ -1,0 +1,187 @@
+// The interactive window: the GLFW + Dear ImGui loop (as examples/example_glfw_opengl3), a free
+// camera, and a panel with the view mode and every spot's parameters.
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+
+#include "commands.hpp"
+#include "orbit_camera.hpp"
+#include "previs/io/image_file.hpp"
+#include "previs/io/show_file.hpp"
+#include "previs/render/renderer.hpp"
+#include "previs/render/window_context.hpp"
+
+namespace previs::app {
+
+namespace {
+
+// Panel state, kept apart from the show it edits.
+struct PanelState {
+    gl::ViewMode view = gl::ViewMode::lit;
+    int debug_spot = 0;
+    float frame_ms = 0.0f;  // smoothed
+};
+
+// A labelled divider (ImGui 1.86 has no SeparatorText).
+void section(const char* label) {
+    ImGui::Spacing();
+    ImGui::Separator();
+    ImGui::TextUnformatted(label);
+}
+
+void handle_mouse(OrbitCamera& orbit) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureMouse) return;
+    const float height = std::max(io.DisplaySize.y, 1.0f);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
+        orbit.orbit(io.MouseDelta.x * 0.3f, io.MouseDelta.y * 0.3f);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
+        orbit.pan(io.MouseDelta.x / height, io.MouseDelta.y / height);
+    if (io.MouseWheel != 0.0f) orbit.dolly(io.MouseWheel);
+}
+
+void spot_controls(Show& show, std::size_t i) {
+    Spot& s = show.spots[i];
+    ImGui::PushID(int(i));
+    if (ImGui::CollapsingHeader(s.name.c_str())) {
+        ImGui::SliderFloat("pan", &s.pan_deg, -270.0f, 270.0f, "%.1f deg");
+        ImGui::SliderFloat("tilt", &s.tilt_deg, -135.0f, 135.0f, "%.1f deg");
+        ImGui::SliderFloat("beam angle", &s.beam_angle_deg, 1.0f, 90.0f, "%.1f deg");
+        std::size_t& gobo = show.spot_gobo[i];
+        if (ImGui::BeginCombo("gobo", show.gobos[gobo].name.c_str())) {
+            for (std::size_t g = 0; g < show.gobos.size(); ++g) {
+                if (ImGui::Selectable(show.gobos[g].name.c_str(), g == gobo)) {
+                    gobo = g;
+                    s.gobo = show.gobos[g].name;
+                }
+            }
+            ImGui::EndCombo();
+        }
+        ImGui::ColorEdit3("colour", &s.color.x, ImGuiColorEditFlags_Float);
+        ImGui::SliderFloat("intensity", &s.intensity, 0.0f, 1.0f, "%.2f");
+    }
+    ImGui::PopID();
+}
+
+void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name) {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, 560), ImGuiCond_FirstUseEver);
+    ImGui::Begin("previs");
+    ImGui::Text("%.2f ms / frame (%.0f fps)", state.frame_ms, state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f);
+    ImGui::TextDisabled("%s", renderer_name.c_str());
+    section("Camera");
+    for (const Camera& c : show.venue.cameras) {
+        if (ImGui::Button(c.name.c_str())) orbit = OrbitCamera::from(c);
+        ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    ImGui::SliderFloat("field of view", &orbit.fov_deg, 10.0f, 90.0f, "%.0f deg");
+    section("View");
+    for (gl::ViewMode mode : {gl::ViewMode::lit, gl::ViewMode::uv, gl::ViewMode::gobo, gl::ViewMode::clip}) {
+        if (ImGui::RadioButton(std::string(gl::view_mode_name(mode)).c_str(), state.view == mode)) state.view = mode;
+        ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    if (state.view != gl::ViewMode::lit && !show.spots.empty()) {
+        ImGui::SliderInt("of spot", &state.debug_spot, 0, int(show.spots.size()) - 1,
+                         show.spots[std::size_t(state.debug_spot)].name.c_str());
+    }
+    section("Spots");
+    for (std::size_t i = 0; i < show.spots.size(); ++i) spot_controls(show, i);
+    ImGui::End();
+}
+
+Image read_window(glm::ivec2 size) {
+    std::vector<unsigned char> rgba(std::size_t(size.x) * size.y * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    Image image(size.x, size.y, 3);
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x)
+            for (int c = 0; c < 3; ++c)
+                image.at(x, size.y - 1 - y, c) = rgba[(std::size_t(y) * size.x + x) * 4 + c] / 255.0f;
+    return image;
+}
+
+int failure(const std::string& message) {
+    std::cerr << "previs: " << message << "\n";
+    return EXIT_FAILURE;
+}
+
+}  // namespace
+
+int run_window(const WindowOptions& options) {
+    if (!options.screenshot.empty())
+        if (auto encoding = io::encoding_for(options.screenshot); !encoding) return failure(encoding.error().message);
+    auto show = io::load_show(options.show);
+    if (!show) return failure(show.error().message);
+    if (auto library = io::add_gobo_library(*show); !library) return failure(library.error().message);
+
+    auto window = gl::WindowContext::create("previs - " + options.show.filename().string(), {1280, 720});
+    if (!window) return failure(window.error().message);
+    gl::enable_debug_output();
+    auto renderer = gl::Renderer::create();
+    if (!renderer) return failure(renderer.error().message);
+    renderer->load(*show);
+    const std::string renderer_name = gl::info().renderer;
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL((*window)->window(), true);
+    ImGui_ImplOpenGL3_Init("#version 450 core");
+
+    OrbitCamera orbit = OrbitCamera::from(show->venue.cameras.front());
+    PanelState state;
+    int frame = 0;
+    auto last = std::chrono::steady_clock::now();
+    int exit_code = EXIT_SUCCESS;
+    while (!(*window)->should_close()) {
+        glfwPollEvents();
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        handle_mouse(orbit);
+        panel(*show, state, orbit, renderer_name);
+        ImGui::Render();
+
+        const glm::ivec2 size = (*window)->framebuffer_size();
+        if (size.x > 0 && size.y > 0) {
+            const gl::FrameSettings settings{.size = size, .view = state.view,
+                                             .debug_spot = std::size_t(state.debug_spot)};
+            renderer->render(*show, orbit.camera(), settings, 0);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        }
+        ++frame;
+        if (options.frames > 0 && frame >= options.frames) {
+            if (!options.screenshot.empty()) {
+                if (auto saved = io::save_image(options.screenshot, read_window(size)); !saved)
+                    exit_code = failure(saved.error().message);
+                else
+                    std::cout << options.screenshot.string() << "\n";
+            }
+            break;
+        }
+        (*window)->swap_buffers();
+        const auto now = std::chrono::steady_clock::now();
+        const float ms = std::chrono::duration<float, std::milli>(now - last).count();
+        last = now;
+        state.frame_ms = state.frame_ms == 0.0f ? ms : 0.9f * state.frame_ms + 0.1f * ms;
+    }
+
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    return exit_code;
+}
+
+}  // namespace previs::app

@@ -1,0 +1,12 @@
+# previs::core - GL-free, I/O-free model of the venue, the spots and their projector math.
+add_library(previs_core
+  src/camera.cpp
+  src/mesh.cpp
+  src/projector.cpp
+  src/show.cpp
+  src/transform.cpp
+)
+add_library(previs::core ALIAS previs_core)
+target_include_directories(previs_core PUBLIC include)
+target_link_libraries(previs_core PUBLIC glm::glm)
+target_compile_definitions(previs_core PUBLIC GLM_FORCE_XYZW_ONLY)

@@ -1,0 +1,50 @@
+// A spot as a projector camera (shared/gobo-projection.md): the head's pose gives the view, the
+// beam angle and the gobo's aspect give the projection, the venue's bounds give near and far.
+// Everything the shader needs per spot is computed here, on the CPU, and tested as plain math.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "previs/core/bounds.hpp"
+#include "previs/core/spot.hpp"
+
+namespace previs {
+
+// The head's world transform (rigid). Local -Z is the beam, local +Y the gobo image's up.
+glm::mat4 head_transform(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg,
+                         float tilt_deg);
+inline glm::mat4 head_transform(const Spot& s) {
+    return head_transform(s.position, s.mounting_deg, s.pan_deg, s.tilt_deg);
+}
+
+struct ClipRange {
+    float near = 0.01f;
+    float far = 100.0f;
+};
+
+// Near and far for a camera at `eye` looking along unit `forward` such that every point of
+// `bounds` lies in front of far; near is as far out as the bounds allow, but never closer
+// than far / 2000 (the lens itself usually sits inside the bounds).
+ClipRange clip_range(const glm::vec3& eye, const glm::vec3& forward, const Aabb& bounds);
+
+struct Projector {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::mat4 view_projection{1.0f};
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // beam axis, unit
+    glm::vec3 up{0.0f, 1.0f, 0.0f};          // gobo up, unit
+    ClipRange range;
+};
+
+// `aspect` = gobo width / height.
+Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds);
+
+// Filament-style cone constants: attenuation = saturate(cos(angle) * scale + offset), squared.
+struct ConeConstants {
+    float scale = 1.0f;
+    float offset = 0.0f;
+};
+ConeConstants cone_constants(float beam_angle_deg, float edge_softness);
+
+}  // namespace previs

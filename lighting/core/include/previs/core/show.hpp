@@ -1,0 +1,60 @@
+// The show as the renderer and the UI see it: the venue's geometry, its cameras and the spots.
+// Files are read into this by previs::io; nothing here knows about files or GL.
+#pragma once
+
+#include <cstddef>
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "previs/core/bounds.hpp"
+#include "previs/core/camera.hpp"
+#include "previs/core/image.hpp"
+#include "previs/core/mesh.hpp"
+#include "previs/core/spot.hpp"
+#include "previs/core/transform.hpp"
+
+namespace previs {
+
+struct Material {
+    std::string name;
+    glm::vec3 albedo{0.7f};  // linear reflectance
+    float roughness = 0.6f;  // 0 = mirror-like highlight, 1 = matte
+};
+
+// One placed piece of the venue: a mesh (primitive or file) with a transform and a material.
+struct VenueObject {
+    std::string name;
+    std::size_t mesh = 0;      // index into Venue::meshes
+    std::size_t material = 0;  // index into Venue::materials
+    glm::mat4 model{1.0f};
+};
+
+struct Venue {
+    std::vector<Material> materials;
+    std::vector<Mesh> meshes;
+    std::vector<VenueObject> objects;
+    std::vector<Camera> cameras;
+
+    Aabb bounds() const;
+};
+
+// A gobo image, loaded once and shared by the spots that use it.
+struct Gobo {
+    std::string name;
+    Image image;  // linear RGB transmission, 0 = opaque
+};
+
+struct Show {
+    Venue venue;
+    std::vector<Gobo> gobos;
+    std::vector<Spot> spots;
+    std::vector<std::size_t> spot_gobo;  // per spot, index into gobos
+    float exposure_ev100 = 6.0f;         // camera exposure, as on a light meter
+    float house_lux = 8.0f;              // dim house light so unlit parts stay visible
+
+    std::optional<std::size_t> find_camera(const std::string& name) const;
+};
+
+}  // namespace previs

@@ -1,0 +1,20 @@
+// Placement of an object or a fixture: position in metres, rotation as Euler angles in degrees
+// (applied X, then Y, then Z about the world axes), scale.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace previs {
+
+struct Transform {
+    glm::vec3 position{0.0f};
+    glm::vec3 rotation_deg{0.0f};
+    glm::vec3 scale{1.0f};
+
+    glm::mat4 matrix() const;
+};
+
+// Rotation of Euler angles in degrees: Rz * Ry * Rx.
+glm::mat3 euler_rotation(const glm::vec3& rotation_deg);
+
+}  // namespace previs

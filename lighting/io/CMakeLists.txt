@@ -1,0 +1,15 @@
+# previs::io - reading show, venue, gobo and mesh files; writing images atomically.
+add_library(previs_io
+  src/gobo_file.cpp
+  src/image_file.cpp
+  src/json_reader.cpp
+  src/mesh_file.cpp
+  src/show_file.cpp
+  src/venue_file.cpp
+)
+add_library(previs::io ALIAS previs_io)
+target_include_directories(previs_io PUBLIC include PRIVATE src)
+target_link_libraries(previs_io
+  PUBLIC previs::core
+  PRIVATE OpenImageIO::OpenImageIO assimp::assimp nlohmann_json::nlohmann_json)
+target_compile_definitions(previs_io PRIVATE PREVIS_DATA_DIR="${PREVIS_DATA_DIR}")

@@ -1,0 +1,144 @@
+#include "previs/io/venue_file.hpp"
+
+#include "json_reader.hpp"
+#include "previs/io/mesh_file.hpp"
+
+namespace previs::io {
+
+namespace {
+
+Result<Material> read_material(const JsonNode& node, const std::string& name) {
+    PREVIS_CHECK(node.expect_object({"albedo", "roughness"}));
+    Material m{.name = name};
+    PREVIS_TRY(albedo, node.vec3("albedo", m.albedo));
+    if (glm::any(glm::lessThan(albedo, glm::vec3(0))) || glm::any(glm::greaterThan(albedo, glm::vec3(1))))
+        return std::unexpected(node.child("albedo").error("albedo components must be in [0, 1]"));
+    PREVIS_TRY(roughness, node.number_in("roughness", m.roughness, 0.0f, 1.0f, false));
+    m.albedo = albedo;
+    m.roughness = roughness;
+    return m;
+}
+
+Result<Camera> read_camera(const JsonNode& node) {
+    PREVIS_CHECK(node.expect_object({"name", "position", "target", "fov"}));
+    Camera c;
+    PREVIS_TRY(name, node.string("name"));
+    PREVIS_TRY(position, node.vec3("position", c.position));
+    PREVIS_TRY(target, node.vec3("target", c.target));
+    PREVIS_TRY(fov, node.number_in("fov", c.fov_deg, 0.0f, 180.0f, true));
+    if (position == target) return std::unexpected(node.error("position and target are the same point"));
+    c.name = name;
+    c.position = position;
+    c.target = target;
+    c.fov_deg = fov;
+    return c;
+}
+
+// The object's own mesh: a primitive generated here, or a mesh file relative to the venue file.
+Result<Mesh> read_shape(const JsonNode& node, const std::string& type,
+                        const std::filesystem::path& dir) {
+    if (type == "box") {
+        PREVIS_TRY(size, node.vec3("size", glm::vec3(1)));
+        return make_box(size);
+    }
+    if (type == "plane") {
+        glm::vec2 size{1.0f};
+        if (node.has("size")) {
+            PREVIS_TRY(s, node.child("size").as_vec2());
+            size = s;
+        }
+        return make_plane(size);
+    }
+    if (type == "cylinder") {
+        PREVIS_TRY(radius, node.number_in("radius", 0.5f, 0.0f, 1e4f, true));
+        PREVIS_TRY(height, node.number_in("height", 1.0f, 0.0f, 1e4f, true));
+        return make_cylinder(radius, height);
+    }
+    if (type == "sphere") {
+        PREVIS_TRY(radius, node.number_in("radius", 0.5f, 0.0f, 1e4f, true));
+        return make_sphere(radius);
+    }
+    if (type == "mesh") {
+        PREVIS_TRY(file, node.string("file"));
+        auto mesh = load_mesh(dir / file);
+        if (!mesh) return std::unexpected(node.child("file").error(mesh.error().message));
+        return mesh;
+    }
+    return std::unexpected(node.child("type").error(
+        "unknown object type \"" + type + "\" (box, plane, cylinder, sphere or mesh)"));
+}
+
+Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir, Venue& venue) {
+    PREVIS_CHECK(node.expect_object({"name", "type", "size", "radius", "height", "file",
+                                       "position", "rotation", "scale", "material"}));
+    PREVIS_TRY(name, node.string("name"));
+    PREVIS_TRY(type, node.string("type"));
+    PREVIS_TRY(mesh, read_shape(node, type, dir));
+    Transform t;
+    PREVIS_TRY(position, node.vec3("position", t.position));
+    PREVIS_TRY(rotation, node.vec3("rotation", t.rotation_deg));
+    t.position = position;
+    t.rotation_deg = rotation;
+    if (node.has("scale")) {
+        const JsonNode scale = node.child("scale");
+        if (scale.value().is_number()) {
+            PREVIS_TRY(s, scale.as_number());
+            t.scale = glm::vec3(s);
+        } else {
+            PREVIS_TRY(s, scale.as_vec3());
+            t.scale = s;
+        }
+    }
+    std::size_t material = 0;
+    if (node.has("material")) {
+        PREVIS_TRY(material_name, node.string("material"));
+        auto it = std::find_if(venue.materials.begin(), venue.materials.end(),
+                               [&](const Material& m) { return m.name == material_name; });
+        if (it == venue.materials.end())
+            return std::unexpected(node.child("material").error("unknown material \"" + material_name + "\""));
+        material = std::size_t(it - venue.materials.begin());
+    }
+    venue.meshes.push_back(std::move(mesh));
+    venue.objects.push_back({.name = name, .mesh = venue.meshes.size() - 1, .material = material,
+                             .model = t.matrix()});
+    return {};
+}
+
+}  // namespace
+
+Result<Venue> load_venue(const std::filesystem::path& file) {
+    PREVIS_TRY(json, parse_json_file(file));
+    const JsonNode root(json, file.string(), "");
+    PREVIS_CHECK(root.expect_object({"materials", "objects", "cameras"}));
+    Venue venue;
+    venue.materials.push_back(Material{.name = "default"});
+    if (root.has("materials")) {
+        const JsonNode materials = root.child("materials");
+        if (!materials.value().is_object())
+            return std::unexpected(materials.error("expected an object of named materials"));
+        for (const auto& [name, _] : materials.value().items()) {
+            PREVIS_TRY(material, read_material(materials.child(name.c_str()), name));
+            venue.materials.push_back(material);
+        }
+    }
+    if (root.has("objects")) {
+        const JsonNode objects = root.child("objects");
+        PREVIS_CHECK(objects.expect_array());
+        for (std::size_t i = 0; i < objects.value().size(); ++i) {
+            PREVIS_CHECK(read_object(objects.element(i), file.parent_path(), venue));
+        }
+    }
+    if (root.has("cameras")) {
+        const JsonNode cameras = root.child("cameras");
+        PREVIS_CHECK(cameras.expect_array());
+        for (std::size_t i = 0; i < cameras.value().size(); ++i) {
+            PREVIS_TRY(camera, read_camera(cameras.element(i)));
+            venue.cameras.push_back(camera);
+        }
+    }
+    if (venue.cameras.empty()) return std::unexpected(root.error("the venue has no cameras"));
+    if (venue.objects.empty()) return std::unexpected(root.error("the venue has no objects"));
+    return venue;
+}
+
+}  // namespace previs::io

@@ -1,0 +1,13 @@
+# previs::render - OpenGL 4.5 core through libepoxy: RAII GL objects, EGL headless and GLFW
+# window contexts, the scene and output passes, readback to images.
+add_library(previs_render
+  src/gl_info.cpp
+  src/headless_context.cpp
+  src/program.cpp
+  src/renderer.cpp
+  src/spot_buffer.cpp
+  src/window_context.cpp
+)
+add_library(previs::render ALIAS previs_render)
+target_include_directories(previs_render PUBLIC include)
+target_link_libraries(previs_render PUBLIC previs::core PkgConfig::EPOXY PRIVATE previs::shaders glfw)

@@ -1,0 +1,88 @@
+// The one renderer behind the window, `previs render`, `previs bench` and the GL tests: the
+// venue lit by every spot through its gobo into a floating-point target, then the output pass
+// into a framebuffer (the window's, or an OffscreenTarget's).
+#pragma once
+
+#include <cstddef>
+#include <glm/glm.hpp>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "previs/core/image.hpp"
+#include "previs/core/result.hpp"
+#include "previs/core/show.hpp"
+#include "previs/render/gl_object.hpp"
+
+namespace previs::gl {
+
+// The steps of gobo projection one by one (uv, gobo, clip; for one spot), or the final picture.
+enum class ViewMode { lit, uv, gobo, clip };
+std::optional<ViewMode> parse_view_mode(std::string_view name);
+std::string_view view_mode_name(ViewMode mode);
+
+struct FrameSettings {
+    glm::ivec2 size{1280, 720};
+    ViewMode view = ViewMode::lit;
+    std::size_t debug_spot = 0;  // the spot the uv, gobo and clip views show
+};
+
+class Renderer {
+public:
+    // Builds the shader programs; needs a current 4.5 core context.
+    static Result<Renderer> create();
+
+    // Uploads the venue's geometry and the gobo images; again whenever either changes.
+    void load(const Show& show);
+
+    // Draws the show as seen by `camera` and leaves the result in `target_framebuffer`
+    // (0 = the window), whose size must be settings.size. Spots are re-read every frame.
+    void render(const Show& show, const Camera& camera, const FrameSettings& settings,
+                GLuint target_framebuffer);
+
+    // The last frame's floating-point scene target: linear cd/m^2 in lit, raw values otherwise.
+    Image read_scene() const;
+
+private:
+    Renderer() = default;
+    void resize_targets(glm::ivec2 size);
+
+    Program scene_program_;
+    Program output_program_;
+    VertexArray vertex_array_;
+    Buffer vertex_buffer_;
+    Buffer index_buffer_;
+    Buffer spot_buffer_;
+    std::size_t spot_capacity_ = 0;
+    Texture gobo_array_;
+    std::vector<float> gobo_aspect_;
+
+    struct Draw {
+        GLsizei index_count;
+        std::size_t first_index;
+        GLint base_vertex;
+    };
+    std::vector<Draw> mesh_draws_;
+    Aabb bounds_;
+
+    glm::ivec2 target_size_{0, 0};
+    Texture scene_color_;
+    Texture scene_depth_;
+    Framebuffer scene_framebuffer_;
+};
+
+// An 8-bit RGBA framebuffer for headless output, read back as display values.
+class OffscreenTarget {
+public:
+    explicit OffscreenTarget(glm::ivec2 size);
+    GLuint framebuffer() const { return framebuffer_.id(); }
+    glm::ivec2 size() const { return size_; }
+    Image read() const;  // RGB in [0, 1], rows top to bottom
+
+private:
+    glm::ivec2 size_;
+    Texture color_;
+    Framebuffer framebuffer_;
+};
+
+}  // namespace previs::gl

@@ -1,0 +1,34 @@
+// The per-spot record the scene shader reads from its storage buffer. Every constant is
+// computed here on the CPU (projector matrix, cone scale/offset, on-axis intensity), so that the
+// shader does a matrix product and a multiply-add. Must match `struct Spot` in shaders/scene.frag.
+#pragma once
+
+#include <cstddef>
+#include <glm/glm.hpp>
+
+#include "previs/core/bounds.hpp"
+#include "previs/core/spot.hpp"
+
+namespace previs::gl {
+
+struct SpotGpu {
+    glm::mat4 view_projection;
+    glm::vec4 position_intensity;    // xyz m, w cd
+    glm::vec4 direction_cone_scale;  // xyz unit, w cone scale
+    glm::vec4 color_cone_offset;     // rgb linear, w cone offset
+    glm::ivec4 gobo;                 // x: texture array layer
+};
+
+// std430 layout of the array element, as the GLSL declares it.
+static_assert(sizeof(SpotGpu) == 128);
+static_assert(sizeof(SpotGpu) % 16 == 0);
+static_assert(offsetof(SpotGpu, view_projection) == 0);
+static_assert(offsetof(SpotGpu, position_intensity) == 64);
+static_assert(offsetof(SpotGpu, direction_cone_scale) == 80);
+static_assert(offsetof(SpotGpu, color_cone_offset) == 96);
+static_assert(offsetof(SpotGpu, gobo) == 112);
+
+// `aspect` is the gobo image's width / height; `bounds` the venue's.
+SpotGpu pack_spot(const Spot& spot, float aspect, int gobo_layer, const Aabb& bounds);
+
+}  // namespace previs::gl

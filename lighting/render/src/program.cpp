@@ -1,0 +1,61 @@
+#include "previs/render/program.hpp"
+
+#include <string>
+#include <vector>
+
+#include "previs/shaders.hpp"
+
+namespace previs::gl {
+
+namespace {
+
+GLenum stage_of(std::string_view name) {
+    if (name.ends_with(".vert")) return GL_VERTEX_SHADER;
+    if (name.ends_with(".frag")) return GL_FRAGMENT_SHADER;
+    return GL_COMPUTE_SHADER;
+}
+
+std::string shader_log(GLuint id) {
+    GLint length = 0;
+    glGetShaderiv(id, GL_INFO_LOG_LENGTH, &length);
+    std::string log(std::size_t(std::max(length, 1)), '\0');
+    glGetShaderInfoLog(id, length, nullptr, log.data());
+    return log.c_str();
+}
+
+}  // namespace
+
+Result<Program> build_program(std::initializer_list<std::string_view> shader_names) {
+    Program program(glCreateProgram());
+    std::vector<Shader> shaders;
+    std::string names;
+    for (std::string_view name : shader_names) {
+        const auto source = previs::shaders::find(name);
+        if (!source) return fail("shader " + std::string(name) + ": not embedded");
+        Shader shader(glCreateShader(stage_of(name)));
+        const char* text = source->data();
+        const GLint length = GLint(source->size());
+        glShaderSource(shader.id(), 1, &text, &length);
+        glCompileShader(shader.id());
+        GLint ok = GL_FALSE;
+        glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+        if (!ok) return fail("shader " + std::string(name) + ": compile error: " + shader_log(shader.id()));
+        glAttachShader(program.id(), shader.id());
+        shaders.push_back(std::move(shader));
+        names += (names.empty() ? "" : " + ") + std::string(name);
+    }
+    glLinkProgram(program.id());
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
+    if (!ok) {
+        GLint length = 0;
+        glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &length);
+        std::string log(std::size_t(std::max(length, 1)), '\0');
+        glGetProgramInfoLog(program.id(), length, nullptr, log.data());
+        return fail("program " + names + ": link error: " + log.c_str());
+    }
+    for (const Shader& s : shaders) glDetachShader(program.id(), s.id());
+    return program;
+}
+
+}  // namespace previs::gl

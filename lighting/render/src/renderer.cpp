@@ -1,0 +1,234 @@
+#include "previs/render/renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "previs/core/exposure.hpp"
+#include "previs/render/program.hpp"
+#include "previs/render/spot_buffer.hpp"
+
+namespace previs::gl {
+
+namespace {
+
+constexpr std::array<std::string_view, 4> kViewNames = {"lit", "uv", "gobo", "clip"};
+
+// Shader locations, as declared in shaders/scene.{vert,frag} and shaders/tonemap.frag.
+namespace scene_loc {
+constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, roughness = 6,
+                eye = 7, spot_count = 8, view = 9, debug_spot = 10, house_lux = 11;
+}
+namespace output_loc {
+constexpr GLint mode = 0, exposure = 1;
+}
+
+// Every gobo layer shares one size: the largest image's. Rows are flipped on upload because GL
+// puts v = 0 at the bottom while images start at the top: the image's top stays the gobo's up.
+std::vector<float> gobo_layer_texels(const Image& image, glm::ivec2 size) {
+    std::vector<float> texels(std::size_t(size.x) * size.y * 4);
+    for (int y = 0; y < size.y; ++y) {
+        for (int x = 0; x < size.x; ++x) {
+            // Nearest-neighbour resampling only happens when gobos of different sizes are mixed.
+            const int sx = std::min(image.width - 1, x * image.width / size.x);
+            const int sy = std::min(image.height - 1, (size.y - 1 - y) * image.height / size.y);
+            float* t = &texels[(std::size_t(y) * size.x + x) * 4];
+            for (int c = 0; c < 3; ++c) t[c] = image.at(sx, sy, c);
+            t[3] = 1.0f;
+        }
+    }
+    return texels;
+}
+
+}  // namespace
+
+std::optional<ViewMode> parse_view_mode(std::string_view name) {
+    for (std::size_t i = 0; i < kViewNames.size(); ++i)
+        if (kViewNames[i] == name) return ViewMode(i);
+    return std::nullopt;
+}
+
+std::string_view view_mode_name(ViewMode mode) { return kViewNames[std::size_t(mode)]; }
+
+Result<Renderer> Renderer::create() {
+    Renderer r;
+    auto scene = build_program({"scene.vert", "scene.frag"});
+    if (!scene) return std::unexpected(scene.error());
+    auto output = build_program({"fullscreen.vert", "tonemap.frag"});
+    if (!output) return std::unexpected(output.error());
+    r.scene_program_ = std::move(*scene);
+    r.output_program_ = std::move(*output);
+    r.vertex_array_ = create_vertex_array();
+    return r;
+}
+
+void Renderer::load(const Show& show) {
+    // Geometry: every mesh in one vertex and one index buffer, drawn with base vertices.
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;
+    mesh_draws_.clear();
+    for (const Mesh& mesh : show.venue.meshes) {
+        mesh_draws_.push_back({GLsizei(mesh.indices.size()), indices.size(), GLint(vertices.size())});
+        vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+        indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+    }
+    bounds_ = show.venue.bounds();
+    vertex_buffer_ = create_buffer();
+    index_buffer_ = create_buffer();
+    glNamedBufferStorage(vertex_buffer_.id(), GLsizeiptr(vertices.size() * sizeof(Vertex)),
+                         vertices.data(), 0);
+    glNamedBufferStorage(index_buffer_.id(), GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+                         indices.data(), 0);
+    const GLuint va = vertex_array_.id();
+    glVertexArrayVertexBuffer(va, 0, vertex_buffer_.id(), 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(va, index_buffer_.id());
+    glEnableVertexArrayAttrib(va, 0);
+    glEnableVertexArrayAttrib(va, 1);
+    glVertexArrayAttribFormat(va, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
+    glVertexArrayAttribFormat(va, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
+    glVertexArrayAttribBinding(va, 0, 0);
+    glVertexArrayAttribBinding(va, 1, 0);
+
+    // Gobos: one texture array, mipmapped, clamped to a black border (outside is only metal).
+    glm::ivec2 size{1, 1};
+    for (const Gobo& g : show.gobos) size = glm::max(size, glm::ivec2(g.image.width, g.image.height));
+    const auto layers = GLsizei(std::max<std::size_t>(show.gobos.size(), 1));
+    const auto levels = GLsizei(1 + std::floor(std::log2(float(std::max(size.x, size.y)))));
+    gobo_array_ = create_texture(GL_TEXTURE_2D_ARRAY);
+    const GLuint t = gobo_array_.id();
+    glTextureStorage3D(t, levels, GL_RGBA16F, size.x, size.y, layers);
+    gobo_aspect_.clear();
+    for (std::size_t i = 0; i < show.gobos.size(); ++i) {
+        const Image& image = show.gobos[i].image;
+        const auto texels = gobo_layer_texels(image, size);
+        glTextureSubImage3D(t, 0, 0, 0, GLint(i), size.x, size.y, 1, GL_RGBA, GL_FLOAT, texels.data());
+        gobo_aspect_.push_back(image.aspect());
+    }
+    glGenerateTextureMipmap(t);
+    const float black[4] = {0, 0, 0, 0};
+    glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    glTextureParameterfv(t, GL_TEXTURE_BORDER_COLOR, black);
+    glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+}
+
+void Renderer::resize_targets(glm::ivec2 size) {
+    if (size == target_size_) return;
+    target_size_ = size;
+    scene_color_ = create_texture(GL_TEXTURE_2D);
+    scene_depth_ = create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(scene_color_.id(), 1, GL_RGBA32F, size.x, size.y);
+    glTextureStorage2D(scene_depth_.id(), 1, GL_DEPTH_COMPONENT32F, size.x, size.y);
+    scene_framebuffer_ = create_framebuffer();
+    glNamedFramebufferTexture(scene_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
+    glNamedFramebufferTexture(scene_framebuffer_.id(), GL_DEPTH_ATTACHMENT, scene_depth_.id(), 0);
+}
+
+void Renderer::render(const Show& show, const Camera& camera, const FrameSettings& settings,
+                      GLuint target_framebuffer) {
+    resize_targets(settings.size);
+
+    // Spots: re-packed every frame, they are what the UI, cues and the network change.
+    std::vector<SpotGpu> spots;
+    spots.reserve(show.spots.size());
+    for (std::size_t i = 0; i < show.spots.size(); ++i) {
+        const std::size_t gobo = show.spot_gobo[i];
+        spots.push_back(pack_spot(show.spots[i], gobo_aspect_[gobo], int(gobo), bounds_));
+    }
+    if (spots.size() > spot_capacity_ || !spot_buffer_) {
+        spot_capacity_ = std::max<std::size_t>(spots.size(), 8);
+        spot_buffer_ = create_buffer();
+        glNamedBufferStorage(spot_buffer_.id(), GLsizeiptr(spot_capacity_ * sizeof(SpotGpu)), nullptr,
+                             GL_DYNAMIC_STORAGE_BIT);
+    }
+    if (!spots.empty())
+        glNamedBufferSubData(spot_buffer_.id(), 0, GLsizeiptr(spots.size() * sizeof(SpotGpu)), spots.data());
+
+    // Scene pass. Every pass sets all the state it relies on (ImGui shares this context).
+    const bool debug_view = settings.view != ViewMode::lit && !spots.empty();
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_.id());
+    glViewport(0, 0, settings.size.x, settings.size.y);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_CULL_FACE);  // thin planes and masking are seen from both sides
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    const float clear_color[4] = {0, 0, 0, 1};
+    const float clear_depth = 1.0f;
+    glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
+    glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
+
+    const float aspect = float(settings.size.x) / float(settings.size.y);
+    const glm::mat4 view_projection = camera_projection(camera, aspect, bounds_) * camera_view(camera);
+    const GLuint p = scene_program_.id();
+    glUseProgram(p);
+    glBindVertexArray(vertex_array_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, spot_buffer_.id());
+    glBindTextureUnit(0, gobo_array_.id());
+    glProgramUniformMatrix4fv(p, scene_loc::view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+    glProgramUniform3fv(p, scene_loc::eye, 1, glm::value_ptr(camera.position));
+    glProgramUniform1i(p, scene_loc::spot_count, GLint(spots.size()));
+    glProgramUniform1i(p, scene_loc::view, debug_view ? GLint(settings.view) : 0);
+    glProgramUniform1i(p, scene_loc::debug_spot,
+                       GLint(std::min(settings.debug_spot, std::max<std::size_t>(spots.size(), 1) - 1)));
+    glProgramUniform1f(p, scene_loc::house_lux, show.house_lux);
+    for (const VenueObject& object : show.venue.objects) {
+        const Material& m = show.venue.materials[object.material];
+        const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(object.model)));
+        glProgramUniformMatrix4fv(p, scene_loc::model, 1, GL_FALSE, glm::value_ptr(object.model));
+        glProgramUniformMatrix3fv(p, scene_loc::normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+        glProgramUniform3fv(p, scene_loc::albedo, 1, glm::value_ptr(m.albedo));
+        glProgramUniform1f(p, scene_loc::roughness, m.roughness);
+        const Draw& d = mesh_draws_[object.mesh];
+        glDrawElementsBaseVertex(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
+                                 reinterpret_cast<const void*>(d.first_index * sizeof(std::uint32_t)),
+                                 d.base_vertex);
+    }
+
+    // Output pass.
+    glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
+    glViewport(0, 0, settings.size.x, settings.size.y);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);  // the shader encodes
+    const GLuint o = output_program_.id();
+    glUseProgram(o);
+    const GLint mode = !debug_view ? 0 : settings.view == ViewMode::uv ? 1 : 2;
+    glProgramUniform1i(o, output_loc::mode, mode);
+    glProgramUniform1f(o, output_loc::exposure, exposure_from_ev100(show.exposure_ev100));
+    glBindTextureUnit(0, scene_color_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+namespace {
+
+// Reads an RGBA float framebuffer into an RGB image with rows top to bottom.
+Image read_rgb(GLuint framebuffer, glm::ivec2 size) {
+    std::vector<float> rgba(std::size_t(size.x) * size.y * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_FLOAT, rgba.data());
+    Image image(size.x, size.y, 3);
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x)
+            for (int c = 0; c < 3; ++c)
+                image.at(x, size.y - 1 - y, c) = rgba[(std::size_t(y) * size.x + x) * 4 + c];
+    return image;
+}
+
+}  // namespace
+
+Image Renderer::read_scene() const { return read_rgb(scene_framebuffer_.id(), target_size_); }
+
+OffscreenTarget::OffscreenTarget(glm::ivec2 size) : size_(size) {
+    color_ = create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(color_.id(), 1, GL_RGBA8, size.x, size.y);
+    framebuffer_ = create_framebuffer();
+    glNamedFramebufferTexture(framebuffer_.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0);
+}
+
+Image OffscreenTarget::read() const { return read_rgb(framebuffer_.id(), size_); }
+
+}  // namespace previs::gl

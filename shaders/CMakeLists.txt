@@ -1,0 +1,20 @@
+# GLSL sources, embedded into the binary at build time (previs::shaders::find("scene.frag")).
+set(PREVIS_SHADERS
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/tonemap.frag)
+set(PREVIS_SHADERS ${PREVIS_SHADERS} PARENT_SCOPE)  # for the glslangValidator tests
+
+string(REPLACE ";" "|" shader_list "${PREVIS_SHADERS}")  # a ;-list would split the command
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${generated}
+  COMMAND ${CMAKE_COMMAND} "-DSHADERS=${shader_list}" -DOUTPUT=${generated}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${PREVIS_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding shaders"
+  VERBATIM)
+add_library(previs_shaders STATIC ${generated})
+add_library(previs::shaders ALIAS previs_shaders)
+target_include_directories(previs_shaders PUBLIC include)

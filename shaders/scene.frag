@@ -1,0 +1,103 @@
+#version 450 core
+// Scene pass: every spot is a projector camera (shared/gobo-projection.md). Per fragment and
+// spot: light-space position, divide by w, map to [0,1] = gobo UV, sample the gobo always, then
+// keep the sample only inside the projector's frustum, and weight it by the spot's light.
+// The view modes show those steps one by one for a single spot.
+
+struct Spot {                      // std430; must match SpotGpu in lighting/render/spot_buffer.hpp
+    mat4 view_projection;          // the projector camera
+    vec4 position_intensity;       // xyz lens position (m), w on-axis luminous intensity (cd)
+    vec4 direction_cone_scale;     // xyz beam axis (unit), w cone scale
+    vec4 color_cone_offset;        // rgb linear filter colour, w cone offset
+    ivec4 gobo;                    // x: layer in u_gobos
+};
+
+layout(std430, binding = 0) readonly buffer Spots { Spot spots[]; };
+layout(binding = 0) uniform sampler2DArray u_gobos;  // clamp to a black border
+
+layout(location = 5) uniform vec3 u_albedo;
+layout(location = 6) uniform float u_roughness;
+layout(location = 7) uniform vec3 u_eye;
+layout(location = 8) uniform int u_spot_count;
+layout(location = 9) uniform int u_view;        // 0 lit, 1 uv, 2 gobo, 3 clip
+layout(location = 10) uniform int u_debug_spot;  // the spot the uv/gobo/clip views show
+layout(location = 11) uniform float u_house_lux;
+
+in vec3 v_world;
+in vec3 v_normal;
+
+layout(location = 0) out vec4 o_color;
+
+const float PI = 3.14159265358979;
+
+struct Projection {
+    vec2 uv;      // gobo texture coordinates
+    vec3 gobo;    // the gobo's sample at uv (border outside)
+    bool inside;  // within the projector frustum in x, y and z
+};
+
+vec2 gobo_uv(Spot s, vec3 world, out vec3 ndc) {
+    vec4 light_space = s.view_projection * vec4(world, 1.0);
+    ndc = light_space.xyz / light_space.w;
+    return ndc.xy * 0.5 + 0.5;
+}
+
+// `world_dx` and `world_dy` are the world-space steps to the neighbouring pixels: projecting
+// them gives the sample's footprint in the gobo, so the mip level comes from textureGrad and
+// no implicit derivative is taken here, wherever this is called from.
+Projection project(Spot s, vec3 world, vec3 world_dx, vec3 world_dy) {
+    vec3 ndc, ndc_dx, ndc_dy;
+    Projection p;
+    p.uv = gobo_uv(s, world, ndc);
+    vec2 uv_dx = gobo_uv(s, world + world_dx, ndc_dx) - p.uv;
+    vec2 uv_dy = gobo_uv(s, world + world_dy, ndc_dy) - p.uv;
+    // Sampled unconditionally, then kept only inside the frustum.
+    p.gobo = textureGrad(u_gobos, vec3(p.uv, float(s.gobo.x)), uv_dx, uv_dy).rgb;
+    p.inside = all(lessThanEqual(abs(ndc), vec3(1.0)));
+    return p;
+}
+
+// Illuminance (lux) the spot throws on a surface with normal n at `world`, before the gobo.
+vec3 illuminance(Spot s, vec3 world, vec3 n, out vec3 l) {
+    vec3 to_light = s.position_intensity.xyz - world;
+    float d2 = max(dot(to_light, to_light), 1e-4);
+    l = to_light * inversesqrt(d2);
+    float cone = clamp(dot(-l, s.direction_cone_scale.xyz) * s.direction_cone_scale.w +
+                       s.color_cone_offset.w, 0.0, 1.0);
+    cone *= cone;
+    return s.color_cone_offset.rgb * (s.position_intensity.w * cone * max(dot(n, l), 0.0) / d2);
+}
+
+// Lambert plus an energy-normalised Blinn-Phong lobe with a dielectric's 4 % reflectance.
+vec3 brdf(vec3 n, vec3 l, vec3 v) {
+    float alpha = max(u_roughness * u_roughness, 1e-3);
+    float shininess = 2.0 / (alpha * alpha) - 2.0;
+    vec3 h = normalize(l + v);
+    float specular = 0.04 * (shininess + 8.0) / (8.0 * PI) * pow(max(dot(n, h), 0.0), shininess);
+    return u_albedo / PI + vec3(specular);
+}
+
+void main() {
+    vec3 n = normalize(v_normal);
+    if (!gl_FrontFacing) n = -n;
+    vec3 v = normalize(u_eye - v_world);
+    vec3 world_dx = dFdx(v_world), world_dy = dFdy(v_world);  // in uniform control flow
+
+    if (u_view != 0) {
+        Projection p = project(spots[u_debug_spot], v_world, world_dx, world_dy);
+        if (u_view == 1) o_color = vec4(p.uv, 0.0, 1.0);
+        else if (u_view == 2) o_color = vec4(p.gobo, 1.0);
+        else o_color = vec4(p.inside ? p.gobo : vec3(0.0), 1.0);
+        return;
+    }
+
+    // House light: a dim, slightly top-weighted ambient so unlit parts stay readable.
+    vec3 radiance = u_albedo / PI * u_house_lux * (0.75 + 0.25 * n.z);
+    for (int i = 0; i < u_spot_count; ++i) {  // uniform bound: uniform control flow
+        Projection p = project(spots[i], v_world, world_dx, world_dy);
+        vec3 l;
+        vec3 e = illuminance(spots[i], v_world, n, l);
+        if (p.inside) radiance += e * p.gobo * brdf(n, l, v);
+    }
+    o_color = vec4(radiance, 1.0);  // luminance in cd/m^2
+}

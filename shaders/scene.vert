@@ -1,0 +1,19 @@
+#version 450 core
+// Scene pass: positions in world space for the spots' projections, clip space for the camera.
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+
+layout(location = 0) uniform mat4 u_model;
+layout(location = 1) uniform mat4 u_view_projection;  // the camera that draws
+layout(location = 2) uniform mat3 u_normal_matrix;    // occupies locations 2..4
+
+out vec3 v_world;
+out vec3 v_normal;
+
+void main() {
+    vec4 world = u_model * vec4(a_position, 1.0);
+    v_world = world.xyz;
+    v_normal = u_normal_matrix * a_normal;
+    gl_Position = u_view_projection * world;
+}

@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(core_tests ProjectorTest.cpp)
+target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
+gtest_discover_tests(core_tests)
