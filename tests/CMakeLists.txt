@@ -1,5 +1,30 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_executable(core_tests ProjectorTest.cpp)
+
+# FooTest: needs nothing. FooGLTest: needs a GL context (EGL; llvmpipe without a GPU).
+add_executable(core_tests ProjectorTest.cpp MeshTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
+
+add_executable(render_gl_tests RendererGLTest.cpp)
+target_link_libraries(render_gl_tests PRIVATE previs::render GTest::gtest_main)
+gtest_discover_tests(render_gl_tests)
+
+# previs::io: show, venue, gobo and image files (no GL).
+add_executable(io_tests ShowFileTest.cpp)
+target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO GTest::gtest_main)
+target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(io_tests)
+
+# The `previs` command line, run as a program. The window test needs an X server: it runs
+# under xvfb-run and is skipped elsewhere.
+add_executable(cli_tests CliTest.cpp)
+target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_BINARY="$<TARGET_FILE:previs>")
+add_dependencies(cli_tests previs)
+add_test(NAME cli COMMAND cli_tests --gtest_filter=-*Window*)
+add_test(NAME cli_window
+         COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:cli_tests> --gtest_filter=*Window*)
+set_tests_properties(cli_window PROPERTIES ENVIRONMENT PREVIS_XVFB=1)

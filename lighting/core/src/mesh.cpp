@@ -101,8 +101,12 @@ Mesh make_sphere(float radius, int segments, int rings) {
     for (std::uint32_t r = 0; r < std::uint32_t(rings); ++r) {
         for (std::uint32_t s = 0; s < std::uint32_t(segments); ++s) {
             const std::uint32_t a = r * row + s, b = a + row;
-            // Counter-clockwise seen from outside: a, b, b+1 and a, b+1, a+1.
-            for (std::uint32_t k : {a, b, b + 1, a, b + 1, a + 1}) m.indices.push_back(k);
+            // Counter-clockwise seen from outside: a, b, b+1 and a, b+1, a+1; at the poles one
+            // of the two collapses to a line and is left out.
+            if (r + 1 < std::uint32_t(rings))
+                for (std::uint32_t k : {a, b, b + 1}) m.indices.push_back(k);
+            if (r > 0)
+                for (std::uint32_t k : {a, b + 1, a + 1}) m.indices.push_back(k);
         }
     }
     return m;

@@ -5,17 +5,30 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "previs/core/transform.hpp"
 #include "previs/core/units.hpp"
 
 namespace previs {
 
+namespace {
+
+// In double precision: the matrices are composed from several rotations and a translation of a
+// few metres, and float rounding would show in the gobo coordinates at the 1e-5 level.
+glm::dmat4 head_transform_d(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg,
+                            float tilt_deg) {
+    glm::dmat4 m(1.0);
+    m = glm::translate(m, glm::dvec3(position));
+    m = glm::rotate(m, glm::radians(double(mounting_deg.z)), glm::dvec3(0, 0, 1));
+    m = glm::rotate(m, glm::radians(double(mounting_deg.y)), glm::dvec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(double(mounting_deg.x)), glm::dvec3(1, 0, 0));
+    m = glm::rotate(m, glm::radians(double(pan_deg)), glm::dvec3(0, 0, 1));
+    return glm::rotate(m, glm::radians(double(tilt_deg)), glm::dvec3(1, 0, 0));
+}
+
+}  // namespace
+
 glm::mat4 head_transform(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg,
                          float tilt_deg) {
-    glm::mat4 m = glm::mat4(euler_rotation(mounting_deg));
-    m[3] = glm::vec4(position, 1.0f);
-    m = glm::rotate(m, radians(pan_deg), glm::vec3(0, 0, 1));
-    return glm::rotate(m, radians(tilt_deg), glm::vec3(1, 0, 0));
+    return glm::mat4(head_transform_d(position, mounting_deg, pan_deg, tilt_deg));
 }
 
 ClipRange clip_range(const glm::vec3& eye, const glm::vec3& forward, const Aabb& bounds) {
@@ -39,15 +52,19 @@ ClipRange clip_range(const glm::vec3& eye, const glm::vec3& forward, const Aabb&
 Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds) {
     assert(spot.beam_angle_deg > 0.0f && spot.beam_angle_deg < 180.0f);
     assert(aspect > 0.0f);
-    const glm::mat4 head = head_transform(spot);
+    const glm::dmat4 head =
+        head_transform_d(spot.position, spot.mounting_deg, spot.pan_deg, spot.tilt_deg);
     Projector p;
     p.position = glm::vec3(head[3]);
-    p.direction = -glm::normalize(glm::vec3(head[2]));
-    p.up = glm::normalize(glm::vec3(head[1]));
-    p.view = glm::inverse(head);
+    p.direction = glm::vec3(-glm::normalize(glm::dvec3(head[2])));
+    p.up = glm::vec3(glm::normalize(glm::dvec3(head[1])));
     p.range = clip_range(p.position, p.direction, bounds);
-    p.projection = glm::perspective(radians(spot.beam_angle_deg), aspect, p.range.near, p.range.far);
-    p.view_projection = p.projection * p.view;
+    const glm::dmat4 view = glm::inverse(head);
+    const glm::dmat4 projection = glm::perspective(glm::radians(double(spot.beam_angle_deg)), double(aspect),
+                                                   double(p.range.near), double(p.range.far));
+    p.view = glm::mat4(view);
+    p.projection = glm::mat4(projection);
+    p.view_projection = glm::mat4(projection * view);
     return p;
 }
 

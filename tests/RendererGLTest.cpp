@@ -1,0 +1,242 @@
+// The renderer's pictures against CPU computations of the same pictures (reference_projection.hpp):
+// the uv and gobo views of a plane lit through an asymmetric gobo, and the frustum test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <glm/gtc/matrix_transform.hpp>
+#include <memory>
+#include <optional>
+
+#include "previs/core/show.hpp"
+#include "previs/render/context.hpp"
+#include "previs/render/renderer.hpp"
+#include "reference_projection.hpp"
+
+namespace previs {
+namespace {
+
+constexpr glm::ivec2 kSize{200, 150};
+
+// One headless context and renderer for the whole suite.
+class RendererGLTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        auto c = gl::create_headless_context();
+        ASSERT_TRUE(c) << c.error().message;
+        context_ = std::move(*c);
+        auto r = gl::Renderer::create();
+        ASSERT_TRUE(r) << r.error().message;
+        renderer_ = std::make_unique<gl::Renderer>(std::move(*r));
+    }
+    static void TearDownTestSuite() {
+        renderer_.reset();
+        context_.reset();
+    }
+
+    static Image render(const Show& show, gl::ViewMode view) {
+        renderer_->load(show);
+        gl::OffscreenTarget target(kSize);
+        renderer_->render(show, show.venue.cameras.front(), {.size = kSize, .view = view}, target.framebuffer());
+        return renderer_->read_scene();
+    }
+
+    static inline std::unique_ptr<gl::Context> context_;
+    static inline std::unique_ptr<gl::Renderer> renderer_;
+};
+
+// A bold letter F on black, 48 x 64 (not square, so the aspect ratio is exercised too).
+Image letter_f() {
+    Image img(48, 64, 3);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const bool stem = x >= 8 && x < 18 && y >= 6 && y < 58;
+            const bool top = x >= 8 && x < 42 && y >= 6 && y < 16;
+            const bool middle = x >= 8 && x < 32 && y >= 27 && y < 36;
+            for (int c = 0; c < 3; ++c) img.at(x, y, c) = (stem || top || middle) ? 1.0f : 0.0f;
+        }
+    return img;
+}
+
+Image open_white(int size) {
+    Image img(size, size, 3);
+    std::fill(img.pixels.begin(), img.pixels.end(), 1.0f);
+    return img;
+}
+
+Show plane_show(const Image& gobo) {
+    Show show;
+    show.house_lux = 0.0f;
+    show.venue.materials.push_back({.name = "white", .albedo = glm::vec3(1.0f)});
+    show.venue.meshes.push_back(make_plane({12, 12}));
+    show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});
+    show.venue.cameras.push_back({.name = "above", .position = {0.5f, -0.5f, 6.0f}, .target = {0.4f, 1.2f, 0}, .fov_deg = 45});
+    show.gobos.push_back({"test", gobo});
+    Spot s;
+    s.name = "spot";
+    s.position = {0.3f, -0.2f, 4.0f};
+    s.pan_deg = 25.0f;
+    s.tilt_deg = 18.0f;
+    s.beam_angle_deg = 40.0f;
+    show.spots.push_back(s);
+    show.spot_gobo.push_back(0);
+    return show;
+}
+
+// The world point seen through pixel (x, y) (rows top to bottom) on the plane z = `height`.
+std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, int x, int y, double height, const Aabb& bounds) {
+    const float aspect = float(kSize.x) / float(kSize.y);
+    const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera_projection(camera, aspect, bounds) * camera_view(camera)));
+    const glm::dvec2 ndc{(x + 0.5) / kSize.x * 2.0 - 1.0, 1.0 - (y + 0.5) / kSize.y * 2.0};
+    const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
+    const glm::dvec3 from = glm::dvec3(a) / a.w, to = glm::dvec3(b) / b.w;
+    if (std::abs(to.z - from.z) < 1e-12) return std::nullopt;
+    const double t = (height - from.z) / (to.z - from.z);
+    if (t < 0.0 || t > 1.0) return std::nullopt;
+    return from + t * (to - from);
+}
+
+// Share of the pixels on the plane that fall within the spot's gobo (where a mirrored or turned
+// picture could differ) whose rendered value is within `tolerance` of `expected`.
+double matching_share(const Image& image, const Show& show, double tolerance,
+                      const std::function<glm::dvec3(glm::dvec3)>& expected) {
+    const float aspect = show.gobos[show.spot_gobo[0]].image.aspect();
+    int on_plane = 0, matching = 0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const auto p = pixel_on_plane(show.venue.cameras.front(), x, y, 0.0, show.venue.bounds());
+            if (!p || std::abs(p->x) > 6 || std::abs(p->y) > 6) continue;
+            const test::ReferenceUv r = test::reference_uv(show.spots[0], aspect, *p);
+            if (!r.in_front || glm::any(glm::lessThan(r.uv, glm::dvec2(0))) ||
+                glm::any(glm::greaterThan(r.uv, glm::dvec2(1))))
+                continue;
+            ++on_plane;
+            const glm::dvec3 e = expected(*p);
+            const glm::dvec3 a(image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2));
+            if (glm::all(glm::lessThanEqual(glm::abs(a - e), glm::dvec3(tolerance)))) ++matching;
+        }
+    EXPECT_GT(on_plane, kSize.x * kSize.y / 8);
+    return double(matching) / std::max(on_plane, 1);
+}
+
+TEST_F(RendererGLTest, UvViewMatchesTheCpuReference) {
+    const Image gobo = letter_f();
+    const Show show = plane_show(gobo);
+    const Image uv = render(show, gl::ViewMode::uv);
+    const double share = matching_share(uv, show, 2e-3, [&](glm::dvec3 p) {
+        const glm::dvec2 e = test::reference_uv(show.spots[0], gobo.aspect(), p).uv;
+        return glm::dvec3(e, 0.0);
+    });
+    EXPECT_GE(share, 0.99);
+}
+
+TEST_F(RendererGLTest, GoboViewMatchesTheCpuReferenceAndNotAMirroredOrTurnedOne) {
+    const Image gobo = letter_f();
+    const Show show = plane_show(gobo);
+    const Image picture = render(show, gl::ViewMode::gobo);
+    const auto sample = [&](glm::dvec2 uv) { return test::sample_bilinear_border(gobo, uv); };
+    const auto uv_of = [&](glm::dvec3 p) { return test::reference_uv(show.spots[0], gobo.aspect(), p).uv; };
+
+    EXPECT_GE(matching_share(picture, show, 0.03, [&](glm::dvec3 p) { return sample(uv_of(p)); }), 0.99);
+
+    // The same comparison must fail for a gobo mirrored left-right, upside down, or turned.
+    const double mirrored = matching_share(picture, show, 0.03, [&](glm::dvec3 p) {
+        const glm::dvec2 uv = uv_of(p);
+        return sample({1.0 - uv.x, uv.y});
+    });
+    const double flipped = matching_share(picture, show, 0.03, [&](glm::dvec3 p) {
+        const glm::dvec2 uv = uv_of(p);
+        return sample({uv.x, 1.0 - uv.y});
+    });
+    const double turned = matching_share(picture, show, 0.03, [&](glm::dvec3 p) {
+        const glm::dvec2 uv = uv_of(p);
+        return sample({1.0 - uv.x, 1.0 - uv.y});  // 180 degrees
+    });
+    EXPECT_LT(mirrored, 0.95);
+    EXPECT_LT(flipped, 0.95);
+    EXPECT_LT(turned, 0.95);
+
+    // And the F is really there: a good part of the gobo's footprint is open.
+    EXPECT_GT(matching_share(picture, show, 0.5, [](glm::dvec3) { return glm::dvec3(1.0); }), 0.2);
+}
+
+// A spot 1 m above a floor, under a ceiling 1 m above it. The ceiling is behind the lens, where
+// the projection repeats mirrored (the `gobo` view shows it); the `clip` and `lit` views must
+// leave it dark, and the floor outside the beam too. One camera looks up at the ceiling from
+// below the spot, one down at the floor from above it.
+TEST_F(RendererGLTest, GeometryBehindTheSpotOrOutsideItsFrustumIsUnlit) {
+    Show show;
+    show.house_lux = 0.0f;
+    show.venue.materials.push_back({.name = "white", .albedo = glm::vec3(1.0f)});
+    show.venue.meshes.push_back(make_plane({8, 8}));
+    show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});
+    Transform ceiling;
+    ceiling.position = {0, 0, 2};
+    ceiling.rotation_deg = {180, 0, 0};  // facing down
+    show.venue.objects.push_back({.name = "ceiling", .mesh = 0, .material = 0, .model = ceiling.matrix()});
+    show.gobos.push_back({"open", open_white(256)});
+    Spot s;
+    s.name = "spot";
+    s.position = {0, 0, 1};
+    s.beam_angle_deg = 50.0f;
+    s.edge_softness = 0.0f;
+    show.spots.push_back(s);
+    show.spot_gobo.push_back(0);
+
+    struct Counts {
+        int mirrored = 0, outside = 0, inside = 0;
+    };
+    const auto check = [&](Camera camera, double plane_z) {
+        show.venue.cameras = {camera};
+        const Image gobo = render(show, gl::ViewMode::gobo);
+        const Image clip = render(show, gl::ViewMode::clip);
+        const Image lit = render(show, gl::ViewMode::lit);
+        Counts n;
+        for (int y = 0; y < kSize.y; ++y)
+            for (int x = 0; x < kSize.x; ++x) {
+                const auto p = pixel_on_plane(camera, x, y, plane_z, show.venue.bounds());
+                if (!p || std::abs(p->x) > 3.9 || std::abs(p->y) > 3.9) continue;
+                const test::ReferenceUv r = test::reference_uv(s, 1.0, *p);
+                const double edge = std::max(std::abs(r.uv.x - 0.5), std::abs(r.uv.y - 0.5));
+                if (!r.in_front && edge < 0.45 && gobo.at(x, y, 0) > 0.5f) ++n.mirrored;
+                if (!r.in_front || edge > 0.52) {  // behind the lens, or clearly beside the beam
+                    ++n.outside;
+                    EXPECT_EQ(clip.at(x, y, 0), 0.0f) << x << "," << y;
+                    EXPECT_EQ(lit.at(x, y, 0), 0.0f) << x << "," << y;
+                } else if (edge < 0.3) {  // clearly inside, and inside the round cone
+                    ++n.inside;
+                    EXPECT_GT(clip.at(x, y, 0), 0.9f) << x << "," << y;
+                    EXPECT_GT(lit.at(x, y, 0), 0.0f) << x << "," << y;
+                }
+            }
+        return n;
+    };
+    const Counts up = check({.name = "up", .position = {0.6f, -0.6f, 0.2f}, .target = {0, 0, 2}, .fov_deg = 90}, 2.0);
+    EXPECT_GT(up.outside, 10000);
+    EXPECT_GT(up.mirrored, 500);   // so the clip view really had something to remove
+    EXPECT_EQ(up.inside, 0);
+    const Counts down = check({.name = "down", .position = {0.6f, -0.6f, 1.8f}, .target = {0, 0, 0}, .fov_deg = 90}, 0.0);
+    EXPECT_GT(down.outside, 5000);
+    EXPECT_GT(down.inside, 300);
+}
+
+// The lit view's brightness on the beam axis follows the inverse-square law: E = I / d^2, and a
+// white floor of roughness 1 returns E (1 + 0.04) / pi (Lambert plus the flat 4 % lobe).
+TEST_F(RendererGLTest, LitViewFollowsInverseSquareAndLambert) {
+    Image gobo = open_white(16);
+    Show show = plane_show(gobo);
+    show.spots[0].pan_deg = 0;
+    show.spots[0].tilt_deg = 0;
+    show.spots[0].position = {0, 0, 4};
+    show.spots[0].candela = 1000.0f;
+    show.venue.materials[0].roughness = 1.0f;
+    show.venue.cameras[0] = {.name = "above", .position = {0, 0.001f, 9}, .target = {0, 0, 0}, .fov_deg = 60};
+    const Image lit = render(show, gl::ViewMode::lit);
+    // The centre pixel looks at (about) the origin, 4 m straight below the lens.
+    const float centre = lit.at(kSize.x / 2, kSize.y / 2, 0);
+    const float expected = 1000.0f / 16.0f * 1.04f / 3.14159265f;
+    EXPECT_NEAR(centre, expected, expected * 0.03f);
+}
+
+}  // namespace
+}  // namespace previs

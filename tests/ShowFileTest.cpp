@@ -1,0 +1,628 @@
+// previs::io: show and venue files (the demo, every expected failure with its exact message,
+// defaults, custom gobos) and atomic image saves. Needs no GL; files go to a fresh temp folder.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "previs/io/image_file.hpp"
+#include "previs/io/show_file.hpp"
+#include "previs/io/venue_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace previs;
+
+namespace {
+
+const fs::path source_dir = PREVIS_SOURCE_DIR;
+const fs::path demo_show = source_dir / "venues/demo/show.json";
+const fs::path gobo_dir = source_dir / "gobos";
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+    fs::create_directories(file.parent_path());
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+    ASSERT_TRUE(out.good()) << file;
+}
+
+std::vector<std::string> list_dir(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+struct ReadImage {
+    OIIO::ImageSpec spec;
+    std::vector<float> pixels;
+};
+
+// Reads a whole image as float with OpenImageIO (no colour conversion).
+ReadImage read_image(const fs::path& file) {
+    ReadImage result;
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) {
+        ADD_FAILURE() << "cannot open " << file << ": " << OIIO::geterror();
+        return result;
+    }
+    result.spec = in->spec();
+    result.pixels.resize(std::size_t(result.spec.width) * result.spec.height * result.spec.nchannels);
+    EXPECT_TRUE(in->read_image(0, 0, 0, result.spec.nchannels, OIIO::TypeDesc::FLOAT, result.pixels.data()))
+        << in->geterror();
+    return result;
+}
+
+// Writes an 8-bit PNG of `channels` channels from bytes.
+void write_png(const fs::path& file, int width, int height, int channels,
+               const std::vector<std::uint8_t>& bytes) {
+    ASSERT_EQ(bytes.size(), std::size_t(width) * height * channels);
+    fs::create_directories(file.parent_path());
+    auto out = OIIO::ImageOutput::create(file.string());
+    ASSERT_TRUE(out) << OIIO::geterror();
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    ASSERT_TRUE(out->open(file.string(), spec)) << out->geterror();
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, bytes.data())) << out->geterror();
+    ASSERT_TRUE(out->close()) << out->geterror();
+}
+
+// A minimal valid venue: one material, one box, one camera.
+const char* minimal_venue = R"({
+  "materials": { "deck": { "albedo": [0.2, 0.2, 0.2] } },
+  "objects": [ { "name": "deck", "type": "box", "size": [4, 4, 1], "material": "deck" } ],
+  "cameras": [ { "name": "foh", "position": [0, -10, 3], "target": [0, 0, 1] } ]
+})";
+
+// Each test gets its own empty folder, removed afterwards.
+class IoTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        static std::atomic<int> counter{0};
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = fs::temp_directory_path() /
+               ("previs-io-" + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" +
+                info->name() + "-" + std::to_string(counter++));
+        fs::remove_all(dir_);
+        ASSERT_TRUE(fs::create_directories(dir_));
+    }
+    void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(dir_, ignored);
+    }
+
+    const fs::path& dir() const { return dir_; }
+
+    // Writes venue.json (minimal unless given) and show.json with `spots` (a JSON array body).
+    fs::path write_show(const std::string& spots, const std::string& venue = minimal_venue) {
+        write_text(dir_ / "venue.json", venue);
+        const fs::path show = dir_ / "show.json";
+        write_text(show, "{\n  \"venue\": \"venue.json\",\n  \"spots\": [" + spots + "]\n}\n");
+        return show;
+    }
+
+    // Loads a show expected to fail and returns its message.
+    std::string load_error(const fs::path& show) {
+        auto result = io::load_show(show, gobo_dir);
+        if (result) {
+            ADD_FAILURE() << show << " loaded, expected an error";
+            return {};
+        }
+        return result.error().message;
+    }
+
+    // The error of a show with one spot `spot` (a JSON object) on the minimal venue.
+    std::string spot_error(const std::string& spot) { return load_error(write_show(spot)); }
+
+    std::string show_file() const { return (dir_ / "show.json").string(); }
+    std::string venue_file() const { return (dir_ / "venue.json").string(); }
+
+private:
+    fs::path dir_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// The demo show
+
+TEST(DemoShow, Loads) {
+    auto show = io::load_show(demo_show);
+    ASSERT_TRUE(show) << show.error().message;
+
+    EXPECT_GE(show->spots.size(), 8u);
+    ASSERT_EQ(show->spot_gobo.size(), show->spots.size());
+    for (std::size_t i = 0; i < show->spots.size(); ++i) {
+        ASSERT_LT(show->spot_gobo[i], show->gobos.size());
+        EXPECT_EQ(show->gobos[show->spot_gobo[i]].name, show->spots[i].gobo) << show->spots[i].name;
+    }
+
+    ASSERT_EQ(show->venue.cameras.size(), 3u);
+    EXPECT_EQ(show->venue.cameras[0].name, "foh");
+    EXPECT_EQ(show->venue.cameras[1].name, "side");
+    EXPECT_EQ(show->venue.cameras[2].name, "top");
+    EXPECT_EQ(show->find_camera("side"), std::optional<std::size_t>(1));
+    EXPECT_EQ(show->find_camera("nope"), std::nullopt);
+}
+
+TEST(DemoShow, GobosHaveTheImagesSizes) {
+    auto show = io::load_show(demo_show);
+    ASSERT_TRUE(show) << show.error().message;
+    ASSERT_FALSE(show->gobos.empty());
+    std::set<std::string> names;
+    for (const Gobo& gobo : show->gobos) {
+        EXPECT_TRUE(names.insert(gobo.name).second) << "gobo loaded twice: " << gobo.name;
+        const fs::path file = gobo_dir / (gobo.name + ".png");
+        auto in = OIIO::ImageInput::open(file.string());
+        ASSERT_TRUE(in) << file << ": " << OIIO::geterror();
+        EXPECT_EQ(gobo.image.width, in->spec().width) << gobo.name;
+        EXPECT_EQ(gobo.image.height, in->spec().height) << gobo.name;
+        EXPECT_EQ(gobo.image.channels, 3) << gobo.name;
+        EXPECT_EQ(gobo.image.pixels.size(), std::size_t(gobo.image.width) * gobo.image.height * 3);
+        const auto [lo, hi] = std::minmax_element(gobo.image.pixels.begin(), gobo.image.pixels.end());
+        EXPECT_GE(*lo, 0.0f) << gobo.name;
+        EXPECT_LE(*hi, 1.0f) << gobo.name;
+        EXPECT_GT(*hi, 0.5f) << gobo.name << " lets no light through";
+    }
+}
+
+TEST(DemoShow, VenueIsATwelveByEightMetreStage) {
+    auto show = io::load_show(demo_show);
+    ASSERT_TRUE(show) << show.error().message;
+    const Venue& venue = show->venue;
+
+    auto deck = std::find_if(venue.objects.begin(), venue.objects.end(),
+                             [](const VenueObject& o) { return o.name == "deck"; });
+    ASSERT_NE(deck, venue.objects.end());
+    const Aabb stage = transformed_bounds(venue.meshes[deck->mesh].bounds(), deck->model);
+    EXPECT_NEAR(stage.max.x - stage.min.x, 12.0f, 1e-3f);
+    EXPECT_NEAR(stage.max.y - stage.min.y, 8.0f, 1e-3f);
+    EXPECT_NEAR(stage.max.z, 0.0f, 1e-3f);  // the stage floor is z = 0
+
+    const Aabb all = venue.bounds();
+    ASSERT_FALSE(all.empty());
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_LE(all.min[axis], stage.min[axis]);
+        EXPECT_GE(all.max[axis], stage.max[axis]);
+    }
+    // The whole venue (house floor, cyc, trusses) stays room-sized.
+    EXPECT_LT(all.max.x - all.min.x, 40.0f);
+    EXPECT_LT(all.max.y - all.min.y, 40.0f);
+    EXPECT_GT(all.max.z, 6.0f);   // the trusses hang above 6 m
+    EXPECT_LT(all.max.z, 12.0f);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Show file errors
+
+TEST_F(IoTest, MissingShowFile) {
+    const fs::path show = dir() / "missing.json";
+    EXPECT_EQ(load_error(show), show.string() + ": cannot open file");
+}
+
+TEST_F(IoTest, MissingCommaNamesLineAndColumn) {
+    // Line 3, column 3 starts the string "spots" that should have been preceded by a comma.
+    write_text(dir() / "venue.json", minimal_venue);
+    const fs::path show = dir() / "show.json";
+    write_text(show, "{\n  \"venue\": \"venue.json\"\n  \"spots\": []\n}\n");
+    const std::string message = load_error(show);
+    const std::string prefix = show.string() + ":3:";
+    ASSERT_EQ(message.substr(0, prefix.size()), prefix) << message;
+    // The column lies within the offending token "spots" (columns 3..9).
+    const std::size_t colon = message.find(':', prefix.size());
+    ASSERT_NE(colon, std::string::npos) << message;
+    const int column = std::stoi(message.substr(prefix.size(), colon - prefix.size()));
+    EXPECT_GE(column, 3) << message;
+    EXPECT_LE(column, 9) << message;
+    EXPECT_EQ(message.substr(colon, 18), ": malformed JSON: ") << message;
+    EXPECT_NE(message.find("syntax error"), std::string::npos) << message;
+    EXPECT_EQ(message.find("[json.exception"), std::string::npos) << message;
+}
+
+TEST_F(IoTest, StrayCommaNamesItsExactColumn) {
+    // A one-character error: the second comma is line 2, column 16.
+    write_text(dir() / "venue.json", minimal_venue);
+    const fs::path show = dir() / "show.json";
+    write_text(show, "{\n  \"house_lux\": 3,,\n  \"venue\": \"venue.json\", \"spots\": []\n}\n");
+    const std::string message = load_error(show);
+    const std::string prefix = show.string() + ":2:16: malformed JSON: ";
+    EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+}
+
+TEST_F(IoTest, MalformedJsonOnTheFirstLine) {
+    write_text(dir() / "venue.json", minimal_venue);
+    const fs::path show = dir() / "show.json";
+    write_text(show, "{]");
+    const std::string prefix = show.string() + ":1:2: malformed JSON: ";
+    const std::string message = load_error(show);
+    EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+}
+
+TEST_F(IoTest, UnknownGobo) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "gobo": "nosuch" })"),
+              show_file() + ": spots[0].gobo: unknown gobo \"nosuch\" (no file " +
+                  (gobo_dir / "nosuch.png").string() + ")");
+}
+
+TEST_F(IoTest, UnknownGoboPathRelativeToTheShow) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "gobo": "mine/none.png" })"),
+              show_file() + ": spots[0].gobo: unknown gobo \"mine/none.png\" (no file " +
+                  (dir() / "mine/none.png").string() + ")");
+}
+
+TEST_F(IoTest, BeamAngleZeroIsOutOfRange) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "beam_angle": 0 })"),
+              show_file() + ": spots[0].beam_angle: 0 is out of range (0, 180)");
+}
+
+TEST_F(IoTest, BeamAngle180IsOutOfRange) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "beam_angle": 180 })"),
+              show_file() + ": spots[0].beam_angle: 180 is out of range (0, 180)");
+}
+
+TEST_F(IoTest, BeamAngle190IsOutOfRange) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "beam_angle": 190 })"),
+              show_file() + ": spots[0].beam_angle: 190 is out of range (0, 180)");
+}
+
+TEST_F(IoTest, BeamAngleJustInsideTheRangeLoads) {
+    auto show = io::load_show(write_show(R"({ "name": "A", "beam_angle": 179.5 }, { "name": "B", "beam_angle": 0.5 })"),
+                              gobo_dir);
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_FLOAT_EQ(show->spots[0].beam_angle_deg, 179.5f);
+    EXPECT_FLOAT_EQ(show->spots[1].beam_angle_deg, 0.5f);
+}
+
+TEST_F(IoTest, ErrorNamesTheSpotsIndex) {
+    EXPECT_EQ(spot_error(R"({ "name": "A" }, { "name": "B" }, { "name": "C", "beam_angle": 190 })"),
+              show_file() + ": spots[2].beam_angle: 190 is out of range (0, 180)");
+}
+
+TEST_F(IoTest, UnknownSpotField) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "beam_angel": 20 })"),
+              show_file() + ": spots[0]: unknown field \"beam_angel\"");
+}
+
+TEST_F(IoTest, UnknownTopLevelField) {
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json", R"({ "venue": "venue.json", "spots": [], "exposure": 3 })");
+    EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": unknown field \"exposure\"");
+}
+
+TEST_F(IoTest, ColorComponentAboveOne) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "color": [1, 1.5, 1] })"),
+              show_file() + ": spots[0].color: color components must be in [0, 1]");
+}
+
+// DESIGN.md: an error names the file, the JSON path *and the value*.
+TEST_F(IoTest, ColorComponentAboveOneNamesTheValue) {
+    const std::string message = spot_error(R"({ "name": "A", "color": [1, 1.5, 1] })");
+    EXPECT_NE(message.find("1.5"), std::string::npos) << message;
+}
+
+TEST_F(IoTest, ColorWithTwoComponents) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "color": [1, 1] })"),
+              show_file() + ": spots[0].color: expected [x, y, z], got [1,1]");
+}
+
+TEST_F(IoTest, PanOfTheWrongType) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "pan": "ninety" })"),
+              show_file() + ": spots[0].pan: expected a number, got \"ninety\"");
+}
+
+TEST_F(IoTest, IntensityAboveOne) {
+    EXPECT_EQ(spot_error(R"({ "name": "A", "intensity": 1.5 })"),
+              show_file() + ": spots[0].intensity: 1.5 is out of range [0, 1]");
+}
+
+TEST_F(IoTest, SpotWithoutName) {
+    EXPECT_EQ(spot_error(R"({ "pan": 10 })"), show_file() + ": spots[0]: missing field \"name\"");
+}
+
+TEST_F(IoTest, DuplicateSpotName) {
+    EXPECT_EQ(spot_error(R"({ "name": "A" }, { "name": "B" }, { "name": "A" })"),
+              show_file() + ": spots[2].name: duplicate spot name \"A\"");
+}
+
+TEST_F(IoTest, MissingSpots) {
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json", R"({ "venue": "venue.json" })");
+    EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": missing field \"spots\"");
+}
+
+TEST_F(IoTest, MissingVenueFile) {
+    write_text(dir() / "show.json", R"({ "venue": "nowhere.json", "spots": [] })");
+    EXPECT_EQ(load_error(dir() / "show.json"), (dir() / "nowhere.json").string() + ": cannot open file");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Venue file errors (reported through load_show, naming the venue file)
+
+TEST_F(IoTest, VenueUnknownMaterial) {
+    const std::string venue = R"({
+  "objects": [ { "name": "deck", "type": "box", "material": "steel" } ],
+  "cameras": [ { "name": "foh", "position": [0, -10, 3] } ]
+})";
+    EXPECT_EQ(load_error(write_show("", venue)),
+              venue_file() + ": objects[0].material: unknown material \"steel\"");
+}
+
+TEST_F(IoTest, VenueUnknownObjectType) {
+    const std::string venue = R"({
+  "objects": [ { "name": "deck", "type": "box" }, { "name": "thing", "type": "cube" } ],
+  "cameras": [ { "name": "foh", "position": [0, -10, 3] } ]
+})";
+    EXPECT_EQ(load_error(write_show("", venue)),
+              venue_file() + ": objects[1].type: unknown object type \"cube\" (box, plane, cylinder, sphere or mesh)");
+}
+
+TEST_F(IoTest, VenueMissingMeshFile) {
+    const std::string venue = R"({
+  "objects": [ { "name": "prop", "type": "mesh", "file": "meshes/nope.obj" } ],
+  "cameras": [ { "name": "foh", "position": [0, -10, 3] } ]
+})";
+    EXPECT_EQ(load_error(write_show("", venue)),
+              venue_file() + ": objects[0].file: " + (dir() / "meshes/nope.obj").string() +
+                  ": mesh file not found");
+}
+
+TEST_F(IoTest, VenueWithoutCameras) {
+    const std::string venue = R"({ "objects": [ { "name": "deck", "type": "box" } ] })";
+    EXPECT_EQ(load_error(write_show("", venue)), venue_file() + ": the venue has no cameras");
+}
+
+TEST_F(IoTest, VenueWithAnEmptyCameraList) {
+    const std::string venue = R"({ "objects": [ { "name": "deck", "type": "box" } ], "cameras": [] })";
+    EXPECT_EQ(load_error(write_show("", venue)), venue_file() + ": the venue has no cameras");
+}
+
+TEST_F(IoTest, VenueMalformedJson) {
+    const std::string venue = "{\n  \"objects\": [\n    { \"name\": \"deck\" \"type\": \"box\" }\n  ]\n}\n";
+    const std::string message = load_error(write_show("", venue));
+    const std::string prefix = venue_file() + ":3:";
+    EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+    EXPECT_NE(message.find(": malformed JSON: "), std::string::npos) << message;
+}
+
+TEST_F(IoTest, LoadVenueDirectly) {
+    write_text(dir() / "venue.json", minimal_venue);
+    auto venue = io::load_venue(dir() / "venue.json");
+    ASSERT_TRUE(venue) << venue.error().message;
+    ASSERT_EQ(venue->cameras.size(), 1u);
+    EXPECT_EQ(venue->cameras[0].name, "foh");
+    ASSERT_EQ(venue->objects.size(), 1u);
+    ASSERT_EQ(venue->materials.size(), 2u);  // "default" and "deck"
+    EXPECT_EQ(venue->materials[venue->objects[0].material].name, "deck");
+    EXPECT_FLOAT_EQ(venue->materials[venue->objects[0].material].albedo.g, 0.2f);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Defaults
+
+TEST_F(IoTest, OmittedSpotFieldsTakeTheirDefaults) {
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json", R"({ "venue": "venue.json", "spots": [ { "name": "bare" } ] })");
+    auto show = io::load_show(dir() / "show.json", gobo_dir);
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_FLOAT_EQ(show->exposure_ev100, 6.0f);
+    EXPECT_FLOAT_EQ(show->house_lux, 8.0f);
+    ASSERT_EQ(show->spots.size(), 1u);
+    const Spot& s = show->spots[0];
+    EXPECT_EQ(s.name, "bare");
+    EXPECT_EQ(s.position, glm::vec3(0.0f));
+    EXPECT_EQ(s.mounting_deg, glm::vec3(0.0f));
+    EXPECT_FLOAT_EQ(s.pan_deg, 0.0f);
+    EXPECT_FLOAT_EQ(s.tilt_deg, 0.0f);
+    EXPECT_FLOAT_EQ(s.beam_angle_deg, 25.0f);
+    EXPECT_EQ(s.gobo, "open");
+    EXPECT_EQ(s.color, glm::vec3(1.0f));
+    EXPECT_FLOAT_EQ(s.intensity, 1.0f);
+    EXPECT_FLOAT_EQ(s.candela, 20000.0f);
+    EXPECT_FLOAT_EQ(s.edge_softness, 0.15f);
+    ASSERT_EQ(show->gobos.size(), 1u);
+    EXPECT_EQ(show->gobos[0].name, "open");
+    EXPECT_EQ(show->spot_gobo, std::vector<std::size_t>{0});
+}
+
+TEST_F(IoTest, GivenFieldsOverrideTheDefaults) {
+    auto show = io::load_show(write_show(R"({ "name": "A", "position": [1, 2, 3], "pan": 45, "tilt": -30,
+        "beam_angle": 12, "gobo": "star", "color": [0.5, 0.25, 1], "intensity": 0.5,
+        "candela": 1000, "edge_softness": 0.5, "mounting": [180, 0, 0] })"),
+                              gobo_dir);
+    ASSERT_TRUE(show) << show.error().message;
+    const Spot& s = show->spots.at(0);
+    EXPECT_EQ(s.position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(s.mounting_deg, glm::vec3(180, 0, 0));
+    EXPECT_FLOAT_EQ(s.pan_deg, 45.0f);
+    EXPECT_FLOAT_EQ(s.tilt_deg, -30.0f);
+    EXPECT_FLOAT_EQ(s.beam_angle_deg, 12.0f);
+    EXPECT_EQ(s.gobo, "star");
+    EXPECT_EQ(s.color, glm::vec3(0.5f, 0.25f, 1.0f));
+    EXPECT_FLOAT_EQ(s.intensity, 0.5f);
+    EXPECT_FLOAT_EQ(s.candela, 1000.0f);
+    EXPECT_FLOAT_EQ(s.edge_softness, 0.5f);
+}
+
+TEST_F(IoTest, SpotsSharingAGoboLoadItOnce) {
+    auto show = io::load_show(
+        write_show(R"({ "name": "A", "gobo": "star" }, { "name": "B" }, { "name": "C", "gobo": "star" })"),
+        gobo_dir);
+    ASSERT_TRUE(show) << show.error().message;
+    ASSERT_EQ(show->gobos.size(), 2u);
+    EXPECT_EQ(show->gobos[0].name, "star");
+    EXPECT_EQ(show->gobos[1].name, "open");
+    EXPECT_EQ(show->spot_gobo, (std::vector<std::size_t>{0, 1, 0}));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Custom gobos
+
+TEST_F(IoTest, CustomGoboRelativeToTheShowIsDecodedToLinear) {
+    // 3 x 2 RGB: sRGB 128 grey, black, white / red, 64, 255 128 0.
+    const std::vector<std::uint8_t> bytes = {128, 128, 128, 0,  0,  0,  255, 255, 255,
+                                             255, 0,   0,   64, 64, 64, 255, 128, 0};
+    write_png(dir() / "my gobos/grey.png", 3, 2, 3, bytes);
+    auto show = io::load_show(write_show(R"({ "name": "A", "gobo": "my gobos/grey.png" })"), gobo_dir);
+    ASSERT_TRUE(show) << show.error().message;
+    ASSERT_EQ(show->gobos.size(), 1u);
+    const Gobo& gobo = show->gobos[0];
+    EXPECT_EQ(gobo.name, "my gobos/grey.png");
+    ASSERT_EQ(gobo.image.width, 3);
+    ASSERT_EQ(gobo.image.height, 2);
+    ASSERT_EQ(gobo.image.channels, 3);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(gobo.image.at(0, 0, c), 0.2158f, 2e-4f) << "channel " << c;
+        EXPECT_NEAR(gobo.image.at(1, 0, c), 0.0f, 1e-6f);
+        EXPECT_NEAR(gobo.image.at(2, 0, c), 1.0f, 1e-6f);
+        EXPECT_NEAR(gobo.image.at(1, 1, c), 0.0513f, 2e-4f);  // sRGB 64
+    }
+    // Rows stay top to bottom, channels in order.
+    EXPECT_NEAR(gobo.image.at(0, 1, 0), 1.0f, 1e-6f);
+    EXPECT_NEAR(gobo.image.at(0, 1, 1), 0.0f, 1e-6f);
+    EXPECT_NEAR(gobo.image.at(2, 1, 1), 0.2158f, 2e-4f);
+    EXPECT_NEAR(gobo.image.at(2, 1, 2), 0.0f, 1e-6f);
+}
+
+TEST_F(IoTest, GreyCustomGoboBecomesThreeEqualChannels) {
+    write_png(dir() / "g.png", 2, 1, 1, {128, 255});
+    auto show = io::load_show(write_show(R"({ "name": "A", "gobo": "g.png" })"), gobo_dir);
+    ASSERT_TRUE(show) << show.error().message;
+    const Image& image = show->gobos.at(0).image;
+    ASSERT_EQ(image.channels, 3);
+    ASSERT_EQ(image.width, 2);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(image.at(0, 0, c), 0.2158f, 2e-4f);
+        EXPECT_NEAR(image.at(1, 0, c), 1.0f, 1e-6f);
+    }
+}
+
+TEST_F(IoTest, UnreadableCustomGoboFails) {
+    write_text(dir() / "broken.png", "this is not a PNG");
+    auto show = io::load_show(write_show(R"({ "name": "A", "gobo": "broken.png" })"), gobo_dir);
+    ASSERT_FALSE(show);
+    const std::string prefix = (dir() / "broken.png").string() + ": cannot read gobo image: ";
+    EXPECT_EQ(show.error().message.substr(0, prefix.size()), prefix) << show.error().message;
+}
+
+// ---------------------------------------------------------------------------------------------
+// save_image
+
+Image gradient(int width, int height, int channels, float scale = 1.0f) {
+    Image image(width, height, channels);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        image.pixels[i] = scale * float((i * 37) % 101) / 100.0f;
+    return image;
+}
+
+TEST_F(IoTest, PngRoundTrip) {
+    const Image image = gradient(5, 3, 3);
+    const fs::path file = dir() / "out.png";
+    auto saved = io::save_image(file, image);
+    ASSERT_TRUE(saved) << saved.error().message;
+    const ReadImage back = read_image(file);
+    EXPECT_EQ(back.spec.width, 5);
+    EXPECT_EQ(back.spec.height, 3);
+    ASSERT_EQ(back.spec.nchannels, 3);
+    EXPECT_EQ(back.spec.format, OIIO::TypeDesc::UINT8);
+    ASSERT_EQ(back.pixels.size(), image.pixels.size());
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        EXPECT_NEAR(back.pixels[i], image.pixels[i], 1.0f / 255.0f) << "sample " << i;
+    EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"out.png"});  // no temporary left
+}
+
+TEST_F(IoTest, SaveReplacesAnExistingFile) {
+    const fs::path file = dir() / "out.png";
+    write_text(file, "old contents");
+    Image image(2, 2, 3);
+    std::fill(image.pixels.begin(), image.pixels.end(), 1.0f);
+    auto saved = io::save_image(file, image);
+    ASSERT_TRUE(saved) << saved.error().message;
+    const ReadImage back = read_image(file);
+    EXPECT_EQ(back.spec.width, 2);
+    ASSERT_FALSE(back.pixels.empty());
+    EXPECT_FLOAT_EQ(back.pixels[0], 1.0f);
+    EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"out.png"});
+}
+
+TEST_F(IoTest, ExrKeepsValuesAboveOne) {
+    Image image(2, 1, 3);
+    image.pixels = {4.5f, 0.25f, 1.0f, 100.0f, 0.0f, 2.0f};
+    const fs::path file = dir() / "out.exr";
+    auto saved = io::save_image(file, image);
+    ASSERT_TRUE(saved) << saved.error().message;
+    const ReadImage back = read_image(file);
+    EXPECT_EQ(back.spec.width, 2);
+    EXPECT_EQ(back.spec.height, 1);
+    ASSERT_EQ(back.spec.nchannels, 3);
+    EXPECT_EQ(back.spec.format, OIIO::TypeDesc::HALF);
+    ASSERT_EQ(back.pixels.size(), image.pixels.size());
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        EXPECT_NEAR(back.pixels[i], image.pixels[i], 1e-3f * std::max(1.0f, image.pixels[i]));
+}
+
+TEST_F(IoTest, UnsupportedExtension) {
+    const fs::path file = dir() / "out.bmp";
+    auto saved = io::save_image(file, gradient(2, 2, 3));
+    ASSERT_FALSE(saved);
+    EXPECT_EQ(saved.error().message, file.string() + ": unsupported image extension \".bmp\" (use .png, .jpg or .exr)");
+    EXPECT_TRUE(list_dir(dir()).empty());
+}
+
+TEST_F(IoTest, EncodingFollowsTheExtension) {
+    EXPECT_EQ(io::encoding_for("a.png"), io::ImageEncoding::display8);
+    EXPECT_EQ(io::encoding_for("a.JPG"), io::ImageEncoding::display8);
+    EXPECT_EQ(io::encoding_for("a.jpeg"), io::ImageEncoding::display8);
+    EXPECT_EQ(io::encoding_for("a.exr"), io::ImageEncoding::linear_half);
+    auto none = io::encoding_for("picture");
+    ASSERT_FALSE(none);
+    EXPECT_EQ(none.error().message, "picture: unsupported image extension \"\" (use .png, .jpg or .exr)");
+}
+
+TEST_F(IoTest, SaveIntoAMissingDirectoryFailsAndLeavesNothing) {
+    const fs::path file = dir() / "no such dir" / "out.png";
+    auto saved = io::save_image(file, gradient(2, 2, 3));
+    ASSERT_FALSE(saved);
+    const std::string prefix = file.string() + ": cannot write image: ";
+    EXPECT_EQ(saved.error().message.substr(0, prefix.size()), prefix) << saved.error().message;
+    EXPECT_FALSE(fs::exists(dir() / "no such dir"));
+    EXPECT_TRUE(list_dir(dir()).empty());
+}
+
+TEST_F(IoTest, FailedRenameLeavesTheTargetIntactAndNoTemporary) {
+    // The target is a non-empty directory: the image is written, the final rename fails.
+    const fs::path file = dir() / "out.png";
+    write_text(file / "keep.txt", "precious");
+    auto saved = io::save_image(file, gradient(2, 2, 3));
+    ASSERT_FALSE(saved);
+    const std::string prefix = file.string() + ": cannot write image: ";
+    EXPECT_EQ(saved.error().message.substr(0, prefix.size()), prefix) << saved.error().message;
+    EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"out.png"});
+    EXPECT_EQ(read_text(file / "keep.txt"), "precious");
+}
+
+TEST_F(IoTest, FailedWriteLeavesAnExistingTargetIntact) {
+    // A name the file system takes, whose longer temporary name beside it it refuses.
+    const fs::path file = dir() / (std::string(240, 'a') + ".png");
+    write_text(file, "previous image");
+    ASSERT_TRUE(fs::exists(file));
+    auto saved = io::save_image(file, gradient(2, 2, 3));
+    if (saved) GTEST_SKIP() << "the file system took the long temporary name; nothing failed";
+    const std::string prefix = file.string() + ": cannot write image: ";
+    EXPECT_EQ(saved.error().message.substr(0, prefix.size()), prefix) << saved.error().message;
+    EXPECT_EQ(read_text(file), "previous image");
+    EXPECT_EQ(list_dir(dir()), std::vector<std::string>{file.filename().string()});
+}
+
+}  // namespace
