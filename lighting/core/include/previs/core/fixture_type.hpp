@@ -1,0 +1,105 @@
+// A fixture type as its data sheet and DMX chart describe it (modelled on GDTF): physical ranges,
+// optics, wheels, and DMX modes whose channels map DMX ranges to physical values or wheel slots.
+// Built-in types are files under lighting/profiles/, read by previs::io.
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace previs {
+
+// GDTF attribute names, so that importers map onto this model without renaming.
+enum class Attribute {
+    Pan, Tilt, Dimmer, Zoom, Focus1, Iris, Frost1,
+    Prism1, Prism1PosRotate,
+    Gobo1, Gobo1PosRotate, Gobo2, Gobo2PosRotate,
+    Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorSub_C, ColorSub_M, ColorSub_Y, CTO,
+    Shutter1,
+};
+std::string_view attribute_name(Attribute a);
+std::optional<Attribute> parse_attribute(std::string_view name);
+
+// What a DMX range of a channel does.
+enum class RangeKind {
+    linear,   // physical value from `from` at dmx_from to `to` at dmx_to
+    slot,     // selects wheel slot `slot` (gobo, colour, prism: 0 = open)
+    spin,     // continuous rotation, `from`..`to` in rpm (negative = counter-clockwise)
+    shake,    // wheel slot `slot` shaking, `from`..`to` in Hz
+    open,     // shutter open
+    closed,   // shutter closed
+    strobe,   // shutter strobing, `from`..`to` in Hz
+};
+
+struct DmxRange {
+    std::uint32_t dmx_from = 0;  // inclusive, in the channel's resolution (8 or 16 bit)
+    std::uint32_t dmx_to = 255;  // inclusive
+    RangeKind kind = RangeKind::linear;
+    float from = 0.0f;
+    float to = 1.0f;
+    int slot = 0;
+};
+
+struct DmxChannel {
+    Attribute attribute = Attribute::Dimmer;
+    int coarse = 0;                 // offset from the start address, from 0
+    std::optional<int> fine;        // 16-bit: value = coarse * 256 + fine
+    std::uint32_t default_value = 0;
+    std::vector<DmxRange> ranges;   // sorted, not overlapping
+
+    std::uint32_t max_value() const { return fine ? 65535u : 255u; }
+};
+
+struct DmxMode {
+    std::string name;
+    int footprint = 0;  // slots used: 1 + the highest offset
+    std::vector<DmxChannel> channels;
+};
+
+struct WheelSlot {
+    std::string name;
+    std::string gobo;               // gobo wheels: image name (gobos/NAME.png); "" = open
+    glm::vec3 color{1.0f};          // colour wheels: linear filter colour
+    int facets = 0;                 // prism wheels: number of facets, 0 = no prism
+    bool linear_prism = false;      // facets in a row instead of a circle
+};
+
+struct Wheel {
+    std::string name;
+    std::vector<WheelSlot> slots;   // slot 0 is open
+};
+
+enum class DimmerCurve { linear, square, s_curve };
+
+struct FixtureType {
+    std::string manufacturer;
+    std::string name;
+
+    // Physical data.
+    float pan_range_deg = 540.0f;   // centred on 0: -270..270
+    float tilt_range_deg = 270.0f;  // centred on 0
+    float zoom_min_deg = 8.0f;      // beam angle range
+    float zoom_max_deg = 36.0f;
+    float pan_speed_deg_s = 240.0f;
+    float tilt_speed_deg_s = 200.0f;
+    float luminous_flux_lm = 20000.0f;
+    glm::vec3 body_size{0.4f, 0.3f, 0.6f};  // base width, depth, total height, metres
+
+    // Optics.
+    bool cmy = false;
+    bool rgb = false;
+    float cto_kelvin_min = 3200.0f;  // full CTO
+    DimmerCurve dimmer_curve = DimmerCurve::square;
+    std::optional<Wheel> color_wheel;
+    std::vector<Wheel> gobo_wheels;   // at most two; which rotate is in their channels
+    std::optional<Wheel> prism_wheel;
+
+    std::vector<DmxMode> modes;
+
+    const DmxMode* find_mode(std::string_view name) const;
+};
+
+}  // namespace previs
