@@ -52,7 +52,14 @@ int main(int argc, char** argv) {
     bench_cmd->add_option("--size", bench_size, "Frame size")->check(frame_size);
     bench_cmd->add_option("--frames", bench.frames, "Frames to time")->check(CLI::PositiveNumber);
 
-    CLI11_PARSE(cli, argc, argv);
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::Success& e) {  // --help
+        return cli.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "previs: " << e.what() << "\n";  // one line, as every other error
+        return EXIT_FAILURE;
+    }
 
     if (gl_info) return print_gl_info();
     if (*render_cmd) {

@@ -14,7 +14,7 @@ gtest_discover_tests(render_gl_tests)
 add_executable(io_tests ShowFileTest.cpp)
 target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(io_tests)
+gtest_discover_tests(io_tests TEST_PREFIX "io.")
 
 # The `previs` command line, run as a program. The window test needs an X server: it runs
 # under xvfb-run and is skipped elsewhere.
@@ -28,3 +28,12 @@ add_test(NAME cli COMMAND cli_tests --gtest_filter=-*Window*)
 add_test(NAME cli_window
          COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:cli_tests> --gtest_filter=*Window*)
 set_tests_properties(cli_window PROPERTIES ENVIRONMENT PREVIS_XVFB=1)
+
+# Every shader compiles with the reference GLSL front end, independent of the driver.
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+foreach(shader IN LISTS PREVIS_SHADERS)
+  get_filename_component(name "${shader}" NAME)
+  add_test(NAME glslang.${name} COMMAND ${GLSLANG_VALIDATOR} ${shader})
+endforeach()
+add_test(NAME no_texture_proj COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/forbid_texture_proj.cmake)

@@ -213,31 +213,23 @@ TEST_F(IoTest, MissingShowFile) {
 }
 
 TEST_F(IoTest, MissingCommaNamesLineAndColumn) {
-    // Line 3, column 3 starts the string "spots" that should have been preceded by a comma.
+    // Line 3 holds the string "spots" (columns 3..9) that should have been preceded by a comma.
+    // nlohmann reports where the offending token ends, so the column is its last character.
     write_text(dir() / "venue.json", minimal_venue);
     const fs::path show = dir() / "show.json";
     write_text(show, "{\n  \"venue\": \"venue.json\"\n  \"spots\": []\n}\n");
-    const std::string message = load_error(show);
-    const std::string prefix = show.string() + ":3:";
-    ASSERT_EQ(message.substr(0, prefix.size()), prefix) << message;
-    // The column lies within the offending token "spots" (columns 3..9).
-    const std::size_t colon = message.find(':', prefix.size());
-    ASSERT_NE(colon, std::string::npos) << message;
-    const int column = std::stoi(message.substr(prefix.size(), colon - prefix.size()));
-    EXPECT_GE(column, 3) << message;
-    EXPECT_LE(column, 9) << message;
-    EXPECT_EQ(message.substr(colon, 18), ": malformed JSON: ") << message;
-    EXPECT_NE(message.find("syntax error"), std::string::npos) << message;
-    EXPECT_EQ(message.find("[json.exception"), std::string::npos) << message;
+    EXPECT_EQ(load_error(show), show.string() +
+                                    ":3:9: malformed JSON: syntax error while parsing object - "
+                                    "unexpected string literal; expected '}'");
 }
 
 TEST_F(IoTest, StrayCommaNamesItsExactColumn) {
-    // A one-character error: the second comma is line 2, column 16.
+    // A one-character error: the second comma is line 2, column 18.
     write_text(dir() / "venue.json", minimal_venue);
     const fs::path show = dir() / "show.json";
     write_text(show, "{\n  \"house_lux\": 3,,\n  \"venue\": \"venue.json\", \"spots\": []\n}\n");
     const std::string message = load_error(show);
-    const std::string prefix = show.string() + ":2:16: malformed JSON: ";
+    const std::string prefix = show.string() + ":2:18: malformed JSON: ";
     EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
 }
 
@@ -301,15 +293,10 @@ TEST_F(IoTest, UnknownTopLevelField) {
     EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": unknown field \"exposure\"");
 }
 
-TEST_F(IoTest, ColorComponentAboveOne) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "color": [1, 1.5, 1] })"),
-              show_file() + ": spots[0].color: color components must be in [0, 1]");
-}
-
-// DESIGN.md: an error names the file, the JSON path *and the value*.
+// DESIGN.md: an error names the file, the JSON path and the value.
 TEST_F(IoTest, ColorComponentAboveOneNamesTheValue) {
-    const std::string message = spot_error(R"({ "name": "A", "color": [1, 1.5, 1] })");
-    EXPECT_NE(message.find("1.5"), std::string::npos) << message;
+    EXPECT_EQ(spot_error(R"({ "name": "A", "color": [1, 1.5, 1] })"),
+              show_file() + ": spots[0].color: [1,1.5,1] has a component outside [0, 1]");
 }
 
 TEST_F(IoTest, ColorWithTwoComponents) {
@@ -405,7 +392,7 @@ TEST_F(IoTest, LoadVenueDirectly) {
     ASSERT_EQ(venue->objects.size(), 1u);
     ASSERT_EQ(venue->materials.size(), 2u);  // "default" and "deck"
     EXPECT_EQ(venue->materials[venue->objects[0].material].name, "deck");
-    EXPECT_FLOAT_EQ(venue->materials[venue->objects[0].material].albedo.g, 0.2f);
+    EXPECT_FLOAT_EQ(venue->materials[venue->objects[0].material].albedo.y, 0.2f);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -613,8 +600,8 @@ TEST_F(IoTest, FailedRenameLeavesTheTargetIntactAndNoTemporary) {
 }
 
 TEST_F(IoTest, FailedWriteLeavesAnExistingTargetIntact) {
-    // A name the file system takes, whose longer temporary name beside it it refuses.
-    const fs::path file = dir() / (std::string(240, 'a') + ".png");
+    // A name the file system takes (250 bytes), whose longer temporary name beside it it refuses.
+    const fs::path file = dir() / (std::string(246, 'a') + ".png");
     write_text(file, "previous image");
     ASSERT_TRUE(fs::exists(file));
     auto saved = io::save_image(file, gradient(2, 2, 3));

@@ -1,8 +1,12 @@
 # previs::core - GL-free, I/O-free model of the venue, the spots and their projector math.
 add_library(previs_core
+  src/aim.cpp
   src/camera.cpp
+  src/dmx.cpp
+  src/fixture_type.cpp
   src/mesh.cpp
   src/projector.cpp
+  src/rig.cpp
   src/show.cpp
   src/transform.cpp
 )

@@ -127,6 +127,13 @@ Result<float> JsonNode::number_in(const char* key, float fallback, float lo, flo
     return v;
 }
 
+Result<glm::vec3> JsonNode::unit_vec3(const char* key, glm::vec3 fallback) const {
+    PREVIS_TRY(v, vec3(key, fallback));
+    if (glm::any(glm::lessThan(v, glm::vec3(0))) || glm::any(glm::greaterThan(v, glm::vec3(1))))
+        return std::unexpected(child(key).error(describe(child(key).value()) + " has a component outside [0, 1]"));
+    return v;
+}
+
 Result<glm::vec3> JsonNode::vec3(const char* key, glm::vec3 fallback) const {
     if (!has(key)) return fallback;
     return child(key).as_vec3();

@@ -43,6 +43,7 @@ public:
     Result<float> number_in(const char* key, float fallback, float lo, float hi,
                             bool open_interval) const;
     Result<glm::vec3> vec3(const char* key, glm::vec3 fallback) const;
+    Result<glm::vec3> unit_vec3(const char* key, glm::vec3 fallback) const;  // each in [0, 1]
     Result<std::string> string(const char* key) const;  // required
 
 private:

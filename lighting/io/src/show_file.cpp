@@ -26,9 +26,7 @@ Result<Spot> read_spot(const JsonNode& node) {
     PREVIS_TRY(pan, node.number("pan", s.pan_deg));
     PREVIS_TRY(tilt, node.number("tilt", s.tilt_deg));
     PREVIS_TRY(beam, node.number_in("beam_angle", s.beam_angle_deg, 0.0f, 180.0f, true));
-    PREVIS_TRY(color, node.vec3("color", s.color));
-    if (glm::any(glm::lessThan(color, glm::vec3(0))) || glm::any(glm::greaterThan(color, glm::vec3(1))))
-        return std::unexpected(node.child("color").error("color components must be in [0, 1]"));
+    PREVIS_TRY(color, node.unit_vec3("color", s.color));
     PREVIS_TRY(intensity, node.number_in("intensity", s.intensity, 0.0f, 1.0f, false));
     PREVIS_TRY(candela, node.number_in("candela", s.candela, 0.0f, 1e7f, true));
     PREVIS_TRY(softness, node.number_in("edge_softness", s.edge_softness, 0.0f, 1.0f, false));

@@ -10,9 +10,7 @@ namespace {
 Result<Material> read_material(const JsonNode& node, const std::string& name) {
     PREVIS_CHECK(node.expect_object({"albedo", "roughness"}));
     Material m{.name = name};
-    PREVIS_TRY(albedo, node.vec3("albedo", m.albedo));
-    if (glm::any(glm::lessThan(albedo, glm::vec3(0))) || glm::any(glm::greaterThan(albedo, glm::vec3(1))))
-        return std::unexpected(node.child("albedo").error("albedo components must be in [0, 1]"));
+    PREVIS_TRY(albedo, node.unit_vec3("albedo", m.albedo));
     PREVIS_TRY(roughness, node.number_in("roughness", m.roughness, 0.0f, 1.0f, false));
     m.albedo = albedo;
     m.roughness = roughness;

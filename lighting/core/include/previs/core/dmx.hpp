@@ -24,7 +24,14 @@ struct Universe {
 // from its start address.
 std::uint32_t channel_value(const DmxChannel& channel, std::span<const std::uint8_t> footprint);
 
-// The fixture's physical state from its slots. Attributes the mode lacks keep `defaults`.
+// The linear filter of a CTO at `amount` 0..1: white at 0, a full (about 3200 K) CTO at 1.
+glm::vec3 cto_filter(float amount);
+
+// The fixture's physical state from its slots. Attributes the mode lacks, and channels whose
+// value lies in none of their ranges, keep `defaults`. A mode with any colour channel (Color1,
+// ColorSub_*, ColorAdd_*, CTO) recomposes `color` as colour wheel slot x (1 - CMY) x RGB levels
+// (only if the mode has a ColorAdd channel; a missing emitter is then dark) x cto_filter(CTO).
+// A gobo wheel's spin range overrides its rotate channel's spin.
 FixtureState decode(const FixtureType& type, const DmxMode& mode,
                     std::span<const std::uint8_t> footprint, const FixtureState& defaults = {});
 

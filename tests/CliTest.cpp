@@ -1,0 +1,427 @@
+// The `previs` executable, run as a user runs it: exit status, stdout, stderr and the images it
+// writes. Headless renders use EGL (llvmpipe without a GPU); the window test needs an X server
+// and runs only under xvfb-run (PREVIS_XVFB set), as the cli_window ctest entry does.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path source_dir = PREVIS_SOURCE_DIR;
+const fs::path demo_show = source_dir / "venues/demo/show.json";
+const fs::path demo_venue = source_dir / "venues/demo/venue.json";
+const std::string binary = PREVIS_BINARY;
+
+std::string quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+std::string quote(const fs::path& p) { return quote(p.string()); }
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+    ASSERT_TRUE(out.good()) << file;
+}
+
+struct Outcome {
+    int status = -1;  // exit status; -1 if it did not exit normally
+    std::string out;
+    std::string err;
+};
+
+std::ostream& operator<<(std::ostream& os, const Outcome& r) {
+    return os << "exit " << r.status << "\n--- stdout:\n" << r.out << "--- stderr:\n" << r.err << "---";
+}
+
+struct Picture {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    OIIO::TypeDesc format;
+    std::vector<float> pixels;
+
+    // Per pixel, the mean of its first three channels.
+    std::vector<float> brightness() const {
+        std::vector<float> b(std::size_t(width) * height);
+        const int n = std::min(channels, 3);
+        for (std::size_t p = 0; p < b.size(); ++p) {
+            float sum = 0.0f;
+            for (int c = 0; c < n; ++c) sum += pixels[p * channels + c];
+            b[p] = sum / float(n);
+        }
+        return b;
+    }
+};
+
+Picture read_picture(const fs::path& file) {
+    Picture pic;
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) {
+        ADD_FAILURE() << "cannot open " << file << ": " << OIIO::geterror();
+        return pic;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    pic.width = spec.width;
+    pic.height = spec.height;
+    pic.channels = spec.nchannels;
+    pic.format = spec.format;
+    pic.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
+    EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pic.pixels.data()))
+        << in->geterror();
+    return pic;
+}
+
+float mean(const std::vector<float>& v) {
+    return v.empty() ? 0.0f : std::accumulate(v.begin(), v.end(), 0.0f) / float(v.size());
+}
+
+float median(std::vector<float> v) {
+    if (v.empty()) return 0.0f;
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+// Mean of the brightest `fraction` of the values.
+float top_mean(std::vector<float> v, float fraction) {
+    std::sort(v.begin(), v.end(), std::greater<>());
+    const std::size_t n = std::max<std::size_t>(1, std::size_t(float(v.size()) * fraction));
+    return std::accumulate(v.begin(), v.begin() + std::ptrdiff_t(n), 0.0f) / float(n);
+}
+
+float mean_abs_difference(const Picture& a, const Picture& b) {
+    if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return -1.0f;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) sum += std::abs(a.pixels[i] - b.pixels[i]);
+    return float(sum / double(a.pixels.size()));
+}
+
+std::size_t count_lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
+
+class CliTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        static std::atomic<int> counter{0};
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = fs::temp_directory_path() /
+               ("previs-cli-" + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" +
+                info->name() + "-" + std::to_string(counter++));
+        fs::remove_all(dir_);
+        ASSERT_TRUE(fs::create_directories(dir_));
+    }
+    void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(dir_, ignored);
+    }
+
+    const fs::path& dir() const { return dir_; }
+
+    // Runs `previs ARGS` (ARGS already shell-quoted), capturing stdout, stderr and the status.
+    Outcome run(const std::string& args) {
+        const fs::path out = dir_ / "stdout.txt";
+        const fs::path err = dir_ / "stderr.txt";
+        const std::string command = quote(binary) + " " + args + " >" + quote(out) + " 2>" + quote(err);
+        const int raw = std::system(command.c_str());
+        Outcome r;
+        r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+        r.out = read_text(out);
+        r.err = read_text(err);
+        fs::remove(out);
+        fs::remove(err);
+        return r;
+    }
+
+    // The demo show with an absolute venue path, written to DIR/NAME after `edit`.
+    template <class Edit>
+    fs::path demo_copy(const std::string& name, Edit edit) {
+        std::ifstream in(demo_show);
+        nlohmann::json show = nlohmann::json::parse(in);
+        show["venue"] = demo_venue.string();
+        edit(show);
+        const fs::path file = dir_ / name;
+        write_text(file, show.dump(2));
+        return file;
+    }
+
+    // A failing command: non-zero exit, exactly one line on stderr, "previs: ...", no output file.
+    void expect_one_line_failure(const Outcome& r, const fs::path& out_file = {}) {
+        EXPECT_NE(r.status, 0) << r;
+        EXPECT_NE(r.status, -1) << "did not exit normally (crashed?)\n" << r;
+        EXPECT_EQ(r.err.rfind("previs: ", 0), 0u) << r;
+        EXPECT_EQ(count_lines(r.err), 1u) << r;
+        EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << r;
+        if (!out_file.empty()) {
+            EXPECT_FALSE(fs::exists(out_file)) << out_file << " was written";
+        }
+    }
+
+private:
+    fs::path dir_;
+};
+
+std::string render_args(const fs::path& show, const fs::path& out, const std::string& extra = "") {
+    return "render " + quote(show) + " --size 320x180 --out " + quote(out) + (extra.empty() ? "" : " " + extra);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Renders
+
+TEST_F(CliTest, RenderDemoShowsTheSpotsLight) {
+    const fs::path lit_file = dir() / "lit.png";
+    const Outcome lit_run = run(render_args(demo_show, lit_file));
+    ASSERT_EQ(lit_run.status, 0) << lit_run;
+    EXPECT_EQ(lit_run.err, "") << lit_run;
+    const Picture lit = read_picture(lit_file);
+    EXPECT_EQ(lit.width, 320);
+    EXPECT_EQ(lit.height, 180);
+    ASSERT_GE(lit.channels, 3);
+    EXPECT_EQ(lit.format, OIIO::TypeDesc::UINT8);
+
+    const std::vector<float> b = lit.brightness();
+    const float lit_median = median(b);
+    const float lit_top = top_mean(b, 0.02f);
+    EXPECT_GT(lit_top, 4.0f * lit_median + 0.1f) << "top 2% " << lit_top << ", median " << lit_median;
+
+    // The same show with every spot at intensity 0: only the house light remains.
+    const fs::path dark_show = demo_copy("dark.json", [](nlohmann::json& show) {
+        for (auto& spot : show["spots"]) spot["intensity"] = 0;
+    });
+    const fs::path dark_file = dir() / "dark.png";
+    const Outcome dark_run = run(render_args(dark_show, dark_file));
+    ASSERT_EQ(dark_run.status, 0) << dark_run;
+    const Picture dark = read_picture(dark_file);
+    ASSERT_EQ(dark.pixels.size(), lit.pixels.size());
+    const std::vector<float> db = dark.brightness();
+    const float dark_top = top_mean(db, 0.02f);
+    EXPECT_LT(dark_top, 0.5f * lit_top) << "dark top 2% " << dark_top << ", lit " << lit_top;
+    EXPECT_LT(mean(db), 0.75f * mean(b)) << "dark mean " << mean(db) << ", lit " << mean(b);
+    // Spots only add light: nowhere is the dark picture noticeably brighter.
+    std::size_t brighter = 0;
+    for (std::size_t i = 0; i < b.size(); ++i) brighter += db[i] > b[i] + 2.0f / 255.0f;
+    EXPECT_LT(brighter, b.size() / 100) << brighter << " pixels brighter without the spots";
+}
+
+TEST_F(CliTest, RenderIsRepeatable) {
+    const fs::path a = dir() / "a.png", b = dir() / "b.png";
+    ASSERT_EQ(run(render_args(demo_show, a)).status, 0);
+    ASSERT_EQ(run(render_args(demo_show, b)).status, 0);
+    EXPECT_EQ(read_text(a), read_text(b));
+}
+
+TEST_F(CliTest, DebugViewsProduceImages) {
+    const fs::path lit_file = dir() / "lit.png";
+    ASSERT_EQ(run(render_args(demo_show, lit_file)).status, 0);
+    const Picture lit = read_picture(lit_file);
+    for (const std::string view : {"uv", "gobo", "clip"}) {
+        SCOPED_TRACE("--view " + view);
+        const fs::path file = dir() / (view + ".png");
+        const Outcome r = run(render_args(demo_show, file, "--view " + view));
+        ASSERT_EQ(r.status, 0) << r;
+        const Picture pic = read_picture(file);
+        EXPECT_EQ(pic.width, 320);
+        EXPECT_EQ(pic.height, 180);
+        const auto [lo, hi] = std::minmax_element(pic.pixels.begin(), pic.pixels.end());
+        EXPECT_GT(*hi - *lo, 0.5f) << "a flat image";
+        EXPECT_GT(mean_abs_difference(pic, lit), 0.005f) << "the same picture as the lit view";
+    }
+}
+
+TEST_F(CliTest, RenderWithTheSideCamera) {
+    const fs::path foh_file = dir() / "foh.png", side_file = dir() / "side.png";
+    ASSERT_EQ(run(render_args(demo_show, foh_file)).status, 0);
+    const Outcome r = run(render_args(demo_show, side_file, "--camera side"));
+    ASSERT_EQ(r.status, 0) << r;
+    const Picture foh = read_picture(foh_file), side = read_picture(side_file);
+    EXPECT_EQ(side.width, 320);
+    EXPECT_EQ(side.height, 180);
+    EXPECT_GT(mean_abs_difference(foh, side), 0.02f) << "the side camera shows the foh picture";
+}
+
+TEST_F(CliTest, RenderToExrStaysLinear) {
+    const fs::path file = dir() / "lit.exr";
+    const Outcome r = run(render_args(demo_show, file));
+    ASSERT_EQ(r.status, 0) << r;
+    const Picture pic = read_picture(file);
+    EXPECT_EQ(pic.width, 320);
+    EXPECT_EQ(pic.height, 180);
+    ASSERT_GE(pic.channels, 3);
+    EXPECT_EQ(pic.format, OIIO::TypeDesc::HALF);
+    const float hi = *std::max_element(pic.pixels.begin(), pic.pixels.end());
+    EXPECT_GT(hi, 1.0f) << "lit highlights are clipped to display white in the EXR";
+    for (float v : pic.pixels) ASSERT_TRUE(std::isfinite(v) && v >= 0.0f) << v;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad input: one line on stderr, non-zero exit, no output
+
+TEST_F(CliTest, MissingShowFile) {
+    const fs::path show = dir() / "missing.json", out = dir() / "out.png";
+    const Outcome r = run(render_args(show, out));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find(show.string()), std::string::npos) << r;
+    EXPECT_NE(r.err.find("cannot open file"), std::string::npos) << r;
+}
+
+TEST_F(CliTest, MalformedJson) {
+    const fs::path show = dir() / "show.json", out = dir() / "out.png";
+    write_text(show, "{\n  \"venue\": \"" + demo_venue.string() + "\"\n  \"spots\": []\n}\n");
+    const Outcome r = run(render_args(show, out));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find(show.string() + ":3:"), std::string::npos) << r;
+    EXPECT_NE(r.err.find("malformed JSON"), std::string::npos) << r;
+}
+
+TEST_F(CliTest, UnknownGobo) {
+    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) { s["spots"][1]["gobo"] = "nosuch"; });
+    const fs::path out = dir() / "out.png";
+    const Outcome r = run(render_args(show, out));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find("spots[1].gobo: unknown gobo \"nosuch\""), std::string::npos) << r;
+}
+
+TEST_F(CliTest, BeamAngleOutOfRange) {
+    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) { s["spots"][0]["beam_angle"] = 190; });
+    const fs::path out = dir() / "out.png";
+    const Outcome r = run(render_args(show, out));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find("spots[0].beam_angle: 190 is out of range (0, 180)"), std::string::npos) << r;
+}
+
+TEST_F(CliTest, UnknownCameraListsTheCameras) {
+    const fs::path out = dir() / "out.png";
+    const Outcome r = run(render_args(demo_show, out, "--camera balcony"));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find("unknown camera \"balcony\""), std::string::npos) << r;
+    EXPECT_NE(r.err.find("foh, side, top"), std::string::npos) << r;
+}
+
+TEST_F(CliTest, BadSize) {
+    const fs::path out = dir() / "out.png";
+    const Outcome r = run("render " + quote(demo_show) + " --size 320by180 --out " + quote(out));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find("--size"), std::string::npos) << r;
+    EXPECT_NE(r.err.find("320by180"), std::string::npos) << r;
+}
+
+TEST_F(CliTest, ZeroSize) {
+    const fs::path out = dir() / "out.png";
+    const Outcome r = run("render " + quote(demo_show) + " --size 0x180 --out " + quote(out));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find("0x180"), std::string::npos) << r;
+}
+
+TEST_F(CliTest, UnknownView) {
+    const fs::path out = dir() / "out.png";
+    const Outcome r = run(render_args(demo_show, out, "--view sideways"));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find("sideways"), std::string::npos) << r;
+}
+
+TEST_F(CliTest, UnsupportedOutputExtension) {
+    const fs::path out = dir() / "out.bmp";
+    const Outcome r = run(render_args(demo_show, out));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find("unsupported image extension \".bmp\""), std::string::npos) << r;
+}
+
+TEST_F(CliTest, UnknownSpot) {
+    const fs::path out = dir() / "out.png";
+    const Outcome r = run(render_args(demo_show, out, "--view gobo --spot 'FOH 99'"));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find("unknown spot \"FOH 99\""), std::string::npos) << r;
+}
+
+TEST_F(CliTest, ScreenshotNeedsFrames) {
+    const fs::path out = dir() / "shot.png";
+    const Outcome r = run(quote(demo_show) + " --screenshot " + quote(out));
+    expect_one_line_failure(r, out);
+    EXPECT_NE(r.err.find("--frames"), std::string::npos) << r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Help and GL info
+
+TEST_F(CliTest, Help) {
+    const Outcome r = run("--help");
+    EXPECT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find("Usage:"), std::string::npos) << r;
+    EXPECT_NE(r.out.find("render"), std::string::npos) << r;
+    EXPECT_NE(r.out.find("--gl-info"), std::string::npos) << r;
+}
+
+TEST_F(CliTest, RenderHelp) {
+    const Outcome r = run("render --help");
+    EXPECT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find("Usage:"), std::string::npos) << r;
+    for (const char* option : {"--out", "--size", "--camera", "--view"})
+        EXPECT_NE(r.out.find(option), std::string::npos) << option << "\n" << r;
+}
+
+TEST_F(CliTest, GlInfo) {
+    const Outcome r = run("--gl-info");
+    ASSERT_EQ(r.status, 0) << r;
+    std::vector<std::string> lines;
+    for (std::size_t start = 0; start < r.out.size();) {
+        std::size_t end = r.out.find('\n', start);
+        if (end == std::string::npos) end = r.out.size();
+        lines.push_back(r.out.substr(start, end - start));
+        start = end + 1;
+    }
+    const auto line = [&](const std::string& key) -> std::string {
+        for (const std::string& l : lines)
+            if (l.rfind(key, 0) == 0) return l.substr(key.size());
+        return {};
+    };
+    EXPECT_FALSE(line("vendor:").empty()) << r;
+    EXPECT_FALSE(line("renderer:").empty()) << r;
+    const std::string version = line("version:");
+    int major = 0, minor = 0;
+    ASSERT_EQ(std::sscanf(version.c_str(), " %d.%d", &major, &minor), 2) << r;
+    EXPECT_TRUE(major > 4 || (major == 4 && minor >= 5)) << "OpenGL " << major << "." << minor << "\n" << r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The window (X server needed)
+
+class CliWindowTest : public CliTest {};
+
+TEST_F(CliWindowTest, ThreeFramesAndAScreenshot) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path shot = dir() / "shot.png";
+    const Outcome r = run(quote(demo_show) + " --frames 3 --screenshot " + quote(shot));
+    ASSERT_EQ(r.status, 0) << r;
+    const Picture pic = read_picture(shot);
+    EXPECT_EQ(pic.width, 1280);
+    EXPECT_EQ(pic.height, 720);
+    ASSERT_FALSE(pic.pixels.empty());
+    const float hi = *std::max_element(pic.pixels.begin(), pic.pixels.end());
+    EXPECT_GT(hi, 0.2f) << "the screenshot is black";
+    EXPECT_GT(mean(pic.brightness()), 0.01f) << "the screenshot is almost black";
+}
+
+}  // namespace
