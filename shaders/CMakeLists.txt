@@ -3,7 +3,9 @@ set(PREVIS_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/scene.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/scene.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert
-  ${CMAKE_CURRENT_SOURCE_DIR}/tonemap.frag)
+  ${CMAKE_CURRENT_SOURCE_DIR}/tonemap.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/depth.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/cull.comp)
 set(PREVIS_SHADERS ${PREVIS_SHADERS} PARENT_SCOPE)  # for the glslangValidator tests
 
 string(REPLACE ";" "|" shader_list "${PREVIS_SHADERS}")  # a ;-list would split the command

@@ -1,19 +1,23 @@
 #version 450 core
 // Scene pass: every spot is a projector camera (shared/gobo-projection.md). Per fragment and
 // spot: light-space position, divide by w, map to [0,1] = gobo UV, sample the gobo always, then
-// keep the sample only inside the projector's frustum, and weight it by the spot's light.
-// The view modes show those steps one by one for a single spot.
+// keep the sample only inside the projector's frustum and where the spot's shadow map sees the
+// point, and weight it by the spot's light. Only spots that the tile culling kept are visited.
+// The view modes show the projection steps one by one for a single spot.
 
 struct Spot {                      // std430; must match SpotGpu in lighting/render/spot_buffer.hpp
     mat4 view_projection;          // the projector camera
     vec4 position_intensity;       // xyz lens position (m), w on-axis luminous intensity (cd)
     vec4 direction_cone_scale;     // xyz beam axis (unit), w cone scale
     vec4 color_cone_offset;        // rgb linear filter colour, w cone offset
+    vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z range (m): cull.comp
     ivec4 gobo;                    // x: layer in u_gobos
 };
 
 layout(std430, binding = 0) readonly buffer Spots { Spot spots[]; };
+layout(std430, binding = 1) readonly buffer TileMasks { uint masks[]; };  // from cull.comp
 layout(binding = 0) uniform sampler2DArray u_gobos;  // clamp to a black border
+layout(binding = 1) uniform sampler2DArrayShadow u_shadows;  // layer i: spot i's depth
 
 layout(location = 5) uniform vec3 u_albedo;
 layout(location = 6) uniform float u_roughness;
@@ -22,6 +26,9 @@ layout(location = 8) uniform int u_spot_count;
 layout(location = 9) uniform int u_view;        // 0 lit, 1 uv, 2 gobo, 3 clip
 layout(location = 10) uniform int u_debug_spot;  // the spot the uv/gobo/clip views show
 layout(location = 11) uniform float u_house_lux;
+layout(location = 12) uniform int u_tiles_x;    // tiles per row (16 x 16 pixels each)
+layout(location = 13) uniform int u_words;      // mask words per tile
+layout(location = 14) uniform bool u_shadows_on;
 
 in vec3 v_world;
 in vec3 v_normal;
@@ -32,6 +39,7 @@ const float PI = 3.14159265358979;
 
 struct Projection {
     vec2 uv;      // gobo texture coordinates
+    float depth;  // in [0, 1] between the projector's near and far planes
     vec3 gobo;    // the gobo's sample at uv (border outside)
     bool inside;  // within the projector frustum in x, y and z
 };
@@ -54,7 +62,15 @@ Projection project(Spot s, vec3 world, vec3 world_dx, vec3 world_dy) {
     // Sampled unconditionally, then kept only inside the frustum.
     p.gobo = textureGrad(u_gobos, vec3(p.uv, float(s.gobo.x)), uv_dx, uv_dy).rgb;
     p.inside = all(lessThanEqual(abs(ndc), vec3(1.0)));
+    p.depth = ndc.z * 0.5 + 0.5;
     return p;
+}
+
+// 1 where spot `i` sees this point, 0 where the venue shadows it; hardware 2 x 2 comparison
+// filtering softens the edge. No implicit derivatives: the shadow map has one level.
+float visibility(int i, Projection p) {
+    if (!u_shadows_on) return 1.0;
+    return textureGrad(u_shadows, vec4(p.uv, float(i), p.depth - 1e-5), vec2(0.0), vec2(0.0));
 }
 
 // Illuminance (lux) the spot throws on a surface with normal n at `world`, before the gobo.
@@ -93,11 +109,19 @@ void main() {
 
     // House light: a dim, slightly top-weighted ambient so unlit parts stay readable.
     vec3 radiance = u_albedo / PI * u_house_lux * (0.75 + 0.25 * n.z);
-    for (int i = 0; i < u_spot_count; ++i) {  // uniform bound: uniform control flow
-        Projection p = project(spots[i], v_world, world_dx, world_dy);
-        vec3 l;
-        vec3 e = illuminance(spots[i], v_world, n, l);
-        if (p.inside) radiance += e * p.gobo * brdf(n, l, v);
+    // Only the spots that can reach this tile (cull.comp), in index order.
+    ivec2 tile = ivec2(gl_FragCoord.xy) / 16;
+    int base = (tile.y * u_tiles_x + tile.x) * u_words;
+    for (int w = 0; w < u_words; ++w) {
+        uint bits = masks[base + w];
+        while (bits != 0u) {
+            int i = w * 32 + findLSB(bits);
+            bits &= bits - 1u;
+            Projection p = project(spots[i], v_world, world_dx, world_dy);
+            vec3 l;
+            vec3 e = illuminance(spots[i], v_world, n, l);
+            if (p.inside) radiance += e * p.gobo * visibility(i, p) * brdf(n, l, v);
+        }
     }
     o_color = vec4(radiance, 1.0);  // luminance in cd/m^2
 }

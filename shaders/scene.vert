@@ -1,5 +1,6 @@
 #version 450 core
-// Scene pass: positions in world space for the spots' projections, clip space for the camera.
+// Scene, depth prepass and shadow passes: world positions for the spots' projections, clip
+// space for the camera that draws (in the shadow pass, the spot itself).
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -7,6 +8,9 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 0) uniform mat4 u_model;
 layout(location = 1) uniform mat4 u_view_projection;  // the camera that draws
 layout(location = 2) uniform mat3 u_normal_matrix;    // occupies locations 2..4
+
+// The depth prepass draws with this same shader, so the scene pass can test depth for equality.
+invariant gl_Position;
 
 out vec3 v_world;
 out vec3 v_normal;

@@ -4,6 +4,8 @@ add_library(previs_render
   src/gl_info.cpp
   src/headless_context.cpp
   src/program.cpp
+  src/shadow_maps.cpp
+  src/venue_geometry.cpp
   src/renderer.cpp
   src/spot_buffer.cpp
   src/window_context.cpp

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "previs/core/exposure.hpp"
 #include "previs/render/program.hpp"
 #include "previs/render/spot_buffer.hpp"
+#include "shader_locations.hpp"
 
 namespace previs::gl {
 
@@ -14,14 +16,7 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kViewNames = {"lit", "uv", "gobo", "clip"};
 
-// Shader locations, as declared in shaders/scene.{vert,frag} and shaders/tonemap.frag.
-namespace scene_loc {
-constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, roughness = 6,
-                eye = 7, spot_count = 8, view = 9, debug_spot = 10, house_lux = 11;
-}
-namespace output_loc {
-constexpr GLint mode = 0, exposure = 1;
-}
+constexpr int kTile = 16;  // pixels; must match cull.comp and scene.frag
 
 // Every gobo layer shares one size: the largest image's. Rows are flipped on upload because GL
 // puts v = 0 at the bottom while images start at the top: the image's top stays the gobo's up.
@@ -54,40 +49,23 @@ Result<Renderer> Renderer::create() {
     Renderer r;
     auto scene = build_program({"scene.vert", "scene.frag"});
     if (!scene) return std::unexpected(scene.error());
+    auto depth = build_program({"scene.vert", "depth.frag"});
+    if (!depth) return std::unexpected(depth.error());
+    auto cull = build_program({"cull.comp"});
+    if (!cull) return std::unexpected(cull.error());
     auto output = build_program({"fullscreen.vert", "tonemap.frag"});
     if (!output) return std::unexpected(output.error());
     r.scene_program_ = std::move(*scene);
+    r.depth_program_ = std::move(*depth);
+    r.cull_program_ = std::move(*cull);
     r.output_program_ = std::move(*output);
-    r.vertex_array_ = create_vertex_array();
+    r.empty_vertex_array_ = create_vertex_array();
     return r;
 }
 
 void Renderer::load(const Show& show) {
-    // Geometry: every mesh in one vertex and one index buffer, drawn with base vertices.
-    std::vector<Vertex> vertices;
-    std::vector<std::uint32_t> indices;
-    mesh_draws_.clear();
-    for (const Mesh& mesh : show.venue.meshes) {
-        mesh_draws_.push_back({GLsizei(mesh.indices.size()), indices.size(), GLint(vertices.size())});
-        vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
-        indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
-    }
-    bounds_ = show.venue.bounds();
-    vertex_buffer_ = create_buffer();
-    index_buffer_ = create_buffer();
-    glNamedBufferStorage(vertex_buffer_.id(), GLsizeiptr(vertices.size() * sizeof(Vertex)),
-                         vertices.data(), 0);
-    glNamedBufferStorage(index_buffer_.id(), GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
-                         indices.data(), 0);
-    const GLuint va = vertex_array_.id();
-    glVertexArrayVertexBuffer(va, 0, vertex_buffer_.id(), 0, sizeof(Vertex));
-    glVertexArrayElementBuffer(va, index_buffer_.id());
-    glEnableVertexArrayAttrib(va, 0);
-    glEnableVertexArrayAttrib(va, 1);
-    glVertexArrayAttribFormat(va, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
-    glVertexArrayAttribFormat(va, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
-    glVertexArrayAttribBinding(va, 0, 0);
-    glVertexArrayAttribBinding(va, 1, 0);
+    venue_.upload(show.venue);
+    shadows_.invalidate();
 
     // Gobos: one texture array, mipmapped, clamped to a black border (outside is only metal).
     glm::ivec2 size{1, 1};
@@ -125,16 +103,18 @@ void Renderer::resize_targets(glm::ivec2 size) {
     glNamedFramebufferTexture(scene_framebuffer_.id(), GL_DEPTH_ATTACHMENT, scene_depth_.id(), 0);
 }
 
-void Renderer::render(const Show& show, const Camera& camera, const FrameSettings& settings,
-                      GLuint target_framebuffer) {
+FrameStats Renderer::render(const Show& show, const Camera& camera, const FrameSettings& settings,
+                            GLuint target_framebuffer) {
+    assert(show.spots.size() <= kMaxSpots);
     resize_targets(settings.size);
+    FrameStats stats;
 
     // Spots: re-packed every frame, they are what the UI, cues and the network change.
     std::vector<SpotGpu> spots;
     spots.reserve(show.spots.size());
     for (std::size_t i = 0; i < show.spots.size(); ++i) {
         const std::size_t gobo = show.spot_gobo[i];
-        spots.push_back(pack_spot(show.spots[i], gobo_aspect_[gobo], int(gobo), bounds_));
+        spots.push_back(pack_spot(show.spots[i], gobo_aspect_[gobo], int(gobo), venue_.bounds()));
     }
     if (spots.size() > spot_capacity_ || !spot_buffer_) {
         spot_capacity_ = std::max<std::size_t>(spots.size(), 8);
@@ -145,29 +125,65 @@ void Renderer::render(const Show& show, const Camera& camera, const FrameSetting
     if (!spots.empty())
         glNamedBufferSubData(spot_buffer_.id(), 0, GLsizeiptr(spots.size() * sizeof(SpotGpu)), spots.data());
 
-    // Scene pass. Every pass sets all the state it relies on (ImGui shares this context).
     const bool debug_view = settings.view != ViewMode::lit && !spots.empty();
+    if (settings.shadows && !debug_view)
+        stats.shadow_layers_rendered = shadows_.update(spots, venue_, depth_program_.id());
+
+    // Every pass sets all the state it relies on (ImGui shares the window's context).
+    const float aspect = float(settings.size.x) / float(settings.size.y);
+    const glm::mat4 view_projection = camera_projection(camera, aspect, venue_.bounds()) * camera_view(camera);
     glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_.id());
     glViewport(0, 0, settings.size.x, settings.size.y);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);  // thin planes and masking are seen from both sides
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
+    glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     const float clear_color[4] = {0, 0, 0, 1};
     const float clear_depth = 1.0f;
     glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
     glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
 
-    const float aspect = float(settings.size.x) / float(settings.size.y);
-    const glm::mat4 view_projection = camera_projection(camera, aspect, bounds_) * camera_view(camera);
+    // Depth prepass: the scene pass then shades each pixel once, and the culling sees depths.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glUseProgram(depth_program_.id());
+    glProgramUniformMatrix4fv(depth_program_.id(), scene_loc::view_projection, 1, GL_FALSE,
+                              glm::value_ptr(view_projection));
+    venue_.draw(depth_program_.id(), false);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+    // Tile culling: a bit mask of the spots that can reach each tile.
+    const glm::ivec2 tiles = (settings.size + kTile - 1) / kTile;
+    const int words = std::max(1, int((spots.size() + 31) / 32));
+    const std::size_t mask_words = std::size_t(tiles.x) * tiles.y * words;
+    if (mask_words > tile_mask_words_) {
+        tile_mask_words_ = mask_words;
+        tile_masks_ = create_buffer();
+        glNamedBufferStorage(tile_masks_.id(), GLsizeiptr(mask_words * sizeof(std::uint32_t)), nullptr, 0);
+    }
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSpotsBinding, spot_buffer_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kTileMasksBinding, tile_masks_.id());
+    const GLuint c = cull_program_.id();
+    glUseProgram(c);
+    const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
+    glProgramUniformMatrix4fv(c, cull_loc::inverse_view_projection, 1, GL_FALSE,
+                              glm::value_ptr(inverse_view_projection));
+    glProgramUniform1i(c, cull_loc::spot_count, debug_view ? 0 : GLint(spots.size()));
+    glProgramUniform1i(c, cull_loc::words, words);
+    glBindTextureUnit(kDepthUnit, scene_depth_.id());
+    glDispatchCompute(GLuint(tiles.x), GLuint(tiles.y), 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+
+    // Scene pass, on the prepass's depths.
+    glDepthFunc(GL_EQUAL);
+    glDepthMask(GL_FALSE);
     const GLuint p = scene_program_.id();
     glUseProgram(p);
-    glBindVertexArray(vertex_array_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, spot_buffer_.id());
-    glBindTextureUnit(0, gobo_array_.id());
+    glBindTextureUnit(kGoboUnit, gobo_array_.id());
+    glBindTextureUnit(kShadowUnit, shadows_.texture());
     glProgramUniformMatrix4fv(p, scene_loc::view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
     glProgramUniform3fv(p, scene_loc::eye, 1, glm::value_ptr(camera.position));
     glProgramUniform1i(p, scene_loc::spot_count, GLint(spots.size()));
@@ -175,18 +191,12 @@ void Renderer::render(const Show& show, const Camera& camera, const FrameSetting
     glProgramUniform1i(p, scene_loc::debug_spot,
                        GLint(std::min(settings.debug_spot, std::max<std::size_t>(spots.size(), 1) - 1)));
     glProgramUniform1f(p, scene_loc::house_lux, show.house_lux);
-    for (const VenueObject& object : show.venue.objects) {
-        const Material& m = show.venue.materials[object.material];
-        const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(object.model)));
-        glProgramUniformMatrix4fv(p, scene_loc::model, 1, GL_FALSE, glm::value_ptr(object.model));
-        glProgramUniformMatrix3fv(p, scene_loc::normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
-        glProgramUniform3fv(p, scene_loc::albedo, 1, glm::value_ptr(m.albedo));
-        glProgramUniform1f(p, scene_loc::roughness, m.roughness);
-        const Draw& d = mesh_draws_[object.mesh];
-        glDrawElementsBaseVertex(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
-                                 reinterpret_cast<const void*>(d.first_index * sizeof(std::uint32_t)),
-                                 d.base_vertex);
-    }
+    glProgramUniform1i(p, scene_loc::tiles_x, tiles.x);
+    glProgramUniform1i(p, scene_loc::words, words);
+    glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
+    venue_.draw(p, true);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
 
     // Output pass.
     glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
@@ -195,11 +205,13 @@ void Renderer::render(const Show& show, const Camera& camera, const FrameSetting
     glDisable(GL_FRAMEBUFFER_SRGB);  // the shader encodes
     const GLuint o = output_program_.id();
     glUseProgram(o);
+    glBindVertexArray(empty_vertex_array_.id());
     const GLint mode = !debug_view ? 0 : settings.view == ViewMode::uv ? 1 : 2;
     glProgramUniform1i(o, output_loc::mode, mode);
     glProgramUniform1f(o, output_loc::exposure, exposure_from_ev100(show.exposure_ev100));
     glBindTextureUnit(0, scene_color_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    return stats;
 }
 
 namespace {

@@ -13,6 +13,8 @@
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
 #include "previs/render/gl_object.hpp"
+#include "previs/render/shadow_maps.hpp"
+#include "previs/render/venue_geometry.hpp"
 
 namespace previs::gl {
 
@@ -25,7 +27,15 @@ struct FrameSettings {
     glm::ivec2 size{1280, 720};
     ViewMode view = ViewMode::lit;
     std::size_t debug_spot = 0;  // the spot the uv, gobo and clip views show
+    bool shadows = true;
 };
+
+struct FrameStats {
+    int shadow_layers_rendered = 0;  // shadow maps redrawn this frame (the rest were cached)
+};
+
+// Most spots one frame can hold (the tile masks have 32 words of 32 bits).
+inline constexpr std::size_t kMaxSpots = 1024;
 
 class Renderer {
 public:
@@ -36,9 +46,10 @@ public:
     void load(const Show& show);
 
     // Draws the show as seen by `camera` and leaves the result in `target_framebuffer`
-    // (0 = the window), whose size must be settings.size. Spots are re-read every frame.
-    void render(const Show& show, const Camera& camera, const FrameSettings& settings,
-                GLuint target_framebuffer);
+    // (0 = the window), whose size must be settings.size. Spots are re-read every frame; at
+    // most kMaxSpots.
+    FrameStats render(const Show& show, const Camera& camera, const FrameSettings& settings,
+                      GLuint target_framebuffer);
 
     // The last frame's floating-point scene target: linear cd/m^2 in lit, raw values otherwise.
     Image read_scene() const;
@@ -48,22 +59,18 @@ private:
     void resize_targets(glm::ivec2 size);
 
     Program scene_program_;
+    Program depth_program_;
+    Program cull_program_;
     Program output_program_;
-    VertexArray vertex_array_;
-    Buffer vertex_buffer_;
-    Buffer index_buffer_;
+    VertexArray empty_vertex_array_;  // the output pass's triangle needs no attributes
+    VenueGeometry venue_;
+    ShadowMaps shadows_;
     Buffer spot_buffer_;
     std::size_t spot_capacity_ = 0;
+    Buffer tile_masks_;
+    std::size_t tile_mask_words_ = 0;
     Texture gobo_array_;
     std::vector<float> gobo_aspect_;
-
-    struct Draw {
-        GLsizei index_count;
-        std::size_t first_index;
-        GLint base_vertex;
-    };
-    std::vector<Draw> mesh_draws_;
-    Aabb bounds_;
 
     glm::ivec2 target_size_{0, 0};
     Texture scene_color_;

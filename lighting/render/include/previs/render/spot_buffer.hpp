@@ -1,6 +1,7 @@
 // The per-spot record the scene shader reads from its storage buffer. Every constant is
 // computed here on the CPU (projector matrix, cone scale/offset, on-axis intensity), so that the
-// shader does a matrix product and a multiply-add. Must match `struct Spot` in shaders/scene.frag.
+// shader does a matrix product and a multiply-add. Must match `struct Spot` in shaders/scene.frag
+// and shaders/cull.comp.
 #pragma once
 
 #include <cstddef>
@@ -16,17 +17,19 @@ struct SpotGpu {
     glm::vec4 position_intensity;    // xyz m, w cd
     glm::vec4 direction_cone_scale;  // xyz unit, w cone scale
     glm::vec4 color_cone_offset;     // rgb linear, w cone offset
+    glm::vec4 cone_cull;             // x cos(half-angle), y sin(half-angle), z range (m)
     glm::ivec4 gobo;                 // x: texture array layer
 };
 
 // std430 layout of the array element, as the GLSL declares it.
-static_assert(sizeof(SpotGpu) == 128);
+static_assert(sizeof(SpotGpu) == 144);
 static_assert(sizeof(SpotGpu) % 16 == 0);
 static_assert(offsetof(SpotGpu, view_projection) == 0);
 static_assert(offsetof(SpotGpu, position_intensity) == 64);
 static_assert(offsetof(SpotGpu, direction_cone_scale) == 80);
 static_assert(offsetof(SpotGpu, color_cone_offset) == 96);
-static_assert(offsetof(SpotGpu, gobo) == 112);
+static_assert(offsetof(SpotGpu, cone_cull) == 112);
+static_assert(offsetof(SpotGpu, gobo) == 128);
 
 // `aspect` is the gobo image's width / height; `bounds` the venue's.
 SpotGpu pack_spot(const Spot& spot, float aspect, int gobo_layer, const Aabb& bounds);
