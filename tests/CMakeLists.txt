@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # FooTest: needs nothing. FooGLTest: needs a GL context (EGL; llvmpipe without a GPU).
-add_executable(core_tests ProjectorTest.cpp MeshTest.cpp)
+add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -37,3 +37,9 @@ foreach(shader IN LISTS PREVIS_SHADERS)
 endforeach()
 add_test(NAME no_texture_proj COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/forbid_texture_proj.cmake)
+
+# previs::io: fixture type files (the built-in profiles, every validation error's exact message).
+add_executable(fixture_type_tests FixtureTypeFileTest.cpp)
+target_link_libraries(fixture_type_tests PRIVATE previs::io GTest::gtest_main)
+target_compile_definitions(fixture_type_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(fixture_type_tests)

@@ -1,0 +1,492 @@
+// DMX -> physical decoding of previs::core, fed from literal byte arrays (as OLA's ArtNetNodeTest
+// feeds a literal packet), with fixture types built in code.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <span>
+
+#include "previs/core/dmx.hpp"
+#include "previs/core/fixture_type.hpp"
+
+namespace previs {
+namespace {
+
+DmxRange linear(std::uint32_t a, std::uint32_t b, float from, float to) {
+    return {a, b, RangeKind::linear, from, to, 0};
+}
+DmxRange slot(std::uint32_t a, std::uint32_t b, int s) { return {a, b, RangeKind::slot, 0, 0, s}; }
+DmxRange kind(std::uint32_t a, std::uint32_t b, RangeKind k, float from = 0, float to = 0, int s = 0) {
+    return {a, b, k, from, to, s};
+}
+DmxChannel channel(Attribute a, int coarse, std::vector<DmxRange> ranges) {
+    DmxChannel c;
+    c.attribute = a;
+    c.coarse = coarse;
+    c.ranges = std::move(ranges);
+    return c;
+}
+
+const glm::vec3 kRed{1.0f, 0.05f, 0.02f};
+const glm::vec3 kBlue{0.1f, 0.2f, 1.0f};
+
+// Slot offsets of the "Extended" mode.
+enum Slot {
+    kPan, kPanFine, kTilt, kDimmer, kShutter, kGobo1, kGobo1Rot, kColor1, kCyan, kMagenta, kYellow,
+    kCto, kZoom, kFocus, kIris, kFrost, kPrism, kPrismRot, kGobo2, kGobo2Rot, kFootprint
+};
+
+// A moving-head spot as a DMX chart would describe it.
+FixtureType make_spot() {
+    FixtureType t;
+    t.manufacturer = "Test";
+    t.name = "Spot";
+    t.dimmer_curve = DimmerCurve::square;
+    t.color_wheel = Wheel{"Colours", {{"Open", "", glm::vec3(1.0f)}, {"Red", "", kRed}, {"Blue", "", kBlue}}};
+
+    DmxMode m;
+    m.name = "Extended";
+    m.footprint = kFootprint;
+    DmxChannel pan = channel(Attribute::Pan, kPan, {linear(0, 65535, -270, 270)});
+    pan.fine = kPanFine;
+    m.channels.push_back(pan);
+    m.channels.push_back(channel(Attribute::Tilt, kTilt, {linear(0, 255, -135, 135)}));
+    m.channels.push_back(channel(Attribute::Dimmer, kDimmer, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::Shutter1, kShutter,
+                                 {kind(0, 9, RangeKind::closed), kind(10, 19, RangeKind::open),
+                                  kind(20, 199, RangeKind::strobe, 1, 25), kind(200, 255, RangeKind::open)}));
+    // 100..127 is in no range.
+    m.channels.push_back(channel(Attribute::Gobo1, kGobo1,
+                                 {slot(0, 9, 0), slot(10, 19, 1), slot(20, 29, 2), slot(30, 39, 3),
+                                  kind(40, 69, RangeKind::shake, 0.5f, 5.0f, 1),
+                                  kind(70, 99, RangeKind::shake, 0.5f, 5.0f, 2),
+                                  kind(128, 191, RangeKind::spin, 10, 100),
+                                  kind(192, 255, RangeKind::spin, -10, -100)}));
+    m.channels.push_back(channel(Attribute::Gobo1PosRotate, kGobo1Rot,
+                                 {linear(0, 127, -180, 180), kind(128, 191, RangeKind::spin, 0, -60),
+                                  kind(192, 255, RangeKind::spin, 60, 0)}));
+    m.channels.push_back(channel(Attribute::Color1, kColor1, {slot(0, 15, 0), slot(16, 31, 1), slot(32, 47, 2)}));
+    m.channels.push_back(channel(Attribute::ColorSub_C, kCyan, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::ColorSub_M, kMagenta, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::ColorSub_Y, kYellow, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::CTO, kCto, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::Zoom, kZoom, {linear(0, 255, 36, 8)}));  // narrows
+    m.channels.push_back(channel(Attribute::Focus1, kFocus, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::Iris, kIris, {linear(0, 255, 1, 0.1f)}));
+    m.channels.push_back(channel(Attribute::Frost1, kFrost, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::Prism1, kPrism, {slot(0, 127, 0), slot(128, 255, 1)}));
+    m.channels.push_back(channel(Attribute::Prism1PosRotate, kPrismRot,
+                                 {linear(0, 127, 0, 360), kind(128, 255, RangeKind::spin, -30, 30)}));
+    m.channels.push_back(channel(Attribute::Gobo2, kGobo2, {slot(0, 127, 0), slot(128, 255, 4)}));
+    m.channels.push_back(channel(Attribute::Gobo2PosRotate, kGobo2Rot,
+                                 {linear(0, 127, 0, 360), kind(128, 255, RangeKind::spin, -20, 20)}));
+    t.modes.push_back(m);
+
+    DmxMode basic;
+    basic.name = "Basic";
+    basic.footprint = 3;
+    basic.channels.push_back(channel(Attribute::Pan, 0, {linear(0, 255, -270, 270)}));
+    basic.channels.push_back(channel(Attribute::Tilt, 1, {linear(0, 255, -135, 135)}));
+    basic.channels.push_back(channel(Attribute::Dimmer, 2, {linear(0, 255, 0, 1)}));
+    t.modes.push_back(basic);
+    return t;
+}
+
+// Everything at rest: pan and tilt centred, dark, shutter open, open wheels, no CMY or CTO.
+constexpr std::uint8_t kRest[kFootprint] = {
+    0x80, 0x00, 0x80, 0x00, 0xFF, 0x00, 0x40, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x80, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+};
+
+struct Decoder {
+    FixtureType type = make_spot();
+    std::uint8_t frame[kFootprint];
+    Decoder() { std::copy(std::begin(kRest), std::end(kRest), frame); }
+    FixtureState operator()(const FixtureState& defaults = {}) const {
+        return decode(type, type.modes[0], frame, defaults);
+    }
+};
+
+constexpr float kPanStep = 540.0f / 65535.0f;
+
+TEST(DmxDecode, ChannelValueIsCoarseTimes256PlusFine) {
+    const std::uint8_t frame[] = {0x12, 0x34, 0xAB};
+    DmxChannel c = channel(Attribute::Pan, 0, {});
+    EXPECT_EQ(channel_value(c, frame), 0x12u);
+    c.fine = 1;
+    EXPECT_EQ(channel_value(c, frame), 0x1234u);
+    c.coarse = 2;
+    c.fine = 0;  // the fine slot may come first
+    EXPECT_EQ(channel_value(c, frame), 0xAB12u);
+}
+
+TEST(DmxDecode, SixteenBitPan) {
+    const FixtureType type = make_spot();
+    const DmxMode& mode = type.modes[0];
+    std::uint8_t frame[kFootprint];
+    std::copy(std::begin(kRest), std::end(kRest), frame);
+
+    const std::uint8_t centre[] = {0x80, 0x00};
+    std::copy(std::begin(centre), std::end(centre), frame);
+    EXPECT_NEAR(decode(type, mode, frame).pan_deg, 0.0f, kPanStep);
+    EXPECT_GT(decode(type, mode, frame).pan_deg, 0.0f);  // 32768 is just past the middle
+
+    frame[kPanFine] = 0x01;  // the fine byte moves it by one step
+    EXPECT_NEAR(decode(type, mode, frame).pan_deg, -270.0f + 32769.0f * kPanStep, 1e-3f);
+
+    frame[kPan] = 0xFF;
+    frame[kPanFine] = 0xFF;
+    EXPECT_NEAR(decode(type, mode, frame).pan_deg, 270.0f, 1e-4f);
+    frame[kPan] = 0x00;
+    frame[kPanFine] = 0x00;
+    EXPECT_NEAR(decode(type, mode, frame).pan_deg, -270.0f, 1e-4f);
+    frame[kPan] = 0x40;  // a quarter: -135 within one step
+    EXPECT_NEAR(decode(type, mode, frame).pan_deg, -135.0f, kPanStep);
+}
+
+TEST(DmxDecode, EightBitTilt) {
+    const std::uint8_t frame[] = {0x80, 0x00, 0x40, 0x00, 0xFF, 0x00, 0x40, 0x00, 0x00, 0x00,
+                                  0x00, 0x00, 0x00, 0x80, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
+    const FixtureType type = make_spot();
+    EXPECT_NEAR(decode(type, type.modes[0], frame).tilt_deg, -135.0f + 270.0f * 64.0f / 255.0f, 1e-4f);
+    const std::uint8_t high[] = {0x80, 0x00, 0xC0, 0x00, 0xFF, 0x00, 0x40, 0x00, 0x00, 0x00,
+                                 0x00, 0x00, 0x00, 0x80, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
+    EXPECT_NEAR(decode(type, type.modes[0], high).tilt_deg, -135.0f + 270.0f * 192.0f / 255.0f, 1e-4f);
+}
+
+TEST(DmxDecode, DimmerCurves) {
+    Decoder d;
+    d.frame[kDimmer] = 128;
+    const float x = 128.0f / 255.0f;
+    EXPECT_NEAR(d().dimmer, x * x, 1e-6f);
+    d.type.dimmer_curve = DimmerCurve::linear;
+    EXPECT_NEAR(d().dimmer, x, 1e-6f);
+    d.type.dimmer_curve = DimmerCurve::s_curve;
+    d.frame[kDimmer] = 64;
+    const float y = 64.0f / 255.0f;
+    EXPECT_NEAR(d().dimmer, y * y * (3 - 2 * y), 1e-6f);
+    d.frame[kDimmer] = 255;
+    EXPECT_FLOAT_EQ(d().dimmer, 1.0f);
+    d.frame[kDimmer] = 0;
+    EXPECT_FLOAT_EQ(d().dimmer, 0.0f);
+}
+
+TEST(DmxDecode, GoboWheelSlots) {
+    Decoder d;
+    for (const std::uint8_t v : {20, 25, 29}) {
+        d.frame[kGobo1] = v;
+        EXPECT_EQ(d().gobos[0].slot, 2) << int(v);
+        EXPECT_EQ(d().gobos[0].shake_hz, 0.0f) << int(v);
+    }
+    d.frame[kGobo1] = 19;
+    EXPECT_EQ(d().gobos[0].slot, 1);
+    d.frame[kGobo1] = 30;
+    EXPECT_EQ(d().gobos[0].slot, 3);
+    d.frame[kGobo1] = 0;
+    EXPECT_EQ(d().gobos[0].slot, 0);
+    d.frame[kGobo2] = 200;
+    EXPECT_EQ(d().gobos[1].slot, 4);
+    EXPECT_EQ(d().gobos[0].slot, 0);  // the wheels are independent
+}
+
+TEST(DmxDecode, GoboShake) {
+    Decoder d;
+    d.frame[kGobo1] = 40;
+    EXPECT_EQ(d().gobos[0].slot, 1);
+    EXPECT_FLOAT_EQ(d().gobos[0].shake_hz, 0.5f);
+    d.frame[kGobo1] = 69;
+    EXPECT_FLOAT_EQ(d().gobos[0].shake_hz, 5.0f);
+    d.frame[kGobo1] = 80;
+    EXPECT_EQ(d().gobos[0].slot, 2);
+    EXPECT_NEAR(d().gobos[0].shake_hz, 0.5f + 4.5f * 10.0f / 29.0f, 1e-5f);
+}
+
+TEST(DmxDecode, GoboRotateIndexVersusSpin) {
+    Decoder d;
+    FixtureState spinning;
+    spinning.gobos[0].spin_rpm = 33.0f;
+
+    d.frame[kGobo1Rot] = 96;  // index range
+    FixtureState s = d(spinning);
+    EXPECT_NEAR(s.gobos[0].rotation_deg, -180.0f + 360.0f * 96.0f / 127.0f, 1e-4f);
+    EXPECT_EQ(s.gobos[0].spin_rpm, 0.0f);
+
+    d.frame[kGobo1Rot] = 160;  // first spin range, 0..-60: counter-clockwise
+    s = d();
+    EXPECT_NEAR(s.gobos[0].spin_rpm, -60.0f * 32.0f / 63.0f, 1e-4f);
+    EXPECT_LT(s.gobos[0].spin_rpm, 0.0f);
+    d.frame[kGobo1Rot] = 128;
+    EXPECT_FLOAT_EQ(d().gobos[0].spin_rpm, 0.0f);
+    d.frame[kGobo1Rot] = 191;
+    EXPECT_FLOAT_EQ(d().gobos[0].spin_rpm, -60.0f);
+
+    d.frame[kGobo1Rot] = 200;  // second, 60..0: clockwise, slowing
+    s = d();
+    EXPECT_NEAR(s.gobos[0].spin_rpm, 60.0f - 60.0f * 8.0f / 63.0f, 1e-4f);
+    EXPECT_GT(s.gobos[0].spin_rpm, 0.0f);
+
+    FixtureState indexed;
+    indexed.gobos[0].rotation_deg = 45.0f;
+    EXPECT_FLOAT_EQ(d(indexed).gobos[0].rotation_deg, 45.0f);  // a spin keeps the index
+
+    d.frame[kGobo2Rot] = 255;
+    EXPECT_FLOAT_EQ(d().gobos[1].spin_rpm, 20.0f);
+    d.frame[kGobo2Rot] = 127;
+    EXPECT_FLOAT_EQ(d().gobos[1].rotation_deg, 360.0f);
+}
+
+TEST(DmxDecode, GoboWheelSpinWinsOverRotateIndexInAnyChannelOrder) {
+    Decoder d;
+    d.frame[kGobo1] = 128;     // wheel spin, 10 rpm
+    d.frame[kGobo1Rot] = 0;    // rotate channel indexed
+    EXPECT_FLOAT_EQ(d().gobos[0].spin_rpm, 10.0f);
+    std::swap(d.type.modes[0].channels[4], d.type.modes[0].channels[5]);
+    ASSERT_EQ(d.type.modes[0].channels[4].attribute, Attribute::Gobo1PosRotate);
+    EXPECT_FLOAT_EQ(d().gobos[0].spin_rpm, 10.0f);
+    d.frame[kGobo1] = 255;
+    EXPECT_FLOAT_EQ(d().gobos[0].spin_rpm, -100.0f);
+}
+
+TEST(DmxDecode, CmyFilters) {
+    Decoder d;
+    d.frame[kCyan] = 255;
+    EXPECT_FLOAT_EQ(d().color.x, 0.0f);
+    EXPECT_FLOAT_EQ(d().color.y, 1.0f);
+    EXPECT_FLOAT_EQ(d().color.z, 1.0f);
+    d.frame[kCyan] = 0;
+    d.frame[kMagenta] = 128;
+    d.frame[kYellow] = 255;
+    const glm::vec3 c = d().color;
+    EXPECT_FLOAT_EQ(c.x, 1.0f);
+    EXPECT_NEAR(c.y, 1.0f - 128.0f / 255.0f, 1e-6f);
+    EXPECT_FLOAT_EQ(c.z, 0.0f);
+}
+
+TEST(DmxDecode, ColourWheelSlotColours) {
+    Decoder d;
+    d.frame[kColor1] = 20;
+    FixtureState s = d();
+    EXPECT_EQ(s.color_slot, 1);
+    EXPECT_FLOAT_EQ(s.color.x, kRed.x);
+    EXPECT_FLOAT_EQ(s.color.y, kRed.y);
+    EXPECT_FLOAT_EQ(s.color.z, kRed.z);
+    d.frame[kColor1] = 40;
+    d.frame[kYellow] = 255;  // yellow filter on blue: what is left is blue's red and green
+    s = d();
+    EXPECT_EQ(s.color_slot, 2);
+    EXPECT_FLOAT_EQ(s.color.x, kBlue.x);
+    EXPECT_FLOAT_EQ(s.color.y, kBlue.y);
+    EXPECT_FLOAT_EQ(s.color.z, 0.0f);
+    d.frame[kColor1] = 0;
+    d.frame[kYellow] = 0;
+    EXPECT_EQ(d().color, glm::vec3(1.0f));
+}
+
+TEST(DmxDecode, Cto) {
+    Decoder d;
+    d.frame[kCto] = 255;
+    glm::vec3 c = d().color;
+    EXPECT_FLOAT_EQ(c.x, 1.0f);
+    EXPECT_NEAR(c.y, 0.63f, 1e-6f);
+    EXPECT_NEAR(c.z, 0.32f, 1e-6f);
+    d.frame[kCto] = 0;
+    EXPECT_EQ(d().color, glm::vec3(1.0f));
+    d.frame[kCto] = 51;  // 20 %
+    c = d().color;
+    EXPECT_NEAR(c.y, 1.0f - 0.2f * 0.37f, 1e-5f);
+    EXPECT_NEAR(c.z, 1.0f - 0.2f * 0.68f, 1e-5f);
+    d.frame[kCto] = 255;
+    d.frame[kColor1] = 20;  // multiplies the wheel colour
+    c = d().color;
+    EXPECT_NEAR(c.y, kRed.y * 0.63f, 1e-6f);
+    EXPECT_NEAR(c.z, kRed.z * 0.32f, 1e-6f);
+}
+
+TEST(DmxDecode, AdditiveRgbLevels) {
+    FixtureType t;
+    t.rgb = true;
+    DmxMode m;
+    m.name = "RGB";
+    m.footprint = 4;
+    m.channels.push_back(channel(Attribute::ColorAdd_R, 0, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::ColorAdd_G, 1, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::ColorAdd_B, 2, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::CTO, 3, {linear(0, 255, 0, 1)}));
+    const std::uint8_t frame[] = {0xFF, 0x80, 0x00, 0x00};
+    const glm::vec3 c = decode(t, m, frame).color;
+    EXPECT_FLOAT_EQ(c.x, 1.0f);
+    EXPECT_NEAR(c.y, 128.0f / 255.0f, 1e-6f);
+    EXPECT_FLOAT_EQ(c.z, 0.0f);
+    const std::uint8_t warm[] = {0xFF, 0xFF, 0xFF, 0xFF};
+    const glm::vec3 w = decode(t, m, warm).color;
+    EXPECT_NEAR(w.y, 0.63f, 1e-6f);
+    EXPECT_NEAR(w.z, 0.32f, 1e-6f);
+    const std::uint8_t dark[] = {0x00, 0x00, 0x00, 0x00};
+    EXPECT_EQ(decode(t, m, dark).color, glm::vec3(0.0f));
+}
+
+TEST(DmxDecode, ShutterStrobeClosedOpen) {
+    Decoder d;
+    d.frame[kShutter] = 20;
+    FixtureState s = d();
+    EXPECT_EQ(s.shutter, ShutterMode::strobe);
+    EXPECT_FLOAT_EQ(s.strobe_hz, 1.0f);
+    d.frame[kShutter] = 199;
+    EXPECT_FLOAT_EQ(d().strobe_hz, 25.0f);
+    d.frame[kShutter] = 110;
+    EXPECT_NEAR(d().strobe_hz, 1.0f + 24.0f * 90.0f / 179.0f, 1e-4f);
+    d.frame[kShutter] = 5;
+    FixtureState strobing;
+    strobing.shutter = ShutterMode::strobe;
+    strobing.strobe_hz = 7.0f;
+    s = d(strobing);
+    EXPECT_EQ(s.shutter, ShutterMode::closed);
+    EXPECT_EQ(s.strobe_hz, 0.0f);
+    d.frame[kShutter] = 15;
+    EXPECT_EQ(d(strobing).shutter, ShutterMode::open);
+    d.frame[kShutter] = 255;
+    EXPECT_EQ(d(strobing).shutter, ShutterMode::open);
+}
+
+TEST(DmxDecode, OpticsAndPrism) {
+    Decoder d;
+    d.frame[kZoom] = 255;
+    d.frame[kFocus] = 51;
+    d.frame[kIris] = 255;
+    d.frame[kFrost] = 255;
+    d.frame[kPrism] = 200;
+    d.frame[kPrismRot] = 127;
+    FixtureState s = d();
+    EXPECT_FLOAT_EQ(s.zoom_deg, 8.0f);
+    EXPECT_NEAR(s.focus, 0.2f, 1e-6f);
+    EXPECT_FLOAT_EQ(s.iris, 0.1f);
+    EXPECT_FLOAT_EQ(s.frost, 1.0f);
+    EXPECT_EQ(s.prism_slot, 1);
+    EXPECT_FLOAT_EQ(s.prism_rotation_deg, 360.0f);
+    EXPECT_EQ(s.prism_spin_rpm, 0.0f);
+    d.frame[kZoom] = 0;
+    d.frame[kPrismRot] = 128;
+    s = d();
+    EXPECT_FLOAT_EQ(s.zoom_deg, 36.0f);
+    EXPECT_FLOAT_EQ(s.prism_spin_rpm, -30.0f);
+    d.frame[kPrism] = 0;
+    EXPECT_EQ(d().prism_slot, 0);
+}
+
+TEST(DmxDecode, OneValueRangeGivesFrom) {
+    FixtureType t;
+    DmxMode m;
+    m.name = "One";
+    m.footprint = 1;
+    m.channels.push_back(channel(Attribute::Zoom, 0, {linear(7, 7, 12.5f, 40.0f)}));
+    const std::uint8_t frame[] = {7};
+    EXPECT_FLOAT_EQ(decode(t, m, frame).zoom_deg, 12.5f);
+}
+
+TEST(DmxDecode, ValueInNoRangeKeepsTheDefault) {
+    Decoder d;
+    FixtureState defaults;
+    defaults.gobos[0].slot = 3;
+    defaults.gobos[0].shake_hz = 2.0f;
+    d.frame[kGobo1] = 110;  // between the shake and spin ranges
+    const FixtureState s = d(defaults);
+    EXPECT_EQ(s.gobos[0].slot, 3);
+    EXPECT_EQ(s.gobos[0].shake_hz, 2.0f);
+    d.frame[kGobo1] = 10;  // in range again: it does change
+    EXPECT_EQ(d(defaults).gobos[0].slot, 1);
+
+    FixtureType t;
+    DmxMode m;
+    m.name = "Gap";
+    m.footprint = 1;
+    m.channels.push_back(channel(Attribute::Dimmer, 0, {linear(0, 99, 0, 1)}));
+    FixtureState lit;
+    lit.dimmer = 0.75f;
+    const std::uint8_t over[] = {200};
+    EXPECT_EQ(decode(t, m, over, lit).dimmer, 0.75f);
+}
+
+TEST(DmxDecode, ModeLackingAttributesKeepsDefaults) {
+    const FixtureType type = make_spot();
+    const DmxMode* basic = type.find_mode("Basic");
+    ASSERT_NE(basic, nullptr);
+    FixtureState defaults;
+    defaults.zoom_deg = 17.0f;
+    defaults.color = {0.2f, 0.4f, 0.6f};
+    defaults.color_slot = 2;
+    defaults.gobos[0] = {3, 30.0f, 5.0f, 1.0f};
+    defaults.gobos[1].slot = 1;
+    defaults.prism_slot = 1;
+    defaults.prism_spin_rpm = 4.0f;
+    defaults.focus = 0.9f;
+    defaults.iris = 0.3f;
+    defaults.frost = 0.4f;
+    defaults.shutter = ShutterMode::strobe;
+    defaults.strobe_hz = 9.0f;
+    const std::uint8_t frame[] = {0xFF, 0x00, 0xFF};
+    const FixtureState s = decode(type, *basic, frame, defaults);
+    EXPECT_FLOAT_EQ(s.pan_deg, 270.0f);
+    EXPECT_FLOAT_EQ(s.tilt_deg, -135.0f);
+    EXPECT_FLOAT_EQ(s.dimmer, 1.0f);
+    EXPECT_EQ(s.zoom_deg, 17.0f);
+    EXPECT_EQ(s.color, defaults.color);
+    EXPECT_EQ(s.color_slot, 2);
+    EXPECT_EQ(s.gobos[0].slot, 3);
+    EXPECT_EQ(s.gobos[0].rotation_deg, 30.0f);
+    EXPECT_EQ(s.gobos[0].spin_rpm, 5.0f);
+    EXPECT_EQ(s.gobos[0].shake_hz, 1.0f);
+    EXPECT_EQ(s.gobos[1].slot, 1);
+    EXPECT_EQ(s.prism_slot, 1);
+    EXPECT_EQ(s.prism_spin_rpm, 4.0f);
+    EXPECT_EQ(s.focus, 0.9f);
+    EXPECT_EQ(s.iris, 0.3f);
+    EXPECT_EQ(s.frost, 0.4f);
+    EXPECT_EQ(s.shutter, ShutterMode::strobe);
+    EXPECT_EQ(s.strobe_hz, 9.0f);
+}
+
+TEST(DmxDecode, RestFrameDecodesToRest) {
+    Decoder d;
+    const FixtureState s = d();
+    EXPECT_NEAR(s.pan_deg, 0.0f, kPanStep);
+    EXPECT_NEAR(s.tilt_deg, 135.0f / 255.0f, 1e-4f);  // 128 of 0..255: half a step past centre
+    EXPECT_EQ(s.dimmer, 0.0f);
+    EXPECT_EQ(s.shutter, ShutterMode::open);
+    EXPECT_EQ(s.gobos[0].slot, 0);
+    EXPECT_NEAR(s.gobos[0].rotation_deg, -180.0f + 360.0f * 64.0f / 127.0f, 1e-4f);
+    EXPECT_EQ(s.color, glm::vec3(1.0f));
+    EXPECT_FLOAT_EQ(s.zoom_deg, 36.0f);
+    EXPECT_NEAR(s.focus, 128.0f / 255.0f, 1e-6f);
+}
+
+TEST(FixtureType, AttributeNamesAreGdtfAndRoundTrip) {
+    EXPECT_EQ(attribute_name(Attribute::Pan), "Pan");
+    EXPECT_EQ(attribute_name(Attribute::Focus1), "Focus1");
+    EXPECT_EQ(attribute_name(Attribute::Prism1PosRotate), "Prism1PosRotate");
+    EXPECT_EQ(attribute_name(Attribute::Gobo2PosRotate), "Gobo2PosRotate");
+    EXPECT_EQ(attribute_name(Attribute::ColorAdd_R), "ColorAdd_R");
+    EXPECT_EQ(attribute_name(Attribute::ColorSub_Y), "ColorSub_Y");
+    EXPECT_EQ(attribute_name(Attribute::CTO), "CTO");
+    EXPECT_EQ(attribute_name(Attribute::Shutter1), "Shutter1");
+    int count = 0;
+    for (int i = 0; i <= int(Attribute::Shutter1); ++i, ++count) {
+        const auto a = static_cast<Attribute>(i);
+        EXPECT_EQ(parse_attribute(attribute_name(a)), a) << attribute_name(a);
+    }
+    EXPECT_EQ(count, 22);
+    EXPECT_EQ(parse_attribute("Frost1"), Attribute::Frost1);
+    EXPECT_EQ(parse_attribute("pan"), std::nullopt);  // GDTF names are case-sensitive
+    EXPECT_EQ(parse_attribute("Gobo3"), std::nullopt);
+    EXPECT_EQ(parse_attribute(""), std::nullopt);
+}
+
+TEST(FixtureType, FindMode) {
+    const FixtureType t = make_spot();
+    ASSERT_NE(t.find_mode("Extended"), nullptr);
+    EXPECT_EQ(t.find_mode("Extended"), &t.modes[0]);
+    EXPECT_EQ(t.find_mode("Basic"), &t.modes[1]);
+    EXPECT_EQ(t.find_mode("basic"), nullptr);
+    EXPECT_EQ(t.find_mode(""), nullptr);
+}
+
+}  // namespace
+}  // namespace previs
