@@ -2,6 +2,7 @@
 add_executable(previs
   main.cpp
   bench_command.cpp
+  bench_rig.cpp
   frame_size.cpp
   orbit_camera.cpp
   render_command.cpp

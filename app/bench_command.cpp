@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -6,7 +7,9 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "bench_rig.hpp"
 #include "headless.hpp"
+#include "previs/io/show_file.hpp"
 
 namespace previs::app {
 
@@ -16,9 +19,17 @@ int run_bench(const BenchOptions& options) {
         std::cerr << "previs: " << headless.error().message << "\n";
         return EXIT_FAILURE;
     }
+    if (options.fixtures > 0) {
+        if (auto library = io::add_gobo_library(headless->show); !library) {
+            std::cerr << "previs: " << library.error().message << "\n";
+            return EXIT_FAILURE;
+        }
+        generate_bench_rig(headless->show, options.fixtures, options.overlap);
+        headless->renderer.load(headless->show);
+    }
     const Show& show = headless->show;
     gl::OffscreenTarget target(options.size);
-    const gl::FrameSettings settings{.size = options.size};
+    const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows};
     const Camera& camera = show.venue.cameras.front();
 
     // A frame is timed from its first command until the GPU has finished it (glFinish), so the
@@ -27,7 +38,24 @@ int run_bench(const BenchOptions& options) {
         headless->renderer.render(show, camera, settings, target.framebuffer());
         glFinish();
     };
-    for (int i = 0; i < 3; ++i) frame();  // warm-up: shader compilation, first uploads
+    // Then, separately, where the time goes: each pass timed on the GPU, median over the frames.
+    const auto profile_passes = [&] {
+        gl::FrameSettings profiled = settings;
+        profiled.profile = true;
+        std::array<std::vector<double>, gl::FrameStats::pass_count> ms;
+        for (int i = 0; i < std::max(3, options.frames / 4); ++i) {
+            const gl::FrameStats stats = headless->renderer.render(show, camera, profiled, target.framebuffer());
+            for (std::size_t p = 0; p < ms.size(); ++p) ms[p].push_back(stats.pass_ms[p]);
+        }
+        const char* names[] = {"shadows", "prepass", "culling", "scene", "output"};
+        std::printf("passes (median ms):");
+        for (std::size_t p = 0; p < ms.size(); ++p) {
+            std::sort(ms[p].begin(), ms[p].end());
+            std::printf(" %s %.2f", names[p], ms[p][ms[p].size() / 2]);
+        }
+        std::printf("\n");
+    };
+    for (int i = 0; i < 3; ++i) frame();  // warm-up: shader compilation, uploads, shadow maps
     std::vector<double> ms;
     for (int i = 0; i < options.frames; ++i) {
         const auto start = std::chrono::steady_clock::now();
@@ -40,9 +68,11 @@ int run_bench(const BenchOptions& options) {
     };
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
-    std::printf("show: %s, %zu spots, %dx%d, %d frames\n", options.show.string().c_str(),
-                show.spots.size(), options.size.x, options.size.y, options.frames);
+    std::printf("show: %s, %zu spots%s, shadows %s, %dx%d, %d frames\n", options.show.string().c_str(),
+                show.spots.size(), options.fixtures == 0 ? "" : options.overlap ? " (generated, overlapping)" : " (generated, spread)",
+                options.shadows ? "cached" : "off", options.size.x, options.size.y, options.frames);
     std::printf("median %.3f ms\np95 %.3f ms\n", percentile(0.5), percentile(0.95));
+    profile_passes();
     return EXIT_SUCCESS;
 }
 

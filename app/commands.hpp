@@ -26,6 +26,9 @@ struct BenchOptions {
     std::filesystem::path show;
     glm::ivec2 size{1280, 720};
     int frames = 100;
+    int fixtures = 0;      // > 0: replace the show's spots with a generated rig of this many
+    bool overlap = false;  // the generated rig all aimed at the stage centre
+    bool shadows = true;
 };
 int run_bench(const BenchOptions& options);
 

@@ -51,6 +51,11 @@ int main(int argc, char** argv) {
     bench_cmd->add_option("show", bench.show, "Show file (default: the demo)");
     bench_cmd->add_option("--size", bench_size, "Frame size")->check(frame_size);
     bench_cmd->add_option("--frames", bench.frames, "Frames to time")->check(CLI::PositiveNumber);
+    bench_cmd->add_option("--fixtures", bench.fixtures,
+                          "Replace the spots by N generated ones lighting a constant total area")
+        ->check(CLI::Range(1, 1024));
+    bench_cmd->add_flag("--overlap", bench.overlap, "With --fixtures: aim them all at the stage centre");
+    bench_cmd->add_flag("!--no-shadows", bench.shadows, "Render without shadow maps");
 
     try {
         cli.parse(argc, argv);

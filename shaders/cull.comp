@@ -1,12 +1,17 @@
 #version 450 core
 // Tiled light culling: for each 16 x 16 pixel tile, the spots whose cone can reach the geometry
-// the tile sees. The tile's depth range (from the depth prepass) bounds that geometry by a
-// sphere in world space; a spot is kept unless its cone misses the sphere (cone-sphere test,
-// B. Wronski). The result is a bit mask per tile, read in order by scene.frag, so the sum of
-// the spots is taken in the same order every frame: stills stay deterministic.
+// the tile sees. The tile's depths (from the depth prepass) are split at the middle of their
+// range into a near and a far part, each bounded by a sphere in world space, so that a tile on a
+// silhouette (a performer against the floor far behind) is not one huge sphere; a spot is kept
+// unless its cone misses both spheres (cone-sphere test, B. Wronski). One invocation per tile, no shared memory or atomics: every loop has the same
+// trip count in all invocations, which suits SIMD CPUs (llvmpipe) as well as GPUs. The result
+// is a bit mask per tile, read in index order by scene.frag, so the spots are summed in the
+// same order every frame: stills stay deterministic. Each tile's record starts with a summary
+// word (bit w set: word w is not empty), so a pixel reads only the words that hold candidates.
+// scene.frag then tests each candidate's cone per pixel before projecting anything.
 
-#define TILE 16
-#define MAX_WORDS 32  // 1024 spots; must match kMaxSpots in lighting/render/src/renderer.cpp
+#define TILE 16       // pixels; must match kTile in lighting/render/src/renderer.cpp
+#define MAX_WORDS 32  // 1024 spots; must match kMaxSpots in lighting/render/renderer.hpp
 
 struct Spot {                      // std430; must match SpotGpu in lighting/render/spot_buffer.hpp
     mat4 view_projection;
@@ -17,72 +22,94 @@ struct Spot {                      // std430; must match SpotGpu in lighting/ren
     ivec4 gobo;
 };
 
-layout(local_size_x = TILE, local_size_y = TILE) in;
+layout(local_size_x = 8, local_size_y = 8) in;  // 8 x 8 tiles
 layout(binding = 0) uniform sampler2D u_depth;
 layout(std430, binding = 0) readonly buffer Spots { Spot spots[]; };
 layout(std430, binding = 1) writeonly buffer TileMasks { uint masks[]; };
 
 layout(location = 0) uniform mat4 u_inverse_view_projection;
 layout(location = 1) uniform int u_spot_count;
-layout(location = 2) uniform int u_words;  // ceil(spot count / 32)
-
-shared uint s_min_depth;
-shared uint s_max_depth;
-shared uint s_mask[MAX_WORDS];
+layout(location = 2) uniform int u_words;  // ceil(spot count / 32); a record is 1 + u_words
+layout(location = 3) uniform ivec2 u_tiles;
 
 vec3 unproject(vec2 ndc_xy, float depth) {
     vec4 p = u_inverse_view_projection * vec4(ndc_xy, depth * 2.0 - 1.0, 1.0);
     return p.xyz / p.w;
 }
 
+// The sphere (xyz centre, w radius) around the part of the tile's frustum between two depths.
+vec4 bounding_sphere(vec2 lo, vec2 hi, float near_depth, float far_depth) {
+    vec3 corners[8] = vec3[8](
+        unproject(vec2(lo.x, lo.y), near_depth), unproject(vec2(hi.x, lo.y), near_depth),
+        unproject(vec2(lo.x, hi.y), near_depth), unproject(vec2(hi.x, hi.y), near_depth),
+        unproject(vec2(lo.x, lo.y), far_depth), unproject(vec2(hi.x, lo.y), far_depth),
+        unproject(vec2(lo.x, hi.y), far_depth), unproject(vec2(hi.x, hi.y), far_depth));
+    vec3 centre = vec3(0.0);
+    for (int c = 0; c < 8; ++c) centre += corners[c];
+    centre /= 8.0;
+    float radius = 0.0;
+    for (int c = 0; c < 8; ++c) radius = max(radius, distance(centre, corners[c]));
+    return vec4(centre, radius);
+}
+
+// Whether the cone of spot i can reach the sphere.
+bool reaches(int i, vec4 sphere) {
+    vec3 axis = spots[i].direction_cone_scale.xyz;
+    vec4 cone = spots[i].cone_cull;
+    vec3 v = sphere.xyz - spots[i].position_intensity.xyz;
+    float v1_len = dot(v, axis);
+    float closest = cone.x * sqrt(max(dot(v, v) - v1_len * v1_len, 0.0)) - v1_len * cone.y;
+    return !(closest > sphere.w || v1_len > sphere.w + cone.z || v1_len < -sphere.w);
+}
+
 void main() {
-    uint local = gl_LocalInvocationIndex;
-    if (local == 0u) {
-        s_min_depth = 0xffffffffu;
-        s_max_depth = 0u;
-    }
-    if (local < uint(MAX_WORDS)) s_mask[local] = 0u;
-    barrier();
-
+    ivec2 tile = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(tile, u_tiles))) return;
     ivec2 size = textureSize(u_depth, 0);
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    if (all(lessThan(pixel, size))) {
-        float depth = texelFetch(u_depth, pixel, 0).r;
-        if (depth < 1.0) {  // 1.0: nothing drawn here
-            // Depths are >= 0, so their bit patterns order like the values.
-            atomicMin(s_min_depth, floatBitsToUint(depth));
-            atomicMax(s_max_depth, floatBitsToUint(depth));
+
+    float near_depth = 1.0, far_depth = 0.0;
+    for (int y = 0; y < TILE; ++y)
+        for (int x = 0; x < TILE; ++x) {
+            ivec2 pixel = min(tile * TILE + ivec2(x, y), size - 1);
+            float depth = texelFetch(u_depth, pixel, 0).r;
+            if (depth < 1.0) {  // 1.0: nothing drawn here
+                near_depth = min(near_depth, depth);
+                far_depth = max(far_depth, depth);
+            }
         }
+    int record = (tile.y * u_tiles.x + tile.x) * (1 + u_words);
+    if (near_depth > far_depth) {  // the tile sees no geometry
+        masks[record] = 0u;
+        return;
     }
-    barrier();
 
-    if (s_min_depth <= s_max_depth) {  // the tile sees some geometry
-        float near_depth = uintBitsToFloat(s_min_depth), far_depth = uintBitsToFloat(s_max_depth);
-        vec2 lo = vec2(gl_WorkGroupID.xy * uint(TILE)) / vec2(size) * 2.0 - 1.0;
-        vec2 hi = vec2(min((gl_WorkGroupID.xy + 1u) * uint(TILE), uvec2(size))) / vec2(size) * 2.0 - 1.0;
-        vec3 corners[8] = vec3[8](
-            unproject(vec2(lo.x, lo.y), near_depth), unproject(vec2(hi.x, lo.y), near_depth),
-            unproject(vec2(lo.x, hi.y), near_depth), unproject(vec2(hi.x, hi.y), near_depth),
-            unproject(vec2(lo.x, lo.y), far_depth), unproject(vec2(hi.x, lo.y), far_depth),
-            unproject(vec2(lo.x, hi.y), far_depth), unproject(vec2(hi.x, hi.y), far_depth));
-        vec3 centre = vec3(0.0);
-        for (int c = 0; c < 8; ++c) centre += corners[c];
-        centre /= 8.0;
-        float radius = 0.0;
-        for (int c = 0; c < 8; ++c) radius = max(radius, distance(centre, corners[c]));
-
-        for (int i = int(local); i < u_spot_count; i += TILE * TILE) {
-            Spot s = spots[i];
-            vec3 v = centre - s.position_intensity.xyz;
-            float v_len_sq = dot(v, v);
-            float v1_len = dot(v, s.direction_cone_scale.xyz);
-            float closest = s.cone_cull.x * sqrt(max(v_len_sq - v1_len * v1_len, 0.0)) - v1_len * s.cone_cull.y;
-            bool culled = closest > radius || v1_len > radius + s.cone_cull.z || v1_len < -radius;
-            if (!culled) atomicOr(s_mask[i / 32], 1u << uint(i % 32));
+    // Second look at the depths: the near part ends at the deepest depth before the middle,
+    // the far part starts at the shallowest after it.
+    float middle = 0.5 * (near_depth + far_depth);
+    float near_end = near_depth, far_start = far_depth;
+    for (int y = 0; y < TILE; ++y)
+        for (int x = 0; x < TILE; ++x) {
+            float depth = texelFetch(u_depth, min(tile * TILE + ivec2(x, y), size - 1), 0).r;
+            if (depth < 1.0) {
+                if (depth <= middle) near_end = max(near_end, depth);
+                else far_start = min(far_start, depth);
+            }
         }
-    }
-    barrier();
+    vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
+    vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
+    vec4 near_sphere = bounding_sphere(lo, hi, near_depth, near_end);
+    vec4 far_sphere = bounding_sphere(lo, hi, far_start, far_depth);
 
-    uint tile = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-    if (local < uint(u_words)) masks[tile * uint(u_words) + local] = s_mask[local];
+    uint summary = 0u;
+    for (int w = 0; w < u_words; ++w) {
+        uint bits = 0u;
+        for (int b = 0; b < 32; ++b) {
+            int i = w * 32 + b;
+            if (i >= u_spot_count) break;
+            if (reaches(i, near_sphere) || reaches(i, far_sphere)) bits |= 1u << uint(b);
+        }
+        masks[record + 1 + w] = bits;
+        if (bits != 0u) summary |= 1u << uint(w);
+    }
+    masks[record] = summary;
 }

@@ -111,15 +111,25 @@ void main() {
     vec3 radiance = u_albedo / PI * u_house_lux * (0.75 + 0.25 * n.z);
     // Only the spots that can reach this tile (cull.comp), in index order.
     ivec2 tile = ivec2(gl_FragCoord.xy) / 16;
-    int base = (tile.y * u_tiles_x + tile.x) * u_words;
-    for (int w = 0; w < u_words; ++w) {
-        uint bits = masks[base + w];
+    int record = (tile.y * u_tiles_x + tile.x) * (1 + u_words);
+    uint words = masks[record];  // bit w: word w holds candidates
+    while (words != 0u) {
+        int w = findLSB(words);
+        words &= words - 1u;
+        uint bits = masks[record + 1 + w];
         while (bits != 0u) {
             int i = w * 32 + findLSB(bits);
             bits &= bits - 1u;
-            Projection p = project(spots[i], v_world, world_dx, world_dy);
+            // The tile's candidates are coarse: first a cheap test of this point against the
+            // cone, reading only what it needs. The branch diverges, which is safe:
+            // project() takes no implicit derivatives.
+            vec3 to_point = v_world - spots[i].position_intensity.xyz;
+            float along = dot(to_point, spots[i].direction_cone_scale.xyz);
+            if (along <= 0.0 || along < spots[i].cone_cull.x * length(to_point)) continue;
+            Spot s = spots[i];
             vec3 l;
-            vec3 e = illuminance(spots[i], v_world, n, l);
+            vec3 e = illuminance(s, v_world, n, l);
+            Projection p = project(s, v_world, world_dx, world_dy);
             if (p.inside) radiance += e * p.gobo * visibility(i, p) * brdf(n, l, v);
         }
     }

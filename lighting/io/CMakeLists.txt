@@ -1,5 +1,6 @@
-# previs::io - reading show, venue, gobo and mesh files; writing images atomically.
+# previs::io - reading show, venue, fixture type, gobo and mesh files; writing images atomically.
 add_library(previs_io
+  src/fixture_type_file.cpp
   src/gobo_file.cpp
   src/image_file.cpp
   src/json_reader.cpp

@@ -125,9 +125,20 @@ FrameStats Renderer::render(const Show& show, const Camera& camera, const FrameS
     if (!spots.empty())
         glNamedBufferSubData(spot_buffer_.id(), 0, GLsizeiptr(spots.size() * sizeof(SpotGpu)), spots.data());
 
+    // Timestamps between the passes, when profiling.
+    int mark = 0;
+    const auto timestamp = [&] {
+        if (!settings.profile) return;
+        if (!timestamps_[mark]) timestamps_[mark] = create_query(GL_TIMESTAMP);
+        glQueryCounter(timestamps_[mark++].id(), GL_TIMESTAMP);
+    };
+    timestamp();
+
     const bool debug_view = settings.view != ViewMode::lit && !spots.empty();
     if (settings.shadows && !debug_view)
         stats.shadow_layers_rendered = shadows_.update(spots, venue_, depth_program_.id());
+
+    timestamp();
 
     // Every pass sets all the state it relies on (ImGui shares the window's context).
     const float aspect = float(settings.size.x) / float(settings.size.y);
@@ -154,11 +165,12 @@ FrameStats Renderer::render(const Show& show, const Camera& camera, const FrameS
                               glm::value_ptr(view_projection));
     venue_.draw(depth_program_.id(), false);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    timestamp();
 
     // Tile culling: a bit mask of the spots that can reach each tile.
     const glm::ivec2 tiles = (settings.size + kTile - 1) / kTile;
     const int words = std::max(1, int((spots.size() + 31) / 32));
-    const std::size_t mask_words = std::size_t(tiles.x) * tiles.y * words;
+    const std::size_t mask_words = std::size_t(tiles.x) * tiles.y * (1 + words);  // + summary
     if (mask_words > tile_mask_words_) {
         tile_mask_words_ = mask_words;
         tile_masks_ = create_buffer();
@@ -173,9 +185,11 @@ FrameStats Renderer::render(const Show& show, const Camera& camera, const FrameS
                               glm::value_ptr(inverse_view_projection));
     glProgramUniform1i(c, cull_loc::spot_count, debug_view ? 0 : GLint(spots.size()));
     glProgramUniform1i(c, cull_loc::words, words);
+    glProgramUniform2i(c, cull_loc::tiles, tiles.x, tiles.y);
     glBindTextureUnit(kDepthUnit, scene_depth_.id());
-    glDispatchCompute(GLuint(tiles.x), GLuint(tiles.y), 1);
+    glDispatchCompute(GLuint(tiles.x + 7) / 8, GLuint(tiles.y + 7) / 8, 1);  // 8 x 8 tiles a group
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    timestamp();
 
     // Scene pass, on the prepass's depths.
     glDepthFunc(GL_EQUAL);
@@ -197,6 +211,7 @@ FrameStats Renderer::render(const Show& show, const Camera& camera, const FrameS
     venue_.draw(p, true);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
+    timestamp();
 
     // Output pass.
     glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
@@ -211,6 +226,12 @@ FrameStats Renderer::render(const Show& show, const Camera& camera, const FrameS
     glProgramUniform1f(o, output_loc::exposure, exposure_from_ev100(show.exposure_ev100));
     glBindTextureUnit(0, scene_color_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    timestamp();
+    if (settings.profile) {
+        std::array<GLuint64, FrameStats::pass_count + 1> t{};
+        for (std::size_t i = 0; i < t.size(); ++i) glGetQueryObjectui64v(timestamps_[i].id(), GL_QUERY_RESULT, &t[i]);
+        for (std::size_t i = 0; i < FrameStats::pass_count; ++i) stats.pass_ms[i] = double(t[i + 1] - t[i]) * 1e-6;
+    }
     return stats;
 }
 

@@ -12,7 +12,7 @@ constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, r
                 words = 13, shadows_on = 14;
 }
 namespace cull_loc {
-constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2;
+constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3;
 }
 namespace output_loc {
 constexpr GLint mode = 0, exposure = 1;

@@ -42,6 +42,7 @@ inline void delete_framebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 inline void delete_vertex_array(GLuint id) { glDeleteVertexArrays(1, &id); }
 inline void delete_program(GLuint id) { glDeleteProgram(id); }
 inline void delete_shader(GLuint id) { glDeleteShader(id); }
+inline void delete_query(GLuint id) { glDeleteQueries(1, &id); }
 }  // namespace detail
 
 using Buffer = Object<detail::delete_buffer>;
@@ -50,6 +51,7 @@ using Framebuffer = Object<detail::delete_framebuffer>;
 using VertexArray = Object<detail::delete_vertex_array>;
 using Program = Object<detail::delete_program>;
 using Shader = Object<detail::delete_shader>;
+using Query = Object<detail::delete_query>;
 
 // DSA creation (GL 4.5).
 inline Buffer create_buffer() {
@@ -66,6 +68,11 @@ inline Framebuffer create_framebuffer() {
     GLuint id = 0;
     glCreateFramebuffers(1, &id);
     return Framebuffer(id);
+}
+inline Query create_query(GLenum target) {
+    GLuint id = 0;
+    glCreateQueries(target, 1, &id);
+    return Query(id);
 }
 inline VertexArray create_vertex_array() {
     GLuint id = 0;

@@ -3,6 +3,7 @@
 // into a framebuffer (the window's, or an OffscreenTarget's).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <glm/glm.hpp>
 #include <optional>
@@ -28,10 +29,14 @@ struct FrameSettings {
     ViewMode view = ViewMode::lit;
     std::size_t debug_spot = 0;  // the spot the uv, gobo and clip views show
     bool shadows = true;
+    bool profile = false;  // time each pass on the GPU (waits for the frame to finish)
 };
 
 struct FrameStats {
     int shadow_layers_rendered = 0;  // shadow maps redrawn this frame (the rest were cached)
+    // With FrameSettings::profile: GPU time of each pass, ms.
+    enum Pass { shadows, prepass, culling, scene, output, pass_count };
+    std::array<double, pass_count> pass_ms{};
 };
 
 // Most spots one frame can hold (the tile masks have 32 words of 32 bits).
@@ -71,6 +76,7 @@ private:
     std::size_t tile_mask_words_ = 0;
     Texture gobo_array_;
     std::vector<float> gobo_aspect_;
+    std::array<Query, FrameStats::pass_count + 1> timestamps_;
 
     glm::ivec2 target_size_{0, 0};
     Texture scene_color_;

@@ -1,0 +1,716 @@
+// previs::io: fixture type files. The built-in profiles load with the figures their files state,
+// and every expected failure comes back as its exact one-line message. Needs no GL; test files
+// go to a fresh temp folder.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <string>
+
+#include "previs/io/fixture_type_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace previs;
+
+namespace {
+
+const fs::path source_dir = PREVIS_SOURCE_DIR;
+const fs::path profile_dir = source_dir / "lighting/profiles";
+const fs::path gobo_dir = source_dir / "gobos";
+
+FixtureType load_builtin(const std::string& name) {
+    auto type = io::load_fixture_type(profile_dir / name, gobo_dir);
+    if (!type) {
+        ADD_FAILURE() << type.error().message;
+        return {};
+    }
+    return *type;
+}
+
+const DmxMode& mode_of(const FixtureType& type, const std::string& name) {
+    static const DmxMode none;
+    const DmxMode* mode = type.find_mode(name);
+    if (!mode) ADD_FAILURE() << type.name << " has no mode " << name;
+    return mode ? *mode : none;
+}
+
+// The mode's channel of `a`; a failure (and an empty channel) where it has none.
+const DmxChannel& channel_of(const DmxMode& mode, Attribute a) {
+    static const DmxChannel none;
+    auto it = std::find_if(mode.channels.begin(), mode.channels.end(),
+                           [&](const DmxChannel& c) { return c.attribute == a; });
+    if (it == mode.channels.end()) {
+        ADD_FAILURE() << mode.name << " has no " << attribute_name(a) << " channel";
+        return none;
+    }
+    return *it;
+}
+
+bool has_channel(const DmxMode& mode, Attribute a) {
+    return std::any_of(mode.channels.begin(), mode.channels.end(),
+                       [&](const DmxChannel& c) { return c.attribute == a; });
+}
+
+int count_kind(const DmxChannel& c, RangeKind kind) {
+    return int(std::count_if(c.ranges.begin(), c.ranges.end(),
+                             [&](const DmxRange& r) { return r.kind == kind; }));
+}
+
+void expect_range(const DmxRange& r, std::uint32_t dmx_from, std::uint32_t dmx_to, RangeKind kind,
+                  float from, float to, int slot = 0) {
+    EXPECT_EQ(r.dmx_from, dmx_from);
+    EXPECT_EQ(r.dmx_to, dmx_to);
+    EXPECT_EQ(r.kind, kind);
+    EXPECT_FLOAT_EQ(r.from, from);
+    EXPECT_FLOAT_EQ(r.to, to);
+    EXPECT_EQ(r.slot, slot);
+}
+
+// Ranges sorted, not overlapping, inside the channel's resolution: what decode() relies on.
+void expect_well_formed(const DmxMode& mode) {
+    for (const DmxChannel& c : mode.channels) {
+        ASSERT_FALSE(c.ranges.empty()) << mode.name << " " << attribute_name(c.attribute);
+        for (std::size_t i = 0; i < c.ranges.size(); ++i) {
+            EXPECT_LE(c.ranges[i].dmx_from, c.ranges[i].dmx_to);
+            EXPECT_LE(c.ranges[i].dmx_to, c.max_value());
+            if (i > 0) {
+                EXPECT_GT(c.ranges[i].dmx_from, c.ranges[i - 1].dmx_to);
+            }
+        }
+        EXPECT_LE(c.default_value, c.max_value());
+        EXPECT_LT(c.coarse, mode.footprint);
+        if (c.fine) {
+            EXPECT_LT(*c.fine, mode.footprint);
+        }
+    }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Where the built-in types are
+
+TEST(BuiltinProfileDir, IsTheSourceTreesUnlessPrevisDataDirIsSet) {
+    const char* saved = std::getenv("PREVIS_DATA_DIR");
+    const std::optional<std::string> previous =
+        saved ? std::optional<std::string>(saved) : std::nullopt;
+
+    ::unsetenv("PREVIS_DATA_DIR");
+    EXPECT_EQ(io::builtin_profile_dir(), source_dir / "lighting" / "profiles");
+    ::setenv("PREVIS_DATA_DIR", "/opt/previs", 1);
+    EXPECT_EQ(io::builtin_profile_dir(), fs::path("/opt/previs/lighting/profiles"));
+
+    if (previous)
+        ::setenv("PREVIS_DATA_DIR", previous->c_str(), 1);
+    else
+        ::unsetenv("PREVIS_DATA_DIR");
+}
+
+TEST(BuiltinProfiles, EveryFileLoadsWithWellFormedModes) {
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(profile_dir)) {
+        if (entry.path().extension() != ".json") continue;
+        ++count;
+        auto type = io::load_fixture_type(entry.path(), gobo_dir);
+        ASSERT_TRUE(type) << type.error().message;
+        EXPECT_EQ(type->manufacturer, "previs") << entry.path();
+        EXPECT_NE(type->name.find("(modelled on "), std::string::npos) << type->name;
+        ASSERT_FALSE(type->modes.empty());
+        for (const DmxMode& mode : type->modes) expect_well_formed(mode);
+    }
+    EXPECT_GE(count, 3);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The built-in types, with the figures their files state
+
+TEST(BuiltinProfiles, Profile1200) {
+    const FixtureType t = load_builtin("profile_1200.json");
+    EXPECT_EQ(t.name, "Profile 1200 (modelled on a Robe BMFL Spot class profile)");
+    EXPECT_FLOAT_EQ(t.pan_range_deg, 540.0f);
+    EXPECT_FLOAT_EQ(t.tilt_range_deg, 270.0f);
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 5.5f);
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 55.0f);
+    EXPECT_FLOAT_EQ(t.pan_speed_deg_s, 180.0f);
+    EXPECT_FLOAT_EQ(t.tilt_speed_deg_s, 135.0f);
+    EXPECT_FLOAT_EQ(t.luminous_flux_lm, 30000.0f);
+    EXPECT_EQ(t.body_size, glm::vec3(0.45f, 0.32f, 0.75f));
+    EXPECT_TRUE(t.cmy);
+    EXPECT_FALSE(t.rgb);
+    EXPECT_FLOAT_EQ(t.cto_kelvin_min, 3200.0f);
+    EXPECT_EQ(t.dimmer_curve, DimmerCurve::square);
+
+    ASSERT_TRUE(t.color_wheel);
+    ASSERT_EQ(t.color_wheel->slots.size(), 8u);  // open + 7
+    EXPECT_EQ(t.color_wheel->slots[0].name, "Open");
+    EXPECT_EQ(t.color_wheel->slots[0].color, glm::vec3(1.0f));
+    EXPECT_EQ(t.color_wheel->slots[1].name, "Deep Red");
+    EXPECT_EQ(t.color_wheel->slots[1].color, glm::vec3(0.8f, 0.02f, 0.01f));
+
+    ASSERT_EQ(t.gobo_wheels.size(), 2u);
+    EXPECT_EQ(t.gobo_wheels[0].name, "Rotating gobos");
+    ASSERT_EQ(t.gobo_wheels[0].slots.size(), 8u);  // open + 7
+    EXPECT_EQ(t.gobo_wheels[0].slots[0].gobo, "");
+    EXPECT_EQ(t.gobo_wheels[0].slots[1].gobo, "star");
+    EXPECT_EQ(t.gobo_wheels[0].slots[7].gobo, "letter_f");
+    EXPECT_EQ(t.gobo_wheels[1].name, "Static gobos");
+    ASSERT_EQ(t.gobo_wheels[1].slots.size(), 9u);  // open + 8
+    EXPECT_EQ(t.gobo_wheels[1].slots[5].gobo, "color");
+
+    ASSERT_TRUE(t.prism_wheel);
+    ASSERT_EQ(t.prism_wheel->slots.size(), 3u);
+    EXPECT_EQ(t.prism_wheel->slots[0].facets, 0);
+    EXPECT_EQ(t.prism_wheel->slots[1].facets, 3);
+    EXPECT_FALSE(t.prism_wheel->slots[1].linear_prism);
+    EXPECT_EQ(t.prism_wheel->slots[2].facets, 4);
+    EXPECT_TRUE(t.prism_wheel->slots[2].linear_prism);
+
+    ASSERT_EQ(t.modes.size(), 2u);
+    const DmxMode& ext = mode_of(t, "Extended");
+    EXPECT_EQ(ext.footprint, 32);
+    EXPECT_EQ(ext.channels.size(), 18u);  // 32 slots: 18 channels, 6 of them 16-bit, 8 unmodelled
+
+    const DmxChannel& pan = channel_of(ext, Attribute::Pan);
+    EXPECT_EQ(pan.coarse, 0);
+    EXPECT_EQ(pan.fine, std::optional<int>(1));
+    EXPECT_EQ(pan.max_value(), 65535u);
+    EXPECT_EQ(pan.default_value, 32768u);
+    ASSERT_EQ(pan.ranges.size(), 1u);
+    expect_range(pan.ranges[0], 0, 65535, RangeKind::linear, -270.0f, 270.0f);
+
+    const DmxChannel& tilt = channel_of(ext, Attribute::Tilt);
+    EXPECT_EQ(tilt.coarse, 2);
+    EXPECT_EQ(tilt.fine, std::optional<int>(3));
+    ASSERT_EQ(tilt.ranges.size(), 1u);
+    expect_range(tilt.ranges[0], 0, 65535, RangeKind::linear, -135.0f, 135.0f);
+
+    const DmxChannel& zoom = channel_of(ext, Attribute::Zoom);
+    EXPECT_EQ(zoom.coarse, 22);
+    EXPECT_EQ(zoom.fine, std::optional<int>(23));
+    ASSERT_EQ(zoom.ranges.size(), 1u);
+    expect_range(zoom.ranges[0], 0, 65535, RangeKind::linear, 5.5f, 55.0f);
+
+    const DmxChannel& dimmer = channel_of(ext, Attribute::Dimmer);
+    EXPECT_EQ(dimmer.coarse, 29);
+    EXPECT_EQ(dimmer.fine, std::optional<int>(30));
+    expect_range(dimmer.ranges.at(0), 0, 65535, RangeKind::linear, 0.0f, 1.0f);
+
+    const DmxChannel& cyan = channel_of(ext, Attribute::ColorSub_C);
+    EXPECT_EQ(cyan.coarse, 7);
+    EXPECT_FALSE(cyan.fine);
+    expect_range(cyan.ranges.at(0), 0, 255, RangeKind::linear, 0.0f, 1.0f);
+
+    // The rotating wheel: index and spin on its 16-bit rotate channel, in 16-bit values.
+    const DmxChannel& rotate = channel_of(ext, Attribute::Gobo1PosRotate);
+    EXPECT_EQ(rotate.coarse, 13);
+    EXPECT_EQ(rotate.fine, std::optional<int>(14));
+    ASSERT_EQ(rotate.ranges.size(), 4u);
+    expect_range(rotate.ranges[0], 0, 32767, RangeKind::linear, 0.0f, 360.0f);
+    expect_range(rotate.ranges[1], 32768, 48639, RangeKind::spin, 150.0f, 0.5f);
+    expect_range(rotate.ranges[2], 48640, 49663, RangeKind::spin, 0.0f, 0.0f);
+    expect_range(rotate.ranges[3], 49664, 65535, RangeKind::spin, -0.5f, -150.0f);
+
+    const DmxChannel& gobo1 = channel_of(ext, Attribute::Gobo1);
+    EXPECT_EQ(count_kind(gobo1, RangeKind::slot), 8);
+    EXPECT_EQ(count_kind(gobo1, RangeKind::shake), 7);
+    expect_range(gobo1.ranges[1], 8, 15, RangeKind::slot, 0.0f, 1.0f, 1);
+
+    // The static wheel shakes each of its 8 gobos.
+    const DmxChannel& gobo2 = channel_of(ext, Attribute::Gobo2);
+    EXPECT_EQ(gobo2.coarse, 15);
+    EXPECT_EQ(count_kind(gobo2, RangeKind::slot), 9);
+    EXPECT_EQ(count_kind(gobo2, RangeKind::shake), 8);
+    expect_range(gobo2.ranges[9], 72, 79, RangeKind::shake, 1.0f, 8.0f, 1);
+
+    const DmxChannel& prism = channel_of(ext, Attribute::Prism1);
+    ASSERT_EQ(prism.ranges.size(), 3u);
+    expect_range(prism.ranges[2], 138, 255, RangeKind::slot, 0.0f, 1.0f, 2);
+
+    const DmxChannel& iris = channel_of(ext, Attribute::Iris);
+    ASSERT_EQ(iris.ranges.size(), 1u);
+    expect_range(iris.ranges[0], 0, 191, RangeKind::linear, 1.0f, 0.08f);
+
+    const DmxChannel& shutter = channel_of(ext, Attribute::Shutter1);
+    EXPECT_EQ(shutter.coarse, 28);
+    EXPECT_EQ(shutter.default_value, 32u);
+    ASSERT_EQ(shutter.ranges.size(), 8u);
+    EXPECT_EQ(count_kind(shutter, RangeKind::strobe), 3);
+    expect_range(shutter.ranges[0], 0, 31, RangeKind::closed, 0.0f, 1.0f);
+    expect_range(shutter.ranges[2], 64, 95, RangeKind::strobe, 1.0f, 20.0f);
+
+    EXPECT_TRUE(has_channel(ext, Attribute::Focus1));
+    EXPECT_TRUE(has_channel(ext, Attribute::Frost1));
+    EXPECT_TRUE(has_channel(ext, Attribute::CTO));
+    EXPECT_TRUE(has_channel(ext, Attribute::Prism1PosRotate));
+
+    const DmxMode& basic = mode_of(t, "Basic");
+    EXPECT_EQ(basic.footprint, 18);
+    EXPECT_EQ(basic.channels.size(), 18u);
+    for (const DmxChannel& c : basic.channels) {
+        EXPECT_FALSE(c.fine) << attribute_name(c.attribute);
+        EXPECT_EQ(c.coarse, int(&c - basic.channels.data()));  // sorted, one a slot
+    }
+    const DmxChannel& basic_pan = channel_of(basic, Attribute::Pan);
+    EXPECT_EQ(basic_pan.default_value, 128u);
+    expect_range(basic_pan.ranges.at(0), 0, 255, RangeKind::linear, -270.0f, 270.0f);
+    const DmxChannel& basic_rotate = channel_of(basic, Attribute::Gobo1PosRotate);
+    ASSERT_EQ(basic_rotate.ranges.size(), 4u);
+    expect_range(basic_rotate.ranges[1], 128, 189, RangeKind::spin, 150.0f, 0.5f);
+}
+
+TEST(BuiltinProfiles, Beam190) {
+    const FixtureType t = load_builtin("beam_190.json");
+    EXPECT_EQ(t.name, "Beam 190 (modelled on a Clay Paky Sharpy class beam)");
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 3.8f);  // fixed beam
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 3.8f);
+    EXPECT_FLOAT_EQ(t.pan_range_deg, 540.0f);
+    EXPECT_FLOAT_EQ(t.tilt_range_deg, 250.0f);
+    EXPECT_FLOAT_EQ(t.luminous_flux_lm, 7950.0f);
+    EXPECT_FALSE(t.cmy);
+    ASSERT_TRUE(t.color_wheel);
+    EXPECT_EQ(t.color_wheel->slots.size(), 15u);  // open + 14
+    ASSERT_EQ(t.gobo_wheels.size(), 1u);
+    EXPECT_EQ(t.gobo_wheels[0].slots.size(), 9u);  // open + 8
+    ASSERT_TRUE(t.prism_wheel);
+    ASSERT_EQ(t.prism_wheel->slots.size(), 2u);
+    EXPECT_EQ(t.prism_wheel->slots[1].facets, 8);
+    EXPECT_FALSE(t.prism_wheel->slots[1].linear_prism);
+
+    ASSERT_EQ(t.modes.size(), 1u);
+    const DmxMode& m = mode_of(t, "Standard");
+    EXPECT_EQ(m.footprint, 14);
+    EXPECT_EQ(m.channels.size(), 10u);
+    EXPECT_FALSE(has_channel(m, Attribute::Zoom));
+
+    // Both coarse channels first, then both fine ones.
+    const DmxChannel& pan = channel_of(m, Attribute::Pan);
+    EXPECT_EQ(pan.coarse, 0);
+    EXPECT_EQ(pan.fine, std::optional<int>(2));
+    const DmxChannel& tilt = channel_of(m, Attribute::Tilt);
+    EXPECT_EQ(tilt.coarse, 1);
+    EXPECT_EQ(tilt.fine, std::optional<int>(3));
+    expect_range(tilt.ranges.at(0), 0, 65535, RangeKind::linear, -125.0f, 125.0f);
+
+    const DmxChannel& gobo = channel_of(m, Attribute::Gobo1);
+    EXPECT_EQ(gobo.coarse, 5);
+    EXPECT_EQ(count_kind(gobo, RangeKind::shake), 8);
+    expect_range(gobo.ranges[16], 128, 135, RangeKind::shake, 0.4f, 10.0f, 8);
+
+    const DmxChannel& color = channel_of(m, Attribute::Color1);
+    EXPECT_EQ(count_kind(color, RangeKind::slot), 16);
+    expect_range(color.ranges[14], 112, 119, RangeKind::slot, 0.0f, 1.0f, 14);
+
+    const DmxChannel& rotate = channel_of(m, Attribute::Prism1PosRotate);
+    expect_range(rotate.ranges.at(0), 0, 127, RangeKind::linear, 0.0f, 540.0f);
+
+    const DmxChannel& shutter = channel_of(m, Attribute::Shutter1);
+    EXPECT_EQ(shutter.default_value, 104u);
+    ASSERT_EQ(shutter.ranges.size(), 3u);
+    expect_range(shutter.ranges[1], 4, 103, RangeKind::strobe, 1.0f, 12.0f);
+}
+
+TEST(BuiltinProfiles, Spot60) {
+    const FixtureType t = load_builtin("spot_60.json");
+    EXPECT_EQ(t.name, "Spot 60 (modelled on a 60 W LED DJ spot, Chauvet DJ Intimidator class)");
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 16.0f);
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 16.0f);
+    EXPECT_EQ(t.dimmer_curve, DimmerCurve::linear);
+    EXPECT_FALSE(t.prism_wheel);
+    ASSERT_TRUE(t.color_wheel);
+    EXPECT_EQ(t.color_wheel->slots.size(), 9u);
+    ASSERT_EQ(t.gobo_wheels.size(), 1u);
+    EXPECT_EQ(t.gobo_wheels[0].slots.size(), 9u);
+
+    ASSERT_EQ(t.modes.size(), 1u);
+    const DmxMode& m = mode_of(t, "8-channel");
+    EXPECT_EQ(m.footprint, 8);
+    ASSERT_EQ(m.channels.size(), 6u);
+    for (const DmxChannel& c : m.channels) EXPECT_FALSE(c.fine) << attribute_name(c.attribute);
+
+    const DmxChannel& pan = channel_of(m, Attribute::Pan);
+    EXPECT_EQ(pan.coarse, 0);
+    EXPECT_EQ(pan.max_value(), 255u);
+    expect_range(pan.ranges.at(0), 0, 255, RangeKind::linear, -270.0f, 270.0f);
+    EXPECT_EQ(channel_of(m, Attribute::Color1).coarse, 3);
+    EXPECT_EQ(channel_of(m, Attribute::Gobo1).coarse, 4);
+    EXPECT_EQ(channel_of(m, Attribute::Dimmer).coarse, 5);
+    const DmxChannel& shutter = channel_of(m, Attribute::Shutter1);
+    EXPECT_EQ(shutter.coarse, 6);
+    EXPECT_EQ(shutter.default_value, 255u);
+    expect_range(shutter.ranges.at(2), 250, 255, RangeKind::open, 0.0f, 1.0f);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Small files: what the reader accepts and every message it gives
+
+namespace {
+
+// A small valid type: 16-bit pan, a one-gobo wheel, a shutter. Each test changes one thing.
+const std::string base = R"({
+  "manufacturer": "Test",
+  "name": "Tiny",
+  "physical": {"pan_range": 540, "tilt_range": 270, "zoom": [10, 30]},
+  "color": {"wheel": {"name": "Colours", "slots": [{"name": "Red", "color": [1, 0, 0]}]}},
+  "gobo_wheels": [{"name": "Gobos", "slots": [{"name": "Star", "gobo": "star"}]}],
+  "modes": [{"name": "Std", "channels": [
+    {"slot": 1, "attribute": "Pan", "default": 32768},
+    {"slot": 2, "attribute": "Pan", "fine": true},
+    {"slot": 3, "attribute": "Gobo1", "ranges": [
+      {"dmx": [0, 127], "kind": "slot", "slot": 0},
+      {"dmx": [128, 255], "kind": "slot", "slot": 1}]},
+    {"slot": 4, "attribute": "Shutter1", "ranges": [
+      {"dmx": [0, 31], "kind": "closed"},
+      {"dmx": [32, 63], "kind": "open"},
+      {"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}]}
+  ]}]
+})";
+
+// `text` with its one occurrence of `from` replaced by `to`.
+std::string with(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) {
+        ADD_FAILURE() << "not in the file: " << from;
+        return text;
+    }
+    if (text.find(from, at + 1) != std::string::npos) ADD_FAILURE() << "ambiguous: " << from;
+    return text.replace(at, from.size(), to);
+}
+
+class FixtureTypeFile : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        static std::atomic<int> counter{0};
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = fs::temp_directory_path() / ("previs-fixture-type-" + std::to_string(::getpid()) +
+                                            "-" + info->name() + "-" + std::to_string(counter++));
+        fs::remove_all(dir_);
+        ASSERT_TRUE(fs::create_directories(dir_));
+    }
+    void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(dir_, ignored);
+    }
+
+    fs::path write(const std::string& text) {
+        const fs::path file = dir_ / "type.json";
+        std::ofstream out(file, std::ios::binary);
+        out << text;
+        EXPECT_TRUE(out.good()) << file;
+        return file;
+    }
+
+    FixtureType load(const std::string& text) {
+        auto type = io::load_fixture_type(write(text), gobo_dir);
+        if (!type) {
+            ADD_FAILURE() << type.error().message;
+            return {};
+        }
+        return *type;
+    }
+
+    // The message of a file expected to fail.
+    std::string error_of(const std::string& text) {
+        auto type = io::load_fixture_type(write(text), gobo_dir);
+        if (type) {
+            ADD_FAILURE() << "loaded, expected an error:\n" << text;
+            return {};
+        }
+        return type.error().message;
+    }
+
+    // "FILE: " + rest, as every message starts.
+    std::string at(const std::string& rest) const {
+        return (dir_ / "type.json").string() + ": " + rest;
+    }
+
+  private:
+    fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(FixtureTypeFile, BaseLoads) {
+    const FixtureType t = load(base);
+    EXPECT_EQ(t.manufacturer, "Test");
+    EXPECT_EQ(t.name, "Tiny");
+    ASSERT_EQ(t.modes.size(), 1u);
+    const DmxMode& m = t.modes[0];
+    EXPECT_EQ(m.name, "Std");
+    EXPECT_EQ(m.footprint, 4);
+    ASSERT_EQ(m.channels.size(), 3u);
+    EXPECT_EQ(m.channels[0].attribute, Attribute::Pan);
+    EXPECT_EQ(m.channels[0].coarse, 0);
+    EXPECT_EQ(m.channels[0].fine, std::optional<int>(1));
+    EXPECT_EQ(m.channels[1].attribute, Attribute::Gobo1);
+    EXPECT_EQ(m.channels[1].coarse, 2);
+    EXPECT_FALSE(m.channels[1].fine);
+    EXPECT_EQ(m.channels[2].coarse, 3);
+    ASSERT_EQ(t.gobo_wheels.size(), 1u);
+    ASSERT_EQ(t.gobo_wheels[0].slots.size(), 2u);
+    EXPECT_EQ(t.gobo_wheels[0].slots[1].gobo, "star");
+    // Model defaults where the file says nothing.
+    EXPECT_FLOAT_EQ(t.pan_speed_deg_s, FixtureType{}.pan_speed_deg_s);
+    EXPECT_EQ(t.dimmer_curve, DimmerCurve::square);
+    EXPECT_FALSE(t.prism_wheel);
+}
+
+// The example in docs/fixture-type-format.md is a file that loads.
+TEST_F(FixtureTypeFile, TheFormatDocumentsExampleLoads) {
+    std::ifstream in(source_dir / "docs/fixture-type-format.md", std::ios::binary);
+    const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const auto begin = doc.find("```json\n");
+    ASSERT_NE(begin, std::string::npos);
+    const auto end = doc.find("```", begin + 8);
+    ASSERT_NE(end, std::string::npos);
+    const FixtureType t = load(doc.substr(begin + 8, end - begin - 8));
+    ASSERT_EQ(t.modes.size(), 1u);
+    EXPECT_EQ(t.modes[0].footprint, 13);
+    EXPECT_EQ(t.modes[0].channels.size(), 9u);
+    expect_range(channel_of(t.modes[0], Attribute::Zoom).ranges.at(0), 0, 255, RangeKind::linear,
+                 12, 30);
+}
+
+TEST_F(FixtureTypeFile, DefaultRangesFollowTheAttribute) {
+    const FixtureType t = load(with(base, R"({"slot": 4, "attribute": "Shutter1", "ranges": [
+      {"dmx": [0, 31], "kind": "closed"},
+      {"dmx": [32, 63], "kind": "open"},
+      {"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}]})",
+                                    R"({"slot": 4, "attribute": "Tilt"},
+    {"slot": 5, "attribute": "Zoom"}, {"slot": 6, "attribute": "Iris"},
+    {"slot": 7, "attribute": "Gobo1PosRotate"}, {"slot": 8, "attribute": "Zoom", "fine": true})"));
+    ASSERT_EQ(t.modes.size(), 1u);
+    const DmxMode& m = t.modes[0];
+    EXPECT_EQ(m.footprint, 8);
+    expect_range(channel_of(m, Attribute::Tilt).ranges.at(0), 0, 255, RangeKind::linear, -135, 135);
+    expect_range(channel_of(m, Attribute::Zoom).ranges.at(0), 0, 65535, RangeKind::linear, 10, 30);
+    expect_range(channel_of(m, Attribute::Iris).ranges.at(0), 0, 255, RangeKind::linear, 0, 1);
+    expect_range(channel_of(m, Attribute::Gobo1PosRotate).ranges.at(0), 0, 255, RangeKind::linear,
+                 0, 360);
+}
+
+TEST_F(FixtureTypeFile, RangesAreSortedAndMayLeaveGaps) {
+    const FixtureType t = load(with(base, R"({"dmx": [0, 31], "kind": "closed"},
+      {"dmx": [32, 63], "kind": "open"},)",
+                                    R"({"dmx": [40, 63], "kind": "open"},
+      {"dmx": [0, 31], "kind": "closed"},)"));
+    const DmxChannel& shutter = channel_of(t.modes.at(0), Attribute::Shutter1);
+    ASSERT_EQ(shutter.ranges.size(), 3u);
+    expect_range(shutter.ranges[0], 0, 31, RangeKind::closed, 0, 1);
+    expect_range(shutter.ranges[1], 40, 63, RangeKind::open, 0, 1);
+    expect_range(shutter.ranges[2], 64, 255, RangeKind::strobe, 1, 20);
+}
+
+TEST_F(FixtureTypeFile, AnUnmodelledSlotCountsInTheFootprint) {
+    const FixtureType t =
+        load(with(base, R"({"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}]})",
+                  R"({"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}]},
+    {"slot": 5, "unmodelled": "Control"})"));
+    EXPECT_EQ(t.modes.at(0).footprint, 5);
+    EXPECT_EQ(t.modes.at(0).channels.size(), 3u);
+}
+
+TEST_F(FixtureTypeFile, SixteenBitRangesUseTheFullResolution) {
+    const FixtureType t = load(with(base, R"({"slot": 1, "attribute": "Pan", "default": 32768})",
+                                    R"({"slot": 1, "attribute": "Pan", "ranges": [
+      {"dmx": [0, 65535], "kind": "linear", "physical": [-180, 180]}]})"));
+    expect_range(channel_of(t.modes.at(0), Attribute::Pan).ranges.at(0), 0, 65535,
+                 RangeKind::linear, -180, 180);
+}
+
+// --- Each validation error, with its exact message ---
+
+TEST_F(FixtureTypeFile, UnknownAttribute) {
+    EXPECT_EQ(
+        error_of(with(base, R"("attribute": "Gobo1")", R"("attribute": "Gobo3")")),
+        at("modes[0].channels[2].attribute: unknown attribute \"Gobo3\" (Pan, Tilt, Dimmer, "
+           "Zoom, Focus1, Iris, Frost1, Prism1, Prism1PosRotate, Gobo1, Gobo1PosRotate, Gobo2, "
+           "Gobo2PosRotate, Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorSub_C, ColorSub_M, "
+           "ColorSub_Y, CTO, Shutter1)"));
+}
+
+TEST_F(FixtureTypeFile, OverlappingRangesNameBoth) {
+    EXPECT_EQ(error_of(with(base, "[128, 255]", "[100, 255]")),
+              at("modes[0].channels[2].ranges[1].dmx: [100, 255] overlaps ranges[0] [0, 127]"));
+    EXPECT_EQ(error_of(with(base, "[64, 255]", "[31, 255]")),
+              at("modes[0].channels[3].ranges[2].dmx: [31, 255] overlaps ranges[0] [0, 31]"));
+}
+
+TEST_F(FixtureTypeFile, RangeOutsideTheChannelsResolution) {
+    EXPECT_EQ(error_of(with(base, "[64, 255]", "[64, 256]")),
+              at("modes[0].channels[3].ranges[2].dmx: [64, 256] is outside the channel's 8-bit "
+                 "range 0..255"));
+    EXPECT_EQ(error_of(with(base, R"({"slot": 1, "attribute": "Pan", "default": 32768})",
+                            R"({"slot": 1, "attribute": "Pan", "ranges": [
+      {"dmx": [0, 65536], "kind": "linear"}]})")),
+              at("modes[0].channels[0].ranges[0].dmx: [0, 65536] is outside the channel's 16-bit "
+                 "range 0..65535"));
+    EXPECT_EQ(error_of(with(base, "[0, 31]", "[-1, 31]")),
+              at("modes[0].channels[3].ranges[0].dmx: [-1, 31] is outside the channel's 8-bit "
+                 "range 0..255"));
+    // Without its fine entry, pan is 8-bit and its 16-bit default no longer fits.
+    EXPECT_EQ(error_of(with(base, R"({"slot": 2, "attribute": "Pan", "fine": true})",
+                            R"({"slot": 2, "unmodelled": "Speed"})")),
+              at("modes[0].channels[0].default: 32768 is out of range [0, 255]"));
+}
+
+TEST_F(FixtureTypeFile, BadDmxPairs) {
+    EXPECT_EQ(error_of(with(base, "[32, 63]", "[63, 32]")),
+              at("modes[0].channels[3].ranges[1].dmx: [63, 32] runs backwards (from is above to)"));
+    EXPECT_EQ(error_of(with(base, "[32, 63]", "[32.5, 63]")),
+              at("modes[0].channels[3].ranges[1].dmx: expected [from, to] in whole DMX values, "
+                 "got [32.5,63]"));
+}
+
+TEST_F(FixtureTypeFile, FineEntryWithoutCoarse) {
+    EXPECT_EQ(
+        error_of(with(base, R"({"slot": 1, "attribute": "Pan", "default": 32768})",
+                      R"({"slot": 1, "attribute": "Tilt"})")),
+        at("modes[0].channels[1]: fine Pan entry on slot 2 has no coarse Pan entry in this mode"));
+}
+
+TEST_F(FixtureTypeFile, FineEntryTakesNoRanges) {
+    EXPECT_EQ(error_of(with(base, R"({"slot": 2, "attribute": "Pan", "fine": true})",
+                            R"({"slot": 2, "attribute": "Pan", "fine": true, "default": 0})")),
+              at("modes[0].channels[1].default: field \"default\" does not apply to a fine entry "
+                 "(the coarse Pan entry holds the channel's default and ranges)"));
+}
+
+TEST_F(FixtureTypeFile, TwoEntriesOnTheSameSlot) {
+    EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1")",
+                            R"({"slot": 3, "attribute": "Shutter1")")),
+              at("modes[0].channels[3].slot: slot 3 is already used by channels[2] (Gobo1)"));
+    EXPECT_EQ(error_of(with(base, R"({"slot": 2, "attribute": "Pan", "fine": true})",
+                            R"({"slot": 1, "attribute": "Pan", "fine": true})")),
+              at("modes[0].channels[1].slot: slot 1 is already used by channels[0] (Pan)"));
+}
+
+TEST_F(FixtureTypeFile, AnAttributeTwiceInAMode) {
+    EXPECT_EQ(error_of(with(base, R"("attribute": "Shutter1")", R"("attribute": "Gobo1")")),
+              at("modes[0].channels[3].attribute: Gobo1 is already on slot 3 (channels[2])"));
+}
+
+TEST_F(FixtureTypeFile, SlotPastTheWheel) {
+    EXPECT_EQ(
+        error_of(with(base, R"("kind": "slot", "slot": 1})", R"("kind": "slot", "slot": 2})")),
+        at("modes[0].channels[2].ranges[1].slot: slot 2 is past the last slot of "
+           "gobo_wheels[0] \"Gobos\" (0..1)"));
+}
+
+TEST_F(FixtureTypeFile, ChannelWithoutItsWheel) {
+    EXPECT_EQ(error_of(with(base, R"("attribute": "Gobo1")", R"("attribute": "Gobo2")")),
+              at("modes[0].channels[2].attribute: a Gobo2 channel needs gobo_wheels[1], which this "
+                 "type lacks"));
+    EXPECT_EQ(error_of(with(base, R"("attribute": "Shutter1")", R"("attribute": "ColorSub_C")")),
+              at("modes[0].channels[3].attribute: a ColorSub_C channel needs CMY mixing "
+                 "(\"color\": {\"cmy\": true})"));
+}
+
+TEST_F(FixtureTypeFile, GoboImageMissing) {
+    EXPECT_EQ(error_of(with(base, R"("gobo": "star")", R"("gobo": "stars")")),
+              at("gobo_wheels[0].slots[0].gobo: unknown gobo \"stars\" (no file " +
+                 (gobo_dir / "stars.png").string() + ")"));
+}
+
+TEST_F(FixtureTypeFile, UnknownRangeKind) {
+    EXPECT_EQ(error_of(with(base, R"("kind": "closed")", R"("kind": "shut")")),
+              at("modes[0].channels[3].ranges[0].kind: unknown range kind \"shut\" (linear, slot, "
+                 "spin, shake, open, closed or strobe)"));
+}
+
+TEST_F(FixtureTypeFile, RangeKindForAnotherAttribute) {
+    EXPECT_EQ(error_of(with(base, R"("kind": "closed")", R"("kind": "linear")")),
+              at("modes[0].channels[3].ranges[0].kind: kind \"linear\" does not apply to a "
+                 "Shutter1 channel (open, closed or strobe)"));
+    EXPECT_EQ(error_of(with(base, R"({"dmx": [0, 31], "kind": "closed"})",
+                            R"({"dmx": [0, 31], "kind": "closed", "physical": [0, 1]})")),
+              at("modes[0].channels[3].ranges[0].physical: field \"physical\" does not apply to a "
+                 "closed range"));
+}
+
+TEST_F(FixtureTypeFile, UnknownFields) {
+    EXPECT_EQ(error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny", "modle": "X",)")),
+              at("unknown field \"modle\""));
+    EXPECT_EQ(error_of(with(base, R"("pan_range")", R"("pan_rnage")")),
+              at("physical: unknown field \"pan_rnage\""));
+    EXPECT_EQ(error_of(with(base, R"("physical": [1, 20]})", R"("physical": [1, 20], "hz": 3})")),
+              at("modes[0].channels[3].ranges[2]: unknown field \"hz\""));
+    EXPECT_EQ(error_of(with(base, R"({"name": "Star", "gobo": "star"})",
+                            R"({"name": "Star", "gobo": "star", "color": [1, 1, 1]})")),
+              at("gobo_wheels[0].slots[0]: unknown field \"color\""));
+}
+
+TEST_F(FixtureTypeFile, MissingRequiredFields) {
+    EXPECT_EQ(error_of(with(base, R"("manufacturer": "Test",)", "")),
+              at("missing field \"manufacturer\""));
+    EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1", )", R"({"slot": 4, )")),
+              at("modes[0].channels[3]: missing field \"attribute\""));
+    EXPECT_EQ(error_of(with(base, R"({"slot": 2, "attribute")", R"({"attribute")")),
+              at("modes[0].channels[1]: missing field \"slot\""));
+    EXPECT_EQ(error_of(with(base, R"(, "kind": "closed")", "")),
+              at("modes[0].channels[3].ranges[0]: missing field \"kind\""));
+    EXPECT_EQ(error_of(with(base, R"("dmx": [32, 63], )", "")),
+              at("modes[0].channels[3].ranges[1]: missing field \"dmx\""));
+    EXPECT_EQ(error_of(with(base, R"(, "physical": [1, 20])", "")),
+              at("modes[0].channels[3].ranges[2]: missing field \"physical\""));
+    EXPECT_EQ(error_of(with(base, R"("kind": "slot", "slot": 0)", R"("kind": "slot")")),
+              at("modes[0].channels[2].ranges[0]: missing field \"slot\""));
+    EXPECT_EQ(error_of(with(base, R"({"name": "Star", "gobo": "star"})", R"({"name": "Star"})")),
+              at("gobo_wheels[0].slots[0]: missing field \"gobo\""));
+    // A wheel channel has no default meaning: its ranges say which DMX values pick which slot.
+    EXPECT_EQ(
+        error_of(with(base, R"({"slot": 3, "attribute": "Gobo1", "ranges": [
+      {"dmx": [0, 127], "kind": "slot", "slot": 0},
+      {"dmx": [128, 255], "kind": "slot", "slot": 1}]})",
+                      R"({"slot": 3, "attribute": "Gobo1"})")),
+        at("modes[0].channels[2]: a Gobo1 channel needs \"ranges\" (which DMX values do what)"));
+}
+
+TEST_F(FixtureTypeFile, SlotsAreNumberedFromOne) {
+    EXPECT_EQ(error_of(with(base, R"({"slot": 1, "attribute": "Pan")",
+                            R"({"slot": 0, "attribute": "Pan")")),
+              at("modes[0].channels[0].slot: 0 is out of range [1, 512]"));
+    EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1")",
+                            R"({"slot": 513, "attribute": "Shutter1")")),
+              at("modes[0].channels[3].slot: 513 is out of range [1, 512]"));
+    // The footprint is the highest slot, and every slot below it is listed.
+    EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1")",
+                            R"({"slot": 6, "attribute": "Shutter1")")),
+              at("modes[0].channels: slot 4 has no entry (every slot up to the footprint 6 needs "
+                 "one; \"unmodelled\" marks one previs ignores)"));
+}
+
+TEST_F(FixtureTypeFile, OtherBadValues) {
+    EXPECT_EQ(error_of(with(base, R"("zoom": [10, 30])", R"("zoom": [30, 10])")),
+              at("physical.zoom: expected [min, max] beam angles with 0 < min <= max < 180, got "
+                 "[30, 10]"));
+    EXPECT_EQ(error_of(with(base, R"("color": [1, 0, 0])", R"("color": [1.5, 0, 0])")),
+              at("color.wheel.slots[0].color: color components must be in [0, 1]"));
+    EXPECT_EQ(
+        error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny", "dimmer_curve": "log",)")),
+        at("dimmer_curve: unknown dimmer curve \"log\" (linear, square or s_curve)"));
+    EXPECT_EQ(error_of(with(base, R"("fine": true)", R"("fine": 1)")),
+              at("modes[0].channels[1].fine: expected true or false, got 1"));
+    EXPECT_EQ(error_of(with(
+                  base, R"("name": "Tiny",)",
+                  R"("name": "Tiny", "prism_wheel": {"slots": [{"name": "P", "facets": 1}]},)")),
+              at("prism_wheel.slots[0].facets: 1 is out of range [2, 64]"));
+    EXPECT_EQ(error_of(with(base, R"({"name": "Std", "channels": [)",
+                            R"({"name": "Std", "channels": [{"slot": 1, "attribute": "Dimmer"}]},
+    {"name": "Std", "channels": [)")),
+              at("modes[1].name: duplicate mode name \"Std\""));
+    EXPECT_EQ(error_of(with(base, R"("physical": [1, 20]})", R"("physical": [-1, 20]})")),
+              at("modes[0].channels[3].ranges[2].physical: rates in Hz must not be negative, got "
+                 "[-1, 20]"));
+}
+
+TEST_F(FixtureTypeFile, MalformedJsonNamesLineAndColumn) {
+    const std::string message = error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny",,)"));
+    EXPECT_EQ(message.rfind(at("").substr(0, at("").size() - 2) + ":3:", 0), 0u) << message;
+    EXPECT_NE(message.find("malformed JSON"), std::string::npos) << message;
+}
