@@ -29,7 +29,6 @@ void generate_bench_rig(Show& show, int count, bool overlap) {
     const float radius = std::sqrt(area / (kPi * float(count)));
     const glm::ivec2 g = grid(count, stage_hi.x - stage_lo.x, stage_hi.y - stage_lo.y);
     show.spots.clear();
-    show.spot_gobo.clear();
     for (int i = 0; i < count; ++i) {
         Spot s;
         s.name = "bench " + std::to_string(i + 1);
@@ -44,9 +43,9 @@ void generate_bench_rig(Show& show, int count, bool overlap) {
         s.beam_angle_deg = 2.0f * degrees(std::atan(radius / throw_m));
         s.color = glm::vec3(0.6f + 0.4f * float(i % 3 == 0), 0.6f + 0.4f * float(i % 3 == 1), 0.6f + 0.4f * float(i % 3 == 2));
         s.candela = 40000.0f / float(count) * 8.0f;
+        s.gobo_index = std::size_t(i) % show.gobos.size();
+        s.gobo = show.gobos[s.gobo_index].name;
         show.spots.push_back(s);
-        show.spot_gobo.push_back(std::size_t(i) % show.gobos.size());
-        show.spots.back().gobo = show.gobos[show.spot_gobo.back()].name;
     }
 }
 

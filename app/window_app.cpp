@@ -53,7 +53,7 @@ void spot_controls(Show& show, std::size_t i) {
         ImGui::SliderFloat("pan", &s.pan_deg, -270.0f, 270.0f, "%.1f deg");
         ImGui::SliderFloat("tilt", &s.tilt_deg, -135.0f, 135.0f, "%.1f deg");
         ImGui::SliderFloat("beam angle", &s.beam_angle_deg, 1.0f, 90.0f, "%.1f deg");
-        std::size_t& gobo = show.spot_gobo[i];
+        std::size_t& gobo = s.gobo_index;
         if (ImGui::BeginCombo("gobo", show.gobos[gobo].name.c_str())) {
             for (std::size_t g = 0; g < show.gobos.size(); ++g) {
                 if (ImGui::Selectable(show.gobos[g].name.c_str(), g == gobo)) {

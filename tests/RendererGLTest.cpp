@@ -79,7 +79,6 @@ Show plane_show(const Image& gobo) {
     s.tilt_deg = 18.0f;
     s.beam_angle_deg = 40.0f;
     show.spots.push_back(s);
-    show.spot_gobo.push_back(0);
     return show;
 }
 
@@ -100,7 +99,7 @@ std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, int x, int y, dou
 // picture could differ) whose rendered value is within `tolerance` of `expected`.
 double matching_share(const Image& image, const Show& show, double tolerance,
                       const std::function<glm::dvec3(glm::dvec3)>& expected) {
-    const float aspect = show.gobos[show.spot_gobo[0]].image.aspect();
+    const float aspect = show.gobos[show.spots[0].gobo_index].image.aspect();
     int on_plane = 0, matching = 0;
     for (int y = 0; y < kSize.y; ++y)
         for (int x = 0; x < kSize.x; ++x) {
@@ -181,7 +180,6 @@ TEST_F(RendererGLTest, GeometryBehindTheSpotOrOutsideItsFrustumIsUnlit) {
     s.beam_angle_deg = 50.0f;
     s.edge_softness = 0.0f;
     show.spots.push_back(s);
-    show.spot_gobo.push_back(0);
 
     struct Counts {
         int mirrored = 0, outside = 0, inside = 0;

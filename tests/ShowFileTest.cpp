@@ -143,10 +143,9 @@ TEST(DemoShow, Loads) {
     ASSERT_TRUE(show) << show.error().message;
 
     EXPECT_GE(show->spots.size(), 8u);
-    ASSERT_EQ(show->spot_gobo.size(), show->spots.size());
     for (std::size_t i = 0; i < show->spots.size(); ++i) {
-        ASSERT_LT(show->spot_gobo[i], show->gobos.size());
-        EXPECT_EQ(show->gobos[show->spot_gobo[i]].name, show->spots[i].gobo) << show->spots[i].name;
+        ASSERT_LT(show->spots[i].gobo_index, show->gobos.size());
+        EXPECT_EQ(show->gobos[show->spots[i].gobo_index].name, show->spots[i].gobo) << show->spots[i].name;
     }
 
     ASSERT_EQ(show->venue.cameras.size(), 3u);
@@ -420,7 +419,7 @@ TEST_F(IoTest, OmittedSpotFieldsTakeTheirDefaults) {
     EXPECT_FLOAT_EQ(s.edge_softness, 0.15f);
     ASSERT_EQ(show->gobos.size(), 1u);
     EXPECT_EQ(show->gobos[0].name, "open");
-    EXPECT_EQ(show->spot_gobo, std::vector<std::size_t>{0});
+    EXPECT_EQ(show->spots[0].gobo_index, 0u);
 }
 
 TEST_F(IoTest, GivenFieldsOverrideTheDefaults) {
@@ -450,7 +449,9 @@ TEST_F(IoTest, SpotsSharingAGoboLoadItOnce) {
     ASSERT_EQ(show->gobos.size(), 2u);
     EXPECT_EQ(show->gobos[0].name, "star");
     EXPECT_EQ(show->gobos[1].name, "open");
-    EXPECT_EQ(show->spot_gobo, (std::vector<std::size_t>{0, 1, 0}));
+    EXPECT_EQ(show->spots[0].gobo_index, 0u);
+    EXPECT_EQ(show->spots[1].gobo_index, 1u);
+    EXPECT_EQ(show->spots[2].gobo_index, 0u);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -89,8 +89,8 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
             PREVIS_TRY(image, load_gobo_image(path));
             show.gobos.push_back({spot.gobo, std::move(image)});
         }
+        spot.gobo_index = gobo;
         show.spots.push_back(std::move(spot));
-        show.spot_gobo.push_back(gobo);
     }
     return show;
 }

@@ -113,7 +113,7 @@ FrameStats Renderer::render(const Show& show, const Camera& camera, const FrameS
     std::vector<SpotGpu> spots;
     spots.reserve(show.spots.size());
     for (std::size_t i = 0; i < show.spots.size(); ++i) {
-        const std::size_t gobo = show.spot_gobo[i];
+        const std::size_t gobo = show.spots[i].gobo_index;
         spots.push_back(pack_spot(show.spots[i], gobo_aspect_[gobo], int(gobo), venue_.bounds()));
     }
     if (spots.size() > spot_capacity_ || !spot_buffer_) {

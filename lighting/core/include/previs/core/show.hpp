@@ -50,7 +50,6 @@ struct Show {
     Venue venue;
     std::vector<Gobo> gobos;
     std::vector<Spot> spots;
-    std::vector<std::size_t> spot_gobo;  // per spot, index into gobos
     float exposure_ev100 = 6.0f;         // camera exposure, as on a light meter
     float house_lux = 8.0f;              // dim house light so unlit parts stay visible
 

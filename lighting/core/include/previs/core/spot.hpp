@@ -2,9 +2,24 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <cstddef>
+#include <optional>
 #include <string>
 
 namespace previs {
+
+// What a moving head's optics add to a plain gobo spot, as they are at one instant: rotations
+// already include spin and shake at that time (the renderer knows no clock).
+struct SpotOptics {
+    float gobo_rotation_deg = 0.0f;    // the first gobo, counter-clockwise as seen from the lens
+    std::optional<std::size_t> gobo2;  // a second wheel's gobo stacked on the first (Show::gobos)
+    float gobo2_rotation_deg = 0.0f;
+    int prism_facets = 0;              // 0 = no prism; else this many copies of the gobo
+    bool prism_linear = false;         // copies in a row instead of around a circle
+    float prism_rotation_deg = 0.0f;
+    float iris = 1.0f;                 // 1 = open; the aperture's radius as part of the gobo's
+    float blur = 0.0f;                 // 0 = sharp; from focus and frost, 0..1
+};
 
 struct Spot {
     std::string name;
@@ -14,10 +29,12 @@ struct Spot {
     float tilt_deg = 0.0f;          // about the yoke's X axis
     float beam_angle_deg = 25.0f;   // full angle, in (0, 180)
     std::string gobo = "open";      // gobo name (gobos/NAME.png) or image path
+    std::size_t gobo_index = 0;     // the gobo's image in Show::gobos
     glm::vec3 color{1.0f};          // linear RGB filter, 0..1
     float intensity = 1.0f;         // dimmer, 0..1
     float candela = 20000.0f;       // luminous intensity on the beam axis at full
     float edge_softness = 0.15f;    // part of the half-angle over which the cone fades, 0..1
+    SpotOptics optics;
 };
 
 }  // namespace previs
