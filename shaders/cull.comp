@@ -19,6 +19,9 @@ struct Spot {                      // std430; must match SpotGpu in lighting/ren
     vec4 direction_cone_scale;
     vec4 color_cone_offset;
     vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z range (m)
+    vec4 gobo_rotation;
+    vec4 optics;
+    vec4 frame;
     ivec4 gobo;
 };
 

@@ -4,14 +4,22 @@
 // keep the sample only inside the projector's frustum and where the spot's shadow map sees the
 // point, and weight it by the spot's light. Only spots that the tile culling kept are visited.
 // The view modes show the projection steps one by one for a single spot.
+//
+// Built twice: with FULL_OPTICS defined (second gobo wheel, prism) for frames that use them, and
+// without, because a CPU rasteriser pays for texture reads in branches even when not taken.
 
 struct Spot {                      // std430; must match SpotGpu in lighting/render/spot_buffer.hpp
     mat4 view_projection;          // the projector camera
     vec4 position_intensity;       // xyz lens position (m), w on-axis luminous intensity (cd)
     vec4 direction_cone_scale;     // xyz beam axis (unit), w cone scale
     vec4 color_cone_offset;        // rgb linear filter colour, w cone offset
-    vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z range (m): cull.comp
-    ivec4 gobo;                    // x: layer in u_gobos
+    vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z range (m)
+    vec4 gobo_rotation;            // cos, sin of the first gobo's turn, then of the second's
+    vec4 optics;                   // x prism turn (rad), y prism offset, z iris radius (gobo
+                                   // widths), w blur (mip levels)
+    vec4 frame;                    // x projector uv -> gobo uv scale (a prism widens the frustum)
+    ivec4 gobo;                    // x layer in u_gobos, y second gobo's layer or -1,
+                                   // z prism facets (1 = none), w 1 for a linear prism
 };
 
 layout(std430, binding = 0) readonly buffer Spots { Spot spots[]; };
@@ -44,6 +52,56 @@ struct Projection {
     bool inside;  // within the projector frustum in x, y and z
 };
 
+vec2 rotate(vec2 v, vec2 cos_sin) {
+    return vec2(cos_sin.x * v.x - cos_sin.y * v.y, cos_sin.y * v.x + cos_sin.x * v.y);
+}
+
+// One copy of the gobo (turned), a second wheel's gobo stacked on it, and the iris, at `g`
+// gobo widths from the copy's centre; dx, dy are g's steps to the neighbouring pixels.
+vec3 gobo_copy(Spot s, vec2 g, vec2 dx, vec2 dy) {
+    // Turning the image counter-clockwise means sampling it turned clockwise.
+    vec2 turn = s.gobo_rotation.xy * vec2(1.0, -1.0);
+    vec3 t = textureGrad(u_gobos, vec3(rotate(g, turn) + 0.5, float(s.gobo.x)),
+                         rotate(dx, turn), rotate(dy, turn)).rgb;
+#ifdef FULL_OPTICS
+    if (s.gobo.y >= 0) {
+        turn = s.gobo_rotation.zw * vec2(1.0, -1.0);
+        t *= textureGrad(u_gobos, vec3(rotate(g, turn) + 0.5, float(s.gobo.y)),
+                         rotate(dx, turn), rotate(dy, turn)).rgb;
+    }
+#endif
+    if (s.optics.z < 0.5) t *= 1.0 - smoothstep(s.optics.z - 0.005, s.optics.z + 0.005, length(g));
+    return t;
+}
+
+// What the spot's optics let through at projector coordinates uv: gobo_copy, or a prism's
+// copies of it, each with its share of the light, blurred by focus and frost.
+vec3 through_optics(Spot s, vec2 uv, vec2 uv_dx, vec2 uv_dy) {
+    float spread = s.frame.x;
+    vec2 centred = (uv - 0.5) * spread;  // gobo widths from the beam's axis
+    float blur = exp2(s.optics.w);
+    vec2 dx = uv_dx * spread * blur, dy = uv_dy * spread * blur;
+#ifndef FULL_OPTICS
+    return gobo_copy(s, centred, dx, dy);
+#else
+    int facets = s.gobo.z;
+    if (facets == 1) return gobo_copy(s, centred, dx, dy);
+    vec3 sum = vec3(0.0);
+    for (int k = 0; k < facets; ++k) {
+        float a = s.optics.x;
+        vec2 offset;
+        if (s.gobo.w == 1) {  // in a row through the axis, turned with the prism
+            offset = (float(k) / float(facets - 1) * 2.0 - 1.0) * s.optics.y * vec2(cos(a), sin(a));
+        } else {              // around a circle
+            a += 6.2831853 * float(k) / float(facets);
+            offset = s.optics.y * vec2(cos(a), sin(a));
+        }
+        sum += gobo_copy(s, centred - offset, dx, dy);
+    }
+    return sum / float(facets);
+#endif
+}
+
 vec2 gobo_uv(Spot s, vec3 world, out vec3 ndc) {
     vec4 light_space = s.view_projection * vec4(world, 1.0);
     ndc = light_space.xyz / light_space.w;
@@ -60,7 +118,7 @@ Projection project(Spot s, vec3 world, vec3 world_dx, vec3 world_dy) {
     vec2 uv_dx = gobo_uv(s, world + world_dx, ndc_dx) - p.uv;
     vec2 uv_dy = gobo_uv(s, world + world_dy, ndc_dy) - p.uv;
     // Sampled unconditionally, then kept only inside the frustum.
-    p.gobo = textureGrad(u_gobos, vec3(p.uv, float(s.gobo.x)), uv_dx, uv_dy).rgb;
+    p.gobo = through_optics(s, p.uv, uv_dx, uv_dy);
     p.inside = all(lessThanEqual(abs(ndc), vec3(1.0)));
     p.depth = ndc.z * 0.5 + 0.5;
     return p;

@@ -35,6 +35,8 @@ foreach(shader IN LISTS PREVIS_SHADERS)
   get_filename_component(name "${shader}" NAME)
   add_test(NAME glslang.${name} COMMAND ${GLSLANG_VALIDATOR} ${shader})
 endforeach()
+add_test(NAME glslang.scene.frag.full_optics
+         COMMAND ${GLSLANG_VALIDATOR} -l -DFULL_OPTICS ${PROJECT_SOURCE_DIR}/shaders/scene.frag)
 add_test(NAME no_texture_proj COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/forbid_texture_proj.cmake)
 

@@ -25,7 +25,8 @@ std::string shader_log(GLuint id) {
 
 }  // namespace
 
-Result<Program> build_program(std::initializer_list<std::string_view> shader_names) {
+Result<Program> build_program(std::initializer_list<std::string_view> shader_names,
+                              std::string_view defines) {
     Program program(glCreateProgram());
     std::vector<Shader> shaders;
     std::string names;
@@ -33,9 +34,12 @@ Result<Program> build_program(std::initializer_list<std::string_view> shader_nam
         const auto source = previs::shaders::find(name);
         if (!source) return fail("shader " + std::string(name) + ": not embedded");
         Shader shader(glCreateShader(stage_of(name)));
-        const char* text = source->data();
-        const GLint length = GLint(source->size());
-        glShaderSource(shader.id(), 1, &text, &length);
+        const std::size_t version_end = source->find('\n') + 1;  // #version must stay first
+        const std::string text =
+            std::string(source->substr(0, version_end)) + std::string(defines) + std::string(source->substr(version_end));
+        const char* text_ptr = text.c_str();
+        const GLint length = GLint(text.size());
+        glShaderSource(shader.id(), 1, &text_ptr, &length);
         glCompileShader(shader.id());
         GLint ok = GL_FALSE;
         glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);

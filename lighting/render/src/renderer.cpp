@@ -49,6 +49,8 @@ Result<Renderer> Renderer::create() {
     Renderer r;
     auto scene = build_program({"scene.vert", "scene.frag"});
     if (!scene) return std::unexpected(scene.error());
+    auto full = build_program({"scene.vert", "scene.frag"}, "#define FULL_OPTICS\n");
+    if (!full) return std::unexpected(full.error());
     auto depth = build_program({"scene.vert", "depth.frag"});
     if (!depth) return std::unexpected(depth.error());
     auto cull = build_program({"cull.comp"});
@@ -56,6 +58,7 @@ Result<Renderer> Renderer::create() {
     auto output = build_program({"fullscreen.vert", "tonemap.frag"});
     if (!output) return std::unexpected(output.error());
     r.scene_program_ = std::move(*scene);
+    r.scene_full_optics_program_ = std::move(*full);
     r.depth_program_ = std::move(*depth);
     r.cull_program_ = std::move(*cull);
     r.output_program_ = std::move(*output);
@@ -103,19 +106,17 @@ void Renderer::resize_targets(glm::ivec2 size) {
     glNamedFramebufferTexture(scene_framebuffer_.id(), GL_DEPTH_ATTACHMENT, scene_depth_.id(), 0);
 }
 
-FrameStats Renderer::render(const Show& show, const Camera& camera, const FrameSettings& settings,
-                            GLuint target_framebuffer) {
-    assert(show.spots.size() <= kMaxSpots);
+FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots, const Camera& camera,
+                            const FrameSettings& settings, GLuint target_framebuffer) {
+    assert(frame_spots.size() <= kMaxSpots);
     resize_targets(settings.size);
     FrameStats stats;
 
     // Spots: re-packed every frame, they are what the UI, cues and the network change.
     std::vector<SpotGpu> spots;
-    spots.reserve(show.spots.size());
-    for (std::size_t i = 0; i < show.spots.size(); ++i) {
-        const std::size_t gobo = show.spots[i].gobo_index;
-        spots.push_back(pack_spot(show.spots[i], gobo_aspect_[gobo], int(gobo), venue_.bounds()));
-    }
+    spots.reserve(frame_spots.size());
+    for (const Spot& spot : frame_spots)
+        spots.push_back(pack_spot(spot, gobo_aspect_[spot.gobo_index], venue_.bounds()));
     if (spots.size() > spot_capacity_ || !spot_buffer_) {
         spot_capacity_ = std::max<std::size_t>(spots.size(), 8);
         spot_buffer_ = create_buffer();
@@ -194,7 +195,10 @@ FrameStats Renderer::render(const Show& show, const Camera& camera, const FrameS
     // Scene pass, on the prepass's depths.
     glDepthFunc(GL_EQUAL);
     glDepthMask(GL_FALSE);
-    const GLuint p = scene_program_.id();
+    const bool full_optics = std::any_of(frame_spots.begin(), frame_spots.end(), [](const Spot& s) {
+        return s.optics.gobo2.has_value() || s.optics.prism_facets > 1;
+    });
+    const GLuint p = full_optics ? scene_full_optics_program_.id() : scene_program_.id();
     glUseProgram(p);
     glBindTextureUnit(kGoboUnit, gobo_array_.id());
     glBindTextureUnit(kShadowUnit, shadows_.texture());

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <glm/glm.hpp>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -51,10 +52,14 @@ public:
     void load(const Show& show);
 
     // Draws the show as seen by `camera` and leaves the result in `target_framebuffer`
-    // (0 = the window), whose size must be settings.size. Spots are re-read every frame; at
-    // most kMaxSpots.
+    // (0 = the window), whose size must be settings.size. `spots` (by default the show's own)
+    // are re-read every frame; at most kMaxSpots. Their gobo indices refer to show.gobos.
+    FrameStats render(const Show& show, std::span<const Spot> spots, const Camera& camera,
+                      const FrameSettings& settings, GLuint target_framebuffer);
     FrameStats render(const Show& show, const Camera& camera, const FrameSettings& settings,
-                      GLuint target_framebuffer);
+                      GLuint target_framebuffer) {
+        return render(show, show.spots, camera, settings, target_framebuffer);
+    }
 
     // The last frame's floating-point scene target: linear cd/m^2 in lit, raw values otherwise.
     Image read_scene() const;
@@ -64,6 +69,7 @@ private:
     void resize_targets(glm::ivec2 size);
 
     Program scene_program_;
+    Program scene_full_optics_program_;  // with the second gobo wheel and the prism
     Program depth_program_;
     Program cull_program_;
     Program output_program_;

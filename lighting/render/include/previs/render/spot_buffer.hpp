@@ -18,20 +18,32 @@ struct SpotGpu {
     glm::vec4 direction_cone_scale;  // xyz unit, w cone scale
     glm::vec4 color_cone_offset;     // rgb linear, w cone offset
     glm::vec4 cone_cull;             // x cos(half-angle), y sin(half-angle), z range (m)
-    glm::ivec4 gobo;                 // x: texture array layer
+    glm::vec4 gobo_rotation;         // cos and sin of the first gobo's turn, then the second's
+    glm::vec4 optics;                // x prism turn (rad), y prism offset (gobo widths),
+                                     // z iris radius (gobo widths), w blur (mip levels)
+    glm::vec4 frame;                 // x projector uv -> gobo uv scale (the frustum is wider
+                                     // than the gobo where a prism spreads it)
+    glm::ivec4 gobo;                 // x layer, y second gobo's layer or -1, z prism facets,
+                                     // w 1 for a linear prism
 };
 
 // std430 layout of the array element, as the GLSL declares it.
-static_assert(sizeof(SpotGpu) == 144);
+static_assert(sizeof(SpotGpu) == 192);
 static_assert(sizeof(SpotGpu) % 16 == 0);
 static_assert(offsetof(SpotGpu, view_projection) == 0);
 static_assert(offsetof(SpotGpu, position_intensity) == 64);
 static_assert(offsetof(SpotGpu, direction_cone_scale) == 80);
 static_assert(offsetof(SpotGpu, color_cone_offset) == 96);
 static_assert(offsetof(SpotGpu, cone_cull) == 112);
-static_assert(offsetof(SpotGpu, gobo) == 128);
+static_assert(offsetof(SpotGpu, gobo_rotation) == 128);
+static_assert(offsetof(SpotGpu, optics) == 144);
+static_assert(offsetof(SpotGpu, frame) == 160);
+static_assert(offsetof(SpotGpu, gobo) == 176);
+
+// How far a prism moves each copy of the gobo from the beam's axis, in gobo widths.
+inline constexpr float kPrismOffset = 0.32f;
 
 // `aspect` is the gobo image's width / height; `bounds` the venue's.
-SpotGpu pack_spot(const Spot& spot, float aspect, int gobo_layer, const Aabb& bounds);
+SpotGpu pack_spot(const Spot& spot, float aspect, const Aabb& bounds);
 
 }  // namespace previs::gl
