@@ -37,6 +37,7 @@ layout(location = 11) uniform float u_house_lux;
 layout(location = 12) uniform int u_tiles_x;    // tiles per row (16 x 16 pixels each)
 layout(location = 13) uniform int u_words;      // mask words per tile
 layout(location = 14) uniform bool u_shadows_on;
+layout(location = 15) uniform vec3 u_emission;  // cd/m^2: a fixture's lens, else 0
 
 in vec3 v_world;
 in vec3 v_normal;
@@ -166,7 +167,7 @@ void main() {
     }
 
     // House light: a dim, slightly top-weighted ambient so unlit parts stay readable.
-    vec3 radiance = u_albedo / PI * u_house_lux * (0.75 + 0.25 * n.z);
+    vec3 radiance = u_emission + u_albedo / PI * u_house_lux * (0.75 + 0.25 * n.z);
     // Only the spots that can reach this tile (cull.comp), in index order.
     ivec2 tile = ivec2(gl_FragCoord.xy) / 16;
     int record = (tile.y * u_tiles_x + tile.x) * (1 + u_words);

@@ -3,6 +3,7 @@ add_library(previs_core
   src/aim.cpp
   src/camera.cpp
   src/dmx.cpp
+  src/fixture_spot.cpp
   src/fixture_type.cpp
   src/mesh.cpp
   src/projector.cpp

@@ -1,6 +1,7 @@
 # previs::render - OpenGL 4.5 core through libepoxy: RAII GL objects, EGL headless and GLFW
 # window contexts, the scene and output passes, readback to images.
 add_library(previs_render
+  src/fixture_bodies.cpp
   src/gl_info.cpp
   src/headless_context.cpp
   src/program.cpp

@@ -1,5 +1,9 @@
 #include "previs/core/show.hpp"
 
+#include <cassert>
+
+#include "previs/core/fixture_spot.hpp"
+
 namespace previs {
 
 Aabb Venue::bounds() const {
@@ -12,6 +16,26 @@ std::optional<std::size_t> Show::find_camera(const std::string& name) const {
     for (std::size_t i = 0; i < venue.cameras.size(); ++i)
         if (venue.cameras[i].name == name) return i;
     return std::nullopt;
+}
+
+std::optional<std::size_t> Show::find_gobo(const std::string& name) const {
+    for (std::size_t i = 0; i < gobos.size(); ++i)
+        if (gobos[i].name == name) return i;
+    return std::nullopt;
+}
+
+std::vector<Spot> frame_spots(const Show& show, double time_s, double exposure_s) {
+    assert(show.fixture_states.size() == show.rig.fixtures.size());
+    std::vector<Spot> spots;
+    spots.reserve(show.spots.size() + show.rig.fixtures.size());
+    spots.insert(spots.end(), show.spots.begin(), show.spots.end());
+    const GoboLookup lookup = [&show](const std::string& name) { return show.find_gobo(name); };
+    for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
+        const Fixture& f = show.rig.fixtures[i];
+        spots.push_back(fixture_spot(f, show.rig.types[f.type], show.fixture_states[i], time_s,
+                                     exposure_s, lookup));
+    }
+    return spots;
 }
 
 }  // namespace previs

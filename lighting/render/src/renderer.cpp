@@ -63,6 +63,7 @@ Result<Renderer> Renderer::create() {
     r.cull_program_ = std::move(*cull);
     r.output_program_ = std::move(*output);
     r.empty_vertex_array_ = create_vertex_array();
+    r.bodies_.emplace();
     return r;
 }
 
@@ -165,6 +166,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glProgramUniformMatrix4fv(depth_program_.id(), scene_loc::view_projection, 1, GL_FALSE,
                               glm::value_ptr(view_projection));
     venue_.draw(depth_program_.id(), false);
+    if (settings.bodies) bodies_->draw(depth_program_.id(), frame_spots, false);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     timestamp();
 
@@ -213,6 +215,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glProgramUniform1i(p, scene_loc::words, words);
     glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
     venue_.draw(p, true);
+    if (settings.bodies) bodies_->draw(p, frame_spots, true);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
     timestamp();

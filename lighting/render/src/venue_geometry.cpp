@@ -47,6 +47,8 @@ void VenueGeometry::draw(GLuint program, bool with_materials) const {
         glProgramUniformMatrix4fv(program, scene_loc::model, 1, GL_FALSE, glm::value_ptr(o.model));
         glProgramUniformMatrix3fv(program, scene_loc::normal_matrix, 1, GL_FALSE, glm::value_ptr(o.normal_matrix));
         if (with_materials) {
+            const glm::vec3 none(0.0f);
+            glProgramUniform3fv(program, scene_loc::emission, 1, glm::value_ptr(none));
             glProgramUniform3fv(program, scene_loc::albedo, 1, glm::value_ptr(o.albedo));
             glProgramUniform1f(program, scene_loc::roughness, o.roughness);
         }

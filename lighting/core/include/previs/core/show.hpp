@@ -1,5 +1,6 @@
-// The show as the renderer and the UI see it: the venue's geometry, its cameras and the spots.
-// Files are read into this by previs::io; nothing here knows about files or GL.
+// The show as the renderer and the UI see it: the venue's geometry, its cameras, the plain spots
+// and the rig of moving heads with their physical states. Files are read into this by
+// previs::io; nothing here knows about files or GL.
 #pragma once
 
 #include <cstddef>
@@ -11,7 +12,9 @@
 #include "previs/core/bounds.hpp"
 #include "previs/core/camera.hpp"
 #include "previs/core/image.hpp"
+#include "previs/core/fixture_state.hpp"
 #include "previs/core/mesh.hpp"
+#include "previs/core/rig.hpp"
 #include "previs/core/spot.hpp"
 #include "previs/core/transform.hpp"
 
@@ -50,10 +53,17 @@ struct Show {
     Venue venue;
     std::vector<Gobo> gobos;
     std::vector<Spot> spots;
+    Rig rig;                             // moving heads; gobos holds every image their wheels name
+    std::vector<FixtureState> fixture_states;  // one per rig.fixtures, in the same order
     float exposure_ev100 = 6.0f;         // camera exposure, as on a light meter
     float house_lux = 8.0f;              // dim house light so unlit parts stay visible
 
     std::optional<std::size_t> find_camera(const std::string& name) const;
+    std::optional<std::size_t> find_gobo(const std::string& name) const;
 };
+
+// What the renderer draws at time_s: the plain spots, then one spot per rig fixture
+// (fixture_spot, its strobe averaged over exposure_s, e.g. a frame's 1/30 s).
+std::vector<Spot> frame_spots(const Show& show, double time_s, double exposure_s);
 
 }  // namespace previs

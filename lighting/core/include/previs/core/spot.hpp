@@ -35,6 +35,7 @@ struct Spot {
     float candela = 20000.0f;       // luminous intensity on the beam axis at full
     float edge_softness = 0.15f;    // part of the half-angle over which the cone fades, 0..1
     SpotOptics optics;
+    glm::vec3 body_size{0.35f, 0.3f, 0.5f};  // base width, depth, total height (m); 0 = no body
 };
 
 }  // namespace previs

@@ -14,6 +14,7 @@
 #include "previs/core/image.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
+#include "previs/render/fixture_bodies.hpp"
 #include "previs/render/gl_object.hpp"
 #include "previs/render/shadow_maps.hpp"
 #include "previs/render/venue_geometry.hpp"
@@ -31,6 +32,7 @@ struct FrameSettings {
     std::size_t debug_spot = 0;  // the spot the uv, gobo and clip views show
     bool shadows = true;
     bool profile = false;  // time each pass on the GPU (waits for the frame to finish)
+    bool bodies = true;    // draw the fixtures themselves
 };
 
 struct FrameStats {
@@ -75,6 +77,7 @@ private:
     Program output_program_;
     VertexArray empty_vertex_array_;  // the output pass's triangle needs no attributes
     VenueGeometry venue_;
+    std::optional<FixtureBodies> bodies_;
     ShadowMaps shadows_;
     Buffer spot_buffer_;
     std::size_t spot_capacity_ = 0;

@@ -1,0 +1,49 @@
+// Moving heads as the renderer sees them: a fixture's physical state at one instant (spin, shake
+// and strobe evaluated on the injected clock) mapped onto the Spot that spot.hpp describes.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "previs/core/fixture_state.hpp"
+#include "previs/core/fixture_type.hpp"
+#include "previs/core/rig.hpp"
+#include "previs/core/spot.hpp"
+
+namespace previs {
+
+// A strobing shutter is open for this part of each period, from phase 0.
+inline constexpr double kStrobeDuty = 0.1;
+// A shaking gobo swings this far either side of its indexed rotation.
+inline constexpr float kShakeAmplitudeDeg = 8.0f;
+// The on-axis intensity fixture_spot gives never exceeds this (the show file's candela limit).
+inline constexpr float kMaxFixtureCandela = 1e7f;
+// A beam's edge softness without frost; full frost fades the cone over its whole half-angle.
+inline constexpr float kSharpEdgeSoftness = 0.15f;
+
+// The shutter's mean transmission over the exposure [time_s, time_s + exposure_s]: open 1,
+// closed 0, strobe the exact integral of flashes of kStrobeDuty at strobe_hz divided by the
+// exposure (exposure_s = 0: the value at time_s). A strobe at 0 Hz or less stays open.
+float shutter_transmission(ShutterMode mode, float strobe_hz, double time_s, double exposure_s);
+
+// On-axis luminous intensity of `flux_lm` spread evenly over a cone of full angle
+// `beam_angle_deg`: I = flux / (2 pi (1 - cos(beam / 2))), the angle held in [0.5, 179] deg
+// and the result in [0, kMaxFixtureCandela].
+float beam_candela(float flux_lm, float beam_angle_deg);
+
+// Finds a gobo image (gobos/NAME.png) by name in the show's gobos.
+using GoboLookup = std::function<std::optional<std::size_t>(const std::string&)>;
+
+// The spot a fixture of `type` in `state` draws at time_s, averaged over exposure_s for the
+// strobe. The open gobo slot is the image "open"; a name the lookup lacks falls back to "open",
+// then to index 0. Rotations include spin and shake at time_s.
+Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState& state, double time_s,
+                  double exposure_s, const GoboLookup& gobo_index);
+
+// The state the mode's channel defaults decode to; zoom_deg is the type's narrowest when the
+// mode has no Zoom channel.
+FixtureState home_state(const FixtureType& type, const DmxMode& mode);
+
+}  // namespace previs

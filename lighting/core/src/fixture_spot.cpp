@@ -1,0 +1,141 @@
+#include "previs/core/fixture_spot.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "previs/core/dmx.hpp"
+
+namespace previs {
+
+namespace {
+
+// The open time of a strobe from phase 0 to `periods` periods, in periods: whole periods give a
+// duty each, the last one its flash up to the phase reached.
+double open_periods(double periods) {
+    const double whole = std::floor(periods);
+    return whole * kStrobeDuty + std::min(periods - whole, kStrobeDuty);
+}
+
+// Degrees in [0, 360): spin over a long show keeps float precision.
+float wrap_degrees(double deg) {
+    double d = std::fmod(deg, 360.0);
+    if (d < 0.0) d += 360.0;
+    return d >= 360.0 ? 0.0f : float(d);
+}
+
+// Indexed rotation, plus spin (rpm = 6 deg/s), plus a shake's swing.
+float gobo_rotation(const GoboState& g, double time_s) {
+    double deg = double(g.rotation_deg) + double(g.spin_rpm) * 6.0 * time_s;
+    if (g.shake_hz > 0.0f)
+        deg += double(kShakeAmplitudeDeg) * std::sin(2.0 * std::numbers::pi * double(g.shake_hz) * time_s);
+    return wrap_degrees(deg);
+}
+
+// The wheel's slot, or null for an open slot (0) or a missing wheel. A slot past the wheel is a
+// bug in whoever set the state; shown open.
+const WheelSlot* wheel_slot(const Wheel* wheel, int slot) {
+    if (!wheel || slot == 0) return nullptr;
+    assert(slot > 0 && std::size_t(slot) < wheel->slots.size());
+    if (slot < 0 || std::size_t(slot) >= wheel->slots.size()) return nullptr;
+    return &wheel->slots[std::size_t(slot)];
+}
+
+const Wheel* gobo_wheel(const FixtureType& type, std::size_t i) {
+    return i < type.gobo_wheels.size() ? &type.gobo_wheels[i] : nullptr;
+}
+
+}  // namespace
+
+float shutter_transmission(ShutterMode mode, float strobe_hz, double time_s, double exposure_s) {
+    assert(exposure_s >= 0.0);
+    switch (mode) {
+        case ShutterMode::open: return 1.0f;
+        case ShutterMode::closed: return 0.0f;
+        case ShutterMode::strobe: break;
+    }
+    if (!(strobe_hz > 0.0f)) return 1.0f;
+    const double hz = double(strobe_hz);
+    const double from = time_s * hz;
+    if (!(exposure_s > 0.0)) {
+        const double phase = from - std::floor(from);
+        return phase < kStrobeDuty ? 1.0f : 0.0f;
+    }
+    const double to = (time_s + exposure_s) * hz;
+    const double mean = (open_periods(to) - open_periods(from)) / (to - from);
+    return float(std::clamp(mean, 0.0, 1.0));
+}
+
+float beam_candela(float flux_lm, float beam_angle_deg) {
+    if (!(flux_lm > 0.0f)) return 0.0f;
+    const double half = 0.5 * std::clamp(double(beam_angle_deg), 0.5, 179.0) * std::numbers::pi / 180.0;
+    const double solid_angle = 2.0 * std::numbers::pi * (1.0 - std::cos(half));
+    return float(std::min(double(flux_lm) / solid_angle, double(kMaxFixtureCandela)));
+}
+
+Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState& state, double time_s,
+                  double exposure_s, const GoboLookup& gobo_index) {
+    const auto index_of = [&](const std::string& name) -> std::size_t {
+        if (auto i = gobo_index(name)) return *i;
+        if (auto open = gobo_index("open")) return *open;
+        return 0;
+    };
+    Spot s;
+    s.name = f.name;
+    s.position = f.position;
+    s.mounting_deg = f.mounting_deg;
+    s.pan_deg = state.pan_deg;
+    s.tilt_deg = state.tilt_deg;
+    s.beam_angle_deg = std::clamp(state.zoom_deg, 0.5f, 179.0f);
+    s.color = glm::clamp(state.color, glm::vec3(0.0f), glm::vec3(1.0f));
+    s.candela = beam_candela(type.luminous_flux_lm, s.beam_angle_deg);
+    s.intensity = std::clamp(state.dimmer, 0.0f, 1.0f) *
+                  shutter_transmission(state.shutter, state.strobe_hz, time_s, exposure_s);
+
+    const WheelSlot* g1 = wheel_slot(gobo_wheel(type, 0), state.gobos[0].slot);
+    s.gobo = g1 && !g1->gobo.empty() ? g1->gobo : "open";
+    s.gobo_index = index_of(s.gobo);
+    s.optics.gobo_rotation_deg = gobo_rotation(state.gobos[0], time_s);
+    if (const WheelSlot* g2 = wheel_slot(gobo_wheel(type, 1), state.gobos[1].slot); g2 && !g2->gobo.empty())
+        s.optics.gobo2 = index_of(g2->gobo);
+    s.optics.gobo2_rotation_deg = gobo_rotation(state.gobos[1], time_s);
+
+    const WheelSlot* prism = wheel_slot(type.prism_wheel ? &*type.prism_wheel : nullptr, state.prism_slot);
+    if (prism && prism->facets > 1) {
+        s.optics.prism_facets = prism->facets;
+        s.optics.prism_linear = prism->linear_prism;
+    }
+    s.optics.prism_rotation_deg =
+        wrap_degrees(double(state.prism_rotation_deg) + double(state.prism_spin_rpm) * 6.0 * time_s);
+
+    const float frost = std::clamp(state.frost, 0.0f, 1.0f);
+    s.optics.iris = std::clamp(state.iris, 0.0f, 1.0f);
+    s.optics.blur = std::clamp(std::max(std::abs(state.focus - 0.5f) * 2.0f, frost), 0.0f, 1.0f);
+    s.edge_softness = kSharpEdgeSoftness + (1.0f - kSharpEdgeSoftness) * frost;
+    return s;
+}
+
+FixtureState home_state(const FixtureType& type, const DmxMode& mode) {
+    std::vector<std::uint8_t> footprint(std::size_t(std::max(mode.footprint, 0)), 0);
+    bool has_zoom = false;
+    for (const DmxChannel& c : mode.channels) {
+        has_zoom = has_zoom || c.attribute == Attribute::Zoom;
+        const std::uint32_t v = std::min(c.default_value, c.max_value());
+        assert(c.coarse >= 0 && std::size_t(c.coarse) < footprint.size());
+        if (c.fine) {
+            assert(*c.fine >= 0 && std::size_t(*c.fine) < footprint.size());
+            footprint[std::size_t(c.coarse)] = std::uint8_t(v >> 8);
+            footprint[std::size_t(*c.fine)] = std::uint8_t(v & 0xffu);
+        } else {
+            footprint[std::size_t(c.coarse)] = std::uint8_t(v);
+        }
+    }
+    FixtureState defaults;
+    if (!has_zoom) defaults.zoom_deg = type.zoom_min_deg;
+    return decode(type, mode, footprint, defaults);
+}
+
+}  // namespace previs

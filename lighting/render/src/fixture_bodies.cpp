@@ -1,0 +1,87 @@
+#include "previs/render/fixture_bodies.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <vector>
+
+#include "previs/core/mesh.hpp"
+#include "previs/core/projector.hpp"
+#include "previs/core/transform.hpp"
+#include "shader_locations.hpp"
+
+namespace previs::gl {
+
+namespace {
+
+constexpr glm::vec3 kBodyAlbedo{0.18f};
+constexpr float kBodyRoughness = 0.5f;
+// Luminance of a lens at full, cd/m^2: bright enough to read as a light source on screen.
+constexpr float kLensLuminance = 150.0f;
+
+}  // namespace
+
+FixtureBodies::FixtureBodies() {
+    const Mesh box = make_box(glm::vec3(1.0f));               // centred unit cube
+    const Mesh cylinder = make_cylinder(1.0f, 1.0f, 24);      // radius 1, z 0..1
+    std::vector<Vertex> vertices = box.vertices;
+    vertices.insert(vertices.end(), cylinder.vertices.begin(), cylinder.vertices.end());
+    std::vector<std::uint32_t> indices = box.indices;
+    indices.insert(indices.end(), cylinder.indices.begin(), cylinder.indices.end());
+    box_ = {GLsizei(box.indices.size()), 0, 0};
+    cylinder_ = {GLsizei(cylinder.indices.size()), box.indices.size(), GLint(box.vertices.size())};
+
+    vertex_array_ = create_vertex_array();
+    vertex_buffer_ = create_buffer();
+    index_buffer_ = create_buffer();
+    glNamedBufferStorage(vertex_buffer_.id(), GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), 0);
+    glNamedBufferStorage(index_buffer_.id(), GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(), 0);
+    const GLuint va = vertex_array_.id();
+    glVertexArrayVertexBuffer(va, 0, vertex_buffer_.id(), 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(va, index_buffer_.id());
+    for (GLuint a : {0u, 1u}) {
+        glEnableVertexArrayAttrib(va, a);
+        glVertexArrayAttribBinding(va, a, 0);
+    }
+    glVertexArrayAttribFormat(va, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
+    glVertexArrayAttribFormat(va, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
+}
+
+void FixtureBodies::draw(GLuint program, std::span<const Spot> spots, bool with_materials) const {
+    glBindVertexArray(vertex_array_.id());
+    const auto part = [&](const Part& p, const glm::mat4& model, glm::vec3 emission) {
+        const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
+        glProgramUniformMatrix4fv(program, scene_loc::model, 1, GL_FALSE, glm::value_ptr(model));
+        glProgramUniformMatrix3fv(program, scene_loc::normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+        if (with_materials) glProgramUniform3fv(program, scene_loc::emission, 1, glm::value_ptr(emission));
+        glDrawElementsBaseVertex(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT,
+                                 reinterpret_cast<const void*>(p.first_index * sizeof(std::uint32_t)), p.base_vertex);
+    };
+    if (with_materials) {
+        glProgramUniform3fv(program, scene_loc::albedo, 1, glm::value_ptr(kBodyAlbedo));
+        glProgramUniform1f(program, scene_loc::roughness, kBodyRoughness);
+    }
+    for (const Spot& s : spots) {
+        const glm::vec3 size = s.body_size;
+        if (size.z <= 0.0f) continue;
+        // Frames in the GDTF convention, the lens at the pan/tilt pivot: the base sits behind
+        // the head (towards +Z when hung), the yoke turns with pan, the head with pan and tilt.
+        glm::mat4 base = glm::mat4(euler_rotation(s.mounting_deg));
+        base[3] = glm::vec4(s.position, 1.0f);
+        const glm::mat4 yoke = glm::rotate(base, glm::radians(s.pan_deg), glm::vec3(0, 0, 1));
+        const glm::mat4 head = head_transform(s);
+        const float w = size.x, d = size.y, h = size.z;
+        const float head_radius = 0.3f * std::min(w, d), head_length = 0.55f * h;
+        part(box_, glm::scale(glm::translate(base, {0, 0, 0.42f * h}), {w, d, 0.16f * h}), glm::vec3(0));
+        for (float side : {-1.0f, 1.0f})
+            part(box_, glm::scale(glm::translate(yoke, {side * (head_radius + 0.03f), 0, 0.17f * h}), {0.04f, 0.6f * d, 0.38f * h}),
+                 glm::vec3(0));
+        // The head: a cylinder along the beam, lens end slightly behind the pivot's front.
+        part(cylinder_, glm::scale(glm::translate(head, {0, 0, -0.5f * head_length}), {head_radius, head_radius, head_length}),
+             glm::vec3(0));
+        const glm::vec3 glow = s.color * (s.intensity * kLensLuminance);
+        part(cylinder_, glm::scale(glm::translate(head, {0, 0, -0.5f * head_length - 0.005f}), {0.8f * head_radius, 0.8f * head_radius, 0.01f}),
+             glow);
+    }
+}
+
+}  // namespace previs::gl
