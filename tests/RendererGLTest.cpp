@@ -74,6 +74,7 @@ Show plane_show(const Image& gobo) {
     show.gobos.push_back({"test", gobo});
     Spot s;
     s.name = "spot";
+    s.body_size = glm::vec3(0.0f);  // the pictures are of the light, not the fixture
     s.position = {0.3f, -0.2f, 4.0f};
     s.pan_deg = 25.0f;
     s.tilt_deg = 18.0f;
@@ -176,6 +177,7 @@ TEST_F(RendererGLTest, GeometryBehindTheSpotOrOutsideItsFrustumIsUnlit) {
     show.gobos.push_back({"open", open_white(256)});
     Spot s;
     s.name = "spot";
+    s.body_size = glm::vec3(0.0f);  // the pictures are of the light, not the fixture
     s.position = {0, 0, 1};
     s.beam_angle_deg = 50.0f;
     s.edge_softness = 0.0f;
