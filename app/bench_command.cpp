@@ -25,9 +25,14 @@ int run_bench(const BenchOptions& options) {
             return EXIT_FAILURE;
         }
         generate_bench_rig(headless->show, options.fixtures, options.overlap);
+        // The generated spots stand for the whole rig: the show's moving heads go too, so that
+        // N means N spots.
+        headless->show.rig.fixtures.clear();
+        headless->show.fixture_states.clear();
         headless->renderer.load(headless->show);
     }
     const Show& show = headless->show;
+    const std::vector<Spot> spots = frame_spots(show, 0.0, 1.0 / 30.0);
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows};
     const Camera& camera = show.venue.cameras.front();
@@ -35,7 +40,7 @@ int run_bench(const BenchOptions& options) {
     // A frame is timed from its first command until the GPU has finished it (glFinish), so the
     // figure is the whole cost of a frame, not the time to queue it.
     auto frame = [&] {
-        headless->renderer.render(show, camera, settings, target.framebuffer());
+        headless->renderer.render(show, spots, camera, settings, target.framebuffer());
         glFinish();
     };
     // Then, separately, where the time goes: each pass timed on the GPU, median over the frames.
@@ -44,7 +49,7 @@ int run_bench(const BenchOptions& options) {
         profiled.profile = true;
         std::array<std::vector<double>, gl::FrameStats::pass_count> ms;
         for (int i = 0; i < std::max(3, options.frames / 4); ++i) {
-            const gl::FrameStats stats = headless->renderer.render(show, camera, profiled, target.framebuffer());
+            const gl::FrameStats stats = headless->renderer.render(show, spots, camera, profiled, target.framebuffer());
             for (std::size_t p = 0; p < ms.size(); ++p) ms[p].push_back(stats.pass_ms[p]);
         }
         const char* names[] = {"shadows", "prepass", "culling", "scene", "output"};
@@ -69,7 +74,7 @@ int run_bench(const BenchOptions& options) {
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
     std::printf("show: %s, %zu spots%s, shadows %s, %dx%d, %d frames\n", options.show.string().c_str(),
-                show.spots.size(), options.fixtures == 0 ? "" : options.overlap ? " (generated, overlapping)" : " (generated, spread)",
+                spots.size(), options.fixtures == 0 ? "" : options.overlap ? " (generated, overlapping)" : " (generated, spread)",
                 options.shadows ? "cached" : "off", options.size.x, options.size.y, options.frames);
     std::printf("median %.3f ms\np95 %.3f ms\n", percentile(0.5), percentile(0.95));
     profile_passes();

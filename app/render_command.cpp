@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <vector>
 
 #include "commands.hpp"
 #include "headless.hpp"
@@ -61,16 +62,18 @@ int run_render(const RenderOptions& options) {
         camera = *found;
     }
     gl::FrameSettings settings{.size = options.size, .view = *view};
+    // The plain spots and the rig's heads at t = 0, strobes averaged over a 1/30 s frame.
+    const std::vector<Spot> spots = frame_spots(show, 0.0, 1.0 / 30.0);
     if (!options.spot.empty()) {
         std::size_t i = 0;
-        while (i < show.spots.size() && show.spots[i].name != options.spot) ++i;
-        if (i == show.spots.size())
+        while (i < spots.size() && spots[i].name != options.spot) ++i;
+        if (i == spots.size())
             return failure(options.show.string() + ": unknown spot \"" + options.spot + "\"");
         settings.debug_spot = i;
     }
 
     gl::OffscreenTarget target(options.size);
-    headless->renderer.render(show, show.venue.cameras[camera], settings, target.framebuffer());
+    headless->renderer.render(show, spots, show.venue.cameras[camera], settings, target.framebuffer());
     Image image;
     if (*encoding == io::ImageEncoding::display8) {
         image = target.read();

@@ -6,6 +6,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -88,9 +89,13 @@ void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string&
         ImGui::SameLine();
     }
     ImGui::NewLine();
-    if (state.view != gl::ViewMode::lit && !show.spots.empty()) {
-        ImGui::SliderInt("of spot", &state.debug_spot, 0, int(show.spots.size()) - 1,
-                         show.spots[std::size_t(state.debug_spot)].name.c_str());
+    // The debug views pick among the spots the renderer gets: the plain ones, then the rig's.
+    const std::size_t spot_count = show.spots.size() + show.rig.fixtures.size();
+    if (state.view != gl::ViewMode::lit && spot_count > 0) {
+        const std::size_t i = std::min(std::size_t(state.debug_spot), spot_count - 1);
+        const std::string& name =
+            i < show.spots.size() ? show.spots[i].name : show.rig.fixtures[i - show.spots.size()].name;
+        ImGui::SliderInt("of spot", &state.debug_spot, 0, int(spot_count) - 1, name.c_str());
     }
     section("Spots");
     for (std::size_t i = 0; i < show.spots.size(); ++i) spot_controls(show, i);
@@ -144,6 +149,7 @@ int run_window(const WindowOptions& options) {
     PanelState state;
     int frame = 0;
     auto last = std::chrono::steady_clock::now();
+    const auto start = last;
     int exit_code = EXIT_SUCCESS;
     while (!(*window)->should_close()) {
         glfwPollEvents();
@@ -158,7 +164,9 @@ int run_window(const WindowOptions& options) {
         if (size.x > 0 && size.y > 0) {
             const gl::FrameSettings settings{.size = size, .view = state.view,
                                              .debug_spot = std::size_t(state.debug_spot)};
-            renderer->render(*show, orbit.camera(), settings, 0);
+            // Gobo spin, shake and strobe run on the window's clock.
+            const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            renderer->render(*show, frame_spots(*show, time_s, 1.0 / 30.0), orbit.camera(), settings, 0);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         ++frame;

@@ -16,8 +16,9 @@ struct Spot {                      // std430; must match SpotGpu in lighting/ren
     vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z range (m)
     vec4 gobo_rotation;            // cos, sin of the first gobo's turn, then of the second's
     vec4 optics;                   // x prism turn (rad), y prism offset, z iris radius (gobo
-                                   // widths), w blur (mip levels)
-    vec4 frame;                    // x projector uv -> gobo uv scale (a prism widens the frustum)
+                                   // heights), w blur (mip levels)
+    vec4 frame;                    // x projector uv -> gobo uv scale (a prism widens the
+                                   // frustum), y the gobo's aspect (width / height)
     ivec4 gobo;                    // x layer in u_gobos, y second gobo's layer or -1,
                                    // z prism facets (1 = none), w 1 for a linear prism
 };
@@ -57,18 +58,25 @@ vec2 rotate(vec2 v, vec2 cos_sin) {
     return vec2(cos_sin.x * v.x - cos_sin.y * v.y, cos_sin.y * v.x + cos_sin.x * v.y);
 }
 
+// Gobo texture coordinates of a point `g` gobo heights from the image's centre, turned by
+// `turn` (cos, sin): rigid also for an image that is not square (frame.y is its aspect).
+vec2 turned_uv(Spot s, vec2 g, vec2 turn) {
+    vec2 t = rotate(g, turn);
+    return vec2(t.x / s.frame.y, t.y);
+}
+
 // One copy of the gobo (turned), a second wheel's gobo stacked on it, and the iris, at `g`
-// gobo widths from the copy's centre; dx, dy are g's steps to the neighbouring pixels.
+// gobo heights from the copy's centre; dx, dy are g's steps to the neighbouring pixels.
 vec3 gobo_copy(Spot s, vec2 g, vec2 dx, vec2 dy) {
     // Turning the image counter-clockwise means sampling it turned clockwise.
     vec2 turn = s.gobo_rotation.xy * vec2(1.0, -1.0);
-    vec3 t = textureGrad(u_gobos, vec3(rotate(g, turn) + 0.5, float(s.gobo.x)),
-                         rotate(dx, turn), rotate(dy, turn)).rgb;
+    vec3 t = textureGrad(u_gobos, vec3(turned_uv(s, g, turn) + 0.5, float(s.gobo.x)),
+                         turned_uv(s, dx, turn), turned_uv(s, dy, turn)).rgb;
 #ifdef FULL_OPTICS
     if (s.gobo.y >= 0) {
         turn = s.gobo_rotation.zw * vec2(1.0, -1.0);
-        t *= textureGrad(u_gobos, vec3(rotate(g, turn) + 0.5, float(s.gobo.y)),
-                         rotate(dx, turn), rotate(dy, turn)).rgb;
+        t *= textureGrad(u_gobos, vec3(turned_uv(s, g, turn) + 0.5, float(s.gobo.y)),
+                         turned_uv(s, dx, turn), turned_uv(s, dy, turn)).rgb;
     }
 #endif
     if (s.optics.z < 0.5) t *= 1.0 - smoothstep(s.optics.z - 0.005, s.optics.z + 0.005, length(g));
@@ -79,9 +87,10 @@ vec3 gobo_copy(Spot s, vec2 g, vec2 dx, vec2 dy) {
 // copies of it, each with its share of the light, blurred by focus and frost.
 vec3 through_optics(Spot s, vec2 uv, vec2 uv_dx, vec2 uv_dy) {
     float spread = s.frame.x;
-    vec2 centred = (uv - 0.5) * spread;  // gobo widths from the beam's axis
+    vec2 to_height = vec2(s.frame.y, 1.0) * spread;  // uv -> gobo heights
+    vec2 centred = (uv - 0.5) * to_height;          // from the beam's axis
     float blur = exp2(s.optics.w);
-    vec2 dx = uv_dx * spread * blur, dy = uv_dy * spread * blur;
+    vec2 dx = uv_dx * to_height * blur, dy = uv_dy * to_height * blur;
 #ifndef FULL_OPTICS
     return gobo_copy(s, centred, dx, dy);
 #else

@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # FooTest: needs nothing. FooGLTest: needs a GL context (EGL; llvmpipe without a GPU).
-add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp)
+add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp
+                          FixtureSpotTest.cpp RaycastTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -45,3 +46,9 @@ add_executable(fixture_type_tests FixtureTypeFileTest.cpp)
 target_link_libraries(fixture_type_tests PRIVATE previs::io GTest::gtest_main)
 target_compile_definitions(fixture_type_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fixture_type_tests)
+
+# The rendered pictures of a rig (several spots, shadows, gobo rotation, prism, iris, second
+# gobo wheel) against CPU computations of the same pictures (reference_projection.hpp).
+add_executable(rig_render_gl_tests RigRenderGLTest.cpp)
+target_link_libraries(rig_render_gl_tests PRIVATE previs::render GTest::gtest_main)
+gtest_discover_tests(rig_render_gl_tests)

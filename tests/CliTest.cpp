@@ -206,9 +206,10 @@ TEST_F(CliTest, RenderDemoShowsTheSpotsLight) {
     const float lit_top = top_mean(b, 0.02f);
     EXPECT_GT(lit_top, 4.0f * lit_median + 0.1f) << "top 2% " << lit_top << ", median " << lit_median;
 
-    // The same show with every spot at intensity 0: only the house light remains.
+    // The same show with every spot and moving head dark: only the house light remains.
     const fs::path dark_show = demo_copy("dark.json", [](nlohmann::json& show) {
         for (auto& spot : show["spots"]) spot["intensity"] = 0;
+        for (auto& fixture : show["rig"]["fixtures"]) fixture["look"]["dimmer"] = 0;
     });
     const fs::path dark_file = dir() / "dark.png";
     const Outcome dark_run = run(render_args(dark_show, dark_file));

@@ -3,11 +3,15 @@
 // plane one metre in front of it (not the projector matrices previs::core computes).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <numbers>
+#include <vector>
 
 #include "previs/core/image.hpp"
+#include "previs/core/projector.hpp"
 #include "previs/core/spot.hpp"
 
 namespace previs::test {
@@ -58,6 +62,92 @@ inline glm::dvec3 sample_bilinear_border(const Image& image, glm::dvec2 uv) {
     };
     return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx),
                     glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx), fy);
+}
+
+// Where the unturned image must be read so that the picture appears turned by `deg`
+// counter-clockwise in (u right, v up). Seen from the lens, looking along the beam with the
+// gobo's up (head +Y) up, the head's +X is on the right (beam x up = (-Z) x (+Y) = +X): that is
+// the unmirrored view, so counter-clockwise in uv is counter-clockwise as seen from the lens.
+// The turn is rigid in the image's own plane: u runs over the width, v over the height, and
+// `aspect` = width / height.
+inline glm::dvec2 reference_turned_uv(glm::dvec2 uv, double deg, double aspect = 1.0) {
+    const double a = -glm::radians(deg);  // turning the picture one way = reading it the other
+    const glm::dvec2 p{(uv.x - 0.5) * aspect, uv.y - 0.5};
+    const glm::dvec2 q{std::cos(a) * p.x - std::sin(a) * p.y, std::sin(a) * p.x + std::cos(a) * p.y};
+    return {q.x / aspect + 0.5, q.y + 0.5};
+}
+
+// Centres of a prism's copies of the gobo in gobo uv (0.5 = the beam's axis), each `offset`
+// gobo widths from the axis: around a circle at rotation + k * 360 / facets, or (linear) evenly
+// in a row from -offset to +offset along the direction `rotation`.
+inline std::vector<glm::dvec2> reference_prism_centres(int facets, bool linear, double rotation_deg,
+                                                       double offset) {
+    std::vector<glm::dvec2> centres;
+    if (facets <= 1) return {glm::dvec2(0.5)};
+    for (int k = 0; k < facets; ++k) {
+        double a = glm::radians(rotation_deg), r = offset;
+        if (linear) r = offset * (-1.0 + 2.0 * k / (facets - 1));
+        else a += 2.0 * std::numbers::pi * k / facets;
+        centres.push_back(glm::dvec2(0.5) + r * glm::dvec2(std::cos(a), std::sin(a)));
+    }
+    return centres;
+}
+
+// Illuminance (lux, per colour channel) a prism-free spot throws on a surface at `point` with
+// unit normal `normal`, before its gobo: colour * I / d^2 * cone^2 * max(N.L, 0), the cone
+// from cone_constants on the angle to the beam's axis (reference_axes). `to_light` is set to
+// the unit vector from the point to the lens.
+inline glm::dvec3 reference_illuminance(const Spot& s, glm::dvec3 point, glm::dvec3 normal,
+                                        glm::dvec3& to_light) {
+    const glm::dvec3 d = glm::dvec3(s.position) - point;
+    const double d2 = std::max(glm::dot(d, d), 1e-4);
+    to_light = d / std::sqrt(d2);
+    const ConeConstants c = cone_constants(s.beam_angle_deg, s.edge_softness);
+    double cone = std::clamp(glm::dot(-to_light, reference_axes(s).beam) * c.scale + c.offset, 0.0, 1.0);
+    cone *= cone;
+    const double intensity = double(s.candela) * double(s.intensity);
+    return glm::dvec3(s.color) * (intensity * cone * std::max(glm::dot(normal, to_light), 0.0) / d2);
+}
+
+// Lambert plus the energy-normalised Blinn-Phong lobe of a dielectric (4 %), exponent
+// 2 / alpha^2 - 2 with alpha = max(roughness^2, 1e-3).
+inline glm::dvec3 reference_brdf(glm::dvec3 albedo, double roughness, glm::dvec3 n, glm::dvec3 l, glm::dvec3 v) {
+    const double alpha = std::max(roughness * roughness, 1e-3);
+    const double shininess = 2.0 / (alpha * alpha) - 2.0;
+    const glm::dvec3 h = glm::normalize(l + v);
+    const double pi = std::numbers::pi;
+    const double specular = 0.04 * (shininess + 8.0) / (8.0 * pi) * std::pow(std::max(glm::dot(n, h), 0.0), shininess);
+    return albedo / pi + glm::dvec3(specular);
+}
+
+// Luminance (cd/m^2) a prism-free, unturned, iris-open spot with gobo `gobo` gives a point
+// seen from `eye`: lit only inside its frustum (in front of the lens, uv in [0, 1]).
+inline glm::dvec3 reference_luminance(const Spot& s, const Image& gobo, glm::dvec3 point, glm::dvec3 normal,
+                                      glm::dvec3 eye, glm::dvec3 albedo, double roughness) {
+    const ReferenceUv r = reference_uv(s, gobo.aspect(), point);
+    if (!r.in_front || r.uv.x < 0.0 || r.uv.y < 0.0 || r.uv.x > 1.0 || r.uv.y > 1.0) return glm::dvec3(0.0);
+    glm::dvec3 l;
+    const glm::dvec3 e = reference_illuminance(s, point, normal, l);
+    const glm::dvec3 v = glm::normalize(eye - point);
+    return e * sample_bilinear_border(gobo, r.uv) * reference_brdf(albedo, roughness, normal, l, v);
+}
+
+// Whether the segment from `from` to `to` passes through the box [lo, hi] (slab test).
+inline bool segment_hits_box(glm::dvec3 from, glm::dvec3 to, glm::dvec3 lo, glm::dvec3 hi) {
+    const glm::dvec3 d = to - from;
+    double t0 = 0.0, t1 = 1.0;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d[i]) < 1e-12) {
+            if (from[i] < lo[i] || from[i] > hi[i]) return false;
+            continue;
+        }
+        double a = (lo[i] - from[i]) / d[i], b = (hi[i] - from[i]) / d[i];
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+        if (t0 > t1) return false;
+    }
+    return true;
 }
 
 }  // namespace previs::test

@@ -7,6 +7,7 @@ add_library(previs_core
   src/fixture_type.cpp
   src/mesh.cpp
   src/projector.cpp
+  src/raycast.cpp
   src/rig.cpp
   src/show.cpp
   src/transform.cpp

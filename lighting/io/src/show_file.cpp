@@ -1,9 +1,19 @@
 #include "previs/io/show_file.hpp"
 
 #include <algorithm>
+#include <cassert>
+#include <cstdint>
 #include <cstdlib>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "json_reader.hpp"
+#include "previs/core/aim.hpp"
+#include "previs/core/dmx.hpp"
+#include "previs/core/fixture_spot.hpp"
+#include "previs/io/fixture_type_file.hpp"
 #include "previs/io/gobo_file.hpp"
 #include "previs/io/venue_file.hpp"
 
@@ -54,12 +64,294 @@ std::filesystem::path gobo_path(const std::string& gobo, const std::filesystem::
     return gobo_dir / (gobo + ".png");
 }
 
+// Loads a gobo image into show.gobos unless it is there already; its index either way.
+// `where` takes the blame for a missing file.
+Result<std::size_t> add_gobo(Show& show, const std::string& gobo, const std::filesystem::path& path,
+                             const JsonNode& where) {
+    if (auto found = show.find_gobo(gobo)) return *found;
+    if (!std::filesystem::is_regular_file(path))
+        return std::unexpected(where.error("unknown gobo \"" + gobo + "\" (no file " + path.string() + ")"));
+    PREVIS_TRY(image, load_gobo_image(path));
+    show.gobos.push_back({gobo, std::move(image)});
+    return show.gobos.size() - 1;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The rig section
+
+std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
+
+// As json_reader.cpp shows a value in a message: its JSON text, cut at 40 characters.
+std::string describe(const nlohmann::json& v) {
+    std::string s = v.dump();
+    if (s.size() > 40) s = s.substr(0, 37) + "...";
+    return s;
+}
+
+Result<int> as_int(const JsonNode& node, int lo, int hi) {
+    const nlohmann::json& v = node.value();
+    if (!v.is_number_integer())
+        return std::unexpected(node.error("expected a whole number, got " + describe(v)));
+    // Compared as double: no unsigned wrap-around.
+    const double d = v.get<double>();
+    if (d < lo || d > hi)
+        return std::unexpected(node.error(v.dump() + " is out of range [" + std::to_string(lo) + ", " +
+                                          std::to_string(hi) + "]"));
+    return int(v.get<std::int64_t>());
+}
+
+Result<int> int_field(const JsonNode& node, const char* key, std::optional<int> fallback, int lo, int hi) {
+    if (!node.has(key)) {
+        if (fallback) return *fallback;
+        return std::unexpected(node.error(std::string("missing field \"") + key + "\""));
+    }
+    return as_int(node.child(key), lo, hi);
+}
+
+Result<std::string> non_empty_string(const JsonNode& node, const char* key) {
+    PREVIS_TRY(text, node.string(key));
+    if (text.empty()) return std::unexpected(node.child(key).error("expected a non-empty string, got \"\""));
+    return text;
+}
+
+// The fixture type files, by the show's name for them, loaded in name order into rig.types.
+struct TypeNames {
+    std::map<std::string, std::size_t> index;
+    std::vector<std::string> names;  // by index
+
+    std::string list() const {
+        std::string out;
+        for (const std::string& n : names) out += (out.empty() ? "" : ", ") + in_quotes(n);
+        return out.empty() ? "none" : out;
+    }
+};
+
+// A bare name is a built-in type (lighting/profiles/NAME.json); anything with a slash or dot
+// is a path relative to the show file.
+std::filesystem::path type_path(const std::string& type, const std::filesystem::path& show_dir) {
+    if (type.find_first_of("/.") != std::string::npos) return show_dir / type;
+    return builtin_profile_dir() / (type + ".json");
+}
+
+Result<TypeNames> read_fixture_types(const JsonNode& node, const std::filesystem::path& show_dir,
+                                     const std::filesystem::path& gobo_dir, Rig& rig) {
+    if (!node.value().is_object())
+        return std::unexpected(node.error("expected an object, got " + describe(node.value())));
+    TypeNames names;
+    for (const auto& [key, _] : node.value().items()) {
+        const JsonNode entry = node.child(key.c_str());
+        PREVIS_TRY(file, entry.as_string());
+        const std::filesystem::path path = type_path(file, show_dir);
+        if (file.empty() || !std::filesystem::is_regular_file(path))
+            return std::unexpected(entry.error("unknown fixture type " + in_quotes(file) + " (no file " +
+                                               path.string() + ")"));
+        PREVIS_TRY(type, load_fixture_type(path, gobo_dir));
+        names.index[key] = rig.types.size();
+        names.names.push_back(key);
+        rig.types.push_back(std::move(type));
+    }
+    return names;
+}
+
+// A wheel slot given by its name or its index (0 = open). `wheel` is null where the type lacks it.
+Result<int> read_slot(const JsonNode& node, const Wheel* wheel, const std::string& wheel_name,
+                      const std::string& type_name) {
+    if (!wheel)
+        return std::unexpected(node.error("fixture type " + in_quotes(type_name) + " has no " + wheel_name));
+    const nlohmann::json& v = node.value();
+    const int last = int(wheel->slots.size()) - 1;
+    if (v.is_string()) {
+        const std::string name = v.get<std::string>();
+        std::string list;
+        for (std::size_t i = 0; i < wheel->slots.size(); ++i) {
+            if (wheel->slots[i].name == name) return int(i);
+            list += (list.empty() ? "" : ", ") + in_quotes(wheel->slots[i].name);
+        }
+        return std::unexpected(node.error("unknown slot " + in_quotes(name) + " of the " + wheel_name + " (" + list + ")"));
+    }
+    if (!v.is_number_integer())
+        return std::unexpected(node.error("expected a slot name or number, got " + describe(v)));
+    return as_int(node, 0, last);
+}
+
+// The look: the fixture's home state with the given fields set, in FixtureState's units.
+Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, const FixtureType& type,
+                               const std::string& type_name) {
+    PREVIS_CHECK(node.expect_object({"pan", "tilt", "aim", "zoom", "dimmer", "color", "gobo1",
+                                     "gobo1_rotation", "gobo1_spin_rpm", "gobo2", "gobo2_rotation",
+                                     "gobo2_spin_rpm", "prism", "prism_rotation", "prism_spin_rpm",
+                                     "iris", "focus", "frost", "strobe_hz"}));
+    const DmxMode* mode = type.find_mode(fixture.mode);
+    assert(mode);  // validate_patch has checked it
+    FixtureState s = home_state(type, *mode);
+
+    const float half_pan = 0.5f * type.pan_range_deg, half_tilt = 0.5f * type.tilt_range_deg;
+    PREVIS_TRY(pan, node.number_in("pan", s.pan_deg, -half_pan, half_pan, false));
+    PREVIS_TRY(tilt, node.number_in("tilt", s.tilt_deg, -half_tilt, half_tilt, false));
+    if (node.has("aim")) {
+        if (node.has("pan") || node.has("tilt"))
+            return std::unexpected(node.child("aim").error("give either \"aim\" or \"pan\" and \"tilt\", not both"));
+        PREVIS_TRY(target, node.child("aim").as_vec3());
+        const auto aimed = aim_at(fixture, type, target, PanTilt{s.pan_deg, s.tilt_deg});
+        if (!aimed)
+            return std::unexpected(node.child("aim").error(describe(node.child("aim").value()) +
+                                                           " is out of the fixture's pan and tilt range"));
+        pan = aimed->pan_deg;
+        tilt = aimed->tilt_deg;
+    }
+    s.pan_deg = pan;
+    s.tilt_deg = tilt;
+    PREVIS_TRY(zoom, node.number_in("zoom", s.zoom_deg, type.zoom_min_deg, type.zoom_max_deg, false));
+    PREVIS_TRY(dimmer, node.number_in("dimmer", s.dimmer, 0.0f, 1.0f, false));
+    PREVIS_TRY(iris, node.number_in("iris", s.iris, 0.0f, 1.0f, false));
+    PREVIS_TRY(focus, node.number_in("focus", s.focus, 0.0f, 1.0f, false));
+    PREVIS_TRY(frost, node.number_in("frost", s.frost, 0.0f, 1.0f, false));
+    s.zoom_deg = zoom;
+    s.dimmer = dimmer;
+    s.iris = iris;
+    s.focus = focus;
+    s.frost = frost;
+
+    if (node.has("color")) {
+        const JsonNode color = node.child("color");
+        if (color.value().is_array()) {
+            PREVIS_TRY(rgb, node.unit_vec3("color", s.color));
+            s.color = rgb;
+        } else {
+            PREVIS_TRY(slot, read_slot(color, type.color_wheel ? &*type.color_wheel : nullptr, "colour wheel",
+                                       type_name));
+            s.color_slot = slot;
+            s.color = type.color_wheel->slots[std::size_t(slot)].color;
+        }
+    }
+
+    const char* gobo_keys[2][3] = {{"gobo1", "gobo1_rotation", "gobo1_spin_rpm"},
+                                   {"gobo2", "gobo2_rotation", "gobo2_spin_rpm"}};
+    const char* wheel_names[2] = {"first gobo wheel", "second gobo wheel"};
+    for (std::size_t w = 0; w < 2; ++w) {
+        GoboState& g = s.gobos[w];
+        if (node.has(gobo_keys[w][0])) {
+            const Wheel* wheel = w < type.gobo_wheels.size() ? &type.gobo_wheels[w] : nullptr;
+            PREVIS_TRY(slot, read_slot(node.child(gobo_keys[w][0]), wheel, wheel_names[w], type_name));
+            g.slot = slot;
+            g.shake_hz = 0.0f;
+        }
+        PREVIS_TRY(rotation, node.number(gobo_keys[w][1], g.rotation_deg));
+        PREVIS_TRY(spin, node.number(gobo_keys[w][2], g.spin_rpm));
+        g.rotation_deg = rotation;
+        g.spin_rpm = spin;
+    }
+
+    if (node.has("prism")) {
+        PREVIS_TRY(slot, read_slot(node.child("prism"), type.prism_wheel ? &*type.prism_wheel : nullptr,
+                                   "prism wheel", type_name));
+        s.prism_slot = slot;
+    }
+    PREVIS_TRY(prism_rotation, node.number("prism_rotation", s.prism_rotation_deg));
+    PREVIS_TRY(prism_spin, node.number("prism_spin_rpm", s.prism_spin_rpm));
+    s.prism_rotation_deg = prism_rotation;
+    s.prism_spin_rpm = prism_spin;
+
+    if (node.has("strobe_hz")) {
+        PREVIS_TRY(hz, node.number_in("strobe_hz", 0.0f, 0.0f, 100.0f, false));
+        s.shutter = hz > 0.0f ? ShutterMode::strobe : ShutterMode::open;
+        s.strobe_hz = hz;
+    }
+    return s;
+}
+
+// The fixture's patch and place; its look is read once the whole patch is valid.
+Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const Rig& rig) {
+    PREVIS_CHECK(node.expect_object({"number", "name", "type", "mode", "universe", "address", "position",
+                                     "mounting", "look"}));
+    Fixture f;
+    PREVIS_TRY(number, int_field(node, "number", std::nullopt, 1, 999999));
+    PREVIS_TRY(name, non_empty_string(node, "name"));
+    PREVIS_TRY(type_name, node.string("type"));
+    const auto type = types.index.find(type_name);
+    if (type == types.index.end())
+        return std::unexpected(node.child("type").error("unknown fixture type " + in_quotes(type_name) +
+                                                        " (fixture_types: " + types.list() + ")"));
+    f.number = number;
+    f.name = name;
+    f.type = type->second;
+    f.mode = rig.types[f.type].modes.empty() ? "" : rig.types[f.type].modes.front().name;
+    if (node.has("mode")) {
+        PREVIS_TRY(mode, node.string("mode"));
+        f.mode = mode;
+    }
+    PREVIS_TRY(universe, int_field(node, "universe", 1, 1, 63999));
+    PREVIS_TRY(address, int_field(node, "address", std::nullopt, 1, kSlotsPerUniverse));
+    PREVIS_TRY(position, node.vec3("position", f.position));
+    PREVIS_TRY(mounting, node.vec3("mounting", f.mounting_deg));
+    f.universe = universe;
+    f.address = address;
+    f.position = position;
+    f.mounting_deg = mounting;
+    return f;
+}
+
+// Reads "rig" into show.rig and show.fixture_states, and loads every gobo its types' wheels name.
+Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_dir,
+                      const std::filesystem::path& gobo_dir, Show& show) {
+    PREVIS_CHECK(node.expect_object({"fixture_types", "fixtures"}));
+    if (!node.has("fixture_types")) return std::unexpected(node.error("missing field \"fixture_types\""));
+    if (!node.has("fixtures")) return std::unexpected(node.error("missing field \"fixtures\""));
+    Rig rig;
+    PREVIS_TRY(types, read_fixture_types(node.child("fixture_types"), show_dir, gobo_dir, rig));
+
+    const JsonNode fixtures = node.child("fixtures");
+    PREVIS_CHECK(fixtures.expect_array());
+    for (std::size_t i = 0; i < fixtures.value().size(); ++i) {
+        const JsonNode entry = fixtures.element(i);
+        PREVIS_TRY(fixture, read_fixture(entry, types, rig));
+        // Fixtures become spots of the same names: one name space for both.
+        for (std::size_t j = 0; j < show.spots.size(); ++j)
+            if (show.spots[j].name == fixture.name)
+                return std::unexpected(entry.child("name").error("name " + in_quotes(fixture.name) +
+                                                                 " is already used by spots[" + std::to_string(j) + "]"));
+        for (std::size_t j = 0; j < rig.fixtures.size(); ++j)
+            if (rig.fixtures[j].name == fixture.name)
+                return std::unexpected(entry.child("name").error("name " + in_quotes(fixture.name) +
+                                                                 " is already used by rig.fixtures[" +
+                                                                 std::to_string(j) + "]"));
+        rig.fixtures.push_back(std::move(fixture));
+    }
+    if (auto patch = validate_patch(rig); !patch) return std::unexpected(fixtures.error(patch.error().message));
+
+    std::vector<FixtureState> states;
+    for (std::size_t i = 0; i < rig.fixtures.size(); ++i) {
+        const Fixture& f = rig.fixtures[i];
+        const JsonNode entry = fixtures.element(i);
+        if (entry.has("look")) {
+            PREVIS_TRY(look, read_look(entry.child("look"), f, rig.types[f.type], types.names[f.type]));
+            states.push_back(look);
+        } else {
+            states.push_back(home_state(rig.types[f.type], *rig.types[f.type].find_mode(f.mode)));
+        }
+    }
+
+    // Every image a wheel can show, and "open" for the open slots, once each. (On failure the
+    // whole show is dropped, so gobos added so far do no harm.)
+    if (!rig.types.empty()) PREVIS_CHECK(add_gobo(show, "open", gobo_dir / "open.png", node));
+    for (std::size_t t = 0; t < rig.types.size(); ++t) {
+        const JsonNode where = node.child("fixture_types").child(types.names[t].c_str());
+        for (const Wheel& wheel : rig.types[t].gobo_wheels)
+            for (const WheelSlot& slot : wheel.slots)
+                if (!slot.gobo.empty())
+                    PREVIS_CHECK(add_gobo(show, slot.gobo, gobo_dir / (slot.gobo + ".png"), where));
+    }
+    show.rig = std::move(rig);
+    show.fixture_states = std::move(states);
+    return {};
+}
+
 }  // namespace
 
 Result<Show> load_show(const std::filesystem::path& file, const std::filesystem::path& gobo_dir) {
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
-    PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "spots"}));
+    PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "spots", "rig"}));
     Show show;
     PREVIS_TRY(venue_name, root.string("venue"));
     PREVIS_TRY(venue, load_venue(file.parent_path() / venue_name));
@@ -79,19 +371,12 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
             if (other.name == spot.name)
                 return std::unexpected(node.child("name").error("duplicate spot name \"" + spot.name + "\""));
         // Load each gobo image once, however many spots use it.
-        std::size_t gobo = 0;
-        while (gobo < show.gobos.size() && show.gobos[gobo].name != spot.gobo) ++gobo;
-        if (gobo == show.gobos.size()) {
-            const auto path = gobo_path(spot.gobo, file.parent_path(), gobo_dir);
-            if (!std::filesystem::is_regular_file(path))
-                return std::unexpected((node.has("gobo") ? node.child("gobo") : node).error(
-                    "unknown gobo \"" + spot.gobo + "\" (no file " + path.string() + ")"));
-            PREVIS_TRY(image, load_gobo_image(path));
-            show.gobos.push_back({spot.gobo, std::move(image)});
-        }
+        PREVIS_TRY(gobo, add_gobo(show, spot.gobo, gobo_path(spot.gobo, file.parent_path(), gobo_dir),
+                                  node.has("gobo") ? node.child("gobo") : node));
         spot.gobo_index = gobo;
         show.spots.push_back(std::move(spot));
     }
+    if (root.has("rig")) PREVIS_CHECK(read_rig(root.child("rig"), file.parent_path(), gobo_dir, show));
     return show;
 }
 

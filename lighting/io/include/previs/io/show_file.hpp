@@ -1,4 +1,5 @@
-// Show files (JSON): the venue, exposure, house light and the spots with their gobos.
+// Show files (JSON): the venue, exposure, house light, the spots with their gobos, and the rig:
+// moving heads of fixture types (built-in or files) with their patch and initial looks.
 // The format is documented in docs/show-format.md.
 #pragma once
 
@@ -13,7 +14,9 @@ namespace previs::io {
 // relative to the show file instead.
 std::filesystem::path default_gobo_dir();
 
-// Reads the show, its venue, meshes and gobo images. Nothing is returned half-loaded.
+// Reads the show, its venue, meshes, fixture types and gobo images: the spots' and every image
+// the rig's gobo wheels name (and "open"), each once. Fixture types named bare are built-in
+// (io::builtin_profile_dir()). Nothing is returned half-loaded.
 Result<Show> load_show(const std::filesystem::path& file,
                        const std::filesystem::path& gobo_dir = default_gobo_dir());
 

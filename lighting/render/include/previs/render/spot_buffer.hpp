@@ -19,10 +19,10 @@ struct SpotGpu {
     glm::vec4 color_cone_offset;     // rgb linear, w cone offset
     glm::vec4 cone_cull;             // x cos(half-angle), y sin(half-angle), z range (m)
     glm::vec4 gobo_rotation;         // cos and sin of the first gobo's turn, then the second's
-    glm::vec4 optics;                // x prism turn (rad), y prism offset (gobo widths),
-                                     // z iris radius (gobo widths), w blur (mip levels)
+    glm::vec4 optics;                // x prism turn (rad), y prism offset (gobo heights),
+                                     // z iris radius (gobo heights), w blur (mip levels)
     glm::vec4 frame;                 // x projector uv -> gobo uv scale (the frustum is wider
-                                     // than the gobo where a prism spreads it)
+                                     // than the gobo where a prism spreads it), y gobo aspect
     glm::ivec4 gobo;                 // x layer, y second gobo's layer or -1, z prism facets,
                                      // w 1 for a linear prism
 };
@@ -40,7 +40,7 @@ static_assert(offsetof(SpotGpu, optics) == 144);
 static_assert(offsetof(SpotGpu, frame) == 160);
 static_assert(offsetof(SpotGpu, gobo) == 176);
 
-// How far a prism moves each copy of the gobo from the beam's axis, in gobo widths.
+// How far a prism moves each copy of the gobo from the beam's axis, in gobo heights.
 inline constexpr float kPrismOffset = 0.32f;
 
 // `aspect` is the gobo image's width / height; `bounds` the venue's.

@@ -1,0 +1,35 @@
+// The window's moving-head controls: the fixture list (select several, by number or by clicking
+// a fixture in the viewport), attribute controls for the selection, a gobo picker with
+// thumbnails, and "aim at" a clicked point on stage. Changes go to Show::fixture_states, the
+// targets that pan and tilt then follow at the fixtures' speeds.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "previs/core/raycast.hpp"
+#include "previs/core/show.hpp"
+#include "previs/render/gl_object.hpp"
+
+namespace previs::app {
+
+struct FixturePanelState {
+    std::vector<bool> selected;   // per rig fixture
+    std::string select_numbers;   // "101-104, 201"
+    bool aiming = false;          // the next click on stage aims the selection there
+    bool instant_moves = false;   // pan and tilt jump instead of moving at the fixtures' speeds
+    std::vector<gl::Texture> thumbnails;  // per show gobo
+};
+
+void prepare_fixture_panel(FixturePanelState& state, const Show& show);
+void fixture_panel(Show& show, FixturePanelState& state);
+
+// A click in the viewport along `ray`: aims the selection at the stage point it meets when
+// aiming, else selects the fixture it meets (adding to the selection with `add`). Returns
+// whether it used the click.
+bool fixture_click(Show& show, FixturePanelState& state, const Ray& ray, bool add);
+
+// "101-104, 201" -> the fixture numbers; nullopt if the text is not such a list.
+std::optional<std::vector<int>> parse_fixture_numbers(const std::string& text);
+
+}  // namespace previs::app

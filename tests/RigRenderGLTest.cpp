@@ -1,0 +1,646 @@
+// The renderer's pictures of whole rigs against CPU computations of the same pictures
+// (reference_projection.hpp): lit views of several spots (and of 64, through the tile culling),
+// shadows and their caching, and the optics: gobo rotation, prism, iris, second gobo wheel.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <glm/gtc/matrix_transform.hpp>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "previs/core/show.hpp"
+#include "previs/render/context.hpp"
+#include "previs/render/renderer.hpp"
+#include "previs/render/spot_buffer.hpp"
+#include "reference_projection.hpp"
+
+namespace previs {
+namespace {
+
+constexpr glm::ivec2 kSize{256, 192};
+
+// One headless context and renderer for the whole suite.
+class RigRenderGLTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        auto c = gl::create_headless_context();
+        ASSERT_TRUE(c) << c.error().message;
+        context_ = std::move(*c);
+        auto r = gl::Renderer::create();
+        ASSERT_TRUE(r) << r.error().message;
+        renderer_ = std::make_unique<gl::Renderer>(std::move(*r));
+    }
+    static void TearDownTestSuite() {
+        renderer_.reset();
+        context_.reset();
+    }
+
+    // Loads the show and draws it from its first camera.
+    static Image render(const Show& show, gl::ViewMode view, bool shadows = true, glm::ivec2 size = kSize) {
+        renderer_->load(show);
+        gl::OffscreenTarget target(size);
+        gl::FrameSettings settings{.size = size, .view = view, .debug_spot = 0, .shadows = shadows};
+        settings.bodies = false;  // the fixtures' own bodies would hide parts of the floor
+        renderer_->render(show, show.venue.cameras.front(), settings, target.framebuffer());
+        return renderer_->read_scene();
+    }
+
+    static inline std::unique_ptr<gl::Context> context_;
+    static inline std::unique_ptr<gl::Renderer> renderer_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Gobo images, made here.
+
+Image filled(int w, int h, const std::function<glm::vec3(double, double)>& f) {
+    Image img(w, h, 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const glm::vec3 c = f((x + 0.5) / w, (y + 0.5) / h);  // rows top to bottom
+            for (int k = 0; k < 3; ++k) img.at(x, y, k) = c[k];
+        }
+    return img;
+}
+
+// A bold letter F (no symmetry at all: any mirror or turn changes it), stem on the left, bar on
+// top of the image.
+Image letter_f(int w, int h) {
+    return filled(w, h, [](double u, double v) {
+        const double x = u * 48, y = v * 64;
+        const bool stem = x >= 8 && x < 18 && y >= 6 && y < 58;
+        const bool top = x >= 8 && x < 42 && y >= 6 && y < 16;
+        const bool middle = x >= 8 && x < 32 && y >= 27 && y < 36;
+        return glm::vec3((stem || top || middle) ? 1.0f : 0.0f);
+    });
+}
+
+// Round dots of colour `c` on a 4 x 3 grid (not the same turned by 90 degrees).
+Image dot_pattern(int w, int h, glm::vec3 c) {
+    return filled(w, h, [c, w, h](double u, double v) {
+        const double cu = (std::floor(u * 4) + 0.5) / 4, cv = (std::floor(v * 3) + 0.5) / 3;
+        const double du = (u - cu) * w, dv = (v - cv) * h;  // texels
+        const double r = 0.35 * std::min(w / 4.0, h / 3.0);
+        return du * du + dv * dv < r * r ? c : glm::vec3(0.0f);
+    });
+}
+
+Image centred_dot(int size, double radius_texels) {
+    return filled(size, size, [=](double u, double v) {
+        const double du = (u - 0.5) * size, dv = (v - 0.5) * size;
+        return glm::vec3(du * du + dv * dv < radius_texels * radius_texels ? 1.0f : 0.0f);
+    });
+}
+
+Image open_white(int size) {
+    return filled(size, size, [](double, double) { return glm::vec3(1.0f); });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shows and pixels.
+
+constexpr double kFloorHalf = 6.0;
+
+// A white floor of 12 x 12 m (roughness as given), seen by `camera`; no house light.
+Show floor_show(const Camera& camera, float roughness = 1.0f) {
+    Show show;
+    show.house_lux = 0.0f;
+    show.venue.materials.push_back({.name = "white", .albedo = glm::vec3(1.0f), .roughness = roughness});
+    show.venue.meshes.push_back(make_plane({2 * kFloorHalf, 2 * kFloorHalf}));
+    show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});
+    show.venue.cameras.push_back(camera);
+    return show;
+}
+
+Camera above(glm::vec3 target, float height, float fov_deg) {
+    return {.name = "above", .position = target + glm::vec3(0, 0.001f, height), .target = target, .fov_deg = fov_deg};
+}
+
+// The world point seen through pixel (x, y) (rows top to bottom) on the plane z = `height`.
+std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, glm::ivec2 size, double x, double y, double height,
+                                         const Aabb& bounds) {
+    const float aspect = float(size.x) / float(size.y);
+    const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera_projection(camera, aspect, bounds) * camera_view(camera)));
+    const glm::dvec2 ndc{(x + 0.5) / size.x * 2.0 - 1.0, 1.0 - (y + 0.5) / size.y * 2.0};
+    const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
+    const glm::dvec3 from = glm::dvec3(a) / a.w, to = glm::dvec3(b) / b.w;
+    if (std::abs(to.z - from.z) < 1e-12) return std::nullopt;
+    const double t = (height - from.z) / (to.z - from.z);
+    if (t < 0.0 || t > 1.0) return std::nullopt;
+    return from + t * (to - from);
+}
+
+// The floor point under pixel (x, y), if the pixel sees the floor (ignoring what stands on it).
+std::optional<glm::dvec3> floor_point(const Show& show, glm::ivec2 size, int x, int y) {
+    const auto p = pixel_on_plane(show.venue.cameras.front(), size, x, y, 0.0, show.venue.bounds());
+    if (!p || std::abs(p->x) > kFloorHalf - 0.05 || std::abs(p->y) > kFloorHalf - 0.05) return std::nullopt;
+    return p;
+}
+
+glm::dvec3 pixel(const Image& image, int x, int y) {
+    return {image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)};
+}
+
+struct Share {
+    int considered = 0;
+    int matching = 0;
+    double value() const { return double(matching) / std::max(considered, 1); }
+};
+
+// The lit view against `expected` (cd/m^2 per floor point): a pixel matches when every channel
+// lies within 3 % of the expected value plus `floor` (the filtering's rounding where the
+// picture is dark). Pixels where both are below `floor` are left out (nothing to compare).
+Share lit_share(const Image& picture, const Show& show, glm::ivec2 size, double floor,
+                const std::function<glm::dvec3(glm::dvec3)>& expected) {
+    Share s;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            const auto p = floor_point(show, size, x, y);
+            if (!p) continue;
+            const glm::dvec3 e = expected(*p), a = pixel(picture, x, y);
+            const double peak = std::max({e.x, e.y, e.z, a.x, a.y, a.z});
+            if (peak <= floor) continue;
+            ++s.considered;
+            if (glm::all(glm::lessThanEqual(glm::abs(a - e), 0.03 * e + floor))) ++s.matching;
+        }
+    return s;
+}
+
+// A debug view (uv, gobo, clip) of spot 0 against `expected` (a function of the spot's gobo
+// uv), over the floor pixels that fall within the gobo (uv in [0, 1]), each channel within
+// `tolerance`.
+Share view_share(const Image& picture, const Show& show, glm::ivec2 size, double tolerance,
+                 const std::function<glm::dvec3(glm::dvec2)>& expected) {
+    const Spot& spot = show.spots[0];
+    const float aspect = show.gobos[spot.gobo_index].image.aspect();
+    Share s;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            const auto p = floor_point(show, size, x, y);
+            if (!p) continue;
+            const test::ReferenceUv r = test::reference_uv(spot, aspect, *p);
+            if (!r.in_front || glm::any(glm::lessThan(r.uv, glm::dvec2(0))) ||
+                glm::any(glm::greaterThan(r.uv, glm::dvec2(1))))
+                continue;
+            ++s.considered;
+            if (glm::all(glm::lessThanEqual(glm::abs(pixel(picture, x, y) - expected(r.uv)), glm::dvec3(tolerance))))
+                ++s.matching;
+        }
+    return s;
+}
+
+double max_value(const Image& image) {
+    return image.pixels.empty() ? 0.0 : *std::max_element(image.pixels.begin(), image.pixels.end());
+}
+
+// ---------------------------------------------------------------------------------------------
+// 1. The lit view: every spot's light through its gobo, summed, as scene.frag computes it.
+
+glm::dvec3 expected_luminance(const Show& show, glm::dvec3 p) {
+    const Material& m = show.venue.materials[0];
+    glm::dvec3 sum(0.0);
+    for (const Spot& s : show.spots)
+        sum += test::reference_luminance(s, show.gobos[s.gobo_index].image, p, {0, 0, 1},
+                                         glm::dvec3(show.venue.cameras.front().position), glm::dvec3(m.albedo),
+                                         m.roughness);
+    return sum;
+}
+
+// Two spots, an F and a dot pattern (non-square gobos of one size), different colours, tilted
+// so that distance, N.L and the cone all vary, overlapping in the middle; a glossy floor so
+// that the specular lobe counts. Magnified gobos (a pixel covers less than a texel), so the
+// GPU samples level 0 as the bilinear reference does.
+TEST_F(RigRenderGLTest, TwoSpotsWithTheirGobosAndColoursMatchTheCpuLighting) {
+    Show show = floor_show(above({0, 0, 0}, 5.5f, 45.0f), 0.6f);
+    show.gobos.push_back({"f", letter_f(48, 64)});
+    show.gobos.push_back({"dots", dot_pattern(48, 64, glm::vec3(1.0f))});
+    Spot a;
+    a.name = "a";
+    a.position = {-0.5f, -0.2f, 4.0f};
+    a.pan_deg = 20.0f;
+    a.tilt_deg = -6.0f;
+    a.beam_angle_deg = 40.0f;
+    a.color = {1.0f, 0.35f, 0.1f};
+    a.gobo_index = 0;
+    Spot b;
+    b.name = "b";
+    b.position = {0.6f, 0.2f, 4.2f};
+    b.pan_deg = -35.0f;
+    b.tilt_deg = 5.0f;
+    b.beam_angle_deg = 36.0f;
+    b.color = {0.15f, 0.55f, 1.0f};
+    b.intensity = 0.8f;
+    b.candela = 30000.0f;
+    b.gobo_index = 1;
+    show.spots = {a, b};
+
+    const Image lit = render(show, gl::ViewMode::lit);
+    double peak = 0.0;
+    int both = 0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x)
+            if (const auto p = floor_point(show, kSize, x, y)) {
+                const glm::dvec3 e = expected_luminance(show, *p);
+                peak = std::max({peak, e.x, e.y, e.z});
+                if (test::reference_luminance(a, show.gobos[0].image, *p, {0, 0, 1}, {0, 0, 5.5}, {1, 1, 1}, 1).x > 1 &&
+                    test::reference_luminance(b, show.gobos[1].image, *p, {0, 0, 1}, {0, 0, 5.5}, {1, 1, 1}, 1).z > 1)
+                    ++both;
+            }
+    ASSERT_GT(peak, 10.0);
+    EXPECT_GT(both, 100);  // the beams overlap: the sum is exercised
+    const Share s = lit_share(lit, show, kSize, 2e-3 * peak, [&](glm::dvec3 p) { return expected_luminance(show, p); });
+    EXPECT_GT(s.considered, kSize.x * kSize.y / 8);
+    EXPECT_GE(s.value(), 0.99) << s.matching << " of " << s.considered;
+}
+
+// 64 small spots of different colours all over the floor (two mask words a tile): the tile
+// culling must keep every spot wherever its light falls.
+TEST_F(RigRenderGLTest, SixtyFourSpotsAllArriveThroughTheTileCulling) {
+    constexpr glm::ivec2 size{320, 240};
+    Show show = floor_show(above({0, 0, 0}, 9.0f, 50.0f));
+    show.gobos.push_back({"open", open_white(4)});  // 4 texels: magnified everywhere
+    for (int i = 0; i < 64; ++i) {
+        Spot s;
+        s.name = "spot" + std::to_string(i);
+        s.position = {-3.5f + float(i % 8), -3.5f + float(i / 8), 3.6f + 0.1f * float(i % 5)};
+        s.pan_deg = 37.0f * float(i);
+        s.tilt_deg = 4.0f * float(i % 3);
+        s.beam_angle_deg = 11.0f + float(i % 4);
+        const float hue = float(i) / 64.0f * 6.0f;
+        s.color = glm::clamp(glm::vec3(std::abs(hue - 3.0f) - 1.0f, 2.0f - std::abs(hue - 2.0f),
+                                       2.0f - std::abs(hue - 4.0f)),
+                             0.05f, 1.0f);
+        s.candela = 5000.0f + 100.0f * float(i);
+        show.spots.push_back(s);
+    }
+    const Image lit = render(show, gl::ViewMode::lit, true, size);
+
+    double peak = 0.0;
+    std::vector<int> lit_pixels(64, 0);  // pixels where spot i is the brightest (each is seen)
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x)
+            if (const auto p = floor_point(show, size, x, y)) {
+                const glm::dvec3 e = expected_luminance(show, *p);
+                peak = std::max({peak, e.x, e.y, e.z});
+                for (int i = 0; i < 64; ++i) {
+                    Spot white = show.spots[i];
+                    white.color = glm::vec3(1.0f);
+                    if (test::reference_luminance(white, show.gobos[0].image, *p, {0, 0, 1}, {0, 0, 9}, {1, 1, 1}, 1).x > 10)
+                        ++lit_pixels[i];
+                }
+            }
+    for (int i = 0; i < 64; ++i) EXPECT_GT(lit_pixels[i], 50) << "spot " << i << " is not in the picture";
+    const Share s = lit_share(lit, show, size, 2e-3 * peak, [&](glm::dvec3 p) { return expected_luminance(show, p); });
+    EXPECT_GT(s.considered, size.x * size.y / 5);
+    EXPECT_GE(s.value(), 0.99) << s.matching << " of " << s.considered;
+    // A spot culled from one tile would leave a block of pixels short of light: stricter than
+    // the share above, no pixel may lack a tenth of its light.
+    int short_of_light = 0;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x)
+            if (const auto p = floor_point(show, size, x, y)) {
+                const glm::dvec3 e = expected_luminance(show, *p), a = pixel(lit, x, y);
+                short_of_light += glm::any(glm::lessThan(a, 0.9 * e - 2e-3 * peak));
+            }
+    EXPECT_EQ(short_of_light, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. Shadows.
+
+constexpr glm::dvec3 kBoxCentre{0.5, 0.1, 2.0};
+constexpr double kBoxHalf = 0.3;
+
+// A spot straight down from 4 m, a 0.6 m box at 2 m between it and the floor (off the axis,
+// so that its shadow and the part of the floor it hides from the camera lie apart).
+Show shadow_show() {
+    Show show = floor_show({.name = "above", .position = {3.0f, 1.0f, 9.0f}, .target = {0.5f, 0.0f, 0.0f}, .fov_deg = 45});
+    show.venue.meshes.push_back(make_box(glm::vec3(2 * kBoxHalf)));
+    show.venue.objects.push_back(
+        {.name = "box", .mesh = 1, .material = 0, .model = glm::translate(glm::mat4(1.0f), glm::vec3(kBoxCentre))});
+    show.gobos.push_back({"open", open_white(8)});
+    Spot s;
+    s.name = "down";
+    s.position = {0.0f, 0.0f, 4.0f};
+    s.beam_angle_deg = 70.0f;
+    show.spots.push_back(s);
+    return show;
+}
+
+TEST_F(RigRenderGLTest, ABoxShadowsTheFloorWhereTheRayToTheLensHitsIt) {
+    const Show show = shadow_show();
+    const glm::dvec3 lo = kBoxCentre - kBoxHalf, hi = kBoxCentre + kBoxHalf;
+    const glm::dvec3 eye(show.venue.cameras[0].position), lens(show.spots[0].position);
+    const Image on = render(show, gl::ViewMode::lit, true);
+    const Image off = render(show, gl::ViewMode::lit, false);
+    // Per pixel: 0 not compared (off the floor, the box hides it, or the beam is dim there),
+    // 1 lit, 2 in the box's shadow.
+    std::vector<int> kind(std::size_t(kSize.x) * kSize.y, 0);
+    std::vector<double> expected(kind.size(), 0.0);
+    double peak = 0.0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const auto p = floor_point(show, kSize, x, y);
+            if (!p) continue;
+            const std::size_t i = std::size_t(y) * kSize.x + x;
+            expected[i] = expected_luminance(show, *p).x;
+            peak = std::max(peak, expected[i]);
+            if (test::segment_hits_box(*p, eye, lo, hi)) continue;
+            kind[i] = test::segment_hits_box(*p, lens, lo, hi) ? 2 : 1;
+        }
+    for (std::size_t i = 0; i < kind.size(); ++i)
+        if (expected[i] < 0.2 * peak) kind[i] = 0;
+
+    Share with, without;
+    int shadowed = 0, lit = 0;
+    for (int y = 2; y < kSize.y - 2; ++y)
+        for (int x = 2; x < kSize.x - 2; ++x) {
+            const std::size_t i = std::size_t(y) * kSize.x + x;
+            bool edge = false;  // within 2 pixels of an outline
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) edge |= kind[std::size_t(y + dy) * kSize.x + x + dx] != kind[i];
+            if (kind[i] == 0 || edge) continue;
+            const double value = on.at(x, y, 0), e = expected[i];
+            const bool is_lit = std::abs(value - e) <= 0.03 * e, is_dark = value < 0.05 * e;
+            ++with.considered;
+            if (kind[i] == 2) {
+                ++shadowed;
+                with.matching += is_dark;
+                ++without.considered;  // without shadows, the floor under the box is lit
+                without.matching += std::abs(off.at(x, y, 0) - e) <= 0.03 * e;
+            } else {
+                ++lit;
+                with.matching += is_lit;
+            }
+        }
+    EXPECT_GT(shadowed, 500);
+    EXPECT_GT(lit, 5000);
+    EXPECT_GE(with.value(), 0.99) << with.matching << " of " << with.considered;
+    EXPECT_GE(without.value(), 0.99) << without.matching << " of " << without.considered;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Shadow caching: a layer is redrawn only when its projector changes or the venue is loaded.
+
+TEST_F(RigRenderGLTest, ShadowLayersAreRedrawnOnlyWhenTheirProjectorChanges) {
+    Show show = shadow_show();
+    Spot second = show.spots[0];
+    second.position = {-1.5f, 0.5f, 4.0f};
+    second.tilt_deg = 15.0f;
+    Spot third = show.spots[0];
+    third.position = {1.5f, -0.5f, 3.5f};
+    third.pan_deg = 90.0f;
+    third.tilt_deg = -10.0f;
+    show.spots.push_back(second);
+    show.spots.push_back(third);
+    const Camera& camera = show.venue.cameras[0];
+    const gl::FrameSettings settings{.size = kSize, .view = gl::ViewMode::lit, .debug_spot = 0, .shadows = true};
+    // Fixture bodies stay on (the default): they move with pan and tilt but cast no shadows, so
+    // they must not invalidate any layer either.
+    gl::OffscreenTarget target(kSize);
+    const auto frame = [&](const std::vector<Spot>& spots) {
+        return renderer_->render(show, spots, camera, settings, target.framebuffer()).shadow_layers_rendered;
+    };
+
+    renderer_->load(show);
+    std::vector<Spot> spots = show.spots;
+    EXPECT_EQ(frame(spots), 3);
+    EXPECT_EQ(frame(spots), 0);
+    spots[1].pan_deg += 10.0f;
+    EXPECT_EQ(frame(spots), 1);
+    EXPECT_EQ(frame(spots), 0);
+    spots[2].color = {1.0f, 0.0f, 0.0f};  // neither colour nor dimmer moves a projector
+    spots[2].intensity = 0.5f;
+    EXPECT_EQ(frame(spots), 0);
+    renderer_->load(show);
+    EXPECT_EQ(frame(spots), 3);
+    EXPECT_EQ(frame(spots), 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. Gobo rotation.
+
+// A hung spot at pan = tilt = 0 looks straight down with the gobo's up along world +Y and its
+// right along world +X. Seen from the lens looking down (the camera above looks the same way,
+// with the same up and right), the picture is not mirrored: a turn counter-clockwise as seen
+// from the lens is counter-clockwise on the floor seen from above (from +X towards +Y).
+Show rotation_show(const Image& gobo) {
+    Show show = floor_show(above({0.3f, -0.2f, 0}, 7.0f, 45.0f));
+    show.gobos.push_back({"gobo", gobo});
+    Spot s;
+    s.name = "spot";
+    s.position = {0.3f, -0.2f, 4.0f};
+    s.beam_angle_deg = 40.0f;
+    show.spots.push_back(s);
+    return show;
+}
+
+TEST_F(RigRenderGLTest, GoboRotationTurnsThePictureCounterClockwiseAsSeenFromTheLens) {
+    const Image gobo = letter_f(32, 32);  // 32 texels over 2.9 m: magnified
+    Show show = rotation_show(gobo);
+    show.spots[0].optics.gobo_rotation_deg = 90.0f;
+    const Image picture = render(show, gl::ViewMode::gobo);
+    const auto turned = [&](double deg) {
+        return [&gobo, deg](glm::dvec2 uv) { return test::sample_bilinear_border(gobo, test::reference_turned_uv(uv, deg)); };
+    };
+    const Share s = view_share(picture, show, kSize, 0.03, turned(90));
+    EXPECT_GT(s.considered, kSize.x * kSize.y / 8);
+    EXPECT_GE(s.value(), 0.99) << s.matching << " of " << s.considered;
+    EXPECT_LT(view_share(picture, show, kSize, 0.03, turned(0)).value(), 0.90);
+    EXPECT_LT(view_share(picture, show, kSize, 0.03, turned(180)).value(), 0.90);
+    EXPECT_LT(view_share(picture, show, kSize, 0.03, turned(-90)).value(), 0.90);
+
+    // And in world terms, independent of uv: the unturned F (stem left = -X, bar on top = +Y)
+    // has its weight at (-X, +Y) of the axis; turned from +X towards +Y by 90 degrees, at
+    // (-X, -Y).
+    glm::dvec2 weight(0.0);
+    double total = 0.0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x)
+            if (const auto p = floor_point(show, kSize, x, y)) {
+                const glm::dvec2 r = glm::dvec2(*p) - glm::dvec2(0.3, -0.2);
+                if (glm::length(r) > 1.5) continue;  // the gobo's square is 2.9 m wide
+                weight += double(picture.at(x, y, 0)) * r;
+                total += picture.at(x, y, 0);
+            }
+    ASSERT_GT(total, 100.0);
+    weight /= total;
+    EXPECT_LT(weight.x, -0.05);
+    EXPECT_LT(weight.y, -0.05);
+}
+
+// A gobo image that is not square turns rigidly, as a real gobo does: u spans its width, v its
+// height, and the turn keeps lengths.
+TEST_F(RigRenderGLTest, ANonSquareGoboTurnsRigidly) {
+    const Image gobo = letter_f(24, 32);
+    Show show = rotation_show(gobo);
+    show.spots[0].optics.gobo_rotation_deg = 30.0f;
+    const Image picture = render(show, gl::ViewMode::gobo);
+    const Share s = view_share(picture, show, kSize, 0.03, [&](glm::dvec2 uv) {
+        return test::sample_bilinear_border(gobo, test::reference_turned_uv(uv, 30.0, gobo.aspect()));
+    });
+    EXPECT_GE(s.value(), 0.99) << s.matching << " of " << s.considered;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 5. Prism.
+
+struct Blob {
+    int pixels = 0;
+    glm::dvec2 uv{0.0};  // weighted centre, in the spot's gobo uv (without the prism's spread)
+};
+
+// The 4-connected bright parts of the picture on the floor (brighter than `threshold`).
+std::vector<Blob> bright_blobs(const Image& picture, const Show& show, glm::ivec2 size, double threshold) {
+    const Spot& spot = show.spots[0];
+    std::vector<int> label(std::size_t(size.x) * size.y, -1);
+    const auto bright = [&](int x, int y) {
+        return x >= 0 && y >= 0 && x < size.x && y < size.y && picture.at(x, y, 0) > threshold &&
+               floor_point(show, size, x, y).has_value();
+    };
+    std::vector<Blob> blobs;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            if (label[std::size_t(y) * size.x + x] >= 0 || !bright(x, y)) continue;
+            Blob b;
+            double weight = 0.0;
+            std::vector<glm::ivec2> stack{{x, y}};
+            label[std::size_t(y) * size.x + x] = int(blobs.size());
+            while (!stack.empty()) {
+                const glm::ivec2 q = stack.back();
+                stack.pop_back();
+                const double w = picture.at(q.x, q.y, 0);
+                const glm::dvec3 p = *floor_point(show, size, q.x, q.y);
+                b.uv += w * test::reference_uv(spot, 1.0, p).uv;
+                weight += w;
+                ++b.pixels;
+                for (const glm::ivec2 d : {glm::ivec2(1, 0), glm::ivec2(-1, 0), glm::ivec2(0, 1), glm::ivec2(0, -1)}) {
+                    const glm::ivec2 n = q + d;
+                    if (!bright(n.x, n.y) || label[std::size_t(n.y) * size.x + n.x] >= 0) continue;
+                    label[std::size_t(n.y) * size.x + n.x] = int(blobs.size());
+                    stack.push_back(n);
+                }
+            }
+            b.uv /= weight;
+            blobs.push_back(b);
+        }
+    return blobs;
+}
+
+TEST_F(RigRenderGLTest, APrismMakesOneCopyOfTheGoboPerFacetWhereTheReferencePutsThem) {
+    Show show = floor_show(above({0.4f, 0.2f, 0}, 6.0f, 50.0f));
+    show.gobos.push_back({"dot", centred_dot(64, 3.0)});
+    Spot s;
+    s.name = "spot";
+    s.position = {0.4f, 0.2f, 4.0f};
+    s.pan_deg = 30.0f;
+    s.tilt_deg = 8.0f;
+    s.beam_angle_deg = 30.0f;
+    show.spots.push_back(s);
+
+    struct Case {
+        int facets;
+        bool linear;
+        float rotation_deg;
+    };
+    for (const Case c : {Case{0, false, 0.0f}, Case{3, false, 20.0f}, Case{4, true, 30.0f}}) {
+        SCOPED_TRACE(testing::Message() << c.facets << " facets" << (c.linear ? ", linear" : ""));
+        show.spots[0].optics.prism_facets = c.facets;
+        show.spots[0].optics.prism_linear = c.linear;
+        show.spots[0].optics.prism_rotation_deg = c.rotation_deg;
+        const Image clip = render(show, gl::ViewMode::clip);
+        const std::vector<Blob> blobs = bright_blobs(clip, show, kSize, 0.4 * max_value(clip));
+        const std::vector<glm::dvec2> centres =
+            test::reference_prism_centres(c.facets, c.linear, c.rotation_deg, gl::kPrismOffset);
+        EXPECT_EQ(blobs.size(), std::max<std::size_t>(1, std::size_t(c.facets)));
+        for (const glm::dvec2 centre : centres) {
+            double nearest = 1e9;
+            for (const Blob& b : blobs) nearest = std::min(nearest, glm::distance(b.uv, centre));
+            EXPECT_LT(nearest, 0.005) << "no copy at uv " << centre.x << ", " << centre.y;
+        }
+        for (const Blob& b : blobs) EXPECT_GT(b.pixels, 20);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 6. Iris.
+
+TEST_F(RigRenderGLTest, TheIrisClosesTheBeamToItsRadiusInGoboWidths) {
+    Show show = rotation_show(open_white(16));
+    const auto radius_of = [](glm::dvec2 uv) { return glm::length(uv - 0.5); };
+
+    show.spots[0].optics.iris = 0.5f;  // radius 0.25 gobo widths
+    const Image half = render(show, gl::ViewMode::gobo);
+    int inside = 0, beyond = 0, lit_beyond = 0, dark_inside = 0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const auto p = floor_point(show, kSize, x, y);
+            if (!p) continue;
+            const test::ReferenceUv r = test::reference_uv(show.spots[0], 1.0, *p);
+            if (!r.in_front) continue;
+            const double d = radius_of(r.uv), v = half.at(x, y, 0);
+            if (d < 0.24) {
+                ++inside;
+                dark_inside += v < 0.95;
+            }
+            if (v > 0.5) {  // lit: within the radius
+                EXPECT_LE(d, 0.25 + 0.006) << x << "," << y;
+            }
+            if (d > 0.27) {
+                ++beyond;
+                lit_beyond += v > 0.01;
+            }
+        }
+    EXPECT_GT(inside, 1000);
+    EXPECT_GT(beyond, 1000);
+    EXPECT_EQ(dark_inside, 0);
+    EXPECT_EQ(lit_beyond, 0);
+
+    show.spots[0].optics.iris = 1.0f;  // open: out to the gobo's edge, corners included
+    const Image open = render(show, gl::ViewMode::gobo);
+    int square = 0, dark_square = 0, corners = 0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const auto p = floor_point(show, kSize, x, y);
+            if (!p) continue;
+            const glm::dvec2 uv = test::reference_uv(show.spots[0], 1.0, *p).uv;
+            if (std::max(std::abs(uv.x - 0.5), std::abs(uv.y - 0.5)) > 0.46) continue;
+            ++square;
+            dark_square += open.at(x, y, 0) < 0.95;
+            corners += radius_of(uv) > 0.5;
+        }
+    EXPECT_GT(square, 3000);
+    EXPECT_GT(corners, 300);
+    EXPECT_EQ(dark_square, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 7. The second gobo wheel: its gobo stacked on the first, so the light is their product.
+
+TEST_F(RigRenderGLTest, ASecondGoboMultipliesTheFirst) {
+    const Image f = letter_f(32, 32);
+    const Image dots = dot_pattern(32, 32, {1.0f, 0.6f, 0.2f});
+    Show show = rotation_show(f);
+    show.gobos.push_back({"dots", dots});
+    show.spots[0].pan_deg = 15.0f;
+    show.spots[0].tilt_deg = 10.0f;
+    show.spots[0].optics.gobo2 = 1;
+    const Image picture = render(show, gl::ViewMode::gobo);
+    const Share s = view_share(picture, show, kSize, 0.03, [&](glm::dvec2 uv) {
+        return test::sample_bilinear_border(f, uv) * test::sample_bilinear_border(dots, uv);
+    });
+    EXPECT_GT(s.considered, kSize.x * kSize.y / 8);
+    EXPECT_GE(s.value(), 0.99) << s.matching << " of " << s.considered;
+    // Neither gobo alone gives this picture.
+    EXPECT_LT(view_share(picture, show, kSize, 0.03, [&](glm::dvec2 uv) { return test::sample_bilinear_border(f, uv); })
+                  .value(),
+              0.90);
+    EXPECT_LT(view_share(picture, show, kSize, 0.03, [&](glm::dvec2 uv) { return test::sample_bilinear_border(dots, uv); })
+                  .value(),
+              0.90);
+}
+
+}  // namespace
+}  // namespace previs
