@@ -3,6 +3,7 @@ add_executable(previs
   main.cpp
   bench_command.cpp
   bench_rig.cpp
+  fixture_panel.cpp
   frame_size.cpp
   orbit_camera.cpp
   render_command.cpp

@@ -36,6 +36,7 @@ struct WindowOptions {
     std::filesystem::path show;
     int frames = 0;  // > 0: render this many frames, then exit
     std::filesystem::path screenshot;
+    std::string select;  // fixture numbers selected at start, "101-104, 201"
 };
 int run_window(const WindowOptions& options);
 

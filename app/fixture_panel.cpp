@@ -136,6 +136,14 @@ std::optional<std::vector<int>> parse_fixture_numbers(const std::string& text) {
     return numbers;
 }
 
+bool select_fixtures(const Show& show, FixturePanelState& state, const std::string& text) {
+    const auto numbers = parse_fixture_numbers(text);
+    if (!numbers) return false;
+    for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i)
+        state.selected[i] = std::find(numbers->begin(), numbers->end(), show.rig.fixtures[i].number) != numbers->end();
+    return true;
+}
+
 void prepare_fixture_panel(FixturePanelState& state, const Show& show) {
     state.selected.assign(show.rig.fixtures.size(), false);
     state.thumbnails.clear();
@@ -150,9 +158,7 @@ void fixture_panel(Show& show, FixturePanelState& state) {
     ImGui::SetNextItemWidth(150);
     if (ImGui::InputTextWithHint("##numbers", "101-104, 201", &state.select_numbers,
                                  ImGuiInputTextFlags_EnterReturnsTrue)) {
-        if (const auto numbers = parse_fixture_numbers(state.select_numbers))
-            for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i)
-                state.selected[i] = std::find(numbers->begin(), numbers->end(), show.rig.fixtures[i].number) != numbers->end();
+        select_fixtures(show, state, state.select_numbers);
     }
     ImGui::SameLine();
     if (ImGui::Button("all")) std::fill(state.selected.begin(), state.selected.end(), true);

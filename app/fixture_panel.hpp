@@ -29,6 +29,9 @@ void fixture_panel(Show& show, FixturePanelState& state);
 // whether it used the click.
 bool fixture_click(Show& show, FixturePanelState& state, const Ray& ray, bool add);
 
+// Selects exactly the fixtures numbered in `numbers` ("101-104, 201"); false if it is no such list.
+bool select_fixtures(const Show& show, FixturePanelState& state, const std::string& numbers);
+
 // "101-104, 201" -> the fixture numbers; nullopt if the text is not such a list.
 std::optional<std::vector<int>> parse_fixture_numbers(const std::string& text);
 

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
     cli.add_option("show", window.show, "Show file (JSON)")->check(CLI::ExistingFile);
     cli.add_option("--frames", window.frames, "Render this many frames, then exit")->check(CLI::PositiveNumber);
     cli.add_option("--screenshot", window.screenshot, "With --frames: save the last frame here");
+    cli.add_option("--select", window.select, "Fixtures selected at start, e.g. \"101-104, 201\"");
 
     RenderOptions render;
     std::string render_size = "1280x720";

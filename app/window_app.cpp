@@ -12,7 +12,9 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "fixture_panel.hpp"
 #include "orbit_camera.hpp"
+#include "previs/core/rig_motion.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/show_file.hpp"
 #include "previs/render/renderer.hpp"
@@ -36,9 +38,16 @@ void section(const char* label) {
     ImGui::TextUnformatted(label);
 }
 
-void handle_mouse(OrbitCamera& orbit) {
+// Drags move the camera; a left click (pressed and released in place) picks a fixture or,
+// when aiming, the point on stage the selection aims at.
+void handle_mouse(OrbitCamera& orbit, Show& show, FixturePanelState& fixtures) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureMouse) return;
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
+        const glm::vec2 ndc{io.MousePos.x / io.DisplaySize.x * 2.0f - 1.0f, 1.0f - io.MousePos.y / io.DisplaySize.y * 2.0f};
+        const Ray ray = camera_ray(orbit.camera(), io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f), ndc);
+        if (fixture_click(show, fixtures, ray, io.KeyCtrl)) return;
+    }
     const float height = std::max(io.DisplaySize.y, 1.0f);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
         orbit.orbit(io.MouseDelta.x * 0.3f, io.MouseDelta.y * 0.3f);
@@ -147,6 +156,11 @@ int run_window(const WindowOptions& options) {
 
     OrbitCamera orbit = OrbitCamera::from(show->venue.cameras.front());
     PanelState state;
+    FixturePanelState fixtures;
+    prepare_fixture_panel(fixtures, *show);
+    if (!options.select.empty() && !select_fixtures(*show, fixtures, options.select))
+        return failure("--select: expected fixture numbers such as \"101-104, 201\", got \"" + options.select + "\"");
+    RigMotion motion(*show);
     int frame = 0;
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
@@ -156,8 +170,9 @@ int run_window(const WindowOptions& options) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        handle_mouse(orbit);
+        handle_mouse(orbit, *show, fixtures);
         panel(*show, state, orbit, renderer_name);
+        fixture_panel(*show, fixtures);
         ImGui::Render();
 
         const glm::ivec2 size = (*window)->framebuffer_size();
@@ -166,7 +181,9 @@ int run_window(const WindowOptions& options) {
                                              .debug_spot = std::size_t(state.debug_spot)};
             // Gobo spin, shake and strobe run on the window's clock.
             const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            renderer->render(*show, frame_spots(*show, time_s, 1.0 / 30.0), orbit.camera(), settings, 0);
+            motion.step(*show, std::min(ImGui::GetIO().DeltaTime, 0.1f), fixtures.instant_moves);
+            const auto states = motion.states(*show);
+            renderer->render(*show, frame_spots(*show, states, time_s, 1.0 / 30.0), orbit.camera(), settings, 0);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         ++frame;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "previs/core/aim.hpp"
+#include "previs/core/rig_motion.hpp"
 #include "previs/core/projector.hpp"
 #include "reference_projection.hpp"
 
@@ -309,6 +310,35 @@ TEST(Follow, BigDtJumpsToTarget) {
     const PanTilt still = follow({5, 6}, {100, 100}, t, 0.0f);
     EXPECT_EQ(still.pan_deg, 5.0f);
     EXPECT_EQ(still.tilt_deg, 6.0f);
+}
+
+}  // namespace
+}  // namespace previs
+
+namespace previs {
+namespace {
+
+TEST(RigMotion, HeadsTravelAtTheirSpeedTowardsTheTargets) {
+    Show show;
+    FixtureType type;
+    type.pan_speed_deg_s = 100.0f;
+    type.tilt_speed_deg_s = 50.0f;
+    show.rig.types.push_back(type);
+    Fixture fixture;
+    fixture.number = 1;
+    show.rig.fixtures.push_back(fixture);
+    show.fixture_states.push_back(FixtureState{});
+    RigMotion motion(show);
+    show.fixture_states[0].pan_deg = 90.0f;
+    show.fixture_states[0].tilt_deg = 90.0f;
+    motion.step(show, 0.5f, false);
+    EXPECT_FLOAT_EQ(motion.states(show)[0].pan_deg, 50.0f);
+    EXPECT_FLOAT_EQ(motion.states(show)[0].tilt_deg, 25.0f);
+    motion.step(show, 10.0f, false);
+    EXPECT_FLOAT_EQ(motion.states(show)[0].pan_deg, 90.0f);
+    show.fixture_states[0].pan_deg = -90.0f;
+    motion.step(show, 0.01f, true);
+    EXPECT_FLOAT_EQ(motion.states(show)[0].pan_deg, -90.0f);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ add_library(previs_core
   src/projector.cpp
   src/raycast.cpp
   src/rig.cpp
+  src/rig_motion.cpp
   src/show.cpp
   src/transform.cpp
 )

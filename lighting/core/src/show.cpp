@@ -25,14 +25,19 @@ std::optional<std::size_t> Show::find_gobo(const std::string& name) const {
 }
 
 std::vector<Spot> frame_spots(const Show& show, double time_s, double exposure_s) {
-    assert(show.fixture_states.size() == show.rig.fixtures.size());
+    return frame_spots(show, show.fixture_states, time_s, exposure_s);
+}
+
+std::vector<Spot> frame_spots(const Show& show, std::span<const FixtureState> states, double time_s,
+                              double exposure_s) {
+    assert(states.size() == show.rig.fixtures.size());
     std::vector<Spot> spots;
     spots.reserve(show.spots.size() + show.rig.fixtures.size());
     spots.insert(spots.end(), show.spots.begin(), show.spots.end());
     const GoboLookup lookup = [&show](const std::string& name) { return show.find_gobo(name); };
     for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
         const Fixture& f = show.rig.fixtures[i];
-        spots.push_back(fixture_spot(f, show.rig.types[f.type], show.fixture_states[i], time_s,
+        spots.push_back(fixture_spot(f, show.rig.types[f.type], states[i], time_s,
                                      exposure_s, lookup));
     }
     return spots;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <glm/glm.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -65,5 +66,8 @@ struct Show {
 // What the renderer draws at time_s: the plain spots, then one spot per rig fixture
 // (fixture_spot, its strobe averaged over exposure_s, e.g. a frame's 1/30 s).
 std::vector<Spot> frame_spots(const Show& show, double time_s, double exposure_s);
+// The same with the fixtures in `states` instead of show.fixture_states (e.g. on their way).
+std::vector<Spot> frame_spots(const Show& show, std::span<const FixtureState> states, double time_s,
+                              double exposure_s);
 
 }  // namespace previs
