@@ -34,7 +34,7 @@ int run_bench(const BenchOptions& options) {
     const Show& show = headless->show;
     const std::vector<Spot> spots = frame_spots(show, 0.0, 1.0 / 30.0);
     gl::OffscreenTarget target(options.size);
-    const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows};
+    const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
     const Camera& camera = show.venue.cameras.front();
 
     // A frame is timed from its first command until the GPU has finished it (glFinish), so the

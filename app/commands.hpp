@@ -29,6 +29,7 @@ struct BenchOptions {
     int fixtures = 0;      // > 0: replace the show's spots with a generated rig of this many
     bool overlap = false;  // the generated rig all aimed at the stage centre
     bool shadows = true;
+    bool bodies = true;    // draw the fixtures themselves
 };
 int run_bench(const BenchOptions& options);
 

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 1024));
     bench_cmd->add_flag("--overlap", bench.overlap, "With --fixtures: aim them all at the stage centre");
     bench_cmd->add_flag("!--no-shadows", bench.shadows, "Render without shadow maps");
+    bench_cmd->add_flag("!--no-bodies", bench.bodies, "Draw the light but not the fixtures themselves");
 
     try {
         cli.parse(argc, argv);

@@ -38,10 +38,11 @@ layout(location = 11) uniform float u_house_lux;
 layout(location = 12) uniform int u_tiles_x;    // tiles per row (16 x 16 pixels each)
 layout(location = 13) uniform int u_words;      // mask words per tile
 layout(location = 14) uniform bool u_shadows_on;
-layout(location = 15) uniform vec3 u_emission;  // cd/m^2: a fixture's lens, else 0
 
 in vec3 v_world;
 in vec3 v_normal;
+flat in vec3 v_emission;  // cd/m^2: a fixture's lens, else 0
+flat in int v_body;       // 1 for a fixture body: house light and glow only
 
 layout(location = 0) out vec4 o_color;
 
@@ -176,7 +177,14 @@ void main() {
     }
 
     // House light: a dim, slightly top-weighted ambient so unlit parts stay readable.
-    vec3 radiance = u_emission + u_albedo / PI * u_house_lux * (0.75 + 0.25 * n.z);
+    vec3 radiance = v_emission + u_albedo / PI * u_house_lux * (0.75 + 0.25 * n.z);
+    // Fixture bodies are small and many; lighting them by every beam would cost a CPU rasteriser
+    // dearly (their tiny triangles waste most of each SIMD block) for little to see.
+    if (v_body == 1) {
+        o_color = vec4(radiance, 1.0);
+        return;
+    }
+
     // Only the spots that can reach this tile (cull.comp), in index order.
     ivec2 tile = ivec2(gl_FragCoord.xy) / 16;
     int record = (tile.y * u_tiles_x + tile.x) * (1 + u_words);

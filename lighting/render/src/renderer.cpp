@@ -166,7 +166,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glProgramUniformMatrix4fv(depth_program_.id(), scene_loc::view_projection, 1, GL_FALSE,
                               glm::value_ptr(view_projection));
     venue_.draw(depth_program_.id(), false);
-    if (settings.bodies) bodies_->draw(depth_program_.id(), frame_spots, false);
+
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     timestamp();
 
@@ -215,9 +215,14 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glProgramUniform1i(p, scene_loc::words, words);
     glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
     venue_.draw(p, true);
-    if (settings.bodies) bodies_->draw(p, frame_spots, true);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
+    // The fixtures after the venue, on its depths: they skip the prepass and the culling, as
+    // they are shaded by house light and their own glow only (scene.frag).
+    if (settings.bodies) {
+        bodies_->update(frame_spots);
+        bodies_->draw(p, true);
+    }
     timestamp();
 
     // Output pass.

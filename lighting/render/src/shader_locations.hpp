@@ -9,7 +9,7 @@ namespace previs::gl {
 namespace scene_loc {
 constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, roughness = 6,
                 eye = 7, spot_count = 8, view = 9, debug_spot = 10, house_lux = 11, tiles_x = 12,
-                words = 13, shadows_on = 14, emission = 15;
+                words = 13, shadows_on = 14, instanced = 16;
 }
 namespace cull_loc {
 constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3;
@@ -19,7 +19,7 @@ constexpr GLint mode = 0, exposure = 1;
 }
 
 // Storage buffer and texture bindings.
-constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1;
+constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kInstancesBinding = 2;
 constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0;
 
 }  // namespace previs::gl

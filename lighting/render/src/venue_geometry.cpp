@@ -43,12 +43,11 @@ void VenueGeometry::upload(const Venue& venue) {
 
 void VenueGeometry::draw(GLuint program, bool with_materials) const {
     glBindVertexArray(vertex_array_.id());
+    glProgramUniform1i(program, scene_loc::instanced, 0);
     for (const Object& o : objects_) {
         glProgramUniformMatrix4fv(program, scene_loc::model, 1, GL_FALSE, glm::value_ptr(o.model));
         glProgramUniformMatrix3fv(program, scene_loc::normal_matrix, 1, GL_FALSE, glm::value_ptr(o.normal_matrix));
         if (with_materials) {
-            const glm::vec3 none(0.0f);
-            glProgramUniform3fv(program, scene_loc::emission, 1, glm::value_ptr(none));
             glProgramUniform3fv(program, scene_loc::albedo, 1, glm::value_ptr(o.albedo));
             glProgramUniform1f(program, scene_loc::roughness, o.roughness);
         }

@@ -13,9 +13,11 @@ namespace previs::gl {
 class FixtureBodies {
 public:
     FixtureBodies();
-    // Draws every spot's body with `program` bound (scene.vert's locations); with materials,
-    // also albedo, roughness and the lens's emission.
-    void draw(GLuint program, std::span<const Spot> spots, bool with_materials) const;
+    // Places every spot's parts for this frame: one instance each, two instanced draws in all.
+    void update(std::span<const Spot> spots);
+    // Draws them with `program` bound (scene.vert's locations); with materials, also albedo
+    // and roughness (the lens's glow travels with its instance).
+    void draw(GLuint program, bool with_materials) const;
 
 private:
     struct Part {
@@ -27,6 +29,9 @@ private:
     Buffer vertex_buffer_;
     Buffer index_buffer_;
     Part box_{}, cylinder_{};
+    Buffer instances_;
+    std::size_t instance_capacity_ = 0;
+    GLsizei boxes_ = 0, cylinders_ = 0;  // instances: the boxes first, then the cylinders
 };
 
 }  // namespace previs::gl
