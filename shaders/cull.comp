@@ -55,11 +55,9 @@ vec4 bounding_sphere(vec2 lo, vec2 hi, float near_depth, float far_depth) {
     return vec4(centre, radius);
 }
 
-// Whether the cone of spot i can reach the sphere.
-bool reaches(int i, vec4 sphere) {
-    vec3 axis = spots[i].direction_cone_scale.xyz;
-    vec4 cone = spots[i].cone_cull;
-    vec3 v = sphere.xyz - spots[i].position_intensity.xyz;
+// Whether a cone (apex, unit axis, cone_cull as in Spot) can reach the sphere.
+bool reaches(vec3 apex, vec3 axis, vec4 cone, vec4 sphere) {
+    vec3 v = sphere.xyz - apex;
     float v1_len = dot(v, axis);
     float closest = cone.x * sqrt(max(dot(v, v) - v1_len * v1_len, 0.0)) - v1_len * cone.y;
     return !(closest > sphere.w || v1_len > sphere.w + cone.z || v1_len < -sphere.w);
@@ -109,7 +107,11 @@ void main() {
         for (int b = 0; b < 32; ++b) {
             int i = w * 32 + b;
             if (i >= u_spot_count) break;
-            if (reaches(i, near_sphere) || reaches(i, far_sphere)) bits |= 1u << uint(b);
+            vec3 apex = spots[i].position_intensity.xyz;
+            vec3 axis = spots[i].direction_cone_scale.xyz;
+            vec4 cone = spots[i].cone_cull;
+            if (reaches(apex, axis, cone, near_sphere) || reaches(apex, axis, cone, far_sphere))
+                bits |= 1u << uint(b);
         }
         masks[record + 1 + w] = bits;
         if (bits != 0u) summary |= 1u << uint(w);

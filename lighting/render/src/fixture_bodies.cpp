@@ -30,7 +30,7 @@ static_assert(sizeof(BodyInstance) == 80 && offsetof(BodyInstance, emission) == 
 FixtureBodies::FixtureBodies() {
     const Mesh box = make_box(glm::vec3(1.0f));               // centred unit cube
     // Few segments: a CPU rasteriser pays per triangle, and hundreds of heads are drawn.
-    const Mesh cylinder = make_cylinder(1.0f, 1.0f, 12);      // radius 1, z 0..1
+    const Mesh cylinder = make_cylinder(1.0f, 1.0f, 10);      // radius 1, z 0..1
     std::vector<Vertex> vertices = box.vertices;
     vertices.insert(vertices.end(), cylinder.vertices.begin(), cylinder.vertices.end());
     std::vector<std::uint32_t> indices = box.indices;
@@ -97,6 +97,10 @@ void FixtureBodies::draw(GLuint program, bool with_materials) const {
     if (boxes_ + cylinders_ == 0) return;
     glBindVertexArray(vertex_array_.id());
     glProgramUniform1i(program, scene_loc::instanced, 1);
+    // Every part is closed: its back faces need no rasterising.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
     if (with_materials) {
         glProgramUniform3fv(program, scene_loc::albedo, 1, glm::value_ptr(kBodyAlbedo));
         glProgramUniform1f(program, scene_loc::roughness, kBodyRoughness);
@@ -114,6 +118,7 @@ void FixtureBodies::draw(GLuint program, bool with_materials) const {
                                       reinterpret_cast<const void*>(cylinder_.first_index * sizeof(std::uint32_t)),
                                       cylinders_, cylinder_.base_vertex);
     glProgramUniform1i(program, scene_loc::instanced, 0);
+    glDisable(GL_CULL_FACE);
 }
 
 }  // namespace previs::gl
