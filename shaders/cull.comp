@@ -13,21 +13,12 @@
 #define TILE 16       // pixels; must match kTile in lighting/render/src/renderer.cpp
 #define MAX_WORDS 32  // 1024 spots; must match kMaxSpots in lighting/render/renderer.hpp
 
-struct Spot {                      // std430; must match SpotGpu in lighting/render/spot_buffer.hpp
-    mat4 view_projection;
-    vec4 position_intensity;
-    vec4 direction_cone_scale;
-    vec4 color_cone_offset;
-    vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z range (m)
-    vec4 gobo_rotation;
-    vec4 optics;
-    vec4 frame;
-    ivec4 gobo;
-};
+// Two vec4 per spot: apex and cos(half-angle), axis and sin(half-angle). A uniform block, as
+// every invocation reads the same spot at the same time. Filled by Renderer::render.
+layout(std140, binding = 0) uniform Cones { vec4 cones[2 * 1024]; };
 
 layout(local_size_x = 8, local_size_y = 8) in;  // 8 x 8 tiles
 layout(binding = 0) uniform sampler2D u_depth;
-layout(std430, binding = 0) readonly buffer Spots { Spot spots[]; };
 layout(std430, binding = 1) writeonly buffer TileMasks { uint masks[]; };
 
 layout(location = 0) uniform mat4 u_inverse_view_projection;
@@ -55,12 +46,13 @@ vec4 bounding_sphere(vec2 lo, vec2 hi, float near_depth, float far_depth) {
     return vec4(centre, radius);
 }
 
-// Whether a cone (apex, unit axis, cone_cull as in Spot) can reach the sphere.
-bool reaches(vec3 apex, vec3 axis, vec4 cone, vec4 sphere) {
-    vec3 v = sphere.xyz - apex;
-    float v1_len = dot(v, axis);
-    float closest = cone.x * sqrt(max(dot(v, v) - v1_len * v1_len, 0.0)) - v1_len * cone.y;
-    return !(closest > sphere.w || v1_len > sphere.w + cone.z || v1_len < -sphere.w);
+// Whether a cone (apex_cos: apex and cos of the half-angle; axis_sin: unit axis and sin) can
+// reach the sphere. The cone is taken as unbounded: a venue is smaller than any beam's reach.
+bool reaches(vec4 apex_cos, vec4 axis_sin, vec4 sphere) {
+    vec3 v = sphere.xyz - apex_cos.xyz;
+    float v1_len = dot(v, axis_sin.xyz);
+    float closest = apex_cos.w * sqrt(max(dot(v, v) - v1_len * v1_len, 0.0)) - v1_len * axis_sin.w;
+    return !(closest > sphere.w || v1_len < -sphere.w);
 }
 
 void main() {
@@ -107,10 +99,8 @@ void main() {
         for (int b = 0; b < 32; ++b) {
             int i = w * 32 + b;
             if (i >= u_spot_count) break;
-            vec3 apex = spots[i].position_intensity.xyz;
-            vec3 axis = spots[i].direction_cone_scale.xyz;
-            vec4 cone = spots[i].cone_cull;
-            if (reaches(apex, axis, cone, near_sphere) || reaches(apex, axis, cone, far_sphere))
+            vec4 apex_cos = cones[2 * i], axis_sin = cones[2 * i + 1];
+            if (reaches(apex_cos, axis_sin, near_sphere) || reaches(apex_cos, axis_sin, far_sphere))
                 bits |= 1u << uint(b);
         }
         masks[record + 1 + w] = bits;

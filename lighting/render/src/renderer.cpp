@@ -179,6 +179,20 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
         tile_masks_ = create_buffer();
         glNamedBufferStorage(tile_masks_.id(), GLsizeiptr(mask_words * sizeof(std::uint32_t)), nullptr, 0);
     }
+    std::vector<glm::vec4> cones;
+    cones.reserve(2 * spots.size());
+    for (const SpotGpu& s : spots) {
+        cones.emplace_back(glm::vec3(s.position_intensity), s.cone_cull.x);
+        cones.emplace_back(glm::vec3(s.direction_cone_scale), s.cone_cull.y);
+    }
+    if (!cull_cones_) {
+        cull_cones_ = create_buffer();
+        glNamedBufferStorage(cull_cones_.id(), GLsizeiptr(2 * kMaxSpots * sizeof(glm::vec4)), nullptr,
+                             GL_DYNAMIC_STORAGE_BIT);
+    }
+    if (!cones.empty())
+        glNamedBufferSubData(cull_cones_.id(), 0, GLsizeiptr(cones.size() * sizeof(glm::vec4)), cones.data());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kConesBinding, cull_cones_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSpotsBinding, spot_buffer_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kTileMasksBinding, tile_masks_.id());
     const GLuint c = cull_program_.id();

@@ -20,6 +20,7 @@ constexpr GLint mode = 0, exposure = 1;
 
 // Storage buffer and texture bindings.
 constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kInstancesBinding = 2;
+constexpr GLuint kConesBinding = 0;  // uniform block of cull.comp
 constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0;
 
 }  // namespace previs::gl

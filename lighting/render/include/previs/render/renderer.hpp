@@ -81,6 +81,7 @@ private:
     ShadowMaps shadows_;
     Buffer spot_buffer_;
     std::size_t spot_capacity_ = 0;
+    Buffer cull_cones_;  // the cones cull.comp tests, kMaxSpots of them
     Buffer tile_masks_;
     std::size_t tile_mask_words_ = 0;
     Texture gobo_array_;
