@@ -111,20 +111,6 @@ void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string&
     ImGui::End();
 }
 
-Image read_window(glm::ivec2 size) {
-    std::vector<unsigned char> rgba(std::size_t(size.x) * size.y * 4);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    Image image(size.x, size.y, 3);
-    for (int y = 0; y < size.y; ++y)
-        for (int x = 0; x < size.x; ++x)
-            for (int c = 0; c < 3; ++c)
-                image.at(x, size.y - 1 - y, c) = rgba[(std::size_t(y) * size.x + x) * 4 + c] / 255.0f;
-    return image;
-}
-
 int failure(const std::string& message) {
     std::cerr << "previs: " << message << "\n";
     return EXIT_FAILURE;
@@ -189,7 +175,7 @@ int run_window(const WindowOptions& options) {
         ++frame;
         if (options.frames > 0 && frame >= options.frames) {
             if (!options.screenshot.empty()) {
-                if (auto saved = io::save_image(options.screenshot, read_window(size)); !saved)
+                if (auto saved = io::save_image(options.screenshot, gl::read_framebuffer(0, size)); !saved)
                     exit_code = failure(saved.error().message);
                 else
                     std::cout << options.screenshot.string() << "\n";

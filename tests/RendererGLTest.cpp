@@ -11,6 +11,7 @@
 #include "previs/core/show.hpp"
 #include "previs/render/context.hpp"
 #include "previs/render/renderer.hpp"
+#include "gl_test_suite.hpp"
 #include "reference_projection.hpp"
 
 namespace previs {
@@ -18,31 +19,15 @@ namespace {
 
 constexpr glm::ivec2 kSize{200, 150};
 
-// One headless context and renderer for the whole suite.
-class RendererGLTest : public ::testing::Test {
+// The suite shares one context and renderer (gl_test_suite.hpp).
+class RendererGLTest : public test::GlTestSuite {
 protected:
-    static void SetUpTestSuite() {
-        auto c = gl::create_headless_context();
-        ASSERT_TRUE(c) << c.error().message;
-        context_ = std::move(*c);
-        auto r = gl::Renderer::create();
-        ASSERT_TRUE(r) << r.error().message;
-        renderer_ = std::make_unique<gl::Renderer>(std::move(*r));
-    }
-    static void TearDownTestSuite() {
-        renderer_.reset();
-        context_.reset();
-    }
-
     static Image render(const Show& show, gl::ViewMode view) {
         renderer_->load(show);
         gl::OffscreenTarget target(kSize);
         renderer_->render(show, show.venue.cameras.front(), {.size = kSize, .view = view}, target.framebuffer());
         return renderer_->read_scene();
     }
-
-    static inline std::unique_ptr<gl::Context> context_;
-    static inline std::unique_ptr<gl::Renderer> renderer_;
 };
 
 // A bold letter F on black, 48 x 64 (not square, so the aspect ratio is exercised too).

@@ -15,6 +15,7 @@
 #include "previs/render/context.hpp"
 #include "previs/render/renderer.hpp"
 #include "previs/render/spot_buffer.hpp"
+#include "gl_test_suite.hpp"
 #include "reference_projection.hpp"
 
 namespace previs {
@@ -22,21 +23,9 @@ namespace {
 
 constexpr glm::ivec2 kSize{256, 192};
 
-// One headless context and renderer for the whole suite.
-class RigRenderGLTest : public ::testing::Test {
+// The suite shares one context and renderer (gl_test_suite.hpp).
+class RigRenderGLTest : public test::GlTestSuite {
 protected:
-    static void SetUpTestSuite() {
-        auto c = gl::create_headless_context();
-        ASSERT_TRUE(c) << c.error().message;
-        context_ = std::move(*c);
-        auto r = gl::Renderer::create();
-        ASSERT_TRUE(r) << r.error().message;
-        renderer_ = std::make_unique<gl::Renderer>(std::move(*r));
-    }
-    static void TearDownTestSuite() {
-        renderer_.reset();
-        context_.reset();
-    }
 
     // Loads the show and draws it from its first camera.
     static Image render(const Show& show, gl::ViewMode view, bool shadows = true, glm::ivec2 size = kSize) {
@@ -47,9 +36,6 @@ protected:
         renderer_->render(show, show.venue.cameras.front(), settings, target.framebuffer());
         return renderer_->read_scene();
     }
-
-    static inline std::unique_ptr<gl::Context> context_;
-    static inline std::unique_ptr<gl::Renderer> renderer_;
 };
 
 // ---------------------------------------------------------------------------------------------

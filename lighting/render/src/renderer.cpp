@@ -261,10 +261,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     return stats;
 }
 
-namespace {
-
-// Reads an RGBA float framebuffer into an RGB image with rows top to bottom.
-Image read_rgb(GLuint framebuffer, glm::ivec2 size) {
+Image read_framebuffer(GLuint framebuffer, glm::ivec2 size) {
     std::vector<float> rgba(std::size_t(size.x) * size.y * 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -277,9 +274,7 @@ Image read_rgb(GLuint framebuffer, glm::ivec2 size) {
     return image;
 }
 
-}  // namespace
-
-Image Renderer::read_scene() const { return read_rgb(scene_framebuffer_.id(), target_size_); }
+Image Renderer::read_scene() const { return read_framebuffer(scene_framebuffer_.id(), target_size_); }
 
 OffscreenTarget::OffscreenTarget(glm::ivec2 size) : size_(size) {
     color_ = create_texture(GL_TEXTURE_2D);
@@ -288,6 +283,6 @@ OffscreenTarget::OffscreenTarget(glm::ivec2 size) : size_(size) {
     glNamedFramebufferTexture(framebuffer_.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0);
 }
 
-Image OffscreenTarget::read() const { return read_rgb(framebuffer_.id(), size_); }
+Image OffscreenTarget::read() const { return read_framebuffer(framebuffer_.id(), size_); }
 
 }  // namespace previs::gl

@@ -94,6 +94,9 @@ private:
     Framebuffer scene_framebuffer_;
 };
 
+// A framebuffer's colour (0 = the window's back buffer) as RGB floats, rows top to bottom.
+Image read_framebuffer(GLuint framebuffer, glm::ivec2 size);
+
 // An 8-bit RGBA framebuffer for headless output, read back as display values.
 class OffscreenTarget {
 public:

@@ -1,0 +1,11 @@
+# previs::control - network input: the Modbus TCP protocol (pure), its server on an I/O thread,
+# and the client the console and the tests use.
+add_library(previs_control
+  src/client.cpp
+  src/network_state.cpp
+  src/protocol.cpp
+  src/server.cpp
+)
+add_library(previs::control ALIAS previs_control)
+target_include_directories(previs_control PUBLIC include)
+target_link_libraries(previs_control PUBLIC previs::core PkgConfig::MODBUS)
