@@ -171,6 +171,10 @@ constexpr std::array<Gobo, 9> kGobos{{{"open", open},
 
 // ---- rendering and output ----------------------------------------------------------------
 
+float srgb_encode(float linear) {
+    return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+
 std::vector<unsigned char> render(Rgb (*colour)(float, float)) {
     std::vector<unsigned char> pixels(static_cast<std::size_t>(kSize) * kSize * 3);
     for (int row = 0; row < kSize; ++row)
@@ -186,8 +190,10 @@ std::vector<unsigned char> render(Rgb (*colour)(float, float)) {
                 }
             constexpr float n = kSamples * kSamples;
             unsigned char* p = &pixels[(static_cast<std::size_t>(row) * kSize + col) * 3];
+            // The average is the open fraction, a linear quantity; PNG stores sRGB-encoded
+            // values (and previs::io decodes them), so encode it.
             for (float v : {sum.r, sum.g, sum.b})
-                *p++ = static_cast<unsigned char>(std::lround(std::clamp(v / n, 0.0f, 1.0f) * 255));
+                *p++ = static_cast<unsigned char>(std::lround(srgb_encode(std::clamp(v / n, 0.0f, 1.0f)) * 255));
         }
     return pixels;
 }

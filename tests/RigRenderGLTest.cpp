@@ -26,7 +26,6 @@ constexpr glm::ivec2 kSize{256, 192};
 // The suite shares one context and renderer (gl_test_suite.hpp).
 class RigRenderGLTest : public test::GlTestSuite {
 protected:
-
     // Loads the show and draws it from its first camera.
     static Image render(const Show& show, gl::ViewMode view, bool shadows = true, glm::ivec2 size = kSize) {
         renderer_->load(show);
