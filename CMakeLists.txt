@@ -24,6 +24,7 @@ find_package(glfw3 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)
 # OpenImageIO through pkg-config: Debian's CMake package insists on OpenCV's headers and OIIO's
 # command-line tools, neither of which we use.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
@@ -36,6 +37,7 @@ add_subdirectory(lighting/core)
 add_subdirectory(lighting/io)
 add_subdirectory(shaders)
 add_subdirectory(lighting/render)
+add_subdirectory(lighting/control)
 add_subdirectory(app)
 add_subdirectory(gobos)
 

@@ -3,13 +3,15 @@ add_executable(previs
   main.cpp
   bench_command.cpp
   bench_rig.cpp
+  console_command.cpp
   fixture_panel.cpp
   frame_size.cpp
   orbit_camera.cpp
   render_command.cpp
+  serve_command.cpp
   window_app.cpp
 )
-target_link_libraries(previs PRIVATE previs::core previs::io previs::render CLI11::CLI11 glfw
+target_link_libraries(previs PRIVATE previs::core previs::io previs::render previs::control CLI11::CLI11 glfw
                       imgui_backends)
 target_compile_definitions(previs PRIVATE PREVIS_DATA_DIR="${PREVIS_DATA_DIR}")
 

@@ -41,6 +41,23 @@ struct WindowOptions {
 };
 int run_window(const WindowOptions& options);
 
+struct ServeOptions {
+    std::filesystem::path show;
+    std::string listen = "127.0.0.1:1502";
+    int universes = 8;
+    std::filesystem::path snapshots;  // where the SNAPSHOT coil writes snapshot-NNNN.png
+    glm::ivec2 size{1280, 720};
+    int frames = 0;                   // > 0: stop after this many frames
+};
+int run_serve(const ServeOptions& options);
+
+struct ConsoleOptions {
+    std::string connect = "127.0.0.1:1502";
+    std::string set;  // "U.S=V[,U.S=V...]"
+    bool go = false, back = false, snapshot = false;
+};
+int run_console(const ConsoleOptions& options);
+
 int print_gl_info();
 
 }  // namespace previs::app

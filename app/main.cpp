@@ -59,6 +59,24 @@ int main(int argc, char** argv) {
     bench_cmd->add_flag("!--no-shadows", bench.shadows, "Render without shadow maps");
     bench_cmd->add_flag("!--no-bodies", bench.bodies, "Draw the light but not the fixtures themselves");
 
+    ServeOptions serve;
+    std::string serve_size = "1280x720";
+    CLI::App* serve_cmd = cli.add_subcommand("serve", "Headless: the stage follows the Modbus TCP network");
+    serve_cmd->add_option("show", serve.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
+    serve_cmd->add_option("--listen", serve.listen, "Address to listen on, HOST:PORT (port 0: any free)");
+    serve_cmd->add_option("--universes", serve.universes, "DMX universes served")->check(CLI::Range(1, 128));
+    serve_cmd->add_option("--snapshots", serve.snapshots, "Where the SNAPSHOT coil writes snapshot-NNNN.png");
+    serve_cmd->add_option("--size", serve_size, "Frame size")->check(frame_size);
+    serve_cmd->add_option("--frames", serve.frames, "Stop after this many frames")->check(CLI::PositiveNumber);
+
+    ConsoleOptions console;
+    CLI::App* console_cmd = cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes");
+    console_cmd->add_option("--connect", console.connect, "The previs server, HOST:PORT");
+    console_cmd->add_option("--set", console.set, "Slots to write, UNIVERSE.SLOT=VALUE[,...], e.g. 1.5=255");
+    console_cmd->add_flag("--go", console.go, "Press GO");
+    console_cmd->add_flag("--back", console.back, "Press BACK");
+    console_cmd->add_flag("--snapshot", console.snapshot, "Press SNAPSHOT");
+
     try {
         cli.parse(argc, argv);
     } catch (const CLI::Success& e) {  // --help
@@ -78,6 +96,12 @@ int main(int argc, char** argv) {
         if (bench.show.empty()) bench.show = demo_show();
         return run_bench(bench);
     }
+    if (*serve_cmd) {
+        serve.size = *parse_frame_size(serve_size);
+        if (serve.show.empty()) serve.show = demo_show();
+        return run_serve(serve);
+    }
+    if (*console_cmd) return run_console(console);
     if (!window.screenshot.empty() && window.frames == 0) {
         std::cerr << "previs: --screenshot needs --frames N\n";
         return EXIT_FAILURE;

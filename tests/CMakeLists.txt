@@ -52,3 +52,13 @@ gtest_discover_tests(fixture_type_tests)
 add_executable(rig_render_gl_tests RigRenderGLTest.cpp)
 target_link_libraries(rig_render_gl_tests PRIVATE previs::render GTest::gtest_main)
 gtest_discover_tests(rig_render_gl_tests)
+
+# previs::control: the Modbus register map from literal frames, the server over loopback on
+# ephemeral ports with libmodbus's client, and the stage following the network.
+add_executable(control_tests ControlTest.cpp ConsoleTest.cpp)
+target_link_libraries(control_tests PRIVATE previs::control previs::io OpenImageIO::OpenImageIO
+                      GTest::gtest_main)
+target_compile_definitions(control_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_BINARY="$<TARGET_FILE:previs>")
+add_dependencies(control_tests previs)
+gtest_discover_tests(control_tests TEST_PREFIX "control.")

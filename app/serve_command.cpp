@@ -1,0 +1,105 @@
+// `previs serve`: headless, the stage following the network. The server's I/O thread owns the
+// sockets; this loop copies the universes once per frame, decodes the rig from them, renders,
+// and answers the SNAPSHOT coil with a PNG of the current look.
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "headless.hpp"
+#include "previs/control/network_state.hpp"
+#include "previs/control/server.hpp"
+#include "previs/io/image_file.hpp"
+
+namespace previs::app {
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_stop_signal(int) { g_stop = 1; }
+
+int failure(const std::string& message) {
+    std::cerr << "previs: " << message << "\n";
+    return EXIT_FAILURE;
+}
+
+std::filesystem::path snapshot_path(const std::filesystem::path& dir, int number) {
+    char name[32];
+    std::snprintf(name, sizeof name, "snapshot-%04d.png", number);
+    return dir / name;
+}
+
+}  // namespace
+
+int run_serve(const ServeOptions& options) {
+    const auto endpoint = control::parse_endpoint(options.listen);
+    if (!endpoint) return failure("--listen: " + endpoint.error().message);
+    if (!options.snapshots.empty() && !std::filesystem::is_directory(options.snapshots))
+        return failure("--snapshots: " + options.snapshots.string() + ": not a directory");
+    auto headless = open_headless(options.show);
+    if (!headless) return failure(headless.error().message);
+    const Show& show = headless->show;
+    if (show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
+
+    control::ServerOptions server_options;
+    server_options.host = endpoint->first;
+    server_options.port = endpoint->second;
+    server_options.universes = options.universes;
+    auto server = control::Server::start(server_options);
+    if (!server) return failure(server.error().message);
+    std::cout << "listening on " << (*server)->address() << std::endl;
+
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+
+    gl::OffscreenTarget target(options.size);
+    const gl::FrameSettings settings{.size = options.size};
+    std::vector<FixtureState> states(show.fixture_states.size());
+    using Clock = std::chrono::steady_clock;
+    const auto period = std::chrono::microseconds(1'000'000 / 44);  // one DMX refresh
+    const auto start = Clock::now();
+    auto next = start;
+    std::uint32_t frames = 0;
+    int snapshots = 0;
+    while (!g_stop && (options.frames == 0 || static_cast<int>(frames) < options.frames)) {
+        const auto frame_start = Clock::now();
+        // Presses first, then the universes: a snapshot shows every write sent before its press.
+        const std::vector<control::Coil> presses = (*server)->take_presses();
+        const std::vector<Universe> universes = (*server)->snapshot();
+        control::apply_universes(show.rig, universes, show.fixture_states, states);
+        const double t = std::chrono::duration<double>(frame_start - start).count();
+        const std::vector<Spot> spots = frame_spots(show, states, t, 1.0 / 44.0);
+        headless->renderer.render(show, spots, show.venue.cameras[0], settings, target.framebuffer());
+        for (const control::Coil coil : presses) {
+            if (coil != control::Coil::snapshot) {
+                std::cout << "coil " << static_cast<int>(coil) << " pressed (no cues yet)" << std::endl;
+                continue;
+            }
+            if (options.snapshots.empty()) {
+                std::cout << "snapshot pressed, but no --snapshots DIR given" << std::endl;
+                continue;
+            }
+            const auto file = snapshot_path(options.snapshots, snapshots + 1);
+            if (auto saved = io::save_image(file, target.read()); !saved) {
+                std::cerr << "previs: " << saved.error().message << "\n";
+                continue;
+            }
+            (*server)->report_snapshot(static_cast<std::uint32_t>(++snapshots));
+            std::cout << file.string() << std::endl;
+        }
+        ++frames;
+        const auto frame_us = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - frame_start);
+        (*server)->report_frame(frames, static_cast<std::uint32_t>(frame_us.count()));
+        next += period;
+        if (next < Clock::now()) next = Clock::now();  // a slow frame: do not try to catch up
+        std::this_thread::sleep_until(next);
+    }
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    return EXIT_SUCCESS;
+}
+
+}  // namespace previs::app
