@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir_test.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -122,23 +124,9 @@ float mean_abs_difference(const Picture& a, const Picture& b) {
 
 std::size_t count_lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
 
-class CliTest : public ::testing::Test {
+class CliTest : public previs::test::TempDirTest {
 protected:
-    void SetUp() override {
-        static std::atomic<int> counter{0};
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() /
-               ("previs-cli-" + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" +
-                info->name() + "-" + std::to_string(counter++));
-        fs::remove_all(dir_);
-        ASSERT_TRUE(fs::create_directories(dir_));
-    }
-    void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(dir_, ignored);
-    }
-
-    const fs::path& dir() const { return dir_; }
+    CliTest() : TempDirTest("previs-cli-") {}
 
     // Runs `previs ARGS` (ARGS already shell-quoted), capturing stdout, stderr and the status.
     Outcome run(const std::string& args) {
@@ -179,8 +167,6 @@ protected:
         }
     }
 
-private:
-    fs::path dir_;
 };
 
 std::string render_args(const fs::path& show, const fs::path& out, const std::string& extra = "") {

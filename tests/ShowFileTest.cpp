@@ -23,6 +23,8 @@
 #include "previs/io/show_file.hpp"
 #include "previs/io/venue_file.hpp"
 
+#include "temp_dir_test.hpp"
+
 namespace fs = std::filesystem;
 using namespace previs;
 
@@ -92,23 +94,9 @@ const char* minimal_venue = R"({
 })";
 
 // Each test gets its own empty folder, removed afterwards.
-class IoTest : public ::testing::Test {
+class IoTest : public test::TempDirTest {
 protected:
-    void SetUp() override {
-        static std::atomic<int> counter{0};
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() /
-               ("previs-io-" + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" +
-                info->name() + "-" + std::to_string(counter++));
-        fs::remove_all(dir_);
-        ASSERT_TRUE(fs::create_directories(dir_));
-    }
-    void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(dir_, ignored);
-    }
-
-    const fs::path& dir() const { return dir_; }
+    IoTest() : TempDirTest("previs-io-") {}
 
     // Writes venue.json (minimal unless given) and show.json with `spots` (a JSON array body).
     fs::path write_show(const std::string& spots, const std::string& venue = minimal_venue) {
@@ -134,8 +122,6 @@ protected:
     std::string show_file() const { return (dir_ / "show.json").string(); }
     std::string venue_file() const { return (dir_ / "venue.json").string(); }
 
-private:
-    fs::path dir_;
 };
 
 // ---------------------------------------------------------------------------------------------
