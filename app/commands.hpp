@@ -5,8 +5,11 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
+
+#include "previs/control/server.hpp"
 
 namespace previs::app {
 
@@ -33,18 +36,30 @@ struct BenchOptions {
 };
 int run_bench(const BenchOptions& options);
 
+// The Modbus TCP server's options, shared by `previs serve` and the window.
+struct NetworkOptions {
+    bool enabled = true;                  // --no-network: off
+    std::string listen = "127.0.0.1:1502";  // beyond loopback only when given explicitly
+    int universes = 8;
+    std::vector<std::string> allow;       // CIDR networks; empty: any peer
+};
+
+// The server those options describe, nullopt when --no-network; a bad option is one line naming
+// it. Starting it (and what a failed start means) is the caller's.
+Result<std::optional<control::ServerOptions>> network_server_options(const NetworkOptions& options);
+
 struct WindowOptions {
     std::filesystem::path show;
     int frames = 0;  // > 0: render this many frames, then exit
     std::filesystem::path screenshot;
     std::string select;  // fixture numbers selected at start, "101-104, 201"
+    NetworkOptions network;
 };
 int run_window(const WindowOptions& options);
 
 struct ServeOptions {
     std::filesystem::path show;
-    std::string listen = "127.0.0.1:1502";
-    int universes = 8;
+    NetworkOptions network;
     std::filesystem::path snapshots;  // where the SNAPSHOT coil writes snapshot-NNNN.png
     glm::ivec2 size{1280, 720};
     int frames = 0;                   // > 0: stop after this many frames

@@ -18,6 +18,17 @@ struct FrameSizeValidator : CLI::Validator {
     }
 };
 
+// The server's options, the same on `previs serve` and the window.
+void add_network_options(CLI::App* app, previs::app::NetworkOptions& network) {
+    app->add_option("--listen", network.listen,
+                    "Modbus TCP address, HOST:PORT (port 0: any free); beyond loopback only when given");
+    app->add_option("--universes", network.universes, "DMX universes served")->check(CLI::Range(1, 128));
+    app->add_option("--allow", network.allow, "Only peers in this IPv4 network, A.B.C.D/N (repeatable)")
+        ->take_all()
+        ->allow_extra_args(false);
+    app->add_flag("!--no-network", network.enabled, "No Modbus TCP server");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -34,6 +45,7 @@ int main(int argc, char** argv) {
     cli.add_option("--frames", window.frames, "Render this many frames, then exit")->check(CLI::PositiveNumber);
     cli.add_option("--screenshot", window.screenshot, "With --frames: save the last frame here");
     cli.add_option("--select", window.select, "Fixtures selected at start, e.g. \"101-104, 201\"");
+    add_network_options(&cli, window.network);
 
     RenderOptions render;
     std::string render_size = "1280x720";
@@ -63,8 +75,7 @@ int main(int argc, char** argv) {
     std::string serve_size = "1280x720";
     CLI::App* serve_cmd = cli.add_subcommand("serve", "Headless: the stage follows the Modbus TCP network");
     serve_cmd->add_option("show", serve.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
-    serve_cmd->add_option("--listen", serve.listen, "Address to listen on, HOST:PORT (port 0: any free)");
-    serve_cmd->add_option("--universes", serve.universes, "DMX universes served")->check(CLI::Range(1, 128));
+    add_network_options(serve_cmd, serve.network);
     serve_cmd->add_option("--snapshots", serve.snapshots, "Where the SNAPSHOT coil writes snapshot-NNNN.png");
     serve_cmd->add_option("--size", serve_size, "Frame size")->check(frame_size);
     serve_cmd->add_option("--frames", serve.frames, "Stop after this many frames")->check(CLI::PositiveNumber);

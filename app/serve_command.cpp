@@ -34,9 +34,16 @@ std::filesystem::path snapshot_path(const std::filesystem::path& dir, int number
 
 }  // namespace
 
+Result<std::optional<control::ServerOptions>> network_server_options(const NetworkOptions& options) {
+    if (!options.enabled) return std::nullopt;
+    auto server_options = control::server_options(options.listen, options.allow, options.universes);
+    if (!server_options) return std::unexpected(server_options.error());
+    return std::optional{std::move(*server_options)};
+}
+
 int run_serve(const ServeOptions& options) {
-    const auto endpoint = control::parse_endpoint(options.listen);
-    if (!endpoint) return failure("--listen: " + endpoint.error().message);
+    const auto server_options = network_server_options(options.network);
+    if (!server_options) return failure(server_options.error().message);
     if (!options.snapshots.empty() && !std::filesystem::is_directory(options.snapshots))
         return failure("--snapshots: " + options.snapshots.string() + ": not a directory");
     auto headless = open_headless(options.show);
@@ -44,13 +51,16 @@ int run_serve(const ServeOptions& options) {
     const Show& show = headless->show;
     if (show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
 
-    control::ServerOptions server_options;
-    server_options.host = endpoint->first;
-    server_options.port = endpoint->second;
-    server_options.universes = options.universes;
-    auto server = control::Server::start(server_options);
-    if (!server) return failure(server.error().message);
-    std::cout << "listening on " << (*server)->address() << std::endl;
+    // --no-network: the show's own look, rendered as the network would drive it.
+    std::unique_ptr<control::Server> server;
+    if (*server_options) {
+        auto started = control::Server::start(**server_options);
+        if (!started) return failure(started.error().message);
+        server = std::move(*started);
+        std::cout << "listening on " << server->address() << std::endl;
+    } else {
+        std::cout << "network off" << std::endl;
+    }
 
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
@@ -67,8 +77,8 @@ int run_serve(const ServeOptions& options) {
     while (!g_stop && (options.frames == 0 || static_cast<int>(frames) < options.frames)) {
         const auto frame_start = Clock::now();
         // Presses first, then the universes: a snapshot shows every write sent before its press.
-        const std::vector<control::Coil> presses = (*server)->take_presses();
-        const std::vector<Universe> universes = (*server)->snapshot();
+        const std::vector<control::Coil> presses = server ? server->take_presses() : std::vector<control::Coil>{};
+        const std::vector<Universe> universes = server ? server->snapshot() : std::vector<Universe>{};
         control::apply_universes(show.rig, universes, show.fixture_states, states);
         const double t = std::chrono::duration<double>(frame_start - start).count();
         const std::vector<Spot> spots = frame_spots(show, states, t, 1.0 / 44.0);
@@ -87,12 +97,12 @@ int run_serve(const ServeOptions& options) {
                 std::cerr << "previs: " << saved.error().message << "\n";
                 continue;
             }
-            (*server)->report_snapshot(static_cast<std::uint32_t>(++snapshots));
+            server->report_snapshot(static_cast<std::uint32_t>(++snapshots));
             std::cout << file.string() << std::endl;
         }
         ++frames;
         const auto frame_us = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - frame_start);
-        (*server)->report_frame(frames, static_cast<std::uint32_t>(frame_us.count()));
+        if (server) server->report_frame(frames, static_cast<std::uint32_t>(frame_us.count()));
         next += period;
         if (next < Clock::now()) next = Clock::now();  // a slow frame: do not try to catch up
         std::this_thread::sleep_until(next);

@@ -10,10 +10,15 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <span>
+#include <vector>
 
 #include "commands.hpp"
 #include "fixture_panel.hpp"
 #include "orbit_camera.hpp"
+#include "previs/control/network_state.hpp"
+#include "previs/control/server.hpp"
 #include "previs/core/rig_motion.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/show_file.hpp"
@@ -79,7 +84,46 @@ void spot_controls(Show& show, std::size_t i) {
     ImGui::PopID();
 }
 
-void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name) {
+// Listening address or "off", the counters, and per universe written the time since its last write.
+void network_section(const control::Server* server, std::span<const Universe> universes) {
+    section("Network");
+    if (!server) {
+        ImGui::TextUnformatted("off");
+        return;
+    }
+    const control::ServerStats stats = server->stats();
+    ImGui::Text("listening on %s", server->address().c_str());
+    ImGui::Text("clients %d, requests %llu, refused %llu", stats.clients,
+                static_cast<unsigned long long>(stats.requests), static_cast<unsigned long long>(stats.refused()));
+    const auto now = std::chrono::steady_clock::now();
+    for (std::size_t u = 0; u < universes.size(); ++u) {
+        if (universes[u].updated == std::chrono::steady_clock::time_point{}) continue;
+        ImGui::Text("universe %zu: %.1f s ago", u + 1,
+                    std::chrono::duration<double>(now - universes[u].updated).count());
+    }
+}
+
+// The network as one source of the stage: a universe written since the last frame sets its
+// fixtures' states from its slots (latest takes precedence); the other fixtures keep theirs.
+void follow_network(Show& show, std::span<const Universe> universes, std::vector<std::chrono::steady_clock::time_point>& applied) {
+    std::vector<Universe> changed(universes.begin(), universes.end());
+    applied.resize(changed.size());
+    bool any = false;
+    for (std::size_t u = 0; u < changed.size(); ++u) {
+        if (changed[u].updated == applied[u]) {
+            changed[u].updated = {};  // apply_universes leaves its fixtures alone
+        } else {
+            applied[u] = changed[u].updated;
+            any = true;
+        }
+    }
+    if (!any) return;
+    const std::vector<FixtureState> current = show.fixture_states;
+    control::apply_universes(show.rig, changed, current, show.fixture_states);
+}
+
+void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
+           const control::Server* server, std::span<const Universe> universes) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(330, 560), ImGuiCond_FirstUseEver);
     ImGui::Begin("previs");
@@ -106,6 +150,7 @@ void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string&
             i < show.spots.size() ? show.spots[i].name : show.rig.fixtures[i - show.spots.size()].name;
         ImGui::SliderInt("of spot", &state.debug_spot, 0, int(spot_count) - 1, name.c_str());
     }
+    network_section(server, universes);
     section("Spots");
     for (std::size_t i = 0; i < show.spots.size(); ++i) spot_controls(show, i);
     ImGui::End();
@@ -124,6 +169,8 @@ int run_window(const WindowOptions& options) {
     auto show = io::load_show(options.show);
     if (!show) return failure(show.error().message);
     if (auto library = io::add_gobo_library(*show); !library) return failure(library.error().message);
+    const auto server_options = network_server_options(options.network);
+    if (!server_options) return failure(server_options.error().message);
 
     auto window = gl::WindowContext::create("previs - " + options.show.filename().string(), {1280, 720});
     if (!window) return failure(window.error().message);
@@ -146,6 +193,16 @@ int run_window(const WindowOptions& options) {
     prepare_fixture_panel(fixtures, *show);
     if (!options.select.empty() && !select_fixtures(*show, fixtures, options.select))
         return failure("--select: expected fixture numbers such as \"101-104, 201\", got \"" + options.select + "\"");
+    // The window serves the same protocol as `previs serve`; a port in use costs only the network.
+    std::unique_ptr<control::Server> server;
+    if (*server_options) {
+        if (auto started = control::Server::start(**server_options); started)
+            server = std::move(*started);
+        else
+            std::cerr << "previs: " << started.error().message << " (the window runs without the network)\n";
+    }
+    std::vector<Universe> universes;
+    std::vector<std::chrono::steady_clock::time_point> applied;
     RigMotion motion(*show);
     int frame = 0;
     auto last = std::chrono::steady_clock::now();
@@ -156,8 +213,12 @@ int run_window(const WindowOptions& options) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
+        if (server) {
+            universes = server->snapshot();
+            follow_network(*show, universes, applied);
+        }
         handle_mouse(orbit, *show, fixtures);
-        panel(*show, state, orbit, renderer_name);
+        panel(*show, state, orbit, renderer_name, server.get(), universes);
         fixture_panel(*show, fixtures);
         ImGui::Render();
 
@@ -173,6 +234,10 @@ int run_window(const WindowOptions& options) {
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         ++frame;
+        if (server) {
+            const auto frame_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - last);
+            server->report_frame(static_cast<std::uint32_t>(frame), static_cast<std::uint32_t>(frame_us.count()));
+        }
         if (options.frames > 0 && frame >= options.frames) {
             if (!options.screenshot.empty()) {
                 if (auto saved = io::save_image(options.screenshot, gl::read_framebuffer(0, size)); !saved)

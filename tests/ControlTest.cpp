@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "previs/control/access.hpp"
 #include "previs/control/client.hpp"
 #include "previs/control/protocol.hpp"
 #include "previs/control/server.hpp"
@@ -378,6 +379,92 @@ TEST(Server, ParseEndpoint) {
     EXPECT_FALSE(parse_endpoint("127.0.0.1"));
     EXPECT_FALSE(parse_endpoint("127.0.0.1:70000"));
     EXPECT_FALSE(parse_endpoint("localhost:1502"));
+}
+
+// --- access control ------------------------------------------------------------------------
+
+TEST(Access, ParsesCidr) {
+    const auto net = parse_ipv4_network("10.1.2.0/24");
+    ASSERT_TRUE(net) << net.error().message;
+    EXPECT_EQ(net->address, 0x0A010200u);
+    EXPECT_EQ(net->prefix, 24);
+    EXPECT_EQ(parse_ipv4_network("10.1.2.77/24")->address, 0x0A010200u);  // host bits cleared
+    EXPECT_EQ(parse_ipv4_network("0.0.0.0/0")->prefix, 0);
+    EXPECT_EQ(parse_ipv4_network("127.0.0.1/32")->address, 0x7F000001u);
+    for (const char* bad : {"10.0.0.0/33", "10.0.0.0", "10.0.0/8", "10.0.0.0/", "10.0.0.0/-1", "10.0.0.0/8x",
+                            "localhost/8", "256.0.0.0/8", "/8", ""})
+        EXPECT_FALSE(parse_ipv4_network(bad)) << bad;
+    EXPECT_EQ(parse_ipv4_network("10.0.0.0/33").error().message,
+              "\"10.0.0.0/33\" is not an IPv4 network (A.B.C.D/N)");
+}
+
+TEST(Access, Matches) {
+    const Ipv4Network loopback = *parse_ipv4_network("127.0.0.0/8");
+    const Ipv4Network lan = *parse_ipv4_network("10.1.2.0/24");
+    const Ipv4Network host = *parse_ipv4_network("192.168.0.7/32");
+    const Ipv4Network any = *parse_ipv4_network("0.0.0.0/0");
+    EXPECT_TRUE(loopback.contains(*parse_ipv4_address("127.0.0.1")));
+    EXPECT_TRUE(loopback.contains(*parse_ipv4_address("127.255.255.255")));
+    EXPECT_FALSE(loopback.contains(*parse_ipv4_address("128.0.0.1")));
+    EXPECT_TRUE(lan.contains(*parse_ipv4_address("10.1.2.255")));
+    EXPECT_FALSE(lan.contains(*parse_ipv4_address("10.1.3.0")));
+    EXPECT_TRUE(host.contains(*parse_ipv4_address("192.168.0.7")));
+    EXPECT_FALSE(host.contains(*parse_ipv4_address("192.168.0.6")));
+    EXPECT_TRUE(any.contains(*parse_ipv4_address("8.8.8.8")));
+    const std::uint32_t peer = *parse_ipv4_address("10.1.2.3");
+    EXPECT_TRUE(peer_allowed({}, peer));  // nothing given: everyone
+    const std::vector<Ipv4Network> both{loopback, lan};
+    EXPECT_TRUE(peer_allowed(both, peer));
+    EXPECT_TRUE(peer_allowed(both, *parse_ipv4_address("127.0.0.1")));
+    EXPECT_FALSE(peer_allowed(both, *parse_ipv4_address("10.2.0.1")));
+}
+
+TEST(Access, ServerOptionsNameTheOption) {
+    const std::vector<std::string> allow{"127.0.0.0/8", "10.0.0.0/33"};
+    const auto bad = server_options("127.0.0.1:1502", allow, 8);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().message, "--allow: \"10.0.0.0/33\" is not an IPv4 network (A.B.C.D/N)");
+    EXPECT_EQ(server_options("127.0.0.1", {}, 8).error().message.rfind("--listen: ", 0), 0u);
+    EXPECT_FALSE(server_options("127.0.0.1:1502", {}, 0));
+    const auto ok = server_options("0.0.0.0:1503", std::span(allow).first(1), 4);
+    ASSERT_TRUE(ok) << ok.error().message;
+    EXPECT_EQ(ok->host, "0.0.0.0");
+    EXPECT_EQ(ok->port, 1503);
+    EXPECT_EQ(ok->universes, 4);
+    EXPECT_EQ(ok->allow, (std::vector<Ipv4Network>{*parse_ipv4_network("127.0.0.0/8")}));
+}
+
+std::unique_ptr<Server> start_server_allowing(const std::string& network) {
+    ServerOptions options;
+    options.port = 0;
+    options.universes = 1;
+    options.allow.push_back(*parse_ipv4_network(network));
+    auto server = Server::start(options);
+    EXPECT_TRUE(server) << server.error().message;
+    return std::move(*server);
+}
+
+TEST(Access, LoopbackRefusedWhenOnlyTenIsAllowed) {
+    auto server = start_server_allowing("10.0.0.0/8");
+    RawSocket raw(server->port());
+    EXPECT_TRUE(raw.closed_by_peer());
+    EXPECT_TRUE(wait_for([&] { return server->stats().not_allowed == 1; }));
+    const ServerStats stats = server->stats();
+    EXPECT_EQ(stats.accepted, 0u);
+    EXPECT_EQ(stats.refused(), 1u);
+    EXPECT_EQ(stats.clients, 0);
+}
+
+TEST(Access, LoopbackAcceptedWhenLoopbackIsAllowed) {
+    auto server = start_server_allowing("127.0.0.0/8");
+    Client client = connect(*server);
+    ASSERT_TRUE(client.write_register(Client::register_of(1, 1), 7));
+    EXPECT_EQ(server->snapshot()[0].slots[0], 7);
+    EXPECT_EQ(server->stats().not_allowed, 0u);
+    EXPECT_EQ(server->stats().accepted, 1u);
+    auto exact = start_server_allowing("127.0.0.1/32");  // the peer the server sees
+    Client second = connect(*exact);
+    EXPECT_TRUE(second.write_register(Client::register_of(1, 2), 8));
 }
 
 }  // namespace

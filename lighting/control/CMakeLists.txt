@@ -1,6 +1,7 @@
 # previs::control - network input: the Modbus TCP protocol (pure), its server on an I/O thread,
 # and the client the console and the tests use.
 add_library(previs_control
+  src/access.cpp
   src/client.cpp
   src/network_state.cpp
   src/protocol.cpp

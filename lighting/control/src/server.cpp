@@ -106,6 +106,24 @@ Result<std::pair<std::string, int>> parse_endpoint(const std::string& text) {
     return std::pair{host, port};
 }
 
+Result<ServerOptions> server_options(const std::string& listen, std::span<const std::string> allow,
+                                     int universes) {
+    const auto endpoint = parse_endpoint(listen);
+    if (!endpoint) return fail("--listen: " + endpoint.error().message);
+    if (universes < 1 || universes > 128)
+        return fail("--universes: " + std::to_string(universes) + " is not 1..128");
+    ServerOptions options;
+    options.host = endpoint->first;
+    options.port = endpoint->second;
+    options.universes = universes;
+    for (const std::string& text : allow) {
+        const auto network = parse_ipv4_network(text);
+        if (!network) return fail("--allow: " + network.error().message);
+        options.allow.push_back(*network);
+    }
+    return options;
+}
+
 Result<std::unique_ptr<Server>> Server::start(ServerOptions options) {
     const std::string where = options.host + ":" + std::to_string(options.port);
     if (options.universes < 1 || options.universes > 128)
@@ -214,8 +232,15 @@ void Server::Impl::run(std::stop_token stop) {
 
 void Server::Impl::accept_all(std::list<Connection>& connections) {
     for (;;) {
-        Fd fd(::accept4(listener.get(), nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC));
+        sockaddr_in peer{};
+        socklen_t len = sizeof peer;
+        Fd fd(::accept4(listener.get(), reinterpret_cast<sockaddr*>(&peer), &len, SOCK_NONBLOCK | SOCK_CLOEXEC));
         if (fd.get() < 0) return;  // EAGAIN: no more waiting, or a transient error
+        if (peer.sin_family != AF_INET || !peer_allowed(options.allow, ntohl(peer.sin_addr.s_addr))) {
+            std::lock_guard lock(mutex);
+            ++stats.not_allowed;
+            continue;  // closed
+        }
         if (static_cast<int>(connections.size()) >= options.max_clients) continue;  // closed
         connections.push_back(Connection{std::move(fd), {}, {}});
         std::lock_guard lock(mutex);

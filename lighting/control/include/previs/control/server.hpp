@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "previs/control/access.hpp"
 #include "previs/control/protocol.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/result.hpp"
@@ -22,6 +24,7 @@ struct ServerOptions {
     int port = 1502;        // 0: an ephemeral port, see Server::port()
     int universes = 8;
     int max_clients = 64;   // more are accepted and closed at once
+    std::vector<Ipv4Network> allow;  // not empty: peers outside all of them are closed at once
     std::function<std::chrono::steady_clock::time_point()> clock = std::chrono::steady_clock::now;
 };
 
@@ -32,10 +35,11 @@ struct ServerStats {
     std::uint64_t refused_address = 0;
     std::uint64_t refused_value = 0;
     std::uint64_t malformed = 0;  // connections closed for a malformed frame
+    std::uint64_t not_allowed = 0;  // connections closed at once: the peer is outside `allow`
     std::uint64_t accepted = 0;   // connections accepted
     int clients = 0;              // connected now
     std::array<std::uint64_t, kCoilCount> presses{};
-    std::uint64_t refused() const { return refused_function + refused_address + refused_value + malformed; }
+    std::uint64_t refused() const { return refused_function + refused_address + refused_value + malformed + not_allowed; }
 };
 
 class Server {
@@ -65,5 +69,10 @@ private:
 
 // "HOST:PORT" -> host, port; the port 0..65535.
 Result<std::pair<std::string, int>> parse_endpoint(const std::string& text);
+
+// The server's options from their command-line spelling; the message names the option and the
+// value: "--allow: \"10.0.0.0/33\" is not an IPv4 network (A.B.C.D/N)".
+Result<ServerOptions> server_options(const std::string& listen, std::span<const std::string> allow,
+                                     int universes);
 
 }  // namespace previs::control
