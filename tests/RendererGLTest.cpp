@@ -68,17 +68,9 @@ Show plane_show(const Image& gobo) {
     return show;
 }
 
-// The world point seen through pixel (x, y) (rows top to bottom) on the plane z = `height`.
+// The world point seen through pixel (x, y) of this suite's pictures on the plane z = `height`.
 std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, int x, int y, double height, const Aabb& bounds) {
-    const float aspect = float(kSize.x) / float(kSize.y);
-    const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera_projection(camera, aspect, bounds) * camera_view(camera)));
-    const glm::dvec2 ndc{(x + 0.5) / kSize.x * 2.0 - 1.0, 1.0 - (y + 0.5) / kSize.y * 2.0};
-    const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
-    const glm::dvec3 from = glm::dvec3(a) / a.w, to = glm::dvec3(b) / b.w;
-    if (std::abs(to.z - from.z) < 1e-12) return std::nullopt;
-    const double t = (height - from.z) / (to.z - from.z);
-    if (t < 0.0 || t > 1.0) return std::nullopt;
-    return from + t * (to - from);
+    return test::pixel_on_plane(camera, kSize, x, y, height, bounds);
 }
 
 // Share of the pixels on the plane that fall within the spot's gobo (where a mirrored or turned

@@ -103,23 +103,10 @@ Camera above(glm::vec3 target, float height, float fov_deg) {
     return {.name = "above", .position = target + glm::vec3(0, 0.001f, height), .target = target, .fov_deg = fov_deg};
 }
 
-// The world point seen through pixel (x, y) (rows top to bottom) on the plane z = `height`.
-std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, glm::ivec2 size, double x, double y, double height,
-                                         const Aabb& bounds) {
-    const float aspect = float(size.x) / float(size.y);
-    const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera_projection(camera, aspect, bounds) * camera_view(camera)));
-    const glm::dvec2 ndc{(x + 0.5) / size.x * 2.0 - 1.0, 1.0 - (y + 0.5) / size.y * 2.0};
-    const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
-    const glm::dvec3 from = glm::dvec3(a) / a.w, to = glm::dvec3(b) / b.w;
-    if (std::abs(to.z - from.z) < 1e-12) return std::nullopt;
-    const double t = (height - from.z) / (to.z - from.z);
-    if (t < 0.0 || t > 1.0) return std::nullopt;
-    return from + t * (to - from);
-}
 
 // The floor point under pixel (x, y), if the pixel sees the floor (ignoring what stands on it).
 std::optional<glm::dvec3> floor_point(const Show& show, glm::ivec2 size, int x, int y) {
-    const auto p = pixel_on_plane(show.venue.cameras.front(), size, x, y, 0.0, show.venue.bounds());
+    const auto p = test::pixel_on_plane(show.venue.cameras.front(), size, x, y, 0.0, show.venue.bounds());
     if (!p || std::abs(p->x) > kFloorHalf - 0.05 || std::abs(p->y) > kFloorHalf - 0.05) return std::nullopt;
     return p;
 }

@@ -8,8 +8,10 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <numbers>
+#include <optional>
 #include <vector>
 
+#include "previs/core/camera.hpp"
 #include "previs/core/image.hpp"
 #include "previs/core/projector.hpp"
 #include "previs/core/spot.hpp"
@@ -148,6 +150,20 @@ inline bool segment_hits_box(glm::dvec3 from, glm::dvec3 to, glm::dvec3 lo, glm:
         if (t0 > t1) return false;
     }
     return true;
+}
+
+// The world point seen through pixel (x, y) (rows top to bottom) on the plane z = `height`.
+inline std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, glm::ivec2 size, double x, double y, double height,
+                                         const Aabb& bounds) {
+    const float aspect = float(size.x) / float(size.y);
+    const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera_projection(camera, aspect, bounds) * camera_view(camera)));
+    const glm::dvec2 ndc{(x + 0.5) / size.x * 2.0 - 1.0, 1.0 - (y + 0.5) / size.y * 2.0};
+    const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
+    const glm::dvec3 from = glm::dvec3(a) / a.w, to = glm::dvec3(b) / b.w;
+    if (std::abs(to.z - from.z) < 1e-12) return std::nullopt;
+    const double t = (height - from.z) / (to.z - from.z);
+    if (t < 0.0 || t > 1.0) return std::nullopt;
+    return from + t * (to - from);
 }
 
 }  // namespace previs::test
