@@ -2,6 +2,7 @@
 add_executable(previs
   main.cpp
   bench_command.cpp
+  bench_network.cpp
   bench_rig.cpp
   console_command.cpp
   fixture_panel.cpp

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "previs/control/server.hpp"
+#include "previs/core/stage.hpp"
 
 namespace previs::app {
 
@@ -33,8 +34,11 @@ struct BenchOptions {
     bool overlap = false;  // the generated rig all aimed at the stage centre
     bool shadows = true;
     bool bodies = true;    // draw the fixtures themselves
+    bool network = false;  // --network: the control network's latency and its cost to frames
+    int clients = 4;       // with --network: console clients, each sending every universe at 44 Hz
 };
 int run_bench(const BenchOptions& options);
+int run_bench_network(const BenchOptions& options);
 
 // The Modbus TCP server's options, shared by `previs serve` and the window.
 struct NetworkOptions {
@@ -42,7 +46,12 @@ struct NetworkOptions {
     std::string listen = "127.0.0.1:1502";  // beyond loopback only when given explicitly
     int universes = 8;
     std::vector<std::string> allow;       // CIDR networks; empty: any peer
+    double timeout_s = 3.0;               // a universe silent this long is silent
+    bool release_on_silence = false;      // silent: give way to the sources underneath (else hold)
 };
+
+// The stage's silence setting those options describe.
+StageSettings stage_settings(const NetworkOptions& options);
 
 // The server those options describe, nullopt when --no-network; a bad option is one line naming
 // it. Starting it (and what a failed start means) is the caller's.
@@ -70,6 +79,10 @@ struct ConsoleOptions {
     std::string connect = "127.0.0.1:1502";
     std::string set;  // "U.S=V[,U.S=V...]"
     bool go = false, back = false, snapshot = false;
+    std::filesystem::path show;  // the patch the chase drives; empty: the demo
+    std::string chase;           // a built-in chase: figure8, gobo, color, wave
+    std::string fixtures;        // the chase's fixtures, "101-104, 201"; empty: the whole rig
+    double seconds = 0;          // > 0: stop the chase after this long; 0: until Ctrl-C
 };
 int run_console(const ConsoleOptions& options);
 

@@ -4,56 +4,74 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
-#include <charconv>
-#include <sstream>
+#include <array>
 
 #include "previs/core/aim.hpp"
+#include "previs/core/fixture_numbers.hpp"
 #include "previs/render/image_texture.hpp"
 
 namespace previs::app {
 
 namespace {
 
-// Applies `edit` to the state of every selected fixture.
-template <class Edit>
-void for_selected(Show& show, const FixturePanelState& state, Edit edit) {
-    for (std::size_t i = 0; i < show.fixture_states.size(); ++i)
-        if (state.selected[i]) edit(show.fixture_states[i], show.rig.types[show.rig.fixtures[i].type]);
-}
+// The selection's programmer at this frame: controls show the first selected fixture's state
+// as the stage resolves it, and an edit goes into the programmer of every selected fixture.
+struct Editing {
+    const Show& show;
+    Stage& stage;
+    Stage::Time now;
+    const FixturePanelState& state;
+    std::size_t first;
+    FixtureState shown;  // the first selected fixture's state
+
+    const FixtureType& type_of(std::size_t i) const { return show.rig.types[show.rig.fixtures[i].type]; }
+
+    // Applies `edit` to each selected fixture's state and records `param` in its programmer.
+    template <class Edit>
+    void apply(Param param, Edit edit) const {
+        for (std::size_t i = 0; i < state.selected.size(); ++i) {
+            if (!state.selected[i]) continue;
+            FixtureState s = stage.resolve(i, now);
+            edit(s, type_of(i));
+            stage.set(Source::programmer, i, param_bit(param), s, now);
+        }
+    }
+};
 
 // A slider on the first selected fixture's value that sets it on the whole selection.
 template <class Field>
-void attribute_slider(Show& show, FixturePanelState& state, std::size_t first, const char* label, Field field,
-                      float lo, float hi, const char* format) {
-    float value = field(show.fixture_states[first]);
+void attribute_slider(const Editing& e, Param param, const char* label, Field field, float lo, float hi,
+                      const char* format) {
+    FixtureState shown = e.shown;
+    float value = field(shown);
     if (ImGui::SliderFloat(label, &value, lo, hi, format))
-        for_selected(show, state, [&](FixtureState& s, const FixtureType&) { field(s) = value; });
+        e.apply(param, [&](FixtureState& s, const FixtureType&) { field(s) = value; });
 }
 
 ImTextureID texture_id(const gl::Texture& t) { return reinterpret_cast<ImTextureID>(std::uintptr_t(t.id())); }
 
 // Thumbnails of a gobo wheel's slots; a click puts that slot in every selected fixture.
-void gobo_picker(Show& show, FixturePanelState& state, std::size_t first, int wheel) {
-    const FixtureType& type = show.rig.types[show.rig.fixtures[first].type];
+void gobo_picker(const Editing& e, int wheel) {
+    const FixtureType& type = e.type_of(e.first);
     if (wheel >= int(type.gobo_wheels.size())) return;
     const Wheel& w = type.gobo_wheels[std::size_t(wheel)];
     ImGui::Text("gobo wheel %d", wheel + 1);
-    const int current = show.fixture_states[first].gobos[std::size_t(wheel)].slot;
+    const int current = e.shown.gobos[std::size_t(wheel)].slot;
     for (std::size_t slot = 0; slot < w.slots.size(); ++slot) {
         const std::string name = w.slots[slot].gobo.empty() ? "open" : w.slots[slot].gobo;
-        const auto gobo = show.find_gobo(name);
+        const auto gobo = e.show.find_gobo(name);
         ImGui::PushID(wheel * 100 + int(slot));
         const ImVec4 frame = int(slot) == current ? ImVec4(1, 0.7f, 0.2f, 1) : ImVec4(0, 0, 0, 0);
         bool clicked = false;
-        if (gobo && *gobo < state.thumbnails.size()) {
-            clicked = ImGui::ImageButton(texture_id(state.thumbnails[*gobo]), ImVec2(36, 36), ImVec2(0, 0),
+        if (gobo && *gobo < e.state.thumbnails.size()) {
+            clicked = ImGui::ImageButton(texture_id(e.state.thumbnails[*gobo]), ImVec2(36, 36), ImVec2(0, 0),
                                          ImVec2(1, 1), 2, frame);
         } else {
             clicked = ImGui::Button(name.c_str(), ImVec2(40, 40));
         }
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%zu: %s", slot, w.slots[slot].name.c_str());
         if (clicked)
-            for_selected(show, state, [&](FixtureState& s, const FixtureType& t) {
+            e.apply(wheel == 0 ? Param::Gobo1 : Param::Gobo2, [&](FixtureState& s, const FixtureType& t) {
                 if (wheel < int(t.gobo_wheels.size()) && slot < t.gobo_wheels[std::size_t(wheel)].slots.size())
                     s.gobos[std::size_t(wheel)].slot = int(slot);
             });
@@ -62,79 +80,106 @@ void gobo_picker(Show& show, FixturePanelState& state, std::size_t first, int wh
     }
 }
 
-void wheel_combo(Show& show, FixturePanelState& state, std::size_t first, const char* label,
-                 const std::optional<Wheel>& wheel, int FixtureState::*slot_field) {
+// The colour wheel: a slot's filter becomes the beam's colour.
+void color_wheel_combo(const Editing& e) {
+    const std::optional<Wheel>& wheel = e.type_of(e.first).color_wheel;
     if (!wheel) return;
-    const int current = show.fixture_states[first].*slot_field;
+    const int current = e.shown.color_slot;
     const char* preview = current < int(wheel->slots.size()) ? wheel->slots[std::size_t(current)].name.c_str() : "?";
-    if (ImGui::BeginCombo(label, preview)) {
+    if (ImGui::BeginCombo("colour wheel", preview)) {
         for (std::size_t slot = 0; slot < wheel->slots.size(); ++slot)
             if (ImGui::Selectable(wheel->slots[slot].name.c_str(), int(slot) == current))
-                for_selected(show, state, [&](FixtureState& s, const FixtureType&) { s.*slot_field = int(slot); });
+                e.apply(Param::Color, [&](FixtureState& s, const FixtureType& t) {
+                    if (!t.color_wheel || slot >= t.color_wheel->slots.size()) return;
+                    s.color_slot = int(slot);
+                    s.color = t.color_wheel->slots[slot].color;
+                });
         ImGui::EndCombo();
     }
 }
 
-void attribute_controls(Show& show, FixturePanelState& state, std::size_t first) {
-    const FixtureType& type = show.rig.types[show.rig.fixtures[first].type];
-    attribute_slider(show, state, first, "pan", [](FixtureState& s) -> float& { return s.pan_deg; },
+void prism_combo(const Editing& e) {
+    const std::optional<Wheel>& wheel = e.type_of(e.first).prism_wheel;
+    if (!wheel) return;
+    const int current = e.shown.prism_slot;
+    const char* preview = current < int(wheel->slots.size()) ? wheel->slots[std::size_t(current)].name.c_str() : "?";
+    if (ImGui::BeginCombo("prism", preview)) {
+        for (std::size_t slot = 0; slot < wheel->slots.size(); ++slot)
+            if (ImGui::Selectable(wheel->slots[slot].name.c_str(), int(slot) == current))
+                e.apply(Param::Prism1, [&](FixtureState& s, const FixtureType& t) {
+                    if (t.prism_wheel && slot < t.prism_wheel->slots.size()) s.prism_slot = int(slot);
+                });
+        ImGui::EndCombo();
+    }
+}
+
+// Which source each of the first selected fixture's parameters shows, e.g.
+// "network: Pan Tilt Dimmer / programmer: Gobo1".
+void source_line(const Editing& e) {
+    std::string line;
+    for (const std::optional<Source> source :
+         {std::optional{Source::programmer}, std::optional{Source::network}, std::optional{Source::playback},
+          std::optional<Source>{}}) {
+        std::string params;
+        for (std::size_t p = 0; p < kParamCount; ++p)
+            if (e.stage.controller(e.first, Param(p), e.now) == source) params += " " + std::string(param_name(Param(p)));
+        if (params.empty()) continue;
+        if (!line.empty()) line += "\n";
+        line += std::string(source ? source_name(*source) : "show") + ":" + params;
+    }
+    ImGui::TextWrapped("%s", line.c_str());
+}
+
+void attribute_controls(const Editing& e) {
+    const FixtureType& type = e.type_of(e.first);
+    source_line(e);
+    attribute_slider(e, Param::Pan, "pan", [](FixtureState& s) -> float& { return s.pan_deg; },
                      -0.5f * type.pan_range_deg, 0.5f * type.pan_range_deg, "%.1f deg");
-    attribute_slider(show, state, first, "tilt", [](FixtureState& s) -> float& { return s.tilt_deg; },
+    attribute_slider(e, Param::Tilt, "tilt", [](FixtureState& s) -> float& { return s.tilt_deg; },
                      -0.5f * type.tilt_range_deg, 0.5f * type.tilt_range_deg, "%.1f deg");
-    attribute_slider(show, state, first, "zoom", [](FixtureState& s) -> float& { return s.zoom_deg; },
+    attribute_slider(e, Param::Zoom, "zoom", [](FixtureState& s) -> float& { return s.zoom_deg; },
                      type.zoom_min_deg, std::max(type.zoom_max_deg, type.zoom_min_deg + 0.1f), "%.1f deg");
-    attribute_slider(show, state, first, "dimmer", [](FixtureState& s) -> float& { return s.dimmer; }, 0, 1, "%.2f");
-    glm::vec3 color = show.fixture_states[first].color;
+    attribute_slider(e, Param::Dimmer, "dimmer", [](FixtureState& s) -> float& { return s.dimmer; }, 0, 1, "%.2f");
+    glm::vec3 color = e.shown.color;
     if (ImGui::ColorEdit3("colour", &color.x, ImGuiColorEditFlags_Float))
-        for_selected(show, state, [&](FixtureState& s, const FixtureType&) { s.color = color; });
-    wheel_combo(show, state, first, "colour wheel", type.color_wheel, &FixtureState::color_slot);
-    gobo_picker(show, state, first, 0);
-    attribute_slider(show, state, first, "gobo 1 rotation",
+        e.apply(Param::Color, [&](FixtureState& s, const FixtureType&) {
+            s.color = color;
+            s.color_slot = 0;  // a mixed colour, not a wheel slot
+        });
+    color_wheel_combo(e);
+    gobo_picker(e, 0);
+    attribute_slider(e, Param::Gobo1Pos, "gobo 1 rotation",
                      [](FixtureState& s) -> float& { return s.gobos[0].rotation_deg; }, -180, 180, "%.0f deg");
-    attribute_slider(show, state, first, "gobo 1 spin",
+    attribute_slider(e, Param::Gobo1Pos, "gobo 1 spin",
                      [](FixtureState& s) -> float& { return s.gobos[0].spin_rpm; }, -60, 60, "%.1f rpm");
-    gobo_picker(show, state, first, 1);
-    wheel_combo(show, state, first, "prism", type.prism_wheel, &FixtureState::prism_slot);
-    attribute_slider(show, state, first, "prism rotation",
+    gobo_picker(e, 1);
+    prism_combo(e);
+    attribute_slider(e, Param::Prism1Pos, "prism rotation",
                      [](FixtureState& s) -> float& { return s.prism_rotation_deg; }, -180, 180, "%.0f deg");
-    attribute_slider(show, state, first, "focus", [](FixtureState& s) -> float& { return s.focus; }, 0, 1, "%.2f");
-    attribute_slider(show, state, first, "iris", [](FixtureState& s) -> float& { return s.iris; }, 0.05f, 1, "%.2f");
-    attribute_slider(show, state, first, "frost", [](FixtureState& s) -> float& { return s.frost; }, 0, 1, "%.2f");
-    float strobe = show.fixture_states[first].shutter == ShutterMode::strobe ? show.fixture_states[first].strobe_hz : 0.0f;
+    attribute_slider(e, Param::Focus1, "focus", [](FixtureState& s) -> float& { return s.focus; }, 0, 1, "%.2f");
+    attribute_slider(e, Param::Iris, "iris", [](FixtureState& s) -> float& { return s.iris; }, 0.05f, 1, "%.2f");
+    attribute_slider(e, Param::Frost1, "frost", [](FixtureState& s) -> float& { return s.frost; }, 0, 1, "%.2f");
+    float strobe = e.shown.shutter == ShutterMode::strobe ? e.shown.strobe_hz : 0.0f;
     if (ImGui::SliderFloat("strobe", &strobe, 0, 25, strobe > 0 ? "%.1f Hz" : "off"))
-        for_selected(show, state, [&](FixtureState& s, const FixtureType&) {
+        e.apply(Param::Shutter1, [&](FixtureState& s, const FixtureType&) {
             s.shutter = strobe > 0 ? ShutterMode::strobe : ShutterMode::open;
             s.strobe_hz = strobe;
         });
 }
 
-}  // namespace
-
-std::optional<std::vector<int>> parse_fixture_numbers(const std::string& text) {
-    std::vector<int> numbers;
-    std::stringstream in(text);
-    std::string part;
-    while (std::getline(in, part, ',')) {
-        part.erase(0, part.find_first_not_of(' '));
-        part.erase(part.find_last_not_of(' ') + 1);
-        if (part.empty()) continue;
-        int lo = 0, hi = 0;
-        const auto dash = part.find('-', 1);
-        const auto parse = [](std::string_view s, int& v) {
-            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-            return ec == std::errc() && end == s.data() + s.size();
-        };
-        if (dash == std::string::npos) {
-            if (!parse(part, lo)) return std::nullopt;
-            hi = lo;
-        } else if (!parse(std::string_view(part).substr(0, dash), lo) ||
-                   !parse(std::string_view(part).substr(dash + 1), hi) || hi < lo || hi - lo > 10000) {
-            return std::nullopt;
-        }
-        for (int n = lo; n <= hi; ++n) numbers.push_back(n);
-    }
-    return numbers;
+// A short tag of the sources a fixture shows: "prog", "net", "cue", joined by "+"; "" = the show's look.
+std::string source_tag(const Stage& stage, std::size_t fixture, Stage::Time now) {
+    std::array<bool, kSourceCount> any{};
+    for (std::size_t p = 0; p < kParamCount; ++p)
+        if (const auto s = stage.controller(fixture, Param(p), now)) any[std::size_t(*s)] = true;
+    static const char* const tags[kSourceCount] = {"cue", "net", "prog"};
+    std::string tag;
+    for (std::size_t s = kSourceCount; s-- > 0;)
+        if (any[s]) tag += (tag.empty() ? "" : "+") + std::string(tags[s]);
+    return tag;
 }
+
+}  // namespace
 
 bool select_fixtures(const Show& show, FixturePanelState& state, const std::string& text) {
     const auto numbers = parse_fixture_numbers(text);
@@ -150,7 +195,7 @@ void prepare_fixture_panel(FixturePanelState& state, const Show& show) {
     for (const Gobo& g : show.gobos) state.thumbnails.push_back(gl::upload_display_texture(g.image));
 }
 
-void fixture_panel(Show& show, FixturePanelState& state) {
+void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state) {
     if (show.rig.fixtures.empty()) return;
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 350, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(340, 700), ImGuiCond_FirstUseEver);
@@ -167,12 +212,19 @@ void fixture_panel(Show& show, FixturePanelState& state) {
     ImGui::Checkbox("aim at next click", &state.aiming);
     ImGui::SameLine();
     ImGui::Checkbox("instant", &state.instant_moves);
+    // The programmer sits on top of the network and playback until it is cleared.
+    if (ImGui::Button("clear selected"))
+        for (std::size_t i = 0; i < state.selected.size(); ++i)
+            if (state.selected[i]) stage.release(Source::programmer, i);
+    ImGui::SameLine();
+    if (ImGui::Button("clear programmer")) stage.release(Source::programmer);
 
     if (ImGui::BeginListBox("##fixtures", ImVec2(-1, 160))) {
         for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
             const Fixture& f = show.rig.fixtures[i];
+            const std::string tag = source_tag(stage, i, now);
             const std::string label = std::to_string(f.number) + "  " + f.name + "  (" +
-                                      show.rig.types[f.type].name.substr(0, 24) + ")";
+                                      show.rig.types[f.type].name.substr(0, 24) + ")" + (tag.empty() ? "" : "  " + tag);
             if (ImGui::Selectable(label.c_str(), state.selected[i])) {
                 if (!ImGui::GetIO().KeyCtrl) std::fill(state.selected.begin(), state.selected.end(), false);
                 state.selected[i] = !state.selected[i] || !ImGui::GetIO().KeyCtrl;
@@ -181,22 +233,28 @@ void fixture_panel(Show& show, FixturePanelState& state) {
         ImGui::EndListBox();
     }
     const auto first = std::find(state.selected.begin(), state.selected.end(), true);
-    if (first != state.selected.end()) attribute_controls(show, state, std::size_t(first - state.selected.begin()));
-    else ImGui::TextDisabled("select fixtures (ctrl adds) or click one in the view");
+    if (first != state.selected.end()) {
+        const auto i = std::size_t(first - state.selected.begin());
+        attribute_controls(Editing{show, stage, now, state, i, stage.resolve(i, now)});
+    } else {
+        ImGui::TextDisabled("select fixtures (ctrl adds) or click one in the view");
+    }
     ImGui::End();
 }
 
-bool fixture_click(Show& show, FixturePanelState& state, const Ray& ray, bool add) {
+bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, const Ray& ray,
+                   bool add) {
     if (state.aiming) {
         const auto hit = raycast(show.venue, ray);
         if (!hit) return false;
         for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
             if (!state.selected[i]) continue;
-            FixtureState& s = show.fixture_states[i];
+            FixtureState s = stage.resolve(i, now);
             const Fixture& f = show.rig.fixtures[i];
             if (const auto pt = aim_at(f, show.rig.types[f.type], hit->point, {s.pan_deg, s.tilt_deg})) {
                 s.pan_deg = pt->pan_deg;
                 s.tilt_deg = pt->tilt_deg;
+                stage.set(Source::programmer, i, param_bit(Param::Pan) | param_bit(Param::Tilt), s, now);
             }
         }
         state.aiming = false;

@@ -1,7 +1,7 @@
 // The window's moving-head controls: the fixture list (select several, by number or by clicking
 // a fixture in the viewport), attribute controls for the selection, a gobo picker with
-// thumbnails, and "aim at" a clicked point on stage. Changes go to Show::fixture_states, the
-// targets that pan and tilt then follow at the fixtures' speeds.
+// thumbnails, and "aim at" a clicked point on stage. Changes go into the stage's programmer (on
+// top of the network and playback until cleared); pan and tilt then move at the fixtures' speeds.
 #pragma once
 
 #include <string>
@@ -9,6 +9,7 @@
 
 #include "previs/core/raycast.hpp"
 #include "previs/core/show.hpp"
+#include "previs/core/stage.hpp"
 #include "previs/render/gl_object.hpp"
 
 namespace previs::app {
@@ -22,17 +23,15 @@ struct FixturePanelState {
 };
 
 void prepare_fixture_panel(FixturePanelState& state, const Show& show);
-void fixture_panel(Show& show, FixturePanelState& state);
+void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state);
 
 // A click in the viewport along `ray`: aims the selection at the stage point it meets when
 // aiming, else selects the fixture it meets (adding to the selection with `add`). Returns
 // whether it used the click.
-bool fixture_click(Show& show, FixturePanelState& state, const Ray& ray, bool add);
+bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, const Ray& ray,
+                   bool add);
 
 // Selects exactly the fixtures numbered in `numbers` ("101-104, 201"); false if it is no such list.
 bool select_fixtures(const Show& show, FixturePanelState& state, const std::string& numbers);
-
-// "101-104, 201" -> the fixture numbers; nullopt if the text is not such a list.
-std::optional<std::vector<int>> parse_fixture_numbers(const std::string& text);
 
 }  // namespace previs::app

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 
 #include "commands.hpp"
 #include "frame_size.hpp"
@@ -27,6 +28,11 @@ void add_network_options(CLI::App* app, previs::app::NetworkOptions& network) {
         ->take_all()
         ->allow_extra_args(false);
     app->add_flag("!--no-network", network.enabled, "No Modbus TCP server");
+    app->add_option("--network-timeout", network.timeout_s, "Seconds after which a universe's silence counts")
+        ->check(CLI::PositiveNumber);
+    app->add_option("--on-silence", network.release_on_silence,
+                    "What a silent universe's values do: hold (stay on stage) or release")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"hold", false}, {"release", true}}));
 }
 
 }  // namespace
@@ -70,6 +76,9 @@ int main(int argc, char** argv) {
     bench_cmd->add_flag("--overlap", bench.overlap, "With --fixtures: aim them all at the stage centre");
     bench_cmd->add_flag("!--no-shadows", bench.shadows, "Render without shadow maps");
     bench_cmd->add_flag("!--no-bodies", bench.bodies, "Draw the light but not the fixtures themselves");
+    bench_cmd->add_flag("--network", bench.network,
+                        "Time the control network: write-to-snapshot latency, requests/s, frame cost");
+    bench_cmd->add_option("--clients", bench.clients, "With --network: console clients")->check(CLI::Range(1, 16));
 
     ServeOptions serve;
     std::string serve_size = "1280x720";
@@ -87,6 +96,13 @@ int main(int argc, char** argv) {
     console_cmd->add_flag("--go", console.go, "Press GO");
     console_cmd->add_flag("--back", console.back, "Press BACK");
     console_cmd->add_flag("--snapshot", console.snapshot, "Press SNAPSHOT");
+    console_cmd->add_option("--chase", console.chase, "Run a built-in chase at 44 Hz over the show's patch")
+        ->check(CLI::IsMember({"figure8", "gobo", "color", "wave"}));
+    console_cmd->add_option("--show", console.show, "The show whose patch the chase drives (default: the demo)")
+        ->check(CLI::ExistingFile);
+    console_cmd->add_option("--fixtures", console.fixtures, "The chase's fixtures, e.g. \"101-104, 201\" (default: all)");
+    console_cmd->add_option("--seconds", console.seconds, "Stop the chase after this long (default: until Ctrl-C)")
+        ->check(CLI::PositiveNumber);
 
     try {
         cli.parse(argc, argv);
@@ -105,14 +121,17 @@ int main(int argc, char** argv) {
     if (*bench_cmd) {
         bench.size = *parse_frame_size(bench_size);
         if (bench.show.empty()) bench.show = demo_show();
-        return run_bench(bench);
+        return bench.network ? run_bench_network(bench) : run_bench(bench);
     }
     if (*serve_cmd) {
         serve.size = *parse_frame_size(serve_size);
         if (serve.show.empty()) serve.show = demo_show();
         return run_serve(serve);
     }
-    if (*console_cmd) return run_console(console);
+    if (*console_cmd) {
+        if (console.show.empty()) console.show = demo_show();
+        return run_console(console);
+    }
     if (!window.screenshot.empty() && window.frames == 0) {
         std::cerr << "previs: --screenshot needs --frames N\n";
         return EXIT_FAILURE;

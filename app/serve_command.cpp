@@ -41,6 +41,11 @@ Result<std::optional<control::ServerOptions>> network_server_options(const Netwo
     return std::optional{std::move(*server_options)};
 }
 
+StageSettings stage_settings(const NetworkOptions& options) {
+    return {.network_timeout = std::chrono::duration<double>(options.timeout_s),
+            .on_silence = options.release_on_silence ? Silence::release : Silence::hold};
+}
+
 int run_serve(const ServeOptions& options) {
     const auto server_options = network_server_options(options.network);
     if (!server_options) return failure(server_options.error().message);
@@ -67,7 +72,7 @@ int run_serve(const ServeOptions& options) {
 
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size};
-    std::vector<FixtureState> states(show.fixture_states.size());
+    Stage stage(show.fixture_states, stage_settings(options.network));
     using Clock = std::chrono::steady_clock;
     const auto period = std::chrono::microseconds(1'000'000 / 44);  // one DMX refresh
     const auto start = Clock::now();
@@ -79,7 +84,8 @@ int run_serve(const ServeOptions& options) {
         // Presses first, then the universes: a snapshot shows every write sent before its press.
         const std::vector<control::Coil> presses = server ? server->take_presses() : std::vector<control::Coil>{};
         const std::vector<Universe> universes = server ? server->snapshot() : std::vector<Universe>{};
-        control::apply_universes(show.rig, universes, show.fixture_states, states);
+        control::follow_network(show.rig, universes, stage);
+        const std::vector<FixtureState> states = stage.resolve(frame_start);
         const double t = std::chrono::duration<double>(frame_start - start).count();
         const std::vector<Spot> spots = frame_spots(show, states, t, 1.0 / 44.0);
         headless->renderer.render(show, spots, show.venue.cameras[0], settings, target.framebuffer());

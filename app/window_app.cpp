@@ -29,13 +29,6 @@ namespace previs::app {
 
 namespace {
 
-// Panel state, kept apart from the show it edits.
-struct PanelState {
-    gl::ViewMode view = gl::ViewMode::lit;
-    int debug_spot = 0;
-    float frame_ms = 0.0f;  // smoothed
-};
-
 // A labelled divider (ImGui 1.86 has no SeparatorText).
 void section(const char* label) {
     ImGui::Spacing();
@@ -45,13 +38,13 @@ void section(const char* label) {
 
 // Drags move the camera; a left click (pressed and released in place) picks a fixture or,
 // when aiming, the point on stage the selection aims at.
-void handle_mouse(OrbitCamera& orbit, Show& show, FixturePanelState& fixtures) {
+void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureMouse) return;
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
         const glm::vec2 ndc{io.MousePos.x / io.DisplaySize.x * 2.0f - 1.0f, 1.0f - io.MousePos.y / io.DisplaySize.y * 2.0f};
         const Ray ray = camera_ray(orbit.camera(), io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f), ndc);
-        if (fixture_click(show, fixtures, ray, io.KeyCtrl)) return;
+        if (fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
     }
     const float height = std::max(io.DisplaySize.y, 1.0f);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
@@ -84,46 +77,65 @@ void spot_controls(Show& show, std::size_t i) {
     ImGui::PopID();
 }
 
-// Listening address or "off", the counters, and per universe written the time since its last write.
-void network_section(const control::Server* server, std::span<const Universe> universes) {
+// Requests per second, over the last second or so.
+struct RequestRate {
+    std::chrono::steady_clock::time_point since{};
+    std::uint64_t requests = 0;
+    double per_second = 0.0;
+
+    void update(std::uint64_t total, std::chrono::steady_clock::time_point now) {
+        const double dt = std::chrono::duration<double>(now - since).count();
+        if (since != std::chrono::steady_clock::time_point{} && dt < 1.0) return;
+        if (since != std::chrono::steady_clock::time_point{}) per_second = double(total - requests) / dt;
+        since = now;
+        requests = total;
+    }
+};
+
+// Panel state, kept apart from the show it edits.
+struct PanelState {
+    gl::ViewMode view = gl::ViewMode::lit;
+    int debug_spot = 0;
+    float frame_ms = 0.0f;  // smoothed
+    RequestRate rate;
+};
+
+// Listening address or "off", the peers, the request rate, refusals by kind, and per universe
+// written the time since its last write (and whether the stage counts it as silent).
+void network_section(const control::Server* server, std::span<const Universe> universes, const Stage& stage,
+                     RequestRate& rate) {
     section("Network");
     if (!server) {
         ImGui::TextUnformatted("off");
         return;
     }
     const control::ServerStats stats = server->stats();
-    ImGui::Text("listening on %s", server->address().c_str());
-    ImGui::Text("clients %d, requests %llu, refused %llu", stats.clients,
-                static_cast<unsigned long long>(stats.requests), static_cast<unsigned long long>(stats.refused()));
     const auto now = std::chrono::steady_clock::now();
+    rate.update(stats.requests, now);
+    ImGui::Text("listening on %s", server->address().c_str());
+    ImGui::Text("%d peers, %.0f requests/s, %llu served", stats.clients, rate.per_second,
+                static_cast<unsigned long long>(stats.requests));
+    for (const std::string& peer : stats.peers) ImGui::BulletText("%s", peer.c_str());
+    if (stats.refused() > 0)
+        ImGui::Text("refused: address %llu, value %llu, function %llu, malformed %llu, not allowed %llu",
+                    static_cast<unsigned long long>(stats.refused_address),
+                    static_cast<unsigned long long>(stats.refused_value),
+                    static_cast<unsigned long long>(stats.refused_function),
+                    static_cast<unsigned long long>(stats.malformed),
+                    static_cast<unsigned long long>(stats.not_allowed));
+    else
+        ImGui::TextUnformatted("refused: none");
+    const double timeout = stage.settings().network_timeout.count();
+    const char* silent = stage.settings().on_silence == Silence::hold ? "silent, held" : "silent, released";
     for (std::size_t u = 0; u < universes.size(); ++u) {
         if (universes[u].updated == std::chrono::steady_clock::time_point{}) continue;
-        ImGui::Text("universe %zu: %.1f s ago", u + 1,
-                    std::chrono::duration<double>(now - universes[u].updated).count());
+        const double ago = std::chrono::duration<double>(now - universes[u].updated).count();
+        ImGui::Text("universe %zu: %.1f s ago%s%s", u + 1, ago, ago > timeout ? ", " : "", ago > timeout ? silent : "");
     }
-}
-
-// The network as one source of the stage: a universe written since the last frame sets its
-// fixtures' states from its slots (latest takes precedence); the other fixtures keep theirs.
-void follow_network(Show& show, std::span<const Universe> universes, std::vector<std::chrono::steady_clock::time_point>& applied) {
-    std::vector<Universe> changed(universes.begin(), universes.end());
-    applied.resize(changed.size());
-    bool any = false;
-    for (std::size_t u = 0; u < changed.size(); ++u) {
-        if (changed[u].updated == applied[u]) {
-            changed[u].updated = {};  // apply_universes leaves its fixtures alone
-        } else {
-            applied[u] = changed[u].updated;
-            any = true;
-        }
-    }
-    if (!any) return;
-    const std::vector<FixtureState> current = show.fixture_states;
-    control::apply_universes(show.rig, changed, current, show.fixture_states);
 }
 
 void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
-           const control::Server* server, std::span<const Universe> universes) {
+           const control::Server* server, std::span<const Universe> universes, const Stage& stage) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(330, 560), ImGuiCond_FirstUseEver);
     ImGui::Begin("previs");
@@ -150,7 +162,7 @@ void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string&
             i < show.spots.size() ? show.spots[i].name : show.rig.fixtures[i - show.spots.size()].name;
         ImGui::SliderInt("of spot", &state.debug_spot, 0, int(spot_count) - 1, name.c_str());
     }
-    network_section(server, universes);
+    network_section(server, universes, stage, state.rate);
     section("Spots");
     for (std::size_t i = 0; i < show.spots.size(); ++i) spot_controls(show, i);
     ImGui::End();
@@ -202,8 +214,8 @@ int run_window(const WindowOptions& options) {
             std::cerr << "previs: " << started.error().message << " (the window runs without the network)\n";
     }
     std::vector<Universe> universes;
-    std::vector<std::chrono::steady_clock::time_point> applied;
-    RigMotion motion(*show);
+    Stage stage(show->fixture_states, stage_settings(options.network));
+    RigMotion motion(show->fixture_states);
     int frame = 0;
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
@@ -213,13 +225,14 @@ int run_window(const WindowOptions& options) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
+        const auto now = std::chrono::steady_clock::now();
         if (server) {
             universes = server->snapshot();
-            follow_network(*show, universes, applied);
+            control::follow_network(show->rig, universes, stage);
         }
-        handle_mouse(orbit, *show, fixtures);
-        panel(*show, state, orbit, renderer_name, server.get(), universes);
-        fixture_panel(*show, fixtures);
+        handle_mouse(orbit, *show, stage, now, fixtures);
+        panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
+        fixture_panel(*show, stage, now, fixtures);
         ImGui::Render();
 
         const glm::ivec2 size = (*window)->framebuffer_size();
@@ -228,8 +241,9 @@ int run_window(const WindowOptions& options) {
                                              .debug_spot = std::size_t(state.debug_spot)};
             // Gobo spin, shake and strobe run on the window's clock.
             const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            motion.step(*show, std::min(ImGui::GetIO().DeltaTime, 0.1f), fixtures.instant_moves);
-            const auto states = motion.states(*show);
+            const std::vector<FixtureState> targets = stage.resolve(now);
+            motion.step(show->rig, targets, std::min(ImGui::GetIO().DeltaTime, 0.1f), fixtures.instant_moves);
+            const auto states = motion.states(targets);
             renderer->render(*show, frame_spots(*show, states, time_s, 1.0 / 30.0), orbit.camera(), settings, 0);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
@@ -248,9 +262,9 @@ int run_window(const WindowOptions& options) {
             break;
         }
         (*window)->swap_buffers();
-        const auto now = std::chrono::steady_clock::now();
-        const float ms = std::chrono::duration<float, std::milli>(now - last).count();
-        last = now;
+        const auto end = std::chrono::steady_clock::now();
+        const float ms = std::chrono::duration<float, std::milli>(end - last).count();
+        last = end;
         state.frame_ms = state.frame_ms == 0.0f ? ms : 0.9f * state.frame_ms + 0.1f * ms;
     }
 

@@ -7,6 +7,7 @@
 
 #include "previs/core/aim.hpp"
 #include "previs/core/rig_motion.hpp"
+#include "previs/core/show.hpp"
 #include "previs/core/projector.hpp"
 #include "reference_projection.hpp"
 
@@ -328,17 +329,20 @@ TEST(RigMotion, HeadsTravelAtTheirSpeedTowardsTheTargets) {
     fixture.number = 1;
     show.rig.fixtures.push_back(fixture);
     show.fixture_states.push_back(FixtureState{});
-    RigMotion motion(show);
-    show.fixture_states[0].pan_deg = 90.0f;
-    show.fixture_states[0].tilt_deg = 90.0f;
-    motion.step(show, 0.5f, false);
-    EXPECT_FLOAT_EQ(motion.states(show)[0].pan_deg, 50.0f);
-    EXPECT_FLOAT_EQ(motion.states(show)[0].tilt_deg, 25.0f);
-    motion.step(show, 10.0f, false);
-    EXPECT_FLOAT_EQ(motion.states(show)[0].pan_deg, 90.0f);
-    show.fixture_states[0].pan_deg = -90.0f;
-    motion.step(show, 0.01f, true);
-    EXPECT_FLOAT_EQ(motion.states(show)[0].pan_deg, -90.0f);
+    std::vector<FixtureState>& targets = show.fixture_states;
+    RigMotion motion(targets);
+    targets[0].pan_deg = 90.0f;
+    targets[0].tilt_deg = 90.0f;
+    targets[0].dimmer = 0.5f;
+    motion.step(show.rig, targets, 0.5f, false);
+    EXPECT_FLOAT_EQ(motion.states(targets)[0].pan_deg, 50.0f);
+    EXPECT_FLOAT_EQ(motion.states(targets)[0].tilt_deg, 25.0f);
+    EXPECT_FLOAT_EQ(motion.states(targets)[0].dimmer, 0.5f);  // everything but pan and tilt is there at once
+    motion.step(show.rig, targets, 10.0f, false);
+    EXPECT_FLOAT_EQ(motion.states(targets)[0].pan_deg, 90.0f);
+    targets[0].pan_deg = -90.0f;
+    motion.step(show.rig, targets, 0.01f, true);
+    EXPECT_FLOAT_EQ(motion.states(targets)[0].pan_deg, -90.0f);
 }
 
 }  // namespace

@@ -46,19 +46,24 @@ TEST(NetworkState, AWriteChangesTheDecodedFixture) {
     ASSERT_TRUE(server) << server.error().message;
     std::vector<FixtureState> base = show->fixture_states;
     for (FixtureState& s : base) s.dimmer = 0.25f;
-    std::vector<FixtureState> states(base.size());
+    Stage stage(base);
+    const auto now = [] { return Stage::Clock::now(); };
 
-    apply_universes(show->rig, (*server)->snapshot(), base, states);
+    follow_network(show->rig, (*server)->snapshot(), stage);
+    std::vector<FixtureState> states = stage.resolve(now());
     for (std::size_t i = 0; i < states.size(); ++i) EXPECT_EQ(states[i].dimmer, 0.25f);
 
     auto client = Client::connect("127.0.0.1", (*server)->port());
     ASSERT_TRUE(client) << client.error().message;
     ASSERT_TRUE(client->write_register(Client::register_of(f.universe, f.address + offset), 255));
-    apply_universes(show->rig, (*server)->snapshot(), base, states);
+    follow_network(show->rig, (*server)->snapshot(), stage);
+    states = stage.resolve(now());
     EXPECT_GT(states[target].dimmer, 0.99f);
+    EXPECT_EQ(stage.controller(target, Param::Dimmer, now()), Source::network);
     for (std::size_t i = 0; i < states.size(); ++i) {
         if (show->rig.fixtures[i].universe == f.universe) continue;
         EXPECT_EQ(states[i].dimmer, 0.25f) << "fixture " << show->rig.fixtures[i].number;
+        EXPECT_EQ(stage.controller(i, Param::Dimmer, now()), std::nullopt);
     }
     // The rest of that universe now follows the network: other fixtures there are dark (slot 0).
     for (std::size_t i = 0; i < states.size(); ++i) {

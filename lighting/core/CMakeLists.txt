@@ -3,6 +3,7 @@ add_library(previs_core
   src/aim.cpp
   src/camera.cpp
   src/dmx.cpp
+  src/fixture_numbers.cpp
   src/fixture_spot.cpp
   src/fixture_type.cpp
   src/mesh.cpp
@@ -10,7 +11,9 @@ add_library(previs_core
   src/raycast.cpp
   src/rig.cpp
   src/rig_motion.cpp
+  src/param.cpp
   src/show.cpp
+  src/stage.cpp
   src/transform.cpp
 )
 add_library(previs::core ALIAS previs_core)

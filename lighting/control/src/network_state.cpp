@@ -4,21 +4,19 @@
 
 namespace previs::control {
 
-void apply_universes(const Rig& rig, std::span<const Universe> universes,
-                     std::span<const FixtureState> base, std::span<FixtureState> states) {
-    assert(base.size() == rig.fixtures.size() && states.size() == rig.fixtures.size());
+void follow_network(const Rig& rig, std::span<const Universe> universes, Stage& stage) {
+    assert(stage.size() == rig.fixtures.size());
     for (std::size_t i = 0; i < rig.fixtures.size(); ++i) {
         const Fixture& f = rig.fixtures[i];
-        states[i] = base[i];
         if (f.universe < 1 || static_cast<std::size_t>(f.universe) > universes.size()) continue;
         const Universe& u = universes[static_cast<std::size_t>(f.universe - 1)];
-        if (u.updated == std::chrono::steady_clock::time_point{}) continue;
+        if (u.updated == Universe{}.updated) continue;
         const FixtureType& type = rig.types[f.type];
         const DmxMode* mode = type.find_mode(f.mode);
         if (!mode || f.address < 1 || f.address - 1 + mode->footprint > kSlotsPerUniverse) continue;
         const std::span<const std::uint8_t> footprint(u.slots.data() + (f.address - 1),
                                                       static_cast<std::size_t>(mode->footprint));
-        states[i] = decode(type, *mode, footprint, base[i]);
+        stage.set(Source::network, i, mode_params(*mode), decode(type, *mode, footprint, stage.base(i)), u.updated);
     }
 }
 

@@ -61,6 +61,7 @@ std::string lowercase_first(std::string text) {
 
 struct Connection {
     Fd fd;
+    std::string peer;               // "A.B.C.D:PORT"
     std::vector<std::uint8_t> in;   // bytes of a frame not yet complete
     std::vector<std::uint8_t> out;  // reply bytes the peer has not taken yet
 };
@@ -87,6 +88,7 @@ struct Server::Impl {
 
     void run(std::stop_token stop);
     void accept_all(std::list<Connection>& connections);
+    void publish_clients(const std::list<Connection>& connections);
     bool serve(Connection& c);  // false: close it
     static bool flush(Connection& c);
 };
@@ -221,13 +223,18 @@ void Server::Impl::run(std::stop_token stop) {
                 ++it;
             } else {
                 it = connections.erase(it);
-                std::lock_guard lock(mutex);
-                stats.clients = static_cast<int>(connections.size());
+                publish_clients(connections);
             }
         }
     }
+    publish_clients({});
+}
+
+void Server::Impl::publish_clients(const std::list<Connection>& connections) {
     std::lock_guard lock(mutex);
-    stats.clients = 0;
+    stats.clients = static_cast<int>(connections.size());
+    stats.peers.clear();
+    for (const Connection& c : connections) stats.peers.push_back(c.peer);
 }
 
 void Server::Impl::accept_all(std::list<Connection>& connections) {
@@ -242,10 +249,14 @@ void Server::Impl::accept_all(std::list<Connection>& connections) {
             continue;  // closed
         }
         if (static_cast<int>(connections.size()) >= options.max_clients) continue;  // closed
-        connections.push_back(Connection{std::move(fd), {}, {}});
-        std::lock_guard lock(mutex);
-        ++stats.accepted;
-        stats.clients = static_cast<int>(connections.size());
+        char host[INET_ADDRSTRLEN] = "?";
+        ::inet_ntop(AF_INET, &peer.sin_addr, host, sizeof host);
+        connections.push_back(Connection{std::move(fd), std::string(host) + ":" + std::to_string(ntohs(peer.sin_port)), {}, {}});
+        {
+            std::lock_guard lock(mutex);
+            ++stats.accepted;
+        }
+        publish_clients(connections);
     }
 }
 

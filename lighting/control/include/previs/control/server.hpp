@@ -38,6 +38,7 @@ struct ServerStats {
     std::uint64_t not_allowed = 0;  // connections closed at once: the peer is outside `allow`
     std::uint64_t accepted = 0;   // connections accepted
     int clients = 0;              // connected now
+    std::vector<std::string> peers;  // their addresses, "A.B.C.D:PORT"
     std::array<std::uint64_t, kCoilCount> presses{};
     std::uint64_t refused() const { return refused_function + refused_address + refused_value + malformed + not_allowed; }
 };

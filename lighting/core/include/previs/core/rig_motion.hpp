@@ -2,23 +2,24 @@
 // each fixture type allows, so a cue, a network change or a click moves heads as real ones move.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "previs/core/aim.hpp"
-#include "previs/core/show.hpp"
+#include "previs/core/rig.hpp"
 
 namespace previs {
 
 class RigMotion {
 public:
     // Starts with every head already at its target.
-    explicit RigMotion(const Show& show);
+    explicit RigMotion(std::span<const FixtureState> targets);
 
-    // Advances by dt_s seconds towards show.fixture_states (instantly with `instant`).
-    void step(const Show& show, float dt_s, bool instant);
+    // Advances by dt_s seconds towards `targets` (instantly with `instant`), one per rig fixture.
+    void step(const Rig& rig, std::span<const FixtureState> targets, float dt_s, bool instant);
 
-    // The show's states with pan and tilt where the heads are now.
-    std::vector<FixtureState> states(const Show& show) const;
+    // The targets with pan and tilt where the heads are now.
+    std::vector<FixtureState> states(std::span<const FixtureState> targets) const;
 
 private:
     std::vector<PanTilt> current_;
