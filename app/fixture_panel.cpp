@@ -223,9 +223,10 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
         for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
             const Fixture& f = show.rig.fixtures[i];
             const std::string tag = source_tag(stage, i, now);
-            const std::string label = std::to_string(f.number) + "  " + f.name + "  (" +
-                                      show.rig.types[f.type].name.substr(0, 24) + ")" + (tag.empty() ? "" : "  " + tag);
-            if (ImGui::Selectable(label.c_str(), state.selected[i])) {
+            const std::string label = std::to_string(f.number) + "  " + f.name + (tag.empty() ? "" : "  [" + tag + "]");
+            const bool clicked = ImGui::Selectable(label.c_str(), state.selected[i]);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", show.rig.types[f.type].name.c_str());
+            if (clicked) {
                 if (!ImGui::GetIO().KeyCtrl) std::fill(state.selected.begin(), state.selected.end(), false);
                 state.selected[i] = !state.selected[i] || !ImGui::GetIO().KeyCtrl;
             }

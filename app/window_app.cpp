@@ -117,7 +117,7 @@ void network_section(const control::Server* server, std::span<const Universe> un
                 static_cast<unsigned long long>(stats.requests));
     for (const std::string& peer : stats.peers) ImGui::BulletText("%s", peer.c_str());
     if (stats.refused() > 0)
-        ImGui::Text("refused: address %llu, value %llu, function %llu, malformed %llu, not allowed %llu",
+        ImGui::TextWrapped("refused: address %llu, value %llu, function %llu, malformed %llu, not allowed %llu",
                     static_cast<unsigned long long>(stats.refused_address),
                     static_cast<unsigned long long>(stats.refused_value),
                     static_cast<unsigned long long>(stats.refused_function),
