@@ -5,11 +5,17 @@ add_executable(previs
   bench_network.cpp
   bench_rig.cpp
   console_command.cpp
+  contact_sheet.cpp
+  cue_panel.cpp
+  cue_render.cpp
   fixture_panel.cpp
   frame_size.cpp
   orbit_camera.cpp
   render_command.cpp
+  replay_command.cpp
+  review_page.cpp
   serve_command.cpp
+  stills_command.cpp
   window_app.cpp
 )
 target_link_libraries(previs PRIVATE previs::core previs::io previs::render previs::control CLI11::CLI11 glfw

@@ -1,14 +1,400 @@
-// `previs bench --network`: to be written.
+// `previs bench --network`: the control network's latency and its cost to frames. Console clients
+// write the universes over loopback at 44 Hz while this thread renders the frame of `previs serve`.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <stop_token>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "commands.hpp"
+#include "headless.hpp"
+#include "previs/control/client.hpp"
+#include "previs/control/network_state.hpp"
+#include "previs/control/server.hpp"
 
 namespace previs::app {
 
-int run_bench_network(const BenchOptions&) {
-    std::cerr << "previs: bench --network is not built yet\n";
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr auto kRefresh = std::chrono::microseconds(1'000'000 / 44);  // one DMX refresh
+constexpr int kMaxRegisters = 123;  // per write request (function 16)
+constexpr int kRequests = (kSlotsPerUniverse + kMaxRegisters - 1) / kMaxRegisters;  // per universe
+constexpr int kMinUniverses = 8;    // what the issue asks for: 8 universes, whatever the clients
+constexpr int kMaxBlocks = 4;       // idle and loaded alternate, so drift affects both alike
+// A block lasts at least this long, so that a fast renderer still sees many refreshes per block
+// and requests/s is not a count of a handful.
+constexpr auto kMinBlock = std::chrono::milliseconds(500);
+
+double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+// Of sorted values, as `previs bench` reports them.
+double percentile(const std::vector<double>& sorted, double p) {
+    return sorted[std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5))];
+}
+
+// What is sent in one universe. The patched slots hold one fixed look in every refresh (channel
+// defaults, dimmer full, shutter open): the picture, and so the renderer's cached shadow maps, is
+// the same loaded and idle, and the frame times compare the network's cost, not a moving rig's.
+// The free slots carry a counter, so every refresh changes data; two free slots in one request
+// carry the refresh's sequence number, the marker the latency is measured by.
+struct UniversePlan {
+    int universe = 0;  // from 1
+    std::array<std::uint16_t, kSlotsPerUniverse> look{};
+    std::array<bool, kSlotsPerUniverse> patched{};
+    std::optional<std::array<int, 2>> marker;  // slot indices (from 0) of its high and low byte
+    int marker_request = -1;
+    std::array<int, kRequests> order{};  // requests by first slot / kMaxRegisters; the marker's last
+};
+
+UniversePlan plan_universe(const Rig& rig, int universe) {
+    UniversePlan plan;
+    plan.universe = universe;
+    for (const Fixture& f : rig.fixtures) {
+        const DmxMode* mode = rig.types[f.type].find_mode(f.mode);
+        if (f.universe != universe || !mode) continue;
+        const int base = f.address - 1;
+        const auto put = [&](int offset, std::uint32_t value) {
+            const int s = base + offset;
+            if (s >= 0 && s < kSlotsPerUniverse) plan.look[s] = static_cast<std::uint16_t>(value & 0xFF);
+        };
+        for (int s = std::max(base, 0); s < std::min(base + mode->footprint, kSlotsPerUniverse); ++s)
+            plan.patched[s] = true;
+        for (const DmxChannel& channel : mode->channels) {
+            std::uint32_t value = channel.default_value;
+            if (channel.attribute == Attribute::Dimmer) value = channel.max_value();
+            if (channel.attribute == Attribute::Shutter1) {
+                const auto open = std::ranges::find(channel.ranges, RangeKind::open, &DmxRange::kind);
+                if (open != channel.ranges.end()) value = open->dmx_from;
+            }
+            if (channel.fine) {
+                put(channel.coarse, value >> 8);
+                put(*channel.fine, value);
+            } else {
+                put(channel.coarse, value);
+            }
+        }
+    }
+    // The marker in the last request with two free slots, sent last: a snapshot showing refresh
+    // n's marker then holds all of refresh n.
+    for (int request = kRequests - 1; request >= 0 && !plan.marker; --request) {
+        std::vector<int> free;
+        const int end = std::min((request + 1) * kMaxRegisters, kSlotsPerUniverse);
+        for (int s = end - 1; s >= request * kMaxRegisters && free.size() < 2; --s)
+            if (!plan.patched[s]) free.push_back(s);
+        if (free.size() == 2) {
+            plan.marker = std::array{free[1], free[0]};
+            plan.marker_request = request;
+        }
+    }
+    int k = 0;
+    for (int request = 0; request < kRequests; ++request)
+        if (request != plan.marker_request) plan.order[k++] = request;
+    if (plan.marker) plan.order[k] = plan.marker_request;
+    return plan;
+}
+
+std::array<std::uint16_t, kSlotsPerUniverse> refresh_values(const UniversePlan& plan, std::uint32_t sequence) {
+    std::array<std::uint16_t, kSlotsPerUniverse> values;
+    for (int s = 0; s < kSlotsPerUniverse; ++s) values[s] = plan.patched[s] ? plan.look[s] : sequence & 0xFF;
+    if (plan.marker) {
+        values[(*plan.marker)[0]] = (sequence >> 8) & 0xFF;
+        values[(*plan.marker)[1]] = sequence & 0xFF;
+    }
+    return values;
+}
+
+// The sequence number whose low 16 bits are `low`, nearest `last` (the one seen before): the marker
+// wraps every 65536 refreshes (25 minutes at 44 Hz), and this keeps counting through the wrap.
+std::int64_t unwrap(std::int64_t last, std::uint16_t low) {
+    const auto step = static_cast<std::int16_t>(static_cast<std::uint16_t>(low - static_cast<std::uint16_t>(last)));
+    return last + step;
+}
+
+// When each refresh of one universe sent its marker request: sent[n - 1] for refresh n (from 1).
+struct SendLog {
+    std::mutex mutex;
+    std::vector<Clock::time_point> sent;
+};
+
+// When the consoles send: the render loop turns them on and off between blocks.
+struct Schedule {
+    std::mutex mutex;
+    std::condition_variable_any changed;
+    bool sending = false;
+    Clock::time_point start;  // of the current loaded block
+    int active = 0;           // consoles inside a loaded block
+};
+
+struct Console {
+    explicit Console(control::Client c) : client(std::move(c)) {}
+    control::Client client;
+    std::vector<std::size_t> universes;  // indices into the plans, which this console alone writes
+    Clock::duration offset{};            // consoles are not in step: each starts its refresh here
+    std::vector<std::uint32_t> sequence;  // last refresh sent, per universe
+    std::vector<double> network_ms;       // write -> in snapshot(), per marker request
+    std::string error;
+};
+
+bool send_refresh(Console& console, const control::Server& server, std::span<const UniversePlan> plans,
+                  std::span<SendLog> logs) {
+    for (std::size_t k = 0; k < console.universes.size(); ++k) {
+        const UniversePlan& plan = plans[console.universes[k]];
+        SendLog& log = logs[console.universes[k]];
+        const std::uint32_t sequence = ++console.sequence[k];
+        const auto values = refresh_values(plan, sequence);
+        for (const int request : plan.order) {
+            const int first = request * kMaxRegisters;
+            const auto slots = std::span(values).subspan(first, std::min(kMaxRegisters, kSlotsPerUniverse - first));
+            const bool marked = request == plan.marker_request;
+            Clock::time_point sent;
+            if (marked) {
+                sent = Clock::now();
+                std::lock_guard lock(log.mutex);
+                log.sent.push_back(sent);
+            }
+            if (auto written = console.client.write_registers(control::Client::register_of(plan.universe, first + 1), slots);
+                !written) {
+                console.error = written.error().message;
+                return false;
+            }
+            if (marked) {
+                // The server stamps a universe under the lock snapshot() takes, as it applies the
+                // write. This console is the universe's only writer and its write has been answered,
+                // so the stamp is this request's: the moment it became part of every snapshot, not
+                // rounded up to any polling period.
+                const std::vector<Universe> now = server.snapshot();
+                console.network_ms.push_back(ms(now[static_cast<std::size_t>(plan.universe - 1)].updated - sent));
+            }
+        }
+    }
+    return true;
+}
+
+void run_console(std::stop_token stop, Console& console, Schedule& schedule, const control::Server& server,
+                 std::span<const UniversePlan> plans, std::span<SendLog> logs) {
+    std::unique_lock lock(schedule.mutex);
+    while (schedule.changed.wait(lock, stop, [&] { return schedule.sending; }) && !stop.stop_requested()) {
+        ++schedule.active;
+        auto next = schedule.start + console.offset;
+        // Sleeps until the next refresh, woken early by the end of the block.
+        while (!schedule.changed.wait_until(lock, stop, next, [&] { return !schedule.sending; }) &&
+               !stop.stop_requested()) {
+            lock.unlock();
+            const bool sent = send_refresh(console, server, plans, logs);
+            lock.lock();
+            if (!sent) break;
+            next += kRefresh;
+            if (next < Clock::now()) next = Clock::now();  // late: do not try to catch up
+        }
+        --schedule.active;
+        schedule.changed.notify_all();
+        if (!console.error.empty()) return;
+    }
+}
+
+struct Samples {
+    std::vector<double> values;
+    void sort() { std::ranges::sort(values); }
+    double median() const { return percentile(values, 0.5); }
+    double p(double q) const { return percentile(values, q); }
+};
+
+int failure(const std::string& message) {
+    std::cerr << "previs: " << message << "\n";
     return EXIT_FAILURE;
+}
+
+}  // namespace
+
+int run_bench_network(const BenchOptions& options) {
+    auto headless = open_headless(options.show);
+    if (!headless) return failure(headless.error().message);
+    const Show& show = headless->show;
+    if (show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
+
+    // Each console owns whole universes, round-robin, so that together they send 8 at 44 Hz and
+    // every universe has one writer. More consoles than 8 get one universe each.
+    const int clients = options.clients;
+    const int universe_count = std::max(kMinUniverses, clients);
+    control::ServerOptions server_options;
+    server_options.port = 0;  // an ephemeral port on loopback: a bench never collides with a running show
+    server_options.universes = universe_count;
+    auto started = control::Server::start(std::move(server_options));
+    if (!started) return failure(started.error().message);
+    const std::unique_ptr<control::Server> server = std::move(*started);
+
+    std::vector<UniversePlan> plans;
+    for (int u = 1; u <= universe_count; ++u) plans.push_back(plan_universe(show.rig, u));
+    std::vector<SendLog> logs(plans.size());
+
+    // Refresh 0 of every universe, before any frame: the stage follows the network from the start,
+    // so idle frames decode and show the same look the loaded ones do (held, as a console that
+    // stops sending leaves it).
+    {
+        auto primer = control::Client::connect("127.0.0.1", server->port());
+        if (!primer) return failure(primer.error().message);
+        for (const UniversePlan& plan : plans) {
+            const auto values = refresh_values(plan, 0);
+            for (int first = 0; first < kSlotsPerUniverse; first += kMaxRegisters) {
+                const auto slots = std::span(values).subspan(first, std::min(kMaxRegisters, kSlotsPerUniverse - first));
+                if (auto written = primer->write_registers(control::Client::register_of(plan.universe, first + 1), slots);
+                    !written)
+                    return failure(written.error().message);
+            }
+        }
+    }
+
+    std::vector<Console> consoles;
+    for (int i = 0; i < clients; ++i) {
+        auto client = control::Client::connect("127.0.0.1", server->port(), 2000);
+        if (!client) return failure(client.error().message);
+        consoles.push_back(Console{std::move(*client)});
+        consoles.back().offset = kRefresh * i / clients;
+    }
+    for (std::size_t u = 0; u < plans.size(); ++u) {
+        Console& c = consoles[u % consoles.size()];
+        c.universes.push_back(u);
+        c.sequence.push_back(0);
+    }
+    Schedule schedule;
+    // Declared after the server and the consoles: they stop (and join) first.
+    std::vector<std::jthread> threads;
+    for (Console& c : consoles)
+        threads.emplace_back([&, console = &c](std::stop_token stop) {
+            run_console(stop, *console, schedule, *server, plans, logs);
+        });
+
+    // The frame of `previs serve`, timed from its snapshot until the GPU has finished it.
+    gl::OffscreenTarget target(options.size);
+    const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
+    Stage stage(show.fixture_states, stage_settings(NetworkOptions{}));
+    const auto start = Clock::now();
+    std::uint32_t frames = 0;
+    std::size_t spot_count = 0;
+    std::vector<std::int64_t> seen(plans.size(), 0);  // the last refresh seen in a frame, per universe
+    Samples frame_latency;
+    std::size_t unmatched = 0;
+    // Every refresh since the last frame's is in this frame's snapshot (or overwritten by a later
+    // one): from its marker write to this snapshot is how long it took to reach the renderer.
+    const auto observe = [&](const std::vector<Universe>& universes, Clock::time_point taken) {
+        for (std::size_t u = 0; u < plans.size(); ++u) {
+            if (!plans[u].marker) continue;
+            const auto& slots = universes[u].slots;
+            const auto low = static_cast<std::uint16_t>(slots[(*plans[u].marker)[0]] << 8 | slots[(*plans[u].marker)[1]]);
+            const std::int64_t refresh = unwrap(seen[u], low);
+            if (refresh <= seen[u]) continue;
+            std::lock_guard lock(logs[u].mutex);
+            if (refresh > static_cast<std::int64_t>(logs[u].sent.size())) {
+                ++unmatched;  // a marker no console sent: the measurement is broken, not the network
+                continue;
+            }
+            for (std::int64_t n = seen[u] + 1; n <= refresh; ++n)
+                frame_latency.values.push_back(ms(taken - logs[u].sent[static_cast<std::size_t>(n - 1)]));
+            seen[u] = refresh;
+        }
+    };
+    const auto frame = [&] {
+        const auto frame_start = Clock::now();
+        server->take_presses();  // as `previs serve` does; the bench presses nothing
+        const std::vector<Universe> universes = server->snapshot();
+        const auto taken = Clock::now();
+        control::follow_network(show.rig, universes, stage);
+        const std::vector<FixtureState> states = stage.resolve(frame_start);
+        const std::vector<Spot> spots = frame_spots(show, states, ms(frame_start - start) / 1000.0, 1.0 / 44.0);
+        headless->renderer.render(show, spots, show.venue.cameras[0], settings, target.framebuffer());
+        glFinish();
+        const auto frame_end = Clock::now();
+        server->report_frame(++frames, static_cast<std::uint32_t>(
+            std::chrono::duration_cast<std::chrono::microseconds>(frame_end - frame_start).count()));
+        spot_count = spots.size();
+        observe(universes, taken);
+        return ms(frame_end - frame_start);
+    };
+    for (int i = 0; i < 3; ++i) frame();  // warm-up: shader compilation, uploads, shadow maps
+
+    Samples idle, loaded;
+    Clock::duration loaded_time{};
+    std::uint64_t requests = 0;
+    const control::ServerStats before = server->stats();
+    const int blocks = std::min(kMaxBlocks, options.frames);
+    const auto run_block = [&](Samples& samples, int count) {
+        const auto block_start = Clock::now();
+        for (int i = 0; i < count || Clock::now() - block_start < kMinBlock; ++i) samples.values.push_back(frame());
+    };
+    for (int b = 0; b < blocks; ++b) {
+        const int count = options.frames * (b + 1) / blocks - options.frames * b / blocks;
+        run_block(idle, count);
+        const std::uint64_t requests_before = server->stats().requests;
+        const auto block_start = Clock::now();
+        {
+            std::lock_guard lock(schedule.mutex);
+            schedule.start = block_start;
+            schedule.sending = true;
+        }
+        schedule.changed.notify_all();
+        run_block(loaded, count);
+        {
+            // Until every console has finished the refresh it is in: those requests are the block's.
+            std::unique_lock lock(schedule.mutex);
+            schedule.sending = false;
+            schedule.changed.notify_all();
+            schedule.changed.wait(lock, [&] { return schedule.active == 0; });
+        }
+        loaded_time += Clock::now() - block_start;
+        requests += server->stats().requests - requests_before;
+    }
+    frame();  // takes in the last block's final refreshes
+    threads.clear();  // stops the consoles before the server goes
+    const control::ServerStats after = server->stats();
+    for (std::size_t i = 0; i < consoles.size(); ++i)
+        if (!consoles[i].error.empty()) return failure("client " + std::to_string(i + 1) + ": " + consoles[i].error);
+
+    Samples network;
+    for (const Console& c : consoles) network.values.insert(network.values.end(), c.network_ms.begin(), c.network_ms.end());
+    for (Samples* s : {&idle, &loaded, &network, &frame_latency}) s->sort();
+    const std::uint64_t refused = after.refused() - before.refused();
+    std::size_t fixtures = 0;
+    for (const Fixture& f : show.rig.fixtures) fixtures += f.universe >= 1 && f.universe <= universe_count;
+    const int fewest = universe_count / clients, most = (universe_count + clients - 1) / clients;
+
+    const gl::Info info = gl::info();
+    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
+    std::printf("show: %s, %zu spots, shadows %s, %dx%d, %zu frames idle and %zu loaded in %d alternating blocks\n",
+                options.show.string().c_str(), spot_count, options.shadows ? "cached" : "off", options.size.x,
+                options.size.y, idle.values.size(), loaded.values.size(), blocks);
+    std::printf("network: %d clients x %s universes at 44 Hz (%d universes, %d requests per refresh)\n", clients,
+                (fewest == most ? std::to_string(most) : std::to_string(fewest) + "-" + std::to_string(most)).c_str(),
+                universe_count, universe_count * kRequests);
+    std::printf("look: %zu patched fixtures at their channel defaults, dimmer full, shutter open, loaded and idle\n",
+                fixtures);
+    std::printf("requests/s %.0f (refused %llu)\n", double(requests) / std::chrono::duration<double>(loaded_time).count(),
+                static_cast<unsigned long long>(refused));
+    if (network.values.empty() || frame_latency.values.empty()) {
+        std::printf("latency: no samples (no universe has two free slots in one request for the marker)\n");
+    } else {
+        std::printf("latency write->snapshot: median %.2f ms, p99 %.2f ms (%zu samples)\n", network.median(),
+                    network.p(0.99), network.values.size());
+        std::printf("latency write->frame snapshot: median %.1f ms, p99 %.1f ms (frame median %.1f ms, %zu samples)\n",
+                    frame_latency.median(), frame_latency.p(0.99), loaded.median(), frame_latency.values.size());
+    }
+    std::printf("frame idle: median %.3f ms, p95 %.3f ms\n", idle.median(), idle.p(0.95));
+    std::printf("frame loaded: median %.3f ms, p95 %.3f ms\n", loaded.median(), loaded.p(0.95));
+    std::printf("loaded/idle %.3f\n", loaded.median() / idle.median());
+    if (unmatched > 0) return failure(std::to_string(unmatched) + " markers in frames matched no write sent");
+    if (refused > 0) return failure("the server refused " + std::to_string(refused) + " requests");
+    return EXIT_SUCCESS;
 }
 
 }  // namespace previs::app

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "previs/control/server.hpp"
+#include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
 
 namespace previs::app {
@@ -36,9 +37,11 @@ struct BenchOptions {
     bool bodies = true;    // draw the fixtures themselves
     bool network = false;  // --network: the control network's latency and its cost to frames
     int clients = 4;       // with --network: console clients, each sending every universe at 44 Hz
+    bool stills = false;   // --stills: cue stills per second (headless, shadows on)
 };
 int run_bench(const BenchOptions& options);
 int run_bench_network(const BenchOptions& options);
+int run_bench_stills(const BenchOptions& options);
 
 // The Modbus TCP server's options, shared by `previs serve` and the window.
 struct NetworkOptions {
@@ -63,8 +66,44 @@ struct WindowOptions {
     std::filesystem::path screenshot;
     std::string select;  // fixture numbers selected at start, "101-104, 201"
     NetworkOptions network;
+    std::filesystem::path cues;  // the cue list; empty: the show's own (see cue_file_of)
+    bool go = false;             // GO at start (`previs replay`)
 };
 int run_window(const WindowOptions& options);
+
+// The cue file a command works on: `option` if given, else the show's "cues", else
+// SHOW_STEM.cues.json beside the show file (created by the window's first save).
+std::filesystem::path cue_file_of(const Show& show, const std::filesystem::path& show_file,
+                                  const std::filesystem::path& option);
+
+// `previs replay`: without --out the window plays the list in real time; with --out, headless,
+// the timeline (replay_timeline) as an image sequence, frame k at t = k / fps.
+struct ReplayOptions {
+    std::filesystem::path show;
+    std::filesystem::path cues;   // the cue file; empty: the show's own
+    std::filesystem::path out;    // a folder for frame-NNNNN.png; with --at, one image file
+    double fps = 30.0;
+    std::string from, to;         // cue numbers; empty: the first, the last
+    double hold_s = 2.0;          // how long each cue stays once its fades are complete
+    std::string camera;           // empty: the show's first
+    glm::ivec2 size{1280, 720};
+    std::filesystem::path video;  // FILE.mp4: encode the sequence with ffmpeg
+    std::optional<double> at;     // one still of the timeline at this time, into --out FILE
+    NetworkOptions network;       // the window's server
+};
+int run_replay(const ReplayOptions& options);
+
+// `previs stills`: one image per cue and camera at the cue's end state, index.html and a
+// contact sheet; deterministic.
+struct StillsOptions {
+    std::filesystem::path show;
+    std::filesystem::path cue_file;  // empty: the show's own
+    std::filesystem::path out;
+    std::string cues;                // cue numbers, "1, 2.5, 4-6"; empty: all
+    std::vector<std::string> cameras;  // empty: every camera of the venue
+    glm::ivec2 size{1280, 720};
+};
+int run_stills(const StillsOptions& options);
 
 struct ServeOptions {
     std::filesystem::path show;

@@ -1,13 +1,25 @@
 // `previs console`: a Modbus TCP client of previs's register map. One-shot writes of
-// universe.slot=value and presses of the GO / BACK / SNAPSHOT coils; refusals are reported.
+// universe.slot=value and presses of the GO / BACK / SNAPSHOT coils, or a built-in chase over a
+// show's patch at 44 Hz that counts refusals and rides out the server going away.
+#include <algorithm>
+#include <array>
 #include <charconv>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <thread>
 #include <vector>
 
 #include "commands.hpp"
+#include "previs/control/chase.hpp"
 #include "previs/control/client.hpp"
 #include "previs/control/server.hpp"
+#include "previs/core/fixture_numbers.hpp"
+#include "previs/io/show_file.hpp"
 
 namespace previs::app {
 
@@ -53,11 +65,221 @@ Result<std::vector<SlotWrite>> parse_writes(const std::string& text) {
     return writes;
 }
 
+// The chase
+
+volatile std::sig_atomic_t g_chase_stop = 0;
+extern "C" void on_chase_stop_signal(int) { g_chase_stop = 1; }
+
+// The refusals a chase counts, by the Modbus exception the server answered with.
+struct RefusalKind {
+    int code;
+    const char* name;
+};
+constexpr std::array<RefusalKind, 4> kRefusals{{
+    {EMBXILADD, "illegal data address"},
+    {EMBXILVAL, "illegal data value"},
+    {EMBXILFUN, "illegal function"},
+    {0, "other exception"},
+}};
+
+// Which refusal a failed request's message reports, nullopt where it is no Modbus exception but
+// the connection failing (reset, closed, timed out). Client messages end with modbus_strerror's
+// text for the errno, which is all that is left of it.
+std::optional<std::size_t> refusal_of(const std::string& message) {
+    const auto ends_with = [&](int code) {
+        const std::string text = std::string(": ") + modbus_strerror(code);
+        return message.size() >= text.size() && message.compare(message.size() - text.size(), text.size(), text) == 0;
+    };
+    for (std::size_t i = 0; i + 1 < kRefusals.size(); ++i)
+        if (ends_with(kRefusals[i].code)) return i;
+    for (const int code : {EMBXSFAIL, EMBXACK, EMBXSBUSY, EMBXNACK, EMBXMEMPAR, EMBXGPATH, EMBXGTAR})
+        if (ends_with(code)) return kRefusals.size() - 1;
+    return std::nullopt;
+}
+
+// "101-107, 201-209": runs of consecutive numbers as ranges.
+std::string number_ranges(std::vector<int> numbers) {
+    std::sort(numbers.begin(), numbers.end());
+    numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
+    std::ostringstream out;
+    for (std::size_t i = 0; i < numbers.size();) {
+        std::size_t j = i;
+        while (j + 1 < numbers.size() && numbers[j + 1] == numbers[j] + 1) ++j;
+        out << (i > 0 ? ", " : "") << numbers[i];
+        if (j > i) out << "-" << numbers[j];
+        i = j + 1;
+    }
+    return out.str();
+}
+
+// The rig fixtures --fixtures names (all of them when it is empty); a number the rig lacks is an
+// error naming it and the show.
+Result<std::vector<std::size_t>> chosen_fixtures(const Rig& rig, const std::string& text,
+                                                 const std::filesystem::path& show) {
+    std::vector<std::size_t> all(rig.fixtures.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    if (text.find_first_not_of(' ') == std::string::npos) return all;
+    const auto numbers = parse_fixture_numbers(text);
+    if (!numbers || numbers->empty())
+        return fail("--fixtures: \"" + text + "\" is not a list of fixture numbers (e.g. \"101-104, 201\")");
+    std::vector<int> missing;
+    for (const int n : *numbers) {
+        const bool known =
+            std::any_of(rig.fixtures.begin(), rig.fixtures.end(), [&](const Fixture& f) { return f.number == n; });
+        if (!known && std::find(missing.begin(), missing.end(), n) == missing.end()) missing.push_back(n);
+    }
+    if (!missing.empty()) {
+        std::string list;
+        for (const int n : missing) list += (list.empty() ? "" : ", ") + std::to_string(n);
+        return fail("--fixtures: no fixture" + std::string(missing.size() > 1 ? "s " : " ") + list + " in " +
+                    show.string());
+    }
+    return fixtures_numbered(rig, *numbers);
+}
+
+int run_chase(const ConsoleOptions& options, const std::string& host, int port) {
+    const std::optional<control::Chase> chase = control::parse_chase(options.chase);
+    if (!chase) return failure("--chase: \"" + options.chase + "\" is not figure8, gobo, color or wave");
+    auto show = io::load_show(options.show);
+    if (!show) return failure(show.error().message);
+    if (show->rig.fixtures.empty()) return failure(options.show.string() + ": the show has no fixtures to chase");
+    const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
+    if (!chosen) return failure(chosen.error().message);
+
+    const std::string where = host + ":" + std::to_string(port);
+    std::vector<int> numbers;
+    std::set<int> universes;
+    for (const std::size_t i : *chosen) {
+        numbers.push_back(show->rig.fixtures[i].number);
+        universes.insert(show->rig.fixtures[i].universe);
+    }
+    std::string universe_list;
+    for (const int u : universes) universe_list += (universe_list.empty() ? "" : ", ") + std::to_string(u);
+    const std::string name(control::chase_name(*chase));
+    std::cout << "chase " << name << ": " << chosen->size() << (chosen->size() == 1 ? " fixture (" : " fixtures (")
+              << number_ranges(numbers) << ") in universe" << (universes.size() == 1 ? " " : "s ") << universe_list
+              << " at 44 Hz to " << where << std::endl;
+
+    g_chase_stop = 0;
+    std::signal(SIGINT, on_chase_stop_signal);
+    std::signal(SIGTERM, on_chase_stop_signal);
+    std::signal(SIGPIPE, SIG_IGN);  // a server gone away is a failed write, not the end of us
+
+    using Clock = std::chrono::steady_clock;
+    constexpr long kHz = 44;  // a full DMX universe's refresh rate
+    const auto start = Clock::now();
+    const auto end =
+        options.seconds > 0
+            ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.seconds))
+            : Clock::time_point::max();
+    // Frame n goes out at start + n / 44 s, whatever the previous ones took: a steady schedule.
+    const auto frame_time = [&](long n) { return start + std::chrono::nanoseconds(n * 1'000'000'000L / kHz); };
+    const auto frames_by = [&](Clock::time_point t) {  // the first frame due at or after t
+        const long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t - start).count();
+        return (ns * kHz + 999'999'999L) / 1'000'000'000L;
+    };
+    constexpr auto kRetry = std::chrono::milliseconds(500);
+
+    std::optional<control::Client> client;
+    bool answered = false;  // the server has answered a request
+    bool waiting = false;   // "waiting for" said, nothing answered yet
+    bool lost = false;      // "connection lost" said, nothing answered since
+    long next = 0;          // the next frame's number
+    auto next_attempt = start;
+    std::uint64_t frames = 0, requests = 0, reconnects = 0;
+    std::array<std::uint64_t, kRefusals.size()> refused{};
+    // An answer, refusals included, is what shows the connection works: a peer that accepts and
+    // then closes (one outside --allow) is not taken for a server that came back.
+    const auto on_answer = [&] {
+        ++requests;
+        if (lost) {
+            std::cout << "reconnected to " << where << std::endl;
+            ++reconnects;
+        } else if (waiting) {
+            std::cout << "connected to " << where << std::endl;
+        }
+        answered = true;
+        lost = waiting = false;
+    };
+    // Away from the server the frames stand still but the clock does not: both end the chase.
+    while (!g_chase_stop && frame_time(next) < end && Clock::now() < end) {
+        if (!client) {
+            // At most one attempt every kRetry, however fast connections fail or drop.
+            if (Clock::now() < next_attempt) {
+                std::this_thread::sleep_until(std::min(next_attempt, end));
+                continue;
+            }
+            next_attempt = Clock::now() + kRetry;
+            auto connected = control::Client::connect(host, port);
+            if (!connected) {
+                if (!answered && !waiting) std::cout << "waiting for " << where << std::endl;
+                waiting = !answered;
+                continue;
+            }
+            client = std::move(*connected);
+            // The chase's time kept running while away: go on with the frame due now, not with a
+            // burst of the ones missed.
+            next = std::max(next, frames_by(Clock::now()));
+            continue;
+        }
+        std::this_thread::sleep_until(frame_time(next));
+        if (g_chase_stop) break;
+        const double t = std::chrono::duration<double>(frame_time(next) - start).count();
+        const std::vector<control::ChaseLook> looks =
+            control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t);
+        bool sent_all = true;
+        for (const control::FootprintWrite& w : control::chase_writes(show->rig, *chosen, looks)) {
+            const auto sent = client->write_registers(control::Client::register_of(w.universe, w.slot), w.values);
+            if (sent) {
+                on_answer();
+                continue;
+            }
+            if (const auto kind = refusal_of(sent.error().message)) {
+                on_answer();
+                if (refused[*kind]++ == 0)
+                    std::cerr << "previs: fixture " << show->rig.fixtures[w.fixture].number
+                              << " refused: " << sent.error().message << std::endl;
+                continue;
+            }
+            if (!lost && !waiting) std::cerr << "previs: " << where << ": connection lost; reconnecting" << std::endl;
+            lost = !waiting;
+            client.reset();
+            sent_all = false;
+            break;
+        }
+        if (sent_all) ++frames;
+        ++next;
+        // Fallen behind by more than a frame (a stalled server): skip, never burst.
+        next = std::max(next, frames_by(Clock::now()) - 1);
+    }
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+
+    std::uint64_t refusals = 0;
+    for (const std::uint64_t n : refused) refusals += n;
+    std::cout << "chase " << name << " stopped: " << frames << " frames, " << requests << " requests, " << refusals
+              << " refused (";
+    for (std::size_t i = 0; i < kRefusals.size(); ++i) {
+        if (i + 1 == kRefusals.size() && refused[i] == 0) break;  // other exceptions only where there were any
+        std::cout << (i > 0 ? ", " : "") << refused[i] << " " << kRefusals[i].name;
+    }
+    std::cout << "), " << reconnects << (reconnects == 1 ? " reconnect" : " reconnects") << std::endl;
+    if (!answered) return failure(where + ": no answer from the server");
+    return refusals == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
 }  // namespace
 
 int run_console(const ConsoleOptions& options) {
     const auto endpoint = control::parse_endpoint(options.connect);
     if (!endpoint) return failure("--connect: " + endpoint.error().message);
+    if (!options.chase.empty()) {
+        if (!options.set.empty() || options.go || options.back || options.snapshot)
+            return failure("console: --chase cannot be combined with --set, --go, --back or --snapshot");
+        return run_chase(options, endpoint->first, endpoint->second);
+    }
+    if (!options.fixtures.empty() || options.seconds > 0)
+        return failure("console: --fixtures and --seconds need --chase");
     std::vector<SlotWrite> writes;
     if (!options.set.empty()) {
         auto parsed = parse_writes(options.set);

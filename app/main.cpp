@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
     cli.add_option("--frames", window.frames, "Render this many frames, then exit")->check(CLI::PositiveNumber);
     cli.add_option("--screenshot", window.screenshot, "With --frames: save the last frame here");
     cli.add_option("--select", window.select, "Fixtures selected at start, e.g. \"101-104, 201\"");
+    cli.add_option("--cues", window.cues, "Cue file (default: the show's, or SHOW.cues.json beside it)");
     add_network_options(&cli, window.network);
 
     RenderOptions render;
@@ -79,6 +80,39 @@ int main(int argc, char** argv) {
     bench_cmd->add_flag("--network", bench.network,
                         "Time the control network: write-to-snapshot latency, requests/s, frame cost");
     bench_cmd->add_option("--clients", bench.clients, "With --network: console clients")->check(CLI::Range(1, 16));
+
+    bench_cmd->add_flag("--stills", bench.stills, "Time cue stills (headless, shadows on): stills per second");
+
+    ReplayOptions replay;
+    std::string replay_size = "1280x720";
+    CLI::App* replay_cmd = cli.add_subcommand(
+        "replay", "Play the cue list: in the window in real time, or headless (--out) as an image sequence");
+    replay_cmd->add_option("show", replay.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
+    replay_cmd->add_option("--cues", replay.cues, "Cue file (default: the show's)")->check(CLI::ExistingFile);
+    replay_cmd->add_option("--out", replay.out, "Headless: folder for frame-NNNNN.png (with --at: an image file)");
+    replay_cmd->add_option("--fps", replay.fps, "Frames per second of the sequence")->check(CLI::Range(1.0, 240.0));
+    replay_cmd->add_option("--from", replay.from, "First cue (default: the first)");
+    replay_cmd->add_option("--to", replay.to, "Last cue (default: the last)");
+    replay_cmd->add_option("--hold", replay.hold_s, "Seconds each cue holds once complete")->check(CLI::Range(0.0, 3600.0));
+    replay_cmd->add_option("--camera", replay.camera, "Named camera (default: the show's first)");
+    replay_cmd->add_option("--size", replay_size, "Image size")->check(frame_size);
+    replay_cmd->add_option("--video", replay.video, "Also encode the sequence to FILE.mp4 with ffmpeg");
+    replay_cmd->add_option("--at", replay.at, "One image of the timeline at this time (s) into --out FILE")
+        ->check(CLI::Range(0.0, 1e6));
+    add_network_options(replay_cmd, replay.network);
+
+    StillsOptions stills;
+    std::string stills_size = "1280x720";
+    CLI::App* stills_cmd =
+        cli.add_subcommand("stills", "Cue stills for review: an image per cue and camera, index.html, a contact sheet");
+    stills_cmd->add_option("show", stills.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
+    stills_cmd->add_option("--out", stills.out, "Output folder")->required();
+    stills_cmd->add_option("--cues", stills.cues, "Cue numbers, e.g. \"1, 2.5, 4-6\" (default: all)");
+    stills_cmd->add_option("--cue-file", stills.cue_file, "Cue file (default: the show's)")->check(CLI::ExistingFile);
+    stills_cmd->add_option("--camera", stills.cameras, "Camera (repeatable; default: every camera)")
+        ->take_all()
+        ->allow_extra_args(false);
+    stills_cmd->add_option("--size", stills_size, "Image size")->check(frame_size);
 
     ServeOptions serve;
     std::string serve_size = "1280x720";
@@ -121,7 +155,18 @@ int main(int argc, char** argv) {
     if (*bench_cmd) {
         bench.size = *parse_frame_size(bench_size);
         if (bench.show.empty()) bench.show = demo_show();
-        return bench.network ? run_bench_network(bench) : run_bench(bench);
+        if (bench.network) return run_bench_network(bench);
+        return bench.stills ? run_bench_stills(bench) : run_bench(bench);
+    }
+    if (*replay_cmd) {
+        replay.size = *parse_frame_size(replay_size);
+        if (replay.show.empty()) replay.show = demo_show();
+        return run_replay(replay);
+    }
+    if (*stills_cmd) {
+        stills.size = *parse_frame_size(stills_size);
+        if (stills.show.empty()) stills.show = demo_show();
+        return run_stills(stills);
     }
     if (*serve_cmd) {
         serve.size = *parse_frame_size(serve_size);

@@ -1,6 +1,6 @@
 // `previs serve`: headless, the stage following the network. The server's I/O thread owns the
-// sockets; this loop copies the universes once per frame, decodes the rig from them, renders,
-// and answers the SNAPSHOT coil with a PNG of the current look.
+// sockets; this loop copies the universes once per frame, merges them with the cue playback the
+// GO, BACK and RELEASE coils drive, renders, and answers the SNAPSHOT coil with a PNG of the look.
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +12,8 @@
 #include "headless.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
+#include "previs/core/playback.hpp"
+#include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
 
 namespace previs::app {
@@ -72,6 +74,14 @@ int run_serve(const ServeOptions& options) {
 
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size};
+    // The coils GO, BACK and RELEASE drive the show's cue list, when it has one.
+    CueList cues;
+    if (const auto file = cue_file_of(show, options.show, {}); std::filesystem::exists(file)) {
+        auto list = io::load_cues(file, show.rig);
+        if (!list) return failure(list.error().message);
+        cues = std::move(*list);
+    }
+    Playback playback;
     Stage stage(show.fixture_states, stage_settings(options.network));
     using Clock = std::chrono::steady_clock;
     const auto period = std::chrono::microseconds(1'000'000 / 44);  // one DMX refresh
@@ -84,14 +94,25 @@ int run_serve(const ServeOptions& options) {
         // Presses first, then the universes: a snapshot shows every write sent before its press.
         const std::vector<control::Coil> presses = server ? server->take_presses() : std::vector<control::Coil>{};
         const std::vector<Universe> universes = server ? server->snapshot() : std::vector<Universe>{};
+        const double t = std::chrono::duration<double>(frame_start - start).count();
+        for (const control::Coil coil : presses) {
+            if (coil == control::Coil::go) playback.go(t);
+            if (coil == control::Coil::back) playback.back(t);
+            if (coil == control::Coil::release) playback.release(t);
+        }
+        const PlaybackState output = playback.state(cues, show.fixture_states, t);
+        stage.hold(Source::playback, output.params, output.values, frame_start);
         control::follow_network(show.rig, universes, stage);
         const std::vector<FixtureState> states = stage.resolve(frame_start);
-        const double t = std::chrono::duration<double>(frame_start - start).count();
         const std::vector<Spot> spots = frame_spots(show, states, t, 1.0 / 44.0);
         headless->renderer.render(show, spots, show.venue.cameras[0], settings, target.framebuffer());
         for (const control::Coil coil : presses) {
             if (coil != control::Coil::snapshot) {
-                std::cout << "coil " << static_cast<int>(coil) << " pressed (no cues yet)" << std::endl;
+                static const char* const names[] = {"go", "back", "release"};
+                std::cout << names[static_cast<int>(coil)];
+                if (output.current) std::cout << ": cue " << cues.cues[*output.current].number.text();
+                if (cues.cues.empty()) std::cout << " (the show has no cue list)";
+                std::cout << std::endl;
                 continue;
             }
             if (options.snapshots.empty()) {

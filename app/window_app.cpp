@@ -15,11 +15,13 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "cue_panel.hpp"
 #include "fixture_panel.hpp"
 #include "orbit_camera.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/rig_motion.hpp"
+#include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/show_file.hpp"
 #include "previs/render/renderer.hpp"
@@ -173,7 +175,26 @@ int failure(const std::string& message) {
     return EXIT_FAILURE;
 }
 
+// The coils drive the same playback as the panel; SNAPSHOT has no meaning in the window.
+void press_coils(control::Server& server, Playback& playback, double t) {
+    for (const control::Coil coil : server.take_presses()) {
+        switch (coil) {
+            case control::Coil::go: playback.go(t); break;
+            case control::Coil::back: playback.back(t); break;
+            case control::Coil::release: playback.release(t); break;
+            case control::Coil::snapshot: break;
+        }
+    }
+}
+
 }  // namespace
+
+std::filesystem::path cue_file_of(const Show& show, const std::filesystem::path& show_file,
+                                  const std::filesystem::path& option) {
+    if (!option.empty()) return option;
+    if (!show.cues.empty()) return show.cues;
+    return show_file.parent_path() / (show_file.stem().string() + ".cues.json");
+}
 
 int run_window(const WindowOptions& options) {
     if (!options.screenshot.empty())
@@ -213,6 +234,16 @@ int run_window(const WindowOptions& options) {
         else
             std::cerr << "previs: " << started.error().message << " (the window runs without the network)\n";
     }
+    CuePanelState cues;
+    cues.file = cue_file_of(*show, options.show, options.cues);
+    if (std::filesystem::exists(cues.file)) {
+        auto list = io::load_cues(cues.file, show->rig);
+        if (!list) return failure(list.error().message);
+        cues.list = std::move(*list);
+    } else if (!options.cues.empty()) {
+        return failure(options.cues.string() + ": no such file");
+    }
+    cues.recovery = io::newer_autosave(cues.file);
     std::vector<Universe> universes;
     Stage stage(show->fixture_states, stage_settings(options.network));
     RigMotion motion(show->fixture_states);
@@ -220,12 +251,18 @@ int run_window(const WindowOptions& options) {
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
     int exit_code = EXIT_SUCCESS;
+    if (options.go) cues.playback.go(0.0);
     while (!(*window)->should_close()) {
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
+        // Playback, spin, shake and strobe run on the window's clock.
         const auto now = std::chrono::steady_clock::now();
+        const double time_s = std::chrono::duration<double>(now - start).count();
+        if (server) press_coils(*server, cues.playback, time_s);
+        const PlaybackState playback = playback_state(cues, *show, time_s);
+        stage.hold(Source::playback, playback.params, playback.values, now);
         if (server) {
             universes = server->snapshot();
             control::follow_network(show->rig, universes, stage);
@@ -233,14 +270,14 @@ int run_window(const WindowOptions& options) {
         handle_mouse(orbit, *show, stage, now, fixtures);
         panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
         fixture_panel(*show, stage, now, fixtures);
+        cue_panel(*show, stage, cues, playback, time_s, now);
+        autosave(*show, cues, std::chrono::seconds(5));
         ImGui::Render();
 
         const glm::ivec2 size = (*window)->framebuffer_size();
         if (size.x > 0 && size.y > 0) {
             const gl::FrameSettings settings{.size = size, .view = state.view,
                                              .debug_spot = std::size_t(state.debug_spot)};
-            // Gobo spin, shake and strobe run on the window's clock.
-            const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const std::vector<FixtureState> targets = stage.resolve(now);
             motion.step(show->rig, targets, std::min(ImGui::GetIO().DeltaTime, 0.1f), fixtures.instant_moves);
             const auto states = motion.states(targets);
@@ -268,6 +305,10 @@ int run_window(const WindowOptions& options) {
         state.frame_ms = state.frame_ms == 0.0f ? ms : 0.9f * state.frame_ms + 0.1f * ms;
     }
 
+    // Unsaved changes survive the window too: the next start offers them for recovery.
+    if (cues.dirty && !cues.autosaved)
+        if (auto saved = io::autosave_cues(cues.file, cues.list, show->rig); !saved)
+            std::cerr << "previs: " << saved.error().message << "\n";
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

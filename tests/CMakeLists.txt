@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # FooTest: needs nothing. FooGLTest: needs a GL context (EGL; llvmpipe without a GPU).
 add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp
-                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp)
+                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp PlaybackTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -11,8 +11,8 @@ add_executable(render_gl_tests RendererGLTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE previs::render GTest::gtest_main)
 gtest_discover_tests(render_gl_tests)
 
-# previs::io: show, venue, gobo and image files (no GL).
-add_executable(io_tests ShowFileTest.cpp)
+# previs::io: show, venue, gobo, image and cue files, atomic saves and autosave (no GL).
+add_executable(io_tests ShowFileTest.cpp CueFileTest.cpp)
 target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(io_tests TEST_PREFIX "io.")
@@ -54,11 +54,26 @@ target_link_libraries(rig_render_gl_tests PRIVATE previs::render GTest::gtest_ma
 gtest_discover_tests(rig_render_gl_tests)
 
 # previs::control: the Modbus register map from literal frames, the server over loopback on
-# ephemeral ports with libmodbus's client, and the stage following the network.
-add_executable(control_tests ControlTest.cpp ConsoleTest.cpp)
+# ephemeral ports with libmodbus's client, the stage following the network, and the chases.
+add_executable(control_tests ControlTest.cpp ConsoleTest.cpp ChaseTest.cpp)
 target_link_libraries(control_tests PRIVATE previs::control previs::io OpenImageIO::OpenImageIO
                       GTest::gtest_main)
 target_compile_definitions(control_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PREVIS_BINARY="$<TARGET_FILE:previs>")
 add_dependencies(control_tests previs)
 gtest_discover_tests(control_tests TEST_PREFIX "control.")
+
+# Benchmarks, not tests: run by hand (build/tests/playback_bench).
+find_package(benchmark REQUIRED)
+add_executable(playback_bench bench/playback_bench.cpp)
+target_link_libraries(playback_bench PRIVATE previs::core benchmark::benchmark_main)
+
+# `previs stills` and `previs replay` end to end, on the demo show with the test's own cue file:
+# repeatable stills, the review page, frame k of a replay equal to --at k/fps, Ctrl-C, the errors.
+add_executable(cue_cli_tests CueCliTest.cpp)
+target_link_libraries(cue_cli_tests PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+target_compile_definitions(cue_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_BINARY="$<TARGET_FILE:previs>")
+add_dependencies(cue_cli_tests previs)
+add_test(NAME cue_cli COMMAND cue_cli_tests)

@@ -411,4 +411,17 @@ TEST_F(CliWindowTest, ThreeFramesAndAScreenshot) {
     EXPECT_GT(mean(pic.brightness()), 0.01f) << "the screenshot is almost black";
 }
 
+// ---------------------------------------------------------------------------------------------
+// The network benchmark (loopback, an ephemeral port)
+
+TEST_F(CliTest, BenchNetworkReportsLatencyAndLoad) {
+    const Outcome r = run("bench --network --frames 8 --size 160x90");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find("requests/s "), std::string::npos) << r;
+    EXPECT_NE(r.out.find("(refused 0)"), std::string::npos) << r;
+    EXPECT_NE(r.out.find("latency write->snapshot: median "), std::string::npos) << r;
+    EXPECT_NE(r.out.find("latency write->frame snapshot: median "), std::string::npos) << r;
+    EXPECT_NE(r.out.find("loaded/idle "), std::string::npos) << r;
+}
+
 }  // namespace

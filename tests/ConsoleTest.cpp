@@ -1,5 +1,7 @@
 // The stage following the network: a write through a libmodbus client to a running server
 // changes a fixture's decoded state; fixtures in universes nobody wrote keep the show's look.
+// `previs console` against in-process servers: one-shot writes, and chases that move only the
+// fixtures named, count refusals, and reconnect when the server goes and comes back.
 #include <gtest/gtest.h>
 
 #include <poll.h>
@@ -9,9 +11,12 @@
 
 #include <OpenImageIO/imageio.h>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "previs/control/client.hpp"
@@ -123,18 +128,20 @@ TEST(Console, ReportsRefusals) {
     EXPECT_EQ((*server)->stats().requests, 2u);
 }
 
-// `previs serve` as a child process, its stdout read line by line with a deadline.
-class ServeProcess {
+// `previs serve` or `previs console` as a child process, its stdout (and, when asked, its stderr)
+// read line by line with a deadline.
+class PrevisProcess {
 public:
-    explicit ServeProcess(const std::vector<std::string>& arguments) {
+    PrevisProcess(const char* command, const std::vector<std::string>& arguments, bool with_stderr = false) {
         int fds[2];
         if (::pipe(fds) != 0) return;
         pid_ = ::fork();
         if (pid_ == 0) {
             ::dup2(fds[1], STDOUT_FILENO);
+            if (with_stderr) ::dup2(fds[1], STDERR_FILENO);
             ::close(fds[0]);
             ::close(fds[1]);
-            std::vector<char*> argv{const_cast<char*>(PREVIS_BINARY), const_cast<char*>("serve")};
+            std::vector<char*> argv{const_cast<char*>(PREVIS_BINARY), const_cast<char*>(command)};
             for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
             argv.push_back(nullptr);
             ::execv(PREVIS_BINARY, argv.data());
@@ -143,14 +150,14 @@ public:
         ::close(fds[1]);
         out_ = fds[0];
     }
-    ~ServeProcess() {
+    ~PrevisProcess() {
         if (pid_ > 0) {
             ::kill(pid_, SIGKILL);
             ::waitpid(pid_, nullptr, 0);
         }
         if (out_ >= 0) ::close(out_);
     }
-    // The next line of stdout, or "" once the deadline passes or the output ends.
+    // The next line it wrote, or "" once the deadline passes or the output ends.
     std::string line(std::chrono::seconds timeout = std::chrono::seconds(30)) {
         const auto deadline = std::chrono::steady_clock::now() + timeout;
         for (;;) {
@@ -172,6 +179,9 @@ public:
     }
     int interrupt_and_wait() {  // the exit status after SIGINT
         ::kill(pid_, SIGINT);
+        return wait();
+    }
+    int wait() {  // the exit status once it ends by itself
         int status = 0;
         ::waitpid(pid_, &status, 0);
         pid_ = -1;
@@ -204,7 +214,7 @@ TEST(Serve, TheStageFollowsTheNetworkAndSnapshotsIt) {
     auto show = io::load_show(PREVIS_SOURCE_DIR "/venues/demo/show.json");
     ASSERT_TRUE(show) << show.error().message;
 
-    ServeProcess serve({PREVIS_SOURCE_DIR "/venues/demo/show.json", "--listen", "127.0.0.1:0",
+    PrevisProcess serve("serve", {PREVIS_SOURCE_DIR "/venues/demo/show.json", "--listen", "127.0.0.1:0",
                         "--snapshots", dir.string(), "--size", "160x90"});
     const std::string listening = serve.line();
     ASSERT_EQ(listening.rfind("listening on 127.0.0.1:", 0), 0u) << listening;
@@ -244,6 +254,202 @@ TEST(Serve, TheStageFollowsTheNetworkAndSnapshotsIt) {
     EXPECT_GT(mean_level(bright), mean_level(dark) + 0.005);
     EXPECT_EQ(serve.interrupt_and_wait(), 0);
     std::filesystem::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------------------------
+// `previs console --chase`
+
+const std::string kDemoShow = PREVIS_SOURCE_DIR "/venues/demo/show.json";
+
+// Polls `condition` until it holds or `timeout` passes.
+template <class Condition>
+bool eventually(Condition condition, std::chrono::seconds timeout = std::chrono::seconds(20)) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (!condition()) {
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return true;
+}
+
+std::unique_ptr<Server> start_server(int port, int universes = 2) {
+    ServerOptions options;
+    options.port = port;
+    options.universes = universes;
+    auto server = Server::start(options);
+    if (!server) {
+        ADD_FAILURE() << server.error().message;
+        return nullptr;
+    }
+    return std::move(*server);
+}
+
+// A port nobody listens on now: bound, then closed again.
+int free_port() { return start_server(0)->port(); }
+
+// The frame count a chase's summary line gives; -1 if it is not one.
+int frames_of(const std::string& summary, const std::string& chase) {
+    int frames = -1;
+    if (std::sscanf(summary.c_str(), ("chase " + chase + " stopped: %d frames").c_str(), &frames) != 1) return -1;
+    return frames;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::size_t at = 0;
+    for (std::size_t nl; (nl = text.find('\n', at)) != std::string::npos; at = nl + 1)
+        lines.push_back(text.substr(at, nl - at));
+    return lines;
+}
+
+TEST(ConsoleChase, FigureEightMovesTheNamedFixturesAndNoOthers) {
+    auto show = io::load_show(kDemoShow);
+    ASSERT_TRUE(show) << show.error().message;
+    auto server = start_server(0);
+    ASSERT_TRUE(server);
+    const std::string where = "127.0.0.1:" + std::to_string(server->port());
+    const ConsoleRun run =
+        run_console("--chase figure8 --fixtures 101-102 --seconds 1 --show " + kDemoShow + " --connect " + where);
+    ASSERT_EQ(run.status, 0) << run.output;
+    const std::vector<std::string> lines = lines_of(run.output);
+    ASSERT_EQ(lines.size(), 2u) << run.output;
+    EXPECT_EQ(lines[0], "chase figure8: 2 fixtures (101-102) in universe 1 at 44 Hz to " + where);
+    // 44 frames a second, each a request per fixture; fewer only if this machine stalled it.
+    const int frames = frames_of(lines[1], "figure8");
+    EXPECT_GT(frames, 0) << lines[1];
+    EXPECT_LE(frames, 44) << lines[1];
+    EXPECT_EQ(lines[1], "chase figure8 stopped: " + std::to_string(frames) + " frames, " + std::to_string(2 * frames) +
+                            " requests, 0 refused (0 illegal data address, 0 illegal data value, 0 illegal function), "
+                            "0 reconnects");
+    EXPECT_EQ(server->stats().requests, static_cast<std::uint64_t>(2 * frames));
+
+    // 101 (a Spot 60 at 1.1, 8 slots) and 102 (a Profile 1200 at 1.9, 32 slots) were written; no
+    // other slot was, and universe 2 never.
+    const std::vector<Universe> universes = server->snapshot();
+    for (std::size_t s = 40; s < kSlotsPerUniverse; ++s) EXPECT_EQ(universes[0].slots[s], 0) << "1." << s + 1;
+    for (std::size_t s = 0; s < kSlotsPerUniverse; ++s) EXPECT_EQ(universes[1].slots[s], 0) << "2." << s + 1;
+    EXPECT_EQ(universes[1].updated, Universe{}.updated);
+
+    Stage stage(show->fixture_states);
+    follow_network(show->rig, universes, stage);
+    const auto now = Stage::Clock::now();
+    const std::vector<FixtureState> states = stage.resolve(now);
+    for (std::size_t i = 0; i < show->rig.fixtures.size(); ++i) {
+        const Fixture& f = show->rig.fixtures[i];
+        const FixtureState& look = show->fixture_states[i];
+        if (f.number == 101 || f.number == 102) {
+            // The last frame is about a quarter period in: pan near the figure's side, 25 degrees out.
+            EXPECT_GT(std::abs(states[i].pan_deg - look.pan_deg), 15.0f) << f.number;
+            EXPECT_NE(states[i].tilt_deg, look.tilt_deg) << f.number;
+            EXPECT_GT(states[i].dimmer, 0.999f) << f.number;
+            EXPECT_EQ(states[i].shutter, ShutterMode::open) << f.number;
+            EXPECT_EQ(states[i].gobos[0].slot, look.gobos[0].slot) << f.number;  // the rest of its look
+            EXPECT_EQ(stage.controller(i, Param::Pan, now), Source::network) << f.number;
+        } else if (f.universe == 2) {
+            EXPECT_EQ(states[i].pan_deg, look.pan_deg) << f.number;
+            EXPECT_EQ(states[i].dimmer, look.dimmer) << f.number;
+            EXPECT_EQ(stage.controller(i, Param::Pan, now), std::nullopt) << f.number;
+        }
+    }
+}
+
+TEST(ConsoleChase, BadArgumentsAreOneLine) {
+    const std::string rest = " --show " + kDemoShow + " --connect 127.0.0.1:1";
+    ConsoleRun run = run_console("--chase figure8 --fixtures '101, 999'" + rest);
+    EXPECT_NE(run.status, 0);
+    EXPECT_EQ(run.output, "previs: --fixtures: no fixture 999 in " + kDemoShow + "\n");
+    run = run_console("--chase gobo --fixtures 998-999,101" + rest);
+    EXPECT_NE(run.status, 0);
+    EXPECT_EQ(run.output, "previs: --fixtures: no fixtures 998, 999 in " + kDemoShow + "\n");
+    run = run_console("--chase gobo --fixtures 101-" + rest);
+    EXPECT_NE(run.status, 0);
+    EXPECT_EQ(run.output, "previs: --fixtures: \"101-\" is not a list of fixture numbers (e.g. \"101-104, 201\")\n");
+    run = run_console("--chase wave --go" + rest);
+    EXPECT_NE(run.status, 0);
+    EXPECT_EQ(run.output, "previs: console: --chase cannot be combined with --set, --go, --back or --snapshot\n");
+    run = run_console("--fixtures 101 --go" + rest);
+    EXPECT_NE(run.status, 0);
+    EXPECT_EQ(run.output, "previs: console: --fixtures and --seconds need --chase\n");
+}
+
+TEST(ConsoleChase, RefusalsAreReportedOnceAndCounted) {
+    auto server = start_server(0, 1);  // one universe: fixture 201's writes are past it
+    ASSERT_TRUE(server);
+    const std::string where = "127.0.0.1:" + std::to_string(server->port());
+    const ConsoleRun run =
+        run_console("--chase color --fixtures 101,201 --seconds 0.5 --show " + kDemoShow + " --connect " + where);
+    EXPECT_NE(run.status, 0);
+    const std::vector<std::string> lines = lines_of(run.output);
+    ASSERT_EQ(lines.size(), 3u) << run.output;
+    EXPECT_EQ(lines[0], "chase color: 2 fixtures (101, 201) in universes 1, 2 at 44 Hz to " + where);
+    EXPECT_EQ(lines[1], "previs: fixture 201 refused: " + where + ": write 8 registers at 512: Illegal data address");
+    const int frames = frames_of(lines[2], "color");
+    EXPECT_GT(frames, 0) << lines[2];
+    const std::string f = std::to_string(frames);
+    EXPECT_EQ(lines[2], "chase color stopped: " + f + " frames, " + std::to_string(2 * frames) + " requests, " + f +
+                            " refused (" + f + " illegal data address, 0 illegal data value, 0 illegal function), "
+                            "0 reconnects");
+    EXPECT_EQ(server->stats().refused_address, static_cast<std::uint64_t>(frames));
+    EXPECT_EQ(server->snapshot()[0].slots[5], 255);  // 101's dimmer, full: the chase went on
+}
+
+TEST(ConsoleChase, ReconnectsWhenTheServerComesBack) {
+    auto first = start_server(0);
+    ASSERT_TRUE(first);
+    const int port = first->port();
+    const std::string where = "127.0.0.1:" + std::to_string(port);
+    PrevisProcess console("console",
+                          {"--chase", "wave", "--fixtures", "101-102", "--seconds", "3", "--show", kDemoShow,
+                           "--connect", where},
+                          true);
+    EXPECT_EQ(console.line(), "chase wave: 2 fixtures (101-102) in universe 1 at 44 Hz to " + where);
+    ASSERT_TRUE(eventually([&] { return first->stats().requests >= 10; }));
+    first.reset();  // previs goes away
+    EXPECT_EQ(console.line(), "previs: " + where + ": connection lost; reconnecting");
+    // ... and comes back on the same port (libmodbus listens with SO_REUSEADDR).
+    auto second = start_server(port);
+    ASSERT_TRUE(second);
+    EXPECT_EQ(console.line(), "reconnected to " + where);
+    ASSERT_TRUE(eventually([&] { return second->stats().requests >= 10; }));
+    EXPECT_NE(second->snapshot()[0].updated, Universe{}.updated);
+    const std::string summary = console.line();
+    EXPECT_GT(frames_of(summary, "wave"), 10) << summary;
+    EXPECT_NE(summary.find(" 0 refused "), std::string::npos) << summary;
+    EXPECT_NE(summary.find(", 1 reconnect"), std::string::npos) << summary;
+    EXPECT_EQ(console.wait(), 0);
+}
+
+TEST(ConsoleChase, WaitsForAServerThatIsNotThereYet) {
+    const int port = free_port();
+    const std::string where = "127.0.0.1:" + std::to_string(port);
+    PrevisProcess console("console",
+                          {"--chase", "gobo", "--fixtures", "201", "--seconds", "3", "--show", kDemoShow, "--connect",
+                           where},
+                          true);
+    EXPECT_EQ(console.line(), "chase gobo: 1 fixture (201) in universe 2 at 44 Hz to " + where);
+    EXPECT_EQ(console.line(), "waiting for " + where);
+    auto server = start_server(port);
+    ASSERT_TRUE(server);
+    EXPECT_EQ(console.line(), "connected to " + where);
+    ASSERT_TRUE(eventually([&] { return server->stats().requests >= 5; }));
+    EXPECT_NE(server->snapshot()[1].updated, Universe{}.updated);
+    EXPECT_EQ(server->snapshot()[0].updated, Universe{}.updated);
+    const std::string summary = console.line();
+    EXPECT_GT(frames_of(summary, "gobo"), 0) << summary;
+    EXPECT_NE(summary.find(", 0 reconnects"), std::string::npos) << summary;
+    EXPECT_EQ(console.wait(), 0);
+}
+
+TEST(ConsoleChase, RunsUntilInterrupted) {
+    auto server = start_server(0);
+    ASSERT_TRUE(server);
+    const std::string where = "127.0.0.1:" + std::to_string(server->port());
+    PrevisProcess console("console", {"--chase", "figure8", "--show", kDemoShow, "--connect", where}, true);
+    EXPECT_EQ(console.line(), "chase figure8: 16 fixtures (101-107, 201-209) in universes 1, 2 at 44 Hz to " + where);
+    ASSERT_TRUE(eventually([&] { return server->stats().requests >= 16 * 3; }));  // three frames
+    EXPECT_EQ(console.interrupt_and_wait(), 0);
+    const std::string summary = console.line();
+    EXPECT_GE(frames_of(summary, "figure8"), 3) << summary;
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // DMX -> physical decoding of previs::core, fed from literal byte arrays (as OLA's ArtNetNodeTest
-// feeds a literal packet), with fixture types built in code.
+// feeds a literal packet), with fixture types built in code; and encoding, its inverse, checked
+// against literal bytes and by decoding what it wrote.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 
@@ -456,6 +458,277 @@ TEST(DmxDecode, RestFrameDecodesToRest) {
     EXPECT_EQ(s.color, glm::vec3(1.0f));
     EXPECT_FLOAT_EQ(s.zoom_deg, 36.0f);
     EXPECT_NEAR(s.focus, 128.0f / 255.0f, 1e-6f);
+}
+
+// Encoding: physical values -> the slots decode() turns back into them.
+
+struct Encoder {
+    FixtureType type = make_spot();
+    std::uint8_t frame[kFootprint];
+    Encoder() { std::copy(std::begin(kRest), std::end(kRest), frame); }
+    void operator()(const FixtureState& s, ParamSet params = kAllParams) {
+        encode(type, type.modes[0], s, params, frame);
+    }
+    FixtureState decoded(const FixtureState& defaults = {}) const {
+        return decode(type, type.modes[0], frame, defaults);
+    }
+};
+
+TEST(DmxEncode, SixteenBitPanBytes) {
+    Encoder e;
+    FixtureState s;
+    s.pan_deg = 0.0f;  // 32767.5 of 0..65535: the nearer step is 32768
+    e(s);
+    EXPECT_EQ(e.frame[kPan], 0x80);
+    EXPECT_EQ(e.frame[kPanFine], 0x00);
+    s.pan_deg = 270.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kPan], 0xFF);
+    EXPECT_EQ(e.frame[kPanFine], 0xFF);
+    s.pan_deg = -135.0f;  // a quarter: 16383.75 -> 16384
+    e(s);
+    EXPECT_EQ(e.frame[kPan], 0x40);
+    EXPECT_EQ(e.frame[kPanFine], 0x00);
+    s.pan_deg = -270.0f + 32769.0f * kPanStep;
+    e(s);
+    EXPECT_EQ(e.frame[kPan], 0x80);
+    EXPECT_EQ(e.frame[kPanFine], 0x01);
+}
+
+TEST(DmxEncode, OutOfRangeTakesTheNearestEnd) {
+    Encoder e;
+    FixtureState s;
+    s.tilt_deg = 200.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kTilt], 255);
+    s.tilt_deg = -200.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kTilt], 0);
+    s.zoom_deg = 50.0f;  // wider than 36: the wide end, which is 0 on this narrowing channel
+    e(s);
+    EXPECT_EQ(e.frame[kZoom], 0);
+    s.zoom_deg = 8.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kZoom], 255);
+}
+
+TEST(DmxEncode, DimmerCurvesInverted) {
+    Encoder e;
+    FixtureState s;
+    s.dimmer = 0.25f;  // square: sqrt = 0.5, 127.5 -> 128
+    e(s);
+    EXPECT_EQ(e.frame[kDimmer], 128);
+    e.type.dimmer_curve = DimmerCurve::linear;  // 63.75 -> 64
+    e(s);
+    EXPECT_EQ(e.frame[kDimmer], 64);
+    e.type.dimmer_curve = DimmerCurve::s_curve;
+    const float y = 64.0f / 255.0f;
+    s.dimmer = y * y * (3 - 2 * y);
+    e(s);
+    EXPECT_EQ(e.frame[kDimmer], 64);
+    s.dimmer = 1.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kDimmer], 255);
+    s.dimmer = 0.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kDimmer], 0);
+}
+
+TEST(DmxEncode, WheelSlotsShakeAndSpin) {
+    Encoder e;
+    FixtureState s;
+    s.gobos[0].slot = 2;  // 20..29: the middle
+    e(s);
+    EXPECT_EQ(e.frame[kGobo1], 24);
+    s.gobos[0].slot = 0;  // 0..9 holds the channel's default, 0
+    e(s);
+    EXPECT_EQ(e.frame[kGobo1], 0);
+    s.gobos[0] = {1, 0.0f, 0.0f, 0.5f};  // slot 1 shaking at 0.5 Hz: the start of 40..69
+    e(s);
+    EXPECT_EQ(e.frame[kGobo1], 40);
+    s.gobos[0] = {2, 0.0f, 0.0f, 5.0f};
+    e(s);
+    EXPECT_EQ(e.frame[kGobo1], 99);
+    // The rotate channel can spin, so it carries the spin and the wheel keeps the slot.
+    s.gobos[0] = {1, 0.0f, -30.0f, 0.0f};
+    e(s);
+    EXPECT_EQ(e.frame[kGobo1], 14);
+    EXPECT_EQ(e.frame[kGobo1Rot], 160);  // 128 + 31.5 of 0..-60 over 128..191
+    s.gobos[0] = {1, 0.0f, 0.0f, 0.0f};  // indexed at 0: 63.5 of -180..180 over 0..127
+    e(s);
+    EXPECT_EQ(e.frame[kGobo1Rot], 64);
+    s.gobos[0].rotation_deg = 500.0f;  // an angle: 140, 112.9 -> 113
+    e(s);
+    EXPECT_EQ(e.frame[kGobo1Rot], 113);
+    s.gobos[1].slot = 4;
+    s.gobos[1].spin_rpm = 20.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kGobo2], 191);
+    EXPECT_EQ(e.frame[kGobo2Rot], 255);
+    s.color_slot = 2;
+    s.prism_slot = 1;
+    s.prism_rotation_deg = 180.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kColor1], 39);
+    EXPECT_EQ(e.frame[kPrism], 191);
+    EXPECT_EQ(e.frame[kPrismRot], 64);  // 63.5 -> 64
+}
+
+TEST(DmxEncode, AWheelWithoutASpinningRotateChannelCarriesTheSpin) {
+    Encoder e;
+    // Without a rotate channel, the wheel's spin ranges are all there is to spin the gobo.
+    auto& channels = e.type.modes[0].channels;
+    channels.erase(std::find_if(channels.begin(), channels.end(),
+                                [](const DmxChannel& c) { return c.attribute == Attribute::Gobo1PosRotate; }));
+    FixtureState s;
+    s.gobos[0] = {3, 0.0f, -55.0f, 0.0f};
+    e(s);
+    EXPECT_EQ(e.frame[kGobo1], 224);  // 192 + 31.5 of -10..-100 over 192..255
+    EXPECT_NEAR(e.decoded().gobos[0].spin_rpm, -55.0f, 90.0f / 63.0f);
+    e(s, param_bit(Param::Gobo1));  // the slot alone: no spin
+    EXPECT_EQ(e.frame[kGobo1], 34);
+    s.gobos[0].spin_rpm = 0.0f;
+    e.frame[kGobo1] = 200;
+    e(s, param_bit(Param::Gobo1Pos));  // the spin alone, stopped: the wheel goes back to a slot
+    EXPECT_EQ(e.frame[kGobo1], 34);
+    e.frame[kGobo1] = 20;
+    e(s, param_bit(Param::Gobo1Pos));  // not spinning: the slot is not the spin's to change
+    EXPECT_EQ(e.frame[kGobo1], 20);
+}
+
+TEST(DmxEncode, ShutterOpenClosedStrobe) {
+    Encoder e;
+    FixtureState s;
+    s.shutter = ShutterMode::open;  // the default 0 is closed: the middle of 10..19
+    e(s);
+    EXPECT_EQ(e.frame[kShutter], 14);
+    s.shutter = ShutterMode::closed;
+    e(s);
+    EXPECT_EQ(e.frame[kShutter], 0);
+    s.shutter = ShutterMode::strobe;
+    s.strobe_hz = 1.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kShutter], 20);
+    s.strobe_hz = 25.0f;
+    e(s);
+    EXPECT_EQ(e.frame[kShutter], 199);
+    s.strobe_hz = 40.0f;  // faster than the fixture can: its fastest
+    e(s);
+    EXPECT_EQ(e.frame[kShutter], 199);
+}
+
+TEST(DmxEncode, ColourAsWheelSlotTimesCmy) {
+    Encoder e;
+    FixtureState s;
+    s.color_slot = 1;
+    s.color = kRed * glm::vec3(0.5f, 1.0f, 1.0f);  // the red wheel with half cyan
+    e(s);
+    EXPECT_EQ(e.frame[kColor1], 23);
+    EXPECT_EQ(e.frame[kCyan], 128);  // 127.5 -> 128
+    EXPECT_EQ(e.frame[kMagenta], 0);
+    EXPECT_EQ(e.frame[kYellow], 0);
+    EXPECT_EQ(e.frame[kCto], 0);
+    const glm::vec3 c = e.decoded().color;
+    EXPECT_FLOAT_EQ(c.x, 1.0f - 128.0f / 255.0f);  // half a step off 0.5
+    EXPECT_FLOAT_EQ(c.y, kRed.y);
+    EXPECT_FLOAT_EQ(c.z, kRed.z);
+
+    s.color_slot = 0;
+    s.color = {0.0f, 0.5f, 1.0f};
+    e(s);
+    EXPECT_EQ(e.frame[kColor1], 0);
+    EXPECT_EQ(e.frame[kCyan], 255);
+    EXPECT_EQ(e.frame[kMagenta], 128);
+    EXPECT_EQ(e.frame[kYellow], 0);
+    s.color = {2.0f, -1.0f, 1.0f};  // clamped to what a filter can do
+    e(s);
+    EXPECT_EQ(e.frame[kCyan], 0);
+    EXPECT_EQ(e.frame[kMagenta], 255);
+}
+
+TEST(DmxEncode, RgbEmittersTakeTheColour) {
+    FixtureType t;
+    t.rgb = true;
+    DmxMode m;
+    m.name = "RGB";
+    m.footprint = 4;
+    m.channels.push_back(channel(Attribute::ColorAdd_R, 0, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::ColorAdd_G, 1, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::ColorAdd_B, 2, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::CTO, 3, {linear(0, 255, 0, 1)}));
+    FixtureState s;
+    s.color = {1.0f, 0.5f, 0.0f};
+    std::uint8_t frame[] = {9, 9, 9, 9};
+    encode(t, m, s, kAllParams, frame);
+    EXPECT_EQ(frame[0], 255);
+    EXPECT_EQ(frame[1], 128);
+    EXPECT_EQ(frame[2], 0);
+    EXPECT_EQ(frame[3], 0);
+}
+
+TEST(DmxEncode, OtherParamsKeepTheirSlots) {
+    Encoder e;
+    std::fill(std::begin(e.frame), std::end(e.frame), std::uint8_t(0xAA));
+    FixtureState s;
+    s.pan_deg = 270.0f;
+    s.dimmer = 1.0f;
+    s.color_slot = 2;
+    e(s, param_bit(Param::Pan) | param_bit(Param::Dimmer));
+    for (int i = 0; i < kFootprint; ++i) {
+        if (i == kPan || i == kPanFine || i == kDimmer)
+            EXPECT_EQ(e.frame[i], 0xFF) << i;
+        else
+            EXPECT_EQ(e.frame[i], 0xAA) << i;
+    }
+    e(s, ParamSet{});
+    EXPECT_EQ(e.frame[kColor1], 0xAA);
+    e(s, param_bit(Param::Color));  // every colour channel, CMY and CTO included
+    EXPECT_EQ(e.frame[kColor1], 39);
+    EXPECT_EQ(e.frame[kCyan], 0);
+    EXPECT_EQ(e.frame[kCto], 0);
+    EXPECT_EQ(e.frame[kGobo1], 0xAA);
+}
+
+TEST(DmxEncode, DecodeGivesBackWhatWasEncoded) {
+    Encoder e;
+    FixtureState s;
+    s.pan_deg = 33.3f;
+    s.tilt_deg = -71.0f;
+    s.zoom_deg = 20.0f;
+    s.dimmer = 0.6f;
+    s.color_slot = 2;
+    s.color = kBlue * glm::vec3(0.7f, 1.0f, 0.4f);
+    s.gobos[0] = {2, 0.0f, 0.0f, 3.0f};  // shaking
+    s.gobos[0].rotation_deg = 100.0f;
+    s.gobos[1] = {4, 200.0f, 0.0f, 0.0f};
+    s.prism_slot = 1;
+    s.prism_spin_rpm = 12.0f;
+    s.focus = 0.3f;
+    s.iris = 0.5f;
+    s.frost = 0.8f;
+    s.shutter = ShutterMode::strobe;
+    s.strobe_hz = 9.0f;
+    e(s);
+    const FixtureState d = e.decoded();
+    EXPECT_NEAR(d.pan_deg, s.pan_deg, kPanStep);
+    EXPECT_NEAR(d.tilt_deg, s.tilt_deg, 270.0f / 255.0f / 2.0f);
+    EXPECT_NEAR(d.zoom_deg, s.zoom_deg, 28.0f / 255.0f / 2.0f);
+    EXPECT_NEAR(d.dimmer, s.dimmer, 2.0f / 255.0f);
+    EXPECT_EQ(d.color_slot, 2);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(d.color[i], s.color[i], 1.0f / 510.0f) << i;
+    EXPECT_EQ(d.gobos[0].slot, 2);
+    EXPECT_NEAR(d.gobos[0].shake_hz, 3.0f, 4.5f / 29.0f / 2.0f);
+    EXPECT_NEAR(d.gobos[0].rotation_deg, 100.0f, 360.0f / 127.0f / 2.0f);
+    EXPECT_EQ(d.gobos[0].spin_rpm, 0.0f);
+    EXPECT_EQ(d.gobos[1].slot, 4);
+    EXPECT_NEAR(d.gobos[1].rotation_deg, 200.0f, 360.0f / 127.0f / 2.0f);
+    EXPECT_EQ(d.prism_slot, 1);
+    EXPECT_NEAR(d.prism_spin_rpm, 12.0f, 60.0f / 127.0f / 2.0f);
+    EXPECT_NEAR(d.focus, 0.3f, 0.5f / 255.0f);
+    EXPECT_NEAR(d.iris, 0.5f, 0.9f / 255.0f / 2.0f);
+    EXPECT_NEAR(d.frost, 0.8f, 0.5f / 255.0f);
+    EXPECT_EQ(d.shutter, ShutterMode::strobe);
+    EXPECT_NEAR(d.strobe_hz, 9.0f, 24.0f / 179.0f / 2.0f);
 }
 
 TEST(FixtureType, AttributeNamesAreGdtfAndRoundTrip) {

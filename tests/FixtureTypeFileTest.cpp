@@ -6,13 +6,19 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "previs/core/dmx.hpp"
+#include "previs/core/param.hpp"
 #include "previs/io/fixture_type_file.hpp"
 
 namespace fs = std::filesystem;
@@ -344,6 +350,145 @@ TEST(BuiltinProfiles, Spot60) {
     EXPECT_EQ(shutter.coarse, 6);
     EXPECT_EQ(shutter.default_value, 255u);
     expect_range(shutter.ranges.at(2), 250, 255, RangeKind::open, 0.0f, 1.0f);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The built-in types' modes encode what decode() gives back (previs::core's encode and decode)
+
+namespace {
+
+bool can(const DmxMode& mode, Attribute a, RangeKind kind) {
+    if (!has_channel(mode, a)) return false;
+    const DmxChannel& c = channel_of(mode, a);
+    return std::any_of(c.ranges.begin(), c.ranges.end(), [&](const DmxRange& r) { return r.kind == kind; });
+}
+
+// Half the physical step of the channel's coarsest range: how far a value may land from where it
+// was asked for, rounded to the nearest DMX value. 0 where the mode lacks the attribute.
+float half_step(const DmxMode& mode, Attribute a) {
+    float step = 0.0f;
+    for (const DmxChannel& c : mode.channels)
+        if (c.attribute == a)
+            for (const DmxRange& r : c.ranges)
+                if (r.dmx_to > r.dmx_from)
+                    step = std::max(step, std::abs(r.to - r.from) / float(r.dmx_to - r.dmx_from));
+    return step / 2.0f + 1e-4f;
+}
+
+// Encodes every parameter the mode drives into zeroed slots and decodes them again.
+void expect_round_trip(const FixtureType& type, const DmxMode& mode, const FixtureState& s, const std::string& what) {
+    std::vector<std::uint8_t> slots(static_cast<std::size_t>(mode.footprint), 0);
+    encode(type, mode, s, mode_params(mode), slots);
+    const FixtureState d = decode(type, mode, slots);
+    const std::string label = type.name + " / " + mode.name + " / " + what;
+    using enum Attribute;
+    EXPECT_NEAR(d.pan_deg, s.pan_deg, half_step(mode, Pan)) << label;
+    EXPECT_NEAR(d.tilt_deg, s.tilt_deg, half_step(mode, Tilt)) << label;
+    EXPECT_NEAR(d.zoom_deg, s.zoom_deg, half_step(mode, Zoom)) << label;
+    EXPECT_NEAR(d.dimmer, s.dimmer, 4.0f * half_step(mode, Dimmer)) << label;  // the curve's slope is up to 2
+    EXPECT_EQ(d.color_slot, s.color_slot) << label;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(d.color[i], s.color[i], 1.0f / 255.0f) << label << " colour " << i;
+    for (std::size_t w = 0; w < 2; ++w) {
+        const Attribute wheel = w == 0 ? Gobo1 : Gobo2, rotate = w == 0 ? Gobo1PosRotate : Gobo2PosRotate;
+        const float tolerance = std::max(half_step(mode, wheel), half_step(mode, rotate));
+        EXPECT_EQ(d.gobos[w].slot, s.gobos[w].slot) << label << " gobo wheel " << w;
+        EXPECT_NEAR(d.gobos[w].rotation_deg, s.gobos[w].rotation_deg, tolerance) << label << " gobo wheel " << w;
+        EXPECT_NEAR(d.gobos[w].spin_rpm, s.gobos[w].spin_rpm, tolerance) << label << " gobo wheel " << w;
+        EXPECT_NEAR(d.gobos[w].shake_hz, s.gobos[w].shake_hz, tolerance) << label << " gobo wheel " << w;
+    }
+    EXPECT_EQ(d.prism_slot, s.prism_slot) << label;
+    EXPECT_NEAR(d.prism_rotation_deg, s.prism_rotation_deg, half_step(mode, Prism1PosRotate)) << label;
+    EXPECT_NEAR(d.prism_spin_rpm, s.prism_spin_rpm, half_step(mode, Prism1PosRotate)) << label;
+    EXPECT_NEAR(d.focus, s.focus, half_step(mode, Focus1)) << label;
+    EXPECT_NEAR(d.iris, s.iris, half_step(mode, Iris)) << label;
+    EXPECT_NEAR(d.frost, s.frost, half_step(mode, Frost1)) << label;
+    EXPECT_EQ(d.shutter, s.shutter) << label;
+    EXPECT_NEAR(d.strobe_hz, s.strobe_hz, half_step(mode, Shutter1)) << label;
+}
+
+// Three states of what the mode can show: a look with indexed wheels, one with effects (strobe,
+// shake, spins), and the ends of pan and tilt with the shutter closed.
+std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& type, const DmxMode& mode) {
+    using enum Attribute;
+    FixtureState look;
+    look.pan_deg = 30.5f;
+    look.tilt_deg = -40.25f;
+    look.dimmer = 0.25f;
+    if (has_channel(mode, Zoom)) look.zoom_deg = (type.zoom_min_deg + type.zoom_max_deg) / 2.0f;
+    if (has_channel(mode, Focus1)) look.focus = 0.3f;
+    if (has_channel(mode, Iris)) look.iris = 0.6f;
+    if (has_channel(mode, Frost1)) look.frost = 0.4f;
+    if (has_channel(mode, Color1)) {
+        look.color_slot = 2;
+        look.color = type.color_wheel->slots[2].color;
+    }
+    if (has_channel(mode, ColorSub_C)) look.color *= glm::vec3(0.8f, 0.5f, 1.0f);
+    if (has_channel(mode, Gobo1)) look.gobos[0].slot = 3;
+    if (has_channel(mode, Gobo1PosRotate)) look.gobos[0].rotation_deg = 45.0f;
+    if (has_channel(mode, Gobo2)) look.gobos[1].slot = 1;
+    if (has_channel(mode, Prism1)) look.prism_slot = 1;
+    if (has_channel(mode, Prism1PosRotate)) look.prism_rotation_deg = 90.0f;
+
+    FixtureState effects;
+    effects.dimmer = 1.0f;
+    effects.shutter = ShutterMode::strobe;
+    effects.strobe_hz = 5.0f;
+    if (can(mode, Gobo1, RangeKind::shake)) effects.gobos[0] = {2, 0.0f, 0.0f, 2.0f};
+    if (can(mode, Gobo1PosRotate, RangeKind::spin)) effects.gobos[0].spin_rpm = 20.0f;
+    if (can(mode, Gobo2, RangeKind::spin)) effects.gobos[1].spin_rpm = 30.0f;  // the wheel spins: no slot
+    if (has_channel(mode, Prism1)) effects.prism_slot = 1;
+    if (can(mode, Prism1PosRotate, RangeKind::spin)) effects.prism_spin_rpm = -10.0f;
+
+    FixtureState ends;
+    ends.pan_deg = -type.pan_range_deg / 2.0f;
+    ends.tilt_deg = type.tilt_range_deg / 2.0f;
+    ends.shutter = ShutterMode::closed;
+    if (has_channel(mode, Color1)) {
+        ends.color_slot = int(type.color_wheel->slots.size()) - 1;
+        ends.color = type.color_wheel->slots.back().color;
+    }
+    if (has_channel(mode, Gobo1) && !can(mode, Gobo1PosRotate, RangeKind::spin) && can(mode, Gobo1, RangeKind::spin))
+        ends.gobos[0].spin_rpm = 25.0f;  // carried by the wheel
+    else if (has_channel(mode, Gobo1))
+        ends.gobos[0].slot = int(type.gobo_wheels[0].slots.size()) - 1;
+    return {{"look", look}, {"effects", effects}, {"ends", ends}};
+}
+
+}  // namespace
+
+TEST(BuiltinProfiles, EveryModeDecodesWhatItEncodes) {
+    int modes = 0;
+    for (const char* file : {"profile_1200.json", "beam_190.json", "spot_60.json"}) {
+        const FixtureType type = load_builtin(file);
+        for (const DmxMode& mode : type.modes) {
+            ++modes;
+            for (const auto& [what, state] : states_for(type, mode)) expect_round_trip(type, mode, state, what);
+        }
+    }
+    EXPECT_EQ(modes, 4);
+}
+
+TEST(BuiltinProfiles, EncodedBytes) {
+    FixtureState s;
+    s.pan_deg = 0.0f;
+    s.dimmer = 0.25f;
+    s.gobos[0].slot = 3;
+
+    const FixtureType beam = load_builtin("beam_190.json");  // pan coarse on slot 1, fine on slot 3
+    std::vector<std::uint8_t> slots(14, 0);
+    encode(beam, mode_of(beam, "Standard"), s, param_bit(Param::Pan), slots);
+    EXPECT_EQ(slots, (std::vector<std::uint8_t>{0x80, 0, 0x00, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}));
+
+    const FixtureType profile = load_builtin("profile_1200.json");  // 16-bit dimmer, square curve
+    slots.assign(32, 0);
+    encode(profile, mode_of(profile, "Extended"), s, param_bit(Param::Dimmer), slots);
+    EXPECT_EQ(slots[29], 0x80);  // sqrt(0.25) = 0.5 of 0..65535: 32767.5 -> 32768
+    EXPECT_EQ(slots[30], 0x00);
+
+    const FixtureType spot = load_builtin("spot_60.json");  // 8-bit, linear curve
+    slots.assign(8, 0);
+    encode(spot, mode_of(spot, "8-channel"), s, kAllParams, slots);
+    EXPECT_EQ(slots, (std::vector<std::uint8_t>{0x80, 0x80, 0, 0, 24, 64, 255, 0}));
 }
 
 // ---------------------------------------------------------------------------------------------

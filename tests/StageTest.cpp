@@ -169,5 +169,21 @@ TEST(Stage, ControllerOfEachParameterIsItsOwn) {
     EXPECT_EQ(source_name(Source::network), "network");
 }
 
+TEST(Stage, HoldSetsExactlyWhatIsGiven) {
+    Stage stage = two_fixtures();
+    FixtureState s = with_dimmer(0.5f);
+    s.pan_deg = 20;
+    const std::vector<ParamSet> both{kDimmer | param_bit(Param::Pan), kDimmer};
+    stage.hold(Source::playback, both, std::vector<FixtureState>{s, s}, at(1s));
+    EXPECT_EQ(stage.resolve(0, at(1s)).pan_deg, 20.0f);
+    EXPECT_EQ(stage.resolve(1, at(1s)).pan_deg, 0.0f);
+    EXPECT_EQ(stage.resolve(1, at(1s)).dimmer, 0.5f);
+    const std::vector<ParamSet> dimmer_only{kDimmer, ParamSet{}};
+    stage.hold(Source::playback, dimmer_only, std::vector<FixtureState>{s, s}, at(2s));
+    EXPECT_EQ(stage.held(Source::playback, 0), kDimmer);  // pan let go
+    EXPECT_EQ(stage.held(Source::playback, 1), ParamSet{});
+    EXPECT_EQ(stage.resolve(1, at(2s)).dimmer, 0.2f);
+}
+
 }  // namespace
 }  // namespace previs

@@ -1,7 +1,8 @@
 # previs::control - network input: the Modbus TCP protocol (pure), its server on an I/O thread,
-# and the client the console and the tests use.
+# and the client and the chases the console and the tests use.
 add_library(previs_control
   src/access.cpp
+  src/chase.cpp
   src/client.cpp
   src/network_state.cpp
   src/protocol.cpp

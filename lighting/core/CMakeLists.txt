@@ -2,6 +2,8 @@
 add_library(previs_core
   src/aim.cpp
   src/camera.cpp
+  src/cue.cpp
+  src/cue_edit.cpp
   src/dmx.cpp
   src/fixture_numbers.cpp
   src/fixture_spot.cpp
@@ -12,8 +14,10 @@ add_library(previs_core
   src/rig.cpp
   src/rig_motion.cpp
   src/param.cpp
+  src/playback.cpp
   src/show.cpp
   src/stage.cpp
+  src/timeline.cpp
   src/transform.cpp
 )
 add_library(previs::core ALIAS previs_core)

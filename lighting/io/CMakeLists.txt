@@ -1,5 +1,7 @@
-# previs::io - reading show, venue, fixture type, gobo and mesh files; writing images atomically.
+# previs::io - reading show, venue, fixture type, gobo, mesh and cue files; atomic saves.
 add_library(previs_io
+  src/atomic_file.cpp
+  src/cue_file.cpp
   src/fixture_type_file.cpp
   src/gobo_file.cpp
   src/image_file.cpp

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstddef>
+#include <limits>
+#include <optional>
 
 namespace previs {
 
@@ -135,6 +138,114 @@ void note_color_channel(Attribute a, ColorParts& color) {
     }
 }
 
+// Encoding
+
+void put(const DmxChannel& c, std::uint32_t value, std::span<std::uint8_t> footprint) {
+    value = std::min(value, c.max_value());
+    assert(c.coarse >= 0 && std::size_t(c.coarse) < footprint.size());
+    if (!c.fine) {
+        footprint[std::size_t(c.coarse)] = std::uint8_t(value);
+        return;
+    }
+    assert(*c.fine >= 0 && std::size_t(*c.fine) < footprint.size());
+    footprint[std::size_t(c.coarse)] = std::uint8_t(value >> 8);
+    footprint[std::size_t(*c.fine)] = std::uint8_t(value & 0xFFu);
+}
+
+// The raw value of `r` that interpolate() turns into the physical value nearest `v`.
+std::uint32_t invert(const DmxRange& r, float v) {
+    if (r.dmx_to == r.dmx_from || r.from == r.to) return r.dmx_from;
+    const double t = std::clamp((double(v) - double(r.from)) / (double(r.to) - double(r.from)), 0.0, 1.0);
+    return r.dmx_from + std::uint32_t(std::lround(t * double(r.dmx_to - r.dmx_from)));
+}
+
+bool contains(const DmxRange& r, double v) { return v >= std::min(r.from, r.to) && v <= std::max(r.from, r.to); }
+
+// The raw value for physical value `v` among the channel's ranges of `kind` (and of wheel slot
+// `slot`, if given): the first range that contains it, else the nearest end of any. `periodic`:
+// an angle, which may be found 360 degrees away. nullopt where the channel has no such range.
+std::optional<std::uint32_t> value_for(const DmxChannel& c, RangeKind kind, float v, std::optional<int> slot = {},
+                                       bool periodic = false) {
+    const auto wanted = [&](const DmxRange& r) { return r.kind == kind && (!slot || r.slot == *slot); };
+    for (const DmxRange& r : c.ranges) {
+        if (!wanted(r)) continue;
+        double x = v;
+        if (periodic) x += 360.0 * std::ceil((std::min(r.from, r.to) - x) / 360.0);
+        if (contains(r, x)) return invert(r, float(x));
+    }
+    std::optional<std::uint32_t> best;
+    float best_distance = std::numeric_limits<float>::infinity();
+    for (const DmxRange& r : c.ranges) {
+        if (!wanted(r)) continue;
+        for (const auto& [physical, raw] : {std::pair{r.from, r.dmx_from}, std::pair{r.to, r.dmx_to}}) {
+            if (const float d = std::abs(physical - v); d < best_distance) {
+                best_distance = d;
+                best = raw;
+            }
+        }
+    }
+    return best;
+}
+
+// The raw value that selects `kind` (a wheel slot `slot`, the shutter open or closed): the
+// channel's default where it does, since that is the value the fixture's maker put forward,
+// else the middle of the first range that does, away from the edges a console may round over.
+std::optional<std::uint32_t> select(const DmxChannel& c, RangeKind kind, int slot = 0) {
+    const auto wanted = [&](const DmxRange& r) {
+        return r.kind == kind && (kind != RangeKind::slot || r.slot == slot);
+    };
+    for (const DmxRange& r : c.ranges)
+        if (wanted(r) && c.default_value >= r.dmx_from && c.default_value <= r.dmx_to) return c.default_value;
+    for (const DmxRange& r : c.ranges)
+        if (wanted(r)) return r.dmx_from + (r.dmx_to - r.dmx_from) / 2;
+    return std::nullopt;
+}
+
+bool has_kind(const DmxChannel& c, RangeKind kind) {
+    return std::any_of(c.ranges.begin(), c.ranges.end(), [&](const DmxRange& r) { return r.kind == kind; });
+}
+
+const DmxChannel* find_channel(const DmxMode& mode, Attribute a) {
+    for (const DmxChannel& c : mode.channels)
+        if (c.attribute == a) return &c;
+    return nullptr;
+}
+
+// The level before the curve that apply_curve() turns into `y`.
+float invert_curve(DimmerCurve curve, float y) {
+    y = std::clamp(y, 0.0f, 1.0f);
+    switch (curve) {
+        case DimmerCurve::linear: return y;
+        case DimmerCurve::square: return std::sqrt(y);
+        // The inverse of smoothstep 3x^2 - 2x^3 on 0..1, in closed form.
+        case DimmerCurve::s_curve: return 0.5f - std::sin(std::asin(1.0f - 2.0f * y) / 3.0f);
+    }
+    return y;
+}
+
+// A rotate channel (indexed or spinning) from an angle and a speed: a spin range while it spins.
+std::optional<std::uint32_t> rotate_value(const DmxChannel& c, float rotation_deg, float spin_rpm) {
+    if (spin_rpm != 0.0f && has_kind(c, RangeKind::spin)) return value_for(c, RangeKind::spin, spin_rpm);
+    if (has_kind(c, RangeKind::linear)) return value_for(c, RangeKind::linear, rotation_deg, {}, true);
+    return value_for(c, RangeKind::spin, 0.0f);  // only spin ranges: the nearest to standing still
+}
+
+// A gobo wheel channel. `with_spin`: the wheel carries the gobo's spin, having no rotate channel
+// that can spin; a spinning wheel shows no particular slot, so the spin wins over the slot.
+std::optional<std::uint32_t> wheel_value(const DmxChannel& c, const GoboState& g, bool slot_wanted, bool with_spin,
+                                         std::uint32_t current) {
+    if (with_spin && g.spin_rpm != 0.0f) return value_for(c, RangeKind::spin, g.spin_rpm);
+    if (!slot_wanted) {
+        // Only the spin is asked for and it is 0: stop the wheel where it spins, else leave it.
+        const DmxRange* r = find_range(c, current);
+        if (!r || r->kind != RangeKind::spin) return std::nullopt;
+    }
+    if (g.shake_hz != 0.0f && has_kind(c, RangeKind::shake)) {
+        if (auto v = value_for(c, RangeKind::shake, g.shake_hz, g.slot)) return v;
+    }
+    return select(c, RangeKind::slot, g.slot);
+}
+
 }  // namespace
 
 glm::vec3 cto_filter(float amount) {
@@ -173,6 +284,88 @@ FixtureState decode(const FixtureType& type, const DmxMode& mode,
         s.color = wheel * (glm::vec3(1.0f) - color.cmy) * rgb * cto_filter(color.cto);
     }
     return s;
+}
+
+void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& state, ParamSet params,
+            std::span<std::uint8_t> footprint) {
+    const auto wants = [&](Param p) { return (params & param_bit(p)).any(); };
+
+    // The filter CMY or the emitters must make, given what the colour wheel's slot lets through.
+    bool additive = false;
+    for (const DmxChannel& c : mode.channels) {
+        ColorParts parts;
+        note_color_channel(c.attribute, parts);
+        additive = additive || parts.additive;
+    }
+    glm::vec3 wheel{1.0f};
+    if (type.color_wheel && state.color_slot >= 0 && std::size_t(state.color_slot) < type.color_wheel->slots.size())
+        wheel = type.color_wheel->slots[std::size_t(state.color_slot)].color;
+    glm::vec3 filter{1.0f};
+    for (int i = 0; i < 3; ++i)
+        if (wheel[i] > 1e-6f) filter[i] = unit(state.color[i] / wheel[i]);
+    const glm::vec3 cmy = additive ? glm::vec3(0.0f) : glm::vec3(1.0f) - filter;
+
+    for (const DmxChannel& c : mode.channels) {
+        std::optional<std::uint32_t> v;
+        const auto linear_if = [&](Param p, float value) {
+            if (wants(p)) v = value_for(c, RangeKind::linear, value);
+        };
+        switch (c.attribute) {
+            case Attribute::Pan: linear_if(Param::Pan, state.pan_deg); break;
+            case Attribute::Tilt: linear_if(Param::Tilt, state.tilt_deg); break;
+            case Attribute::Zoom: linear_if(Param::Zoom, state.zoom_deg); break;
+            case Attribute::Focus1: linear_if(Param::Focus1, state.focus); break;
+            case Attribute::Iris: linear_if(Param::Iris, state.iris); break;
+            case Attribute::Frost1: linear_if(Param::Frost1, state.frost); break;
+            case Attribute::Dimmer: linear_if(Param::Dimmer, invert_curve(type.dimmer_curve, state.dimmer)); break;
+
+            case Attribute::Gobo1:
+            case Attribute::Gobo2: {
+                const bool first = c.attribute == Attribute::Gobo1;
+                const Param slot_param = first ? Param::Gobo1 : Param::Gobo2;
+                const Param pos_param = first ? Param::Gobo1Pos : Param::Gobo2Pos;
+                const DmxChannel* rotate =
+                    find_channel(mode, first ? Attribute::Gobo1PosRotate : Attribute::Gobo2PosRotate);
+                const bool with_spin =
+                    has_kind(c, RangeKind::spin) && !(rotate && has_kind(*rotate, RangeKind::spin)) && wants(pos_param);
+                if (wants(slot_param) || with_spin)
+                    v = wheel_value(c, state.gobos[first ? 0 : 1], wants(slot_param), with_spin,
+                                    channel_value(c, footprint));
+                break;
+            }
+            case Attribute::Gobo1PosRotate:
+            case Attribute::Gobo2PosRotate: {
+                const bool first = c.attribute == Attribute::Gobo1PosRotate;
+                const GoboState& g = state.gobos[first ? 0 : 1];
+                if (wants(first ? Param::Gobo1Pos : Param::Gobo2Pos)) v = rotate_value(c, g.rotation_deg, g.spin_rpm);
+                break;
+            }
+            case Attribute::Prism1:
+                if (wants(Param::Prism1)) v = select(c, RangeKind::slot, state.prism_slot);
+                break;
+            case Attribute::Prism1PosRotate:
+                if (wants(Param::Prism1Pos)) v = rotate_value(c, state.prism_rotation_deg, state.prism_spin_rpm);
+                break;
+
+            case Attribute::Color1:
+                if (wants(Param::Color)) v = select(c, RangeKind::slot, state.color_slot);
+                break;
+            case Attribute::ColorSub_C: linear_if(Param::Color, cmy.x); break;
+            case Attribute::ColorSub_M: linear_if(Param::Color, cmy.y); break;
+            case Attribute::ColorSub_Y: linear_if(Param::Color, cmy.z); break;
+            case Attribute::ColorAdd_R: linear_if(Param::Color, filter.x); break;
+            case Attribute::ColorAdd_G: linear_if(Param::Color, filter.y); break;
+            case Attribute::ColorAdd_B: linear_if(Param::Color, filter.z); break;
+            case Attribute::CTO: linear_if(Param::Color, 0.0f); break;
+
+            case Attribute::Shutter1:
+                if (!wants(Param::Shutter1)) break;
+                if (state.shutter == ShutterMode::strobe) v = value_for(c, RangeKind::strobe, state.strobe_hz);
+                if (!v) v = select(c, state.shutter == ShutterMode::closed ? RangeKind::closed : RangeKind::open);
+                break;
+        }
+        if (v) put(c, *v, footprint);
+    }
 }
 
 }  // namespace previs

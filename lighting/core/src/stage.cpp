@@ -43,6 +43,14 @@ void Stage::set(Source source, std::size_t fixture, ParamSet params, const Fixtu
     if (now > h.heard) h.heard = now;
 }
 
+void Stage::hold(Source source, std::span<const ParamSet> params, std::span<const FixtureState> values, Time now) {
+    assert(params.size() == size() && values.size() == size());
+    for (std::size_t f = 0; f < size(); ++f) {
+        release(source, f, ~params[f]);
+        set(source, f, params[f], values[f], now);
+    }
+}
+
 void Stage::release(Source source, std::size_t fixture, ParamSet params) {
     assert(fixture < size());
     layers_[static_cast<std::size_t>(source)][fixture].params &= ~params;

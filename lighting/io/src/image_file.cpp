@@ -1,10 +1,11 @@
 #include "previs/io/image_file.hpp"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+
+#include "previs/io/atomic_file.hpp"
 
 namespace previs::io {
 
@@ -20,12 +21,9 @@ Result<ImageEncoding> encoding_for(const std::filesystem::path& file) {
 Result<void> save_image(const std::filesystem::path& file, const Image& image) {
     auto encoding = encoding_for(file);
     if (!encoding) return std::unexpected(encoding.error());
-    // Write beside the target under a temporary name with the same extension (OpenImageIO picks
-    // the format from it), then rename over the target: readers never see half a file.
-    const std::filesystem::path parent = file.parent_path().empty() ? "." : file.parent_path();
-    const std::filesystem::path temp =
-        parent / ("." + file.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                  file.extension().string());
+    // OpenImageIO writes the file itself: give it a temporary beside the target with the same
+    // extension (it picks the format from it), then rename that over the target.
+    const std::filesystem::path temp = temporary_path(file);
     auto out = OIIO::ImageOutput::create(temp.string());
     if (!out) return fail(file.string() + ": cannot create image writer: " + OIIO::geterror());
     const OIIO::TypeDesc format =
@@ -37,13 +35,7 @@ Result<void> save_image(const std::filesystem::path& file, const Image& image) {
         std::filesystem::remove(temp, ignored);
         return fail(file.string() + ": cannot write image: " + out->geterror());
     }
-    std::error_code ec;
-    std::filesystem::rename(temp, file, ec);
-    if (ec) {
-        std::filesystem::remove(temp, ec);
-        return fail(file.string() + ": cannot write image: " + ec.message());
-    }
-    return {};
+    return replace_with_temporary(file, temp, "cannot write image");
 }
 
 }  // namespace previs::io

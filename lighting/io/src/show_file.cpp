@@ -351,7 +351,7 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
 Result<Show> load_show(const std::filesystem::path& file, const std::filesystem::path& gobo_dir) {
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
-    PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "spots", "rig"}));
+    PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "spots", "rig", "cues"}));
     Show show;
     PREVIS_TRY(venue_name, root.string("venue"));
     PREVIS_TRY(venue, load_venue(file.parent_path() / venue_name));
@@ -377,6 +377,12 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
         show.spots.push_back(std::move(spot));
     }
     if (root.has("rig")) PREVIS_CHECK(read_rig(root.child("rig"), file.parent_path(), gobo_dir, show));
+    // Only the name: the cue file is read against the rig (io::load_cues), and need not exist
+    // until the first save.
+    if (root.has("cues")) {
+        PREVIS_TRY(cues, non_empty_string(root, "cues"));
+        show.cues = file.parent_path() / cues;
+    }
     return show;
 }
 

@@ -1,5 +1,6 @@
 // DMX as OLA models it: a universe is 512 slots plus the time of its last update and a
-// priority. Decoding turns a patched fixture's slots into its physical state through its mode.
+// priority. Decoding turns a patched fixture's slots into its physical state through its mode;
+// encoding is its inverse, for a console that drives fixtures by their physical values.
 #pragma once
 
 #include <array>
@@ -9,6 +10,7 @@
 
 #include "previs/core/fixture_state.hpp"
 #include "previs/core/fixture_type.hpp"
+#include "previs/core/param.hpp"
 
 namespace previs {
 
@@ -34,5 +36,17 @@ glm::vec3 cto_filter(float amount);
 // A gobo wheel's spin range overrides its rotate channel's spin.
 FixtureState decode(const FixtureType& type, const DmxMode& mode,
                     std::span<const std::uint8_t> footprint, const FixtureState& defaults = {});
+
+// The inverse of decode() for `params`: each channel of `mode` that drives one of them gets the
+// value (coarse, and fine for 16 bits) that decode() turns back into `state`'s, to the nearest
+// DMX step. A value outside every range of its kind takes the nearest range end; an indexed
+// rotation is taken modulo 360 first. Wheel slots, open and closed take the channel's default
+// where it selects them, else the middle of the first range that does. Colour becomes the
+// colour wheel's slot `color_slot` times CMY (1 - colour / wheel colour) or, in a mode with
+// ColorAdd channels, those emitter levels, with CTO at 0. A gobo wheel whose mode has no
+// spinning rotate channel carries the spin instead of the slot. Channels of other parameters
+// keep their values in `footprint`.
+void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& state, ParamSet params,
+            std::span<std::uint8_t> footprint);
 
 }  // namespace previs

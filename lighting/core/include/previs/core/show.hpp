@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <optional>
 #include <span>
@@ -58,6 +59,7 @@ struct Show {
     std::vector<FixtureState> fixture_states;  // one per rig.fixtures, in the same order
     float exposure_ev100 = 6.0f;         // camera exposure, as on a light meter
     float house_lux = 8.0f;              // dim house light so unlit parts stay visible
+    std::filesystem::path cues;          // the show's cue file (read with the rig); empty: none
 
     std::optional<std::size_t> find_camera(const std::string& name) const;
     std::optional<std::size_t> find_gobo(const std::string& name) const;

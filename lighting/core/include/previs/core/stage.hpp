@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -41,6 +42,9 @@ public:
     // the time `now`, so a console refreshing unchanged values at 44 Hz does not take back what a
     // later change by another source took. Every call is a sign of life from the source.
     void set(Source source, std::size_t fixture, ParamSet params, const FixtureState& values, Time now);
+    // `source` holds exactly `params[f]` of each fixture f at `values[f]`, letting go of the rest
+    // (cue playback's output each frame).
+    void hold(Source source, std::span<const ParamSet> params, std::span<const FixtureState> values, Time now);
     // `source` lets go of `params` of `fixture` (a programmer clear, a release).
     void release(Source source, std::size_t fixture, ParamSet params = kAllParams);
     void release(Source source);

@@ -1,0 +1,135 @@
+// The pieces the headless cue commands share (cue_render.hpp).
+#include "cue_render.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <system_error>
+
+#include "commands.hpp"
+#include "previs/core/param.hpp"
+#include "previs/io/cue_file.hpp"
+
+namespace previs::app {
+
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void raise_stop_flag(int signal) { g_stop_signal = signal; }
+
+}  // namespace
+
+Result<std::filesystem::path> existing_cue_file(const Show& show, const std::filesystem::path& show_file,
+                                                const std::filesystem::path& option, std::string_view option_name) {
+    const std::filesystem::path file = cue_file_of(show, show_file, option);
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(file, ec)) return file;
+    if (!option.empty()) return fail(std::string(option_name) + ": " + file.string() + ": no such file");
+    const std::string missing = show_file.string() + ": the show has no cue file (" + file.string() + " does not exist)";
+    return fail(option_name.empty() ? missing : missing + "; give one with " + std::string(option_name) + " FILE");
+}
+
+Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
+                              std::string_view option_name) {
+    auto headless = open_headless(show_file);
+    if (!headless) return std::unexpected(headless.error());
+    auto file = existing_cue_file(headless->show, show_file, cue_option, option_name);
+    if (!file) return std::unexpected(file.error());
+    auto list = io::load_cues(*file, headless->show.rig);
+    if (!list) return std::unexpected(list.error());
+    if (list->cues.empty()) return fail(file->string() + ": the cue list has no cues");
+    return CueShow{std::move(*headless), std::move(*file), std::move(*list)};
+}
+
+std::vector<FixtureState> stage_states(const Show& show, const PlaybackState& state) {
+    std::vector<FixtureState> states = show.fixture_states;
+    for (std::size_t f = 0; f < states.size() && f < state.params.size(); ++f)
+        for (std::size_t p = 0; p < kParamCount; ++p)
+            if (state.params[f].test(p)) copy_param(static_cast<Param>(p), state.values[f], states[f]);
+    return states;
+}
+
+std::vector<Spot> playback_spots(const Show& show, const CueList& list, std::span<const PlaybackEvent> events,
+                                 double t) {
+    const std::vector<FixtureState> states = stage_states(show, evaluate_playback(list, events, show.fixture_states, t));
+    return frame_spots(show, states, t, kFrameExposure_s);
+}
+
+std::string camera_names(const Show& show) {
+    std::string names;
+    for (const Camera& c : show.venue.cameras) names += (names.empty() ? "" : ", ") + c.name;
+    return names;
+}
+
+Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name) {
+    if (show.venue.cameras.empty()) return fail(show_file.string() + ": the venue has no cameras");
+    if (name.empty()) return 0;
+    if (const auto found = show.find_camera(name)) return *found;
+    return fail(show_file.string() + ": unknown camera \"" + name + "\" (cameras: " + camera_names(show) + ")");
+}
+
+std::string cue_numbers(const CueList& list) {
+    constexpr std::size_t shown = 12;
+    std::string text;
+    for (std::size_t i = 0; i < list.cues.size() && i < shown; ++i)
+        text += (i ? ", " : "") + list.cues[i].number.text();
+    if (list.cues.size() > shown) text += ", ... " + list.cues.back().number.text() + ", " +
+                                          std::to_string(list.cues.size()) + " in all";
+    return text;
+}
+
+Result<std::size_t> cue_index(const CueList& list, const std::filesystem::path& cue_file, std::string_view what,
+                              std::string_view number) {
+    const auto parsed = CueNumber::parse(number);
+    if (!parsed)
+        return fail(std::string(what) + ": \"" + std::string(number) +
+                    "\" is not a cue number (such as 1, 1.5 or 12.125)");
+    if (const auto found = list.find(*parsed)) return *found;
+    return fail(std::string(what) + ": no cue " + parsed->text() + " in " + cue_file.string() + " (cues: " +
+                cue_numbers(list) + ")");
+}
+
+StopOnSignal::StopOnSignal() {
+    g_stop_signal = 0;
+    struct sigaction action{};
+    action.sa_handler = raise_stop_flag;
+    sigemptyset(&action.sa_mask);
+    // SA_RESTART: the renderer's and the image writer's system calls carry on; the flag is looked at
+    // between images.
+    action.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+}
+
+StopOnSignal::~StopOnSignal() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+}
+
+int StopOnSignal::signal() const { return g_stop_signal; }
+
+ProgressBar::ProgressBar(std::string title, std::size_t total)
+    : title_(std::move(title)), total_(std::max<std::size_t>(total, 1)), terminal_(isatty(STDERR_FILENO) == 1) {}
+
+void ProgressBar::show(std::size_t done, std::string_view what) {
+    if (!terminal_) return;
+    constexpr std::size_t width = 20;
+    const std::size_t filled = std::min(width, done * width / total_);
+    const std::string bar = std::string(filled, '#') + std::string(width - filled, '.');
+    // \x1b[K clears what a longer previous line left at the end.
+    std::fprintf(stderr, "\r%s [%s] %zu/%zu %.*s\x1b[K", title_.c_str(), bar.c_str(), done, total_, int(what.size()),
+                 what.data());
+    std::fflush(stderr);
+    drawn_ = true;
+}
+
+void ProgressBar::clear() {
+    if (!drawn_) return;
+    std::fprintf(stderr, "\r\x1b[K");
+    std::fflush(stderr);
+    drawn_ = false;
+}
+
+}  // namespace previs::app

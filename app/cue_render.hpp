@@ -1,0 +1,97 @@
+// What `previs replay`, `previs stills` and `bench --stills` share: a show and its cue list opened
+// for headless rendering, the rig at a moment of playback, cameras and cue numbers looked up with
+// one-line errors, a progress bar on a terminal, and a Ctrl-C that stops after the current image.
+#pragma once
+
+#include <signal.h>
+
+#include <csignal>
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "headless.hpp"
+#include "previs/core/cue.hpp"
+#include "previs/core/playback.hpp"
+#include "previs/core/result.hpp"
+#include "previs/core/show.hpp"
+
+namespace previs::app {
+
+// The strobe exposure of every headless frame: a 1/30 s frame, as `previs render` uses.
+inline constexpr double kFrameExposure_s = 1.0 / 30.0;
+
+// cue_file_of, required to exist: a show without a cue file is an error naming the show and the
+// option (`option_name`, --cues or --cue-file; empty: none) that gives one.
+Result<std::filesystem::path> existing_cue_file(const Show& show, const std::filesystem::path& show_file,
+                                                const std::filesystem::path& option, std::string_view option_name);
+
+struct CueShow {
+    Headless headless;
+    std::filesystem::path cue_file;
+    CueList list;
+};
+
+// The show ready to render and its cue list read against its rig; an empty list is an error too
+// (there is nothing to replay or still).
+Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
+                              std::string_view option_name);
+
+// The rig as `state` leaves it: the show's look with every parameter playback holds on top.
+std::vector<FixtureState> stage_states(const Show& show, const PlaybackState& state);
+// What to draw at time t of `events` on `list`: frame_spots at t of those states, so that gobo
+// spin and strobe are exact at t and a frame is a pure function of t.
+std::vector<Spot> playback_spots(const Show& show, const CueList& list, std::span<const PlaybackEvent> events,
+                                 double t);
+
+std::string camera_names(const Show& show);
+// A camera by name (empty: the first); unknown: "SHOW: unknown camera "x" (cameras: foh, side)".
+Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name);
+
+// "1, 2, 2.5, ..." for messages: the first cues of the list, then how many in all.
+std::string cue_numbers(const CueList& list);
+// A cue by its number as written on the command line; `what` names the option in the message.
+Result<std::size_t> cue_index(const CueList& list, const std::filesystem::path& cue_file, std::string_view what,
+                              std::string_view number);
+
+// While one lives, SIGINT and SIGTERM only raise a flag, so that a long render stops after the
+// image it is on and keeps what it has written. The previous handlers come back on destruction.
+class StopOnSignal {
+public:
+    StopOnSignal();
+    ~StopOnSignal();
+    StopOnSignal(const StopOnSignal&) = delete;
+    StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+    bool requested() const { return signal() != 0; }
+    int signal() const;
+    // The exit status a shell gives a process the signal killed: 128 + the signal.
+    int exit_code() const { return 128 + signal(); }
+
+private:
+    struct sigaction old_int_{}, old_term_{};
+};
+
+// "stills [#####.....] 12/24 cue 5.5 foh" redrawn in place on standard error, only when that is a
+// terminal (a log file gets no carriage-return noise); the line is cleared when done.
+class ProgressBar {
+public:
+    ProgressBar(std::string title, std::size_t total);
+    ~ProgressBar() { clear(); }
+    ProgressBar(const ProgressBar&) = delete;
+    ProgressBar& operator=(const ProgressBar&) = delete;
+
+    void show(std::size_t done, std::string_view what);
+    void clear();
+
+private:
+    std::string title_;
+    std::size_t total_;
+    bool terminal_;
+    bool drawn_ = false;
+};
+
+}  // namespace previs::app

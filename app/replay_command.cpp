@@ -1,0 +1,268 @@
+// `previs replay`: the cue list played in the window in real time, or headless as an image sequence
+// (frame k at t = k / fps of replay_timeline, exact and repeatable), one moment of it, or a video.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "cue_render.hpp"
+#include "previs/core/exposure.hpp"
+#include "previs/core/timeline.hpp"
+#include "previs/io/atomic_file.hpp"
+#include "previs/io/image_file.hpp"
+#include "previs/io/show_file.hpp"
+
+extern char** environ;
+
+namespace previs::app {
+
+namespace {
+
+// frame-%05d.png, the pattern ffmpeg reads back.
+constexpr int kMaxFrames = 100000;
+
+int failure(const std::string& message) {
+    std::cerr << "previs: " << message << "\n";
+    return EXIT_FAILURE;
+}
+
+std::string frame_name(int k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%05d.png", k);
+    return name;
+}
+
+// A number as a person writes it: 10, 29.97, 2.5.
+std::string decimal(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
+}
+
+// The program as execvp would find it on PATH (unset: the default search path), or empty.
+std::filesystem::path find_on_path(const std::string& program) {
+    const char* env = std::getenv("PATH");
+    const std::string path = env ? env : "/usr/local/bin:/usr/bin:/bin";
+    std::size_t start = 0;
+    while (start <= path.size()) {
+        const std::size_t end = std::min(path.find(':', start), path.size());
+        const std::filesystem::path dir = end == start ? "." : path.substr(start, end - start);  // "" = here
+        const std::filesystem::path candidate = dir / program;
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+        start = end + 1;
+    }
+    return {};
+}
+
+// A folder for the frames, made if missing.
+Result<void> make_folder(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return fail("--out: cannot create the folder " + dir.string() + ": " + ec.message());
+    if (!std::filesystem::is_directory(dir, ec)) return fail("--out: " + dir.string() + " is not a folder");
+    return {};
+}
+
+// Frames a longer earlier run left past this one's end: without this the folder (and ffmpeg, which
+// reads frame-%05d.png until a number is missing) would show them as the sequence's tail.
+void remove_stale_frames(const std::filesystem::path& dir, int count) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.size() != 15 || !name.starts_with("frame-") || !name.ends_with(".png")) continue;
+        const std::string digits = name.substr(6, 5);
+        if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        if (std::stoi(digits) >= count) std::filesystem::remove(entry.path(), ec);
+    }
+}
+
+// ffmpeg run directly (no shell: paths go through untouched) into a temporary beside `video`,
+// renamed over it once ffmpeg has succeeded, so a failed or interrupted encode leaves no half file.
+Result<void> encode_video(const std::filesystem::path& ffmpeg, const std::filesystem::path& frames, int count,
+                          double fps, const std::filesystem::path& video, const StopOnSignal& stop) {
+    const std::filesystem::path temporary = io::temporary_path(video);
+    std::vector<std::string> args = {
+        ffmpeg.string(), "-nostdin", "-loglevel", "error", "-y", "-framerate", decimal(fps),
+        "-i", (frames / "frame-%05d.png").string(), "-frames:v", std::to_string(count),
+        // H.264 in 4:2:0 needs even sides; an odd --size gets a black row or column.
+        "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-c:v", "libx264", temporary.string()};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (const int error = posix_spawn(&pid, ffmpeg.c_str(), nullptr, nullptr, argv.data(), environ); error != 0)
+        return fail("--video: cannot run " + ffmpeg.string() + ": " + std::generic_category().message(error));
+    // Polled rather than waited on, so that a stop request is seen: a terminal's Ctrl-C reaches
+    // ffmpeg by itself, a SIGTERM sent to previs alone is passed on.
+    int status = 0;
+    bool passed_on = false;
+    while (true) {
+        const pid_t done = waitpid(pid, &status, WNOHANG);
+        if (done == pid || (done == -1 && errno != EINTR)) break;
+        if (stop.requested() && !passed_on) {
+            kill(pid, SIGTERM);
+            passed_on = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::error_code ignored;
+    if (stop.requested()) {
+        std::filesystem::remove(temporary, ignored);
+        return fail("--video: interrupted; " + video.string() + " was not written");
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        std::filesystem::remove(temporary, ignored);
+        const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                                  : "killed by signal " + std::to_string(WTERMSIG(status));
+        return fail("--video: ffmpeg failed (" + how + ") encoding " + video.string());
+    }
+    return io::replace_with_temporary(video, temporary, "cannot write video");
+}
+
+// Without --out: the window, GO pressed at start. Its options apply only headless.
+int replay_in_window(const ReplayOptions& options) {
+    const std::pair<const char*, bool> headless_only[] = {
+        {"--from", !options.from.empty()}, {"--to", !options.to.empty()}, {"--camera", !options.camera.empty()},
+        {"--video", !options.video.empty()}, {"--at", options.at.has_value()}};
+    for (const auto& [name, given] : headless_only)
+        if (given) return failure(std::string(name) + ": only with --out (the window plays the whole list live)");
+    auto show = io::load_show(options.show);
+    if (!show) return failure(show.error().message);
+    if (auto file = existing_cue_file(*show, options.show, options.cues, "--cues"); !file)
+        return failure(file.error().message);
+    WindowOptions window;
+    window.show = options.show;
+    window.cues = options.cues;
+    window.network = options.network;
+    window.go = true;
+    return run_window(window);
+}
+
+}  // namespace
+
+int run_replay(const ReplayOptions& options) {
+    if (options.out.empty()) return replay_in_window(options);
+
+    // Everything that can be wrong with the request is found before the first frame.
+    if (options.at && !options.video.empty()) return failure("--video: not with --at (--at renders one image)");
+    std::optional<io::ImageEncoding> encoding;
+    if (options.at) {
+        const auto e = io::encoding_for(options.out);
+        if (!e) return failure("--out: " + e.error().message);
+        encoding = *e;
+    }
+    std::filesystem::path ffmpeg;
+    if (!options.video.empty()) {
+        ffmpeg = find_on_path("ffmpeg");
+        if (ffmpeg.empty()) return failure("--video: ffmpeg is not installed (apt-get install ffmpeg)");
+        if (!options.video.has_extension())
+            return failure("--video: " + options.video.string() + " has no extension (ffmpeg picks the format by it: .mp4)");
+    }
+    auto opened = open_cue_show(options.show, options.cues, "--cues");
+    if (!opened) return failure(opened.error().message);
+    const Show& show = opened->headless.show;
+    const CueList& list = opened->list;
+    const auto camera = camera_index(show, options.show, options.camera);
+    if (!camera) return failure(camera.error().message);
+    const auto from = options.from.empty() ? Result<std::size_t>(0)
+                                           : cue_index(list, opened->cue_file, "--from", options.from);
+    if (!from) return failure(from.error().message);
+    const auto to = options.to.empty() ? Result<std::size_t>(list.cues.size() - 1)
+                                       : cue_index(list, opened->cue_file, "--to", options.to);
+    if (!to) return failure(to.error().message);
+    if (*from > *to)
+        return failure("--from: cue " + list.cues[*from].number.text() + " comes after --to cue " +
+                       list.cues[*to].number.text());
+
+    const Timeline timeline = replay_timeline(list, *from, *to, options.hold_s);
+    // The timeline ends where cue `to` would follow on; without its follow the last frame (at end_s
+    // itself) still shows `to`, not the first instant of the next cue.
+    CueList played = list;
+    played.cues[*to].follow_s.reset();
+    const Camera& view = show.venue.cameras[*camera];
+    gl::OffscreenTarget target(options.size);
+    const gl::FrameSettings settings{.size = options.size};
+    gl::Renderer& renderer = opened->headless.renderer;
+    const auto render_at = [&](double t) {
+        const std::vector<Spot> spots = playback_spots(show, played, timeline.events, t);
+        renderer.render(show, spots, view, settings, target.framebuffer());
+    };
+
+    if (options.at) {
+        // Exactly the frame a sequence has at this time: the same state, the same spots.
+        if (*options.at > timeline.end_s)
+            return failure("--at: " + decimal(*options.at) + " s is past the end of the timeline (" +
+                           decimal(timeline.end_s) + " s)");
+        render_at(*options.at);
+        Image image;
+        if (*encoding == io::ImageEncoding::display8) {
+            image = target.read();
+        } else {
+            // EXR stays linear, exposed as `previs render` writes it (1.0 = display white).
+            image = renderer.read_scene();
+            const float exposure = exposure_from_ev100(show.exposure_ev100);
+            for (float& v : image.pixels) v *= exposure;
+        }
+        if (auto saved = io::save_image(options.out, image); !saved) return failure(saved.error().message);
+        std::cout << options.out.string() << "\n";
+        return EXIT_SUCCESS;
+    }
+
+    // A small epsilon: 6.0 s at 10 fps is 60 frames past the first even if end_s came out 5.9999999.
+    const double last = std::floor(timeline.end_s * options.fps + 1e-9);
+    if (last + 1 > kMaxFrames)
+        return failure("--fps: " + decimal(last + 1) + " frames are more than frame-NNNNN.png numbers (" +
+                       std::to_string(kMaxFrames) + "); lower --fps or --hold");
+    const int count = int(last) + 1;
+    if (auto made = make_folder(options.out); !made) return failure(made.error().message);
+
+    StopOnSignal stop;
+    int written = 0;
+    {
+        ProgressBar bar("replay", std::size_t(count));
+        for (int k = 0; k < count && !stop.requested(); ++k) {
+            const double t = double(k) / options.fps;  // not accumulated: frame k is exact
+            render_at(t);
+            const std::filesystem::path file = options.out / frame_name(k);
+            if (auto saved = io::save_image(file, target.read()); !saved) {
+                bar.clear();
+                return failure(saved.error().message + " (" + std::to_string(written) + " frames written before it)");
+            }
+            ++written;
+            char what[48];
+            std::snprintf(what, sizeof what, "t %.2f s", t);
+            bar.show(std::size_t(written), what);
+        }
+    }
+    if (stop.requested()) {
+        std::cerr << "previs: interrupted: " << written << " of " << count << " frames written to "
+                  << options.out.string() << (options.video.empty() ? "" : "; no video") << "\n";
+        return stop.exit_code();
+    }
+    remove_stale_frames(options.out, count);
+    std::cout << options.out.string() << ": " << count << " frames, 0 to " << decimal(timeline.end_s) << " s at "
+              << decimal(options.fps) << " fps, cues " << list.cues[*from].number.text() << " to "
+              << list.cues[*to].number.text() << "\n";
+    if (!options.video.empty()) {
+        if (auto encoded = encode_video(ffmpeg, options.out, count, options.fps, options.video, stop); !encoded) {
+            std::cerr << "previs: " << encoded.error().message << "\n";
+            return stop.requested() ? stop.exit_code() : EXIT_FAILURE;
+        }
+        std::cout << options.video.string() << "\n";
+    }
+    return EXIT_SUCCESS;
+}
+
+}  // namespace previs::app

@@ -1,0 +1,246 @@
+// `previs stills`: per chosen cue and camera the still at the cue's end state, index.html and a
+// contact sheet, all deterministic; and `previs bench --stills`, how many such stills a second.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "commands.hpp"
+#include "contact_sheet.hpp"
+#include "cue_render.hpp"
+#include "previs/core/timeline.hpp"
+#include "previs/io/atomic_file.hpp"
+#include "previs/io/image_file.hpp"
+#include "review_page.hpp"
+
+namespace previs::app {
+
+namespace {
+
+int failure(const std::string& message) {
+    std::cerr << "previs: " << message << "\n";
+    return EXIT_FAILURE;
+}
+
+std::string_view trim(std::string_view s) {
+    const auto first = s.find_first_not_of(" \t");
+    if (first == std::string_view::npos) return {};
+    return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+// "1, 2.5, 4-6": numbers and inclusive ranges of cue numbers (a cue number has no sign, so '-'
+// can only be a range); the cues in list order, each once. Empty: every cue.
+Result<std::vector<std::size_t>> choose_cues(const CueList& list, const std::filesystem::path& cue_file,
+                                             std::string_view text) {
+    std::vector<std::size_t> all(list.cues.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    if (trim(text).empty()) return all;
+    std::vector<bool> chosen(list.cues.size(), false);
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = std::min(text.find(',', start), text.size());
+        const std::string_view item = trim(text.substr(start, end - start));
+        start = end + 1;
+        if (item.empty()) return fail("--cues: an empty entry in \"" + std::string(text) + "\"");
+        const std::size_t dash = item.find('-');
+        const auto first = cue_index(list, cue_file, "--cues", trim(item.substr(0, dash)));
+        if (!first) return std::unexpected(first.error());
+        std::size_t last = *first;
+        if (dash != std::string_view::npos) {
+            const auto to = cue_index(list, cue_file, "--cues", trim(item.substr(dash + 1)));
+            if (!to) return std::unexpected(to.error());
+            if (*to < *first)
+                return fail("--cues: \"" + std::string(item) + "\" runs backwards (cue " +
+                            list.cues[*first].number.text() + " comes after cue " + list.cues[*to].number.text() + ")");
+            last = *to;
+        }
+        for (std::size_t i = *first; i <= last; ++i) chosen[i] = true;
+    }
+    std::vector<std::size_t> cues;
+    for (std::size_t i = 0; i < chosen.size(); ++i)
+        if (chosen[i]) cues.push_back(i);
+    return cues;
+}
+
+// A camera's name in a file name: anything but letters, digits, '.', '_' and '-' becomes '_'.
+std::string file_part(std::string_view name) {
+    std::string out(name);
+    for (char& c : out) {
+        const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                          c == '_' || c == '-';
+        if (!keep) c = '_';
+    }
+    return out.empty() ? "_" : out;
+}
+
+// One cue's still: its playback state (for the page) and the spots to draw.
+struct StillState {
+    std::vector<FixtureState> states;
+    std::vector<ParamSet> held;
+    std::vector<Spot> spots;
+};
+StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
+    const StillMoment moment = still_moment(list, cue);
+    PlaybackState playback = evaluate_playback(moment.list, moment.events, show.fixture_states, moment.time_s);
+    StillState still;
+    still.states = stage_states(show, playback);
+    still.held = std::move(playback.params);
+    still.spots = frame_spots(show, still.states, moment.time_s, kFrameExposure_s);
+    return still;
+}
+
+}  // namespace
+
+int run_stills(const StillsOptions& options) {
+    auto opened = open_cue_show(options.show, options.cue_file, "--cue-file");
+    if (!opened) return failure(opened.error().message);
+    const Show& show = opened->headless.show;
+    const CueList& list = opened->list;
+    const auto cues = choose_cues(list, opened->cue_file, options.cues);
+    if (!cues) return failure(cues.error().message);
+    std::vector<std::size_t> cameras;
+    if (options.cameras.empty()) {
+        for (std::size_t c = 0; c < show.venue.cameras.size(); ++c) cameras.push_back(c);
+        if (cameras.empty()) return failure(options.show.string() + ": the venue has no cameras");
+    }
+    for (const std::string& name : options.cameras) {
+        const auto camera = camera_index(show, options.show, name);
+        if (!camera) return failure(camera.error().message);
+        if (std::find(cameras.begin(), cameras.end(), *camera) == cameras.end()) cameras.push_back(*camera);
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(options.out, ec);
+    if (ec) return failure("--out: cannot create the folder " + options.out.string() + ": " + ec.message());
+    if (!std::filesystem::is_directory(options.out, ec))
+        return failure("--out: " + options.out.string() + " is not a folder");
+
+    ReviewPage page;
+    page.show = options.show.string();
+    page.cue_file = opened->cue_file.string();
+    page.size = options.size;
+    for (std::size_t c : cameras) page.cameras.push_back(show.venue.cameras[c].name);
+    page.asked = cues->size();
+    std::vector<SheetCell> cells;
+
+    gl::OffscreenTarget target(options.size);
+    const gl::FrameSettings settings{.size = options.size};
+    const std::size_t total = cues->size() * cameras.size();
+    std::size_t written = 0;
+    StopOnSignal stop;
+    {
+        ProgressBar bar("stills", total);
+        for (const std::size_t i : *cues) {
+            if (stop.requested()) break;
+            const Cue& cue = list.cues[i];
+            const std::string number = cue.number.text();
+            const StillState still = still_state(show, list, i);
+            ReviewCue review;
+            review.cue = cue;
+            review.cue.fixtures.clear();  // the page shows the resulting state, not what was recorded
+            review.fixtures = review_fixtures(show, still.states, still.held);
+            for (const std::size_t c : cameras) {
+                if (stop.requested()) break;
+                const Camera& camera = show.venue.cameras[c];
+                bar.show(written, "cue " + number + " " + camera.name);
+                opened->headless.renderer.render(show, still.spots, camera, settings, target.framebuffer());
+                const Image image = target.read();
+                const std::string file = "cue-" + number + "-" + file_part(camera.name) + ".png";
+                if (auto saved = io::save_image(options.out / file, image); !saved) {
+                    bar.clear();
+                    return failure(saved.error().message + " (" + std::to_string(written) +
+                                   " stills written before it; no index.html or contact sheet)");
+                }
+                ++written;
+                review.stills.push_back({camera.name, file});
+                const std::string camera_part = cameras.size() > 1 ? " " + camera.name : "";
+                cells.push_back({thumbnail(image), number + camera_part + (cue.label.empty() ? "" : "  " + cue.label)});
+            }
+            if (!review.stills.empty()) page.cues.push_back(std::move(review));
+        }
+    }
+
+    // The page and the sheet for what was done, interrupted or not: a stopped run still leaves a
+    // consistent, reviewable folder (the page says it is partial).
+    if (!page.cues.empty()) {
+        if (auto saved = io::write_file_atomic(options.out / "index.html", review_page_html(page)); !saved)
+            return failure(saved.error().message);
+        std::string title = options.show.string() + "  " + std::to_string(page.cues.size()) +
+                            (page.cues.size() == 1 ? " cue" : " cues");
+        if (page.cues.size() < page.asked) title += " (stopped: " + std::to_string(page.asked) + " asked)";
+        const int columns = cameras.size() > 1 ? int(cameras.size()) : 4;
+        if (auto saved = io::save_image(options.out / "contact-sheet.png", contact_sheet(title, cells, columns)); !saved)
+            return failure(saved.error().message);
+    }
+    if (stop.requested()) {
+        std::cerr << "previs: interrupted: " << written << " of " << total << " stills written to "
+                  << options.out.string()
+                  << (page.cues.empty() ? "; index.html and contact-sheet.png were not written"
+                                        : "; index.html and contact-sheet.png show those")
+                  << "\n";
+        return stop.exit_code();
+    }
+    std::cout << options.out.string() << ": " << written << " stills (" << cues->size()
+              << (cues->size() == 1 ? " cue" : " cues") << " x " << cameras.size()
+              << (cameras.size() == 1 ? " camera" : " cameras") << "), index.html, contact-sheet.png\n";
+    return EXIT_SUCCESS;
+}
+
+int run_bench_stills(const BenchOptions& options) {
+    auto opened = open_cue_show(options.show, {}, "");
+    if (!opened) return failure(opened.error().message);
+    const Show& show = opened->headless.show;
+    const CueList& list = opened->list;
+    const auto first_camera = camera_index(show, options.show, "");
+    if (!first_camera) return failure(first_camera.error().message);
+    const Camera& camera = show.venue.cameras[*first_camera];
+    gl::OffscreenTarget target(options.size);
+    const gl::FrameSettings settings{.size = options.size, .shadows = true};
+
+    // A still is timed from its playback state to the finished frame (glFinish), then to the image
+    // in memory: both figures, since a readback's cost differs a lot between drivers.
+    struct Timed {
+        double rendered_ms, read_ms;
+    };
+    const auto still = [&](std::size_t cue) {
+        const auto start = std::chrono::steady_clock::now();
+        const StillState state = still_state(show, list, cue);
+        opened->headless.renderer.render(show, state.spots, camera, settings, target.framebuffer());
+        glFinish();
+        const auto rendered = std::chrono::steady_clock::now();
+        const Image image = target.read();
+        const auto read = std::chrono::steady_clock::now();
+        return Timed{std::chrono::duration<double, std::milli>(rendered - start).count(),
+                     std::chrono::duration<double, std::milli>(read - start).count()};
+    };
+    // Warm-up: every cue once compiles every program variant its optics need and uploads all.
+    for (std::size_t i = 0; i < list.cues.size(); ++i) still(i);
+    std::vector<double> rendered, read;
+    for (int i = 0; i < options.frames; ++i) {
+        // Cue after cue, as `previs stills` does: the heads move, so shadow maps are redrawn.
+        const Timed t = still(std::size_t(i) % list.cues.size());
+        rendered.push_back(t.rendered_ms);
+        read.push_back(t.read_ms);
+    }
+    const auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    const double with_read = median(read), without_read = median(rendered);
+    const gl::Info info = gl::info();
+    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
+    std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, %dx%d, %d stills\n",
+                options.show.string().c_str(), show.spots.size() + show.rig.fixtures.size(), list.cues.size(),
+                opened->cue_file.string().c_str(), camera.name.c_str(), options.size.x, options.size.y,
+                options.frames);
+    std::printf("with readback to an image: median %.3f ms per still, %.2f stills/s\n", with_read,
+                1000.0 / with_read);
+    std::printf("without readback:          median %.3f ms per still, %.2f stills/s\n", without_read,
+                1000.0 / without_read);
+    return EXIT_SUCCESS;
+}
+
+}  // namespace previs::app

@@ -1,0 +1,31 @@
+// The timeline a replay plays unattended, and the moment a still shows: cue playback events laid
+// out in time, so that headless sequences and stills are pure functions of the cue list.
+#pragma once
+
+#include <cstddef>
+
+#include "previs/core/playback.hpp"
+
+namespace previs {
+
+struct Timeline {
+    std::vector<PlaybackEvent> events;
+    double end_s = 0.0;  // when the last cue's fades are complete and its hold has passed
+};
+
+// GO to cue `from` at t = 0; each next cue up to `to` (indices into list.cues, from <= to) GOes
+// once the previous cue's fades are complete and `hold_s` has passed, unless the previous cue
+// follows on by itself (its follow then sets the time). Ends `hold_s` after cue `to` completes, or
+// when a follow of cue `to` would leave it.
+Timeline replay_timeline(const CueList& list, std::size_t from, std::size_t to, double hold_s);
+
+// A still of cue `cue`: the list without its follows (a still shows the cue, not the next one),
+// and the time at which, gone to at t = 0, every fade of the cue is complete.
+struct StillMoment {
+    CueList list;
+    std::vector<PlaybackEvent> events;
+    double time_s = 0.0;
+};
+StillMoment still_moment(const CueList& list, std::size_t cue);
+
+}  // namespace previs

@@ -1,0 +1,37 @@
+// Cue files (JSON, versioned): a show's cue list with its timings and, per cue, the values it
+// records for each fixture of the rig, by fixture number. Saved atomically, with an autosave beside
+// the file for recovery. The format is documented in docs/cue-format.md.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "previs/core/cue.hpp"
+#include "previs/core/result.hpp"
+#include "previs/core/rig.hpp"
+
+namespace previs::io {
+
+inline constexpr int kCueFileVersion = 1;
+
+// Reads a cue list for `rig`: fixture numbers, attributes and their ranges are checked against
+// it. Errors name the file, the JSON path and the value, e.g.
+// "cues.json: cues[2].fixtures.999: no fixture 999 in the rig".
+Result<CueList> load_cues(const std::filesystem::path& file, const Rig& rig);
+
+// The file's text. Precondition: every CueFixture::fixture indexes rig.fixtures.
+std::string cues_to_json(const CueList& list, const Rig& rig);
+
+// Writes cues_to_json atomically: a failed save leaves the previous file intact.
+Result<void> save_cues(const std::filesystem::path& file, const CueList& list, const Rig& rig);
+
+// Autosave: FILE.autosave beside the file, written atomically like a save. On start, a newer
+// autosave than the file (or one whose file does not exist) is offered for recovery; load it with
+// load_cues(autosave_path(file), rig). Once the list is really saved, discard the autosave.
+std::filesystem::path autosave_path(const std::filesystem::path& file);
+Result<void> autosave_cues(const std::filesystem::path& file, const CueList& list, const Rig& rig);
+std::optional<std::filesystem::path> newer_autosave(const std::filesystem::path& file);
+Result<void> discard_autosave(const std::filesystem::path& file);  // no autosave is fine
+
+}  // namespace previs::io

@@ -1,0 +1,593 @@
+// Reads and writes cue files (docs/cue-format.md): every value checked against the rig's fixture
+// types on the way in, written back in the same format so that load -> save -> load is exact.
+#include "previs/io/cue_file.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "json_reader.hpp"
+#include "previs/io/atomic_file.hpp"
+
+namespace previs::io {
+
+namespace {
+
+constexpr std::array<std::string_view, 4> kGroupNames{"position", "color", "beam", "intensity"};
+
+std::string in_quotes(std::string_view s) {
+    std::string out(1, '"');
+    out += s;
+    return out += '"';
+}
+
+// As json_reader.cpp shows a value in a message: its JSON text, cut at 40 characters.
+std::string describe(const nlohmann::json& v) {
+    std::string s = v.dump();
+    if (s.size() > 40) s = s.substr(0, 37) + "...";
+    return s;
+}
+
+std::string param_list() {
+    std::string out;
+    for (std::size_t i = 0; i < kParamCount; ++i)
+        out += (i ? ", " : "") + std::string(param_name(static_cast<Param>(i)));
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+// Times are read as double, as Timing holds them: through float, 0.1 would come back 0.10000000149.
+Result<double> seconds(const JsonNode& node) {
+    const nlohmann::json& v = node.value();
+    if (!v.is_number()) return std::unexpected(node.error("expected a number of seconds, got " + describe(v)));
+    const double s = v.get<double>();
+    if (s < 0.0) return std::unexpected(node.error(format_number(s) + " is negative (times are seconds, >= 0)"));
+    return s;
+}
+
+Result<float> number_in(const JsonNode& node, float lo, float hi) {
+    PREVIS_TRY(v, node.as_number());
+    if (v < lo || v > hi)
+        return std::unexpected(node.error(format_number(v) + " is out of range [" + format_number(lo) + ", " +
+                                          format_number(hi) + "]"));
+    return v;
+}
+
+Result<float> number_field(const JsonNode& node, const char* key, float fallback) {
+    if (!node.has(key)) return fallback;
+    return node.child(key).as_number();
+}
+
+Result<glm::vec3> unit_rgb(const JsonNode& node) {
+    PREVIS_TRY(rgb, node.as_vec3());
+    if (glm::any(glm::lessThan(rgb, glm::vec3(0))) || glm::any(glm::greaterThan(rgb, glm::vec3(1))))
+        return std::unexpected(node.error(describe(node.value()) + " has a component outside [0, 1]"));
+    return rgb;
+}
+
+// The fixture a cue's values are for, as messages name it.
+struct Target {
+    const Fixture& fixture;
+    const FixtureType& type;
+
+    Error lacks(const JsonNode& node, std::string_view what) const {
+        return node.error("fixture " + std::to_string(fixture.number) + " has no " + std::string(what));
+    }
+};
+
+// A wheel slot by its index (0 = open) or its name. `wheel` is null where the type lacks it.
+Result<int> read_slot(const JsonNode& node, const Wheel* wheel, std::string_view wheel_name, const Target& target) {
+    if (!wheel) return std::unexpected(target.lacks(node, wheel_name));
+    const nlohmann::json& v = node.value();
+    const int last = int(wheel->slots.size()) - 1;
+    if (v.is_string()) {
+        const std::string name = v.get<std::string>();
+        std::string list;
+        for (std::size_t i = 0; i < wheel->slots.size(); ++i) {
+            if (wheel->slots[i].name == name) return int(i);
+            list += (list.empty() ? "" : ", ") + in_quotes(wheel->slots[i].name);
+        }
+        return std::unexpected(node.error("unknown slot " + in_quotes(name) + " of the " + std::string(wheel_name) +
+                                          " (" + list + ")"));
+    }
+    if (!v.is_number_integer())
+        return std::unexpected(node.error("expected a slot number or name, got " + describe(v)));
+    // Compared as double: no unsigned wrap-around.
+    const double slot = v.get<double>();
+    if (slot < 0 || slot > last)
+        return std::unexpected(node.error(v.dump() + " is out of range [0, " + std::to_string(last) + "] of the " +
+                                          std::string(wheel_name)));
+    return int(v.get<std::int64_t>());
+}
+
+// An indexed angle with an optional spin: 45, or {"rotation": 45, "spin": 10}.
+Result<std::pair<float, float>> read_rotation(const JsonNode& node) {
+    if (node.value().is_number()) {
+        PREVIS_TRY(rotation, node.as_number());
+        return std::pair{rotation, 0.0f};
+    }
+    if (!node.value().is_object())
+        return std::unexpected(node.error("expected degrees or {\"rotation\": degrees, \"spin\": rpm}, got " +
+                                          describe(node.value())));
+    PREVIS_CHECK(node.expect_object({"rotation", "spin"}));
+    PREVIS_TRY(rotation, number_field(node, "rotation", 0.0f));
+    PREVIS_TRY(spin, number_field(node, "spin", 0.0f));
+    return std::pair{rotation, spin};
+}
+
+Result<void> read_color(const JsonNode& node, const Target& target, FixtureState& s) {
+    const nlohmann::json& v = node.value();
+    if (v.is_array()) {
+        PREVIS_TRY(rgb, unit_rgb(node));
+        s.color = rgb;
+        s.color_slot = 0;
+        return {};
+    }
+    if (!v.is_object())
+        return std::unexpected(node.error("expected [r, g, b] or {\"wheel\": slot}, got " + describe(v)));
+    PREVIS_CHECK(node.expect_object({"wheel", "filter"}));
+    if (!node.has("wheel")) return std::unexpected(node.error("missing field \"wheel\""));
+    const Wheel* wheel = target.type.color_wheel ? &*target.type.color_wheel : nullptr;
+    PREVIS_TRY(slot, read_slot(node.child("wheel"), wheel, "colour wheel", target));
+    s.color_slot = slot;
+    s.color = wheel->slots[std::size_t(slot)].color;
+    if (node.has("filter")) {
+        PREVIS_TRY(filter, unit_rgb(node.child("filter")));
+        s.color = filter;
+    }
+    return {};
+}
+
+Result<void> read_gobo(const JsonNode& node, std::size_t w, const Target& target, GoboState& g) {
+    const Wheel* wheel = w < target.type.gobo_wheels.size() ? &target.type.gobo_wheels[w] : nullptr;
+    const char* wheel_name = w == 0 ? "first gobo wheel" : "second gobo wheel";
+    if (!node.value().is_object()) {
+        PREVIS_TRY(slot, read_slot(node, wheel, wheel_name, target));
+        g.slot = slot;
+        g.shake_hz = 0.0f;
+        return {};
+    }
+    PREVIS_CHECK(node.expect_object({"slot", "shake"}));
+    if (!node.has("slot")) return std::unexpected(node.error("missing field \"slot\""));
+    PREVIS_TRY(slot, read_slot(node.child("slot"), wheel, wheel_name, target));
+    float shake = 0.0f;
+    if (node.has("shake")) {
+        PREVIS_TRY(hz, number_in(node.child("shake"), 0.0f, 100.0f));
+        shake = hz;
+    }
+    g.slot = slot;
+    g.shake_hz = shake;
+    return {};
+}
+
+Result<void> read_shutter(const JsonNode& node, FixtureState& s) {
+    const nlohmann::json& v = node.value();
+    if (v == "open" || v == "closed") {
+        s.shutter = v == "open" ? ShutterMode::open : ShutterMode::closed;
+        s.strobe_hz = 0.0f;
+        return {};
+    }
+    if (!v.is_object())
+        return std::unexpected(node.error("expected \"open\", \"closed\" or {\"strobe\": Hz}, got " + describe(v)));
+    PREVIS_CHECK(node.expect_object({"strobe"}));
+    if (!node.has("strobe")) return std::unexpected(node.error("missing field \"strobe\""));
+    const JsonNode strobe = node.child("strobe");
+    PREVIS_TRY(hz, strobe.as_number());
+    if (hz <= 0.0f || hz > 100.0f)
+        return std::unexpected(strobe.error(format_number(hz) + " is out of range (0, 100]"));
+    s.shutter = ShutterMode::strobe;
+    s.strobe_hz = hz;
+    return {};
+}
+
+// One attribute's value into `s`, in FixtureState's units, within the fixture type's ranges.
+Result<void> read_param(Param p, const JsonNode& node, const Target& target, FixtureState& s) {
+    const FixtureType& type = target.type;
+    switch (p) {
+        case Param::Pan: {
+            const float half = 0.5f * type.pan_range_deg;
+            PREVIS_TRY(pan, number_in(node, -half, half));
+            s.pan_deg = pan;
+            return {};
+        }
+        case Param::Tilt: {
+            const float half = 0.5f * type.tilt_range_deg;
+            PREVIS_TRY(tilt, number_in(node, -half, half));
+            s.tilt_deg = tilt;
+            return {};
+        }
+        case Param::Zoom: {
+            PREVIS_TRY(zoom, number_in(node, type.zoom_min_deg, type.zoom_max_deg));
+            s.zoom_deg = zoom;
+            return {};
+        }
+        case Param::Dimmer: {
+            PREVIS_TRY(dimmer, number_in(node, 0.0f, 1.0f));
+            s.dimmer = dimmer;
+            return {};
+        }
+        case Param::Focus1: {
+            PREVIS_TRY(focus, number_in(node, 0.0f, 1.0f));
+            s.focus = focus;
+            return {};
+        }
+        case Param::Iris: {
+            PREVIS_TRY(iris, number_in(node, 0.0f, 1.0f));
+            s.iris = iris;
+            return {};
+        }
+        case Param::Frost1: {
+            PREVIS_TRY(frost, number_in(node, 0.0f, 1.0f));
+            s.frost = frost;
+            return {};
+        }
+        case Param::Color: return read_color(node, target, s);
+        case Param::Gobo1: return read_gobo(node, 0, target, s.gobos[0]);
+        case Param::Gobo2: return read_gobo(node, 1, target, s.gobos[1]);
+        case Param::Gobo1Pos:
+        case Param::Gobo2Pos: {
+            const std::size_t w = p == Param::Gobo1Pos ? 0 : 1;
+            if (w >= type.gobo_wheels.size())
+                return std::unexpected(target.lacks(node, w == 0 ? "first gobo wheel" : "second gobo wheel"));
+            PREVIS_TRY(rotation, read_rotation(node));
+            s.gobos[w].rotation_deg = rotation.first;
+            s.gobos[w].spin_rpm = rotation.second;
+            return {};
+        }
+        case Param::Prism1: {
+            PREVIS_TRY(slot, read_slot(node, type.prism_wheel ? &*type.prism_wheel : nullptr, "prism wheel", target));
+            s.prism_slot = slot;
+            return {};
+        }
+        case Param::Prism1Pos: {
+            if (!type.prism_wheel) return std::unexpected(target.lacks(node, "prism wheel"));
+            PREVIS_TRY(rotation, read_rotation(node));
+            s.prism_rotation_deg = rotation.first;
+            s.prism_spin_rpm = rotation.second;
+            return {};
+        }
+        case Param::Shutter1: return read_shutter(node, s);
+    }
+    return {};
+}
+
+Result<CueFixture> read_cue_fixture(const JsonNode& node, std::size_t index, const Rig& rig) {
+    if (!node.value().is_object())
+        return std::unexpected(node.error("expected an object, got " + describe(node.value())));
+    const Fixture& fixture = rig.fixtures[index];
+    const Target target{fixture, rig.types[fixture.type]};
+    CueFixture entry;
+    entry.fixture = index;
+    for (const auto& [key, _] : node.value().items()) {
+        const JsonNode value = node.child(key.c_str());
+        const auto param = parse_param(key);
+        if (!param) return std::unexpected(value.error("unknown attribute; expected one of " + param_list()));
+        PREVIS_CHECK(read_param(*param, value, target, entry.values));
+        entry.params |= param_bit(*param);
+    }
+    return entry;
+}
+
+// Keys are fixture numbers as written ("101"): a leading zero or sign would let two keys name one
+// fixture.
+std::optional<int> fixture_number(const std::string& key) {
+    if (key.empty() || key.size() > 9 || key[0] == '0') return std::nullopt;
+    int number = 0;
+    const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), number);
+    if (ec != std::errc() || end != key.data() + key.size()) return std::nullopt;
+    return number;
+}
+
+Result<std::vector<CueFixture>> read_cue_fixtures(const JsonNode& node, const Rig& rig) {
+    if (!node.value().is_object())
+        return std::unexpected(node.error("expected an object of fixture numbers, got " + describe(node.value())));
+    std::vector<CueFixture> fixtures;
+    for (const auto& [key, _] : node.value().items()) {
+        const JsonNode entry = node.child(key.c_str());
+        const auto number = fixture_number(key);
+        if (!number) return std::unexpected(entry.error(in_quotes(key) + " is not a fixture number"));
+        const auto found = std::find_if(rig.fixtures.begin(), rig.fixtures.end(),
+                                        [&](const Fixture& f) { return f.number == *number; });
+        if (found == rig.fixtures.end())
+            return std::unexpected(entry.error("no fixture " + key + " in the rig"));
+        PREVIS_TRY(fixture, read_cue_fixture(entry, std::size_t(found - rig.fixtures.begin()), rig));
+        fixtures.push_back(std::move(fixture));
+    }
+    // The object's keys come sorted as text ("1001" before "201"); the model wants rig order.
+    std::sort(fixtures.begin(), fixtures.end(),
+              [](const CueFixture& a, const CueFixture& b) { return a.fixture < b.fixture; });
+    return fixtures;
+}
+
+Result<CueNumber> read_cue_number(const JsonNode& node) {
+    const nlohmann::json& v = node.value();
+    std::optional<CueNumber> number;
+    // A JSON number is taken as written: nlohmann prints the shortest text that reads back the same.
+    if (v.is_string()) number = CueNumber::parse(v.get<std::string>());
+    else if (v.is_number()) number = CueNumber::parse(v.dump());
+    if (!number)
+        return std::unexpected(node.error(describe(v) +
+                                          " is not a cue number (such as 1, 1.5 or 12.125: at most three decimals)"));
+    return *number;
+}
+
+Result<Timing> read_timing(const JsonNode& node, Timing fallback) {
+    Timing t = fallback;
+    if (node.has("fade")) {
+        PREVIS_TRY(fade, seconds(node.child("fade")));
+        t.fade_s = fade;
+    }
+    if (node.has("delay")) {
+        PREVIS_TRY(delay, seconds(node.child("delay")));
+        t.delay_s = delay;
+    }
+    return t;
+}
+
+Result<Cue> read_cue(const JsonNode& node, const Rig& rig) {
+    PREVIS_CHECK(node.expect_object({"number", "label", "fade", "delay", "follow", "times", "fixtures"}));
+    Cue cue;
+    if (!node.has("number")) return std::unexpected(node.error("missing field \"number\""));
+    PREVIS_TRY(number, read_cue_number(node.child("number")));
+    cue.number = number;
+    if (node.has("label")) {
+        PREVIS_TRY(label, node.string("label"));
+        cue.label = label;
+    }
+    PREVIS_TRY(timing, read_timing(node, cue.timing));
+    cue.timing = timing;
+    if (node.has("follow")) {
+        PREVIS_TRY(follow, seconds(node.child("follow")));
+        cue.follow_s = follow;
+    }
+    if (node.has("times")) {
+        const JsonNode times = node.child("times");
+        if (!times.value().is_object())
+            return std::unexpected(times.error("expected an object, got " + describe(times.value())));
+        for (const auto& [key, _] : times.value().items()) {
+            const JsonNode group = times.child(key.c_str());
+            const auto known = std::find(kGroupNames.begin(), kGroupNames.end(), key);
+            if (known == kGroupNames.end())
+                return std::unexpected(group.error("unknown group; expected one of position, color, beam, intensity"));
+            PREVIS_CHECK(group.expect_object({"fade", "delay"}));
+            // A group time gives what differs; the rest is the cue's.
+            PREVIS_TRY(group_timing, read_timing(group, cue.timing));
+            cue.group_timing[std::size_t(known - kGroupNames.begin())] = group_timing;
+        }
+    }
+    if (node.has("fixtures")) {
+        PREVIS_TRY(fixtures, read_cue_fixtures(node.child("fixtures"), rig));
+        cue.fixtures = std::move(fixtures);
+    }
+    return cue;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+using Ordered = nlohmann::ordered_json;
+
+// A double as JSON: whole numbers without ".0", so that "fade": 3 stays 3.
+Ordered number(double v) {
+    if (std::abs(v) < 1e15 && v == std::trunc(v)) return Ordered(std::int64_t(v));
+    return Ordered(v);
+}
+
+// A float by the shortest decimal that reads back as the same float: 0.2f is written 0.2, not
+// 0.20000000298023224.
+Ordered number(float v) {
+    char text[32];
+    const auto written = std::to_chars(text, text + sizeof text, v);
+    double d = 0.0;
+    std::from_chars(text, written.ptr, d);
+    return number(d);
+}
+
+Ordered rgb(glm::vec3 c) { return Ordered::array({number(c.x), number(c.y), number(c.z)}); }
+
+Ordered rotation_json(float rotation_deg, float spin_rpm) {
+    if (spin_rpm == 0.0f) return number(rotation_deg);
+    return Ordered{{"rotation", number(rotation_deg)}, {"spin", number(spin_rpm)}};
+}
+
+Ordered param_json(Param p, const FixtureState& s, const FixtureType& type) {
+    switch (p) {
+        case Param::Pan: return number(s.pan_deg);
+        case Param::Tilt: return number(s.tilt_deg);
+        case Param::Zoom: return number(s.zoom_deg);
+        case Param::Dimmer: return number(s.dimmer);
+        case Param::Focus1: return number(s.focus);
+        case Param::Iris: return number(s.iris);
+        case Param::Frost1: return number(s.frost);
+        case Param::Color: {
+            if (s.color_slot == 0) return rgb(s.color);
+            Ordered color{{"wheel", s.color_slot}};
+            // The slot's own colour is implied; CMY or CTO on top of it is written out.
+            const bool plain = type.color_wheel && std::size_t(s.color_slot) < type.color_wheel->slots.size() &&
+                               type.color_wheel->slots[std::size_t(s.color_slot)].color == s.color;
+            if (!plain) color["filter"] = rgb(s.color);
+            return color;
+        }
+        case Param::Gobo1:
+        case Param::Gobo2: {
+            const GoboState& g = s.gobos[p == Param::Gobo1 ? 0 : 1];
+            if (g.shake_hz == 0.0f) return g.slot;
+            return Ordered{{"slot", g.slot}, {"shake", number(g.shake_hz)}};
+        }
+        case Param::Gobo1Pos:
+        case Param::Gobo2Pos: {
+            const GoboState& g = s.gobos[p == Param::Gobo1Pos ? 0 : 1];
+            return rotation_json(g.rotation_deg, g.spin_rpm);
+        }
+        case Param::Prism1: return s.prism_slot;
+        case Param::Prism1Pos: return rotation_json(s.prism_rotation_deg, s.prism_spin_rpm);
+        case Param::Shutter1:
+            switch (s.shutter) {
+                case ShutterMode::open: return "open";
+                case ShutterMode::closed: return "closed";
+                case ShutterMode::strobe: return Ordered{{"strobe", number(s.strobe_hz)}};
+            }
+    }
+    return nullptr;
+}
+
+Ordered timing_json(const Timing& t) { return Ordered{{"fade", number(t.fade_s)}, {"delay", number(t.delay_s)}}; }
+
+// One line of JSON with a space after each colon and comma, the way people write it by hand.
+std::string compact(const Ordered& j) {
+    const auto text = [](const Ordered& v) { return v.dump(-1, ' ', false, Ordered::error_handler_t::replace); };
+    std::string out;
+    if (j.is_object()) {
+        out = "{";
+        for (auto it = j.begin(); it != j.end(); ++it)
+            out += (it == j.begin() ? "" : ", ") + text(Ordered(it.key())) + ": " + compact(it.value());
+        return out + "}";
+    }
+    if (j.is_array()) {
+        out = "[";
+        for (std::size_t i = 0; i < j.size(); ++i) out += (i ? ", " : "") + compact(j[i]);
+        return out + "]";
+    }
+    return text(j);
+}
+
+}  // namespace
+
+Result<CueList> load_cues(const std::filesystem::path& file, const Rig& rig) {
+    PREVIS_TRY(json, parse_json_file(file));
+    const JsonNode root(json, file.string(), "");
+    if (!json.is_object()) return std::unexpected(root.error("expected an object, got " + describe(json)));
+    // The version first: a newer file's new fields are not typos.
+    if (!root.has("version")) return std::unexpected(root.error("missing field \"version\""));
+    const JsonNode version = root.child("version");
+    if (!version.value().is_number_integer())
+        return std::unexpected(version.error("expected a whole number, got " + describe(version.value())));
+    if (version.value() != kCueFileVersion)
+        return std::unexpected(version.error(version.value().dump() +
+                                             " is not a supported version (this previs reads " +
+                                             std::to_string(kCueFileVersion) + ")"));
+    PREVIS_CHECK(root.expect_object({"version", "mode", "move_in_black", "back_fade", "cues"}));
+
+    CueList list;
+    if (root.has("mode")) {
+        PREVIS_TRY(mode, root.string("mode"));
+        if (mode == "tracking") list.mode = CueMode::tracking;
+        else if (mode == "cue_only") list.mode = CueMode::cue_only;
+        else
+            return std::unexpected(root.child("mode").error("unknown mode " + in_quotes(mode) +
+                                                            " (tracking or cue_only)"));
+    }
+    if (root.has("move_in_black")) {
+        const JsonNode node = root.child("move_in_black");
+        if (!node.value().is_boolean())
+            return std::unexpected(node.error("expected true or false, got " + describe(node.value())));
+        list.move_in_black = node.value().get<bool>();
+    }
+    if (root.has("back_fade")) {
+        PREVIS_TRY(back_fade, seconds(root.child("back_fade")));
+        list.back_fade_s = back_fade;
+    }
+
+    if (!root.has("cues")) return std::unexpected(root.error("missing field \"cues\""));
+    const JsonNode cues = root.child("cues");
+    PREVIS_CHECK(cues.expect_array());
+    for (std::size_t i = 0; i < cues.value().size(); ++i) {
+        const JsonNode node = cues.element(i);
+        PREVIS_TRY(cue, read_cue(node, rig));
+        if (!list.cues.empty() && !(list.cues.back().number < cue.number)) {
+            const std::string previous = "cues[" + std::to_string(i - 1) + "]";
+            const std::string what = list.cues.back().number == cue.number
+                                         ? "duplicate cue number " + cue.number.text() + " (as " + previous + ")"
+                                         : cue.number.text() + " is lower than " + previous + "'s " +
+                                               list.cues.back().number.text() +
+                                               " (cue numbers must be strictly ascending)";
+            return std::unexpected(node.child("number").error(what));
+        }
+        list.cues.push_back(std::move(cue));
+    }
+    return list;
+}
+
+std::string cues_to_json(const CueList& list, const Rig& rig) {
+    std::string out = "{\n";
+    out += "  \"version\": " + std::to_string(kCueFileVersion) + ",\n";
+    out += std::string("  \"mode\": ") + (list.mode == CueMode::tracking ? "\"tracking\"" : "\"cue_only\"") + ",\n";
+    out += std::string("  \"move_in_black\": ") + (list.move_in_black ? "true" : "false") + ",\n";
+    out += "  \"back_fade\": " + compact(number(list.back_fade_s)) + ",\n";
+    out += "  \"cues\": [";
+    // One cue takes a line for its number and times and one line per fixture: diffs stay readable.
+    for (std::size_t i = 0; i < list.cues.size(); ++i) {
+        const Cue& cue = list.cues[i];
+        Ordered head{{"number", cue.number.text()}, {"label", cue.label}, {"fade", number(cue.timing.fade_s)},
+                     {"delay", number(cue.timing.delay_s)}};
+        if (cue.follow_s) head["follow"] = number(*cue.follow_s);
+        std::string head_text = compact(head);
+        head_text = head_text.substr(1, head_text.size() - 2);  // without its braces
+        out += std::string(i ? "," : "") + "\n    {" + head_text;
+        Ordered times = Ordered::object();
+        for (std::size_t g = 0; g < cue.group_timing.size(); ++g)
+            if (cue.group_timing[g]) times[std::string(kGroupNames[g])] = timing_json(*cue.group_timing[g]);
+        if (!times.empty()) out += ",\n     \"times\": " + compact(times);
+        out += ",\n     \"fixtures\": {";
+        for (std::size_t f = 0; f < cue.fixtures.size(); ++f) {
+            const CueFixture& entry = cue.fixtures[f];
+            assert(entry.fixture < rig.fixtures.size());
+            const Fixture& fixture = rig.fixtures[entry.fixture];
+            Ordered values = Ordered::object();
+            for (std::size_t p = 0; p < kParamCount; ++p)
+                if (entry.params.test(p)) {
+                    const Param param = static_cast<Param>(p);
+                    values[std::string(param_name(param))] = param_json(param, entry.values, rig.types[fixture.type]);
+                }
+            out += std::string(f ? "," : "") + "\n       \"" + std::to_string(fixture.number) + "\": ";
+            out += compact(values);
+        }
+        out += cue.fixtures.empty() ? "}}" : "\n     }}";
+    }
+    out += list.cues.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    return out;
+}
+
+Result<void> save_cues(const std::filesystem::path& file, const CueList& list, const Rig& rig) {
+    return write_file_atomic(file, cues_to_json(list, rig));
+}
+
+std::filesystem::path autosave_path(const std::filesystem::path& file) {
+    std::filesystem::path autosave = file;
+    autosave += ".autosave";
+    return autosave;
+}
+
+Result<void> autosave_cues(const std::filesystem::path& file, const CueList& list, const Rig& rig) {
+    return write_file_atomic(autosave_path(file), cues_to_json(list, rig));
+}
+
+std::optional<std::filesystem::path> newer_autosave(const std::filesystem::path& file) {
+    const std::filesystem::path autosave = autosave_path(file);
+    std::error_code ec;
+    const auto autosaved = std::filesystem::last_write_time(autosave, ec);
+    if (ec) return std::nullopt;  // no autosave
+    const auto saved = std::filesystem::last_write_time(file, ec);
+    if (ec || autosaved > saved) return autosave;  // never saved, or changed since
+    return std::nullopt;
+}
+
+Result<void> discard_autosave(const std::filesystem::path& file) {
+    const std::filesystem::path autosave = autosave_path(file);
+    std::error_code ec;
+    std::filesystem::remove(autosave, ec);
+    if (ec) return fail(autosave.string() + ": cannot remove the autosave: " + ec.message());
+    return {};
+}
+
+}  // namespace previs::io

@@ -1,0 +1,471 @@
+// `previs stills` and `previs replay` run as a user runs them, on the demo show with a small cue
+// file of the test's own (so that exactly one thing differs between two cues): repeatable stills,
+// the review page, a replay's frame k equal to `--at k/fps`, Ctrl-C keeping what was written, and
+// the one-line errors. Headless (EGL; llvmpipe without a GPU), at a small size to stay fast.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "temp_dir_test.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path source_dir = PREVIS_SOURCE_DIR;
+const fs::path demo_show = source_dir / "venues/demo/show.json";
+const fs::path demo_venue = source_dir / "venues/demo/venue.json";
+const std::string binary = PREVIS_BINARY;
+const std::string size = "--size 160x90";
+
+// Cue 2 differs from cue 1 only in fixture 101's first gobo (open -> Star); cue 2.5 fades fixture
+// 201's dimmer and changes its gobo, under a label that needs escaping. Binary-exact times: the
+// timeline (hold 0.25) is GO 1 at 0, GO 2 at 0.25 (1 s fade), GO 2.5 at 1.5 (0.5 s), end at 2.25.
+const char* const kCues = R"({
+  "version": 1,
+  "mode": "tracking",
+  "cues": [
+    {"number": 1, "label": "Open white", "fade": 0,
+     "fixtures": {"101": {"Dimmer": 1, "Gobo1": 0, "Color": [1, 1, 1]}, "201": {"Dimmer": 1, "Gobo1": 0}}},
+    {"number": 2, "label": "Star", "fade": 1, "fixtures": {"101": {"Gobo1": "Star"}}},
+    {"number": 2.5, "label": "Dots & \"stars\" <b>", "fade": 0.5,
+     "fixtures": {"201": {"Dimmer": 0.3, "Gobo1": "Dots"}}}
+  ]
+})";
+constexpr int kReplayFrames = 23;  // t = 0 .. 2.2 at 10 fps: floor(2.25 * 10) + 1
+
+std::string quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+std::string quote(const fs::path& p) { return quote(p.string()); }
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+    ASSERT_TRUE(out.good()) << file;
+}
+
+std::set<std::string> names_in(const fs::path& dir) {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
+    return names;
+}
+
+struct Outcome {
+    int status = -1;  // exit status; -1 if it did not exit normally
+    std::string out;
+    std::string err;
+};
+
+std::ostream& operator<<(std::ostream& os, const Outcome& r) {
+    return os << "exit " << r.status << "\n--- stdout:\n" << r.out << "--- stderr:\n" << r.err << "---";
+}
+
+struct Picture {
+    int width = 0, height = 0, channels = 0;
+    std::vector<float> pixels;
+};
+
+Picture read_picture(const fs::path& file) {
+    Picture pic;
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) {
+        ADD_FAILURE() << "cannot open " << file << ": " << OIIO::geterror();
+        return pic;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    pic.width = spec.width;
+    pic.height = spec.height;
+    pic.channels = spec.nchannels;
+    pic.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
+    EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pic.pixels.data())) << in->geterror();
+    return pic;
+}
+
+// Pixels whose largest channel difference is over `threshold`; -1 when the sizes differ.
+long differing_pixels(const Picture& a, const Picture& b, float threshold) {
+    if (a.width != b.width || a.height != b.height || a.channels != b.channels || a.pixels.empty()) return -1;
+    long count = 0;
+    for (std::size_t p = 0; p < a.pixels.size(); p += std::size_t(a.channels)) {
+        float d = 0.0f;
+        for (int c = 0; c < a.channels; ++c) d = std::max(d, std::abs(a.pixels[p + c] - b.pixels[p + c]));
+        count += d > threshold;
+    }
+    return count;
+}
+
+std::size_t count_lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
+
+std::string frame_name(int k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%05d.png", k);
+    return name;
+}
+
+class CueCliTest : public previs::test::TempDirTest {
+protected:
+    CueCliTest() : TempDirTest("previs-cue-cli-") {}
+
+    void SetUp() override {
+        TempDirTest::SetUp();
+        cues_ = dir_ / "cues.json";
+        write_text(cues_, kCues);
+    }
+
+    // Runs `previs ARGS` (ARGS already shell-quoted), with `env` before it ("PATH=..."), capturing
+    // stdout, stderr and the exit status.
+    Outcome run(const std::string& args, const std::string& env = "") {
+        const fs::path out = dir_ / "stdout.txt";
+        const fs::path err = dir_ / "stderr.txt";
+        const std::string command =
+            env + (env.empty() ? "" : " ") + quote(binary) + " " + args + " >" + quote(out) + " 2>" + quote(err);
+        const int raw = std::system(command.c_str());
+        Outcome r;
+        r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+        r.out = read_text(out);
+        r.err = read_text(err);
+        fs::remove(out);
+        fs::remove(err);
+        return r;
+    }
+
+    Outcome stills(const fs::path& out, const std::string& extra = "") {
+        return run("stills " + quote(demo_show) + " --cue-file " + quote(cues_) + " --out " + quote(out) + " " + size +
+                   (extra.empty() ? "" : " " + extra));
+    }
+    Outcome replay(const fs::path& out, const std::string& extra = "") {
+        return run("replay " + quote(demo_show) + " --cues " + quote(cues_) + " --out " + quote(out) + " " + size +
+                   " --fps 10 --hold 0.25 --no-network" + (extra.empty() ? "" : " " + extra));
+    }
+
+    // A failing command: non-zero exit, exactly one line on stderr, "previs: ...".
+    void expect_one_line_failure(const Outcome& r) {
+        EXPECT_NE(r.status, 0) << r;
+        EXPECT_NE(r.status, -1) << "did not exit normally (crashed?)\n" << r;
+        EXPECT_EQ(r.err.rfind("previs: ", 0), 0u) << r;
+        EXPECT_EQ(count_lines(r.err), 1u) << r;
+    }
+
+    // Starts previs in the background (stderr to a file), for the tests that interrupt it.
+    pid_t spawn(const std::vector<std::string>& args, const fs::path& err) {
+        std::vector<std::string> all = {binary};
+        all.insert(all.end(), args.begin(), args.end());
+        std::vector<char*> argv;
+        for (std::string& a : all) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        pid_t pid = -1;
+        const int error = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        EXPECT_EQ(error, 0);
+        return error == 0 ? pid : -1;
+    }
+
+    fs::path cues_;
+};
+
+// Waits (up to two minutes: llvmpipe on a busy machine) for `file` to appear.
+bool wait_for(const fs::path& file) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+    while (!fs::exists(file)) {
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stills
+
+TEST_F(CueCliTest, StillsTwiceAreByteIdentical) {
+    const fs::path a = dir() / "a", b = dir() / "b";
+    const Outcome first = stills(a, "--camera foh --camera top");
+    ASSERT_EQ(first.status, 0) << first;
+    EXPECT_EQ(first.err, "") << first;  // no progress bar: stderr is not a terminal
+    ASSERT_EQ(stills(b, "--camera foh --camera top").status, 0);
+    const std::set<std::string> expected = {"cue-1-foh.png", "cue-1-top.png",   "cue-2-foh.png",
+                                            "cue-2-top.png", "cue-2.5-foh.png", "cue-2.5-top.png",
+                                            "index.html",    "contact-sheet.png"};
+    EXPECT_EQ(names_in(a), expected);  // and no temporaries left behind
+    EXPECT_EQ(names_in(b), expected);
+    for (const std::string& name : expected) EXPECT_EQ(read_text(a / name), read_text(b / name)) << name;
+    const Picture still = read_picture(a / "cue-2.5-foh.png");
+    EXPECT_EQ(still.width, 160);
+    EXPECT_EQ(still.height, 90);
+    // Every camera in rows: a cue a row, 320 px thumbnails, 12 px margins, 8 px gaps, a title line.
+    const Picture sheet = read_picture(a / "contact-sheet.png");
+    EXPECT_EQ(sheet.width, 2 * 12 + 2 * 320 + 8);
+    EXPECT_EQ(sheet.height, 2 * 12 + 24 + 3 * 180 + 2 * 8);
+}
+
+TEST_F(CueCliTest, IndexListsEveryCueAndItsImages) {
+    const fs::path out = dir() / "stills";
+    const Outcome r = stills(out);
+    ASSERT_EQ(r.status, 0) << r;
+    const std::string html = read_text(out / "index.html");
+    for (const char* cue : {"1", "2", "2.5"})
+        EXPECT_NE(html.find("<section id=\"cue-" + std::string(cue) + "\">"), std::string::npos) << cue;
+    // The label is escaped, never markup.
+    EXPECT_NE(html.find("Dots &amp; &quot;stars&quot; &lt;b&gt;"), std::string::npos);
+    EXPECT_EQ(html.find("<b>"), std::string::npos);
+    EXPECT_EQ(html.find("<script"), std::string::npos);
+    // Every image the page references is beside it; with no --camera, every camera's.
+    std::set<std::string> referenced;
+    const std::regex src("src=\"([^\"]*)\"");
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), src); it != std::sregex_iterator(); ++it)
+        referenced.insert((*it)[1].str());
+    EXPECT_EQ(referenced.size(), 9u);  // 3 cues x foh, side, top
+    for (const std::string& file : referenced) {
+        EXPECT_EQ(file.find('/'), std::string::npos) << file;
+        EXPECT_TRUE(fs::exists(out / file)) << file;
+    }
+    EXPECT_TRUE(referenced.count("cue-2.5-side.png"));
+    // The key values: fixture 101's gobo is open in cue 1 and Star in cue 2; 201 at 30 % in 2.5.
+    const std::string cue2 = html.substr(html.find("id=\"cue-2\""), html.find("id=\"cue-2.5\"") - html.find("id=\"cue-2\""));
+    EXPECT_NE(cue2.find("<td>101</td>"), std::string::npos);
+    EXPECT_NE(cue2.find("<td>Star</td>"), std::string::npos);
+    EXPECT_NE(html.find("<td>201</td><td>LED Spot 3</td><td class=\"num\">30&nbsp;%"), std::string::npos);
+    EXPECT_NE(html.find("fade 0.5&nbsp;s"), std::string::npos);
+}
+
+TEST_F(CueCliTest, AGoboChangeChangesTheStill) {
+    const fs::path out = dir() / "stills";
+    ASSERT_EQ(stills(out, "--cues '1, 2' --camera foh").status, 0);
+    EXPECT_EQ(names_in(out), (std::set<std::string>{"cue-1-foh.png", "cue-2-foh.png", "index.html", "contact-sheet.png"}));
+    const Picture open = read_picture(out / "cue-1-foh.png");
+    const Picture star = read_picture(out / "cue-2-foh.png");
+    const long changed = differing_pixels(open, star, 4.0f / 255.0f);
+    EXPECT_GT(changed, 20) << "only fixture 101's gobo differs, and it should show";
+    EXPECT_LT(changed, 160 * 90 / 4) << "the rest of the stage is the same";
+}
+
+TEST_F(CueCliTest, CueListRanges) {
+    const fs::path out = dir() / "stills";
+    const Outcome r = stills(out, "--cues ' 2-2.5 ' --camera side");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(names_in(out), (std::set<std::string>{"cue-2-side.png", "cue-2.5-side.png", "index.html",
+                                                      "contact-sheet.png"}));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Replay
+
+TEST_F(CueCliTest, ReplayFrameKIsTheMomentKOverFps) {
+    const fs::path frames = dir() / "frames";
+    const Outcome r = replay(frames);
+    ASSERT_EQ(r.status, 0) << r;
+    std::set<std::string> expected;
+    for (int k = 0; k < kReplayFrames; ++k) expected.insert(frame_name(k));
+    EXPECT_EQ(names_in(frames), expected);
+
+    // 0.2: before cue 2's GO; 0.3: its gobo has snapped in; 1.7: cue 2.5's dimmer fade under way;
+    // 2.2: the last frame.
+    for (const int k : {2, 3, 17, 22}) {
+        const fs::path at = dir() / ("at-" + std::to_string(k) + ".png");
+        char t[16];
+        std::snprintf(t, sizeof t, "%.1f", k / 10.0);
+        const Outcome one = run("replay " + quote(demo_show) + " --cues " + quote(cues_) + " --out " + quote(at) + " " +
+                                size + " --hold 0.25 --no-network --at " + t);
+        ASSERT_EQ(one.status, 0) << one;
+        EXPECT_EQ(differing_pixels(read_picture(at), read_picture(frames / frame_name(k)), 0.0f), 0) << "t = " << t;
+    }
+    // The frames move: the gobo's change and the fade both show.
+    const auto frame = [&](int k) { return read_picture(frames / frame_name(k)); };
+    EXPECT_EQ(differing_pixels(frame(0), frame(2), 0.0f), 0);
+    EXPECT_GT(differing_pixels(frame(2), frame(3), 4.0f / 255.0f), 20);
+    EXPECT_GT(differing_pixels(frame(15), frame(17), 1.0f / 255.0f), 0);
+    EXPECT_GT(differing_pixels(frame(17), frame(20), 1.0f / 255.0f), 0);
+    EXPECT_EQ(differing_pixels(frame(20), frame(22), 0.0f), 0);  // cue 2.5 complete at 2.0
+}
+
+TEST_F(CueCliTest, ReplayFromTo) {
+    const fs::path frames = dir() / "frames";
+    // Cue 2 alone: its 1 s fade and the hold, 1.25 s: frames 0 .. 12.
+    const Outcome r = replay(frames, "--from 2 --to 2");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(names_in(frames).size(), 13u);
+}
+
+TEST_F(CueCliTest, VideoWithoutFfmpegFailsBeforeRendering) {
+    const fs::path empty = dir() / "no-ffmpeg";
+    fs::create_directories(empty);
+    const fs::path frames = dir() / "frames";
+    const Outcome without = run("replay " + quote(demo_show) + " --cues " + quote(cues_) + " --out " + quote(frames) +
+                                    " " + size + " --video " + quote(dir() / "replay.mp4"),
+                                "PATH=" + quote(empty));
+    EXPECT_NE(without.status, 0) << without;
+    EXPECT_EQ(without.err, "previs: --video: ffmpeg is not installed (apt-get install ffmpeg)\n") << without;
+    EXPECT_EQ(without.out, "");
+    EXPECT_FALSE(fs::exists(frames));
+    EXPECT_FALSE(fs::exists(dir() / "replay.mp4"));
+}
+
+TEST_F(CueCliTest, InterruptedReplayKeepsItsFrames) {
+    const fs::path frames = dir() / "frames";
+    const fs::path err = dir() / "err.txt";
+    // Long enough that it cannot finish first: 240 fps for a minute.
+    const pid_t pid = spawn({"replay", demo_show.string(), "--cues", cues_.string(), "--out", frames.string(), "--size",
+                             "160x90", "--fps", "240", "--hold", "60", "--no-network"},
+                            err);
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(wait_for(frames / frame_name(2)));
+    ASSERT_EQ(kill(pid, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping cleanly";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+    const std::string message = read_text(err);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(message, m, std::regex("previs: interrupted: ([0-9]+) of ([0-9]+) frames written to "
+                                                        "(.*)\n")))
+        << message;
+    const int written = std::stoi(m[1].str());
+    EXPECT_EQ(m[3].str(), frames.string());
+    EXPECT_GE(written, 3);
+    EXPECT_LT(written, std::stoi(m[2].str()));
+    std::set<std::string> expected;
+    for (int k = 0; k < written; ++k) expected.insert(frame_name(k));
+    EXPECT_EQ(names_in(frames), expected);  // whole frames only, no temporaries
+    EXPECT_EQ(read_picture(frames / frame_name(written - 1)).width, 160);
+}
+
+TEST_F(CueCliTest, InterruptedStillsWriteThePageForWhatWasDone) {
+    const fs::path out = dir() / "stills";
+    const fs::path err = dir() / "err.txt";
+    // 3 cues x 3 cameras at a larger size, stopped once the first still is on disk.
+    const pid_t pid = spawn({"stills", demo_show.string(), "--cue-file", cues_.string(), "--out", out.string(),
+                             "--size", "960x540"},
+                            err);
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(wait_for(out / "cue-1-foh.png"));
+    ASSERT_EQ(kill(pid, SIGTERM), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping cleanly";
+    const std::string message = read_text(err);
+    if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "finished before the signal arrived";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(message, m, std::regex("previs: interrupted: ([0-9]+) of 9 stills written to .*; "
+                                                        "index.html and contact-sheet.png show those\n")))
+        << message;
+    const std::string html = read_text(out / "index.html");
+    EXPECT_NE(html.find("Stopped early"), std::string::npos);
+    EXPECT_TRUE(fs::exists(out / "contact-sheet.png"));
+    std::size_t pngs = 0;
+    for (const std::string& name : names_in(out)) pngs += name.starts_with("cue-");
+    EXPECT_EQ(pngs, std::size_t(std::stoi(m[1].str())));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Errors: one line naming the option or the file and the value, nothing written
+
+TEST_F(CueCliTest, UnknownCueNumbers) {
+    const fs::path out = dir() / "out";
+    const std::string cues = cues_.string();
+    Outcome r = stills(out, "--cues '1, 7'");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --cues: no cue 7 in " + cues + " (cues: 1, 2, 2.5)\n");
+    r = stills(out, "--cues 'x'");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --cues: \"x\" is not a cue number (such as 1, 1.5 or 12.125)\n");
+    r = stills(out, "--cues '2.5-1'");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --cues: \"2.5-1\" runs backwards (cue 2.5 comes after cue 1)\n");
+    r = stills(out, "--cues '1,,2'");
+    expect_one_line_failure(r);
+    r = replay(out, "--from 3");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --from: no cue 3 in " + cues + " (cues: 1, 2, 2.5)\n");
+    r = replay(out, "--from 2.5 --to 1");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --from: cue 2.5 comes after --to cue 1\n");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CueCliTest, UnknownCameraListsTheCameras) {
+    const fs::path out = dir() / "out";
+    const std::string expected =
+        "previs: " + demo_show.string() + ": unknown camera \"balcony\" (cameras: foh, side, top)\n";
+    Outcome r = stills(out, "--camera foh --camera balcony");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, expected);
+    r = replay(out, "--camera balcony");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, expected);
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CueCliTest, AtPastTheEnd) {
+    const fs::path at = dir() / "at.png";
+    const Outcome r = replay(at, "--at 2.5");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --at: 2.5 s is past the end of the timeline (2.25 s)\n");
+    EXPECT_FALSE(fs::exists(at));
+}
+
+TEST_F(CueCliTest, ShowWithoutACueFile) {
+    // The demo show beside no cue file: SHOW_STEM.cues.json is where one would be.
+    std::ifstream in(demo_show);
+    nlohmann::json show = nlohmann::json::parse(in);
+    show["venue"] = demo_venue.string();
+    show.erase("cues");
+    const fs::path file = dir() / "bare.json";
+    write_text(file, show.dump(2));
+    const fs::path out = dir() / "out";
+    const std::string expected = "previs: " + file.string() + ": the show has no cue file (" +
+                                 (dir() / "bare.cues.json").string() + " does not exist); give one with ";
+    Outcome r = run("stills " + quote(file) + " --out " + quote(out) + " " + size);
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, expected + "--cue-file FILE\n");
+    r = run("replay " + quote(file) + " --out " + quote(out) + " " + size);
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, expected + "--cues FILE\n");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+// The demo's own cue list, once it has one: every cue still renders.
+TEST_F(CueCliTest, DemoCueList) {
+    const fs::path demo_cues = source_dir / "venues/demo/cues.json";
+    if (!fs::exists(demo_cues)) GTEST_SKIP() << demo_cues << " does not exist yet";
+    const fs::path out = dir() / "demo";
+    const Outcome r = run("stills " + quote(demo_show) + " --cue-file " + quote(demo_cues) + " --out " + quote(out) +
+                          " " + size + " --camera foh");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_TRUE(fs::exists(out / "index.html"));
+    EXPECT_TRUE(fs::exists(out / "contact-sheet.png"));
+}
+
+}  // namespace
