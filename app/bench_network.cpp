@@ -2,6 +2,7 @@
 // write the universes over loopback at 44 Hz while this thread renders the frame of `previs serve`.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -31,8 +32,8 @@ using Clock = std::chrono::steady_clock;
 constexpr auto kRefresh = std::chrono::microseconds(1'000'000 / 44);  // one DMX refresh
 constexpr int kMaxRegisters = 123;  // per write request (function 16)
 constexpr int kRequests = (kSlotsPerUniverse + kMaxRegisters - 1) / kMaxRegisters;  // per universe
-constexpr int kMinUniverses = 8;    // what the issue asks for: 8 universes, whatever the clients
-constexpr int kMaxBlocks = 4;       // idle and loaded alternate, so drift affects both alike
+constexpr int kMinUniverses = 8;  // what the issue asks for: 8 universes, whatever the clients
+constexpr int kMaxBlocks = 4;     // idle and loaded alternate, so drift affects both alike
 // A block lasts at least this long, so that a fast renderer still sees many refreshes per block
 // and requests/s is not a count of a handful.
 constexpr auto kMinBlock = std::chrono::milliseconds(500);
@@ -115,6 +116,14 @@ std::array<std::uint16_t, kSlotsPerUniverse> refresh_values(const UniversePlan& 
     return values;
 }
 
+// Request `request` (slots from request * kMaxRegisters + 1) of the universe's `values`.
+Result<void> write_request(control::Client& client, int universe, std::span<const std::uint16_t> values,
+                           int request) {
+    const int first = request * kMaxRegisters;
+    return client.write_registers(control::Client::register_of(universe, first + 1),
+                                  values.subspan(first, std::min(kMaxRegisters, kSlotsPerUniverse - first)));
+}
+
 // The sequence number whose low 16 bits are `low`, nearest `last` (the one seen before): the marker
 // wraps every 65536 refreshes (25 minutes at 44 Hz), and this keeps counting through the wrap.
 std::int64_t unwrap(std::int64_t last, std::uint16_t low) {
@@ -122,7 +131,11 @@ std::int64_t unwrap(std::int64_t last, std::uint16_t low) {
     return last + step;
 }
 
-// When each refresh of one universe sent its marker request: sent[n - 1] for refresh n (from 1).
+// Refreshes are numbered from here, just short of the marker's wrap, so that every run, the
+// shortest test included, crosses it (after 64 refreshes, 1.5 s) and the unwrapping is exercised.
+constexpr std::int64_t kFirstRefresh = 65536 - 64;
+
+// When each refresh of one universe sent its marker request: sent[n - kFirstRefresh] for refresh n.
 struct SendLog {
     std::mutex mutex;
     std::vector<Clock::time_point> sent;
@@ -135,41 +148,42 @@ struct Schedule {
     bool sending = false;
     Clock::time_point start;  // of the current loaded block
     int active = 0;           // consoles inside a loaded block
+    // While the render loop runs a loaded block's frames: the latency under load is what is asked
+    // for, not that of the refreshes sent while the blocks change over.
+    std::atomic<bool> rendering = false;
 };
 
 struct Console {
     explicit Console(control::Client c) : client(std::move(c)) {}
     control::Client client;
-    std::vector<std::size_t> universes;  // indices into the plans, which this console alone writes
-    Clock::duration offset{};            // consoles are not in step: each starts its refresh here
+    std::vector<std::size_t> universes;   // indices into the plans, which this console alone writes
+    Clock::duration offset{};             // consoles are not in step: each starts its refresh here
     std::vector<std::uint32_t> sequence;  // last refresh sent, per universe
     std::vector<double> network_ms;       // write -> in snapshot(), per marker request
     std::string error;
 };
 
 bool send_refresh(Console& console, const control::Server& server, std::span<const UniversePlan> plans,
-                  std::span<SendLog> logs) {
+                  std::span<SendLog> logs, const std::atomic<bool>& rendering) {
     for (std::size_t k = 0; k < console.universes.size(); ++k) {
         const UniversePlan& plan = plans[console.universes[k]];
         SendLog& log = logs[console.universes[k]];
         const std::uint32_t sequence = ++console.sequence[k];
         const auto values = refresh_values(plan, sequence);
         for (const int request : plan.order) {
-            const int first = request * kMaxRegisters;
-            const auto slots = std::span(values).subspan(first, std::min(kMaxRegisters, kSlotsPerUniverse - first));
             const bool marked = request == plan.marker_request;
             Clock::time_point sent;
             if (marked) {
+                // Logged before the write: a frame may take the marker before the reply is back.
                 sent = Clock::now();
                 std::lock_guard lock(log.mutex);
                 log.sent.push_back(sent);
             }
-            if (auto written = console.client.write_registers(control::Client::register_of(plan.universe, first + 1), slots);
-                !written) {
+            if (auto written = write_request(console.client, plan.universe, values, request); !written) {
                 console.error = written.error().message;
                 return false;
             }
-            if (marked) {
+            if (marked && rendering) {
                 // The server stamps a universe under the lock snapshot() takes, as it applies the
                 // write. This console is the universe's only writer and its write has been answered,
                 // so the stamp is this request's: the moment it became part of every snapshot, not
@@ -192,7 +206,7 @@ void run_console(std::stop_token stop, Console& console, Schedule& schedule, con
         while (!schedule.changed.wait_until(lock, stop, next, [&] { return !schedule.sending; }) &&
                !stop.stop_requested()) {
             lock.unlock();
-            const bool sent = send_refresh(console, server, plans, logs);
+            const bool sent = send_refresh(console, server, plans, logs, schedule.rendering);
             lock.lock();
             if (!sent) break;
             next += kRefresh;
@@ -239,20 +253,17 @@ int run_bench_network(const BenchOptions& options) {
     for (int u = 1; u <= universe_count; ++u) plans.push_back(plan_universe(show.rig, u));
     std::vector<SendLog> logs(plans.size());
 
-    // Refresh 0 of every universe, before any frame: the stage follows the network from the start,
-    // so idle frames decode and show the same look the loaded ones do (held, as a console that
-    // stops sending leaves it).
+    // One refresh of every universe (the one before the first measured), before any frame: the
+    // stage follows the network from the start, so idle frames decode and show the same look the
+    // loaded ones do (held, as a console that stops sending leaves it).
     {
         auto primer = control::Client::connect("127.0.0.1", server->port());
         if (!primer) return failure(primer.error().message);
         for (const UniversePlan& plan : plans) {
-            const auto values = refresh_values(plan, 0);
-            for (int first = 0; first < kSlotsPerUniverse; first += kMaxRegisters) {
-                const auto slots = std::span(values).subspan(first, std::min(kMaxRegisters, kSlotsPerUniverse - first));
-                if (auto written = primer->write_registers(control::Client::register_of(plan.universe, first + 1), slots);
-                    !written)
+            const auto values = refresh_values(plan, static_cast<std::uint32_t>(kFirstRefresh - 1));
+            for (int request = 0; request < kRequests; ++request)
+                if (auto written = write_request(*primer, plan.universe, values, request); !written)
                     return failure(written.error().message);
-            }
         }
     }
 
@@ -266,7 +277,7 @@ int run_bench_network(const BenchOptions& options) {
     for (std::size_t u = 0; u < plans.size(); ++u) {
         Console& c = consoles[u % consoles.size()];
         c.universes.push_back(u);
-        c.sequence.push_back(0);
+        c.sequence.push_back(static_cast<std::uint32_t>(kFirstRefresh - 1));
     }
     Schedule schedule;
     // Declared after the server and the consoles: they stop (and join) first.
@@ -283,25 +294,28 @@ int run_bench_network(const BenchOptions& options) {
     const auto start = Clock::now();
     std::uint32_t frames = 0;
     std::size_t spot_count = 0;
-    std::vector<std::int64_t> seen(plans.size(), 0);  // the last refresh seen in a frame, per universe
+    std::vector<std::int64_t> seen(plans.size(), kFirstRefresh - 1);  // the last refresh in a frame, per universe
     Samples frame_latency;
     std::size_t unmatched = 0;
     // Every refresh since the last frame's is in this frame's snapshot (or overwritten by a later
-    // one): from its marker write to this snapshot is how long it took to reach the renderer.
+    // one): from its marker write to this snapshot is how long it took to reach the renderer. Not
+    // counted in the first frame after a loaded block: its refreshes waited for the block's end too.
+    bool after_block = false;
     const auto observe = [&](const std::vector<Universe>& universes, Clock::time_point taken) {
         for (std::size_t u = 0; u < plans.size(); ++u) {
             if (!plans[u].marker) continue;
             const auto& slots = universes[u].slots;
-            const auto low = static_cast<std::uint16_t>(slots[(*plans[u].marker)[0]] << 8 | slots[(*plans[u].marker)[1]]);
+            const auto [high_slot, low_slot] = *plans[u].marker;
+            const auto low = static_cast<std::uint16_t>(slots[high_slot] << 8 | slots[low_slot]);
             const std::int64_t refresh = unwrap(seen[u], low);
             if (refresh <= seen[u]) continue;
             std::lock_guard lock(logs[u].mutex);
-            if (refresh > static_cast<std::int64_t>(logs[u].sent.size())) {
+            if (refresh - kFirstRefresh >= static_cast<std::int64_t>(logs[u].sent.size())) {
                 ++unmatched;  // a marker no console sent: the measurement is broken, not the network
                 continue;
             }
-            for (std::int64_t n = seen[u] + 1; n <= refresh; ++n)
-                frame_latency.values.push_back(ms(taken - logs[u].sent[static_cast<std::size_t>(n - 1)]));
+            for (std::int64_t n = seen[u] + 1; n <= refresh && !after_block; ++n)
+                frame_latency.values.push_back(ms(taken - logs[u].sent[static_cast<std::size_t>(n - kFirstRefresh)]));
             seen[u] = refresh;
         }
     };
@@ -320,12 +334,13 @@ int run_bench_network(const BenchOptions& options) {
             std::chrono::duration_cast<std::chrono::microseconds>(frame_end - frame_start).count()));
         spot_count = spots.size();
         observe(universes, taken);
+        after_block = false;
         return ms(frame_end - frame_start);
     };
     for (int i = 0; i < 3; ++i) frame();  // warm-up: shader compilation, uploads, shadow maps
 
     Samples idle, loaded;
-    Clock::duration loaded_time{};
+    long long loaded_refreshes = 0;  // refresh periods the loaded blocks lasted
     std::uint64_t requests = 0;
     const control::ServerStats before = server->stats();
     const int blocks = std::min(kMaxBlocks, options.frames);
@@ -338,6 +353,7 @@ int run_bench_network(const BenchOptions& options) {
         run_block(idle, count);
         const std::uint64_t requests_before = server->stats().requests;
         const auto block_start = Clock::now();
+        schedule.rendering = true;
         {
             std::lock_guard lock(schedule.mutex);
             schedule.start = block_start;
@@ -345,6 +361,13 @@ int run_bench_network(const BenchOptions& options) {
         }
         schedule.changed.notify_all();
         run_block(loaded, count);
+        schedule.rendering = false;
+        // The block ends between two whole refresh periods (consoles start theirs at i/N of one),
+        // so that each console sent k refreshes in k periods, and requests/s is not off by the
+        // refreshes cut at the block's edges.
+        const auto half_step = kRefresh / (2 * clients);
+        const long long k = (Clock::now() - block_start + half_step) / kRefresh + 1;
+        std::this_thread::sleep_until(block_start + k * kRefresh - half_step);
         {
             // Until every console has finished the refresh it is in: those requests are the block's.
             std::unique_lock lock(schedule.mutex);
@@ -352,17 +375,18 @@ int run_bench_network(const BenchOptions& options) {
             schedule.changed.notify_all();
             schedule.changed.wait(lock, [&] { return schedule.active == 0; });
         }
-        loaded_time += Clock::now() - block_start;
+        loaded_refreshes += k;
         requests += server->stats().requests - requests_before;
+        after_block = true;
     }
-    frame();  // takes in the last block's final refreshes
     threads.clear();  // stops the consoles before the server goes
     const control::ServerStats after = server->stats();
     for (std::size_t i = 0; i < consoles.size(); ++i)
         if (!consoles[i].error.empty()) return failure("client " + std::to_string(i + 1) + ": " + consoles[i].error);
 
     Samples network;
-    for (const Console& c : consoles) network.values.insert(network.values.end(), c.network_ms.begin(), c.network_ms.end());
+    for (const Console& c : consoles)
+        network.values.insert(network.values.end(), c.network_ms.begin(), c.network_ms.end());
     for (Samples* s : {&idle, &loaded, &network, &frame_latency}) s->sort();
     const std::uint64_t refused = after.refused() - before.refused();
     std::size_t fixtures = 0;
@@ -374,12 +398,14 @@ int run_bench_network(const BenchOptions& options) {
     std::printf("show: %s, %zu spots, shadows %s, %dx%d, %zu frames idle and %zu loaded in %d alternating blocks\n",
                 options.show.string().c_str(), spot_count, options.shadows ? "cached" : "off", options.size.x,
                 options.size.y, idle.values.size(), loaded.values.size(), blocks);
-    std::printf("network: %d clients x %s universes at 44 Hz (%d universes, %d requests per refresh)\n", clients,
+    std::printf("network: %d client%s x %s universe%s at 44 Hz (%d universes, %d requests per refresh)\n", clients,
+                clients == 1 ? "" : "s",
                 (fewest == most ? std::to_string(most) : std::to_string(fewest) + "-" + std::to_string(most)).c_str(),
-                universe_count, universe_count * kRequests);
+                most == 1 ? "" : "s", universe_count, universe_count * kRequests);
     std::printf("look: %zu patched fixtures at their channel defaults, dimmer full, shutter open, loaded and idle\n",
                 fixtures);
-    std::printf("requests/s %.0f (refused %llu)\n", double(requests) / std::chrono::duration<double>(loaded_time).count(),
+    const double loaded_s = std::chrono::duration<double>(kRefresh).count() * double(loaded_refreshes);
+    std::printf("requests/s %.0f (refused %llu)\n", double(requests) / loaded_s,
                 static_cast<unsigned long long>(refused));
     if (network.values.empty() || frame_latency.values.empty()) {
         std::printf("latency: no samples (no universe has two free slots in one request for the marker)\n");

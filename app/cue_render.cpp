@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "previs/core/param.hpp"
 #include "previs/io/cue_file.hpp"
+#include "previs/io/show_file.hpp"
 
 namespace previs::app {
 
@@ -33,14 +34,24 @@ Result<std::filesystem::path> existing_cue_file(const Show& show, const std::fil
 
 Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
                               std::string_view option_name) {
-    auto headless = open_headless(show_file);
-    if (!headless) return std::unexpected(headless.error());
-    auto file = existing_cue_file(headless->show, show_file, cue_option, option_name);
+    auto show = io::load_show(show_file);
+    if (!show) return std::unexpected(show.error());
+    auto file = existing_cue_file(*show, show_file, cue_option, option_name);
     if (!file) return std::unexpected(file.error());
-    auto list = io::load_cues(*file, headless->show.rig);
+    auto list = io::load_cues(*file, show->rig);
     if (!list) return std::unexpected(list.error());
     if (list->cues.empty()) return fail(file->string() + ": the cue list has no cues");
-    return CueShow{std::move(*headless), std::move(*file), std::move(*list)};
+    return CueShow{std::move(*show), std::move(*file), std::move(*list)};
+}
+
+Result<HeadlessRenderer> start_renderer(const Show& show) {
+    auto context = gl::create_headless_context();
+    if (!context) return std::unexpected(context.error());
+    gl::enable_debug_output();
+    auto renderer = gl::Renderer::create();
+    if (!renderer) return std::unexpected(renderer.error());
+    renderer->load(show);
+    return HeadlessRenderer{std::move(*context), std::move(*renderer)};
 }
 
 std::vector<FixtureState> stage_states(const Show& show, const PlaybackState& state) {

@@ -13,7 +13,10 @@
 #include <string_view>
 #include <vector>
 
-#include "headless.hpp"
+#include <memory>
+
+#include "previs/render/context.hpp"
+#include "previs/render/renderer.hpp"
 #include "previs/core/cue.hpp"
 #include "previs/core/playback.hpp"
 #include "previs/core/result.hpp"
@@ -29,16 +32,25 @@ inline constexpr double kFrameExposure_s = 1.0 / 30.0;
 Result<std::filesystem::path> existing_cue_file(const Show& show, const std::filesystem::path& show_file,
                                                 const std::filesystem::path& option, std::string_view option_name);
 
+// A show and its cue list, read and checked before any GL work, so that a bad request fails at
+// once (and on a machine without GL, with its own message).
 struct CueShow {
-    Headless headless;
+    Show show;
     std::filesystem::path cue_file;
     CueList list;
 };
 
-// The show ready to render and its cue list read against its rig; an empty list is an error too
-// (there is nothing to replay or still).
+// The show and its cue list read against its rig; an empty list is an error too (there is nothing
+// to replay or still).
 Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
                               std::string_view option_name);
+
+// A headless context and a renderer with the show loaded, as open_headless makes them.
+struct HeadlessRenderer {
+    std::unique_ptr<gl::Context> context;  // first: it outlives the renderer's GL objects
+    gl::Renderer renderer;
+};
+Result<HeadlessRenderer> start_renderer(const Show& show);
 
 // The rig as `state` leaves it: the show's look with every parameter playback holds on top.
 std::vector<FixtureState> stage_states(const Show& show, const PlaybackState& state);

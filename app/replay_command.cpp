@@ -138,10 +138,9 @@ int replay_in_window(const ReplayOptions& options) {
         {"--video", !options.video.empty()}, {"--at", options.at.has_value()}};
     for (const auto& [name, given] : headless_only)
         if (given) return failure(std::string(name) + ": only with --out (the window plays the whole list live)");
-    auto show = io::load_show(options.show);
-    if (!show) return failure(show.error().message);
-    if (auto file = existing_cue_file(*show, options.show, options.cues, "--cues"); !file)
-        return failure(file.error().message);
+    // The list checked here, so that a missing or bad cue file is the same one line as headless.
+    if (auto opened = open_cue_show(options.show, options.cues, "--cues"); !opened)
+        return failure(opened.error().message);
     WindowOptions window;
     window.show = options.show;
     window.cues = options.cues;
@@ -172,7 +171,7 @@ int run_replay(const ReplayOptions& options) {
     }
     auto opened = open_cue_show(options.show, options.cues, "--cues");
     if (!opened) return failure(opened.error().message);
-    const Show& show = opened->headless.show;
+    const Show& show = opened->show;
     const CueList& list = opened->list;
     const auto camera = camera_index(show, options.show, options.camera);
     if (!camera) return failure(camera.error().message);
@@ -187,6 +186,20 @@ int run_replay(const ReplayOptions& options) {
                        list.cues[*to].number.text());
 
     const Timeline timeline = replay_timeline(list, *from, *to, options.hold_s);
+    if (options.at && *options.at > timeline.end_s)
+        return failure("--at: " + decimal(*options.at) + " s is past the end of the timeline (" +
+                       decimal(timeline.end_s) + " s)");
+    // A small epsilon: 6.0 s at 10 fps is 60 frames past the first even if end_s came out 5.9999999.
+    const double last = std::floor(timeline.end_s * options.fps + 1e-9);
+    if (!options.at && last + 1 > kMaxFrames)
+        return failure("--fps: " + decimal(last + 1) + " frames are more than frame-NNNNN.png numbers (" +
+                       std::to_string(kMaxFrames) + "); lower --fps or --hold");
+    const int count = int(last) + 1;
+
+    auto headless = start_renderer(show);
+    if (!headless) return failure(headless.error().message);
+    if (!options.at)
+        if (auto made = make_folder(options.out); !made) return failure(made.error().message);
     // The timeline ends where cue `to` would follow on; without its follow the last frame (at end_s
     // itself) still shows `to`, not the first instant of the next cue.
     CueList played = list;
@@ -194,24 +207,20 @@ int run_replay(const ReplayOptions& options) {
     const Camera& view = show.venue.cameras[*camera];
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size};
-    gl::Renderer& renderer = opened->headless.renderer;
     const auto render_at = [&](double t) {
         const std::vector<Spot> spots = playback_spots(show, played, timeline.events, t);
-        renderer.render(show, spots, view, settings, target.framebuffer());
+        headless->renderer.render(show, spots, view, settings, target.framebuffer());
     };
 
     if (options.at) {
         // Exactly the frame a sequence has at this time: the same state, the same spots.
-        if (*options.at > timeline.end_s)
-            return failure("--at: " + decimal(*options.at) + " s is past the end of the timeline (" +
-                           decimal(timeline.end_s) + " s)");
         render_at(*options.at);
         Image image;
         if (*encoding == io::ImageEncoding::display8) {
             image = target.read();
         } else {
             // EXR stays linear, exposed as `previs render` writes it (1.0 = display white).
-            image = renderer.read_scene();
+            image = headless->renderer.read_scene();
             const float exposure = exposure_from_ev100(show.exposure_ev100);
             for (float& v : image.pixels) v *= exposure;
         }
@@ -220,20 +229,15 @@ int run_replay(const ReplayOptions& options) {
         return EXIT_SUCCESS;
     }
 
-    // A small epsilon: 6.0 s at 10 fps is 60 frames past the first even if end_s came out 5.9999999.
-    const double last = std::floor(timeline.end_s * options.fps + 1e-9);
-    if (last + 1 > kMaxFrames)
-        return failure("--fps: " + decimal(last + 1) + " frames are more than frame-NNNNN.png numbers (" +
-                       std::to_string(kMaxFrames) + "); lower --fps or --hold");
-    const int count = int(last) + 1;
-    if (auto made = make_folder(options.out); !made) return failure(made.error().message);
-
     StopOnSignal stop;
     int written = 0;
     {
         ProgressBar bar("replay", std::size_t(count));
         for (int k = 0; k < count && !stop.requested(); ++k) {
             const double t = double(k) / options.fps;  // not accumulated: frame k is exact
+            char what[48];
+            std::snprintf(what, sizeof what, "t %.2f s", t);
+            bar.show(std::size_t(written), what);
             render_at(t);
             const std::filesystem::path file = options.out / frame_name(k);
             if (auto saved = io::save_image(file, target.read()); !saved) {
@@ -241,9 +245,6 @@ int run_replay(const ReplayOptions& options) {
                 return failure(saved.error().message + " (" + std::to_string(written) + " frames written before it)");
             }
             ++written;
-            char what[48];
-            std::snprintf(what, sizeof what, "t %.2f s", t);
-            bar.show(std::size_t(written), what);
         }
     }
     if (stop.requested()) {

@@ -98,7 +98,7 @@ StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
 int run_stills(const StillsOptions& options) {
     auto opened = open_cue_show(options.show, options.cue_file, "--cue-file");
     if (!opened) return failure(opened.error().message);
-    const Show& show = opened->headless.show;
+    const Show& show = opened->show;
     const CueList& list = opened->list;
     const auto cues = choose_cues(list, opened->cue_file, options.cues);
     if (!cues) return failure(cues.error().message);
@@ -112,6 +112,8 @@ int run_stills(const StillsOptions& options) {
         if (!camera) return failure(camera.error().message);
         if (std::find(cameras.begin(), cameras.end(), *camera) == cameras.end()) cameras.push_back(*camera);
     }
+    auto headless = start_renderer(show);
+    if (!headless) return failure(headless.error().message);
     std::error_code ec;
     std::filesystem::create_directories(options.out, ec);
     if (ec) return failure("--out: cannot create the folder " + options.out.string() + ": " + ec.message());
@@ -146,7 +148,7 @@ int run_stills(const StillsOptions& options) {
                 if (stop.requested()) break;
                 const Camera& camera = show.venue.cameras[c];
                 bar.show(written, "cue " + number + " " + camera.name);
-                opened->headless.renderer.render(show, still.spots, camera, settings, target.framebuffer());
+                headless->renderer.render(show, still.spots, camera, settings, target.framebuffer());
                 const Image image = target.read();
                 const std::string file = "cue-" + number + "-" + file_part(camera.name) + ".png";
                 if (auto saved = io::save_image(options.out / file, image); !saved) {
@@ -192,11 +194,13 @@ int run_stills(const StillsOptions& options) {
 int run_bench_stills(const BenchOptions& options) {
     auto opened = open_cue_show(options.show, {}, "");
     if (!opened) return failure(opened.error().message);
-    const Show& show = opened->headless.show;
+    const Show& show = opened->show;
     const CueList& list = opened->list;
     const auto first_camera = camera_index(show, options.show, "");
     if (!first_camera) return failure(first_camera.error().message);
     const Camera& camera = show.venue.cameras[*first_camera];
+    auto headless = start_renderer(show);
+    if (!headless) return failure(headless.error().message);
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size, .shadows = true};
 
@@ -208,7 +212,7 @@ int run_bench_stills(const BenchOptions& options) {
     const auto still = [&](std::size_t cue) {
         const auto start = std::chrono::steady_clock::now();
         const StillState state = still_state(show, list, cue);
-        opened->headless.renderer.render(show, state.spots, camera, settings, target.framebuffer());
+        headless->renderer.render(show, state.spots, camera, settings, target.framebuffer());
         glFinish();
         const auto rendered = std::chrono::steady_clock::now();
         const Image image = target.read();
@@ -231,7 +235,7 @@ int run_bench_stills(const BenchOptions& options) {
     };
     const double with_read = median(read), without_read = median(rendered);
     const gl::Info info = gl::info();
-    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
+    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
     std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, %dx%d, %d stills\n",
                 options.show.string().c_str(), show.spots.size() + show.rig.fixtures.size(), list.cues.size(),
                 opened->cue_file.string().c_str(), camera.name.c_str(), options.size.x, options.size.y,

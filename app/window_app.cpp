@@ -229,10 +229,12 @@ int run_window(const WindowOptions& options) {
     // The window serves the same protocol as `previs serve`; a port in use costs only the network.
     std::unique_ptr<control::Server> server;
     if (*server_options) {
-        if (auto started = control::Server::start(**server_options); started)
+        if (auto started = control::Server::start(**server_options); started) {
             server = std::move(*started);
-        else
+            std::cout << "listening on " << server->address() << std::endl;
+        } else {
             std::cerr << "previs: " << started.error().message << " (the window runs without the network)\n";
+        }
     }
     CuePanelState cues;
     cues.file = cue_file_of(*show, options.show, options.cues);

@@ -387,7 +387,8 @@ TEST(ConsoleChase, RefusalsAreReportedOnceAndCounted) {
     EXPECT_GT(frames, 0) << lines[2];
     const std::string f = std::to_string(frames);
     EXPECT_EQ(lines[2], "chase color stopped: " + f + " frames, " + std::to_string(2 * frames) + " requests, " + f +
-                            " refused (" + f + " illegal data address, 0 illegal data value, 0 illegal function), "
+                            " refused (" + f +
+                            " illegal data address, 0 illegal data value, 0 illegal function), "
                             "0 reconnects");
     EXPECT_EQ(server->stats().refused_address, static_cast<std::uint64_t>(frames));
     EXPECT_EQ(server->snapshot()[0].slots[5], 255);  // 101's dimmer, full: the chase went on
@@ -398,10 +399,9 @@ TEST(ConsoleChase, ReconnectsWhenTheServerComesBack) {
     ASSERT_TRUE(first);
     const int port = first->port();
     const std::string where = "127.0.0.1:" + std::to_string(port);
-    PrevisProcess console("console",
-                          {"--chase", "wave", "--fixtures", "101-102", "--seconds", "3", "--show", kDemoShow,
-                           "--connect", where},
-                          true);
+    PrevisProcess console(
+        "console",
+        {"--chase", "wave", "--fixtures", "101-102", "--seconds", "3", "--show", kDemoShow, "--connect", where}, true);
     EXPECT_EQ(console.line(), "chase wave: 2 fixtures (101-102) in universe 1 at 44 Hz to " + where);
     ASSERT_TRUE(eventually([&] { return first->stats().requests >= 10; }));
     first.reset();  // previs goes away
@@ -422,10 +422,9 @@ TEST(ConsoleChase, ReconnectsWhenTheServerComesBack) {
 TEST(ConsoleChase, WaitsForAServerThatIsNotThereYet) {
     const int port = free_port();
     const std::string where = "127.0.0.1:" + std::to_string(port);
-    PrevisProcess console("console",
-                          {"--chase", "gobo", "--fixtures", "201", "--seconds", "3", "--show", kDemoShow, "--connect",
-                           where},
-                          true);
+    PrevisProcess console(
+        "console", {"--chase", "gobo", "--fixtures", "201", "--seconds", "3", "--show", kDemoShow, "--connect", where},
+        true);
     EXPECT_EQ(console.line(), "chase gobo: 1 fixture (201) in universe 2 at 44 Hz to " + where);
     EXPECT_EQ(console.line(), "waiting for " + where);
     auto server = start_server(port);

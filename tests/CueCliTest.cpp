@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,8 +41,8 @@ const fs::path demo_venue = source_dir / "venues/demo/venue.json";
 const std::string binary = PREVIS_BINARY;
 const std::string size = "--size 160x90";
 
-// Cue 2 differs from cue 1 only in fixture 101's first gobo (open -> Star); cue 2.5 fades fixture
-// 201's dimmer and changes its gobo, under a label that needs escaping. Binary-exact times: the
+// Cue 2 differs from cue 1 only in fixture 101's first gobo (open -> Star); cue 2.5 dims four
+// fixtures and changes 201's gobo, under a label that needs escaping. Binary-exact times: the
 // timeline (hold 0.25) is GO 1 at 0, GO 2 at 0.25 (1 s fade), GO 2.5 at 1.5 (0.5 s), end at 2.25.
 const char* const kCues = R"({
   "version": 1,
@@ -51,7 +52,8 @@ const char* const kCues = R"({
      "fixtures": {"101": {"Dimmer": 1, "Gobo1": 0, "Color": [1, 1, 1]}, "201": {"Dimmer": 1, "Gobo1": 0}}},
     {"number": 2, "label": "Star", "fade": 1, "fixtures": {"101": {"Gobo1": "Star"}}},
     {"number": 2.5, "label": "Dots & \"stars\" <b>", "fade": 0.5,
-     "fixtures": {"201": {"Dimmer": 0.3, "Gobo1": "Dots"}}}
+     "fixtures": {"101": {"Dimmer": 0.05}, "103": {"Dimmer": 0.05}, "107": {"Dimmer": 0.05},
+                  "201": {"Dimmer": 0.3, "Gobo1": "Dots"}}}
   ]
 })";
 constexpr int kReplayFrames = 23;  // t = 0 .. 2.2 at 10 fps: floor(2.25 * 10) + 1
@@ -301,13 +303,22 @@ TEST_F(CueCliTest, ReplayFrameKIsTheMomentKOverFps) {
         ASSERT_EQ(one.status, 0) << one;
         EXPECT_EQ(differing_pixels(read_picture(at), read_picture(frames / frame_name(k)), 0.0f), 0) << "t = " << t;
     }
-    // The frames move: the gobo's change and the fade both show.
+    // The frames move. Fixture 102 spins its gobo all along (the show's look), so no two frames
+    // are equal; on top of that cue 2's gobo snaps in at 0.25 s and cue 2.5's fade dims the stage
+    // from 1.5 s to 2.0 s.
     const auto frame = [&](int k) { return read_picture(frames / frame_name(k)); };
-    EXPECT_EQ(differing_pixels(frame(0), frame(2), 0.0f), 0);
-    EXPECT_GT(differing_pixels(frame(2), frame(3), 4.0f / 255.0f), 20);
-    EXPECT_GT(differing_pixels(frame(15), frame(17), 1.0f / 255.0f), 0);
-    EXPECT_GT(differing_pixels(frame(17), frame(20), 1.0f / 255.0f), 0);
-    EXPECT_EQ(differing_pixels(frame(20), frame(22), 0.0f), 0);  // cue 2.5 complete at 2.0
+    const auto brightness = [&](int k) {
+        const Picture p = frame(k);
+        double sum = 0.0;
+        for (const float v : p.pixels) sum += v;
+        return sum / double(std::max<std::size_t>(p.pixels.size(), 1));
+    };
+    const long spin_only = differing_pixels(frame(1), frame(2), 4.0f / 255.0f);
+    EXPECT_GT(differing_pixels(frame(2), frame(3), 4.0f / 255.0f), spin_only + 20) << "spin alone: " << spin_only;
+    const double b15 = brightness(15), b17 = brightness(17), b20 = brightness(20), b22 = brightness(22);
+    EXPECT_GT(b15, b17 + 0.0002) << b15 << " " << b17 << " " << b20 << " " << b22;
+    EXPECT_GT(b17, b20 + 0.001) << b15 << " " << b17 << " " << b20 << " " << b22;
+    EXPECT_NEAR(b20, b22, 0.0002) << "cue 2.5 is complete at 2.0 s";
 }
 
 TEST_F(CueCliTest, ReplayFromTo) {
@@ -330,6 +341,54 @@ TEST_F(CueCliTest, VideoWithoutFfmpegFailsBeforeRendering) {
     EXPECT_EQ(without.out, "");
     EXPECT_FALSE(fs::exists(frames));
     EXPECT_FALSE(fs::exists(dir() / "replay.mp4"));
+}
+
+// A stand-in ffmpeg on PATH: it records its arguments and writes its output file (the last
+// argument), or fails; previs must run it without a shell and rename its output into place.
+TEST_F(CueCliTest, VideoRunsFfmpegOnTheFrames) {
+    const fs::path bin = dir() / "bin";
+    fs::create_directories(bin);
+    const fs::path args = dir() / "ffmpeg-args.txt";
+    const auto fake_ffmpeg = [&](int exit_code) {
+        write_text(bin / "ffmpeg", "#!/bin/sh\nfor a in \"$@\"; do printf '%s\\n' \"$a\"; done > " + quote(args) +
+                                       "\nfor a in \"$@\"; do last=\"$a\"; done\nprintf 'video' > \"$last\"\nexit " +
+                                       std::to_string(exit_code) + "\n");
+        fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+    };
+    const std::string path = "PATH=" + quote(bin.string() + ":" + std::string(std::getenv("PATH")));
+    const fs::path frames = dir() / "frames";
+    const fs::path video = dir() / "replay.mp4";
+    const std::string command = "replay " + quote(demo_show) + " --cues " + quote(cues_) + " --out " + quote(frames) +
+                                " " + size + " --fps 10 --hold 0.25 --no-network --video " + quote(video);
+
+    fake_ffmpeg(0);
+    const Outcome r = run(command, path);
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(read_text(video), "video");
+    std::vector<std::string> argv;
+    std::istringstream lines(read_text(args));
+    for (std::string line; std::getline(lines, line);) argv.push_back(line);
+    const auto has = [&](const std::string& flag, const std::string& value) {
+        const auto it = std::find(argv.begin(), argv.end(), flag);
+        return it != argv.end() && it + 1 != argv.end() && *(it + 1) == value;
+    };
+    EXPECT_TRUE(has("-framerate", "10")) << read_text(args);
+    EXPECT_TRUE(has("-i", (frames / "frame-%05d.png").string())) << read_text(args);
+    EXPECT_TRUE(has("-frames:v", std::to_string(kReplayFrames))) << read_text(args);
+    EXPECT_TRUE(has("-pix_fmt", "yuv420p")) << read_text(args);
+    EXPECT_TRUE(has("-c:v", "libx264")) << read_text(args);
+
+    // A failed encode: one line, the frames kept, no video, the old one untouched.
+    fake_ffmpeg(1);
+    write_text(video, "old video");
+    const Outcome failed = run(command, path);
+    EXPECT_NE(failed.status, 0) << failed;
+    EXPECT_EQ(failed.err, "previs: --video: ffmpeg failed (exit status 1) encoding " + video.string() + "\n") << failed;
+    EXPECT_EQ(read_text(video), "old video");
+    EXPECT_EQ(names_in(frames).size(), std::size_t(kReplayFrames));
+    std::size_t leftovers = 0;
+    for (const std::string& name : names_in(dir())) leftovers += name.starts_with(".");
+    EXPECT_EQ(leftovers, 0u) << "a temporary video was left behind";
 }
 
 TEST_F(CueCliTest, InterruptedReplayKeepsItsFrames) {
