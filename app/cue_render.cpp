@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <system_error>
 
@@ -28,7 +29,8 @@ Result<std::filesystem::path> existing_cue_file(const Show& show, const std::fil
     std::error_code ec;
     if (std::filesystem::is_regular_file(file, ec)) return file;
     if (!option.empty()) return fail(std::string(option_name) + ": " + file.string() + ": no such file");
-    const std::string missing = show_file.string() + ": the show has no cue file (" + file.string() + " does not exist)";
+    const std::string missing =
+        show_file.string() + ": the show has no cue file (" + file.string() + " does not exist)";
     return fail(option_name.empty() ? missing : missing + "; give one with " + std::string(option_name) + " FILE");
 }
 
@@ -64,7 +66,8 @@ std::vector<FixtureState> stage_states(const Show& show, const PlaybackState& st
 
 std::vector<Spot> playback_spots(const Show& show, const CueList& list, std::span<const PlaybackEvent> events,
                                  double t) {
-    const std::vector<FixtureState> states = stage_states(show, evaluate_playback(list, events, show.fixture_states, t));
+    const PlaybackState state = evaluate_playback(list, events, show.fixture_states, t);
+    const std::vector<FixtureState> states = stage_states(show, state);
     return frame_spots(show, states, t, kFrameExposure_s);
 }
 

@@ -1,26 +1,24 @@
-// What `previs replay`, `previs stills` and `bench --stills` share: a show and its cue list opened
-// for headless rendering, the rig at a moment of playback, cameras and cue numbers looked up with
-// one-line errors, a progress bar on a terminal, and a Ctrl-C that stops after the current image.
+// What `previs replay`, `previs stills` and `bench --stills` share: the show and its cue list
+// checked before any GL work, a headless renderer, the rig at a moment of playback, cameras and
+// cue numbers looked up with one-line errors, a progress bar, and a Ctrl-C that stops cleanly.
 #pragma once
 
 #include <signal.h>
 
-#include <csignal>
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <memory>
-
-#include "previs/render/context.hpp"
-#include "previs/render/renderer.hpp"
 #include "previs/core/cue.hpp"
 #include "previs/core/playback.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
+#include "previs/render/context.hpp"
+#include "previs/render/renderer.hpp"
 
 namespace previs::app {
 

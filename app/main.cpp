@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
                         "Time the control network: write-to-snapshot latency, requests/s, frame cost");
     bench_cmd->add_option("--clients", bench.clients, "With --network: console clients")->check(CLI::Range(1, 16));
 
-    bench_cmd->add_flag("--stills", bench.stills, "Time cue stills (headless, shadows on): stills per second");
+    bench_cmd->add_flag("--stills", bench.stills,
+                        "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
 
     ReplayOptions replay;
     std::string replay_size = "1280x720";
@@ -153,6 +154,8 @@ int main(int argc, char** argv) {
         return run_render(render);
     }
     if (*bench_cmd) {
+        // Stills are for review: measured at 1920x1080 unless asked otherwise.
+        if (bench.stills && bench_cmd->count("--size") == 0) bench_size = "1920x1080";
         bench.size = *parse_frame_size(bench_size);
         if (bench.show.empty()) bench.show = demo_show();
         if (bench.network) return run_bench_network(bench);

@@ -167,7 +167,8 @@ int run_replay(const ReplayOptions& options) {
         ffmpeg = find_on_path("ffmpeg");
         if (ffmpeg.empty()) return failure("--video: ffmpeg is not installed (apt-get install ffmpeg)");
         if (!options.video.has_extension())
-            return failure("--video: " + options.video.string() + " has no extension (ffmpeg picks the format by it: .mp4)");
+            return failure("--video: " + options.video.string() +
+                           " has no extension (ffmpeg picks the format by it: .mp4)");
     }
     auto opened = open_cue_show(options.show, options.cues, "--cues");
     if (!opened) return failure(opened.error().message);

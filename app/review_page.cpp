@@ -104,7 +104,8 @@ th, td { padding: 2px 10px 2px 0; text-align: left; white-space: nowrap; }
 th { color: #8a8f98; font-weight: normal; border-bottom: 1px solid #30343b; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 tr.show-look td { color: #7b8089; font-style: italic; }
-.swatch { display: inline-block; width: 1em; height: 1em; vertical-align: -2px; margin-right: 6px; border: 1px solid #555; }
+.swatch { display: inline-block; width: 1em; height: 1em; vertical-align: -2px; margin-right: 6px;
+          border: 1px solid #555; }
 )";
 
 }  // namespace
@@ -154,7 +155,8 @@ std::string review_page_html(const ReviewPage& page) {
     out += "<h1>Cue stills: " + show + "</h1>\n";
     std::string cameras;
     for (const std::string& c : page.cameras) cameras += (cameras.empty() ? "" : ", ") + html_escape(c);
-    out += "<p class=\"meta\">cue file " + html_escape(page.cue_file) + " &middot; " + std::to_string(page.cues.size()) +
+    out += "<p class=\"meta\">cue file " + html_escape(page.cue_file) + " &middot; " +
+           std::to_string(page.cues.size()) +
            (page.cues.size() == 1 ? " cue" : " cues") + " &middot; cameras " + cameras + " &middot; " +
            std::to_string(page.size.x) + "&times;" + std::to_string(page.size.y) +
            " &middot; each still shows its cue once every fade is complete</p>\n";
@@ -164,8 +166,9 @@ std::string review_page_html(const ReviewPage& page) {
     out += "<nav>";
     for (const ReviewCue& c : page.cues) {
         const std::string number = c.cue.number.text();
-        out += "<a href=\"#cue-" + number + "\">" + number + (c.cue.label.empty() ? "" : " " + html_escape(c.cue.label)) +
-               "</a>";
+        out += "<a href=\"#cue-" + number + "\">" + number;
+        if (!c.cue.label.empty()) out.append(" ").append(html_escape(c.cue.label));
+        out += "</a>";
     }
     out += "</nav>\n";
 
@@ -176,7 +179,8 @@ std::string review_page_html(const ReviewPage& page) {
         out += "</h2>\n" + times_html(c.cue) + "<div class=\"stills\">\n";
         for (const ReviewStill& s : c.stills) {
             const std::string camera = html_escape(s.camera);
-            out += "<figure><a href=\"" + html_escape(s.file) + "\"><img src=\"" + html_escape(s.file) + "\" alt=\"cue " +
+            const std::string file = html_escape(s.file);
+            out += "<figure><a href=\"" + file + "\"><img src=\"" + file + "\" alt=\"cue " +
                    number + ", camera " + camera + "\" width=\"" + std::to_string(page.size.x) + "\" height=\"" +
                    std::to_string(page.size.y) + "\"></a><figcaption>" + camera + "</figcaption></figure>\n";
         }

@@ -120,9 +120,12 @@ int run_stills(const StillsOptions& options) {
     if (!std::filesystem::is_directory(options.out, ec))
         return failure("--out: " + options.out.string() + " is not a folder");
 
+    // Names as the designer knows them ("demo/show.json"), not where this machine keeps them, so
+    // the page and the sheet are the same wherever they are made.
+    const auto short_name = [](const std::filesystem::path& p) { return (p.parent_path().filename() / p.filename()).string(); };
     ReviewPage page;
-    page.show = options.show.string();
-    page.cue_file = opened->cue_file.string();
+    page.show = short_name(options.show);
+    page.cue_file = short_name(opened->cue_file);
     page.size = options.size;
     for (std::size_t c : cameras) page.cameras.push_back(show.venue.cameras[c].name);
     page.asked = cues->size();
@@ -170,11 +173,12 @@ int run_stills(const StillsOptions& options) {
     if (!page.cues.empty()) {
         if (auto saved = io::write_file_atomic(options.out / "index.html", review_page_html(page)); !saved)
             return failure(saved.error().message);
-        std::string title = options.show.string() + "  " + std::to_string(page.cues.size()) +
+        std::string title = page.show + "  " + std::to_string(page.cues.size()) +
                             (page.cues.size() == 1 ? " cue" : " cues");
         if (page.cues.size() < page.asked) title += " (stopped: " + std::to_string(page.asked) + " asked)";
         const int columns = cameras.size() > 1 ? int(cameras.size()) : 4;
-        if (auto saved = io::save_image(options.out / "contact-sheet.png", contact_sheet(title, cells, columns)); !saved)
+        const Image sheet = contact_sheet(title, cells, columns);
+        if (auto saved = io::save_image(options.out / "contact-sheet.png", sheet); !saved)
             return failure(saved.error().message);
     }
     if (stop.requested()) {

@@ -255,7 +255,8 @@ TEST_F(CueCliTest, IndexListsEveryCueAndItsImages) {
     }
     EXPECT_TRUE(referenced.count("cue-2.5-side.png"));
     // The key values: fixture 101's gobo is open in cue 1 and Star in cue 2; 201 at 30 % in 2.5.
-    const std::string cue2 = html.substr(html.find("id=\"cue-2\""), html.find("id=\"cue-2.5\"") - html.find("id=\"cue-2\""));
+    const std::size_t cue2_at = html.find("id=\"cue-2\"");
+    const std::string cue2 = html.substr(cue2_at, html.find("id=\"cue-2.5\"") - cue2_at);
     EXPECT_NE(cue2.find("<td>101</td>"), std::string::npos);
     EXPECT_NE(cue2.find("<td>Star</td>"), std::string::npos);
     EXPECT_NE(html.find("<td>201</td><td>LED Spot 3</td><td class=\"num\">30&nbsp;%"), std::string::npos);
@@ -265,7 +266,8 @@ TEST_F(CueCliTest, IndexListsEveryCueAndItsImages) {
 TEST_F(CueCliTest, AGoboChangeChangesTheStill) {
     const fs::path out = dir() / "stills";
     ASSERT_EQ(stills(out, "--cues '1, 2' --camera foh").status, 0);
-    EXPECT_EQ(names_in(out), (std::set<std::string>{"cue-1-foh.png", "cue-2-foh.png", "index.html", "contact-sheet.png"}));
+    EXPECT_EQ(names_in(out),
+              (std::set<std::string>{"cue-1-foh.png", "cue-2-foh.png", "index.html", "contact-sheet.png"}));
     const Picture open = read_picture(out / "cue-1-foh.png");
     const Picture star = read_picture(out / "cue-2-foh.png");
     const long changed = differing_pixels(open, star, 4.0f / 255.0f);
