@@ -63,8 +63,9 @@ UniversePlan plan_universe(const Rig& rig, int universe) {
     UniversePlan plan;
     plan.universe = universe;
     for (const Fixture& f : rig.fixtures) {
+        if (f.universe != universe) continue;
         const DmxMode* mode = rig.types[f.type].find_mode(f.mode);
-        if (f.universe != universe || !mode) continue;
+        if (!mode) continue;
         const int base = f.address - 1;
         const auto put = [&](int offset, std::uint32_t value) {
             const int s = base + offset;
