@@ -16,6 +16,7 @@ add_executable(previs
   review_page.cpp
   serve_command.cpp
   stills_command.cpp
+  stop_signal.cpp
   window_app.cpp
 )
 target_link_libraries(previs PRIVATE previs::core previs::io previs::render previs::control CLI11::CLI11 glfw

@@ -120,6 +120,7 @@ struct ConsoleOptions {
     bool go = false, back = false, snapshot = false;
     std::filesystem::path show;  // the patch the chase drives; empty: the demo
     std::string chase;           // a built-in chase: figure8, gobo, color, wave
+    std::filesystem::path play;  // a cue list played console-side (fades here, DMX at 44 Hz)
     std::string fixtures;        // the chase's fixtures, "101-104, 201"; empty: the whole rig
     double seconds = 0;          // > 0: stop the chase after this long; 0: until Ctrl-C
 };

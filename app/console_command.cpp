@@ -1,11 +1,12 @@
 // `previs console`: a Modbus TCP client of previs's register map. One-shot writes of
-// universe.slot=value and presses of the GO / BACK / SNAPSHOT coils, or a built-in chase over a
-// show's patch at 44 Hz that counts refusals and rides out the server going away.
+// universe.slot=value and presses of the GO / BACK / SNAPSHOT coils, or a built-in chase or a cue
+// list over a show's patch at 44 Hz that counts refusals and rides out the server going away.
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <chrono>
 #include <csignal>
+#include <functional>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -15,10 +16,13 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "stop_signal.hpp"
 #include "previs/control/chase.hpp"
 #include "previs/control/client.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/fixture_numbers.hpp"
+#include "previs/core/timeline.hpp"
+#include "previs/io/cue_file.hpp"
 #include "previs/io/show_file.hpp"
 
 namespace previs::app {
@@ -65,10 +69,7 @@ Result<std::vector<SlotWrite>> parse_writes(const std::string& text) {
     return writes;
 }
 
-// The chase
-
-volatile std::sig_atomic_t g_chase_stop = 0;
-extern "C" void on_chase_stop_signal(int) { g_chase_stop = 1; }
+// Chases and cue lists at 44 Hz
 
 // The refusals a chase counts, by the Modbus exception the server answered with.
 struct RefusalKind {
@@ -137,6 +138,18 @@ Result<std::vector<std::size_t>> chosen_fixtures(const Rig& rig, const std::stri
     return fixtures_numbered(rig, *numbers);
 }
 
+// What the console sends at 44 Hz: the looks of some fixtures as a function of time, for a
+// built-in chase or a cue list played console-side.
+struct Stream {
+    std::string name;                   // "chase figure8", "play cues.json"
+    std::vector<std::size_t> fixtures;  // indices into the rig
+    std::function<std::vector<control::ChaseLook>(double t)> looks;  // one per `fixtures`
+    double duration_s = 0.0;            // > 0: stop then
+    std::function<void(double t)> report;  // says what happens at t (a cue starting), if set
+};
+
+int send_stream(const Rig& rig, const Stream& stream, const std::string& host, int port);
+
 int run_chase(const ConsoleOptions& options, const std::string& host, int port) {
     const std::optional<control::Chase> chase = control::parse_chase(options.chase);
     if (!chase) return failure("--chase: \"" + options.chase + "\" is not figure8, gobo, color or wave");
@@ -145,32 +158,76 @@ int run_chase(const ConsoleOptions& options, const std::string& host, int port) 
     if (show->rig.fixtures.empty()) return failure(options.show.string() + ": the show has no fixtures to chase");
     const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
     if (!chosen) return failure(chosen.error().message);
+    Stream stream{"chase " + std::string(control::chase_name(*chase)), *chosen,
+                  [&](double t) { return control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t); },
+                  options.seconds, {}};
+    return send_stream(show->rig, stream, host, port);
+}
 
+// The cue list played console-side: its replay timeline (GO to the first cue, each next one
+// once the last is complete and has held 2 s, follows by themselves), the fades computed here
+// and every fixture's mode sent at 44 Hz.
+int run_play(const ConsoleOptions& options, const std::string& host, int port) {
+    auto show = io::load_show(options.show);
+    if (!show) return failure(show.error().message);
+    auto list = io::load_cues(options.play, show->rig);
+    if (!list) return failure(list.error().message);
+    if (list->cues.empty()) return failure(options.play.string() + ": the cue list is empty");
+    const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
+    if (!chosen) return failure(chosen.error().message);
+    const Timeline timeline = replay_timeline(*list, 0, list->cues.size() - 1, 2.0);
+    const auto looks = [&](double t) {
+        const PlaybackState state = evaluate_playback(*list, timeline.events, show->fixture_states, t);
+        std::vector<control::ChaseLook> out;
+        for (const std::size_t f : *chosen) {
+            control::ChaseLook look{show->fixture_states[f], {}};
+            for (std::size_t p = 0; p < kParamCount; ++p)
+                if (state.params[f].test(p)) copy_param(Param(p), state.values[f], look.state);
+            const Fixture& fixture = show->rig.fixtures[f];
+            if (const DmxMode* mode = show->rig.types[fixture.type].find_mode(fixture.mode))
+                look.params = mode_params(*mode);
+            out.push_back(look);
+        }
+        return out;
+    };
+    std::optional<std::size_t> shown;
+    const auto report = [&](double t) {
+        const PlaybackState state = evaluate_playback(*list, timeline.events, show->fixture_states, t);
+        if (state.current == shown || !state.current) return;
+        shown = state.current;
+        const Cue& cue = list->cues[*shown];
+        std::cout << "cue " << cue.number.text() << (cue.label.empty() ? "" : " " + cue.label) << std::endl;
+    };
+    const double duration = options.seconds > 0 ? options.seconds : timeline.end_s;
+    return send_stream(show->rig, {"play " + options.play.filename().string(), *chosen, looks, duration, report},
+                       host, port);
+}
+
+int send_stream(const Rig& rig, const Stream& stream, const std::string& host, int port) {
+    const std::vector<std::size_t>* chosen = &stream.fixtures;
     const std::string where = host + ":" + std::to_string(port);
     std::vector<int> numbers;
     std::set<int> universes;
     for (const std::size_t i : *chosen) {
-        numbers.push_back(show->rig.fixtures[i].number);
-        universes.insert(show->rig.fixtures[i].universe);
+        numbers.push_back(rig.fixtures[i].number);
+        universes.insert(rig.fixtures[i].universe);
     }
     std::string universe_list;
     for (const int u : universes) universe_list += (universe_list.empty() ? "" : ", ") + std::to_string(u);
-    const std::string name(control::chase_name(*chase));
-    std::cout << "chase " << name << ": " << chosen->size() << (chosen->size() == 1 ? " fixture (" : " fixtures (")
+    const std::string& name = stream.name;
+    std::cout << name << ": " << chosen->size() << (chosen->size() == 1 ? " fixture (" : " fixtures (")
               << number_ranges(numbers) << ") in universe" << (universes.size() == 1 ? " " : "s ") << universe_list
               << " at 44 Hz to " << where << std::endl;
 
-    g_chase_stop = 0;
-    std::signal(SIGINT, on_chase_stop_signal);
-    std::signal(SIGTERM, on_chase_stop_signal);
+    const StopOnSignal stop;
     std::signal(SIGPIPE, SIG_IGN);  // a server gone away is a failed write, not the end of us
 
     using Clock = std::chrono::steady_clock;
     constexpr long kHz = 44;  // a full DMX universe's refresh rate
     const auto start = Clock::now();
     const auto end =
-        options.seconds > 0
-            ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.seconds))
+        stream.duration_s > 0
+            ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stream.duration_s))
             : Clock::time_point::max();
     // Frame n goes out at start + n / 44 s, whatever the previous ones took: a steady schedule.
     const auto frame_time = [&](long n) { return start + std::chrono::nanoseconds(n * 1'000'000'000L / kHz); };
@@ -202,7 +259,7 @@ int run_chase(const ConsoleOptions& options, const std::string& host, int port) 
         lost = waiting = false;
     };
     // Away from the server the frames stand still but the clock does not: both end the chase.
-    while (!g_chase_stop && frame_time(next) < end && Clock::now() < end) {
+    while (!stop.requested() && frame_time(next) < end && Clock::now() < end) {
         if (!client) {
             // At most one attempt every kRetry, however fast connections fail or drop.
             if (Clock::now() < next_attempt) {
@@ -223,12 +280,12 @@ int run_chase(const ConsoleOptions& options, const std::string& host, int port) 
             continue;
         }
         std::this_thread::sleep_until(frame_time(next));
-        if (g_chase_stop) break;
+        if (stop.requested()) break;
         const double t = std::chrono::duration<double>(frame_time(next) - start).count();
-        const std::vector<control::ChaseLook> looks =
-            control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t);
+        if (stream.report) stream.report(t);
+        const std::vector<control::ChaseLook> looks = stream.looks(t);
         bool sent_all = true;
-        for (const control::FootprintWrite& w : control::chase_writes(show->rig, *chosen, looks)) {
+        for (const control::FootprintWrite& w : control::chase_writes(rig, *chosen, looks)) {
             const auto sent = client->write_registers(control::Client::register_of(w.universe, w.slot), w.values);
             if (sent) {
                 on_answer();
@@ -237,7 +294,7 @@ int run_chase(const ConsoleOptions& options, const std::string& host, int port) 
             if (const auto kind = refusal_of(sent.error().message)) {
                 on_answer();
                 if (refused[*kind]++ == 0)
-                    std::cerr << "previs: fixture " << show->rig.fixtures[w.fixture].number
+                    std::cerr << "previs: fixture " << rig.fixtures[w.fixture].number
                               << " refused: " << sent.error().message << std::endl;
                 continue;
             }
@@ -252,12 +309,10 @@ int run_chase(const ConsoleOptions& options, const std::string& host, int port) 
         // Fallen behind by more than a frame (a stalled server): skip, never burst.
         next = std::max(next, frames_by(Clock::now()) - 1);
     }
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
 
     std::uint64_t refusals = 0;
     for (const std::uint64_t n : refused) refusals += n;
-    std::cout << "chase " << name << " stopped: " << frames << " frames, " << requests << " requests, " << refusals
+    std::cout << name << " stopped: " << frames << " frames, " << requests << " requests, " << refusals
               << " refused (";
     for (std::size_t i = 0; i < kRefusals.size(); ++i) {
         if (i + 1 == kRefusals.size() && refused[i] == 0) break;  // other exceptions only where there were any
@@ -273,13 +328,17 @@ int run_chase(const ConsoleOptions& options, const std::string& host, int port) 
 int run_console(const ConsoleOptions& options) {
     const auto endpoint = control::parse_endpoint(options.connect);
     if (!endpoint) return failure("--connect: " + endpoint.error().message);
-    if (!options.chase.empty()) {
+    if (!options.chase.empty() && !options.play.empty())
+        return failure("console: --chase and --play cannot be combined");
+    if (!options.chase.empty() || !options.play.empty()) {
         if (!options.set.empty() || options.go || options.back || options.snapshot)
-            return failure("console: --chase cannot be combined with --set, --go, --back or --snapshot");
-        return run_chase(options, endpoint->first, endpoint->second);
+            return failure(std::string("console: ") + (options.play.empty() ? "--chase" : "--play") +
+                           " cannot be combined with --set, --go, --back or --snapshot");
+        return options.play.empty() ? run_chase(options, endpoint->first, endpoint->second)
+                                    : run_play(options, endpoint->first, endpoint->second);
     }
     if (!options.fixtures.empty() || options.seconds > 0)
-        return failure("console: --fixtures and --seconds need --chase");
+        return failure("console: --fixtures and --seconds need --chase or --play");
     std::vector<SlotWrite> writes;
     if (!options.set.empty()) {
         auto parsed = parse_writes(options.set);

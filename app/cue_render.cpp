@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <csignal>
 #include <cstdio>
 #include <system_error>
 
@@ -17,9 +16,6 @@ namespace previs::app {
 
 namespace {
 
-volatile std::sig_atomic_t g_stop_signal = 0;
-
-extern "C" void raise_stop_flag(int signal) { g_stop_signal = signal; }
 
 }  // namespace
 
@@ -104,25 +100,6 @@ Result<std::size_t> cue_index(const CueList& list, const std::filesystem::path& 
     return fail(std::string(what) + ": no cue " + parsed->text() + " in " + cue_file.string() + " (cues: " +
                 cue_numbers(list) + ")");
 }
-
-StopOnSignal::StopOnSignal() {
-    g_stop_signal = 0;
-    struct sigaction action{};
-    action.sa_handler = raise_stop_flag;
-    sigemptyset(&action.sa_mask);
-    // SA_RESTART: the renderer's and the image writer's system calls carry on; the flag is looked at
-    // between images.
-    action.sa_flags = SA_RESTART;
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-}
-
-StopOnSignal::~StopOnSignal() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-}
-
-int StopOnSignal::signal() const { return g_stop_signal; }
 
 ProgressBar::ProgressBar(std::string title, std::size_t total)
     : title_(std::move(title)), total_(std::max<std::size_t>(total, 1)), terminal_(isatty(STDERR_FILENO) == 1) {}

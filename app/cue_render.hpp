@@ -3,7 +3,6 @@
 // cue numbers looked up with one-line errors, a progress bar, and a Ctrl-C that stops cleanly.
 #pragma once
 
-#include <signal.h>
 
 #include <cstddef>
 #include <filesystem>
@@ -19,6 +18,7 @@
 #include "previs/core/show.hpp"
 #include "previs/render/context.hpp"
 #include "previs/render/renderer.hpp"
+#include "stop_signal.hpp"
 
 namespace previs::app {
 
@@ -66,24 +66,6 @@ std::string cue_numbers(const CueList& list);
 // A cue by its number as written on the command line; `what` names the option in the message.
 Result<std::size_t> cue_index(const CueList& list, const std::filesystem::path& cue_file, std::string_view what,
                               std::string_view number);
-
-// While one lives, SIGINT and SIGTERM only raise a flag, so that a long render stops after the
-// image it is on and keeps what it has written. The previous handlers come back on destruction.
-class StopOnSignal {
-public:
-    StopOnSignal();
-    ~StopOnSignal();
-    StopOnSignal(const StopOnSignal&) = delete;
-    StopOnSignal& operator=(const StopOnSignal&) = delete;
-
-    bool requested() const { return signal() != 0; }
-    int signal() const;
-    // The exit status a shell gives a process the signal killed: 128 + the signal.
-    int exit_code() const { return 128 + signal(); }
-
-private:
-    struct sigaction old_int_{}, old_term_{};
-};
 
 // "stills [#####.....] 12/24 cue 5.5 foh" redrawn in place on standard error, only when that is a
 // terminal (a log file gets no carriage-return noise); the line is cleared when done.

@@ -133,6 +133,9 @@ int main(int argc, char** argv) {
     console_cmd->add_flag("--snapshot", console.snapshot, "Press SNAPSHOT");
     console_cmd->add_option("--chase", console.chase, "Run a built-in chase at 44 Hz over the show's patch")
         ->check(CLI::IsMember({"figure8", "gobo", "color", "wave"}));
+    console_cmd->add_option("--play", console.play,
+                            "Play a cue list console-side: fades computed here, DMX sent at 44 Hz")
+        ->check(CLI::ExistingFile);
     console_cmd->add_option("--show", console.show, "The show whose patch the chase drives (default: the demo)")
         ->check(CLI::ExistingFile);
     console_cmd->add_option("--fixtures", console.fixtures, "The chase's fixtures, e.g. \"101-104, 201\" (default: all)");

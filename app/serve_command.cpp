@@ -1,7 +1,6 @@
 // `previs serve`: headless, the stage following the network. The server's I/O thread owns the
 // sockets; this loop copies the universes once per frame, merges them with the cue playback the
 // GO, BACK and RELEASE coils drive, renders, and answers the SNAPSHOT coil with a PNG of the look.
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -10,6 +9,7 @@
 
 #include "commands.hpp"
 #include "headless.hpp"
+#include "stop_signal.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/playback.hpp"
@@ -19,9 +19,6 @@
 namespace previs::app {
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_stop_signal(int) { g_stop = 1; }
 
 int failure(const std::string& message) {
     std::cerr << "previs: " << message << "\n";
@@ -69,8 +66,7 @@ int run_serve(const ServeOptions& options) {
         std::cout << "network off" << std::endl;
     }
 
-    std::signal(SIGINT, on_stop_signal);
-    std::signal(SIGTERM, on_stop_signal);
+    const StopOnSignal stop;
 
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size};
@@ -89,7 +85,7 @@ int run_serve(const ServeOptions& options) {
     auto next = start;
     std::uint32_t frames = 0;
     int snapshots = 0;
-    while (!g_stop && (options.frames == 0 || static_cast<int>(frames) < options.frames)) {
+    while (!stop.requested() && (options.frames == 0 || static_cast<int>(frames) < options.frames)) {
         const auto frame_start = Clock::now();
         // Presses first, then the universes: a snapshot shows every write sent before its press.
         const std::vector<control::Coil> presses = server ? server->take_presses() : std::vector<control::Coil>{};
@@ -134,8 +130,6 @@ int run_serve(const ServeOptions& options) {
         if (next < Clock::now()) next = Clock::now();  // a slow frame: do not try to catch up
         std::this_thread::sleep_until(next);
     }
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
     return EXIT_SUCCESS;
 }
 

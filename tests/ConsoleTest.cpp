@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <thread>
@@ -22,6 +23,7 @@
 #include "previs/control/client.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
+#include "previs/core/fixture_numbers.hpp"
 #include "previs/io/show_file.hpp"
 
 namespace previs::control {
@@ -369,7 +371,7 @@ TEST(ConsoleChase, BadArgumentsAreOneLine) {
     EXPECT_EQ(run.output, "previs: console: --chase cannot be combined with --set, --go, --back or --snapshot\n");
     run = run_console("--fixtures 101 --go" + rest);
     EXPECT_NE(run.status, 0);
-    EXPECT_EQ(run.output, "previs: console: --fixtures and --seconds need --chase\n");
+    EXPECT_EQ(run.output, "previs: console: --fixtures and --seconds need --chase or --play\n");
 }
 
 TEST(ConsoleChase, RefusalsAreReportedOnceAndCounted) {
@@ -449,6 +451,49 @@ TEST(ConsoleChase, RunsUntilInterrupted) {
     EXPECT_EQ(console.interrupt_and_wait(), 0);
     const std::string summary = console.line();
     EXPECT_GE(frames_of(summary, "figure8"), 3) << summary;
+}
+
+}  // namespace
+}  // namespace previs::control
+
+namespace previs::control {
+namespace {
+
+// The console plays a cue list itself: the fades are computed there and only DMX reaches previs.
+TEST(ConsolePlay, SendsTheCuesAsDmx) {
+    auto show = io::load_show(kDemoShow);
+    ASSERT_TRUE(show) << show.error().message;
+    const std::filesystem::path cues =
+        std::filesystem::temp_directory_path() / ("previs-play-" + std::to_string(::getpid()) + ".json");
+    {
+        std::ofstream out(cues);
+        out << R"({"version": 1, "cues": [
+            {"number": "1", "label": "open", "fade": 0, "fixtures": {"101": {"Dimmer": 1, "Gobo1": 2}}},
+            {"number": "2", "label": "half", "fade": 0, "fixtures": {"101": {"Dimmer": 0.5}}}]})";
+    }
+    auto server = start_server(0);
+    ASSERT_TRUE(server);
+    const std::string where = "127.0.0.1:" + std::to_string(server->port());
+    // Cue 2 comes 2 s after cue 1 (complete at once, then a 2 s hold); stop a second later.
+    const ConsoleRun run = run_console("--play " + cues.string() + " --fixtures 101 --seconds 3 --show " +
+                                       kDemoShow + " --connect " + where);
+    std::filesystem::remove(cues);
+    ASSERT_EQ(run.status, 0) << run.output;
+    const std::vector<std::string> lines = lines_of(run.output);
+    ASSERT_EQ(lines.size(), 4u) << run.output;
+    EXPECT_EQ(lines[0], "play " + cues.filename().string() + ": 1 fixture (101) in universe 1 at 44 Hz to " + where);
+    EXPECT_EQ(lines[1], "cue 1 open");
+    EXPECT_EQ(lines[2], "cue 2 half");
+
+    const std::vector<Universe> universes = server->snapshot();
+    for (std::size_t s = 8; s < kSlotsPerUniverse; ++s) EXPECT_EQ(universes[0].slots[s], 0) << "1." << s + 1;
+    Stage stage(show->fixture_states);
+    follow_network(show->rig, universes, stage);
+    const auto now = Stage::Clock::now();
+    const auto i = fixtures_numbered(show->rig, {101}).front();
+    const FixtureState s = stage.resolve(i, now);
+    EXPECT_NEAR(s.dimmer, 0.5f, 0.01f);  // within a DMX step, through the dimmer curve and back
+    EXPECT_EQ(s.gobos[0].slot, 2);       // tracked from cue 1
 }
 
 }  // namespace
