@@ -109,6 +109,7 @@ struct ServeOptions {
     std::filesystem::path show;
     NetworkOptions network;
     std::filesystem::path snapshots;  // where the SNAPSHOT coil writes snapshot-NNNN.png
+    std::filesystem::path cues;       // the list GO, BACK and RELEASE play; empty: the show's own
     glm::ivec2 size{1280, 720};
     int frames = 0;                   // > 0: stop after this many frames
 };

@@ -121,6 +121,8 @@ int main(int argc, char** argv) {
     serve_cmd->add_option("show", serve.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
     add_network_options(serve_cmd, serve.network);
     serve_cmd->add_option("--snapshots", serve.snapshots, "Where the SNAPSHOT coil writes snapshot-NNNN.png");
+    serve_cmd->add_option("--cues", serve.cues, "The cue list the GO, BACK and RELEASE coils play (default: the show's)")
+        ->check(CLI::ExistingFile);
     serve_cmd->add_option("--size", serve_size, "Frame size")->check(frame_size);
     serve_cmd->add_option("--frames", serve.frames, "Stop after this many frames")->check(CLI::PositiveNumber);
 

@@ -72,7 +72,7 @@ int run_serve(const ServeOptions& options) {
     const gl::FrameSettings settings{.size = options.size};
     // The coils GO, BACK and RELEASE drive the show's cue list, when it has one.
     CueList cues;
-    if (const auto file = cue_file_of(show, options.show, {}); std::filesystem::exists(file)) {
+    if (const auto file = cue_file_of(show, options.show, options.cues); std::filesystem::exists(file)) {
         auto list = io::load_cues(file, show.rig);
         if (!list) return failure(list.error().message);
         cues = std::move(*list);

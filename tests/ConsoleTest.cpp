@@ -498,3 +498,49 @@ TEST(ConsolePlay, SendsTheCuesAsDmx) {
 
 }  // namespace
 }  // namespace previs::control
+
+namespace previs::control {
+namespace {
+
+// The GO and RELEASE coils play the show's cue list in `previs serve`.
+TEST(Serve, CoilsPlayTheCueList) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("previs-serve-cues-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    auto show = io::load_show(kDemoShow);
+    ASSERT_TRUE(show) << show.error().message;
+    // One cue that puts every moving head out at once.
+    std::string fixtures;
+    for (const Fixture& f : show->rig.fixtures)
+        fixtures += (fixtures.empty() ? "" : ", ") + ("\"" + std::to_string(f.number) + "\": {\"Dimmer\": 0}");
+    {
+        std::ofstream out(dir / "cues.json");
+        out << R"({"version": 1, "cues": [{"number": "1", "label": "out", "fade": 0, "fixtures": {)" << fixtures
+            << "}}]}";
+    }
+    PrevisProcess serve("serve", {kDemoShow, "--listen", "127.0.0.1:0", "--cues", (dir / "cues.json").string(),
+                                  "--snapshots", dir.string(), "--size", "160x90"});
+    const std::string listening = serve.line();
+    ASSERT_EQ(listening.rfind("listening on 127.0.0.1:", 0), 0u) << listening;
+    auto client = Client::connect("127.0.0.1", std::stoi(listening.substr(listening.rfind(':') + 1)), 5000);
+    ASSERT_TRUE(client) << client.error().message;
+    const auto press = [&](Coil coil) {
+        EXPECT_TRUE(client->press(coil));
+        return serve.line();
+    };
+    const std::string before = press(Coil::snapshot);
+    EXPECT_EQ(press(Coil::go), "go: cue 1");
+    const std::string out = press(Coil::snapshot);
+    EXPECT_EQ(press(Coil::release), "release");
+    const std::string released = press(Coil::snapshot);
+    ASSERT_EQ(released, (dir / "snapshot-0003.png").string());
+    // The heads out: darker; released: the show's own look again (gobo spin moves a little).
+    EXPECT_LT(mean_level(out), mean_level(before) - 0.005);
+    EXPECT_NEAR(mean_level(released), mean_level(before), 0.002);
+    EXPECT_EQ(serve.interrupt_and_wait(), 0);
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace previs::control
