@@ -218,7 +218,6 @@ PlaybackState playback_state(const CuePanelState& state, const Show& show, doubl
 
 void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const PlaybackState& output, double t,
                Stage::Time now) {
-    recovery_prompt(show, state);
     const ImGuiIO& io = ImGui::GetIO();
     if (!io.WantTextInput) {
         if (ImGui::IsKeyPressed(ImGuiKey_Space, false)) state.playback.go(t);
@@ -277,6 +276,9 @@ void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const Playb
     ImGui::TextDisabled("%s%s", state.file.filename().string().c_str(), state.dirty ? " (changed)" : "");
     if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
     ImGui::End();
+    // Last of the frame's windows: ImGui 1.86 asserts on a window begun after an open modal
+    // (ocornut/imgui#4920, fixed in 1.87).
+    recovery_prompt(show, state);
 }
 
 void autosave(const Show& show, CuePanelState& state, std::chrono::steady_clock::duration every) {

@@ -32,6 +32,7 @@ struct CuePanelState {
 PlaybackState playback_state(const CuePanelState& state, const Show& show, double t);
 
 // The panel; `output` is this frame's playback_state. Keys work while no text field has focus.
+// Call it after every other window of the frame (it may open the recovery prompt, a modal).
 void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const PlaybackState& output, double t,
                Stage::Time now);
 

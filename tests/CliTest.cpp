@@ -411,6 +411,22 @@ TEST_F(CliWindowTest, ThreeFramesAndAScreenshot) {
     EXPECT_GT(mean(pic.brightness()), 0.01f) << "the screenshot is almost black";
 }
 
+// A cue list autosaved after its last save: the window opens offering to recover it (a modal,
+// which ImGui 1.86 asserted on when other windows followed it) and leaves the autosave alone.
+TEST_F(CliWindowTest, OffersANewerAutosave) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path venue = dir() / "demo";
+    fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
+    fs::copy_file(venue / "cues.json", venue / "cues.json.autosave");
+    fs::last_write_time(venue / "cues.json.autosave", fs::last_write_time(venue / "cues.json") + std::chrono::seconds(5));
+    const fs::path shot = dir() / "shot.png";
+    const Outcome r = run(quote((venue / "show.json").string()) + " --no-network --frames 3 --screenshot " + quote(shot));
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_TRUE(fs::exists(shot));
+    EXPECT_TRUE(fs::exists(venue / "cues.json.autosave"));
+}
+
 // ---------------------------------------------------------------------------------------------
 // The network benchmark (loopback, an ephemeral port)
 
