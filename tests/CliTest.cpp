@@ -21,9 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "cli_test_support.hpp"
 #include "temp_dir_test.hpp"
 
 namespace fs = std::filesystem;
+using namespace previs::test;
 
 namespace {
 
@@ -31,72 +33,6 @@ const fs::path source_dir = PREVIS_SOURCE_DIR;
 const fs::path demo_show = source_dir / "venues/demo/show.json";
 const fs::path demo_venue = source_dir / "venues/demo/venue.json";
 const std::string binary = PREVIS_BINARY;
-
-std::string quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-std::string quote(const fs::path& p) { return quote(p.string()); }
-
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_text(const fs::path& file, const std::string& text) {
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-    ASSERT_TRUE(out.good()) << file;
-}
-
-struct Outcome {
-    int status = -1;  // exit status; -1 if it did not exit normally
-    std::string out;
-    std::string err;
-};
-
-std::ostream& operator<<(std::ostream& os, const Outcome& r) {
-    return os << "exit " << r.status << "\n--- stdout:\n" << r.out << "--- stderr:\n" << r.err << "---";
-}
-
-struct Picture {
-    int width = 0;
-    int height = 0;
-    int channels = 0;
-    OIIO::TypeDesc format;
-    std::vector<float> pixels;
-
-    // Per pixel, the mean of its first three channels.
-    std::vector<float> brightness() const {
-        std::vector<float> b(std::size_t(width) * height);
-        const int n = std::min(channels, 3);
-        for (std::size_t p = 0; p < b.size(); ++p) {
-            float sum = 0.0f;
-            for (int c = 0; c < n; ++c) sum += pixels[p * channels + c];
-            b[p] = sum / float(n);
-        }
-        return b;
-    }
-};
-
-Picture read_picture(const fs::path& file) {
-    Picture pic;
-    auto in = OIIO::ImageInput::open(file.string());
-    if (!in) {
-        ADD_FAILURE() << "cannot open " << file << ": " << OIIO::geterror();
-        return pic;
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    pic.width = spec.width;
-    pic.height = spec.height;
-    pic.channels = spec.nchannels;
-    pic.format = spec.format;
-    pic.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
-    EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pic.pixels.data()))
-        << in->geterror();
-    return pic;
-}
 
 float mean(const std::vector<float>& v) {
     return v.empty() ? 0.0f : std::accumulate(v.begin(), v.end(), 0.0f) / float(v.size());
@@ -122,26 +58,12 @@ float mean_abs_difference(const Picture& a, const Picture& b) {
     return float(sum / double(a.pixels.size()));
 }
 
-std::size_t count_lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
-
 class CliTest : public previs::test::TempDirTest {
 protected:
     CliTest() : TempDirTest("previs-cli-") {}
 
     // Runs `previs ARGS` (ARGS already shell-quoted), capturing stdout, stderr and the status.
-    Outcome run(const std::string& args) {
-        const fs::path out = dir_ / "stdout.txt";
-        const fs::path err = dir_ / "stderr.txt";
-        const std::string command = quote(binary) + " " + args + " >" + quote(out) + " 2>" + quote(err);
-        const int raw = std::system(command.c_str());
-        Outcome r;
-        r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-        r.out = read_text(out);
-        r.err = read_text(err);
-        fs::remove(out);
-        fs::remove(err);
-        return r;
-    }
+    Outcome run(const std::string& args) { return run_binary(binary, args, dir_); }
 
     // The demo show with an absolute venue path, written to DIR/NAME after `edit`.
     template <class Edit>

@@ -27,11 +27,13 @@
 #include <thread>
 #include <vector>
 
+#include "cli_test_support.hpp"
 #include "temp_dir_test.hpp"
 
 extern char** environ;
 
 namespace fs = std::filesystem;
+using namespace previs::test;
 
 namespace {
 
@@ -58,59 +60,10 @@ const char* const kCues = R"({
 })";
 constexpr int kReplayFrames = 23;  // t = 0 .. 2.2 at 10 fps: floor(2.25 * 10) + 1
 
-std::string quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-std::string quote(const fs::path& p) { return quote(p.string()); }
-
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_text(const fs::path& file, const std::string& text) {
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-    ASSERT_TRUE(out.good()) << file;
-}
-
 std::set<std::string> names_in(const fs::path& dir) {
     std::set<std::string> names;
     for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
     return names;
-}
-
-struct Outcome {
-    int status = -1;  // exit status; -1 if it did not exit normally
-    std::string out;
-    std::string err;
-};
-
-std::ostream& operator<<(std::ostream& os, const Outcome& r) {
-    return os << "exit " << r.status << "\n--- stdout:\n" << r.out << "--- stderr:\n" << r.err << "---";
-}
-
-struct Picture {
-    int width = 0, height = 0, channels = 0;
-    std::vector<float> pixels;
-};
-
-Picture read_picture(const fs::path& file) {
-    Picture pic;
-    auto in = OIIO::ImageInput::open(file.string());
-    if (!in) {
-        ADD_FAILURE() << "cannot open " << file << ": " << OIIO::geterror();
-        return pic;
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    pic.width = spec.width;
-    pic.height = spec.height;
-    pic.channels = spec.nchannels;
-    pic.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
-    EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pic.pixels.data())) << in->geterror();
-    return pic;
 }
 
 // Pixels whose largest channel difference is over `threshold`; -1 when the sizes differ.
@@ -124,8 +77,6 @@ long differing_pixels(const Picture& a, const Picture& b, float threshold) {
     }
     return count;
 }
-
-std::size_t count_lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
 
 std::string frame_name(int k) {
     char name[32];
@@ -143,22 +94,8 @@ protected:
         write_text(cues_, kCues);
     }
 
-    // Runs `previs ARGS` (ARGS already shell-quoted), with `env` before it ("PATH=..."), capturing
-    // stdout, stderr and the exit status.
-    Outcome run(const std::string& args, const std::string& env = "") {
-        const fs::path out = dir_ / "stdout.txt";
-        const fs::path err = dir_ / "stderr.txt";
-        const std::string command =
-            env + (env.empty() ? "" : " ") + quote(binary) + " " + args + " >" + quote(out) + " 2>" + quote(err);
-        const int raw = std::system(command.c_str());
-        Outcome r;
-        r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-        r.out = read_text(out);
-        r.err = read_text(err);
-        fs::remove(out);
-        fs::remove(err);
-        return r;
-    }
+    // Runs `previs ARGS` (ARGS already shell-quoted), with `env` before it ("PATH=...").
+    Outcome run(const std::string& args, const std::string& env = "") { return run_binary(binary, args, dir_, env); }
 
     Outcome stills(const fs::path& out, const std::string& extra = "") {
         return run("stills " + quote(demo_show) + " --cue-file " + quote(cues_) + " --out " + quote(out) + " " + size +
