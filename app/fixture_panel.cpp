@@ -80,37 +80,21 @@ void gobo_picker(const Editing& e, int wheel) {
     }
 }
 
-// The colour wheel: a slot's filter becomes the beam's colour.
-void color_wheel_combo(const Editing& e) {
-    const std::optional<Wheel>& wheel = e.type_of(e.first).color_wheel;
+// A wheel's slots in a combo; picking one sets it, through `set`, on every selected fixture whose
+// type has that slot.
+template <class Set>
+void wheel_combo(const Editing& e, const char* label, std::optional<Wheel> FixtureType::*wheel_of, int current,
+                 Param param, Set set) {
+    const std::optional<Wheel>& wheel = e.type_of(e.first).*wheel_of;
     if (!wheel) return;
-    const int current = e.shown.color_slot;
     const char* preview = current < int(wheel->slots.size()) ? wheel->slots[std::size_t(current)].name.c_str() : "?";
-    if (ImGui::BeginCombo("colour wheel", preview)) {
-        for (std::size_t slot = 0; slot < wheel->slots.size(); ++slot)
-            if (ImGui::Selectable(wheel->slots[slot].name.c_str(), int(slot) == current))
-                e.apply(Param::Color, [&](FixtureState& s, const FixtureType& t) {
-                    if (!t.color_wheel || slot >= t.color_wheel->slots.size()) return;
-                    s.color_slot = int(slot);
-                    s.color = t.color_wheel->slots[slot].color;
-                });
-        ImGui::EndCombo();
-    }
-}
-
-void prism_combo(const Editing& e) {
-    const std::optional<Wheel>& wheel = e.type_of(e.first).prism_wheel;
-    if (!wheel) return;
-    const int current = e.shown.prism_slot;
-    const char* preview = current < int(wheel->slots.size()) ? wheel->slots[std::size_t(current)].name.c_str() : "?";
-    if (ImGui::BeginCombo("prism", preview)) {
-        for (std::size_t slot = 0; slot < wheel->slots.size(); ++slot)
-            if (ImGui::Selectable(wheel->slots[slot].name.c_str(), int(slot) == current))
-                e.apply(Param::Prism1, [&](FixtureState& s, const FixtureType& t) {
-                    if (t.prism_wheel && slot < t.prism_wheel->slots.size()) s.prism_slot = int(slot);
-                });
-        ImGui::EndCombo();
-    }
+    if (!ImGui::BeginCombo(label, preview)) return;
+    for (std::size_t slot = 0; slot < wheel->slots.size(); ++slot)
+        if (ImGui::Selectable(wheel->slots[slot].name.c_str(), int(slot) == current))
+            e.apply(param, [&](FixtureState& s, const FixtureType& t) {
+                if ((t.*wheel_of) && slot < (t.*wheel_of)->slots.size()) set(s, *(t.*wheel_of), slot);
+            });
+    ImGui::EndCombo();
 }
 
 // Which source each of the first selected fixture's parameters shows, e.g.
@@ -146,14 +130,20 @@ void attribute_controls(const Editing& e) {
             s.color = color;
             s.color_slot = 0;  // a mixed colour, not a wheel slot
         });
-    color_wheel_combo(e);
+    // A colour wheel slot's filter becomes the beam's colour.
+    wheel_combo(e, "colour wheel", &FixtureType::color_wheel, e.shown.color_slot, Param::Color,
+                [](FixtureState& s, const Wheel& w, std::size_t slot) {
+                    s.color_slot = int(slot);
+                    s.color = w.slots[slot].color;
+                });
     gobo_picker(e, 0);
     attribute_slider(e, Param::Gobo1Pos, "gobo 1 rotation",
                      [](FixtureState& s) -> float& { return s.gobos[0].rotation_deg; }, -180, 180, "%.0f deg");
     attribute_slider(e, Param::Gobo1Pos, "gobo 1 spin",
                      [](FixtureState& s) -> float& { return s.gobos[0].spin_rpm; }, -60, 60, "%.1f rpm");
     gobo_picker(e, 1);
-    prism_combo(e);
+    wheel_combo(e, "prism", &FixtureType::prism_wheel, e.shown.prism_slot, Param::Prism1,
+                [](FixtureState& s, const Wheel&, std::size_t slot) { s.prism_slot = int(slot); });
     attribute_slider(e, Param::Prism1Pos, "prism rotation",
                      [](FixtureState& s) -> float& { return s.prism_rotation_deg; }, -180, 180, "%.0f deg");
     attribute_slider(e, Param::Focus1, "focus", [](FixtureState& s) -> float& { return s.focus; }, 0, 1, "%.2f");

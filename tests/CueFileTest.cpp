@@ -22,6 +22,7 @@
 #include "previs/io/show_file.hpp"
 
 #include "temp_dir_test.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace previs;
@@ -31,24 +32,9 @@ namespace {
 const fs::path source_dir = PREVIS_SOURCE_DIR;
 const fs::path gobo_dir = source_dir / "gobos";
 
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_text(const fs::path& file, const std::string& text) {
-    fs::create_directories(file.parent_path());
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-    ASSERT_TRUE(out.good()) << file;
-}
-
-std::vector<std::string> list_dir(const fs::path& dir) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
+using test::read_text;
+using test::write_text;
+using test::list_dir;
 
 FixtureType builtin_type(const std::string& name) {
     auto type = io::load_fixture_type(io::builtin_profile_dir() / (name + ".json"), gobo_dir);

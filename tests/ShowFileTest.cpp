@@ -24,6 +24,7 @@
 #include "previs/io/venue_file.hpp"
 
 #include "temp_dir_test.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace previs;
@@ -34,24 +35,9 @@ const fs::path source_dir = PREVIS_SOURCE_DIR;
 const fs::path demo_show = source_dir / "venues/demo/show.json";
 const fs::path gobo_dir = source_dir / "gobos";
 
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_text(const fs::path& file, const std::string& text) {
-    fs::create_directories(file.parent_path());
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-    ASSERT_TRUE(out.good()) << file;
-}
-
-std::vector<std::string> list_dir(const fs::path& dir) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
+using test::read_text;
+using test::write_text;
+using test::list_dir;
 
 struct ReadImage {
     OIIO::ImageSpec spec;
@@ -1051,7 +1037,7 @@ TEST_F(RigTest, UnknownColourWheelSlot) {
 
 TEST_F(RigTest, ColourWheelSlotPastTheWheel) {
     EXPECT_EQ(look_error(R"({"color": 9})", "small"),
-              show_file() + ": rig.fixtures[0].look.color: 9 is out of range [0, 8]");
+              show_file() + ": rig.fixtures[0].look.color: 9 is out of range [0, 8] of the colour wheel");
 }
 
 TEST_F(RigTest, UnknownGoboSlot) {
@@ -1062,12 +1048,12 @@ TEST_F(RigTest, UnknownGoboSlot) {
 }
 
 TEST_F(RigTest, GoboSlotPastTheWheel) {
-    EXPECT_EQ(look_error(R"({"gobo1": 9})", "small"), show_file() + ": rig.fixtures[0].look.gobo1: 9 is out of range [0, 8]");
+    EXPECT_EQ(look_error(R"({"gobo1": 9})", "small"), show_file() + ": rig.fixtures[0].look.gobo1: 9 is out of range [0, 8] of the first gobo wheel");
 }
 
 TEST_F(RigTest, GoboSlotOfTheWrongType) {
     EXPECT_EQ(look_error(R"({"gobo1": true})"),
-              show_file() + ": rig.fixtures[0].look.gobo1: expected a slot name or number, got true");
+              show_file() + ": rig.fixtures[0].look.gobo1: expected a slot number or name, got true");
 }
 
 TEST_F(RigTest, GoboRotationOfTheWrongType) {

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "test_files.hpp"
+
 namespace previs::test {
 
 namespace fs = std::filesystem;
@@ -27,17 +29,6 @@ inline std::string quote(const std::string& s) {
     return out + "'";
 }
 inline std::string quote(const fs::path& p) { return quote(p.string()); }
-
-inline std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-inline void write_text(const fs::path& file, const std::string& text) {
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-    ASSERT_TRUE(out.good()) << file;
-}
 
 struct Outcome {
     int status = -1;  // exit status; -1 if it did not exit normally

@@ -23,19 +23,6 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kGroupNames{"position", "color", "beam", "intensity"};
 
-std::string in_quotes(std::string_view s) {
-    std::string out(1, '"');
-    out += s;
-    return out += '"';
-}
-
-// As json_reader.cpp shows a value in a message: its JSON text, cut at 40 characters.
-std::string describe(const nlohmann::json& v) {
-    std::string s = v.dump();
-    if (s.size() > 40) s = s.substr(0, 37) + "...";
-    return s;
-}
-
 std::string param_list() {
     std::string out;
     for (std::size_t i = 0; i < kParamCount; ++i)
@@ -88,26 +75,7 @@ struct Target {
 // A wheel slot by its index (0 = open) or its name. `wheel` is null where the type lacks it.
 Result<int> read_slot(const JsonNode& node, const Wheel* wheel, std::string_view wheel_name, const Target& target) {
     if (!wheel) return std::unexpected(target.lacks(node, wheel_name));
-    const nlohmann::json& v = node.value();
-    const int last = int(wheel->slots.size()) - 1;
-    if (v.is_string()) {
-        const std::string name = v.get<std::string>();
-        std::string list;
-        for (std::size_t i = 0; i < wheel->slots.size(); ++i) {
-            if (wheel->slots[i].name == name) return int(i);
-            list += (list.empty() ? "" : ", ") + in_quotes(wheel->slots[i].name);
-        }
-        return std::unexpected(node.error("unknown slot " + in_quotes(name) + " of the " + std::string(wheel_name) +
-                                          " (" + list + ")"));
-    }
-    if (!v.is_number_integer())
-        return std::unexpected(node.error("expected a slot number or name, got " + describe(v)));
-    // Compared as double: no unsigned wrap-around.
-    const double slot = v.get<double>();
-    if (slot < 0 || slot > last)
-        return std::unexpected(node.error(v.dump() + " is out of range [0, " + std::to_string(last) + "] of the " +
-                                          std::string(wheel_name)));
-    return int(v.get<std::int64_t>());
+    return read_wheel_slot(node, *wheel, wheel_name);
 }
 
 // An indexed angle with an optional spin: 45, or {"rotation": 45, "spin": 10}.

@@ -27,15 +27,6 @@ std::unexpected<Error> fail_at(const JsonNode& node, const std::string& what) {
     return std::unexpected(node.error(what));
 }
 
-// As json_reader.cpp shows a value in a message: its JSON text, cut at 40 characters.
-std::string describe(const nlohmann::json& v) {
-    std::string s = v.dump();
-    if (s.size() > 40) s = s.substr(0, 37) + "...";
-    return s;
-}
-
-std::string in_quotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
-
 // "a, b or c"
 std::string join_or(const std::vector<std::string>& words) {
     std::string out;

@@ -24,13 +24,44 @@ std::pair<std::size_t, std::size_t> line_and_column(const std::string& text, std
     return {line, column};
 }
 
+}  // namespace
+
 std::string describe(const nlohmann::json& v) {
     std::string s = v.dump();
     if (s.size() > 40) s = s.substr(0, 37) + "...";
     return s;
 }
 
-}  // namespace
+// Appended rather than concatenated from a literal: GCC 12 at -O3 warns (-Wrestrict) wrongly on
+// "x" + std::string.
+std::string in_quotes(std::string_view s) {
+    std::string out(1, '"');
+    out += s;
+    return out += '"';
+}
+
+Result<int> read_wheel_slot(const JsonNode& node, const Wheel& wheel, std::string_view wheel_name) {
+    const nlohmann::json& v = node.value();
+    const int last = int(wheel.slots.size()) - 1;
+    if (v.is_string()) {
+        const std::string name = v.get<std::string>();
+        std::string list;
+        for (std::size_t i = 0; i < wheel.slots.size(); ++i) {
+            if (wheel.slots[i].name == name) return int(i);
+            list += (list.empty() ? "" : ", ") + in_quotes(wheel.slots[i].name);
+        }
+        return std::unexpected(node.error("unknown slot " + in_quotes(name) + " of the " + std::string(wheel_name) +
+                                          " (" + list + ")"));
+    }
+    if (!v.is_number_integer())
+        return std::unexpected(node.error("expected a slot number or name, got " + describe(v)));
+    // Compared as double: no unsigned wrap-around.
+    const double slot = v.get<double>();
+    if (slot < 0 || slot > last)
+        return std::unexpected(node.error(v.dump() + " is out of range [0, " + std::to_string(last) + "] of the " +
+                                          std::string(wheel_name)));
+    return int(v.get<std::int64_t>());
+}
 
 std::string format_number(double value) {
     std::ostringstream out;

@@ -7,7 +7,9 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
+#include "previs/core/fixture_type.hpp"
 #include "previs/core/result.hpp"
 
 namespace previs::io {
@@ -54,6 +56,15 @@ private:
 
 // Shortest decimal form of a number for messages ("190", "0.5").
 std::string format_number(double value);
+
+// A value as messages show it: its JSON text, cut at 40 characters.
+std::string describe(const nlohmann::json& v);
+// "name", quoted as messages quote names.
+std::string in_quotes(std::string_view s);
+
+// A wheel slot given by its index (0 = open) or its name: "unknown slot "Moon" of the first gobo
+// wheel ("Open", "Star", ...)", "9 is out of range [0, 8] of the first gobo wheel".
+Result<int> read_wheel_slot(const JsonNode& node, const Wheel& wheel, std::string_view wheel_name);
 
 }  // namespace previs::io
 

@@ -79,15 +79,6 @@ Result<std::size_t> add_gobo(Show& show, const std::string& gobo, const std::fil
 // ---------------------------------------------------------------------------------------------
 // The rig section
 
-std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
-
-// As json_reader.cpp shows a value in a message: its JSON text, cut at 40 characters.
-std::string describe(const nlohmann::json& v) {
-    std::string s = v.dump();
-    if (s.size() > 40) s = s.substr(0, 37) + "...";
-    return s;
-}
-
 Result<int> as_int(const JsonNode& node, int lo, int hi) {
     const nlohmann::json& v = node.value();
     if (!v.is_number_integer())
@@ -158,20 +149,7 @@ Result<int> read_slot(const JsonNode& node, const Wheel* wheel, const std::strin
                       const std::string& type_name) {
     if (!wheel)
         return std::unexpected(node.error("fixture type " + in_quotes(type_name) + " has no " + wheel_name));
-    const nlohmann::json& v = node.value();
-    const int last = int(wheel->slots.size()) - 1;
-    if (v.is_string()) {
-        const std::string name = v.get<std::string>();
-        std::string list;
-        for (std::size_t i = 0; i < wheel->slots.size(); ++i) {
-            if (wheel->slots[i].name == name) return int(i);
-            list += (list.empty() ? "" : ", ") + in_quotes(wheel->slots[i].name);
-        }
-        return std::unexpected(node.error("unknown slot " + in_quotes(name) + " of the " + wheel_name + " (" + list + ")"));
-    }
-    if (!v.is_number_integer())
-        return std::unexpected(node.error("expected a slot name or number, got " + describe(v)));
-    return as_int(node, 0, last);
+    return read_wheel_slot(node, *wheel, wheel_name);
 }
 
 // The look: the fixture's home state with the given fields set, in FixtureState's units.
