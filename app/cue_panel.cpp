@@ -13,9 +13,15 @@ namespace previs::app {
 
 namespace {
 
-// The autosave clock starts at the first change since the last save or autosave.
-void changed(CuePanelState& state) {
-    if (!state.dirty || state.autosaved) state.changed = std::chrono::steady_clock::now();
+// The autosave clock starts at the first change since the last save or autosave. What a designer
+// records (a cue recorded, updated, deleted or renumbered) is autosaved at once, so a crash or a
+// kill a moment later loses none of it; typing in a label or a time waits for the clock.
+enum class Urgency { soon, now };
+void changed(CuePanelState& state, Urgency urgency = Urgency::soon) {
+    if (urgency == Urgency::now)
+        state.changed = {};
+    else if (!state.dirty || state.autosaved)
+        state.changed = std::chrono::steady_clock::now();
     state.dirty = true;
     state.autosaved = false;
 }
@@ -76,7 +82,7 @@ void record(const Show& show, Stage& stage, CuePanelState& state, const Playback
     state.record_number.clear();
     state.message = "recorded cue " + number.text();
     stage.release(Source::programmer);  // what was recorded now plays back
-    changed(state);
+    changed(state, Urgency::now);
 }
 
 void cue_row(CuePanelState& state, std::size_t i, const PlaybackState& output) {
@@ -113,10 +119,11 @@ void timing_editor(const char* label, Timing& timing, bool& edited) {
 }
 
 // The selected cue: number, label, times (and per group), follow; update with the programmer, delete.
-void cue_editor(const Show& show, Stage& stage, CuePanelState& state, Stage::Time now) {
+void cue_editor(Stage& stage, CuePanelState& state, Stage::Time now) {
     if (!state.selected || *state.selected >= state.list.cues.size()) return;
     Cue& cue = state.list.cues[*state.selected];
     bool edited = false;
+    bool recorded = false;  // the cue's values changed, or the cue went
     ImGui::SetNextItemWidth(80);
     if (ImGui::InputText("number", &state.number_edit, ImGuiInputTextFlags_EnterReturnsTrue)) {
         const auto number = CueNumber::parse(state.number_edit);
@@ -126,7 +133,7 @@ void cue_editor(const Show& show, Stage& stage, CuePanelState& state, Stage::Tim
             state.message = "renumber: " + index.error().message;
         } else {
             state.selected = *index;
-            changed(state);
+            changed(state, Urgency::now);
             return;
         }
     }
@@ -169,7 +176,7 @@ void cue_editor(const Show& show, Stage& stage, CuePanelState& state, Stage::Tim
             update_cue(state.list, *state.selected, values);
             stage.release(Source::programmer);
             state.message = "updated cue " + cue.number.text();
-            edited = true;
+            recorded = true;
         }
     }
     ImGui::SameLine();
@@ -177,10 +184,10 @@ void cue_editor(const Show& show, Stage& stage, CuePanelState& state, Stage::Tim
         state.message = "deleted cue " + cue.number.text();
         state.list.cues.erase(state.list.cues.begin() + std::ptrdiff_t(*state.selected));
         state.selected.reset();
-        edited = true;
+        recorded = true;
     }
-    if (edited) changed(state);
-    (void)show;
+    if (recorded) changed(state, Urgency::now);
+    else if (edited) changed(state);
 }
 
 void recovery_prompt(const Show& show, CuePanelState& state) {
@@ -270,7 +277,7 @@ void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const Playb
         for (std::size_t i = 0; i < state.list.cues.size(); ++i) cue_row(state, i, output);
         ImGui::EndTable();
     }
-    cue_editor(show, stage, state, now);
+    cue_editor(stage, state, now);
     if (ImGui::Button("save")) save(show, state);
     ImGui::SameLine();
     ImGui::TextDisabled("%s%s", state.file.filename().string().c_str(), state.dirty ? " (changed)" : "");

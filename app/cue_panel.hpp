@@ -36,8 +36,8 @@ PlaybackState playback_state(const CuePanelState& state, const Show& show, doubl
 void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const PlaybackState& output, double t,
                Stage::Time now);
 
-// Saves the list if it has changed and the last autosave is `every` old (the designer's work
-// survives a crash or a kill).
+// Writes the autosave once the list has changes `every` old (at once for a recorded, updated,
+// renumbered or deleted cue), so the designer's work survives a crash or a kill.
 void autosave(const Show& show, CuePanelState& state, std::chrono::steady_clock::duration every);
 
 }  // namespace previs::app
