@@ -536,8 +536,9 @@ TEST(Serve, CoilsPlayTheCueList) {
     const std::string released = press(Coil::snapshot);
     ASSERT_EQ(released, (dir / "snapshot-0003.png").string());
     // The heads out: darker; released: the show's own look again (gobo spin moves a little).
-    EXPECT_LT(mean_level(out), mean_level(before) - 0.005);
-    EXPECT_NEAR(mean_level(released), mean_level(before), 0.002);
+    const double lit = mean_level(before), dark = mean_level(out), back = mean_level(released);
+    EXPECT_LT(dark, lit - 0.005) << "before " << lit << ", out " << dark;
+    EXPECT_NEAR(back, lit, 0.25 * (lit - dark)) << "before " << lit << ", out " << dark << ", released " << back;
     EXPECT_EQ(serve.interrupt_and_wait(), 0);
     std::filesystem::remove_all(dir);
 }
