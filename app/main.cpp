@@ -7,6 +7,12 @@
 #include "commands.hpp"
 #include "frame_size.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+// Address-sanitizer builds: OpenImageIO's OpenVDB plugin, loaded when an image is first saved,
+// leaks a little at exit. Not ours; without this every `previs serve` test fails there.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libopenvdb\n"; }
+#endif
+
 namespace {
 
 // CLI11 validator for "WxH".
