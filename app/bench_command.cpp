@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "bench_rig.hpp"
 #include "headless.hpp"
+#include "percentile.hpp"
 #include "previs/io/show_file.hpp"
 
 namespace previs::app {
@@ -56,7 +57,7 @@ int run_bench(const BenchOptions& options) {
         std::printf("passes (median ms):");
         for (std::size_t p = 0; p < ms.size(); ++p) {
             std::sort(ms[p].begin(), ms[p].end());
-            std::printf(" %s %.2f", names[p], ms[p][ms[p].size() / 2]);
+            std::printf(" %s %.2f", names[p], percentile(ms[p], 0.5));
         }
         std::printf("\n");
     };
@@ -68,15 +69,12 @@ int run_bench(const BenchOptions& options) {
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     std::sort(ms.begin(), ms.end());
-    const auto percentile = [&](double p) {
-        return ms[std::min(ms.size() - 1, std::size_t(p * double(ms.size() - 1) + 0.5))];
-    };
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
     std::printf("show: %s, %zu spots%s, shadows %s, %dx%d, %d frames\n", options.show.string().c_str(),
                 spots.size(), options.fixtures == 0 ? "" : options.overlap ? " (generated, overlapping)" : " (generated, spread)",
                 options.shadows ? "cached" : "off", options.size.x, options.size.y, options.frames);
-    std::printf("median %.3f ms\np95 %.3f ms\n", percentile(0.5), percentile(0.95));
+    std::printf("median %.3f ms\np95 %.3f ms\n", percentile(ms, 0.5), percentile(ms, 0.95));
     profile_passes();
     return EXIT_SUCCESS;
 }

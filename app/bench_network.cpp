@@ -19,6 +19,7 @@
 
 #include "commands.hpp"
 #include "headless.hpp"
+#include "percentile.hpp"
 #include "previs/control/client.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
@@ -39,11 +40,6 @@ constexpr int kMaxBlocks = 4;     // idle and loaded alternate, so drift affects
 constexpr auto kMinBlock = std::chrono::milliseconds(500);
 
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
-
-// Of sorted values, as `previs bench` reports them.
-double percentile(const std::vector<double>& sorted, double p) {
-    return sorted[std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5))];
-}
 
 // What is sent in one universe. The patched slots hold one fixed look in every refresh (channel
 // defaults, dimmer full, shutter open): the picture, and so the renderer's cached shadow maps, is

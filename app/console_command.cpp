@@ -145,77 +145,21 @@ struct Stream {
     std::vector<std::size_t> fixtures;  // indices into the rig
     std::function<std::vector<control::ChaseLook>(double t)> looks;  // one per `fixtures`
     double duration_s = 0.0;            // > 0: stop then
-    std::function<void(double t)> report;  // says what happens at t (a cue starting), if set
 };
 
-int send_stream(const Rig& rig, const Stream& stream, const std::string& host, int port);
-
-int run_chase(const ConsoleOptions& options, const std::string& host, int port) {
-    const std::optional<control::Chase> chase = control::parse_chase(options.chase);
-    if (!chase) return failure("--chase: \"" + options.chase + "\" is not figure8, gobo, color or wave");
-    auto show = io::load_show(options.show);
-    if (!show) return failure(show.error().message);
-    if (show->rig.fixtures.empty()) return failure(options.show.string() + ": the show has no fixtures to chase");
-    const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
-    if (!chosen) return failure(chosen.error().message);
-    Stream stream{"chase " + std::string(control::chase_name(*chase)), *chosen,
-                  [&](double t) { return control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t); },
-                  options.seconds, {}};
-    return send_stream(show->rig, stream, host, port);
-}
-
-// The cue list played console-side: its replay timeline (GO to the first cue, each next one
-// once the last is complete and has held 2 s, follows by themselves), the fades computed here
-// and every fixture's mode sent at 44 Hz.
-int run_play(const ConsoleOptions& options, const std::string& host, int port) {
-    auto show = io::load_show(options.show);
-    if (!show) return failure(show.error().message);
-    auto list = io::load_cues(options.play, show->rig);
-    if (!list) return failure(list.error().message);
-    if (list->cues.empty()) return failure(options.play.string() + ": the cue list is empty");
-    const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
-    if (!chosen) return failure(chosen.error().message);
-    const Timeline timeline = replay_timeline(*list, 0, list->cues.size() - 1, 2.0);
-    const auto looks = [&](double t) {
-        const PlaybackState state = evaluate_playback(*list, timeline.events, show->fixture_states, t);
-        std::vector<control::ChaseLook> out;
-        for (const std::size_t f : *chosen) {
-            control::ChaseLook look{show->fixture_states[f], {}};
-            for (std::size_t p = 0; p < kParamCount; ++p)
-                if (state.params[f].test(p)) copy_param(Param(p), state.values[f], look.state);
-            const Fixture& fixture = show->rig.fixtures[f];
-            if (const DmxMode* mode = show->rig.types[fixture.type].find_mode(fixture.mode))
-                look.params = mode_params(*mode);
-            out.push_back(look);
-        }
-        return out;
-    };
-    std::optional<std::size_t> shown;
-    const auto report = [&](double t) {
-        const PlaybackState state = evaluate_playback(*list, timeline.events, show->fixture_states, t);
-        if (state.current == shown || !state.current) return;
-        shown = state.current;
-        const Cue& cue = list->cues[*shown];
-        std::cout << "cue " << cue.number.text() << (cue.label.empty() ? "" : " " + cue.label) << std::endl;
-    };
-    const double duration = options.seconds > 0 ? options.seconds : timeline.end_s;
-    return send_stream(show->rig, {"play " + options.play.filename().string(), *chosen, looks, duration, report},
-                       host, port);
-}
-
 int send_stream(const Rig& rig, const Stream& stream, const std::string& host, int port) {
-    const std::vector<std::size_t>* chosen = &stream.fixtures;
+    const std::vector<std::size_t>& chosen = stream.fixtures;
     const std::string where = host + ":" + std::to_string(port);
     std::vector<int> numbers;
     std::set<int> universes;
-    for (const std::size_t i : *chosen) {
+    for (const std::size_t i : chosen) {
         numbers.push_back(rig.fixtures[i].number);
         universes.insert(rig.fixtures[i].universe);
     }
     std::string universe_list;
     for (const int u : universes) universe_list += (universe_list.empty() ? "" : ", ") + std::to_string(u);
     const std::string& name = stream.name;
-    std::cout << name << ": " << chosen->size() << (chosen->size() == 1 ? " fixture (" : " fixtures (")
+    std::cout << name << ": " << chosen.size() << (chosen.size() == 1 ? " fixture (" : " fixtures (")
               << number_ranges(numbers) << ") in universe" << (universes.size() == 1 ? " " : "s ") << universe_list
               << " at 44 Hz to " << where << std::endl;
 
@@ -282,10 +226,9 @@ int send_stream(const Rig& rig, const Stream& stream, const std::string& host, i
         std::this_thread::sleep_until(frame_time(next));
         if (stop.requested()) break;
         const double t = std::chrono::duration<double>(frame_time(next) - start).count();
-        if (stream.report) stream.report(t);
         const std::vector<control::ChaseLook> looks = stream.looks(t);
         bool sent_all = true;
-        for (const control::FootprintWrite& w : control::chase_writes(rig, *chosen, looks)) {
+        for (const control::FootprintWrite& w : control::chase_writes(rig, chosen, looks)) {
             const auto sent = client->write_registers(control::Client::register_of(w.universe, w.slot), w.values);
             if (sent) {
                 on_answer();
@@ -322,6 +265,57 @@ int send_stream(const Rig& rig, const Stream& stream, const std::string& host, i
     if (!answered) return failure(where + ": no answer from the server");
     return refusals == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
+
+int run_chase(const ConsoleOptions& options, const std::string& host, int port) {
+    const std::optional<control::Chase> chase = control::parse_chase(options.chase);
+    if (!chase) return failure("--chase: \"" + options.chase + "\" is not figure8, gobo, color or wave");
+    auto show = io::load_show(options.show);
+    if (!show) return failure(show.error().message);
+    if (show->rig.fixtures.empty()) return failure(options.show.string() + ": the show has no fixtures to chase");
+    const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
+    if (!chosen) return failure(chosen.error().message);
+    Stream stream{"chase " + std::string(control::chase_name(*chase)), *chosen,
+                  [&](double t) { return control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t); },
+                  options.seconds};
+    return send_stream(show->rig, stream, host, port);
+}
+
+// The cue list played console-side: its replay timeline (GO to the first cue, each next one
+// once the last is complete and has held 2 s, follows by themselves), the fades computed here
+// and every fixture's mode sent at 44 Hz.
+int run_play(const ConsoleOptions& options, const std::string& host, int port) {
+    auto show = io::load_show(options.show);
+    if (!show) return failure(show.error().message);
+    auto list = io::load_cues(options.play, show->rig);
+    if (!list) return failure(list.error().message);
+    if (list->cues.empty()) return failure(options.play.string() + ": the cue list is empty");
+    const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
+    if (!chosen) return failure(chosen.error().message);
+    const Timeline timeline = replay_timeline(*list, 0, list->cues.size() - 1, 2.0);
+    std::optional<std::size_t> shown;  // the cue last said
+    const auto looks = [&](double t) {
+        const PlaybackState state = evaluate_playback(*list, timeline.events, show->fixture_states, t);
+        if (state.current && state.current != shown) {
+            shown = state.current;
+            const Cue& cue = list->cues[*shown];
+            std::cout << "cue " << cue.number.text() << (cue.label.empty() ? "" : " " + cue.label) << std::endl;
+        }
+        const std::vector<FixtureState> states = apply_playback(state, show->fixture_states);
+        std::vector<control::ChaseLook> out;
+        for (const std::size_t f : *chosen) {
+            control::ChaseLook look{states[f], {}};
+            const Fixture& fixture = show->rig.fixtures[f];
+            if (const DmxMode* mode = show->rig.types[fixture.type].find_mode(fixture.mode))
+                look.params = mode_params(*mode);
+            out.push_back(look);
+        }
+        return out;
+    };
+    const double duration = options.seconds > 0 ? options.seconds : timeline.end_s;
+    return send_stream(show->rig, {"play " + options.play.filename().string(), *chosen, looks, duration},
+                       host, port);
+}
+
 
 }  // namespace
 
@@ -365,10 +359,9 @@ int run_console(const ConsoleOptions& options) {
     const std::pair<bool, control::Coil> presses[] = {{options.go, control::Coil::go},
                                                        {options.back, control::Coil::back},
                                                        {options.snapshot, control::Coil::snapshot}};
-    static const char* const names[] = {"go", "back", "release", "snapshot"};
     for (const auto& [wanted, coil] : presses) {
         if (!wanted) continue;
-        const char* name = names[static_cast<int>(coil)];
+        const std::string_view name = control::coil_name(coil);
         if (const auto sent = client->press(coil); !sent) {
             std::cerr << "previs: " << name << " refused: " << sent.error().message << "\n";
             ++refused;

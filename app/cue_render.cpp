@@ -8,16 +8,10 @@
 #include <system_error>
 
 #include "commands.hpp"
-#include "previs/core/param.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/show_file.hpp"
 
 namespace previs::app {
-
-namespace {
-
-
-}  // namespace
 
 Result<std::filesystem::path> existing_cue_file(const Show& show, const std::filesystem::path& show_file,
                                                 const std::filesystem::path& option, std::string_view option_name) {
@@ -42,42 +36,10 @@ Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std:
     return CueShow{std::move(*show), std::move(*file), std::move(*list)};
 }
 
-Result<HeadlessRenderer> start_renderer(const Show& show) {
-    auto context = gl::create_headless_context();
-    if (!context) return std::unexpected(context.error());
-    gl::enable_debug_output();
-    auto renderer = gl::Renderer::create();
-    if (!renderer) return std::unexpected(renderer.error());
-    renderer->load(show);
-    return HeadlessRenderer{std::move(*context), std::move(*renderer)};
-}
-
-std::vector<FixtureState> stage_states(const Show& show, const PlaybackState& state) {
-    std::vector<FixtureState> states = show.fixture_states;
-    for (std::size_t f = 0; f < states.size() && f < state.params.size(); ++f)
-        for (std::size_t p = 0; p < kParamCount; ++p)
-            if (state.params[f].test(p)) copy_param(static_cast<Param>(p), state.values[f], states[f]);
-    return states;
-}
-
 std::vector<Spot> playback_spots(const Show& show, const CueList& list, std::span<const PlaybackEvent> events,
                                  double t) {
     const PlaybackState state = evaluate_playback(list, events, show.fixture_states, t);
-    const std::vector<FixtureState> states = stage_states(show, state);
-    return frame_spots(show, states, t, kFrameExposure_s);
-}
-
-std::string camera_names(const Show& show) {
-    std::string names;
-    for (const Camera& c : show.venue.cameras) names += (names.empty() ? "" : ", ") + c.name;
-    return names;
-}
-
-Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name) {
-    if (show.venue.cameras.empty()) return fail(show_file.string() + ": the venue has no cameras");
-    if (name.empty()) return 0;
-    if (const auto found = show.find_camera(name)) return *found;
-    return fail(show_file.string() + ": unknown camera \"" + name + "\" (cameras: " + camera_names(show) + ")");
+    return frame_spots(show, apply_playback(state, show.fixture_states), t, kFrameExposure_s);
 }
 
 std::string cue_numbers(const CueList& list) {

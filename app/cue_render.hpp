@@ -3,10 +3,8 @@
 // cue numbers looked up with one-line errors, a progress bar, and a Ctrl-C that stops cleanly.
 #pragma once
 
-
 #include <cstddef>
 #include <filesystem>
-#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -16,8 +14,7 @@
 #include "previs/core/playback.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
-#include "previs/render/context.hpp"
-#include "previs/render/renderer.hpp"
+#include "headless.hpp"
 #include "stop_signal.hpp"
 
 namespace previs::app {
@@ -43,23 +40,10 @@ struct CueShow {
 Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
                               std::string_view option_name);
 
-// A headless context and a renderer with the show loaded, as open_headless makes them.
-struct HeadlessRenderer {
-    std::unique_ptr<gl::Context> context;  // first: it outlives the renderer's GL objects
-    gl::Renderer renderer;
-};
-Result<HeadlessRenderer> start_renderer(const Show& show);
-
-// The rig as `state` leaves it: the show's look with every parameter playback holds on top.
-std::vector<FixtureState> stage_states(const Show& show, const PlaybackState& state);
 // What to draw at time t of `events` on `list`: frame_spots at t of those states, so that gobo
 // spin and strobe are exact at t and a frame is a pure function of t.
 std::vector<Spot> playback_spots(const Show& show, const CueList& list, std::span<const PlaybackEvent> events,
                                  double t);
-
-std::string camera_names(const Show& show);
-// A camera by name (empty: the first); unknown: "SHOW: unknown camera "x" (cameras: foh, side)".
-Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name);
 
 // "1, 2, 2.5, ..." for messages: the first cues of the list, then how many in all.
 std::string cue_numbers(const CueList& list);

@@ -1,8 +1,10 @@
-// What the headless commands share: the show loaded, a headless context and a renderer ready.
+// What the headless commands share: the show loaded, a headless context and a renderer ready, and
+// cameras looked up by name with one-line errors.
 #pragma once
 
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
@@ -13,10 +15,22 @@ namespace previs::app {
 
 struct Headless {
     Show show;
-    std::unique_ptr<gl::Context> context;
+    std::unique_ptr<gl::Context> context;  // before the renderer: it outlives the renderer's GL objects
     gl::Renderer renderer;
 };
 
 Result<Headless> open_headless(const std::filesystem::path& show_file);
+
+// A headless context and a renderer with `show` loaded, for a show read (and checked) already.
+struct HeadlessRenderer {
+    std::unique_ptr<gl::Context> context;
+    gl::Renderer renderer;
+};
+Result<HeadlessRenderer> start_renderer(const Show& show);
+
+// "foh, side, top"
+std::string camera_names(const Show& show);
+// A camera by name (empty: the first); unknown: "SHOW: unknown camera "x" (cameras: foh, side)".
+Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name);
 
 }  // namespace previs::app

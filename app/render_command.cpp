@@ -18,12 +18,6 @@ int failure(const std::string& message) {
     return EXIT_FAILURE;
 }
 
-std::string camera_names(const Show& show) {
-    std::string names;
-    for (const Camera& c : show.venue.cameras) names += (names.empty() ? "" : ", ") + c.name;
-    return names;
-}
-
 }  // namespace
 
 std::filesystem::path demo_show() {
@@ -31,16 +25,35 @@ std::filesystem::path demo_show() {
     return std::filesystem::path(PREVIS_DATA_DIR) / "venues/demo/show.json";
 }
 
-Result<Headless> open_headless(const std::filesystem::path& show_file) {
-    auto show = io::load_show(show_file);
-    if (!show) return std::unexpected(show.error());
+Result<HeadlessRenderer> start_renderer(const Show& show) {
     auto context = gl::create_headless_context();
     if (!context) return std::unexpected(context.error());
     gl::enable_debug_output();
     auto renderer = gl::Renderer::create();
     if (!renderer) return std::unexpected(renderer.error());
-    renderer->load(*show);
-    return Headless{std::move(*show), std::move(*context), std::move(*renderer)};
+    renderer->load(show);
+    return HeadlessRenderer{std::move(*context), std::move(*renderer)};
+}
+
+Result<Headless> open_headless(const std::filesystem::path& show_file) {
+    auto show = io::load_show(show_file);
+    if (!show) return std::unexpected(show.error());
+    auto started = start_renderer(*show);
+    if (!started) return std::unexpected(started.error());
+    return Headless{std::move(*show), std::move(started->context), std::move(started->renderer)};
+}
+
+std::string camera_names(const Show& show) {
+    std::string names;
+    for (const Camera& c : show.venue.cameras) names += (names.empty() ? "" : ", ") + c.name;
+    return names;
+}
+
+Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name) {
+    if (show.venue.cameras.empty()) return fail(show_file.string() + ": the venue has no cameras");
+    if (name.empty()) return 0;
+    if (const auto found = show.find_camera(name)) return *found;
+    return fail(show_file.string() + ": unknown camera \"" + name + "\" (cameras: " + camera_names(show) + ")");
 }
 
 int run_render(const RenderOptions& options) {
@@ -53,14 +66,9 @@ int run_render(const RenderOptions& options) {
     if (!headless) return failure(headless.error().message);
     const Show& show = headless->show;
 
-    std::size_t camera = 0;
-    if (!options.camera.empty()) {
-        const auto found = show.find_camera(options.camera);
-        if (!found)
-            return failure(options.show.string() + ": unknown camera \"" + options.camera +
-                           "\" (cameras: " + camera_names(show) + ")");
-        camera = *found;
-    }
+    const auto camera_found = camera_index(show, options.show, options.camera);
+    if (!camera_found) return failure(camera_found.error().message);
+    const std::size_t camera = *camera_found;
     gl::FrameSettings settings{.size = options.size, .view = *view};
     // The plain spots and the rig's heads at t = 0, strobes averaged over a 1/30 s frame.
     const std::vector<Spot> spots = frame_spots(show, 0.0, 1.0 / 30.0);

@@ -91,11 +91,7 @@ int run_serve(const ServeOptions& options) {
         const std::vector<control::Coil> presses = server ? server->take_presses() : std::vector<control::Coil>{};
         const std::vector<Universe> universes = server ? server->snapshot() : std::vector<Universe>{};
         const double t = std::chrono::duration<double>(frame_start - start).count();
-        for (const control::Coil coil : presses) {
-            if (coil == control::Coil::go) playback.go(t);
-            if (coil == control::Coil::back) playback.back(t);
-            if (coil == control::Coil::release) playback.release(t);
-        }
+        for (const control::Coil coil : presses) control::press_playback(playback, coil, t);
         const PlaybackState output = playback.state(cues, show.fixture_states, t);
         stage.hold(Source::playback, output.params, output.values, frame_start);
         control::follow_network(show.rig, universes, stage);
@@ -104,8 +100,7 @@ int run_serve(const ServeOptions& options) {
         headless->renderer.render(show, spots, show.venue.cameras[0], settings, target.framebuffer());
         for (const control::Coil coil : presses) {
             if (coil != control::Coil::snapshot) {
-                static const char* const names[] = {"go", "back", "release"};
-                std::cout << names[static_cast<int>(coil)];
+                std::cout << control::coil_name(coil);
                 if (output.current) std::cout << ": cue " << cues.cues[*output.current].number.text();
                 if (cues.cues.empty()) std::cout << " (the show has no cue list)";
                 std::cout << std::endl;

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "contact_sheet.hpp"
 #include "cue_render.hpp"
+#include "percentile.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/image_file.hpp"
@@ -87,7 +88,7 @@ StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
     const StillMoment moment = still_moment(list, cue);
     PlaybackState playback = evaluate_playback(moment.list, moment.events, show.fixture_states, moment.time_s);
     StillState still;
-    still.states = stage_states(show, playback);
+    still.states = apply_playback(playback, show.fixture_states);
     still.held = std::move(playback.params);
     still.spots = frame_spots(show, still.states, moment.time_s, kFrameExposure_s);
     return still;
@@ -233,11 +234,9 @@ int run_bench_stills(const BenchOptions& options) {
         rendered.push_back(t.rendered_ms);
         read.push_back(t.read_ms);
     }
-    const auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-    };
-    const double with_read = median(read), without_read = median(rendered);
+    std::sort(read.begin(), read.end());
+    std::sort(rendered.begin(), rendered.end());
+    const double with_read = percentile(read, 0.5), without_read = percentile(rendered, 0.5);
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
     std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, %dx%d, %d stills\n",

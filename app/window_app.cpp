@@ -175,18 +175,6 @@ int failure(const std::string& message) {
     return EXIT_FAILURE;
 }
 
-// The coils drive the same playback as the panel; SNAPSHOT has no meaning in the window.
-void press_coils(control::Server& server, Playback& playback, double t) {
-    for (const control::Coil coil : server.take_presses()) {
-        switch (coil) {
-            case control::Coil::go: playback.go(t); break;
-            case control::Coil::back: playback.back(t); break;
-            case control::Coil::release: playback.release(t); break;
-            case control::Coil::snapshot: break;
-        }
-    }
-}
-
 }  // namespace
 
 std::filesystem::path cue_file_of(const Show& show, const std::filesystem::path& show_file,
@@ -262,7 +250,9 @@ int run_window(const WindowOptions& options) {
         // Playback, spin, shake and strobe run on the window's clock.
         const auto now = std::chrono::steady_clock::now();
         const double time_s = std::chrono::duration<double>(now - start).count();
-        if (server) press_coils(*server, cues.playback, time_s);
+        // The coils drive the same playback as the panel; SNAPSHOT has no meaning in the window.
+        if (server)
+            for (const control::Coil coil : server->take_presses()) control::press_playback(cues.playback, coil, time_s);
         const PlaybackState playback = playback_state(cues, *show, time_s);
         stage.hold(Source::playback, playback.params, playback.values, now);
         if (server) {

@@ -20,4 +20,13 @@ void follow_network(const Rig& rig, std::span<const Universe> universes, Stage& 
     }
 }
 
+void press_playback(Playback& playback, Coil coil, double t) {
+    switch (coil) {
+        case Coil::go: playback.go(t); break;
+        case Coil::back: playback.back(t); break;
+        case Coil::release: playback.release(t); break;
+        case Coil::snapshot: break;
+    }
+}
+
 }  // namespace previs::control

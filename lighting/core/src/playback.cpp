@@ -344,4 +344,13 @@ PlaybackState evaluate_playback(const CueList& list, std::span<const PlaybackEve
     return state;
 }
 
+std::vector<FixtureState> apply_playback(const PlaybackState& state, std::span<const FixtureState> base) {
+    assert(state.params.size() == base.size() && state.values.size() == base.size());
+    std::vector<FixtureState> states(base.begin(), base.end());
+    for (std::size_t f = 0; f < states.size(); ++f)
+        for (std::size_t p = 0; p < kParamCount; ++p)
+            if (state.params[f].test(p)) copy_param(static_cast<Param>(p), state.values[f], states[f]);
+    return states;
+}
+
 }  // namespace previs

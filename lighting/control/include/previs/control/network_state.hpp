@@ -1,9 +1,12 @@
-// The network as a source of the stage: each fixture's state decoded from its universe's slots.
+// The network as a source of the stage: each fixture's state decoded from its universe's slots,
+// and the coils that drive cue playback.
 #pragma once
 
 #include <span>
 
+#include "previs/control/protocol.hpp"
 #include "previs/core/dmx.hpp"
+#include "previs/core/playback.hpp"
 #include "previs/core/rig.hpp"
 #include "previs/core/stage.hpp"
 
@@ -14,5 +17,9 @@ namespace previs::control {
 // update time. Fixtures of unwritten universes are left alone. Calling it again with the same
 // universes changes nothing.
 void follow_network(const Rig& rig, std::span<const Universe> universes, Stage& stage);
+
+// The GO, BACK and RELEASE coils as cue playback events at `t`; SNAPSHOT is not playback's and
+// changes nothing.
+void press_playback(Playback& playback, Coil coil, double t);
 
 }  // namespace previs::control

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "previs/core/dmx.hpp"
@@ -22,6 +23,10 @@ inline constexpr std::size_t kMaxAduSize = 260;   // 7 + the largest PDU (253)
 
 enum class Coil : std::uint8_t { go = 0, back = 1, release = 2, snapshot = 3 };
 inline constexpr int kCoilCount = 4;
+inline constexpr std::string_view coil_name(Coil c) {
+    constexpr std::string_view names[kCoilCount] = {"go", "back", "release", "snapshot"};
+    return names[static_cast<int>(c)];
+}
 
 // Modbus exception codes used by the map.
 enum class Exception : std::uint8_t {

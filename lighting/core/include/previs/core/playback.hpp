@@ -40,6 +40,10 @@ struct PlaybackState {
 PlaybackState evaluate_playback(const CueList& list, std::span<const PlaybackEvent> events,
                                 std::span<const FixtureState> base, double t);
 
+// The fixtures as `state` leaves them when playback is all there is: `base` (the show's look) with
+// every parameter playback holds on top.
+std::vector<FixtureState> apply_playback(const PlaybackState& state, std::span<const FixtureState> base);
+
 // The events of an interactive session (window, network coils): a log evaluated at any time.
 class Playback {
 public:
@@ -51,7 +55,6 @@ public:
     PlaybackState state(const CueList& list, std::span<const FixtureState> base, double t) const {
         return evaluate_playback(list, events_, base, t);
     }
-    std::span<const PlaybackEvent> events() const { return events_; }
 
 private:
     std::vector<PlaybackEvent> events_;

@@ -62,7 +62,6 @@ public:
     std::size_t size() const { return base_.size(); }
     const FixtureState& base(std::size_t fixture) const { return base_[fixture]; }
     const StageSettings& settings() const { return settings_; }
-    void set_settings(const StageSettings& settings) { settings_ = settings; }
 
 private:
     struct Held {

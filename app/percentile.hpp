@@ -1,0 +1,16 @@
+// How every `previs bench` reports a distribution: the value at a fraction of the sorted values.
+#pragma once
+
+#include <algorithm>
+#include <cassert>
+#include <span>
+
+namespace previs::app {
+
+// Of `sorted` (ascending, not empty), the value at fraction p: 0.5 the median, 0.95 the p95.
+inline double percentile(std::span<const double> sorted, double p) {
+    assert(!sorted.empty());
+    return sorted[std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5))];
+}
+
+}  // namespace previs::app
