@@ -10,6 +10,7 @@ add_executable(previs
   cue_render.cpp
   fixture_panel.cpp
   frame_size.cpp
+  option_checks.cpp
   orbit_camera.cpp
   render_command.cpp
   replay_command.cpp

@@ -1,6 +1,10 @@
 #include "frame_size.hpp"
 
+#include <unistd.h>
+
 #include <charconv>
+#include <cstdio>
+#include <fstream>
 
 namespace previs::app {
 
@@ -14,6 +18,36 @@ std::optional<glm::ivec2> parse_frame_size(std::string_view text) {
     };
     if (!parse(text.substr(0, x), size.x) || !parse(text.substr(x + 1), size.y)) return std::nullopt;
     return size;
+}
+
+std::uint64_t frame_memory_bytes(glm::ivec2 size) {
+    // Per pixel: scene RGBA32F 16 + depth 4 + tone-mapped RGBA8 4 + float RGBA readback 16, and
+    // three float RGB images (the one read, and the image saver's queue of one and the one it
+    // encodes) 36, plus the encoder's 8-bit copy 3.
+    constexpr std::uint64_t bytes_per_pixel = 16 + 4 + 4 + 16 + 36 + 3;
+    return std::uint64_t(size.x) * std::uint64_t(size.y) * bytes_per_pixel;
+}
+
+std::string frame_size_problem(glm::ivec2 size, std::uint64_t available) {
+    const std::uint64_t needed = frame_memory_bytes(size);
+    if (needed <= available) return {};
+    const auto gib = [](std::uint64_t bytes) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.1f GiB", double(bytes) / double(1ull << 30));
+        return std::string(text);
+    };
+    return std::to_string(size.x) + "x" + std::to_string(size.y) + " needs " + gib(needed) +
+           " of memory for its buffers; " + gib(available) + " are available";
+}
+
+std::uint64_t available_memory_bytes() {
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key;
+    std::uint64_t kib = 0;
+    std::string unit;
+    while (meminfo >> key >> kib >> unit)
+        if (key == "MemAvailable:") return kib * 1024;
+    return std::uint64_t(::sysconf(_SC_PHYS_PAGES)) * std::uint64_t(::sysconf(_SC_PAGESIZE));
 }
 
 }  // namespace previs::app

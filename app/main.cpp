@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "frame_size.hpp"
+#include "option_checks.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 // Address-sanitizer builds: OpenImageIO's OpenVDB plugin, loaded when an image is first saved,
@@ -20,22 +21,25 @@ struct FrameSizeValidator : CLI::Validator {
     FrameSizeValidator() {
         name_ = "WxH";
         func_ = [](std::string& text) -> std::string {
-            return previs::app::parse_frame_size(text) ? "" : "expected WxH (e.g. 1280x720), got \"" + text + "\"";
+            const auto size = previs::app::parse_frame_size(text);
+            if (!size) return "expected WxH (each side 1 to 16384, e.g. 1280x720), got \"" + text + "\"";
+            return previs::app::frame_size_problem(*size, previs::app::available_memory_bytes());
         };
     }
 };
 
 // The server's options, the same on `previs serve` and the window.
 void add_network_options(CLI::App* app, previs::app::NetworkOptions& network) {
+    using previs::app::number_in, previs::app::whole_number_in;
     app->add_option("--listen", network.listen,
                     "Modbus TCP address, HOST:PORT (port 0: any free); beyond loopback only when given");
-    app->add_option("--universes", network.universes, "DMX universes served")->check(CLI::Range(1, 128));
+    app->add_option("--universes", network.universes, "DMX universes served")->check(whole_number_in(1, 128));
     app->add_option("--allow", network.allow, "Only peers in this IPv4 network, A.B.C.D/N (repeatable)")
         ->take_all()
         ->allow_extra_args(false);
     app->add_flag("!--no-network", network.enabled, "No Modbus TCP server");
     app->add_option("--network-timeout", network.timeout_s, "Seconds after which a universe's silence counts")
-        ->check(CLI::PositiveNumber);
+        ->check(number_in(0.1, 3600));
     app->add_option("--on-silence", network.release_on_silence,
                     "What a silent universe's values do: hold (stay on stage) or release")
         ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"hold", false}, {"release", true}}));
@@ -54,7 +58,7 @@ int main(int argc, char** argv) {
     cli.add_flag("--gl-info", gl_info, "Print the OpenGL vendor, renderer and version, then exit");
     WindowOptions window;
     cli.add_option("show", window.show, "Show file (JSON)")->check(CLI::ExistingFile);
-    cli.add_option("--frames", window.frames, "Render this many frames, then exit")->check(CLI::PositiveNumber);
+    cli.add_option("--frames", window.frames, "Render this many frames, then exit")->check(whole_number_in(1, 1000000));
     cli.add_option("--screenshot", window.screenshot, "With --frames: save the last frame here");
     cli.add_option("--select", window.select, "Fixtures selected at start, e.g. \"101-104, 201\"");
     cli.add_option("--cues", window.cues, "Cue file (default: the show's, or SHOW.cues.json beside it)");
@@ -76,16 +80,16 @@ int main(int argc, char** argv) {
     CLI::App* bench_cmd = cli.add_subcommand("bench", "Time headless frames (median and p95)");
     bench_cmd->add_option("show", bench.show, "Show file (default: the demo)");
     bench_cmd->add_option("--size", bench_size, "Frame size")->check(frame_size);
-    bench_cmd->add_option("--frames", bench.frames, "Frames to time")->check(CLI::PositiveNumber);
+    bench_cmd->add_option("--frames", bench.frames, "Frames to time")->check(whole_number_in(1, 100000));
     bench_cmd->add_option("--fixtures", bench.fixtures,
                           "Replace the spots by N generated ones lighting a constant total area")
-        ->check(CLI::Range(1, 1024));
+        ->check(whole_number_in(1, 1024));
     bench_cmd->add_flag("--overlap", bench.overlap, "With --fixtures: aim them all at the stage centre");
     bench_cmd->add_flag("!--no-shadows", bench.shadows, "Render without shadow maps");
     bench_cmd->add_flag("!--no-bodies", bench.bodies, "Draw the light but not the fixtures themselves");
     bench_cmd->add_flag("--network", bench.network,
                         "Time the control network: write-to-snapshot latency, requests/s, frame cost");
-    bench_cmd->add_option("--clients", bench.clients, "With --network: console clients")->check(CLI::Range(1, 16));
+    bench_cmd->add_option("--clients", bench.clients, "With --network: console clients")->check(whole_number_in(1, 16));
 
     bench_cmd->add_flag("--stills", bench.stills,
                         "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
@@ -97,15 +101,15 @@ int main(int argc, char** argv) {
     replay_cmd->add_option("show", replay.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
     replay_cmd->add_option("--cues", replay.cues, "Cue file (default: the show's)")->check(CLI::ExistingFile);
     replay_cmd->add_option("--out", replay.out, "Headless: folder for frame-NNNNN.png (with --at: an image file)");
-    replay_cmd->add_option("--fps", replay.fps, "Frames per second of the sequence")->check(CLI::Range(1.0, 240.0));
+    replay_cmd->add_option("--fps", replay.fps, "Frames per second of the sequence")->check(number_in(1, 240));
     replay_cmd->add_option("--from", replay.from, "First cue (default: the first)");
     replay_cmd->add_option("--to", replay.to, "Last cue (default: the last)");
-    replay_cmd->add_option("--hold", replay.hold_s, "Seconds each cue holds once complete")->check(CLI::Range(0.0, 3600.0));
+    replay_cmd->add_option("--hold", replay.hold_s, "Seconds each cue holds once complete")->check(number_in(0, 3600));
     replay_cmd->add_option("--camera", replay.camera, "Named camera (default: the show's first)");
     replay_cmd->add_option("--size", replay_size, "Image size")->check(frame_size);
     replay_cmd->add_option("--video", replay.video, "Also encode the sequence to FILE.mp4 with ffmpeg");
     replay_cmd->add_option("--at", replay.at, "One image of the timeline at this time (s) into --out FILE")
-        ->check(CLI::Range(0.0, 1e6));
+        ->check(number_in(0, 1e6));
     add_network_options(replay_cmd, replay.network);
 
     StillsOptions stills;
@@ -130,7 +134,7 @@ int main(int argc, char** argv) {
     serve_cmd->add_option("--cues", serve.cues, "The cue list the GO, BACK and RELEASE coils play (default: the show's)")
         ->check(CLI::ExistingFile);
     serve_cmd->add_option("--size", serve_size, "Frame size")->check(frame_size);
-    serve_cmd->add_option("--frames", serve.frames, "Stop after this many frames")->check(CLI::PositiveNumber);
+    serve_cmd->add_option("--frames", serve.frames, "Stop after this many frames")->check(whole_number_in(1, 1000000000));
 
     ConsoleOptions console;
     CLI::App* console_cmd = cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes");
@@ -148,7 +152,7 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     console_cmd->add_option("--fixtures", console.fixtures, "The chase's fixtures, e.g. \"101-104, 201\" (default: all)");
     console_cmd->add_option("--seconds", console.seconds, "Stop the chase after this long (default: until Ctrl-C)")
-        ->check(CLI::PositiveNumber);
+        ->check(number_in(0.01, 1e6));
 
     try {
         cli.parse(argc, argv);

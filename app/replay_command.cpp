@@ -21,6 +21,7 @@
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/image_file.hpp"
+#include "previs/io/image_saver.hpp"
 #include "previs/io/show_file.hpp"
 
 extern char** environ;
@@ -92,7 +93,10 @@ void remove_stale_frames(const std::filesystem::path& dir, int count) {
 // renamed over it once ffmpeg has succeeded, so a failed or interrupted encode leaves no half file.
 Result<void> encode_video(const std::filesystem::path& ffmpeg, const std::filesystem::path& frames, int count,
                           double fps, const std::filesystem::path& video, const StopOnSignal& stop) {
-    const std::filesystem::path temporary = io::temporary_path(video);
+    // Created here, exclusively; ffmpeg (-y) then writes into the file it finds.
+    auto temporary_file = io::TemporaryFile::create(video, "cannot write video");
+    if (!temporary_file) return fail("--video: " + temporary_file.error().message);
+    const std::filesystem::path temporary = temporary_file->path();
     std::vector<std::string> args = {
         ffmpeg.string(), "-nostdin", "-loglevel", "error", "-y", "-framerate", decimal(fps),
         "-i", (frames / "frame-%05d.png").string(), "-frames:v", std::to_string(count),
@@ -117,18 +121,13 @@ Result<void> encode_video(const std::filesystem::path& ffmpeg, const std::filesy
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    std::error_code ignored;
-    if (stop.requested()) {
-        std::filesystem::remove(temporary, ignored);
-        return fail("--video: interrupted; " + video.string() + " was not written");
-    }
+    if (stop.requested()) return fail("--video: interrupted; " + video.string() + " was not written");
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::filesystem::remove(temporary, ignored);
         const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                                                   : "killed by signal " + std::to_string(WTERMSIG(status));
         return fail("--video: ffmpeg failed (" + how + ") encoding " + video.string());
     }
-    return io::replace_with_temporary(video, temporary, "cannot write video");
+    return temporary_file->commit();
 }
 
 // Without --out: the window, GO pressed at start. Its options apply only headless.
@@ -231,23 +230,29 @@ int run_replay(const ReplayOptions& options) {
     }
 
     StopOnSignal stop;
-    int written = 0;
+    io::ImageSaver saver;  // encodes and writes a frame while the next one renders
+    const auto write_failed = [&](const Error& error) {
+        return failure(error.message + " (" + std::to_string(saver.saved()) + " frames written before it)");
+    };
     {
         ProgressBar bar("replay", std::size_t(count));
         for (int k = 0; k < count && !stop.requested(); ++k) {
             const double t = double(k) / options.fps;  // not accumulated: frame k is exact
             char what[48];
             std::snprintf(what, sizeof what, "t %.2f s", t);
-            bar.show(std::size_t(written), what);
+            bar.show(std::size_t(k), what);
             render_at(t);
-            const std::filesystem::path file = options.out / frame_name(k);
-            if (auto saved = io::save_image(file, target.read()); !saved) {
+            if (auto queued = saver.submit(options.out / frame_name(k), target.read()); !queued) {
                 bar.clear();
-                return failure(saved.error().message + " (" + std::to_string(written) + " frames written before it)");
+                return write_failed(queued.error());
             }
-            ++written;
+        }
+        if (auto done = saver.finish(); !done) {
+            bar.clear();
+            return write_failed(done.error());
         }
     }
+    const std::size_t written = saver.saved();
     if (stop.requested()) {
         std::cerr << "previs: interrupted: " << written << " of " << count << " frames written to "
                   << options.out.string() << (options.video.empty() ? "" : "; no video") << "\n";

@@ -16,6 +16,7 @@
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/image_file.hpp"
+#include "previs/io/image_saver.hpp"
 #include "review_page.hpp"
 
 namespace previs::app {
@@ -78,6 +79,25 @@ std::string file_part(std::string_view name) {
     return out.empty() ? "_" : out;
 }
 
+std::string still_file(std::string_view cue_number, std::string_view camera) {
+    return "cue-" + std::string(cue_number) + "-" + file_part(camera) + ".png";
+}
+
+// Two cameras whose stills would share a file name ("foh 2" and "foh/2", or one name twice): one
+// would silently overwrite the other.
+Result<void> check_distinct_files(const Show& show, const std::filesystem::path& show_file,
+                                  const std::vector<std::size_t>& cameras) {
+    for (std::size_t a = 0; a < cameras.size(); ++a)
+        for (std::size_t b = a + 1; b < cameras.size(); ++b) {
+            const std::string& first = show.venue.cameras[cameras[a]].name;
+            const std::string& second = show.venue.cameras[cameras[b]].name;
+            if (file_part(first) == file_part(second))
+                return fail(show_file.string() + ": cameras \"" + first + "\" and \"" + second +
+                            "\" would write the same files (" + still_file("N", first) + "); rename one");
+        }
+    return {};
+}
+
 // One cue's still: its playback state (for the page) and the spots to draw.
 struct StillState {
     std::vector<FixtureState> states;
@@ -113,6 +133,8 @@ int run_stills(const StillsOptions& options) {
         if (!camera) return failure(camera.error().message);
         if (std::find(cameras.begin(), cameras.end(), *camera) == cameras.end()) cameras.push_back(*camera);
     }
+    if (auto distinct = check_distinct_files(show, options.show, cameras); !distinct)
+        return failure(distinct.error().message);
     auto headless = start_renderer(show);
     if (!headless) return failure(headless.error().message);
     std::error_code ec;
@@ -135,8 +157,13 @@ int run_stills(const StillsOptions& options) {
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size};
     const std::size_t total = cues->size() * cameras.size();
-    std::size_t written = 0;
+    std::size_t rendered = 0;
     StopOnSignal stop;
+    io::ImageSaver saver;  // encodes and writes a still while the next one renders
+    const auto write_failed = [&](const Error& error) {
+        return failure(error.message + " (" + std::to_string(saver.saved()) +
+                       " stills written before it; no index.html or contact sheet)");
+    };
     {
         ProgressBar bar("stills", total);
         for (const std::size_t i : *cues) {
@@ -151,23 +178,27 @@ int run_stills(const StillsOptions& options) {
             for (const std::size_t c : cameras) {
                 if (stop.requested()) break;
                 const Camera& camera = show.venue.cameras[c];
-                bar.show(written, "cue " + number + " " + camera.name);
+                bar.show(rendered, "cue " + number + " " + camera.name);
                 headless->renderer.render(show, still.spots, camera, settings, target.framebuffer());
-                const Image image = target.read();
-                const std::string file = "cue-" + number + "-" + file_part(camera.name) + ".png";
-                if (auto saved = io::save_image(options.out / file, image); !saved) {
-                    bar.clear();
-                    return failure(saved.error().message + " (" + std::to_string(written) +
-                                   " stills written before it; no index.html or contact sheet)");
-                }
-                ++written;
-                review.stills.push_back({camera.name, file});
+                Image image = target.read();
+                const std::string file = still_file(number, camera.name);
                 const std::string camera_part = cameras.size() > 1 ? " " + camera.name : "";
                 cells.push_back({thumbnail(image), number + camera_part + (cue.label.empty() ? "" : "  " + cue.label)});
+                if (auto queued = saver.submit(options.out / file, std::move(image)); !queued) {
+                    bar.clear();
+                    return write_failed(queued.error());
+                }
+                ++rendered;
+                review.stills.push_back({camera.name, file});
             }
             if (!review.stills.empty()) page.cues.push_back(std::move(review));
         }
+        if (auto done = saver.finish(); !done) {
+            bar.clear();
+            return write_failed(done.error());
+        }
     }
+    const std::size_t written = saver.saved();
 
     // The page and the sheet for what was done, interrupted or not: a stopped run still leaves a
     // consistent, reviewable folder (the page says it is partial).

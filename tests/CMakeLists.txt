@@ -12,7 +12,7 @@ target_link_libraries(render_gl_tests PRIVATE previs::render GTest::gtest_main)
 gtest_discover_tests(render_gl_tests)
 
 # previs::io: show, venue, gobo, image and cue files, atomic saves and autosave (no GL).
-add_executable(io_tests ShowFileTest.cpp CueFileTest.cpp)
+add_executable(io_tests ShowFileTest.cpp CueFileTest.cpp ImageWriteTest.cpp)
 target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(io_tests TEST_PREFIX "io.")
@@ -70,8 +70,9 @@ target_link_libraries(playback_bench PRIVATE previs::core benchmark::benchmark_m
 
 # `previs stills` and `previs replay` end to end, on the demo show with the test's own cue file:
 # repeatable stills, the review page, frame k of a replay equal to --at k/fps, Ctrl-C, the errors.
-add_executable(cue_cli_tests CueCliTest.cpp)
-target_link_libraries(cue_cli_tests PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+# frame_size.cpp: the memory check of --size, tested as a function too.
+add_executable(cue_cli_tests CueCliTest.cpp ${PROJECT_SOURCE_DIR}/app/frame_size.cpp)
+target_link_libraries(cue_cli_tests PRIVATE glm::glm OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(cue_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PREVIS_BINARY="$<TARGET_FILE:previs>")

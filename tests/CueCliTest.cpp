@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -27,6 +28,7 @@
 #include <thread>
 #include <vector>
 
+#include "../app/frame_size.hpp"
 #include "cli_test_support.hpp"
 #include "temp_dir_test.hpp"
 
@@ -464,6 +466,121 @@ TEST_F(CueCliTest, DemoCueList) {
     ASSERT_EQ(r.status, 0) << r;
     EXPECT_TRUE(fs::exists(out / "index.html"));
     EXPECT_TRUE(fs::exists(out / "contact-sheet.png"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad arguments are refused before any output is touched; writes stop at the first failure.
+
+TEST_F(CueCliTest, NumericOptionsRefuseNanInfinityAndRangeAsWritten) {
+    const fs::path out = dir() / "frames";
+    write_text(out / "frame-00000.png", "an earlier run's frame");
+    write_text(out / "frame-00099.png", "an earlier run's frame");
+    const std::pair<std::string, std::string> cases[] = {
+        {"--fps nan", "--fps: \"nan\" is not a number from 1 to 240"},
+        {"--fps inf", "--fps: \"inf\" is not a number from 1 to 240"},
+        {"--fps 0", "--fps: \"0\" is not a number from 1 to 240"},
+        {"--fps 1e999", "--fps: \"1e999\" is not a number from 1 to 240"},
+        {"--hold nan", "--hold: \"nan\" is not a number from 0 to 3600"},
+        {"--hold -1", "--hold: \"-1\" is not a number from 0 to 3600"},
+        {"--network-timeout nan", "--network-timeout: \"nan\" is not a number from 0.1 to 3600"},
+    };
+    for (const auto& [args, message] : cases) {
+        const Outcome r = replay(out, args);
+        expect_one_line_failure(r);
+        EXPECT_EQ(r.err, "previs: " + message + "\n") << args;
+    }
+    Outcome r = run("replay " + quote(demo_show) + " --cues " + quote(cues_) + " --at nan --out " +
+                    quote(dir() / "at.png"));
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --at: \"nan\" is not a number from 0 to 1e+06\n");
+    r = run("console --chase figure8 --seconds nan");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --seconds: \"nan\" is not a number from 0.01 to 1e+06\n");
+    r = run("bench --frames 0");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --frames: \"0\" is not a whole number from 1 to 100000\n");
+    r = run("bench --fixtures 2.5");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --fixtures: \"2.5\" is not a whole number from 1 to 1024\n");
+    // The earlier run's frames are untouched.
+    EXPECT_EQ(names_in(out), (std::set<std::string>{"frame-00000.png", "frame-00099.png"}));
+    EXPECT_EQ(read_text(out / "frame-00099.png"), "an earlier run's frame");
+}
+
+TEST_F(CueCliTest, ASizeThatCannotBeRenderedIsRefused) {
+    const Outcome r = stills(dir() / "out", "--size 16384x16384x2");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --size: expected WxH (each side 1 to 16384, e.g. 1280x720), got \"16384x16384x2\"\n");
+    EXPECT_FALSE(fs::exists(dir() / "out"));
+}
+
+TEST(FrameSize, MemoryItNeedsAgainstWhatIsAvailable) {
+    using previs::app::frame_memory_bytes, previs::app::frame_size_problem;
+    EXPECT_EQ(frame_memory_bytes({1920, 1080}), 1920ull * 1080 * 79);
+    EXPECT_EQ(frame_size_problem({1920, 1080}, 1ull << 30), "");
+    EXPECT_EQ(frame_size_problem({16384, 16384}, 8ull << 30),
+              "16384x16384 needs 19.8 GiB of memory for its buffers; 8.0 GiB are available");
+    EXPECT_GT(previs::app::available_memory_bytes(), 0u);
+}
+
+TEST_F(CueCliTest, CamerasThatWouldShareFilesAreRefused) {
+    std::ifstream in(demo_venue);
+    nlohmann::json venue = nlohmann::json::parse(in);
+    venue["cameras"] = nlohmann::json::parse(R"([
+        {"name": "foh 2", "position": [0, -15, 4.2], "target": [0, 0.5, 1.6], "fov": 42},
+        {"name": "foh/2", "position": [8, -7.5, 5], "target": [0, 0.5, 1.2], "fov": 50},
+        {"name": "top", "position": [0, 0, 20], "target": [0, 0, 0], "fov": 40}])");
+    write_text(dir() / "venue.json", venue.dump(2));
+    fs::create_directory_symlink(demo_venue.parent_path() / "meshes", dir() / "meshes");  // the venue's meshes
+    std::ifstream show_in(demo_show);
+    nlohmann::json show = nlohmann::json::parse(show_in);
+    show["venue"] = (dir() / "venue.json").string();
+    const fs::path file = dir() / "show.json";
+    write_text(file, show.dump(2));
+    const fs::path out = dir() / "out";
+    const std::string expected = "previs: " + file.string() +
+                                 ": cameras \"foh 2\" and \"foh/2\" would write the same files (cue-N-foh_2.png); "
+                                 "rename one\n";
+    Outcome r = run("stills " + quote(file) + " --cue-file " + quote(cues_) + " --out " + quote(out) + " " + size);
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, expected);
+    r = run("stills " + quote(file) + " --cue-file " + quote(cues_) + " --out " + quote(out) + " " + size +
+            " --camera 'foh/2' --camera 'foh 2'");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: " + file.string() +
+                         ": cameras \"foh/2\" and \"foh 2\" would write the same files (cue-N-foh_2.png); rename one\n");
+    EXPECT_FALSE(fs::exists(out));
+    // Cameras that do not collide still work.
+    r = run("stills " + quote(file) + " --cue-file " + quote(cues_) + " --out " + quote(out) + " " + size +
+            " --cues 1 --camera 'foh 2' --camera top");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(names_in(out), (std::set<std::string>{"contact-sheet.png", "cue-1-foh_2.png", "cue-1-top.png", "index.html"}));
+}
+
+// A full disk, played by a file-size limit (ulimit -f, SIGXFSZ ignored so that a write past it
+// fails with EFBIG as it would with ENOSPC): the first failed still or frame stops the run with the
+// one-line error, says how many were written, and leaves no torn or temporary file.
+TEST_F(CueCliTest, AFullDiskStopsAtTheFirstFailedWrite) {
+    const fs::path out = dir() / "out";
+    fs::create_directories(out);
+    // 2 blocks of 512 bytes: less than any 160x90 still.
+    const std::string limit = "trap '' XFSZ; ulimit -f 2; exec";
+    Outcome r = run_binary(binary, "stills " + quote(demo_show) + " --cue-file " + quote(cues_) + " --out " + quote(out) +
+                                       " " + size,
+                           dir(), limit);
+    expect_one_line_failure(r);
+    const std::string first = (out / "cue-1-foh.png").string();
+    EXPECT_EQ(r.err, "previs: " + first + ": cannot save: write: " + std::strerror(EFBIG) +
+                         " (0 stills written before it; no index.html or contact sheet)\n");
+    EXPECT_TRUE(names_in(out).empty()) << *names_in(out).begin();
+
+    r = run_binary(binary, "replay " + quote(demo_show) + " --cues " + quote(cues_) + " --out " + quote(out) + " " +
+                               size + " --fps 10 --hold 0.25 --no-network",
+                   dir(), limit);
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: " + (out / "frame-00000.png").string() + ": cannot save: write: " + std::strerror(EFBIG) +
+                         " (0 frames written before it)\n");
+    EXPECT_TRUE(names_in(out).empty());
 }
 
 }  // namespace

@@ -557,7 +557,7 @@ TEST_F(IoTest, SaveIntoAMissingDirectoryFailsAndLeavesNothing) {
     const fs::path file = dir() / "no such dir" / "out.png";
     auto saved = io::save_image(file, gradient(2, 2, 3));
     ASSERT_FALSE(saved);
-    const std::string prefix = file.string() + ": cannot write image: ";
+    const std::string prefix = file.string() + ": cannot save: ";
     EXPECT_EQ(saved.error().message.substr(0, prefix.size()), prefix) << saved.error().message;
     EXPECT_FALSE(fs::exists(dir() / "no such dir"));
     EXPECT_TRUE(list_dir(dir()).empty());
@@ -569,7 +569,7 @@ TEST_F(IoTest, FailedRenameLeavesTheTargetIntactAndNoTemporary) {
     write_text(file / "keep.txt", "precious");
     auto saved = io::save_image(file, gradient(2, 2, 3));
     ASSERT_FALSE(saved);
-    const std::string prefix = file.string() + ": cannot write image: ";
+    const std::string prefix = file.string() + ": cannot save: ";
     EXPECT_EQ(saved.error().message.substr(0, prefix.size()), prefix) << saved.error().message;
     EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"out.png"});
     EXPECT_EQ(read_text(file / "keep.txt"), "precious");
@@ -582,7 +582,7 @@ TEST_F(IoTest, FailedWriteLeavesAnExistingTargetIntact) {
     ASSERT_TRUE(fs::exists(file));
     auto saved = io::save_image(file, gradient(2, 2, 3));
     if (saved) GTEST_SKIP() << "the file system took the long temporary name; nothing failed";
-    const std::string prefix = file.string() + ": cannot write image: ";
+    const std::string prefix = file.string() + ": cannot save: ";
     EXPECT_EQ(saved.error().message.substr(0, prefix.size()), prefix) << saved.error().message;
     EXPECT_EQ(read_text(file), "previous image");
     EXPECT_EQ(list_dir(dir()), std::vector<std::string>{file.filename().string()});

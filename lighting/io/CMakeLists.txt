@@ -5,6 +5,7 @@ add_library(previs_io
   src/fixture_type_file.cpp
   src/gobo_file.cpp
   src/image_file.cpp
+  src/image_saver.cpp
   src/json_reader.cpp
   src/mesh_file.cpp
   src/show_file.cpp

@@ -1,0 +1,205 @@
+// Writes that are whole or nothing: temporaries created exclusively under names nobody can
+// predict, a planted link never followed, a killed save's temporary cleaned up by the next save,
+// a full disk (a file-size limit in a child process) answered with the one-line error and no
+// torn file, images encoded in memory, and the background image saver stopping at its first
+// failure. Needs no GL.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "previs/io/atomic_file.hpp"
+#include "previs/io/image_file.hpp"
+#include "previs/io/image_saver.hpp"
+#include "temp_dir_test.hpp"
+#include "test_files.hpp"
+
+namespace fs = std::filesystem;
+using namespace previs;
+using namespace previs::test;
+
+namespace {
+
+// Noise compresses badly: a PNG of it is about as large as its pixels.
+Image noise(int width, int height) {
+    Image image(width, height, 3);
+    unsigned state = 12345;
+    for (float& v : image.pixels) {
+        state = state * 1103515245u + 12345u;
+        v = float((state >> 16) & 0xff) / 255.0f;
+    }
+    return image;
+}
+
+// A pid that is certainly not running: a child that has exited and been reaped.
+pid_t dead_pid() {
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return child;
+}
+
+// Runs `body` in a child process whose files may not grow past `limit` bytes (RLIMIT_FSIZE, with
+// SIGXFSZ ignored, so a write past it fails with EFBIG as on a full disk); the child's exit code.
+template <class Body>
+int with_file_size_limit(rlim_t limit, Body body) {
+    const pid_t child = ::fork();
+    if (child == 0) {
+        ::signal(SIGXFSZ, SIG_IGN);
+        const rlimit small{limit, limit};
+        if (::setrlimit(RLIMIT_FSIZE, &small) != 0) ::_exit(100);
+        ::_exit(body());
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class ImageWriteTest : public TempDirTest {
+protected:
+    ImageWriteTest() : TempDirTest("previs-write-") {}
+};
+
+}  // namespace
+
+TEST_F(ImageWriteTest, TemporariesAreHiddenExclusiveAndUnpredictable) {
+    const fs::path target = dir() / "out.png";
+    auto a = io::TemporaryFile::create(target, "cannot save");
+    auto b = io::TemporaryFile::create(target, "cannot save");
+    ASSERT_TRUE(a && b);
+    const std::regex shape("\\.out\\.tmp" + std::to_string(::getpid()) + "-[0-9a-f]{16}\\.png");
+    EXPECT_TRUE(std::regex_match(a->path().filename().string(), shape)) << a->path();
+    EXPECT_NE(a->path(), b->path());
+    EXPECT_EQ(a->path().parent_path(), dir());
+    EXPECT_EQ(list_dir(dir()).size(), 2u);
+}
+
+TEST_F(ImageWriteTest, AnAbandonedTemporaryIsRemoved) {
+    {
+        auto temporary = io::TemporaryFile::create(dir() / "notes.txt", "cannot save");
+        ASSERT_TRUE(temporary);
+        ASSERT_TRUE(temporary->write("half"));
+    }
+    EXPECT_TRUE(list_dir(dir()).empty());
+}
+
+TEST_F(ImageWriteTest, ALinkPlantedAtADeadSavesTemporaryIsRemovedNotFollowed) {
+    const fs::path victim = dir() / "victim.txt";
+    write_text(victim, "precious");
+    const std::string planted = ".out.tmp" + std::to_string(dead_pid()) + "-0123456789abcdef.png";
+    fs::create_symlink(victim, dir() / planted);
+    ASSERT_TRUE(io::save_image(dir() / "out.png", noise(4, 4)));
+    EXPECT_EQ(read_text(victim), "precious");
+    EXPECT_EQ(list_dir(dir()), (std::vector<std::string>{"out.png", "victim.txt"}));
+}
+
+TEST_F(ImageWriteTest, ALiveProcesssTemporaryAndOtherFilesAreLeftAlone) {
+    // The parent (the test runner's shell or ctest) is alive: its save may be in flight.
+    const std::vector<std::string> others = {".out.tmp" + std::to_string(::getppid()) + "-ab.png",
+                                             ".out.tmp" + std::to_string(dead_pid()) + "-ab.jpg",
+                                             ".other.tmp" + std::to_string(dead_pid()) + "-ab.png",
+                                             ".out.tmpx-ab.png", "out.tmp1-ab.png"};
+    for (const std::string& name : others) write_text(dir() / name, "x");
+    ASSERT_TRUE(io::save_image(dir() / "out.png", noise(4, 4)));
+    std::vector<std::string> expected = others;
+    expected.push_back("out.png");
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(list_dir(dir()), expected);
+}
+
+TEST_F(ImageWriteTest, TheNextSaveCleansUpAfterASaveKilledBeforeItsRename) {
+    const fs::path target = dir() / "cues.json";
+    ASSERT_TRUE(io::write_file_atomic(target, "old"));
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        (void)io::write_file_atomic(target, "new", [](const fs::path&) -> Result<void> {
+            ::raise(SIGKILL);
+            return {};
+        });
+        ::_exit(1);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    ASSERT_EQ(list_dir(dir()).size(), 2u);  // the killed save's temporary stayed
+    ASSERT_TRUE(io::write_file_atomic(target, "newer"));
+    EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"cues.json"});
+    EXPECT_EQ(read_text(target), "newer");
+}
+
+TEST_F(ImageWriteTest, AFullDiskIsTheOneLineErrorAndLeavesTheOldImage) {
+    const fs::path target = dir() / "still.png";
+    ASSERT_TRUE(io::save_image(target, noise(2, 2)));
+    const std::string old = read_text(target);
+    const std::string expected = target.string() + ": cannot save: write: " + std::strerror(EFBIG);
+    // Encoded here: the child only writes (a forked child should not start libraries' threads).
+    auto bytes = io::encode_image(target, noise(256, 256));  // about 190 KiB
+    ASSERT_TRUE(bytes);
+    const int code = with_file_size_limit(4096, [&] {
+        auto saved = io::write_file_atomic(target, std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()));
+        if (saved) return 2;
+        return saved.error().message == expected ? 0 : 3;
+    });
+    EXPECT_EQ(code, 0) << "2: the save succeeded; 3: another message than " << expected;
+    EXPECT_EQ(read_text(target), old);
+    EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"still.png"});
+}
+
+TEST_F(ImageWriteTest, JpegAndExrAreEncodedInMemoryAndWrittenWhole) {
+    const Image image = noise(16, 8);
+    for (const char* name : {"a.jpg", "a.exr", "a.png"}) {
+        const fs::path file = dir() / name;
+        auto bytes = io::encode_image(file, image);
+        ASSERT_TRUE(bytes) << bytes.error().message;
+        ASSERT_TRUE(io::save_image(file, image));
+        const std::string on_disk = read_text(file);
+        EXPECT_EQ(on_disk, std::string(bytes->begin(), bytes->end())) << name;
+        auto in = OIIO::ImageInput::open(file.string());
+        ASSERT_TRUE(in) << name;
+        EXPECT_EQ(in->spec().width, 16);
+        EXPECT_EQ(in->spec().height, 8);
+    }
+    EXPECT_EQ(list_dir(dir()), (std::vector<std::string>{"a.exr", "a.jpg", "a.png"}));  // no temporaries
+}
+
+TEST_F(ImageWriteTest, SaverWritesInOrderAndStopsAtTheFirstFailure) {
+    const fs::path missing = dir() / "missing" / "2.png";
+    io::ImageSaver saver;
+    ASSERT_TRUE(saver.submit(dir() / "1.png", noise(8, 8)));
+    // The second fails (no such folder); the third may be queued before the failure is known,
+    // but is never written; after the failure nothing more is taken.
+    ASSERT_TRUE(saver.submit(missing, noise(8, 8)));
+    (void)saver.submit(dir() / "3.png", noise(8, 8));
+    auto done = saver.finish();
+    ASSERT_FALSE(done);
+    EXPECT_EQ(done.error().message, missing.string() + ": cannot save: create temporary: " + std::strerror(ENOENT));
+    auto later = saver.submit(dir() / "4.png", noise(8, 8));
+    ASSERT_FALSE(later);
+    EXPECT_EQ(later.error().message, done.error().message);
+    EXPECT_EQ(saver.saved(), 1u);
+    EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"1.png"});
+}
+
+TEST_F(ImageWriteTest, SaverFinishesEverythingSubmitted) {
+    {
+        io::ImageSaver saver;
+        for (int i = 0; i < 5; ++i) ASSERT_TRUE(saver.submit(dir() / (std::to_string(i) + ".png"), noise(32, 32)));
+        ASSERT_TRUE(saver.finish());
+        EXPECT_EQ(saver.saved(), 5u);
+        ASSERT_TRUE(saver.submit(dir() / "5.png", noise(32, 32)));
+    }  // the destructor finishes the last one
+    EXPECT_EQ(list_dir(dir()), (std::vector<std::string>{"0.png", "1.png", "2.png", "3.png", "4.png", "5.png"}));
+}
