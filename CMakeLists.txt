@@ -12,7 +12,8 @@ endif()
 option(PREVIS_SANITIZE "Build with a sanitizer: address, undefined or thread" "")
 add_compile_options(-Wall -Wextra -Werror)
 if(PREVIS_SANITIZE)
-  add_compile_options(-fsanitize=${PREVIS_SANITIZE} -fno-omit-frame-pointer)
+  # Undefined behaviour stops the test that hit it, rather than printing and going on.
+  add_compile_options(-fsanitize=${PREVIS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${PREVIS_SANITIZE})
 endif()
 

@@ -30,6 +30,13 @@ if ((${#missing[@]})); then
   fi
 fi
 
+# PREVIS_SANITIZE=address,undefined (or thread) builds into build-sanitize/ with assertions on.
 build_type=${PREVIS_BUILD_TYPE:-RelWithDebInfo}
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
-cmake --build build
+if [[ -n "${PREVIS_SANITIZE:-}" ]]; then
+  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DPREVIS_SANITIZE="$PREVIS_SANITIZE" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
+  cmake --build build-sanitize
+else
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+  cmake --build build
+fi

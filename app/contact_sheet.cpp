@@ -66,7 +66,7 @@ void fill(Image& image, int x0, int y0, int x1, int y1, glm::vec3 color) {
 
 }  // namespace
 
-Image thumbnail(const Image& still, int width) {
+Image thumbnail(const DisplayImage& still, int width) {
     assert(still.width > 0 && still.height > 0 && still.channels >= 3 && width > 0);
     const int height = std::max(1, int(std::lround(double(width) * still.height / still.width)));
     const auto columns = box_taps(still.width, width);
@@ -76,7 +76,7 @@ Image thumbnail(const Image& still, int width) {
     for (int y = 0; y < still.height; ++y)
         for (int x = 0; x < width; ++x)
             for (const Tap& t : columns[std::size_t(x)])
-                for (int c = 0; c < 3; ++c) across.at(x, y, c) += t.weight * still.at(t.index, y, c);
+                for (int c = 0; c < 3; ++c) across.at(x, y, c) += t.weight * float(still.at(t.index, y, c)) * (1.0f / 255.0f);
     Image out(width, height, 3);
     for (int y = 0; y < height; ++y)
         for (const Tap& t : rows[std::size_t(y)])

@@ -17,7 +17,7 @@ inline constexpr int kThumbnailWidth = 320;
 
 // `still` resampled to `width` pixels across, the height keeping its aspect: each output pixel is
 // the area-weighted mean of the input pixels it covers (a box filter, no aliasing of gobo detail).
-Image thumbnail(const Image& still, int width = kThumbnailWidth);
+Image thumbnail(const DisplayImage& still, int width = kThumbnailWidth);
 
 struct SheetCell {
     Image thumbnail;      // every cell's the same size, RGB

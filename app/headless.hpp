@@ -28,6 +28,12 @@ struct HeadlessRenderer {
 };
 Result<HeadlessRenderer> start_renderer(const Show& show);
 
+// The frame just rendered into `target` saved as `file`'s extension asks: PNG and JPEG the
+// tone-mapped display values; EXR the linear scene, exposed (1.0 = display white before the tone
+// curve) when `exposed` (the lit view).
+Result<void> save_frame(const std::filesystem::path& file, const gl::OffscreenTarget& target,
+                        const gl::Renderer& renderer, const Show& show, bool exposed);
+
 // "foh, side, top"
 std::string camera_names(const Show& show);
 // A camera by name (empty: the first); unknown: "SHOW: unknown camera "x" (cameras: foh, side)".

@@ -56,10 +56,22 @@ Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& 
     return fail(show_file.string() + ": unknown camera \"" + name + "\" (cameras: " + camera_names(show) + ")");
 }
 
+Result<void> save_frame(const std::filesystem::path& file, const gl::OffscreenTarget& target,
+                        const gl::Renderer& renderer, const Show& show, bool exposed) {
+    const auto encoding = io::encoding_for(file);
+    if (!encoding) return std::unexpected(encoding.error());
+    if (*encoding == io::ImageEncoding::display8) return io::save_image(file, target.read_display());
+    Image image = renderer.read_scene();
+    if (exposed) {
+        const float exposure = exposure_from_ev100(show.exposure_ev100);
+        for (float& v : image.pixels) v *= exposure;
+    }
+    return io::save_image(file, image);
+}
+
 int run_render(const RenderOptions& options) {
     // Check everything that can be wrong with the request before any work is done.
-    const auto encoding = io::encoding_for(options.out);
-    if (!encoding) return failure(encoding.error().message);
+    if (const auto encoding = io::encoding_for(options.out); !encoding) return failure(encoding.error().message);
     const auto view = gl::parse_view_mode(options.view);
     if (!view) return failure("--view: unknown view \"" + options.view + "\" (lit, uv, gobo or clip)");
     auto headless = open_headless(options.show);
@@ -82,18 +94,8 @@ int run_render(const RenderOptions& options) {
 
     gl::OffscreenTarget target(options.size);
     headless->renderer.render(show, spots, show.venue.cameras[camera], settings, target.framebuffer());
-    Image image;
-    if (*encoding == io::ImageEncoding::display8) {
-        image = target.read();
-    } else {
-        // EXR stays linear: the lit view is exposed (1.0 = display white before the tone curve).
-        image = headless->renderer.read_scene();
-        if (*view == gl::ViewMode::lit) {
-            const float exposure = exposure_from_ev100(show.exposure_ev100);
-            for (float& v : image.pixels) v *= exposure;
-        }
-    }
-    if (auto saved = io::save_image(options.out, image); !saved) return failure(saved.error().message);
+    if (auto saved = save_frame(options.out, target, headless->renderer, show, *view == gl::ViewMode::lit); !saved)
+        return failure(saved.error().message);
     std::cout << options.out.string() << "\n";
     return EXIT_SUCCESS;
 }

@@ -155,12 +155,8 @@ int run_replay(const ReplayOptions& options) {
 
     // Everything that can be wrong with the request is found before the first frame.
     if (options.at && !options.video.empty()) return failure("--video: not with --at (--at renders one image)");
-    std::optional<io::ImageEncoding> encoding;
-    if (options.at) {
-        const auto e = io::encoding_for(options.out);
-        if (!e) return failure("--out: " + e.error().message);
-        encoding = *e;
-    }
+    if (options.at)
+        if (const auto e = io::encoding_for(options.out); !e) return failure("--out: " + e.error().message);
     std::filesystem::path ffmpeg;
     if (!options.video.empty()) {
         ffmpeg = find_on_path("ffmpeg");
@@ -215,16 +211,8 @@ int run_replay(const ReplayOptions& options) {
     if (options.at) {
         // Exactly the frame a sequence has at this time: the same state, the same spots.
         render_at(*options.at);
-        Image image;
-        if (*encoding == io::ImageEncoding::display8) {
-            image = target.read();
-        } else {
-            // EXR stays linear, exposed as `previs render` writes it (1.0 = display white).
-            image = headless->renderer.read_scene();
-            const float exposure = exposure_from_ev100(show.exposure_ev100);
-            for (float& v : image.pixels) v *= exposure;
-        }
-        if (auto saved = io::save_image(options.out, image); !saved) return failure(saved.error().message);
+        if (auto saved = save_frame(options.out, target, headless->renderer, show, true); !saved)
+            return failure(saved.error().message);
         std::cout << options.out.string() << "\n";
         return EXIT_SUCCESS;
     }
@@ -242,7 +230,7 @@ int run_replay(const ReplayOptions& options) {
             std::snprintf(what, sizeof what, "t %.2f s", t);
             bar.show(std::size_t(k), what);
             render_at(t);
-            if (auto queued = saver.submit(options.out / frame_name(k), target.read()); !queued) {
+            if (auto queued = saver.submit(options.out / frame_name(k), target.read_display()); !queued) {
                 bar.clear();
                 return write_failed(queued.error());
             }

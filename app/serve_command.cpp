@@ -111,7 +111,7 @@ int run_serve(const ServeOptions& options) {
                 continue;
             }
             const auto file = snapshot_path(options.snapshots, snapshots + 1);
-            if (auto saved = io::save_image(file, target.read()); !saved) {
+            if (auto saved = io::save_image(file, target.read_display()); !saved) {
                 std::cerr << "previs: " << saved.error().message << "\n";
                 continue;
             }

@@ -1,6 +1,12 @@
 // `previs stills`: per chosen cue and camera the still at the cue's end state, index.html and a
 // contact sheet, all deterministic; and `previs bench --stills`, how many such stills a second.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +24,8 @@
 #include "previs/io/image_file.hpp"
 #include "previs/io/image_saver.hpp"
 #include "review_page.hpp"
+
+extern char** environ;
 
 namespace previs::app {
 
@@ -180,7 +188,7 @@ int run_stills(const StillsOptions& options) {
                 const Camera& camera = show.venue.cameras[c];
                 bar.show(rendered, "cue " + number + " " + camera.name);
                 headless->renderer.render(show, still.spots, camera, settings, target.framebuffer());
-                Image image = target.read();
+                DisplayImage image = target.read_display();
                 const std::string file = still_file(number, camera.name);
                 const std::string camera_part = cameras.size() > 1 ? " " + camera.name : "";
                 cells.push_back({thumbnail(image), number + camera_part + (cue.label.empty() ? "" : "  " + cue.label)});
@@ -227,6 +235,43 @@ int run_stills(const StillsOptions& options) {
     return EXIT_SUCCESS;
 }
 
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return percentile(values, 0.5);
+}
+
+// A whole `previs render` of the show at `size` as a user runs it, from exec to exit, in ms.
+Result<double> time_render_process(const std::filesystem::path& show, glm::ivec2 size,
+                                   const std::filesystem::path& out) {
+    std::vector<std::string> args = {"previs", "render", show.string(), "--out", out.string(), "--size",
+                                     std::to_string(size.x) + "x" + std::to_string(size.y)};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    const auto start = std::chrono::steady_clock::now();
+    pid_t pid = 0;
+    const int error = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) return fail("cannot run previs render: " + std::generic_category().message(error));
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    const double elapsed = ms_since(start);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return fail("previs render failed");
+    return elapsed;
+}
+
+}  // namespace
+
 int run_bench_stills(const BenchOptions& options) {
     auto opened = open_cue_show(options.show, {}, "");
     if (!opened) return failure(opened.error().message);
@@ -239,45 +284,102 @@ int run_bench_stills(const BenchOptions& options) {
     if (!headless) return failure(headless.error().message);
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size, .shadows = true};
+    std::error_code ec;
+    const std::filesystem::path scratch =
+        std::filesystem::temp_directory_path() / ("previs-bench-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(scratch, ec);
+    if (ec) return failure(scratch.string() + ": cannot create the folder: " + ec.message());
+    struct RemoveScratch {
+        std::filesystem::path dir;
+        ~RemoveScratch() {
+            std::error_code ignored;
+            std::filesystem::remove_all(dir, ignored);
+        }
+    } remove_scratch{scratch};
 
-    // A still is timed from its playback state to the finished frame (glFinish), then to the image
-    // in memory: both figures, since a readback's cost differs a lot between drivers.
-    struct Timed {
-        double rendered_ms, read_ms;
-    };
-    const auto still = [&](std::size_t cue) {
-        const auto start = std::chrono::steady_clock::now();
+    const auto render_cue = [&](std::size_t cue) {
         const StillState state = still_state(show, list, cue);
         headless->renderer.render(show, state.spots, camera, settings, target.framebuffer());
-        glFinish();
-        const auto rendered = std::chrono::steady_clock::now();
-        const Image image = target.read();
-        const auto read = std::chrono::steady_clock::now();
-        return Timed{std::chrono::duration<double, std::milli>(rendered - start).count(),
-                     std::chrono::duration<double, std::milli>(read - start).count()};
     };
+    const auto cue_of = [&](int i) { return std::size_t(i) % list.cues.size(); };
     // Warm-up: every cue once compiles every program variant its optics need and uploads all.
-    for (std::size_t i = 0; i < list.cues.size(); ++i) still(i);
-    std::vector<double> rendered, read;
+    for (std::size_t i = 0; i < list.cues.size(); ++i) render_cue(i);
+
+    // Each still timed from its playback state to the finished frame (glFinish), then to the
+    // image in memory, then saved (encoded and written whole), one after the other: a
+    // readback's cost differs a lot between drivers.
+    std::vector<double> rendered, read, saved;
+    std::vector<DisplayImage> samples;  // one still per cue, for the PNG settings
     for (int i = 0; i < options.frames; ++i) {
         // Cue after cue, as `previs stills` does: the heads move, so shadow maps are redrawn.
-        const Timed t = still(std::size_t(i) % list.cues.size());
-        rendered.push_back(t.rendered_ms);
-        read.push_back(t.read_ms);
+        const auto start = std::chrono::steady_clock::now();
+        render_cue(cue_of(i));
+        glFinish();
+        rendered.push_back(ms_since(start));
+        DisplayImage image = target.read_display();
+        read.push_back(ms_since(start));
+        if (auto ok = io::save_image(scratch / "serial.png", image); !ok) return failure(ok.error().message);
+        saved.push_back(ms_since(start));
+        if (samples.size() < list.cues.size()) samples.push_back(std::move(image));
     }
-    std::sort(read.begin(), read.end());
-    std::sort(rendered.begin(), rendered.end());
-    const double with_read = percentile(read, 0.5), without_read = percentile(rendered, 0.5);
+    // As `previs stills` runs: each still handed to the image saver, encoded and written while the
+    // next renders; the time per still over the whole run.
+    double pipelined = 0;
+    {
+        io::ImageSaver saver;
+        const auto start = std::chrono::steady_clock::now();
+        for (int i = 0; i < options.frames; ++i) {
+            render_cue(cue_of(i));
+            if (auto ok = saver.submit(scratch / ("still-" + std::to_string(i % 4) + ".png"), target.read_display()); !ok)
+                return failure(ok.error().message);
+        }
+        if (auto ok = saver.finish(); !ok) return failure(ok.error().message);
+        pipelined = ms_since(start) / options.frames;
+    }
+    // A whole process, start-up included, against the same still in this one.
+    std::vector<double> process;
+    for (int i = 0; i < 3; ++i) {
+        auto ms = time_render_process(options.show, options.size, scratch / "process.png");
+        if (!ms) return failure(ms.error().message);
+        process.push_back(*ms);
+    }
+
+    const double rendered_ms = median(rendered), read_ms = median(read), saved_ms = median(saved);
+    const double process_ms = median(process);
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
     std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, %dx%d, %d stills\n",
                 options.show.string().c_str(), show.spots.size() + show.rig.fixtures.size(), list.cues.size(),
                 opened->cue_file.string().c_str(), camera.name.c_str(), options.size.x, options.size.y,
                 options.frames);
-    std::printf("with readback to an image: median %.3f ms per still, %.2f stills/s\n", with_read,
-                1000.0 / with_read);
-    std::printf("without readback:          median %.3f ms per still, %.2f stills/s\n", without_read,
-                1000.0 / without_read);
+    std::printf("rendered (no readback):        median %8.1f ms per still, %.2f stills/s\n", rendered_ms,
+                1000.0 / rendered_ms);
+    std::printf("with readback to an image:     median %8.1f ms per still, %.2f stills/s\n", read_ms,
+                1000.0 / read_ms);
+    std::printf("then saved, one after another: median %8.1f ms per still\n", saved_ms);
+    std::printf("saved as `previs stills` does: %15.1f ms per still, %.2f stills/s (encoding beside rendering)\n",
+                pipelined, 1000.0 / pipelined);
+    std::printf("  ratio to rendered, no readback: %.2f (goal: at most 1.15)\n", pipelined / rendered_ms);
+    std::printf("whole `previs render` process: median %8.1f ms (3 runs)\n", process_ms);
+    std::printf("  ratio to the same still saved in-process: %.2f (goal: at most 2)\n", process_ms / saved_ms);
+    std::printf("PNG encoding of %zu stills (used: zlib level %d, filters 0x%x):\n", samples.size(),
+                io::kPngSettings.level, io::kPngSettings.filter);
+    const std::pair<const char*, int> filters[] = {{"all (libpng picks per row)", 0xf8}, {"paeth", 0x80},
+                                                   {"sub", 0x10}, {"up", 0x20}, {"none", 0x08}};
+    for (const auto& [filter_name, filter] : filters)
+        for (const int level : {1, 3, 6, 9}) {
+            std::vector<double> times;
+            double bytes = 0;
+            for (const DisplayImage& image : samples) {
+                const auto start = std::chrono::steady_clock::now();
+                auto encoded = io::encode_image("still.png", image, {.level = level, .filter = filter});
+                if (!encoded) return failure(encoded.error().message);
+                times.push_back(ms_since(start));
+                bytes += double(encoded->size());
+            }
+            std::printf("  filter %-27s level %d: median %6.1f ms, mean %6.0f KiB\n", filter_name, level,
+                        median(times), bytes / double(samples.size()) / 1024.0);
+        }
     return EXIT_SUCCESS;
 }
 

@@ -283,7 +283,7 @@ int run_window(const WindowOptions& options) {
         }
         if (options.frames > 0 && frame >= options.frames) {
             if (!options.screenshot.empty()) {
-                if (auto saved = io::save_image(options.screenshot, gl::read_framebuffer(0, size)); !saved)
+                if (auto saved = io::save_image(options.screenshot, gl::read_display_framebuffer(0, size)); !saved)
                     exit_code = failure(saved.error().message);
                 else
                     std::cout << options.screenshot.string() << "\n";

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <regex>
@@ -32,12 +33,12 @@ using namespace previs::test;
 namespace {
 
 // Noise compresses badly: a PNG of it is about as large as its pixels.
-Image noise(int width, int height) {
-    Image image(width, height, 3);
+DisplayImage noise(int width, int height) {
+    DisplayImage image(width, height, 3);
     unsigned state = 12345;
-    for (float& v : image.pixels) {
+    for (std::uint8_t& v : image.pixels) {
         state = state * 1103515245u + 12345u;
-        v = float((state >> 16) & 0xff) / 255.0f;
+        v = std::uint8_t(state >> 16);
     }
     return image;
 }
@@ -158,21 +159,31 @@ TEST_F(ImageWriteTest, AFullDiskIsTheOneLineErrorAndLeavesTheOldImage) {
     EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"still.png"});
 }
 
-TEST_F(ImageWriteTest, JpegAndExrAreEncodedInMemoryAndWrittenWhole) {
-    const Image image = noise(16, 8);
-    for (const char* name : {"a.jpg", "a.exr", "a.png"}) {
+TEST_F(ImageWriteTest, EveryFormatIsEncodedInMemoryAndWrittenWhole) {
+    const DisplayImage display = noise(16, 8);
+    const Image linear = to_image(display);
+    for (const char* name : {"a.jpg", "a.exr", "a.png", "b.png"}) {
         const fs::path file = dir() / name;
-        auto bytes = io::encode_image(file, image);
+        const bool from_bytes = name[0] == 'b';  // the 8-bit path, with no float pass
+        auto bytes = from_bytes ? io::encode_image(file, display) : io::encode_image(file, linear);
         ASSERT_TRUE(bytes) << bytes.error().message;
-        ASSERT_TRUE(io::save_image(file, image));
-        const std::string on_disk = read_text(file);
-        EXPECT_EQ(on_disk, std::string(bytes->begin(), bytes->end())) << name;
+        ASSERT_TRUE(from_bytes ? io::save_image(file, display) : io::save_image(file, linear));
+        EXPECT_EQ(read_text(file), std::string(bytes->begin(), bytes->end())) << name;
         auto in = OIIO::ImageInput::open(file.string());
         ASSERT_TRUE(in) << name;
         EXPECT_EQ(in->spec().width, 16);
         EXPECT_EQ(in->spec().height, 8);
     }
-    EXPECT_EQ(list_dir(dir()), (std::vector<std::string>{"a.exr", "a.jpg", "a.png"}));  // no temporaries
+    // The 8-bit path stores exactly the bytes given, as the float path does their values.
+    EXPECT_EQ(read_text(dir() / "a.png"), read_text(dir() / "b.png"));
+    auto in = OIIO::ImageInput::open((dir() / "b.png").string());
+    std::vector<std::uint8_t> back(display.pixels.size());
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, back.data()));
+    EXPECT_EQ(back, display.pixels);
+    EXPECT_EQ(list_dir(dir()), (std::vector<std::string>{"a.exr", "a.jpg", "a.png", "b.png"}));  // no temporaries
+    auto exr = io::encode_image(dir() / "c.exr", display);
+    ASSERT_FALSE(exr);
+    EXPECT_EQ(exr.error().message, (dir() / "c.exr").string() + ": an EXR holds linear values, not a display image's");
 }
 
 TEST_F(ImageWriteTest, SaverWritesInOrderAndStopsAtTheFirstFailure) {

@@ -30,7 +30,12 @@ Result<ImageEncoding> encoding_for(const std::filesystem::path& file) {
                 "\" (use .png, .jpg or .exr)");
 }
 
-Result<std::vector<unsigned char>> encode_image(const std::filesystem::path& file, const Image& image) {
+namespace {
+
+// The one encoder: `data` holds width x height x channels samples of `type`, converted by
+// OpenImageIO to the format the file's extension calls for.
+Result<std::vector<unsigned char>> encode(const std::filesystem::path& file, int width, int height, int channels,
+                                          OIIO::TypeDesc type, const void* data, PngSettings png) {
     auto encoding = encoding_for(file);
     if (!encoding) return std::unexpected(encoding.error());
     // Encoded in memory (the format picked by the name's extension), so that the bytes reach the
@@ -41,18 +46,39 @@ Result<std::vector<unsigned char>> encode_image(const std::filesystem::path& fil
     if (!out) return fail(file.string() + ": cannot encode image: " + one_line(OIIO::geterror()));
     const OIIO::TypeDesc format =
         *encoding == ImageEncoding::display8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF;
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, format);
-    spec.attribute("png:compressionLevel", kPngCompressionLevel);
-    if (!out->open(file.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) ||
-        !out->close())
+    OIIO::ImageSpec spec(width, height, channels, format);
+    spec.attribute("png:compressionLevel", png.level);
+    spec.attribute("png:filter", png.filter);
+    if (!out->open(file.string(), spec) || !out->write_image(type, data) || !out->close())
         return fail(file.string() + ": cannot encode image: " + one_line(out->geterror()));
     return bytes;
 }
 
-Result<void> save_image(const std::filesystem::path& file, const Image& image) {
-    auto bytes = encode_image(file, image);
+Result<void> write_bytes(const std::filesystem::path& file, const Result<std::vector<unsigned char>>& bytes) {
     if (!bytes) return std::unexpected(bytes.error());
     return write_file_atomic(file, std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()));
+}
+
+}  // namespace
+
+Result<std::vector<unsigned char>> encode_image(const std::filesystem::path& file, const Image& image,
+                                                PngSettings png) {
+    return encode(file, image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT, image.pixels.data(), png);
+}
+
+Result<std::vector<unsigned char>> encode_image(const std::filesystem::path& file, const DisplayImage& image,
+                                                PngSettings png) {
+    if (encoding_for(file) == ImageEncoding::linear_half)
+        return fail(file.string() + ": an EXR holds linear values, not a display image's");
+    return encode(file, image.width, image.height, image.channels, OIIO::TypeDesc::UINT8, image.pixels.data(), png);
+}
+
+Result<void> save_image(const std::filesystem::path& file, const Image& image) {
+    return write_bytes(file, encode_image(file, image));
+}
+
+Result<void> save_image(const std::filesystem::path& file, const DisplayImage& image) {
+    return write_bytes(file, encode_image(file, image));
 }
 
 }  // namespace previs::io

@@ -32,7 +32,7 @@ void ImageSaver::run(std::stop_token stop) {
     }
 }
 
-Result<void> ImageSaver::submit(std::filesystem::path file, Image image) {
+Result<void> ImageSaver::submit(std::filesystem::path file, DisplayImage image) {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return failure_ || jobs_.size() < queue_; });
     if (failure_) return std::unexpected(*failure_);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cstdint>
+#include <vector>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "previs/core/exposure.hpp"
@@ -261,20 +263,42 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     return stats;
 }
 
-Image read_framebuffer(GLuint framebuffer, glm::ivec2 size) {
-    std::vector<float> rgba(std::size_t(size.x) * size.y * 4);
+namespace {
+
+// glReadPixels' RGBA rows (bottom-up; RGBA is the layout drivers copy without a conversion pass)
+// as RGB rows top to bottom.
+template <class Sample, class Picture>
+void read_rgb(GLuint framebuffer, GLenum type, Picture& picture) {
+    const int w = picture.width, h = picture.height;
+    std::vector<Sample> rgba(std::size_t(w) * h * 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_FLOAT, rgba.data());
+    glReadPixels(0, 0, w, h, GL_RGBA, type, rgba.data());
+    for (int y = 0; y < h; ++y) {
+        const Sample* row = rgba.data() + std::size_t(y) * w * 4;
+        auto* out = picture.pixels.data() + std::size_t(h - 1 - y) * w * 3;
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) out[x * 3 + c] = row[x * 4 + c];
+    }
+}
+
+}  // namespace
+
+Image read_framebuffer(GLuint framebuffer, glm::ivec2 size) {
     Image image(size.x, size.y, 3);
-    for (int y = 0; y < size.y; ++y)
-        for (int x = 0; x < size.x; ++x)
-            for (int c = 0; c < 3; ++c)
-                image.at(x, size.y - 1 - y, c) = rgba[(std::size_t(y) * size.x + x) * 4 + c];
+    read_rgb<float>(framebuffer, GL_FLOAT, image);
     return image;
 }
 
-Image Renderer::read_scene() const { return read_framebuffer(scene_framebuffer_.id(), target_size_); }
+DisplayImage read_display_framebuffer(GLuint framebuffer, glm::ivec2 size) {
+    DisplayImage image(size.x, size.y, 3);
+    read_rgb<std::uint8_t>(framebuffer, GL_UNSIGNED_BYTE, image);
+    return image;
+}
+
+Image Renderer::read_scene() const {
+    return read_framebuffer(scene_framebuffer_.id(), target_size_);
+}
 
 OffscreenTarget::OffscreenTarget(glm::ivec2 size) : size_(size) {
     color_ = create_texture(GL_TEXTURE_2D);
@@ -283,6 +307,6 @@ OffscreenTarget::OffscreenTarget(glm::ivec2 size) : size_(size) {
     glNamedFramebufferTexture(framebuffer_.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0);
 }
 
-Image OffscreenTarget::read() const { return read_framebuffer(framebuffer_.id(), size_); }
+DisplayImage OffscreenTarget::read_display() const { return read_display_framebuffer(framebuffer_.id(), size_); }
 
 }  // namespace previs::gl

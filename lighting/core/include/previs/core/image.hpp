@@ -4,6 +4,7 @@
 
 #include <cassert>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace previs {
@@ -28,5 +29,30 @@ struct Image {
     }
     float aspect() const { return height > 0 ? float(width) / float(height) : 1.0f; }
 };
+
+// A picture as 8-bit display values (tone-mapped, sRGB-encoded), rows top to bottom, channels
+// interleaved: what a display target reads back and a PNG or JPEG stores, with no float pass
+// between them (a 1920x1080 frame's conversions cost more than its encoding).
+struct DisplayImage {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    std::vector<std::uint8_t> pixels;
+
+    DisplayImage() = default;
+    DisplayImage(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c, 0) {}
+
+    std::uint8_t at(int x, int y, int c) const {
+        assert(x >= 0 && x < width && y >= 0 && y < height && c >= 0 && c < channels);
+        return pixels[(std::size_t(y) * width + x) * channels + c];
+    }
+};
+
+// The display values as floats in [0, 1] (v / 255, exact), for code that works on Image.
+inline Image to_image(const DisplayImage& display) {
+    Image image(display.width, display.height, display.channels);
+    for (std::size_t i = 0; i < display.pixels.size(); ++i) image.pixels[i] = float(display.pixels[i]) / 255.0f;
+    return image;
+}
 
 }  // namespace previs

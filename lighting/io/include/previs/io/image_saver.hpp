@@ -25,7 +25,7 @@ public:
     ImageSaver& operator=(const ImageSaver&) = delete;
 
     // Queues a save_image. Once a save has failed, returns that failure and queues nothing.
-    Result<void> submit(std::filesystem::path file, Image image);
+    Result<void> submit(std::filesystem::path file, DisplayImage image);
     // Waits until every queued save is done: the first failure, if any.
     Result<void> finish();
     // Saves completed, all successful (those before a failure).
@@ -34,7 +34,7 @@ public:
 private:
     struct Job {
         std::filesystem::path file;
-        Image image;
+        DisplayImage image;
     };
     void run(std::stop_token stop);
 

@@ -94,8 +94,10 @@ private:
     Framebuffer scene_framebuffer_;
 };
 
-// A framebuffer's colour (0 = the window's back buffer) as RGB floats, rows top to bottom.
+// A floating-point framebuffer's colour as RGB floats, rows top to bottom.
 Image read_framebuffer(GLuint framebuffer, glm::ivec2 size);
+// An 8-bit framebuffer's colour (0 = the window's back buffer) as RGB bytes, rows top to bottom.
+DisplayImage read_display_framebuffer(GLuint framebuffer, glm::ivec2 size);
 
 // An 8-bit RGBA framebuffer for headless output, read back as display values.
 class OffscreenTarget {
@@ -103,7 +105,8 @@ public:
     explicit OffscreenTarget(glm::ivec2 size);
     GLuint framebuffer() const { return framebuffer_.id(); }
     glm::ivec2 size() const { return size_; }
-    Image read() const;  // RGB in [0, 1], rows top to bottom
+    DisplayImage read_display() const;  // RGB bytes, rows top to bottom
+    Image read() const { return to_image(read_display()); }  // RGB in [0, 1], rows top to bottom
 
 private:
     glm::ivec2 size_;
