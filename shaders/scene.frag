@@ -13,7 +13,8 @@ struct Spot {                      // std430; must match SpotGpu in lighting/ren
     vec4 position_intensity;       // xyz lens position (m), w on-axis luminous intensity (cd)
     vec4 direction_cone_scale;     // xyz beam axis (unit), w cone scale
     vec4 color_cone_offset;        // rgb linear filter colour, w cone offset
-    vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z range (m)
+    vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z far plane (m), w near
+                                   // plane (m)
     vec4 gobo_rotation;            // cos, sin of the first gobo's turn, then of the second's
     vec4 optics;                   // x prism turn (rad), y prism offset, z iris radius (gobo
                                    // heights), w blur (mip levels)
@@ -50,7 +51,7 @@ const float PI = 3.14159265358979;
 
 struct Projection {
     vec2 uv;      // gobo texture coordinates
-    float depth;  // in [0, 1] between the projector's near and far planes
+    float depth;  // near / distance along the beam's axis, as the shadow maps hold it
     vec3 gobo;    // the gobo's sample at uv (border outside)
     bool inside;  // within the projector frustum in x, y and z
 };
@@ -113,33 +114,33 @@ vec3 through_optics(Spot s, vec2 uv, vec2 uv_dx, vec2 uv_dy) {
 #endif
 }
 
-vec2 gobo_uv(Spot s, vec3 world, out vec3 ndc) {
-    vec4 light_space = s.view_projection * vec4(world, 1.0);
-    ndc = light_space.xyz / light_space.w;
-    return ndc.xy * 0.5 + 0.5;
+vec2 gobo_uv(Spot s, vec3 world, out vec4 clip) {
+    clip = s.view_projection * vec4(world, 1.0);
+    return clip.xy / clip.w * 0.5 + 0.5;
 }
 
 // `world_dx` and `world_dy` are the world-space steps to the neighbouring pixels: projecting
 // them gives the sample's footprint in the gobo, so the mip level comes from textureGrad and
 // no implicit derivative is taken here, wherever this is called from.
 Projection project(Spot s, vec3 world, vec3 world_dx, vec3 world_dy) {
-    vec3 ndc, ndc_dx, ndc_dy;
+    vec4 clip, clip_dx, clip_dy;
     Projection p;
-    p.uv = gobo_uv(s, world, ndc);
-    vec2 uv_dx = gobo_uv(s, world + world_dx, ndc_dx) - p.uv;
-    vec2 uv_dy = gobo_uv(s, world + world_dy, ndc_dy) - p.uv;
+    p.uv = gobo_uv(s, world, clip);
+    vec2 uv_dx = gobo_uv(s, world + world_dx, clip_dx) - p.uv;
+    vec2 uv_dy = gobo_uv(s, world + world_dy, clip_dy) - p.uv;
     // Sampled unconditionally, then kept only inside the frustum.
     p.gobo = through_optics(s, p.uv, uv_dx, uv_dy);
-    p.inside = all(lessThanEqual(abs(ndc), vec3(1.0)));
-    p.depth = ndc.z * 0.5 + 0.5;
+    p.inside = all(lessThanEqual(abs(clip.xyz / clip.w), vec3(1.0)));
+    p.depth = s.cone_cull.w / clip.w;
     return p;
 }
 
 // 1 where spot `i` sees this point, 0 where the venue shadows it; hardware 2 x 2 comparison
-// filtering softens the edge. No implicit derivatives: the shadow map has one level.
+// filtering softens the edge. The bias against acne is the shadow pass's, slope-scaled in the
+// map's own depth (shadow_maps.cpp). No implicit derivatives: the shadow map has one level.
 float visibility(int i, Projection p) {
     if (!u_shadows_on) return 1.0;
-    return textureGrad(u_shadows, vec4(p.uv, float(i), p.depth - 1e-5), vec2(0.0), vec2(0.0));
+    return textureGrad(u_shadows, vec4(p.uv, float(i), p.depth), vec2(0.0), vec2(0.0));
 }
 
 // Illuminance (lux) the spot throws on a surface with normal n at `world`, before the gobo.

@@ -151,6 +151,36 @@ TEST(Projector, PointsOutsideOrBehindFailTheFrustumTest) {
     EXPECT_FALSE(inside({0.4f, 0.4f, 6}));
 }
 
+// The shadow maps' depth: near / distance along the beam's own axis (the reference's), x and y
+// as the projector's; in float, a millimetre still tells apart at any distance in a venue.
+TEST(ReversedDepth, IsTheNearPlaneOverTheDistanceAlongTheBeam) {
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<float> angle(-180.0f, 180.0f), unit(-1.0f, 1.0f);
+    for (int pose = 0; pose < 100; ++pose) {
+        Spot s;
+        s.position = {unit(rng) * 8, unit(rng) * 8, 2 + unit(rng) * 5};
+        s.pan_deg = angle(rng);
+        s.tilt_deg = angle(rng) * 0.75f;
+        s.beam_angle_deg = 30.0f;
+        const Projector p = make_projector(s, 1.0f, kVenue);
+        const glm::mat4 reversed = reversed_depth(p.view_projection, p.range.near);
+        const test::HeadAxes axes = reference_axes(s);
+        for (const double d : {1.0, 4.0, 12.0, 30.0}) {
+            const glm::dvec3 point = glm::dvec3(s.position) + d * axes.beam + 0.2 * d * axes.right;
+            const glm::dvec4 a = glm::dmat4(reversed) * glm::dvec4(point, 1.0);
+            const glm::dvec4 b = glm::dmat4(p.view_projection) * glm::dvec4(point, 1.0);
+            EXPECT_NEAR(a.z / a.w, p.range.near / d, 1e-6 * p.range.near / d) << "pose " << pose << ", " << d << " m";
+            EXPECT_EQ(glm::dvec3(a.x, a.y, a.w), glm::dvec3(b.x, b.y, b.w));
+            const auto depth = [&](double along) {  // in float, as the GPU computes it
+                const glm::vec4 c = reversed * glm::vec4(glm::vec3(point + along * axes.beam), 1.0f);
+                return double(c.z / c.w);
+            };
+            const double step = p.range.near / d - p.range.near / (d + 1e-3);
+            EXPECT_NEAR(depth(0.0) - depth(1e-3), step, 0.01 * step) << "pose " << pose << ", " << d << " m";
+        }
+    }
+}
+
 TEST(ClipRange, CoversTheWholeBounds) {
     const Aabb bounds{{-6, -4, -1}, {6, 4, 8}};
     std::mt19937 rng(7);

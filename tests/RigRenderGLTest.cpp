@@ -1,6 +1,7 @@
 // The renderer's pictures of whole rigs against CPU computations of the same pictures
 // (reference_projection.hpp): lit views of several spots (and of 64, through the tile culling),
-// shadows and their caching, and the optics: gobo rotation, prism, iris, second gobo wheel.
+// shadows (of thin occluders far off too) and their caching, and the optics: gobo rotation,
+// prism, iris, second gobo wheel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -351,6 +352,126 @@ TEST_F(RigRenderGLTest, ABoxShadowsTheFloorWhereTheRayToTheLensHitsIt) {
     EXPECT_GT(lit, 5000);
     EXPECT_GE(with.value(), 0.99) << with.matching << " of " << with.considered;
     EXPECT_GE(without.value(), 0.99) << without.matching << " of " << without.considered;
+}
+
+// Thin occluders standing on the floor 4, 8 and 12 m from the spot: the floor just past their
+// foot is as dark as the rays to the lens say at every distance (a shadow bias that grows with
+// the distance lights a strip there), and the lit floor beside them, which the beam grazes,
+// shows no acne.
+
+constexpr double kSpotHeight = 4.0;
+
+// A spot 4 m up at the origin, aimed past the foot of a box of `size` (width along x, thickness
+// along y, height) standing on the floor with its lit face at y = `distance`; a camera on the
+// far side looks down at the foot.
+Show occluder_show(double distance, glm::dvec3 size) {
+    const auto d = float(distance);
+    Show show = floor_show(
+        {.name = "past", .position = {0.25f, d + 1.0f, 1.0f}, .target = {0.0f, d + 0.3f, 0.0f}, .fov_deg = 45});
+    show.venue.meshes[0] = make_plane({16.0f, d + 10.0f});  // from behind the spot to past the box
+    show.venue.objects[0].model = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, d / 2.0f + 2.0f, 0.0f));
+    show.venue.meshes.push_back(make_box(glm::vec3(size)));
+    const glm::vec3 centre(0.0f, d + float(size.y) / 2.0f, float(size.z) / 2.0f);
+    show.venue.objects.push_back({.name = "occluder", .mesh = 1, .material = 0,
+                                  .model = glm::translate(glm::mat4(1.0f), centre)});
+    show.gobos.push_back({"open", open_white(8)});
+    Spot s;
+    s.name = "behind";
+    s.position = {0.0f, 0.0f, float(kSpotHeight)};
+    s.tilt_deg = float(glm::degrees(std::atan2(distance + 0.3, kSpotHeight)));  // towards +Y
+    s.beam_angle_deg = 30.0f;
+    show.spots.push_back(s);
+    return show;
+}
+
+struct OccluderPicture {
+    int lit = 0, shadowed = 0;  // floor pixels compared, by the reference's verdict
+    int wrong = 0;              // lit where the reference shadows, or dark where it lights
+    double leak = 0.0;          // metres past the foot of the farthest floor lit in the shadow
+    Share lit_accuracy;         // lit pixels clear of the outlines within 3 % of the reference
+};
+
+// `picture`, the lit view of occluder_show, against the reference: a floor pixel is shadowed
+// where the ray from it to the lens passes through the box, and counts as lit in the picture
+// above half the unshadowed luminance. Only the pixels next to an outline (of the shadow, the
+// box or the beam's bright part) are left out of the masks; brightness is compared 2 pixels clear.
+OccluderPicture compare_occluder(const Image& picture, const Show& show, double distance,
+                                 glm::dvec3 size) {
+    const glm::dvec3 lo(-size.x / 2, distance, 0.0), hi(size.x / 2, distance + size.y, size.z);
+    const Camera& camera = show.venue.cameras[0];
+    const glm::dvec3 eye(camera.position), lens(show.spots[0].position);
+    std::vector<int> kind(std::size_t(kSize.x) * kSize.y, 0);  // 0 not compared, 1 lit, 2 shadowed
+    std::vector<double> expected(kind.size(), 0.0);
+    std::vector<double> past_foot(kind.size(), 0.0);
+    double peak = 0.0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const auto p = test::pixel_on_plane(camera, kSize, x, y, 0.0, show.venue.bounds());
+            if (!p || test::segment_hits_box(*p, eye, lo, hi)) continue;
+            const std::size_t i = std::size_t(y) * kSize.x + x;
+            expected[i] = expected_luminance(show, *p).x;
+            past_foot[i] = p->y - hi.y;
+            peak = std::max(peak, expected[i]);
+            kind[i] = test::segment_hits_box(*p, lens, lo, hi) ? 2 : 1;
+        }
+    for (std::size_t i = 0; i < kind.size(); ++i)
+        if (expected[i] < 0.2 * peak) kind[i] = 0;
+    const auto near_outline = [&](int x, int y, int r) {
+        const int k = kind[std::size_t(y) * kSize.x + x];
+        for (int dy = -r; dy <= r; ++dy)
+            for (int dx = -r; dx <= r; ++dx) {
+                const int nx = std::clamp(x + dx, 0, kSize.x - 1), ny = std::clamp(y + dy, 0, kSize.y - 1);
+                if (kind[std::size_t(ny) * kSize.x + nx] != k) return true;
+            }
+        return false;
+    };
+
+    OccluderPicture r;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const std::size_t i = std::size_t(y) * kSize.x + x;
+            if (kind[i] == 0) continue;
+            if (near_outline(x, y, 1)) continue;
+            const double value = picture.at(x, y, 0), e = expected[i];
+            const bool lit = value > 0.5 * e;
+            ++(kind[i] == 1 ? r.lit : r.shadowed);
+            r.wrong += lit != (kind[i] == 1);
+            if (kind[i] == 2 && lit) r.leak = std::max(r.leak, past_foot[i]);
+            if (kind[i] == 1 && !near_outline(x, y, 2)) {
+                ++r.lit_accuracy.considered;
+                r.lit_accuracy.matching += std::abs(value - e) <= 0.03 * e;
+            }
+        }
+    return r;
+}
+
+// A wall 2 cm thick and higher than the lens: all the floor past it is in its shadow.
+TEST_F(RigRenderGLTest, AThinWallShadowsAllTheFloorPastItsFootAtAnyDistance) {
+    const glm::dvec3 wall(16.0, 0.02, 5.0);
+    for (const double distance : {4.0, 8.0, 12.0}) {
+        SCOPED_TRACE(testing::Message() << "wall " << distance << " m from the spot");
+        const Show show = occluder_show(distance, wall);
+        const OccluderPicture r = compare_occluder(render(show, gl::ViewMode::lit), show, distance, wall);
+        EXPECT_GT(r.shadowed, 20000);
+        EXPECT_EQ(r.lit, 0);
+        EXPECT_EQ(r.wrong, 0) << "lit up to " << r.leak << " m past the foot";
+    }
+}
+
+// A flat 2 cm thick, 0.6 m wide and 1.5 m high: its shadow runs out of the picture, the floor
+// beside it is lit right up to it.
+TEST_F(RigRenderGLTest, AThinFlatShadowsTheFloorPastItsFootAndLightsBesideItAtAnyDistance) {
+    const glm::dvec3 flat(0.6, 0.02, 1.5);
+    for (const double distance : {4.0, 8.0, 12.0}) {
+        SCOPED_TRACE(testing::Message() << "flat " << distance << " m from the spot");
+        const Show show = occluder_show(distance, flat);
+        const OccluderPicture r = compare_occluder(render(show, gl::ViewMode::lit), show, distance, flat);
+        EXPECT_GT(r.shadowed, 5000);
+        EXPECT_GT(r.lit, 5000);
+        EXPECT_EQ(r.wrong, 0) << "lit up to " << r.leak << " m past the foot";
+        EXPECT_GE(r.lit_accuracy.value(), 0.99)
+            << r.lit_accuracy.matching << " of " << r.lit_accuracy.considered;
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -68,6 +68,12 @@ Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds) {
     return p;
 }
 
+glm::mat4 reversed_depth(const glm::mat4& view_projection, float near) {
+    glm::mat4 m = view_projection;
+    for (int column = 0; column < 4; ++column) m[column][2] = column == 3 ? near : 0.0f;  // row z
+    return m;
+}
+
 ConeConstants cone_constants(float beam_angle_deg, float edge_softness) {
     const float outer = radians(beam_angle_deg) * 0.5f;
     const float inner = outer * (1.0f - std::clamp(edge_softness, 0.0f, 1.0f));

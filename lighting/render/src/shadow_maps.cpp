@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "previs/core/projector.hpp"
 #include "shader_locations.hpp"
 
 namespace previs::gl {
@@ -26,10 +27,10 @@ int ShadowMaps::update(const std::vector<SpotGpu>& spots, const VenueGeometry& v
         // Outside the map nothing is shadowed (the frustum test decides there).
         glTextureParameteri(array_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
         glTextureParameteri(array_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-        const float far[4] = {1, 1, 1, 1};
+        const float far[4] = {0, 0, 0, 0};  // reversed depth: 0 is infinitely far
         glTextureParameterfv(array_.id(), GL_TEXTURE_BORDER_COLOR, far);
         glTextureParameteri(array_.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-        glTextureParameteri(array_.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        glTextureParameteri(array_.id(), GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL);
         framebuffer_ = create_framebuffer();
         glNamedFramebufferDrawBuffer(framebuffer_.id(), GL_NONE);
         drawn_.clear();
@@ -41,28 +42,38 @@ int ShadowMaps::update(const std::vector<SpotGpu>& spots, const VenueGeometry& v
         if (drawn_[i] == spots[i].view_projection) continue;
         if (rendered == 0) {
             glUseProgram(depth_program);
+            // Reversed depth (reversed_depth): a float resolves the same share of the distance
+            // everywhere, so neither the rounding nor the bias grows with the distance.
+            glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
             glEnable(GL_DEPTH_TEST);
-            glDepthFunc(GL_LESS);
+            glDepthFunc(GL_GREATER);
             glDepthMask(GL_TRUE);
             glDisable(GL_CULL_FACE);
             glDisable(GL_BLEND);
             glDisable(GL_SCISSOR_TEST);
-            // Slope-scaled bias against acne on surfaces the beam grazes.
+            // Slope-scaled bias against acne, away from the lens (towards 0): scene.frag's
+            // 2 x 2 comparison filter reads texels up to one away in x and in y, where a
+            // plane's depth differs by up to twice its steepest slope. The units are relative
+            // to each primitive's depth in a float buffer.
             glEnable(GL_POLYGON_OFFSET_FILL);
-            glPolygonOffset(1.5f, 4.0f);
+            glPolygonOffset(-2.0f, -16.0f);
             glViewport(0, 0, size_, size_);
         }
         glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, array_.id(), 0, GLint(i));
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-        const float clear_depth = 1.0f;
+        const float clear_depth = 0.0f;
         glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
+        const glm::mat4 view_projection = reversed_depth(spots[i].view_projection, spots[i].cone_cull.w);
         glProgramUniformMatrix4fv(depth_program, scene_loc::view_projection, 1, GL_FALSE,
-                                  glm::value_ptr(spots[i].view_projection));
+                                  glm::value_ptr(view_projection));
         venue.draw(depth_program, false);
         drawn_[i] = spots[i].view_projection;
         ++rendered;
     }
-    if (rendered > 0) glDisable(GL_POLYGON_OFFSET_FILL);
+    if (rendered > 0) {
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the default, for the other passes
+    }
     return rendered;
 }
 

@@ -26,8 +26,9 @@ SpotGpu pack_spot(const Spot& spot, float aspect, const Aabb& bounds) {
         .position_intensity = glm::vec4(p.position, spot.candela * spot.intensity),
         .direction_cone_scale = glm::vec4(p.direction, cone.scale),
         .color_cone_offset = glm::vec4(spot.color, cone.offset),
-        // Nothing is lit beyond the cone's outer half-angle or the far plane.
-        .cone_cull = glm::vec4(std::cos(half), std::sin(half), p.range.far, 0.0f),
+        // Nothing is lit beyond the cone's outer half-angle or the far plane; the near plane
+        // scales the shadow maps' depth (reversed_depth).
+        .cone_cull = glm::vec4(std::cos(half), std::sin(half), p.range.far, p.range.near),
         .gobo_rotation = glm::vec4(std::cos(r1), std::sin(r1), std::cos(r2), std::sin(r2)),
         // Blur as a mip bias: 0..1 maps to up to 5 levels (a 512 gobo down to 16 texels).
         .optics = glm::vec4(radians(o.prism_rotation_deg), kPrismOffset, 0.5f * o.iris, 5.0f * o.blur),

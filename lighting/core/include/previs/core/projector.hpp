@@ -40,6 +40,13 @@ struct Projector {
 // `aspect` = gobo width / height.
 Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds);
 
+// `view_projection` with reversed depth, for the shadow maps: clip z = `near`, so that depth =
+// near / distance along the axis, 1 at the near plane falling towards 0 at infinity (with
+// glClipControl's zero-to-one depth); x, y and w are unchanged. A float then resolves the same
+// share of the distance everywhere (about 1e-7), where OpenGL's depth from a near plane a
+// centimetre out resolves about a millimetre at 12 m and rounds off several.
+glm::mat4 reversed_depth(const glm::mat4& view_projection, float near);
+
 // Filament-style cone constants: attenuation = saturate(cos(angle) * scale + offset), squared.
 struct ConeConstants {
     float scale = 1.0f;

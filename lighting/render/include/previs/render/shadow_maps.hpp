@@ -1,6 +1,7 @@
-// One depth map per spot, rendered with the spot's own projector matrices into a layer of a
-// depth texture array. A layer is re-rendered only when its projector (pose, zoom) changes or
-// the venue does: static looks cost nothing after their first frame.
+// One depth map per spot, rendered with the spot's own projector matrices (depth reversed:
+// reversed_depth) into a layer of a float depth texture array. A layer is re-rendered only when
+// its projector (pose, zoom) changes or the venue does: static looks cost nothing after their
+// first frame.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -17,7 +17,8 @@ struct SpotGpu {
     glm::vec4 position_intensity;    // xyz m, w cd
     glm::vec4 direction_cone_scale;  // xyz unit, w cone scale
     glm::vec4 color_cone_offset;     // rgb linear, w cone offset
-    glm::vec4 cone_cull;             // x cos(half-angle), y sin(half-angle), z range (m)
+    glm::vec4 cone_cull;             // x cos(half-angle), y sin(half-angle), z far plane (m),
+                                     // w near plane (m)
     glm::vec4 gobo_rotation;         // cos and sin of the first gobo's turn, then the second's
     glm::vec4 optics;                // x prism turn (rad), y prism offset (gobo heights),
                                      // z iris radius (gobo heights), w blur (mip levels)
