@@ -577,6 +577,45 @@ TEST_F(RigRenderGLTest, ANonSquareGoboTurnsRigidly) {
     EXPECT_GE(s.value(), 0.99) << s.matching << " of " << s.considered;
 }
 
+// A moving head's aperture is round: a gobo image twice as wide as high fills the projector's
+// frustum (beam angle high, twice as wide), but the lit view keeps only the round cone of the
+// beam angle, as the reference's cone does. The debug views show the whole frustum.
+TEST_F(RigRenderGLTest, AWideGoboIsCutToTheRoundBeamOfTheBeamAngle) {
+    Show show = floor_show(above({0, 0, 0}, 7.0f, 60.0f));
+    show.gobos.push_back({"wide", filled(16, 8, [](double, double) { return glm::vec3(1.0f); })});
+    Spot s;
+    s.name = "down";
+    s.position = {0.0f, 0.0f, 4.0f};
+    s.beam_angle_deg = 40.0f;
+    show.spots.push_back(s);
+    const Image lit = render(show, gl::ViewMode::lit);
+    const Image clip = render(show, gl::ViewMode::clip);
+
+    double peak = 0.0;
+    int outside_cone = 0, dark = 0, clipped_open = 0;  // in the frustum, off the cone
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x)
+            if (const auto p = floor_point(show, kSize, x, y)) {
+                peak = std::max(peak, expected_luminance(show, *p).x);
+                const glm::dvec2 uv = test::reference_uv(s, 2.0, *p).uv;
+                const glm::dvec3 to_point = glm::normalize(*p - glm::dvec3(s.position));
+                // Clear of the border by a texel (the bilinear lookup blends it in).
+                const bool in_frustum = glm::all(glm::greaterThan(uv, glm::dvec2(0.07))) &&
+                                        glm::all(glm::lessThan(uv, glm::dvec2(0.93)));
+                if (!in_frustum || -to_point.z > std::cos(glm::radians(21.0))) continue;
+                ++outside_cone;
+                dark += lit.at(x, y, 0) == 0.0f;
+                clipped_open += clip.at(x, y, 0) > 0.99f;
+            }
+    EXPECT_GT(outside_cone, 2000);
+    EXPECT_EQ(dark, outside_cone);
+    EXPECT_EQ(clipped_open, outside_cone);
+    const Share share =
+        lit_share(lit, show, kSize, 2e-3 * peak, [&](glm::dvec3 p) { return expected_luminance(show, p); });
+    EXPECT_GT(share.considered, 2000);
+    EXPECT_GE(share.value(), 0.99) << share.matching << " of " << share.considered;
+}
+
 // ---------------------------------------------------------------------------------------------
 // 5. Prism.
 
