@@ -50,6 +50,7 @@ struct NetworkOptions {
     int universes = 8;
     std::vector<std::string> allow;       // CIDR networks; empty: any peer
     double timeout_s = 3.0;               // a universe silent this long is silent
+    double idle_timeout_s = 30.0;         // a peer sending no request this long is closed
     bool release_on_silence = false;      // silent: give way to the sources underneath (else hold)
 };
 

@@ -36,6 +36,8 @@ void add_network_options(CLI::App* app, previs::app::NetworkOptions& network) {
     app->add_flag("!--no-network", network.enabled, "No Modbus TCP server");
     app->add_option("--network-timeout", network.timeout_s, "Seconds after which a universe's silence counts")
         ->check(CLI::PositiveNumber);
+    app->add_option("--idle-timeout", network.idle_timeout_s,
+                    "Seconds after which a peer that sends no request is closed (1..3600)");
     app->add_option("--on-silence", network.release_on_silence,
                     "What a silent universe's values do: hold (stay on stage) or release")
         ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"hold", false}, {"release", true}}));

@@ -35,7 +35,8 @@ std::filesystem::path snapshot_path(const std::filesystem::path& dir, int number
 
 Result<std::optional<control::ServerOptions>> network_server_options(const NetworkOptions& options) {
     if (!options.enabled) return std::nullopt;
-    auto server_options = control::server_options(options.listen, options.allow, options.universes);
+    auto server_options =
+        control::server_options(options.listen, options.allow, options.universes, options.idle_timeout_s);
     if (!server_options) return std::unexpected(server_options.error());
     return std::optional{std::move(*server_options)};
 }

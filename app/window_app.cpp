@@ -102,8 +102,9 @@ struct PanelState {
     RequestRate rate;
 };
 
-// Listening address or "off", the peers, the request rate, refusals by kind, and per universe
-// written the time since its last write (and whether the stage counts it as silent).
+// Listening address or "off", the peers, the request rate, refusals by kind, the idle peers
+// closed, and per universe written the time since its last write (and whether the stage counts
+// it as silent).
 void network_section(const control::Server* server, std::span<const Universe> universes, const Stage& stage,
                      RequestRate& rate) {
     section("Network");
@@ -118,15 +119,19 @@ void network_section(const control::Server* server, std::span<const Universe> un
     ImGui::Text("%d peers, %.0f requests/s, %llu served", stats.clients, rate.per_second,
                 static_cast<unsigned long long>(stats.requests));
     for (const std::string& peer : stats.peers) ImGui::BulletText("%s", peer.c_str());
+    using count = unsigned long long;
     if (stats.refused() > 0)
-        ImGui::TextWrapped("refused: address %llu, value %llu, function %llu, malformed %llu, not allowed %llu",
-                    static_cast<unsigned long long>(stats.refused_address),
-                    static_cast<unsigned long long>(stats.refused_value),
-                    static_cast<unsigned long long>(stats.refused_function),
-                    static_cast<unsigned long long>(stats.malformed),
-                    static_cast<unsigned long long>(stats.not_allowed));
+        ImGui::TextWrapped("refused: address %llu, value %llu, function %llu, malformed %llu, not allowed %llu, "
+                           "table full %llu, out of descriptors %llu",
+                           count(stats.refused_address), count(stats.refused_value), count(stats.refused_function),
+                           count(stats.malformed), count(stats.not_allowed), count(stats.full), count(stats.shed));
     else
         ImGui::TextUnformatted("refused: none");
+    ImGui::TextWrapped("idle timeout %g s: %llu closed, %llu evicted",
+                       std::chrono::duration<double>(server->idle_timeout()).count(), count(stats.idle_closed),
+                       count(stats.evicted));
+    if (stats.accept_backoffs > 0)
+        ImGui::TextWrapped("out of file descriptors: the listener rested %llu times", count(stats.accept_backoffs));
     const double timeout = stage.settings().network_timeout.count();
     const char* silent = stage.settings().on_silence == Silence::hold ? "silent, held" : "silent, released";
     for (std::size_t u = 0; u < universes.size(); ++u) {

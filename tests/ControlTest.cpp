@@ -5,14 +5,19 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -31,7 +36,7 @@ const Clock::time_point kNow = Clock::time_point{} + std::chrono::seconds(42);
 struct Fixture : ::testing::Test {
     std::vector<Universe> universes = std::vector<Universe>(2);
     Status status{.frames_rendered = 7, .last_frame_us = 16000, .clients = 3, .requests = 70000,
-                  .refused = 2, .last_snapshot = 5};
+                  .refused = 2, .last_snapshot = 5, .snapshots_coalesced = 9};
     Handled run(const Bytes& frame) { return handle(frame, universes, status, kNow); }
     void expect_unchanged() {
         for (const Universe& u : universes) {
@@ -80,10 +85,10 @@ TEST_F(Protocol, ReadWriteMultipleWritesFirst) {
 }
 
 TEST_F(Protocol, ReadInputRegistersIsTheStatus) {
-    const Handled h = run({0x00, 0x05, 0x00, 0x00, 0x00, 0x06, 0x01, 0x04, 0x00, 0x00, 0x00, 0x06});
-    EXPECT_EQ(h.reply, (Bytes{0x00, 0x05, 0x00, 0x00, 0x00, 0x0F, 0x01, 0x04, 0x0C, 0x00, 0x07, 0x3E,
-                              0x80, 0x00, 0x03, 0xFF, 0xFF, 0x00, 0x02, 0x00, 0x05}));  // 70000 clamped
-    const Handled past = run({0x00, 0x05, 0x00, 0x00, 0x00, 0x06, 0x01, 0x04, 0x00, 0x05, 0x00, 0x02});
+    const Handled h = run({0x00, 0x05, 0x00, 0x00, 0x00, 0x06, 0x01, 0x04, 0x00, 0x00, 0x00, 0x07});
+    EXPECT_EQ(h.reply, (Bytes{0x00, 0x05, 0x00, 0x00, 0x00, 0x11, 0x01, 0x04, 0x0E, 0x00, 0x07, 0x3E,
+                              0x80, 0x00, 0x03, 0xFF, 0xFF, 0x00, 0x02, 0x00, 0x05, 0x00, 0x09}));  // 70000 clamped
+    const Handled past = run({0x00, 0x05, 0x00, 0x00, 0x00, 0x06, 0x01, 0x04, 0x00, 0x06, 0x00, 0x02});
     EXPECT_EQ(past.reply, (Bytes{0x00, 0x05, 0x00, 0x00, 0x00, 0x03, 0x01, 0x84, 0x02}));
 }
 
@@ -183,16 +188,35 @@ bool wait_for(const std::function<bool()>& condition,
     return true;
 }
 
-std::unique_ptr<Server> start_server(int universes = 2) {
+// A clock the test moves by hand; it must outlive the server reading it.
+struct ManualClock {
+    std::atomic<Clock::rep> ticks{kNow.time_since_epoch().count()};
+    Clock::time_point now() const { return Clock::time_point(Clock::duration(ticks.load())); }
+    void advance(Clock::duration by) { ticks += by.count(); }
+};
+
+ServerOptions test_options(int universes = 2) {
     ServerOptions options;
     options.port = 0;
     options.universes = universes;
     options.clock = [] { return kNow; };
-    auto server = Server::start(options);
+    return options;
+}
+
+ServerOptions test_options(const ManualClock& clock) {
+    ServerOptions options = test_options();
+    options.clock = [&clock] { return clock.now(); };
+    return options;
+}
+
+std::unique_ptr<Server> start_server(ServerOptions options) {
+    auto server = Server::start(std::move(options));
     EXPECT_TRUE(server) << server.error().message;
     EXPECT_NE((*server)->port(), 0);
     return std::move(*server);
 }
+
+std::unique_ptr<Server> start_server(int universes = 2) { return start_server(test_options(universes)); }
 
 Client connect(const Server& server, int timeout_ms = 2000) {
     auto client = Client::connect("127.0.0.1", server.port(), timeout_ms);
@@ -203,8 +227,11 @@ Client connect(const Server& server, int timeout_ms = 2000) {
 // A raw TCP connection, for frames libmodbus would never send.
 struct RawSocket {
     int fd = -1;
-    explicit RawSocket(int port) {
-        fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    RawSocket() : fd(::socket(AF_INET, SOCK_STREAM, 0)) {}  // not connected yet
+    explicit RawSocket(int port) : RawSocket() { connect(port); }
+    RawSocket(const RawSocket&) = delete;
+    RawSocket& operator=(const RawSocket&) = delete;
+    void connect(int port) const {
         sockaddr_in addr{};
         addr.sin_family = AF_INET;
         addr.sin_port = htons(static_cast<std::uint16_t>(port));
@@ -236,6 +263,32 @@ struct RawSocket {
         std::uint8_t byte;
         return ::recv(fd, &byte, 1, 0) == 0;
     }
+    bool open_and_quiet() const {  // nothing to read, and not closed, right now
+        std::uint8_t byte;
+        return ::recv(fd, &byte, 1, MSG_DONTWAIT) < 0 && (errno == EAGAIN || errno == EWOULDBLOCK);
+    }
+};
+
+// The lowest descriptor number free now: every one below it is in use.
+int lowest_free_fd() {
+    const int fd = ::open("/dev/null", O_RDONLY);
+    ::close(fd);
+    return fd;
+}
+
+// The soft RLIMIT_NOFILE lowered while it lives: no descriptor numbered `limit` or above can be
+// made (those already open stay).
+struct DescriptorLimit {
+    rlimit saved{};
+    explicit DescriptorLimit(int limit) {
+        ::getrlimit(RLIMIT_NOFILE, &saved);
+        rlimit lowered = saved;
+        lowered.rlim_cur = static_cast<rlim_t>(limit);
+        EXPECT_EQ(::setrlimit(RLIMIT_NOFILE, &lowered), 0);
+    }
+    ~DescriptorLimit() { ::setrlimit(RLIMIT_NOFILE, &saved); }
+    DescriptorLimit(const DescriptorLimit&) = delete;
+    DescriptorLimit& operator=(const DescriptorLimit&) = delete;
 };
 
 TEST(Server, AWriteChangesTheSnapshot) {
@@ -362,6 +415,150 @@ TEST(Server, MalformedFrameClosesThatConnectionOnly) {
     EXPECT_EQ(server->snapshot()[0].slots[0], 9);
 }
 
+TEST(Server, AFullTableOfIdlePeersMakesRoomForANewConsole) {
+    ManualClock clock;
+    auto server = start_server(test_options(clock));
+    std::vector<std::unique_ptr<RawSocket>> idle;  // connect, then never send a byte
+    for (int k = 0; k < ServerOptions{}.max_clients; ++k) idle.push_back(std::make_unique<RawSocket>(server->port()));
+    ASSERT_TRUE(wait_for([&] { return server->stats().clients == 64; }));
+    // None has been idle for kEvictableIdle yet (as a table of live consoles never is): the
+    // newcomer is the one closed.
+    RawSocket early(server->port());
+    EXPECT_TRUE(early.closed_by_peer());
+    ASSERT_TRUE(wait_for([&] { return server->stats().full == 1; }));
+    EXPECT_EQ(server->stats().evicted, 0u);
+
+    clock.advance(kEvictableIdle);
+    Client console = connect(*server);
+    ASSERT_TRUE(console.write_register(Client::register_of(1, 1), 77));
+    EXPECT_EQ(server->snapshot()[0].slots[0], 77);
+    EXPECT_TRUE(idle[0]->closed_by_peer());  // the longest idle: all alike, so the first accepted
+    const ServerStats stats = server->stats();
+    EXPECT_EQ(stats.clients, 64);
+    EXPECT_EQ(stats.evicted, 1u);
+    EXPECT_EQ(stats.full, 1u);
+    EXPECT_EQ(stats.idle_closed, 0u);
+    EXPECT_EQ(stats.accepted, 65u);
+    EXPECT_EQ(stats.refused(), 1u);
+}
+
+TEST(Server, AnIdlePeerIsClosedAfterTheTimeout) {
+    ManualClock clock;
+    ServerOptions options = test_options(clock);
+    options.idle_timeout = std::chrono::seconds(10);
+    auto server = start_server(options);
+    EXPECT_EQ(server->idle_timeout(), std::chrono::seconds(10));
+    RawSocket idle(server->port());
+    Client console = connect(*server);
+    ASSERT_TRUE(wait_for([&] { return server->stats().clients == 2; }));
+    // Just short of the timeout: the first request's wake-up looks at the idle peer and keeps
+    // it; the second's reply comes after that look was published.
+    clock.advance(std::chrono::seconds(10) - std::chrono::milliseconds(1));
+    ASSERT_TRUE(console.write_register(0, 1));
+    ASSERT_TRUE(console.write_register(0, 2));
+    EXPECT_EQ(server->stats().clients, 2);
+    EXPECT_EQ(server->stats().idle_closed, 0u);
+    EXPECT_TRUE(idle.open_and_quiet());
+    // At the timeout: closed, while the console (its last request 1 ms ago) stays.
+    clock.advance(std::chrono::milliseconds(1));
+    ASSERT_TRUE(console.write_register(0, 3));
+    EXPECT_TRUE(idle.closed_by_peer());
+    ASSERT_TRUE(wait_for([&] { return server->stats().clients == 1; }));
+    EXPECT_EQ(server->stats().idle_closed, 1u);
+    EXPECT_EQ(server->stats().refused(), 0u);
+    ASSERT_TRUE(console.write_register(0, 4));
+    EXPECT_EQ(server->snapshot()[0].slots[0], 4);
+}
+
+TEST(Server, OutOfDescriptorsTheConnectionPastTheLimitIsClosedAtOnce) {
+    auto server = start_server();
+    Client console = connect(*server);
+    ASSERT_TRUE(wait_for([&] { return server->stats().clients == 1; }));  // accepted with a descriptor
+    RawSocket extra;  // its descriptor made now, connected when there is none left
+    {
+        const DescriptorLimit limit(lowest_free_fd());
+        extra.connect(server->port());
+        EXPECT_TRUE(extra.closed_by_peer());  // the server gave up its spare descriptor for it
+        ASSERT_TRUE(wait_for([&] { return server->stats().shed == 1; }));
+        // Nothing left waiting: the I/O thread sleeps and serves the console as before.
+        for (int k = 0; k < 20; ++k) ASSERT_TRUE(console.write_register(1, static_cast<std::uint16_t>(k)));
+    }
+    ServerStats stats = server->stats();
+    EXPECT_EQ(stats.accept_backoffs, 0u);
+    EXPECT_EQ(stats.shed, 1u);
+    EXPECT_EQ(stats.accepted, 1u);
+    EXPECT_EQ(stats.refused(), 1u);
+    // The spare was taken back: the next shortage is shed the same way.
+    {
+        RawSocket second;
+        const DescriptorLimit limit(lowest_free_fd());
+        second.connect(server->port());
+        EXPECT_TRUE(second.closed_by_peer());
+        ASSERT_TRUE(wait_for([&] { return server->stats().shed == 2; }));
+    }
+    Client later = connect(*server);
+    ASSERT_TRUE(later.write_register(2, 5));
+    stats = server->stats();
+    EXPECT_EQ(stats.accept_backoffs, 0u);
+    EXPECT_EQ(stats.accepted, 2u);
+    EXPECT_EQ(stats.clients, 2);
+}
+
+TEST(Server, OutOfDescriptorsWithNoneSpareTheListenerRests) {
+    ManualClock clock;
+    const int first_free = lowest_free_fd();  // every descriptor of the server lies above it
+    auto server = start_server(test_options(clock));
+    Client console = connect(*server);
+    ASSERT_TRUE(wait_for([&] { return server->stats().clients == 1; }));
+    RawSocket waiting;
+    {
+        const DescriptorLimit limit(first_free);  // the spare's descriptor is no use either
+        waiting.connect(server->port());
+        ASSERT_TRUE(wait_for([&] { return server->stats().accept_backoffs == 1; }));
+        for (int k = 0; k < 20; ++k) ASSERT_TRUE(console.write_register(1, static_cast<std::uint16_t>(k)));
+        // The clock stands still, so the listener still rests: not one more accept() was tried,
+        // where a spin would have failed thousands of times by now.
+        EXPECT_EQ(server->stats().accept_backoffs, 1u);
+        EXPECT_EQ(server->stats().shed, 0u);
+    }
+    // Descriptors again and the rest over: the connection that waited is accepted and served.
+    clock.advance(kAcceptBackoff);
+    const Bytes write{0x00, 0x01, 0x00, 0x00, 0x00, 0x06, 0x01, 0x06, 0x00, 0x02, 0x00, 0x2A};
+    waiting.send(write);
+    EXPECT_EQ(waiting.receive(write.size()), write);
+    EXPECT_EQ(server->snapshot()[0].slots[2], 0x2A);
+    const ServerStats stats = server->stats();
+    EXPECT_EQ(stats.accept_backoffs, 1u);
+    EXPECT_EQ(stats.accepted, 2u);
+    EXPECT_EQ(stats.refused(), 0u);
+}
+
+TEST(Server, ASnapshotFloodLeavesOnePressPending) {
+    auto server = start_server();
+    RawSocket raw(server->port());
+    constexpr int kPresses = 2000;
+    Bytes burst;  // 2,000 presses of SNAPSHOT in one write
+    for (int k = 0; k < kPresses; ++k)
+        burst.insert(burst.end(), {static_cast<std::uint8_t>(k >> 8), static_cast<std::uint8_t>(k & 0xFF), 0x00,
+                                   0x00, 0x00, 0x06, 0x01, 0x05, 0x00, 0x03, 0xFF, 0x00});
+    raw.send(burst);
+    EXPECT_EQ(raw.receive(burst.size()), burst);  // each answered as a write of the coil is
+    // The status registers: 1 client, 2,000 requests, none refused, 1,999 presses coalesced.
+    raw.send({0x12, 0x34, 0x00, 0x00, 0x00, 0x06, 0x01, 0x04, 0x00, 0x00, 0x00, 0x07});
+    EXPECT_EQ(raw.receive(23), (Bytes{0x12, 0x34, 0x00, 0x00, 0x00, 0x11, 0x01, 0x04, 0x0E, 0x00, 0x00, 0x00,
+                                      0x00, 0x00, 0x01, 0x07, 0xD0, 0x00, 0x00, 0x00, 0x00, 0x07, 0xCF}));
+    EXPECT_EQ(server->take_presses(), (std::vector<Coil>{Coil::snapshot}));
+    EXPECT_EQ(server->stats().presses[3], 2000u);
+    EXPECT_EQ(server->stats().snapshots_coalesced, 1999u);
+    // Once taken, the next SNAPSHOT is pending again; the other coils are never coalesced.
+    Client client = connect(*server);
+    for (const Coil coil : {Coil::snapshot, Coil::go, Coil::snapshot, Coil::go}) ASSERT_TRUE(client.press(coil));
+    EXPECT_EQ(server->take_presses(), (std::vector<Coil>{Coil::snapshot, Coil::go, Coil::go}));
+    const auto status = client.read_input_registers(6, 1);
+    ASSERT_TRUE(status);
+    EXPECT_EQ((*status)[0], 2000);
+}
+
 TEST(Server, PortInUseIsOneClearError) {
     auto first = start_server();
     ServerOptions options;
@@ -369,6 +566,14 @@ TEST(Server, PortInUseIsOneClearError) {
     const auto second = Server::start(options);
     ASSERT_FALSE(second);
     EXPECT_EQ(second.error().message, "127.0.0.1:" + std::to_string(first->port()) + ": address already in use");
+}
+
+TEST(Server, IdleTimeoutMustBePositive) {
+    ServerOptions options = test_options();
+    options.idle_timeout = Clock::duration::zero();
+    const auto server = Server::start(options);
+    ASSERT_FALSE(server);
+    EXPECT_EQ(server.error().message, "idle timeout: 0 s is not above 0 and at most 24 h");
 }
 
 TEST(Server, ParseEndpoint) {
@@ -432,6 +637,18 @@ TEST(Access, ServerOptionsNameTheOption) {
     EXPECT_EQ(ok->port, 1503);
     EXPECT_EQ(ok->universes, 4);
     EXPECT_EQ(ok->allow, (std::vector<Ipv4Network>{*parse_ipv4_network("127.0.0.0/8")}));
+    EXPECT_EQ(ok->idle_timeout, std::chrono::seconds(30));
+}
+
+TEST(Access, IdleTimeoutIsValidated) {
+    const auto message = [](double seconds) { return server_options("127.0.0.1:1502", {}, 8, seconds).error().message; };
+    EXPECT_EQ(message(0.5), "--idle-timeout: 0.5 is not 1..3600 (seconds)");
+    EXPECT_EQ(message(3601), "--idle-timeout: 3601 is not 1..3600 (seconds)");
+    EXPECT_EQ(message(std::numeric_limits<double>::quiet_NaN()), "--idle-timeout: nan is not 1..3600 (seconds)");
+    EXPECT_EQ(message(std::numeric_limits<double>::infinity()), "--idle-timeout: inf is not 1..3600 (seconds)");
+    const auto ok = server_options("127.0.0.1:1502", {}, 8, 2.5);
+    ASSERT_TRUE(ok) << ok.error().message;
+    EXPECT_EQ(ok->idle_timeout, std::chrono::milliseconds(2500));
 }
 
 std::unique_ptr<Server> start_server_allowing(const std::string& network) {

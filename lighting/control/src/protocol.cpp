@@ -106,7 +106,8 @@ Handled handle(std::span<const std::uint8_t> frame, std::span<Universe> universe
         if (first + count > kStatusRegisters) return refuse(Exception::illegal_address);
         const std::array<std::uint32_t, kStatusRegisters> regs{
             status.frames_rendered, status.last_frame_us, status.clients,
-            status.requests,        status.refused,       status.last_snapshot};
+            status.requests,        status.refused,       status.last_snapshot,
+            status.snapshots_coalesced};
         return reply(read_block(first, count, [&](std::size_t r) { return regs[r]; }));
     }
     case 5: {  // write single coil

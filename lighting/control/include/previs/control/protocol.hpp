@@ -44,8 +44,9 @@ struct Status {
     std::uint32_t requests = 0;
     std::uint32_t refused = 0;
     std::uint32_t last_snapshot = 0;  // number of the last snapshot-NNNN.png written
+    std::uint32_t snapshots_coalesced = 0;  // SNAPSHOT presses refused: one was pending already
 };
-inline constexpr int kStatusRegisters = 6;
+inline constexpr int kStatusRegisters = 7;
 
 // Where a stream's first frame ends. A length field outside 2..254 or a protocol id other
 // than 0 cannot be resynchronised: the connection is to be closed.
