@@ -421,13 +421,6 @@ TEST(Server, AFullTableOfIdlePeersMakesRoomForANewConsole) {
     std::vector<std::unique_ptr<RawSocket>> idle;  // connect, then never send a byte
     for (int k = 0; k < ServerOptions{}.max_clients; ++k) idle.push_back(std::make_unique<RawSocket>(server->port()));
     ASSERT_TRUE(wait_for([&] { return server->stats().clients == 64; }));
-    // None has been idle for kEvictableIdle yet (as a table of live consoles never is): the
-    // newcomer is the one closed.
-    RawSocket early(server->port());
-    EXPECT_TRUE(early.closed_by_peer());
-    ASSERT_TRUE(wait_for([&] { return server->stats().full == 1; }));
-    EXPECT_EQ(server->stats().evicted, 0u);
-
     clock.advance(kEvictableIdle);
     Client console = connect(*server);
     ASSERT_TRUE(console.write_register(Client::register_of(1, 1), 77));
@@ -436,10 +429,31 @@ TEST(Server, AFullTableOfIdlePeersMakesRoomForANewConsole) {
     const ServerStats stats = server->stats();
     EXPECT_EQ(stats.clients, 64);
     EXPECT_EQ(stats.evicted, 1u);
-    EXPECT_EQ(stats.full, 1u);
+    EXPECT_EQ(stats.full, 0u);
     EXPECT_EQ(stats.idle_closed, 0u);
     EXPECT_EQ(stats.accepted, 65u);
+    EXPECT_EQ(stats.refused(), 0u);
+}
+
+TEST(Server, AFullTableOfLiveConsolesClosesTheNewcomer) {
+    ServerOptions options = test_options();  // the clock stands still: nobody is ever idle
+    options.max_clients = 2;
+    auto server = start_server(options);
+    Client first = connect(*server), second = connect(*server);
+    ASSERT_TRUE(first.write_register(0, 1));
+    ASSERT_TRUE(second.write_register(1, 2));
+    RawSocket newcomer(server->port());
+    EXPECT_TRUE(newcomer.closed_by_peer());
+    ASSERT_TRUE(wait_for([&] { return server->stats().full == 1; }));
+    ASSERT_TRUE(first.write_register(0, 3));
+    ASSERT_TRUE(second.write_register(1, 4));
+    const ServerStats stats = server->stats();
+    EXPECT_EQ(stats.clients, 2);
+    EXPECT_EQ(stats.evicted, 0u);
     EXPECT_EQ(stats.refused(), 1u);
+    const auto status = first.read_input_registers(4, 1);
+    ASSERT_TRUE(status);
+    EXPECT_EQ((*status)[0], 1);  // refused
 }
 
 TEST(Server, AnIdlePeerIsClosedAfterTheTimeout) {
