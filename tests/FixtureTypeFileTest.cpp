@@ -835,7 +835,7 @@ TEST_F(FixtureTypeFile, OtherBadValues) {
               at("physical.zoom: expected [min, max] beam angles with 0 < min <= max < 180, got "
                  "[30, 10]"));
     EXPECT_EQ(error_of(with(base, R"("color": [1, 0, 0])", R"("color": [1.5, 0, 0])")),
-              at("color.wheel.slots[0].color: color components must be in [0, 1]"));
+              at("color.wheel.slots[0].color: [1.5,0,0] has a component outside [0, 1]"));
     EXPECT_EQ(
         error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny", "dimmer_curve": "log",)")),
         at("dimmer_curve: unknown dimmer curve \"log\" (linear, square or s_curve)"));
@@ -850,8 +850,7 @@ TEST_F(FixtureTypeFile, OtherBadValues) {
     {"name": "Std", "channels": [)")),
               at("modes[1].name: duplicate mode name \"Std\""));
     EXPECT_EQ(error_of(with(base, R"("physical": [1, 20]})", R"("physical": [-1, 20]})")),
-              at("modes[0].channels[3].ranges[2].physical: rates in Hz must not be negative, got "
-                 "[-1, 20]"));
+              at("modes[0].channels[3].ranges[2].physical: [-1,20] has a component outside [0, 100]"));
 }
 
 TEST_F(FixtureTypeFile, MalformedJsonNamesLineAndColumn) {

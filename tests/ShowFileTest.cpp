@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -19,7 +20,9 @@
 #include "previs/core/aim.hpp"
 #include "previs/core/fixture_spot.hpp"
 #include "previs/io/fixture_type_file.hpp"
+#include "previs/io/gobo_file.hpp"
 #include "previs/io/image_file.hpp"
+#include "previs/io/mesh_file.hpp"
 #include "previs/io/show_file.hpp"
 #include "previs/io/venue_file.hpp"
 
@@ -59,7 +62,7 @@ ReadImage read_image(const fs::path& file) {
     return result;
 }
 
-// Writes an 8-bit PNG of `channels` channels from bytes.
+// Writes an 8-bit PNG of `channels` channels from bytes, as they are (alpha not premultiplied).
 void write_png(const fs::path& file, int width, int height, int channels,
                const std::vector<std::uint8_t>& bytes) {
     ASSERT_EQ(bytes.size(), std::size_t(width) * height * channels);
@@ -67,6 +70,7 @@ void write_png(const fs::path& file, int width, int height, int channels,
     auto out = OIIO::ImageOutput::create(file.string());
     ASSERT_TRUE(out) << OIIO::geterror();
     OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     ASSERT_TRUE(out->open(file.string(), spec)) << out->geterror();
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, bytes.data())) << out->geterror();
     ASSERT_TRUE(out->close()) << out->geterror();
@@ -471,12 +475,384 @@ TEST_F(IoTest, GreyCustomGoboBecomesThreeEqualChannels) {
     }
 }
 
-TEST_F(IoTest, UnreadableCustomGoboFails) {
-    write_text(dir() / "broken.png", "this is not a PNG");
-    auto show = io::load_show(write_show(R"({ "name": "A", "gobo": "broken.png" })"), gobo_dir);
-    ASSERT_FALSE(show);
-    const std::string prefix = (dir() / "broken.png").string() + ": cannot read gobo image: ";
-    EXPECT_EQ(show.error().message.substr(0, prefix.size()), prefix) << show.error().message;
+// ---------------------------------------------------------------------------------------------
+// Hardening: every bad input of a show or venue file is one line naming the file, the JSON path
+// and (a short excerpt of) the value.
+
+struct BadInput {
+    std::string json;      // a spot (show tests) or an object (venue tests)
+    std::string expected;  // the message after "FILE: "
+};
+
+TEST_F(IoTest, BadSpotNumbers) {
+    const std::vector<BadInput> table = {
+        // Finite as a double, infinite as the float the spot holds.
+        {R"({"name": "A", "pan": 1e308})", "spots[0].pan: 1e+308 is out of range [-720, 720]"},
+        {R"({"name": "A", "tilt": -1e308})", "spots[0].tilt: -1e+308 is out of range [-720, 720]"},
+        {R"({"name": "A", "position": [1e308, 0, 0]})", "spots[0].position: [1e+308,0,0] has a component outside [-1000, 1000]"},
+        {R"({"name": "A", "position": [0, 0, 1000.5]})", "spots[0].position: [0,0,1000.5] has a component outside [-1000, 1000]"},
+        {R"({"name": "A", "mounting": [0, 1e308, 0]})", "spots[0].mounting: [0,1e+308,0] has a component outside [-720, 720]"},
+        {R"({"name": "A", "beam_angle": 1e308})", "spots[0].beam_angle: 1e+308 is out of range (0, 180)"},
+        {R"({"name": "A", "candela": 1e308})", "spots[0].candela: 1e+308 is out of range (0, 1e+07)"},
+        {R"({"name": "A", "color": [1, 1, 1e308]})", "spots[0].color: [1,1,1e+308] has a component outside [0, 1]"},
+        {R"({"name": "A", "pan": "nan"})", "spots[0].pan: expected a number, got \"nan\""},
+        // A typo'd duplicate fails like an unknown field instead of keeping one of the two.
+        {R"({"name": "A", "pan": 10, "pan": 20})", "spots[0]: duplicate field \"pan\""},
+        {R"({"name": "A", "gobo": "star"}, {"name": "B", "tilt": 1, "color": [1, 1, 1], "tilt": 2})",
+         "spots[1]: duplicate field \"tilt\""},
+    };
+    for (const BadInput& bad : table) {
+        SCOPED_TRACE(bad.json);
+        EXPECT_EQ(spot_error(bad.json), show_file() + ": " + bad.expected);
+    }
+}
+
+// What nlohmann cannot turn into a number: the line and column of the token, as for other
+// syntax errors. Line 3 of the show is `  "spots": [SPOT]`.
+TEST_F(IoTest, NumbersBeyondADoubleAndNonNumbers) {
+    const std::vector<BadInput> table = {
+        {R"({"name": "A", "pan": 1e999})", "3:38: number 1e999 is out of range"},
+        {R"({"name": "A", "pan": -1e999})", "3:39: number -1e999 is out of range"},
+        {R"({"name": "A", "pan": NaN})",
+         "3:34: malformed JSON: syntax error while parsing value - invalid literal; last read: '\"pan\": N'"},
+        {R"({"name": "A", "pan": -Infinity})",
+         "3:35: malformed JSON: syntax error while parsing value - invalid number; expected digit after '-'; last "
+         "read: '-I'"},
+    };
+    for (const BadInput& bad : table) {
+        SCOPED_TRACE(bad.json);
+        EXPECT_EQ(spot_error(bad.json), show_file() + ":" + bad.expected);
+    }
+}
+
+TEST_F(IoTest, DeepNestingIsRefusedBeforeItIsParsed) {
+    // 100,000 levels crashed the program (the stack overflowed). The bracket that opens level 65
+    // is the 63rd of the spot's (the object and "spots" are levels 1 and 2).
+    EXPECT_EQ(spot_error(test::nested_arrays(100000)), show_file() + ":3:75: nested deeper than 64 levels");
+    // Brackets in strings do not count, and 64 levels are parsed (then refused as a spot).
+    auto show = io::load_show(write_show(R"({"name": ")" + std::string(100, '[') + R"("})"), gobo_dir);
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_EQ(spot_error(test::nested_arrays(62)),
+              show_file() + ": spots[0]: expected an object, got " + std::string(37, '[') + "...");
+}
+
+TEST_F(IoTest, DuplicateTopLevelField) {
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": [], "venue": "other.json"})");
+    EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": duplicate field \"venue\"");
+}
+
+// Messages quote a short excerpt of what they name, however large it is.
+TEST_F(IoTest, MessagesQuoteShortExcerpts) {
+    const std::string long_key(1000000, 'k');
+    EXPECT_EQ(spot_error(R"({"name": "A", ")" + long_key + R"(": 1})"),
+              show_file() + ": spots[0]: unknown field \"" + std::string(77, 'k') + "...\"");
+    EXPECT_EQ(spot_error(R"({"name": "A", "pan": ")" + std::string(1000000, 'p') + R"("})"),
+              show_file() + ": spots[0].pan: expected a number, got \"" + std::string(36, 'p') + "...");
+    // A string never closed (the error is at the end of the file, column 44 + 1000000 + 1): nlohmann's
+    // "last read" would be the rest of the file.
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": [{"name": ")" + std::string(1000000, 'n'));
+    EXPECT_EQ(load_error(dir() / "show.json"),
+              show_file() + ":1:1000045: malformed JSON: syntax error while parsing value - invalid string: missing "
+                            "closing quote; last read: '\"" + std::string(36, 'n') + "...'");
+    // In a path too: a long key is cut where it appears.
+    write_text(dir() / "venue.json", R"({"materials": {")" + long_key + R"(": {"albedo": 2}},
+        "objects": [{"name": "deck", "type": "box"}], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})");
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": []})");
+    EXPECT_EQ(load_error(dir() / "show.json"),
+              venue_file() + ": materials." + std::string(37, 'k') + "....albedo: expected [x, y, z], got 2");
+}
+
+// A device, a FIFO or a directory named as a file is refused before it is opened: /dev/zero was
+// read until memory ran out, a FIFO would block.
+TEST_F(IoTest, VenueThatIsNotARegularFile) {
+    const auto venue_error = [&](const std::string& venue) {
+        write_text(dir() / "show.json", R"({"venue": ")" + venue + R"(", "spots": []})");
+        return load_error(dir() / "show.json");
+    };
+    EXPECT_EQ(venue_error("/dev/zero"), "/dev/zero: not a regular file (a character device)");
+    test::make_fifo(dir() / "fifo.json");
+    EXPECT_EQ(venue_error("fifo.json"), (dir() / "fifo.json").string() + ": not a regular file (a FIFO)");
+    fs::create_directory(dir() / "venues");
+    EXPECT_EQ(venue_error("venues"), (dir() / "venues").string() + ": not a regular file (a directory)");
+}
+
+TEST_F(IoTest, HugeShowFileIsRefusedBeforeItIsRead) {
+    test::make_sparse_file(dir() / "show.json", (std::uintmax_t(16) << 20) + 1);
+    EXPECT_EQ(load_error(dir() / "show.json"),
+              show_file() + ": too large: 16777217 bytes, more than the 16 MiB a JSON file may have");
+}
+
+TEST_F(IoTest, BadVenueNumbers) {
+    const std::vector<BadInput> table = {
+        {R"({"name": "o", "type": "box", "size": [0, 1, 1]})", "objects[0].size: [0,1,1] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "box", "size": [1, -2, 1]})", "objects[0].size: [1,-2,1] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "box", "size": [1, 1, 1e308]})", "objects[0].size: [1,1,1e+308] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "plane", "size": [0, 2]})", "objects[0].size: [0,2] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "plane", "size": [-1, 2]})", "objects[0].size: [-1,2] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "cylinder", "radius": 0})", "objects[0].radius: 0 is out of range (0, 1000]"},
+        {R"({"name": "o", "type": "cylinder", "height": 1e308})", "objects[0].height: 1e+308 is out of range (0, 1000]"},
+        {R"({"name": "o", "type": "sphere", "radius": -1})", "objects[0].radius: -1 is out of range (0, 1000]"},
+        {R"({"name": "o", "type": "box", "scale": 0})", "objects[0].scale: 0 is out of range [0.0001, 10000]"},
+        {R"({"name": "o", "type": "box", "scale": [1, 0, 1]})", "objects[0].scale: [1,0,1] has a component outside [0.0001, 10000]"},
+        {R"({"name": "o", "type": "box", "scale": 1e308})", "objects[0].scale: 1e+308 is out of range [0.0001, 10000]"},
+        {R"({"name": "o", "type": "box", "position": [0, 0, 1e308]})", "objects[0].position: [0,0,1e+308] has a component outside [-1000, 1000]"},
+        {R"({"name": "o", "type": "box", "rotation": [1e308, 0, 0]})", "objects[0].rotation: [1e+308,0,0] has a component outside [-720, 720]"},
+        {R"({"name": "o", "type": "box", "type": "sphere"})", "objects[0]: duplicate field \"type\""},
+    };
+    for (const BadInput& bad : table) {
+        SCOPED_TRACE(bad.json);
+        const std::string venue = R"({"objects": [)" + bad.json + R"(], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})";
+        EXPECT_EQ(load_error(write_show("", venue)), venue_file() + ": " + bad.expected);
+    }
+}
+
+TEST_F(IoTest, BadCameraAndMaterialNumbers) {
+    const std::vector<BadInput> table = {
+        {R"({"name": "c", "position": [1e308, 0, 0]})", "cameras[0].position: [1e+308,0,0] has a component outside [-1000, 1000]"},
+        {R"({"name": "c", "target": [0, 0, -1e308]})", "cameras[0].target: [0,0,-1e+308] has a component outside [-1000, 1000]"},
+        {R"({"name": "c", "fov": 1e308})", "cameras[0].fov: 1e+308 is out of range (0, 180)"},
+    };
+    for (const BadInput& bad : table) {
+        SCOPED_TRACE(bad.json);
+        const std::string venue = R"({"objects": [{"name": "o", "type": "box"}], "cameras": [)" + bad.json + "]}";
+        EXPECT_EQ(load_error(write_show("", venue)), venue_file() + ": " + bad.expected);
+    }
+    EXPECT_EQ(load_error(write_show("", R"({"materials": {"m": {"roughness": 1e308}}, "objects": [{"name": "o", "type": "box"}],
+                                            "cameras": [{"name": "c", "position": [0, -10, 3]}]})")),
+              venue_file() + ": materials.m.roughness: 1e+308 is out of range [0, 1]");
+    EXPECT_EQ(load_error(write_show("", R"({"materials": {"m": {}, "m": {}}, "objects": [{"name": "o", "type": "box"}],
+                                            "cameras": [{"name": "c", "position": [0, -10, 3]}]})")),
+              venue_file() + ": materials: duplicate field \"m\"");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Meshes
+
+class MeshFileTest : public IoTest {
+protected:
+    // The error of a venue whose one object is the mesh `file` (relative to the venue).
+    std::string mesh_error(const std::string& file) {
+        return load_error(write_show("", R"({"objects": [{"name": "prop", "type": "mesh", "file": ")" + file +
+                                             R"("}], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})"));
+    }
+    std::string at_mesh(const std::string& file, const std::string& what) const {
+        return venue_file() + ": objects[0].file: " + (dir() / file).string() + ": " + what;
+    }
+};
+
+TEST_F(MeshFileTest, VerticesMustBeFinitePointsOfAVenue) {
+    const std::vector<std::pair<std::string, std::string>> table = {
+        {"v nan 0 0", "vertex (nan, 0, 0) is not a finite point within 1e6 of the origin"},
+        {"v 0 inf 0", "vertex (0, inf, 0) is not a finite point within 1e6 of the origin"},
+        {"v 0 0 1e999", "vertex (0, 0, inf) is not a finite point within 1e6 of the origin"},
+        {"v 2e6 0 0", "vertex (2e+06, 0, 0) is not a finite point within 1e6 of the origin"},
+        {"v 0 0 0\nvn nan 0 1", "normal (nan, 0, 1) is not finite"},
+    };
+    for (const auto& [vertex, expected] : table) {
+        SCOPED_TRACE(vertex);
+        const std::string normal = vertex.find("vn") == std::string::npos ? "\nvn 0 0 1" : "";
+        write_text(dir() / "bad.obj", vertex + normal + "\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n");
+        EXPECT_EQ(mesh_error("bad.obj"), at_mesh("bad.obj", expected));
+    }
+}
+
+TEST_F(MeshFileTest, ADegenerateTriangleIsNotAnError) {
+    // The second triangle has no area, so no normal of its own; assimp still gives finite ones.
+    write_text(dir() / "flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 2 0\nv 3 3 0\nv 4 4 0\nf 1 2 3\nf 4 5 6\n");
+    auto mesh = io::load_mesh(dir() / "flat.obj");
+    ASSERT_TRUE(mesh) << mesh.error().message;
+    EXPECT_EQ(mesh->indices.size(), 6u);
+    for (const Vertex& v : mesh->vertices)
+        EXPECT_TRUE(std::isfinite(v.normal.x) && std::isfinite(v.normal.y) && std::isfinite(v.normal.z));
+}
+
+TEST_F(MeshFileTest, FilesThatAreNotMeshes) {
+    EXPECT_EQ(mesh_error("/dev/zero"), venue_file() + ": objects[0].file: /dev/zero: not a regular file (a character device)");
+    test::make_fifo(dir() / "fifo.obj");
+    EXPECT_EQ(mesh_error("fifo.obj"), at_mesh("fifo.obj", "not a regular file (a FIFO)"));
+    test::make_sparse_file(dir() / "huge.obj", (std::uintmax_t(256) << 20) + 1);
+    EXPECT_EQ(mesh_error("huge.obj"), at_mesh("huge.obj", "too large: 268435457 bytes, more than the 256 MiB a mesh file may have"));
+    write_text(dir() / "empty.obj", "");
+    const std::string message = mesh_error("empty.obj");
+    const std::string prefix = at_mesh("empty.obj", "cannot read mesh: ");
+    EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Gobo images: every error names the show file and the JSON path that named the image, on one
+// line.
+
+// A PNG file of just the signature, a header of the given size and an empty image data chunk:
+// enough for a reader to see the size, far too little to decode.
+std::string png_header_only(std::uint32_t width, std::uint32_t height) {
+    const auto crc32 = [](const std::string& bytes) {
+        std::uint32_t crc = 0xFFFFFFFFu;
+        for (unsigned char b : bytes) {
+            crc ^= b;
+            for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+        }
+        return ~crc;
+    };
+    const auto be32 = [](std::uint32_t v) {
+        return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+    };
+    const auto chunk = [&](const std::string& type, const std::string& data) {
+        return be32(std::uint32_t(data.size())) + type + data + be32(crc32(type + data));
+    };
+    const std::string ihdr = be32(width) + be32(height) + std::string{8, 0, 0, 0, 0};  // 8-bit grey
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", "") + chunk("IEND", "");
+}
+
+class GoboFileTest : public IoTest {
+protected:
+    // The error of a show whose one spot has the gobo image `file` (relative to the show).
+    std::string gobo_error(const std::string& file) {
+        return spot_error(R"({"name": "A", "gobo": ")" + file + R"("})");
+    }
+    std::string at_gobo(const std::string& file, const std::string& what) const {
+        return show_file() + ": spots[0].gobo: " + (dir() / file).string() + ": " + what;
+    }
+    // The image of a show whose one spot has the gobo `file`.
+    Image gobo(const std::string& file) {
+        auto show = io::load_show(write_show(R"({"name": "A", "gobo": ")" + file + R"("})"), gobo_dir);
+        if (!show) {
+            ADD_FAILURE() << show.error().message;
+            return {};
+        }
+        return show->gobos.at(0).image;
+    }
+};
+
+TEST_F(GoboFileTest, FilesThatAreNotGoboImages) {
+    write_text(dir() / "empty.png", "");
+    EXPECT_EQ(gobo_error("empty.png"), at_gobo("empty.png", "gobo image is an empty file"));
+    EXPECT_EQ(gobo_error("/dev/zero"), show_file() + ": spots[0].gobo: /dev/zero: not a regular file (a character device)");
+    test::make_fifo(dir() / "fifo.png");
+    EXPECT_EQ(gobo_error("fifo.png"), at_gobo("fifo.png", "not a regular file (a FIFO)"));
+    fs::create_directory(dir() / "folder.png");
+    EXPECT_EQ(gobo_error("folder.png"), at_gobo("folder.png", "not a regular file (a directory)"));
+    test::make_sparse_file(dir() / "huge.png", (std::uintmax_t(256) << 20) + 1);
+    EXPECT_EQ(gobo_error("huge.png"), at_gobo("huge.png", "too large: 268435457 bytes, more than the 256 MiB a gobo image may have"));
+}
+
+// What the image library says about a file it cannot decode is its own; previs puts it on the
+// line that names the show, the JSON path and the file.
+TEST_F(GoboFileTest, CorruptTruncatedAndNonImages) {
+    write_text(dir() / "text.png", "this is not a PNG");
+    write_text(dir() / "noise.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(200, '\x5a'));
+    write_png(dir() / "whole.png", 64, 64, 3, std::vector<std::uint8_t>(64 * 64 * 3, 200));
+    write_text(dir() / "truncated.png", read_text(dir() / "whole.png").substr(0, 60));
+    write_text(dir() / "text.svg", "this is not an SVG");
+    write_text(dir() / "truncated.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="8" height="8"><rect width=")");
+    for (const char* file : {"text.png", "noise.png", "truncated.png", "text.svg", "truncated.svg"}) {
+        SCOPED_TRACE(file);
+        const std::string message = gobo_error(file);
+        const std::string prefix = at_gobo(file, "cannot read gobo image: ");
+        EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+        EXPECT_GT(message.size(), prefix.size()) << "the reason is given";
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+}
+
+TEST_F(GoboFileTest, HugeImagesAreRefusedBeforeTheyAreDecoded) {
+    // 20000 x 20000 aborted the program (bad_alloc); refused from the header alone.
+    write_text(dir() / "huge.png", png_header_only(20000, 20000));
+    EXPECT_EQ(gobo_error("huge.png"), at_gobo("huge.png", "gobo image of 20000 x 20000 pixels is larger than 4096 x 4096"));
+    write_text(dir() / "wide.png", png_header_only(4097, 4096));
+    EXPECT_EQ(gobo_error("wide.png"), at_gobo("wide.png", "gobo image of 4097 x 4096 pixels is larger than 4096 x 4096"));
+    // At the bound the header passes and the missing pixels are what fails.
+    write_text(dir() / "bound.png", png_header_only(4096, 4096));
+    const std::string message = gobo_error("bound.png");
+    const std::string prefix = at_gobo("bound.png", "cannot read gobo image: ");
+    EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+}
+
+TEST_F(GoboFileTest, AThinStripLoadsWhole) {
+    // 1 x 20000 rendered wrongly: the renderer now resamples it into its layer (RendererGLTest).
+    std::vector<std::uint8_t> bytes(20000);
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = i < 10000 ? 255 : 0;
+    write_png(dir() / "strip.png", 1, 20000, 1, bytes);
+    const Image image = gobo("strip.png");
+    ASSERT_EQ(image.width, 1);
+    ASSERT_EQ(image.height, 20000);
+    EXPECT_FLOAT_EQ(image.at(0, 9999, 0), 1.0f);
+    EXPECT_FLOAT_EQ(image.at(0, 10000, 0), 0.0f);
+    EXPECT_FLOAT_EQ(image.aspect(), 1.0f / 20000.0f);
+}
+
+// GDTF: transparent is the gobo holder, so the light through a pixel is its colour times its
+// alpha; the colour is stored as is (not premultiplied) and decoded from sRGB before that.
+TEST_F(GoboFileTest, AlphaMultipliesTheLinearColour) {
+    const std::vector<std::uint8_t> rgba = {
+        255, 255, 255, 255,  // open
+        255, 255, 255, 0,    // white but transparent: the holder, which today let light through
+        255, 255, 255, 128,  // half covered
+        128, 128, 128, 255,  // sRGB grey
+        0,   0,   0,   0,    // transparent black: the holder
+        255, 0,   128, 64,   // colour, a quarter covered
+    };
+    write_png(dir() / "rgba.png", 6, 1, 4, rgba);
+    const Image image = gobo("rgba.png");
+    ASSERT_EQ(image.channels, 3);
+    ASSERT_EQ(image.width, 6);
+    const float half = 128.0f / 255.0f, quarter = 64.0f / 255.0f, grey = 0.2158605f;
+    const std::vector<glm::vec3> expected = {glm::vec3(1), glm::vec3(0), glm::vec3(half), glm::vec3(grey),
+                                             glm::vec3(0), glm::vec3(quarter, 0, grey * quarter)};
+    for (int x = 0; x < 6; ++x)
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.at(x, 0, c), expected[std::size_t(x)][c], 1e-5f) << x << " " << c;
+
+    write_png(dir() / "grey_alpha.png", 2, 1, 2, {255, 128, 128, 255});
+    const Image grey_alpha = gobo("grey_alpha.png");
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(grey_alpha.at(0, 0, c), half, 1e-5f);
+        EXPECT_NEAR(grey_alpha.at(1, 0, c), grey, 1e-5f);
+    }
+}
+
+// Black shapes on transparency (QLC+'s PNG convention) would silently project nothing.
+TEST_F(GoboFileTest, AnAlphaGoboThatLetsNoLightThroughIsAnError) {
+    write_png(dir() / "dark.png", 2, 2, 4, {0, 0, 0, 255, 0, 0, 0, 0, 255, 255, 255, 0, 0, 0, 0, 255});
+    EXPECT_EQ(gobo_error("dark.png"),
+              at_gobo("dark.png", "gobo image lets no light through: its transparent pixels are the gobo holder "
+                                  "(as in GDTF) and its opaque ones are black"));
+}
+
+// QLC+'s gobos are SVG drawings of the metal, black on transparency. Drawn as QLC+ draws them:
+// over a white disc (the aperture) on black, fitted into a 512 x 512 square, centred.
+TEST_F(GoboFileTest, SvgGobosAreDrawnAsQlcPlusDrawsThem) {
+    // The left half is metal, a grey filter sits in the bottom right, the rest is open.
+    write_text(dir() / "half.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="80" height="80">
+        <rect x="0" y="0" width="40" height="80" fill="#000000"/>
+        <rect x="40" y="60" width="40" height="20" fill="#808080"/></svg>)");
+    const Image image = gobo("half.svg");
+    ASSERT_EQ(image.width, io::kSvgGoboSize);
+    ASSERT_EQ(image.height, io::kSvgGoboSize);
+    ASSERT_EQ(image.channels, 3);
+    const float grey = 0.2158605f;  // sRGB 128
+    const struct {
+        int x, y;
+        float value;
+    } points[] = {
+        {128, 256, 0.0f},   // metal
+        {384, 200, 1.0f},   // open: transparent in the drawing
+        {300, 100, 1.0f},
+        {400, 440, grey},   // the filter, inside the aperture
+        {500, 10, 0.0f},    // a corner: outside the aperture
+        {508, 256, 1.0f},   // just inside the aperture's edge
+    };
+    for (const auto& p : points)
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.at(p.x, p.y, c), p.value, 2e-3f) << p.x << "," << p.y;
+
+    // A wide drawing is fitted and centred: 160 x 80 fills 512 x 256 at rows 128..383.
+    write_text(dir() / "wide.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="160" height="80">
+        <rect x="0" y="0" width="160" height="80" fill="black"/></svg>)");
+    const Image wide = gobo("wide.svg");
+    EXPECT_NEAR(wide.at(256, 135, 0), 0.0f, 1e-6f);  // in the drawing
+    EXPECT_NEAR(wide.at(256, 376, 0), 0.0f, 1e-6f);
+    EXPECT_NEAR(wide.at(256, 120, 0), 1.0f, 1e-6f);  // above it, in the aperture
+    EXPECT_NEAR(wide.at(256, 391, 0), 1.0f, 1e-6f);  // below it
 }
 
 // ---------------------------------------------------------------------------------------------

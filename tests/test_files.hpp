@@ -1,9 +1,11 @@
-// Reading and writing the small text files tests make and check.
+// Reading and writing the small text files tests make and check, and the odd files they feed in.
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -32,5 +34,17 @@ inline std::vector<std::string> list_dir(const std::filesystem::path& dir) {
     std::sort(names.begin(), names.end());
     return names;
 }
+
+// A FIFO at `file`: whoever opened it to read would wait for a writer.
+inline void make_fifo(const std::filesystem::path& file) { ASSERT_EQ(::mkfifo(file.c_str(), 0600), 0) << file; }
+
+// A file of `bytes` zero bytes, sparse: it takes no disk space however large it is.
+inline void make_sparse_file(const std::filesystem::path& file, std::uintmax_t bytes) {
+    write_text(file, "");
+    std::filesystem::resize_file(file, bytes);
+}
+
+// "[[[...]]]", `depth` arrays nested.
+inline std::string nested_arrays(std::size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); }
 
 }  // namespace previs::test

@@ -1,10 +1,12 @@
-# previs::io - reading show, venue, fixture type, gobo, mesh and cue files; atomic saves.
+# previs::io - reading show, venue, fixture type, gobo (OpenImageIO, librsvg), mesh (assimp) and cue
+# files; atomic saves.
 add_library(previs_io
   src/atomic_file.cpp
   src/cue_file.cpp
   src/fixture_type_file.cpp
   src/gobo_file.cpp
   src/image_file.cpp
+  src/input.cpp
   src/json_reader.cpp
   src/mesh_file.cpp
   src/show_file.cpp
@@ -14,5 +16,5 @@ add_library(previs::io ALIAS previs_io)
 target_include_directories(previs_io PUBLIC include PRIVATE src)
 target_link_libraries(previs_io
   PUBLIC previs::core
-  PRIVATE OpenImageIO::OpenImageIO assimp::assimp nlohmann_json::nlohmann_json)
+  PRIVATE OpenImageIO::OpenImageIO PkgConfig::RSVG assimp::assimp nlohmann_json::nlohmann_json)
 target_compile_definitions(previs_io PRIVATE PREVIS_DATA_DIR="${PREVIS_DATA_DIR}")

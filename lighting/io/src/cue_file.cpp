@@ -33,33 +33,19 @@ std::string param_list() {
 // ---------------------------------------------------------------------------------------------
 // Reading
 
+// The longest time a cue file gives (fade, delay, follow, back fade): a day.
+constexpr double kMaxSeconds = 86400.0;
+
 // Times are read as double, as Timing holds them: through float, 0.1 would come back 0.10000000149.
 Result<double> seconds(const JsonNode& node) {
     const nlohmann::json& v = node.value();
     if (!v.is_number()) return std::unexpected(node.error("expected a number of seconds, got " + describe(v)));
     const double s = v.get<double>();
     if (s < 0.0) return std::unexpected(node.error(format_number(s) + " is negative (times are seconds, >= 0)"));
+    if (s > kMaxSeconds)
+        return std::unexpected(node.error(format_number(s) + " is longer than a day (times are seconds, at most " +
+                                          format_number(kMaxSeconds) + ")"));
     return s;
-}
-
-Result<float> number_in(const JsonNode& node, float lo, float hi) {
-    PREVIS_TRY(v, node.as_number());
-    if (v < lo || v > hi)
-        return std::unexpected(node.error(format_number(v) + " is out of range [" + format_number(lo) + ", " +
-                                          format_number(hi) + "]"));
-    return v;
-}
-
-Result<float> number_field(const JsonNode& node, const char* key, float fallback) {
-    if (!node.has(key)) return fallback;
-    return node.child(key).as_number();
-}
-
-Result<glm::vec3> unit_rgb(const JsonNode& node) {
-    PREVIS_TRY(rgb, node.as_vec3());
-    if (glm::any(glm::lessThan(rgb, glm::vec3(0))) || glm::any(glm::greaterThan(rgb, glm::vec3(1))))
-        return std::unexpected(node.error(describe(node.value()) + " has a component outside [0, 1]"));
-    return rgb;
 }
 
 // The fixture a cue's values are for, as messages name it.
@@ -81,22 +67,22 @@ Result<int> read_slot(const JsonNode& node, const Wheel* wheel, std::string_view
 // An indexed angle with an optional spin: 45, or {"rotation": 45, "spin": 10}.
 Result<std::pair<float, float>> read_rotation(const JsonNode& node) {
     if (node.value().is_number()) {
-        PREVIS_TRY(rotation, node.as_number());
+        PREVIS_TRY(rotation, node.as_number(kAngles));
         return std::pair{rotation, 0.0f};
     }
     if (!node.value().is_object())
         return std::unexpected(node.error("expected degrees or {\"rotation\": degrees, \"spin\": rpm}, got " +
                                           describe(node.value())));
     PREVIS_CHECK(node.expect_object({"rotation", "spin"}));
-    PREVIS_TRY(rotation, number_field(node, "rotation", 0.0f));
-    PREVIS_TRY(spin, number_field(node, "spin", 0.0f));
+    PREVIS_TRY(rotation, node.number("rotation", 0.0f, kAngles));
+    PREVIS_TRY(spin, node.number("spin", 0.0f, kSpins));
     return std::pair{rotation, spin};
 }
 
 Result<void> read_color(const JsonNode& node, const Target& target, FixtureState& s) {
     const nlohmann::json& v = node.value();
     if (v.is_array()) {
-        PREVIS_TRY(rgb, unit_rgb(node));
+        PREVIS_TRY(rgb, node.as_vec3(kLevels));
         s.color = rgb;
         s.color_slot = 0;
         return {};
@@ -110,7 +96,7 @@ Result<void> read_color(const JsonNode& node, const Target& target, FixtureState
     s.color_slot = slot;
     s.color = wheel->slots[std::size_t(slot)].color;
     if (node.has("filter")) {
-        PREVIS_TRY(filter, unit_rgb(node.child("filter")));
+        PREVIS_TRY(filter, node.child("filter").as_vec3(kLevels));
         s.color = filter;
     }
     return {};
@@ -130,7 +116,7 @@ Result<void> read_gobo(const JsonNode& node, std::size_t w, const Target& target
     PREVIS_TRY(slot, read_slot(node.child("slot"), wheel, wheel_name, target));
     float shake = 0.0f;
     if (node.has("shake")) {
-        PREVIS_TRY(hz, number_in(node.child("shake"), 0.0f, 100.0f));
+        PREVIS_TRY(hz, node.child("shake").as_number(kRates));
         shake = hz;
     }
     g.slot = slot;
@@ -150,9 +136,7 @@ Result<void> read_shutter(const JsonNode& node, FixtureState& s) {
     PREVIS_CHECK(node.expect_object({"strobe"}));
     if (!node.has("strobe")) return std::unexpected(node.error("missing field \"strobe\""));
     const JsonNode strobe = node.child("strobe");
-    PREVIS_TRY(hz, strobe.as_number());
-    if (hz <= 0.0f || hz > 100.0f)
-        return std::unexpected(strobe.error(format_number(hz) + " is out of range (0, 100]"));
+    PREVIS_TRY(hz, strobe.as_number(Range::above(0, 100)));
     s.shutter = ShutterMode::strobe;
     s.strobe_hz = hz;
     return {};
@@ -164,38 +148,38 @@ Result<void> read_param(Param p, const JsonNode& node, const Target& target, Fix
     switch (p) {
         case Param::Pan: {
             const float half = 0.5f * type.pan_range_deg;
-            PREVIS_TRY(pan, number_in(node, -half, half));
+            PREVIS_TRY(pan, node.as_number(Range::closed(-half, half)));
             s.pan_deg = pan;
             return {};
         }
         case Param::Tilt: {
             const float half = 0.5f * type.tilt_range_deg;
-            PREVIS_TRY(tilt, number_in(node, -half, half));
+            PREVIS_TRY(tilt, node.as_number(Range::closed(-half, half)));
             s.tilt_deg = tilt;
             return {};
         }
         case Param::Zoom: {
-            PREVIS_TRY(zoom, number_in(node, type.zoom_min_deg, type.zoom_max_deg));
+            PREVIS_TRY(zoom, node.as_number(Range::closed(type.zoom_min_deg, type.zoom_max_deg)));
             s.zoom_deg = zoom;
             return {};
         }
         case Param::Dimmer: {
-            PREVIS_TRY(dimmer, number_in(node, 0.0f, 1.0f));
+            PREVIS_TRY(dimmer, node.as_number(kLevels));
             s.dimmer = dimmer;
             return {};
         }
         case Param::Focus1: {
-            PREVIS_TRY(focus, number_in(node, 0.0f, 1.0f));
+            PREVIS_TRY(focus, node.as_number(kLevels));
             s.focus = focus;
             return {};
         }
         case Param::Iris: {
-            PREVIS_TRY(iris, number_in(node, 0.0f, 1.0f));
+            PREVIS_TRY(iris, node.as_number(kLevels));
             s.iris = iris;
             return {};
         }
         case Param::Frost1: {
-            PREVIS_TRY(frost, number_in(node, 0.0f, 1.0f));
+            PREVIS_TRY(frost, node.as_number(kLevels));
             s.frost = frost;
             return {};
         }

@@ -37,17 +37,6 @@ std::string join_or(const std::vector<std::string>& words) {
     return out;
 }
 
-Result<int> as_int(const JsonNode& node, int lo, int hi) {
-    const nlohmann::json& v = node.value();
-    if (!v.is_number_integer()) return fail_at(node, "expected a whole number, got " + describe(v));
-    // Compared as double: exact far beyond any range asked for here, and no unsigned wrap-around.
-    const double d = v.get<double>();
-    if (d < lo || d > hi)
-        return fail_at(node, v.dump() + " is out of range [" + std::to_string(lo) + ", " +
-                                 std::to_string(hi) + "]");
-    return int(v.get<std::int64_t>());
-}
-
 Result<bool> as_bool(const JsonNode& node) {
     if (!node.value().is_boolean())
         return fail_at(node, "expected true or false, got " + describe(node.value()));
@@ -57,12 +46,6 @@ Result<bool> as_bool(const JsonNode& node) {
 Result<bool> boolean(const JsonNode& node, const char* key, bool fallback) {
     if (!node.has(key)) return fallback;
     return as_bool(node.child(key));
-}
-
-Result<std::string> non_empty_string(const JsonNode& node, const char* key) {
-    PREVIS_TRY(text, node.string(key));
-    if (text.empty()) return fail_at(node.child(key), "expected a non-empty string, got \"\"");
-    return text;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -185,6 +168,28 @@ std::optional<WheelRef> wheel_of(Attribute a, const FixtureType& type) {
     }
 }
 
+// What a range's `physical` values may be: the type's own travel for Pan, Tilt and Zoom (so that a
+// decoded state stays within what a look or a cue accepts), degrees for the indexed rotations,
+// rpm for spins, Hz for shake and strobe, levels 0..1 for the rest.
+Range physical_range(Attribute a, RangeKind kind, const FixtureType& type) {
+    if (kind == RangeKind::spin) return kSpins;
+    if (kind == RangeKind::shake || kind == RangeKind::strobe) return kRates;
+    switch (a) {
+        case Attribute::Pan:
+            return Range::closed(-0.5f * type.pan_range_deg, 0.5f * type.pan_range_deg);
+        case Attribute::Tilt:
+            return Range::closed(-0.5f * type.tilt_range_deg, 0.5f * type.tilt_range_deg);
+        case Attribute::Zoom:
+            return Range::closed(type.zoom_min_deg, type.zoom_max_deg);
+        case Attribute::Gobo1PosRotate:
+        case Attribute::Gobo2PosRotate:
+        case Attribute::Prism1PosRotate:
+            return kAngles;
+        default:
+            return kLevels;
+    }
+}
+
 bool is_cmy(Attribute a) {
     return a == Attribute::ColorSub_C || a == Attribute::ColorSub_M || a == Attribute::ColorSub_Y;
 }
@@ -198,25 +203,21 @@ bool is_rgb(Attribute a) {
 Result<void> read_physical(const JsonNode& node, FixtureType& type) {
     PREVIS_CHECK(node.expect_object(
         {"pan_range", "tilt_range", "zoom", "pan_speed", "tilt_speed", "luminous_flux", "body"}));
-    PREVIS_TRY(pan, node.number_in("pan_range", type.pan_range_deg, 0.0f, 720.0f, false));
-    PREVIS_TRY(tilt, node.number_in("tilt_range", type.tilt_range_deg, 0.0f, 360.0f, false));
+    PREVIS_TRY(pan, node.number("pan_range", type.pan_range_deg, Range::closed(0, 720)));
+    PREVIS_TRY(tilt, node.number("tilt_range", type.tilt_range_deg, Range::closed(0, 360)));
     glm::vec2 zoom{type.zoom_min_deg, type.zoom_max_deg};
     if (node.has("zoom")) {
-        PREVIS_TRY(z, node.child("zoom").as_vec2());
-        if (!(z.x > 0.0f && z.x <= z.y && z.y < 180.0f))
+        PREVIS_TRY(z, node.child("zoom").as_vec2(Range::open(0, 180)));
+        if (z.x > z.y)
             return fail_at(node.child("zoom"),
                            "expected [min, max] beam angles with 0 < min <= max < 180, got [" +
                                format_number(z.x) + ", " + format_number(z.y) + "]");
         zoom = z;
     }
-    PREVIS_TRY(pan_speed, node.number_in("pan_speed", type.pan_speed_deg_s, 0.0f, 1e4f, true));
-    PREVIS_TRY(tilt_speed, node.number_in("tilt_speed", type.tilt_speed_deg_s, 0.0f, 1e4f, true));
-    PREVIS_TRY(flux, node.number_in("luminous_flux", type.luminous_flux_lm, 0.0f, 1e7f, true));
-    PREVIS_TRY(body, node.vec3("body", type.body_size));
-    if (glm::any(glm::lessThanEqual(body, glm::vec3(0.0f))))
-        return fail_at(node.child("body"), "body sizes must be > 0, got [" + format_number(body.x) +
-                                               ", " + format_number(body.y) + ", " +
-                                               format_number(body.z) + "]");
+    PREVIS_TRY(pan_speed, node.number("pan_speed", type.pan_speed_deg_s, Range::open(0, 1e4f)));
+    PREVIS_TRY(tilt_speed, node.number("tilt_speed", type.tilt_speed_deg_s, Range::open(0, 1e4f)));
+    PREVIS_TRY(flux, node.number("luminous_flux", type.luminous_flux_lm, Range::open(0, 1e7f)));
+    PREVIS_TRY(body, node.vec3("body", type.body_size, Range::above(0, 10)));
     type.pan_range_deg = pan;
     type.tilt_range_deg = tilt;
     type.zoom_min_deg = zoom.x;
@@ -237,27 +238,24 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind,
         case WheelKind::color: {
             PREVIS_CHECK(node.expect_object({"name", "color"}));
             if (!node.has("color")) return fail_at(node, "missing field \"color\"");
-            PREVIS_TRY(color, node.child("color").as_vec3());
-            if (glm::any(glm::lessThan(color, glm::vec3(0))) ||
-                glm::any(glm::greaterThan(color, glm::vec3(1))))
-                return fail_at(node.child("color"), "color components must be in [0, 1]");
+            PREVIS_TRY(color, node.child("color").as_vec3(kLevels));
             slot.color = color;
             break;
         }
         case WheelKind::gobo: {
             PREVIS_CHECK(node.expect_object({"name", "gobo"}));
-            PREVIS_TRY(gobo, non_empty_string(node, "gobo"));
+            PREVIS_TRY(gobo, node.non_empty_string("gobo"));
             const std::filesystem::path image = gobo_dir / (gobo + ".png");
             if (!std::filesystem::is_regular_file(image))
                 return fail_at(node.child("gobo"), "unknown gobo " + in_quotes(gobo) +
-                                                       " (no file " + image.string() + ")");
+                                                       " (no file " + path_text(image) + ")");
             slot.gobo = gobo;
             break;
         }
         case WheelKind::prism: {
             PREVIS_CHECK(node.expect_object({"name", "facets", "layout"}));
             if (!node.has("facets")) return fail_at(node, "missing field \"facets\"");
-            PREVIS_TRY(facets, as_int(node.child("facets"), 2, 64));
+            PREVIS_TRY(facets, node.child("facets").as_int(2, 64));
             slot.facets = facets;
             if (node.has("layout")) {
                 PREVIS_TRY(layout, node.string("layout"));
@@ -270,7 +268,7 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind,
             break;
         }
     }
-    PREVIS_TRY(name, non_empty_string(node, "name"));
+    PREVIS_TRY(name, node.non_empty_string("name"));
     slot.name = name;
     return slot;
 }
@@ -282,7 +280,7 @@ Result<Wheel> read_wheel(const JsonNode& node, WheelKind kind, std::string name,
     Wheel wheel;
     wheel.name = std::move(name);
     if (node.has("name")) {
-        PREVIS_TRY(given, non_empty_string(node, "name"));
+        PREVIS_TRY(given, node.non_empty_string("name"));
         wheel.name = given;
     }
     WheelSlot open;
@@ -305,7 +303,7 @@ Result<void> read_color(const JsonNode& node, FixtureType& type,
     PREVIS_CHECK(node.expect_object({"cmy", "rgb", "cto_kelvin", "wheel"}));
     PREVIS_TRY(cmy, boolean(node, "cmy", type.cmy));
     PREVIS_TRY(rgb, boolean(node, "rgb", type.rgb));
-    PREVIS_TRY(cto, node.number_in("cto_kelvin", type.cto_kelvin_min, 1000.0f, 10000.0f, false));
+    PREVIS_TRY(cto, node.number("cto_kelvin", type.cto_kelvin_min, Range::closed(1000, 10000)));
     if (node.has("wheel")) {
         PREVIS_TRY(wheel, read_wheel(node.child("wheel"), WheelKind::color, "Color", gobo_dir));
         type.color_wheel = std::move(wheel);
@@ -339,7 +337,7 @@ Result<Entry> read_entry(const JsonNode& node, std::size_t index,
     PREVIS_CHECK(
         node.expect_object({"slot", "attribute", "fine", "default", "ranges", "unmodelled"}));
     if (!node.has("slot")) return fail_at(node, "missing field \"slot\"");
-    PREVIS_TRY(slot, as_int(node.child("slot"), 1, kSlotsPerUniverse));
+    PREVIS_TRY(slot, node.child("slot").as_int(1, kSlotsPerUniverse));
     for (const Entry& p : previous)
         if (p.slot == slot)
             return fail_at(node.child("slot"),
@@ -433,7 +431,7 @@ Result<DmxRange> read_range(const JsonNode& node, const DmxChannel& channel,
     r.kind = *kind;
     if (takes_slot) {
         if (!node.has("slot")) return fail_at(node, "missing field \"slot\"");
-        PREVIS_TRY(slot, as_int(node.child("slot"), 0, 9999));
+        PREVIS_TRY(slot, node.child("slot").as_int(0, 9999));
         // read_channel has checked that the wheel exists.
         const WheelRef wheel = *wheel_of(channel.attribute, type);
         const int last = int(wheel.wheel->slots.size()) - 1;
@@ -446,12 +444,8 @@ Result<DmxRange> read_range(const JsonNode& node, const DmxChannel& channel,
     }
     if (takes_physical) {
         if (node.has("physical")) {
-            PREVIS_TRY(physical, node.child("physical").as_vec2());
-            if ((*kind == RangeKind::shake || *kind == RangeKind::strobe) &&
-                (physical.x < 0.0f || physical.y < 0.0f))
-                return fail_at(node.child("physical"), "rates in Hz must not be negative, got [" +
-                                                           format_number(physical.x) + ", " +
-                                                           format_number(physical.y) + "]");
+            PREVIS_TRY(physical,
+                       node.child("physical").as_vec2(physical_range(channel.attribute, *kind, type)));
             r.from = physical.x;
             r.to = physical.y;
         } else if (*kind == RangeKind::linear) {
@@ -486,7 +480,7 @@ Result<DmxChannel> read_channel(const Entry& coarse, const Entry* fine, const Fi
                        "a " + name + " channel needs RGB mixing (\"color\": {\"rgb\": true})");
 
     if (node.has("default")) {
-        PREVIS_TRY(value, as_int(node.child("default"), 0, int(channel.max_value())));
+        PREVIS_TRY(value, node.child("default").as_int(0, int(channel.max_value())));
         channel.default_value = std::uint32_t(value);
     }
 
@@ -530,7 +524,7 @@ Result<DmxChannel> read_channel(const Entry& coarse, const Entry* fine, const Fi
 Result<DmxMode> read_mode(const JsonNode& node, const FixtureType& type) {
     PREVIS_CHECK(node.expect_object({"name", "channels"}));
     DmxMode mode;
-    PREVIS_TRY(name, non_empty_string(node, "name"));
+    PREVIS_TRY(name, node.non_empty_string("name"));
     mode.name = name;
     if (!node.has("channels")) return fail_at(node, "missing field \"channels\"");
     const JsonNode channels = node.child("channels");
@@ -595,8 +589,8 @@ Result<FixtureType> load_fixture_type(const std::filesystem::path& file,
     PREVIS_CHECK(root.expect_object({"manufacturer", "name", "notes", "physical", "color",
                                      "gobo_wheels", "prism_wheel", "dimmer_curve", "modes"}));
     FixtureType type;
-    PREVIS_TRY(manufacturer, non_empty_string(root, "manufacturer"));
-    PREVIS_TRY(name, non_empty_string(root, "name"));
+    PREVIS_TRY(manufacturer, root.non_empty_string("manufacturer"));
+    PREVIS_TRY(name, root.non_empty_string("name"));
     type.manufacturer = manufacturer;
     type.name = name;
     if (root.has("notes")) PREVIS_CHECK(root.child("notes").as_string());

@@ -1,45 +1,140 @@
 #include "previs/io/gobo_file.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <librsvg/rsvg.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "input.hpp"
 
 namespace previs::io {
 
 namespace {
 
+// Decoded as floats, the largest image takes 256 MiB; GDTF's largest wheel image is 1024 x 1024.
+constexpr std::size_t kMaxPixels = std::size_t(4096) * 4096;
+// OpenImageIO reads only what the header promises, so this only stops absurd files early.
+constexpr std::uintmax_t kMaxImageBytes = std::uintmax_t(256) << 20;
+constexpr std::uintmax_t kMaxSvgBytes = std::uintmax_t(16) << 20;
+
 float srgb_to_linear(float c) {
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+std::unexpected<Error> cannot_read(const std::filesystem::path& file, std::string_view why) {
+    return fail(path_text(file) + ": cannot read gobo image: " + one_line(why));
+}
+
+// PNG, JPEG, EXR, ... through OpenImageIO. Alpha is honoured as GDTF defines it for wheel images:
+// transparent is the gobo holder, so the light through a pixel is its colour times its alpha.
+Result<Image> load_raster(const std::filesystem::path& file) {
+    PREVIS_TRY(bytes, check_input_file(file, "gobo image", kMaxImageBytes, "gobo image not found"));
+    if (bytes == 0) return fail(path_text(file) + ": gobo image is an empty file");
+    // Unassociated: the colour as stored, so that it is decoded before alpha multiplies it.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(file.string(), &config);
+    if (!in) return cannot_read(file, OIIO::geterror());
+    // The header first: nothing is decoded that could not be held.
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return fail(path_text(file) + ": gobo image is empty");
+    if (spec.deep || spec.depth > 1) return fail(path_text(file) + ": gobo image is not a flat picture");
+    const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
+    if (pixels > kMaxPixels)
+        return fail(path_text(file) + ": gobo image of " + std::to_string(spec.width) + " x " +
+                    std::to_string(spec.height) + " pixels is larger than 4096 x 4096");
+    if (spec.nchannels > 4)
+        return fail(path_text(file) + ": gobo image has " + std::to_string(spec.nchannels) +
+                    " channels (grey, grey and alpha, RGB or RGBA)");
+    const int n = spec.nchannels;
+    std::vector<float> raw(pixels * std::size_t(n));
+    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data())) return cannot_read(file, in->geterror());
+    // Integer files (PNG, JPEG) hold display-encoded values unless they say otherwise.
+    const std::string space = spec.get_string_attribute("oiio:ColorSpace");
+    const bool decode = !spec.format.is_floating_point() && space != "Linear" && space != "linear";
+    const int alpha = spec.alpha_channel >= 0 && spec.alpha_channel < n ? spec.alpha_channel : -1;
+    const bool rgb = n - (alpha >= 0 ? 1 : 0) >= 3;
+
+    Image image(spec.width, spec.height, 3);
+    float brightest = 0.0f;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const float* in_pixel = &raw[p * std::size_t(n)];
+        const float a = alpha >= 0 ? std::clamp(in_pixel[alpha], 0.0f, 1.0f) : 1.0f;
+        for (int c = 0; c < 3; ++c) {
+            const float v = std::clamp(in_pixel[rgb ? c : 0], 0.0f, 1.0f);
+            const float t = (decode ? srgb_to_linear(v) : v) * a;
+            image.pixels[p * 3 + std::size_t(c)] = t;
+            brightest = std::max(brightest, t);
+        }
+    }
+    // Drawn the other way round (black shapes on transparency, as QLC+'s PNGs are), a gobo would
+    // silently project nothing.
+    if (alpha >= 0 && brightest == 0.0f)
+        return fail(path_text(file) +
+                    ": gobo image lets no light through: its transparent pixels are the gobo holder "
+                    "(as in GDTF) and its opaque ones are black");
+    return image;
+}
+
+// SVG through librsvg. QLC+'s gobo library draws the metal black on transparency; it is drawn
+// here as QLC+'s own 3D view draws it: over a white disc (the aperture) on black, fitted into a
+// square of kSvgGoboSize and centred.
+Result<Image> load_svg(const std::filesystem::path& file) {
+    PREVIS_TRY(text, read_input_file(file, "SVG file", kMaxSvgBytes, "gobo image not found"));
+    GError* error = nullptr;
+    const auto why = [&] {
+        std::string message = error ? error->message : "unknown error";
+        if (error) g_error_free(error);
+        return message;
+    };
+    const auto unref = [](void* object) { g_object_unref(object); };
+    std::unique_ptr<RsvgHandle, decltype(unref)> handle(
+        rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(text.data()), text.size(), &error), unref);
+    if (!handle) return cannot_read(file, why());
+
+    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
+        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kSvgGoboSize, kSvgGoboSize), cairo_surface_destroy);
+    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()), cairo_destroy);
+    cairo_set_source_rgb(cr.get(), 0, 0, 0);
+    cairo_paint(cr.get());
+    cairo_arc(cr.get(), 0.5 * kSvgGoboSize, 0.5 * kSvgGoboSize, 0.5 * kSvgGoboSize, 0, 2 * std::numbers::pi);
+    cairo_set_source_rgb(cr.get(), 1, 1, 1);
+    cairo_fill(cr.get());
+    const RsvgRectangle viewport{0, 0, double(kSvgGoboSize), double(kSvgGoboSize)};
+    if (!rsvg_handle_render_document(handle.get(), cr.get(), &viewport, &error)) return cannot_read(file, why());
+    if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
+        return cannot_read(file, cairo_status_to_string(cairo_status(cr.get())));
+    cairo_surface_flush(surface.get());
+
+    // ARGB32 is one native-endian word a pixel; the background makes every pixel opaque, so its
+    // premultiplied colour is the colour.
+    const unsigned char* data = cairo_image_surface_get_data(surface.get());
+    const int stride = cairo_image_surface_get_stride(surface.get());
+    Image image(kSvgGoboSize, kSvgGoboSize, 3);
+    for (int y = 0; y < kSvgGoboSize; ++y)
+        for (int x = 0; x < kSvgGoboSize; ++x) {
+            std::uint32_t word;
+            std::memcpy(&word, data + std::ptrdiff_t(y) * stride + x * 4, sizeof word);
+            for (int c = 0; c < 3; ++c)
+                image.at(x, y, c) = srgb_to_linear(float((word >> (16 - 8 * c)) & 0xFFu) / 255.0f);
+        }
+    return image;
 }
 
 }  // namespace
 
 Result<Image> load_gobo_image(const std::filesystem::path& file) {
-    if (!std::filesystem::is_regular_file(file))
-        return fail(file.string() + ": gobo image not found");
-    auto in = OIIO::ImageInput::open(file.string());
-    if (!in) return fail(file.string() + ": cannot read gobo image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        return fail(file.string() + ": gobo image is empty");
-    std::vector<float> raw(std::size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, raw.data()))
-        return fail(file.string() + ": cannot read gobo image: " + in->geterror());
-    // Integer files (PNG, JPEG) hold display-encoded values unless they say otherwise.
-    const std::string space = spec.get_string_attribute("oiio:ColorSpace");
-    const bool decode = !spec.format.is_floating_point() && space != "Linear" && space != "linear";
-
-    Image image(spec.width, spec.height, 3);
-    const int colour_channels = std::min(spec.nchannels, 3);
-    for (std::size_t p = 0; p < std::size_t(spec.width) * spec.height; ++p) {
-        for (int c = 0; c < 3; ++c) {
-            float v = raw[p * spec.nchannels + std::size_t(colour_channels == 3 ? c : 0)];
-            v = std::clamp(v, 0.0f, 1.0f);
-            image.pixels[p * 3 + c] = decode ? srgb_to_linear(v) : v;
-        }
-    }
-    return image;
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    return extension == ".svg" ? load_svg(file) : load_raster(file);
 }
 
 }  // namespace previs::io

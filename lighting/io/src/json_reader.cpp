@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <vector>
 
 namespace previs::io {
 
@@ -24,19 +23,174 @@ std::pair<std::size_t, std::size_t> line_and_column(const std::string& text, std
     return {line, column};
 }
 
+std::string at_line(const std::filesystem::path& file, const std::string& text, std::size_t byte) {
+    const auto [line, column] = line_and_column(text, byte);
+    return file.string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+}
+
+// Where the text first opens a bracket deeper than `max` (brackets in strings do not count), or
+// npos. nlohmann parses iteratively, but printing and copying a document recurse: a deep one
+// would overflow the stack later, so it is refused before it is parsed.
+std::size_t too_deep_at(std::string_view text, int max) {
+    int depth = 0;
+    bool in_string = false, escaped = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > max) return i;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return std::string_view::npos;
+}
+
+// nlohmann quotes the token it stopped at ("...; last read: 'TOKEN'"), which can be the rest of
+// the file (a string never closed): keep its start.
+std::string shorten_last_read(const std::string& what) {
+    const std::string marker = "last read: '";
+    const auto at = what.find(marker);
+    const auto end = what.rfind('\'');
+    if (at == std::string::npos || end < at + marker.size()) return what;
+    const auto start = at + marker.size();
+    return what.substr(0, start) + excerpt(std::string_view(what).substr(start, end - start), 40) + what.substr(end);
+}
+
+// Builds the document as nlohmann's own parser does, but refuses a key given twice in one object,
+// which that parser lets the last one win silently: a typo'd duplicate must fail like an unknown
+// field. Paths are kept per open container for that message.
+class DocumentBuilder {
+public:
+    using json = nlohmann::json;
+
+    bool null() { return add(nullptr); }
+    bool boolean(bool v) { return add(v); }
+    bool number_integer(json::number_integer_t v) { return add(v); }
+    bool number_unsigned(json::number_unsigned_t v) { return add(v); }
+    bool number_float(json::number_float_t v, const std::string&) { return add(v); }
+    bool string(std::string& v) { return add(std::move(v)); }
+    bool binary(json::binary_t& v) { return add(json::binary(std::move(v))); }
+    bool start_object(std::size_t) { return open(json::object()); }
+    bool start_array(std::size_t) { return open(json::array()); }
+    bool end_object() { return close(); }
+    bool end_array() { return close(); }
+
+    bool key(std::string& k) {
+        Frame& top = open_.back();
+        if (top.value->contains(k)) {
+            duplicate_ = {top.path, k};
+            return false;
+        }
+        top.key = std::move(k);
+        return true;
+    }
+
+    bool parse_error(std::size_t position, const std::string& token, const json::exception& e) {
+        error_position_ = position;
+        if (e.id == 406) {  // out_of_range: a number beyond a double, such as 1e999
+            error_ = "number " + excerpt(token, 40) + " is out of range";
+        } else {
+            // Keep nlohmann's explanation, drop its "[json.exception...] parse error at ...:" prefix.
+            std::string what = e.what();
+            if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
+            error_ = "malformed JSON: " + shorten_last_read(what);
+        }
+        return false;
+    }
+
+    json& root() { return root_; }
+    const std::optional<std::pair<std::string, std::string>>& duplicate() const { return duplicate_; }
+    std::size_t error_position() const { return error_position_; }
+    const std::string& error() const { return error_; }
+
+private:
+    struct Frame {
+        json* value;
+        std::string path;
+        std::string key;  // of the member being read, in an object
+    };
+
+    // Puts `v` where the parser is: the root, the next element of an array or the current key's
+    // value.
+    json* place(json&& v) {
+        if (open_.empty()) {
+            root_ = std::move(v);
+            return &root_;
+        }
+        Frame& top = open_.back();
+        if (top.value->is_array()) {
+            top.value->push_back(std::move(v));
+            return &top.value->back();
+        }
+        json& slot = (*top.value)[top.key];
+        slot = std::move(v);
+        return &slot;
+    }
+
+    bool add(json&& v) {
+        place(std::move(v));
+        return true;
+    }
+    bool open(json&& container) {
+        std::string path;
+        if (!open_.empty()) {
+            const Frame& top = open_.back();
+            path = top.value->is_array() ? element_path(top.path, top.value->size()) : member_path(top.path, top.key);
+        }
+        json* value = place(std::move(container));
+        open_.push_back({value, std::move(path), {}});
+        return true;
+    }
+    bool close() {
+        open_.pop_back();
+        return true;
+    }
+
+    json root_;
+    std::vector<Frame> open_;
+    std::optional<std::pair<std::string, std::string>> duplicate_;  // object path, key
+    std::size_t error_position_ = 0;
+    std::string error_;
+};
+
 }  // namespace
 
+std::string Range::text() const {
+    return (open_lo ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + (open_hi ? ")" : "]");
+}
+
+std::string member_path(std::string_view parent, std::string_view key) {
+    std::string path(parent);
+    if (!path.empty()) path += '.';
+    return path += excerpt(key, 40);
+}
+
+std::string element_path(std::string_view parent, std::size_t index) {
+    return std::string(parent) + "[" + std::to_string(index) + "]";
+}
+
+Error error_at(std::string_view file, std::string_view path, const std::string& what) {
+    std::string message(file);
+    message += ": ";
+    if (!path.empty()) (message += path) += ": ";
+    return Error{message + what};
+}
+
 std::string describe(const nlohmann::json& v) {
-    std::string s = v.dump();
-    if (s.size() > 40) s = s.substr(0, 37) + "...";
-    return s;
+    return excerpt(v.dump(), 40);
 }
 
 // Appended rather than concatenated from a literal: GCC 12 at -O3 warns (-Wrestrict) wrongly on
 // "x" + std::string.
 std::string in_quotes(std::string_view s) {
     std::string out(1, '"');
-    out += s;
+    out += excerpt(s, 80);
     return out += '"';
 }
 
@@ -63,48 +217,33 @@ Result<int> read_wheel_slot(const JsonNode& node, const Wheel& wheel, std::strin
     return int(v.get<std::int64_t>());
 }
 
-std::string format_number(double value) {
-    std::ostringstream out;
-    out << value;
-    return out.str();
-}
-
 Result<nlohmann::json> parse_json_file(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return fail(file.string() + ": cannot open file");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        const auto [line, column] = line_and_column(text, e.byte);
-        // Keep nlohmann's explanation, drop its "[json.exception...] parse error at ...:" prefix.
-        std::string what = e.what();
-        if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
-        return fail(file.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                    ": malformed JSON: " + what);
-    }
+    PREVIS_TRY(text, read_input_file(file, "JSON file", kMaxJsonBytes, "cannot open file"));
+    if (const std::size_t deep = too_deep_at(text, kMaxJsonDepth); deep != std::string_view::npos)
+        return fail(at_line(file, text, deep + 1) + "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    DocumentBuilder builder;
+    if (nlohmann::json::sax_parse(text, &builder)) return std::move(builder.root());
+    if (const auto& duplicate = builder.duplicate())
+        return std::unexpected(error_at(file.string(), duplicate->first, "duplicate field " + in_quotes(duplicate->second)));
+    return fail(at_line(file, text, builder.error_position()) + builder.error());
 }
 
 JsonNode JsonNode::child(const char* key) const {
-    return JsonNode(value_->at(key), file_, path_.empty() ? key : path_ + "." + key);
+    return JsonNode(value_->at(key), file_, member_path(path_, key));
 }
 
 JsonNode JsonNode::element(std::size_t index) const {
-    return JsonNode(value_->at(index), file_, path_ + "[" + std::to_string(index) + "]");
+    return JsonNode(value_->at(index), file_, element_path(path_, index));
 }
 
-Error JsonNode::error(const std::string& what) const {
-    return Error{file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what};
-}
+Error JsonNode::error(const std::string& what) const { return error_at(file_, path_, what); }
 
 Result<void> JsonNode::expect_object(std::initializer_list<const char*> allowed) const {
     if (!value_->is_object()) return std::unexpected(error("expected an object, got " + describe(*value_)));
     for (const auto& [key, _] : value_->items()) {
         const bool known = std::any_of(allowed.begin(), allowed.end(),
                                        [&](const char* k) { return key == k; });
-        if (!known) return std::unexpected(error("unknown field \"" + key + "\""));
+        if (!known) return std::unexpected(error("unknown field " + in_quotes(key)));
     }
     return {};
 }
@@ -119,60 +258,62 @@ Result<std::string> JsonNode::as_string() const {
     return value_->get<std::string>();
 }
 
-Result<float> JsonNode::as_number() const {
+Result<int> JsonNode::as_int(int lo, int hi) const {
+    if (!value_->is_number_integer())
+        return std::unexpected(error("expected a whole number, got " + describe(*value_)));
+    // Compared as double: exact far beyond any range asked for here, and no unsigned wrap-around.
+    const double d = value_->get<double>();
+    if (d < lo || d > hi)
+        return std::unexpected(error(value_->dump() + " is out of range [" + std::to_string(lo) + ", " +
+                                     std::to_string(hi) + "]"));
+    return int(value_->get<std::int64_t>());
+}
+
+// Compared as the double JSON holds: 1e308 is finite there but would become an infinite float.
+Result<float> JsonNode::as_number(Range range) const {
     if (!value_->is_number()) return std::unexpected(error("expected a number, got " + describe(*value_)));
     const double v = value_->get<double>();
-    if (!std::isfinite(v)) return std::unexpected(error("expected a finite number"));
+    if (!range.contains(v)) return std::unexpected(error(format_number(v) + " is out of range " + range.text()));
     return float(v);
 }
 
-Result<glm::vec3> JsonNode::as_vec3() const {
-    if (!value_->is_array() || value_->size() != 3 ||
-        !std::all_of(value_->begin(), value_->end(), [](const auto& e) { return e.is_number(); }))
-        return std::unexpected(error("expected [x, y, z], got " + describe(*value_)));
-    return glm::vec3((*value_)[0].get<float>(), (*value_)[1].get<float>(), (*value_)[2].get<float>());
+Result<glm::vec3> JsonNode::as_vec3(Range range) const {
+    const nlohmann::json& v = *value_;
+    if (!v.is_array() || v.size() != 3 || !std::all_of(v.begin(), v.end(), [](const auto& e) { return e.is_number(); }))
+        return std::unexpected(error("expected [x, y, z], got " + describe(v)));
+    if (!std::all_of(v.begin(), v.end(), [&](const auto& e) { return range.contains(e.template get<double>()); }))
+        return std::unexpected(error(describe(v) + " has a component outside " + range.text()));
+    return glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
 }
 
-Result<glm::vec2> JsonNode::as_vec2() const {
-    if (!value_->is_array() || value_->size() != 2 ||
-        !std::all_of(value_->begin(), value_->end(), [](const auto& e) { return e.is_number(); }))
-        return std::unexpected(error("expected [x, y], got " + describe(*value_)));
-    return glm::vec2((*value_)[0].get<float>(), (*value_)[1].get<float>());
+Result<glm::vec2> JsonNode::as_vec2(Range range) const {
+    const nlohmann::json& v = *value_;
+    if (!v.is_array() || v.size() != 2 || !std::all_of(v.begin(), v.end(), [](const auto& e) { return e.is_number(); }))
+        return std::unexpected(error("expected [x, y], got " + describe(v)));
+    if (!std::all_of(v.begin(), v.end(), [&](const auto& e) { return range.contains(e.template get<double>()); }))
+        return std::unexpected(error(describe(v) + " has a component outside " + range.text()));
+    return glm::vec2(v[0].get<float>(), v[1].get<float>());
 }
 
-Result<float> JsonNode::number(const char* key, float fallback) const {
+Result<float> JsonNode::number(const char* key, float fallback, Range range) const {
     if (!has(key)) return fallback;
-    return child(key).as_number();
+    return child(key).as_number(range);
 }
 
-Result<float> JsonNode::number_in(const char* key, float fallback, float lo, float hi,
-                                  bool open_interval) const {
-    auto v = number(key, fallback);
-    if (!v) return v;
-    const bool inside = open_interval ? (*v > lo && *v < hi) : (*v >= lo && *v <= hi);
-    if (!inside) {
-        const std::string range = open_interval ? "(" + format_number(lo) + ", " + format_number(hi) + ")"
-                                                : "[" + format_number(lo) + ", " + format_number(hi) + "]";
-        return std::unexpected(child(key).error(format_number(*v) + " is out of range " + range));
-    }
-    return v;
-}
-
-Result<glm::vec3> JsonNode::unit_vec3(const char* key, glm::vec3 fallback) const {
-    PREVIS_TRY(v, vec3(key, fallback));
-    if (glm::any(glm::lessThan(v, glm::vec3(0))) || glm::any(glm::greaterThan(v, glm::vec3(1))))
-        return std::unexpected(child(key).error(describe(child(key).value()) + " has a component outside [0, 1]"));
-    return v;
-}
-
-Result<glm::vec3> JsonNode::vec3(const char* key, glm::vec3 fallback) const {
+Result<glm::vec3> JsonNode::vec3(const char* key, glm::vec3 fallback, Range range) const {
     if (!has(key)) return fallback;
-    return child(key).as_vec3();
+    return child(key).as_vec3(range);
 }
 
 Result<std::string> JsonNode::string(const char* key) const {
-    if (!has(key)) return std::unexpected(error(std::string("missing field \"") + key + "\""));
+    if (!has(key)) return std::unexpected(error("missing field " + in_quotes(key)));
     return child(key).as_string();
+}
+
+Result<std::string> JsonNode::non_empty_string(const char* key) const {
+    PREVIS_TRY(text, string(key));
+    if (text.empty()) return std::unexpected(child(key).error("expected a non-empty string, got \"\""));
+    return text;
 }
 
 }  // namespace previs::io

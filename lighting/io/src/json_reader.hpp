@@ -2,20 +2,60 @@
 // the file, the JSON path and the offending value.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <glm/glm.hpp>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "input.hpp"
 #include "previs/core/fixture_type.hpp"
 #include "previs/core/result.hpp"
 
 namespace previs::io {
 
-// Parses a whole file; a syntax error names the line and column.
+// What a JSON file may be (docs/show-format.md, "Limits"): the formats nest at most eight deep and
+// real files are a few hundred kB.
+inline constexpr std::uintmax_t kMaxJsonBytes = std::uintmax_t(16) << 20;
+inline constexpr int kMaxJsonDepth = 64;
+
+// Parses a whole file, which must be a regular file of at most kMaxJsonBytes, nested at most
+// kMaxJsonDepth deep, with no key twice in an object. A syntax error names the line and column.
 Result<nlohmann::json> parse_json_file(const std::filesystem::path& file);
+
+// The values a number may take: [lo, hi], (lo, hi) or (lo, hi]. Messages print it so.
+struct Range {
+    float lo = 0.0f;
+    float hi = 0.0f;
+    bool open_lo = false;
+    bool open_hi = false;
+
+    static constexpr Range closed(float lo, float hi) { return {lo, hi, false, false}; }
+    static constexpr Range open(float lo, float hi) { return {lo, hi, true, true}; }
+    static constexpr Range above(float lo, float hi) { return {lo, hi, true, false}; }
+    bool contains(double v) const { return (open_lo ? v > lo : v >= lo) && (open_hi ? v < hi : v <= hi); }
+    std::string text() const;
+};
+
+// The physical ranges the file formats share (docs/show-format.md, cue-format.md,
+// fixture-type-format.md). Every bound is well inside a float, so a value in range is finite.
+inline constexpr Range kCoordinates = Range::closed(-1000, 1000);  // metres: a venue 2 km across
+inline constexpr Range kSizes = Range::above(0, 1000);             // metres: above zero
+inline constexpr Range kAngles = Range::closed(-720, 720);         // degrees: two turns either way
+inline constexpr Range kScales = Range::closed(1e-4f, 1e4f);       // a factor: mm to km and back
+inline constexpr Range kSpins = Range::closed(-1000, 1000);        // rpm
+inline constexpr Range kRates = Range::closed(0, 100);             // Hz: strobe and shake
+inline constexpr Range kLevels = Range::closed(0, 1);              // levels, colour components
+
+// JSON paths as messages show them: "spots[2].gobo". A long key is cut.
+std::string member_path(std::string_view parent, std::string_view key);
+std::string element_path(std::string_view parent, std::size_t index);
+
+// An error at a JSON path of a file: "FILE: PATH: WHAT", or "FILE: WHAT" at the root.
+Error error_at(std::string_view file, std::string_view path, const std::string& what);
 
 // A JSON value together with where it came from, for messages.
 class JsonNode {
@@ -36,17 +76,18 @@ public:
     Result<void> expect_object(std::initializer_list<const char*> allowed_keys) const;
     Result<void> expect_array() const;
     Result<std::string> as_string() const;
-    Result<float> as_number() const;
-    Result<glm::vec3> as_vec3() const;
-    Result<glm::vec2> as_vec2() const;
+    Result<int> as_int(int lo, int hi) const;  // a whole number in [lo, hi]
+
+    // Numbers are read as floats and must lie in their field's range.
+    Result<float> as_number(Range range) const;
+    Result<glm::vec3> as_vec3(Range range) const;  // each component in range
+    Result<glm::vec2> as_vec2(Range range) const;
 
     // Optional fields keep `fallback` when absent.
-    Result<float> number(const char* key, float fallback) const;
-    Result<float> number_in(const char* key, float fallback, float lo, float hi,
-                            bool open_interval) const;
-    Result<glm::vec3> vec3(const char* key, glm::vec3 fallback) const;
-    Result<glm::vec3> unit_vec3(const char* key, glm::vec3 fallback) const;  // each in [0, 1]
-    Result<std::string> string(const char* key) const;  // required
+    Result<float> number(const char* key, float fallback, Range range) const;
+    Result<glm::vec3> vec3(const char* key, glm::vec3 fallback, Range range) const;
+    Result<std::string> string(const char* key) const;            // required
+    Result<std::string> non_empty_string(const char* key) const;  // required
 
 private:
     const nlohmann::json* value_;
@@ -54,12 +95,9 @@ private:
     std::string path_;
 };
 
-// Shortest decimal form of a number for messages ("190", "0.5").
-std::string format_number(double value);
-
 // A value as messages show it: its JSON text, cut at 40 characters.
 std::string describe(const nlohmann::json& v);
-// "name", quoted as messages quote names.
+// "name", quoted as messages quote names, cut at 80 characters.
 std::string in_quotes(std::string_view s);
 
 // A wheel slot given by its index (0 = open) or its name: "unknown slot "Moon" of the first gobo
@@ -67,16 +105,3 @@ std::string in_quotes(std::string_view s);
 Result<int> read_wheel_slot(const JsonNode& node, const Wheel& wheel, std::string_view wheel_name);
 
 }  // namespace previs::io
-
-// Unwraps a Result into `var`, or returns its error from the enclosing function.
-#define PREVIS_TRY(var, expr)                                           \
-    auto var##_result = (expr);                                         \
-    if (!var##_result) return std::unexpected(var##_result.error());    \
-    auto var = std::move(*var##_result)
-
-// Returns the error of a Result<void> from the enclosing function, if it holds one.
-#define PREVIS_CHECK(expr)                                                       \
-    do {                                                                         \
-        if (auto check_result = (expr); !check_result)                           \
-            return std::unexpected(check_result.error());                        \
-    } while (false)

@@ -4,19 +4,50 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cmath>
+
+#include "input.hpp"
 
 namespace previs::io {
 
+namespace {
+
+// A scanned venue is a few million triangles; assimp holds a whole file in memory several times.
+constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t(256) << 20;
+constexpr std::size_t kMaxVertices = std::size_t(1) << 22;
+constexpr std::size_t kMaxTriangles = std::size_t(1) << 23;
+// In the file's own units, which may be millimetres: a kilometre of them.
+constexpr float kMaxCoordinate = 1e6f;
+
+bool finite_within(const aiVector3D& v, float bound) {
+    return std::abs(v.x) <= bound && std::abs(v.y) <= bound && std::abs(v.z) <= bound;  // false for NaN
+}
+
+std::string vector_text(const aiVector3D& v) {
+    return "(" + format_number(v.x) + ", " + format_number(v.y) + ", " + format_number(v.z) + ")";
+}
+
+}  // namespace
+
 Result<Mesh> load_mesh(const std::filesystem::path& file) {
-    if (!std::filesystem::is_regular_file(file)) return fail(file.string() + ": mesh file not found");
+    PREVIS_CHECK(check_input_file(file, "mesh file", kMaxMeshBytes, "mesh file not found"));
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(
         file.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                            aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
                            aiProcess_SortByPType);
     if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || scene->mNumMeshes == 0)
-        return fail(file.string() + ": cannot read mesh: " +
-                    (scene ? std::string("no meshes in file") : importer.GetErrorString()));
+        return fail(path_text(file) + ": cannot read mesh: " +
+                    (scene ? std::string("no meshes in file") : one_line(importer.GetErrorString())));
+    std::size_t vertices = 0, triangles = 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+        vertices += scene->mMeshes[m]->mNumVertices;
+        triangles += scene->mMeshes[m]->mNumFaces;
+    }
+    if (vertices > kMaxVertices || triangles > kMaxTriangles)
+        return fail(path_text(file) + ": mesh of " + std::to_string(vertices) + " vertices and " +
+                    std::to_string(triangles) + " triangles is larger than " + std::to_string(kMaxVertices) +
+                    " vertices and " + std::to_string(kMaxTriangles) + " triangles");
     Mesh mesh;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh* in = scene->mMeshes[m];
@@ -24,7 +55,10 @@ Result<Mesh> load_mesh(const std::filesystem::path& file) {
         const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
         for (unsigned v = 0; v < in->mNumVertices; ++v) {
             const aiVector3D& p = in->mVertices[v];
+            if (!finite_within(p, kMaxCoordinate))
+                return fail(path_text(file) + ": vertex " + vector_text(p) + " is not a finite point within 1e6 of the origin");
             const aiVector3D& n = in->mNormals[v];
+            if (!finite_within(n, 2.0f)) return fail(path_text(file) + ": normal " + vector_text(n) + " is not finite");
             mesh.vertices.push_back({{p.x, p.y, p.z}, {n.x, n.y, n.z}});
         }
         for (unsigned f = 0; f < in->mNumFaces; ++f) {
@@ -33,7 +67,7 @@ Result<Mesh> load_mesh(const std::filesystem::path& file) {
             for (unsigned k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
         }
     }
-    if (mesh.indices.empty()) return fail(file.string() + ": cannot read mesh: no triangles in file");
+    if (mesh.indices.empty()) return fail(path_text(file) + ": cannot read mesh: no triangles in file");
     return mesh;
 }
 

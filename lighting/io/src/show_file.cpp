@@ -31,15 +31,15 @@ Result<Spot> read_spot(const JsonNode& node) {
                                        "gobo", "color", "intensity", "candela", "edge_softness"}));
     Spot s;
     PREVIS_TRY(name, node.string("name"));
-    PREVIS_TRY(position, node.vec3("position", s.position));
-    PREVIS_TRY(mounting, node.vec3("mounting", s.mounting_deg));
-    PREVIS_TRY(pan, node.number("pan", s.pan_deg));
-    PREVIS_TRY(tilt, node.number("tilt", s.tilt_deg));
-    PREVIS_TRY(beam, node.number_in("beam_angle", s.beam_angle_deg, 0.0f, 180.0f, true));
-    PREVIS_TRY(color, node.unit_vec3("color", s.color));
-    PREVIS_TRY(intensity, node.number_in("intensity", s.intensity, 0.0f, 1.0f, false));
-    PREVIS_TRY(candela, node.number_in("candela", s.candela, 0.0f, 1e7f, true));
-    PREVIS_TRY(softness, node.number_in("edge_softness", s.edge_softness, 0.0f, 1.0f, false));
+    PREVIS_TRY(position, node.vec3("position", s.position, kCoordinates));
+    PREVIS_TRY(mounting, node.vec3("mounting", s.mounting_deg, kAngles));
+    PREVIS_TRY(pan, node.number("pan", s.pan_deg, kAngles));
+    PREVIS_TRY(tilt, node.number("tilt", s.tilt_deg, kAngles));
+    PREVIS_TRY(beam, node.number("beam_angle", s.beam_angle_deg, Range::open(0, 180)));
+    PREVIS_TRY(color, node.vec3("color", s.color, kLevels));
+    PREVIS_TRY(intensity, node.number("intensity", s.intensity, kLevels));
+    PREVIS_TRY(candela, node.number("candela", s.candela, Range::open(0, 1e7f)));
+    PREVIS_TRY(softness, node.number("edge_softness", s.edge_softness, kLevels));
     s.name = name;
     s.position = position;
     s.mounting_deg = mounting;
@@ -65,44 +65,28 @@ std::filesystem::path gobo_path(const std::string& gobo, const std::filesystem::
 }
 
 // Loads a gobo image into show.gobos unless it is there already; its index either way.
-// `where` takes the blame for a missing file.
+// `where`, the JSON that named it, takes the blame for a missing or unreadable file.
 Result<std::size_t> add_gobo(Show& show, const std::string& gobo, const std::filesystem::path& path,
                              const JsonNode& where) {
     if (auto found = show.find_gobo(gobo)) return *found;
-    if (!std::filesystem::is_regular_file(path))
-        return std::unexpected(where.error("unknown gobo \"" + gobo + "\" (no file " + path.string() + ")"));
-    PREVIS_TRY(image, load_gobo_image(path));
-    show.gobos.push_back({gobo, std::move(image)});
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec))
+        return std::unexpected(where.error("unknown gobo " + in_quotes(gobo) + " (no file " + path_text(path) + ")"));
+    auto image = load_gobo_image(path);
+    if (!image) return std::unexpected(where.error(image.error().message));
+    show.gobos.push_back({gobo, std::move(*image)});
     return show.gobos.size() - 1;
 }
 
 // ---------------------------------------------------------------------------------------------
 // The rig section
 
-Result<int> as_int(const JsonNode& node, int lo, int hi) {
-    const nlohmann::json& v = node.value();
-    if (!v.is_number_integer())
-        return std::unexpected(node.error("expected a whole number, got " + describe(v)));
-    // Compared as double: no unsigned wrap-around.
-    const double d = v.get<double>();
-    if (d < lo || d > hi)
-        return std::unexpected(node.error(v.dump() + " is out of range [" + std::to_string(lo) + ", " +
-                                          std::to_string(hi) + "]"));
-    return int(v.get<std::int64_t>());
-}
-
 Result<int> int_field(const JsonNode& node, const char* key, std::optional<int> fallback, int lo, int hi) {
     if (!node.has(key)) {
         if (fallback) return *fallback;
-        return std::unexpected(node.error(std::string("missing field \"") + key + "\""));
+        return std::unexpected(node.error("missing field " + in_quotes(key)));
     }
-    return as_int(node.child(key), lo, hi);
-}
-
-Result<std::string> non_empty_string(const JsonNode& node, const char* key) {
-    PREVIS_TRY(text, node.string(key));
-    if (text.empty()) return std::unexpected(node.child(key).error("expected a non-empty string, got \"\""));
-    return text;
+    return node.child(key).as_int(lo, hi);
 }
 
 // The fixture type files, by the show's name for them, loaded in name order into rig.types.
@@ -133,9 +117,10 @@ Result<TypeNames> read_fixture_types(const JsonNode& node, const std::filesystem
         const JsonNode entry = node.child(key.c_str());
         PREVIS_TRY(file, entry.as_string());
         const std::filesystem::path path = type_path(file, show_dir);
-        if (file.empty() || !std::filesystem::is_regular_file(path))
+        std::error_code ec;
+        if (file.empty() || !std::filesystem::exists(path, ec))
             return std::unexpected(entry.error("unknown fixture type " + in_quotes(file) + " (no file " +
-                                               path.string() + ")"));
+                                               path_text(path) + ")"));
         PREVIS_TRY(type, load_fixture_type(path, gobo_dir));
         names.index[key] = rig.types.size();
         names.names.push_back(key);
@@ -164,12 +149,12 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
     FixtureState s = home_state(type, *mode);
 
     const float half_pan = 0.5f * type.pan_range_deg, half_tilt = 0.5f * type.tilt_range_deg;
-    PREVIS_TRY(pan, node.number_in("pan", s.pan_deg, -half_pan, half_pan, false));
-    PREVIS_TRY(tilt, node.number_in("tilt", s.tilt_deg, -half_tilt, half_tilt, false));
+    PREVIS_TRY(pan, node.number("pan", s.pan_deg, Range::closed(-half_pan, half_pan)));
+    PREVIS_TRY(tilt, node.number("tilt", s.tilt_deg, Range::closed(-half_tilt, half_tilt)));
     if (node.has("aim")) {
         if (node.has("pan") || node.has("tilt"))
             return std::unexpected(node.child("aim").error("give either \"aim\" or \"pan\" and \"tilt\", not both"));
-        PREVIS_TRY(target, node.child("aim").as_vec3());
+        PREVIS_TRY(target, node.child("aim").as_vec3(kCoordinates));
         const auto aimed = aim_at(fixture, type, target, PanTilt{s.pan_deg, s.tilt_deg});
         if (!aimed)
             return std::unexpected(node.child("aim").error(describe(node.child("aim").value()) +
@@ -179,11 +164,11 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
     }
     s.pan_deg = pan;
     s.tilt_deg = tilt;
-    PREVIS_TRY(zoom, node.number_in("zoom", s.zoom_deg, type.zoom_min_deg, type.zoom_max_deg, false));
-    PREVIS_TRY(dimmer, node.number_in("dimmer", s.dimmer, 0.0f, 1.0f, false));
-    PREVIS_TRY(iris, node.number_in("iris", s.iris, 0.0f, 1.0f, false));
-    PREVIS_TRY(focus, node.number_in("focus", s.focus, 0.0f, 1.0f, false));
-    PREVIS_TRY(frost, node.number_in("frost", s.frost, 0.0f, 1.0f, false));
+    PREVIS_TRY(zoom, node.number("zoom", s.zoom_deg, Range::closed(type.zoom_min_deg, type.zoom_max_deg)));
+    PREVIS_TRY(dimmer, node.number("dimmer", s.dimmer, kLevels));
+    PREVIS_TRY(iris, node.number("iris", s.iris, kLevels));
+    PREVIS_TRY(focus, node.number("focus", s.focus, kLevels));
+    PREVIS_TRY(frost, node.number("frost", s.frost, kLevels));
     s.zoom_deg = zoom;
     s.dimmer = dimmer;
     s.iris = iris;
@@ -193,7 +178,7 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
     if (node.has("color")) {
         const JsonNode color = node.child("color");
         if (color.value().is_array()) {
-            PREVIS_TRY(rgb, node.unit_vec3("color", s.color));
+            PREVIS_TRY(rgb, color.as_vec3(kLevels));
             s.color = rgb;
         } else {
             PREVIS_TRY(slot, read_slot(color, type.color_wheel ? &*type.color_wheel : nullptr, "colour wheel",
@@ -214,8 +199,8 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
             g.slot = slot;
             g.shake_hz = 0.0f;
         }
-        PREVIS_TRY(rotation, node.number(gobo_keys[w][1], g.rotation_deg));
-        PREVIS_TRY(spin, node.number(gobo_keys[w][2], g.spin_rpm));
+        PREVIS_TRY(rotation, node.number(gobo_keys[w][1], g.rotation_deg, kAngles));
+        PREVIS_TRY(spin, node.number(gobo_keys[w][2], g.spin_rpm, kSpins));
         g.rotation_deg = rotation;
         g.spin_rpm = spin;
     }
@@ -225,13 +210,13 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
                                    "prism wheel", type_name));
         s.prism_slot = slot;
     }
-    PREVIS_TRY(prism_rotation, node.number("prism_rotation", s.prism_rotation_deg));
-    PREVIS_TRY(prism_spin, node.number("prism_spin_rpm", s.prism_spin_rpm));
+    PREVIS_TRY(prism_rotation, node.number("prism_rotation", s.prism_rotation_deg, kAngles));
+    PREVIS_TRY(prism_spin, node.number("prism_spin_rpm", s.prism_spin_rpm, kSpins));
     s.prism_rotation_deg = prism_rotation;
     s.prism_spin_rpm = prism_spin;
 
     if (node.has("strobe_hz")) {
-        PREVIS_TRY(hz, node.number_in("strobe_hz", 0.0f, 0.0f, 100.0f, false));
+        PREVIS_TRY(hz, node.number("strobe_hz", 0.0f, kRates));
         s.shutter = hz > 0.0f ? ShutterMode::strobe : ShutterMode::open;
         s.strobe_hz = hz;
     }
@@ -244,7 +229,7 @@ Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const
                                      "mounting", "look"}));
     Fixture f;
     PREVIS_TRY(number, int_field(node, "number", std::nullopt, 1, 999999));
-    PREVIS_TRY(name, non_empty_string(node, "name"));
+    PREVIS_TRY(name, node.non_empty_string("name"));
     PREVIS_TRY(type_name, node.string("type"));
     const auto type = types.index.find(type_name);
     if (type == types.index.end())
@@ -260,8 +245,8 @@ Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const
     }
     PREVIS_TRY(universe, int_field(node, "universe", 1, 1, 63999));
     PREVIS_TRY(address, int_field(node, "address", std::nullopt, 1, kSlotsPerUniverse));
-    PREVIS_TRY(position, node.vec3("position", f.position));
-    PREVIS_TRY(mounting, node.vec3("mounting", f.mounting_deg));
+    PREVIS_TRY(position, node.vec3("position", f.position, kCoordinates));
+    PREVIS_TRY(mounting, node.vec3("mounting", f.mounting_deg, kAngles));
     f.universe = universe;
     f.address = address;
     f.position = position;
@@ -273,8 +258,8 @@ Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const
 Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_dir,
                       const std::filesystem::path& gobo_dir, Show& show) {
     PREVIS_CHECK(node.expect_object({"fixture_types", "fixtures"}));
-    if (!node.has("fixture_types")) return std::unexpected(node.error("missing field \"fixture_types\""));
-    if (!node.has("fixtures")) return std::unexpected(node.error("missing field \"fixtures\""));
+    for (const char* key : {"fixture_types", "fixtures"})
+        if (!node.has(key)) return std::unexpected(node.error("missing field " + in_quotes(key)));
     Rig rig;
     PREVIS_TRY(types, read_fixture_types(node.child("fixture_types"), show_dir, gobo_dir, rig));
 
@@ -334,12 +319,12 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     PREVIS_TRY(venue_name, root.string("venue"));
     PREVIS_TRY(venue, load_venue(file.parent_path() / venue_name));
     show.venue = std::move(venue);
-    PREVIS_TRY(ev, root.number_in("exposure_ev100", show.exposure_ev100, -10.0f, 30.0f, false));
-    PREVIS_TRY(house, root.number_in("house_lux", show.house_lux, 0.0f, 1e5f, false));
+    PREVIS_TRY(ev, root.number("exposure_ev100", show.exposure_ev100, Range::closed(-10, 30)));
+    PREVIS_TRY(house, root.number("house_lux", show.house_lux, Range::closed(0, 1e5f)));
     show.exposure_ev100 = ev;
     show.house_lux = house;
 
-    if (!root.has("spots")) return std::unexpected(root.error("missing field \"spots\""));
+    if (!root.has("spots")) return std::unexpected(root.error("missing field " + in_quotes("spots")));
     const JsonNode spots = root.child("spots");
     PREVIS_CHECK(spots.expect_array());
     for (std::size_t i = 0; i < spots.value().size(); ++i) {
@@ -347,7 +332,7 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
         PREVIS_TRY(spot, read_spot(node));
         for (const Spot& other : show.spots)
             if (other.name == spot.name)
-                return std::unexpected(node.child("name").error("duplicate spot name \"" + spot.name + "\""));
+                return std::unexpected(node.child("name").error("duplicate spot name " + in_quotes(spot.name)));
         // Load each gobo image once, however many spots use it.
         PREVIS_TRY(gobo, add_gobo(show, spot.gobo, gobo_path(spot.gobo, file.parent_path(), gobo_dir),
                                   node.has("gobo") ? node.child("gobo") : node));
@@ -358,7 +343,7 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     // Only the name: the cue file is read against the rig (io::load_cues), and need not exist
     // until the first save.
     if (root.has("cues")) {
-        PREVIS_TRY(cues, non_empty_string(root, "cues"));
+        PREVIS_TRY(cues, root.non_empty_string("cues"));
         show.cues = file.parent_path() / cues;
     }
     return show;

@@ -10,8 +10,8 @@ namespace {
 Result<Material> read_material(const JsonNode& node, const std::string& name) {
     PREVIS_CHECK(node.expect_object({"albedo", "roughness"}));
     Material m{.name = name};
-    PREVIS_TRY(albedo, node.unit_vec3("albedo", m.albedo));
-    PREVIS_TRY(roughness, node.number_in("roughness", m.roughness, 0.0f, 1.0f, false));
+    PREVIS_TRY(albedo, node.vec3("albedo", m.albedo, kLevels));
+    PREVIS_TRY(roughness, node.number("roughness", m.roughness, kLevels));
     m.albedo = albedo;
     m.roughness = roughness;
     return m;
@@ -21,9 +21,9 @@ Result<Camera> read_camera(const JsonNode& node) {
     PREVIS_CHECK(node.expect_object({"name", "position", "target", "fov"}));
     Camera c;
     PREVIS_TRY(name, node.string("name"));
-    PREVIS_TRY(position, node.vec3("position", c.position));
-    PREVIS_TRY(target, node.vec3("target", c.target));
-    PREVIS_TRY(fov, node.number_in("fov", c.fov_deg, 0.0f, 180.0f, true));
+    PREVIS_TRY(position, node.vec3("position", c.position, kCoordinates));
+    PREVIS_TRY(target, node.vec3("target", c.target, kCoordinates));
+    PREVIS_TRY(fov, node.number("fov", c.fov_deg, Range::open(0, 180)));
     if (position == target) return std::unexpected(node.error("position and target are the same point"));
     c.name = name;
     c.position = position;
@@ -36,24 +36,24 @@ Result<Camera> read_camera(const JsonNode& node) {
 Result<Mesh> read_shape(const JsonNode& node, const std::string& type,
                         const std::filesystem::path& dir) {
     if (type == "box") {
-        PREVIS_TRY(size, node.vec3("size", glm::vec3(1)));
+        PREVIS_TRY(size, node.vec3("size", glm::vec3(1), kSizes));
         return make_box(size);
     }
     if (type == "plane") {
         glm::vec2 size{1.0f};
         if (node.has("size")) {
-            PREVIS_TRY(s, node.child("size").as_vec2());
+            PREVIS_TRY(s, node.child("size").as_vec2(kSizes));
             size = s;
         }
         return make_plane(size);
     }
     if (type == "cylinder") {
-        PREVIS_TRY(radius, node.number_in("radius", 0.5f, 0.0f, 1e4f, true));
-        PREVIS_TRY(height, node.number_in("height", 1.0f, 0.0f, 1e4f, true));
+        PREVIS_TRY(radius, node.number("radius", 0.5f, kSizes));
+        PREVIS_TRY(height, node.number("height", 1.0f, kSizes));
         return make_cylinder(radius, height);
     }
     if (type == "sphere") {
-        PREVIS_TRY(radius, node.number_in("radius", 0.5f, 0.0f, 1e4f, true));
+        PREVIS_TRY(radius, node.number("radius", 0.5f, kSizes));
         return make_sphere(radius);
     }
     if (type == "mesh") {
@@ -63,7 +63,7 @@ Result<Mesh> read_shape(const JsonNode& node, const std::string& type,
         return mesh;
     }
     return std::unexpected(node.child("type").error(
-        "unknown object type \"" + type + "\" (box, plane, cylinder, sphere or mesh)"));
+        "unknown object type " + in_quotes(type) + " (box, plane, cylinder, sphere or mesh)"));
 }
 
 Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir, Venue& venue) {
@@ -73,17 +73,17 @@ Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir,
     PREVIS_TRY(type, node.string("type"));
     PREVIS_TRY(mesh, read_shape(node, type, dir));
     Transform t;
-    PREVIS_TRY(position, node.vec3("position", t.position));
-    PREVIS_TRY(rotation, node.vec3("rotation", t.rotation_deg));
+    PREVIS_TRY(position, node.vec3("position", t.position, kCoordinates));
+    PREVIS_TRY(rotation, node.vec3("rotation", t.rotation_deg, kAngles));
     t.position = position;
     t.rotation_deg = rotation;
     if (node.has("scale")) {
         const JsonNode scale = node.child("scale");
         if (scale.value().is_number()) {
-            PREVIS_TRY(s, scale.as_number());
+            PREVIS_TRY(s, scale.as_number(kScales));
             t.scale = glm::vec3(s);
         } else {
-            PREVIS_TRY(s, scale.as_vec3());
+            PREVIS_TRY(s, scale.as_vec3(kScales));
             t.scale = s;
         }
     }
@@ -93,7 +93,7 @@ Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir,
         auto it = std::find_if(venue.materials.begin(), venue.materials.end(),
                                [&](const Material& m) { return m.name == material_name; });
         if (it == venue.materials.end())
-            return std::unexpected(node.child("material").error("unknown material \"" + material_name + "\""));
+            return std::unexpected(node.child("material").error("unknown material " + in_quotes(material_name)));
         material = std::size_t(it - venue.materials.begin());
     }
     venue.meshes.push_back(std::move(mesh));

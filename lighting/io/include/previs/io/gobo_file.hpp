@@ -1,4 +1,5 @@
-// Gobo images (PNG, JPEG, ... through OpenImageIO) as linear RGB transmission.
+// Gobo images as linear RGB transmission: PNG, JPEG, EXR, ... through OpenImageIO, SVG through
+// librsvg. The conventions are in gobos/README.md.
 #pragma once
 
 #include <filesystem>
@@ -8,8 +9,14 @@
 
 namespace previs::io {
 
-// Reads an image and converts it to linear RGB (sRGB-encoded files are decoded). A grey
-// image becomes three equal channels; alpha, if any, is dropped.
+// The side of the square an SVG is drawn into: the built-in gobos' size.
+inline constexpr int kSvgGoboSize = 512;
+
+// Reads a gobo image as the light it lets through, in linear RGB. A raster image is decoded from
+// sRGB unless it says otherwise; a grey one becomes three equal channels; alpha multiplies the
+// colour (as in GDTF, transparent is the gobo holder). An SVG is drawn as QLC+ draws its gobos:
+// black is metal and transparent is open within a round aperture, fitted into kSvgGoboSize
+// squared. An image must be a regular file, at most 4096 x 4096 pixels.
 Result<Image> load_gobo_image(const std::filesystem::path& file);
 
 }  // namespace previs::io
