@@ -690,6 +690,70 @@ TEST_F(CueFileTest, StrobeWithoutRate) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Hardening: every number within its documented range, and files that are not cue files.
+
+TEST_F(CueFileTest, ValuesOutsideTheirRanges) {
+    const std::vector<std::pair<std::string, std::string>> table = {
+        // 1e308 is finite as a double, infinite as the float a fixture state holds.
+        {R"({"Pan": 1e308})", "Pan: 1e+308 is out of range [-270, 270]"},
+        {R"({"Tilt": -1e308})", "Tilt: -1e+308 is out of range [-135, 135]"},
+        {R"({"Zoom": 1e308})", "Zoom: 1e+308 is out of range [5.5, 55]"},
+        {R"({"Dimmer": 1e308})", "Dimmer: 1e+308 is out of range [0, 1]"},
+        {R"({"Color": [1e308, 0, 0]})", "Color: [1e+308,0,0] has a component outside [0, 1]"},
+        {R"({"Gobo1Pos": 1e308})", "Gobo1Pos: 1e+308 is out of range [-720, 720]"},
+        {R"({"Gobo1Pos": {"rotation": 0, "spin": 1e308}})", "Gobo1Pos.spin: 1e+308 is out of range [-1000, 1000]"},
+        {R"({"Prism1Pos": {"rotation": -1e308}})", "Prism1Pos.rotation: -1e+308 is out of range [-720, 720]"},
+        {R"({"Gobo2": {"slot": 1, "shake": 1e308}})", "Gobo2.shake: 1e+308 is out of range [0, 100]"},
+        {R"({"Shutter1": {"strobe": 1e308}})", "Shutter1.strobe: 1e+308 is out of range (0, 100]"},
+        {R"({"Shutter1": {"strobe": -1}})", "Shutter1.strobe: -1 is out of range (0, 100]"},
+    };
+    for (const auto& [values, expected] : table) {
+        SCOPED_TRACE(values);
+        EXPECT_EQ(value_error("101", values), name() + ": cues[0].fixtures.101." + expected);
+    }
+}
+
+TEST_F(CueFileTest, TimesOfADayAtMost) {
+    EXPECT_EQ(cues_error(R"({"number": 1, "fade": 1e308})"),
+              name() + ": cues[0].fade: 1e+308 is longer than a day (times are seconds, at most 86400)");
+    EXPECT_EQ(cues_error(R"({"number": 1, "follow": 86400.5})"),
+              name() + ": cues[0].follow: 86400.5 is longer than a day (times are seconds, at most 86400)");
+    EXPECT_EQ(load_error(R"({"version": 1, "back_fade": 1e308, "cues": []})"),
+              name() + ": back_fade: 1e+308 is longer than a day (times are seconds, at most 86400)");
+    EXPECT_EQ(load_ok(R"({"version": 1, "cues": [{"number": 1, "fade": 86400}]})").cues.at(0).timing.fade_s, 86400.0);
+}
+
+// A typo'd duplicate fails like an unknown field instead of keeping one of the two.
+TEST_F(CueFileTest, DuplicateKeys) {
+    EXPECT_EQ(value_error("101", R"({"Dimmer": 0.5, "Dimmer": 1})"),
+              name() + ": cues[0].fixtures.101: duplicate field \"Dimmer\"");
+    EXPECT_EQ(cues_error(R"({"number": 1, "fixtures": {"101": {}, "101": {"Dimmer": 1}}})"),
+              name() + ": cues[0].fixtures: duplicate field \"101\"");
+    EXPECT_EQ(cues_error(R"({"number": 1, "fade": 2, "fade": 3})"), name() + ": cues[0]: duplicate field \"fade\"");
+}
+
+TEST_F(CueFileTest, NumbersBeyondADoubleAndDeepNesting) {
+    EXPECT_EQ(load_error(R"({"version": 1, "back_fade": 1e999, "cues": []})"),
+              name() + ":1:33: number 1e999 is out of range");
+    // "cues" opens level 2 at column 24; level 65 is 63 brackets on.
+    EXPECT_EQ(load_error(R"({"version": 1, "cues": )" + test::nested_arrays(100000) + "}"),
+              name() + ":1:87: nested deeper than 64 levels");
+}
+
+TEST_F(CueFileTest, FilesThatAreNotCueFiles) {
+    const auto error = [&](const fs::path& file) {
+        auto cues = io::load_cues(file, rig_);
+        return cues ? std::string("loaded") : cues.error().message;
+    };
+    EXPECT_EQ(error("/dev/zero"), "/dev/zero: not a regular file (a character device)");
+    test::make_fifo(dir() / "fifo.json");
+    EXPECT_EQ(error(dir() / "fifo.json"), (dir() / "fifo.json").string() + ": not a regular file (a FIFO)");
+    EXPECT_EQ(error(dir()), dir().string() + ": not a regular file (a directory)");
+    test::make_sparse_file(file(), (std::uintmax_t(16) << 20) + 1);
+    EXPECT_EQ(error(file()), name() + ": too large: 16777217 bytes, more than the 16 MiB a JSON file may have");
+}
+
+// ---------------------------------------------------------------------------------------------
 // Atomic saves
 
 TEST_F(CueFileTest, AtomicWriteCreatesAndReplaces) {

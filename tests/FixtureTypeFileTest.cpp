@@ -21,6 +21,8 @@
 #include "previs/core/param.hpp"
 #include "previs/io/fixture_type_file.hpp"
 
+#include "test_files.hpp"
+
 namespace fs = std::filesystem;
 using namespace previs;
 
@@ -574,6 +576,8 @@ class FixtureTypeFile : public ::testing::Test {
         return (dir_ / "type.json").string() + ": " + rest;
     }
 
+    const fs::path& dir() const { return dir_; }
+
   private:
     fs::path dir_;
 };
@@ -857,4 +861,74 @@ TEST_F(FixtureTypeFile, MalformedJsonNamesLineAndColumn) {
     const std::string message = error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny",,)"));
     EXPECT_EQ(message.rfind(at("").substr(0, at("").size() - 2) + ":3:", 0), 0u) << message;
     EXPECT_NE(message.find("malformed JSON"), std::string::npos) << message;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hardening: every number within its documented range, and files that are not type files.
+
+TEST_F(FixtureTypeFile, NumbersOutsideTheirRanges) {
+    struct Bad {
+        std::string from, to, expected;
+    };
+    const std::vector<Bad> table = {
+        // 1e308 is finite as a double, infinite as the float the type holds.
+        {R"("pan_range": 540)", R"("pan_range": 1e308)", "physical.pan_range: 1e+308 is out of range [0, 720]"},
+        {R"("zoom": [10, 30])", R"("zoom": [1e308, 30])", "physical.zoom: [1e+308,30] has a component outside (0, 180)"},
+        {R"("zoom": [10, 30])", R"("zoom": [10, 30], "pan_speed": 1e308)",
+         "physical.pan_speed: 1e+308 is out of range (0, 10000)"},
+        {R"("zoom": [10, 30])", R"("zoom": [10, 30], "luminous_flux": 0)",
+         "physical.luminous_flux: 0 is out of range (0, 1e+07)"},
+        {R"("zoom": [10, 30])", R"("zoom": [10, 30], "body": [0, 0.3, 0.5])",
+         "physical.body: [0,0.3,0.5] has a component outside (0, 10]"},
+        {R"("zoom": [10, 30])", R"("zoom": [10, 30], "body": [0.4, 0.3, 1e308])",
+         "physical.body: [0.4,0.3,1e+308] has a component outside (0, 10]"},
+        {R"("color": {"wheel")", R"("color": {"cto_kelvin": 1e308, "wheel")",
+         "color.cto_kelvin: 1e+308 is out of range [1000, 10000]"},
+        {R"("color": [1, 0, 0])", R"("color": [1e308, 0, 0])",
+         "color.wheel.slots[0].color: [1e+308,0,0] has a component outside [0, 1]"},
+        {R"("physical": [1, 20])", R"("physical": [1, 1e308])",
+         "modes[0].channels[3].ranges[2].physical: [1,1e+308] has a component outside [0, 100]"},
+        // A linear Pan range within the type's own travel, so a decoded state is one a cue takes.
+        {R"({"slot": 1, "attribute": "Pan", "default": 32768})",
+         R"({"slot": 1, "attribute": "Pan", "default": 32768, "ranges": [
+              {"dmx": [0, 65535], "kind": "linear", "physical": [-300, 300]}]})",
+         "modes[0].channels[0].ranges[0].physical: [-300,300] has a component outside [-270, 270]"},
+        {R"({"dmx": [128, 255], "kind": "slot", "slot": 1})",
+         R"({"dmx": [128, 200], "kind": "slot", "slot": 1}, {"dmx": [201, 255], "kind": "spin", "physical": [1, 1e308]})",
+         "modes[0].channels[2].ranges[2].physical: [1,1e+308] has a component outside [-1000, 1000]"},
+        {R"({"dmx": [128, 255], "kind": "slot", "slot": 1})",
+         R"({"dmx": [128, 200], "kind": "slot", "slot": 1}, {"dmx": [201, 255], "kind": "shake", "slot": 1, "physical": [-1, 5]})",
+         "modes[0].channels[2].ranges[2].physical: [-1,5] has a component outside [0, 100]"},
+        {R"("default": 32768)", R"("default": 1e308)", "modes[0].channels[0].default: expected a whole number, got 1e+308"},
+        // A typo'd duplicate fails like an unknown field.
+        {R"("name": "Tiny",)", R"("name": "Tiny", "name": "Tinier",)", "duplicate field \"name\""},
+        {R"({"slot": 2, "attribute": "Pan", "fine": true})", R"({"slot": 2, "attribute": "Pan", "fine": true, "slot": 5})",
+         "modes[0].channels[1]: duplicate field \"slot\""},
+    };
+    for (const Bad& bad : table) {
+        SCOPED_TRACE(bad.to);
+        EXPECT_EQ(error_of(with(base, bad.from, bad.to)), at(bad.expected));
+    }
+}
+
+TEST_F(FixtureTypeFile, NumbersBeyondADoubleAndDeepNesting) {
+    const std::string file = (dir() / "type.json").string();
+    // Line 4 is `  "physical": {"pan_range": 540, ...`.
+    EXPECT_EQ(error_of(with(base, R"("pan_range": 540)", R"("pan_range": 1e999)")),
+              file + ":4:33: number 1e999 is out of range");
+    EXPECT_EQ(error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny", "notes": )" + test::nested_arrays(100000) + ",")),
+              file + ":3:91: nested deeper than 64 levels");  // the notes' 64th bracket: column 28 + 63
+}
+
+TEST_F(FixtureTypeFile, FilesThatAreNotTypeFiles) {
+    const auto error = [](const fs::path& file) {
+        auto type = io::load_fixture_type(file, gobo_dir);
+        return type ? std::string("loaded") : type.error().message;
+    };
+    EXPECT_EQ(error("/dev/zero"), "/dev/zero: not a regular file (a character device)");
+    test::make_fifo(dir() / "fifo.json");
+    EXPECT_EQ(error(dir() / "fifo.json"), (dir() / "fifo.json").string() + ": not a regular file (a FIFO)");
+    test::make_sparse_file(dir() / "huge.json", std::uintmax_t(1) << 30);
+    EXPECT_EQ(error(dir() / "huge.json"),
+              (dir() / "huge.json").string() + ": too large: 1073741824 bytes, more than the 16 MiB a JSON file may have");
 }

@@ -1459,6 +1459,37 @@ TEST_F(RigTest, ErrorNamesTheFixturesIndex) {
               show_file() + ": rig.fixtures[1].look.dimmer: 3 is out of range [0, 1]");
 }
 
+TEST_F(RigTest, BadLookAndPlaceNumbers) {
+    const std::vector<BadInput> table = {
+        {R"({"pan": 1e308})", "look.pan: 1e+308 is out of range [-270, 270]"},
+        {R"({"tilt": -1e308})", "look.tilt: -1e+308 is out of range [-135, 135]"},
+        {R"({"zoom": 1e308})", "look.zoom: 1e+308 is out of range [5.5, 55]"},
+        {R"({"aim": [1e308, 0, 0]})", "look.aim: [1e+308,0,0] has a component outside [-1000, 1000]"},
+        {R"({"gobo1_rotation": 1e308})", "look.gobo1_rotation: 1e+308 is out of range [-720, 720]"},
+        {R"({"gobo2_spin_rpm": -1e308})", "look.gobo2_spin_rpm: -1e+308 is out of range [-1000, 1000]"},
+        {R"({"prism_rotation": 721})", "look.prism_rotation: 721 is out of range [-720, 720]"},
+        {R"({"prism_spin_rpm": 1001})", "look.prism_spin_rpm: 1001 is out of range [-1000, 1000]"},
+        {R"({"color": [0, 1e308, 0]})", "look.color: [0,1e+308,0] has a component outside [0, 1]"},
+        {R"({"strobe_hz": 1e308})", "look.strobe_hz: 1e+308 is out of range [0, 100]"},
+        {R"({"dimmer": 0.5, "dimmer": 1})", "look: duplicate field \"dimmer\""},
+    };
+    for (const BadInput& bad : table) {
+        SCOPED_TRACE(bad.json);
+        EXPECT_EQ(look_error(bad.json), show_file() + ": rig.fixtures[0]." + bad.expected);
+    }
+    EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "position": [0, 0, 1e308]})")),
+              show_file() + ": rig.fixtures[0].position: [0,0,1e+308] has a component outside [-1000, 1000]");
+    EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "mounting": [1e308, 0, 0]})")),
+              show_file() + ": rig.fixtures[0].mounting: [1e+308,0,0] has a component outside [-720, 720]");
+    EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "address": 2})")),
+              show_file() + ": rig.fixtures[0]: duplicate field \"address\"");
+}
+
+TEST_F(RigTest, TypeFileThatIsNotARegularFile) {
+    EXPECT_EQ(load_error(write_rig_show(R"({"fixture_types": {"x": "/dev/zero"}, "fixtures": []})")),
+              "/dev/zero: not a regular file (a character device)");
+}
+
 TEST_F(RigTest, UnknownTopLevelFieldStillListsRig) {
     write_text(dir() / "venue.json", minimal_venue);
     write_text(dir() / "show.json", R"({ "venue": "venue.json", "spots": [], "rigs": {} })");
