@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # FooTest: needs nothing. FooGLTest: needs a GL context (EGL; llvmpipe without a GPU).
 add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp
-                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp PlaybackTest.cpp)
+                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp PlaybackTest.cpp
+                          ImageTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 

@@ -74,9 +74,11 @@ std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, int x, int y, dou
 }
 
 // Share of the pixels on the plane that fall within the spot's gobo (where a mirrored or turned
-// picture could differ) whose rendered value is within `tolerance` of `expected`.
+// picture could differ) whose rendered value is within `tolerance` of `expected`. Pixels whose uv
+// is within `margin` of the gobo's edge are left out: where the gobo is much minified, its mip
+// levels blend in the black border.
 double matching_share(const Image& image, const Show& show, double tolerance,
-                      const std::function<glm::dvec3(glm::dvec3)>& expected) {
+                      const std::function<glm::dvec3(glm::dvec3)>& expected, double margin = 0.0) {
     const float aspect = show.gobos[show.spots[0].gobo_index].image.aspect();
     int on_plane = 0, matching = 0;
     for (int y = 0; y < kSize.y; ++y)
@@ -84,8 +86,8 @@ double matching_share(const Image& image, const Show& show, double tolerance,
             const auto p = pixel_on_plane(show.venue.cameras.front(), x, y, 0.0, show.venue.bounds());
             if (!p || std::abs(p->x) > 6 || std::abs(p->y) > 6) continue;
             const test::ReferenceUv r = test::reference_uv(show.spots[0], aspect, *p);
-            if (!r.in_front || glm::any(glm::lessThan(r.uv, glm::dvec2(0))) ||
-                glm::any(glm::greaterThan(r.uv, glm::dvec2(1))))
+            if (!r.in_front || glm::any(glm::lessThan(r.uv, glm::dvec2(margin))) ||
+                glm::any(glm::greaterThan(r.uv, glm::dvec2(1.0 - margin))))
                 continue;
             ++on_plane;
             const glm::dvec3 e = expected(*p);
@@ -135,6 +137,35 @@ TEST_F(RendererGLTest, GoboViewMatchesTheCpuReferenceAndNotAMirroredOrTurnedOne)
 
     // And the F is really there: a good part of the gobo's footprint is open.
     EXPECT_GT(matching_share(picture, show, 0.5, [](glm::dvec3) { return glm::dvec3(1.0); }), 0.2);
+}
+
+// A large gobo beside a 1 x 20000 strip: every layer of the gobo array is at most 1024 a side
+// (one 4096 x 4096 gobo made each layer that size; the strip made them taller than GL allows, and
+// nothing was lit), each image resampled into it, the projector keeping the image's aspect.
+TEST_F(RendererGLTest, LargeGobosAreResampledIntoBoundedLayers) {
+    // R runs with u, G with v (image rows top to bottom), B is constant: the picture is (u, v, 0.25).
+    Image ramp(1600, 1200, 3);
+    for (int y = 0; y < ramp.height; ++y)
+        for (int x = 0; x < ramp.width; ++x) {
+            ramp.at(x, y, 0) = (float(x) + 0.5f) / float(ramp.width);
+            ramp.at(x, y, 1) = 1.0f - (float(y) + 0.5f) / float(ramp.height);
+            ramp.at(x, y, 2) = 0.25f;
+        }
+    Show show = plane_show(ramp);
+    show.gobos.push_back({"strip", open_white(1)});
+    show.gobos.back().image = Image(1, 20000, 3);
+    EXPECT_EQ(gl::gobo_layer_size(show.gobos), glm::ivec2(1024, 1024));
+
+    const Image picture = render(show, gl::ViewMode::gobo);
+    const auto expected = [&](glm::dvec3 p) {
+        return glm::dvec3(test::reference_uv(show.spots[0], ramp.aspect(), p).uv, 0.25);
+    };
+    EXPECT_GE(matching_share(picture, show, 0.03, expected, 0.03), 0.99);
+    // The ramp is not symmetric: read the other way round it must not match.
+    EXPECT_LT(matching_share(picture, show, 0.03, [&](glm::dvec3 p) {
+                  const glm::dvec3 e = expected(p);
+                  return glm::dvec3(1.0 - e.x, e.y, e.z);
+              }, 0.03), 0.5);
 }
 
 // A spot 1 m above a floor, under a ceiling 1 m above it. The ceiling is behind the lens, where

@@ -8,6 +8,7 @@ add_library(previs_core
   src/fixture_numbers.cpp
   src/fixture_spot.cpp
   src/fixture_type.cpp
+  src/image.cpp
   src/mesh.cpp
   src/projector.cpp
   src/raycast.cpp

@@ -7,7 +7,19 @@
 
 namespace previs::gl {
 
-Texture upload_display_texture(const Image& image) {
+namespace {
+
+// Beyond what a UI shows, and within every GL's largest texture (a gobo may be 1 x 20000).
+constexpr int kMaxSide = 1024;
+
+}  // namespace
+
+Texture upload_display_texture(const Image& picture) {
+    const float shrink = float(kMaxSide) / float(std::max(picture.width, picture.height));
+    const Image shrunk = shrink >= 1.0f ? Image{}
+                                        : resample(picture, std::max(1, int(std::lround(picture.width * shrink))),
+                                                   std::max(1, int(std::lround(picture.height * shrink))));
+    const Image& image = shrink >= 1.0f ? picture : shrunk;
     std::vector<std::uint8_t> rgba(std::size_t(image.width) * image.height * 4, 255);
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)

@@ -18,17 +18,15 @@ constexpr std::array<std::string_view, 4> kViewNames = {"lit", "uv", "gobo", "cl
 
 constexpr int kTile = 16;  // pixels; must match cull.comp and scene.frag
 
-// Every gobo layer shares one size: the largest image's. Rows are flipped on upload because GL
+// An image resampled over a whole layer (gobo_layer_size). Rows are flipped on upload because GL
 // puts v = 0 at the bottom while images start at the top: the image's top stays the gobo's up.
 std::vector<float> gobo_layer_texels(const Image& image, glm::ivec2 size) {
+    const Image layer = resample(image, size.x, size.y);
     std::vector<float> texels(std::size_t(size.x) * size.y * 4);
     for (int y = 0; y < size.y; ++y) {
         for (int x = 0; x < size.x; ++x) {
-            // Nearest-neighbour resampling only happens when gobos of different sizes are mixed.
-            const int sx = std::min(image.width - 1, x * image.width / size.x);
-            const int sy = std::min(image.height - 1, (size.y - 1 - y) * image.height / size.y);
             float* t = &texels[(std::size_t(y) * size.x + x) * 4];
-            for (int c = 0; c < 3; ++c) t[c] = image.at(sx, sy, c);
+            for (int c = 0; c < 3; ++c) t[c] = layer.at(x, size.y - 1 - y, c);
             t[3] = 1.0f;
         }
     }
@@ -36,6 +34,12 @@ std::vector<float> gobo_layer_texels(const Image& image, glm::ivec2 size) {
 }
 
 }  // namespace
+
+glm::ivec2 gobo_layer_size(std::span<const Gobo> gobos) {
+    glm::ivec2 size{1, 1};
+    for (const Gobo& g : gobos) size = glm::max(size, glm::ivec2(g.image.width, g.image.height));
+    return glm::min(size, glm::ivec2(kMaxGoboLayerSize));
+}
 
 std::optional<ViewMode> parse_view_mode(std::string_view name) {
     for (std::size_t i = 0; i < kViewNames.size(); ++i)
@@ -72,8 +76,7 @@ void Renderer::load(const Show& show) {
     shadows_.invalidate();
 
     // Gobos: one texture array, mipmapped, clamped to a black border (outside is only metal).
-    glm::ivec2 size{1, 1};
-    for (const Gobo& g : show.gobos) size = glm::max(size, glm::ivec2(g.image.width, g.image.height));
+    const glm::ivec2 size = gobo_layer_size(show.gobos);
     const auto layers = GLsizei(std::max<std::size_t>(show.gobos.size(), 1));
     const auto levels = GLsizei(1 + std::floor(std::log2(float(std::max(size.x, size.y)))));
     gobo_array_ = create_texture(GL_TEXTURE_2D_ARRAY);

@@ -29,4 +29,9 @@ struct Image {
     float aspect() const { return height > 0 ? float(width) / float(height) : 1.0f; }
 };
 
+// `image` stretched over width x height pixels, each the mean of the area of the image it covers
+// (a box filter: exact for whole-number ratios either way, no aliasing when shrinking). The same
+// size gives a copy. Precondition: both sizes at least 1 x 1.
+Image resample(const Image& image, int width, int height);
+
 }  // namespace previs

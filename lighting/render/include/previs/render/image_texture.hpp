@@ -6,7 +6,8 @@
 
 namespace previs::gl {
 
-// Linear values are sRGB-encoded on the way, as a UI draws them without conversion.
+// Linear values are sRGB-encoded on the way, as a UI draws them without conversion. A picture
+// larger than 1024 on a side is resampled to fit, keeping its aspect ratio.
 Texture upload_display_texture(const Image& image);
 
 }  // namespace previs::gl

@@ -45,6 +45,14 @@ struct FrameStats {
 // Most spots one frame can hold (the tile masks have 32 words of 32 bits).
 inline constexpr std::size_t kMaxSpots = 1024;
 
+// The largest side of a gobo layer: GDTF's largest wheel image. Larger images are resampled.
+inline constexpr int kMaxGoboLayerSize = 1024;
+
+// The size every layer of the gobo texture array has: the largest image's on each axis, at most
+// kMaxGoboLayerSize, so that one large gobo does not make every layer large. Each image is
+// resampled into it; the projector keeps the image's own aspect ratio.
+glm::ivec2 gobo_layer_size(std::span<const Gobo> gobos);
+
 class Renderer {
 public:
     // Builds the shader programs; needs a current 4.5 core context.
