@@ -55,4 +55,9 @@ inline Image to_image(const DisplayImage& display) {
     return image;
 }
 
+// `image` stretched over width x height pixels, each the mean of the area of the image it covers
+// (a box filter: exact for whole-number ratios either way, no aliasing when shrinking). The same
+// size gives a copy. Precondition: both sizes at least 1 x 1.
+Image resample(const Image& image, int width, int height);
+
 }  // namespace previs
