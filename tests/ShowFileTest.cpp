@@ -612,6 +612,9 @@ TEST_F(IoTest, BadCameraAndMaterialNumbers) {
         {R"({"name": "c", "position": [1e308, 0, 0]})", "cameras[0].position: [1e+308,0,0] has a component outside [-1000, 1000]"},
         {R"({"name": "c", "target": [0, 0, -1e308]})", "cameras[0].target: [0,0,-1e+308] has a component outside [-1000, 1000]"},
         {R"({"name": "c", "fov": 1e308})", "cameras[0].fov: 1e+308 is out of range (0, 180)"},
+        {R"({"name": "foh", "position": [0, -9, 3]}, {"name": "side", "position": [9, 0, 3]},
+            {"name": "foh", "position": [0, -8, 3]})",
+         "cameras[2].name: a second camera named \"foh\" (as cameras[0])"},
     };
     for (const BadInput& bad : table) {
         SCOPED_TRACE(bad.json);

@@ -131,6 +131,12 @@ Result<Venue> load_venue(const std::filesystem::path& file) {
         PREVIS_CHECK(cameras.expect_array());
         for (std::size_t i = 0; i < cameras.value().size(); ++i) {
             PREVIS_TRY(camera, read_camera(cameras.element(i)));
+            // Cameras are chosen by name (--camera, file names of stills): two of one name
+            // would make one unreachable and overwrite its stills.
+            for (std::size_t j = 0; j < venue.cameras.size(); ++j)
+                if (venue.cameras[j].name == camera.name)
+                    return std::unexpected(cameras.element(i).child("name").error(
+                        "a second camera named " + in_quotes(camera.name) + " (as cameras[" + std::to_string(j) + "])"));
             venue.cameras.push_back(camera);
         }
     }
