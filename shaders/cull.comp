@@ -1,20 +1,22 @@
 #version 450 core
-// Tiled light culling: for each 16 x 16 pixel tile, the spots whose cone can reach the geometry
-// the tile sees. The tile's depths (from the depth prepass) are split at the middle of their
-// range into a near and a far part, each bounded by a sphere in world space, so that a tile on a
-// silhouette (a performer against the floor far behind) is not one huge sphere; a spot is kept
-// unless its cone misses both spheres (cone-sphere test, B. Wronski). One invocation per tile, no shared memory or atomics: every loop has the same
-// trip count in all invocations, which suits SIMD CPUs (llvmpipe) as well as GPUs. The result
-// is a bit mask per tile, read in index order by scene.frag, so the spots are summed in the
-// same order every frame: stills stay deterministic. Each tile's record starts with a summary
-// word (bit w set: word w is not empty), so a pixel reads only the words that hold candidates.
-// scene.frag then tests each candidate's cone per pixel before projecting anything.
+// Tiled light culling: for each 16 x 16 pixel tile, the spots whose cone can reach the geometry the
+// tile sees (a dark spot reaches none). The tile's depths (from the depth prepass) are split at the
+// middle of their range into a near and a far part, each bounded by a sphere in world space, so
+// that a tile on a silhouette (a performer against the floor far behind) is not one huge sphere; a
+// spot is kept unless its cone misses both spheres (cone-sphere test, B. Wronski). One invocation
+// per tile, no shared memory or atomics: every loop has the same trip count in all invocations,
+// which suits SIMD CPUs (llvmpipe) as well as GPUs. The result is a bit mask per tile, read in
+// index order by scene.frag, so the spots are summed in the same order every frame: stills stay
+// deterministic. Each tile's record starts with a summary word (bit w set: word w is not empty), so
+// a pixel reads only the words that hold candidates. scene.frag then tests each candidate's cone
+// per pixel before projecting anything.
 
 #define TILE 16       // pixels; must match kTile in lighting/render/src/renderer.cpp
 #define MAX_WORDS 32  // 1024 spots; must match kMaxSpots in lighting/render/renderer.hpp
 
 // Two vec4 per spot: apex and cos(half-angle), axis and sin(half-angle). A uniform block, as
-// every invocation reads the same spot at the same time. Filled by Renderer::render.
+// every invocation reads the same spot at the same time. Filled by Renderer::render, which gives
+// a dark spot (it lights nothing) a cosine above 1: kDarkCone in renderer.cpp.
 layout(std140, binding = 0) uniform Cones { vec4 cones[2 * 1024]; };
 
 layout(local_size_x = 8, local_size_y = 8) in;  // 8 x 8 tiles
@@ -100,6 +102,7 @@ void main() {
             int i = w * 32 + b;
             if (i >= u_spot_count) break;
             vec4 apex_cos = cones[2 * i], axis_sin = cones[2 * i + 1];
+            if (apex_cos.w > 1.0) continue;  // dark
             if (reaches(apex_cos, axis_sin, near_sphere) || reaches(apex_cos, axis_sin, far_sphere))
                 bits |= 1u << uint(b);
         }

@@ -302,55 +302,84 @@ Show shadow_show() {
     return show;
 }
 
-TEST_F(RigRenderGLTest, ABoxShadowsTheFloorWhereTheRayToTheLensHitsIt) {
-    const Show show = shadow_show();
+// What the reference says of each pixel of shadow_show's lit view, for the spots in show.spots
+// (the box spot among them): its floor's luminance without the box's shadow, and its kind: 0 not
+// compared (off the floor, hidden by the box, dim, or within 2 pixels of an outline or of the
+// picture's edge), 1 lit, 2 in the box's shadow.
+struct BoxShadowReference {
+    std::vector<int> kind;
+    std::vector<double> expected;
+};
+
+BoxShadowReference box_shadow_reference(const Show& show, const Spot& box_spot) {
     const glm::dvec3 lo = kBoxCentre - kBoxHalf, hi = kBoxCentre + kBoxHalf;
-    const glm::dvec3 eye(show.venue.cameras[0].position), lens(show.spots[0].position);
-    const Image on = render(show, gl::ViewMode::lit, true);
-    const Image off = render(show, gl::ViewMode::lit, false);
-    // Per pixel: 0 not compared (off the floor, the box hides it, or the beam is dim there),
-    // 1 lit, 2 in the box's shadow.
-    std::vector<int> kind(std::size_t(kSize.x) * kSize.y, 0);
-    std::vector<double> expected(kind.size(), 0.0);
+    const glm::dvec3 eye(show.venue.cameras[0].position), lens(box_spot.position);
+    BoxShadowReference r{std::vector<int>(std::size_t(kSize.x) * kSize.y, 0),
+                         std::vector<double>(std::size_t(kSize.x) * kSize.y, 0.0)};
     double peak = 0.0;
     for (int y = 0; y < kSize.y; ++y)
         for (int x = 0; x < kSize.x; ++x) {
             const auto p = floor_point(show, kSize, x, y);
             if (!p) continue;
             const std::size_t i = std::size_t(y) * kSize.x + x;
-            expected[i] = expected_luminance(show, *p).x;
-            peak = std::max(peak, expected[i]);
+            r.expected[i] = expected_luminance(show, *p).x;
+            peak = std::max(peak, r.expected[i]);
             if (test::segment_hits_box(*p, eye, lo, hi)) continue;
-            kind[i] = test::segment_hits_box(*p, lens, lo, hi) ? 2 : 1;
+            r.kind[i] = test::segment_hits_box(*p, lens, lo, hi) ? 2 : 1;
         }
-    for (std::size_t i = 0; i < kind.size(); ++i)
-        if (expected[i] < 0.2 * peak) kind[i] = 0;
-
-    Share with, without;
-    int shadowed = 0, lit = 0;
+    for (std::size_t i = 0; i < r.kind.size(); ++i)
+        if (r.expected[i] < 0.2 * peak) r.kind[i] = 0;
+    std::vector<int> kind(r.kind.size(), 0);
     for (int y = 2; y < kSize.y - 2; ++y)
         for (int x = 2; x < kSize.x - 2; ++x) {
             const std::size_t i = std::size_t(y) * kSize.x + x;
-            bool edge = false;  // within 2 pixels of an outline
+            bool edge = false;
             for (int dy = -2; dy <= 2; ++dy)
-                for (int dx = -2; dx <= 2; ++dx) edge |= kind[std::size_t(y + dy) * kSize.x + x + dx] != kind[i];
-            if (kind[i] == 0 || edge) continue;
-            const double value = on.at(x, y, 0), e = expected[i];
-            const bool is_lit = std::abs(value - e) <= 0.03 * e, is_dark = value < 0.05 * e;
-            ++with.considered;
-            if (kind[i] == 2) {
-                ++shadowed;
-                with.matching += is_dark;
-                ++without.considered;  // without shadows, the floor under the box is lit
-                without.matching += std::abs(off.at(x, y, 0) - e) <= 0.03 * e;
-            } else {
-                ++lit;
-                with.matching += is_lit;
-            }
+                for (int dx = -2; dx <= 2; ++dx) edge |= r.kind[std::size_t(y + dy) * kSize.x + x + dx] != r.kind[i];
+            if (!edge) kind[i] = r.kind[i];
         }
-    EXPECT_GT(shadowed, 500);
-    EXPECT_GT(lit, 5000);
-    EXPECT_GE(with.value(), 0.99) << with.matching << " of " << with.considered;
+    r.kind = std::move(kind);
+    return r;
+}
+
+struct BoxShadowPicture {
+    int lit = 0, shadowed = 0;  // pixels compared, by the reference's verdict
+    Share accuracy;             // lit ones within 3 % of the reference, shadowed ones under 5 %
+};
+
+BoxShadowPicture compare_box_shadow(const Image& picture, const BoxShadowReference& reference) {
+    BoxShadowPicture r;
+    for (std::size_t i = 0; i < reference.kind.size(); ++i) {
+        if (reference.kind[i] == 0) continue;
+        const double value = picture.at(int(i) % kSize.x, int(i) / kSize.x, 0), e = reference.expected[i];
+        ++r.accuracy.considered;
+        if (reference.kind[i] == 2) {
+            ++r.shadowed;
+            r.accuracy.matching += value < 0.05 * e;
+        } else {
+            ++r.lit;
+            r.accuracy.matching += std::abs(value - e) <= 0.03 * e;
+        }
+    }
+    return r;
+}
+
+TEST_F(RigRenderGLTest, ABoxShadowsTheFloorWhereTheRayToTheLensHitsIt) {
+    const Show show = shadow_show();
+    const BoxShadowReference reference = box_shadow_reference(show, show.spots[0]);
+    const BoxShadowPicture with = compare_box_shadow(render(show, gl::ViewMode::lit, true), reference);
+    EXPECT_GT(with.shadowed, 500);
+    EXPECT_GT(with.lit, 5000);
+    EXPECT_GE(with.accuracy.value(), 0.99) << with.accuracy.matching << " of " << with.accuracy.considered;
+    // Without shadows, the floor under the box is lit.
+    const Image off = render(show, gl::ViewMode::lit, false);
+    Share without;
+    for (std::size_t i = 0; i < reference.kind.size(); ++i)
+        if (reference.kind[i] == 2) {
+            ++without.considered;
+            without.matching +=
+                std::abs(off.at(int(i) % kSize.x, int(i) / kSize.x, 0) - reference.expected[i]) <= 0.03 * reference.expected[i];
+        }
     EXPECT_GE(without.value(), 0.99) << without.matching << " of " << without.considered;
 }
 
@@ -510,6 +539,83 @@ TEST_F(RigRenderGLTest, ShadowLayersAreRedrawnOnlyWhenTheirProjectorChanges) {
     renderer_->load(show);
     EXPECT_EQ(frame(spots), 3);
     EXPECT_EQ(frame(spots), 0);
+}
+
+// A dark spot (dimmer, luminous intensity or colour 0) gets no layer drawn until it lights; then
+// its layer is drawn unless it still holds the spot's projector from before it went dark.
+TEST_F(RigRenderGLTest, DarkSpotsGetTheirShadowLayersDrawnOnlyOnceTheyLight) {
+    const Show show = shadow_show();
+    const Spot lit = show.spots[0];
+    std::vector<Spot> spots(3, lit);
+    spots[1].position = {-1.5f, 0.5f, 4.0f};
+    spots[2].position = {1.5f, -0.5f, 3.5f};
+    spots[0].intensity = 0.0f;
+    spots[1].candela = 0.0f;
+    spots[2].color = glm::vec3(0.0f);
+    gl::OffscreenTarget target(kSize);
+    const gl::FrameSettings settings{.size = kSize, .view = gl::ViewMode::lit, .debug_spot = 0, .shadows = true};
+    const auto frame = [&] {
+        return renderer_->render(show, spots, show.venue.cameras[0], settings, target.framebuffer()).shadow_layers_rendered;
+    };
+
+    renderer_->load(show);
+    EXPECT_EQ(frame(), 0);  // a blackout draws no shadows
+    spots[1].candela = lit.candela;
+    EXPECT_EQ(frame(), 1);  // the spot that lit
+    EXPECT_EQ(frame(), 0);
+    spots[0].intensity = 0.5f;
+    spots[2].color = {0.0f, 0.2f, 0.0f};
+    EXPECT_EQ(frame(), 2);
+    EXPECT_EQ(frame(), 0);
+    spots[0].intensity = 0.0f;  // dark, then moved in the dark: drawn when it lights again
+    EXPECT_EQ(frame(), 0);
+    spots[0].tilt_deg = 20.0f;
+    EXPECT_EQ(frame(), 0);
+    spots[0].intensity = 1.0f;
+    EXPECT_EQ(frame(), 1);
+    spots[2].color = glm::vec3(0.0f);  // dark and lit again where it was: its layer still holds it
+    EXPECT_EQ(frame(), 0);
+    spots[2].color = glm::vec3(1.0f);
+    EXPECT_EQ(frame(), 0);
+}
+
+// The box's shadow is where the reference puts it after its spot went dark, moved in the dark
+// and lit again (a layer left from before would put it where the spot was). A second spot, dark
+// throughout, comes first: it must take nothing from the picture nor from the culling of the
+// spot after it.
+TEST_F(RigRenderGLTest, ASpotThatLightsAfterMovingInTheDarkShadowsWhereTheReferenceDoes) {
+    Show show = shadow_show();
+    Spot dark = show.spots[0];
+    dark.position = {-1.0f, 0.5f, 4.0f};
+    dark.intensity = 0.0f;
+    show.spots.insert(show.spots.begin(), dark);
+    Spot& spot = show.spots[1];
+    const Spot home = spot;
+    gl::OffscreenTarget target(kSize);
+    const gl::FrameSettings settings{
+        .size = kSize, .view = gl::ViewMode::lit, .debug_spot = 0, .shadows = true, .bodies = false};
+    const auto frame = [&] {
+        return renderer_->render(show, show.spots, show.venue.cameras[0], settings, target.framebuffer())
+            .shadow_layers_rendered;
+    };
+
+    renderer_->load(show);
+    spot.pan_deg = 40.0f;  // the box's shadow elsewhere
+    spot.tilt_deg = 25.0f;
+    EXPECT_EQ(frame(), 1);
+    spot.intensity = 0.0f;
+    EXPECT_EQ(frame(), 0);
+    EXPECT_EQ(max_value(renderer_->read_scene()), 0.0);  // no house light: a blackout is black
+    spot.pan_deg = home.pan_deg;
+    spot.tilt_deg = home.tilt_deg;
+    EXPECT_EQ(frame(), 0);
+    EXPECT_EQ(max_value(renderer_->read_scene()), 0.0);
+    spot.intensity = home.intensity;
+    EXPECT_EQ(frame(), 1);
+    const BoxShadowPicture r = compare_box_shadow(renderer_->read_scene(), box_shadow_reference(show, spot));
+    EXPECT_GT(r.shadowed, 500);
+    EXPECT_GT(r.lit, 5000);
+    EXPECT_GE(r.accuracy.value(), 0.99) << r.accuracy.matching << " of " << r.accuracy.considered;
 }
 
 // ---------------------------------------------------------------------------------------------

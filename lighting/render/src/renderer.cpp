@@ -20,6 +20,10 @@ constexpr std::array<std::string_view, 4> kViewNames = {"lit", "uv", "gobo", "cl
 
 constexpr int kTile = 16;  // pixels; must match cull.comp and scene.frag
 
+// The cosine of a dark spot's cone for cull.comp: above 1, which no real cone's is, so that the
+// spot stays out of every tile and costs the scene pass nothing. Must match cull.comp.
+constexpr float kDarkCone = 2.0f;
+
 // Every gobo layer shares one size: the largest image's. Rows are flipped on upload because GL
 // puts v = 0 at the bottom while images start at the top: the image's top stays the gobo's up.
 std::vector<float> gobo_layer_texels(const Image& image, glm::ivec2 size) {
@@ -184,7 +188,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     std::vector<glm::vec4> cones;
     cones.reserve(2 * spots.size());
     for (const SpotGpu& s : spots) {
-        cones.emplace_back(glm::vec3(s.position_intensity), s.cone_cull.x);
+        cones.emplace_back(glm::vec3(s.position_intensity), lights(s) ? s.cone_cull.x : kDarkCone);
         cones.emplace_back(glm::vec3(s.direction_cone_scale), s.cone_cull.y);
     }
     if (!cull_cones_) {

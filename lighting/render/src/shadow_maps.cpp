@@ -39,7 +39,9 @@ int ShadowMaps::update(const std::vector<SpotGpu>& spots, const VenueGeometry& v
 
     int rendered = 0;
     for (std::size_t i = 0; i < spots.size(); ++i) {
-        if (drawn_[i] == spots[i].view_projection) continue;
+        // A dark spot's layer waits until the spot lights (nothing samples it: the tile culling
+        // leaves dark spots out), and what drawn_ says the layer holds stays true meanwhile.
+        if (!lights(spots[i]) || drawn_[i] == spots[i].view_projection) continue;
         if (rendered == 0) {
             glUseProgram(depth_program);
             // Reversed depth (reversed_depth): a float resolves the same share of the distance

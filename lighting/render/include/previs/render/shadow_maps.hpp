@@ -1,7 +1,7 @@
 // One depth map per spot, rendered with the spot's own projector matrices (depth reversed:
 // reversed_depth) into a layer of a float depth texture array. A layer is re-rendered only when
 // its projector (pose, zoom) changes or the venue does: static looks cost nothing after their
-// first frame.
+// first frame. A dark spot's layer is drawn only once the spot lights (a blackout draws none).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -15,7 +15,7 @@ namespace previs::gl {
 
 class ShadowMaps {
 public:
-    // Brings every layer up to date; returns how many were re-rendered. `depth_program` is
+    // Brings every lit spot's layer up to date; returns how many were re-rendered. `depth_program` is
     // scene.vert + depth.frag.
     int update(const std::vector<SpotGpu>& spots, const VenueGeometry& venue, GLuint depth_program);
     void invalidate() { drawn_.clear(); }

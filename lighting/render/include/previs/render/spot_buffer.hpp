@@ -47,4 +47,11 @@ inline constexpr float kPrismOffset = 0.32f;
 // `aspect` is the gobo image's width / height; `bounds` the venue's.
 SpotGpu pack_spot(const Spot& spot, float aspect, const Aabb& bounds);
 
+// Whether the spot throws any light: a dark one (dimmer, luminous intensity or filter 0, as in
+// a blackout) lights nothing, so it needs no shadow map and the tile culling leaves it out.
+inline bool lights(const SpotGpu& spot) {
+    return spot.position_intensity.w > 0.0f &&
+           glm::any(glm::greaterThan(glm::vec3(spot.color_cone_offset), glm::vec3(0.0f)));
+}
+
 }  // namespace previs::gl
