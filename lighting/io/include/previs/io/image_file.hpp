@@ -12,11 +12,12 @@ namespace previs::io {
 
 enum class ImageEncoding { display8, linear_half };
 
-// zlib's level and libpng's row filter for PNG: chosen by measurement on the demo's 1920x1080
-// stills (`previs bench --stills` prints every level; README, "Writing images").
+// zlib's level and libpng's row filters for PNG. Chosen by measurement on the demo's 1920x1080
+// cue stills (`previs bench --stills` prints the grid): Paeth at level 3 encodes in 34 ms against
+// 85 ms for libpng's default (every filter tried per row, level 6), for files 20 % larger.
 struct PngSettings {
-    int level = 6;        // zlib's, 0-9
-    int filter = 0xf8;    // libpng's PNG_FILTER_* bits; 0xf8, all of them: libpng picks per row
+    int level = 3;       // zlib's, 0-9
+    int filter = 0x80;   // libpng's PNG_FILTER_* bits: PNG_FILTER_PAETH
 };
 inline constexpr PngSettings kPngSettings{};
 
