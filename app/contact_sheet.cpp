@@ -29,24 +29,6 @@ std::string printable(std::string_view text) {
     return out;
 }
 
-// Per output pixel along one axis: the input pixels it covers and how much of each.
-struct Tap {
-    int index;
-    float weight;
-};
-std::vector<std::vector<Tap>> box_taps(int from, int to) {
-    std::vector<std::vector<Tap>> taps(static_cast<std::size_t>(to));
-    const double step = double(from) / double(to);
-    for (int o = 0; o < to; ++o) {
-        const double lo = o * step, hi = (o + 1) * step;
-        for (int i = int(std::floor(lo)); i < int(std::ceil(hi)) && i < from; ++i) {
-            const double covered = std::min(hi, double(i + 1)) - std::max(lo, double(i));
-            if (covered > 0.0) taps[std::size_t(o)].push_back({i, float(covered / step)});
-        }
-    }
-    return taps;
-}
-
 // The font's lines are 12 units apart; its glyphs reach about 9 units below their top.
 int line_height(int scale) { return 12 * scale; }
 int band_height(int scale) { return 10 * scale + 6; }
@@ -69,21 +51,7 @@ void fill(Image& image, int x0, int y0, int x1, int y1, glm::vec3 color) {
 Image thumbnail(const DisplayImage& still, int width) {
     assert(still.width > 0 && still.height > 0 && still.channels >= 3 && width > 0);
     const int height = std::max(1, int(std::lround(double(width) * still.height / still.width)));
-    const auto columns = box_taps(still.width, width);
-    const auto rows = box_taps(still.height, height);
-    // Separable: across first (every input row), then down.
-    Image across(width, still.height, 3);
-    for (int y = 0; y < still.height; ++y)
-        for (int x = 0; x < width; ++x)
-            for (const Tap& t : columns[std::size_t(x)])
-                for (int c = 0; c < 3; ++c) across.at(x, y, c) += t.weight * float(still.at(t.index, y, c)) * (1.0f / 255.0f);
-    Image out(width, height, 3);
-    for (int y = 0; y < height; ++y)
-        for (const Tap& t : rows[std::size_t(y)])
-            for (int x = 0; x < width; ++x)
-                for (int c = 0; c < 3; ++c) out.at(x, y, c) += t.weight * across.at(x, t.index, c);
-    for (float& v : out.pixels) v = std::clamp(v, 0.0f, 1.0f);
-    return out;
+    return resample(to_image(still), width, height);
 }
 
 int text_width(std::string_view text, int scale) {
