@@ -263,8 +263,9 @@ void Server::Impl::run(std::stop_token stop) {
             due = std::min(due.value_or(Clock::time_point::max()), c.last_request + options.idle_timeout);
         }
         if (::poll(fds.data(), fds.size(), poll_timeout(due, before)) < 0) {
-            if (errno == EINTR) continue;
-            break;
+            // ENOMEM passes; the thread must not end and leave every console unanswered.
+            if (errno != EINTR) std::this_thread::sleep_for(kAcceptBackoff);
+            continue;
         }
         if (fds[0].revents) break;
         // One time for the whole wake-up: what it closes and accepts is decided at one instant.
