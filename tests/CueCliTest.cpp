@@ -581,6 +581,13 @@ TEST_F(CueCliTest, AFullDiskStopsAtTheFirstFailedWrite) {
     EXPECT_EQ(r.err, "previs: " + (out / "frame-00000.png").string() + ": cannot save: write: " + std::strerror(EFBIG) +
                          " (0 frames written before it)\n");
     EXPECT_TRUE(names_in(out).empty());
+
+    for (const char* name : {"still.png", "still.jpg", "still.exr"}) {
+        r = run_binary(binary, "render " + quote(demo_show) + " --out " + quote(out / name) + " " + size, dir(), limit);
+        expect_one_line_failure(r);
+        EXPECT_EQ(r.err, "previs: " + (out / name).string() + ": cannot save: write: " + std::strerror(EFBIG) + "\n");
+        EXPECT_TRUE(names_in(out).empty()) << name;
+    }
 }
 
 }  // namespace
