@@ -16,7 +16,6 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -80,8 +79,12 @@ TEST_F(ImageWriteTest, TemporariesAreHiddenExclusiveAndUnpredictable) {
     auto a = io::TemporaryFile::create(target, "cannot save");
     auto b = io::TemporaryFile::create(target, "cannot save");
     ASSERT_TRUE(a && b);
-    const std::regex shape("\\.out\\.tmp" + std::to_string(::getpid()) + "-[0-9a-f]{16}\\.png");
-    EXPECT_TRUE(std::regex_match(a->path().filename().string(), shape)) << a->path();
+    // ".out.tmpPID-" then 16 hex digits then ".png".
+    const std::string name = a->path().filename().string(), head = ".out.tmp" + std::to_string(::getpid()) + "-";
+    ASSERT_EQ(name.size(), head.size() + 16 + 4) << name;
+    EXPECT_EQ(name.substr(0, head.size()), head);
+    EXPECT_EQ(name.substr(head.size(), 16).find_first_not_of("0123456789abcdef"), std::string::npos) << name;
+    EXPECT_EQ(name.substr(head.size() + 16), ".png");
     EXPECT_NE(a->path(), b->path());
     EXPECT_EQ(a->path().parent_path(), dir());
     EXPECT_EQ(list_dir(dir()).size(), 2u);
