@@ -14,6 +14,9 @@ add_compile_options(-Wall -Wextra -Werror)
 if(PREVIS_SANITIZE)
   # Undefined behaviour stops the test that hit it, rather than printing and going on.
   add_compile_options(-fsanitize=${PREVIS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC 12's flow analysis is confused by the sanitizers' instrumentation and reports uninitialised
+  # members inside libstdc++ (<regex>'s std::function states); the normal build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=${PREVIS_SANITIZE})
 endif()
 
