@@ -8,9 +8,19 @@ add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp Patch
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
+# Sanitizer builds: in a process that opened a GL context, LeakSanitizer reports two blocks that
+# GStreamer (loaded with OpenCV by OpenImageIO) allocates and by exit it can no longer name the
+# frames of, so no suppression matches them. The processes with a context (the GL suites and the
+# `previs` the command-line suites run) are checked for addresses and undefined behaviour, not
+# for leaks; the suites without GL check leaks too.
+set(no_leak_check "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+if(PREVIS_SANITIZE)
+  set(gl_suite_properties PROPERTIES ENVIRONMENT "${no_leak_check}")
+endif()
+
 add_executable(render_gl_tests RendererGLTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE previs::render GTest::gtest_main)
-gtest_discover_tests(render_gl_tests)
+gtest_discover_tests(render_gl_tests ${gl_suite_properties})
 
 # previs::io: show, venue, gobo, image and cue files, atomic saves and autosave (no GL).
 add_executable(io_tests ShowFileTest.cpp CueFileTest.cpp ImageWriteTest.cpp)
@@ -52,7 +62,7 @@ gtest_discover_tests(fixture_type_tests)
 # gobo wheel) against CPU computations of the same pictures (reference_projection.hpp).
 add_executable(rig_render_gl_tests RigRenderGLTest.cpp)
 target_link_libraries(rig_render_gl_tests PRIVATE previs::render GTest::gtest_main)
-gtest_discover_tests(rig_render_gl_tests)
+gtest_discover_tests(rig_render_gl_tests ${gl_suite_properties})
 
 # previs::control: the Modbus register map from literal frames, the server over loopback on
 # ephemeral ports with libmodbus's client, the stage following the network, and the chases.
@@ -79,3 +89,7 @@ target_compile_definitions(cue_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SO
                            PREVIS_BINARY="$<TARGET_FILE:previs>")
 add_dependencies(cue_cli_tests previs)
 add_test(NAME cue_cli COMMAND cue_cli_tests)
+
+if(PREVIS_SANITIZE)
+  set_property(TEST cli cli_window cue_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
+endif()
