@@ -21,9 +21,10 @@ std::optional<glm::ivec2> parse_frame_size(std::string_view text) {
 }
 
 std::uint64_t frame_memory_bytes(glm::ivec2 size) {
-    // Per pixel: scene RGBA32F 16 + depth 4 + tone-mapped RGBA8 4 + float RGBA readback 16, and
-    // three float RGB images (the one read, and the image saver's queue of one and the one it
-    // encodes) 36, plus the encoder's 8-bit copy 3.
+    // Per pixel, an upper bound: the scene RGBA32F 16, its depth 4 and the tone-mapped RGBA8
+    // target 4; an EXR's float RGBA readback 16, float RGB image 12 and half-float copy 6; and
+    // room for the 8-bit readbacks of PNG and JPEG stills, the image saver's queue and the
+    // encoders' copies (21).
     constexpr std::uint64_t bytes_per_pixel = 16 + 4 + 4 + 16 + 36 + 3;
     return std::uint64_t(size.x) * std::uint64_t(size.y) * bytes_per_pixel;
 }

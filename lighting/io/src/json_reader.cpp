@@ -277,23 +277,26 @@ Result<float> JsonNode::as_number(Range range) const {
     return float(v);
 }
 
-Result<glm::vec3> JsonNode::as_vec3(Range range) const {
-    const nlohmann::json& v = *value_;
-    if (!v.is_array() || v.size() != 3 || !std::all_of(v.begin(), v.end(), [](const auto& e) { return e.is_number(); }))
-        return std::unexpected(error("expected [x, y, z], got " + describe(v)));
+namespace {
+
+// [x, y] or [x, y, z]: N numbers, each in `range`; `shape` names the form in messages.
+template <int N>
+Result<glm::vec<N, float>> read_components(const JsonNode& node, Range range, const char* shape) {
+    const nlohmann::json& v = node.value();
+    if (!v.is_array() || v.size() != N || !std::all_of(v.begin(), v.end(), [](const auto& e) { return e.is_number(); }))
+        return std::unexpected(node.error(std::string("expected ") + shape + ", got " + describe(v)));
     if (!std::all_of(v.begin(), v.end(), [&](const auto& e) { return range.contains(e.template get<double>()); }))
-        return std::unexpected(error(describe(v) + " has a component outside " + range.text()));
-    return glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+        return std::unexpected(node.error(describe(v) + " has a component outside " + range.text()));
+    glm::vec<N, float> out;
+    for (int c = 0; c < N; ++c) out[c] = v[std::size_t(c)].get<float>();
+    return out;
 }
 
-Result<glm::vec2> JsonNode::as_vec2(Range range) const {
-    const nlohmann::json& v = *value_;
-    if (!v.is_array() || v.size() != 2 || !std::all_of(v.begin(), v.end(), [](const auto& e) { return e.is_number(); }))
-        return std::unexpected(error("expected [x, y], got " + describe(v)));
-    if (!std::all_of(v.begin(), v.end(), [&](const auto& e) { return range.contains(e.template get<double>()); }))
-        return std::unexpected(error(describe(v) + " has a component outside " + range.text()));
-    return glm::vec2(v[0].get<float>(), v[1].get<float>());
-}
+}  // namespace
+
+Result<glm::vec3> JsonNode::as_vec3(Range range) const { return read_components<3>(*this, range, "[x, y, z]"); }
+
+Result<glm::vec2> JsonNode::as_vec2(Range range) const { return read_components<2>(*this, range, "[x, y]"); }
 
 Result<float> JsonNode::number(const char* key, float fallback, Range range) const {
     if (!has(key)) return fallback;
