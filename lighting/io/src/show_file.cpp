@@ -93,6 +93,7 @@ Result<int> int_field(const JsonNode& node, const char* key, std::optional<int> 
 struct TypeNames {
     std::map<std::string, std::size_t> index;
     std::vector<std::string> names;  // by index
+    std::vector<std::string> files;  // by index, as the show names them
 
     std::string list() const {
         std::string out;
@@ -124,6 +125,7 @@ Result<TypeNames> read_fixture_types(const JsonNode& node, const std::filesystem
         PREVIS_TRY(type, load_fixture_type(path, gobo_dir));
         names.index[key] = rig.types.size();
         names.names.push_back(key);
+        names.files.push_back(file);
         rig.types.push_back(std::move(type));
     }
     return names;
@@ -306,6 +308,7 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
     }
     show.rig = std::move(rig);
     show.fixture_states = std::move(states);
+    for (std::size_t t = 0; t < types.names.size(); ++t) show.type_refs.push_back({types.names[t], types.files[t]});
     return {};
 }
 
@@ -319,6 +322,7 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     PREVIS_TRY(venue_name, root.string("venue"));
     PREVIS_TRY(venue, load_venue(file.parent_path() / venue_name));
     show.venue = std::move(venue);
+    show.venue_file = venue_name;
     PREVIS_TRY(ev, root.number("exposure_ev100", show.exposure_ev100, Range::closed(-10, 30)));
     PREVIS_TRY(house, root.number("house_lux", show.house_lux, Range::closed(0, 1e5f)));
     show.exposure_ev100 = ev;

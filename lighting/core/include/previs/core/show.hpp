@@ -51,12 +51,22 @@ struct Gobo {
     Image image;  // linear RGB transmission, 0 = opaque
 };
 
+// How the show file names a fixture type: its key in rig.fixture_types and its file (a bare
+// built-in name such as "profile_1200", or a path relative to the show file). Kept so that a
+// saved show names its types as the designer did.
+struct TypeRef {
+    std::string name;
+    std::string file;
+};
+
 struct Show {
+    std::string venue_file;              // as the show file names it, relative to the show file
     Venue venue;
     std::vector<Gobo> gobos;
     std::vector<Spot> spots;
     Rig rig;                             // moving heads; gobos holds every image their wheels name
     std::vector<FixtureState> fixture_states;  // one per rig.fixtures, in the same order
+    std::vector<TypeRef> type_refs;      // one per rig.types, in the same order
     float exposure_ev100 = 6.0f;         // camera exposure, as on a light meter
     float house_lux = 8.0f;              // dim house light so unlit parts stay visible
     std::filesystem::path cues;          // the show's cue file (read with the rig); empty: none
