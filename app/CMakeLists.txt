@@ -19,6 +19,7 @@ add_executable(previs
   stills_command.cpp
   stop_signal.cpp
   window_app.cpp
+  window_layout.cpp
 )
 target_link_libraries(previs PRIVATE previs::core previs::io previs::render previs::control CLI11::CLI11 glfw
                       imgui_backends)

@@ -224,7 +224,7 @@ PlaybackState playback_state(const CuePanelState& state, const Show& show, doubl
 }
 
 void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const PlaybackState& output, double t,
-               Stage::Time now) {
+               Stage::Time now, WindowLayout& layout) {
     const ImGuiIO& io = ImGui::GetIO();
     if (!io.WantTextInput) {
         if (ImGui::IsKeyPressed(ImGuiKey_Space, false)) state.playback.go(t);
@@ -236,9 +236,7 @@ void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const Playb
     // code, which for letters is the upper-case ASCII code.
     if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save(show, state);
 
-    ImGui::SetNextWindowPos(ImVec2(350, io.DisplaySize.y - 300), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(570, 290), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Cues");
+    layout.begin(Dock::bottom, "Cues");
     if (ImGui::Button("GO")) state.playback.go(t);
     ImGui::SameLine();
     if (ImGui::Button("BACK")) state.playback.back(t);

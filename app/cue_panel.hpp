@@ -11,6 +11,7 @@
 #include "previs/core/playback.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
+#include "window_layout.hpp"
 
 namespace previs::app {
 
@@ -32,9 +33,10 @@ struct CuePanelState {
 PlaybackState playback_state(const CuePanelState& state, const Show& show, double t);
 
 // The panel; `output` is this frame's playback_state. Keys work while no text field has focus.
-// Call it after every other window of the frame (it may open the recovery prompt, a modal).
+// Call it after every other window of the frame (it may open the recovery prompt, a modal); it
+// docks below the view.
 void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const PlaybackState& output, double t,
-               Stage::Time now);
+               Stage::Time now, WindowLayout& layout);
 
 // Writes the autosave once the list has changes `every` old (at once for a recorded, updated,
 // renumbered or deleted cue), so the designer's work survives a crash or a kill.

@@ -185,11 +185,9 @@ void prepare_fixture_panel(FixturePanelState& state, const Show& show) {
     for (const Gobo& g : show.gobos) state.thumbnails.push_back(gl::upload_display_texture(g.image));
 }
 
-void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state) {
+void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, WindowLayout& layout) {
     if (show.rig.fixtures.empty()) return;
-    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 350, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(340, 700), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Fixtures");
+    layout.begin(Dock::right, "Fixtures");
     ImGui::SetNextItemWidth(150);
     if (ImGui::InputTextWithHint("##numbers", "101-104, 201", &state.select_numbers,
                                  ImGuiInputTextFlags_EnterReturnsTrue)) {

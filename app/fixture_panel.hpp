@@ -11,6 +11,7 @@
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
 #include "previs/render/gl_object.hpp"
+#include "window_layout.hpp"
 
 namespace previs::app {
 
@@ -23,7 +24,8 @@ struct FixturePanelState {
 };
 
 void prepare_fixture_panel(FixturePanelState& state, const Show& show);
-void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state);
+// In the right sidebar.
+void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, WindowLayout& layout);
 
 // A click in the viewport along `ray`: aims the selection at the stage point it meets when
 // aiming, else selects the fixture it meets (adding to the selection with `add`). Returns

@@ -1,5 +1,6 @@
 // The interactive window: the GLFW + Dear ImGui loop (as examples/example_glfw_opengl3), a free
 // camera, and a panel with the view mode and every spot's parameters.
+#include <epoxy/gl.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -18,6 +19,7 @@
 #include "cue_panel.hpp"
 #include "fixture_panel.hpp"
 #include "orbit_camera.hpp"
+#include "window_layout.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/rig_motion.hpp"
@@ -40,15 +42,16 @@ void section(const char* label) {
 
 // Drags move the camera; a left click (pressed and released in place) picks a fixture or,
 // when aiming, the point on stage the selection aims at.
-void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures) {
+void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures,
+                  const ViewRect& view) {
     const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantCaptureMouse) return;
+    if (io.WantCaptureMouse || !view.contains({io.MouseClickedPos[0].x, io.MouseClickedPos[0].y})) return;
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
-        const glm::vec2 ndc{io.MousePos.x / io.DisplaySize.x * 2.0f - 1.0f, 1.0f - io.MousePos.y / io.DisplaySize.y * 2.0f};
-        const Ray ray = camera_ray(orbit.camera(), io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f), ndc);
+        const glm::vec2 ndc = view.ndc({io.MousePos.x, io.MousePos.y});
+        const Ray ray = camera_ray(orbit.camera(), view.size.x / view.size.y, ndc);
         if (fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
     }
-    const float height = std::max(io.DisplaySize.y, 1.0f);
+    const float height = view.size.y;
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
         orbit.orbit(io.MouseDelta.x * 0.3f, io.MouseDelta.y * 0.3f);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
@@ -142,10 +145,9 @@ void network_section(const control::Server* server, std::span<const Universe> un
 }
 
 void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
-           const control::Server* server, std::span<const Universe> universes, const Stage& stage) {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 560), ImGuiCond_FirstUseEver);
-    ImGui::Begin("previs");
+           const control::Server* server, std::span<const Universe> universes, const Stage& stage,
+           WindowLayout& layout) {
+    layout.begin(Dock::left, "previs");
     ImGui::Text("%.2f ms / frame (%.0f fps)", state.frame_ms, state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f);
     ImGui::TextDisabled("%s", renderer_name.c_str());
     section("Camera");
@@ -198,7 +200,7 @@ int run_window(const WindowOptions& options) {
     const auto server_options = network_server_options(options.network);
     if (!server_options) return failure(server_options.error().message);
 
-    auto window = gl::WindowContext::create("previs - " + options.show.filename().string(), {1280, 720});
+    auto window = gl::WindowContext::create("previs - " + options.show.filename().string());
     if (!window) return failure(window.error().message);
     gl::enable_debug_output();
     auto renderer = gl::Renderer::create();
@@ -208,7 +210,11 @@ int run_window(const WindowOptions& options) {
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+    // The layout persists in the user's config folder, never as imgui.ini beside their files.
+    const std::optional<std::filesystem::path> ini = layout_file();
+    const std::string ini_name = ini ? ini->string() : std::string();
+    ImGui::GetIO().IniFilename = ini ? ini_name.c_str() : nullptr;
+    WindowLayout layout;
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL((*window)->window(), true);
     ImGui_ImplOpenGL3_Init("#version 450 core");
@@ -252,6 +258,7 @@ int run_window(const WindowOptions& options) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
+        layout.new_frame();
         // Playback, spin, shake and strobe run on the window's clock.
         const auto now = std::chrono::steady_clock::now();
         const double time_s = std::chrono::duration<double>(now - start).count();
@@ -264,17 +271,24 @@ int run_window(const WindowOptions& options) {
             universes = server->snapshot();
             control::follow_network(show->rig, universes, stage);
         }
-        handle_mouse(orbit, *show, stage, now, fixtures);
-        panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
-        fixture_panel(*show, stage, now, fixtures);
-        cue_panel(*show, stage, cues, playback, time_s, now);
+        panel(*show, state, orbit, renderer_name, server.get(), universes, stage, layout);
+        fixture_panel(*show, stage, now, fixtures, layout);
+        cue_panel(*show, stage, cues, playback, time_s, now, layout);
+        const ViewRect view = layout.view();
+        handle_mouse(orbit, *show, stage, now, fixtures, view);
         autosave(*show, cues, std::chrono::seconds(5));
         ImGui::Render();
 
         const glm::ivec2 size = (*window)->framebuffer_size();
-        if (size.x > 0 && size.y > 0) {
-            const gl::FrameSettings settings{.size = size, .view = state.view,
-                                             .debug_spot = std::size_t(state.debug_spot)};
+        const PixelRect pixels =
+            framebuffer_rect(view, {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y}, size);
+        if (pixels.size.x > 0 && pixels.size.y > 0) {
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, size.x, size.y);
+            glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            const gl::FrameSettings settings{.size = pixels.size, .origin = pixels.origin,
+                                             .view = state.view, .debug_spot = std::size_t(state.debug_spot)};
             const std::vector<FixtureState> targets = stage.resolve(now);
             motion.step(show->rig, targets, std::min(ImGui::GetIO().DeltaTime, 0.1f), fixtures.instant_moves);
             const auto states = motion.states(targets);

@@ -6,6 +6,7 @@
 layout(binding = 0) uniform sampler2D u_hdr;
 layout(location = 0) uniform int u_mode;       // 0 tonemap, 1 data, 2 colour
 layout(location = 1) uniform float u_exposure;  // display value per cd/m^2
+layout(location = 2) uniform ivec2 u_origin;    // the viewport's corner in the target framebuffer
 
 layout(location = 0) out vec4 o_color;
 
@@ -19,7 +20,7 @@ vec3 srgb_encode(vec3 c) {
 }
 
 void main() {
-    vec3 c = texelFetch(u_hdr, ivec2(gl_FragCoord.xy), 0).rgb;
+    vec3 c = texelFetch(u_hdr, ivec2(gl_FragCoord.xy) - u_origin, 0).rgb;
     if (u_mode == 0) c = srgb_encode(aces(c * u_exposure));
     else if (u_mode == 2) c = srgb_encode(c);
     o_color = vec4(clamp(c, 0.0, 1.0), 1.0);

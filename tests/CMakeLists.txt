@@ -39,7 +39,8 @@ add_dependencies(cli_tests previs)
 add_test(NAME cli COMMAND cli_tests --gtest_filter=-*Window*)
 add_test(NAME cli_window
          COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:cli_tests> --gtest_filter=*Window*)
-set_tests_properties(cli_window PROPERTIES ENVIRONMENT PREVIS_XVFB=1)
+# The window's layout persists in a folder of the build, not the user's ~/.config.
+set_tests_properties(cli_window PROPERTIES ENVIRONMENT "PREVIS_XVFB=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config")
 
 # Every shader compiles with the reference GLSL front end, independent of the driver.
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)

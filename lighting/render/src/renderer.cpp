@@ -250,7 +250,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
 
     // Output pass.
     glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
-    glViewport(0, 0, settings.size.x, settings.size.y);
+    glViewport(settings.origin.x, settings.origin.y, settings.size.x, settings.size.y);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_FRAMEBUFFER_SRGB);  // the shader encodes
     const GLuint o = output_program_.id();
@@ -258,6 +258,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glBindVertexArray(empty_vertex_array_.id());
     const GLint mode = !debug_view ? 0 : settings.view == ViewMode::uv ? 1 : 2;
     glProgramUniform1i(o, output_loc::mode, mode);
+    glProgramUniform2i(o, output_loc::origin, settings.origin.x, settings.origin.y);
     glProgramUniform1f(o, output_loc::exposure, exposure_from_ev100(show.exposure_ev100));
     glBindTextureUnit(0, scene_color_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

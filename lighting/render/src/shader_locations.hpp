@@ -15,7 +15,7 @@ namespace cull_loc {
 constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3;
 }
 namespace output_loc {
-constexpr GLint mode = 0, exposure = 1;
+constexpr GLint mode = 0, exposure = 1, origin = 2;
 }
 
 // Storage buffer and texture bindings.

@@ -33,6 +33,17 @@ Result<std::unique_ptr<WindowContext>> WindowContext::create(const std::string& 
 #ifndef NDEBUG
     glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, GLFW_TRUE);
 #endif
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+    const bool fill_display = size == glm::ivec2(0);
+    if (fill_display) {
+        size = {1280, 720};  // no monitor reported: a common laptop size
+        if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
+            glm::ivec2 origin, area;
+            glfwGetMonitorWorkarea(monitor, &origin.x, &origin.y, &area.x, &area.y);
+            if (area.x > 0 && area.y > 0) size = area;
+        }
+        glfwWindowHint(GLFW_MAXIMIZED, GLFW_TRUE);
+    }
     GLFWwindow* window = glfwCreateWindow(size.x, size.y, title.c_str(), nullptr, nullptr);
     if (!window) return fail("cannot open an OpenGL 4.5 core window: " + last_glfw_error());
     glfwMakeContextCurrent(window);

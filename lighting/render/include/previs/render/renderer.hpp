@@ -28,6 +28,7 @@ std::string_view view_mode_name(ViewMode mode);
 
 struct FrameSettings {
     glm::ivec2 size{1280, 720};
+    glm::ivec2 origin{0, 0};  // where the picture goes in the target framebuffer (the window's view)
     ViewMode view = ViewMode::lit;
     std::size_t debug_spot = 0;  // the spot the uv, gobo and clip views show
     bool shadows = true;

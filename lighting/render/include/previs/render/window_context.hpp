@@ -13,8 +13,10 @@ namespace previs::gl {
 
 class WindowContext final : public Context {
 public:
-    // Initialises GLFW (once per process) and opens a window; the context is current on return.
-    static Result<std::unique_ptr<WindowContext>> create(const std::string& title, glm::ivec2 size);
+    // Initialises GLFW (once per process) and opens a resizable window; the context is current on
+    // return. `size` {0, 0}: the primary monitor's work area, maximised (where a window manager
+    // maximises; Xvfb has none, so there the window is the work area's size).
+    static Result<std::unique_ptr<WindowContext>> create(const std::string& title, glm::ivec2 size = {});
     ~WindowContext() override;
     WindowContext(const WindowContext&) = delete;
     WindowContext& operator=(const WindowContext&) = delete;
