@@ -13,10 +13,12 @@ add_library(previs_core
   src/projector.cpp
   src/raycast.cpp
   src/rig.cpp
+  src/rig_edit.cpp
   src/rig_motion.cpp
   src/param.cpp
   src/playback.cpp
   src/show.cpp
+  src/show_document.cpp
   src/stage.cpp
   src/timeline.cpp
   src/transform.cpp

@@ -32,6 +32,8 @@ struct Timing {
     double fade_s = 0.0;
     double delay_s = 0.0;
     double end_s() const { return delay_s + fade_s; }
+
+    bool operator==(const Timing&) const = default;
 };
 
 // What a cue records of one fixture.
@@ -39,6 +41,8 @@ struct CueFixture {
     std::size_t fixture = 0;  // index into rig.fixtures
     ParamSet params;          // the parameters it records
     FixtureState values;      // their values (the others are unused)
+
+    bool operator==(const CueFixture&) const = default;
 };
 
 struct Cue {
@@ -54,6 +58,8 @@ struct Cue {
     }
     // The longest delay + fade of its groups: when every fade of the cue is complete.
     double duration_s() const;
+
+    bool operator==(const Cue&) const = default;
 };
 
 enum class CueMode { tracking, cue_only };
@@ -67,6 +73,8 @@ struct CueList {
     std::vector<Cue> cues;     // ascending numbers
 
     std::optional<std::size_t> find(CueNumber number) const;
+
+    bool operator==(const CueList&) const = default;
 };
 
 // The full look a cue asks for: per fixture, the parameters playback holds there and their values

@@ -41,6 +41,8 @@ struct DmxRange {
     float from = 0.0f;
     float to = 1.0f;
     int slot = 0;
+
+    bool operator==(const DmxRange&) const = default;
 };
 
 struct DmxChannel {
@@ -51,12 +53,16 @@ struct DmxChannel {
     std::vector<DmxRange> ranges;   // sorted, not overlapping
 
     std::uint32_t max_value() const { return fine ? 65535u : 255u; }
+
+    bool operator==(const DmxChannel&) const = default;
 };
 
 struct DmxMode {
     std::string name;
     int footprint = 0;  // slots used: 1 + the highest offset
     std::vector<DmxChannel> channels;
+
+    bool operator==(const DmxMode&) const = default;
 };
 
 struct WheelSlot {
@@ -65,11 +71,15 @@ struct WheelSlot {
     glm::vec3 color{1.0f};          // colour wheels: linear filter colour
     int facets = 0;                 // prism wheels: number of facets, 0 = no prism
     bool linear_prism = false;      // facets in a row instead of a circle
+
+    bool operator==(const WheelSlot&) const = default;
 };
 
 struct Wheel {
     std::string name;
     std::vector<WheelSlot> slots;   // slot 0 is open
+
+    bool operator==(const Wheel&) const = default;
 };
 
 enum class DimmerCurve { linear, square, s_curve };
@@ -100,6 +110,8 @@ struct FixtureType {
     std::vector<DmxMode> modes;
 
     const DmxMode* find_mode(std::string_view name) const;
+
+    bool operator==(const FixtureType&) const = default;
 };
 
 }  // namespace previs

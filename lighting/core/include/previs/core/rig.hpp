@@ -20,11 +20,15 @@ struct Fixture {
     int address = 1;                 // start address, 1..512
     glm::vec3 position{0.0f};        // the point pan and tilt turn about (taken as the lens), m
     glm::vec3 mounting_deg{0.0f};    // Euler XYZ of the base; 0 = hung
+
+    bool operator==(const Fixture&) const = default;
 };
 
 struct Rig {
     std::vector<FixtureType> types;
     std::vector<Fixture> fixtures;
+
+    bool operator==(const Rig&) const = default;
 };
 
 // Overlapping addresses, a footprint past slot 512, an unknown mode, a duplicate fixture number:

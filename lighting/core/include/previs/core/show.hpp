@@ -57,6 +57,8 @@ struct Gobo {
 struct TypeRef {
     std::string name;
     std::string file;
+
+    bool operator==(const TypeRef&) const = default;
 };
 
 struct Show {
