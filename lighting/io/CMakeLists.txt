@@ -3,6 +3,7 @@
 add_library(previs_io
   src/atomic_file.cpp
   src/cue_file.cpp
+  src/fixture_library.cpp
   src/fixture_type_file.cpp
   src/gobo_file.cpp
   src/image_file.cpp

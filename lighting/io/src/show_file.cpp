@@ -13,6 +13,8 @@
 #include "previs/core/aim.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/fixture_spot.hpp"
+#include "previs/core/rig_edit.hpp"
+#include "previs/io/fixture_library.hpp"
 #include "previs/io/fixture_type_file.hpp"
 #include "previs/io/gobo_file.hpp"
 #include "previs/io/venue_file.hpp"
@@ -102,13 +104,6 @@ struct TypeNames {
     }
 };
 
-// A bare name is a built-in type (lighting/profiles/NAME.json); anything with a slash or dot
-// is a path relative to the show file.
-std::filesystem::path type_path(const std::string& type, const std::filesystem::path& show_dir) {
-    if (type.find_first_of("/.") != std::string::npos) return show_dir / type;
-    return builtin_profile_dir() / (type + ".json");
-}
-
 Result<TypeNames> read_fixture_types(const JsonNode& node, const std::filesystem::path& show_dir,
                                      const std::filesystem::path& gobo_dir, Rig& rig) {
     if (!node.value().is_object())
@@ -117,7 +112,7 @@ Result<TypeNames> read_fixture_types(const JsonNode& node, const std::filesystem
     for (const auto& [key, _] : node.value().items()) {
         const JsonNode entry = node.child(key.c_str());
         PREVIS_TRY(file, entry.as_string());
-        const std::filesystem::path path = type_path(file, show_dir);
+        const std::filesystem::path path = fixture_type_path(file, show_dir);
         std::error_code ec;
         if (file.empty() || !std::filesystem::exists(path, ec))
             return std::unexpected(entry.error("unknown fixture type " + in_quotes(file) + " (no file " +
@@ -230,7 +225,7 @@ Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const
     PREVIS_CHECK(node.expect_object({"number", "name", "type", "mode", "universe", "address", "position",
                                      "mounting", "look"}));
     Fixture f;
-    PREVIS_TRY(number, int_field(node, "number", std::nullopt, 1, 999999));
+    PREVIS_TRY(number, int_field(node, "number", std::nullopt, 1, kMaxFixtureNumber));
     PREVIS_TRY(name, node.non_empty_string("name"));
     PREVIS_TRY(type_name, node.string("type"));
     const auto type = types.index.find(type_name);
@@ -245,7 +240,7 @@ Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const
         PREVIS_TRY(mode, node.string("mode"));
         f.mode = mode;
     }
-    PREVIS_TRY(universe, int_field(node, "universe", 1, 1, 63999));
+    PREVIS_TRY(universe, int_field(node, "universe", 1, 1, kMaxUniverse));
     PREVIS_TRY(address, int_field(node, "address", std::nullopt, 1, kSlotsPerUniverse));
     PREVIS_TRY(position, node.vec3("position", f.position, kCoordinates));
     PREVIS_TRY(mounting, node.vec3("mounting", f.mounting_deg, kAngles));

@@ -1,0 +1,95 @@
+#include "previs/io/fixture_library.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+#include <tuple>
+
+#include "input.hpp"
+#include "previs/io/fixture_type_file.hpp"
+#include "previs/io/gobo_file.hpp"
+
+namespace previs::io {
+
+namespace {
+
+std::string lower(std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+// The show's name for a new type: the file's stem, with " 2", " 3"... if the show uses it already.
+std::string type_ref_name(const Show& show, const std::string& file) {
+    const std::string stem = std::filesystem::path(file).stem().string();
+    const auto taken = [&](const std::string& name) {
+        return std::any_of(show.type_refs.begin(), show.type_refs.end(), [&](const TypeRef& r) { return r.name == name; });
+    };
+    std::string name = stem;
+    for (int n = 2; taken(name); ++n) name = stem + " " + std::to_string(n);
+    return name;
+}
+
+}  // namespace
+
+Result<std::vector<KnownType>> builtin_fixture_types(const std::filesystem::path& gobo_dir) {
+    const std::filesystem::path dir = builtin_profile_dir();
+    std::vector<std::filesystem::path> files;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+        if (entry.path().extension() == ".json") files.push_back(entry.path());
+    if (ec) return fail(path_text(dir) + ": cannot list fixture types: " + ec.message());
+    std::vector<KnownType> types;
+    for (const auto& file : files) {
+        PREVIS_TRY(type, load_fixture_type(file, gobo_dir));
+        types.push_back({file.stem().string(), type.manufacturer, type.name});
+    }
+    std::sort(types.begin(), types.end(), [](const KnownType& a, const KnownType& b) {
+        return std::tie(a.manufacturer, a.name, a.file) < std::tie(b.manufacturer, b.name, b.file);
+    });
+    return types;
+}
+
+bool matches(const KnownType& type, std::string_view query) {
+    const std::string haystack = lower(type.manufacturer + " " + type.name);
+    std::istringstream words{std::string(query)};
+    for (std::string word; words >> word;)
+        if (haystack.find(lower(word)) == std::string::npos) return false;
+    return true;
+}
+
+std::filesystem::path fixture_type_path(const std::string& file, const std::filesystem::path& show_dir) {
+    if (file.find_first_of("/.") != std::string::npos) return show_dir / file;
+    return builtin_profile_dir() / (file + ".json");
+}
+
+Result<std::size_t> add_fixture_type(Show& show, const std::string& file, const std::filesystem::path& show_dir,
+                                     const std::filesystem::path& gobo_dir) {
+    for (std::size_t t = 0; t < show.type_refs.size(); ++t)
+        if (show.type_refs[t].file == file) return t;
+    const std::filesystem::path path = fixture_type_path(file, show_dir);
+    std::error_code ec;
+    if (file.empty() || !std::filesystem::exists(path, ec))
+        return fail("unknown fixture type \"" + file + "\" (no file " + path_text(path) + ")");
+    PREVIS_TRY(type, load_fixture_type(path, gobo_dir));
+
+    std::vector<Gobo> gobos;
+    const auto add_gobo = [&](const std::string& name) -> Result<void> {
+        const auto named = [&](const Gobo& g) { return g.name == name; };
+        if (show.find_gobo(name) || std::any_of(gobos.begin(), gobos.end(), named)) return {};
+        PREVIS_TRY(image, load_gobo_image(gobo_dir / (name + ".png")));
+        gobos.push_back({name, std::move(image)});
+        return {};
+    };
+    PREVIS_CHECK(add_gobo("open"));
+    for (const Wheel& wheel : type.gobo_wheels)
+        for (const WheelSlot& slot : wheel.slots)
+            if (!slot.gobo.empty()) PREVIS_CHECK(add_gobo(slot.gobo));
+
+    show.type_refs.push_back({type_ref_name(show, file), file});
+    show.rig.types.push_back(std::move(type));
+    for (Gobo& g : gobos) show.gobos.push_back(std::move(g));
+    return show.rig.types.size() - 1;
+}
+
+}  // namespace previs::io
