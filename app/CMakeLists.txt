@@ -12,9 +12,11 @@ add_executable(previs
   frame_size.cpp
   option_checks.cpp
   orbit_camera.cpp
+  patch_panel.cpp
   render_command.cpp
   replay_command.cpp
   review_page.cpp
+  rig_view.cpp
   serve_command.cpp
   stills_command.cpp
   stop_signal.cpp

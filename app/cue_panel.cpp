@@ -288,6 +288,8 @@ void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const Playb
     recovery_prompt(show, state);
 }
 
+void list_changed(CuePanelState& state) { changed(state); }
+
 void autosave(const Show& show, CuePanelState& state, std::chrono::steady_clock::duration every) {
     if (!state.dirty || state.autosaved || std::chrono::steady_clock::now() - state.changed < every) return;
     if (auto saved = io::autosave_cues(state.file, state.list, show.rig); !saved) {

@@ -36,6 +36,10 @@ PlaybackState playback_state(const CuePanelState& state, const Show& show, doubl
 void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const PlaybackState& output, double t,
                Stage::Time now);
 
+// The list changed outside the panel (a rig edit, an undo): marked for saving and autosaved as
+// the panel's own edits are.
+void list_changed(CuePanelState& state);
+
 // Writes the autosave once the list has changes `every` old (at once for a recorded, updated,
 // renumbered or deleted cue), so the designer's work survives a crash or a kill.
 void autosave(const Show& show, CuePanelState& state, std::chrono::steady_clock::duration every);

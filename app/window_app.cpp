@@ -26,6 +26,7 @@
 #include "previs/io/show_file.hpp"
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
+#include "rig_view.hpp"
 
 namespace previs::app {
 
@@ -38,15 +39,16 @@ void section(const char* label) {
     ImGui::TextUnformatted(label);
 }
 
-// Drags move the camera; a left click (pressed and released in place) picks a fixture or,
-// when aiming, the point on stage the selection aims at.
-void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures) {
+// Drags move the camera; a left click (pressed and released in place) hangs the selection when
+// hanging, else picks a fixture or, when aiming, the point on stage the selection aims at.
+void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures,
+                  RigEditor& rig) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureMouse) return;
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
         const glm::vec2 ndc{io.MousePos.x / io.DisplaySize.x * 2.0f - 1.0f, 1.0f - io.MousePos.y / io.DisplaySize.y * 2.0f};
         const Ray ray = camera_ray(orbit.camera(), io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f), ndc);
-        if (fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
+        if (rig_click(show, rig, fixtures, ray) || fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
     }
     const float height = std::max(io.DisplaySize.y, 1.0f);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
@@ -242,6 +244,8 @@ int run_window(const WindowOptions& options) {
     std::vector<Universe> universes;
     Stage stage(show->fixture_states, stage_settings(options.network));
     RigMotion motion(show->fixture_states);
+    RigEditor rig(*show, cues.list, stage, std::chrono::steady_clock::now());
+    if (auto prepared = prepare_patch_panel(rig.patch, options.show); !prepared) return failure(prepared.error().message);
     int frame = 0;
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
@@ -255,6 +259,7 @@ int run_window(const WindowOptions& options) {
         // Playback, spin, shake and strobe run on the window's clock.
         const auto now = std::chrono::steady_clock::now();
         const double time_s = std::chrono::duration<double>(now - start).count();
+        edit_rig(*show, rig, cues, stage, motion, fixtures, *renderer, now);  // before anything reads the rig
         // The coils drive the same playback as the panel; SNAPSHOT has no meaning in the window.
         if (server)
             for (const control::Coil coil : server->take_presses()) control::press_playback(cues.playback, coil, time_s);
@@ -264,9 +269,11 @@ int run_window(const WindowOptions& options) {
             universes = server->snapshot();
             control::follow_network(show->rig, universes, stage);
         }
-        handle_mouse(orbit, *show, stage, now, fixtures);
+        handle_mouse(orbit, *show, stage, now, fixtures, rig);
         panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
         fixture_panel(*show, stage, now, fixtures);
+        rig_panel(*show, rig, fixtures);
+        rig_overlay(*show, rig, fixtures, orbit.camera());
         cue_panel(*show, stage, cues, playback, time_s, now);
         autosave(*show, cues, std::chrono::seconds(5));
         ImGui::Render();

@@ -1,0 +1,186 @@
+#include "rig_view.hpp"
+
+#include <imgui.h>
+
+#include <array>
+#include <cstdint>
+
+#include "previs/core/transform.hpp"
+
+namespace previs::app {
+
+namespace {
+
+const ImU32 kSelected = IM_COL32(255, 170, 40, 255);
+const ImU32 kLabel = IM_COL32(235, 235, 235, 255);
+const ImU32 kLabelBackground = IM_COL32(0, 0, 0, 150);
+
+// The stage for the rig as it is now, its programmer holding `programmer` (in the new indices),
+// and the heads where the stage puts them. Until the frame step takes rig changes itself, the
+// window builds a new stage: playback and the network set their values again every frame, so
+// only who-changed-what-last between them starts over.
+void rebuild_stage(const Show& show, Stage& stage, RigMotion& motion, std::span<const CueFixture> programmer,
+                   Stage::Time now) {
+    stage = Stage(show.fixture_states, stage.settings());
+    hold_programmer(stage, programmer, now);
+    motion = RigMotion(stage.resolve(now));
+}
+
+// The selection follows the fixtures; new ones (added, retyped, or brought back) are selected.
+void reselect(FixturePanelState& fixtures, const FixtureMapping& previous) {
+    std::vector<bool> selected(previous.size());
+    for (std::size_t i = 0; i < previous.size(); ++i)
+        selected[i] = !previous[i] || (*previous[i] < fixtures.selected.size() && fixtures.selected[*previous[i]]);
+    fixtures.selected = std::move(selected);
+}
+
+void apply_pending(Show& show, RigEditor& editor, CuePanelState& cues, Stage& stage, RigMotion& motion,
+                   FixturePanelState& fixtures, Stage::Time now) {
+    std::vector<CueFixture> programmer = capture(show, cues.list, stage, now).programmer;
+    const Rig before = show.rig;
+    const CueList list_before = cues.list;
+    const FixtureMapping previous = apply_rig_edit(show, std::move(*editor.patch.pending));
+    editor.patch.pending.reset();
+    remap_cues(cues.list, previous);
+    remap_cue_fixtures(programmer, previous);
+    rebuild_stage(show, stage, motion, programmer, now);
+    reselect(fixtures, previous);
+    // The cue file names fixtures by number: a renumbered fixture changes it too.
+    bool renumbered = false;
+    for (std::size_t i = 0; i < previous.size(); ++i)
+        renumbered = renumbered || (previous[i] && before.fixtures[*previous[i]].number != show.rig.fixtures[i].number);
+    if (cues.list != list_before || (renumbered && !cues.list.cues.empty())) list_changed(cues);
+}
+
+void step_history(Show& show, RigEditor& editor, CuePanelState& cues, Stage& stage, RigMotion& motion,
+                  FixturePanelState& fixtures, Stage::Time now) {
+    // An edit still being dragged or typed is a step of its own.
+    editor.history.commit(capture(show, cues.list, stage, now));
+    const std::optional<ShowDocument> document = editor.undo ? editor.history.undo() : editor.history.redo();
+    editor.undo = editor.redo = false;
+    editor.patch.pending.reset();
+    editor.patch.truss_start.reset();
+    if (!document) return;
+    const bool rig_changed = document->rig != show.rig || document->looks != show.fixture_states;
+    const bool cues_changed = document->cues != cues.list;
+    const FixtureMapping previous = restore(*document, show, cues.list);
+    if (rig_changed) {
+        rebuild_stage(show, stage, motion, document->programmer, now);
+        reselect(fixtures, previous);
+    } else {
+        hold_programmer(stage, document->programmer, now);
+    }
+    if (cues_changed) list_changed(cues);
+}
+
+std::optional<ImVec2> to_screen(const glm::mat4& view_projection, const glm::vec3& p, const ImVec2& size) {
+    const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+    if (clip.w <= 1e-3f) return std::nullopt;  // behind the camera
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    return ImVec2((0.5f + 0.5f * ndc.x) * size.x, (0.5f - 0.5f * ndc.y) * size.y);
+}
+
+// The box around a fixture's body in its base's frame (as FixtureBodies draws it: the base half
+// the height above the lens, the head reaching below it), a little larger so that it shows.
+void outline(ImDrawList& draw, const glm::mat4& view_projection, const ImVec2& size, const Fixture& f,
+             const FixtureType& type) {
+    const glm::vec3 body = type.body_size;
+    const float half = 0.55f * std::max(body.x, body.y);
+    const glm::mat3 base = euler_rotation(f.mounting_deg);
+    std::array<std::optional<ImVec2>, 8> corners;
+    for (std::size_t c = 0; c < 8; ++c) {
+        const glm::vec3 local{c & 1 ? half : -half, c & 2 ? half : -half, c & 4 ? 0.52f * body.z : -0.32f * body.z};
+        corners[c] = to_screen(view_projection, f.position + base * local, size);
+    }
+    for (std::size_t a = 0; a < 8; ++a)
+        for (std::size_t bit : {1u, 2u, 4u}) {
+            const std::size_t b = a | bit;
+            if (b != a && corners[a] && corners[b]) draw.AddLine(*corners[a], *corners[b], kSelected, 2.0f);
+        }
+}
+
+void label(ImDrawList& draw, const ImVec2& at, const std::string& text, ImU32 color) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 from{at.x + 6.0f, at.y - 6.0f - size.y};
+    draw.AddRectFilled(ImVec2(from.x - 2, from.y - 1), ImVec2(from.x + size.x + 2, from.y + size.y + 1), kLabelBackground);
+    draw.AddText(from, color, text.c_str());
+}
+
+}  // namespace
+
+std::vector<std::size_t> selected_fixtures(const FixturePanelState& fixtures) {
+    std::vector<std::size_t> selection;
+    for (std::size_t i = 0; i < fixtures.selected.size(); ++i)
+        if (fixtures.selected[i]) selection.push_back(i);
+    return selection;
+}
+
+void rig_panel(Show& show, RigEditor& editor, const FixturePanelState& fixtures) {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 700, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(340, 620), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+    ImGui::Begin("Rig");
+    ImGui::BeginDisabled(editor.history.undo_steps() == 0);
+    if (ImGui::Button("undo")) editor.undo = true;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(editor.history.redo_steps() == 0);
+    if (ImGui::Button("redo")) editor.redo = true;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled("ctrl+Z, ctrl+shift+Z (%zu, %zu)", editor.history.undo_steps(), editor.history.redo_steps());
+    patch_sections(show, editor.patch, selected_fixtures(fixtures));
+    ImGui::End();
+}
+
+void edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, Stage& stage, RigMotion& motion,
+              FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now) {
+    const ImGuiIO& io = ImGui::GetIO();
+    // ImGui 1.86's GLFW backend indexes letter keys by GLFW key code, the upper-case ASCII code.
+    if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Z', false)) (io.KeyShift ? editor.redo : editor.undo) = true;
+    if (editor.undo || editor.redo)
+        step_history(show, editor, cues, stage, motion, fixtures, now);
+    else if (editor.patch.pending)
+        apply_pending(show, editor, cues, stage, motion, fixtures, now);
+    if (show.gobos.size() != editor.loaded_gobos) {
+        renderer.load(show);
+        const std::vector<bool> selected = fixtures.selected;
+        prepare_fixture_panel(fixtures, show);
+        fixtures.selected = selected;
+        editor.loaded_gobos = show.gobos.size();
+    }
+    if (!ImGui::IsAnyItemActive()) editor.history.commit(capture(show, cues.list, stage, now));
+}
+
+bool rig_click(const Show& show, RigEditor& editor, const FixturePanelState& fixtures, const Ray& ray) {
+    if (editor.patch.hang == HangMode::off) return false;
+    if (const auto hit = raycast(show.venue, ray))
+        hang_click(show, editor.patch, selected_fixtures(fixtures), hit->point);
+    else
+        editor.patch.message = "hang: the click met no surface of the venue";
+    return true;
+}
+
+void rig_overlay(const Show& show, const RigEditor& editor, const FixturePanelState& fixtures, const Camera& camera) {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    if (size.x <= 0 || size.y <= 0) return;
+    const glm::mat4 view_projection =
+        camera_projection(camera, size.x / size.y, show.venue.bounds()) * camera_view(camera);
+    ImDrawList& draw = *ImGui::GetBackgroundDrawList();
+    for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
+        const Fixture& f = show.rig.fixtures[i];
+        const bool selected = i < fixtures.selected.size() && fixtures.selected[i];
+        if (selected) outline(draw, view_projection, size, f, show.rig.types[f.type]);
+        if (!editor.patch.labels) continue;
+        if (const auto at = to_screen(view_projection, f.position, size))
+            label(draw, *at, std::to_string(f.number), selected ? kSelected : kLabel);
+    }
+    if (editor.patch.truss_start)
+        if (const auto at = to_screen(view_projection, *editor.patch.truss_start, size)) {
+            draw.AddCircleFilled(*at, 5.0f, kSelected);
+            label(draw, *at, "truss start", kSelected);
+        }
+}
+
+}  // namespace previs::app
