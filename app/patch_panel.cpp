@@ -245,8 +245,10 @@ void selection_section(Show& show, PatchPanelState& state, const std::vector<std
 
     const Result<PatchChange> change = typed_change(state, mode_type);
     const Result<RigEdit> plan = change ? plan_patch(rig, selection, *change) : std::unexpected(change.error());
-    preview(plan, rig);
-    ImGui::BeginDisabled(!plan);
+    const bool typed = state.edit_type >= 0 || state.edit_mode >= 0 || !state.edit_universe.empty() ||
+                       !state.edit_address.empty() || !state.edit_number.empty() || !state.edit_name.empty();
+    if (typed) preview(plan, rig);
+    ImGui::BeginDisabled(!typed || !plan);
     const bool uses_picked = state.edit_type >= int(show.rig.types.size());
     if (ImGui::Button("apply") && (!uses_picked || load_picked(show, state))) {
         if (auto edit = plan_patch(show.rig, selection, *change)) {

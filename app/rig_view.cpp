@@ -34,17 +34,27 @@ void reselect(FixturePanelState& fixtures, const FixtureMapping& previous) {
     fixtures.selected = std::move(selected);
 }
 
+// Whether every fixture is where it was (hanging, moving, renaming, repatching): the stage and
+// the heads' motion can stay as they are.
+bool same_fixtures(const FixtureMapping& previous, std::size_t count_before) {
+    bool same = previous.size() == count_before;
+    for (std::size_t i = 0; i < previous.size() && same; ++i) same = previous[i] == i;
+    return same;
+}
+
 void apply_pending(Show& show, RigEditor& editor, CuePanelState& cues, Stage& stage, RigMotion& motion,
                    FixturePanelState& fixtures, Stage::Time now) {
-    std::vector<CueFixture> programmer = capture(show, cues.list, stage, now).programmer;
     const Rig before = show.rig;
     const CueList list_before = cues.list;
     const FixtureMapping previous = apply_rig_edit(show, std::move(*editor.patch.pending));
     editor.patch.pending.reset();
     remap_cues(cues.list, previous);
-    remap_cue_fixtures(programmer, previous);
-    rebuild_stage(show, stage, motion, programmer, now);
-    reselect(fixtures, previous);
+    if (!same_fixtures(previous, before.fixtures.size())) {
+        std::vector<CueFixture> programmer = capture(show, cues.list, stage, now).programmer;  // old indices
+        remap_cue_fixtures(programmer, previous);
+        rebuild_stage(show, stage, motion, programmer, now);
+        reselect(fixtures, previous);
+    }
     // The cue file names fixtures by number: a renumbered fixture changes it too.
     bool renumbered = false;
     for (std::size_t i = 0; i < previous.size(); ++i)
@@ -61,10 +71,11 @@ void step_history(Show& show, RigEditor& editor, CuePanelState& cues, Stage& sta
     editor.patch.pending.reset();
     editor.patch.truss_start.reset();
     if (!document) return;
-    const bool rig_changed = document->rig != show.rig || document->looks != show.fixture_states;
+    const std::size_t count_before = show.rig.fixtures.size();
+    const bool looks_changed = document->looks != show.fixture_states;
     const bool cues_changed = document->cues != cues.list;
     const FixtureMapping previous = restore(*document, show, cues.list);
-    if (rig_changed) {
+    if (looks_changed || !same_fixtures(previous, count_before)) {
         rebuild_stage(show, stage, motion, document->programmer, now);
         reselect(fixtures, previous);
     } else {
