@@ -185,9 +185,11 @@ void prepare_fixture_panel(FixturePanelState& state, const Show& show) {
     for (const Gobo& g : show.gobos) state.thumbnails.push_back(gl::upload_display_texture(g.image));
 }
 
-void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, WindowLayout& layout) {
-    if (show.rig.fixtures.empty()) return;
-    layout.begin(Dock::right, "Fixtures");
+void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state) {
+    if (show.rig.fixtures.empty()) {
+        ImGui::TextWrapped("The rig is empty: add fixtures in Patch.");
+        return;
+    }
     ImGui::SetNextItemWidth(150);
     if (ImGui::InputTextWithHint("##numbers", "101-104, 201", &state.select_numbers,
                                  ImGuiInputTextFlags_EnterReturnsTrue)) {
@@ -228,7 +230,6 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
     } else {
         ImGui::TextDisabled("select fixtures (ctrl adds) or click one in the view");
     }
-    ImGui::End();
 }
 
 bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, const Ray& ray,

@@ -28,6 +28,7 @@
 #include "previs/io/show_file.hpp"
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
+#include "rig_view.hpp"
 
 namespace previs::app {
 
@@ -40,16 +41,16 @@ void section(const char* label) {
     ImGui::TextUnformatted(label);
 }
 
-// Drags move the camera; a left click (pressed and released in place) picks a fixture or,
-// when aiming, the point on stage the selection aims at.
+// Drags move the camera; a left click (pressed and released in place) hangs the selection when
+// hanging, else picks a fixture or, when aiming, the point on stage the selection aims at.
 void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures,
-                  const ViewRect& view) {
+                  RigEditor& rig, const ViewRect& view) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureMouse || !view.contains({io.MouseClickedPos[0].x, io.MouseClickedPos[0].y})) return;
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
         const glm::vec2 ndc = view.ndc({io.MousePos.x, io.MousePos.y});
         const Ray ray = camera_ray(orbit.camera(), view.size.x / view.size.y, ndc);
-        if (fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
+        if (rig_click(show, rig, fixtures, ray) || fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
     }
     const float height = view.size.y;
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
@@ -248,6 +249,8 @@ int run_window(const WindowOptions& options) {
     std::vector<Universe> universes;
     Stage stage(show->fixture_states, stage_settings(options.network));
     RigMotion motion(show->fixture_states);
+    RigEditor rig(*show, cues.list, stage, std::chrono::steady_clock::now());
+    if (auto prepared = prepare_patch_panel(rig.patch, options.show); !prepared) return failure(prepared.error().message);
     int frame = 0;
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
@@ -262,6 +265,7 @@ int run_window(const WindowOptions& options) {
         // Playback, spin, shake and strobe run on the window's clock.
         const auto now = std::chrono::steady_clock::now();
         const double time_s = std::chrono::duration<double>(now - start).count();
+        edit_rig(*show, rig, cues, stage, motion, fixtures, *renderer, now);  // before anything reads the rig
         // The coils drive the same playback as the panel; SNAPSHOT has no meaning in the window.
         if (server)
             for (const control::Coil coil : server->take_presses()) control::press_playback(cues.playback, coil, time_s);
@@ -272,10 +276,24 @@ int run_window(const WindowOptions& options) {
             control::follow_network(show->rig, universes, stage);
         }
         panel(*show, state, orbit, renderer_name, server.get(), universes, stage, layout);
-        fixture_panel(*show, stage, now, fixtures, layout);
+        if (layout.begin(Dock::right, "Rig")) {
+            if (ImGui::BeginTabBar("rig")) {
+                if (ImGui::BeginTabItem("Fixtures")) {
+                    fixture_panel(*show, stage, now, fixtures);
+                    ImGui::EndTabItem();
+                }
+                if (ImGui::BeginTabItem("Patch")) {
+                    rig_panel(*show, rig, fixtures);
+                    ImGui::EndTabItem();
+                }
+                ImGui::EndTabBar();
+            }
+        }
+        ImGui::End();
         cue_panel(*show, stage, cues, playback, time_s, now, layout);
         const ViewRect view = layout.view();
-        handle_mouse(orbit, *show, stage, now, fixtures, view);
+        handle_mouse(orbit, *show, stage, now, fixtures, rig, view);
+        rig_overlay(*show, rig, fixtures, orbit.camera(), view);
         autosave(*show, cues, std::chrono::seconds(5));
         ImGui::Render();
 
