@@ -10,6 +10,7 @@
 #include "bench_rig.hpp"
 #include "headless.hpp"
 #include "percentile.hpp"
+#include "previs/control/frame_step.hpp"
 #include "previs/io/show_file.hpp"
 
 namespace previs::app {
@@ -33,7 +34,7 @@ int run_bench(const BenchOptions& options) {
         headless->renderer.load(headless->show);
     }
     const Show& show = headless->show;
-    const std::vector<Spot> spots = frame_spots(show, 0.0, 1.0 / 30.0);
+    const std::vector<Spot> spots = control::FrameStep::at(show, {}, {}, 0.0).spots;
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
     const Camera& camera = show.venue.cameras.front();

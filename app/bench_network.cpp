@@ -21,7 +21,7 @@
 #include "headless.hpp"
 #include "percentile.hpp"
 #include "previs/control/client.hpp"
-#include "previs/control/network_state.hpp"
+#include "previs/control/frame_step.hpp"
 #include "previs/control/server.hpp"
 
 namespace previs::app {
@@ -30,7 +30,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr auto kRefresh = std::chrono::microseconds(1'000'000 / 44);  // one DMX refresh
+constexpr auto kRefresh = std::chrono::microseconds(1'000'000 / kDmxRefreshHz);
 constexpr int kMaxRegisters = 123;  // per write request (function 16)
 constexpr int kRequests = (kSlotsPerUniverse + kMaxRegisters - 1) / kMaxRegisters;  // per universe
 constexpr int kMinUniverses = 8;  // what the issue asks for: 8 universes, whatever the clients
@@ -287,7 +287,8 @@ int run_bench_network(const BenchOptions& options) {
     // The frame of `previs serve`, timed from its snapshot until the GPU has finished it.
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
-    Stage stage(show.fixture_states, stage_settings(NetworkOptions{}));
+    control::FrameStep step(show, stage_settings(NetworkOptions{}));
+    const CueList no_cues;
     const auto start = Clock::now();
     std::uint32_t frames = 0;
     std::size_t spot_count = 0;
@@ -318,18 +319,18 @@ int run_bench_network(const BenchOptions& options) {
     };
     const auto frame = [&] {
         const auto frame_start = Clock::now();
-        server->take_presses();  // as `previs serve` does; the bench presses nothing
+        const std::vector<control::Coil> presses = server->take_presses();  // as `previs serve` does: none here
         const std::vector<Universe> universes = server->snapshot();
         const auto taken = Clock::now();
-        control::follow_network(show.rig, universes, stage);
-        const std::vector<FixtureState> states = stage.resolve(frame_start);
-        const std::vector<Spot> spots = frame_spots(show, states, ms(frame_start - start) / 1000.0, 1.0 / 44.0);
-        headless->renderer.render(show, spots, show.venue.cameras[0], settings, target.framebuffer());
+        const double t = ms(frame_start - start) / 1000.0;
+        const control::Frame stepped =
+            step.step(show, no_cues, {.presses = presses, .universes = universes, .time_s = t, .now = frame_start});
+        headless->renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());
         glFinish();
         const auto frame_end = Clock::now();
         server->report_frame(++frames, static_cast<std::uint32_t>(
             std::chrono::duration_cast<std::chrono::microseconds>(frame_end - frame_start).count()));
-        spot_count = spots.size();
+        spot_count = stepped.spots.size();
         observe(universes, taken);
         after_block = false;
         return ms(frame_end - frame_start);

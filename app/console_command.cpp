@@ -2,23 +2,18 @@
 // universe.slot=value and presses of the GO / BACK / SNAPSHOT coils, or a built-in chase or a cue
 // list over a show's patch at 44 Hz that counts refusals and rides out the server going away.
 #include <algorithm>
-#include <array>
 #include <charconv>
-#include <chrono>
 #include <csignal>
-#include <functional>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
-#include <set>
-#include <sstream>
-#include <thread>
 #include <vector>
 
 #include "commands.hpp"
 #include "stop_signal.hpp"
 #include "previs/control/chase.hpp"
 #include "previs/control/client.hpp"
+#include "previs/control/sender.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/fixture_numbers.hpp"
 #include "previs/core/timeline.hpp"
@@ -69,50 +64,6 @@ Result<std::vector<SlotWrite>> parse_writes(const std::string& text) {
     return writes;
 }
 
-// Chases and cue lists at 44 Hz
-
-// The refusals a chase counts, by the Modbus exception the server answered with.
-struct RefusalKind {
-    int code;
-    const char* name;
-};
-constexpr std::array<RefusalKind, 4> kRefusals{{
-    {EMBXILADD, "illegal data address"},
-    {EMBXILVAL, "illegal data value"},
-    {EMBXILFUN, "illegal function"},
-    {0, "other exception"},
-}};
-
-// Which refusal a failed request's message reports, nullopt where it is no Modbus exception but
-// the connection failing (reset, closed, timed out). Client messages end with modbus_strerror's
-// text for the errno, which is all that is left of it.
-std::optional<std::size_t> refusal_of(const std::string& message) {
-    const auto ends_with = [&](int code) {
-        const std::string text = std::string(": ") + modbus_strerror(code);
-        return message.size() >= text.size() && message.compare(message.size() - text.size(), text.size(), text) == 0;
-    };
-    for (std::size_t i = 0; i + 1 < kRefusals.size(); ++i)
-        if (ends_with(kRefusals[i].code)) return i;
-    for (const int code : {EMBXSFAIL, EMBXACK, EMBXSBUSY, EMBXNACK, EMBXMEMPAR, EMBXGPATH, EMBXGTAR})
-        if (ends_with(code)) return kRefusals.size() - 1;
-    return std::nullopt;
-}
-
-// "101-107, 201-209": runs of consecutive numbers as ranges.
-std::string number_ranges(std::vector<int> numbers) {
-    std::sort(numbers.begin(), numbers.end());
-    numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
-    std::ostringstream out;
-    for (std::size_t i = 0; i < numbers.size();) {
-        std::size_t j = i;
-        while (j + 1 < numbers.size() && numbers[j + 1] == numbers[j] + 1) ++j;
-        out << (i > 0 ? ", " : "") << numbers[i];
-        if (j > i) out << "-" << numbers[j];
-        i = j + 1;
-    }
-    return out.str();
-}
-
 // The rig fixtures --fixtures names (all of them when it is empty); a number the rig lacks is an
 // error naming it and the show.
 Result<std::vector<std::size_t>> chosen_fixtures(const Rig& rig, const std::string& text,
@@ -138,132 +89,19 @@ Result<std::vector<std::size_t>> chosen_fixtures(const Rig& rig, const std::stri
     return fixtures_numbered(rig, *numbers);
 }
 
-// What the console sends at 44 Hz: the looks of some fixtures as a function of time, for a
-// built-in chase or a cue list played console-side.
-struct Stream {
-    std::string name;                   // "chase figure8", "play cues.json"
-    std::vector<std::size_t> fixtures;  // indices into the rig
-    std::function<std::vector<control::ChaseLook>(double t)> looks;  // one per `fixtures`
-    double duration_s = 0.0;            // > 0: stop then
-};
-
-int send_stream(const Rig& rig, const Stream& stream, const std::string& host, int port) {
-    const std::vector<std::size_t>& chosen = stream.fixtures;
-    const std::string where = host + ":" + std::to_string(port);
-    std::vector<int> numbers;
-    std::set<int> universes;
-    for (const std::size_t i : chosen) {
-        numbers.push_back(rig.fixtures[i].number);
-        universes.insert(rig.fixtures[i].universe);
-    }
-    std::string universe_list;
-    for (const int u : universes) universe_list += (universe_list.empty() ? "" : ", ") + std::to_string(u);
-    const std::string& name = stream.name;
-    std::cout << name << ": " << chosen.size() << (chosen.size() == 1 ? " fixture (" : " fixtures (")
-              << number_ranges(numbers) << ") in universe" << (universes.size() == 1 ? " " : "s ") << universe_list
-              << " at 44 Hz to " << where << std::endl;
-
+// The stream sent at 44 Hz (control::Sender), its lines on stdout and its problems on stderr.
+int send_stream(const Rig& rig, control::SenderStream stream, const std::string& host, int port) {
+    const control::Sender sender(rig, std::move(stream), host, port);
+    std::cout << sender.header() << std::endl;
     const StopOnSignal stop;
     std::signal(SIGPIPE, SIG_IGN);  // a server gone away is a failed write, not the end of us
-
-    using Clock = std::chrono::steady_clock;
-    constexpr long kHz = 44;  // a full DMX universe's refresh rate
-    const auto start = Clock::now();
-    const auto end =
-        stream.duration_s > 0
-            ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stream.duration_s))
-            : Clock::time_point::max();
-    // Frame n goes out at start + n / 44 s, whatever the previous ones took: a steady schedule.
-    const auto frame_time = [&](long n) { return start + std::chrono::nanoseconds(n * 1'000'000'000L / kHz); };
-    const auto frames_by = [&](Clock::time_point t) {  // the first frame due at or after t
-        const long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t - start).count();
-        return (ns * kHz + 999'999'999L) / 1'000'000'000L;
-    };
-    constexpr auto kRetry = std::chrono::milliseconds(500);
-
-    std::optional<control::Client> client;
-    bool answered = false;  // the server has answered a request
-    bool waiting = false;   // "waiting for" said, nothing answered yet
-    bool lost = false;      // "connection lost" said, nothing answered since
-    long next = 0;          // the next frame's number
-    auto next_attempt = start;
-    std::uint64_t frames = 0, requests = 0, reconnects = 0;
-    std::array<std::uint64_t, kRefusals.size()> refused{};
-    // An answer, refusals included, is what shows the connection works: a peer that accepts and
-    // then closes (one outside --allow) is not taken for a server that came back.
-    const auto on_answer = [&] {
-        ++requests;
-        if (lost) {
-            std::cout << "reconnected to " << where << std::endl;
-            ++reconnects;
-        } else if (waiting) {
-            std::cout << "connected to " << where << std::endl;
-        }
-        answered = true;
-        lost = waiting = false;
-    };
-    // Away from the server the frames stand still but the clock does not: both end the chase.
-    while (!stop.requested() && frame_time(next) < end && Clock::now() < end) {
-        if (!client) {
-            // At most one attempt every kRetry, however fast connections fail or drop.
-            if (Clock::now() < next_attempt) {
-                std::this_thread::sleep_until(std::min(next_attempt, end));
-                continue;
-            }
-            next_attempt = Clock::now() + kRetry;
-            auto connected = control::Client::connect(host, port);
-            if (!connected) {
-                if (!answered && !waiting) std::cout << "waiting for " << where << std::endl;
-                waiting = !answered;
-                continue;
-            }
-            client = std::move(*connected);
-            // The chase's time kept running while away: go on with the frame due now, not with a
-            // burst of the ones missed.
-            next = std::max(next, frames_by(Clock::now()));
-            continue;
-        }
-        std::this_thread::sleep_until(frame_time(next));
-        if (stop.requested()) break;
-        const double t = std::chrono::duration<double>(frame_time(next) - start).count();
-        const std::vector<control::ChaseLook> looks = stream.looks(t);
-        bool sent_all = true;
-        for (const control::FootprintWrite& w : control::chase_writes(rig, chosen, looks)) {
-            const auto sent = client->write_registers(control::Client::register_of(w.universe, w.slot), w.values);
-            if (sent) {
-                on_answer();
-                continue;
-            }
-            if (const auto kind = refusal_of(sent.error().message)) {
-                on_answer();
-                if (refused[*kind]++ == 0)
-                    std::cerr << "previs: fixture " << rig.fixtures[w.fixture].number
-                              << " refused: " << sent.error().message << std::endl;
-                continue;
-            }
-            if (!lost && !waiting) std::cerr << "previs: " << where << ": connection lost; reconnecting" << std::endl;
-            lost = !waiting;
-            client.reset();
-            sent_all = false;
-            break;
-        }
-        if (sent_all) ++frames;
-        ++next;
-        // Fallen behind by more than a frame (a stalled server): skip, never burst.
-        next = std::max(next, frames_by(Clock::now()) - 1);
-    }
-
-    std::uint64_t refusals = 0;
-    for (const std::uint64_t n : refused) refusals += n;
-    std::cout << name << " stopped: " << frames << " frames, " << requests << " requests, " << refusals
-              << " refused (";
-    for (std::size_t i = 0; i < kRefusals.size(); ++i) {
-        if (i + 1 == kRefusals.size() && refused[i] == 0) break;  // other exceptions only where there were any
-        std::cout << (i > 0 ? ", " : "") << refused[i] << " " << kRefusals[i].name;
-    }
-    std::cout << "), " << reconnects << (reconnects == 1 ? " reconnect" : " reconnects") << std::endl;
-    if (!answered) return failure(where + ": no answer from the server");
-    return refusals == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    const control::SenderOutput out{[](const std::string& line) { std::cout << line << std::endl; },
+                                    [](const std::string& line) { std::cerr << "previs: " << line << std::endl; }};
+    const control::SenderStats stats =
+        sender.run(control::SenderClock::steady(), out, [&] { return stop.requested(); });
+    std::cout << sender.summary(stats) << std::endl;
+    if (!stats.answered) return failure(sender.where() + ": no answer from the server");
+    return stats.refusals() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
 int run_chase(const ConsoleOptions& options, const std::string& host, int port) {
@@ -274,10 +112,11 @@ int run_chase(const ConsoleOptions& options, const std::string& host, int port) 
     if (show->rig.fixtures.empty()) return failure(options.show.string() + ": the show has no fixtures to chase");
     const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
     if (!chosen) return failure(chosen.error().message);
-    Stream stream{"chase " + std::string(control::chase_name(*chase)), *chosen,
-                  [&](double t) { return control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t); },
-                  options.seconds};
-    return send_stream(show->rig, stream, host, port);
+    control::SenderStream stream{
+        "chase " + std::string(control::chase_name(*chase)), *chosen,
+        [&](double t) { return control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t); },
+        options.seconds};
+    return send_stream(show->rig, std::move(stream), host, port);
 }
 
 // The cue list played console-side: its replay timeline (GO to the first cue, each next one
@@ -294,29 +133,19 @@ int run_play(const ConsoleOptions& options, const std::string& host, int port) {
     const Timeline timeline = replay_timeline(*list, 0, list->cues.size() - 1, 2.0);
     std::optional<std::size_t> shown;  // the cue last said
     const auto looks = [&](double t) {
-        const PlaybackState state = evaluate_playback(*list, timeline.events, show->fixture_states, t);
+        PlaybackState state;
+        auto looks =
+            control::playback_looks(show->rig, *list, timeline.events, show->fixture_states, *chosen, t, state);
         if (state.current && state.current != shown) {
             shown = state.current;
             const Cue& cue = list->cues[*shown];
             std::cout << "cue " << cue.number.text() << (cue.label.empty() ? "" : " " + cue.label) << std::endl;
         }
-        const std::vector<FixtureState> states = apply_playback(state, show->fixture_states);
-        std::vector<control::ChaseLook> out;
-        for (const std::size_t f : *chosen) {
-            control::ChaseLook look{states[f], {}};
-            const Fixture& fixture = show->rig.fixtures[f];
-            if (const DmxMode* mode = show->rig.types[fixture.type].find_mode(fixture.mode))
-                look.params = mode_params(*mode);
-            out.push_back(look);
-        }
-        return out;
+        return looks;
     };
     const double duration = options.seconds > 0 ? options.seconds : timeline.end_s;
-    return send_stream(show->rig, {"play " + options.play.filename().string(), *chosen, looks, duration},
-                       host, port);
+    return send_stream(show->rig, {"play " + options.play.filename().string(), *chosen, looks, duration}, host, port);
 }
-
-
 }  // namespace
 
 int run_console(const ConsoleOptions& options) {

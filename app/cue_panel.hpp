@@ -1,13 +1,14 @@
 // The window's cue list: playback (GO with the space bar, BACK with backspace, GOTO the selected
 // cue with enter, RELEASE), fade progress, and editing (record the programmer into a new cue,
 // update, delete, renumber, label, times), saved atomically and autosaved while it has changes.
+// The widgets only: what an edit does and when it is autosaved is previs::CueSession's.
 #pragma once
 
-#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
 
+#include "previs/core/cue_session.hpp"
 #include "previs/core/playback.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
@@ -16,28 +17,22 @@ namespace previs::app {
 
 struct CuePanelState {
     std::filesystem::path file;  // where the list is saved
-    CueList list;
-    Playback playback;
+    CueSession session;
     std::optional<std::size_t> selected;
     std::string record_number;   // empty: the next whole number after the last cue
     std::string number_edit;     // the selected cue's number, being edited
-    bool dirty = false;          // changes not saved to `file`
-    std::chrono::steady_clock::time_point changed{};  // the first change since the last (auto)save
-    bool autosaved = false;      // the changes since the last save are in the autosave
     std::string message;         // the last save, refusal or error, shown in the panel
     std::optional<std::filesystem::path> recovery;  // a newer autosave, offered at start
 };
 
-// The playback's output at `t` seconds on the window's clock.
-PlaybackState playback_state(const CuePanelState& state, const Show& show, double t);
+// The panel; `output` is this frame's playback output, `t` the show clock and `now` the stage's.
+// Keys work while no text field has focus. Call it after every other window of the frame (it may
+// open the recovery prompt, a modal).
+void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState& state,
+               const PlaybackState& output, double t, Stage::Time now);
 
-// The panel; `output` is this frame's playback_state. Keys work while no text field has focus.
-// Call it after every other window of the frame (it may open the recovery prompt, a modal).
-void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const PlaybackState& output, double t,
-               Stage::Time now);
-
-// Writes the autosave once the list has changes `every` old (at once for a recorded, updated,
-// renumbered or deleted cue), so the designer's work survives a crash or a kill.
-void autosave(const Show& show, CuePanelState& state, std::chrono::steady_clock::duration every);
+// Writes the autosave when the session has it due (io::autosave_session), or with `closing`
+// whatever it lacks; a failure is shown in the panel, or with `closing` on stderr.
+void autosave(const Show& show, CuePanelState& state, Stage::Time now, bool closing = false);
 
 }  // namespace previs::app

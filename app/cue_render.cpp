@@ -36,12 +36,6 @@ Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std:
     return CueShow{std::move(*show), std::move(*file), std::move(*list)};
 }
 
-std::vector<Spot> playback_spots(const Show& show, const CueList& list, std::span<const PlaybackEvent> events,
-                                 double t) {
-    const PlaybackState state = evaluate_playback(list, events, show.fixture_states, t);
-    return frame_spots(show, apply_playback(state, show.fixture_states), t, kFrameExposure_s);
-}
-
 std::string cue_numbers(const CueList& list) {
     constexpr std::size_t shown = 12;
     std::string text;

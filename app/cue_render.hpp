@@ -1,26 +1,22 @@
 // What `previs replay`, `previs stills` and `bench --stills` share: the show and its cue list
-// checked before any GL work, a headless renderer, the rig at a moment of playback, cameras and
-// cue numbers looked up with one-line errors, a progress bar, and a Ctrl-C that stops cleanly.
+// checked before any GL work, a headless renderer, cameras and cue numbers looked up with
+// one-line errors, a progress bar, and a Ctrl-C that stops cleanly. The rig at a moment of
+// playback is control::FrameStep::at's.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "previs/core/cue.hpp"
-#include "previs/core/playback.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
 #include "headless.hpp"
 #include "stop_signal.hpp"
 
 namespace previs::app {
-
-// The strobe exposure of every headless frame: a 1/30 s frame, as `previs render` uses.
-inline constexpr double kFrameExposure_s = 1.0 / 30.0;
 
 // cue_file_of, required to exist: a show without a cue file is an error naming the show and the
 // option (`option_name`, --cues or --cue-file; empty: none) that gives one.
@@ -39,11 +35,6 @@ struct CueShow {
 // to replay or still).
 Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
                               std::string_view option_name);
-
-// What to draw at time t of `events` on `list`: frame_spots at t of those states, so that gobo
-// spin and strobe are exact at t and a frame is a pure function of t.
-std::vector<Spot> playback_spots(const Show& show, const CueList& list, std::span<const PlaybackEvent> events,
-                                 double t);
 
 // "1, 2, 2.5, ..." for messages: the first cues of the list, then how many in all.
 std::string cue_numbers(const CueList& list);

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "headless.hpp"
+#include "previs/control/frame_step.hpp"
 #include "previs/core/exposure.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/show_file.hpp"
@@ -82,8 +83,8 @@ int run_render(const RenderOptions& options) {
     if (!camera_found) return failure(camera_found.error().message);
     const std::size_t camera = *camera_found;
     gl::FrameSettings settings{.size = options.size, .view = *view};
-    // The plain spots and the rig's heads at t = 0, strobes averaged over a 1/30 s frame.
-    const std::vector<Spot> spots = frame_spots(show, 0.0, 1.0 / 30.0);
+    // The show's own look at t = 0, as every command steps a frame.
+    const std::vector<Spot> spots = control::FrameStep::at(show, {}, {}, 0.0).spots;
     if (!options.spot.empty()) {
         std::size_t i = 0;
         while (i < spots.size() && spots[i].name != options.spot) ++i;

@@ -17,6 +17,7 @@
 
 #include "commands.hpp"
 #include "cue_render.hpp"
+#include "previs/control/frame_step.hpp"
 #include "previs/core/exposure.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
@@ -204,8 +205,8 @@ int run_replay(const ReplayOptions& options) {
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size};
     const auto render_at = [&](double t) {
-        const std::vector<Spot> spots = playback_spots(show, played, timeline.events, t);
-        headless->renderer.render(show, spots, view, settings, target.framebuffer());
+        const control::Frame frame = control::FrameStep::at(show, played, timeline.events, t);
+        headless->renderer.render(show, frame.spots, view, settings, target.framebuffer());
     };
 
     if (options.at) {

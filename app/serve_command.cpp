@@ -1,6 +1,7 @@
 // `previs serve`: headless, the stage following the network. The server's I/O thread owns the
-// sockets; this loop copies the universes once per frame, merges them with the cue playback the
-// GO, BACK and RELEASE coils drive, renders, and answers the SNAPSHOT coil with a PNG of the look.
+// sockets; this loop copies the universes once per frame, steps the stage as the window does (the
+// GO, BACK and RELEASE coils drive the cue playback, the heads move at their types' speeds),
+// renders, and answers the SNAPSHOT coil with a PNG of the look.
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -10,9 +11,8 @@
 #include "commands.hpp"
 #include "headless.hpp"
 #include "stop_signal.hpp"
-#include "previs/control/network_state.hpp"
+#include "previs/control/frame_step.hpp"
 #include "previs/control/server.hpp"
-#include "previs/core/playback.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
 
@@ -78,10 +78,9 @@ int run_serve(const ServeOptions& options) {
         if (!list) return failure(list.error().message);
         cues = std::move(*list);
     }
-    Playback playback;
-    Stage stage(show.fixture_states, stage_settings(options.network));
+    control::FrameStep step(show, stage_settings(options.network));
     using Clock = std::chrono::steady_clock;
-    const auto period = std::chrono::microseconds(1'000'000 / 44);  // one DMX refresh
+    const auto period = std::chrono::microseconds(1'000'000 / kDmxRefreshHz);
     const auto start = Clock::now();
     auto next = start;
     std::uint32_t frames = 0;
@@ -92,13 +91,10 @@ int run_serve(const ServeOptions& options) {
         const std::vector<control::Coil> presses = server ? server->take_presses() : std::vector<control::Coil>{};
         const std::vector<Universe> universes = server ? server->snapshot() : std::vector<Universe>{};
         const double t = std::chrono::duration<double>(frame_start - start).count();
-        for (const control::Coil coil : presses) control::press_playback(playback, coil, t);
-        const PlaybackState output = playback.state(cues, show.fixture_states, t);
-        stage.hold(Source::playback, output.params, output.values, frame_start);
-        control::follow_network(show.rig, universes, stage);
-        const std::vector<FixtureState> states = stage.resolve(frame_start);
-        const std::vector<Spot> spots = frame_spots(show, states, t, 1.0 / 44.0);
-        headless->renderer.render(show, spots, show.venue.cameras[0], settings, target.framebuffer());
+        const control::Frame frame =
+            step.step(show, cues, {.presses = presses, .universes = universes, .time_s = t, .now = frame_start});
+        headless->renderer.render(show, frame.spots, show.venue.cameras[0], settings, target.framebuffer());
+        const PlaybackState& output = frame.playback;
         for (const control::Coil coil : presses) {
             if (coil != control::Coil::snapshot) {
                 std::cout << control::coil_name(coil);

@@ -19,6 +19,7 @@
 #include "contact_sheet.hpp"
 #include "cue_render.hpp"
 #include "percentile.hpp"
+#include "previs/control/frame_step.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/image_file.hpp"
@@ -114,12 +115,8 @@ struct StillState {
 };
 StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
     const StillMoment moment = still_moment(list, cue);
-    PlaybackState playback = evaluate_playback(moment.list, moment.events, show.fixture_states, moment.time_s);
-    StillState still;
-    still.states = apply_playback(playback, show.fixture_states);
-    still.held = std::move(playback.params);
-    still.spots = frame_spots(show, still.states, moment.time_s, kFrameExposure_s);
-    return still;
+    control::Frame frame = control::FrameStep::at(show, moment.list, moment.events, moment.time_s);
+    return {std::move(frame.states), std::move(frame.playback.params), std::move(frame.spots)};
 }
 
 }  // namespace

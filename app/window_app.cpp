@@ -18,9 +18,8 @@
 #include "cue_panel.hpp"
 #include "fixture_panel.hpp"
 #include "orbit_camera.hpp"
-#include "previs/control/network_state.hpp"
+#include "previs/control/frame_step.hpp"
 #include "previs/control/server.hpp"
-#include "previs/core/rig_motion.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/show_file.hpp"
@@ -234,51 +233,49 @@ int run_window(const WindowOptions& options) {
     if (std::filesystem::exists(cues.file)) {
         auto list = io::load_cues(cues.file, show->rig);
         if (!list) return failure(list.error().message);
-        cues.list = std::move(*list);
+        cues.session = CueSession(std::move(*list));
     } else if (!options.cues.empty()) {
         return failure(options.cues.string() + ": no such file");
     }
     cues.recovery = io::newer_autosave(cues.file);
     std::vector<Universe> universes;
-    Stage stage(show->fixture_states, stage_settings(options.network));
-    RigMotion motion(show->fixture_states);
+    control::FrameStep step(*show, stage_settings(options.network));
     int frame = 0;
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
     int exit_code = EXIT_SUCCESS;
-    if (options.go) cues.playback.go(0.0);
+    if (options.go) step.playback().go(0.0);
     while (!(*window)->should_close()) {
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        // Playback, spin, shake and strobe run on the window's clock.
+        // Playback, spin, shake and strobe run on the window's clock. The coils drive the same
+        // playback as the panel; SNAPSHOT has no meaning in the window. The panels below change
+        // the programmer and playback after the step: the next frame shows what they did.
         const auto now = std::chrono::steady_clock::now();
         const double time_s = std::chrono::duration<double>(now - start).count();
-        // The coils drive the same playback as the panel; SNAPSHOT has no meaning in the window.
-        if (server)
-            for (const control::Coil coil : server->take_presses()) control::press_playback(cues.playback, coil, time_s);
-        const PlaybackState playback = playback_state(cues, *show, time_s);
-        stage.hold(Source::playback, playback.params, playback.values, now);
+        std::vector<control::Coil> presses;
         if (server) {
+            presses = server->take_presses();
             universes = server->snapshot();
-            control::follow_network(show->rig, universes, stage);
         }
+        const control::Frame stepped = step.step(*show, cues.session.list(),
+                                                 {.presses = presses, .universes = universes, .time_s = time_s,
+                                                  .now = now, .instant = fixtures.instant_moves});
+        Stage& stage = step.stage();
         handle_mouse(orbit, *show, stage, now, fixtures);
         panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
         fixture_panel(*show, stage, now, fixtures);
-        cue_panel(*show, stage, cues, playback, time_s, now);
-        autosave(*show, cues, std::chrono::seconds(5));
+        cue_panel(*show, stage, step.playback(), cues, stepped.playback, time_s, now);
+        autosave(*show, cues, now);
         ImGui::Render();
 
         const glm::ivec2 size = (*window)->framebuffer_size();
         if (size.x > 0 && size.y > 0) {
             const gl::FrameSettings settings{.size = size, .view = state.view,
                                              .debug_spot = std::size_t(state.debug_spot)};
-            const std::vector<FixtureState> targets = stage.resolve(now);
-            motion.step(show->rig, targets, std::min(ImGui::GetIO().DeltaTime, 0.1f), fixtures.instant_moves);
-            const auto states = motion.states(targets);
-            renderer->render(*show, frame_spots(*show, states, time_s, 1.0 / 30.0), orbit.camera(), settings, 0);
+            renderer->render(*show, stepped.spots, orbit.camera(), settings, 0);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         ++frame;
@@ -303,9 +300,7 @@ int run_window(const WindowOptions& options) {
     }
 
     // Unsaved changes survive the window too: the next start offers them for recovery.
-    if (cues.dirty && !cues.autosaved)
-        if (auto saved = io::autosave_cues(cues.file, cues.list, show->rig); !saved)
-            std::cerr << "previs: " << saved.error().message << "\n";
+    autosave(*show, cues, std::chrono::steady_clock::now(), true);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

@@ -3,8 +3,8 @@ include(GoogleTest)
 
 # FooTest: needs nothing. FooGLTest: needs a GL context (EGL; llvmpipe without a GPU).
 add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp
-                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp PlaybackTest.cpp
-                          ImageTest.cpp)
+                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp
+                          PlaybackTest.cpp ImageTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -65,8 +65,9 @@ target_link_libraries(rig_render_gl_tests PRIVATE previs::render GTest::gtest_ma
 gtest_discover_tests(rig_render_gl_tests ${gl_suite_properties})
 
 # previs::control: the Modbus register map from literal frames, the server over loopback on
-# ephemeral ports with libmodbus's client, the stage following the network, and the chases.
-add_executable(control_tests ControlTest.cpp ConsoleTest.cpp ChaseTest.cpp)
+# ephemeral ports with libmodbus's client, the stage following the network, the chases, the frame
+# step every command draws through, and the console's sender on a moved clock.
+add_executable(control_tests ControlTest.cpp ConsoleTest.cpp ChaseTest.cpp FrameStepTest.cpp SenderTest.cpp)
 target_link_libraries(control_tests PRIVATE previs::control previs::io OpenImageIO::OpenImageIO
                       GTest::gtest_main)
 target_compile_definitions(control_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

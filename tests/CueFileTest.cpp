@@ -902,6 +902,63 @@ TEST_F(CueFileTest, AutosaveOfANeverSavedFileIsOffered) {
     EXPECT_EQ(io::newer_autosave(file()), io::autosave_path(file()));
 }
 
+// The window's session kept in its file: a label edit autosaved once the clock has it due, the
+// next start recovering it as unsaved changes, a save making all clean again.
+TEST_F(CueFileTest, SessionAutosavedWhenDueRecoveredAndSaved) {
+    using namespace std::chrono_literals;
+    const CueSession::Time t0 = CueSession::Time{} + 1000s;
+    ASSERT_TRUE(io::save_cues(file(), every_kind(rig_), rig_));
+    CueSession session(every_kind(rig_));
+    CueDetails details = details_of(session.list().cues[0]);
+    details.label = "edited";
+    session.set_details(0, details, t0);
+    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0 + 4s), false);
+    EXPECT_FALSE(fs::exists(io::autosave_path(file())));
+    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0 + 5s), true);
+    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0 + 60s), false);  // written once
+    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0 + 60s, io::AutosaveWhen::pending), false);
+    fs::last_write_time(file(), fs::last_write_time(io::autosave_path(file())) - 10s);
+
+    // The next start: the file still has the old label, the autosave is offered.
+    const auto recovery = io::newer_autosave(file());
+    ASSERT_EQ(recovery, io::autosave_path(file()));
+    CueSession next(*io::load_cues(file(), rig_));
+    EXPECT_EQ(next.list().cues[0].label, every_kind(rig_).cues[0].label);
+    ASSERT_TRUE(io::recover_session(next, *recovery, rig_, t0 + 100s));
+    expect_same_list(session.list(), next.list());
+    EXPECT_TRUE(next.autosave().dirty());
+    const auto missing = io::recover_session(next, dir() / "gone.json", rig_, t0 + 100s);
+    ASSERT_FALSE(missing);
+    EXPECT_EQ(missing.error().message, (dir() / "gone.json").string() + ": cannot open file");
+    expect_same_list(session.list(), next.list());  // nothing half-applied
+
+    ASSERT_TRUE(io::save_session(next, file(), rig_));
+    EXPECT_FALSE(next.autosave().dirty());
+    EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"cues.json"});
+    expect_same_list(next.list(), *io::load_cues(file(), rig_));
+}
+
+// A change is written at once when the window closes; a failed autosave is tried again after the
+// delay, not every frame.
+TEST_F(CueFileTest, SessionAutosaveWhenClosingAndAfterAFailure) {
+    using namespace std::chrono_literals;
+    const CueSession::Time t0 = CueSession::Time{} + 1000s;
+    CueSession session(every_kind(rig_));
+    session.set_move_in_black(false, t0);
+    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0, io::AutosaveWhen::pending), true);
+    EXPECT_TRUE(fs::exists(io::autosave_path(file())));
+    EXPECT_FALSE(session.autosave().pending());
+
+    const fs::path missing = dir() / "missing" / "cues.json";
+    session.set_move_in_black(true, t0 + 1s);
+    const auto failed = io::autosave_session(session, missing, rig_, t0 + 6s);
+    ASSERT_FALSE(failed);
+    EXPECT_EQ(failed.error().message, io::autosave_path(missing).string() +
+                                          ": cannot save: create temporary: " + std::strerror(ENOENT));
+    EXPECT_EQ(io::autosave_session(session, missing, rig_, t0 + 10900ms), false);
+    EXPECT_FALSE(io::autosave_session(session, missing, rig_, t0 + 11s));  // due again, fails again
+}
+
 // ---------------------------------------------------------------------------------------------
 // The show file's "cues"
 

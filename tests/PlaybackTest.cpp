@@ -508,6 +508,35 @@ TEST(Playback, GoToJumpsEitherWayWithTheCuesOwnTimes) {
     EXPECT_EQ(pb.state(list, base, 30).current, 1u);
 }
 
+// A jump (what record does) shows the cue at once whatever its times; what the cue does not
+// change goes on fading as it was.
+TEST(Playback, JumpToShowsTheCueAtOnce) {
+    const std::vector<FixtureState> base(1);
+    CueList list;
+    list.cues = {
+        cue("1", {10.0, 0.0}, {rec(0, {{kDim, 0.25f}, {kPan, 40}})}),
+        cue("2", {4.0, 1.0}, {rec(0, {{kDim, 1}, {kPan, 40}})}),
+        cue("3", {2.0, 0.0}, {rec(0, {{kDim, 0.5f}})}),
+    };
+    list.cues[1].follow_s = 6.0;
+    Playback pb;
+    pb.go(0);
+    pb.jump_to(num("2"), 5);
+    PlaybackState s = pb.state(list, base, 5);
+    EXPECT_EQ(s.current, 1u);
+    EXPECT_EQ(s.values[0].dimmer, 1.0f);
+    EXPECT_EQ(s.values[0].pan_deg, 20.0f);  // cue 1's fade, halfway
+    ASSERT_EQ(s.running.size(), 1u);        // cue 1's, not the jump
+    EXPECT_EQ(s.running[0].cue, 0u);
+    EXPECT_EQ(s.follow_at_s, 11.0);         // a jump follows like a GOTO
+    EXPECT_EQ(pb.state(list, base, 7.5).values[0].pan_deg, 30.0f);
+    s = pb.state(list, base, 11);
+    EXPECT_EQ(s.current, 2u);
+    EXPECT_EQ(s.values[0].dimmer, 1.0f);  // cue 3's own fade starts
+    pb.jump_to(num("9"), 20);  // unknown: ignored
+    EXPECT_EQ(pb.state(list, base, 20).current, 2u);
+}
+
 TEST(Playback, ReleaseLetsGoOfEverythingAtOnce) {
     std::vector<FixtureState> base(2);
     base[1].dimmer = 0.125f;
@@ -720,7 +749,7 @@ std::vector<FixtureState> reference(const CueList& list, std::span<const Playbac
     for (const PlaybackEvent& e : events) {
         if (e.time_s > t) break;
         std::optional<std::size_t> to;
-        bool back = false;
+        bool back = false, jump = false;
         switch (e.action) {
             case PlaybackAction::go:
                 if (current == kNone ? !list.cues.empty() : current + 1 < list.cues.size())
@@ -730,6 +759,7 @@ std::vector<FixtureState> reference(const CueList& list, std::span<const Playbac
                 if (current != kNone && current > 0) to = current - 1, back = true;
                 break;
             case PlaybackAction::go_to: to = list.find(e.cue); break;
+            case PlaybackAction::jump_to: to = list.find(e.cue), jump = true; break;
             case PlaybackAction::release:
                 out.assign(base.begin(), base.end());
                 prev.reset();
@@ -750,7 +780,8 @@ std::vector<FixtureState> reference(const CueList& list, std::span<const Playbac
                 }
                 if (before && same_param(p, look.values[f], prev->values[f])) continue;
                 Timing timing = cue.timing_of(param_group(p));
-                if (back) timing = {list.back_fade_s, 0.0};
+                if (jump) timing = {0.0, 0.0};
+                else if (back) timing = {list.back_fade_s, 0.0};
                 else if (look.moved_in_black[f].test(i))
                     timing = {timing.fade_s, cue.timing_of(ParamGroup::intensity).end_s()};
                 const double begin = e.time_s + timing.delay_s;
@@ -830,7 +861,8 @@ TEST(Playback, AgreesWithEveryTransitionSteppedFromTheFirst) {
             const int a = rng.below(20);
             if (a < 10) events.push_back({at, PlaybackAction::go, {}});
             else if (a < 13) events.push_back({at, PlaybackAction::back, {}});
-            else if (a < 19) events.push_back({at, PlaybackAction::go_to, CueNumber::whole(1 + rng.below(7))});
+            else if (a < 18) events.push_back({at, PlaybackAction::go_to, CueNumber::whole(1 + rng.below(7))});
+            else if (a < 19) events.push_back({at, PlaybackAction::jump_to, CueNumber::whole(1 + rng.below(7))});
             else events.push_back({at, PlaybackAction::release, {}});
         }
         for (double t = 0; t < at + 10; t += 0.25) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "previs/core/param.hpp"
+#include "previs/core/rig_motion.hpp"
 #include "previs/core/stage.hpp"
 
 namespace previs {
@@ -183,6 +184,51 @@ TEST(Stage, HoldSetsExactlyWhatIsGiven) {
     EXPECT_EQ(stage.held(Source::playback, 0), kDimmer);  // pan let go
     EXPECT_EQ(stage.held(Source::playback, 1), ParamSet{});
     EXPECT_EQ(stage.resolve(1, at(2s)).dimmer, 0.2f);
+}
+
+// A fixture added before the two and the first deleted: the second keeps every source's values
+// and times at its new index; the new one holds nothing and shows its own base.
+TEST(Stage, RemapKeepsWhatEachSurvivingFixtureHolds) {
+    Stage stage = two_fixtures();
+    stage.set(Source::programmer, 1, kDimmer, with_dimmer(0.6f), at(1s));
+    stage.set(Source::network, 1, param_bit(Param::Pan), FixtureState{.pan_deg = 30}, at(2s));
+    stage.set(Source::playback, 1, param_bit(Param::Pan), FixtureState{.pan_deg = 10}, at(1s));
+    stage.set(Source::programmer, 0, kDimmer, with_dimmer(0.9f), at(1s));
+    const std::vector<std::optional<std::size_t>> previous{std::nullopt, 1};
+    stage.remap({with_dimmer(0.3f), with_dimmer(0.4f)}, previous);
+    ASSERT_EQ(stage.size(), 2u);
+    EXPECT_EQ(stage.held(Source::programmer, 0), ParamSet{});
+    EXPECT_EQ(stage.resolve(0, at(3s)), with_dimmer(0.3f));
+    EXPECT_EQ(stage.held(Source::programmer, 1), kDimmer);
+    EXPECT_EQ(stage.resolve(1, at(3s)).dimmer, 0.6f);
+    EXPECT_EQ(stage.resolve(1, at(3s)).pan_deg, 30.0f);  // the network's later change still wins
+    EXPECT_EQ(stage.controller(1, Param::Pan, at(3s)), Source::network);
+    EXPECT_EQ(stage.base(1), with_dimmer(0.4f));
+    // The network's silence is still counted from when it was heard.
+    EXPECT_TRUE(stage.silent(1, at(5.1s)));
+}
+
+TEST(RigMotion, RemapKeepsTheHeadsWhereTheyAre) {
+    Rig rig;
+    FixtureType type;
+    type.pan_speed_deg_s = type.tilt_speed_deg_s = 100.0f;
+    rig.types.push_back(type);
+    rig.fixtures.resize(2);
+    std::vector<FixtureState> targets(2);
+    RigMotion motion(targets);
+    targets[1].pan_deg = 90;
+    motion.step(rig, targets, 0.5f, false);
+    EXPECT_EQ(motion.states(targets)[1].pan_deg, 50.0f);
+    // Fixture 2 moves to index 0; a new fixture at index 1 starts at its own target.
+    const std::vector<std::optional<std::size_t>> previous{1, std::nullopt};
+    std::vector<FixtureState> after(2);
+    after[0].pan_deg = 90;
+    after[1].tilt_deg = -40;
+    motion.remap(previous, after);
+    EXPECT_EQ(motion.states(after)[0].pan_deg, 50.0f);
+    EXPECT_EQ(motion.states(after)[1].tilt_deg, -40.0f);
+    motion.step(rig, after, 0.5f, false);
+    EXPECT_EQ(motion.states(after)[0].pan_deg, 90.0f);
 }
 
 }  // namespace

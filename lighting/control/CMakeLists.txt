@@ -4,8 +4,10 @@ add_library(previs_control
   src/access.cpp
   src/chase.cpp
   src/client.cpp
+  src/frame_step.cpp
   src/network_state.cpp
   src/protocol.cpp
+  src/sender.cpp
   src/server.cpp
 )
 add_library(previs::control ALIAS previs_control)

@@ -1,9 +1,11 @@
 # previs::core - GL-free, I/O-free model of the venue, the spots and their projector math.
 add_library(previs_core
   src/aim.cpp
+  src/autosave_clock.cpp
   src/camera.cpp
   src/cue.cpp
   src/cue_edit.cpp
+  src/cue_session.cpp
   src/dmx.cpp
   src/fixture_numbers.cpp
   src/fixture_spot.cpp

@@ -128,6 +128,22 @@ std::optional<Chase> parse_chase(std::string_view name) {
 
 std::string_view chase_name(Chase chase) { return kNames[static_cast<std::size_t>(chase)]; }
 
+std::vector<ChaseLook> playback_looks(const Rig& rig, const CueList& list, std::span<const PlaybackEvent> events,
+                                      std::span<const FixtureState> base, std::span<const std::size_t> fixtures,
+                                      double t, PlaybackState& state) {
+    state = evaluate_playback(list, events, base, t);
+    const std::vector<FixtureState> states = apply_playback(state, base);
+    std::vector<ChaseLook> looks;
+    looks.reserve(fixtures.size());
+    for (const std::size_t f : fixtures) {
+        ChaseLook look{states[f], {}};
+        const Fixture& fixture = rig.fixtures[f];
+        if (const DmxMode* mode = rig.types[fixture.type].find_mode(fixture.mode)) look.params = mode_params(*mode);
+        looks.push_back(look);
+    }
+    return looks;
+}
+
 std::vector<ChaseLook> chase_looks(Chase chase, const Rig& rig, std::span<const FixtureState> base,
                                    std::span<const std::size_t> fixtures, double t) {
     assert(base.size() == rig.fixtures.size());

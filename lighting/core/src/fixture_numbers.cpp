@@ -40,4 +40,18 @@ std::vector<std::size_t> fixtures_numbered(const Rig& rig, const std::vector<int
     return indices;
 }
 
+std::string format_fixture_numbers(std::vector<int> numbers) {
+    std::sort(numbers.begin(), numbers.end());
+    numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
+    std::ostringstream out;
+    for (std::size_t i = 0; i < numbers.size();) {
+        std::size_t j = i;
+        while (j + 1 < numbers.size() && numbers[j + 1] == numbers[j] + 1) ++j;
+        out << (i > 0 ? ", " : "") << numbers[i];
+        if (j > i) out << "-" << numbers[j];
+        i = j + 1;
+    }
+    return out.str();
+}
+
 }  // namespace previs

@@ -19,6 +19,8 @@
 //   back: the previous cue, every param fading in list.back_fade_s with no delay; from the first
 //     cue or from nothing, nothing.
 //   go_to n: cue n with its own times (forwards or backwards); an unknown number is ignored.
+//   jump_to n: go_to n with every fade and delay 0 (move-in-black moves too), otherwise alike
+//     (follows included): the record of a cue puts its look on stage at once.
 //   release: playback lets go of everything at once: no param held, current = nullopt, nothing
 //     running. A go afterwards starts again from the first cue.
 //   An event that does nothing (go past the last cue, back from the first, go_to an unknown
@@ -70,6 +72,7 @@ struct Transition {
     double start_s = 0.0;
     std::optional<std::size_t> cue;  // nullopt: a release
     bool back = false;
+    bool jump = false;  // every fade and delay 0
     // From when its output is its target, at the latest (an upper bound: see history()).
     double settled_s = 0.0;
 };
@@ -104,16 +107,16 @@ History history(const CueList& list, std::span<const PlaybackEvent> events, doub
     std::optional<double> follow;
     double settled = -std::numeric_limits<double>::infinity();
 
-    const auto start = [&](double at, std::optional<std::size_t> cue, bool back) {
+    const auto start = [&](double at, std::optional<std::size_t> cue, bool back, bool jump = false) {
         if (!cue) {
             settled = at;  // a release holds nothing, whatever ran before it
         } else {
             // Params passed through come from the transition before, so this one has settled
             // only once that one has too.
-            const double d = back ? list.back_fade_s : duration_bound(list, list.cues[*cue]);
+            const double d = jump ? 0.0 : back ? list.back_fade_s : duration_bound(list, list.cues[*cue]);
             settled = std::max(settled, at + d);
         }
-        h.transitions.push_back({at, cue, back, settled});
+        h.transitions.push_back({at, cue, back, jump, settled});
         h.current = cue;
         follow.reset();
         if (cue && !back && *cue + 1 < list.cues.size()) {
@@ -145,7 +148,8 @@ History history(const CueList& list, std::span<const PlaybackEvent> events, doub
                 if (h.current && *h.current > 0) start(e.time_s, *h.current - 1, true);
                 break;
             case PlaybackAction::go_to:
-                if (const auto k = list.find(e.cue)) start(e.time_s, *k, false);
+            case PlaybackAction::jump_to:
+                if (const auto k = list.find(e.cue)) start(e.time_s, *k, false, e.action == PlaybackAction::jump_to);
                 break;
             case PlaybackAction::release: start(e.time_s, std::nullopt, false); break;
         }
@@ -271,8 +275,10 @@ PlaybackState evaluate_playback(const CueList& list, std::span<const PlaybackEve
             s.slot = static_cast<std::size_t>(std::ranges::lower_bound(cues, *tr.cue) - cues.begin());
             const Cue& cue = list.cues[*tr.cue];
             for (std::size_t g = 0; g < kGroups; ++g) {
-                const Timing own = tr.back ? Timing{list.back_fade_s, 0.0} : cue.timing_of(static_cast<ParamGroup>(g));
-                const Timing moved = tr.back || is_intensity(g) ? own : moved_timing(cue, g);
+                const Timing own = tr.jump   ? Timing{0.0, 0.0}
+                                   : tr.back ? Timing{list.back_fade_s, 0.0}
+                                             : cue.timing_of(static_cast<ParamGroup>(g));
+                const Timing moved = tr.jump || tr.back || is_intensity(g) ? own : moved_timing(cue, g);
                 s.steps[g] = {step_at(own, tr.start_s, t), step_at(moved, tr.start_s, t)};
             }
         }
@@ -331,6 +337,7 @@ PlaybackState evaluate_playback(const CueList& list, std::span<const PlaybackEve
     for (std::size_t w = stepped; w < window.size(); ++w) {
         const Transition& tr = *window[w].transition;
         if (!tr.cue) continue;
+        if (tr.jump) continue;  // complete as it starts
         double duration = list.back_fade_s;
         if (!tr.back) {
             const Cue& cue = list.cues[*tr.cue];

@@ -16,6 +16,17 @@ void RigMotion::step(const Rig& rig, std::span<const FixtureState> targets, floa
     }
 }
 
+void RigMotion::remap(std::span<const std::optional<std::size_t>> previous, std::span<const FixtureState> targets) {
+    assert(previous.size() == targets.size());
+    std::vector<PanTilt> moved;
+    moved.reserve(targets.size());
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        assert(!previous[i] || *previous[i] < current_.size());
+        moved.push_back(previous[i] ? current_[*previous[i]] : PanTilt{targets[i].pan_deg, targets[i].tilt_deg});
+    }
+    current_ = std::move(moved);
+}
+
 std::vector<FixtureState> RigMotion::states(std::span<const FixtureState> targets) const {
     assert(current_.size() == targets.size());
     std::vector<FixtureState> states(targets.begin(), targets.end());

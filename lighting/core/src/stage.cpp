@@ -60,6 +60,20 @@ void Stage::release(Source source) {
     for (std::size_t f = 0; f < size(); ++f) release(source, f);
 }
 
+void Stage::remap(std::vector<FixtureState> base, std::span<const std::optional<std::size_t>> previous) {
+    assert(previous.size() == base.size());
+    for (auto& layer : layers_) {
+        std::vector<Held> moved(base.size());
+        for (std::size_t i = 0; i < previous.size(); ++i) {
+            if (!previous[i]) continue;
+            assert(*previous[i] < layer.size());
+            moved[i] = layer[*previous[i]];
+        }
+        layer = std::move(moved);
+    }
+    base_ = std::move(base);
+}
+
 std::optional<Source> Stage::controller(std::size_t fixture, Param param, Time now) const {
     assert(fixture < size());
     const auto i = static_cast<std::size_t>(param);

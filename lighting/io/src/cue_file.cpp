@@ -542,4 +542,30 @@ Result<void> discard_autosave(const std::filesystem::path& file) {
     return {};
 }
 
+Result<void> save_session(CueSession& session, const std::filesystem::path& file, const Rig& rig) {
+    if (auto saved = save_cues(file, session.list(), rig); !saved) return saved;
+    session.autosave().saved();
+    return discard_autosave(file);
+}
+
+Result<bool> autosave_session(CueSession& session, const std::filesystem::path& file, const Rig& rig,
+                              CueSession::Time now, AutosaveWhen when) {
+    AutosaveClock& clock = session.autosave();
+    if (when == AutosaveWhen::due ? !clock.due(now) : !clock.pending()) return false;
+    if (auto saved = autosave_cues(file, session.list(), rig); !saved) {
+        clock.autosave_failed(now);
+        return std::unexpected(saved.error());
+    }
+    clock.autosaved();
+    return true;
+}
+
+Result<void> recover_session(CueSession& session, const std::filesystem::path& recovery, const Rig& rig,
+                             CueSession::Time now) {
+    auto list = load_cues(recovery, rig);
+    if (!list) return std::unexpected(list.error());
+    session.replace(std::move(*list), now);
+    return {};
+}
+
 }  // namespace previs::io

@@ -11,6 +11,7 @@
 
 #include "previs/core/fixture_state.hpp"
 #include "previs/core/param.hpp"
+#include "previs/core/playback.hpp"
 #include "previs/core/rig.hpp"
 
 namespace previs::control {
@@ -42,6 +43,13 @@ struct ChaseLook {
 // magenta, as the nearest colour wheel slot where the mode has a colour wheel, else mixed.
 std::vector<ChaseLook> chase_looks(Chase chase, const Rig& rig, std::span<const FixtureState> base,
                                    std::span<const std::size_t> fixtures, double t);
+
+// A cue list played console-side (console --play): what playback of `events` on `list` gives
+// `fixtures` at t on the show's look `base`, every parameter of each fixture's mode (so the whole
+// look goes out, not only what the cues hold). `state` gets the playback's state at t.
+std::vector<ChaseLook> playback_looks(const Rig& rig, const CueList& list, std::span<const PlaybackEvent> events,
+                                      std::span<const FixtureState> base, std::span<const std::size_t> fixtures,
+                                      double t, PlaybackState& state);
 
 // Function 16 writes at most this many registers.
 inline constexpr std::size_t kMaxWriteRegisters = 123;

@@ -32,6 +32,7 @@ struct Timing {
     double fade_s = 0.0;
     double delay_s = 0.0;
     double end_s() const { return delay_s + fade_s; }
+    bool operator==(const Timing&) const = default;
 };
 
 // What a cue records of one fixture.

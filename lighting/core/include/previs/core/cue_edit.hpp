@@ -2,6 +2,7 @@
 // keeps only what changes), update a cue with it, renumber, delete.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,5 +29,10 @@ void update_cue(CueList& list, std::size_t cue, std::span<const CueFixture> valu
 
 // Gives cue `cue` a new number, keeping the list in order; the cue's new index, or "cue 3 exists".
 Result<std::size_t> renumber_cue(CueList& list, std::size_t cue, CueNumber number);
+
+// The rig changed: previous[i] is the index rig fixture i had before (nullopt: a new fixture).
+// Every cue's values follow their fixtures; those of fixtures no longer in the rig are dropped.
+// Whether any value was dropped (the cue file, written by fixture number, changes only then).
+bool remap_cue_fixtures(CueList& list, std::span<const std::optional<std::size_t>> previous);
 
 }  // namespace previs

@@ -15,6 +15,8 @@
 namespace previs {
 
 inline constexpr int kSlotsPerUniverse = 512;
+// A full universe refreshes about 44 times a second (DMX512 at 250 kbit/s): the consoles' rate.
+inline constexpr int kDmxRefreshHz = 44;
 
 struct Universe {
     std::array<std::uint8_t, kSlotsPerUniverse> slots{};

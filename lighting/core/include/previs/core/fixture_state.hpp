@@ -12,6 +12,8 @@ struct GoboState {
     float rotation_deg = 0.0f;    // indexed rotation
     float spin_rpm = 0.0f;        // continuous rotation added to rotation_deg over time
     float shake_hz = 0.0f;        // 0 = no shake
+
+    bool operator==(const GoboState&) const = default;
 };
 
 enum class ShutterMode { open, closed, strobe };
@@ -32,6 +34,8 @@ struct FixtureState {
     float frost = 0.0f;
     ShutterMode shutter = ShutterMode::open;
     float strobe_hz = 0.0f;
+
+    bool operator==(const FixtureState&) const = default;
 };
 
 }  // namespace previs

@@ -11,12 +11,14 @@
 
 namespace previs {
 
-enum class PlaybackAction { go, back, go_to, release };
+// jump_to: a GOTO in time 0 (every fade and delay of the cue 0), as a console goes to a cue it has
+// just recorded: the stage shows that look at once.
+enum class PlaybackAction { go, back, go_to, jump_to, release };
 
 struct PlaybackEvent {
     double time_s = 0.0;
     PlaybackAction action = PlaybackAction::go;
-    CueNumber cue;  // go_to only
+    CueNumber cue;  // go_to and jump_to only
 };
 
 // A cue whose fades are running at t, for the UI: progress 0..1 over its duration.
@@ -47,9 +49,14 @@ std::vector<FixtureState> apply_playback(const PlaybackState& state, std::span<c
 // The events of an interactive session (window, network coils): a log evaluated at any time.
 class Playback {
 public:
+    Playback() = default;
+    // A log laid out beforehand (a replay's timeline, a still's moment), in time order.
+    explicit Playback(std::vector<PlaybackEvent> events) : events_(std::move(events)) {}
+
     void go(double t) { events_.push_back({t, PlaybackAction::go, {}}); }
     void back(double t) { events_.push_back({t, PlaybackAction::back, {}}); }
     void go_to(CueNumber cue, double t) { events_.push_back({t, PlaybackAction::go_to, cue}); }
+    void jump_to(CueNumber cue, double t) { events_.push_back({t, PlaybackAction::jump_to, cue}); }
     void release(double t) { events_.push_back({t, PlaybackAction::release, {}}); }
 
     PlaybackState state(const CueList& list, std::span<const FixtureState> base, double t) const {

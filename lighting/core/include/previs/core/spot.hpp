@@ -19,6 +19,8 @@ struct SpotOptics {
     float prism_rotation_deg = 0.0f;
     float iris = 1.0f;                 // 1 = open; the aperture's radius as part of the gobo's
     float blur = 0.0f;                 // 0 = sharp; from focus and frost, 0..1
+
+    bool operator==(const SpotOptics&) const = default;
 };
 
 struct Spot {
@@ -36,6 +38,8 @@ struct Spot {
     float edge_softness = 0.15f;    // part of the half-angle over which the cone fades, 0..1
     SpotOptics optics;
     glm::vec3 body_size{0.35f, 0.3f, 0.5f};  // base width, depth, total height (m); 0 = no body
+
+    bool operator==(const Spot&) const = default;
 };
 
 }  // namespace previs

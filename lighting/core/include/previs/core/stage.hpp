@@ -49,6 +49,11 @@ public:
     void release(Source source, std::size_t fixture, ParamSet params = kAllParams);
     void release(Source source);
 
+    // The rig changed: `base` is the new show's look, and previous[i] the index fixture i had
+    // before (nullopt: a new fixture, which no source holds yet). Each surviving fixture keeps
+    // what every source holds of it, with its times; a fixture left out of `previous` is gone.
+    void remap(std::vector<FixtureState> base, std::span<const std::optional<std::size_t>> previous);
+
     // The merged state of one fixture, or of all.
     FixtureState resolve(std::size_t fixture, Time now) const;
     std::vector<FixtureState> resolve(Time now) const;
@@ -61,6 +66,7 @@ public:
 
     std::size_t size() const { return base_.size(); }
     const FixtureState& base(std::size_t fixture) const { return base_[fixture]; }
+    std::span<const FixtureState> base() const { return base_; }
     const StageSettings& settings() const { return settings_; }
 
 private:

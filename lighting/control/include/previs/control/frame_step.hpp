@@ -1,0 +1,73 @@
+// One frame of the stage, the same for the window, `previs serve`, the replays, the stills and the
+// benches: the coil presses drive cue playback, playback and the network's universes are merged on
+// the stage with the programmer on top, the heads move towards what the stage resolves at their
+// types' speeds, and the frame's spots come out with the strobes averaged over one exposure.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "previs/control/protocol.hpp"
+#include "previs/core/dmx.hpp"
+#include "previs/core/playback.hpp"
+#include "previs/core/rig_motion.hpp"
+#include "previs/core/show.hpp"
+#include "previs/core/stage.hpp"
+
+namespace previs::control {
+
+// The exposure every frame's strobes are averaged over, everywhere a frame is drawn. 1/30 s: the
+// window and the replays show about 30 frames a second (replay's default --fps), and a camera
+// filming a show at 30 fps integrates a strobe's flashes over the same 1/30 s, so a still, a
+// snapshot of `serve` and a frame of the window show one strobe alike. `serve` runs at the DMX
+// refresh of 44 Hz, but what it shows is a picture of the look, not a DMX frame: it uses this too.
+inline constexpr double kFrameExposure_s = 1.0 / 30.0;
+
+struct FrameInput {
+    std::span<const Coil> presses{};        // GO, BACK, RELEASE at time_s; SNAPSHOT is the caller's
+    std::span<const Universe> universes{};  // the network's snapshot; empty without a network
+    double time_s = 0.0;                    // the show clock: playback, gobo spin and shake, strobe
+    Stage::Time now{};                      // the stage's clock: latest change wins, network silence
+    bool instant = false;                   // heads jump to their targets instead of moving
+};
+
+struct Frame {
+    PlaybackState playback;             // for the cue list's display and record
+    std::vector<FixtureState> targets;  // what the stage resolves, one per rig fixture
+    std::vector<FixtureState> states;   // the targets with pan and tilt where the heads are
+    std::vector<Spot> spots;            // what the renderer draws
+};
+
+class FrameStep {
+public:
+    // Every head starts at the show's look.
+    explicit FrameStep(const Show& show, StageSettings settings = {}, Playback playback = {});
+
+    // The frame at in.time_s of `show` (the one this step was made or last rig_changed for)
+    // playing `cues`. Heads move for the show-clock time since the previous step (none on the
+    // first), so a slow frame moves them further, as real time goes.
+    Frame step(const Show& show, const CueList& cues, const FrameInput& in);
+
+    // The moment t of `events` on `cues` with nothing else on stage and every head where playback
+    // puts it: a pure function of t (what stills, replay and render draw).
+    static Frame at(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t);
+
+    // The rig changed to show.rig: previous[i] is the index rig fixture i had before (nullopt: a
+    // new fixture, at the show's look). Surviving fixtures keep what every source holds of them,
+    // the programmer included, and their heads stay where they are.
+    void rig_changed(const Show& show, std::span<const std::optional<std::size_t>> previous);
+
+    // The UI's way to the programmer (Stage::set with Source::programmer), and to playback.
+    Stage& stage() { return stage_; }
+    const Stage& stage() const { return stage_; }
+    Playback& playback() { return playback_; }
+
+private:
+    Stage stage_;
+    Playback playback_;
+    RigMotion motion_;
+    std::optional<double> last_s_;  // the previous step's time_s
+};
+
+}  // namespace previs::control

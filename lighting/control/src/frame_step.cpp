@@ -1,0 +1,40 @@
+#include "previs/control/frame_step.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "previs/control/network_state.hpp"
+
+namespace previs::control {
+
+FrameStep::FrameStep(const Show& show, StageSettings settings, Playback playback)
+    : stage_(show.fixture_states, settings), playback_(std::move(playback)), motion_(show.fixture_states) {}
+
+Frame FrameStep::step(const Show& show, const CueList& cues, const FrameInput& in) {
+    assert(stage_.size() == show.rig.fixtures.size());
+    for (const Coil coil : in.presses) press_playback(playback_, coil, in.time_s);
+    Frame frame;
+    frame.playback = playback_.state(cues, show.fixture_states, in.time_s);
+    stage_.hold(Source::playback, frame.playback.params, frame.playback.values, in.now);
+    follow_network(show.rig, in.universes, stage_);
+    frame.targets = stage_.resolve(in.now);
+    const double dt = last_s_ ? std::max(0.0, in.time_s - *last_s_) : 0.0;
+    last_s_ = in.time_s;
+    motion_.step(show.rig, frame.targets, static_cast<float>(dt), in.instant);
+    frame.states = motion_.states(frame.targets);
+    frame.spots = frame_spots(show, frame.states, in.time_s, kFrameExposure_s);
+    return frame;
+}
+
+Frame FrameStep::at(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t) {
+    FrameStep still(show, {}, Playback({events.begin(), events.end()}));
+    return still.step(show, cues, {.time_s = t, .instant = true});
+}
+
+void FrameStep::rig_changed(const Show& show, std::span<const std::optional<std::size_t>> previous) {
+    assert(previous.size() == show.rig.fixtures.size());
+    stage_.remap(show.fixture_states, previous);
+    motion_.remap(previous, show.fixture_states);
+}
+
+}  // namespace previs::control
