@@ -1,5 +1,6 @@
 // The stage following the network: a write through a libmodbus client to a running server
 // changes a fixture's decoded state; fixtures in universes nobody wrote keep the show's look.
+// `previs serve` followed, snapshotted, played from its coils, and its snapshot equal to a still.
 // `previs console` against in-process servers: one-shot writes, and chases that move only the
 // fixtures named, count refusals, and reconnect when the server goes and comes back.
 #include <gtest/gtest.h>
@@ -12,7 +13,9 @@
 #include <OpenImageIO/imageio.h>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -539,6 +542,69 @@ TEST(Serve, CoilsPlayTheCueList) {
     const double lit = mean_level(before), dark = mean_level(out), back = mean_level(released);
     EXPECT_LT(dark, lit - 0.005) << "before " << lit << ", out " << dark;
     EXPECT_NEAR(back, lit, 0.25 * (lit - dark)) << "before " << lit << ", out " << dark << ", released " << back;
+    EXPECT_EQ(serve.interrupt_and_wait(), 0);
+    std::filesystem::remove_all(dir);
+}
+
+// The 8-bit pixels of a PNG; empty if it cannot be read.
+std::vector<std::uint8_t> pixels_of(const std::filesystem::path& file) {
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) return {};
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data())) return {};
+    return pixels;
+}
+
+// `serve` and `stills` draw through the same frame step: a cue whose look does not change with
+// time (the heads whose show look spins, shakes or strobes dark, the others lit and turned) gives
+// in serve, once its heads have got there at their speeds, exactly the picture of its still.
+TEST(Serve, ASnapshotOnceTheHeadsHaveArrivedIsTheCuesStill) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("previs-serve-still-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "stills");
+    auto show = io::load_show(kDemoShow);
+    ASSERT_TRUE(show) << show.error().message;
+    std::string fixtures;
+    for (std::size_t i = 0; i < show->rig.fixtures.size(); ++i) {
+        const FixtureState& s = show->fixture_states[i];
+        const bool timed = s.gobos[0].spin_rpm != 0 || s.gobos[1].spin_rpm != 0 || s.gobos[0].shake_hz != 0 ||
+                           s.gobos[1].shake_hz != 0 || s.prism_spin_rpm != 0 || s.shutter == ShutterMode::strobe;
+        const float pan = s.pan_deg + (s.pan_deg > 0 ? -15.0f : 15.0f);
+        fixtures += (fixtures.empty() ? "" : ", ") + ("\"" + std::to_string(show->rig.fixtures[i].number) + "\": ") +
+                    (timed ? std::string(R"({"Dimmer": 0})") : R"({"Dimmer": 1, "Pan": )" + std::to_string(pan) + "}");
+    }
+    {
+        std::ofstream out(dir / "cues.json");
+        out << R"({"version": 1, "cues": [{"number": "1", "fade": 0, "fixtures": {)" << fixtures << "}}]}";
+    }
+    const std::string camera = show->venue.cameras.front().name;
+    const std::string stills = std::string(PREVIS_BINARY) + " stills " + kDemoShow + " --cue-file " +
+                               (dir / "cues.json").string() + " --camera " + camera + " --size 160x90 --out " +
+                               (dir / "stills").string() + " > /dev/null";
+    ASSERT_EQ(std::system(stills.c_str()), 0) << stills;
+    const std::vector<std::uint8_t> still = pixels_of(dir / "stills" / ("cue-1-" + camera + ".png"));
+    ASSERT_FALSE(still.empty());
+
+    PrevisProcess serve("serve", {kDemoShow, "--listen", "127.0.0.1:0", "--cues", (dir / "cues.json").string(),
+                                  "--snapshots", dir.string(), "--size", "160x90"});
+    const std::string listening = serve.line();
+    ASSERT_EQ(listening.rfind("listening on 127.0.0.1:", 0), 0u) << listening;
+    auto client = Client::connect("127.0.0.1", std::stoi(listening.substr(listening.rfind(':') + 1)), 5000);
+    ASSERT_TRUE(client) << client.error().message;
+    const auto snapshot = [&] {
+        EXPECT_TRUE(client->press(Coil::snapshot));
+        return pixels_of(serve.line());
+    };
+    EXPECT_NE(snapshot(), still);  // the show's own look: the cue changes the picture
+    ASSERT_TRUE(client->press(Coil::go));
+    ASSERT_EQ(serve.line(), "go: cue 1");
+    // The heads turn 15 degrees at their speeds: snapshots until one shows them there.
+    bool same = false;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!same && std::chrono::steady_clock::now() < deadline) same = snapshot() == still;
+    EXPECT_TRUE(same) << "no snapshot of serve equals the still of cue 1";
     EXPECT_EQ(serve.interrupt_and_wait(), 0);
     std::filesystem::remove_all(dir);
 }
