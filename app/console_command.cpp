@@ -144,8 +144,10 @@ int run_play(const ConsoleOptions& options, const std::string& host, int port) {
         return looks;
     };
     const double duration = options.seconds > 0 ? options.seconds : timeline.end_s;
-    return send_stream(show->rig, {"play " + options.play.filename().string(), *chosen, looks, duration}, host, port);
+    return send_stream(show->rig, {"play " + options.play.filename().string(), *chosen, looks, duration}, host,
+                       port);
 }
+
 }  // namespace
 
 int run_console(const ConsoleOptions& options) {
