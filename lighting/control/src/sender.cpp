@@ -13,12 +13,10 @@ namespace previs::control {
 
 namespace {
 
+// The exceptions of the first kinds, in the order of kRefusalNames.
 constexpr std::array<int, kRefusalKinds - 1> kRefusalCodes{EMBXILADD, EMBXILVAL, EMBXILFUN};
 
 }  // namespace
-
-const std::array<const char*, kRefusalKinds> kRefusalNames{"illegal data address", "illegal data value",
-                                                           "illegal function", "other exception"};
 
 std::optional<std::size_t> refusal_of(const std::string& message) {
     const auto ends_with = [&](int code) { return message.ends_with(std::string(": ") + modbus_strerror(code)); };

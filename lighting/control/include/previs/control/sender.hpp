@@ -32,7 +32,8 @@ struct SenderStream {
 // The refusals counted, by the Modbus exception the server answered with; the last is every
 // other exception.
 inline constexpr std::size_t kRefusalKinds = 4;
-extern const std::array<const char*, kRefusalKinds> kRefusalNames;  // "illegal data address", ...
+inline constexpr std::array<const char*, kRefusalKinds> kRefusalNames{"illegal data address", "illegal data value",
+                                                                      "illegal function", "other exception"};
 // Which refusal a failed request's message reports (Client's messages end with modbus_strerror's
 // text), nullopt where it is no Modbus exception but the connection failing.
 std::optional<std::size_t> refusal_of(const std::string& message);
@@ -64,6 +65,7 @@ struct SenderOutput {
 
 class Sender {
 public:
+    // `rig` (the show's patch) outlives the sender.
     Sender(const Rig& rig, SenderStream stream, std::string host, int port);
 
     // "chase figure8: 4 fixtures (101-104) in universe 1 at 44 Hz to HOST:PORT"
