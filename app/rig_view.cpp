@@ -15,17 +15,6 @@ const ImU32 kSelected = IM_COL32(255, 170, 40, 255);
 const ImU32 kLabel = IM_COL32(235, 235, 235, 255);
 const ImU32 kLabelBackground = IM_COL32(0, 0, 0, 150);
 
-// The stage for the rig as it is now, its programmer holding `programmer` (in the new indices),
-// and the heads where the stage puts them. Until the frame step takes rig changes itself, the
-// window builds a new stage: playback and the network set their values again every frame, so
-// only who-changed-what-last between them starts over.
-void rebuild_stage(const Show& show, Stage& stage, RigMotion& motion, std::span<const CueFixture> programmer,
-                   Stage::Time now) {
-    stage = Stage(show.fixture_states, stage.settings());
-    hold_programmer(stage, programmer, now);
-    motion = RigMotion(stage.resolve(now));
-}
-
 // The selection follows the fixtures; new ones (added, retyped, or brought back) are selected.
 void reselect(FixturePanelState& fixtures, const FixtureMapping& previous) {
     std::vector<bool> selected(previous.size());
@@ -34,54 +23,42 @@ void reselect(FixturePanelState& fixtures, const FixtureMapping& previous) {
     fixtures.selected = std::move(selected);
 }
 
-// Whether every fixture is where it was (hanging, moving, renaming, repatching): the stage and
-// the heads' motion can stay as they are.
-bool same_fixtures(const FixtureMapping& previous, std::size_t count_before) {
-    bool same = previous.size() == count_before;
-    for (std::size_t i = 0; i < previous.size() && same; ++i) same = previous[i] == i;
-    return same;
+// The stage, the heads and the cue list follow the fixtures to their new places.
+void follow_rig(const Show& show, const FixtureMapping& previous, CuePanelState& cues, control::FrameStep& step,
+                FixturePanelState& fixtures, Stage::Time now) {
+    step.rig_changed(show, previous);
+    cues.session.rig_changed(previous, now);
+    reselect(fixtures, previous);
 }
 
-void apply_pending(Show& show, RigEditor& editor, CuePanelState& cues, Stage& stage, RigMotion& motion,
+void apply_pending(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
                    FixturePanelState& fixtures, Stage::Time now) {
     const Rig before = show.rig;
-    const CueList list_before = cues.list;
     const FixtureMapping previous = apply_rig_edit(show, std::move(*editor.patch.pending));
     editor.patch.pending.reset();
-    remap_cues(cues.list, previous);
-    if (!same_fixtures(previous, before.fixtures.size())) {
-        std::vector<CueFixture> programmer = capture(show, cues.list, stage, now).programmer;  // old indices
-        remap_cue_fixtures(programmer, previous);
-        rebuild_stage(show, stage, motion, programmer, now);
-        reselect(fixtures, previous);
-    }
+    follow_rig(show, previous, cues, step, fixtures, now);
     // The cue file names fixtures by number: a renumbered fixture changes it too.
     bool renumbered = false;
     for (std::size_t i = 0; i < previous.size(); ++i)
         renumbered = renumbered || (previous[i] && before.fixtures[*previous[i]].number != show.rig.fixtures[i].number);
-    if (cues.list != list_before || (renumbered && !cues.list.cues.empty())) list_changed(cues);
+    if (renumbered && !cues.session.list().cues.empty())
+        cues.session.autosave().changed(now, AutosaveClock::Urgency::now);
 }
 
-void step_history(Show& show, RigEditor& editor, CuePanelState& cues, Stage& stage, RigMotion& motion,
+void step_history(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
                   FixturePanelState& fixtures, Stage::Time now) {
     // An edit still being dragged or typed is a step of its own.
-    editor.history.commit(capture(show, cues.list, stage, now));
+    editor.history.commit(capture(show, cues.session.list(), step.stage(), now));
     const std::optional<ShowDocument> document = editor.undo ? editor.history.undo() : editor.history.redo();
     editor.undo = editor.redo = false;
     editor.patch.pending.reset();
     editor.patch.truss_start.reset();
     if (!document) return;
-    const std::size_t count_before = show.rig.fixtures.size();
-    const bool looks_changed = document->looks != show.fixture_states;
-    const bool cues_changed = document->cues != cues.list;
-    const FixtureMapping previous = restore(*document, show, cues.list);
-    if (looks_changed || !same_fixtures(previous, count_before)) {
-        rebuild_stage(show, stage, motion, document->programmer, now);
-        reselect(fixtures, previous);
-    } else {
-        hold_programmer(stage, document->programmer, now);
-    }
-    if (cues_changed) list_changed(cues);
+    CueList list = cues.session.list();
+    const FixtureMapping previous = restore(*document, show, list);
+    follow_rig(show, previous, cues, step, fixtures, now);
+    if (list != cues.session.list()) cues.session.replace(std::move(list), now);
+    hold_programmer(step.stage(), document->programmer, now);
 }
 
 std::optional<ImVec2> to_screen(const glm::mat4& view_projection, const glm::vec3& p, const ViewRect& view) {
@@ -139,15 +116,15 @@ void rig_panel(Show& show, RigEditor& editor, const FixturePanelState& fixtures)
     patch_sections(show, editor.patch, selected_fixtures(fixtures));
 }
 
-void edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, Stage& stage, RigMotion& motion,
+void edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
               FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now) {
     const ImGuiIO& io = ImGui::GetIO();
     // ImGui 1.86's GLFW backend indexes letter keys by GLFW key code, the upper-case ASCII code.
     if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Z', false)) (io.KeyShift ? editor.redo : editor.undo) = true;
     if (editor.undo || editor.redo)
-        step_history(show, editor, cues, stage, motion, fixtures, now);
+        step_history(show, editor, cues, step, fixtures, now);
     else if (editor.patch.pending)
-        apply_pending(show, editor, cues, stage, motion, fixtures, now);
+        apply_pending(show, editor, cues, step, fixtures, now);
     if (show.gobos.size() != editor.loaded_gobos) {
         renderer.load(show);
         const std::vector<bool> selected = fixtures.selected;
@@ -155,7 +132,7 @@ void edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, Stage& stage, 
         fixtures.selected = selected;
         editor.loaded_gobos = show.gobos.size();
     }
-    if (!ImGui::IsAnyItemActive()) editor.history.commit(capture(show, cues.list, stage, now));
+    if (!ImGui::IsAnyItemActive()) editor.history.commit(capture(show, cues.session.list(), step.stage(), now));
 }
 
 bool rig_click(const Show& show, RigEditor& editor, const FixturePanelState& fixtures, const Ray& ray) {

@@ -12,7 +12,7 @@
 #include "previs/core/camera.hpp"
 #include "previs/core/history.hpp"
 #include "previs/core/raycast.hpp"
-#include "previs/core/rig_motion.hpp"
+#include "previs/control/frame_step.hpp"
 #include "previs/core/show_document.hpp"
 #include "previs/core/stage.hpp"
 #include "previs/render/renderer.hpp"
@@ -39,7 +39,7 @@ void rig_panel(Show& show, RigEditor& editor, const FixturePanelState& fixtures)
 // the renderer and the gobo thumbnails reloaded when a new type brought gobos. Then, unless
 // something is being dragged or typed, what the show is now becomes the history's current state
 // (an edit of the rig, the programmer or the cue list since the last one is an undo step).
-void edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, Stage& stage, RigMotion& motion,
+void edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
               FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now);
 
 // A click in the view along `ray`: in a hang mode, the point on the venue it meets hangs the
