@@ -22,9 +22,10 @@ add_executable(render_gl_tests RendererGLTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE previs::render GTest::gtest_main)
 gtest_discover_tests(render_gl_tests ${gl_suite_properties})
 
-# previs::io: show, venue, gobo, image and cue files, atomic saves and autosave (no GL).
-add_executable(io_tests ShowFileTest.cpp CueFileTest.cpp ImageWriteTest.cpp)
-target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO GTest::gtest_main)
+# previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave (no GL).
+add_executable(io_tests ShowFileTest.cpp ShowWriteTest.cpp CueFileTest.cpp ImageWriteTest.cpp)
+target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(io_tests TEST_PREFIX "io.")
 

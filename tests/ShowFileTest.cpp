@@ -301,10 +301,13 @@ TEST_F(IoTest, DuplicateSpotName) {
               show_file() + ": spots[2].name: duplicate spot name \"A\"");
 }
 
-TEST_F(IoTest, MissingSpots) {
+// What show files are written as now (io::save_show): no plain spots.
+TEST_F(IoTest, NoSpotsField) {
     write_text(dir() / "venue.json", minimal_venue);
     write_text(dir() / "show.json", R"({ "venue": "venue.json" })");
-    EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": missing field \"spots\"");
+    auto show = io::load_show(dir() / "show.json", gobo_dir);
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_TRUE(show->spots.empty());
 }
 
 TEST_F(IoTest, MissingVenueFile) {

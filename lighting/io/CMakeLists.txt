@@ -1,7 +1,8 @@
 # previs::io - reading show, venue, fixture type, gobo (OpenImageIO, librsvg), mesh (assimp) and cue
-# files; atomic saves.
+# files; show and cue files written atomically, with autosaves.
 add_library(previs_io
   src/atomic_file.cpp
+  src/autosave.cpp
   src/cue_file.cpp
   src/fixture_type_file.cpp
   src/gobo_file.cpp
@@ -9,8 +10,10 @@ add_library(previs_io
   src/image_saver.cpp
   src/input.cpp
   src/json_reader.cpp
+  src/json_writer.cpp
   src/mesh_file.cpp
   src/show_file.cpp
+  src/show_writer.cpp
   src/venue_file.cpp
 )
 add_library(previs::io ALIAS previs_io)

@@ -6,7 +6,6 @@
 #include <array>
 #include <cassert>
 #include <charconv>
-#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "json_reader.hpp"
+#include "json_writer.hpp"
 #include "previs/io/atomic_file.hpp"
 
 namespace previs::io {
@@ -327,26 +327,6 @@ Result<Cue> read_cue(const JsonNode& node, const Rig& rig) {
 // ---------------------------------------------------------------------------------------------
 // Writing
 
-using Ordered = nlohmann::ordered_json;
-
-// A double as JSON: whole numbers without ".0", so that "fade": 3 stays 3.
-Ordered number(double v) {
-    if (std::abs(v) < 1e15 && v == std::trunc(v)) return Ordered(std::int64_t(v));
-    return Ordered(v);
-}
-
-// A float by the shortest decimal that reads back as the same float: 0.2f is written 0.2, not
-// 0.20000000298023224.
-Ordered number(float v) {
-    char text[32];
-    const auto written = std::to_chars(text, text + sizeof text, v);
-    double d = 0.0;
-    std::from_chars(text, written.ptr, d);
-    return number(d);
-}
-
-Ordered rgb(glm::vec3 c) { return Ordered::array({number(c.x), number(c.y), number(c.z)}); }
-
 Ordered rotation_json(float rotation_deg, float spin_rpm) {
     if (spin_rpm == 0.0f) return number(rotation_deg);
     return Ordered{{"rotation", number(rotation_deg)}, {"spin", number(spin_rpm)}};
@@ -362,12 +342,12 @@ Ordered param_json(Param p, const FixtureState& s, const FixtureType& type) {
         case Param::Iris: return number(s.iris);
         case Param::Frost1: return number(s.frost);
         case Param::Color: {
-            if (s.color_slot == 0) return rgb(s.color);
+            if (s.color_slot == 0) return vec3_json(s.color);
             Ordered color{{"wheel", s.color_slot}};
             // The slot's own colour is implied; CMY or CTO on top of it is written out.
             const bool plain = type.color_wheel && std::size_t(s.color_slot) < type.color_wheel->slots.size() &&
                                type.color_wheel->slots[std::size_t(s.color_slot)].color == s.color;
-            if (!plain) color["filter"] = rgb(s.color);
+            if (!plain) color["filter"] = vec3_json(s.color);
             return color;
         }
         case Param::Gobo1:
@@ -394,24 +374,6 @@ Ordered param_json(Param p, const FixtureState& s, const FixtureType& type) {
 }
 
 Ordered timing_json(const Timing& t) { return Ordered{{"fade", number(t.fade_s)}, {"delay", number(t.delay_s)}}; }
-
-// One line of JSON with a space after each colon and comma, the way people write it by hand.
-std::string compact(const Ordered& j) {
-    const auto text = [](const Ordered& v) { return v.dump(-1, ' ', false, Ordered::error_handler_t::replace); };
-    std::string out;
-    if (j.is_object()) {
-        out = "{";
-        for (auto it = j.begin(); it != j.end(); ++it)
-            out += (it == j.begin() ? "" : ", ") + text(Ordered(it.key())) + ": " + compact(it.value());
-        return out + "}";
-    }
-    if (j.is_array()) {
-        out = "[";
-        for (std::size_t i = 0; i < j.size(); ++i) out += (i ? ", " : "") + compact(j[i]);
-        return out + "]";
-    }
-    return text(j);
-}
 
 }  // namespace
 
@@ -514,32 +476,8 @@ Result<void> save_cues(const std::filesystem::path& file, const CueList& list, c
     return write_file_atomic(file, cues_to_json(list, rig));
 }
 
-std::filesystem::path autosave_path(const std::filesystem::path& file) {
-    std::filesystem::path autosave = file;
-    autosave += ".autosave";
-    return autosave;
-}
-
 Result<void> autosave_cues(const std::filesystem::path& file, const CueList& list, const Rig& rig) {
     return write_file_atomic(autosave_path(file), cues_to_json(list, rig));
-}
-
-std::optional<std::filesystem::path> newer_autosave(const std::filesystem::path& file) {
-    const std::filesystem::path autosave = autosave_path(file);
-    std::error_code ec;
-    const auto autosaved = std::filesystem::last_write_time(autosave, ec);
-    if (ec) return std::nullopt;  // no autosave
-    const auto saved = std::filesystem::last_write_time(file, ec);
-    if (ec || autosaved > saved) return autosave;  // never saved, or changed since
-    return std::nullopt;
-}
-
-Result<void> discard_autosave(const std::filesystem::path& file) {
-    const std::filesystem::path autosave = autosave_path(file);
-    std::error_code ec;
-    std::filesystem::remove(autosave, ec);
-    if (ec) return fail(autosave.string() + ": cannot remove the autosave: " + ec.message());
-    return {};
 }
 
 }  // namespace previs::io

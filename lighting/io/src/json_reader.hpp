@@ -2,10 +2,12 @@
 // the file, the JSON path and the offending value.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <glm/glm.hpp>
 #include <initializer_list>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -36,7 +38,13 @@ struct Range {
     static constexpr Range closed(float lo, float hi) { return {lo, hi, false, false}; }
     static constexpr Range open(float lo, float hi) { return {lo, hi, true, true}; }
     static constexpr Range above(float lo, float hi) { return {lo, hi, true, false}; }
-    bool contains(double v) const { return (open_lo ? v > lo : v >= lo) && (open_hi ? v < hi : v <= hi); }
+    // Tested as the float the field will hold: "zoom": 3.8 is within [3.8, 3.8], although the
+    // double 3.8 is above the float 3.8f that bounds it (and so a saved 3.8f reads back).
+    bool contains(double v) const {
+        if (!(std::abs(v) <= double(std::numeric_limits<float>::max()))) return false;  // beyond any range
+        const float f = float(v);
+        return (open_lo ? f > lo : f >= lo) && (open_hi ? f < hi : f <= hi);
+    }
     std::string text() const;
 };
 

@@ -6,10 +6,12 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "json_reader.hpp"
+#include "look_fields.hpp"
 #include "previs/core/aim.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/fixture_spot.hpp"
@@ -131,21 +133,42 @@ Result<TypeNames> read_fixture_types(const JsonNode& node, const std::filesystem
     return names;
 }
 
+Error lacks_wheel(const JsonNode& node, const std::string& wheel_name, const std::string& type_name) {
+    return node.error("fixture type " + in_quotes(type_name) + " has no " + wheel_name);
+}
+
 // A wheel slot given by its name or its index (0 = open). `wheel` is null where the type lacks it.
 Result<int> read_slot(const JsonNode& node, const Wheel* wheel, const std::string& wheel_name,
                       const std::string& type_name) {
-    if (!wheel)
-        return std::unexpected(node.error("fixture type " + in_quotes(type_name) + " has no " + wheel_name));
+    if (!wheel) return std::unexpected(lacks_wheel(node, wheel_name, type_name));
     return read_wheel_slot(node, *wheel, wheel_name);
+}
+
+// A wheel's fields (slot, rotation, spin...) are refused where the type lacks the wheel, rather than
+// kept in a state that nothing shows and no saved look could write back.
+Result<void> no_wheel_fields(const JsonNode& node, std::span<const char* const> keys, const Wheel* wheel,
+                             const std::string& wheel_name, const std::string& type_name) {
+    if (wheel) return {};
+    for (const char* key : keys)
+        if (node.has(key)) return std::unexpected(lacks_wheel(node.child(key), wheel_name, type_name));
+    return {};
+}
+
+Result<ShutterMode> read_shutter(const JsonNode& node) {
+    const nlohmann::json& v = node.value();
+    for (const auto& [name, mode] : kShutterNames)
+        if (v == name) return mode;
+    return std::unexpected(node.error("expected \"open\", \"closed\" or \"strobe\", got " + describe(v)));
 }
 
 // The look: the fixture's home state with the given fields set, in FixtureState's units.
 Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, const FixtureType& type,
                                const std::string& type_name) {
     PREVIS_CHECK(node.expect_object({"pan", "tilt", "aim", "zoom", "dimmer", "color", "gobo1",
-                                     "gobo1_rotation", "gobo1_spin_rpm", "gobo2", "gobo2_rotation",
-                                     "gobo2_spin_rpm", "prism", "prism_rotation", "prism_spin_rpm",
-                                     "iris", "focus", "frost", "strobe_hz"}));
+                                     "gobo1_rotation", "gobo1_spin_rpm", "gobo1_shake_hz", "gobo2",
+                                     "gobo2_rotation", "gobo2_spin_rpm", "gobo2_shake_hz", "prism",
+                                     "prism_rotation", "prism_spin_rpm", "iris", "focus", "frost",
+                                     "shutter", "strobe_hz"}));
     const DmxMode* mode = type.find_mode(fixture.mode);
     assert(mode);  // validate_patch has checked it
     FixtureState s = home_state(type, *mode);
@@ -179,37 +202,49 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
 
     if (node.has("color")) {
         const JsonNode color = node.child("color");
+        const Wheel* wheel = type.color_wheel ? &*type.color_wheel : nullptr;
         if (color.value().is_array()) {
             PREVIS_TRY(rgb, color.as_vec3(kLevels));
             s.color = rgb;
-        } else {
-            PREVIS_TRY(slot, read_slot(color, type.color_wheel ? &*type.color_wheel : nullptr, "colour wheel",
-                                       type_name));
+            s.color_slot = 0;
+        } else if (color.value().is_object()) {
+            // A wheel slot with CMY or CTO on top of it, as a saved look writes it.
+            PREVIS_CHECK(color.expect_object({"wheel", "filter"}));
+            for (const char* key : {"wheel", "filter"})
+                if (!color.has(key)) return std::unexpected(color.error("missing field " + in_quotes(key)));
+            PREVIS_TRY(slot, read_slot(color.child("wheel"), wheel, "colour wheel", type_name));
+            PREVIS_TRY(filter, color.child("filter").as_vec3(kLevels));
             s.color_slot = slot;
-            s.color = type.color_wheel->slots[std::size_t(slot)].color;
+            s.color = filter;
+        } else {
+            PREVIS_TRY(slot, read_slot(color, wheel, "colour wheel", type_name));
+            s.color_slot = slot;
+            s.color = wheel->slots[std::size_t(slot)].color;
         }
     }
 
-    const char* gobo_keys[2][3] = {{"gobo1", "gobo1_rotation", "gobo1_spin_rpm"},
-                                   {"gobo2", "gobo2_rotation", "gobo2_spin_rpm"}};
-    const char* wheel_names[2] = {"first gobo wheel", "second gobo wheel"};
     for (std::size_t w = 0; w < 2; ++w) {
         GoboState& g = s.gobos[w];
-        if (node.has(gobo_keys[w][0])) {
-            const Wheel* wheel = w < type.gobo_wheels.size() ? &type.gobo_wheels[w] : nullptr;
-            PREVIS_TRY(slot, read_slot(node.child(gobo_keys[w][0]), wheel, wheel_names[w], type_name));
+        const auto& keys = kGoboKeys[w];
+        const Wheel* wheel = w < type.gobo_wheels.size() ? &type.gobo_wheels[w] : nullptr;
+        PREVIS_CHECK(no_wheel_fields(node, keys, wheel, kGoboWheelNames[w], type_name));
+        if (node.has(keys[0])) {
+            PREVIS_TRY(slot, read_slot(node.child(keys[0]), wheel, kGoboWheelNames[w], type_name));
             g.slot = slot;
             g.shake_hz = 0.0f;
         }
-        PREVIS_TRY(rotation, node.number(gobo_keys[w][1], g.rotation_deg, kAngles));
-        PREVIS_TRY(spin, node.number(gobo_keys[w][2], g.spin_rpm, kSpins));
+        PREVIS_TRY(rotation, node.number(keys[1], g.rotation_deg, kAngles));
+        PREVIS_TRY(spin, node.number(keys[2], g.spin_rpm, kSpins));
+        PREVIS_TRY(shake, node.number(keys[3], g.shake_hz, kRates));
         g.rotation_deg = rotation;
         g.spin_rpm = spin;
+        g.shake_hz = shake;
     }
 
+    const Wheel* prism = type.prism_wheel ? &*type.prism_wheel : nullptr;
+    PREVIS_CHECK(no_wheel_fields(node, kPrismKeys, prism, "prism wheel", type_name));
     if (node.has("prism")) {
-        PREVIS_TRY(slot, read_slot(node.child("prism"), type.prism_wheel ? &*type.prism_wheel : nullptr,
-                                   "prism wheel", type_name));
+        PREVIS_TRY(slot, read_slot(node.child("prism"), prism, "prism wheel", type_name));
         s.prism_slot = slot;
     }
     PREVIS_TRY(prism_rotation, node.number("prism_rotation", s.prism_rotation_deg, kAngles));
@@ -221,6 +256,10 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
         PREVIS_TRY(hz, node.number("strobe_hz", 0.0f, kRates));
         s.shutter = hz > 0.0f ? ShutterMode::strobe : ShutterMode::open;
         s.strobe_hz = hz;
+    }
+    if (node.has("shutter")) {
+        PREVIS_TRY(shutter, read_shutter(node.child("shutter")));
+        s.shutter = shutter;
     }
     return s;
 }
@@ -328,8 +367,8 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     show.exposure_ev100 = ev;
     show.house_lux = house;
 
-    if (!root.has("spots")) return std::unexpected(root.error("missing field " + in_quotes("spots")));
-    const JsonNode spots = root.child("spots");
+    const nlohmann::json no_spots = nlohmann::json::array();
+    const JsonNode spots = root.has("spots") ? root.child("spots") : JsonNode(no_spots, file.string(), "spots");
     PREVIS_CHECK(spots.expect_array());
     for (std::size_t i = 0; i < spots.value().size(); ++i) {
         const JsonNode node = spots.element(i);

@@ -4,12 +4,12 @@
 #pragma once
 
 #include <filesystem>
-#include <optional>
 #include <string>
 
 #include "previs/core/cue.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/rig.hpp"
+#include "previs/io/autosave.hpp"
 
 namespace previs::io {
 
@@ -26,12 +26,8 @@ std::string cues_to_json(const CueList& list, const Rig& rig);
 // Writes cues_to_json atomically: a failed save leaves the previous file intact.
 Result<void> save_cues(const std::filesystem::path& file, const CueList& list, const Rig& rig);
 
-// Autosave: FILE.autosave beside the file, written atomically like a save. On start, a newer
-// autosave than the file (or one whose file does not exist) is offered for recovery; load it with
-// load_cues(autosave_path(file), rig). Once the list is really saved, discard the autosave.
-std::filesystem::path autosave_path(const std::filesystem::path& file);
+// Writes the autosave (autosave.hpp: FILE.autosave) atomically; a newer one is recovered with
+// load_cues(autosave_path(file), rig).
 Result<void> autosave_cues(const std::filesystem::path& file, const CueList& list, const Rig& rig);
-std::optional<std::filesystem::path> newer_autosave(const std::filesystem::path& file);
-Result<void> discard_autosave(const std::filesystem::path& file);  // no autosave is fine
 
 }  // namespace previs::io

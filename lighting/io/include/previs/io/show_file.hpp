@@ -1,5 +1,6 @@
 // Show files (JSON): the venue, exposure, house light, the spots with their gobos, and the rig:
-// moving heads of fixture types (built-in or files) with their patch and initial looks.
+// moving heads of fixture types (built-in or files) with their patch and initial looks. Read,
+// and written back atomically with an autosave beside the file for recovery (autosave.hpp).
 // The format is documented in docs/show-format.md.
 #pragma once
 
@@ -7,6 +8,7 @@
 
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
+#include "previs/io/autosave.hpp"
 
 namespace previs::io {
 
@@ -19,6 +21,20 @@ std::filesystem::path default_gobo_dir();
 // (io::builtin_profile_dir()). Nothing is returned half-loaded.
 Result<Show> load_show(const std::filesystem::path& file,
                        const std::filesystem::path& gobo_dir = default_gobo_dir());
+
+// The text of `show` as a show file at `file`: the venue and the fixture type files as the show
+// names them (relative to the folder it was read from: save it there), the cue file relative to
+// `file`'s folder, the exposure, the house light, and the rig, each fixture's look written as
+// explicit physical values (wheel slots by name where the name is unambiguous), so that
+// load_show gives back the same show and saving that gives the same bytes.
+// Precondition: no plain spots (Show::spots), which a show file no longer holds.
+std::string show_to_json(const Show& show, const std::filesystem::path& file);
+
+// Writes show_to_json atomically: a failed save leaves the previous file intact.
+Result<void> save_show(const std::filesystem::path& file, const Show& show);
+// The same into autosave_path(file); a newer one (newer_autosave(file)) is recovered with
+// load_show(autosave_path(file)).
+Result<void> autosave_show(const std::filesystem::path& file, const Show& show);
 
 }  // namespace previs::io
 
