@@ -4,7 +4,7 @@ include(GoogleTest)
 # FooTest: needs nothing. FooGLTest: needs a GL context (EGL; llvmpipe without a GPU).
 add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp
                           FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp PlaybackTest.cpp
-                          ImageTest.cpp)
+                          ImageTest.cpp ExposureTest.cpp UnsavedChangesTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 

@@ -6,7 +6,6 @@
 #include <random>
 
 #include "previs/core/camera.hpp"
-#include "previs/core/exposure.hpp"
 #include "previs/core/projector.hpp"
 #include "previs/core/units.hpp"
 #include "reference_projection.hpp"
@@ -209,11 +208,6 @@ TEST(ConeConstants, FullInsideInnerAngleAndZeroAtTheEdge) {
     EXPECT_LT(attenuation(13.5f), 0.7f);
     EXPECT_NEAR(attenuation(15.0f), 0.0f, 1e-4);
     EXPECT_EQ(attenuation(20.0f), 0.0f);
-}
-
-TEST(Exposure, Ev100FollowsTheLightMeterFormula) {
-    EXPECT_FLOAT_EQ(exposure_from_ev100(0.0f), 1.0f / 1.2f);
-    EXPECT_FLOAT_EQ(exposure_from_ev100(6.0f), 1.0f / (1.2f * 64.0f));
 }
 
 TEST(Camera, LookingStraightDownHasAFiniteView) {

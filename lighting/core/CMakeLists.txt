@@ -5,6 +5,7 @@ add_library(previs_core
   src/cue.cpp
   src/cue_edit.cpp
   src/dmx.cpp
+  src/exposure.cpp
   src/fixture_numbers.cpp
   src/fixture_spot.cpp
   src/fixture_type.cpp
@@ -20,6 +21,7 @@ add_library(previs_core
   src/stage.cpp
   src/timeline.cpp
   src/transform.cpp
+  src/unsaved_changes.cpp
 )
 add_library(previs::core ALIAS previs_core)
 target_include_directories(previs_core PUBLIC include)

@@ -1,11 +1,40 @@
 // Photographic exposure, as Filament defines it: the display value of one cd/m^2 for a camera
-// set to EV100 (ISO 100). EV100 6 suits a stage at a few hundred lux.
+// set to EV100 (ISO 100). EV100 6 suits a stage at a few hundred lux. And the light meter: the
+// EV100 that renders a luminance as middle grey, the log average of a picture for an automatic
+// exposure, and its smoothing over time.
 #pragma once
 
 #include <cmath>
+#include <glm/glm.hpp>
+#include <optional>
+#include <span>
 
 namespace previs {
 
+// The range a show's exposure_ev100 takes (docs/show-format.md), and so every EV the window or
+// the command line sets.
+inline constexpr float kMinEv100 = -10.0f;
+inline constexpr float kMaxEv100 = 30.0f;
+
 inline float exposure_from_ev100(float ev100) { return 1.0f / (1.2f * std::exp2(ev100)); }
+
+// Luminance of linear Rec. 709 RGB: cd/m^2 for the renderer's scene values.
+inline float luminance(glm::vec3 rgb) { return 0.2126f * rgb.x + 0.7152f * rgb.y + 0.0722f * rgb.z; }
+
+// A reflected-light meter's reading (ISO 100, calibration constant K = 12.5): the EV100 that
+// renders `cd_m2` as middle grey, log2(L * 100 / K), held in [kMinEv100, kMaxEv100]. Below
+// kMeterFloor it reads the floor.
+inline constexpr float kMeterFloor = 1e-4f;  // cd/m^2: far below what house light gives
+float ev100_from_luminance(float cd_m2);
+
+// The log average (geometric mean) of the luminances of at least kMeterFloor: what an automatic
+// exposure meters. Darker ones (the black beyond the venue, a blackout) are left out, so that
+// the empty background does not push the stage into white; none left: nullopt.
+std::optional<float> log_average_luminance(std::span<const float> cd_m2);
+
+// An exposure following its target smoothly: `dt_s` later, the share 1 - exp(-dt / time
+// constant) of the way from `current` to `target`, so that n steps of dt equal one of n dt and
+// the frame rate does not change how fast it adapts.
+float adapt_ev100(float current, float target, double dt_s, double time_constant_s);
 
 }  // namespace previs
