@@ -177,12 +177,16 @@ void main() {
         return;
     }
 
-    // House light: a dim, slightly top-weighted ambient so unlit parts stay readable.
-    vec3 radiance = v_emission + u_albedo / PI * u_house_lux * (0.75 + 0.25 * n.z);
+    // House light: a dim, slightly top-weighted ambient so unlit parts stay readable. Alpha
+    // carries the illuminance (lux) the surface receives, light meter style: the luminance of the
+    // light arriving, before the surface reflects it.
+    float house = u_house_lux * (0.75 + 0.25 * n.z);
+    vec3 radiance = v_emission + u_albedo / PI * house;
+    vec3 arriving = vec3(house);
     // Fixture bodies are small and many; lighting them by every beam would cost a CPU rasteriser
     // dearly (their tiny triangles waste most of each SIMD block) for little to see.
     if (v_body == 1) {
-        o_color = vec4(radiance, 1.0);
+        o_color = vec4(radiance, house);
         return;
     }
 
@@ -207,8 +211,13 @@ void main() {
             vec3 l;
             vec3 e = illuminance(s, v_world, n, l);
             Projection p = project(s, v_world, world_dx, world_dy);
-            if (p.inside) radiance += e * p.gobo * visibility(i, p) * brdf(n, l, v);
+            if (p.inside) {
+                vec3 through = e * p.gobo * visibility(i, p);
+                radiance += through * brdf(n, l, v);
+                arriving += through;
+            }
         }
     }
-    o_color = vec4(radiance, 1.0);  // luminance in cd/m^2
+    // Luminance in cd/m^2; illuminance in lux (Rec. 709 luminance weights, as core's luminance()).
+    o_color = vec4(radiance, dot(arriving, vec3(0.2126, 0.7152, 0.0722)));
 }

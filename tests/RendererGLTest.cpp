@@ -2,12 +2,16 @@
 // the uv and gobo views of a plane lit through an asymmetric gobo, and the frustum test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <vector>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 #include <optional>
 
+#include "previs/core/exposure.hpp"
 #include "previs/core/show.hpp"
 #include "previs/render/context.hpp"
 #include "previs/render/renderer.hpp"
@@ -244,6 +248,101 @@ TEST_F(RendererGLTest, LitViewFollowsInverseSquareAndLambert) {
     const float centre = lit.at(kSize.x / 2, kSize.y / 2, 0);
     const float expected = 1000.0f / 16.0f * 1.04f / 3.14159265f;
     EXPECT_NEAR(centre, expected, expected * 0.03f);
+}
+
+
+// A light meter on the lit view: one spot of 1000 cd 4 m above a white floor of roughness 1, and
+// house light. The camera looks straight down at the beam's axis.
+struct MeterScene {
+    Show show;
+    std::vector<Spot> spots;
+    Camera camera{.name = "above", .position = {0, 0.001f, 9}, .target = {0, 0, 0}, .fov_deg = 60};
+};
+
+MeterScene meter_scene() {
+    MeterScene m;
+    m.show.house_lux = 10.0f;
+    m.show.exposure_ev100 = 6.0f;
+    m.show.venue.materials.push_back({.name = "white", .albedo = glm::vec3(1.0f), .roughness = 1.0f});
+    m.show.venue.meshes.push_back(make_plane({12, 12}));
+    m.show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});
+    m.show.venue.cameras.push_back(m.camera);
+    m.show.gobos.push_back({"open", open_white(16)});
+    Spot s;
+    s.name = "spot";
+    s.body_size = glm::vec3(0.0f);
+    s.position = {0, 0, 4};
+    s.beam_angle_deg = 40.0f;
+    s.candela = 1000.0f;
+    m.spots.push_back(s);
+    return m;
+}
+
+// ACES fit and the sRGB curve as tonemap.frag applies them, for one value.
+double display_value(double exposed) {
+    const double x = exposed;
+    const double aces = std::clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+    return aces <= 0.0031308 ? 12.92 * aces : 1.055 * std::pow(aces, 1.0 / 2.4) - 0.055;
+}
+
+// Illuminance on the axis: I / d^2 from the spot plus the house light from above (10 lux x (0.75
+// + 0.25 n.z)); luminance: that times albedo / pi, plus the flat 4 % lobe of the spot's light.
+TEST_F(RendererGLTest, TheMeterReadsLuminanceAndIlluminance) {
+    const MeterScene m = meter_scene();
+    renderer_->load(m.show);
+    gl::OffscreenTarget target(kSize);
+    renderer_->render(m.show, m.spots, m.camera, {.size = kSize}, target.framebuffer());
+    const auto centre = renderer_->read_scene_pixel(kSize / 2);
+    ASSERT_TRUE(centre);
+    const double spot_lux = 1000.0 / 16.0, lux = spot_lux + 10.0;
+    EXPECT_NEAR(centre->w, lux, lux * 0.01);
+    const double cd_m2 = lux / std::numbers::pi + spot_lux * 0.04 / std::numbers::pi;
+    EXPECT_NEAR(luminance(glm::vec3(*centre)), cd_m2, cd_m2 * 0.01);
+    // Outside the beam (4.8 m from it) only the house light; beyond the floor nothing.
+    const auto beside = renderer_->read_scene_pixel({30, kSize.y / 2});
+    ASSERT_TRUE(beside);
+    EXPECT_NEAR(beside->w, 10.0, 1e-4);
+    EXPECT_NEAR(beside->x, 10.0 / std::numbers::pi, 1e-4);
+    EXPECT_EQ(renderer_->read_scene_pixel({0, 0}), glm::vec4(0.0f));
+    EXPECT_EQ(renderer_->read_scene_pixel({-1, 0}), std::nullopt);
+    EXPECT_EQ(renderer_->read_scene_pixel({0, kSize.y}), std::nullopt);
+}
+
+// The output pass exposes the scene by the frame's EV when given (else the show's): the
+// displayed centre is the tone curve of its luminance times exposure_from_ev100.
+TEST_F(RendererGLTest, TheFramesExposureOverridesTheShows) {
+    const MeterScene m = meter_scene();
+    renderer_->load(m.show);
+    gl::OffscreenTarget target(kSize);
+    for (const std::optional<float> ev : {std::optional<float>{}, std::optional(4.0f), std::optional(7.5f)}) {
+        renderer_->render(m.show, m.spots, m.camera, {.size = kSize, .exposure_ev100 = ev}, target.framebuffer());
+        const float scene = renderer_->read_scene_pixel(kSize / 2)->x;
+        const Image shown = target.read();
+        const double expected = display_value(scene * exposure_from_ev100(ev.value_or(m.show.exposure_ev100)));
+        EXPECT_NEAR(shown.at(kSize.x / 2, kSize.y / 2, 0), expected, 1.0 / 255.0) << ev.value_or(-99);
+    }
+}
+
+// The sampled grid holds the scene's texels at the grid's pixel centres: a 200 x 150 frame on an
+// 8 x 6 grid, texels (12 + 25 i, 12 + 25 j).
+TEST_F(RendererGLTest, TheSampledGridIsTheScenesTexelsAtItsCentres) {
+    MeterScene m = meter_scene();
+    m.spots[0].position = {0.7f, -0.4f, 3.0f};  // off centre, so the grid is not symmetric
+    renderer_->load(m.show);
+    gl::OffscreenTarget target(kSize);
+    renderer_->render(m.show, m.spots, m.camera, {.size = kSize}, target.framebuffer());
+    const Image grid = renderer_->sample_scene({8, 6});
+    ASSERT_EQ(grid.width, 8);
+    ASSERT_EQ(grid.height, 6);
+    float lo = 1e30f, hi = 0.0f;
+    for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 8; ++i) {
+            const glm::vec4 texel = *renderer_->read_scene_pixel({12 + 25 * i, 12 + 25 * j});
+            for (int c = 0; c < 3; ++c) EXPECT_EQ(grid.at(i, j, c), texel[c]) << i << "," << j;
+            lo = std::min(lo, texel.x);
+            hi = std::max(hi, texel.x);
+        }
+    EXPECT_GT(hi, 2.0f * lo);  // the beam is on the grid
 }
 
 }  // namespace

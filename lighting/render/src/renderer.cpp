@@ -161,7 +161,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glDisable(GL_CULL_FACE);  // thin planes and masking are seen from both sides
     glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    const float clear_color[4] = {0, 0, 0, 1};
+    const float clear_color[4] = {0, 0, 0, 0};  // alpha: no illuminance where nothing is
     const float clear_depth = 1.0f;
     glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
     glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
@@ -258,7 +258,8 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glBindVertexArray(empty_vertex_array_.id());
     const GLint mode = !debug_view ? 0 : settings.view == ViewMode::uv ? 1 : 2;
     glProgramUniform1i(o, output_loc::mode, mode);
-    glProgramUniform1f(o, output_loc::exposure, exposure_from_ev100(show.exposure_ev100));
+    glProgramUniform1f(o, output_loc::exposure,
+                       exposure_from_ev100(settings.exposure_ev100.value_or(show.exposure_ev100)));
     glBindTextureUnit(0, scene_color_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     timestamp();
@@ -305,6 +306,31 @@ DisplayImage read_display_framebuffer(GLuint framebuffer, glm::ivec2 size) {
 
 Image Renderer::read_scene() const {
     return read_framebuffer(scene_framebuffer_.id(), target_size_);
+}
+
+std::optional<glm::vec4> Renderer::read_scene_pixel(glm::ivec2 pixel) const {
+    if (glm::any(glm::lessThan(pixel, glm::ivec2(0))) || glm::any(glm::greaterThanEqual(pixel, target_size_)))
+        return std::nullopt;
+    glm::vec4 texel{0.0f};
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_framebuffer_.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(pixel.x, target_size_.y - 1 - pixel.y, 1, 1, GL_RGBA, GL_FLOAT, &texel.x);  // GL rows go up
+    return texel;
+}
+
+Image Renderer::sample_scene(glm::ivec2 grid) {
+    grid = glm::clamp(grid, glm::ivec2(1), glm::max(target_size_, glm::ivec2(1)));
+    if (grid != sample_size_) {
+        sample_size_ = grid;
+        sample_color_ = create_texture(GL_TEXTURE_2D);
+        glTextureStorage2D(sample_color_.id(), 1, GL_RGBA32F, grid.x, grid.y);
+        sample_framebuffer_ = create_framebuffer();
+        glNamedFramebufferTexture(sample_framebuffer_.id(), GL_COLOR_ATTACHMENT0, sample_color_.id(), 0);
+    }
+    glDisable(GL_SCISSOR_TEST);  // blits are scissored
+    glBlitNamedFramebuffer(scene_framebuffer_.id(), sample_framebuffer_.id(), 0, 0, target_size_.x, target_size_.y, 0,
+                           0, grid.x, grid.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    return read_framebuffer(sample_framebuffer_.id(), grid);
 }
 
 OffscreenTarget::OffscreenTarget(glm::ivec2 size) : size_(size) {

@@ -33,6 +33,7 @@ struct FrameSettings {
     bool shadows = true;
     bool profile = false;  // time each pass on the GPU (waits for the frame to finish)
     bool bodies = true;    // draw the fixtures themselves
+    std::optional<float> exposure_ev100{};  // the lit view's exposure; empty: the show's
 };
 
 struct FrameStats {
@@ -73,6 +74,14 @@ public:
 
     // The last frame's floating-point scene target: linear cd/m^2 in lit, raw values otherwise.
     Image read_scene() const;
+    // One pixel of it (x right, y down from the top left, as in images), or nullopt outside the
+    // frame. In the lit view: the luminance (linear RGB, cd/m^2) in xyz and in w the illuminance
+    // on the surface seen there, in lux: the house light and every spot through its gobo, with
+    // its shadow, before the surface reflects it. A light meter's two readings.
+    std::optional<glm::vec4> read_scene_pixel(glm::ivec2 pixel) const;
+    // The scene target at `grid` pixels spread evenly over the frame (the nearest texel each): what
+    // an automatic exposure meters, without reading back the whole frame.
+    Image sample_scene(glm::ivec2 grid);
 
 private:
     Renderer() = default;
@@ -100,6 +109,9 @@ private:
     Texture scene_color_;
     Texture scene_depth_;
     Framebuffer scene_framebuffer_;
+    Texture sample_color_;  // sample_scene's grid
+    Framebuffer sample_framebuffer_;
+    glm::ivec2 sample_size_{0, 0};
 };
 
 // A floating-point framebuffer's colour as RGB floats, rows top to bottom.
