@@ -24,6 +24,7 @@ struct RenderOptions {
     std::string view = "lit";
     std::string spot;    // for the uv, gobo and clip views; empty: the first
     std::filesystem::path out;
+    std::optional<float> ev;  // --ev: the exposure (EV100) instead of the show's
 };
 int run_render(const RenderOptions& options);
 
@@ -69,6 +70,7 @@ struct WindowOptions {
     NetworkOptions network;
     std::filesystem::path cues;  // the cue list; empty: the show's own (see cue_file_of)
     bool go = false;             // GO at start (`previs replay`)
+    std::optional<float> ev;     // --ev: the show's exposure replaced (EV100)
 };
 int run_window(const WindowOptions& options);
 
@@ -91,6 +93,7 @@ struct ReplayOptions {
     std::filesystem::path video;  // FILE.mp4: encode the sequence with ffmpeg
     std::optional<double> at;     // one still of the timeline at this time, into --out FILE
     NetworkOptions network;       // the window's server
+    std::optional<float> ev;      // --ev: the exposure (EV100) instead of the show's
 };
 int run_replay(const ReplayOptions& options);
 
@@ -103,6 +106,7 @@ struct StillsOptions {
     std::string cues;                // cue numbers, "1, 2.5, 4-6"; empty: all
     std::vector<std::string> cameras;  // empty: every camera of the venue
     glm::ivec2 size{1280, 720};
+    std::optional<float> ev;           // --ev: the exposure (EV100) instead of the show's
 };
 int run_stills(const StillsOptions& options);
 
@@ -113,6 +117,7 @@ struct ServeOptions {
     std::filesystem::path cues;       // the list GO, BACK and RELEASE play; empty: the show's own
     glm::ivec2 size{1280, 720};
     int frames = 0;                   // > 0: stop after this many frames
+    std::optional<float> ev;          // --ev: the exposure (EV100) instead of the show's
 };
 int run_serve(const ServeOptions& options);
 

@@ -25,9 +25,10 @@ Result<std::filesystem::path> existing_cue_file(const Show& show, const std::fil
 }
 
 Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
-                              std::string_view option_name) {
+                              std::string_view option_name, std::optional<float> ev) {
     auto show = io::load_show(show_file);
     if (!show) return std::unexpected(show.error());
+    if (ev) show->exposure_ev100 = *ev;
     auto file = existing_cue_file(*show, show_file, cue_option, option_name);
     if (!file) return std::unexpected(file.error());
     auto list = io::load_cues(*file, show->rig);

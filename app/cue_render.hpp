@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -38,7 +39,7 @@ struct CueShow {
 // The show and its cue list read against its rig; an empty list is an error too (there is nothing
 // to replay or still).
 Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
-                              std::string_view option_name);
+                              std::string_view option_name, std::optional<float> ev = {});
 
 // What to draw at time t of `events` on `list`: frame_spots at t of those states, so that gobo
 // spin and strobe are exact at t and a frame is a pure function of t.

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "previs/core/result.hpp"
@@ -19,7 +20,8 @@ struct Headless {
     gl::Renderer renderer;
 };
 
-Result<Headless> open_headless(const std::filesystem::path& show_file);
+// `ev` (--ev): the exposure to render with instead of the show's.
+Result<Headless> open_headless(const std::filesystem::path& show_file, std::optional<float> ev = {});
 
 // A headless context and a renderer with `show` loaded, for a show read (and checked) already.
 struct HeadlessRenderer {

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "frame_size.hpp"
 #include "option_checks.hpp"
+#include "previs/core/exposure.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 // Address-sanitizer builds: OpenImageIO's OpenVDB plugin, loaded when an image is first saved,
@@ -48,6 +49,12 @@ void add_network_options(CLI::App* app, previs::app::NetworkOptions& network) {
         ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"hold", false}, {"release", true}}));
 }
 
+// --ev, the same on every command that renders: the exposure instead of the show's.
+void add_exposure_option(CLI::App* app, std::optional<float>& ev) {
+    app->add_option("--ev", ev, "Exposure, EV at ISO 100 (higher is darker), instead of the show's exposure_ev100")
+        ->check(previs::app::number_in(previs::kMinEv100, previs::kMaxEv100));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,6 +73,7 @@ int main(int argc, char** argv) {
     cli.add_option("--select", window.select, "Fixtures selected at start, e.g. \"101-104, 201\"");
     cli.add_option("--cues", window.cues, "Cue file (default: the show's, or SHOW.cues.json beside it)");
     add_network_options(&cli, window.network);
+    add_exposure_option(&cli, window.ev);
 
     RenderOptions render;
     std::string render_size = "1280x720";
@@ -77,6 +85,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"lit", "uv", "gobo", "clip"}));
     render_cmd->add_option("--spot", render.spot, "The spot shown by the uv, gobo and clip views");
     render_cmd->add_option("--out", render.out, "Output image: .png, .jpg or .exr")->required();
+    add_exposure_option(render_cmd, render.ev);
 
     BenchOptions bench;
     std::string bench_size = "1280x720";
@@ -114,6 +123,7 @@ int main(int argc, char** argv) {
     replay_cmd->add_option("--at", replay.at, "One image of the timeline at this time (s) into --out FILE")
         ->check(number_in(0, 1e6));
     add_network_options(replay_cmd, replay.network);
+    add_exposure_option(replay_cmd, replay.ev);
 
     StillsOptions stills;
     std::string stills_size = "1280x720";
@@ -127,6 +137,7 @@ int main(int argc, char** argv) {
         ->take_all()
         ->allow_extra_args(false);
     stills_cmd->add_option("--size", stills_size, "Image size")->check(frame_size);
+    add_exposure_option(stills_cmd, stills.ev);
 
     ServeOptions serve;
     std::string serve_size = "1280x720";
@@ -138,6 +149,7 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     serve_cmd->add_option("--size", serve_size, "Frame size")->check(frame_size);
     serve_cmd->add_option("--frames", serve.frames, "Stop after this many frames")->check(whole_number_in(1, 1000000000));
+    add_exposure_option(serve_cmd, serve.ev);
 
     ConsoleOptions console;
     CLI::App* console_cmd = cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes");

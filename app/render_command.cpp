@@ -35,9 +35,10 @@ Result<HeadlessRenderer> start_renderer(const Show& show) {
     return HeadlessRenderer{std::move(*context), std::move(*renderer)};
 }
 
-Result<Headless> open_headless(const std::filesystem::path& show_file) {
+Result<Headless> open_headless(const std::filesystem::path& show_file, std::optional<float> ev) {
     auto show = io::load_show(show_file);
     if (!show) return std::unexpected(show.error());
+    if (ev) show->exposure_ev100 = *ev;
     auto started = start_renderer(*show);
     if (!started) return std::unexpected(started.error());
     return Headless{std::move(*show), std::move(started->context), std::move(started->renderer)};
@@ -74,7 +75,7 @@ int run_render(const RenderOptions& options) {
     if (const auto encoding = io::encoding_for(options.out); !encoding) return failure(encoding.error().message);
     const auto view = gl::parse_view_mode(options.view);
     if (!view) return failure("--view: unknown view \"" + options.view + "\" (lit, uv, gobo or clip)");
-    auto headless = open_headless(options.show);
+    auto headless = open_headless(options.show, options.ev);
     if (!headless) return failure(headless.error().message);
     const Show& show = headless->show;
 

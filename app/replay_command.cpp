@@ -145,6 +145,7 @@ int replay_in_window(const ReplayOptions& options) {
     window.cues = options.cues;
     window.network = options.network;
     window.go = true;
+    window.ev = options.ev;
     return run_window(window);
 }
 
@@ -165,7 +166,7 @@ int run_replay(const ReplayOptions& options) {
             return failure("--video: " + options.video.string() +
                            " has no extension (ffmpeg picks the format by it: .mp4)");
     }
-    auto opened = open_cue_show(options.show, options.cues, "--cues");
+    auto opened = open_cue_show(options.show, options.cues, "--cues", options.ev);
     if (!opened) return failure(opened.error().message);
     const Show& show = opened->show;
     const CueList& list = opened->list;

@@ -51,7 +51,7 @@ int run_serve(const ServeOptions& options) {
     if (!server_options) return failure(server_options.error().message);
     if (!options.snapshots.empty() && !std::filesystem::is_directory(options.snapshots))
         return failure("--snapshots: " + options.snapshots.string() + ": not a directory");
-    auto headless = open_headless(options.show);
+    auto headless = open_headless(options.show, options.ev);
     if (!headless) return failure(headless.error().message);
     const Show& show = headless->show;
     if (show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");

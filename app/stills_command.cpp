@@ -125,7 +125,7 @@ StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
 }  // namespace
 
 int run_stills(const StillsOptions& options) {
-    auto opened = open_cue_show(options.show, options.cue_file, "--cue-file");
+    auto opened = open_cue_show(options.show, options.cue_file, "--cue-file", options.ev);
     if (!opened) return failure(opened.error().message);
     const Show& show = opened->show;
     const CueList& list = opened->list;

@@ -194,6 +194,7 @@ int run_window(const WindowOptions& options) {
         if (auto encoding = io::encoding_for(options.screenshot); !encoding) return failure(encoding.error().message);
     auto show = io::load_show(options.show);
     if (!show) return failure(show.error().message);
+    if (options.ev) show->exposure_ev100 = *options.ev;
     if (auto library = io::add_gobo_library(*show); !library) return failure(library.error().message);
     const auto server_options = network_server_options(options.network);
     if (!server_options) return failure(server_options.error().message);

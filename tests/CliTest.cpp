@@ -184,6 +184,33 @@ TEST_F(CliTest, RenderToExrStaysLinear) {
     for (float v : pic.pixels) ASSERT_TRUE(std::isfinite(v) && v >= 0.0f) << v;
 }
 
+// --ev replaces the show's exposure: one stop more is exactly half the light in the linear EXR
+// (a half float halves exactly while it stays a normal number), and the show's own EV gives the
+// show's own picture.
+TEST_F(CliTest, EvReplacesTheShowsExposure) {
+    const fs::path ev6 = dir() / "ev6.exr", ev7 = dir() / "ev7.exr";
+    ASSERT_EQ(run(render_args(demo_show, ev6, "--ev 6")).status, 0);
+    ASSERT_EQ(run(render_args(demo_show, ev7, "--ev 7")).status, 0);
+    const Picture a = read_picture(ev6), b = read_picture(ev7);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        if (a.pixels[i] < 0x1p-13f) continue;  // half of it would be a subnormal half
+        ASSERT_EQ(b.pixels[i], a.pixels[i] / 2.0f) << i;
+        ++compared;
+    }
+    EXPECT_GT(compared, a.pixels.size() / 2);
+    EXPECT_GT(*std::max_element(a.pixels.begin(), a.pixels.end()), 1.0f);
+
+    const fs::path own = dir() / "own.png", six = dir() / "six.png", eight = dir() / "eight.png";
+    ASSERT_EQ(nlohmann::json::parse(read_text(demo_show))["exposure_ev100"], 6);
+    ASSERT_EQ(run(render_args(demo_show, own)).status, 0);
+    ASSERT_EQ(run(render_args(demo_show, six, "--ev 6")).status, 0);
+    ASSERT_EQ(run(render_args(demo_show, eight, "--ev 8")).status, 0);
+    EXPECT_EQ(read_text(six), read_text(own));
+    EXPECT_LT(mean(read_picture(eight).brightness()), 0.7f * mean(read_picture(own).brightness()));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad input: one line on stderr, non-zero exit, no output
 
@@ -248,6 +275,25 @@ TEST_F(CliTest, UnknownView) {
     const Outcome r = run(render_args(demo_show, out, "--view sideways"));
     expect_one_line_failure(r, out);
     EXPECT_NE(r.err.find("sideways"), std::string::npos) << r;
+}
+
+// --ev is checked with the other options, before anything is read or written.
+TEST_F(CliTest, EvOutOfRange) {
+    const fs::path out = dir() / "out.png";
+    for (const std::string bad : {"31", "nan", "6x"}) {
+        const Outcome r = run(render_args(demo_show, out, "--ev " + quote(bad)));
+        expect_one_line_failure(r, out);
+        EXPECT_EQ(r.err, "previs: --ev: \"" + bad + "\" is not a number from -10 to 30\n") << r;
+    }
+    const fs::path stills = dir() / "stills";
+    const Outcome r = run("stills " + quote(demo_show) + " --out " + quote(stills) + " --ev 40");
+    expect_one_line_failure(r, stills);
+    EXPECT_EQ(r.err, "previs: --ev: \"40\" is not a number from -10 to 30\n") << r;
+    for (const char* command : {"replay --out x", "serve --frames 1"}) {
+        const Outcome e = run(std::string(command) + " --ev -11");
+        expect_one_line_failure(e);
+        EXPECT_EQ(e.err, "previs: --ev: \"-11\" is not a number from -10 to 30\n") << e;
+    }
 }
 
 TEST_F(CliTest, UnsupportedOutputExtension) {
