@@ -8,6 +8,7 @@ add_executable(previs
   contact_sheet.cpp
   cue_panel.cpp
   cue_render.cpp
+  exposure_panel.cpp
   fixture_panel.cpp
   frame_size.cpp
   option_checks.cpp
@@ -16,6 +17,7 @@ add_executable(previs
   replay_command.cpp
   review_page.cpp
   serve_command.cpp
+  show_panel.cpp
   stills_command.cpp
   stop_signal.cpp
   window_app.cpp

@@ -18,12 +18,7 @@ namespace {
 // kill a moment later loses none of it; typing in a label or a time waits for the clock.
 enum class Urgency { soon, now };
 void changed(CuePanelState& state, Urgency urgency = Urgency::soon) {
-    if (urgency == Urgency::now)
-        state.changed = {};
-    else if (!state.dirty || state.autosaved)
-        state.changed = std::chrono::steady_clock::now();
-    state.dirty = true;
-    state.autosaved = false;
+    state.changes.mark_changed(std::chrono::steady_clock::now(), urgency == Urgency::now);
 }
 
 void save(const Show& show, CuePanelState& state) {
@@ -31,8 +26,7 @@ void save(const Show& show, CuePanelState& state) {
         state.message = saved.error().message;
         return;
     }
-    state.dirty = false;
-    state.autosaved = false;
+    state.changes.saved();
     state.message = "saved " + state.file.filename().string();
     if (auto discarded = io::discard_autosave(state.file); !discarded) state.message = discarded.error().message;
 }
@@ -226,15 +220,17 @@ PlaybackState playback_state(const CuePanelState& state, const Show& show, doubl
 void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const PlaybackState& output, double t,
                Stage::Time now) {
     const ImGuiIO& io = ImGui::GetIO();
+    // Keys go to the stage only while no text field has focus: there they type.
     if (!io.WantTextInput) {
         if (ImGui::IsKeyPressed(ImGuiKey_Space, false)) state.playback.go(t);
         if (ImGui::IsKeyPressed(ImGuiKey_Backspace, false)) state.playback.back(t);
         if (ImGui::IsKeyPressed(ImGuiKey_Enter, false) && state.selected && *state.selected < state.list.cues.size())
             state.playback.go_to(state.list.cues[*state.selected].number, t);
+        // ImGui 1.86 names only a few letter keys; its GLFW backend indexes the others by GLFW
+        // key code, which for letters is the upper-case ASCII code. (The Show panel saves the
+        // show on the same keys.)
+        if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save(show, state);
     }
-    // ImGui 1.86 names only a few letter keys; its GLFW backend indexes the others by GLFW key
-    // code, which for letters is the upper-case ASCII code.
-    if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save(show, state);
 
     ImGui::SetNextWindowPos(ImVec2(350, io.DisplaySize.y - 300), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(570, 290), ImGuiCond_FirstUseEver);
@@ -280,7 +276,7 @@ void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const Playb
     cue_editor(stage, state, now);
     if (ImGui::Button("save")) save(show, state);
     ImGui::SameLine();
-    ImGui::TextDisabled("%s%s", state.file.filename().string().c_str(), state.dirty ? " (changed)" : "");
+    ImGui::TextDisabled("%s%s", state.file.filename().string().c_str(), state.changes.dirty() ? " (changed)" : "");
     if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
     ImGui::End();
     // Last of the frame's windows: ImGui 1.86 asserts on a window begun after an open modal
@@ -288,14 +284,14 @@ void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const Playb
     recovery_prompt(show, state);
 }
 
-void autosave(const Show& show, CuePanelState& state, std::chrono::steady_clock::duration every) {
-    if (!state.dirty || state.autosaved || std::chrono::steady_clock::now() - state.changed < every) return;
+void autosave(const Show& show, CuePanelState& state, Stage::Time now) {
+    if (!state.changes.autosave_due(now)) return;
     if (auto saved = io::autosave_cues(state.file, state.list, show.rig); !saved) {
         state.message = saved.error().message;
-        state.changed = std::chrono::steady_clock::now();  // try again later, not every frame
+        state.changes.autosave_failed(now);  // again later, not every frame
         return;
     }
-    state.autosaved = true;
+    state.changes.autosaved();
 }
 
 }  // namespace previs::app

@@ -11,6 +11,7 @@
 #include "previs/core/playback.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
+#include "previs/core/unsaved_changes.hpp"
 
 namespace previs::app {
 
@@ -21,9 +22,7 @@ struct CuePanelState {
     std::optional<std::size_t> selected;
     std::string record_number;   // empty: the next whole number after the last cue
     std::string number_edit;     // the selected cue's number, being edited
-    bool dirty = false;          // changes not saved to `file`
-    std::chrono::steady_clock::time_point changed{};  // the first change since the last (auto)save
-    bool autosaved = false;      // the changes since the last save are in the autosave
+    UnsavedChanges changes{std::chrono::seconds(5)};  // since the list was last saved to `file`
     std::string message;         // the last save, refusal or error, shown in the panel
     std::optional<std::filesystem::path> recovery;  // a newer autosave, offered at start
 };
@@ -36,8 +35,8 @@ PlaybackState playback_state(const CuePanelState& state, const Show& show, doubl
 void cue_panel(const Show& show, Stage& stage, CuePanelState& state, const PlaybackState& output, double t,
                Stage::Time now);
 
-// Writes the autosave once the list has changes `every` old (at once for a recorded, updated,
-// renumbered or deleted cue), so the designer's work survives a crash or a kill.
-void autosave(const Show& show, CuePanelState& state, std::chrono::steady_clock::duration every);
+// Writes the autosave once it is due (CuePanelState::changes: 5 s after an edit, at once for a
+// recorded, updated, renumbered or deleted cue), so the designer's work survives a crash or a kill.
+void autosave(const Show& show, CuePanelState& state, Stage::Time now);
 
 }  // namespace previs::app

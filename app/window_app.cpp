@@ -18,6 +18,7 @@
 #include "cue_panel.hpp"
 #include "fixture_panel.hpp"
 #include "orbit_camera.hpp"
+#include "show_panel.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/rig_motion.hpp"
@@ -38,12 +39,16 @@ void section(const char* label) {
     ImGui::TextUnformatted(label);
 }
 
-// Drags move the camera; a left click (pressed and released in place) picks a fixture or,
-// when aiming, the point on stage the selection aims at.
-void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures) {
+// Drags move the camera; a left click (pressed and released in place) meters the light there
+// (in meter mode or with alt), else picks a fixture or, when aiming, the point on stage the
+// selection aims at.
+void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures,
+                  ExposureState& exposure) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureMouse) return;
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
+        const glm::ivec2 pixel(io.MousePos.x * io.DisplayFramebufferScale.x, io.MousePos.y * io.DisplayFramebufferScale.y);
+        if (meter_click(exposure, pixel, io.KeyAlt)) return;
         const glm::vec2 ndc{io.MousePos.x / io.DisplaySize.x * 2.0f - 1.0f, 1.0f - io.MousePos.y / io.DisplaySize.y * 2.0f};
         const Ray ray = camera_ray(orbit.camera(), io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f), ndc);
         if (fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
@@ -239,7 +244,9 @@ int run_window(const WindowOptions& options) {
     } else if (!options.cues.empty()) {
         return failure(options.cues.string() + ": no such file");
     }
-    cues.recovery = io::newer_autosave(cues.file);
+    // The show's recovery is offered first (both are modals); the cue list's once it is settled.
+    ShowPanelState show_panel_state = open_show_panel(options.show);
+    std::optional<std::filesystem::path> cue_recovery = io::newer_autosave(cues.file);
     std::vector<Universe> universes;
     Stage stage(show->fixture_states, stage_settings(options.network));
     RigMotion motion(show->fixture_states);
@@ -265,21 +272,47 @@ int run_window(const WindowOptions& options) {
             universes = server->snapshot();
             control::follow_network(show->rig, universes, stage);
         }
-        handle_mouse(orbit, *show, stage, now, fixtures);
+        handle_mouse(orbit, *show, stage, now, fixtures, show_panel_state.exposure);
         panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
         fixture_panel(*show, stage, now, fixtures);
+        show_panel(*show, show_panel_state, now);
+        if (!show_panel_state.recovery && cue_recovery) cues.recovery = std::exchange(cue_recovery, std::nullopt);
         cue_panel(*show, stage, cues, playback, time_s, now);
-        autosave(*show, cues, std::chrono::seconds(5));
+        autosave(*show, cues, now);
+        // A recovered show replaces the one opened, with everything built on its rig; the cue
+        // list (not edited yet: the prompt comes first) is read again against the recovered rig.
+        std::optional<CueList> recovered_cues;
+        auto recovered = show_recovery_prompt(show_panel_state, now, [&](const Show& candidate) -> Result<void> {
+            if (!std::filesystem::exists(cues.file)) return {};
+            auto list = io::load_cues(cues.file, candidate.rig);
+            if (!list) return fail("the cue list does not fit the recovered rig: " + list.error().message);
+            recovered_cues = std::move(*list);
+            return {};
+        });
+        if (recovered) {
+            *show = std::move(*recovered);
+            renderer->load(*show);
+            fixtures = {};
+            prepare_fixture_panel(fixtures, *show);
+            stage = Stage(show->fixture_states, stage_settings(options.network));
+            motion = RigMotion(show->fixture_states);
+            if (recovered_cues) cues.list = std::move(*recovered_cues);
+            cues.playback = {};
+            cues.selected.reset();
+        }
         ImGui::Render();
 
         const glm::ivec2 size = (*window)->framebuffer_size();
         if (size.x > 0 && size.y > 0) {
             const gl::FrameSettings settings{.size = size, .view = state.view,
-                                             .debug_spot = std::size_t(state.debug_spot)};
+                                             .debug_spot = std::size_t(state.debug_spot),
+                                             .exposure_ev100 = frame_exposure(show_panel_state.exposure)};
             const std::vector<FixtureState> targets = stage.resolve(now);
             motion.step(show->rig, targets, std::min(ImGui::GetIO().DeltaTime, 0.1f), fixtures.instant_moves);
             const auto states = motion.states(targets);
             renderer->render(*show, frame_spots(*show, states, time_s, 1.0 / 30.0), orbit.camera(), settings, 0);
+            after_frame(show_panel_state.exposure, *renderer, *show, state.view == gl::ViewMode::lit,
+                        std::min(ImGui::GetIO().DeltaTime, 0.1f));
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         ++frame;
@@ -304,9 +337,10 @@ int run_window(const WindowOptions& options) {
     }
 
     // Unsaved changes survive the window too: the next start offers them for recovery.
-    if (cues.dirty && !cues.autosaved)
+    if (cues.changes.unprotected())
         if (auto saved = io::autosave_cues(cues.file, cues.list, show->rig); !saved)
             std::cerr << "previs: " << saved.error().message << "\n";
+    close_show_panel(*show, show_panel_state);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

@@ -323,8 +323,8 @@ TEST_F(RendererGLTest, TheFramesExposureOverridesTheShows) {
     }
 }
 
-// The sampled grid holds the scene's texels at the grid's pixel centres: a 200 x 150 frame on an
-// 8 x 6 grid, texels (12 + 25 i, 12 + 25 j).
+// The sampled grid holds the scene's texels (luminance and illuminance) at the grid's pixel
+// centres: a 200 x 150 frame on an 8 x 6 grid, texels (12 + 25 i, 12 + 25 j).
 TEST_F(RendererGLTest, TheSampledGridIsTheScenesTexelsAtItsCentres) {
     MeterScene m = meter_scene();
     m.spots[0].position = {0.7f, -0.4f, 3.0f};  // off centre, so the grid is not symmetric
@@ -334,11 +334,12 @@ TEST_F(RendererGLTest, TheSampledGridIsTheScenesTexelsAtItsCentres) {
     const Image grid = renderer_->sample_scene({8, 6});
     ASSERT_EQ(grid.width, 8);
     ASSERT_EQ(grid.height, 6);
+    ASSERT_EQ(grid.channels, 4);
     float lo = 1e30f, hi = 0.0f;
     for (int j = 0; j < 6; ++j)
         for (int i = 0; i < 8; ++i) {
             const glm::vec4 texel = *renderer_->read_scene_pixel({12 + 25 * i, 12 + 25 * j});
-            for (int c = 0; c < 3; ++c) EXPECT_EQ(grid.at(i, j, c), texel[c]) << i << "," << j;
+            for (int c = 0; c < 4; ++c) EXPECT_EQ(grid.at(i, j, c), texel[c]) << i << "," << j << " " << c;
             lo = std::min(lo, texel.x);
             hi = std::max(hi, texel.x);
         }

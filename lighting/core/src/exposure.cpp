@@ -1,6 +1,7 @@
 #include "previs/core/exposure.hpp"
 
 #include <algorithm>
+#include <vector>
 
 namespace previs {
 
@@ -19,6 +20,16 @@ std::optional<float> log_average_luminance(std::span<const float> cd_m2) {
         }
     if (n == 0) return std::nullopt;
     return float(std::exp2(sum / double(n)));
+}
+
+std::optional<float> metered_luminance(std::span<const glm::vec4> samples, float house_lux) {
+    std::vector<float> lit, all;
+    for (const glm::vec4& s : samples) {
+        all.push_back(luminance(glm::vec3(s)));
+        if (s.w > 2.0f * house_lux) lit.push_back(all.back());
+    }
+    if (auto average = log_average_luminance(lit)) return average;
+    return log_average_luminance(all);
 }
 
 float adapt_ev100(float current, float target, double dt_s, double time_constant_s) {

@@ -274,19 +274,19 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
 namespace {
 
 // glReadPixels' RGBA rows (bottom-up; RGBA is the layout drivers copy without a conversion pass)
-// as RGB rows top to bottom.
+// as rows top to bottom of the picture's channels (RGB or RGBA).
 template <class Sample, class Picture>
-void read_rgb(GLuint framebuffer, GLenum type, Picture& picture) {
-    const int w = picture.width, h = picture.height;
+void read_pixels(GLuint framebuffer, GLenum type, Picture& picture) {
+    const int w = picture.width, h = picture.height, n = picture.channels;
     std::vector<Sample> rgba(std::size_t(w) * h * 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, w, h, GL_RGBA, type, rgba.data());
     for (int y = 0; y < h; ++y) {
         const Sample* row = rgba.data() + std::size_t(y) * w * 4;
-        auto* out = picture.pixels.data() + std::size_t(h - 1 - y) * w * 3;
+        auto* out = picture.pixels.data() + std::size_t(h - 1 - y) * w * n;
         for (int x = 0; x < w; ++x)
-            for (int c = 0; c < 3; ++c) out[x * 3 + c] = row[x * 4 + c];
+            for (int c = 0; c < n; ++c) out[x * n + c] = row[x * 4 + c];
     }
 }
 
@@ -294,13 +294,13 @@ void read_rgb(GLuint framebuffer, GLenum type, Picture& picture) {
 
 Image read_framebuffer(GLuint framebuffer, glm::ivec2 size) {
     Image image(size.x, size.y, 3);
-    read_rgb<float>(framebuffer, GL_FLOAT, image);
+    read_pixels<float>(framebuffer, GL_FLOAT, image);
     return image;
 }
 
 DisplayImage read_display_framebuffer(GLuint framebuffer, glm::ivec2 size) {
     DisplayImage image(size.x, size.y, 3);
-    read_rgb<std::uint8_t>(framebuffer, GL_UNSIGNED_BYTE, image);
+    read_pixels<std::uint8_t>(framebuffer, GL_UNSIGNED_BYTE, image);
     return image;
 }
 
@@ -330,7 +330,9 @@ Image Renderer::sample_scene(glm::ivec2 grid) {
     glDisable(GL_SCISSOR_TEST);  // blits are scissored
     glBlitNamedFramebuffer(scene_framebuffer_.id(), sample_framebuffer_.id(), 0, 0, target_size_.x, target_size_.y, 0,
                            0, grid.x, grid.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    return read_framebuffer(sample_framebuffer_.id(), grid);
+    Image samples(grid.x, grid.y, 4);
+    read_pixels<float>(sample_framebuffer_.id(), GL_FLOAT, samples);
+    return samples;
 }
 
 OffscreenTarget::OffscreenTarget(glm::ivec2 size) : size_(size) {

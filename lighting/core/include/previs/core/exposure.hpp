@@ -32,6 +32,13 @@ float ev100_from_luminance(float cd_m2);
 // the empty background does not push the stage into white; none left: nullopt.
 std::optional<float> log_average_luminance(std::span<const float> cd_m2);
 
+// What an automatic exposure meters in a frame: the log average luminance of the samples (RGB
+// luminance, and illuminance in w, as the renderer's scene target holds them) that the spots
+// light, whose illuminance is above twice the house light, so that the dim house light (there to
+// keep unlit parts visible) does not set the exposure of a lit stage. Where no spot lights
+// anything, of every sample; nullopt where nothing is lit at all.
+std::optional<float> metered_luminance(std::span<const glm::vec4> samples, float house_lux);
+
 // An exposure following its target smoothly: `dt_s` later, the share 1 - exp(-dt / time
 // constant) of the way from `current` to `target`, so that n steps of dt equal one of n dt and
 // the frame rate does not change how fast it adapts.

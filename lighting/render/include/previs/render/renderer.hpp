@@ -79,8 +79,9 @@ public:
     // on the surface seen there, in lux: the house light and every spot through its gobo, with
     // its shadow, before the surface reflects it. A light meter's two readings.
     std::optional<glm::vec4> read_scene_pixel(glm::ivec2 pixel) const;
-    // The scene target at `grid` pixels spread evenly over the frame (the nearest texel each): what
-    // an automatic exposure meters, without reading back the whole frame.
+    // The scene target at `grid` pixels spread evenly over the frame (the nearest texel each), RGBA
+    // as read_scene_pixel gives them: what an automatic exposure meters, without reading back the
+    // whole frame.
     Image sample_scene(glm::ivec2 grid);
 
 private:

@@ -1,0 +1,102 @@
+#include "show_panel.hpp"
+
+#include <imgui.h>
+
+#include <iostream>
+
+#include "previs/io/show_file.hpp"
+
+namespace previs::app {
+
+namespace {
+
+void save(const Show& show, ShowPanelState& state) {
+    if (auto saved = io::save_show(state.file, show); !saved) {
+        state.message = saved.error().message;
+        return;
+    }
+    state.changes.saved();
+    state.message = "saved " + state.file.filename().string();
+    if (auto discarded = io::discard_autosave(state.file); !discarded) state.message = discarded.error().message;
+}
+
+void autosave(const Show& show, ShowPanelState& state, UnsavedChanges::Clock::time_point now) {
+    if (!state.changes.autosave_due(now)) return;
+    if (auto saved = io::autosave_show(state.file, show); !saved) {
+        state.message = saved.error().message;
+        state.changes.autosave_failed(now);  // again later, not every frame
+        return;
+    }
+    state.changes.autosaved();
+}
+
+}  // namespace
+
+ShowPanelState open_show_panel(const std::filesystem::path& file) {
+    ShowPanelState state;
+    state.file = file;
+    state.recovery = io::newer_autosave(file);
+    return state;
+}
+
+void show_panel(Show& show, ShowPanelState& state, UnsavedChanges::Clock::time_point now) {
+    const ImGuiIO& io = ImGui::GetIO();
+    // ImGui 1.86 indexes letter keys by their GLFW key code, the upper-case ASCII code.
+    if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save(show, state);
+
+    // Bottom left, clear of the Cues and Fixtures panels.
+    ImGui::SetNextWindowPos(ImVec2(10, io.DisplaySize.y - 200), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, 190), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Show");
+    if (ImGui::Button("save show")) save(show, state);
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s%s", state.file.filename().string().c_str(), state.changes.dirty() ? " (changed)" : "");
+    if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
+    ImGui::Separator();
+    if (exposure_section(show, state.exposure)) state.changes.mark_changed(now);
+    ImGui::End();
+    autosave(show, state, now);
+}
+
+std::optional<Show> show_recovery_prompt(ShowPanelState& state, UnsavedChanges::Clock::time_point now,
+                                         const AcceptShow& accept) {
+    if (!state.recovery) return std::nullopt;
+    std::optional<Show> recovered;
+    ImGui::OpenPopup("Recover show?");
+    if (ImGui::BeginPopupModal("Recover show?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s is newer than %s:\nthe last session's changes to the show were not saved.",
+                    state.recovery->filename().string().c_str(), state.file.filename().string().c_str());
+        if (ImGui::Button("recover")) {
+            auto show = io::load_show(*state.recovery);
+            if (show)
+                if (auto library = io::add_gobo_library(*show); !library) show = std::unexpected(library.error());
+            if (show)
+                if (auto accepted = accept(*show); !accepted) show = std::unexpected(accepted.error());
+            if (show) {
+                recovered = std::move(*show);
+                state.message = "recovered " + state.recovery->filename().string() + " (not saved yet)";
+                state.changes.mark_changed(now);
+                state.changes.autosaved();  // it is the autosave
+            } else {
+                state.message = show.error().message;
+            }
+            state.recovery.reset();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("discard")) {
+            if (auto discarded = io::discard_autosave(state.file); !discarded) state.message = discarded.error().message;
+            state.recovery.reset();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+    return recovered;
+}
+
+void close_show_panel(const Show& show, ShowPanelState& state) {
+    if (!state.changes.unprotected()) return;
+    if (auto saved = io::autosave_show(state.file, show); !saved) std::cerr << "previs: " << saved.error().message << "\n";
+}
+
+}  // namespace previs::app

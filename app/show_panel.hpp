@@ -1,0 +1,47 @@
+// The window's Show panel: the show saved atomically (the "save show" button, or ctrl+S while no
+// text field has focus), autosaved while it has unsaved changes, a newer autosave offered for
+// recovery at start, and the exposure (exposure_panel.hpp).
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "exposure_panel.hpp"
+#include "previs/core/result.hpp"
+#include "previs/core/show.hpp"
+#include "previs/core/unsaved_changes.hpp"
+
+namespace previs::app {
+
+struct ShowPanelState {
+    std::filesystem::path file;  // where the show is saved: the file it was opened from
+    // What edits the show (the rig, the looks, the exposure) calls changes.mark_changed(now);
+    // the autosave then follows `delay` later.
+    UnsavedChanges changes{std::chrono::seconds(5)};
+    std::string message;  // the last save, recovery or error, shown in the panel
+    std::optional<std::filesystem::path> recovery;  // a newer autosave, offered at start
+    ExposureState exposure;
+};
+
+// The state for the show opened from `file`, with its autosave offered when newer.
+ShowPanelState open_show_panel(const std::filesystem::path& file);
+
+// The panel, ctrl+S, and the autosave when it is due.
+void show_panel(Show& show, ShowPanelState& state, UnsavedChanges::Clock::time_point now);
+
+// The recovery prompt (a modal): call it after every other window of the frame. Returns the
+// recovered show (gobo library added) when the designer chose it and `accept` took it (what
+// depends on the rig, such as the cue list, fits it): the window then reopens it in place of its
+// show. It has changes then (not saved yet), already in the autosave. Refused, nothing changes.
+using AcceptShow = std::function<Result<void>(const Show&)>;
+std::optional<Show> show_recovery_prompt(ShowPanelState& state, UnsavedChanges::Clock::time_point now,
+                                         const AcceptShow& accept);
+
+// When the window closes: changes the autosave lacks go into it, so that the next start offers
+// them.
+void close_show_panel(const Show& show, ShowPanelState& state);
+
+}  // namespace previs::app
