@@ -395,6 +395,27 @@ TEST_F(CliWindowTest, OffersANewerAutosave) {
     EXPECT_TRUE(fs::exists(venue / "cues.json.autosave"));
 }
 
+// A show and a cue list both autosaved after their last save: the show's recovery is offered
+// first and the cue list's after it (two modals at once made ImGui 1.86 assert), and the window
+// leaves both autosaves alone until the designer chooses.
+TEST_F(CliWindowTest, OffersANewerShowAutosaveBeforeTheCueLists) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path venue = dir() / "demo";
+    fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
+    for (const char* file : {"show.json", "cues.json"}) {
+        const fs::path autosave = venue / (std::string(file) + ".autosave");
+        fs::copy_file(venue / file, autosave);
+        fs::last_write_time(autosave, fs::last_write_time(venue / file) + std::chrono::seconds(5));
+    }
+    const fs::path shot = dir() / "shot.png";
+    const Outcome r = run(quote((venue / "show.json").string()) + " --no-network --frames 3 --screenshot " + quote(shot));
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_TRUE(fs::exists(shot));
+    EXPECT_EQ(read_text(venue / "show.json.autosave"), read_text(venue / "show.json"));
+    EXPECT_TRUE(fs::exists(venue / "cues.json.autosave"));
+}
+
 // ---------------------------------------------------------------------------------------------
 // The network benchmark (loopback, an ephemeral port)
 
