@@ -8,6 +8,7 @@ add_executable(previs
   contact_sheet.cpp
   cue_panel.cpp
   cue_render.cpp
+  exposure_panel.cpp
   fixture_panel.cpp
   frame_size.cpp
   option_checks.cpp
@@ -18,6 +19,7 @@ add_executable(previs
   review_page.cpp
   rig_view.cpp
   serve_command.cpp
+  show_panel.cpp
   stills_command.cpp
   stop_signal.cpp
   window_app.cpp

@@ -174,15 +174,17 @@ void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState
     const ImGuiIO& io = ImGui::GetIO();
     const CueList& list = state.session.list();
     const bool selected = state.selected && *state.selected < list.cues.size();
+    // Keys go to the stage only while no text field has focus: there they type.
     if (!io.WantTextInput) {
         if (ImGui::IsKeyPressed(ImGuiKey_Space, false)) playback.go(t);
         if (ImGui::IsKeyPressed(ImGuiKey_Backspace, false)) playback.back(t);
         if (ImGui::IsKeyPressed(ImGuiKey_Enter, false) && selected)
             playback.go_to(list.cues[*state.selected].number, t);
+        // ImGui 1.86 names only a few letter keys; its GLFW backend indexes the others by GLFW
+        // key code, which for letters is the upper-case ASCII code. (The Show panel saves the
+        // show on the same keys.)
+        if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save(show, state);
     }
-    // ImGui 1.86 names only a few letter keys; its GLFW backend indexes the others by GLFW key
-    // code, which for letters is the upper-case ASCII code.
-    if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save(show, state);
 
     layout.begin(Dock::bottom, "Cues");
     if (ImGui::Button("GO")) playback.go(t);

@@ -34,7 +34,7 @@ struct CueShow {
 // The show and its cue list read against its rig; an empty list is an error too (there is nothing
 // to replay or still).
 Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
-                              std::string_view option_name);
+                              std::string_view option_name, std::optional<float> ev = {});
 
 // "1, 2, 2.5, ..." for messages: the first cues of the list, then how many in all.
 std::string cue_numbers(const CueList& list);

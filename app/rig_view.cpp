@@ -116,11 +116,12 @@ void rig_panel(Show& show, RigEditor& editor, const FixturePanelState& fixtures)
     patch_sections(show, editor.patch, selected_fixtures(fixtures));
 }
 
-void edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
+bool edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
               FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now) {
     const ImGuiIO& io = ImGui::GetIO();
     // ImGui 1.86's GLFW backend indexes letter keys by GLFW key code, the upper-case ASCII code.
     if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Z', false)) (io.KeyShift ? editor.redo : editor.undo) = true;
+    const bool edited = editor.undo || editor.redo || editor.patch.pending;
     if (editor.undo || editor.redo)
         step_history(show, editor, cues, step, fixtures, now);
     else if (editor.patch.pending)
@@ -133,6 +134,7 @@ void edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::Frame
         editor.loaded_gobos = show.gobos.size();
     }
     if (!ImGui::IsAnyItemActive()) editor.history.commit(capture(show, cues.session.list(), step.stage(), now));
+    return edited;
 }
 
 bool rig_click(const Show& show, RigEditor& editor, const FixturePanelState& fixtures, const Ray& ray) {

@@ -39,7 +39,8 @@ void rig_panel(Show& show, RigEditor& editor, const FixturePanelState& fixtures)
 // the renderer and the gobo thumbnails reloaded when a new type brought gobos. Then, unless
 // something is being dragged or typed, what the show is now becomes the history's current state
 // (an edit of the rig, the programmer or the cue list since the last one is an undo step).
-void edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
+// Returns whether the rig or its looks were edited (the show has changes to save then).
+bool edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
               FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now);
 
 // A click in the view along `ray`: in a hang mode, the point on the venue it meets hangs the

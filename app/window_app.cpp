@@ -19,8 +19,9 @@
 #include "cue_panel.hpp"
 #include "fixture_panel.hpp"
 #include "orbit_camera.hpp"
-#include "window_layout.hpp"
 #include "previs/control/frame_step.hpp"
+#include "show_panel.hpp"
+#include "window_layout.hpp"
 #include "previs/control/server.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
@@ -40,13 +41,18 @@ void section(const char* label) {
     ImGui::TextUnformatted(label);
 }
 
-// Drags move the camera; a left click (pressed and released in place) hangs the selection when
-// hanging, else picks a fixture or, when aiming, the point on stage the selection aims at.
+// Drags move the camera; a left click (pressed and released in place) meters the light there
+// (in meter mode or with alt), hangs the selection when hanging, else picks a fixture or, when
+// aiming, the point on stage the selection aims at.
 void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures,
-                  RigEditor& rig, const ViewRect& view) {
+                  RigEditor& rig, ExposureState& exposure, const ViewRect& view) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureMouse || !view.contains({io.MouseClickedPos[0].x, io.MouseClickedPos[0].y})) return;
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
+        // The meter reads the scene target, which is the view's size: pixels from its top left.
+        const glm::vec2 in_view = glm::vec2(io.MousePos.x, io.MousePos.y) - view.origin;
+        const glm::ivec2 pixel(in_view.x * io.DisplayFramebufferScale.x, in_view.y * io.DisplayFramebufferScale.y);
+        if (meter_click(exposure, pixel, io.KeyAlt)) return;
         const glm::vec2 ndc = view.ndc({io.MousePos.x, io.MousePos.y});
         const Ray ray = camera_ray(orbit.camera(), view.size.x / view.size.y, ndc);
         if (rig_click(show, rig, fixtures, ray) || fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
@@ -145,9 +151,7 @@ void network_section(const control::Server* server, std::span<const Universe> un
 }
 
 void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
-           const control::Server* server, std::span<const Universe> universes, const Stage& stage,
-           WindowLayout& layout) {
-    layout.begin(Dock::left, "previs");
+           const control::Server* server, std::span<const Universe> universes, const Stage& stage) {
     ImGui::Text("%.2f ms / frame (%.0f fps)", state.frame_ms, state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f);
     ImGui::TextDisabled("%s", renderer_name.c_str());
     section("Camera");
@@ -174,7 +178,6 @@ void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string&
     network_section(server, universes, stage, state.rate);
     section("Spots");
     for (std::size_t i = 0; i < show.spots.size(); ++i) spot_controls(show, i);
-    ImGui::End();
 }
 
 int failure(const std::string& message) {
@@ -196,6 +199,7 @@ int run_window(const WindowOptions& options) {
         if (auto encoding = io::encoding_for(options.screenshot); !encoding) return failure(encoding.error().message);
     auto show = io::load_show(options.show);
     if (!show) return failure(show.error().message);
+    if (options.ev) show->exposure_ev100 = *options.ev;
     if (auto library = io::add_gobo_library(*show); !library) return failure(library.error().message);
     const auto server_options = network_server_options(options.network);
     if (!server_options) return failure(server_options.error().message);
@@ -244,7 +248,9 @@ int run_window(const WindowOptions& options) {
     } else if (!options.cues.empty()) {
         return failure(options.cues.string() + ": no such file");
     }
-    cues.recovery = io::newer_autosave(cues.file);
+    // The show's recovery is offered first (both are modals); the cue list's once it is settled.
+    ShowPanelState show_panel_state = open_show_panel(options.show);
+    std::optional<std::filesystem::path> cue_recovery = io::newer_autosave(cues.file);
     std::vector<Universe> universes;
     control::FrameStep step(*show, stage_settings(options.network));
     RigEditor rig(*show, cues.session.list(), step.stage(), std::chrono::steady_clock::now());
@@ -266,7 +272,8 @@ int run_window(const WindowOptions& options) {
         const auto now = std::chrono::steady_clock::now();
         const double time_s = std::chrono::duration<double>(now - start).count();
         std::vector<control::Coil> presses;
-        edit_rig(*show, rig, cues, step, fixtures, *renderer, now);  // before anything reads the rig
+        // Before anything reads the rig.
+        if (edit_rig(*show, rig, cues, step, fixtures, *renderer, now)) show_panel_state.changes.changed(now);
         if (server) {
             presses = server->take_presses();
             universes = server->snapshot();
@@ -275,7 +282,12 @@ int run_window(const WindowOptions& options) {
                                                  {.presses = presses, .universes = universes, .time_s = time_s,
                                                   .now = now, .instant = fixtures.instant_moves});
         Stage& stage = step.stage();
-        panel(*show, state, orbit, renderer_name, server.get(), universes, stage, layout);
+        if (layout.begin(Dock::left, "previs")) {
+            panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
+            section("Show");
+            show_panel(*show, show_panel_state, now);
+        }
+        ImGui::End();
         if (layout.begin(Dock::right, "Rig")) {
             if (ImGui::BeginTabBar("rig")) {
                 if (ImGui::BeginTabItem("Fixtures")) {
@@ -290,11 +302,33 @@ int run_window(const WindowOptions& options) {
             }
         }
         ImGui::End();
+        if (!show_panel_state.recovery && cue_recovery) cues.recovery = std::exchange(cue_recovery, std::nullopt);
         cue_panel(*show, stage, step.playback(), cues, stepped.playback, time_s, now, layout);
         const ViewRect view = layout.view();
-        handle_mouse(orbit, *show, stage, now, fixtures, rig, view);
+        handle_mouse(orbit, *show, stage, now, fixtures, rig, show_panel_state.exposure, view);
         rig_overlay(*show, rig, fixtures, orbit.camera(), view);
         autosave(*show, cues, now);
+        // A recovered show replaces the one opened, with everything built on its rig; the cue
+        // list (not edited yet: the prompt comes first) is read again against the recovered rig.
+        std::optional<CueList> recovered_cues;
+        auto recovered = show_recovery_prompt(show_panel_state, now, [&](const Show& candidate) -> Result<void> {
+            if (!std::filesystem::exists(cues.file)) return {};
+            auto list = io::load_cues(cues.file, candidate.rig);
+            if (!list) return fail("the cue list does not fit the recovered rig: " + list.error().message);
+            recovered_cues = std::move(*list);
+            return {};
+        });
+        if (recovered) {
+            *show = std::move(*recovered);
+            renderer->load(*show);
+            fixtures = {};
+            prepare_fixture_panel(fixtures, *show);
+            if (recovered_cues) cues.session = CueSession(std::move(*recovered_cues));
+            cues.selected.reset();
+            step = control::FrameStep(*show, stage_settings(options.network));
+            rig.history = History<ShowDocument>(capture(*show, cues.session.list(), step.stage(), now));
+            rig.loaded_gobos = show->gobos.size();
+        }
         ImGui::Render();
 
         const glm::ivec2 size = (*window)->framebuffer_size();
@@ -306,8 +340,11 @@ int run_window(const WindowOptions& options) {
             glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
             glClear(GL_COLOR_BUFFER_BIT);
             const gl::FrameSettings settings{.size = pixels.size, .origin = pixels.origin,
-                                             .view = state.view, .debug_spot = std::size_t(state.debug_spot)};
+                                             .view = state.view, .debug_spot = std::size_t(state.debug_spot),
+                                             .exposure_ev100 = frame_exposure(show_panel_state.exposure)};
             renderer->render(*show, stepped.spots, orbit.camera(), settings, 0);
+            after_frame(show_panel_state.exposure, *renderer, *show, state.view == gl::ViewMode::lit,
+                        std::min(ImGui::GetIO().DeltaTime, 0.1f));
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         ++frame;
@@ -333,6 +370,7 @@ int run_window(const WindowOptions& options) {
 
     // Unsaved changes survive the window too: the next start offers them for recovery.
     autosave(*show, cues, std::chrono::steady_clock::now(), true);
+    close_show_panel(*show, show_panel_state);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

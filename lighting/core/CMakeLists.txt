@@ -7,6 +7,7 @@ add_library(previs_core
   src/cue_edit.cpp
   src/cue_session.cpp
   src/dmx.cpp
+  src/exposure.cpp
   src/fixture_numbers.cpp
   src/fixture_spot.cpp
   src/fixture_type.cpp
@@ -24,6 +25,7 @@ add_library(previs_core
   src/stage.cpp
   src/timeline.cpp
   src/transform.cpp
+  src/
 )
 add_library(previs::core ALIAS previs_core)
 target_include_directories(previs_core PUBLIC include)
