@@ -25,11 +25,8 @@ int run_bench(const BenchOptions& options) {
             std::cerr << "previs: " << library.error().message << "\n";
             return EXIT_FAILURE;
         }
+        // The generated rig replaces the show's, so that N means N spots.
         generate_bench_rig(headless->show, options.fixtures, options.overlap);
-        // The generated spots stand for the whole rig: the show's moving heads go too, so that
-        // N means N spots.
-        headless->show.rig.fixtures.clear();
-        headless->show.fixture_states.clear();
         headless->renderer.load(headless->show);
     }
     const Show& show = headless->show;

@@ -19,6 +19,26 @@ glm::vec2 cell_centre(int i, glm::ivec2 g, glm::vec2 lo, glm::vec2 hi) {
     return lo + f * (hi - lo);
 }
 
+// One dimmer channel, a fixed wide range of zoom, and a gobo wheel of every image the show has.
+FixtureType bench_type(const Show& show, float flux_lm) {
+    FixtureType type;
+    type.manufacturer = "previs";
+    type.name = "bench";
+    type.zoom_min_deg = 0.5f;
+    type.zoom_max_deg = 179.0f;
+    type.luminous_flux_lm = flux_lm;
+    Wheel wheel{"Gobos", std::vector<WheelSlot>(show.gobos.size() + 1)};
+    wheel.slots[0].name = "Open";
+    for (std::size_t i = 0; i < show.gobos.size(); ++i)
+        wheel.slots[i + 1].name = wheel.slots[i + 1].gobo = show.gobos[i].name;
+    type.gobo_wheels.push_back(std::move(wheel));
+    DmxChannel dimmer;
+    dimmer.attribute = Attribute::Dimmer;
+    dimmer.ranges = {DmxRange{}};
+    type.modes.push_back(DmxMode{"Dimmer", 1, {dimmer}});
+    return type;
+}
+
 }  // namespace
 
 void generate_bench_rig(Show& show, int count, bool overlap) {
@@ -28,24 +48,38 @@ void generate_bench_rig(Show& show, int count, bool overlap) {
     // Each beam lights an N-th of the stage: a disc of radius r on the floor.
     const float radius = std::sqrt(area / (kPi * float(count)));
     const glm::ivec2 g = grid(count, stage_hi.x - stage_lo.x, stage_hi.y - stage_lo.y);
-    show.spots.clear();
+    // The total light stays that of eight 40,000 cd spots: each beam's intensity at the angle
+    // that lights its disc from straight above.
+    const float candela = 40000.0f / float(count) * 8.0f;
+    const float beam_from_above = 2.0f * std::atan(radius / kHeight);
+    const float flux = candela * 2.0f * kPi * (1.0f - std::cos(0.5f * beam_from_above));
+
+    show.rig = Rig{};
+    show.rig.types.push_back(bench_type(show, flux));
+    show.fixture_states.clear();
+    show.type_refs.clear();
     for (int i = 0; i < count; ++i) {
-        Spot s;
-        s.name = "bench " + std::to_string(i + 1);
+        Fixture f;
+        f.number = i + 1;
+        f.name = "bench " + std::to_string(i + 1);
+        f.mode = "Dimmer";
+        f.universe = 1 + i / 512;
+        f.address = 1 + i % 512;
         const glm::vec2 over = cell_centre(i, g, stage_lo - glm::vec2(0.5f), stage_hi + glm::vec2(0.5f));
-        s.position = {over, kHeight};
+        f.position = {over, kHeight};
         const glm::vec2 aim = overlap ? glm::vec2(0.0f) : cell_centre(i, g, stage_lo, stage_hi);
-        const glm::vec3 d = glm::normalize(glm::vec3(aim, 0.0f) - s.position);
+        const glm::vec3 d = glm::normalize(glm::vec3(aim, 0.0f) - f.position);
+        FixtureState s;
         // Hung: beam = (-sin pan sin tilt, cos pan sin tilt, -cos tilt).
         s.tilt_deg = degrees(std::acos(-d.z));
         s.pan_deg = degrees(std::atan2(-d.x, d.y));
-        const float throw_m = glm::length(glm::vec3(aim, 0.0f) - s.position);
-        s.beam_angle_deg = 2.0f * degrees(std::atan(radius / throw_m));
+        const float throw_m = glm::length(glm::vec3(aim, 0.0f) - f.position);
+        s.zoom_deg = 2.0f * degrees(std::atan(radius / throw_m));
         s.color = glm::vec3(0.6f + 0.4f * float(i % 3 == 0), 0.6f + 0.4f * float(i % 3 == 1), 0.6f + 0.4f * float(i % 3 == 2));
-        s.candela = 40000.0f / float(count) * 8.0f;
-        s.gobo_index = std::size_t(i) % show.gobos.size();
-        s.gobo = show.gobos[s.gobo_index].name;
-        show.spots.push_back(s);
+        s.dimmer = 1.0f;
+        s.gobos[0].slot = 1 + i % int(show.gobos.size());
+        show.rig.fixtures.push_back(f);
+        show.fixture_states.push_back(s);
     }
 }
 

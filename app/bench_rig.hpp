@@ -1,4 +1,4 @@
-// The generated rig of `previs bench --fixtures N`: N hung spots over the stage whose lit area
+// The generated rig of `previs bench --fixtures N`: N hung fixtures over the stage whose lit area
 // stays constant as N grows (each aimed at its own point of a grid on the stage floor, beams
 // narrower as N grows), or, with `overlap`, all aimed at the stage centre (the worst case).
 #pragma once
@@ -9,7 +9,9 @@
 
 namespace previs::app {
 
-// Replaces the show's spots with the generated ones, using the show's gobos in turn.
+// Replaces the show's rig with the generated one: N fixtures of one generated type whose gobo
+// wheel holds every image of show.gobos, each fixture showing the next, at full, patched one
+// DMX slot each from universe 1 address 1.
 void generate_bench_rig(Show& show, int count, bool overlap);
 
 }  // namespace previs::app

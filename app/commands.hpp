@@ -22,7 +22,7 @@ struct RenderOptions {
     std::string camera;  // empty: the show's first
     glm::ivec2 size{1280, 720};
     std::string view = "lit";
-    std::string spot;    // for the uv, gobo and clip views; empty: the first
+    std::string spot;    // a fixture's name, for the uv, gobo and clip views; empty: the first
     std::filesystem::path out;
 };
 int run_render(const RenderOptions& options);
@@ -31,7 +31,7 @@ struct BenchOptions {
     std::filesystem::path show;
     glm::ivec2 size{1280, 720};
     int frames = 100;
-    int fixtures = 0;      // > 0: replace the show's spots with a generated rig of this many
+    int fixtures = 0;      // > 0: replace the show's rig with a generated one of this many
     bool overlap = false;  // the generated rig all aimed at the stage centre
     bool shadows = true;
     bool bodies = true;    // draw the fixtures themselves

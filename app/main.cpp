@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     render_cmd->add_option("--size", render_size, "Image size")->check(frame_size);
     render_cmd->add_option("--view", render.view, "What to show: the lit picture or a projection step")
         ->check(CLI::IsMember({"lit", "uv", "gobo", "clip"}));
-    render_cmd->add_option("--spot", render.spot, "The spot shown by the uv, gobo and clip views");
+    render_cmd->add_option("--spot", render.spot, "The fixture (by name) whose light the uv, gobo and clip views show");
     render_cmd->add_option("--out", render.out, "Output image: .png, .jpg or .exr")->required();
 
     BenchOptions bench;
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
     bench_cmd->add_option("--size", bench_size, "Frame size")->check(frame_size);
     bench_cmd->add_option("--frames", bench.frames, "Frames to time")->check(whole_number_in(1, 100000));
     bench_cmd->add_option("--fixtures", bench.fixtures,
-                          "Replace the spots by N generated ones lighting a constant total area")
+                          "Replace the rig by N generated fixtures lighting a constant total area")
         ->check(whole_number_in(1, 1024));
     bench_cmd->add_flag("--overlap", bench.overlap, "With --fixtures: aim them all at the stage centre");
     bench_cmd->add_flag("!--no-shadows", bench.shadows, "Render without shadow maps");

@@ -82,13 +82,13 @@ int run_render(const RenderOptions& options) {
     if (!camera_found) return failure(camera_found.error().message);
     const std::size_t camera = *camera_found;
     gl::FrameSettings settings{.size = options.size, .view = *view};
-    // The plain spots and the rig's heads at t = 0, strobes averaged over a 1/30 s frame.
+    // The rig's fixtures at t = 0, strobes averaged over a 1/30 s frame.
     const std::vector<Spot> spots = frame_spots(show, 0.0, 1.0 / 30.0);
     if (!options.spot.empty()) {
         std::size_t i = 0;
         while (i < spots.size() && spots[i].name != options.spot) ++i;
         if (i == spots.size())
-            return failure(options.show.string() + ": unknown spot \"" + options.spot + "\"");
+            return failure(options.show.string() + ": unknown fixture \"" + options.spot + "\"");
         settings.debug_spot = i;
     }
 

@@ -349,7 +349,7 @@ int run_bench_stills(const BenchOptions& options) {
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
     std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, %dx%d, %d stills\n",
-                options.show.string().c_str(), show.spots.size() + show.rig.fixtures.size(), list.cues.size(),
+                options.show.string().c_str(), show.rig.fixtures.size(), list.cues.size(),
                 opened->cue_file.string().c_str(), camera.name.c_str(), options.size.x, options.size.y,
                 options.frames);
     std::printf("rendered (no readback):        median %8.1f ms per still, %.2f stills/s\n", rendered_ms,

@@ -1,5 +1,6 @@
 // The interactive window: the GLFW + Dear ImGui loop (as examples/example_glfw_opengl3), a free
-// camera, and a panel with the view mode and every spot's parameters.
+// camera, and a panel with the cameras, the view mode and the network (the Fixtures panel sets
+// the lights).
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -54,29 +55,6 @@ void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Tim
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
         orbit.pan(io.MouseDelta.x / height, io.MouseDelta.y / height);
     if (io.MouseWheel != 0.0f) orbit.dolly(io.MouseWheel);
-}
-
-void spot_controls(Show& show, std::size_t i) {
-    Spot& s = show.spots[i];
-    ImGui::PushID(int(i));
-    if (ImGui::CollapsingHeader(s.name.c_str())) {
-        ImGui::SliderFloat("pan", &s.pan_deg, -270.0f, 270.0f, "%.1f deg");
-        ImGui::SliderFloat("tilt", &s.tilt_deg, -135.0f, 135.0f, "%.1f deg");
-        ImGui::SliderFloat("beam angle", &s.beam_angle_deg, 1.0f, 90.0f, "%.1f deg");
-        std::size_t& gobo = s.gobo_index;
-        if (ImGui::BeginCombo("gobo", show.gobos[gobo].name.c_str())) {
-            for (std::size_t g = 0; g < show.gobos.size(); ++g) {
-                if (ImGui::Selectable(show.gobos[g].name.c_str(), g == gobo)) {
-                    gobo = g;
-                    s.gobo = show.gobos[g].name;
-                }
-            }
-            ImGui::EndCombo();
-        }
-        ImGui::ColorEdit3("colour", &s.color.x, ImGuiColorEditFlags_Float);
-        ImGui::SliderFloat("intensity", &s.intensity, 0.0f, 1.0f, "%.2f");
-    }
-    ImGui::PopID();
 }
 
 // Requests per second, over the last second or so.
@@ -141,7 +119,7 @@ void network_section(const control::Server* server, std::span<const Universe> un
     }
 }
 
-void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
+void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
            const control::Server* server, std::span<const Universe> universes, const Stage& stage) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(330, 560), ImGuiCond_FirstUseEver);
@@ -161,17 +139,13 @@ void panel(Show& show, PanelState& state, OrbitCamera& orbit, const std::string&
         ImGui::SameLine();
     }
     ImGui::NewLine();
-    // The debug views pick among the spots the renderer gets: the plain ones, then the rig's.
-    const std::size_t spot_count = show.spots.size() + show.rig.fixtures.size();
+    // The debug views pick among the spots the renderer gets: one per fixture, in rig order.
+    const std::size_t spot_count = show.rig.fixtures.size();
     if (state.view != gl::ViewMode::lit && spot_count > 0) {
         const std::size_t i = std::min(std::size_t(state.debug_spot), spot_count - 1);
-        const std::string& name =
-            i < show.spots.size() ? show.spots[i].name : show.rig.fixtures[i - show.spots.size()].name;
-        ImGui::SliderInt("of spot", &state.debug_spot, 0, int(spot_count) - 1, name.c_str());
+        ImGui::SliderInt("of fixture", &state.debug_spot, 0, int(spot_count) - 1, show.rig.fixtures[i].name.c_str());
     }
     network_section(server, universes, stage, state.rate);
-    section("Spots");
-    for (std::size_t i = 0; i < show.spots.size(); ++i) spot_controls(show, i);
     ImGui::End();
 }
 

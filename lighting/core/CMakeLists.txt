@@ -1,4 +1,4 @@
-# previs::core - GL-free, I/O-free model of the venue, the spots and their projector math.
+# previs::core - GL-free, I/O-free model of the venue, the fixtures and their projector math.
 add_library(previs_core
   src/aim.cpp
   src/camera.cpp

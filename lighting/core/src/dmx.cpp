@@ -44,6 +44,7 @@ struct ColorParts {
     bool additive = false; // the mode has a ColorAdd channel
     glm::vec3 cmy{0.0f};
     glm::vec3 rgb{0.0f};   // with ColorAdd channels, a missing or unset emitter is dark
+    float white = 0.0f;    // a white emitter (ColorAdd_W): adds to each of R, G and B
     float cto = 0.0f;
 };
 
@@ -107,6 +108,7 @@ void apply(const FixtureType& type, Attribute attribute, const DmxRange& r, std:
         case Attribute::ColorAdd_R: if (lin) color.rgb.x = unit(v); break;
         case Attribute::ColorAdd_G: if (lin) color.rgb.y = unit(v); break;
         case Attribute::ColorAdd_B: if (lin) color.rgb.z = unit(v); break;
+        case Attribute::ColorAdd_W: if (lin) color.white = unit(v); break;
         case Attribute::CTO: if (lin) color.cto = unit(v); break;
 
         case Attribute::Shutter1:
@@ -128,7 +130,8 @@ void note_color_channel(Attribute a, ColorParts& color) {
     switch (a) {
         case Attribute::ColorAdd_R:
         case Attribute::ColorAdd_G:
-        case Attribute::ColorAdd_B: color.additive = true; [[fallthrough]];
+        case Attribute::ColorAdd_B:
+        case Attribute::ColorAdd_W: color.additive = true; [[fallthrough]];
         case Attribute::Color1:
         case Attribute::ColorSub_C:
         case Attribute::ColorSub_M:
@@ -280,7 +283,9 @@ FixtureState decode(const FixtureType& type, const DmxMode& mode,
         if (type.color_wheel && s.color_slot >= 0 &&
             std::size_t(s.color_slot) < type.color_wheel->slots.size())
             wheel = type.color_wheel->slots[std::size_t(s.color_slot)].color;
-        const glm::vec3 rgb = color.additive ? color.rgb : glm::vec3(1.0f);
+        // White light adds to every primary; full white is the type's output whichever
+        // emitters make it, so the sum stays a filter of at most 1.
+        const glm::vec3 rgb = color.additive ? glm::min(color.rgb + color.white, glm::vec3(1.0f)) : glm::vec3(1.0f);
         s.color = wheel * (glm::vec3(1.0f) - color.cmy) * rgb * cto_filter(color.cto);
     }
     return s;
@@ -291,11 +296,12 @@ void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& st
     const auto wants = [&](Param p) { return (params & param_bit(p)).any(); };
 
     // The filter CMY or the emitters must make, given what the colour wheel's slot lets through.
-    bool additive = false;
+    bool additive = false, white_emitter = false;
     for (const DmxChannel& c : mode.channels) {
         ColorParts parts;
         note_color_channel(c.attribute, parts);
         additive = additive || parts.additive;
+        white_emitter = white_emitter || c.attribute == Attribute::ColorAdd_W;
     }
     glm::vec3 wheel{1.0f};
     if (type.color_wheel && state.color_slot >= 0 && std::size_t(state.color_slot) < type.color_wheel->slots.size())
@@ -304,6 +310,9 @@ void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& st
     for (int i = 0; i < 3; ++i)
         if (wheel[i] > 1e-6f) filter[i] = unit(state.color[i] / wheel[i]);
     const glm::vec3 cmy = additive ? glm::vec3(0.0f) : glm::vec3(1.0f) - filter;
+    // A white emitter gives what the three primaries share; they give the rest.
+    const float white = white_emitter ? std::min({filter.x, filter.y, filter.z}) : 0.0f;
+    const glm::vec3 primaries = filter - white;
 
     for (const DmxChannel& c : mode.channels) {
         std::optional<std::uint32_t> v;
@@ -353,9 +362,10 @@ void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& st
             case Attribute::ColorSub_C: linear_if(Param::Color, cmy.x); break;
             case Attribute::ColorSub_M: linear_if(Param::Color, cmy.y); break;
             case Attribute::ColorSub_Y: linear_if(Param::Color, cmy.z); break;
-            case Attribute::ColorAdd_R: linear_if(Param::Color, filter.x); break;
-            case Attribute::ColorAdd_G: linear_if(Param::Color, filter.y); break;
-            case Attribute::ColorAdd_B: linear_if(Param::Color, filter.z); break;
+            case Attribute::ColorAdd_R: linear_if(Param::Color, primaries.x); break;
+            case Attribute::ColorAdd_G: linear_if(Param::Color, primaries.y); break;
+            case Attribute::ColorAdd_B: linear_if(Param::Color, primaries.z); break;
+            case Attribute::ColorAdd_W: linear_if(Param::Color, white); break;
             case Attribute::CTO: linear_if(Param::Color, 0.0f); break;
 
             case Attribute::Shutter1:

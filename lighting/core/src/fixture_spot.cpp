@@ -114,15 +114,17 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
     const float frost = std::clamp(state.frost, 0.0f, 1.0f);
     s.optics.iris = std::clamp(state.iris, 0.0f, 1.0f);
     s.optics.blur = std::clamp(std::max(std::abs(state.focus - 0.5f) * 2.0f, frost), 0.0f, 1.0f);
-    s.edge_softness = kSharpEdgeSoftness + (1.0f - kSharpEdgeSoftness) * frost;
+    const float edge = std::clamp(type.edge_softness, 0.0f, 1.0f);
+    s.edge_softness = edge + (1.0f - edge) * frost;
     return s;
 }
 
 FixtureState home_state(const FixtureType& type, const DmxMode& mode) {
     std::vector<std::uint8_t> footprint(std::size_t(std::max(mode.footprint, 0)), 0);
-    bool has_zoom = false;
+    bool has_zoom = false, has_dimmer = false;
     for (const DmxChannel& c : mode.channels) {
         has_zoom = has_zoom || c.attribute == Attribute::Zoom;
+        has_dimmer = has_dimmer || c.attribute == Attribute::Dimmer;
         const std::uint32_t v = std::min(c.default_value, c.max_value());
         assert(c.coarse >= 0 && std::size_t(c.coarse) < footprint.size());
         if (c.fine) {
@@ -135,6 +137,8 @@ FixtureState home_state(const FixtureType& type, const DmxMode& mode) {
     }
     FixtureState defaults;
     if (!has_zoom) defaults.zoom_deg = type.zoom_min_deg;
+    // Without a dimmer the light is at full, and its emitters or shutter say how much comes out.
+    if (!has_dimmer) defaults.dimmer = 1.0f;
     return decode(type, mode, footprint, defaults);
 }
 

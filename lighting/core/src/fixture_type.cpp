@@ -9,7 +9,7 @@ namespace previs {
 namespace {
 
 // In the enum's order: attribute_name indexes it, parse_attribute searches it.
-constexpr std::array<std::pair<Attribute, std::string_view>, 22> kAttributeNames{{
+constexpr std::array<std::pair<Attribute, std::string_view>, 23> kAttributeNames{{
     {Attribute::Pan, "Pan"},
     {Attribute::Tilt, "Tilt"},
     {Attribute::Dimmer, "Dimmer"},
@@ -27,6 +27,7 @@ constexpr std::array<std::pair<Attribute, std::string_view>, 22> kAttributeNames
     {Attribute::ColorAdd_R, "ColorAdd_R"},
     {Attribute::ColorAdd_G, "ColorAdd_G"},
     {Attribute::ColorAdd_B, "ColorAdd_B"},
+    {Attribute::ColorAdd_W, "ColorAdd_W"},
     {Attribute::ColorSub_C, "ColorSub_C"},
     {Attribute::ColorSub_M, "ColorSub_M"},
     {Attribute::ColorSub_Y, "ColorSub_Y"},

@@ -135,6 +135,7 @@ ParamSet mode_params(const DmxMode& mode) {
             case Attribute::ColorAdd_R:
             case Attribute::ColorAdd_G:
             case Attribute::ColorAdd_B:
+            case Attribute::ColorAdd_W:
             case Attribute::ColorSub_C:
             case Attribute::ColorSub_M:
             case Attribute::ColorSub_Y:

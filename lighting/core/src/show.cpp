@@ -32,8 +32,7 @@ std::vector<Spot> frame_spots(const Show& show, std::span<const FixtureState> st
                               double exposure_s) {
     assert(states.size() == show.rig.fixtures.size());
     std::vector<Spot> spots;
-    spots.reserve(show.spots.size() + show.rig.fixtures.size());
-    spots.insert(spots.end(), show.spots.begin(), show.spots.end());
+    spots.reserve(show.rig.fixtures.size());
     const GoboLookup lookup = [&show](const std::string& name) { return show.find_gobo(name); };
     for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
         const Fixture& f = show.rig.fixtures[i];

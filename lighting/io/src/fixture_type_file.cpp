@@ -12,6 +12,7 @@
 
 #include "json_reader.hpp"
 #include "previs/core/dmx.hpp"
+#include "previs/io/gobo_file.hpp"
 
 namespace previs::io {
 
@@ -129,6 +130,7 @@ std::optional<glm::vec2> default_physical(Attribute a, const FixtureType& type) 
         case Attribute::ColorAdd_R:
         case Attribute::ColorAdd_G:
         case Attribute::ColorAdd_B:
+        case Attribute::ColorAdd_W:
         case Attribute::ColorSub_C:
         case Attribute::ColorSub_M:
         case Attribute::ColorSub_Y:
@@ -194,15 +196,16 @@ bool is_cmy(Attribute a) {
     return a == Attribute::ColorSub_C || a == Attribute::ColorSub_M || a == Attribute::ColorSub_Y;
 }
 bool is_rgb(Attribute a) {
-    return a == Attribute::ColorAdd_R || a == Attribute::ColorAdd_G || a == Attribute::ColorAdd_B;
+    return a == Attribute::ColorAdd_R || a == Attribute::ColorAdd_G || a == Attribute::ColorAdd_B ||
+           a == Attribute::ColorAdd_W;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Physical data, colour system, wheels
 
 Result<void> read_physical(const JsonNode& node, FixtureType& type) {
-    PREVIS_CHECK(node.expect_object(
-        {"pan_range", "tilt_range", "zoom", "pan_speed", "tilt_speed", "luminous_flux", "body"}));
+    PREVIS_CHECK(node.expect_object({"pan_range", "tilt_range", "zoom", "pan_speed", "tilt_speed",
+                                     "luminous_flux", "edge_softness", "body"}));
     PREVIS_TRY(pan, node.number("pan_range", type.pan_range_deg, Range::closed(0, 720)));
     PREVIS_TRY(tilt, node.number("tilt_range", type.tilt_range_deg, Range::closed(0, 360)));
     glm::vec2 zoom{type.zoom_min_deg, type.zoom_max_deg};
@@ -217,6 +220,7 @@ Result<void> read_physical(const JsonNode& node, FixtureType& type) {
     PREVIS_TRY(pan_speed, node.number("pan_speed", type.pan_speed_deg_s, Range::open(0, 1e4f)));
     PREVIS_TRY(tilt_speed, node.number("tilt_speed", type.tilt_speed_deg_s, Range::open(0, 1e4f)));
     PREVIS_TRY(flux, node.number("luminous_flux", type.luminous_flux_lm, Range::open(0, 1e7f)));
+    PREVIS_TRY(edge, node.number("edge_softness", type.edge_softness, kLevels));
     PREVIS_TRY(body, node.vec3("body", type.body_size, Range::above(0, 10)));
     type.pan_range_deg = pan;
     type.tilt_range_deg = tilt;
@@ -225,14 +229,20 @@ Result<void> read_physical(const JsonNode& node, FixtureType& type) {
     type.pan_speed_deg_s = pan_speed;
     type.tilt_speed_deg_s = tilt_speed;
     type.luminous_flux_lm = flux;
+    type.edge_softness = edge;
     type.body_size = body;
     return {};
 }
 
 enum class WheelKind { color, gobo, prism };
 
-Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind,
-                                  const std::filesystem::path& gobo_dir) {
+// Where a gobo slot's image is: a bare name in the gobo folder, a path beside the type file.
+struct GoboFolders {
+    std::filesystem::path gobo_dir;
+    std::filesystem::path type_dir;
+};
+
+Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind, const GoboFolders& folders) {
     WheelSlot slot;
     switch (kind) {
         case WheelKind::color: {
@@ -245,11 +255,17 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind,
         case WheelKind::gobo: {
             PREVIS_CHECK(node.expect_object({"name", "gobo"}));
             PREVIS_TRY(gobo, node.non_empty_string("gobo"));
-            const std::filesystem::path image = gobo_dir / (gobo + ".png");
-            if (!std::filesystem::is_regular_file(image))
+            const std::filesystem::path image = gobo_file(gobo, folders.type_dir, folders.gobo_dir);
+            const bool builtin = !is_gobo_path(gobo);
+            // A built-in image must be one; the show that loads a type's own image says what
+            // is wrong with it (load_gobo_image), so here it need only be there.
+            std::error_code ec;
+            if (builtin ? !std::filesystem::is_regular_file(image, ec) : !std::filesystem::exists(image, ec))
                 return fail_at(node.child("gobo"), "unknown gobo " + in_quotes(gobo) +
                                                        " (no file " + path_text(image) + ")");
-            slot.gobo = gobo;
+            // A type's own image is named by its file, so that two types' images never share
+            // a name.
+            slot.gobo = builtin ? gobo : image.lexically_normal().string();
             break;
         }
         case WheelKind::prism: {
@@ -275,7 +291,7 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind,
 
 // Slot 0, the open hole, is implicit: the file lists slots 1..n.
 Result<Wheel> read_wheel(const JsonNode& node, WheelKind kind, std::string name,
-                         const std::filesystem::path& gobo_dir) {
+                         const GoboFolders& folders) {
     PREVIS_CHECK(node.expect_object({"name", "slots"}));
     Wheel wheel;
     wheel.name = std::move(name);
@@ -292,20 +308,19 @@ Result<Wheel> read_wheel(const JsonNode& node, WheelKind kind, std::string name,
     if (slots.value().empty())
         return fail_at(slots, "a wheel needs at least one slot besides the open one");
     for (std::size_t i = 0; i < slots.value().size(); ++i) {
-        PREVIS_TRY(slot, read_wheel_slot(slots.element(i), kind, gobo_dir));
+        PREVIS_TRY(slot, read_wheel_slot(slots.element(i), kind, folders));
         wheel.slots.push_back(std::move(slot));
     }
     return wheel;
 }
 
-Result<void> read_color(const JsonNode& node, FixtureType& type,
-                        const std::filesystem::path& gobo_dir) {
+Result<void> read_color(const JsonNode& node, FixtureType& type, const GoboFolders& folders) {
     PREVIS_CHECK(node.expect_object({"cmy", "rgb", "cto_kelvin", "wheel"}));
     PREVIS_TRY(cmy, boolean(node, "cmy", type.cmy));
     PREVIS_TRY(rgb, boolean(node, "rgb", type.rgb));
     PREVIS_TRY(cto, node.number("cto_kelvin", type.cto_kelvin_min, Range::closed(1000, 10000)));
     if (node.has("wheel")) {
-        PREVIS_TRY(wheel, read_wheel(node.child("wheel"), WheelKind::color, "Color", gobo_dir));
+        PREVIS_TRY(wheel, read_wheel(node.child("wheel"), WheelKind::color, "Color", folders));
         type.color_wheel = std::move(wheel);
     }
     type.cmy = cmy;
@@ -595,7 +610,8 @@ Result<FixtureType> load_fixture_type(const std::filesystem::path& file,
     type.name = name;
     if (root.has("notes")) PREVIS_CHECK(root.child("notes").as_string());
     if (root.has("physical")) PREVIS_CHECK(read_physical(root.child("physical"), type));
-    if (root.has("color")) PREVIS_CHECK(read_color(root.child("color"), type, gobo_dir));
+    const GoboFolders folders{gobo_dir, file.parent_path()};
+    if (root.has("color")) PREVIS_CHECK(read_color(root.child("color"), type, folders));
 
     if (root.has("gobo_wheels")) {
         const JsonNode wheels = root.child("gobo_wheels");
@@ -605,13 +621,13 @@ Result<FixtureType> load_fixture_type(const std::filesystem::path& file,
                                        std::to_string(wheels.value().size()));
         for (std::size_t i = 0; i < wheels.value().size(); ++i) {
             PREVIS_TRY(wheel, read_wheel(wheels.element(i), WheelKind::gobo,
-                                         "Gobo " + std::to_string(i + 1), gobo_dir));
+                                         "Gobo " + std::to_string(i + 1), folders));
             type.gobo_wheels.push_back(std::move(wheel));
         }
     }
     if (root.has("prism_wheel")) {
         PREVIS_TRY(prism,
-                   read_wheel(root.child("prism_wheel"), WheelKind::prism, "Prism", gobo_dir));
+                   read_wheel(root.child("prism_wheel"), WheelKind::prism, "Prism", folders));
         type.prism_wheel = std::move(prism);
     }
     if (root.has("dimmer_curve")) {

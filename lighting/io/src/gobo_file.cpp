@@ -131,6 +131,14 @@ Result<Image> load_svg(const std::filesystem::path& file) {
 
 }  // namespace
 
+bool is_gobo_path(std::string_view gobo) { return gobo.find_first_of("/.") != std::string_view::npos; }
+
+std::filesystem::path gobo_file(const std::string& gobo, const std::filesystem::path& base,
+                                const std::filesystem::path& gobo_dir) {
+    if (is_gobo_path(gobo)) return base / gobo;
+    return gobo_dir / (gobo + ".png");
+}
+
 Result<Image> load_gobo_image(const std::filesystem::path& file) {
     std::string extension = file.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });

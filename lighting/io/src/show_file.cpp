@@ -26,44 +26,6 @@ std::filesystem::path default_gobo_dir() {
 
 namespace {
 
-Result<Spot> read_spot(const JsonNode& node) {
-    PREVIS_CHECK(node.expect_object({"name", "position", "mounting", "pan", "tilt", "beam_angle",
-                                       "gobo", "color", "intensity", "candela", "edge_softness"}));
-    Spot s;
-    PREVIS_TRY(name, node.string("name"));
-    PREVIS_TRY(position, node.vec3("position", s.position, kCoordinates));
-    PREVIS_TRY(mounting, node.vec3("mounting", s.mounting_deg, kAngles));
-    PREVIS_TRY(pan, node.number("pan", s.pan_deg, kAngles));
-    PREVIS_TRY(tilt, node.number("tilt", s.tilt_deg, kAngles));
-    PREVIS_TRY(beam, node.number("beam_angle", s.beam_angle_deg, Range::open(0, 180)));
-    PREVIS_TRY(color, node.vec3("color", s.color, kLevels));
-    PREVIS_TRY(intensity, node.number("intensity", s.intensity, kLevels));
-    PREVIS_TRY(candela, node.number("candela", s.candela, Range::open(0, 1e7f)));
-    PREVIS_TRY(softness, node.number("edge_softness", s.edge_softness, kLevels));
-    s.name = name;
-    s.position = position;
-    s.mounting_deg = mounting;
-    s.pan_deg = pan;
-    s.tilt_deg = tilt;
-    s.beam_angle_deg = beam;
-    s.color = color;
-    s.intensity = intensity;
-    s.candela = candela;
-    s.edge_softness = softness;
-    if (node.has("gobo")) {
-        PREVIS_TRY(gobo, node.string("gobo"));
-        s.gobo = gobo;
-    }
-    return s;
-}
-
-// A bare name is one of ours (gobo_dir/NAME.png); anything with a slash or dot is a path.
-std::filesystem::path gobo_path(const std::string& gobo, const std::filesystem::path& show_dir,
-                                const std::filesystem::path& gobo_dir) {
-    if (gobo.find_first_of("/.") != std::string::npos) return show_dir / gobo;
-    return gobo_dir / (gobo + ".png");
-}
-
 // Loads a gobo image into show.gobos unless it is there already; its index either way.
 // `where`, the JSON that named it, takes the blame for a missing or unreadable file.
 Result<std::size_t> add_gobo(Show& show, const std::string& gobo, const std::filesystem::path& path,
@@ -270,11 +232,6 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
     for (std::size_t i = 0; i < fixtures.value().size(); ++i) {
         const JsonNode entry = fixtures.element(i);
         PREVIS_TRY(fixture, read_fixture(entry, types, rig));
-        // Fixtures become spots of the same names: one name space for both.
-        for (std::size_t j = 0; j < show.spots.size(); ++j)
-            if (show.spots[j].name == fixture.name)
-                return std::unexpected(entry.child("name").error("name " + in_quotes(fixture.name) +
-                                                                 " is already used by spots[" + std::to_string(j) + "]"));
         for (std::size_t j = 0; j < rig.fixtures.size(); ++j)
             if (rig.fixtures[j].name == fixture.name)
                 return std::unexpected(entry.child("name").error("name " + in_quotes(fixture.name) +
@@ -304,7 +261,7 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
         for (const Wheel& wheel : rig.types[t].gobo_wheels)
             for (const WheelSlot& slot : wheel.slots)
                 if (!slot.gobo.empty())
-                    PREVIS_CHECK(add_gobo(show, slot.gobo, gobo_dir / (slot.gobo + ".png"), where));
+                    PREVIS_CHECK(add_gobo(show, slot.gobo, gobo_file(slot.gobo, {}, gobo_dir), where));
     }
     show.rig = std::move(rig);
     show.fixture_states = std::move(states);
@@ -317,7 +274,12 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
 Result<Show> load_show(const std::filesystem::path& file, const std::filesystem::path& gobo_dir) {
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
+    // "spots" is known only to say where they went (docs/show-format.md, "From spots to fixtures").
     PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "spots", "rig", "cues"}));
+    if (root.has("spots"))
+        return std::unexpected(root.child("spots").error(
+            "plain spots are gone: hang each as a fixture of type \"fixed_profile\" in rig.fixtures "
+            "(see docs/show-format.md, \"From spots to fixtures\")"));
     Show show;
     PREVIS_TRY(venue_name, root.string("venue"));
     PREVIS_TRY(venue, load_venue(file.parent_path() / venue_name));
@@ -328,21 +290,6 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     show.exposure_ev100 = ev;
     show.house_lux = house;
 
-    if (!root.has("spots")) return std::unexpected(root.error("missing field " + in_quotes("spots")));
-    const JsonNode spots = root.child("spots");
-    PREVIS_CHECK(spots.expect_array());
-    for (std::size_t i = 0; i < spots.value().size(); ++i) {
-        const JsonNode node = spots.element(i);
-        PREVIS_TRY(spot, read_spot(node));
-        for (const Spot& other : show.spots)
-            if (other.name == spot.name)
-                return std::unexpected(node.child("name").error("duplicate spot name " + in_quotes(spot.name)));
-        // Load each gobo image once, however many spots use it.
-        PREVIS_TRY(gobo, add_gobo(show, spot.gobo, gobo_path(spot.gobo, file.parent_path(), gobo_dir),
-                                  node.has("gobo") ? node.child("gobo") : node));
-        spot.gobo_index = gobo;
-        show.spots.push_back(std::move(spot));
-    }
     if (root.has("rig")) PREVIS_CHECK(read_rig(root.child("rig"), file.parent_path(), gobo_dir, show));
     // Only the name: the cue file is read against the rig (io::load_cues), and need not exist
     // until the first save.

@@ -32,7 +32,8 @@ glm::vec3 cto_filter(float amount);
 // The fixture's physical state from its slots. Attributes the mode lacks, and channels whose
 // value lies in none of their ranges, keep `defaults`. A mode with any colour channel (Color1,
 // ColorSub_*, ColorAdd_*, CTO) recomposes `color` as colour wheel slot x (1 - CMY) x RGB levels
-// (only if the mode has a ColorAdd channel; a missing emitter is then dark) x cto_filter(CTO).
+// (only if the mode has a ColorAdd channel; a missing emitter is then dark; a white emitter adds
+// its level to each of R, G and B, the sum held at 1) x cto_filter(CTO).
 // A gobo wheel's spin range overrides its rotate channel's spin.
 FixtureState decode(const FixtureType& type, const DmxMode& mode,
                     std::span<const std::uint8_t> footprint, const FixtureState& defaults = {});
@@ -43,7 +44,8 @@ FixtureState decode(const FixtureType& type, const DmxMode& mode,
 // rotation is taken modulo 360 first. Wheel slots, open and closed take the channel's default
 // where it selects them, else the middle of the first range that does. Colour becomes the
 // colour wheel's slot `color_slot` times CMY (1 - colour / wheel colour) or, in a mode with
-// ColorAdd channels, those emitter levels, with CTO at 0. A gobo wheel whose mode has no
+// ColorAdd channels, those emitter levels (a white emitter takes the part the three share), with
+// CTO at 0. A gobo wheel whose mode has no
 // spinning rotate channel carries the spin instead of the slot. Channels of other parameters
 // keep their values in `footprint`.
 void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& state, ParamSet params,

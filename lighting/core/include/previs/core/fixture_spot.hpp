@@ -20,8 +20,6 @@ inline constexpr double kStrobeDuty = 0.1;
 inline constexpr float kShakeAmplitudeDeg = 8.0f;
 // The on-axis intensity fixture_spot gives never exceeds this (the show file's candela limit).
 inline constexpr float kMaxFixtureCandela = 1e7f;
-// A beam's edge softness without frost; full frost fades the cone over its whole half-angle.
-inline constexpr float kSharpEdgeSoftness = 0.15f;
 
 // The shutter's mean transmission over the exposure [time_s, time_s + exposure_s]: open 1,
 // closed 0, strobe the exact integral of flashes of kStrobeDuty at strobe_hz divided by the
@@ -37,13 +35,14 @@ float beam_candela(float flux_lm, float beam_angle_deg);
 using GoboLookup = std::function<std::optional<std::size_t>(const std::string&)>;
 
 // The spot a fixture of `type` in `state` draws at time_s, averaged over exposure_s for the
-// strobe. The open gobo slot is the image "open"; a name the lookup lacks falls back to "open",
+// strobe. Its edge is the type's edge_softness, frost softening it further up to 1. The open gobo slot is the image "open"; a name the lookup lacks falls back to "open",
 // then to index 0. Rotations include spin and shake at time_s.
 Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState& state, double time_s,
                   double exposure_s, const GoboLookup& gobo_index);
 
 // The state the mode's channel defaults decode to; zoom_deg is the type's narrowest when the
-// mode has no Zoom channel.
+// mode has no Zoom channel, and the dimmer at full when it has no Dimmer channel (an RGB mode of
+// an LED PAR, a strobe's rate-only mode).
 FixtureState home_state(const FixtureType& type, const DmxMode& mode);
 
 }  // namespace previs

@@ -17,7 +17,7 @@ enum class Attribute {
     Pan, Tilt, Dimmer, Zoom, Focus1, Iris, Frost1,
     Prism1, Prism1PosRotate,
     Gobo1, Gobo1PosRotate, Gobo2, Gobo2PosRotate,
-    Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorSub_C, ColorSub_M, ColorSub_Y, CTO,
+    Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorAdd_W, ColorSub_C, ColorSub_M, ColorSub_Y, CTO,
     Shutter1,
 };
 std::string_view attribute_name(Attribute a);
@@ -74,6 +74,11 @@ struct Wheel {
 
 enum class DimmerCurve { linear, square, s_curve };
 
+// A beam's edge softness without frost, as a profile's lens gives it: the part of the cone's
+// half-angle over which the light fades out. A PAR or a wash is softer (FixtureType::edge_softness);
+// full frost fades the cone over its whole half-angle.
+inline constexpr float kSharpEdgeSoftness = 0.15f;
+
 struct FixtureType {
     std::string manufacturer;
     std::string name;
@@ -86,6 +91,7 @@ struct FixtureType {
     float pan_speed_deg_s = 240.0f;
     float tilt_speed_deg_s = 200.0f;
     float luminous_flux_lm = 20000.0f;
+    float edge_softness = kSharpEdgeSoftness;  // part of the half-angle the edge fades over, 0..1
     glm::vec3 body_size{0.4f, 0.3f, 0.6f};  // base width, depth, total height, metres
 
     // Optics.

@@ -1,5 +1,5 @@
-// The show as the renderer and the UI see it: the venue's geometry, its cameras, the plain spots
-// and the rig of moving heads with their physical states. Files are read into this by
+// The show as the renderer and the UI see it: the venue's geometry, its cameras and the rig,
+// every light a fixture of a fixture type, with their physical states. Files are read into this by
 // previs::io; nothing here knows about files or GL.
 #pragma once
 
@@ -62,9 +62,8 @@ struct TypeRef {
 struct Show {
     std::string venue_file;              // as the show file names it, relative to the show file
     Venue venue;
-    std::vector<Gobo> gobos;
-    std::vector<Spot> spots;
-    Rig rig;                             // moving heads; gobos holds every image their wheels name
+    std::vector<Gobo> gobos;             // every image the rig's gobo wheels name, and "open", at least
+    Rig rig;                             // every light of the show
     std::vector<FixtureState> fixture_states;  // one per rig.fixtures, in the same order
     std::vector<TypeRef> type_refs;      // one per rig.types, in the same order
     float exposure_ev100 = 6.0f;         // camera exposure, as on a light meter
@@ -75,8 +74,8 @@ struct Show {
     std::optional<std::size_t> find_gobo(const std::string& name) const;
 };
 
-// What the renderer draws at time_s: the plain spots, then one spot per rig fixture
-// (fixture_spot, its strobe averaged over exposure_s, e.g. a frame's 1/30 s).
+// What the renderer draws at time_s: one spot per rig fixture, in rig order (fixture_spot, its
+// strobe averaged over exposure_s, e.g. a frame's 1/30 s).
 std::vector<Spot> frame_spots(const Show& show, double time_s, double exposure_s);
 // The same with the fixtures in `states` instead of show.fixture_states (e.g. on their way).
 std::vector<Spot> frame_spots(const Show& show, std::span<const FixtureState> states, double time_s,

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "previs/core/image.hpp"
 #include "previs/core/result.hpp"
@@ -18,5 +20,14 @@ inline constexpr int kSvgGoboSize = 512;
 // black is metal and transparent is open within a round aperture, fitted into kSvgGoboSize
 // squared. An image must be a regular file, at most 4096 x 4096 pixels.
 Result<Image> load_gobo_image(const std::filesystem::path& file);
+
+// Whether a gobo name is an image path (it has a slash or a dot) rather than the bare name of a
+// built-in image ("star").
+bool is_gobo_path(std::string_view gobo);
+
+// The file a gobo name stands for: a bare name is the built-in gobo_dir/NAME.png; a path is taken
+// relative to `base` (the folder of the file that names it; an absolute path stays as it is).
+std::filesystem::path gobo_file(const std::string& gobo, const std::filesystem::path& base,
+                                const std::filesystem::path& gobo_dir);
 
 }  // namespace previs::io

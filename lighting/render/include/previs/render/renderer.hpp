@@ -62,14 +62,10 @@ public:
     void load(const Show& show);
 
     // Draws the show as seen by `camera` and leaves the result in `target_framebuffer`
-    // (0 = the window), whose size must be settings.size. `spots` (by default the show's own)
+    // (0 = the window), whose size must be settings.size. `spots` (the rig's, from frame_spots)
     // are re-read every frame; at most kMaxSpots. Their gobo indices refer to show.gobos.
     FrameStats render(const Show& show, std::span<const Spot> spots, const Camera& camera,
                       const FrameSettings& settings, GLuint target_framebuffer);
-    FrameStats render(const Show& show, const Camera& camera, const FrameSettings& settings,
-                      GLuint target_framebuffer) {
-        return render(show, show.spots, camera, settings, target_framebuffer);
-    }
 
     // The last frame's floating-point scene target: linear cd/m^2 in lit, raw values otherwise.
     Image read_scene() const;
