@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <span>
+#include <vector>
 
 #include "previs/core/dmx.hpp"
 #include "previs/core/fixture_type.hpp"
@@ -322,6 +324,36 @@ TEST(DmxDecode, AdditiveRgbLevels) {
     const glm::vec3 w = decode(t, m, warm).color;
     EXPECT_NEAR(w.y, 0.63f, 1e-6f);
     EXPECT_NEAR(w.z, 0.32f, 1e-6f);
+    const std::uint8_t dark[] = {0x00, 0x00, 0x00, 0x00};
+    EXPECT_EQ(decode(t, m, dark).color, glm::vec3(0.0f));
+}
+
+// An RGBW LED: red, green, blue and a white emitter, as an LED PAR's 4-channel mode.
+DmxMode rgbw_mode() {
+    DmxMode m;
+    m.name = "RGBW";
+    m.footprint = 4;
+    m.channels.push_back(channel(Attribute::ColorAdd_R, 0, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::ColorAdd_G, 1, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::ColorAdd_B, 2, {linear(0, 255, 0, 1)}));
+    m.channels.push_back(channel(Attribute::ColorAdd_W, 3, {linear(0, 255, 0, 1)}));
+    return m;
+}
+
+// White adds to every primary, and full white is full whichever emitters make it.
+TEST(DmxDecode, WhiteEmitterAddsToEachPrimary) {
+    FixtureType t;
+    t.rgb = true;
+    const DmxMode m = rgbw_mode();
+    const std::uint8_t white_only[] = {0x00, 0x00, 0x00, 0xFF};
+    EXPECT_EQ(decode(t, m, white_only).color, glm::vec3(1.0f));
+    const std::uint8_t pastel[] = {0xFF, 0x00, 0x00, 0x33};  // red with a fifth of white
+    const glm::vec3 p = decode(t, m, pastel).color;
+    EXPECT_FLOAT_EQ(p.x, 1.0f);  // 1 + 0.2, held at 1
+    EXPECT_NEAR(p.y, 0.2f, 1e-6f);
+    EXPECT_NEAR(p.z, 0.2f, 1e-6f);
+    const std::uint8_t all[] = {0xFF, 0xFF, 0xFF, 0xFF};
+    EXPECT_EQ(decode(t, m, all).color, glm::vec3(1.0f));
     const std::uint8_t dark[] = {0x00, 0x00, 0x00, 0x00};
     EXPECT_EQ(decode(t, m, dark).color, glm::vec3(0.0f));
 }
@@ -666,6 +698,28 @@ TEST(DmxEncode, RgbEmittersTakeTheColour) {
     EXPECT_EQ(frame[3], 0);
 }
 
+// The white emitter takes what the primaries share; they make the rest, and decode() gives back
+// the colour.
+TEST(DmxEncode, WhiteEmitterTakesWhatThePrimariesShare) {
+    FixtureType t;
+    t.rgb = true;
+    const DmxMode m = rgbw_mode();
+    FixtureState s;
+    s.color = {1.0f, 0.6f, 0.2f};
+    std::uint8_t frame[] = {9, 9, 9, 9};
+    encode(t, m, s, kAllParams, frame);
+    EXPECT_EQ(frame[0], 204);  // 0.8
+    EXPECT_EQ(frame[1], 102);  // 0.4
+    EXPECT_EQ(frame[2], 0);
+    EXPECT_EQ(frame[3], 51);   // 0.2
+    const glm::vec3 back = decode(t, m, frame).color;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], s.color[i], 1.0f / 255.0f) << i;
+    s.color = glm::vec3(1.0f);  // white from the white emitter alone
+    encode(t, m, s, kAllParams, frame);
+    EXPECT_EQ(std::vector<std::uint8_t>(std::begin(frame), std::end(frame)),
+              (std::vector<std::uint8_t>{0, 0, 0, 255}));
+}
+
 TEST(DmxEncode, OtherParamsKeepTheirSlots) {
     Encoder e;
     std::fill(std::begin(e.frame), std::end(e.frame), std::uint8_t(0xAA));
@@ -737,6 +791,7 @@ TEST(FixtureType, AttributeNamesAreGdtfAndRoundTrip) {
     EXPECT_EQ(attribute_name(Attribute::Prism1PosRotate), "Prism1PosRotate");
     EXPECT_EQ(attribute_name(Attribute::Gobo2PosRotate), "Gobo2PosRotate");
     EXPECT_EQ(attribute_name(Attribute::ColorAdd_R), "ColorAdd_R");
+    EXPECT_EQ(attribute_name(Attribute::ColorAdd_W), "ColorAdd_W");
     EXPECT_EQ(attribute_name(Attribute::ColorSub_Y), "ColorSub_Y");
     EXPECT_EQ(attribute_name(Attribute::CTO), "CTO");
     EXPECT_EQ(attribute_name(Attribute::Shutter1), "Shutter1");
@@ -745,7 +800,7 @@ TEST(FixtureType, AttributeNamesAreGdtfAndRoundTrip) {
         const auto a = static_cast<Attribute>(i);
         EXPECT_EQ(parse_attribute(attribute_name(a)), a) << attribute_name(a);
     }
-    EXPECT_EQ(count, 22);
+    EXPECT_EQ(count, 23);
     EXPECT_EQ(parse_attribute("Frost1"), Attribute::Frost1);
     EXPECT_EQ(parse_attribute("pan"), std::nullopt);  // GDTF names are case-sensitive
     EXPECT_EQ(parse_attribute("Gobo3"), std::nullopt);

@@ -238,6 +238,25 @@ TEST(FixtureSpot, BlurFromFocusAndFrost) {
     EXPECT_FLOAT_EQ(half, kSharpEdgeSoftness + 0.5f * (1.0f - kSharpEdgeSoftness));
 }
 
+// A PAR or a wash: the type's own edge, which frost softens from there up to the whole cone.
+TEST(FixtureSpot, EdgeSoftnessFromTheType) {
+    FixtureType soft = make_type();
+    soft.edge_softness = 0.6f;
+    const auto spot = [&](float frost) {
+        FixtureState s;
+        s.frost = frost;
+        return fixture_spot(make_fixture(), soft, s, 0.0, 0.0, lookup);
+    };
+    EXPECT_FLOAT_EQ(spot(0.0f).edge_softness, 0.6f);
+    EXPECT_FLOAT_EQ(spot(0.5f).edge_softness, 0.8f);  // half of the way from 0.6 to 1
+    EXPECT_FLOAT_EQ(spot(1.0f).edge_softness, 1.0f);
+    EXPECT_FLOAT_EQ(spot(0.0f).optics.blur, 0.0f);  // a soft edge is no blurred gobo
+    soft.edge_softness = 1.0f;  // a strobe's: the whole half-angle, frost or not
+    EXPECT_FLOAT_EQ(spot(0.0f).edge_softness, 1.0f);
+    EXPECT_FLOAT_EQ(spot(0.3f).edge_softness, 1.0f);
+    EXPECT_EQ(FixtureType{}.edge_softness, kSharpEdgeSoftness);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Gobos
 
@@ -395,18 +414,24 @@ TEST(HomeState, NoZoomChannelGivesTheNarrowestBeam) {
     EXPECT_FLOAT_EQ(home.pan_deg, -270.0f);
     EXPECT_FLOAT_EQ(home.tilt_deg, 135.0f);
     EXPECT_EQ(home.shutter, ShutterMode::open);  // no shutter channel: FixtureState's default
-    EXPECT_EQ(home.dimmer, 0.0f);
+}
+
+// An LED PAR's RGB mode or a strobe's rate-only mode: the emitters or the shutter are the level.
+TEST(HomeState, NoDimmerChannelIsAtFull) {
+    const FixtureType type = make_type();
+    EXPECT_EQ(home_state(type, type.modes[1]).dimmer, 1.0f);  // pan and tilt only
+    FixtureType dimmed = make_type();
+    dimmed.modes[1].channels.push_back(channel(Attribute::Dimmer, 1, 0, {{0, 255, RangeKind::linear, 0, 1, 0}}));
+    dimmed.modes[1].channels.erase(dimmed.modes[1].channels.begin() + 1);  // the dimmer where tilt was
+    EXPECT_EQ(home_state(dimmed, dimmed.modes[1]).dimmer, 0.0f);  // a dimmer at 0 is dark
 }
 
 // ---------------------------------------------------------------------------------------------
 // frame_spots
 
-TEST(FrameSpots, PlainSpotsThenOneSpotPerFixture) {
+TEST(FrameSpots, OneSpotPerFixtureInRigOrder) {
     Show show;
     for (const std::string& name : kGobos) show.gobos.push_back({name, Image{}});
-    Spot plain;
-    plain.name = "FOH 1";
-    show.spots.push_back(plain);
     show.rig.types.push_back(make_type());
     Fixture a = make_fixture();
     Fixture b = make_fixture();
@@ -422,13 +447,19 @@ TEST(FrameSpots, PlainSpotsThenOneSpotPerFixture) {
     show.fixture_states = {sa, sb};
 
     const std::vector<Spot> spots = frame_spots(show, 0.0, 0.1);
-    ASSERT_EQ(spots.size(), 3u);
-    EXPECT_EQ(spots[0].name, "FOH 1");
-    EXPECT_EQ(spots[1].name, "Spot 1");
-    EXPECT_EQ(spots[1].gobo_index, 1u);
-    EXPECT_EQ(spots[2].name, "Spot 2");
-    EXPECT_EQ(spots[2].gobo_index, 2u);
-    EXPECT_NEAR(spots[2].intensity, 0.1f, 1e-6f);
+    ASSERT_EQ(spots.size(), 2u);
+    EXPECT_EQ(spots[0].name, "Spot 1");
+    EXPECT_EQ(spots[0].gobo_index, 1u);
+    EXPECT_EQ(spots[1].name, "Spot 2");
+    EXPECT_EQ(spots[1].gobo_index, 2u);
+    EXPECT_NEAR(spots[1].intensity, 0.1f, 1e-6f);
+    // The states given instead of the show's: the second fixture's gobo changes, nothing else.
+    std::vector<FixtureState> moved = show.fixture_states;
+    moved[1].gobos[0].slot = 1;
+    const std::vector<Spot> given = frame_spots(show, moved, 0.0, 0.1);
+    ASSERT_EQ(given.size(), 2u);
+    EXPECT_EQ(given[0].gobo_index, 1u);
+    EXPECT_EQ(given[1].gobo_index, 1u);
     EXPECT_EQ(show.find_gobo("dots"), std::optional<std::size_t>(2));
     EXPECT_EQ(show.find_gobo("nope"), std::nullopt);
 }

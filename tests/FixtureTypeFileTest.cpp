@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "previs/core/dmx.hpp"
+#include "previs/core/fixture_spot.hpp"
 #include "previs/core/param.hpp"
 #include "previs/io/fixture_type_file.hpp"
 
@@ -132,7 +133,7 @@ TEST(BuiltinProfiles, EveryFileLoadsWithWellFormedModes) {
         ASSERT_FALSE(type->modes.empty());
         for (const DmxMode& mode : type->modes) expect_well_formed(mode);
     }
-    EXPECT_GE(count, 3);
+    EXPECT_GE(count, 7);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -354,6 +355,136 @@ TEST(BuiltinProfiles, Spot60) {
     expect_range(shutter.ranges.at(2), 250, 255, RangeKind::open, 0.0f, 1.0f);
 }
 
+// The lights besides moving heads: no pan or tilt channel (pan and tilt are the yoke's focus, set
+// in a look, within the yoke's travel).
+void expect_fixed_yoke(const FixtureType& t) {
+    EXPECT_FLOAT_EQ(t.pan_range_deg, 360.0f);
+    EXPECT_FLOAT_EQ(t.tilt_range_deg, 270.0f);
+    for (const DmxMode& m : t.modes) {
+        EXPECT_FALSE(has_channel(m, Attribute::Pan)) << t.name << " / " << m.name;
+        EXPECT_FALSE(has_channel(m, Attribute::Tilt)) << t.name << " / " << m.name;
+        EXPECT_FALSE(has_channel(m, Attribute::Zoom)) << t.name << " / " << m.name;
+    }
+}
+
+TEST(BuiltinProfiles, FixedProfile) {
+    const FixtureType t = load_builtin("fixed_profile.json");
+    EXPECT_EQ(t.name, "Fixed Profile 750 (modelled on a 750 W zoom ellipsoidal, ETC Source Four Zoom class)");
+    expect_fixed_yoke(t);
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 14.0f);  // a manual zoom: the look sets it
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 35.0f);
+    EXPECT_FLOAT_EQ(t.luminous_flux_lm, 6000.0f);
+    // About the demo's old 40,000 cd spots at 25 deg: 6,000 lm over 0.149 sr.
+    EXPECT_NEAR(beam_candela(t.luminous_flux_lm, 25.0f), 40290.0f, 10.0f);
+    EXPECT_FLOAT_EQ(t.edge_softness, kSharpEdgeSoftness);
+    EXPECT_EQ(t.dimmer_curve, DimmerCurve::square);
+    EXPECT_FALSE(t.color_wheel);
+    EXPECT_FALSE(t.prism_wheel);
+    // The gobo holder takes any of previs's stock gobos.
+    ASSERT_EQ(t.gobo_wheels.size(), 1u);
+    EXPECT_EQ(t.gobo_wheels[0].name, "Gobo holder");
+    std::vector<std::string> gobos;
+    for (const WheelSlot& s : t.gobo_wheels[0].slots) gobos.push_back(s.gobo);
+    EXPECT_EQ(gobos, (std::vector<std::string>{"", "star", "dots", "breakup", "window", "lines", "arrow", "letter_f",
+                                               "color"}));
+
+    ASSERT_EQ(t.modes.size(), 2u);
+    const DmxMode& dimmer = mode_of(t, "Dimmer");
+    EXPECT_EQ(dimmer.footprint, 1);
+    ASSERT_EQ(dimmer.channels.size(), 1u);
+    expect_range(channel_of(dimmer, Attribute::Dimmer).ranges.at(0), 0, 255, RangeKind::linear, 0, 1);
+    const DmxMode& fine = mode_of(t, "Dimmer 16-bit");
+    EXPECT_EQ(fine.footprint, 2);
+    EXPECT_EQ(channel_of(fine, Attribute::Dimmer).fine, std::optional<int>(1));
+    // At home the lamp is out; a look's iris and gobo are the rest of its state.
+    EXPECT_EQ(home_state(t, dimmer).dimmer, 0.0f);
+    EXPECT_FLOAT_EQ(home_state(t, dimmer).zoom_deg, 14.0f);
+}
+
+TEST(BuiltinProfiles, Par) {
+    const FixtureType t = load_builtin("par.json");
+    EXPECT_EQ(t.name, "PAR 64 (modelled on a 1,000 W PAR64 can with a medium flood lamp)");
+    expect_fixed_yoke(t);
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 20.0f);  // a fixed beam
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 20.0f);
+    EXPECT_FLOAT_EQ(t.luminous_flux_lm, 12000.0f);
+    EXPECT_FLOAT_EQ(t.edge_softness, 0.6f);
+    EXPECT_TRUE(t.gobo_wheels.empty());
+    EXPECT_FALSE(t.color_wheel);
+    ASSERT_EQ(t.modes.size(), 1u);
+    const DmxMode& m = mode_of(t, "Dimmer");
+    EXPECT_EQ(m.footprint, 1);
+    EXPECT_EQ(channel_of(m, Attribute::Dimmer).coarse, 0);
+    EXPECT_FLOAT_EQ(home_state(t, m).zoom_deg, 20.0f);
+}
+
+TEST(BuiltinProfiles, LedPar) {
+    const FixtureType t = load_builtin("led_par.json");
+    EXPECT_EQ(t.name, "LED PAR RGBW (modelled on a 7 x 10 W RGBW LED PAR)");
+    expect_fixed_yoke(t);
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 25.0f);
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 25.0f);
+    EXPECT_FLOAT_EQ(t.luminous_flux_lm, 1800.0f);
+    EXPECT_FLOAT_EQ(t.edge_softness, 0.8f);
+    EXPECT_TRUE(t.rgb);
+    EXPECT_EQ(t.dimmer_curve, DimmerCurve::linear);
+    ASSERT_EQ(t.modes.size(), 2u);
+
+    // 4-channel: the emitters are the level, so at home it is at full and dark.
+    const DmxMode& four = mode_of(t, "4-channel");
+    EXPECT_EQ(four.footprint, 4);
+    EXPECT_FALSE(has_channel(four, Attribute::Dimmer));
+    EXPECT_EQ(channel_of(four, Attribute::ColorAdd_W).coarse, 3);
+    const FixtureState home = home_state(t, four);
+    EXPECT_EQ(home.dimmer, 1.0f);
+    EXPECT_EQ(home.color, glm::vec3(0.0f));
+    const std::uint8_t amber[] = {255, 100, 0, 0};
+    const FixtureState lit = decode(t, four, amber);
+    EXPECT_NEAR(lit.color.y, 100.0f / 255.0f, 1e-6f);
+
+    const DmxMode& eight = mode_of(t, "8-channel");
+    EXPECT_EQ(eight.footprint, 8);
+    EXPECT_EQ(channel_of(eight, Attribute::Dimmer).coarse, 0);
+    EXPECT_EQ(channel_of(eight, Attribute::ColorAdd_W).coarse, 4);
+    const DmxChannel& shutter = channel_of(eight, Attribute::Shutter1);
+    EXPECT_EQ(shutter.coarse, 5);
+    ASSERT_EQ(shutter.ranges.size(), 2u);
+    expect_range(shutter.ranges[0], 0, 10, RangeKind::open, 0, 1);
+    expect_range(shutter.ranges[1], 11, 255, RangeKind::strobe, 1, 20);
+    EXPECT_EQ(home_state(t, eight).dimmer, 0.0f);
+    EXPECT_EQ(home_state(t, eight).shutter, ShutterMode::open);
+}
+
+TEST(BuiltinProfiles, Strobe) {
+    const FixtureType t = load_builtin("strobe.json");
+    EXPECT_EQ(t.name, "Strobe 3000 (modelled on a 3,000 W xenon strobe, Martin Atomic 3000 class)");
+    expect_fixed_yoke(t);
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 90.0f);
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 90.0f);
+    EXPECT_FLOAT_EQ(t.luminous_flux_lm, 60000.0f);
+    EXPECT_FLOAT_EQ(t.edge_softness, 1.0f);
+    ASSERT_EQ(t.modes.size(), 2u);
+    const DmxMode& four = mode_of(t, "4-channel");
+    EXPECT_EQ(four.footprint, 4);
+    EXPECT_EQ(channel_of(four, Attribute::Dimmer).coarse, 0);
+    const DmxChannel& rate = channel_of(four, Attribute::Shutter1);
+    EXPECT_EQ(rate.coarse, 2);
+    ASSERT_EQ(rate.ranges.size(), 2u);
+    expect_range(rate.ranges[0], 0, 5, RangeKind::closed, 0, 1);
+    expect_range(rate.ranges[1], 6, 255, RangeKind::strobe, 1, 25);
+    // At home no flash: the rate channel at 0 holds the shutter closed.
+    EXPECT_EQ(home_state(t, four).shutter, ShutterMode::closed);
+    // 1-channel: the rate alone, at full intensity.
+    const DmxMode& one = mode_of(t, "1-channel");
+    EXPECT_EQ(one.footprint, 1);
+    EXPECT_EQ(home_state(t, one).dimmer, 1.0f);
+    EXPECT_EQ(home_state(t, one).shutter, ShutterMode::closed);
+    const std::uint8_t fastest[] = {255};
+    const FixtureState flashing = decode(t, one, fastest);
+    EXPECT_EQ(flashing.shutter, ShutterMode::strobe);
+    EXPECT_FLOAT_EQ(flashing.strobe_hz, 25.0f);
+}
+
 // ---------------------------------------------------------------------------------------------
 // The built-in types' modes encode what decode() gives back (previs::core's encode and decode)
 
@@ -412,10 +543,13 @@ void expect_round_trip(const FixtureType& type, const DmxMode& mode, const Fixtu
 // shake, spins), and the ends of pan and tilt with the shutter closed.
 std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& type, const DmxMode& mode) {
     using enum Attribute;
+    // What decode() leaves of an attribute the mode lacks: FixtureState's default.
+    const bool dims = has_channel(mode, Dimmer);
     FixtureState look;
-    look.pan_deg = 30.5f;
-    look.tilt_deg = -40.25f;
-    look.dimmer = 0.25f;
+    if (has_channel(mode, Pan)) look.pan_deg = 30.5f;
+    if (has_channel(mode, Tilt)) look.tilt_deg = -40.25f;
+    if (dims) look.dimmer = 0.25f;
+    if (has_channel(mode, Shutter1) && !can(mode, Shutter1, RangeKind::open)) look.shutter = ShutterMode::closed;
     if (has_channel(mode, Zoom)) look.zoom_deg = (type.zoom_min_deg + type.zoom_max_deg) / 2.0f;
     if (has_channel(mode, Focus1)) look.focus = 0.3f;
     if (has_channel(mode, Iris)) look.iris = 0.6f;
@@ -425,6 +559,7 @@ std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& 
         look.color = type.color_wheel->slots[2].color;
     }
     if (has_channel(mode, ColorSub_C)) look.color *= glm::vec3(0.8f, 0.5f, 1.0f);
+    if (has_channel(mode, ColorAdd_R)) look.color = {0.9f, 0.5f, 0.3f};  // white and two primaries
     if (has_channel(mode, Gobo1)) look.gobos[0].slot = 3;
     if (has_channel(mode, Gobo1PosRotate)) look.gobos[0].rotation_deg = 45.0f;
     if (has_channel(mode, Gobo2)) look.gobos[1].slot = 1;
@@ -432,9 +567,11 @@ std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& 
     if (has_channel(mode, Prism1PosRotate)) look.prism_rotation_deg = 90.0f;
 
     FixtureState effects;
-    effects.dimmer = 1.0f;
-    effects.shutter = ShutterMode::strobe;
-    effects.strobe_hz = 5.0f;
+    if (dims) effects.dimmer = 1.0f;
+    if (can(mode, Shutter1, RangeKind::strobe)) {
+        effects.shutter = ShutterMode::strobe;
+        effects.strobe_hz = 5.0f;
+    }
     if (can(mode, Gobo1, RangeKind::shake)) effects.gobos[0] = {2, 0.0f, 0.0f, 2.0f};
     if (can(mode, Gobo1PosRotate, RangeKind::spin)) effects.gobos[0].spin_rpm = 20.0f;
     if (can(mode, Gobo2, RangeKind::spin)) effects.gobos[1].spin_rpm = 30.0f;  // the wheel spins: no slot
@@ -442,9 +579,10 @@ std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& 
     if (can(mode, Prism1PosRotate, RangeKind::spin)) effects.prism_spin_rpm = -10.0f;
 
     FixtureState ends;
-    ends.pan_deg = -type.pan_range_deg / 2.0f;
-    ends.tilt_deg = type.tilt_range_deg / 2.0f;
-    ends.shutter = ShutterMode::closed;
+    if (has_channel(mode, Pan)) ends.pan_deg = -type.pan_range_deg / 2.0f;
+    if (has_channel(mode, Tilt)) ends.tilt_deg = type.tilt_range_deg / 2.0f;
+    if (can(mode, Shutter1, RangeKind::closed)) ends.shutter = ShutterMode::closed;
+    if (has_channel(mode, ColorAdd_R)) ends.color = glm::vec3(0.0f);
     if (has_channel(mode, Color1)) {
         ends.color_slot = int(type.color_wheel->slots.size()) - 1;
         ends.color = type.color_wheel->slots.back().color;
@@ -460,14 +598,15 @@ std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& 
 
 TEST(BuiltinProfiles, EveryModeDecodesWhatItEncodes) {
     int modes = 0;
-    for (const char* file : {"profile_1200.json", "beam_190.json", "spot_60.json"}) {
+    for (const char* file : {"profile_1200.json", "beam_190.json", "spot_60.json", "fixed_profile.json", "par.json",
+                             "led_par.json", "strobe.json"}) {
         const FixtureType type = load_builtin(file);
         for (const DmxMode& mode : type.modes) {
             ++modes;
             for (const auto& [what, state] : states_for(type, mode)) expect_round_trip(type, mode, state, what);
         }
     }
-    EXPECT_EQ(modes, 4);
+    EXPECT_EQ(modes, 11);
 }
 
 TEST(BuiltinProfiles, EncodedBytes) {
@@ -605,6 +744,7 @@ TEST_F(FixtureTypeFile, BaseLoads) {
     EXPECT_EQ(t.gobo_wheels[0].slots[1].gobo, "star");
     // Model defaults where the file says nothing.
     EXPECT_FLOAT_EQ(t.pan_speed_deg_s, FixtureType{}.pan_speed_deg_s);
+    EXPECT_FLOAT_EQ(t.edge_softness, kSharpEdgeSoftness);
     EXPECT_EQ(t.dimmer_curve, DimmerCurve::square);
     EXPECT_FALSE(t.prism_wheel);
 }
@@ -679,8 +819,8 @@ TEST_F(FixtureTypeFile, UnknownAttribute) {
         error_of(with(base, R"("attribute": "Gobo1")", R"("attribute": "Gobo3")")),
         at("modes[0].channels[2].attribute: unknown attribute \"Gobo3\" (Pan, Tilt, Dimmer, "
            "Zoom, Focus1, Iris, Frost1, Prism1, Prism1PosRotate, Gobo1, Gobo1PosRotate, Gobo2, "
-           "Gobo2PosRotate, Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorSub_C, ColorSub_M, "
-           "ColorSub_Y, CTO, Shutter1)"));
+           "Gobo2PosRotate, Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorAdd_W, ColorSub_C, "
+           "ColorSub_M, ColorSub_Y, CTO, Shutter1)"));
 }
 
 TEST_F(FixtureTypeFile, OverlappingRangesNameBoth) {
@@ -758,6 +898,38 @@ TEST_F(FixtureTypeFile, ChannelWithoutItsWheel) {
     EXPECT_EQ(error_of(with(base, R"("attribute": "Shutter1")", R"("attribute": "ColorSub_C")")),
               at("modes[0].channels[3].attribute: a ColorSub_C channel needs CMY mixing "
                  "(\"color\": {\"cmy\": true})"));
+}
+
+TEST_F(FixtureTypeFile, EdgeSoftness) {
+    EXPECT_FLOAT_EQ(load(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": 0.6)")).edge_softness,
+                    0.6f);
+    EXPECT_FLOAT_EQ(load(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": 1)")).edge_softness,
+                    1.0f);
+    EXPECT_EQ(error_of(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": 1.5)")),
+              at("physical.edge_softness: 1.5 is out of range [0, 1]"));
+    EXPECT_EQ(error_of(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": -0.1)")),
+              at("physical.edge_softness: -0.1 is out of range [0, 1]"));
+    EXPECT_EQ(error_of(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": "soft")")),
+              at("physical.edge_softness: expected a number, got \"soft\""));
+}
+
+// A type's own gobo: a path relative to the type file, named by its file so that two types'
+// images of one name never meet.
+TEST_F(FixtureTypeFile, GoboImageBesideTheTypeFile) {
+    fs::create_directories(dir() / "my gobos");
+    fs::copy_file(gobo_dir / "star.png", dir() / "my gobos" / "moon.png");
+    const FixtureType t = load(with(base, R"("gobo": "star")", R"("gobo": "my gobos/moon.png")"));
+    ASSERT_EQ(t.gobo_wheels.at(0).slots.size(), 2u);
+    EXPECT_EQ(t.gobo_wheels[0].slots[1].gobo, (dir() / "my gobos/moon.png").string());
+    EXPECT_EQ(t.gobo_wheels[0].slots[1].name, "Star");
+    EXPECT_EQ(error_of(with(base, R"("gobo": "star")", R"("gobo": "my gobos/none.png")")),
+              at("gobo_wheels[0].slots[0].gobo: unknown gobo \"my gobos/none.png\" (no file " +
+                 (dir() / "my gobos/none.png").string() + ")"));
+    // A bare name is always a built-in image, never one beside the file.
+    fs::copy_file(gobo_dir / "star.png", dir() / "moon.png");
+    EXPECT_EQ(error_of(with(base, R"("gobo": "star")", R"("gobo": "moon")")),
+              at("gobo_wheels[0].slots[0].gobo: unknown gobo \"moon\" (no file " + (gobo_dir / "moon.png").string() +
+                 ")"));
 }
 
 TEST_F(FixtureTypeFile, GoboImageMissing) {
@@ -878,6 +1050,8 @@ TEST_F(FixtureTypeFile, NumbersOutsideTheirRanges) {
          "physical.pan_speed: 1e+308 is out of range (0, 10000)"},
         {R"("zoom": [10, 30])", R"("zoom": [10, 30], "luminous_flux": 0)",
          "physical.luminous_flux: 0 is out of range (0, 1e+07)"},
+        {R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": 1e308)",
+         "physical.edge_softness: 1e+308 is out of range [0, 1]"},
         {R"("zoom": [10, 30])", R"("zoom": [10, 30], "body": [0, 0.3, 0.5])",
          "physical.body: [0,0.3,0.5] has a component outside (0, 10]"},
         {R"("zoom": [10, 30])", R"("zoom": [10, 30], "body": [0.4, 0.3, 1e308])",
