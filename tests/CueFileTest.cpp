@@ -231,8 +231,11 @@ TEST(DemoCues, TheShowNamesThemAndTheyLoad) {
     EXPECT_TRUE(strobe);
     EXPECT_TRUE(rotating_gobo);
 
-    // The first cue is a preset for the whole rig; the last leaves everything dark.
+    // The first cue is a preset for the whole rig; the last, the blackout, takes every fixture
+    // (every light of the show) to dimmer 0.
     EXPECT_EQ(cues->cues.front().fixtures.size(), show->rig.fixtures.size());
+    EXPECT_EQ(cues->cues.back().label, "blackout");
+    EXPECT_EQ(cues->cues.back().fixtures.size(), show->rig.fixtures.size());
     for (const CueFixture& f : cues->cues.back().fixtures) {
         EXPECT_TRUE(f.params.test(std::size_t(Param::Dimmer)));
         EXPECT_EQ(f.values.dimmer, 0.0f);
@@ -914,7 +917,7 @@ protected:
   "objects": [ { "name": "deck", "type": "box", "size": [4, 4, 1] } ],
   "cameras": [ { "name": "foh", "position": [0, -10, 3], "target": [0, 0, 1] } ]
 })");
-        write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": [])" + extra + "}");
+        write_text(dir() / "show.json", R"({"venue": "venue.json")" + extra + "}");
         return dir() / "show.json";
     }
 };

@@ -1,5 +1,5 @@
 // previs::io: show and venue files (the demo, every expected failure with its exact message,
-// defaults, custom gobos) and atomic image saves. Needs no GL; files go to a fresh temp folder.
+// defaults, a show's own gobos through its own fixture type) and atomic image saves. Needs no GL; files go to a fresh temp folder.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -88,11 +88,24 @@ class IoTest : public test::TempDirTest {
 protected:
     IoTest() : TempDirTest("previs-io-") {}
 
-    // Writes venue.json (minimal unless given) and show.json with `spots` (a JSON array body).
-    fs::path write_show(const std::string& spots, const std::string& venue = minimal_venue) {
+    // Writes venue.json (minimal unless given) and show.json naming it and nothing else.
+    fs::path write_show(const std::string& venue = minimal_venue) {
         write_text(dir_ / "venue.json", venue);
         const fs::path show = dir_ / "show.json";
-        write_text(show, "{\n  \"venue\": \"venue.json\",\n  \"spots\": [" + spots + "]\n}\n");
+        write_text(show, "{\n  \"venue\": \"venue.json\"\n}\n");
+        return show;
+    }
+
+    // A show of one fixture of its own type "own" (own.json, beside the show) whose gobo wheel
+    // holds one image, `gobo`: a path relative to the show's folder. Its look shows that gobo.
+    fs::path write_own_gobo_show(const std::string& gobo) {
+        write_text(dir_ / "venue.json", minimal_venue);
+        write_text(dir_ / "own.json", R"({"manufacturer": "Test", "name": "Own",
+          "gobo_wheels": [{"name": "Holder", "slots": [{"name": "Mine", "gobo": ")" + gobo + R"("}]}],
+          "modes": [{"name": "Dimmer", "channels": [{"slot": 1, "attribute": "Dimmer"}]}]})");
+        const fs::path show = dir_ / "show.json";
+        write_text(show, R"({"venue": "venue.json", "rig": {"fixture_types": {"own": "own.json"},
+          "fixtures": [{"number": 1, "name": "A", "type": "own", "address": 1, "look": {"gobo1": "Mine"}}]}})");
         return show;
     }
 
@@ -106,9 +119,6 @@ protected:
         return result.error().message;
     }
 
-    // The error of a show with one spot `spot` (a JSON object) on the minimal venue.
-    std::string spot_error(const std::string& spot) { return load_error(write_show(spot)); }
-
     std::string show_file() const { return (dir_ / "show.json").string(); }
     std::string venue_file() const { return (dir_ / "venue.json").string(); }
 
@@ -121,10 +131,14 @@ TEST(DemoShow, Loads) {
     auto show = io::load_show(demo_show);
     ASSERT_TRUE(show) << show.error().message;
 
-    EXPECT_GE(show->spots.size(), 8u);
-    for (std::size_t i = 0; i < show->spots.size(); ++i) {
-        ASSERT_LT(show->spots[i].gobo_index, show->gobos.size());
-        EXPECT_EQ(show->gobos[show->spots[i].gobo_index].name, show->spots[i].gobo) << show->spots[i].name;
+    // Every light is a fixture: the rig's 16 moving heads and the ten gobo profiles that were
+    // plain spots.
+    EXPECT_EQ(show->rig.fixtures.size(), 26u);
+    const std::vector<Spot> spots = frame_spots(*show, 0.0, 1.0 / 30.0);
+    ASSERT_EQ(spots.size(), show->rig.fixtures.size());
+    for (const Spot& s : spots) {
+        ASSERT_LT(s.gobo_index, show->gobos.size());
+        EXPECT_EQ(show->gobos[s.gobo_index].name, s.gobo) << s.name;
     }
 
     ASSERT_EQ(show->venue.cameras.size(), 3u);
@@ -191,13 +205,13 @@ TEST_F(IoTest, MissingShowFile) {
 }
 
 TEST_F(IoTest, MissingCommaNamesLineAndColumn) {
-    // Line 3 holds the string "spots" (columns 3..9) that should have been preceded by a comma.
-    // nlohmann reports where the offending token ends, so the column is its last character.
+    // Line 3 holds the string "house_lux" (columns 3..13) that should have been preceded by a
+    // comma. nlohmann reports where the offending token ends, so the column is its last character.
     write_text(dir() / "venue.json", minimal_venue);
     const fs::path show = dir() / "show.json";
-    write_text(show, "{\n  \"venue\": \"venue.json\"\n  \"spots\": []\n}\n");
+    write_text(show, "{\n  \"venue\": \"venue.json\"\n  \"house_lux\": 3\n}\n");
     EXPECT_EQ(load_error(show), show.string() +
-                                    ":3:9: malformed JSON: syntax error while parsing object - "
+                                    ":3:13: malformed JSON: syntax error while parsing object - "
                                     "unexpected string literal; expected '}'");
 }
 
@@ -205,7 +219,7 @@ TEST_F(IoTest, StrayCommaNamesItsExactColumn) {
     // A one-character error: the second comma is line 2, column 18.
     write_text(dir() / "venue.json", minimal_venue);
     const fs::path show = dir() / "show.json";
-    write_text(show, "{\n  \"house_lux\": 3,,\n  \"venue\": \"venue.json\", \"spots\": []\n}\n");
+    write_text(show, "{\n  \"house_lux\": 3,,\n  \"venue\": \"venue.json\"\n}\n");
     const std::string message = load_error(show);
     const std::string prefix = show.string() + ":2:18: malformed JSON: ";
     EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
@@ -220,95 +234,73 @@ TEST_F(IoTest, MalformedJsonOnTheFirstLine) {
     EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
 }
 
-TEST_F(IoTest, UnknownGobo) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "gobo": "nosuch" })"),
-              show_file() + ": spots[0].gobo: unknown gobo \"nosuch\" (no file " +
-                  (gobo_dir / "nosuch.png").string() + ")");
+// Shows written before every light was a fixture: their plain spots are refused with the way to
+// write them as fixtures, whatever they held.
+TEST_F(IoTest, PlainSpotsAreRefusedWithTheWayToFixtures) {
+    const std::string message = show_file() +
+                                ": spots: plain spots are gone: hang each as a fixture of type \"fixed_profile\" in "
+                                "rig.fixtures (see docs/show-format.md, \"From spots to fixtures\")";
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": []})");
+    EXPECT_EQ(load_error(dir() / "show.json"), message);
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": [{"name": "FOH 1", "gobo": "star"}],
+                                        "rig": {"fixture_types": {}, "fixtures": []}})");
+    EXPECT_EQ(load_error(dir() / "show.json"), message);
+    // Before the venue is read: a show that has spots says so first.
+    write_text(dir() / "show.json", R"({"venue": "nowhere.json", "spots": []})");
+    EXPECT_EQ(load_error(dir() / "show.json"), message);
+    // And the doc section the message names is there.
+    EXPECT_NE(read_text(source_dir / "docs/show-format.md").find("## From spots to fixtures"), std::string::npos);
 }
 
-TEST_F(IoTest, UnknownGoboPathRelativeToTheShow) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "gobo": "mine/none.png" })"),
-              show_file() + ": spots[0].gobo: unknown gobo \"mine/none.png\" (no file " +
-                  (dir() / "mine/none.png").string() + ")");
-}
-
-TEST_F(IoTest, BeamAngleZeroIsOutOfRange) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "beam_angle": 0 })"),
-              show_file() + ": spots[0].beam_angle: 0 is out of range (0, 180)");
-}
-
-TEST_F(IoTest, BeamAngle180IsOutOfRange) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "beam_angle": 180 })"),
-              show_file() + ": spots[0].beam_angle: 180 is out of range (0, 180)");
-}
-
-TEST_F(IoTest, BeamAngle190IsOutOfRange) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "beam_angle": 190 })"),
-              show_file() + ": spots[0].beam_angle: 190 is out of range (0, 180)");
-}
-
-TEST_F(IoTest, BeamAngleJustInsideTheRangeLoads) {
-    auto show = io::load_show(write_show(R"({ "name": "A", "beam_angle": 179.5 }, { "name": "B", "beam_angle": 0.5 })"),
-                              gobo_dir);
+// The example of docs/show-format.md, "From spots to fixtures": the fixture draws the spot it was.
+TEST_F(IoTest, TheDocsSpotAsAFixtureDrawsTheSpot) {
+    const std::string doc = read_text(source_dir / "docs/show-format.md");
+    const auto section = doc.find("## From spots to fixtures");
+    ASSERT_NE(section, std::string::npos);
+    const auto spot_json = doc.find("```json\n", section);
+    const auto fixture_json = doc.find("```json\n", spot_json + 1);
+    ASSERT_NE(fixture_json, std::string::npos);
+    const auto end = doc.find("```", fixture_json + 8);
+    ASSERT_NE(end, std::string::npos);
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "rig": {"fixture_types": {"fixed_profile": "fixed_profile"},
+        "fixtures": [)" + doc.substr(fixture_json + 8, end - fixture_json - 8) + "]}}");
+    auto show = io::load_show(dir() / "show.json", gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
-    EXPECT_FLOAT_EQ(show->spots[0].beam_angle_deg, 179.5f);
-    EXPECT_FLOAT_EQ(show->spots[1].beam_angle_deg, 0.5f);
+    const std::vector<Spot> spots = frame_spots(*show, 0.0, 0.0);
+    ASSERT_EQ(spots.size(), 1u);
+    // The spot: "FOH 4", [-0.75, -1.5, 6.2], pan -23.9, tilt 38.6, 20 deg, letter_f, white, 0.25.
+    const Spot& s = spots[0];
+    EXPECT_EQ(s.name, "FOH 4");
+    EXPECT_EQ(s.position, glm::vec3(-0.75f, -1.5f, 6.2f));
+    EXPECT_EQ(s.mounting_deg, glm::vec3(0.0f));
+    EXPECT_FLOAT_EQ(s.pan_deg, -23.9f);
+    EXPECT_FLOAT_EQ(s.tilt_deg, 38.6f);
+    EXPECT_FLOAT_EQ(s.beam_angle_deg, 20.0f);
+    EXPECT_EQ(s.gobo, "letter_f");
+    EXPECT_EQ(show->gobos[s.gobo_index].name, "letter_f");
+    EXPECT_EQ(s.color, glm::vec3(1.0f));
+    EXPECT_FLOAT_EQ(s.intensity, 0.25f);
+    EXPECT_FLOAT_EQ(s.edge_softness, 0.15f);
+    EXPECT_EQ(show->rig.fixtures[0].number, 114);
 }
 
-TEST_F(IoTest, ErrorNamesTheSpotsIndex) {
-    EXPECT_EQ(spot_error(R"({ "name": "A" }, { "name": "B" }, { "name": "C", "beam_angle": 190 })"),
-              show_file() + ": spots[2].beam_angle: 190 is out of range (0, 180)");
-}
-
-TEST_F(IoTest, UnknownSpotField) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "beam_angel": 20 })"),
-              show_file() + ": spots[0]: unknown field \"beam_angel\"");
+// A show's own gobo image names its fixture type's file when it is missing.
+TEST_F(IoTest, UnknownGoboOfTheShowsOwnType) {
+    EXPECT_EQ(load_error(write_own_gobo_show("mine/none.png")),
+              (dir() / "own.json").string() + ": gobo_wheels[0].slots[0].gobo: unknown gobo \"mine/none.png\" (no file " +
+                  (dir() / "mine/none.png").string() + ")");
 }
 
 TEST_F(IoTest, UnknownTopLevelField) {
     write_text(dir() / "venue.json", minimal_venue);
-    write_text(dir() / "show.json", R"({ "venue": "venue.json", "spots": [], "exposure": 3 })");
+    write_text(dir() / "show.json", R"({ "venue": "venue.json", "exposure": 3 })");
     EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": unknown field \"exposure\"");
 }
 
-// DESIGN.md: an error names the file, the JSON path and the value.
-TEST_F(IoTest, ColorComponentAboveOneNamesTheValue) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "color": [1, 1.5, 1] })"),
-              show_file() + ": spots[0].color: [1,1.5,1] has a component outside [0, 1]");
-}
-
-TEST_F(IoTest, ColorWithTwoComponents) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "color": [1, 1] })"),
-              show_file() + ": spots[0].color: expected [x, y, z], got [1,1]");
-}
-
-TEST_F(IoTest, PanOfTheWrongType) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "pan": "ninety" })"),
-              show_file() + ": spots[0].pan: expected a number, got \"ninety\"");
-}
-
-TEST_F(IoTest, IntensityAboveOne) {
-    EXPECT_EQ(spot_error(R"({ "name": "A", "intensity": 1.5 })"),
-              show_file() + ": spots[0].intensity: 1.5 is out of range [0, 1]");
-}
-
-TEST_F(IoTest, SpotWithoutName) {
-    EXPECT_EQ(spot_error(R"({ "pan": 10 })"), show_file() + ": spots[0]: missing field \"name\"");
-}
-
-TEST_F(IoTest, DuplicateSpotName) {
-    EXPECT_EQ(spot_error(R"({ "name": "A" }, { "name": "B" }, { "name": "A" })"),
-              show_file() + ": spots[2].name: duplicate spot name \"A\"");
-}
-
-TEST_F(IoTest, MissingSpots) {
-    write_text(dir() / "venue.json", minimal_venue);
-    write_text(dir() / "show.json", R"({ "venue": "venue.json" })");
-    EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": missing field \"spots\"");
-}
-
 TEST_F(IoTest, MissingVenueFile) {
-    write_text(dir() / "show.json", R"({ "venue": "nowhere.json", "spots": [] })");
+    write_text(dir() / "show.json", R"({ "venue": "nowhere.json" })");
     EXPECT_EQ(load_error(dir() / "show.json"), (dir() / "nowhere.json").string() + ": cannot open file");
 }
 
@@ -320,7 +312,7 @@ TEST_F(IoTest, VenueUnknownMaterial) {
   "objects": [ { "name": "deck", "type": "box", "material": "steel" } ],
   "cameras": [ { "name": "foh", "position": [0, -10, 3] } ]
 })";
-    EXPECT_EQ(load_error(write_show("", venue)),
+    EXPECT_EQ(load_error(write_show(venue)),
               venue_file() + ": objects[0].material: unknown material \"steel\"");
 }
 
@@ -329,7 +321,7 @@ TEST_F(IoTest, VenueUnknownObjectType) {
   "objects": [ { "name": "deck", "type": "box" }, { "name": "thing", "type": "cube" } ],
   "cameras": [ { "name": "foh", "position": [0, -10, 3] } ]
 })";
-    EXPECT_EQ(load_error(write_show("", venue)),
+    EXPECT_EQ(load_error(write_show(venue)),
               venue_file() + ": objects[1].type: unknown object type \"cube\" (box, plane, cylinder, sphere or mesh)");
 }
 
@@ -338,24 +330,24 @@ TEST_F(IoTest, VenueMissingMeshFile) {
   "objects": [ { "name": "prop", "type": "mesh", "file": "meshes/nope.obj" } ],
   "cameras": [ { "name": "foh", "position": [0, -10, 3] } ]
 })";
-    EXPECT_EQ(load_error(write_show("", venue)),
+    EXPECT_EQ(load_error(write_show(venue)),
               venue_file() + ": objects[0].file: " + (dir() / "meshes/nope.obj").string() +
                   ": mesh file not found");
 }
 
 TEST_F(IoTest, VenueWithoutCameras) {
     const std::string venue = R"({ "objects": [ { "name": "deck", "type": "box" } ] })";
-    EXPECT_EQ(load_error(write_show("", venue)), venue_file() + ": the venue has no cameras");
+    EXPECT_EQ(load_error(write_show(venue)), venue_file() + ": the venue has no cameras");
 }
 
 TEST_F(IoTest, VenueWithAnEmptyCameraList) {
     const std::string venue = R"({ "objects": [ { "name": "deck", "type": "box" } ], "cameras": [] })";
-    EXPECT_EQ(load_error(write_show("", venue)), venue_file() + ": the venue has no cameras");
+    EXPECT_EQ(load_error(write_show(venue)), venue_file() + ": the venue has no cameras");
 }
 
 TEST_F(IoTest, VenueMalformedJson) {
     const std::string venue = "{\n  \"objects\": [\n    { \"name\": \"deck\" \"type\": \"box\" }\n  ]\n}\n";
-    const std::string message = load_error(write_show("", venue));
+    const std::string message = load_error(write_show(venue));
     const std::string prefix = venue_file() + ":3:";
     EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
     EXPECT_NE(message.find(": malformed JSON: "), std::string::npos) << message;
@@ -376,61 +368,54 @@ TEST_F(IoTest, LoadVenueDirectly) {
 // ---------------------------------------------------------------------------------------------
 // Defaults
 
-TEST_F(IoTest, OmittedSpotFieldsTakeTheirDefaults) {
-    write_text(dir() / "venue.json", minimal_venue);
-    write_text(dir() / "show.json", R"({ "venue": "venue.json", "spots": [ { "name": "bare" } ] })");
-    auto show = io::load_show(dir() / "show.json", gobo_dir);
+TEST_F(IoTest, OmittedFieldsTakeTheirDefaults) {
+    auto show = io::load_show(write_show(), gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
     EXPECT_FLOAT_EQ(show->exposure_ev100, 6.0f);
     EXPECT_FLOAT_EQ(show->house_lux, 8.0f);
-    ASSERT_EQ(show->spots.size(), 1u);
-    const Spot& s = show->spots[0];
-    EXPECT_EQ(s.name, "bare");
-    EXPECT_EQ(s.position, glm::vec3(0.0f));
-    EXPECT_EQ(s.mounting_deg, glm::vec3(0.0f));
-    EXPECT_FLOAT_EQ(s.pan_deg, 0.0f);
-    EXPECT_FLOAT_EQ(s.tilt_deg, 0.0f);
-    EXPECT_FLOAT_EQ(s.beam_angle_deg, 25.0f);
-    EXPECT_EQ(s.gobo, "open");
-    EXPECT_EQ(s.color, glm::vec3(1.0f));
-    EXPECT_FLOAT_EQ(s.intensity, 1.0f);
-    EXPECT_FLOAT_EQ(s.candela, 20000.0f);
-    EXPECT_FLOAT_EQ(s.edge_softness, 0.15f);
-    ASSERT_EQ(show->gobos.size(), 1u);
-    EXPECT_EQ(show->gobos[0].name, "open");
-    EXPECT_EQ(show->spots[0].gobo_index, 0u);
+    // No rig: a venue lit by its house light alone.
+    EXPECT_TRUE(show->rig.fixtures.empty());
+    EXPECT_TRUE(show->rig.types.empty());
+    EXPECT_TRUE(show->fixture_states.empty());
+    EXPECT_TRUE(show->gobos.empty());
+    EXPECT_TRUE(show->cues.empty());
+    EXPECT_TRUE(frame_spots(*show, 0.0, 0.0).empty());
 }
 
 TEST_F(IoTest, GivenFieldsOverrideTheDefaults) {
-    auto show = io::load_show(write_show(R"({ "name": "A", "position": [1, 2, 3], "pan": 45, "tilt": -30,
-        "beam_angle": 12, "gobo": "star", "color": [0.5, 0.25, 1], "intensity": 0.5,
-        "candela": 1000, "edge_softness": 0.5, "mounting": [180, 0, 0] })"),
-                              gobo_dir);
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "exposure_ev100": 9.5, "house_lux": 0, "cues": "c.json"})");
+    auto show = io::load_show(dir() / "show.json", gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
-    const Spot& s = show->spots.at(0);
-    EXPECT_EQ(s.position, glm::vec3(1, 2, 3));
-    EXPECT_EQ(s.mounting_deg, glm::vec3(180, 0, 0));
-    EXPECT_FLOAT_EQ(s.pan_deg, 45.0f);
-    EXPECT_FLOAT_EQ(s.tilt_deg, -30.0f);
-    EXPECT_FLOAT_EQ(s.beam_angle_deg, 12.0f);
-    EXPECT_EQ(s.gobo, "star");
-    EXPECT_EQ(s.color, glm::vec3(0.5f, 0.25f, 1.0f));
-    EXPECT_FLOAT_EQ(s.intensity, 0.5f);
-    EXPECT_FLOAT_EQ(s.candela, 1000.0f);
-    EXPECT_FLOAT_EQ(s.edge_softness, 0.5f);
+    EXPECT_FLOAT_EQ(show->exposure_ev100, 9.5f);
+    EXPECT_FLOAT_EQ(show->house_lux, 0.0f);
+    EXPECT_EQ(show->cues, dir() / "c.json");
 }
 
-TEST_F(IoTest, SpotsSharingAGoboLoadItOnce) {
-    auto show = io::load_show(
-        write_show(R"({ "name": "A", "gobo": "star" }, { "name": "B" }, { "name": "C", "gobo": "star" })"),
-        gobo_dir);
+// Two types whose wheels name one image, built-in or the show's own, load it once.
+TEST_F(IoTest, TypesSharingAGoboLoadItOnce) {
+    fs::create_directories(dir() / "types");
+    fs::copy_file(gobo_dir / "dots.png", dir() / "shared.png");
+    for (const char* name : {"a", "b"})
+        write_text(dir() / "types" / (std::string(name) + ".json"), R"({"manufacturer": "Test", "name": "T",
+          "gobo_wheels": [{"slots": [{"name": "Star", "gobo": "star"}, {"name": "Mine", "gobo": "../shared.png"}]}],
+          "modes": [{"name": "Dimmer", "channels": [{"slot": 1, "attribute": "Dimmer"}]}]})");
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "rig": {
+        "fixture_types": {"a": "types/a.json", "b": "types/b.json"},
+        "fixtures": [{"number": 1, "name": "A", "type": "a", "address": 1, "look": {"gobo1": "Mine"}},
+                     {"number": 2, "name": "B", "type": "b", "address": 2, "look": {"gobo1": "Mine"}}]}})");
+    auto show = io::load_show(dir() / "show.json", gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
-    ASSERT_EQ(show->gobos.size(), 2u);
-    EXPECT_EQ(show->gobos[0].name, "star");
-    EXPECT_EQ(show->gobos[1].name, "open");
-    EXPECT_EQ(show->spots[0].gobo_index, 0u);
-    EXPECT_EQ(show->spots[1].gobo_index, 1u);
-    EXPECT_EQ(show->spots[2].gobo_index, 0u);
+    const std::string mine = (dir() / "shared.png").string();
+    std::vector<std::string> names;
+    for (const Gobo& g : show->gobos) names.push_back(g.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"open", "star", mine}));
+    const std::vector<Spot> spots = frame_spots(*show, 0.0, 0.0);
+    ASSERT_EQ(spots.size(), 2u);
+    EXPECT_EQ(spots[0].gobo, mine);
+    EXPECT_EQ(spots[0].gobo_index, 2u);
+    EXPECT_EQ(spots[1].gobo_index, 2u);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -441,11 +426,12 @@ TEST_F(IoTest, CustomGoboRelativeToTheShowIsDecodedToLinear) {
     const std::vector<std::uint8_t> bytes = {128, 128, 128, 0,  0,  0,  255, 255, 255,
                                              255, 0,   0,   64, 64, 64, 255, 128, 0};
     write_png(dir() / "my gobos/grey.png", 3, 2, 3, bytes);
-    auto show = io::load_show(write_show(R"({ "name": "A", "gobo": "my gobos/grey.png" })"), gobo_dir);
+    auto show = io::load_show(write_own_gobo_show("my gobos/grey.png"), gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
-    ASSERT_EQ(show->gobos.size(), 1u);
-    const Gobo& gobo = show->gobos[0];
-    EXPECT_EQ(gobo.name, "my gobos/grey.png");
+    ASSERT_EQ(show->gobos.size(), 2u);  // open, then the wheel's
+    const Gobo& gobo = show->gobos[1];
+    EXPECT_EQ(gobo.name, (dir() / "my gobos/grey.png").string());
+    EXPECT_EQ(frame_spots(*show, 0.0, 0.0).at(0).gobo_index, 1u);
     ASSERT_EQ(gobo.image.width, 3);
     ASSERT_EQ(gobo.image.height, 2);
     ASSERT_EQ(gobo.image.channels, 3);
@@ -464,9 +450,9 @@ TEST_F(IoTest, CustomGoboRelativeToTheShowIsDecodedToLinear) {
 
 TEST_F(IoTest, GreyCustomGoboBecomesThreeEqualChannels) {
     write_png(dir() / "g.png", 2, 1, 1, {128, 255});
-    auto show = io::load_show(write_show(R"({ "name": "A", "gobo": "g.png" })"), gobo_dir);
+    auto show = io::load_show(write_own_gobo_show("g.png"), gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
-    const Image& image = show->gobos.at(0).image;
+    const Image& image = show->gobos.at(1).image;
     ASSERT_EQ(image.channels, 3);
     ASSERT_EQ(image.width, 2);
     for (int c = 0; c < 3; ++c) {
@@ -477,88 +463,34 @@ TEST_F(IoTest, GreyCustomGoboBecomesThreeEqualChannels) {
 
 // ---------------------------------------------------------------------------------------------
 // Hardening: every bad input of a show or venue file is one line naming the file, the JSON path
-// and (a short excerpt of) the value.
+// and (a short excerpt of) the value. (The show's own numbers are the rig's: RigTest below.)
 
 struct BadInput {
-    std::string json;      // a spot (show tests) or an object (venue tests)
+    std::string json;      // a look (show tests) or an object (venue tests)
     std::string expected;  // the message after "FILE: "
 };
 
-TEST_F(IoTest, BadSpotNumbers) {
-    const std::vector<BadInput> table = {
-        // Finite as a double, infinite as the float the spot holds.
-        {R"({"name": "A", "pan": 1e308})", "spots[0].pan: 1e+308 is out of range [-720, 720]"},
-        {R"({"name": "A", "tilt": -1e308})", "spots[0].tilt: -1e+308 is out of range [-720, 720]"},
-        {R"({"name": "A", "position": [1e308, 0, 0]})", "spots[0].position: [1e+308,0,0] has a component outside [-1000, 1000]"},
-        {R"({"name": "A", "position": [0, 0, 1000.5]})", "spots[0].position: [0,0,1000.5] has a component outside [-1000, 1000]"},
-        {R"({"name": "A", "mounting": [0, 1e308, 0]})", "spots[0].mounting: [0,1e+308,0] has a component outside [-720, 720]"},
-        {R"({"name": "A", "beam_angle": 1e308})", "spots[0].beam_angle: 1e+308 is out of range (0, 180)"},
-        {R"({"name": "A", "candela": 1e308})", "spots[0].candela: 1e+308 is out of range (0, 1e+07)"},
-        {R"({"name": "A", "color": [1, 1, 1e308]})", "spots[0].color: [1,1,1e+308] has a component outside [0, 1]"},
-        {R"({"name": "A", "pan": "nan"})", "spots[0].pan: expected a number, got \"nan\""},
-        // A typo'd duplicate fails like an unknown field instead of keeping one of the two.
-        {R"({"name": "A", "pan": 10, "pan": 20})", "spots[0]: duplicate field \"pan\""},
-        {R"({"name": "A", "gobo": "star"}, {"name": "B", "tilt": 1, "color": [1, 1, 1], "tilt": 2})",
-         "spots[1]: duplicate field \"tilt\""},
-    };
-    for (const BadInput& bad : table) {
-        SCOPED_TRACE(bad.json);
-        EXPECT_EQ(spot_error(bad.json), show_file() + ": " + bad.expected);
-    }
-}
-
-// What nlohmann cannot turn into a number: the line and column of the token, as for other
-// syntax errors. Line 3 of the show is `  "spots": [SPOT]`.
-TEST_F(IoTest, NumbersBeyondADoubleAndNonNumbers) {
-    const std::vector<BadInput> table = {
-        {R"({"name": "A", "pan": 1e999})", "3:38: number 1e999 is out of range"},
-        {R"({"name": "A", "pan": -1e999})", "3:39: number -1e999 is out of range"},
-        {R"({"name": "A", "pan": NaN})",
-         "3:34: malformed JSON: syntax error while parsing value - invalid literal; last read: '\"pan\": N'"},
-        {R"({"name": "A", "pan": -Infinity})",
-         "3:35: malformed JSON: syntax error while parsing value - invalid number; expected digit after '-'; last "
-         "read: '-I'"},
-    };
-    for (const BadInput& bad : table) {
-        SCOPED_TRACE(bad.json);
-        EXPECT_EQ(spot_error(bad.json), show_file() + ":" + bad.expected);
-    }
-}
-
-TEST_F(IoTest, DeepNestingIsRefusedBeforeItIsParsed) {
-    // 100,000 levels crashed the program (the stack overflowed). The bracket that opens level 65
-    // is the 63rd of the spot's (the object and "spots" are levels 1 and 2).
-    EXPECT_EQ(spot_error(test::nested_arrays(100000)), show_file() + ":3:75: nested deeper than 64 levels");
-    // Brackets in strings do not count, and 64 levels are parsed (then refused as a spot).
-    auto show = io::load_show(write_show(R"({"name": ")" + std::string(100, '[') + R"("})"), gobo_dir);
-    ASSERT_TRUE(show) << show.error().message;
-    EXPECT_EQ(spot_error(test::nested_arrays(62)),
-              show_file() + ": spots[0]: expected an object, got " + std::string(37, '[') + "...");
-}
-
 TEST_F(IoTest, DuplicateTopLevelField) {
     write_text(dir() / "venue.json", minimal_venue);
-    write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": [], "venue": "other.json"})");
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "house_lux": 1, "venue": "other.json"})");
     EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": duplicate field \"venue\"");
 }
 
 // Messages quote a short excerpt of what they name, however large it is.
 TEST_F(IoTest, MessagesQuoteShortExcerpts) {
+    // (A look's long keys and values: RigTest.MessagesQuoteShortExcerptsOfALook.)
     const std::string long_key(1000000, 'k');
-    EXPECT_EQ(spot_error(R"({"name": "A", ")" + long_key + R"(": 1})"),
-              show_file() + ": spots[0]: unknown field \"" + std::string(77, 'k') + "...\"");
-    EXPECT_EQ(spot_error(R"({"name": "A", "pan": ")" + std::string(1000000, 'p') + R"("})"),
-              show_file() + ": spots[0].pan: expected a number, got \"" + std::string(36, 'p') + "...");
-    // A string never closed (the error is at the end of the file, column 44 + 1000000 + 1): nlohmann's
+    // A string never closed (the error is at the end of the file, column 76 + 1000000 + 1): nlohmann's
     // "last read" would be the rest of the file.
-    write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": [{"name": ")" + std::string(1000000, 'n'));
+    write_text(dir() / "show.json",
+               R"({"venue": "venue.json", "rig": {"fixture_types": {}, "fixtures": [{"name": ")" + std::string(1000000, 'n'));
     EXPECT_EQ(load_error(dir() / "show.json"),
-              show_file() + ":1:1000045: malformed JSON: syntax error while parsing value - invalid string: missing "
+              show_file() + ":1:1000077: malformed JSON: syntax error while parsing value - invalid string: missing "
                             "closing quote; last read: '\"" + std::string(36, 'n') + "...'");
     // In a path too: a long key is cut where it appears.
     write_text(dir() / "venue.json", R"({"materials": {")" + long_key + R"(": {"albedo": 2}},
         "objects": [{"name": "deck", "type": "box"}], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})");
-    write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": []})");
+    write_text(dir() / "show.json", R"({"venue": "venue.json"})");
     EXPECT_EQ(load_error(dir() / "show.json"),
               venue_file() + ": materials." + std::string(37, 'k') + "....albedo: expected [x, y, z], got 2");
 }
@@ -567,7 +499,7 @@ TEST_F(IoTest, MessagesQuoteShortExcerpts) {
 // read until memory ran out, a FIFO would block.
 TEST_F(IoTest, VenueThatIsNotARegularFile) {
     const auto venue_error = [&](const std::string& venue) {
-        write_text(dir() / "show.json", R"({"venue": ")" + venue + R"(", "spots": []})");
+        write_text(dir() / "show.json", R"({"venue": ")" + venue + R"("})");
         return load_error(dir() / "show.json");
     };
     EXPECT_EQ(venue_error("/dev/zero"), "/dev/zero: not a regular file (a character device)");
@@ -603,7 +535,7 @@ TEST_F(IoTest, BadVenueNumbers) {
     for (const BadInput& bad : table) {
         SCOPED_TRACE(bad.json);
         const std::string venue = R"({"objects": [)" + bad.json + R"(], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})";
-        EXPECT_EQ(load_error(write_show("", venue)), venue_file() + ": " + bad.expected);
+        EXPECT_EQ(load_error(write_show(venue)), venue_file() + ": " + bad.expected);
     }
 }
 
@@ -619,12 +551,12 @@ TEST_F(IoTest, BadCameraAndMaterialNumbers) {
     for (const BadInput& bad : table) {
         SCOPED_TRACE(bad.json);
         const std::string venue = R"({"objects": [{"name": "o", "type": "box"}], "cameras": [)" + bad.json + "]}";
-        EXPECT_EQ(load_error(write_show("", venue)), venue_file() + ": " + bad.expected);
+        EXPECT_EQ(load_error(write_show(venue)), venue_file() + ": " + bad.expected);
     }
-    EXPECT_EQ(load_error(write_show("", R"({"materials": {"m": {"roughness": 1e308}}, "objects": [{"name": "o", "type": "box"}],
+    EXPECT_EQ(load_error(write_show(R"({"materials": {"m": {"roughness": 1e308}}, "objects": [{"name": "o", "type": "box"}],
                                             "cameras": [{"name": "c", "position": [0, -10, 3]}]})")),
               venue_file() + ": materials.m.roughness: 1e+308 is out of range [0, 1]");
-    EXPECT_EQ(load_error(write_show("", R"({"materials": {"m": {}, "m": {}}, "objects": [{"name": "o", "type": "box"}],
+    EXPECT_EQ(load_error(write_show(R"({"materials": {"m": {}, "m": {}}, "objects": [{"name": "o", "type": "box"}],
                                             "cameras": [{"name": "c", "position": [0, -10, 3]}]})")),
               venue_file() + ": materials: duplicate field \"m\"");
 }
@@ -636,7 +568,7 @@ class MeshFileTest : public IoTest {
 protected:
     // The error of a venue whose one object is the mesh `file` (relative to the venue).
     std::string mesh_error(const std::string& file) {
-        return load_error(write_show("", R"({"objects": [{"name": "prop", "type": "mesh", "file": ")" + file +
+        return load_error(write_show(R"({"objects": [{"name": "prop", "type": "mesh", "file": ")" + file +
                                              R"("}], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})"));
     }
     std::string at_mesh(const std::string& file, const std::string& what) const {
@@ -708,30 +640,31 @@ std::string png_header_only(std::uint32_t width, std::uint32_t height) {
     return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", "") + chunk("IEND", "");
 }
 
+// A show's own gobo images come through its own fixture type (write_own_gobo_show); the show
+// loads them, so its messages name the type as the show does, and the image file.
 class GoboFileTest : public IoTest {
 protected:
-    // The error of a show whose one spot has the gobo image `file` (relative to the show).
-    std::string gobo_error(const std::string& file) {
-        return spot_error(R"({"name": "A", "gobo": ")" + file + R"("})");
-    }
+    // The error of a show whose own type's one gobo is the image `file` (relative to the show).
+    std::string gobo_error(const std::string& file) { return load_error(write_own_gobo_show(file)); }
     std::string at_gobo(const std::string& file, const std::string& what) const {
-        return show_file() + ": spots[0].gobo: " + (dir() / file).string() + ": " + what;
+        return show_file() + ": rig.fixture_types.own: " + (dir() / file).string() + ": " + what;
     }
-    // The image of a show whose one spot has the gobo `file`.
+    // The image of a show whose own type's one gobo is `file`.
     Image gobo(const std::string& file) {
-        auto show = io::load_show(write_show(R"({"name": "A", "gobo": ")" + file + R"("})"), gobo_dir);
+        auto show = io::load_show(write_own_gobo_show(file), gobo_dir);
         if (!show) {
             ADD_FAILURE() << show.error().message;
             return {};
         }
-        return show->gobos.at(0).image;
+        return show->gobos.at(show->find_gobo((dir() / file).string()).value_or(0)).image;
     }
 };
 
 TEST_F(GoboFileTest, FilesThatAreNotGoboImages) {
     write_text(dir() / "empty.png", "");
     EXPECT_EQ(gobo_error("empty.png"), at_gobo("empty.png", "gobo image is an empty file"));
-    EXPECT_EQ(gobo_error("/dev/zero"), show_file() + ": spots[0].gobo: /dev/zero: not a regular file (a character device)");
+    EXPECT_EQ(gobo_error("/dev/zero"),
+              show_file() + ": rig.fixture_types.own: /dev/zero: not a regular file (a character device)");
     test::make_fifo(dir() / "fifo.png");
     EXPECT_EQ(gobo_error("fifo.png"), at_gobo("fifo.png", "not a regular file (a FIFO)"));
     fs::create_directory(dir() / "folder.png");
@@ -1001,9 +934,9 @@ TEST(DemoShow, RigHasSixteenHeadsInTwoUniverses) {
             for (const WheelSlot& slot : wheel.slots)
                 EXPECT_TRUE(slot.gobo.empty() || names.count(slot.gobo)) << slot.gobo;
 
-    // The renderer's spots: the plain ones, then one per head under its name, names unique.
+    // The renderer's spots: one per fixture under its name, names unique.
     const std::vector<Spot> spots = frame_spots(*show, 0.0, 1.0 / 30.0);
-    ASSERT_EQ(spots.size(), show->spots.size() + rig.fixtures.size());
+    ASSERT_EQ(spots.size(), rig.fixtures.size());
     std::set<std::string> spot_names;
     for (const Spot& s : spots) {
         EXPECT_TRUE(spot_names.insert(s.name).second) << s.name;
@@ -1013,24 +946,70 @@ TEST(DemoShow, RigHasSixteenHeadsInTwoUniverses) {
         EXPECT_GT(s.intensity * s.candela, 0.0f) << s.name;
     }
     for (std::size_t i = 0; i < rig.fixtures.size(); ++i)
-        EXPECT_EQ(spots[show->spots.size() + i].name, rig.fixtures[i].name);
+        EXPECT_EQ(spots[i].name, rig.fixtures[i].name);
+}
+
+// The ten gobo spots the demo had, hung as fixed profiles: FOH 1-8 on the FOH truss as 111-118
+// at 1/201-208, BACK 1-2 on the back truss as 211-212 at 2/201-202, their focus, zoom, gobo and
+// colour in their looks, each at a quarter.
+TEST(DemoShow, TheOldSpotsAreFixedProfiles) {
+    auto show = io::load_show(demo_show);
+    ASSERT_TRUE(show) << show.error().message;
+    const Rig& rig = show->rig;
+    std::vector<int> numbers;
+    for (std::size_t i = 0; i < rig.fixtures.size(); ++i) {
+        const Fixture& f = rig.fixtures[i];
+        if (rig.types[f.type].name.rfind("Fixed Profile 750", 0) != 0) continue;
+        numbers.push_back(f.number);
+        const bool foh = f.number < 200;
+        EXPECT_EQ(f.name, (foh ? "FOH " : "BACK ") + std::to_string(f.number % 10)) << f.number;
+        EXPECT_EQ(f.mode, "Dimmer") << f.name;
+        EXPECT_EQ(f.universe, foh ? 1 : 2) << f.name;
+        EXPECT_EQ(f.address, 200 + f.number % 10) << f.name;
+        EXPECT_FLOAT_EQ(f.position.y, foh ? -1.5f : 2.5f) << f.name;
+        EXPECT_FLOAT_EQ(f.position.z, 6.2f) << f.name;
+        EXPECT_FLOAT_EQ(show->fixture_states[i].dimmer, 0.25f) << f.name;
+    }
+    EXPECT_EQ(numbers, (std::vector<int>{111, 112, 113, 114, 115, 116, 117, 118, 211, 212}));
+
+    // FOH 1 as the spot was: pan -41.7, tilt 29.7, 22 deg, the star, a warm gel.
+    const auto foh1 = std::find_if(rig.fixtures.begin(), rig.fixtures.end(), [](const Fixture& f) { return f.number == 111; });
+    ASSERT_NE(foh1, rig.fixtures.end());
+    const std::size_t i = std::size_t(foh1 - rig.fixtures.begin());
+    EXPECT_EQ(foh1->position, glm::vec3(-5.25f, -1.5f, 6.2f));
+    const Spot spot = frame_spots(*show, 0.0, 1.0 / 30.0).at(i);
+    EXPECT_EQ(spot.name, "FOH 1");
+    EXPECT_FLOAT_EQ(spot.pan_deg, -41.7f);
+    EXPECT_FLOAT_EQ(spot.tilt_deg, 29.7f);
+    EXPECT_FLOAT_EQ(spot.beam_angle_deg, 22.0f);
+    EXPECT_EQ(spot.gobo, "star");
+    EXPECT_EQ(spot.color, glm::vec3(1.0f, 0.75f, 0.45f));
+    EXPECT_FLOAT_EQ(spot.intensity, 0.25f);
+    EXPECT_FLOAT_EQ(spot.candela, beam_candela(6000.0f, 22.0f));
+    EXPECT_FLOAT_EQ(spot.edge_softness, kSharpEdgeSoftness);
 }
 
 class RigTest : public IoTest {
 protected:
-    // A show on the minimal venue with `rig` (a JSON object) and `spots` (a JSON array body).
-    fs::path write_rig_show(const std::string& rig, const std::string& spots = "") {
+    // A show on the minimal venue with `rig` (a JSON object) on line 3.
+    fs::path write_rig_show(const std::string& rig) {
         write_text(dir() / "venue.json", minimal_venue);
         const fs::path show = dir() / "show.json";
-        write_text(show, "{\n  \"venue\": \"venue.json\",\n  \"spots\": [" + spots + "],\n  \"rig\": " + rig + "\n}\n");
+        write_text(show, "{\n  \"venue\": \"venue.json\",\n  \"rig\": " + rig + "\n}\n");
         return show;
     }
 
     // A rig of the built-in types as "spot", "beam" and "small" and the given fixtures.
-    fs::path write_fixtures(const std::string& fixtures, const std::string& spots = "") {
+    fs::path write_fixtures(const std::string& fixtures) {
         return write_rig_show(R"({"fixture_types": {"spot": "profile_1200", "beam": "beam_190", "small": "spot_60"},
-                                  "fixtures": [)" + fixtures + "]}",
-                              spots);
+                                  "fixtures": [)" + fixtures + "]}");
+    }
+
+    // A show whose one fixture's look is `look`, all on line 3: `  "rig": ` and the rig take the
+    // first 120 columns, so the look starts in column 121.
+    fs::path write_one_line_look(const std::string& look) {
+        return write_rig_show(R"({"fixture_types": {"s": "spot_60"}, "fixtures": [{"number": 1, "name": "S", "type": "s", )"
+                              R"("address": 1, "look": )" + look + "}]}");
     }
 
     // The error of a rig with one profile fixture whose look is `look` (a JSON object).
@@ -1106,7 +1085,7 @@ TEST_F(RigTest, FixturesWithTheirPatchAndLooks) {
     EXPECT_EQ(bs.dimmer, home.dimmer);
     EXPECT_EQ(bs.zoom_deg, 3.8f);  // no Zoom channel: the fixed beam
 
-    // As spots: the plain ones first (none here), the gobos by name.
+    // As spots: one per fixture, the gobos by name.
     const std::vector<Spot> spots = frame_spots(*show, 0.0, 0.0);
     ASSERT_EQ(spots.size(), 2u);
     EXPECT_EQ(spots[0].gobo, "dots");
@@ -1161,17 +1140,20 @@ TEST_F(RigTest, TypeFileRelativeToTheShow) {
     EXPECT_FLOAT_EQ(show->fixture_states[0].zoom_deg, 16.0f);
 }
 
-TEST_F(RigTest, WheelGobosAreLoadedOnceBesideTheSpots) {
-    auto show = load(write_rig_show(R"({"fixture_types": {"small": "spot_60"}, "fixtures": []})",
-                                    R"({"name": "A", "gobo": "star"}, {"name": "B", "gobo": "star"})"));
+TEST_F(RigTest, WheelGobosAreLoadedOnceInWheelOrder) {
+    auto show = load(write_rig_show(R"({"fixture_types": {"small": "spot_60"},
+        "fixtures": [{"number": 1, "name": "A", "type": "small", "address": 1, "look": {"gobo1": "Star"}},
+                     {"number": 2, "name": "B", "type": "small", "address": 9, "look": {"gobo1": "Star"}}]})"));
     ASSERT_TRUE(show) << show.error().message;
     std::vector<std::string> names;
     for (const Gobo& g : show->gobos) names.push_back(g.name);
-    // The spots' gobo first (their indices stay), then open and the wheel's images in wheel order.
-    EXPECT_EQ(names, (std::vector<std::string>{"star", "open", "dots", "breakup", "window", "lines", "color",
+    // Open first, then the wheel's images in wheel order, however many fixtures show them.
+    EXPECT_EQ(names, (std::vector<std::string>{"open", "star", "dots", "breakup", "window", "lines", "color",
                                                "arrow", "letter_f"}));
-    EXPECT_EQ(show->spots[0].gobo_index, 0u);
-    EXPECT_EQ(show->spots[1].gobo_index, 0u);
+    const std::vector<Spot> spots = frame_spots(*show, 0.0, 0.0);
+    ASSERT_EQ(spots.size(), 2u);
+    EXPECT_EQ(spots[0].gobo_index, 1u);
+    EXPECT_EQ(spots[1].gobo_index, 1u);
 }
 
 TEST_F(RigTest, EmptyRigLoadsNothing) {
@@ -1288,12 +1270,6 @@ TEST_F(RigTest, UniverseZero) {
 TEST_F(RigTest, PositionNotAVector) {
     EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "position": [1, 2]})")),
               show_file() + ": rig.fixtures[0].position: expected [x, y, z], got [1,2]");
-}
-
-TEST_F(RigTest, FixtureNamedLikeASpot) {
-    EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "FOH", "type": "spot", "address": 1})",
-                                        R"({"name": "FOH"})")),
-              show_file() + ": rig.fixtures[0].name: name \"FOH\" is already used by spots[0]");
 }
 
 TEST_F(RigTest, DuplicateFixtureName) {
@@ -1474,6 +1450,9 @@ TEST_F(RigTest, BadLookAndPlaceNumbers) {
         {R"({"prism_spin_rpm": 1001})", "look.prism_spin_rpm: 1001 is out of range [-1000, 1000]"},
         {R"({"color": [0, 1e308, 0]})", "look.color: [0,1e+308,0] has a component outside [0, 1]"},
         {R"({"strobe_hz": 1e308})", "look.strobe_hz: 1e+308 is out of range [0, 100]"},
+        {R"({"pan": "nan"})", "look.pan: expected a number, got \"nan\""},
+        {R"({"color": [1, 1]})", "look.color: expected [x, y, z], got [1,1]"},
+        // A typo'd duplicate fails like an unknown field instead of keeping one of the two.
         {R"({"dimmer": 0.5, "dimmer": 1})", "look: duplicate field \"dimmer\""},
     };
     for (const BadInput& bad : table) {
@@ -1486,6 +1465,62 @@ TEST_F(RigTest, BadLookAndPlaceNumbers) {
               show_file() + ": rig.fixtures[0].mounting: [1e+308,0,0] has a component outside [-720, 720]");
     EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "address": 2})")),
               show_file() + ": rig.fixtures[0]: duplicate field \"address\"");
+    EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "A", "type": "small", "address": 1},
+        {"number": 2, "name": "B", "type": "small", "address": 9, "look": {"tilt": 1, "color": [1, 1, 1], "tilt": 2}})")),
+              show_file() + ": rig.fixtures[1].look: duplicate field \"tilt\"");
+}
+
+// A look's zoom may be anything the type's zoom spans, its ends included; a hair past either is
+// refused with the range.
+TEST_F(RigTest, ZoomAtTheEndsOfTheTypesRange) {
+    auto show = load(write_fixtures(R"({"number": 1, "name": "A", "type": "spot", "address": 1, "look": {"zoom": 5.5}},
+                                       {"number": 2, "name": "B", "type": "spot", "address": 40, "look": {"zoom": 55}})"));
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_FLOAT_EQ(show->fixture_states[0].zoom_deg, 5.5f);
+    EXPECT_FLOAT_EQ(show->fixture_states[1].zoom_deg, 55.0f);
+    EXPECT_FLOAT_EQ(frame_spots(*show, 0.0, 0.0).at(1).beam_angle_deg, 55.0f);
+    EXPECT_EQ(look_error(R"({"zoom": 5.4})"), show_file() + ": rig.fixtures[0].look.zoom: 5.4 is out of range [5.5, 55]");
+    EXPECT_EQ(look_error(R"({"zoom": 55.1})"), show_file() + ": rig.fixtures[0].look.zoom: 55.1 is out of range [5.5, 55]");
+}
+
+// What nlohmann cannot turn into a number: the line and column of the token, as for other
+// syntax errors. The look starts in column 121 of line 3 (write_one_line_look).
+TEST_F(RigTest, NumbersBeyondADoubleAndNonNumbers) {
+    const std::vector<BadInput> table = {
+        {R"({"pan": 1e999})", "3:133: number 1e999 is out of range"},
+        {R"({"pan": -1e999})", "3:134: number -1e999 is out of range"},
+        {R"({"pan": NaN})",
+         "3:129: malformed JSON: syntax error while parsing value - invalid literal; last read: '\"pan\": N'"},
+        {R"({"pan": -Infinity})",
+         "3:130: malformed JSON: syntax error while parsing value - invalid number; expected digit after '-'; last "
+         "read: '-I'"},
+    };
+    for (const BadInput& bad : table) {
+        SCOPED_TRACE(bad.json);
+        EXPECT_EQ(load_error(write_one_line_look(bad.json)), show_file() + ":" + bad.expected);
+    }
+}
+
+TEST_F(RigTest, DeepNestingIsRefusedBeforeItIsParsed) {
+    // 100,000 levels crashed the program (the stack overflowed). The root, the rig, its fixtures,
+    // the fixture and the look are levels 1 to 5, so the bracket that opens level 65 is the pan's
+    // 60th, in column 120 + 8 + 60.
+    EXPECT_EQ(load_error(write_one_line_look(R"({"pan": )" + test::nested_arrays(100000) + "}")),
+              show_file() + ":3:188: nested deeper than 64 levels");
+    // Brackets in strings do not count, and 64 levels are parsed (then refused as a pan).
+    auto show = load(write_fixtures(R"({"number": 1, "name": ")" + std::string(100, '[') +
+                                    R"(", "type": "small", "address": 1})"));
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_EQ(load_error(write_one_line_look(R"({"pan": )" + test::nested_arrays(59) + "}")),
+              show_file() + ": rig.fixtures[0].look.pan: expected a number, got " + std::string(37, '[') + "...");
+}
+
+// Messages quote a short excerpt of what they name, however large it is.
+TEST_F(RigTest, MessagesQuoteShortExcerptsOfALook) {
+    EXPECT_EQ(look_error(R"({")" + std::string(1000000, 'k') + R"(": 1})"),
+              show_file() + ": rig.fixtures[0].look: unknown field \"" + std::string(77, 'k') + "...\"");
+    EXPECT_EQ(look_error(R"({"pan": ")" + std::string(1000000, 'p') + R"("})"),
+              show_file() + ": rig.fixtures[0].look.pan: expected a number, got \"" + std::string(36, 'p') + "...");
 }
 
 TEST_F(RigTest, TypeFileThatIsNotARegularFile) {
@@ -1495,7 +1530,7 @@ TEST_F(RigTest, TypeFileThatIsNotARegularFile) {
 
 TEST_F(RigTest, UnknownTopLevelFieldStillListsRig) {
     write_text(dir() / "venue.json", minimal_venue);
-    write_text(dir() / "show.json", R"({ "venue": "venue.json", "spots": [], "rigs": {} })");
+    write_text(dir() / "show.json", R"({ "venue": "venue.json", "rigs": {} })");
     EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": unknown field \"rigs\"");
 }
 
