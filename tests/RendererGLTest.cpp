@@ -17,15 +17,18 @@
 namespace previs {
 namespace {
 
+using test::Scene;
+
 constexpr glm::ivec2 kSize{200, 150};
 
 // The suite shares one context and renderer (gl_test_suite.hpp).
 class RendererGLTest : public test::GlTestSuite {
 protected:
-    static Image render(const Show& show, gl::ViewMode view) {
+    static Image render(const Scene& show, gl::ViewMode view) {
         renderer_->load(show);
         gl::OffscreenTarget target(kSize);
-        renderer_->render(show, show.venue.cameras.front(), {.size = kSize, .view = view}, target.framebuffer());
+        renderer_->render(show, show.spots, show.venue.cameras.front(), {.size = kSize, .view = view},
+                          target.framebuffer());
         return renderer_->read_scene();
     }
 };
@@ -49,8 +52,8 @@ Image open_white(int size) {
     return img;
 }
 
-Show plane_show(const Image& gobo) {
-    Show show;
+Scene plane_show(const Image& gobo) {
+    Scene show;
     show.house_lux = 0.0f;
     show.venue.materials.push_back({.name = "white", .albedo = glm::vec3(1.0f)});
     show.venue.meshes.push_back(make_plane({12, 12}));
@@ -77,7 +80,7 @@ std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, int x, int y, dou
 // picture could differ) whose rendered value is within `tolerance` of `expected`. Pixels whose uv
 // is within `margin` of the gobo's edge are left out: where the gobo is much minified, its mip
 // levels blend in the black border.
-double matching_share(const Image& image, const Show& show, double tolerance,
+double matching_share(const Image& image, const Scene& show, double tolerance,
                       const std::function<glm::dvec3(glm::dvec3)>& expected, double margin = 0.0) {
     const float aspect = show.gobos[show.spots[0].gobo_index].image.aspect();
     int on_plane = 0, matching = 0;
@@ -100,7 +103,7 @@ double matching_share(const Image& image, const Show& show, double tolerance,
 
 TEST_F(RendererGLTest, UvViewMatchesTheCpuReference) {
     const Image gobo = letter_f();
-    const Show show = plane_show(gobo);
+    const Scene show = plane_show(gobo);
     const Image uv = render(show, gl::ViewMode::uv);
     const double share = matching_share(uv, show, 2e-3, [&](glm::dvec3 p) {
         const glm::dvec2 e = test::reference_uv(show.spots[0], gobo.aspect(), p).uv;
@@ -111,7 +114,7 @@ TEST_F(RendererGLTest, UvViewMatchesTheCpuReference) {
 
 TEST_F(RendererGLTest, GoboViewMatchesTheCpuReferenceAndNotAMirroredOrTurnedOne) {
     const Image gobo = letter_f();
-    const Show show = plane_show(gobo);
+    const Scene show = plane_show(gobo);
     const Image picture = render(show, gl::ViewMode::gobo);
     const auto sample = [&](glm::dvec2 uv) { return test::sample_bilinear_border(gobo, uv); };
     const auto uv_of = [&](glm::dvec3 p) { return test::reference_uv(show.spots[0], gobo.aspect(), p).uv; };
@@ -151,7 +154,7 @@ TEST_F(RendererGLTest, LargeGobosAreResampledIntoBoundedLayers) {
             ramp.at(x, y, 1) = 1.0f - (float(y) + 0.5f) / float(ramp.height);
             ramp.at(x, y, 2) = 0.25f;
         }
-    Show show = plane_show(ramp);
+    Scene show = plane_show(ramp);
     show.gobos.push_back({"strip", open_white(1)});
     show.gobos.back().image = Image(1, 20000, 3);
     EXPECT_EQ(gl::gobo_layer_size(show.gobos), glm::ivec2(1024, 1024));
@@ -173,7 +176,7 @@ TEST_F(RendererGLTest, LargeGobosAreResampledIntoBoundedLayers) {
 // leave it dark, and the floor outside the beam too. One camera looks up at the ceiling from
 // below the spot, one down at the floor from above it.
 TEST_F(RendererGLTest, GeometryBehindTheSpotOrOutsideItsFrustumIsUnlit) {
-    Show show;
+    Scene show;
     show.house_lux = 0.0f;
     show.venue.materials.push_back({.name = "white", .albedo = glm::vec3(1.0f)});
     show.venue.meshes.push_back(make_plane({8, 8}));
@@ -232,7 +235,7 @@ TEST_F(RendererGLTest, GeometryBehindTheSpotOrOutsideItsFrustumIsUnlit) {
 // white floor of roughness 1 returns E (1 + 0.04) / pi (Lambert plus the flat 4 % lobe).
 TEST_F(RendererGLTest, LitViewFollowsInverseSquareAndLambert) {
     Image gobo = open_white(16);
-    Show show = plane_show(gobo);
+    Scene show = plane_show(gobo);
     show.spots[0].pan_deg = 0;
     show.spots[0].tilt_deg = 0;
     show.spots[0].position = {0, 0, 4};

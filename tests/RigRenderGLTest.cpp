@@ -22,18 +22,20 @@
 namespace previs {
 namespace {
 
+using test::Scene;
+
 constexpr glm::ivec2 kSize{256, 192};
 
 // The suite shares one context and renderer (gl_test_suite.hpp).
 class RigRenderGLTest : public test::GlTestSuite {
 protected:
     // Loads the show and draws it from its first camera.
-    static Image render(const Show& show, gl::ViewMode view, bool shadows = true, glm::ivec2 size = kSize) {
+    static Image render(const Scene& show, gl::ViewMode view, bool shadows = true, glm::ivec2 size = kSize) {
         renderer_->load(show);
         gl::OffscreenTarget target(size);
         gl::FrameSettings settings{.size = size, .view = view, .debug_spot = 0, .shadows = shadows};
         settings.bodies = false;  // the fixtures' own bodies would hide parts of the floor
-        renderer_->render(show, show.venue.cameras.front(), settings, target.framebuffer());
+        renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer());
         return renderer_->read_scene();
     }
 };
@@ -90,8 +92,8 @@ Image open_white(int size) {
 constexpr double kFloorHalf = 6.0;
 
 // A white floor of 12 x 12 m (roughness as given), seen by `camera`; no house light.
-Show floor_show(const Camera& camera, float roughness = 1.0f) {
-    Show show;
+Scene floor_show(const Camera& camera, float roughness = 1.0f) {
+    Scene show;
     show.house_lux = 0.0f;
     show.venue.materials.push_back({.name = "white", .albedo = glm::vec3(1.0f), .roughness = roughness});
     show.venue.meshes.push_back(make_plane({2 * kFloorHalf, 2 * kFloorHalf}));
@@ -106,7 +108,7 @@ Camera above(glm::vec3 target, float height, float fov_deg) {
 
 
 // The floor point under pixel (x, y), if the pixel sees the floor (ignoring what stands on it).
-std::optional<glm::dvec3> floor_point(const Show& show, glm::ivec2 size, int x, int y) {
+std::optional<glm::dvec3> floor_point(const Scene& show, glm::ivec2 size, int x, int y) {
     const auto p = test::pixel_on_plane(show.venue.cameras.front(), size, x, y, 0.0, show.venue.bounds());
     if (!p || std::abs(p->x) > kFloorHalf - 0.05 || std::abs(p->y) > kFloorHalf - 0.05) return std::nullopt;
     return p;
@@ -125,7 +127,7 @@ struct Share {
 // The lit view against `expected` (cd/m^2 per floor point): a pixel matches when every channel
 // lies within 3 % of the expected value plus `floor` (the filtering's rounding where the
 // picture is dark). Pixels where both are below `floor` are left out (nothing to compare).
-Share lit_share(const Image& picture, const Show& show, glm::ivec2 size, double floor,
+Share lit_share(const Image& picture, const Scene& show, glm::ivec2 size, double floor,
                 const std::function<glm::dvec3(glm::dvec3)>& expected) {
     Share s;
     for (int y = 0; y < size.y; ++y)
@@ -144,7 +146,7 @@ Share lit_share(const Image& picture, const Show& show, glm::ivec2 size, double 
 // A debug view (uv, gobo, clip) of spot 0 against `expected` (a function of the spot's gobo
 // uv), over the floor pixels that fall within the gobo (uv in [0, 1]), each channel within
 // `tolerance`.
-Share view_share(const Image& picture, const Show& show, glm::ivec2 size, double tolerance,
+Share view_share(const Image& picture, const Scene& show, glm::ivec2 size, double tolerance,
                  const std::function<glm::dvec3(glm::dvec2)>& expected) {
     const Spot& spot = show.spots[0];
     const float aspect = show.gobos[spot.gobo_index].image.aspect();
@@ -171,7 +173,7 @@ double max_value(const Image& image) {
 // ---------------------------------------------------------------------------------------------
 // 1. The lit view: every spot's light through its gobo, summed, as scene.frag computes it.
 
-glm::dvec3 expected_luminance(const Show& show, glm::dvec3 p) {
+glm::dvec3 expected_luminance(const Scene& show, glm::dvec3 p) {
     const Material& m = show.venue.materials[0];
     glm::dvec3 sum(0.0);
     for (const Spot& s : show.spots)
@@ -186,7 +188,7 @@ glm::dvec3 expected_luminance(const Show& show, glm::dvec3 p) {
 // that the specular lobe counts. Magnified gobos (a pixel covers less than a texel), so the
 // GPU samples level 0 as the bilinear reference does.
 TEST_F(RigRenderGLTest, TwoSpotsWithTheirGobosAndColoursMatchTheCpuLighting) {
-    Show show = floor_show(above({0, 0, 0}, 5.5f, 45.0f), 0.6f);
+    Scene show = floor_show(above({0, 0, 0}, 5.5f, 45.0f), 0.6f);
     show.gobos.push_back({"f", letter_f(48, 64)});
     show.gobos.push_back({"dots", dot_pattern(48, 64, glm::vec3(1.0f))});
     Spot a;
@@ -232,7 +234,7 @@ TEST_F(RigRenderGLTest, TwoSpotsWithTheirGobosAndColoursMatchTheCpuLighting) {
 // culling must keep every spot wherever its light falls.
 TEST_F(RigRenderGLTest, SixtyFourSpotsAllArriveThroughTheTileCulling) {
     constexpr glm::ivec2 size{320, 240};
-    Show show = floor_show(above({0, 0, 0}, 9.0f, 50.0f));
+    Scene show = floor_show(above({0, 0, 0}, 9.0f, 50.0f));
     show.gobos.push_back({"open", open_white(4)});  // 4 texels: magnified everywhere
     for (int i = 0; i < 64; ++i) {
         Spot s;
@@ -288,8 +290,8 @@ constexpr double kBoxHalf = 0.3;
 
 // A spot straight down from 4 m, a 0.6 m box at 2 m between it and the floor (off the axis,
 // so that its shadow and the part of the floor it hides from the camera lie apart).
-Show shadow_show() {
-    Show show = floor_show({.name = "above", .position = {3.0f, 1.0f, 9.0f}, .target = {0.5f, 0.0f, 0.0f}, .fov_deg = 45});
+Scene shadow_show() {
+    Scene show = floor_show({.name = "above", .position = {3.0f, 1.0f, 9.0f}, .target = {0.5f, 0.0f, 0.0f}, .fov_deg = 45});
     show.venue.meshes.push_back(make_box(glm::vec3(2 * kBoxHalf)));
     show.venue.objects.push_back(
         {.name = "box", .mesh = 1, .material = 0, .model = glm::translate(glm::mat4(1.0f), glm::vec3(kBoxCentre))});
@@ -311,7 +313,7 @@ struct BoxShadowReference {
     std::vector<double> expected;
 };
 
-BoxShadowReference box_shadow_reference(const Show& show, const Spot& box_spot) {
+BoxShadowReference box_shadow_reference(const Scene& show, const Spot& box_spot) {
     const glm::dvec3 lo = kBoxCentre - kBoxHalf, hi = kBoxCentre + kBoxHalf;
     const glm::dvec3 eye(show.venue.cameras[0].position), lens(box_spot.position);
     BoxShadowReference r{std::vector<int>(std::size_t(kSize.x) * kSize.y, 0),
@@ -365,7 +367,7 @@ BoxShadowPicture compare_box_shadow(const Image& picture, const BoxShadowReferen
 }
 
 TEST_F(RigRenderGLTest, ABoxShadowsTheFloorWhereTheRayToTheLensHitsIt) {
-    const Show show = shadow_show();
+    const Scene show = shadow_show();
     const BoxShadowReference reference = box_shadow_reference(show, show.spots[0]);
     const BoxShadowPicture with = compare_box_shadow(render(show, gl::ViewMode::lit, true), reference);
     EXPECT_GT(with.shadowed, 500);
@@ -393,9 +395,9 @@ constexpr double kSpotHeight = 4.0;
 // A spot 4 m up at the origin, aimed past the foot of a box of `size` (width along x, thickness
 // along y, height) standing on the floor with its lit face at y = `distance`; a camera on the
 // far side looks down at the foot.
-Show occluder_show(double distance, glm::dvec3 size) {
+Scene occluder_show(double distance, glm::dvec3 size) {
     const auto d = float(distance);
-    Show show = floor_show(
+    Scene show = floor_show(
         {.name = "past", .position = {0.25f, d + 1.0f, 1.0f}, .target = {0.0f, d + 0.3f, 0.0f}, .fov_deg = 45});
     show.venue.meshes[0] = make_plane({16.0f, d + 10.0f});  // from behind the spot to past the box
     show.venue.objects[0].model = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, d / 2.0f + 2.0f, 0.0f));
@@ -424,7 +426,7 @@ struct OccluderPicture {
 // where the ray from it to the lens passes through the box, and counts as lit in the picture
 // above half the unshadowed luminance. Only the pixels next to an outline (of the shadow, the
 // box or the beam's bright part) are left out of the masks; brightness is compared 2 pixels clear.
-OccluderPicture compare_occluder(const Image& picture, const Show& show, double distance,
+OccluderPicture compare_occluder(const Image& picture, const Scene& show, double distance,
                                  glm::dvec3 size) {
     const glm::dvec3 lo(-size.x / 2, distance, 0.0), hi(size.x / 2, distance + size.y, size.z);
     const Camera& camera = show.venue.cameras[0];
@@ -479,7 +481,7 @@ TEST_F(RigRenderGLTest, AThinWallShadowsAllTheFloorPastItsFootAtAnyDistance) {
     const glm::dvec3 wall(16.0, 0.02, 5.0);
     for (const double distance : {4.0, 8.0, 12.0}) {
         SCOPED_TRACE(testing::Message() << "wall " << distance << " m from the spot");
-        const Show show = occluder_show(distance, wall);
+        const Scene show = occluder_show(distance, wall);
         const OccluderPicture r = compare_occluder(render(show, gl::ViewMode::lit), show, distance, wall);
         EXPECT_GT(r.shadowed, 20000);
         EXPECT_EQ(r.lit, 0);
@@ -493,7 +495,7 @@ TEST_F(RigRenderGLTest, AThinFlatShadowsTheFloorPastItsFootAndLightsBesideItAtAn
     const glm::dvec3 flat(0.6, 0.02, 1.5);
     for (const double distance : {4.0, 8.0, 12.0}) {
         SCOPED_TRACE(testing::Message() << "flat " << distance << " m from the spot");
-        const Show show = occluder_show(distance, flat);
+        const Scene show = occluder_show(distance, flat);
         const OccluderPicture r = compare_occluder(render(show, gl::ViewMode::lit), show, distance, flat);
         EXPECT_GT(r.shadowed, 5000);
         EXPECT_GT(r.lit, 5000);
@@ -507,7 +509,7 @@ TEST_F(RigRenderGLTest, AThinFlatShadowsTheFloorPastItsFootAndLightsBesideItAtAn
 // 3. Shadow caching: a layer is redrawn only when its projector changes or the venue is loaded.
 
 TEST_F(RigRenderGLTest, ShadowLayersAreRedrawnOnlyWhenTheirProjectorChanges) {
-    Show show = shadow_show();
+    Scene show = shadow_show();
     Spot second = show.spots[0];
     second.position = {-1.5f, 0.5f, 4.0f};
     second.tilt_deg = 15.0f;
@@ -544,7 +546,7 @@ TEST_F(RigRenderGLTest, ShadowLayersAreRedrawnOnlyWhenTheirProjectorChanges) {
 // A dark spot (dimmer, luminous intensity or colour 0) gets no layer drawn until it lights; then
 // its layer is drawn unless it still holds the spot's projector from before it went dark.
 TEST_F(RigRenderGLTest, DarkSpotsGetTheirShadowLayersDrawnOnlyOnceTheyLight) {
-    const Show show = shadow_show();
+    const Scene show = shadow_show();
     const Spot lit = show.spots[0];
     std::vector<Spot> spots(3, lit);
     spots[1].position = {-1.5f, 0.5f, 4.0f};
@@ -584,7 +586,7 @@ TEST_F(RigRenderGLTest, DarkSpotsGetTheirShadowLayersDrawnOnlyOnceTheyLight) {
 // throughout, comes first: it must take nothing from the picture nor from the culling of the
 // spot after it.
 TEST_F(RigRenderGLTest, ASpotThatLightsAfterMovingInTheDarkShadowsWhereTheReferenceDoes) {
-    Show show = shadow_show();
+    Scene show = shadow_show();
     Spot dark = show.spots[0];
     dark.position = {-1.0f, 0.5f, 4.0f};
     dark.intensity = 0.0f;
@@ -625,8 +627,8 @@ TEST_F(RigRenderGLTest, ASpotThatLightsAfterMovingInTheDarkShadowsWhereTheRefere
 // right along world +X. Seen from the lens looking down (the camera above looks the same way,
 // with the same up and right), the picture is not mirrored: a turn counter-clockwise as seen
 // from the lens is counter-clockwise on the floor seen from above (from +X towards +Y).
-Show rotation_show(const Image& gobo) {
-    Show show = floor_show(above({0.3f, -0.2f, 0}, 7.0f, 45.0f));
+Scene rotation_show(const Image& gobo) {
+    Scene show = floor_show(above({0.3f, -0.2f, 0}, 7.0f, 45.0f));
     show.gobos.push_back({"gobo", gobo});
     Spot s;
     s.name = "spot";
@@ -638,7 +640,7 @@ Show rotation_show(const Image& gobo) {
 
 TEST_F(RigRenderGLTest, GoboRotationTurnsThePictureCounterClockwiseAsSeenFromTheLens) {
     const Image gobo = letter_f(32, 32);  // 32 texels over 2.9 m: magnified
-    Show show = rotation_show(gobo);
+    Scene show = rotation_show(gobo);
     show.spots[0].optics.gobo_rotation_deg = 90.0f;
     const Image picture = render(show, gl::ViewMode::gobo);
     const auto turned = [&](double deg) {
@@ -674,7 +676,7 @@ TEST_F(RigRenderGLTest, GoboRotationTurnsThePictureCounterClockwiseAsSeenFromThe
 // height, and the turn keeps lengths.
 TEST_F(RigRenderGLTest, ANonSquareGoboTurnsRigidly) {
     const Image gobo = letter_f(24, 32);
-    Show show = rotation_show(gobo);
+    Scene show = rotation_show(gobo);
     show.spots[0].optics.gobo_rotation_deg = 30.0f;
     const Image picture = render(show, gl::ViewMode::gobo);
     const Share s = view_share(picture, show, kSize, 0.03, [&](glm::dvec2 uv) {
@@ -687,7 +689,7 @@ TEST_F(RigRenderGLTest, ANonSquareGoboTurnsRigidly) {
 // frustum (beam angle high, twice as wide), but the lit view keeps only the round cone of the
 // beam angle, as the reference's cone does. The debug views show the whole frustum.
 TEST_F(RigRenderGLTest, AWideGoboIsCutToTheRoundBeamOfTheBeamAngle) {
-    Show show = floor_show(above({0, 0, 0}, 7.0f, 60.0f));
+    Scene show = floor_show(above({0, 0, 0}, 7.0f, 60.0f));
     show.gobos.push_back({"wide", filled(16, 8, [](double, double) { return glm::vec3(1.0f); })});
     Spot s;
     s.name = "down";
@@ -731,7 +733,7 @@ struct Blob {
 };
 
 // The 4-connected bright parts of the picture on the floor (brighter than `threshold`).
-std::vector<Blob> bright_blobs(const Image& picture, const Show& show, glm::ivec2 size, double threshold) {
+std::vector<Blob> bright_blobs(const Image& picture, const Scene& show, glm::ivec2 size, double threshold) {
     const Spot& spot = show.spots[0];
     std::vector<int> label(std::size_t(size.x) * size.y, -1);
     const auto bright = [&](int x, int y) {
@@ -768,7 +770,7 @@ std::vector<Blob> bright_blobs(const Image& picture, const Show& show, glm::ivec
 }
 
 TEST_F(RigRenderGLTest, APrismMakesOneCopyOfTheGoboPerFacetWhereTheReferencePutsThem) {
-    Show show = floor_show(above({0.4f, 0.2f, 0}, 6.0f, 50.0f));
+    Scene show = floor_show(above({0.4f, 0.2f, 0}, 6.0f, 50.0f));
     show.gobos.push_back({"dot", centred_dot(64, 3.0)});
     Spot s;
     s.name = "spot";
@@ -806,7 +808,7 @@ TEST_F(RigRenderGLTest, APrismMakesOneCopyOfTheGoboPerFacetWhereTheReferencePuts
 // 6. Iris.
 
 TEST_F(RigRenderGLTest, TheIrisClosesTheBeamToItsRadiusInGoboWidths) {
-    Show show = rotation_show(open_white(16));
+    Scene show = rotation_show(open_white(16));
     const auto radius_of = [](glm::dvec2 uv) { return glm::length(uv - 0.5); };
 
     show.spots[0].optics.iris = 0.5f;  // radius 0.25 gobo widths
@@ -860,7 +862,7 @@ TEST_F(RigRenderGLTest, TheIrisClosesTheBeamToItsRadiusInGoboWidths) {
 TEST_F(RigRenderGLTest, ASecondGoboMultipliesTheFirst) {
     const Image f = letter_f(32, 32);
     const Image dots = dot_pattern(32, 32, {1.0f, 0.6f, 0.2f});
-    Show show = rotation_show(f);
+    Scene show = rotation_show(f);
     show.gobos.push_back({"dots", dots});
     show.spots[0].pan_deg = 15.0f;
     show.spots[0].tilt_deg = 10.0f;

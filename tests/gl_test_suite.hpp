@@ -5,11 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <vector>
 
+#include "previs/core/show.hpp"
 #include "previs/render/context.hpp"
 #include "previs/render/renderer.hpp"
 
 namespace previs::test {
+
+// A show with the spots the renderer is given: these suites test the pictures of spots placed
+// directly, as the renderer's API takes them (a rig's fixtures become spots through frame_spots,
+// which FixtureSpotTest covers).
+struct Scene : Show {
+    std::vector<Spot> spots;
+};
 
 class GlTestSuite : public ::testing::Test {
 protected:
