@@ -98,7 +98,7 @@ std::string render_args(const fs::path& show, const fs::path& out, const std::st
 // ---------------------------------------------------------------------------------------------
 // Renders
 
-TEST_F(CliTest, RenderDemoShowsTheSpotsLight) {
+TEST_F(CliTest, RenderDemoShowsTheRigsLight) {
     const fs::path lit_file = dir() / "lit.png";
     const Outcome lit_run = run(render_args(demo_show, lit_file));
     ASSERT_EQ(lit_run.status, 0) << lit_run;
@@ -114,9 +114,8 @@ TEST_F(CliTest, RenderDemoShowsTheSpotsLight) {
     const float lit_top = top_mean(b, 0.02f);
     EXPECT_GT(lit_top, 4.0f * lit_median + 0.1f) << "top 2% " << lit_top << ", median " << lit_median;
 
-    // The same show with every spot and moving head dark: only the house light remains.
+    // The same show with every fixture dark: only the house light remains.
     const fs::path dark_show = demo_copy("dark.json", [](nlohmann::json& show) {
-        for (auto& spot : show["spots"]) spot["intensity"] = 0;
         for (auto& fixture : show["rig"]["fixtures"]) fixture["look"]["dimmer"] = 0;
     });
     const fs::path dark_file = dir() / "dark.png";
@@ -128,10 +127,10 @@ TEST_F(CliTest, RenderDemoShowsTheSpotsLight) {
     const float dark_top = top_mean(db, 0.02f);
     EXPECT_LT(dark_top, 0.5f * lit_top) << "dark top 2% " << dark_top << ", lit " << lit_top;
     EXPECT_LT(mean(db), 0.75f * mean(b)) << "dark mean " << mean(db) << ", lit " << mean(b);
-    // Spots only add light: nowhere is the dark picture noticeably brighter.
+    // Lights only add light: nowhere is the dark picture noticeably brighter.
     std::size_t brighter = 0;
     for (std::size_t i = 0; i < b.size(); ++i) brighter += db[i] > b[i] + 2.0f / 255.0f;
-    EXPECT_LT(brighter, b.size() / 100) << brighter << " pixels brighter without the spots";
+    EXPECT_LT(brighter, b.size() / 100) << brighter << " pixels brighter without the fixtures";
 }
 
 TEST_F(CliTest, RenderIsRepeatable) {
@@ -197,7 +196,7 @@ TEST_F(CliTest, MissingShowFile) {
 
 TEST_F(CliTest, MalformedJson) {
     const fs::path show = dir() / "show.json", out = dir() / "out.png";
-    write_text(show, "{\n  \"venue\": \"" + demo_venue.string() + "\"\n  \"spots\": []\n}\n");
+    write_text(show, "{\n  \"venue\": \"" + demo_venue.string() + "\"\n  \"house_lux\": 3\n}\n");
     const Outcome r = run(render_args(show, out));
     expect_one_line_failure(r, out);
     EXPECT_NE(r.err.find(show.string() + ":3:"), std::string::npos) << r;
@@ -205,19 +204,33 @@ TEST_F(CliTest, MalformedJson) {
 }
 
 TEST_F(CliTest, UnknownGobo) {
-    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) { s["spots"][1]["gobo"] = "nosuch"; });
+    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) { s["rig"]["fixtures"][1]["look"]["gobo1"] = "Nosuch"; });
     const fs::path out = dir() / "out.png";
     const Outcome r = run(render_args(show, out));
     expect_one_line_failure(r, out);
-    EXPECT_NE(r.err.find("spots[1].gobo: unknown gobo \"nosuch\""), std::string::npos) << r;
+    EXPECT_NE(r.err.find("rig.fixtures[1].look.gobo1: unknown slot \"Nosuch\" of the first gobo wheel"), std::string::npos)
+        << r;
 }
 
-TEST_F(CliTest, BeamAngleOutOfRange) {
-    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) { s["spots"][0]["beam_angle"] = 190; });
+TEST_F(CliTest, ZoomOutOfRange) {
+    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) { s["rig"]["fixtures"][0]["look"]["zoom"] = 190; });
     const fs::path out = dir() / "out.png";
     const Outcome r = run(render_args(show, out));
     expect_one_line_failure(r, out);
-    EXPECT_NE(r.err.find("spots[0].beam_angle: 190 is out of range (0, 180)"), std::string::npos) << r;
+    EXPECT_NE(r.err.find("rig.fixtures[0].look.zoom: 190 is out of range [16, 16]"), std::string::npos) << r;
+}
+
+// A show written when there were plain spots: one line saying how to hang them as fixtures.
+TEST_F(CliTest, PlainSpotsAreRefused) {
+    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) {
+        s["spots"] = nlohmann::json::parse(R"([{"name": "FOH 1", "position": [-5.25, -1.5, 6.2], "gobo": "star"}])");
+    });
+    const fs::path out = dir() / "out.png";
+    const Outcome r = run(render_args(show, out));
+    expect_one_line_failure(r, out);
+    EXPECT_EQ(r.err, "previs: " + show.string() +
+                         ": spots: plain spots are gone: hang each as a fixture of type \"fixed_profile\" in "
+                         "rig.fixtures (see docs/show-format.md, \"From spots to fixtures\")\n");
 }
 
 TEST_F(CliTest, UnknownCameraListsTheCameras) {
@@ -257,11 +270,11 @@ TEST_F(CliTest, UnsupportedOutputExtension) {
     EXPECT_NE(r.err.find("unsupported image extension \".bmp\""), std::string::npos) << r;
 }
 
-TEST_F(CliTest, UnknownSpot) {
+TEST_F(CliTest, UnknownFixtureForTheDebugViews) {
     const fs::path out = dir() / "out.png";
     const Outcome r = run(render_args(demo_show, out, "--view gobo --spot 'FOH 99'"));
     expect_one_line_failure(r, out);
-    EXPECT_NE(r.err.find("unknown spot \"FOH 99\""), std::string::npos) << r;
+    EXPECT_EQ(r.err, "previs: " + demo_show.string() + ": unknown fixture \"FOH 99\"\n") << r;
 }
 
 TEST_F(CliTest, ScreenshotNeedsFrames) {

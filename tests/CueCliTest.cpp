@@ -468,6 +468,32 @@ TEST_F(CueCliTest, DemoCueList) {
     EXPECT_TRUE(fs::exists(out / "contact-sheet.png"));
 }
 
+// The demo's blackout is black: every light is a fixture the cue takes to dimmer 0. With the house
+// light off, cue 8's stills from every camera are black to the last pixel (a lit beam, a lit
+// surface or a glowing lens would show), where cue 1's from the same run are lit.
+TEST_F(CueCliTest, DemoBlackoutIsBlack) {
+    std::ifstream in(demo_show);
+    nlohmann::json show = nlohmann::json::parse(in);
+    show["venue"] = demo_venue.string();
+    show["cues"] = (source_dir / "venues/demo/cues.json").string();
+    show["house_lux"] = 0;
+    const fs::path file = dir() / "dark.json";
+    write_text(file, show.dump(2));
+    const fs::path out = dir() / "stills";
+    const Outcome r = run("stills " + quote(file) + " --cues '1, 8' --out " + quote(out) + " --size 320x180");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(read_text(out / "index.html").find(">8 blackout</a>"), std::string::npos);
+    for (const char* camera : {"foh", "side", "top"}) {
+        SCOPED_TRACE(camera);
+        const Picture blackout = read_picture(out / ("cue-8-" + std::string(camera) + ".png"));
+        ASSERT_EQ(blackout.pixels.size(), std::size_t(320 * 180 * blackout.channels));
+        EXPECT_EQ(*std::max_element(blackout.pixels.begin(), blackout.pixels.end()), 0.0f);
+        const Picture preset = read_picture(out / ("cue-1-" + std::string(camera) + ".png"));
+        const std::vector<float> b = preset.brightness();
+        EXPECT_GT(std::count_if(b.begin(), b.end(), [](float v) { return v > 0.1f; }), 320 * 180 / 50);
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad arguments are refused before any output is touched; writes stop at the first failure.
 

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "previs/core/playback.hpp"
+#include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/fixture_type_file.hpp"
@@ -903,6 +905,27 @@ TEST_F(CueFileTest, AutosaveOfANeverSavedFileIsOffered) {
     ASSERT_TRUE(io::autosave_cues(file(), every_kind(rig_), rig_));
     EXPECT_FALSE(fs::exists(file()));
     EXPECT_EQ(io::newer_autosave(file()), io::autosave_path(file()));
+}
+
+// Every light of the demo is a fixture its cues reach: the preset lights every one of them, the
+// blackout leaves none on (each spot the renderer gets is dark, whatever it points at).
+TEST(DemoCues, TheBlackoutLeavesNoLightOn) {
+    auto show = io::load_show(source_dir / "venues/demo/show.json");
+    ASSERT_TRUE(show) << show.error().message;
+    auto cues = io::load_cues(show->cues, show->rig);
+    ASSERT_TRUE(cues) << cues.error().message;
+    const auto spots_at_end_of = [&](std::size_t cue) {
+        const StillMoment moment = still_moment(*cues, cue);
+        const PlaybackState state = evaluate_playback(moment.list, moment.events, show->fixture_states, moment.time_s);
+        return frame_spots(*show, apply_playback(state, show->fixture_states), moment.time_s, 1.0 / 30.0);
+    };
+    const std::vector<Spot> preset = spots_at_end_of(0);
+    ASSERT_EQ(preset.size(), 26u);
+    for (const Spot& s : preset) EXPECT_GT(s.intensity * s.candela, 0.0f) << s.name;
+    ASSERT_EQ(cues->cues.back().label, "blackout");
+    const std::vector<Spot> blackout = spots_at_end_of(cues->cues.size() - 1);
+    ASSERT_EQ(blackout.size(), 26u);
+    for (const Spot& s : blackout) EXPECT_EQ(s.intensity, 0.0f) << s.name;
 }
 
 // ---------------------------------------------------------------------------------------------
