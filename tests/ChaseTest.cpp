@@ -177,7 +177,7 @@ TEST_F(DemoChase, WaveTravelsAcrossTheFixtures) {
 
 TEST_F(DemoChase, WritesCoverOnlyTheChosenFootprints) {
     const std::vector<std::size_t> chosen = numbered("201, 102");  // rig order: 102 first
-    ASSERT_EQ(chosen, (std::vector<std::size_t>{1, 7}));
+    ASSERT_EQ(chosen, (std::vector<std::size_t>{1, 15}));  // 201 after 101-107 and the profiles 111-118
     const std::vector<ChaseLook> at = looks(Chase::figure8, chosen, 1.0);
     const std::vector<FootprintWrite> writes = chase_writes(show.rig, chosen, at);
     // 102: a Profile 1200 Extended (32 slots) at 1.9; 201: a Spot 60 (8 slots) at 2.1.
@@ -186,7 +186,7 @@ TEST_F(DemoChase, WritesCoverOnlyTheChosenFootprints) {
     EXPECT_EQ(writes[0].universe, 1);
     EXPECT_EQ(writes[0].slot, 9);
     EXPECT_EQ(writes[0].values.size(), 32u);
-    EXPECT_EQ(writes[1].fixture, 7u);
+    EXPECT_EQ(writes[1].fixture, 15u);
     EXPECT_EQ(writes[1].universe, 2);
     EXPECT_EQ(writes[1].slot, 1);
     EXPECT_EQ(writes[1].values.size(), 8u);

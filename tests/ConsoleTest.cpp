@@ -446,8 +446,9 @@ TEST(ConsoleChase, RunsUntilInterrupted) {
     ASSERT_TRUE(server);
     const std::string where = "127.0.0.1:" + std::to_string(server->port());
     PrevisProcess console("console", {"--chase", "figure8", "--show", kDemoShow, "--connect", where}, true);
-    EXPECT_EQ(console.line(), "chase figure8: 16 fixtures (101-107, 201-209) in universes 1, 2 at 44 Hz to " + where);
-    ASSERT_TRUE(eventually([&] { return server->stats().requests >= 16 * 3; }));  // three frames
+    EXPECT_EQ(console.line(),
+              "chase figure8: 26 fixtures (101-107, 111-118, 201-209, 211-212) in universes 1, 2 at 44 Hz to " + where);
+    ASSERT_TRUE(eventually([&] { return server->stats().requests >= 26 * 3; }));  // three frames, a request a fixture
     EXPECT_EQ(console.interrupt_and_wait(), 0);
     const std::string summary = console.line();
     EXPECT_GE(frames_of(summary, "figure8"), 3) << summary;
