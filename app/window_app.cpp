@@ -143,7 +143,8 @@ void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::s
     const std::size_t spot_count = show.rig.fixtures.size();
     if (state.view != gl::ViewMode::lit && spot_count > 0) {
         const std::size_t i = std::min(std::size_t(state.debug_spot), spot_count - 1);
-        ImGui::SliderInt("of fixture", &state.debug_spot, 0, int(spot_count) - 1, show.rig.fixtures[i].name.c_str());
+        ImGui::SliderInt("of fixture", &state.debug_spot, 0, int(spot_count) - 1,
+                         show.rig.fixtures[i].name.c_str());
     }
     network_section(server, universes, stage, state.rate);
     ImGui::End();

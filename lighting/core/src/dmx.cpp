@@ -285,7 +285,8 @@ FixtureState decode(const FixtureType& type, const DmxMode& mode,
             wheel = type.color_wheel->slots[std::size_t(s.color_slot)].color;
         // White light adds to every primary; full white is the type's output whichever
         // emitters make it, so the sum stays a filter of at most 1.
-        const glm::vec3 rgb = color.additive ? glm::min(color.rgb + color.white, glm::vec3(1.0f)) : glm::vec3(1.0f);
+        const glm::vec3 rgb =
+            color.additive ? glm::min(color.rgb + color.white, glm::vec3(1.0f)) : glm::vec3(1.0f);
         s.color = wheel * (glm::vec3(1.0f) - color.cmy) * rgb * cto_filter(color.cto);
     }
     return s;

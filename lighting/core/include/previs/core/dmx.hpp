@@ -45,9 +45,8 @@ FixtureState decode(const FixtureType& type, const DmxMode& mode,
 // where it selects them, else the middle of the first range that does. Colour becomes the
 // colour wheel's slot `color_slot` times CMY (1 - colour / wheel colour) or, in a mode with
 // ColorAdd channels, those emitter levels (a white emitter takes the part the three share), with
-// CTO at 0. A gobo wheel whose mode has no
-// spinning rotate channel carries the spin instead of the slot. Channels of other parameters
-// keep their values in `footprint`.
+// CTO at 0. A gobo wheel whose mode has no spinning rotate channel carries the spin instead of
+// the slot. Channels of other parameters keep their values in `footprint`.
 void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& state, ParamSet params,
             std::span<std::uint8_t> footprint);
 

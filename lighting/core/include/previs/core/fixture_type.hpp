@@ -75,8 +75,8 @@ struct Wheel {
 enum class DimmerCurve { linear, square, s_curve };
 
 // A beam's edge softness without frost, as a profile's lens gives it: the part of the cone's
-// half-angle over which the light fades out. A PAR or a wash is softer (FixtureType::edge_softness);
-// full frost fades the cone over its whole half-angle.
+// half-angle over which the light fades out. A PAR or a wash is softer
+// (FixtureType::edge_softness); full frost fades the cone over its whole half-angle.
 inline constexpr float kSharpEdgeSoftness = 0.15f;
 
 struct FixtureType {

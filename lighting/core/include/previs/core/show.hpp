@@ -1,6 +1,6 @@
 // The show as the renderer and the UI see it: the venue's geometry, its cameras and the rig,
-// every light a fixture of a fixture type, with their physical states. Files are read into this by
-// previs::io; nothing here knows about files or GL.
+// every light a fixture of a fixture type, with their physical states. Files are read into
+// this by previs::io; nothing here knows about files or GL.
 #pragma once
 
 #include <cstddef>
@@ -62,7 +62,7 @@ struct TypeRef {
 struct Show {
     std::string venue_file;              // as the show file names it, relative to the show file
     Venue venue;
-    std::vector<Gobo> gobos;             // every image the rig's gobo wheels name, and "open", at least
+    std::vector<Gobo> gobos;             // at least "open" and every image the rig's wheels name
     Rig rig;                             // every light of the show
     std::vector<FixtureState> fixture_states;  // one per rig.fixtures, in the same order
     std::vector<TypeRef> type_refs;      // one per rig.types, in the same order
