@@ -90,7 +90,7 @@ int run_render(const RenderOptions& options) {
         std::size_t i = 0;
         while (i < spots.size() && spots[i].name != options.spot) ++i;
         if (i == spots.size())
-            return failure(options.show.string() + ": unknown spot \"" + options.spot + "\"");
+            return failure(options.show.string() + ": unknown fixture \"" + options.spot + "\"");
         settings.debug_spot = i;
     }
 

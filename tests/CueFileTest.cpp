@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "previs/core/playback.hpp"
+#include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/fixture_type_file.hpp"
@@ -231,8 +233,11 @@ TEST(DemoCues, TheShowNamesThemAndTheyLoad) {
     EXPECT_TRUE(strobe);
     EXPECT_TRUE(rotating_gobo);
 
-    // The first cue is a preset for the whole rig; the last leaves everything dark.
+    // The first cue is a preset for the whole rig; the last, the blackout, takes every fixture
+    // (every light of the show) to dimmer 0.
     EXPECT_EQ(cues->cues.front().fixtures.size(), show->rig.fixtures.size());
+    EXPECT_EQ(cues->cues.back().label, "blackout");
+    EXPECT_EQ(cues->cues.back().fixtures.size(), show->rig.fixtures.size());
     for (const CueFixture& f : cues->cues.back().fixtures) {
         EXPECT_TRUE(f.params.test(std::size_t(Param::Dimmer)));
         EXPECT_EQ(f.values.dimmer, 0.0f);
@@ -959,6 +964,27 @@ TEST_F(CueFileTest, SessionAutosaveWhenClosingAndAfterAFailure) {
     EXPECT_FALSE(io::autosave_session(session, missing, rig_, t0 + 11s));  // due again, fails again
 }
 
+// Every light of the demo is a fixture its cues reach: the preset lights every one of them, the
+// blackout leaves none on (each spot the renderer gets is dark, whatever it points at).
+TEST(DemoCues, TheBlackoutLeavesNoLightOn) {
+    auto show = io::load_show(source_dir / "venues/demo/show.json");
+    ASSERT_TRUE(show) << show.error().message;
+    auto cues = io::load_cues(show->cues, show->rig);
+    ASSERT_TRUE(cues) << cues.error().message;
+    const auto spots_at_end_of = [&](std::size_t cue) {
+        const StillMoment moment = still_moment(*cues, cue);
+        const PlaybackState state = evaluate_playback(moment.list, moment.events, show->fixture_states, moment.time_s);
+        return frame_spots(*show, apply_playback(state, show->fixture_states), moment.time_s, 1.0 / 30.0);
+    };
+    const std::vector<Spot> preset = spots_at_end_of(0);
+    ASSERT_EQ(preset.size(), 26u);
+    for (const Spot& s : preset) EXPECT_GT(s.intensity * s.candela, 0.0f) << s.name;
+    ASSERT_EQ(cues->cues.back().label, "blackout");
+    const std::vector<Spot> blackout = spots_at_end_of(cues->cues.size() - 1);
+    ASSERT_EQ(blackout.size(), 26u);
+    for (const Spot& s : blackout) EXPECT_EQ(s.intensity, 0.0f) << s.name;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The show file's "cues"
 
@@ -971,7 +997,7 @@ protected:
   "objects": [ { "name": "deck", "type": "box", "size": [4, 4, 1] } ],
   "cameras": [ { "name": "foh", "position": [0, -10, 3], "target": [0, 0, 1] } ]
 })");
-        write_text(dir() / "show.json", R"({"venue": "venue.json", "spots": [])" + extra + "}");
+        write_text(dir() / "show.json", R"({"venue": "venue.json")" + extra + "}");
         return dir() / "show.json";
     }
 };

@@ -9,7 +9,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -220,15 +219,11 @@ TEST_F(ShowWriteTest, AnEmptyRigAndNoCueFile) {
     expect_same_show(show, load(dir() / "show.json"));
 }
 
-// The demo's rig (its plain spots left out: a show file no longer holds them), looks given by
-// aim points and wheel slot names, saved beside it: the same show, and then the same bytes.
+// The demo's rig, looks given by aim points and wheel slot names, saved beside it: the same
+// show, and then the same bytes.
 TEST_F(ShowWriteTest, DemoRigSavesLoadsAndSavesTheSameBytes) {
     const fs::path demo = dir() / "demo";
     fs::copy(source_dir / "venues/demo", demo, fs::copy_options::recursive);
-    nlohmann::json json = nlohmann::json::parse(read_text(demo / "show.json"));
-    json.erase("spots");
-    write_text(demo / "show.json", json.dump(2));
-
     const Show original = load(demo / "show.json");
     ASSERT_GE(original.rig.fixtures.size(), 16u);
     ASSERT_TRUE(io::save_show(demo / "saved.json", original));
@@ -331,18 +326,6 @@ TEST_F(ShowWriteTest, ASaveOverADirectoryFailsAndLeavesIt) {
     EXPECT_EQ(saved.error().message, (dir() / "taken.json").string() + ": cannot save: rename: " + std::strerror(EISDIR));
     EXPECT_EQ(read_text(dir() / "taken.json" / "keep.txt"), "precious");
     EXPECT_EQ(list_dir(dir()), (std::vector<std::string>{"show.json", "taken.json", "venue.json"}));
-}
-
-TEST_F(ShowWriteTest, PlainSpotsAreRefusedNotDropped) {
-    Show show = load(write_show(two_fixtures));
-    show.spots.push_back(Spot{});
-    auto saved = io::save_show(dir() / "out.json", show);
-    ASSERT_FALSE(saved);
-    EXPECT_EQ(saved.error().message,
-              (dir() / "out.json").string() +
-                  ": cannot save: the show has 1 plain spots, which a show file no longer holds (make them "
-                  "fixtures of the rig)");
-    EXPECT_FALSE(fs::exists(dir() / "out.json"));
 }
 
 TEST_F(ShowWriteTest, AutosaveBesideTheFileIsOfferedRecoveredAndDiscarded) {

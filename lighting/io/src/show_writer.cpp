@@ -89,7 +89,6 @@ std::filesystem::path relative_to(const std::filesystem::path& path, const std::
 }  // namespace
 
 std::string show_to_json(const Show& show, const std::filesystem::path& file) {
-    assert(show.spots.empty());
     assert(show.type_refs.size() == show.rig.types.size());
     assert(show.fixture_states.size() == show.rig.fixtures.size());
     std::string out = "{\n";
@@ -112,9 +111,6 @@ std::string show_to_json(const Show& show, const std::filesystem::path& file) {
 }
 
 Result<void> save_show(const std::filesystem::path& file, const Show& show) {
-    if (!show.spots.empty())
-        return fail(file.string() + ": cannot save: the show has " + std::to_string(show.spots.size()) +
-                    " plain spots, which a show file no longer holds (make them fixtures of the rig)");
     return write_file_atomic(file, show_to_json(show, file));
 }
 
