@@ -6,6 +6,7 @@ add_executable(previs
   bench_rig.cpp
   console_command.cpp
   contact_sheet.cpp
+  command_line_panel.cpp
   cue_panel.cpp
   cue_render.cpp
   exposure_panel.cpp

@@ -71,6 +71,7 @@ struct WindowOptions {
     std::filesystem::path cues;  // the cue list; empty: the show's own (see cue_file_of)
     bool go = false;             // GO at start (`previs replay`)
     std::optional<float> ev;     // --ev: the show's exposure replaced (EV100)
+    std::vector<std::string> commands;  // command lines (command_line.hpp) run at start, in order
 };
 int run_window(const WindowOptions& options);
 

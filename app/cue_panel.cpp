@@ -11,15 +11,16 @@
 
 namespace previs::app {
 
-namespace {
-
-void save(const Show& show, CuePanelState& state) {
+bool save_cue_list(const Show& show, CuePanelState& state) {
     if (auto saved = io::save_session(state.session, state.file, show.rig); !saved) {
         state.message = saved.error().message;
-        return;
+        return false;
     }
     state.message = "saved " + state.file.filename().string();
+    return true;
 }
+
+namespace {
 
 void record(Stage& stage, Playback& playback, CuePanelState& state, const PlaybackState& output, double t,
             Stage::Time now) {
@@ -183,7 +184,7 @@ void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState
         // ImGui 1.86 names only a few letter keys; its GLFW backend indexes the others by GLFW
         // key code, which for letters is the upper-case ASCII code. (The Show panel saves the
         // show on the same keys.)
-        if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save(show, state);
+        if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save_cue_list(show, state);
     }
 
     layout.begin(Dock::bottom, "Cues");
@@ -224,7 +225,7 @@ void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState
         ImGui::EndTable();
     }
     cue_editor(stage, state, now);
-    if (ImGui::Button("save")) save(show, state);
+    if (ImGui::Button("save")) save_cue_list(show, state);
     ImGui::SameLine();
     ImGui::TextDisabled("%s%s", state.file.filename().string().c_str(),
                         state.session.autosave().dirty() ? " (changed)" : "");

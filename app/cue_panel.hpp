@@ -33,6 +33,9 @@ struct CuePanelState {
 void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState& state,
                const PlaybackState& output, double t, Stage::Time now, WindowLayout& layout);
 
+// Saves the list over its file (the message says so, or why not); whether it saved.
+bool save_cue_list(const Show& show, CuePanelState& state);
+
 // Writes the autosave when the session has it due (io::autosave_session), or with `closing`
 // whatever it lacks; a failure is shown in the panel, or with `closing` on stderr.
 void autosave(const Show& show, CuePanelState& state, Stage::Time now, bool closing = false);

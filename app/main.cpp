@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "frame_size.hpp"
 #include "option_checks.hpp"
+#include "previs/core/command_line.hpp"
 #include "previs/core/exposure.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -72,6 +73,14 @@ int main(int argc, char** argv) {
     cli.add_option("--screenshot", window.screenshot, "With --frames: save the last frame here");
     cli.add_option("--select", window.select, "Fixtures selected at start, e.g. \"101-104, 201\"");
     cli.add_option("--cues", window.cues, "Cue file (default: the show's, or SHOW.cues.json beside it)");
+    cli.add_option("--command", window.commands,
+                   "A command line to run at start, e.g. \"patch led_par 4\" (again for more, in order)")
+        ->check(CLI::Validator(
+            [](std::string& line) {
+                auto command = previs::parse_command(line);
+                return command ? std::string() : command.error().message;
+            },
+            "COMMAND"));
     add_network_options(&cli, window.network);
     add_exposure_option(&cli, window.ev);
 

@@ -8,17 +8,21 @@
 
 namespace previs::app {
 
-namespace {
-
-void save(const Show& show, ShowPanelState& state) {
+bool save_show_file(const Show& show, ShowPanelState& state) {
     if (auto saved = io::save_show(state.file, show); !saved) {
         state.message = saved.error().message;
-        return;
+        return false;
     }
     state.changes.saved();
     state.message = "saved " + state.file.filename().string();
-    if (auto discarded = io::discard_autosave(state.file); !discarded) state.message = discarded.error().message;
+    if (auto discarded = io::discard_autosave(state.file); !discarded) {
+        state.message = discarded.error().message;
+        return false;
+    }
+    return true;
 }
+
+namespace {
 
 void autosave(const Show& show, ShowPanelState& state, AutosaveClock::Time now) {
     if (!state.changes.due(now)) return;
@@ -42,9 +46,9 @@ ShowPanelState open_show_panel(const std::filesystem::path& file) {
 void show_panel(Show& show, ShowPanelState& state, AutosaveClock::Time now) {
     const ImGuiIO& io = ImGui::GetIO();
     // ImGui 1.86 indexes letter keys by their GLFW key code, the upper-case ASCII code.
-    if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save(show, state);
+    if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save_show_file(show, state);
 
-    if (ImGui::Button("save show")) save(show, state);
+    if (ImGui::Button("save show")) save_show_file(show, state);
     ImGui::SameLine();
     ImGui::TextDisabled("%s%s", state.file.filename().string().c_str(), state.changes.dirty() ? " (changed)" : "");
     if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());

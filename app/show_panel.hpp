@@ -29,6 +29,9 @@ struct ShowPanelState {
 // The state for the show opened from `file`, with its autosave offered when newer.
 ShowPanelState open_show_panel(const std::filesystem::path& file);
 
+// Saves the show over its file (the message says so, or why not); whether it saved.
+bool save_show_file(const Show& show, ShowPanelState& state);
+
 // The panel's sections (inside a window the caller opened), ctrl+S, and the autosave when due.
 void show_panel(Show& show, ShowPanelState& state, AutosaveClock::Time now);
 

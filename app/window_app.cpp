@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "command_line_panel.hpp"
 #include "commands.hpp"
 #include "cue_panel.hpp"
 #include "fixture_panel.hpp"
@@ -230,6 +231,8 @@ int run_window(const WindowOptions& options) {
     control::FrameStep step(*show, stage_settings(options.network));
     RigEditor rig(*show, cues.session.list(), step.stage(), std::chrono::steady_clock::now());
     if (auto prepared = prepare_patch_panel(rig.patch, options.show); !prepared) return failure(prepared.error().message);
+    CommandLineState command_line;
+    command_line.queued.assign(options.commands.begin(), options.commands.end());
     int frame = 0;
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
@@ -261,6 +264,8 @@ int run_window(const WindowOptions& options) {
             panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
             section("Show");
             show_panel(*show, show_panel_state, now);
+            section("Command");
+            command_line_section(command_line, {*show, rig, fixtures, show_panel_state, cues});
         }
         ImGui::End();
         if (layout.begin(Dock::right, "Rig")) {
@@ -283,6 +288,7 @@ int run_window(const WindowOptions& options) {
         handle_mouse(orbit, *show, stage, now, fixtures, rig, show_panel_state.exposure, view);
         rig_overlay(*show, rig, fixtures, orbit.camera(), view);
         autosave(*show, cues, now);
+        run_queued_command(command_line, {*show, rig, fixtures, show_panel_state, cues});
         // A recovered show replaces the one opened, with everything built on its rig; the cue
         // list (not edited yet: the prompt comes first) is read again against the recovered rig.
         std::optional<CueList> recovered_cues;
@@ -346,6 +352,10 @@ int run_window(const WindowOptions& options) {
     // Unsaved changes survive the window too: the next start offers them for recovery.
     autosave(*show, cues, std::chrono::steady_clock::now(), true);
     close_show_panel(*show, show_panel_state);
+    if (!command_line.queued.empty())
+        exit_code = failure("the window closed before " + std::to_string(command_line.queued.size()) +
+                            " --command lines ran (give more --frames)");
+    if (command_line.refused_queued > 0) exit_code = EXIT_FAILURE;
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

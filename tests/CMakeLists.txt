@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # FooTest: needs nothing. FooGLTest: needs a GL context (EGL; llvmpipe without a GPU).
 add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp
-                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp
+                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp CommandLineTest.cpp
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
                           AutosaveClockTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)

@@ -429,6 +429,52 @@ TEST_F(CliWindowTest, OffersANewerShowAutosaveBeforeTheCueLists) {
     EXPECT_TRUE(fs::exists(venue / "cues.json.autosave"));
 }
 
+// A designer builds a rig from nothing in the window: four LED PARs patched, selected and hung on
+// the front truss (a hang undone and redone), the show saved; opened again, it saves the same
+// bytes. The window's command line drives the same rig edits and saves as the Patch panel.
+TEST_F(CliWindowTest, BuildsARigSavesAndReopensIt) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path venue = dir() / "empty";
+    fs::create_directories(venue);
+    fs::copy(source_dir / "venues/demo/venue.json", venue / "venue.json");
+    fs::copy(source_dir / "venues/demo/meshes", venue / "meshes", fs::copy_options::recursive);
+    const fs::path show = venue / "show.json";
+    write_text(show, R"({"venue": "venue.json"})");
+    const fs::path shot = dir() / "built.png";
+    const Outcome built = run(quote(show.string()) +
+                              " --no-network --command \"patch led_par 4\" --command \"select 1-4\""
+                              " --command \"hang -3,-1.5,6.4 3,-1.5,6.4\" --command undo --command redo"
+                              " --command save --frames 16 --screenshot " + quote(shot));
+    ASSERT_EQ(built.status, 0) << built;
+    EXPECT_NE(built.out.find("command \"save\": saved show.json and show.cues.json"), std::string::npos) << built;
+    const std::string saved = read_text(show);
+    const nlohmann::json json = nlohmann::json::parse(saved);
+    EXPECT_EQ(json["rig"]["fixture_types"], nlohmann::json::parse(R"({"led_par": "led_par"})"));
+    const nlohmann::json& fixtures = json["rig"]["fixtures"];
+    ASSERT_EQ(fixtures.size(), 4u) << saved;
+    // Evenly along the 6 m line, at (k + 0.5) / 4; the 0.3 m body's base against the truss.
+    const float xs[] = {-2.25f, -0.75f, 0.75f, 2.25f};
+    for (std::size_t k = 0; k < 4; ++k) {
+        EXPECT_EQ(fixtures[k]["number"], int(k) + 1);
+        EXPECT_EQ(fixtures[k]["address"], int(k) * 4 + 1);
+        EXPECT_EQ(fixtures[k]["position"], nlohmann::json::array({xs[k], -1.5, 6.25})) << k;
+    }
+    EXPECT_TRUE(fs::exists(shot));
+
+    const Outcome reopened = run(quote(show.string()) + " --no-network --command save --frames 3 --screenshot " +
+                                 quote(dir() / "reopened.png"));
+    ASSERT_EQ(reopened.status, 0) << reopened;
+    EXPECT_EQ(read_text(show), saved);
+}
+
+// A line the command line cannot read is refused before the window opens.
+TEST_F(CliTest, BadCommandIsRefusedBeforeTheWindowOpens) {
+    const Outcome r = run(quote(demo_show) + " --command \"hang 0,0,6\" --frames 1");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.err.find("hang: expected two points X,Y,Z X,Y,Z (metres), the truss's ends"), std::string::npos) << r;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The network benchmark (loopback, an ephemeral port)
 

@@ -5,6 +5,7 @@ add_library(previs_core
   src/camera.cpp
   src/cue.cpp
   src/cue_edit.cpp
+  src/command_line.cpp
   src/cue_session.cpp
   src/dmx.cpp
   src/exposure.cpp

@@ -1,0 +1,101 @@
+#include "command_line_panel.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <iostream>
+#include <variant>
+
+#include "previs/core/command_line.hpp"
+#include "previs/io/fixture_library.hpp"
+
+namespace previs::app {
+
+namespace {
+
+// The index in show.rig.types of the type a patch names: the show's own name for it, else a type
+// file (a built-in such as "led_par"), loaded into the show.
+Result<std::size_t> patch_type(const std::string& name, const CommandTargets& t) {
+    for (std::size_t i = 0; i < t.show.type_refs.size(); ++i)
+        if (t.show.type_refs[i].name == name) return i;
+    return io::add_fixture_type(t.show, name, t.rig.patch.show_dir);
+}
+
+// What the line did, or why not; an edit goes in at the start of the next frame (RigEditor).
+Result<std::string> run(const Command& command, const CommandTargets& t) {
+    if (const auto* patch = std::get_if<PatchCommand>(&command)) {
+        const auto type = patch_type(patch->type, t);
+        if (!type) return std::unexpected(type.error());
+        const AddFixtures add{.type = *type, .count = patch->count, .first_number = patch->number,
+                              .universe = patch->universe.value_or(1), .first_address = patch->address,
+                              .position = {0.0f, 0.0f, t.rig.patch.trim_m}, .spacing_m = t.rig.patch.spacing_m};
+        auto edit = plan_add(t.show.rig, add);
+        if (!edit) return std::unexpected(edit.error());
+        t.rig.patch.pending = std::move(*edit);
+        return "patched " + std::to_string(patch->count) + " x " + patch->type;
+    }
+    if (const auto* select = std::get_if<SelectCommand>(&command)) {
+        if (!select_fixtures(t.show, t.fixtures, select->numbers))
+            return fail("select: expected fixture numbers such as \"101-104, 201\", got \"" + select->numbers + "\"");
+        return "selected " + std::to_string(selected_fixtures(t.fixtures).size()) + " fixtures";
+    }
+    if (const auto* hang = std::get_if<HangCommand>(&command)) {
+        const std::vector<std::size_t> selection = selected_fixtures(t.fixtures);
+        if (selection.empty()) return fail("hang: no fixture is selected");
+        auto edit = plan_hang(t.show.rig, selection, hang->from, hang->to);
+        if (!edit) return std::unexpected(edit.error());
+        t.rig.patch.pending = std::move(*edit);
+        return "hung " + std::to_string(selection.size()) + " fixtures";
+    }
+    if (std::holds_alternative<SaveCommand>(command)) {
+        // As ctrl+S: the show and its cue list.
+        if (!save_show_file(t.show, t.show_panel)) return fail(t.show_panel.message);
+        if (!save_cue_list(t.show, t.cues)) return fail(t.cues.message);
+        return "saved " + t.show_panel.file.filename().string() + " and " + t.cues.file.filename().string();
+    }
+    if (std::holds_alternative<UndoCommand>(command)) {
+        t.rig.undo = true;
+        return std::string("undo");
+    }
+    t.rig.redo = true;
+    return std::string("redo");
+}
+
+// Parses and runs `line`, leaving its answer in the state; whether it was carried out.
+bool answer(CommandLineState& state, const std::string& line, const CommandTargets& targets) {
+    auto command = parse_command(line);
+    auto done = command ? run(*command, targets) : std::unexpected(command.error());
+    state.failed = !done;
+    state.message = done ? *done : done.error().message;
+    return bool(done);
+}
+
+}  // namespace
+
+void command_line_section(CommandLineState& state, const CommandTargets& targets) {
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::InputTextWithHint("##command", "patch led_par 4 | select 1-4 | hang x,y,z x,y,z | save",
+                                 &state.typed, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        if (answer(state, state.typed, targets)) state.typed.clear();
+        ImGui::SetKeyboardFocusHere(-1);  // ready for the next line
+    }
+    if (!state.message.empty()) {
+        if (state.failed) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 90, 255));
+        ImGui::TextWrapped("%s", state.message.c_str());
+        if (state.failed) ImGui::PopStyleColor();
+    }
+}
+
+void run_queued_command(CommandLineState& state, const CommandTargets& targets) {
+    if (state.queued.empty() || targets.rig.patch.pending || targets.rig.undo || targets.rig.redo) return;
+    const std::string line = std::move(state.queued.front());
+    state.queued.pop_front();
+    if (answer(state, line, targets)) {
+        std::cout << "command \"" << line << "\": " << state.message << std::endl;
+    } else {
+        std::cerr << "previs: command \"" << line << "\": " << state.message << "\n";
+        ++state.refused_queued;
+    }
+}
+
+}  // namespace previs::app

@@ -1,0 +1,40 @@
+// The window's command line (previs::parse_command): typed in the Stage panel, or queued from
+// `--command` at start. Each line is carried out through the same rig edits, selection and saves
+// as the panels, one line a frame once the edit before it is in the show.
+#pragma once
+
+#include <deque>
+#include <string>
+
+#include "cue_panel.hpp"
+#include "fixture_panel.hpp"
+#include "rig_view.hpp"
+#include "show_panel.hpp"
+
+namespace previs::app {
+
+struct CommandLineState {
+    std::string typed;
+    std::deque<std::string> queued;  // from --command, in order
+    std::string message;             // what the last line did, or why not
+    bool failed = false;             // the last line was refused
+    int refused_queued = 0;          // queued lines refused: the window then exits non-zero
+};
+
+// What the command line works on: the window's show and the panels' states.
+struct CommandTargets {
+    Show& show;
+    RigEditor& rig;
+    FixturePanelState& fixtures;
+    ShowPanelState& show_panel;
+    CuePanelState& cues;
+};
+
+// The input field and the last line's answer, inside a window the caller opened.
+void command_line_section(CommandLineState& state, const CommandTargets& targets);
+
+// The next queued line, once the rig has no edit waiting to go in (call once a frame). A refused
+// line is reported on stderr.
+void run_queued_command(CommandLineState& state, const CommandTargets& targets);
+
+}  // namespace previs::app

@@ -1,0 +1,135 @@
+#include "previs/core/command_line.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "previs/core/dmx.hpp"
+#include "previs/core/rig_edit.hpp"
+
+namespace previs {
+
+namespace {
+
+constexpr const char* kCommands = "(patch, select, hang, save, undo, redo)";
+
+std::vector<std::string_view> words(std::string_view line) {
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+        if (i > start) out.push_back(line.substr(start, i - start));
+    }
+    return out;
+}
+
+std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+
+// A whole word as an integer in [lo, hi].
+std::optional<int> whole_number(std::string_view word, int lo, int hi) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (ec != std::errc() || end != word.data() + word.size() || value < lo || value > hi) return std::nullopt;
+    return value;
+}
+
+// "X,Y,Z" in metres, each finite and within the show file's coordinates.
+std::optional<glm::vec3> point(std::string_view word) {
+    glm::vec3 p{0.0f};
+    const char* at = word.data();
+    const char* const end = word.data() + word.size();
+    for (int axis = 0; axis < 3; ++axis) {
+        if (axis > 0) {
+            if (at == end || *at != ',') return std::nullopt;
+            ++at;
+        }
+        const auto [next, ec] = std::from_chars(at, end, p[axis]);
+        if (ec != std::errc() || !std::isfinite(p[axis]) || std::abs(p[axis]) > kMaxCoordinate) return std::nullopt;
+        at = next;
+    }
+    if (at != end) return std::nullopt;
+    return p;
+}
+
+Result<Command> parse_patch(std::span<const std::string_view> args) {
+    if (args.empty()) return fail("patch: expected a fixture type");
+    PatchCommand patch;
+    patch.type = std::string(args[0]);
+    std::size_t i = 1;
+    if (i < args.size() && args[i] != "at" && args[i] != "number") {
+        const auto count = whole_number(args[i], 1, kMaxAddCount);
+        if (!count)
+            return fail("patch: expected a fixture count 1.." + std::to_string(kMaxAddCount) + ", got " +
+                        quoted(args[i]));
+        patch.count = *count;
+        ++i;
+    }
+    while (i < args.size()) {
+        const std::string_view key = args[i];
+        if (key != "at" && key != "number") return fail("patch: unexpected " + quoted(key));
+        if (i + 1 == args.size()) return fail("patch: expected a value after " + quoted(key));
+        const std::string_view value = args[i + 1];
+        if (key == "at") {
+            const std::size_t dot = value.find('.');
+            const auto universe = dot == std::string_view::npos ? std::nullopt
+                                                                : whole_number(value.substr(0, dot), 1, kMaxUniverse);
+            const auto address = dot == std::string_view::npos
+                                     ? std::nullopt
+                                     : whole_number(value.substr(dot + 1), 1, kSlotsPerUniverse);
+            if (!universe || !address)
+                return fail("patch: expected UNIVERSE.ADDRESS (1.." + std::to_string(kMaxUniverse) + " . 1.." +
+                            std::to_string(kSlotsPerUniverse) + ") after \"at\", got " + quoted(value));
+            patch.universe = universe;
+            patch.address = address;
+        } else {
+            const auto number = whole_number(value, 1, kMaxFixtureNumber);
+            if (!number)
+                return fail("patch: expected a fixture number 1.." + std::to_string(kMaxFixtureNumber) +
+                            " after \"number\", got " + quoted(value));
+            patch.number = number;
+        }
+        i += 2;
+    }
+    return patch;
+}
+
+Result<Command> parse_hang(std::span<const std::string_view> args) {
+    if (args.size() != 2) return fail("hang: expected two points X,Y,Z X,Y,Z (metres), the truss's ends");
+    HangCommand hang;
+    for (std::size_t k = 0; k < 2; ++k) {
+        const auto p = point(args[k]);
+        if (!p)
+            return fail("hang: expected a point X,Y,Z within " + std::to_string(int(kMaxCoordinate)) +
+                        " m, got " + quoted(args[k]));
+        (k == 0 ? hang.from : hang.to) = *p;
+    }
+    return hang;
+}
+
+}  // namespace
+
+Result<Command> parse_command(std::string_view line) {
+    const std::vector<std::string_view> all = words(line);
+    if (all.empty()) return fail(std::string("expected a command ") + kCommands);
+    const std::string_view name = all[0];
+    const std::span<const std::string_view> args(all.data() + 1, all.size() - 1);
+    if (name == "patch") return parse_patch(args);
+    if (name == "hang") return parse_hang(args);
+    if (name == "select") {
+        if (args.empty()) return fail("select: expected fixture numbers such as \"101-104, 201\"");
+        const std::size_t from = line.find(args.front());
+        return SelectCommand{std::string(line.substr(from, line.find_last_not_of(" \t") + 1 - from))};
+    }
+    if (name == "save" || name == "undo" || name == "redo") {
+        if (!args.empty()) return fail(std::string(name) + ": unexpected " + quoted(args[0]));
+        if (name == "save") return SaveCommand{};
+        if (name == "undo") return UndoCommand{};
+        return RedoCommand{};
+    }
+    return fail("unknown command " + quoted(name) + " " + kCommands);
+}
+
+}  // namespace previs
