@@ -1,4 +1,4 @@
-// The window's rig building around its panels: the Rig window (undo, redo and the patch panel),
+// The window's rig building around its panels: the Patch tab (undo, redo and the patch panel),
 // rig edits and undo steps put into the show between frames (so no part of a frame sees the rig
 // change under it), the clicks that hang fixtures, and the selection drawn over the 3D view.
 #pragma once
@@ -30,7 +30,7 @@ struct RigEditor {
     bool undo = false, redo = false;  // asked for by the buttons
 };
 
-// The Rig window.
+// The Patch tab, inside a window the caller opened.
 void rig_panel(Show& show, RigEditor& editor, const FixturePanelState& fixtures);
 
 // At the start of a frame, before anything reads the rig: an undo or redo (the buttons, or ctrl+Z
