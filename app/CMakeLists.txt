@@ -14,6 +14,7 @@ add_executable(previs
   frame_size.cpp
   option_checks.cpp
   orbit_camera.cpp
+  recovery_prompt.cpp
   patch_panel.cpp
   render_command.cpp
   replay_command.cpp

@@ -8,6 +8,7 @@
 
 #include "previs/core/cue_edit.hpp"  // next_cue_number
 #include "previs/io/cue_file.hpp"
+#include "recovery_prompt.hpp"
 
 namespace previs::app {
 
@@ -144,28 +145,13 @@ void cue_editor(Stage& stage, CuePanelState& state, Stage::Time now) {
     }
 }
 
-void recovery_prompt(const Show& show, CuePanelState& state, Stage::Time now) {
-    if (!state.recovery) return;
-    ImGui::OpenPopup("Recover cues?");
-    if (ImGui::BeginPopupModal("Recover cues?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::Text("%s is newer than %s:\nthe last session's changes were not saved.",
-                    state.recovery->filename().string().c_str(), state.file.filename().string().c_str());
-        if (ImGui::Button("recover")) {
-            if (auto recovered = io::recover_session(state.session, *state.recovery, show.rig, now))
-                state.message = "recovered " + state.recovery->filename().string() + " (not saved yet)";
-            else
-                state.message = recovered.error().message;
-            state.recovery.reset();
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("discard")) {
-            if (auto discarded = io::discard_autosave(state.file); !discarded) state.message = discarded.error().message;
-            state.recovery.reset();
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::EndPopup();
-    }
+void cue_recovery_prompt(const Show& show, CuePanelState& state, Stage::Time now) {
+    const auto chosen = recovery_prompt("Recover cues?", "the cue list", state.file, state.recovery, state.message);
+    if (!chosen) return;
+    if (auto recovered = io::recover_session(state.session, *chosen, show.rig, now))
+        state.message = "recovered " + chosen->filename().string() + " (not saved yet)";
+    else
+        state.message = recovered.error().message;
 }
 
 }  // namespace
@@ -233,7 +219,7 @@ void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState
     ImGui::End();
     // Last of the frame's windows: ImGui 1.86 asserts on a window begun after an open modal
     // (ocornut/imgui#4920, fixed in 1.87).
-    recovery_prompt(show, state, now);
+    cue_recovery_prompt(show, state, now);
 }
 
 void autosave(const Show& show, CuePanelState& state, Stage::Time now, bool closing) {

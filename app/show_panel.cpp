@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "previs/io/show_file.hpp"
+#include "recovery_prompt.hpp"
 
 namespace previs::app {
 
@@ -59,38 +60,21 @@ void show_panel(Show& show, ShowPanelState& state, AutosaveClock::Time now) {
 
 std::optional<Show> show_recovery_prompt(ShowPanelState& state, AutosaveClock::Time now,
                                          const AcceptShow& accept) {
-    if (!state.recovery) return std::nullopt;
-    std::optional<Show> recovered;
-    ImGui::OpenPopup("Recover show?");
-    if (ImGui::BeginPopupModal("Recover show?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::Text("%s is newer than %s:\nthe last session's changes to the show were not saved.",
-                    state.recovery->filename().string().c_str(), state.file.filename().string().c_str());
-        if (ImGui::Button("recover")) {
-            auto show = io::load_show(*state.recovery);
-            if (show)
-                if (auto library = io::add_gobo_library(*show); !library) show = std::unexpected(library.error());
-            if (show)
-                if (auto accepted = accept(*show); !accepted) show = std::unexpected(accepted.error());
-            if (show) {
-                recovered = std::move(*show);
-                state.message = "recovered " + state.recovery->filename().string() + " (not saved yet)";
-                state.changes.changed(now);
-                state.changes.autosaved();  // it is the autosave
-            } else {
-                state.message = show.error().message;
-            }
-            state.recovery.reset();
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("discard")) {
-            if (auto discarded = io::discard_autosave(state.file); !discarded) state.message = discarded.error().message;
-            state.recovery.reset();
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::EndPopup();
+    const auto chosen = recovery_prompt("Recover show?", "the show", state.file, state.recovery, state.message);
+    if (!chosen) return std::nullopt;
+    auto show = io::load_show(*chosen);
+    if (show)
+        if (auto library = io::add_gobo_library(*show); !library) show = std::unexpected(library.error());
+    if (show)
+        if (auto accepted = accept(*show); !accepted) show = std::unexpected(accepted.error());
+    if (!show) {
+        state.message = show.error().message;
+        return std::nullopt;
     }
-    return recovered;
+    state.message = "recovered " + chosen->filename().string() + " (not saved yet)";
+    state.changes.changed(now);
+    state.changes.autosaved();  // it is the autosave
+    return std::move(*show);
 }
 
 void close_show_panel(const Show& show, ShowPanelState& state) {
