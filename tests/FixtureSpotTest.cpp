@@ -49,6 +49,7 @@ FixtureType make_type() {
     t.zoom_min_deg = 10.0f;
     t.zoom_max_deg = 40.0f;
     t.luminous_flux_lm = 20000.0f;
+    t.body_size = {0.45f, 0.32f, 0.75f};  // not FixtureType's default, nor Spot's
     t.gobo_wheels.push_back(Wheel{"Gobo 1", {open_slot(), gobo_slot("Star", "star"), gobo_slot("Dots", "dots")}});
     t.gobo_wheels.push_back(Wheel{"Gobo 2", {open_slot(), gobo_slot("Lines", "lines"), gobo_slot("Mine", "mine")}});
     t.prism_wheel = Wheel{"Prism", {prism_slot("Open", 0, false), prism_slot("3-facet", 3, false),
@@ -207,6 +208,7 @@ TEST(FixtureSpot, CopiesTheFixtureAndTheState) {
     EXPECT_EQ(spot.name, "Spot 1");
     EXPECT_EQ(spot.position, glm::vec3(1.0f, -1.5f, 6.2f));
     EXPECT_EQ(spot.mounting_deg, glm::vec3(0.0f, 0.0f, 30.0f));
+    EXPECT_EQ(spot.body_size, glm::vec3(0.45f, 0.32f, 0.75f));
     EXPECT_EQ(spot.pan_deg, -42.5f);
     EXPECT_EQ(spot.tilt_deg, 31.0f);
     EXPECT_EQ(spot.beam_angle_deg, 18.0f);

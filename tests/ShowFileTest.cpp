@@ -19,6 +19,8 @@
 
 #include "previs/core/aim.hpp"
 #include "previs/core/fixture_spot.hpp"
+#include "previs/core/raycast.hpp"
+#include "previs/core/rig_edit.hpp"
 #include "previs/io/fixture_type_file.hpp"
 #include "previs/io/gobo_file.hpp"
 #include "previs/io/image_file.hpp"
@@ -967,26 +969,43 @@ TEST(DemoShow, TheOldSpotsAreFixedProfiles) {
         EXPECT_EQ(f.universe, foh ? 1 : 2) << f.name;
         EXPECT_EQ(f.address, 200 + f.number % 10) << f.name;
         EXPECT_FLOAT_EQ(f.position.y, foh ? -1.5f : 2.5f) << f.name;
-        EXPECT_FLOAT_EQ(f.position.z, 6.2f) << f.name;
+        EXPECT_FLOAT_EQ(f.position.z, 6.095f) << f.name;
         EXPECT_FLOAT_EQ(show->fixture_states[i].dimmer, 0.25f) << f.name;
     }
     EXPECT_EQ(numbers, (std::vector<int>{111, 112, 113, 114, 115, 116, 117, 118, 211, 212}));
 
-    // FOH 1 as the spot was: pan -41.7, tilt 29.7, 22 deg, the star, a warm gel.
+    // FOH 1 as the spot was (at z 6.2, pan -41.7, tilt 29.7), hung 10.5 cm lower and tilted to land
+    // where it did: 22 deg, the star, a warm gel.
     const auto foh1 = std::find_if(rig.fixtures.begin(), rig.fixtures.end(), [](const Fixture& f) { return f.number == 111; });
     ASSERT_NE(foh1, rig.fixtures.end());
     const std::size_t i = std::size_t(foh1 - rig.fixtures.begin());
-    EXPECT_EQ(foh1->position, glm::vec3(-5.25f, -1.5f, 6.2f));
+    EXPECT_EQ(foh1->position, glm::vec3(-5.25f, -1.5f, 6.095f));
     const Spot spot = frame_spots(*show, 0.0, 1.0 / 30.0).at(i);
     EXPECT_EQ(spot.name, "FOH 1");
     EXPECT_FLOAT_EQ(spot.pan_deg, -41.7f);
-    EXPECT_FLOAT_EQ(spot.tilt_deg, 29.7f);
+    EXPECT_FLOAT_EQ(spot.tilt_deg, 30.19f);
     EXPECT_FLOAT_EQ(spot.beam_angle_deg, 22.0f);
     EXPECT_EQ(spot.gobo, "star");
     EXPECT_EQ(spot.color, glm::vec3(1.0f, 0.75f, 0.45f));
     EXPECT_FLOAT_EQ(spot.intensity, 0.25f);
     EXPECT_FLOAT_EQ(spot.candela, beam_candela(6000.0f, 22.0f));
     EXPECT_FLOAT_EQ(spot.edge_softness, kSharpEdgeSoftness);
+}
+
+// Every fixture of the demo hangs from its truss with its base 5 mm under the truss's underside:
+// straight up from the lens, the truss is half the type's body height (the base's top, as the
+// bodies are drawn) plus 5 mm away. The base never cuts into the truss.
+TEST(DemoShow, EveryFixtureHangsJustUnderItsTruss) {
+    auto show = io::load_show(demo_show);
+    ASSERT_TRUE(show) << show.error().message;
+    ASSERT_EQ(show->rig.fixtures.size(), 26u);
+    for (const Fixture& f : show->rig.fixtures) {
+        EXPECT_EQ(f.mounting_deg, mounting_deg(Mounting::hung)) << f.name;
+        const auto hit = raycast(show->venue, Ray{f.position, {0.0f, 0.0f, 1.0f}});
+        ASSERT_TRUE(hit) << f.name;
+        EXPECT_EQ(show->venue.objects[hit->object].name, f.position.y < 0.0f ? "front truss" : "back truss") << f.name;
+        EXPECT_NEAR(hit->distance, 0.5f * show->rig.types[f.type].body_size.z + 0.005f, 1e-5f) << f.name;
+    }
 }
 
 class RigTest : public IoTest {

@@ -87,6 +87,7 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
     s.name = f.name;
     s.position = f.position;
     s.mounting_deg = f.mounting_deg;
+    s.body_size = type.body_size;
     s.pan_deg = state.pan_deg;
     s.tilt_deg = state.tilt_deg;
     s.beam_angle_deg = std::clamp(state.zoom_deg, 0.5f, 179.0f);
