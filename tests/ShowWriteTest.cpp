@@ -12,6 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "previs/core/history.hpp"
+#include "previs/core/rig_edit.hpp"
+#include "previs/core/show_document.hpp"
+#include "previs/io/cue_file.hpp"
+#include "previs/io/fixture_library.hpp"
 #include "previs/io/show_file.hpp"
 #include "temp_dir_test.hpp"
 #include "test_files.hpp"
@@ -232,6 +237,73 @@ TEST_F(ShowWriteTest, DemoRigSavesLoadsAndSavesTheSameBytes) {
     EXPECT_EQ(back.cues, demo / "cues.json");
     ASSERT_TRUE(io::save_show(demo / "again.json", back));
     EXPECT_EQ(read_text(demo / "again.json"), read_text(demo / "saved.json"));
+}
+
+// Undo and redo as the window does them: the demo edited through the rig API (a type and three
+// fixtures added, hung, given a look, one repatched, two deleted), each state committed to a
+// History<ShowDocument> and saved. Every undo saves the show and cue files saved before that edit,
+// byte for byte, down to those saved before the first; every redo those saved after it.
+TEST_F(ShowWriteTest, UndoAndRedoOfRigEditsSaveTheSameBytesAgain) {
+    const fs::path demo = dir() / "demo";
+    fs::copy(source_dir / "venues/demo", demo, fs::copy_options::recursive);
+    Show show = load(demo / "show.json");
+    auto loaded_cues = io::load_cues(demo / "cues.json", show.rig);
+    ASSERT_TRUE(loaded_cues) << loaded_cues.error().message;
+    CueList cues = std::move(*loaded_cues);
+    // The programmer holds nothing: the document is the show's and the cue list's.
+    const auto document = [&] { return capture(show, cues, Stage(show.fixture_states), Stage::Time{}); };
+    const auto saved = [&] {
+        EXPECT_TRUE(io::save_show(demo / "saved.json", show));
+        EXPECT_TRUE(io::save_cues(demo / "saved-cues.json", cues, show.rig));
+        return read_text(demo / "saved.json") + read_text(demo / "saved-cues.json");
+    };
+    History<ShowDocument> history(document());
+    std::vector<std::string> saves{saved()};
+    const auto commit = [&] {
+        EXPECT_TRUE(history.commit(document()));
+        saves.push_back(saved());
+        EXPECT_NE(saves.back(), saves[saves.size() - 2]) << "edit " << saves.size() - 1 << " changed nothing";
+    };
+    const auto edit = [&](const Result<RigEdit>& planned) {
+        ASSERT_TRUE(planned) << planned.error().message;
+        remap_cues(cues, apply_rig_edit(show, *planned));
+    };
+
+    const std::size_t demo_fixtures = show.rig.fixtures.size();
+    const auto par = io::add_fixture_type(show, "par", demo, gobo_dir);  // a type the demo lacks
+    ASSERT_TRUE(par) << par.error().message;
+    edit(plan_add(show.rig, {.type = *par, .count = 3, .universe = 3}));
+    commit();
+    const std::vector<std::size_t> pars{demo_fixtures, demo_fixtures + 1, demo_fixtures + 2};
+    edit(plan_hang(show.rig, pars, {-1.5f, 2.5f, 6.4f}, {1.5f, 2.5f, 6.4f}));
+    commit();
+    show.fixture_states[pars[1]].dimmer = 0.8f;
+    show.fixture_states[pars[1]].color = {1.0f, 0.5f, 0.25f};
+    commit();
+    const std::vector<std::size_t> first{0};
+    edit(plan_patch(show.rig, first, {.universe = 4, .address = 1, .name = "Key"}));
+    commit();
+    const std::vector<std::size_t> two{3, 10};  // 104 (in cues) and 113
+    edit(plan_delete(show.rig, two));
+    commit();
+    ASSERT_EQ(saves.size(), 6u);
+    ASSERT_EQ(show.type_refs.size(), 5u);
+    EXPECT_EQ(show.type_refs.back().name, "par");
+
+    for (std::size_t k = saves.size() - 1; k-- > 0;) {
+        const auto undone = history.undo();
+        ASSERT_TRUE(undone) << "undo to state " << k;
+        restore(*undone, show, cues);
+        EXPECT_EQ(saved(), saves[k]) << "undo to state " << k;
+    }
+    EXPECT_FALSE(history.undo());
+    for (std::size_t k = 1; k < saves.size(); ++k) {
+        const auto redone = history.redo();
+        ASSERT_TRUE(redone) << "redo to state " << k;
+        restore(*redone, show, cues);
+        EXPECT_EQ(saved(), saves[k]) << "redo to state " << k;
+    }
+    EXPECT_FALSE(history.redo());
 }
 
 // The cue file is written relative to where the show is saved.
