@@ -67,6 +67,12 @@ add_executable(rig_render_gl_tests RigRenderGLTest.cpp)
 target_link_libraries(rig_render_gl_tests PRIVATE previs::render GTest::gtest_main)
 gtest_discover_tests(rig_render_gl_tests ${gl_suite_properties})
 
+# A saved show reloads to the same rendering (previs::io's save and load, the renderer's pixels).
+add_executable(saved_show_gl_tests SavedShowGLTest.cpp)
+target_link_libraries(saved_show_gl_tests PRIVATE previs::render previs::io GTest::gtest_main)
+target_compile_definitions(saved_show_gl_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(saved_show_gl_tests ${gl_suite_properties})
+
 # previs::control: the Modbus register map from literal frames, the server over loopback on
 # ephemeral ports with libmodbus's client, the stage following the network, the chases, the frame
 # step every command draws through, and the console's sender on a moved clock.
