@@ -20,6 +20,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -138,6 +139,18 @@ TEST(Console, ReportsRefusals) {
 class PrevisProcess {
 public:
     PrevisProcess(const char* command, const std::vector<std::string>& arguments, bool with_stderr = false) {
+        // `serve` has a GL context: as every process with one (tests/CMakeLists.txt), a sanitizer
+        // build checks it for addresses and undefined behaviour, not for leaks, which the GL
+        // drivers' libraries make without frames to name them by. The environment is made before
+        // the fork: the child of a threaded process may only exec.
+        const bool with_context = std::string_view(command) == "serve";
+        std::vector<std::string> environment;
+        for (char** e = environ; *e; ++e)
+            if (!with_context || std::string_view(*e).rfind("ASAN_OPTIONS=", 0) != 0) environment.emplace_back(*e);
+        if (with_context) environment.emplace_back("ASAN_OPTIONS=detect_leaks=0:abort_on_error=1");
+        std::vector<char*> envp;
+        for (std::string& e : environment) envp.push_back(e.data());
+        envp.push_back(nullptr);
         int fds[2];
         if (::pipe(fds) != 0) return;
         pid_ = ::fork();
@@ -149,7 +162,7 @@ public:
             std::vector<char*> argv{const_cast<char*>(PREVIS_BINARY), const_cast<char*>(command)};
             for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
             argv.push_back(nullptr);
-            ::execv(PREVIS_BINARY, argv.data());
+            ::execve(PREVIS_BINARY, argv.data(), envp.data());
             ::_exit(127);
         }
         ::close(fds[1]);
@@ -581,7 +594,9 @@ TEST(Serve, ASnapshotOnceTheHeadsHaveArrivedIsTheCuesStill) {
         out << R"({"version": 1, "cues": [{"number": "1", "fade": 0, "fixtures": {)" << fixtures << "}}]}";
     }
     const std::string camera = show->venue.cameras.front().name;
-    const std::string stills = std::string(PREVIS_BINARY) + " stills " + kDemoShow + " --cue-file " +
+    // A GL context, checked without leaks as PrevisProcess does for `serve`.
+    const std::string stills = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " + std::string(PREVIS_BINARY) +
+                               " stills " + kDemoShow + " --cue-file " +
                                (dir / "cues.json").string() + " --camera " + camera + " --size 160x90 --out " +
                                (dir / "stills").string() + " > /dev/null";
     ASSERT_EQ(std::system(stills.c_str()), 0) << stills;
