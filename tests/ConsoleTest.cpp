@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "loopback_server.hpp"
 #include "previs/control/client.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
@@ -290,17 +291,8 @@ bool eventually(Condition condition, std::chrono::seconds timeout = std::chrono:
     return true;
 }
 
-std::unique_ptr<Server> start_server(int port, int universes = 2) {
-    ServerOptions options;
-    options.port = port;
-    options.universes = universes;
-    auto server = Server::start(options);
-    if (!server) {
-        ADD_FAILURE() << server.error().message;
-        return nullptr;
-    }
-    return std::move(*server);
-}
+// Two universes, as the demo rig is patched.
+std::unique_ptr<Server> start_server(int port, int universes = 2) { return test::start_server(port, universes); }
 
 // A port nobody listens on now: bound, then closed again.
 int free_port() { return start_server(0)->port(); }

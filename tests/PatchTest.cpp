@@ -2,33 +2,13 @@
 #include <gtest/gtest.h>
 
 #include "previs/core/rig.hpp"
+#include "rig_builders.hpp"
 
 namespace previs {
 namespace {
 
-FixtureType make_type(std::string name, std::initializer_list<std::pair<const char*, int>> modes) {
-    FixtureType t;
-    t.name = std::move(name);
-    for (const auto& [mode, footprint] : modes) {
-        DmxMode m;
-        m.name = mode;
-        m.footprint = footprint;
-        t.modes.push_back(m);
-    }
-    return t;
-}
-
-Fixture fixture(int number, std::string name, std::string mode, int universe, int address,
-                std::size_t type = 0) {
-    Fixture f;
-    f.number = number;
-    f.name = std::move(name);
-    f.type = type;
-    f.mode = std::move(mode);
-    f.universe = universe;
-    f.address = address;
-    return f;
-}
+using test::fixture;
+using test::make_type;
 
 // Two types: a spot with 16- and 36-slot modes, a wash with a 5-slot mode.
 Rig make_rig() {

@@ -5,42 +5,21 @@
 
 #include "previs/core/fixture_spot.hpp"
 #include "previs/core/rig_edit.hpp"
+#include "rig_builders.hpp"
 
 namespace previs {
 namespace {
 
-FixtureType make_type(std::string name, std::initializer_list<std::pair<const char*, int>> modes) {
-    FixtureType t;
-    t.name = std::move(name);
-    t.body_size = {0.4f, 0.3f, 0.6f};
-    for (const auto& [mode, footprint] : modes) {
-        DmxMode m;
-        m.name = mode;
-        m.footprint = footprint;
-        t.modes.push_back(m);
-    }
-    return t;
-}
-
-Fixture fixture(int number, std::string name, int universe, int address, std::size_t type = 0,
-                std::string mode = "Basic") {
-    Fixture f;
-    f.number = number;
-    f.name = std::move(name);
-    f.type = type;
-    f.mode = std::move(mode);
-    f.universe = universe;
-    f.address = address;
-    return f;
-}
+using test::fixture;
+using test::make_type;
 
 // A spot (16 or 36 slots) and a wash (5 slots); 101 at 1.1-16 and 102 at 1.33-48: a gap at 17-32.
 Rig make_rig() {
     Rig rig;
     rig.types.push_back(make_type("Spot 16 (modelled on a 16-channel spot)", {{"Basic", 16}, {"Extended", 36}}));
     rig.types.push_back(make_type("Wash", {{"RGBW", 5}}));
-    rig.fixtures.push_back(fixture(101, "Key", 1, 1));
-    rig.fixtures.push_back(fixture(102, "Fill", 1, 33));
+    rig.fixtures.push_back(fixture(101, "Key", "Basic", 1, 1));
+    rig.fixtures.push_back(fixture(102, "Fill", "Basic", 1, 33));
     return rig;
 }
 
@@ -70,8 +49,8 @@ TEST(RigEdit, AddTakesTheNextNumbersAndTheFirstGaps) {
 
 TEST(RigEdit, AddNamesCountOnAndFixturesStandInARow) {
     Rig rig = make_rig();
-    rig.fixtures.push_back(fixture(110, "Wash 4", 2, 1, 1, "RGBW"));
-    rig.fixtures.push_back(fixture(111, "Wash 4b", 2, 6, 1, "RGBW"));  // not "Wash <n>"
+    rig.fixtures.push_back(fixture(110, "Wash 4", "RGBW", 2, 1, 1));
+    rig.fixtures.push_back(fixture(111, "Wash 4b", "RGBW", 2, 6, 1));  // not "Wash <n>"
     const auto edit = plan_add(rig, {.type = 1, .mode = "RGBW", .count = 3, .universe = 2,
                                      .position = {0.0f, 2.0f, 6.0f}, .spacing_m = 0.5f});
     ASSERT_TRUE(edit) << edit.error().message;
@@ -85,7 +64,7 @@ TEST(RigEdit, AddNamesCountOnAndFixturesStandInARow) {
 TEST(RigEdit, AddSpillsIntoTheNextUniverse) {
     Rig rig = make_rig();
     rig.types.push_back(make_type("Big", {{"500", 500}}));
-    rig.fixtures = {fixture(1, "Big 1", 1, 1, 2, "500"), fixture(2, "Big 2", 2, 1, 2, "500")};
+    rig.fixtures = {fixture(1, "Big 1", "500", 1, 1, 2), fixture(2, "Big 2", "500", 2, 1, 2)};
     // Universe 1 has 501-512 free (12 slots), universe 2 too: a 16-slot spot goes to universe 3.
     const auto edit = plan_add(rig, {.type = 0, .mode = "Basic", .count = 2});
     ASSERT_TRUE(edit) << edit.error().message;
@@ -149,7 +128,7 @@ TEST(RigEdit, ApplyKeepsLooksAndGivesNewFixturesTheirHomeState) {
 
 TEST(RigEdit, RepatchASelection) {
     Rig rig = make_rig();
-    rig.fixtures.push_back(fixture(103, "Back", 1, 49));
+    rig.fixtures.push_back(fixture(103, "Back", "Basic", 1, 49));
     const std::vector<std::size_t> selection{2, 0};  // taken in rig order: 101, then 103
     const auto moved = plan_patch(rig, selection, {.universe = 2, .address = 200});
     ASSERT_TRUE(moved) << moved.error().message;
@@ -181,7 +160,7 @@ TEST(RigEdit, RepatchASelection) {
 
 TEST(RigEdit, RepatchConflictsAreRefusedWithTheirMessage) {
     Rig rig = make_rig();
-    rig.fixtures.push_back(fixture(103, "Back", 1, 49));
+    rig.fixtures.push_back(fixture(103, "Back", "Basic", 1, 49));
     const Rig before = rig;
     const std::vector<std::size_t> key{0}, both{0, 2};
     // 33 + 16: Extended's 36 slots from 1 reach into Fill's 33-48.
@@ -206,7 +185,7 @@ TEST(RigEdit, RepatchConflictsAreRefusedWithTheirMessage) {
 
 TEST(RigEdit, DeleteAndTheCueListFollows) {
     Rig rig = make_rig();
-    rig.fixtures.push_back(fixture(103, "Back", 1, 49));
+    rig.fixtures.push_back(fixture(103, "Back", "Basic", 1, 49));
     const std::vector<std::size_t> fill{1};
     const RigEdit edit = plan_delete(rig, fill);
     EXPECT_EQ(patch_of(edit.fixtures), (std::vector<std::string>{"101 Key @1.1", "103 Back @1.49"}));
@@ -237,8 +216,8 @@ TEST(RigEdit, DeleteAndTheCueListFollows) {
 
 TEST(RigEdit, HangOnATrussAtAnEvenSpacing) {
     Rig rig = make_rig();
-    rig.fixtures.push_back(fixture(103, "Back", 1, 49));
-    rig.fixtures.push_back(fixture(104, "Side", 1, 65));
+    rig.fixtures.push_back(fixture(103, "Back", "Basic", 1, 49));
+    rig.fixtures.push_back(fixture(104, "Side", "Basic", 1, 65));
     const std::vector<std::size_t> all{3, 2, 1, 0};
     // The truss's underside from x = -3 to 3 at z = 6.4: centres at (k + 0.5) / 4 of its length,
     // each base against it, so the lens hangs half the 0.6 m body below.
@@ -307,10 +286,10 @@ TEST(RigEdit, MatchFixturesByNumberAndType) {
     const Rig before = make_rig();
     Rig after = before;
     std::swap(after.fixtures[0], after.fixtures[1]);
-    after.fixtures.push_back(fixture(103, "New", 2, 1));
+    after.fixtures.push_back(fixture(103, "New", "Basic", 2, 1));
     EXPECT_EQ(match_fixtures(before, after), (FixtureMapping{1, 0, std::nullopt}));
     after.fixtures[0].number = 202;                            // renumbered: another fixture now
-    after.fixtures[1] = fixture(101, "Key", 1, 1, 1, "RGBW");  // another type
+    after.fixtures[1] = fixture(101, "Key", "RGBW", 1, 1, 1);  // another type
     EXPECT_EQ(match_fixtures(before, after), (FixtureMapping{std::nullopt, std::nullopt, std::nullopt}));
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "loopback_server.hpp"
 #include "previs/control/sender.hpp"
 #include "previs/control/server.hpp"
 
@@ -85,17 +86,8 @@ SenderStream ramp(std::vector<double>& asked, double duration_s) {
             duration_s};
 }
 
-std::unique_ptr<Server> serve(int port, int universes = 1) {
-    ServerOptions options;
-    options.port = port;
-    options.universes = universes;
-    auto server = Server::start(options);
-    if (!server) {
-        ADD_FAILURE() << server.error().message;
-        return nullptr;
-    }
-    return std::move(*server);
-}
+// One universe: what the senders here write.
+std::unique_ptr<Server> serve(int port) { return test::start_server(port, 1); }
 
 class SenderTest : public testing::Test {
 protected:
