@@ -114,6 +114,14 @@ void source_line(const Editing& e) {
     ImGui::TextWrapped("%s", line.c_str());
 }
 
+// Whether a DMX mode of the type drives `param` (a strobe needs a shutter channel to flash).
+bool drives(const FixtureType& type, Param param) {
+    return std::ranges::any_of(type.modes,
+                               [&](const DmxMode& m) { return mode_params(m).test(std::size_t(param)); });
+}
+
+// The controls of what the first selected fixture's type has: no zoom for a fixed beam, no gobo
+// or prism rotation without the wheel, no strobe without a shutter.
 void attribute_controls(const Editing& e) {
     const FixtureType& type = e.type_of(e.first);
     source_line(e);
@@ -121,8 +129,9 @@ void attribute_controls(const Editing& e) {
                      -0.5f * type.pan_range_deg, 0.5f * type.pan_range_deg, "%.1f deg");
     attribute_slider(e, Param::Tilt, "tilt", [](FixtureState& s) -> float& { return s.tilt_deg; },
                      -0.5f * type.tilt_range_deg, 0.5f * type.tilt_range_deg, "%.1f deg");
-    attribute_slider(e, Param::Zoom, "zoom", [](FixtureState& s) -> float& { return s.zoom_deg; },
-                     type.zoom_min_deg, std::max(type.zoom_max_deg, type.zoom_min_deg + 0.1f), "%.1f deg");
+    if (type.zoom_max_deg > type.zoom_min_deg)
+        attribute_slider(e, Param::Zoom, "zoom", [](FixtureState& s) -> float& { return s.zoom_deg; },
+                         type.zoom_min_deg, type.zoom_max_deg, "%.1f deg");
     attribute_slider(e, Param::Dimmer, "dimmer", [](FixtureState& s) -> float& { return s.dimmer; }, 0, 1, "%.2f");
     glm::vec3 color = e.shown.color;
     if (ImGui::ColorEdit3("colour", &color.x, ImGuiColorEditFlags_Float))
@@ -137,20 +146,23 @@ void attribute_controls(const Editing& e) {
                     s.color = w.slots[slot].color;
                 });
     gobo_picker(e, 0);
-    attribute_slider(e, Param::Gobo1Pos, "gobo 1 rotation",
-                     [](FixtureState& s) -> float& { return s.gobos[0].rotation_deg; }, -180, 180, "%.0f deg");
-    attribute_slider(e, Param::Gobo1Pos, "gobo 1 spin",
-                     [](FixtureState& s) -> float& { return s.gobos[0].spin_rpm; }, -60, 60, "%.1f rpm");
+    if (!type.gobo_wheels.empty()) {
+        attribute_slider(e, Param::Gobo1Pos, "gobo 1 rotation",
+                         [](FixtureState& s) -> float& { return s.gobos[0].rotation_deg; }, -180, 180, "%.0f deg");
+        attribute_slider(e, Param::Gobo1Pos, "gobo 1 spin",
+                         [](FixtureState& s) -> float& { return s.gobos[0].spin_rpm; }, -60, 60, "%.1f rpm");
+    }
     gobo_picker(e, 1);
     wheel_combo(e, "prism", &FixtureType::prism_wheel, e.shown.prism_slot, Param::Prism1,
                 [](FixtureState& s, const Wheel&, std::size_t slot) { s.prism_slot = int(slot); });
-    attribute_slider(e, Param::Prism1Pos, "prism rotation",
-                     [](FixtureState& s) -> float& { return s.prism_rotation_deg; }, -180, 180, "%.0f deg");
+    if (type.prism_wheel)
+        attribute_slider(e, Param::Prism1Pos, "prism rotation",
+                         [](FixtureState& s) -> float& { return s.prism_rotation_deg; }, -180, 180, "%.0f deg");
     attribute_slider(e, Param::Focus1, "focus", [](FixtureState& s) -> float& { return s.focus; }, 0, 1, "%.2f");
     attribute_slider(e, Param::Iris, "iris", [](FixtureState& s) -> float& { return s.iris; }, 0.05f, 1, "%.2f");
     attribute_slider(e, Param::Frost1, "frost", [](FixtureState& s) -> float& { return s.frost; }, 0, 1, "%.2f");
     float strobe = e.shown.shutter == ShutterMode::strobe ? e.shown.strobe_hz : 0.0f;
-    if (ImGui::SliderFloat("strobe", &strobe, 0, 25, strobe > 0 ? "%.1f Hz" : "off"))
+    if (drives(type, Param::Shutter1) && ImGui::SliderFloat("strobe", &strobe, 0, 25, strobe > 0 ? "%.1f Hz" : "off"))
         e.apply(Param::Shutter1, [&](FixtureState& s, const FixtureType&) {
             s.shutter = strobe > 0 ? ShutterMode::strobe : ShutterMode::open;
             s.strobe_hz = strobe;
