@@ -88,7 +88,7 @@ struct Session {
         ASSERT_TRUE(edit) << edit.error().message;
         std::vector<CueFixture> programmer = document().programmer;
         const FixtureMapping previous = apply_rig_edit(show, *edit);
-        remap_cues(cues, previous);
+        remap_cue_fixtures(cues, previous);
         remap_cue_fixtures(programmer, previous);
         stage = Stage(show.fixture_states);
         hold_programmer(stage, programmer, now);

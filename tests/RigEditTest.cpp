@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "previs/core/fixture_spot.hpp"
+#include "previs/core/cue_edit.hpp"
 #include "previs/core/rig_edit.hpp"
 #include "rig_builders.hpp"
 
@@ -200,7 +201,7 @@ TEST(RigEdit, DeleteAndTheCueListFollows) {
         cue.fixtures.push_back(v);
     }
     list.cues.push_back(cue);
-    remap_cues(list, edit.previous);
+    remap_cue_fixtures(list, edit.previous);
     ASSERT_EQ(list.cues[0].fixtures.size(), 2u);
     EXPECT_EQ(list.cues[0].fixtures[0].fixture, 0u);
     EXPECT_EQ(list.cues[0].fixtures[0].values.dimmer, 0.25f);
@@ -208,7 +209,7 @@ TEST(RigEdit, DeleteAndTheCueListFollows) {
     EXPECT_EQ(list.cues[0].fixtures[1].values.dimmer, 0.75f);
 
     // A fixture given another type loses its cue values; added fixtures have none.
-    remap_cues(list, FixtureMapping{std::nullopt, 1, std::nullopt});
+    remap_cue_fixtures(list, FixtureMapping{std::nullopt, 1, std::nullopt});
     ASSERT_EQ(list.cues[0].fixtures.size(), 1u);
     EXPECT_EQ(list.cues[0].fixtures[0].fixture, 1u);
     EXPECT_EQ(list.cues[0].fixtures[0].values.dimmer, 0.75f);

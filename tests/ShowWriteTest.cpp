@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "previs/core/history.hpp"
+#include "previs/core/cue_edit.hpp"
 #include "previs/core/rig_edit.hpp"
 #include "previs/core/show_document.hpp"
 #include "previs/io/cue_file.hpp"
@@ -266,7 +267,7 @@ TEST_F(ShowWriteTest, UndoAndRedoOfRigEditsSaveTheSameBytesAgain) {
     };
     const auto edit = [&](const Result<RigEdit>& planned) {
         ASSERT_TRUE(planned) << planned.error().message;
-        remap_cues(cues, apply_rig_edit(show, *planned));
+        remap_cue_fixtures(cues, apply_rig_edit(show, *planned));
     };
 
     const std::size_t demo_fixtures = show.rig.fixtures.size();

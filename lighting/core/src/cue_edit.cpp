@@ -89,29 +89,30 @@ Result<std::size_t> renumber_cue(CueList& list, std::size_t cue, CueNumber numbe
     return index;
 }
 
-bool remap_cue_fixtures(CueList& list, std::span<const std::optional<std::size_t>> previous) {
+bool remap_cue_fixtures(std::vector<CueFixture>& fixtures, std::span<const std::optional<std::size_t>> previous) {
     std::vector<std::optional<std::size_t>> now_at;  // by old index
     for (std::size_t i = 0; i < previous.size(); ++i) {
         if (!previous[i]) continue;
         if (*previous[i] >= now_at.size()) now_at.resize(*previous[i] + 1);
         now_at[*previous[i]] = i;
     }
-    bool dropped = false;
-    for (Cue& cue : list.cues) {
-        std::vector<CueFixture> kept;
-        kept.reserve(cue.fixtures.size());
-        for (CueFixture& v : cue.fixtures) {
-            const std::optional<std::size_t> at = v.fixture < now_at.size() ? now_at[v.fixture] : std::nullopt;
-            if (!at) {
-                dropped = true;
-                continue;
-            }
-            v.fixture = *at;
-            kept.push_back(std::move(v));
-        }
-        std::ranges::sort(kept, {}, &CueFixture::fixture);
-        cue.fixtures = std::move(kept);
+    std::vector<CueFixture> kept;
+    kept.reserve(fixtures.size());
+    for (CueFixture& v : fixtures) {
+        const std::optional<std::size_t> at = v.fixture < now_at.size() ? now_at[v.fixture] : std::nullopt;
+        if (!at) continue;
+        v.fixture = *at;
+        kept.push_back(std::move(v));
     }
+    std::ranges::sort(kept, {}, &CueFixture::fixture);
+    const bool dropped = kept.size() != fixtures.size();
+    fixtures = std::move(kept);
+    return dropped;
+}
+
+bool remap_cue_fixtures(CueList& list, std::span<const std::optional<std::size_t>> previous) {
+    bool dropped = false;
+    for (Cue& cue : list.cues) dropped = remap_cue_fixtures(cue.fixtures, previous) || dropped;
     return dropped;
 }
 

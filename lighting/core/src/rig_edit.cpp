@@ -278,25 +278,6 @@ FixtureMapping apply_rig_edit(Show& show, RigEdit edit) {
     return std::move(edit.previous);
 }
 
-void remap_cue_fixtures(std::vector<CueFixture>& fixtures, const FixtureMapping& previous) {
-    std::map<std::size_t, std::size_t> now_at;  // old index -> new index
-    for (std::size_t i = 0; i < previous.size(); ++i)
-        if (previous[i]) now_at[*previous[i]] = i;
-    std::vector<CueFixture> kept;
-    for (CueFixture& v : fixtures) {
-        const auto it = now_at.find(v.fixture);
-        if (it == now_at.end()) continue;
-        v.fixture = it->second;
-        kept.push_back(std::move(v));
-    }
-    std::sort(kept.begin(), kept.end(), [](const CueFixture& a, const CueFixture& b) { return a.fixture < b.fixture; });
-    fixtures = std::move(kept);
-}
-
-void remap_cues(CueList& list, const FixtureMapping& previous) {
-    for (Cue& cue : list.cues) remap_cue_fixtures(cue.fixtures, previous);
-}
-
 FixtureMapping match_fixtures(const Rig& before, const Rig& after) {
     std::map<int, std::size_t> numbered;  // number -> index in `before`
     for (std::size_t j = 0; j < before.fixtures.size(); ++j) numbered.emplace(before.fixtures[j].number, j);

@@ -31,8 +31,11 @@ void update_cue(CueList& list, std::size_t cue, std::span<const CueFixture> valu
 Result<std::size_t> renumber_cue(CueList& list, std::size_t cue, CueNumber number);
 
 // The rig changed: previous[i] is the index rig fixture i had before (nullopt: a new fixture).
-// Every cue's values follow their fixtures; those of fixtures no longer in the rig are dropped.
-// Whether any value was dropped (the cue file, written by fixture number, changes only then).
+// Values per fixture (a cue's, the programmer's as capture takes them) follow their fixtures, in
+// fixture order; those of fixtures no longer in the rig are dropped. Whether any was dropped.
+bool remap_cue_fixtures(std::vector<CueFixture>& fixtures, std::span<const std::optional<std::size_t>> previous);
+// The same for every cue of the list (the cue file, written by fixture number, changes only when
+// a value is dropped).
 bool remap_cue_fixtures(CueList& list, std::span<const std::optional<std::size_t>> previous);
 
 }  // namespace previs

@@ -103,11 +103,7 @@ Result<RigEdit> plan_mount(const Rig& rig, std::span<const std::size_t> selectio
 // kept, the home state of its type and mode for a new one). Returns edit.previous.
 FixtureMapping apply_rig_edit(Show& show, RigEdit edit);
 
-// Values per fixture after a rig edit (a cue's, the programmer's as capture takes them): each
-// moved to its fixture's new index, those of fixtures that are gone (or new) dropped.
-void remap_cue_fixtures(std::vector<CueFixture>& fixtures, const FixtureMapping& previous);
-// The same for every cue of the list.
-void remap_cues(CueList& list, const FixtureMapping& previous);
+// Cue lists and the programmer follow an edit through remap_cue_fixtures (cue_edit.hpp).
 
 // previous[i] for rig `after`: the fixture of `before` with fixture i's number and an equal
 // type; nullopt where there is none (e.g. after an undo, which restores a whole rig).
