@@ -1,6 +1,7 @@
 # previs::core - GL-free, I/O-free model of the venue, the fixtures and their projector math.
 add_library(previs_core
   src/aim.cpp
+  src/atmosphere.cpp
   src/autosave_clock.cpp
   src/camera.cpp
   src/cue.cpp
@@ -26,7 +27,6 @@ add_library(previs_core
   src/stage.cpp
   src/timeline.cpp
   src/transform.cpp
-  src/
 )
 add_library(previs::core ALIAS previs_core)
 target_include_directories(previs_core PUBLIC include)

@@ -23,6 +23,7 @@ Frame FrameStep::step(const Show& show, const CueList& cues, const FrameInput& i
     motion_.step(show.rig, frame.targets, static_cast<float>(dt), in.instant);
     frame.states = motion_.states(frame.targets);
     frame.spots = frame_spots(show, frame.states, in.time_s, kFrameExposure_s);
+    frame.atmosphere = frame_atmosphere(show, frame.states);
     return frame;
 }
 

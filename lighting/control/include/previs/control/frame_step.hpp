@@ -37,6 +37,7 @@ struct Frame {
     std::vector<FixtureState> targets;  // what the stage resolves, one per rig fixture
     std::vector<FixtureState> states;   // the targets with pan and tilt where the heads are
     std::vector<Spot> spots;            // what the renderer draws
+    Atmosphere atmosphere;              // the air it draws them in: the show's and the hazers'
 };
 
 class FrameStep {

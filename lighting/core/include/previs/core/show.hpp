@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "previs/core/atmosphere.hpp"
 #include "previs/core/bounds.hpp"
 #include "previs/core/camera.hpp"
 #include "previs/core/image.hpp"
@@ -70,6 +71,7 @@ struct Show {
     std::vector<TypeRef> type_refs;      // one per rig.types, in the same order
     float exposure_ev100 = 6.0f;         // camera exposure, as on a light meter
     float house_lux = 8.0f;              // dim house light so unlit parts stay visible
+    Atmosphere atmosphere;               // the haze in the air, before the hazers add theirs
     std::filesystem::path cues;          // the show's cue file (read with the rig); empty: none
 
     std::optional<std::size_t> find_camera(const std::string& name) const;

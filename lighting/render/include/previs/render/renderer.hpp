@@ -35,6 +35,7 @@ struct FrameSettings {
     bool profile = false;  // time each pass on the GPU (waits for the frame to finish)
     bool bodies = true;    // draw the fixtures themselves
     std::optional<float> exposure_ev100{};  // the lit view's exposure; empty: the show's
+    Atmosphere atmosphere{};  // the air the beams cross (a frame's, from the frame step); clear: none
 };
 
 struct FrameStats {
