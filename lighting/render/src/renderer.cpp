@@ -16,7 +16,7 @@ namespace previs::gl {
 
 namespace {
 
-constexpr std::array<std::string_view, 4> kViewNames = {"lit", "uv", "gobo", "clip"};
+constexpr std::array<std::string_view, 5> kViewNames = {"lit", "uv", "gobo", "clip", "haze"};
 
 constexpr int kTile = 16;  // pixels; must match cull.comp and scene.frag
 
@@ -145,7 +145,8 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     };
     timestamp();
 
-    const bool debug_view = settings.view != ViewMode::lit && !spots.empty();
+    // The projection views show one spot's steps; the haze view is the lit picture's air alone.
+    const bool debug_view = settings.view != ViewMode::lit && settings.view != ViewMode::haze && !spots.empty();
     if (settings.shadows && !debug_view)
         stats.shadow_layers_rendered = shadows_.update(spots, venue_, depth_program_.id());
 

@@ -21,8 +21,9 @@
 
 namespace previs::gl {
 
-// The steps of gobo projection one by one (uv, gobo, clip; for one spot), or the final picture.
-enum class ViewMode { lit, uv, gobo, clip };
+// The steps of gobo projection one by one (uv, gobo, clip; for one spot), the final picture, or
+// only the light the haze scatters towards the camera (haze: in cd/m^2, exposed as lit is).
+enum class ViewMode { lit, uv, gobo, clip, haze };
 std::optional<ViewMode> parse_view_mode(std::string_view name);
 std::string_view view_mode_name(ViewMode mode);
 
