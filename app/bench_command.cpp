@@ -51,11 +51,10 @@ int run_bench(const BenchOptions& options) {
             const gl::FrameStats stats = headless->renderer.render(show, spots, camera, profiled, target.framebuffer());
             for (std::size_t p = 0; p < ms.size(); ++p) ms[p].push_back(stats.pass_ms[p]);
         }
-        const char* names[] = {"shadows", "prepass", "culling", "scene", "output"};
         std::printf("passes (median ms):");
         for (std::size_t p = 0; p < ms.size(); ++p) {
             std::sort(ms[p].begin(), ms[p].end());
-            std::printf(" %s %.2f", names[p], percentile(ms[p], 0.5));
+            std::printf(" %s %.2f", std::string(gl::pass_name(gl::FrameStats::Pass(p))).c_str(), percentile(ms[p], 0.5));
         }
         std::printf("\n");
     };

@@ -5,16 +5,22 @@ set(PREVIS_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/tonemap.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/depth.frag
-  ${CMAKE_CURRENT_SOURCE_DIR}/cull.comp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/cull.comp
+  ${CMAKE_CURRENT_SOURCE_DIR}/haze.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/haze_composite.frag)
 set(PREVIS_SHADERS ${PREVIS_SHADERS} PARENT_SCOPE)  # for the glslangValidator tests
+# Included by the shaders above (#include "NAME", expanded by build_program); not shaders alone.
+set(PREVIS_SHADER_INCLUDES
+  ${CMAKE_CURRENT_SOURCE_DIR}/spot_light.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/cone.glsl)
 
-string(REPLACE ";" "|" shader_list "${PREVIS_SHADERS}")  # a ;-list would split the command
+string(REPLACE ";" "|" shader_list "${PREVIS_SHADERS};${PREVIS_SHADER_INCLUDES}")  # a ;-list would split the command
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 add_custom_command(
   OUTPUT ${generated}
   COMMAND ${CMAKE_COMMAND} "-DSHADERS=${shader_list}" -DOUTPUT=${generated}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  DEPENDS ${PREVIS_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${PREVIS_SHADERS} ${PREVIS_SHADER_INCLUDES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
   COMMENT "Embedding shaders"
   VERBATIM)
 add_library(previs_shaders STATIC ${generated})

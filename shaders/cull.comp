@@ -10,6 +10,17 @@
 // deterministic. Each tile's record starts with a summary word (bit w set: word w is not empty), so
 // a pixel reads only the words that hold candidates. scene.frag then tests each candidate's cone
 // per pixel before projecting anything.
+//
+// With haze (u_air), a second mask per tile for the air: the spots whose cones the tile's view
+// rays can cross before the tile's farthest depth, wherever the surfaces they light are. Any
+// point of the tile's frustum up to that distance t_far lies within r = t_far sin(alpha) of the
+// tile's central ray (alpha: the angle from it to the tile's corners), so the frustum can meet a
+// cone only where the central ray meets the cone widened by r, which is contained in the same
+// cone with its apex moved back along the axis by r / sin(half-angle): one exact ray-cone test
+// (cone_interval, as haze.frag uses per pixel) per tile and spot.
+
+#extension GL_GOOGLE_include_directive : require
+#include "cone.glsl"
 
 #define TILE 16       // pixels; must match kTile in lighting/render/src/renderer.cpp
 #define MAX_WORDS 32  // 1024 spots; must match kMaxSpots in lighting/render/renderer.hpp
@@ -22,11 +33,14 @@ layout(std140, binding = 0) uniform Cones { vec4 cones[2 * 1024]; };
 layout(local_size_x = 8, local_size_y = 8) in;  // 8 x 8 tiles
 layout(binding = 0) uniform sampler2D u_depth;
 layout(std430, binding = 1) writeonly buffer TileMasks { uint masks[]; };
+layout(std430, binding = 3) writeonly buffer AirMasks { uint air_masks[]; };
 
 layout(location = 0) uniform mat4 u_inverse_view_projection;
 layout(location = 1) uniform int u_spot_count;
 layout(location = 2) uniform int u_words;  // ceil(spot count / 32); a record is 1 + u_words
 layout(location = 3) uniform ivec2 u_tiles;
+layout(location = 4) uniform vec3 u_eye;
+layout(location = 5) uniform bool u_air;  // fill air_masks too
 
 vec3 unproject(vec2 ndc_xy, float depth) {
     vec4 p = u_inverse_view_projection * vec4(ndc_xy, depth * 2.0 - 1.0, 1.0);
@@ -57,22 +71,55 @@ bool reaches(vec4 apex_cos, vec4 axis_sin, vec4 sphere) {
     return !(closest > sphere.w || v1_len < -sphere.w);
 }
 
+// The air mask of a tile whose view rays run at most to `air_depth` (1.0: the far plane).
+void air_mask(int record, vec2 lo, vec2 hi, float air_depth) {
+    vec3 centre = normalize(unproject(0.5 * (lo + hi), air_depth) - u_eye);
+    vec2 corners[4] = vec2[4](lo, vec2(hi.x, lo.y), vec2(lo.x, hi.y), hi);
+    float t_far = 0.0, cos_alpha = 1.0;
+    for (int c = 0; c < 4; ++c) {
+        vec3 to_corner = unproject(corners[c], air_depth) - u_eye;
+        t_far = max(t_far, length(to_corner));
+        cos_alpha = min(cos_alpha, dot(normalize(to_corner), centre));
+    }
+    float r = t_far * sqrt(max(1.0 - cos_alpha * cos_alpha, 0.0)) * 1.01 + 1e-3;
+    uint summary = 0u;
+    for (int w = 0; w < u_words; ++w) {
+        uint bits = 0u;
+        for (int b = 0; b < 32; ++b) {
+            int i = w * 32 + b;
+            if (i >= u_spot_count) break;
+            vec4 apex_cos = cones[2 * i], axis_sin = cones[2 * i + 1];
+            if (apex_cos.w > 1.0) continue;  // dark
+            vec3 apex = apex_cos.xyz - axis_sin.xyz * (r / max(axis_sin.w, 1e-4));
+            vec2 in_cone = cone_interval(u_eye, centre, apex, axis_sin.xyz, apex_cos.w, 0.0, t_far);
+            if (in_cone.x < in_cone.y) bits |= 1u << uint(b);
+        }
+        air_masks[record + 1 + w] = bits;
+        if (bits != 0u) summary |= 1u << uint(w);
+    }
+    air_masks[record] = summary;
+}
+
 void main() {
     ivec2 tile = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(tile, u_tiles))) return;
     ivec2 size = textureSize(u_depth, 0);
 
-    float near_depth = 1.0, far_depth = 0.0;
+    float near_depth = 1.0, far_depth = 0.0, air_depth = 0.0;
     for (int y = 0; y < TILE; ++y)
         for (int x = 0; x < TILE; ++x) {
             ivec2 pixel = min(tile * TILE + ivec2(x, y), size - 1);
             float depth = texelFetch(u_depth, pixel, 0).r;
+            air_depth = max(air_depth, depth);
             if (depth < 1.0) {  // 1.0: nothing drawn here
                 near_depth = min(near_depth, depth);
                 far_depth = max(far_depth, depth);
             }
         }
     int record = (tile.y * u_tiles.x + tile.x) * (1 + u_words);
+    vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
+    vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
+    if (u_air) air_mask(record, lo, hi, air_depth);
     if (near_depth > far_depth) {  // the tile sees no geometry
         masks[record] = 0u;
         return;
@@ -90,8 +137,6 @@ void main() {
                 else far_start = min(far_start, depth);
             }
         }
-    vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
-    vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
     vec4 near_sphere = bounding_sphere(lo, hi, near_depth, near_end);
     vec4 far_sphere = bounding_sphere(lo, hi, far_start, far_depth);
 

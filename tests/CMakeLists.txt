@@ -46,12 +46,20 @@ set_tests_properties(cli_window PROPERTIES ENVIRONMENT "PREVIS_XVFB=1;XDG_CONFIG
 
 # Every shader compiles with the reference GLSL front end, independent of the driver.
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+set(validated_shaders ${CMAKE_CURRENT_BINARY_DIR}/validated_shaders)
+file(MAKE_DIRECTORY ${validated_shaders})
+function(add_shader_test test_name shader flags)
+  add_test(NAME ${test_name}
+           COMMAND ${CMAKE_COMMAND} -DVALIDATOR=${GLSLANG_VALIDATOR} -DSHADER=${shader} "-DFLAGS=${flags}"
+                   -DOUTPUT_DIR=${validated_shaders} -DTAG=${test_name} -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_shader.cmake)
+endfunction()
 foreach(shader IN LISTS PREVIS_SHADERS)
   get_filename_component(name "${shader}" NAME)
-  add_test(NAME glslang.${name} COMMAND ${GLSLANG_VALIDATOR} ${shader})
+  add_shader_test(glslang.${name} ${shader} "")
 endforeach()
-add_test(NAME glslang.scene.frag.full_optics
-         COMMAND ${GLSLANG_VALIDATOR} -l -DFULL_OPTICS ${PROJECT_SOURCE_DIR}/shaders/scene.frag)
+foreach(name scene.frag haze.frag)
+  add_shader_test(glslang.${name}.full_optics ${PROJECT_SOURCE_DIR}/shaders/${name} "-l -DFULL_OPTICS")
+endforeach()
 add_test(NAME no_texture_proj COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/forbid_texture_proj.cmake)
 
@@ -66,6 +74,12 @@ gtest_discover_tests(fixture_type_tests)
 add_executable(rig_render_gl_tests RigRenderGLTest.cpp)
 target_link_libraries(rig_render_gl_tests PRIVATE previs::render GTest::gtest_main)
 gtest_discover_tests(rig_render_gl_tests ${gl_suite_properties})
+
+# The haze: the light the air scatters, against a CPU integral of single scattering
+# (reference_air.hpp); the surfaces behind it; clear air as without haze.
+add_executable(haze_gl_tests HazeGLTest.cpp)
+target_link_libraries(haze_gl_tests PRIVATE previs::render previs::io GTest::gtest_main)
+gtest_discover_tests(haze_gl_tests ${gl_suite_properties})
 
 # A saved show reloads to the same rendering (previs::io's save and load, the renderer's pixels).
 add_executable(saved_show_gl_tests SavedShowGLTest.cpp)

@@ -23,6 +23,34 @@ std::string shader_log(GLuint id) {
     return log.c_str();
 }
 
+constexpr std::string_view kIncludeExtension = "#extension GL_GOOGLE_include_directive : require";
+
+// The text the driver compiles: `defines` after the #version line (which must stay first), and
+// every `#include "NAME"` line replaced by that embedded file, which includes nothing itself. The
+// extension line that lets glslangValidator follow the includes is the driver's business no more.
+Result<std::string> shader_text(std::string_view name, std::string_view source, std::string_view defines) {
+    std::string text;
+    bool first = true;
+    while (!source.empty()) {
+        const std::size_t end = source.find('\n');
+        const std::string_view line = source.substr(0, end);
+        source = end == std::string_view::npos ? std::string_view{} : source.substr(end + 1);
+        if (line.starts_with("#include \"") && line.ends_with('"')) {
+            const std::string_view included = line.substr(10, line.size() - 11);
+            const auto body = previs::shaders::find(included);
+            if (!body) return fail("shader " + std::string(name) + ": includes " + std::string(included) + ", not embedded");
+            text += *body;
+            text += '\n';
+        } else if (line != kIncludeExtension) {
+            text += line;
+            text += '\n';
+        }
+        if (first) text += defines;
+        first = false;
+    }
+    return text;
+}
+
 }  // namespace
 
 Result<Program> build_program(std::initializer_list<std::string_view> shader_names,
@@ -34,11 +62,10 @@ Result<Program> build_program(std::initializer_list<std::string_view> shader_nam
         const auto source = previs::shaders::find(name);
         if (!source) return fail("shader " + std::string(name) + ": not embedded");
         Shader shader(glCreateShader(stage_of(name)));
-        const std::size_t version_end = source->find('\n') + 1;  // #version must stay first
-        const std::string text =
-            std::string(source->substr(0, version_end)) + std::string(defines) + std::string(source->substr(version_end));
-        const char* text_ptr = text.c_str();
-        const GLint length = GLint(text.size());
+        const auto text = shader_text(name, *source, defines);
+        if (!text) return std::unexpected(text.error());
+        const char* text_ptr = text->c_str();
+        const GLint length = GLint(text->size());
         glShaderSource(shader.id(), 1, &text_ptr, &length);
         glCompileShader(shader.id());
         GLint ok = GL_FALSE;

@@ -18,7 +18,15 @@ namespace {
 
 constexpr std::array<std::string_view, 5> kViewNames = {"lit", "uv", "gobo", "clip", "haze"};
 
-constexpr int kTile = 16;  // pixels; must match cull.comp and scene.frag
+constexpr int kTile = 16;  // pixels; must match cull.comp, scene.frag and haze.frag
+
+// The air is drawn at a half resolution a side, then brought up to the frame by a depth-aware
+// upsample (haze_composite.frag): haze has no sharper detail than a beam's edge, which the
+// upsample keeps, and a quarter of the pixels is what makes haze affordable on a CPU rasteriser.
+constexpr int kAirScale = 2;
+
+constexpr std::array<std::string_view, FrameStats::pass_count> kPassNames = {
+    "shadows", "prepass", "culling", "scene", "haze", "output"};
 
 // The cosine of a dark spot's cone for cull.comp: above 1, which no real cone's is, so that the
 // spot stays out of every tile and costs the scene pass nothing. Must match cull.comp.
@@ -55,6 +63,8 @@ std::optional<ViewMode> parse_view_mode(std::string_view name) {
 
 std::string_view view_mode_name(ViewMode mode) { return kViewNames[std::size_t(mode)]; }
 
+std::string_view pass_name(FrameStats::Pass pass) { return kPassNames[std::size_t(pass)]; }
+
 Result<Renderer> Renderer::create() {
     Renderer r;
     auto scene = build_program({"scene.vert", "scene.frag"});
@@ -65,12 +75,21 @@ Result<Renderer> Renderer::create() {
     if (!depth) return std::unexpected(depth.error());
     auto cull = build_program({"cull.comp"});
     if (!cull) return std::unexpected(cull.error());
+    auto haze = build_program({"fullscreen.vert", "haze.frag"});
+    if (!haze) return std::unexpected(haze.error());
+    auto haze_full = build_program({"fullscreen.vert", "haze.frag"}, "#define FULL_OPTICS\n");
+    if (!haze_full) return std::unexpected(haze_full.error());
+    auto composite = build_program({"fullscreen.vert", "haze_composite.frag"});
+    if (!composite) return std::unexpected(composite.error());
     auto output = build_program({"fullscreen.vert", "tonemap.frag"});
     if (!output) return std::unexpected(output.error());
     r.scene_program_ = std::move(*scene);
     r.scene_full_optics_program_ = std::move(*full);
     r.depth_program_ = std::move(*depth);
     r.cull_program_ = std::move(*cull);
+    r.haze_program_ = std::move(*haze);
+    r.haze_full_optics_program_ = std::move(*haze_full);
+    r.haze_composite_program_ = std::move(*composite);
     r.output_program_ = std::move(*output);
     r.empty_vertex_array_ = create_vertex_array();
     r.bodies_.emplace();
@@ -89,6 +108,7 @@ void Renderer::load(const Show& show) {
     const GLuint t = gobo_array_.id();
     glTextureStorage3D(t, levels, GL_RGBA16F, size.x, size.y, layers);
     gobo_aspect_.clear();
+    gobo_texels_ = float(std::max(size.x, size.y));
     for (std::size_t i = 0; i < show.gobos.size(); ++i) {
         const Image& image = show.gobos[i].image;
         const auto texels = gobo_layer_texels(image, size);
@@ -114,6 +134,13 @@ void Renderer::resize_targets(glm::ivec2 size) {
     scene_framebuffer_ = create_framebuffer();
     glNamedFramebufferTexture(scene_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
     glNamedFramebufferTexture(scene_framebuffer_.id(), GL_DEPTH_ATTACHMENT, scene_depth_.id(), 0);
+    scene_color_framebuffer_ = create_framebuffer();
+    glNamedFramebufferTexture(scene_color_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
+    const glm::ivec2 air = (size + kAirScale - 1) / kAirScale;
+    air_color_ = create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(air_color_.id(), 1, GL_RGBA32F, air.x, air.y);
+    air_framebuffer_ = create_framebuffer();
+    glNamedFramebufferTexture(air_framebuffer_.id(), GL_COLOR_ATTACHMENT0, air_color_.id(), 0);
 }
 
 FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots, const Camera& camera,
@@ -188,7 +215,13 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
         tile_mask_words_ = mask_words;
         tile_masks_ = create_buffer();
         glNamedBufferStorage(tile_masks_.id(), GLsizeiptr(mask_words * sizeof(std::uint32_t)), nullptr, 0);
+        air_masks_ = create_buffer();
+        glNamedBufferStorage(air_masks_.id(), GLsizeiptr(mask_words * sizeof(std::uint32_t)), nullptr, 0);
     }
+    // The air is drawn in the lit view when there is haze (clear air costs nothing), and always in
+    // the haze view, which shows it alone.
+    const Atmosphere& air = settings.atmosphere;
+    const bool hazy = !debug_view && (!air.clear() || settings.view == ViewMode::haze);
     std::vector<glm::vec4> cones;
     cones.reserve(2 * spots.size());
     for (const SpotGpu& s : spots) {
@@ -205,6 +238,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glBindBufferBase(GL_UNIFORM_BUFFER, kConesBinding, cull_cones_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSpotsBinding, spot_buffer_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kTileMasksBinding, tile_masks_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kAirMasksBinding, air_masks_.id());
     const GLuint c = cull_program_.id();
     glUseProgram(c);
     const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
@@ -213,6 +247,8 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glProgramUniform1i(c, cull_loc::spot_count, debug_view ? 0 : GLint(spots.size()));
     glProgramUniform1i(c, cull_loc::words, words);
     glProgramUniform2i(c, cull_loc::tiles, tiles.x, tiles.y);
+    glProgramUniform3fv(c, cull_loc::eye, 1, glm::value_ptr(camera.position));
+    glProgramUniform1i(c, cull_loc::air, hazy);
     glBindTextureUnit(kDepthUnit, scene_depth_.id());
     glDispatchCompute(GLuint(tiles.x + 7) / 8, GLuint(tiles.y + 7) / 8, 1);  // 8 x 8 tiles a group
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -238,6 +274,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glProgramUniform1i(p, scene_loc::tiles_x, tiles.x);
     glProgramUniform1i(p, scene_loc::words, words);
     glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
+    glProgramUniform1f(p, scene_loc::extinction, hazy ? air.extinction_per_m() : 0.0f);
     venue_.draw(p, true);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
@@ -247,6 +284,9 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
         bodies_->update(frame_spots);
         bodies_->draw(p, true);
     }
+    timestamp();
+
+    if (hazy) draw_air(camera, view_projection, settings, full_optics, tiles.x, words);
     timestamp();
 
     // Output pass.
@@ -271,6 +311,60 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
         for (std::size_t i = 0; i < FrameStats::pass_count; ++i) stats.pass_ms[i] = double(t[i + 1] - t[i]) * 1e-6;
     }
     return stats;
+}
+
+void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
+                        bool full_optics, int tiles_x, int words) {
+    const Atmosphere& air = settings.atmosphere;
+    const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
+    const glm::ivec2 air_size = (settings.size + kAirScale - 1) / kAirScale;
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_BLEND);
+    glBindVertexArray(empty_vertex_array_.id());
+    glBindTextureUnit(kGoboUnit, gobo_array_.id());
+    glBindTextureUnit(kShadowUnit, shadows_.texture());
+    glBindTextureUnit(kSceneDepthUnit, scene_depth_.id());
+
+    // The air pass, at its reduced resolution.
+    glBindFramebuffer(GL_FRAMEBUFFER, air_framebuffer_.id());
+    glViewport(0, 0, air_size.x, air_size.y);
+    const GLuint h = full_optics ? haze_full_optics_program_.id() : haze_program_.id();
+    glUseProgram(h);
+    glProgramUniformMatrix4fv(h, haze_loc::inverse_view_projection, 1, GL_FALSE,
+                              glm::value_ptr(inverse_view_projection));
+    glProgramUniform3fv(h, haze_loc::eye, 1, glm::value_ptr(camera.position));
+    glProgramUniform1i(h, haze_loc::scale, kAirScale);
+    glProgramUniform1i(h, haze_loc::tiles_x, tiles_x);
+    glProgramUniform1i(h, haze_loc::words, words);
+    glProgramUniform1f(h, haze_loc::scattering, air.scattering_per_m());
+    glProgramUniform1f(h, haze_loc::extinction, air.extinction_per_m());
+    glProgramUniform1f(h, haze_loc::anisotropy, air.anisotropy);
+    // The angle one air pixel spans at the centre of the view, vertically.
+    glProgramUniform1f(h, haze_loc::pixel_angle,
+                       2.0f * std::tan(0.5f * glm::radians(camera.fov_deg)) / float(air_size.y));
+    glProgramUniform1f(h, haze_loc::gobo_texels, gobo_texels_);
+    glProgramUniform1i(h, haze_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    // Its composite over the surfaces: dst * a + src (the alpha, the illuminance, kept). The
+    // haze view replaces the surfaces with the air alone.
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_color_framebuffer_.id());
+    glViewport(0, 0, settings.size.x, settings.size.y);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    if (settings.view == ViewMode::haze) glBlendFuncSeparate(GL_ONE, GL_ZERO, GL_ZERO, GL_ONE);
+    else glBlendFuncSeparate(GL_ONE, GL_SRC_ALPHA, GL_ZERO, GL_ONE);
+    const GLuint k = haze_composite_program_.id();
+    glUseProgram(k);
+    glProgramUniformMatrix4fv(k, haze_loc::inverse_view_projection, 1, GL_FALSE,
+                              glm::value_ptr(inverse_view_projection));
+    glProgramUniform3fv(k, haze_loc::eye, 1, glm::value_ptr(camera.position));
+    glProgramUniform1i(k, haze_loc::scale, kAirScale);
+    glProgramUniform1f(k, haze_loc::extinction, air.extinction_per_m());
+    glBindTextureUnit(kAirUnit, air_color_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_BLEND);
 }
 
 namespace {

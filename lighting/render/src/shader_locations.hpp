@@ -9,18 +9,23 @@ namespace previs::gl {
 namespace scene_loc {
 constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, roughness = 6,
                 eye = 7, spot_count = 8, view = 9, debug_spot = 10, house_lux = 11, tiles_x = 12,
-                words = 13, shadows_on = 14, instanced = 16;
+                words = 13, shadows_on = 14, extinction = 15, instanced = 16;
 }
 namespace cull_loc {
-constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3;
+constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3, eye = 4, air = 5;
+}
+// haze.frag; haze_composite.frag uses the same locations for the uniforms they share.
+namespace haze_loc {
+constexpr GLint inverse_view_projection = 0, eye = 1, scale = 2, tiles_x = 3, words = 4, scattering = 5,
+                extinction = 6, anisotropy = 7, pixel_angle = 8, gobo_texels = 9, shadows_on = 14;
 }
 namespace output_loc {
 constexpr GLint mode = 0, exposure = 1, origin = 2;
 }
 
 // Storage buffer and texture bindings.
-constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kInstancesBinding = 2;
+constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kInstancesBinding = 2, kAirMasksBinding = 3;
 constexpr GLuint kConesBinding = 0;  // uniform block of cull.comp
-constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0;
+constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0, kSceneDepthUnit = 2, kAirUnit = 0;
 
 }  // namespace previs::gl

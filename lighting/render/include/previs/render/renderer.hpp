@@ -42,9 +42,12 @@ struct FrameSettings {
 struct FrameStats {
     int shadow_layers_rendered = 0;  // shadow maps redrawn this frame (the rest were cached)
     // With FrameSettings::profile: GPU time of each pass, ms.
-    enum Pass { shadows, prepass, culling, scene, output, pass_count };
+    enum Pass { shadows, prepass, culling, scene, haze, output, pass_count };
     std::array<double, pass_count> pass_ms{};
 };
+
+// The pass's name as `previs bench` prints it.
+std::string_view pass_name(FrameStats::Pass pass);
 
 // Most spots one frame can hold (the tile masks have 32 words of 32 bits).
 inline constexpr std::size_t kMaxSpots = 1024;
@@ -86,11 +89,18 @@ public:
 private:
     Renderer() = default;
     void resize_targets(glm::ivec2 size);
+    // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
+    // air masks), composited over the scene target (haze_composite.frag).
+    void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
+                  bool full_optics, int tiles_x, int words);
 
     Program scene_program_;
     Program scene_full_optics_program_;  // with the second gobo wheel and the prism
     Program depth_program_;
     Program cull_program_;
+    Program haze_program_;
+    Program haze_full_optics_program_;
+    Program haze_composite_program_;
     Program output_program_;
     VertexArray empty_vertex_array_;  // the output pass's triangle needs no attributes
     VenueGeometry venue_;
@@ -100,15 +110,20 @@ private:
     std::size_t spot_capacity_ = 0;
     Buffer cull_cones_;  // the cones cull.comp tests, kMaxSpots of them
     Buffer tile_masks_;
+    Buffer air_masks_;  // per tile, the spots whose cones the tile's view rays can cross
     std::size_t tile_mask_words_ = 0;
     Texture gobo_array_;
     std::vector<float> gobo_aspect_;
+    float gobo_texels_ = 1.0f;  // a gobo layer's larger side
     std::array<Query, FrameStats::pass_count + 1> timestamps_;
 
     glm::ivec2 target_size_{0, 0};
     Texture scene_color_;
     Texture scene_depth_;
     Framebuffer scene_framebuffer_;
+    Framebuffer scene_color_framebuffer_;  // the colour alone, for the air's composite (it reads the depth)
+    Texture air_color_;  // the air pass's target, at kAirScale's reduced resolution
+    Framebuffer air_framebuffer_;
     Texture sample_color_;  // sample_scene's grid
     Framebuffer sample_framebuffer_;
     glm::ivec2 sample_size_{0, 0};

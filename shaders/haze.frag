@@ -1,0 +1,146 @@
+#version 450 core
+// Air pass: the light the haze scatters towards the camera, single scattering from every spot
+// along each view ray, through the same projector cameras as the surfaces (spot_light.glsl): a
+// point in the air inside a beam takes the gobo (both wheels, prism, iris, blur) and the shadow
+// map exactly as a surface point does, so gobos show as shafts and occluders cast dark shafts.
+//
+// Per pixel and candidate spot (the tile's air mask from cull.comp), only the part of the ray
+// inside the cone is integrated (cone_interval), up to the surface seen there. Its samples are
+// equiangular as seen from the lens (Kulla and Fajardo 2012): t = tc + h tan(theta), theta even
+// between the interval's ends, which cancels the inverse square exactly, so a ray grazing a lens
+// is as well resolved as one far from it. Their number follows the interval's length in the
+// beam's own gobo texels at the detail the pixel can show (the texels one pixel covers there),
+// from kMinSamples to kMaxSamples; each sample reads the gobo prefiltered over its share of the
+// path (textureGrad), so few samples still integrate the pattern. The samples are offset by a
+// fixed per-pixel pattern (interleaved gradient noise): two stills of one frame are identical.
+//
+// Drawn at a reduced resolution (u_scale full pixels a side); each pixel takes one of its full
+// pixels' depths, the nearest and the farthest in a checkerboard, so that the depth-aware
+// upsample (haze_composite.frag) finds both sides of a silhouette. Output: rgb the scattered
+// radiance (cd/m^2), a the distance its ray ran to (m).
+//
+// Built twice, with and without FULL_OPTICS, as scene.frag is.
+
+#extension GL_GOOGLE_include_directive : require
+#include "spot_light.glsl"
+#include "cone.glsl"
+
+layout(std430, binding = 3) readonly buffer AirMasks { uint air_masks[]; };  // from cull.comp
+layout(binding = 2) uniform sampler2D u_depth;  // the scene's, full resolution
+
+layout(location = 0) uniform mat4 u_inverse_view_projection;
+layout(location = 1) uniform vec3 u_eye;
+layout(location = 2) uniform int u_scale;          // full pixels per air pixel, a side
+layout(location = 3) uniform int u_tiles_x;        // cull.comp's 16 x 16 full-pixel tiles per row
+layout(location = 4) uniform int u_words;
+layout(location = 5) uniform float u_scattering;   // 1/m
+layout(location = 6) uniform float u_extinction;   // 1/m
+layout(location = 7) uniform float u_anisotropy;   // Henyey-Greenstein g
+layout(location = 8) uniform float u_pixel_angle;  // radians an air pixel spans (vertically)
+layout(location = 9) uniform float u_gobo_texels;  // texels across a gobo layer
+
+layout(location = 0) out vec4 o_air;
+
+const int kMinSamples = 3;
+const int kMaxSamples = 24;
+// Closer than this to the lens the source is no point: it is the lens's own size.
+const float kLensRadius = 0.05;
+
+float henyey_greenstein(float g, float cos_theta) {
+    float d = 1.0 + g * g - 2.0 * g * cos_theta;
+    return (1.0 - g * g) / (4.0 * PI * d * sqrt(d));
+}
+
+vec3 unproject(vec2 ndc, float depth) {
+    vec4 p = u_inverse_view_projection * vec4(ndc, depth * 2.0 - 1.0, 1.0);
+    return p.xyz / p.w;
+}
+
+// Spot i's light scattered towards the eye along origin + t dir, t in `interval`.
+vec3 in_scattered(int i, vec3 origin, vec3 dir, vec2 interval, float jitter) {
+    Spot s = spots[i];
+    vec3 lens = s.position_intensity.xyz;
+    float tc = dot(lens - origin, dir);  // where the ray passes the lens closest
+    float h = max(length(origin + tc * dir - lens), kLensRadius);
+    float a0 = atan((interval.x - tc) / h), a1 = atan((interval.y - tc) / h);
+
+    // The interval in gobo coordinates (a straight segment: projection keeps lines straight), and
+    // the gobo's size one air pixel covers at its middle, both in texels.
+    vec4 clip0, clip1;
+    vec2 uv0 = gobo_uv(s, origin + interval.x * dir, clip0);
+    vec2 uv1 = gobo_uv(s, origin + interval.y * dir, clip1);
+    float t_mid = 0.5 * (interval.x + interval.y);
+    float from_lens = max(distance(origin + t_mid * dir, lens), kLensRadius);
+    float tan_half = s.cone_cull.y / s.cone_cull.x;
+    float footprint = t_mid * u_pixel_angle / (2.0 * from_lens * tan_half);  // in uv
+    float cells = length(uv1 - uv0) / max(footprint, 1.0 / u_gobo_texels);
+    int n = clamp(int(ceil(cells)), kMinSamples, kMaxSamples);
+
+    vec2 step_uv = (uv1 - uv0) / float(n);
+    vec2 across = vec2(-step_uv.y, step_uv.x);
+    across = length(across) > 0.0 ? normalize(across) * footprint : vec2(footprint, 0.0);
+
+    vec3 sum = vec3(0.0);
+    for (int k = 0; k < n; ++k) {
+        float angle = mix(a0, a1, (float(k) + jitter) / float(n));
+        float x = h * tan(angle);
+        float t = tc + x;
+        vec3 p = origin + t * dir;
+        vec3 to_p = p - lens;
+        float d2 = max(dot(to_p, to_p), kLensRadius * kLensRadius);
+        vec3 l = to_p * inversesqrt(d2);
+        Projection pr = project_uv(s, p, step_uv, across);
+        if (!pr.inside) continue;
+        float phase = henyey_greenstein(u_anisotropy, dot(l, -dir));
+        float through_air = exp(-u_extinction * (t + sqrt(d2)));
+        // The sample density is 1 / (h^2 + x^2): where the lens radius holds d2, that is not d2.
+        float weight = phase * through_air * cone_falloff(s, l) * (h * h + x * x) / d2;
+        sum += pr.gobo * (weight * visibility(i, pr));
+    }
+    return s.color_cone_offset.rgb *
+           (u_scattering * s.position_intensity.w * (a1 - a0) / h / float(n)) * sum;
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    ivec2 size = textureSize(u_depth, 0);
+    // The nearest or the farthest depth of the full pixels under this one, in a checkerboard.
+    bool nearest = ((pixel.x + pixel.y) & 1) == 0;
+    ivec2 chosen = min(pixel * u_scale, size - 1);
+    float depth = texelFetch(u_depth, chosen, 0).r;
+    for (int y = 0; y < u_scale; ++y)
+        for (int x = 0; x < u_scale; ++x) {
+            ivec2 q = min(pixel * u_scale + ivec2(x, y), size - 1);
+            float d = texelFetch(u_depth, q, 0).r;
+            if (nearest ? d < depth : d > depth) { depth = d; chosen = q; }
+        }
+
+    vec2 ndc = (vec2(chosen) + 0.5) / vec2(size) * 2.0 - 1.0;
+    vec3 far_point = unproject(ndc, depth);  // depth 1: the far plane, where nothing is drawn
+    vec3 dir = far_point - u_eye;
+    float t_end = length(dir);
+    dir /= t_end;
+
+    // Interleaved gradient noise (Jimenez 2014): a fixed pattern, even in its statistics.
+    float jitter = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
+
+    ivec2 tile = chosen / 16;
+    int record = (tile.y * u_tiles_x + tile.x) * (1 + u_words);
+    vec3 air = vec3(0.0);
+    uint words = air_masks[record];
+    while (words != 0u) {
+        int w = findLSB(words);
+        words &= words - 1u;
+        uint bits = air_masks[record + 1 + w];
+        while (bits != 0u) {
+            int i = w * 32 + findLSB(bits);
+            bits &= bits - 1u;
+            vec2 interval = cone_interval(u_eye, dir, spots[i].position_intensity.xyz,
+                                          spots[i].direction_cone_scale.xyz, spots[i].cone_cull.x,
+                                          0.0, t_end);
+            if (interval.x >= interval.y) continue;
+            air += in_scattered(i, u_eye, dir, interval, jitter);
+        }
+    }
+    o_air = vec4(air, t_end);
+}

@@ -1,0 +1,55 @@
+#version 450 core
+// The air over the surfaces: each full pixel's surface radiance is attenuated by the haze
+// between it and the eye (blended: dst * a), and the air pass's scattered light is added (src
+// rgb), brought up from the air's reduced resolution by a depth-aware upsample: of the four air
+// pixels around, those whose rays ran about as far as this pixel's are weighted bilinearly, so
+// a silhouette in front of a beam keeps its own air and the beam's edge stays sharp; where none
+// ran as far (a thin object), the one that ran nearest to this pixel's distance is taken.
+// The alpha channel (the surface's illuminance) is left as it is by the blend.
+
+layout(binding = 0) uniform sampler2D u_air;    // rgb cd/m^2, a the distance its ray ran (m)
+layout(binding = 2) uniform sampler2D u_depth;  // the scene's, full resolution
+
+layout(location = 0) uniform mat4 u_inverse_view_projection;
+layout(location = 1) uniform vec3 u_eye;
+layout(location = 2) uniform int u_scale;
+layout(location = 6) uniform float u_extinction;  // 1/m
+layout(location = 10) uniform ivec2 u_origin;     // the viewport's corner in the target
+
+layout(location = 0) out vec4 o_color;
+
+vec3 unproject(vec2 ndc, float depth) {
+    vec4 p = u_inverse_view_projection * vec4(ndc, depth * 2.0 - 1.0, 1.0);
+    return p.xyz / p.w;
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy) - u_origin;
+    ivec2 size = textureSize(u_depth, 0);
+    float depth = texelFetch(u_depth, pixel, 0).r;
+    vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
+    float t = distance(unproject(ndc, depth), u_eye);
+
+    // The four air pixels whose centres surround this pixel's, and the bilinear weights.
+    ivec2 air_size = textureSize(u_air, 0);
+    vec2 at = (vec2(pixel) + 0.5) / float(u_scale) - 0.5;
+    ivec2 base = ivec2(floor(at));
+    vec2 f = at - vec2(base);
+    vec3 sum = vec3(0.0);
+    float total = 0.0;
+    vec3 closest = vec3(0.0);
+    float closest_gap = 1e30;
+    for (int k = 0; k < 4; ++k) {
+        ivec2 o = ivec2(k & 1, k >> 1);
+        vec4 air = texelFetch(u_air, clamp(base + o, ivec2(0), air_size - 1), 0);
+        float gap = abs(air.a - t);
+        float bilinear = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
+        // Rays within 2 % of this pixel's distance count as the same surface.
+        float w = bilinear * (gap <= 0.02 * t + 0.01 ? 1.0 : 0.0);
+        sum += air.rgb * w;
+        total += w;
+        if (gap < closest_gap) { closest_gap = gap; closest = air.rgb; }
+    }
+    vec3 air = total > 0.0 ? sum / total : closest;
+    o_color = vec4(air, exp(-u_extinction * t));
+}

@@ -1,0 +1,143 @@
+// A spot's light as both the surfaces (scene.frag) and the air (haze.frag) receive it: the
+// projector camera's gobo lookup through the optics (second wheel, prism, iris, blur), and the
+// shadow map. Included (#include, expanded by build_program) after each includer's #version and
+// defines; it declares the spot buffer, the gobo and shadow textures and u_shadows_on
+// (location 14), so an includer keeps those bindings and that location free.
+
+struct Spot {                      // std430; must match SpotGpu in lighting/render/spot_buffer.hpp
+    mat4 view_projection;          // the projector camera
+    vec4 position_intensity;       // xyz lens position (m), w on-axis luminous intensity (cd)
+    vec4 direction_cone_scale;     // xyz beam axis (unit), w cone scale
+    vec4 color_cone_offset;        // rgb linear filter colour, w cone offset
+    vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z far plane (m), w near
+                                   // plane (m)
+    vec4 gobo_rotation;            // cos, sin of the first gobo's turn, then of the second's
+    vec4 optics;                   // x prism turn (rad), y prism offset, z iris radius (gobo
+                                   // heights), w blur (mip levels)
+    vec4 frame;                    // x projector uv -> gobo uv scale (a prism widens the
+                                   // frustum), y the gobo's aspect (width / height)
+    ivec4 gobo;                    // x layer in u_gobos, y second gobo's layer or -1,
+                                   // z prism facets (1 = none), w 1 for a linear prism
+};
+
+layout(std430, binding = 0) readonly buffer Spots { Spot spots[]; };
+layout(binding = 0) uniform sampler2DArray u_gobos;  // clamp to a black border
+layout(binding = 1) uniform sampler2DArrayShadow u_shadows;  // layer i: spot i's depth
+
+layout(location = 14) uniform bool u_shadows_on;
+
+const float PI = 3.14159265358979;
+
+struct Projection {
+    vec2 uv;      // gobo texture coordinates
+    float depth;  // near / distance along the beam's axis, as the shadow maps hold it
+    vec3 gobo;    // the gobo's sample at uv (border outside)
+    bool inside;  // within the projector frustum in x, y and z
+};
+
+vec2 rotate(vec2 v, vec2 cos_sin) {
+    return vec2(cos_sin.x * v.x - cos_sin.y * v.y, cos_sin.y * v.x + cos_sin.x * v.y);
+}
+
+// Gobo texture coordinates of a point `g` gobo heights from the image's centre, turned by
+// `turn` (cos, sin): rigid also for an image that is not square (frame.y is its aspect).
+vec2 turned_uv(Spot s, vec2 g, vec2 turn) {
+    vec2 t = rotate(g, turn);
+    return vec2(t.x / s.frame.y, t.y);
+}
+
+// One copy of the gobo (turned), a second wheel's gobo stacked on it, and the iris, at `g`
+// gobo heights from the copy's centre; dx, dy are g's steps to the neighbouring pixels.
+vec3 gobo_copy(Spot s, vec2 g, vec2 dx, vec2 dy) {
+    // Turning the image counter-clockwise means sampling it turned clockwise.
+    vec2 turn = s.gobo_rotation.xy * vec2(1.0, -1.0);
+    vec3 t = textureGrad(u_gobos, vec3(turned_uv(s, g, turn) + 0.5, float(s.gobo.x)),
+                         turned_uv(s, dx, turn), turned_uv(s, dy, turn)).rgb;
+#ifdef FULL_OPTICS
+    if (s.gobo.y >= 0) {
+        turn = s.gobo_rotation.zw * vec2(1.0, -1.0);
+        t *= textureGrad(u_gobos, vec3(turned_uv(s, g, turn) + 0.5, float(s.gobo.y)),
+                         turned_uv(s, dx, turn), turned_uv(s, dy, turn)).rgb;
+    }
+#endif
+    if (s.optics.z < 0.5) t *= 1.0 - smoothstep(s.optics.z - 0.005, s.optics.z + 0.005, length(g));
+    return t;
+}
+
+// What the spot's optics let through at projector coordinates uv: gobo_copy, or a prism's
+// copies of it, each with its share of the light, blurred by focus and frost.
+vec3 through_optics(Spot s, vec2 uv, vec2 uv_dx, vec2 uv_dy) {
+    float spread = s.frame.x;
+    vec2 to_height = vec2(s.frame.y, 1.0) * spread;  // uv -> gobo heights
+    vec2 centred = (uv - 0.5) * to_height;          // from the beam's axis
+    float blur = exp2(s.optics.w);
+    vec2 dx = uv_dx * to_height * blur, dy = uv_dy * to_height * blur;
+#ifndef FULL_OPTICS
+    return gobo_copy(s, centred, dx, dy);
+#else
+    int facets = s.gobo.z;
+    if (facets == 1) return gobo_copy(s, centred, dx, dy);
+    vec3 sum = vec3(0.0);
+    for (int k = 0; k < facets; ++k) {
+        float a = s.optics.x;
+        vec2 offset;
+        if (s.gobo.w == 1) {  // in a row through the axis, turned with the prism
+            offset = (float(k) / float(facets - 1) * 2.0 - 1.0) * s.optics.y * vec2(cos(a), sin(a));
+        } else {              // around a circle
+            a += 6.2831853 * float(k) / float(facets);
+            offset = s.optics.y * vec2(cos(a), sin(a));
+        }
+        sum += gobo_copy(s, centred - offset, dx, dy);
+    }
+    return sum / float(facets);
+#endif
+}
+
+vec2 gobo_uv(Spot s, vec3 world, out vec4 clip) {
+    clip = s.view_projection * vec4(world, 1.0);
+    return clip.xy / clip.w * 0.5 + 0.5;
+}
+
+// The projection of `world`, whose gobo sample covers the uv steps uv_dx and uv_dy (its
+// footprint: the mip level comes from textureGrad, so no implicit derivative is taken here,
+// wherever this is called from).
+Projection project_uv(Spot s, vec3 world, vec2 uv_dx, vec2 uv_dy) {
+    vec4 clip;
+    Projection p;
+    p.uv = gobo_uv(s, world, clip);
+    // Sampled unconditionally, then kept only inside the frustum.
+    p.gobo = through_optics(s, p.uv, uv_dx, uv_dy);
+    p.inside = all(lessThanEqual(abs(clip.xyz / clip.w), vec3(1.0)));
+    p.depth = s.cone_cull.w / clip.w;
+    return p;
+}
+
+// The same for a surface point, `world_dx` and `world_dy` the world-space steps to the
+// neighbouring pixels, whose projections are the footprint.
+Projection project(Spot s, vec3 world, vec3 world_dx, vec3 world_dy) {
+    vec4 clip, clip_dx, clip_dy;
+    Projection p;
+    p.uv = gobo_uv(s, world, clip);
+    vec2 uv_dx = gobo_uv(s, world + world_dx, clip_dx) - p.uv;
+    vec2 uv_dy = gobo_uv(s, world + world_dy, clip_dy) - p.uv;
+    p.gobo = through_optics(s, p.uv, uv_dx, uv_dy);
+    p.inside = all(lessThanEqual(abs(clip.xyz / clip.w), vec3(1.0)));
+    p.depth = s.cone_cull.w / clip.w;
+    return p;
+}
+
+// 1 where spot `i` sees this point, 0 where the venue shadows it; hardware 2 x 2 comparison
+// filtering softens the edge. The bias against acne is the shadow pass's, slope-scaled in the
+// map's own depth (shadow_maps.cpp). No implicit derivatives: the shadow map has one level.
+float visibility(int i, Projection p) {
+    if (!u_shadows_on) return 1.0;
+    return textureGrad(u_shadows, vec4(p.uv, float(i), p.depth), vec2(0.0), vec2(0.0));
+}
+
+// The cone's soft edge for light leaving the lens along the unit direction `from_lens`: the
+// multiply-add of spot_buffer.hpp's cone constants, squared.
+float cone_falloff(Spot s, vec3 from_lens) {
+    float cone = clamp(dot(from_lens, s.direction_cone_scale.xyz) * s.direction_cone_scale.w +
+                       s.color_cone_offset.w, 0.0, 1.0);
+    return cone * cone;
+}

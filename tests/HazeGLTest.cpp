@@ -1,0 +1,374 @@
+// The haze's pictures (the haze view: the light the air scatters towards the camera, alone)
+// against an independent CPU integral of single scattering (reference_air.hpp), for small
+// scenes: a beam with a barred gobo crossing the view, a board half in a beam and the shadow
+// shaft under it, a beam seen along its axis from in front and from behind (the phase
+// function), two overlapping coloured beams. And the lit picture: the surfaces behind the haze
+// attenuated by it, clear air exactly as without haze, the same still twice.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <glm/gtc/matrix_transform.hpp>
+#include <optional>
+#include <vector>
+
+#include "gl_test_suite.hpp"
+#include "previs/core/camera.hpp"
+#include "previs/core/show.hpp"
+#include "previs/io/image_file.hpp"
+#include "previs/render/renderer.hpp"
+#include "reference_air.hpp"
+
+namespace previs {
+namespace {
+
+using test::Scene;
+
+constexpr glm::ivec2 kSize{240, 144};
+constexpr double kHalf = 15.0;     // the floor and the back wall reach this far either side
+constexpr double kWallY = 6.0;     // the back wall's plane
+constexpr double kWallTop = 12.0;
+
+class HazeGLTest : public test::GlTestSuite {
+protected:
+    static Image render(const Scene& show, const Atmosphere& air, gl::ViewMode view = gl::ViewMode::haze,
+                        bool shadows = true) {
+        renderer_->load(show);
+        gl::OffscreenTarget target(kSize);
+        gl::FrameSettings settings{.size = kSize, .view = view, .shadows = shadows, .bodies = false};
+        settings.atmosphere = air;
+        renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer());
+        return renderer_->read_scene();
+    }
+};
+
+Image filled(int w, int h, const std::function<glm::vec3(double, double)>& f) {
+    Image img(w, h, 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const glm::vec3 c = f((x + 0.5) / w, (y + 0.5) / h);
+            for (int k = 0; k < 3; ++k) img.at(x, y, k) = c[k];
+        }
+    return img;
+}
+
+// Four opaque bars up the gobo, between five open ones: the beam in sheets, seen edge on.
+Image bars(int size) {
+    return filled(size, size, [](double u, double) { return glm::vec3(int(u * 9) % 2 == 0 ? 1.0f : 0.0f); });
+}
+
+Image open_white(int size) {
+    return filled(size, size, [](double, double) { return glm::vec3(1.0f); });
+}
+
+// A dark room: a floor and a back wall (dark grey, no house light), a camera in front looking
+// in horizontally at the height of the beams.
+Scene dark_room() {
+    Scene show;
+    show.house_lux = 0.0f;
+    show.venue.materials.push_back({.name = "grey", .albedo = glm::vec3(0.2f), .roughness = 1.0f});
+    show.venue.meshes.push_back(make_plane({float(2 * kHalf), float(2 * kHalf)}));
+    show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});
+    show.venue.meshes.push_back(make_plane({float(2 * kHalf), float(kWallTop)}));
+    glm::mat4 wall = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, float(kWallY), float(kWallTop / 2)));
+    wall = glm::rotate(wall, glm::radians(90.0f), glm::vec3(1, 0, 0));  // facing -Y
+    show.venue.objects.push_back({.name = "wall", .mesh = 1, .material = 0});
+    show.venue.objects.back().model = wall;
+    show.venue.cameras.push_back(
+        {.name = "front", .position = {0.0f, -7.0f, 2.5f}, .target = {0.0f, 0.0f, 2.5f}, .fov_deg = 50.0f});
+    return show;
+}
+
+// Adds a box of the venue (it shadows and hides) and returns it for the reference.
+test::ReferenceBox add_box(Scene& show, glm::vec3 centre, glm::vec3 size) {
+    show.venue.meshes.push_back(make_box(size));
+    show.venue.objects.push_back({.name = "box", .mesh = show.venue.meshes.size() - 1, .material = 0});
+    show.venue.objects.back().model = glm::translate(glm::mat4(1.0f), centre);
+    return {glm::dvec3(centre - size * 0.5f), glm::dvec3(centre + size * 0.5f)};
+}
+
+Spot hung_spot(const char* name, glm::vec3 position, float beam_deg, std::size_t gobo) {
+    Spot s;
+    s.name = name;
+    s.position = position;
+    s.beam_angle_deg = beam_deg;
+    s.gobo_index = gobo;
+    s.candela = 40000.0f;
+    s.edge_softness = 0.15f;
+    return s;
+}
+
+struct Ray {
+    glm::dvec3 origin, dir;
+};
+
+// The view ray through the centre of pixel (x, y), rows top to bottom.
+Ray pixel_ray(const Scene& show, int x, int y) {
+    const Camera& camera = show.venue.cameras.front();
+    const float aspect = float(kSize.x) / float(kSize.y);
+    const glm::dmat4 inverse =
+        glm::inverse(glm::dmat4(camera_projection(camera, aspect, show.venue.bounds()) * camera_view(camera)));
+    const glm::dvec2 ndc{(x + 0.5) / kSize.x * 2.0 - 1.0, 1.0 - (y + 0.5) / kSize.y * 2.0};
+    const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
+    const glm::dvec3 eye(camera.position), far = glm::dvec3(b) / b.w;
+    (void)a;
+    return {eye, glm::normalize(far - eye)};
+}
+
+// Where the ray meets the floor, the wall or a box first; nullopt if it meets none of them.
+std::optional<double> ray_end(const Ray& r, const std::vector<test::ReferenceBox>& boxes) {
+    std::optional<double> best;
+    const auto keep = [&](double t) { if (t > 0.0 && (!best || t < *best)) best = t; };
+    if (r.dir.z < 0.0) {
+        const double t = -r.origin.z / r.dir.z;
+        const glm::dvec3 p = r.origin + t * r.dir;
+        if (std::abs(p.x) <= kHalf && std::abs(p.y) <= kHalf) keep(t);
+    }
+    if (r.dir.y > 0.0) {
+        const double t = (kWallY - r.origin.y) / r.dir.y;
+        const glm::dvec3 p = r.origin + t * r.dir;
+        if (std::abs(p.x) <= kHalf && p.z >= 0.0 && p.z <= kWallTop) keep(t);
+    }
+    for (const test::ReferenceBox& b : boxes) {
+        double t0 = 0.0, t1 = 1e30;
+        for (int i = 0; i < 3; ++i) {
+            if (std::abs(r.dir[i]) < 1e-12) {
+                if (r.origin[i] < b.lo[i] || r.origin[i] > b.hi[i]) t0 = 2e30;
+                continue;
+            }
+            double u = (b.lo[i] - r.origin[i]) / r.dir[i], v = (b.hi[i] - r.origin[i]) / r.dir[i];
+            if (u > v) std::swap(u, v);
+            t0 = std::max(t0, u);
+            t1 = std::min(t1, v);
+        }
+        if (t0 <= t1) keep(t0);
+    }
+    return best;
+}
+
+// The CPU reference of the haze view, per pixel (nullopt where the ray meets nothing).
+std::vector<std::optional<glm::dvec3>> reference_view(const Scene& show, const Atmosphere& air,
+                                                      const std::vector<test::ReferenceBox>& boxes) {
+    std::vector<test::AirSpot> spots;
+    for (const Spot& s : show.spots) spots.push_back({s, &show.gobos[s.gobo_index].image});
+    std::vector<std::optional<glm::dvec3>> out(std::size_t(kSize.x) * kSize.y);
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const Ray r = pixel_ray(show, x, y);
+            if (const auto t = ray_end(r, boxes))
+                out[std::size_t(y) * kSize.x + x] = test::reference_in_scattering(spots, air, boxes, r.origin, r.dir, *t);
+        }
+    return out;
+}
+
+glm::dvec3 pixel(const Image& image, int x, int y) {
+    return {image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)};
+}
+
+struct Share {
+    int considered = 0;
+    int matching = 0;
+    double value() const { return double(matching) / std::max(considered, 1); }
+};
+
+// A pixel matches when every channel lies within 4 % of the reference plus 1 % of the
+// reference's brightest value; pixels where both are below that floor are left out.
+Share air_share(const Image& picture, const std::vector<std::optional<glm::dvec3>>& expected) {
+    double peak = 0.0;
+    for (const auto& e : expected)
+        if (e) peak = std::max({peak, e->x, e->y, e->z});
+    const double floor = 0.01 * peak;
+    Share s;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const auto& e = expected[std::size_t(y) * kSize.x + x];
+            if (!e) continue;
+            const glm::dvec3 a = pixel(picture, x, y);
+            if (std::max({e->x, e->y, e->z, a.x, a.y, a.z}) <= floor) continue;
+            ++s.considered;
+            if (glm::all(glm::lessThanEqual(glm::abs(a - *e), 0.04 * *e + floor))) ++s.matching;
+        }
+    return s;
+}
+
+// The picture, the reference and where they differ (red: beyond the tolerance) side by side,
+// for a look, when a test fails (or always, with PREVIS_TEST_IMAGES set to a folder). Shown
+// with a square-root curve up to the reference's 99th percentile: the lens glow would hide the
+// rest.
+void write_for_a_look(const char* name, const Image& picture, const std::vector<std::optional<glm::dvec3>>& expected,
+                      bool failed) {
+    const char* dir = std::getenv("PREVIS_TEST_IMAGES");
+    if (!failed && !dir) return;
+    std::vector<double> values;
+    double peak = 0.0;
+    for (const auto& e : expected)
+        if (e) {
+            values.push_back(std::max({e->x, e->y, e->z}));
+            peak = std::max(peak, values.back());
+        }
+    std::sort(values.begin(), values.end());
+    const double white = std::max(values.empty() ? 0.0 : values[values.size() * 99 / 100], 1e-9);
+    const auto shown = [&](double v) { return float(std::sqrt(std::clamp(v / white, 0.0, 1.0))); };
+    Image both(3 * kSize.x, kSize.y, 3);
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const auto& e = expected[std::size_t(y) * kSize.x + x];
+            const glm::dvec3 a = pixel(picture, x, y), r = e ? *e : glm::dvec3(0.0);
+            const bool off = e && glm::any(glm::greaterThan(glm::abs(a - r), 0.04 * r + 0.01 * peak));
+            for (int c = 0; c < 3; ++c) {
+                both.at(x, y, c) = shown(a[c]);
+                both.at(kSize.x + x, y, c) = shown(r[c]);
+                both.at(2 * kSize.x + x, y, c) = off ? (c == 0 ? 1.0f : 0.0f) : 0.3f * shown(r[c]);
+            }
+        }
+    const std::filesystem::path file = std::filesystem::path(dir ? dir : ".") / (std::string(name) + ".png");
+    if (auto saved = io::save_image(file, both); !saved) ADD_FAILURE() << saved.error().message;
+    else std::printf("wrote %s (rendered | reference | beyond the tolerance)\n", file.c_str());
+}
+
+Atmosphere haze(float percent) { return {.haze_percent = percent, .anisotropy = 0.7f}; }
+
+TEST_F(HazeGLTest, ABarredBeamAcrossTheViewMatchesTheCpuIntegral) {
+    Scene show = dark_room();
+    show.gobos.push_back({"bars", bars(64)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    const Atmosphere air = haze(50.0f);
+    const Image picture = render(show, air);
+    const auto expected = reference_view(show, air, {});
+    const Share s = air_share(picture, expected);
+    write_for_a_look("haze_barred_beam", picture, expected, s.value() < 0.97);
+    EXPECT_GT(s.considered, 1500);
+    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered;
+}
+
+// The pixel (x right, y down) where the camera sees world point p.
+glm::ivec2 screen_of(const Scene& show, glm::vec3 p) {
+    const Camera& camera = show.venue.cameras.front();
+    const glm::vec4 clip = camera_projection(camera, float(kSize.x) / float(kSize.y), show.venue.bounds()) *
+                           camera_view(camera) * glm::vec4(p, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    return {int((ndc.x * 0.5f + 0.5f) * kSize.x), int((0.5f - ndc.y * 0.5f) * kSize.y)};
+}
+
+double luminance_at(const Image& image, glm::ivec2 p) {
+    return 0.2126 * image.at(p.x, p.y, 0) + 0.7152 * image.at(p.x, p.y, 1) + 0.0722 * image.at(p.x, p.y, 2);
+}
+
+double total(const Image& image) {
+    double sum = 0.0;
+    for (float v : image.pixels) sum += v;
+    return sum;
+}
+
+// A board hangs under the lens over half the beam: the air under it is in its shadow, a dark
+// shaft beside the lit half, as the reference's shadow rays say.
+TEST_F(HazeGLTest, ABoardHalfInTheBeamCastsADarkShaftThatMatchesTheCpuIntegral) {
+    Scene show = dark_room();
+    show.gobos.push_back({"open", open_white(64)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    const test::ReferenceBox board = add_box(show, {0.8f, 0.0f, 3.5f}, {1.6f, 3.0f, 0.05f});
+    const Atmosphere air = haze(50.0f);
+    const Image picture = render(show, air);
+    const auto expected = reference_view(show, air, {board});
+    const Share s = air_share(picture, expected);
+    write_for_a_look("haze_board_shaft", picture, expected, s.value() < 0.97);
+    EXPECT_GT(s.considered, 1000);
+    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered;
+    const double shaft = luminance_at(picture, screen_of(show, {0.25f, 0.0f, 1.5f}));
+    const double lit = luminance_at(picture, screen_of(show, {-0.25f, 0.0f, 1.5f}));
+    EXPECT_GT(lit, 0.0);
+    EXPECT_LT(shaft, 0.05 * lit) << "shaft " << shaft << ", lit half " << lit;
+}
+
+// Haze scatters forward (g = 0.7): a beam coming towards the camera is far brighter than the
+// same beam going away from it, and both match the reference.
+TEST_F(HazeGLTest, ABeamTowardsTheCameraIsBrighterThanOneGoingAwayAsThePhaseFunctionSays) {
+    const Atmosphere air = haze(50.0f);
+    double sums[2] = {0.0, 0.0};
+    for (int towards = 0; towards < 2; ++towards) {
+        Scene show = dark_room();
+        show.gobos.push_back({"open", open_white(64)});
+        // Tilted 80 degrees out of straight down, along -Y (towards the camera) or +Y.
+        Spot s = hung_spot("level", {0.0f, towards ? 4.0f : -4.0f, 3.0f}, 10.0f, 0);
+        s.tilt_deg = towards ? -80.0f : 80.0f;
+        show.spots.push_back(s);
+        const Image picture = render(show, air);
+        const auto expected = reference_view(show, air, {});
+        const Share share = air_share(picture, expected);
+        write_for_a_look(towards ? "haze_towards" : "haze_away", picture, expected, share.value() < 0.97);
+        EXPECT_GT(share.considered, 300) << (towards ? "towards" : "away");
+        EXPECT_GE(share.value(), 0.97) << (towards ? "towards: " : "away: ") << share.matching << " of "
+                                       << share.considered;
+        sums[towards] = total(picture);
+    }
+    EXPECT_GT(sums[1], 5.0 * sums[0]) << "towards " << sums[1] << ", away " << sums[0];
+}
+
+// A red and a blue beam crossing: their light adds in the air where they overlap.
+TEST_F(HazeGLTest, TwoOverlappingColouredBeamsAddAsTheCpuIntegralSays) {
+    Scene show = dark_room();
+    show.gobos.push_back({"open", open_white(64)});
+    Spot red = hung_spot("red", {-0.8f, 0.0f, 5.0f}, 24.0f, 0);
+    red.pan_deg = -90.0f;  // tilting then leans the beam towards +X
+    red.tilt_deg = 12.0f;
+    red.color = {1.0f, 0.1f, 0.05f};
+    Spot blue = hung_spot("blue", {0.8f, 0.0f, 5.0f}, 24.0f, 0);
+    blue.pan_deg = 90.0f;
+    blue.tilt_deg = 12.0f;
+    blue.color = {0.05f, 0.2f, 1.0f};
+    show.spots = {red, blue};
+    const Atmosphere air = haze(40.0f);
+    const Image picture = render(show, air);
+    const auto expected = reference_view(show, air, {});
+    const Share s = air_share(picture, expected);
+    write_for_a_look("haze_two_colours", picture, expected, s.value() < 0.97);
+    EXPECT_GT(s.considered, 1500);
+    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered;
+}
+
+// In the lit view the surfaces behind the haze lose its share: the light on the way to the
+// floor and from the floor to the eye, exp(-extinction (d_light + d_eye)), and the air adds its
+// own light on top.
+TEST_F(HazeGLTest, SurfacesBehindTheHazeAreAttenuatedOnBothLegs) {
+    Scene show = dark_room();
+    show.gobos.push_back({"open", open_white(64)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    const Atmosphere air = haze(80.0f);
+    const Image clear = render(show, {}, gl::ViewMode::lit);
+    const Image hazy = render(show, air, gl::ViewMode::lit);
+    const Image air_only = render(show, air, gl::ViewMode::haze);
+    int considered = 0, matching = 0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const Ray r = pixel_ray(show, x, y);
+            if (r.dir.z >= 0.0) continue;
+            const glm::dvec3 p = r.origin + (-r.origin.z / r.dir.z) * r.dir;
+            if (glm::length(glm::dvec2(p)) > 0.9 * 5.0 * std::tan(glm::radians(15.0))) continue;  // the lit spot
+            const double t_eye = glm::distance(p, r.origin), d_light = glm::distance(p, glm::dvec3(0, 0, 5));
+            const double expected = luminance_at(clear, {x, y}) * std::exp(-air.extinction_per_m() * (t_eye + d_light));
+            const double surface = luminance_at(hazy, {x, y}) - luminance_at(air_only, {x, y});
+            ++considered;
+            if (std::abs(surface - expected) <= 0.02 * expected) ++matching;
+        }
+    EXPECT_GT(considered, 200);
+    EXPECT_GE(double(matching) / std::max(considered, 1), 0.97) << matching << " of " << considered;
+}
+
+// Clear air draws exactly what the renderer drew before haze existed (no air pass at all),
+// whatever the phase function's settings, also right after a hazy frame; and a hazy still is
+// the same twice over (the sample pattern is fixed).
+TEST_F(HazeGLTest, ClearAirIsUntouchedAndHazyStillsAreDeterministic) {
+    Scene show = dark_room();
+    show.gobos.push_back({"bars", bars(64)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    const Image before = render(show, {}, gl::ViewMode::lit);
+    const Image hazy = render(show, haze(30.0f), gl::ViewMode::lit);
+    const Image after = render(show, {.haze_percent = 0.0f, .anisotropy = -0.5f}, gl::ViewMode::lit);
+    EXPECT_EQ(before.pixels, after.pixels);
+    EXPECT_NE(before.pixels, hazy.pixels);
+    EXPECT_EQ(hazy.pixels, render(show, haze(30.0f), gl::ViewMode::lit).pixels);
+}
+
+}  // namespace
+}  // namespace previs

@@ -1,0 +1,79 @@
+// An independent CPU model of the light haze scatters towards a camera, for tests: the single-
+// scattering integral along a view ray in many small even steps (none of the shader's
+// equiangular sampling, interval finding or culling), each point lit by a prism-free spot
+// through its gobo (reference_projection.hpp's ray-to-image-plane lookup), its cone, the inverse
+// square, a Henyey-Greenstein phase function, the haze's transmittance on both legs, and boxes
+// that shadow it.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <glm/glm.hpp>
+#include <numbers>
+#include <vector>
+
+#include "previs/core/atmosphere.hpp"
+#include "previs/core/image.hpp"
+#include "previs/core/projector.hpp"
+#include "previs/core/spot.hpp"
+#include "reference_projection.hpp"
+
+namespace previs::test {
+
+// Closer to the lens than this, the renderer takes the source's distance as this: a lens is no
+// point (haze.frag's kLensRadius).
+inline constexpr double kReferenceLensRadius = 0.05;
+
+struct ReferenceBox {
+    glm::dvec3 lo, hi;
+};
+
+struct AirSpot {
+    Spot spot;
+    const Image* gobo;
+};
+
+inline double reference_phase(double g, double cos_theta) {
+    const double d = 1.0 + g * g - 2.0 * g * cos_theta;
+    return (1.0 - g * g) / (4.0 * std::numbers::pi * d * std::sqrt(d));
+}
+
+// Radiance (cd/m^2 per channel) the haze scatters towards `eye` along the unit direction `dir`
+// from t = 0 to t_end, in `steps` even steps.
+inline glm::dvec3 reference_in_scattering(const std::vector<AirSpot>& spots, const Atmosphere& air,
+                                          const std::vector<ReferenceBox>& occluders, glm::dvec3 eye,
+                                          glm::dvec3 dir, double t_end, int steps = 4000) {
+    const double sigma_s = air.scattering_per_m(), sigma_t = air.extinction_per_m();
+    const double dt = t_end / steps;
+    glm::dvec3 sum(0.0);
+    for (const AirSpot& a : spots) {
+        const Spot& s = a.spot;
+        const HeadAxes axes = reference_axes(s);
+        const ConeConstants cone = cone_constants(s.beam_angle_deg, s.edge_softness);
+        const double cos_half = std::cos(glm::radians(double(s.beam_angle_deg)) / 2.0);
+        const glm::dvec3 lens(s.position);
+        const double intensity = double(s.candela) * double(s.intensity);
+        for (int k = 0; k < steps; ++k) {
+            const double t = (k + 0.5) * dt;
+            const glm::dvec3 p = eye + t * dir;
+            const glm::dvec3 to_p = p - lens;
+            const double d = glm::length(to_p);
+            const glm::dvec3 l = to_p / d;
+            if (glm::dot(l, axes.beam) < cos_half) continue;  // outside the cone
+            const ReferenceUv r = reference_uv(s, a.gobo->aspect(), p);
+            if (!r.in_front || r.uv.x < 0.0 || r.uv.y < 0.0 || r.uv.x > 1.0 || r.uv.y > 1.0) continue;
+            bool shadowed = false;
+            for (const ReferenceBox& b : occluders) shadowed = shadowed || segment_hits_box(lens, p, b.lo, b.hi);
+            if (shadowed) continue;
+            double falloff = std::clamp(glm::dot(l, axes.beam) * cone.scale + cone.offset, 0.0, 1.0);
+            falloff *= falloff;
+            const double d2 = std::max(d * d, kReferenceLensRadius * kReferenceLensRadius);
+            const double weight = sigma_s * reference_phase(air.anisotropy, glm::dot(l, -dir)) * intensity *
+                                  falloff / d2 * std::exp(-sigma_t * (t + d)) * dt;
+            sum += glm::dvec3(s.color) * sample_bilinear_border(*a.gobo, r.uv) * weight;
+        }
+    }
+    return sum;
+}
+
+}  // namespace previs::test
