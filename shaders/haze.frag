@@ -10,8 +10,8 @@
 // between the interval's ends, which cancels the inverse square exactly, so a ray grazing a lens
 // is as well resolved as one far from it. Their number follows the interval's length in the
 // beam's own gobo texels at the detail the pixel can show (the texels one pixel covers there),
-// from kMinSamples to kMaxSamples; each sample reads the gobo prefiltered over its share of the
-// path (textureGrad), so few samples still integrate the pattern. The samples are offset by a
+// from kMinSamples to kMaxSamples; each sample reads the gobo prefiltered over the pixel's
+// footprint (textureGrad), so few samples still integrate the pattern. The samples are offset by a
 // fixed per-pixel pattern (interleaved gradient noise): two stills of one frame are identical.
 //
 // Drawn at a reduced resolution (u_scale full pixels a side); each pixel takes one of its full
@@ -41,8 +41,8 @@ layout(location = 9) uniform float u_gobo_texels;  // texels across a gobo layer
 
 layout(location = 0) out vec4 o_air;
 
-const int kMinSamples = 3;
-const int kMaxSamples = 24;
+const int kMinSamples = 2;
+const int kMaxSamples = 12;
 // Closer than this to the lens the source is no point: it is the lens's own size.
 const float kLensRadius = 0.05;
 
@@ -76,9 +76,15 @@ vec3 in_scattered(int i, vec3 origin, vec3 dir, vec2 interval, float jitter) {
     float cells = length(uv1 - uv0) / max(footprint, 1.0 / u_gobo_texels);
     int n = clamp(int(ceil(cells)), kMinSamples, kMaxSamples);
 
+    // The gobo is read prefiltered over the pixel's footprint, across the path and along it (the
+    // filter is isotropic): prefiltering over a whole step along it would blur sheets of light
+    // seen edge on (a gobo's bars along the ray) into their neighbours. What the samples leave
+    // out along the path, the jitter averages.
     vec2 step_uv = (uv1 - uv0) / float(n);
-    vec2 across = vec2(-step_uv.y, step_uv.x);
-    across = length(across) > 0.0 ? normalize(across) * footprint : vec2(footprint, 0.0);
+    float along = length(step_uv);
+    vec2 path = along > 0.0 ? step_uv / along : vec2(1.0, 0.0);
+    vec2 along_uv = path * min(along, footprint);
+    vec2 across = vec2(-path.y, path.x) * footprint;
 
     vec3 sum = vec3(0.0);
     for (int k = 0; k < n; ++k) {
@@ -89,7 +95,7 @@ vec3 in_scattered(int i, vec3 origin, vec3 dir, vec2 interval, float jitter) {
         vec3 to_p = p - lens;
         float d2 = max(dot(to_p, to_p), kLensRadius * kLensRadius);
         vec3 l = to_p * inversesqrt(d2);
-        Projection pr = project_uv(s, p, step_uv, across);
+        Projection pr = project_uv(s, p, along_uv, across);
         if (!pr.inside) continue;
         float phase = henyey_greenstein(u_anisotropy, dot(l, -dir));
         float through_air = exp(-u_extinction * (t + sqrt(d2)));

@@ -4,7 +4,7 @@
 // rgb), brought up from the air's reduced resolution by a depth-aware upsample: of the four air
 // pixels around, those whose rays ran about as far as this pixel's are weighted bilinearly, so
 // a silhouette in front of a beam keeps its own air and the beam's edge stays sharp; where none
-// ran as far (a thin object), the one that ran nearest to this pixel's distance is taken.
+// ran about as far (a thin object), the one that ran nearest to this pixel's distance is taken.
 // The alpha channel (the surface's illuminance) is left as it is by the blend.
 
 layout(binding = 0) uniform sampler2D u_air;    // rgb cd/m^2, a the distance its ray ran (m)
@@ -14,7 +14,6 @@ layout(location = 0) uniform mat4 u_inverse_view_projection;
 layout(location = 1) uniform vec3 u_eye;
 layout(location = 2) uniform int u_scale;
 layout(location = 6) uniform float u_extinction;  // 1/m
-layout(location = 10) uniform ivec2 u_origin;     // the viewport's corner in the target
 
 layout(location = 0) out vec4 o_color;
 
@@ -24,7 +23,7 @@ vec3 unproject(vec2 ndc, float depth) {
 }
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy) - u_origin;
+    ivec2 pixel = ivec2(gl_FragCoord.xy);  // the scene target: its own origin
     ivec2 size = textureSize(u_depth, 0);
     float depth = texelFetch(u_depth, pixel, 0).r;
     vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
@@ -36,7 +35,7 @@ void main() {
     ivec2 base = ivec2(floor(at));
     vec2 f = at - vec2(base);
     vec3 sum = vec3(0.0);
-    float total = 0.0;
+    float total = 0.0;  // weights far below the bilinear ones: no air pixel saw this surface
     vec3 closest = vec3(0.0);
     float closest_gap = 1e30;
     for (int k = 0; k < 4; ++k) {
@@ -44,12 +43,14 @@ void main() {
         vec4 air = texelFetch(u_air, clamp(base + o, ivec2(0), air_size - 1), 0);
         float gap = abs(air.a - t);
         float bilinear = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
-        // Rays within 2 % of this pixel's distance count as the same surface.
-        float w = bilinear * (gap <= 0.02 * t + 0.01 ? 1.0 : 0.0);
+        // Rays that ran 2 % further or shorter than this pixel's count half; 10 %, a twentieth:
+        // smooth on a floor seen at a grazing angle, and a silhouette's two sides stay apart.
+        float relative = gap / (0.02 * t + 0.01);
+        float w = bilinear / (1.0 + relative * relative);
         sum += air.rgb * w;
         total += w;
         if (gap < closest_gap) { closest_gap = gap; closest = air.rgb; }
     }
-    vec3 air = total > 0.0 ? sum / total : closest;
+    vec3 air = total > 0.05 ? sum / total : closest;
     o_color = vec4(air, exp(-u_extinction * t));
 }

@@ -25,19 +25,21 @@ namespace {
 
 using test::Scene;
 
-constexpr glm::ivec2 kSize{240, 144};
+constexpr glm::ivec2 kSize{320, 192};
 constexpr double kHalf = 15.0;     // the floor and the back wall reach this far either side
 constexpr double kWallY = 6.0;     // the back wall's plane
 constexpr double kWallTop = 12.0;
 
 class HazeGLTest : public test::GlTestSuite {
 protected:
+    // The air at full resolution unless asked (the integral, not the upsample, is checked).
     static Image render(const Scene& show, const Atmosphere& air, gl::ViewMode view = gl::ViewMode::haze,
-                        bool shadows = true) {
+                        int air_scale = 1) {
         renderer_->load(show);
         gl::OffscreenTarget target(kSize);
-        gl::FrameSettings settings{.size = kSize, .view = view, .shadows = shadows, .bodies = false};
+        gl::FrameSettings settings{.size = kSize, .view = view, .shadows = true, .bodies = false};
         settings.atmosphere = air;
+        settings.air_scale = air_scale;
         renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer());
         return renderer_->read_scene();
     }
@@ -53,9 +55,9 @@ Image filled(int w, int h, const std::function<glm::vec3(double, double)>& f) {
     return img;
 }
 
-// Four opaque bars up the gobo, between five open ones: the beam in sheets, seen edge on.
+// Two opaque bars up the gobo, between three open ones: the beam in sheets, seen edge on.
 Image bars(int size) {
-    return filled(size, size, [](double u, double) { return glm::vec3(int(u * 9) % 2 == 0 ? 1.0f : 0.0f); });
+    return filled(size, size, [](double u, double) { return glm::vec3(int(u * 5) % 2 == 0 ? 1.0f : 0.0f); });
 }
 
 Image open_white(int size) {
@@ -76,7 +78,7 @@ Scene dark_room() {
     show.venue.objects.push_back({.name = "wall", .mesh = 1, .material = 0});
     show.venue.objects.back().model = wall;
     show.venue.cameras.push_back(
-        {.name = "front", .position = {0.0f, -7.0f, 2.5f}, .target = {0.0f, 0.0f, 2.5f}, .fov_deg = 50.0f});
+        {.name = "front", .position = {0.0f, -4.5f, 2.6f}, .target = {0.0f, 0.0f, 2.6f}, .fov_deg = 60.0f});
     return show;
 }
 
@@ -103,17 +105,16 @@ struct Ray {
     glm::dvec3 origin, dir;
 };
 
-// The view ray through the centre of pixel (x, y), rows top to bottom.
-Ray pixel_ray(const Scene& show, int x, int y) {
+// The view ray through point (x, y) of the picture (pixels, from the top left corner).
+Ray pixel_ray(const Scene& show, double x, double y) {
     const Camera& camera = show.venue.cameras.front();
     const float aspect = float(kSize.x) / float(kSize.y);
     const glm::dmat4 inverse =
         glm::inverse(glm::dmat4(camera_projection(camera, aspect, show.venue.bounds()) * camera_view(camera)));
-    const glm::dvec2 ndc{(x + 0.5) / kSize.x * 2.0 - 1.0, 1.0 - (y + 0.5) / kSize.y * 2.0};
-    const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
-    const glm::dvec3 eye(camera.position), far = glm::dvec3(b) / b.w;
-    (void)a;
-    return {eye, glm::normalize(far - eye)};
+    const glm::dvec2 ndc{x / kSize.x * 2.0 - 1.0, 1.0 - y / kSize.y * 2.0};
+    const glm::dvec4 b = inverse * glm::dvec4(ndc, 1.0, 1.0);
+    const glm::dvec3 eye(camera.position);
+    return {eye, glm::normalize(glm::dvec3(b) / b.w - eye)};
 }
 
 // Where the ray meets the floor, the wall or a box first; nullopt if it meets none of them.
@@ -147,7 +148,8 @@ std::optional<double> ray_end(const Ray& r, const std::vector<test::ReferenceBox
     return best;
 }
 
-// The CPU reference of the haze view, per pixel (nullopt where the ray meets nothing).
+// The CPU reference of the haze view, per pixel: the mean of 2 x 2 rays over the pixel, as a
+// picture's pixel is its area's light (nullopt where a ray meets nothing).
 std::vector<std::optional<glm::dvec3>> reference_view(const Scene& show, const Atmosphere& air,
                                                       const std::vector<test::ReferenceBox>& boxes) {
     std::vector<test::AirSpot> spots;
@@ -155,9 +157,15 @@ std::vector<std::optional<glm::dvec3>> reference_view(const Scene& show, const A
     std::vector<std::optional<glm::dvec3>> out(std::size_t(kSize.x) * kSize.y);
     for (int y = 0; y < kSize.y; ++y)
         for (int x = 0; x < kSize.x; ++x) {
-            const Ray r = pixel_ray(show, x, y);
-            if (const auto t = ray_end(r, boxes))
-                out[std::size_t(y) * kSize.x + x] = test::reference_in_scattering(spots, air, boxes, r.origin, r.dir, *t);
+            glm::dvec3 sum(0.0);
+            bool all_end = true;
+            for (int k = 0; k < 4; ++k) {
+                const Ray r = pixel_ray(show, x + 0.25 + 0.5 * (k & 1), y + 0.25 + 0.5 * (k >> 1));
+                const auto t = ray_end(r, boxes);
+                all_end = all_end && t.has_value();
+                if (t) sum += test::reference_in_scattering(spots, air, boxes, r.origin, r.dir, *t);
+            }
+            if (all_end) out[std::size_t(y) * kSize.x + x] = sum / 4.0;
         }
     return out;
 }
@@ -290,7 +298,7 @@ TEST_F(HazeGLTest, ABeamTowardsTheCameraIsBrighterThanOneGoingAwayAsThePhaseFunc
         Scene show = dark_room();
         show.gobos.push_back({"open", open_white(64)});
         // Tilted 80 degrees out of straight down, along -Y (towards the camera) or +Y.
-        Spot s = hung_spot("level", {0.0f, towards ? 4.0f : -4.0f, 3.0f}, 10.0f, 0);
+        Spot s = hung_spot("level", {0.0f, towards ? 4.0f : -1.0f, 3.0f}, 10.0f, 0);
         s.tilt_deg = towards ? -80.0f : 80.0f;
         show.spots.push_back(s);
         const Image picture = render(show, air);
@@ -341,7 +349,7 @@ TEST_F(HazeGLTest, SurfacesBehindTheHazeAreAttenuatedOnBothLegs) {
     int considered = 0, matching = 0;
     for (int y = 0; y < kSize.y; ++y)
         for (int x = 0; x < kSize.x; ++x) {
-            const Ray r = pixel_ray(show, x, y);
+            const Ray r = pixel_ray(show, x + 0.5, y + 0.5);
             if (r.dir.z >= 0.0) continue;
             const glm::dvec3 p = r.origin + (-r.origin.z / r.dir.z) * r.dir;
             if (glm::length(glm::dvec2(p)) > 0.9 * 5.0 * std::tan(glm::radians(15.0))) continue;  // the lit spot

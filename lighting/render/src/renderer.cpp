@@ -20,10 +20,9 @@ constexpr std::array<std::string_view, 5> kViewNames = {"lit", "uv", "gobo", "cl
 
 constexpr int kTile = 16;  // pixels; must match cull.comp, scene.frag and haze.frag
 
-// The air is drawn at a half resolution a side, then brought up to the frame by a depth-aware
-// upsample (haze_composite.frag): haze has no sharper detail than a beam's edge, which the
-// upsample keeps, and a quarter of the pixels is what makes haze affordable on a CPU rasteriser.
-constexpr int kAirScale = 2;
+// FrameSettings::air_scale is 2 by default: the air at half resolution a side, brought up to the
+// frame by a depth-aware upsample (haze_composite.frag). A quarter of the pixels is what makes
+// haze affordable on a CPU rasteriser; the upsample keeps beam edges and silhouettes.
 
 constexpr std::array<std::string_view, FrameStats::pass_count> kPassNames = {
     "shadows", "prepass", "culling", "scene", "haze", "output"};
@@ -136,9 +135,13 @@ void Renderer::resize_targets(glm::ivec2 size) {
     glNamedFramebufferTexture(scene_framebuffer_.id(), GL_DEPTH_ATTACHMENT, scene_depth_.id(), 0);
     scene_color_framebuffer_ = create_framebuffer();
     glNamedFramebufferTexture(scene_color_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
-    const glm::ivec2 air = (size + kAirScale - 1) / kAirScale;
+}
+
+void Renderer::resize_air(glm::ivec2 size) {
+    if (size == air_size_) return;
+    air_size_ = size;
     air_color_ = create_texture(GL_TEXTURE_2D);
-    glTextureStorage2D(air_color_.id(), 1, GL_RGBA32F, air.x, air.y);
+    glTextureStorage2D(air_color_.id(), 1, GL_RGBA32F, size.x, size.y);
     air_framebuffer_ = create_framebuffer();
     glNamedFramebufferTexture(air_framebuffer_.id(), GL_COLOR_ATTACHMENT0, air_color_.id(), 0);
 }
@@ -317,7 +320,10 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
                         bool full_optics, int tiles_x, int words) {
     const Atmosphere& air = settings.atmosphere;
     const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
-    const glm::ivec2 air_size = (settings.size + kAirScale - 1) / kAirScale;
+    assert(settings.air_scale >= 1);
+    const int scale = settings.air_scale;
+    const glm::ivec2 air_size = (settings.size + scale - 1) / scale;
+    resize_air(air_size);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glDisable(GL_BLEND);
@@ -334,7 +340,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glProgramUniformMatrix4fv(h, haze_loc::inverse_view_projection, 1, GL_FALSE,
                               glm::value_ptr(inverse_view_projection));
     glProgramUniform3fv(h, haze_loc::eye, 1, glm::value_ptr(camera.position));
-    glProgramUniform1i(h, haze_loc::scale, kAirScale);
+    glProgramUniform1i(h, haze_loc::scale, scale);
     glProgramUniform1i(h, haze_loc::tiles_x, tiles_x);
     glProgramUniform1i(h, haze_loc::words, words);
     glProgramUniform1f(h, haze_loc::scattering, air.scattering_per_m());
@@ -360,7 +366,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glProgramUniformMatrix4fv(k, haze_loc::inverse_view_projection, 1, GL_FALSE,
                               glm::value_ptr(inverse_view_projection));
     glProgramUniform3fv(k, haze_loc::eye, 1, glm::value_ptr(camera.position));
-    glProgramUniform1i(k, haze_loc::scale, kAirScale);
+    glProgramUniform1i(k, haze_loc::scale, scale);
     glProgramUniform1f(k, haze_loc::extinction, air.extinction_per_m());
     glBindTextureUnit(kAirUnit, air_color_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -37,6 +37,10 @@ struct FrameSettings {
     bool bodies = true;    // draw the fixtures themselves
     std::optional<float> exposure_ev100{};  // the lit view's exposure; empty: the show's
     Atmosphere atmosphere{};  // the air the beams cross (a frame's, from the frame step); clear: none
+    // Full pixels per air pixel, a side: 2 draws the air at half resolution and brings it up with
+    // a depth-aware upsample (what every command and the window use); 1 at full resolution, for
+    // checking the upsample against it.
+    int air_scale = 2;
 };
 
 struct FrameStats {
@@ -89,6 +93,7 @@ public:
 private:
     Renderer() = default;
     void resize_targets(glm::ivec2 size);
+    void resize_air(glm::ivec2 size);
     // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
     // air masks), composited over the scene target (haze_composite.frag).
     void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
@@ -122,8 +127,9 @@ private:
     Texture scene_depth_;
     Framebuffer scene_framebuffer_;
     Framebuffer scene_color_framebuffer_;  // the colour alone, for the air's composite (it reads the depth)
-    Texture air_color_;  // the air pass's target, at kAirScale's reduced resolution
+    Texture air_color_;  // the air pass's target, at FrameSettings::air_scale's resolution
     Framebuffer air_framebuffer_;
+    glm::ivec2 air_size_{0, 0};
     Texture sample_color_;  // sample_scene's grid
     Framebuffer sample_framebuffer_;
     glm::ivec2 sample_size_{0, 0};
