@@ -292,6 +292,37 @@ TEST_F(CueFileTest, SavedFormat) {
         EXPECT_NE(text.find(expected), std::string::npos) << expected << "\nin\n" << text;
 }
 
+// A hazer's output and fan, read, written and read back; refused for a light and out of range.
+TEST_F(CueFileTest, HazerOutputAndFan) {
+    rig_.types.push_back(builtin_type("hazer"));
+    rig_.fixtures.push_back(Fixture{301, "Hazer", 3, "3-channel", 2, 301, {-4.5, 3.5, 0.15}, {}});
+    const CueList list = load_ok(R"({"version": 1, "cues": [{"number": 1, "fixtures": {
+        "301": {"Haze1": 0.6, "Fan1": 0.5}}}, {"number": 2, "fixtures": {"301": {"Fan1": 0}}}]})");
+    ASSERT_EQ(list.cues.size(), 2u);
+    ASSERT_EQ(list.cues[0].fixtures.size(), 1u);
+    const CueFixture& entry = list.cues[0].fixtures[0];
+    EXPECT_EQ(entry.fixture, 3u);
+    EXPECT_EQ(entry.params, param_bit(Param::Haze1) | param_bit(Param::Fan1));
+    EXPECT_EQ(entry.values.haze_output, 0.6f);
+    EXPECT_EQ(entry.values.fan, 0.5f);
+    EXPECT_EQ(list.cues[1].fixtures[0].params, param_bit(Param::Fan1));
+
+    const std::string text = io::cues_to_json(list, rig_);
+    EXPECT_NE(text.find(R"("301": {"Haze1": 0.6, "Fan1": 0.5})"), std::string::npos) << text;
+    EXPECT_NE(text.find(R"("301": {"Fan1": 0})"), std::string::npos) << text;
+    ASSERT_TRUE(io::save_cues(file(), list, rig_));
+    auto back = io::load_cues(file(), rig_);
+    ASSERT_TRUE(back) << back.error().message;
+    expect_same_list(list, *back);
+
+    EXPECT_EQ(value_error("101", R"({"Haze1": 0.5})"), name() + ": cues[0].fixtures.101.Haze1: fixture 101 is not a hazer");
+    EXPECT_EQ(value_error("102", R"({"Fan1": 0})"), name() + ": cues[0].fixtures.102.Fan1: fixture 102 is not a hazer");
+    EXPECT_EQ(value_error("301", R"({"Fan1": 2})"), name() + ": cues[0].fixtures.301.Fan1: 2 is out of range [0, 1]");
+    EXPECT_EQ(value_error("301", R"({"Haze1": -0.1})"), name() + ": cues[0].fixtures.301.Haze1: -0.1 is out of range [0, 1]");
+    EXPECT_EQ(value_error("301", R"({"Haze1": "on"})"),
+              name() + ": cues[0].fixtures.301.Haze1: expected a number, got \"on\"");
+}
+
 TEST_F(CueFileTest, AnEmptyListSavesAndLoads) {
     CueList list;
     ASSERT_TRUE(io::save_cues(file(), list, rig_));
@@ -536,7 +567,7 @@ TEST_F(CueFileTest, FixtureValuesNotAnObject) {
 TEST_F(CueFileTest, UnknownAttribute) {
     EXPECT_EQ(value_error("101", R"({"Dimmer": 1, "Gobo3": 2})"),
               name() + ": cues[0].fixtures.101.Gobo3: unknown attribute; expected one of Pan, Tilt, Zoom, Dimmer, "
-                       "Color, Gobo1, Gobo1Pos, Gobo2, Gobo2Pos, Prism1, Prism1Pos, Focus1, Iris, Frost1, Shutter1");
+                       "Color, Gobo1, Gobo1Pos, Gobo2, Gobo2Pos, Prism1, Prism1Pos, Focus1, Iris, Frost1, Shutter1, Haze1, Fan1");
 }
 
 TEST_F(CueFileTest, AttributeNamesAreCaseSensitive) {

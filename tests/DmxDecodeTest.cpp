@@ -785,6 +785,63 @@ TEST(DmxEncode, DecodeGivesBackWhatWasEncoded) {
     EXPECT_NEAR(d.strobe_hz, 9.0f, 24.0f / 179.0f / 2.0f);
 }
 
+// A hazer's chart as the JEM Compact Hazer Pro class gives it: output and fan each idle below 20,
+// 5 % at 20 up to 100 % at 210 and above; the third slot unmodelled.
+FixtureType make_hazer() {
+    FixtureType t;
+    t.manufacturer = "Test";
+    t.name = "Hazer";
+    t.luminous_flux_lm = 0.0f;
+    t.haze_percent = 40.0f;
+    DmxMode m;
+    m.name = "3-channel";
+    m.footprint = 3;
+    const std::vector<DmxRange> levels{linear(0, 19, 0, 0), linear(20, 210, 0.05f, 1), linear(211, 255, 1, 1)};
+    m.channels.push_back(channel(Attribute::Haze1, 0, levels));
+    m.channels.push_back(channel(Attribute::Fan1, 1, levels));
+    t.modes.push_back(m);
+    return t;
+}
+
+TEST(DmxDecode, HazerOutputAndFan) {
+    const FixtureType t = make_hazer();
+    const DmxMode& m = t.modes[0];
+    const auto decoded = [&](std::uint8_t haze, std::uint8_t fan) {
+        const std::uint8_t slots[3] = {haze, fan, 77};
+        return decode(t, m, slots);
+    };
+    EXPECT_EQ(decoded(0, 0).haze_output, 0.0f);
+    EXPECT_EQ(decoded(19, 19).fan, 0.0f);          // idle
+    EXPECT_FLOAT_EQ(decoded(20, 0).haze_output, 0.05f);
+    EXPECT_FLOAT_EQ(decoded(130, 0).haze_output, 0.6f);  // 0.05 + 110 / 190 x 0.95
+    EXPECT_FLOAT_EQ(decoded(0, 115).fan, 0.525f);        // 0.05 + 95 / 190 x 0.95
+    EXPECT_EQ(decoded(210, 255).haze_output, 1.0f);
+    EXPECT_EQ(decoded(255, 255).fan, 1.0f);
+    const FixtureState s = decoded(130, 115);
+    EXPECT_FLOAT_EQ(s.haze_output, 0.6f);
+    EXPECT_FLOAT_EQ(s.fan, 0.525f);
+    EXPECT_EQ(s.dimmer, FixtureState{}.dimmer) << "a hazer's channels drive nothing else";
+    EXPECT_EQ(s.color, FixtureState{}.color);
+    EXPECT_EQ(mode_params(m), param_bit(Param::Haze1) | param_bit(Param::Fan1));
+}
+
+TEST(DmxEncode, HazerOutputAndFanToTheirBytes) {
+    const FixtureType t = make_hazer();
+    const DmxMode& m = t.modes[0];
+    FixtureState s;
+    s.haze_output = 0.6f;
+    s.fan = 1.0f;
+    std::vector<std::uint8_t> slots{9, 9, 9};
+    encode(t, m, s, param_bit(Param::Haze1), slots);
+    EXPECT_EQ(slots, (std::vector<std::uint8_t>{130, 9, 9}));  // the fan is not asked for
+    encode(t, m, s, mode_params(m), slots);
+    EXPECT_EQ(slots, (std::vector<std::uint8_t>{130, 210, 9}));
+    s.haze_output = 0.0f;
+    s.fan = 0.05f;
+    encode(t, m, s, mode_params(m), slots);
+    EXPECT_EQ(slots, (std::vector<std::uint8_t>{0, 20, 9}));
+}
+
 TEST(FixtureType, AttributeNamesAreGdtfAndRoundTrip) {
     EXPECT_EQ(attribute_name(Attribute::Pan), "Pan");
     EXPECT_EQ(attribute_name(Attribute::Focus1), "Focus1");
@@ -795,12 +852,14 @@ TEST(FixtureType, AttributeNamesAreGdtfAndRoundTrip) {
     EXPECT_EQ(attribute_name(Attribute::ColorSub_Y), "ColorSub_Y");
     EXPECT_EQ(attribute_name(Attribute::CTO), "CTO");
     EXPECT_EQ(attribute_name(Attribute::Shutter1), "Shutter1");
+    EXPECT_EQ(attribute_name(Attribute::Haze1), "Haze1");  // GDTF's Haze(n) and Fan(n)
+    EXPECT_EQ(attribute_name(Attribute::Fan1), "Fan1");
     int count = 0;
-    for (int i = 0; i <= int(Attribute::Shutter1); ++i, ++count) {
+    for (int i = 0; i <= int(Attribute::Fan1); ++i, ++count) {
         const auto a = static_cast<Attribute>(i);
         EXPECT_EQ(parse_attribute(attribute_name(a)), a) << attribute_name(a);
     }
-    EXPECT_EQ(count, 23);
+    EXPECT_EQ(count, 25);
     EXPECT_EQ(parse_attribute("Frost1"), Attribute::Frost1);
     EXPECT_EQ(parse_attribute("pan"), std::nullopt);  // GDTF names are case-sensitive
     EXPECT_EQ(parse_attribute("Gobo3"), std::nullopt);

@@ -41,6 +41,21 @@ TEST(FixtureLibrary, ListsEveryBuiltInTypeSorted) {
     EXPECT_EQ(profile->name, "Profile 1200 (modelled on a Robe BMFL Spot class profile)");
 }
 
+// The Patch tab's search finds the built-in hazer like any light.
+TEST(FixtureLibrary, HasTheHazer) {
+    const auto types = io::builtin_fixture_types();
+    ASSERT_TRUE(types) << types.error().message;
+    std::vector<std::string> found;
+    for (const io::KnownType& t : *types)
+        if (io::matches(t, "hazer")) found.push_back(t.file);
+    EXPECT_EQ(found, std::vector<std::string>{"hazer"});
+    Show show;
+    const auto hazer = io::add_fixture_type(show, "hazer", source_dir);
+    ASSERT_TRUE(hazer) << hazer.error().message;
+    EXPECT_EQ(show.rig.types[*hazer].haze_percent, 40.0f);
+    EXPECT_EQ(gobo_names(show), std::vector<std::string>{"open"}) << "no wheel, no image of its own";
+}
+
 TEST(FixtureLibrary, SearchFindsEveryWordIgnoringCase) {
     const io::KnownType profile{"profile_1200", "previs", "Profile 1200 (modelled on a Robe BMFL Spot class profile)"};
     EXPECT_TRUE(io::matches(profile, ""));

@@ -219,6 +219,23 @@ TEST(FixtureSpot, CopiesTheFixtureAndTheState) {
     EXPECT_EQ(spot.edge_softness, kSharpEdgeSoftness);
 }
 
+// A type that throws no light (a hazer): its spot is dark at any dimmer and its body one box; a
+// light's body is the moving head's.
+TEST(FixtureSpot, ATypeWithoutFluxIsDarkAndABox) {
+    FixtureState s;
+    s.dimmer = 1.0f;
+    EXPECT_FALSE(spot_at(s).body_is_box);
+    EXPECT_GT(spot_at(s).intensity * spot_at(s).candela, 0.0f);
+    FixtureType hazer = make_type();
+    hazer.luminous_flux_lm = 0.0f;
+    hazer.haze_percent = 40.0f;
+    const Spot spot = fixture_spot(make_fixture(), hazer, s, 0.0, 0.0, lookup);
+    EXPECT_EQ(spot.candela, 0.0f);
+    EXPECT_EQ(spot.intensity, 0.0f);
+    EXPECT_TRUE(spot.body_is_box);
+    EXPECT_EQ(spot.body_size, glm::vec3(0.45f, 0.32f, 0.75f));
+}
+
 TEST(FixtureSpot, BlurFromFocusAndFrost) {
     FixtureState s;
     s.focus = 0.0f;

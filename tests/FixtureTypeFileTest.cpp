@@ -133,7 +133,7 @@ TEST(BuiltinProfiles, EveryFileLoadsWithWellFormedModes) {
         ASSERT_FALSE(type->modes.empty());
         for (const DmxMode& mode : type->modes) expect_well_formed(mode);
     }
-    EXPECT_GE(count, 7);
+    EXPECT_GE(count, 8);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -485,6 +485,61 @@ TEST(BuiltinProfiles, Strobe) {
     EXPECT_FLOAT_EQ(flashing.strobe_hz, 25.0f);
 }
 
+// The hazer throws no light and neither pans nor tilts: a dark spot, its body a box. Its output and
+// fan are on DMX as the JEM Compact Hazer Pro's chart has them: idle below 20, 5 % at 20 to 100 %
+// at 210 and above.
+TEST(BuiltinProfiles, Hazer) {
+    const FixtureType t = load_builtin("hazer.json");
+    EXPECT_EQ(t.name, "Hazer (modelled on a compact water-based DMX hazer, Martin JEM Compact Hazer Pro class)");
+    EXPECT_EQ(t.luminous_flux_lm, 0.0f);
+    EXPECT_EQ(t.haze_percent, 40.0f);
+    EXPECT_EQ(t.pan_range_deg, 0.0f);
+    EXPECT_EQ(t.tilt_range_deg, 0.0f);
+    EXPECT_EQ(t.body_size, glm::vec3(0.5f, 0.3f, 0.3f));
+    EXPECT_TRUE(t.gobo_wheels.empty());
+    EXPECT_FALSE(t.color_wheel);
+    EXPECT_FALSE(t.prism_wheel);
+    ASSERT_EQ(t.modes.size(), 1u);
+    const DmxMode& m = mode_of(t, "3-channel");
+    EXPECT_EQ(m.footprint, 3);
+    ASSERT_EQ(m.channels.size(), 2u);  // the special functions are unmodelled
+    const DmxChannel& haze = channel_of(m, Attribute::Haze1);
+    EXPECT_EQ(haze.coarse, 0);
+    ASSERT_EQ(haze.ranges.size(), 3u);
+    expect_range(haze.ranges[0], 0, 19, RangeKind::linear, 0, 0);
+    expect_range(haze.ranges[1], 20, 210, RangeKind::linear, 0.05f, 1);
+    expect_range(haze.ranges[2], 211, 255, RangeKind::linear, 1, 1);
+    EXPECT_EQ(channel_of(m, Attribute::Fan1).coarse, 1);
+    EXPECT_EQ(channel_of(m, Attribute::Fan1).ranges, haze.ranges);
+    EXPECT_EQ(mode_params(m), param_bit(Param::Haze1) | param_bit(Param::Fan1));
+
+    // At home it is off; no zoom, dimmer or pan and tilt channel changes anything.
+    const FixtureState home = home_state(t, m);
+    EXPECT_EQ(home.haze_output, 0.0f);
+    EXPECT_EQ(home.fan, 0.0f);
+    EXPECT_EQ(home.zoom_deg, 90.0f);
+    EXPECT_EQ(home.pan_deg, 0.0f);
+    EXPECT_EQ(home.tilt_deg, 0.0f);
+    const std::uint8_t idle[] = {19, 0, 255};
+    EXPECT_EQ(decode(t, m, idle).haze_output, 0.0f);
+    const std::uint8_t running[] = {130, 115, 0};
+    EXPECT_FLOAT_EQ(decode(t, m, running).haze_output, 0.6f);
+    EXPECT_FLOAT_EQ(decode(t, m, running).fan, 0.525f);
+    const std::uint8_t full[] = {255, 210, 0};
+    EXPECT_EQ(decode(t, m, full).haze_output, 1.0f);
+    EXPECT_EQ(decode(t, m, full).fan, 1.0f);
+
+    // A dark spot whatever its state, drawn as a box.
+    FixtureState on = decode(t, m, full);
+    on.dimmer = 1.0f;
+    const Spot spot = fixture_spot(Fixture{301, "Hazer", 0, "3-channel", 2, 301, {}, {}}, t, on, 0.0, 1.0 / 30.0,
+                                   [](const std::string&) { return std::optional<std::size_t>(0); });
+    EXPECT_EQ(spot.candela, 0.0f);
+    EXPECT_EQ(spot.intensity, 0.0f);
+    EXPECT_TRUE(spot.body_is_box);
+    EXPECT_EQ(spot.body_size, t.body_size);
+}
+
 // ---------------------------------------------------------------------------------------------
 // The built-in types' modes encode what decode() gives back (previs::core's encode and decode)
 
@@ -537,6 +592,8 @@ void expect_round_trip(const FixtureType& type, const DmxMode& mode, const Fixtu
     EXPECT_NEAR(d.frost, s.frost, half_step(mode, Frost1)) << label;
     EXPECT_EQ(d.shutter, s.shutter) << label;
     EXPECT_NEAR(d.strobe_hz, s.strobe_hz, half_step(mode, Shutter1)) << label;
+    EXPECT_NEAR(d.haze_output, s.haze_output, half_step(mode, Haze1)) << label;
+    EXPECT_NEAR(d.fan, s.fan, half_step(mode, Fan1)) << label;
 }
 
 // Three states of what the mode can show: a look with indexed wheels, one with effects (strobe,
@@ -565,6 +622,8 @@ std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& 
     if (has_channel(mode, Gobo2)) look.gobos[1].slot = 1;
     if (has_channel(mode, Prism1)) look.prism_slot = 1;
     if (has_channel(mode, Prism1PosRotate)) look.prism_rotation_deg = 90.0f;
+    if (has_channel(mode, Haze1)) look.haze_output = 0.6f;
+    if (has_channel(mode, Fan1)) look.fan = 0.5f;
 
     FixtureState effects;
     if (dims) effects.dimmer = 1.0f;
@@ -577,6 +636,8 @@ std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& 
     if (can(mode, Gobo2, RangeKind::spin)) effects.gobos[1].spin_rpm = 30.0f;  // the wheel spins: no slot
     if (has_channel(mode, Prism1)) effects.prism_slot = 1;
     if (can(mode, Prism1PosRotate, RangeKind::spin)) effects.prism_spin_rpm = -10.0f;
+    if (has_channel(mode, Haze1)) effects.haze_output = 1.0f;
+    if (has_channel(mode, Fan1)) effects.fan = 1.0f;
 
     FixtureState ends;
     if (has_channel(mode, Pan)) ends.pan_deg = -type.pan_range_deg / 2.0f;
@@ -599,14 +660,14 @@ std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& 
 TEST(BuiltinProfiles, EveryModeDecodesWhatItEncodes) {
     int modes = 0;
     for (const char* file : {"profile_1200.json", "beam_190.json", "spot_60.json", "fixed_profile.json", "par.json",
-                             "led_par.json", "strobe.json"}) {
+                             "led_par.json", "strobe.json", "hazer.json"}) {
         const FixtureType type = load_builtin(file);
         for (const DmxMode& mode : type.modes) {
             ++modes;
             for (const auto& [what, state] : states_for(type, mode)) expect_round_trip(type, mode, state, what);
         }
     }
-    EXPECT_EQ(modes, 11);
+    EXPECT_EQ(modes, 12);
 }
 
 TEST(BuiltinProfiles, EncodedBytes) {
@@ -820,7 +881,7 @@ TEST_F(FixtureTypeFile, UnknownAttribute) {
         at("modes[0].channels[2].attribute: unknown attribute \"Gobo3\" (Pan, Tilt, Dimmer, "
            "Zoom, Focus1, Iris, Frost1, Prism1, Prism1PosRotate, Gobo1, Gobo1PosRotate, Gobo2, "
            "Gobo2PosRotate, Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorAdd_W, ColorSub_C, "
-           "ColorSub_M, ColorSub_Y, CTO, Shutter1)"));
+           "ColorSub_M, ColorSub_Y, CTO, Shutter1, Haze1, Fan1)"));
 }
 
 TEST_F(FixtureTypeFile, OverlappingRangesNameBoth) {
@@ -898,6 +959,26 @@ TEST_F(FixtureTypeFile, ChannelWithoutItsWheel) {
     EXPECT_EQ(error_of(with(base, R"("attribute": "Shutter1")", R"("attribute": "ColorSub_C")")),
               at("modes[0].channels[3].attribute: a ColorSub_C channel needs CMY mixing "
                  "(\"color\": {\"cmy\": true})"));
+}
+
+// A hazer's channels need its haze figure: without it they would drive nothing.
+TEST_F(FixtureTypeFile, HazerChannelsNeedTheHazeFigure) {
+    EXPECT_EQ(error_of(with(base, R"("attribute": "Shutter1", "ranges": [
+      {"dmx": [0, 31], "kind": "closed"},
+      {"dmx": [32, 63], "kind": "open"},
+      {"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}])", R"("attribute": "Haze1")")),
+              at("modes[0].channels[3].attribute: a Haze1 channel needs a hazer's haze (\"physical\": {\"haze\": "
+                 "percent})"));
+    const std::string hazer = with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "luminous_flux": 0, "haze": 25)");
+    const FixtureType t = load(with(hazer, R"("attribute": "Shutter1", "ranges": [
+      {"dmx": [0, 31], "kind": "closed"},
+      {"dmx": [32, 63], "kind": "open"},
+      {"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}])", R"("attribute": "Fan1")"));
+    EXPECT_EQ(t.haze_percent, 25.0f);
+    EXPECT_EQ(t.luminous_flux_lm, 0.0f);
+    // Without ranges, 0..1 over the channel.
+    expect_range(channel_of(t.modes.at(0), Attribute::Fan1).ranges.at(0), 0, 255, RangeKind::linear, 0, 1);
+    EXPECT_EQ(load(base).haze_percent, 0.0f) << "a light's default";
 }
 
 TEST_F(FixtureTypeFile, EdgeSoftness) {
@@ -1048,8 +1129,10 @@ TEST_F(FixtureTypeFile, NumbersOutsideTheirRanges) {
         {R"("zoom": [10, 30])", R"("zoom": [1e308, 30])", "physical.zoom: [1e+308,30] has a component outside (0, 180)"},
         {R"("zoom": [10, 30])", R"("zoom": [10, 30], "pan_speed": 1e308)",
          "physical.pan_speed: 1e+308 is out of range (0, 10000)"},
-        {R"("zoom": [10, 30])", R"("zoom": [10, 30], "luminous_flux": 0)",
-         "physical.luminous_flux: 0 is out of range (0, 1e+07)"},
+        {R"("zoom": [10, 30])", R"("zoom": [10, 30], "luminous_flux": -1)",
+         "physical.luminous_flux: -1 is out of range [0, 1e+07]"},
+        {R"("zoom": [10, 30])", R"("zoom": [10, 30], "haze": -5)", "physical.haze: -5 is out of range [0, 100]"},
+        {R"("zoom": [10, 30])", R"("zoom": [10, 30], "haze": 100.5)", "physical.haze: 100.5 is out of range [0, 100]"},
         {R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": 1e308)",
          "physical.edge_softness: 1e+308 is out of range [0, 1]"},
         {R"("zoom": [10, 30])", R"("zoom": [10, 30], "body": [0, 0.3, 0.5])",

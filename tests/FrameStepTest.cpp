@@ -184,6 +184,58 @@ TEST(FrameStep, PressesDrivePlaybackAndUniversesTheStage) {
     EXPECT_EQ(frame.spots[0].intensity, 1.0f);
 }
 
+// A hazer (30 % at full) at universe 1 address 5, beside head 101, in a show of 5 % haze: the
+// network and cues bring its haze in, and the frame's air is the show's plus the hazer's.
+TEST(FrameStep, HazeComesInFromTheNetworkAndFromCues) {
+    Show show = two_heads();
+    show.atmosphere.haze_percent = 5.0f;
+    FixtureType hazer;
+    hazer.name = "Test hazer";
+    hazer.luminous_flux_lm = 0.0f;
+    hazer.haze_percent = 30.0f;
+    DmxMode mode;
+    mode.name = "2-channel";
+    mode.footprint = 2;
+    mode.channels = {channel(Attribute::Haze1, 0, {{0, 255, RangeKind::linear, 0, 1, 0}}),
+                     channel(Attribute::Fan1, 1, {{0, 255, RangeKind::linear, 0, 1, 0}})};
+    hazer.modes.push_back(mode);
+    show.rig.types.push_back(hazer);
+    Fixture h = head(301, 1, {0, 3, 0.15f});
+    h.type = 1;
+    h.mode = "2-channel";
+    h.address = 5;
+    show.rig.fixtures.push_back(h);
+    show.fixture_states.push_back(FixtureState{});
+    ASSERT_TRUE(validate_patch(show.rig));
+
+    FrameStep step(show);
+    Frame frame = step.step(show, {}, {.time_s = 0.0, .now = at(0s)});
+    EXPECT_EQ(frame.atmosphere.haze_percent, 5.0f);
+    EXPECT_EQ(frame.spots[2].candela, 0.0f);
+    // Output 255, fan 0: 5 + 30 x 1 x 0.5.
+    std::vector<Universe> universes = universe_one(0, 0, 0, 100, at(1s));
+    universes[0].slots[4] = 255;
+    frame = step.step(show, {}, {.universes = universes, .time_s = 1.0, .now = at(1s)});
+    EXPECT_FLOAT_EQ(frame.atmosphere.haze_percent, 20.0f);
+    EXPECT_EQ(frame.atmosphere.anisotropy, show.atmosphere.anisotropy);
+
+    // Cue 1 fades the hazer to output 1, fan 1 in its 2 s intensity fade: at 1 s half way,
+    // 5 + 30 x 0.5 x 0.75.
+    CueList cues;
+    Cue cue;
+    cue.number = CueNumber::whole(1);
+    cue.timing = {4.0, 0.0};
+    cue.group_timing[std::size_t(ParamGroup::intensity)] = Timing{2.0, 0.0};
+    FixtureState full;
+    full.haze_output = 1.0f;
+    full.fan = 1.0f;
+    cue.fixtures = {{2, param_bit(Param::Haze1) | param_bit(Param::Fan1), full}};
+    cues.cues.push_back(cue);
+    const PlaybackEvent go[] = {{0.0, PlaybackAction::go, {}}};
+    EXPECT_FLOAT_EQ(FrameStep::at(show, cues, go, 1.0).atmosphere.haze_percent, 16.25f);
+    EXPECT_FLOAT_EQ(FrameStep::at(show, cues, go, 2.0).atmosphere.haze_percent, 35.0f);
+}
+
 // What the panel sets through stage() is on top from the next step on.
 TEST(FrameStep, TheProgrammerGoesThroughTheStage) {
     const Show show = two_heads();

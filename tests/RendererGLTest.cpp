@@ -235,6 +235,61 @@ TEST_F(RendererGLTest, GeometryBehindTheSpotOrOutsideItsFrustumIsUnlit) {
     EXPECT_GT(down.inside, 300);
 }
 
+// A fixture without a lens (a hazer) is drawn as one box of its body size; a moving head of the
+// same size is a base, a yoke and a head. Both lie on their side (mounting 90 deg about X: the
+// base towards -Y, the head towards +Y) 0.5 m over a white floor lit by house light, seen from
+// straight above. Where the box covers the floor beside the head, the moving head leaves it bare.
+TEST_F(RendererGLTest, ABoxBodyFillsItsBoxWhereAMovingHeadLeavesTheFloor) {
+    Scene show;
+    show.house_lux = 100.0f;
+    show.venue.materials.push_back({.name = "white", .albedo = glm::vec3(1.0f)});
+    show.venue.meshes.push_back(make_plane({8, 8}));
+    show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});
+    // A post out of view, so that the venue's bounds (and the camera's depth range) reach above
+    // the bodies.
+    show.venue.meshes.push_back(make_box({0.2f, 0.2f, 2.0f}));
+    show.venue.objects.push_back(
+        {.name = "post", .mesh = 1, .material = 0, .model = glm::translate(glm::mat4(1.0f), {3.5f, 3.5f, 1.0f})});
+    show.venue.cameras.push_back({.name = "above", .position = {0, 0.001f, 8}, .target = {0, 0, 0}, .fov_deg = 30});
+    show.gobos.push_back({"open", open_white(16)});
+    Spot s;
+    s.name = "hazer";
+    s.position = {0, 0, 0.5f};
+    s.mounting_deg = {90, 0, 0};
+    s.body_size = {1.0f, 0.5f, 1.0f};
+    s.candela = 0.0f;
+    s.intensity = 0.0f;
+    s.body_is_box = true;
+    show.spots.push_back(s);
+    // The mean of the floor pixels whose point lies in [x0, x1] x [y0, y1].
+    const auto mean_over = [&](const Image& lit, float x0, float x1, float y0, float y1) {
+        double sum = 0.0;
+        int n = 0;
+        for (int y = 0; y < kSize.y; ++y)
+            for (int x = 0; x < kSize.x; ++x) {
+                const auto p = pixel_on_plane(show.venue.cameras[0], x, y, 0.0, show.venue.bounds());
+                if (!p || p->x < x0 || p->x > x1 || p->y < y0 || p->y > y1) continue;
+                sum += lit.at(x, y, 0);
+                ++n;
+            }
+        EXPECT_GT(n, 20);
+        return sum / std::max(n, 1);
+    };
+    const Image box = render(show, gl::ViewMode::lit);
+    show.spots[0].body_is_box = false;
+    const Image head = render(show, gl::ViewMode::lit);
+    const double floor = mean_over(box, 1.0f, 2.0f, -1.0f, 1.0f);  // beside both bodies
+    ASSERT_GT(floor, 0.0);
+    // Beside the head (x 0.25..0.45, y 0.1..0.4): the box's, the bare floor's for the moving head.
+    EXPECT_LT(mean_over(box, 0.25f, 0.45f, 0.1f, 0.4f), 0.5 * floor);
+    EXPECT_NEAR(mean_over(head, 0.25f, 0.45f, 0.1f, 0.4f), floor, 0.02 * floor);
+    // The base plate (y -0.48..-0.36) is both bodies'; the floor past the box's end (y 0.6..0.9)
+    // neither's.
+    EXPECT_LT(mean_over(box, -0.4f, 0.4f, -0.48f, -0.36f), 0.5 * floor);
+    EXPECT_LT(mean_over(head, -0.4f, 0.4f, -0.48f, -0.36f), 0.5 * floor);
+    EXPECT_NEAR(mean_over(box, -0.4f, 0.4f, 0.6f, 0.9f), floor, 0.02 * floor);
+}
+
 // The lit view's brightness on the beam axis follows the inverse-square law: E = I / d^2, and a
 // white floor of roughness 1 returns E (1 + 0.04) / pi (Lambert plus the flat 4 % lobe).
 TEST_F(RendererGLTest, LitViewFollowsInverseSquareAndLambert) {

@@ -42,6 +42,25 @@ TEST(Param, NamesRoundTripAndAreGdtf) {
     EXPECT_EQ(param_group(Param::Color), ParamGroup::color);
     EXPECT_EQ(param_group(Param::Gobo2), ParamGroup::beam);
     EXPECT_EQ(param_group(Param::Shutter1), ParamGroup::intensity);
+    // A hazer's output and fan are timed with the light.
+    EXPECT_EQ(parse_param("Haze1"), Param::Haze1);
+    EXPECT_EQ(param_name(Param::Fan1), "Fan1");
+    EXPECT_EQ(param_group(Param::Haze1), ParamGroup::intensity);
+    EXPECT_EQ(param_group(Param::Fan1), ParamGroup::intensity);
+}
+
+TEST(Param, HazerOutputAndFanAreTheirOwnParameters) {
+    FixtureState from;
+    from.haze_output = 0.6f;
+    from.fan = 0.5f;
+    FixtureState to;
+    copy_param(Param::Haze1, from, to);
+    EXPECT_EQ(to.haze_output, 0.6f);
+    EXPECT_EQ(to.fan, 0.0f);
+    EXPECT_TRUE(same_param(Param::Haze1, from, to));
+    EXPECT_FALSE(same_param(Param::Fan1, from, to));
+    copy_param(Param::Fan1, from, to);
+    EXPECT_EQ(to, from);
 }
 
 TEST(Param, CopyMovesOnlyThatParameter) {

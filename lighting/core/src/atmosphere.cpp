@@ -1,11 +1,27 @@
 #include "previs/core/atmosphere.hpp"
 
+#include <algorithm>
+#include <cassert>
+
 #include "previs/core/show.hpp"
 
 namespace previs {
 
-Atmosphere frame_atmosphere(const Show& show, std::span<const FixtureState>) {
-    return show.atmosphere;
+float hazer_haze_percent(const FixtureType& type, const FixtureState& state) {
+    const float output = std::clamp(state.haze_output, 0.0f, 1.0f);
+    const float fan = std::clamp(state.fan, 0.0f, 1.0f);
+    return type.haze_percent * output * (kStillAirHazeShare + (1.0f - kStillAirHazeShare) * fan);
+}
+
+Atmosphere frame_atmosphere(const Show& show, std::span<const FixtureState> states) {
+    assert(states.size() == show.rig.fixtures.size());
+    Atmosphere air = show.atmosphere;
+    for (std::size_t i = 0; i < show.rig.fixtures.size() && i < states.size(); ++i) {
+        const FixtureType& type = show.rig.types[show.rig.fixtures[i].type];
+        if (type.haze_percent > 0.0f) air.haze_percent += hazer_haze_percent(type, states[i]);
+    }
+    air.haze_percent = std::min(air.haze_percent, kMaxHazePercent);
+    return air;
 }
 
 }  // namespace previs

@@ -123,6 +123,9 @@ void apply(const FixtureType& type, Attribute attribute, const DmxRange& r, std:
                 s.strobe_hz = v;
             }
             break;
+
+        case Attribute::Haze1: if (lin) s.haze_output = unit(v); break;
+        case Attribute::Fan1: if (lin) s.fan = unit(v); break;
     }
 }
 
@@ -374,6 +377,9 @@ void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& st
                 if (state.shutter == ShutterMode::strobe) v = value_for(c, RangeKind::strobe, state.strobe_hz);
                 if (!v) v = select(c, state.shutter == ShutterMode::closed ? RangeKind::closed : RangeKind::open);
                 break;
+
+            case Attribute::Haze1: linear_if(Param::Haze1, state.haze_output); break;
+            case Attribute::Fan1: linear_if(Param::Fan1, state.fan); break;
         }
         if (v) put(c, *v, footprint);
     }

@@ -88,13 +88,18 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
     s.position = f.position;
     s.mounting_deg = f.mounting_deg;
     s.body_size = type.body_size;
+    // A type that throws no light (a hazer) has no head to turn: its body is drawn as a box.
+    s.body_is_box = !(type.luminous_flux_lm > 0.0f);
     s.pan_deg = state.pan_deg;
     s.tilt_deg = state.tilt_deg;
     s.beam_angle_deg = std::clamp(state.zoom_deg, 0.5f, 179.0f);
     s.color = glm::clamp(state.color, glm::vec3(0.0f), glm::vec3(1.0f));
     s.candela = beam_candela(type.luminous_flux_lm, s.beam_angle_deg);
-    s.intensity = std::clamp(state.dimmer, 0.0f, 1.0f) *
-                  shutter_transmission(state.shutter, state.strobe_hz, time_s, exposure_s);
+    // A type that throws no light is dark at any dimmer (a hazer, whose home state has the
+    // dimmer at full for want of a Dimmer channel).
+    s.intensity = type.luminous_flux_lm > 0.0f ? std::clamp(state.dimmer, 0.0f, 1.0f) *
+                                                     shutter_transmission(state.shutter, state.strobe_hz, time_s, exposure_s)
+                                               : 0.0f;
 
     const WheelSlot* g1 = wheel_slot(gobo_wheel(type, 0), state.gobos[0].slot);
     s.gobo = g1 && !g1->gobo.empty() ? g1->gobo : "open";

@@ -9,7 +9,7 @@ namespace previs {
 namespace {
 
 // In the enum's order: attribute_name indexes it, parse_attribute searches it.
-constexpr std::array<std::pair<Attribute, std::string_view>, 23> kAttributeNames{{
+constexpr std::array<std::pair<Attribute, std::string_view>, 25> kAttributeNames{{
     {Attribute::Pan, "Pan"},
     {Attribute::Tilt, "Tilt"},
     {Attribute::Dimmer, "Dimmer"},
@@ -33,6 +33,8 @@ constexpr std::array<std::pair<Attribute, std::string_view>, 23> kAttributeNames
     {Attribute::ColorSub_Y, "ColorSub_Y"},
     {Attribute::CTO, "CTO"},
     {Attribute::Shutter1, "Shutter1"},
+    {Attribute::Haze1, "Haze1"},
+    {Attribute::Fan1, "Fan1"},
 }};
 
 constexpr bool table_in_enum_order() {
@@ -41,7 +43,7 @@ constexpr bool table_in_enum_order() {
     return true;
 }
 static_assert(table_in_enum_order());
-static_assert(static_cast<std::size_t>(Attribute::Shutter1) + 1 == kAttributeNames.size(),
+static_assert(static_cast<std::size_t>(Attribute::Fan1) + 1 == kAttributeNames.size(),
               "a new Attribute needs its GDTF name here");
 
 }  // namespace

@@ -11,6 +11,7 @@ constexpr std::array<std::string_view, kParamCount> kNames{
     "Pan", "Tilt", "Zoom", "Dimmer", "Color",
     "Gobo1", "Gobo1Pos", "Gobo2", "Gobo2Pos", "Prism1", "Prism1Pos",
     "Focus1", "Iris", "Frost1", "Shutter1",
+    "Haze1", "Fan1",
 };
 
 bool has_spin(const DmxChannel& c) {
@@ -35,7 +36,9 @@ ParamGroup param_group(Param p) {
         case Param::Tilt: return ParamGroup::position;
         case Param::Color: return ParamGroup::color;
         case Param::Dimmer:
-        case Param::Shutter1: return ParamGroup::intensity;
+        case Param::Shutter1:
+        case Param::Haze1:
+        case Param::Fan1: return ParamGroup::intensity;
         default: return ParamGroup::beam;
     }
 }
@@ -76,6 +79,8 @@ void copy_param(Param p, const FixtureState& from, FixtureState& to) {
             to.shutter = from.shutter;
             to.strobe_hz = from.strobe_hz;
             break;
+        case Param::Haze1: to.haze_output = from.haze_output; break;
+        case Param::Fan1: to.fan = from.fan; break;
     }
 }
 
@@ -104,6 +109,8 @@ bool same_param(Param p, const FixtureState& a, const FixtureState& b) {
         case Param::Iris: return a.iris == b.iris;
         case Param::Frost1: return a.frost == b.frost;
         case Param::Shutter1: return a.shutter == b.shutter && a.strobe_hz == b.strobe_hz;
+        case Param::Haze1: return a.haze_output == b.haze_output;
+        case Param::Fan1: return a.fan == b.fan;
     }
     return true;
 }
@@ -141,6 +148,8 @@ ParamSet mode_params(const DmxMode& mode) {
             case Attribute::ColorSub_Y:
             case Attribute::CTO: set |= param_bit(Param::Color); break;
             case Attribute::Shutter1: set |= param_bit(Param::Shutter1); break;
+            case Attribute::Haze1: set |= param_bit(Param::Haze1); break;
+            case Attribute::Fan1: set |= param_bit(Param::Fan1); break;
         }
     }
     return set;

@@ -37,8 +37,8 @@
 //     transition outputs at t (still moving if it is still fading); a newly held param fades from
 //     the base value;
 //   - not held by k's look any more (cue-only, release): not held at once, value = base.
-//   Continuous params interpolate linearly: Pan, Tilt, Zoom, Dimmer, Focus1, Iris, Frost1, Color's
-//   rgb (linear), the rotation and spin of Gobo1Pos, Gobo2Pos and Prism1Pos. Discrete parts snap to
+//   Continuous params interpolate linearly: Pan, Tilt, Zoom, Dimmer, Focus1, Iris, Frost1, Haze1,
+//   Fan1, Color's rgb (linear), the rotation and spin of Gobo1Pos, Gobo2Pos and Prism1Pos. Discrete parts snap to
 //   the target when the param's fade starts (t >= tg + delay): gobo slot and shake, prism slot,
 //   colour wheel slot (Color's rgb still interpolates), Shutter1's mode and strobe_hz.
 // Follow. A cue with follow_s gone to at tg by go or go_to (a follow's go included) makes an
@@ -215,6 +215,8 @@ void blend(Param param, const FixtureState& to, Step s, FixtureState& out) {
             out.shutter = to.shutter;
             out.strobe_hz = to.strobe_hz;
             break;
+        case Param::Haze1: out.haze_output = mix(out.haze_output, to.haze_output, p); break;
+        case Param::Fan1: out.fan = mix(out.fan, to.fan, p); break;
     }
 }
 

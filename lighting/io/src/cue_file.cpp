@@ -56,6 +56,9 @@ struct Target {
     Error lacks(const JsonNode& node, std::string_view what) const {
         return node.error("fixture " + std::to_string(fixture.number) + " has no " + std::string(what));
     }
+    Error not_a_hazer(const JsonNode& node) const {
+        return node.error("fixture " + std::to_string(fixture.number) + " is not a hazer");
+    }
 };
 
 // A wheel slot by its index (0 = open) or its name. `wheel` is null where the type lacks it.
@@ -209,6 +212,13 @@ Result<void> read_param(Param p, const JsonNode& node, const Target& target, Fix
             return {};
         }
         case Param::Shutter1: return read_shutter(node, s);
+        case Param::Haze1:
+        case Param::Fan1: {
+            if (!(type.haze_percent > 0.0f)) return std::unexpected(target.not_a_hazer(node));
+            PREVIS_TRY(level, node.as_number(kLevels));
+            (p == Param::Haze1 ? s.haze_output : s.fan) = level;
+            return {};
+        }
     }
     return {};
 }
@@ -369,6 +379,9 @@ Ordered param_json(Param p, const FixtureState& s, const FixtureType& type) {
                 case ShutterMode::closed: return "closed";
                 case ShutterMode::strobe: return Ordered{{"strobe", number(s.strobe_hz)}};
             }
+            break;
+        case Param::Haze1: return number(s.haze_output);
+        case Param::Fan1: return number(s.fan);
     }
     return nullptr;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "json_reader.hpp"
+#include "previs/core/atmosphere.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/io/gobo_file.hpp"
 
@@ -52,8 +53,8 @@ Result<bool> boolean(const JsonNode& node, const char* key, bool fallback) {
 // ---------------------------------------------------------------------------------------------
 // Attributes and range kinds
 
-// fixture_type.cpp static_asserts that Shutter1 is the last attribute.
-constexpr int kAttributeCount = static_cast<int>(Attribute::Shutter1) + 1;
+// fixture_type.cpp static_asserts that Fan1 is the last attribute.
+constexpr int kAttributeCount = static_cast<int>(Attribute::Fan1) + 1;
 
 std::string attribute_list() {
     std::string out;
@@ -135,6 +136,8 @@ std::optional<glm::vec2> default_physical(Attribute a, const FixtureType& type) 
         case Attribute::ColorSub_M:
         case Attribute::ColorSub_Y:
         case Attribute::CTO:
+        case Attribute::Haze1:
+        case Attribute::Fan1:
             return glm::vec2(0.0f, 1.0f);
         default:
             return std::nullopt;
@@ -199,13 +202,14 @@ bool is_rgb(Attribute a) {
     return a == Attribute::ColorAdd_R || a == Attribute::ColorAdd_G || a == Attribute::ColorAdd_B ||
            a == Attribute::ColorAdd_W;
 }
+bool is_hazer(Attribute a) { return a == Attribute::Haze1 || a == Attribute::Fan1; }
 
 // ---------------------------------------------------------------------------------------------
 // Physical data, colour system, wheels
 
 Result<void> read_physical(const JsonNode& node, FixtureType& type) {
     PREVIS_CHECK(node.expect_object({"pan_range", "tilt_range", "zoom", "pan_speed", "tilt_speed",
-                                     "luminous_flux", "edge_softness", "body"}));
+                                     "luminous_flux", "edge_softness", "body", "haze"}));
     PREVIS_TRY(pan, node.number("pan_range", type.pan_range_deg, Range::closed(0, 720)));
     PREVIS_TRY(tilt, node.number("tilt_range", type.tilt_range_deg, Range::closed(0, 360)));
     glm::vec2 zoom{type.zoom_min_deg, type.zoom_max_deg};
@@ -219,9 +223,11 @@ Result<void> read_physical(const JsonNode& node, FixtureType& type) {
     }
     PREVIS_TRY(pan_speed, node.number("pan_speed", type.pan_speed_deg_s, Range::open(0, 1e4f)));
     PREVIS_TRY(tilt_speed, node.number("tilt_speed", type.tilt_speed_deg_s, Range::open(0, 1e4f)));
-    PREVIS_TRY(flux, node.number("luminous_flux", type.luminous_flux_lm, Range::open(0, 1e7f)));
+    // 0: a fixture that throws no light (a hazer).
+    PREVIS_TRY(flux, node.number("luminous_flux", type.luminous_flux_lm, Range::closed(0, 1e7f)));
     PREVIS_TRY(edge, node.number("edge_softness", type.edge_softness, kLevels));
     PREVIS_TRY(body, node.vec3("body", type.body_size, Range::above(0, 10)));
+    PREVIS_TRY(haze, node.number("haze", type.haze_percent, Range::closed(0, kMaxHazePercent)));
     type.pan_range_deg = pan;
     type.tilt_range_deg = tilt;
     type.zoom_min_deg = zoom.x;
@@ -231,6 +237,7 @@ Result<void> read_physical(const JsonNode& node, FixtureType& type) {
     type.luminous_flux_lm = flux;
     type.edge_softness = edge;
     type.body_size = body;
+    type.haze_percent = haze;
     return {};
 }
 
@@ -493,6 +500,9 @@ Result<DmxChannel> read_channel(const Entry& coarse, const Entry* fine, const Fi
     if (is_rgb(channel.attribute) && !type.rgb)
         return fail_at(node.child("attribute"),
                        "a " + name + " channel needs RGB mixing (\"color\": {\"rgb\": true})");
+    if (is_hazer(channel.attribute) && !(type.haze_percent > 0.0f))
+        return fail_at(node.child("attribute"),
+                       "a " + name + " channel needs a hazer's haze (\"physical\": {\"haze\": percent})");
 
     if (node.has("default")) {
         PREVIS_TRY(value, node.child("default").as_int(0, int(channel.max_value())));

@@ -63,6 +63,10 @@ void FixtureBodies::update(std::span<const Spot> spots) {
         // the head (towards +Z when hung), the yoke turns with pan, the head with pan and tilt.
         glm::mat4 base = glm::mat4(euler_rotation(s.mounting_deg));
         base[3] = glm::vec4(s.position, 1.0f);
+        if (s.body_is_box) {
+            boxes.push_back({glm::scale(base, size), glm::vec4(0)});
+            continue;
+        }
         const glm::mat4 yoke = glm::rotate(base, glm::radians(s.pan_deg), glm::vec3(0, 0, 1));
         const glm::mat4 head = head_transform(s);
         const float w = size.x, d = size.y, h = size.z;

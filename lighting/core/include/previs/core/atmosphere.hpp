@@ -8,6 +8,7 @@
 #include <span>
 
 #include "previs/core/fixture_state.hpp"
+#include "previs/core/fixture_type.hpp"
 
 namespace previs {
 
@@ -42,8 +43,18 @@ inline float henyey_greenstein(float g, float cos_theta) {
     return (1.0f - g * g) / (4.0f * std::numbers::pi_v<float> * d * std::sqrt(d));
 }
 
+// With its fan off a hazer still puts out haze, but about half of it pools by the machine
+// instead of filling the venue: it counts for this share of what it gives with the fan at full.
+inline constexpr float kStillAirHazeShare = 0.5f;
+
+// What one hazer adds to the venue's haze, in percent: its type's haze_percent x output x
+// (kStillAirHazeShare + (1 - kStillAirHazeShare) x fan), output and fan held in [0, 1]. The haze
+// is modelled as uniform in the venue and steady: how it spreads and settles over time is not.
+float hazer_haze_percent(const FixtureType& type, const FixtureState& state);
+
 // The air a frame's renderer sees: the show's atmosphere plus what the hazers among the rig's
-// fixtures (in `states`, one per rig fixture) put into it, held at most kMaxHazePercent.
+// fixtures (in `states`, one per rig fixture; types with a haze_percent of 0 add nothing) put
+// into it, the sum held at most kMaxHazePercent. Anisotropy and albedo stay the show's.
 Atmosphere frame_atmosphere(const Show& show, std::span<const FixtureState> states);
 
 }  // namespace previs

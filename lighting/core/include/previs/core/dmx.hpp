@@ -36,7 +36,8 @@ glm::vec3 cto_filter(float amount);
 // ColorSub_*, ColorAdd_*, CTO) recomposes `color` as colour wheel slot x (1 - CMY) x RGB levels
 // (only if the mode has a ColorAdd channel; a missing emitter is then dark; a white emitter adds
 // its level to each of R, G and B, the sum held at 1) x cto_filter(CTO).
-// A gobo wheel's spin range overrides its rotate channel's spin.
+// A gobo wheel's spin range overrides its rotate channel's spin. Haze1 and Fan1 give a hazer's
+// haze_output and fan, held in [0, 1].
 FixtureState decode(const FixtureType& type, const DmxMode& mode,
                     std::span<const std::uint8_t> footprint, const FixtureState& defaults = {});
 

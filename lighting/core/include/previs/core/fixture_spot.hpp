@@ -37,7 +37,8 @@ using GoboLookup = std::function<std::optional<std::size_t>(const std::string&)>
 // The spot a fixture of `type` in `state` draws at time_s, averaged over exposure_s for the
 // strobe. Its edge is the type's edge_softness, frost softening it further up to 1. The open
 // gobo slot is the image "open"; a name the lookup lacks falls back to "open", then to index 0.
-// Rotations include spin and shake at time_s.
+// Rotations include spin and shake at time_s. A type of no luminous flux (a hazer) gives a dark
+// spot (candela and intensity 0) whose body is a box.
 Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState& state, double time_s,
                   double exposure_s, const GoboLookup& gobo_index);
 

@@ -1,5 +1,5 @@
-// The physical state of one moving head, as the renderer consumes it: what its DMX decodes to,
-// or what the UI and cues set directly. Angles in degrees, levels 0..1.
+// The physical state of one fixture, as the renderer consumes it: what its DMX decodes to, or
+// what the UI and cues set directly. Angles in degrees, levels 0..1.
 #pragma once
 
 #include <array>
@@ -34,6 +34,8 @@ struct FixtureState {
     float frost = 0.0f;
     ShutterMode shutter = ShutterMode::open;
     float strobe_hz = 0.0f;
+    float haze_output = 0.0f;     // a hazer's output, 0 = off .. 1 = full (frame_atmosphere)
+    float fan = 0.0f;             // a hazer's fan, 0 = off .. 1 = full
 
     bool operator==(const FixtureState&) const = default;
 };

@@ -12,13 +12,16 @@
 
 namespace previs {
 
-// GDTF attribute names, so that importers map onto this model without renaming.
+// GDTF attribute names, so that importers map onto this model without renaming. Haze1 and Fan1
+// are GDTF's Haze(n) and Fan(n) ("fog or hazer's haze / fan feature", Annex A) of the first
+// generator.
 enum class Attribute {
     Pan, Tilt, Dimmer, Zoom, Focus1, Iris, Frost1,
     Prism1, Prism1PosRotate,
     Gobo1, Gobo1PosRotate, Gobo2, Gobo2PosRotate,
     Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorAdd_W, ColorSub_C, ColorSub_M, ColorSub_Y, CTO,
     Shutter1,
+    Haze1, Fan1,
 };
 std::string_view attribute_name(Attribute a);
 std::optional<Attribute> parse_attribute(std::string_view name);
@@ -103,6 +106,9 @@ struct FixtureType {
     float luminous_flux_lm = 20000.0f;
     float edge_softness = kSharpEdgeSoftness;  // part of the half-angle the edge fades over, 0..1
     glm::vec3 body_size{0.4f, 0.3f, 0.6f};  // base width, depth, total height, metres
+    // A hazer's: the haze percent (Atmosphere::haze_percent) it holds a venue at with its output
+    // and fan at full (frame_atmosphere). 0 for every light.
+    float haze_percent = 0.0f;
 
     // Optics.
     bool cmy = false;

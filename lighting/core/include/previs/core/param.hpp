@@ -17,12 +17,15 @@ enum class Param : std::uint8_t {
     Pan, Tilt, Zoom, Dimmer, Color,
     Gobo1, Gobo1Pos, Gobo2, Gobo2Pos, Prism1, Prism1Pos,
     Focus1, Iris, Frost1, Shutter1,
+    Haze1, Fan1,
 };
-inline constexpr std::size_t kParamCount = 15;
+inline constexpr std::size_t kParamCount = 17;
 using ParamSet = std::bitset<kParamCount>;
 inline constexpr ParamSet kAllParams{(1u << kParamCount) - 1};
 
-// Consoles time these groups separately (a cue's position, colour, beam and intensity times).
+// Consoles time these groups separately (a cue's position, colour, beam and intensity times). A
+// hazer's output and fan are levels, timed with intensity: a cue brings the haze in as it does
+// the light.
 enum class ParamGroup : std::uint8_t { position, color, beam, intensity };
 
 std::string_view param_name(Param p);

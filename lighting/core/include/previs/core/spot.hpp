@@ -38,6 +38,9 @@ struct Spot {
     float edge_softness = 0.15f;    // part of the half-angle over which the cone fades, 0..1
     SpotOptics optics;
     glm::vec3 body_size{0.35f, 0.3f, 0.5f};  // base width, depth, total height (m); 0 = no body
+    // The body is one box of body_size centred on `position` (a fixture without a lens, such as a
+    // hazer), not a base, a yoke and a head.
+    bool body_is_box = false;
 
     bool operator==(const Spot&) const = default;
 };

@@ -1,6 +1,7 @@
 // The moving heads themselves: base, yoke and head drawn as simple shapes that follow pan and
-// tilt, with the lens glowing in the beam's colour. They take part in the depth prepass and
-// the scene pass but cast no shadows, so that a moving head never invalidates the cached maps.
+// tilt, with the lens glowing in the beam's colour; a fixture without a lens (a hazer) as a box.
+// They take part in the depth prepass and the scene pass but cast no shadows, so that a moving
+// head never invalidates the cached maps.
 #pragma once
 
 #include <span>
