@@ -375,6 +375,9 @@ TEST_F(IoTest, OmittedFieldsTakeTheirDefaults) {
     ASSERT_TRUE(show) << show.error().message;
     EXPECT_FLOAT_EQ(show->exposure_ev100, 6.0f);
     EXPECT_FLOAT_EQ(show->house_lux, 8.0f);
+    EXPECT_EQ(show->atmosphere, Atmosphere{});  // clear air
+    EXPECT_EQ(show->atmosphere.anisotropy, 0.7f);
+    EXPECT_EQ(show->atmosphere.scattering_albedo, 0.95f);
     // No rig: a venue lit by its house light alone.
     EXPECT_TRUE(show->rig.fixtures.empty());
     EXPECT_TRUE(show->rig.types.empty());
@@ -392,6 +395,61 @@ TEST_F(IoTest, GivenFieldsOverrideTheDefaults) {
     EXPECT_FLOAT_EQ(show->exposure_ev100, 9.5f);
     EXPECT_FLOAT_EQ(show->house_lux, 0.0f);
     EXPECT_EQ(show->cues, dir() / "c.json");
+}
+
+TEST_F(IoTest, AtmosphereIsRead) {
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json",
+               R"({"venue": "venue.json", "atmosphere": {"haze": 35.5, "anisotropy": -0.2, "scattering_albedo": 0.8}})");
+    auto show = io::load_show(dir() / "show.json", gobo_dir);
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_EQ(show->atmosphere.haze_percent, 35.5f);
+    EXPECT_EQ(show->atmosphere.anisotropy, -0.2f);
+    EXPECT_EQ(show->atmosphere.scattering_albedo, 0.8f);
+    EXPECT_FLOAT_EQ(show->atmosphere.scattering_per_m(), 0.0355f);
+}
+
+// Each field left out takes struct Atmosphere's default; the bounds themselves are in range.
+TEST_F(IoTest, AtmosphereFieldsLeftOutTakeTheirDefaults) {
+    write_text(dir() / "venue.json", minimal_venue);
+    const auto air = [&](const std::string& atmosphere) {
+        write_text(dir() / "show.json", R"({"venue": "venue.json", "atmosphere": )" + atmosphere + "}");
+        auto show = io::load_show(dir() / "show.json", gobo_dir);
+        EXPECT_TRUE(show) << atmosphere << ": " << show.error().message;
+        return show ? show->atmosphere : Atmosphere{.haze_percent = -1.0f};
+    };
+    EXPECT_EQ(air("{}"), Atmosphere{});
+    EXPECT_EQ(air(R"({"haze": 100})"), (Atmosphere{.haze_percent = 100.0f, .anisotropy = 0.7f, .scattering_albedo = 0.95f}));
+    EXPECT_EQ(air(R"({"anisotropy": -0.95})"), (Atmosphere{.haze_percent = 0.0f, .anisotropy = -0.95f, .scattering_albedo = 0.95f}));
+    EXPECT_EQ(air(R"({"scattering_albedo": 0.05})"), (Atmosphere{.haze_percent = 0.0f, .anisotropy = 0.7f, .scattering_albedo = 0.05f}));
+    EXPECT_EQ(air(R"({"haze": 0, "scattering_albedo": 1, "anisotropy": 0.95})"),
+              (Atmosphere{.haze_percent = 0.0f, .anisotropy = 0.95f, .scattering_albedo = 1.0f}));
+}
+
+// Bad values, each one line naming the file, the JSON path and the value, as the reader's other
+// fields are; 1e999 is past any double, so the parser refuses it where it stands (line 1, column
+// 52 its last character).
+TEST_F(IoTest, BadAtmosphereValues) {
+    write_text(dir() / "venue.json", minimal_venue);
+    const auto error = [&](const std::string& atmosphere) {
+        write_text(dir() / "show.json", R"({"venue": "venue.json", "atmosphere": )" + atmosphere + "}");
+        return load_error(dir() / "show.json");
+    };
+    const std::string at = show_file() + ": atmosphere";
+    EXPECT_EQ(error(R"({"haze": -1})"), at + ".haze: -1 is out of range [0, 100]");
+    EXPECT_EQ(error(R"({"haze": 101})"), at + ".haze: 101 is out of range [0, 100]");
+    EXPECT_EQ(error(R"({"haze": 100.001})"), at + ".haze: 100.001 is out of range [0, 100]");
+    EXPECT_EQ(error(R"({"anisotropy": 1})"), at + ".anisotropy: 1 is out of range [-0.95, 0.95]");
+    EXPECT_EQ(error(R"({"anisotropy": -0.96})"), at + ".anisotropy: -0.96 is out of range [-0.95, 0.95]");
+    EXPECT_EQ(error(R"({"scattering_albedo": 0})"), at + ".scattering_albedo: 0 is out of range [0.05, 1]");
+    EXPECT_EQ(error(R"({"scattering_albedo": 1.5})"), at + ".scattering_albedo: 1.5 is out of range [0.05, 1]");
+    EXPECT_EQ(error(R"({"haze": "thick"})"), at + ".haze: expected a number, got \"thick\"");
+    EXPECT_EQ(error(R"({"haze": null})"), at + ".haze: expected a number, got null");
+    EXPECT_EQ(error(R"({"haze": 1e999})"), show_file() + ":1:52: number 1e999 is out of range");
+    EXPECT_EQ(error(R"({"haze": 1e308})"), at + ".haze: 1e+308 is out of range [0, 100]");
+    EXPECT_EQ(error(R"({"density": 3})"), at + ": unknown field \"density\"");
+    EXPECT_EQ(error("10"), at + ": expected an object, got 10");
+    EXPECT_EQ(error(R"({"haze": 10, "haze": 20})"), at + ": duplicate field \"haze\"");
 }
 
 // Two types whose wheels name one image, built-in or the show's own, load it once.
@@ -1130,6 +1188,31 @@ TEST_F(RigTest, NoLookIsTheHomeState) {
     EXPECT_EQ(s.gobos[0].slot, 0);
     EXPECT_EQ(s.shutter, ShutterMode::open);
     EXPECT_EQ(show->rig.fixtures[0].position, glm::vec3(0.0f));
+}
+
+// A hazer's look sets its output and fan; its home state has both off. A light's look may not
+// give them: nothing would show them and no saved look could write them back.
+TEST_F(RigTest, AHazersLookSetsItsOutputAndFan) {
+    const std::string types = R"({"fixture_types": {"h": "hazer", "spot": "profile_1200"}, "fixtures": [)";
+    auto show = load(write_rig_show(types + R"({"number": 1, "name": "H", "type": "h", "address": 1,
+        "look": {"haze_output": 0.6, "fan": 0.25}}, {"number": 2, "name": "G", "type": "h", "address": 4}]})"));
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_EQ(show->fixture_states[0].haze_output, 0.6f);
+    EXPECT_EQ(show->fixture_states[0].fan, 0.25f);
+    EXPECT_EQ(show->fixture_states[1].haze_output, 0.0f);
+    EXPECT_EQ(show->fixture_states[1].fan, 0.0f);
+    // 40 x 0.6 x (0.5 + 0.5 x 0.25)
+    EXPECT_FLOAT_EQ(frame_atmosphere(*show, show->fixture_states).haze_percent, 15.0f);
+
+    const auto error = [&](const std::string& fixture) { return load_error(write_rig_show(types + fixture + "]}")); };
+    EXPECT_EQ(error(R"({"number": 1, "name": "H", "type": "h", "address": 1, "look": {"haze_output": 1.5}})"),
+              show_file() + ": rig.fixtures[0].look.haze_output: 1.5 is out of range [0, 1]");
+    EXPECT_EQ(error(R"({"number": 1, "name": "H", "type": "h", "address": 1, "look": {"fan": "high"}})"),
+              show_file() + ": rig.fixtures[0].look.fan: expected a number, got \"high\"");
+    EXPECT_EQ(error(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "look": {"haze_output": 0}})"),
+              show_file() + ": rig.fixtures[0].look.haze_output: fixture type \"spot\" is not a hazer");
+    EXPECT_EQ(error(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "look": {"fan": 1}})"),
+              show_file() + ": rig.fixtures[0].look.fan: fixture type \"spot\" is not a hazer");
 }
 
 TEST_F(RigTest, AimSolvesPanAndTiltFromHome) {

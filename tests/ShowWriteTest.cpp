@@ -71,6 +71,8 @@ void expect_same_state(const FixtureState& a, const FixtureState& b, const std::
     EXPECT_EQ(a.frost, b.frost);
     EXPECT_EQ(a.shutter, b.shutter);
     EXPECT_EQ(a.strobe_hz, b.strobe_hz);
+    EXPECT_EQ(a.haze_output, b.haze_output);
+    EXPECT_EQ(a.fan, b.fan);
 }
 
 // Everything a show file holds: the names it gives, the exposure, the rig and its looks.
@@ -79,6 +81,7 @@ void expect_same_show(const Show& a, const Show& b) {
     EXPECT_EQ(a.venue.objects.size(), b.venue.objects.size());
     EXPECT_EQ(a.exposure_ev100, b.exposure_ev100);
     EXPECT_EQ(a.house_lux, b.house_lux);
+    EXPECT_EQ(a.atmosphere, b.atmosphere);
     EXPECT_EQ(a.cues, b.cues);
     ASSERT_EQ(a.type_refs.size(), b.type_refs.size());
     for (std::size_t t = 0; t < a.type_refs.size(); ++t) {
@@ -194,6 +197,7 @@ TEST_F(ShowWriteTest, SavedFormat) {
   "venue": "venue.json",
   "exposure_ev100": 7.5,
   "house_lux": 0.24,
+  "atmosphere": {"haze": 0, "anisotropy": 0.7, "scattering_albedo": 0.95},
   "cues": "cues/main.json",
   "rig": {
     "fixture_types": {"profile": "profile_1200", "spot": "spot_60"},
@@ -208,6 +212,38 @@ TEST_F(ShowWriteTest, SavedFormat) {
 )");
 }
 
+// The atmosphere, with values a float prints badly, and a hazer's output and fan: written as the
+// reader takes them (the hazer's fields only for the hazer), read back the same, saved again the
+// same bytes.
+TEST_F(ShowWriteTest, AtmosphereAndAHazerRoundTripExactly) {
+    Show show = load(write_show(R"({"venue": "venue.json", "atmosphere": {"haze": 12.3},
+      "rig": {"fixture_types": {"hazer": "hazer", "spot": "spot_60"},
+              "fixtures": [{"number": 301, "name": "Hazer", "type": "hazer", "universe": 2, "address": 301, "position": [-4.5, 3.5, 0.15]},
+                           {"number": 7, "name": "Spot 1", "type": "spot", "address": 1}]}})"));
+    ASSERT_EQ(show.fixture_states.size(), 2u);
+    EXPECT_EQ(show.atmosphere.haze_percent, 12.3f);
+    show.atmosphere.anisotropy = -0.1f;
+    show.atmosphere.scattering_albedo = 0.33f;
+    show.fixture_states[0].haze_output = 0.6f;
+    show.fixture_states[0].fan = 0.1f;
+    const std::string text = io::show_to_json(show, dir() / "show.json");
+    EXPECT_NE(text.find("\n  \"atmosphere\": {\"haze\": 12.3, \"anisotropy\": -0.1, \"scattering_albedo\": 0.33},\n"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find(R"("strobe_hz": 0, "haze_output": 0.6, "fan": 0.1}})"), std::string::npos) << text;
+    EXPECT_EQ(text.find("haze_output"), text.rfind("haze_output")) << "the spot's look has no hazer fields";
+
+    ASSERT_TRUE(io::save_show(dir() / "saved.json", show));
+    const Show back = load(dir() / "saved.json");
+    expect_same_show(show, back);
+    ASSERT_TRUE(io::save_show(dir() / "again.json", back));
+    EXPECT_EQ(read_text(dir() / "again.json"), read_text(dir() / "saved.json"));
+
+    // The autosave keeps them too.
+    ASSERT_TRUE(io::autosave_show(dir() / "show.json", show));
+    expect_same_show(show, load(io::autosave_path(dir() / "show.json")));
+}
+
 TEST_F(ShowWriteTest, AnEmptyRigAndNoCueFile) {
     Show show = load(write_show(R"({"venue": "venue.json"})"));
     const std::string text = io::show_to_json(show, dir() / "show.json");
@@ -215,6 +251,7 @@ TEST_F(ShowWriteTest, AnEmptyRigAndNoCueFile) {
   "venue": "venue.json",
   "exposure_ev100": 6,
   "house_lux": 8,
+  "atmosphere": {"haze": 0, "anisotropy": 0.7, "scattering_albedo": 0.95},
   "rig": {
     "fixture_types": {},
     "fixtures": []

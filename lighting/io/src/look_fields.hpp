@@ -17,6 +17,9 @@ inline constexpr std::array<std::array<const char*, 4>, 2> kGoboKeys{{
 inline constexpr std::array<const char*, 2> kGoboWheelNames{"first gobo wheel", "second gobo wheel"};
 inline constexpr std::array<const char*, 3> kPrismKeys{"prism", "prism_rotation", "prism_spin_rpm"};
 
+// A hazer's output and fan (a type with a "haze" figure only).
+inline constexpr std::array<const char*, 2> kHazerKeys{"haze_output", "fan"};
+
 inline constexpr std::array<std::pair<const char*, ShutterMode>, 3> kShutterNames{{
     {"open", ShutterMode::open},
     {"closed", ShutterMode::closed},

@@ -125,7 +125,7 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
                                      "gobo1_rotation", "gobo1_spin_rpm", "gobo1_shake_hz", "gobo2",
                                      "gobo2_rotation", "gobo2_spin_rpm", "gobo2_shake_hz", "prism",
                                      "prism_rotation", "prism_spin_rpm", "iris", "focus", "frost",
-                                     "shutter", "strobe_hz"}));
+                                     "shutter", "strobe_hz", "haze_output", "fan"}));
     const DmxMode* mode = type.find_mode(fixture.mode);
     assert(mode);  // validate_patch has checked it
     FixtureState s = home_state(type, *mode);
@@ -218,6 +218,17 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
         PREVIS_TRY(shutter, read_shutter(node.child("shutter")));
         s.shutter = shutter;
     }
+
+    // A hazer's output and fan, refused for a light as a wheel's fields are for a type without it.
+    if (!(type.haze_percent > 0.0f))
+        for (const char* key : kHazerKeys)
+            if (node.has(key))
+                return std::unexpected(node.child(key).error("fixture type " + in_quotes(type_name) +
+                                                             " is not a hazer"));
+    PREVIS_TRY(haze_output, node.number(kHazerKeys[0], s.haze_output, kLevels));
+    PREVIS_TRY(fan, node.number(kHazerKeys[1], s.fan, kLevels));
+    s.haze_output = haze_output;
+    s.fan = fan;
     return s;
 }
 
@@ -250,6 +261,19 @@ Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const
     f.position = position;
     f.mounting_deg = mounting;
     return f;
+}
+
+// The haze in the venue before any hazer (docs/show-format.md, "Atmosphere").
+Result<Atmosphere> read_atmosphere(const JsonNode& node) {
+    PREVIS_CHECK(node.expect_object({"haze", "anisotropy", "scattering_albedo"}));
+    Atmosphere air;
+    PREVIS_TRY(haze, node.number("haze", air.haze_percent, Range::closed(0, kMaxHazePercent)));
+    PREVIS_TRY(g, node.number("anisotropy", air.anisotropy, Range::closed(-kMaxAnisotropy, kMaxAnisotropy)));
+    PREVIS_TRY(albedo, node.number("scattering_albedo", air.scattering_albedo, Range::closed(kMinScatteringAlbedo, 1)));
+    air.haze_percent = haze;
+    air.anisotropy = g;
+    air.scattering_albedo = albedo;
+    return air;
 }
 
 // Reads "rig" into show.rig and show.fixture_states, and loads every gobo its types' wheels name.
@@ -309,7 +333,7 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
     // "spots" is known only to say where they went (docs/show-format.md, "From spots to fixtures").
-    PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "spots", "rig", "cues"}));
+    PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "atmosphere", "spots", "rig", "cues"}));
     if (root.has("spots"))
         return std::unexpected(root.child("spots").error(
             "plain spots are gone: hang each as a fixture of type \"fixed_profile\" in rig.fixtures "
@@ -323,6 +347,10 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     PREVIS_TRY(house, root.number("house_lux", show.house_lux, Range::closed(0, 1e5f)));
     show.exposure_ev100 = ev;
     show.house_lux = house;
+    if (root.has("atmosphere")) {
+        PREVIS_TRY(air, read_atmosphere(root.child("atmosphere")));
+        show.atmosphere = air;
+    }
 
     if (root.has("rig")) PREVIS_CHECK(read_rig(root.child("rig"), file.parent_path(), gobo_dir, show));
     // Only the name: the cue file is read against the rig (io::load_cues), and need not exist

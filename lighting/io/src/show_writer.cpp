@@ -34,9 +34,9 @@ Ordered color_json(const FixtureState& s, const FixtureType& type) {
     return Ordered{{"wheel", slot_json(wheel, s.color_slot)}, {"filter", vec3_json(s.color)}};
 }
 
-// Every field the reader takes for this type: the wheels' only where the type has them (it
-// refuses them elsewhere), a shake only when shaking and the shutter only where strobe_hz does
-// not imply it.
+// Every field the reader takes for this type: the wheels' only where the type has them and a
+// hazer's output and fan only for a hazer (it refuses them elsewhere), a shake only when shaking
+// and the shutter only where strobe_hz does not imply it.
 Ordered look_json(const FixtureState& s, const FixtureType& type) {
     Ordered look{{"pan", number(s.pan_deg)}, {"tilt", number(s.tilt_deg)}, {"zoom", number(s.zoom_deg)},
                  {"dimmer", number(s.dimmer)}, {"color", color_json(s, type)}};
@@ -60,6 +60,10 @@ Ordered look_json(const FixtureState& s, const FixtureType& type) {
         for (const auto& [name, mode] : kShutterNames)
             if (mode == s.shutter) look["shutter"] = name;
     look["strobe_hz"] = number(s.strobe_hz);
+    if (type.haze_percent > 0.0f) {
+        look[kHazerKeys[0]] = number(s.haze_output);
+        look[kHazerKeys[1]] = number(s.fan);
+    }
     return look;
 }
 
@@ -95,6 +99,10 @@ std::string show_to_json(const Show& show, const std::filesystem::path& file) {
     out += "  \"venue\": " + compact(show.venue_file) + ",\n";
     out += "  \"exposure_ev100\": " + compact(number(show.exposure_ev100)) + ",\n";
     out += "  \"house_lux\": " + compact(number(show.house_lux)) + ",\n";
+    const Ordered atmosphere{{"haze", number(show.atmosphere.haze_percent)},
+                             {"anisotropy", number(show.atmosphere.anisotropy)},
+                             {"scattering_albedo", number(show.atmosphere.scattering_albedo)}};
+    out += "  \"atmosphere\": " + compact(atmosphere) + ",\n";
     if (!show.cues.empty())
         out += "  \"cues\": " + compact(relative_to(show.cues, file.parent_path()).generic_string()) + ",\n";
     // Types in name order, as load_show keeps them.
