@@ -120,15 +120,9 @@ bool drives(const FixtureType& type, Param param) {
                                [&](const DmxMode& m) { return mode_params(m).test(std::size_t(param)); });
 }
 
-// The controls of what the first selected fixture's type has: no zoom for a fixed beam, no gobo
-// or prism rotation without the wheel, no strobe without a shutter.
-void attribute_controls(const Editing& e) {
-    const FixtureType& type = e.type_of(e.first);
-    source_line(e);
-    attribute_slider(e, Param::Pan, "pan", [](FixtureState& s) -> float& { return s.pan_deg; },
-                     -0.5f * type.pan_range_deg, 0.5f * type.pan_range_deg, "%.1f deg");
-    attribute_slider(e, Param::Tilt, "tilt", [](FixtureState& s) -> float& { return s.tilt_deg; },
-                     -0.5f * type.tilt_range_deg, 0.5f * type.tilt_range_deg, "%.1f deg");
+// The controls of a light's beam: no zoom for a fixed beam, no gobo or prism rotation without
+// the wheel, no strobe without a shutter.
+void beam_controls(const Editing& e, const FixtureType& type) {
     if (type.zoom_max_deg > type.zoom_min_deg)
         attribute_slider(e, Param::Zoom, "zoom", [](FixtureState& s) -> float& { return s.zoom_deg; },
                          type.zoom_min_deg, type.zoom_max_deg, "%.1f deg");
@@ -167,6 +161,26 @@ void attribute_controls(const Editing& e) {
             s.shutter = strobe > 0 ? ShutterMode::strobe : ShutterMode::open;
             s.strobe_hz = strobe;
         });
+}
+
+// The controls of what the first selected fixture's type has: pan and tilt where the yoke turns,
+// the beam's where it throws light (a hazer throws none), a hazer's output and fan where a mode
+// drives them.
+void attribute_controls(const Editing& e) {
+    const FixtureType& type = e.type_of(e.first);
+    source_line(e);
+    if (type.pan_range_deg > 0.0f)
+        attribute_slider(e, Param::Pan, "pan", [](FixtureState& s) -> float& { return s.pan_deg; },
+                         -0.5f * type.pan_range_deg, 0.5f * type.pan_range_deg, "%.1f deg");
+    if (type.tilt_range_deg > 0.0f)
+        attribute_slider(e, Param::Tilt, "tilt", [](FixtureState& s) -> float& { return s.tilt_deg; },
+                         -0.5f * type.tilt_range_deg, 0.5f * type.tilt_range_deg, "%.1f deg");
+    if (type.luminous_flux_lm > 0.0f) beam_controls(e, type);
+    if (drives(type, Param::Haze1))
+        attribute_slider(e, Param::Haze1, "haze", [](FixtureState& s) -> float& { return s.haze_output; }, 0, 1,
+                         "%.2f");
+    if (drives(type, Param::Fan1))
+        attribute_slider(e, Param::Fan1, "fan", [](FixtureState& s) -> float& { return s.fan; }, 0, 1, "%.2f");
 }
 
 // A short tag of the sources a fixture shows: "prog", "net", "cue", joined by "+"; "" = the show's look.

@@ -68,9 +68,11 @@ std::string gobo_html(const std::string& name, const GoboState& g) {
 
 std::string fixture_row(const ReviewFixture& f) {
     const FixtureState& s = f.state;
-    std::string dimmer = decimal(std::round(s.dimmer * 1000.0f) / 10.0f, 1) + "&nbsp;%";
+    const auto percent = [](float level) { return decimal(std::round(level * 1000.0f) / 10.0f, 1) + "&nbsp;%"; };
+    std::string dimmer = percent(s.dimmer);
     if (s.shutter == ShutterMode::closed) dimmer += " closed";
     if (s.shutter == ShutterMode::strobe) dimmer += " strobe " + decimal(s.strobe_hz, 1) + "&nbsp;Hz";
+    if (f.hazer) dimmer = "haze " + percent(s.haze_output) + " fan " + percent(s.fan);
     const std::string hex = hex_color(s.color);
     std::string color = "<span class=\"swatch\" style=\"background:" + hex + "\"></span>" + hex;
     if (!f.color_slot.empty() && s.color_slot != 0) color.append(" ").append(html_escape(f.color_slot));
@@ -131,10 +133,12 @@ std::vector<ReviewFixture> review_fixtures(const Show& show, std::span<const Fix
     std::vector<ReviewFixture> rows;
     for (std::size_t f = 0; f < show.rig.fixtures.size() && f < states.size(); ++f) {
         const bool from_cues = f < held.size() && held[f].any();
-        if (!from_cues && states[f].dimmer <= 0.0f) continue;
         const Fixture& fixture = show.rig.fixtures[f];
         const FixtureType& type = show.rig.types[fixture.type];
+        const bool hazer = type.haze_percent > 0.0f;
+        if (!from_cues && (hazer ? states[f].haze_output : states[f].dimmer) <= 0.0f) continue;
         ReviewFixture row;
+        row.hazer = hazer;
         row.number = fixture.number;
         row.name = fixture.name;
         row.from_cues = from_cues;

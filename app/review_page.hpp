@@ -26,10 +26,11 @@ struct ReviewFixture {
     std::string color_slot;   // colour wheel slot name; empty: none (CMY or RGB only)
     std::string gobos[2];     // gobo wheel slot names; empty: no such wheel
     std::string prism;        // prism slot name; empty: no prism wheel
+    bool hazer = false;       // its level is its haze output and fan, not a dimmer
 };
 
-// The rows at a cue: every fixture playback holds, and the others only where they are lit (a dark
-// fixture no cue touches says nothing about the cue).
+// The rows at a cue: every fixture playback holds, and the others only where they are lit, or a
+// hazer hazing (a dark fixture no cue touches says nothing about the cue).
 std::vector<ReviewFixture> review_fixtures(const Show& show, std::span<const FixtureState> states,
                                            std::span<const ParamSet> held);
 
