@@ -455,8 +455,8 @@ TEST(ConsoleChase, RunsUntilInterrupted) {
     const std::string where = "127.0.0.1:" + std::to_string(server->port());
     PrevisProcess console("console", {"--chase", "figure8", "--show", kDemoShow, "--connect", where}, true);
     EXPECT_EQ(console.line(),
-              "chase figure8: 26 fixtures (101-107, 111-118, 201-209, 211-212) in universes 1, 2 at 44 Hz to " + where);
-    ASSERT_TRUE(eventually([&] { return server->stats().requests >= 26 * 3; }));  // three frames, a request a fixture
+              "chase figure8: 27 fixtures (101-107, 111-118, 201-209, 211-212, 301) in universes 1, 2 at 44 Hz to " + where);
+    ASSERT_TRUE(eventually([&] { return server->stats().requests >= 27 * 3; }));  // three frames, a request a fixture
     EXPECT_EQ(console.interrupt_and_wait(), 0);
     const std::string summary = console.line();
     EXPECT_GE(frames_of(summary, "figure8"), 3) << summary;
@@ -563,8 +563,9 @@ std::vector<std::uint8_t> pixels_of(const std::filesystem::path& file) {
 }
 
 // `serve` and `stills` draw through the same frame step: a cue whose look does not change with
-// time (the heads whose show look spins, shakes or strobes dark, the others lit and turned) gives
-// in serve, once its heads have got there at their speeds, exactly the picture of its still.
+// time (the heads whose show look spins, shakes or strobes dark, the others lit and turned; the
+// hazer, which neither lights nor turns, left at its look) gives in serve, once its heads have got
+// there at their speeds, exactly the picture of its still.
 TEST(Serve, ASnapshotOnceTheHeadsHaveArrivedIsTheCuesStill) {
     const std::filesystem::path dir =
         std::filesystem::temp_directory_path() / ("previs-serve-still-" + std::to_string(::getpid()));
@@ -574,6 +575,7 @@ TEST(Serve, ASnapshotOnceTheHeadsHaveArrivedIsTheCuesStill) {
     ASSERT_TRUE(show) << show.error().message;
     std::string fixtures;
     for (std::size_t i = 0; i < show->rig.fixtures.size(); ++i) {
+        if (show->rig.types[show->rig.fixtures[i].type].haze_percent > 0.0f) continue;
         const FixtureState& s = show->fixture_states[i];
         const bool timed = s.gobos[0].spin_rpm != 0 || s.gobos[1].spin_rpm != 0 || s.gobos[0].shake_hz != 0 ||
                            s.gobos[1].shake_hz != 0 || s.prism_spin_rpm != 0 || s.shutter == ShutterMode::strobe;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "previs/core/atmosphere.hpp"
 #include "previs/core/playback.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
@@ -233,15 +234,41 @@ TEST(DemoCues, TheShowNamesThemAndTheyLoad) {
     EXPECT_TRUE(strobe);
     EXPECT_TRUE(rotating_gobo);
 
-    // The first cue is a preset for the whole rig; the last, the blackout, takes every fixture
-    // (every light of the show) to dimmer 0.
+    // The first cue is a preset for the whole rig; the last, the blackout, takes every light of
+    // the show to dimmer 0 and leaves the hazer (the rig's last fixture) as it was.
     EXPECT_EQ(cues->cues.front().fixtures.size(), show->rig.fixtures.size());
     EXPECT_EQ(cues->cues.back().label, "blackout");
-    EXPECT_EQ(cues->cues.back().fixtures.size(), show->rig.fixtures.size());
+    EXPECT_EQ(cues->cues.back().fixtures.size(), show->rig.fixtures.size() - 1);
     for (const CueFixture& f : cues->cues.back().fixtures) {
+        EXPECT_NE(show->rig.fixtures[f.fixture].number, 301);
         EXPECT_TRUE(f.params.test(std::size_t(Param::Dimmer)));
         EXPECT_EQ(f.values.dimmer, 0.0f);
     }
+}
+
+// The hazer (301) is off in the preset and runs from the prism look on: through the beams up the
+// cyc and on through the blackout, as a hazer keeps running in one.
+TEST(DemoCues, TheHazerRunsFromThePrismLookThroughTheBlackout) {
+    auto show = io::load_show(source_dir / "venues/demo/show.json");
+    ASSERT_TRUE(show) << show.error().message;
+    auto cues = io::load_cues(show->cues, show->rig);
+    ASSERT_TRUE(cues) << cues.error().message;
+    const auto hazer = std::find_if(show->rig.fixtures.begin(), show->rig.fixtures.end(),
+                                    [](const Fixture& f) { return f.number == 301; });
+    ASSERT_NE(hazer, show->rig.fixtures.end());
+    const std::size_t h = std::size_t(hazer - show->rig.fixtures.begin());
+    const auto haze_in = [&](const char* cue) {
+        const auto k = cues->find(number(cue));
+        EXPECT_TRUE(k) << cue;
+        const Look look = cue_look(*cues, k.value_or(0), show->fixture_states);
+        EXPECT_TRUE(look.params[h].test(std::size_t(Param::Haze1))) << cue;
+        std::vector<FixtureState> states = look.values;
+        return frame_atmosphere(*show, states).haze_percent;
+    };
+    EXPECT_EQ(haze_in("1"), 10.0f) << "the show's light haze alone";
+    EXPECT_EQ(haze_in("3"), 10.0f);
+    // 10 + 40 x 0.6 x (0.5 + 0.5 x 0.5)
+    for (const char* cue : {"4", "5", "6", "7", "7.5", "8"}) EXPECT_FLOAT_EQ(haze_in(cue), 28.0f) << cue;
 }
 
 
@@ -996,7 +1023,8 @@ TEST_F(CueFileTest, SessionAutosaveWhenClosingAndAfterAFailure) {
 }
 
 // Every light of the demo is a fixture its cues reach: the preset lights every one of them, the
-// blackout leaves none on (each spot the renderer gets is dark, whatever it points at).
+// blackout leaves none on (each spot the renderer gets is dark, whatever it points at). The
+// hazer's spot is dark throughout.
 TEST(DemoCues, TheBlackoutLeavesNoLightOn) {
     auto show = io::load_show(source_dir / "venues/demo/show.json");
     ASSERT_TRUE(show) << show.error().message;
@@ -1008,11 +1036,16 @@ TEST(DemoCues, TheBlackoutLeavesNoLightOn) {
         return frame_spots(*show, apply_playback(state, show->fixture_states), moment.time_s, 1.0 / 30.0);
     };
     const std::vector<Spot> preset = spots_at_end_of(0);
-    ASSERT_EQ(preset.size(), 26u);
-    for (const Spot& s : preset) EXPECT_GT(s.intensity * s.candela, 0.0f) << s.name;
+    ASSERT_EQ(preset.size(), 27u);
+    for (const Spot& s : preset)
+        if (s.name == "Hazer") {
+            EXPECT_EQ(s.intensity * s.candela, 0.0f);
+        } else {
+            EXPECT_GT(s.intensity * s.candela, 0.0f) << s.name;
+        }
     ASSERT_EQ(cues->cues.back().label, "blackout");
     const std::vector<Spot> blackout = spots_at_end_of(cues->cues.size() - 1);
-    ASSERT_EQ(blackout.size(), 26u);
+    ASSERT_EQ(blackout.size(), 27u);
     for (const Spot& s : blackout) EXPECT_EQ(s.intensity, 0.0f) << s.name;
 }
 

@@ -134,8 +134,8 @@ TEST(DemoShow, Loads) {
     ASSERT_TRUE(show) << show.error().message;
 
     // Every light is a fixture: the rig's 16 moving heads and the ten gobo profiles that were
-    // plain spots.
-    EXPECT_EQ(show->rig.fixtures.size(), 26u);
+    // plain spots; and the hazer.
+    EXPECT_EQ(show->rig.fixtures.size(), 27u);
     const std::vector<Spot> spots = frame_spots(*show, 0.0, 1.0 / 30.0);
     ASSERT_EQ(spots.size(), show->rig.fixtures.size());
     for (const Spot& s : spots) {
@@ -149,6 +149,30 @@ TEST(DemoShow, Loads) {
     EXPECT_EQ(show->venue.cameras[2].name, "top");
     EXPECT_EQ(show->find_camera("side"), std::optional<std::size_t>(1));
     EXPECT_EQ(show->find_camera("nope"), std::nullopt);
+}
+
+// A light haze in the air, and hazer 301 on the floor upstage, off in the show's look.
+TEST(DemoShow, HasALightHazeAndAHazer) {
+    auto show = io::load_show(demo_show);
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_EQ(show->atmosphere, (Atmosphere{.haze_percent = 10.0f, .anisotropy = 0.7f, .scattering_albedo = 0.95f}));
+    const auto hazer = std::find_if(show->rig.fixtures.begin(), show->rig.fixtures.end(),
+                                    [](const Fixture& f) { return f.number == 301; });
+    ASSERT_NE(hazer, show->rig.fixtures.end());
+    const std::size_t i = std::size_t(hazer - show->rig.fixtures.begin());
+    const FixtureType& type = show->rig.types[hazer->type];
+    EXPECT_EQ(type.haze_percent, 40.0f);
+    EXPECT_EQ(hazer->universe, 2);
+    EXPECT_EQ(hazer->address, 301);
+    EXPECT_FLOAT_EQ(hazer->position.z, 0.5f * type.body_size.z) << "standing on the stage floor";
+    EXPECT_GT(hazer->position.y, 3.0f) << "upstage";
+    EXPECT_EQ(show->fixture_states[i].haze_output, 0.0f);
+    EXPECT_EQ(show->fixture_states[i].fan, 0.0f);
+    EXPECT_EQ(frame_atmosphere(*show, show->fixture_states), show->atmosphere);
+    const Spot spot = frame_spots(*show, 0.0, 1.0 / 30.0).at(i);
+    EXPECT_EQ(spot.candela, 0.0f);
+    EXPECT_EQ(spot.intensity, 0.0f);
+    EXPECT_TRUE(spot.body_is_box);
 }
 
 TEST(DemoShow, GobosHaveTheImagesSizes) {
@@ -977,12 +1001,13 @@ TEST(DemoShow, RigHasSixteenHeadsInTwoUniverses) {
         universes.insert(rig.fixtures[i].universe);
         types.insert(rig.fixtures[i].type);
         prisms += show->fixture_states[i].prism_slot != 0;
-        lit += show->fixture_states[i].dimmer > 0.0f;
+        // Every light is lit; the hazer throws none.
+        lit += show->fixture_states[i].dimmer > 0.0f && rig.types[rig.fixtures[i].type].luminous_flux_lm > 0.0f;
     }
     EXPECT_EQ(universes, (std::set<int>{1, 2}));
     EXPECT_EQ(types.size(), rig.types.size()) << "every type is used";
     EXPECT_GE(prisms, 1);
-    EXPECT_EQ(lit, int(rig.fixtures.size())) << "a dark head in the demo";
+    EXPECT_EQ(lit, int(rig.fixtures.size()) - 1) << "a dark head in the demo";
     EXPECT_TRUE(validate_patch(rig));
 
     // Every gobo any wheel can show is loaded, once.
@@ -1003,7 +1028,9 @@ TEST(DemoShow, RigHasSixteenHeadsInTwoUniverses) {
         ASSERT_LT(s.gobo_index, show->gobos.size());
         EXPECT_EQ(show->gobos[s.gobo_index].name, s.gobo) << s.name;
         EXPECT_LT(s.optics.gobo2.value_or(0), show->gobos.size()) << s.name;
-        EXPECT_GT(s.intensity * s.candela, 0.0f) << s.name;
+        if (s.name != "Hazer") {
+            EXPECT_GT(s.intensity * s.candela, 0.0f) << s.name;
+        }
     }
     for (std::size_t i = 0; i < rig.fixtures.size(); ++i)
         EXPECT_EQ(spots[i].name, rig.fixtures[i].name);
@@ -1053,11 +1080,12 @@ TEST(DemoShow, TheOldSpotsAreFixedProfiles) {
 // Every fixture of the demo hangs from its truss with its base 5 mm under the truss's underside:
 // straight up from the lens, the truss is half the type's body height (the base's top, as the
 // bodies are drawn) plus 5 mm away. The base never cuts into the truss.
-TEST(DemoShow, EveryFixtureHangsJustUnderItsTruss) {
+TEST(DemoShow, EveryLightHangsJustUnderItsTruss) {
     auto show = io::load_show(demo_show);
     ASSERT_TRUE(show) << show.error().message;
-    ASSERT_EQ(show->rig.fixtures.size(), 26u);
+    ASSERT_EQ(show->rig.fixtures.size(), 27u);
     for (const Fixture& f : show->rig.fixtures) {
+        if (f.number == 301) continue;  // the hazer stands on the floor (DemoShow.HasALightHazeAndAHazer)
         EXPECT_EQ(f.mounting_deg, mounting_deg(Mounting::hung)) << f.name;
         const auto hit = raycast(show->venue, Ray{f.position, {0.0f, 0.0f, 1.0f}});
         ASSERT_TRUE(hit) << f.name;

@@ -325,7 +325,7 @@ TEST_F(ShowWriteTest, UndoAndRedoOfRigEditsSaveTheSameBytesAgain) {
     edit(plan_delete(show.rig, two));
     commit();
     ASSERT_EQ(saves.size(), 6u);
-    ASSERT_EQ(show.type_refs.size(), 5u);
+    ASSERT_EQ(show.type_refs.size(), 6u);
     EXPECT_EQ(show.type_refs.back().name, "par");
 
     for (std::size_t k = saves.size() - 1; k-- > 0;) {
