@@ -31,9 +31,11 @@ int run_bench(const BenchOptions& options) {
         headless->renderer.load(headless->show);
     }
     const Show& show = headless->show;
-    const std::vector<Spot> spots = control::FrameStep::at(show, {}, {}, 0.0).spots;
+    const control::Frame look = control::FrameStep::at(show, {}, {}, 0.0);
+    const std::vector<Spot>& spots = look.spots;
     gl::OffscreenTarget target(options.size);
-    const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
+    const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies,
+                                     .atmosphere = drawn_atmosphere(look.atmosphere, options.haze)};
     const Camera& camera = show.venue.cameras.front();
 
     // A frame is timed from its first command until the GPU has finished it (glFinish), so the
@@ -69,9 +71,10 @@ int run_bench(const BenchOptions& options) {
     std::sort(ms.begin(), ms.end());
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
-    std::printf("show: %s, %zu spots%s, shadows %s, %dx%d, %d frames\n", options.show.string().c_str(),
+    std::printf("show: %s, %zu spots%s, shadows %s, haze %g %%, %dx%d, %d frames\n", options.show.string().c_str(),
                 spots.size(), options.fixtures == 0 ? "" : options.overlap ? " (generated, overlapping)" : " (generated, spread)",
-                options.shadows ? "cached" : "off", options.size.x, options.size.y, options.frames);
+                options.shadows ? "cached" : "off", double(settings.atmosphere.haze_percent), options.size.x,
+                options.size.y, options.frames);
     std::printf("median %.3f ms\np95 %.3f ms\n", percentile(ms, 0.5), percentile(ms, 0.95));
     profile_passes();
     return EXIT_SUCCESS;

@@ -286,7 +286,7 @@ int run_bench_network(const BenchOptions& options) {
 
     // The frame of `previs serve`, timed from its snapshot until the GPU has finished it.
     gl::OffscreenTarget target(options.size);
-    const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
+    gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
     control::FrameStep step(show, stage_settings(NetworkOptions{}));
     const CueList no_cues;
     const auto start = Clock::now();
@@ -325,6 +325,7 @@ int run_bench_network(const BenchOptions& options) {
         const double t = ms(frame_start - start) / 1000.0;
         const control::Frame stepped =
             step.step(show, no_cues, {.presses = presses, .universes = universes, .time_s = t, .now = frame_start});
+        settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
         headless->renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());
         glFinish();
         const auto frame_end = Clock::now();
@@ -393,9 +394,11 @@ int run_bench_network(const BenchOptions& options) {
 
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
-    std::printf("show: %s, %zu spots, shadows %s, %dx%d, %zu frames idle and %zu loaded in %d alternating blocks\n",
-                options.show.string().c_str(), spot_count, options.shadows ? "cached" : "off", options.size.x,
-                options.size.y, idle.values.size(), loaded.values.size(), blocks);
+    std::printf("show: %s, %zu spots, shadows %s, haze %g %%, %dx%d, %zu frames idle and %zu loaded in %d alternating "
+                "blocks\n",
+                options.show.string().c_str(), spot_count, options.shadows ? "cached" : "off",
+                double(settings.atmosphere.haze_percent), options.size.x, options.size.y, idle.values.size(),
+                loaded.values.size(), blocks);
     std::printf("network: %d client%s x %s universe%s at 44 Hz (%d universes, %d requests per refresh)\n", clients,
                 clients == 1 ? "" : "s",
                 (fewest == most ? std::to_string(most) : std::to_string(fewest) + "-" + std::to_string(most)).c_str(),

@@ -25,6 +25,7 @@ struct RenderOptions {
     std::string spot;    // a fixture's name, for the uv, gobo and clip views; empty: the first
     std::filesystem::path out;
     std::optional<float> ev;  // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;  // --haze: the air's haze in percent, in all (drawn_atmosphere)
 };
 int run_render(const RenderOptions& options);
 
@@ -39,6 +40,7 @@ struct BenchOptions {
     bool network = false;  // --network: the control network's latency and its cost to frames
     int clients = 4;       // with --network: console clients, each sending every universe at 44 Hz
     bool stills = false;   // --stills: cue stills per second (headless, shadows on)
+    std::optional<float> haze;  // --haze: the air's haze in percent, in all (drawn_atmosphere)
 };
 int run_bench(const BenchOptions& options);
 int run_bench_network(const BenchOptions& options);
@@ -95,6 +97,7 @@ struct ReplayOptions {
     std::optional<double> at;     // one still of the timeline at this time, into --out FILE
     NetworkOptions network;       // the window's server
     std::optional<float> ev;      // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;    // --haze, headless: the air's haze in percent, in all
 };
 int run_replay(const ReplayOptions& options);
 
@@ -108,6 +111,7 @@ struct StillsOptions {
     std::vector<std::string> cameras;  // empty: every camera of the venue
     glm::ivec2 size{1280, 720};
     std::optional<float> ev;           // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;         // --haze: the air's haze in percent, in all
 };
 int run_stills(const StillsOptions& options);
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "previs/core/atmosphere.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
 #include "previs/render/context.hpp"
@@ -32,9 +33,14 @@ Result<HeadlessRenderer> start_renderer(const Show& show);
 
 // The frame just rendered into `target` saved as `file`'s extension asks: PNG and JPEG the
 // tone-mapped display values; EXR the linear scene, exposed (1.0 = display white before the tone
-// curve) when `exposed` (the lit view).
+// curve) when `exposed` (the lit and the haze views, whose values are luminances).
 Result<void> save_frame(const std::filesystem::path& file, const gl::OffscreenTarget& target,
                         const gl::Renderer& renderer, const Show& show, bool exposed);
+
+// The air a headless frame is drawn in: the frame's own (the show's and its hazers'), or with
+// --haze `haze_percent` (render, stills, replay, bench) that much haze in all, whatever the show
+// and its hazers hold: a reviewer asking for 30 % sees 30 %. The show's phase function stays.
+Atmosphere drawn_atmosphere(const Atmosphere& frame, std::optional<float> haze_percent);
 
 // "foh, side, top"
 std::string camera_names(const Show& show);

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "frame_size.hpp"
 #include "option_checks.hpp"
+#include "previs/core/atmosphere.hpp"
 #include "previs/core/command_line.hpp"
 #include "previs/core/exposure.hpp"
 
@@ -56,6 +57,13 @@ void add_exposure_option(CLI::App* app, std::optional<float>& ev) {
         ->check(previs::app::number_in(previs::kMinEv100, previs::kMaxEv100));
 }
 
+// --haze, the same on every headless command that draws frames: the haze in all (drawn_atmosphere).
+void add_haze_option(CLI::App* app, std::optional<float>& haze) {
+    app->add_option("--haze", haze,
+                    "Haze in percent (0 to 100) the frames are drawn in, instead of the show's and its hazers'")
+        ->check(previs::app::number_in(0, previs::kMaxHazePercent));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -90,11 +98,14 @@ int main(int argc, char** argv) {
     render_cmd->add_option("show", render.show, "Show file (JSON)")->required();
     render_cmd->add_option("--camera", render.camera, "Named camera (default: the show's first)");
     render_cmd->add_option("--size", render_size, "Image size")->check(frame_size);
-    render_cmd->add_option("--view", render.view, "What to show: the lit picture or a projection step")
-        ->check(CLI::IsMember({"lit", "uv", "gobo", "clip"}));
+    render_cmd->add_option("--view", render.view,
+                           "What to show: the lit picture, a projection step, or haze: only the light the haze "
+                           "scatters towards the camera, exposed as lit")
+        ->check(CLI::IsMember({"lit", "uv", "gobo", "clip", "haze"}));
     render_cmd->add_option("--spot", render.spot, "The fixture (by name) whose light the uv, gobo and clip views show");
     render_cmd->add_option("--out", render.out, "Output image: .png, .jpg or .exr")->required();
     add_exposure_option(render_cmd, render.ev);
+    add_haze_option(render_cmd, render.haze);
 
     BenchOptions bench;
     std::string bench_size = "1280x720";
@@ -114,6 +125,7 @@ int main(int argc, char** argv) {
 
     bench_cmd->add_flag("--stills", bench.stills,
                         "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
+    add_haze_option(bench_cmd, bench.haze);
 
     ReplayOptions replay;
     std::string replay_size = "1280x720";
@@ -133,6 +145,7 @@ int main(int argc, char** argv) {
         ->check(number_in(0, 1e6));
     add_network_options(replay_cmd, replay.network);
     add_exposure_option(replay_cmd, replay.ev);
+    add_haze_option(replay_cmd, replay.haze);
 
     StillsOptions stills;
     std::string stills_size = "1280x720";
@@ -147,6 +160,7 @@ int main(int argc, char** argv) {
         ->allow_extra_args(false);
     stills_cmd->add_option("--size", stills_size, "Image size")->check(frame_size);
     add_exposure_option(stills_cmd, stills.ev);
+    add_haze_option(stills_cmd, stills.haze);
 
     ServeOptions serve;
     std::string serve_size = "1280x720";

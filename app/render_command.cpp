@@ -45,6 +45,12 @@ Result<Headless> open_headless(const std::filesystem::path& show_file, std::opti
     return Headless{std::move(*show), std::move(started->context), std::move(started->renderer)};
 }
 
+Atmosphere drawn_atmosphere(const Atmosphere& frame, std::optional<float> haze_percent) {
+    Atmosphere air = frame;
+    if (haze_percent) air.haze_percent = *haze_percent;
+    return air;
+}
+
 std::string camera_names(const Show& show) {
     std::string names;
     for (const Camera& c : show.venue.cameras) names += (names.empty() ? "" : ", ") + c.name;
@@ -75,7 +81,7 @@ int run_render(const RenderOptions& options) {
     // Check everything that can be wrong with the request before any work is done.
     if (const auto encoding = io::encoding_for(options.out); !encoding) return failure(encoding.error().message);
     const auto view = gl::parse_view_mode(options.view);
-    if (!view) return failure("--view: unknown view \"" + options.view + "\" (lit, uv, gobo or clip)");
+    if (!view) return failure("--view: unknown view \"" + options.view + "\" (lit, uv, gobo, clip or haze)");
     auto headless = open_headless(options.show, options.ev);
     if (!headless) return failure(headless.error().message);
     const Show& show = headless->show;
@@ -83,9 +89,11 @@ int run_render(const RenderOptions& options) {
     const auto camera_found = camera_index(show, options.show, options.camera);
     if (!camera_found) return failure(camera_found.error().message);
     const std::size_t camera = *camera_found;
-    gl::FrameSettings settings{.size = options.size, .view = *view};
     // The show's own look at t = 0, as every command steps a frame.
-    const std::vector<Spot> spots = control::FrameStep::at(show, {}, {}, 0.0).spots;
+    const control::Frame frame = control::FrameStep::at(show, {}, {}, 0.0);
+    const std::vector<Spot>& spots = frame.spots;
+    gl::FrameSettings settings{.size = options.size, .view = *view,
+                               .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze)};
     if (!options.spot.empty()) {
         std::size_t i = 0;
         while (i < spots.size() && spots[i].name != options.spot) ++i;
@@ -96,7 +104,9 @@ int run_render(const RenderOptions& options) {
 
     gl::OffscreenTarget target(options.size);
     headless->renderer.render(show, spots, show.venue.cameras[camera], settings, target.framebuffer());
-    if (auto saved = save_frame(options.out, target, headless->renderer, show, *view == gl::ViewMode::lit); !saved)
+    // The haze view's values are luminances as the lit view's are: an EXR of it is exposed too.
+    const bool exposed = *view == gl::ViewMode::lit || *view == gl::ViewMode::haze;
+    if (auto saved = save_frame(options.out, target, headless->renderer, show, exposed); !saved)
         return failure(saved.error().message);
     std::cout << options.out.string() << "\n";
     return EXIT_SUCCESS;

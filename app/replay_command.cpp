@@ -138,6 +138,7 @@ int replay_in_window(const ReplayOptions& options) {
         {"--video", !options.video.empty()}, {"--at", options.at.has_value()}};
     for (const auto& [name, given] : headless_only)
         if (given) return failure(std::string(name) + ": only with --out (the window plays the whole list live)");
+    if (options.haze) return failure("--haze: only with --out (in the window the Stage panel sets the haze)");
     // The list checked here, so that a missing or bad cue file is the same one line as headless.
     if (auto opened = open_cue_show(options.show, options.cues, "--cues"); !opened)
         return failure(opened.error().message);
@@ -204,9 +205,10 @@ int run_replay(const ReplayOptions& options) {
     played.cues[*to].follow_s.reset();
     const Camera& view = show.venue.cameras[*camera];
     gl::OffscreenTarget target(options.size);
-    const gl::FrameSettings settings{.size = options.size};
+    gl::FrameSettings settings{.size = options.size};
     const auto render_at = [&](double t) {
         const control::Frame frame = control::FrameStep::at(show, played, timeline.events, t);
+        settings.atmosphere = drawn_atmosphere(frame.atmosphere, options.haze);
         headless->renderer.render(show, frame.spots, view, settings, target.framebuffer());
     };
 

@@ -70,7 +70,7 @@ int run_serve(const ServeOptions& options) {
     const StopOnSignal stop;
 
     gl::OffscreenTarget target(options.size);
-    const gl::FrameSettings settings{.size = options.size};
+    gl::FrameSettings settings{.size = options.size};
     // The coils GO, BACK and RELEASE drive the show's cue list, when it has one.
     CueList cues;
     if (const auto file = cue_file_of(show, options.show, options.cues); std::filesystem::exists(file)) {
@@ -93,6 +93,7 @@ int run_serve(const ServeOptions& options) {
         const double t = std::chrono::duration<double>(frame_start - start).count();
         const control::Frame frame =
             step.step(show, cues, {.presses = presses, .universes = universes, .time_s = t, .now = frame_start});
+        settings.atmosphere = frame.atmosphere;  // the hazers follow the network as every fixture does
         headless->renderer.render(show, frame.spots, show.venue.cameras[0], settings, target.framebuffer());
         const PlaybackState& output = frame.playback;
         for (const control::Coil coil : presses) {

@@ -107,16 +107,17 @@ Result<void> check_distinct_files(const Show& show, const std::filesystem::path&
     return {};
 }
 
-// One cue's still: its playback state (for the page) and the spots to draw.
+// One cue's still: its playback state (for the page), the spots to draw and the air they cross.
 struct StillState {
     std::vector<FixtureState> states;
     std::vector<ParamSet> held;
     std::vector<Spot> spots;
+    Atmosphere atmosphere;
 };
 StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
     const StillMoment moment = still_moment(list, cue);
     control::Frame frame = control::FrameStep::at(show, moment.list, moment.events, moment.time_s);
-    return {std::move(frame.states), std::move(frame.playback.params), std::move(frame.spots)};
+    return {std::move(frame.states), std::move(frame.playback.params), std::move(frame.spots), frame.atmosphere};
 }
 
 }  // namespace
@@ -160,7 +161,7 @@ int run_stills(const StillsOptions& options) {
     std::vector<SheetCell> cells;
 
     gl::OffscreenTarget target(options.size);
-    const gl::FrameSettings settings{.size = options.size};
+    gl::FrameSettings settings{.size = options.size};
     const std::size_t total = cues->size() * cameras.size();
     std::size_t rendered = 0;
     StopOnSignal stop;
@@ -176,6 +177,7 @@ int run_stills(const StillsOptions& options) {
             const Cue& cue = list.cues[i];
             const std::string number = cue.number.text();
             const StillState still = still_state(show, list, i);
+            settings.atmosphere = drawn_atmosphere(still.atmosphere, options.haze);
             ReviewCue review;
             review.cue = cue;
             review.cue.fixtures.clear();  // the page shows the resulting state, not what was recorded
@@ -243,11 +245,17 @@ double median(std::vector<double> values) {
     return percentile(values, 0.5);
 }
 
-// A whole `previs render` of the show at `size` as a user runs it, from exec to exit, in ms.
-Result<double> time_render_process(const std::filesystem::path& show, glm::ivec2 size,
+// A whole `previs render` of the show at `size` (in `haze`, when given) as a user runs it, from
+// exec to exit, in ms.
+Result<double> time_render_process(const std::filesystem::path& show, glm::ivec2 size, std::optional<float> haze,
                                    const std::filesystem::path& out) {
     std::vector<std::string> args = {"previs", "render", show.string(), "--out", out.string(), "--size",
                                      std::to_string(size.x) + "x" + std::to_string(size.y)};
+    if (haze) {
+        char percent[32];
+        std::snprintf(percent, sizeof percent, "%.9g", double(*haze));  // reads back as the same float
+        args.insert(args.end(), {"--haze", percent});
+    }
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -280,7 +288,7 @@ int run_bench_stills(const BenchOptions& options) {
     auto headless = start_renderer(show);
     if (!headless) return failure(headless.error().message);
     gl::OffscreenTarget target(options.size);
-    const gl::FrameSettings settings{.size = options.size, .shadows = true};
+    gl::FrameSettings settings{.size = options.size, .shadows = true};
     std::error_code ec;
     const std::filesystem::path scratch =
         std::filesystem::temp_directory_path() / ("previs-bench-" + std::to_string(::getpid()));
@@ -296,6 +304,7 @@ int run_bench_stills(const BenchOptions& options) {
 
     const auto render_cue = [&](std::size_t cue) {
         const StillState state = still_state(show, list, cue);
+        settings.atmosphere = drawn_atmosphere(state.atmosphere, options.haze);
         headless->renderer.render(show, state.spots, camera, settings, target.framebuffer());
     };
     const auto cue_of = [&](int i) { return std::size_t(i) % list.cues.size(); };
@@ -336,7 +345,7 @@ int run_bench_stills(const BenchOptions& options) {
     // A whole process, start-up included, against the same still in this one.
     std::vector<double> process;
     for (int i = 0; i < 3; ++i) {
-        auto ms = time_render_process(options.show, options.size, scratch / "process.png");
+        auto ms = time_render_process(options.show, options.size, options.haze, scratch / "process.png");
         if (!ms) return failure(ms.error().message);
         process.push_back(*ms);
     }
@@ -345,9 +354,11 @@ int run_bench_stills(const BenchOptions& options) {
     const double process_ms = median(process);
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
-    std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, %dx%d, %d stills\n",
+    char haze[32] = "each cue's";  // the show's and what the cue's hazers add
+    if (options.haze) std::snprintf(haze, sizeof haze, "%g %%", double(*options.haze));
+    std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, haze %s, %dx%d, %d stills\n",
                 options.show.string().c_str(), show.rig.fixtures.size(), list.cues.size(),
-                opened->cue_file.string().c_str(), camera.name.c_str(), options.size.x, options.size.y,
+                opened->cue_file.string().c_str(), camera.name.c_str(), haze, options.size.x, options.size.y,
                 options.frames);
     std::printf("rendered (no readback):        median %8.1f ms per still, %.2f stills/s\n", rendered_ms,
                 1000.0 / rendered_ms);

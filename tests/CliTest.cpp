@@ -309,6 +309,70 @@ TEST_F(CliTest, EvOutOfRange) {
     }
 }
 
+// --haze is checked with the other options on every command that takes it, before anything is
+// read or written.
+TEST_F(CliTest, HazeOutOfRange) {
+    const fs::path out = dir() / "out";
+    const std::string commands[] = {
+        render_args(demo_show, out.string() + ".png"),
+        "stills " + quote(demo_show) + " --out " + quote(out),
+        "replay " + quote(demo_show) + " --out " + quote(out),
+        "bench --frames 1",
+    };
+    for (const std::string& command : commands)
+        for (const std::string bad : {"nan", "-1", "101", "x"}) {
+            SCOPED_TRACE(command + " --haze " + bad);
+            const Outcome r = run(command + " --haze " + quote(bad));
+            expect_one_line_failure(r);
+            EXPECT_EQ(r.err, "previs: --haze: \"" + bad + "\" is not a number from 0 to 100\n") << r;
+            EXPECT_EQ(r.out, "") << r;
+            EXPECT_FALSE(fs::exists(out.string() + ".png"));
+            EXPECT_FALSE(fs::exists(out));
+        }
+}
+
+// --haze 0 is clear air: the picture of a show without haze, byte for byte.
+TEST_F(CliTest, HazeZeroRendersClearAir) {
+    // The demo without its atmosphere: a show from before haze.
+    const fs::path clear_show = demo_copy("clear.json", [](nlohmann::json& show) { show.erase("atmosphere"); });
+    const fs::path clear = dir() / "clear.png", zero = dir() / "zero.png";
+    ASSERT_EQ(run(render_args(clear_show, clear)).status, 0);
+    const Outcome r = run(render_args(demo_show, zero, "--haze 0"));
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(read_text(zero), read_text(clear));
+}
+
+// The haze view: only the light the haze scatters, a picture of the asked size.
+TEST_F(CliTest, HazeViewIsAccepted) {
+    const fs::path file = dir() / "haze.png";
+    const Outcome r = run(render_args(demo_show, file, "--view haze --haze 30"));
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(r.err, "") << r;
+    const Picture pic = read_picture(file);
+    EXPECT_EQ(pic.width, 320);
+    EXPECT_EQ(pic.height, 180);
+}
+
+// --haze reaches the frames the bench draws: what it reports is the air the renderer was given.
+TEST_F(CliTest, BenchDrawsInTheHazeAskedFor) {
+    for (const char* extra : {"", " --fixtures 4"}) {
+        SCOPED_TRACE(extra);
+        const Outcome r = run(std::string("bench --frames 1 --size 160x90 --haze 30") + extra);
+        ASSERT_EQ(r.status, 0) << r;
+        EXPECT_NE(r.out.find(", haze 30 %, 160x90, 1 frames\n"), std::string::npos) << r;
+    }
+    const Outcome r = run("bench --frames 1 --size 160x90 --haze 12.5 --no-shadows");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find(", shadows off, haze 12.5 %, 160x90, 1 frames\n"), std::string::npos) << r;
+}
+
+// The window's replay has the haze of its Stage panel; --haze is for the image sequences.
+TEST_F(CliTest, HazeIsRefusedForTheWindowsReplay) {
+    const Outcome r = run("replay " + quote(demo_show) + " --haze 30");
+    expect_one_line_failure(r);
+    EXPECT_EQ(r.err, "previs: --haze: only with --out (in the window the Stage panel sets the haze)\n") << r;
+}
+
 TEST_F(CliTest, UnsupportedOutputExtension) {
     const fs::path out = dir() / "out.bmp";
     const Outcome r = run(render_args(demo_show, out));
@@ -345,8 +409,11 @@ TEST_F(CliTest, RenderHelp) {
     const Outcome r = run("render --help");
     EXPECT_EQ(r.status, 0) << r;
     EXPECT_NE(r.out.find("Usage:"), std::string::npos) << r;
-    for (const char* option : {"--out", "--size", "--camera", "--view"})
+    for (const char* option : {"--out", "--size", "--camera", "--view", "--haze"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option << "\n" << r;
+    EXPECT_NE(r.out.find("{lit,uv,gobo,clip,haze}"), std::string::npos) << r;
+    EXPECT_NE(r.out.find("haze: only the light the haze scatters towards the camera, exposed as lit"),
+              std::string::npos) << r;
 }
 
 TEST_F(CliTest, GlInfo) {
@@ -479,8 +546,9 @@ TEST_F(CliTest, BadCommandIsRefusedBeforeTheWindowOpens) {
 // The network benchmark (loopback, an ephemeral port)
 
 TEST_F(CliTest, BenchNetworkReportsLatencyAndLoad) {
-    const Outcome r = run("bench --network --frames 8 --size 160x90");
+    const Outcome r = run("bench --network --frames 8 --size 160x90 --haze 30");
     ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find(", shadows cached, haze 30 %, 160x90, "), std::string::npos) << r;  // the frames' air
     EXPECT_NE(r.out.find("requests/s "), std::string::npos) << r;
     EXPECT_NE(r.out.find("(refused 0)"), std::string::npos) << r;
     EXPECT_NE(r.out.find("latency write->snapshot: median "), std::string::npos) << r;
