@@ -12,6 +12,7 @@ add_executable(previs
   exposure_panel.cpp
   fixture_panel.cpp
   frame_size.cpp
+  haze_panel.cpp
   option_checks.cpp
   orbit_camera.cpp
   recovery_prompt.cpp

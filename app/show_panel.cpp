@@ -44,7 +44,7 @@ ShowPanelState open_show_panel(const std::filesystem::path& file) {
     return state;
 }
 
-void show_panel(Show& show, ShowPanelState& state, AutosaveClock::Time now) {
+void show_panel(Show& show, ShowPanelState& state, const Atmosphere& frame_air, AutosaveClock::Time now) {
     const ImGuiIO& io = ImGui::GetIO();
     // ImGui 1.86 indexes letter keys by their GLFW key code, the upper-case ASCII code.
     if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save_show_file(show, state);
@@ -55,6 +55,8 @@ void show_panel(Show& show, ShowPanelState& state, AutosaveClock::Time now) {
     if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
     ImGui::Separator();
     if (exposure_section(show, state.exposure)) state.changes.changed(now);
+    ImGui::Separator();
+    if (haze_section(show, state.haze, frame_air)) state.changes.changed(now);
     autosave(show, state, now);
 }
 

@@ -1,6 +1,6 @@
 // The window's Show panel: the show saved atomically (the "save show" button, or ctrl+S while no
 // text field has focus), autosaved while it has unsaved changes, a newer autosave offered for
-// recovery at start, and the exposure (exposure_panel.hpp).
+// recovery at start, the exposure (exposure_panel.hpp) and the haze (haze_panel.hpp).
 #pragma once
 
 #include <chrono>
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "exposure_panel.hpp"
+#include "haze_panel.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/autosave_clock.hpp"
@@ -18,12 +19,13 @@ namespace previs::app {
 
 struct ShowPanelState {
     std::filesystem::path file;  // where the show is saved: the file it was opened from
-    // What edits the show (the rig, the looks, the exposure) calls changes.changed(now); the
+    // What edits the show (the rig, the looks, the exposure, the haze) calls changes.changed(now); the
     // autosave then follows AutosaveClock::kDelay later.
     AutosaveClock changes;
     std::string message;  // the last save, recovery or error, shown in the panel
     std::optional<std::filesystem::path> recovery;  // a newer autosave, offered at start
     ExposureState exposure;
+    HazeState haze;
 };
 
 // The state for the show opened from `file`, with its autosave offered when newer.
@@ -33,7 +35,8 @@ ShowPanelState open_show_panel(const std::filesystem::path& file);
 bool save_show_file(const Show& show, ShowPanelState& state);
 
 // The panel's sections (inside a window the caller opened), ctrl+S, and the autosave when due.
-void show_panel(Show& show, ShowPanelState& state, AutosaveClock::Time now);
+// `frame_air` is the air of the frame being drawn (control::Frame::atmosphere).
+void show_panel(Show& show, ShowPanelState& state, const Atmosphere& frame_air, AutosaveClock::Time now);
 
 // The recovery prompt (a modal): call it after every other window of the frame. Returns the
 // recovered show (gobo library added) when the designer chose it and `accept` took it (what

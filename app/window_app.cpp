@@ -141,14 +141,17 @@ void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::s
     ImGui::NewLine();
     ImGui::SliderFloat("field of view", &orbit.fov_deg, 10.0f, 90.0f, "%.0f deg");
     section("View");
-    for (gl::ViewMode mode : {gl::ViewMode::lit, gl::ViewMode::uv, gl::ViewMode::gobo, gl::ViewMode::clip}) {
+    for (gl::ViewMode mode :
+         {gl::ViewMode::lit, gl::ViewMode::uv, gl::ViewMode::gobo, gl::ViewMode::clip, gl::ViewMode::haze}) {
         if (ImGui::RadioButton(std::string(gl::view_mode_name(mode)).c_str(), state.view == mode)) state.view = mode;
         ImGui::SameLine();
     }
     ImGui::NewLine();
-    // The debug views pick among the spots the renderer gets: one per fixture, in rig order.
+    // The projection views pick among the spots the renderer gets: one per fixture, in rig order.
+    // The haze view, as the lit one, shows them all.
     const std::size_t spot_count = show.rig.fixtures.size();
-    if (state.view != gl::ViewMode::lit && spot_count > 0) {
+    const bool one_spot = state.view != gl::ViewMode::lit && state.view != gl::ViewMode::haze;
+    if (one_spot && spot_count > 0) {
         const std::size_t i = std::min(std::size_t(state.debug_spot), spot_count - 1);
         ImGui::SliderInt("of fixture", &state.debug_spot, 0, int(spot_count) - 1,
                          show.rig.fixtures[i].name.c_str());
@@ -263,7 +266,7 @@ int run_window(const WindowOptions& options) {
         if (layout.begin(Dock::left, "previs")) {
             panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
             section("Show");
-            show_panel(*show, show_panel_state, now);
+            show_panel(*show, show_panel_state, stepped.atmosphere, now);
             section("Command");
             command_line_section(command_line, {*show, rig, fixtures, show_panel_state, cues});
         }
@@ -322,7 +325,8 @@ int run_window(const WindowOptions& options) {
             glClear(GL_COLOR_BUFFER_BIT);
             const gl::FrameSettings settings{.size = pixels.size, .origin = pixels.origin,
                                              .view = state.view, .debug_spot = std::size_t(state.debug_spot),
-                                             .exposure_ev100 = frame_exposure(show_panel_state.exposure)};
+                                             .exposure_ev100 = frame_exposure(show_panel_state.exposure),
+                                             .atmosphere = frame_air(show_panel_state.haze, stepped.atmosphere)};
             renderer->render(*show, stepped.spots, orbit.camera(), settings, 0);
             after_frame(show_panel_state.exposure, *renderer, *show, state.view == gl::ViewMode::lit,
                         std::min(ImGui::GetIO().DeltaTime, 0.1f));
