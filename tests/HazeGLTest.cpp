@@ -177,16 +177,24 @@ glm::dvec3 pixel(const Image& image, int x, int y) {
 struct Share {
     int considered = 0;
     int matching = 0;
+    int edges = 0;  // left out
     double value() const { return double(matching) / std::max(considered, 1); }
 };
 
 // A pixel matches when every channel lies within 4 % of the reference plus 1 % of the
-// reference's brightest value; pixels where both are below that floor are left out.
+// reference's brightest value. Left out: pixels where both are below that floor (nothing to
+// compare), and edges the pixel cannot resolve, where the reference's 3 x 3 neighbourhood spans
+// more than a factor of two (a beam's rim, a gobo bar's edge, the lens's own point): there the
+// renderer's mip filter and the reference's 2 x 2 rays are two different filters of one picture.
 Share air_share(const Image& picture, const std::vector<std::optional<glm::dvec3>>& expected) {
     double peak = 0.0;
     for (const auto& e : expected)
         if (e) peak = std::max({peak, e->x, e->y, e->z});
     const double floor = 0.01 * peak;
+    const auto brightness = [&](int x, int y) {
+        const auto& e = expected[std::size_t(std::clamp(y, 0, kSize.y - 1)) * kSize.x + std::clamp(x, 0, kSize.x - 1)];
+        return e ? std::max({e->x, e->y, e->z}) : 0.0;
+    };
     Share s;
     for (int y = 0; y < kSize.y; ++y)
         for (int x = 0; x < kSize.x; ++x) {
@@ -194,6 +202,16 @@ Share air_share(const Image& picture, const std::vector<std::optional<glm::dvec3
             if (!e) continue;
             const glm::dvec3 a = pixel(picture, x, y);
             if (std::max({e->x, e->y, e->z, a.x, a.y, a.z}) <= floor) continue;
+            double lo = 1e30, hi = 0.0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    lo = std::min(lo, brightness(x + dx, y + dy));
+                    hi = std::max(hi, brightness(x + dx, y + dy));
+                }
+            if (hi > 2.0 * lo + floor) {
+                ++s.edges;
+                continue;
+            }
             ++s.considered;
             if (glm::all(glm::lessThanEqual(glm::abs(a - *e), 0.04 * *e + floor))) ++s.matching;
         }
@@ -223,7 +241,8 @@ void write_for_a_look(const char* name, const Image& picture, const std::vector<
         for (int x = 0; x < kSize.x; ++x) {
             const auto& e = expected[std::size_t(y) * kSize.x + x];
             const glm::dvec3 a = pixel(picture, x, y), r = e ? *e : glm::dvec3(0.0);
-            const bool off = e && glm::any(glm::greaterThan(glm::abs(a - r), 0.04 * r + 0.01 * peak));
+            const bool off = e && glm::any(glm::greaterThan(glm::abs(a - r), 0.04 * r + 0.01 * peak)) &&
+                             glm::any(glm::greaterThan(a, glm::dvec3(0.01 * peak)));
             for (int c = 0; c < 3; ++c) {
                 both.at(x, y, c) = shown(a[c]);
                 both.at(kSize.x + x, y, c) = shown(r[c]);
@@ -247,7 +266,7 @@ TEST_F(HazeGLTest, ABarredBeamAcrossTheViewMatchesTheCpuIntegral) {
     const Share s = air_share(picture, expected);
     write_for_a_look("haze_barred_beam", picture, expected, s.value() < 0.97);
     EXPECT_GT(s.considered, 1500);
-    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered;
+    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered << " (" << s.edges << " edge pixels left out)";
 }
 
 // The pixel (x right, y down) where the camera sees world point p.
@@ -282,7 +301,7 @@ TEST_F(HazeGLTest, ABoardHalfInTheBeamCastsADarkShaftThatMatchesTheCpuIntegral) 
     const Share s = air_share(picture, expected);
     write_for_a_look("haze_board_shaft", picture, expected, s.value() < 0.97);
     EXPECT_GT(s.considered, 1000);
-    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered;
+    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered << " (" << s.edges << " edge pixels left out)";
     const double shaft = luminance_at(picture, screen_of(show, {0.25f, 0.0f, 1.5f}));
     const double lit = luminance_at(picture, screen_of(show, {-0.25f, 0.0f, 1.5f}));
     EXPECT_GT(lit, 0.0);
@@ -305,7 +324,7 @@ TEST_F(HazeGLTest, ABeamTowardsTheCameraIsBrighterThanOneGoingAwayAsThePhaseFunc
         const auto expected = reference_view(show, air, {});
         const Share share = air_share(picture, expected);
         write_for_a_look(towards ? "haze_towards" : "haze_away", picture, expected, share.value() < 0.97);
-        EXPECT_GT(share.considered, 300) << (towards ? "towards" : "away");
+        EXPECT_GT(share.considered, 200) << (towards ? "towards" : "away");
         EXPECT_GE(share.value(), 0.97) << (towards ? "towards: " : "away: ") << share.matching << " of "
                                        << share.considered;
         sums[towards] = total(picture);
@@ -332,7 +351,36 @@ TEST_F(HazeGLTest, TwoOverlappingColouredBeamsAddAsTheCpuIntegralSays) {
     const Share s = air_share(picture, expected);
     write_for_a_look("haze_two_colours", picture, expected, s.value() < 0.97);
     EXPECT_GT(s.considered, 1500);
-    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered;
+    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered << " (" << s.edges << " edge pixels left out)";
+}
+
+// What every command draws: the air at half resolution, brought up by the depth-aware upsample,
+// against the same air at full resolution, with the board's silhouette in front of the beam and
+// the sheets of a barred gobo: away from unresolved edges nine pixels in ten agree (what the half
+// resolution loses is sheets of light narrower than about four pixels, near the lens), and the
+// silhouette's two sides keep their own air (no halo round the board).
+TEST_F(HazeGLTest, TheHalfResolutionAirAgreesWithTheFullAwayFromEdges) {
+    Scene show = dark_room();
+    show.gobos.push_back({"bars", bars(64)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    add_box(show, {0.8f, -1.0f, 2.0f}, {1.6f, 0.1f, 0.8f});  // upright, between the camera and the beam
+    const Atmosphere air = haze(50.0f);
+    const Image full = render(show, air, gl::ViewMode::haze, 1);
+    const Image half = render(show, air, gl::ViewMode::haze, 2);
+    std::vector<std::optional<glm::dvec3>> expected(std::size_t(kSize.x) * kSize.y);
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) expected[std::size_t(y) * kSize.x + x] = pixel(full, x, y);
+    const Share s = air_share(half, expected);
+    // Just left and right of the board's lower edge: the board itself (nothing in front of it but
+    // 1 m of air) and the beam below it.
+    for (const glm::vec3 p : {glm::vec3(0.3f, -1.06f, 1.75f), glm::vec3(0.3f, -1.0f, 1.5f)}) {
+        const glm::ivec2 at = screen_of(show, p);
+        EXPECT_NEAR(luminance_at(half, at), luminance_at(full, at), 0.05 * luminance_at(full, at) + 1e-3)
+            << "at " << at.x << ", " << at.y;
+    }
+    write_for_a_look("haze_half_resolution", half, expected, s.value() < 0.88);
+    EXPECT_GT(s.considered, 1000);
+    EXPECT_GE(s.value(), 0.88) << s.matching << " of " << s.considered << " (" << s.edges << " edge pixels left out)";
 }
 
 // In the lit view the surfaces behind the haze lose its share: the light on the way to the
