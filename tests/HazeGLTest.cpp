@@ -424,6 +424,15 @@ TEST_F(HazeGLTest, ClearAirIsUntouchedAndHazyStillsAreDeterministic) {
     EXPECT_EQ(before.pixels, after.pixels);
     EXPECT_NE(before.pixels, hazy.pixels);
     EXPECT_EQ(hazy.pixels, render(show, haze(30.0f), gl::ViewMode::lit).pixels);
+    // A hazy frame leaves nothing behind for the next: seen from elsewhere, a frame drawn after it
+    // is the frame drawn after a clear one (the air pass turns depth writes off; the next frame's
+    // clear must not keep the old depths).
+    Scene moved = show;
+    moved.venue.cameras.front().position += glm::vec3(1.5f, 0.5f, 0.3f);
+    render(show, {}, gl::ViewMode::lit);
+    const Image after_clear = render(moved, haze(30.0f), gl::ViewMode::lit);
+    render(show, haze(30.0f), gl::ViewMode::lit);
+    EXPECT_EQ(after_clear.pixels, render(moved, haze(30.0f), gl::ViewMode::lit).pixels);
 }
 
 }  // namespace

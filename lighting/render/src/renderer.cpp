@@ -192,6 +192,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glDisable(GL_CULL_FACE);  // thin planes and masking are seen from both sides
     glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);  // clears obey the masks: the air pass leaves depth writes off
     const float clear_color[4] = {0, 0, 0, 0};  // alpha: no illuminance where nothing is
     const float clear_depth = 1.0f;
     glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);

@@ -1,6 +1,7 @@
 // The one renderer behind the window, `previs render`, `previs bench` and the GL tests: the
-// venue lit by every spot through its gobo into a floating-point target, then the output pass
-// into a framebuffer (the window's, or an OffscreenTarget's).
+// venue lit by every spot through its gobo into a floating-point target, the haze in the air
+// over it (single scattering through the same projector cameras, when the frame's atmosphere
+// has haze), then the output pass into a framebuffer (the window's, or an OffscreenTarget's).
 #pragma once
 
 #include <array>
