@@ -37,6 +37,9 @@ TEST(Mesh, CylinderStandsOnTheOrigin) {
     EXPECT_NEAR(m.bounds().max.z, 3.0f, 1e-6);
     EXPECT_NEAR(m.bounds().max.x, 0.5f, 1e-6);
     expect_outward(m, {0, 0, 1.5f});
+    // Every vertex once: two rings for the side, a ring and a centre for each cap.
+    EXPECT_EQ(m.vertices.size(), 4u * 24u + 2u);
+    EXPECT_EQ(m.indices.size(), 3u * 4u * 24u);
 }
 
 TEST(Mesh, SphereAndPlane) {

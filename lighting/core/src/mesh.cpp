@@ -61,27 +61,32 @@ Mesh make_plane(const glm::vec2& size) {
 
 Mesh make_cylinder(float radius, float height, int segments) {
     Mesh m;
-    for (int i = 0; i < segments; ++i) {
-        const float a0 = 2.0f * kPi * float(i) / float(segments);
-        const float a1 = 2.0f * kPi * float(i + 1) / float(segments);
-        const glm::vec3 d0{std::cos(a0), std::sin(a0), 0}, d1{std::cos(a1), std::sin(a1), 0};
-        const glm::vec3 up{0, 0, height};
-        // Side, smooth-shaded: each edge keeps its own radial normal.
-        const auto base = static_cast<std::uint32_t>(m.vertices.size());
-        m.vertices.push_back({radius * d0, d0});
-        m.vertices.push_back({radius * d1, d1});
-        m.vertices.push_back({radius * d1 + up, d1});
-        m.vertices.push_back({radius * d0 + up, d0});
-        for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + k);
-        // Caps as fans of single triangles.
-        const auto cap = static_cast<std::uint32_t>(m.vertices.size());
-        m.vertices.push_back({up, {0, 0, 1}});
-        m.vertices.push_back({radius * d0 + up, {0, 0, 1}});
-        m.vertices.push_back({radius * d1 + up, {0, 0, 1}});
-        m.vertices.push_back({{0, 0, 0}, {0, 0, -1}});
-        m.vertices.push_back({radius * d1, {0, 0, -1}});
-        m.vertices.push_back({radius * d0, {0, 0, -1}});
-        for (std::uint32_t k = 0; k < 6; ++k) m.indices.push_back(cap + k);
+    const auto n = static_cast<std::uint32_t>(segments);
+    const glm::vec3 up{0, 0, height};
+    const auto rim = [&](std::uint32_t i) {
+        const float a = 2.0f * kPi * float(i) / float(segments);
+        return glm::vec3(std::cos(a), std::sin(a), 0.0f);
+    };
+    // Each vertex once, shared by the triangles around it (a vertex shader runs once per
+    // vertex): the side smooth-shaded, a bottom and a top one per radial normal.
+    for (std::uint32_t i = 0; i < n; ++i) {
+        m.vertices.push_back({radius * rim(i), rim(i)});
+        m.vertices.push_back({radius * rim(i) + up, rim(i)});
+    }
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint32_t a = 2 * i, b = 2 * ((i + 1) % n);
+        for (std::uint32_t k : {a, b, b + 1, a, b + 1, a + 1}) m.indices.push_back(k);
+    }
+    // Caps as fans around their centres, flat-shaded.
+    for (const float z : {1.0f, -1.0f}) {
+        const auto centre = static_cast<std::uint32_t>(m.vertices.size());
+        const glm::vec3 at = z > 0.0f ? up : glm::vec3(0.0f);
+        m.vertices.push_back({at, {0, 0, z}});
+        for (std::uint32_t i = 0; i < n; ++i) m.vertices.push_back({radius * rim(i) + at, {0, 0, z}});
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const std::uint32_t a = centre + 1 + i, b = centre + 1 + (i + 1) % n;
+            for (std::uint32_t k : {centre, z > 0.0f ? a : b, z > 0.0f ? b : a}) m.indices.push_back(k);
+        }
     }
     return m;
 }
