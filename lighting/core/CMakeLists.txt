@@ -3,6 +3,7 @@ add_library(previs_core
   src/aim.cpp
   src/atmosphere.cpp
   src/autosave_clock.cpp
+  src/body_detail.cpp
   src/camera.cpp
   src/cue.cpp
   src/cue_edit.cpp
