@@ -5,6 +5,8 @@ set(PREVIS_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/tonemap.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/depth.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/body.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/body.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/cull.comp)
 set(PREVIS_SHADERS ${PREVIS_SHADERS} PARENT_SCOPE)  # for the glslangValidator tests
 

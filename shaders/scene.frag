@@ -42,8 +42,6 @@ layout(location = 14) uniform bool u_shadows_on;
 
 in vec3 v_world;
 in vec3 v_normal;
-flat in vec3 v_emission;  // cd/m^2: a fixture's lens, else 0
-flat in int v_body;       // 1 for a fixture body: house light and glow only
 
 layout(location = 0) out vec4 o_color;
 
@@ -181,14 +179,8 @@ void main() {
     // carries the illuminance (lux) the surface receives, light meter style: the luminance of the
     // light arriving, before the surface reflects it.
     float house = u_house_lux * (0.75 + 0.25 * n.z);
-    vec3 radiance = v_emission + u_albedo / PI * house;
+    vec3 radiance = u_albedo / PI * house;
     vec3 arriving = vec3(house);
-    // Fixture bodies are small and many; lighting them by every beam would cost a CPU rasteriser
-    // dearly (their tiny triangles waste most of each SIMD block) for little to see.
-    if (v_body == 1) {
-        o_color = vec4(radiance, house);
-        return;
-    }
 
     // Only the spots that can reach this tile (cull.comp), in index order.
     ivec2 tile = ivec2(gl_FragCoord.xy) / 16;

@@ -254,6 +254,53 @@ TEST_F(RendererGLTest, LitViewFollowsInverseSquareAndLambert) {
 }
 
 
+// A hung head seen from straight below, 3.835 m under its front cap (a 10 degree camera: 223.5
+// px/m there): the lens, 0.8 of the head's 0.09 m radius, glows in the beam's colour at 150 cd/m^2
+// at full over the body's house light; the rest of the cap and the base show the house light
+// alone (albedo 0.18, the faces looking down get half the 10 lux); beyond the base, the black
+// ceiling. The head follows the spot's colour and tilt from frame to frame.
+TEST_F(RendererGLTest, AHeadsLensGlowsAsADiscOnItsFrontCap) {
+    Scene show;
+    show.house_lux = 10.0f;
+    show.venue.materials.push_back({.name = "black", .albedo = glm::vec3(0.0f)});
+    show.venue.meshes.push_back(make_plane({12, 12}));
+    show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});  // the venue holds the camera
+    show.venue.objects.push_back({.name = "ceiling", .mesh = 0, .material = 0, .model = glm::translate(glm::mat4(1.0f), {0, 0, 8})});
+    show.venue.cameras.push_back({.name = "below", .position = {0, 0.001f, 1}, .target = {0, 0, 5}, .fov_deg = 10});
+    show.gobos.push_back({"open", open_white(16)});
+    Spot s;
+    s.name = "head";
+    s.position = {0, 0, 5};
+    s.body_size = {0.4f, 0.3f, 0.6f};  // head radius 0.09 m, length 0.33 m: the front cap at z = 4.835
+    s.color = {1.0f, 0.5f, 0.25f};
+    s.intensity = 0.8f;
+    show.spots.push_back(s);
+    renderer_->load(show);
+    gl::OffscreenTarget target(kSize);
+    const auto frame = [&](const Spot& spot) {
+        renderer_->render(show, std::vector<Spot>{spot}, show.venue.cameras[0], {.size = kSize}, target.framebuffer());
+        return renderer_->read_scene();
+    };
+    const double body = 0.18 / std::numbers::pi * 5.0;
+    const auto expect_pixel = [&](const Image& image, int rows_from_centre, glm::dvec3 expected) {
+        const int x = kSize.x / 2, y = kSize.y / 2 + rows_from_centre;
+        const glm::dvec3 p(image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2));
+        EXPECT_NEAR(glm::distance(p, expected), 0.0, 1e-4 * (1.0 + glm::length(expected))) << rows_from_centre;
+    };
+
+    // Pixel centres 0.5, 12.5, 18.5, 26.5 and 40.5 px from the axis: the lens reaches 16.1 px,
+    // the cap 20.1, the base (0.15 m, farther up) 30.6.
+    const Image lit = frame(s);
+    for (int row : {0, 12}) expect_pixel(lit, row, glm::dvec3(120, 60, 30) + body);
+    for (int row : {18, 26}) expect_pixel(lit, row, glm::dvec3(body));
+    expect_pixel(lit, 40, glm::dvec3(0.0));
+
+    s.color = {0.0f, 1.0f, 0.0f};
+    expect_pixel(frame(s), 0, glm::dvec3(0, 120, 0) + body);
+    s.tilt_deg = 90.0f;  // the lens faces sideways: from below, the head's side
+    expect_pixel(frame(s), 0, glm::dvec3(body));
+}
+
 // A light meter on the lit view: one spot of 1000 cd 4 m above a white floor of roughness 1, and
 // house light. The camera looks straight down at the beam's axis.
 struct MeterScene {

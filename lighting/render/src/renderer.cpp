@@ -73,7 +73,9 @@ Result<Renderer> Renderer::create() {
     r.cull_program_ = std::move(*cull);
     r.output_program_ = std::move(*output);
     r.empty_vertex_array_ = create_vertex_array();
-    r.bodies_.emplace();
+    auto bodies = FixtureBodies::create();
+    if (!bodies) return std::unexpected(bodies.error());
+    r.bodies_.emplace(std::move(*bodies));
     return r;
 }
 
@@ -242,11 +244,8 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
     // The fixtures after the venue, on its depths: they skip the prepass and the culling, as
-    // they are shaded by house light and their own glow only (scene.frag).
-    if (settings.bodies) {
-        bodies_->update(frame_spots);
-        bodies_->draw(p, true);
-    }
+    // they are shaded by house light and their own glow only (body.frag).
+    if (settings.bodies) bodies_->draw(frame_spots, view_projection, settings.size.y, show.house_lux);
     timestamp();
 
     // Output pass.

@@ -1,5 +1,5 @@
 // Uniform locations as the shaders declare them (layout(location = N)); keep in step with
-// shaders/scene.vert, scene.frag, cull.comp and tonemap.frag.
+// shaders/scene.vert, scene.frag, body.vert, body.frag, cull.comp and tonemap.frag.
 #pragma once
 
 #include <epoxy/gl.h>
@@ -9,7 +9,10 @@ namespace previs::gl {
 namespace scene_loc {
 constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, roughness = 6,
                 eye = 7, spot_count = 8, view = 9, debug_spot = 10, house_lux = 11, tiles_x = 12,
-                words = 13, shadows_on = 14, instanced = 16;
+                words = 13, shadows_on = 14;
+}
+namespace body_loc {
+constexpr GLint view_projection = 0, albedo = 1, house_lux = 2, first_instance = 3;
 }
 namespace cull_loc {
 constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3;

@@ -43,7 +43,6 @@ void VenueGeometry::upload(const Venue& venue) {
 
 void VenueGeometry::draw(GLuint program, bool with_materials) const {
     glBindVertexArray(vertex_array_.id());
-    glProgramUniform1i(program, scene_loc::instanced, 0);
     for (const Object& o : objects_) {
         glProgramUniformMatrix4fv(program, scene_loc::model, 1, GL_FALSE, glm::value_ptr(o.model));
         glProgramUniformMatrix3fv(program, scene_loc::normal_matrix, 1, GL_FALSE, glm::value_ptr(o.normal_matrix));

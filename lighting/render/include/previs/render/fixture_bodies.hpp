@@ -1,10 +1,15 @@
 // The moving heads themselves: base, yoke and head drawn as simple shapes that follow pan and
-// tilt, with the lens glowing in the beam's colour. They take part in the depth prepass and
-// the scene pass but cast no shadows, so that a moving head never invalidates the cached maps.
+// tilt, with the lens glowing in the beam's colour. They take part in the scene pass only, after
+// the venue on its depths: they cast no shadows, so that a moving head never invalidates the
+// cached maps, and the culling does not need them (their own program lights them).
 #pragma once
 
+#include <array>
 #include <span>
+#include <vector>
 
+#include "previs/core/body_detail.hpp"
+#include "previs/core/result.hpp"
 #include "previs/core/spot.hpp"
 #include "previs/render/gl_object.hpp"
 
@@ -12,26 +17,39 @@ namespace previs::gl {
 
 class FixtureBodies {
 public:
-    FixtureBodies();
-    // Places every spot's parts for this frame: one instance each, two instanced draws in all.
-    void update(std::span<const Spot> spots);
-    // Draws them with `program` bound (scene.vert's locations); with materials, also albedo
-    // and roughness (the lens's glow travels with its instance).
-    void draw(GLuint program, bool with_materials) const;
+    static Result<FixtureBodies> create();
+
+    // Draws every spot's body that `view_projection` can see into the bound framebuffer (depth
+    // test on), each head's cylinder with as many sides as its size on screen needs
+    // (body_detail.hpp): one instanced draw for the boxes, one per level of detail in use.
+    void draw(std::span<const Spot> spots, const glm::mat4& view_projection, int viewport_height_px,
+              float house_lux);
+
+    // The instance layout; must match `struct Instance` in shaders/body.vert (std430).
+    struct Instance {
+        glm::mat4 model;
+        glm::vec4 emission;
+        bool operator==(const Instance&) const = default;
+    };
 
 private:
+    FixtureBodies() = default;
+
     struct Part {
         GLsizei index_count;
         std::size_t first_index;
         GLint base_vertex;
     };
+    Program program_;
     VertexArray vertex_array_;
     Buffer vertex_buffer_;
     Buffer index_buffer_;
-    Part box_{}, cylinder_{};
+    Part box_{};
+    std::array<Part, kCircleSegments.size()> cylinders_{};  // one per level of detail
     Buffer instances_;
     std::size_t instance_capacity_ = 0;
-    GLsizei boxes_ = 0, cylinders_ = 0;  // instances: the boxes first, then the cylinders
+    // What instances_ holds: the boxes, then the heads of each level; unchanged, not uploaded again.
+    std::vector<Instance> uploaded_;
 };
 
 }  // namespace previs::gl
