@@ -63,8 +63,8 @@ Result<FixtureBodies> FixtureBodies::create() {
 
 void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_projection, int viewport_height_px,
                          float house_lux) {
-    std::vector<Instance> instances;  // the boxes, then the heads level by level
-    std::array<std::vector<Instance>, kCircleSegments.size()> heads;
+    frame_.clear();  // the boxes, then the heads level by level
+    for (auto& level : heads_) level.clear();
     for (const Spot& s : spots) {
         const glm::vec3 size = s.body_size;
         if (size.z <= 0.0f || !sphere_in_view(view_projection, s.position, 0.5f * glm::length(size) + kYokeReach))
@@ -77,32 +77,32 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
         const glm::mat4 head = head_transform(s);
         const float w = size.x, d = size.y, h = size.z;
         const float head_radius = 0.3f * std::min(w, d), head_length = 0.55f * h;
-        instances.push_back({glm::scale(glm::translate(base, {0, 0, 0.42f * h}), {w, d, 0.16f * h}), glm::vec4(0)});
+        frame_.push_back({glm::scale(glm::translate(base, {0, 0, 0.42f * h}), {w, d, 0.16f * h}), glm::vec4(0)});
         for (float side : {-1.0f, 1.0f})
-            instances.push_back({glm::scale(glm::translate(yoke, {side * (head_radius + 0.03f), 0, 0.17f * h}),
+            frame_.push_back({glm::scale(glm::translate(yoke, {side * (head_radius + 0.03f), 0, 0.17f * h}),
                                             {0.04f, 0.6f * d, 0.38f * h}),
                                  glm::vec4(0)});
         // The head: a cylinder along the beam, the lens a disc on its front cap (body.frag).
         const int segments = circle_segments(
             projected_radius_px(view_projection, float(viewport_height_px), s.position, head_radius));
         const auto level = std::size_t(std::ranges::find(kCircleSegments, segments) - kCircleSegments.begin());
-        heads[level].push_back({glm::scale(glm::translate(head, {0, 0, -0.5f * head_length}),
+        heads_[level].push_back({glm::scale(glm::translate(head, {0, 0, -0.5f * head_length}),
                                            {head_radius, head_radius, head_length}),
                                 glm::vec4(s.color * (s.intensity * kLensLuminance), 0.0f)});
     }
-    const std::size_t box_count = instances.size();
-    for (const auto& level : heads) instances.insert(instances.end(), level.begin(), level.end());
-    if (instances.empty()) return;
+    const std::size_t box_count = frame_.size();
+    for (const auto& level : heads_) frame_.insert(frame_.end(), level.begin(), level.end());
+    if (frame_.empty()) return;
     // A rig standing still under a camera standing still is drawn from what is there already.
-    if (instances != uploaded_) {
-        if (instances.size() > instance_capacity_) {
-            instance_capacity_ = instances.size();
+    if (frame_ != uploaded_) {
+        if (frame_.size() > instance_capacity_) {
+            instance_capacity_ = frame_.size();
             instances_ = create_buffer();
             glNamedBufferStorage(instances_.id(), GLsizeiptr(instance_capacity_ * sizeof(Instance)), nullptr,
                                  GL_DYNAMIC_STORAGE_BIT);
         }
-        glNamedBufferSubData(instances_.id(), 0, GLsizeiptr(instances.size() * sizeof(Instance)), instances.data());
-        uploaded_ = std::move(instances);
+        glNamedBufferSubData(instances_.id(), 0, GLsizeiptr(frame_.size() * sizeof(Instance)), frame_.data());
+        std::swap(uploaded_, frame_);
     }
 
     const GLuint p = program_.id();
@@ -131,7 +131,7 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
         first += count;
     };
     draw_part(box_, box_count);
-    for (std::size_t level = 0; level < heads.size(); ++level) draw_part(cylinders_[level], heads[level].size());
+    for (std::size_t level = 0; level < heads_.size(); ++level) draw_part(cylinders_[level], heads_[level].size());
     glDisable(GL_CULL_FACE);
 }
 

@@ -50,6 +50,10 @@ private:
     std::size_t instance_capacity_ = 0;
     // What instances_ holds: the boxes, then the heads of each level; unchanged, not uploaded again.
     std::vector<Instance> uploaded_;
+    // This frame's, kept between frames so that their memory is not allocated (and faulted in)
+    // again for every frame.
+    std::vector<Instance> frame_;
+    std::array<std::vector<Instance>, kCircleSegments.size()> heads_;
 };
 
 }  // namespace previs::gl
