@@ -58,6 +58,17 @@ Result<FixtureBodies> FixtureBodies::create() {
     }
     glVertexArrayAttribFormat(va, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
     glVertexArrayAttribFormat(va, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
+    // The instances as attributes that step once per instance (binding 1, its buffer bound when
+    // it is made), so that each draw names its first instance itself.
+    glVertexArrayBindingDivisor(va, 1, 1);
+    for (GLuint column = 0; column < 4; ++column) {
+        glEnableVertexArrayAttrib(va, 2 + column);
+        glVertexArrayAttribBinding(va, 2 + column, 1);
+        glVertexArrayAttribFormat(va, 2 + column, 4, GL_FLOAT, GL_FALSE, GLuint(column * sizeof(glm::vec4)));
+    }
+    glEnableVertexArrayAttrib(va, 6);
+    glVertexArrayAttribBinding(va, 6, 1);
+    glVertexArrayAttribFormat(va, 6, 4, GL_FLOAT, GL_FALSE, offsetof(Instance, emission));
     return bodies;
 }
 
@@ -80,15 +91,15 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
         frame_.push_back({glm::scale(glm::translate(base, {0, 0, 0.42f * h}), {w, d, 0.16f * h}), glm::vec4(0)});
         for (float side : {-1.0f, 1.0f})
             frame_.push_back({glm::scale(glm::translate(yoke, {side * (head_radius + 0.03f), 0, 0.17f * h}),
-                                            {0.04f, 0.6f * d, 0.38f * h}),
-                                 glm::vec4(0)});
+                                         {0.04f, 0.6f * d, 0.38f * h}),
+                              glm::vec4(0)});
         // The head: a cylinder along the beam, the lens a disc on its front cap (body.frag).
         const int segments = circle_segments(
             projected_radius_px(view_projection, float(viewport_height_px), s.position, head_radius));
         const auto level = std::size_t(std::ranges::find(kCircleSegments, segments) - kCircleSegments.begin());
         heads_[level].push_back({glm::scale(glm::translate(head, {0, 0, -0.5f * head_length}),
-                                           {head_radius, head_radius, head_length}),
-                                glm::vec4(s.color * (s.intensity * kLensLuminance), 0.0f)});
+                                            {head_radius, head_radius, head_length}),
+                                 glm::vec4(s.color * (s.intensity * kLensLuminance), 0.0f)});
     }
     const std::size_t box_count = frame_.size();
     for (const auto& level : heads_) frame_.insert(frame_.end(), level.begin(), level.end());
@@ -100,6 +111,7 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
             instances_ = create_buffer();
             glNamedBufferStorage(instances_.id(), GLsizeiptr(instance_capacity_ * sizeof(Instance)), nullptr,
                                  GL_DYNAMIC_STORAGE_BIT);
+            glVertexArrayVertexBuffer(vertex_array_.id(), 1, instances_.id(), 0, sizeof(Instance));
         }
         glNamedBufferSubData(instances_.id(), 0, GLsizeiptr(frame_.size() * sizeof(Instance)), frame_.data());
         std::swap(uploaded_, frame_);
@@ -111,7 +123,6 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
     glProgramUniform3fv(p, body_loc::albedo, 1, glm::value_ptr(kBodyAlbedo));
     glProgramUniform1f(p, body_loc::house_lux, house_lux);
     glBindVertexArray(vertex_array_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, instances_.id());
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -122,12 +133,10 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
     std::size_t first = 0;
     const auto draw_part = [&](const Part& part, std::size_t count) {
         if (count == 0) return;
-        // The first instance as a uniform: a buffer range's offset would have to meet the
-        // driver's alignment, and gl_BaseInstance needs GLSL 4.60.
-        glProgramUniform1i(p, body_loc::first_instance, GLint(first));
-        glDrawElementsInstancedBaseVertex(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT,
-                                          reinterpret_cast<const void*>(part.first_index * sizeof(std::uint32_t)),
-                                          GLsizei(count), part.base_vertex);
+        glDrawElementsInstancedBaseVertexBaseInstance(
+            GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT,
+            reinterpret_cast<const void*>(part.first_index * sizeof(std::uint32_t)), GLsizei(count), part.base_vertex,
+            GLuint(first));
         first += count;
     };
     draw_part(box_, box_count);

@@ -12,7 +12,7 @@ constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, r
                 words = 13, shadows_on = 14;
 }
 namespace body_loc {
-constexpr GLint view_projection = 0, albedo = 1, house_lux = 2, first_instance = 3;
+constexpr GLint view_projection = 0, albedo = 1, house_lux = 2;
 }
 namespace cull_loc {
 constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3;
@@ -22,7 +22,7 @@ constexpr GLint mode = 0, exposure = 1, origin = 2;
 }
 
 // Storage buffer and texture bindings.
-constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kInstancesBinding = 2;
+constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1;
 constexpr GLuint kConesBinding = 0;  // uniform block of cull.comp
 constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0;
 

@@ -25,7 +25,7 @@ public:
     void draw(std::span<const Spot> spots, const glm::mat4& view_projection, int viewport_height_px,
               float house_lux);
 
-    // The instance layout; must match `struct Instance` in shaders/body.vert (std430).
+    // One part of one body; must match the instanced attributes of shaders/body.vert.
     struct Instance {
         glm::mat4 model;
         glm::vec4 emission;
