@@ -220,7 +220,10 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     timestamp();
 
-    // Scene pass, on the prepass's depths.
+    // Scene pass. The fixtures first, on the prepass's depths: where one stands in front of the
+    // venue, the venue then fails its depth test and is not shaded. They skip the prepass and the
+    // culling, as they are shaded by house light and their own glow only (body.frag).
+    if (settings.bodies) bodies_->draw(frame_spots, view_projection, settings.size.y, show.house_lux);
     glDepthFunc(GL_EQUAL);
     glDepthMask(GL_FALSE);
     const bool full_optics = std::any_of(frame_spots.begin(), frame_spots.end(), [](const Spot& s) {
@@ -243,9 +246,6 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     venue_.draw(p, true);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
-    // The fixtures after the venue, on its depths: they skip the prepass and the culling, as
-    // they are shaded by house light and their own glow only (body.frag).
-    if (settings.bodies) bodies_->draw(frame_spots, view_projection, settings.size.y, show.house_lux);
     timestamp();
 
     // Output pass.

@@ -1,7 +1,7 @@
 // The moving heads themselves: base, yoke and head drawn as simple shapes that follow pan and
-// tilt, with the lens glowing in the beam's colour. They take part in the scene pass only, after
-// the venue on its depths: they cast no shadows, so that a moving head never invalidates the
-// cached maps, and the culling does not need them (their own program lights them).
+// tilt, with the lens glowing in the beam's colour. They take part in the scene pass only, first,
+// on the venue's prepass depths: they cast no shadows, so that a moving head never invalidates
+// the cached maps, and the culling does not need them (their own program lights them).
 #pragma once
 
 #include <array>
