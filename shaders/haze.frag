@@ -42,7 +42,7 @@ layout(location = 9) uniform float u_gobo_texels;  // texels across a gobo layer
 layout(location = 0) out vec4 o_air;
 
 const int kMinSamples = 2;
-const int kMaxSamples = 12;
+const int kMaxSamples = 8;
 // Closer than this to the lens the source is no point: it is the lens's own size.
 const float kLensRadius = 0.05;
 
