@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "gl_test_suite.hpp"
+#include "test_pictures.hpp"
 #include "previs/core/camera.hpp"
 #include "previs/core/show.hpp"
 #include "previs/io/image_file.hpp"
@@ -24,6 +25,9 @@ namespace previs {
 namespace {
 
 using test::Scene;
+using test::Share;
+using test::filled;
+using test::pixel;
 
 constexpr glm::ivec2 kSize{320, 192};
 constexpr double kHalf = 15.0;     // the floor and the back wall reach this far either side
@@ -44,16 +48,6 @@ protected:
         return renderer_->read_scene();
     }
 };
-
-Image filled(int w, int h, const std::function<glm::vec3(double, double)>& f) {
-    Image img(w, h, 3);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const glm::vec3 c = f((x + 0.5) / w, (y + 0.5) / h);
-            for (int k = 0; k < 3; ++k) img.at(x, y, k) = c[k];
-        }
-    return img;
-}
 
 // Two opaque bars up the gobo, between three open ones: the beam in sheets, seen edge on.
 Image bars(int size) {
@@ -169,17 +163,6 @@ std::vector<std::optional<glm::dvec3>> reference_view(const Scene& show, const A
         }
     return out;
 }
-
-glm::dvec3 pixel(const Image& image, int x, int y) {
-    return {image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)};
-}
-
-struct Share {
-    int considered = 0;
-    int matching = 0;
-    int edges = 0;  // left out
-    double value() const { return double(matching) / std::max(considered, 1); }
-};
 
 // A pixel matches when every channel lies within 4 % of the reference plus 1 % of the
 // reference's brightest value. Left out: pixels where both are below that floor (nothing to

@@ -17,12 +17,16 @@
 #include "previs/render/renderer.hpp"
 #include "previs/render/spot_buffer.hpp"
 #include "gl_test_suite.hpp"
+#include "test_pictures.hpp"
 #include "reference_projection.hpp"
 
 namespace previs {
 namespace {
 
 using test::Scene;
+using test::Share;
+using test::filled;
+using test::pixel;
 
 constexpr glm::ivec2 kSize{256, 192};
 
@@ -42,16 +46,6 @@ protected:
 
 // ---------------------------------------------------------------------------------------------
 // Gobo images, made here.
-
-Image filled(int w, int h, const std::function<glm::vec3(double, double)>& f) {
-    Image img(w, h, 3);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const glm::vec3 c = f((x + 0.5) / w, (y + 0.5) / h);  // rows top to bottom
-            for (int k = 0; k < 3; ++k) img.at(x, y, k) = c[k];
-        }
-    return img;
-}
 
 // A bold letter F (no symmetry at all: any mirror or turn changes it), stem on the left, bar on
 // top of the image.
@@ -113,16 +107,6 @@ std::optional<glm::dvec3> floor_point(const Scene& show, glm::ivec2 size, int x,
     if (!p || std::abs(p->x) > kFloorHalf - 0.05 || std::abs(p->y) > kFloorHalf - 0.05) return std::nullopt;
     return p;
 }
-
-glm::dvec3 pixel(const Image& image, int x, int y) {
-    return {image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)};
-}
-
-struct Share {
-    int considered = 0;
-    int matching = 0;
-    double value() const { return double(matching) / std::max(considered, 1); }
-};
 
 // The lit view against `expected` (cd/m^2 per floor point): a pixel matches when every channel
 // lies within 3 % of the expected value plus `floor` (the filtering's rounding where the
