@@ -8,7 +8,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0
   libglfw3-dev libimgui-dev libstb-dev
-  libopenimageio-dev librsvg2-dev libassimp-dev nlohmann-json3-dev libcli11-dev libmodbus-dev
+  libopenimageio-dev librsvg2-dev libassimp-dev libzip-dev libpugixml-dev nlohmann-json3-dev libcli11-dev libmodbus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth
 )

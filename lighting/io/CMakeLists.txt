@@ -1,5 +1,6 @@
-# previs::io - reading show, venue, fixture type, gobo (OpenImageIO, librsvg), mesh (assimp) and cue
-# files; show and cue files written atomically, with autosaves.
+# previs::io - reading show, venue, fixture type (JSON, GDTF, QLC+), gobo (OpenImageIO, librsvg),
+# mesh (assimp), MVR (libzip, pugixml) and cue files; show and cue files written atomically, with
+# autosaves.
 add_library(previs_io
   src/atomic_file.cpp
   src/autosave.cpp
@@ -16,10 +17,13 @@ add_library(previs_io
   src/show_file.cpp
   src/show_writer.cpp
   src/venue_file.cpp
+  src/xml_reader.cpp
+  src/zip_archive.cpp
 )
 add_library(previs::io ALIAS previs_io)
 target_include_directories(previs_io PUBLIC include PRIVATE src)
 target_link_libraries(previs_io
   PUBLIC previs::core
-  PRIVATE OpenImageIO::OpenImageIO PkgConfig::RSVG assimp::assimp nlohmann_json::nlohmann_json)
+  PRIVATE OpenImageIO::OpenImageIO PkgConfig::RSVG PkgConfig::LIBZIP pugixml::pugixml assimp::assimp
+          nlohmann_json::nlohmann_json)
 target_compile_definitions(previs_io PRIVATE PREVIS_DATA_DIR="${PREVIS_DATA_DIR}")

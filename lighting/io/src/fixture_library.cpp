@@ -83,8 +83,14 @@ Result<std::size_t> add_fixture_type(Show& show, const std::string& file, const 
     };
     PREVIS_CHECK(add_gobo("open"));
     for (const Wheel& wheel : type.gobo_wheels)
-        for (const WheelSlot& slot : wheel.slots)
-            if (!slot.gobo.empty()) PREVIS_CHECK(add_gobo(slot.gobo));
+        for (const WheelSlot& slot : wheel.slots) {
+            const auto named = [&](const Gobo& g) { return g.name == slot.gobo; };
+            if (const Gobo* own = type.find_gobo_image(slot.gobo)) {
+                if (!show.find_gobo(own->name) && std::none_of(gobos.begin(), gobos.end(), named)) gobos.push_back(*own);
+            } else if (!slot.gobo.empty()) {
+                PREVIS_CHECK(add_gobo(slot.gobo));
+            }
+        }
 
     show.type_refs.push_back({type_ref_name(show, file), file});
     show.rig.types.push_back(std::move(type));

@@ -318,8 +318,11 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
         const JsonNode where = node.child("fixture_types").child(types.names[t].c_str());
         for (const Wheel& wheel : rig.types[t].gobo_wheels)
             for (const WheelSlot& slot : wheel.slots)
-                if (!slot.gobo.empty())
+                if (const Gobo* own = rig.types[t].find_gobo_image(slot.gobo)) {
+                    if (!show.find_gobo(own->name)) show.gobos.push_back(*own);
+                } else if (!slot.gobo.empty()) {
                     PREVIS_CHECK(add_gobo(show, slot.gobo, gobo_file(slot.gobo, {}, gobo_dir), where));
+                }
     }
     show.rig = std::move(rig);
     show.fixture_states = std::move(states);

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "previs/core/gobo.hpp"
+
 namespace previs {
 
 // GDTF attribute names, so that importers map onto this model without renaming. Haze1 and Fan1
@@ -121,7 +123,15 @@ struct FixtureType {
 
     std::vector<DmxMode> modes;
 
+    // Gobo images that the type's own file holds (a GDTF archive's wheels/), under the names its
+    // wheel slots give them; a show takes them from here instead of from a file.
+    std::vector<Gobo> gobo_images;
+    // What the file it was read from (GDTF, QLC+) describes that this model cannot hold: one
+    // line per kind of loss, for the designer to read. Empty for previs's own type files.
+    std::vector<std::string> import_losses;
+
     const DmxMode* find_mode(std::string_view name) const;
+    const Gobo* find_gobo_image(std::string_view name) const;
 
     bool operator==(const FixtureType&) const = default;
 };

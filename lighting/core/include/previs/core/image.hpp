@@ -28,6 +28,8 @@ struct Image {
         return pixels[(std::size_t(y) * width + x) * channels + c];
     }
     float aspect() const { return height > 0 ? float(width) / float(height) : 1.0f; }
+
+    bool operator==(const Image&) const = default;
 };
 
 // A picture as 8-bit display values (tone-mapped, sRGB-encoded), rows top to bottom, channels

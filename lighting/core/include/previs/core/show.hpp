@@ -16,6 +16,7 @@
 #include "previs/core/camera.hpp"
 #include "previs/core/image.hpp"
 #include "previs/core/fixture_state.hpp"
+#include "previs/core/gobo.hpp"
 #include "previs/core/mesh.hpp"
 #include "previs/core/rig.hpp"
 #include "previs/core/spot.hpp"
@@ -44,12 +45,6 @@ struct Venue {
     std::vector<Camera> cameras;
 
     Aabb bounds() const;
-};
-
-// A gobo image, loaded once and shared by the spots that use it.
-struct Gobo {
-    std::string name;
-    Image image;  // linear RGB transmission, 0 = opaque
 };
 
 // How the show file names a fixture type: its key in rig.fixture_types and its file (a bare
