@@ -27,17 +27,13 @@ std::string vector_text(const aiVector3D& v) {
     return "(" + format_number(v.x) + ", " + format_number(v.y) + ", " + format_number(v.z) + ")";
 }
 
-}  // namespace
+constexpr unsigned kSteps = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
+                           aiProcess_PreTransformVertices | aiProcess_SortByPType;
 
-Result<Mesh> load_mesh(const std::filesystem::path& file) {
-    PREVIS_CHECK(check_input_file(file, "mesh file", kMaxMeshBytes, "mesh file not found"));
-    Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(
-        file.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals |
-                           aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                           aiProcess_SortByPType);
+// The scene's triangles, bounded and checked; `label` names the file in messages.
+Result<Mesh> flatten(const aiScene* scene, const Assimp::Importer& importer, const std::string& label) {
     if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || scene->mNumMeshes == 0)
-        return fail(path_text(file) + ": cannot read mesh: " +
+        return fail(label + ": cannot read mesh: " +
                     (scene ? std::string("no meshes in file") : one_line(importer.GetErrorString())));
     std::size_t vertices = 0, triangles = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -45,7 +41,7 @@ Result<Mesh> load_mesh(const std::filesystem::path& file) {
         triangles += scene->mMeshes[m]->mNumFaces;
     }
     if (vertices > kMaxVertices || triangles > kMaxTriangles)
-        return fail(path_text(file) + ": mesh of " + std::to_string(vertices) + " vertices and " +
+        return fail(label + ": mesh of " + std::to_string(vertices) + " vertices and " +
                     std::to_string(triangles) + " triangles is larger than " + std::to_string(kMaxVertices) +
                     " vertices and " + std::to_string(kMaxTriangles) + " triangles");
     Mesh mesh;
@@ -56,9 +52,9 @@ Result<Mesh> load_mesh(const std::filesystem::path& file) {
         for (unsigned v = 0; v < in->mNumVertices; ++v) {
             const aiVector3D& p = in->mVertices[v];
             if (!finite_within(p, kMaxCoordinate))
-                return fail(path_text(file) + ": vertex " + vector_text(p) + " is not a finite point within 1e6 of the origin");
+                return fail(label + ": vertex " + vector_text(p) + " is not a finite point within 1e6 of the origin");
             const aiVector3D& n = in->mNormals[v];
-            if (!finite_within(n, 2.0f)) return fail(path_text(file) + ": normal " + vector_text(n) + " is not finite");
+            if (!finite_within(n, 2.0f)) return fail(label + ": normal " + vector_text(n) + " is not finite");
             mesh.vertices.push_back({{p.x, p.y, p.z}, {n.x, n.y, n.z}});
         }
         for (unsigned f = 0; f < in->mNumFaces; ++f) {
@@ -67,8 +63,24 @@ Result<Mesh> load_mesh(const std::filesystem::path& file) {
             for (unsigned k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
         }
     }
-    if (mesh.indices.empty()) return fail(path_text(file) + ": cannot read mesh: no triangles in file");
+    if (mesh.indices.empty()) return fail(label + ": cannot read mesh: no triangles in file");
     return mesh;
+}
+
+}  // namespace
+
+Result<Mesh> load_mesh(const std::filesystem::path& file) {
+    PREVIS_CHECK(check_input_file(file, "mesh file", kMaxMeshBytes, "mesh file not found"));
+    Assimp::Importer importer;
+    return flatten(importer.ReadFile(file.string(), kSteps), importer, path_text(file));
+}
+
+Result<Mesh> load_mesh_bytes(std::string_view bytes, const std::string& format, const std::string& label) {
+    if (bytes.size() > kMaxMeshBytes)
+        return fail(label + ": too large: " + std::to_string(bytes.size()) + " bytes, more than the " +
+                    std::to_string(kMaxMeshBytes) + " a mesh file may have");
+    Assimp::Importer importer;
+    return flatten(importer.ReadFileFromMemory(bytes.data(), bytes.size(), kSteps, format.c_str()), importer, label);
 }
 
 }  // namespace previs::io

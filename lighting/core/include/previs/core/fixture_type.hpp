@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "previs/core/fixture_model.hpp"
 #include "previs/core/gobo.hpp"
 
 namespace previs {
@@ -108,6 +109,7 @@ struct FixtureType {
     float luminous_flux_lm = 20000.0f;
     float edge_softness = kSharpEdgeSoftness;  // part of the half-angle the edge fades over, 0..1
     glm::vec3 body_size{0.4f, 0.3f, 0.6f};  // base width, depth, total height, metres
+    SharedFixtureModel model;               // its own body (GDTF models); none: the simple one
     // A hazer's: the haze percent (Atmosphere::haze_percent) it holds a venue at with its output
     // and fan at full (frame_atmosphere). 0 for every light.
     float haze_percent = 0.0f;

@@ -13,6 +13,8 @@ namespace previs {
 struct Vertex {
     glm::vec3 position;
     glm::vec3 normal;
+
+    bool operator==(const Vertex&) const = default;
 };
 
 struct Mesh {
@@ -20,6 +22,8 @@ struct Mesh {
     std::vector<std::uint32_t> indices;
 
     Aabb bounds() const;
+
+    bool operator==(const Mesh&) const = default;
 };
 
 Mesh make_box(const glm::vec3& size);                      // centred on the origin

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "previs/core/mesh.hpp"
 #include "previs/core/result.hpp"
@@ -10,5 +12,8 @@ namespace previs::io {
 
 // All of the file's meshes with their node transforms applied, triangulated, with normals.
 Result<Mesh> load_mesh(const std::filesystem::path& file);
+// The same from a file's bytes (a mesh inside a GDTF or MVR archive): `format` is the extension
+// assimp picks its reader by ("3ds", "glb"), `label` names the file in messages.
+Result<Mesh> load_mesh_bytes(std::string_view bytes, const std::string& format, const std::string& label);
 
 }  // namespace previs::io
