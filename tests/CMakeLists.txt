@@ -117,3 +117,10 @@ add_test(NAME cue_cli COMMAND cue_cli_tests)
 if(PREVIS_SANITIZE)
   set_property(TEST cli cli_window cue_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
 endif()
+
+# GDTF fixture types: the real files of tests/data/exchange, built archives for the refusals.
+add_executable(gdtf_tests GdtfFileTest.cpp)
+target_link_libraries(gdtf_tests PRIVATE previs::io GTest::gtest_main)
+target_include_directories(gdtf_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
+target_compile_definitions(gdtf_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(gdtf_tests TEST_PREFIX "io.")

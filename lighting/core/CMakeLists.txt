@@ -11,6 +11,7 @@ add_library(previs_core
   src/cue_session.cpp
   src/dmx.cpp
   src/exposure.cpp
+  src/fixture_model.cpp
   src/fixture_numbers.cpp
   src/fixture_spot.cpp
   src/fixture_type.cpp

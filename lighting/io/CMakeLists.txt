@@ -7,6 +7,10 @@ add_library(previs_io
   src/cue_file.cpp
   src/fixture_library.cpp
   src/fixture_type_file.cpp
+  src/gdtf_common.cpp
+  src/gdtf_file.cpp
+  src/gdtf_modes.cpp
+  src/gdtf_writer.cpp
   src/gobo_file.cpp
   src/image_file.cpp
   src/image_saver.cpp

@@ -92,6 +92,13 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
     s.body_is_box = !(type.luminous_flux_lm > 0.0f);
     s.pan_deg = state.pan_deg;
     s.tilt_deg = state.tilt_deg;
+    if (type.model) {
+        // The light leaves the lens, ahead of the pivot along the turned head.
+        s.model = type.model;
+        s.pivot = f.position;
+        const ModelPose pose = model_pose(*type.model, f.position, f.mounting_deg, s.pan_deg, s.tilt_deg);
+        s.position = glm::vec3(pose.head * glm::vec4(type.model->lens_in_head(), 1.0f));
+    }
     s.beam_angle_deg = std::clamp(state.zoom_deg, 0.5f, 179.0f);
     s.color = glm::clamp(state.color, glm::vec3(0.0f), glm::vec3(1.0f));
     s.candela = beam_candela(type.luminous_flux_lm, s.beam_angle_deg);

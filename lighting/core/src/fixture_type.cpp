@@ -58,12 +58,6 @@ std::optional<Attribute> parse_attribute(std::string_view name) {
     return std::nullopt;
 }
 
-const Gobo* FixtureType::find_gobo_image(std::string_view gobo) const {
-    for (const Gobo& g : gobo_images)
-        if (g.name == gobo) return &g;
-    return nullptr;
-}
-
 const DmxMode* FixtureType::find_mode(std::string_view mode_name) const {
     for (const DmxMode& m : modes)
         if (m.name == mode_name) return &m;

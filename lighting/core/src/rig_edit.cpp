@@ -227,7 +227,9 @@ glm::vec3 mounting_deg(Mounting mounting) {
 }
 
 glm::vec3 lens_position(const FixtureType& type, const glm::vec3& mounting, const glm::vec3& mount_point) {
-    // The base is towards the fixture's local +Z, the beam leaves along -Z.
+    // The base is towards the fixture's local +Z, the beam leaves along -Z; a model's pivot is
+    // where its geometry puts the head.
+    if (type.model) return mount_point + euler_rotation(mounting) * type.model->pivot_in_base();
     return mount_point - euler_rotation(mounting) * glm::vec3(0.0f, 0.0f, 0.5f * type.body_size.z);
 }
 

@@ -13,6 +13,7 @@
 #include "json_reader.hpp"
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/dmx.hpp"
+#include "previs/io/gdtf_file.hpp"
 #include "previs/io/gobo_file.hpp"
 
 namespace previs::io {
@@ -24,6 +25,12 @@ std::filesystem::path builtin_profile_dir() {
 }
 
 namespace {
+
+bool has_extension(const std::filesystem::path& file, std::string_view extension) {
+    std::string e = file.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+    return e == extension;
+}
 
 std::unexpected<Error> fail_at(const JsonNode& node, const std::string& what) {
     return std::unexpected(node.error(what));
@@ -609,6 +616,7 @@ Result<DimmerCurve> read_dimmer_curve(const JsonNode& node) {
 
 Result<FixtureType> load_fixture_type(const std::filesystem::path& file,
                                       const std::filesystem::path& gobo_dir) {
+    if (has_extension(file, ".gdtf")) return load_gdtf_type(file);
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
     PREVIS_CHECK(root.expect_object({"manufacturer", "name", "notes", "physical", "color",

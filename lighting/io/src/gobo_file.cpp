@@ -1,9 +1,11 @@
 #include "previs/io/gobo_file.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <librsvg/rsvg.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -29,34 +31,33 @@ float srgb_to_linear(float c) {
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
-std::unexpected<Error> cannot_read(const std::filesystem::path& file, std::string_view why) {
-    return fail(path_text(file) + ": cannot read gobo image: " + one_line(why));
+std::unexpected<Error> cannot_read(const std::string& label, std::string_view why) {
+    return fail(label + ": cannot read gobo image: " + one_line(why));
 }
 
 // PNG, JPEG, EXR, ... through OpenImageIO. Alpha is honoured as GDTF defines it for wheel images:
 // transparent is the gobo holder, so the light through a pixel is its colour times its alpha.
-Result<Image> load_raster(const std::filesystem::path& file) {
-    PREVIS_TRY(bytes, check_input_file(file, "gobo image", kMaxImageBytes, "gobo image not found"));
-    if (bytes == 0) return fail(path_text(file) + ": gobo image is an empty file");
+// `name` picks the reader by its extension; `proxy`, when given, holds the bytes.
+Result<Image> read_raster(const std::string& name, const std::string& label, OIIO::Filesystem::IOProxy* proxy) {
     // Unassociated: the colour as stored, so that it is decoded before alpha multiplies it.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(file.string(), &config);
-    if (!in) return cannot_read(file, OIIO::geterror());
+    // Some readers take the proxy only from the configuration.
+    if (proxy) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto in = OIIO::ImageInput::open(name, &config, proxy);
+    if (!in) return cannot_read(label, OIIO::geterror());
     // The header first: nothing is decoded that could not be held.
     const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return fail(path_text(file) + ": gobo image is empty");
-    if (spec.deep || spec.depth > 1) return fail(path_text(file) + ": gobo image is not a flat picture");
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return fail(label + ": gobo image is empty");
+    if (spec.deep || spec.depth > 1) return fail(label + ": gobo image is not a flat picture");
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
     if (pixels > kMaxPixels)
-        return fail(path_text(file) + ": gobo image of " + std::to_string(spec.width) + " x " +
+        return fail(label + ": gobo image of " + std::to_string(spec.width) + " x " +
                     std::to_string(spec.height) + " pixels is larger than 4096 x 4096");
     if (spec.nchannels > 4)
-        return fail(path_text(file) + ": gobo image has " + std::to_string(spec.nchannels) +
+        return fail(label + ": gobo image has " + std::to_string(spec.nchannels) +
                     " channels (grey, grey and alpha, RGB or RGBA)");
     const int n = spec.nchannels;
-    std::vector<float> raw(pixels * std::size_t(n));
-    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data())) return cannot_read(file, in->geterror());
     // Integer files (PNG, JPEG) hold display-encoded values unless they say otherwise.
     const std::string space = spec.get_string_attribute("oiio:ColorSpace");
     const bool decode = !spec.format.is_floating_point() && space != "Linear" && space != "linear";
@@ -65,30 +66,53 @@ Result<Image> load_raster(const std::filesystem::path& file) {
 
     Image image(spec.width, spec.height, 3);
     float brightest = 0.0f;
-    for (std::size_t p = 0; p < pixels; ++p) {
-        const float* in_pixel = &raw[p * std::size_t(n)];
-        const float a = alpha >= 0 ? std::clamp(in_pixel[alpha], 0.0f, 1.0f) : 1.0f;
-        for (int c = 0; c < 3; ++c) {
-            const float v = std::clamp(in_pixel[rgb ? c : 0], 0.0f, 1.0f);
-            const float t = (decode ? srgb_to_linear(v) : v) * a;
-            image.pixels[p * 3 + std::size_t(c)] = t;
-            brightest = std::max(brightest, t);
+    // 8-bit files (nearly every gobo) through a table: a GDTF's wheels are a dozen 1024 x 1024
+    // images, and a power a channel would be most of its loading time.
+    const auto convert = [&](const auto* raw, auto to_linear, auto to_unit) {
+        for (std::size_t p = 0; p < pixels; ++p) {
+            const auto* in_pixel = &raw[p * std::size_t(n)];
+            const float a = alpha >= 0 ? std::clamp(to_unit(in_pixel[alpha]), 0.0f, 1.0f) : 1.0f;
+            for (int c = 0; c < 3; ++c) {
+                const float t = to_linear(in_pixel[rgb ? c : 0]) * a;
+                image.pixels[p * 3 + std::size_t(c)] = t;
+                brightest = std::max(brightest, t);
+            }
         }
+    };
+    if (spec.format == OIIO::TypeDesc::UINT8) {
+        std::vector<unsigned char> raw(pixels * std::size_t(n));
+        if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::UINT8, raw.data())) return cannot_read(label, in->geterror());
+        std::array<float, 256> table;
+        for (int v = 0; v < 256; ++v) table[std::size_t(v)] = decode ? srgb_to_linear(float(v) / 255.0f) : float(v) / 255.0f;
+        convert(raw.data(), [&](unsigned char v) { return table[v]; }, [](unsigned char v) { return float(v) / 255.0f; });
+    } else {
+        std::vector<float> raw(pixels * std::size_t(n));
+        if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data())) return cannot_read(label, in->geterror());
+        const auto to_linear = [&](float v) {
+            v = std::clamp(v, 0.0f, 1.0f);
+            return decode ? srgb_to_linear(v) : v;
+        };
+        convert(raw.data(), to_linear, [](float v) { return v; });
     }
     // Drawn the other way round (black shapes on transparency, as QLC+'s PNGs are), a gobo would
     // silently project nothing.
     if (alpha >= 0 && brightest == 0.0f)
-        return fail(path_text(file) +
+        return fail(label +
                     ": gobo image lets no light through: its transparent pixels are the gobo holder "
                     "(as in GDTF) and its opaque ones are black");
     return image;
 }
 
+Result<Image> load_raster(const std::filesystem::path& file) {
+    PREVIS_TRY(bytes, check_input_file(file, "gobo image", kMaxImageBytes, "gobo image not found"));
+    if (bytes == 0) return fail(path_text(file) + ": gobo image is an empty file");
+    return read_raster(file.string(), path_text(file), nullptr);
+}
+
 // SVG through librsvg. QLC+'s gobo library draws the metal black on transparency; it is drawn
 // here as QLC+'s own 3D view draws it: over a white disc (the aperture) on black, fitted into a
 // square of kSvgGoboSize and centred.
-Result<Image> load_svg(const std::filesystem::path& file) {
-    PREVIS_TRY(text, read_input_file(file, "SVG file", kMaxSvgBytes, "gobo image not found"));
+Result<Image> read_svg(std::string_view text, const std::string& label) {
     GError* error = nullptr;
     const auto why = [&] {
         std::string message = error ? error->message : "unknown error";
@@ -98,7 +122,7 @@ Result<Image> load_svg(const std::filesystem::path& file) {
     const auto unref = [](void* object) { g_object_unref(object); };
     std::unique_ptr<RsvgHandle, decltype(unref)> handle(
         rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(text.data()), text.size(), &error), unref);
-    if (!handle) return cannot_read(file, why());
+    if (!handle) return cannot_read(label, why());
 
     std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
         cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kSvgGoboSize, kSvgGoboSize), cairo_surface_destroy);
@@ -109,9 +133,9 @@ Result<Image> load_svg(const std::filesystem::path& file) {
     cairo_set_source_rgb(cr.get(), 1, 1, 1);
     cairo_fill(cr.get());
     const RsvgRectangle viewport{0, 0, double(kSvgGoboSize), double(kSvgGoboSize)};
-    if (!rsvg_handle_render_document(handle.get(), cr.get(), &viewport, &error)) return cannot_read(file, why());
+    if (!rsvg_handle_render_document(handle.get(), cr.get(), &viewport, &error)) return cannot_read(label, why());
     if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
-        return cannot_read(file, cairo_status_to_string(cairo_status(cr.get())));
+        return cannot_read(label, cairo_status_to_string(cairo_status(cr.get())));
     cairo_surface_flush(surface.get());
 
     // ARGB32 is one native-endian word a pixel; the background makes every pixel opaque, so its
@@ -129,6 +153,17 @@ Result<Image> load_svg(const std::filesystem::path& file) {
     return image;
 }
 
+Result<Image> load_svg(const std::filesystem::path& file) {
+    PREVIS_TRY(text, read_input_file(file, "SVG file", kMaxSvgBytes, "gobo image not found"));
+    return read_svg(text, path_text(file));
+}
+
+bool is_svg(const std::string& name) {
+    std::string extension = std::filesystem::path(name).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    return extension == ".svg";
+}
+
 }  // namespace
 
 bool is_gobo_path(std::string_view gobo) { return gobo.find_first_of("/.") != std::string_view::npos; }
@@ -140,9 +175,18 @@ std::filesystem::path gobo_file(const std::string& gobo, const std::filesystem::
 }
 
 Result<Image> load_gobo_image(const std::filesystem::path& file) {
-    std::string extension = file.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-    return extension == ".svg" ? load_svg(file) : load_raster(file);
+    return is_svg(file.string()) ? load_svg(file) : load_raster(file);
+}
+
+Result<Image> read_gobo_image(std::string_view bytes, const std::string& name, const std::string& label) {
+    if (is_svg(name)) {
+        if (bytes.size() > kMaxSvgBytes) return fail(label + ": SVG file too large");
+        return read_svg(bytes, label);
+    }
+    if (bytes.empty()) return fail(label + ": gobo image is an empty file");
+    if (bytes.size() > kMaxImageBytes) return fail(label + ": gobo image too large");
+    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+    return read_raster(name, label, &reader);
 }
 
 }  // namespace previs::io

@@ -54,7 +54,7 @@ ZipArchive::~ZipArchive() {
 
 Result<ZipArchive> ZipArchive::open(const std::filesystem::path& file, std::string_view kind) {
     PREVIS_TRY(bytes, read_input_file(file, kind, kMaxZipFileBytes,
-                                      path_text(file) + ": no such " + std::string(kind)));
+                                      "no such " + std::string(kind)));
     return from_bytes(std::move(bytes), path_text(file), kind);
 }
 

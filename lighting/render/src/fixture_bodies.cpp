@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "previs/core/fixture_model.hpp"
 #include "previs/core/mesh.hpp"
 #include "previs/core/projector.hpp"
 #include "previs/core/transform.hpp"
@@ -24,7 +25,54 @@ constexpr float kYokeReach = 0.07f;
 
 static_assert(sizeof(FixtureBodies::Instance) == 80 && offsetof(FixtureBodies::Instance, emission) == 64);
 
+// The vertices of binding 0 and the instances of binding 1 (its buffer bound when it is made), so
+// that each draw names its first instance itself.
+void set_up_attributes(GLuint va, GLuint vertices, GLuint indices) {
+    glVertexArrayVertexBuffer(va, 0, vertices, 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(va, indices);
+    for (GLuint a : {0u, 1u}) {
+        glEnableVertexArrayAttrib(va, a);
+        glVertexArrayAttribBinding(va, a, 0);
+    }
+    glVertexArrayAttribFormat(va, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
+    glVertexArrayAttribFormat(va, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
+    glVertexArrayBindingDivisor(va, 1, 1);
+    for (GLuint column = 0; column < 4; ++column) {
+        glEnableVertexArrayAttrib(va, 2 + column);
+        glVertexArrayAttribBinding(va, 2 + column, 1);
+        glVertexArrayAttribFormat(va, 2 + column, 4, GL_FLOAT, GL_FALSE, GLuint(column * sizeof(glm::vec4)));
+    }
+    glEnableVertexArrayAttrib(va, 6);
+    glVertexArrayAttribBinding(va, 6, 1);
+    glVertexArrayAttribFormat(va, 6, 4, GL_FLOAT, GL_FALSE, offsetof(FixtureBodies::Instance, emission));
+}
+
 }  // namespace
+
+void FixtureBodies::upload_models(std::vector<std::shared_ptr<const FixtureModel>> models) {
+    models_.clear();
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;
+    for (auto& model : models) {
+        UploadedModel uploaded;
+        const Mesh* meshes[3] = {&model->base, &model->yoke, &model->head};
+        for (std::size_t k = 0; k < 3; ++k) {
+            uploaded.parts[k] = {GLsizei(meshes[k]->indices.size()), indices.size(), GLint(vertices.size())};
+            vertices.insert(vertices.end(), meshes[k]->vertices.begin(), meshes[k]->vertices.end());
+            indices.insert(indices.end(), meshes[k]->indices.begin(), meshes[k]->indices.end());
+        }
+        uploaded.model = std::move(model);
+        models_.push_back(std::move(uploaded));
+    }
+    model_vertex_array_ = create_vertex_array();
+    model_vertex_buffer_ = create_buffer();
+    model_index_buffer_ = create_buffer();
+    if (vertices.empty()) return;
+    glNamedBufferStorage(model_vertex_buffer_.id(), GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), 0);
+    glNamedBufferStorage(model_index_buffer_.id(), GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(), 0);
+    set_up_attributes(model_vertex_array_.id(), model_vertex_buffer_.id(), model_index_buffer_.id());
+    if (instances_.id()) glVertexArrayVertexBuffer(model_vertex_array_.id(), 1, instances_.id(), 0, sizeof(Instance));
+}
 
 Result<FixtureBodies> FixtureBodies::create() {
     auto program = build_program({"body.vert", "body.frag"});
@@ -49,35 +97,45 @@ Result<FixtureBodies> FixtureBodies::create() {
     glNamedBufferStorage(bodies.vertex_buffer_.id(), GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), 0);
     glNamedBufferStorage(bodies.index_buffer_.id(), GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
                          0);
-    const GLuint va = bodies.vertex_array_.id();
-    glVertexArrayVertexBuffer(va, 0, bodies.vertex_buffer_.id(), 0, sizeof(Vertex));
-    glVertexArrayElementBuffer(va, bodies.index_buffer_.id());
-    for (GLuint a : {0u, 1u}) {
-        glEnableVertexArrayAttrib(va, a);
-        glVertexArrayAttribBinding(va, a, 0);
-    }
-    glVertexArrayAttribFormat(va, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
-    glVertexArrayAttribFormat(va, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
-    // The instances as attributes that step once per instance (binding 1, its buffer bound when
-    // it is made), so that each draw names its first instance itself.
-    glVertexArrayBindingDivisor(va, 1, 1);
-    for (GLuint column = 0; column < 4; ++column) {
-        glEnableVertexArrayAttrib(va, 2 + column);
-        glVertexArrayAttribBinding(va, 2 + column, 1);
-        glVertexArrayAttribFormat(va, 2 + column, 4, GL_FLOAT, GL_FALSE, GLuint(column * sizeof(glm::vec4)));
-    }
-    glEnableVertexArrayAttrib(va, 6);
-    glVertexArrayAttribBinding(va, 6, 1);
-    glVertexArrayAttribFormat(va, 6, 4, GL_FLOAT, GL_FALSE, offsetof(Instance, emission));
+    set_up_attributes(bodies.vertex_array_.id(), bodies.vertex_buffer_.id(), bodies.index_buffer_.id());
     return bodies;
 }
 
 void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_projection, int viewport_height_px,
                          float house_lux) {
-    frame_.clear();  // the boxes, then the heads level by level
+    frame_.clear();  // the boxes, then the heads level by level, then the models part by part
     for (auto& level : heads_) level.clear();
+    for (UploadedModel& m : models_)
+        for (auto& part : m.instances) part.clear();
+    // A model the buffers lack: every model of this frame uploaded anew.
+    const auto uploaded = [&](const FixtureModel* model) {
+        return std::ranges::find_if(models_, [&](const UploadedModel& m) { return m.model.get() == model; });
+    };
+    if (std::ranges::any_of(spots, [&](const Spot& s) { return s.model && uploaded(s.model.model.get()) == models_.end(); })) {
+        std::vector<std::shared_ptr<const FixtureModel>> models;
+        for (const Spot& s : spots)
+            if (s.model && std::ranges::find(models, s.model.model) == models.end()) models.push_back(s.model.model);
+        upload_models(std::move(models));
+    }
     for (const Spot& s : spots) {
         const glm::vec3 size = s.body_size;
+        if (s.model) {
+            if (!sphere_in_view(view_projection, s.pivot, glm::length(size) + kYokeReach)) continue;
+            const ModelPose pose = model_pose(*s.model, s.pivot, s.mounting_deg, s.pan_deg, s.tilt_deg);
+            auto& parts = uploaded(s.model.model.get())->instances;
+            parts[0].push_back({pose.base, glm::vec4(0)});
+            parts[1].push_back({pose.yoke, glm::vec4(0)});
+            parts[2].push_back({pose.head, glm::vec4(0)});
+            // The lens: a thin disc of the beam's radius just ahead of the model's lens, its
+            // front cap glowing (body.frag), drawn with the simple heads.
+            const float r = s.model->lens_radius, thickness = 0.005f;
+            const glm::mat4 lens = pose.head * s.model->beam_in_head;
+            const int segments = circle_segments(projected_radius_px(view_projection, float(viewport_height_px), s.position, r));
+            const auto level = std::size_t(std::ranges::find(kCircleSegments, segments) - kCircleSegments.begin());
+            heads_[level].push_back({glm::scale(glm::translate(lens, {0, 0, -thickness}), {r, r, thickness}),
+                                     glm::vec4(s.color * (s.intensity * kLensLuminance), 0.0f)});
+            continue;
+        }
         if (size.z <= 0.0f || !sphere_in_view(view_projection, s.position, 0.5f * glm::length(size) + kYokeReach))
             continue;
         // Frames in the GDTF convention, the lens at the pan/tilt pivot: the base sits behind
@@ -107,6 +165,8 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
     }
     const std::size_t box_count = frame_.size();
     for (const auto& level : heads_) frame_.insert(frame_.end(), level.begin(), level.end());
+    for (const UploadedModel& m : models_)
+        for (const auto& part : m.instances) frame_.insert(frame_.end(), part.begin(), part.end());
     if (frame_.empty()) return;
     // A rig standing still under a camera standing still is drawn from what is there already.
     if (frame_ != uploaded_) {
@@ -116,6 +176,8 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
             glNamedBufferStorage(instances_.id(), GLsizeiptr(instance_capacity_ * sizeof(Instance)), nullptr,
                                  GL_DYNAMIC_STORAGE_BIT);
             glVertexArrayVertexBuffer(vertex_array_.id(), 1, instances_.id(), 0, sizeof(Instance));
+            if (model_vertex_array_.id())
+                glVertexArrayVertexBuffer(model_vertex_array_.id(), 1, instances_.id(), 0, sizeof(Instance));
         }
         glNamedBufferSubData(instances_.id(), 0, GLsizeiptr(frame_.size() * sizeof(Instance)), frame_.data());
         std::swap(uploaded_, frame_);
@@ -145,6 +207,13 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
     };
     draw_part(box_, box_count);
     for (std::size_t level = 0; level < heads_.size(); ++level) draw_part(cylinders_[level], heads_[level].size());
+    if (!models_.empty()) {
+        glBindVertexArray(model_vertex_array_.id());
+        // A model's meshes need not be closed or wound one way (3DS files are often neither).
+        glDisable(GL_CULL_FACE);
+        for (const UploadedModel& m : models_)
+            for (std::size_t k = 0; k < 3; ++k) draw_part(m.parts[k], m.instances[k].size());
+    }
     glDisable(GL_CULL_FACE);
 }
 

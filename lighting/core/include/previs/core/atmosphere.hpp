@@ -21,6 +21,9 @@ inline constexpr float kScatteringAtFullHaze_per_m = 0.1f;
 
 // The ranges the show file accepts.
 inline constexpr float kMaxHazePercent = 100.0f;
+// What a hazer of the usual class holds a venue at with output and fan at full, where its file
+// gives no figure (GDTF has none): the built-in hazer's estimate.
+inline constexpr float kTypicalHazerPercent = 40.0f;
 inline constexpr float kMaxAnisotropy = 0.95f;     // |g|; beyond it the lobe is a numerical spike
 inline constexpr float kMinScatteringAlbedo = 0.05f;
 

@@ -127,13 +127,13 @@ struct FixtureType {
 
     // Gobo images that the type's own file holds (a GDTF archive's wheels/), under the names its
     // wheel slots give them; a show takes them from here instead of from a file.
-    std::vector<Gobo> gobo_images;
+    SharedGobos gobo_images;
     // What the file it was read from (GDTF, QLC+) describes that this model cannot hold: one
     // line per kind of loss, for the designer to read. Empty for previs's own type files.
     std::vector<std::string> import_losses;
 
     const DmxMode* find_mode(std::string_view name) const;
-    const Gobo* find_gobo_image(std::string_view name) const;
+    const Gobo* find_gobo_image(const std::string& name) const { return gobo_images.find(name); }
 
     bool operator==(const FixtureType&) const = default;
 };

@@ -84,7 +84,8 @@ glm::vec3 mounting_deg(Mounting mounting);
 
 // Hanging puts a fixture's base against its mount point (a truss, or the floor it stands on): the
 // lens, where Fixture::position is, lies half the type's body height from the mount point
-// towards the beam at pan = tilt = 0 (as render's FixtureBodies draw the body).
+// towards the beam at pan = tilt = 0 (as render's FixtureBodies draw the body); for a type with
+// its own model, Fixture::position is the model's pivot (FixtureModel::pivot_in_base).
 glm::vec3 lens_position(const FixtureType& type, const glm::vec3& mounting_deg, const glm::vec3& mount_point);
 
 // On a truss from `from` to `to`: the k-th of n selected fixtures mounted at

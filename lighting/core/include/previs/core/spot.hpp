@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "previs/core/fixture_model.hpp"
+
 namespace previs {
 
 // What a moving head's optics add to a plain gobo spot, as they are at one instant: rotations
@@ -41,6 +43,10 @@ struct Spot {
     // The body is one box of body_size centred on `position` (a fixture without a lens, such as a
     // hazer), not a base, a yoke and a head.
     bool body_is_box = false;
+    // A type's own body (GDTF models), drawn turned by pan and tilt about `pivot`; `position`, the
+    // lens, is then ahead of the pivot along the head. None: the simple body around `position`.
+    SharedFixtureModel model;
+    glm::vec3 pivot{0.0f};
 
     bool operator==(const Spot&) const = default;
 };

@@ -20,6 +20,9 @@ inline constexpr int kSvgGoboSize = 512;
 // black is metal and transparent is open within a round aperture, fitted into kSvgGoboSize
 // squared. An image must be a regular file, at most 4096 x 4096 pixels.
 Result<Image> load_gobo_image(const std::filesystem::path& file);
+// The same from a file's bytes (a wheel image inside a GDTF archive): `name`'s extension picks
+// the format, `label` names it in messages.
+Result<Image> read_gobo_image(std::string_view bytes, const std::string& name, const std::string& label);
 
 // Whether a gobo name is an image path (it has a slash or a dot) rather than the bare name of a
 // built-in image ("star").

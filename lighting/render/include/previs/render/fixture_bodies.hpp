@@ -1,11 +1,13 @@
 // The moving heads themselves: base, yoke and head drawn as simple shapes that follow pan and
-// tilt, with the lens glowing in the beam's colour; a fixture without a lens (a hazer) as a box.
+// tilt, with the lens glowing in the beam's colour; a fixture without a lens (a hazer) as a box;
+// a type with its own model (GDTF) as its meshes, turned about the model's axes.
 // They take part in the scene pass only, first, on the venue's prepass depths: they cast no
 // shadows, so that a moving head never invalidates the cached maps, and the culling does not
 // need them (their own program lights them).
 #pragma once
 
 #include <array>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -55,6 +57,19 @@ private:
     // again for every frame.
     std::vector<Instance> frame_;
     std::array<std::vector<Instance>, kCircleSegments.size()> heads_;
+
+    // Types' own models: their meshes in buffers of their own, uploaded when a frame shows a
+    // model they lack (held, so that no other model takes a held one's address).
+    struct UploadedModel {
+        std::shared_ptr<const FixtureModel> model;
+        std::array<Part, 3> parts;  // base, yoke, head
+        std::array<std::vector<Instance>, 3> instances;
+    };
+    void upload_models(std::vector<std::shared_ptr<const FixtureModel>> models);
+    std::vector<UploadedModel> models_;
+    VertexArray model_vertex_array_;
+    Buffer model_vertex_buffer_;
+    Buffer model_index_buffer_;
 };
 
 }  // namespace previs::gl
