@@ -102,6 +102,9 @@ gtest_discover_tests(control_tests TEST_PREFIX "control.")
 find_package(benchmark REQUIRED)
 add_executable(playback_bench bench/playback_bench.cpp)
 target_link_libraries(playback_bench PRIVATE previs::core benchmark::benchmark_main)
+# The .qxf importer over QLC+'s whole library (build/tests/qxf_coverage [FOLDER]).
+add_executable(qxf_coverage bench/qxf_coverage.cpp)
+target_link_libraries(qxf_coverage PRIVATE previs::io)
 
 # `previs stills` and `previs replay` end to end, on the demo show with the test's own cue file:
 # repeatable stills, the review page, frame k of a replay equal to --at k/fps, Ctrl-C, the errors.

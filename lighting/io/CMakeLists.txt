@@ -14,6 +14,8 @@ add_library(previs_io
   src/json_reader.cpp
   src/json_writer.cpp
   src/mesh_file.cpp
+  src/qxf_channel.cpp
+  src/qxf_file.cpp
   src/show_file.cpp
   src/show_writer.cpp
   src/venue_file.cpp

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <sstream>
 #include <tuple>
 
 #include "input.hpp"
 #include "previs/io/fixture_type_file.hpp"
 #include "previs/io/gobo_file.hpp"
+#include "previs/io/qxf_file.hpp"
 
 namespace previs::io {
 
@@ -50,6 +52,50 @@ Result<std::vector<KnownType>> builtin_fixture_types(const std::filesystem::path
     return types;
 }
 
+std::vector<KnownType> library_fixture_types(const std::filesystem::path& dir) {
+    // Bounds a folder named by mistake (a home directory, "/"): QLC+'s library is 1,400 files in
+    // two levels.
+    constexpr std::size_t kMaxEntries = 100000;
+    constexpr int kMaxDepth = 4;
+    std::vector<KnownType> types;
+    std::error_code ec;
+    std::size_t seen = 0;
+    auto it = std::filesystem::recursive_directory_iterator(dir, std::filesystem::directory_options::skip_permission_denied, ec);
+    for (; !ec && it != std::filesystem::recursive_directory_iterator() && ++seen <= kMaxEntries; it.increment(ec)) {
+        if (it.depth() >= kMaxDepth) it.disable_recursion_pending();
+        const std::filesystem::path& path = it->path();
+        const std::string extension = lower(path.extension().string());
+        if ((extension != ".qxf" && extension != ".gdtf") || !it->is_regular_file(ec)) continue;
+        KnownType known{std::filesystem::absolute(path, ec).lexically_normal().string(), "", ""};
+        if (extension == ".qxf") {
+            const QxfHeader header = read_qxf_header(path);
+            known.manufacturer = header.manufacturer;
+            known.name = header.model;
+        } else if (const std::string stem = path.stem().string(); stem.find('@') != std::string::npos) {
+            const std::size_t at = stem.find('@'), next = stem.find('@', at + 1);
+            known.manufacturer = stem.substr(0, at);
+            known.name = stem.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1);
+            std::replace(known.manufacturer.begin(), known.manufacturer.end(), '_', ' ');
+            std::replace(known.name.begin(), known.name.end(), '_', ' ');
+        }
+        if (known.manufacturer.empty()) known.manufacturer = path.parent_path().filename().string();
+        if (known.name.empty()) known.name = path.stem().string();
+        types.push_back(std::move(known));
+    }
+    std::sort(types.begin(), types.end(), [](const KnownType& a, const KnownType& b) {
+        return std::tie(a.manufacturer, a.name, a.file) < std::tie(b.manufacturer, b.name, b.file);
+    });
+    return types;
+}
+
+std::vector<KnownType> qlcplus_fixture_types() { return library_fixture_types(qlcplus_dir() / "fixtures"); }
+
+std::filesystem::path user_fixture_dir(const std::filesystem::path& given) {
+    if (!given.empty()) return given;
+    if (const char* dir = std::getenv("PREVIS_FIXTURE_DIR")) return dir;
+    return {};
+}
+
 bool matches(const KnownType& type, std::string_view query) {
     const std::string haystack = lower(type.manufacturer + " " + type.name);
     std::istringstream words{std::string(query)};
@@ -77,7 +123,8 @@ Result<std::size_t> add_fixture_type(Show& show, const std::string& file, const 
     const auto add_gobo = [&](const std::string& name) -> Result<void> {
         const auto named = [&](const Gobo& g) { return g.name == name; };
         if (show.find_gobo(name) || std::any_of(gobos.begin(), gobos.end(), named)) return {};
-        PREVIS_TRY(image, load_gobo_image(gobo_dir / (name + ".png")));
+        // A type's own image is named by its path (a QLC+ gobo, a JSON type's own file).
+        PREVIS_TRY(image, load_gobo_image(gobo_file(name, {}, gobo_dir)));
         gobos.push_back({name, std::move(image)});
         return {};
     };

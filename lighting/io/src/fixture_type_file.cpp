@@ -14,6 +14,7 @@
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/io/gobo_file.hpp"
+#include "previs/io/qxf_file.hpp"
 
 namespace previs::io {
 
@@ -609,8 +610,15 @@ Result<DimmerCurve> read_dimmer_curve(const JsonNode& node) {
 
 Result<FixtureType> load_fixture_type(const std::filesystem::path& file,
                                       const std::filesystem::path& gobo_dir) {
+    if (file.extension() == ".qxf") return load_qxf_fixture_type(file);
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
+    // An Open Fixture Library file is JSON too; it says so in its schema.
+    if (json.is_object() && json.contains("$schema") && json["$schema"].is_string() &&
+        json["$schema"].get<std::string>().find("open-fixture-library") != std::string::npos)
+        return fail(file.string() +
+                    ": an Open Fixture Library file, which previs does not read: export the fixture from the "
+                    "Open Fixture Library as GDTF (.gdtf) or QLC+ (.qxf), which previs reads");
     PREVIS_CHECK(root.expect_object({"manufacturer", "name", "notes", "physical", "color",
                                      "gobo_wheels", "prism_wheel", "dimmer_curve", "modes"}));
     FixtureType type;
