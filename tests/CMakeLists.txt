@@ -69,6 +69,13 @@ target_link_libraries(fixture_type_tests PRIVATE previs::io GTest::gtest_main)
 target_compile_definitions(fixture_type_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fixture_type_tests)
 
+# previs::io: QLC+ fixture definitions (the shared Sharpy, the mapping, every message) and the
+# Open Fixture Library's answer.
+add_executable(qxf_tests QxfFileTest.cpp)
+target_link_libraries(qxf_tests PRIVATE previs::io GTest::gtest_main)
+target_compile_definitions(qxf_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(qxf_tests)
+
 # The rendered pictures of a rig (several spots, shadows, gobo rotation, prism, iris, second
 # gobo wheel) against CPU computations of the same pictures (reference_projection.hpp).
 add_executable(rig_render_gl_tests RigRenderGLTest.cpp)

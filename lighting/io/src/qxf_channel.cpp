@@ -223,17 +223,21 @@ struct Builder {
         r.dmx_from = std::uint32_t(k.min);
         r.dmx_to = std::uint32_t(k.max);
         r.kind = kind;
-        r.from = physical.x;
-        r.to = physical.y;
+        // Slots, open and closed carry no physical span (their from and to stay as a JSON type's).
+        if (kind == RangeKind::linear || kind == RangeKind::spin || kind == RangeKind::shake ||
+            kind == RangeKind::strobe) {
+            r.from = physical.x;
+            r.to = physical.y;
+        }
         r.slot = slot;
         ranges.push_back(r);
     }
     std::string item(const Capability& k) const { return channel.name + ": " + excerpt(k.text, 40); }
     void lost(const Capability& k) { losses.add("capability not modelled", "capabilities not modelled", item(k)); }
-    void assumed(const std::string& what) {
+    void assumed(const std::string& item) {
         losses.add("rate not in the file, previs's assumed (strobe 1-20 Hz, shake 1-10 Hz, rotation 1-60 rpm)",
                    "rates not in the file, previs's assumed (strobe 1-20 Hz, shake 1-10 Hz, rotation 1-60 rpm)",
-                   channel.name + ": " + excerpt(what, 40));
+                   item);
     }
 
     // A rotation: the rpm its words give, else assumed; clockwise unless it says otherwise.
@@ -255,7 +259,7 @@ struct Builder {
         } else {
             if (has(k.preset, "FastToSlow") || (k.preset.empty() && has(t, "fast") && t.find("fast") < t.find("slow")))
                 rpm = {rpm.y, rpm.x};
-            assumed(k.text);
+            assumed(item(k));
         }
         add(k, RangeKind::spin, ccw ? -rpm : rpm);
         return true;
@@ -314,7 +318,7 @@ void map_shutter(Builder& b, const Role& role) {
                 b.add(k, RangeKind::strobe, {*lo, *hi});
             } else {
                 b.add(k, RangeKind::strobe, kAssumedStrobeHz);
-                b.assumed(k.text);
+                b.assumed(b.item(k));
             }
         } else if (p == "StrobeSlowToFast" || p == "StrobeFastToSlow" ||
                    (p.empty() && (has(t, "strobe") || has(t, "flash")) && !has(t, "random") && !has(t, "puls"))) {
@@ -323,7 +327,7 @@ void map_shutter(Builder& b, const Role& role) {
             } else {
                 const bool down = p == "StrobeFastToSlow" || (p.empty() && has(t, "fast") && t.find("fast") < t.find("slow"));
                 b.add(k, RangeKind::strobe, down ? glm::vec2(kAssumedStrobeHz.y, kAssumedStrobeHz.x) : kAssumedStrobeHz);
-                b.assumed(k.text);
+                b.assumed(b.item(k));
             }
         } else {
             b.lost(k);  // random strobes, pulses, ramps, effects
@@ -405,7 +409,7 @@ void map_gobo_wheel(Builder& b, Wheel& wheel, const Wheels& wheels) {
             const int index = wheel_slot(wheel, slot, [](const WheelSlot& a, const WheelSlot& s) { return a.gobo == s.gobo; });
             if (shake) {
                 const auto hz = span_in_words(k.text, {"hz"}, 0.0f, 100.0f);
-                if (!hz) b.assumed(k.text);
+                if (!hz) b.assumed(b.item(k));
                 b.add(k, RangeKind::shake, hz.value_or(kAssumedShakeHz), index);
             } else {
                 b.add(k, RangeKind::slot, {}, index);

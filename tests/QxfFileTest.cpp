@@ -1,0 +1,397 @@
+// previs::io's QLC+ reader: the real Clay Paky Sharpy from QLC+'s library (../shared/data/exchange)
+// to literal values, the mapping of presets, groups and capabilities on small definitions, the
+// losses it reports, the exact messages of files it cannot use, and the Open Fixture Library's
+// answer.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "previs/core/dmx.hpp"
+#include "previs/core/fixture_spot.hpp"
+#include "previs/io/fixture_type_file.hpp"
+#include "previs/io/gobo_file.hpp"
+#include "previs/io/qxf_file.hpp"
+#include "temp_dir_test.hpp"
+#include "test_files.hpp"
+
+namespace fs = std::filesystem;
+using namespace previs;
+using previs::test::write_text;
+
+namespace {
+
+const fs::path exchange_dir = fs::path(PREVIS_SOURCE_DIR) / "../shared/data/exchange";
+const fs::path sharpy_dir = exchange_dir / "qlcplus-sharpy";
+
+// Points PREVIS_QLCPLUS_DIR at `dir` for one test, so that nothing depends on qlcplus-data.
+class QlcplusDir {
+public:
+    explicit QlcplusDir(const fs::path& dir) {
+        if (const char* was = std::getenv("PREVIS_QLCPLUS_DIR")) previous_ = was;
+        ::setenv("PREVIS_QLCPLUS_DIR", dir.c_str(), 1);
+    }
+    ~QlcplusDir() {
+        if (previous_) ::setenv("PREVIS_QLCPLUS_DIR", previous_->c_str(), 1);
+        else ::unsetenv("PREVIS_QLCPLUS_DIR");
+    }
+
+private:
+    std::optional<std::string> previous_;
+};
+
+class Qxf : public test::TempDirTest {
+protected:
+    Qxf() : TempDirTest("previs-qxf-") {}
+
+    void SetUp() override {
+        TempDirTest::SetUp();
+        no_library_.emplace(dir() / "no-qlcplus");
+    }
+    void TearDown() override {
+        no_library_.reset();
+        TempDirTest::TearDown();
+    }
+
+    // A definition of `body` (channels, modes, physical data) in a file of its own.
+    fs::path write_qxf(const std::string& body, const std::string& name = "t.qxf") {
+        const fs::path file = dir() / name;
+        write_text(file, R"(<?xml version="1.0" encoding="UTF-8"?>
+<!DOCTYPE FixtureDefinition>
+<FixtureDefinition xmlns="http://www.qlcplus.org/FixtureDefinition">
+ <Creator><Name>Q Light Controller Plus</Name><Version>4.12.6</Version><Author>test</Author></Creator>
+ <Manufacturer>Test</Manufacturer>
+ <Model>Model</Model>
+ <Type>Moving Head</Type>
+)" + body + "\n</FixtureDefinition>\n");
+        return file;
+    }
+
+    FixtureType load(const fs::path& file) {
+        auto type = io::load_fixture_type(file);
+        if (!type) {
+            ADD_FAILURE() << type.error().message;
+            return {};
+        }
+        return std::move(*type);
+    }
+
+    std::string error(const fs::path& file) {
+        auto type = io::load_fixture_type(file);
+        if (type) {
+            ADD_FAILURE() << file << " loaded, expected an error";
+            return {};
+        }
+        return type.error().message;
+    }
+
+    std::optional<QlcplusDir> no_library_;
+};
+
+const DmxChannel* channel(const DmxMode& mode, Attribute a) {
+    for (const DmxChannel& c : mode.channels)
+        if (c.attribute == a) return &c;
+    return nullptr;
+}
+
+std::vector<std::uint8_t> footprint_with(const DmxMode& mode, std::vector<std::pair<int, std::uint8_t>> slots) {
+    std::vector<std::uint8_t> footprint(std::size_t(mode.footprint), 0);
+    for (const auto& [offset, value] : slots) footprint[std::size_t(offset)] = value;
+    return footprint;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The Sharpy
+
+TEST_F(Qxf, SharpyLoadsToItsDataSheet) {
+    if (!fs::exists(sharpy_dir)) GTEST_SKIP() << "no " << sharpy_dir;
+    const FixtureType type = load(sharpy_dir / "Clay-Paky-Sharpy.qxf");
+    EXPECT_EQ(type.manufacturer, "Clay Paky");
+    EXPECT_EQ(type.name, "Sharpy");
+    ASSERT_EQ(type.modes.size(), 2u);
+    EXPECT_EQ(type.modes[0].name, "Standard");
+    EXPECT_EQ(type.modes[0].footprint, 16);
+    EXPECT_EQ(type.modes[1].name, "Vector");
+    EXPECT_EQ(type.modes[1].footprint, 20);
+    EXPECT_EQ(type.pan_range_deg, 540.0f);
+    EXPECT_EQ(type.tilt_range_deg, 250.0f);
+    // Lens 0 to 3.8 degrees: a fixed 3.8 degree beam.
+    EXPECT_EQ(type.zoom_min_deg, 3.8f);
+    EXPECT_EQ(type.zoom_max_deg, 3.8f);
+    EXPECT_EQ(type.luminous_flux_lm, 7950.0f);
+    EXPECT_EQ(type.body_size, glm::vec3(0.405f, 0.33f, 0.45f));
+
+    const DmxMode& standard = type.modes[0];
+    const DmxChannel* pan = channel(standard, Attribute::Pan);
+    ASSERT_NE(pan, nullptr);
+    EXPECT_EQ(pan->coarse, 9);
+    EXPECT_EQ(pan->fine, 10);
+    EXPECT_EQ(pan->default_value, 32768u);
+    // Pan 192/0 of 0..65535 over -270..270 degrees.
+    const FixtureState state = decode(type, standard, footprint_with(standard, {{9, 192}, {2, 255}, {1, 104}}));
+    EXPECT_NEAR(state.pan_deg, 135.0f, 0.01f);
+    EXPECT_EQ(state.dimmer, 1.0f);
+    EXPECT_EQ(state.shutter, ShutterMode::open);
+}
+
+TEST_F(Qxf, SharpyWheelsHoldItsColoursGobosAndPrism) {
+    if (!fs::exists(sharpy_dir)) GTEST_SKIP() << "no " << sharpy_dir;
+    const FixtureType type = load(sharpy_dir / "Clay-Paky-Sharpy.qxf");
+    // White is the open hole; 14 colours; the 15 half colours are losses.
+    ASSERT_TRUE(type.color_wheel);
+    ASSERT_EQ(type.color_wheel->slots.size(), 15u);
+    EXPECT_EQ(type.color_wheel->slots[1].name, "Red");
+    // #c41c1a decoded from sRGB.
+    EXPECT_NEAR(type.color_wheel->slots[1].color.x, 0.552f, 0.001f);
+    EXPECT_NEAR(type.color_wheel->slots[1].color.y, 0.011f, 0.001f);
+    EXPECT_NEAR(type.color_wheel->slots[1].color.z, 0.010f, 0.001f);
+
+    ASSERT_EQ(type.gobo_wheels.size(), 1u);
+    const Wheel& gobos = type.gobo_wheels[0];
+    EXPECT_EQ(gobos.name, "Static Gobo Change");
+    ASSERT_EQ(gobos.slots.size(), 18u);  // open and 17 gobos
+    const fs::path first = fs::absolute(sharpy_dir / "gobos/ClayPaky/gobo00006.svg").lexically_normal();
+    EXPECT_EQ(gobos.slots[1].name, "Gobo 1");
+    EXPECT_EQ(gobos.slots[1].gobo, first.string());
+    const auto image = io::load_gobo_image(gobos.slots[1].gobo);
+    ASSERT_TRUE(image) << image.error().message;
+    EXPECT_EQ(image->width, io::kSvgGoboSize);
+
+    const DmxMode& standard = type.modes[0];
+    const DmxChannel* gobo = channel(standard, Attribute::Gobo1);
+    ASSERT_NE(gobo, nullptr);
+    EXPECT_EQ(gobo->coarse, 3);
+    EXPECT_EQ(gobo->ranges[1], (DmxRange{4, 7, RangeKind::slot, 0.0f, 1.0f, 1}));
+    // "Rotation (Fast 60rpm to slow 5rpm)": the rpm from its words.
+    EXPECT_EQ(gobo->ranges[18], (DmxRange{72, 113, RangeKind::spin, 60.0f, 5.0f, 0}));
+    EXPECT_EQ(gobo->ranges[19], (DmxRange{114, 117, RangeKind::spin, 0.0f, 0.0f, 0}));
+    // Gobo 2 shaking, at rates previs assumes.
+    EXPECT_EQ(gobo->ranges[21], (DmxRange{160, 166, RangeKind::shake, 1.0f, 10.0f, 2}));
+
+    const DmxChannel* shutter = channel(standard, Attribute::Shutter1);
+    ASSERT_NE(shutter, nullptr);
+    EXPECT_EQ(shutter->ranges[0], (DmxRange{0, 3, RangeKind::closed, 0.0f, 1.0f, 0}));
+    EXPECT_EQ(shutter->ranges[1], (DmxRange{4, 103, RangeKind::strobe, 1.0f, 12.0f, 0}));
+    EXPECT_EQ(shutter->ranges[2], (DmxRange{104, 107, RangeKind::open, 0.0f, 1.0f, 0}));
+    ASSERT_TRUE(type.prism_wheel);
+    ASSERT_EQ(type.prism_wheel->slots.size(), 2u);
+    EXPECT_EQ(type.prism_wheel->slots[1].facets, 3);
+    const DmxChannel* prism_turn = channel(standard, Attribute::Prism1PosRotate);
+    ASSERT_NE(prism_turn, nullptr);
+    EXPECT_EQ(prism_turn->ranges[1], (DmxRange{21, 41, RangeKind::linear, 90.0f, 90.0f, 0}));
+}
+
+// Its shutter rests closed at DMX 0 in the file; previs homes it open, so a look's dimmer lights it.
+TEST_F(Qxf, SharpyHomesWithTheShutterOpen) {
+    if (!fs::exists(sharpy_dir)) GTEST_SKIP() << "no " << sharpy_dir;
+    const FixtureType type = load(sharpy_dir / "Clay-Paky-Sharpy.qxf");
+    const DmxChannel* shutter = channel(type.modes[0], Attribute::Shutter1);
+    ASSERT_NE(shutter, nullptr);
+    EXPECT_EQ(shutter->default_value, 104u);
+    const FixtureState home = home_state(type, type.modes[0]);
+    EXPECT_EQ(home.shutter, ShutterMode::open);
+    EXPECT_NEAR(home.pan_deg, 0.0f, 0.01f);  // 32768 of 0..65535
+}
+
+TEST_F(Qxf, SharpyReportsWhatItCannotHold) {
+    if (!fs::exists(sharpy_dir)) GTEST_SKIP() << "no " << sharpy_dir;
+    const FixtureType type = load(sharpy_dir / "Clay-Paky-Sharpy.qxf");
+    ASSERT_EQ(type.import_losses.size(), 6u);
+    EXPECT_EQ(type.import_losses[0], "1 lamp colour temperature not modelled (white light): 8000 K");
+    EXPECT_EQ(type.import_losses[5],
+              "8 channels not modelled: Effects Movement, Function, Reset, Lamp Control, Pan - Tilt Time, "
+              "Colour Time, Beam Time, Gobo Time");
+    EXPECT_EQ(type.import_losses[4],
+              "1 prism without a facet count, 3 assumed: Prism Insertion: Prism inserted (0%-100%: 0.36 sec)");
+}
+
+// QLC+ names gobos relative to its own gobo folder: without a gobos/ beside the file they come
+// from qlcplus_dir()/gobos, and an image in neither is a loss.
+TEST_F(Qxf, GobosComeFromTheQlcplusFolder) {
+    if (!fs::exists(sharpy_dir)) GTEST_SKIP() << "no " << sharpy_dir;
+    const fs::path library = dir() / "qlcplus";
+    fs::create_directories(library / "gobos");
+    fs::copy(sharpy_dir / "gobos", library / "gobos", fs::copy_options::recursive);
+    fs::remove(library / "gobos/ClayPaky/gobo00012.svg");
+    fs::copy_file(sharpy_dir / "Clay-Paky-Sharpy.qxf", dir() / "Sharpy.qxf");
+    const QlcplusDir qlcplus(library);
+    const FixtureType type = load(dir() / "Sharpy.qxf");
+    ASSERT_EQ(type.gobo_wheels.size(), 1u);
+    EXPECT_EQ(type.gobo_wheels[0].slots[1].gobo, (library / "gobos/ClayPaky/gobo00006.svg").string());
+    EXPECT_EQ(type.gobo_wheels[0].slots.size(), 17u);
+    EXPECT_NE(std::find(type.import_losses.begin(), type.import_losses.end(),
+                        "1 gobo image not found, left out: ClayPaky/gobo00012.svg"),
+              type.import_losses.end());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The mapping
+
+TEST_F(Qxf, AnLedParMixesRgbWithAStrobeChannel) {
+    const FixtureType type = load(write_qxf(R"(
+ <Channel Name="Dimmer" Preset="IntensityMasterDimmer"/>
+ <Channel Name="Red" Preset="IntensityRed"/>
+ <Channel Name="Green" Preset="IntensityGreen"/>
+ <Channel Name="Blue" Preset="IntensityBlue"/>
+ <Channel Name="Amber" Preset="IntensityAmber"/>
+ <Channel Name="Strobe" Preset="ShutterStrobeSlowFast"/>
+ <Mode Name="6 channel">
+  <Channel Number="0">Dimmer</Channel><Channel Number="1">Red</Channel><Channel Number="2">Green</Channel>
+  <Channel Number="3">Blue</Channel><Channel Number="4">Amber</Channel><Channel Number="5">Strobe</Channel>
+ </Mode>
+ <Physical><Bulb Type="LED" Lumens="0" ColourTemperature="0"/><Dimensions Weight="2" Width="200" Height="250" Depth="120"/>
+  <Lens Name="Other" DegreesMin="0" DegreesMax="0"/><Focus Type="Fixed" PanMax="0" TiltMax="0"/></Physical>)"));
+    EXPECT_TRUE(type.rgb);
+    EXPECT_FALSE(type.cmy);
+    ASSERT_EQ(type.modes.size(), 1u);
+    const DmxMode& mode = type.modes[0];
+    EXPECT_EQ(mode.footprint, 6);
+    std::vector<Attribute> attributes;
+    for (const DmxChannel& c : mode.channels) attributes.push_back(c.attribute);
+    EXPECT_EQ(attributes, (std::vector<Attribute>{Attribute::Dimmer, Attribute::ColorAdd_R, Attribute::ColorAdd_G,
+                                                   Attribute::ColorAdd_B, Attribute::Shutter1}));
+    EXPECT_EQ(mode.channels[4].ranges,
+              (std::vector<DmxRange>{{0, 9, RangeKind::open, 0.0f, 1.0f, 0}, {10, 255, RangeKind::strobe, 1.0f, 20.0f, 0}}));
+    EXPECT_EQ(type.pan_range_deg, 0.0f);
+    EXPECT_EQ(type.zoom_min_deg, 25.0f);
+    EXPECT_EQ(type.zoom_max_deg, 25.0f);
+    EXPECT_EQ(type.edge_softness, 0.15f);
+    EXPECT_EQ(type.import_losses,
+              (std::vector<std::string>{
+                  "2 physical values not in the file, assumed: luminous flux 20000 lm, beam angle 25 degrees",
+                  "1 rate not in the file, previs's assumed (strobe 1-20 Hz, shake 1-10 Hz, rotation 1-60 rpm): "
+                  "Strobe",
+                  "1 channel not modelled: Amber"}));
+}
+
+// Cyan, magenta and yellow without emitters are CMY flags; a fine channel (by preset or by its
+// group's byte) makes the pair 16-bit, its ranges and default scaled.
+TEST_F(Qxf, CmyAndSixteenBitPairs) {
+    const FixtureType type = load(write_qxf(R"(
+ <Channel Name="Cyan" Preset="IntensityCyan"/>
+ <Channel Name="Magenta"><Group Byte="0">Colour</Group></Channel>
+ <Channel Name="Dimmer" Default="255"><Group Byte="0">Intensity</Group>
+  <Capability Min="0" Max="250">Dimmer 0-100%</Capability><Capability Min="251" Max="255" Preset="StrobeRandom">Random</Capability>
+ </Channel>
+ <Channel Name="Dimmer fine"><Group Byte="1">Intensity</Group></Channel>
+ <Channel Name="Zoom" Preset="BeamZoomBigSmall"/>
+ <Mode Name="Mode 1">
+  <Channel Number="0">Dimmer fine</Channel><Channel Number="1">Cyan</Channel><Channel Number="2">Magenta</Channel>
+  <Channel Number="3">Dimmer</Channel><Channel Number="4">Zoom</Channel>
+ </Mode>
+ <Physical><Bulb Type="LED" Lumens="12000" ColourTemperature="0"/><Dimensions Weight="2" Width="0" Height="0" Depth="0"/>
+  <Lens Name="Other" DegreesMin="10" DegreesMax="40"/><Focus Type="Head" PanMax="540" TiltMax="270"/></Physical>)"));
+    EXPECT_TRUE(type.cmy);
+    EXPECT_FALSE(type.rgb);
+    const DmxMode& mode = type.modes[0];
+    const DmxChannel* dimmer = channel(mode, Attribute::Dimmer);
+    ASSERT_NE(dimmer, nullptr);
+    EXPECT_EQ(dimmer->coarse, 3);
+    EXPECT_EQ(dimmer->fine, 0);
+    EXPECT_EQ(dimmer->default_value, 255u * 256u);
+    EXPECT_EQ(dimmer->ranges, (std::vector<DmxRange>{{0, 250 * 256 + 255, RangeKind::linear, 0.0f, 1.0f, 0}}));
+    ASSERT_NE(channel(mode, Attribute::ColorSub_C), nullptr);
+    ASSERT_NE(channel(mode, Attribute::ColorSub_M), nullptr);
+    const DmxChannel* zoom = channel(mode, Attribute::Zoom);
+    ASSERT_NE(zoom, nullptr);
+    EXPECT_EQ(zoom->ranges, (std::vector<DmxRange>{{0, 255, RangeKind::linear, 40.0f, 10.0f, 0}}));
+    EXPECT_EQ(type.body_size, glm::vec3(0.4f, 0.3f, 0.6f));  // QLC+'s 0 mm: unknown
+    EXPECT_EQ(type.import_losses, std::vector<std::string>{"1 capability not modelled: Dimmer: Random"});
+}
+
+// Every head of a bar repeats the same attributes; the model takes the first of each.
+TEST_F(Qxf, FurtherHeadsAreLosses) {
+    const FixtureType type = load(write_qxf(R"(
+ <Channel Name="Red 1" Preset="IntensityRed"/><Channel Name="Red 2" Preset="IntensityRed"/>
+ <Channel Name="Red 3" Preset="IntensityRed"/>
+ <Mode Name="3 heads">
+  <Channel Number="0">Red 1</Channel><Channel Number="1">Red 2</Channel><Channel Number="2">Red 3</Channel>
+  <Head><Channel>0</Channel></Head><Head><Channel>1</Channel></Head><Head><Channel>2</Channel></Head>
+ </Mode>)"));
+    ASSERT_EQ(type.modes[0].channels.size(), 1u);
+    EXPECT_EQ(type.modes[0].channels[0].coarse, 0);
+    EXPECT_EQ(type.import_losses,
+              (std::vector<std::string>{
+                  "1 physical data not in the file, previs's defaults used: <Physical>",
+                  "2 repeated channels not modelled (another head's, or a second of a kind): Red 2, Red 3",
+                  "1 mode with several heads, modelled as one light: 3 heads (3 heads)"}));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Files it cannot use: one line naming the file and the element.
+
+TEST_F(Qxf, NotXml) {
+    const fs::path file = dir() / "broken.qxf";
+    write_text(file, "not xml <");
+    EXPECT_EQ(error(file), file.string() + ": not XML: Could not determine tag type at byte 8");
+}
+
+TEST_F(Qxf, NotAFixtureDefinition) {
+    const fs::path file = dir() / "workspace.qxf";
+    write_text(file, "<Workspace><Engine/></Workspace>");
+    EXPECT_EQ(error(file), file.string() + ": Workspace: not a QLC+ fixture definition (expected <FixtureDefinition>)");
+}
+
+TEST_F(Qxf, NoModes) {
+    const fs::path file = write_qxf(R"(<Channel Name="Dimmer" Preset="IntensityDimmer"/>)");
+    EXPECT_EQ(error(file), file.string() + ": FixtureDefinition: no <Mode>");
+}
+
+TEST_F(Qxf, NoChannels) {
+    const fs::path file = write_qxf(R"(<Mode Name="1"/>)");
+    EXPECT_EQ(error(file), file.string() + ": FixtureDefinition: no <Channel>");
+}
+
+TEST_F(Qxf, ACapabilityRunningBackwards) {
+    const fs::path file = write_qxf(R"(
+ <Channel Name="Gobo"><Group Byte="0">Gobo</Group>
+  <Capability Min="0" Max="9">Open</Capability><Capability Min="20" Max="10">Star</Capability></Channel>
+ <Mode Name="1"><Channel Number="0">Gobo</Channel></Mode>)");
+    EXPECT_EQ(error(file), file.string() + ": FixtureDefinition/Channel[Name=Gobo]/Capability[2]: Min 20 is above Max 10");
+}
+
+TEST_F(Qxf, ACapabilityPastEightBits) {
+    const fs::path file = write_qxf(R"(
+ <Channel Name="Gobo"><Group Byte="0">Gobo</Group><Capability Min="0" Max="300">Open</Capability></Channel>
+ <Mode Name="1"><Channel Number="0">Gobo</Channel></Mode>)");
+    EXPECT_EQ(error(file), file.string() + ": FixtureDefinition/Channel[Name=Gobo]/Capability: Max: 300 is out of range [0, 255]");
+}
+
+TEST_F(Qxf, OverlappingCapabilitiesNameBoth) {
+    const fs::path file = write_qxf(R"(
+ <Channel Name="Gobo"><Group Byte="0">Gobo</Group>
+  <Capability Min="0" Max="9">Open</Capability><Capability Min="5" Max="20">Star</Capability></Channel>
+ <Mode Name="1"><Channel Number="0">Gobo</Channel></Mode>)");
+    EXPECT_EQ(error(file),
+              file.string() + ": FixtureDefinition/Channel[Name=Gobo]/Capability[2]: [5, 20] overlaps Capability[1] [0, 9]");
+}
+
+TEST_F(Qxf, AModeWithAGap) {
+    const fs::path file = write_qxf(R"(
+ <Channel Name="Dimmer" Preset="IntensityDimmer"/><Channel Name="Red" Preset="IntensityRed"/>
+ <Mode Name="Gap"><Channel Number="0">Dimmer</Channel><Channel Number="2">Red</Channel></Mode>)");
+    EXPECT_EQ(error(file),
+              file.string() + ": FixtureDefinition/Mode[Name=Gap]: no channel at Number 1 (the mode's channels run from 0 to 2)");
+}
+
+TEST_F(Qxf, ABadNumberInThePhysicalData) {
+    const fs::path file = write_qxf(R"(
+ <Channel Name="Dimmer" Preset="IntensityDimmer"/><Mode Name="1"><Channel Number="0">Dimmer</Channel></Mode>
+ <Physical><Bulb Type="LED" Lumens="lots"/></Physical>)");
+    EXPECT_EQ(error(file), file.string() + ": FixtureDefinition/Physical/Bulb: Lumens: expected a number, got \"lots\"");
+}
+
+TEST(OpenFixtureLibrary, IsAnsweredWithWhatToExport) {
+    const fs::path file = exchange_dir / "ofl-robe-robin-viva-cmy.json";
+    if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
+    const auto type = io::load_fixture_type(file);
+    ASSERT_FALSE(type);
+    EXPECT_EQ(type.error().message,
+              file.string() +
+                  ": an Open Fixture Library file, which previs does not read: export the fixture from the Open "
+                  "Fixture Library as GDTF (.gdtf) or QLC+ (.qxf), which previs reads");
+}
+
+}  // namespace
