@@ -74,6 +74,7 @@ struct WindowOptions {
     bool go = false;             // GO at start (`previs replay`)
     std::optional<float> ev;     // --ev: the show's exposure replaced (EV100)
     std::vector<std::string> commands;  // command lines (command_line.hpp) run at start, in order
+    std::filesystem::path fixture_dir;  // --fixture-dir: GDTF and QLC+ files for the Patch tab's search
 };
 int run_window(const WindowOptions& options);
 

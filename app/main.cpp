@@ -81,6 +81,9 @@ int main(int argc, char** argv) {
     cli.add_option("--screenshot", window.screenshot, "With --frames: save the last frame here");
     cli.add_option("--select", window.select, "Fixtures selected at start, e.g. \"101-104, 201\"");
     cli.add_option("--cues", window.cues, "Cue file (default: the show's, or SHOW.cues.json beside it)");
+    cli.add_option("--fixture-dir", window.fixture_dir,
+                   "Folder of GDTF and QLC+ fixture files the Patch tab finds (default: $PREVIS_FIXTURE_DIR)")
+        ->check(CLI::ExistingDirectory);
     cli.add_option("--command", window.commands,
                    "A command line to run at start, e.g. \"patch led_par 4\" (again for more, in order)")
         ->check(CLI::Validator(

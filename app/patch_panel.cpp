@@ -22,13 +22,17 @@ std::optional<std::size_t> type_in_show(const Show& show, const std::string& fil
     return std::nullopt;
 }
 
-// The types to pick from: the show's own, then the built-in ones it lacks.
+// The types to pick from that match the search: the show's own, then the built-in ones and the
+// library's it lacks.
 std::vector<io::KnownType> known_types(const Show& show, const PatchPanelState& state) {
     std::vector<io::KnownType> known;
-    for (std::size_t t = 0; t < show.type_refs.size(); ++t)
-        known.push_back({show.type_refs[t].file, show.rig.types[t].manufacturer, show.rig.types[t].name});
-    for (const io::KnownType& k : state.builtin)
-        if (!type_in_show(show, k.file)) known.push_back(k);
+    for (std::size_t t = 0; t < show.type_refs.size(); ++t) {
+        io::KnownType own{show.type_refs[t].file, show.rig.types[t].manufacturer, show.rig.types[t].name};
+        if (io::matches(own, state.search)) known.push_back(std::move(own));
+    }
+    for (const auto* list : {&state.builtin, &state.library})
+        for (const io::KnownType& k : *list)
+            if (io::matches(k, state.search) && !type_in_show(show, k.file)) known.push_back(k);
     return known;
 }
 
@@ -130,13 +134,30 @@ void type_list(const Show& show, PatchPanelState& state) {
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##search", "search manufacturer, name", &state.search);
     if (!ImGui::BeginListBox("##types", ImVec2(-1, 90))) return;
-    for (const io::KnownType& k : known_types(show, state)) {
-        if (!io::matches(k, state.search)) continue;
-        const std::string label = k.name + "  -  " + k.manufacturer + "##" + k.file;
-        if (ImGui::Selectable(label.c_str(), k.file == state.picked)) pick(show, state, k.file);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", k.file.c_str());
-    }
+    // QLC+'s library is some 1,400 types: only the visible rows are laid out.
+    const std::vector<io::KnownType> known = known_types(show, state);
+    ImGuiListClipper clipper;
+    clipper.Begin(int(known.size()));
+    while (clipper.Step())
+        for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+            const io::KnownType& k = known[std::size_t(i)];
+            const std::string label = k.name + "  -  " + k.manufacturer + "##" + k.file;
+            if (ImGui::Selectable(label.c_str(), k.file == state.picked)) pick(show, state, k.file);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", k.file.c_str());
+        }
     ImGui::EndListBox();
+}
+
+// What an imported type's file held that the model could not (FixtureType::import_losses).
+void import_losses(const FixtureType& type) {
+    if (type.import_losses.empty()) return;
+    ImGui::TextDisabled("not taken from the file:");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    for (const std::string& line : type.import_losses) {
+        ImGui::Bullet();
+        ImGui::TextWrapped("%s", line.c_str());
+    }
+    ImGui::PopStyleColor();
 }
 
 void add_section(Show& show, PatchPanelState& state) {
@@ -147,6 +168,7 @@ void add_section(Show& show, PatchPanelState& state) {
         return;
     }
     state.mode = std::clamp(state.mode, 0, std::max(int(type->type->modes.size()) - 1, 0));
+    import_losses(*type->type);
     mode_combo("mode", *type->type, state.mode, false);
     ImGui::SetNextItemWidth(90);
     ImGui::InputInt("count", &state.count);
@@ -319,11 +341,17 @@ void hang_section(const Show& show, PatchPanelState& state, const std::vector<st
 
 }  // namespace
 
-Result<void> prepare_patch_panel(PatchPanelState& state, const std::filesystem::path& show_file) {
+Result<void> prepare_patch_panel(PatchPanelState& state, const std::filesystem::path& show_file,
+                                 const std::filesystem::path& fixture_dir) {
     state.show_dir = show_file.parent_path();
     auto builtin = io::builtin_fixture_types();
     if (!builtin) return std::unexpected(builtin.error());
     state.builtin = std::move(*builtin);
+    state.library = io::qlcplus_fixture_types();
+    if (const std::filesystem::path own = io::user_fixture_dir(fixture_dir); !own.empty()) {
+        std::vector<io::KnownType> mine = io::library_fixture_types(own);
+        state.library.insert(state.library.begin(), mine.begin(), mine.end());
+    }
     return {};
 }
 

@@ -23,6 +23,7 @@ enum class HangMode { off, truss, point };
 struct PatchPanelState {
     std::filesystem::path show_dir;         // type files are relative to it
     std::vector<io::KnownType> builtin;     // io::builtin_fixture_types, read at start
+    std::vector<io::KnownType> library;     // QLC+'s library and the designer's folder, listed at start
     std::string search;
     std::string picked;                     // the file (KnownType::file) of the type picked in the list
     std::optional<FixtureType> picked_type; // that type, loaded for the preview while the show lacks it
@@ -51,11 +52,14 @@ struct PatchPanelState {
     std::string message;                    // the last refusal, shown in red
 };
 
-// Lists the built-in types; an error if one does not load.
-Result<void> prepare_patch_panel(PatchPanelState& state, const std::filesystem::path& show_file);
+// Lists the built-in types (an error if one does not load), QLC+'s library where it is installed
+// and the GDTF and QLC+ files of `fixture_dir` (io::user_fixture_dir).
+Result<void> prepare_patch_panel(PatchPanelState& state, const std::filesystem::path& show_file,
+                                 const std::filesystem::path& fixture_dir = {});
 
 // The panel's sections, inside a window the caller opened. `selection`: rig fixture indices.
-// Adding a type the show lacks loads it into the show at once (io::add_fixture_type: rig.types,
+// The search lists the show's types, then the built-in ones and the library's it lacks; a picked
+// type's import losses are shown under the list. Adding a type the show lacks loads it into the show at once (io::add_fixture_type: rig.types,
 // type_refs and gobos grow, no fixture changes), the fixtures then come as a pending edit.
 void patch_sections(Show& show, PatchPanelState& state, const std::vector<std::size_t>& selection);
 

@@ -233,7 +233,7 @@ int run_window(const WindowOptions& options) {
     std::vector<Universe> universes;
     control::FrameStep step(*show, stage_settings(options.network));
     RigEditor rig(*show, cues.session.list(), step.stage(), std::chrono::steady_clock::now());
-    if (auto prepared = prepare_patch_panel(rig.patch, options.show); !prepared) return failure(prepared.error().message);
+    if (auto prepared = prepare_patch_panel(rig.patch, options.show, options.fixture_dir); !prepared) return failure(prepared.error().message);
     CommandLineState command_line;
     command_line.queued.assign(options.commands.begin(), options.commands.end());
     int frame = 0;

@@ -69,9 +69,9 @@ target_link_libraries(fixture_type_tests PRIVATE previs::io GTest::gtest_main)
 target_compile_definitions(fixture_type_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fixture_type_tests)
 
-# previs::io: QLC+ fixture definitions (the shared Sharpy, the mapping, every message) and the
-# Open Fixture Library's answer.
-add_executable(qxf_tests QxfFileTest.cpp)
+# previs::io: QLC+ fixture definitions (the shared Sharpy, the mapping, every message), the Open
+# Fixture Library's answer, and the fixture library's QLC+ and folder entries.
+add_executable(qxf_tests QxfFileTest.cpp QxfLibraryTest.cpp)
 target_link_libraries(qxf_tests PRIVATE previs::io GTest::gtest_main)
 target_compile_definitions(qxf_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(qxf_tests)

@@ -14,33 +14,19 @@
 #include "previs/io/fixture_type_file.hpp"
 #include "previs/io/gobo_file.hpp"
 #include "previs/io/qxf_file.hpp"
+#include "qlcplus_dir.hpp"
 #include "temp_dir_test.hpp"
 #include "test_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace previs;
+using previs::test::QlcplusDir;
 using previs::test::write_text;
 
 namespace {
 
 const fs::path exchange_dir = fs::path(PREVIS_SOURCE_DIR) / "../shared/data/exchange";
 const fs::path sharpy_dir = exchange_dir / "qlcplus-sharpy";
-
-// Points PREVIS_QLCPLUS_DIR at `dir` for one test, so that nothing depends on qlcplus-data.
-class QlcplusDir {
-public:
-    explicit QlcplusDir(const fs::path& dir) {
-        if (const char* was = std::getenv("PREVIS_QLCPLUS_DIR")) previous_ = was;
-        ::setenv("PREVIS_QLCPLUS_DIR", dir.c_str(), 1);
-    }
-    ~QlcplusDir() {
-        if (previous_) ::setenv("PREVIS_QLCPLUS_DIR", previous_->c_str(), 1);
-        else ::unsetenv("PREVIS_QLCPLUS_DIR");
-    }
-
-private:
-    std::optional<std::string> previous_;
-};
 
 class Qxf : public test::TempDirTest {
 protected:
