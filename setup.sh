@@ -10,6 +10,7 @@ packages=(
   libglfw3-dev libimgui-dev libstb-dev
   libopenimageio-dev librsvg2-dev libassimp-dev libzip-dev libpugixml-dev nlohmann-json3-dev libcli11-dev libmodbus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  qlcplus-data  # QLC+'s fixture library: the Patch tab's search and the .qxf coverage benchmark (previs runs without it)
   glslang-tools xvfb xauth
 )
 

@@ -4,6 +4,7 @@
 // answer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -367,6 +368,83 @@ TEST_F(Qxf, ABadNumberInThePhysicalData) {
  <Channel Name="Dimmer" Preset="IntensityDimmer"/><Mode Name="1"><Channel Number="0">Dimmer</Channel></Mode>
  <Physical><Bulb Type="LED" Lumens="lots"/></Physical>)");
     EXPECT_EQ(error(file), file.string() + ": FixtureDefinition/Physical/Bulb: Lumens: expected a number, got \"lots\"");
+}
+
+// ---------------------------------------------------------------------------------------------
+// QLC+'s whole library, where qlcplus-data is installed
+
+// The first thing about a loaded type that decode() and the rest of previs would not expect
+// (what the JSON reader refuses), or empty.
+std::string malformed(const FixtureType& type) {
+    const auto wheel_size = [&](Attribute a) -> std::size_t {
+        switch (a) {
+            case Attribute::Color1: return type.color_wheel ? type.color_wheel->slots.size() : 0;
+            case Attribute::Gobo1: return type.gobo_wheels.size() > 0 ? type.gobo_wheels[0].slots.size() : 0;
+            case Attribute::Gobo2: return type.gobo_wheels.size() > 1 ? type.gobo_wheels[1].slots.size() : 0;
+            case Attribute::Prism1: return type.prism_wheel ? type.prism_wheel->slots.size() : 0;
+            default: return 0;
+        }
+    };
+    if (!(type.zoom_min_deg > 0.0f && type.zoom_min_deg <= type.zoom_max_deg && type.zoom_max_deg < 180.0f))
+        return "zoom";
+    if (!(type.pan_range_deg >= 0.0f && type.pan_range_deg <= 720.0f && type.tilt_range_deg >= 0.0f &&
+          type.tilt_range_deg <= 360.0f))
+        return "travel";
+    if (!(type.luminous_flux_lm >= 0.0f && type.luminous_flux_lm <= 1e7f)) return "flux";
+    for (int i = 0; i < 3; ++i)
+        if (!(type.body_size[i] > 0.0f && type.body_size[i] <= 10.0f)) return "body";
+    if (type.modes.empty()) return "no mode";
+    for (const DmxMode& mode : type.modes) {
+        std::vector<int> used(std::size_t(mode.footprint), 0);
+        for (const DmxChannel& c : mode.channels) {
+            const std::string where = mode.name + " " + std::string(attribute_name(c.attribute));
+            if (c.ranges.empty() || c.coarse < 0 || c.coarse >= mode.footprint || c.default_value > c.max_value())
+                return where;
+            if (++used[std::size_t(c.coarse)] > 1 || (c.fine && (*c.fine >= mode.footprint || ++used[std::size_t(*c.fine)] > 1)))
+                return where + ": two channels on one slot";
+            for (std::size_t i = 0; i < c.ranges.size(); ++i) {
+                const DmxRange& r = c.ranges[i];
+                if (r.dmx_from > r.dmx_to || r.dmx_to > c.max_value() || (i > 0 && r.dmx_from <= c.ranges[i - 1].dmx_to))
+                    return where + ": ranges";
+                if (r.kind == RangeKind::slot || r.kind == RangeKind::shake)
+                    if (r.slot < 0 || std::size_t(r.slot) >= wheel_size(c.attribute)) return where + ": slot";
+                const auto within = [&](float lo, float hi) { return r.from >= lo && r.from <= hi && r.to >= lo && r.to <= hi; };
+                bool ok = true;
+                if (r.kind == RangeKind::spin) ok = within(-1000.0f, 1000.0f);
+                else if (r.kind == RangeKind::shake || r.kind == RangeKind::strobe) ok = within(0.0f, 100.0f);
+                else if (r.kind == RangeKind::linear) {
+                    switch (c.attribute) {
+                        case Attribute::Pan: ok = within(-type.pan_range_deg / 2, type.pan_range_deg / 2); break;
+                        case Attribute::Tilt: ok = within(-type.tilt_range_deg / 2, type.tilt_range_deg / 2); break;
+                        case Attribute::Zoom: ok = within(type.zoom_min_deg, type.zoom_max_deg); break;
+                        case Attribute::Gobo1PosRotate:
+                        case Attribute::Gobo2PosRotate:
+                        case Attribute::Prism1PosRotate: ok = within(-720.0f, 720.0f); break;
+                        default: ok = within(0.0f, 1.0f);
+                    }
+                }
+                if (!ok) return where + ": physical";
+            }
+        }
+    }
+    return {};
+}
+
+TEST(QlcplusLibrary, EveryDefinitionLoadsWellFormedAndHomesLit) {
+    const fs::path fixtures = io::qlcplus_dir() / "fixtures";
+    if (!fs::exists(fixtures)) GTEST_SKIP() << "no " << fixtures << " (qlcplus-data)";
+    int files = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(fixtures)) {
+        if (entry.path().extension() != ".qxf") continue;
+        ++files;
+        const auto type = io::load_fixture_type(entry.path());
+        if (!type) continue;  // tests/bench/qxf_coverage counts these
+        EXPECT_EQ(malformed(*type), "") << entry.path();
+        // A look's dimmer must light it: the shutter at home lets light out.
+        for (const DmxMode& mode : type->modes)
+            EXPECT_NE(home_state(*type, mode).shutter, ShutterMode::closed) << entry.path() << " " << mode.name;
+    }
+    EXPECT_GT(files, 1000);
 }
 
 TEST(OpenFixtureLibrary, IsAnsweredWithWhatToExport) {

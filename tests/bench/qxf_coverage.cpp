@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "previs/io/fixture_library.hpp"
 #include "previs/io/fixture_type_file.hpp"
 #include "previs/io/qxf_file.hpp"
 
@@ -133,6 +134,11 @@ int main(int argc, char** argv) {
         }
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // What the Patch tab does at start: the same folder listed from the files' headers.
+    const auto list_start = std::chrono::steady_clock::now();
+    const std::size_t listed = previs::io::library_fixture_types(dir).size();
+    const double list_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - list_start).count();
 
     int total = 0, loaded = 0;
     std::printf("| QLC+ type | files | load | %% |\n|---|---:|---:|---:|\n");
@@ -143,7 +149,8 @@ int main(int argc, char** argv) {
         loaded += count.loaded;
     }
     std::printf("| all | %d | %d | %.1f |\n\n", total, loaded, 100.0 * loaded / total);
-    std::printf("%zu files read in %.2f s (%.1f ms a file)\n\n", files.size(), seconds, 1000.0 * seconds / files.size());
+    std::printf("%zu files loaded in %.2f s (%.1f ms a file); listed from their headers in %.0f ms (%zu)\n\n",
+                files.size(), seconds, 1000.0 * seconds / files.size(), list_ms, listed);
     std::printf("| rejected because | files |\n|---|---:|\n");
     for (const auto& [why, n] : rejections) std::printf("| %s | %d |\n", why.c_str(), n);
     std::vector<std::pair<int, std::string>> sorted;

@@ -658,7 +658,17 @@ std::vector<Mapped> map_channels(const std::vector<Channel>& channels, Wheels& w
         }
         std::sort(b.ranges.begin(), b.ranges.end(),
                   [](const DmxRange& x, const DmxRange& y) { return x.dmx_from < y.dmx_from; });
-        if (*m.attribute == Attribute::Shutter1) m.default_value = open_default(b.ranges, m.default_value);
+        if (*m.attribute == Attribute::Shutter1) {
+            m.default_value = open_default(b.ranges, m.default_value);
+            // Closed or strobing at every value (a strobe light, or "black out" where a data sheet
+            // means "no strobe"): its closed rest is taken as open, so that a look's dimmer lights it.
+            for (DmxRange& r : b.ranges)
+                if (r.kind == RangeKind::closed && m.default_value >= r.dmx_from && m.default_value <= r.dmx_to) {
+                    r.kind = RangeKind::open;
+                    losses.add("shutter without an open setting (the closed rest taken as open)",
+                               "shutters without an open setting (the closed rest taken as open)", c.name);
+                }
+        }
         m.ranges = std::move(b.ranges);
     }
     return out;
