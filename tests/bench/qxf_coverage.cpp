@@ -153,6 +153,7 @@ int main(int argc, char** argv) {
                 files.size(), seconds, 1000.0 * seconds / files.size(), list_ms, listed);
     std::printf("| rejected because | files |\n|---|---:|\n");
     for (const auto& [why, n] : rejections) std::printf("| %s | %d |\n", why.c_str(), n);
+    if (rejections.empty()) std::printf("| (none) | 0 |\n");
     std::vector<std::pair<int, std::string>> sorted;
     for (const auto& [kind, n] : losses) sorted.push_back({n, kind});
     std::sort(sorted.rbegin(), sorted.rend());

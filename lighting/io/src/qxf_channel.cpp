@@ -514,11 +514,6 @@ std::optional<Attribute> continuous_attribute(Function f, const FixtureType& typ
     }
 }
 
-bool is_wheel(Function f) {
-    return f == Function::color_wheel || f == Function::gobo_wheel || f == Function::gobo_rotation ||
-           f == Function::prism || f == Function::prism_rotation;
-}
-
 // A wheel with only its open hole, slot 0.
 Wheel open_wheel(std::string name) {
     WheelSlot open;
@@ -592,13 +587,13 @@ std::vector<Mapped> map_channels(const std::vector<Channel>& channels, Wheels& w
         const Role& role = roles[i];
         Mapped& m = out[i];
         m.default_value = std::uint32_t(c.default_value.value_or(0));
-        const auto not_modelled = [&](const std::string& why) {
+        const auto not_modelled = [&] {
             m.attribute.reset();
-            m.why = why;
+            m.lost = true;
         };
         if (role.function == none) continue;
         if (role.function == unmodelled) {
-            not_modelled(c.preset.empty() ? c.group : c.preset);
+            not_modelled();
             continue;
         }
         if (role.fine) {
@@ -607,7 +602,7 @@ std::vector<Mapped> map_channels(const std::vector<Channel>& channels, Wheels& w
                 m.attribute = a;
                 m.fine = true;
             } else {
-                not_modelled(is_wheel(role.function) ? "fine wheel" : "fine");
+                not_modelled();
             }
             continue;
         }
@@ -653,7 +648,7 @@ std::vector<Mapped> map_channels(const std::vector<Channel>& channels, Wheels& w
             m.attribute = Attribute::Prism1PosRotate;
         }
         if (!m.attribute || b.ranges.empty()) {
-            not_modelled(is_wheel(role.function) ? "wheel" : "emitter");
+            not_modelled();
             continue;
         }
         std::sort(b.ranges.begin(), b.ranges.end(),

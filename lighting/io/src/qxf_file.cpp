@@ -229,7 +229,7 @@ Result<DmxMode> read_mode(const XmlFile& xml, const pugi::xml_node& node, const 
         const qxf::Mapped& m = mapped[*at[offset]];
         const std::string& name = channels[*at[offset]].name;
         if (!m.attribute) {
-            if (!m.why.empty()) not_modelled(name);
+            if (m.lost) not_modelled(name);
             continue;
         }
         if (m.fine) continue;

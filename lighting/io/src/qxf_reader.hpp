@@ -53,13 +53,13 @@ private:
 };
 
 // What one channel becomes in every mode that uses it: an attribute with 8-bit ranges and a
-// default, or nothing (then `why` says what it was, for the losses; empty for "no function").
+// default, or nothing: a loss, or (QLC+'s "no function") not.
 struct Mapped {
     std::optional<Attribute> attribute;
     bool fine = false;  // the low byte of `attribute`'s pair
     std::vector<DmxRange> ranges;
     std::uint32_t default_value = 0;
-    std::string why;
+    bool lost = false;  // not modelled, and so a loss
 };
 
 // The wheels a fixture's channels fill as they are mapped, and where its gobo images are.
