@@ -306,6 +306,34 @@ TEST_F(Qxf, FurtherHeadsAreLosses) {
                   "1 mode with several heads, modelled as one light: 3 heads (3 heads)"}));
 }
 
+// A hazer throws no light; its output and fan, which QLC+ has no presets for, are found by name.
+TEST_F(Qxf, AHazersOutputAndFan) {
+    const fs::path file = dir() / "hazer.qxf";
+    write_text(file, R"(<FixtureDefinition><Manufacturer>Test</Manufacturer><Model>Hazer</Model><Type>Hazer</Type>
+ <Channel Name="Haze Duration"><Group Byte="0">Speed</Group></Channel>
+ <Channel Name="Fan Speed"><Group Byte="0">Speed</Group><Capability Min="0" Max="255">Fan 0-100%</Capability></Channel>
+ <Channel Name="Haze Density"><Group Byte="0">Intensity</Group></Channel>
+ <Mode Name="3 channel"><Channel Number="0">Haze Density</Channel><Channel Number="1">Fan Speed</Channel>
+  <Channel Number="2">Haze Duration</Channel></Mode>
+ <Physical><Bulb Type="" Lumens="0" ColourTemperature="0"/><Dimensions Weight="5" Width="300" Height="250" Depth="500"/>
+  <Lens Name="Other" DegreesMin="0" DegreesMax="0"/><Focus Type="Fixed" PanMax="0" TiltMax="0"/></Physical>
+</FixtureDefinition>)");
+    const FixtureType type = load(file);
+    EXPECT_EQ(type.luminous_flux_lm, 0.0f);
+    EXPECT_EQ(type.haze_percent, 40.0f);
+    const DmxMode& mode = type.modes[0];
+    ASSERT_EQ(mode.channels.size(), 2u);
+    EXPECT_EQ(mode.channels[0].attribute, Attribute::Haze1);
+    EXPECT_EQ(mode.channels[1].attribute, Attribute::Fan1);
+    const FixtureState state = decode(type, mode, footprint_with(mode, {{0, 255}, {1, 51}}));
+    EXPECT_EQ(state.haze_output, 1.0f);
+    EXPECT_EQ(state.fan, 0.2f);
+    EXPECT_EQ(type.import_losses,
+              (std::vector<std::string>{"1 haze at full output not in the file, assumed: 40 %",
+                                        "1 physical value not in the file, assumed: beam angle 25 degrees",
+                                        "1 channel not modelled: Haze Duration"}));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Files it cannot use: one line naming the file and the element.
 

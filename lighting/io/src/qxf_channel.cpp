@@ -27,7 +27,7 @@ constexpr int kAssumedPrismFacets = 3;
 enum class Function {
     none, unmodelled,
     pan, tilt, dimmer, red, green, blue, white, cyan, magenta, yellow, cto,
-    zoom, focus, iris, frost, shutter,
+    zoom, focus, iris, frost, shutter, haze, fan,
     color_wheel, gobo_wheel, gobo_rotation, prism, prism_rotation,
 };
 
@@ -510,8 +510,33 @@ std::optional<Attribute> continuous_attribute(Function f, const FixtureType& typ
         case Function::focus: return Attribute::Focus1;
         case Function::iris: return Attribute::Iris;
         case Function::frost: return Attribute::Frost1;
+        case Function::haze: return Attribute::Haze1;
+        case Function::fan: return Attribute::Fan1;
         default: return std::nullopt;
     }
+}
+
+// A smoke machine's or hazer's output and fan, which QLC+ has no presets for: the first channel
+// named for its output ("Haze", "Fog Output", "Smoke Pump", "Volume"; not its timing), else its
+// dimmer; and the first named "fan".
+void find_haze_and_fan(const std::vector<Channel>& channels, std::vector<Role>& roles) {
+    const auto output = [](const std::string& name) {
+        const std::string n = lower(name);
+        const bool timing = has(n, "duration") || has(n, "interval") || has(n, "time") || has(n, "delay");
+        return !timing && (has(n, "haze") || has(n, "fog") || has(n, "smoke") || has(n, "pump") || has(n, "output") ||
+                           has(n, "volume") || has(n, "density"));
+    };
+    std::optional<std::size_t> haze, fan;
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+        if (roles[i].fine) continue;
+        if (!fan && has(lower(channels[i].name), "fan")) fan = i;
+        else if (!haze && output(channels[i].name)) haze = i;
+    }
+    if (!haze)
+        for (std::size_t i = 0; i < channels.size() && !haze; ++i)
+            if (!roles[i].fine && roles[i].function == Function::dimmer) haze = i;
+    if (haze) roles[*haze] = Role{Function::haze};
+    if (fan) roles[*fan] = Role{Function::fan};
 }
 
 // A wheel with only its open hole, slot 0.
@@ -580,6 +605,15 @@ std::vector<Mapped> map_channels(const std::vector<Channel>& channels, Wheels& w
     using enum Function;
     type.rgb = any({red, green, blue, white});
     type.cmy = !type.rgb && any({cyan, magenta, yellow});
+    if (type.haze_percent > 0.0f) {
+        find_haze_and_fan(channels, roles);
+        // Some smoke machines carry LEDs; a hazer throws no light in the model.
+        for (std::size_t i = 0; i < channels.size(); ++i)
+            if (!roles[i].fine && (roles[i].function == dimmer || roles[i].function == shutter ||
+                                   (roles[i].function >= red && roles[i].function <= yellow)))
+                losses.add("light of a smoke machine not modelled (it throws none)",
+                           "lights of a smoke machine not modelled (it throws none)", channels[i].name);
+    }
 
     std::vector<Mapped> out(channels.size());
     for (std::size_t i = 0; i < channels.size(); ++i) {

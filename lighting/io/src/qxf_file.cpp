@@ -25,6 +25,7 @@ constexpr std::size_t kMaxChannels = 2048;
 constexpr std::size_t kMaxModes = 256;
 constexpr std::size_t kMaxCapabilities = 256;  // 8-bit ranges that do not overlap
 constexpr int kAssumedFixedBeamDeg = 25;
+constexpr float kAssumedHazePercent = 40.0f;  // the built-in hazer's (lighting/profiles/hazer.json)
 constexpr float kMaxBeamDeg = 179.0f;  // the model's beam is a cone, below 180 degrees
 
 // The element's text without the blanks around it.
@@ -127,9 +128,11 @@ Result<void> read_physical(const XmlFile& xml, const pugi::xml_node& physical, c
 
     const bool smoke = kind == "Smoke" || kind == "Hazer";
     if (smoke) {
+        // As the built-in hazer: no light, a box for a body, and a haze for its output and fan.
         type.luminous_flux_lm = 0.0f;
-        losses.add("smoke machine or hazer, output not modelled (drawn as a dark box)",
-                   "smoke machines or hazers, output not modelled (drawn as a dark box)", kind);
+        type.haze_percent = kAssumedHazePercent;
+        losses.add("haze at full output not in the file, assumed", "haze at full output not in the file, assumed",
+                   format_number(kAssumedHazePercent) + " %");
     } else if (lumens > 0.0f) {
         type.luminous_flux_lm = lumens;
     } else {
