@@ -16,6 +16,7 @@ add_library(previs_io
   src/mesh_file.cpp
   src/qxf_channel.cpp
   src/qxf_file.cpp
+  src/qxf_role.cpp
   src/show_file.cpp
   src/show_writer.cpp
   src/venue_file.cpp

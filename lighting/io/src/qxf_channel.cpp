@@ -1,7 +1,6 @@
-// One QLC+ channel onto one attribute: what it is (by its channel preset, else by its group, its
-// colour and words of its name), then its capabilities as DMX ranges (by their presets, else by
-// their resources and words of their text). The words are a fallback for the older files that
-// carry no presets; everything that fits no rule is a loss.
+// One QLC+ channel onto one attribute (what it is: qxf_role.cpp): its capabilities as DMX ranges,
+// by their presets, else by their resources and words of their text (the older files carry no
+// presets), the wheels they fill, and the shutter's rest; everything that fits no rule is a loss.
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -23,118 +22,6 @@ constexpr glm::vec2 kAssumedShakeHz{1.0f, 10.0f};
 constexpr glm::vec2 kAssumedSpinRpm{1.0f, 60.0f};
 constexpr glm::vec2 kAssumedIndexDeg{0.0f, 360.0f};
 constexpr int kAssumedPrismFacets = 3;
-
-enum class Function {
-    none, unmodelled,
-    pan, tilt, dimmer, red, green, blue, white, cyan, magenta, yellow, cto,
-    zoom, focus, iris, frost, shutter, haze, fan,
-    color_wheel, gobo_wheel, gobo_rotation, prism, prism_rotation,
-};
-
-struct Role {
-    Function function = Function::unmodelled;
-    bool fine = false;
-    bool reversed = false;     // DMX 0 is the far end (big zoom, far focus, open iris)
-    bool strobe_only = false;  // a strobe channel without capabilities
-};
-
-std::string lower(std::string_view s) {
-    std::string out(s);
-    for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
-
-bool has(std::string_view text, std::string_view word) { return text.find(word) != std::string_view::npos; }
-
-bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
-
-Role from_channel_preset(std::string preset) {
-    Role role;
-    if (preset.size() > 4 && preset.ends_with("Fine")) {
-        role.fine = true;
-        preset.resize(preset.size() - 4);
-    }
-    using enum Function;
-    struct Entry {
-        std::string_view preset;
-        Function function;
-        bool reversed = false;
-    };
-    static constexpr std::array kPresets{
-        Entry{"PositionPan", pan}, Entry{"PositionTilt", tilt},
-        Entry{"IntensityDimmer", dimmer}, Entry{"IntensityMasterDimmer", dimmer},
-        Entry{"IntensityRed", red}, Entry{"IntensityGreen", green}, Entry{"IntensityBlue", blue},
-        Entry{"IntensityWhite", white}, Entry{"IntensityCyan", cyan}, Entry{"IntensityMagenta", magenta},
-        Entry{"IntensityYellow", yellow}, Entry{"ColorCTOMixer", cto},
-        Entry{"ColorMacro", color_wheel}, Entry{"ColorWheel", color_wheel},
-        Entry{"GoboWheel", gobo_wheel}, Entry{"GoboIndex", gobo_rotation},
-        Entry{"ShutterStrobeSlowFast", shutter}, Entry{"ShutterStrobeFastSlow", shutter, true},
-        Entry{"ShutterIris", iris}, Entry{"ShutterIrisMinToMax", iris}, Entry{"ShutterIrisMaxToMin", iris, true},
-        Entry{"BeamFocus", focus}, Entry{"BeamFocusNearFar", focus}, Entry{"BeamFocusFarNear", focus, true},
-        Entry{"BeamZoom", zoom}, Entry{"BeamZoomSmallBig", zoom}, Entry{"BeamZoomBigSmall", zoom, true},
-        Entry{"PrismRotationSlowFast", prism_rotation}, Entry{"PrismRotationFastSlow", prism_rotation},
-        Entry{"NoFunction", none},
-    };
-    for (const Entry& e : kPresets)
-        if (e.preset == preset) {
-            role.function = e.function;
-            role.reversed = e.reversed;
-            role.strobe_only = starts_with(preset, "ShutterStrobe");
-            return role;
-        }
-    role.function = unmodelled;
-    return role;
-}
-
-bool is_rotation_preset(std::string_view preset) { return starts_with(preset, "Rotation"); }
-
-Role from_group(const Channel& c) {
-    using enum Function;
-    Role role;
-    role.fine = c.fine;
-    const std::string name = lower(c.name);
-    const auto& g = c.group;
-    if (g == "Intensity") {
-        static constexpr std::array<std::pair<std::string_view, Function>, 8> kColours{{
-            {"Red", red}, {"Green", green}, {"Blue", blue}, {"White", white},
-            {"Cyan", cyan}, {"Magenta", magenta}, {"Yellow", yellow}, {"Generic", dimmer}}};
-        role.function = c.colour.empty() ? dimmer : unmodelled;  // amber, UV, lime, indigo
-        for (const auto& [colour, function] : kColours)
-            if (c.colour == colour) role.function = function;
-    } else if (g == "Pan") {
-        role.function = pan;
-    } else if (g == "Tilt") {
-        role.function = tilt;
-    } else if (g == "Colour") {
-        role.function = has(name, "cyan")      ? cyan
-                        : has(name, "magenta") ? magenta
-                        : has(name, "yellow")  ? yellow
-                        : has(name, "cto")     ? cto
-                                               : color_wheel;
-    } else if (g == "Gobo") {
-        const bool images = std::any_of(c.capabilities.begin(), c.capabilities.end(),
-                                        [](const Capability& k) { return !k.res1.empty(); });
-        role.function = !images && (has(name, "rot") || has(name, "index")) ? gobo_rotation : gobo_wheel;
-    } else if (g == "Prism") {
-        const bool turns = !c.capabilities.empty() &&
-                           std::all_of(c.capabilities.begin(), c.capabilities.end(),
-                                       [](const Capability& k) { return is_rotation_preset(k.preset); });
-        role.function = has(name, "rot") || turns ? prism_rotation : prism;
-    } else if (g == "Shutter") {
-        role.function = has(name, "iris") ? iris : shutter;
-    } else if (g == "Beam" || g == "Effect") {
-        role.function = has(name, "frost")                   ? frost
-                        : g == "Beam" && has(name, "zoom")  ? zoom
-                        : g == "Beam" && has(name, "focus") ? focus
-                        : g == "Beam" && has(name, "iris")  ? iris
-                                                            : unmodelled;
-    } else if (g == "Nothing") {
-        role.function = none;
-    }
-    return role;
-}
-
-Role role_of(const Channel& c) { return c.preset.empty() ? from_group(c) : from_channel_preset(c.preset); }
 
 // ---------------------------------------------------------------------------------------------
 // Numbers in a capability's words: "Rotation (Slow 5rpm to fast 60rpm)", "Position 0 to 540 deg".
@@ -516,29 +403,6 @@ std::optional<Attribute> continuous_attribute(Function f, const FixtureType& typ
     }
 }
 
-// A smoke machine's or hazer's output and fan, which QLC+ has no presets for: the first channel
-// named for its output ("Haze", "Fog Output", "Smoke Pump", "Volume"; not its timing), else its
-// dimmer; and the first named "fan".
-void find_haze_and_fan(const std::vector<Channel>& channels, std::vector<Role>& roles) {
-    const auto output = [](const std::string& name) {
-        const std::string n = lower(name);
-        const bool timing = has(n, "duration") || has(n, "interval") || has(n, "time") || has(n, "delay");
-        return !timing && (has(n, "haze") || has(n, "fog") || has(n, "smoke") || has(n, "pump") || has(n, "output") ||
-                           has(n, "volume") || has(n, "density"));
-    };
-    std::optional<std::size_t> haze, fan;
-    for (std::size_t i = 0; i < channels.size(); ++i) {
-        if (roles[i].fine) continue;
-        if (!fan && has(lower(channels[i].name), "fan")) fan = i;
-        else if (!haze && output(channels[i].name)) haze = i;
-    }
-    if (!haze)
-        for (std::size_t i = 0; i < channels.size() && !haze; ++i)
-            if (!roles[i].fine && roles[i].function == Function::dimmer) haze = i;
-    if (haze) roles[*haze] = Role{Function::haze};
-    if (fan) roles[*fan] = Role{Function::fan};
-}
-
 // A wheel with only its open hole, slot 0.
 Wheel open_wheel(std::string name) {
     WheelSlot open;
@@ -563,35 +427,6 @@ std::uint32_t open_default(const std::vector<DmxRange>& ranges, std::uint32_t gi
 }
 
 }  // namespace
-
-void Losses::add(const std::string& one, const std::string& many, const std::string& item) {
-    auto kind = std::find_if(kinds_.begin(), kinds_.end(), [&](const Kind& k) { return k.one == one; });
-    if (kind == kinds_.end()) kind = kinds_.insert(kinds_.end(), Kind{one, many, {}});
-    if (std::find(kind->items.begin(), kind->items.end(), item) == kind->items.end()) kind->items.push_back(item);
-}
-
-std::vector<std::string> Losses::lines() const {
-    constexpr std::size_t kListed = 8;
-    std::vector<std::string> out;
-    for (const Kind& k : kinds_) {
-        std::string line = std::to_string(k.items.size()) + " " + (k.items.size() == 1 ? k.one : k.many) + ": ";
-        for (std::size_t i = 0; i < k.items.size() && i < kListed; ++i) line += (i ? ", " : "") + k.items[i];
-        if (k.items.size() > kListed) line += ", and " + std::to_string(k.items.size() - kListed) + " more";
-        out.push_back(std::move(line));
-    }
-    return out;
-}
-
-std::string_view motion_of(const Channel& channel) {
-    const Role role = role_of(channel);
-    if (role.fine) return {};
-    switch (role.function) {
-        case Function::pan: return "Pan";
-        case Function::tilt: return "Tilt";
-        case Function::zoom: return "Zoom";
-        default: return {};
-    }
-}
 
 std::vector<Mapped> map_channels(const std::vector<Channel>& channels, Wheels& wheels, Losses& losses) {
     FixtureType& type = wheels.type;

@@ -306,6 +306,28 @@ std::string unescaped(std::string_view s) {
 
 }  // namespace
 
+namespace qxf {
+
+void Losses::add(const std::string& one, const std::string& many, const std::string& item) {
+    auto kind = std::find_if(kinds_.begin(), kinds_.end(), [&](const Kind& k) { return k.one == one; });
+    if (kind == kinds_.end()) kind = kinds_.insert(kinds_.end(), Kind{one, many, {}});
+    if (std::find(kind->items.begin(), kind->items.end(), item) == kind->items.end()) kind->items.push_back(item);
+}
+
+std::vector<std::string> Losses::lines() const {
+    constexpr std::size_t kListed = 8;
+    std::vector<std::string> out;
+    for (const Kind& k : kinds_) {
+        std::string line = std::to_string(k.items.size()) + " " + (k.items.size() == 1 ? k.one : k.many) + ": ";
+        for (std::size_t i = 0; i < k.items.size() && i < kListed; ++i) line += (i ? ", " : "") + k.items[i];
+        if (k.items.size() > kListed) line += ", and " + std::to_string(k.items.size() - kListed) + " more";
+        out.push_back(std::move(line));
+    }
+    return out;
+}
+
+}  // namespace qxf
+
 std::filesystem::path qlcplus_dir() {
     if (const char* dir = std::getenv("PREVIS_QLCPLUS_DIR")) return dir;
     return "/usr/share/qlcplus";

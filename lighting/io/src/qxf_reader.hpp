@@ -1,11 +1,10 @@
-// What the .qxf reader's two halves share: a QLC+ channel and its capabilities as read (and
-// bounded) from the file, the losses an import collects (one line per kind), and the mapping of
-// one channel onto an attribute with its DMX ranges (qxf_channel.cpp), which qxf_file.cpp places
-// into each mode.
+// What the .qxf reader's parts share: a QLC+ channel and its capabilities as read (and bounded)
+// from the file (qxf_file.cpp), what the channel is (qxf_role.cpp), the losses an import collects
+// (one line per kind), and the mapping of a channel onto an attribute with its DMX ranges
+// (qxf_channel.cpp), which qxf_file.cpp places into each mode.
 #pragma once
 
-#include <pugixml.hpp>
-
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -35,6 +34,38 @@ struct Channel {
     std::optional<int> default_value;  // 8-bit
     std::vector<Capability> capabilities;  // sorted by min, not overlapping
 };
+
+// What a channel is, before its capabilities are read (qxf_role.cpp).
+enum class Function {  // none: QLC+'s "no function"; unmodelled: a loss
+    none, unmodelled,
+    pan, tilt, dimmer, red, green, blue, white, cyan, magenta, yellow, cto,
+    zoom, focus, iris, frost, shutter, haze, fan,
+    color_wheel, gobo_wheel, gobo_rotation, prism, prism_rotation,
+};
+
+struct Role {
+    Function function = Function::unmodelled;
+    bool fine = false;
+    bool reversed = false;     // DMX 0 is the far end (big zoom, far focus, open iris)
+    bool strobe_only = false;  // a strobe channel without capabilities
+};
+
+// By its channel preset (QLC+ 4.12 and later), else by its group, its colour and words of its name.
+Role role_of(const Channel& channel);
+
+// A smoke machine's or hazer's output and fan, which QLC+ has no presets for: the first channel
+// named for its output, else its dimmer, becomes `haze`; the first named for its fan `fan`.
+void find_haze_and_fan(const std::vector<Channel>& channels, std::vector<Role>& roles);
+
+// The words of names and capabilities, compared in lower case.
+inline std::string lower(std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+inline bool has(std::string_view text, std::string_view word) { return text.find(word) != std::string_view::npos; }
+inline bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+inline bool is_rotation_preset(std::string_view preset) { return starts_with(preset, "Rotation"); }
 
 // Losses of an import, by kind, each kind one line of FixtureType::import_losses:
 // "3 channels not modelled: Macro, Reset, Effect speed".
