@@ -20,7 +20,8 @@ if(PREVIS_SANITIZE)
 endif()
 
 add_executable(render_gl_tests RendererGLTest.cpp)
-target_link_libraries(render_gl_tests PRIVATE previs::render GTest::gtest_main)
+target_link_libraries(render_gl_tests PRIVATE previs::render previs::io GTest::gtest_main)
+target_compile_definitions(render_gl_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_gl_tests ${gl_suite_properties})
 
 # previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave (no GL).

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -12,7 +14,10 @@
 #include <optional>
 
 #include "previs/core/exposure.hpp"
+#include "previs/core/fixture_model.hpp"
 #include "previs/core/show.hpp"
+#include "previs/io/gdtf_file.hpp"
+#include "previs/io/image_file.hpp"
 #include "previs/render/context.hpp"
 #include "previs/render/renderer.hpp"
 #include "gl_test_suite.hpp"
@@ -449,6 +454,149 @@ TEST_F(RendererGLTest, TheSampledGridIsTheScenesTexelsAtItsCentres) {
             hi = std::max(hi, texel.x);
         }
     EXPECT_GT(hi, 2.0f * lo);  // the beam is on the grid
+}
+
+
+// A real GDTF's gobo (the Robe Viva's "G03 (Whirls)", an image with no symmetry) is projected as
+// the CPU reference projects it, and not mirrored, flipped or turned: the wheel image's up is
+// the head's +Y, as GDTF and previs both have it.
+TEST_F(RendererGLTest, ARealGdtfGoboIsProjectedTheRightWayRound) {
+    auto type = io::load_gdtf_type(std::filesystem::path(PREVIS_SOURCE_DIR) /
+                                   "tests/data/exchange/Robe@Robin_Viva_CMY@libMVRgdtf-BugInChannelSetDmxJumps.gdtf");
+    ASSERT_TRUE(type) << type.error().message;
+    ASSERT_EQ(type->gobo_wheels.size(), 2u);
+    const WheelSlot& whirls = type->gobo_wheels[1].slots[3];
+    ASSERT_EQ(whirls.name, "G03 (Whirls)");
+    const Gobo* image = type->find_gobo_image(whirls.gobo);
+    ASSERT_NE(image, nullptr);
+    // Filtered down to 64 x 64 (a box filter), so that the picture's texels are few: the
+    // comparison is of the image's orientation, not of the mip levels GL picks.
+    const Image& full = image->image;
+    Image gobo(64, 64, 3);
+    const int f = full.width / 64;
+    ASSERT_EQ(full.width, 64 * f);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 3; ++c) {
+                float sum = 0.0f;
+                for (int dy = 0; dy < f; ++dy)
+                    for (int dx = 0; dx < f; ++dx) sum += full.at(x * f + dx, y * f + dy, c);
+                gobo.at(x, y, c) = sum / float(f * f);
+            }
+    const Scene show = plane_show(gobo);
+    const Image picture = render(show, gl::ViewMode::gobo);
+    const auto sample = [&](glm::dvec2 uv) { return test::sample_bilinear_border(gobo, uv); };
+    const auto uv_of = [&](glm::dvec3 p) { return test::reference_uv(show.spots[0], gobo.aspect(), p).uv; };
+    const auto share = [&](auto transform) {
+        return matching_share(picture, show, 0.08, [&](glm::dvec3 p) { return sample(transform(uv_of(p))); }, 0.02);
+    };
+    EXPECT_GE(share([](glm::dvec2 uv) { return uv; }), 0.97);
+    EXPECT_LT(share([](glm::dvec2 uv) { return glm::dvec2(1.0 - uv.x, uv.y); }), 0.85);
+    EXPECT_LT(share([](glm::dvec2 uv) { return glm::dvec2(uv.x, 1.0 - uv.y); }), 0.85);
+    EXPECT_LT(share([](glm::dvec2 uv) { return glm::dvec2(1.0 - uv.x, 1.0 - uv.y); }), 0.85);
+}
+
+// A GDTF's own model (the Robe Viva's base, yoke and head meshes) is drawn where its geometry puts
+// it: seen from the side against a black wall, the body's pixels lie within the silhouette of
+// its meshes' vertices posed on the CPU (an independent projection of every vertex), fill a good
+// part of it, and follow the tilt.
+TEST_F(RendererGLTest, AGdtfModelIsDrawnWhereItsGeometryPutsIt) {
+    auto type = io::load_gdtf_type(std::filesystem::path(PREVIS_SOURCE_DIR) /
+                                   "tests/data/exchange/Robe@Robin_Viva_CMY@libMVRgdtf-BugInChannelSetDmxJumps.gdtf");
+    ASSERT_TRUE(type) << type.error().message;
+    ASSERT_TRUE(type->model);
+    Scene show;
+    show.house_lux = 50.0f;
+    show.venue.materials.push_back({.name = "black", .albedo = glm::vec3(0.0f)});
+    show.venue.meshes.push_back(make_plane({12, 12}));
+    show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});
+    // A post out of view, so that the venue's bounds (and the camera's depth range) reach the body.
+    show.venue.meshes.push_back(make_box({0.2f, 0.2f, 6.0f}));
+    show.venue.objects.push_back(
+        {.name = "post", .mesh = 1, .material = 0, .model = glm::translate(glm::mat4(1.0f), {-5.0f, 5.0f, 3.0f})});
+    show.venue.cameras.push_back({.name = "side", .position = {3.0f, 0.0f, 3.0f}, .target = {0, 0, 3.0f}, .fov_deg = 20});
+    show.gobos.push_back({"open", open_white(16)});
+    Spot s;
+    s.name = "viva";
+    s.model = type->model;
+    s.pivot = {0, 0, 3.0f};
+    s.body_size = type->body_size;
+    s.candela = 0.0f;
+    s.intensity = 0.0f;
+    const glm::mat4 view_projection =
+        camera_projection(show.venue.cameras[0], float(kSize.x) / float(kSize.y), show.venue.bounds()) *
+        camera_view(show.venue.cameras[0]);
+    for (float tilt : {0.0f, 90.0f}) {
+        SCOPED_TRACE(tilt);
+        s.tilt_deg = tilt;
+        const ModelPose pose = model_pose(*s.model, s.pivot, s.mounting_deg, s.pan_deg, s.tilt_deg);
+        s.position = glm::vec3(pose.head * glm::vec4(s.model->lens_in_head(), 1.0f));
+        show.spots = {s};
+        const Image lit = render(show, gl::ViewMode::lit);
+        if (const char* dir = std::getenv("PREVIS_TEST_IMAGES")) {
+            Image marked = lit;
+            (void)io::save_image(std::filesystem::path(dir) / ("gdtf_model_tilt_" + std::to_string(int(tilt)) + ".png"), marked);
+        }
+        // Every triangle rasterised on the CPU (pixel centres inside it), grown by a pixel: the
+        // silhouette can only be within.
+        std::vector<bool> inside(std::size_t(kSize.x * kSize.y), false);
+        int projected = 0;
+        const auto mark = [&](const Mesh& mesh, const glm::mat4& model) {
+            std::vector<glm::vec2> px;
+            for (const Vertex& v : mesh.vertices) {
+                const glm::vec4 clip = view_projection * model * glm::vec4(v.position, 1.0f);
+                const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+                px.push_back({(ndc.x * 0.5f + 0.5f) * float(kSize.x), (0.5f - 0.5f * ndc.y) * float(kSize.y)});
+            }
+            for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+                const glm::vec2 a = px[mesh.indices[t]], b = px[mesh.indices[t + 1]], c = px[mesh.indices[t + 2]];
+                const auto edge = [](glm::vec2 p, glm::vec2 q, glm::vec2 r) {
+                    return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+                };
+                const float area = edge(a, b, c);
+                if (std::abs(area) < 1e-6f) continue;
+                const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x})))) ,
+                          x1 = std::min(kSize.x - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
+                const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y})))),
+                          y1 = std::min(kSize.y - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
+                for (int y = y0; y <= y1; ++y)
+                    for (int x = x0; x <= x1; ++x) {
+                        const glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
+                        const float w0 = edge(b, c, p) / area, w1 = edge(c, a, p) / area, w2 = edge(a, b, p) / area;
+                        if (w0 < -0.02f || w1 < -0.02f || w2 < -0.02f) continue;
+                        for (int dy = -1; dy <= 1; ++dy)
+                            for (int dx = -1; dx <= 1; ++dx)
+                                if (x + dx >= 0 && x + dx < kSize.x && y + dy >= 0 && y + dy < kSize.y)
+                                    inside[std::size_t((y + dy) * kSize.x + x + dx)] = true;
+                    }
+            }
+            projected += int(mesh.vertices.size());
+        };
+        mark(s.model->base, pose.base);
+        mark(s.model->yoke, pose.yoke);
+        mark(s.model->head, pose.head);
+        // The lens: a disc of the beam's radius, 5 mm thick, just ahead of the beam's geometry.
+        const glm::mat4 lens = pose.head * s.model->beam_in_head;
+        mark(make_cylinder(s.model->lens_radius, 0.005f), glm::translate(lens, {0, 0, -0.005f}));
+        ASSERT_GT(projected, 100);
+        int body = 0, outside = 0, hull = 0;
+        int top = kSize.y, bottom = -1;
+        for (int y = 0; y < kSize.y; ++y)
+            for (int x = 0; x < kSize.x; ++x) {
+                const bool lit_px = lit.at(x, y, 0) > 0.05f;
+                body += lit_px;
+                if (lit_px && !inside[std::size_t(y * kSize.x + x)]) ++outside;
+                if (lit_px) top = std::min(top, y), bottom = std::max(bottom, y);
+                hull += inside[std::size_t(y * kSize.x + x)];
+            }
+        EXPECT_GT(body, 400);
+        EXPECT_EQ(outside, 0);
+        EXPECT_GT(double(body), 0.7 * double(hull));
+        // Tilted 90 degrees the head lies along the view's depth or across it, never as tall as hung.
+        if (tilt == 0.0f) {
+            EXPECT_GT(bottom - top, kSize.y / 4);
+        }
+    }
 }
 
 }  // namespace

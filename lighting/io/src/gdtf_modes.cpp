@@ -156,6 +156,10 @@ bool is_level(Attribute a) {
     }
 }
 
+bool is_subtractive(Attribute a) {
+    return a == Attribute::ColorSub_C || a == Attribute::ColorSub_M || a == Attribute::ColorSub_Y;
+}
+
 // The GDTF attribute of the indexed position a rotation channel holds (Gobo1Pos for
 // Gobo1PosRotate) and of its continuous rotation.
 std::string_view position_attribute(Attribute a) {
@@ -204,6 +208,13 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
             if (fa != main) { c.losses.add("channel functions not modelled", fa); continue; }
             r.from = level(f.physical_from);
             r.to = level(f.physical_to);
+            // A subtractive filter whose physical value falls as DMX rises gives the light it
+            // passes (1 at DMX 0, the open white every such fixture rests at), not the filter's.
+            if (is_subtractive(a) && f.physical_from > f.physical_to) {
+                r.from = 1.0f - r.from;
+                r.to = 1.0f - r.to;
+                c.losses.add("subtractive filters given as the light they pass (read as filter levels)", fa);
+            }
             add(r);
         } else if (a == Attribute::CTO) {
             if (fa != main) { c.losses.add("channel functions not modelled", fa); continue; }
