@@ -1,14 +1,19 @@
-# previs::control - network input: the Modbus TCP protocol (pure), its server on an I/O thread,
-# and the client and the chases the console and the tests use.
+# previs::control - network input: the Modbus TCP protocol (pure), its server on an I/O thread;
+# Art-Net and sACN (packets and their merge pure, their sockets on an I/O thread); and the client
+# and the chases the console and the tests use.
 add_library(previs_control
   src/access.cpp
+  src/artnet.cpp
   src/chase.cpp
   src/client.cpp
+  src/dmx_receiver.cpp
+  src/e131.cpp
   src/frame_step.cpp
   src/network_state.cpp
   src/protocol.cpp
   src/sender.cpp
   src/server.cpp
+  src/source_merge.cpp
 )
 add_library(previs::control ALIAS previs_control)
 target_include_directories(previs_control PUBLIC include)
