@@ -98,8 +98,9 @@ target_compile_definitions(control_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SO
 add_dependencies(control_tests previs)
 gtest_discover_tests(control_tests TEST_PREFIX "control.")
 
-# Art-Net and sACN: the packets, their refusals and the merge of sources from literal bytes.
-add_executable(network_tests NetworkPacketTest.cpp)
+# Art-Net and sACN: the packets, their refusals and the merge of sources from literal bytes; the
+# input over loopback on ephemeral ports.
+add_executable(network_tests NetworkPacketTest.cpp NetworkInputTest.cpp)
 target_link_libraries(network_tests PRIVATE previs::control GTest::gtest_main)
 gtest_discover_tests(network_tests TEST_PREFIX "network.")
 

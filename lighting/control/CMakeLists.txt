@@ -9,6 +9,7 @@ add_library(previs_control
   src/dmx_receiver.cpp
   src/e131.cpp
   src/frame_step.cpp
+  src/net_input.cpp
   src/network_state.cpp
   src/protocol.cpp
   src/sender.cpp
