@@ -9,6 +9,7 @@ packages=(
   libglm-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0
   libglfw3-dev libimgui-dev libstb-dev
   libopenimageio-dev librsvg2-dev libassimp-dev libzip-dev libpugixml-dev nlohmann-json3-dev libcli11-dev libmodbus-dev
+  libola-dev ola util-linux
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth
 )

@@ -2,6 +2,7 @@
 add_executable(previs
   main.cpp
   bench_command.cpp
+  bench_dmx.cpp
   bench_network.cpp
   bench_rig.cpp
   console_command.cpp
@@ -9,6 +10,7 @@ add_executable(previs
   command_line_panel.cpp
   cue_panel.cpp
   cue_render.cpp
+  dmx_input_panel.cpp
   exposure_panel.cpp
   fixture_panel.cpp
   frame_size.cpp

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "previs/control/net_input.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
@@ -39,22 +40,28 @@ struct BenchOptions {
     bool bodies = true;    // draw the fixtures themselves
     bool network = false;  // --network: the control network's latency and its cost to frames
     int clients = 4;       // with --network: console clients, each sending every universe at 44 Hz
+    std::string protocol = "modbus";  // with --network: modbus, or artnet / sacn (64 universes, 2 sources)
     bool stills = false;   // --stills: cue stills per second (headless, shadows on)
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (drawn_atmosphere)
 };
 int run_bench(const BenchOptions& options);
 int run_bench_network(const BenchOptions& options);
+int run_bench_dmx(const BenchOptions& options);
 int run_bench_stills(const BenchOptions& options);
 
-// The Modbus TCP server's options, shared by `previs serve` and the window.
+// The network's options, shared by `previs serve` and the window: the Modbus TCP server, and
+// Art-Net and sACN when asked for (--artnet, --sacn, or the show's "dmx_input").
 struct NetworkOptions {
-    bool enabled = true;                  // --no-network: off
+    bool enabled = true;                  // --no-network: all of it off
     std::string listen = "127.0.0.1:1502";  // beyond loopback only when given explicitly
     int universes = 8;
     std::vector<std::string> allow;       // CIDR networks; empty: any peer
     double timeout_s = 3.0;               // a universe silent this long is silent
     double idle_timeout_s = 30.0;         // a peer sending no request this long is closed
     bool release_on_silence = false;      // silent: give way to the sources underneath (else hold)
+    std::vector<std::string> artnet;      // --artnet NET:SUB:UNI=U, repeatable
+    std::vector<std::string> sacn;        // --sacn U or U-V, repeatable
+    std::string dmx_interface = "127.0.0.1";  // Art-Net and sACN: the interface's IPv4 address
 };
 
 // The stage's silence setting those options describe.
@@ -63,6 +70,10 @@ StageSettings stage_settings(const NetworkOptions& options);
 // The server those options describe, nullopt when --no-network; a bad option is one line naming
 // it. Starting it (and what a failed start means) is the caller's.
 Result<std::optional<control::ServerOptions>> network_server_options(const NetworkOptions& options);
+
+// Art-Net and sACN input as those options describe it, nullopt when neither protocol is asked
+// for (or --no-network); a bad option is one line naming it.
+Result<std::optional<control::NetInputOptions>> network_input_options(const NetworkOptions& options);
 
 struct WindowOptions {
     std::filesystem::path show;
@@ -127,7 +138,10 @@ struct ServeOptions {
 int run_serve(const ServeOptions& options);
 
 struct ConsoleOptions {
-    std::string connect = "127.0.0.1:1502";
+    std::string protocol = "modbus";  // modbus, artnet, sacn
+    std::string connect;              // HOST:PORT; empty: the protocol's default (see main.cpp)
+    int priority = 100;               // sACN
+    std::string source_name = "previs console";  // sACN
     std::string set;  // "U.S=V[,U.S=V...]"
     bool go = false, back = false, snapshot = false;
     std::filesystem::path show;  // the patch the chase drives; empty: the demo

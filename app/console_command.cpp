@@ -1,9 +1,11 @@
 // `previs console`: a Modbus TCP client of previs's register map. One-shot writes of
 // universe.slot=value and presses of the GO / BACK / SNAPSHOT coils, or a built-in chase or a cue
 // list over a show's patch at 44 Hz that counts refusals and rides out the server going away.
+// With --protocol artnet or sacn the chase or cue list goes out as whole universes over UDP.
 #include <algorithm>
 #include <charconv>
 #include <csignal>
+#include <functional>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -13,6 +15,7 @@
 #include "stop_signal.hpp"
 #include "previs/control/chase.hpp"
 #include "previs/control/client.hpp"
+#include "previs/control/dmx_sender.hpp"
 #include "previs/control/sender.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/fixture_numbers.hpp"
@@ -90,7 +93,7 @@ Result<std::vector<std::size_t>> chosen_fixtures(const Rig& rig, const std::stri
 }
 
 // The stream sent at 44 Hz (control::Sender), its lines on stdout and its problems on stderr.
-int send_stream(const Rig& rig, control::SenderStream stream, const std::string& host, int port) {
+int send_modbus(const Rig& rig, control::SenderStream stream, const std::string& host, int port) {
     const control::Sender sender(rig, std::move(stream), host, port);
     std::cout << sender.header() << std::endl;
     const StopOnSignal stop;
@@ -104,7 +107,22 @@ int send_stream(const Rig& rig, control::SenderStream stream, const std::string&
     return stats.refusals() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
-int run_chase(const ConsoleOptions& options, const std::string& host, int port) {
+// The stream sent at 44 Hz over Art-Net or sACN (control::DmxSender).
+int send_dmx(const Rig& rig, std::span<const FixtureState> base, control::SenderStream stream,
+             const control::DmxDestination& destination) {
+    const control::DmxSender sender(rig, base, std::move(stream), destination);
+    std::cout << sender.header() << std::endl;
+    const StopOnSignal stop;
+    const auto stats = sender.run(control::SenderClock::steady(), [&] { return stop.requested(); });
+    if (!stats) return failure(stats.error().message);
+    std::cout << sender.summary(*stats) << std::endl;
+    return stats->failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+// How a stream goes out: over the protocol and to where the options say.
+using StreamSink = std::function<int(const Show&, control::SenderStream)>;
+
+int run_chase(const ConsoleOptions& options, const StreamSink& send_stream) {
     const std::optional<control::Chase> chase = control::parse_chase(options.chase);
     if (!chase) return failure("--chase: \"" + options.chase + "\" is not figure8, gobo, color or wave");
     auto show = io::load_show(options.show);
@@ -116,13 +134,13 @@ int run_chase(const ConsoleOptions& options, const std::string& host, int port) 
         "chase " + std::string(control::chase_name(*chase)), *chosen,
         [&](double t) { return control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t); },
         options.seconds};
-    return send_stream(show->rig, std::move(stream), host, port);
+    return send_stream(*show, std::move(stream));
 }
 
 // The cue list played console-side: its replay timeline (GO to the first cue, each next one
 // once the last is complete and has held 2 s, follows by themselves), the fades computed here
 // and every fixture's mode sent at 44 Hz.
-int run_play(const ConsoleOptions& options, const std::string& host, int port) {
+int run_play(const ConsoleOptions& options, const StreamSink& send_stream) {
     auto show = io::load_show(options.show);
     if (!show) return failure(show.error().message);
     auto list = io::load_cues(options.play, show->rig);
@@ -144,14 +162,37 @@ int run_play(const ConsoleOptions& options, const std::string& host, int port) {
         return looks;
     };
     const double duration = options.seconds > 0 ? options.seconds : timeline.end_s;
-    return send_stream(show->rig, {"play " + options.play.filename().string(), *chosen, looks, duration}, host,
-                       port);
+    return send_stream(*show, {"play " + options.play.filename().string(), *chosen, looks, duration});
+}
+
+// Art-Net and sACN: the chase or the cue list as whole universes.
+int run_dmx_console(const ConsoleOptions& options) {
+    control::DmxDestination destination;
+    destination.protocol = options.protocol == "artnet" ? control::Protocol::artnet : control::Protocol::sacn;
+    destination.priority = options.priority;
+    destination.source_name = options.source_name;
+    if (!options.connect.empty()) {
+        const auto endpoint = control::parse_endpoint(options.connect);
+        if (!endpoint) return failure("--connect: " + endpoint.error().message);
+        destination.host = endpoint->first;
+        destination.port = endpoint->second;
+    }
+    if (options.chase.empty() == options.play.empty())
+        return failure("console --protocol " + options.protocol + ": give --chase or --play (--set, --go, --back and "
+                       "--snapshot are Modbus's)");
+    if (!options.set.empty() || options.go || options.back || options.snapshot)
+        return failure("console --protocol " + options.protocol + ": --set, --go, --back and --snapshot are Modbus's");
+    const StreamSink sink = [&](const Show& show, control::SenderStream stream) {
+        return send_dmx(show.rig, show.fixture_states, std::move(stream), destination);
+    };
+    return options.play.empty() ? run_chase(options, sink) : run_play(options, sink);
 }
 
 }  // namespace
 
 int run_console(const ConsoleOptions& options) {
-    const auto endpoint = control::parse_endpoint(options.connect);
+    if (options.protocol != "modbus") return run_dmx_console(options);
+    const auto endpoint = control::parse_endpoint(options.connect.empty() ? "127.0.0.1:1502" : options.connect);
     if (!endpoint) return failure("--connect: " + endpoint.error().message);
     if (!options.chase.empty() && !options.play.empty())
         return failure("console: --chase and --play cannot be combined");
@@ -159,8 +200,10 @@ int run_console(const ConsoleOptions& options) {
         if (!options.set.empty() || options.go || options.back || options.snapshot)
             return failure(std::string("console: ") + (options.play.empty() ? "--chase" : "--play") +
                            " cannot be combined with --set, --go, --back or --snapshot");
-        return options.play.empty() ? run_chase(options, endpoint->first, endpoint->second)
-                                    : run_play(options, endpoint->first, endpoint->second);
+        const StreamSink sink = [&](const Show& show, control::SenderStream stream) {
+            return send_modbus(show.rig, std::move(stream), endpoint->first, endpoint->second);
+        };
+        return options.play.empty() ? run_chase(options, sink) : run_play(options, sink);
     }
     if (!options.fixtures.empty() || options.seconds > 0)
         return failure("console: --fixtures and --seconds need --chase or --play");

@@ -31,7 +31,7 @@ struct FrameSizeValidator : CLI::Validator {
     }
 };
 
-// The server's options, the same on `previs serve` and the window.
+// The network's options (Modbus TCP, Art-Net, sACN), the same on `previs serve` and the window.
 void add_network_options(CLI::App* app, previs::app::NetworkOptions& network) {
     using previs::app::number_in, previs::app::whole_number_in;
     app->add_option("--listen", network.listen,
@@ -40,7 +40,16 @@ void add_network_options(CLI::App* app, previs::app::NetworkOptions& network) {
     app->add_option("--allow", network.allow, "Only peers in this IPv4 network, A.B.C.D/N (repeatable)")
         ->take_all()
         ->allow_extra_args(false);
-    app->add_flag("!--no-network", network.enabled, "No Modbus TCP server");
+    app->add_flag("!--no-network", network.enabled, "No Modbus TCP server, no Art-Net, no sACN");
+    app->add_option("--artnet", network.artnet,
+                    "Art-Net port-address NET:SUB:UNI drives previs universe U: NET:SUB:UNI=U (repeatable)")
+        ->take_all()
+        ->allow_extra_args(false);
+    app->add_option("--sacn", network.sacn, "sACN (E1.31) universes U or U-V, the same previs universes (repeatable)")
+        ->take_all()
+        ->allow_extra_args(false);
+    app->add_option("--dmx-interface", network.dmx_interface,
+                    "Art-Net and sACN: the IPv4 address of the interface listened on (default loopback)");
     app->add_option("--network-timeout", network.timeout_s, "Seconds after which a universe's silence counts")
         ->check(number_in(0.1, 3600));
     app->add_option("--idle-timeout", network.idle_timeout_s,
@@ -122,6 +131,9 @@ int main(int argc, char** argv) {
     bench_cmd->add_flag("--network", bench.network,
                         "Time the control network: write-to-snapshot latency, requests/s, frame cost");
     bench_cmd->add_option("--clients", bench.clients, "With --network: console clients")->check(whole_number_in(1, 16));
+    bench_cmd->add_option("--protocol", bench.protocol,
+                          "With --network: Modbus TCP, or Art-Net or sACN (64 universes from two sources)")
+        ->check(CLI::IsMember({"modbus", "artnet", "sacn"}));
 
     bench_cmd->add_flag("--stills", bench.stills,
                         "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
@@ -164,7 +176,7 @@ int main(int argc, char** argv) {
 
     ServeOptions serve;
     std::string serve_size = "1280x720";
-    CLI::App* serve_cmd = cli.add_subcommand("serve", "Headless: the stage follows the Modbus TCP network");
+    CLI::App* serve_cmd = cli.add_subcommand("serve", "Headless: the stage follows the network (Modbus TCP, Art-Net, sACN)");
     serve_cmd->add_option("show", serve.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
     add_network_options(serve_cmd, serve.network);
     serve_cmd->add_option("--snapshots", serve.snapshots, "Where the SNAPSHOT coil writes snapshot-NNNN.png");
@@ -175,8 +187,15 @@ int main(int argc, char** argv) {
     add_exposure_option(serve_cmd, serve.ev);
 
     ConsoleOptions console;
-    CLI::App* console_cmd = cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes");
-    console_cmd->add_option("--connect", console.connect, "The previs server, HOST:PORT");
+    CLI::App* console_cmd =
+        cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes, or Art-Net or sACN");
+    console_cmd->add_option("--protocol", console.protocol, "What the console speaks")
+        ->check(CLI::IsMember({"modbus", "artnet", "sacn"}));
+    console_cmd->add_option("--connect", console.connect,
+                            "Where to send, HOST:PORT (default: 127.0.0.1:1502 for Modbus, 127.0.0.1:6454 for "
+                            "Art-Net, each universe's multicast group on loopback for sACN)");
+    console_cmd->add_option("--priority", console.priority, "sACN: the packets' priority")->check(whole_number_in(0, 200));
+    console_cmd->add_option("--source-name", console.source_name, "sACN: the source name previs shows");
     console_cmd->add_option("--set", console.set, "Slots to write, UNIVERSE.SLOT=VALUE[,...], e.g. 1.5=255");
     console_cmd->add_flag("--go", console.go, "Press GO");
     console_cmd->add_flag("--back", console.back, "Press BACK");
@@ -211,7 +230,7 @@ int main(int argc, char** argv) {
         if (bench.stills && bench_cmd->count("--size") == 0) bench_size = "1920x1080";
         bench.size = *parse_frame_size(bench_size);
         if (bench.show.empty()) bench.show = demo_show();
-        if (bench.network) return run_bench_network(bench);
+        if (bench.network) return bench.protocol == "modbus" ? run_bench_network(bench) : run_bench_dmx(bench);
         return bench.stills ? run_bench_stills(bench) : run_bench(bench);
     }
     if (*replay_cmd) {

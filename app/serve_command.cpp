@@ -1,7 +1,8 @@
-// `previs serve`: headless, the stage following the network. The server's I/O thread owns the
-// sockets; this loop copies the universes once per frame, steps the stage as the window does (the
+// `previs serve`: headless, the stage following the network. The Modbus server's and the Art-Net /
+// sACN input's I/O threads own the sockets; this loop copies the universes once per frame, steps the stage as the window does (the
 // GO, BACK and RELEASE coils drive the cue playback, the heads move at their types' speeds),
 // renders, and answers the SNAPSHOT coil with a PNG of the look.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "headless.hpp"
 #include "stop_signal.hpp"
 #include "previs/control/frame_step.hpp"
+#include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
@@ -41,6 +43,24 @@ Result<std::optional<control::ServerOptions>> network_server_options(const Netwo
     return std::optional{std::move(*server_options)};
 }
 
+Result<std::optional<control::NetInputOptions>> network_input_options(const NetworkOptions& options) {
+    if (!options.enabled || (options.artnet.empty() && options.sacn.empty())) return std::nullopt;
+    control::NetInputOptions input;
+    input.interface = options.dmx_interface;
+    for (const std::string& text : options.artnet) {
+        auto port = control::parse_artnet_port(text);
+        if (!port) return std::unexpected(port.error());
+        input.map.artnet.push_back(*port);
+    }
+    for (const std::string& text : options.sacn) {
+        auto universes = control::parse_sacn_universes(text);
+        if (!universes) return std::unexpected(universes.error());
+        for (const int u : *universes)
+            if (std::ranges::find(input.map.sacn, u) == input.map.sacn.end()) input.map.sacn.push_back(u);
+    }
+    return std::optional{std::move(input)};
+}
+
 StageSettings stage_settings(const NetworkOptions& options) {
     return {.network_timeout = std::chrono::duration<double>(options.timeout_s),
             .on_silence = options.release_on_silence ? Silence::release : Silence::hold};
@@ -49,6 +69,8 @@ StageSettings stage_settings(const NetworkOptions& options) {
 int run_serve(const ServeOptions& options) {
     const auto server_options = network_server_options(options.network);
     if (!server_options) return failure(server_options.error().message);
+    const auto input_options = network_input_options(options.network);
+    if (!input_options) return failure(input_options.error().message);
     if (!options.snapshots.empty() && !std::filesystem::is_directory(options.snapshots))
         return failure("--snapshots: " + options.snapshots.string() + ": not a directory");
     auto headless = open_headless(options.show, options.ev);
@@ -65,6 +87,13 @@ int run_serve(const ServeOptions& options) {
         std::cout << "listening on " << server->address() << std::endl;
     } else {
         std::cout << "network off" << std::endl;
+    }
+    std::unique_ptr<control::NetInput> input;
+    if (*input_options) {
+        auto started = control::NetInput::start(**input_options);
+        if (!started) return failure(started.error().message);
+        input = std::move(*started);
+        std::cout << "listening for " << input->description() << std::endl;
     }
 
     const StopOnSignal stop;
@@ -89,7 +118,9 @@ int run_serve(const ServeOptions& options) {
         const auto frame_start = Clock::now();
         // Presses first, then the universes: a snapshot shows every write sent before its press.
         const std::vector<control::Coil> presses = server ? server->take_presses() : std::vector<control::Coil>{};
-        const std::vector<Universe> universes = server ? server->snapshot() : std::vector<Universe>{};
+        const std::vector<Universe> universes =
+            control::latest_universes(server ? server->snapshot() : std::vector<Universe>{},
+                                      input ? input->snapshot() : std::vector<Universe>{});
         const double t = std::chrono::duration<double>(frame_start - start).count();
         const control::Frame frame =
             step.step(show, cues, {.presses = presses, .universes = universes, .time_s = t, .now = frame_start});

@@ -19,9 +19,11 @@
 #include "command_line_panel.hpp"
 #include "commands.hpp"
 #include "cue_panel.hpp"
+#include "dmx_input_panel.hpp"
 #include "fixture_panel.hpp"
 #include "orbit_camera.hpp"
 #include "previs/control/frame_step.hpp"
+#include "previs/control/network_state.hpp"
 #include "show_panel.hpp"
 #include "window_layout.hpp"
 #include "previs/control/server.hpp"
@@ -90,14 +92,29 @@ struct PanelState {
     RequestRate rate;
 };
 
-// Listening address or "off", the peers, the request rate, refusals by kind, the idle peers
-// closed, and per universe written the time since its last write (and whether the stage counts
-// it as silent).
-void network_section(const control::Server* server, std::span<const Universe> universes, const Stage& stage,
-                     RequestRate& rate) {
+// Per universe written (by any protocol), the time since its last write and whether the stage
+// counts it as silent.
+void universe_ages(std::span<const Universe> universes, const Stage& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    const double timeout = stage.settings().network_timeout.count();
+    const char* silent = stage.settings().on_silence == Silence::hold ? "silent, held" : "silent, released";
+    for (std::size_t u = 0; u < universes.size(); ++u) {
+        if (universes[u].updated == std::chrono::steady_clock::time_point{}) continue;
+        const double ago = std::chrono::duration<double>(now - universes[u].updated).count();
+        ImGui::Text("universe %zu: %.1f s ago%s%s", u + 1, ago, ago > timeout ? ", " : "", ago > timeout ? silent : "");
+    }
+}
+
+// Art-Net and sACN (dmx_input_section); then the Modbus listening address or "off", the peers,
+// the request rate, refusals by kind, the idle peers closed; and per universe written the time
+// since its last write (and whether the stage counts it as silent).
+void network_section(const control::Server* server, const control::NetInput* input,
+                     std::span<const Universe> universes, const Stage& stage, RequestRate& rate) {
     section("Network");
+    dmx_input_section(input);
     if (!server) {
-        ImGui::TextUnformatted("off");
+        ImGui::TextUnformatted("Modbus TCP: off");
+        universe_ages(universes, stage);
         return;
     }
     const control::ServerStats stats = server->stats();
@@ -120,17 +137,12 @@ void network_section(const control::Server* server, std::span<const Universe> un
                        count(stats.evicted));
     if (stats.accept_backoffs > 0)
         ImGui::TextWrapped("out of file descriptors: the listener rested %llu times", count(stats.accept_backoffs));
-    const double timeout = stage.settings().network_timeout.count();
-    const char* silent = stage.settings().on_silence == Silence::hold ? "silent, held" : "silent, released";
-    for (std::size_t u = 0; u < universes.size(); ++u) {
-        if (universes[u].updated == std::chrono::steady_clock::time_point{}) continue;
-        const double ago = std::chrono::duration<double>(now - universes[u].updated).count();
-        ImGui::Text("universe %zu: %.1f s ago%s%s", u + 1, ago, ago > timeout ? ", " : "", ago > timeout ? silent : "");
-    }
+    universe_ages(universes, stage);
 }
 
 void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
-           const control::Server* server, std::span<const Universe> universes, const Stage& stage) {
+           const control::Server* server, const control::NetInput* input, std::span<const Universe> universes,
+           const Stage& stage) {
     ImGui::Text("%.2f ms / frame (%.0f fps)", state.frame_ms, state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f);
     ImGui::TextDisabled("%s", renderer_name.c_str());
     section("Camera");
@@ -156,7 +168,7 @@ void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::s
         ImGui::SliderInt("of fixture", &state.debug_spot, 0, int(spot_count) - 1,
                          show.rig.fixtures[i].name.c_str());
     }
-    network_section(server, universes, stage, state.rate);
+    network_section(server, input, universes, stage, state.rate);
 }
 
 int failure(const std::string& message) {
@@ -182,6 +194,8 @@ int run_window(const WindowOptions& options) {
     if (auto library = io::add_gobo_library(*show); !library) return failure(library.error().message);
     const auto server_options = network_server_options(options.network);
     if (!server_options) return failure(server_options.error().message);
+    const auto input_options = network_input_options(options.network);
+    if (!input_options) return failure(input_options.error().message);
 
     auto window = gl::WindowContext::create("previs - " + options.show.filename().string());
     if (!window) return failure(window.error().message);
@@ -216,6 +230,15 @@ int run_window(const WindowOptions& options) {
             std::cout << "listening on " << server->address() << std::endl;
         } else {
             std::cerr << "previs: " << started.error().message << " (the window runs without the network)\n";
+        }
+    }
+    std::unique_ptr<control::NetInput> input;
+    if (*input_options) {
+        if (auto started = control::NetInput::start(**input_options); started) {
+            input = std::move(*started);
+            std::cout << "listening for " << input->description() << std::endl;
+        } else {
+            std::cerr << "previs: " << started.error().message << " (the window runs without Art-Net and sACN)\n";
         }
     }
     CuePanelState cues;
@@ -255,16 +278,15 @@ int run_window(const WindowOptions& options) {
         std::vector<control::Coil> presses;
         // Before anything reads the rig.
         if (edit_rig(*show, rig, cues, step, fixtures, *renderer, now)) show_panel_state.changes.changed(now);
-        if (server) {
-            presses = server->take_presses();
-            universes = server->snapshot();
-        }
+        if (server) presses = server->take_presses();
+        universes = control::latest_universes(server ? server->snapshot() : std::vector<Universe>{},
+                                              input ? input->snapshot() : std::vector<Universe>{});
         const control::Frame stepped = step.step(*show, cues.session.list(),
                                                  {.presses = presses, .universes = universes, .time_s = time_s,
                                                   .now = now, .instant = fixtures.instant_moves});
         Stage& stage = step.stage();
         if (layout.begin(Dock::left, "previs")) {
-            panel(*show, state, orbit, renderer_name, server.get(), universes, stage);
+            panel(*show, state, orbit, renderer_name, server.get(), input.get(), universes, stage);
             section("Show");
             show_panel(*show, show_panel_state, stepped.atmosphere, now);
             section("Command");

@@ -99,10 +99,16 @@ add_dependencies(control_tests previs)
 gtest_discover_tests(control_tests TEST_PREFIX "control.")
 
 # Art-Net and sACN: the packets, their refusals and the merge of sources from literal bytes; the
-# input over loopback on ephemeral ports.
-add_executable(network_tests NetworkPacketTest.cpp NetworkInputTest.cpp)
+# input over loopback on ephemeral ports, the console's Art-Net and sACN sender into it.
+add_executable(network_tests NetworkPacketTest.cpp NetworkInputTest.cpp DmxSenderTest.cpp)
 target_link_libraries(network_tests PRIVATE previs::control GTest::gtest_main)
 gtest_discover_tests(network_tests TEST_PREFIX "network.")
+
+# OLA's own E1.31 sender (olad, driven through libola's client) as the console over the network.
+pkg_check_modules(OLA REQUIRED IMPORTED_TARGET libola)
+add_executable(ola_tests OlaLoopbackTest.cpp)
+target_link_libraries(ola_tests PRIVATE previs::control PkgConfig::OLA GTest::gtest_main)
+gtest_discover_tests(ola_tests TEST_PREFIX "ola." PROPERTIES RUN_SERIAL TRUE)
 
 # Benchmarks, not tests: run by hand (build/tests/playback_bench).
 find_package(benchmark REQUIRED)

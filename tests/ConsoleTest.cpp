@@ -5,7 +5,10 @@
 // fixtures named, count refusals, and reconnect when the server goes and comes back.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <poll.h>
+#include <sys/socket.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,6 +29,7 @@
 
 #include "loopback_server.hpp"
 #include "previs/control/client.hpp"
+#include "previs/control/net_input.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/fixture_numbers.hpp"
@@ -617,6 +621,162 @@ TEST(Serve, ASnapshotOnceTheHeadsHaveArrivedIsTheCuesStill) {
     EXPECT_TRUE(same) << "no snapshot of serve equals the still of cue 1";
     EXPECT_EQ(serve.interrupt_and_wait(), 0);
     std::filesystem::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Art-Net and sACN: `previs serve` following them, `previs console --protocol artnet|sacn`
+
+// A console's UDP socket; multicast goes out on loopback.
+struct UdpConsole {
+    int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    UdpConsole() {
+        in_addr loopback{htonl(INADDR_LOOPBACK)};
+        ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_IF, &loopback, sizeof loopback);
+    }
+    ~UdpConsole() { ::close(fd); }
+    void send(const std::vector<std::uint8_t>& packet, std::uint32_t to, int port) const {
+        sockaddr_in address{};
+        address.sin_family = AF_INET;
+        address.sin_port = htons(static_cast<std::uint16_t>(port));
+        address.sin_addr.s_addr = htonl(to);
+        ::sendto(fd, packet.data(), packet.size(), 0, reinterpret_cast<sockaddr*>(&address), sizeof address);
+    }
+};
+
+// Every fixture of `universe` at its channels' defaults with the dimmer at `value`.
+std::vector<std::uint8_t> dimmers_at(const Show& show, int universe, std::uint8_t value) {
+    std::vector<std::uint8_t> slots(kSlotsPerUniverse, 0);
+    for (const Fixture& f : show.rig.fixtures) {
+        if (f.universe != universe) continue;
+        const DmxMode* mode = show.rig.types[f.type].find_mode(f.mode);
+        for (const DmxChannel& c : mode->channels) {
+            const std::uint32_t v = c.attribute == Attribute::Dimmer ? (c.fine ? value * 257u : value) : c.default_value;
+            const std::size_t at = static_cast<std::size_t>(f.address - 1);
+            if (c.fine) {
+                slots[at + static_cast<std::size_t>(c.coarse)] = static_cast<std::uint8_t>(v >> 8);
+                slots[at + static_cast<std::size_t>(*c.fine)] = static_cast<std::uint8_t>(v & 0xFF);
+            } else {
+                slots[at + static_cast<std::size_t>(c.coarse)] = static_cast<std::uint8_t>(v);
+            }
+        }
+    }
+    return slots;
+}
+
+// Universe 1 over Art-Net (port-address 0:0:0), universe 2 over sACN multicast; the SNAPSHOT coil
+// pressed over Modbus once two frames have begun after the packets went out.
+TEST(Serve, ArtNetAndSacnMoveTheStage) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("previs-serve-dmx-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    auto show = io::load_show(kDemoShow);
+    ASSERT_TRUE(show) << show.error().message;
+    PrevisProcess serve("serve", {kDemoShow, "--listen", "127.0.0.1:0", "--artnet", "0:0:0=1", "--sacn", "2",
+                                  "--snapshots", dir.string(), "--size", "160x90"});
+    const std::string listening = serve.line();
+    ASSERT_EQ(listening.rfind("listening on 127.0.0.1:", 0), 0u) << listening;
+    EXPECT_EQ(serve.line(), "listening for Art-Net on 127.0.0.1:6454 (0:0:0=1), sACN on 127.0.0.1:5568 (2)");
+    auto client = Client::connect("127.0.0.1", std::stoi(listening.substr(listening.rfind(':') + 1)), 5000);
+    ASSERT_TRUE(client) << client.error().message;
+    const UdpConsole console;
+    std::uint8_t sequence = 0;
+    const auto dimmers_and_snapshot = [&](std::uint8_t value) {
+        console.send(art_dmx({0, 0, 0}, 0, dimmers_at(*show, 1, value)), INADDR_LOOPBACK, kArtNetPort);
+        SacnData data;
+        data.source_name = "test console";
+        data.universe = 2;
+        data.sequence = ++sequence;
+        data.slots = dimmers_at(*show, 2, value);
+        console.send(sacn_packet(data), sacn_multicast_group(2), kSacnPort);
+        const auto frames = [&] { return (*client->read_input_registers(0, 1))[0]; };
+        const int first = frames();
+        EXPECT_TRUE(eventually([&] { return frames() >= first + 2; }));
+        EXPECT_TRUE(client->press(Coil::snapshot));
+        return serve.line();
+    };
+    const std::string bright = dimmers_and_snapshot(255);
+    EXPECT_EQ(bright, (dir / "snapshot-0001.png").string());
+    const std::string dark = dimmers_and_snapshot(0);
+    EXPECT_EQ(dark, (dir / "snapshot-0002.png").string());
+    EXPECT_GT(mean_level(bright), mean_level(dark) + 0.005);
+    EXPECT_EQ(serve.interrupt_and_wait(), 0);
+    std::filesystem::remove_all(dir);
+}
+
+std::unique_ptr<NetInput> start_input(UniverseMap map) {
+    NetInputOptions options;
+    options.map = std::move(map);
+    options.artnet_port = 0;
+    options.sacn_port = 0;
+    auto input = NetInput::start(options);
+    if (!input) {
+        ADD_FAILURE() << input.error().message;
+        return nullptr;
+    }
+    return std::move(*input);
+}
+
+TEST(ConsoleDmx, SacnChaseReachesTheInputAndEndsItsStream) {
+    const auto input = start_input({.artnet = {}, .sacn = {1, 2}});
+    ASSERT_TRUE(input);
+    const std::string where = "127.0.0.1:" + std::to_string(input->sacn_port());
+    const ConsoleRun run = run_console("--protocol sacn --priority 150 --source-name 'desk A' --chase wave "
+                                       "--fixtures 101-102 --seconds 0.5 --show " + kDemoShow + " --connect " + where);
+    ASSERT_EQ(run.status, 0) << run.output;
+    const std::vector<std::string> lines = lines_of(run.output);
+    ASSERT_EQ(lines.size(), 2u) << run.output;
+    EXPECT_EQ(lines[0], "chase wave: 2 fixtures (101-102) in universe 1 at 44 Hz over sACN to " + where);
+    const int frames = frames_of(lines[1], "wave");
+    EXPECT_GT(frames, 0) << lines[1];
+    EXPECT_LE(frames, 22) << lines[1];
+    EXPECT_EQ(lines[1], "chase wave stopped: " + std::to_string(frames) + " frames, " + std::to_string(frames + 3) +
+                            " packets over sACN, 0 failed");
+    ASSERT_TRUE(eventually([&] { return input->stats().terminated == 1; }));
+    EXPECT_EQ(input->stats().applied, static_cast<std::uint64_t>(frames));
+    EXPECT_EQ(input->snapshot()[0].priority, 150);
+    EXPECT_EQ(input->snapshot()[1].updated, Universe{}.updated);  // universe 2 holds no fixture chased
+    EXPECT_TRUE(input->sources().empty());  // the stream ended: dropped at once
+}
+
+TEST(ConsoleDmx, ArtNetFigureEightMovesTheFixture) {
+    auto show = io::load_show(kDemoShow);
+    ASSERT_TRUE(show) << show.error().message;
+    const auto input = start_input({.artnet = {{{0, 0, 0}, 1}}, .sacn = {}});
+    ASSERT_TRUE(input);
+    const std::string where = "127.0.0.1:" + std::to_string(input->artnet_port());
+    const ConsoleRun run = run_console("--protocol artnet --chase figure8 --fixtures 101 --seconds 1 --show " +
+                                       kDemoShow + " --connect " + where);
+    ASSERT_EQ(run.status, 0) << run.output;
+    const std::vector<std::string> lines = lines_of(run.output);
+    ASSERT_EQ(lines.size(), 2u) << run.output;
+    EXPECT_EQ(lines[0], "chase figure8: 1 fixture (101) in universe 1 at 44 Hz over Art-Net to port-address 0:0:0 at " +
+                            where);
+    const int frames = frames_of(lines[1], "figure8");
+    ASSERT_TRUE(eventually([&] { return input->stats().applied == static_cast<std::uint64_t>(frames); }));
+    Stage stage(show->fixture_states);
+    follow_network(show->rig, input->snapshot(), stage);
+    const std::vector<FixtureState> states = stage.resolve(Stage::Clock::now());
+    for (std::size_t i = 0; i < show->rig.fixtures.size(); ++i) {
+        const Fixture& f = show->rig.fixtures[i];
+        if (f.universe != 1) continue;
+        if (f.number == 101)
+            EXPECT_GT(std::abs(states[i].pan_deg - show->fixture_states[i].pan_deg), 15.0f);
+        else  // the rest of the universe went out at the show's look
+            EXPECT_NEAR(states[i].pan_deg, show->fixture_states[i].pan_deg, 0.5f) << f.number;
+    }
+}
+
+TEST(ConsoleDmx, ModbusOnlyOptionsAreRefused) {
+    ConsoleRun run = run_console("--protocol sacn --set 1.1=1");
+    EXPECT_NE(run.status, 0);
+    EXPECT_EQ(run.output, "previs: console --protocol sacn: give --chase or --play (--set, --go, --back and "
+                          "--snapshot are Modbus's)\n");
+    run = run_console("--protocol artnet --chase wave --go --show " + kDemoShow);
+    EXPECT_NE(run.status, 0);
+    EXPECT_EQ(run.output, "previs: console --protocol artnet: --set, --go, --back and --snapshot are Modbus's\n");
+    run = run_console("--protocol dmx --chase wave");
+    EXPECT_NE(run.status, 0);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "previs/control/artnet.hpp"
 #include "previs/control/dmx_receiver.hpp"
 #include "previs/control/e131.hpp"
+#include "previs/control/network_state.hpp"
 #include "previs/control/source_merge.hpp"
 
 namespace previs::control {
@@ -393,6 +394,26 @@ TEST(UniverseOptions, ArtNetPortsAndSacnRanges) {
     EXPECT_EQ(parse_sacn_universes("0").error().message, "--sacn: \"0\": universe 0 is not 1..128");
     EXPECT_EQ(parse_sacn_universes("4-2").error().message, "--sacn: \"4-2\": the range ends before it starts");
     EXPECT_EQ(parse_sacn_universes("x").error().message, "--sacn: \"x\": expected U or U-V, e.g. 1 or 1-4");
+}
+
+TEST(LatestUniverses, TheLaterWriteOfEachUniverseWins) {
+    std::vector<Universe> modbus(2), artnet(3);
+    modbus[0].slots[0] = 1;
+    modbus[0].updated = kT0 + 1s;
+    artnet[0].slots[0] = 2;
+    artnet[0].updated = kT0;
+    modbus[1].slots[0] = 3;
+    modbus[1].updated = kT0;
+    artnet[1].slots[0] = 4;
+    artnet[1].updated = kT0 + 2s;
+    artnet[2].slots[0] = 5;
+    const std::vector<Universe> latest = latest_universes(modbus, artnet);
+    ASSERT_EQ(latest.size(), 3u);
+    EXPECT_EQ(latest[0].slots[0], 1);
+    EXPECT_EQ(latest[1].slots[0], 4);
+    EXPECT_EQ(latest[2].slots[0], 5);
+    EXPECT_EQ(latest_universes(artnet, modbus)[1].updated, kT0 + 2s);
+    EXPECT_TRUE(latest_universes({}, {}).empty());
 }
 
 }  // namespace

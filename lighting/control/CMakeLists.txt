@@ -7,6 +7,7 @@ add_library(previs_control
   src/chase.cpp
   src/client.cpp
   src/dmx_receiver.cpp
+  src/dmx_sender.cpp
   src/e131.cpp
   src/frame_step.cpp
   src/net_input.cpp

@@ -20,6 +20,14 @@ void follow_network(const Rig& rig, std::span<const Universe> universes, Stage& 
     }
 }
 
+std::vector<Universe> latest_universes(std::span<const Universe> a, std::span<const Universe> b) {
+    std::vector<Universe> latest(a.size() > b.size() ? a.begin() : b.begin(), a.size() > b.size() ? a.end() : b.end());
+    const std::span<const Universe> shorter = a.size() > b.size() ? b : a;
+    for (std::size_t u = 0; u < shorter.size(); ++u)
+        if (shorter[u].updated > latest[u].updated) latest[u] = shorter[u];
+    return latest;
+}
+
 void press_playback(Playback& playback, Coil coil, double t) {
     switch (coil) {
         case Coil::go: playback.go(t); break;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "previs/control/protocol.hpp"
 #include "previs/core/dmx.hpp"
@@ -17,6 +18,11 @@ namespace previs::control {
 // update time. Fixtures of unwritten universes are left alone. Calling it again with the same
 // universes changes nothing.
 void follow_network(const Rig& rig, std::span<const Universe> universes, Stage& stage);
+
+// The network's universes from its two inputs (the Modbus server, Art-Net and sACN), one source of
+// the stage: per universe the one written last, as if one console had written both. Universe u at
+// index u - 1 of each; the result is as long as the longer.
+std::vector<Universe> latest_universes(std::span<const Universe> a, std::span<const Universe> b);
 
 // The GO, BACK and RELEASE coils as cue playback events at `t`; SNAPSHOT is not playback's and
 // changes nothing.

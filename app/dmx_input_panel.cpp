@@ -1,0 +1,53 @@
+#include "dmx_input_panel.hpp"
+
+#include <imgui.h>
+
+#include <chrono>
+
+namespace previs::app {
+
+void dmx_input_section(const control::NetInput* input) {
+    if (!input) {
+        ImGui::TextUnformatted("Art-Net, sACN: off (--artnet, --sacn)");
+        return;
+    }
+    ImGui::TextWrapped("listening for %s", input->description().c_str());
+    const auto sources = input->sources();
+    const auto now = std::chrono::steady_clock::now();
+    if (sources.empty()) ImGui::TextUnformatted("no sources");
+    if (!sources.empty() && ImGui::BeginTable("dmx sources", 6, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+        for (const char* heading : {"source", "", "universe", "priority", "packets/s", "last"})
+            ImGui::TableSetupColumn(heading);
+        ImGui::TableHeadersRow();
+        for (const control::SourceInfo& s : sources) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(s.name.c_str());
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", s.address.c_str());
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(control::protocol_name(s.protocol));
+            ImGui::TableNextColumn();
+            ImGui::Text("%d", s.universe);
+            ImGui::TableNextColumn();
+            ImGui::Text("%d", s.priority);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.0f", s.packets_per_s);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.1f s ago", std::chrono::duration<double>(now - s.last).count());
+        }
+        ImGui::EndTable();
+    }
+    const control::ReceiverStats stats = input->stats();
+    using count = unsigned long long;
+    ImGui::TextWrapped("%llu packets applied; ArtPoll %llu, ArtSync %llu; timed out %llu, terminated %llu",
+                       count(stats.applied), count(stats.polls), count(stats.syncs), count(stats.timed_out),
+                       count(stats.terminated));
+    ImGui::TextWrapped("refused: malformed %llu, not listened for %llu, out of sequence %llu, too many sources %llu; "
+                       "ignored: preview %llu, other start codes %llu, other interfaces %llu",
+                       count(stats.malformed), count(stats.not_mapped), count(stats.out_of_sequence),
+                       count(stats.sources_refused), count(stats.preview), count(stats.other_start_code),
+                       count(input->other_interface()));
+    if (!stats.last_refusal.empty()) ImGui::TextWrapped("last refused: %s", stats.last_refusal.c_str());
+}
+
+}  // namespace previs::app
