@@ -124,6 +124,19 @@ TEST(NetInput, SacnByMulticastForTheJoinedGroupsAndByUnicast) {
     EXPECT_EQ(input->sources()[0].packets, 2u);
 }
 
+TEST(NetInput, SacnJoinsMoreGroupsThanOneSocketMay) {
+    UniverseMap map;
+    for (int u = 1; u <= 64; ++u) map.sacn.push_back(u);
+    const auto input = start_input(map);
+    ASSERT_TRUE(input);
+    const Console console;
+    for (const int u : {1, 20, 21, 64}) console.send(sacn_to(u, static_cast<std::uint8_t>(u), 1), sacn_multicast_group(u), input->sacn_port());
+    ASSERT_TRUE(wait_for([&] { return input->stats().applied == 4; }));
+    EXPECT_EQ(input->snapshot()[20].slots[0], 21);
+    EXPECT_EQ(input->snapshot()[63].slots[0], 64);
+    EXPECT_EQ(input->description(), "sACN on 127.0.0.1:" + std::to_string(input->sacn_port()) + " (1-64)");
+}
+
 TEST(NetInput, AnInterfaceNoneHasIsRefused) {
     NetInputOptions options;
     options.interface = "10.9.9.9";

@@ -27,6 +27,9 @@ using Clock = std::chrono::steady_clock;
 // How often the I/O thread wakes without traffic, to drop silent sources (a tenth of E1.31's
 // 2.5 s, so a source is gone within 2.6 s).
 constexpr int kExpireEveryMs = 100;
+// Linux lets one socket join this many multicast groups (net.ipv4.igmp_max_memberships, 20 by
+// default); more universes take more sockets on the same port.
+constexpr std::size_t kGroupsPerSocket = 20;
 // Datagrams read from one socket per wake-up, so that a flood on one protocol cannot starve the other.
 constexpr int kBurst = 64;
 
@@ -94,7 +97,8 @@ std::string universe_list_text(std::vector<int> universes) {
 struct NetInput::Impl {
     NetInputOptions options;
     unsigned ifindex = 0;
-    Socket artnet, sacn;
+    Socket artnet;
+    std::vector<Socket> sacn;  // kGroupsPerSocket universes' groups each, all on one port
     Fd wake_read, wake_write;
 
     mutable std::mutex mutex;  // guards the receiver and the count; held only to apply or copy
@@ -125,16 +129,18 @@ Result<std::unique_ptr<NetInput>> NetInput::start(NetInputOptions options) {
         if (!s) return std::unexpected(s.error());
         impl->artnet = std::move(*s);
     }
-    if (!options.map.sacn.empty()) {
-        auto s = open_socket("sACN", options.sacn_port);
+    for (std::size_t first = 0; first < options.map.sacn.size(); first += kGroupsPerSocket) {
+        auto s = open_socket("sACN", impl->sacn.empty() ? options.sacn_port : impl->sacn.front().port);
         if (!s) return std::unexpected(s.error());
-        impl->sacn = std::move(*s);
-        for (const int u : options.map.sacn) {
+        impl->sacn.push_back(std::move(*s));
+        const std::size_t last = std::min(first + kGroupsPerSocket, options.map.sacn.size());
+        for (std::size_t i = first; i < last; ++i) {
+            const int u = options.map.sacn[i];
             ip_mreqn join{};
             join.imr_multiaddr.s_addr = htonl(sacn_multicast_group(u));
             join.imr_address = address;
             join.imr_ifindex = static_cast<int>(ifindex);
-            if (::setsockopt(impl->sacn.fd.get(), IPPROTO_IP, IP_ADD_MEMBERSHIP, &join, sizeof join) != 0)
+            if (::setsockopt(impl->sacn.back().fd.get(), IPPROTO_IP, IP_ADD_MEMBERSHIP, &join, sizeof join) != 0)
                 return fail("sACN universe " + std::to_string(u) + ": joining its multicast group on " +
                             options.interface + ": " + lowercase_first(std::strerror(errno)));
         }
@@ -156,7 +162,7 @@ NetInput::~NetInput() {
 }
 
 int NetInput::artnet_port() const { return impl_->artnet.port; }
-int NetInput::sacn_port() const { return impl_->sacn.port; }
+int NetInput::sacn_port() const { return impl_->sacn.empty() ? 0 : impl_->sacn.front().port; }
 
 std::string NetInput::description() const {
     const UniverseMap& map = impl_->options.map;
@@ -199,13 +205,16 @@ void NetInput::Impl::run(std::stop_token stop) {
         const char byte = 1;
         [[maybe_unused]] const auto n = ::write(wake_write.get(), &byte, 1);
     });
-    // A negative descriptor is one poll() leaves out: the protocol that is off.
-    pollfd fds[3] = {{wake_read.get(), POLLIN, 0}, {artnet.fd.get(), POLLIN, 0}, {sacn.fd.get(), POLLIN, 0}};
+    // A negative descriptor is one poll() leaves out: Art-Net when it is off.
+    std::vector<pollfd> fds{{wake_read.get(), POLLIN, 0}, {artnet.fd.get(), POLLIN, 0}};
+    for (const Socket& s : sacn) fds.push_back({s.fd.get(), POLLIN, 0});
     while (!stop.stop_requested()) {
-        if (::poll(fds, 3, kExpireEveryMs) < 0 && errno != EINTR) std::this_thread::sleep_for(std::chrono::milliseconds(kExpireEveryMs));
+        if (::poll(fds.data(), fds.size(), kExpireEveryMs) < 0 && errno != EINTR)
+            std::this_thread::sleep_for(std::chrono::milliseconds(kExpireEveryMs));
         if (fds[0].revents) break;
         if (fds[1].revents & POLLIN) drain(artnet, Protocol::artnet);
-        if (fds[2].revents & POLLIN) drain(sacn, Protocol::sacn);
+        for (std::size_t i = 0; i < sacn.size(); ++i)
+            if (fds[2 + i].revents & POLLIN) drain(sacn[i], Protocol::sacn);
         const auto now = options.clock();
         std::lock_guard lock(mutex);
         receiver.expire(now);

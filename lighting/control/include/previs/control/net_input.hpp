@@ -5,7 +5,8 @@
 // Each socket is bound to the wildcard address, because broadcast (Art-Net) and multicast (sACN)
 // datagrams arrive only there, and keeps only what arrives on the chosen interface (IP_PKTINFO):
 // by default loopback, so nothing from another interface is applied or answered. sACN joins the
-// multicast group of every configured universe on that interface, and takes unicast too.
+// multicast group of every configured universe on that interface (20 a socket, Linux's default
+// limit, so more universes take more sockets on the one port), and takes unicast too.
 #pragma once
 
 #include <chrono>
