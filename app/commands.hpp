@@ -71,9 +71,11 @@ StageSettings stage_settings(const NetworkOptions& options);
 // it. Starting it (and what a failed start means) is the caller's.
 Result<std::optional<control::ServerOptions>> network_server_options(const NetworkOptions& options);
 
-// Art-Net and sACN input as those options describe it, nullopt when neither protocol is asked
-// for (or --no-network); a bad option is one line naming it.
-Result<std::optional<control::NetInputOptions>> network_input_options(const NetworkOptions& options);
+// Art-Net and sACN input as the show's dmx_input and those options describe it (the options add
+// to the show's), nullopt when neither asks for either protocol (or --no-network); a bad option
+// is one line naming it.
+Result<std::optional<control::NetInputOptions>> network_input_options(const NetworkOptions& options,
+                                                                      const DmxInput& show_input);
 
 struct WindowOptions {
     std::filesystem::path show;

@@ -43,21 +43,29 @@ Result<std::optional<control::ServerOptions>> network_server_options(const Netwo
     return std::optional{std::move(*server_options)};
 }
 
-Result<std::optional<control::NetInputOptions>> network_input_options(const NetworkOptions& options) {
-    if (!options.enabled || (options.artnet.empty() && options.sacn.empty())) return std::nullopt;
+Result<std::optional<control::NetInputOptions>> network_input_options(const NetworkOptions& options,
+                                                                      const DmxInput& show_input) {
     control::NetInputOptions input;
     input.interface = options.dmx_interface;
+    const auto add_artnet = [&](const control::ArtNetPort& port) {
+        if (std::ranges::find(input.map.artnet, port) == input.map.artnet.end()) input.map.artnet.push_back(port);
+    };
+    const auto add_sacn = [&](int u) {
+        if (std::ranges::find(input.map.sacn, u) == input.map.sacn.end()) input.map.sacn.push_back(u);
+    };
+    for (const ArtNetRoute& r : show_input.artnet) add_artnet({{r.net, r.sub_net, r.universe}, r.previs_universe});
+    for (const int u : show_input.sacn) add_sacn(u);
     for (const std::string& text : options.artnet) {
         auto port = control::parse_artnet_port(text);
         if (!port) return std::unexpected(port.error());
-        input.map.artnet.push_back(*port);
+        add_artnet(*port);
     }
     for (const std::string& text : options.sacn) {
         auto universes = control::parse_sacn_universes(text);
         if (!universes) return std::unexpected(universes.error());
-        for (const int u : *universes)
-            if (std::ranges::find(input.map.sacn, u) == input.map.sacn.end()) input.map.sacn.push_back(u);
+        for (const int u : *universes) add_sacn(u);
     }
+    if (!options.enabled || (input.map.artnet.empty() && input.map.sacn.empty())) return std::nullopt;
     return std::optional{std::move(input)};
 }
 
@@ -69,14 +77,14 @@ StageSettings stage_settings(const NetworkOptions& options) {
 int run_serve(const ServeOptions& options) {
     const auto server_options = network_server_options(options.network);
     if (!server_options) return failure(server_options.error().message);
-    const auto input_options = network_input_options(options.network);
-    if (!input_options) return failure(input_options.error().message);
     if (!options.snapshots.empty() && !std::filesystem::is_directory(options.snapshots))
         return failure("--snapshots: " + options.snapshots.string() + ": not a directory");
     auto headless = open_headless(options.show, options.ev);
     if (!headless) return failure(headless.error().message);
     const Show& show = headless->show;
     if (show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
+    const auto input_options = network_input_options(options.network, show.dmx_input);
+    if (!input_options) return failure(input_options.error().message);
 
     // --no-network: the show's own look, rendered as the network would drive it.
     std::unique_ptr<control::Server> server;

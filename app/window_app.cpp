@@ -194,7 +194,7 @@ int run_window(const WindowOptions& options) {
     if (auto library = io::add_gobo_library(*show); !library) return failure(library.error().message);
     const auto server_options = network_server_options(options.network);
     if (!server_options) return failure(server_options.error().message);
-    const auto input_options = network_input_options(options.network);
+    const auto input_options = network_input_options(options.network, show->dmx_input);
     if (!input_options) return failure(input_options.error().message);
 
     auto window = gl::WindowContext::create("previs - " + options.show.filename().string());

@@ -704,6 +704,24 @@ TEST(Serve, ArtNetAndSacnMoveTheStage) {
     std::filesystem::remove_all(dir);
 }
 
+TEST(Serve, TheShowsDmxInputAndTheCommandLineAddUp) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("previs-serve-map-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "show.json") << R"({"venue": ")" PREVIS_SOURCE_DIR R"(/venues/demo/venue.json",
+        "dmx_input": {"artnet": [{"universe": 1, "previs_universe": 3}], "sacn": [2]}})";
+    PrevisProcess serve("serve", {(dir / "show.json").string(), "--listen", "127.0.0.1:0", "--sacn", "1-2",
+                                  "--size", "160x90"});
+    EXPECT_EQ(serve.line().rfind("listening on 127.0.0.1:", 0), 0u);
+    EXPECT_EQ(serve.line(), "listening for Art-Net on 127.0.0.1:6454 (0:0:1=3), sACN on 127.0.0.1:5568 (1-2)");
+    EXPECT_EQ(serve.interrupt_and_wait(), 0);
+    PrevisProcess bad("serve", {(dir / "show.json").string(), "--listen", "127.0.0.1:0", "--artnet", "0:0:16=1"}, true);
+    EXPECT_EQ(bad.line(), "previs: --artnet: \"0:0:16=1\": universe 16 is not 0..15");
+    EXPECT_NE(bad.wait(), 0);
+    std::filesystem::remove_all(dir);
+}
+
 std::unique_ptr<NetInput> start_input(UniverseMap map) {
     NetInputOptions options;
     options.map = std::move(map);

@@ -476,6 +476,30 @@ TEST_F(IoTest, BadAtmosphereValues) {
     EXPECT_EQ(error(R"({"haze": 10, "haze": 20})"), at + ": duplicate field \"haze\"");
 }
 
+TEST_F(IoTest, BadDmxInputValues) {
+    write_text(dir() / "venue.json", minimal_venue);
+    const auto error = [&](const std::string& input) {
+        write_text(dir() / "show.json", R"({"venue": "venue.json", "dmx_input": )" + input + "}");
+        return load_error(dir() / "show.json");
+    };
+    const std::string at = show_file() + ": dmx_input";
+    EXPECT_EQ(error(R"({"artnet": [{"universe": 16, "previs_universe": 1}]})"),
+              at + ".artnet[0].universe: 16 is out of range [0, 15]");
+    EXPECT_EQ(error(R"({"artnet": [{"sub_net": 16, "universe": 0, "previs_universe": 1}]})"),
+              at + ".artnet[0].sub_net: 16 is out of range [0, 15]");
+    EXPECT_EQ(error(R"({"artnet": [{"net": 128, "universe": 0, "previs_universe": 1}]})"),
+              at + ".artnet[0].net: 128 is out of range [0, 127]");
+    EXPECT_EQ(error(R"({"artnet": [{"universe": 0, "previs_universe": 129}]})"),
+              at + ".artnet[0].previs_universe: 129 is out of range [1, 128]");
+    EXPECT_EQ(error(R"({"artnet": [{"universe": 0}]})"), at + ".artnet[0]: missing field \"previs_universe\"");
+    EXPECT_EQ(error(R"({"artnet": [{"universe": 0, "previs_universe": 1, "port": 2}]})"),
+              at + ".artnet[0]: unknown field \"port\"");
+    EXPECT_EQ(error(R"({"sacn": [1, 0]})"), at + ".sacn[1]: 0 is out of range [1, 128]");
+    EXPECT_EQ(error(R"({"sacn": [2, 2]})"), at + ".sacn[1]: universe 2 given twice");
+    EXPECT_EQ(error(R"({"sacn": 2})"), at + ".sacn: expected an array, got 2");
+    EXPECT_EQ(error(R"({"dmx": []})"), at + ": unknown field \"dmx\"");
+}
+
 // Two types whose wheels name one image, built-in or the show's own, load it once.
 TEST_F(IoTest, TypesSharingAGoboLoadItOnce) {
     fs::create_directories(dir() / "types");

@@ -83,6 +83,7 @@ void expect_same_show(const Show& a, const Show& b) {
     EXPECT_EQ(a.house_lux, b.house_lux);
     EXPECT_EQ(a.atmosphere, b.atmosphere);
     EXPECT_EQ(a.cues, b.cues);
+    EXPECT_EQ(a.dmx_input, b.dmx_input);
     ASSERT_EQ(a.type_refs.size(), b.type_refs.size());
     for (std::size_t t = 0; t < a.type_refs.size(); ++t) {
         EXPECT_EQ(a.type_refs[t].name, b.type_refs[t].name);
@@ -242,6 +243,22 @@ TEST_F(ShowWriteTest, AtmosphereAndAHazerRoundTripExactly) {
     // The autosave keeps them too.
     ASSERT_TRUE(io::autosave_show(dir() / "show.json", show));
     expect_same_show(show, load(io::autosave_path(dir() / "show.json")));
+}
+
+TEST_F(ShowWriteTest, DmxInputRoundTripsExactly) {
+    Show show = load(write_show(R"({"venue": "venue.json", "dmx_input": {"artnet": [{"universe": 0, "previs_universe": 1},
+      {"net": 1, "sub_net": 2, "universe": 3, "previs_universe": 4}], "sacn": [2, 3]}})"));
+    EXPECT_EQ(show.dmx_input, (DmxInput{{{0, 0, 0, 1}, {1, 2, 3, 4}}, {2, 3}}));
+    const std::string text = io::show_to_json(show, dir() / "show.json");
+    EXPECT_NE(text.find("\n  \"dmx_input\": {\"artnet\": [{\"net\": 0, \"sub_net\": 0, \"universe\": 0, \"previs_universe\": 1}, "
+                        "{\"net\": 1, \"sub_net\": 2, \"universe\": 3, \"previs_universe\": 4}], \"sacn\": [2, 3]},\n"),
+              std::string::npos)
+        << text;
+    ASSERT_TRUE(io::save_show(dir() / "saved.json", show));
+    expect_same_show(show, load(dir() / "saved.json"));
+    show.dmx_input.artnet.clear();
+    EXPECT_NE(io::show_to_json(show, dir() / "show.json").find("\n  \"dmx_input\": {\"sacn\": [2, 3]},\n"),
+              std::string::npos);
 }
 
 TEST_F(ShowWriteTest, AnEmptyRigAndNoCueFile) {

@@ -276,6 +276,36 @@ Result<Atmosphere> read_atmosphere(const JsonNode& node) {
     return air;
 }
 
+// What Art-Net and sACN drive (docs/show-format.md, "dmx_input").
+Result<DmxInput> read_dmx_input(const JsonNode& node) {
+    PREVIS_CHECK(node.expect_object({"artnet", "sacn"}));
+    DmxInput input;
+    if (node.has("artnet")) {
+        const JsonNode routes = node.child("artnet");
+        PREVIS_CHECK(routes.expect_array());
+        for (std::size_t i = 0; i < routes.value().size(); ++i) {
+            const JsonNode entry = routes.element(i);
+            PREVIS_CHECK(entry.expect_object({"net", "sub_net", "universe", "previs_universe"}));
+            PREVIS_TRY(net, int_field(entry, "net", 0, 0, 127));
+            PREVIS_TRY(sub_net, int_field(entry, "sub_net", 0, 0, 15));
+            PREVIS_TRY(universe, int_field(entry, "universe", std::nullopt, 0, 15));
+            PREVIS_TRY(previs_universe, int_field(entry, "previs_universe", std::nullopt, 1, kMaxInputUniverse));
+            input.artnet.push_back({net, sub_net, universe, previs_universe});
+        }
+    }
+    if (node.has("sacn")) {
+        const JsonNode universes = node.child("sacn");
+        PREVIS_CHECK(universes.expect_array());
+        for (std::size_t i = 0; i < universes.value().size(); ++i) {
+            PREVIS_TRY(u, universes.element(i).as_int(1, kMaxInputUniverse));
+            if (std::find(input.sacn.begin(), input.sacn.end(), u) != input.sacn.end())
+                return std::unexpected(universes.element(i).error("universe " + std::to_string(u) + " given twice"));
+            input.sacn.push_back(u);
+        }
+    }
+    return input;
+}
+
 // Reads "rig" into show.rig and show.fixture_states, and loads every gobo its types' wheels name.
 Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_dir,
                       const std::filesystem::path& gobo_dir, Show& show) {
@@ -336,7 +366,8 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
     // "spots" is known only to say where they went (docs/show-format.md, "From spots to fixtures").
-    PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "atmosphere", "spots", "rig", "cues"}));
+    PREVIS_CHECK(root.expect_object(
+        {"venue", "exposure_ev100", "house_lux", "atmosphere", "spots", "rig", "cues", "dmx_input"}));
     if (root.has("spots"))
         return std::unexpected(root.child("spots").error(
             "plain spots are gone: hang each as a fixture of type \"fixed_profile\" in rig.fixtures "
@@ -361,6 +392,10 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     if (root.has("cues")) {
         PREVIS_TRY(cues, root.non_empty_string("cues"));
         show.cues = file.parent_path() / cues;
+    }
+    if (root.has("dmx_input")) {
+        PREVIS_TRY(dmx_input, read_dmx_input(root.child("dmx_input")));
+        show.dmx_input = std::move(dmx_input);
     }
     return show;
 }

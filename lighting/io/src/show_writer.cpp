@@ -105,6 +105,16 @@ std::string show_to_json(const Show& show, const std::filesystem::path& file) {
     out += "  \"atmosphere\": " + compact(atmosphere) + ",\n";
     if (!show.cues.empty())
         out += "  \"cues\": " + compact(relative_to(show.cues, file.parent_path()).generic_string()) + ",\n";
+    if (show.dmx_input != DmxInput{}) {
+        Ordered artnet = Ordered::array();
+        for (const ArtNetRoute& r : show.dmx_input.artnet)
+            artnet.push_back(Ordered{{"net", r.net}, {"sub_net", r.sub_net}, {"universe", r.universe},
+                                     {"previs_universe", r.previs_universe}});
+        Ordered input = Ordered::object();
+        if (!show.dmx_input.artnet.empty()) input["artnet"] = artnet;
+        if (!show.dmx_input.sacn.empty()) input["sacn"] = show.dmx_input.sacn;
+        out += "  \"dmx_input\": " + compact(input) + ",\n";
+    }
     // Types in name order, as load_show keeps them.
     std::vector<TypeRef> types = show.type_refs;
     std::sort(types.begin(), types.end(), [](const TypeRef& a, const TypeRef& b) { return a.name < b.name; });

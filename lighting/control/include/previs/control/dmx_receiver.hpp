@@ -16,6 +16,7 @@
 #include "previs/control/e131.hpp"
 #include "previs/control/source_merge.hpp"
 #include "previs/core/dmx.hpp"
+#include "previs/core/show.hpp"
 
 namespace previs::control {
 
@@ -28,7 +29,7 @@ inline constexpr std::chrono::seconds kArtSyncHold{4};
 // Sources tracked per universe; a further one is refused (counted) until one times out.
 inline constexpr std::size_t kMaxSourcesPerUniverse = 16;
 // The previs universes a network input can drive (as the Modbus server's --universes).
-inline constexpr int kMaxNetworkUniverse = 128;
+inline constexpr int kMaxNetworkUniverse = kMaxInputUniverse;
 
 struct ArtNetPort {
     PortAddress address;

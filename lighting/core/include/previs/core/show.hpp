@@ -57,6 +57,21 @@ struct TypeRef {
     bool operator==(const TypeRef&) const = default;
 };
 
+// What Art-Net and sACN drive when the show is served (`previs serve`, the window): Art-Net
+// port-addresses and sACN universes onto previs universes (docs/show-format.md, "dmx_input").
+// The command line's --artnet and --sacn add to it.
+inline constexpr int kMaxInputUniverse = 128;  // the universes a network input drives, as Modbus's --universes
+struct ArtNetRoute {
+    int net = 0, sub_net = 0, universe = 0;  // the port-address: 0..127, 0..15, 0..15
+    int previs_universe = 1;
+    bool operator==(const ArtNetRoute&) const = default;
+};
+struct DmxInput {
+    std::vector<ArtNetRoute> artnet{};
+    std::vector<int> sacn{};  // E1.31 universe U drives previs universe U
+    bool operator==(const DmxInput&) const = default;
+};
+
 struct Show {
     std::string venue_file;              // as the show file names it, relative to the show file
     Venue venue;
@@ -68,6 +83,7 @@ struct Show {
     float house_lux = 8.0f;              // dim house light so unlit parts stay visible
     Atmosphere atmosphere;               // the haze in the air, before the hazers add theirs
     std::filesystem::path cues;          // the show's cue file (read with the rig); empty: none
+    DmxInput dmx_input;                  // none: Art-Net and sACN only as the command line asks
 
     std::optional<std::size_t> find_camera(const std::string& name) const;
     std::optional<std::size_t> find_gobo(const std::string& name) const;
