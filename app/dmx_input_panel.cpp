@@ -43,9 +43,9 @@ void dmx_input_section(const control::NetInput* input) {
                        count(stats.applied), count(stats.polls), count(stats.syncs), count(stats.timed_out),
                        count(stats.terminated));
     ImGui::TextWrapped("refused: malformed %llu, not listened for %llu, out of sequence %llu, too many sources %llu; "
-                       "ignored: preview %llu, other start codes %llu, other interfaces %llu",
+                       "ignored: preview %llu, other start codes %llu, sync and discovery %llu, other interfaces %llu",
                        count(stats.malformed), count(stats.not_mapped), count(stats.out_of_sequence),
-                       count(stats.sources_refused), count(stats.preview), count(stats.other_start_code),
+                       count(stats.sources_refused), count(stats.preview), count(stats.other_start_code), count(stats.extended),
                        count(input->other_interface()));
     if (!stats.last_refusal.empty()) ImGui::TextWrapped("last refused: %s", stats.last_refusal.c_str());
 }

@@ -216,11 +216,10 @@ TEST(Sacn, MalformedPacketsRefusedAndNothingApplied) {
         return p;
     };
     const Bytes truncated(good.begin(), good.end() - 1);
-    Bytes extended = with(21, 0x08);
+    EXPECT_EQ(parse_sacn(with(21, 0x08)).error().message, "root layer: extended packet (discovery or sync), not data");
     const std::vector<std::pair<Bytes, std::string>> cases{
         {with(4, 'X'), "root layer: not ACN (no \"ASC-E1.17\" preamble)"},
         {with(21, 0x09), "root layer: vector 0x00000009 is not E1.31 data (0x00000004)"},
-        {extended, "root layer: extended packet (discovery or sync), not data"},
         {truncated, "root layer: length 114 disagrees with the packet's 113 bytes"},
         {with(39, 0x5B), "framing layer: length 91 disagrees with the packet's 92 bytes"},
         {with(43, 0x01), "framing layer: vector 0x00000001 is not data (0x00000002)"},
@@ -324,8 +323,11 @@ TEST(Sacn, SequenceNumbersGoingBackAreDiscarded) {
     EXPECT_EQ(receiver.stats().applied, 4u);
 }
 
-TEST(Sacn, PreviewDataOtherStartCodesAndUnlistenedUniversesIgnored) {
+TEST(Sacn, PreviewDataOtherStartCodesSyncAndUnlistenedUniversesIgnored) {
     DmxReceiver receiver({.sacn = {7}}, {127, 0, 0, 1});
+    Bytes sync = sacn_literal();
+    sync[21] = 0x08;  // the root's extended vector: a synchronisation or discovery packet
+    receiver.receive(Protocol::sacn, sync, kConsoleA, 5568, kT0);
     receiver.receive(Protocol::sacn, sacn(1, 100, 1, {99}, 0x80), kConsoleA, 5568, kT0);
     Bytes text = sacn(1, 100, 2, {99});
     text[125] = 0x17;  // the text start code
@@ -337,6 +339,8 @@ TEST(Sacn, PreviewDataOtherStartCodesAndUnlistenedUniversesIgnored) {
     EXPECT_EQ(receiver.stats().preview, 1u);
     EXPECT_EQ(receiver.stats().other_start_code, 1u);
     EXPECT_EQ(receiver.stats().not_mapped, 1u);
+    EXPECT_EQ(receiver.stats().extended, 1u);
+    EXPECT_EQ(receiver.stats().malformed, 0u);
     EXPECT_EQ(receiver.stats().applied, 0u);
     EXPECT_EQ(receiver.universes()[6].updated, Clock::time_point{});
 }

@@ -148,6 +148,10 @@ void DmxReceiver::apply_artdmx(const PendingDmx& dmx, Clock::time_point now) {
 
 void DmxReceiver::on_sacn(std::span<const std::uint8_t> datagram, std::uint32_t ip, std::uint16_t port,
                           Clock::time_point now) {
+    if (is_sacn_extended(datagram)) {
+        ++stats_.extended;
+        return;
+    }
     const auto data = parse_sacn(datagram);
     if (!data) {
         ++stats_.malformed;
@@ -230,9 +234,9 @@ void DmxReceiver::count_packet(Source& s, Clock::time_point now) {
 }
 
 void DmxReceiver::remerge(int universe, Clock::time_point now) {
-    std::vector<SourceFrame> frames;
-    for (const Source& s : sources_[universe]) frames.push_back(s.frame);
-    const auto merged = merge_sources(frames, now);
+    merging_.clear();  // kept between calls: no allocation per packet at thousands a second
+    for (const Source& s : sources_[universe]) merging_.push_back(s.frame);
+    const auto merged = merge_sources(merging_, now);
     if (!merged) return;  // no source left: the universe holds, silent, as a silent Modbus universe
     Universe& u = universes_[static_cast<std::size_t>(universe - 1)];
     u.slots = merged->slots;

@@ -91,6 +91,10 @@ Result<SacnData> parse_sacn(std::span<const std::uint8_t> d) {
     return data;
 }
 
+bool is_sacn_extended(std::span<const std::uint8_t> d) {
+    return d.size() >= 22 && std::equal(kAcnId.begin(), kAcnId.end(), d.begin() + 4) && u32(d, 18) == kVectorRootExtended;
+}
+
 std::uint32_t sacn_multicast_group(int universe) {
     assert(universe >= 1 && universe <= kSacnMaxUniverse);
     return 0xEFFF0000u | static_cast<std::uint32_t>(universe);

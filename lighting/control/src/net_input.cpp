@@ -64,6 +64,10 @@ Result<Socket> open_socket(const std::string& what, int port) {
     // Other Art-Net and sACN programs on this machine (olad, a visualiser) bind the same port.
     ::setsockopt(s.fd.get(), SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
     ::setsockopt(s.fd.get(), IPPROTO_IP, IP_PKTINFO, &on, sizeof on);
+    // Room for bursts while the I/O thread waits for a core: 64 universes from two consoles are
+    // 5,600 datagrams a second. The kernel caps it at net.core.rmem_max.
+    const int buffer = 4 << 20;
+    ::setsockopt(s.fd.get(), SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
     // Only the groups this socket joined, on the interface it joined them on.
     ::setsockopt(s.fd.get(), IPPROTO_IP, IP_MULTICAST_ALL, &off, sizeof off);
     sockaddr_in bind_to{};

@@ -69,6 +69,7 @@ struct ReceiverStats {
     std::uint64_t out_of_sequence = 0;      // sACN: a sequence number that went back (discarded)
     std::uint64_t preview = 0;              // sACN: preview data (ignored)
     std::uint64_t other_start_code = 0;     // sACN: not DMX (start code != 0; ignored)
+    std::uint64_t extended = 0;             // sACN: synchronisation and discovery packets (ignored)
     std::uint64_t terminated = 0;           // sACN: streams terminated by their source
     std::uint64_t timed_out = 0;            // sources dropped after their timeout
     std::uint64_t sources_refused = 0;      // data from a source past kMaxSourcesPerUniverse
@@ -129,6 +130,7 @@ private:
     std::map<int, std::vector<Source>> sources_;  // by previs universe
     std::map<std::uint32_t, std::chrono::steady_clock::time_point> synced_until_;  // Art-Net sender IP
     std::vector<PendingDmx> pending_;
+    std::vector<SourceFrame> merging_;  // remerge()'s frames
     ReceiverStats stats_;
 };
 

@@ -38,6 +38,10 @@ struct SacnData {
 // vector) is not data: "root layer: extended packet (discovery or sync), not data".
 Result<SacnData> parse_sacn(std::span<const std::uint8_t> datagram);
 
+// A synchronisation or universe-discovery packet (the root layer's extended vector): well formed
+// E1.31 that carries no DMX, ignored rather than refused.
+bool is_sacn_extended(std::span<const std::uint8_t> datagram);
+
 // The multicast group of a universe: 239.255.hi.lo, host byte order.
 std::uint32_t sacn_multicast_group(int universe);
 
