@@ -50,7 +50,6 @@ struct Source {
     std::vector<std::vector<Clock::time_point>> sent = std::vector<std::vector<Clock::time_point>>(kUniverses);
     std::uint64_t packets = 0;
     std::uint64_t failed = 0;
-    std::string error;
 };
 
 int failure(const std::string& message) {

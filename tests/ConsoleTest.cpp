@@ -710,11 +710,12 @@ TEST(Serve, TheShowsDmxInputAndTheCommandLineAddUp) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "show.json") << R"({"venue": ")" PREVIS_SOURCE_DIR R"(/venues/demo/venue.json",
-        "dmx_input": {"artnet": [{"universe": 1, "previs_universe": 3}], "sacn": [2]}})";
+        "dmx_input": {"sacn": [2, 4]}})";
     PrevisProcess serve("serve", {(dir / "show.json").string(), "--listen", "127.0.0.1:0", "--sacn", "1-2",
                                   "--size", "160x90"});
     EXPECT_EQ(serve.line().rfind("listening on 127.0.0.1:", 0), 0u);
-    EXPECT_EQ(serve.line(), "listening for Art-Net on 127.0.0.1:6454 (0:0:1=3), sACN on 127.0.0.1:5568 (1-2)");
+    // Only sACN: Serve.ArtNetAndSacnMoveTheStage, perhaps running beside this, has Art-Net's port.
+    EXPECT_EQ(serve.line(), "listening for sACN on 127.0.0.1:5568 (1-2, 4)");
     EXPECT_EQ(serve.interrupt_and_wait(), 0);
     PrevisProcess bad("serve", {(dir / "show.json").string(), "--listen", "127.0.0.1:0", "--artnet", "0:0:16=1"}, true);
     EXPECT_EQ(bad.line(), "previs: --artnet: \"0:0:16=1\": universe 16 is not 0..15");

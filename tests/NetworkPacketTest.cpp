@@ -84,6 +84,17 @@ TEST(ArtNet, MalformedPacketsRefused) {
     EXPECT_TRUE(receiver.sources().empty());
 }
 
+TEST(ArtNet, OtherOpCodesAreIgnoredNotRefused) {
+    const Bytes reply = art_poll_reply({});  // another node answering a poll on the network
+    const auto packet = parse_artnet(reply);
+    ASSERT_TRUE(packet);
+    EXPECT_EQ(std::get<ArtOther>(*packet).opcode, 0x2100);
+    DmxReceiver receiver({.artnet = {{{0, 0, 0}, 1}}}, {127, 0, 0, 1});
+    EXPECT_TRUE(receiver.receive(Protocol::artnet, reply, kConsoleA, 6454, kT0).empty());
+    EXPECT_EQ(receiver.stats().malformed, 0u);
+    EXPECT_EQ(receiver.stats().applied, 0u);
+}
+
 TEST(ArtNet, ArtDmxOfAMappedPortReachesItsUniverse) {
     DmxReceiver receiver({.artnet = {{{1, 2, 1}, 3}}}, {127, 0, 0, 1});
     receiver.receive(Protocol::artnet, kArtDmx, kConsoleA, 6454, kT0);
