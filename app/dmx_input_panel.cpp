@@ -15,17 +15,20 @@ void dmx_input_section(const control::NetInput* input) {
     const auto sources = input->sources();
     const auto now = std::chrono::steady_clock::now();
     if (sources.empty()) ImGui::TextUnformatted("no sources");
-    if (!sources.empty() && ImGui::BeginTable("dmx sources", 6, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
-        for (const char* heading : {"source", "", "universe", "priority", "packets/s", "last"})
-            ImGui::TableSetupColumn(heading);
+    // Five narrow columns: the panel is the width of the Network section's text.
+    if (!sources.empty() &&
+        ImGui::BeginTable("dmx sources", 5, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
+        for (const char* heading : {"source", "univ.", "prio.", "pkt/s", "last"}) ImGui::TableSetupColumn(heading);
         ImGui::TableHeadersRow();
         for (const control::SourceInfo& s : sources) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(s.name.c_str());
+            // Art-Net sources are named after the protocol already.
+            if (s.protocol == control::Protocol::sacn)
+                ImGui::Text("%s (sACN)", s.name.c_str());
+            else
+                ImGui::TextUnformatted(s.name.c_str());
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", s.address.c_str());
-            ImGui::TableNextColumn();
-            ImGui::TextUnformatted(control::protocol_name(s.protocol));
             ImGui::TableNextColumn();
             ImGui::Text("%d", s.universe);
             ImGui::TableNextColumn();
@@ -33,7 +36,7 @@ void dmx_input_section(const control::NetInput* input) {
             ImGui::TableNextColumn();
             ImGui::Text("%.0f", s.packets_per_s);
             ImGui::TableNextColumn();
-            ImGui::Text("%.1f s ago", std::chrono::duration<double>(now - s.last).count());
+            ImGui::Text("%.1f s", std::chrono::duration<double>(now - s.last).count());
         }
         ImGui::EndTable();
     }
