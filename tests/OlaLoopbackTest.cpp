@@ -101,10 +101,11 @@ public:
         // the data sent to the universe.
         std::ofstream(dir_ / "ola-port.conf") << "11-1-O-0 = 1\n";
         std::ofstream(dir_ / "ola-universe.conf") << "uni_1_name = " << name << "\n";
-        const std::string port = std::to_string(rpc_port_), config = dir_.string();
+        // Made before the fork: the child of a threaded process (NetInput's) may only exec.
+        const std::string port = std::to_string(rpc_port_), config = dir_.string(), log_file = (dir_ / "olad.log").string();
         pid_ = ::fork();
         if (pid_ == 0) {
-            const int log = ::open((dir_ / "olad.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            const int log = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
             ::dup2(log, STDOUT_FILENO);
             ::dup2(log, STDERR_FILENO);
             const char* olad[] = {"olad", "-c", config.c_str(), "-r", port.c_str(), "--no-http",
