@@ -168,6 +168,16 @@ TEST(ArtNet, ArtSyncAppliesHeldFramesTogether) {
     EXPECT_EQ(receiver.universes()[0].slots[0], 41);
 }
 
+TEST(ArtNet, FramesHeldForSyncAreBounded) {
+    DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}}}, {127, 0, 0, 1});
+    for (std::uint32_t i = 0; i <= kMaxSourcesPerUniverse; ++i) {
+        receiver.receive(Protocol::artnet, kArtSync, kConsoleA + i, 6454, kT0);
+        receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {1, 2}), kConsoleA + i, 6454, kT0);
+    }
+    EXPECT_EQ(receiver.stats().sources_refused, 1u);  // one port: as many held as it could merge
+    EXPECT_EQ(receiver.stats().applied, 0u);
+}
+
 // An E1.31 data packet, literal: universe 7, priority 100, sequence 1, source "Console A", 4 slots.
 Bytes sacn_literal() {
     Bytes p{

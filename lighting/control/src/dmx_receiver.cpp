@@ -125,8 +125,10 @@ void DmxReceiver::on_artnet(std::span<const std::uint8_t> datagram, std::uint32_
         });
         if (same != pending_.end())
             *same = std::move(frame);  // only the latest frame before the sync counts
-        else
+        else if (pending_.size() < map_.artnet.size() * kMaxSourcesPerUniverse)  // as many as could be merged
             pending_.push_back(std::move(frame));
+        else
+            ++stats_.sources_refused;
     }
     if (!mapped) ++stats_.not_mapped;
 }
