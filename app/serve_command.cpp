@@ -1,7 +1,8 @@
-// `previs serve`: headless, the stage following the network. The server's I/O thread owns the
-// sockets; this loop copies the universes once per frame, steps the stage as the window does (the
+// `previs serve`: headless, the stage following the network. The Modbus server's and the Art-Net /
+// sACN input's I/O threads own the sockets; this loop copies the universes once per frame, steps the stage as the window does (the
 // GO, BACK and RELEASE coils drive the cue playback, the heads move at their types' speeds),
 // renders, and answers the SNAPSHOT coil with a PNG of the look.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "headless.hpp"
 #include "stop_signal.hpp"
 #include "previs/control/frame_step.hpp"
+#include "previs/control/network_state.hpp"
 #include "previs/control/server.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
@@ -41,6 +43,32 @@ Result<std::optional<control::ServerOptions>> network_server_options(const Netwo
     return std::optional{std::move(*server_options)};
 }
 
+Result<std::optional<control::NetInputOptions>> network_input_options(const NetworkOptions& options,
+                                                                      const DmxInput& show_input) {
+    control::NetInputOptions input;
+    input.interface = options.dmx_interface;
+    const auto add_artnet = [&](const control::ArtNetPort& port) {
+        if (std::ranges::find(input.map.artnet, port) == input.map.artnet.end()) input.map.artnet.push_back(port);
+    };
+    const auto add_sacn = [&](int u) {
+        if (std::ranges::find(input.map.sacn, u) == input.map.sacn.end()) input.map.sacn.push_back(u);
+    };
+    for (const ArtNetRoute& r : show_input.artnet) add_artnet({{r.net, r.sub_net, r.universe}, r.previs_universe});
+    for (const int u : show_input.sacn) add_sacn(u);
+    for (const std::string& text : options.artnet) {
+        auto port = control::parse_artnet_port(text);
+        if (!port) return std::unexpected(port.error());
+        add_artnet(*port);
+    }
+    for (const std::string& text : options.sacn) {
+        auto universes = control::parse_sacn_universes(text);
+        if (!universes) return std::unexpected(universes.error());
+        for (const int u : *universes) add_sacn(u);
+    }
+    if (!options.enabled || (input.map.artnet.empty() && input.map.sacn.empty())) return std::nullopt;
+    return std::optional{std::move(input)};
+}
+
 StageSettings stage_settings(const NetworkOptions& options) {
     return {.network_timeout = std::chrono::duration<double>(options.timeout_s),
             .on_silence = options.release_on_silence ? Silence::release : Silence::hold};
@@ -55,6 +83,8 @@ int run_serve(const ServeOptions& options) {
     if (!headless) return failure(headless.error().message);
     const Show& show = headless->show;
     if (show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
+    const auto input_options = network_input_options(options.network, show.dmx_input);
+    if (!input_options) return failure(input_options.error().message);
 
     // --no-network: the show's own look, rendered as the network would drive it.
     std::unique_ptr<control::Server> server;
@@ -65,6 +95,13 @@ int run_serve(const ServeOptions& options) {
         std::cout << "listening on " << server->address() << std::endl;
     } else {
         std::cout << "network off" << std::endl;
+    }
+    std::unique_ptr<control::NetInput> input;
+    if (*input_options) {
+        auto started = control::NetInput::start(**input_options);
+        if (!started) return failure(started.error().message);
+        input = std::move(*started);
+        std::cout << "listening for " << input->description() << std::endl;
     }
 
     const StopOnSignal stop;
@@ -89,7 +126,9 @@ int run_serve(const ServeOptions& options) {
         const auto frame_start = Clock::now();
         // Presses first, then the universes: a snapshot shows every write sent before its press.
         const std::vector<control::Coil> presses = server ? server->take_presses() : std::vector<control::Coil>{};
-        const std::vector<Universe> universes = server ? server->snapshot() : std::vector<Universe>{};
+        const std::vector<Universe> universes =
+            control::latest_universes(server ? server->snapshot() : std::vector<Universe>{},
+                                      input ? input->snapshot() : std::vector<Universe>{});
         const double t = std::chrono::duration<double>(frame_start - start).count();
         const control::Frame frame =
             step.step(show, cues, {.presses = presses, .universes = universes, .time_s = t, .now = frame_start});
