@@ -10,6 +10,7 @@ add_executable(previs
   cue_panel.cpp
   cue_render.cpp
   exposure_panel.cpp
+  export_command.cpp
   fixture_panel.cpp
   frame_size.cpp
   haze_panel.cpp

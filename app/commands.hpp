@@ -138,6 +138,13 @@ struct ConsoleOptions {
 };
 int run_console(const ConsoleOptions& options);
 
+// `previs export-mvr`: the show's rig and venue as an MVR (io::save_mvr).
+struct ExportMvrOptions {
+    std::filesystem::path show;
+    std::filesystem::path out;  // FILE.mvr
+};
+int run_export_mvr(const ExportMvrOptions& options);
+
 int print_gl_info();
 
 }  // namespace previs::app

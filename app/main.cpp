@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     bool gl_info = false;
     cli.add_flag("--gl-info", gl_info, "Print the OpenGL vendor, renderer and version, then exit");
     WindowOptions window;
-    cli.add_option("show", window.show, "Show file (JSON)")->check(CLI::ExistingFile);
+    cli.add_option("show", window.show, "Show file (JSON, or an MVR)")->check(CLI::ExistingFile);
     cli.add_option("--frames", window.frames, "Render this many frames, then exit")->check(whole_number_in(1, 1000000));
     cli.add_option("--screenshot", window.screenshot, "With --frames: save the last frame here");
     cli.add_option("--select", window.select, "Fixtures selected at start, e.g. \"101-104, 201\"");
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     RenderOptions render;
     std::string render_size = "1280x720";
     CLI::App* render_cmd = cli.add_subcommand("render", "Render one still of a show, headless");
-    render_cmd->add_option("show", render.show, "Show file (JSON)")->required();
+    render_cmd->add_option("show", render.show, "Show file (JSON, or an MVR)")->required();
     render_cmd->add_option("--camera", render.camera, "Named camera (default: the show's first)");
     render_cmd->add_option("--size", render_size, "Image size")->check(frame_size);
     render_cmd->add_option("--view", render.view,
@@ -175,6 +175,12 @@ int main(int argc, char** argv) {
     add_exposure_option(serve_cmd, serve.ev);
 
     ConsoleOptions console;
+    ExportMvrOptions export_mvr;
+    CLI::App* export_cmd =
+        cli.add_subcommand("export-mvr", "The show's rig and venue as an MVR, for CAD, consoles and other visualisers");
+    export_cmd->add_option("show", export_mvr.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
+    export_cmd->add_option("--out", export_mvr.out, "The MVR file to write")->required();
+
     CLI::App* console_cmd = cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes");
     console_cmd->add_option("--connect", console.connect, "The previs server, HOST:PORT");
     console_cmd->add_option("--set", console.set, "Slots to write, UNIVERSE.SLOT=VALUE[,...], e.g. 1.5=255");
@@ -228,6 +234,10 @@ int main(int argc, char** argv) {
         serve.size = *parse_frame_size(serve_size);
         if (serve.show.empty()) serve.show = demo_show();
         return run_serve(serve);
+    }
+    if (*export_cmd) {
+        if (export_mvr.show.empty()) export_mvr.show = demo_show();
+        return run_export_mvr(export_mvr);
     }
     if (*console_cmd) {
         if (console.show.empty()) console.show = demo_show();

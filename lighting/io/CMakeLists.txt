@@ -7,6 +7,7 @@ add_library(previs_io
   src/cue_file.cpp
   src/fixture_library.cpp
   src/fixture_type_file.cpp
+  src/framing_cameras.cpp
   src/gobo_file.cpp
   src/image_file.cpp
   src/image_saver.cpp
@@ -14,6 +15,10 @@ add_library(previs_io
   src/json_reader.cpp
   src/json_writer.cpp
   src/mesh_file.cpp
+  src/mvr_file.cpp
+  src/mvr_scene.cpp
+  src/mvr_writer.cpp
+  src/glb_writer.cpp
   src/show_file.cpp
   src/show_writer.cpp
   src/venue_file.cpp

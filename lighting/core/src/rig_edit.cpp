@@ -226,9 +226,18 @@ glm::vec3 mounting_deg(Mounting mounting) {
     return {};
 }
 
-glm::vec3 lens_position(const FixtureType& type, const glm::vec3& mounting, const glm::vec3& mount_point) {
+glm::vec3 lens_in_base(const FixtureType& type) {
+    if (type.model) return glm::vec3((type.model->yoke_in_base * type.model->head_in_yoke)[3]);
     // The base is towards the fixture's local +Z, the beam leaves along -Z.
-    return mount_point - euler_rotation(mounting) * glm::vec3(0.0f, 0.0f, 0.5f * type.body_size.z);
+    return {0.0f, 0.0f, -0.5f * type.body_size.z};
+}
+
+glm::vec3 lens_position(const FixtureType& type, const glm::vec3& mounting, const glm::vec3& mount) {
+    return mount + euler_rotation(mounting) * lens_in_base(type);
+}
+
+glm::vec3 mount_point(const FixtureType& type, const glm::vec3& mounting, const glm::vec3& lens) {
+    return lens - euler_rotation(mounting) * lens_in_base(type);
 }
 
 Result<RigEdit> plan_hang(const Rig& rig, std::span<const std::size_t> selection, const glm::vec3& from,

@@ -19,6 +19,7 @@
 #include "previs/io/fixture_library.hpp"
 #include "previs/io/fixture_type_file.hpp"
 #include "previs/io/gobo_file.hpp"
+#include "previs/io/mvr_file.hpp"
 #include "previs/io/venue_file.hpp"
 
 namespace previs::io {
@@ -78,7 +79,7 @@ Result<TypeNames> read_fixture_types(const JsonNode& node, const std::filesystem
         PREVIS_TRY(file, entry.as_string());
         const std::filesystem::path path = fixture_type_path(file, show_dir);
         std::error_code ec;
-        if (file.empty() || !std::filesystem::exists(path, ec))
+        if (file.empty() || !std::filesystem::exists(file_on_disk(path), ec))
             return std::unexpected(entry.error("unknown fixture type " + in_quotes(file) + " (no file " +
                                                path_text(path) + ")"));
         PREVIS_TRY(type, load_fixture_type(path, gobo_dir));
@@ -333,6 +334,7 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
 }  // namespace
 
 Result<Show> load_show(const std::filesystem::path& file, const std::filesystem::path& gobo_dir) {
+    if (is_mvr_file(file)) return load_mvr_show(file, gobo_dir);
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
     // "spots" is known only to say where they went (docs/show-format.md, "From spots to fixtures").

@@ -2,6 +2,7 @@
 
 #include "json_reader.hpp"
 #include "previs/io/mesh_file.hpp"
+#include "previs/io/mvr_file.hpp"
 
 namespace previs::io {
 
@@ -105,6 +106,7 @@ Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir,
 }  // namespace
 
 Result<Venue> load_venue(const std::filesystem::path& file) {
+    if (is_mvr_file(file)) return load_mvr_venue(file);
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
     PREVIS_CHECK(root.expect_object({"materials", "objects", "cameras"}));

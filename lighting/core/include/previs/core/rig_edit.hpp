@@ -82,10 +82,16 @@ RigEdit plan_delete(const Rig& rig, std::span<const std::size_t> selection);
 enum class Mounting { hung, standing, on_its_side };
 glm::vec3 mounting_deg(Mounting mounting);
 
-// Hanging puts a fixture's base against its mount point (a truss, or the floor it stands on): the
-// lens, where Fixture::position is, lies half the type's body height from the mount point
-// towards the beam at pan = tilt = 0 (as render's FixtureBodies draw the body).
+// Hanging puts a fixture's base against its mount point (a truss, the floor it stands on, or
+// where an MVR places a GDTF's origin): the lens, where Fixture::position is, lies at
+// lens_in_base from the mount point, in the base's frame: for a type with its own model the
+// origin of its head's frame at pan = tilt = 0 (yoke_in_base * head_in_yoke), where tilt turns;
+// else half the type's body height towards the beam at pan = tilt = 0 (as render's FixtureBodies
+// draw the simple body).
+glm::vec3 lens_in_base(const FixtureType& type);
 glm::vec3 lens_position(const FixtureType& type, const glm::vec3& mounting_deg, const glm::vec3& mount_point);
+// The inverse: the mount point of a fixture whose lens is at `lens` (an MVR export's matrix).
+glm::vec3 mount_point(const FixtureType& type, const glm::vec3& mounting_deg, const glm::vec3& lens);
 
 // On a truss from `from` to `to`: the k-th of n selected fixtures mounted at
 // from + (to - from) * (k + 0.5) / n, an even spacing with half a gap at each end.

@@ -16,5 +16,9 @@ struct Transform {
 
 // Rotation of Euler angles in degrees: Rz * Ry * Rx.
 glm::mat3 euler_rotation(const glm::vec3& rotation_deg);
+// The inverse for a rotation matrix (orthonormal, determinant 1): Euler angles in degrees, X and
+// Z in (-180, 180], Y in [-90, 90], so that euler_rotation gives `rotation` back. At Y = +-90
+// (gimbal lock) X and Z turn about one axis: X is taken as 0.
+glm::vec3 euler_deg(const glm::mat3& rotation);
 
 }  // namespace previs

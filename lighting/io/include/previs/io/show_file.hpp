@@ -19,7 +19,8 @@ std::filesystem::path default_gobo_dir();
 // Reads the show, its venue, meshes, fixture types and gobo images: every image the rig's gobo
 // wheels name (and "open"), each once. Fixture types named bare are built-in
 // (io::builtin_profile_dir()). A show with the old `spots` is refused with a message saying how
-// to write them as fixtures. Nothing is returned half-loaded.
+// to write them as fixtures. Nothing is returned half-loaded. An .mvr is opened as a show
+// (load_mvr_show, mvr_file.hpp).
 Result<Show> load_show(const std::filesystem::path& file,
                        const std::filesystem::path& gobo_dir = default_gobo_dir());
 

@@ -9,6 +9,7 @@
 
 namespace previs::io {
 
+// An .mvr's venue is read by load_mvr_venue (mvr_file.hpp).
 Result<Venue> load_venue(const std::filesystem::path& file);
 
 }  // namespace previs::io
