@@ -24,10 +24,13 @@ target_link_libraries(render_gl_tests PRIVATE previs::render GTest::gtest_main)
 gtest_discover_tests(render_gl_tests ${gl_suite_properties})
 
 # previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave (no GL).
-add_executable(io_tests ShowFileTest.cpp ShowWriteTest.cpp CueFileTest.cpp ImageWriteTest.cpp FixtureLibraryTest.cpp)
+add_executable(io_tests ShowFileTest.cpp ShowWriteTest.cpp CueFileTest.cpp ImageWriteTest.cpp FixtureLibraryTest.cpp
+                        MvrFileTest.cpp)
 target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The MVR tests build archives with io's own zip_bytes.
+target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
 gtest_discover_tests(io_tests TEST_PREFIX "io.")
 
 # The `previs` command line, run as a program. The window test needs an X server: it runs

@@ -108,7 +108,7 @@ Result<GdtfEntry> gdtf_of(const Show& show, std::size_t t, const std::filesystem
         const std::filesystem::path disk = file_on_disk(path);
         const std::string name = path.filename().string();
         if (disk == path) {
-            PREVIS_TRY(bytes, read_input_file(path, "GDTF file", kMaxGdtfBytes, path_text(path) + ": no such GDTF file"));
+            PREVIS_TRY(bytes, read_input_file(path, "GDTF file", kMaxGdtfBytes, "no such GDTF file"));
             return GdtfEntry{name, std::move(bytes)};
         }
         PREVIS_TRY(archive, ZipArchive::open(disk, "MVR file"));

@@ -53,8 +53,7 @@ ZipArchive::~ZipArchive() {
 }
 
 Result<ZipArchive> ZipArchive::open(const std::filesystem::path& file, std::string_view kind) {
-    PREVIS_TRY(bytes, read_input_file(file, kind, kMaxZipFileBytes,
-                                      path_text(file) + ": no such " + std::string(kind)));
+    PREVIS_TRY(bytes, read_input_file(file, kind, kMaxZipFileBytes, "no such " + std::string(kind)));
     return from_bytes(std::move(bytes), path_text(file), kind);
 }
 

@@ -1,0 +1,318 @@
+// previs::io: MVR scenes. The shared Vectorworks export opens as a show (72 fixtures, their
+// place and orientation against values worked out by hand from its XML, the patch previs gives
+// them, the scene objects at their places, cameras inside the room); malformed archives and
+// scene descriptions get exact messages; a show exported as MVR reads back to the same rig (the
+// demo's built-in types as generated GDTFs, the opened MVR's own GDTF as its original bytes), and
+// an import into an open show renumbers clashing fixtures and refuses a clashing patch whole.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "previs/core/rig_edit.hpp"
+#include "previs/core/transform.hpp"
+#include "previs/io/mvr_file.hpp"
+#include "previs/io/show_file.hpp"
+#include "previs/io/venue_file.hpp"
+#include "temp_dir_test.hpp"
+#include "test_files.hpp"
+#include "zip_archive.hpp"
+
+namespace fs = std::filesystem;
+using namespace previs;
+
+namespace {
+
+const fs::path source_dir = PREVIS_SOURCE_DIR;
+const fs::path gobo_dir = source_dir / "gobos";
+const fs::path demo_show = source_dir / "venues/demo/show.json";
+// The project's real exchange files sit beside the repository (../shared/data/exchange).
+const fs::path shared_mvr = source_dir.parent_path() / "shared/data/exchange/python-mvr-scene_objects.mvr";
+const std::string pendant = "Custom@Light Instr Light Source Pendant 44deg.gdtf";
+
+std::string error_of(const auto& result) { return result ? std::string("(no error)") : result.error().message; }
+
+void expect_near(const glm::vec3& actual, const glm::vec3& expected, float tolerance, const std::string& what) {
+    SCOPED_TRACE(what);
+    EXPECT_NEAR(actual.x, expected.x, tolerance);
+    EXPECT_NEAR(actual.y, expected.y, tolerance);
+    EXPECT_NEAR(actual.z, expected.z, tolerance);
+}
+
+// The same fixtures in the same order: number, name, type (by its name), mode, patch, place and
+// orientation (compared as rotations: Euler angles of one rotation can differ).
+void expect_same_rig(const Show& a, const Show& b) {
+    ASSERT_EQ(a.rig.fixtures.size(), b.rig.fixtures.size());
+    for (std::size_t i = 0; i < a.rig.fixtures.size(); ++i) {
+        const Fixture& fa = a.rig.fixtures[i];
+        const Fixture& fb = b.rig.fixtures[i];
+        SCOPED_TRACE(fa.name);
+        EXPECT_EQ(fa.number, fb.number);
+        EXPECT_EQ(fa.name, fb.name);
+        EXPECT_EQ(a.rig.types[fa.type].manufacturer, b.rig.types[fb.type].manufacturer);
+        EXPECT_EQ(a.rig.types[fa.type].name, b.rig.types[fb.type].name);
+        EXPECT_EQ(fa.mode, fb.mode);
+        EXPECT_EQ(fa.universe, fb.universe);
+        EXPECT_EQ(fa.address, fb.address);
+        expect_near(fa.position, fb.position, 1e-4f, "position");
+        const glm::mat3 ra = euler_rotation(fa.mounting_deg), rb = euler_rotation(fb.mounting_deg);
+        for (int c = 0; c < 3; ++c) expect_near(ra[c], rb[c], 1e-5f, "orientation");
+    }
+}
+
+class MvrFileTest : public test::TempDirTest {
+protected:
+    MvrFileTest() : TempDirTest("previs-mvr-") {}
+
+    // An MVR of these entries (name, contents) in the test's folder.
+    fs::path archive(const std::string& name, const std::vector<std::pair<std::string, std::string>>& entries) {
+        const fs::path file = dir_ / name;
+        const auto bytes = io::zip_bytes(entries, name);
+        EXPECT_TRUE(bytes) << error_of(bytes);
+        test::write_text(file, bytes ? *bytes : "");
+        return file;
+    }
+
+    // An MVR of one scene description (inside <Scene><Layers>...) and the pendant's GDTF.
+    fs::path scene(const std::string& layers) {
+        const auto gdtf = io::ZipArchive::open(shared_mvr, "MVR file")->read(pendant, 1 << 20);
+        EXPECT_TRUE(gdtf) << error_of(gdtf);
+        return archive("scene.mvr", {{"GeneralSceneDescription.xml",
+                                      "<?xml version=\"1.0\"?>\n<GeneralSceneDescription verMajor=\"1\" verMinor=\"6\">"
+                                      "<Scene><Layers>" + layers + "</Layers></Scene></GeneralSceneDescription>"},
+                                     {pendant, gdtf ? *gdtf : ""}});
+    }
+};
+
+// One pendant in a layer, with this matrix and address.
+std::string pendant_layer(const std::string& matrix, const std::string& address, const std::string& id = "") {
+    return "<Layer name=\"L\" uuid=\"1\"><ChildList><Fixture name=\"P\" uuid=\"2\"><Matrix>" + matrix +
+           "</Matrix><GDTFSpec>Custom@Light Instr Light Source Pendant 44deg</GDTFSpec><GDTFMode>DMX Mode</GDTFMode>"
+           "<Addresses><Address break=\"0\">" + address + "</Address></Addresses><FixtureID>" + id +
+           "</FixtureID></Fixture></ChildList></Layer>";
+}
+
+const std::string identity = "{1,0,0}{0,1,0}{0,0,1}{0,0,0}";
+
+TEST_F(MvrFileTest, TheVectorworksSceneOpensAsAShow) {
+    ASSERT_TRUE(fs::exists(shared_mvr)) << shared_mvr;
+    std::vector<std::string> notes;
+    const auto show = io::load_mvr_show(shared_mvr, gobo_dir, &notes);
+    ASSERT_TRUE(show) << error_of(show);
+    EXPECT_EQ(show->venue_file, "python-mvr-scene_objects.mvr");
+    ASSERT_EQ(show->rig.types.size(), 1u);
+    ASSERT_EQ(show->type_refs.size(), 1u);
+    EXPECT_EQ(show->type_refs[0].file, "python-mvr-scene_objects.mvr/" + pendant);
+    EXPECT_EQ(show->type_refs[0].name, "Custom@Light Instr Light Source Pendant 44deg");
+    EXPECT_EQ(show->rig.types[0].name, "Light Source Pendant 44deg");
+    ASSERT_EQ(show->rig.fixtures.size(), 72u);
+    ASSERT_EQ(show->fixture_states.size(), 72u);
+    // The file's FixtureIDs are empty and its addresses 0 (not patched): numbered 1..72 in file
+    // order, each at the first free address after the ones before.
+    EXPECT_EQ(notes, (std::vector<std::string>{
+                         "72 fixtures without a DMX address: patched at the first free addresses",
+                         "72 fixtures without a FixtureID the rig could take: numbered after the highest"}));
+    const int footprint = show->rig.types[0].find_mode("DMX Mode")->footprint;
+    for (std::size_t i = 0; i < 72; ++i) {
+        const Fixture& f = show->rig.fixtures[i];
+        EXPECT_EQ(f.number, int(i) + 1);
+        EXPECT_EQ(f.name, "Light Source Pendant 44deg " + std::to_string(i + 1));
+        EXPECT_EQ(f.mode, "DMX Mode");
+        EXPECT_EQ(f.universe, 1 + int(i) * footprint / 512);
+        EXPECT_EQ(f.address, 1 + int(i) * footprint % 512);
+        EXPECT_EQ(show->fixture_states[i].dimmer, 0.0f);
+    }
+
+    // The first Fixture: <Matrix>{0,-1,0}{1,0,0}{0,0,1}{-14198.6,7189.121829,8026.4}: its X
+    // axis along world -Y, its Y along +X, Z up: turned -90 degrees about Z, hung; the GDTF's
+    // origin at that offset in metres, the lens below it by the type's geometry.
+    const Fixture& first = show->rig.fixtures[0];
+    const FixtureType& type = show->rig.types[0];
+    expect_near(first.mounting_deg, {0.0f, 0.0f, -90.0f}, 1e-4f, "mounting");
+    const glm::mat3 turned = euler_rotation(first.mounting_deg);
+    expect_near(turned[0], {0.0f, -1.0f, 0.0f}, 1e-6f, "local X");
+    expect_near(turned[1], {1.0f, 0.0f, 0.0f}, 1e-6f, "local Y");
+    expect_near(turned[2], {0.0f, 0.0f, 1.0f}, 1e-6f, "local Z");
+    expect_near(mount_point(type, first.mounting_deg, first.position), {-14.1986f, 7.189121829f, 8.0264f}, 1e-5f,
+                "mount point");
+    expect_near(first.position, glm::vec3(-14.1986f, 7.189121829f, 8.0264f) + turned * lens_in_base(type), 1e-5f,
+                "lens");
+    // The 72nd: {-101.5238,-8281.014553,8026.4}.
+    expect_near(mount_point(type, show->rig.fixtures[71].mounting_deg, show->rig.fixtures[71].position),
+                {-0.1015238f, -8.281014553f, 8.0264f}, 1e-5f, "the last mount point");
+
+    // 28 SceneObjects with a glb each (the 72 focus points' own glb markers are not drawn).
+    EXPECT_EQ(show->venue.objects.size(), 28u);
+    ASSERT_EQ(show->venue.cameras.size(), 3u);
+    EXPECT_EQ(show->venue.cameras[0].name, "foh");
+    EXPECT_EQ(show->venue.cameras[1].name, "top");
+    EXPECT_EQ(show->venue.cameras[2].name, "side");
+    // The room is closed (floor, walls, ceiling): every camera inside it, looking at the rig.
+    const Aabb room = show->venue.bounds();
+    for (const Camera& c : show->venue.cameras) {
+        SCOPED_TRACE(c.name);
+        for (int axis = 0; axis < 3; ++axis) {
+            EXPECT_GT(c.position[axis], room.min[axis]);
+            EXPECT_LT(c.position[axis], room.max[axis]);
+        }
+    }
+}
+
+TEST_F(MvrFileTest, SceneObjectsAtTheirPlacesInMetresZUp) {
+    const auto venue = io::load_venue(shared_mvr);
+    ASSERT_TRUE(venue) << error_of(venue);
+    ASSERT_EQ(venue->objects.size(), 28u);
+    // The second SceneObject: 8ba8fdd7...glb at {-14706.6,-1371.6,4572}. Its glTF (metres, Y
+    // up) spans x +-0.0762, y +-4.572, z +-9.144: a wall 9.144 m high along the room's Y.
+    const VenueObject& wall = venue->objects[1];
+    expect_near(glm::vec3(wall.model[3]), {-14.7066f, -1.3716f, 4.572f}, 1e-5f, "offset");
+    const Aabb bounds = transformed_bounds(venue->meshes[wall.mesh].bounds(), wall.model);
+    expect_near(bounds.min, {-14.7828f, -10.5156f, 0.0f}, 1e-4f, "min");
+    expect_near(bounds.max, {-14.6304f, 7.7724f, 9.144f}, 1e-4f, "max");
+}
+
+TEST_F(MvrFileTest, MalformedArchivesGetExactMessages) {
+    const fs::path text = dir_ / "text.mvr";
+    test::write_text(text, "not a zip at all");
+    EXPECT_EQ(error_of(io::load_show(text, gobo_dir)), text.string() + ": not a MVR file: not a zip archive");
+
+    const fs::path empty = archive("empty.mvr", {{"readme.txt", "no scene"}});
+    EXPECT_EQ(error_of(io::load_show(empty, gobo_dir)),
+              empty.string() + ": not an MVR file: no GeneralSceneDescription.xml in the archive");
+
+    const std::string whole = test::read_text(shared_mvr);
+    const fs::path truncated = dir_ / "truncated.mvr";
+    test::write_text(truncated, whole.substr(0, whole.size() / 2));
+    EXPECT_EQ(error_of(io::load_show(truncated, gobo_dir)), truncated.string() + ": not a MVR file: not a zip archive");
+
+    const fs::path missing = dir_ / "missing.mvr";
+    EXPECT_EQ(error_of(io::load_show(missing, gobo_dir)), missing.string() + ": no such MVR file");
+}
+
+TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
+    const std::string where = (dir_ / "scene.mvr").string() + ": GeneralSceneDescription.xml: ";
+    const std::string fixture = "GeneralSceneDescription/Scene/Layers/Layer/ChildList/Fixture";
+    EXPECT_EQ(error_of(io::load_show(scene(pendant_layer("{1,0,0}{0,1,0}{0,0,1}", "1")), gobo_dir)),
+              where + fixture + "/Matrix: expected {u1,u2,u3}{v1,v2,v3}{w1,w2,w3}{o1,o2,o3}, got \"{1,0,0}{0,1,0}{0,0,1}\"");
+    EXPECT_EQ(error_of(io::load_show(scene(pendant_layer("{1,0,0}{0,1,0}{0,0,1}{0,0,nan}", "1")), gobo_dir)),
+              where + fixture +
+                  "/Matrix: expected {u1,u2,u3}{v1,v2,v3}{w1,w2,w3}{o1,o2,o3}, got \"{1,0,0}{0,1,0}{0,0,1}{0,0,nan}\"");
+    EXPECT_EQ(error_of(io::load_show(scene(pendant_layer("{1,0,0}{0,1,0}{0,0,1}{0,0,2e6}", "1")), gobo_dir)),
+              where + fixture + "/Matrix: offset (0, 0, 2e+06) mm is more than 1e+06 mm from the origin");
+    EXPECT_EQ(error_of(io::load_show(scene(pendant_layer("{1,0,0}{1,0,0}{0,0,1}{0,0,0}", "1")), gobo_dir)),
+              where + fixture + ": Matrix: not a rotation (axes (1, 0, 0), (1, 0, 0), (0, 0, 1))");
+    EXPECT_EQ(error_of(io::load_show(scene(pendant_layer(identity, "32767489")), gobo_dir)),
+              where + fixture + "/Addresses/Address: address 32767489 is out of range [0, 32767488]");
+    EXPECT_EQ(error_of(io::load_show(scene(pendant_layer(identity, "2.513")), gobo_dir)),
+              where + fixture + "/Addresses/Address: address 2.513 is out of range [1.1, 63999.512]");
+    EXPECT_EQ(error_of(io::load_show(scene(pendant_layer(identity, "one")), gobo_dir)),
+              where + fixture + "/Addresses/Address: expected an absolute DMX address or UNIVERSE.SLOT, got \"one\"");
+
+    std::string other_gdtf = pendant_layer(identity, "1");
+    other_gdtf.replace(other_gdtf.find("Custom@Light Instr"), 6, "Other");
+    EXPECT_EQ(error_of(io::load_show(scene(other_gdtf), gobo_dir)),
+              where + fixture + "/GDTFSpec: no GDTF \"Other@Light Instr Light Source Pendant 44deg\" in the archive");
+    std::string other_mode = pendant_layer(identity, "1");
+    other_mode.replace(other_mode.find("DMX Mode"), 8, "Mode 9");
+    EXPECT_EQ(error_of(io::load_show(scene(other_mode), gobo_dir)),
+              where + fixture + "/GDTFMode: unknown DMX mode \"Mode 9\" (" + (dir_ / "scene.mvr").string() + "/" +
+                  pendant + " has \"DMX Mode\")");
+
+    const std::string object = "<Layer name=\"L\" uuid=\"1\"><ChildList><SceneObject name=\"S\" uuid=\"3\"><Geometries>"
+                               "<Geometry3D fileName=\"gone.glb\"/></Geometries></SceneObject></ChildList></Layer>";
+    EXPECT_EQ(error_of(io::load_show(scene(object), gobo_dir)),
+              where + "GeneralSceneDescription/Scene/Layers/Layer/ChildList/SceneObject/Geometries/Geometry3D: "
+                      "fileName: no file \"gone.glb\" in the archive");
+    // A Symdef that instances itself would never end.
+    const fs::path loop = archive("scene.mvr", {{"GeneralSceneDescription.xml",
+        "<GeneralSceneDescription><Scene><AUXData><Symdef uuid=\"S\"><ChildList><Symbol uuid=\"4\" symdef=\"S\"/>"
+        "</ChildList></Symdef></AUXData><Layers><Layer><ChildList><SceneObject><Geometries><Symbol uuid=\"5\" "
+        "symdef=\"S\"/></Geometries></SceneObject></ChildList></Layer></Layers></Scene></GeneralSceneDescription>"}});
+    EXPECT_EQ(error_of(io::load_show(loop, gobo_dir)),
+              where + "GeneralSceneDescription/Scene/AUXData/Symdef/ChildList/Symbol: Symbols nested more than 16 deep");
+}
+
+TEST_F(MvrFileTest, TheDemoShowExportsAndReadsBackToTheSameRig) {
+    const auto demo = io::load_show(demo_show, gobo_dir);
+    ASSERT_TRUE(demo) << error_of(demo);
+    const fs::path file = dir_ / "demo.mvr";
+    ASSERT_TRUE(io::save_mvr(file, *demo, demo_show.parent_path()));
+    const auto back = io::load_mvr_show(file, gobo_dir);
+    ASSERT_TRUE(back) << error_of(back);
+    expect_same_rig(*demo, *back);
+    EXPECT_EQ(back->rig.types.size(), demo->rig.types.size());
+    // Every venue object, its mesh and place: the box deck 12 x 8 x 1 m under z = 0.
+    ASSERT_EQ(back->venue.objects.size(), demo->venue.objects.size());
+    const Aabb deck = transformed_bounds(back->venue.meshes[back->venue.objects[0].mesh].bounds(),
+                                         back->venue.objects[0].model);
+    expect_near(deck.min, {-6.0f, -4.0f, -1.0f}, 1e-5f, "deck min");
+    expect_near(deck.max, {6.0f, 4.0f, 0.0f}, 1e-5f, "deck max");
+    // The same file twice: the export is deterministic.
+    const fs::path again = dir_ / "again.mvr";
+    ASSERT_TRUE(io::save_mvr(again, *demo, demo_show.parent_path()));
+    EXPECT_EQ(test::read_text(file), test::read_text(again));
+}
+
+TEST_F(MvrFileTest, TheOpenedSceneExportsWithItsOwnGdtf) {
+    const auto opened = io::load_show(shared_mvr, gobo_dir);
+    ASSERT_TRUE(opened) << error_of(opened);
+    const fs::path file = dir_ / "again.mvr";
+    ASSERT_TRUE(io::save_mvr(file, *opened, shared_mvr.parent_path()));
+    const auto archive = io::ZipArchive::open(file, "MVR file");
+    ASSERT_TRUE(archive) << error_of(archive);
+    const auto original = io::ZipArchive::open(shared_mvr, "MVR file")->read(pendant, 1 << 20);
+    EXPECT_EQ(archive->read(pendant, 1 << 20).value_or(""), original.value_or("-"));
+    const auto back = io::load_show(file, gobo_dir);
+    ASSERT_TRUE(back) << error_of(back);
+    expect_same_rig(*opened, *back);
+    EXPECT_EQ(back->venue.objects.size(), 28u);
+}
+
+TEST_F(MvrFileTest, AnOpenedSceneSavedAsAShowReloads) {
+    fs::copy_file(shared_mvr, dir_ / "scene.mvr");
+    const auto opened = io::load_show(dir_ / "scene.mvr", gobo_dir);
+    ASSERT_TRUE(opened) << error_of(opened);
+    ASSERT_TRUE(io::save_show(dir_ / "show.json", *opened));
+    const std::string json = test::read_text(dir_ / "show.json");
+    EXPECT_NE(json.find("\"venue\": \"scene.mvr\""), std::string::npos) << json.substr(0, 300);
+    EXPECT_NE(json.find("\"scene.mvr/" + pendant + "\""), std::string::npos) << json.substr(0, 300);
+    const auto back = io::load_show(dir_ / "show.json", gobo_dir);
+    ASSERT_TRUE(back) << error_of(back);
+    expect_same_rig(*opened, *back);
+    EXPECT_EQ(back->venue.objects.size(), 28u);
+}
+
+TEST_F(MvrFileTest, ImportRenumbersClashesAndRefusesAClashingPatchWhole) {
+    auto show = io::load_show(demo_show, gobo_dir);
+    ASSERT_TRUE(show) << error_of(show);
+    const Show before = *show;
+    // The pendant at 9.1 as fixture 101, which the demo has already: numbered after its highest.
+    const fs::path file = scene(pendant_layer("{1,0,0}{0,1,0}{0,0,1}{1000,2000,5000}", "9.1", "101"));
+    std::vector<std::string> notes;
+    const auto imported = io::import_mvr(*show, file, dir_, gobo_dir, &notes);
+    ASSERT_TRUE(imported) << error_of(imported);
+    ASSERT_EQ(show->rig.fixtures.size(), before.rig.fixtures.size() + 1);
+    const Fixture& added = show->rig.fixtures.back();
+    int highest = 0;
+    for (const Fixture& f : before.rig.fixtures) highest = std::max(highest, f.number);
+    EXPECT_EQ(added.number, highest + 1);
+    EXPECT_EQ(added.name, "P");
+    EXPECT_EQ(added.universe, 9);
+    EXPECT_EQ(added.address, 1);
+    EXPECT_EQ(show->type_refs.back().file, "scene.mvr/" + pendant);
+    EXPECT_EQ(show->venue.objects.size(), before.venue.objects.size());
+    EXPECT_EQ(notes, (std::vector<std::string>{
+                         "1 fixtures without a FixtureID the rig could take: numbered after the highest"}));
+
+    // At 1.1, where LED Spot 1 is: refused, nothing added.
+    Show again = before;
+    const fs::path clash = scene(pendant_layer(identity, "1", "900"));
+    EXPECT_EQ(error_of(io::import_mvr(again, clash, dir_, gobo_dir)),
+              clash.string() + ": GeneralSceneDescription.xml: fixtures 101 \"LED Spot 1\" and 900 \"P\" overlap in "
+                               "universe 1 at slots 1..1");
+    EXPECT_EQ(again.rig, before.rig);
+    EXPECT_EQ(again.type_refs, before.type_refs);
+}
+
+}  // namespace
