@@ -53,6 +53,14 @@ Result<std::string> run(const Command& command, const CommandTargets& t) {
         if (!save_cue_list(t.show, t.cues)) return fail(t.cues.message);
         return "saved " + t.show_panel.file.filename().string() + " and " + t.cues.file.filename().string();
     }
+    if (const auto* import = std::get_if<ImportCommand>(&command)) {
+        if (!import_mvr_file(t.show, t.show_panel, import->file)) return fail(t.show_panel.message);
+        return t.show_panel.message;
+    }
+    if (const auto* export_ = std::get_if<ExportCommand>(&command)) {
+        if (!export_mvr_file(t.show, t.show_panel, export_->file)) return fail(t.show_panel.message);
+        return t.show_panel.message;
+    }
     if (std::holds_alternative<UndoCommand>(command)) {
         t.rig.undo = true;
         return std::string("undo");
@@ -87,7 +95,9 @@ void command_line_section(CommandLineState& state, const CommandTargets& targets
 }
 
 void run_queued_command(CommandLineState& state, const CommandTargets& targets) {
-    if (state.queued.empty() || targets.rig.patch.pending || targets.rig.undo || targets.rig.redo) return;
+    if (state.queued.empty() || targets.rig.patch.pending || targets.rig.undo || targets.rig.redo ||
+        targets.show_panel.imported)
+        return;
     const std::string line = std::move(state.queued.front());
     state.queued.pop_front();
     if (answer(state, line, targets)) {

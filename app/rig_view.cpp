@@ -137,6 +137,24 @@ bool edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::Frame
     return edited;
 }
 
+void put_imported(Show& show, Show imported, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
+                  FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now) {
+    FixtureMapping previous(imported.rig.fixtures.size());
+    for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) previous[i] = i;
+    show.rig = std::move(imported.rig);
+    show.fixture_states = std::move(imported.fixture_states);
+    show.type_refs = std::move(imported.type_refs);
+    show.gobos = std::move(imported.gobos);
+    show.venue = std::move(imported.venue);
+    editor.patch.pending.reset();  // planned on the rig before
+    follow_rig(show, previous, cues, step, fixtures, now);
+    renderer.load(show);
+    const std::vector<bool> selected = fixtures.selected;
+    prepare_fixture_panel(fixtures, show);
+    fixtures.selected = selected;
+    editor.loaded_gobos = show.gobos.size();
+}
+
 bool rig_click(const Show& show, RigEditor& editor, const FixturePanelState& fixtures, const Ray& ray) {
     if (editor.patch.hang == HangMode::off) return false;
     if (const auto hit = raycast(show.venue, ray))

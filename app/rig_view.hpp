@@ -43,6 +43,12 @@ void rig_panel(Show& show, RigEditor& editor, const FixturePanelState& fixtures)
 bool edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
               FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now);
 
+// An MVR imported into a copy of the show (show_panel's ShowPanelState::imported) put into it: its
+// rig, looks, types, gobos and venue, as one edit of the rig (an undo step; the cue list, the
+// stage and the selection follow, the new fixtures selected), the renderer reloaded for them.
+void put_imported(Show& show, Show imported, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
+                  FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now);
+
 // A click in the view along `ray`: in a hang mode, the point on the venue it meets hangs the
 // selection (see hang_click). Returns whether it used the click.
 bool rig_click(const Show& show, RigEditor& editor, const FixturePanelState& fixtures, const Ray& ray);

@@ -254,6 +254,10 @@ int run_window(const WindowOptions& options) {
         const double time_s = std::chrono::duration<double>(now - start).count();
         std::vector<control::Coil> presses;
         // Before anything reads the rig.
+        if (auto imported = std::exchange(show_panel_state.imported, std::nullopt)) {
+            put_imported(*show, std::move(*imported), rig, cues, step, fixtures, *renderer, now);
+            show_panel_state.changes.changed(now);
+        }
         if (edit_rig(*show, rig, cues, step, fixtures, *renderer, now)) show_panel_state.changes.changed(now);
         if (server) {
             presses = server->take_presses();

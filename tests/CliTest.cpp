@@ -32,6 +32,8 @@ namespace {
 const fs::path source_dir = PREVIS_SOURCE_DIR;
 const fs::path demo_show = source_dir / "venues/demo/show.json";
 const fs::path demo_venue = source_dir / "venues/demo/venue.json";
+// The shared Vectorworks export (../shared/data/exchange beside the repository).
+const fs::path shared_mvr = source_dir.parent_path() / "shared/data/exchange/python-mvr-scene_objects.mvr";
 const std::string binary = PREVIS_BINARY;
 
 float mean(const std::vector<float>& v) {
@@ -208,6 +210,50 @@ TEST_F(CliTest, EvReplacesTheShowsExposure) {
     ASSERT_EQ(run(render_args(demo_show, eight, "--ev 8")).status, 0);
     EXPECT_EQ(read_text(six), read_text(own));
     EXPECT_LT(mean(read_picture(eight).brightness()), 0.7f * mean(read_picture(own).brightness()));
+}
+
+// ---------------------------------------------------------------------------------------------
+// MVR scenes open as shows; a show exports as one
+
+// The 72 pendants of the shared MVR, dark as a plot opens, then lit by a cue list beside it:
+// `render` and `stills` take the MVR as they take a show, from its three framing cameras.
+TEST_F(CliTest, AnMvrRendersAndGivesStillsAsAShowDoes) {
+    const fs::path scene = dir() / "scene.mvr";
+    fs::copy_file(shared_mvr, scene);
+    const fs::path dark_file = dir() / "dark.png";
+    const Outcome dark = run(render_args(scene, dark_file));
+    ASSERT_EQ(dark.status, 0) << dark;
+    EXPECT_EQ(dark.err, "") << dark;
+    const Picture dark_picture = read_picture(dark_file);
+    EXPECT_EQ(dark_picture.width, 320);
+    EXPECT_GT(mean(dark_picture.brightness()), 0.01f) << "the house light shows the room";
+
+    std::string cue = R"({"version": 1, "cues": [{"number": "1", "fade": 0, "fixtures": {)";
+    for (int n = 1; n <= 72; ++n) cue += (n > 1 ? ", " : "") + ("\"" + std::to_string(n) + "\": {\"Dimmer\": 1}");
+    write_text(dir() / "scene.cues.json", cue + "}}]}");
+    const fs::path out = dir() / "stills";
+    const Outcome stills = run("stills " + quote(scene) + " --size 320x180 --out " + quote(out));
+    ASSERT_EQ(stills.status, 0) << stills;
+    for (const char* camera : {"foh", "top", "side"}) EXPECT_TRUE(fs::exists(out / ("cue-1-" + std::string(camera) + ".png"))) << camera;
+    // foh is the first camera, as render's default: the lit pendants add light to the room.
+    const std::vector<float> lit = read_picture(out / "cue-1-foh.png").brightness();
+    const std::vector<float> unlit = dark_picture.brightness();
+    EXPECT_GT(mean(lit), 1.5f * mean(unlit)) << "lit " << mean(lit) << ", dark " << mean(unlit);
+}
+
+TEST_F(CliTest, ExportMvrWritesTheDemoAsAnMvrThatRenders) {
+    const fs::path mvr = dir() / "demo.mvr";
+    const Outcome exported = run("export-mvr " + quote(demo_show) + " --out " + quote(mvr));
+    ASSERT_EQ(exported.status, 0) << exported;
+    EXPECT_EQ(exported.out, mvr.string() + ": 27 fixtures of 5 types, 19 venue objects\n") << exported;
+    const fs::path picture = dir() / "demo-mvr.png";
+    const Outcome rendered = run(render_args(mvr, picture));
+    ASSERT_EQ(rendered.status, 0) << rendered;
+    EXPECT_EQ(read_picture(picture).width, 320);
+
+    const Outcome refused = run("export-mvr " + quote(demo_show) + " --out " + quote(dir() / "demo.json"));
+    expect_one_line_failure(refused, dir() / "demo.json");
+    EXPECT_EQ(refused.err, "previs: --out: " + (dir() / "demo.json").string() + " is not named .mvr\n");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -533,6 +579,44 @@ TEST_F(CliWindowTest, BuildsARigSavesAndReopensIt) {
                                  quote(dir() / "reopened.png"));
     ASSERT_EQ(reopened.status, 0) << reopened;
     EXPECT_EQ(read_text(show), saved);
+}
+
+// An MVR opened in the window saves as a show beside it (never over the MVR), which names it as
+// its venue and the GDTF inside it as its type.
+TEST_F(CliWindowTest, AnOpenedMvrSavesAsAShowBesideIt) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path scene = dir() / "scene.mvr";
+    fs::copy_file(shared_mvr, scene);
+    const Outcome r = run(quote(scene) + " --no-network --command save --frames 3");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find("command \"save\": saved scene.json and scene.cues.json"), std::string::npos) << r;
+    EXPECT_EQ(read_text(scene), read_text(shared_mvr));
+    const nlohmann::json json = nlohmann::json::parse(read_text(dir() / "scene.json"));
+    EXPECT_EQ(json["venue"], "scene.mvr");
+    EXPECT_EQ(json["rig"]["fixtures"].size(), 72u);
+}
+
+// The demo with the MVR's pendants imported (numbered after the demo's fixtures, patched in its
+// gaps), saved, and exported as an MVR holding both.
+TEST_F(CliWindowTest, ImportsAnMvrIntoTheDemoAndExportsIt) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path venue = dir() / "demo";
+    fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
+    fs::copy_file(shared_mvr, venue / "scene.mvr");
+    const Outcome r = run(quote((venue / "show.json").string()) +
+                          " --no-network --command \"import scene.mvr\" --command save --command \"export both.mvr\""
+                          " --frames 8");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find("command \"import scene.mvr\": imported 72 fixtures and 28 venue objects from scene.mvr"),
+              std::string::npos) << r;
+    EXPECT_NE(r.out.find("command \"export both.mvr\": exported both.mvr"), std::string::npos) << r;
+    const nlohmann::json json = nlohmann::json::parse(read_text(venue / "show.json"));
+    ASSERT_EQ(json["rig"]["fixtures"].size(), 27u + 72u);
+    EXPECT_EQ(json["rig"]["fixtures"][27]["number"], 302);  // after the demo's hazer, 301
+    const Outcome rendered = run(render_args(venue / "both.mvr", dir() / "both.png"));
+    ASSERT_EQ(rendered.status, 0) << rendered;
 }
 
 // A line the command line cannot read is refused before the window opens.

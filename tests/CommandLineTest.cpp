@@ -41,9 +41,16 @@ TEST(CommandLine, SaveUndoRedo) {
     EXPECT_EQ(parsed("redo"), Command(RedoCommand{}));
 }
 
+TEST(CommandLine, ImportAndExportTakeTheRestOfTheLine) {
+    EXPECT_EQ(parsed("import  plots/Light Plot.mvr "), Command(ImportCommand{"plots/Light Plot.mvr"}));
+    EXPECT_EQ(parsed("export out.mvr"), Command(ExportCommand{"out.mvr"}));
+}
+
 TEST(CommandLine, Refusals) {
-    EXPECT_EQ(refusal(""), "expected a command (patch, select, hang, save, undo, redo)");
-    EXPECT_EQ(refusal("jump 3"), "unknown command \"jump\" (patch, select, hang, save, undo, redo)");
+    EXPECT_EQ(refusal(""), "expected a command (patch, select, hang, save, undo, redo, import, export)");
+    EXPECT_EQ(refusal("jump 3"), "unknown command \"jump\" (patch, select, hang, save, undo, redo, import, export)");
+    EXPECT_EQ(refusal("import"), "import: expected an MVR file");
+    EXPECT_EQ(refusal("export  "), "export: expected an MVR file");
     EXPECT_EQ(refusal("patch"), "patch: expected a fixture type");
     EXPECT_EQ(refusal("patch par 0"), "patch: expected a fixture count 1..1000, got \"0\"");
     EXPECT_EQ(refusal("patch par 1001"), "patch: expected a fixture count 1..1000, got \"1001\"");

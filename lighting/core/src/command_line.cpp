@@ -12,7 +12,7 @@ namespace previs {
 
 namespace {
 
-constexpr const char* kCommands = "(patch, select, hang, save, undo, redo)";
+constexpr const char* kCommands = "(patch, select, hang, save, undo, redo, import, export)";
 
 std::vector<std::string_view> words(std::string_view line) {
     std::vector<std::string_view> out;
@@ -122,6 +122,14 @@ Result<Command> parse_command(std::string_view line) {
         if (args.empty()) return fail("select: expected fixture numbers such as \"101-104, 201\"");
         const std::size_t from = line.find(args.front());
         return SelectCommand{std::string(line.substr(from, line.find_last_not_of(" \t") + 1 - from))};
+    }
+    if (name == "import" || name == "export") {
+        if (args.empty()) return fail(std::string(name) + ": expected an MVR file");
+        // The rest of the line: a file name may have spaces.
+        const std::size_t from = line.find(args.front());
+        std::string file(line.substr(from, line.find_last_not_of(" \t") + 1 - from));
+        if (name == "import") return ImportCommand{std::move(file)};
+        return ExportCommand{std::move(file)};
     }
     if (name == "save" || name == "undo" || name == "redo") {
         if (!args.empty()) return fail(std::string(name) + ": unexpected " + quoted(args[0]));

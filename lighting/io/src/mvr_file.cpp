@@ -109,7 +109,7 @@ Result<Venue> venue_of(const OpenedMvr& mvr) {
         model[3] = glm::vec4(under.center().x, under.center().y, 0.0f, 1.0f);
         venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0, .model = model});
     }
-    venue.cameras = framing_cameras(venue.bounds(), rig);
+    venue.cameras = framing_cameras(venue, rig);
     return venue;
 }
 

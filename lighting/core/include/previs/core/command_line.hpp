@@ -1,6 +1,6 @@
 // The window's command line, as consoles have one: a typed line builds the rig as the Patch panel
 // does ("patch led_par 4 at 2.101", "select 301-304", "hang -3,-1.5,6.4 3,-1.5,6.4", "save",
-// "undo", "redo"). Parsed here into a command; the window carries it out through the same rig
+// "undo", "redo", "import scene.mvr", "export scene.mvr"). Parsed here into a command; the window carries it out through the same rig
 // edits and saves as its panels, so typing and clicking cannot differ.
 #pragma once
 
@@ -52,10 +52,25 @@ struct RedoCommand {
     bool operator==(const RedoCommand&) const = default;
 };
 
-using Command = std::variant<PatchCommand, SelectCommand, HangCommand, SaveCommand, UndoCommand, RedoCommand>;
+// `import FILE.mvr`, `export FILE.mvr`: an MVR's fixtures and venue objects added to the show, or
+// the show's rig and venue written as one (as the Show panel's buttons). FILE is the rest of the
+// line, relative to the show's folder.
+struct ImportCommand {
+    std::string file;
+
+    bool operator==(const ImportCommand&) const = default;
+};
+struct ExportCommand {
+    std::string file;
+
+    bool operator==(const ExportCommand&) const = default;
+};
+
+using Command = std::variant<PatchCommand, SelectCommand, HangCommand, SaveCommand, UndoCommand, RedoCommand,
+                             ImportCommand, ExportCommand>;
 
 // The command `line` says, or why it is none: `unknown command "jump" (patch, select, hang,
-// save, undo, redo)`, `patch: expected a fixture count, got "x"`. Numbers are bounded as a show
+// save, undo, redo, import, export)`, `patch: expected a fixture count, got "x"`. Numbers are bounded as a show
 // file bounds them (counts 1..1000, universes 1..63999, addresses 1..512, fixture numbers
 // 1..999999, coordinates within +-1000 m).
 Result<Command> parse_command(std::string_view line);
