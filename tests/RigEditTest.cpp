@@ -3,9 +3,14 @@
 // on a truss at an exact spacing, the mounting presets, and cue lists following the fixtures.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <memory>
+
 #include "previs/core/fixture_spot.hpp"
 #include "previs/core/cue_edit.hpp"
 #include "previs/core/rig_edit.hpp"
+#include "previs/core/transform.hpp"
 #include "rig_builders.hpp"
 
 namespace previs {
@@ -240,6 +245,57 @@ TEST(RigEdit, HangOnATrussAtAnEvenSpacing) {
     ASSERT_TRUE(row);
     EXPECT_EQ(row->fixtures[0].position, glm::vec3(0.75f, 2.0f, 6.0f - 0.3f));
     EXPECT_EQ(row->fixtures[1].position, glm::vec3(1.25f, 2.0f, 6.0f - 0.3f));
+}
+
+// A type with its own model: the lens is where its geometry puts the head's frame at pan = tilt
+// = 0 (as an MVR's matrix places the GDTF's origin, the base's mount point), and mount_point
+// undoes lens_position for any mounting.
+TEST(RigEdit, AModelPlacesTheLensByItsGeometry) {
+    FixtureType type = make_type("Spot", {{"Basic", 16}});
+    EXPECT_EQ(lens_in_base(type), glm::vec3(0.0f, 0.0f, -0.3f));  // half the 0.6 m body
+    FixtureModel model;
+    model.yoke_in_base = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, -0.05f));
+    model.head_in_yoke = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.02f, -0.25f));
+    type.model.model = std::make_shared<const FixtureModel>(model);
+    EXPECT_EQ(lens_in_base(type), glm::vec3(0.0f, 0.02f, -0.3f));
+    // Hung under a truss at z = 6: the lens 0.3 m below; turned 90 degrees about Z, the 0.02 m
+    // towards +Y goes to -X.
+    const glm::vec3 lens = lens_position(type, {0.0f, 0.0f, 90.0f}, {1.0f, 2.0f, 6.0f});
+    EXPECT_NEAR(lens.x, 1.0f - 0.02f, 1e-6f);
+    EXPECT_NEAR(lens.y, 2.0f, 1e-6f);
+    EXPECT_NEAR(lens.z, 5.7f, 1e-6f);
+    for (const glm::vec3 mounting : {glm::vec3(0.0f), glm::vec3(180.0f, 0.0f, 0.0f), glm::vec3(30.0f, -60.0f, 125.0f)}) {
+        const glm::vec3 back = mount_point(type, mounting, lens_position(type, mounting, {1.0f, 2.0f, 6.0f}));
+        EXPECT_NEAR(glm::distance(back, glm::vec3(1.0f, 2.0f, 6.0f)), 0.0f, 1e-6f);
+    }
+}
+
+// euler_deg gives the angles of a rotation back, in their ranges; at Y = +-90 degrees (gimbal
+// lock) the same rotation with X = 0.
+TEST(RigEdit, EulerAnglesOfARotation) {
+    const auto expect_same_rotation = [](const glm::vec3& angles) {
+        SCOPED_TRACE(testing::Message() << angles.x << ", " << angles.y << ", " << angles.z);
+        const glm::mat3 r = euler_rotation(angles);
+        const glm::mat3 back = euler_rotation(euler_deg(r));
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(glm::distance(back[c], r[c]), 0.0f, 1e-5f);
+    };
+    EXPECT_EQ(euler_deg(glm::mat3(1.0f)), glm::vec3(0.0f));
+    // The MVR's {0,-1,0}{1,0,0}{0,0,1}: local X along world -Y.
+    const glm::vec3 turned = euler_deg(glm::mat3(glm::vec3(0, -1, 0), glm::vec3(1, 0, 0), glm::vec3(0, 0, 1)));
+    EXPECT_NEAR(turned.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(turned.y, 0.0f, 1e-5f);
+    EXPECT_NEAR(turned.z, -90.0f, 1e-5f);
+    const glm::vec3 standing = euler_deg(euler_rotation({180.0f, 0.0f, 0.0f}));
+    EXPECT_NEAR(std::abs(standing.x), 180.0f, 1e-4f);
+    const glm::vec3 angles = euler_deg(euler_rotation({30.0f, -60.0f, 125.0f}));
+    EXPECT_NEAR(angles.x, 30.0f, 1e-3f);
+    EXPECT_NEAR(angles.y, -60.0f, 1e-3f);
+    EXPECT_NEAR(angles.z, 125.0f, 1e-3f);
+    const glm::vec3 locked = euler_deg(euler_rotation({40.0f, 90.0f, 10.0f}));
+    EXPECT_EQ(locked.x, 0.0f);
+    EXPECT_NEAR(locked.y, 90.0f, 1e-3f);
+    for (const glm::vec3 a : {glm::vec3(40, 90, 10), glm::vec3(-70, -90, 200), glm::vec3(170, 45, -170), glm::vec3(0, 0, 180)})
+        expect_same_rotation(a);
 }
 
 TEST(RigEdit, MountingPresetsAndWhereTheLensGoes) {
