@@ -303,7 +303,7 @@ TEST_F(MvrFileTest, ImportRenumbersClashesAndRefusesAClashingPatchWhole) {
     EXPECT_EQ(show->type_refs.back().file, "scene.mvr/" + pendant);
     EXPECT_EQ(show->venue.objects.size(), before.venue.objects.size());
     EXPECT_EQ(notes, (std::vector<std::string>{
-                         "1 fixtures without a FixtureID the rig could take: numbered after the highest"}));
+                         "1 fixture without a FixtureID the rig could take: numbered after the highest"}));
 
     // At 1.1, where LED Spot 1 is: refused, nothing added.
     Show again = before;

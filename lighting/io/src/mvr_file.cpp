@@ -22,15 +22,6 @@ namespace previs::io {
 
 namespace {
 
-// A GDTF or a mesh inside an MVR: real fixtures' GDTFs are a few MB, scanned venues' meshes more.
-constexpr std::uintmax_t kMaxGdtfEntryBytes = std::uintmax_t(64) << 20;
-constexpr std::uintmax_t kMaxMeshEntryBytes = std::uintmax_t(256) << 20;
-
-std::string lower(std::string s) {
-    for (char& c : s) c = c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c;
-    return s;
-}
-
 struct OpenedMvr {
     ZipArchive archive;
     MvrScene scene;
@@ -55,7 +46,7 @@ glm::dmat4 file_to_millimetres(const std::string& format) {
 }
 
 std::string mesh_format(const std::string& entry) {
-    const std::string extension = lower(std::filesystem::path(entry).extension().string());
+    const std::string extension = ascii_lower(std::filesystem::path(entry).extension().string());
     return extension.empty() ? "3ds" : extension.substr(1);
 }
 
@@ -255,10 +246,11 @@ Result<void> add_fixtures(Show& show, const OpenedMvr& mvr, const std::string& a
 
     notes = mvr.scene.losses;
     if (!unpatched.empty())
-        notes.push_back(std::to_string(unpatched.size()) + " fixtures without a DMX address: patched at the first free addresses");
+        notes.push_back(count_of(int(unpatched.size()), "fixture") +
+                        " without a DMX address: patched at the first free addresses");
     if (!unnumbered.empty())
-        notes.push_back(std::to_string(unnumbered.size()) +
-                        " fixtures without a FixtureID the rig could take: numbered after the highest");
+        notes.push_back(count_of(int(unnumbered.size()), "fixture") +
+                        " without a FixtureID the rig could take: numbered after the highest");
     return {};
 }
 
@@ -272,7 +264,7 @@ std::string reference_to(const std::filesystem::path& file, const std::filesyste
 
 }  // namespace
 
-bool is_mvr_file(const std::filesystem::path& file) { return lower(file.extension().string()) == ".mvr"; }
+bool is_mvr_file(const std::filesystem::path& file) { return ascii_lower(file.extension().string()) == ".mvr"; }
 
 std::filesystem::path file_on_disk(const std::filesystem::path& type_path) {
     std::filesystem::path archive;

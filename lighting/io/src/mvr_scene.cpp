@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <set>
 
 #include "input.hpp"
 #include "previs/core/dmx.hpp"
@@ -290,16 +289,13 @@ private:
 
     void note_losses() {
         auto& losses = scene_.losses;
-        if (without_gdtf_ > 0)
-            losses.push_back(std::to_string(without_gdtf_) + " fixtures without a GDTFSpec left out");
+        if (without_gdtf_ > 0) losses.push_back(count_of(without_gdtf_, "fixture") + " without a GDTFSpec left out");
         if (multi_break_ > 0)
-            losses.push_back(std::to_string(multi_break_) + " fixtures with several DMX breaks: only break 0 patched");
+            losses.push_back(count_of(multi_break_, "fixture") + " with several DMX breaks: only break 0 patched");
         if (unknown_focus_ > 0)
-            losses.push_back(std::to_string(unknown_focus_) + " fixtures naming a Focus that is not in the file: not aimed");
-        if (gdtf_objects_ > 0)
-            losses.push_back(std::to_string(gdtf_objects_) + " objects drawn only from a GDTF left out");
-        for (const auto& [kind, n] : unknown_)
-            losses.push_back(std::to_string(n) + " " + kind + " elements left out");
+            losses.push_back(count_of(unknown_focus_, "fixture") + " naming a Focus that is not in the file: not aimed");
+        if (gdtf_objects_ > 0) losses.push_back(count_of(gdtf_objects_, "object") + " drawn only by a GDTF left out");
+        for (const auto& [kind, n] : unknown_) losses.push_back(count_of(n, kind + " element") + " left out");
     }
 
     const XmlFile& xml_;
@@ -313,6 +309,13 @@ private:
 };
 
 }  // namespace
+
+std::string ascii_lower(std::string s) {
+    for (char& c : s) c = c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c;
+    return s;
+}
+
+std::string count_of(int n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
 Result<MvrScene> read_mvr_scene(const XmlFile& xml, const ZipArchive& archive) {
     return SceneReader(xml, archive).read();

@@ -5,6 +5,7 @@
 // this into a show. Every value is bounded and checked, messages name the element.
 #pragma once
 
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <map>
 #include <optional>
@@ -22,6 +23,15 @@ inline constexpr char kMvrSceneEntry[] = "GeneralSceneDescription.xml";
 inline constexpr double kMaxMvrMillimetres = 1e6;
 // How deep Symbols may instance Symdefs that instance Symbols (a loop would never end).
 inline constexpr int kMaxSymbolDepth = 16;
+// A GDTF inside an MVR (real fixtures' are a few MB), and a geometry file (scanned venues' more).
+inline constexpr std::uintmax_t kMaxGdtfEntryBytes = std::uintmax_t(64) << 20;
+inline constexpr std::uintmax_t kMaxMeshEntryBytes = std::uintmax_t(256) << 20;
+
+// `s` with ASCII letters in lower case: archive names are compared so (the spec forbids two that
+// differ only in case).
+std::string ascii_lower(std::string s);
+// "1 fixture", "72 fixtures": the notes' counts.
+std::string count_of(int n, const std::string& noun);
 
 // One geometry file placed in the world: its matrix maps the file's own millimetres (see
 // mvr_file.cpp for glTF's metres) to the world's millimetres.

@@ -23,13 +23,6 @@ namespace previs::io {
 
 namespace {
 
-constexpr std::uintmax_t kMaxGdtfBytes = std::uintmax_t(64) << 20;
-
-std::string lower(std::string s) {
-    for (char& c : s) c = c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c;
-    return s;
-}
-
 bool ends_with(const std::string& s, std::string_view tail) {
     return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
@@ -88,8 +81,8 @@ std::string unique_name(const std::string& name, std::set<std::string>& taken) {
     const std::filesystem::path path(name);
     const std::string stem = path.stem().string(), extension = path.extension().string();
     std::string candidate = name;
-    for (int n = 2; taken.count(lower(candidate)); ++n) candidate = stem + " " + std::to_string(n) + extension;
-    taken.insert(lower(candidate));
+    for (int n = 2; taken.count(ascii_lower(candidate)); ++n) candidate = stem + " " + std::to_string(n) + extension;
+    taken.insert(ascii_lower(candidate));
     return candidate;
 }
 
@@ -103,16 +96,16 @@ Result<GdtfEntry> gdtf_of(const Show& show, std::size_t t, const std::filesystem
                           const std::string& label) {
     const FixtureType& type = show.rig.types[t];
     const std::string file = t < show.type_refs.size() ? show.type_refs[t].file : "";
-    if (ends_with(lower(file), ".gdtf")) {
+    if (ends_with(ascii_lower(file), ".gdtf")) {
         const std::filesystem::path path = fixture_type_path(file, show_dir);
         const std::filesystem::path disk = file_on_disk(path);
         const std::string name = path.filename().string();
         if (disk == path) {
-            PREVIS_TRY(bytes, read_input_file(path, "GDTF file", kMaxGdtfBytes, "no such GDTF file"));
+            PREVIS_TRY(bytes, read_input_file(path, "GDTF file", kMaxGdtfEntryBytes, "no such GDTF file"));
             return GdtfEntry{name, std::move(bytes)};
         }
         PREVIS_TRY(archive, ZipArchive::open(disk, "MVR file"));
-        PREVIS_TRY(bytes, archive.read(path.lexically_relative(disk).generic_string(), kMaxGdtfBytes));
+        PREVIS_TRY(bytes, archive.read(path.lexically_relative(disk).generic_string(), kMaxGdtfEntryBytes));
         return GdtfEntry{name, std::move(bytes)};
     }
     const std::string name = archive_name(type.manufacturer + "@" + short_name(type)) + ".gdtf";
@@ -144,7 +137,7 @@ void text_child(pugi::xml_node parent, const char* name, const std::string& text
 
 Result<std::string> mvr_bytes(const Show& show, const std::filesystem::path& show_dir, const std::string& label) {
     std::vector<std::pair<std::string, std::string>> entries;
-    std::set<std::string> taken{lower(kMvrSceneEntry)};
+    std::set<std::string> taken{ascii_lower(kMvrSceneEntry)};
 
     std::vector<std::string> gdtf_names;
     for (std::size_t t = 0; t < show.rig.types.size(); ++t) {
@@ -173,7 +166,7 @@ Result<std::string> mvr_bytes(const Show& show, const std::filesystem::path& sho
         auto glb = glb_of.find(object.mesh);
         if (glb == glb_of.end()) {
             const Material& material = show.venue.materials[object.material];
-            const std::string name = unique_name("mesh " + std::to_string(object.mesh) + ".glb", taken);
+            const std::string name = unique_name("mesh-" + std::to_string(object.mesh) + ".glb", taken);
             entries.emplace_back(name, glb_bytes(y_up(mesh), material.albedo, material.roughness));
             glb = glb_of.emplace(object.mesh, name).first;
         }

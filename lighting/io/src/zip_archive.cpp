@@ -18,6 +18,9 @@ std::string zip_message(zip_error_t& error) {
     return one_line(text);
 }
 
+// 2000-01-01 12:00 UTC.
+constexpr time_t kEntryTime = 946728000;
+
 bool same_ignoring_case(std::string_view a, std::string_view b) {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
                auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; };
@@ -151,10 +154,14 @@ Result<std::string> zip_bytes(const std::vector<std::pair<std::string, std::stri
     for (const auto& [name, contents] : entries) {
         zip_source_t* data = zip_source_buffer(archive, contents.data(), contents.size(), 0);
         if (!data) return give_up(one_line(zip_strerror(archive)));
-        if (zip_file_add(archive, name.c_str(), data, ZIP_FL_ENC_UTF_8) < 0) {
+        const zip_int64_t index = zip_file_add(archive, name.c_str(), data, ZIP_FL_ENC_UTF_8);
+        if (index < 0) {
             zip_source_free(data);
             return give_up(name + ": " + one_line(zip_strerror(archive)));
         }
+        // One time for every entry, not the clock's: the same contents give the same bytes.
+        if (zip_file_set_mtime(archive, zip_uint64_t(index), kEntryTime, 0) != 0)
+            return give_up(name + ": " + one_line(zip_strerror(archive)));
     }
     if (zip_close(archive) != 0) return give_up(one_line(zip_strerror(archive)));
 

@@ -54,8 +54,9 @@ private:
     std::vector<std::string> names_;
 };
 
-// A new archive of `entries` (name, contents), in that order, deflated; `label` names it in a
-// message. The bytes come back for an atomic write.
+// A new archive of `entries` (name, contents), in that order, deflated, each dated 2000-01-01 so
+// that the same entries give the same bytes; `label` names it in a message. The bytes come back
+// for an atomic write.
 Result<std::string> zip_bytes(const std::vector<std::pair<std::string, std::string>>& entries,
                               std::string_view label);
 
