@@ -172,6 +172,64 @@ TEST_F(MvrFileTest, SceneObjectsAtTheirPlacesInMetresZUp) {
     expect_near(bounds.max, {-14.6304f, 7.7724f, 9.144f}, 1e-4f, "max");
 }
 
+// A GroupObject's matrix turns and moves what it holds: a SceneObject, a Symbol instancing a
+// Symdef and a Fixture. The 3DS (the pendant GDTF's body, in millimetres as the spec says) comes
+// out in metres, the glTF (metres, Y up) turned to Z up.
+TEST_F(MvrFileTest, GroupsAndSymbolsComposeTheirMatrices) {
+    const auto shared = io::ZipArchive::open(shared_mvr, "MVR file");
+    ASSERT_TRUE(shared) << error_of(shared);
+    const auto gdtf = shared->read(pendant, 1 << 20);
+    ASSERT_TRUE(gdtf) << error_of(gdtf);
+    const auto body = io::ZipArchive::from_bytes(*gdtf, "pendant", "GDTF file")->read("models/3ds/Body.3ds", 1 << 20);
+    ASSERT_TRUE(body) << error_of(body);
+    // The wall of the room: x +-0.0762, y +-4.572, z +-9.144 m in its glTF.
+    const auto wall = shared->read("8ba8fdd7-690e-406b-b7de-fa7e1a02e9f1.glb", 1 << 20);
+    ASSERT_TRUE(wall) << error_of(wall);
+    // Turned 90 degrees about Z (X to +Y, Y to -X) and moved 1 m along X.
+    const std::string group = "{0,1,0}{-1,0,0}{0,0,1}{1000,0,0}";
+    const fs::path file = archive("group.mvr", {{"GeneralSceneDescription.xml",
+        "<GeneralSceneDescription verMajor=\"1\" verMinor=\"6\"><Scene><AUXData><Symdef uuid=\"S\" name=\"wall\">"
+        "<ChildList><Geometry3D fileName=\"wall.glb\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{0,0,500}</Matrix></Geometry3D>"
+        "</ChildList></Symdef></AUXData><Layers><Layer name=\"L\" uuid=\"1\"><ChildList>"
+        "<GroupObject name=\"G\" uuid=\"2\"><Matrix>" + group + "</Matrix><ChildList>"
+        "<SceneObject name=\"body\" uuid=\"3\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{0,2000,0}</Matrix>"
+        "<Geometries><Geometry3D fileName=\"body.3ds\"/></Geometries></SceneObject>"
+        "<Truss name=\"wall\" uuid=\"4\"><Geometries><Symbol uuid=\"5\" symdef=\"S\">"
+        "<Matrix>{1,0,0}{0,1,0}{0,0,1}{0,0,4572}</Matrix></Symbol></Geometries></Truss>"
+        "<Fixture name=\"P\" uuid=\"6\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{3000,0,6000}</Matrix>"
+        "<GDTFSpec>" + pendant + "</GDTFSpec><GDTFMode>DMX Mode</GDTFMode><FixtureID>7</FixtureID>"
+        "<Addresses><Address break=\"0\">1.10</Address></Addresses></Fixture>"
+        "</ChildList></GroupObject></ChildList></Layer></Layers></Scene></GeneralSceneDescription>"},
+        {pendant, *gdtf}, {"body.3ds", *body}, {"wall.glb", *wall}});
+    const auto show = io::load_show(file, gobo_dir);
+    ASSERT_TRUE(show) << error_of(show);
+    ASSERT_EQ(show->venue.objects.size(), 2u);
+    // The body's origin at the group's (1, 0, 0) m plus the turned (0, 2, 0): (-1, 0, 0).
+    const VenueObject& placed = show->venue.objects[0];
+    EXPECT_EQ(placed.name, "body");
+    expect_near(glm::vec3(placed.model[3]), {-1.0f, 0.0f, 0.0f}, 1e-6f, "body origin");
+    // The GDTF's Model says the body is 0.238 x 0.238 x 0.419 m: its 3DS read in millimetres.
+    const Aabb b = transformed_bounds(show->venue.meshes[placed.mesh].bounds(), placed.model);
+    EXPECT_NEAR(b.max.x - b.min.x, 0.238f, 0.002f);
+    EXPECT_NEAR(b.max.y - b.min.y, 0.238f, 0.002f);
+    EXPECT_NEAR(b.max.z - b.min.z, 0.419f, 0.002f);
+    // The wall, turned with the group: 18.288 m long along X now, 0.1524 m thick along Y, 9.144
+    // m high from 4.572 + 0.5 - 4.572 m up.
+    const VenueObject& turned = show->venue.objects[1];
+    EXPECT_EQ(turned.name, "wall");
+    const Aabb w = transformed_bounds(show->venue.meshes[turned.mesh].bounds(), turned.model);
+    expect_near(w.min, {1.0f - 9.144f, -0.0762f, 0.5f}, 1e-4f, "wall min");
+    expect_near(w.max, {1.0f + 9.144f, 0.0762f, 9.644f}, 1e-4f, "wall max");
+    // The fixture: its mount point (1, 0, 0) + turned (3, 0, 0) = (1, 3, 6) m, turned 90 degrees.
+    ASSERT_EQ(show->rig.fixtures.size(), 1u);
+    const Fixture& f = show->rig.fixtures[0];
+    EXPECT_EQ(f.number, 7);
+    EXPECT_EQ(f.universe, 1);
+    EXPECT_EQ(f.address, 10);
+    expect_near(f.mounting_deg, {0.0f, 0.0f, 90.0f}, 1e-4f, "mounting");
+    expect_near(mount_point(show->rig.types[0], f.mounting_deg, f.position), {1.0f, 3.0f, 6.0f}, 1e-5f, "mount point");
+}
+
 TEST_F(MvrFileTest, MalformedArchivesGetExactMessages) {
     const fs::path text = dir_ / "text.mvr";
     test::write_text(text, "not a zip at all");

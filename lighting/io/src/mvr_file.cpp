@@ -38,11 +38,13 @@ Result<OpenedMvr> open_mvr(const std::filesystem::path& file) {
     return OpenedMvr{std::move(archive), std::move(scene), xml.label};
 }
 
-// A geometry file's own units to millimetres: a 3DS is in millimetres (the spec); glTF is in
-// metres with Y up (glTF 2.0), turned to the MVR's Z up by +90 degrees about X.
+// A geometry file's mesh, as load_mesh_bytes gives it, to the MVR's millimetres and Z up. A 3DS is
+// in millimetres and Z up (the spec), but assimp's 3DS reader turns it to Y up; glTF is in metres
+// and Y up (glTF 2.0). Both are turned back by +90 degrees about X.
 glm::dmat4 file_to_millimetres(const std::string& format) {
-    if (format == "3ds") return glm::dmat4(1.0);
-    return glm::rotate(glm::scale(glm::dmat4(1.0), glm::dvec3(1000.0)), glm::radians(90.0), glm::dvec3(1, 0, 0));
+    const glm::dmat4 z_up = glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(1, 0, 0));
+    if (format == "3ds") return z_up;
+    return glm::scale(glm::dmat4(1.0), glm::dvec3(1000.0)) * z_up;
 }
 
 std::string mesh_format(const std::string& entry) {
