@@ -227,7 +227,9 @@ Result<void> add_fixtures(Show& show, const OpenedMvr& mvr, const std::string& a
     }
     for (const std::size_t i : unpatched) {
         Fixture& f = show.rig.fixtures[i];
-        const auto [universe, address] = first_gap(show.rig, show.rig.types[f.type].find_mode(f.mode)->footprint);
+        // A mode of no slots (a GDTF's virtual channels only) still takes an address.
+        const int footprint = std::max(show.rig.types[f.type].find_mode(f.mode)->footprint, 1);
+        const auto [universe, address] = first_gap(show.rig, footprint);
         f.universe = universe;
         f.address = address;
     }
