@@ -1,6 +1,7 @@
 // The MVR export (mvr_file.hpp): GeneralSceneDescription.xml, the types' GDTFs and the venue's
 // meshes as .glb, built in memory and saved atomically.
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <pugixml.hpp>
@@ -45,11 +46,12 @@ std::string uuid_of(const std::string& key) {
     return h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" + h.substr(16, 4) + "-" + h.substr(20);
 }
 
-// Rotations in their shortest exact form; offsets in millimetres to 0.1 micrometre, far below
-// what a float in metres holds.
+// Rotations in their shortest exact form (what rounding left of a zero, such as cos 90 degrees'
+// 6e-17, written as 0); offsets in millimetres to 0.1 micrometre, far below what a float in
+// metres holds.
 std::string rotation_text(float v) {
     char buffer[32];
-    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, v == 0.0f ? 0.0f : v).ptr);
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, std::abs(v) < 1e-7f ? 0.0f : v).ptr);
 }
 std::string millimetre_text(double v) {
     char buffer[64];
