@@ -291,6 +291,52 @@ TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
               where + "GeneralSceneDescription/Scene/AUXData/Symdef/ChildList/Symbol: Symbols nested more than 16 deep");
 }
 
+// The export's scene description, exactly: a fixture's matrix is its mount point in millimetres
+// (the GDTF's origin, as it was read), its address absolute, its number the FixtureID.
+TEST_F(MvrFileTest, TheExportedSceneDescriptionIsExact) {
+    const auto show = io::load_show(scene(pendant_layer("{0,-1,0}{1,0,0}{0,0,1}{1000,2000.5,6000}", "2.10", "5")),
+                                    gobo_dir);
+    ASSERT_TRUE(show) << error_of(show);
+    const auto bytes = io::mvr_bytes(*show, dir_, "out.mvr");
+    ASSERT_TRUE(bytes) << error_of(bytes);
+    const auto archive = io::ZipArchive::from_bytes(*bytes, "out.mvr", "MVR file");
+    ASSERT_TRUE(archive) << error_of(archive);
+    EXPECT_EQ(archive->names(), (std::vector<std::string>{"GeneralSceneDescription.xml", pendant, "mesh-0.glb"}));
+    EXPECT_EQ(archive->read("GeneralSceneDescription.xml", 1 << 20).value_or(""), R"(<?xml version="1.0" encoding="UTF-8"?>
+<GeneralSceneDescription verMajor="1" verMinor="6" provider="previs">
+  <Scene>
+    <Layers>
+      <Layer name="Venue" uuid="F183119D-26A2-4AB9-9E42-BB51CD6F2A13">
+        <ChildList>
+          <SceneObject name="floor" uuid="F66C7D97-2AE0-479A-8570-0A11D3D01337">
+            <Matrix>{1,0,0}{0,1,0}{0,0,1}{1000,2000.5,0}</Matrix>
+            <Geometries>
+              <Geometry3D fileName="mesh-0.glb" />
+            </Geometries>
+          </SceneObject>
+        </ChildList>
+      </Layer>
+      <Layer name="Rig" uuid="6D7CAC8D-CEB1-4E08-9009-08076440F0AD">
+        <ChildList>
+          <Fixture name="P" uuid="DDF78209-0C30-439F-ACA9-0F7863287351">
+            <Matrix>{0,-1,0}{1,0,0}{0,0,1}{1000,2000.5,6000}</Matrix>
+            <GDTFSpec>Custom@Light Instr Light Source Pendant 44deg.gdtf</GDTFSpec>
+            <GDTFMode>DMX Mode</GDTFMode>
+            <Addresses>
+              <Address break="0">522</Address>
+            </Addresses>
+            <FixtureID>5</FixtureID>
+            <FixtureIDNumeric>5</FixtureIDNumeric>
+            <UnitNumber>0</UnitNumber>
+          </Fixture>
+        </ChildList>
+      </Layer>
+    </Layers>
+  </Scene>
+</GeneralSceneDescription>
+)");
+}
+
 TEST_F(MvrFileTest, TheDemoShowExportsAndReadsBackToTheSameRig) {
     const auto demo = io::load_show(demo_show, gobo_dir);
     ASSERT_TRUE(demo) << error_of(demo);

@@ -28,12 +28,17 @@ bool ends_with(const std::string& s, std::string_view tail) {
     return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// A stable UUID for `key` (the same show exports the same file): two FNV-1a hashes of it, with
-// RFC 4122's version and variant bits set.
+// A stable UUID for `key` (the same show exports the same file): two FNV-1a hashes of it, each
+// mixed by splitmix64's finaliser (so that keys alike give UUIDs unalike), with RFC 4122's
+// version and variant bits set.
 std::string uuid_of(const std::string& key) {
     std::uint64_t halves[2] = {0xcbf29ce484222325ull, 0x84222325cbf29ce4ull};
-    for (std::uint64_t& h : halves)
+    for (std::uint64_t& h : halves) {
         for (const char c : key) h = (h ^ std::uint8_t(c)) * 0x100000001b3ull;
+        h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+        h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+        h ^= h >> 31;
+    }
     halves[0] = (halves[0] & ~0xF000ull) | 0x4000ull;
     halves[1] = (halves[1] & ~(0xC000ull << 48)) | (0x8000ull << 48);
     char hex[33];
@@ -46,12 +51,13 @@ std::string uuid_of(const std::string& key) {
     return h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" + h.substr(16, 4) + "-" + h.substr(20);
 }
 
-// Rotations in their shortest exact form (what rounding left of a zero, such as cos 90 degrees'
-// 6e-17, written as 0); offsets in millimetres to 0.1 micrometre, far below what a float in
-// metres holds.
+// Rotations in their shortest exact form, what rounding left of a whole number (cos 90 degrees'
+// 6e-17, 0.99999994) written as that number; offsets in millimetres to 0.1 micrometre, far
+// below what a float in metres holds.
 std::string rotation_text(float v) {
+    const float whole = std::round(v);
     char buffer[32];
-    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, std::abs(v) < 1e-7f ? 0.0f : v).ptr);
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, std::abs(v - whole) < 1e-6f ? whole + 0.0f : v).ptr);
 }
 std::string millimetre_text(double v) {
     char buffer[64];
