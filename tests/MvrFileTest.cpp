@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "previs/core/projector.hpp"
 #include "previs/core/rig_edit.hpp"
 #include "previs/core/transform.hpp"
 #include "previs/io/mvr_file.hpp"
@@ -292,7 +293,8 @@ TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
 }
 
 // The export's scene description, exactly: a fixture's matrix is its mount point in millimetres
-// (the GDTF's origin, as it was read), its address absolute, its number the FixtureID.
+// (the GDTF's origin, as it was read), its address absolute, its number the FixtureID, its focus
+// where its beam meets the floor (straight down: the look of a plot opened dark).
 TEST_F(MvrFileTest, TheExportedSceneDescriptionIsExact) {
     const auto show = io::load_show(scene(pendant_layer("{0,-1,0}{1,0,0}{0,0,1}{1000,2000.5,6000}", "2.10", "5")),
                                     gobo_dir);
@@ -318,10 +320,15 @@ TEST_F(MvrFileTest, TheExportedSceneDescriptionIsExact) {
       </Layer>
       <Layer name="Rig" uuid="6D7CAC8D-CEB1-4E08-9009-08076440F0AD">
         <ChildList>
+          <FocusPoint name="Focus 5" uuid="477CA70C-4CA9-44C5-AF32-F0F905A26345">
+            <Matrix>{1,0,0}{0,1,0}{0,0,1}{1000,2000.5,0}</Matrix>
+            <Geometries />
+          </FocusPoint>
           <Fixture name="P" uuid="DDF78209-0C30-439F-ACA9-0F7863287351">
             <Matrix>{0,-1,0}{1,0,0}{0,0,1}{1000,2000.5,6000}</Matrix>
             <GDTFSpec>Custom@Light Instr Light Source Pendant 44deg.gdtf</GDTFSpec>
             <GDTFMode>DMX Mode</GDTFMode>
+            <Focus>477CA70C-4CA9-44C5-AF32-F0F905A26345</Focus>
             <Addresses>
               <Address break="0">522</Address>
             </Addresses>
@@ -352,6 +359,15 @@ TEST_F(MvrFileTest, TheDemoShowExportsAndReadsBackToTheSameRig) {
                                          back->venue.objects[0].model);
     expect_near(deck.min, {-6.0f, -4.0f, -1.0f}, 1e-5f, "deck min");
     expect_near(deck.max, {6.0f, 4.0f, 0.0f}, 1e-5f, "deck max");
+    // Each fixture aimed where it was: its beam's axis through the same focus point.
+    for (std::size_t i = 0; i < demo->rig.fixtures.size(); ++i) {
+        const auto axis = [](const Show& show, std::size_t k) {
+            const Fixture& f = show.rig.fixtures[k];
+            const FixtureState& look = show.fixture_states[k];
+            return -glm::normalize(glm::vec3(head_transform(f.position, f.mounting_deg, look.pan_deg, look.tilt_deg)[2]));
+        };
+        expect_near(axis(*back, i), axis(*demo, i), 1e-3f, "beam axis of " + demo->rig.fixtures[i].name);
+    }
     // The same file twice: the export is deterministic.
     const fs::path again = dir_ / "again.mvr";
     ASSERT_TRUE(io::save_mvr(again, *demo, demo_show.parent_path()));

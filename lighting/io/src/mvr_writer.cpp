@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <pugixml.hpp>
 #include <set>
 #include <sstream>
@@ -12,6 +13,8 @@
 #include "input.hpp"
 #include "mvr_scene.hpp"
 #include "previs/core/dmx.hpp"
+#include "previs/core/projector.hpp"
+#include "previs/core/raycast.hpp"
 #include "previs/core/rig_edit.hpp"
 #include "previs/core/transform.hpp"
 #include "previs/io/atomic_file.hpp"
@@ -187,8 +190,25 @@ Result<std::string> mvr_bytes(const Show& show, const std::filesystem::path& sho
     }
 
     pugi::xml_node rig = layer(layers, "Rig");
-    for (const Fixture& f : show.rig.fixtures) {
+    for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
+        const Fixture& f = show.rig.fixtures[i];
         const FixtureType& type = show.rig.types[f.type];
+        // Where its look points, as a focus point: the first surface of the venue on its beam's axis.
+        std::optional<std::string> focus;
+        if (i < show.fixture_states.size()) {
+            const FixtureState& look = show.fixture_states[i];
+            const glm::mat4 head = head_transform(f.position, f.mounting_deg, look.pan_deg, look.tilt_deg);
+            if (const auto hit = raycast(show.venue, Ray{glm::vec3(head[3]), -glm::normalize(glm::vec3(head[2]))})) {
+                focus = uuid_of("focus:" + std::to_string(f.number));
+                pugi::xml_node point = rig.append_child("FocusPoint");
+                point.append_attribute("name") = ("Focus " + std::to_string(f.number)).c_str();
+                point.append_attribute("uuid") = focus->c_str();
+                glm::mat4 at(1.0f);
+                at[3] = glm::vec4(hit->point, 1.0f);
+                text_child(point, "Matrix", matrix_text(at));
+                point.append_child("Geometries");
+            }
+        }
         pugi::xml_node node = rig.append_child("Fixture");
         node.append_attribute("name") = f.name.c_str();
         node.append_attribute("uuid") = uuid_of("fixture:" + std::to_string(f.number)).c_str();
@@ -197,6 +217,7 @@ Result<std::string> mvr_bytes(const Show& show, const std::filesystem::path& sho
         text_child(node, "Matrix", matrix_text(matrix));
         text_child(node, "GDTFSpec", gdtf_names[f.type]);
         text_child(node, "GDTFMode", f.mode);
+        if (focus) text_child(node, "Focus", *focus);
         pugi::xml_node address = node.append_child("Addresses").append_child("Address");
         address.append_attribute("break") = 0;
         address.append_child(pugi::node_pcdata)

@@ -46,7 +46,8 @@ Result<void> import_mvr(Show& show, const std::filesystem::path& file, const std
                         std::vector<std::string>* notes = nullptr);
 
 // The MVR of `show` (whose file is in `show_dir`): a layer "Rig" with every fixture (GDTFSpec,
-// GDTFMode, absolute DMX address, FixtureID = number, its mount point's matrix) and a layer
+// GDTFMode, absolute DMX address, FixtureID = number, its mount point's matrix, and a focus point
+// where its look's beam axis meets the venue) and a layer
 // "Venue" with every venue object as a scene object (its mesh as a .glb in the archive), and
 // every fixture type's GDTF: the original file's bytes where the type came from one (a .gdtf,
 // or a GDTF inside an MVR), else io::gdtf_bytes. load_mvr_show reads it back to the same rig.
