@@ -27,6 +27,7 @@
 #include "previs/control/server.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
+#include "previs/io/mvr_file.hpp"
 #include "previs/io/show_file.hpp"
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
@@ -176,7 +177,10 @@ std::filesystem::path cue_file_of(const Show& show, const std::filesystem::path&
 int run_window(const WindowOptions& options) {
     if (!options.screenshot.empty())
         if (auto encoding = io::encoding_for(options.screenshot); !encoding) return failure(encoding.error().message);
-    auto show = io::load_show(options.show);
+    // What an MVR holds that previs does not take is said in the Show section.
+    std::vector<std::string> notes;
+    auto show = io::is_mvr_file(options.show) ? io::load_mvr_show(options.show, io::default_gobo_dir(), &notes)
+                                              : io::load_show(options.show);
     if (!show) return failure(show.error().message);
     if (options.ev) show->exposure_ev100 = *options.ev;
     if (auto library = io::add_gobo_library(*show); !library) return failure(library.error().message);
@@ -229,6 +233,7 @@ int run_window(const WindowOptions& options) {
     }
     // The show's recovery is offered first (both are modals); the cue list's once it is settled.
     ShowPanelState show_panel_state = open_show_panel(options.show);
+    for (const std::string& note : notes) show_panel_state.message += "; " + note;
     std::optional<std::filesystem::path> cue_recovery = io::newer_autosave(cues.file);
     std::vector<Universe> universes;
     control::FrameStep step(*show, stage_settings(options.network));
