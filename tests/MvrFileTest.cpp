@@ -283,6 +283,15 @@ TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
     EXPECT_EQ(error_of(io::load_show(scene(object), gobo_dir)),
               where + "GeneralSceneDescription/Scene/Layers/Layer/ChildList/SceneObject/Geometries/Geometry3D: "
                       "fileName: no file \"gone.glb\" in the archive");
+    // Groups in groups, deeper than any XML previs reads.
+    std::string deep = "<Layer><ChildList>";
+    for (int i = 0; i < 40; ++i) deep += "<GroupObject><ChildList>";
+    for (int i = 0; i < 40; ++i) deep += "</ChildList></GroupObject>";
+    EXPECT_EQ(error_of(io::load_show(scene(deep + "</ChildList></Layer>"), gobo_dir)),
+              (dir_ / "scene.mvr").string() + ": GeneralSceneDescription.xml: elements nested more than 64 deep");
+    const fs::path broken = archive("broken.mvr", {{"GeneralSceneDescription.xml", "<GeneralSceneDescription><Scene>"}});
+    EXPECT_EQ(error_of(io::load_show(broken, gobo_dir)),
+              broken.string() + ": GeneralSceneDescription.xml: not XML: Start-end tags mismatch at byte 31");
     // A Symdef that instances itself would never end.
     const fs::path loop = archive("scene.mvr", {{"GeneralSceneDescription.xml",
         "<GeneralSceneDescription><Scene><AUXData><Symdef uuid=\"S\"><ChildList><Symbol uuid=\"4\" symdef=\"S\"/>"
