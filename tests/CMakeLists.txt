@@ -72,6 +72,13 @@ target_link_libraries(fixture_type_tests PRIVATE previs::io GTest::gtest_main)
 target_compile_definitions(fixture_type_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fixture_type_tests)
 
+# previs::io: QLC+ fixture definitions (the shared Sharpy, the mapping, every message), the Open
+# Fixture Library's answer, and the fixture library's QLC+ and folder entries.
+add_executable(qxf_tests QxfFileTest.cpp QxfLibraryTest.cpp)
+target_link_libraries(qxf_tests PRIVATE previs::io GTest::gtest_main)
+target_compile_definitions(qxf_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(qxf_tests)
+
 # The rendered pictures of a rig (several spots, shadows, gobo rotation, prism, iris, second
 # gobo wheel) against CPU computations of the same pictures (reference_projection.hpp).
 add_executable(rig_render_gl_tests RigRenderGLTest.cpp)
@@ -105,6 +112,9 @@ gtest_discover_tests(control_tests TEST_PREFIX "control.")
 find_package(benchmark REQUIRED)
 add_executable(playback_bench bench/playback_bench.cpp)
 target_link_libraries(playback_bench PRIVATE previs::core benchmark::benchmark_main)
+# The .qxf importer over QLC+'s whole library (build/tests/qxf_coverage [FOLDER]).
+add_executable(qxf_coverage bench/qxf_coverage.cpp)
+target_link_libraries(qxf_coverage PRIVATE previs::io)
 
 # `previs stills` and `previs replay` end to end, on the demo show with the test's own cue file:
 # repeatable stills, the review page, frame k of a replay equal to --at k/fps, Ctrl-C, the errors.
@@ -120,3 +130,10 @@ add_test(NAME cue_cli COMMAND cue_cli_tests)
 if(PREVIS_SANITIZE)
   set_property(TEST cli cli_window cue_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
 endif()
+
+# GDTF fixture types: the real files of tests/data/exchange, built archives for the refusals.
+add_executable(gdtf_tests GdtfFileTest.cpp)
+target_link_libraries(gdtf_tests PRIVATE previs::io GTest::gtest_main)
+target_include_directories(gdtf_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
+target_compile_definitions(gdtf_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(gdtf_tests TEST_PREFIX "io.")

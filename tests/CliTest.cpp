@@ -32,8 +32,8 @@ namespace {
 const fs::path source_dir = PREVIS_SOURCE_DIR;
 const fs::path demo_show = source_dir / "venues/demo/show.json";
 const fs::path demo_venue = source_dir / "venues/demo/venue.json";
-// The shared Vectorworks export (../shared/data/exchange beside the repository).
-const fs::path shared_mvr = source_dir.parent_path() / "shared/data/exchange/python-mvr-scene_objects.mvr";
+// The real Vectorworks export (tests/data/exchange, SOURCES.md there).
+const fs::path shared_mvr = source_dir / "tests/data/exchange/python-mvr-scene_objects.mvr";
 const std::string binary = PREVIS_BINARY;
 
 float mean(const std::vector<float>& v) {

@@ -28,8 +28,8 @@ namespace {
 const fs::path source_dir = PREVIS_SOURCE_DIR;
 const fs::path gobo_dir = source_dir / "gobos";
 const fs::path demo_show = source_dir / "venues/demo/show.json";
-// The project's real exchange files sit beside the repository (../shared/data/exchange).
-const fs::path shared_mvr = source_dir.parent_path() / "shared/data/exchange/python-mvr-scene_objects.mvr";
+// The real Vectorworks export (tests/data/exchange, SOURCES.md there).
+const fs::path shared_mvr = source_dir / "tests/data/exchange/python-mvr-scene_objects.mvr";
 const std::string pendant = "Custom@Light Instr Light Source Pendant 44deg.gdtf";
 
 std::string error_of(const auto& result) { return result ? std::string("(no error)") : result.error().message; }

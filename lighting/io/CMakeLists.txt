@@ -8,6 +8,11 @@ add_library(previs_io
   src/fixture_library.cpp
   src/fixture_type_file.cpp
   src/framing_cameras.cpp
+  src/gdtf_common.cpp
+  src/gdtf_file.cpp
+  src/gdtf_modes.cpp
+  src/gdtf_writer.cpp
+  src/glb_writer.cpp
   src/gobo_file.cpp
   src/image_file.cpp
   src/image_saver.cpp
@@ -18,7 +23,9 @@ add_library(previs_io
   src/mvr_file.cpp
   src/mvr_scene.cpp
   src/mvr_writer.cpp
-  src/glb_writer.cpp
+  src/qxf_channel.cpp
+  src/qxf_file.cpp
+  src/qxf_role.cpp
   src/show_file.cpp
   src/show_writer.cpp
   src/venue_file.cpp

@@ -227,7 +227,7 @@ glm::vec3 mounting_deg(Mounting mounting) {
 }
 
 glm::vec3 lens_in_base(const FixtureType& type) {
-    if (type.model) return glm::vec3((type.model->yoke_in_base * type.model->head_in_yoke)[3]);
+    if (type.model) return type.model->pivot_in_base();
     // The base is towards the fixture's local +Z, the beam leaves along -Z.
     return {0.0f, 0.0f, -0.5f * type.body_size.z};
 }
