@@ -137,8 +137,13 @@ TEST_F(MvrFileTest, TheVectorworksSceneOpensAsAShow) {
     expect_near(turned[2], {0.0f, 0.0f, 1.0f}, 1e-6f, "local Z");
     expect_near(mount_point(type, first.mounting_deg, first.position), {-14.1986f, 7.189121829f, 8.0264f}, 1e-5f,
                 "mount point");
-    expect_near(first.position, glm::vec3(-14.1986f, 7.189121829f, 8.0264f) + turned * lens_in_base(type), 1e-5f,
-                "lens");
+    // The pendant's GDTF puts its Body axis, where its head turns, 0.20955 m below its origin.
+    expect_near(lens_in_base(type), {0.0f, 0.0f, -0.20955f}, 1e-6f, "the type's lens");
+    expect_near(first.position, {-14.1986f, 7.189121829f, 7.81685f}, 1e-5f, "lens");
+    // Aimed at its FocusPoint A1, {-14198.6,7189.121829,2438.4}, straight below it.
+    const glm::mat4 head = head_transform(first.position, first.mounting_deg, show->fixture_states[0].pan_deg,
+                                          show->fixture_states[0].tilt_deg);
+    expect_near(-glm::vec3(head[2]), {0.0f, 0.0f, -1.0f}, 1e-6f, "beam axis");
     // The 72nd: {-101.5238,-8281.014553,8026.4}.
     expect_near(mount_point(type, show->rig.fixtures[71].mounting_deg, show->rig.fixtures[71].position),
                 {-0.1015238f, -8.281014553f, 8.0264f}, 1e-5f, "the last mount point");
@@ -368,8 +373,18 @@ TEST_F(MvrFileTest, TheDemoShowExportsAndReadsBackToTheSameRig) {
                                          back->venue.objects[0].model);
     expect_near(deck.min, {-6.0f, -4.0f, -1.0f}, 1e-5f, "deck min");
     expect_near(deck.max, {6.0f, 4.0f, 0.0f}, 1e-5f, "deck max");
-    // Each fixture aimed where it was: its beam's axis through the same focus point.
+    // Each fixture aimed where it was: its beam's axis through the same focus point. (Not the fixed
+    // profiles: the GDTF made of a type without Pan and Tilt channels has no range to aim them in,
+    // so they open straight down, pan = tilt = 0.)
+    std::size_t aimed = 0;
     for (std::size_t i = 0; i < demo->rig.fixtures.size(); ++i) {
+        const FixtureType& read_back = back->rig.types[back->rig.fixtures[i].type];
+        if (read_back.pan_range_deg == 0.0f && read_back.tilt_range_deg == 0.0f) {
+            EXPECT_EQ(back->fixture_states[i].pan_deg, 0.0f);
+            EXPECT_EQ(back->fixture_states[i].tilt_deg, 0.0f);
+            continue;
+        }
+        ++aimed;
         const auto axis = [](const Show& show, std::size_t k) {
             const Fixture& f = show.rig.fixtures[k];
             const FixtureState& look = show.fixture_states[k];
@@ -377,6 +392,7 @@ TEST_F(MvrFileTest, TheDemoShowExportsAndReadsBackToTheSameRig) {
         };
         expect_near(axis(*back, i), axis(*demo, i), 1e-3f, "beam axis of " + demo->rig.fixtures[i].name);
     }
+    EXPECT_EQ(aimed, 16u);  // the moving heads
     // The same file twice: the export is deterministic.
     const fs::path again = dir_ / "again.mvr";
     ASSERT_TRUE(io::save_mvr(again, *demo, demo_show.parent_path()));
