@@ -12,6 +12,7 @@ add_executable(previs
   cue_render.cpp
   dmx_input_panel.cpp
   exposure_panel.cpp
+  export_command.cpp
   fixture_panel.cpp
   frame_size.cpp
   haze_panel.cpp

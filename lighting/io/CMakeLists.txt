@@ -7,10 +7,12 @@ add_library(previs_io
   src/cue_file.cpp
   src/fixture_library.cpp
   src/fixture_type_file.cpp
+  src/framing_cameras.cpp
   src/gdtf_common.cpp
   src/gdtf_file.cpp
   src/gdtf_modes.cpp
   src/gdtf_writer.cpp
+  src/glb_writer.cpp
   src/gobo_file.cpp
   src/image_file.cpp
   src/image_saver.cpp
@@ -18,6 +20,9 @@ add_library(previs_io
   src/json_reader.cpp
   src/json_writer.cpp
   src/mesh_file.cpp
+  src/mvr_file.cpp
+  src/mvr_scene.cpp
+  src/mvr_writer.cpp
   src/qxf_channel.cpp
   src/qxf_file.cpp
   src/qxf_role.cpp

@@ -226,11 +226,18 @@ glm::vec3 mounting_deg(Mounting mounting) {
     return {};
 }
 
-glm::vec3 lens_position(const FixtureType& type, const glm::vec3& mounting, const glm::vec3& mount_point) {
-    // The base is towards the fixture's local +Z, the beam leaves along -Z; a model's pivot is
-    // where its geometry puts the head.
-    if (type.model) return mount_point + euler_rotation(mounting) * type.model->pivot_in_base();
-    return mount_point - euler_rotation(mounting) * glm::vec3(0.0f, 0.0f, 0.5f * type.body_size.z);
+glm::vec3 lens_in_base(const FixtureType& type) {
+    if (type.model) return type.model->pivot_in_base();
+    // The base is towards the fixture's local +Z, the beam leaves along -Z.
+    return {0.0f, 0.0f, -0.5f * type.body_size.z};
+}
+
+glm::vec3 lens_position(const FixtureType& type, const glm::vec3& mounting, const glm::vec3& mount) {
+    return mount + euler_rotation(mounting) * lens_in_base(type);
+}
+
+glm::vec3 mount_point(const FixtureType& type, const glm::vec3& mounting, const glm::vec3& lens) {
+    return lens - euler_rotation(mounting) * lens_in_base(type);
 }
 
 Result<RigEdit> plan_hang(const Rig& rig, std::span<const std::size_t> selection, const glm::vec3& from,
