@@ -305,6 +305,9 @@ TEST(GdtfWriter, BuiltInTypesReadBackTheSame) {
         EXPECT_EQ(back->cmy, original->cmy);
         EXPECT_EQ(back->rgb, original->rgb);
         EXPECT_FLOAT_EQ(back->haze_percent, original->haze_percent);
+        // A fixed profile's travel too (focused by hand: virtual Pan and Tilt channels).
+        EXPECT_FLOAT_EQ(back->pan_range_deg, original->pan_range_deg);
+        EXPECT_FLOAT_EQ(back->tilt_range_deg, original->tilt_range_deg);
         ASSERT_EQ(back->gobo_wheels.size(), original->gobo_wheels.size());
         for (std::size_t w = 0; w < back->gobo_wheels.size(); ++w) {
             ASSERT_EQ(back->gobo_wheels[w].slots.size(), original->gobo_wheels[w].slots.size());

@@ -239,7 +239,7 @@ TEST_F(MvrFileTest, GroupsAndSymbolsComposeTheirMatrices) {
 TEST_F(MvrFileTest, MalformedArchivesGetExactMessages) {
     const fs::path text = dir_ / "text.mvr";
     test::write_text(text, "not a zip at all");
-    EXPECT_EQ(error_of(io::load_show(text, gobo_dir)), text.string() + ": not a MVR file: not a zip archive");
+    EXPECT_EQ(error_of(io::load_show(text, gobo_dir)), text.string() + ": not an MVR file: not a zip archive");
 
     const fs::path empty = archive("empty.mvr", {{"readme.txt", "no scene"}});
     EXPECT_EQ(error_of(io::load_show(empty, gobo_dir)),
@@ -248,7 +248,7 @@ TEST_F(MvrFileTest, MalformedArchivesGetExactMessages) {
     const std::string whole = test::read_text(shared_mvr);
     const fs::path truncated = dir_ / "truncated.mvr";
     test::write_text(truncated, whole.substr(0, whole.size() / 2));
-    EXPECT_EQ(error_of(io::load_show(truncated, gobo_dir)), truncated.string() + ": not a MVR file: not a zip archive");
+    EXPECT_EQ(error_of(io::load_show(truncated, gobo_dir)), truncated.string() + ": not an MVR file: not a zip archive");
 
     const fs::path missing = dir_ / "missing.mvr";
     EXPECT_EQ(error_of(io::load_show(missing, gobo_dir)), missing.string() + ": no such MVR file");
@@ -373,18 +373,11 @@ TEST_F(MvrFileTest, TheDemoShowExportsAndReadsBackToTheSameRig) {
                                          back->venue.objects[0].model);
     expect_near(deck.min, {-6.0f, -4.0f, -1.0f}, 1e-5f, "deck min");
     expect_near(deck.max, {6.0f, 4.0f, 0.0f}, 1e-5f, "deck max");
-    // Each fixture aimed where it was: its beam's axis through the same focus point. (Not the fixed
-    // profiles: the GDTF made of a type without Pan and Tilt channels has no range to aim them in,
-    // so they open straight down, pan = tilt = 0.)
-    std::size_t aimed = 0;
+    // Each fixture aimed where it was: its beam's axis through the same focus point (the fixed
+    // profiles too: their GDTF keeps their travel in virtual Pan and Tilt channels).
     for (std::size_t i = 0; i < demo->rig.fixtures.size(); ++i) {
         const FixtureType& read_back = back->rig.types[back->rig.fixtures[i].type];
-        if (read_back.pan_range_deg == 0.0f && read_back.tilt_range_deg == 0.0f) {
-            EXPECT_EQ(back->fixture_states[i].pan_deg, 0.0f);
-            EXPECT_EQ(back->fixture_states[i].tilt_deg, 0.0f);
-            continue;
-        }
-        ++aimed;
+        if (read_back.luminous_flux_lm == 0.0f) continue;  // the hazer: no beam
         const auto axis = [](const Show& show, std::size_t k) {
             const Fixture& f = show.rig.fixtures[k];
             const FixtureState& look = show.fixture_states[k];
@@ -392,7 +385,6 @@ TEST_F(MvrFileTest, TheDemoShowExportsAndReadsBackToTheSameRig) {
         };
         expect_near(axis(*back, i), axis(*demo, i), 1e-3f, "beam axis of " + demo->rig.fixtures[i].name);
     }
-    EXPECT_EQ(aimed, 16u);  // the moving heads
     // The same file twice: the export is deterministic.
     const fs::path again = dir_ / "again.mvr";
     ASSERT_TRUE(io::save_mvr(again, *demo, demo_show.parent_path()));

@@ -273,6 +273,12 @@ Result<std::optional<Mesh>> model_mesh(const ReadContext& c, const ZipArchive& z
             c.losses.add("models that cannot be read (the simple body drawn)", *entry + ": " + mesh.error().message);
             return std::optional<Mesh>();
         }
+        // 3DS is Z up, but assimp's reader turns it to Y up, as glTF is: both turned back by +90
+        // degrees about X, (x, y, z) -> (x, -z, y), before the mesh is fitted to its model's size.
+        for (Vertex& v : mesh->vertices) {
+            v.position = glm::vec3(v.position.x, -v.position.z, v.position.y);
+            v.normal = glm::vec3(v.normal.x, -v.normal.z, v.normal.y);
+        }
         const Aabb box = mesh->bounds();
         const glm::vec3 extent = box.max - box.min;
         glm::vec3 scale(1.0f);
@@ -412,7 +418,7 @@ Result<FixtureType> read_gdtf_type(std::string bytes, const std::string& label) 
 
     FixtureType type;
     Losses losses;
-    ReadContext c{xml, type, losses, gdtf::wheel_roles(fixture_type), {}};
+    ReadContext c{xml, type, losses, gdtf::wheel_roles(fixture_type), {}, {}};
     type.manufacturer = fixture_type.attribute("Manufacturer").as_string();
     type.name = fixture_type.attribute("LongName").as_string();
     if (type.name.empty()) type.name = name_of(fixture_type);

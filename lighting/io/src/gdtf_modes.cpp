@@ -382,7 +382,17 @@ Result<DmxMode> read_mode(ReadContext& c, const pugi::xml_node& mode) {
     for (pugi::xml_node channel : mode.child("DMXChannels").children("DMXChannel")) {
         PREVIS_TRY(bytes_at, offsets(c, channel));
         if (bytes_at.empty()) {
-            c.losses.add("virtual channels (no DMX offset)", channel.child("LogicalChannel").attribute("Attribute").as_string());
+            // A virtual Pan or Tilt (no DMX): how far a fixture focused by hand turns.
+            const pugi::xml_node logical = channel.child("LogicalChannel");
+            const auto a = channel_attribute(attribute_of(logical));
+            const pugi::xml_node f = logical.child("ChannelFunction");
+            if (a && (*a == Attribute::Pan || *a == Attribute::Tilt) && f) {
+                PREVIS_TRY(from, c.xml.number(f, "PhysicalFrom", 0.0f, Range::closed(-1e4f, 1e4f)));
+                PREVIS_TRY(to, c.xml.number(f, "PhysicalTo", 0.0f, Range::closed(-1e4f, 1e4f)));
+                c.virtual_travel[*a] = glm::vec2(std::min(from, to), std::max(from, to));
+            } else {
+                c.losses.add("virtual channels (no DMX offset)", attribute_of(logical));
+            }
             continue;
         }
         if (channel.attribute("DMXBreak").as_int(1) != 1) {
@@ -450,8 +460,9 @@ Result<DmxMode> read_mode(ReadContext& c, const pugi::xml_node& mode) {
 
 // Pan and tilt travel and the zoom range as the channels give them; ranges re-centred on 0 where
 // a file gives 0..540 (previs's pan and tilt are centred).
-void physical_from_channels(FixtureType& type, Losses& losses) {
+void physical_from_channels(FixtureType& type, Losses& losses, const std::map<Attribute, glm::vec2>& virtual_travel) {
     std::optional<glm::vec2> pan, tilt, zoom;
+    for (const auto& [a, span] : virtual_travel) (a == Attribute::Pan ? pan : tilt) = span;
     for (const DmxMode& m : type.modes)
         for (const DmxChannel& ch : m.channels)
             for (const DmxRange& r : ch.ranges) {
@@ -538,7 +549,7 @@ Result<void> read_modes(ReadContext& c, const pugi::xml_node& fixture_type) {
         c.type.modes.push_back(std::move(m));
     }
     if (c.type.modes.empty()) return c.xml.fail(fixture_type, "no <DMXMode>");
-    physical_from_channels(c.type, c.losses);
+    physical_from_channels(c.type, c.losses, c.virtual_travel);
     return {};
 }
 

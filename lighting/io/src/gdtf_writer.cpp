@@ -332,6 +332,18 @@ Result<std::string> gdtf_bytes(const FixtureType& type, std::span<const Gobo> go
         mode.append_attribute("Geometry") = "Base";
         pugi::xml_node channels = mode.append_child("DMXChannels");
         for (const DmxChannel& c : m.channels) write_channel(channels, type, c);
+        // A fixture focused by hand (no Pan or Tilt on DMX) keeps its travel in virtual channels.
+        for (const auto& [a, range] : {std::pair{Attribute::Pan, type.pan_range_deg}, std::pair{Attribute::Tilt, type.tilt_range_deg}}) {
+            const bool on_dmx = std::any_of(m.channels.begin(), m.channels.end(), [&](const DmxChannel& c) { return c.attribute == a; });
+            if (on_dmx || !(range > 0.0f)) continue;
+            pugi::xml_node ch = channels.append_child("DMXChannel");
+            ch.append_attribute("DMXBreak") = "1";
+            ch.append_attribute("Offset") = "None";
+            ch.append_attribute("Geometry") = a == Attribute::Pan ? "Yoke" : "Head";
+            pugi::xml_node logical = ch.append_child("LogicalChannel");
+            logical.append_attribute("Attribute") = std::string(attribute_name(a)).c_str();
+            write_function(logical, std::string(attribute_name(a)), 0, 1, -0.5f * range, 0.5f * range, "F1");
+        }
         // The footprint's last slot, where no modelled channel is, as a channel of no feature.
         const bool last_used = std::any_of(m.channels.begin(), m.channels.end(), [&](const DmxChannel& c) {
             return c.coarse + 1 == m.footprint || (c.fine && *c.fine + 1 == m.footprint);

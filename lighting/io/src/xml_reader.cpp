@@ -26,6 +26,13 @@ int depth_of(const pugi::xml_node& root) {
     return deepest;
 }
 
+// Leading and trailing blanks are common in hand-edited files; anything else is refused.
+std::string_view trimmed(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+    return s;
+}
+
 }  // namespace
 
 Result<XmlFile> parse_xml(std::string_view text, std::string label) {
@@ -78,10 +85,7 @@ Result<float> XmlFile::number(const pugi::xml_node& node, const char* attribute,
         if (fallback) return *fallback;
         return fail(node, "missing attribute " + std::string(attribute));
     }
-    // Leading and trailing blanks are common in hand-edited files; anything else is refused.
-    std::string_view s = *value;
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+    std::string_view s = trimmed(*value);
     if (!s.empty() && s.front() == '+') s.remove_prefix(1);
     double v = 0.0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -99,9 +103,7 @@ Result<long long> XmlFile::integer(const pugi::xml_node& node, const char* attri
         if (fallback) return *fallback;
         return fail(node, "missing attribute " + std::string(attribute));
     }
-    std::string_view s = *value;
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+    const std::string_view s = trimmed(*value);
     long long v = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || ec != std::errc() || end != s.data() + s.size())

@@ -62,7 +62,9 @@ Result<ZipArchive> ZipArchive::open(const std::filesystem::path& file, std::stri
 }
 
 Result<ZipArchive> ZipArchive::from_bytes(std::string bytes, std::string label, std::string_view kind) {
-    const std::string not_one = label + ": not a " + std::string(kind) + ": ";
+    // "an MVR file", "a GDTF file": the article as the kind's first letter is spoken.
+    const bool vowel_sound = !kind.empty() && std::string_view("AEFHILMNORSXaeiou").find(kind.front()) != std::string_view::npos;
+    const std::string not_one = label + ": not " + (vowel_sound ? "an " : "a ") + std::string(kind) + ": ";
     auto owned = std::make_shared<const std::string>(std::move(bytes));
     zip_error_t error;
     zip_error_init(&error);
