@@ -256,7 +256,7 @@ TEST_F(MvrFileTest, MalformedArchivesGetExactMessages) {
 
 TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
     const std::string where = (dir_ / "scene.mvr").string() + ": GeneralSceneDescription.xml: ";
-    const std::string fixture = "GeneralSceneDescription/Scene/Layers/Layer/ChildList/Fixture";
+    const std::string fixture = "GeneralSceneDescription/Scene/Layers/Layer[name=L]/ChildList/Fixture[name=P]";
     EXPECT_EQ(error_of(io::load_show(scene(pendant_layer("{1,0,0}{0,1,0}{0,0,1}", "1")), gobo_dir)),
               where + fixture + "/Matrix: expected {u1,u2,u3}{v1,v2,v3}{w1,w2,w3}{o1,o2,o3}, got \"{1,0,0}{0,1,0}{0,0,1}\"");
     EXPECT_EQ(error_of(io::load_show(scene(pendant_layer("{1,0,0}{0,1,0}{0,0,1}{0,0,nan}", "1")), gobo_dir)),
@@ -286,7 +286,7 @@ TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
     const std::string object = "<Layer name=\"L\" uuid=\"1\"><ChildList><SceneObject name=\"S\" uuid=\"3\"><Geometries>"
                                "<Geometry3D fileName=\"gone.glb\"/></Geometries></SceneObject></ChildList></Layer>";
     EXPECT_EQ(error_of(io::load_show(scene(object), gobo_dir)),
-              where + "GeneralSceneDescription/Scene/Layers/Layer/ChildList/SceneObject/Geometries/Geometry3D: "
+              where + "GeneralSceneDescription/Scene/Layers/Layer[name=L]/ChildList/SceneObject[name=S]/Geometries/Geometry3D: "
                       "fileName: no file \"gone.glb\" in the archive");
     // Groups in groups, deeper than any XML previs reads.
     std::string deep = "<Layer><ChildList>";

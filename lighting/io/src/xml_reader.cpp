@@ -54,8 +54,10 @@ std::string element_path(const pugi::xml_node& node) {
     std::vector<std::string> steps;
     for (pugi::xml_node n = node; n && n.type() == pugi::node_element; n = n.parent()) {
         std::string step = n.name();
-        if (const char* name = n.attribute("Name").as_string(nullptr); name && *name) {
-            step += "[Name=" + excerpt(name, 60) + "]";
+        // GDTF and QLC+ name their elements with Name, MVR with name.
+        const char* key = n.attribute("Name") ? "Name" : "name";
+        if (const char* name = n.attribute(key).as_string(nullptr); name && *name) {
+            step += "[" + std::string(key) + "=" + excerpt(name, 60) + "]";
         } else if (n.previous_sibling(n.name()) || n.next_sibling(n.name())) {
             int position = 1;
             for (pugi::xml_node s = n.previous_sibling(n.name()); s; s = s.previous_sibling(n.name())) ++position;

@@ -46,8 +46,8 @@ struct XmlFile {
 // error names the byte offset: "LABEL: not XML: Error parsing start element tag at byte 312".
 Result<XmlFile> parse_xml(std::string_view text, std::string label);
 
-// The element's path from the document element, each step with its Name attribute where it has
-// one: "GDTF/FixtureType/Wheels/Wheel[Name=Gobo1]/Slot[3]" (a step without a name but with
+// The element's path from the document element, each step with its Name (or MVR's name) attribute
+// where it has one: "GDTF/FixtureType/Wheels/Wheel[Name=Gobo1]/Slot[3]" (a step without a name but with
 // siblings of its kind gets its position, from 1).
 std::string element_path(const pugi::xml_node& node);
 
