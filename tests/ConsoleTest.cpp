@@ -34,6 +34,7 @@
 #include "previs/control/server.hpp"
 #include "previs/core/fixture_numbers.hpp"
 #include "previs/io/show_file.hpp"
+#include "net_input_support.hpp"
 
 namespace previs::control {
 namespace {
@@ -723,21 +724,8 @@ TEST(Serve, TheShowsDmxInputAndTheCommandLineAddUp) {
     std::filesystem::remove_all(dir);
 }
 
-std::unique_ptr<NetInput> start_input(UniverseMap map) {
-    NetInputOptions options;
-    options.map = std::move(map);
-    options.artnet_port = 0;
-    options.sacn_port = 0;
-    auto input = NetInput::start(options);
-    if (!input) {
-        ADD_FAILURE() << input.error().message;
-        return nullptr;
-    }
-    return std::move(*input);
-}
-
 TEST(ConsoleDmx, SacnChaseReachesTheInputAndEndsItsStream) {
-    const auto input = start_input({.artnet = {}, .sacn = {1, 2}});
+    const auto input = test::start_input({.artnet = {}, .sacn = {1, 2}});
     ASSERT_TRUE(input);
     const std::string where = "127.0.0.1:" + std::to_string(input->sacn_port());
     const ConsoleRun run = run_console("--protocol sacn --priority 150 --source-name 'desk A' --chase wave "
@@ -761,7 +749,7 @@ TEST(ConsoleDmx, SacnChaseReachesTheInputAndEndsItsStream) {
 TEST(ConsoleDmx, ArtNetFigureEightMovesTheFixture) {
     auto show = io::load_show(kDemoShow);
     ASSERT_TRUE(show) << show.error().message;
-    const auto input = start_input({.artnet = {{{0, 0, 0}, 1}}, .sacn = {}});
+    const auto input = test::start_input({.artnet = {{{0, 0, 0}, 1}}, .sacn = {}});
     ASSERT_TRUE(input);
     const std::string where = "127.0.0.1:" + std::to_string(input->artnet_port());
     const ConsoleRun run = run_console("--protocol artnet --chase figure8 --fixtures 101 --seconds 1 --show " +

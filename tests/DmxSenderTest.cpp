@@ -9,6 +9,8 @@
 
 #include "previs/control/dmx_sender.hpp"
 #include "previs/control/net_input.hpp"
+#include "rig_builders.hpp"
+#include "net_input_support.hpp"
 
 namespace previs::control {
 namespace {
@@ -16,24 +18,10 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = SenderClock::Clock;
 
-FixtureType dimmer_type() {
-    FixtureType t;
-    DmxMode mode;
-    mode.name = "1ch";
-    mode.footprint = 1;
-    DmxChannel dimmer;
-    dimmer.attribute = Attribute::Dimmer;
-    dimmer.ranges = {{0, 255, RangeKind::linear, 0, 1, 0}};
-    mode.channels = {dimmer};
-    t.modes.push_back(mode);
-    t.dimmer_curve = DimmerCurve::linear;
-    return t;
-}
-
 // Dimmers 101 and 102 at slots 1 and 2 of universe 1, 103 at slot 1 of universe 2.
 Rig three_dimmers() {
     Rig rig;
-    rig.types.push_back(dimmer_type());
+    rig.types.push_back(previs::test::dimmer_type());
     for (const auto& [number, universe, address] : {std::tuple{101, 1, 1}, {102, 1, 2}, {103, 2, 1}}) {
         Fixture f;
         f.number = number;
@@ -87,19 +75,6 @@ bool wait_for(const std::function<bool()>& condition) {
     return true;
 }
 
-std::unique_ptr<NetInput> start_input(UniverseMap map) {
-    NetInputOptions options;
-    options.map = std::move(map);
-    options.artnet_port = 0;
-    options.sacn_port = 0;
-    auto input = NetInput::start(options);
-    if (!input) {
-        ADD_FAILURE() << input.error().message;
-        return nullptr;
-    }
-    return std::move(*input);
-}
-
 // 101 at t (clamped to 1) a second into the stream, so the last frame's time shows in its slot.
 SenderStream ramp(double seconds) {
     return {"ramp", {0}, [](double t) { return std::vector<ChaseLook>{{at_dimmer({float(std::min(t, 1.0))})[0], {}}}; },
@@ -107,7 +82,7 @@ SenderStream ramp(double seconds) {
 }
 
 TEST(DmxSender, SacnByMulticastThenTerminated) {
-    const auto input = start_input({.artnet = {}, .sacn = {1}});
+    const auto input = test::start_input({.artnet = {}, .sacn = {1}});
     ASSERT_TRUE(input);
     const Rig rig = three_dimmers();
     const auto base = at_dimmer({0.0f, 0.6f, 1.0f});
@@ -134,7 +109,7 @@ TEST(DmxSender, SacnByMulticastThenTerminated) {
 }
 
 TEST(DmxSender, ArtNetToLoopback) {
-    const auto input = start_input({.artnet = {{{0, 0, 0}, 1}}, .sacn = {}});
+    const auto input = test::start_input({.artnet = {{{0, 0, 0}, 1}}, .sacn = {}});
     ASSERT_TRUE(input);
     const Rig rig = three_dimmers();
     const auto base = at_dimmer({0.0f, 0.6f, 1.0f});

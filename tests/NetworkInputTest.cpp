@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "previs/control/net_input.hpp"
+#include "net_input_support.hpp"
 
 namespace previs::control {
 namespace {
@@ -56,19 +57,6 @@ struct Console {
     }
 };
 
-std::unique_ptr<NetInput> start_input(UniverseMap map) {
-    NetInputOptions options;
-    options.map = std::move(map);
-    options.artnet_port = 0;
-    options.sacn_port = 0;
-    auto input = NetInput::start(options);
-    if (!input) {
-        ADD_FAILURE() << input.error().message;
-        return nullptr;
-    }
-    return std::move(*input);
-}
-
 Bytes sacn_to(int universe, std::uint8_t value, std::uint8_t sequence) {
     SacnData data;
     data.source_name = "loopback console";
@@ -79,7 +67,7 @@ Bytes sacn_to(int universe, std::uint8_t value, std::uint8_t sequence) {
 }
 
 TEST(NetInput, ArtDmxOverLoopbackReachesItsUniverse) {
-    const auto input = start_input({.artnet = {{{0, 0, 1}, 2}}, .sacn = {}});
+    const auto input = test::start_input({.artnet = {{{0, 0, 1}, 2}}, .sacn = {}});
     ASSERT_TRUE(input);
     const Console console;
     console.send(art_dmx({0, 0, 1}, 1, Bytes{77, 78}), INADDR_LOOPBACK, input->artnet_port());
@@ -93,7 +81,7 @@ TEST(NetInput, ArtDmxOverLoopbackReachesItsUniverse) {
 }
 
 TEST(NetInput, ArtPollAnsweredToThePoller) {
-    const auto input = start_input({.artnet = {{{0, 0, 1}, 1}}, .sacn = {}});
+    const auto input = test::start_input({.artnet = {{{0, 0, 1}, 1}}, .sacn = {}});
     ASSERT_TRUE(input);
     const Console console;
     console.send(art_poll(), INADDR_LOOPBACK, input->artnet_port());
@@ -107,7 +95,7 @@ TEST(NetInput, ArtPollAnsweredToThePoller) {
 }
 
 TEST(NetInput, SacnByMulticastForTheJoinedGroupsAndByUnicast) {
-    const auto input = start_input({.artnet = {}, .sacn = {3}});
+    const auto input = test::start_input({.artnet = {}, .sacn = {3}});
     ASSERT_TRUE(input);
     const Console console;
     // Universe 4's group was not joined: its packet never arrives (it would count as not mapped,
@@ -127,7 +115,7 @@ TEST(NetInput, SacnByMulticastForTheJoinedGroupsAndByUnicast) {
 TEST(NetInput, SacnJoinsMoreGroupsThanOneSocketMay) {
     UniverseMap map;
     for (int u = 1; u <= 64; ++u) map.sacn.push_back(u);
-    const auto input = start_input(map);
+    const auto input = test::start_input(map);
     ASSERT_TRUE(input);
     const Console console;
     for (const int u : {1, 20, 21, 64}) console.send(sacn_to(u, static_cast<std::uint8_t>(u), 1), sacn_multicast_group(u), input->sacn_port());

@@ -34,6 +34,7 @@
 #include "previs/control/net_input.hpp"
 #include "previs/control/network_state.hpp"
 #include "previs/core/stage.hpp"
+#include "rig_builders.hpp"
 
 namespace previs::control {
 namespace {
@@ -205,17 +206,7 @@ TEST_F(OlaLoopback, AUniverseSentArrivesInTheStage) {
 
     // The stage: a one-channel dimmer at universe 1, slot 1 follows it.
     Rig rig;
-    FixtureType type;
-    DmxMode mode;
-    mode.name = "1ch";
-    mode.footprint = 1;
-    DmxChannel dimmer;
-    dimmer.attribute = Attribute::Dimmer;
-    dimmer.ranges = {{0, 255, RangeKind::linear, 0, 1, 0}};
-    mode.channels = {dimmer};
-    type.modes.push_back(mode);
-    type.dimmer_curve = DimmerCurve::linear;
-    rig.types.push_back(type);
+    rig.types.push_back(previs::test::dimmer_type());
     Fixture f;
     f.mode = "1ch";
     rig.fixtures.push_back(f);

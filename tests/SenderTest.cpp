@@ -12,6 +12,7 @@
 #include "loopback_server.hpp"
 #include "previs/control/sender.hpp"
 #include "previs/control/server.hpp"
+#include "rig_builders.hpp"
 
 namespace previs::control {
 namespace {
@@ -42,24 +43,10 @@ struct Lines {
     }
 };
 
-FixtureType dimmer_type() {
-    FixtureType t;
-    DmxMode mode;
-    mode.name = "1ch";
-    mode.footprint = 1;
-    DmxChannel dimmer;
-    dimmer.attribute = Attribute::Dimmer;
-    dimmer.ranges = {{0, 255, RangeKind::linear, 0, 1, 0}};
-    mode.channels = {dimmer};
-    t.modes.push_back(mode);
-    t.dimmer_curve = DimmerCurve::linear;
-    return t;
-}
-
 // One-channel dimmers: 101 at slot 1 of universe 1, 102 at slot 2 of universe `universe_102`.
 Rig two_dimmers(int universe_102 = 1) {
     Rig rig;
-    rig.types.push_back(dimmer_type());
+    rig.types.push_back(previs::test::dimmer_type());
     Fixture a;
     a.number = 101;
     a.mode = "1ch";

@@ -22,6 +22,21 @@ inline FixtureType make_type(std::string name, std::initializer_list<std::pair<c
     return t;
 }
 
+// A one-channel dimmer (mode "1ch", linear), the smallest type a universe can drive.
+inline FixtureType dimmer_type() {
+    FixtureType t;
+    DmxMode mode;
+    mode.name = "1ch";
+    mode.footprint = 1;
+    DmxChannel dimmer;
+    dimmer.attribute = Attribute::Dimmer;
+    dimmer.ranges = {{0, 255, RangeKind::linear, 0, 1, 0}};
+    mode.channels = {dimmer};
+    t.modes.push_back(mode);
+    t.dimmer_curve = DimmerCurve::linear;
+    return t;
+}
+
 inline Fixture fixture(int number, std::string name, std::string mode, int universe, int address,
                        std::size_t type = 0) {
     Fixture f;
