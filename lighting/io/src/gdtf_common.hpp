@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "previs/core/fixture_type.hpp"
+
 namespace previs::io::gdtf {
 
 // A DMXValue ("255/1", "32768/2", "255/1s") in a channel of `bytes` bytes (1..3): byte mirroring
@@ -30,6 +32,9 @@ std::optional<glm::mat3> parse_rotation(std::string_view text);
 // ColorCIE "x,y,Y" (Y in percent) to linear sRGB filter transmission in 0..1, and back.
 std::optional<glm::vec3> parse_cie_color(std::string_view text);
 std::string cie_color_text(const glm::vec3& linear_rgb);
+
+// The wheel a channel of `a` selects slots of (Color1, Gobo1, Gobo2, Prism1), or null.
+const Wheel* selected_wheel(const FixtureType& type, Attribute a);
 
 // What a read could not map, by kind: "channels not modelled (3): Control1, NoFeature, Macro".
 class Losses {

@@ -134,16 +134,6 @@ int prism_slot_from_name(FixtureType& type, const std::string& name, Losses& los
     return int(type.prism_wheel->slots.size() - 1);
 }
 
-const Wheel* wheel_for(const FixtureType& type, Attribute a) {
-    switch (a) {
-        case Attribute::Color1: return type.color_wheel ? &*type.color_wheel : nullptr;
-        case Attribute::Gobo1: return type.gobo_wheels.size() > 0 ? &type.gobo_wheels[0] : nullptr;
-        case Attribute::Gobo2: return type.gobo_wheels.size() > 1 ? &type.gobo_wheels[1] : nullptr;
-        case Attribute::Prism1: return type.prism_wheel ? &*type.prism_wheel : nullptr;
-        default: return nullptr;
-    }
-}
-
 bool is_level(Attribute a) {
     switch (a) {
         case Attribute::Dimmer: case Attribute::Focus1: case Attribute::Iris: case Attribute::Frost1:
@@ -243,7 +233,7 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
             }
             if (!select && !shake) { c.losses.add("channel functions not modelled", fa); continue; }
             PREVIS_TRY(set_spans, sets());
-            const Wheel* wheel = wheel_for(c.type, a);
+            const Wheel* wheel = selected_wheel(c.type, a);
             const auto numbered = c.numbering.find(f.node.attribute("Wheel").as_string());
             const WheelNumbering numbering = numbered != c.numbering.end() ? numbered->second : WheelNumbering{};
             const bool zero_based = wheel && numbered_from_zero(f.node, numbering.gdtf_slots);
@@ -254,7 +244,7 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
                 std::optional<int> slot;
                 if (a == Attribute::Prism1 && !f.node.attribute("Wheel")) {
                     slot = prism_slot_from_name(c.type, s.node.attribute("Name").as_string(), c.losses);
-                    wheel = wheel_for(c.type, a);
+                    wheel = selected_wheel(c.type, a);
                 } else if (wheel) {
                     slot = slot_of(s.node, zero_based, numbering, int(wheel->slots.size()));
                 }

@@ -23,6 +23,7 @@ namespace {
 using gdtf::cie_color_text;
 using gdtf::dmx_value_text;
 using gdtf::matrix_text;
+using gdtf::selected_wheel;
 
 std::string number(double v) {
     std::ostringstream out;
@@ -60,17 +61,6 @@ std::string function_attribute(Attribute a, RangeKind kind) {
 }
 
 std::string wheel_name(const Wheel& w, const char* fallback) { return w.name.empty() ? fallback : w.name; }
-
-// What a wheel attribute's functions name as their Wheel.
-const Wheel* wheel_of(const FixtureType& t, Attribute a) {
-    switch (a) {
-        case Attribute::Color1: return t.color_wheel ? &*t.color_wheel : nullptr;
-        case Attribute::Gobo1: return !t.gobo_wheels.empty() ? &t.gobo_wheels[0] : nullptr;
-        case Attribute::Gobo2: return t.gobo_wheels.size() > 1 ? &t.gobo_wheels[1] : nullptr;
-        case Attribute::Prism1: return t.prism_wheel ? &*t.prism_wheel : nullptr;
-        default: return nullptr;
-    }
-}
 
 float srgb_encode(float c) {
     c = std::clamp(c, 0.0f, 1.0f);
@@ -178,7 +168,7 @@ void write_channel(pugi::xml_node channels, const FixtureType& type, const DmxCh
             write_function(logical, "NoFeature", next, bytes, 0, 0, name);
             note_default(next, r.dmx_from - 1, name);
         }
-        const Wheel* wheel = wheel_of(type, c.attribute);
+        const Wheel* wheel = selected_wheel(type, c.attribute);
         const std::string wheel_text = wheel ? wheel_name(*wheel, "Wheel") : "";
         if (c.attribute == Attribute::Dimmer && r.kind == RangeKind::linear && type.dimmer_curve != DimmerCurve::linear) {
             const double span = double(r.dmx_to) - double(r.dmx_from) + 1.0;
