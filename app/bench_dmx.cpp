@@ -19,6 +19,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "failure.hpp"
 #include "commands.hpp"
 #include "headless.hpp"
 #include "percentile.hpp"
@@ -52,10 +53,6 @@ struct Source {
     std::uint64_t failed = 0;
 };
 
-int failure(const std::string& message) {
-    std::cerr << "previs: " << message << "\n";
-    return EXIT_FAILURE;
-}
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "failure.hpp"
 #include "commands.hpp"
 #include "headless.hpp"
 #include "percentile.hpp"
@@ -222,10 +223,6 @@ struct Samples {
     double p(double q) const { return percentile(values, q); }
 };
 
-int failure(const std::string& message) {
-    std::cerr << "previs: " << message << "\n";
-    return EXIT_FAILURE;
-}
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "failure.hpp"
 #include "commands.hpp"
 #include "stop_signal.hpp"
 #include "previs/control/chase.hpp"
@@ -26,11 +27,6 @@
 namespace previs::app {
 
 namespace {
-
-int failure(const std::string& message) {
-    std::cerr << "previs: " << message << "\n";
-    return EXIT_FAILURE;
-}
 
 struct SlotWrite {
     int universe = 0, slot = 0, value = 0;

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <vector>
 
+#include "failure.hpp"
 #include "commands.hpp"
 #include "headless.hpp"
 #include "previs/control/frame_step.hpp"
@@ -11,15 +12,6 @@
 #include "previs/io/show_file.hpp"
 
 namespace previs::app {
-
-namespace {
-
-int failure(const std::string& message) {
-    std::cerr << "previs: " << message << "\n";
-    return EXIT_FAILURE;
-}
-
-}  // namespace
 
 std::filesystem::path demo_show() {
     if (const char* dir = std::getenv("PREVIS_DATA_DIR")) return std::filesystem::path(dir) / "venues/demo/show.json";

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "failure.hpp"
 #include "commands.hpp"
 #include "cue_render.hpp"
 #include "previs/control/frame_step.hpp"
@@ -34,10 +35,6 @@ namespace {
 // frame-%05d.png, the pattern ffmpeg reads back.
 constexpr int kMaxFrames = 100000;
 
-int failure(const std::string& message) {
-    std::cerr << "previs: " << message << "\n";
-    return EXIT_FAILURE;
-}
 
 std::string frame_name(int k) {
     char name[32];

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "failure.hpp"
 #include "commands.hpp"
 #include "headless.hpp"
 #include "stop_signal.hpp"
@@ -21,11 +22,6 @@
 namespace previs::app {
 
 namespace {
-
-int failure(const std::string& message) {
-    std::cerr << "previs: " << message << "\n";
-    return EXIT_FAILURE;
-}
 
 std::filesystem::path snapshot_path(const std::filesystem::path& dir, int number) {
     char name[32];

@@ -15,6 +15,7 @@
 #include <system_error>
 #include <vector>
 
+#include "failure.hpp"
 #include "commands.hpp"
 #include "contact_sheet.hpp"
 #include "cue_render.hpp"
@@ -31,11 +32,6 @@ extern char** environ;
 namespace previs::app {
 
 namespace {
-
-int failure(const std::string& message) {
-    std::cerr << "previs: " << message << "\n";
-    return EXIT_FAILURE;
-}
 
 std::string_view trim(std::string_view s) {
     const auto first = s.find_first_not_of(" \t");

@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "failure.hpp"
 #include "command_line_panel.hpp"
 #include "commands.hpp"
 #include "cue_panel.hpp"
@@ -172,10 +173,6 @@ void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::s
     network_section(server, input, universes, stage, state.rate);
 }
 
-int failure(const std::string& message) {
-    std::cerr << "previs: " << message << "\n";
-    return EXIT_FAILURE;
-}
 
 }  // namespace
 
