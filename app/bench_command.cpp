@@ -10,7 +10,7 @@
 #include "bench_rig.hpp"
 #include "headless.hpp"
 #include "percentile.hpp"
-#include "previs/control/frame_step.hpp"
+#include "previs/core/frame_step.hpp"
 #include "previs/io/show_file.hpp"
 
 namespace previs::app {
@@ -31,7 +31,7 @@ int run_bench(const BenchOptions& options) {
         headless->renderer.load(headless->show);
     }
     const Show& show = headless->show;
-    const control::Frame look = control::FrameStep::at(show, {}, {}, 0.0);
+    const Frame look = FrameStep::at(show, {}, {}, 0.0);
     const std::vector<Spot>& spots = look.spots;
     gl::OffscreenTarget target(options.size);
     const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies,

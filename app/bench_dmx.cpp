@@ -24,7 +24,7 @@
 #include "headless.hpp"
 #include "percentile.hpp"
 #include "previs/control/dmx_sender.hpp"
-#include "previs/control/frame_step.hpp"
+#include "previs/core/frame_step.hpp"
 #include "previs/control/net_input.hpp"
 
 namespace previs::app {
@@ -179,7 +179,7 @@ int run_bench_dmx(const BenchOptions& options) {
 
     gl::OffscreenTarget target(options.size);
     gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
-    control::FrameStep step(show, stage_settings(NetworkOptions{}));
+    FrameStep step(show, control::stage_settings(NetworkOptions{}));
     const CueList no_cues;
     const auto start = Clock::now();
     std::size_t spot_count = 0;
@@ -207,7 +207,7 @@ int run_bench_dmx(const BenchOptions& options) {
         const auto frame_start = Clock::now();
         const std::vector<Universe> universes = input->snapshot();
         const double t = ms(frame_start - start) / 1000.0;
-        const control::Frame stepped = step.step(show, no_cues, {.universes = universes, .time_s = t, .now = frame_start});
+        const Frame stepped = step.step(show, no_cues, {.universes = universes, .time_s = t, .now = frame_start});
         settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
         headless->renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());
         glFinish();

@@ -22,7 +22,7 @@
 #include "headless.hpp"
 #include "percentile.hpp"
 #include "previs/control/client.hpp"
-#include "previs/control/frame_step.hpp"
+#include "previs/core/frame_step.hpp"
 #include "previs/control/server.hpp"
 
 namespace previs::app {
@@ -284,7 +284,7 @@ int run_bench_network(const BenchOptions& options) {
     // The frame of `previs serve`, timed from its snapshot until the GPU has finished it.
     gl::OffscreenTarget target(options.size);
     gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
-    control::FrameStep step(show, stage_settings(NetworkOptions{}));
+    FrameStep step(show, control::stage_settings(NetworkOptions{}));
     const CueList no_cues;
     const auto start = Clock::now();
     std::uint32_t frames = 0;
@@ -316,11 +316,11 @@ int run_bench_network(const BenchOptions& options) {
     };
     const auto frame = [&] {
         const auto frame_start = Clock::now();
-        const std::vector<control::Coil> presses = server->take_presses();  // as `previs serve` does: none here
+        const std::vector<PlaybackPress> presses = control::playback_presses(server->take_presses());  // as `previs serve` does: none here
         const std::vector<Universe> universes = server->snapshot();
         const auto taken = Clock::now();
         const double t = ms(frame_start - start) / 1000.0;
-        const control::Frame stepped =
+        const Frame stepped =
             step.step(show, no_cues, {.presses = presses, .universes = universes, .time_s = t, .now = frame_start});
         settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
         headless->renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());

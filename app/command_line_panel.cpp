@@ -16,9 +16,10 @@ namespace {
 // The index in show.rig.types of the type a patch names: the show's own name for it, else a type
 // file (a built-in such as "led_par"), loaded into the show.
 Result<std::size_t> patch_type(const std::string& name, const CommandTargets& t) {
-    for (std::size_t i = 0; i < t.show.type_refs.size(); ++i)
-        if (t.show.type_refs[i].name == name) return i;
-    return io::add_fixture_type(t.show, name, t.rig.patch.show_dir);
+    const Show& show = t.session.show();
+    for (std::size_t i = 0; i < show.type_refs.size(); ++i)
+        if (show.type_refs[i].name == name) return i;
+    return io::add_fixture_type(t.session.edit_show(), name, t.rig.patch.show_dir);
 }
 
 // What the line did, or why not; an edit goes in at the start of the next frame (RigEditor).
@@ -29,36 +30,36 @@ Result<std::string> run(const Command& command, const CommandTargets& t) {
         const AddFixtures add{.type = *type, .count = patch->count, .first_number = patch->number,
                               .universe = patch->universe.value_or(1), .first_address = patch->address,
                               .position = {0.0f, 0.0f, t.rig.patch.trim_m}, .spacing_m = t.rig.patch.spacing_m};
-        auto edit = plan_add(t.show.rig, add);
+        auto edit = plan_add(t.session.show().rig, add);
         if (!edit) return std::unexpected(edit.error());
         t.rig.patch.pending = std::move(*edit);
         return "patched " + std::to_string(patch->count) + " x " + patch->type;
     }
     if (const auto* select = std::get_if<SelectCommand>(&command)) {
-        if (!select_fixtures(t.show, t.fixtures, select->numbers))
+        if (!select_fixtures(t.session.show(), t.fixtures, select->numbers))
             return fail("select: expected fixture numbers such as \"101-104, 201\", got \"" + select->numbers + "\"");
         return "selected " + std::to_string(selected_fixtures(t.fixtures).size()) + " fixtures";
     }
     if (const auto* hang = std::get_if<HangCommand>(&command)) {
         const std::vector<std::size_t> selection = selected_fixtures(t.fixtures);
         if (selection.empty()) return fail("hang: no fixture is selected");
-        auto edit = plan_hang(t.show.rig, selection, hang->from, hang->to);
+        auto edit = plan_hang(t.session.show().rig, selection, hang->from, hang->to);
         if (!edit) return std::unexpected(edit.error());
         t.rig.patch.pending = std::move(*edit);
         return "hung " + std::to_string(selection.size()) + " fixtures";
     }
     if (std::holds_alternative<SaveCommand>(command)) {
         // As ctrl+S: the show and its cue list.
-        if (!save_show_file(t.show, t.show_panel)) return fail(t.show_panel.message);
-        if (!save_cue_list(t.show, t.cues)) return fail(t.cues.message);
-        return "saved " + t.show_panel.file.filename().string() + " and " + t.cues.file.filename().string();
+        if (!save_show_file(t.session, t.files, t.show_panel)) return fail(t.show_panel.message);
+        if (!save_cue_list(t.session, t.files, t.cues)) return fail(t.cues.message);
+        return "saved " + t.files.show_file().filename().string() + " and " + t.files.cue_file().filename().string();
     }
     if (const auto* import = std::get_if<ImportCommand>(&command)) {
-        if (!import_mvr_file(t.show, t.show_panel, import->file)) return fail(t.show_panel.message);
+        if (!import_mvr_file(t.session.show(), t.files, t.show_panel, import->file)) return fail(t.show_panel.message);
         return t.show_panel.message;
     }
     if (const auto* export_ = std::get_if<ExportCommand>(&command)) {
-        if (!export_mvr_file(t.show, t.show_panel, export_->file)) return fail(t.show_panel.message);
+        if (!export_mvr_file(t.session.show(), t.files, t.show_panel, export_->file)) return fail(t.show_panel.message);
         return t.show_panel.message;
     }
     if (std::holds_alternative<UndoCommand>(command)) {

@@ -23,7 +23,8 @@ struct CommandLineState {
 
 // What the command line works on: the window's show and the panels' states.
 struct CommandTargets {
-    Show& show;
+    ShowSession& session;
+    io::SessionFiles& files;
     RigEditor& rig;
     FixturePanelState& fixtures;
     ShowPanelState& show_panel;

@@ -9,10 +9,8 @@
 
 #include <glm/glm.hpp>
 
-#include "previs/control/net_input.hpp"
-#include "previs/control/server.hpp"
+#include "previs/control/network.hpp"
 #include "previs/core/show.hpp"
-#include "previs/core/stage.hpp"
 
 namespace previs::app {
 
@@ -49,33 +47,7 @@ int run_bench_network(const BenchOptions& options);
 int run_bench_dmx(const BenchOptions& options);
 int run_bench_stills(const BenchOptions& options);
 
-// The network's options, shared by `previs serve` and the window: the Modbus TCP server, and
-// Art-Net and sACN when asked for (--artnet, --sacn, or the show's "dmx_input").
-struct NetworkOptions {
-    bool enabled = true;                  // --no-network: all of it off
-    std::string listen = "127.0.0.1:1502";  // beyond loopback only when given explicitly
-    int universes = 8;
-    std::vector<std::string> allow;       // CIDR networks; empty: any peer
-    double timeout_s = 3.0;               // a universe silent this long is silent
-    double idle_timeout_s = 30.0;         // a peer sending no request this long is closed
-    bool release_on_silence = false;      // silent: give way to the sources underneath (else hold)
-    std::vector<std::string> artnet;      // --artnet NET:SUB:UNI=U, repeatable
-    std::vector<std::string> sacn;        // --sacn U or U-V, repeatable
-    std::string dmx_interface = "127.0.0.1";  // Art-Net and sACN: the interface's IPv4 address
-};
-
-// The stage's silence setting those options describe.
-StageSettings stage_settings(const NetworkOptions& options);
-
-// The server those options describe, nullopt when --no-network; a bad option is one line naming
-// it. Starting it (and what a failed start means) is the caller's.
-Result<std::optional<control::ServerOptions>> network_server_options(const NetworkOptions& options);
-
-// Art-Net and sACN input as the show's dmx_input and those options describe it (the options add
-// to the show's), nullopt when neither asks for either protocol (or --no-network); a bad option
-// is one line naming it.
-Result<std::optional<control::NetInputOptions>> network_input_options(const NetworkOptions& options,
-                                                                      const DmxInput& show_input);
+using control::NetworkOptions;
 
 struct WindowOptions {
     std::filesystem::path show;
@@ -83,18 +55,13 @@ struct WindowOptions {
     std::filesystem::path screenshot;
     std::string select;  // fixture numbers selected at start, "101-104, 201"
     NetworkOptions network;
-    std::filesystem::path cues;  // the cue list; empty: the show's own (see cue_file_of)
+    std::filesystem::path cues;  // the cue list; empty: the show's own (see io::cue_file_of)
     bool go = false;             // GO at start (`previs replay`)
     std::optional<float> ev;     // --ev: the show's exposure replaced (EV100)
     std::vector<std::string> commands;  // command lines (command_line.hpp) run at start, in order
     std::filesystem::path fixture_dir;  // --fixture-dir: GDTF and QLC+ files for the Patch tab's search
 };
 int run_window(const WindowOptions& options);
-
-// The cue file a command works on: `option` if given, else the show's "cues", else
-// SHOW_STEM.cues.json beside the show file (created by the window's first save).
-std::filesystem::path cue_file_of(const Show& show, const std::filesystem::path& show_file,
-                                  const std::filesystem::path& option);
 
 // `previs replay`: without --out the window plays the list in real time; with --out, headless,
 // the timeline (replay_timeline) as an image sequence, frame k at t = k / fps.
@@ -112,6 +79,7 @@ struct ReplayOptions {
     NetworkOptions network;       // the window's server
     std::optional<float> ev;      // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;    // --haze, headless: the air's haze in percent, in all
+    bool instant = false;         // --instant, headless: heads jump where playback puts them (no slew)
 };
 int run_replay(const ReplayOptions& options);
 

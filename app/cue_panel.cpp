@@ -4,7 +4,6 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
-#include <iostream>
 
 #include "previs/core/cue_edit.hpp"  // next_cue_number
 #include "previs/io/cue_file.hpp"
@@ -12,19 +11,18 @@
 
 namespace previs::app {
 
-bool save_cue_list(const Show& show, CuePanelState& state) {
-    if (auto saved = io::save_session(state.session, state.file, show.rig); !saved) {
+bool save_cue_list(ShowSession& session, io::SessionFiles& files, CuePanelState& state) {
+    if (auto saved = session.save_cues(files); !saved) {
         state.message = saved.error().message;
         return false;
     }
-    state.message = "saved " + state.file.filename().string();
+    state.message = "saved " + files.cue_file().filename().string();
     return true;
 }
 
 namespace {
 
-void record(Stage& stage, Playback& playback, CuePanelState& state, const PlaybackState& output, double t,
-            Stage::Time now) {
+void record(ShowSession& session, CuePanelState& state, const PlaybackState& output, double t, Stage::Time now) {
     std::optional<CueNumber> number;
     if (!state.record_number.empty()) {
         number = CueNumber::parse(state.record_number);
@@ -33,20 +31,20 @@ void record(Stage& stage, Playback& playback, CuePanelState& state, const Playba
             return;
         }
     }
-    const auto index = state.session.record(number, stage, playback, output, now, t);
+    const auto index = session.cues().record(number, session.stage(), session.playback(), output, now, t);
     if (!index) {
         state.message = "record: " + index.error().message;
         return;
     }
-    const std::string text = state.session.list().cues[*index].number.text();
+    const std::string text = session.cues().list().cues[*index].number.text();
     state.selected = *index;
     state.number_edit = text;
     state.record_number.clear();
     state.message = "recorded cue " + text;
 }
 
-void cue_row(CuePanelState& state, std::size_t i, const PlaybackState& output) {
-    const Cue& cue = state.session.list().cues[i];
+void cue_row(const CueList& list, CuePanelState& state, std::size_t i, const PlaybackState& output) {
+    const Cue& cue = list.cues[i];
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
     const bool current = output.current == i;
@@ -79,8 +77,9 @@ void timing_editor(const char* label, Timing& timing, bool& edited) {
 }
 
 // The selected cue: number, label, times (and per group), follow; update with the programmer, delete.
-void cue_editor(Stage& stage, CuePanelState& state, Stage::Time now) {
-    CueSession& session = state.session;
+void cue_editor(ShowSession& show_session, CuePanelState& state, Stage::Time now) {
+    CueSession& session = show_session.cues();
+    Stage& stage = show_session.stage();
     if (!state.selected || *state.selected >= session.list().cues.size()) return;
     const std::size_t selected = *state.selected;
     ImGui::SetNextItemWidth(80);
@@ -145,10 +144,12 @@ void cue_editor(Stage& stage, CuePanelState& state, Stage::Time now) {
     }
 }
 
-void cue_recovery_prompt(const Show& show, CuePanelState& state, Stage::Time now) {
-    const auto chosen = recovery_prompt("Recover cues?", "the cue list", state.file, state.recovery, state.message);
+void cue_recovery_prompt(ShowSession& session, io::SessionFiles& files, CuePanelState& state,
+                         Stage::Time now) {
+    const auto chosen =
+        recovery_prompt("Recover cues?", "the cue list", files.cue_file(), state.recovery, state.message);
     if (!chosen) return;
-    if (auto recovered = io::recover_session(state.session, *chosen, show.rig, now))
+    if (auto recovered = io::recover_session(session.cues(), *chosen, session.show().rig, now))
         state.message = "recovered " + chosen->filename().string() + " (not saved yet)";
     else
         state.message = recovered.error().message;
@@ -156,10 +157,12 @@ void cue_recovery_prompt(const Show& show, CuePanelState& state, Stage::Time now
 
 }  // namespace
 
-void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState& state,
+void cue_panel(ShowSession& session, io::SessionFiles& files, CuePanelState& state,
                const PlaybackState& output, double t, Stage::Time now, WindowLayout& layout) {
     const ImGuiIO& io = ImGui::GetIO();
-    const CueList& list = state.session.list();
+    const CueList& list = session.cues().list();
+    Stage& stage = session.stage();
+    Playback& playback = session.playback();
     const bool selected = state.selected && *state.selected < list.cues.size();
     // Keys go to the stage only while no text field has focus: there they type.
     if (!io.WantTextInput) {
@@ -170,7 +173,7 @@ void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState
         // ImGui 1.86 names only a few letter keys; its GLFW backend indexes the others by GLFW
         // key code, which for letters is the upper-case ASCII code. (The Show panel saves the
         // show on the same keys.)
-        if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save_cue_list(show, state);
+        if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save_cue_list(session, files, state);
     }
 
     layout.begin(Dock::bottom, "Cues");
@@ -188,16 +191,16 @@ void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState
     ImGui::SetNextItemWidth(70);
     ImGui::InputTextWithHint("##record_number", next_cue_number(list).text().c_str(), &state.record_number);
     ImGui::SameLine();
-    if (ImGui::Button("record")) record(stage, playback, state, output, t, now);
+    if (ImGui::Button("record")) record(session, state, output, t, now);
     ImGui::SameLine();
     if (ImGui::Button("clear programmer")) stage.release(Source::programmer);
     ImGui::SameLine();
     bool tracking = list.mode == CueMode::tracking;
     if (ImGui::Checkbox("tracking", &tracking))
-        state.session.set_mode(tracking ? CueMode::tracking : CueMode::cue_only, now);
+        session.cues().set_mode(tracking ? CueMode::tracking : CueMode::cue_only, now);
     ImGui::SameLine();
     bool move_in_black = list.move_in_black;
-    if (ImGui::Checkbox("move in black", &move_in_black)) state.session.set_move_in_black(move_in_black, now);
+    if (ImGui::Checkbox("move in black", &move_in_black)) session.cues().set_move_in_black(move_in_black, now);
 
     if (ImGui::BeginTable("cues", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV,
                           ImVec2(0, 130))) {
@@ -207,27 +210,19 @@ void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState
         ImGui::TableSetupColumn("follow", ImGuiTableColumnFlags_WidthFixed, 45);
         ImGui::TableSetupColumn("progress", ImGuiTableColumnFlags_WidthFixed, 70);
         ImGui::TableHeadersRow();
-        for (std::size_t i = 0; i < list.cues.size(); ++i) cue_row(state, i, output);
+        for (std::size_t i = 0; i < list.cues.size(); ++i) cue_row(list, state, i, output);
         ImGui::EndTable();
     }
-    cue_editor(stage, state, now);
-    if (ImGui::Button("save")) save_cue_list(show, state);
+    cue_editor(session, state, now);
+    if (ImGui::Button("save")) save_cue_list(session, files, state);
     ImGui::SameLine();
-    ImGui::TextDisabled("%s%s", state.file.filename().string().c_str(),
-                        state.session.autosave().dirty() ? " (changed)" : "");
+    ImGui::TextDisabled("%s%s", files.cue_file().filename().string().c_str(),
+                        session.cues().autosave().dirty() ? " (changed)" : "");
     if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
     ImGui::End();
     // Last of the frame's windows: ImGui 1.86 asserts on a window begun after an open modal
     // (ocornut/imgui#4920, fixed in 1.87).
-    cue_recovery_prompt(show, state, now);
-}
-
-void autosave(const Show& show, CuePanelState& state, Stage::Time now, bool closing) {
-    const auto when = closing ? io::AutosaveWhen::pending : io::AutosaveWhen::due;
-    if (auto saved = io::autosave_session(state.session, state.file, show.rig, now, when); !saved) {
-        if (closing) std::cerr << "previs: " << saved.error().message << "\n";
-        else state.message = saved.error().message;
-    }
+    cue_recovery_prompt(session, files, state, now);
 }
 
 }  // namespace previs::app

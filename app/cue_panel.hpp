@@ -1,24 +1,21 @@
 // The window's cue list: playback (GO with the space bar, BACK with backspace, GOTO the selected
 // cue with enter, RELEASE), fade progress, and editing (record the programmer into a new cue,
 // update, delete, renumber, label, times), saved atomically and autosaved while it has changes.
-// The widgets only: what an edit does and when it is autosaved is previs::CueSession's.
+// The widgets only: what an edit does and when it is autosaved is previs::CueSession's, and the
+// session (ShowSession) saves it.
 #pragma once
 
 #include <filesystem>
 #include <optional>
 #include <string>
 
-#include "previs/core/cue_session.hpp"
-#include "previs/core/playback.hpp"
-#include "previs/core/show.hpp"
-#include "previs/core/stage.hpp"
+#include "previs/core/show_session.hpp"
+#include "previs/io/session_files.hpp"
 #include "window_layout.hpp"
 
 namespace previs::app {
 
 struct CuePanelState {
-    std::filesystem::path file;  // where the list is saved
-    CueSession session;
     std::optional<std::size_t> selected;
     std::string record_number;   // empty: the next whole number after the last cue
     std::string number_edit;     // the selected cue's number, being edited
@@ -30,14 +27,10 @@ struct CuePanelState {
 // Keys work while no text field has focus. Call it after every other window of the frame (it may
 // open the recovery prompt, a modal).
 // It docks below the view.
-void cue_panel(const Show& show, Stage& stage, Playback& playback, CuePanelState& state,
+void cue_panel(ShowSession& session, io::SessionFiles& files, CuePanelState& state,
                const PlaybackState& output, double t, Stage::Time now, WindowLayout& layout);
 
 // Saves the list over its file (the message says so, or why not); whether it saved.
-bool save_cue_list(const Show& show, CuePanelState& state);
-
-// Writes the autosave when the session has it due (io::autosave_session), or with `closing`
-// whatever it lacks; a failure is shown in the panel, or with `closing` on stderr.
-void autosave(const Show& show, CuePanelState& state, Stage::Time now, bool closing = false);
+bool save_cue_list(ShowSession& session, io::SessionFiles& files, CuePanelState& state);
 
 }  // namespace previs::app

@@ -9,13 +9,14 @@
 
 #include "commands.hpp"
 #include "previs/io/cue_file.hpp"
+#include "previs/io/session_files.hpp"
 #include "previs/io/show_file.hpp"
 
 namespace previs::app {
 
 Result<std::filesystem::path> existing_cue_file(const Show& show, const std::filesystem::path& show_file,
                                                 const std::filesystem::path& option, std::string_view option_name) {
-    const std::filesystem::path file = cue_file_of(show, show_file, option);
+    const std::filesystem::path file = io::cue_file_of(show, show_file, option);
     std::error_code ec;
     if (std::filesystem::is_regular_file(file, ec)) return file;
     if (!option.empty()) return fail(std::string(option_name) + ": " + file.string() + ": no such file");

@@ -1,7 +1,7 @@
 // What `previs replay`, `previs stills` and `bench --stills` share: the show and its cue list
 // checked before any GL work, a headless renderer, cameras and cue numbers looked up with
 // one-line errors, a progress bar, and a Ctrl-C that stops cleanly. The rig at a moment of
-// playback is control::FrameStep::at's.
+// playback is FrameStep::at's.
 #pragma once
 
 #include <cstddef>

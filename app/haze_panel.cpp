@@ -6,10 +6,6 @@
 
 namespace previs::app {
 
-Atmosphere frame_air(const HazeState& state, const Atmosphere& frame) {
-    return state.shown ? frame : Atmosphere{};
-}
-
 bool haze_section(Show& show, HazeState& state, const Atmosphere& frame) {
     // Read before the slider moves it: the frame was stepped with this value, so what is left
     // of the frame's haze is the hazers' (less where the total is held at 100 %).

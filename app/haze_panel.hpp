@@ -12,8 +12,10 @@ struct HazeState {
     bool shown = true;  // off: the view is drawn in clear air, whatever the show and its hazers hold
 };
 
-// The air a window frame is drawn in: the frame's (frame_atmosphere), or clear air when hidden.
-Atmosphere frame_air(const HazeState& state, const Atmosphere& frame);
+// The air a window frame is drawn in (drawn_atmosphere): the frame's, or clear air when hidden.
+inline Atmosphere frame_air(const HazeState& state, const Atmosphere& frame) {
+    return drawn_atmosphere(frame, state.shown ? std::nullopt : std::optional(0.0f));
+}
 
 // The panel's section; `frame` is the air of the frame being drawn (the show's haze as it was
 // stepped, and the hazers'). Returns whether the show's haze changed (the show has changes then).

@@ -37,11 +37,6 @@ Result<HeadlessRenderer> start_renderer(const Show& show);
 Result<void> save_frame(const std::filesystem::path& file, const gl::OffscreenTarget& target,
                         const gl::Renderer& renderer, const Show& show, bool exposed);
 
-// The air a headless frame is drawn in: the frame's own (the show's and its hazers'), or with
-// --haze `haze_percent` (render, stills, replay, bench) that much haze in all, whatever the show
-// and its hazers hold: a reviewer asking for 30 % sees 30 %. The show's phase function stays.
-Atmosphere drawn_atmosphere(const Atmosphere& frame, std::optional<float> haze_percent);
-
 // "foh, side, top"
 std::string camera_names(const Show& show);
 // A camera by name (empty: the first); unknown: "SHOW: unknown camera "x" (cameras: foh, side)".

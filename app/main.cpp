@@ -158,6 +158,8 @@ int main(int argc, char** argv) {
     replay_cmd->add_option("--video", replay.video, "Also encode the sequence to FILE.mp4 with ffmpeg");
     replay_cmd->add_option("--at", replay.at, "One image of the timeline at this time (s) into --out FILE")
         ->check(number_in(0, 1e6));
+    replay_cmd->add_flag("--instant", replay.instant,
+                         "Headless: heads jump where playback puts them instead of moving at their speeds");
     add_network_options(replay_cmd, replay.network);
     add_exposure_option(replay_cmd, replay.ev);
     add_haze_option(replay_cmd, replay.haze);

@@ -6,7 +6,7 @@
 #include "failure.hpp"
 #include "commands.hpp"
 #include "headless.hpp"
-#include "previs/control/frame_step.hpp"
+#include "previs/core/frame_step.hpp"
 #include "previs/core/exposure.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/show_file.hpp"
@@ -35,12 +35,6 @@ Result<Headless> open_headless(const std::filesystem::path& show_file, std::opti
     auto started = start_renderer(*show);
     if (!started) return std::unexpected(started.error());
     return Headless{std::move(*show), std::move(started->context), std::move(started->renderer)};
-}
-
-Atmosphere drawn_atmosphere(const Atmosphere& frame, std::optional<float> haze_percent) {
-    Atmosphere air = frame;
-    if (haze_percent) air.haze_percent = *haze_percent;
-    return air;
 }
 
 std::string camera_names(const Show& show) {
@@ -82,7 +76,7 @@ int run_render(const RenderOptions& options) {
     if (!camera_found) return failure(camera_found.error().message);
     const std::size_t camera = *camera_found;
     // The show's own look at t = 0, as every command steps a frame.
-    const control::Frame frame = control::FrameStep::at(show, {}, {}, 0.0);
+    const Frame frame = FrameStep::at(show, {}, {}, 0.0);
     const std::vector<Spot>& spots = frame.spots;
     gl::FrameSettings settings{.size = options.size, .view = *view,
                                .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze)};

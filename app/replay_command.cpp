@@ -18,7 +18,7 @@
 #include "failure.hpp"
 #include "commands.hpp"
 #include "cue_render.hpp"
-#include "previs/control/frame_step.hpp"
+#include "previs/core/frame_step.hpp"
 #include "previs/core/exposure.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
@@ -203,15 +203,16 @@ int run_replay(const ReplayOptions& options) {
     const Camera& view = show.venue.cameras[*camera];
     gl::OffscreenTarget target(options.size);
     gl::FrameSettings settings{.size = options.size};
-    const auto render_at = [&](double t) {
-        const control::Frame frame = control::FrameStep::at(show, played, timeline.events, t);
+    const auto render = [&](const Frame& frame) {
         settings.atmosphere = drawn_atmosphere(frame.atmosphere, options.haze);
         headless->renderer.render(show, frame.spots, view, settings, target.framebuffer());
     };
 
     if (options.at) {
         // Exactly the frame a sequence has at this time: the same state, the same spots.
-        render_at(*options.at);
+        const double t = *options.at;
+        render(options.instant ? FrameStep::at(show, played, timeline.events, t)
+                               : FrameStep::replayed(show, played, timeline.events, t, options.fps));
         if (auto saved = save_frame(options.out, target, headless->renderer, show, true); !saved)
             return failure(saved.error().message);
         std::cout << options.out.string() << "\n";
@@ -225,12 +226,14 @@ int run_replay(const ReplayOptions& options) {
     };
     {
         ProgressBar bar("replay", std::size_t(count));
+        // The heads move from frame to frame as in the window (FrameStep::replayed steps alike).
+        FrameStep step(show, {}, Playback(timeline.events));
         for (int k = 0; k < count && !stop.requested(); ++k) {
-            const double t = double(k) / options.fps;  // not accumulated: frame k is exact
+            const double t = replay_time(k, options.fps);  // not accumulated: frame k is exact
             char what[48];
             std::snprintf(what, sizeof what, "t %.2f s", t);
             bar.show(std::size_t(k), what);
-            render_at(t);
+            render(step.step(show, played, {.time_s = t, .instant = options.instant}));
             if (auto queued = saver.submit(options.out / frame_name(k), target.read_display()); !queued) {
                 bar.clear();
                 return write_failed(queued.error());

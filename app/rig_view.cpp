@@ -15,52 +15,6 @@ const ImU32 kSelected = IM_COL32(255, 170, 40, 255);
 const ImU32 kLabel = IM_COL32(235, 235, 235, 255);
 const ImU32 kLabelBackground = IM_COL32(0, 0, 0, 150);
 
-// The selection follows the fixtures; new ones (added, retyped, or brought back) are selected.
-void reselect(FixturePanelState& fixtures, const FixtureMapping& previous) {
-    std::vector<bool> selected(previous.size());
-    for (std::size_t i = 0; i < previous.size(); ++i)
-        selected[i] = !previous[i] || (*previous[i] < fixtures.selected.size() && fixtures.selected[*previous[i]]);
-    fixtures.selected = std::move(selected);
-}
-
-// The stage, the heads and the cue list follow the fixtures to their new places.
-void follow_rig(const Show& show, const FixtureMapping& previous, CuePanelState& cues, control::FrameStep& step,
-                FixturePanelState& fixtures, Stage::Time now) {
-    step.rig_changed(show, previous);
-    cues.session.rig_changed(previous, now);
-    reselect(fixtures, previous);
-}
-
-void apply_pending(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
-                   FixturePanelState& fixtures, Stage::Time now) {
-    const Rig before = show.rig;
-    const FixtureMapping previous = apply_rig_edit(show, std::move(*editor.patch.pending));
-    editor.patch.pending.reset();
-    follow_rig(show, previous, cues, step, fixtures, now);
-    // The cue file names fixtures by number: a renumbered fixture changes it too.
-    bool renumbered = false;
-    for (std::size_t i = 0; i < previous.size(); ++i)
-        renumbered = renumbered || (previous[i] && before.fixtures[*previous[i]].number != show.rig.fixtures[i].number);
-    if (renumbered && !cues.session.list().cues.empty())
-        cues.session.autosave().changed(now, AutosaveClock::Urgency::now);
-}
-
-void step_history(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
-                  FixturePanelState& fixtures, Stage::Time now) {
-    // An edit still being dragged or typed is a step of its own.
-    editor.history.commit(capture(show, cues.session.list(), step.stage(), now));
-    const std::optional<ShowDocument> document = editor.undo ? editor.history.undo() : editor.history.redo();
-    editor.undo = editor.redo = false;
-    editor.patch.pending.reset();
-    editor.patch.truss_start.reset();
-    if (!document) return;
-    CueList list = cues.session.list();
-    const FixtureMapping previous = restore(*document, show, list);
-    follow_rig(show, previous, cues, step, fixtures, now);
-    if (list != cues.session.list()) cues.session.replace(std::move(list), now);
-    hold_programmer(step.stage(), document->programmer, now);
-}
-
 std::optional<ImVec2> to_screen(const glm::mat4& view_projection, const glm::vec3& p, const ViewRect& view) {
     const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
     if (clip.w <= 1e-3f) return std::nullopt;  // behind the camera
@@ -103,56 +57,36 @@ std::vector<std::size_t> selected_fixtures(const FixturePanelState& fixtures) {
     return selection;
 }
 
-void rig_panel(Show& show, RigEditor& editor, const FixturePanelState& fixtures) {
-    ImGui::BeginDisabled(editor.history.undo_steps() == 0);
+void rig_panel(ShowSession& session, RigEditor& editor, const FixturePanelState& fixtures) {
+    const History<ShowDocument>& history = session.history();
+    ImGui::BeginDisabled(history.undo_steps() == 0);
     if (ImGui::Button("undo")) editor.undo = true;
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::BeginDisabled(editor.history.redo_steps() == 0);
+    ImGui::BeginDisabled(history.redo_steps() == 0);
     if (ImGui::Button("redo")) editor.redo = true;
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::TextDisabled("ctrl+Z, ctrl+shift+Z (%zu, %zu)", editor.history.undo_steps(), editor.history.redo_steps());
-    patch_sections(show, editor.patch, selected_fixtures(fixtures));
+    ImGui::TextDisabled("ctrl+Z, ctrl+shift+Z (%zu, %zu)", history.undo_steps(), history.redo_steps());
+    patch_sections(session.edit_show(), editor.patch, selected_fixtures(fixtures));
 }
 
-bool edit_rig(Show& show, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
-              FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now) {
+SessionChange edit_rig(ShowSession& session, RigEditor& editor, Stage::Time now) {
     const ImGuiIO& io = ImGui::GetIO();
     // ImGui 1.86's GLFW backend indexes letter keys by GLFW key code, the upper-case ASCII code.
     if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Z', false)) (io.KeyShift ? editor.redo : editor.undo) = true;
-    const bool edited = editor.undo || editor.redo || editor.patch.pending;
-    if (editor.undo || editor.redo)
-        step_history(show, editor, cues, step, fixtures, now);
-    else if (editor.patch.pending)
-        apply_pending(show, editor, cues, step, fixtures, now);
-    if (show.gobos.size() != editor.loaded_gobos) {
-        renderer.load(show);
-        const std::vector<bool> selected = fixtures.selected;
-        prepare_fixture_panel(fixtures, show);
-        fixtures.selected = selected;
-        editor.loaded_gobos = show.gobos.size();
+    SessionChange change;
+    if (editor.undo || editor.redo) {
+        change = editor.undo ? session.undo(now) : session.redo(now);
+        editor.undo = editor.redo = false;
+        editor.patch.pending.reset();
+        editor.patch.truss_start.reset();
+    } else if (editor.patch.pending) {
+        change = session.apply(std::move(*editor.patch.pending), now);
+        editor.patch.pending.reset();
     }
-    if (!ImGui::IsAnyItemActive()) editor.history.commit(capture(show, cues.session.list(), step.stage(), now));
-    return edited;
-}
-
-void put_imported(Show& show, Show imported, RigEditor& editor, CuePanelState& cues, control::FrameStep& step,
-                  FixturePanelState& fixtures, gl::Renderer& renderer, Stage::Time now) {
-    FixtureMapping previous(imported.rig.fixtures.size());
-    for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) previous[i] = i;
-    show.rig = std::move(imported.rig);
-    show.fixture_states = std::move(imported.fixture_states);
-    show.type_refs = std::move(imported.type_refs);
-    show.gobos = std::move(imported.gobos);
-    show.venue = std::move(imported.venue);
-    editor.patch.pending.reset();  // planned on the rig before
-    follow_rig(show, previous, cues, step, fixtures, now);
-    renderer.load(show);
-    const std::vector<bool> selected = fixtures.selected;
-    prepare_fixture_panel(fixtures, show);
-    fixtures.selected = selected;
-    editor.loaded_gobos = show.gobos.size();
+    if (!ImGui::IsAnyItemActive()) session.commit(now);
+    return change;
 }
 
 bool rig_click(const Show& show, RigEditor& editor, const FixturePanelState& fixtures, const Ray& ray) {

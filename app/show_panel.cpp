@@ -3,32 +3,25 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <iostream>
-
 #include "previs/io/mvr_file.hpp"
 #include "previs/io/show_file.hpp"
 #include "recovery_prompt.hpp"
 
 namespace previs::app {
 
-bool save_show_file(const Show& show, ShowPanelState& state) {
-    if (auto saved = io::save_show(state.file, show); !saved) {
+bool save_show_file(ShowSession& session, io::SessionFiles& files, ShowPanelState& state) {
+    if (auto saved = session.save_show(files); !saved) {
         state.message = saved.error().message;
         return false;
     }
-    state.changes.saved();
-    state.message = "saved " + state.file.filename().string();
-    if (auto discarded = io::discard_autosave(state.file); !discarded) {
-        state.message = discarded.error().message;
-        return false;
-    }
+    state.message = "saved " + files.show_file().filename().string();
     return true;
 }
 
-bool import_mvr_file(const Show& show, ShowPanelState& state, const std::string& file) {
+bool import_mvr_file(const Show& show, const io::SessionFiles& files, ShowPanelState& state, const std::string& file) {
     Show next = show;
     std::vector<std::string> notes;
-    const std::filesystem::path dir = state.file.parent_path();
+    const std::filesystem::path dir = files.show_file().parent_path();
     if (auto imported = io::import_mvr(next, dir / file, dir, io::default_gobo_dir(), &notes); !imported) {
         state.message = imported.error().message;
         return false;
@@ -40,74 +33,53 @@ bool import_mvr_file(const Show& show, ShowPanelState& state, const std::string&
     return true;
 }
 
-bool export_mvr_file(const Show& show, ShowPanelState& state, const std::string& file) {
+bool export_mvr_file(const Show& show, const io::SessionFiles& files, ShowPanelState& state, const std::string& file) {
     if (!io::is_mvr_file(file)) {
         state.message = "export: \"" + file + "\" is not named .mvr";
         return false;
     }
-    auto saved = io::save_mvr(state.file.parent_path() / file, show, state.file.parent_path());
+    const std::filesystem::path dir = files.show_file().parent_path();
+    auto saved = io::save_mvr(dir / file, show, dir);
     state.message = saved ? "exported " + file : saved.error().message;
     return bool(saved);
 }
 
-namespace {
-
-void autosave(const Show& show, ShowPanelState& state, AutosaveClock::Time now) {
-    if (!state.changes.due(now)) return;
-    if (auto saved = io::autosave_show(state.file, show); !saved) {
-        state.message = saved.error().message;
-        state.changes.autosave_failed(now);  // again later, not every frame
-        return;
-    }
-    state.changes.autosaved();
-}
-
-// The show file a show opened from `mvr` saves to: the first of SCENE.json, SCENE 2.json... free.
-std::filesystem::path show_file_beside(const std::filesystem::path& mvr) {
-    const std::string stem = mvr.stem().string();
-    std::filesystem::path file = mvr.parent_path() / (stem + ".json");
-    std::error_code ec;
-    for (int n = 2; std::filesystem::exists(file, ec); ++n) file = mvr.parent_path() / (stem + " " + std::to_string(n) + ".json");
-    return file;
-}
-
-}  // namespace
-
-ShowPanelState open_show_panel(const std::filesystem::path& file) {
+ShowPanelState open_show_panel(const std::filesystem::path& opened, const io::SessionFiles& files) {
     ShowPanelState state;
-    state.file = io::is_mvr_file(file) ? show_file_beside(file) : file;
-    state.recovery = io::newer_autosave(state.file);
-    if (state.file != file) state.message = "opened " + file.filename().string() + "; saves as " + state.file.filename().string();
+    state.recovery = io::newer_autosave(files.show_file());
+    if (files.show_file() != opened)
+        state.message = "opened " + opened.filename().string() + "; saves as " + files.show_file().filename().string();
     return state;
 }
 
-void show_panel(Show& show, ShowPanelState& state, const Atmosphere& frame_air, AutosaveClock::Time now) {
+void show_panel(ShowSession& session, io::SessionFiles& files, ShowPanelState& state, const Atmosphere& frame_air,
+                ShowSession::Time now) {
     const ImGuiIO& io = ImGui::GetIO();
     // ImGui 1.86 indexes letter keys by their GLFW key code, the upper-case ASCII code.
-    if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save_show_file(show, state);
+    if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S', false)) save_show_file(session, files, state);
 
-    if (ImGui::Button("save show")) save_show_file(show, state);
+    if (ImGui::Button("save show")) save_show_file(session, files, state);
     ImGui::SameLine();
-    ImGui::TextDisabled("%s%s", state.file.filename().string().c_str(), state.changes.dirty() ? " (changed)" : "");
+    ImGui::TextDisabled("%s%s", files.show_file().filename().string().c_str(),
+                        session.show_clock().dirty() ? " (changed)" : "");
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
     ImGui::InputTextWithHint("##mvr", "scene.mvr", &state.mvr);
     ImGui::SameLine();
     ImGui::BeginDisabled(state.mvr.empty());
-    if (ImGui::Button("import MVR")) import_mvr_file(show, state, state.mvr);
+    if (ImGui::Button("import MVR")) import_mvr_file(session.show(), files, state, state.mvr);
     ImGui::SameLine();
-    if (ImGui::Button("export MVR")) export_mvr_file(show, state, state.mvr);
+    if (ImGui::Button("export MVR")) export_mvr_file(session.show(), files, state, state.mvr);
     ImGui::EndDisabled();
     if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
     ImGui::Separator();
-    if (exposure_section(show, state.exposure)) state.changes.changed(now);
+    if (exposure_section(session.edit_show(), state.exposure)) session.show_changed(now);
     ImGui::Separator();
-    if (haze_section(show, state.haze, frame_air)) state.changes.changed(now);
-    autosave(show, state, now);
+    if (haze_section(session.edit_show(), state.haze, frame_air)) session.show_changed(now);
 }
 
-std::optional<Show> show_recovery_prompt(ShowPanelState& state, AutosaveClock::Time now,
+std::optional<Show> show_recovery_prompt(ShowPanelState& state, const io::SessionFiles& files,
                                          const AcceptShow& accept) {
-    const auto chosen = recovery_prompt("Recover show?", "the show", state.file, state.recovery, state.message);
+    const auto chosen = recovery_prompt("Recover show?", "the show", files.show_file(), state.recovery, state.message);
     if (!chosen) return std::nullopt;
     auto show = io::load_show(*chosen);
     if (show)
@@ -119,14 +91,7 @@ std::optional<Show> show_recovery_prompt(ShowPanelState& state, AutosaveClock::T
         return std::nullopt;
     }
     state.message = "recovered " + chosen->filename().string() + " (not saved yet)";
-    state.changes.changed(now);
-    state.changes.autosaved();  // it is the autosave
     return std::move(*show);
-}
-
-void close_show_panel(const Show& show, ShowPanelState& state) {
-    if (!state.changes.pending()) return;
-    if (auto saved = io::autosave_show(state.file, show); !saved) std::cerr << "previs: " << saved.error().message << "\n";
 }
 
 }  // namespace previs::app

@@ -20,7 +20,7 @@
 #include "contact_sheet.hpp"
 #include "cue_render.hpp"
 #include "percentile.hpp"
-#include "previs/control/frame_step.hpp"
+#include "previs/core/frame_step.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/image_file.hpp"
@@ -112,7 +112,7 @@ struct StillState {
 };
 StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
     const StillMoment moment = still_moment(list, cue);
-    control::Frame frame = control::FrameStep::at(show, moment.list, moment.events, moment.time_s);
+    Frame frame = FrameStep::at(show, moment.list, moment.events, moment.time_s);
     return {std::move(frame.states), std::move(frame.playback.params), std::move(frame.spots), frame.atmosphere};
 }
 

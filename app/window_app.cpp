@@ -23,15 +23,13 @@
 #include "dmx_input_panel.hpp"
 #include "fixture_panel.hpp"
 #include "orbit_camera.hpp"
-#include "previs/control/frame_step.hpp"
-#include "previs/control/network_state.hpp"
-#include "show_panel.hpp"
-#include "window_layout.hpp"
-#include "previs/control/server.hpp"
+#include "previs/control/network.hpp"
+#include "previs/core/show_session.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
-#include "previs/io/mvr_file.hpp"
-#include "previs/io/show_file.hpp"
+#include "previs/io/session_files.hpp"
+#include "show_panel.hpp"
+#include "window_layout.hpp"
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
 #include "rig_view.hpp"
@@ -143,8 +141,7 @@ void network_section(const control::Server* server, const control::NetInput* inp
 }
 
 void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
-           const control::Server* server, const control::NetInput* input, std::span<const Universe> universes,
-           const Stage& stage) {
+           const control::Network& network, std::span<const Universe> universes, const Stage& stage) {
     ImGui::Text("%.2f ms / frame (%.0f fps)", state.frame_ms, state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f);
     ImGui::TextDisabled("%s", renderer_name.c_str());
     section("Camera");
@@ -170,41 +167,215 @@ void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::s
         ImGui::SliderInt("of fixture", &state.debug_spot, 0, int(spot_count) - 1,
                          show.rig.fixtures[i].name.c_str());
     }
-    network_section(server, input, universes, stage, state.rate);
+    network_section(network.server(), network.input(), universes, stage, state.rate);
 }
 
+// Everything the window keeps from frame to frame: the session and its files, the network, the
+// renderer, and the panels' states.
+struct Window {
+    Window(ShowSession session_, io::SessionFiles files_, control::Network network_, gl::Renderer renderer_)
+        : session(std::move(session_)),
+          files(std::move(files_)),
+          network(std::move(network_)),
+          renderer(std::move(renderer_)),
+          orbit(OrbitCamera::from(session.show().venue.cameras.front())) {}
+
+    ShowSession session;
+    io::SessionFiles files;
+    control::Network network;
+    gl::Renderer renderer;
+    std::string renderer_name = gl::info().renderer;
+    OrbitCamera orbit;
+    PanelState panel;
+    FixturePanelState fixtures;
+    ShowPanelState show_panel;
+    CuePanelState cues;
+    std::optional<std::filesystem::path> cue_recovery;  // offered once the show's prompt is settled
+    RigEditor rig;
+    CommandLineState command_line;
+    WindowLayout layout;
+    std::vector<Universe> universes;  // the network's, this frame
+};
+
+// What can be wrong with the request, found before the window opens: the screenshot's format,
+// the show and its cue list, the network's options.
+Result<io::OpenedShow> open_window_show(const WindowOptions& options) {
+    if (!options.screenshot.empty())
+        if (auto encoding = io::encoding_for(options.screenshot); !encoding) return std::unexpected(encoding.error());
+    auto opened = io::open_show(options.show, options.cues, true);
+    if (!opened) return std::unexpected(opened.error());
+    if (options.ev) opened->show.exposure_ev100 = *options.ev;
+    if (auto checked = control::network_server_options(options.network); !checked)
+        return std::unexpected(checked.error());
+    if (auto checked = control::network_input_options(options.network, opened->show.dmx_input); !checked)
+        return std::unexpected(checked.error());
+    return opened;
+}
+
+// The window's state for the opened show, once its GL context is current; a failure is the one
+// line to print.
+Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::OpenedShow opened, Stage::Time now) {
+    auto renderer = gl::Renderer::create();
+    if (!renderer) return std::unexpected(renderer.error());
+    renderer->load(opened.show);
+    // The window serves the same network as `previs serve`; a port in use costs only the network.
+    auto network =
+        control::Network::start(options.network, opened.show.dmx_input, control::Network::Start::best_effort);
+    if (!network) return std::unexpected(network.error());
+    ShowSession session(std::move(opened.show), std::move(opened.cues), control::stage_settings(options.network), now);
+    auto w = std::make_unique<Window>(std::move(session), std::move(opened.files), std::move(*network),
+                                      std::move(*renderer));
+    const Show& show = w->session.show();
+    prepare_fixture_panel(w->fixtures, show);
+    if (!options.select.empty() && !select_fixtures(show, w->fixtures, options.select))
+        return fail("--select: expected fixture numbers such as \"101-104, 201\", got \"" + options.select + "\"");
+    // The show's recovery is offered first (both are modals); the cue list's once it is settled.
+    w->show_panel = open_show_panel(options.show, w->files);
+    for (const std::string& note : opened.notes) w->show_panel.message += "; " + note;
+    w->cue_recovery = io::newer_autosave(w->files.cue_file());
+    if (auto prepared = prepare_patch_panel(w->rig.patch, options.show, options.fixture_dir); !prepared)
+        return std::unexpected(prepared.error());
+    w->command_line.queued.assign(options.commands.begin(), options.commands.end());
+    for (const std::string& line : w->network.started()) std::cout << line << std::endl;
+    for (const std::string& line : w->network.warnings()) std::cerr << "previs: " << line << "\n";
+    if (options.go) w->session.playback().go(0.0);
+    return w;
+}
+
+// What every holder of something built on the show does after a change: the renderer and the
+// gobo thumbnails reloaded, the selection following the fixtures.
+void react(Window& w, const SessionChange& change) {
+    if (change.reopened) w.cues.selected.reset();
+    const std::vector<bool> selected = follow_selection(w.fixtures.selected, change);
+    if (change.reload()) {
+        w.renderer.load(w.session.show());
+        prepare_fixture_panel(w.fixtures, w.session.show());
+    }
+    w.fixtures.selected = selected;
+}
+
+CommandTargets targets(Window& w) { return {w.session, w.files, w.rig, w.fixtures, w.show_panel, w.cues}; }
+
+// Before anything reads the rig: an imported MVR, then an edit, an undo or a redo, put in; then
+// the network read and the frame stepped. Playback, spin, shake and strobe run on the window's
+// clock; the network's coils drive the same playback as the panel (SNAPSHOT means nothing here).
+// The panels change the programmer and playback after the step: the next frame shows it.
+Frame step_window(Window& w, double time_s, Stage::Time now) {
+    if (auto imported = std::exchange(w.show_panel.imported, std::nullopt)) {
+        if (auto change = w.session.import(std::move(*imported), now))
+            react(w, *change);
+        else
+            w.show_panel.message = change.error().message;
+    }
+    react(w, edit_rig(w.session, w.rig, now));
+    control::NetworkFrame in = w.network.poll();
+    w.universes = std::move(in.universes);
+    return w.session.frame({.presses = in.presses, .universes = w.universes, .time_s = time_s, .now = now,
+                            .instant = w.fixtures.instant_moves});
+}
+
+// The panels around the view, the clicks in it and the queued command lines.
+void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) {
+    Show& show = w.session.edit_show();
+    if (w.layout.begin(Dock::left, "previs")) {
+        panel(show, w.panel, w.orbit, w.renderer_name, w.network, w.universes, w.session.stage());
+        section("Show");
+        show_panel(w.session, w.files, w.show_panel, frame.atmosphere, now);
+        section("Command");
+        command_line_section(w.command_line, targets(w));
+    }
+    ImGui::End();
+    if (w.layout.begin(Dock::right, "Rig")) {
+        if (ImGui::BeginTabBar("rig")) {
+            if (ImGui::BeginTabItem("Fixtures")) {
+                fixture_panel(show, w.session.stage(), now, w.fixtures);
+                ImGui::EndTabItem();
+            }
+            if (ImGui::BeginTabItem("Patch")) {
+                rig_panel(w.session, w.rig, w.fixtures);
+                ImGui::EndTabItem();
+            }
+            ImGui::EndTabBar();
+        }
+    }
+    ImGui::End();
+    if (!w.show_panel.recovery && w.cue_recovery) w.cues.recovery = std::exchange(w.cue_recovery, std::nullopt);
+    cue_panel(w.session, w.files, w.cues, frame.playback, time_s, now, w.layout);
+    const ViewRect view = w.layout.view();
+    handle_mouse(w.orbit, show, w.session.stage(), now, w.fixtures, w.rig, w.show_panel.exposure, view);
+    rig_overlay(show, w.rig, w.fixtures, w.orbit.camera(), view);
+    if (auto saved = w.session.autosave(w.files, now); !saved) w.show_panel.message = saved.error().message;
+    run_queued_command(w.command_line, targets(w));
+}
+
+// A recovered show replaces the one opened, with everything built on its rig; the cue list (not
+// edited yet: the prompt comes first) is read again against the recovered rig.
+void offer_recovery(Window& w, Stage::Time now) {
+    std::optional<CueList> cues;
+    auto recovered = show_recovery_prompt(w.show_panel, w.files, [&](const Show& candidate) -> Result<void> {
+        if (!std::filesystem::exists(w.files.cue_file())) return {};
+        auto list = io::load_cues(w.files.cue_file(), candidate.rig);
+        if (!list) return fail("the cue list does not fit the recovered rig: " + list.error().message);
+        cues = std::move(*list);
+        return {};
+    });
+    if (recovered) react(w, w.session.recover(std::move(*recovered), std::move(cues), now));
+}
+
+// The 3D view in its rectangle of the framebuffer, then the panels over it; the auto exposure and
+// the meter read from what was drawn.
+void draw_view(Window& w, const Frame& frame, glm::ivec2 size) {
+    const PixelRect pixels =
+        framebuffer_rect(w.layout.view(), {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y}, size);
+    if (pixels.size.x <= 0 || pixels.size.y <= 0) return;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, size.x, size.y);
+    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const Show& show = w.session.show();
+    const gl::FrameSettings settings{.size = pixels.size, .origin = pixels.origin, .view = w.panel.view,
+                                     .debug_spot = std::size_t(w.panel.debug_spot),
+                                     .exposure_ev100 = frame_exposure(w.show_panel.exposure),
+                                     .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
+    w.renderer.render(show, frame.spots, w.orbit.camera(), settings, 0);
+    after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
+                std::min(ImGui::GetIO().DeltaTime, 0.1f));
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+// When the window closes: unsaved changes go into the autosaves (the next start offers them), and
+// the exit says whether every --command line ran.
+int close_window(Window& w, int exit_code) {
+    if (auto saved = w.session.autosave(w.files, std::chrono::steady_clock::now(), true); !saved)
+        std::cerr << "previs: " << saved.error().message << "\n";
+    if (!w.command_line.queued.empty())
+        exit_code = failure("the window closed before " + std::to_string(w.command_line.queued.size()) +
+                            " --command lines ran (give more --frames)");
+    if (w.command_line.refused_queued > 0) exit_code = EXIT_FAILURE;
+    return exit_code;
+}
+
+// --frames N: the last frame saved as the screenshot.
+int save_screenshot(const WindowOptions& options, glm::ivec2 size) {
+    if (options.screenshot.empty()) return EXIT_SUCCESS;
+    if (auto saved = io::save_image(options.screenshot, gl::read_display_framebuffer(0, size)); !saved)
+        return failure(saved.error().message);
+    std::cout << options.screenshot.string() << "\n";
+    return EXIT_SUCCESS;
+}
 
 }  // namespace
 
-std::filesystem::path cue_file_of(const Show& show, const std::filesystem::path& show_file,
-                                  const std::filesystem::path& option) {
-    if (!option.empty()) return option;
-    if (!show.cues.empty()) return show.cues;
-    return show_file.parent_path() / (show_file.stem().string() + ".cues.json");
-}
-
 int run_window(const WindowOptions& options) {
-    if (!options.screenshot.empty())
-        if (auto encoding = io::encoding_for(options.screenshot); !encoding) return failure(encoding.error().message);
-    // What an MVR holds that previs does not take is said in the Show section.
-    std::vector<std::string> notes;
-    auto show = io::is_mvr_file(options.show) ? io::load_mvr_show(options.show, io::default_gobo_dir(), &notes)
-                                              : io::load_show(options.show);
+    auto show = open_window_show(options);
     if (!show) return failure(show.error().message);
-    if (options.ev) show->exposure_ev100 = *options.ev;
-    if (auto library = io::add_gobo_library(*show); !library) return failure(library.error().message);
-    const auto server_options = network_server_options(options.network);
-    if (!server_options) return failure(server_options.error().message);
-    const auto input_options = network_input_options(options.network, show->dmx_input);
-    if (!input_options) return failure(input_options.error().message);
-
-    auto window = gl::WindowContext::create("previs - " + options.show.filename().string());
-    if (!window) return failure(window.error().message);
+    auto context = gl::WindowContext::create("previs - " + options.show.filename().string());
+    if (!context) return failure(context.error().message);
     gl::enable_debug_output();
-    auto renderer = gl::Renderer::create();
-    if (!renderer) return failure(renderer.error().message);
-    renderer->load(*show);
-    const std::string renderer_name = gl::info().renderer;
+    const auto start = std::chrono::steady_clock::now();
+    auto opened = open_window(options, std::move(*show), start);
+    if (!opened) return failure(opened.error().message);
+    Window& w = **opened;
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -212,182 +383,40 @@ int run_window(const WindowOptions& options) {
     const std::optional<std::filesystem::path> ini = layout_file();
     const std::string ini_name = ini ? ini->string() : std::string();
     ImGui::GetIO().IniFilename = ini ? ini_name.c_str() : nullptr;
-    WindowLayout layout;
     ImGui::StyleColorsDark();
-    ImGui_ImplGlfw_InitForOpenGL((*window)->window(), true);
+    ImGui_ImplGlfw_InitForOpenGL((*context)->window(), true);
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
-    OrbitCamera orbit = OrbitCamera::from(show->venue.cameras.front());
-    PanelState state;
-    FixturePanelState fixtures;
-    prepare_fixture_panel(fixtures, *show);
-    if (!options.select.empty() && !select_fixtures(*show, fixtures, options.select))
-        return failure("--select: expected fixture numbers such as \"101-104, 201\", got \"" + options.select + "\"");
-    // The window serves the same protocol as `previs serve`; a port in use costs only the network.
-    std::unique_ptr<control::Server> server;
-    if (*server_options) {
-        if (auto started = control::Server::start(**server_options); started) {
-            server = std::move(*started);
-            std::cout << "listening on " << server->address() << std::endl;
-        } else {
-            std::cerr << "previs: " << started.error().message << " (the window runs without the network)\n";
-        }
-    }
-    std::unique_ptr<control::NetInput> input;
-    if (*input_options) {
-        if (auto started = control::NetInput::start(**input_options); started) {
-            input = std::move(*started);
-            std::cout << "listening for " << input->description() << std::endl;
-        } else {
-            std::cerr << "previs: " << started.error().message << " (the window runs without Art-Net and sACN)\n";
-        }
-    }
-    CuePanelState cues;
-    cues.file = cue_file_of(*show, options.show, options.cues);
-    if (std::filesystem::exists(cues.file)) {
-        auto list = io::load_cues(cues.file, show->rig);
-        if (!list) return failure(list.error().message);
-        cues.session = CueSession(std::move(*list));
-    } else if (!options.cues.empty()) {
-        return failure(options.cues.string() + ": no such file");
-    }
-    // The show's recovery is offered first (both are modals); the cue list's once it is settled.
-    ShowPanelState show_panel_state = open_show_panel(options.show);
-    for (const std::string& note : notes) show_panel_state.message += "; " + note;
-    std::optional<std::filesystem::path> cue_recovery = io::newer_autosave(cues.file);
-    std::vector<Universe> universes;
-    control::FrameStep step(*show, stage_settings(options.network));
-    RigEditor rig(*show, cues.session.list(), step.stage(), std::chrono::steady_clock::now());
-    if (auto prepared = prepare_patch_panel(rig.patch, options.show, options.fixture_dir); !prepared) return failure(prepared.error().message);
-    CommandLineState command_line;
-    command_line.queued.assign(options.commands.begin(), options.commands.end());
-    int frame = 0;
-    auto last = std::chrono::steady_clock::now();
-    const auto start = last;
-    int exit_code = EXIT_SUCCESS;
-    if (options.go) step.playback().go(0.0);
-    while (!(*window)->should_close()) {
+    int frame = 0, exit_code = EXIT_SUCCESS;
+    auto last = start;
+    while (!(*context)->should_close()) {
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        layout.new_frame();
-        // Playback, spin, shake and strobe run on the window's clock. The coils drive the same
-        // playback as the panel; SNAPSHOT has no meaning in the window. The panels below change
-        // the programmer and playback after the step: the next frame shows what they did.
+        w.layout.new_frame();
         const auto now = std::chrono::steady_clock::now();
         const double time_s = std::chrono::duration<double>(now - start).count();
-        std::vector<control::Coil> presses;
-        // Before anything reads the rig.
-        if (auto imported = std::exchange(show_panel_state.imported, std::nullopt)) {
-            put_imported(*show, std::move(*imported), rig, cues, step, fixtures, *renderer, now);
-            show_panel_state.changes.changed(now);
-        }
-        if (edit_rig(*show, rig, cues, step, fixtures, *renderer, now)) show_panel_state.changes.changed(now);
-        if (server) presses = server->take_presses();
-        universes = control::latest_universes(server ? server->snapshot() : std::vector<Universe>{},
-                                              input ? input->snapshot() : std::vector<Universe>{});
-        const control::Frame stepped = step.step(*show, cues.session.list(),
-                                                 {.presses = presses, .universes = universes, .time_s = time_s,
-                                                  .now = now, .instant = fixtures.instant_moves});
-        Stage& stage = step.stage();
-        if (layout.begin(Dock::left, "previs")) {
-            panel(*show, state, orbit, renderer_name, server.get(), input.get(), universes, stage);
-            section("Show");
-            show_panel(*show, show_panel_state, stepped.atmosphere, now);
-            section("Command");
-            command_line_section(command_line, {*show, rig, fixtures, show_panel_state, cues});
-        }
-        ImGui::End();
-        if (layout.begin(Dock::right, "Rig")) {
-            if (ImGui::BeginTabBar("rig")) {
-                if (ImGui::BeginTabItem("Fixtures")) {
-                    fixture_panel(*show, stage, now, fixtures);
-                    ImGui::EndTabItem();
-                }
-                if (ImGui::BeginTabItem("Patch")) {
-                    rig_panel(*show, rig, fixtures);
-                    ImGui::EndTabItem();
-                }
-                ImGui::EndTabBar();
-            }
-        }
-        ImGui::End();
-        if (!show_panel_state.recovery && cue_recovery) cues.recovery = std::exchange(cue_recovery, std::nullopt);
-        cue_panel(*show, stage, step.playback(), cues, stepped.playback, time_s, now, layout);
-        const ViewRect view = layout.view();
-        handle_mouse(orbit, *show, stage, now, fixtures, rig, show_panel_state.exposure, view);
-        rig_overlay(*show, rig, fixtures, orbit.camera(), view);
-        autosave(*show, cues, now);
-        run_queued_command(command_line, {*show, rig, fixtures, show_panel_state, cues});
-        // A recovered show replaces the one opened, with everything built on its rig; the cue
-        // list (not edited yet: the prompt comes first) is read again against the recovered rig.
-        std::optional<CueList> recovered_cues;
-        auto recovered = show_recovery_prompt(show_panel_state, now, [&](const Show& candidate) -> Result<void> {
-            if (!std::filesystem::exists(cues.file)) return {};
-            auto list = io::load_cues(cues.file, candidate.rig);
-            if (!list) return fail("the cue list does not fit the recovered rig: " + list.error().message);
-            recovered_cues = std::move(*list);
-            return {};
-        });
-        if (recovered) {
-            *show = std::move(*recovered);
-            renderer->load(*show);
-            fixtures = {};
-            prepare_fixture_panel(fixtures, *show);
-            if (recovered_cues) cues.session = CueSession(std::move(*recovered_cues));
-            cues.selected.reset();
-            step = control::FrameStep(*show, stage_settings(options.network));
-            rig.history = History<ShowDocument>(capture(*show, cues.session.list(), step.stage(), now));
-            rig.loaded_gobos = show->gobos.size();
-        }
+        const Frame stepped = step_window(w, time_s, now);
+        draw_panels(w, stepped, time_s, now);
+        offer_recovery(w, now);
         ImGui::Render();
-
-        const glm::ivec2 size = (*window)->framebuffer_size();
-        const PixelRect pixels =
-            framebuffer_rect(view, {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y}, size);
-        if (pixels.size.x > 0 && pixels.size.y > 0) {
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            glViewport(0, 0, size.x, size.y);
-            glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
-            glClear(GL_COLOR_BUFFER_BIT);
-            const gl::FrameSettings settings{.size = pixels.size, .origin = pixels.origin,
-                                             .view = state.view, .debug_spot = std::size_t(state.debug_spot),
-                                             .exposure_ev100 = frame_exposure(show_panel_state.exposure),
-                                             .atmosphere = frame_air(show_panel_state.haze, stepped.atmosphere)};
-            renderer->render(*show, stepped.spots, orbit.camera(), settings, 0);
-            after_frame(show_panel_state.exposure, *renderer, *show, state.view == gl::ViewMode::lit,
-                        std::min(ImGui::GetIO().DeltaTime, 0.1f));
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        }
+        const glm::ivec2 size = (*context)->framebuffer_size();
+        draw_view(w, stepped, size);
         ++frame;
-        if (server) {
-            const auto frame_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - last);
-            server->report_frame(static_cast<std::uint32_t>(frame), static_cast<std::uint32_t>(frame_us.count()));
-        }
+        const auto frame_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - last);
+        w.network.report_frame(static_cast<std::uint32_t>(frame), static_cast<std::uint32_t>(frame_us.count()));
         if (options.frames > 0 && frame >= options.frames) {
-            if (!options.screenshot.empty()) {
-                if (auto saved = io::save_image(options.screenshot, gl::read_display_framebuffer(0, size)); !saved)
-                    exit_code = failure(saved.error().message);
-                else
-                    std::cout << options.screenshot.string() << "\n";
-            }
+            exit_code = save_screenshot(options, size);
             break;
         }
-        (*window)->swap_buffers();
+        (*context)->swap_buffers();
         const auto end = std::chrono::steady_clock::now();
         const float ms = std::chrono::duration<float, std::milli>(end - last).count();
         last = end;
-        state.frame_ms = state.frame_ms == 0.0f ? ms : 0.9f * state.frame_ms + 0.1f * ms;
+        w.panel.frame_ms = w.panel.frame_ms == 0.0f ? ms : 0.9f * w.panel.frame_ms + 0.1f * ms;
     }
-
-    // Unsaved changes survive the window too: the next start offers them for recovery.
-    autosave(*show, cues, std::chrono::steady_clock::now(), true);
-    close_show_panel(*show, show_panel_state);
-    if (!command_line.queued.empty())
-        exit_code = failure("the window closed before " + std::to_string(command_line.queued.size()) +
-                            " --command lines ran (give more --frames)");
-    if (command_line.refused_queued > 0) exit_code = EXIT_FAILURE;
+    exit_code = close_window(w, exit_code);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

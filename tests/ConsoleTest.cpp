@@ -30,7 +30,7 @@
 #include "loopback_server.hpp"
 #include "previs/control/client.hpp"
 #include "previs/control/net_input.hpp"
-#include "previs/control/network_state.hpp"
+#include "previs/core/network_source.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/fixture_numbers.hpp"
 #include "previs/io/show_file.hpp"

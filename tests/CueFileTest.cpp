@@ -18,10 +18,12 @@
 
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/playback.hpp"
+#include "previs/core/show_session.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/fixture_type_file.hpp"
+#include "previs/io/session_files.hpp"
 #include "previs/io/show_file.hpp"
 
 #include "temp_dir_test.hpp"
@@ -965,22 +967,34 @@ TEST_F(CueFileTest, AutosaveOfANeverSavedFileIsOffered) {
     EXPECT_EQ(io::newer_autosave(file()), io::autosave_path(file()));
 }
 
-// The window's session kept in its file: a label edit autosaved once the clock has it due, the
+// A show session on rig_ whose cue list is kept in file() (its show file beside it).
+ShowSession session_on(const Rig& rig, CueList list, ShowSession::Time now) {
+    Show show;
+    show.rig = rig;
+    show.fixture_states.resize(rig.fixtures.size());
+    return ShowSession(std::move(show), std::move(list), {}, now);
+}
+
+// The window's cue list kept in its file: a label edit autosaved once the clock has it due, the
 // next start recovering it as unsaved changes, a save making all clean again.
 TEST_F(CueFileTest, SessionAutosavedWhenDueRecoveredAndSaved) {
     using namespace std::chrono_literals;
     const CueSession::Time t0 = CueSession::Time{} + 1000s;
     ASSERT_TRUE(io::save_cues(file(), every_kind(rig_), rig_));
-    CueSession session(every_kind(rig_));
-    CueDetails details = details_of(session.list().cues[0]);
+    io::SessionFiles files(dir() / "show.json", file());
+    ShowSession session = session_on(rig_, every_kind(rig_), t0);
+    CueDetails details = details_of(session.cues().list().cues[0]);
     details.label = "edited";
-    session.set_details(0, details, t0);
-    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0 + 4s), false);
+    session.cues().set_details(0, details, t0);
+    ASSERT_TRUE(session.autosave(files, t0 + 4s));
     EXPECT_FALSE(fs::exists(io::autosave_path(file())));
-    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0 + 5s), true);
-    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0 + 60s), false);  // written once
-    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0 + 60s, io::AutosaveWhen::pending), false);
-    fs::last_write_time(file(), fs::last_write_time(io::autosave_path(file())) - 10s);
+    ASSERT_TRUE(session.autosave(files, t0 + 5s));
+    const auto written = fs::last_write_time(io::autosave_path(file()));
+    fs::last_write_time(io::autosave_path(file()), written - 1s);
+    ASSERT_TRUE(session.autosave(files, t0 + 60s));  // written once
+    ASSERT_TRUE(session.autosave(files, t0 + 60s, true));
+    EXPECT_EQ(fs::last_write_time(io::autosave_path(file())), written - 1s);
+    fs::last_write_time(file(), written - 10s);
 
     // The next start: the file still has the old label, the autosave is offered.
     const auto recovery = io::newer_autosave(file());
@@ -988,15 +1002,16 @@ TEST_F(CueFileTest, SessionAutosavedWhenDueRecoveredAndSaved) {
     CueSession next(*io::load_cues(file(), rig_));
     EXPECT_EQ(next.list().cues[0].label, every_kind(rig_).cues[0].label);
     ASSERT_TRUE(io::recover_session(next, *recovery, rig_, t0 + 100s));
-    expect_same_list(session.list(), next.list());
+    expect_same_list(session.cues().list(), next.list());
     EXPECT_TRUE(next.autosave().dirty());
     const auto missing = io::recover_session(next, dir() / "gone.json", rig_, t0 + 100s);
     ASSERT_FALSE(missing);
     EXPECT_EQ(missing.error().message, (dir() / "gone.json").string() + ": cannot open file");
-    expect_same_list(session.list(), next.list());  // nothing half-applied
+    expect_same_list(session.cues().list(), next.list());  // nothing half-applied
 
-    ASSERT_TRUE(io::save_session(next, file(), rig_));
-    EXPECT_FALSE(next.autosave().dirty());
+    ShowSession reopened = session_on(rig_, next.list(), t0 + 100s);
+    ASSERT_TRUE(reopened.save_cues(files));
+    EXPECT_FALSE(reopened.cues().autosave().dirty());
     EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"cues.json"});
     expect_same_list(next.list(), *io::load_cues(file(), rig_));
 }
@@ -1006,20 +1021,22 @@ TEST_F(CueFileTest, SessionAutosavedWhenDueRecoveredAndSaved) {
 TEST_F(CueFileTest, SessionAutosaveWhenClosingAndAfterAFailure) {
     using namespace std::chrono_literals;
     const CueSession::Time t0 = CueSession::Time{} + 1000s;
-    CueSession session(every_kind(rig_));
-    session.set_move_in_black(false, t0);
-    EXPECT_EQ(io::autosave_session(session, file(), rig_, t0, io::AutosaveWhen::pending), true);
+    io::SessionFiles files(dir() / "show.json", file());
+    ShowSession session = session_on(rig_, every_kind(rig_), t0);
+    session.cues().set_move_in_black(false, t0);
+    ASSERT_TRUE(session.autosave(files, t0, true));
     EXPECT_TRUE(fs::exists(io::autosave_path(file())));
-    EXPECT_FALSE(session.autosave().pending());
+    EXPECT_FALSE(session.cues().autosave().pending());
 
     const fs::path missing = dir() / "missing" / "cues.json";
-    session.set_move_in_black(true, t0 + 1s);
-    const auto failed = io::autosave_session(session, missing, rig_, t0 + 6s);
+    io::SessionFiles nowhere(dir() / "missing" / "show.json", missing);
+    session.cues().set_move_in_black(true, t0 + 1s);
+    const auto failed = session.autosave(nowhere, t0 + 6s);
     ASSERT_FALSE(failed);
     EXPECT_EQ(failed.error().message, io::autosave_path(missing).string() +
                                           ": cannot save: create temporary: " + std::strerror(ENOENT));
-    EXPECT_EQ(io::autosave_session(session, missing, rig_, t0 + 10900ms), false);
-    EXPECT_FALSE(io::autosave_session(session, missing, rig_, t0 + 11s));  // due again, fails again
+    EXPECT_TRUE(session.autosave(nowhere, t0 + 10900ms));  // not due yet: nothing tried
+    EXPECT_FALSE(session.autosave(nowhere, t0 + 11s));     // due again, fails again
 }
 
 // Every light of the demo is a fixture its cues reach: the preset lights every one of them, the

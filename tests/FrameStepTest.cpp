@@ -7,7 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "previs/control/frame_step.hpp"
+#include "previs/control/protocol.hpp"
+#include "previs/core/frame_step.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/show_file.hpp"
@@ -161,7 +162,7 @@ TEST(FrameStep, PressesDrivePlaybackAndUniversesTheStage) {
     const Show show = two_heads();
     const CueList cues = one_cue();
     FrameStep step(show);
-    const Coil go[] = {Coil::go};
+    const PlaybackPress go[] = {PlaybackPress::go};
     Frame frame = step.step(show, cues, {.presses = go, .time_s = 1.0, .now = at(1s)});
     EXPECT_EQ(frame.playback.current, 0u);
     EXPECT_EQ(frame.spots[0].intensity, 1.0f);
@@ -172,7 +173,9 @@ TEST(FrameStep, PressesDrivePlaybackAndUniversesTheStage) {
     EXPECT_FLOAT_EQ(frame.spots[0].intensity, 0.2f);
     EXPECT_EQ(step.stage().controller(0, Param::Dimmer, at(2s)), Source::network);
     // SNAPSHOT is no playback event; RELEASE lets go of the cue (the network still holds 101).
-    const Coil snapshot_release[] = {Coil::snapshot, Coil::release};
+    const Coil coils[] = {Coil::snapshot, Coil::release};
+    const std::vector<PlaybackPress> snapshot_release = playback_presses(coils);
+    EXPECT_EQ(snapshot_release, std::vector{PlaybackPress::release});
     frame = step.step(show, cues, {.presses = snapshot_release, .universes = universes, .time_s = 3.0, .now = at(3s)});
     EXPECT_EQ(frame.playback.current, std::nullopt);
     EXPECT_EQ(step.stage().held(Source::playback, 0), ParamSet{});
@@ -182,6 +185,26 @@ TEST(FrameStep, PressesDrivePlaybackAndUniversesTheStage) {
     frame = step.step(show, cues, {.universes = universes, .time_s = 4.0, .now = at(4s)});
     EXPECT_EQ(frame.playback.current, 0u);
     EXPECT_EQ(frame.spots[0].intensity, 1.0f);
+}
+
+// Cue 1 snaps head 101 to pan 90 (pan 180 deg/s). A replay at 10 fps shows the head on its way,
+// as the window does: FrameStep::replayed at k / 10 is frame k of one step through the frames
+// (0, 18, 36, ... degrees), while the still of the same moment has it there at once.
+TEST(FrameStep, ReplayedHeadsMoveAsTheReplaysFrames) {
+    const Show show = two_heads();
+    CueList cues = one_cue();
+    cues.cues[0].fixtures[0].params |= param_bit(Param::Pan);
+    cues.cues[0].fixtures[0].values.pan_deg = 90.0f;
+    const std::vector<PlaybackEvent> go = {{.time_s = 0.0, .action = PlaybackAction::go, .cue = {}}};
+    FrameStep replay(show, {}, Playback(go));
+    for (long long k = 0; k <= 6; ++k) {
+        const double t = replay_time(k, 10.0);
+        const Frame frame = replay.step(show, cues, {.time_s = t});
+        EXPECT_EQ(FrameStep::replayed(show, cues, go, t, 10.0).spots, frame.spots) << "frame " << k;
+        EXPECT_FLOAT_EQ(frame.spots[0].pan_deg, std::min(90.0f, 18.0f * float(k))) << "frame " << k;
+    }
+    EXPECT_EQ(FrameStep::at(show, cues, go, 0.2).spots[0].pan_deg, 90.0f);
+    EXPECT_FLOAT_EQ(FrameStep::replayed(show, cues, go, 0.2, 10.0).spots[0].pan_deg, 36.0f);
 }
 
 // A hazer (30 % at full) at universe 1 address 5, beside head 101, in a show of 5 % haze: the
@@ -300,7 +323,7 @@ TEST(FrameStep, WindowServeAndStillsGiveTheSameSpots) {
         FrameStep window(*show);
         window.playback().go_to(cues->cues[k].number, 0.0);
         FrameStep serve(*show);
-        const std::vector<Coil> presses(k + 1, Coil::go);
+        const std::vector<PlaybackPress> presses(k + 1, PlaybackPress::go);
         Frame in_window, served;
         for (int n = 0; n <= int(kT * 44); ++n) {
             const double t = n == int(kT * 44) ? kT : n / 44.0;

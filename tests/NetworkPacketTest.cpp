@@ -11,7 +11,7 @@
 #include "previs/control/artnet.hpp"
 #include "previs/control/dmx_receiver.hpp"
 #include "previs/control/e131.hpp"
-#include "previs/control/network_state.hpp"
+#include "previs/core/network_source.hpp"
 #include "previs/control/source_merge.hpp"
 
 namespace previs::control {

@@ -32,7 +32,7 @@
 #include <thread>
 
 #include "previs/control/net_input.hpp"
-#include "previs/control/network_state.hpp"
+#include "previs/core/network_source.hpp"
 #include "previs/core/stage.hpp"
 #include "rig_builders.hpp"
 

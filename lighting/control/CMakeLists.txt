@@ -9,9 +9,8 @@ add_library(previs_control
   src/dmx_receiver.cpp
   src/dmx_sender.cpp
   src/e131.cpp
-  src/frame_step.cpp
   src/net_input.cpp
-  src/network_state.cpp
+  src/network.cpp
   src/protocol.cpp
   src/sender.cpp
   src/server.cpp

@@ -15,8 +15,10 @@ add_library(previs_core
   src/fixture_numbers.cpp
   src/fixture_spot.cpp
   src/fixture_type.cpp
+  src/frame_step.cpp
   src/image.cpp
   src/mesh.cpp
+  src/network_source.cpp
   src/projector.cpp
   src/raycast.cpp
   src/rig.cpp
@@ -26,6 +28,7 @@ add_library(previs_core
   src/playback.cpp
   src/show.cpp
   src/show_document.cpp
+  src/show_session.cpp
   src/stage.cpp
   src/timeline.cpp
   src/transform.cpp

@@ -27,6 +27,7 @@ add_library(previs_io
   src/qxf_file.cpp
   src/qxf_role.cpp
   src/show_file.cpp
+  src/session_files.cpp
   src/show_writer.cpp
   src/venue_file.cpp
   src/xml_reader.cpp

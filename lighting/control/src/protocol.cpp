@@ -4,6 +4,16 @@
 
 namespace previs::control {
 
+std::vector<PlaybackPress> playback_presses(std::span<const Coil> coils) {
+    std::vector<PlaybackPress> presses;
+    for (const Coil c : coils) {
+        if (c == Coil::go) presses.push_back(PlaybackPress::go);
+        if (c == Coil::back) presses.push_back(PlaybackPress::back);
+        if (c == Coil::release) presses.push_back(PlaybackPress::release);
+    }
+    return presses;
+}
+
 namespace {
 
 std::uint16_t be16(std::span<const std::uint8_t> b, std::size_t at) {

@@ -24,4 +24,10 @@ Atmosphere frame_atmosphere(const Show& show, std::span<const FixtureState> stat
     return air;
 }
 
+Atmosphere drawn_atmosphere(const Atmosphere& frame, std::optional<float> haze_percent) {
+    Atmosphere air = frame;
+    if (haze_percent) air.haze_percent = *haze_percent;
+    return air;
+}
+
 }  // namespace previs

@@ -493,24 +493,6 @@ Result<void> autosave_cues(const std::filesystem::path& file, const CueList& lis
     return write_file_atomic(autosave_path(file), cues_to_json(list, rig));
 }
 
-Result<void> save_session(CueSession& session, const std::filesystem::path& file, const Rig& rig) {
-    if (auto saved = save_cues(file, session.list(), rig); !saved) return saved;
-    session.autosave().saved();
-    return discard_autosave(file);
-}
-
-Result<bool> autosave_session(CueSession& session, const std::filesystem::path& file, const Rig& rig,
-                              CueSession::Time now, AutosaveWhen when) {
-    AutosaveClock& clock = session.autosave();
-    if (when == AutosaveWhen::due ? !clock.due(now) : !clock.pending()) return false;
-    if (auto saved = autosave_cues(file, session.list(), rig); !saved) {
-        clock.autosave_failed(now);
-        return std::unexpected(saved.error());
-    }
-    clock.autosaved();
-    return true;
-}
-
 Result<void> recover_session(CueSession& session, const std::filesystem::path& recovery, const Rig& rig,
                              CueSession::Time now) {
     auto list = load_cues(recovery, rig);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "previs/core/dmx.hpp"
+#include "previs/core/frame_step.hpp"
 
 namespace previs::control {
 
@@ -27,6 +28,10 @@ inline constexpr std::string_view coil_name(Coil c) {
     constexpr std::string_view names[kCoilCount] = {"go", "back", "release", "snapshot"};
     return names[static_cast<int>(c)];
 }
+
+// The presses among `coils`, in order, as the frame step takes them (SNAPSHOT is not playback's:
+// its caller renders a snapshot).
+std::vector<PlaybackPress> playback_presses(std::span<const Coil> coils);
 
 // Modbus exception codes used by the map.
 enum class Exception : std::uint8_t {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <span>
 
 #include "previs/core/fixture_state.hpp"
@@ -59,5 +60,11 @@ float hazer_haze_percent(const FixtureType& type, const FixtureState& state);
 // fixtures (in `states`, one per rig fixture; types with a haze_percent of 0 add nothing) put
 // into it, the sum held at most kMaxHazePercent. Anisotropy and albedo stay the show's.
 Atmosphere frame_atmosphere(const Show& show, std::span<const FixtureState> states);
+
+// The air a frame is drawn in, the one choice every output makes: the frame's own (the show's and
+// its hazers', frame_atmosphere), or `haze_percent` of haze in all whatever the show and its hazers
+// hold (--haze: a reviewer asking for 30 % sees 30 %; the window's haze unticked: 0, clear air).
+// The show's phase function stays.
+Atmosphere drawn_atmosphere(const Atmosphere& frame, std::optional<float> haze_percent);
 
 }  // namespace previs

@@ -31,15 +31,6 @@ Result<void> save_cues(const std::filesystem::path& file, const CueList& list, c
 // load_cues(autosave_path(file), rig).
 Result<void> autosave_cues(const std::filesystem::path& file, const CueList& list, const Rig& rig);
 
-// A CueSession (the window's list) kept in `file`. Saving writes the list atomically; the session
-// is then clean and its autosave discarded (an error then names the autosave; the save stands).
-Result<void> save_session(CueSession& session, const std::filesystem::path& file, const Rig& rig);
-// Writes the autosave when the session's clock has it due at `now` (AutosaveWhen::due, every
-// frame), or whenever it lacks a change (AutosaveWhen::pending, as the window closes). A failed
-// write is tried again AutosaveClock::kDelay later. Whether it wrote.
-enum class AutosaveWhen { due, pending };
-Result<bool> autosave_session(CueSession& session, const std::filesystem::path& file, const Rig& rig,
-                              CueSession::Time now, AutosaveWhen when = AutosaveWhen::due);
 // The autosave `recovery` (as newer_autosave finds it) in the session's place, not saved yet.
 Result<void> recover_session(CueSession& session, const std::filesystem::path& recovery, const Rig& rig,
                              CueSession::Time now);

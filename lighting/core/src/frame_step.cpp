@@ -1,18 +1,33 @@
-#include "previs/control/frame_step.hpp"
+#include "previs/core/frame_step.hpp"
 
 #include <algorithm>
 #include <cassert>
 
-#include "previs/control/network_state.hpp"
+#include "previs/core/network_source.hpp"
 
-namespace previs::control {
+namespace previs {
+
+void press(Playback& playback, PlaybackPress what, double t) {
+    switch (what) {
+        case PlaybackPress::go: playback.go(t); break;
+        case PlaybackPress::back: playback.back(t); break;
+        case PlaybackPress::release: playback.release(t); break;
+    }
+}
 
 FrameStep::FrameStep(const Show& show, StageSettings settings, Playback playback)
     : stage_(show.fixture_states, settings), playback_(std::move(playback)), motion_(show.fixture_states) {}
 
 Frame FrameStep::step(const Show& show, const CueList& cues, const FrameInput& in) {
+    Frame frame = move_heads(show, cues, in);
+    frame.spots = frame_spots(show, frame.states, in.time_s, kFrameExposure_s);
+    frame.atmosphere = frame_atmosphere(show, frame.states);
+    return frame;
+}
+
+Frame FrameStep::move_heads(const Show& show, const CueList& cues, const FrameInput& in) {
     assert(stage_.size() == show.rig.fixtures.size());
-    for (const Coil coil : in.presses) press_playback(playback_, coil, in.time_s);
+    for (const PlaybackPress p : in.presses) press(playback_, p, in.time_s);
     Frame frame;
     frame.playback = playback_.state(cues, show.fixture_states, in.time_s);
     stage_.hold(Source::playback, frame.playback.params, frame.playback.values, in.now);
@@ -22,8 +37,6 @@ Frame FrameStep::step(const Show& show, const CueList& cues, const FrameInput& i
     last_s_ = in.time_s;
     motion_.step(show.rig, frame.targets, static_cast<float>(dt), in.instant);
     frame.states = motion_.states(frame.targets);
-    frame.spots = frame_spots(show, frame.states, in.time_s, kFrameExposure_s);
-    frame.atmosphere = frame_atmosphere(show, frame.states);
     return frame;
 }
 
@@ -32,10 +45,19 @@ Frame FrameStep::at(const Show& show, const CueList& cues, std::span<const Playb
     return still.step(show, cues, {.time_s = t, .instant = true});
 }
 
+Frame FrameStep::replayed(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t,
+                          double fps) {
+    assert(fps > 0.0 && t >= 0.0);
+    FrameStep replay(show, {}, Playback({events.begin(), events.end()}));
+    // The frames before t only move the heads; their spots are not wanted.
+    for (long long k = 0; replay_time(k, fps) < t; ++k) replay.move_heads(show, cues, {.time_s = replay_time(k, fps)});
+    return replay.step(show, cues, {.time_s = t});
+}
+
 void FrameStep::rig_changed(const Show& show, std::span<const std::optional<std::size_t>> previous) {
     assert(previous.size() == show.rig.fixtures.size());
     stage_.remap(show.fixture_states, previous);
     motion_.remap(previous, show.fixture_states);
 }
 
-}  // namespace previs::control
+}  // namespace previs

@@ -1,8 +1,8 @@
-#include "previs/control/network_state.hpp"
+#include "previs/core/network_source.hpp"
 
 #include <cassert>
 
-namespace previs::control {
+namespace previs {
 
 void follow_network(const Rig& rig, std::span<const Universe> universes, Stage& stage) {
     assert(stage.size() == rig.fixtures.size());
@@ -28,13 +28,4 @@ std::vector<Universe> latest_universes(std::span<const Universe> a, std::span<co
     return latest;
 }
 
-void press_playback(Playback& playback, Coil coil, double t) {
-    switch (coil) {
-        case Coil::go: playback.go(t); break;
-        case Coil::back: playback.back(t); break;
-        case Coil::release: playback.release(t); break;
-        case Coil::snapshot: break;
-    }
-}
-
-}  // namespace previs::control
+}  // namespace previs

@@ -1,21 +1,21 @@
 // One frame of the stage, the same for the window, `previs serve`, the replays, the stills and the
-// benches: the coil presses drive cue playback, playback and the network's universes are merged on
-// the stage with the programmer on top, the heads move towards what the stage resolves at their
+// benches: the presses drive cue playback, playback and the network's universes are merged on the
+// stage with the programmer on top, the heads move towards what the stage resolves at their
 // types' speeds, and the frame's spots come out with the strobes averaged over one exposure.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
 
-#include "previs/control/protocol.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/playback.hpp"
 #include "previs/core/rig_motion.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
 
-namespace previs::control {
+namespace previs {
 
 // The exposure every frame's strobes are averaged over, everywhere a frame is drawn. 1/30 s: the
 // window and the replays show about 30 frames a second (replay's default --fps), and a camera
@@ -24,12 +24,17 @@ namespace previs::control {
 // refresh of 44 Hz, but what it shows is a picture of the look, not a DMX frame: it uses this too.
 inline constexpr double kFrameExposure_s = 1.0 / 30.0;
 
+// What a playback key does, wherever it was pressed: the window's keys and buttons, a command
+// line, a network's coils (control::playback_press).
+enum class PlaybackPress : std::uint8_t { go, back, release };
+void press(Playback& playback, PlaybackPress what, double t);
+
 struct FrameInput {
-    std::span<const Coil> presses{};        // GO, BACK, RELEASE at time_s; SNAPSHOT is the caller's
-    std::span<const Universe> universes{};  // the network's snapshot; empty without a network
-    double time_s = 0.0;                    // the show clock: playback, gobo spin and shake, strobe
-    Stage::Time now{};                      // the stage's clock: latest change wins, network silence
-    bool instant = false;                   // heads jump to their targets instead of moving
+    std::span<const PlaybackPress> presses{};  // at time_s, in order
+    std::span<const Universe> universes{};     // the network's snapshot; empty without a network
+    double time_s = 0.0;                       // the show clock: playback, gobo spin and shake, strobe
+    Stage::Time now{};                         // the stage's clock: latest change wins, network silence
+    bool instant = false;                      // heads jump to their targets instead of moving
 };
 
 struct Frame {
@@ -51,8 +56,14 @@ public:
     Frame step(const Show& show, const CueList& cues, const FrameInput& in);
 
     // The moment t of `events` on `cues` with nothing else on stage and every head where playback
-    // puts it: a pure function of t (what stills, replay and render draw).
+    // puts it: a pure function of t (what stills and render draw: a cue's end state).
     static Frame at(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t);
+
+    // The moment t of `events` as a replay at `fps` shows it: the heads moving at their speeds,
+    // stepped at every frame k / fps from t = 0 up to t, exactly as a replay steps its frames
+    // (replay_time), so that the image at t = k / fps is frame k. A pure function of t and fps.
+    static Frame replayed(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t,
+                          double fps);
 
     // The rig changed to show.rig: previous[i] is the index rig fixture i had before (nullopt: a
     // new fixture, at the show's look). Surviving fixtures keep what every source holds of them,
@@ -63,12 +74,20 @@ public:
     Stage& stage() { return stage_; }
     const Stage& stage() const { return stage_; }
     Playback& playback() { return playback_; }
+    const Playback& playback() const { return playback_; }
 
 private:
+    // A step without the spots and the air: the frame's playback, targets and head states.
+    Frame move_heads(const Show& show, const CueList& cues, const FrameInput& in);
+
     Stage stage_;
     Playback playback_;
     RigMotion motion_;
     std::optional<double> last_s_;  // the previous step's time_s
 };
 
-}  // namespace previs::control
+// The time of a replay's frame k at `fps`: k / fps, computed one way everywhere (not accumulated,
+// so frame k is exact and FrameStep::replayed steps through the same times).
+inline double replay_time(long long k, double fps) { return double(k) / fps; }
+
+}  // namespace previs

@@ -1,17 +1,15 @@
-// The network as a source of the stage: each fixture's state decoded from its universe's slots,
-// and the coils that drive cue playback.
+// The network as a source of the stage: each fixture's state decoded from its universe's slots.
+// Pure: the protocols (lighting/control) only fill the universes.
 #pragma once
 
 #include <span>
 #include <vector>
 
-#include "previs/control/protocol.hpp"
 #include "previs/core/dmx.hpp"
-#include "previs/core/playback.hpp"
 #include "previs/core/rig.hpp"
 #include "previs/core/stage.hpp"
 
-namespace previs::control {
+namespace previs {
 
 // Every fixture patched in a universe that has had a write (Universe::updated set) gets, as the
 // network source, the parameters its mode drives, decoded from its slots, at the universe's
@@ -24,8 +22,4 @@ void follow_network(const Rig& rig, std::span<const Universe> universes, Stage& 
 // index u - 1 of each; the result is as long as the longer.
 std::vector<Universe> latest_universes(std::span<const Universe> a, std::span<const Universe> b);
 
-// The GO, BACK and RELEASE coils as cue playback events at `t`; SNAPSHOT is not playback's and
-// changes nothing.
-void press_playback(Playback& playback, Coil coil, double t);
-
-}  // namespace previs::control
+}  // namespace previs

@@ -1,0 +1,120 @@
+// One show being worked on, the same for the window, `serve`, the stills and the replays: the show,
+// its cue list, the stage with the programmer, the edit history and the autosave clocks, and the
+// frame step. Every change goes through it and answers what changed (SessionChange), so that every
+// caller (a panel, the command line, the network) reacts to one answer. The clock is injected:
+// every call takes the time it is made. Files are a SessionStore's (previs::io's SessionFiles).
+#pragma once
+
+#include <optional>
+
+#include "previs/core/autosave_clock.hpp"
+#include "previs/core/cue_session.hpp"
+#include "previs/core/frame_step.hpp"
+#include "previs/core/history.hpp"
+#include "previs/core/result.hpp"
+#include "previs/core/rig_edit.hpp"
+#include "previs/core/show.hpp"
+#include "previs/core/show_document.hpp"
+
+namespace previs {
+
+// What a change did, for whoever holds something built on the show.
+struct SessionChange {
+    // The rig changed: previous[i] is the index rig fixture i had before (nullopt: new). Empty when
+    // the rig is as it was. A selection follows it (follow_selection).
+    FixtureMapping previous;
+    bool rig = false;
+    bool renumbered = false;  // a surviving fixture got another number (the cue file changed)
+    bool gobos = false;       // the show has gobo images the renderer does not have yet
+    bool venue = false;       // the venue (its geometry and cameras) is another
+    bool reopened = false;    // a recovery: the whole show is another, nothing survives
+
+    // Whether the renderer must load the show again.
+    bool reload() const { return gobos || venue || reopened; }
+};
+
+// A selection of rig fixtures (one flag each) after `change`: the fixtures keep theirs and new ones
+// (added, retyped or brought back) are selected too; after a recovery none. Unchanged when the rig
+// did not change.
+std::vector<bool> follow_selection(const std::vector<bool>& selected, const SessionChange& change);
+
+// Where a session's show and cue list are kept: previs::io's files, or a test's memory. Saving
+// discards the autosave; each call is all or nothing.
+class SessionStore {
+public:
+    virtual ~SessionStore() = default;
+    virtual Result<void> save_show(const Show& show) = 0;
+    virtual Result<void> autosave_show(const Show& show) = 0;
+    virtual Result<void> save_cues(const CueList& cues, const Rig& rig) = 0;
+    virtual Result<void> autosave_cues(const CueList& cues, const Rig& rig) = 0;
+};
+
+class ShowSession {
+public:
+    using Time = Stage::Time;
+
+    // The show as opened, with its cue list; nothing to save yet.
+    ShowSession(Show show, CueList cues, StageSettings settings, Time now);
+
+    const Show& show() const { return show_; }
+    // For the edits that are not rig edits (a slider of the show's exposure or haze, a type added
+    // to the show's types before it is patched): call show_changed(now) when one was made.
+    Show& edit_show() { return show_; }
+    void show_changed(Time now) { show_clock_.changed(now); }
+
+    CueSession& cues() { return cues_; }
+    const CueSession& cues() const { return cues_; }
+    // The programmer (Stage::set with Source::programmer) and cue playback: the panels' way in.
+    Stage& stage() { return step_.stage(); }
+    const Stage& stage() const { return step_.stage(); }
+    Playback& playback() { return step_.playback(); }
+    const History<ShowDocument>& history() const { return history_; }
+    const AutosaveClock& show_clock() const { return show_clock_; }
+
+    // The frame at in.time_s: presses, the network's universes, the stage, the heads, the spots.
+    Frame frame(const FrameInput& in) { return step_.step(show_, cues_.list(), in); }
+
+    // A planned rig edit (rig_edit.hpp) put into the show; the cue list, the stage and the heads
+    // follow the fixtures (values of fixtures gone are dropped). A renumbering autosaves the cue
+    // list at once: its file names fixtures by number.
+    SessionChange apply(RigEdit edit, Time now);
+    // The state before the last edit, or the one the last undo left; an edit still being dragged
+    // or typed is committed first, so it is a step of its own. Nothing to undo: no change.
+    SessionChange undo(Time now);
+    SessionChange redo(Time now);
+    // What the show is now becomes the history's current state (call it whenever nothing is being
+    // dragged or typed): an edit of the rig, the programmer or the cue list since the last is an
+    // undo step.
+    void commit(Time now);
+    // An MVR imported into a copy of this show (io::import_mvr), put in as one edit: its fixtures
+    // added after the rig's, its types, gobos and venue objects. Refused, changing nothing, when
+    // the copy's rig does not begin with this rig's fixtures (it is not an import of this show).
+    Result<SessionChange> import(Show imported, Time now);
+    // An autosave recovered in place of everything: the show and, when given, its cue list (read
+    // against the recovered rig); the stage, the heads and the history start over. It has changes
+    // then (not saved yet) that the autosave already holds.
+    SessionChange recover(Show show, std::optional<CueList> cues, Time now);
+
+    // Saves through `store`; the document is clean then. The message names the file and why.
+    Result<void> save_show(SessionStore& store);
+    Result<void> save_cues(SessionStore& store);
+    // The autosaves due at `now` (the show's and the cue list's clocks), or with `closing` every
+    // change an autosave lacks. A failed one is tried again AutosaveClock::kDelay later; the first
+    // failure is returned (both are tried).
+    Result<void> autosave(SessionStore& store, Time now, bool closing = false);
+
+private:
+    SessionChange follow(FixtureMapping previous, const Rig& before, Time now);
+    SessionChange step_history(bool undo, Time now);
+    bool new_gobos();
+
+    Show show_;
+    CueSession cues_;
+    StageSettings settings_;
+    FrameStep step_;
+    History<ShowDocument> history_;
+    AutosaveClock show_clock_;  // the cue list's is cues_.autosave()
+    std::size_t loaded_gobos_;  // the show's gobos that callers were told of
+};
+
+}  // namespace previs
