@@ -11,6 +11,7 @@
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
 #include "previs/render/context.hpp"
+#include "previs/render/headless_renderer.hpp"
 #include "previs/render/renderer.hpp"
 
 namespace previs::app {
@@ -24,12 +25,8 @@ struct Headless {
 // `ev` (--ev): the exposure to render with instead of the show's.
 Result<Headless> open_headless(const std::filesystem::path& show_file, std::optional<float> ev = {});
 
-// A headless context and a renderer with `show` loaded, for a show read (and checked) already.
-struct HeadlessRenderer {
-    std::unique_ptr<gl::Context> context;
-    gl::Renderer renderer;
-};
-Result<HeadlessRenderer> start_renderer(const Show& show);
+using gl::HeadlessRenderer;
+using gl::start_renderer;
 
 // The frame just rendered into `target` saved as `file`'s extension asks: PNG and JPEG the
 // tone-mapped display values; EXR the linear scene, exposed (1.0 = display white before the tone

@@ -18,16 +18,6 @@ std::filesystem::path demo_show() {
     return std::filesystem::path(PREVIS_DATA_DIR) / "venues/demo/show.json";
 }
 
-Result<HeadlessRenderer> start_renderer(const Show& show) {
-    auto context = gl::create_headless_context();
-    if (!context) return std::unexpected(context.error());
-    gl::enable_debug_output();
-    auto renderer = gl::Renderer::create();
-    if (!renderer) return std::unexpected(renderer.error());
-    renderer->load(show);
-    return HeadlessRenderer{std::move(*context), std::move(*renderer)};
-}
-
 Result<Headless> open_headless(const std::filesystem::path& show_file, std::optional<float> ev) {
     auto show = io::load_show(show_file);
     if (!show) return std::unexpected(show.error());

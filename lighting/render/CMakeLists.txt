@@ -4,6 +4,7 @@ add_library(previs_render
   src/fixture_bodies.cpp
   src/gl_info.cpp
   src/headless_context.cpp
+  src/headless_renderer.cpp
   src/image_texture.cpp
   src/program.cpp
   src/shadow_maps.cpp

@@ -1,0 +1,22 @@
+// A headless context and a renderer with a show loaded: where every headless command and
+// benchmark starts.
+#pragma once
+
+#include <memory>
+
+#include "previs/core/result.hpp"
+#include "previs/core/show.hpp"
+#include "previs/render/context.hpp"
+#include "previs/render/renderer.hpp"
+
+namespace previs::gl {
+
+struct HeadlessRenderer {
+    std::unique_ptr<Context> context;  // before the renderer: it outlives the renderer's GL objects
+    Renderer renderer;
+};
+
+// For a show read (and checked) already.
+Result<HeadlessRenderer> start_renderer(const Show& show);
+
+}  // namespace previs::gl
