@@ -129,5 +129,66 @@ TEST(DmxSender, ArtNetToLoopback) {
     EXPECT_EQ(input->sources()[0].packets, 11u);
 }
 
+// A bench's extras: its writes laid over the universes the looks give, adding a universe, and
+// each frame's packet told of before it goes out (the stream's end is no frame).
+TEST(DmxSender, ExtrasAreLaidOverAndEachFramePacketToldOf) {
+    const auto input = test::start_input({.artnet = {}, .sacn = {1, 2}});
+    ASSERT_TRUE(input);
+    const Rig rig = three_dimmers();
+    const auto base = at_dimmer({0.0f, 0.6f, 1.0f});
+    DmxDestination to;
+    to.protocol = Protocol::sacn;
+    to.port = input->sacn_port();
+    std::vector<int> told;
+    StreamExtras extras;
+    extras.writes = [](double) {
+        return std::vector<FootprintWrite>{{.universe = 1, .slot = 10, .values = {42}},
+                                           {.universe = 2, .slot = 5, .values = {9}}};
+    };
+    extras.sending = [&](int universe, int slot) {
+        EXPECT_EQ(slot, 1);
+        told.push_back(universe);
+    };
+    const DmxSender sender(rig, base, ramp(0.25), to, extras);
+    MovedClock clock;
+    const auto stats = sender.run(clock.clock(), [] { return false; });
+    ASSERT_TRUE(stats) << stats.error().message;
+    EXPECT_EQ(stats->frames, 11u);
+    EXPECT_EQ(stats->packets, 22u + 6u);  // and each universe's three stream-terminated packets
+    ASSERT_EQ(told.size(), 22u);
+    EXPECT_EQ(told[0], 1);
+    EXPECT_EQ(told[1], 2);
+    ASSERT_TRUE(wait_for([&] { return input->stats().terminated == 2; }));
+    const auto universes = input->snapshot();
+    EXPECT_EQ(universes[0].slots[0], 58);  // 101's ramp, 10 / 44 s of 255
+    EXPECT_EQ(universes[0].slots[1], 153);  // 102 at the show's look
+    EXPECT_EQ(universes[0].slots[9], 42);
+    EXPECT_EQ(universes[1].slots[4], 9);
+    EXPECT_EQ(universes[1].slots[0], 0);  // an added universe holds only the extras' writes
+}
+
+// Sent from the address asked for: Art-Net tells sources apart by it.
+TEST(DmxSender, SentFromTheSourceAddress) {
+    const auto input = test::start_input({.artnet = {{{0, 0, 0}, 1}}, .sacn = {}});
+    ASSERT_TRUE(input);
+    const Rig rig = three_dimmers();
+    const auto base = at_dimmer({0.0f, 0.6f, 1.0f});
+    DmxDestination to;
+    to.protocol = Protocol::artnet;
+    to.port = input->artnet_port();
+    to.source = "127.0.0.2";
+    MovedClock clock;
+    const auto stats = DmxSender(rig, base, ramp(0.1), to).run(clock.clock(), [] { return false; });
+    ASSERT_TRUE(stats) << stats.error().message;
+    ASSERT_TRUE(wait_for([&] { return input->stats().applied == stats->frames; }));
+    ASSERT_EQ(input->sources().size(), 1u);
+    EXPECT_TRUE(input->sources()[0].address.starts_with("127.0.0.2:")) << input->sources()[0].address;
+
+    to.source = "localhost";
+    const auto refused = DmxSender(rig, base, ramp(0.1), to).run(clock.clock(), [] { return false; });
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().message, "source \"localhost\" is not an IPv4 address");
+}
+
 }  // namespace
 }  // namespace previs::control

@@ -145,6 +145,43 @@ TEST_F(SenderTest, RefusalsAreCountedAndSaidOncePerKind) {
     EXPECT_EQ(refusal_of("x: Connection reset by peer"), std::nullopt);
 }
 
+// A bench's extras: its writes after the footprints, each request told of before it goes out and
+// once accepted; a refused one of its own named by universe and slot, not by a fixture.
+TEST_F(SenderTest, ExtrasWriteAfterTheFootprintsAndHearOfEachRequest) {
+    auto server = serve(0);
+    ASSERT_TRUE(server);
+    const Rig rig = two_dimmers();
+    std::vector<double> asked;
+    std::vector<std::string> heard;
+    StreamExtras extras;
+    extras.writes = [](double) {
+        return std::vector<FootprintWrite>{{.universe = 1, .slot = 100, .values = {7, 8}},
+                                           {.universe = 2, .slot = 1, .values = {1}}};  // past the server's one
+    };
+    const auto hear = [&](std::string what, int u, int slot) {
+        heard.push_back(what + " " + std::to_string(u) + "." + std::to_string(slot));
+    };
+    extras.sending = [&](int u, int slot) { hear("send", u, slot); };
+    extras.accepted = [&](int u, int slot) { hear("ok", u, slot); };
+    const Sender sender(rig, ramp(asked, 0.25), "127.0.0.1", server->port(), extras);
+    MovedClock clock;
+    Lines lines;
+    const SenderStats stats = sender.run(clock.clock(), lines.output(), [] { return false; });
+    EXPECT_EQ(stats.frames, 11u);
+    EXPECT_EQ(stats.requests, 44u);
+    EXPECT_EQ(stats.refused[0], 11u);
+    ASSERT_EQ(heard.size(), 11u * 7);
+    EXPECT_EQ(std::vector<std::string>(heard.begin(), heard.begin() + 7),
+              (std::vector<std::string>{"send 1.1", "ok 1.1", "send 1.2", "ok 1.2", "send 1.100", "ok 1.100",
+                                        "send 2.1"}));
+    EXPECT_EQ(lines.problems, std::vector<std::string>{"universe 2 slot 1 refused: 127.0.0.1:" +
+                                                       std::to_string(server->port()) +
+                                                       ": write 1 registers at 512: Illegal data address"});
+    const std::vector<Universe> universes = server->snapshot();
+    EXPECT_EQ(universes[0].slots[99], 7);
+    EXPECT_EQ(universes[0].slots[100], 8);
+}
+
 // No server for the first second (attempts every 0.5 s), one from 1 s to 2 s, none until 2.5 s,
 // then one again until the end at 4 s: the frames due while away are skipped, not sent late.
 TEST_F(SenderTest, WaitsForTheServerAndReconnectsWhenItComesBack) {

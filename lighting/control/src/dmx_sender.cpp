@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cerrno>
 #include <cstring>
 #include <random>
@@ -77,8 +78,9 @@ std::map<int, std::array<std::uint8_t, kSlotsPerUniverse>> universe_frames(const
 }
 
 DmxSender::DmxSender(const Rig& rig, std::span<const FixtureState> base, SenderStream stream,
-                     DmxDestination destination)
-    : rig_(rig), base_(base), stream_(std::move(stream)), destination_(std::move(destination)) {}
+                     DmxDestination destination, StreamExtras extras)
+    : rig_(rig), base_(base), stream_(std::move(stream)), destination_(std::move(destination)),
+      extras_(std::move(extras)) {}
 
 std::string DmxSender::header() const {
     std::vector<int> numbers;
@@ -118,6 +120,14 @@ Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::funct
     ::setsockopt(fd.get(), IPPROTO_IP, IP_MULTICAST_IF, &out, sizeof out);
     const int on = 1;
     ::setsockopt(fd.get(), SOL_SOCKET, SO_BROADCAST, &on, sizeof on);
+    if (!destination_.source.empty()) {
+        sockaddr_in from{};
+        from.sin_family = AF_INET;
+        if (::inet_pton(AF_INET, destination_.source.c_str(), &from.sin_addr) != 1)
+            return fail("source \"" + destination_.source + "\" is not an IPv4 address");
+        if (::bind(fd.get(), reinterpret_cast<sockaddr*>(&from), sizeof from) != 0)
+            return fail("cannot send from " + destination_.source + ": " + std::strerror(errno));
+    }
     if (!destination_.host.empty()) {
         in_addr a{};
         if (::inet_pton(AF_INET, destination_.host.c_str(), &a) != 1)
@@ -169,7 +179,16 @@ Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::funct
         if (stopped()) break;
         const double t = std::chrono::duration<double>(frame_time(next) - start).count();
         last = universe_frames(rig_, base_, stream_.fixtures, stream_.looks(t));
-        for (const auto& [universe, slots] : last) send(universe, packet(universe, slots, false));
+        if (extras_.writes)
+            for (const FootprintWrite& w : extras_.writes(t)) {
+                assert(w.slot >= 1 && std::size_t(w.slot - 1) + w.values.size() <= kSlotsPerUniverse);
+                std::ranges::copy(w.values, last[w.universe].begin() + (w.slot - 1));
+            }
+        for (const auto& [universe, slots] : last) {
+            const std::vector<std::uint8_t> data = packet(universe, slots, false);
+            if (extras_.sending) extras_.sending(universe, 1);
+            send(universe, data);
+        }
         ++stats.frames;
         // Fallen behind by more than a frame: skip, never burst.
         next = std::max(next + 1, frames_by(clock.now()) - 1);

@@ -3,6 +3,7 @@
 #include <modbus.h>
 
 #include <algorithm>
+#include <iterator>
 #include <set>
 #include <thread>
 
@@ -37,8 +38,8 @@ SenderClock SenderClock::steady() {
     return {[] { return Clock::now(); }, [](Clock::time_point t) { std::this_thread::sleep_until(t); }};
 }
 
-Sender::Sender(const Rig& rig, SenderStream stream, std::string host, int port)
-    : rig_(rig), stream_(std::move(stream)), host_(std::move(host)), port_(port),
+Sender::Sender(const Rig& rig, SenderStream stream, std::string host, int port, StreamExtras extras)
+    : rig_(rig), stream_(std::move(stream)), extras_(std::move(extras)), host_(std::move(host)), port_(port),
       where_(host_ + ":" + std::to_string(port_)) {}
 
 std::string Sender::header() const {
@@ -112,18 +113,25 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
         clock.sleep_until(frame_time(next));
         if (stopped()) break;
         const double t = std::chrono::duration<double>(frame_time(next) - start).count();
-        const std::vector<ChaseLook> looks = stream_.looks(t);
+        std::vector<FootprintWrite> writes = chase_writes(rig_, stream_.fixtures, stream_.looks(t));
+        const std::size_t footprints = writes.size();
+        if (extras_.writes) std::ranges::move(extras_.writes(t), std::back_inserter(writes));
         bool sent_all = true;
-        for (const FootprintWrite& w : chase_writes(rig_, stream_.fixtures, looks)) {
+        for (std::size_t k = 0; k < writes.size(); ++k) {
+            const FootprintWrite& w = writes[k];
+            if (extras_.sending) extras_.sending(w.universe, w.slot);
             const auto sent = client->write_registers(Client::register_of(w.universe, w.slot), w.values);
             if (sent) {
                 on_answer();
+                if (extras_.accepted) extras_.accepted(w.universe, w.slot);
                 continue;
             }
             if (const auto kind = refusal_of(sent.error().message)) {
                 on_answer();
                 if (stats.refused[*kind]++ == 0)
-                    out.problem("fixture " + std::to_string(rig_.fixtures[w.fixture].number) +
+                    out.problem((k < footprints ? "fixture " + std::to_string(rig_.fixtures[w.fixture].number)
+                                                : "universe " + std::to_string(w.universe) + " slot " +
+                                                      std::to_string(w.slot)) +
                                 " refused: " + sent.error().message);
                 continue;
             }

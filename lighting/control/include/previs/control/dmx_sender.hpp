@@ -21,6 +21,7 @@ struct DmxDestination {
     std::string host;
     int port = 0;                         // 0: the protocol's (6454, 5568)
     std::string interface = "127.0.0.1";  // where multicast goes out
+    std::string source;                   // the IPv4 address sent from; empty: the system's choice
     int priority = kSacnDefaultPriority;  // sACN's per-packet priority
     std::string source_name = "previs console";
 };
@@ -45,8 +46,10 @@ struct DmxSenderStats {
 
 class DmxSender {
 public:
-    // `rig` and `base` (the show's patch and look) outlive the sender.
-    DmxSender(const Rig& rig, std::span<const FixtureState> base, SenderStream stream, DmxDestination destination);
+    // `rig` and `base` (the show's patch and look) outlive the sender. The extras' writes are laid
+    // over the universes the looks give; a universe only they name holds only them.
+    DmxSender(const Rig& rig, std::span<const FixtureState> base, SenderStream stream, DmxDestination destination,
+              StreamExtras extras = {});
 
     // "chase figure8: 4 fixtures (101-104) in universe 1 at 44 Hz over sACN to 239.255.0.1:5568 (multicast on
     // 127.0.0.1)"
@@ -63,6 +66,7 @@ private:
     std::span<const FixtureState> base_;
     SenderStream stream_;
     DmxDestination destination_;
+    StreamExtras extras_;
 };
 
 }  // namespace previs::control

@@ -29,6 +29,16 @@ struct SenderStream {
     double duration_s = 0.0;            // > 0: stop then; else run until stopped
 };
 
+// What a benchmark adds to a stream, each part optional: writes of its own after the looks'
+// footprints (whole universes, a marker to time them by; their `fixture` is not used), and word
+// of each write or packet just before it goes out and, over Modbus, once the server has accepted
+// it. An Art-Net or sACN packet is a whole universe, its word slot 1; a stream's end is no frame's.
+struct StreamExtras {
+    std::function<std::vector<FootprintWrite>(double t)> writes;
+    std::function<void(int universe, int slot)> sending;
+    std::function<void(int universe, int slot)> accepted;  // Modbus only
+};
+
 // The refusals counted, by the Modbus exception the server answered with; the last is every
 // other exception.
 inline constexpr std::size_t kRefusalKinds = 4;
@@ -66,7 +76,7 @@ struct SenderOutput {
 class Sender {
 public:
     // `rig` (the show's patch) outlives the sender.
-    Sender(const Rig& rig, SenderStream stream, std::string host, int port);
+    Sender(const Rig& rig, SenderStream stream, std::string host, int port, StreamExtras extras = {});
 
     // "chase figure8: 4 fixtures (101-104) in universe 1 at 44 Hz to HOST:PORT"
     std::string header() const;
@@ -83,6 +93,7 @@ public:
 private:
     const Rig& rig_;
     SenderStream stream_;
+    StreamExtras extras_;
     std::string host_;
     int port_;
     std::string where_;
