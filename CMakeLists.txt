@@ -45,6 +45,7 @@ add_subdirectory(lighting/io)
 add_subdirectory(shaders)
 add_subdirectory(lighting/render)
 add_subdirectory(lighting/control)
+add_subdirectory(lighting/bench)
 add_subdirectory(app)
 add_subdirectory(gobos)
 

@@ -2,9 +2,6 @@
 add_executable(previs
   main.cpp
   bench_command.cpp
-  bench_dmx.cpp
-  bench_network.cpp
-  bench_rig.cpp
   console_command.cpp
   contact_sheet.cpp
   command_line_panel.cpp
@@ -31,7 +28,7 @@ add_executable(previs
   window_app.cpp
   window_layout.cpp
 )
-target_link_libraries(previs PRIVATE previs::core previs::io previs::render previs::control CLI11::CLI11 glfw
+target_link_libraries(previs PRIVATE previs::core previs::io previs::render previs::control previs::bench CLI11::CLI11 glfw
                       imgui_backends)
 target_compile_definitions(previs PRIVATE PREVIS_DATA_DIR="${PREVIS_DATA_DIR}")
 

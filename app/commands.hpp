@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "previs/bench/bench.hpp"
 #include "previs/control/net_input.hpp"
 #include "previs/control/server.hpp"
 #include "previs/core/show.hpp"
@@ -30,20 +31,7 @@ struct RenderOptions {
 };
 int run_render(const RenderOptions& options);
 
-struct BenchOptions {
-    std::filesystem::path show;
-    glm::ivec2 size{1280, 720};
-    int frames = 100;
-    int fixtures = 0;      // > 0: replace the show's rig with a generated one of this many
-    bool overlap = false;  // the generated rig all aimed at the stage centre
-    bool shadows = true;
-    bool bodies = true;    // draw the fixtures themselves
-    bool network = false;  // --network: the control network's latency and its cost to frames
-    int clients = 4;       // with --network: console clients, each sending every universe at 44 Hz
-    std::string protocol = "modbus";  // with --network: modbus, or artnet / sacn (64 universes, 2 sources)
-    bool stills = false;   // --stills: cue stills per second (headless, shadows on)
-    std::optional<float> haze;  // --haze: the air's haze in percent, in all (drawn_atmosphere)
-};
+using bench::BenchOptions;
 int run_bench(const BenchOptions& options);
 int run_bench_network(const BenchOptions& options);
 int run_bench_dmx(const BenchOptions& options);

@@ -19,7 +19,7 @@
 #include "commands.hpp"
 #include "contact_sheet.hpp"
 #include "cue_render.hpp"
-#include "percentile.hpp"
+#include "previs/bench/percentile.hpp"
 #include "previs/control/frame_step.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
@@ -238,7 +238,7 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 double median(std::vector<double> values) {
     std::sort(values.begin(), values.end());
-    return percentile(values, 0.5);
+    return bench::percentile(values, 0.5);
 }
 
 // A whole `previs render` of the show at `size` (in `haze`, when given) as a user runs it, from

@@ -1,14 +1,12 @@
 // `previs bench --network`: the control network's latency and its cost to frames. Console clients
-// write the universes over loopback at 44 Hz while this thread renders the frame of `previs serve`.
+// (control::Sender, the console's own 44 Hz sender) write the universes over loopback while this
+// thread renders the frame of `previs serve`.
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
-#include <iostream>
 #include <mutex>
 #include <optional>
 #include <span>
@@ -17,15 +15,17 @@
 #include <thread>
 #include <vector>
 
-#include "failure.hpp"
-#include "commands.hpp"
-#include "headless.hpp"
-#include "percentile.hpp"
+#include "bench_show.hpp"
+#include "load_blocks.hpp"
+#include "previs/bench/bench.hpp"
+#include "previs/bench/percentile.hpp"
 #include "previs/control/client.hpp"
 #include "previs/control/frame_step.hpp"
+#include "previs/control/sender.hpp"
 #include "previs/control/server.hpp"
+#include "previs/render/renderer.hpp"
 
-namespace previs::app {
+namespace previs::bench {
 
 namespace {
 
@@ -139,81 +139,32 @@ struct SendLog {
     std::vector<Clock::time_point> sent;
 };
 
-// When the consoles send: the render loop turns them on and off between blocks.
-struct Schedule {
-    std::mutex mutex;
-    std::condition_variable_any changed;
-    bool sending = false;
-    Clock::time_point start;  // of the current loaded block
-    int active = 0;           // consoles inside a loaded block
-    // While the render loop runs a loaded block's frames: the latency under load is what is asked
-    // for, not that of the refreshes sent while the blocks change over.
-    std::atomic<bool> rendering = false;
-};
+// Whether the write from `slot` on is the universe's marker request.
+bool is_marker(const UniversePlan& plan, int slot) {
+    return plan.marker && slot == plan.marker_request * kMaxRegisters + 1;
+}
 
 struct Console {
-    explicit Console(control::Client c) : client(std::move(c)) {}
-    control::Client client;
     std::vector<std::size_t> universes;   // indices into the plans, which this console alone writes
     Clock::duration offset{};             // consoles are not in step: each starts its refresh here
     std::vector<std::uint32_t> sequence;  // last refresh sent, per universe
     std::vector<double> network_ms;       // write -> in snapshot(), per marker request
-    std::string error;
+    std::string error;                    // its sender's first line: a connection failed or a refusal
 };
 
-bool send_refresh(Console& console, const control::Server& server, std::span<const UniversePlan> plans,
-                  std::span<SendLog> logs, const std::atomic<bool>& rendering) {
+// One refresh of the console's universes: each universe's requests in its plan's order.
+std::vector<control::FootprintWrite> refresh_writes(Console& console, std::span<const UniversePlan> plans) {
+    std::vector<control::FootprintWrite> writes;
     for (std::size_t k = 0; k < console.universes.size(); ++k) {
         const UniversePlan& plan = plans[console.universes[k]];
-        SendLog& log = logs[console.universes[k]];
-        const std::uint32_t sequence = ++console.sequence[k];
-        const auto values = refresh_values(plan, sequence);
+        const auto values = refresh_values(plan, ++console.sequence[k]);
         for (const int request : plan.order) {
-            const bool marked = request == plan.marker_request;
-            Clock::time_point sent;
-            if (marked) {
-                // Logged before the write: a frame may take the marker before the reply is back.
-                sent = Clock::now();
-                std::lock_guard lock(log.mutex);
-                log.sent.push_back(sent);
-            }
-            if (auto written = write_request(console.client, plan.universe, values, request); !written) {
-                console.error = written.error().message;
-                return false;
-            }
-            if (marked && rendering) {
-                // The server stamps a universe under the lock snapshot() takes, as it applies the
-                // write. This console is the universe's only writer and its write has been answered,
-                // so the stamp is this request's: the moment it became part of every snapshot, not
-                // rounded up to any polling period.
-                const std::vector<Universe> now = server.snapshot();
-                console.network_ms.push_back(ms(now[static_cast<std::size_t>(plan.universe - 1)].updated - sent));
-            }
+            const auto first = values.begin() + request * kMaxRegisters;
+            const auto end = values.begin() + std::min((request + 1) * kMaxRegisters, kSlotsPerUniverse);
+            writes.push_back({.universe = plan.universe, .slot = request * kMaxRegisters + 1, .values = {first, end}});
         }
     }
-    return true;
-}
-
-void run_console(std::stop_token stop, Console& console, Schedule& schedule, const control::Server& server,
-                 std::span<const UniversePlan> plans, std::span<SendLog> logs) {
-    std::unique_lock lock(schedule.mutex);
-    while (schedule.changed.wait(lock, stop, [&] { return schedule.sending; }) && !stop.stop_requested()) {
-        ++schedule.active;
-        auto next = schedule.start + console.offset;
-        // Sleeps until the next refresh, woken early by the end of the block.
-        while (!schedule.changed.wait_until(lock, stop, next, [&] { return !schedule.sending; }) &&
-               !stop.stop_requested()) {
-            lock.unlock();
-            const bool sent = send_refresh(console, server, plans, logs, schedule.rendering);
-            lock.lock();
-            if (!sent) break;
-            next += kRefresh;
-            if (next < Clock::now()) next = Clock::now();  // late: do not try to catch up
-        }
-        --schedule.active;
-        schedule.changed.notify_all();
-        if (!console.error.empty()) return;
-    }
+    return writes;
 }
 
 struct Samples {
@@ -223,14 +174,13 @@ struct Samples {
     double p(double q) const { return percentile(values, q); }
 };
 
-
 }  // namespace
 
-int run_bench_network(const BenchOptions& options) {
-    auto headless = open_headless(options.show);
-    if (!headless) return failure(headless.error().message);
-    const Show& show = headless->show;
-    if (show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
+Result<void> run_modbus(const BenchOptions& options) {
+    auto opened = open_show(options.show);
+    if (!opened) return std::unexpected(opened.error());
+    const Show& show = opened->show;
+    if (show.venue.cameras.empty()) return fail(options.show.string() + ": the show has no camera");
 
     // Each console owns whole universes, round-robin, so that together they send 8 at 44 Hz and
     // every universe has one writer. More consoles than 8 get one universe each.
@@ -240,7 +190,7 @@ int run_bench_network(const BenchOptions& options) {
     server_options.port = 0;  // an ephemeral port on loopback: a bench never collides with a running show
     server_options.universes = universe_count;
     auto started = control::Server::start(std::move(server_options));
-    if (!started) return failure(started.error().message);
+    if (!started) return std::unexpected(started.error());
     const std::unique_ptr<control::Server> server = std::move(*started);
 
     std::vector<UniversePlan> plans;
@@ -252,39 +202,74 @@ int run_bench_network(const BenchOptions& options) {
     // loaded ones do (held, as a console that stops sending leaves it).
     {
         auto primer = control::Client::connect("127.0.0.1", server->port());
-        if (!primer) return failure(primer.error().message);
+        if (!primer) return std::unexpected(primer.error());
         for (const UniversePlan& plan : plans) {
             const auto values = refresh_values(plan, static_cast<std::uint32_t>(kFirstRefresh - 1));
             for (int request = 0; request < kRequests; ++request)
                 if (auto written = write_request(*primer, plan.universe, values, request); !written)
-                    return failure(written.error().message);
+                    return written;
         }
     }
 
-    std::vector<Console> consoles;
-    for (int i = 0; i < clients; ++i) {
-        auto client = control::Client::connect("127.0.0.1", server->port(), 2000);
-        if (!client) return failure(client.error().message);
-        consoles.push_back(Console{std::move(*client)});
-        consoles.back().offset = kRefresh * i / clients;
-    }
+    std::vector<Console> consoles(static_cast<std::size_t>(clients));
+    for (int i = 0; i < clients; ++i) consoles[static_cast<std::size_t>(i)].offset = kRefresh * i / clients;
     for (std::size_t u = 0; u < plans.size(); ++u) {
         Console& c = consoles[u % consoles.size()];
         c.universes.push_back(u);
         c.sequence.push_back(static_cast<std::uint32_t>(kFirstRefresh - 1));
     }
-    Schedule schedule;
+    LoadBlocks blocks;
+    // While the render loop runs a loaded block's frames: the latency under load is what is asked
+    // for, not that of the refreshes sent while the blocks change over.
+    std::atomic<bool> rendering = false;
+    const auto run_console = [&](std::stop_token stop, Console& console) {
+        const control::StreamExtras extras{
+            .writes = [&](double) { return refresh_writes(console, plans); },
+            .sending =
+                [&](int universe, int slot) {
+                    if (!is_marker(plans[static_cast<std::size_t>(universe - 1)], slot)) return;
+                    // Logged before the write: a frame may take the marker before the reply is back.
+                    SendLog& log = logs[static_cast<std::size_t>(universe - 1)];
+                    std::lock_guard lock(log.mutex);
+                    log.sent.push_back(Clock::now());
+                },
+            .accepted =
+                [&](int universe, int slot) {
+                    if (!is_marker(plans[static_cast<std::size_t>(universe - 1)], slot) || !rendering) return;
+                    // The server stamps a universe under the lock snapshot() takes, as it applies the
+                    // write. This console is the universe's only writer and its write has been
+                    // answered, so the stamp is this request's: the moment it became part of every
+                    // snapshot, not rounded up to any polling period.
+                    const std::vector<Universe> now = server->snapshot();
+                    const auto u = static_cast<std::size_t>(universe - 1);
+                    std::lock_guard lock(logs[u].mutex);
+                    console.network_ms.push_back(ms(now[u].updated - logs[u].sent.back()));
+                }};
+        const auto record = [&](const std::string& line) {
+            if (console.error.empty()) console.error = line;
+        };
+        // No fixtures' looks: the extras' whole universes are all it sends.
+        control::SenderStream stream{"bench console", {}, [](double) { return std::vector<control::ChaseLook>{}; }};
+        const control::Sender sender(show.rig, std::move(stream), "127.0.0.1", server->port(), extras);
+        const control::SenderClock clock = blocks.clock(stop);
+        const std::function<bool()> closed = blocks.closed(stop);
+        std::uint64_t seen = 0;
+        while (const auto block_start = blocks.wait(stop, seen)) {
+            // A run connects first and goes on with the frame due next, its frame 1: begun a refresh
+            // early, the console is connected by the block's start and refreshes from its offset on.
+            clock.sleep_until(*block_start - kRefresh + console.offset);
+            sender.run(clock, {record, record}, closed);
+            blocks.done();
+        }
+    };
     // Declared after the server and the consoles: they stop (and join) first.
     std::vector<std::jthread> threads;
-    for (Console& c : consoles)
-        threads.emplace_back([&, console = &c](std::stop_token stop) {
-            run_console(stop, *console, schedule, *server, plans, logs);
-        });
+    for (Console& c : consoles) threads.emplace_back([&](std::stop_token stop) { run_console(stop, c); });
 
     // The frame of `previs serve`, timed from its snapshot until the GPU has finished it.
     gl::OffscreenTarget target(options.size);
     gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
-    control::FrameStep step(show, stage_settings(NetworkOptions{}));
+    control::FrameStep step(show, StageSettings{});  // as `previs serve` by default: silent universes hold
     const CueList no_cues;
     const auto start = Clock::now();
     std::uint32_t frames = 0;
@@ -322,8 +307,8 @@ int run_bench_network(const BenchOptions& options) {
         const double t = ms(frame_start - start) / 1000.0;
         const control::Frame stepped =
             step.step(show, no_cues, {.presses = presses, .universes = universes, .time_s = t, .now = frame_start});
-        settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
-        headless->renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());
+        settings.atmosphere = drawn_air(stepped.atmosphere, options.haze);
+        opened->headless.renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());
         glFinish();
         const auto frame_end = Clock::now();
         server->report_frame(++frames, static_cast<std::uint32_t>(
@@ -339,38 +324,28 @@ int run_bench_network(const BenchOptions& options) {
     long long loaded_refreshes = 0;  // refresh periods the loaded blocks lasted
     std::uint64_t requests = 0;
     const control::ServerStats before = server->stats();
-    const int blocks = std::min(kMaxBlocks, options.frames);
+    const int block_count = std::min(kMaxBlocks, options.frames);
     const auto run_block = [&](Samples& samples, int count) {
         const auto block_start = Clock::now();
         for (int i = 0; i < count || Clock::now() - block_start < kMinBlock; ++i) samples.values.push_back(frame());
     };
-    for (int b = 0; b < blocks; ++b) {
-        const int count = options.frames * (b + 1) / blocks - options.frames * b / blocks;
+    for (int b = 0; b < block_count; ++b) {
+        const int count = options.frames * (b + 1) / block_count - options.frames * b / block_count;
         run_block(idle, count);
+        const auto block_start = Clock::now() + kRefresh;  // the consoles connect in the refresh before
+        blocks.open(block_start);
+        std::this_thread::sleep_until(block_start);
         const std::uint64_t requests_before = server->stats().requests;
-        const auto block_start = Clock::now();
-        schedule.rendering = true;
-        {
-            std::lock_guard lock(schedule.mutex);
-            schedule.start = block_start;
-            schedule.sending = true;
-        }
-        schedule.changed.notify_all();
+        rendering = true;
         run_block(loaded, count);
-        schedule.rendering = false;
+        rendering = false;
         // The block ends between two whole refresh periods (consoles start theirs at i/N of one),
         // so that each console sent k refreshes in k periods, and requests/s is not off by the
         // refreshes cut at the block's edges.
         const auto half_step = kRefresh / (2 * clients);
         const long long k = (Clock::now() - block_start + half_step) / kRefresh + 1;
         std::this_thread::sleep_until(block_start + k * kRefresh - half_step);
-        {
-            // Until every console has finished the refresh it is in: those requests are the block's.
-            std::unique_lock lock(schedule.mutex);
-            schedule.sending = false;
-            schedule.changed.notify_all();
-            schedule.changed.wait(lock, [&] { return schedule.active == 0; });
-        }
+        blocks.close();  // once every console has finished the refresh it is in: those requests are the block's
         loaded_refreshes += k;
         requests += server->stats().requests - requests_before;
         after_block = true;
@@ -378,7 +353,7 @@ int run_bench_network(const BenchOptions& options) {
     threads.clear();  // stops the consoles before the server goes
     const control::ServerStats after = server->stats();
     for (std::size_t i = 0; i < consoles.size(); ++i)
-        if (!consoles[i].error.empty()) return failure("client " + std::to_string(i + 1) + ": " + consoles[i].error);
+        if (!consoles[i].error.empty()) return fail("client " + std::to_string(i + 1) + ": " + consoles[i].error);
 
     Samples network;
     for (const Console& c : consoles)
@@ -390,12 +365,12 @@ int run_bench_network(const BenchOptions& options) {
     const int fewest = universe_count / clients, most = (universe_count + clients - 1) / clients;
 
     const gl::Info info = gl::info();
-    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
+    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
     std::printf("show: %s, %zu spots, shadows %s, haze %g %%, %dx%d, %zu frames idle and %zu loaded in %d alternating "
                 "blocks\n",
                 options.show.string().c_str(), spot_count, options.shadows ? "cached" : "off",
                 double(settings.atmosphere.haze_percent), options.size.x, options.size.y, idle.values.size(),
-                loaded.values.size(), blocks);
+                loaded.values.size(), block_count);
     std::printf("network: %d client%s x %s universe%s at 44 Hz (%d universes, %d requests per refresh)\n", clients,
                 clients == 1 ? "" : "s",
                 (fewest == most ? std::to_string(most) : std::to_string(fewest) + "-" + std::to_string(most)).c_str(),
@@ -416,9 +391,9 @@ int run_bench_network(const BenchOptions& options) {
     std::printf("frame idle: median %.3f ms, p95 %.3f ms\n", idle.median(), idle.p(0.95));
     std::printf("frame loaded: median %.3f ms, p95 %.3f ms\n", loaded.median(), loaded.p(0.95));
     std::printf("loaded/idle %.3f\n", loaded.median() / idle.median());
-    if (unmatched > 0) return failure(std::to_string(unmatched) + " markers in frames matched no write sent");
-    if (refused > 0) return failure("the server refused " + std::to_string(refused) + " requests");
-    return EXIT_SUCCESS;
+    if (unmatched > 0) return fail(std::to_string(unmatched) + " markers in frames matched no write sent");
+    if (refused > 0) return fail("the server refused " + std::to_string(refused) + " requests");
+    return {};
 }
 
-}  // namespace previs::app
+}  // namespace previs::bench

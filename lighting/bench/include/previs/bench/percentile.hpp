@@ -5,7 +5,7 @@
 #include <cassert>
 #include <span>
 
-namespace previs::app {
+namespace previs::bench {
 
 // Of `sorted` (ascending, not empty), the value at fraction p: 0.5 the median, 0.95 the p95.
 inline double percentile(std::span<const double> sorted, double p) {
@@ -13,4 +13,4 @@ inline double percentile(std::span<const double> sorted, double p) {
     return sorted[std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5))];
 }
 
-}  // namespace previs::app
+}  // namespace previs::bench

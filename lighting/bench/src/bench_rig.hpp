@@ -7,11 +7,11 @@
 
 #include "previs/core/show.hpp"
 
-namespace previs::app {
+namespace previs::bench {
 
 // Replaces the show's rig with the generated one: N fixtures of one generated type whose gobo
 // wheel holds every image of show.gobos, each fixture showing the next, at full, patched one
 // DMX slot each from universe 1 address 1.
 void generate_bench_rig(Show& show, int count, bool overlap);
 
-}  // namespace previs::app
+}  // namespace previs::bench

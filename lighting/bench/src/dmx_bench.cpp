@@ -1,33 +1,28 @@
 // `previs bench --network --protocol sacn|artnet`: 64 universes at 44 Hz from two sources over
 // loopback into the Art-Net / sACN input while this thread renders the frame of `previs serve`:
 // packets per second applied, packets dropped or refused, write -> snapshot latency, and the frame
-// time loaded against idle (blocks alternate, so drift affects both alike).
+// time loaded against idle (blocks alternate, so drift affects both alike). The sources are
+// control::DmxSender, the console's own sender, each sending from an address of its own.
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <iostream>
 #include <mutex>
 #include <stop_token>
+#include <string>
 #include <thread>
 #include <vector>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include "failure.hpp"
-#include "commands.hpp"
-#include "headless.hpp"
-#include "percentile.hpp"
+#include "bench_show.hpp"
+#include "load_blocks.hpp"
+#include "previs/bench/bench.hpp"
+#include "previs/bench/percentile.hpp"
 #include "previs/control/dmx_sender.hpp"
 #include "previs/control/frame_step.hpp"
 #include "previs/control/net_input.hpp"
+#include "previs/render/renderer.hpp"
 
-namespace previs::app {
+namespace previs::bench {
 
 namespace {
 
@@ -45,22 +40,21 @@ constexpr std::array<std::array<int, 2>, kSources> kMarkerSlots{{{508, 509}, {51
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
 struct Source {
-    int fd = -1;
-    std::uint32_t ip = 0;  // 127.0.0.2, 127.0.0.3: Art-Net tells sources apart by address
+    std::uint32_t refresh = 0;  // the last sent, from 1
     // sent[u][n - 1]: when refresh n of universe u + 1 went out.
     std::vector<std::vector<Clock::time_point>> sent = std::vector<std::vector<Clock::time_point>>(kUniverses);
-    std::uint64_t packets = 0;
-    std::uint64_t failed = 0;
+    std::uint64_t packets = 0;  // frames' packets; its sender's stats count the sACN stream ends too
+    control::DmxSenderStats stats;
+    std::string error;
 };
-
 
 }  // namespace
 
-int run_bench_dmx(const BenchOptions& options) {
-    auto headless = open_headless(options.show);
-    if (!headless) return failure(headless.error().message);
-    const Show& show = headless->show;
-    if (show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
+Result<void> run_dmx(const BenchOptions& options) {
+    auto opened = open_show(options.show);
+    if (!opened) return std::unexpected(opened.error());
+    const Show& show = opened->show;
+    if (show.venue.cameras.empty()) return fail(options.show.string() + ": the show has no camera");
     const bool artnet = options.protocol == "artnet";
     const control::Protocol protocol = artnet ? control::Protocol::artnet : control::Protocol::sacn;
 
@@ -74,112 +68,91 @@ int run_bench_dmx(const BenchOptions& options) {
             input_options.map.sacn.push_back(u);
     }
     auto started = control::NetInput::start(input_options);
-    if (!started) return failure(started.error().message);
+    if (!started) return std::unexpected(started.error());
     const std::unique_ptr<control::NetInput> input = std::move(*started);
     const int port = artnet ? input->artnet_port() : input->sacn_port();
 
     // The show's look in every refresh, so the picture (and the cached shadow maps) is the same
     // loaded and idle: the frame times compare the network's cost, not a moving rig's.
-    std::vector<std::size_t> all(show.rig.fixtures.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    std::vector<std::size_t> sent_fixtures;  // those in the universes sent
     std::vector<control::ChaseLook> looks;
-    for (const FixtureState& s : show.fixture_states) looks.push_back({s, {}});
-    auto frames = control::universe_frames(show.rig, show.fixture_states, all, looks);
-    std::vector<std::array<std::uint8_t, kSlotsPerUniverse>> look(kUniverses);
     std::vector<bool> marked(kUniverses, true);
-    for (const Fixture& f : show.rig.fixtures) {
+    for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
+        const Fixture& f = show.rig.fixtures[i];
+        if (f.universe < 1 || f.universe > kUniverses) continue;
+        sent_fixtures.push_back(i);
+        looks.push_back({show.fixture_states[i], {}});
         const DmxMode* mode = show.rig.types[f.type].find_mode(f.mode);
-        if (mode && f.universe >= 1 && f.universe <= kUniverses && f.address - 1 + mode->footprint > kMarkerSlots[0][0])
+        if (mode && f.address - 1 + mode->footprint > kMarkerSlots[0][0])
             marked[static_cast<std::size_t>(f.universe - 1)] = false;
     }
-    for (auto& [u, slots] : frames)
-        if (u >= 1 && u <= kUniverses) look[static_cast<std::size_t>(u - 1)] = slots;
 
     std::vector<Source> sources(kSources);
-    for (int i = 0; i < kSources; ++i) {
+    std::mutex log_mutex;  // guards Source::sent and Source::packets
+    // Source i's sender: from 127.0.0.(2 + i) (Art-Net tells sources apart by address), every
+    // universe each refresh, its marker in the marked ones.
+    const auto source_sender = [&](int i, double duration_s) {
         Source& s = sources[static_cast<std::size_t>(i)];
-        s.ip = INADDR_LOOPBACK + 1 + static_cast<std::uint32_t>(i);
-        s.fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-        sockaddr_in from{};
-        from.sin_family = AF_INET;
-        from.sin_addr.s_addr = htonl(s.ip);
-        in_addr loopback{htonl(INADDR_LOOPBACK)};
-        ::setsockopt(s.fd, IPPROTO_IP, IP_MULTICAST_IF, &loopback, sizeof loopback);
-        if (s.fd < 0 || ::bind(s.fd, reinterpret_cast<sockaddr*>(&from), sizeof from) != 0)
-            return failure("source " + std::to_string(i + 1) + ": cannot bind 127.0.0." + std::to_string(2 + i));
-    }
-    std::array<control::Cid, kSources> cids{};
-    for (int i = 0; i < kSources; ++i) cids[static_cast<std::size_t>(i)][15] = static_cast<std::uint8_t>(i + 1);
-
-    std::atomic<bool> sending = false;
-    std::mutex log_mutex;  // guards Source::sent
-    // One refresh of every universe from one source, numbered `n` (from 1).
-    const auto send_refresh = [&](Source& s, int index, std::uint32_t n) {
-        for (int u = 1; u <= kUniverses; ++u) {
-            auto slots = look[static_cast<std::size_t>(u - 1)];
-            if (marked[static_cast<std::size_t>(u - 1)]) {
-                slots[kMarkerSlots[index][0]] = static_cast<std::uint8_t>(n >> 8);
-                slots[kMarkerSlots[index][1]] = static_cast<std::uint8_t>(n);
-            }
-            std::vector<std::uint8_t> packet;
-            if (artnet) {
-                packet = control::art_dmx(control::artnet_address_of(u), static_cast<std::uint8_t>(1 + n % 255), slots);
-            } else {
-                control::SacnData data;
-                data.cid = cids[static_cast<std::size_t>(index)];
-                data.source_name = "bench source " + std::to_string(index + 1);
-                data.sequence = static_cast<std::uint8_t>(n);
-                data.universe = u;
-                data.slots.assign(slots.begin(), slots.end());
-                packet = control::sacn_packet(data);
-            }
-            sockaddr_in to{};
-            to.sin_family = AF_INET;
-            to.sin_port = htons(static_cast<std::uint16_t>(port));
-            to.sin_addr.s_addr = htonl(artnet ? INADDR_LOOPBACK : control::sacn_multicast_group(u));
-            {
-                std::lock_guard lock(log_mutex);  // logged before the send: the receiver may apply it first
-                s.sent[static_cast<std::size_t>(u - 1)].push_back(Clock::now());
-            }
-            if (::sendto(s.fd, packet.data(), packet.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to) ==
-                static_cast<ssize_t>(packet.size()))
-                ++s.packets;
-            else
-                ++s.failed;
+        control::DmxDestination to;
+        to.protocol = protocol;
+        to.port = port;
+        to.source = "127.0.0." + std::to_string(2 + i);
+        to.source_name = "bench source " + std::to_string(i + 1);
+        control::StreamExtras extras;
+        extras.writes = [&s, &marked, i](double) {
+            const std::uint32_t n = ++s.refresh;
+            const int slot = kMarkerSlots[static_cast<std::size_t>(i)][0] + 1;
+            std::vector<control::FootprintWrite> markers;
+            for (int u = 1; u <= kUniverses; ++u)
+                if (marked[static_cast<std::size_t>(u - 1)])
+                    markers.push_back(
+                        {.universe = u, .slot = slot, .values = {std::uint16_t(n >> 8 & 0xFF), std::uint16_t(n & 0xFF)}});
+            return markers;
+        };
+        extras.sending = [&s, &log_mutex](int universe, int) {
+            std::lock_guard lock(log_mutex);  // logged before the send: the receiver may apply it first
+            s.sent[static_cast<std::size_t>(universe - 1)].push_back(Clock::now());
+            ++s.packets;
+        };
+        control::SenderStream stream{"bench source", sent_fixtures, [&](double) { return looks; }, duration_s};
+        return control::DmxSender(show.rig, show.fixture_states, std::move(stream), to, extras);
+    };
+    const auto add = [&](Source& s, const Result<control::DmxSenderStats>& run) {
+        if (!run) {
+            if (s.error.empty()) s.error = run.error().message;
+            return;
         }
+        s.stats.frames += run->frames;
+        s.stats.packets += run->packets;
+        s.stats.failed += run->failed;
     };
     // The refresh before the first measured, before any frame: the stage follows the network from
-    // the start, so idle frames show the look the loaded ones do.
-    std::array<std::uint32_t, kSources> refresh{};
-    for (int i = 0; i < kSources; ++i) send_refresh(sources[static_cast<std::size_t>(i)], i, ++refresh[i]);
+    // the start, so idle frames show the look the loaded ones do (held after a stream's end).
+    for (int i = 0; i < kSources; ++i) {
+        Source& s = sources[static_cast<std::size_t>(i)];
+        add(s, source_sender(i, 0.5 / kDmxRefreshHz).run(control::SenderClock::steady(), [] { return false; }));
+        if (!s.error.empty()) return fail("source " + std::to_string(i + 1) + ": " + s.error);
+    }
+    LoadBlocks blocks;
     std::vector<std::jthread> threads;
-    std::atomic<int> busy = 0;  // sources inside a refresh
     for (int i = 0; i < kSources; ++i)
         threads.emplace_back([&, i](std::stop_token stop) {
             Source& s = sources[static_cast<std::size_t>(i)];
-            // The sources are not in step: the second starts half a refresh after the first.
-            auto next = Clock::now();
-            bool was_sending = false;
-            while (!stop.stop_requested()) {
-                if (!sending) {
-                    was_sending = false;
-                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-                    continue;
-                }
-                if (!was_sending) next = Clock::now() + kRefresh * i / kSources;
-                was_sending = true;
-                std::this_thread::sleep_until(next);
-                ++busy;
-                if (sending) send_refresh(s, i, ++refresh[static_cast<std::size_t>(i)]);
-                --busy;
-                next += kRefresh;
-                if (next < Clock::now()) next = Clock::now();  // late: do not catch up in a burst
+            const control::DmxSender sender = source_sender(i, 0.0);
+            const control::SenderClock clock = blocks.clock(stop);
+            const std::function<bool()> closed = blocks.closed(stop);
+            std::uint64_t seen = 0;
+            while (const auto block_start = blocks.wait(stop, seen)) {
+                // The sources are not in step: the second starts half a refresh after the first.
+                clock.sleep_until(*block_start + kRefresh * i / kSources);
+                add(s, sender.run(clock, closed));
+                blocks.done();
             }
         });
 
     gl::OffscreenTarget target(options.size);
     gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies};
-    control::FrameStep step(show, stage_settings(NetworkOptions{}));
+    control::FrameStep step(show, StageSettings{});  // as `previs serve` by default: silent universes hold
     const CueList no_cues;
     const auto start = Clock::now();
     std::size_t spot_count = 0;
@@ -208,8 +181,8 @@ int run_bench_dmx(const BenchOptions& options) {
         const std::vector<Universe> universes = input->snapshot();
         const double t = ms(frame_start - start) / 1000.0;
         const control::Frame stepped = step.step(show, no_cues, {.universes = universes, .time_s = t, .now = frame_start});
-        settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
-        headless->renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());
+        settings.atmosphere = drawn_air(stepped.atmosphere, options.haze);
+        opened->headless.renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());
         glFinish();
         const auto frame_end = Clock::now();
         spot_count = stepped.spots.size();
@@ -226,23 +199,22 @@ int run_bench_dmx(const BenchOptions& options) {
         for (const Source& s : sources) n += s.packets;
         return n;
     };
-    const int blocks = std::min(kMaxBlocks, options.frames);
+    const int block_count = std::min(kMaxBlocks, options.frames);
     const auto run_block = [&](std::vector<double>& samples, int count) {
         const auto block_start = Clock::now();
         for (int i = 0; i < count || Clock::now() - block_start < kMinBlock; ++i) samples.push_back(frame());
     };
-    for (int b = 0; b < blocks; ++b) {
-        const int count = options.frames * (b + 1) / blocks - options.frames * b / blocks;
+    for (int b = 0; b < block_count; ++b) {
+        const int count = options.frames * (b + 1) / block_count - options.frames * b / block_count;
         measuring = false;
         run_block(idle, count);
         const std::uint64_t applied_before = input->stats().applied, sent_before = sent_now();
         const auto block_start = Clock::now();
-        sending = true;
+        blocks.open(block_start);
         frame();  // the first loaded frame: its universes were stamped while idle
         measuring = true;
         run_block(loaded, count);
-        sending = false;
-        while (busy > 0) std::this_thread::yield();
+        blocks.close();  // once both sources have finished the refresh they were in
         const auto block_end = Clock::now();
         // What was sent has been applied, or is lost: the I/O thread drains in well under 100 ms.
         const auto deadline = block_end + std::chrono::milliseconds(200);
@@ -253,22 +225,27 @@ int run_bench_dmx(const BenchOptions& options) {
         loaded_s += std::chrono::duration<double>(block_end - block_start).count();
     }
     threads.clear();
-    for (Source& s : sources) ::close(s.fd);
+    std::uint64_t sent_all = 0, failed = 0;
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+        if (!sources[i].error.empty()) return fail("source " + std::to_string(i + 1) + ": " + sources[i].error);
+        sent_all += sources[i].stats.packets;
+        failed += sources[i].stats.failed;
+    }
+    // The sACN streams' ends, sent as the blocks closed, received too before the counts are read.
+    const auto deadline = Clock::now() + std::chrono::milliseconds(200);
+    while (input->stats().datagrams < sent_all && Clock::now() < deadline) std::this_thread::yield();
     const control::ReceiverStats stats = input->stats();
     std::ranges::sort(idle);
     std::ranges::sort(loaded);
     std::ranges::sort(latency);
-    std::uint64_t failed = 0;
-    for (const Source& s : sources) failed += s.failed;
-    const std::uint64_t sent_all = sent_now();
     const std::uint64_t dropped = sent_all - std::min(sent_all, stats.datagrams);
     const std::uint64_t refused = stats.malformed + stats.out_of_sequence + stats.not_mapped + stats.sources_refused;
 
     const gl::Info info = gl::info();
-    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
+    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
     std::printf("show: %s, %zu spots, shadows %s, %dx%d, %zu frames idle and %zu loaded in %d alternating blocks\n",
                 options.show.string().c_str(), spot_count, options.shadows ? "cached" : "off", options.size.x,
-                options.size.y, idle.size(), loaded.size(), blocks);
+                options.size.y, idle.size(), loaded.size(), block_count);
     std::printf("network: %s, %d sources x %d universes at 44 Hz (%d packets/s sent, equal priority: merged HTP)\n",
                 control::protocol_name(protocol), kSources, kUniverses, kSources * kUniverses * kDmxRefreshHz);
     std::printf("packets/s %.0f applied (%llu sent while loaded; in all %llu sent, %llu received, %llu dropped, "
@@ -286,9 +263,9 @@ int run_bench_dmx(const BenchOptions& options) {
     std::printf("frame loaded: median %.3f ms, p95 %.3f ms\n", percentile(loaded, 0.5), percentile(loaded, 0.95));
     std::printf("loaded/idle %.3f\n", percentile(loaded, 0.5) / percentile(idle, 0.5));
     if (dropped > 0 || refused > 0 || failed > 0)
-        return failure(std::to_string(dropped) + " packets dropped, " + std::to_string(refused) + " refused, " +
+        return fail(std::to_string(dropped) + " packets dropped, " + std::to_string(refused) + " refused, " +
                        std::to_string(failed) + " not sent");
-    return EXIT_SUCCESS;
+    return {};
 }
 
-}  // namespace previs::app
+}  // namespace previs::bench

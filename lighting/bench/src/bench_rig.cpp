@@ -4,7 +4,7 @@
 
 #include "previs/core/units.hpp"
 
-namespace previs::app {
+namespace previs::bench {
 
 namespace {
 
@@ -83,4 +83,4 @@ void generate_bench_rig(Show& show, int count, bool overlap) {
     }
 }
 
-}  // namespace previs::app
+}  // namespace previs::bench

@@ -1,0 +1,13 @@
+# previs::bench - the benchmarks of `previs bench`: headless frame times, and the control network's
+# latency and cost to frames, its consoles previs::control's own senders.
+add_library(previs_bench
+  src/bench_rig.cpp
+  src/bench_show.cpp
+  src/dmx_bench.cpp
+  src/frame_bench.cpp
+  src/load_blocks.cpp
+  src/modbus_bench.cpp
+)
+add_library(previs::bench ALIAS previs_bench)
+target_include_directories(previs_bench PUBLIC include)
+target_link_libraries(previs_bench PUBLIC previs::core PRIVATE previs::io previs::render previs::control)

@@ -1,0 +1,38 @@
+// The benchmarks of `previs bench`: headless frame times, and the control network's latency and
+// its cost to frames, with previs::control's own senders as the consoles. Each prints its report
+// on stdout; an expected failure is returned (after the report, where the report shows it).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "previs/core/result.hpp"
+
+namespace previs::bench {
+
+struct BenchOptions {
+    std::filesystem::path show;
+    glm::ivec2 size{1280, 720};
+    int frames = 100;
+    int fixtures = 0;      // > 0: replace the show's rig with a generated one of this many
+    bool overlap = false;  // the generated rig all aimed at the stage centre
+    bool shadows = true;
+    bool bodies = true;    // draw the fixtures themselves
+    bool network = false;  // --network: the control network's latency and its cost to frames
+    int clients = 4;       // with --network: console clients, each sending every universe at 44 Hz
+    std::string protocol = "modbus";  // with --network: modbus, or artnet / sacn (64 universes, 2 sources)
+    bool stills = false;   // --stills: cue stills per second (headless, shadows on; the app's, beside `previs stills`)
+    std::optional<float> haze;  // --haze: the air's haze in percent, in all (as the headless commands draw it)
+};
+
+// `previs bench [--fixtures N]`: the median and p95 frame time, then each pass's GPU time.
+Result<void> run_frames(const BenchOptions& options);
+// `--network`: console clients over Modbus TCP into the server while frames render.
+Result<void> run_modbus(const BenchOptions& options);
+// `--network --protocol artnet|sacn`: two sources of 64 universes into the network input.
+Result<void> run_dmx(const BenchOptions& options);
+
+}  // namespace previs::bench

@@ -1,0 +1,21 @@
+#include "bench_show.hpp"
+
+#include "previs/io/show_file.hpp"
+
+namespace previs::bench {
+
+Result<BenchShow> open_show(const std::filesystem::path& file) {
+    auto show = io::load_show(file);
+    if (!show) return std::unexpected(show.error());
+    auto headless = gl::start_renderer(*show);
+    if (!headless) return std::unexpected(headless.error());
+    return BenchShow{std::move(*show), std::move(*headless)};
+}
+
+Atmosphere drawn_air(const Atmosphere& frame, std::optional<float> haze_percent) {
+    Atmosphere air = frame;
+    if (haze_percent) air.haze_percent = *haze_percent;
+    return air;
+}
+
+}  // namespace previs::bench

@@ -1,0 +1,76 @@
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "bench_rig.hpp"
+#include "bench_show.hpp"
+#include "previs/bench/bench.hpp"
+#include "previs/bench/percentile.hpp"
+#include "previs/control/frame_step.hpp"
+#include "previs/io/show_file.hpp"
+#include "previs/render/renderer.hpp"
+
+namespace previs::bench {
+
+Result<void> run_frames(const BenchOptions& options) {
+    auto opened = open_show(options.show);
+    if (!opened) return std::unexpected(opened.error());
+    gl::Renderer& renderer = opened->headless.renderer;
+    if (options.fixtures > 0) {
+        if (auto library = io::add_gobo_library(opened->show); !library) return library;
+        // The generated rig replaces the show's, so that N means N spots.
+        generate_bench_rig(opened->show, options.fixtures, options.overlap);
+        renderer.load(opened->show);
+    }
+    const Show& show = opened->show;
+    const control::Frame look = control::FrameStep::at(show, {}, {}, 0.0);
+    const std::vector<Spot>& spots = look.spots;
+    gl::OffscreenTarget target(options.size);
+    const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies,
+                                     .atmosphere = drawn_air(look.atmosphere, options.haze)};
+    const Camera& camera = show.venue.cameras.front();
+
+    // A frame is timed from its first command until the GPU has finished it (glFinish), so the
+    // figure is the whole cost of a frame, not the time to queue it.
+    auto frame = [&] {
+        renderer.render(show, spots, camera, settings, target.framebuffer());
+        glFinish();
+    };
+    // Then, separately, where the time goes: each pass timed on the GPU, median over the frames.
+    const auto profile_passes = [&] {
+        gl::FrameSettings profiled = settings;
+        profiled.profile = true;
+        std::array<std::vector<double>, gl::FrameStats::pass_count> ms;
+        for (int i = 0; i < std::max(3, options.frames / 4); ++i) {
+            const gl::FrameStats stats = renderer.render(show, spots, camera, profiled, target.framebuffer());
+            for (std::size_t p = 0; p < ms.size(); ++p) ms[p].push_back(stats.pass_ms[p]);
+        }
+        std::printf("passes (median ms):");
+        for (std::size_t p = 0; p < ms.size(); ++p) {
+            std::sort(ms[p].begin(), ms[p].end());
+            std::printf(" %s %.2f", std::string(gl::pass_name(gl::FrameStats::Pass(p))).c_str(), percentile(ms[p], 0.5));
+        }
+        std::printf("\n");
+    };
+    for (int i = 0; i < 3; ++i) frame();  // warm-up: shader compilation, uploads, shadow maps
+    std::vector<double> ms;
+    for (int i = 0; i < options.frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        frame();
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    const gl::Info info = gl::info();
+    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
+    std::printf("show: %s, %zu spots%s, shadows %s, haze %g %%, %dx%d, %d frames\n", options.show.string().c_str(),
+                spots.size(), options.fixtures == 0 ? "" : options.overlap ? " (generated, overlapping)" : " (generated, spread)",
+                options.shadows ? "cached" : "off", double(settings.atmosphere.haze_percent), options.size.x,
+                options.size.y, options.frames);
+    std::printf("median %.3f ms\np95 %.3f ms\n", percentile(ms, 0.5), percentile(ms, 0.95));
+    profile_passes();
+    return {};
+}
+
+}  // namespace previs::bench
