@@ -167,6 +167,22 @@ TEST(DmxSender, ExtrasAreLaidOverAndEachFramePacketToldOf) {
     EXPECT_EQ(universes[1].slots[0], 0);  // an added universe holds only the extras' writes
 }
 
+// A start given ahead of now: frame 0 waits for it, and the duration runs from it.
+TEST(DmxSender, StartsWhereAsked) {
+    const auto input = test::start_input({.artnet = {{{0, 0, 0}, 1}}, .sacn = {}});
+    ASSERT_TRUE(input);
+    const Rig rig = three_dimmers();
+    const auto base = at_dimmer({0.0f, 0.6f, 1.0f});
+    DmxDestination to;
+    to.protocol = Protocol::artnet;
+    to.port = input->artnet_port();
+    MovedClock clock;
+    const auto stats = DmxSender(rig, base, ramp(0.25), to).run(clock.clock(), [] { return false; }, clock.start + 1s);
+    ASSERT_TRUE(stats) << stats.error().message;
+    EXPECT_EQ(stats->frames, 11u);
+    EXPECT_EQ(clock.now - clock.start, 1s + std::chrono::nanoseconds(10 * 1'000'000'000L / 44));
+}
+
 // Sent from the address asked for: Art-Net tells sources apart by it.
 TEST(DmxSender, SentFromTheSourceAddress) {
     const auto input = test::start_input({.artnet = {{{0, 0, 0}, 1}}, .sacn = {}});

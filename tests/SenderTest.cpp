@@ -145,6 +145,26 @@ TEST_F(SenderTest, RefusalsAreCountedAndSaidOncePerKind) {
     EXPECT_EQ(refusal_of("x: Connection reset by peer"), std::nullopt);
 }
 
+// A start given ahead of now: connected at once, frame 0 waits for it, and the duration runs from it.
+TEST_F(SenderTest, StartsWhereAsked) {
+    auto server = serve(0);
+    ASSERT_TRUE(server);
+    const Rig rig = two_dimmers();
+    std::vector<double> asked;
+    const Sender sender(rig, ramp(asked, 0.25), "127.0.0.1", server->port());
+    MovedClock clock;
+    std::vector<Clock::duration> sent_at;
+    clock.on_sleep = [&](Clock::duration since) { sent_at.push_back(since); };
+    Lines lines;
+    const SenderStats stats = sender.run(clock.clock(), lines.output(), [] { return false; }, clock.start + 1s);
+    EXPECT_EQ(stats.frames, 11u);
+    ASSERT_EQ(asked.size(), 11u);
+    EXPECT_EQ(asked.front(), 0.0);
+    ASSERT_FALSE(sent_at.empty());
+    EXPECT_EQ(sent_at.front(), 1s);  // the first sleep: until frame 0
+    EXPECT_EQ(clock.now - clock.start, 1s + std::chrono::nanoseconds(10 * 1'000'000'000L / 44));
+}
+
 // A bench's extras: its writes after the footprints, each request told of before it goes out and
 // once accepted; a refused one of its own named by universe and slot, not by a fixture.
 TEST_F(SenderTest, ExtrasWriteAfterTheFootprintsAndHearOfEachRequest) {

@@ -111,7 +111,8 @@ std::string DmxSender::header() const {
            " at " + std::to_string(kDmxRefreshHz) + " Hz over " + protocol_name(destination_.protocol) + " to " + to;
 }
 
-Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::function<bool()>& stopped) const {
+Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::function<bool()>& stopped,
+                                      std::optional<Clock::time_point> start_at) const {
     const Fd fd(::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0));
     if (fd.get() < 0) return fail(std::string("socket: ") + std::strerror(errno));
     in_addr out{};
@@ -164,7 +165,7 @@ Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::funct
         return sacn_packet(data);
     };
 
-    const auto start = clock.now();
+    const auto start = start_at.value_or(clock.now());
     const auto end = stream_.duration_s > 0 ? start + std::chrono::duration_cast<Clock::duration>(
                                                           std::chrono::duration<double>(stream_.duration_s))
                                             : Clock::time_point::max();

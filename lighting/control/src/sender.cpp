@@ -57,9 +57,10 @@ std::string Sender::header() const {
            " at " + std::to_string(kDmxRefreshHz) + " Hz to " + where_;
 }
 
-SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const std::function<bool()>& stopped) const {
+SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const std::function<bool()>& stopped,
+                        std::optional<SenderClock::Clock::time_point> start_at) const {
     using Clock = SenderClock::Clock;
-    const auto start = clock.now();
+    const auto start = start_at.value_or(clock.now());
     const auto end = stream_.duration_s > 0
                          ? start + std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(stream_.duration_s))
@@ -77,7 +78,7 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
     bool waiting = false;  // "waiting for" said, nothing answered yet
     bool lost = false;     // "connection lost" said, nothing answered since
     long next = 0;         // the next frame's number
-    auto next_attempt = start;
+    auto next_attempt = clock.now();
     // An answer, refusals included, is what shows the connection works: a peer that accepts and
     // then closes (one outside --allow) is not taken for a server that came back.
     const auto on_answer = [&] {

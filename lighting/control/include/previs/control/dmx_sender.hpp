@@ -56,8 +56,9 @@ public:
     std::string header() const;
     // Frame n at start + n / 44 s, frames more than one behind skipped; until the stream's
     // duration or `stopped()`. sACN ends each universe's stream with stream-terminated packets,
-    // so that previs drops the source at once rather than after 2.5 s.
-    Result<DmxSenderStats> run(const SenderClock& clock, const std::function<bool()>& stopped) const;
+    // so that previs drops the source at once rather than after 2.5 s. The start is now, or `start`.
+    Result<DmxSenderStats> run(const SenderClock& clock, const std::function<bool()>& stopped,
+                               std::optional<SenderClock::Clock::time_point> start = {}) const;
     // "chase figure8 stopped: 44 frames, 44 packets over sACN, 0 failed"
     std::string summary(const DmxSenderStats& stats) const;
 

@@ -83,8 +83,10 @@ public:
     // Frame n goes out at start + n / 44 s whatever the previous ones took; a frame that falls
     // more than one behind (a stalled server) is skipped, never sent in a burst. Away from the
     // server the frames stand still but the clock does not: both end the stream. Runs until the
-    // stream's duration has passed or `stopped()`.
-    SenderStats run(const SenderClock& clock, const SenderOutput& out, const std::function<bool()>& stopped) const;
+    // stream's duration has passed or `stopped()`. The start is now, or `start` (a bench's
+    // consoles keep their block's schedule however late their threads woke; connected already).
+    SenderStats run(const SenderClock& clock, const SenderOutput& out, const std::function<bool()>& stopped,
+                    std::optional<SenderClock::Clock::time_point> start = {}) const;
     // "chase figure8 stopped: 44 frames, 176 requests, 0 refused (0 illegal data address, ...), 0 reconnects"
     std::string summary(const SenderStats& stats) const;
     // "HOST:PORT"
