@@ -144,8 +144,7 @@ Result<void> run_dmx(const BenchOptions& options) {
             std::uint64_t seen = 0;
             while (const auto block_start = blocks.wait(stop, seen)) {
                 // The sources are not in step: the second starts half a refresh after the first.
-                clock.sleep_until(*block_start + kRefresh * i / kSources);
-                add(s, sender.run(clock, closed));
+                add(s, sender.run(clock, closed, *block_start + kRefresh * i / kSources));
                 blocks.done();
             }
         });
@@ -214,8 +213,8 @@ Result<void> run_dmx(const BenchOptions& options) {
         frame();  // the first loaded frame: its universes were stamped while idle
         measuring = true;
         run_block(loaded, count);
-        blocks.close();  // once both sources have finished the refresh they were in
-        const auto block_end = Clock::now();
+        const auto block_end = Clock::now();  // the sources stop here, but for the refresh they are in
+        blocks.close();
         // What was sent has been applied, or is lost: the I/O thread drains in well under 100 ms.
         const auto deadline = block_end + std::chrono::milliseconds(200);
         while (input->stats().applied - applied_before < sent_now() - sent_before && Clock::now() < deadline)

@@ -255,10 +255,7 @@ Result<void> run_modbus(const BenchOptions& options) {
         const std::function<bool()> closed = blocks.closed(stop);
         std::uint64_t seen = 0;
         while (const auto block_start = blocks.wait(stop, seen)) {
-            // A run connects first and goes on with the frame due next, its frame 1: begun a refresh
-            // early, the console is connected by the block's start and refreshes from its offset on.
-            clock.sleep_until(*block_start - kRefresh + console.offset);
-            sender.run(clock, {record, record}, closed);
+            sender.run(clock, {record, record}, closed, *block_start + console.offset);
             blocks.done();
         }
     };
@@ -332,7 +329,7 @@ Result<void> run_modbus(const BenchOptions& options) {
     for (int b = 0; b < block_count; ++b) {
         const int count = options.frames * (b + 1) / block_count - options.frames * b / block_count;
         run_block(idle, count);
-        const auto block_start = Clock::now() + kRefresh;  // the consoles connect in the refresh before
+        const auto block_start = Clock::now() + kRefresh;  // the consoles connect in the refresh before it
         blocks.open(block_start);
         std::this_thread::sleep_until(block_start);
         const std::uint64_t requests_before = server->stats().requests;
