@@ -3,6 +3,7 @@
 #include <modbus.h>
 
 #include <algorithm>
+#include <iterator>
 #include <set>
 #include <thread>
 
@@ -37,8 +38,8 @@ SenderClock SenderClock::steady() {
     return {[] { return Clock::now(); }, [](Clock::time_point t) { std::this_thread::sleep_until(t); }};
 }
 
-Sender::Sender(const Rig& rig, SenderStream stream, std::string host, int port)
-    : rig_(rig), stream_(std::move(stream)), host_(std::move(host)), port_(port),
+Sender::Sender(const Rig& rig, SenderStream stream, std::string host, int port, StreamExtras extras)
+    : rig_(rig), stream_(std::move(stream)), extras_(std::move(extras)), host_(std::move(host)), port_(port),
       where_(host_ + ":" + std::to_string(port_)) {}
 
 std::string Sender::header() const {
@@ -56,9 +57,10 @@ std::string Sender::header() const {
            " at " + std::to_string(kDmxRefreshHz) + " Hz to " + where_;
 }
 
-SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const std::function<bool()>& stopped) const {
+SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const std::function<bool()>& stopped,
+                        std::optional<SenderClock::Clock::time_point> start_at) const {
     using Clock = SenderClock::Clock;
-    const auto start = clock.now();
+    const auto start = start_at.value_or(clock.now());
     const auto end = stream_.duration_s > 0
                          ? start + std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(stream_.duration_s))
@@ -76,7 +78,7 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
     bool waiting = false;  // "waiting for" said, nothing answered yet
     bool lost = false;     // "connection lost" said, nothing answered since
     long next = 0;         // the next frame's number
-    auto next_attempt = start;
+    auto next_attempt = clock.now();
     // An answer, refusals included, is what shows the connection works: a peer that accepts and
     // then closes (one outside --allow) is not taken for a server that came back.
     const auto on_answer = [&] {
@@ -112,18 +114,25 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
         clock.sleep_until(frame_time(next));
         if (stopped()) break;
         const double t = std::chrono::duration<double>(frame_time(next) - start).count();
-        const std::vector<ChaseLook> looks = stream_.looks(t);
+        std::vector<FootprintWrite> writes = chase_writes(rig_, stream_.fixtures, stream_.looks(t));
+        const std::size_t footprints = writes.size();
+        if (extras_.writes) std::ranges::move(extras_.writes(t), std::back_inserter(writes));
         bool sent_all = true;
-        for (const FootprintWrite& w : chase_writes(rig_, stream_.fixtures, looks)) {
+        for (std::size_t k = 0; k < writes.size(); ++k) {
+            const FootprintWrite& w = writes[k];
+            if (extras_.sending) extras_.sending(w.universe, w.slot);
             const auto sent = client->write_registers(Client::register_of(w.universe, w.slot), w.values);
             if (sent) {
                 on_answer();
+                if (extras_.accepted) extras_.accepted(w.universe, w.slot);
                 continue;
             }
             if (const auto kind = refusal_of(sent.error().message)) {
                 on_answer();
                 if (stats.refused[*kind]++ == 0)
-                    out.problem("fixture " + std::to_string(rig_.fixtures[w.fixture].number) +
+                    out.problem((k < footprints ? "fixture " + std::to_string(rig_.fixtures[w.fixture].number)
+                                                : "universe " + std::to_string(w.universe) + " slot " +
+                                                      std::to_string(w.slot)) +
                                 " refused: " + sent.error().message);
                 continue;
             }

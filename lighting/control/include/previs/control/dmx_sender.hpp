@@ -21,6 +21,7 @@ struct DmxDestination {
     std::string host;
     int port = 0;                         // 0: the protocol's (6454, 5568)
     std::string interface = "127.0.0.1";  // where multicast goes out
+    std::string source;                   // the IPv4 address sent from; empty: the system's choice
     int priority = kSacnDefaultPriority;  // sACN's per-packet priority
     std::string source_name = "previs console";
 };
@@ -45,16 +46,19 @@ struct DmxSenderStats {
 
 class DmxSender {
 public:
-    // `rig` and `base` (the show's patch and look) outlive the sender.
-    DmxSender(const Rig& rig, std::span<const FixtureState> base, SenderStream stream, DmxDestination destination);
+    // `rig` and `base` (the show's patch and look) outlive the sender. The extras' writes are laid
+    // over the universes the looks give; a universe only they name holds only them.
+    DmxSender(const Rig& rig, std::span<const FixtureState> base, SenderStream stream, DmxDestination destination,
+              StreamExtras extras = {});
 
     // "chase figure8: 4 fixtures (101-104) in universe 1 at 44 Hz over sACN to 239.255.0.1:5568 (multicast on
     // 127.0.0.1)"
     std::string header() const;
     // Frame n at start + n / 44 s, frames more than one behind skipped; until the stream's
     // duration or `stopped()`. sACN ends each universe's stream with stream-terminated packets,
-    // so that previs drops the source at once rather than after 2.5 s.
-    Result<DmxSenderStats> run(const SenderClock& clock, const std::function<bool()>& stopped) const;
+    // so that previs drops the source at once rather than after 2.5 s. The start is now, or `start`.
+    Result<DmxSenderStats> run(const SenderClock& clock, const std::function<bool()>& stopped,
+                               std::optional<SenderClock::Clock::time_point> start = {}) const;
     // "chase figure8 stopped: 44 frames, 44 packets over sACN, 0 failed"
     std::string summary(const DmxSenderStats& stats) const;
 
@@ -63,6 +67,7 @@ private:
     std::span<const FixtureState> base_;
     SenderStream stream_;
     DmxDestination destination_;
+    StreamExtras extras_;
 };
 
 }  // namespace previs::control

@@ -29,6 +29,16 @@ struct SenderStream {
     double duration_s = 0.0;            // > 0: stop then; else run until stopped
 };
 
+// What a benchmark adds to a stream, each part optional: writes of its own after the looks'
+// footprints (whole universes, a marker to time them by; their `fixture` is not used), and word
+// of each write or packet just before it goes out and, over Modbus, once the server has accepted
+// it. An Art-Net or sACN packet is a whole universe, its word slot 1; a stream's end is no frame's.
+struct StreamExtras {
+    std::function<std::vector<FootprintWrite>(double t)> writes;
+    std::function<void(int universe, int slot)> sending;
+    std::function<void(int universe, int slot)> accepted;  // Modbus only
+};
+
 // The refusals counted, by the Modbus exception the server answered with; the last is every
 // other exception.
 inline constexpr std::size_t kRefusalKinds = 4;
@@ -66,15 +76,17 @@ struct SenderOutput {
 class Sender {
 public:
     // `rig` (the show's patch) outlives the sender.
-    Sender(const Rig& rig, SenderStream stream, std::string host, int port);
+    Sender(const Rig& rig, SenderStream stream, std::string host, int port, StreamExtras extras = {});
 
     // "chase figure8: 4 fixtures (101-104) in universe 1 at 44 Hz to HOST:PORT"
     std::string header() const;
     // Frame n goes out at start + n / 44 s whatever the previous ones took; a frame that falls
     // more than one behind (a stalled server) is skipped, never sent in a burst. Away from the
     // server the frames stand still but the clock does not: both end the stream. Runs until the
-    // stream's duration has passed or `stopped()`.
-    SenderStats run(const SenderClock& clock, const SenderOutput& out, const std::function<bool()>& stopped) const;
+    // stream's duration has passed or `stopped()`. The start is now, or `start` (a bench's
+    // consoles keep their block's schedule however late their threads woke; connected already).
+    SenderStats run(const SenderClock& clock, const SenderOutput& out, const std::function<bool()>& stopped,
+                    std::optional<SenderClock::Clock::time_point> start = {}) const;
     // "chase figure8 stopped: 44 frames, 176 requests, 0 refused (0 illegal data address, ...), 0 reconnects"
     std::string summary(const SenderStats& stats) const;
     // "HOST:PORT"
@@ -83,6 +95,7 @@ public:
 private:
     const Rig& rig_;
     SenderStream stream_;
+    StreamExtras extras_;
     std::string host_;
     int port_;
     std::string where_;
