@@ -7,12 +7,111 @@ namespace previs {
 
 namespace {
 
-constexpr std::array<std::string_view, kParamCount> kNames{
-    "Pan", "Tilt", "Zoom", "Dimmer", "Color",
-    "Gobo1", "Gobo1Pos", "Gobo2", "Gobo2Pos", "Prism1", "Prism1Pos",
-    "Focus1", "Iris", "Frost1", "Shutter1",
-    "Haze1", "Fan1",
-};
+glm::vec2 pan_travel(const FixtureType& t) { return glm::vec2(-0.5f, 0.5f) * t.pan_range_deg; }
+glm::vec2 tilt_travel(const FixtureType& t) { return glm::vec2(-0.5f, 0.5f) * t.tilt_range_deg; }
+glm::vec2 zoom_travel(const FixtureType& t) { return {t.zoom_min_deg, t.zoom_max_deg}; }
+glm::vec2 unit_level(const FixtureType&) { return {0.0f, 1.0f}; }
+
+using enum ParamGroup;
+using enum Blend;
+
+// In the enum's order: param_traits indexes it. Each field is a generic lambda, so that one
+// accessor reads a const state and writes a mutable one.
+constexpr std::array<ParamTraits, kParamCount> kParams{{
+    {.name = "Pan", .group = position, .blend = degrees, .range = pan_travel,
+     .attribute = Attribute::Pan,
+     .value = [](auto& s) -> auto& { return s.pan_deg; }},
+    {.name = "Tilt", .group = position, .blend = degrees, .range = tilt_travel,
+     .attribute = Attribute::Tilt,
+     .value = [](auto& s) -> auto& { return s.tilt_deg; }},
+    {.name = "Zoom", .group = beam, .blend = degrees, .range = zoom_travel,
+     .attribute = Attribute::Zoom,
+     .value = [](auto& s) -> auto& { return s.zoom_deg; }},
+    {.name = "Dimmer", .group = intensity, .blend = level, .range = unit_level,
+     .attribute = Attribute::Dimmer,
+     .value = [](auto& s) -> auto& { return s.dimmer; }},
+    {.name = "Color", .group = color, .blend = rgb, .wheel = TypeWheel::color,
+     .attribute = Attribute::Color1,
+     .slot = [](auto& s) -> auto& { return s.color_slot; },
+     .rgb = [](auto& s) -> auto& { return s.color; }},
+    {.name = "Gobo1", .group = beam, .blend = slot, .wheel = TypeWheel::gobo1,
+     .attribute = Attribute::Gobo1,
+     .rate = [](auto& s) -> auto& { return s.gobos[0].shake_hz; },
+     .slot = [](auto& s) -> auto& { return s.gobos[0].slot; }},
+    {.name = "Gobo1Pos", .group = beam, .blend = rotation, .wheel = TypeWheel::gobo1,
+     .attribute = Attribute::Gobo1PosRotate,
+     .value = [](auto& s) -> auto& { return s.gobos[0].rotation_deg; },
+     .rate = [](auto& s) -> auto& { return s.gobos[0].spin_rpm; }},
+    {.name = "Gobo2", .group = beam, .blend = slot, .wheel = TypeWheel::gobo2,
+     .attribute = Attribute::Gobo2,
+     .rate = [](auto& s) -> auto& { return s.gobos[1].shake_hz; },
+     .slot = [](auto& s) -> auto& { return s.gobos[1].slot; }},
+    {.name = "Gobo2Pos", .group = beam, .blend = rotation, .wheel = TypeWheel::gobo2,
+     .attribute = Attribute::Gobo2PosRotate,
+     .value = [](auto& s) -> auto& { return s.gobos[1].rotation_deg; },
+     .rate = [](auto& s) -> auto& { return s.gobos[1].spin_rpm; }},
+    {.name = "Prism1", .group = beam, .blend = slot, .wheel = TypeWheel::prism,
+     .attribute = Attribute::Prism1,
+     .slot = [](auto& s) -> auto& { return s.prism_slot; }},
+    {.name = "Prism1Pos", .group = beam, .blend = rotation, .wheel = TypeWheel::prism,
+     .attribute = Attribute::Prism1PosRotate,
+     .value = [](auto& s) -> auto& { return s.prism_rotation_deg; },
+     .rate = [](auto& s) -> auto& { return s.prism_spin_rpm; }},
+    {.name = "Focus1", .group = beam, .blend = level, .range = unit_level,
+     .attribute = Attribute::Focus1,
+     .value = [](auto& s) -> auto& { return s.focus; }},
+    {.name = "Iris", .group = beam, .blend = level, .range = unit_level,
+     .attribute = Attribute::Iris,
+     .value = [](auto& s) -> auto& { return s.iris; }},
+    {.name = "Frost1", .group = beam, .blend = level, .range = unit_level,
+     .attribute = Attribute::Frost1,
+     .value = [](auto& s) -> auto& { return s.frost; }},
+    {.name = "Shutter1", .group = intensity, .blend = shutter,
+     .attribute = Attribute::Shutter1,
+     .rate = [](auto& s) -> auto& { return s.strobe_hz; },
+     .mode = [](auto& s) -> auto& { return s.shutter; }},
+    {.name = "Haze1", .group = intensity, .blend = level, .range = unit_level,
+     .attribute = Attribute::Haze1, .hazer_only = true,
+     .value = [](auto& s) -> auto& { return s.haze_output; }},
+    {.name = "Fan1", .group = intensity, .blend = level, .range = unit_level,
+     .attribute = Attribute::Fan1, .hazer_only = true,
+     .value = [](auto& s) -> auto& { return s.fan; }},
+}};
+
+// The fields each blend needs, which the cue file and fades rely on.
+constexpr bool fits_blend(const ParamTraits& t) {
+    switch (t.blend) {
+        case degrees:
+        case level: return t.range && t.value && !t.rate && !t.slot && !t.rgb && !t.mode;
+        case rgb: return t.rgb && t.slot && t.wheel != TypeWheel::none && !t.value && !t.rate;
+        case slot: return t.slot && t.wheel != TypeWheel::none && !t.value && !t.rgb && !t.mode;
+        case rotation: return t.value && t.rate && t.wheel != TypeWheel::none && !t.slot;
+        case shutter: return t.mode && t.rate && !t.value && !t.slot && !t.rgb;
+    }
+    return false;
+}
+constexpr bool table_fits() {
+    for (const ParamTraits& t : kParams)
+        if (t.name.empty() || !fits_blend(t)) return false;
+    return true;
+}
+static_assert(table_fits());
+
+template <typename F>
+void for_each_field(const ParamTraits& t, F&& f) {
+    f(t.value);
+    f(t.rate);
+    f(t.slot);
+    f(t.rgb);
+    f(t.mode);
+}
+
+// The parameter a channel of attribute `a` is named for, if any.
+const ParamTraits* driven_by(Attribute a) {
+    for (const ParamTraits& t : kParams)
+        if (t.attribute == a) return &t;
+    return nullptr;
+}
 
 bool has_spin(const DmxChannel& c) {
     for (const DmxRange& r : c.ranges)
@@ -22,97 +121,45 @@ bool has_spin(const DmxChannel& c) {
 
 }  // namespace
 
-std::string_view param_name(Param p) { return kNames[static_cast<std::size_t>(p)]; }
+const ParamTraits& param_traits(Param p) { return kParams[static_cast<std::size_t>(p)]; }
 
 std::optional<Param> parse_param(std::string_view name) {
     for (std::size_t i = 0; i < kParamCount; ++i)
-        if (kNames[i] == name) return static_cast<Param>(i);
+        if (kParams[i].name == name) return static_cast<Param>(i);
     return std::nullopt;
 }
 
-ParamGroup param_group(Param p) {
-    switch (p) {
-        case Param::Pan:
-        case Param::Tilt: return ParamGroup::position;
-        case Param::Color: return ParamGroup::color;
-        case Param::Dimmer:
-        case Param::Shutter1:
-        case Param::Haze1:
-        case Param::Fan1: return ParamGroup::intensity;
-        default: return ParamGroup::beam;
+const Wheel* type_wheel(const FixtureType& type, TypeWheel w) {
+    switch (w) {
+        case TypeWheel::none: return nullptr;
+        case TypeWheel::color: return type.color_wheel ? &*type.color_wheel : nullptr;
+        case TypeWheel::gobo1: return !type.gobo_wheels.empty() ? &type.gobo_wheels[0] : nullptr;
+        case TypeWheel::gobo2: return type.gobo_wheels.size() > 1 ? &type.gobo_wheels[1] : nullptr;
+        case TypeWheel::prism: return type.prism_wheel ? &*type.prism_wheel : nullptr;
     }
+    return nullptr;
 }
 
 void copy_param(Param p, const FixtureState& from, FixtureState& to) {
-    switch (p) {
-        case Param::Pan: to.pan_deg = from.pan_deg; break;
-        case Param::Tilt: to.tilt_deg = from.tilt_deg; break;
-        case Param::Zoom: to.zoom_deg = from.zoom_deg; break;
-        case Param::Dimmer: to.dimmer = from.dimmer; break;
-        case Param::Color:
-            to.color = from.color;
-            to.color_slot = from.color_slot;
-            break;
-        case Param::Gobo1:
-        case Param::Gobo2: {
-            const std::size_t w = p == Param::Gobo1 ? 0 : 1;
-            to.gobos[w].slot = from.gobos[w].slot;
-            to.gobos[w].shake_hz = from.gobos[w].shake_hz;
-            break;
-        }
-        case Param::Gobo1Pos:
-        case Param::Gobo2Pos: {
-            const std::size_t w = p == Param::Gobo1Pos ? 0 : 1;
-            to.gobos[w].rotation_deg = from.gobos[w].rotation_deg;
-            to.gobos[w].spin_rpm = from.gobos[w].spin_rpm;
-            break;
-        }
-        case Param::Prism1: to.prism_slot = from.prism_slot; break;
-        case Param::Prism1Pos:
-            to.prism_rotation_deg = from.prism_rotation_deg;
-            to.prism_spin_rpm = from.prism_spin_rpm;
-            break;
-        case Param::Focus1: to.focus = from.focus; break;
-        case Param::Iris: to.iris = from.iris; break;
-        case Param::Frost1: to.frost = from.frost; break;
-        case Param::Shutter1:
-            to.shutter = from.shutter;
-            to.strobe_hz = from.strobe_hz;
-            break;
-        case Param::Haze1: to.haze_output = from.haze_output; break;
-        case Param::Fan1: to.fan = from.fan; break;
-    }
+    for_each_field(param_traits(p), [&](const auto& field) {
+        if (field) field(to) = field(from);
+    });
 }
 
 bool same_param(Param p, const FixtureState& a, const FixtureState& b) {
-    const auto wheel = [](Param q) { return q == Param::Gobo1 || q == Param::Gobo1Pos ? 0u : 1u; };
-    switch (p) {
-        case Param::Pan: return a.pan_deg == b.pan_deg;
-        case Param::Tilt: return a.tilt_deg == b.tilt_deg;
-        case Param::Zoom: return a.zoom_deg == b.zoom_deg;
-        case Param::Dimmer: return a.dimmer == b.dimmer;
-        case Param::Color: return a.color == b.color && a.color_slot == b.color_slot;
-        case Param::Gobo1:
-        case Param::Gobo2: {
-            const GoboState &g = a.gobos[wheel(p)], &h = b.gobos[wheel(p)];
-            return g.slot == h.slot && g.shake_hz == h.shake_hz;
-        }
-        case Param::Gobo1Pos:
-        case Param::Gobo2Pos: {
-            const GoboState &g = a.gobos[wheel(p)], &h = b.gobos[wheel(p)];
-            return g.rotation_deg == h.rotation_deg && g.spin_rpm == h.spin_rpm;
-        }
-        case Param::Prism1: return a.prism_slot == b.prism_slot;
-        case Param::Prism1Pos:
-            return a.prism_rotation_deg == b.prism_rotation_deg && a.prism_spin_rpm == b.prism_spin_rpm;
-        case Param::Focus1: return a.focus == b.focus;
-        case Param::Iris: return a.iris == b.iris;
-        case Param::Frost1: return a.frost == b.frost;
-        case Param::Shutter1: return a.shutter == b.shutter && a.strobe_hz == b.strobe_hz;
-        case Param::Haze1: return a.haze_output == b.haze_output;
-        case Param::Fan1: return a.fan == b.fan;
-    }
-    return true;
+    bool same = true;
+    for_each_field(param_traits(p), [&](const auto& field) { same = same && (!field || field(a) == field(b)); });
+    return same;
+}
+
+const Wheel* selected_wheel(const FixtureType& type, Attribute a) {
+    const ParamTraits* t = driven_by(a);
+    return t && t->slot ? type_wheel(type, t->wheel) : nullptr;
+}
+
+TypeWheel attribute_wheel(Attribute a) {
+    const ParamTraits* t = driven_by(a);
+    return t ? t->wheel : TypeWheel::none;
 }
 
 ParamSet mode_params(const DmxMode& mode) {
