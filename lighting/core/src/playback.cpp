@@ -59,7 +59,6 @@
 #include <array>
 #include <bit>
 #include <cassert>
-#include <cstdint>
 #include <limits>
 
 namespace previs {
@@ -177,63 +176,24 @@ Step step_at(Timing timing, double start_s, double t) {
 // complete fade is its target and evaluation may start from a settled transition.
 float mix(float a, float b, float p) { return (1.0f - p) * a + p * b; }
 
+// Numbers interpolate and slots and modes snap, unless the param snaps as a whole (its rate with
+// its slot or mode).
 void blend(Param param, const FixtureState& to, Step s, FixtureState& out) {
     if (!s.started) return;
-    const float p = s.p;
-    switch (param) {
-        case Param::Pan: out.pan_deg = mix(out.pan_deg, to.pan_deg, p); break;
-        case Param::Tilt: out.tilt_deg = mix(out.tilt_deg, to.tilt_deg, p); break;
-        case Param::Zoom: out.zoom_deg = mix(out.zoom_deg, to.zoom_deg, p); break;
-        case Param::Dimmer: out.dimmer = mix(out.dimmer, to.dimmer, p); break;
-        case Param::Color:
-            for (int i = 0; i < 3; ++i) out.color[i] = mix(out.color[i], to.color[i], p);
-            out.color_slot = to.color_slot;
-            break;
-        case Param::Gobo1:
-        case Param::Gobo2: {
-            const std::size_t w = param == Param::Gobo1 ? 0 : 1;
-            out.gobos[w].slot = to.gobos[w].slot;
-            out.gobos[w].shake_hz = to.gobos[w].shake_hz;
-            break;
-        }
-        case Param::Gobo1Pos:
-        case Param::Gobo2Pos: {
-            const std::size_t w = param == Param::Gobo1Pos ? 0 : 1;
-            out.gobos[w].rotation_deg = mix(out.gobos[w].rotation_deg, to.gobos[w].rotation_deg, p);
-            out.gobos[w].spin_rpm = mix(out.gobos[w].spin_rpm, to.gobos[w].spin_rpm, p);
-            break;
-        }
-        case Param::Prism1: out.prism_slot = to.prism_slot; break;
-        case Param::Prism1Pos:
-            out.prism_rotation_deg = mix(out.prism_rotation_deg, to.prism_rotation_deg, p);
-            out.prism_spin_rpm = mix(out.prism_spin_rpm, to.prism_spin_rpm, p);
-            break;
-        case Param::Focus1: out.focus = mix(out.focus, to.focus, p); break;
-        case Param::Iris: out.iris = mix(out.iris, to.iris, p); break;
-        case Param::Frost1: out.frost = mix(out.frost, to.frost, p); break;
-        case Param::Shutter1:
-            out.shutter = to.shutter;
-            out.strobe_hz = to.strobe_hz;
-            break;
-        case Param::Haze1: out.haze_output = mix(out.haze_output, to.haze_output, p); break;
-        case Param::Fan1: out.fan = mix(out.fan, to.fan, p); break;
-    }
+    const ParamTraits& t = param_traits(param);
+    if (snaps(t.blend)) return copy_param(param, to, out);
+    for (const Field<float>& f : {t.value, t.rate})
+        if (f) f(out) = mix(f(out), f(to), s.p);
+    if (t.rgb)
+        for (int i = 0; i < 3; ++i) t.rgb(out)[i] = mix(t.rgb(out)[i], t.rgb(to)[i], s.p);
+    if (t.slot) t.slot(out) = t.slot(to);
+    if (t.mode) t.mode(out) = t.mode(to);
 }
 
 template <typename F>
 void for_each_param(ParamSet set, F&& f) {
     for (unsigned long bits = set.to_ulong(); bits != 0; bits &= bits - 1)
         f(static_cast<Param>(std::countr_zero(bits)));
-}
-
-// param_group() as a table: it is asked for every changed param of every fixture and step.
-const std::array<std::uint8_t, kParamCount>& group_table() {
-    static const std::array<std::uint8_t, kParamCount> table = [] {
-        std::array<std::uint8_t, kParamCount> t{};
-        for (std::size_t p = 0; p < kParamCount; ++p) t[p] = static_cast<std::uint8_t>(param_group(Param(p)));
-        return t;
-    }();
-    return table;
 }
 
 // A transition of the evaluated window, with everything that does not depend on the fixture.
@@ -298,7 +258,6 @@ PlaybackState evaluate_playback(const CueList& list, std::span<const PlaybackEve
     const std::size_t stepped = settled ? 1 : 0;
     std::vector<FixtureLook> looks(cues.size());
     std::vector<ParamSet> moved_anywhere(cues.size());  // per cue: for the running cues' durations
-    const std::array<std::uint8_t, kParamCount>& groups = group_table();
     for (std::size_t f = 0; f < base.size(); ++f) {
         fixture_looks(list, cues, f, base[f], looks);
         if (list.move_in_black)
@@ -324,7 +283,7 @@ PlaybackState evaluate_playback(const CueList& list, std::span<const PlaybackEve
                 if (same_param(p, target.values, prev->values)) changed.reset(static_cast<std::size_t>(p));
             });
             for_each_param(changed, [&](Param p) {
-                const std::size_t g = groups[static_cast<std::size_t>(p)];
+                const auto g = static_cast<std::size_t>(param_group(p));
                 const bool moved = target.moved_in_black.test(static_cast<std::size_t>(p));
                 blend(p, target.values, window[w].steps[g][moved], out);
             });
