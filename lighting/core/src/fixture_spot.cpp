@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "previs/core/dmx.hpp"
+#include "previs/core/param.hpp"
 
 namespace previs {
 
@@ -35,17 +36,16 @@ float gobo_rotation(const GoboState& g, double time_s) {
     return wrap_degrees(deg);
 }
 
-// The wheel's slot, or null for an open slot (0) or a missing wheel. A slot past the wheel is a
-// bug in whoever set the state; shown open.
-const WheelSlot* wheel_slot(const Wheel* wheel, int slot) {
+// The slot that `p` selects on its wheel, or null for an open slot (0) or a missing wheel. A slot
+// past the wheel is a bug in whoever set the state; shown open.
+const WheelSlot* selected_slot(const FixtureType& type, Param p, const FixtureState& state) {
+    const ParamTraits& t = param_traits(p);
+    const Wheel* wheel = type_wheel(type, t.wheel);
+    const int slot = t.slot(state);
     if (!wheel || slot == 0) return nullptr;
     assert(slot > 0 && std::size_t(slot) < wheel->slots.size());
     if (slot < 0 || std::size_t(slot) >= wheel->slots.size()) return nullptr;
     return &wheel->slots[std::size_t(slot)];
-}
-
-const Wheel* gobo_wheel(const FixtureType& type, std::size_t i) {
-    return i < type.gobo_wheels.size() ? &type.gobo_wheels[i] : nullptr;
 }
 
 }  // namespace
@@ -108,15 +108,15 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
                                                      shutter_transmission(state.shutter, state.strobe_hz, time_s, exposure_s)
                                                : 0.0f;
 
-    const WheelSlot* g1 = wheel_slot(gobo_wheel(type, 0), state.gobos[0].slot);
+    const WheelSlot* g1 = selected_slot(type, Param::Gobo1, state);
     s.gobo = g1 && !g1->gobo.empty() ? g1->gobo : "open";
     s.gobo_index = index_of(s.gobo);
     s.optics.gobo_rotation_deg = gobo_rotation(state.gobos[0], time_s);
-    if (const WheelSlot* g2 = wheel_slot(gobo_wheel(type, 1), state.gobos[1].slot); g2 && !g2->gobo.empty())
+    if (const WheelSlot* g2 = selected_slot(type, Param::Gobo2, state); g2 && !g2->gobo.empty())
         s.optics.gobo2 = index_of(g2->gobo);
     s.optics.gobo2_rotation_deg = gobo_rotation(state.gobos[1], time_s);
 
-    const WheelSlot* prism = wheel_slot(type.prism_wheel ? &*type.prism_wheel : nullptr, state.prism_slot);
+    const WheelSlot* prism = selected_slot(type, Param::Prism1, state);
     if (prism && prism->facets > 1) {
         s.optics.prism_facets = prism->facets;
         s.optics.prism_linear = prism->linear_prism;
