@@ -61,6 +61,18 @@ struct Target {
     }
 };
 
+// A wheel as messages name it.
+std::string_view wheel_name(TypeWheel w) {
+    switch (w) {
+        case TypeWheel::color: return "colour wheel";
+        case TypeWheel::gobo1: return "first gobo wheel";
+        case TypeWheel::gobo2: return "second gobo wheel";
+        case TypeWheel::prism: return "prism wheel";
+        case TypeWheel::none: break;  // every param with a slot or a rotation has a wheel
+    }
+    return "";
+}
+
 // A wheel slot by its index (0 = open) or its name. `wheel` is null where the type lacks it.
 Result<int> read_slot(const JsonNode& node, const Wheel* wheel, std::string_view wheel_name, const Target& target) {
     if (!wheel) return std::unexpected(target.lacks(node, wheel_name));
@@ -82,56 +94,56 @@ Result<std::pair<float, float>> read_rotation(const JsonNode& node) {
     return std::pair{rotation, spin};
 }
 
-Result<void> read_color(const JsonNode& node, const Target& target, FixtureState& s) {
+Result<void> read_color(const JsonNode& node, const ParamTraits& t, const Target& target, FixtureState& s) {
     const nlohmann::json& v = node.value();
     if (v.is_array()) {
         PREVIS_TRY(rgb, node.as_vec3(kLevels));
-        s.color = rgb;
-        s.color_slot = 0;
+        t.rgb(s) = rgb;
+        t.slot(s) = 0;
         return {};
     }
     if (!v.is_object())
         return std::unexpected(node.error("expected [r, g, b] or {\"wheel\": slot}, got " + describe(v)));
     PREVIS_CHECK(node.expect_object({"wheel", "filter"}));
     if (!node.has("wheel")) return std::unexpected(node.error("missing field \"wheel\""));
-    const Wheel* wheel = target.type.color_wheel ? &*target.type.color_wheel : nullptr;
-    PREVIS_TRY(slot, read_slot(node.child("wheel"), wheel, "colour wheel", target));
-    s.color_slot = slot;
-    s.color = wheel->slots[std::size_t(slot)].color;
+    const Wheel* wheel = type_wheel(target.type, t.wheel);
+    PREVIS_TRY(slot, read_slot(node.child("wheel"), wheel, wheel_name(t.wheel), target));
+    t.slot(s) = slot;
+    t.rgb(s) = wheel->slots[std::size_t(slot)].color;
     if (node.has("filter")) {
         PREVIS_TRY(filter, node.child("filter").as_vec3(kLevels));
-        s.color = filter;
+        t.rgb(s) = filter;
     }
     return {};
 }
 
-Result<void> read_gobo(const JsonNode& node, std::size_t w, const Target& target, GoboState& g) {
-    const Wheel* wheel = w < target.type.gobo_wheels.size() ? &target.type.gobo_wheels[w] : nullptr;
-    const char* wheel_name = w == 0 ? "first gobo wheel" : "second gobo wheel";
-    if (!node.value().is_object()) {
-        PREVIS_TRY(slot, read_slot(node, wheel, wheel_name, target));
-        g.slot = slot;
-        g.shake_hz = 0.0f;
+// A slot; where the param has a shake rate, also {"slot": slot, "shake": Hz}.
+Result<void> read_slot_param(const JsonNode& node, const ParamTraits& t, const Target& target, FixtureState& s) {
+    const Wheel* wheel = type_wheel(target.type, t.wheel);
+    if (!t.rate || !node.value().is_object()) {
+        PREVIS_TRY(slot, read_slot(node, wheel, wheel_name(t.wheel), target));
+        t.slot(s) = slot;
+        if (t.rate) t.rate(s) = 0.0f;
         return {};
     }
     PREVIS_CHECK(node.expect_object({"slot", "shake"}));
     if (!node.has("slot")) return std::unexpected(node.error("missing field \"slot\""));
-    PREVIS_TRY(slot, read_slot(node.child("slot"), wheel, wheel_name, target));
+    PREVIS_TRY(slot, read_slot(node.child("slot"), wheel, wheel_name(t.wheel), target));
     float shake = 0.0f;
     if (node.has("shake")) {
         PREVIS_TRY(hz, node.child("shake").as_number(kRates));
         shake = hz;
     }
-    g.slot = slot;
-    g.shake_hz = shake;
+    t.slot(s) = slot;
+    t.rate(s) = shake;
     return {};
 }
 
-Result<void> read_shutter(const JsonNode& node, FixtureState& s) {
+Result<void> read_shutter(const JsonNode& node, const ParamTraits& t, FixtureState& s) {
     const nlohmann::json& v = node.value();
     if (v == "open" || v == "closed") {
-        s.shutter = v == "open" ? ShutterMode::open : ShutterMode::closed;
-        s.strobe_hz = 0.0f;
+        t.mode(s) = v == "open" ? ShutterMode::open : ShutterMode::closed;
+        t.rate(s) = 0.0f;
         return {};
     }
     if (!v.is_object())
@@ -140,85 +152,33 @@ Result<void> read_shutter(const JsonNode& node, FixtureState& s) {
     if (!node.has("strobe")) return std::unexpected(node.error("missing field \"strobe\""));
     const JsonNode strobe = node.child("strobe");
     PREVIS_TRY(hz, strobe.as_number(Range::above(0, 100)));
-    s.shutter = ShutterMode::strobe;
-    s.strobe_hz = hz;
+    t.mode(s) = ShutterMode::strobe;
+    t.rate(s) = hz;
     return {};
 }
 
 // One attribute's value into `s`, in FixtureState's units, within the fixture type's ranges.
 Result<void> read_param(Param p, const JsonNode& node, const Target& target, FixtureState& s) {
-    const FixtureType& type = target.type;
-    switch (p) {
-        case Param::Pan: {
-            const float half = 0.5f * type.pan_range_deg;
-            PREVIS_TRY(pan, node.as_number(Range::closed(-half, half)));
-            s.pan_deg = pan;
+    const ParamTraits& t = param_traits(p);
+    switch (t.blend) {
+        case Blend::degrees:
+        case Blend::level: {
+            if (t.hazer_only && !(target.type.haze_percent > 0.0f)) return std::unexpected(target.not_a_hazer(node));
+            const glm::vec2 range = t.range(target.type);
+            PREVIS_TRY(value, node.as_number(Range::closed(range.x, range.y)));
+            t.value(s) = value;
             return {};
         }
-        case Param::Tilt: {
-            const float half = 0.5f * type.tilt_range_deg;
-            PREVIS_TRY(tilt, node.as_number(Range::closed(-half, half)));
-            s.tilt_deg = tilt;
-            return {};
-        }
-        case Param::Zoom: {
-            PREVIS_TRY(zoom, node.as_number(Range::closed(type.zoom_min_deg, type.zoom_max_deg)));
-            s.zoom_deg = zoom;
-            return {};
-        }
-        case Param::Dimmer: {
-            PREVIS_TRY(dimmer, node.as_number(kLevels));
-            s.dimmer = dimmer;
-            return {};
-        }
-        case Param::Focus1: {
-            PREVIS_TRY(focus, node.as_number(kLevels));
-            s.focus = focus;
-            return {};
-        }
-        case Param::Iris: {
-            PREVIS_TRY(iris, node.as_number(kLevels));
-            s.iris = iris;
-            return {};
-        }
-        case Param::Frost1: {
-            PREVIS_TRY(frost, node.as_number(kLevels));
-            s.frost = frost;
-            return {};
-        }
-        case Param::Color: return read_color(node, target, s);
-        case Param::Gobo1: return read_gobo(node, 0, target, s.gobos[0]);
-        case Param::Gobo2: return read_gobo(node, 1, target, s.gobos[1]);
-        case Param::Gobo1Pos:
-        case Param::Gobo2Pos: {
-            const std::size_t w = p == Param::Gobo1Pos ? 0 : 1;
-            if (w >= type.gobo_wheels.size())
-                return std::unexpected(target.lacks(node, w == 0 ? "first gobo wheel" : "second gobo wheel"));
+        case Blend::rgb: return read_color(node, t, target, s);
+        case Blend::slot: return read_slot_param(node, t, target, s);
+        case Blend::rotation: {
+            if (!type_wheel(target.type, t.wheel)) return std::unexpected(target.lacks(node, wheel_name(t.wheel)));
             PREVIS_TRY(rotation, read_rotation(node));
-            s.gobos[w].rotation_deg = rotation.first;
-            s.gobos[w].spin_rpm = rotation.second;
+            t.value(s) = rotation.first;
+            t.rate(s) = rotation.second;
             return {};
         }
-        case Param::Prism1: {
-            PREVIS_TRY(slot, read_slot(node, type.prism_wheel ? &*type.prism_wheel : nullptr, "prism wheel", target));
-            s.prism_slot = slot;
-            return {};
-        }
-        case Param::Prism1Pos: {
-            if (!type.prism_wheel) return std::unexpected(target.lacks(node, "prism wheel"));
-            PREVIS_TRY(rotation, read_rotation(node));
-            s.prism_rotation_deg = rotation.first;
-            s.prism_spin_rpm = rotation.second;
-            return {};
-        }
-        case Param::Shutter1: return read_shutter(node, s);
-        case Param::Haze1:
-        case Param::Fan1: {
-            if (!(type.haze_percent > 0.0f)) return std::unexpected(target.not_a_hazer(node));
-            PREVIS_TRY(level, node.as_number(kLevels));
-            (p == Param::Haze1 ? s.haze_output : s.fan) = level;
-            return {};
-        }
+        case Blend::shutter: return read_shutter(node, t, s);
     }
     return {};
 }
@@ -343,45 +303,32 @@ Ordered rotation_json(float rotation_deg, float spin_rpm) {
 }
 
 Ordered param_json(Param p, const FixtureState& s, const FixtureType& type) {
-    switch (p) {
-        case Param::Pan: return number(s.pan_deg);
-        case Param::Tilt: return number(s.tilt_deg);
-        case Param::Zoom: return number(s.zoom_deg);
-        case Param::Dimmer: return number(s.dimmer);
-        case Param::Focus1: return number(s.focus);
-        case Param::Iris: return number(s.iris);
-        case Param::Frost1: return number(s.frost);
-        case Param::Color: {
-            if (s.color_slot == 0) return vec3_json(s.color);
-            Ordered color{{"wheel", s.color_slot}};
+    const ParamTraits& t = param_traits(p);
+    switch (t.blend) {
+        case Blend::degrees:
+        case Blend::level: return number(t.value(s));
+        case Blend::rgb: {
+            const int slot = t.slot(s);
+            if (slot == 0) return vec3_json(t.rgb(s));
+            Ordered color{{"wheel", slot}};
             // The slot's own colour is implied; CMY or CTO on top of it is written out.
-            const bool plain = type.color_wheel && std::size_t(s.color_slot) < type.color_wheel->slots.size() &&
-                               type.color_wheel->slots[std::size_t(s.color_slot)].color == s.color;
-            if (!plain) color["filter"] = vec3_json(s.color);
+            const Wheel* wheel = type_wheel(type, t.wheel);
+            const bool plain = wheel && std::size_t(slot) < wheel->slots.size() &&
+                               wheel->slots[std::size_t(slot)].color == t.rgb(s);
+            if (!plain) color["filter"] = vec3_json(t.rgb(s));
             return color;
         }
-        case Param::Gobo1:
-        case Param::Gobo2: {
-            const GoboState& g = s.gobos[p == Param::Gobo1 ? 0 : 1];
-            if (g.shake_hz == 0.0f) return g.slot;
-            return Ordered{{"slot", g.slot}, {"shake", number(g.shake_hz)}};
-        }
-        case Param::Gobo1Pos:
-        case Param::Gobo2Pos: {
-            const GoboState& g = s.gobos[p == Param::Gobo1Pos ? 0 : 1];
-            return rotation_json(g.rotation_deg, g.spin_rpm);
-        }
-        case Param::Prism1: return s.prism_slot;
-        case Param::Prism1Pos: return rotation_json(s.prism_rotation_deg, s.prism_spin_rpm);
-        case Param::Shutter1:
-            switch (s.shutter) {
+        case Blend::slot:
+            if (!t.rate || t.rate(s) == 0.0f) return t.slot(s);
+            return Ordered{{"slot", t.slot(s)}, {"shake", number(t.rate(s))}};
+        case Blend::rotation: return rotation_json(t.value(s), t.rate(s));
+        case Blend::shutter:
+            switch (t.mode(s)) {
                 case ShutterMode::open: return "open";
                 case ShutterMode::closed: return "closed";
-                case ShutterMode::strobe: return Ordered{{"strobe", number(s.strobe_hz)}};
+                case ShutterMode::strobe: return Ordered{{"strobe", number(t.rate(s))}};
             }
             break;
-        case Param::Haze1: return number(s.haze_output);
-        case Param::Fan1: return number(s.fan);
     }
     return nullptr;
 }
