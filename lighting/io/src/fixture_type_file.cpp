@@ -13,6 +13,7 @@
 #include "json_reader.hpp"
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/dmx.hpp"
+#include "previs/core/param.hpp"
 #include "previs/io/gdtf_file.hpp"
 #include "previs/io/gobo_file.hpp"
 #include "previs/io/qxf_file.hpp"
@@ -160,25 +161,16 @@ struct WheelRef {
 };
 
 std::optional<WheelRef> wheel_of(Attribute a, const FixtureType& type) {
-    auto gobo = [&](std::size_t i) {
-        return WheelRef{i < type.gobo_wheels.size() ? &type.gobo_wheels[i] : nullptr,
-                        "gobo_wheels[" + std::to_string(i) + "]"};
-    };
-    switch (a) {
-        case Attribute::Color1:
-            return WheelRef{type.color_wheel ? &*type.color_wheel : nullptr, "color.wheel"};
-        case Attribute::Gobo1:
-        case Attribute::Gobo1PosRotate:
-            return gobo(0);
-        case Attribute::Gobo2:
-        case Attribute::Gobo2PosRotate:
-            return gobo(1);
-        case Attribute::Prism1:
-        case Attribute::Prism1PosRotate:
-            return WheelRef{type.prism_wheel ? &*type.prism_wheel : nullptr, "prism_wheel"};
-        default:
-            return std::nullopt;
+    const TypeWheel w = attribute_wheel(a);
+    const Wheel* wheel = type_wheel(type, w);
+    switch (w) {
+        case TypeWheel::none: return std::nullopt;
+        case TypeWheel::color: return WheelRef{wheel, "color.wheel"};
+        case TypeWheel::gobo1: return WheelRef{wheel, "gobo_wheels[0]"};
+        case TypeWheel::gobo2: return WheelRef{wheel, "gobo_wheels[1]"};
+        case TypeWheel::prism: return WheelRef{wheel, "prism_wheel"};
     }
+    return std::nullopt;
 }
 
 // What a range's `physical` values may be: the type's own travel for Pan, Tilt and Zoom (so that a

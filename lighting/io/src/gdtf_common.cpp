@@ -159,16 +159,6 @@ std::string cie_color_text(const glm::vec3& linear_rgb) {
     return number_text(xyz.x / sum) + "," + number_text(xyz.y / sum) + "," + number_text(xyz.y * 100.0);
 }
 
-const Wheel* selected_wheel(const FixtureType& type, Attribute a) {
-    switch (a) {
-        case Attribute::Color1: return type.color_wheel ? &*type.color_wheel : nullptr;
-        case Attribute::Gobo1: return !type.gobo_wheels.empty() ? &type.gobo_wheels[0] : nullptr;
-        case Attribute::Gobo2: return type.gobo_wheels.size() > 1 ? &type.gobo_wheels[1] : nullptr;
-        case Attribute::Prism1: return type.prism_wheel ? &*type.prism_wheel : nullptr;
-        default: return nullptr;
-    }
-}
-
 void Losses::add(const std::string& kind, const std::string& what) {
     auto& list = by_kind_[kind];
     if (std::find(list.begin(), list.end(), what) == list.end()) list.push_back(what);

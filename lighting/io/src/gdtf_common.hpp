@@ -33,9 +33,6 @@ std::optional<glm::mat3> parse_rotation(std::string_view text);
 std::optional<glm::vec3> parse_cie_color(std::string_view text);
 std::string cie_color_text(const glm::vec3& linear_rgb);
 
-// The wheel a channel of `a` selects slots of (Color1, Gobo1, Gobo2, Prism1), or null.
-const Wheel* selected_wheel(const FixtureType& type, Attribute a);
-
 // What a read could not map, by kind: "channels not modelled (3): Control1, NoFeature, Macro".
 class Losses {
 public:

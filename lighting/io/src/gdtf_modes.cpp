@@ -13,6 +13,7 @@
 #include "input.hpp"
 #include "json_reader.hpp"
 #include "previs/core/dmx.hpp"
+#include "previs/core/param.hpp"
 
 namespace previs::io::gdtf {
 

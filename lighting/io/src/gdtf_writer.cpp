@@ -12,6 +12,7 @@
 
 #include "gdtf_common.hpp"
 #include "input.hpp"
+#include "previs/core/param.hpp"
 #include "previs/io/gdtf_file.hpp"
 #include "previs/io/image_file.hpp"
 #include "zip_archive.hpp"
@@ -23,7 +24,6 @@ namespace {
 using gdtf::cie_color_text;
 using gdtf::dmx_value_text;
 using gdtf::matrix_text;
-using gdtf::selected_wheel;
 
 std::string number(double v) {
     std::ostringstream out;
