@@ -1,7 +1,8 @@
 #include "previs/core/param.hpp"
 
 #include <array>
-#include <cassert>
+#include <type_traits>
+#include <utility>
 
 namespace previs {
 
@@ -12,71 +13,77 @@ glm::vec2 tilt_travel(const FixtureType& t) { return glm::vec2(-0.5f, 0.5f) * t.
 glm::vec2 zoom_travel(const FixtureType& t) { return {t.zoom_min_deg, t.zoom_max_deg}; }
 glm::vec2 unit_level(const FixtureType&) { return {0.0f, 1.0f}; }
 
+template <typename T>
+constexpr Field<T> gobo(std::size_t wheel, T GoboState::*member) { return {wheel, member}; }
+
 using enum ParamGroup;
 using enum Blend;
 
-// In the enum's order: param_traits indexes it. Each field is a generic lambda, so that one
-// accessor reads a const state and writes a mutable one.
+}  // namespace
+
+// In the enum's order: param_traits indexes it.
 constexpr std::array<ParamTraits, kParamCount> kParams{{
     {.name = "Pan", .group = position, .blend = degrees, .range = pan_travel,
      .attribute = Attribute::Pan,
-     .value = [](auto& s) -> auto& { return s.pan_deg; }},
+     .value = &FixtureState::pan_deg},
     {.name = "Tilt", .group = position, .blend = degrees, .range = tilt_travel,
      .attribute = Attribute::Tilt,
-     .value = [](auto& s) -> auto& { return s.tilt_deg; }},
+     .value = &FixtureState::tilt_deg},
     {.name = "Zoom", .group = beam, .blend = degrees, .range = zoom_travel,
      .attribute = Attribute::Zoom,
-     .value = [](auto& s) -> auto& { return s.zoom_deg; }},
+     .value = &FixtureState::zoom_deg},
     {.name = "Dimmer", .group = intensity, .blend = level, .range = unit_level,
      .attribute = Attribute::Dimmer,
-     .value = [](auto& s) -> auto& { return s.dimmer; }},
+     .value = &FixtureState::dimmer},
     {.name = "Color", .group = color, .blend = rgb, .wheel = TypeWheel::color,
      .attribute = Attribute::Color1,
-     .slot = [](auto& s) -> auto& { return s.color_slot; },
-     .rgb = [](auto& s) -> auto& { return s.color; }},
+     .slot = &FixtureState::color_slot,
+     .rgb = &FixtureState::color},
     {.name = "Gobo1", .group = beam, .blend = slot, .wheel = TypeWheel::gobo1,
      .attribute = Attribute::Gobo1,
-     .rate = [](auto& s) -> auto& { return s.gobos[0].shake_hz; },
-     .slot = [](auto& s) -> auto& { return s.gobos[0].slot; }},
+     .rate = gobo(0, &GoboState::shake_hz),
+     .slot = gobo(0, &GoboState::slot)},
     {.name = "Gobo1Pos", .group = beam, .blend = rotation, .wheel = TypeWheel::gobo1,
      .attribute = Attribute::Gobo1PosRotate,
-     .value = [](auto& s) -> auto& { return s.gobos[0].rotation_deg; },
-     .rate = [](auto& s) -> auto& { return s.gobos[0].spin_rpm; }},
+     .value = gobo(0, &GoboState::rotation_deg),
+     .rate = gobo(0, &GoboState::spin_rpm)},
     {.name = "Gobo2", .group = beam, .blend = slot, .wheel = TypeWheel::gobo2,
      .attribute = Attribute::Gobo2,
-     .rate = [](auto& s) -> auto& { return s.gobos[1].shake_hz; },
-     .slot = [](auto& s) -> auto& { return s.gobos[1].slot; }},
+     .rate = gobo(1, &GoboState::shake_hz),
+     .slot = gobo(1, &GoboState::slot)},
     {.name = "Gobo2Pos", .group = beam, .blend = rotation, .wheel = TypeWheel::gobo2,
      .attribute = Attribute::Gobo2PosRotate,
-     .value = [](auto& s) -> auto& { return s.gobos[1].rotation_deg; },
-     .rate = [](auto& s) -> auto& { return s.gobos[1].spin_rpm; }},
+     .value = gobo(1, &GoboState::rotation_deg),
+     .rate = gobo(1, &GoboState::spin_rpm)},
     {.name = "Prism1", .group = beam, .blend = slot, .wheel = TypeWheel::prism,
      .attribute = Attribute::Prism1,
-     .slot = [](auto& s) -> auto& { return s.prism_slot; }},
+     .slot = &FixtureState::prism_slot},
     {.name = "Prism1Pos", .group = beam, .blend = rotation, .wheel = TypeWheel::prism,
      .attribute = Attribute::Prism1PosRotate,
-     .value = [](auto& s) -> auto& { return s.prism_rotation_deg; },
-     .rate = [](auto& s) -> auto& { return s.prism_spin_rpm; }},
+     .value = &FixtureState::prism_rotation_deg,
+     .rate = &FixtureState::prism_spin_rpm},
     {.name = "Focus1", .group = beam, .blend = level, .range = unit_level,
      .attribute = Attribute::Focus1,
-     .value = [](auto& s) -> auto& { return s.focus; }},
+     .value = &FixtureState::focus},
     {.name = "Iris", .group = beam, .blend = level, .range = unit_level,
      .attribute = Attribute::Iris,
-     .value = [](auto& s) -> auto& { return s.iris; }},
+     .value = &FixtureState::iris},
     {.name = "Frost1", .group = beam, .blend = level, .range = unit_level,
      .attribute = Attribute::Frost1,
-     .value = [](auto& s) -> auto& { return s.frost; }},
+     .value = &FixtureState::frost},
     {.name = "Shutter1", .group = intensity, .blend = shutter,
      .attribute = Attribute::Shutter1,
-     .rate = [](auto& s) -> auto& { return s.strobe_hz; },
-     .mode = [](auto& s) -> auto& { return s.shutter; }},
+     .rate = &FixtureState::strobe_hz,
+     .mode = &FixtureState::shutter},
     {.name = "Haze1", .group = intensity, .blend = level, .range = unit_level,
      .attribute = Attribute::Haze1, .hazer_only = true,
-     .value = [](auto& s) -> auto& { return s.haze_output; }},
+     .value = &FixtureState::haze_output},
     {.name = "Fan1", .group = intensity, .blend = level, .range = unit_level,
      .attribute = Attribute::Fan1, .hazer_only = true,
-     .value = [](auto& s) -> auto& { return s.fan; }},
+     .value = &FixtureState::fan},
 }};
+
+namespace {
 
 // The fields each blend needs, which the cue file and fades rely on.
 constexpr bool fits_blend(const ParamTraits& t) {
@@ -97,14 +104,63 @@ constexpr bool table_fits() {
 }
 static_assert(table_fits());
 
-template <typename F>
-void for_each_field(const ParamTraits& t, F&& f) {
-    f(t.value);
-    f(t.rate);
-    f(t.slot);
-    f(t.rgb);
-    f(t.mode);
+// (1 - p) a + p b rather than a + p (b - a): exactly a at p = 0 and exactly b at p = 1, so that a
+// complete fade is its target (playback starts from a settled transition).
+float mix(float a, float b, float p) { return (1.0f - p) * a + p * b; }
+
+// Calls f on each field row I has, the row a constant: a field is then a load at a known offset.
+template <std::size_t I, typename F>
+void for_each_field(F&& f) {
+    constexpr const ParamTraits& t = kParams[I];
+    if constexpr (bool(t.value)) f(t.value);
+    if constexpr (bool(t.rate)) f(t.rate);
+    if constexpr (bool(t.slot)) f(t.slot);
+    if constexpr (bool(t.rgb)) f(t.rgb);
+    if constexpr (bool(t.mode)) f(t.mode);
 }
+
+template <std::size_t I>
+void copy_row(const FixtureState& from, FixtureState& to) {
+    for_each_field<I>([&](const auto& field) { field(to) = field(from); });
+}
+
+template <std::size_t I>
+bool same_row(const FixtureState& a, const FixtureState& b) {
+    bool same = true;
+    for_each_field<I>([&](const auto& field) { same = same && field(a) == field(b); });
+    return same;
+}
+
+template <std::size_t I>
+void blend_row(const FixtureState& to, float progress, FixtureState& out) {
+    if constexpr (snaps(kParams[I].blend)) {
+        copy_row<I>(to, out);
+    } else {
+        for_each_field<I>([&](const auto& field) {
+            auto& v = field(out);
+            using T = std::remove_cvref_t<decltype(v)>;
+            if constexpr (std::is_same_v<T, float>) {
+                v = mix(v, field(to), progress);
+            } else if constexpr (std::is_same_v<T, glm::vec3>) {
+                for (int i = 0; i < 3; ++i) v[i] = mix(v[i], field(to)[i], progress);
+            } else {
+                v = field(to);  // slots and modes snap
+            }
+        });
+    }
+}
+
+// Each row's copy, compare and blend, compiled with its fields known: playback and the stage
+// merge call them for every param of every fixture, and reading the fields' member pointers at
+// run time made playback_bench nearly twice as slow.
+struct RowOps {
+    void (*copy)(const FixtureState&, FixtureState&);
+    bool (*same)(const FixtureState&, const FixtureState&);
+    void (*blend)(const FixtureState&, float, FixtureState&);
+};
+constexpr auto kOps = []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::array{RowOps{&copy_row<I>, &same_row<I>, &blend_row<I>}...};
+}(std::make_index_sequence<kParamCount>{});
 
 // The parameter a channel of attribute `a` is named for, if any.
 const ParamTraits* driven_by(Attribute a) {
@@ -120,8 +176,6 @@ bool has_spin(const DmxChannel& c) {
 }
 
 }  // namespace
-
-const ParamTraits& param_traits(Param p) { return kParams[static_cast<std::size_t>(p)]; }
 
 std::optional<Param> parse_param(std::string_view name) {
     for (std::size_t i = 0; i < kParamCount; ++i)
@@ -141,15 +195,15 @@ const Wheel* type_wheel(const FixtureType& type, TypeWheel w) {
 }
 
 void copy_param(Param p, const FixtureState& from, FixtureState& to) {
-    for_each_field(param_traits(p), [&](const auto& field) {
-        if (field) field(to) = field(from);
-    });
+    kOps[static_cast<std::size_t>(p)].copy(from, to);
 }
 
 bool same_param(Param p, const FixtureState& a, const FixtureState& b) {
-    bool same = true;
-    for_each_field(param_traits(p), [&](const auto& field) { same = same && (!field || field(a) == field(b)); });
-    return same;
+    return kOps[static_cast<std::size_t>(p)].same(a, b);
+}
+
+void blend_param(Param p, const FixtureState& to, float progress, FixtureState& out) {
+    kOps[static_cast<std::size_t>(p)].blend(to, progress, out);
 }
 
 const Wheel* selected_wheel(const FixtureType& type, Attribute a) {

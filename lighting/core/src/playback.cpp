@@ -172,22 +172,8 @@ Step step_at(Timing timing, double start_s, double t) {
     return {static_cast<float>(std::min(1.0, (t - begin) / timing.fade_s)), true};
 }
 
-// (1 - p) a + p b rather than a + p (b - a): exactly a at p = 0 and exactly b at p = 1, so a
-// complete fade is its target and evaluation may start from a settled transition.
-float mix(float a, float b, float p) { return (1.0f - p) * a + p * b; }
-
-// Numbers interpolate and slots and modes snap, unless the param snaps as a whole (its rate with
-// its slot or mode).
 void blend(Param param, const FixtureState& to, Step s, FixtureState& out) {
-    if (!s.started) return;
-    const ParamTraits& t = param_traits(param);
-    if (snaps(t.blend)) return copy_param(param, to, out);
-    for (const Field<float>& f : {t.value, t.rate})
-        if (f) f(out) = mix(f(out), f(to), s.p);
-    if (t.rgb)
-        for (int i = 0; i < 3; ++i) t.rgb(out)[i] = mix(t.rgb(out)[i], t.rgb(to)[i], s.p);
-    if (t.slot) t.slot(out) = t.slot(to);
-    if (t.mode) t.mode(out) = t.mode(to);
+    if (s.started) blend_param(param, to, s.p, out);
 }
 
 template <typename F>

@@ -2,15 +2,15 @@
 // of a FixtureState, named after the GDTF attribute that drives it (Gobo1Pos holds the indexed
 // rotation and the spin; Color holds the filter colour and the colour wheel slot it came from).
 //
-// One table (kParams in param.cpp) says all there is to know about a parameter: its name, group,
+// One table (kParams, in param.cpp) says all there is to know about a parameter: its name, group,
 // blend, range, wheel and the FixtureState fields it owns. Copying, comparing and fading
 // parameters, cue files and the wheel a channel selects all read it, so adding a parameter takes
 // its enumerator here, its row there and its FixtureState fields, nothing else. (A DMX channel
 // that drives it is the Attribute's business: decode and encode in dmx.cpp, mode_params.)
 #pragma once
 
+#include <array>
 #include <bitset>
-#include <concepts>
 #include <cstddef>
 #include <optional>
 #include <string_view>
@@ -53,24 +53,27 @@ enum class TypeWheel : std::uint8_t { none, color, gobo1, gobo2, prism };
 // Null for none and where the type lacks the wheel.
 const Wheel* type_wheel(const FixtureType& type, TypeWheel w);
 
-// A FixtureState field that a parameter owns; empty where it owns none of that kind.
+// A FixtureState field that a parameter owns: a member, or a member of one of its gobo wheels'
+// states. Empty where the parameter owns none of that kind. Member pointers rather than accessor
+// functions: playback copies and compares params of every fixture, and an offset costs nothing.
 template <typename T>
 class Field {
 public:
     constexpr Field() = default;
-    // From a captureless generic lambda, [](auto& s) -> auto& { return s.pan_deg; }, so that one
-    // accessor serves const and non-const states.
-    template <typename Get>
-        requires std::convertible_to<Get, T& (*)(FixtureState&)>
-    constexpr Field(Get get) : get_(get), get_const_(get) {}
+    constexpr Field(T FixtureState::*member) : member_(member) {}
+    // gobos[wheel].*member
+    constexpr Field(std::size_t wheel, T GoboState::*member) : gobo_member_(member), wheel_(wheel) {}
 
-    T& operator()(FixtureState& s) const { return get_(s); }
-    const T& operator()(const FixtureState& s) const { return get_const_(s); }
-    constexpr explicit operator bool() const { return get_ != nullptr; }
+    T& operator()(FixtureState& s) const { return member_ ? s.*member_ : s.gobos[wheel_].*gobo_member_; }
+    const T& operator()(const FixtureState& s) const {
+        return member_ ? s.*member_ : s.gobos[wheel_].*gobo_member_;
+    }
+    constexpr explicit operator bool() const { return member_ || gobo_member_; }
 
 private:
-    T& (*get_)(FixtureState&) = nullptr;
-    const T& (*get_const_)(const FixtureState&) = nullptr;
+    T FixtureState::*member_ = nullptr;
+    T GoboState::*gobo_member_ = nullptr;
+    std::size_t wheel_ = 0;
 };
 
 struct ParamTraits {
@@ -94,7 +97,9 @@ struct ParamTraits {
     Field<ShutterMode> mode{};
 };
 
-const ParamTraits& param_traits(Param p);
+// The table, in the enum's order (param.cpp).
+extern const std::array<ParamTraits, kParamCount> kParams;
+inline const ParamTraits& param_traits(Param p) { return kParams[static_cast<std::size_t>(p)]; }
 inline std::string_view param_name(Param p) { return param_traits(p).name; }
 inline ParamGroup param_group(Param p) { return param_traits(p).group; }
 std::optional<Param> parse_param(std::string_view name);
@@ -104,6 +109,8 @@ inline ParamSet param_bit(Param p) { return ParamSet{1ull << static_cast<unsigne
 void copy_param(Param p, const FixtureState& from, FixtureState& to);
 // Whether `a` and `b` agree on the parameter's fields.
 bool same_param(Param p, const FixtureState& a, const FixtureState& b);
+// Moves `out`'s fields of the parameter `progress` (0..1) of the way to `to`'s, as its blend says.
+void blend_param(Param p, const FixtureState& to, float progress, FixtureState& out);
 
 // The wheel that a channel of attribute `a` selects a slot of (Color1, Gobo1, Gobo2, Prism1);
 // null for the other attributes and where the type lacks the wheel.
