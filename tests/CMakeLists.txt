@@ -21,7 +21,8 @@ endif()
 
 add_executable(render_gl_tests RendererGLTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE previs::render previs::io GTest::gtest_main)
-target_compile_definitions(render_gl_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(render_gl_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_TEST_IMAGES_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-images")
 gtest_discover_tests(render_gl_tests ${gl_suite_properties})
 
 # previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave (no GL).
@@ -90,6 +91,8 @@ gtest_discover_tests(rig_render_gl_tests ${gl_suite_properties})
 # (reference_air.hpp); the surfaces behind it; clear air as without haze.
 add_executable(haze_gl_tests HazeGLTest.cpp)
 target_link_libraries(haze_gl_tests PRIVATE previs::render previs::io GTest::gtest_main)
+# Pictures for a look (test_images.hpp) go here, or to $PREVIS_TEST_IMAGES: never the work tree.
+target_compile_definitions(haze_gl_tests PRIVATE PREVIS_TEST_IMAGES_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-images")
 gtest_discover_tests(haze_gl_tests ${gl_suite_properties})
 
 # A saved show reloads to the same rendering (previs::io's save and load, the renderer's pixels).

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "gl_test_suite.hpp"
+#include "test_images.hpp"
 #include "test_pictures.hpp"
 #include "previs/core/camera.hpp"
 #include "previs/core/show.hpp"
@@ -202,13 +203,13 @@ Share air_share(const Image& picture, const std::vector<std::optional<glm::dvec3
 }
 
 // The picture, the reference and where they differ (red: beyond the tolerance) side by side,
-// for a look, when a test fails (or always, with PREVIS_TEST_IMAGES set to a folder). Shown
+// for a look, when a test fails (or always, with PREVIS_TEST_IMAGES set to a folder), in
+// test::test_images_dir() (the build's tests/test-images unless PREVIS_TEST_IMAGES says). Shown
 // with a square-root curve up to the reference's 99th percentile: the lens glow would hide the
 // rest.
 void write_for_a_look(const char* name, const Image& picture, const std::vector<std::optional<glm::dvec3>>& expected,
                       bool failed) {
-    const char* dir = std::getenv("PREVIS_TEST_IMAGES");
-    if (!failed && !dir) return;
+    if (!failed && !std::getenv("PREVIS_TEST_IMAGES")) return;
     std::vector<double> values;
     double peak = 0.0;
     for (const auto& e : expected)
@@ -232,7 +233,7 @@ void write_for_a_look(const char* name, const Image& picture, const std::vector<
                 both.at(2 * kSize.x + x, y, c) = off ? (c == 0 ? 1.0f : 0.0f) : 0.3f * shown(r[c]);
             }
         }
-    const std::filesystem::path file = std::filesystem::path(dir ? dir : ".") / (std::string(name) + ".png");
+    const std::filesystem::path file = test::test_images_dir() / (std::string(name) + ".png");
     if (auto saved = io::save_image(file, both); !saved) ADD_FAILURE() << saved.error().message;
     else std::printf("wrote %s (rendered | reference | beyond the tolerance)\n", file.c_str());
 }

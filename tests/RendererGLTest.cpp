@@ -22,6 +22,7 @@
 #include "previs/render/renderer.hpp"
 #include "gl_test_suite.hpp"
 #include "reference_projection.hpp"
+#include "test_images.hpp"
 
 namespace previs {
 namespace {
@@ -533,9 +534,9 @@ TEST_F(RendererGLTest, AGdtfModelIsDrawnWhereItsGeometryPutsIt) {
         s.position = glm::vec3(pose.head * glm::vec4(s.model->lens_in_head(), 1.0f));
         show.spots = {s};
         const Image lit = render(show, gl::ViewMode::lit);
-        if (const char* dir = std::getenv("PREVIS_TEST_IMAGES")) {
+        if (std::getenv("PREVIS_TEST_IMAGES")) {
             Image marked = lit;
-            (void)io::save_image(std::filesystem::path(dir) / ("gdtf_model_tilt_" + std::to_string(int(tilt)) + ".png"), marked);
+            (void)io::save_image(test::test_images_dir() / ("gdtf_model_tilt_" + std::to_string(int(tilt)) + ".png"), marked);
         }
         // Every triangle rasterised on the CPU (pixel centres inside it), grown by a pixel: the
         // silhouette can only be within.
