@@ -1,4 +1,6 @@
-// A gobo spot in physical units: what a lighting designer sets, and what the DMX rig will map to.
+// One light as the renderer draws it at one instant, in physical units: made from a rig fixture,
+// its type and its state by fixture_spot (frame_spots, show.hpp, one per fixture each frame);
+// the show holds fixtures and their states, not spots.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -29,7 +29,8 @@ Result<Show> load_show(const std::filesystem::path& file,
 // `file`'s folder, the exposure, the house light, and the rig, each fixture's look written as
 // explicit physical values (wheel slots by name where the name is unambiguous), so that
 // load_show gives back the same show and saving that gives the same bytes.
-// Precondition: no plain spots (Show::spots), which a show file no longer holds.
+// Precondition: one type_refs entry per rig type and one fixture_states entry per rig fixture, in
+// the same order (as load_show gives them), each state's wheel slots within its type's wheels.
 std::string show_to_json(const Show& show, const std::filesystem::path& file);
 
 // Writes show_to_json atomically: a failed save leaves the previous file intact.
