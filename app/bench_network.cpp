@@ -21,9 +21,9 @@
 #include "commands.hpp"
 #include "headless.hpp"
 #include "percentile.hpp"
-#include "previs/control/client.hpp"
 #include "previs/control/frame_step.hpp"
-#include "previs/control/server.hpp"
+#include "previs/control/modbus_client.hpp"
+#include "previs/control/modbus_server.hpp"
 
 namespace previs::app {
 

@@ -9,8 +9,8 @@
 
 #include <glm/glm.hpp>
 
+#include "previs/control/modbus_server.hpp"
 #include "previs/control/net_input.hpp"
-#include "previs/control/server.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
 

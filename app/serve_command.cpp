@@ -14,8 +14,8 @@
 #include "headless.hpp"
 #include "stop_signal.hpp"
 #include "previs/control/frame_step.hpp"
+#include "previs/control/modbus_server.hpp"
 #include "previs/control/network_state.hpp"
-#include "previs/control/server.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
 

@@ -27,7 +27,7 @@
 #include "previs/control/network_state.hpp"
 #include "show_panel.hpp"
 #include "window_layout.hpp"
-#include "previs/control/server.hpp"
+#include "previs/control/modbus_server.hpp"
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/mvr_file.hpp"

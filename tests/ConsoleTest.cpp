@@ -28,10 +28,10 @@
 #include <vector>
 
 #include "loopback_server.hpp"
-#include "previs/control/client.hpp"
+#include "previs/control/modbus_client.hpp"
+#include "previs/control/modbus_server.hpp"
 #include "previs/control/net_input.hpp"
 #include "previs/control/network_state.hpp"
-#include "previs/control/server.hpp"
 #include "previs/core/fixture_numbers.hpp"
 #include "previs/io/show_file.hpp"
 #include "net_input_support.hpp"

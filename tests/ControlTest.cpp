@@ -21,10 +21,10 @@
 #include <thread>
 #include <vector>
 
-#include "previs/control/access.hpp"
-#include "previs/control/client.hpp"
-#include "previs/control/protocol.hpp"
-#include "previs/control/server.hpp"
+#include "previs/control/modbus_access.hpp"
+#include "previs/control/modbus_client.hpp"
+#include "previs/control/modbus_protocol.hpp"
+#include "previs/control/modbus_server.hpp"
 
 namespace previs::control {
 namespace {

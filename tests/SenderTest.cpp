@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "loopback_server.hpp"
-#include "previs/control/sender.hpp"
-#include "previs/control/server.hpp"
+#include "previs/control/modbus_sender.hpp"
+#include "previs/control/modbus_server.hpp"
 #include "rig_builders.hpp"
 
 namespace previs::control {

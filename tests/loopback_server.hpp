@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "previs/control/server.hpp"
+#include "previs/control/modbus_server.hpp"
 
 namespace previs::control::test {
 

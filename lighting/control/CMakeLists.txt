@@ -2,19 +2,19 @@
 # Art-Net and sACN (packets and their merge pure, their sockets on an I/O thread); and the client
 # and the chases the console and the tests use.
 add_library(previs_control
-  src/access.cpp
   src/artnet.cpp
   src/chase.cpp
-  src/client.cpp
   src/dmx_receiver.cpp
   src/dmx_sender.cpp
   src/e131.cpp
   src/frame_step.cpp
+  src/modbus_access.cpp
+  src/modbus_client.cpp
+  src/modbus_protocol.cpp
+  src/modbus_sender.cpp
+  src/modbus_server.cpp
   src/net_input.cpp
   src/network_state.cpp
-  src/protocol.cpp
-  src/sender.cpp
-  src/server.cpp
   src/source_merge.cpp
 )
 add_library(previs::control ALIAS previs_control)

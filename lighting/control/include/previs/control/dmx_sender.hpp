@@ -10,7 +10,7 @@
 #include <string>
 
 #include "previs/control/dmx_receiver.hpp"
-#include "previs/control/sender.hpp"
+#include "previs/control/modbus_sender.hpp"
 #include "previs/core/result.hpp"
 
 namespace previs::control {

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "previs/control/protocol.hpp"
+#include "previs/control/modbus_protocol.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/playback.hpp"
 #include "previs/core/rig_motion.hpp"

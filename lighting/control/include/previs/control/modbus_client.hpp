@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "previs/control/protocol.hpp"
+#include "previs/control/modbus_protocol.hpp"
 #include "previs/core/result.hpp"
 
 namespace previs::control {

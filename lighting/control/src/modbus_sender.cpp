@@ -1,4 +1,4 @@
-#include "previs/control/sender.hpp"
+#include "previs/control/modbus_sender.hpp"
 
 #include <modbus.h>
 
@@ -6,7 +6,7 @@
 #include <set>
 #include <thread>
 
-#include "previs/control/client.hpp"
+#include "previs/control/modbus_client.hpp"
 #include "previs/core/fixture_numbers.hpp"
 
 namespace previs::control {

@@ -1,4 +1,4 @@
-#include "previs/control/server.hpp"
+#include "previs/control/modbus_server.hpp"
 
 #include <arpa/inet.h>
 #include <fcntl.h>

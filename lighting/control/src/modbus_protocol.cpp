@@ -1,4 +1,4 @@
-#include "previs/control/protocol.hpp"
+#include "previs/control/modbus_protocol.hpp"
 
 #include <algorithm>
 

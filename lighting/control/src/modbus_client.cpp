@@ -1,4 +1,4 @@
-#include "previs/control/client.hpp"
+#include "previs/control/modbus_client.hpp"
 
 #include <cerrno>
 

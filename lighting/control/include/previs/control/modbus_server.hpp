@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "previs/control/access.hpp"
-#include "previs/control/protocol.hpp"
+#include "previs/control/modbus_access.hpp"
+#include "previs/control/modbus_protocol.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/result.hpp"
 

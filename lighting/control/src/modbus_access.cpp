@@ -1,4 +1,4 @@
-#include "previs/control/access.hpp"
+#include "previs/control/modbus_access.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
