@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   qlcplus-data  # QLC+'s fixture library: the Patch tab's search and the .qxf coverage benchmark (previs runs without it)
   glslang-tools xvfb xauth
+  clang-format  # tests/check_format.sh (ctest -R format)
 )
 
 missing=()

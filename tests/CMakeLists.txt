@@ -153,3 +153,11 @@ target_link_libraries(gdtf_tests PRIVATE previs::io GTest::gtest_main)
 target_include_directories(gdtf_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
 target_compile_definitions(gdtf_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gdtf_tests TEST_PREFIX "io.")
+
+# The sources against .clang-format (tests/check_format.sh names the files that differ), where
+# clang-format is installed.
+find_program(CLANG_FORMAT_EXECUTABLE clang-format)
+if(CLANG_FORMAT_EXECUTABLE)
+  add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(format PROPERTIES ENVIRONMENT "CLANG_FORMAT=${CLANG_FORMAT_EXECUTABLE}")
+endif()
