@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "previs/control/protocol.hpp"
+#include "previs/control/modbus_protocol.hpp"
 #include "previs/core/frame_step.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/cue_file.hpp"

@@ -13,7 +13,7 @@
 #include <optional>
 #include <stop_token>
 
-#include "previs/control/sender.hpp"
+#include "previs/control/modbus_sender.hpp"
 
 namespace previs::bench {
 

@@ -19,10 +19,10 @@
 #include "load_blocks.hpp"
 #include "previs/bench/bench.hpp"
 #include "previs/bench/percentile.hpp"
-#include "previs/control/client.hpp"
+#include "previs/control/modbus_client.hpp"
 #include "previs/core/frame_step.hpp"
-#include "previs/control/sender.hpp"
-#include "previs/control/server.hpp"
+#include "previs/control/modbus_sender.hpp"
+#include "previs/control/modbus_server.hpp"
 #include "previs/render/renderer.hpp"
 
 namespace previs::bench {

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "previs/control/net_input.hpp"
-#include "previs/control/protocol.hpp"
-#include "previs/control/server.hpp"
+#include "previs/control/modbus_protocol.hpp"
+#include "previs/control/modbus_server.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
