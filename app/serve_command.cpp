@@ -82,6 +82,8 @@ int run_serve(const ServeOptions& options) {
     const auto input_options = network_input_options(options.network, show.dmx_input);
     if (!input_options) return failure(input_options.error().message);
 
+    // Before the first "listening" line: whoever waits for it may interrupt at once.
+    const StopOnSignal stop;
     // --no-network: the show's own look, rendered as the network would drive it.
     std::unique_ptr<control::Server> server;
     if (*server_options) {
@@ -99,8 +101,6 @@ int run_serve(const ServeOptions& options) {
         input = std::move(*started);
         std::cout << "listening for " << input->description() << std::endl;
     }
-
-    const StopOnSignal stop;
 
     gl::OffscreenTarget target(options.size);
     gl::FrameSettings settings{.size = options.size};
