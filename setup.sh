@@ -32,12 +32,15 @@ if ((${#missing[@]})); then
   fi
 fi
 
-# PREVIS_SANITIZE=address,undefined (or thread) builds into build-sanitize/ with assertions on.
+# PREVIS_SANITIZE=address,undefined builds into build-sanitize/ with assertions on;
+# PREVIS_SANITIZE=thread into build-tsan/, only the tests of the threaded parts (threaded_tests).
 build_type=${PREVIS_BUILD_TYPE:-RelWithDebInfo}
 if [[ -n "${PREVIS_SANITIZE:-}" ]]; then
-  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DPREVIS_SANITIZE="$PREVIS_SANITIZE" \
+  build_dir=build-sanitize targets=()
+  if [[ $PREVIS_SANITIZE == thread ]]; then build_dir=build-tsan targets=(--target threaded_tests); fi
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DPREVIS_SANITIZE="$PREVIS_SANITIZE" \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
-  cmake --build build-sanitize
+  cmake --build "$build_dir" "${targets[@]}"
 else
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
   cmake --build build

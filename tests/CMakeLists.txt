@@ -34,6 +34,15 @@ target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_
 target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
 gtest_discover_tests(io_tests TEST_PREFIX "io.")
 
+# The threaded parts' binaries list their tests at build time under ThreadSanitizer too, whose
+# start on a loaded machine can pass gtest_discover_tests' default 5 s.
+set(threaded_discovery DISCOVERY_TIMEOUT 60)
+
+# previs::io's ImageSaver (a worker thread saving stills while the next renders).
+add_executable(image_saver_tests ImageSaverTest.cpp)
+target_link_libraries(image_saver_tests PRIVATE previs::io GTest::gtest_main)
+gtest_discover_tests(image_saver_tests TEST_PREFIX "io." ${threaded_discovery} PROPERTIES LABELS threaded)
+
 # The `previs` command line, run as a program. The window test needs an X server: it runs
 # under xvfb-run and is skipped elsewhere.
 add_executable(cli_tests CliTest.cpp)
@@ -42,7 +51,10 @@ target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO nlohmann_json::
 target_compile_definitions(cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PREVIS_BINARY="$<TARGET_FILE:previs>")
 add_dependencies(cli_tests previs)
-add_test(NAME cli COMMAND cli_tests --gtest_filter=-*Window*)
+add_test(NAME cli COMMAND cli_tests --gtest_filter=-*Window*:*BenchNetwork*)
+# The network benchmark's client threads against the Modbus server: a test of its own, so that the
+# ThreadSanitizer build runs it (label "threaded", below) without the rest of the command line.
+add_test(NAME cli_bench_network COMMAND cli_tests --gtest_filter=*BenchNetwork*)
 add_test(NAME cli_window
          COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:cli_tests> --gtest_filter=*Window*)
 # The window's layout persists in a folder of the build, not the user's ~/.config.
@@ -107,19 +119,19 @@ target_link_libraries(control_tests PRIVATE previs::control previs::io OpenImage
 target_compile_definitions(control_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PREVIS_BINARY="$<TARGET_FILE:previs>")
 add_dependencies(control_tests previs)
-gtest_discover_tests(control_tests TEST_PREFIX "control.")
+gtest_discover_tests(control_tests TEST_PREFIX "control." ${threaded_discovery} PROPERTIES LABELS threaded)
 
 # Art-Net and sACN: the packets, their refusals and the merge of sources from literal bytes; the
 # input over loopback on ephemeral ports, the console's Art-Net and sACN sender into it.
 add_executable(network_tests NetworkPacketTest.cpp NetworkInputTest.cpp DmxSenderTest.cpp)
 target_link_libraries(network_tests PRIVATE previs::control GTest::gtest_main)
-gtest_discover_tests(network_tests TEST_PREFIX "network.")
+gtest_discover_tests(network_tests TEST_PREFIX "network." ${threaded_discovery} PROPERTIES LABELS threaded)
 
 # OLA's own E1.31 sender (olad, driven through libola's client) as the console over the network.
 pkg_check_modules(OLA REQUIRED IMPORTED_TARGET libola)
 add_executable(ola_tests OlaLoopbackTest.cpp)
 target_link_libraries(ola_tests PRIVATE previs::control PkgConfig::OLA GTest::gtest_main)
-gtest_discover_tests(ola_tests TEST_PREFIX "ola." PROPERTIES RUN_SERIAL TRUE)
+gtest_discover_tests(ola_tests TEST_PREFIX "ola." ${threaded_discovery} PROPERTIES RUN_SERIAL TRUE LABELS threaded)
 
 # Benchmarks, not tests: run by hand (build/tests/playback_bench).
 find_package(benchmark REQUIRED)
@@ -141,7 +153,7 @@ add_dependencies(cue_cli_tests previs)
 add_test(NAME cue_cli COMMAND cue_cli_tests)
 
 if(PREVIS_SANITIZE)
-  set_property(TEST cli cli_window cue_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
+  set_property(TEST cli cli_bench_network cli_window cue_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
 endif()
 
 # GDTF fixture types: the real files of tests/data/exchange, built archives for the refusals.
@@ -150,3 +162,12 @@ target_link_libraries(gdtf_tests PRIVATE previs::io GTest::gtest_main)
 target_include_directories(gdtf_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
 target_compile_definitions(gdtf_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gdtf_tests TEST_PREFIX "io.")
+
+# The tests of the threaded parts (the Modbus server, the Art-Net and sACN input, the console's
+# senders, the image saver, the network benchmark's threads), label "threaded": what the
+# ThreadSanitizer build (PREVIS_SANITIZE=thread ./test.sh, into build-tsan/) builds, through the
+# target threaded_tests, and runs (ctest -L threaded). Discovered tests get their labels when ctest
+# reads the list, so the label goes through gtest_discover_tests' PROPERTIES; the others here.
+add_custom_target(threaded_tests)
+add_dependencies(threaded_tests control_tests network_tests ola_tests image_saver_tests cli_tests)
+set_property(TEST cli_bench_network APPEND PROPERTY LABELS threaded)

@@ -1,8 +1,8 @@
 // Writes that are whole or nothing: temporaries created exclusively under names nobody can
 // predict, a planted link never followed, a killed save's temporary cleaned up by the next save,
 // a full disk (a file-size limit in a child process) answered with the one-line error and no
-// torn file, images encoded in memory, and the background image saver stopping at its first
-// failure. Needs no GL.
+// torn file, and images encoded in memory (the background image saver: ImageSaverTest.cpp). Needs
+// no GL.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -21,7 +21,6 @@
 
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/image_file.hpp"
-#include "previs/io/image_saver.hpp"
 #include "temp_dir_test.hpp"
 #include "test_files.hpp"
 
@@ -187,33 +186,4 @@ TEST_F(ImageWriteTest, EveryFormatIsEncodedInMemoryAndWrittenWhole) {
     auto exr = io::encode_image(dir() / "c.exr", display);
     ASSERT_FALSE(exr);
     EXPECT_EQ(exr.error().message, (dir() / "c.exr").string() + ": an EXR holds linear values, not a display image's");
-}
-
-TEST_F(ImageWriteTest, SaverWritesInOrderAndStopsAtTheFirstFailure) {
-    const fs::path missing = dir() / "missing" / "2.png";
-    io::ImageSaver saver;
-    ASSERT_TRUE(saver.submit(dir() / "1.png", noise(8, 8)));
-    // The second fails (no such folder); the third may be queued before the failure is known,
-    // but is never written; after the failure nothing more is taken.
-    ASSERT_TRUE(saver.submit(missing, noise(8, 8)));
-    (void)saver.submit(dir() / "3.png", noise(8, 8));
-    auto done = saver.finish();
-    ASSERT_FALSE(done);
-    EXPECT_EQ(done.error().message, missing.string() + ": cannot save: create temporary: " + std::strerror(ENOENT));
-    auto later = saver.submit(dir() / "4.png", noise(8, 8));
-    ASSERT_FALSE(later);
-    EXPECT_EQ(later.error().message, done.error().message);
-    EXPECT_EQ(saver.saved(), 1u);
-    EXPECT_EQ(list_dir(dir()), std::vector<std::string>{"1.png"});
-}
-
-TEST_F(ImageWriteTest, SaverFinishesEverythingSubmitted) {
-    {
-        io::ImageSaver saver;
-        for (int i = 0; i < 5; ++i) ASSERT_TRUE(saver.submit(dir() / (std::to_string(i) + ".png"), noise(32, 32)));
-        ASSERT_TRUE(saver.finish());
-        EXPECT_EQ(saver.saved(), 5u);
-        ASSERT_TRUE(saver.submit(dir() / "5.png", noise(32, 32)));
-    }  // the destructor finishes the last one
-    EXPECT_EQ(list_dir(dir()), (std::vector<std::string>{"0.png", "1.png", "2.png", "3.png", "4.png", "5.png"}));
 }
