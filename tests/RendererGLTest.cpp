@@ -1,5 +1,6 @@
 // The renderer's pictures against CPU computations of the same pictures (reference_projection.hpp):
 // the uv and gobo views of a plane lit through an asymmetric gobo, and the frustum test.
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,6 +42,20 @@ protected:
         return renderer_->read_scene();
     }
 };
+
+// A GL error fails the test it happens in (GlTestSuite's TearDown, expect_no_gl_errors): one
+// provoked on purpose is seen by the checks, with its message, and taken back here.
+TEST_F(RendererGLTest, AGlErrorIsSeenByTheChecks) {
+    (void)gl::take_debug_errors();
+    glEnable(0x7fff);  // not a capability: GL_INVALID_ENUM
+    const GLenum flag = glGetError();  // cleared, as the debug output leaves it set
+    const gl::DebugErrors errors = gl::take_debug_errors();
+    EXPECT_EQ(flag, GLenum(GL_INVALID_ENUM));
+    ASSERT_EQ(errors.count, 1u);
+    ASSERT_EQ(errors.messages.size(), 1u);
+    EXPECT_NE(errors.messages[0].find("glEnable"), std::string::npos) << errors.messages[0];
+    EXPECT_EQ(gl::take_debug_errors().count, 0u);  // taken: TearDown sees none
+}
 
 // A bold letter F on black, 48 x 64 (not square, so the aspect ratio is exercised too).
 Image letter_f() {

@@ -16,6 +16,7 @@
 #include "previs/io/show_file.hpp"
 #include "previs/render/context.hpp"
 #include "previs/render/renderer.hpp"
+#include "gl_test_suite.hpp"
 #include "temp_dir_test.hpp"
 
 namespace previs {
@@ -33,6 +34,10 @@ constexpr double kTime = 1.5, kExposure = 1.0 / 30.0;
 class SavedShowGLTest : public test::TempDirTest {
 protected:
     SavedShowGLTest() : TempDirTest("previs-saved-show-") {}
+    void TearDown() override {
+        test::expect_no_gl_errors();  // GL errors of the test's own context, made in the test
+        TempDirTest::TearDown();
+    }
 
     // The show from its first camera (the demo's foh), bodies and shadows on, by a new renderer:
     // nothing (no shadow layer, no gobo upload) carries over from drawing another show.
@@ -58,6 +63,7 @@ protected:
 TEST_F(SavedShowGLTest, ASavedShowReloadsToTheSamePixels) {
     auto context = gl::create_headless_context();
     ASSERT_TRUE(context) << context.error().message;
+    gl::enable_debug_error_checks();
     const fs::path demo = dir() / "demo";
     fs::copy(source_dir / "venues/demo", demo, fs::copy_options::recursive);
     auto loaded = io::load_show(demo / "show.json", gobo_dir);

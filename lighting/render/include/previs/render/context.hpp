@@ -2,8 +2,10 @@
 // one renderer serves `previs render`, `previs bench`, the tests and the window.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "previs/core/result.hpp"
 
@@ -30,5 +32,17 @@ Info info();  // of the current context
 
 // In debug builds, routes GL debug messages to stderr (a no-op with NDEBUG).
 void enable_debug_output();
+
+// In every build, for the GL tests: routes the current context's debug messages to stderr as
+// enable_debug_output does, and keeps each error (GL_DEBUG_TYPE_ERROR) for take_debug_errors(),
+// so that a test whose GL calls raised one can fail (tests/gl_test_suite.hpp).
+void enable_debug_error_checks();
+struct DebugErrors {
+    std::size_t count = 0;              // every error since the last take_debug_errors()
+    std::vector<std::string> messages;  // the first kMaxKept of them
+    static constexpr std::size_t kMaxKept = 16;
+};
+// The errors kept since the last call, which are then forgotten.
+DebugErrors take_debug_errors();
 
 }  // namespace previs::gl
