@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test (GL tests on llvmpipe through EGL; the
-# window test under Xvfb).
+# window test under Xvfb). ctest's JUnit report, every test's output whole, goes to the build
+# folder's ctest-junit.xml, which tests/check_skips.sh reads (CI).
 set -euo pipefail
 cd "$(dirname "$0")"
 # PREVIS_SANITIZE=address,undefined: the same tests on a sanitizer build (build-sanitize/), every
@@ -18,4 +19,5 @@ elif [[ -n "${PREVIS_SANITIZE:-}" ]]; then
   export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
   export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer-suppressions.txt:print_suppressions=0
 fi
-exec ctest --test-dir "$build" --output-on-failure -j2 "${select[@]}" "$@"
+exec ctest --test-dir "$build" --output-on-failure -j2 "${select[@]}" \
+  --test-output-size-passed 1048576 --output-junit "$PWD/$build/ctest-junit.xml" "$@"
