@@ -9,7 +9,7 @@ packages=(
   libglm-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0
   libglfw3-dev libimgui-dev libstb-dev
   libopenimageio-dev librsvg2-dev libassimp-dev libzip-dev libpugixml-dev nlohmann-json3-dev libcli11-dev libmodbus-dev
-  libola-dev ola util-linux
+  libola-dev ola util-linux iproute2  # util-linux: setpriv; iproute2: ip, the OLA tests' network namespace
   libgtest-dev libgmock-dev libbenchmark-dev
   qlcplus-data  # QLC+'s fixture library: the Patch tab's search and the .qxf coverage benchmark (previs runs without it)
   glslang-tools xvfb xauth

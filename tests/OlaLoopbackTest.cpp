@@ -2,9 +2,12 @@
 // Each olad is started by the test in a config folder of its own, with only the E1.31 plugin, one
 // output port patched to universe 1 and its RPC on a free port; DMX reaches it through libola's
 // StreamingClient. olad refuses to run as root, so as root it runs as nobody. OLA 0.10's E1.31
-// plugin never uses the loopback interface: it multicasts from this machine's first other IPv4
-// interface, which NetInput then listens on (the multicast loops back to this host); without
-// one, the tests are skipped. No fixed sleeps: conditions are awaited with a deadline.
+// plugin never uses the loopback interface: it multicasts from the first other IPv4 interface,
+// which NetInput then listens on (the multicast loops back to this host). As root the tests run
+// in a network namespace of their own (OwnNetwork, below) whose only such interface is a veth
+// end with a private address, so that they run on a machine with loopback only (CI) and nothing
+// they send leaves the namespace; otherwise on this machine's first interface, skipped without
+// one. No fixed sleeps: conditions are awaited with a deadline.
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
@@ -12,6 +15,7 @@
 #include <ifaddrs.h>
 #include <net/if.h>
 #include <netinet/in.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -22,7 +26,11 @@
 #include <ola/Logging.h>
 #include <ola/client/StreamingClient.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -51,6 +59,27 @@ bool wait_for(const std::function<bool()>& condition, std::chrono::milliseconds 
     }
     return true;
 }
+
+// As root, a network namespace for the whole test process, made before any thread or olad starts
+// (every thread and child made later is in it): loopback up, and a veth pair previs0-previs1, up,
+// previs0 10.99.0.1/24 with the multicast route, the interface OLA and NetInput then use.
+class OwnNetwork : public ::testing::Environment {
+public:
+    void SetUp() override {
+        if (::geteuid() != 0) return;
+        if (::unshare(CLONE_NEWNET) != 0) {
+            std::fprintf(stderr, "OlaLoopback: no network namespace (unshare: %s); this machine's interfaces\n",
+                         std::strerror(errno));
+            return;
+        }
+        const char* setup =
+            "ip link set lo up && ip link add previs0 type veth peer name previs1 && "
+            "ip addr add 10.99.0.1/24 dev previs0 && ip link set previs1 up && ip link set previs0 up && "
+            "ip route add 224.0.0.0/4 dev previs0";
+        ASSERT_EQ(std::system(setup), 0) << "the network namespace's interfaces (iproute2's ip): " << setup;
+    }
+};
+[[maybe_unused]] ::testing::Environment* const own_network = ::testing::AddGlobalTestEnvironment(new OwnNetwork);
 
 // The address OLA's E1.31 plugin picks: the first IPv4 interface that is up and not loopback.
 std::optional<std::string> first_other_interface() {
