@@ -9,7 +9,7 @@ packages=(
   libglm-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0
   libglfw3-dev libimgui-dev libstb-dev
   libopenimageio-dev librsvg2-dev libassimp-dev libzip-dev libpugixml-dev nlohmann-json3-dev libcli11-dev libmodbus-dev
-  libola-dev ola util-linux
+  libola-dev ola util-linux iproute2  # util-linux: setpriv; iproute2: ip, the OLA tests' network namespace
   libgtest-dev libgmock-dev libbenchmark-dev
   qlcplus-data  # QLC+'s fixture library: the Patch tab's search and the .qxf coverage benchmark (previs runs without it)
   glslang-tools xvfb xauth
@@ -33,12 +33,15 @@ if ((${#missing[@]})); then
   fi
 fi
 
-# PREVIS_SANITIZE=address,undefined (or thread) builds into build-sanitize/ with assertions on.
+# PREVIS_SANITIZE=address,undefined builds into build-sanitize/ with assertions on;
+# PREVIS_SANITIZE=thread into build-tsan/, only the tests of the threaded parts (threaded_tests).
 build_type=${PREVIS_BUILD_TYPE:-RelWithDebInfo}
 if [[ -n "${PREVIS_SANITIZE:-}" ]]; then
-  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DPREVIS_SANITIZE="$PREVIS_SANITIZE" \
+  build_dir=build-sanitize targets=()
+  if [[ $PREVIS_SANITIZE == thread ]]; then build_dir=build-tsan targets=(--target threaded_tests); fi
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DPREVIS_SANITIZE="$PREVIS_SANITIZE" \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
-  cmake --build build-sanitize
+  cmake --build "$build_dir" "${targets[@]}"
 else
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
   cmake --build build

@@ -66,6 +66,8 @@ int run_serve(const ServeOptions& options) {
     if (opened->show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
     auto headless = start_renderer(opened->show);
     if (!headless) return failure(headless.error().message);
+    // Before the first "listening" line: whoever waits for it may interrupt at once.
+    const StopOnSignal stop;
     // --no-network: the show's own look, rendered as the network would drive it.
     auto network = control::Network::start(options.network, opened->show.dmx_input,
                                            control::Network::Start::all_or_nothing);
@@ -76,7 +78,6 @@ int run_serve(const ServeOptions& options) {
     const auto start = Clock::now();
     ShowSession session(std::move(opened->show), std::move(opened->cues), control::stage_settings(options.network),
                         start);
-    const StopOnSignal stop;
     gl::OffscreenTarget target(options.size);
     const auto period = std::chrono::microseconds(1'000'000 / kDmxRefreshHz);
     auto next = start;
