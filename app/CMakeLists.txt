@@ -3,7 +3,6 @@ add_executable(previs
   main.cpp
   bench_command.cpp
   console_command.cpp
-  contact_sheet.cpp
   command_line_panel.cpp
   cue_panel.cpp
   cue_render.cpp
@@ -11,15 +10,12 @@ add_executable(previs
   exposure_panel.cpp
   export_command.cpp
   fixture_panel.cpp
-  frame_size.cpp
   haze_panel.cpp
   option_checks.cpp
-  orbit_camera.cpp
   recovery_prompt.cpp
   patch_panel.cpp
   render_command.cpp
   replay_command.cpp
-  review_page.cpp
   rig_view.cpp
   serve_command.cpp
   show_panel.cpp

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <array>
 
-#include "previs/core/aim.hpp"
+#include "previs/core/view_pick.hpp"
 #include "previs/core/fixture_numbers.hpp"
 #include "previs/render/image_texture.hpp"
 
@@ -263,32 +263,17 @@ bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanel
     if (state.aiming) {
         const auto hit = raycast(show.venue, ray);
         if (!hit) return false;
-        for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
-            if (!state.selected[i]) continue;
-            FixtureState s = stage.resolve(i, now);
-            const Fixture& f = show.rig.fixtures[i];
-            if (const auto pt = aim_at(f, show.rig.types[f.type], hit->point, {s.pan_deg, s.tilt_deg})) {
-                s.pan_deg = pt->pan_deg;
-                s.tilt_deg = pt->tilt_deg;
-                stage.set(Source::programmer, i, param_bit(Param::Pan) | param_bit(Param::Tilt), s, now);
-            }
-        }
+        std::vector<std::size_t> selection;
+        for (std::size_t i = 0; i < state.selected.size(); ++i)
+            if (state.selected[i]) selection.push_back(i);
+        aim_programmer(show, stage, selection, hit->point, now);
         state.aiming = false;
         return true;
     }
-    std::optional<std::size_t> nearest;
-    float nearest_distance = 0.0f;
-    for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
-        const Fixture& f = show.rig.fixtures[i];
-        const float radius = 0.5f * show.rig.types[f.type].body_size.z;
-        if (const auto t = ray_sphere(ray, f.position, radius); t && (!nearest || *t < nearest_distance)) {
-            nearest = i;
-            nearest_distance = *t;
-        }
-    }
-    if (!nearest) return false;
+    const std::optional<std::size_t> picked = pick_fixture(show.rig, ray);
+    if (!picked) return false;
     if (!add) std::fill(state.selected.begin(), state.selected.end(), false);
-    state.selected[*nearest] = !add || !state.selected[*nearest];
+    state.selected[*picked] = !add || !state.selected[*picked];
     return true;
 }
 

@@ -5,7 +5,7 @@
 #include <map>
 
 #include "commands.hpp"
-#include "frame_size.hpp"
+#include "previs/io/frame_size.hpp"
 #include "option_checks.hpp"
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/command_line.hpp"
@@ -24,9 +24,9 @@ struct FrameSizeValidator : CLI::Validator {
     FrameSizeValidator() {
         name_ = "WxH";
         func_ = [](std::string& text) -> std::string {
-            const auto size = previs::app::parse_frame_size(text);
+            const auto size = previs::io::parse_frame_size(text);
             if (!size) return "expected WxH (each side 1 to 16384, e.g. 1280x720), got \"" + text + "\"";
-            return previs::app::frame_size_problem(*size, previs::app::available_memory_bytes());
+            return previs::io::frame_size_problem(*size, previs::io::available_memory_bytes());
         };
     }
 };
@@ -233,29 +233,29 @@ int main(int argc, char** argv) {
 
     if (gl_info) return print_gl_info();
     if (*render_cmd) {
-        render.size = *parse_frame_size(render_size);
+        render.size = *previs::io::parse_frame_size(render_size);
         return run_render(render);
     }
     if (*bench_cmd) {
         // Stills are for review: measured at 1920x1080 unless asked otherwise.
         if (bench.stills && bench_cmd->count("--size") == 0) bench_size = "1920x1080";
-        bench.size = *parse_frame_size(bench_size);
+        bench.size = *previs::io::parse_frame_size(bench_size);
         if (bench.show.empty()) bench.show = demo_show();
         if (bench.network) return bench.protocol == "modbus" ? run_bench_network(bench) : run_bench_dmx(bench);
         return bench.stills ? run_bench_stills(bench) : run_bench(bench);
     }
     if (*replay_cmd) {
-        replay.size = *parse_frame_size(replay_size);
+        replay.size = *previs::io::parse_frame_size(replay_size);
         if (replay.show.empty()) replay.show = demo_show();
         return run_replay(replay);
     }
     if (*stills_cmd) {
-        stills.size = *parse_frame_size(stills_size);
+        stills.size = *previs::io::parse_frame_size(stills_size);
         if (stills.show.empty()) stills.show = demo_show();
         return run_stills(stills);
     }
     if (*serve_cmd) {
-        serve.size = *parse_frame_size(serve_size);
+        serve.size = *previs::io::parse_frame_size(serve_size);
         if (serve.show.empty()) serve.show = demo_show();
         return run_serve(serve);
     }

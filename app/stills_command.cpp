@@ -17,19 +17,22 @@
 
 #include "failure.hpp"
 #include "commands.hpp"
-#include "contact_sheet.hpp"
 #include "cue_render.hpp"
 #include "previs/bench/percentile.hpp"
 #include "previs/core/frame_step.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
+#include "previs/io/contact_sheet.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/image_saver.hpp"
-#include "review_page.hpp"
+#include "previs/io/review_page.hpp"
 
 extern char** environ;
 
 namespace previs::app {
+
+using io::contact_sheet, io::review_fixtures, io::review_page_html, io::thumbnail, io::ReviewCue, io::ReviewPage,
+    io::ReviewStill, io::SheetCell;
 
 namespace {
 

@@ -22,7 +22,7 @@
 #include "cue_panel.hpp"
 #include "dmx_input_panel.hpp"
 #include "fixture_panel.hpp"
-#include "orbit_camera.hpp"
+#include "previs/core/orbit_camera.hpp"
 #include "previs/control/network.hpp"
 #include "previs/core/show_session.hpp"
 #include "previs/io/cue_file.hpp"

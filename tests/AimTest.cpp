@@ -7,6 +7,7 @@
 
 #include "previs/core/aim.hpp"
 #include "previs/core/rig_motion.hpp"
+#include "previs/core/view_pick.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/projector.hpp"
 #include "reference_projection.hpp"
@@ -301,6 +302,36 @@ TEST(Follow, RandomStepsStayWithinReachAndNeverOvershoot) {
             }
         }
     }
+}
+
+// Two heads 1 m apart at 5 m, bodies 0.4 m tall: a ray down through each picks it, the nearer when
+// a ray meets both; aiming the selection at a point on the floor puts only the selected heads
+// there, through the programmer, and leaves a head that cannot reach it alone.
+TEST(ViewPick, PicksTheNearestBodyAndAimsTheSelection) {
+    Show show;
+    FixtureType t = make_type();
+    t.body_size = {0.3f, 0.3f, 0.4f};
+    show.rig.types = {t, make_type(0.0f, 0.0f)};
+    show.rig.fixtures = {make_fixture({0, 0, 5}, {0, 0, 0}), make_fixture({1, 0, 5}, {0, 0, 0}),
+                         make_fixture({2, 0, 5}, {0, 0, 0})};
+    show.rig.fixtures[2].type = 1;  // fixed: pan and tilt travel 0
+    show.fixture_states.resize(3);
+    EXPECT_EQ(pick_fixture(show.rig, {{1, 0, 10}, {0, 0, -1}}), 1u);
+    EXPECT_EQ(pick_fixture(show.rig, {{-5, 0, 5}, {1, 0, 0}}), 0u);  // meets 0, then 1
+    EXPECT_EQ(pick_fixture(show.rig, {{0.5f, 0, 10}, {0, 0, -1}}), std::nullopt);
+
+    const Stage::Time now{};
+    Stage stage(show.fixture_states);
+    const std::size_t selection[] = {1, 2};
+    aim_programmer(show, stage, selection, {1, 0, 0}, now);  // straight below 1: pan and tilt 0
+    EXPECT_EQ(stage.held(Source::programmer, 0), ParamSet{});
+    EXPECT_EQ(stage.held(Source::programmer, 1), param_bit(Param::Pan) | param_bit(Param::Tilt));
+    EXPECT_NEAR(stage.resolve(1, now).tilt_deg, 0.0f, 1e-4f);
+    aim_programmer(show, stage, selection, {1, 3, 0}, now);
+    const PanTilt expected = *aim_at(show.rig.fixtures[1], t, {1, 3, 0}, {0, 0});
+    EXPECT_FLOAT_EQ(stage.resolve(1, now).pan_deg, expected.pan_deg);
+    EXPECT_FLOAT_EQ(stage.resolve(1, now).tilt_deg, expected.tilt_deg);
+    EXPECT_EQ(stage.held(Source::programmer, 2), ParamSet{});  // cannot reach it: left alone
 }
 
 TEST(Follow, BigDtJumpsToTarget) {

@@ -146,9 +146,9 @@ target_link_libraries(qxf_coverage PRIVATE previs::io)
 
 # `previs stills` and `previs replay` end to end, on the demo show with the test's own cue file:
 # repeatable stills, the review page, frame k of a replay equal to --at k/fps, Ctrl-C, the errors.
-# frame_size.cpp: the memory check of --size, tested as a function too.
-add_executable(cue_cli_tests CueCliTest.cpp ${PROJECT_SOURCE_DIR}/app/frame_size.cpp)
-target_link_libraries(cue_cli_tests PRIVATE glm::glm OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+# io::frame_size_problem: the memory check of --size, tested as a function too.
+add_executable(cue_cli_tests CueCliTest.cpp)
+target_link_libraries(cue_cli_tests PRIVATE previs::io glm::glm OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(cue_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PREVIS_BINARY="$<TARGET_FILE:previs>")

@@ -28,7 +28,7 @@
 #include <thread>
 #include <vector>
 
-#include "../app/frame_size.hpp"
+#include "previs/io/frame_size.hpp"
 #include "cli_test_support.hpp"
 #include "temp_dir_test.hpp"
 
@@ -541,12 +541,12 @@ TEST_F(CueCliTest, ASizeThatCannotBeRenderedIsRefused) {
 }
 
 TEST(FrameSize, MemoryItNeedsAgainstWhatIsAvailable) {
-    using previs::app::frame_memory_bytes, previs::app::frame_size_problem;
+    using previs::io::frame_memory_bytes, previs::io::frame_size_problem;
     EXPECT_EQ(frame_memory_bytes({1920, 1080}), 1920ull * 1080 * 79);
     EXPECT_EQ(frame_size_problem({1920, 1080}, 1ull << 30), "");
     EXPECT_EQ(frame_size_problem({16384, 16384}, 8ull << 30),
               "16384x16384 needs 19.8 GiB of memory for its buffers; 8.0 GiB are available");
-    EXPECT_GT(previs::app::available_memory_bytes(), 0u);
+    EXPECT_GT(previs::io::available_memory_bytes(), 0u);
 }
 
 TEST_F(CueCliTest, CamerasThatWouldShareFilesAreRefused) {

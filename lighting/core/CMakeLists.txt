@@ -24,6 +24,7 @@ add_library(previs_core
   src/rig.cpp
   src/rig_edit.cpp
   src/rig_motion.cpp
+  src/orbit_camera.cpp
   src/param.cpp
   src/playback.cpp
   src/show.cpp
@@ -32,6 +33,7 @@ add_library(previs_core
   src/stage.cpp
   src/timeline.cpp
   src/transform.cpp
+  src/view_pick.cpp
 )
 add_library(previs::core ALIAS previs_core)
 target_include_directories(previs_core PUBLIC include)

@@ -6,7 +6,9 @@ add_library(previs_io
   src/autosave.cpp
   src/cue_file.cpp
   src/fixture_library.cpp
+  src/contact_sheet.cpp
   src/fixture_type_file.cpp
+  src/frame_size.cpp
   src/framing_cameras.cpp
   src/gdtf_common.cpp
   src/gdtf_file.cpp
@@ -27,6 +29,7 @@ add_library(previs_io
   src/qxf_file.cpp
   src/qxf_role.cpp
   src/show_file.cpp
+  src/review_page.cpp
   src/session_files.cpp
   src/show_writer.cpp
   src/venue_file.cpp

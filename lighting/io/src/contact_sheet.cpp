@@ -1,6 +1,6 @@
 // The contact sheet (contact_sheet.hpp): box-filtered thumbnails in a grid, captions rasterised on
 // the CPU from stb_easy_font's quads.
-#include "contact_sheet.hpp"
+#include "previs/io/contact_sheet.hpp"
 
 #include <stb/stb_easy_font.h>
 
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <vector>
 
-namespace previs::app {
+namespace previs::io {
 
 namespace {
 
@@ -106,4 +106,4 @@ Image contact_sheet(std::string_view title, std::span<const SheetCell> cells, in
     return sheet;
 }
 
-}  // namespace previs::app
+}  // namespace previs::io

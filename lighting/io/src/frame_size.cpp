@@ -1,4 +1,4 @@
-#include "frame_size.hpp"
+#include "previs/io/frame_size.hpp"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
-namespace previs::app {
+namespace previs::io {
 
 std::optional<glm::ivec2> parse_frame_size(std::string_view text) {
     const auto x = text.find('x');
@@ -51,4 +51,4 @@ std::uint64_t available_memory_bytes() {
     return std::uint64_t(::sysconf(_SC_PHYS_PAGES)) * std::uint64_t(::sysconf(_SC_PAGESIZE));
 }
 
-}  // namespace previs::app
+}  // namespace previs::io

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace previs::app {
+namespace previs::io {
 
 // "1280x720" -> {1280, 720}; sizes from 1 to 16384 per side; anything else -> nullopt.
 std::optional<glm::ivec2> parse_frame_size(std::string_view text);
@@ -23,4 +23,4 @@ std::string frame_size_problem(glm::ivec2 size, std::uint64_t available);
 // The memory this machine has available now (MemAvailable; the physical memory if unknown).
 std::uint64_t available_memory_bytes();
 
-}  // namespace previs::app
+}  // namespace previs::io

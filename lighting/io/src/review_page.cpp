@@ -1,11 +1,11 @@
 // The review page (review_page.hpp): plain HTML written as text, one section per cue.
-#include "review_page.hpp"
+#include "previs/io/review_page.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace previs::app {
+namespace previs::io {
 
 namespace {
 
@@ -205,4 +205,4 @@ std::string review_page_html(const ReviewPage& page) {
     return out;
 }
 
-}  // namespace previs::app
+}  // namespace previs::io

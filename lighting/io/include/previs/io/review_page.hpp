@@ -15,7 +15,7 @@
 #include "previs/core/param.hpp"
 #include "previs/core/show.hpp"
 
-namespace previs::app {
+namespace previs::io {
 
 // One fixture's row at a cue: its state and the names of the wheel slots it uses.
 struct ReviewFixture {
@@ -59,4 +59,4 @@ std::string review_page_html(const ReviewPage& page);
 // Text safe in HTML content and in quoted attributes.
 std::string html_escape(std::string_view text);
 
-}  // namespace previs::app
+}  // namespace previs::io

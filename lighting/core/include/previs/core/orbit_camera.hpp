@@ -6,7 +6,7 @@
 
 #include "previs/core/camera.hpp"
 
-namespace previs::app {
+namespace previs {
 
 struct OrbitCamera {
     glm::vec3 target{0.0f, 0.0f, 1.0f};
@@ -23,4 +23,4 @@ struct OrbitCamera {
     void dolly(float steps);       // > 0 moves closer
 };
 
-}  // namespace previs::app
+}  // namespace previs

@@ -1,11 +1,11 @@
-#include "orbit_camera.hpp"
+#include "previs/core/orbit_camera.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "previs/core/units.hpp"
 
-namespace previs::app {
+namespace previs {
 
 namespace {
 glm::vec3 eye_direction(float yaw_deg, float pitch_deg) {
@@ -49,4 +49,4 @@ void OrbitCamera::pan(float dx, float dy) {
 
 void OrbitCamera::dolly(float steps) { distance = std::clamp(distance * std::pow(0.9f, steps), 0.5f, 200.0f); }
 
-}  // namespace previs::app
+}  // namespace previs

@@ -11,7 +11,7 @@
 
 #include "previs/core/image.hpp"
 
-namespace previs::app {
+namespace previs::io {
 
 inline constexpr int kThumbnailWidth = 320;
 
@@ -32,4 +32,4 @@ Image contact_sheet(std::string_view title, std::span<const SheetCell> cells, in
 void draw_text(Image& image, int x, int y, std::string_view text, int scale, glm::vec3 color);
 int text_width(std::string_view text, int scale);
 
-}  // namespace previs::app
+}  // namespace previs::io
