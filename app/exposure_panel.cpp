@@ -10,39 +10,32 @@ namespace previs::app {
 
 namespace {
 
-// How fast the automatic exposure follows the frame: about an eye's quick adaptation, slow
-// enough that a strobe hit or a beam crossing the view does not pump the picture.
-constexpr double kAdaptTime_s = 0.5;
 // The pixels it meters, spread over the frame: enough for a stable log average, a readback far
 // smaller than the frame's.
 constexpr glm::ivec2 kMeterGrid{64, 36};
 
 }  // namespace
 
-std::optional<float> frame_exposure(const ExposureState& state) {
-    if (!state.automatic) return std::nullopt;
-    return state.auto_ev100;
-}
-
 bool exposure_section(Show& show, ExposureState& state) {
     bool changed = false;
-    ImGui::BeginDisabled(state.automatic);
+    AutoExposure& automatic = state.automatic;
+    ImGui::BeginDisabled(automatic.on);
     changed = ImGui::SliderFloat("exposure", &show.exposure_ev100, kMinEv100, kMaxEv100, "EV100 %.2f",
                                  ImGuiSliderFlags_AlwaysClamp);
     ImGui::EndDisabled();
-    if (ImGui::Checkbox("auto", &state.automatic) && state.automatic) {
-        state.auto_ev100 = show.exposure_ev100;  // adapts from where the picture is
-        state.locked = false;
+    if (bool on = automatic.on; ImGui::Checkbox("auto", &on)) {
+        if (on) automatic.start(show.exposure_ev100);
+        else automatic.on = false;
     }
-    if (state.automatic) {
+    if (automatic.on) {
         ImGui::SameLine();
-        ImGui::Checkbox("lock", &state.locked);
+        ImGui::Checkbox("lock", &automatic.locked);
         ImGui::SameLine();
-        ImGui::Text("EV100 %.2f", state.auto_ev100);
+        ImGui::Text("EV100 %.2f", automatic.ev100);
         ImGui::SameLine();
         if (ImGui::Button("keep")) {  // the automatic exposure becomes the show's
-            show.exposure_ev100 = state.auto_ev100;
-            state.automatic = false;
+            show.exposure_ev100 = automatic.ev100;
+            automatic.on = false;
             changed = true;
         }
     }
@@ -74,13 +67,12 @@ void after_frame(ExposureState& state, gl::Renderer& renderer, const Show& show,
     if (state.meter_pixel)
         if (const auto texel = renderer.read_scene_pixel(*state.meter_pixel))
             state.reading = MeterReading{luminance(glm::vec3(*texel)), texel->w};
-    if (!state.automatic || state.locked) return;
+    if (!state.automatic.on || state.automatic.locked) return;  // no readback then
     const Image grid = renderer.sample_scene(kMeterGrid);
     std::vector<glm::vec4> samples;
     for (std::size_t i = 0; i + 3 < grid.pixels.size(); i += 4)
         samples.emplace_back(grid.pixels[i], grid.pixels[i + 1], grid.pixels[i + 2], grid.pixels[i + 3]);
-    if (const auto average = metered_luminance(samples, show.house_lux))  // a blackout holds the exposure
-        state.auto_ev100 = adapt_ev100(state.auto_ev100, ev100_from_luminance(*average), dt_s, kAdaptTime_s);
+    state.automatic.follow(samples, show.house_lux, dt_s);
 }
 
 }  // namespace previs::app

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 #include <optional>
 
+#include "previs/core/exposure.hpp"
 #include "previs/core/show.hpp"
 #include "previs/render/renderer.hpp"
 
@@ -18,16 +19,11 @@ struct MeterReading {
 };
 
 struct ExposureState {
-    bool automatic = false;  // the view's exposure follows the frame (the show's is kept)
-    bool locked = false;     // the automatic exposure holds where it is
-    float auto_ev100 = 6.0f;
+    AutoExposure automatic;  // the view's exposure following the frame (the show's is kept)
     bool metering = false;                 // clicks in the view read the meter (alt+click always does)
     std::optional<glm::ivec2> meter_pixel;  // framebuffer pixel, from the top left
     std::optional<MeterReading> reading;    // at meter_pixel, this frame
 };
-
-// The exposure a frame renders with: the automatic one when on, else the show's (empty).
-std::optional<float> frame_exposure(const ExposureState& state);
 
 // The panel's section. Returns whether the show's exposure changed (the show has changes then).
 bool exposure_section(Show& show, ExposureState& state);
@@ -37,8 +33,7 @@ bool exposure_section(Show& show, ExposureState& state);
 bool meter_click(ExposureState& state, glm::ivec2 pixel, bool alt);
 
 // After a frame of `show` is rendered: the meter read at its pixel, and the automatic exposure
-// moved `dt_s` towards the frame's (metered_luminance; only in the lit view, whose scene values
-// are luminances).
+// following the frame `dt_s` on (only in the lit view, whose scene values are luminances).
 void after_frame(ExposureState& state, gl::Renderer& renderer, const Show& show, bool lit_view, float dt_s);
 
 }  // namespace previs::app

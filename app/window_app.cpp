@@ -335,7 +335,7 @@ void draw_view(Window& w, const Frame& frame, glm::ivec2 size) {
     const Show& show = w.session.show();
     const gl::FrameSettings settings{.size = pixels.size, .origin = pixels.origin, .view = w.panel.view,
                                      .debug_spot = std::size_t(w.panel.debug_spot),
-                                     .exposure_ev100 = frame_exposure(w.show_panel.exposure),
+                                     .exposure_ev100 = w.show_panel.exposure.automatic.exposure(),
                                      .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
     w.renderer.render(show, frame.spots, w.orbit.camera(), settings, 0);
     after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,

@@ -76,5 +76,29 @@ TEST(Exposure, AdaptingIsFrameRateIndependent) {
     EXPECT_NEAR(stepped, adapt_ev100(4.0f, -2.0f, 1.0, 0.5), 1e-5f);
 }
 
+// Started from the show's EV 4 over a stage metering 8 cd/m2 (EV100 6): half a second later it is
+// 1 - 1/e of the way there; locked, or in a blackout, it holds; off, the show's exposure renders.
+TEST(Exposure, TheAutomaticExposureFollowsLocksAndHolds) {
+    const std::vector<glm::vec4> stage{{64, 64, 64, 500}, {1, 1, 1, 20.5f}};
+    const std::vector<glm::vec4> blackout{{0, 0, 0, 0}};
+    AutoExposure automatic;
+    EXPECT_EQ(automatic.exposure(), std::nullopt);
+    automatic.follow(stage, 10.0f, 0.5);
+    EXPECT_EQ(automatic.ev100, 6.0f);  // off: nothing moves
+    automatic.start(4.0f);
+    automatic.follow(stage, 10.0f, 0.5);
+    const float target = ev100_from_luminance(8.0f);
+    EXPECT_FLOAT_EQ(*automatic.exposure(), adapt_ev100(4.0f, target, 0.5, AutoExposure::kAdaptTime_s));
+    const float there = automatic.ev100;
+    automatic.follow(blackout, 10.0f, 10.0);
+    EXPECT_EQ(automatic.ev100, there);
+    automatic.locked = true;
+    automatic.follow(stage, 10.0f, 10.0);
+    EXPECT_EQ(automatic.ev100, there);
+    automatic.start(there);  // starting again unlocks
+    automatic.follow(stage, 10.0f, 1e6);
+    EXPECT_FLOAT_EQ(automatic.ev100, target);
+}
+
 }  // namespace
 }  // namespace previs

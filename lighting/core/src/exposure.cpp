@@ -37,4 +37,10 @@ float adapt_ev100(float current, float target, double dt_s, double time_constant
     return float(double(current) + (double(target) - double(current)) * share);
 }
 
+void AutoExposure::follow(std::span<const glm::vec4> samples, float house_lux, double dt_s) {
+    if (!on || locked) return;
+    if (const auto average = metered_luminance(samples, house_lux))
+        ev100 = adapt_ev100(ev100, ev100_from_luminance(*average), dt_s, kAdaptTime_s);
+}
+
 }  // namespace previs

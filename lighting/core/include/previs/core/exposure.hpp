@@ -44,4 +44,26 @@ std::optional<float> metered_luminance(std::span<const glm::vec4> samples, float
 // the frame rate does not change how fast it adapts.
 float adapt_ev100(float current, float target, double dt_s, double time_constant_s);
 
+// The window's automatic exposure: it starts from where the picture is (the show's exposure),
+// follows what each frame meters (metered_luminance) at about an eye's quick adaptation, slow
+// enough that a strobe hit or a beam crossing the view does not pump the picture, and holds where
+// it is when locked or when nothing is lit (a blackout).
+struct AutoExposure {
+    static constexpr double kAdaptTime_s = 0.5;
+
+    bool on = false;
+    bool locked = false;
+    float ev100 = 6.0f;
+
+    void start(float from_ev100) {
+        on = true;
+        locked = false;
+        ev100 = from_ev100;
+    }
+    // The exposure a frame renders with: this one when on, else the show's (nullopt).
+    std::optional<float> exposure() const { return on ? std::optional(ev100) : std::nullopt; }
+    // A frame `dt_s` after the last metered `samples` (scene values, illuminance in w).
+    void follow(std::span<const glm::vec4> samples, float house_lux, double dt_s);
+};
+
 }  // namespace previs
