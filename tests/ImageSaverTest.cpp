@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "previs/io/image_saver.hpp"
+#include "noise_image.hpp"
 #include "temp_dir_test.hpp"
 #include "test_files.hpp"
 
@@ -19,17 +20,6 @@ using namespace previs;
 using namespace previs::test;
 
 namespace {
-
-// Noise compresses badly: a PNG of it is about as large as its pixels.
-DisplayImage noise(int width, int height) {
-    DisplayImage image(width, height, 3);
-    unsigned state = 12345;
-    for (std::uint8_t& v : image.pixels) {
-        state = state * 1103515245u + 12345u;
-        v = std::uint8_t(state >> 16);
-    }
-    return image;
-}
 
 class ImageSaverTest : public TempDirTest {
 protected:
