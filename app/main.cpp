@@ -1,8 +1,10 @@
 // previs: stage-lighting previsualisation. Parses the command line and hands over to a command.
 #include <CLI/CLI.hpp>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include "commands.hpp"
 #include "frame_size.hpp"
@@ -73,27 +75,32 @@ void add_haze_option(CLI::App* app, std::optional<float>& haze) {
         ->check(previs::app::number_in(0, previs::kMaxHazePercent));
 }
 
-}  // namespace
+// A subcommand added to the command line: what it runs once the line is parsed and it was chosen.
+struct Command {
+    CLI::App* app;
+    std::function<int()> run;
+};
 
-int main(int argc, char** argv) {
-    using namespace previs::app;
-    CLI::App cli{"previs: stage-lighting previsualisation. Without a command, opens the window on "
-                 "SHOW (the demo show when none is given)."};
-    cli.require_subcommand(0, 1);
-    const FrameSizeValidator frame_size;
+// A command's options and its --size as given ("WxH", checked by FrameSizeValidator).
+template <typename Options>
+struct Sized {
+    Options options;
+    std::string size = "1280x720";
+};
 
-    bool gl_info = false;
-    cli.add_flag("--gl-info", gl_info, "Print the OpenGL vendor, renderer and version, then exit");
-    WindowOptions window;
-    cli.add_option("show", window.show, "Show file (JSON, or an MVR)")->check(CLI::ExistingFile);
-    cli.add_option("--frames", window.frames, "Render this many frames, then exit")->check(whole_number_in(1, 1000000));
-    cli.add_option("--screenshot", window.screenshot, "With --frames: save the last frame here");
-    cli.add_option("--select", window.select, "Fixtures selected at start, e.g. \"101-104, 201\"");
-    cli.add_option("--cues", window.cues, "Cue file (default: the show's, or SHOW.cues.json beside it)");
-    cli.add_option("--fixture-dir", window.fixture_dir,
+// Without a command: the window, its options on previs itself.
+std::function<int()> add_window_options(CLI::App& cli) {
+    using previs::app::whole_number_in;
+    const auto window = std::make_shared<previs::app::WindowOptions>();
+    cli.add_option("show", window->show, "Show file (JSON, or an MVR)")->check(CLI::ExistingFile);
+    cli.add_option("--frames", window->frames, "Render this many frames, then exit")->check(whole_number_in(1, 1000000));
+    cli.add_option("--screenshot", window->screenshot, "With --frames: save the last frame here");
+    cli.add_option("--select", window->select, "Fixtures selected at start, e.g. \"101-104, 201\"");
+    cli.add_option("--cues", window->cues, "Cue file (default: the show's, or SHOW.cues.json beside it)");
+    cli.add_option("--fixture-dir", window->fixture_dir,
                    "Folder of GDTF and QLC+ fixture files the Patch tab finds (default: $PREVIS_FIXTURE_DIR)")
         ->check(CLI::ExistingDirectory);
-    cli.add_option("--command", window.commands,
+    cli.add_option("--command", window->commands,
                    "A command line to run at start, e.g. \"patch led_par 4\" (again for more, in order)")
         ->check(CLI::Validator(
             [](std::string& line) {
@@ -101,126 +108,205 @@ int main(int argc, char** argv) {
                 return command ? std::string() : command.error().message;
             },
             "COMMAND"));
-    add_network_options(&cli, window.network);
-    add_exposure_option(&cli, window.ev);
+    add_network_options(&cli, window->network);
+    add_exposure_option(&cli, window->ev);
+    return [window] {
+        if (!window->screenshot.empty() && window->frames == 0) {
+            std::cerr << "previs: --screenshot needs --frames N\n";
+            return EXIT_FAILURE;
+        }
+        if (window->show.empty()) window->show = previs::app::demo_show();
+        return previs::app::run_window(*window);
+    };
+}
 
-    RenderOptions render;
-    std::string render_size = "1280x720";
-    CLI::App* render_cmd = cli.add_subcommand("render", "Render one still of a show, headless");
-    render_cmd->add_option("show", render.show, "Show file (JSON, or an MVR)")->required();
-    render_cmd->add_option("--camera", render.camera, "Named camera (default: the show's first)");
-    render_cmd->add_option("--size", render_size, "Image size")->check(frame_size);
-    render_cmd->add_option("--view", render.view,
-                           "What to show: the lit picture, a projection step, or haze: only the light the haze "
-                           "scatters towards the camera, exposed as lit")
+Command add_render_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
+    const auto render = std::make_shared<Sized<previs::app::RenderOptions>>();
+    CLI::App* cmd = cli.add_subcommand("render", "Render one still of a show, headless");
+    cmd->add_option("show", render->options.show, "Show file (JSON, or an MVR)")->required();
+    cmd->add_option("--camera", render->options.camera, "Named camera (default: the show's first)");
+    cmd->add_option("--size", render->size, "Image size")->check(frame_size);
+    cmd->add_option("--view", render->options.view,
+                    "What to show: the lit picture, a projection step, or haze: only the light the haze "
+                    "scatters towards the camera, exposed as lit")
         ->check(CLI::IsMember({"lit", "uv", "gobo", "clip", "haze"}));
-    render_cmd->add_option("--spot", render.spot, "The fixture (by name) whose light the uv, gobo and clip views show");
-    render_cmd->add_option("--out", render.out, "Output image: .png, .jpg or .exr")->required();
-    add_exposure_option(render_cmd, render.ev);
-    add_haze_option(render_cmd, render.haze);
+    cmd->add_option("--spot", render->options.spot, "The fixture (by name) whose light the uv, gobo and clip views show");
+    cmd->add_option("--out", render->options.out, "Output image: .png, .jpg or .exr")->required();
+    add_exposure_option(cmd, render->options.ev);
+    add_haze_option(cmd, render->options.haze);
+    return {cmd, [render] {
+                render->options.size = *previs::app::parse_frame_size(render->size);
+                return previs::app::run_render(render->options);
+            }};
+}
 
-    BenchOptions bench;
-    std::string bench_size = "1280x720";
-    CLI::App* bench_cmd = cli.add_subcommand("bench", "Time headless frames (median and p95)");
-    bench_cmd->add_option("show", bench.show, "Show file (default: the demo)");
-    bench_cmd->add_option("--size", bench_size, "Frame size")->check(frame_size);
-    bench_cmd->add_option("--frames", bench.frames, "Frames to time")->check(whole_number_in(1, 100000));
-    bench_cmd->add_option("--fixtures", bench.fixtures,
-                          "Replace the rig by N generated fixtures lighting a constant total area")
+Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
+    using namespace previs::app;
+    const auto bench = std::make_shared<Sized<BenchOptions>>();
+    BenchOptions& options = bench->options;
+    CLI::App* cmd = cli.add_subcommand("bench", "Time headless frames (median and p95)");
+    cmd->add_option("show", options.show, "Show file (default: the demo)");
+    cmd->add_option("--size", bench->size, "Frame size")->check(frame_size);
+    cmd->add_option("--frames", options.frames, "Frames to time")->check(whole_number_in(1, 100000));
+    cmd->add_option("--fixtures", options.fixtures, "Replace the rig by N generated fixtures lighting a constant total area")
         ->check(whole_number_in(1, 1024));
-    bench_cmd->add_flag("--overlap", bench.overlap, "With --fixtures: aim them all at the stage centre");
-    bench_cmd->add_flag("!--no-shadows", bench.shadows, "Render without shadow maps");
-    bench_cmd->add_flag("!--no-bodies", bench.bodies, "Draw the light but not the fixtures themselves");
-    bench_cmd->add_flag("--network", bench.network,
-                        "Time the control network: write-to-snapshot latency, requests/s, frame cost");
-    bench_cmd->add_option("--clients", bench.clients, "With --network: console clients")->check(whole_number_in(1, 16));
-    bench_cmd->add_option("--protocol", bench.protocol,
-                          "With --network: Modbus TCP, or Art-Net or sACN (64 universes from two sources)")
+    cmd->add_flag("--overlap", options.overlap, "With --fixtures: aim them all at the stage centre");
+    cmd->add_flag("!--no-shadows", options.shadows, "Render without shadow maps");
+    cmd->add_flag("!--no-bodies", options.bodies, "Draw the light but not the fixtures themselves");
+    cmd->add_flag("--network", options.network,
+                  "Time the control network: write-to-snapshot latency, requests/s, frame cost");
+    cmd->add_option("--clients", options.clients, "With --network: console clients")->check(whole_number_in(1, 16));
+    cmd->add_option("--protocol", options.protocol,
+                    "With --network: Modbus TCP, or Art-Net or sACN (64 universes from two sources)")
         ->check(CLI::IsMember({"modbus", "artnet", "sacn"}));
 
-    bench_cmd->add_flag("--stills", bench.stills,
-                        "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
-    add_haze_option(bench_cmd, bench.haze);
+    cmd->add_flag("--stills", options.stills,
+                  "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
+    add_haze_option(cmd, options.haze);
+    return {cmd, [bench, cmd] {
+                BenchOptions& options = bench->options;
+                // Stills are for review: measured at 1920x1080 unless asked otherwise.
+                if (options.stills && cmd->count("--size") == 0) bench->size = "1920x1080";
+                options.size = *parse_frame_size(bench->size);
+                if (options.show.empty()) options.show = demo_show();
+                if (options.network)
+                    return options.protocol == "modbus" ? run_bench_network(options) : run_bench_dmx(options);
+                return options.stills ? run_bench_stills(options) : run_bench(options);
+            }};
+}
 
-    ReplayOptions replay;
-    std::string replay_size = "1280x720";
-    CLI::App* replay_cmd = cli.add_subcommand(
+Command add_replay_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
+    using namespace previs::app;
+    const auto replay = std::make_shared<Sized<ReplayOptions>>();
+    ReplayOptions& options = replay->options;
+    CLI::App* cmd = cli.add_subcommand(
         "replay", "Play the cue list: in the window in real time, or headless (--out) as an image sequence");
-    replay_cmd->add_option("show", replay.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
-    replay_cmd->add_option("--cues", replay.cues, "Cue file (default: the show's)")->check(CLI::ExistingFile);
-    replay_cmd->add_option("--out", replay.out, "Headless: folder for frame-NNNNN.png (with --at: an image file)");
-    replay_cmd->add_option("--fps", replay.fps, "Frames per second of the sequence")->check(number_in(1, 240));
-    replay_cmd->add_option("--from", replay.from, "First cue (default: the first)");
-    replay_cmd->add_option("--to", replay.to, "Last cue (default: the last)");
-    replay_cmd->add_option("--hold", replay.hold_s, "Seconds each cue holds once complete")->check(number_in(0, 3600));
-    replay_cmd->add_option("--camera", replay.camera, "Named camera (default: the show's first)");
-    replay_cmd->add_option("--size", replay_size, "Image size")->check(frame_size);
-    replay_cmd->add_option("--video", replay.video, "Also encode the sequence to FILE.mp4 with ffmpeg");
-    replay_cmd->add_option("--at", replay.at, "One image of the timeline at this time (s) into --out FILE")
+    cmd->add_option("show", options.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
+    cmd->add_option("--cues", options.cues, "Cue file (default: the show's)")->check(CLI::ExistingFile);
+    cmd->add_option("--out", options.out, "Headless: folder for frame-NNNNN.png (with --at: an image file)");
+    cmd->add_option("--fps", options.fps, "Frames per second of the sequence")->check(number_in(1, 240));
+    cmd->add_option("--from", options.from, "First cue (default: the first)");
+    cmd->add_option("--to", options.to, "Last cue (default: the last)");
+    cmd->add_option("--hold", options.hold_s, "Seconds each cue holds once complete")->check(number_in(0, 3600));
+    cmd->add_option("--camera", options.camera, "Named camera (default: the show's first)");
+    cmd->add_option("--size", replay->size, "Image size")->check(frame_size);
+    cmd->add_option("--video", options.video, "Also encode the sequence to FILE.mp4 with ffmpeg");
+    cmd->add_option("--at", options.at, "One image of the timeline at this time (s) into --out FILE")
         ->check(number_in(0, 1e6));
-    replay_cmd->add_flag("--instant", replay.instant,
-                         "Headless: heads jump where playback puts them instead of moving at their speeds");
-    add_network_options(replay_cmd, replay.network);
-    add_exposure_option(replay_cmd, replay.ev);
-    add_haze_option(replay_cmd, replay.haze);
+    cmd->add_flag("--instant", options.instant,
+                  "Headless: heads jump where playback puts them instead of moving at their speeds");
+    add_network_options(cmd, options.network);
+    add_exposure_option(cmd, options.ev);
+    add_haze_option(cmd, options.haze);
+    return {cmd, [replay] {
+                replay->options.size = *parse_frame_size(replay->size);
+                if (replay->options.show.empty()) replay->options.show = demo_show();
+                return run_replay(replay->options);
+            }};
+}
 
-    StillsOptions stills;
-    std::string stills_size = "1280x720";
-    CLI::App* stills_cmd =
+Command add_stills_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
+    using namespace previs::app;
+    const auto stills = std::make_shared<Sized<StillsOptions>>();
+    StillsOptions& options = stills->options;
+    CLI::App* cmd =
         cli.add_subcommand("stills", "Cue stills for review: an image per cue and camera, index.html, a contact sheet");
-    stills_cmd->add_option("show", stills.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
-    stills_cmd->add_option("--out", stills.out, "Output folder")->required();
-    stills_cmd->add_option("--cues", stills.cues, "Cue numbers, e.g. \"1, 2.5, 4-6\" (default: all)");
-    stills_cmd->add_option("--cue-file", stills.cue_file, "Cue file (default: the show's)")->check(CLI::ExistingFile);
-    stills_cmd->add_option("--camera", stills.cameras, "Camera (repeatable; default: every camera)")
+    cmd->add_option("show", options.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
+    cmd->add_option("--out", options.out, "Output folder")->required();
+    cmd->add_option("--cues", options.cues, "Cue numbers, e.g. \"1, 2.5, 4-6\" (default: all)");
+    cmd->add_option("--cue-file", options.cue_file, "Cue file (default: the show's)")->check(CLI::ExistingFile);
+    cmd->add_option("--camera", options.cameras, "Camera (repeatable; default: every camera)")
         ->take_all()
         ->allow_extra_args(false);
-    stills_cmd->add_option("--size", stills_size, "Image size")->check(frame_size);
-    add_exposure_option(stills_cmd, stills.ev);
-    add_haze_option(stills_cmd, stills.haze);
+    cmd->add_option("--size", stills->size, "Image size")->check(frame_size);
+    add_exposure_option(cmd, options.ev);
+    add_haze_option(cmd, options.haze);
+    return {cmd, [stills] {
+                stills->options.size = *parse_frame_size(stills->size);
+                if (stills->options.show.empty()) stills->options.show = demo_show();
+                return run_stills(stills->options);
+            }};
+}
 
-    ServeOptions serve;
-    std::string serve_size = "1280x720";
-    CLI::App* serve_cmd = cli.add_subcommand("serve", "Headless: the stage follows the network (Modbus TCP, Art-Net, sACN)");
-    serve_cmd->add_option("show", serve.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
-    add_network_options(serve_cmd, serve.network);
-    serve_cmd->add_option("--snapshots", serve.snapshots, "Where the SNAPSHOT coil writes snapshot-NNNN.png");
-    serve_cmd->add_option("--cues", serve.cues, "The cue list the GO, BACK and RELEASE coils play (default: the show's)")
+Command add_serve_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
+    using namespace previs::app;
+    const auto serve = std::make_shared<Sized<ServeOptions>>();
+    ServeOptions& options = serve->options;
+    CLI::App* cmd = cli.add_subcommand("serve", "Headless: the stage follows the network (Modbus TCP, Art-Net, sACN)");
+    cmd->add_option("show", options.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
+    add_network_options(cmd, options.network);
+    cmd->add_option("--snapshots", options.snapshots, "Where the SNAPSHOT coil writes snapshot-NNNN.png");
+    cmd->add_option("--cues", options.cues, "The cue list the GO, BACK and RELEASE coils play (default: the show's)")
         ->check(CLI::ExistingFile);
-    serve_cmd->add_option("--size", serve_size, "Frame size")->check(frame_size);
-    serve_cmd->add_option("--frames", serve.frames, "Stop after this many frames")->check(whole_number_in(1, 1000000000));
-    add_exposure_option(serve_cmd, serve.ev);
+    cmd->add_option("--size", serve->size, "Frame size")->check(frame_size);
+    cmd->add_option("--frames", options.frames, "Stop after this many frames")->check(whole_number_in(1, 1000000000));
+    add_exposure_option(cmd, options.ev);
+    return {cmd, [serve] {
+                serve->options.size = *parse_frame_size(serve->size);
+                if (serve->options.show.empty()) serve->options.show = demo_show();
+                return run_serve(serve->options);
+            }};
+}
 
-    ExportMvrOptions export_mvr;
-    CLI::App* export_cmd =
+Command add_export_mvr_command(CLI::App& cli) {
+    using namespace previs::app;
+    const auto export_mvr = std::make_shared<ExportMvrOptions>();
+    CLI::App* cmd =
         cli.add_subcommand("export-mvr", "The show's rig and venue as an MVR, for CAD, consoles and other visualisers");
-    export_cmd->add_option("show", export_mvr.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
-    export_cmd->add_option("--out", export_mvr.out, "The MVR file to write")->required();
+    cmd->add_option("show", export_mvr->show, "Show file (default: the demo)")->check(CLI::ExistingFile);
+    cmd->add_option("--out", export_mvr->out, "The MVR file to write")->required();
+    return {cmd, [export_mvr] {
+                if (export_mvr->show.empty()) export_mvr->show = demo_show();
+                return run_export_mvr(*export_mvr);
+            }};
+}
 
-    ConsoleOptions console;
-    CLI::App* console_cmd =
-        cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes, or Art-Net or sACN");
-    console_cmd->add_option("--protocol", console.protocol, "What the console speaks")
+Command add_console_command(CLI::App& cli) {
+    using namespace previs::app;
+    const auto console = std::make_shared<ConsoleOptions>();
+    CLI::App* cmd = cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes, or Art-Net or sACN");
+    cmd->add_option("--protocol", console->protocol, "What the console speaks")
         ->check(CLI::IsMember({"modbus", "artnet", "sacn"}));
-    console_cmd->add_option("--connect", console.connect,
-                            "Where to send, HOST:PORT (default: 127.0.0.1:1502 for Modbus, 127.0.0.1:6454 for "
-                            "Art-Net, each universe's multicast group on loopback for sACN)");
-    console_cmd->add_option("--priority", console.priority, "sACN: the packets' priority")->check(whole_number_in(0, 200));
-    console_cmd->add_option("--source-name", console.source_name, "sACN: the source name previs shows");
-    console_cmd->add_option("--set", console.set, "Slots to write, UNIVERSE.SLOT=VALUE[,...], e.g. 1.5=255");
-    console_cmd->add_flag("--go", console.go, "Press GO");
-    console_cmd->add_flag("--back", console.back, "Press BACK");
-    console_cmd->add_flag("--snapshot", console.snapshot, "Press SNAPSHOT");
-    console_cmd->add_option("--chase", console.chase, "Run a built-in chase at 44 Hz over the show's patch")
+    cmd->add_option("--connect", console->connect,
+                    "Where to send, HOST:PORT (default: 127.0.0.1:1502 for Modbus, 127.0.0.1:6454 for "
+                    "Art-Net, each universe's multicast group on loopback for sACN)");
+    cmd->add_option("--priority", console->priority, "sACN: the packets' priority")->check(whole_number_in(0, 200));
+    cmd->add_option("--source-name", console->source_name, "sACN: the source name previs shows");
+    cmd->add_option("--set", console->set, "Slots to write, UNIVERSE.SLOT=VALUE[,...], e.g. 1.5=255");
+    cmd->add_flag("--go", console->go, "Press GO");
+    cmd->add_flag("--back", console->back, "Press BACK");
+    cmd->add_flag("--snapshot", console->snapshot, "Press SNAPSHOT");
+    cmd->add_option("--chase", console->chase, "Run a built-in chase at 44 Hz over the show's patch")
         ->check(CLI::IsMember({"figure8", "gobo", "color", "wave"}));
-    console_cmd->add_option("--play", console.play,
-                            "Play a cue list console-side: fades computed here, DMX sent at 44 Hz")
+    cmd->add_option("--play", console->play, "Play a cue list console-side: fades computed here, DMX sent at 44 Hz")
         ->check(CLI::ExistingFile);
-    console_cmd->add_option("--show", console.show, "The show whose patch the chase drives (default: the demo)")
+    cmd->add_option("--show", console->show, "The show whose patch the chase drives (default: the demo)")
         ->check(CLI::ExistingFile);
-    console_cmd->add_option("--fixtures", console.fixtures, "The chase's fixtures, e.g. \"101-104, 201\" (default: all)");
-    console_cmd->add_option("--seconds", console.seconds, "Stop the chase after this long (default: until Ctrl-C)")
+    cmd->add_option("--fixtures", console->fixtures, "The chase's fixtures, e.g. \"101-104, 201\" (default: all)");
+    cmd->add_option("--seconds", console->seconds, "Stop the chase after this long (default: until Ctrl-C)")
         ->check(number_in(0.01, 1e6));
+    return {cmd, [console] {
+                if (console->show.empty()) console->show = demo_show();
+                return run_console(*console);
+            }};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App cli{"previs: stage-lighting previsualisation. Without a command, opens the window on "
+                 "SHOW (the demo show when none is given)."};
+    cli.require_subcommand(0, 1);
+    const FrameSizeValidator frame_size;
+
+    bool gl_info = false;
+    cli.add_flag("--gl-info", gl_info, "Print the OpenGL vendor, renderer and version, then exit");
+    const std::function<int()> run_window = add_window_options(cli);
+    const Command commands[] = {
+        add_render_command(cli, frame_size), add_bench_command(cli, frame_size),  add_replay_command(cli, frame_size),
+        add_stills_command(cli, frame_size), add_serve_command(cli, frame_size), add_export_mvr_command(cli),
+        add_console_command(cli),
+    };
 
     try {
         cli.parse(argc, argv);
@@ -231,46 +317,8 @@ int main(int argc, char** argv) {
         return EXIT_FAILURE;
     }
 
-    if (gl_info) return print_gl_info();
-    if (*render_cmd) {
-        render.size = *parse_frame_size(render_size);
-        return run_render(render);
-    }
-    if (*bench_cmd) {
-        // Stills are for review: measured at 1920x1080 unless asked otherwise.
-        if (bench.stills && bench_cmd->count("--size") == 0) bench_size = "1920x1080";
-        bench.size = *parse_frame_size(bench_size);
-        if (bench.show.empty()) bench.show = demo_show();
-        if (bench.network) return bench.protocol == "modbus" ? run_bench_network(bench) : run_bench_dmx(bench);
-        return bench.stills ? run_bench_stills(bench) : run_bench(bench);
-    }
-    if (*replay_cmd) {
-        replay.size = *parse_frame_size(replay_size);
-        if (replay.show.empty()) replay.show = demo_show();
-        return run_replay(replay);
-    }
-    if (*stills_cmd) {
-        stills.size = *parse_frame_size(stills_size);
-        if (stills.show.empty()) stills.show = demo_show();
-        return run_stills(stills);
-    }
-    if (*serve_cmd) {
-        serve.size = *parse_frame_size(serve_size);
-        if (serve.show.empty()) serve.show = demo_show();
-        return run_serve(serve);
-    }
-    if (*export_cmd) {
-        if (export_mvr.show.empty()) export_mvr.show = demo_show();
-        return run_export_mvr(export_mvr);
-    }
-    if (*console_cmd) {
-        if (console.show.empty()) console.show = demo_show();
-        return run_console(console);
-    }
-    if (!window.screenshot.empty() && window.frames == 0) {
-        std::cerr << "previs: --screenshot needs --frames N\n";
-        return EXIT_FAILURE;
-    }
-    if (window.show.empty()) window.show = demo_show();
-    return run_window(window);
+    if (gl_info) return previs::app::print_gl_info();
+    for (const Command& command : commands)
+        if (*command.app) return command.run();
+    return run_window();
 }
