@@ -148,120 +148,172 @@ int replay_in_window(const ReplayOptions& options) {
     return run_window(window);
 }
 
-}  // namespace
+// A checked headless request: the show and its list, the camera, the cues played and the timeline.
+struct ReplayPlan {
+    CueShow opened;
+    std::size_t camera = 0;
+    std::size_t from = 0, to = 0;
+    Timeline timeline;
+    int count = 0;              // frames of the sequence (with --at: unused)
+    std::filesystem::path ffmpeg;  // with --video
+};
 
-int run_replay(const ReplayOptions& options) {
-    if (options.out.empty()) return replay_in_window(options);
-
-    // Everything that can be wrong with the request is found before the first frame.
-    if (options.at && !options.video.empty()) return failure("--video: not with --at (--at renders one image)");
+// What is wrong with --at, --video and their ffmpeg, before the show is read; the ffmpeg to run.
+Result<std::filesystem::path> check_outputs(const ReplayOptions& options) {
+    if (options.at && !options.video.empty()) return fail("--video: not with --at (--at renders one image)");
     if (options.at)
-        if (const auto e = io::encoding_for(options.out); !e) return failure("--out: " + e.error().message);
+        if (const auto e = io::encoding_for(options.out); !e) return fail("--out: " + e.error().message);
     std::filesystem::path ffmpeg;
     if (!options.video.empty()) {
         ffmpeg = find_on_path("ffmpeg");
-        if (ffmpeg.empty()) return failure("--video: ffmpeg is not installed (apt-get install ffmpeg)");
+        if (ffmpeg.empty()) return fail("--video: ffmpeg is not installed (apt-get install ffmpeg)");
         if (!options.video.has_extension())
-            return failure("--video: " + options.video.string() +
-                           " has no extension (ffmpeg picks the format by it: .mp4)");
+            return fail("--video: " + options.video.string() +
+                        " has no extension (ffmpeg picks the format by it: .mp4)");
     }
+    return ffmpeg;
+}
+
+// Everything that can be wrong with the request, found before the first frame.
+Result<ReplayPlan> plan_replay(const ReplayOptions& options) {
+    auto ffmpeg = check_outputs(options);
+    if (!ffmpeg) return std::unexpected(ffmpeg.error());
     auto opened = open_cue_show(options.show, options.cues, "--cues", options.ev);
-    if (!opened) return failure(opened.error().message);
-    const Show& show = opened->show;
+    if (!opened) return std::unexpected(opened.error());
     const CueList& list = opened->list;
-    const auto camera = camera_index(show, options.show, options.camera);
-    if (!camera) return failure(camera.error().message);
+    const auto camera = camera_index(opened->show, options.show, options.camera);
+    if (!camera) return std::unexpected(camera.error());
     const auto from = options.from.empty() ? Result<std::size_t>(0)
                                            : cue_index(list, opened->cue_file, "--from", options.from);
-    if (!from) return failure(from.error().message);
+    if (!from) return std::unexpected(from.error());
     const auto to = options.to.empty() ? Result<std::size_t>(list.cues.size() - 1)
                                        : cue_index(list, opened->cue_file, "--to", options.to);
-    if (!to) return failure(to.error().message);
+    if (!to) return std::unexpected(to.error());
     if (*from > *to)
-        return failure("--from: cue " + list.cues[*from].number.text() + " comes after --to cue " +
-                       list.cues[*to].number.text());
+        return fail("--from: cue " + list.cues[*from].number.text() + " comes after --to cue " +
+                    list.cues[*to].number.text());
 
-    const Timeline timeline = replay_timeline(list, *from, *to, options.hold_s);
+    Timeline timeline = replay_timeline(list, *from, *to, options.hold_s);
     if (options.at && *options.at > timeline.end_s)
-        return failure("--at: " + decimal(*options.at) + " s is past the end of the timeline (" +
-                       decimal(timeline.end_s) + " s)");
+        return fail("--at: " + decimal(*options.at) + " s is past the end of the timeline (" +
+                    decimal(timeline.end_s) + " s)");
     // A small epsilon: 6.0 s at 10 fps is 60 frames past the first even if end_s came out 5.9999999.
     const double last = std::floor(timeline.end_s * options.fps + 1e-9);
     if (!options.at && last + 1 > kMaxFrames)
-        return failure("--fps: " + decimal(last + 1) + " frames are more than frame-NNNNN.png numbers (" +
-                       std::to_string(kMaxFrames) + "); lower --fps or --hold");
-    const int count = int(last) + 1;
+        return fail("--fps: " + decimal(last + 1) + " frames are more than frame-NNNNN.png numbers (" +
+                    std::to_string(kMaxFrames) + "); lower --fps or --hold");
+    return ReplayPlan{std::move(*opened), *camera, *from, *to, std::move(timeline), int(last) + 1, std::move(*ffmpeg)};
+}
 
-    auto headless = start_renderer(show);
-    if (!headless) return failure(headless.error().message);
-    if (!options.at)
-        if (auto made = make_folder(options.out); !made) return failure(made.error().message);
-    // The timeline ends where cue `to` would follow on; without its follow the last frame (at end_s
-    // itself) still shows `to`, not the first instant of the next cue.
-    CueList played = list;
-    played.cues[*to].follow_s.reset();
-    const Camera& view = show.venue.cameras[*camera];
-    gl::OffscreenTarget target(options.size);
-    gl::FrameSettings settings{.size = options.size};
-    const auto render = [&](const Frame& frame) {
-        settings.atmosphere = drawn_atmosphere(frame.atmosphere, options.haze);
-        headless->renderer.render(show, frame.spots, view, settings, target.framebuffer());
-    };
+// Renders a frame of the plan's show from its camera into the target.
+class ReplayRender {
+public:
+    ReplayRender(const ReplayOptions& options, const ReplayPlan& plan, HeadlessRenderer& headless)
+        : show_(plan.opened.show), view_(show_.venue.cameras[plan.camera]), haze_(options.haze), headless_(headless),
+          target_(options.size), settings_{.size = options.size} {}
 
-    if (options.at) {
-        // Exactly the frame a sequence has at this time: the same state, the same spots.
-        const double t = *options.at;
-        render(options.instant ? FrameStep::at(show, played, timeline.events, t)
-                               : FrameStep::replayed(show, played, timeline.events, t, options.fps));
-        if (auto saved = save_frame(options.out, target, headless->renderer, show, true); !saved)
-            return failure(saved.error().message);
-        std::cout << options.out.string() << "\n";
-        return EXIT_SUCCESS;
+    void operator()(const Frame& frame) {
+        settings_.atmosphere = drawn_atmosphere(frame.atmosphere, haze_);
+        headless_.renderer.render(show_, frame.spots, view_, settings_, target_.framebuffer());
     }
+    const gl::OffscreenTarget& target() const { return target_; }
+    HeadlessRenderer& headless() { return headless_; }
 
-    StopOnSignal stop;
+private:
+    const Show& show_;
+    const Camera& view_;
+    std::optional<float> haze_;
+    HeadlessRenderer& headless_;
+    gl::OffscreenTarget target_;
+    gl::FrameSettings settings_;
+};
+
+// --at: exactly the frame a sequence has at this time: the same state, the same spots.
+int render_moment(const ReplayOptions& options, const ReplayPlan& plan, const CueList& played, ReplayRender& render) {
+    const Show& show = plan.opened.show;
+    const double t = *options.at;
+    render(options.instant ? FrameStep::at(show, played, plan.timeline.events, t)
+                           : FrameStep::replayed(show, played, plan.timeline.events, t, options.fps));
+    if (auto saved = save_frame(options.out, render.target(), render.headless().renderer, show, true); !saved)
+        return failure(saved.error().message);
+    std::cout << options.out.string() << "\n";
+    return EXIT_SUCCESS;
+}
+
+// The sequence's frames rendered and saved into --out, until done or stopped; the frames written.
+Result<std::size_t> render_sequence(const ReplayOptions& options, const ReplayPlan& plan, const CueList& played,
+                                    ReplayRender& render, const StopOnSignal& stop) {
+    const Show& show = plan.opened.show;
     io::ImageSaver saver;  // encodes and writes a frame while the next one renders
     const auto write_failed = [&](const Error& error) {
-        return failure(error.message + " (" + std::to_string(saver.saved()) + " frames written before it)");
+        return fail(error.message + " (" + std::to_string(saver.saved()) + " frames written before it)");
     };
-    {
-        ProgressBar bar("replay", std::size_t(count));
-        // The heads move from frame to frame as in the window (FrameStep::replayed steps alike).
-        FrameStep step(show, {}, Playback(timeline.events));
-        for (int k = 0; k < count && !stop.requested(); ++k) {
-            const double t = replay_time(k, options.fps);  // not accumulated: frame k is exact
-            char what[48];
-            std::snprintf(what, sizeof what, "t %.2f s", t);
-            bar.show(std::size_t(k), what);
-            render(step.step(show, played, {.time_s = t, .instant = options.instant}));
-            if (auto queued = saver.submit(options.out / frame_name(k), target.read_display()); !queued) {
-                bar.clear();
-                return write_failed(queued.error());
-            }
-        }
-        if (auto done = saver.finish(); !done) {
+    ProgressBar bar("replay", std::size_t(plan.count));
+    // The heads move from frame to frame as in the window (FrameStep::replayed steps alike).
+    FrameStep step(show, {}, Playback(plan.timeline.events));
+    for (int k = 0; k < plan.count && !stop.requested(); ++k) {
+        const double t = replay_time(k, options.fps);  // not accumulated: frame k is exact
+        char what[48];
+        std::snprintf(what, sizeof what, "t %.2f s", t);
+        bar.show(std::size_t(k), what);
+        render(step.step(show, played, {.time_s = t, .instant = options.instant}));
+        if (auto queued = saver.submit(options.out / frame_name(k), render.target().read_display()); !queued) {
             bar.clear();
-            return write_failed(done.error());
+            return write_failed(queued.error());
         }
     }
-    const std::size_t written = saver.saved();
-    if (stop.requested()) {
-        std::cerr << "previs: interrupted: " << written << " of " << count << " frames written to "
-                  << options.out.string() << (options.video.empty() ? "" : "; no video") << "\n";
-        return stop.exit_code();
+    if (auto done = saver.finish(); !done) {
+        bar.clear();
+        return write_failed(done.error());
     }
-    remove_stale_frames(options.out, count);
-    std::cout << options.out.string() << ": " << count << " frames, 0 to " << decimal(timeline.end_s) << " s at "
-              << decimal(options.fps) << " fps, cues " << list.cues[*from].number.text() << " to "
-              << list.cues[*to].number.text() << "\n";
+    return saver.saved();
+}
+
+// After a whole sequence: the stale frames gone, what was written said, and the video encoded.
+int finish_sequence(const ReplayOptions& options, const ReplayPlan& plan, const StopOnSignal& stop) {
+    const CueList& list = plan.opened.list;
+    remove_stale_frames(options.out, plan.count);
+    std::cout << options.out.string() << ": " << plan.count << " frames, 0 to " << decimal(plan.timeline.end_s)
+              << " s at " << decimal(options.fps) << " fps, cues " << list.cues[plan.from].number.text() << " to "
+              << list.cues[plan.to].number.text() << "\n";
     if (!options.video.empty()) {
-        if (auto encoded = encode_video(ffmpeg, options.out, count, options.fps, options.video, stop); !encoded) {
+        if (auto encoded = encode_video(plan.ffmpeg, options.out, plan.count, options.fps, options.video, stop);
+            !encoded) {
             std::cerr << "previs: " << encoded.error().message << "\n";
             return stop.requested() ? stop.exit_code() : EXIT_FAILURE;
         }
         std::cout << options.video.string() << "\n";
     }
     return EXIT_SUCCESS;
+}
+
+}  // namespace
+
+int run_replay(const ReplayOptions& options) {
+    if (options.out.empty()) return replay_in_window(options);
+    const auto plan = plan_replay(options);
+    if (!plan) return failure(plan.error().message);
+
+    auto headless = start_renderer(plan->opened.show);
+    if (!headless) return failure(headless.error().message);
+    if (!options.at)
+        if (auto made = make_folder(options.out); !made) return failure(made.error().message);
+    // The timeline ends where cue `to` would follow on; without its follow the last frame (at end_s
+    // itself) still shows `to`, not the first instant of the next cue.
+    CueList played = plan->opened.list;
+    played.cues[plan->to].follow_s.reset();
+    ReplayRender render(options, *plan, *headless);
+    if (options.at) return render_moment(options, *plan, played, render);
+
+    StopOnSignal stop;
+    const auto written = render_sequence(options, *plan, played, render, stop);
+    if (!written) return failure(written.error().message);
+    if (stop.requested()) {
+        std::cerr << "previs: interrupted: " << *written << " of " << plan->count << " frames written to "
+                  << options.out.string() << (options.video.empty() ? "" : "; no video") << "\n";
+        return stop.exit_code();
+    }
+    return finish_sequence(options, *plan, stop);
 }
 
 }  // namespace previs::app
