@@ -10,6 +10,7 @@
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
+#include "previs/io/cue_show.hpp"
 #include "previs/render/context.hpp"
 #include "previs/render/headless_renderer.hpp"
 #include "previs/render/renderer.hpp"
@@ -34,9 +35,7 @@ using gl::start_renderer;
 Result<void> save_frame(const std::filesystem::path& file, const gl::OffscreenTarget& target,
                         const gl::Renderer& renderer, const Show& show, bool exposed);
 
-// "foh, side, top"
-std::string camera_names(const Show& show);
-// A camera by name (empty: the first); unknown: "SHOW: unknown camera "x" (cameras: foh, side)".
-Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name);
+// A camera by name (empty: the first), with a one-line error naming the show file.
+using io::camera_index;
 
 }  // namespace previs::app

@@ -27,19 +27,6 @@ Result<Headless> open_headless(const std::filesystem::path& show_file, std::opti
     return Headless{std::move(*show), std::move(started->context), std::move(started->renderer)};
 }
 
-std::string camera_names(const Show& show) {
-    std::string names;
-    for (const Camera& c : show.venue.cameras) names += (names.empty() ? "" : ", ") + c.name;
-    return names;
-}
-
-Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name) {
-    if (show.venue.cameras.empty()) return fail(show_file.string() + ": the venue has no cameras");
-    if (name.empty()) return 0;
-    if (const auto found = show.find_camera(name)) return *found;
-    return fail(show_file.string() + ": unknown camera \"" + name + "\" (cameras: " + camera_names(show) + ")");
-}
-
 Result<void> save_frame(const std::filesystem::path& file, const gl::OffscreenTarget& target,
                         const gl::Renderer& renderer, const Show& show, bool exposed) {
     const auto encoding = io::encoding_for(file);

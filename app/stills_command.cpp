@@ -103,19 +103,6 @@ Result<void> check_distinct_files(const Show& show, const std::filesystem::path&
     return {};
 }
 
-// One cue's still: its playback state (for the page), the spots to draw and the air they cross.
-struct StillState {
-    std::vector<FixtureState> states;
-    std::vector<ParamSet> held;
-    std::vector<Spot> spots;
-    Atmosphere atmosphere;
-};
-StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
-    const StillMoment moment = still_moment(list, cue);
-    Frame frame = FrameStep::at(show, moment.list, moment.events, moment.time_s);
-    return {std::move(frame.states), std::move(frame.playback.params), std::move(frame.spots), frame.atmosphere};
-}
-
 // The cameras asked for, each once, in the order given (none: every camera of the venue).
 Result<std::vector<std::size_t>> choose_cameras(const Show& show, const StillsOptions& options) {
     std::vector<std::size_t> cameras;

@@ -5,6 +5,7 @@ add_library(previs_io
   src/atomic_file.cpp
   src/autosave.cpp
   src/cue_file.cpp
+  src/cue_show.cpp
   src/fixture_library.cpp
   src/fixture_type_file.cpp
   src/framing_cameras.cpp

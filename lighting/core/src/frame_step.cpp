@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "previs/core/network_source.hpp"
+#include "previs/core/timeline.hpp"
 
 namespace previs {
 
@@ -58,6 +59,12 @@ void FrameStep::rig_changed(const Show& show, std::span<const std::optional<std:
     assert(previous.size() == show.rig.fixtures.size());
     stage_.remap(show.fixture_states, previous);
     motion_.remap(previous, show.fixture_states);
+}
+
+StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
+    const StillMoment moment = still_moment(list, cue);
+    Frame frame = FrameStep::at(show, moment.list, moment.events, moment.time_s);
+    return {std::move(frame.states), std::move(frame.playback.params), std::move(frame.spots), frame.atmosphere};
 }
 
 }  // namespace previs

@@ -90,4 +90,14 @@ private:
 // so frame k is exact and FrameStep::replayed steps through the same times).
 inline double replay_time(long long k, double fps) { return double(k) / fps; }
 
+// One cue's still (`previs stills`, `bench --stills`): the frame of its end state (still_moment):
+// its playback state (for the review page), the spots to draw and the air they cross.
+struct StillState {
+    std::vector<FixtureState> states;
+    std::vector<ParamSet> held;
+    std::vector<Spot> spots;
+    Atmosphere atmosphere;
+};
+StillState still_state(const Show& show, const CueList& list, std::size_t cue);
+
 }  // namespace previs
