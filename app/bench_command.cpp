@@ -1,5 +1,5 @@
-// `previs bench`: the benchmarks are previs::bench's (bench --stills, beside `previs stills`, is
-// stills_command.cpp's); here their failures end the command as every command's do.
+// `previs bench`: the benchmarks are previs::bench's; here their failures end the command as every
+// command's do.
 #include <cstdlib>
 
 #include "commands.hpp"
@@ -16,5 +16,6 @@ int exit_code(const Result<void>& ran) { return ran ? EXIT_SUCCESS : failure(ran
 int run_bench(const BenchOptions& options) { return exit_code(bench::run_frames(options)); }
 int run_bench_network(const BenchOptions& options) { return exit_code(bench::run_modbus(options)); }
 int run_bench_dmx(const BenchOptions& options) { return exit_code(bench::run_dmx(options)); }
+int run_bench_stills(const BenchOptions& options) { return exit_code(bench::run_stills(options)); }
 
 }  // namespace previs::app

@@ -1,14 +1,7 @@
 // `previs stills`: per chosen cue and camera the still at the cue's end state, index.html and a
-// contact sheet, all deterministic; and `previs bench --stills`, how many such stills a second.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// contact sheet, all deterministic (`previs bench --stills`, how many such stills a second, is
+// previs::bench's run_stills).
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -19,15 +12,11 @@
 #include "commands.hpp"
 #include "contact_sheet.hpp"
 #include "cue_render.hpp"
-#include "previs/bench/percentile.hpp"
 #include "previs/core/frame_step.hpp"
-#include "previs/core/timeline.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/image_saver.hpp"
 #include "review_page.hpp"
-
-extern char** environ;
 
 namespace previs::app {
 
@@ -279,163 +268,6 @@ int run_stills(const StillsOptions& options) {
     std::cout << options.out.string() << ": " << done->written << " stills (" << plan->cues.size()
               << (plan->cues.size() == 1 ? " cue" : " cues") << " x " << plan->cameras.size()
               << (plan->cameras.size() == 1 ? " camera" : " cameras") << "), index.html, contact-sheet.png\n";
-    return EXIT_SUCCESS;
-}
-
-namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    return bench::percentile(values, 0.5);
-}
-
-// A whole `previs render` of the show at `size` (in `haze`, when given) as a user runs it, from
-// exec to exit, in ms.
-Result<double> time_render_process(const std::filesystem::path& show, glm::ivec2 size, std::optional<float> haze,
-                                   const std::filesystem::path& out) {
-    std::vector<std::string> args = {"previs", "render", show.string(), "--out", out.string(), "--size",
-                                     std::to_string(size.x) + "x" + std::to_string(size.y)};
-    if (haze) {
-        char percent[32];
-        std::snprintf(percent, sizeof percent, "%.9g", double(*haze));  // reads back as the same float
-        args.insert(args.end(), {"--haze", percent});
-    }
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    const auto start = std::chrono::steady_clock::now();
-    pid_t pid = 0;
-    const int error = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (error != 0) return fail("cannot run previs render: " + std::generic_category().message(error));
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    const double elapsed = ms_since(start);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return fail("previs render failed");
-    return elapsed;
-}
-
-}  // namespace
-
-int run_bench_stills(const BenchOptions& options) {
-    auto opened = open_cue_show(options.show, {}, "");
-    if (!opened) return failure(opened.error().message);
-    const Show& show = opened->show;
-    const CueList& list = opened->list;
-    const auto first_camera = camera_index(show, options.show, "");
-    if (!first_camera) return failure(first_camera.error().message);
-    const Camera& camera = show.venue.cameras[*first_camera];
-    auto headless = start_renderer(show);
-    if (!headless) return failure(headless.error().message);
-    gl::OffscreenTarget target(options.size);
-    gl::FrameSettings settings{.size = options.size, .shadows = true};
-    std::error_code ec;
-    const std::filesystem::path scratch =
-        std::filesystem::temp_directory_path() / ("previs-bench-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(scratch, ec);
-    if (ec) return failure(scratch.string() + ": cannot create the folder: " + ec.message());
-    struct RemoveScratch {
-        std::filesystem::path dir;
-        ~RemoveScratch() {
-            std::error_code ignored;
-            std::filesystem::remove_all(dir, ignored);
-        }
-    } remove_scratch{scratch};
-
-    const auto render_cue = [&](std::size_t cue) {
-        const StillState state = still_state(show, list, cue);
-        settings.atmosphere = drawn_atmosphere(state.atmosphere, options.haze);
-        headless->renderer.render(show, state.spots, camera, settings, target.framebuffer());
-    };
-    const auto cue_of = [&](int i) { return std::size_t(i) % list.cues.size(); };
-    // Warm-up: every cue once compiles every program variant its optics need and uploads all.
-    for (std::size_t i = 0; i < list.cues.size(); ++i) render_cue(i);
-
-    // Each still timed from its playback state to the finished frame (glFinish), then to the
-    // image in memory, then saved (encoded and written whole), one after the other: a
-    // readback's cost differs a lot between drivers.
-    std::vector<double> rendered, read, saved;
-    std::vector<DisplayImage> samples;  // one still per cue, for the PNG settings
-    for (int i = 0; i < options.frames; ++i) {
-        // Cue after cue, as `previs stills` does: the heads move, so shadow maps are redrawn.
-        const auto start = std::chrono::steady_clock::now();
-        render_cue(cue_of(i));
-        glFinish();
-        rendered.push_back(ms_since(start));
-        DisplayImage image = target.read_display();
-        read.push_back(ms_since(start));
-        if (auto ok = io::save_image(scratch / "serial.png", image); !ok) return failure(ok.error().message);
-        saved.push_back(ms_since(start));
-        if (samples.size() < list.cues.size()) samples.push_back(std::move(image));
-    }
-    // As `previs stills` runs: each still handed to the image saver, encoded and written while the
-    // next renders; the time per still over the whole run.
-    double pipelined = 0;
-    {
-        io::ImageSaver saver;
-        const auto start = std::chrono::steady_clock::now();
-        for (int i = 0; i < options.frames; ++i) {
-            render_cue(cue_of(i));
-            if (auto ok = saver.submit(scratch / ("still-" + std::to_string(i % 4) + ".png"), target.read_display()); !ok)
-                return failure(ok.error().message);
-        }
-        if (auto ok = saver.finish(); !ok) return failure(ok.error().message);
-        pipelined = ms_since(start) / options.frames;
-    }
-    // A whole process, start-up included, against the same still in this one.
-    std::vector<double> process;
-    for (int i = 0; i < 3; ++i) {
-        auto ms = time_render_process(options.show, options.size, options.haze, scratch / "process.png");
-        if (!ms) return failure(ms.error().message);
-        process.push_back(*ms);
-    }
-
-    const double rendered_ms = median(rendered), read_ms = median(read), saved_ms = median(saved);
-    const double process_ms = median(process);
-    const gl::Info info = gl::info();
-    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless->context->platform().c_str());
-    char haze[32] = "each cue's";  // the show's and what the cue's hazers add
-    if (options.haze) std::snprintf(haze, sizeof haze, "%g %%", double(*options.haze));
-    std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, haze %s, %dx%d, %d stills\n",
-                options.show.string().c_str(), show.rig.fixtures.size(), list.cues.size(),
-                opened->cue_file.string().c_str(), camera.name.c_str(), haze, options.size.x, options.size.y,
-                options.frames);
-    std::printf("rendered (no readback):        median %8.1f ms per still, %.2f stills/s\n", rendered_ms,
-                1000.0 / rendered_ms);
-    std::printf("with readback to an image:     median %8.1f ms per still, %.2f stills/s\n", read_ms,
-                1000.0 / read_ms);
-    std::printf("then saved, one after another: median %8.1f ms per still\n", saved_ms);
-    std::printf("saved as `previs stills` does: %15.1f ms per still, %.2f stills/s (encoding beside rendering)\n",
-                pipelined, 1000.0 / pipelined);
-    std::printf("  ratio to rendered, no readback: %.2f (goal: at most 1.15)\n", pipelined / rendered_ms);
-    std::printf("whole `previs render` process: median %8.1f ms (3 runs)\n", process_ms);
-    std::printf("  ratio to the same still saved in-process: %.2f (goal: at most 2)\n", process_ms / saved_ms);
-    std::printf("PNG encoding of %zu stills (used: zlib level %d, filters 0x%x):\n", samples.size(),
-                io::kPngSettings.level, io::kPngSettings.filter);
-    const std::pair<const char*, int> filters[] = {{"all (libpng picks per row)", 0xf8}, {"paeth", 0x80},
-                                                   {"sub", 0x10}, {"up", 0x20}, {"none", 0x08}};
-    for (const auto& [filter_name, filter] : filters)
-        for (const int level : {1, 3, 6, 9}) {
-            std::vector<double> times;
-            double bytes = 0;
-            for (const DisplayImage& image : samples) {
-                const auto start = std::chrono::steady_clock::now();
-                auto encoded = io::encode_image("still.png", image, {.level = level, .filter = filter});
-                if (!encoded) return failure(encoded.error().message);
-                times.push_back(ms_since(start));
-                bytes += double(encoded->size());
-            }
-            std::printf("  filter %-27s level %d: median %6.1f ms, mean %6.0f KiB\n", filter_name, level,
-                        median(times), bytes / double(samples.size()) / 1024.0);
-        }
     return EXIT_SUCCESS;
 }
 

@@ -1,5 +1,5 @@
 # previs::bench - the benchmarks of `previs bench`: headless frame times, and the control network's
-# latency and cost to frames, its consoles previs::control's own senders.
+# latency and cost to frames, its consoles previs::control's own senders, and cue stills per second.
 add_library(previs_bench
   src/bench_rig.cpp
   src/bench_show.cpp
@@ -7,6 +7,7 @@ add_library(previs_bench
   src/frame_bench.cpp
   src/load_blocks.cpp
   src/modbus_bench.cpp
+  src/stills_bench.cpp
 )
 add_library(previs::bench ALIAS previs_bench)
 target_include_directories(previs_bench PUBLIC include)

@@ -24,7 +24,7 @@ struct BenchOptions {
     bool network = false;  // --network: the control network's latency and its cost to frames
     int clients = 4;       // with --network: console clients, each sending every universe at 44 Hz
     std::string protocol = "modbus";  // with --network: modbus, or artnet / sacn (64 universes, 2 sources)
-    bool stills = false;   // --stills: cue stills per second (headless, shadows on; the app's, beside `previs stills`)
+    bool stills = false;   // --stills: cue stills per second (headless, shadows on, as `previs stills` makes them)
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (as the headless commands draw it)
 };
 
@@ -34,5 +34,8 @@ Result<void> run_frames(const BenchOptions& options);
 Result<void> run_modbus(const BenchOptions& options);
 // `--network --protocol artnet|sacn`: two sources of 64 universes into the network input.
 Result<void> run_dmx(const BenchOptions& options);
+// `--stills`: the show's cue stills rendered, read back and saved, serially and as `previs stills`
+// does (encoding beside rendering), against a whole `previs render` process; then the PNG settings.
+Result<void> run_stills(const BenchOptions& options);
 
 }  // namespace previs::bench

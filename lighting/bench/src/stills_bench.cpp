@@ -1,0 +1,244 @@
+// `previs bench --stills`: how many cue stills a second, as `previs stills` renders and saves them.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "previs/bench/bench.hpp"
+#include "previs/bench/percentile.hpp"
+#include "previs/core/frame_step.hpp"
+#include "previs/io/cue_show.hpp"
+#include "previs/io/image_file.hpp"
+#include "previs/io/image_saver.hpp"
+#include "previs/render/headless_renderer.hpp"
+#include "previs/render/renderer.hpp"
+
+extern char** environ;
+
+namespace previs::bench {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return percentile(values, 0.5);
+}
+
+// A whole `previs render` of the show at `size` (in `haze`, when given) as a user runs it, from
+// exec to exit, in ms.
+Result<double> time_render_process(const std::filesystem::path& show, glm::ivec2 size, std::optional<float> haze,
+                                   const std::filesystem::path& out) {
+    std::vector<std::string> args = {"previs", "render", show.string(), "--out", out.string(), "--size",
+                                     std::to_string(size.x) + "x" + std::to_string(size.y)};
+    if (haze) {
+        char percent[32];
+        std::snprintf(percent, sizeof percent, "%.9g", double(*haze));  // reads back as the same float
+        args.insert(args.end(), {"--haze", percent});
+    }
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    const auto start = std::chrono::steady_clock::now();
+    pid_t pid = 0;
+    const int error = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) return fail("cannot run previs render: " + std::generic_category().message(error));
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    const double elapsed = ms_since(start);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return fail("previs render failed");
+    return elapsed;
+}
+
+// A folder for the bench's files, removed with everything in it when done.
+class ScratchFolder {
+public:
+    static Result<ScratchFolder> create() {
+        std::error_code ec;
+        const std::filesystem::path dir =
+            std::filesystem::temp_directory_path() / ("previs-bench-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(dir, ec);
+        if (ec) return fail(dir.string() + ": cannot create the folder: " + ec.message());
+        return ScratchFolder(dir);
+    }
+    ScratchFolder(ScratchFolder&& other) noexcept : dir_(std::exchange(other.dir_, {})) {}
+    ScratchFolder& operator=(ScratchFolder&&) = delete;
+    ~ScratchFolder() {
+        if (dir_.empty()) return;
+        std::error_code ignored;
+        std::filesystem::remove_all(dir_, ignored);
+    }
+    const std::filesystem::path& path() const { return dir_; }
+
+private:
+    explicit ScratchFolder(std::filesystem::path dir) : dir_(std::move(dir)) {}
+    std::filesystem::path dir_;
+};
+
+// The show's cues as stills from its first camera, shadows on, one after another.
+class CueStills {
+public:
+    CueStills(const BenchOptions& options, const io::CueShow& opened, const Camera& camera, gl::HeadlessRenderer& headless)
+        : opened_(opened), camera_(camera), haze_(options.haze), headless_(headless), target_(options.size),
+          settings_{.size = options.size, .shadows = true} {}
+
+    // The still of the k-th cue of the run: cue after cue, round the list, as `previs stills`
+    // goes (the heads move, so shadow maps are redrawn).
+    void render(int k) { render_cue(std::size_t(k) % cue_count()); }
+    void render_cue(std::size_t cue) {
+        const StillState state = still_state(opened_.show, opened_.list, cue);
+        settings_.atmosphere = drawn_atmosphere(state.atmosphere, haze_);
+        headless_.renderer.render(opened_.show, state.spots, camera_, settings_, target_.framebuffer());
+    }
+    DisplayImage read() const { return target_.read_display(); }
+    std::size_t cue_count() const { return opened_.list.cues.size(); }
+
+private:
+    const io::CueShow& opened_;
+    const Camera& camera_;
+    std::optional<float> haze_;
+    gl::HeadlessRenderer& headless_;
+    gl::OffscreenTarget target_;
+    gl::FrameSettings settings_;
+};
+
+// Each still timed from its playback state to the finished frame (glFinish), then to the image in
+// memory, then saved (encoded and written whole), one after the other: a readback's cost differs
+// a lot between drivers. The ms of each, and one still per cue for the PNG settings.
+struct SerialTimes {
+    std::vector<double> rendered, read, saved;
+    std::vector<DisplayImage> samples;
+};
+Result<SerialTimes> time_serial(CueStills& stills, int frames, const std::filesystem::path& scratch) {
+    SerialTimes times;
+    for (int i = 0; i < frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        stills.render(i);
+        glFinish();
+        times.rendered.push_back(ms_since(start));
+        DisplayImage image = stills.read();
+        times.read.push_back(ms_since(start));
+        if (auto ok = io::save_image(scratch / "serial.png", image); !ok) return std::unexpected(ok.error());
+        times.saved.push_back(ms_since(start));
+        if (times.samples.size() < stills.cue_count()) times.samples.push_back(std::move(image));
+    }
+    return times;
+}
+
+// As `previs stills` runs: each still handed to the image saver, encoded and written while the
+// next renders; the ms per still over the whole run.
+Result<double> time_pipelined(CueStills& stills, int frames, const std::filesystem::path& scratch) {
+    io::ImageSaver saver;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < frames; ++i) {
+        stills.render(i);
+        if (auto ok = saver.submit(scratch / ("still-" + std::to_string(i % 4) + ".png"), stills.read()); !ok)
+            return std::unexpected(ok.error());
+    }
+    if (auto ok = saver.finish(); !ok) return std::unexpected(ok.error());
+    return ms_since(start) / frames;
+}
+
+// A whole process, start-up included, against the same still in this one: the median of 3 runs.
+Result<double> time_processes(const BenchOptions& options, const std::filesystem::path& scratch) {
+    std::vector<double> process;
+    for (int i = 0; i < 3; ++i) {
+        auto ms = time_render_process(options.show, options.size, options.haze, scratch / "process.png");
+        if (!ms) return std::unexpected(ms.error());
+        process.push_back(*ms);
+    }
+    return median(process);
+}
+
+void print_timings(const BenchOptions& options, const io::CueShow& opened, const Camera& camera,
+                   const gl::HeadlessRenderer& headless, const SerialTimes& serial, double pipelined,
+                   double process_ms) {
+    const double rendered_ms = median(serial.rendered), read_ms = median(serial.read), saved_ms = median(serial.saved);
+    const gl::Info info = gl::info();
+    std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless.context->platform().c_str());
+    char haze[32] = "each cue's";  // the show's and what the cue's hazers add
+    if (options.haze) std::snprintf(haze, sizeof haze, "%g %%", double(*options.haze));
+    std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, haze %s, %dx%d, %d stills\n",
+                options.show.string().c_str(), opened.show.rig.fixtures.size(), opened.list.cues.size(),
+                opened.cue_file.string().c_str(), camera.name.c_str(), haze, options.size.x, options.size.y,
+                options.frames);
+    std::printf("rendered (no readback):        median %8.1f ms per still, %.2f stills/s\n", rendered_ms,
+                1000.0 / rendered_ms);
+    std::printf("with readback to an image:     median %8.1f ms per still, %.2f stills/s\n", read_ms,
+                1000.0 / read_ms);
+    std::printf("then saved, one after another: median %8.1f ms per still\n", saved_ms);
+    std::printf("saved as `previs stills` does: %15.1f ms per still, %.2f stills/s (encoding beside rendering)\n",
+                pipelined, 1000.0 / pipelined);
+    std::printf("  ratio to rendered, no readback: %.2f (goal: at most 1.15)\n", pipelined / rendered_ms);
+    std::printf("whole `previs render` process: median %8.1f ms (3 runs)\n", process_ms);
+    std::printf("  ratio to the same still saved in-process: %.2f (goal: at most 2)\n", process_ms / saved_ms);
+}
+
+// The sample stills encoded with each PNG filter and zlib level: the median time and mean size.
+Result<void> print_png_settings(const std::vector<DisplayImage>& samples) {
+    std::printf("PNG encoding of %zu stills (used: zlib level %d, filters 0x%x):\n", samples.size(),
+                io::kPngSettings.level, io::kPngSettings.filter);
+    const std::pair<const char*, int> filters[] = {{"all (libpng picks per row)", 0xf8}, {"paeth", 0x80},
+                                                   {"sub", 0x10}, {"up", 0x20}, {"none", 0x08}};
+    for (const auto& [filter_name, filter] : filters)
+        for (const int level : {1, 3, 6, 9}) {
+            std::vector<double> times;
+            double bytes = 0;
+            for (const DisplayImage& image : samples) {
+                const auto start = std::chrono::steady_clock::now();
+                auto encoded = io::encode_image("still.png", image, {.level = level, .filter = filter});
+                if (!encoded) return std::unexpected(encoded.error());
+                times.push_back(ms_since(start));
+                bytes += double(encoded->size());
+            }
+            std::printf("  filter %-27s level %d: median %6.1f ms, mean %6.0f KiB\n", filter_name, level,
+                        median(times), bytes / double(samples.size()) / 1024.0);
+        }
+    return {};
+}
+
+}  // namespace
+
+Result<void> run_stills(const BenchOptions& options) {
+    auto opened = io::open_cue_show(options.show, {}, "");
+    if (!opened) return std::unexpected(opened.error());
+    const auto first_camera = io::camera_index(opened->show, options.show, "");
+    if (!first_camera) return std::unexpected(first_camera.error());
+    const Camera& camera = opened->show.venue.cameras[*first_camera];
+    auto headless = gl::start_renderer(opened->show);
+    if (!headless) return std::unexpected(headless.error());
+    CueStills stills(options, *opened, camera, *headless);
+    const auto scratch = ScratchFolder::create();
+    if (!scratch) return std::unexpected(scratch.error());
+
+    // Warm-up: every cue once compiles every program variant its optics need and uploads all.
+    for (std::size_t i = 0; i < stills.cue_count(); ++i) stills.render_cue(i);
+    const auto serial = time_serial(stills, options.frames, scratch->path());
+    if (!serial) return std::unexpected(serial.error());
+    const auto pipelined = time_pipelined(stills, options.frames, scratch->path());
+    if (!pipelined) return std::unexpected(pipelined.error());
+    const auto process_ms = time_processes(options, scratch->path());
+    if (!process_ms) return std::unexpected(process_ms.error());
+
+    print_timings(options, *opened, camera, *headless, *serial, *pipelined, *process_ms);
+    return print_png_settings(serial->samples);
+}
+
+}  // namespace previs::bench
