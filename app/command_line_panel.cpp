@@ -27,9 +27,13 @@ Result<std::string> run(const Command& command, const CommandTargets& t) {
     if (const auto* patch = std::get_if<PatchCommand>(&command)) {
         const auto type = patch_type(patch->type, t);
         if (!type) return std::unexpected(type.error());
-        const AddFixtures add{.type = *type, .count = patch->count, .first_number = patch->number,
-                              .universe = patch->universe.value_or(1), .first_address = patch->address,
-                              .position = {0.0f, 0.0f, t.rig.patch.trim_m}, .spacing_m = t.rig.patch.spacing_m};
+        const AddFixtures add{.type = *type,
+                              .count = patch->count,
+                              .first_number = patch->number,
+                              .universe = patch->universe.value_or(1),
+                              .first_address = patch->address,
+                              .position = {0.0f, 0.0f, t.rig.patch.trim_m},
+                              .spacing_m = t.rig.patch.spacing_m};
         auto edit = plan_add(t.session.show().rig, add);
         if (!edit) return std::unexpected(edit.error());
         t.rig.patch.pending = std::move(*edit);
@@ -83,8 +87,8 @@ bool answer(CommandLineState& state, const std::string& line, const CommandTarge
 
 void command_line_section(CommandLineState& state, const CommandTargets& targets) {
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::InputTextWithHint("##command", "patch led_par 4 | select 1-4 | hang x,y,z x,y,z | save",
-                                 &state.typed, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    if (ImGui::InputTextWithHint("##command", "patch led_par 4 | select 1-4 | hang x,y,z x,y,z | save", &state.typed,
+                                 ImGuiInputTextFlags_EnterReturnsTrue)) {
         if (answer(state, state.typed, targets)) state.typed.clear();
         ImGui::SetKeyboardFocusHere(-1);  // ready for the next line
     }

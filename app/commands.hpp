@@ -22,9 +22,9 @@ struct RenderOptions {
     std::string camera;  // empty: the show's first
     glm::ivec2 size{1280, 720};
     std::string view = "lit";
-    std::string spot;    // a fixture's name, for the uv, gobo and clip views; empty: the first
+    std::string spot;  // a fixture's name, for the uv, gobo and clip views; empty: the first
     std::filesystem::path out;
-    std::optional<float> ev;  // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> ev;    // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (drawn_atmosphere)
 };
 int run_render(const RenderOptions& options);
@@ -43,9 +43,9 @@ struct WindowOptions {
     std::filesystem::path screenshot;
     std::string select;  // fixture numbers selected at start, "101-104, 201"
     NetworkOptions network;
-    std::filesystem::path cues;  // the cue list; empty: the show's own (see io::cue_file_of)
-    bool go = false;             // GO at start (`previs replay`)
-    std::optional<float> ev;     // --ev: the show's exposure replaced (EV100)
+    std::filesystem::path cues;         // the cue list; empty: the show's own (see io::cue_file_of)
+    bool go = false;                    // GO at start (`previs replay`)
+    std::optional<float> ev;            // --ev: the show's exposure replaced (EV100)
     std::vector<std::string> commands;  // command lines (command_line.hpp) run at start, in order
     std::filesystem::path fixture_dir;  // --fixture-dir: GDTF and QLC+ files for the Patch tab's search
 };
@@ -55,12 +55,12 @@ int run_window(const WindowOptions& options);
 // the timeline (replay_timeline) as an image sequence, frame k at t = k / fps.
 struct ReplayOptions {
     std::filesystem::path show;
-    std::filesystem::path cues;   // the cue file; empty: the show's own
-    std::filesystem::path out;    // a folder for frame-NNNNN.png; with --at, one image file
+    std::filesystem::path cues;  // the cue file; empty: the show's own
+    std::filesystem::path out;   // a folder for frame-NNNNN.png; with --at, one image file
     double fps = 30.0;
-    std::string from, to;         // cue numbers; empty: the first, the last
-    double hold_s = 2.0;          // how long each cue stays once its fades are complete
-    std::string camera;           // empty: the show's first
+    std::string from, to;  // cue numbers; empty: the first, the last
+    double hold_s = 2.0;   // how long each cue stays once its fades are complete
+    std::string camera;    // empty: the show's first
     glm::ivec2 size{1280, 720};
     std::filesystem::path video;  // FILE.mp4: encode the sequence with ffmpeg
     std::optional<double> at;     // one still of the timeline at this time, into --out FILE
@@ -77,11 +77,11 @@ struct StillsOptions {
     std::filesystem::path show;
     std::filesystem::path cue_file;  // empty: the show's own
     std::filesystem::path out;
-    std::string cues;                // cue numbers, "1, 2.5, 4-6"; empty: all
+    std::string cues;                  // cue numbers, "1, 2.5, 4-6"; empty: all
     std::vector<std::string> cameras;  // empty: every camera of the venue
     glm::ivec2 size{1280, 720};
-    std::optional<float> ev;           // --ev: the exposure (EV100) instead of the show's
-    std::optional<float> haze;         // --haze: the air's haze in percent, in all
+    std::optional<float> ev;    // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;  // --haze: the air's haze in percent, in all
 };
 int run_stills(const StillsOptions& options);
 
@@ -91,17 +91,17 @@ struct ServeOptions {
     std::filesystem::path snapshots;  // where the SNAPSHOT coil writes snapshot-NNNN.png
     std::filesystem::path cues;       // the list GO, BACK and RELEASE play; empty: the show's own
     glm::ivec2 size{1280, 720};
-    int frames = 0;                   // > 0: stop after this many frames
-    std::optional<float> ev;          // --ev: the exposure (EV100) instead of the show's
+    int frames = 0;           // > 0: stop after this many frames
+    std::optional<float> ev;  // --ev: the exposure (EV100) instead of the show's
 };
 int run_serve(const ServeOptions& options);
 
 struct ConsoleOptions {
-    std::string protocol = "modbus";  // modbus, artnet, sacn
-    std::string connect;              // HOST:PORT; empty: the protocol's default (see main.cpp)
-    int priority = 100;               // sACN
+    std::string protocol = "modbus";             // modbus, artnet, sacn
+    std::string connect;                         // HOST:PORT; empty: the protocol's default (see main.cpp)
+    int priority = 100;                          // sACN
     std::string source_name = "previs console";  // sACN
-    std::string set;  // "U.S=V[,U.S=V...]"
+    std::string set;                             // "U.S=V[,U.S=V...]"
     bool go = false, back = false, snapshot = false;
     std::filesystem::path show;  // the patch the chase drives; empty: the demo
     std::string chase;           // a built-in chase: figure8, gobo, color, wave

@@ -126,10 +126,11 @@ int run_chase(const ConsoleOptions& options, const StreamSink& send_stream) {
     if (show->rig.fixtures.empty()) return failure(options.show.string() + ": the show has no fixtures to chase");
     const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
     if (!chosen) return failure(chosen.error().message);
-    control::SenderStream stream{
-        "chase " + std::string(control::chase_name(*chase)), *chosen,
-        [&](double t) { return control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t); },
-        options.seconds};
+    control::SenderStream stream{"chase " + std::string(control::chase_name(*chase)), *chosen,
+                                 [&](double t) {
+                                     return control::chase_looks(*chase, show->rig, show->fixture_states, *chosen, t);
+                                 },
+                                 options.seconds};
     return send_stream(*show, std::move(stream));
 }
 
@@ -174,7 +175,8 @@ int run_dmx_console(const ConsoleOptions& options) {
         destination.port = endpoint->second;
     }
     if (options.chase.empty() == options.play.empty())
-        return failure("console --protocol " + options.protocol + ": give --chase or --play (--set, --go, --back and "
+        return failure("console --protocol " + options.protocol +
+                       ": give --chase or --play (--set, --go, --back and "
                        "--snapshot are Modbus's)");
     if (!options.set.empty() || options.go || options.back || options.snapshot)
         return failure("console --protocol " + options.protocol + ": --set, --go, --back and --snapshot are Modbus's");
@@ -227,8 +229,8 @@ int run_console(const ConsoleOptions& options) {
         std::cout << w.universe << "." << w.slot << "=" << w.value << "\n";
     }
     const std::pair<bool, control::Coil> presses[] = {{options.go, control::Coil::go},
-                                                       {options.back, control::Coil::back},
-                                                       {options.snapshot, control::Coil::snapshot}};
+                                                      {options.back, control::Coil::back},
+                                                      {options.snapshot, control::Coil::snapshot}};
     for (const auto& [wanted, coil] : presses) {
         if (!wanted) continue;
         const std::string_view name = control::coil_name(coil);

@@ -133,8 +133,7 @@ void cue_editor(ShowSession& show_session, CuePanelState& state, Stage::Time now
     if (ImGui::Button("update with programmer")) {
         if (auto updated = session.update(selected, stage, now); !updated)
             state.message = "update: " + updated.error().message;
-        else
-            state.message = "updated cue " + number;
+        else state.message = "updated cue " + number;
     }
     ImGui::SameLine();
     if (ImGui::Button("delete")) {
@@ -144,21 +143,19 @@ void cue_editor(ShowSession& show_session, CuePanelState& state, Stage::Time now
     }
 }
 
-void cue_recovery_prompt(ShowSession& session, io::SessionFiles& files, CuePanelState& state,
-                         Stage::Time now) {
+void cue_recovery_prompt(ShowSession& session, io::SessionFiles& files, CuePanelState& state, Stage::Time now) {
     const auto chosen =
         recovery_prompt("Recover cues?", "the cue list", files.cue_file(), state.recovery, state.message);
     if (!chosen) return;
     if (auto recovered = io::recover_session(session.cues(), *chosen, session.show().rig, now))
         state.message = "recovered " + chosen->filename().string() + " (not saved yet)";
-    else
-        state.message = recovered.error().message;
+    else state.message = recovered.error().message;
 }
 
 }  // namespace
 
-void cue_panel(ShowSession& session, io::SessionFiles& files, CuePanelState& state,
-               const PlaybackState& output, double t, Stage::Time now, WindowLayout& layout) {
+void cue_panel(ShowSession& session, io::SessionFiles& files, CuePanelState& state, const PlaybackState& output,
+               double t, Stage::Time now, WindowLayout& layout) {
     const ImGuiIO& io = ImGui::GetIO();
     const CueList& list = session.cues().list();
     Stage& stage = session.stage();

@@ -17,9 +17,9 @@ namespace previs::app {
 
 struct CuePanelState {
     std::optional<std::size_t> selected;
-    std::string record_number;   // empty: the next whole number after the last cue
-    std::string number_edit;     // the selected cue's number, being edited
-    std::string message;         // the last save, refusal or error, shown in the panel
+    std::string record_number;                      // empty: the next whole number after the last cue
+    std::string number_edit;                        // the selected cue's number, being edited
+    std::string message;                            // the last save, refusal or error, shown in the panel
     std::optional<std::filesystem::path> recovery;  // a newer autosave, offered at start
 };
 
@@ -27,8 +27,8 @@ struct CuePanelState {
 // Keys work while no text field has focus. Call it after every other window of the frame (it may
 // open the recovery prompt, a modal).
 // It docks below the view.
-void cue_panel(ShowSession& session, io::SessionFiles& files, CuePanelState& state,
-               const PlaybackState& output, double t, Stage::Time now, WindowLayout& layout);
+void cue_panel(ShowSession& session, io::SessionFiles& files, CuePanelState& state, const PlaybackState& output,
+               double t, Stage::Time now, WindowLayout& layout);
 
 // Saves the list over its file (the message says so, or why not); whether it saved.
 bool save_cue_list(ShowSession& session, io::SessionFiles& files, CuePanelState& state);

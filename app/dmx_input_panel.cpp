@@ -24,10 +24,8 @@ void dmx_input_section(const control::NetInput* input) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             // Art-Net sources are named after the protocol already.
-            if (s.protocol == control::Protocol::sacn)
-                ImGui::Text("%s (sACN)", s.name.c_str());
-            else
-                ImGui::TextUnformatted(s.name.c_str());
+            if (s.protocol == control::Protocol::sacn) ImGui::Text("%s (sACN)", s.name.c_str());
+            else ImGui::TextUnformatted(s.name.c_str());
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", s.address.c_str());
             ImGui::TableNextColumn();
             ImGui::Text("%d", s.universe);
@@ -45,11 +43,11 @@ void dmx_input_section(const control::NetInput* input) {
     ImGui::TextWrapped("%llu packets applied; ArtPoll %llu, ArtSync %llu; timed out %llu, terminated %llu",
                        count(stats.applied), count(stats.polls), count(stats.syncs), count(stats.timed_out),
                        count(stats.terminated));
-    ImGui::TextWrapped("refused: malformed %llu, not listened for %llu, out of sequence %llu, too many sources %llu; "
-                       "ignored: preview %llu, other start codes %llu, sync and discovery %llu, other interfaces %llu",
-                       count(stats.malformed), count(stats.not_mapped), count(stats.out_of_sequence),
-                       count(stats.sources_refused), count(stats.preview), count(stats.other_start_code), count(stats.extended),
-                       count(input->other_interface()));
+    ImGui::TextWrapped(
+        "refused: malformed %llu, not listened for %llu, out of sequence %llu, too many sources %llu; "
+        "ignored: preview %llu, other start codes %llu, sync and discovery %llu, other interfaces %llu",
+        count(stats.malformed), count(stats.not_mapped), count(stats.out_of_sequence), count(stats.sources_refused),
+        count(stats.preview), count(stats.other_start_code), count(stats.extended), count(input->other_interface()));
     if (!stats.last_refusal.empty()) ImGui::TextWrapped("last refused: %s", stats.last_refusal.c_str());
 }
 

@@ -18,8 +18,8 @@ int run_export_mvr(const ExportMvrOptions& options) {
     if (!show) return failure(show.error().message);
     if (auto saved = io::save_mvr(options.out, *show, options.show.parent_path()); !saved)
         return failure(saved.error().message);
-    std::cout << options.out.string() << ": " << show->rig.fixtures.size() << " fixtures of "
-              << show->rig.types.size() << " types, " << show->venue.objects.size() << " venue objects\n";
+    std::cout << options.out.string() << ": " << show->rig.fixtures.size() << " fixtures of " << show->rig.types.size()
+              << " types, " << show->venue.objects.size() << " venue objects\n";
     return EXIT_SUCCESS;
 }
 

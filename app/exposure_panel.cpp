@@ -44,10 +44,8 @@ bool exposure_section(Show& show, ExposureState& state) {
     ImGui::TextDisabled("click the view (or alt+click)");
     if (state.meter_pixel) {
         // Read every frame while shown (one pixel read back), so it follows fades and moves.
-        if (state.reading)
-            ImGui::Text("%.3g cd/m2, %.3g lux", state.reading->cd_m2, state.reading->lux);
-        else
-            ImGui::TextDisabled("the meter reads the lit view");
+        if (state.reading) ImGui::Text("%.3g cd/m2, %.3g lux", state.reading->cd_m2, state.reading->lux);
+        else ImGui::TextDisabled("the meter reads the lit view");
         ImGui::SameLine();
         if (ImGui::SmallButton("clear")) state.meter_pixel.reset();
         if (state.reading) ImGui::TextDisabled("grey at EV100 %.1f", ev100_from_luminance(state.reading->cd_m2));

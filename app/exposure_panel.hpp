@@ -19,8 +19,8 @@ struct MeterReading {
 };
 
 struct ExposureState {
-    AutoExposure automatic;  // the view's exposure following the frame (the show's is kept)
-    bool metering = false;                 // clicks in the view read the meter (alt+click always does)
+    AutoExposure automatic;                 // the view's exposure following the frame (the show's is kept)
+    bool metering = false;                  // clicks in the view read the meter (alt+click always does)
     std::optional<glm::ivec2> meter_pixel;  // framebuffer pixel, from the top left
     std::optional<MeterReading> reading;    // at meter_pixel, this frame
 };

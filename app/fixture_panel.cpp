@@ -101,12 +101,12 @@ void wheel_combo(const Editing& e, const char* label, std::optional<Wheel> Fixtu
 // "network: Pan Tilt Dimmer / programmer: Gobo1".
 void source_line(const Editing& e) {
     std::string line;
-    for (const std::optional<Source> source :
-         {std::optional{Source::programmer}, std::optional{Source::network}, std::optional{Source::playback},
-          std::optional<Source>{}}) {
+    for (const std::optional<Source> source : {std::optional{Source::programmer}, std::optional{Source::network},
+                                               std::optional{Source::playback}, std::optional<Source>{}}) {
         std::string params;
         for (std::size_t p = 0; p < kParamCount; ++p)
-            if (e.stage.controller(e.first, Param(p), e.now) == source) params += " " + std::string(param_name(Param(p)));
+            if (e.stage.controller(e.first, Param(p), e.now) == source)
+                params += " " + std::string(param_name(Param(p)));
         if (params.empty()) continue;
         if (!line.empty()) line += "\n";
         line += std::string(source ? source_name(*source) : "show") + ":" + params;
@@ -116,17 +116,18 @@ void source_line(const Editing& e) {
 
 // Whether a DMX mode of the type drives `param` (a strobe needs a shutter channel to flash).
 bool drives(const FixtureType& type, Param param) {
-    return std::ranges::any_of(type.modes,
-                               [&](const DmxMode& m) { return mode_params(m).test(std::size_t(param)); });
+    return std::ranges::any_of(type.modes, [&](const DmxMode& m) { return mode_params(m).test(std::size_t(param)); });
 }
 
 // The controls of a light's beam: no zoom for a fixed beam, no gobo or prism rotation without
 // the wheel, no strobe without a shutter.
 void beam_controls(const Editing& e, const FixtureType& type) {
     if (type.zoom_max_deg > type.zoom_min_deg)
-        attribute_slider(e, Param::Zoom, "zoom", [](FixtureState& s) -> float& { return s.zoom_deg; },
-                         type.zoom_min_deg, type.zoom_max_deg, "%.1f deg");
-    attribute_slider(e, Param::Dimmer, "dimmer", [](FixtureState& s) -> float& { return s.dimmer; }, 0, 1, "%.2f");
+        attribute_slider(
+            e, Param::Zoom, "zoom", [](FixtureState& s) -> float& { return s.zoom_deg; }, type.zoom_min_deg,
+            type.zoom_max_deg, "%.1f deg");
+    attribute_slider(
+        e, Param::Dimmer, "dimmer", [](FixtureState& s) -> float& { return s.dimmer; }, 0, 1, "%.2f");
     glm::vec3 color = e.shown.color;
     if (ImGui::ColorEdit3("colour", &color.x, ImGuiColorEditFlags_Float))
         e.apply(Param::Color, [&](FixtureState& s, const FixtureType&) {
@@ -141,20 +142,26 @@ void beam_controls(const Editing& e, const FixtureType& type) {
                 });
     gobo_picker(e, 0);
     if (!type.gobo_wheels.empty()) {
-        attribute_slider(e, Param::Gobo1Pos, "gobo 1 rotation",
-                         [](FixtureState& s) -> float& { return s.gobos[0].rotation_deg; }, -180, 180, "%.0f deg");
-        attribute_slider(e, Param::Gobo1Pos, "gobo 1 spin",
-                         [](FixtureState& s) -> float& { return s.gobos[0].spin_rpm; }, -60, 60, "%.1f rpm");
+        attribute_slider(
+            e, Param::Gobo1Pos, "gobo 1 rotation", [](FixtureState& s) -> float& { return s.gobos[0].rotation_deg; },
+            -180, 180, "%.0f deg");
+        attribute_slider(
+            e, Param::Gobo1Pos, "gobo 1 spin", [](FixtureState& s) -> float& { return s.gobos[0].spin_rpm; }, -60, 60,
+            "%.1f rpm");
     }
     gobo_picker(e, 1);
     wheel_combo(e, "prism", &FixtureType::prism_wheel, e.shown.prism_slot, Param::Prism1,
                 [](FixtureState& s, const Wheel&, std::size_t slot) { s.prism_slot = int(slot); });
     if (type.prism_wheel)
-        attribute_slider(e, Param::Prism1Pos, "prism rotation",
-                         [](FixtureState& s) -> float& { return s.prism_rotation_deg; }, -180, 180, "%.0f deg");
-    attribute_slider(e, Param::Focus1, "focus", [](FixtureState& s) -> float& { return s.focus; }, 0, 1, "%.2f");
-    attribute_slider(e, Param::Iris, "iris", [](FixtureState& s) -> float& { return s.iris; }, 0.05f, 1, "%.2f");
-    attribute_slider(e, Param::Frost1, "frost", [](FixtureState& s) -> float& { return s.frost; }, 0, 1, "%.2f");
+        attribute_slider(
+            e, Param::Prism1Pos, "prism rotation", [](FixtureState& s) -> float& { return s.prism_rotation_deg; }, -180,
+            180, "%.0f deg");
+    attribute_slider(
+        e, Param::Focus1, "focus", [](FixtureState& s) -> float& { return s.focus; }, 0, 1, "%.2f");
+    attribute_slider(
+        e, Param::Iris, "iris", [](FixtureState& s) -> float& { return s.iris; }, 0.05f, 1, "%.2f");
+    attribute_slider(
+        e, Param::Frost1, "frost", [](FixtureState& s) -> float& { return s.frost; }, 0, 1, "%.2f");
     float strobe = e.shown.shutter == ShutterMode::strobe ? e.shown.strobe_hz : 0.0f;
     if (drives(type, Param::Shutter1) && ImGui::SliderFloat("strobe", &strobe, 0, 25, strobe > 0 ? "%.1f Hz" : "off"))
         e.apply(Param::Shutter1, [&](FixtureState& s, const FixtureType&) {
@@ -170,17 +177,20 @@ void attribute_controls(const Editing& e) {
     const FixtureType& type = e.type_of(e.first);
     source_line(e);
     if (type.pan_range_deg > 0.0f)
-        attribute_slider(e, Param::Pan, "pan", [](FixtureState& s) -> float& { return s.pan_deg; },
-                         -0.5f * type.pan_range_deg, 0.5f * type.pan_range_deg, "%.1f deg");
+        attribute_slider(
+            e, Param::Pan, "pan", [](FixtureState& s) -> float& { return s.pan_deg; }, -0.5f * type.pan_range_deg,
+            0.5f * type.pan_range_deg, "%.1f deg");
     if (type.tilt_range_deg > 0.0f)
-        attribute_slider(e, Param::Tilt, "tilt", [](FixtureState& s) -> float& { return s.tilt_deg; },
-                         -0.5f * type.tilt_range_deg, 0.5f * type.tilt_range_deg, "%.1f deg");
+        attribute_slider(
+            e, Param::Tilt, "tilt", [](FixtureState& s) -> float& { return s.tilt_deg; }, -0.5f * type.tilt_range_deg,
+            0.5f * type.tilt_range_deg, "%.1f deg");
     if (type.luminous_flux_lm > 0.0f) beam_controls(e, type);
     if (drives(type, Param::Haze1))
-        attribute_slider(e, Param::Haze1, "haze", [](FixtureState& s) -> float& { return s.haze_output; }, 0, 1,
-                         "%.2f");
+        attribute_slider(
+            e, Param::Haze1, "haze", [](FixtureState& s) -> float& { return s.haze_output; }, 0, 1, "%.2f");
     if (drives(type, Param::Fan1))
-        attribute_slider(e, Param::Fan1, "fan", [](FixtureState& s) -> float& { return s.fan; }, 0, 1, "%.2f");
+        attribute_slider(
+            e, Param::Fan1, "fan", [](FixtureState& s) -> float& { return s.fan; }, 0, 1, "%.2f");
 }
 
 // A short tag of the sources a fixture shows: "prog", "net", "cue", joined by "+"; "" = the show's look.

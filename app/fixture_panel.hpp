@@ -15,10 +15,10 @@
 namespace previs::app {
 
 struct FixturePanelState {
-    std::vector<bool> selected;   // per rig fixture
-    std::string select_numbers;   // "101-104, 201"
-    bool aiming = false;          // the next click on stage aims the selection there
-    bool instant_moves = false;   // pan and tilt jump instead of moving at the fixtures' speeds
+    std::vector<bool> selected;           // per rig fixture
+    std::string select_numbers;           // "101-104, 201"
+    bool aiming = false;                  // the next click on stage aims the selection there
+    bool instant_moves = false;           // pan and tilt jump instead of moving at the fixtures' speeds
     std::vector<gl::Texture> thumbnails;  // per show gobo
 };
 
@@ -29,8 +29,7 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
 // A click in the viewport along `ray`: aims the selection at the stage point it meets when
 // aiming, else selects the fixture it meets (adding to the selection with `add`). Returns
 // whether it used the click.
-bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, const Ray& ray,
-                   bool add);
+bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, const Ray& ray, bool add);
 
 // Selects exactly the fixtures numbered in `numbers` ("101-104, 201"); false if it is no such list.
 bool select_fixtures(const Show& show, FixturePanelState& state, const std::string& numbers);

@@ -16,8 +16,7 @@ bool haze_section(Show& show, HazeState& state, const Atmosphere& frame) {
     if (state.shown)
         ImGui::TextDisabled("air %.3g %% (show %.3g %%, hazers %.3g %%)", frame.haze_percent, show_percent,
                             hazers_percent);
-    else
-        ImGui::TextDisabled("clear air in the view (show %.3g %%, hazers %.3g %%)", show_percent, hazers_percent);
+    else ImGui::TextDisabled("clear air in the view (show %.3g %%, hazers %.3g %%)", show_percent, hazers_percent);
     return ImGui::SliderFloat("show haze", &show.atmosphere.haze_percent, 0.0f, kMaxHazePercent, "%.1f %%",
                               ImGuiSliderFlags_AlwaysClamp);
 }

@@ -93,7 +93,8 @@ std::function<int()> add_window_options(CLI::App& cli) {
     using previs::app::whole_number_in;
     const auto window = std::make_shared<previs::app::WindowOptions>();
     cli.add_option("show", window->show, "Show file (JSON, or an MVR)")->check(CLI::ExistingFile);
-    cli.add_option("--frames", window->frames, "Render this many frames, then exit")->check(whole_number_in(1, 1000000));
+    cli.add_option("--frames", window->frames, "Render this many frames, then exit")
+        ->check(whole_number_in(1, 1000000));
     cli.add_option("--screenshot", window->screenshot, "With --frames: save the last frame here");
     cli.add_option("--select", window->select, "Fixtures selected at start, e.g. \"101-104, 201\"");
     cli.add_option("--cues", window->cues, "Cue file (default: the show's, or SHOW.cues.json beside it)");
@@ -130,7 +131,8 @@ Command add_render_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
                     "What to show: the lit picture, a projection step, or haze: only the light the haze "
                     "scatters towards the camera, exposed as lit")
         ->check(CLI::IsMember({"lit", "uv", "gobo", "clip", "haze"}));
-    cmd->add_option("--spot", render->options.spot, "The fixture (by name) whose light the uv, gobo and clip views show");
+    cmd->add_option("--spot", render->options.spot,
+                    "The fixture (by name) whose light the uv, gobo and clip views show");
     cmd->add_option("--out", render->options.out, "Output image: .png, .jpg or .exr")->required();
     add_exposure_option(cmd, render->options.ev);
     add_haze_option(cmd, render->options.haze);
@@ -148,7 +150,8 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
     cmd->add_option("show", options.show, "Show file (default: the demo)");
     cmd->add_option("--size", bench->size, "Frame size")->check(frame_size);
     cmd->add_option("--frames", options.frames, "Frames to time")->check(whole_number_in(1, 100000));
-    cmd->add_option("--fixtures", options.fixtures, "Replace the rig by N generated fixtures lighting a constant total area")
+    cmd->add_option("--fixtures", options.fixtures,
+                    "Replace the rig by N generated fixtures lighting a constant total area")
         ->check(whole_number_in(1, 1024));
     cmd->add_flag("--overlap", options.overlap, "With --fixtures: aim them all at the stage centre");
     cmd->add_flag("!--no-shadows", options.shadows, "Render without shadow maps");
@@ -179,8 +182,9 @@ Command add_replay_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     using namespace previs::app;
     const auto replay = std::make_shared<Sized<ReplayOptions>>();
     ReplayOptions& options = replay->options;
-    CLI::App* cmd = cli.add_subcommand(
-        "replay", "Play the cue list: in the window in real time, or headless (--out) as an image sequence");
+    CLI::App* cmd =
+        cli.add_subcommand("replay",
+                           "Play the cue list: in the window in real time, or headless (--out) as an image sequence");
     cmd->add_option("show", options.show, "Show file (default: the demo)")->check(CLI::ExistingFile);
     cmd->add_option("--cues", options.cues, "Cue file (default: the show's)")->check(CLI::ExistingFile);
     cmd->add_option("--out", options.out, "Headless: folder for frame-NNNNN.png (with --at: an image file)");
@@ -264,7 +268,8 @@ Command add_export_mvr_command(CLI::App& cli) {
 Command add_console_command(CLI::App& cli) {
     using namespace previs::app;
     const auto console = std::make_shared<ConsoleOptions>();
-    CLI::App* cmd = cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes, or Art-Net or sACN");
+    CLI::App* cmd =
+        cli.add_subcommand("console", "A simulated lighting console: Modbus TCP writes, or Art-Net or sACN");
     cmd->add_option("--protocol", console->protocol, "What the console speaks")
         ->check(CLI::IsMember({"modbus", "artnet", "sacn"}));
     cmd->add_option("--connect", console->connect,
@@ -294,8 +299,9 @@ Command add_console_command(CLI::App& cli) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App cli{"previs: stage-lighting previsualisation. Without a command, opens the window on "
-                 "SHOW (the demo show when none is given)."};
+    CLI::App cli{
+        "previs: stage-lighting previsualisation. Without a command, opens the window on "
+        "SHOW (the demo show when none is given)."};
     cli.require_subcommand(0, 1);
     const FrameSizeValidator frame_size;
 
@@ -303,8 +309,12 @@ int main(int argc, char** argv) {
     cli.add_flag("--gl-info", gl_info, "Print the OpenGL vendor, renderer and version, then exit");
     const std::function<int()> run_window = add_window_options(cli);
     const Command commands[] = {
-        add_render_command(cli, frame_size), add_bench_command(cli, frame_size),  add_replay_command(cli, frame_size),
-        add_stills_command(cli, frame_size), add_serve_command(cli, frame_size), add_export_mvr_command(cli),
+        add_render_command(cli, frame_size),
+        add_bench_command(cli, frame_size),
+        add_replay_command(cli, frame_size),
+        add_stills_command(cli, frame_size),
+        add_serve_command(cli, frame_size),
+        add_export_mvr_command(cli),
         add_console_command(cli),
     };
 

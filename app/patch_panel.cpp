@@ -94,7 +94,8 @@ Result<std::optional<int>> typed_int(const std::string& text, const char* field)
 }
 
 std::string patch_text(const Fixture& f) {
-    return std::to_string(f.number) + " " + f.name + "  " + std::to_string(f.universe) + "." + std::to_string(f.address);
+    return std::to_string(f.number) + " " + f.name + "  " + std::to_string(f.universe) + "." +
+           std::to_string(f.address);
 }
 
 // The fixtures a plan adds or changes, or its conflict in red.
@@ -111,16 +112,15 @@ void preview(const Result<RigEdit>& plan, const Rig& rig) {
         if (was && rig.fixtures[*was] == plan->fixtures[i]) continue;
         if (shown++ < kPreviewLines)
             ImGui::BulletText("%s%s", patch_text(plan->fixtures[i]).c_str(), was ? "" : "  (new)");
-        else
-            ++more;
+        else ++more;
     }
     if (more > 0) ImGui::TextDisabled("... and %zu more", more);
     if (shown == 0) ImGui::TextDisabled("no change");
 }
 
 void mode_combo(const char* label, const FixtureType& type, int& mode, bool unchanged_choice) {
-    const char* current = mode >= 0 && std::size_t(mode) < type.modes.size() ? type.modes[std::size_t(mode)].name.c_str()
-                                                                               : "(unchanged)";
+    const char* current =
+        mode >= 0 && std::size_t(mode) < type.modes.size() ? type.modes[std::size_t(mode)].name.c_str() : "(unchanged)";
     if (!ImGui::BeginCombo(label, current)) return;
     if (unchanged_choice && ImGui::Selectable("(unchanged)", mode < 0)) mode = -1;
     for (std::size_t m = 0; m < type.modes.size(); ++m) {
@@ -218,10 +218,9 @@ Result<PatchChange> typed_change(const PatchPanelState& state, const FixtureType
     PatchChange change;
     if (state.edit_type >= 0) change.type = std::size_t(state.edit_type);
     if (state.edit_mode >= 0) change.mode = mode_type.modes[std::size_t(state.edit_mode)].name;
-    for (const auto& [text, field, out] :
-         {std::tuple{&state.edit_universe, "universe", &change.universe},
-          std::tuple{&state.edit_address, "address", &change.address},
-          std::tuple{&state.edit_number, "number", &change.number}}) {
+    for (const auto& [text, field, out] : {std::tuple{&state.edit_universe, "universe", &change.universe},
+                                           std::tuple{&state.edit_address, "address", &change.address},
+                                           std::tuple{&state.edit_number, "number", &change.number}}) {
         auto value = typed_int(*text, field);
         if (!value) return std::unexpected(value.error());
         *out = *value;
@@ -377,10 +376,10 @@ void hang_click(const Show& show, PatchPanelState& state, const std::vector<std:
         state.truss_start = point;
         return;
     }
-    const Result<RigEdit> plan = state.hang == HangMode::truss
-                                     ? plan_hang(show.rig, selection, *state.truss_start, point)
-                                     : plan_place(show.rig, selection, point + glm::vec3(0, 0, state.trim_m),
-                                                  state.spacing_m);
+    const Result<RigEdit> plan =
+        state.hang == HangMode::truss
+            ? plan_hang(show.rig, selection, *state.truss_start, point)
+            : plan_place(show.rig, selection, point + glm::vec3(0, 0, state.trim_m), state.spacing_m);
     state.truss_start.reset();
     plan_or_refuse(state, plan, "hang");
     if (plan) state.hang = HangMode::off;

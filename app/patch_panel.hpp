@@ -21,35 +21,35 @@ namespace previs::app {
 enum class HangMode { off, truss, point };
 
 struct PatchPanelState {
-    std::filesystem::path show_dir;         // type files are relative to it
-    std::vector<io::KnownType> builtin;     // io::builtin_fixture_types, read at start
-    std::vector<io::KnownType> library;     // QLC+'s library and the designer's folder, listed at start
+    std::filesystem::path show_dir;      // type files are relative to it
+    std::vector<io::KnownType> builtin;  // io::builtin_fixture_types, read at start
+    std::vector<io::KnownType> library;  // QLC+'s library and the designer's folder, listed at start
     std::string search;
-    std::string picked;                     // the file (KnownType::file) of the type picked in the list
-    std::optional<FixtureType> picked_type; // that type, loaded for the preview while the show lacks it
+    std::string picked;                      // the file (KnownType::file) of the type picked in the list
+    std::optional<FixtureType> picked_type;  // that type, loaded for the preview while the show lacks it
 
     // Adding.
     int mode = 0;
     int count = 1;
-    std::string first_number;               // empty: after the highest
+    std::string first_number;  // empty: after the highest
     int universe = 1;
-    std::string first_address;              // empty: the first gap that fits
+    std::string first_address;  // empty: the first gap that fits
 
     // The selection's patch as typed; empty fields stay as they are.
-    int edit_type = -1;                     // -1: unchanged; else index into the type choices
-    int edit_mode = -1;                     // -1: unchanged (a new type: its first mode)
+    int edit_type = -1;  // -1: unchanged; else index into the type choices
+    int edit_mode = -1;  // -1: unchanged (a new type: its first mode)
     std::string edit_universe, edit_address, edit_number, edit_name;
 
     // Hanging.
     HangMode hang = HangMode::off;
-    std::optional<glm::vec3> truss_start;   // the truss's first click
-    float trim_m = 6.0f;                    // a point: this high above the clicked point
-    float spacing_m = 0.5f;                 // several at a point: a row this far apart
-    bool labels = false;                    // fixture numbers in the view
+    std::optional<glm::vec3> truss_start;  // the truss's first click
+    float trim_m = 6.0f;                   // a point: this high above the clicked point
+    float spacing_m = 0.5f;                // several at a point: a row this far apart
+    bool labels = false;                   // fixture numbers in the view
 
     // What the panel asks the window for this frame.
     std::optional<RigEdit> pending;
-    std::string message;                    // the last refusal, shown in red
+    std::string message;  // the last refusal, shown in red
 };
 
 // Lists the built-in types (an error if one does not load), QLC+'s library where it is installed

@@ -55,13 +55,13 @@ int run_render(const RenderOptions& options) {
     // The show's own look at t = 0, as every command steps a frame.
     const Frame frame = FrameStep::at(show, {}, {}, 0.0);
     const std::vector<Spot>& spots = frame.spots;
-    gl::FrameSettings settings{.size = options.size, .view = *view,
+    gl::FrameSettings settings{.size = options.size,
+                               .view = *view,
                                .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze)};
     if (!options.spot.empty()) {
         std::size_t i = 0;
         while (i < spots.size() && spots[i].name != options.spot) ++i;
-        if (i == spots.size())
-            return failure(options.show.string() + ": unknown fixture \"" + options.spot + "\"");
+        if (i == spots.size()) return failure(options.show.string() + ": unknown fixture \"" + options.spot + "\"");
         settings.debug_spot = i;
     }
 

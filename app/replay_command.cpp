@@ -95,11 +95,12 @@ Result<void> encode_video(const std::filesystem::path& ffmpeg, const std::filesy
     auto temporary_file = io::TemporaryFile::create(video, "cannot write video");
     if (!temporary_file) return fail("--video: " + temporary_file.error().message);
     const std::filesystem::path temporary = temporary_file->path();
-    std::vector<std::string> args = {
-        ffmpeg.string(), "-nostdin", "-loglevel", "error", "-y", "-framerate", decimal(fps),
-        "-i", (frames / "frame-%05d.png").string(), "-frames:v", std::to_string(count),
-        // H.264 in 4:2:0 needs even sides; an odd --size gets a black row or column.
-        "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-c:v", "libx264", temporary.string()};
+    std::vector<std::string> args = {ffmpeg.string(), "-nostdin", "-loglevel", "error", "-y", "-framerate",
+                                     decimal(fps), "-i", (frames / "frame-%05d.png").string(), "-frames:v",
+                                     std::to_string(count),
+                                     // H.264 in 4:2:0 needs even sides; an odd --size gets a black row or column.
+                                     "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-c:v", "libx264",
+                                     temporary.string()};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -130,9 +131,11 @@ Result<void> encode_video(const std::filesystem::path& ffmpeg, const std::filesy
 
 // Without --out: the window, GO pressed at start. Its options apply only headless.
 int replay_in_window(const ReplayOptions& options) {
-    const std::pair<const char*, bool> headless_only[] = {
-        {"--from", !options.from.empty()}, {"--to", !options.to.empty()}, {"--camera", !options.camera.empty()},
-        {"--video", !options.video.empty()}, {"--at", options.at.has_value()}};
+    const std::pair<const char*, bool> headless_only[] = {{"--from", !options.from.empty()},
+                                                          {"--to", !options.to.empty()},
+                                                          {"--camera", !options.camera.empty()},
+                                                          {"--video", !options.video.empty()},
+                                                          {"--at", options.at.has_value()}};
     for (const auto& [name, given] : headless_only)
         if (given) return failure(std::string(name) + ": only with --out (the window plays the whole list live)");
     if (options.haze) return failure("--haze: only with --out (in the window the Stage panel sets the haze)");
@@ -154,7 +157,7 @@ struct ReplayPlan {
     std::size_t camera = 0;
     std::size_t from = 0, to = 0;
     Timeline timeline;
-    int count = 0;              // frames of the sequence (with --at: unused)
+    int count = 0;                 // frames of the sequence (with --at: unused)
     std::filesystem::path ffmpeg;  // with --video
 };
 
@@ -183,8 +186,8 @@ Result<ReplayPlan> plan_replay(const ReplayOptions& options) {
     const CueList& list = opened->list;
     const auto camera = camera_index(opened->show, options.show, options.camera);
     if (!camera) return std::unexpected(camera.error());
-    const auto from = options.from.empty() ? Result<std::size_t>(0)
-                                           : cue_index(list, opened->cue_file, "--from", options.from);
+    const auto from =
+        options.from.empty() ? Result<std::size_t>(0) : cue_index(list, opened->cue_file, "--from", options.from);
     if (!from) return std::unexpected(from.error());
     const auto to = options.to.empty() ? Result<std::size_t>(list.cues.size() - 1)
                                        : cue_index(list, opened->cue_file, "--to", options.to);
@@ -195,8 +198,8 @@ Result<ReplayPlan> plan_replay(const ReplayOptions& options) {
 
     Timeline timeline = replay_timeline(list, *from, *to, options.hold_s);
     if (options.at && *options.at > timeline.end_s)
-        return fail("--at: " + decimal(*options.at) + " s is past the end of the timeline (" +
-                    decimal(timeline.end_s) + " s)");
+        return fail("--at: " + decimal(*options.at) + " s is past the end of the timeline (" + decimal(timeline.end_s) +
+                    " s)");
     // A small epsilon: 6.0 s at 10 fps is 60 frames past the first even if end_s came out 5.9999999.
     const double last = std::floor(timeline.end_s * options.fps + 1e-9);
     if (!options.at && last + 1 > kMaxFrames)
@@ -209,8 +212,12 @@ Result<ReplayPlan> plan_replay(const ReplayOptions& options) {
 class ReplayRender {
 public:
     ReplayRender(const ReplayOptions& options, const ReplayPlan& plan, HeadlessRenderer& headless)
-        : show_(plan.opened.show), view_(show_.venue.cameras[plan.camera]), haze_(options.haze), headless_(headless),
-          target_(options.size), settings_{.size = options.size} {}
+        : show_(plan.opened.show),
+          view_(show_.venue.cameras[plan.camera]),
+          haze_(options.haze),
+          headless_(headless),
+          target_(options.size),
+          settings_{.size = options.size} {}
 
     void operator()(const Frame& frame) {
         settings_.atmosphere = drawn_atmosphere(frame.atmosphere, haze_);

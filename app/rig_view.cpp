@@ -19,7 +19,8 @@ std::optional<ImVec2> to_screen(const glm::mat4& view_projection, const glm::vec
     const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
     if (clip.w <= 1e-3f) return std::nullopt;  // behind the camera
     const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-    return ImVec2(view.origin.x + (0.5f + 0.5f * ndc.x) * view.size.x, view.origin.y + (0.5f - 0.5f * ndc.y) * view.size.y);
+    return ImVec2(view.origin.x + (0.5f + 0.5f * ndc.x) * view.size.x,
+                  view.origin.y + (0.5f - 0.5f * ndc.y) * view.size.y);
 }
 
 // The box around a fixture's body in its base's frame (as FixtureBodies draws it: the base half
@@ -44,7 +45,8 @@ void outline(ImDrawList& draw, const glm::mat4& view_projection, const ViewRect&
 void label(ImDrawList& draw, const ImVec2& at, const std::string& text, ImU32 color) {
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
     const ImVec2 from{at.x + 6.0f, at.y - 6.0f - size.y};
-    draw.AddRectFilled(ImVec2(from.x - 2, from.y - 1), ImVec2(from.x + size.x + 2, from.y + size.y + 1), kLabelBackground);
+    draw.AddRectFilled(ImVec2(from.x - 2, from.y - 1), ImVec2(from.x + size.x + 2, from.y + size.y + 1),
+                       kLabelBackground);
     draw.AddText(from, color, text.c_str());
 }
 
@@ -74,7 +76,8 @@ void rig_panel(ShowSession& session, RigEditor& editor, const FixturePanelState&
 SessionChange edit_rig(ShowSession& session, RigEditor& editor, Stage::Time now) {
     const ImGuiIO& io = ImGui::GetIO();
     // ImGui 1.86's GLFW backend indexes letter keys by GLFW key code, the upper-case ASCII code.
-    if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Z', false)) (io.KeyShift ? editor.redo : editor.undo) = true;
+    if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Z', false))
+        (io.KeyShift ? editor.redo : editor.undo) = true;
     SessionChange change;
     if (editor.undo || editor.redo) {
         change = editor.undo ? session.undo(now) : session.redo(now);
@@ -93,8 +96,7 @@ bool rig_click(const Show& show, RigEditor& editor, const FixturePanelState& fix
     if (editor.patch.hang == HangMode::off) return false;
     if (const auto hit = raycast(show.venue, ray))
         hang_click(show, editor.patch, selected_fixtures(fixtures), hit->point);
-    else
-        editor.patch.message = "hang: the click met no surface of the venue";
+    else editor.patch.message = "hang: the click met no surface of the venue";
     return true;
 }
 

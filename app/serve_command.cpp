@@ -69,8 +69,8 @@ int run_serve(const ServeOptions& options) {
     // Before the first "listening" line: whoever waits for it may interrupt at once.
     const StopOnSignal stop;
     // --no-network: the show's own look, rendered as the network would drive it.
-    auto network = control::Network::start(options.network, opened->show.dmx_input,
-                                           control::Network::Start::all_or_nothing);
+    auto network =
+        control::Network::start(options.network, opened->show.dmx_input, control::Network::Start::all_or_nothing);
     if (!network) return failure(network.error().message);
     for (const std::string& line : network->started()) std::cout << line << std::endl;
 
@@ -94,10 +94,8 @@ int run_serve(const ServeOptions& options) {
         const Show& show = session.show();
         headless->renderer.render(show, frame.spots, show.venue.cameras[0], settings, target.framebuffer());
         for (const control::Coil coil : in.coils) {
-            if (coil == control::Coil::snapshot)
-                save_snapshot(options.snapshots, target, *network, snapshots);
-            else
-                say_press(coil, session.cues().list(), frame.playback);
+            if (coil == control::Coil::snapshot) save_snapshot(options.snapshots, target, *network, snapshots);
+            else say_press(coil, session.cues().list(), frame.playback);
         }
         ++frames;
         const auto frame_us = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - frame_start);

@@ -26,8 +26,9 @@ bool import_mvr_file(const Show& show, const io::SessionFiles& files, ShowPanelS
         state.message = imported.error().message;
         return false;
     }
-    state.message = "imported " + std::to_string(next.rig.fixtures.size() - show.rig.fixtures.size()) + " fixtures and " +
-                    std::to_string(next.venue.objects.size() - show.venue.objects.size()) + " venue objects from " + file;
+    state.message = "imported " + std::to_string(next.rig.fixtures.size() - show.rig.fixtures.size()) +
+                    " fixtures and " + std::to_string(next.venue.objects.size() - show.venue.objects.size()) +
+                    " venue objects from " + file;
     for (const std::string& note : notes) state.message += "; " + note;
     state.imported = std::move(next);
     return true;

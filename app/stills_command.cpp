@@ -142,7 +142,9 @@ Result<StillsPlan> plan_stills(const StillsOptions& options) {
 ReviewPage page_header(const StillsOptions& options, const StillsPlan& plan) {
     // Names as the designer knows them ("demo/show.json"), not where this machine keeps them, so
     // the page and the sheet are the same wherever they are made.
-    const auto short_name = [](const std::filesystem::path& p) { return (p.parent_path().filename() / p.filename()).string(); };
+    const auto short_name = [](const std::filesystem::path& p) {
+        return (p.parent_path().filename() / p.filename()).string();
+    };
     ReviewPage page;
     page.show = short_name(options.show);
     page.cue_file = short_name(plan.opened.cue_file);
@@ -195,7 +197,8 @@ Result<ReviewCue> render_cue_stills(StillsRun& run, std::size_t i, ProgressBar& 
         DisplayImage image = run.target.read_display();
         const std::string file = still_file(number, camera.name);
         const std::string camera_part = cameras.size() > 1 ? " " + camera.name : "";
-        run.done.cells.push_back({thumbnail(image), number + camera_part + (cue.label.empty() ? "" : "  " + cue.label)});
+        run.done.cells.push_back(
+            {thumbnail(image), number + camera_part + (cue.label.empty() ? "" : "  " + cue.label)});
         if (auto queued = run.saver.submit(run.options.out / file, std::move(image)); !queued)
             return std::unexpected(queued.error());
         ++run.rendered;
@@ -236,7 +239,8 @@ Result<void> write_review(const StillsOptions& options, const ReviewPage& page, 
                           std::size_t camera_count) {
     if (page.cues.empty()) return {};
     if (auto saved = io::write_file_atomic(options.out / "index.html", review_page_html(page)); !saved) return saved;
-    std::string title = page.show + "  " + std::to_string(page.cues.size()) + (page.cues.size() == 1 ? " cue" : " cues");
+    std::string title =
+        page.show + "  " + std::to_string(page.cues.size()) + (page.cues.size() == 1 ? " cue" : " cues");
     if (page.cues.size() < page.asked) title += " (stopped: " + std::to_string(page.asked) + " asked)";
     const int columns = camera_count > 1 ? int(camera_count) : 4;
     const Image sheet = contact_sheet(title, cells, columns);

@@ -14,7 +14,7 @@ extern "C" void raise_stop_flag(int signal) { g_stop_signal = signal; }
 
 StopOnSignal::StopOnSignal() {
     g_stop_signal = 0;
-    struct sigaction action{};
+    struct sigaction action {};
     action.sa_handler = raise_stop_flag;
     sigemptyset(&action.sa_mask);
     // SA_RESTART: the renderer's and the image writer's system calls carry on; the flag is looked at

@@ -21,7 +21,8 @@ public:
     int exit_code() const { return 128 + signal(); }
 
 private:
-    struct sigaction old_int_{}, old_term_{};
+    struct sigaction old_int_ {
+    }, old_term_{};
 };
 
 }  // namespace previs::app

@@ -62,8 +62,7 @@ void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Tim
         if (rig_click(show, rig, fixtures, ray) || fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
     }
     const float height = view.size.y;
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
-        orbit.orbit(io.MouseDelta.x * 0.3f, io.MouseDelta.y * 0.3f);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) orbit.orbit(io.MouseDelta.x * 0.3f, io.MouseDelta.y * 0.3f);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
         orbit.pan(io.MouseDelta.x / height, io.MouseDelta.y / height);
     if (io.MouseWheel != 0.0f) orbit.dolly(io.MouseWheel);
@@ -108,8 +107,8 @@ void universe_ages(std::span<const Universe> universes, const Stage& stage) {
 // Art-Net and sACN (dmx_input_section); then the Modbus listening address or "off", the peers,
 // the request rate, refusals by kind, the idle peers closed; and per universe written the time
 // since its last write (and whether the stage counts it as silent).
-void network_section(const control::Server* server, const control::NetInput* input,
-                     std::span<const Universe> universes, const Stage& stage, RequestRate& rate) {
+void network_section(const control::Server* server, const control::NetInput* input, std::span<const Universe> universes,
+                     const Stage& stage, RequestRate& rate) {
     section("Network");
     dmx_input_section(input);
     if (!server) {
@@ -126,12 +125,12 @@ void network_section(const control::Server* server, const control::NetInput* inp
     for (const std::string& peer : stats.peers) ImGui::BulletText("%s", peer.c_str());
     using count = unsigned long long;
     if (stats.refused() > 0)
-        ImGui::TextWrapped("refused: address %llu, value %llu, function %llu, malformed %llu, not allowed %llu, "
-                           "table full %llu, out of descriptors %llu",
-                           count(stats.refused_address), count(stats.refused_value), count(stats.refused_function),
-                           count(stats.malformed), count(stats.not_allowed), count(stats.full), count(stats.shed));
-    else
-        ImGui::TextUnformatted("refused: none");
+        ImGui::TextWrapped(
+            "refused: address %llu, value %llu, function %llu, malformed %llu, not allowed %llu, "
+            "table full %llu, out of descriptors %llu",
+            count(stats.refused_address), count(stats.refused_value), count(stats.refused_function),
+            count(stats.malformed), count(stats.not_allowed), count(stats.full), count(stats.shed));
+    else ImGui::TextUnformatted("refused: none");
     ImGui::TextWrapped("idle timeout %g s: %llu closed, %llu evicted",
                        std::chrono::duration<double>(server->idle_timeout()).count(), count(stats.idle_closed),
                        count(stats.evicted));
@@ -164,8 +163,7 @@ void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::s
     const bool one_spot = state.view != gl::ViewMode::lit && state.view != gl::ViewMode::haze;
     if (one_spot && spot_count > 0) {
         const std::size_t i = std::min(std::size_t(state.debug_spot), spot_count - 1);
-        ImGui::SliderInt("of fixture", &state.debug_spot, 0, int(spot_count) - 1,
-                         show.rig.fixtures[i].name.c_str());
+        ImGui::SliderInt("of fixture", &state.debug_spot, 0, int(spot_count) - 1, show.rig.fixtures[i].name.c_str());
     }
     network_section(network.server(), network.input(), universes, stage, state.rate);
 }
@@ -262,15 +260,16 @@ CommandTargets targets(Window& w) { return {w.session, w.files, w.rig, w.fixture
 // The panels change the programmer and playback after the step: the next frame shows it.
 Frame step_window(Window& w, double time_s, Stage::Time now) {
     if (auto imported = std::exchange(w.show_panel.imported, std::nullopt)) {
-        if (auto change = w.session.import(std::move(*imported), now))
-            react(w, *change);
-        else
-            w.show_panel.message = change.error().message;
+        if (auto change = w.session.import(std::move(*imported), now)) react(w, *change);
+        else w.show_panel.message = change.error().message;
     }
     react(w, edit_rig(w.session, w.rig, now));
     control::NetworkFrame in = w.network.poll();
     w.universes = std::move(in.universes);
-    return w.session.frame({.presses = in.presses, .universes = w.universes, .time_s = time_s, .now = now,
+    return w.session.frame({.presses = in.presses,
+                            .universes = w.universes,
+                            .time_s = time_s,
+                            .now = now,
                             .instant = w.fixtures.instant_moves});
 }
 
@@ -333,7 +332,9 @@ void draw_view(Window& w, const Frame& frame, glm::ivec2 size) {
     glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     const Show& show = w.session.show();
-    const gl::FrameSettings settings{.size = pixels.size, .origin = pixels.origin, .view = w.panel.view,
+    const gl::FrameSettings settings{.size = pixels.size,
+                                     .origin = pixels.origin,
+                                     .view = w.panel.view,
                                      .debug_spot = std::size_t(w.panel.debug_spot),
                                      .exposure_ev100 = w.show_panel.exposure.automatic.exposure(),
                                      .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
@@ -404,7 +405,8 @@ int run_window(const WindowOptions& options) {
         const glm::ivec2 size = (*context)->framebuffer_size();
         draw_view(w, stepped, size);
         ++frame;
-        const auto frame_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - last);
+        const auto frame_us =
+            std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - last);
         w.network.report_frame(static_cast<std::uint32_t>(frame), static_cast<std::uint32_t>(frame_us.count()));
         if (options.frames > 0 && frame >= options.frames) {
             exit_code = save_screenshot(options, size);

@@ -59,8 +59,7 @@ bool WindowLayout::begin(Dock dock, const char* name) {
 }
 
 ViewRect WindowLayout::view() const {
-    return {{left_, 0.0f},
-            {std::max(display_.x - left_ - right_, 1.0f), std::max(display_.y - bottom_, 1.0f)}};
+    return {{left_, 0.0f}, {std::max(display_.x - left_ - right_, 1.0f), std::max(display_.y - bottom_, 1.0f)}};
 }
 
 PixelRect framebuffer_rect(const ViewRect& view, glm::vec2 display, glm::ivec2 framebuffer) {
@@ -73,12 +72,9 @@ PixelRect framebuffer_rect(const ViewRect& view, glm::vec2 display, glm::ivec2 f
 
 std::optional<std::filesystem::path> layout_file() {
     std::filesystem::path dir;
-    if (const char* config = std::getenv("XDG_CONFIG_HOME"); config && *config)
-        dir = config;
-    else if (const char* home = std::getenv("HOME"); home && *home)
-        dir = std::filesystem::path(home) / ".config";
-    else
-        return std::nullopt;
+    if (const char* config = std::getenv("XDG_CONFIG_HOME"); config && *config) dir = config;
+    else if (const char* home = std::getenv("HOME"); home && *home) dir = std::filesystem::path(home) / ".config";
+    else return std::nullopt;
     dir /= "previs";
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);

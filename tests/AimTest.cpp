@@ -86,8 +86,8 @@ void expect_nearest_valid(const FixtureType& t, PanTilt current, PanTilt result,
             const double tilt = flip ? -result.tilt_deg : result.tilt_deg;
             if (std::abs(pan) > half_pan || std::abs(tilt) > half_tilt) continue;
             EXPECT_LE(mine, travel_time(t, current, pan, tilt) + 1e-6)
-                << where << ": (" << pan << ", " << tilt << ") is nearer than (" << result.pan_deg
-                << ", " << result.tilt_deg << ")";
+                << where << ": (" << pan << ", " << tilt << ") is nearer than (" << result.pan_deg << ", "
+                << result.tilt_deg << ")";
         }
     }
 }
@@ -99,8 +99,7 @@ TEST(Aim, RoundTripForRandomFixturesAndTargets) {
     const glm::vec3 mountings[] = {{0, 0, 0}, {180, 0, 0}, {0, 90, 0}, {90, 0, 0}, {0, -90, 0}};
     int aimed = 0, unreachable = 0;
     for (int pose = 0; pose < 400; ++pose) {
-        const glm::vec3 mounting =
-            pose < 250 ? mountings[pose % 5] : glm::vec3(angle(rng), angle(rng) / 2, angle(rng));
+        const glm::vec3 mounting = pose < 250 ? mountings[pose % 5] : glm::vec3(angle(rng), angle(rng) / 2, angle(rng));
         const Fixture f = make_fixture({unit(rng) * 8, unit(rng) * 8, 4 + unit(rng) * 3}, mounting);
         for (int k = 0; k < 10; ++k) {
             const glm::vec3 target{unit(rng) * 12, unit(rng) * 12, 2 + unit(rng) * 4};
@@ -151,8 +150,8 @@ TEST(Aim, PicksTheSolutionNearestCurrent) {
     const Fixture f = make_fixture({0, 0, 5}, {0, 0, 0});
     // A target at base pan 100, tilt 45: (100, 45), (-260, 45) and (-80, -45) lie in range.
     const double p = glm::radians(100.0), t = glm::radians(45.0);
-    const glm::vec3 target =
-        glm::vec3(glm::dvec3(0, 0, 5) + 3.0 * glm::dvec3(-std::sin(p) * std::sin(t), std::cos(p) * std::sin(t), -std::cos(t)));
+    const glm::vec3 target = glm::vec3(
+        glm::dvec3(0, 0, 5) + 3.0 * glm::dvec3(-std::sin(p) * std::sin(t), std::cos(p) * std::sin(t), -std::cos(t)));
     const auto expect_aim = [&](PanTilt current, float pan, float tilt) {
         const std::optional<PanTilt> r = aim_at(f, type, target, current);
         ASSERT_TRUE(r);
@@ -171,8 +170,9 @@ TEST(Aim, WideRangeKeepsToTheSideOfCurrent) {
     // Base pan -60 (also +300) and base pan +60 (also -300), tilt 60.
     for (const double base : {-60.0, 60.0}) {
         const double p = glm::radians(base), t = glm::radians(60.0);
-        const glm::vec3 target = glm::vec3(glm::dvec3(f.position) +
-                                           5.0 * glm::dvec3(-std::sin(p) * std::sin(t), std::cos(p) * std::sin(t), -std::cos(t)));
+        const glm::vec3 target =
+            glm::vec3(glm::dvec3(f.position) +
+                      5.0 * glm::dvec3(-std::sin(p) * std::sin(t), std::cos(p) * std::sin(t), -std::cos(t)));
         const std::optional<PanTilt> up = aim_at(f, type, target, {310, 55});
         const std::optional<PanTilt> down = aim_at(f, type, target, {-310, 55});
         ASSERT_TRUE(up && down);
@@ -269,7 +269,7 @@ TEST(Follow, AxesMoveIndependently) {
     const FixtureType t = make_type();
     const PanTilt r = follow({0, 0}, {100, -3}, t, 0.1f);
     EXPECT_FLOAT_EQ(r.pan_deg, 24.0f);
-    EXPECT_FLOAT_EQ(r.tilt_deg, -3.0f);  // within reach: exactly there
+    EXPECT_FLOAT_EQ(r.tilt_deg, -3.0f);                       // within reach: exactly there
     const PanTilt near = follow({0, 0}, {20, -15}, t, 0.1f);  // within reach, not a multiple
     EXPECT_EQ(near.pan_deg, 20.0f);
     EXPECT_EQ(near.tilt_deg, -15.0f);
@@ -287,8 +287,7 @@ TEST(Follow, RandomStepsStayWithinReachAndNeverOvershoot) {
         const float h = dt(rng);
         const PanTilt next = follow(from, to, t, h);
         const float reach[2] = {t.pan_speed_deg_s * h, t.tilt_speed_deg_s * h};
-        const float a[3][2] = {{from.pan_deg, from.tilt_deg}, {to.pan_deg, to.tilt_deg},
-                               {next.pan_deg, next.tilt_deg}};
+        const float a[3][2] = {{from.pan_deg, from.tilt_deg}, {to.pan_deg, to.tilt_deg}, {next.pan_deg, next.tilt_deg}};
         for (int axis = 0; axis < 2; ++axis) {
             const float delta = a[1][axis] - a[0][axis];
             const float moved = a[2][axis] - a[0][axis];
@@ -297,8 +296,8 @@ TEST(Follow, RandomStepsStayWithinReachAndNeverOvershoot) {
                 EXPECT_EQ(a[2][axis], a[1][axis]) << i << " axis " << axis;  // exactly there
             } else {
                 EXPECT_NEAR(std::abs(moved), reach[axis], 1e-3f) << i;  // full speed
-                EXPECT_GT(moved * delta, 0.0f) << i;                     // towards the target
-                EXPECT_LT(std::abs(moved), std::abs(delta)) << i;        // not past it
+                EXPECT_GT(moved * delta, 0.0f) << i;                    // towards the target
+                EXPECT_LT(std::abs(moved), std::abs(delta)) << i;       // not past it
             }
         }
     }

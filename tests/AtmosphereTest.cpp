@@ -33,9 +33,9 @@ TEST(Atmosphere, HazePercentMapsLinearlyOntoScattering) {
 
 TEST(Atmosphere, HenyeyGreensteinLiteralValues) {
     // (1 - g^2) / (4 pi (1 + g^2 - 2 g cos)^1.5), g = 0.7.
-    EXPECT_NEAR(henyey_greenstein(0.7f, 1.0f), 1.50313f, 1e-5f);    // straight on
-    EXPECT_NEAR(henyey_greenstein(0.7f, -1.0f), 0.0082606f, 1e-7f); // straight back
-    EXPECT_NEAR(henyey_greenstein(0.7f, 0.0f), 0.0223142f, 1e-7f);  // across
+    EXPECT_NEAR(henyey_greenstein(0.7f, 1.0f), 1.50313f, 1e-5f);     // straight on
+    EXPECT_NEAR(henyey_greenstein(0.7f, -1.0f), 0.0082606f, 1e-7f);  // straight back
+    EXPECT_NEAR(henyey_greenstein(0.7f, 0.0f), 0.0223142f, 1e-7f);   // across
     // g = 0 scatters alike in every direction: 1 / 4 pi.
     for (float c : {-1.0f, -0.3f, 0.0f, 0.8f, 1.0f})
         EXPECT_FLOAT_EQ(henyey_greenstein(0.0f, c), 1.0f / (4.0f * std::numbers::pi_v<float>)) << c;
@@ -84,9 +84,9 @@ TEST(FrameAtmosphere, TheShowsHazePlusEachHazersOutputAndFan) {
     EXPECT_EQ(frame_atmosphere(show, states), show.atmosphere);
 
     states[0].haze_output = 0.6f;
-    states[0].fan = 0.5f;   // 40 x 0.6 x 0.75 = 18
+    states[0].fan = 0.5f;  // 40 x 0.6 x 0.75 = 18
     states[1].haze_output = 1.0f;
-    states[1].fan = 0.0f;   // 20 x 1 x 0.5 = 10: with the fan off half of it pools by the machine
+    states[1].fan = 0.0f;  // 20 x 1 x 0.5 = 10: with the fan off half of it pools by the machine
     // A light's haze fields (set by hand) add nothing: its type has no haze figure.
     states[2].haze_output = 1.0f;
     states[2].fan = 1.0f;

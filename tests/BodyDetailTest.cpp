@@ -33,7 +33,8 @@ TEST(BodyDetail, CircleSegmentsStayWithinHalfAPixelOfTheCircle) {
 TEST(BodyDetail, ProjectedRadiusFollowsDistanceAndFieldOfView) {
     // 90 degrees: the image's half height is the distance, 360 px of a 720 px viewport.
     EXPECT_NEAR(projected_radius_px(straight_ahead(), 720.0f, {0, 0, -10}, 1.0f), 36.0f, 1e-4f);
-    EXPECT_NEAR(projected_radius_px(straight_ahead(), 720.0f, {3, -2, -10}, 1.0f), 36.0f, 1e-4f);  // off axis, same depth
+    EXPECT_NEAR(projected_radius_px(straight_ahead(), 720.0f, {3, -2, -10}, 1.0f), 36.0f,
+                1e-4f);  // off axis, same depth
     EXPECT_NEAR(projected_radius_px(straight_ahead(), 720.0f, {0, 0, -20}, 1.0f), 18.0f, 1e-4f);
     // A tilted camera with 60 degrees: 1 / tan(30 deg) = 1.7321 of the half height per unit of
     // depth; 0.5 m at 20 m along its view is 15.588 px.

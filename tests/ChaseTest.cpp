@@ -177,7 +177,7 @@ TEST_F(DemoChase, WaveTravelsAcrossTheFixtures) {
 
 TEST_F(DemoChase, WritesCoverOnlyTheChosenFootprints) {
     const std::vector<std::size_t> chosen = numbered("201, 102");  // rig order: 102 first
-    ASSERT_EQ(chosen, (std::vector<std::size_t>{1, 15}));  // 201 after 101-107 and the profiles 111-118
+    ASSERT_EQ(chosen, (std::vector<std::size_t>{1, 15}));          // 201 after 101-107 and the profiles 111-118
     const std::vector<ChaseLook> at = looks(Chase::figure8, chosen, 1.0);
     const std::vector<FootprintWrite> writes = chase_writes(show.rig, chosen, at);
     // 102: a Profile 1200 Extended (32 slots) at 1.9; 201: a Spot 60 (8 slots) at 2.1.
@@ -212,9 +212,9 @@ TEST_F(DemoChase, WritesCoverOnlyTheChosenFootprints) {
         const Fixture& f = show.rig.fixtures[chosen[k]];
         const FixtureType& type = show.rig.types[f.type];
         const DmxMode& mode = *type.find_mode(f.mode);
-        const std::span<const std::uint8_t> footprint(
-            universes[static_cast<std::size_t>(f.universe - 1)].slots.data() + (f.address - 1),
-            static_cast<std::size_t>(mode.footprint));
+        const std::span<const std::uint8_t> footprint(universes[static_cast<std::size_t>(f.universe - 1)].slots.data() +
+                                                          (f.address - 1),
+                                                      static_cast<std::size_t>(mode.footprint));
         const FixtureState d = decode(type, mode, footprint);
         const float step = mode.channels[0].fine ? 0.01f : 540.0f / 255.0f / 2.0f + 1e-3f;
         EXPECT_NEAR(d.pan_deg, at[k].state.pan_deg, step) << f.number;

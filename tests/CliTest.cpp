@@ -90,7 +90,6 @@ protected:
             EXPECT_FALSE(fs::exists(out_file)) << out_file << " was written";
         }
     }
-
 };
 
 std::string render_args(const fs::path& show, const fs::path& out, const std::string& extra = "") {
@@ -234,7 +233,8 @@ TEST_F(CliTest, AnMvrRendersAndGivesStillsAsAShowDoes) {
     const fs::path out = dir() / "stills";
     const Outcome stills = run("stills " + quote(scene) + " --size 320x180 --out " + quote(out));
     ASSERT_EQ(stills.status, 0) << stills;
-    for (const char* camera : {"foh", "top", "side"}) EXPECT_TRUE(fs::exists(out / ("cue-1-" + std::string(camera) + ".png"))) << camera;
+    for (const char* camera : {"foh", "top", "side"})
+        EXPECT_TRUE(fs::exists(out / ("cue-1-" + std::string(camera) + ".png"))) << camera;
     // foh is the first camera, as render's default: the lit pendants add light to the room.
     const std::vector<float> lit = read_picture(out / "cue-1-foh.png").brightness();
     const std::vector<float> unlit = dark_picture.brightness();
@@ -277,16 +277,19 @@ TEST_F(CliTest, MalformedJson) {
 }
 
 TEST_F(CliTest, UnknownGobo) {
-    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) { s["rig"]["fixtures"][1]["look"]["gobo1"] = "Nosuch"; });
+    const fs::path show =
+        demo_copy("show.json", [](nlohmann::json& s) { s["rig"]["fixtures"][1]["look"]["gobo1"] = "Nosuch"; });
     const fs::path out = dir() / "out.png";
     const Outcome r = run(render_args(show, out));
     expect_one_line_failure(r, out);
-    EXPECT_NE(r.err.find("rig.fixtures[1].look.gobo1: unknown slot \"Nosuch\" of the first gobo wheel"), std::string::npos)
+    EXPECT_NE(r.err.find("rig.fixtures[1].look.gobo1: unknown slot \"Nosuch\" of the first gobo wheel"),
+              std::string::npos)
         << r;
 }
 
 TEST_F(CliTest, ZoomOutOfRange) {
-    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) { s["rig"]["fixtures"][0]["look"]["zoom"] = 190; });
+    const fs::path show =
+        demo_copy("show.json", [](nlohmann::json& s) { s["rig"]["fixtures"][0]["look"]["zoom"] = 190; });
     const fs::path out = dir() / "out.png";
     const Outcome r = run(render_args(show, out));
     expect_one_line_failure(r, out);
@@ -459,7 +462,8 @@ TEST_F(CliTest, RenderHelp) {
         EXPECT_NE(r.out.find(option), std::string::npos) << option << "\n" << r;
     EXPECT_NE(r.out.find("{lit,uv,gobo,clip,haze}"), std::string::npos) << r;
     EXPECT_NE(r.out.find("haze: only the light the haze scatters towards the camera, exposed as lit"),
-              std::string::npos) << r;
+              std::string::npos)
+        << r;
 }
 
 TEST_F(CliTest, GlInfo) {
@@ -513,9 +517,11 @@ TEST_F(CliWindowTest, OffersANewerAutosave) {
     const fs::path venue = dir() / "demo";
     fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
     fs::copy_file(venue / "cues.json", venue / "cues.json.autosave");
-    fs::last_write_time(venue / "cues.json.autosave", fs::last_write_time(venue / "cues.json") + std::chrono::seconds(5));
+    fs::last_write_time(venue / "cues.json.autosave",
+                        fs::last_write_time(venue / "cues.json") + std::chrono::seconds(5));
     const fs::path shot = dir() / "shot.png";
-    const Outcome r = run(quote((venue / "show.json").string()) + " --no-network --frames 3 --screenshot " + quote(shot));
+    const Outcome r =
+        run(quote((venue / "show.json").string()) + " --no-network --frames 3 --screenshot " + quote(shot));
     ASSERT_EQ(r.status, 0) << r;
     EXPECT_TRUE(fs::exists(shot));
     EXPECT_TRUE(fs::exists(venue / "cues.json.autosave"));
@@ -535,7 +541,8 @@ TEST_F(CliWindowTest, OffersANewerShowAutosaveBeforeTheCueLists) {
         fs::last_write_time(autosave, fs::last_write_time(venue / file) + std::chrono::seconds(5));
     }
     const fs::path shot = dir() / "shot.png";
-    const Outcome r = run(quote((venue / "show.json").string()) + " --no-network --frames 3 --screenshot " + quote(shot));
+    const Outcome r =
+        run(quote((venue / "show.json").string()) + " --no-network --frames 3 --screenshot " + quote(shot));
     ASSERT_EQ(r.status, 0) << r;
     EXPECT_TRUE(fs::exists(shot));
     EXPECT_EQ(read_text(venue / "show.json.autosave"), read_text(venue / "show.json"));
@@ -558,7 +565,8 @@ TEST_F(CliWindowTest, BuildsARigSavesAndReopensIt) {
     const Outcome built = run(quote(show.string()) +
                               " --no-network --command \"patch led_par 4\" --command \"select 1-4\""
                               " --command \"hang -3,-1.5,6.4 3,-1.5,6.4\" --command undo --command redo"
-                              " --command save --frames 16 --screenshot " + quote(shot));
+                              " --command save --frames 16 --screenshot " +
+                              quote(shot));
     ASSERT_EQ(built.status, 0) << built;
     EXPECT_NE(built.out.find("command \"save\": saved show.json and show.cues.json"), std::string::npos) << built;
     const std::string saved = read_text(show);
@@ -610,7 +618,8 @@ TEST_F(CliWindowTest, ImportsAnMvrIntoTheDemoAndExportsIt) {
                           " --frames 8");
     ASSERT_EQ(r.status, 0) << r;
     EXPECT_NE(r.out.find("command \"import scene.mvr\": imported 72 fixtures and 28 venue objects from scene.mvr"),
-              std::string::npos) << r;
+              std::string::npos)
+        << r;
     EXPECT_NE(r.out.find("command \"export both.mvr\": exported both.mvr"), std::string::npos) << r;
     const nlohmann::json json = nlohmann::json::parse(read_text(venue / "show.json"));
     ASSERT_EQ(json["rig"]["fixtures"].size(), 27u + 72u);

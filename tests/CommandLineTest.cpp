@@ -31,8 +31,7 @@ TEST(CommandLine, SelectKeepsTheNumbersAsTyped) {
 }
 
 TEST(CommandLine, HangBetweenTwoPoints) {
-    EXPECT_EQ(parsed("hang -3,-1.5,6.4 3,-1.5,6.4"),
-              Command(HangCommand{{-3.0f, -1.5f, 6.4f}, {3.0f, -1.5f, 6.4f}}));
+    EXPECT_EQ(parsed("hang -3,-1.5,6.4 3,-1.5,6.4"), Command(HangCommand{{-3.0f, -1.5f, 6.4f}, {3.0f, -1.5f, 6.4f}}));
 }
 
 TEST(CommandLine, SaveUndoRedo) {
@@ -60,8 +59,7 @@ TEST(CommandLine, Refusals) {
     EXPECT_EQ(refusal("patch par at 1.513"),
               "patch: expected UNIVERSE.ADDRESS (1..63999 . 1..512) after \"at\", got \"1.513\"");
     EXPECT_EQ(refusal("patch par at"), "patch: expected a value after \"at\"");
-    EXPECT_EQ(refusal("patch par number 0"),
-              "patch: expected a fixture number 1..999999 after \"number\", got \"0\"");
+    EXPECT_EQ(refusal("patch par number 0"), "patch: expected a fixture number 1..999999 after \"number\", got \"0\"");
     EXPECT_EQ(refusal("patch par 2 3"), "patch: unexpected \"3\"");
     EXPECT_EQ(refusal("select"), "select: expected fixture numbers such as \"101-104, 201\"");
     EXPECT_EQ(refusal("hang 0,0,6"), "hang: expected two points X,Y,Z X,Y,Z (metres), the truss's ends");

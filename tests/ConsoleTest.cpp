@@ -132,8 +132,9 @@ TEST(Console, ReportsRefusals) {
     // Universe 3 is past the two served: the server refuses it, the other write still lands.
     const ConsoleRun refused = run_console("--connect " + where + " --set 3.1=1,1.1=9");
     EXPECT_NE(refused.status, 0);
-    EXPECT_EQ(refused.output, "previs: 3.1=1 refused: " + where + ": write register 1024: Illegal data address\n"
-                              "1.1=9\n");
+    EXPECT_EQ(refused.output, "previs: 3.1=1 refused: " + where +
+                                  ": write register 1024: Illegal data address\n"
+                                  "1.1=9\n");
     EXPECT_EQ((*server)->snapshot()[0].slots[0], 9);
     const ConsoleRun bad = run_console("--connect " + where + " --set 1.1=256");
     EXPECT_NE(bad.status, 0);
@@ -191,8 +192,8 @@ public:
                 pending_.erase(0, nl + 1);
                 return l;
             }
-            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-                deadline - std::chrono::steady_clock::now());
+            const auto left =
+                std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
             if (left.count() <= 0) return "";
             pollfd p{out_, POLLIN, 0};
             if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) return "";
@@ -232,15 +233,15 @@ double mean_level(const std::filesystem::path& file) {
 
 // The whole path: console writes -> server -> decoded rig -> render -> the SNAPSHOT coil's PNG.
 TEST(Serve, TheStageFollowsTheNetworkAndSnapshotsIt) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                      ("previs-serve-" + std::to_string(::getpid()));
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("previs-serve-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     auto show = io::load_show(PREVIS_SOURCE_DIR "/venues/demo/show.json");
     ASSERT_TRUE(show) << show.error().message;
 
-    PrevisProcess serve("serve", {PREVIS_SOURCE_DIR "/venues/demo/show.json", "--listen", "127.0.0.1:0",
-                        "--snapshots", dir.string(), "--size", "160x90"});
+    PrevisProcess serve("serve", {PREVIS_SOURCE_DIR "/venues/demo/show.json", "--listen", "127.0.0.1:0", "--snapshots",
+                                  dir.string(), "--size", "160x90"});
     const std::string listening = serve.line();
     ASSERT_EQ(listening.rfind("listening on 127.0.0.1:", 0), 0u) << listening;
     const int port = std::stoi(listening.substr(listening.rfind(':') + 1));
@@ -254,8 +255,8 @@ TEST(Serve, TheStageFollowsTheNetworkAndSnapshotsIt) {
             const DmxMode* mode = show->rig.types[f.type].find_mode(f.mode);
             std::vector<std::uint16_t> slots(static_cast<std::size_t>(mode->footprint), 0);
             for (const DmxChannel& c : mode->channels) {
-                const std::uint32_t v = c.attribute == Attribute::Dimmer ? (c.fine ? value * 257u : value)
-                                                                         : c.default_value;
+                const std::uint32_t v =
+                    c.attribute == Attribute::Dimmer ? (c.fine ? value * 257u : value) : c.default_value;
                 if (c.fine) {
                     slots[static_cast<std::size_t>(c.coarse)] = static_cast<std::uint16_t>(v >> 8);
                     slots[static_cast<std::size_t>(*c.fine)] = static_cast<std::uint16_t>(v & 0xFF);
@@ -415,9 +416,10 @@ TEST(ConsoleChase, ReconnectsWhenTheServerComesBack) {
     ASSERT_TRUE(first);
     const int port = first->port();
     const std::string where = "127.0.0.1:" + std::to_string(port);
-    PrevisProcess console(
-        "console",
-        {"--chase", "wave", "--fixtures", "101-102", "--seconds", "3", "--show", kDemoShow, "--connect", where}, true);
+    PrevisProcess console("console",
+                          {"--chase", "wave", "--fixtures", "101-102", "--seconds", "3", "--show", kDemoShow,
+                           "--connect", where},
+                          true);
     EXPECT_EQ(console.line(), "chase wave: 2 fixtures (101-102) in universe 1 at 44 Hz to " + where);
     ASSERT_TRUE(eventually([&] { return first->stats().requests >= 10; }));
     first.reset();  // previs goes away
@@ -438,9 +440,10 @@ TEST(ConsoleChase, ReconnectsWhenTheServerComesBack) {
 TEST(ConsoleChase, WaitsForAServerThatIsNotThereYet) {
     const int port = free_port();
     const std::string where = "127.0.0.1:" + std::to_string(port);
-    PrevisProcess console(
-        "console", {"--chase", "gobo", "--fixtures", "201", "--seconds", "3", "--show", kDemoShow, "--connect", where},
-        true);
+    PrevisProcess console("console",
+                          {"--chase", "gobo", "--fixtures", "201", "--seconds", "3", "--show", kDemoShow, "--connect",
+                           where},
+                          true);
     EXPECT_EQ(console.line(), "chase gobo: 1 fixture (201) in universe 2 at 44 Hz to " + where);
     EXPECT_EQ(console.line(), "waiting for " + where);
     auto server = start_server(port);
@@ -461,7 +464,8 @@ TEST(ConsoleChase, RunsUntilInterrupted) {
     const std::string where = "127.0.0.1:" + std::to_string(server->port());
     PrevisProcess console("console", {"--chase", "figure8", "--show", kDemoShow, "--connect", where}, true);
     EXPECT_EQ(console.line(),
-              "chase figure8: 27 fixtures (101-107, 111-118, 201-209, 211-212, 301) in universes 1, 2 at 44 Hz to " + where);
+              "chase figure8: 27 fixtures (101-107, 111-118, 201-209, 211-212, 301) in universes 1, 2 at 44 Hz to " +
+                  where);
     ASSERT_TRUE(eventually([&] { return server->stats().requests >= 27 * 3; }));  // three frames, a request a fixture
     EXPECT_EQ(console.interrupt_and_wait(), 0);
     const std::string summary = console.line();
@@ -490,8 +494,8 @@ TEST(ConsolePlay, SendsTheCuesAsDmx) {
     ASSERT_TRUE(server);
     const std::string where = "127.0.0.1:" + std::to_string(server->port());
     // Cue 2 comes 2 s after cue 1 (complete at once, then a 2 s hold); stop a second later.
-    const ConsoleRun run = run_console("--play " + cues.string() + " --fixtures 101 --seconds 3 --show " +
-                                       kDemoShow + " --connect " + where);
+    const ConsoleRun run = run_console("--play " + cues.string() + " --fixtures 101 --seconds 3 --show " + kDemoShow +
+                                       " --connect " + where);
     std::filesystem::remove(cues);
     ASSERT_EQ(run.status, 0) << run.output;
     const std::vector<std::string> lines = lines_of(run.output);
@@ -596,9 +600,8 @@ TEST(Serve, ASnapshotOnceTheHeadsHaveArrivedIsTheCuesStill) {
     const std::string camera = show->venue.cameras.front().name;
     // A GL context, checked without leaks as PrevisProcess does for `serve`.
     const std::string stills = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " + std::string(PREVIS_BINARY) +
-                               " stills " + kDemoShow + " --cue-file " +
-                               (dir / "cues.json").string() + " --camera " + camera + " --size 160x90 --out " +
-                               (dir / "stills").string() + " > /dev/null";
+                               " stills " + kDemoShow + " --cue-file " + (dir / "cues.json").string() + " --camera " +
+                               camera + " --size 160x90 --out " + (dir / "stills").string() + " > /dev/null";
     ASSERT_EQ(std::system(stills.c_str()), 0) << stills;
     const std::vector<std::uint8_t> still = pixels_of(dir / "stills" / ("cue-1-" + camera + ".png"));
     ASSERT_FALSE(still.empty());
@@ -652,7 +655,8 @@ std::vector<std::uint8_t> dimmers_at(const Show& show, int universe, std::uint8_
         if (f.universe != universe) continue;
         const DmxMode* mode = show.rig.types[f.type].find_mode(f.mode);
         for (const DmxChannel& c : mode->channels) {
-            const std::uint32_t v = c.attribute == Attribute::Dimmer ? (c.fine ? value * 257u : value) : c.default_value;
+            const std::uint32_t v =
+                c.attribute == Attribute::Dimmer ? (c.fine ? value * 257u : value) : c.default_value;
             const std::size_t at = static_cast<std::size_t>(f.address - 1);
             if (c.fine) {
                 slots[at + static_cast<std::size_t>(c.coarse)] = static_cast<std::uint8_t>(v >> 8);
@@ -668,8 +672,8 @@ std::vector<std::uint8_t> dimmers_at(const Show& show, int universe, std::uint8_
 // Universe 1 over Art-Net (port-address 0:0:0), universe 2 over sACN multicast; the SNAPSHOT coil
 // pressed over Modbus once two frames have begun after the packets went out.
 TEST(Serve, ArtNetAndSacnMoveTheStage) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                      ("previs-serve-dmx-" + std::to_string(::getpid()));
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("previs-serve-dmx-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     auto show = io::load_show(kDemoShow);
@@ -707,14 +711,14 @@ TEST(Serve, ArtNetAndSacnMoveTheStage) {
 }
 
 TEST(Serve, TheShowsDmxInputAndTheCommandLineAddUp) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                      ("previs-serve-map-" + std::to_string(::getpid()));
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("previs-serve-map-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "show.json") << R"({"venue": ")" PREVIS_SOURCE_DIR R"(/venues/demo/venue.json",
         "dmx_input": {"sacn": [2, 4]}})";
-    PrevisProcess serve("serve", {(dir / "show.json").string(), "--listen", "127.0.0.1:0", "--sacn", "1-2",
-                                  "--size", "160x90"});
+    PrevisProcess serve("serve",
+                        {(dir / "show.json").string(), "--listen", "127.0.0.1:0", "--sacn", "1-2", "--size", "160x90"});
     EXPECT_EQ(serve.line().rfind("listening on 127.0.0.1:", 0), 0u);
     // Only sACN: Serve.ArtNetAndSacnMoveTheStage, perhaps running beside this, has Art-Net's port.
     EXPECT_EQ(serve.line(), "listening for sACN on 127.0.0.1:5568 (1-2, 4)");
@@ -729,8 +733,10 @@ TEST(ConsoleDmx, SacnChaseReachesTheInputAndEndsItsStream) {
     const auto input = test::start_input({.artnet = {}, .sacn = {1, 2}});
     ASSERT_TRUE(input);
     const std::string where = "127.0.0.1:" + std::to_string(input->sacn_port());
-    const ConsoleRun run = run_console("--protocol sacn --priority 150 --source-name 'desk A' --chase wave "
-                                       "--fixtures 101-102 --seconds 0.5 --show " + kDemoShow + " --connect " + where);
+    const ConsoleRun run = run_console(
+        "--protocol sacn --priority 150 --source-name 'desk A' --chase wave "
+        "--fixtures 101-102 --seconds 0.5 --show " +
+        kDemoShow + " --connect " + where);
     ASSERT_EQ(run.status, 0) << run.output;
     const std::vector<std::string> lines = lines_of(run.output);
     ASSERT_EQ(lines.size(), 2u) << run.output;
@@ -744,7 +750,7 @@ TEST(ConsoleDmx, SacnChaseReachesTheInputAndEndsItsStream) {
     EXPECT_EQ(input->stats().applied, static_cast<std::uint64_t>(frames));
     EXPECT_EQ(input->snapshot()[0].priority, 150);
     EXPECT_EQ(input->snapshot()[1].updated, Universe{}.updated);  // universe 2 holds no fixture chased
-    EXPECT_TRUE(input->sources().empty());  // the stream ended: dropped at once
+    EXPECT_TRUE(input->sources().empty());                        // the stream ended: dropped at once
 }
 
 TEST(ConsoleDmx, ArtNetFigureEightMovesTheFixture) {
@@ -758,8 +764,8 @@ TEST(ConsoleDmx, ArtNetFigureEightMovesTheFixture) {
     ASSERT_EQ(run.status, 0) << run.output;
     const std::vector<std::string> lines = lines_of(run.output);
     ASSERT_EQ(lines.size(), 2u) << run.output;
-    EXPECT_EQ(lines[0], "chase figure8: 1 fixture (101) in universe 1 at 44 Hz over Art-Net to port-address 0:0:0 at " +
-                            where);
+    EXPECT_EQ(lines[0],
+              "chase figure8: 1 fixture (101) in universe 1 at 44 Hz over Art-Net to port-address 0:0:0 at " + where);
     const int frames = frames_of(lines[1], "figure8");
     ASSERT_TRUE(eventually([&] { return input->stats().applied == static_cast<std::uint64_t>(frames); }));
     Stage stage(show->fixture_states);
@@ -768,8 +774,7 @@ TEST(ConsoleDmx, ArtNetFigureEightMovesTheFixture) {
     for (std::size_t i = 0; i < show->rig.fixtures.size(); ++i) {
         const Fixture& f = show->rig.fixtures[i];
         if (f.universe != 1) continue;
-        if (f.number == 101)
-            EXPECT_GT(std::abs(states[i].pan_deg - show->fixture_states[i].pan_deg), 15.0f);
+        if (f.number == 101) EXPECT_GT(std::abs(states[i].pan_deg - show->fixture_states[i].pan_deg), 15.0f);
         else  // the rest of the universe went out at the show's look
             EXPECT_NEAR(states[i].pan_deg, show->fixture_states[i].pan_deg, 0.5f) << f.number;
     }
@@ -778,8 +783,9 @@ TEST(ConsoleDmx, ArtNetFigureEightMovesTheFixture) {
 TEST(ConsoleDmx, ModbusOnlyOptionsAreRefused) {
     ConsoleRun run = run_console("--protocol sacn --set 1.1=1");
     EXPECT_NE(run.status, 0);
-    EXPECT_EQ(run.output, "previs: console --protocol sacn: give --chase or --play (--set, --go, --back and "
-                          "--snapshot are Modbus's)\n");
+    EXPECT_EQ(run.output,
+              "previs: console --protocol sacn: give --chase or --play (--set, --go, --back and "
+              "--snapshot are Modbus's)\n");
     run = run_console("--protocol artnet --chase wave --go --show " + kDemoShow);
     EXPECT_NE(run.status, 0);
     EXPECT_EQ(run.output, "previs: console --protocol artnet: --set, --go, --back and --snapshot are Modbus's\n");

@@ -156,9 +156,8 @@ TEST_F(CueCliTest, StillsTwiceAreByteIdentical) {
     ASSERT_EQ(first.status, 0) << first;
     EXPECT_EQ(first.err, "") << first;  // no progress bar: stderr is not a terminal
     ASSERT_EQ(stills(b, "--camera foh --camera top").status, 0);
-    const std::set<std::string> expected = {"cue-1-foh.png", "cue-1-top.png",   "cue-2-foh.png",
-                                            "cue-2-top.png", "cue-2.5-foh.png", "cue-2.5-top.png",
-                                            "index.html",    "contact-sheet.png"};
+    const std::set<std::string> expected = {"cue-1-foh.png",   "cue-1-top.png",   "cue-2-foh.png", "cue-2-top.png",
+                                            "cue-2.5-foh.png", "cue-2.5-top.png", "index.html",    "contact-sheet.png"};
     EXPECT_EQ(names_in(a), expected);  // and no temporaries left behind
     EXPECT_EQ(names_in(b), expected);
     for (const std::string& name : expected) EXPECT_EQ(read_text(a / name), read_text(b / name)) << name;
@@ -218,8 +217,8 @@ TEST_F(CueCliTest, CueListRanges) {
     const fs::path out = dir() / "stills";
     const Outcome r = stills(out, "--cues ' 2-2.5 ' --camera side");
     ASSERT_EQ(r.status, 0) << r;
-    EXPECT_EQ(names_in(out), (std::set<std::string>{"cue-2-side.png", "cue-2.5-side.png", "index.html",
-                                                      "contact-sheet.png"}));
+    EXPECT_EQ(names_in(out),
+              (std::set<std::string>{"cue-2-side.png", "cue-2.5-side.png", "index.html", "contact-sheet.png"}));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -348,8 +347,9 @@ TEST_F(CueCliTest, InterruptedReplayKeepsItsFrames) {
     EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
     const std::string message = read_text(err);
     std::smatch m;
-    ASSERT_TRUE(std::regex_match(message, m, std::regex("previs: interrupted: ([0-9]+) of ([0-9]+) frames written to "
-                                                        "(.*)\n")))
+    ASSERT_TRUE(std::regex_match(message, m,
+                                 std::regex("previs: interrupted: ([0-9]+) of ([0-9]+) frames written to "
+                                            "(.*)\n")))
         << message;
     const int written = std::stoi(m[1].str());
     EXPECT_EQ(m[3].str(), frames.string());
@@ -365,9 +365,9 @@ TEST_F(CueCliTest, InterruptedStillsWriteThePageForWhatWasDone) {
     const fs::path out = dir() / "stills";
     const fs::path err = dir() / "err.txt";
     // 3 cues x 3 cameras at a larger size, stopped once the first still is on disk.
-    const pid_t pid = spawn({"stills", demo_show.string(), "--cue-file", cues_.string(), "--out", out.string(),
-                             "--size", "960x540"},
-                            err);
+    const pid_t pid =
+        spawn({"stills", demo_show.string(), "--cue-file", cues_.string(), "--out", out.string(), "--size", "960x540"},
+              err);
     ASSERT_GT(pid, 0);
     ASSERT_TRUE(wait_for(out / "cue-1-foh.png"));
     ASSERT_EQ(kill(pid, SIGTERM), 0);
@@ -378,8 +378,9 @@ TEST_F(CueCliTest, InterruptedStillsWriteThePageForWhatWasDone) {
     if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "finished before the signal arrived";
     EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
     std::smatch m;
-    ASSERT_TRUE(std::regex_match(message, m, std::regex("previs: interrupted: ([0-9]+) of 9 stills written to .*; "
-                                                        "index.html and contact-sheet.png show those\n")))
+    ASSERT_TRUE(std::regex_match(message, m,
+                                 std::regex("previs: interrupted: ([0-9]+) of 9 stills written to .*; "
+                                            "index.html and contact-sheet.png show those\n")))
         << message;
     const std::string html = read_text(out / "index.html");
     EXPECT_NE(html.find("Stopped early"), std::string::npos);
@@ -515,8 +516,8 @@ TEST_F(CueCliTest, NumericOptionsRefuseNanInfinityAndRangeAsWritten) {
         expect_one_line_failure(r);
         EXPECT_EQ(r.err, "previs: " + message + "\n") << args;
     }
-    Outcome r = run("replay " + quote(demo_show) + " --cues " + quote(cues_) + " --at nan --out " +
-                    quote(dir() / "at.png"));
+    Outcome r =
+        run("replay " + quote(demo_show) + " --cues " + quote(cues_) + " --at nan --out " + quote(dir() / "at.png"));
     expect_one_line_failure(r);
     EXPECT_EQ(r.err, "previs: --at: \"nan\" is not a number from 0 to 1e+06\n");
     r = run("console --chase figure8 --seconds nan");
@@ -573,14 +574,16 @@ TEST_F(CueCliTest, CamerasThatWouldShareFilesAreRefused) {
     r = run("stills " + quote(file) + " --cue-file " + quote(cues_) + " --out " + quote(out) + " " + size +
             " --camera 'foh/2' --camera 'foh 2'");
     expect_one_line_failure(r);
-    EXPECT_EQ(r.err, "previs: " + file.string() +
-                         ": cameras \"foh/2\" and \"foh 2\" would write the same files (cue-N-foh_2.png); rename one\n");
+    EXPECT_EQ(r.err,
+              "previs: " + file.string() +
+                  ": cameras \"foh/2\" and \"foh 2\" would write the same files (cue-N-foh_2.png); rename one\n");
     EXPECT_FALSE(fs::exists(out));
     // Cameras that do not collide still work.
     r = run("stills " + quote(file) + " --cue-file " + quote(cues_) + " --out " + quote(out) + " " + size +
             " --cues 1 --camera 'foh 2' --camera top");
     ASSERT_EQ(r.status, 0) << r;
-    EXPECT_EQ(names_in(out), (std::set<std::string>{"contact-sheet.png", "cue-1-foh_2.png", "cue-1-top.png", "index.html"}));
+    EXPECT_EQ(names_in(out),
+              (std::set<std::string>{"contact-sheet.png", "cue-1-foh_2.png", "cue-1-top.png", "index.html"}));
 }
 
 // A full disk, played by a file-size limit (ulimit -f, SIGXFSZ ignored so that a write past it
@@ -591,17 +594,19 @@ TEST_F(CueCliTest, AFullDiskStopsAtTheFirstFailedWrite) {
     fs::create_directories(out);
     // 2 blocks of 512 bytes: less than any 160x90 still.
     const std::string limit = "trap '' XFSZ; ulimit -f 2; exec";
-    Outcome r = run_binary(binary, "stills " + quote(demo_show) + " --cue-file " + quote(cues_) + " --out " + quote(out) +
-                                       " " + size,
-                           dir(), limit);
+    Outcome r =
+        run_binary(binary,
+                   "stills " + quote(demo_show) + " --cue-file " + quote(cues_) + " --out " + quote(out) + " " + size,
+                   dir(), limit);
     expect_one_line_failure(r);
     const std::string first = (out / "cue-1-foh.png").string();
     EXPECT_EQ(r.err, "previs: " + first + ": cannot save: write: " + std::strerror(EFBIG) +
                          " (0 stills written before it; no index.html or contact sheet)\n");
     EXPECT_TRUE(names_in(out).empty()) << *names_in(out).begin();
 
-    r = run_binary(binary, "replay " + quote(demo_show) + " --cues " + quote(cues_) + " --out " + quote(out) + " " +
-                               size + " --fps 10 --hold 0.25 --no-network",
+    r = run_binary(binary,
+                   "replay " + quote(demo_show) + " --cues " + quote(cues_) + " --out " + quote(out) + " " + size +
+                       " --fps 10 --hold 0.25 --no-network",
                    dir(), limit);
     expect_one_line_failure(r);
     EXPECT_EQ(r.err, "previs: " + (out / "frame-00000.png").string() + ": cannot save: write: " + std::strerror(EFBIG) +

@@ -344,10 +344,12 @@ TEST_F(CueFileTest, HazerOutputAndFan) {
     ASSERT_TRUE(back) << back.error().message;
     expect_same_list(list, *back);
 
-    EXPECT_EQ(value_error("101", R"({"Haze1": 0.5})"), name() + ": cues[0].fixtures.101.Haze1: fixture 101 is not a hazer");
+    EXPECT_EQ(value_error("101", R"({"Haze1": 0.5})"),
+              name() + ": cues[0].fixtures.101.Haze1: fixture 101 is not a hazer");
     EXPECT_EQ(value_error("102", R"({"Fan1": 0})"), name() + ": cues[0].fixtures.102.Fan1: fixture 102 is not a hazer");
     EXPECT_EQ(value_error("301", R"({"Fan1": 2})"), name() + ": cues[0].fixtures.301.Fan1: 2 is out of range [0, 1]");
-    EXPECT_EQ(value_error("301", R"({"Haze1": -0.1})"), name() + ": cues[0].fixtures.301.Haze1: -0.1 is out of range [0, 1]");
+    EXPECT_EQ(value_error("301", R"({"Haze1": -0.1})"),
+              name() + ": cues[0].fixtures.301.Haze1: -0.1 is out of range [0, 1]");
     EXPECT_EQ(value_error("301", R"({"Haze1": "on"})"),
               name() + ": cues[0].fixtures.301.Haze1: expected a number, got \"on\"");
 }
@@ -434,9 +436,7 @@ TEST_F(CueFileTest, MalformedJson) {
     EXPECT_NE(message.find(": malformed JSON: "), std::string::npos) << message;
 }
 
-TEST_F(CueFileTest, NotAnObject) {
-    EXPECT_EQ(load_error("[1, 2]"), name() + ": expected an object, got [1,2]");
-}
+TEST_F(CueFileTest, NotAnObject) { EXPECT_EQ(load_error("[1, 2]"), name() + ": expected an object, got [1,2]"); }
 
 TEST_F(CueFileTest, MissingVersion) {
     EXPECT_EQ(load_error(R"({"cues": []})"), name() + ": missing field \"version\"");
@@ -456,9 +456,7 @@ TEST_F(CueFileTest, UnknownTopLevelField) {
               name() + ": unknown field \"back_fade_time\"");
 }
 
-TEST_F(CueFileTest, MissingCues) {
-    EXPECT_EQ(load_error(R"({"version": 1})"), name() + ": missing field \"cues\"");
-}
+TEST_F(CueFileTest, MissingCues) { EXPECT_EQ(load_error(R"({"version": 1})"), name() + ": missing field \"cues\""); }
 
 TEST_F(CueFileTest, CuesNotAnArray) {
     EXPECT_EQ(load_error(R"({"version": 1, "cues": {}})"), name() + ": cues: expected an array, got {}");
@@ -487,9 +485,7 @@ TEST_F(CueFileTest, UnknownCueField) {
     EXPECT_EQ(cues_error(R"({"number": 1, "time": 3})"), name() + ": cues[0]: unknown field \"time\"");
 }
 
-TEST_F(CueFileTest, CueNotAnObject) {
-    EXPECT_EQ(cues_error("1"), name() + ": cues[0]: expected an object, got 1");
-}
+TEST_F(CueFileTest, CueNotAnObject) { EXPECT_EQ(cues_error("1"), name() + ": cues[0]: expected an object, got 1"); }
 
 TEST_F(CueFileTest, MissingCueNumber) {
     EXPECT_EQ(cues_error(R"({"number": 1}, {"label": "x"})"), name() + ": cues[1]: missing field \"number\"");
@@ -497,8 +493,9 @@ TEST_F(CueFileTest, MissingCueNumber) {
 
 TEST_F(CueFileTest, CueNumberWithFourDecimals) {
     EXPECT_EQ(cues_error(R"({"number": 1}, {"number": "1.2345"})"),
-              name() + ": cues[1].number: \"1.2345\" is not a cue number (such as 1, 1.5 or 12.125: at most three "
-                       "decimals)");
+              name() +
+                  ": cues[1].number: \"1.2345\" is not a cue number (such as 1, 1.5 or 12.125: at most three "
+                  "decimals)");
 }
 
 TEST_F(CueFileTest, NegativeCueNumber) {
@@ -508,8 +505,9 @@ TEST_F(CueFileTest, NegativeCueNumber) {
 
 TEST_F(CueFileTest, CueNumberText) {
     EXPECT_EQ(cues_error(R"({"number": "one"})"),
-              name() + ": cues[0].number: \"one\" is not a cue number (such as 1, 1.5 or 12.125: at most three "
-                       "decimals)");
+              name() +
+                  ": cues[0].number: \"one\" is not a cue number (such as 1, 1.5 or 12.125: at most three "
+                  "decimals)");
 }
 
 TEST_F(CueFileTest, CueNumberOfTheWrongType) {
@@ -594,9 +592,11 @@ TEST_F(CueFileTest, FixtureValuesNotAnObject) {
 }
 
 TEST_F(CueFileTest, UnknownAttribute) {
-    EXPECT_EQ(value_error("101", R"({"Dimmer": 1, "Gobo3": 2})"),
-              name() + ": cues[0].fixtures.101.Gobo3: unknown attribute; expected one of Pan, Tilt, Zoom, Dimmer, "
-                       "Color, Gobo1, Gobo1Pos, Gobo2, Gobo2Pos, Prism1, Prism1Pos, Focus1, Iris, Frost1, Shutter1, Haze1, Fan1");
+    EXPECT_EQ(
+        value_error("101", R"({"Dimmer": 1, "Gobo3": 2})"),
+        name() +
+            ": cues[0].fixtures.101.Gobo3: unknown attribute; expected one of Pan, Tilt, Zoom, Dimmer, "
+            "Color, Gobo1, Gobo1Pos, Gobo2, Gobo2Pos, Prism1, Prism1Pos, Focus1, Iris, Frost1, Shutter1, Haze1, Fan1");
 }
 
 TEST_F(CueFileTest, AttributeNamesAreCaseSensitive) {
@@ -692,8 +692,9 @@ TEST_F(CueFileTest, PrismSlotPastTheWheel) {
 
 TEST_F(CueFileTest, RotationOfTheWrongType) {
     EXPECT_EQ(value_error("101", R"({"Gobo1Pos": "fast"})"),
-              name() + ": cues[0].fixtures.101.Gobo1Pos: expected degrees or {\"rotation\": degrees, \"spin\": rpm}, "
-                       "got \"fast\"");
+              name() +
+                  ": cues[0].fixtures.101.Gobo1Pos: expected degrees or {\"rotation\": degrees, \"spin\": rpm}, "
+                  "got \"fast\"");
 }
 
 TEST_F(CueFileTest, UnknownFieldInARotation) {
@@ -738,8 +739,9 @@ TEST_F(CueFileTest, ColorFilterOutOfRange) {
 
 TEST_F(CueFileTest, UnknownShutterState) {
     EXPECT_EQ(value_error("102", R"({"Shutter1": "half"})"),
-              name() + ": cues[0].fixtures.102.Shutter1: expected \"open\", \"closed\" or {\"strobe\": Hz}, "
-                       "got \"half\"");
+              name() +
+                  ": cues[0].fixtures.102.Shutter1: expected \"open\", \"closed\" or {\"strobe\": Hz}, "
+                  "got \"half\"");
 }
 
 TEST_F(CueFileTest, StrobeRateOutOfRange) {
@@ -902,7 +904,7 @@ TEST_F(CueFileTest, SaveKilledBeforeTheRenameLeavesTheOldFile) {
     ASSERT_EQ(names.size(), 2u);
     EXPECT_EQ(names[1], "cues.json");
     EXPECT_EQ(names[0].substr(0, 9), ".cues.tmp") << names[0];  // hidden, beside the file
-    EXPECT_EQ(read_text(dir() / names[0]), "{}");                // complete on disk before the rename
+    EXPECT_EQ(read_text(dir() / names[0]), "{}");               // complete on disk before the rename
     ASSERT_TRUE(io::load_cues(file(), rig_));
 }
 
@@ -1033,8 +1035,8 @@ TEST_F(CueFileTest, SessionAutosaveWhenClosingAndAfterAFailure) {
     session.cues().set_move_in_black(true, t0 + 1s);
     const auto failed = session.autosave(nowhere, t0 + 6s);
     ASSERT_FALSE(failed);
-    EXPECT_EQ(failed.error().message, io::autosave_path(missing).string() +
-                                          ": cannot save: create temporary: " + std::strerror(ENOENT));
+    EXPECT_EQ(failed.error().message,
+              io::autosave_path(missing).string() + ": cannot save: create temporary: " + std::strerror(ENOENT));
     EXPECT_TRUE(session.autosave(nowhere, t0 + 10900ms));  // not due yet: nothing tried
     EXPECT_FALSE(session.autosave(nowhere, t0 + 11s));     // due again, fails again
 }

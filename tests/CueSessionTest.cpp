@@ -179,8 +179,8 @@ TEST(CueSession, UpdateDeleteRenumber) {
 
     stage.set(Source::programmer, 0, kDimmer, state(0, 0.1f), at(2s));
     Playback playback;
-    ASSERT_EQ(session.record(std::nullopt, stage, playback, play(stage, playback, session.list(), 2, at(2s)),
-                             at(2s), 2),
+    ASSERT_EQ(session.record(std::nullopt, stage, playback, play(stage, playback, session.list(), 2, at(2s)), at(2s),
+                             2),
               1u);
     session.autosave().autosaved();
     EXPECT_EQ(session.renumber(1, CueNumber::whole(2), at(3s)), 1u);  // its own number: no edit

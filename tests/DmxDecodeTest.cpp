@@ -35,8 +35,27 @@ const glm::vec3 kBlue{0.1f, 0.2f, 1.0f};
 
 // Slot offsets of the "Extended" mode.
 enum Slot {
-    kPan, kPanFine, kTilt, kDimmer, kShutter, kGobo1, kGobo1Rot, kColor1, kCyan, kMagenta, kYellow,
-    kCto, kZoom, kFocus, kIris, kFrost, kPrism, kPrismRot, kGobo2, kGobo2Rot, kFootprint
+    kPan,
+    kPanFine,
+    kTilt,
+    kDimmer,
+    kShutter,
+    kGobo1,
+    kGobo1Rot,
+    kColor1,
+    kCyan,
+    kMagenta,
+    kYellow,
+    kCto,
+    kZoom,
+    kFocus,
+    kIris,
+    kFrost,
+    kPrism,
+    kPrismRot,
+    kGobo2,
+    kGobo2Rot,
+    kFootprint
 };
 
 // A moving-head spot as a DMX chart would describe it.
@@ -59,12 +78,11 @@ FixtureType make_spot() {
                                  {kind(0, 9, RangeKind::closed), kind(10, 19, RangeKind::open),
                                   kind(20, 199, RangeKind::strobe, 1, 25), kind(200, 255, RangeKind::open)}));
     // 100..127 is in no range.
-    m.channels.push_back(channel(Attribute::Gobo1, kGobo1,
-                                 {slot(0, 9, 0), slot(10, 19, 1), slot(20, 29, 2), slot(30, 39, 3),
-                                  kind(40, 69, RangeKind::shake, 0.5f, 5.0f, 1),
-                                  kind(70, 99, RangeKind::shake, 0.5f, 5.0f, 2),
-                                  kind(128, 191, RangeKind::spin, 10, 100),
-                                  kind(192, 255, RangeKind::spin, -10, -100)}));
+    m.channels.push_back(
+        channel(Attribute::Gobo1, kGobo1,
+                {slot(0, 9, 0), slot(10, 19, 1), slot(20, 29, 2), slot(30, 39, 3),
+                 kind(40, 69, RangeKind::shake, 0.5f, 5.0f, 1), kind(70, 99, RangeKind::shake, 0.5f, 5.0f, 2),
+                 kind(128, 191, RangeKind::spin, 10, 100), kind(192, 255, RangeKind::spin, -10, -100)}));
     m.channels.push_back(channel(Attribute::Gobo1PosRotate, kGobo1Rot,
                                  {linear(0, 127, -180, 180), kind(128, 191, RangeKind::spin, 0, -60),
                                   kind(192, 255, RangeKind::spin, 60, 0)}));
@@ -240,8 +258,8 @@ TEST(DmxDecode, GoboRotateIndexVersusSpin) {
 
 TEST(DmxDecode, GoboWheelSpinWinsOverRotateIndexInAnyChannelOrder) {
     Decoder d;
-    d.frame[kGobo1] = 128;     // wheel spin, 10 rpm
-    d.frame[kGobo1Rot] = 0;    // rotate channel indexed
+    d.frame[kGobo1] = 128;   // wheel spin, 10 rpm
+    d.frame[kGobo1Rot] = 0;  // rotate channel indexed
     EXPECT_FLOAT_EQ(d().gobos[0].spin_rpm, 10.0f);
     std::swap(d.type.modes[0].channels[4], d.type.modes[0].channels[5]);
     ASSERT_EQ(d.type.modes[0].channels[4].attribute, Attribute::Gobo1PosRotate);
@@ -711,13 +729,12 @@ TEST(DmxEncode, WhiteEmitterTakesWhatThePrimariesShare) {
     EXPECT_EQ(frame[0], 204);  // 0.8
     EXPECT_EQ(frame[1], 102);  // 0.4
     EXPECT_EQ(frame[2], 0);
-    EXPECT_EQ(frame[3], 51);   // 0.2
+    EXPECT_EQ(frame[3], 51);  // 0.2
     const glm::vec3 back = decode(t, m, frame).color;
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], s.color[i], 1.0f / 255.0f) << i;
     s.color = glm::vec3(1.0f);  // white from the white emitter alone
     encode(t, m, s, kAllParams, frame);
-    EXPECT_EQ(std::vector<std::uint8_t>(std::begin(frame), std::end(frame)),
-              (std::vector<std::uint8_t>{0, 0, 0, 255}));
+    EXPECT_EQ(std::vector<std::uint8_t>(std::begin(frame), std::end(frame)), (std::vector<std::uint8_t>{0, 0, 0, 255}));
 }
 
 TEST(DmxEncode, OtherParamsKeepTheirSlots) {
@@ -729,10 +746,8 @@ TEST(DmxEncode, OtherParamsKeepTheirSlots) {
     s.color_slot = 2;
     e(s, param_bit(Param::Pan) | param_bit(Param::Dimmer));
     for (int i = 0; i < kFootprint; ++i) {
-        if (i == kPan || i == kPanFine || i == kDimmer)
-            EXPECT_EQ(e.frame[i], 0xFF) << i;
-        else
-            EXPECT_EQ(e.frame[i], 0xAA) << i;
+        if (i == kPan || i == kPanFine || i == kDimmer) EXPECT_EQ(e.frame[i], 0xFF) << i;
+        else EXPECT_EQ(e.frame[i], 0xAA) << i;
     }
     e(s, ParamSet{});
     EXPECT_EQ(e.frame[kColor1], 0xAA);
@@ -811,7 +826,7 @@ TEST(DmxDecode, HazerOutputAndFan) {
         return decode(t, m, slots);
     };
     EXPECT_EQ(decoded(0, 0).haze_output, 0.0f);
-    EXPECT_EQ(decoded(19, 19).fan, 0.0f);          // idle
+    EXPECT_EQ(decoded(19, 19).fan, 0.0f);  // idle
     EXPECT_FLOAT_EQ(decoded(20, 0).haze_output, 0.05f);
     EXPECT_FLOAT_EQ(decoded(130, 0).haze_output, 0.6f);  // 0.05 + 110 / 190 x 0.95
     EXPECT_FLOAT_EQ(decoded(0, 115).fan, 0.525f);        // 0.05 + 95 / 190 x 0.95

@@ -77,7 +77,11 @@ bool wait_for(const std::function<bool()>& condition) {
 
 // 101 at t (clamped to 1) a second into the stream, so the last frame's time shows in its slot.
 SenderStream ramp(double seconds) {
-    return {"ramp", {0}, [](double t) { return std::vector<ChaseLook>{{at_dimmer({float(std::min(t, 1.0))})[0], {}}}; },
+    return {"ramp",
+            {0},
+            [](double t) {
+                return std::vector<ChaseLook>{{at_dimmer({float(std::min(t, 1.0))})[0], {}}};
+            },
             seconds};
 }
 
@@ -96,7 +100,7 @@ TEST(DmxSender, SacnByMulticastThenTerminated) {
     MovedClock clock;
     const auto stats = sender.run(clock.clock(), [] { return false; });
     ASSERT_TRUE(stats) << stats.error().message;
-    EXPECT_EQ(stats->frames, 22u);  // 0.5 s at 44 Hz: frames 0..21
+    EXPECT_EQ(stats->frames, 22u);   // 0.5 s at 44 Hz: frames 0..21
     EXPECT_EQ(stats->packets, 25u);  // and three stream-terminated packets
     EXPECT_EQ(sender.summary(*stats), "ramp stopped: 22 frames, 25 packets over sACN, 0 failed");
     ASSERT_TRUE(wait_for([&] { return input->stats().terminated == 1; }));
@@ -117,8 +121,10 @@ TEST(DmxSender, ArtNetToLoopback) {
     to.protocol = Protocol::artnet;
     to.port = input->artnet_port();
     const DmxSender sender(rig, base, ramp(0.25), to);
-    EXPECT_EQ(sender.header(), "ramp: 1 fixture (101) in universe 1 at 44 Hz over Art-Net to port-address 0:0:0 at "
-                               "127.0.0.1:" + std::to_string(to.port));
+    EXPECT_EQ(sender.header(),
+              "ramp: 1 fixture (101) in universe 1 at 44 Hz over Art-Net to port-address 0:0:0 at "
+              "127.0.0.1:" +
+                  std::to_string(to.port));
     MovedClock clock;
     const auto stats = sender.run(clock.clock(), [] { return false; });
     ASSERT_TRUE(stats);
@@ -160,7 +166,7 @@ TEST(DmxSender, ExtrasAreLaidOverAndEachFramePacketToldOf) {
     EXPECT_EQ(told[1], 2);
     ASSERT_TRUE(wait_for([&] { return input->stats().terminated == 2; }));
     const auto universes = input->snapshot();
-    EXPECT_EQ(universes[0].slots[0], 58);  // 101's ramp, 10 / 44 s of 255
+    EXPECT_EQ(universes[0].slots[0], 58);   // 101's ramp, 10 / 44 s of 255
     EXPECT_EQ(universes[0].slots[1], 153);  // 102 at the show's look
     EXPECT_EQ(universes[0].slots[9], 42);
     EXPECT_EQ(universes[1].slots[4], 9);
@@ -177,7 +183,9 @@ TEST(DmxSender, StartsWhereAsked) {
     to.protocol = Protocol::artnet;
     to.port = input->artnet_port();
     MovedClock clock;
-    const auto stats = DmxSender(rig, base, ramp(0.25), to).run(clock.clock(), [] { return false; }, clock.start + 1s);
+    const auto stats = DmxSender(rig, base, ramp(0.25), to)
+                           .run(
+                               clock.clock(), [] { return false; }, clock.start + 1s);
     ASSERT_TRUE(stats) << stats.error().message;
     EXPECT_EQ(stats->frames, 11u);
     EXPECT_EQ(clock.now - clock.start, 1s + std::chrono::nanoseconds(10 * 1'000'000'000L / 44));

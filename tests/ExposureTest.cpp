@@ -56,8 +56,8 @@ TEST(Exposure, TheLogAverageIsTheGeometricMeanOfWhatIsLit) {
 // Samples as the scene target holds them: RGB luminance, illuminance in w. With 10 lux of house
 // light, the spot-lit ones (above 20 lux) are metered; without any, every lit one.
 TEST(Exposure, TheAutomaticExposureMetersWhatTheSpotsLight) {
-    const std::vector<glm::vec4> stage{{0, 0, 0, 0},         {0.5f, 0.5f, 0.5f, 10},   {0.4f, 0.4f, 0.4f, 12},
-                                       {2, 2, 2, 20},        {64, 64, 64, 500},        {1, 1, 1, 20.5f}};
+    const std::vector<glm::vec4> stage{{0, 0, 0, 0},  {0.5f, 0.5f, 0.5f, 10}, {0.4f, 0.4f, 0.4f, 12},
+                                       {2, 2, 2, 20}, {64, 64, 64, 500},      {1, 1, 1, 20.5f}};
     EXPECT_FLOAT_EQ(*metered_luminance(stage, 10.0f), 8.0f);  // the geometric mean of 64 and 1
     const std::vector<glm::vec4> house_only{{0, 0, 0, 0}, {0.5f, 0.5f, 0.5f, 10}, {2, 2, 2, 12}};
     EXPECT_FLOAT_EQ(*metered_luminance(house_only, 10.0f), 1.0f);

@@ -33,9 +33,8 @@ TEST(FixtureLibrary, ListsEveryBuiltInTypeSorted) {
     EXPECT_TRUE(std::is_sorted(types->begin(), types->end(), [](const io::KnownType& a, const io::KnownType& b) {
         return std::tie(a.manufacturer, a.name) < std::tie(b.manufacturer, b.name);
     }));
-    const auto profile = std::find_if(types->begin(), types->end(), [](const io::KnownType& t) {
-        return t.file == "profile_1200";
-    });
+    const auto profile =
+        std::find_if(types->begin(), types->end(), [](const io::KnownType& t) { return t.file == "profile_1200"; });
     ASSERT_NE(profile, types->end());
     EXPECT_EQ(profile->manufacturer, "previs");
     EXPECT_EQ(profile->name, "Profile 1200 (modelled on a Robe BMFL Spot class profile)");
@@ -113,8 +112,8 @@ TEST(FixtureLibrary, AnUnknownTypeAddsNothing) {
     Show show;
     const auto r = io::add_fixture_type(show, "nope", source_dir);
     ASSERT_FALSE(r);
-    EXPECT_EQ(r.error().message, "unknown fixture type \"nope\" (no file " +
-                                     (io::builtin_profile_dir() / "nope.json").string() + ")");
+    EXPECT_EQ(r.error().message,
+              "unknown fixture type \"nope\" (no file " + (io::builtin_profile_dir() / "nope.json").string() + ")");
     const auto relative = io::add_fixture_type(show, "types/none.json", source_dir / "venues");
     ASSERT_FALSE(relative);
     EXPECT_EQ(relative.error().message, "unknown fixture type \"types/none.json\" (no file " +

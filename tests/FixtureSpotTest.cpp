@@ -52,8 +52,9 @@ FixtureType make_type() {
     t.body_size = {0.45f, 0.32f, 0.75f};  // not FixtureType's default, nor Spot's
     t.gobo_wheels.push_back(Wheel{"Gobo 1", {open_slot(), gobo_slot("Star", "star"), gobo_slot("Dots", "dots")}});
     t.gobo_wheels.push_back(Wheel{"Gobo 2", {open_slot(), gobo_slot("Lines", "lines"), gobo_slot("Mine", "mine")}});
-    t.prism_wheel = Wheel{"Prism", {prism_slot("Open", 0, false), prism_slot("3-facet", 3, false),
-                                    prism_slot("4-linear", 4, true)}};
+    t.prism_wheel =
+        Wheel{"Prism",
+              {prism_slot("Open", 0, false), prism_slot("3-facet", 3, false), prism_slot("4-linear", 4, true)}};
 
     DmxMode full;
     full.name = "Full";
@@ -270,7 +271,7 @@ TEST(FixtureSpot, EdgeSoftnessFromTheType) {
     EXPECT_FLOAT_EQ(spot(0.5f).edge_softness, 0.8f);  // half of the way from 0.6 to 1
     EXPECT_FLOAT_EQ(spot(1.0f).edge_softness, 1.0f);
     EXPECT_FLOAT_EQ(spot(0.0f).optics.blur, 0.0f);  // a soft edge is no blurred gobo
-    soft.edge_softness = 1.0f;  // a strobe's: the whole half-angle, frost or not
+    soft.edge_softness = 1.0f;                      // a strobe's: the whole half-angle, frost or not
     EXPECT_FLOAT_EQ(spot(0.0f).edge_softness, 1.0f);
     EXPECT_FLOAT_EQ(spot(0.3f).edge_softness, 1.0f);
     EXPECT_EQ(FixtureType{}.edge_softness, kSharpEdgeSoftness);
@@ -354,7 +355,7 @@ TEST(FixtureSpot, SpinTurnsSixDegreesASecondPerRpm) {
     EXPECT_FLOAT_EQ(spot_at(s, 0.5).optics.gobo_rotation_deg, 40.0f);
     EXPECT_FLOAT_EQ(spot_at(s, 2.0).optics.gobo_rotation_deg, 130.0f);
     EXPECT_NEAR(spot_at(s, 6.0).optics.gobo_rotation_deg, 10.0f, 1e-4f);  // a whole turn
-    s.gobos[0].spin_rpm = -15.0f;  // the other way, 90 deg/s
+    s.gobos[0].spin_rpm = -15.0f;                                         // the other way, 90 deg/s
     EXPECT_FLOAT_EQ(spot_at(s, 1.0).optics.gobo_rotation_deg, 280.0f);
     // Over an hour the angle stays exact: 10 + 3600 * -90 = 10 (mod 360).
     EXPECT_NEAR(spot_at(s, 3600.0).optics.gobo_rotation_deg, 10.0f, 1e-3f);
@@ -372,8 +373,7 @@ TEST(FixtureSpot, ShakeWobblesAboutTheIndexedAngle) {
     EXPECT_NEAR(spot_at(s, 0.125).optics.gobo_rotation_deg, 90.0f + kShakeAmplitudeDeg, 1e-4f);
     EXPECT_NEAR(spot_at(s, 0.25).optics.gobo_rotation_deg, 90.0f, 1e-4f);
     EXPECT_NEAR(spot_at(s, 0.375).optics.gobo_rotation_deg, 90.0f - kShakeAmplitudeDeg, 1e-4f);
-    EXPECT_NEAR(spot_at(s, 0.1).optics.gobo_rotation_deg,
-                90.0f + 8.0f * float(std::sin(2.0 * kPi * 2.0 * 0.1)), 1e-4f);
+    EXPECT_NEAR(spot_at(s, 0.1).optics.gobo_rotation_deg, 90.0f + 8.0f * float(std::sin(2.0 * kPi * 2.0 * 0.1)), 1e-4f);
     // No shake: no wobble.
     s.gobos[0].shake_hz = 0.0f;
     EXPECT_FLOAT_EQ(spot_at(s, 0.125).optics.gobo_rotation_deg, 90.0f);
@@ -442,7 +442,7 @@ TEST(HomeState, NoDimmerChannelIsAtFull) {
     FixtureType dimmed = make_type();
     dimmed.modes[1].channels.push_back(channel(Attribute::Dimmer, 1, 0, {{0, 255, RangeKind::linear, 0, 1, 0}}));
     dimmed.modes[1].channels.erase(dimmed.modes[1].channels.begin() + 1);  // the dimmer where tilt was
-    EXPECT_EQ(home_state(dimmed, dimmed.modes[1]).dimmer, 0.0f);  // a dimmer at 0 is dark
+    EXPECT_EQ(home_state(dimmed, dimmed.modes[1]).dimmer, 0.0f);           // a dimmer at 0 is dark
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -52,8 +52,8 @@ const DmxMode& mode_of(const FixtureType& type, const std::string& name) {
 // The mode's channel of `a`; a failure (and an empty channel) where it has none.
 const DmxChannel& channel_of(const DmxMode& mode, Attribute a) {
     static const DmxChannel none;
-    auto it = std::find_if(mode.channels.begin(), mode.channels.end(),
-                           [&](const DmxChannel& c) { return c.attribute == a; });
+    auto it =
+        std::find_if(mode.channels.begin(), mode.channels.end(), [&](const DmxChannel& c) { return c.attribute == a; });
     if (it == mode.channels.end()) {
         ADD_FAILURE() << mode.name << " has no " << attribute_name(a) << " channel";
         return none;
@@ -67,12 +67,11 @@ bool has_channel(const DmxMode& mode, Attribute a) {
 }
 
 int count_kind(const DmxChannel& c, RangeKind kind) {
-    return int(std::count_if(c.ranges.begin(), c.ranges.end(),
-                             [&](const DmxRange& r) { return r.kind == kind; }));
+    return int(std::count_if(c.ranges.begin(), c.ranges.end(), [&](const DmxRange& r) { return r.kind == kind; }));
 }
 
-void expect_range(const DmxRange& r, std::uint32_t dmx_from, std::uint32_t dmx_to, RangeKind kind,
-                  float from, float to, int slot = 0) {
+void expect_range(const DmxRange& r, std::uint32_t dmx_from, std::uint32_t dmx_to, RangeKind kind, float from, float to,
+                  int slot = 0) {
     EXPECT_EQ(r.dmx_from, dmx_from);
     EXPECT_EQ(r.dmx_to, dmx_to);
     EXPECT_EQ(r.kind, kind);
@@ -107,18 +106,15 @@ void expect_well_formed(const DmxMode& mode) {
 
 TEST(BuiltinProfileDir, IsTheSourceTreesUnlessPrevisDataDirIsSet) {
     const char* saved = std::getenv("PREVIS_DATA_DIR");
-    const std::optional<std::string> previous =
-        saved ? std::optional<std::string>(saved) : std::nullopt;
+    const std::optional<std::string> previous = saved ? std::optional<std::string>(saved) : std::nullopt;
 
     ::unsetenv("PREVIS_DATA_DIR");
     EXPECT_EQ(io::builtin_profile_dir(), source_dir / "lighting" / "profiles");
     ::setenv("PREVIS_DATA_DIR", "/opt/previs", 1);
     EXPECT_EQ(io::builtin_profile_dir(), fs::path("/opt/previs/lighting/profiles"));
 
-    if (previous)
-        ::setenv("PREVIS_DATA_DIR", previous->c_str(), 1);
-    else
-        ::unsetenv("PREVIS_DATA_DIR");
+    if (previous) ::setenv("PREVIS_DATA_DIR", previous->c_str(), 1);
+    else ::unsetenv("PREVIS_DATA_DIR");
 }
 
 TEST(BuiltinProfiles, EveryFileLoadsWithWellFormedModes) {
@@ -650,8 +646,7 @@ std::vector<std::pair<std::string, FixtureState>> states_for(const FixtureType& 
     }
     if (has_channel(mode, Gobo1) && !can(mode, Gobo1PosRotate, RangeKind::spin) && can(mode, Gobo1, RangeKind::spin))
         ends.gobos[0].spin_rpm = 25.0f;  // carried by the wheel
-    else if (has_channel(mode, Gobo1))
-        ends.gobos[0].slot = int(type.gobo_wheels[0].slots.size()) - 1;
+    else if (has_channel(mode, Gobo1)) ends.gobos[0].slot = int(type.gobo_wheels[0].slots.size()) - 1;
     return {{"look", look}, {"effects", effects}, {"ends", ends}};
 }
 
@@ -730,12 +725,12 @@ std::string with(std::string text, const std::string& from, const std::string& t
 }
 
 class FixtureTypeFile : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         static std::atomic<int> counter{0};
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("previs-fixture-type-" + std::to_string(::getpid()) +
-                                            "-" + info->name() + "-" + std::to_string(counter++));
+        dir_ = fs::temp_directory_path() / ("previs-fixture-type-" + std::to_string(::getpid()) + "-" + info->name() +
+                                            "-" + std::to_string(counter++));
         fs::remove_all(dir_);
         ASSERT_TRUE(fs::create_directories(dir_));
     }
@@ -772,13 +767,11 @@ class FixtureTypeFile : public ::testing::Test {
     }
 
     // "FILE: " + rest, as every message starts.
-    std::string at(const std::string& rest) const {
-        return (dir_ / "type.json").string() + ": " + rest;
-    }
+    std::string at(const std::string& rest) const { return (dir_ / "type.json").string() + ": " + rest; }
 
     const fs::path& dir() const { return dir_; }
 
-  private:
+private:
     fs::path dir_;
 };
 
@@ -822,8 +815,7 @@ TEST_F(FixtureTypeFile, TheFormatDocumentsExampleLoads) {
     ASSERT_EQ(t.modes.size(), 1u);
     EXPECT_EQ(t.modes[0].footprint, 13);
     EXPECT_EQ(t.modes[0].channels.size(), 9u);
-    expect_range(channel_of(t.modes[0], Attribute::Zoom).ranges.at(0), 0, 255, RangeKind::linear,
-                 12, 30);
+    expect_range(channel_of(t.modes[0], Attribute::Zoom).ranges.at(0), 0, 255, RangeKind::linear, 12, 30);
 }
 
 TEST_F(FixtureTypeFile, DefaultRangesFollowTheAttribute) {
@@ -840,8 +832,7 @@ TEST_F(FixtureTypeFile, DefaultRangesFollowTheAttribute) {
     expect_range(channel_of(m, Attribute::Tilt).ranges.at(0), 0, 255, RangeKind::linear, -135, 135);
     expect_range(channel_of(m, Attribute::Zoom).ranges.at(0), 0, 65535, RangeKind::linear, 10, 30);
     expect_range(channel_of(m, Attribute::Iris).ranges.at(0), 0, 255, RangeKind::linear, 0, 1);
-    expect_range(channel_of(m, Attribute::Gobo1PosRotate).ranges.at(0), 0, 255, RangeKind::linear,
-                 0, 360);
+    expect_range(channel_of(m, Attribute::Gobo1PosRotate).ranges.at(0), 0, 255, RangeKind::linear, 0, 360);
 }
 
 TEST_F(FixtureTypeFile, RangesAreSortedAndMayLeaveGaps) {
@@ -857,9 +848,8 @@ TEST_F(FixtureTypeFile, RangesAreSortedAndMayLeaveGaps) {
 }
 
 TEST_F(FixtureTypeFile, AnUnmodelledSlotCountsInTheFootprint) {
-    const FixtureType t =
-        load(with(base, R"({"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}]})",
-                  R"({"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}]},
+    const FixtureType t = load(with(base, R"({"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}]})",
+                                    R"({"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}]},
     {"slot": 5, "unmodelled": "Control"})"));
     EXPECT_EQ(t.modes.at(0).footprint, 5);
     EXPECT_EQ(t.modes.at(0).channels.size(), 3u);
@@ -869,19 +859,17 @@ TEST_F(FixtureTypeFile, SixteenBitRangesUseTheFullResolution) {
     const FixtureType t = load(with(base, R"({"slot": 1, "attribute": "Pan", "default": 32768})",
                                     R"({"slot": 1, "attribute": "Pan", "ranges": [
       {"dmx": [0, 65535], "kind": "linear", "physical": [-180, 180]}]})"));
-    expect_range(channel_of(t.modes.at(0), Attribute::Pan).ranges.at(0), 0, 65535,
-                 RangeKind::linear, -180, 180);
+    expect_range(channel_of(t.modes.at(0), Attribute::Pan).ranges.at(0), 0, 65535, RangeKind::linear, -180, 180);
 }
 
 // --- Each validation error, with its exact message ---
 
 TEST_F(FixtureTypeFile, UnknownAttribute) {
-    EXPECT_EQ(
-        error_of(with(base, R"("attribute": "Gobo1")", R"("attribute": "Gobo3")")),
-        at("modes[0].channels[2].attribute: unknown attribute \"Gobo3\" (Pan, Tilt, Dimmer, "
-           "Zoom, Focus1, Iris, Frost1, Prism1, Prism1PosRotate, Gobo1, Gobo1PosRotate, Gobo2, "
-           "Gobo2PosRotate, Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorAdd_W, ColorSub_C, "
-           "ColorSub_M, ColorSub_Y, CTO, Shutter1, Haze1, Fan1)"));
+    EXPECT_EQ(error_of(with(base, R"("attribute": "Gobo1")", R"("attribute": "Gobo3")")),
+              at("modes[0].channels[2].attribute: unknown attribute \"Gobo3\" (Pan, Tilt, Dimmer, "
+                 "Zoom, Focus1, Iris, Frost1, Prism1, Prism1PosRotate, Gobo1, Gobo1PosRotate, Gobo2, "
+                 "Gobo2PosRotate, Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorAdd_W, ColorSub_C, "
+                 "ColorSub_M, ColorSub_Y, CTO, Shutter1, Haze1, Fan1)"));
 }
 
 TEST_F(FixtureTypeFile, OverlappingRangesNameBoth) {
@@ -918,10 +906,9 @@ TEST_F(FixtureTypeFile, BadDmxPairs) {
 }
 
 TEST_F(FixtureTypeFile, FineEntryWithoutCoarse) {
-    EXPECT_EQ(
-        error_of(with(base, R"({"slot": 1, "attribute": "Pan", "default": 32768})",
-                      R"({"slot": 1, "attribute": "Tilt"})")),
-        at("modes[0].channels[1]: fine Pan entry on slot 2 has no coarse Pan entry in this mode"));
+    EXPECT_EQ(error_of(with(base, R"({"slot": 1, "attribute": "Pan", "default": 32768})",
+                            R"({"slot": 1, "attribute": "Tilt"})")),
+              at("modes[0].channels[1]: fine Pan entry on slot 2 has no coarse Pan entry in this mode"));
 }
 
 TEST_F(FixtureTypeFile, FineEntryTakesNoRanges) {
@@ -932,8 +919,7 @@ TEST_F(FixtureTypeFile, FineEntryTakesNoRanges) {
 }
 
 TEST_F(FixtureTypeFile, TwoEntriesOnTheSameSlot) {
-    EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1")",
-                            R"({"slot": 3, "attribute": "Shutter1")")),
+    EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1")", R"({"slot": 3, "attribute": "Shutter1")")),
               at("modes[0].channels[3].slot: slot 3 is already used by channels[2] (Gobo1)"));
     EXPECT_EQ(error_of(with(base, R"({"slot": 2, "attribute": "Pan", "fine": true})",
                             R"({"slot": 1, "attribute": "Pan", "fine": true})")),
@@ -946,10 +932,9 @@ TEST_F(FixtureTypeFile, AnAttributeTwiceInAMode) {
 }
 
 TEST_F(FixtureTypeFile, SlotPastTheWheel) {
-    EXPECT_EQ(
-        error_of(with(base, R"("kind": "slot", "slot": 1})", R"("kind": "slot", "slot": 2})")),
-        at("modes[0].channels[2].ranges[1].slot: slot 2 is past the last slot of "
-           "gobo_wheels[0] \"Gobos\" (0..1)"));
+    EXPECT_EQ(error_of(with(base, R"("kind": "slot", "slot": 1})", R"("kind": "slot", "slot": 2})")),
+              at("modes[0].channels[2].ranges[1].slot: slot 2 is past the last slot of "
+                 "gobo_wheels[0] \"Gobos\" (0..1)"));
 }
 
 TEST_F(FixtureTypeFile, ChannelWithoutItsWheel) {
@@ -966,14 +951,16 @@ TEST_F(FixtureTypeFile, HazerChannelsNeedTheHazeFigure) {
     EXPECT_EQ(error_of(with(base, R"("attribute": "Shutter1", "ranges": [
       {"dmx": [0, 31], "kind": "closed"},
       {"dmx": [32, 63], "kind": "open"},
-      {"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}])", R"("attribute": "Haze1")")),
+      {"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}])",
+                            R"("attribute": "Haze1")")),
               at("modes[0].channels[3].attribute: a Haze1 channel needs a hazer's haze (\"physical\": {\"haze\": "
                  "percent})"));
     const std::string hazer = with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "luminous_flux": 0, "haze": 25)");
     const FixtureType t = load(with(hazer, R"("attribute": "Shutter1", "ranges": [
       {"dmx": [0, 31], "kind": "closed"},
       {"dmx": [32, 63], "kind": "open"},
-      {"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}])", R"("attribute": "Fan1")"));
+      {"dmx": [64, 255], "kind": "strobe", "physical": [1, 20]}])",
+                                    R"("attribute": "Fan1")"));
     EXPECT_EQ(t.haze_percent, 25.0f);
     EXPECT_EQ(t.luminous_flux_lm, 0.0f);
     // Without ranges, 0..1 over the channel.
@@ -1015,8 +1002,8 @@ TEST_F(FixtureTypeFile, GoboImageBesideTheTypeFile) {
 
 TEST_F(FixtureTypeFile, GoboImageMissing) {
     EXPECT_EQ(error_of(with(base, R"("gobo": "star")", R"("gobo": "stars")")),
-              at("gobo_wheels[0].slots[0].gobo: unknown gobo \"stars\" (no file " +
-                 (gobo_dir / "stars.png").string() + ")"));
+              at("gobo_wheels[0].slots[0].gobo: unknown gobo \"stars\" (no file " + (gobo_dir / "stars.png").string() +
+                 ")"));
 }
 
 TEST_F(FixtureTypeFile, UnknownRangeKind) {
@@ -1038,8 +1025,7 @@ TEST_F(FixtureTypeFile, RangeKindForAnotherAttribute) {
 TEST_F(FixtureTypeFile, UnknownFields) {
     EXPECT_EQ(error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny", "modle": "X",)")),
               at("unknown field \"modle\""));
-    EXPECT_EQ(error_of(with(base, R"("pan_range")", R"("pan_rnage")")),
-              at("physical: unknown field \"pan_rnage\""));
+    EXPECT_EQ(error_of(with(base, R"("pan_range")", R"("pan_rnage")")), at("physical: unknown field \"pan_rnage\""));
     EXPECT_EQ(error_of(with(base, R"("physical": [1, 20]})", R"("physical": [1, 20], "hz": 3})")),
               at("modes[0].channels[3].ranges[2]: unknown field \"hz\""));
     EXPECT_EQ(error_of(with(base, R"({"name": "Star", "gobo": "star"})",
@@ -1048,8 +1034,7 @@ TEST_F(FixtureTypeFile, UnknownFields) {
 }
 
 TEST_F(FixtureTypeFile, MissingRequiredFields) {
-    EXPECT_EQ(error_of(with(base, R"("manufacturer": "Test",)", "")),
-              at("missing field \"manufacturer\""));
+    EXPECT_EQ(error_of(with(base, R"("manufacturer": "Test",)", "")), at("missing field \"manufacturer\""));
     EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1", )", R"({"slot": 4, )")),
               at("modes[0].channels[3]: missing field \"attribute\""));
     EXPECT_EQ(error_of(with(base, R"({"slot": 2, "attribute")", R"({"attribute")")),
@@ -1065,24 +1050,21 @@ TEST_F(FixtureTypeFile, MissingRequiredFields) {
     EXPECT_EQ(error_of(with(base, R"({"name": "Star", "gobo": "star"})", R"({"name": "Star"})")),
               at("gobo_wheels[0].slots[0]: missing field \"gobo\""));
     // A wheel channel has no default meaning: its ranges say which DMX values pick which slot.
-    EXPECT_EQ(
-        error_of(with(base, R"({"slot": 3, "attribute": "Gobo1", "ranges": [
+    EXPECT_EQ(error_of(with(base, R"({"slot": 3, "attribute": "Gobo1", "ranges": [
       {"dmx": [0, 127], "kind": "slot", "slot": 0},
       {"dmx": [128, 255], "kind": "slot", "slot": 1}]})",
-                      R"({"slot": 3, "attribute": "Gobo1"})")),
-        at("modes[0].channels[2]: a Gobo1 channel needs \"ranges\" (which DMX values do what)"));
+                            R"({"slot": 3, "attribute": "Gobo1"})")),
+              at("modes[0].channels[2]: a Gobo1 channel needs \"ranges\" (which DMX values do what)"));
 }
 
 TEST_F(FixtureTypeFile, SlotsAreNumberedFromOne) {
-    EXPECT_EQ(error_of(with(base, R"({"slot": 1, "attribute": "Pan")",
-                            R"({"slot": 0, "attribute": "Pan")")),
+    EXPECT_EQ(error_of(with(base, R"({"slot": 1, "attribute": "Pan")", R"({"slot": 0, "attribute": "Pan")")),
               at("modes[0].channels[0].slot: 0 is out of range [1, 512]"));
-    EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1")",
-                            R"({"slot": 513, "attribute": "Shutter1")")),
+    EXPECT_EQ(error_of(
+                  with(base, R"({"slot": 4, "attribute": "Shutter1")", R"({"slot": 513, "attribute": "Shutter1")")),
               at("modes[0].channels[3].slot: 513 is out of range [1, 512]"));
     // The footprint is the highest slot, and every slot below it is listed.
-    EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1")",
-                            R"({"slot": 6, "attribute": "Shutter1")")),
+    EXPECT_EQ(error_of(with(base, R"({"slot": 4, "attribute": "Shutter1")", R"({"slot": 6, "attribute": "Shutter1")")),
               at("modes[0].channels: slot 4 has no entry (every slot up to the footprint 6 needs "
                  "one; \"unmodelled\" marks one previs ignores)"));
 }
@@ -1093,14 +1075,12 @@ TEST_F(FixtureTypeFile, OtherBadValues) {
                  "[30, 10]"));
     EXPECT_EQ(error_of(with(base, R"("color": [1, 0, 0])", R"("color": [1.5, 0, 0])")),
               at("color.wheel.slots[0].color: [1.5,0,0] has a component outside [0, 1]"));
-    EXPECT_EQ(
-        error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny", "dimmer_curve": "log",)")),
-        at("dimmer_curve: unknown dimmer curve \"log\" (linear, square or s_curve)"));
+    EXPECT_EQ(error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny", "dimmer_curve": "log",)")),
+              at("dimmer_curve: unknown dimmer curve \"log\" (linear, square or s_curve)"));
     EXPECT_EQ(error_of(with(base, R"("fine": true)", R"("fine": 1)")),
               at("modes[0].channels[1].fine: expected true or false, got 1"));
-    EXPECT_EQ(error_of(with(
-                  base, R"("name": "Tiny",)",
-                  R"("name": "Tiny", "prism_wheel": {"slots": [{"name": "P", "facets": 1}]},)")),
+    EXPECT_EQ(error_of(with(base, R"("name": "Tiny",)",
+                            R"("name": "Tiny", "prism_wheel": {"slots": [{"name": "P", "facets": 1}]},)")),
               at("prism_wheel.slots[0].facets: 1 is out of range [2, 64]"));
     EXPECT_EQ(error_of(with(base, R"({"name": "Std", "channels": [)",
                             R"({"name": "Std", "channels": [{"slot": 1, "attribute": "Dimmer"}]},
@@ -1126,7 +1106,8 @@ TEST_F(FixtureTypeFile, NumbersOutsideTheirRanges) {
     const std::vector<Bad> table = {
         // 1e308 is finite as a double, infinite as the float the type holds.
         {R"("pan_range": 540)", R"("pan_range": 1e308)", "physical.pan_range: 1e+308 is out of range [0, 720]"},
-        {R"("zoom": [10, 30])", R"("zoom": [1e308, 30])", "physical.zoom: [1e+308,30] has a component outside (0, 180)"},
+        {R"("zoom": [10, 30])", R"("zoom": [1e308, 30])",
+         "physical.zoom: [1e+308,30] has a component outside (0, 180)"},
         {R"("zoom": [10, 30])", R"("zoom": [10, 30], "pan_speed": 1e308)",
          "physical.pan_speed: 1e+308 is out of range (0, 10000)"},
         {R"("zoom": [10, 30])", R"("zoom": [10, 30], "luminous_flux": -1)",
@@ -1156,10 +1137,12 @@ TEST_F(FixtureTypeFile, NumbersOutsideTheirRanges) {
         {R"({"dmx": [128, 255], "kind": "slot", "slot": 1})",
          R"({"dmx": [128, 200], "kind": "slot", "slot": 1}, {"dmx": [201, 255], "kind": "shake", "slot": 1, "physical": [-1, 5]})",
          "modes[0].channels[2].ranges[2].physical: [-1,5] has a component outside [0, 100]"},
-        {R"("default": 32768)", R"("default": 1e308)", "modes[0].channels[0].default: expected a whole number, got 1e+308"},
+        {R"("default": 32768)", R"("default": 1e308)",
+         "modes[0].channels[0].default: expected a whole number, got 1e+308"},
         // A typo'd duplicate fails like an unknown field.
         {R"("name": "Tiny",)", R"("name": "Tiny", "name": "Tinier",)", "duplicate field \"name\""},
-        {R"({"slot": 2, "attribute": "Pan", "fine": true})", R"({"slot": 2, "attribute": "Pan", "fine": true, "slot": 5})",
+        {R"({"slot": 2, "attribute": "Pan", "fine": true})",
+         R"({"slot": 2, "attribute": "Pan", "fine": true, "slot": 5})",
          "modes[0].channels[1]: duplicate field \"slot\""},
     };
     for (const Bad& bad : table) {
@@ -1173,7 +1156,8 @@ TEST_F(FixtureTypeFile, NumbersBeyondADoubleAndDeepNesting) {
     // Line 4 is `  "physical": {"pan_range": 540, ...`.
     EXPECT_EQ(error_of(with(base, R"("pan_range": 540)", R"("pan_range": 1e999)")),
               file + ":4:33: number 1e999 is out of range");
-    EXPECT_EQ(error_of(with(base, R"("name": "Tiny",)", R"("name": "Tiny", "notes": )" + test::nested_arrays(100000) + ",")),
+    EXPECT_EQ(error_of(
+                  with(base, R"("name": "Tiny",)", R"("name": "Tiny", "notes": )" + test::nested_arrays(100000) + ",")),
               file + ":3:91: nested deeper than 64 levels");  // the notes' 64th bracket: column 28 + 63
 }
 
@@ -1187,5 +1171,6 @@ TEST_F(FixtureTypeFile, FilesThatAreNotTypeFiles) {
     EXPECT_EQ(error(dir() / "fifo.json"), (dir() / "fifo.json").string() + ": not a regular file (a FIFO)");
     test::make_sparse_file(dir() / "huge.json", std::uintmax_t(1) << 30);
     EXPECT_EQ(error(dir() / "huge.json"),
-              (dir() / "huge.json").string() + ": too large: 1073741824 bytes, more than the 16 MiB a JSON file may have");
+              (dir() / "huge.json").string() +
+                  ": too large: 1073741824 bytes, more than the 16 MiB a JSON file may have");
 }

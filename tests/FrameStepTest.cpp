@@ -48,7 +48,8 @@ FixtureType test_type() {
                      channel(Attribute::Tilt, 1, {{0, 255, RangeKind::linear, 0, 255, 0}}),
                      channel(Attribute::Dimmer, 2, {{0, 255, RangeKind::linear, 0, 1, 0}}),
                      channel(Attribute::Shutter1, 3,
-                             {{0, 9, RangeKind::closed, 0, 0, 0}, {10, 199, RangeKind::open, 0, 0, 0},
+                             {{0, 9, RangeKind::closed, 0, 0, 0},
+                              {10, 199, RangeKind::open, 0, 0, 0},
                               {200, 255, RangeKind::strobe, 0, 55, 0}})};
     t.modes.push_back(mode);
     return t;

@@ -182,11 +182,12 @@ TEST(GdtfFile, BeskydReportsWhatItCannotMapOneLineAKind) {
     EXPECT_EQ(t.modes[0].footprint, 17);
     EXPECT_TRUE(t.rgb);
     EXPECT_FLOAT_EQ(t.cto_kelvin_min, 2500.0f);  // CTO 12000 -> 2500 K
-    EXPECT_EQ(t.import_losses, (std::vector<std::string>{
-                                   "channels not modelled (2): PanRotate, TiltRotate",
-                                   "mode-dependent or repeated channel functions (the first kept) (2): Gobo1Pos, Gobo2Pos",
-                                   "the lamp's colour temperature (white light drawn) (1): 6000.000000 K",
-                               }));
+    EXPECT_EQ(t.import_losses,
+              (std::vector<std::string>{
+                  "channels not modelled (2): PanRotate, TiltRotate",
+                  "mode-dependent or repeated channel functions (the first kept) (2): Gobo1Pos, Gobo2Pos",
+                  "the lamp's colour temperature (white light drawn) (1): 6000.000000 K",
+              }));
     // Both gobo wheels name the same images: one image each.
     EXPECT_EQ(t.gobo_images.size(), 11u);
 }
@@ -258,11 +259,13 @@ TEST_F(GdtfArchive, BadXmlNamesTheFileAndTheElement) {
     EXPECT_EQ(error_of(archive({{"description.xml", "<Fixture/>"}})),
               file + ": description.xml: Fixture: expected the element <GDTF>");
     EXPECT_EQ(error_of(archive({{"description.xml", minimal("1,x")}})),
-              file + ": description.xml: GDTF/FixtureType[Name=Par]/DMXModes/DMXMode[Name=1ch]/DMXChannels/"
-                     "DMXChannel: Offset: expected DMX offsets 1..512 such as \"1,2\", got \"1,x\"");
+              file +
+                  ": description.xml: GDTF/FixtureType[Name=Par]/DMXModes/DMXMode[Name=1ch]/DMXChannels/"
+                  "DMXChannel: Offset: expected DMX offsets 1..512 such as \"1,2\", got \"1,x\"");
     EXPECT_EQ(error_of(archive({{"description.xml", minimal("513")}})),
-              file + ": description.xml: GDTF/FixtureType[Name=Par]/DMXModes/DMXMode[Name=1ch]/DMXChannels/"
-                     "DMXChannel: Offset: expected DMX offsets 1..512 such as \"1,2\", got \"513\"");
+              file +
+                  ": description.xml: GDTF/FixtureType[Name=Par]/DMXModes/DMXMode[Name=1ch]/DMXChannels/"
+                  "DMXChannel: Offset: expected DMX offsets 1..512 such as \"1,2\", got \"513\"");
     std::string no_modes = minimal("1");
     no_modes.replace(no_modes.find("<DMXModes>"), no_modes.find("</DMXModes>") + 11 - no_modes.find("<DMXModes>"), "");
     EXPECT_EQ(error_of(archive({{"description.xml", no_modes}})),
@@ -343,8 +346,10 @@ TEST(GdtfWriter, BuiltInTypesReadBackTheSame) {
                     EXPECT_NEAR(x.strobe_hz, y.strobe_hz, 1e-3f) << attribute_name(c.attribute) << " " << v;
                     EXPECT_EQ(x.gobos[0].slot, y.gobos[0].slot) << attribute_name(c.attribute) << " " << v;
                     EXPECT_EQ(x.gobos[1].slot, y.gobos[1].slot) << attribute_name(c.attribute) << " " << v;
-                    EXPECT_NEAR(x.gobos[0].spin_rpm, y.gobos[0].spin_rpm, 1e-2f) << attribute_name(c.attribute) << " " << v;
-                    EXPECT_NEAR(x.gobos[0].shake_hz, y.gobos[0].shake_hz, 1e-3f) << attribute_name(c.attribute) << " " << v;
+                    EXPECT_NEAR(x.gobos[0].spin_rpm, y.gobos[0].spin_rpm, 1e-2f)
+                        << attribute_name(c.attribute) << " " << v;
+                    EXPECT_NEAR(x.gobos[0].shake_hz, y.gobos[0].shake_hz, 1e-3f)
+                        << attribute_name(c.attribute) << " " << v;
                     EXPECT_EQ(x.prism_slot, y.prism_slot) << attribute_name(c.attribute) << " " << v;
                     for (int k = 0; k < 3; ++k)
                         EXPECT_NEAR(x.color[k], y.color[k], 2e-3f) << attribute_name(c.attribute) << " " << v;

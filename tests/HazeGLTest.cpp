@@ -31,8 +31,8 @@ using test::filled;
 using test::pixel;
 
 constexpr glm::ivec2 kSize{320, 192};
-constexpr double kHalf = 15.0;     // the floor and the back wall reach this far either side
-constexpr double kWallY = 6.0;     // the back wall's plane
+constexpr double kHalf = 15.0;  // the floor and the back wall reach this far either side
+constexpr double kWallY = 6.0;  // the back wall's plane
 constexpr double kWallTop = 12.0;
 
 class HazeGLTest : public test::GlTestSuite {
@@ -115,7 +115,9 @@ Ray pixel_ray(const Scene& show, double x, double y) {
 // Where the ray meets the floor, the wall or a box first; nullopt if it meets none of them.
 std::optional<double> ray_end(const Ray& r, const std::vector<test::ReferenceBox>& boxes) {
     std::optional<double> best;
-    const auto keep = [&](double t) { if (t > 0.0 && (!best || t < *best)) best = t; };
+    const auto keep = [&](double t) {
+        if (t > 0.0 && (!best || t < *best)) best = t;
+    };
     if (r.dir.z < 0.0) {
         const double t = -r.origin.z / r.dir.z;
         const glm::dvec3 p = r.origin + t * r.dir;

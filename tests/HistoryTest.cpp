@@ -99,8 +99,8 @@ struct Session {
         stage.set(Source::programmer, fixture, param_bit(Param::Dimmer), s, now);
     }
     void record(int cue) {
-        ASSERT_TRUE(record_cue(cues, CueNumber::whole(cue), held_values(stage, Source::programmer, now),
-                               show.fixture_states));
+        ASSERT_TRUE(
+            record_cue(cues, CueNumber::whole(cue), held_values(stage, Source::programmer, now), show.fixture_states));
         stage.release(Source::programmer);
     }
     void restore_document(const ShowDocument& d) {
@@ -182,7 +182,7 @@ TEST(History, RestoreSaysWhereTheFixturesWere) {
     const ShowDocument two = s.document();
     s.edit_rig(plan_add(s.show.rig, {.type = 0, .count = 1}));
     const std::vector<std::size_t> first{0};
-    s.edit_rig(plan_delete(s.show.rig, first));  // 102, 103
+    s.edit_rig(plan_delete(s.show.rig, first));                                  // 102, 103
     EXPECT_EQ(restore(two, s.show, s.cues), (FixtureMapping{std::nullopt, 0}));  // 101 was gone
 }
 

@@ -102,8 +102,8 @@ TEST_F(ImageWriteTest, ALiveProcesssTemporaryAndOtherFilesAreLeftAlone) {
     // The parent (the test runner's shell or ctest) is alive: its save may be in flight.
     const std::vector<std::string> others = {".out.tmp" + std::to_string(::getppid()) + "-ab.png",
                                              ".out.tmp" + std::to_string(dead_pid()) + "-ab.jpg",
-                                             ".other.tmp" + std::to_string(dead_pid()) + "-ab.png",
-                                             ".out.tmpx-ab.png", "out.tmp1-ab.png"};
+                                             ".other.tmp" + std::to_string(dead_pid()) + "-ab.png", ".out.tmpx-ab.png",
+                                             "out.tmp1-ab.png"};
     for (const std::string& name : others) write_text(dir() / name, "x");
     ASSERT_TRUE(io::save_image(dir() / "out.png", noise(4, 4)));
     std::vector<std::string> expected = others;
@@ -142,7 +142,8 @@ TEST_F(ImageWriteTest, AFullDiskIsTheOneLineErrorAndLeavesTheOldImage) {
     auto bytes = io::encode_image(target, noise(256, 256));  // about 190 KiB
     ASSERT_TRUE(bytes);
     const int code = with_file_size_limit(4096, [&] {
-        auto saved = io::write_file_atomic(target, std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()));
+        auto saved = io::write_file_atomic(target, std::string_view(reinterpret_cast<const char*>(bytes->data()),
+                                                                    bytes->size()));
         if (saved) return 2;
         return saved.error().message == expected ? 0 : 3;
     });

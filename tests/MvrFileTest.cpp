@@ -81,7 +81,8 @@ protected:
         EXPECT_TRUE(gdtf) << error_of(gdtf);
         return archive("scene.mvr", {{"GeneralSceneDescription.xml",
                                       "<?xml version=\"1.0\"?>\n<GeneralSceneDescription verMajor=\"1\" verMinor=\"6\">"
-                                      "<Scene><Layers>" + layers + "</Layers></Scene></GeneralSceneDescription>"},
+                                      "<Scene><Layers>" +
+                                          layers + "</Layers></Scene></GeneralSceneDescription>"},
                                      {pendant, gdtf ? *gdtf : ""}});
     }
 };
@@ -90,8 +91,8 @@ protected:
 std::string pendant_layer(const std::string& matrix, const std::string& address, const std::string& id = "") {
     return "<Layer name=\"L\" uuid=\"1\"><ChildList><Fixture name=\"P\" uuid=\"2\"><Matrix>" + matrix +
            "</Matrix><GDTFSpec>Custom@Light Instr Light Source Pendant 44deg</GDTFSpec><GDTFMode>DMX Mode</GDTFMode>"
-           "<Addresses><Address break=\"0\">" + address + "</Address></Addresses><FixtureID>" + id +
-           "</FixtureID></Fixture></ChildList></Layer>";
+           "<Addresses><Address break=\"0\">" +
+           address + "</Address></Addresses><FixtureID>" + id + "</FixtureID></Fixture></ChildList></Layer>";
 }
 
 const std::string identity = "{1,0,0}{0,1,0}{0,0,1}{0,0,0}";
@@ -193,20 +194,28 @@ TEST_F(MvrFileTest, GroupsAndSymbolsComposeTheirMatrices) {
     ASSERT_TRUE(wall) << error_of(wall);
     // Turned 90 degrees about Z (X to +Y, Y to -X) and moved 1 m along X.
     const std::string group = "{0,1,0}{-1,0,0}{0,0,1}{1000,0,0}";
-    const fs::path file = archive("group.mvr", {{"GeneralSceneDescription.xml",
-        "<GeneralSceneDescription verMajor=\"1\" verMinor=\"6\"><Scene><AUXData><Symdef uuid=\"S\" name=\"wall\">"
-        "<ChildList><Geometry3D fileName=\"wall.glb\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{0,0,500}</Matrix></Geometry3D>"
-        "</ChildList></Symdef></AUXData><Layers><Layer name=\"L\" uuid=\"1\"><ChildList>"
-        "<GroupObject name=\"G\" uuid=\"2\"><Matrix>" + group + "</Matrix><ChildList>"
-        "<SceneObject name=\"body\" uuid=\"3\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{0,2000,0}</Matrix>"
-        "<Geometries><Geometry3D fileName=\"body.3ds\"/></Geometries></SceneObject>"
-        "<Truss name=\"wall\" uuid=\"4\"><Geometries><Symbol uuid=\"5\" symdef=\"S\">"
-        "<Matrix>{1,0,0}{0,1,0}{0,0,1}{0,0,4572}</Matrix></Symbol></Geometries></Truss>"
-        "<Fixture name=\"P\" uuid=\"6\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{3000,0,6000}</Matrix>"
-        "<GDTFSpec>" + pendant + "</GDTFSpec><GDTFMode>DMX Mode</GDTFMode><FixtureID>7</FixtureID>"
-        "<Addresses><Address break=\"0\">1.10</Address></Addresses></Fixture>"
-        "</ChildList></GroupObject></ChildList></Layer></Layers></Scene></GeneralSceneDescription>"},
-        {pendant, *gdtf}, {"body.3ds", *body}, {"wall.glb", *wall}});
+    const fs::path file = archive(
+        "group.mvr",
+        {{"GeneralSceneDescription.xml",
+          "<GeneralSceneDescription verMajor=\"1\" verMinor=\"6\"><Scene><AUXData><Symdef uuid=\"S\" name=\"wall\">"
+          "<ChildList><Geometry3D fileName=\"wall.glb\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{0,0,500}</Matrix></Geometry3D>"
+          "</ChildList></Symdef></AUXData><Layers><Layer name=\"L\" uuid=\"1\"><ChildList>"
+          "<GroupObject name=\"G\" uuid=\"2\"><Matrix>" +
+              group +
+              "</Matrix><ChildList>"
+              "<SceneObject name=\"body\" uuid=\"3\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{0,2000,0}</Matrix>"
+              "<Geometries><Geometry3D fileName=\"body.3ds\"/></Geometries></SceneObject>"
+              "<Truss name=\"wall\" uuid=\"4\"><Geometries><Symbol uuid=\"5\" symdef=\"S\">"
+              "<Matrix>{1,0,0}{0,1,0}{0,0,1}{0,0,4572}</Matrix></Symbol></Geometries></Truss>"
+              "<Fixture name=\"P\" uuid=\"6\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{3000,0,6000}</Matrix>"
+              "<GDTFSpec>" +
+              pendant +
+              "</GDTFSpec><GDTFMode>DMX Mode</GDTFMode><FixtureID>7</FixtureID>"
+              "<Addresses><Address break=\"0\">1.10</Address></Addresses></Fixture>"
+              "</ChildList></GroupObject></ChildList></Layer></Layers></Scene></GeneralSceneDescription>"},
+         {pendant, *gdtf},
+         {"body.3ds", *body},
+         {"wall.glb", *wall}});
     const auto show = io::load_show(file, gobo_dir);
     ASSERT_TRUE(show) << error_of(show);
     ASSERT_EQ(show->venue.objects.size(), 2u);
@@ -248,7 +257,8 @@ TEST_F(MvrFileTest, MalformedArchivesGetExactMessages) {
     const std::string whole = test::read_text(shared_mvr);
     const fs::path truncated = dir_ / "truncated.mvr";
     test::write_text(truncated, whole.substr(0, whole.size() / 2));
-    EXPECT_EQ(error_of(io::load_show(truncated, gobo_dir)), truncated.string() + ": not an MVR file: not a zip archive");
+    EXPECT_EQ(error_of(io::load_show(truncated, gobo_dir)),
+              truncated.string() + ": not an MVR file: not a zip archive");
 
     const fs::path missing = dir_ / "missing.mvr";
     EXPECT_EQ(error_of(io::load_show(missing, gobo_dir)), missing.string() + ": no such MVR file");
@@ -258,7 +268,8 @@ TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
     const std::string where = (dir_ / "scene.mvr").string() + ": GeneralSceneDescription.xml: ";
     const std::string fixture = "GeneralSceneDescription/Scene/Layers/Layer[name=L]/ChildList/Fixture[name=P]";
     EXPECT_EQ(error_of(io::load_show(scene(pendant_layer("{1,0,0}{0,1,0}{0,0,1}", "1")), gobo_dir)),
-              where + fixture + "/Matrix: expected {u1,u2,u3}{v1,v2,v3}{w1,w2,w3}{o1,o2,o3}, got \"{1,0,0}{0,1,0}{0,0,1}\"");
+              where + fixture +
+                  "/Matrix: expected {u1,u2,u3}{v1,v2,v3}{w1,w2,w3}{o1,o2,o3}, got \"{1,0,0}{0,1,0}{0,0,1}\"");
     EXPECT_EQ(error_of(io::load_show(scene(pendant_layer("{1,0,0}{0,1,0}{0,0,1}{0,0,nan}", "1")), gobo_dir)),
               where + fixture +
                   "/Matrix: expected {u1,u2,u3}{v1,v2,v3}{w1,w2,w3}{o1,o2,o3}, got \"{1,0,0}{0,1,0}{0,0,1}{0,0,nan}\"");
@@ -283,42 +294,50 @@ TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
               where + fixture + "/GDTFMode: unknown DMX mode \"Mode 9\" (" + (dir_ / "scene.mvr").string() + "/" +
                   pendant + " has \"DMX Mode\")");
 
-    const std::string object = "<Layer name=\"L\" uuid=\"1\"><ChildList><SceneObject name=\"S\" uuid=\"3\"><Geometries>"
-                               "<Geometry3D fileName=\"gone.glb\"/></Geometries></SceneObject></ChildList></Layer>";
-    EXPECT_EQ(error_of(io::load_show(scene(object), gobo_dir)),
-              where + "GeneralSceneDescription/Scene/Layers/Layer[name=L]/ChildList/SceneObject[name=S]/Geometries/Geometry3D: "
-                      "fileName: no file \"gone.glb\" in the archive");
+    const std::string object =
+        "<Layer name=\"L\" uuid=\"1\"><ChildList><SceneObject name=\"S\" uuid=\"3\"><Geometries>"
+        "<Geometry3D fileName=\"gone.glb\"/></Geometries></SceneObject></ChildList></Layer>";
+    EXPECT_EQ(
+        error_of(io::load_show(scene(object), gobo_dir)),
+        where +
+            "GeneralSceneDescription/Scene/Layers/Layer[name=L]/ChildList/SceneObject[name=S]/Geometries/Geometry3D: "
+            "fileName: no file \"gone.glb\" in the archive");
     // Groups in groups, deeper than any XML previs reads.
     std::string deep = "<Layer><ChildList>";
     for (int i = 0; i < 40; ++i) deep += "<GroupObject><ChildList>";
     for (int i = 0; i < 40; ++i) deep += "</ChildList></GroupObject>";
     EXPECT_EQ(error_of(io::load_show(scene(deep + "</ChildList></Layer>"), gobo_dir)),
               (dir_ / "scene.mvr").string() + ": GeneralSceneDescription.xml: elements nested more than 64 deep");
-    const fs::path broken = archive("broken.mvr", {{"GeneralSceneDescription.xml", "<GeneralSceneDescription><Scene>"}});
+    const fs::path broken =
+        archive("broken.mvr", {{"GeneralSceneDescription.xml", "<GeneralSceneDescription><Scene>"}});
     EXPECT_EQ(error_of(io::load_show(broken, gobo_dir)),
               broken.string() + ": GeneralSceneDescription.xml: not XML: Start-end tags mismatch at byte 31");
     // A Symdef that instances itself would never end.
-    const fs::path loop = archive("scene.mvr", {{"GeneralSceneDescription.xml",
-        "<GeneralSceneDescription><Scene><AUXData><Symdef uuid=\"S\"><ChildList><Symbol uuid=\"4\" symdef=\"S\"/>"
-        "</ChildList></Symdef></AUXData><Layers><Layer><ChildList><SceneObject><Geometries><Symbol uuid=\"5\" "
-        "symdef=\"S\"/></Geometries></SceneObject></ChildList></Layer></Layers></Scene></GeneralSceneDescription>"}});
+    const fs::path loop = archive(
+        "scene.mvr",
+        {{"GeneralSceneDescription.xml",
+          "<GeneralSceneDescription><Scene><AUXData><Symdef uuid=\"S\"><ChildList><Symbol uuid=\"4\" symdef=\"S\"/>"
+          "</ChildList></Symdef></AUXData><Layers><Layer><ChildList><SceneObject><Geometries><Symbol uuid=\"5\" "
+          "symdef=\"S\"/></Geometries></SceneObject></ChildList></Layer></Layers></Scene></GeneralSceneDescription>"}});
     EXPECT_EQ(error_of(io::load_show(loop, gobo_dir)),
-              where + "GeneralSceneDescription/Scene/AUXData/Symdef/ChildList/Symbol: Symbols nested more than 16 deep");
+              where +
+                  "GeneralSceneDescription/Scene/AUXData/Symdef/ChildList/Symbol: Symbols nested more than 16 deep");
 }
 
 // The export's scene description, exactly: a fixture's matrix is its mount point in millimetres
 // (the GDTF's origin, as it was read), its address absolute, its number the FixtureID, its focus
 // where its beam meets the floor (straight down: the look of a plot opened dark).
 TEST_F(MvrFileTest, TheExportedSceneDescriptionIsExact) {
-    const auto show = io::load_show(scene(pendant_layer("{0,-1,0}{1,0,0}{0,0,1}{1000,2000.5,6000}", "2.10", "5")),
-                                    gobo_dir);
+    const auto show =
+        io::load_show(scene(pendant_layer("{0,-1,0}{1,0,0}{0,0,1}{1000,2000.5,6000}", "2.10", "5")), gobo_dir);
     ASSERT_TRUE(show) << error_of(show);
     const auto bytes = io::mvr_bytes(*show, dir_, "out.mvr");
     ASSERT_TRUE(bytes) << error_of(bytes);
     const auto archive = io::ZipArchive::from_bytes(*bytes, "out.mvr", "MVR file");
     ASSERT_TRUE(archive) << error_of(archive);
     EXPECT_EQ(archive->names(), (std::vector<std::string>{"GeneralSceneDescription.xml", pendant, "mesh-0.glb"}));
-    EXPECT_EQ(archive->read("GeneralSceneDescription.xml", 1 << 20).value_or(""), R"(<?xml version="1.0" encoding="UTF-8"?>
+    EXPECT_EQ(archive->read("GeneralSceneDescription.xml", 1 << 20).value_or(""),
+              R"(<?xml version="1.0" encoding="UTF-8"?>
 <GeneralSceneDescription verMajor="1" verMinor="6" provider="previs">
   <Scene>
     <Layers>
@@ -369,8 +388,8 @@ TEST_F(MvrFileTest, TheDemoShowExportsAndReadsBackToTheSameRig) {
     EXPECT_EQ(back->rig.types.size(), demo->rig.types.size());
     // Every venue object, its mesh and place: the box deck 12 x 8 x 1 m under z = 0.
     ASSERT_EQ(back->venue.objects.size(), demo->venue.objects.size());
-    const Aabb deck = transformed_bounds(back->venue.meshes[back->venue.objects[0].mesh].bounds(),
-                                         back->venue.objects[0].model);
+    const Aabb deck =
+        transformed_bounds(back->venue.meshes[back->venue.objects[0].mesh].bounds(), back->venue.objects[0].model);
     expect_near(deck.min, {-6.0f, -4.0f, -1.0f}, 1e-5f, "deck min");
     expect_near(deck.max, {6.0f, 4.0f, 0.0f}, 1e-5f, "deck max");
     // Each fixture aimed where it was: its beam's axis through the same focus point (the fixed
@@ -381,7 +400,8 @@ TEST_F(MvrFileTest, TheDemoShowExportsAndReadsBackToTheSameRig) {
         const auto axis = [](const Show& show, std::size_t k) {
             const Fixture& f = show.rig.fixtures[k];
             const FixtureState& look = show.fixture_states[k];
-            return -glm::normalize(glm::vec3(head_transform(f.position, f.mounting_deg, look.pan_deg, look.tilt_deg)[2]));
+            return -glm::normalize(
+                glm::vec3(head_transform(f.position, f.mounting_deg, look.pan_deg, look.tilt_deg)[2]));
         };
         expect_near(axis(*back, i), axis(*demo, i), 1e-3f, "beam axis of " + demo->rig.fixtures[i].name);
     }
@@ -446,8 +466,9 @@ TEST_F(MvrFileTest, ImportRenumbersClashesAndRefusesAClashingPatchWhole) {
     Show again = before;
     const fs::path clash = scene(pendant_layer(identity, "1", "900"));
     EXPECT_EQ(error_of(io::import_mvr(again, clash, dir_, gobo_dir)),
-              clash.string() + ": GeneralSceneDescription.xml: fixtures 101 \"LED Spot 1\" and 900 \"P\" overlap in "
-                               "universe 1 at slots 1..1");
+              clash.string() +
+                  ": GeneralSceneDescription.xml: fixtures 101 \"LED Spot 1\" and 900 \"P\" overlap in "
+                  "universe 1 at slots 1..1");
     EXPECT_EQ(again.rig, before.rig);
     EXPECT_EQ(again.type_refs, before.type_refs);
 }

@@ -118,7 +118,8 @@ TEST(NetInput, SacnJoinsMoreGroupsThanOneSocketMay) {
     const auto input = test::start_input(map);
     ASSERT_TRUE(input);
     const Console console;
-    for (const int u : {1, 20, 21, 64}) console.send(sacn_to(u, static_cast<std::uint8_t>(u), 1), sacn_multicast_group(u), input->sacn_port());
+    for (const int u : {1, 20, 21, 64})
+        console.send(sacn_to(u, static_cast<std::uint8_t>(u), 1), sacn_multicast_group(u), input->sacn_port());
     ASSERT_TRUE(wait_for([&] { return input->stats().applied == 4; }));
     EXPECT_EQ(input->snapshot()[20].slots[0], 21);
     EXPECT_EQ(input->snapshot()[63].slots[0], 64);

@@ -25,8 +25,8 @@ constexpr std::uint32_t kConsoleA = 0xC0A80064;  // 192.168.0.100
 constexpr std::uint32_t kConsoleB = 0xC0A80065;
 
 // ArtDmx to port-address 1:2:1 (SubUni 0x21, Net 0x01), sequence 5, four slots.
-const Bytes kArtDmx{'A', 'r', 't', '-', 'N', 'e', 't', 0, 0x00, 0x50, 0x00, 0x0E, 0x05, 0x00,
-                    0x21, 0x01, 0x00, 0x04, 10, 20, 30, 40};
+const Bytes kArtDmx{'A',  'r',  't',  '-',  'N',  'e',  't',  0,  0x00, 0x50, 0x00,
+                    0x0E, 0x05, 0x00, 0x21, 0x01, 0x00, 0x04, 10, 20,   30,   40};
 const Bytes kArtPoll{'A', 'r', 't', '-', 'N', 'e', 't', 0, 0x00, 0x20, 0x00, 0x0E, 0x00, 0x00};
 const Bytes kArtSync{'A', 'r', 't', '-', 'N', 'e', 't', 0, 0x00, 0x52, 0x00, 0x0E, 0x00, 0x00};
 
@@ -125,16 +125,16 @@ TEST(ArtNet, ArtPollAnsweredWithOneReplyPerNetAndSubNet) {
     ASSERT_EQ(r.size(), 239u);
     EXPECT_EQ(Bytes(r.begin(), r.begin() + 10), (Bytes{'A', 'r', 't', '-', 'N', 'e', 't', 0, 0x00, 0x21}));
     EXPECT_EQ(Bytes(r.begin() + 10, r.begin() + 16), (Bytes{127, 0, 0, 1, 0x36, 0x19}));  // IP, port 6454 LE
-    EXPECT_EQ(r[18], 0);  // NetSwitch
-    EXPECT_EQ(r[19], 0);  // SubSwitch
+    EXPECT_EQ(r[18], 0);                                                                  // NetSwitch
+    EXPECT_EQ(r[19], 0);                                                                  // SubSwitch
     EXPECT_EQ(std::string(reinterpret_cast<const char*>(&r[26])), "previs");
     EXPECT_EQ(std::string(reinterpret_cast<const char*>(&r[108])), "#0001 [1] previs listening");
     EXPECT_EQ(r[172], 0);
-    EXPECT_EQ(r[173], 2);  // NumPorts
+    EXPECT_EQ(r[173], 2);                                                           // NumPorts
     EXPECT_EQ(Bytes(r.begin() + 174, r.begin() + 178), (Bytes{0x80, 0x80, 0, 0}));  // outputs of DMX512
     EXPECT_EQ(Bytes(r.begin() + 190, r.begin() + 194), (Bytes{1, 2, 0, 0}));        // SwOut
-    EXPECT_EQ(r[211], 1);   // BindIndex
-    EXPECT_EQ(r[212], 0x08);  // Status2: 15-bit port-addresses
+    EXPECT_EQ(r[211], 1);                                                           // BindIndex
+    EXPECT_EQ(r[212], 0x08);                                                        // Status2: 15-bit port-addresses
     EXPECT_EQ(replies[1][18], 1);
     EXPECT_EQ(replies[1][19], 3);
     EXPECT_EQ(replies[1][173], 1);
@@ -181,18 +181,21 @@ TEST(ArtNet, FramesHeldForSyncAreBounded) {
 // An E1.31 data packet, literal: universe 7, priority 100, sequence 1, source "Console A", 4 slots.
 Bytes sacn_literal() {
     Bytes p{
-        0x00, 0x10, 0x00, 0x00, 'A', 'S', 'C', '-', 'E', '1', '.', '1', '7', 0, 0, 0,  // preamble, ACN id
-        0x70, 0x72, 0x00, 0x00, 0x00, 0x04,                                            // root: 114 bytes, data
-        0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09, 0x0A, 0x0B, 0x0C, 0x0D, 0x0E, 0x0F, 0x10,  // CID
-        0x70, 0x5C, 0x00, 0x00, 0x00, 0x02,                                            // framing: 92 bytes, data
+        0x00, 0x10, 0x00, 0x00, 'A',  'S',  'C',  '-',
+        'E',  '1',  '.',  '1',  '7',  0,    0,    0,  // preamble, ACN id
+        0x70, 0x72, 0x00, 0x00, 0x00, 0x04,           // root: 114 bytes, data
+        0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08,
+        0x09, 0x0A, 0x0B, 0x0C, 0x0D, 0x0E, 0x0F, 0x10,  // CID
+        0x70, 0x5C, 0x00, 0x00, 0x00, 0x02,              // framing: 92 bytes, data
     };
     const std::string name = "Console A";
     Bytes source_name(64, 0);
     std::copy(name.begin(), name.end(), source_name.begin());
     p.insert(p.end(), source_name.begin(), source_name.end());
-    p.insert(p.end(), {100, 0x00, 0x00, 0x01, 0x00, 0x00, 0x07});  // priority, sync address, sequence, options, universe
+    p.insert(p.end(),
+             {100, 0x00, 0x00, 0x01, 0x00, 0x00, 0x07});  // priority, sync address, sequence, options, universe
     p.insert(p.end(), {0x70, 0x0F, 0x02, 0xA1, 0x00, 0x00, 0x00, 0x01, 0x00, 0x05,  // DMP: 15 bytes, 1 + 4 values
-                       0x00, 10, 20, 30, 40});                                         // start code, slots
+                       0x00, 10, 20, 30, 40});                                      // start code, slots
     return p;
 }
 
@@ -334,12 +337,12 @@ TEST(Sacn, SequenceNumbersGoingBackAreDiscarded) {
         return receiver.universes()[6].slots[0];
     };
     EXPECT_EQ(send(10, 1), 1);
-    EXPECT_EQ(send(9, 2), 1);     // late
-    EXPECT_EQ(send(10, 3), 1);    // duplicated
+    EXPECT_EQ(send(9, 2), 1);   // late
+    EXPECT_EQ(send(10, 3), 1);  // duplicated
     EXPECT_EQ(send(11, 4), 4);
-    EXPECT_EQ(send(248, 5), 4);   // 19 behind (11 - 248 mod 256): late
-    EXPECT_EQ(send(247, 6), 6);   // 20 behind: the source restarted
-    EXPECT_EQ(send(3, 7), 7);     // forward across the wrap
+    EXPECT_EQ(send(248, 5), 4);  // 19 behind (11 - 248 mod 256): late
+    EXPECT_EQ(send(247, 6), 6);  // 20 behind: the source restarted
+    EXPECT_EQ(send(3, 7), 7);    // forward across the wrap
     EXPECT_EQ(receiver.stats().out_of_sequence, 3u);
     EXPECT_EQ(receiver.stats().applied, 4u);
 }
@@ -411,8 +414,7 @@ TEST(UniverseOptions, ArtNetPortsAndSacnRanges) {
     EXPECT_EQ(parse_artnet_port("0:16:1=2").error().message, "--artnet: \"0:16:1=2\": sub-net 16 is not 0..15");
     EXPECT_EQ(parse_artnet_port("128:0:1=2").error().message, "--artnet: \"128:0:1=2\": net 128 is not 0..127");
     EXPECT_EQ(parse_artnet_port("0:0:16=2").error().message, "--artnet: \"0:0:16=2\": universe 16 is not 0..15");
-    EXPECT_EQ(parse_artnet_port("0:0:1=0").error().message,
-              "--artnet: \"0:0:1=0\": previs universe 0 is not 1..128");
+    EXPECT_EQ(parse_artnet_port("0:0:1=0").error().message, "--artnet: \"0:0:1=0\": previs universe 0 is not 1..128");
     EXPECT_EQ(parse_artnet_port("0:1=2").error().message, "--artnet: \"0:1=2\": expected NET:SUB:UNI=U, e.g. 0:0:1=1");
     EXPECT_EQ(*parse_sacn_universes("3"), (std::vector<int>{3}));
     EXPECT_EQ(*parse_sacn_universes("2-4"), (std::vector<int>{2, 3, 4}));

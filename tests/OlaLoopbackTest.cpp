@@ -87,7 +87,8 @@ std::optional<std::string> first_other_interface() {
     if (::getifaddrs(&list) != 0) return std::nullopt;
     std::optional<std::string> found;
     for (const ifaddrs* a = list; a && !found; a = a->ifa_next) {
-        if (!a->ifa_addr || a->ifa_addr->sa_family != AF_INET || (a->ifa_flags & IFF_LOOPBACK) || !(a->ifa_flags & IFF_UP))
+        if (!a->ifa_addr || a->ifa_addr->sa_family != AF_INET || (a->ifa_flags & IFF_LOOPBACK) ||
+            !(a->ifa_flags & IFF_UP))
             continue;
         char text[INET_ADDRSTRLEN];
         ::inet_ntop(AF_INET, &reinterpret_cast<const sockaddr_in*>(a->ifa_addr)->sin_addr, text, sizeof text);
@@ -118,32 +119,46 @@ public:
         fs::create_directories(dir_);
         ::chmod(dir_.c_str(), 0777);  // olad, as nobody, saves its preferences there
         // Every other plugin off: none of them probes serial ports or opens sockets of its own.
-        for (const char* plugin : {"artnet", "dummy", "espnet", "ftdidmx", "gpio", "karate", "kinet", "milinst",
-                                   "opendmx", "openpixelcontrol", "osc", "pathport", "renard", "sandnet", "shownet",
-                                   "spi", "stageprofi", "uartdmx", "usbdmx", "usbserial"})
+        for (const char* plugin :
+             {"artnet",  "dummy",   "espnet",           "ftdidmx", "gpio",     "karate",   "kinet",
+              "milinst", "opendmx", "openpixelcontrol", "osc",     "pathport", "renard",   "sandnet",
+              "shownet", "spi",     "stageprofi",       "uartdmx", "usbdmx",   "usbserial"})
             std::ofstream(dir_ / ("ola-" + std::string(plugin) + ".conf")) << "enabled = false\n";
         char cid[37];
         std::snprintf(cid, sizeof cid, "00000000-0000-0000-0000-%012d", cid_last);
-        std::ofstream(dir_ / "ola-e131.conf") << "enabled = true\nip = " << interface
-                                              << "\ninput_ports = 0\noutput_ports = 1\ncid = " << cid
-                                              << "\nprepend_hostname = false\nignore_preview = true\n";
+        std::ofstream(dir_ / "ola-e131.conf")
+            << "enabled = true\nip = " << interface << "\ninput_ports = 0\noutput_ports = 1\ncid = " << cid
+            << "\nprepend_hostname = false\nignore_preview = true\n";
         // The E1.31 plugin (11), device 1, output port 0 -> universe 1, its priority inherited from
         // the data sent to the universe.
         std::ofstream(dir_ / "ola-port.conf") << "11-1-O-0 = 1\n";
         std::ofstream(dir_ / "ola-universe.conf") << "uni_1_name = " << name << "\n";
         // Made before the fork: the child of a threaded process (NetInput's) may only exec.
-        const std::string port = std::to_string(rpc_port_), config = dir_.string(), log_file = (dir_ / "olad.log").string();
+        const std::string port = std::to_string(rpc_port_), config = dir_.string(),
+                          log_file = (dir_ / "olad.log").string();
         pid_ = ::fork();
         if (pid_ == 0) {
             const int log = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
             ::dup2(log, STDOUT_FILENO);
             ::dup2(log, STDERR_FILENO);
-            const char* olad[] = {"olad", "-c", config.c_str(), "-r", port.c_str(), "--no-http",
-                                  "--no-register-with-dns-sd", "-l", "2", nullptr};
+            const char* olad[] = {
+                "olad", "-c", config.c_str(), "-r", port.c_str(), "--no-http", "--no-register-with-dns-sd",
+                "-l",   "2",  nullptr};
             if (::geteuid() == 0) {
-                const char* as_nobody[] = {"setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", "olad",
-                                           "-c", config.c_str(), "-r", port.c_str(), "--no-http",
-                                           "--no-register-with-dns-sd", "-l", "2", nullptr};
+                const char* as_nobody[] = {"setpriv",
+                                           "--reuid=65534",
+                                           "--regid=65534",
+                                           "--clear-groups",
+                                           "olad",
+                                           "-c",
+                                           config.c_str(),
+                                           "-r",
+                                           port.c_str(),
+                                           "--no-http",
+                                           "--no-register-with-dns-sd",
+                                           "-l",
+                                           "2",
+                                           nullptr};
                 ::execvp("setpriv", const_cast<char**>(as_nobody));
             } else {
                 ::execvp("olad", const_cast<char**>(olad));

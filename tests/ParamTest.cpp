@@ -19,9 +19,9 @@ std::vector<Param> all_params() {
 }
 
 TEST(ParamTable, NamesAreTheGdtfAttributesInEnumOrderAndParseBack) {
-    const std::vector<std::string> expected{"Pan", "Tilt", "Zoom", "Dimmer", "Color", "Gobo1", "Gobo1Pos",
-                                            "Gobo2", "Gobo2Pos", "Prism1", "Prism1Pos", "Focus1", "Iris",
-                                            "Frost1", "Shutter1", "Haze1", "Fan1"};
+    const std::vector<std::string> expected{"Pan",      "Tilt",   "Zoom",     "Dimmer", "Color",     "Gobo1",
+                                            "Gobo1Pos", "Gobo2",  "Gobo2Pos", "Prism1", "Prism1Pos", "Focus1",
+                                            "Iris",     "Frost1", "Shutter1", "Haze1",  "Fan1"};
     ASSERT_EQ(expected.size(), kParamCount);
     std::set<std::string> seen;
     for (const Param p : all_params()) {

@@ -27,9 +27,9 @@ TEST(Patch, ValidPatchPasses) {
     Rig rig = make_rig();
     EXPECT_TRUE(validate_patch(rig).has_value());  // an empty rig
     rig.fixtures.push_back(fixture(1, "Spot 1", "Basic", 1, 1));
-    rig.fixtures.push_back(fixture(2, "Spot 2", "Basic", 1, 17));  // adjacent: 1..16, 17..32
+    rig.fixtures.push_back(fixture(2, "Spot 2", "Basic", 1, 17));      // adjacent: 1..16, 17..32
     rig.fixtures.push_back(fixture(3, "Spot 3", "Extended", 1, 477));  // ends exactly at 512
-    rig.fixtures.push_back(fixture(4, "Wash 1", "RGBW", 2, 1, 1));  // same slots, other universe
+    rig.fixtures.push_back(fixture(4, "Wash 1", "RGBW", 2, 1, 1));     // same slots, other universe
     rig.fixtures.push_back(fixture(10, "Wash 2", "RGBW", 1, 33, 1));
     EXPECT_EQ(error_of(rig), "(valid)");
 }
@@ -50,8 +50,7 @@ TEST(Patch, UnknownMode) {
               "\"Extended\")");
     rig.fixtures[0].mode = "Basic";
     rig.fixtures[0].type = 1;  // a mode of another type does not count
-    EXPECT_EQ(error_of(rig),
-              "fixture 1 \"Spot 1\": unknown mode \"Basic\" for type \"Wash\" (modes: \"RGBW\")");
+    EXPECT_EQ(error_of(rig), "fixture 1 \"Spot 1\": unknown mode \"Basic\" for type \"Wash\" (modes: \"RGBW\")");
 }
 
 TEST(Patch, UnknownType) {

@@ -98,8 +98,8 @@ TEST(CueNumber, OrdersAsDecimals) {
 }
 
 TEST(CueNumber, RejectsBadInputs) {
-    for (const char* bad : {"", "-1", "+1", "1.2345", "1e3", "1E3", " 1", "1 ", "1. 5", "a", "1a", "1.", ".5",
-                            "1.2.3", "1,5", "-0.5", "99999999", "0x10", "inf", "nan"})
+    for (const char* bad : {"",   "-1", "+1", "1.2345", "1e3", "1E3",  " 1",       "1 ",   "1. 5", "a",
+                            "1a", "1.", ".5", "1.2.3",  "1,5", "-0.5", "99999999", "0x10", "inf",  "nan"})
         EXPECT_EQ(CueNumber::parse(bad), std::nullopt) << '"' << bad << '"';
     EXPECT_NE(CueNumber::parse("2147483.647"), std::nullopt);  // the largest that fits
     EXPECT_EQ(CueNumber::parse("2147483.648"), std::nullopt);
@@ -528,12 +528,12 @@ TEST(Playback, JumpToShowsTheCueAtOnce) {
     EXPECT_EQ(s.values[0].pan_deg, 20.0f);  // cue 1's fade, halfway
     ASSERT_EQ(s.running.size(), 1u);        // cue 1's, not the jump
     EXPECT_EQ(s.running[0].cue, 0u);
-    EXPECT_EQ(s.follow_at_s, 11.0);         // a jump follows like a GOTO
+    EXPECT_EQ(s.follow_at_s, 11.0);  // a jump follows like a GOTO
     EXPECT_EQ(pb.state(list, base, 7.5).values[0].pan_deg, 30.0f);
     s = pb.state(list, base, 11);
     EXPECT_EQ(s.current, 2u);
     EXPECT_EQ(s.values[0].dimmer, 1.0f);  // cue 3's own fade starts
-    pb.jump_to(num("9"), 20);  // unknown: ignored
+    pb.jump_to(num("9"), 20);             // unknown: ignored
     EXPECT_EQ(pb.state(list, base, 20).current, 2u);
 }
 
@@ -695,15 +695,13 @@ TEST(Playback, IsAPureFunctionOfItsInputs) {
     Playback pb;
     pb.go(0);
     pb.go(10);
-    for (double t : {0.0, 10.0, 12.5, 15.0, 30.0})
-        expect_same(pb.state(list, base, t), pb.state(list, base, t));
+    for (double t : {0.0, 10.0, 12.5, 15.0, 30.0}) expect_same(pb.state(list, base, t), pb.state(list, base, t));
 
     Playback later = pb;  // events after t change nothing at t
     later.go(16);
     later.back(17);
     later.release(18);
-    for (double t : {0.0, 10.0, 12.5, 15.0, 15.999})
-        expect_same(pb.state(list, base, t), later.state(list, base, t));
+    for (double t : {0.0, 10.0, 12.5, 15.0, 15.999}) expect_same(pb.state(list, base, t), later.state(list, base, t));
     EXPECT_EQ(later.state(list, base, 18).current, std::nullopt);
 }
 

@@ -51,8 +51,9 @@ TEST(Projector, UvMatchesRayPlaneReferenceForRandomPoses) {
         for (int k = 0; k < 20; ++k) {
             // A point inside the frustum, placed with the reference's own axes.
             const double d = depth(rng);
-            const glm::vec3 point = glm::vec3(glm::dvec3(s.position) + d * axes.beam +
-                                     d * half * (double(unit(rng)) * aspect * axes.right + double(unit(rng)) * axes.up));
+            const glm::vec3 point =
+                glm::vec3(glm::dvec3(s.position) + d * axes.beam +
+                          d * half * (double(unit(rng)) * aspect * axes.right + double(unit(rng)) * axes.up));
             const glm::dvec2 expected = reference_uv(s, aspect, glm::dvec3(point)).uv;
             const glm::dvec2 actual = matrix_uv(p, point);
             ASSERT_FALSE(std::isnan(actual.x) || std::isnan(actual.y)) << "pose " << pose;
@@ -96,16 +97,15 @@ TEST_P(ProjectorAxis, BeamAlongAxisHasNoNanAndMatchesReference) {
         }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Axes, ProjectorAxis,
-    ::testing::Values(AxisCase{"down", {0, 0, 0}, {0, 0, -1}, 0, 0},
-                      AxisCase{"up", {180, 0, 0}, {0, 0, 1}, 0, 0},
-                      AxisCase{"plus_y", {0, 0, 0}, {0, 1, 0}, 0, 90},
-                      AxisCase{"minus_y", {0, 0, 0}, {0, -1, 0}, 180, 90},
-                      AxisCase{"minus_x", {0, 0, 0}, {-1, 0, 0}, 90, 90},
-                      AxisCase{"plus_x", {0, 0, 0}, {1, 0, 0}, -90, 90},
-                      AxisCase{"side_mounted_minus_x", {0, 90, 0}, {-1, 0, 0}, 0, 0}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Axes, ProjectorAxis,
+                         ::testing::Values(AxisCase{"down", {0, 0, 0}, {0, 0, -1}, 0, 0},
+                                           AxisCase{"up", {180, 0, 0}, {0, 0, 1}, 0, 0},
+                                           AxisCase{"plus_y", {0, 0, 0}, {0, 1, 0}, 0, 90},
+                                           AxisCase{"minus_y", {0, 0, 0}, {0, -1, 0}, 180, 90},
+                                           AxisCase{"minus_x", {0, 0, 0}, {-1, 0, 0}, 90, 90},
+                                           AxisCase{"plus_x", {0, 0, 0}, {1, 0, 0}, -90, 90},
+                                           AxisCase{"side_mounted_minus_x", {0, 90, 0}, {-1, 0, 0}, 0, 0}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Projector, GoboUpFollowsTheHead) {
     Spot s;
@@ -144,9 +144,9 @@ TEST(Projector, PointsOutsideOrBehindFailTheFrustumTest) {
         return std::abs(ndc.x) <= 1 && std::abs(ndc.y) <= 1 && std::abs(ndc.z) <= 1;
     };
     EXPECT_TRUE(inside({0, 0, 0}));
-    EXPECT_TRUE(inside({0.4f, 0.4f, 0}));    // tan(10 deg) * 3 = 0.53
-    EXPECT_FALSE(inside({0.7f, 0, 0}));      // beside the beam
-    EXPECT_FALSE(inside({0, 0, 6}));         // behind the lens, where the mirror image would be
+    EXPECT_TRUE(inside({0.4f, 0.4f, 0}));  // tan(10 deg) * 3 = 0.53
+    EXPECT_FALSE(inside({0.7f, 0, 0}));    // beside the beam
+    EXPECT_FALSE(inside({0, 0, 6}));       // behind the lens, where the mirror image would be
     EXPECT_FALSE(inside({0.4f, 0.4f, 6}));
 }
 

@@ -238,9 +238,9 @@ TEST_F(Qxf, AnLedParMixesRgbWithAStrobeChannel) {
     std::vector<Attribute> attributes;
     for (const DmxChannel& c : mode.channels) attributes.push_back(c.attribute);
     EXPECT_EQ(attributes, (std::vector<Attribute>{Attribute::Dimmer, Attribute::ColorAdd_R, Attribute::ColorAdd_G,
-                                                   Attribute::ColorAdd_B, Attribute::Shutter1}));
-    EXPECT_EQ(mode.channels[4].ranges,
-              (std::vector<DmxRange>{{0, 9, RangeKind::open, 0.0f, 1.0f, 0}, {10, 255, RangeKind::strobe, 1.0f, 20.0f, 0}}));
+                                                  Attribute::ColorAdd_B, Attribute::Shutter1}));
+    EXPECT_EQ(mode.channels[4].ranges, (std::vector<DmxRange>{{0, 9, RangeKind::open, 0.0f, 1.0f, 0},
+                                                              {10, 255, RangeKind::strobe, 1.0f, 20.0f, 0}}));
     EXPECT_EQ(type.pan_range_deg, 0.0f);
     EXPECT_EQ(type.zoom_min_deg, 25.0f);
     EXPECT_EQ(type.zoom_max_deg, 25.0f);
@@ -364,14 +364,16 @@ TEST_F(Qxf, ACapabilityRunningBackwards) {
  <Channel Name="Gobo"><Group Byte="0">Gobo</Group>
   <Capability Min="0" Max="9">Open</Capability><Capability Min="20" Max="10">Star</Capability></Channel>
  <Mode Name="1"><Channel Number="0">Gobo</Channel></Mode>)");
-    EXPECT_EQ(error(file), file.string() + ": FixtureDefinition/Channel[Name=Gobo]/Capability[2]: Min 20 is above Max 10");
+    EXPECT_EQ(error(file),
+              file.string() + ": FixtureDefinition/Channel[Name=Gobo]/Capability[2]: Min 20 is above Max 10");
 }
 
 TEST_F(Qxf, ACapabilityPastEightBits) {
     const fs::path file = write_qxf(R"(
  <Channel Name="Gobo"><Group Byte="0">Gobo</Group><Capability Min="0" Max="300">Open</Capability></Channel>
  <Mode Name="1"><Channel Number="0">Gobo</Channel></Mode>)");
-    EXPECT_EQ(error(file), file.string() + ": FixtureDefinition/Channel[Name=Gobo]/Capability: Max: 300 is out of range [0, 255]");
+    EXPECT_EQ(error(file),
+              file.string() + ": FixtureDefinition/Channel[Name=Gobo]/Capability: Max: 300 is out of range [0, 255]");
 }
 
 TEST_F(Qxf, OverlappingCapabilitiesNameBoth) {
@@ -380,7 +382,8 @@ TEST_F(Qxf, OverlappingCapabilitiesNameBoth) {
   <Capability Min="0" Max="9">Open</Capability><Capability Min="5" Max="20">Star</Capability></Channel>
  <Mode Name="1"><Channel Number="0">Gobo</Channel></Mode>)");
     EXPECT_EQ(error(file),
-              file.string() + ": FixtureDefinition/Channel[Name=Gobo]/Capability[2]: [5, 20] overlaps Capability[1] [0, 9]");
+              file.string() +
+                  ": FixtureDefinition/Channel[Name=Gobo]/Capability[2]: [5, 20] overlaps Capability[1] [0, 9]");
 }
 
 TEST_F(Qxf, AModeWithAGap) {
@@ -388,14 +391,16 @@ TEST_F(Qxf, AModeWithAGap) {
  <Channel Name="Dimmer" Preset="IntensityDimmer"/><Channel Name="Red" Preset="IntensityRed"/>
  <Mode Name="Gap"><Channel Number="0">Dimmer</Channel><Channel Number="2">Red</Channel></Mode>)");
     EXPECT_EQ(error(file),
-              file.string() + ": FixtureDefinition/Mode[Name=Gap]: no channel at Number 1 (the mode's channels run from 0 to 2)");
+              file.string() +
+                  ": FixtureDefinition/Mode[Name=Gap]: no channel at Number 1 (the mode's channels run from 0 to 2)");
 }
 
 TEST_F(Qxf, ABadNumberInThePhysicalData) {
     const fs::path file = write_qxf(R"(
  <Channel Name="Dimmer" Preset="IntensityDimmer"/><Mode Name="1"><Channel Number="0">Dimmer</Channel></Mode>
  <Physical><Bulb Type="LED" Lumens="lots"/></Physical>)");
-    EXPECT_EQ(error(file), file.string() + ": FixtureDefinition/Physical/Bulb: Lumens: expected a number, got \"lots\"");
+    EXPECT_EQ(error(file),
+              file.string() + ": FixtureDefinition/Physical/Bulb: Lumens: expected a number, got \"lots\"");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -428,15 +433,19 @@ std::string malformed(const FixtureType& type) {
             const std::string where = mode.name + " " + std::string(attribute_name(c.attribute));
             if (c.ranges.empty() || c.coarse < 0 || c.coarse >= mode.footprint || c.default_value > c.max_value())
                 return where;
-            if (++used[std::size_t(c.coarse)] > 1 || (c.fine && (*c.fine >= mode.footprint || ++used[std::size_t(*c.fine)] > 1)))
+            if (++used[std::size_t(c.coarse)] > 1 ||
+                (c.fine && (*c.fine >= mode.footprint || ++used[std::size_t(*c.fine)] > 1)))
                 return where + ": two channels on one slot";
             for (std::size_t i = 0; i < c.ranges.size(); ++i) {
                 const DmxRange& r = c.ranges[i];
-                if (r.dmx_from > r.dmx_to || r.dmx_to > c.max_value() || (i > 0 && r.dmx_from <= c.ranges[i - 1].dmx_to))
+                if (r.dmx_from > r.dmx_to || r.dmx_to > c.max_value() ||
+                    (i > 0 && r.dmx_from <= c.ranges[i - 1].dmx_to))
                     return where + ": ranges";
                 if (r.kind == RangeKind::slot || r.kind == RangeKind::shake)
                     if (r.slot < 0 || std::size_t(r.slot) >= wheel_size(c.attribute)) return where + ": slot";
-                const auto within = [&](float lo, float hi) { return r.from >= lo && r.from <= hi && r.to >= lo && r.to <= hi; };
+                const auto within = [&](float lo, float hi) {
+                    return r.from >= lo && r.from <= hi && r.to >= lo && r.to <= hi;
+                };
                 bool ok = true;
                 if (r.kind == RangeKind::spin) ok = within(-1000.0f, 1000.0f);
                 else if (r.kind == RangeKind::shake || r.kind == RangeKind::strobe) ok = within(0.0f, 100.0f);

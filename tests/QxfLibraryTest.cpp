@@ -26,7 +26,8 @@ const fs::path sharpy_dir = fs::path(PREVIS_SOURCE_DIR) / "tests/data/exchange/q
 
 std::string header(const std::string& manufacturer, const std::string& model) {
     return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<FixtureDefinition>\n <Creator><Name>Q Light Controller Plus</Name>"
-           "</Creator>\n <Manufacturer>" + manufacturer + "</Manufacturer>\n <Model>" + model +
+           "</Creator>\n <Manufacturer>" +
+           manufacturer + "</Manufacturer>\n <Model>" + model +
            "</Model>\n <Type>Color Changer</Type>\n <Channel Name=\"Dimmer\" Preset=\"IntensityDimmer\"/>\n"
            " <Mode Name=\"1 channel\"><Channel Number=\"0\">Dimmer</Channel></Mode>\n</FixtureDefinition>\n";
 }
@@ -77,8 +78,10 @@ TEST_F(QxfLibrary, ListsAFoldersGdtfAndQxfFiles) {
     write_text(own / "deep/Spot.qxf", header("Acme", "Spot 2"));
     write_text(own / "type.json", "{}");
     EXPECT_EQ(described(io::library_fixture_types(own), own),
-              (std::vector<std::string>{"Acme | Spot 2 | deep/Spot.qxf", "Robe Lighting | Robin Viva CMY | "
-                                        "Robe_Lighting@Robin_Viva_CMY@2019.gdtf", "mine | plain | plain.gdtf"}));
+              (std::vector<std::string>{"Acme | Spot 2 | deep/Spot.qxf",
+                                        "Robe Lighting | Robin Viva CMY | "
+                                        "Robe_Lighting@Robin_Viva_CMY@2019.gdtf",
+                                        "mine | plain | plain.gdtf"}));
 }
 
 TEST_F(QxfLibrary, TheUsersFolderIsTheOptionsElseTheEnvironments) {

@@ -48,7 +48,7 @@ protected:
 // provoked on purpose is seen by the checks, with its message, and taken back here.
 TEST_F(RendererGLTest, AGlErrorIsSeenByTheChecks) {
     (void)gl::take_debug_errors();
-    glEnable(0x7fff);  // not a capability: GL_INVALID_ENUM
+    glEnable(0x7fff);                  // not a capability: GL_INVALID_ENUM
     const GLenum flag = glGetError();  // cleared, as the debug output leaves it set
     const gl::DebugErrors errors = gl::take_debug_errors();
     EXPECT_EQ(flag, GLenum(GL_INVALID_ENUM));
@@ -83,7 +83,8 @@ Scene plane_show(const Image& gobo) {
     show.venue.materials.push_back({.name = "white", .albedo = glm::vec3(1.0f)});
     show.venue.meshes.push_back(make_plane({12, 12}));
     show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});
-    show.venue.cameras.push_back({.name = "above", .position = {0.5f, -0.5f, 6.0f}, .target = {0.4f, 1.2f, 0}, .fov_deg = 45});
+    show.venue.cameras.push_back(
+        {.name = "above", .position = {0.5f, -0.5f, 6.0f}, .target = {0.4f, 1.2f, 0}, .fov_deg = 45});
     show.gobos.push_back({"test", gobo});
     Spot s;
     s.name = "spot";
@@ -190,10 +191,14 @@ TEST_F(RendererGLTest, LargeGobosAreResampledIntoBoundedLayers) {
     };
     EXPECT_GE(matching_share(picture, show, 0.03, expected, 0.03), 0.99);
     // The ramp is not symmetric: read the other way round it must not match.
-    EXPECT_LT(matching_share(picture, show, 0.03, [&](glm::dvec3 p) {
-                  const glm::dvec3 e = expected(p);
-                  return glm::dvec3(1.0 - e.x, e.y, e.z);
-              }, 0.03), 0.5);
+    EXPECT_LT(matching_share(
+                  picture, show, 0.03,
+                  [&](glm::dvec3 p) {
+                      const glm::dvec3 e = expected(p);
+                      return glm::dvec3(1.0 - e.x, e.y, e.z);
+                  },
+                  0.03),
+              0.5);
 }
 
 // A spot 1 m above a floor, under a ceiling 1 m above it. The ceiling is behind the lens, where
@@ -249,9 +254,10 @@ TEST_F(RendererGLTest, GeometryBehindTheSpotOrOutsideItsFrustumIsUnlit) {
     };
     const Counts up = check({.name = "up", .position = {0.6f, -0.6f, 0.2f}, .target = {0, 0, 2}, .fov_deg = 90}, 2.0);
     EXPECT_GT(up.outside, 10000);
-    EXPECT_GT(up.mirrored, 500);   // so the clip view really had something to remove
+    EXPECT_GT(up.mirrored, 500);  // so the clip view really had something to remove
     EXPECT_EQ(up.inside, 0);
-    const Counts down = check({.name = "down", .position = {0.6f, -0.6f, 1.8f}, .target = {0, 0, 0}, .fov_deg = 90}, 0.0);
+    const Counts down =
+        check({.name = "down", .position = {0.6f, -0.6f, 1.8f}, .target = {0, 0, 0}, .fov_deg = 90}, 0.0);
     EXPECT_GT(down.outside, 5000);
     EXPECT_GT(down.inside, 300);
 }
@@ -341,7 +347,8 @@ TEST_F(RendererGLTest, AHeadsLensGlowsAsADiscOnItsFrontCap) {
     show.venue.materials.push_back({.name = "black", .albedo = glm::vec3(0.0f)});
     show.venue.meshes.push_back(make_plane({12, 12}));
     show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});  // the venue holds the camera
-    show.venue.objects.push_back({.name = "ceiling", .mesh = 0, .material = 0, .model = glm::translate(glm::mat4(1.0f), {0, 0, 8})});
+    show.venue.objects.push_back(
+        {.name = "ceiling", .mesh = 0, .material = 0, .model = glm::translate(glm::mat4(1.0f), {0, 0, 8})});
     show.venue.cameras.push_back({.name = "below", .position = {0, 0.001f, 1}, .target = {0, 0, 5}, .fov_deg = 10});
     show.gobos.push_back({"open", open_white(16)});
     Spot s;
@@ -504,7 +511,8 @@ TEST_F(RendererGLTest, ARealGdtfGoboIsProjectedTheRightWayRound) {
     const auto sample = [&](glm::dvec2 uv) { return test::sample_bilinear_border(gobo, uv); };
     const auto uv_of = [&](glm::dvec3 p) { return test::reference_uv(show.spots[0], gobo.aspect(), p).uv; };
     const auto share = [&](auto transform) {
-        return matching_share(picture, show, 0.08, [&](glm::dvec3 p) { return sample(transform(uv_of(p))); }, 0.02);
+        return matching_share(
+            picture, show, 0.08, [&](glm::dvec3 p) { return sample(transform(uv_of(p))); }, 0.02);
     };
     EXPECT_GE(share([](glm::dvec2 uv) { return uv; }), 0.97);
     EXPECT_LT(share([](glm::dvec2 uv) { return glm::dvec2(1.0 - uv.x, uv.y); }), 0.85);
@@ -530,7 +538,8 @@ TEST_F(RendererGLTest, AGdtfModelIsDrawnWhereItsGeometryPutsIt) {
     show.venue.meshes.push_back(make_box({0.2f, 0.2f, 6.0f}));
     show.venue.objects.push_back(
         {.name = "post", .mesh = 1, .material = 0, .model = glm::translate(glm::mat4(1.0f), {-5.0f, 5.0f, 3.0f})});
-    show.venue.cameras.push_back({.name = "side", .position = {3.0f, 0.0f, 3.0f}, .target = {0, 0, 3.0f}, .fov_deg = 20});
+    show.venue.cameras.push_back(
+        {.name = "side", .position = {3.0f, 0.0f, 3.0f}, .target = {0, 0, 3.0f}, .fov_deg = 20});
     show.gobos.push_back({"open", open_white(16)});
     Spot s;
     s.name = "viva";
@@ -551,7 +560,8 @@ TEST_F(RendererGLTest, AGdtfModelIsDrawnWhereItsGeometryPutsIt) {
         const Image lit = render(show, gl::ViewMode::lit);
         if (std::getenv("PREVIS_TEST_IMAGES")) {
             Image marked = lit;
-            (void)io::save_image(test::test_images_dir() / ("gdtf_model_tilt_" + std::to_string(int(tilt)) + ".png"), marked);
+            (void)io::save_image(test::test_images_dir() / ("gdtf_model_tilt_" + std::to_string(int(tilt)) + ".png"),
+                                 marked);
         }
         // Every triangle rasterised on the CPU (pixel centres inside it), grown by a pixel: the
         // silhouette can only be within.
@@ -571,7 +581,7 @@ TEST_F(RendererGLTest, AGdtfModelIsDrawnWhereItsGeometryPutsIt) {
                 };
                 const float area = edge(a, b, c);
                 if (std::abs(area) < 1e-6f) continue;
-                const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x})))) ,
+                const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x})))),
                           x1 = std::min(kSize.x - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
                 const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y})))),
                           y1 = std::min(kSize.y - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));

@@ -46,8 +46,8 @@ TEST(RigEdit, AddTakesTheNextNumbersAndTheFirstGaps) {
     ASSERT_TRUE(edit) << edit.error().message;
     // After the highest number; the first gap (17-32), then after 102's 33-48.
     EXPECT_EQ(patch_of(edit->fixtures),
-              (std::vector<std::string>{"101 Key @1.1", "102 Fill @1.33", "103 Spot 16 1 @1.17",
-                                        "104 Spot 16 2 @1.49", "105 Spot 16 3 @1.65"}));
+              (std::vector<std::string>{"101 Key @1.1", "102 Fill @1.33", "103 Spot 16 1 @1.17", "104 Spot 16 2 @1.49",
+                                        "105 Spot 16 3 @1.65"}));
     EXPECT_EQ(edit->previous, (FixtureMapping{0, 1, std::nullopt, std::nullopt, std::nullopt}));
     EXPECT_EQ(edit->fixtures[2].mode, "Basic");  // the type's first mode
     EXPECT_EQ(edit->fixtures[2].type, 0u);
@@ -57,8 +57,8 @@ TEST(RigEdit, AddNamesCountOnAndFixturesStandInARow) {
     Rig rig = make_rig();
     rig.fixtures.push_back(fixture(110, "Wash 4", "RGBW", 2, 1, 1));
     rig.fixtures.push_back(fixture(111, "Wash 4b", "RGBW", 2, 6, 1));  // not "Wash <n>"
-    const auto edit = plan_add(rig, {.type = 1, .mode = "RGBW", .count = 3, .universe = 2,
-                                     .position = {0.0f, 2.0f, 6.0f}, .spacing_m = 0.5f});
+    const auto edit = plan_add(
+        rig, {.type = 1, .mode = "RGBW", .count = 3, .universe = 2, .position = {0.0f, 2.0f, 6.0f}, .spacing_m = 0.5f});
     ASSERT_TRUE(edit) << edit.error().message;
     EXPECT_EQ(patch_of({edit->fixtures.begin() + 4, edit->fixtures.end()}),
               (std::vector<std::string>{"112 Wash 5 @2.11", "113 Wash 6 @2.16", "114 Wash 7 @2.21"}));
@@ -85,8 +85,9 @@ TEST(RigEdit, AddSpillsIntoTheNextUniverse) {
 
 TEST(RigEdit, AddAtTypedNumbersAndAddresses) {
     const Rig rig = make_rig();
-    const auto edit = plan_add(rig, {.type = 0, .mode = "Extended", .count = 2, .first_number = 301,
-                                     .universe = 3, .first_address = 100});
+    const auto edit =
+        plan_add(rig,
+                 {.type = 0, .mode = "Extended", .count = 2, .first_number = 301, .universe = 3, .first_address = 100});
     ASSERT_TRUE(edit) << edit.error().message;
     EXPECT_EQ(patch_of({edit->fixtures.begin() + 2, edit->fixtures.end()}),
               (std::vector<std::string>{"301 Spot 16 1 @3.100", "302 Spot 16 2 @3.136"}));
@@ -264,7 +265,8 @@ TEST(RigEdit, AModelPlacesTheLensByItsGeometry) {
     EXPECT_NEAR(lens.x, 1.0f - 0.02f, 1e-6f);
     EXPECT_NEAR(lens.y, 2.0f, 1e-6f);
     EXPECT_NEAR(lens.z, 5.7f, 1e-6f);
-    for (const glm::vec3 mounting : {glm::vec3(0.0f), glm::vec3(180.0f, 0.0f, 0.0f), glm::vec3(30.0f, -60.0f, 125.0f)}) {
+    for (const glm::vec3 mounting :
+         {glm::vec3(0.0f), glm::vec3(180.0f, 0.0f, 0.0f), glm::vec3(30.0f, -60.0f, 125.0f)}) {
         const glm::vec3 back = mount_point(type, mounting, lens_position(type, mounting, {1.0f, 2.0f, 6.0f}));
         EXPECT_NEAR(glm::distance(back, glm::vec3(1.0f, 2.0f, 6.0f)), 0.0f, 1e-6f);
     }
@@ -294,7 +296,8 @@ TEST(RigEdit, EulerAnglesOfARotation) {
     const glm::vec3 locked = euler_deg(euler_rotation({40.0f, 90.0f, 10.0f}));
     EXPECT_EQ(locked.x, 0.0f);
     EXPECT_NEAR(locked.y, 90.0f, 1e-3f);
-    for (const glm::vec3 a : {glm::vec3(40, 90, 10), glm::vec3(-70, -90, 200), glm::vec3(170, 45, -170), glm::vec3(0, 0, 180)})
+    for (const glm::vec3 a :
+         {glm::vec3(40, 90, 10), glm::vec3(-70, -90, 200), glm::vec3(170, 45, -170), glm::vec3(0, 0, 180)})
         expect_same_rotation(a);
 }
 

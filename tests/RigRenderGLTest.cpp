@@ -228,9 +228,9 @@ TEST_F(RigRenderGLTest, SixtyFourSpotsAllArriveThroughTheTileCulling) {
         s.tilt_deg = 4.0f * float(i % 3);
         s.beam_angle_deg = 11.0f + float(i % 4);
         const float hue = float(i) / 64.0f * 6.0f;
-        s.color = glm::clamp(glm::vec3(std::abs(hue - 3.0f) - 1.0f, 2.0f - std::abs(hue - 2.0f),
-                                       2.0f - std::abs(hue - 4.0f)),
-                             0.05f, 1.0f);
+        s.color =
+            glm::clamp(glm::vec3(std::abs(hue - 3.0f) - 1.0f, 2.0f - std::abs(hue - 2.0f), 2.0f - std::abs(hue - 4.0f)),
+                       0.05f, 1.0f);
         s.candela = 5000.0f + 100.0f * float(i);
         show.spots.push_back(s);
     }
@@ -246,7 +246,8 @@ TEST_F(RigRenderGLTest, SixtyFourSpotsAllArriveThroughTheTileCulling) {
                 for (int i = 0; i < 64; ++i) {
                     Spot white = show.spots[i];
                     white.color = glm::vec3(1.0f);
-                    if (test::reference_luminance(white, show.gobos[0].image, *p, {0, 0, 1}, {0, 0, 9}, {1, 1, 1}, 1).x > 10)
+                    if (test::reference_luminance(white, show.gobos[0].image, *p, {0, 0, 1}, {0, 0, 9}, {1, 1, 1}, 1)
+                            .x > 10)
                         ++lit_pixels[i];
                 }
             }
@@ -275,7 +276,8 @@ constexpr double kBoxHalf = 0.3;
 // A spot straight down from 4 m, a 0.6 m box at 2 m between it and the floor (off the axis,
 // so that its shadow and the part of the floor it hides from the camera lie apart).
 Scene shadow_show() {
-    Scene show = floor_show({.name = "above", .position = {3.0f, 1.0f, 9.0f}, .target = {0.5f, 0.0f, 0.0f}, .fov_deg = 45});
+    Scene show =
+        floor_show({.name = "above", .position = {3.0f, 1.0f, 9.0f}, .target = {0.5f, 0.0f, 0.0f}, .fov_deg = 45});
     show.venue.meshes.push_back(make_box(glm::vec3(2 * kBoxHalf)));
     show.venue.objects.push_back(
         {.name = "box", .mesh = 1, .material = 0, .model = glm::translate(glm::mat4(1.0f), glm::vec3(kBoxCentre))});
@@ -363,8 +365,8 @@ TEST_F(RigRenderGLTest, ABoxShadowsTheFloorWhereTheRayToTheLensHitsIt) {
     for (std::size_t i = 0; i < reference.kind.size(); ++i)
         if (reference.kind[i] == 2) {
             ++without.considered;
-            without.matching +=
-                std::abs(off.at(int(i) % kSize.x, int(i) / kSize.x, 0) - reference.expected[i]) <= 0.03 * reference.expected[i];
+            without.matching += std::abs(off.at(int(i) % kSize.x, int(i) / kSize.x, 0) - reference.expected[i]) <=
+                                0.03 * reference.expected[i];
         }
     EXPECT_GE(without.value(), 0.99) << without.matching << " of " << without.considered;
 }
@@ -387,8 +389,8 @@ Scene occluder_show(double distance, glm::dvec3 size) {
     show.venue.objects[0].model = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, d / 2.0f + 2.0f, 0.0f));
     show.venue.meshes.push_back(make_box(glm::vec3(size)));
     const glm::vec3 centre(0.0f, d + float(size.y) / 2.0f, float(size.z) / 2.0f);
-    show.venue.objects.push_back({.name = "occluder", .mesh = 1, .material = 0,
-                                  .model = glm::translate(glm::mat4(1.0f), centre)});
+    show.venue.objects.push_back(
+        {.name = "occluder", .mesh = 1, .material = 0, .model = glm::translate(glm::mat4(1.0f), centre)});
     show.gobos.push_back({"open", open_white(8)});
     Spot s;
     s.name = "behind";
@@ -410,8 +412,7 @@ struct OccluderPicture {
 // where the ray from it to the lens passes through the box, and counts as lit in the picture
 // above half the unshadowed luminance. Only the pixels next to an outline (of the shadow, the
 // box or the beam's bright part) are left out of the masks; brightness is compared 2 pixels clear.
-OccluderPicture compare_occluder(const Image& picture, const Scene& show, double distance,
-                                 glm::dvec3 size) {
+OccluderPicture compare_occluder(const Image& picture, const Scene& show, double distance, glm::dvec3 size) {
     const glm::dvec3 lo(-size.x / 2, distance, 0.0), hi(size.x / 2, distance + size.y, size.z);
     const Camera& camera = show.venue.cameras[0];
     const glm::dvec3 eye(camera.position), lens(show.spots[0].position);
@@ -484,8 +485,7 @@ TEST_F(RigRenderGLTest, AThinFlatShadowsTheFloorPastItsFootAndLightsBesideItAtAn
         EXPECT_GT(r.shadowed, 5000);
         EXPECT_GT(r.lit, 5000);
         EXPECT_EQ(r.wrong, 0) << "lit up to " << r.leak << " m past the foot";
-        EXPECT_GE(r.lit_accuracy.value(), 0.99)
-            << r.lit_accuracy.matching << " of " << r.lit_accuracy.considered;
+        EXPECT_GE(r.lit_accuracy.value(), 0.99) << r.lit_accuracy.matching << " of " << r.lit_accuracy.considered;
     }
 }
 
@@ -541,7 +541,8 @@ TEST_F(RigRenderGLTest, DarkSpotsGetTheirShadowLayersDrawnOnlyOnceTheyLight) {
     gl::OffscreenTarget target(kSize);
     const gl::FrameSettings settings{.size = kSize, .view = gl::ViewMode::lit, .debug_spot = 0, .shadows = true};
     const auto frame = [&] {
-        return renderer_->render(show, spots, show.venue.cameras[0], settings, target.framebuffer()).shadow_layers_rendered;
+        return renderer_->render(show, spots, show.venue.cameras[0], settings, target.framebuffer())
+            .shadow_layers_rendered;
     };
 
     renderer_->load(show);
@@ -628,7 +629,9 @@ TEST_F(RigRenderGLTest, GoboRotationTurnsThePictureCounterClockwiseAsSeenFromThe
     show.spots[0].optics.gobo_rotation_deg = 90.0f;
     const Image picture = render(show, gl::ViewMode::gobo);
     const auto turned = [&](double deg) {
-        return [&gobo, deg](glm::dvec2 uv) { return test::sample_bilinear_border(gobo, test::reference_turned_uv(uv, deg)); };
+        return [&gobo, deg](glm::dvec2 uv) {
+            return test::sample_bilinear_border(gobo, test::reference_turned_uv(uv, deg));
+        };
     };
     const Share s = view_share(picture, show, kSize, 0.03, turned(90));
     EXPECT_GT(s.considered, kSize.x * kSize.y / 8);
@@ -692,8 +695,8 @@ TEST_F(RigRenderGLTest, AWideGoboIsCutToTheRoundBeamOfTheBeamAngle) {
                 const glm::dvec2 uv = test::reference_uv(s, 2.0, *p).uv;
                 const glm::dvec3 to_point = glm::normalize(*p - glm::dvec3(s.position));
                 // Clear of the border by a texel (the bilinear lookup blends it in).
-                const bool in_frustum = glm::all(glm::greaterThan(uv, glm::dvec2(0.07))) &&
-                                        glm::all(glm::lessThan(uv, glm::dvec2(0.93)));
+                const bool in_frustum =
+                    glm::all(glm::greaterThan(uv, glm::dvec2(0.07))) && glm::all(glm::lessThan(uv, glm::dvec2(0.93)));
                 if (!in_frustum || -to_point.z > std::cos(glm::radians(21.0))) continue;
                 ++outside_cone;
                 dark += lit.at(x, y, 0) == 0.0f;
@@ -861,7 +864,8 @@ TEST_F(RigRenderGLTest, ASecondGoboMultipliesTheFirst) {
     EXPECT_LT(view_share(picture, show, kSize, 0.03, [&](glm::dvec2 uv) { return test::sample_bilinear_border(f, uv); })
                   .value(),
               0.90);
-    EXPECT_LT(view_share(picture, show, kSize, 0.03, [&](glm::dvec2 uv) { return test::sample_bilinear_border(dots, uv); })
+    EXPECT_LT(view_share(picture, show, kSize, 0.03,
+                         [&](glm::dvec2 uv) { return test::sample_bilinear_border(dots, uv); })
                   .value(),
               0.90);
 }

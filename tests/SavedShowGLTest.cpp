@@ -86,8 +86,8 @@ TEST_F(SavedShowGLTest, ASavedShowReloadsToTheSamePixels) {
     const glm::vec3 colors[] = {{1.0f, 0.2f, 0.1f}, {0.1f, 0.9f, 0.3f}};
     for (std::size_t k = 0; k < 2; ++k) {
         FixtureState& look = show.fixture_states[pars[k]];
-        const auto aimed = aim_at(show.rig.fixtures[pars[k]], show.rig.types[*par], targets[k],
-                                  {look.pan_deg, look.tilt_deg});
+        const auto aimed =
+            aim_at(show.rig.fixtures[pars[k]], show.rig.types[*par], targets[k], {look.pan_deg, look.tilt_deg});
         ASSERT_TRUE(aimed);
         look.pan_deg = aimed->pan_deg;
         look.tilt_deg = aimed->tilt_deg;

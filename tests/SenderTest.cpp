@@ -62,7 +62,8 @@ Rig two_dimmers(int universe_102 = 1) {
 // Both dimmers at t (seconds, clamped to 1), so a frame's time can be read back from a slot; the
 // times asked for are kept.
 SenderStream ramp(std::vector<double>& asked, double duration_s) {
-    return {"ramp", {0, 1},
+    return {"ramp",
+            {0, 1},
             [&asked](double t) {
                 asked.push_back(t);
                 FixtureState s;
@@ -105,8 +106,9 @@ TEST_F(SenderTest, EveryFrameOnItsScheduleOverLoopback) {
     const std::vector<Universe> universes = server->snapshot();
     EXPECT_EQ(universes[0].slots[0], 122);
     EXPECT_EQ(universes[0].slots[1], 122);
-    EXPECT_EQ(sender.summary(stats), "ramp stopped: 22 frames, 44 requests, 0 refused (0 illegal data address, "
-                                     "0 illegal data value, 0 illegal function), 0 reconnects");
+    EXPECT_EQ(sender.summary(stats),
+              "ramp stopped: 22 frames, 44 requests, 0 refused (0 illegal data address, "
+              "0 illegal data value, 0 illegal function), 0 reconnects");
 }
 
 TEST_F(SenderTest, StopsWhenAsked) {
@@ -117,8 +119,7 @@ TEST_F(SenderTest, StopsWhenAsked) {
     const Sender sender(rig, ramp(asked, 0), "127.0.0.1", server->port());  // no end of its own
     MovedClock clock;
     Lines lines;
-    const SenderStats stats =
-        sender.run(clock.clock(), lines.output(), [&] { return clock.now - clock.start >= 1s; });
+    const SenderStats stats = sender.run(clock.clock(), lines.output(), [&] { return clock.now - clock.start >= 1s; });
     EXPECT_EQ(stats.frames, 44u);
 }
 
@@ -137,11 +138,11 @@ TEST_F(SenderTest, RefusalsAreCountedAndSaidOncePerKind) {
     EXPECT_EQ(stats.requests, 22u);
     EXPECT_EQ(stats.refused[0], 11u);
     EXPECT_EQ(stats.refusals(), 11u);
-    EXPECT_EQ(lines.problems,
-              std::vector<std::string>{"fixture 102 refused: " + where +
-                                       ": write 1 registers at 513: Illegal data address"});
-    EXPECT_EQ(sender.summary(stats), "ramp stopped: 11 frames, 22 requests, 11 refused (11 illegal data address, "
-                                     "0 illegal data value, 0 illegal function), 0 reconnects");
+    EXPECT_EQ(lines.problems, std::vector<std::string>{"fixture 102 refused: " + where +
+                                                       ": write 1 registers at 513: Illegal data address"});
+    EXPECT_EQ(sender.summary(stats),
+              "ramp stopped: 11 frames, 22 requests, 11 refused (11 illegal data address, "
+              "0 illegal data value, 0 illegal function), 0 reconnects");
     EXPECT_EQ(refusal_of("x: Connection reset by peer"), std::nullopt);
 }
 
@@ -156,7 +157,8 @@ TEST_F(SenderTest, StartsWhereAsked) {
     std::vector<Clock::duration> sent_at;
     clock.on_sleep = [&](Clock::duration since) { sent_at.push_back(since); };
     Lines lines;
-    const SenderStats stats = sender.run(clock.clock(), lines.output(), [] { return false; }, clock.start + 1s);
+    const SenderStats stats = sender.run(
+        clock.clock(), lines.output(), [] { return false; }, clock.start + 1s);
     EXPECT_EQ(stats.frames, 11u);
     ASSERT_EQ(asked.size(), 11u);
     EXPECT_EQ(asked.front(), 0.0);
@@ -194,9 +196,9 @@ TEST_F(SenderTest, ExtrasWriteAfterTheFootprintsAndHearOfEachRequest) {
     EXPECT_EQ(std::vector<std::string>(heard.begin(), heard.begin() + 7),
               (std::vector<std::string>{"send 1.1", "ok 1.1", "send 1.2", "ok 1.2", "send 1.100", "ok 1.100",
                                         "send 2.1"}));
-    EXPECT_EQ(lines.problems, std::vector<std::string>{"universe 2 slot 1 refused: 127.0.0.1:" +
-                                                       std::to_string(server->port()) +
-                                                       ": write 1 registers at 512: Illegal data address"});
+    EXPECT_EQ(lines.problems,
+              std::vector<std::string>{"universe 2 slot 1 refused: 127.0.0.1:" + std::to_string(server->port()) +
+                                       ": write 1 registers at 512: Illegal data address"});
     const std::vector<Universe> universes = server->snapshot();
     EXPECT_EQ(universes[0].slots[99], 7);
     EXPECT_EQ(universes[0].slots[100], 8);
@@ -225,8 +227,8 @@ TEST_F(SenderTest, WaitsForTheServerAndReconnectsWhenItComesBack) {
     Lines lines;
     const SenderStats stats = sender.run(clock.clock(), lines.output(), [] { return false; });
     EXPECT_EQ(starts, 2);
-    EXPECT_EQ(lines.progress, (std::vector<std::string>{"waiting for " + where, "connected to " + where,
-                                                        "reconnected to " + where}));
+    EXPECT_EQ(lines.progress,
+              (std::vector<std::string>{"waiting for " + where, "connected to " + where, "reconnected to " + where}));
     EXPECT_EQ(lines.problems, std::vector<std::string>{where + ": connection lost; reconnecting"});
     // Frames 44..87 (1 s to 2 s), frame 88 lost with the server, then 110..175 (2.5 s to 4 s).
     EXPECT_EQ(stats.frames, 44u + 66u);

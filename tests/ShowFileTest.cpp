@@ -65,8 +65,7 @@ ReadImage read_image(const fs::path& file) {
 }
 
 // Writes an 8-bit PNG of `channels` channels from bytes, as they are (alpha not premultiplied).
-void write_png(const fs::path& file, int width, int height, int channels,
-               const std::vector<std::uint8_t>& bytes) {
+void write_png(const fs::path& file, int width, int height, int channels, const std::vector<std::uint8_t>& bytes) {
     ASSERT_EQ(bytes.size(), std::size_t(width) * height * channels);
     fs::create_directories(file.parent_path());
     auto out = OIIO::ImageOutput::create(file.string());
@@ -103,7 +102,8 @@ protected:
     fs::path write_own_gobo_show(const std::string& gobo) {
         write_text(dir_ / "venue.json", minimal_venue);
         write_text(dir_ / "own.json", R"({"manufacturer": "Test", "name": "Own",
-          "gobo_wheels": [{"name": "Holder", "slots": [{"name": "Mine", "gobo": ")" + gobo + R"("}]}],
+          "gobo_wheels": [{"name": "Holder", "slots": [{"name": "Mine", "gobo": ")" +
+                                          gobo + R"("}]}],
           "modes": [{"name": "Dimmer", "channels": [{"slot": 1, "attribute": "Dimmer"}]}]})");
         const fs::path show = dir_ / "show.json";
         write_text(show, R"({"venue": "venue.json", "rig": {"fixture_types": {"own": "own.json"},
@@ -123,7 +123,6 @@ protected:
 
     std::string show_file() const { return (dir_ / "show.json").string(); }
     std::string venue_file() const { return (dir_ / "venue.json").string(); }
-
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -201,8 +200,8 @@ TEST(DemoShow, VenueIsATwelveByEightMetreStage) {
     ASSERT_TRUE(show) << show.error().message;
     const Venue& venue = show->venue;
 
-    auto deck = std::find_if(venue.objects.begin(), venue.objects.end(),
-                             [](const VenueObject& o) { return o.name == "deck"; });
+    auto deck =
+        std::find_if(venue.objects.begin(), venue.objects.end(), [](const VenueObject& o) { return o.name == "deck"; });
     ASSERT_NE(deck, venue.objects.end());
     const Aabb stage = transformed_bounds(venue.meshes[deck->mesh].bounds(), deck->model);
     EXPECT_NEAR(stage.max.x - stage.min.x, 12.0f, 1e-3f);
@@ -218,7 +217,7 @@ TEST(DemoShow, VenueIsATwelveByEightMetreStage) {
     // The whole venue (house floor, cyc, trusses) stays room-sized.
     EXPECT_LT(all.max.x - all.min.x, 40.0f);
     EXPECT_LT(all.max.y - all.min.y, 40.0f);
-    EXPECT_GT(all.max.z, 6.0f);   // the trusses hang above 6 m
+    EXPECT_GT(all.max.z, 6.0f);  // the trusses hang above 6 m
     EXPECT_LT(all.max.z, 12.0f);
 }
 
@@ -290,8 +289,10 @@ TEST_F(IoTest, TheDocsSpotAsAFixtureDrawsTheSpot) {
     const auto end = doc.find("```", fixture_json + 8);
     ASSERT_NE(end, std::string::npos);
     write_text(dir() / "venue.json", minimal_venue);
-    write_text(dir() / "show.json", R"({"venue": "venue.json", "rig": {"fixture_types": {"fixed_profile": "fixed_profile"},
-        "fixtures": [)" + doc.substr(fixture_json + 8, end - fixture_json - 8) + "]}}");
+    write_text(dir() / "show.json",
+               R"({"venue": "venue.json", "rig": {"fixture_types": {"fixed_profile": "fixed_profile"},
+        "fixtures": [)" +
+                   doc.substr(fixture_json + 8, end - fixture_json - 8) + "]}}");
     auto show = io::load_show(dir() / "show.json", gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
     const std::vector<Spot> spots = frame_spots(*show, 0.0, 0.0);
@@ -315,7 +316,8 @@ TEST_F(IoTest, TheDocsSpotAsAFixtureDrawsTheSpot) {
 // A show's own gobo image names its fixture type's file when it is missing.
 TEST_F(IoTest, UnknownGoboOfTheShowsOwnType) {
     EXPECT_EQ(load_error(write_own_gobo_show("mine/none.png")),
-              (dir() / "own.json").string() + ": gobo_wheels[0].slots[0].gobo: unknown gobo \"mine/none.png\" (no file " +
+              (dir() / "own.json").string() +
+                  ": gobo_wheels[0].slots[0].gobo: unknown gobo \"mine/none.png\" (no file " +
                   (dir() / "mine/none.png").string() + ")");
 }
 
@@ -338,8 +340,7 @@ TEST_F(IoTest, VenueUnknownMaterial) {
   "objects": [ { "name": "deck", "type": "box", "material": "steel" } ],
   "cameras": [ { "name": "foh", "position": [0, -10, 3] } ]
 })";
-    EXPECT_EQ(load_error(write_show(venue)),
-              venue_file() + ": objects[0].material: unknown material \"steel\"");
+    EXPECT_EQ(load_error(write_show(venue)), venue_file() + ": objects[0].material: unknown material \"steel\"");
 }
 
 TEST_F(IoTest, VenueUnknownObjectType) {
@@ -357,8 +358,7 @@ TEST_F(IoTest, VenueMissingMeshFile) {
   "cameras": [ { "name": "foh", "position": [0, -10, 3] } ]
 })";
     EXPECT_EQ(load_error(write_show(venue)),
-              venue_file() + ": objects[0].file: " + (dir() / "meshes/nope.obj").string() +
-                  ": mesh file not found");
+              venue_file() + ": objects[0].file: " + (dir() / "meshes/nope.obj").string() + ": mesh file not found");
 }
 
 TEST_F(IoTest, VenueWithoutCameras) {
@@ -413,7 +413,8 @@ TEST_F(IoTest, OmittedFieldsTakeTheirDefaults) {
 
 TEST_F(IoTest, GivenFieldsOverrideTheDefaults) {
     write_text(dir() / "venue.json", minimal_venue);
-    write_text(dir() / "show.json", R"({"venue": "venue.json", "exposure_ev100": 9.5, "house_lux": 0, "cues": "c.json"})");
+    write_text(dir() / "show.json",
+               R"({"venue": "venue.json", "exposure_ev100": 9.5, "house_lux": 0, "cues": "c.json"})");
     auto show = io::load_show(dir() / "show.json", gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
     EXPECT_FLOAT_EQ(show->exposure_ev100, 9.5f);
@@ -423,8 +424,9 @@ TEST_F(IoTest, GivenFieldsOverrideTheDefaults) {
 
 TEST_F(IoTest, AtmosphereIsRead) {
     write_text(dir() / "venue.json", minimal_venue);
-    write_text(dir() / "show.json",
-               R"({"venue": "venue.json", "atmosphere": {"haze": 35.5, "anisotropy": -0.2, "scattering_albedo": 0.8}})");
+    write_text(
+        dir() / "show.json",
+        R"({"venue": "venue.json", "atmosphere": {"haze": 35.5, "anisotropy": -0.2, "scattering_albedo": 0.8}})");
     auto show = io::load_show(dir() / "show.json", gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
     EXPECT_EQ(show->atmosphere.haze_percent, 35.5f);
@@ -443,9 +445,12 @@ TEST_F(IoTest, AtmosphereFieldsLeftOutTakeTheirDefaults) {
         return show ? show->atmosphere : Atmosphere{.haze_percent = -1.0f};
     };
     EXPECT_EQ(air("{}"), Atmosphere{});
-    EXPECT_EQ(air(R"({"haze": 100})"), (Atmosphere{.haze_percent = 100.0f, .anisotropy = 0.7f, .scattering_albedo = 0.95f}));
-    EXPECT_EQ(air(R"({"anisotropy": -0.95})"), (Atmosphere{.haze_percent = 0.0f, .anisotropy = -0.95f, .scattering_albedo = 0.95f}));
-    EXPECT_EQ(air(R"({"scattering_albedo": 0.05})"), (Atmosphere{.haze_percent = 0.0f, .anisotropy = 0.7f, .scattering_albedo = 0.05f}));
+    EXPECT_EQ(air(R"({"haze": 100})"),
+              (Atmosphere{.haze_percent = 100.0f, .anisotropy = 0.7f, .scattering_albedo = 0.95f}));
+    EXPECT_EQ(air(R"({"anisotropy": -0.95})"),
+              (Atmosphere{.haze_percent = 0.0f, .anisotropy = -0.95f, .scattering_albedo = 0.95f}));
+    EXPECT_EQ(air(R"({"scattering_albedo": 0.05})"),
+              (Atmosphere{.haze_percent = 0.0f, .anisotropy = 0.7f, .scattering_albedo = 0.05f}));
     EXPECT_EQ(air(R"({"haze": 0, "scattering_albedo": 1, "anisotropy": 0.95})"),
               (Atmosphere{.haze_percent = 0.0f, .anisotropy = 0.95f, .scattering_albedo = 1.0f}));
 }
@@ -531,8 +536,7 @@ TEST_F(IoTest, TypesSharingAGoboLoadItOnce) {
 
 TEST_F(IoTest, CustomGoboRelativeToTheShowIsDecodedToLinear) {
     // 3 x 2 RGB: sRGB 128 grey, black, white / red, 64, 255 128 0.
-    const std::vector<std::uint8_t> bytes = {128, 128, 128, 0,  0,  0,  255, 255, 255,
-                                             255, 0,   0,   64, 64, 64, 255, 128, 0};
+    const std::vector<std::uint8_t> bytes = {128, 128, 128, 0, 0, 0, 255, 255, 255, 255, 0, 0, 64, 64, 64, 255, 128, 0};
     write_png(dir() / "my gobos/grey.png", 3, 2, 3, bytes);
     auto show = io::load_show(write_own_gobo_show("my gobos/grey.png"), gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
@@ -590,11 +594,13 @@ TEST_F(IoTest, MessagesQuoteShortExcerpts) {
     const std::string long_key(1000000, 'k');
     // A string never closed (the error is at the end of the file, column 76 + 1000000 + 1): nlohmann's
     // "last read" would be the rest of the file.
-    write_text(dir() / "show.json",
-               R"({"venue": "venue.json", "rig": {"fixture_types": {}, "fixtures": [{"name": ")" + std::string(1000000, 'n'));
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "rig": {"fixture_types": {}, "fixtures": [{"name": ")" +
+                                        std::string(1000000, 'n'));
     EXPECT_EQ(load_error(dir() / "show.json"),
-              show_file() + ":1:1000077: malformed JSON: syntax error while parsing value - invalid string: missing "
-                            "closing quote; last read: '\"" + std::string(36, 'n') + "...'");
+              show_file() +
+                  ":1:1000077: malformed JSON: syntax error while parsing value - invalid string: missing "
+                  "closing quote; last read: '\"" +
+                  std::string(36, 'n') + "...'");
     // In a path too: a long key is cut where it appears.
     write_text(dir() / "venue.json", R"({"materials": {")" + long_key + R"(": {"albedo": 2}},
         "objects": [{"name": "deck", "type": "box"}], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})");
@@ -625,32 +631,44 @@ TEST_F(IoTest, HugeShowFileIsRefusedBeforeItIsRead) {
 
 TEST_F(IoTest, BadVenueNumbers) {
     const std::vector<BadInput> table = {
-        {R"({"name": "o", "type": "box", "size": [0, 1, 1]})", "objects[0].size: [0,1,1] has a component outside (0, 1000]"},
-        {R"({"name": "o", "type": "box", "size": [1, -2, 1]})", "objects[0].size: [1,-2,1] has a component outside (0, 1000]"},
-        {R"({"name": "o", "type": "box", "size": [1, 1, 1e308]})", "objects[0].size: [1,1,1e+308] has a component outside (0, 1000]"},
-        {R"({"name": "o", "type": "plane", "size": [0, 2]})", "objects[0].size: [0,2] has a component outside (0, 1000]"},
-        {R"({"name": "o", "type": "plane", "size": [-1, 2]})", "objects[0].size: [-1,2] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "box", "size": [0, 1, 1]})",
+         "objects[0].size: [0,1,1] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "box", "size": [1, -2, 1]})",
+         "objects[0].size: [1,-2,1] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "box", "size": [1, 1, 1e308]})",
+         "objects[0].size: [1,1,1e+308] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "plane", "size": [0, 2]})",
+         "objects[0].size: [0,2] has a component outside (0, 1000]"},
+        {R"({"name": "o", "type": "plane", "size": [-1, 2]})",
+         "objects[0].size: [-1,2] has a component outside (0, 1000]"},
         {R"({"name": "o", "type": "cylinder", "radius": 0})", "objects[0].radius: 0 is out of range (0, 1000]"},
-        {R"({"name": "o", "type": "cylinder", "height": 1e308})", "objects[0].height: 1e+308 is out of range (0, 1000]"},
+        {R"({"name": "o", "type": "cylinder", "height": 1e308})",
+         "objects[0].height: 1e+308 is out of range (0, 1000]"},
         {R"({"name": "o", "type": "sphere", "radius": -1})", "objects[0].radius: -1 is out of range (0, 1000]"},
         {R"({"name": "o", "type": "box", "scale": 0})", "objects[0].scale: 0 is out of range [0.0001, 10000]"},
-        {R"({"name": "o", "type": "box", "scale": [1, 0, 1]})", "objects[0].scale: [1,0,1] has a component outside [0.0001, 10000]"},
+        {R"({"name": "o", "type": "box", "scale": [1, 0, 1]})",
+         "objects[0].scale: [1,0,1] has a component outside [0.0001, 10000]"},
         {R"({"name": "o", "type": "box", "scale": 1e308})", "objects[0].scale: 1e+308 is out of range [0.0001, 10000]"},
-        {R"({"name": "o", "type": "box", "position": [0, 0, 1e308]})", "objects[0].position: [0,0,1e+308] has a component outside [-1000, 1000]"},
-        {R"({"name": "o", "type": "box", "rotation": [1e308, 0, 0]})", "objects[0].rotation: [1e+308,0,0] has a component outside [-720, 720]"},
+        {R"({"name": "o", "type": "box", "position": [0, 0, 1e308]})",
+         "objects[0].position: [0,0,1e+308] has a component outside [-1000, 1000]"},
+        {R"({"name": "o", "type": "box", "rotation": [1e308, 0, 0]})",
+         "objects[0].rotation: [1e+308,0,0] has a component outside [-720, 720]"},
         {R"({"name": "o", "type": "box", "type": "sphere"})", "objects[0]: duplicate field \"type\""},
     };
     for (const BadInput& bad : table) {
         SCOPED_TRACE(bad.json);
-        const std::string venue = R"({"objects": [)" + bad.json + R"(], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})";
+        const std::string venue =
+            R"({"objects": [)" + bad.json + R"(], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})";
         EXPECT_EQ(load_error(write_show(venue)), venue_file() + ": " + bad.expected);
     }
 }
 
 TEST_F(IoTest, BadCameraAndMaterialNumbers) {
     const std::vector<BadInput> table = {
-        {R"({"name": "c", "position": [1e308, 0, 0]})", "cameras[0].position: [1e+308,0,0] has a component outside [-1000, 1000]"},
-        {R"({"name": "c", "target": [0, 0, -1e308]})", "cameras[0].target: [0,0,-1e+308] has a component outside [-1000, 1000]"},
+        {R"({"name": "c", "position": [1e308, 0, 0]})",
+         "cameras[0].position: [1e+308,0,0] has a component outside [-1000, 1000]"},
+        {R"({"name": "c", "target": [0, 0, -1e308]})",
+         "cameras[0].target: [0,0,-1e+308] has a component outside [-1000, 1000]"},
         {R"({"name": "c", "fov": 1e308})", "cameras[0].fov: 1e+308 is out of range (0, 180)"},
         {R"({"name": "foh", "position": [0, -9, 3]}, {"name": "side", "position": [9, 0, 3]},
             {"name": "foh", "position": [0, -8, 3]})",
@@ -661,7 +679,8 @@ TEST_F(IoTest, BadCameraAndMaterialNumbers) {
         const std::string venue = R"({"objects": [{"name": "o", "type": "box"}], "cameras": [)" + bad.json + "]}";
         EXPECT_EQ(load_error(write_show(venue)), venue_file() + ": " + bad.expected);
     }
-    EXPECT_EQ(load_error(write_show(R"({"materials": {"m": {"roughness": 1e308}}, "objects": [{"name": "o", "type": "box"}],
+    EXPECT_EQ(load_error(
+                  write_show(R"({"materials": {"m": {"roughness": 1e308}}, "objects": [{"name": "o", "type": "box"}],
                                             "cameras": [{"name": "c", "position": [0, -10, 3]}]})")),
               venue_file() + ": materials.m.roughness: 1e+308 is out of range [0, 1]");
     EXPECT_EQ(load_error(write_show(R"({"materials": {"m": {}, "m": {}}, "objects": [{"name": "o", "type": "box"}],
@@ -677,7 +696,7 @@ protected:
     // The error of a venue whose one object is the mesh `file` (relative to the venue).
     std::string mesh_error(const std::string& file) {
         return load_error(write_show(R"({"objects": [{"name": "prop", "type": "mesh", "file": ")" + file +
-                                             R"("}], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})"));
+                                     R"("}], "cameras": [{"name": "foh", "position": [0, -10, 3]}]})"));
     }
     std::string at_mesh(const std::string& file, const std::string& what) const {
         return venue_file() + ": objects[0].file: " + (dir() / file).string() + ": " + what;
@@ -711,11 +730,13 @@ TEST_F(MeshFileTest, ADegenerateTriangleIsNotAnError) {
 }
 
 TEST_F(MeshFileTest, FilesThatAreNotMeshes) {
-    EXPECT_EQ(mesh_error("/dev/zero"), venue_file() + ": objects[0].file: /dev/zero: not a regular file (a character device)");
+    EXPECT_EQ(mesh_error("/dev/zero"),
+              venue_file() + ": objects[0].file: /dev/zero: not a regular file (a character device)");
     test::make_fifo(dir() / "fifo.obj");
     EXPECT_EQ(mesh_error("fifo.obj"), at_mesh("fifo.obj", "not a regular file (a FIFO)"));
     test::make_sparse_file(dir() / "huge.obj", (std::uintmax_t(256) << 20) + 1);
-    EXPECT_EQ(mesh_error("huge.obj"), at_mesh("huge.obj", "too large: 268435457 bytes, more than the 256 MiB a mesh file may have"));
+    EXPECT_EQ(mesh_error("huge.obj"),
+              at_mesh("huge.obj", "too large: 268435457 bytes, more than the 256 MiB a mesh file may have"));
     write_text(dir() / "empty.obj", "");
     const std::string message = mesh_error("empty.obj");
     const std::string prefix = at_mesh("empty.obj", "cannot read mesh: ");
@@ -738,9 +759,7 @@ std::string png_header_only(std::uint32_t width, std::uint32_t height) {
         }
         return ~crc;
     };
-    const auto be32 = [](std::uint32_t v) {
-        return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
-    };
+    const auto be32 = [](std::uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
     const auto chunk = [&](const std::string& type, const std::string& data) {
         return be32(std::uint32_t(data.size())) + type + data + be32(crc32(type + data));
     };
@@ -778,7 +797,8 @@ TEST_F(GoboFileTest, FilesThatAreNotGoboImages) {
     fs::create_directory(dir() / "folder.png");
     EXPECT_EQ(gobo_error("folder.png"), at_gobo("folder.png", "not a regular file (a directory)"));
     test::make_sparse_file(dir() / "huge.png", (std::uintmax_t(256) << 20) + 1);
-    EXPECT_EQ(gobo_error("huge.png"), at_gobo("huge.png", "too large: 268435457 bytes, more than the 256 MiB a gobo image may have"));
+    EXPECT_EQ(gobo_error("huge.png"),
+              at_gobo("huge.png", "too large: 268435457 bytes, more than the 256 MiB a gobo image may have"));
 }
 
 // What the image library says about a file it cannot decode is its own; previs puts it on the
@@ -789,7 +809,8 @@ TEST_F(GoboFileTest, CorruptTruncatedAndNonImages) {
     write_png(dir() / "whole.png", 64, 64, 3, std::vector<std::uint8_t>(64 * 64 * 3, 200));
     write_text(dir() / "truncated.png", read_text(dir() / "whole.png").substr(0, 60));
     write_text(dir() / "text.svg", "this is not an SVG");
-    write_text(dir() / "truncated.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="8" height="8"><rect width=")");
+    write_text(dir() / "truncated.svg",
+               R"(<svg xmlns="http://www.w3.org/2000/svg" width="8" height="8"><rect width=")");
     for (const char* file : {"text.png", "noise.png", "truncated.png", "text.svg", "truncated.svg"}) {
         SCOPED_TRACE(file);
         const std::string message = gobo_error(file);
@@ -803,9 +824,11 @@ TEST_F(GoboFileTest, CorruptTruncatedAndNonImages) {
 TEST_F(GoboFileTest, HugeImagesAreRefusedBeforeTheyAreDecoded) {
     // 20000 x 20000 aborted the program (bad_alloc); refused from the header alone.
     write_text(dir() / "huge.png", png_header_only(20000, 20000));
-    EXPECT_EQ(gobo_error("huge.png"), at_gobo("huge.png", "gobo image of 20000 x 20000 pixels is larger than 4096 x 4096"));
+    EXPECT_EQ(gobo_error("huge.png"),
+              at_gobo("huge.png", "gobo image of 20000 x 20000 pixels is larger than 4096 x 4096"));
     write_text(dir() / "wide.png", png_header_only(4097, 4096));
-    EXPECT_EQ(gobo_error("wide.png"), at_gobo("wide.png", "gobo image of 4097 x 4096 pixels is larger than 4096 x 4096"));
+    EXPECT_EQ(gobo_error("wide.png"),
+              at_gobo("wide.png", "gobo image of 4097 x 4096 pixels is larger than 4096 x 4096"));
     // At the bound the header passes and the missing pixels are what fails.
     write_text(dir() / "bound.png", png_header_only(4096, 4096));
     const std::string message = gobo_error("bound.png");
@@ -842,8 +865,8 @@ TEST_F(GoboFileTest, AlphaMultipliesTheLinearColour) {
     ASSERT_EQ(image.channels, 3);
     ASSERT_EQ(image.width, 6);
     const float half = 128.0f / 255.0f, quarter = 64.0f / 255.0f, grey = 0.2158605f;
-    const std::vector<glm::vec3> expected = {glm::vec3(1), glm::vec3(0), glm::vec3(half), glm::vec3(grey),
-                                             glm::vec3(0), glm::vec3(quarter, 0, grey * quarter)};
+    const std::vector<glm::vec3> expected = {glm::vec3(1),    glm::vec3(0), glm::vec3(half),
+                                             glm::vec3(grey), glm::vec3(0), glm::vec3(quarter, 0, grey * quarter)};
     for (int x = 0; x < 6; ++x)
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.at(x, 0, c), expected[std::size_t(x)][c], 1e-5f) << x << " " << c;
 
@@ -859,8 +882,9 @@ TEST_F(GoboFileTest, AlphaMultipliesTheLinearColour) {
 TEST_F(GoboFileTest, AnAlphaGoboThatLetsNoLightThroughIsAnError) {
     write_png(dir() / "dark.png", 2, 2, 4, {0, 0, 0, 255, 0, 0, 0, 0, 255, 255, 255, 0, 0, 0, 0, 255});
     EXPECT_EQ(gobo_error("dark.png"),
-              at_gobo("dark.png", "gobo image lets no light through: its transparent pixels are the gobo holder "
-                                  "(as in GDTF) and its opaque ones are black"));
+              at_gobo("dark.png",
+                      "gobo image lets no light through: its transparent pixels are the gobo holder "
+                      "(as in GDTF) and its opaque ones are black"));
 }
 
 // QLC+'s gobos are SVG drawings of the metal, black on transparency. Drawn as QLC+ draws them:
@@ -879,12 +903,11 @@ TEST_F(GoboFileTest, SvgGobosAreDrawnAsQlcPlusDrawsThem) {
         int x, y;
         float value;
     } points[] = {
-        {128, 256, 0.0f},   // metal
-        {384, 200, 1.0f},   // open: transparent in the drawing
-        {300, 100, 1.0f},
-        {400, 440, grey},   // the filter, inside the aperture
-        {500, 10, 0.0f},    // a corner: outside the aperture
-        {508, 256, 1.0f},   // just inside the aperture's edge
+        {128, 256, 0.0f},                    // metal
+        {384, 200, 1.0f},                    // open: transparent in the drawing
+        {300, 100, 1.0f}, {400, 440, grey},  // the filter, inside the aperture
+        {500, 10, 0.0f},                     // a corner: outside the aperture
+        {508, 256, 1.0f},                    // just inside the aperture's edge
     };
     for (const auto& p : points)
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.at(p.x, p.y, c), p.value, 2e-3f) << p.x << "," << p.y;
@@ -904,8 +927,7 @@ TEST_F(GoboFileTest, SvgGobosAreDrawnAsQlcPlusDrawsThem) {
 
 Image gradient(int width, int height, int channels, float scale = 1.0f) {
     Image image(width, height, channels);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i)
-        image.pixels[i] = scale * float((i * 37) % 101) / 100.0f;
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = scale * float((i * 37) % 101) / 100.0f;
     return image;
 }
 
@@ -1056,8 +1078,7 @@ TEST(DemoShow, RigHasSixteenHeadsInTwoUniverses) {
             EXPECT_GT(s.intensity * s.candela, 0.0f) << s.name;
         }
     }
-    for (std::size_t i = 0; i < rig.fixtures.size(); ++i)
-        EXPECT_EQ(spots[i].name, rig.fixtures[i].name);
+    for (std::size_t i = 0; i < rig.fixtures.size(); ++i) EXPECT_EQ(spots[i].name, rig.fixtures[i].name);
 }
 
 // The ten gobo spots the demo had, hung as fixed profiles: FOH 1-8 on the FOH truss as 111-118
@@ -1085,7 +1106,8 @@ TEST(DemoShow, TheOldSpotsAreFixedProfiles) {
 
     // FOH 1 as the spot was (at z 6.2, pan -41.7, tilt 29.7), hung 10.5 cm lower and tilted to land
     // where it did: 22 deg, the star, a warm gel.
-    const auto foh1 = std::find_if(rig.fixtures.begin(), rig.fixtures.end(), [](const Fixture& f) { return f.number == 111; });
+    const auto foh1 =
+        std::find_if(rig.fixtures.begin(), rig.fixtures.end(), [](const Fixture& f) { return f.number == 111; });
     ASSERT_NE(foh1, rig.fixtures.end());
     const std::size_t i = std::size_t(foh1 - rig.fixtures.begin());
     EXPECT_EQ(foh1->position, glm::vec3(-5.25f, -1.5f, 6.095f));
@@ -1131,14 +1153,17 @@ protected:
     // A rig of the built-in types as "spot", "beam" and "small" and the given fixtures.
     fs::path write_fixtures(const std::string& fixtures) {
         return write_rig_show(R"({"fixture_types": {"spot": "profile_1200", "beam": "beam_190", "small": "spot_60"},
-                                  "fixtures": [)" + fixtures + "]}");
+                                  "fixtures": [)" +
+                              fixtures + "]}");
     }
 
     // A show whose one fixture's look is `look`, all on line 3: `  "rig": ` and the rig take the
     // first 120 columns, so the look starts in column 121.
     fs::path write_one_line_look(const std::string& look) {
-        return write_rig_show(R"({"fixture_types": {"s": "spot_60"}, "fixtures": [{"number": 1, "name": "S", "type": "s", )"
-                              R"("address": 1, "look": )" + look + "}]}");
+        return write_rig_show(
+            R"({"fixture_types": {"s": "spot_60"}, "fixtures": [{"number": 1, "name": "S", "type": "s", )"
+            R"("address": 1, "look": )" +
+            look + "}]}");
     }
 
     // The error of a rig with one profile fixture whose look is `look` (a JSON object).
@@ -1302,8 +1327,8 @@ TEST_F(RigTest, WheelGobosAreLoadedOnceInWheelOrder) {
     std::vector<std::string> names;
     for (const Gobo& g : show->gobos) names.push_back(g.name);
     // Open first, then the wheel's images in wheel order, however many fixtures show them.
-    EXPECT_EQ(names, (std::vector<std::string>{"open", "star", "dots", "breakup", "window", "lines", "color",
-                                               "arrow", "letter_f"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"open", "star", "dots", "breakup", "window", "lines", "color", "arrow",
+                                               "letter_f"}));
     const std::vector<Spot> spots = frame_spots(*show, 0.0, 0.0);
     ASSERT_EQ(spots.size(), 2u);
     EXPECT_EQ(spots[0].gobo_index, 1u);
@@ -1402,8 +1427,9 @@ TEST_F(RigTest, FixtureWithAnEmptyName) {
 
 TEST_F(RigTest, UnknownFixtureType) {
     EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "wash", "address": 1})")),
-              show_file() + ": rig.fixtures[0].type: unknown fixture type \"wash\" "
-                            "(fixture_types: \"beam\", \"small\", \"spot\")");
+              show_file() +
+                  ": rig.fixtures[0].type: unknown fixture type \"wash\" "
+                  "(fixture_types: \"beam\", \"small\", \"spot\")");
 }
 
 TEST_F(RigTest, FixtureWithoutAddress) {
@@ -1422,7 +1448,8 @@ TEST_F(RigTest, UniverseZero) {
 }
 
 TEST_F(RigTest, PositionNotAVector) {
-    EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "position": [1, 2]})")),
+    EXPECT_EQ(load_error(
+                  write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "position": [1, 2]})")),
               show_file() + ": rig.fixtures[0].position: expected [x, y, z], got [1,2]");
 }
 
@@ -1452,9 +1479,11 @@ TEST_F(RigTest, PatchDuplicateNumber) {
 }
 
 TEST_F(RigTest, PatchUnknownMode) {
-    EXPECT_EQ(load_error(write_fixtures(R"({"number": 101, "name": "S1", "type": "spot", "mode": "Full", "address": 1})")),
-              show_file() + ": rig.fixtures: fixture 101 \"S1\": unknown mode \"Full\" for type "
-                            "\"Profile 1200 (modelled on a Robe BMFL Spot class profile)\" (modes: \"Extended\", \"Basic\")");
+    EXPECT_EQ(load_error(
+                  write_fixtures(R"({"number": 101, "name": "S1", "type": "spot", "mode": "Full", "address": 1})")),
+              show_file() +
+                  ": rig.fixtures: fixture 101 \"S1\": unknown mode \"Full\" for type "
+                  "\"Profile 1200 (modelled on a Robe BMFL Spot class profile)\" (modes: \"Extended\", \"Basic\")");
 }
 
 TEST_F(RigTest, PatchFootprintPastTheUniverse) {
@@ -1471,7 +1500,8 @@ TEST_F(RigTest, LookNotAnObject) {
 }
 
 TEST_F(RigTest, PanOutsideTheTypesRange) {
-    EXPECT_EQ(look_error(R"({"pan": 300})"), show_file() + ": rig.fixtures[0].look.pan: 300 is out of range [-270, 270]");
+    EXPECT_EQ(look_error(R"({"pan": 300})"),
+              show_file() + ": rig.fixtures[0].look.pan: 300 is out of range [-270, 270]");
 }
 
 TEST_F(RigTest, TiltOutsideTheTypesRange) {
@@ -1480,7 +1510,8 @@ TEST_F(RigTest, TiltOutsideTheTypesRange) {
 }
 
 TEST_F(RigTest, PanOfTheWrongType) {
-    EXPECT_EQ(look_error(R"({"pan": "left"})"), show_file() + ": rig.fixtures[0].look.pan: expected a number, got \"left\"");
+    EXPECT_EQ(look_error(R"({"pan": "left"})"),
+              show_file() + ": rig.fixtures[0].look.pan: expected a number, got \"left\"");
 }
 
 TEST_F(RigTest, AimWithPan) {
@@ -1489,7 +1520,8 @@ TEST_F(RigTest, AimWithPan) {
 }
 
 TEST_F(RigTest, AimNotAPoint) {
-    EXPECT_EQ(look_error(R"({"aim": [1, 2]})"), show_file() + ": rig.fixtures[0].look.aim: expected [x, y, z], got [1,2]");
+    EXPECT_EQ(look_error(R"({"aim": [1, 2]})"),
+              show_file() + ": rig.fixtures[0].look.aim: expected [x, y, z], got [1,2]");
 }
 
 TEST_F(RigTest, AimOutOfReach) {
@@ -1513,11 +1545,13 @@ TEST_F(RigTest, ZoomOnAFixedBeam) {
 }
 
 TEST_F(RigTest, DimmerAboveOne) {
-    EXPECT_EQ(look_error(R"({"dimmer": 1.5})"), show_file() + ": rig.fixtures[0].look.dimmer: 1.5 is out of range [0, 1]");
+    EXPECT_EQ(look_error(R"({"dimmer": 1.5})"),
+              show_file() + ": rig.fixtures[0].look.dimmer: 1.5 is out of range [0, 1]");
 }
 
 TEST_F(RigTest, IrisBelowZero) {
-    EXPECT_EQ(look_error(R"({"iris": -0.1})"), show_file() + ": rig.fixtures[0].look.iris: -0.1 is out of range [0, 1]");
+    EXPECT_EQ(look_error(R"({"iris": -0.1})"),
+              show_file() + ": rig.fixtures[0].look.iris: -0.1 is out of range [0, 1]");
 }
 
 TEST_F(RigTest, FocusAboveOne) {
@@ -1525,7 +1559,8 @@ TEST_F(RigTest, FocusAboveOne) {
 }
 
 TEST_F(RigTest, FrostAboveOne) {
-    EXPECT_EQ(look_error(R"({"frost": 1.01})"), show_file() + ": rig.fixtures[0].look.frost: 1.01 is out of range [0, 1]");
+    EXPECT_EQ(look_error(R"({"frost": 1.01})"),
+              show_file() + ": rig.fixtures[0].look.frost: 1.01 is out of range [0, 1]");
 }
 
 TEST_F(RigTest, StrobeTooFast) {
@@ -1540,8 +1575,9 @@ TEST_F(RigTest, ColorComponentAboveOne) {
 
 TEST_F(RigTest, UnknownColourWheelSlot) {
     EXPECT_EQ(look_error(R"({"color": "Teal"})", "small"),
-              show_file() + ": rig.fixtures[0].look.color: unknown slot \"Teal\" of the colour wheel (\"Open\", "
-                            "\"Red\", \"Orange\", \"Yellow\", \"Green\", \"Cyan\", \"Blue\", \"Magenta\", \"Pink\")");
+              show_file() +
+                  ": rig.fixtures[0].look.color: unknown slot \"Teal\" of the colour wheel (\"Open\", "
+                  "\"Red\", \"Orange\", \"Yellow\", \"Green\", \"Cyan\", \"Blue\", \"Magenta\", \"Pink\")");
 }
 
 TEST_F(RigTest, ColourWheelSlotPastTheWheel) {
@@ -1551,13 +1587,15 @@ TEST_F(RigTest, ColourWheelSlotPastTheWheel) {
 
 TEST_F(RigTest, UnknownGoboSlot) {
     EXPECT_EQ(look_error(R"({"gobo1": "Stars"})", "small"),
-              show_file() + ": rig.fixtures[0].look.gobo1: unknown slot \"Stars\" of the first gobo wheel (\"Open\", "
-                            "\"Star\", \"Dots\", \"Breakup\", \"Window\", \"Lines\", \"Stained glass\", \"Arrow\", "
-                            "\"Letter F\")");
+              show_file() +
+                  ": rig.fixtures[0].look.gobo1: unknown slot \"Stars\" of the first gobo wheel (\"Open\", "
+                  "\"Star\", \"Dots\", \"Breakup\", \"Window\", \"Lines\", \"Stained glass\", \"Arrow\", "
+                  "\"Letter F\")");
 }
 
 TEST_F(RigTest, GoboSlotPastTheWheel) {
-    EXPECT_EQ(look_error(R"({"gobo1": 9})", "small"), show_file() + ": rig.fixtures[0].look.gobo1: 9 is out of range [0, 8] of the first gobo wheel");
+    EXPECT_EQ(look_error(R"({"gobo1": 9})", "small"),
+              show_file() + ": rig.fixtures[0].look.gobo1: 9 is out of range [0, 8] of the first gobo wheel");
 }
 
 TEST_F(RigTest, GoboSlotOfTheWrongType) {
@@ -1582,8 +1620,9 @@ TEST_F(RigTest, PrismOnATypeWithoutOne) {
 
 TEST_F(RigTest, UnknownPrismSlot) {
     EXPECT_EQ(look_error(R"({"prism": "5-facet"})"),
-              show_file() + ": rig.fixtures[0].look.prism: unknown slot \"5-facet\" of the prism wheel (\"Open\", "
-                            "\"3-facet circular\", \"4-facet linear\")");
+              show_file() +
+                  ": rig.fixtures[0].look.prism: unknown slot \"5-facet\" of the prism wheel (\"Open\", "
+                  "\"3-facet circular\", \"4-facet linear\")");
 }
 
 TEST_F(RigTest, ErrorNamesTheFixturesIndex) {
@@ -1613,9 +1652,11 @@ TEST_F(RigTest, BadLookAndPlaceNumbers) {
         SCOPED_TRACE(bad.json);
         EXPECT_EQ(look_error(bad.json), show_file() + ": rig.fixtures[0]." + bad.expected);
     }
-    EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "position": [0, 0, 1e308]})")),
+    EXPECT_EQ(load_error(write_fixtures(
+                  R"({"number": 1, "name": "S", "type": "spot", "address": 1, "position": [0, 0, 1e308]})")),
               show_file() + ": rig.fixtures[0].position: [0,0,1e+308] has a component outside [-1000, 1000]");
-    EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "mounting": [1e308, 0, 0]})")),
+    EXPECT_EQ(load_error(write_fixtures(
+                  R"({"number": 1, "name": "S", "type": "spot", "address": 1, "mounting": [1e308, 0, 0]})")),
               show_file() + ": rig.fixtures[0].mounting: [1e+308,0,0] has a component outside [-720, 720]");
     EXPECT_EQ(load_error(write_fixtures(R"({"number": 1, "name": "S", "type": "spot", "address": 1, "address": 2})")),
               show_file() + ": rig.fixtures[0]: duplicate field \"address\"");
@@ -1633,8 +1674,10 @@ TEST_F(RigTest, ZoomAtTheEndsOfTheTypesRange) {
     EXPECT_FLOAT_EQ(show->fixture_states[0].zoom_deg, 5.5f);
     EXPECT_FLOAT_EQ(show->fixture_states[1].zoom_deg, 55.0f);
     EXPECT_FLOAT_EQ(frame_spots(*show, 0.0, 0.0).at(1).beam_angle_deg, 55.0f);
-    EXPECT_EQ(look_error(R"({"zoom": 5.4})"), show_file() + ": rig.fixtures[0].look.zoom: 5.4 is out of range [5.5, 55]");
-    EXPECT_EQ(look_error(R"({"zoom": 55.1})"), show_file() + ": rig.fixtures[0].look.zoom: 55.1 is out of range [5.5, 55]");
+    EXPECT_EQ(look_error(R"({"zoom": 5.4})"),
+              show_file() + ": rig.fixtures[0].look.zoom: 5.4 is out of range [5.5, 55]");
+    EXPECT_EQ(look_error(R"({"zoom": 55.1})"),
+              show_file() + ": rig.fixtures[0].look.zoom: 55.1 is out of range [5.5, 55]");
 }
 
 // What nlohmann cannot turn into a number: the line and column of the token, as for other
@@ -1662,8 +1705,8 @@ TEST_F(RigTest, DeepNestingIsRefusedBeforeItIsParsed) {
     EXPECT_EQ(load_error(write_one_line_look(R"({"pan": )" + test::nested_arrays(100000) + "}")),
               show_file() + ":3:188: nested deeper than 64 levels");
     // Brackets in strings do not count, and 64 levels are parsed (then refused as a pan).
-    auto show = load(write_fixtures(R"({"number": 1, "name": ")" + std::string(100, '[') +
-                                    R"(", "type": "small", "address": 1})"));
+    auto show = load(
+        write_fixtures(R"({"number": 1, "name": ")" + std::string(100, '[') + R"(", "type": "small", "address": 1})"));
     ASSERT_TRUE(show) << show.error().message;
     EXPECT_EQ(load_error(write_one_line_look(R"({"pan": )" + test::nested_arrays(59) + "}")),
               show_file() + ": rig.fixtures[0].look.pan: expected a number, got " + std::string(37, '[') + "...");

@@ -60,7 +60,9 @@ struct MemoryStore : SessionStore {
     Result<void> save_show(const Show& s) override { return write("show", show, s); }
     Result<void> autosave_show(const Show& s) override { return write("show autosave", show_autosave, s); }
     Result<void> save_cues(const CueList& c, const Rig&) override { return write("cues", cues, c); }
-    Result<void> autosave_cues(const CueList& c, const Rig&) override { return write("cues autosave", cues_autosave, c); }
+    Result<void> autosave_cues(const CueList& c, const Rig&) override {
+        return write("cues autosave", cues_autosave, c);
+    }
 };
 
 std::vector<int> numbers(const Show& show) {

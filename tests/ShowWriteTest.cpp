@@ -41,7 +41,8 @@ const char* minimal_venue = R"({
 
 // Two fixtures of types with different wheels: the profile has a colour wheel with CMY, two gobo
 // wheels and a prism; the spot a colour wheel and one gobo wheel. No looks: both at home.
-const char* two_fixtures = R"({"venue": "venue.json", "exposure_ev100": 7.5, "house_lux": 0.24, "cues": "cues/main.json",
+const char* two_fixtures =
+    R"({"venue": "venue.json", "exposure_ev100": 7.5, "house_lux": 0.24, "cues": "cues/main.json",
   "rig": {"fixture_types": {"spot": "spot_60", "profile": "profile_1200"},
           "fixtures": [
             {"number": 101, "name": "Profile 1", "type": "profile", "mode": "Basic", "universe": 2, "address": 11,
@@ -155,7 +156,7 @@ void set_every_field(Show& show) {
     p.color = {0.3f, 0.6f, 0.9f};
     p.gobos[0] = {.slot = 3, .rotation_deg = -45.5f, .spin_rpm = 12.5f, .shake_hz = 2.5f};  // "Breakup"
     p.gobos[1] = {.slot = 1, .rotation_deg = 0.0f, .spin_rpm = -3.0f, .shake_hz = 0.0f};    // "Dots"
-    p.prism_slot = 2;  // "4-facet linear"
+    p.prism_slot = 2;                                                                       // "4-facet linear"
     p.prism_rotation_deg = 30.0f;
     p.prism_spin_rpm = 1.5f;
     p.focus = 0.7f;
@@ -246,13 +247,16 @@ TEST_F(ShowWriteTest, AtmosphereAndAHazerRoundTripExactly) {
 }
 
 TEST_F(ShowWriteTest, DmxInputRoundTripsExactly) {
-    Show show = load(write_show(R"({"venue": "venue.json", "dmx_input": {"artnet": [{"universe": 0, "previs_universe": 1},
+    Show show =
+        load(write_show(R"({"venue": "venue.json", "dmx_input": {"artnet": [{"universe": 0, "previs_universe": 1},
       {"net": 1, "sub_net": 2, "universe": 3, "previs_universe": 4}], "sacn": [2, 3]}})"));
     EXPECT_EQ(show.dmx_input, (DmxInput{{{0, 0, 0, 1}, {1, 2, 3, 4}}, {2, 3}}));
     const std::string text = io::show_to_json(show, dir() / "show.json");
-    EXPECT_NE(text.find("\n  \"dmx_input\": {\"artnet\": [{\"net\": 0, \"sub_net\": 0, \"universe\": 0, \"previs_universe\": 1}, "
-                        "{\"net\": 1, \"sub_net\": 2, \"universe\": 3, \"previs_universe\": 4}], \"sacn\": [2, 3]},\n"),
-              std::string::npos)
+    EXPECT_NE(
+        text.find(
+            "\n  \"dmx_input\": {\"artnet\": [{\"net\": 0, \"sub_net\": 0, \"universe\": 0, \"previs_universe\": 1}, "
+            "{\"net\": 1, \"sub_net\": 2, \"universe\": 3, \"previs_universe\": 4}], \"sacn\": [2, 3]},\n"),
+        std::string::npos)
         << text;
     ASSERT_TRUE(io::save_show(dir() / "saved.json", show));
     expect_same_show(show, load(dir() / "saved.json"));
@@ -383,14 +387,15 @@ TEST_F(ShowWriteTest, WheelFieldsOfAWheelTheTypeLacksAreRefused) {
         std::string show = text;
         show.replace(show.find(at), at.size(), at + ", \"look\": {\"" + std::string(field) + "\": 5}");
         const std::string wheel = std::string(field).starts_with("prism") ? "prism wheel" : "second gobo wheel";
-        EXPECT_EQ(load_error(show), show_path() + ": rig.fixtures[1].look." + field +
-                                        ": fixture type \"spot\" has no " + wheel);
+        EXPECT_EQ(load_error(show),
+                  show_path() + ": rig.fixtures[1].look." + field + ": fixture type \"spot\" has no " + wheel);
     }
 }
 
 TEST_F(ShowWriteTest, ShutterAndWheelWithFilter) {
     EXPECT_EQ(load_error(with_profile_look(R"({"shutter": "half"})")),
-              show_path() + ": rig.fixtures[0].look.shutter: expected \"open\", \"closed\" or \"strobe\", got \"half\"");
+              show_path() +
+                  ": rig.fixtures[0].look.shutter: expected \"open\", \"closed\" or \"strobe\", got \"half\"");
     EXPECT_EQ(load_error(with_profile_look(R"({"color": {"wheel": "Green"}})")),
               show_path() + ": rig.fixtures[0].look.color: missing field \"filter\"");
 
@@ -450,7 +455,8 @@ TEST_F(ShowWriteTest, ASaveOverADirectoryFailsAndLeavesIt) {
     write_text(dir() / "taken.json" / "keep.txt", "precious");
     auto saved = io::save_show(dir() / "taken.json", show);
     ASSERT_FALSE(saved);
-    EXPECT_EQ(saved.error().message, (dir() / "taken.json").string() + ": cannot save: rename: " + std::strerror(EISDIR));
+    EXPECT_EQ(saved.error().message,
+              (dir() / "taken.json").string() + ": cannot save: rename: " + std::strerror(EISDIR));
     EXPECT_EQ(read_text(dir() / "taken.json" / "keep.txt"), "precious");
     EXPECT_EQ(list_dir(dir()), (std::vector<std::string>{"show.json", "taken.json", "venue.json"}));
 }

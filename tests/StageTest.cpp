@@ -94,8 +94,8 @@ TEST(Param, ModeParamsFollowTheChannels) {
     gobo.attribute = Attribute::Gobo1;
     gobo.ranges = {{0, 127, RangeKind::slot}, {128, 255, RangeKind::spin, -10, 10}};
     mode.channels = {pan, cyan, gobo};
-    ParamSet expected = param_bit(Param::Pan) | param_bit(Param::Color) | param_bit(Param::Gobo1) |
-                        param_bit(Param::Gobo1Pos);
+    ParamSet expected =
+        param_bit(Param::Pan) | param_bit(Param::Color) | param_bit(Param::Gobo1) | param_bit(Param::Gobo1Pos);
     EXPECT_EQ(mode_params(mode), expected);
     mode.channels[2].ranges.pop_back();  // no spin range: the wheel's rotation is not driven
     EXPECT_EQ(mode_params(mode), expected & ~param_bit(Param::Gobo1Pos));

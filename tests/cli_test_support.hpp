@@ -91,8 +91,7 @@ inline Picture read_picture(const fs::path& file) {
     pic.channels = spec.nchannels;
     pic.format = spec.format;
     pic.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
-    EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pic.pixels.data()))
-        << in->geterror();
+    EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pic.pixels.data())) << in->geterror();
     return pic;
 }
 

@@ -43,8 +43,8 @@ inline double reference_phase(double g, double cos_theta) {
 // its cone (a plain angle test per point), then `steps` even steps integrate from one scan step
 // before the first point inside to one after the last.
 inline glm::dvec3 reference_in_scattering(const std::vector<AirSpot>& spots, const Atmosphere& air,
-                                          const std::vector<ReferenceBox>& occluders, glm::dvec3 eye,
-                                          glm::dvec3 dir, double t_end, int scan = 1024, int steps = 800) {
+                                          const std::vector<ReferenceBox>& occluders, glm::dvec3 eye, glm::dvec3 dir,
+                                          double t_end, int scan = 1024, int steps = 800) {
     const double sigma_s = air.scattering_per_m(), sigma_t = air.extinction_per_m();
     glm::dvec3 sum(0.0);
     for (const AirSpot& a : spots) {
@@ -89,8 +89,8 @@ inline glm::dvec3 reference_in_scattering(const std::vector<AirSpot>& spots, con
             double falloff = std::clamp(along * cone.scale + cone.offset, 0.0, 1.0);
             falloff *= falloff;
             const double d2 = std::max(d * d, kReferenceLensRadius * kReferenceLensRadius);
-            const double weight = sigma_s * reference_phase(air.anisotropy, glm::dot(l, -dir)) * intensity *
-                                  falloff / d2 * std::exp(-sigma_t * (t + d)) * dt;
+            const double weight = sigma_s * reference_phase(air.anisotropy, glm::dot(l, -dir)) * intensity * falloff /
+                                  d2 * std::exp(-sigma_t * (t + d)) * dt;
             sum += glm::dvec3(s.color) * sample_bilinear_border(*a.gobo, uv) * weight;
         }
     }

@@ -23,11 +23,8 @@ struct HeadAxes {
 };
 
 inline HeadAxes reference_axes(const Spot& s) {
-    const auto axis_angle = [](double deg, glm::dvec3 axis) {
-        return glm::angleAxis(glm::radians(deg), axis);
-    };
-    const glm::dquat mounting = axis_angle(s.mounting_deg.z, {0, 0, 1}) *
-                                axis_angle(s.mounting_deg.y, {0, 1, 0}) *
+    const auto axis_angle = [](double deg, glm::dvec3 axis) { return glm::angleAxis(glm::radians(deg), axis); };
+    const glm::dquat mounting = axis_angle(s.mounting_deg.z, {0, 0, 1}) * axis_angle(s.mounting_deg.y, {0, 1, 0}) *
                                 axis_angle(s.mounting_deg.x, {1, 0, 0});
     const glm::dquat q = mounting * axis_angle(s.pan_deg, {0, 0, 1}) * axis_angle(s.tilt_deg, {1, 0, 0});
     return {q * glm::dvec3(1, 0, 0), q * glm::dvec3(0, 1, 0), q * glm::dvec3(0, 0, -1)};
@@ -82,8 +79,7 @@ inline glm::dvec2 reference_turned_uv(glm::dvec2 uv, double deg, double aspect =
 // Centres of a prism's copies of the gobo in gobo uv (0.5 = the beam's axis), each `offset`
 // gobo widths from the axis: around a circle at rotation + k * 360 / facets, or (linear) evenly
 // in a row from -offset to +offset along the direction `rotation`.
-inline std::vector<glm::dvec2> reference_prism_centres(int facets, bool linear, double rotation_deg,
-                                                       double offset) {
+inline std::vector<glm::dvec2> reference_prism_centres(int facets, bool linear, double rotation_deg, double offset) {
     std::vector<glm::dvec2> centres;
     if (facets <= 1) return {glm::dvec2(0.5)};
     for (int k = 0; k < facets; ++k) {
@@ -99,8 +95,7 @@ inline std::vector<glm::dvec2> reference_prism_centres(int facets, bool linear, 
 // unit normal `normal`, before its gobo: colour * I / d^2 * cone^2 * max(N.L, 0), the cone
 // from cone_constants on the angle to the beam's axis (reference_axes). `to_light` is set to
 // the unit vector from the point to the lens.
-inline glm::dvec3 reference_illuminance(const Spot& s, glm::dvec3 point, glm::dvec3 normal,
-                                        glm::dvec3& to_light) {
+inline glm::dvec3 reference_illuminance(const Spot& s, glm::dvec3 point, glm::dvec3 normal, glm::dvec3& to_light) {
     const glm::dvec3 d = glm::dvec3(s.position) - point;
     const double d2 = std::max(glm::dot(d, d), 1e-4);
     to_light = d / std::sqrt(d2);
@@ -153,10 +148,11 @@ inline bool segment_hits_box(glm::dvec3 from, glm::dvec3 to, glm::dvec3 lo, glm:
 }
 
 // The world point seen through pixel (x, y) (rows top to bottom) on the plane z = `height`.
-inline std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, glm::ivec2 size, double x, double y, double height,
-                                         const Aabb& bounds) {
+inline std::optional<glm::dvec3> pixel_on_plane(const Camera& camera, glm::ivec2 size, double x, double y,
+                                                double height, const Aabb& bounds) {
     const float aspect = float(size.x) / float(size.y);
-    const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera_projection(camera, aspect, bounds) * camera_view(camera)));
+    const glm::dmat4 inverse =
+        glm::inverse(glm::dmat4(camera_projection(camera, aspect, bounds) * camera_view(camera)));
     const glm::dvec2 ndc{(x + 0.5) / size.x * 2.0 - 1.0, 1.0 - (y + 0.5) / size.y * 2.0};
     const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
     const glm::dvec3 from = glm::dvec3(a) / a.w, to = glm::dvec3(b) / b.w;

@@ -18,8 +18,8 @@ protected:
         static std::atomic<int> counter{0};
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = std::filesystem::temp_directory_path() /
-               (prefix_ + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" + info->name() +
-                "-" + std::to_string(counter++));
+               (prefix_ + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" + info->name() + "-" +
+                std::to_string(counter++));
         std::filesystem::remove_all(dir_);
         ASSERT_TRUE(std::filesystem::create_directories(dir_));
     }

@@ -30,7 +30,8 @@ inline void write_text(const std::filesystem::path& file, const std::string& tex
 // The names in a folder, sorted.
 inline std::vector<std::string> list_dir(const std::filesystem::path& dir) {
     std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        names.push_back(entry.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
 }

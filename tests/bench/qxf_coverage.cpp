@@ -85,7 +85,8 @@ int describe(const std::filesystem::path& file) {
         std::printf("\n");
     }
     if (type->color_wheel) std::printf("colour wheel: %zu slots\n", type->color_wheel->slots.size());
-    for (const auto& wheel : type->gobo_wheels) std::printf("gobo wheel %s: %zu slots\n", wheel.name.c_str(), wheel.slots.size());
+    for (const auto& wheel : type->gobo_wheels)
+        std::printf("gobo wheel %s: %zu slots\n", wheel.name.c_str(), wheel.slots.size());
     if (type->prism_wheel) std::printf("prism wheel: %zu slots\n", type->prism_wheel->slots.size());
     for (const auto& line : type->import_losses) std::printf("- %s\n", line.c_str());
     return 0;
@@ -93,10 +94,12 @@ int describe(const std::filesystem::path& file) {
 
 int main(int argc, char** argv) {
     if (argc > 1 && std::filesystem::is_regular_file(argv[1])) return describe(argv[1]);
-    const std::filesystem::path dir = argc > 1 ? std::filesystem::path(argv[1]) : previs::io::qlcplus_dir() / "fixtures";
+    const std::filesystem::path dir =
+        argc > 1 ? std::filesystem::path(argv[1]) : previs::io::qlcplus_dir() / "fixtures";
     std::vector<std::filesystem::path> files;
     std::error_code ec;
-    for (auto it = std::filesystem::recursive_directory_iterator(dir, ec); !ec && it != decltype(it)(); it.increment(ec))
+    for (auto it = std::filesystem::recursive_directory_iterator(dir, ec); !ec && it != decltype(it)();
+         it.increment(ec))
         if (it->path().extension() == ".qxf") files.push_back(it->path());
     if (ec || files.empty()) {
         std::fprintf(stderr, "%s: no .qxf files (%s)\n", dir.c_str(), ec ? ec.message().c_str() : "empty");
@@ -123,7 +126,8 @@ int main(int argc, char** argv) {
                 kinds.push_back(loss_kind(line));
                 // Shown as the plural's words where there is one.
                 std::string& label = labels[kinds.back()];
-                if (label.empty() || !line.starts_with("1 ")) label = line.substr(line.find(' ') + 1, line.find(": ") - line.find(' ') - 1);
+                if (label.empty() || !line.starts_with("1 "))
+                    label = line.substr(line.find(' ') + 1, line.find(": ") - line.find(' ') - 1);
             }
             std::sort(kinds.begin(), kinds.end());
             kinds.erase(std::unique(kinds.begin(), kinds.end()), kinds.end());

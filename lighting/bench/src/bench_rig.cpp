@@ -75,7 +75,8 @@ void generate_bench_rig(Show& show, int count, bool overlap) {
         s.pan_deg = degrees(std::atan2(-d.x, d.y));
         const float throw_m = glm::length(glm::vec3(aim, 0.0f) - f.position);
         s.zoom_deg = 2.0f * degrees(std::atan(radius / throw_m));
-        s.color = glm::vec3(0.6f + 0.4f * float(i % 3 == 0), 0.6f + 0.4f * float(i % 3 == 1), 0.6f + 0.4f * float(i % 3 == 2));
+        s.color = glm::vec3(0.6f + 0.4f * float(i % 3 == 0), 0.6f + 0.4f * float(i % 3 == 1),
+                            0.6f + 0.4f * float(i % 3 == 2));
         s.dimmer = 1.0f;
         s.gobos[0].slot = 1 + i % int(show.gobos.size());
         show.rig.fixtures.push_back(f);

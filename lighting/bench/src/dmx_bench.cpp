@@ -62,10 +62,8 @@ Result<void> run_dmx(const BenchOptions& options) {
     input_options.artnet_port = 0;  // ephemeral: a bench never collides with a running show
     input_options.sacn_port = 0;
     for (int u = 1; u <= kUniverses; ++u) {
-        if (artnet)
-            input_options.map.artnet.push_back({control::artnet_address_of(u), u});
-        else
-            input_options.map.sacn.push_back(u);
+        if (artnet) input_options.map.artnet.push_back({control::artnet_address_of(u), u});
+        else input_options.map.sacn.push_back(u);
     }
     auto started = control::NetInput::start(input_options);
     if (!started) return std::unexpected(started.error());
@@ -105,8 +103,9 @@ Result<void> run_dmx(const BenchOptions& options) {
             std::vector<control::FootprintWrite> markers;
             for (int u = 1; u <= kUniverses; ++u)
                 if (marked[static_cast<std::size_t>(u - 1)])
-                    markers.push_back(
-                        {.universe = u, .slot = slot, .values = {std::uint16_t(n >> 8 & 0xFF), std::uint16_t(n & 0xFF)}});
+                    markers.push_back({.universe = u,
+                                       .slot = slot,
+                                       .values = {std::uint16_t(n >> 8 & 0xFF), std::uint16_t(n & 0xFF)}});
             return markers;
         };
         extras.sending = [&s, &log_mutex](int universe, int) {
@@ -247,14 +246,14 @@ Result<void> run_dmx(const BenchOptions& options) {
                 options.size.y, idle.size(), loaded.size(), block_count);
     std::printf("network: %s, %d sources x %d universes at 44 Hz (%d packets/s sent, equal priority: merged HTP)\n",
                 control::protocol_name(protocol), kSources, kUniverses, kSources * kUniverses * kDmxRefreshHz);
-    std::printf("packets/s %.0f applied (%llu sent while loaded; in all %llu sent, %llu received, %llu dropped, "
-                "%llu refused, %llu failed to send)\n",
-                double(applied) / loaded_s, static_cast<unsigned long long>(sent_loaded),
-                static_cast<unsigned long long>(sent_all), static_cast<unsigned long long>(stats.datagrams),
-                static_cast<unsigned long long>(dropped), static_cast<unsigned long long>(refused),
-                static_cast<unsigned long long>(failed));
-    if (latency.empty())
-        std::printf("latency: no samples (every universe's slots 509-512 are patched)\n");
+    std::printf(
+        "packets/s %.0f applied (%llu sent while loaded; in all %llu sent, %llu received, %llu dropped, "
+        "%llu refused, %llu failed to send)\n",
+        double(applied) / loaded_s, static_cast<unsigned long long>(sent_loaded),
+        static_cast<unsigned long long>(sent_all), static_cast<unsigned long long>(stats.datagrams),
+        static_cast<unsigned long long>(dropped), static_cast<unsigned long long>(refused),
+        static_cast<unsigned long long>(failed));
+    if (latency.empty()) std::printf("latency: no samples (every universe's slots 509-512 are patched)\n");
     else
         std::printf("latency write->snapshot: median %.3f ms, p99 %.3f ms (%zu samples)\n", percentile(latency, 0.5),
                     percentile(latency, 0.99), latency.size());
@@ -263,7 +262,7 @@ Result<void> run_dmx(const BenchOptions& options) {
     std::printf("loaded/idle %.3f\n", percentile(loaded, 0.5) / percentile(idle, 0.5));
     if (dropped > 0 || refused > 0 || failed > 0)
         return fail(std::to_string(dropped) + " packets dropped, " + std::to_string(refused) + " refused, " +
-                       std::to_string(failed) + " not sent");
+                    std::to_string(failed) + " not sent");
     return {};
 }
 

@@ -28,7 +28,9 @@ Result<void> run_frames(const BenchOptions& options) {
     const Frame look = FrameStep::at(show, {}, {}, 0.0);
     const std::vector<Spot>& spots = look.spots;
     gl::OffscreenTarget target(options.size);
-    const gl::FrameSettings settings{.size = options.size, .shadows = options.shadows, .bodies = options.bodies,
+    const gl::FrameSettings settings{.size = options.size,
+                                     .shadows = options.shadows,
+                                     .bodies = options.bodies,
                                      .atmosphere = drawn_atmosphere(look.atmosphere, options.haze)};
     const Camera& camera = show.venue.cameras.front();
 
@@ -50,7 +52,8 @@ Result<void> run_frames(const BenchOptions& options) {
         std::printf("passes (median ms):");
         for (std::size_t p = 0; p < ms.size(); ++p) {
             std::sort(ms[p].begin(), ms[p].end());
-            std::printf(" %s %.2f", std::string(gl::pass_name(gl::FrameStats::Pass(p))).c_str(), percentile(ms[p], 0.5));
+            std::printf(" %s %.2f", std::string(gl::pass_name(gl::FrameStats::Pass(p))).c_str(),
+                        percentile(ms[p], 0.5));
         }
         std::printf("\n");
     };
@@ -65,7 +68,10 @@ Result<void> run_frames(const BenchOptions& options) {
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
     std::printf("show: %s, %zu spots%s, shadows %s, haze %g %%, %dx%d, %d frames\n", options.show.string().c_str(),
-                spots.size(), options.fixtures == 0 ? "" : options.overlap ? " (generated, overlapping)" : " (generated, spread)",
+                spots.size(),
+                options.fixtures == 0 ? ""
+                : options.overlap     ? " (generated, overlapping)"
+                                      : " (generated, spread)",
                 options.shadows ? "cached" : "off", double(settings.atmosphere.haze_percent), options.size.x,
                 options.size.y, options.frames);
     std::printf("median %.3f ms\np95 %.3f ms\n", percentile(ms, 0.5), percentile(ms, 0.95));

@@ -32,7 +32,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr auto kRefresh = std::chrono::microseconds(1'000'000 / kDmxRefreshHz);
-constexpr int kMaxRegisters = 123;  // per write request (function 16)
+constexpr int kMaxRegisters = 123;                                                  // per write request (function 16)
 constexpr int kRequests = (kSlotsPerUniverse + kMaxRegisters - 1) / kMaxRegisters;  // per universe
 constexpr int kMinUniverses = 8;  // what the issue asks for: 8 universes, whatever the clients
 constexpr int kMaxBlocks = 4;     // idle and loaded alternate, so drift affects both alike
@@ -115,8 +115,7 @@ std::array<std::uint16_t, kSlotsPerUniverse> refresh_values(const UniversePlan& 
 }
 
 // Request `request` (slots from request * kMaxRegisters + 1) of the universe's `values`.
-Result<void> write_request(control::Client& client, int universe, std::span<const std::uint16_t> values,
-                           int request) {
+Result<void> write_request(control::Client& client, int universe, std::span<const std::uint16_t> values, int request) {
     const int first = request * kMaxRegisters;
     return client.write_registers(control::Client::register_of(universe, first + 1),
                                   values.subspan(first, std::min(kMaxRegisters, kSlotsPerUniverse - first)));
@@ -206,8 +205,7 @@ Result<void> run_modbus(const BenchOptions& options) {
         for (const UniversePlan& plan : plans) {
             const auto values = refresh_values(plan, static_cast<std::uint32_t>(kFirstRefresh - 1));
             for (int request = 0; request < kRequests; ++request)
-                if (auto written = write_request(*primer, plan.universe, values, request); !written)
-                    return written;
+                if (auto written = write_request(*primer, plan.universe, values, request); !written) return written;
         }
     }
 
@@ -298,7 +296,8 @@ Result<void> run_modbus(const BenchOptions& options) {
     };
     const auto frame = [&] {
         const auto frame_start = Clock::now();
-        const std::vector<PlaybackPress> presses = control::playback_presses(server->take_presses());  // as `previs serve` does: none here
+        const std::vector<PlaybackPress> presses =
+            control::playback_presses(server->take_presses());  // as `previs serve` does: none here
         const std::vector<Universe> universes = server->snapshot();
         const auto taken = Clock::now();
         const double t = ms(frame_start - start) / 1000.0;
@@ -308,8 +307,9 @@ Result<void> run_modbus(const BenchOptions& options) {
         opened->headless.renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());
         glFinish();
         const auto frame_end = Clock::now();
-        server->report_frame(++frames, static_cast<std::uint32_t>(
-            std::chrono::duration_cast<std::chrono::microseconds>(frame_end - frame_start).count()));
+        server->report_frame(
+            ++frames, static_cast<std::uint32_t>(
+                          std::chrono::duration_cast<std::chrono::microseconds>(frame_end - frame_start).count()));
         spot_count = stepped.spots.size();
         observe(universes, taken);
         after_block = false;
@@ -363,11 +363,12 @@ Result<void> run_modbus(const BenchOptions& options) {
 
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
-    std::printf("show: %s, %zu spots, shadows %s, haze %g %%, %dx%d, %zu frames idle and %zu loaded in %d alternating "
-                "blocks\n",
-                options.show.string().c_str(), spot_count, options.shadows ? "cached" : "off",
-                double(settings.atmosphere.haze_percent), options.size.x, options.size.y, idle.values.size(),
-                loaded.values.size(), block_count);
+    std::printf(
+        "show: %s, %zu spots, shadows %s, haze %g %%, %dx%d, %zu frames idle and %zu loaded in %d alternating "
+        "blocks\n",
+        options.show.string().c_str(), spot_count, options.shadows ? "cached" : "off",
+        double(settings.atmosphere.haze_percent), options.size.x, options.size.y, idle.values.size(),
+        loaded.values.size(), block_count);
     std::printf("network: %d client%s x %s universe%s at 44 Hz (%d universes, %d requests per refresh)\n", clients,
                 clients == 1 ? "" : "s",
                 (fewest == most ? std::to_string(most) : std::to_string(fewest) + "-" + std::to_string(most)).c_str(),

@@ -41,7 +41,12 @@ double median(std::vector<double> values) {
 // exec to exit, in ms.
 Result<double> time_render_process(const std::filesystem::path& show, glm::ivec2 size, std::optional<float> haze,
                                    const std::filesystem::path& out) {
-    std::vector<std::string> args = {"previs", "render", show.string(), "--out", out.string(), "--size",
+    std::vector<std::string> args = {"previs",
+                                     "render",
+                                     show.string(),
+                                     "--out",
+                                     out.string(),
+                                     "--size",
                                      std::to_string(size.x) + "x" + std::to_string(size.y)};
     if (haze) {
         char percent[32];
@@ -95,8 +100,13 @@ private:
 // The show's cues as stills from its first camera, shadows on, one after another.
 class CueStills {
 public:
-    CueStills(const BenchOptions& options, const io::CueShow& opened, const Camera& camera, gl::HeadlessRenderer& headless)
-        : opened_(opened), camera_(camera), haze_(options.haze), headless_(headless), target_(options.size),
+    CueStills(const BenchOptions& options, const io::CueShow& opened, const Camera& camera,
+              gl::HeadlessRenderer& headless)
+        : opened_(opened),
+          camera_(camera),
+          haze_(options.haze),
+          headless_(headless),
+          target_(options.size),
           settings_{.size = options.size, .shadows = true} {}
 
     // The still of the k-th cue of the run: cue after cue, round the list, as `previs stills`
@@ -181,8 +191,7 @@ void print_timings(const BenchOptions& options, const io::CueShow& opened, const
                 options.frames);
     std::printf("rendered (no readback):        median %8.1f ms per still, %.2f stills/s\n", rendered_ms,
                 1000.0 / rendered_ms);
-    std::printf("with readback to an image:     median %8.1f ms per still, %.2f stills/s\n", read_ms,
-                1000.0 / read_ms);
+    std::printf("with readback to an image:     median %8.1f ms per still, %.2f stills/s\n", read_ms, 1000.0 / read_ms);
     std::printf("then saved, one after another: median %8.1f ms per still\n", saved_ms);
     std::printf("saved as `previs stills` does: %15.1f ms per still, %.2f stills/s (encoding beside rendering)\n",
                 pipelined, 1000.0 / pipelined);
@@ -195,8 +204,8 @@ void print_timings(const BenchOptions& options, const io::CueShow& opened, const
 Result<void> print_png_settings(const std::vector<DisplayImage>& samples) {
     std::printf("PNG encoding of %zu stills (used: zlib level %d, filters 0x%x):\n", samples.size(),
                 io::kPngSettings.level, io::kPngSettings.filter);
-    const std::pair<const char*, int> filters[] = {{"all (libpng picks per row)", 0xf8}, {"paeth", 0x80},
-                                                   {"sub", 0x10}, {"up", 0x20}, {"none", 0x08}};
+    const std::pair<const char*, int> filters[] = {
+        {"all (libpng picks per row)", 0xf8}, {"paeth", 0x80}, {"sub", 0x10}, {"up", 0x20}, {"none", 0x08}};
     for (const auto& [filter_name, filter] : filters)
         for (const int level : {1, 3, 6, 9}) {
             std::vector<double> times;
@@ -208,8 +217,8 @@ Result<void> print_png_settings(const std::vector<DisplayImage>& samples) {
                 times.push_back(ms_since(start));
                 bytes += double(encoded->size());
             }
-            std::printf("  filter %-27s level %d: median %6.1f ms, mean %6.0f KiB\n", filter_name, level,
-                        median(times), bytes / double(samples.size()) / 1024.0);
+            std::printf("  filter %-27s level %d: median %6.1f ms, mean %6.0f KiB\n", filter_name, level, median(times),
+                        bytes / double(samples.size()) / 1024.0);
         }
     return {};
 }

@@ -42,31 +42,31 @@ std::string port_address_text(PortAddress address) {
 }
 
 Result<ArtPacket> parse_artnet(std::span<const std::uint8_t> d) {
-    if (d.size() < 10 || !std::equal(kId.begin(), kId.end(), d.begin())) return fail("not Art-Net (no \"Art-Net\" header)");
+    if (d.size() < 10 || !std::equal(kId.begin(), kId.end(), d.begin()))
+        return fail("not Art-Net (no \"Art-Net\" header)");
     const std::uint16_t opcode = static_cast<std::uint16_t>(d[8] | d[9] << 8);
     switch (opcode) {
-    case kOpDmx: {
-        if (d.size() < kArtDmxHeader) return fail("ArtDmx: truncated " + bytes_of(d.size(), kArtDmxHeader));
-        const std::size_t length = static_cast<std::size_t>(d[16] << 8 | d[17]);
-        if (length < 2 || length > 512 || length % 2 != 0)
-            return fail("ArtDmx: length " + std::to_string(length) + " is not 2..512 and even");
-        if (d.size() < kArtDmxHeader + length)
-            return fail("ArtDmx: truncated " + bytes_of(d.size(), kArtDmxHeader + length));
-        ArtDmx dmx;
-        dmx.sequence = d[12];
-        dmx.physical = d[13];
-        dmx.address = PortAddress::of(static_cast<std::uint16_t>((d[15] & 0x7F) << 8 | d[14]));
-        dmx.data.assign(d.begin() + kArtDmxHeader, d.begin() + static_cast<std::ptrdiff_t>(kArtDmxHeader + length));
-        return dmx;
-    }
-    case kOpPoll:
-        if (d.size() < kPollSize) return fail("ArtPoll: truncated " + bytes_of(d.size(), kPollSize));
-        return ArtPoll{d[12]};
-    case kOpSync:
-        if (d.size() < kSyncSize) return fail("ArtSync: truncated " + bytes_of(d.size(), kSyncSize));
-        return ArtSync{};
-    default:
-        return ArtOther{opcode};
+        case kOpDmx: {
+            if (d.size() < kArtDmxHeader) return fail("ArtDmx: truncated " + bytes_of(d.size(), kArtDmxHeader));
+            const std::size_t length = static_cast<std::size_t>(d[16] << 8 | d[17]);
+            if (length < 2 || length > 512 || length % 2 != 0)
+                return fail("ArtDmx: length " + std::to_string(length) + " is not 2..512 and even");
+            if (d.size() < kArtDmxHeader + length)
+                return fail("ArtDmx: truncated " + bytes_of(d.size(), kArtDmxHeader + length));
+            ArtDmx dmx;
+            dmx.sequence = d[12];
+            dmx.physical = d[13];
+            dmx.address = PortAddress::of(static_cast<std::uint16_t>((d[15] & 0x7F) << 8 | d[14]));
+            dmx.data.assign(d.begin() + kArtDmxHeader, d.begin() + static_cast<std::ptrdiff_t>(kArtDmxHeader + length));
+            return dmx;
+        }
+        case kOpPoll:
+            if (d.size() < kPollSize) return fail("ArtPoll: truncated " + bytes_of(d.size(), kPollSize));
+            return ArtPoll{d[12]};
+        case kOpSync:
+            if (d.size() < kSyncSize) return fail("ArtSync: truncated " + bytes_of(d.size(), kSyncSize));
+            return ArtSync{};
+        default: return ArtOther{opcode};
     }
 }
 
@@ -91,11 +91,11 @@ std::vector<std::uint8_t> art_poll_reply(const PollReplyInfo& info) {
     put_text(std::span(p).subspan(108, 64), info.report);
     p[173] = static_cast<std::uint8_t>(info.universes.size());
     for (std::size_t i = 0; i < info.universes.size(); ++i) {
-        p[174 + i] = 0x80;                               // PortTypes: outputs DMX512 from Art-Net
-        p[182 + i] = info.receiving[i] ? 0x80 : 0x00;    // GoodOutputA: data being output
+        p[174 + i] = 0x80;                                                // PortTypes: outputs DMX512 from Art-Net
+        p[182 + i] = info.receiving[i] ? 0x80 : 0x00;                     // GoodOutputA: data being output
         p[190 + i] = static_cast<std::uint8_t>(info.universes[i] & 0xF);  // SwOut
     }
-    p[200] = 0x00;  // Style: StNode
+    p[200] = 0x00;                                               // Style: StNode
     std::copy(info.ip.begin(), info.ip.end(), p.begin() + 207);  // BindIp: this node's root address
     p[211] = info.bind_index;
     p[212] = 0x08;  // Status2: 15-bit Port-Addresses (Art-Net 3 and 4)

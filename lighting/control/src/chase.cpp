@@ -31,9 +31,9 @@ bool has_channel(const DmxMode& mode, Attribute a) {
 }
 
 bool mixes_colour(const DmxMode& mode) {
-    for (const Attribute a : {Attribute::ColorSub_C, Attribute::ColorSub_M, Attribute::ColorSub_Y,
-                              Attribute::ColorAdd_R, Attribute::ColorAdd_G, Attribute::ColorAdd_B,
-                              Attribute::ColorAdd_W})
+    for (const Attribute a :
+         {Attribute::ColorSub_C, Attribute::ColorSub_M, Attribute::ColorSub_Y, Attribute::ColorAdd_R,
+          Attribute::ColorAdd_G, Attribute::ColorAdd_B, Attribute::ColorAdd_W})
         if (has_channel(mode, a)) return true;
     return false;
 }

@@ -49,8 +49,8 @@ Result<std::vector<int>> parse_sacn_universes(const std::string& text) {
     const auto dash = text.find('-');
     int first = 0, last = 0;
     const std::string_view t(text);
-    if (dash == std::string::npos ? !parse_int(t, first) : !parse_int(t.substr(0, dash), first) ||
-                                                               !parse_int(t.substr(dash + 1), last))
+    if (dash == std::string::npos ? !parse_int(t, first)
+                                  : !parse_int(t.substr(0, dash), first) || !parse_int(t.substr(dash + 1), last))
         return fail(prefix + "expected U or U-V, e.g. 1 or 1-4");
     if (dash == std::string::npos) last = first;
     for (const int u : {first, last})
@@ -74,10 +74,8 @@ std::vector<std::vector<std::uint8_t>> DmxReceiver::receive(Protocol protocol, s
                                                             Clock::time_point now) {
     ++stats_.datagrams;
     std::vector<std::vector<std::uint8_t>> replies;
-    if (protocol == Protocol::artnet)
-        on_artnet(datagram, from_ip, from_port, now, replies);
-    else
-        on_sacn(datagram, from_ip, from_port, now);
+    if (protocol == Protocol::artnet) on_artnet(datagram, from_ip, from_port, now, replies);
+    else on_sacn(datagram, from_ip, from_port, now);
     return replies;
 }
 
@@ -120,15 +118,12 @@ void DmxReceiver::on_artnet(std::span<const std::uint8_t> datagram, std::uint32_
             apply_artdmx(frame, now);
             continue;
         }
-        const auto same = std::ranges::find_if(pending_, [&](const PendingDmx& q) {
-            return q.ip == ip && q.universe == p.universe;
-        });
-        if (same != pending_.end())
-            *same = std::move(frame);  // only the latest frame before the sync counts
+        const auto same =
+            std::ranges::find_if(pending_, [&](const PendingDmx& q) { return q.ip == ip && q.universe == p.universe; });
+        if (same != pending_.end()) *same = std::move(frame);  // only the latest frame before the sync counts
         else if (pending_.size() < map_.artnet.size() * kMaxSourcesPerUniverse)  // as many as could be merged
             pending_.push_back(std::move(frame));
-        else
-            ++stats_.sources_refused;
+        else ++stats_.sources_refused;
     }
     if (!mapped) ++stats_.not_mapped;
 }
@@ -170,7 +165,8 @@ void DmxReceiver::on_sacn(std::span<const std::uint8_t> datagram, std::uint32_t 
     }
     const std::string cid = cid_text(data->cid);
     std::vector<Source>& list = sources_[data->universe];
-    const auto known = std::ranges::find_if(list, [&](const Source& s) { return s.protocol == Protocol::sacn && s.id == cid; });
+    const auto known =
+        std::ranges::find_if(list, [&](const Source& s) { return s.protocol == Protocol::sacn && s.id == cid; });
     if (known != list.end() && known->sequence) {
         // E1.31 6.7.2: a packet up to 19 behind the last one is late or duplicated; further back, the
         // source restarted.
@@ -208,7 +204,8 @@ void DmxReceiver::on_sacn(std::span<const std::uint8_t> datagram, std::uint32_t 
     remerge(data->universe, now);
 }
 
-DmxReceiver::Source* DmxReceiver::source(int universe, Protocol protocol, const std::string& id, Clock::time_point now) {
+DmxReceiver::Source* DmxReceiver::source(int universe, Protocol protocol, const std::string& id,
+                                         Clock::time_point now) {
     std::vector<Source>& list = sources_[universe];
     for (Source& s : list)
         if (s.protocol == protocol && s.id == id) return &s;
@@ -297,9 +294,9 @@ std::vector<std::vector<std::uint8_t>> DmxReceiver::poll_replies() const {
             for (std::size_t i = at; i < std::min(at + 4, ports.size()); ++i) {
                 info.universes.push_back(ports[i]->address.universe);
                 const auto list = sources_.find(ports[i]->universe);
-                info.receiving.push_back(list != sources_.end() && std::ranges::any_of(list->second, [](const Source& s) {
-                                             return s.protocol == Protocol::artnet;
-                                         }));
+                info.receiving.push_back(
+                    list != sources_.end() &&
+                    std::ranges::any_of(list->second, [](const Source& s) { return s.protocol == Protocol::artnet; }));
             }
             info.report = "#0001 [" + std::to_string(stats_.polls) + "] previs listening";
             replies.push_back(art_poll_reply(info));

@@ -50,9 +50,9 @@ std::string ip_text(std::uint32_t ip) {
 PortAddress artnet_address_of(int universe) { return PortAddress::of(static_cast<std::uint16_t>(universe - 1)); }
 
 std::map<int, std::array<std::uint8_t, kSlotsPerUniverse>> universe_frames(const Rig& rig,
-                                                                             std::span<const FixtureState> base,
-                                                                             std::span<const std::size_t> fixtures,
-                                                                             std::span<const ChaseLook> looks) {
+                                                                           std::span<const FixtureState> base,
+                                                                           std::span<const std::size_t> fixtures,
+                                                                           std::span<const ChaseLook> looks) {
     std::set<int> touched;
     for (const std::size_t i : fixtures) touched.insert(rig.fixtures[i].universe);
     // Every fixture of those universes, at its look where chosen, else at the show's.
@@ -69,8 +69,9 @@ std::map<int, std::array<std::uint8_t, kSlotsPerUniverse>> universe_frames(const
     for (const int u : touched) frames[u] = {};
     // The chosen fixtures' writes last: where footprints overlap, the chosen one is what is seen.
     std::vector<FootprintWrite> writes = chase_writes(rig, all, all_looks, kSlotsPerUniverse);
-    std::stable_partition(writes.begin(), writes.end(),
-                          [&](const FootprintWrite& w) { return std::ranges::find(fixtures, w.fixture) == fixtures.end(); });
+    std::stable_partition(writes.begin(), writes.end(), [&](const FootprintWrite& w) {
+        return std::ranges::find(fixtures, w.fixture) == fixtures.end();
+    });
     for (const FootprintWrite& w : writes)
         for (std::size_t k = 0; k < w.values.size(); ++k)
             frames[w.universe][static_cast<std::size_t>(w.slot - 1) + k] = static_cast<std::uint8_t>(w.values[k]);
@@ -79,7 +80,10 @@ std::map<int, std::array<std::uint8_t, kSlotsPerUniverse>> universe_frames(const
 
 DmxSender::DmxSender(const Rig& rig, std::span<const FixtureState> base, SenderStream stream,
                      DmxDestination destination, StreamExtras extras)
-    : rig_(rig), base_(base), stream_(std::move(stream)), destination_(std::move(destination)),
+    : rig_(rig),
+      base_(base),
+      stream_(std::move(stream)),
+      destination_(std::move(destination)),
       extras_(std::move(extras)) {}
 
 std::string DmxSender::header() const {
@@ -94,17 +98,14 @@ std::string DmxSender::header() const {
         universe_list += (universe_list.empty() ? "" : ", ") + std::to_string(u);
         if (destination_.protocol == Protocol::artnet)
             to += (to.empty() ? "" : ", ") + port_address_text(artnet_address_of(u));
-        else if (destination_.host.empty())
-            to += (to.empty() ? "" : ", ") + ip_text(sacn_multicast_group(u));
+        else if (destination_.host.empty()) to += (to.empty() ? "" : ", ") + ip_text(sacn_multicast_group(u));
     }
     const std::string port = std::to_string(port_of(destination_));
     if (destination_.protocol == Protocol::artnet)
         to = "port-address" + std::string(universes.size() == 1 ? " " : "es ") + to + " at " +
              (destination_.host.empty() ? "127.0.0.1" : destination_.host) + ":" + port;
-    else if (destination_.host.empty())
-        to += ":" + port + " (multicast on " + destination_.interface + ")";
-    else
-        to = destination_.host + ":" + port;
+    else if (destination_.host.empty()) to += ":" + port + " (multicast on " + destination_.interface + ")";
+    else to = destination_.host + ":" + port;
     const std::size_t n = stream_.fixtures.size();
     return stream_.name + ": " + std::to_string(n) + (n == 1 ? " fixture (" : " fixtures (") +
            format_fixture_numbers(numbers) + ") in universe" + (universes.size() == 1 ? " " : "s ") + universe_list +
@@ -148,12 +149,12 @@ Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::funct
         if (::sendto(fd.get(), packet.data(), packet.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to) ==
             static_cast<ssize_t>(packet.size()))
             ++stats.packets;
-        else
-            ++stats.failed;
+        else ++stats.failed;
     };
     const auto packet = [&](int universe, std::span<const std::uint8_t> slots, bool terminated) {
         if (destination_.protocol == Protocol::artnet)
-            return art_dmx(artnet_address_of(universe), static_cast<std::uint8_t>(1 + sequence[universe]++ % 255), slots);
+            return art_dmx(artnet_address_of(universe), static_cast<std::uint8_t>(1 + sequence[universe]++ % 255),
+                           slots);
         SacnData data;
         data.cid = cid;
         data.source_name = destination_.source_name;
@@ -166,10 +167,13 @@ Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::funct
     };
 
     const auto start = start_at.value_or(clock.now());
-    const auto end = stream_.duration_s > 0 ? start + std::chrono::duration_cast<Clock::duration>(
-                                                          std::chrono::duration<double>(stream_.duration_s))
-                                            : Clock::time_point::max();
-    const auto frame_time = [&](long n) { return start + std::chrono::nanoseconds(n * 1'000'000'000L / kDmxRefreshHz); };
+    const auto end =
+        stream_.duration_s > 0
+            ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stream_.duration_s))
+            : Clock::time_point::max();
+    const auto frame_time = [&](long n) {
+        return start + std::chrono::nanoseconds(n * 1'000'000'000L / kDmxRefreshHz);
+    };
     const auto frames_by = [&](Clock::time_point t) {
         const long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t - start).count();
         return (ns * kDmxRefreshHz + 999'999'999L) / 1'000'000'000L;

@@ -39,7 +39,8 @@ void put32(std::vector<std::uint8_t>& p, std::size_t at, std::uint32_t value) {
 // datagram's end (each of the three layers holds the rest of the packet).
 Result<void> check_pdu(std::span<const std::uint8_t> d, std::size_t at, const char* layer) {
     const std::uint16_t field = u16(d, at);
-    if ((field >> 12) != 0x7) return fail(std::string(layer) + ": flags 0x" + std::to_string(field >> 12) + " are not 0x7");
+    if ((field >> 12) != 0x7)
+        return fail(std::string(layer) + ": flags 0x" + std::to_string(field >> 12) + " are not 0x7");
     const std::size_t length = field & 0x0FFF;
     if (length != d.size() - at)
         return fail(std::string(layer) + ": length " + std::to_string(length) + " disagrees with the packet's " +
@@ -92,7 +93,8 @@ Result<SacnData> parse_sacn(std::span<const std::uint8_t> d) {
 }
 
 bool is_sacn_extended(std::span<const std::uint8_t> d) {
-    return d.size() >= 22 && std::equal(kAcnId.begin(), kAcnId.end(), d.begin() + 4) && u32(d, 18) == kVectorRootExtended;
+    return d.size() >= 22 && std::equal(kAcnId.begin(), kAcnId.end(), d.begin() + 4) &&
+           u32(d, 18) == kVectorRootExtended;
 }
 
 std::uint32_t sacn_multicast_group(int universe) {

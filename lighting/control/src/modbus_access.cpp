@@ -14,8 +14,7 @@ bool Ipv4Network::contains(std::uint32_t peer) const {
 
 Result<std::uint32_t> parse_ipv4_address(const std::string& text) {
     in_addr addr{};
-    if (::inet_pton(AF_INET, text.c_str(), &addr) != 1)
-        return fail("\"" + text + "\" is not an IPv4 address");
+    if (::inet_pton(AF_INET, text.c_str(), &addr) != 1) return fail("\"" + text + "\" is not an IPv4 address");
     return ntohl(addr.s_addr);
 }
 

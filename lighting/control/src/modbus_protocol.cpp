@@ -27,8 +27,7 @@ void put16(std::vector<std::uint8_t>& out, std::uint32_t v) {
 }
 
 // The reply frame around `pdu`: the request's transaction and unit id, protocol 0.
-std::vector<std::uint8_t> frame_reply(std::span<const std::uint8_t> request,
-                                      const std::vector<std::uint8_t>& pdu) {
+std::vector<std::uint8_t> frame_reply(std::span<const std::uint8_t> request, const std::vector<std::uint8_t>& pdu) {
     std::vector<std::uint8_t> out{request[0], request[1], 0, 0};
     put16(out, pdu.size() + 1);
     out.push_back(request[6]);
@@ -55,8 +54,8 @@ FrameScan scan_frame(std::span<const std::uint8_t> stream) {
     return {FrameScan::complete, 6 + length};
 }
 
-Handled handle(std::span<const std::uint8_t> frame, std::span<Universe> universes,
-               const Status& status, std::chrono::steady_clock::time_point now) {
+Handled handle(std::span<const std::uint8_t> frame, std::span<Universe> universes, const Status& status,
+               std::chrono::steady_clock::time_point now) {
     Handled h;
     const FrameScan scan = scan_frame(frame);
     if (scan.kind != FrameScan::complete || scan.size != frame.size()) {
@@ -70,8 +69,7 @@ Handled handle(std::span<const std::uint8_t> frame, std::span<Universe> universe
     std::vector<std::uint8_t> out;
     auto refuse = [&](Exception e) {
         h.exception = e;
-        h.reply = frame_reply(frame, {static_cast<std::uint8_t>(function | 0x80),
-                                      static_cast<std::uint8_t>(e)});
+        h.reply = frame_reply(frame, {static_cast<std::uint8_t>(function | 0x80), static_cast<std::uint8_t>(e)});
         return h;
     };
     auto reply = [&](std::vector<std::uint8_t> body) {
@@ -104,75 +102,71 @@ Handled handle(std::span<const std::uint8_t> frame, std::span<Universe> universe
     };
 
     switch (function) {
-    case 3:    // read holding registers
-    case 4: {  // read input registers
-        if (pdu.size() != 5) return lies();
-        const std::size_t first = be16(pdu, 1), count = be16(pdu, 3);
-        if (count < 1 || count > 125) return refuse(Exception::illegal_value);
-        if (function == 3) {
-            if (first + count > map.registers()) return refuse(Exception::illegal_address);
-            return reply(read_block(first, count, [&](std::size_t r) { return map.read(r); }));
+        case 3:    // read holding registers
+        case 4: {  // read input registers
+            if (pdu.size() != 5) return lies();
+            const std::size_t first = be16(pdu, 1), count = be16(pdu, 3);
+            if (count < 1 || count > 125) return refuse(Exception::illegal_value);
+            if (function == 3) {
+                if (first + count > map.registers()) return refuse(Exception::illegal_address);
+                return reply(read_block(first, count, [&](std::size_t r) { return map.read(r); }));
+            }
+            if (first + count > kStatusRegisters) return refuse(Exception::illegal_address);
+            const std::array<std::uint32_t, kStatusRegisters> regs{
+                status.frames_rendered, status.last_frame_us,      status.clients, status.requests, status.refused,
+                status.last_snapshot,   status.snapshots_coalesced};
+            return reply(read_block(first, count, [&](std::size_t r) { return regs[r]; }));
         }
-        if (first + count > kStatusRegisters) return refuse(Exception::illegal_address);
-        const std::array<std::uint32_t, kStatusRegisters> regs{
-            status.frames_rendered, status.last_frame_us, status.clients,
-            status.requests,        status.refused,       status.last_snapshot,
-            status.snapshots_coalesced};
-        return reply(read_block(first, count, [&](std::size_t r) { return regs[r]; }));
-    }
-    case 5: {  // write single coil
-        if (pdu.size() != 5) return lies();
-        const std::size_t coil = be16(pdu, 1);
-        const std::uint16_t value = be16(pdu, 3);
-        if (value != 0xFF00 && value != 0x0000) return refuse(Exception::illegal_value);
-        if (coil >= kCoilCount) return refuse(Exception::illegal_address);
-        if (value == 0xFF00) ++h.presses[coil];
-        return reply({pdu.begin(), pdu.end()});
-    }
-    case 6: {  // write single register
-        if (pdu.size() != 5) return lies();
-        const std::size_t reg = be16(pdu, 1);
-        if (reg >= map.registers()) return refuse(Exception::illegal_address);
-        if (!values_ok(pdu.subspan(3, 2))) return refuse(Exception::illegal_value);
-        write_block(reg, pdu.subspan(3, 2));
-        return reply({pdu.begin(), pdu.end()});
-    }
-    case 15: {  // write multiple coils
-        if (pdu.size() < 6 || pdu.size() != 6 + std::size_t{pdu[5]}) return lies();
-        const std::size_t first = be16(pdu, 1), count = be16(pdu, 3);
-        if (count < 1 || count > 0x7B0 || pdu[5] != (count + 7) / 8)
-            return refuse(Exception::illegal_value);
-        if (first + count > kCoilCount) return refuse(Exception::illegal_address);
-        for (std::size_t i = 0; i < count; ++i)
-            if (pdu[6 + i / 8] >> (i % 8) & 1) ++h.presses[first + i];
-        return reply({pdu.begin(), pdu.begin() + 5});
-    }
-    case 16: {  // write multiple registers
-        if (pdu.size() < 6 || pdu.size() != 6 + std::size_t{pdu[5]}) return lies();
-        const std::size_t first = be16(pdu, 1), count = be16(pdu, 3);
-        if (count < 1 || count > 123 || pdu[5] != count * 2) return refuse(Exception::illegal_value);
-        if (first + count > map.registers()) return refuse(Exception::illegal_address);
-        const auto values = pdu.subspan(6);
-        if (!values_ok(values)) return refuse(Exception::illegal_value);
-        write_block(first, values);
-        return reply({pdu.begin(), pdu.begin() + 5});
-    }
-    case 23: {  // read/write multiple registers: the write happens first
-        if (pdu.size() < 10 || pdu.size() != 10 + std::size_t{pdu[9]}) return lies();
-        const std::size_t read_first = be16(pdu, 1), read_count = be16(pdu, 3);
-        const std::size_t write_first = be16(pdu, 5), write_count = be16(pdu, 7);
-        if (read_count < 1 || read_count > 125 || write_count < 1 || write_count > 121 ||
-            pdu[9] != write_count * 2)
-            return refuse(Exception::illegal_value);
-        if (read_first + read_count > map.registers() || write_first + write_count > map.registers())
-            return refuse(Exception::illegal_address);
-        const auto values = pdu.subspan(10);
-        if (!values_ok(values)) return refuse(Exception::illegal_value);
-        write_block(write_first, values);
-        return reply(read_block(read_first, read_count, [&](std::size_t r) { return map.read(r); }));
-    }
-    default:
-        return refuse(Exception::illegal_function);
+        case 5: {  // write single coil
+            if (pdu.size() != 5) return lies();
+            const std::size_t coil = be16(pdu, 1);
+            const std::uint16_t value = be16(pdu, 3);
+            if (value != 0xFF00 && value != 0x0000) return refuse(Exception::illegal_value);
+            if (coil >= kCoilCount) return refuse(Exception::illegal_address);
+            if (value == 0xFF00) ++h.presses[coil];
+            return reply({pdu.begin(), pdu.end()});
+        }
+        case 6: {  // write single register
+            if (pdu.size() != 5) return lies();
+            const std::size_t reg = be16(pdu, 1);
+            if (reg >= map.registers()) return refuse(Exception::illegal_address);
+            if (!values_ok(pdu.subspan(3, 2))) return refuse(Exception::illegal_value);
+            write_block(reg, pdu.subspan(3, 2));
+            return reply({pdu.begin(), pdu.end()});
+        }
+        case 15: {  // write multiple coils
+            if (pdu.size() < 6 || pdu.size() != 6 + std::size_t{pdu[5]}) return lies();
+            const std::size_t first = be16(pdu, 1), count = be16(pdu, 3);
+            if (count < 1 || count > 0x7B0 || pdu[5] != (count + 7) / 8) return refuse(Exception::illegal_value);
+            if (first + count > kCoilCount) return refuse(Exception::illegal_address);
+            for (std::size_t i = 0; i < count; ++i)
+                if (pdu[6 + i / 8] >> (i % 8) & 1) ++h.presses[first + i];
+            return reply({pdu.begin(), pdu.begin() + 5});
+        }
+        case 16: {  // write multiple registers
+            if (pdu.size() < 6 || pdu.size() != 6 + std::size_t{pdu[5]}) return lies();
+            const std::size_t first = be16(pdu, 1), count = be16(pdu, 3);
+            if (count < 1 || count > 123 || pdu[5] != count * 2) return refuse(Exception::illegal_value);
+            if (first + count > map.registers()) return refuse(Exception::illegal_address);
+            const auto values = pdu.subspan(6);
+            if (!values_ok(values)) return refuse(Exception::illegal_value);
+            write_block(first, values);
+            return reply({pdu.begin(), pdu.begin() + 5});
+        }
+        case 23: {  // read/write multiple registers: the write happens first
+            if (pdu.size() < 10 || pdu.size() != 10 + std::size_t{pdu[9]}) return lies();
+            const std::size_t read_first = be16(pdu, 1), read_count = be16(pdu, 3);
+            const std::size_t write_first = be16(pdu, 5), write_count = be16(pdu, 7);
+            if (read_count < 1 || read_count > 125 || write_count < 1 || write_count > 121 || pdu[9] != write_count * 2)
+                return refuse(Exception::illegal_value);
+            if (read_first + read_count > map.registers() || write_first + write_count > map.registers())
+                return refuse(Exception::illegal_address);
+            const auto values = pdu.subspan(10);
+            if (!values_ok(values)) return refuse(Exception::illegal_value);
+            write_block(write_first, values);
+            return reply(read_block(read_first, read_count, [&](std::size_t r) { return map.read(r); }));
+        }
+        default: return refuse(Exception::illegal_function);
     }
 }
 

@@ -39,7 +39,11 @@ SenderClock SenderClock::steady() {
 }
 
 Sender::Sender(const Rig& rig, SenderStream stream, std::string host, int port, StreamExtras extras)
-    : rig_(rig), stream_(std::move(stream)), extras_(std::move(extras)), host_(std::move(host)), port_(port),
+    : rig_(rig),
+      stream_(std::move(stream)),
+      extras_(std::move(extras)),
+      host_(std::move(host)),
+      port_(port),
       where_(host_ + ":" + std::to_string(port_)) {}
 
 std::string Sender::header() const {
@@ -61,10 +65,10 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
                         std::optional<SenderClock::Clock::time_point> start_at) const {
     using Clock = SenderClock::Clock;
     const auto start = start_at.value_or(clock.now());
-    const auto end = stream_.duration_s > 0
-                         ? start + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(stream_.duration_s))
-                         : Clock::time_point::max();
+    const auto end =
+        stream_.duration_s > 0
+            ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stream_.duration_s))
+            : Clock::time_point::max();
     const auto frame_time = [&](long n) {
         return start + std::chrono::nanoseconds(n * 1'000'000'000L / kDmxRefreshHz);
     };
@@ -130,9 +134,9 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
             if (const auto kind = refusal_of(sent.error().message)) {
                 on_answer();
                 if (stats.refused[*kind]++ == 0)
-                    out.problem((k < footprints ? "fixture " + std::to_string(rig_.fixtures[w.fixture].number)
-                                                : "universe " + std::to_string(w.universe) + " slot " +
-                                                      std::to_string(w.slot)) +
+                    out.problem((k < footprints
+                                     ? "fixture " + std::to_string(rig_.fixtures[w.fixture].number)
+                                     : "universe " + std::to_string(w.universe) + " slot " + std::to_string(w.slot)) +
                                 " refused: " + sent.error().message);
                 continue;
             }
@@ -152,8 +156,7 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
 
 std::string Sender::summary(const SenderStats& stats) const {
     std::string text = stream_.name + " stopped: " + std::to_string(stats.frames) + " frames, " +
-                       std::to_string(stats.requests) + " requests, " + std::to_string(stats.refusals()) +
-                       " refused (";
+                       std::to_string(stats.requests) + " requests, " + std::to_string(stats.refusals()) + " refused (";
     for (std::size_t i = 0; i < kRefusalKinds; ++i) {
         if (i + 1 == kRefusalKinds && stats.refused[i] == 0) break;  // other exceptions only where there were any
         text += (i > 0 ? ", " : "") + std::to_string(stats.refused[i]) + " " + kRefusalNames[i];

@@ -51,10 +51,10 @@ using Clock = std::chrono::steady_clock;
 
 struct Connection {
     Fd fd;
-    std::string peer;               // "A.B.C.D:PORT"
-    Clock::time_point last_request; // its last complete request (or its accept): how idle it is
-    std::vector<std::uint8_t> in;   // bytes of a frame not yet complete
-    std::vector<std::uint8_t> out;  // reply bytes the peer has not taken yet
+    std::string peer;                // "A.B.C.D:PORT"
+    Clock::time_point last_request;  // its last complete request (or its accept): how idle it is
+    std::vector<std::uint8_t> in;    // bytes of a frame not yet complete
+    std::vector<std::uint8_t> out;   // reply bytes the peer has not taken yet
 };
 
 // A peer that does not read its replies is dropped rather than buffered without bound.
@@ -63,9 +63,7 @@ constexpr std::size_t kMaxPending = 64 * 1024;
 // The descriptor kept in reserve for shedding a connection when the process has no other.
 Fd open_spare() { return Fd(::open("/dev/null", O_RDONLY | O_CLOEXEC)); }
 
-bool out_of_descriptors(int error) {
-    return error == EMFILE || error == ENFILE || error == ENOBUFS || error == ENOMEM;
-}
+bool out_of_descriptors(int error) { return error == EMFILE || error == ENFILE || error == ENOBUFS || error == ENOMEM; }
 
 // poll()'s timeout until `due`, rounded up so that it never wakes before; -1: nothing is due.
 int poll_timeout(std::optional<Clock::time_point> due, Clock::time_point now) {
@@ -81,7 +79,7 @@ struct Server::Impl {
     std::unique_ptr<modbus_t, ModbusFree> ctx;  // owns the listening socket's parameters
     Fd listener;
     Fd wake_read, wake_write;
-    Fd spare;                        // see shed_one()
+    Fd spare;                                  // see shed_one()
     Clock::time_point listener_rests_until{};  // see kAcceptBackoff
     int port = 0;
 
@@ -122,20 +120,18 @@ Result<std::pair<std::string, int>> parse_endpoint(const std::string& text) {
     return std::pair{host, port};
 }
 
-Result<ServerOptions> server_options(const std::string& listen, std::span<const std::string> allow,
-                                     int universes, double idle_timeout_s) {
+Result<ServerOptions> server_options(const std::string& listen, std::span<const std::string> allow, int universes,
+                                     double idle_timeout_s) {
     const auto endpoint = parse_endpoint(listen);
     if (!endpoint) return fail("--listen: " + endpoint.error().message);
-    if (universes < 1 || universes > 128)
-        return fail("--universes: " + std::to_string(universes) + " is not 1..128");
+    if (universes < 1 || universes > 128) return fail("--universes: " + std::to_string(universes) + " is not 1..128");
     if (!(idle_timeout_s >= 1.0 && idle_timeout_s <= 3600.0))  // NaN too
         return fail("--idle-timeout: " + number_text(idle_timeout_s) + " is not 1..3600 (seconds)");
     ServerOptions options;
     options.host = endpoint->first;
     options.port = endpoint->second;
     options.universes = universes;
-    options.idle_timeout =
-        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(idle_timeout_s));
+    options.idle_timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(idle_timeout_s));
     for (const std::string& text : allow) {
         const auto network = parse_ipv4_network(text);
         if (!network) return fail("--allow: " + network.error().message);
@@ -152,8 +148,7 @@ Result<std::unique_ptr<Server>> Server::start(ServerOptions options) {
         return fail("idle timeout: " + number_text(std::chrono::duration<double>(options.idle_timeout).count()) +
                     " s is not above 0 and at most 24 h");
     in_addr addr{};
-    if (::inet_pton(AF_INET, options.host.c_str(), &addr) != 1)
-        return fail(where + ": host is not an IPv4 address");
+    if (::inet_pton(AF_INET, options.host.c_str(), &addr) != 1) return fail(where + ": host is not an IPv4 address");
     auto impl = std::make_unique<Impl>();
     impl->ctx.reset(modbus_new_tcp(options.host.c_str(), options.port));
     if (!impl->ctx) return fail(where + ": " + modbus_strerror(errno));
@@ -290,9 +285,9 @@ bool Server::Impl::accept_all(std::list<Connection>& connections, Clock::time_po
         if (fd.get() < 0) {
             if (!out_of_descriptors(errno)) return changed;  // EAGAIN: no more waiting, or a transient error
             switch (shed_one()) {
-            case Shed::one: continue;
-            case Shed::none_waiting: return changed;
-            case Shed::failed: break;
+                case Shed::one: continue;
+                case Shed::none_waiting: return changed;
+                case Shed::failed: break;
             }
             listener_rests_until = now + kAcceptBackoff;
             count(&ServerStats::accept_backoffs);
@@ -343,8 +338,8 @@ bool Server::Impl::make_room(std::list<Connection>& connections, Clock::time_poi
 }
 
 bool Server::Impl::close_idle(std::list<Connection>& connections, Clock::time_point now) {
-    const auto closed = std::erase_if(
-        connections, [&](const Connection& c) { return now - c.last_request >= options.idle_timeout; });
+    const auto closed =
+        std::erase_if(connections, [&](const Connection& c) { return now - c.last_request >= options.idle_timeout; });
     if (closed > 0) count(&ServerStats::idle_closed, closed);
     return closed > 0;
 }
@@ -377,10 +372,10 @@ bool Server::Impl::serve(Connection& c, Clock::time_point now) {
             if (!handled.malformed) {
                 ++stats.requests;
                 switch (handled.exception) {
-                case Exception::illegal_function: ++stats.refused_function; break;
-                case Exception::illegal_address: ++stats.refused_address; break;
-                case Exception::illegal_value: ++stats.refused_value; break;
-                case Exception::none: break;
+                    case Exception::illegal_function: ++stats.refused_function; break;
+                    case Exception::illegal_address: ++stats.refused_address; break;
+                    case Exception::illegal_value: ++stats.refused_value; break;
+                    case Exception::none: break;
                 }
                 for (int coil = 0; coil < kCoilCount; ++coil)
                     for (int k = 0; k < handled.presses[coil]; ++k) {

@@ -124,9 +124,10 @@ Result<std::unique_ptr<NetInput>> NetInput::start(NetInputOptions options) {
     const unsigned ifindex = interface_index(address);
     if (ifindex == 0) return fail("--dmx-interface: no interface has the address " + options.interface);
     const std::uint32_t host = ntohl(address.s_addr);
-    auto impl = std::make_unique<Impl>(
-        options, std::array<std::uint8_t, 4>{static_cast<std::uint8_t>(host >> 24), static_cast<std::uint8_t>(host >> 16),
-                                             static_cast<std::uint8_t>(host >> 8), static_cast<std::uint8_t>(host)});
+    auto impl = std::make_unique<Impl>(options, std::array<std::uint8_t, 4>{static_cast<std::uint8_t>(host >> 24),
+                                                                            static_cast<std::uint8_t>(host >> 16),
+                                                                            static_cast<std::uint8_t>(host >> 8),
+                                                                            static_cast<std::uint8_t>(host)});
     impl->ifindex = ifindex;
     if (!options.map.artnet.empty()) {
         auto s = open_socket("Art-Net", options.artnet_port);

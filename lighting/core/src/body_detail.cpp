@@ -14,8 +14,7 @@ int circle_segments(float radius_px) {
     return kCircleSegments.back();
 }
 
-float projected_radius_px(const glm::mat4& view_projection, float viewport_height_px, glm::vec3 centre,
-                          float radius) {
+float projected_radius_px(const glm::mat4& view_projection, float viewport_height_px, glm::vec3 centre, float radius) {
     const glm::vec4 row_y{view_projection[0][1], view_projection[1][1], view_projection[2][1], view_projection[3][1]};
     const glm::vec4 row_w{view_projection[0][3], view_projection[1][3], view_projection[2][3], view_projection[3][3]};
     const float w = glm::dot(row_w, glm::vec4(centre, 1.0f));  // the distance along the view axis

@@ -74,8 +74,8 @@ Result<Command> parse_patch(std::span<const std::string_view> args) {
         const std::string_view value = args[i + 1];
         if (key == "at") {
             const std::size_t dot = value.find('.');
-            const auto universe = dot == std::string_view::npos ? std::nullopt
-                                                                : whole_number(value.substr(0, dot), 1, kMaxUniverse);
+            const auto universe =
+                dot == std::string_view::npos ? std::nullopt : whole_number(value.substr(0, dot), 1, kMaxUniverse);
             const auto address = dot == std::string_view::npos
                                      ? std::nullopt
                                      : whole_number(value.substr(dot + 1), 1, kSlotsPerUniverse);
@@ -102,8 +102,8 @@ Result<Command> parse_hang(std::span<const std::string_view> args) {
     for (std::size_t k = 0; k < 2; ++k) {
         const auto p = point(args[k]);
         if (!p)
-            return fail("hang: expected a point X,Y,Z within " + std::to_string(int(kMaxCoordinate)) +
-                        " m, got " + quoted(args[k]));
+            return fail("hang: expected a point X,Y,Z within " + std::to_string(int(kMaxCoordinate)) + " m, got " +
+                        quoted(args[k]));
         (k == 0 ? hang.from : hang.to) = *p;
     }
     return hang;

@@ -40,28 +40,42 @@ float unit(float x) { return std::clamp(x, 0.0f, 1.0f); }
 
 // The colour parts that only exist as inputs to FixtureState::color.
 struct ColorParts {
-    bool any = false;      // the mode has a colour channel: `color` is recomposed
-    bool additive = false; // the mode has a ColorAdd channel
+    bool any = false;       // the mode has a colour channel: `color` is recomposed
+    bool additive = false;  // the mode has a ColorAdd channel
     glm::vec3 cmy{0.0f};
-    glm::vec3 rgb{0.0f};   // with ColorAdd channels, a missing or unset emitter is dark
-    float white = 0.0f;    // a white emitter (ColorAdd_W): adds to each of R, G and B
+    glm::vec3 rgb{0.0f};  // with ColorAdd channels, a missing or unset emitter is dark
+    float white = 0.0f;   // a white emitter (ColorAdd_W): adds to each of R, G and B
     float cto = 0.0f;
 };
 
 bool is_gobo_wheel(Attribute a) { return a == Attribute::Gobo1 || a == Attribute::Gobo2; }
 
-void apply(const FixtureType& type, Attribute attribute, const DmxRange& r, std::uint32_t value,
-           FixtureState& s, ColorParts& color) {
+void apply(const FixtureType& type, Attribute attribute, const DmxRange& r, std::uint32_t value, FixtureState& s,
+           ColorParts& color) {
     const float v = interpolate(r, value);
     const bool lin = r.kind == RangeKind::linear;
     switch (attribute) {
-        case Attribute::Pan: if (lin) s.pan_deg = v; break;
-        case Attribute::Tilt: if (lin) s.tilt_deg = v; break;
-        case Attribute::Zoom: if (lin) s.zoom_deg = v; break;
-        case Attribute::Dimmer: if (lin) s.dimmer = apply_curve(type.dimmer_curve, v); break;
-        case Attribute::Focus1: if (lin) s.focus = v; break;
-        case Attribute::Iris: if (lin) s.iris = v; break;
-        case Attribute::Frost1: if (lin) s.frost = v; break;
+        case Attribute::Pan:
+            if (lin) s.pan_deg = v;
+            break;
+        case Attribute::Tilt:
+            if (lin) s.tilt_deg = v;
+            break;
+        case Attribute::Zoom:
+            if (lin) s.zoom_deg = v;
+            break;
+        case Attribute::Dimmer:
+            if (lin) s.dimmer = apply_curve(type.dimmer_curve, v);
+            break;
+        case Attribute::Focus1:
+            if (lin) s.focus = v;
+            break;
+        case Attribute::Iris:
+            if (lin) s.iris = v;
+            break;
+        case Attribute::Frost1:
+            if (lin) s.frost = v;
+            break;
 
         case Attribute::Gobo1:
         case Attribute::Gobo2: {
@@ -91,7 +105,9 @@ void apply(const FixtureType& type, Attribute attribute, const DmxRange& r, std:
             break;
         }
 
-        case Attribute::Prism1: if (r.kind == RangeKind::slot) s.prism_slot = r.slot; break;
+        case Attribute::Prism1:
+            if (r.kind == RangeKind::slot) s.prism_slot = r.slot;
+            break;
         case Attribute::Prism1PosRotate:
             if (lin) {
                 s.prism_rotation_deg = v;
@@ -101,15 +117,33 @@ void apply(const FixtureType& type, Attribute attribute, const DmxRange& r, std:
             }
             break;
 
-        case Attribute::Color1: if (r.kind == RangeKind::slot) s.color_slot = r.slot; break;
-        case Attribute::ColorSub_C: if (lin) color.cmy.x = unit(v); break;
-        case Attribute::ColorSub_M: if (lin) color.cmy.y = unit(v); break;
-        case Attribute::ColorSub_Y: if (lin) color.cmy.z = unit(v); break;
-        case Attribute::ColorAdd_R: if (lin) color.rgb.x = unit(v); break;
-        case Attribute::ColorAdd_G: if (lin) color.rgb.y = unit(v); break;
-        case Attribute::ColorAdd_B: if (lin) color.rgb.z = unit(v); break;
-        case Attribute::ColorAdd_W: if (lin) color.white = unit(v); break;
-        case Attribute::CTO: if (lin) color.cto = unit(v); break;
+        case Attribute::Color1:
+            if (r.kind == RangeKind::slot) s.color_slot = r.slot;
+            break;
+        case Attribute::ColorSub_C:
+            if (lin) color.cmy.x = unit(v);
+            break;
+        case Attribute::ColorSub_M:
+            if (lin) color.cmy.y = unit(v);
+            break;
+        case Attribute::ColorSub_Y:
+            if (lin) color.cmy.z = unit(v);
+            break;
+        case Attribute::ColorAdd_R:
+            if (lin) color.rgb.x = unit(v);
+            break;
+        case Attribute::ColorAdd_G:
+            if (lin) color.rgb.y = unit(v);
+            break;
+        case Attribute::ColorAdd_B:
+            if (lin) color.rgb.z = unit(v);
+            break;
+        case Attribute::ColorAdd_W:
+            if (lin) color.white = unit(v);
+            break;
+        case Attribute::CTO:
+            if (lin) color.cto = unit(v);
+            break;
 
         case Attribute::Shutter1:
             if (r.kind == RangeKind::open) {
@@ -124,8 +158,12 @@ void apply(const FixtureType& type, Attribute attribute, const DmxRange& r, std:
             }
             break;
 
-        case Attribute::Haze1: if (lin) s.haze_output = unit(v); break;
-        case Attribute::Fan1: if (lin) s.fan = unit(v); break;
+        case Attribute::Haze1:
+            if (lin) s.haze_output = unit(v);
+            break;
+        case Attribute::Fan1:
+            if (lin) s.fan = unit(v);
+            break;
     }
 }
 
@@ -267,8 +305,8 @@ std::uint32_t channel_value(const DmxChannel& channel, std::span<const std::uint
     return coarse * 256u + footprint[std::size_t(*channel.fine)];
 }
 
-FixtureState decode(const FixtureType& type, const DmxMode& mode,
-                    std::span<const std::uint8_t> footprint, const FixtureState& defaults) {
+FixtureState decode(const FixtureType& type, const DmxMode& mode, std::span<const std::uint8_t> footprint,
+                    const FixtureState& defaults) {
     FixtureState s = defaults;
     ColorParts color;
     for (const DmxChannel& c : mode.channels) note_color_channel(c.attribute, color);
@@ -283,13 +321,11 @@ FixtureState decode(const FixtureType& type, const DmxMode& mode,
     }
     if (color.any) {
         glm::vec3 wheel{1.0f};
-        if (type.color_wheel && s.color_slot >= 0 &&
-            std::size_t(s.color_slot) < type.color_wheel->slots.size())
+        if (type.color_wheel && s.color_slot >= 0 && std::size_t(s.color_slot) < type.color_wheel->slots.size())
             wheel = type.color_wheel->slots[std::size_t(s.color_slot)].color;
         // White light adds to every primary; full white is the type's output whichever
         // emitters make it, so the sum stays a filter of at most 1.
-        const glm::vec3 rgb =
-            color.additive ? glm::min(color.rgb + color.white, glm::vec3(1.0f)) : glm::vec3(1.0f);
+        const glm::vec3 rgb = color.additive ? glm::min(color.rgb + color.white, glm::vec3(1.0f)) : glm::vec3(1.0f);
         s.color = wheel * (glm::vec3(1.0f) - color.cmy) * rgb * cto_filter(color.cto);
     }
     return s;

@@ -104,9 +104,10 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
     s.candela = beam_candela(type.luminous_flux_lm, s.beam_angle_deg);
     // A type that throws no light is dark at any dimmer (a hazer, whose home state has the
     // dimmer at full for want of a Dimmer channel).
-    s.intensity = type.luminous_flux_lm > 0.0f ? std::clamp(state.dimmer, 0.0f, 1.0f) *
-                                                     shutter_transmission(state.shutter, state.strobe_hz, time_s, exposure_s)
-                                               : 0.0f;
+    s.intensity = type.luminous_flux_lm > 0.0f
+                      ? std::clamp(state.dimmer, 0.0f, 1.0f) *
+                            shutter_transmission(state.shutter, state.strobe_hz, time_s, exposure_s)
+                      : 0.0f;
 
     const WheelSlot* g1 = selected_slot(type, Param::Gobo1, state);
     s.gobo = g1 && !g1->gobo.empty() ? g1->gobo : "open";

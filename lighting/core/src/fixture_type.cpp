@@ -48,9 +48,7 @@ static_assert(static_cast<std::size_t>(Attribute::Fan1) + 1 == kAttributeNames.s
 
 }  // namespace
 
-std::string_view attribute_name(Attribute a) {
-    return kAttributeNames[static_cast<std::size_t>(a)].second;
-}
+std::string_view attribute_name(Attribute a) { return kAttributeNames[static_cast<std::size_t>(a)].second; }
 
 std::optional<Attribute> parse_attribute(std::string_view name) {
     for (const auto& [attribute, spelled] : kAttributeNames)

@@ -97,8 +97,7 @@ Mesh make_sphere(float radius, int segments, int rings) {
         const float theta = kPi * float(r) / float(rings);  // from +Z down to -Z
         for (int s = 0; s <= segments; ++s) {
             const float phi = 2.0f * kPi * float(s) / float(segments);
-            const glm::vec3 n{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                              std::cos(theta)};
+            const glm::vec3 n{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
             m.vertices.push_back({radius * n, n});
         }
     }

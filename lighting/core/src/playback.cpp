@@ -185,7 +185,7 @@ void for_each_param(ParamSet set, F&& f) {
 // A transition of the evaluated window, with everything that does not depend on the fixture.
 struct Stepper {
     const Transition* transition = nullptr;
-    std::optional<std::size_t> slot;  // its cue's entry among the window's looks; nullopt: a release
+    std::optional<std::size_t> slot;                   // its cue's entry among the window's looks; nullopt: a release
     std::array<std::array<Step, 2>, kGroups> steps{};  // [group][moved in black]
 };
 

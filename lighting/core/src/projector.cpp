@@ -13,8 +13,7 @@ namespace {
 
 // In double precision: the matrices are composed from several rotations and a translation of a
 // few metres, and float rounding would show in the gobo coordinates at the 1e-5 level.
-glm::dmat4 head_transform_d(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg,
-                            float tilt_deg) {
+glm::dmat4 head_transform_d(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg, float tilt_deg) {
     glm::dmat4 m(1.0);
     m = glm::translate(m, glm::dvec3(position));
     m = glm::rotate(m, glm::radians(double(mounting_deg.z)), glm::dvec3(0, 0, 1));
@@ -26,8 +25,7 @@ glm::dmat4 head_transform_d(const glm::vec3& position, const glm::vec3& mounting
 
 }  // namespace
 
-glm::mat4 head_transform(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg,
-                         float tilt_deg) {
+glm::mat4 head_transform(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg, float tilt_deg) {
     return glm::mat4(head_transform_d(position, mounting_deg, pan_deg, tilt_deg));
 }
 
@@ -36,8 +34,7 @@ ClipRange clip_range(const glm::vec3& eye, const glm::vec3& forward, const Aabb&
     float nearest = std::numeric_limits<float>::max();
     float farthest = std::numeric_limits<float>::lowest();
     for (int i = 0; i < 8; ++i) {
-        glm::vec3 corner{(i & 1) ? bounds.max.x : bounds.min.x,
-                         (i & 2) ? bounds.max.y : bounds.min.y,
+        glm::vec3 corner{(i & 1) ? bounds.max.x : bounds.min.x, (i & 2) ? bounds.max.y : bounds.min.y,
                          (i & 4) ? bounds.max.z : bounds.min.z};
         float depth = glm::dot(corner - eye, forward);
         nearest = std::min(nearest, depth);
@@ -52,8 +49,7 @@ ClipRange clip_range(const glm::vec3& eye, const glm::vec3& forward, const Aabb&
 Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds) {
     assert(spot.beam_angle_deg > 0.0f && spot.beam_angle_deg < 180.0f);
     assert(aspect > 0.0f);
-    const glm::dmat4 head =
-        head_transform_d(spot.position, spot.mounting_deg, spot.pan_deg, spot.tilt_deg);
+    const glm::dmat4 head = head_transform_d(spot.position, spot.mounting_deg, spot.pan_deg, spot.tilt_deg);
     Projector p;
     p.position = glm::vec3(head[3]);
     p.direction = glm::vec3(-glm::normalize(glm::dvec3(head[2])));

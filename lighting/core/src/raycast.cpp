@@ -62,9 +62,9 @@ std::optional<RayHit> raycast(const Venue& venue, const Ray& ray) {
         const Ray local{glm::vec3(inverse * glm::vec4(ray.origin, 1.0f)),
                         glm::vec3(inverse * glm::vec4(ray.direction, 0.0f))};
         for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-            const auto t = ray_triangle(local, mesh.vertices[mesh.indices[i]].position,
-                                        mesh.vertices[mesh.indices[i + 1]].position,
-                                        mesh.vertices[mesh.indices[i + 2]].position);
+            const auto t =
+                ray_triangle(local, mesh.vertices[mesh.indices[i]].position,
+                             mesh.vertices[mesh.indices[i + 1]].position, mesh.vertices[mesh.indices[i + 2]].position);
             if (t && (!best || *t < best->distance)) best = RayHit{*t, ray.origin + *t * ray.direction, o};
         }
     }

@@ -41,8 +41,7 @@ Result<void> validate_patch(const Rig& rig) {
                         " (modes: " + mode_list(type) + ")");
         if (f.universe < 1) return fail(me + "universe " + std::to_string(f.universe) + " is below 1");
         if (f.address < 1 || f.address > kSlotsPerUniverse)
-            return fail(me + "address " + std::to_string(f.address) + " is outside " +
-                        slots(1, kSlotsPerUniverse));
+            return fail(me + "address " + std::to_string(f.address) + " is outside " + slots(1, kSlotsPerUniverse));
         const int last = f.address + mode->footprint - 1;
         if (last > kSlotsPerUniverse)
             return fail(me + "footprint " + slots(f.address, last) + " ends past slot " +

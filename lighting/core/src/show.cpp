@@ -36,8 +36,7 @@ std::vector<Spot> frame_spots(const Show& show, std::span<const FixtureState> st
     const GoboLookup lookup = [&show](const std::string& name) { return show.find_gobo(name); };
     for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
         const Fixture& f = show.rig.fixtures[i];
-        spots.push_back(fixture_spot(f, show.rig.types[f.type], states[i], time_s,
-                                     exposure_s, lookup));
+        spots.push_back(fixture_spot(f, show.rig.types[f.type], states[i], time_s, exposure_s, lookup));
     }
     return spots;
 }

@@ -130,8 +130,8 @@ Result<void> autosave_one(AutosaveClock& clock, ShowSession::Time now, bool clos
 
 Result<void> ShowSession::autosave(SessionStore& store, Time now, bool closing) {
     auto show = autosave_one(show_clock_, now, closing, [&] { return store.autosave_show(show_); });
-    auto cues = autosave_one(cues_.autosave(), now, closing,
-                             [&] { return store.autosave_cues(cues_.list(), show_.rig); });
+    auto cues =
+        autosave_one(cues_.autosave(), now, closing, [&] { return store.autosave_cues(cues_.list(), show_.rig); });
     return show ? cues : show;
 }
 

@@ -13,8 +13,7 @@ std::string_view source_name(Source s) {
     return "?";
 }
 
-Stage::Stage(std::vector<FixtureState> base, StageSettings settings)
-    : base_(std::move(base)), settings_(settings) {
+Stage::Stage(std::vector<FixtureState> base, StageSettings settings) : base_(std::move(base)), settings_(settings) {
     for (auto& layer : layers_) layer.resize(base_.size());
 }
 

@@ -100,8 +100,8 @@ Image contact_sheet(std::string_view title, std::span<const SheetCell> cells, in
                 for (int c = 0; c < 3; ++c) sheet.at(x0 + x, y0 + y, c) = shade * thumb.at(x, y, c);
         }
         const int pad = 3 * scale;
-        draw_text(sheet, x0 + pad, y0 + h - band + (band - 7 * scale) / 2,
-                  fit(cells[i].caption, w - 2 * pad, scale), scale, kText);
+        draw_text(sheet, x0 + pad, y0 + h - band + (band - 7 * scale) / 2, fit(cells[i].caption, w - 2 * pad, scale),
+                  scale, kText);
     }
     return sheet;
 }

@@ -86,8 +86,8 @@ Result<std::pair<float, float>> read_rotation(const JsonNode& node) {
         return std::pair{rotation, 0.0f};
     }
     if (!node.value().is_object())
-        return std::unexpected(node.error("expected degrees or {\"rotation\": degrees, \"spin\": rpm}, got " +
-                                          describe(node.value())));
+        return std::unexpected(
+            node.error("expected degrees or {\"rotation\": degrees, \"spin\": rpm}, got " + describe(node.value())));
     PREVIS_CHECK(node.expect_object({"rotation", "spin"}));
     PREVIS_TRY(rotation, node.number("rotation", 0.0f, kAngles));
     PREVIS_TRY(spin, node.number("spin", 0.0f, kSpins));
@@ -220,8 +220,7 @@ Result<std::vector<CueFixture>> read_cue_fixtures(const JsonNode& node, const Ri
         if (!number) return std::unexpected(entry.error(in_quotes(key) + " is not a fixture number"));
         const auto found = std::find_if(rig.fixtures.begin(), rig.fixtures.end(),
                                         [&](const Fixture& f) { return f.number == *number; });
-        if (found == rig.fixtures.end())
-            return std::unexpected(entry.error("no fixture " + key + " in the rig"));
+        if (found == rig.fixtures.end()) return std::unexpected(entry.error("no fixture " + key + " in the rig"));
         PREVIS_TRY(fixture, read_cue_fixture(entry, std::size_t(found - rig.fixtures.begin()), rig));
         fixtures.push_back(std::move(fixture));
     }
@@ -238,8 +237,8 @@ Result<CueNumber> read_cue_number(const JsonNode& node) {
     if (v.is_string()) number = CueNumber::parse(v.get<std::string>());
     else if (v.is_number()) number = CueNumber::parse(v.dump());
     if (!number)
-        return std::unexpected(node.error(describe(v) +
-                                          " is not a cue number (such as 1, 1.5 or 12.125: at most three decimals)"));
+        return std::unexpected(
+            node.error(describe(v) + " is not a cue number (such as 1, 1.5 or 12.125: at most three decimals)"));
     return *number;
 }
 
@@ -313,8 +312,8 @@ Ordered param_json(Param p, const FixtureState& s, const FixtureType& type) {
             Ordered color{{"wheel", slot}};
             // The slot's own colour is implied; CMY or CTO on top of it is written out.
             const Wheel* wheel = type_wheel(type, t.wheel);
-            const bool plain = wheel && std::size_t(slot) < wheel->slots.size() &&
-                               wheel->slots[std::size_t(slot)].color == t.rgb(s);
+            const bool plain =
+                wheel && std::size_t(slot) < wheel->slots.size() && wheel->slots[std::size_t(slot)].color == t.rgb(s);
             if (!plain) color["filter"] = vec3_json(t.rgb(s));
             return color;
         }
@@ -358,8 +357,8 @@ Result<CueList> load_cues(const std::filesystem::path& file, const Rig& rig) {
         if (mode == "tracking") list.mode = CueMode::tracking;
         else if (mode == "cue_only") list.mode = CueMode::cue_only;
         else
-            return std::unexpected(root.child("mode").error("unknown mode " + in_quotes(mode) +
-                                                            " (tracking or cue_only)"));
+            return std::unexpected(
+                root.child("mode").error("unknown mode " + in_quotes(mode) + " (tracking or cue_only)"));
     }
     if (root.has("move_in_black")) {
         const JsonNode node = root.child("move_in_black");
@@ -402,7 +401,9 @@ std::string cues_to_json(const CueList& list, const Rig& rig) {
     // One cue takes a line for its number and times and one line per fixture: diffs stay readable.
     for (std::size_t i = 0; i < list.cues.size(); ++i) {
         const Cue& cue = list.cues[i];
-        Ordered head{{"number", cue.number.text()}, {"label", cue.label}, {"fade", number(cue.timing.fade_s)},
+        Ordered head{{"number", cue.number.text()},
+                     {"label", cue.label},
+                     {"fade", number(cue.timing.fade_s)},
                      {"delay", number(cue.timing.delay_s)}};
         if (cue.follow_s) head["follow"] = number(*cue.follow_s);
         std::string head_text = compact(head);

@@ -37,8 +37,8 @@ std::string cue_numbers(const CueList& list) {
     std::string text;
     for (std::size_t i = 0; i < list.cues.size() && i < shown; ++i)
         text += (i ? ", " : "") + list.cues[i].number.text();
-    if (list.cues.size() > shown) text += ", ... " + list.cues.back().number.text() + ", " +
-                                          std::to_string(list.cues.size()) + " in all";
+    if (list.cues.size() > shown)
+        text += ", ... " + list.cues.back().number.text() + ", " + std::to_string(list.cues.size()) + " in all";
     return text;
 }
 
@@ -49,8 +49,8 @@ Result<std::size_t> cue_index(const CueList& list, const std::filesystem::path& 
         return fail(std::string(what) + ": \"" + std::string(number) +
                     "\" is not a cue number (such as 1, 1.5 or 12.125)");
     if (const auto found = list.find(*parsed)) return *found;
-    return fail(std::string(what) + ": no cue " + parsed->text() + " in " + cue_file.string() + " (cues: " +
-                cue_numbers(list) + ")");
+    return fail(std::string(what) + ": no cue " + parsed->text() + " in " + cue_file.string() +
+                " (cues: " + cue_numbers(list) + ")");
 }
 
 std::string camera_names(const Show& show) {

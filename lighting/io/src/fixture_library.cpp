@@ -25,7 +25,8 @@ std::string lower(std::string_view s) {
 std::string type_ref_name(const Show& show, const std::string& file) {
     const std::string stem = std::filesystem::path(file).stem().string();
     const auto taken = [&](const std::string& name) {
-        return std::any_of(show.type_refs.begin(), show.type_refs.end(), [&](const TypeRef& r) { return r.name == name; });
+        return std::any_of(show.type_refs.begin(), show.type_refs.end(),
+                           [&](const TypeRef& r) { return r.name == name; });
     };
     std::string name = stem;
     for (int n = 2; taken(name); ++n) name = stem + " " + std::to_string(n);
@@ -60,7 +61,9 @@ std::vector<KnownType> library_fixture_types(const std::filesystem::path& dir) {
     std::vector<KnownType> types;
     std::error_code ec;
     std::size_t seen = 0;
-    auto it = std::filesystem::recursive_directory_iterator(dir, std::filesystem::directory_options::skip_permission_denied, ec);
+    auto it =
+        std::filesystem::recursive_directory_iterator(dir, std::filesystem::directory_options::skip_permission_denied,
+                                                      ec);
     for (; !ec && it != std::filesystem::recursive_directory_iterator() && ++seen <= kMaxEntries; it.increment(ec)) {
         if (it.depth() >= kMaxDepth) it.disable_recursion_pending();
         const std::filesystem::path& path = it->path();
@@ -133,7 +136,8 @@ Result<std::size_t> add_fixture_type(Show& show, const std::string& file, const 
         for (const WheelSlot& slot : wheel.slots) {
             const auto named = [&](const Gobo& g) { return g.name == slot.gobo; };
             if (const Gobo* own = type.find_gobo_image(slot.gobo)) {
-                if (!show.find_gobo(own->name) && std::none_of(gobos.begin(), gobos.end(), named)) gobos.push_back(*own);
+                if (!show.find_gobo(own->name) && std::none_of(gobos.begin(), gobos.end(), named))
+                    gobos.push_back(*own);
             } else if (!slot.gobo.empty()) {
                 PREVIS_CHECK(add_gobo(slot.gobo));
             }

@@ -21,8 +21,7 @@
 namespace previs::io {
 
 std::filesystem::path builtin_profile_dir() {
-    if (const char* dir = std::getenv("PREVIS_DATA_DIR"))
-        return std::filesystem::path(dir) / "lighting" / "profiles";
+    if (const char* dir = std::getenv("PREVIS_DATA_DIR")) return std::filesystem::path(dir) / "lighting" / "profiles";
     return std::filesystem::path(PREVIS_DATA_DIR) / "lighting" / "profiles";
 }
 
@@ -49,8 +48,7 @@ std::string join_or(const std::vector<std::string>& words) {
 }
 
 Result<bool> as_bool(const JsonNode& node) {
-    if (!node.value().is_boolean())
-        return fail_at(node, "expected true or false, got " + describe(node.value()));
+    if (!node.value().is_boolean()) return fail_at(node, "expected true or false, got " + describe(node.value()));
     return node.value().get<bool>();
 }
 
@@ -102,20 +100,14 @@ std::vector<RangeKind> kinds_for(Attribute a) {
     using enum RangeKind;
     switch (a) {
         case Attribute::Gobo1:
-        case Attribute::Gobo2:
-            return {slot, shake, spin};
-        case Attribute::Color1:
-            return {slot, spin};
-        case Attribute::Prism1:
-            return {slot};
+        case Attribute::Gobo2: return {slot, shake, spin};
+        case Attribute::Color1: return {slot, spin};
+        case Attribute::Prism1: return {slot};
         case Attribute::Gobo1PosRotate:
         case Attribute::Gobo2PosRotate:
-        case Attribute::Prism1PosRotate:
-            return {linear, spin};
-        case Attribute::Shutter1:
-            return {open, closed, strobe};
-        default:
-            return {linear};
+        case Attribute::Prism1PosRotate: return {linear, spin};
+        case Attribute::Shutter1: return {open, closed, strobe};
+        default: return {linear};
     }
 }
 
@@ -123,16 +115,12 @@ std::vector<RangeKind> kinds_for(Attribute a) {
 // linear meaning (wheel selections, the shutter), so its channel must list its ranges.
 std::optional<glm::vec2> default_physical(Attribute a, const FixtureType& type) {
     switch (a) {
-        case Attribute::Pan:
-            return glm::vec2(-0.5f, 0.5f) * type.pan_range_deg;
-        case Attribute::Tilt:
-            return glm::vec2(-0.5f, 0.5f) * type.tilt_range_deg;
-        case Attribute::Zoom:
-            return glm::vec2(type.zoom_min_deg, type.zoom_max_deg);
+        case Attribute::Pan: return glm::vec2(-0.5f, 0.5f) * type.pan_range_deg;
+        case Attribute::Tilt: return glm::vec2(-0.5f, 0.5f) * type.tilt_range_deg;
+        case Attribute::Zoom: return glm::vec2(type.zoom_min_deg, type.zoom_max_deg);
         case Attribute::Gobo1PosRotate:
         case Attribute::Gobo2PosRotate:
-        case Attribute::Prism1PosRotate:
-            return glm::vec2(0.0f, 360.0f);
+        case Attribute::Prism1PosRotate: return glm::vec2(0.0f, 360.0f);
         case Attribute::Dimmer:
         case Attribute::Focus1:
         case Attribute::Iris:
@@ -146,10 +134,8 @@ std::optional<glm::vec2> default_physical(Attribute a, const FixtureType& type) 
         case Attribute::ColorSub_Y:
         case Attribute::CTO:
         case Attribute::Haze1:
-        case Attribute::Fan1:
-            return glm::vec2(0.0f, 1.0f);
-        default:
-            return std::nullopt;
+        case Attribute::Fan1: return glm::vec2(0.0f, 1.0f);
+        default: return std::nullopt;
     }
 }
 
@@ -180,18 +166,13 @@ Range physical_range(Attribute a, RangeKind kind, const FixtureType& type) {
     if (kind == RangeKind::spin) return kSpins;
     if (kind == RangeKind::shake || kind == RangeKind::strobe) return kRates;
     switch (a) {
-        case Attribute::Pan:
-            return Range::closed(-0.5f * type.pan_range_deg, 0.5f * type.pan_range_deg);
-        case Attribute::Tilt:
-            return Range::closed(-0.5f * type.tilt_range_deg, 0.5f * type.tilt_range_deg);
-        case Attribute::Zoom:
-            return Range::closed(type.zoom_min_deg, type.zoom_max_deg);
+        case Attribute::Pan: return Range::closed(-0.5f * type.pan_range_deg, 0.5f * type.pan_range_deg);
+        case Attribute::Tilt: return Range::closed(-0.5f * type.tilt_range_deg, 0.5f * type.tilt_range_deg);
+        case Attribute::Zoom: return Range::closed(type.zoom_min_deg, type.zoom_max_deg);
         case Attribute::Gobo1PosRotate:
         case Attribute::Gobo2PosRotate:
-        case Attribute::Prism1PosRotate:
-            return kAngles;
-        default:
-            return kLevels;
+        case Attribute::Prism1PosRotate: return kAngles;
+        default: return kLevels;
     }
 }
 
@@ -208,17 +189,16 @@ bool is_hazer(Attribute a) { return a == Attribute::Haze1 || a == Attribute::Fan
 // Physical data, colour system, wheels
 
 Result<void> read_physical(const JsonNode& node, FixtureType& type) {
-    PREVIS_CHECK(node.expect_object({"pan_range", "tilt_range", "zoom", "pan_speed", "tilt_speed",
-                                     "luminous_flux", "edge_softness", "body", "haze"}));
+    PREVIS_CHECK(node.expect_object({"pan_range", "tilt_range", "zoom", "pan_speed", "tilt_speed", "luminous_flux",
+                                     "edge_softness", "body", "haze"}));
     PREVIS_TRY(pan, node.number("pan_range", type.pan_range_deg, Range::closed(0, 720)));
     PREVIS_TRY(tilt, node.number("tilt_range", type.tilt_range_deg, Range::closed(0, 360)));
     glm::vec2 zoom{type.zoom_min_deg, type.zoom_max_deg};
     if (node.has("zoom")) {
         PREVIS_TRY(z, node.child("zoom").as_vec2(Range::open(0, 180)));
         if (z.x > z.y)
-            return fail_at(node.child("zoom"),
-                           "expected [min, max] beam angles with 0 < min <= max < 180, got [" +
-                               format_number(z.x) + ", " + format_number(z.y) + "]");
+            return fail_at(node.child("zoom"), "expected [min, max] beam angles with 0 < min <= max < 180, got [" +
+                                                   format_number(z.x) + ", " + format_number(z.y) + "]");
         zoom = z;
     }
     PREVIS_TRY(pan_speed, node.number("pan_speed", type.pan_speed_deg_s, Range::open(0, 1e4f)));
@@ -268,8 +248,8 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind, const Go
             // is wrong with it (load_gobo_image), so here it need only be there.
             std::error_code ec;
             if (builtin ? !std::filesystem::is_regular_file(image, ec) : !std::filesystem::exists(image, ec))
-                return fail_at(node.child("gobo"), "unknown gobo " + in_quotes(gobo) +
-                                                       " (no file " + path_text(image) + ")");
+                return fail_at(node.child("gobo"),
+                               "unknown gobo " + in_quotes(gobo) + " (no file " + path_text(image) + ")");
             // A type's own image is named by its file, so that two types' images never share
             // a name.
             slot.gobo = builtin ? gobo : image.lexically_normal().string();
@@ -283,9 +263,8 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind, const Go
             if (node.has("layout")) {
                 PREVIS_TRY(layout, node.string("layout"));
                 if (layout != "circular" && layout != "linear")
-                    return fail_at(
-                        node.child("layout"),
-                        "unknown prism layout " + in_quotes(layout) + " (circular or linear)");
+                    return fail_at(node.child("layout"),
+                                   "unknown prism layout " + in_quotes(layout) + " (circular or linear)");
                 slot.linear_prism = layout == "linear";
             }
             break;
@@ -297,8 +276,7 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind, const Go
 }
 
 // Slot 0, the open hole, is implicit: the file lists slots 1..n.
-Result<Wheel> read_wheel(const JsonNode& node, WheelKind kind, std::string name,
-                         const GoboFolders& folders) {
+Result<Wheel> read_wheel(const JsonNode& node, WheelKind kind, std::string name, const GoboFolders& folders) {
     PREVIS_CHECK(node.expect_object({"name", "slots"}));
     Wheel wheel;
     wheel.name = std::move(name);
@@ -312,8 +290,7 @@ Result<Wheel> read_wheel(const JsonNode& node, WheelKind kind, std::string name,
     if (!node.has("slots")) return fail_at(node, "missing field \"slots\"");
     const JsonNode slots = node.child("slots");
     PREVIS_CHECK(slots.expect_array());
-    if (slots.value().empty())
-        return fail_at(slots, "a wheel needs at least one slot besides the open one");
+    if (slots.value().empty()) return fail_at(slots, "a wheel needs at least one slot besides the open one");
     for (std::size_t i = 0; i < slots.value().size(); ++i) {
         PREVIS_TRY(slot, read_wheel_slot(slots.element(i), kind, folders));
         wheel.slots.push_back(std::move(slot));
@@ -354,24 +331,20 @@ struct Entry {
     }
 };
 
-Result<Entry> read_entry(const JsonNode& node, std::size_t index,
-                         const std::vector<Entry>& previous) {
-    PREVIS_CHECK(
-        node.expect_object({"slot", "attribute", "fine", "default", "ranges", "unmodelled"}));
+Result<Entry> read_entry(const JsonNode& node, std::size_t index, const std::vector<Entry>& previous) {
+    PREVIS_CHECK(node.expect_object({"slot", "attribute", "fine", "default", "ranges", "unmodelled"}));
     if (!node.has("slot")) return fail_at(node, "missing field \"slot\"");
     PREVIS_TRY(slot, node.child("slot").as_int(1, kSlotsPerUniverse));
     for (const Entry& p : previous)
         if (p.slot == slot)
-            return fail_at(node.child("slot"),
-                           "slot " + std::to_string(slot) + " is already used by channels[" +
-                               std::to_string(p.index) + "] (" + p.label() + ")");
+            return fail_at(node.child("slot"), "slot " + std::to_string(slot) + " is already used by channels[" +
+                                                   std::to_string(p.index) + "] (" + p.label() + ")");
     Entry e{node, index, slot, std::nullopt, false, {}};
 
     if (node.has("unmodelled")) {
         for (const char* key : {"attribute", "fine", "default", "ranges"})
             if (node.has(key))
-                return fail_at(node.child(key), "field " + in_quotes(key) +
-                                                    " does not apply to an unmodelled entry");
+                return fail_at(node.child(key), "field " + in_quotes(key) + " does not apply to an unmodelled entry");
         PREVIS_TRY(what, node.child("unmodelled").as_string());
         e.unmodelled = what;
         return e;
@@ -380,22 +353,19 @@ Result<Entry> read_entry(const JsonNode& node, std::size_t index,
     PREVIS_TRY(name, node.string("attribute"));
     e.attribute = parse_attribute(name);
     if (!e.attribute)
-        return fail_at(node.child("attribute"),
-                       "unknown attribute " + in_quotes(name) + " (" + attribute_list() + ")");
+        return fail_at(node.child("attribute"), "unknown attribute " + in_quotes(name) + " (" + attribute_list() + ")");
     PREVIS_TRY(fine, boolean(node, "fine", false));
     e.fine = fine;
     if (e.fine)
         for (const char* key : {"default", "ranges"})
             if (node.has(key))
-                return fail_at(node.child(key),
-                               "field " + in_quotes(key) +
-                                   " does not apply to a fine entry (the coarse " + name +
-                                   " entry holds the channel's default and ranges)");
+                return fail_at(node.child(key), "field " + in_quotes(key) +
+                                                    " does not apply to a fine entry (the coarse " + name +
+                                                    " entry holds the channel's default and ranges)");
     for (const Entry& p : previous)
         if (p.attribute == e.attribute && p.fine == e.fine)
-            return fail_at(node.child("attribute"), e.label() + " is already on slot " +
-                                                        std::to_string(p.slot) + " (channels[" +
-                                                        std::to_string(p.index) + "])");
+            return fail_at(node.child("attribute"), e.label() + " is already on slot " + std::to_string(p.slot) +
+                                                        " (channels[" + std::to_string(p.index) + "])");
     return e;
 }
 
@@ -416,8 +386,7 @@ Result<std::pair<std::uint32_t, std::uint32_t>> read_dmx(const JsonNode& node, s
     return std::pair{std::uint32_t(from), std::uint32_t(to)};
 }
 
-Result<DmxRange> read_range(const JsonNode& node, const DmxChannel& channel,
-                            const FixtureType& type) {
+Result<DmxRange> read_range(const JsonNode& node, const DmxChannel& channel, const FixtureType& type) {
     PREVIS_CHECK(node.expect_object({"dmx", "kind", "physical", "slot"}));
     const std::string attribute(attribute_name(channel.attribute));
     if (!node.has("dmx")) return fail_at(node, "missing field \"dmx\"");
@@ -425,27 +394,23 @@ Result<DmxRange> read_range(const JsonNode& node, const DmxChannel& channel,
     PREVIS_TRY(kind_text, node.string("kind"));
     const std::optional<RangeKind> kind = parse_kind(kind_text);
     if (!kind)
-        return fail_at(node.child("kind"),
-                       "unknown range kind " + in_quotes(kind_text) +
-                           " (linear, slot, spin, shake, open, closed or strobe)");
+        return fail_at(node.child("kind"), "unknown range kind " + in_quotes(kind_text) +
+                                               " (linear, slot, spin, shake, open, closed or strobe)");
     const std::vector<RangeKind> allowed = kinds_for(channel.attribute);
     if (std::find(allowed.begin(), allowed.end(), *kind) == allowed.end()) {
         std::vector<std::string> names;
         for (RangeKind k : allowed) names.push_back(kind_name(k));
-        return fail_at(node.child("kind"), "kind " + in_quotes(kind_text) +
-                                               " does not apply to a " + attribute + " channel (" +
-                                               join_or(names) + ")");
+        return fail_at(node.child("kind"), "kind " + in_quotes(kind_text) + " does not apply to a " + attribute +
+                                               " channel (" + join_or(names) + ")");
     }
 
     const bool takes_slot = *kind == RangeKind::slot || *kind == RangeKind::shake;
-    const bool takes_physical = *kind == RangeKind::linear || *kind == RangeKind::spin ||
-                                *kind == RangeKind::shake || *kind == RangeKind::strobe;
+    const bool takes_physical = *kind == RangeKind::linear || *kind == RangeKind::spin || *kind == RangeKind::shake ||
+                                *kind == RangeKind::strobe;
     if (node.has("slot") && !takes_slot)
-        return fail_at(node.child("slot"),
-                       "field \"slot\" does not apply to a " + kind_text + " range");
+        return fail_at(node.child("slot"), "field \"slot\" does not apply to a " + kind_text + " range");
     if (node.has("physical") && !takes_physical)
-        return fail_at(node.child("physical"),
-                       "field \"physical\" does not apply to a " + kind_text + " range");
+        return fail_at(node.child("physical"), "field \"physical\" does not apply to a " + kind_text + " range");
 
     DmxRange r;
     r.dmx_from = dmx.first;
@@ -458,16 +423,14 @@ Result<DmxRange> read_range(const JsonNode& node, const DmxChannel& channel,
         const WheelRef wheel = *wheel_of(channel.attribute, type);
         const int last = int(wheel.wheel->slots.size()) - 1;
         if (slot > last)
-            return fail_at(node.child("slot"), "slot " + std::to_string(slot) +
-                                                   " is past the last slot of " + wheel.where +
-                                                   " " + in_quotes(wheel.wheel->name) + " (0.." +
+            return fail_at(node.child("slot"), "slot " + std::to_string(slot) + " is past the last slot of " +
+                                                   wheel.where + " " + in_quotes(wheel.wheel->name) + " (0.." +
                                                    std::to_string(last) + ")");
         r.slot = slot;
     }
     if (takes_physical) {
         if (node.has("physical")) {
-            PREVIS_TRY(physical,
-                       node.child("physical").as_vec2(physical_range(channel.attribute, *kind, type)));
+            PREVIS_TRY(physical, node.child("physical").as_vec2(physical_range(channel.attribute, *kind, type)));
             r.from = physical.x;
             r.to = physical.y;
         } else if (*kind == RangeKind::linear) {
@@ -495,11 +458,9 @@ Result<DmxChannel> read_channel(const Entry& coarse, const Entry* fine, const Fi
         return fail_at(node.child("attribute"),
                        "a " + name + " channel needs " + wheel->where + ", which this type lacks");
     if (is_cmy(channel.attribute) && !type.cmy)
-        return fail_at(node.child("attribute"),
-                       "a " + name + " channel needs CMY mixing (\"color\": {\"cmy\": true})");
+        return fail_at(node.child("attribute"), "a " + name + " channel needs CMY mixing (\"color\": {\"cmy\": true})");
     if (is_rgb(channel.attribute) && !type.rgb)
-        return fail_at(node.child("attribute"),
-                       "a " + name + " channel needs RGB mixing (\"color\": {\"rgb\": true})");
+        return fail_at(node.child("attribute"), "a " + name + " channel needs RGB mixing (\"color\": {\"rgb\": true})");
     if (is_hazer(channel.attribute) && !(type.haze_percent > 0.0f))
         return fail_at(node.child("attribute"),
                        "a " + name + " channel needs a hazer's haze (\"physical\": {\"haze\": percent})");
@@ -511,9 +472,7 @@ Result<DmxChannel> read_channel(const Entry& coarse, const Entry* fine, const Fi
 
     if (!node.has("ranges")) {
         const std::optional<glm::vec2> span = default_physical(channel.attribute, type);
-        if (!span)
-            return fail_at(node,
-                           "a " + name + " channel needs \"ranges\" (which DMX values do what)");
+        if (!span) return fail_at(node, "a " + name + " channel needs \"ranges\" (which DMX values do what)");
         DmxRange r;
         r.dmx_from = 0;
         r.dmx_to = channel.max_value();
@@ -526,16 +485,14 @@ Result<DmxChannel> read_channel(const Entry& coarse, const Entry* fine, const Fi
     const JsonNode ranges = node.child("ranges");
     PREVIS_CHECK(ranges.expect_array());
     if (ranges.value().empty())
-        return fail_at(ranges,
-                       "expected at least one range (leave \"ranges\" out for the default)");
+        return fail_at(ranges, "expected at least one range (leave \"ranges\" out for the default)");
     for (std::size_t i = 0; i < ranges.value().size(); ++i) {
         const JsonNode range_node = ranges.element(i);
         PREVIS_TRY(range, read_range(range_node, channel, type));
         for (std::size_t j = 0; j < channel.ranges.size(); ++j) {
             const DmxRange& other = channel.ranges[j];
             if (range.dmx_from <= other.dmx_to && other.dmx_from <= range.dmx_to)
-                return fail_at(range_node.child("dmx"), dmx_text(range.dmx_from, range.dmx_to) +
-                                                            " overlaps ranges[" +
+                return fail_at(range_node.child("dmx"), dmx_text(range.dmx_from, range.dmx_to) + " overlaps ranges[" +
                                                             std::to_string(j) + "] " +
                                                             dmx_text(other.dmx_from, other.dmx_to));
         }
@@ -570,18 +527,16 @@ Result<DmxMode> read_mode(const JsonNode& node, const FixtureType& type) {
     for (const Entry& e : entries) {
         if (e.fine && !find(*e.attribute, false)) {
             const std::string a(attribute_name(*e.attribute));
-            return fail_at(e.node, "fine " + a + " entry on slot " + std::to_string(e.slot) +
-                                       " has no coarse " + a + " entry in this mode");
+            return fail_at(e.node, "fine " + a + " entry on slot " + std::to_string(e.slot) + " has no coarse " + a +
+                                       " entry in this mode");
         }
     }
 
     // The footprint is the highest slot; every slot below it is described.
     for (const Entry& e : entries) mode.footprint = std::max(mode.footprint, e.slot);
     for (int slot = 1; slot <= mode.footprint; ++slot) {
-        if (std::none_of(entries.begin(), entries.end(),
-                         [&](const Entry& e) { return e.slot == slot; }))
-            return fail_at(channels, "slot " + std::to_string(slot) +
-                                         " has no entry (every slot up to the footprint " +
+        if (std::none_of(entries.begin(), entries.end(), [&](const Entry& e) { return e.slot == slot; }))
+            return fail_at(channels, "slot " + std::to_string(slot) + " has no entry (every slot up to the footprint " +
                                          std::to_string(mode.footprint) +
                                          " needs one; \"unmodelled\" marks one previs ignores)");
     }
@@ -601,14 +556,12 @@ Result<DimmerCurve> read_dimmer_curve(const JsonNode& node) {
     if (text == "linear") return DimmerCurve::linear;
     if (text == "square") return DimmerCurve::square;
     if (text == "s_curve") return DimmerCurve::s_curve;
-    return fail_at(node,
-                   "unknown dimmer curve " + in_quotes(text) + " (linear, square or s_curve)");
+    return fail_at(node, "unknown dimmer curve " + in_quotes(text) + " (linear, square or s_curve)");
 }
 
 }  // namespace
 
-Result<FixtureType> load_fixture_type(const std::filesystem::path& file,
-                                      const std::filesystem::path& gobo_dir) {
+Result<FixtureType> load_fixture_type(const std::filesystem::path& file, const std::filesystem::path& gobo_dir) {
     if (has_extension(file, ".gdtf")) return load_gdtf_type(file);
     if (has_extension(file, ".qxf")) return load_qxf_fixture_type(file);
     PREVIS_TRY(json, parse_json_file(file));
@@ -619,8 +572,8 @@ Result<FixtureType> load_fixture_type(const std::filesystem::path& file,
         return fail(file.string() +
                     ": an Open Fixture Library file, which previs does not read: export the fixture from the "
                     "Open Fixture Library as GDTF (.gdtf) or QLC+ (.qxf), which previs reads");
-    PREVIS_CHECK(root.expect_object({"manufacturer", "name", "notes", "physical", "color",
-                                     "gobo_wheels", "prism_wheel", "dimmer_curve", "modes"}));
+    PREVIS_CHECK(root.expect_object(
+        {"manufacturer", "name", "notes", "physical", "color", "gobo_wheels", "prism_wheel", "dimmer_curve", "modes"}));
     FixtureType type;
     PREVIS_TRY(manufacturer, root.non_empty_string("manufacturer"));
     PREVIS_TRY(name, root.non_empty_string("name"));
@@ -635,17 +588,15 @@ Result<FixtureType> load_fixture_type(const std::filesystem::path& file,
         const JsonNode wheels = root.child("gobo_wheels");
         PREVIS_CHECK(wheels.expect_array());
         if (wheels.value().size() > 2)
-            return fail_at(wheels, "at most two gobo wheels (Gobo1, Gobo2), got " +
-                                       std::to_string(wheels.value().size()));
+            return fail_at(wheels,
+                           "at most two gobo wheels (Gobo1, Gobo2), got " + std::to_string(wheels.value().size()));
         for (std::size_t i = 0; i < wheels.value().size(); ++i) {
-            PREVIS_TRY(wheel, read_wheel(wheels.element(i), WheelKind::gobo,
-                                         "Gobo " + std::to_string(i + 1), folders));
+            PREVIS_TRY(wheel, read_wheel(wheels.element(i), WheelKind::gobo, "Gobo " + std::to_string(i + 1), folders));
             type.gobo_wheels.push_back(std::move(wheel));
         }
     }
     if (root.has("prism_wheel")) {
-        PREVIS_TRY(prism,
-                   read_wheel(root.child("prism_wheel"), WheelKind::prism, "Prism", folders));
+        PREVIS_TRY(prism, read_wheel(root.child("prism_wheel"), WheelKind::prism, "Prism", folders));
         type.prism_wheel = std::move(prism);
     }
     if (root.has("dimmer_curve")) {

@@ -36,7 +36,8 @@ std::string name_of(const pugi::xml_node& n) { return n.attribute("Name").as_str
 // The wheel image a slot's MediaFileName names: wheels/NAME.png as the spec says, or as stored
 // when the name differs (a folder in front, an extension, another case: SOURCES.md).
 std::optional<std::string> wheel_image_entry(const ZipArchive& zip, const std::string& media) {
-    const std::string base = media.substr(media.find_last_of('/') == std::string::npos ? 0 : media.find_last_of('/') + 1);
+    const std::string base =
+        media.substr(media.find_last_of('/') == std::string::npos ? 0 : media.find_last_of('/') + 1);
     for (const std::string& candidate : {"wheels/" + media + ".png", "wheels/" + media, "wheels/" + base + ".png",
                                          "wheels/" + base, "wheels/" + media + ".svg", "wheels/" + base + ".svg"})
         if (auto found = zip.find(candidate)) return found;
@@ -94,7 +95,10 @@ Result<void> read_wheels(ReadContext& c, const ZipArchive& zip, const pugi::xml_
                 c.losses.add("wheels no modelled channel selects", name);
                 continue;
             }
-            role = c.wheels.emplace(name, images ? WheelRole::gobo1 : facets ? WheelRole::prism : WheelRole::color).first;
+            role = c.wheels.emplace(name, images   ? WheelRole::gobo1
+                                          : facets ? WheelRole::prism
+                                                   : WheelRole::color)
+                       .first;
         }
         Wheel wheel;
         wheel.name = name.empty() ? "Wheel" : name;
@@ -109,7 +113,8 @@ Result<void> read_wheels(ReadContext& c, const ZipArchive& zip, const pugi::xml_
                     if (auto rgb = gdtf::parse_cie_color(text)) {
                         slot.color = *rgb;
                     } else {
-                        c.losses.add("colour slots without a valid CIE colour (shown white)", slot.name + " \"" + excerpt(text, 30) + "\"");
+                        c.losses.add("colour slots without a valid CIE colour (shown white)",
+                                     slot.name + " \"" + excerpt(text, 30) + "\"");
                     }
                     break;
                 }
@@ -123,7 +128,8 @@ Result<void> read_wheels(ReadContext& c, const ZipArchive& zip, const pugi::xml_
                         break;
                     }
                     const std::string gobo_name = zip.label() + "/" + *entry;
-                    if (std::none_of(images.begin(), images.end(), [&](const Gobo& g) { return g.name == gobo_name; })) {
+                    if (std::none_of(images.begin(), images.end(),
+                                     [&](const Gobo& g) { return g.name == gobo_name; })) {
                         if (images.size() >= kMaxGoboImages) return c.xml.fail(s, "more than 256 gobo images");
                         PREVIS_TRY(bytes, zip.read(*entry, kMaxResourceBytes));
                         PREVIS_TRY(image, read_gobo_image(bytes, *entry, gobo_name));
@@ -143,7 +149,8 @@ Result<void> read_wheels(ReadContext& c, const ZipArchive& zip, const pugi::xml_
                     break;
                 }
             }
-            const bool open = slot.gobo.empty() && slot.facets == 0 && glm::all(glm::greaterThan(slot.color, glm::vec3(0.98f)));
+            const bool open =
+                slot.gobo.empty() && slot.facets == 0 && glm::all(glm::greaterThan(slot.color, glm::vec3(0.98f)));
             if (gdtf_slots == 1 && open) {
                 slot.color = glm::vec3(1.0f);
                 wheel.slots.push_back(std::move(slot));  // previs's open slot 0
@@ -162,14 +169,24 @@ Result<void> read_wheels(ReadContext& c, const ZipArchive& zip, const pugi::xml_
         }
         c.numbering[name].gdtf_slots = gdtf_slots;
         switch (role->second) {
-            case WheelRole::color: if (!c.type.color_wheel) c.type.color_wheel = std::move(wheel); break;
-            case WheelRole::prism: if (!c.type.prism_wheel) c.type.prism_wheel = std::move(wheel); break;
-            case WheelRole::gobo1: if (!gobo[0]) gobo[0] = std::move(wheel); break;
-            case WheelRole::gobo2: if (!gobo[1]) gobo[1] = std::move(wheel); break;
+            case WheelRole::color:
+                if (!c.type.color_wheel) c.type.color_wheel = std::move(wheel);
+                break;
+            case WheelRole::prism:
+                if (!c.type.prism_wheel) c.type.prism_wheel = std::move(wheel);
+                break;
+            case WheelRole::gobo1:
+                if (!gobo[0]) gobo[0] = std::move(wheel);
+                break;
+            case WheelRole::gobo2:
+                if (!gobo[1]) gobo[1] = std::move(wheel);
+                break;
         }
     }
     // Gobo2's wheel is the second: a type with only a Gobo2 wheel keeps an empty first one.
-    if (gobo[0] || gobo[1]) c.type.gobo_wheels.push_back(gobo[0] ? *gobo[0] : Wheel{"Gobo 1", {WheelSlot{"Open", "", glm::vec3(1.0f), 0, false}}});
+    if (gobo[0] || gobo[1])
+        c.type.gobo_wheels.push_back(gobo[0] ? *gobo[0]
+                                             : Wheel{"Gobo 1", {WheelSlot{"Open", "", glm::vec3(1.0f), 0, false}}});
     if (gobo[1]) c.type.gobo_wheels.push_back(*gobo[1]);
     if (!images.empty()) c.type.gobo_images.images = std::make_shared<const std::vector<Gobo>>(std::move(images));
     return {};
@@ -179,10 +196,24 @@ Result<void> read_wheels(ReadContext& c, const ZipArchive& zip, const pugi::xml_
 // Geometry
 
 bool is_geometry(const pugi::xml_node& n) {
-    static constexpr std::string_view kKinds[] = {
-        "Geometry", "Axis", "FilterBeam", "FilterColor", "FilterGobo", "FilterShaper", "Beam", "MediaServerLayer",
-        "MediaServerCamera", "MediaServerMaster", "Display", "GeometryReference", "Laser", "WiringObject",
-        "Inventory", "Structure", "Support", "Magnet"};
+    static constexpr std::string_view kKinds[] = {"Geometry",
+                                                  "Axis",
+                                                  "FilterBeam",
+                                                  "FilterColor",
+                                                  "FilterGobo",
+                                                  "FilterShaper",
+                                                  "Beam",
+                                                  "MediaServerLayer",
+                                                  "MediaServerCamera",
+                                                  "MediaServerMaster",
+                                                  "Display",
+                                                  "GeometryReference",
+                                                  "Laser",
+                                                  "WiringObject",
+                                                  "Inventory",
+                                                  "Structure",
+                                                  "Support",
+                                                  "Magnet"};
     return std::find(std::begin(kKinds), std::end(kKinds), std::string_view(n.name())) != std::end(kKinds);
 }
 
@@ -307,7 +338,8 @@ float angle_attribute(const ReadContext& c, const pugi::xml_node& beam, const ch
     const bool field = std::string_view(key) == "FieldAngle";
     auto v = c.xml.number(beam, key, fallback, Range{0.0f, 180.0f, field, true});
     if (!v) {
-        c.losses.add("beam angles out of range (taken as 25 degrees)", std::string(key) + " " + beam.attribute(key).as_string());
+        c.losses.add("beam angles out of range (taken as 25 degrees)",
+                     std::string(key) + " " + beam.attribute(key).as_string());
         return 25.0f;
     }
     return *v;
@@ -381,12 +413,10 @@ Result<void> read_geometry(ReadContext& c, const ZipArchive& zip, const pugi::xm
         if (!mesh) continue;
         any_mesh = true;
         // Into the frame of the part that carries it: the head, the yoke, else the base.
-        if (descends_from(placed, int(i), head))
-            append(model.head, *mesh, glm::inverse(head_world) * placed[i].world);
+        if (descends_from(placed, int(i), head)) append(model.head, *mesh, glm::inverse(head_world) * placed[i].world);
         else if (descends_from(placed, int(i), yoke))
             append(model.yoke, *mesh, glm::inverse(model.yoke_in_base) * placed[i].world);
-        else
-            append(model.base, *mesh, placed[i].world);
+        else append(model.base, *mesh, placed[i].world);
     }
     if (any_mesh) c.type.model.model = std::make_shared<const FixtureModel>(std::move(model));
     return {};
@@ -397,7 +427,8 @@ std::optional<std::pair<std::filesystem::path, std::string>> inside_archive(cons
     std::error_code ec;
     for (std::filesystem::path p = file.parent_path(); !p.empty() && p != p.parent_path(); p = p.parent_path()) {
         std::string extension = p.extension().string();
-        std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char ch) { return std::tolower(ch); });
+        std::transform(extension.begin(), extension.end(), extension.begin(),
+                       [](unsigned char ch) { return std::tolower(ch); });
         if (extension == ".mvr" && std::filesystem::is_regular_file(p, ec))
             return std::pair{p, file.lexically_relative(p).generic_string()};
     }
@@ -432,7 +463,8 @@ Result<FixtureType> read_gdtf_type(std::string bytes, const std::string& label) 
     PREVIS_CHECK(gdtf::read_modes(c, fixture_type));
     for (const DmxMode& m : type.modes)
         for (const DmxChannel& ch : m.channels) {
-            if (ch.attribute == Attribute::ColorSub_C || ch.attribute == Attribute::ColorSub_M || ch.attribute == Attribute::ColorSub_Y)
+            if (ch.attribute == Attribute::ColorSub_C || ch.attribute == Attribute::ColorSub_M ||
+                ch.attribute == Attribute::ColorSub_Y)
                 type.cmy = true;
             if (ch.attribute == Attribute::ColorAdd_R || ch.attribute == Attribute::ColorAdd_G ||
                 ch.attribute == Attribute::ColorAdd_B || ch.attribute == Attribute::ColorAdd_W)
@@ -440,7 +472,8 @@ Result<FixtureType> read_gdtf_type(std::string bytes, const std::string& label) 
         }
     // GDTF says nothing of how much haze a hazer makes: previs's estimate for the class.
     if (std::any_of(type.modes.begin(), type.modes.end(), [](const DmxMode& m) {
-            return std::any_of(m.channels.begin(), m.channels.end(), [](const DmxChannel& ch) { return ch.attribute == Attribute::Haze1; });
+            return std::any_of(m.channels.begin(), m.channels.end(),
+                               [](const DmxChannel& ch) { return ch.attribute == Attribute::Haze1; });
         })) {
         type.haze_percent = kTypicalHazerPercent;
         losses.add("a hazer's haze at full output (taken as 40 %)", type.name);

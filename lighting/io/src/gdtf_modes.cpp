@@ -41,8 +41,9 @@ Result<std::vector<Span>> spans(const ReadContext& c, const pugi::xml_node& pare
         s.node = n;
         const auto from_text = c.xml.text(n, "DMXFrom");
         const auto from = parse_dmx_value(from_text.value_or("0/1"), bytes);
-        if (!from) return c.xml.fail(n, "DMXFrom: expected a DMX value such as 128/1, got \"" +
-                                            excerpt(*from_text, 40) + "\"");
+        if (!from)
+            return c.xml.fail(n,
+                              "DMXFrom: expected a DMX value such as 128/1, got \"" + excerpt(*from_text, 40) + "\"");
         s.dmx_from = *from;
         if (s.dmx_from < begin || s.dmx_from > end ||
             std::any_of(out.begin(), out.end(), [&](const Span& o) { return o.dmx_from == s.dmx_from; })) {
@@ -137,13 +138,20 @@ int prism_slot_from_name(FixtureType& type, const std::string& name, Losses& los
 
 bool is_level(Attribute a) {
     switch (a) {
-        case Attribute::Dimmer: case Attribute::Focus1: case Attribute::Iris: case Attribute::Frost1:
-        case Attribute::ColorAdd_R: case Attribute::ColorAdd_G: case Attribute::ColorAdd_B: case Attribute::ColorAdd_W:
-        case Attribute::ColorSub_C: case Attribute::ColorSub_M: case Attribute::ColorSub_Y:
-        case Attribute::Haze1: case Attribute::Fan1:
-            return true;
-        default:
-            return false;
+        case Attribute::Dimmer:
+        case Attribute::Focus1:
+        case Attribute::Iris:
+        case Attribute::Frost1:
+        case Attribute::ColorAdd_R:
+        case Attribute::ColorAdd_G:
+        case Attribute::ColorAdd_B:
+        case Attribute::ColorAdd_W:
+        case Attribute::ColorSub_C:
+        case Attribute::ColorSub_M:
+        case Attribute::ColorSub_Y:
+        case Attribute::Haze1:
+        case Attribute::Fan1: return true;
+        default: return false;
     }
 }
 
@@ -186,17 +194,24 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
         const auto sets = [&]() -> Result<std::vector<Span>> {
             std::size_t outside = 0;
             auto s = spans(c, f.node, "ChannelSet", bytes, f.dmx_from, f.dmx_to, outside);
-            if (s && outside) c.losses.add("channel sets repeating a DMX value or outside their function (left out)", fa);
+            if (s && outside)
+                c.losses.add("channel sets repeating a DMX value or outside their function (left out)", fa);
             return s;
         };
 
         if (a == Attribute::Pan || a == Attribute::Tilt || a == Attribute::Zoom) {
-            if (fa != main) { c.losses.add("channel functions not modelled", fa); continue; }
+            if (fa != main) {
+                c.losses.add("channel functions not modelled", fa);
+                continue;
+            }
             r.from = f.physical_from;
             r.to = f.physical_to;
             add(r);
         } else if (is_level(a)) {
-            if (fa != main) { c.losses.add("channel functions not modelled", fa); continue; }
+            if (fa != main) {
+                c.losses.add("channel functions not modelled", fa);
+                continue;
+            }
             r.from = level(f.physical_from);
             r.to = level(f.physical_to);
             // A subtractive filter whose physical value falls as DMX rises gives the light it
@@ -208,7 +223,10 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
             }
             add(r);
         } else if (a == Attribute::CTO) {
-            if (fa != main) { c.losses.add("channel functions not modelled", fa); continue; }
+            if (fa != main) {
+                c.losses.add("channel functions not modelled", fa);
+                continue;
+            }
             const float hot = std::max(f.physical_from, f.physical_to), warm = std::min(f.physical_from, f.physical_to);
             if (warm > 1.0f) {
                 // In kelvin: full CTO is the warmest, none the coolest the channel reaches.
@@ -232,7 +250,10 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
                 if (a != Attribute::Prism1) add(r);
                 continue;
             }
-            if (!select && !shake) { c.losses.add("channel functions not modelled", fa); continue; }
+            if (!select && !shake) {
+                c.losses.add("channel functions not modelled", fa);
+                continue;
+            }
             PREVIS_TRY(set_spans, sets());
             const Wheel* wheel = selected_wheel(c.type, a);
             const auto numbered = c.numbering.find(f.node.attribute("Wheel").as_string());
@@ -256,7 +277,8 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
                         std::string_view(s.node.attribute("Name").as_string()).empty()) {
                         channel.ranges.back().dmx_to = sr.dmx_to;
                     } else if (wheel) {
-                        c.losses.add("channel sets naming no slot of their wheel", s.node.attribute("Name").as_string());
+                        c.losses.add("channel sets naming no slot of their wheel",
+                                     s.node.attribute("Name").as_string());
                     }
                     continue;
                 }
@@ -273,7 +295,8 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
                 add(sr);
             }
             if (!wheel) c.losses.add("wheel channels without a wheel", fa);
-        } else if (a == Attribute::Gobo1PosRotate || a == Attribute::Gobo2PosRotate || a == Attribute::Prism1PosRotate) {
+        } else if (a == Attribute::Gobo1PosRotate || a == Attribute::Gobo2PosRotate ||
+                   a == Attribute::Prism1PosRotate) {
             const std::string_view index = position_attribute(a);
             if (fa == index) {
                 r.kind = RangeKind::linear;
@@ -296,7 +319,8 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
                 bool any = false;
                 for (const Span& s : set_spans)
                     if (s.has_physical) {
-                        add({held(s.dmx_from), held(s.dmx_to), kind_of(std::max(s.physical_from, s.physical_to)), 0, 0, 0});
+                        add({held(s.dmx_from), held(s.dmx_to), kind_of(std::max(s.physical_from, s.physical_to)), 0, 0,
+                             0});
                         any = true;
                     }
                 if (!any) {
@@ -306,7 +330,8 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
                 }
             } else if (starts_with(fa, "Shutter1Strobe")) {
                 r.kind = RangeKind::strobe;
-                const float lo = std::min(f.physical_from, f.physical_to), hi = std::max(f.physical_from, f.physical_to);
+                const float lo = std::min(f.physical_from, f.physical_to),
+                            hi = std::max(f.physical_from, f.physical_to);
                 const bool hz = hi > 0.0f && hi <= 100.0f && lo >= 0.0f;
                 r.from = hz ? std::clamp(f.physical_from, 0.0f, 100.0f) : 1.0f;
                 r.to = hz ? std::clamp(f.physical_to, 0.0f, 100.0f) : 20.0f;
@@ -334,7 +359,8 @@ Result<std::uint32_t> channel_default(const ReadContext& c, const pugi::xml_node
     if (!channel.attribute("Default")) {
         holder = pugi::xml_node();
         const std::string initial = channel.attribute("InitialFunction").as_string();
-        const std::string function = initial.substr(initial.rfind('.') == std::string::npos ? 0 : initial.rfind('.') + 1);
+        const std::string function =
+            initial.substr(initial.rfind('.') == std::string::npos ? 0 : initial.rfind('.') + 1);
         for (pugi::xml_node logical : channel.children("LogicalChannel"))
             for (pugi::xml_node f : logical.children("ChannelFunction"))
                 if (!holder && (function.empty() || function == f.attribute("Name").as_string())) holder = f;
@@ -358,7 +384,8 @@ Result<std::vector<int>> offsets(const ReadContext& c, const pugi::xml_node& cha
         char* end = nullptr;
         const long v = std::strtol(part.c_str(), &end, 10);
         if (part.empty() || *end != '\0' || v < 1 || v > kSlotsPerUniverse)
-            return c.xml.fail(channel, "Offset: expected DMX offsets 1..512 such as \"1,2\", got \"" + excerpt(text, 40) + "\"");
+            return c.xml.fail(channel,
+                              "Offset: expected DMX offsets 1..512 such as \"1,2\", got \"" + excerpt(text, 40) + "\"");
         out.push_back(int(v));
         at = comma + 1;
     }
@@ -387,19 +414,22 @@ Result<DmxMode> read_mode(ReadContext& c, const pugi::xml_node& mode) {
             continue;
         }
         if (channel.attribute("DMXBreak").as_int(1) != 1) {
-            c.losses.add("channels on further DMX breaks", channel.child("LogicalChannel").attribute("Attribute").as_string());
+            c.losses.add("channels on further DMX breaks",
+                         channel.child("LogicalChannel").attribute("Attribute").as_string());
             continue;
         }
         out.footprint = std::max(out.footprint, *std::max_element(bytes_at.begin(), bytes_at.end()));
         const pugi::xml_node logical = channel.child("LogicalChannel");
         const std::string gdtf_attribute = attribute_of(logical);
-        if (logical.next_sibling("LogicalChannel")) c.losses.add("further logical channels of a DMX channel", gdtf_attribute);
+        if (logical.next_sibling("LogicalChannel"))
+            c.losses.add("further logical channels of a DMX channel", gdtf_attribute);
         const std::optional<Attribute> a = channel_attribute(gdtf_attribute);
         if (!a) {
             c.losses.add("channels not modelled", gdtf_attribute.empty() ? "(no attribute)" : gdtf_attribute);
             continue;
         }
-        if (std::any_of(out.channels.begin(), out.channels.end(), [&](const DmxChannel& d) { return d.attribute == *a; })) {
+        if (std::any_of(out.channels.begin(), out.channels.end(),
+                        [&](const DmxChannel& d) { return d.attribute == *a; })) {
             c.losses.add("channels of further geometries (the first kept)", gdtf_attribute);
             continue;
         }
@@ -433,7 +463,8 @@ Result<DmxMode> read_mode(ReadContext& c, const pugi::xml_node& mode) {
         }
         out.channels.push_back(std::move(d));
     }
-    std::sort(out.channels.begin(), out.channels.end(), [](const DmxChannel& x, const DmxChannel& y) { return x.coarse < y.coarse; });
+    std::sort(out.channels.begin(), out.channels.end(),
+              [](const DmxChannel& x, const DmxChannel& y) { return x.coarse < y.coarse; });
     // Two channels on one slot would decode one slot twice.
     for (std::size_t i = 0; i < out.channels.size(); ++i)
         for (std::size_t j = 0; j < i; ++j) {
@@ -459,7 +490,9 @@ void physical_from_channels(FixtureType& type, Losses& losses, const std::map<At
             for (const DmxRange& r : ch.ranges) {
                 if (r.kind != RangeKind::linear) continue;
                 auto& span = ch.attribute == Attribute::Pan ? pan : ch.attribute == Attribute::Tilt ? tilt : zoom;
-                if (ch.attribute != Attribute::Pan && ch.attribute != Attribute::Tilt && ch.attribute != Attribute::Zoom) continue;
+                if (ch.attribute != Attribute::Pan && ch.attribute != Attribute::Tilt &&
+                    ch.attribute != Attribute::Zoom)
+                    continue;
                 const glm::vec2 v(std::min(r.from, r.to), std::max(r.from, r.to));
                 span = span ? glm::vec2(std::min(span->x, v.x), std::max(span->y, v.y)) : v;
             }

@@ -27,7 +27,7 @@ struct ReadContext {
     const XmlFile& xml;
     FixtureType& type;
     Losses& losses;
-    std::map<std::string, WheelRole> wheels;        // GDTF wheel name -> what it became
+    std::map<std::string, WheelRole> wheels;          // GDTF wheel name -> what it became
     std::map<std::string, WheelNumbering> numbering;  // GDTF wheel name -> its slots' numbers
     // The travel of virtual Pan and Tilt channels (no DMX offset): a fixture focused by hand.
     std::map<Attribute, glm::vec2> virtual_travel;

@@ -52,10 +52,10 @@ std::string function_attribute(Attribute a, RangeKind kind) {
             return main + "WheelSpin";
         case RangeKind::shake: return main + "SelectShake";
         case RangeKind::strobe: return "Shutter1Strobe";
-        case RangeKind::linear: return a == Attribute::Gobo1PosRotate || a == Attribute::Gobo2PosRotate ||
-                                               a == Attribute::Prism1PosRotate
-                                           ? logical_attribute(a)
-                                           : main;
+        case RangeKind::linear:
+            return a == Attribute::Gobo1PosRotate || a == Attribute::Gobo2PosRotate || a == Attribute::Prism1PosRotate
+                       ? logical_attribute(a)
+                       : main;
         default: return main;
     }
 }
@@ -110,9 +110,11 @@ Result<void> write_wheel(pugi::xml_node wheels, const Wheel& wheel, const char* 
         }
         for (int k = 0; k < s.facets; ++k) {
             // Facets around a circle or in a row, half the aperture out.
-            glm::vec2 offset = s.linear_prism ? glm::vec2(float(k) - 0.5f * float(s.facets - 1), 0.0f) * 0.3f
-                                              : 0.5f * glm::vec2(std::cos(2.0f * std::numbers::pi_v<float> * float(k) / float(s.facets)),
-                                                                 std::sin(2.0f * std::numbers::pi_v<float> * float(k) / float(s.facets)));
+            glm::vec2 offset =
+                s.linear_prism
+                    ? glm::vec2(float(k) - 0.5f * float(s.facets - 1), 0.0f) * 0.3f
+                    : 0.5f * glm::vec2(std::cos(2.0f * std::numbers::pi_v<float> * float(k) / float(s.facets)),
+                                       std::sin(2.0f * std::numbers::pi_v<float> * float(k) / float(s.facets)));
             pugi::xml_node facet = slot.append_child("Facet");
             facet.append_attribute("Color") = "0.312700,0.329000,100.000000";
             facet.append_attribute("Rotation") =
@@ -132,8 +134,8 @@ float curve(DimmerCurve c, float x) {
     return x;
 }
 
-void write_function(pugi::xml_node logical, const std::string& attribute, std::uint32_t dmx_from, int bytes,
-                    float from, float to, const std::string& name, const char* wheel = nullptr) {
+void write_function(pugi::xml_node logical, const std::string& attribute, std::uint32_t dmx_from, int bytes, float from,
+                    float to, const std::string& name, const char* wheel = nullptr) {
     pugi::xml_node f = logical.append_child("ChannelFunction");
     f.append_attribute("Name") = name.c_str();
     f.append_attribute("Attribute") = attribute.c_str();
@@ -150,7 +152,9 @@ void write_channel(pugi::xml_node channels, const FixtureType& type, const DmxCh
     ch.append_attribute("DMXBreak") = "1";
     ch.append_attribute("Offset") =
         (std::to_string(c.coarse + 1) + (c.fine ? "," + std::to_string(*c.fine + 1) : "")).c_str();
-    ch.append_attribute("Geometry") = c.attribute == Attribute::Pan ? "Yoke" : c.attribute == Attribute::Tilt ? "Head" : "Beam";
+    ch.append_attribute("Geometry") = c.attribute == Attribute::Pan    ? "Yoke"
+                                      : c.attribute == Attribute::Tilt ? "Head"
+                                                                       : "Beam";
     pugi::xml_node logical = ch.append_child("LogicalChannel");
     logical.append_attribute("Attribute") = logical_name.c_str();
 
@@ -170,7 +174,8 @@ void write_channel(pugi::xml_node channels, const FixtureType& type, const DmxCh
         }
         const Wheel* wheel = selected_wheel(type, c.attribute);
         const std::string wheel_text = wheel ? wheel_name(*wheel, "Wheel") : "";
-        if (c.attribute == Attribute::Dimmer && r.kind == RangeKind::linear && type.dimmer_curve != DimmerCurve::linear) {
+        if (c.attribute == Attribute::Dimmer && r.kind == RangeKind::linear &&
+            type.dimmer_curve != DimmerCurve::linear) {
             const double span = double(r.dmx_to) - double(r.dmx_from) + 1.0;
             const int pieces = int(std::min(16.0, span));
             const auto level = [&](std::uint32_t v) {
@@ -190,7 +195,9 @@ void write_channel(pugi::xml_node channels, const FixtureType& type, const DmxCh
             write_function(logical, attribute, r.dmx_from, bytes, r.kind == RangeKind::shake ? r.from : 0,
                            r.kind == RangeKind::shake ? r.to : 0, name, wheel ? wheel_text.c_str() : nullptr);
             pugi::xml_node set = logical.last_child().append_child("ChannelSet");
-            set.append_attribute("Name") = wheel && std::size_t(r.slot) < wheel->slots.size() ? wheel->slots[std::size_t(r.slot)].name.c_str() : "";
+            set.append_attribute("Name") = wheel && std::size_t(r.slot) < wheel->slots.size()
+                                               ? wheel->slots[std::size_t(r.slot)].name.c_str()
+                                               : "";
             set.append_attribute("DMXFrom") = dmx_value_text(r.dmx_from, bytes).c_str();
             if (r.kind == RangeKind::shake) {
                 set.append_attribute("PhysicalFrom") = number(r.from).c_str();
@@ -224,8 +231,9 @@ void write_channel(pugi::xml_node channels, const FixtureType& type, const DmxCh
     for (pugi::xml_node f : logical.children("ChannelFunction")) {
         if (initial == f.attribute("Name").as_string()) {
             f.append_attribute("Default") = dmx_value_text(c.default_value, bytes).c_str();
-            ch.append_attribute("InitialFunction") =
-                (std::string(ch.attribute("Geometry").as_string()) + "_" + logical_name + "." + logical_name + "." + initial).c_str();
+            ch.append_attribute("InitialFunction") = (std::string(ch.attribute("Geometry").as_string()) + "_" +
+                                                      logical_name + "." + logical_name + "." + initial)
+                                                         .c_str();
         }
     }
 }
@@ -269,10 +277,13 @@ Result<std::string> gdtf_bytes(const FixtureType& type, std::span<const Gobo> go
 
     WheelImages images;
     pugi::xml_node wheels = ft.append_child("Wheels");
-    if (type.color_wheel) PREVIS_CHECK(write_wheel(wheels, *type.color_wheel, "Color1", false, type, gobos, images, label));
+    if (type.color_wheel)
+        PREVIS_CHECK(write_wheel(wheels, *type.color_wheel, "Color1", false, type, gobos, images, label));
     for (std::size_t i = 0; i < type.gobo_wheels.size(); ++i)
-        PREVIS_CHECK(write_wheel(wheels, type.gobo_wheels[i], i == 0 ? "Gobo1" : "Gobo2", true, type, gobos, images, label));
-    if (type.prism_wheel) PREVIS_CHECK(write_wheel(wheels, *type.prism_wheel, "Prism1", false, type, gobos, images, label));
+        PREVIS_CHECK(
+            write_wheel(wheels, type.gobo_wheels[i], i == 0 ? "Gobo1" : "Gobo2", true, type, gobos, images, label));
+    if (type.prism_wheel)
+        PREVIS_CHECK(write_wheel(wheels, *type.prism_wheel, "Prism1", false, type, gobos, images, label));
 
     // The body as base, yoke and head of the type's size (the reader gives the size back).
     const glm::vec3 size = type.body_size;
@@ -304,7 +315,8 @@ Result<std::string> gdtf_bytes(const FixtureType& type, std::span<const Gobo> go
     if (type.luminous_flux_lm > 0.0f) {
         // The field angle where the light ends; the beam angle inside it sets the edge's softness.
         const float field = type.zoom_max_deg;
-        const float beam = glm::degrees(2.0f * std::atan((1.0f - type.edge_softness) * std::tan(glm::radians(0.5f * field))));
+        const float beam =
+            glm::degrees(2.0f * std::atan((1.0f - type.edge_softness) * std::tan(glm::radians(0.5f * field))));
         pugi::xml_node b = head.append_child("Beam");
         b.append_attribute("Name") = "Beam";
         b.append_attribute("Position") = matrix_text(at_height(-0.45f * size.z)).c_str();
@@ -323,8 +335,10 @@ Result<std::string> gdtf_bytes(const FixtureType& type, std::span<const Gobo> go
         pugi::xml_node channels = mode.append_child("DMXChannels");
         for (const DmxChannel& c : m.channels) write_channel(channels, type, c);
         // A fixture focused by hand (no Pan or Tilt on DMX) keeps its travel in virtual channels.
-        for (const auto& [a, range] : {std::pair{Attribute::Pan, type.pan_range_deg}, std::pair{Attribute::Tilt, type.tilt_range_deg}}) {
-            const bool on_dmx = std::any_of(m.channels.begin(), m.channels.end(), [&](const DmxChannel& c) { return c.attribute == a; });
+        for (const auto& [a, range] :
+             {std::pair{Attribute::Pan, type.pan_range_deg}, std::pair{Attribute::Tilt, type.tilt_range_deg}}) {
+            const bool on_dmx = std::any_of(m.channels.begin(), m.channels.end(),
+                                            [&](const DmxChannel& c) { return c.attribute == a; });
             if (on_dmx || !(range > 0.0f)) continue;
             pugi::xml_node ch = channels.append_child("DMXChannel");
             ch.append_attribute("DMXBreak") = "1";

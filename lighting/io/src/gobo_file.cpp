@@ -27,9 +27,7 @@ constexpr std::size_t kMaxPixels = std::size_t(4096) * 4096;
 constexpr std::uintmax_t kMaxImageBytes = std::uintmax_t(256) << 20;
 constexpr std::uintmax_t kMaxSvgBytes = std::uintmax_t(16) << 20;
 
-float srgb_to_linear(float c) {
-    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
+float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
 std::unexpected<Error> cannot_read(const std::string& label, std::string_view why) {
     return fail(label + ": cannot read gobo image: " + one_line(why));
@@ -52,8 +50,8 @@ Result<Image> read_raster(const std::string& name, const std::string& label, OII
     if (spec.deep || spec.depth > 1) return fail(label + ": gobo image is not a flat picture");
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
     if (pixels > kMaxPixels)
-        return fail(label + ": gobo image of " + std::to_string(spec.width) + " x " +
-                    std::to_string(spec.height) + " pixels is larger than 4096 x 4096");
+        return fail(label + ": gobo image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                    " pixels is larger than 4096 x 4096");
     if (spec.nchannels > 4)
         return fail(label + ": gobo image has " + std::to_string(spec.nchannels) +
                     " channels (grey, grey and alpha, RGB or RGBA)");
@@ -83,8 +81,10 @@ Result<Image> read_raster(const std::string& name, const std::string& label, OII
         std::vector<unsigned char> raw(pixels * std::size_t(n));
         if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::UINT8, raw.data())) return cannot_read(label, in->geterror());
         std::array<float, 256> table;
-        for (int v = 0; v < 256; ++v) table[std::size_t(v)] = decode ? srgb_to_linear(float(v) / 255.0f) : float(v) / 255.0f;
-        convert(raw.data(), [&](unsigned char v) { return table[v]; }, [](unsigned char v) { return float(v) / 255.0f; });
+        for (int v = 0; v < 256; ++v)
+            table[std::size_t(v)] = decode ? srgb_to_linear(float(v) / 255.0f) : float(v) / 255.0f;
+        convert(
+            raw.data(), [&](unsigned char v) { return table[v]; }, [](unsigned char v) { return float(v) / 255.0f; });
     } else {
         std::vector<float> raw(pixels * std::size_t(n));
         if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data())) return cannot_read(label, in->geterror());
@@ -160,7 +160,8 @@ Result<Image> load_svg(const std::filesystem::path& file) {
 
 bool is_svg(const std::string& name) {
     std::string extension = std::filesystem::path(name).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return extension == ".svg";
 }
 

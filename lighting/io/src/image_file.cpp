@@ -26,8 +26,7 @@ Result<ImageEncoding> encoding_for(const std::filesystem::path& file) {
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return ImageEncoding::display8;
     if (ext == ".exr") return ImageEncoding::linear_half;
-    return fail(file.string() + ": unsupported image extension \"" + ext +
-                "\" (use .png, .jpg or .exr)");
+    return fail(file.string() + ": unsupported image extension \"" + ext + "\" (use .png, .jpg or .exr)");
 }
 
 namespace {
@@ -44,8 +43,7 @@ Result<std::vector<unsigned char>> encode(const std::filesystem::path& file, int
     OIIO::Filesystem::IOVecOutput memory(bytes);
     auto out = OIIO::ImageOutput::create(file.string(), &memory);
     if (!out) return fail(file.string() + ": cannot encode image: " + one_line(OIIO::geterror()));
-    const OIIO::TypeDesc format =
-        *encoding == ImageEncoding::display8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF;
+    const OIIO::TypeDesc format = *encoding == ImageEncoding::display8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF;
     OIIO::ImageSpec spec(width, height, channels, format);
     spec.attribute("png:compressionLevel", png.level);
     spec.attribute("png:filter", png.filter);

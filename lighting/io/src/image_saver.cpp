@@ -4,8 +4,7 @@
 
 namespace previs::io {
 
-ImageSaver::ImageSaver(std::size_t queue)
-    : queue_(queue), worker_([this](std::stop_token stop) { run(stop); }) {}
+ImageSaver::ImageSaver(std::size_t queue) : queue_(queue), worker_([this](std::stop_token stop) { run(stop); }) {}
 
 ImageSaver::~ImageSaver() {
     (void)finish();

@@ -20,9 +20,7 @@ std::string_view what_it_is(std::filesystem::file_type type) {
     }
 }
 
-std::string mib(std::uintmax_t bytes) {
-    return std::to_string(bytes >> 20) + " MiB";
-}
+std::string mib(std::uintmax_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
 }  // namespace
 
@@ -42,8 +40,8 @@ Result<std::uintmax_t> check_input_file(const std::filesystem::path& file, std::
     return size;
 }
 
-Result<std::string> read_input_file(const std::filesystem::path& file, std::string_view kind,
-                                    std::uintmax_t max_bytes, std::string_view missing) {
+Result<std::string> read_input_file(const std::filesystem::path& file, std::string_view kind, std::uintmax_t max_bytes,
+                                    std::string_view missing) {
     const auto size = check_input_file(file, kind, max_bytes, missing);
     if (!size) return std::unexpected(size.error());
     std::ifstream in(file, std::ios::binary);
@@ -55,8 +53,8 @@ Result<std::string> read_input_file(const std::filesystem::path& file, std::stri
     while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
         text.append(buffer, std::size_t(in.gcount()));
         if (text.size() > max_bytes)
-            return fail(path_text(file) + ": too large: more than the " + mib(max_bytes) + " a " +
-                        std::string(kind) + " may have");
+            return fail(path_text(file) + ": too large: more than the " + mib(max_bytes) + " a " + std::string(kind) +
+                        " may have");
     }
     if (in.bad()) return fail(path_text(file) + ": cannot read file");
     return text;

@@ -18,8 +18,8 @@ Result<std::uintmax_t> check_input_file(const std::filesystem::path& file, std::
                                         std::uintmax_t max_bytes, std::string_view missing);
 
 // The whole of such a file.
-Result<std::string> read_input_file(const std::filesystem::path& file, std::string_view kind,
-                                    std::uintmax_t max_bytes, std::string_view missing);
+Result<std::string> read_input_file(const std::filesystem::path& file, std::string_view kind, std::uintmax_t max_bytes,
+                                    std::string_view missing);
 
 // A number as messages show it: its shortest decimal form ("190", "0.5", "1e+30", "nan").
 std::string format_number(double value);
@@ -36,14 +36,13 @@ std::string one_line(std::string_view text);
 }  // namespace previs::io
 
 // Unwraps a Result into `var`, or returns its error from the enclosing function.
-#define PREVIS_TRY(var, expr)                                           \
-    auto var##_result = (expr);                                         \
-    if (!var##_result) return std::unexpected(var##_result.error());    \
+#define PREVIS_TRY(var, expr)                                        \
+    auto var##_result = (expr);                                      \
+    if (!var##_result) return std::unexpected(var##_result.error()); \
     auto var = std::move(*var##_result)
 
 // Returns the error of a Result<void> from the enclosing function, if it holds one.
-#define PREVIS_CHECK(expr)                                                       \
-    do {                                                                         \
-        if (auto check_result = (expr); !check_result)                           \
-            return std::unexpected(check_result.error());                        \
+#define PREVIS_CHECK(expr)                                                                           \
+    do {                                                                                             \
+        if (auto check_result = (expr); !check_result) return std::unexpected(check_result.error()); \
     } while (false)

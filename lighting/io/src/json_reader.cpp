@@ -182,9 +182,7 @@ Error error_at(std::string_view file, std::string_view path, const std::string& 
     return Error{message + what};
 }
 
-std::string describe(const nlohmann::json& v) {
-    return excerpt(v.dump(), 40);
-}
+std::string describe(const nlohmann::json& v) { return excerpt(v.dump(), 40); }
 
 // Appended rather than concatenated from a literal: GCC 12 at -O3 warns (-Wrestrict) wrongly on
 // "x" + std::string.
@@ -204,8 +202,8 @@ Result<int> read_wheel_slot(const JsonNode& node, const Wheel& wheel, std::strin
             if (wheel.slots[i].name == name) return int(i);
             list += (list.empty() ? "" : ", ") + in_quotes(wheel.slots[i].name);
         }
-        return std::unexpected(node.error("unknown slot " + in_quotes(name) + " of the " + std::string(wheel_name) +
-                                          " (" + list + ")"));
+        return std::unexpected(
+            node.error("unknown slot " + in_quotes(name) + " of the " + std::string(wheel_name) + " (" + list + ")"));
     }
     if (!v.is_number_integer())
         return std::unexpected(node.error("expected a slot number or name, got " + describe(v)));
@@ -224,13 +222,12 @@ Result<nlohmann::json> parse_json_file(const std::filesystem::path& file) {
     DocumentBuilder builder;
     if (nlohmann::json::sax_parse(text, &builder)) return std::move(builder.root());
     if (const auto& duplicate = builder.duplicate())
-        return std::unexpected(error_at(file.string(), duplicate->first, "duplicate field " + in_quotes(duplicate->second)));
+        return std::unexpected(
+            error_at(file.string(), duplicate->first, "duplicate field " + in_quotes(duplicate->second)));
     return fail(at_line(file, text, builder.error_position()) + builder.error());
 }
 
-JsonNode JsonNode::child(const char* key) const {
-    return JsonNode(value_->at(key), file_, member_path(path_, key));
-}
+JsonNode JsonNode::child(const char* key) const { return JsonNode(value_->at(key), file_, member_path(path_, key)); }
 
 JsonNode JsonNode::element(std::size_t index) const {
     return JsonNode(value_->at(index), file_, element_path(path_, index));
@@ -241,8 +238,7 @@ Error JsonNode::error(const std::string& what) const { return error_at(file_, pa
 Result<void> JsonNode::expect_object(std::initializer_list<const char*> allowed) const {
     if (!value_->is_object()) return std::unexpected(error("expected an object, got " + describe(*value_)));
     for (const auto& [key, _] : value_->items()) {
-        const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                       [&](const char* k) { return key == k; });
+        const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* k) { return key == k; });
         if (!known) return std::unexpected(error("unknown field " + in_quotes(key)));
     }
     return {};
@@ -264,8 +260,8 @@ Result<int> JsonNode::as_int(int lo, int hi) const {
     // Compared as double: exact far beyond any range asked for here, and no unsigned wrap-around.
     const double d = value_->get<double>();
     if (d < lo || d > hi)
-        return std::unexpected(error(value_->dump() + " is out of range [" + std::to_string(lo) + ", " +
-                                     std::to_string(hi) + "]"));
+        return std::unexpected(
+            error(value_->dump() + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"));
     return int(value_->get<std::int64_t>());
 }
 

@@ -28,7 +28,7 @@ std::string vector_text(const aiVector3D& v) {
 }
 
 constexpr unsigned kSteps = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
-                           aiProcess_PreTransformVertices | aiProcess_SortByPType;
+                            aiProcess_PreTransformVertices | aiProcess_SortByPType;
 
 // The scene's triangles, bounded and checked; `label` names the file in messages.
 Result<Mesh> flatten(const aiScene* scene, const Assimp::Importer& importer, const std::string& label) {
@@ -41,9 +41,9 @@ Result<Mesh> flatten(const aiScene* scene, const Assimp::Importer& importer, con
         triangles += scene->mMeshes[m]->mNumFaces;
     }
     if (vertices > kMaxVertices || triangles > kMaxTriangles)
-        return fail(label + ": mesh of " + std::to_string(vertices) + " vertices and " +
-                    std::to_string(triangles) + " triangles is larger than " + std::to_string(kMaxVertices) +
-                    " vertices and " + std::to_string(kMaxTriangles) + " triangles");
+        return fail(label + ": mesh of " + std::to_string(vertices) + " vertices and " + std::to_string(triangles) +
+                    " triangles is larger than " + std::to_string(kMaxVertices) + " vertices and " +
+                    std::to_string(kMaxTriangles) + " triangles");
     Mesh mesh;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh* in = scene->mMeshes[m];

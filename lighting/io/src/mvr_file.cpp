@@ -71,10 +71,12 @@ Result<void> add_objects(const OpenedMvr& mvr, Venue& venue) {
                 venue.meshes.push_back(std::move(mesh));
                 found = mesh_of.emplace(geometry.file, venue.meshes.size() - 1).first;
             }
-            const glm::dmat4 model = glm::scale(glm::dmat4(1.0), glm::dvec3(1e-3)) * geometry.world_mm *
-                                     file_to_millimetres(format);
+            const glm::dmat4 model =
+                glm::scale(glm::dmat4(1.0), glm::dvec3(1e-3)) * geometry.world_mm * file_to_millimetres(format);
             venue.objects.push_back({.name = object.name.empty() ? geometry.file : object.name,
-                                     .mesh = found->second, .material = 0, .model = glm::mat4(model)});
+                                     .mesh = found->second,
+                                     .material = 0,
+                                     .model = glm::mat4(model)});
         }
     }
     return {};
@@ -110,7 +112,8 @@ Result<Venue> venue_of(const OpenedMvr& mvr) {
 std::string type_ref_name(const Show& show, const std::string& entry) {
     const std::string stem = std::filesystem::path(entry).stem().string();
     const auto taken = [&](const std::string& name) {
-        return std::any_of(show.type_refs.begin(), show.type_refs.end(), [&](const TypeRef& r) { return r.name == name; });
+        return std::any_of(show.type_refs.begin(), show.type_refs.end(),
+                           [&](const TypeRef& r) { return r.name == name; });
     };
     std::string name = stem;
     for (int n = 2; taken(name); ++n) name = stem + " " + std::to_string(n);
@@ -222,7 +225,8 @@ Result<void> add_fixtures(Show& show, const OpenedMvr& mvr, const std::string& a
         Fixture& f = show.rig.fixtures[i];
         const std::string base = f.name;
         if (named_alike[i - first] || names.count(f.name)) f.name = base + " " + std::to_string(f.number);
-        for (int n = 2; names.count(f.name); ++n) f.name = base + " " + std::to_string(f.number) + "-" + std::to_string(n);
+        for (int n = 2; names.count(f.name); ++n)
+            f.name = base + " " + std::to_string(f.number) + "-" + std::to_string(n);
         names.insert(f.name);
     }
     for (const std::size_t i : unpatched) {

@@ -83,8 +83,8 @@ Result<glm::dmat4> read_matrix(const XmlFile& xml, const pugi::xml_node& owner) 
     if (!trimmed(rest).empty()) return malformed();
     const double bound = kMaxMvrMillimetres;
     if (!within(glm::dvec3(m[3]), bound))
-        return xml.fail(node, "offset " + point_text(glm::dvec3(m[3])) + " mm is more than " +
-                                  format_number(bound) + " mm from the origin");
+        return xml.fail(node, "offset " + point_text(glm::dvec3(m[3])) + " mm is more than " + format_number(bound) +
+                                  " mm from the origin");
     for (int column = 0; column < 3; ++column)
         if (!within(glm::dvec3(m[column]), 1e3))
             return xml.fail(node, "axis " + point_text(glm::dvec3(m[column])) + " is scaled more than 1000 times");
@@ -100,8 +100,8 @@ Result<glm::dmat3> fixture_rotation(const XmlFile& xml, const pugi::xml_node& fi
         if (!(length > 1e-9)) return xml.fail(fixture, "Matrix: an axis of length 0");
         r[c] /= length;
     }
-    const double skew = std::max({std::abs(glm::dot(r[0], r[1])), std::abs(glm::dot(r[0], r[2])),
-                                  std::abs(glm::dot(r[1], r[2]))});
+    const double skew =
+        std::max({std::abs(glm::dot(r[0], r[1])), std::abs(glm::dot(r[0], r[2])), std::abs(glm::dot(r[1], r[2]))});
     if (skew > 1e-3 || glm::determinant(r) < 0.0)
         return xml.fail(fixture, "Matrix: not a rotation (axes " + point_text(r[0]) + ", " + point_text(r[1]) + ", " +
                                      point_text(r[2]) + ")");
@@ -116,21 +116,23 @@ Result<std::optional<std::pair<int, int>>> read_address(const XmlFile& xml, cons
     if (const std::size_t dot = text.find('.'); dot != std::string::npos) {
         const auto universe = parse_integer(std::string_view(text).substr(0, dot));
         const auto slot = parse_integer(std::string_view(text).substr(dot + 1));
-        if (!universe || !slot) return xml.fail(node, "expected an absolute DMX address or UNIVERSE.SLOT, got \"" +
-                                                          excerpt(text, 40) + "\"");
+        if (!universe || !slot)
+            return xml.fail(node,
+                            "expected an absolute DMX address or UNIVERSE.SLOT, got \"" + excerpt(text, 40) + "\"");
         if (*universe < 1 || *universe > kMaxUniverse || *slot < 1 || *slot > kSlotsPerUniverse)
             return xml.fail(node, "address " + excerpt(text, 40) + " is out of range [1.1, " +
                                       std::to_string(kMaxUniverse) + ".512]");
         return std::optional(std::pair{int(*universe), int(*slot)});
     }
     const auto absolute = parse_integer(text);
-    if (!absolute) return xml.fail(node, "expected an absolute DMX address or UNIVERSE.SLOT, got \"" +
-                                             excerpt(text, 40) + "\"");
+    if (!absolute)
+        return xml.fail(node, "expected an absolute DMX address or UNIVERSE.SLOT, got \"" + excerpt(text, 40) + "\"");
     if (*absolute < 0 || *absolute > max_absolute)
         return xml.fail(node, "address " + std::to_string(*absolute) + " is out of range [0, " +
                                   std::to_string(max_absolute) + "]");
     if (*absolute == 0) return std::optional<std::pair<int, int>>{};
-    return std::optional(std::pair{int((*absolute - 1) / kSlotsPerUniverse) + 1, int((*absolute - 1) % kSlotsPerUniverse) + 1});
+    return std::optional(
+        std::pair{int((*absolute - 1) / kSlotsPerUniverse) + 1, int((*absolute - 1) % kSlotsPerUniverse) + 1});
 }
 
 class SceneReader {
@@ -192,8 +194,7 @@ private:
 
     Result<void> read_object(const pugi::xml_node& node, const glm::dmat4& world) {
         MvrObject object{.name = attribute(node, "Name", "name")};
-        for (pugi::xml_node g : node.child("Geometries").children())
-            PREVIS_CHECK(read_geometry(g, world, 0, object));
+        for (pugi::xml_node g : node.child("Geometries").children()) PREVIS_CHECK(read_geometry(g, world, 0, object));
         if (object.geometries.empty()) {
             if (!child_text(node, "GDTFSpec").empty()) ++gdtf_objects_;
             return {};
@@ -222,10 +223,10 @@ private:
             return xml_.fail(node, "Symbols nested more than " + std::to_string(kMaxSymbolDepth) + " deep");
         const std::string id = attribute(node, "Symdef", "symdef");
         const auto symdef = symdefs_.find(id);
-        if (symdef == symdefs_.end()) return xml_.fail(node, "symdef: no Symdef \"" + excerpt(id, 40) + "\" in AUXData");
+        if (symdef == symdefs_.end())
+            return xml_.fail(node, "symdef: no Symdef \"" + excerpt(id, 40) + "\" in AUXData");
         // The spec lists a Symdef's geometry as its children; files put them in a ChildList.
-        for (pugi::xml_node g : symdef->second.children())
-            PREVIS_CHECK(read_geometry(g, world, depth + 1, object));
+        for (pugi::xml_node g : symdef->second.children()) PREVIS_CHECK(read_geometry(g, world, depth + 1, object));
         for (pugi::xml_node g : symdef->second.child("ChildList").children())
             PREVIS_CHECK(read_geometry(g, world, depth + 1, object));
         return {};
@@ -293,7 +294,8 @@ private:
         if (multi_break_ > 0)
             losses.push_back(count_of(multi_break_, "fixture") + " with several DMX breaks: only break 0 patched");
         if (unknown_focus_ > 0)
-            losses.push_back(count_of(unknown_focus_, "fixture") + " naming a Focus that is not in the file: not aimed");
+            losses.push_back(count_of(unknown_focus_, "fixture") +
+                             " naming a Focus that is not in the file: not aimed");
         if (gdtf_objects_ > 0) losses.push_back(count_of(gdtf_objects_, "object") + " drawn only by a GDTF left out");
         for (const auto& [kind, n] : unknown_) losses.push_back(count_of(n, kind + " element") + " left out");
     }

@@ -53,8 +53,8 @@ struct MvrFixture {
     std::optional<int> number{};    // FixtureID (or FixtureIDNumeric) where it is an integer in range
     std::optional<int> universe{};  // unset: not patched (no address, or address 0)
     int address = 1;
-    glm::dmat3 rotation{1.0};     // of the GDTF's base, orthonormal
-    glm::dvec3 mount_mm{0.0};     // where the GDTF's origin is
+    glm::dmat3 rotation{1.0};              // of the GDTF's base, orthonormal
+    glm::dvec3 mount_mm{0.0};              // where the GDTF's origin is
     std::optional<glm::dvec3> focus_mm{};  // its focus point's place
     std::string where{};                   // the Fixture element's path, for messages
 };

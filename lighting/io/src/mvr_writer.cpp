@@ -60,7 +60,8 @@ std::string uuid_of(const std::string& key) {
 std::string rotation_text(float v) {
     const float whole = std::round(v);
     char buffer[32];
-    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, std::abs(v - whole) < 1e-6f ? whole + 0.0f : v).ptr);
+    return std::string(
+        buffer, std::to_chars(buffer, buffer + sizeof buffer, std::abs(v - whole) < 1e-6f ? whole + 0.0f : v).ptr);
 }
 std::string millimetre_text(double v) {
     char buffer[64];
@@ -74,7 +75,8 @@ std::string millimetre_text(double v) {
 std::string matrix_text(const glm::mat4& m) {
     std::string out;
     for (int column = 0; column < 3; ++column)
-        out += "{" + rotation_text(m[column][0]) + "," + rotation_text(m[column][1]) + "," + rotation_text(m[column][2]) + "}";
+        out += "{" + rotation_text(m[column][0]) + "," + rotation_text(m[column][1]) + "," +
+               rotation_text(m[column][2]) + "}";
     return out + "{" + millimetre_text(double(m[3][0]) * 1000.0) + "," + millimetre_text(double(m[3][1]) * 1000.0) +
            "," + millimetre_text(double(m[3][2]) * 1000.0) + "}";
 }
@@ -82,7 +84,8 @@ std::string matrix_text(const glm::mat4& m) {
 // A file name the archive can hold: the spec forbids FAT32's and NTFS's reserved characters.
 std::string archive_name(const std::string& name) {
     std::string out;
-    for (const char c : name) out += std::string_view("<>:\"/\\|?*").find(c) != std::string_view::npos || std::uint8_t(c) < 32 ? '_' : c;
+    for (const char c : name)
+        out += std::string_view("<>:\"/\\|?*").find(c) != std::string_view::npos || std::uint8_t(c) < 32 ? '_' : c;
     return out.empty() ? "fixture" : out;
 }
 

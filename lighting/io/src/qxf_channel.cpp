@@ -65,8 +65,8 @@ std::vector<float> numbers_before(std::string_view text, std::initializer_list<s
 }
 
 // The span the words give ("1Hz to 10Hz": [1, 10]; "25 Hz": [25, 25]) within `range`, or nullopt.
-std::optional<glm::vec2> span_in_words(std::string_view text, std::initializer_list<std::string_view> units,
-                                       float lo, float hi) {
+std::optional<glm::vec2> span_in_words(std::string_view text, std::initializer_list<std::string_view> units, float lo,
+                                       float hi) {
     const std::vector<float> n = numbers_before(text, units);
     if (n.empty() || n.size() > 2) return std::nullopt;
     const glm::vec2 span{n.front(), n.back()};
@@ -123,8 +123,7 @@ struct Builder {
     void lost(const Capability& k) { losses.add("capability not modelled", "capabilities not modelled", item(k)); }
     void assumed(const std::string& item) {
         losses.add("rate not in the file, previs's assumed (strobe 1-20 Hz, shake 1-10 Hz, rotation 1-60 rpm)",
-                   "rates not in the file, previs's assumed (strobe 1-20 Hz, shake 1-10 Hz, rotation 1-60 rpm)",
-                   item);
+                   "rates not in the file, previs's assumed (strobe 1-20 Hz, shake 1-10 Hz, rotation 1-60 rpm)", item);
     }
 
     // A rotation: the rpm its words give, else assumed; clockwise unless it says otherwise.
@@ -212,8 +211,10 @@ void map_shutter(Builder& b, const Role& role) {
             if (const auto hz = span_in_words(k.text, {"hz"}, 0.0f, 100.0f)) {
                 b.add(k, RangeKind::strobe, *hz);
             } else {
-                const bool down = p == "StrobeFastToSlow" || (p.empty() && has(t, "fast") && t.find("fast") < t.find("slow"));
-                b.add(k, RangeKind::strobe, down ? glm::vec2(kAssumedStrobeHz.y, kAssumedStrobeHz.x) : kAssumedStrobeHz);
+                const bool down =
+                    p == "StrobeFastToSlow" || (p.empty() && has(t, "fast") && t.find("fast") < t.find("slow"));
+                b.add(k, RangeKind::strobe,
+                      down ? glm::vec2(kAssumedStrobeHz.y, kAssumedStrobeHz.x) : kAssumedStrobeHz);
                 b.assumed(b.item(k));
             }
         } else {
@@ -286,14 +287,14 @@ void map_gobo_wheel(Builder& b, Wheel& wheel, const Wheels& wheels) {
             }
             const auto image = gobo_image(k.res1, wheels);
             if (!image) {
-                b.losses.add("gobo image not found, left out", "gobo images not found, left out",
-                             excerpt(k.res1, 60));
+                b.losses.add("gobo image not found, left out", "gobo images not found, left out", excerpt(k.res1, 60));
                 continue;
             }
             WheelSlot slot;
             slot.name = k.text.empty() ? std::filesystem::path(k.res1).stem().string() : k.text;
             slot.gobo = image->string();
-            const int index = wheel_slot(wheel, slot, [](const WheelSlot& a, const WheelSlot& s) { return a.gobo == s.gobo; });
+            const int index =
+                wheel_slot(wheel, slot, [](const WheelSlot& a, const WheelSlot& s) { return a.gobo == s.gobo; });
             if (shake) {
                 const auto hz = span_in_words(k.text, {"hz"}, 0.0f, 100.0f);
                 if (!hz) b.assumed(b.item(k));

@@ -26,7 +26,7 @@ constexpr std::size_t kMaxModes = 256;
 constexpr std::size_t kMaxCapabilities = 256;  // 8-bit ranges that do not overlap
 constexpr int kAssumedFixedBeamDeg = 25;
 constexpr float kAssumedHazePercent = 40.0f;  // the built-in hazer's (lighting/profiles/hazer.json)
-constexpr float kMaxBeamDeg = 179.0f;  // the model's beam is a cone, below 180 degrees
+constexpr float kMaxBeamDeg = 179.0f;         // the model's beam is a cone, below 180 degrees
 
 // The element's text without the blanks around it.
 std::string trimmed_text(const pugi::xml_node& node) {
@@ -42,8 +42,7 @@ Result<Capability> read_capability(const XmlFile& xml, const pugi::xml_node& nod
     Capability k;
     PREVIS_TRY(min, xml.integer(node, "Min", std::nullopt, 0, 255));
     PREVIS_TRY(max, xml.integer(node, "Max", std::nullopt, 0, 255));
-    if (min > max)
-        return xml.fail(node, "Min " + std::to_string(min) + " is above Max " + std::to_string(max));
+    if (min > max) return xml.fail(node, "Min " + std::to_string(min) + " is above Max " + std::to_string(max));
     k.min = int(min);
     k.max = int(max);
     k.preset = node.attribute("Preset").as_string();
@@ -197,11 +196,14 @@ Result<DmxMode> read_mode(const XmlFile& xml, const pugi::xml_node& node, const 
     // channel the fixture lacks.
     constexpr std::size_t kMissing = std::size_t(-1);
     std::vector<std::optional<std::size_t>> at;
-    const auto slot_name = [&](std::size_t i) { return i == kMissing ? std::string("a missing channel") : channels[i].name; };
+    const auto slot_name = [&](std::size_t i) {
+        return i == kMissing ? std::string("a missing channel") : channels[i].name;
+    };
     for (const pugi::xml_node entry : node.children("Channel")) {
         PREVIS_TRY(number, xml.integer(entry, "Number", std::nullopt, 0, kSlotsPerUniverse - 1));
         const std::string name = trimmed_text(entry);
-        const auto found = std::find_if(channels.begin(), channels.end(), [&](const Channel& c) { return c.name == name; });
+        const auto found =
+            std::find_if(channels.begin(), channels.end(), [&](const Channel& c) { return c.name == name; });
         if (at.size() <= std::size_t(number)) at.resize(std::size_t(number) + 1);
         if (at[std::size_t(number)])
             return xml.fail(entry, "Number " + std::to_string(number) + " is already " +

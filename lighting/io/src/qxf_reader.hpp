@@ -27,20 +27,41 @@ struct Capability {
 
 struct Channel {
     std::string name;
-    std::string preset;  // QLC+'s channel preset ("PositionPan"); empty for a channel of a group
-    std::string group;   // <Group>: Intensity, Colour, Gobo, Prism, Shutter, Beam, Pan, Tilt, ...
-    bool fine = false;   // <Group Byte="1">: the low byte of a 16-bit pair
-    std::string colour;  // <Colour> of an Intensity channel: Red, Green, Blue, White, ...
-    std::optional<int> default_value;  // 8-bit
+    std::string preset;                    // QLC+'s channel preset ("PositionPan"); empty for a channel of a group
+    std::string group;                     // <Group>: Intensity, Colour, Gobo, Prism, Shutter, Beam, Pan, Tilt, ...
+    bool fine = false;                     // <Group Byte="1">: the low byte of a 16-bit pair
+    std::string colour;                    // <Colour> of an Intensity channel: Red, Green, Blue, White, ...
+    std::optional<int> default_value;      // 8-bit
     std::vector<Capability> capabilities;  // sorted by min, not overlapping
 };
 
 // What a channel is, before its capabilities are read (qxf_role.cpp).
 enum class Function {  // none: QLC+'s "no function"; unmodelled: a loss
-    none, unmodelled,
-    pan, tilt, dimmer, red, green, blue, white, cyan, magenta, yellow, cto,
-    zoom, focus, iris, frost, shutter, haze, fan,
-    color_wheel, gobo_wheel, gobo_rotation, prism, prism_rotation,
+    none,
+    unmodelled,
+    pan,
+    tilt,
+    dimmer,
+    red,
+    green,
+    blue,
+    white,
+    cyan,
+    magenta,
+    yellow,
+    cto,
+    zoom,
+    focus,
+    iris,
+    frost,
+    shutter,
+    haze,
+    fan,
+    color_wheel,
+    gobo_wheel,
+    gobo_rotation,
+    prism,
+    prism_rotation,
 };
 
 struct Role {

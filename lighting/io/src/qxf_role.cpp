@@ -23,18 +23,35 @@ Role from_channel_preset(std::string preset) {
         bool reversed = false;
     };
     static constexpr std::array kPresets{
-        Entry{"PositionPan", pan}, Entry{"PositionTilt", tilt},
-        Entry{"IntensityDimmer", dimmer}, Entry{"IntensityMasterDimmer", dimmer},
-        Entry{"IntensityRed", red}, Entry{"IntensityGreen", green}, Entry{"IntensityBlue", blue},
-        Entry{"IntensityWhite", white}, Entry{"IntensityCyan", cyan}, Entry{"IntensityMagenta", magenta},
-        Entry{"IntensityYellow", yellow}, Entry{"ColorCTOMixer", cto},
-        Entry{"ColorMacro", color_wheel}, Entry{"ColorWheel", color_wheel},
-        Entry{"GoboWheel", gobo_wheel}, Entry{"GoboIndex", gobo_rotation},
-        Entry{"ShutterStrobeSlowFast", shutter}, Entry{"ShutterStrobeFastSlow", shutter, true},
-        Entry{"ShutterIris", iris}, Entry{"ShutterIrisMinToMax", iris}, Entry{"ShutterIrisMaxToMin", iris, true},
-        Entry{"BeamFocus", focus}, Entry{"BeamFocusNearFar", focus}, Entry{"BeamFocusFarNear", focus, true},
-        Entry{"BeamZoom", zoom}, Entry{"BeamZoomSmallBig", zoom}, Entry{"BeamZoomBigSmall", zoom, true},
-        Entry{"PrismRotationSlowFast", prism_rotation}, Entry{"PrismRotationFastSlow", prism_rotation},
+        Entry{"PositionPan", pan},
+        Entry{"PositionTilt", tilt},
+        Entry{"IntensityDimmer", dimmer},
+        Entry{"IntensityMasterDimmer", dimmer},
+        Entry{"IntensityRed", red},
+        Entry{"IntensityGreen", green},
+        Entry{"IntensityBlue", blue},
+        Entry{"IntensityWhite", white},
+        Entry{"IntensityCyan", cyan},
+        Entry{"IntensityMagenta", magenta},
+        Entry{"IntensityYellow", yellow},
+        Entry{"ColorCTOMixer", cto},
+        Entry{"ColorMacro", color_wheel},
+        Entry{"ColorWheel", color_wheel},
+        Entry{"GoboWheel", gobo_wheel},
+        Entry{"GoboIndex", gobo_rotation},
+        Entry{"ShutterStrobeSlowFast", shutter},
+        Entry{"ShutterStrobeFastSlow", shutter, true},
+        Entry{"ShutterIris", iris},
+        Entry{"ShutterIrisMinToMax", iris},
+        Entry{"ShutterIrisMaxToMin", iris, true},
+        Entry{"BeamFocus", focus},
+        Entry{"BeamFocusNearFar", focus},
+        Entry{"BeamFocusFarNear", focus, true},
+        Entry{"BeamZoom", zoom},
+        Entry{"BeamZoomSmallBig", zoom},
+        Entry{"BeamZoomBigSmall", zoom, true},
+        Entry{"PrismRotationSlowFast", prism_rotation},
+        Entry{"PrismRotationFastSlow", prism_rotation},
         Entry{"NoFunction", none},
     };
     for (const Entry& e : kPresets)
@@ -55,9 +72,14 @@ Role from_group(const Channel& c) {
     const std::string name = lower(c.name);
     const auto& g = c.group;
     if (g == "Intensity") {
-        static constexpr std::array<std::pair<std::string_view, Function>, 8> kColours{{
-            {"Red", red}, {"Green", green}, {"Blue", blue}, {"White", white},
-            {"Cyan", cyan}, {"Magenta", magenta}, {"Yellow", yellow}, {"Generic", dimmer}}};
+        static constexpr std::array<std::pair<std::string_view, Function>, 8> kColours{{{"Red", red},
+                                                                                        {"Green", green},
+                                                                                        {"Blue", blue},
+                                                                                        {"White", white},
+                                                                                        {"Cyan", cyan},
+                                                                                        {"Magenta", magenta},
+                                                                                        {"Yellow", yellow},
+                                                                                        {"Generic", dimmer}}};
         role.function = c.colour.empty() ? dimmer : unmodelled;  // amber, UV, lime, indigo
         for (const auto& [colour, function] : kColours)
             if (c.colour == colour) role.function = function;
@@ -76,14 +98,14 @@ Role from_group(const Channel& c) {
                                         [](const Capability& k) { return !k.res1.empty(); });
         role.function = !images && (has(name, "rot") || has(name, "index")) ? gobo_rotation : gobo_wheel;
     } else if (g == "Prism") {
-        const bool turns = !c.capabilities.empty() &&
-                           std::all_of(c.capabilities.begin(), c.capabilities.end(),
-                                       [](const Capability& k) { return is_rotation_preset(k.preset); });
+        const bool turns =
+            !c.capabilities.empty() && std::all_of(c.capabilities.begin(), c.capabilities.end(),
+                                                   [](const Capability& k) { return is_rotation_preset(k.preset); });
         role.function = has(name, "rot") || turns ? prism_rotation : prism;
     } else if (g == "Shutter") {
         role.function = has(name, "iris") ? iris : shutter;
     } else if (g == "Beam" || g == "Effect") {
-        role.function = has(name, "frost")                   ? frost
+        role.function = has(name, "frost")                  ? frost
                         : g == "Beam" && has(name, "zoom")  ? zoom
                         : g == "Beam" && has(name, "focus") ? focus
                         : g == "Beam" && has(name, "iris")  ? iris

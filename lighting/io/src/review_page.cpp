@@ -154,15 +154,15 @@ std::vector<ReviewFixture> review_fixtures(const Show& show, std::span<const Fix
 
 std::string review_page_html(const ReviewPage& page) {
     const std::string show = html_escape(page.show);
-    std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Cue stills: " +
-                      show + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+    std::string out =
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Cue stills: " + show +
+        "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
     out += "<h1>Cue stills: " + show + "</h1>\n";
     std::string cameras;
     for (const std::string& c : page.cameras) cameras += (cameras.empty() ? "" : ", ") + html_escape(c);
     out += "<p class=\"meta\">cue file " + html_escape(page.cue_file) + " &middot; " +
-           std::to_string(page.cues.size()) +
-           (page.cues.size() == 1 ? " cue" : " cues") + " &middot; cameras " + cameras + " &middot; " +
-           std::to_string(page.size.x) + "&times;" + std::to_string(page.size.y) +
+           std::to_string(page.cues.size()) + (page.cues.size() == 1 ? " cue" : " cues") + " &middot; cameras " +
+           cameras + " &middot; " + std::to_string(page.size.x) + "&times;" + std::to_string(page.size.y) +
            " &middot; each still shows its cue once every fade is complete</p>\n";
     if (page.cues.size() < page.asked)
         out += "<p class=\"warning\">Stopped early: " + std::to_string(page.cues.size()) + " of " +
@@ -184,16 +184,17 @@ std::string review_page_html(const ReviewPage& page) {
         for (const ReviewStill& s : c.stills) {
             const std::string camera = html_escape(s.camera);
             const std::string file = html_escape(s.file);
-            out += "<figure><a href=\"" + file + "\"><img src=\"" + file + "\" alt=\"cue " +
-                   number + ", camera " + camera + "\" width=\"" + std::to_string(page.size.x) + "\" height=\"" +
-                   std::to_string(page.size.y) + "\"></a><figcaption>" + camera + "</figcaption></figure>\n";
+            out += "<figure><a href=\"" + file + "\"><img src=\"" + file + "\" alt=\"cue " + number + ", camera " +
+                   camera + "\" width=\"" + std::to_string(page.size.x) + "\" height=\"" + std::to_string(page.size.y) +
+                   "\"></a><figcaption>" + camera + "</figcaption></figure>\n";
         }
         out += "</div>\n";
         if (c.fixtures.empty()) {
             out += "<p class=\"meta\">No fixture is lit.</p>\n";
         } else {
-            out += "<table>\n<tr><th>#</th><th>fixture</th><th>dimmer</th><th>pan</th><th>tilt</th><th>zoom</th>"
-                   "<th>colour</th><th>gobo 1</th><th>gobo 2</th><th>prism</th></tr>\n";
+            out +=
+                "<table>\n<tr><th>#</th><th>fixture</th><th>dimmer</th><th>pan</th><th>tilt</th><th>zoom</th>"
+                "<th>colour</th><th>gobo 1</th><th>gobo 2</th><th>prism</th></tr>\n";
             for (const ReviewFixture& f : c.fixtures) out += fixture_row(f);
             out += "</table>\n";
             if (std::any_of(c.fixtures.begin(), c.fixtures.end(), [](const ReviewFixture& f) { return !f.from_cues; }))

@@ -80,8 +80,8 @@ Result<TypeNames> read_fixture_types(const JsonNode& node, const std::filesystem
         const std::filesystem::path path = fixture_type_path(file, show_dir);
         std::error_code ec;
         if (file.empty() || !std::filesystem::exists(file_on_disk(path), ec))
-            return std::unexpected(entry.error("unknown fixture type " + in_quotes(file) + " (no file " +
-                                               path_text(path) + ")"));
+            return std::unexpected(
+                entry.error("unknown fixture type " + in_quotes(file) + " (no file " + path_text(path) + ")"));
         PREVIS_TRY(type, load_fixture_type(path, gobo_dir));
         names.index[key] = rig.types.size();
         names.names.push_back(key);
@@ -122,11 +122,30 @@ Result<ShutterMode> read_shutter(const JsonNode& node) {
 // The look: the fixture's home state with the given fields set, in FixtureState's units.
 Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, const FixtureType& type,
                                const std::string& type_name) {
-    PREVIS_CHECK(node.expect_object({"pan", "tilt", "aim", "zoom", "dimmer", "color", "gobo1",
-                                     "gobo1_rotation", "gobo1_spin_rpm", "gobo1_shake_hz", "gobo2",
-                                     "gobo2_rotation", "gobo2_spin_rpm", "gobo2_shake_hz", "prism",
-                                     "prism_rotation", "prism_spin_rpm", "iris", "focus", "frost",
-                                     "shutter", "strobe_hz", "haze_output", "fan"}));
+    PREVIS_CHECK(node.expect_object({"pan",
+                                     "tilt",
+                                     "aim",
+                                     "zoom",
+                                     "dimmer",
+                                     "color",
+                                     "gobo1",
+                                     "gobo1_rotation",
+                                     "gobo1_spin_rpm",
+                                     "gobo1_shake_hz",
+                                     "gobo2",
+                                     "gobo2_rotation",
+                                     "gobo2_spin_rpm",
+                                     "gobo2_shake_hz",
+                                     "prism",
+                                     "prism_rotation",
+                                     "prism_spin_rpm",
+                                     "iris",
+                                     "focus",
+                                     "frost",
+                                     "shutter",
+                                     "strobe_hz",
+                                     "haze_output",
+                                     "fan"}));
     const DmxMode* mode = type.find_mode(fixture.mode);
     assert(mode);  // validate_patch has checked it
     FixtureState s = home_state(type, *mode);
@@ -224,8 +243,8 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
     if (!(type.haze_percent > 0.0f))
         for (const char* key : kHazerKeys)
             if (node.has(key))
-                return std::unexpected(node.child(key).error("fixture type " + in_quotes(type_name) +
-                                                             " is not a hazer"));
+                return std::unexpected(
+                    node.child(key).error("fixture type " + in_quotes(type_name) + " is not a hazer"));
     PREVIS_TRY(haze_output, node.number(kHazerKeys[0], s.haze_output, kLevels));
     PREVIS_TRY(fan, node.number(kHazerKeys[1], s.fan, kLevels));
     s.haze_output = haze_output;
@@ -235,8 +254,8 @@ Result<FixtureState> read_look(const JsonNode& node, const Fixture& fixture, con
 
 // The fixture's patch and place; its look is read once the whole patch is valid.
 Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const Rig& rig) {
-    PREVIS_CHECK(node.expect_object({"number", "name", "type", "mode", "universe", "address", "position",
-                                     "mounting", "look"}));
+    PREVIS_CHECK(
+        node.expect_object({"number", "name", "type", "mode", "universe", "address", "position", "mounting", "look"}));
     Fixture f;
     PREVIS_TRY(number, int_field(node, "number", std::nullopt, 1, kMaxFixtureNumber));
     PREVIS_TRY(name, node.non_empty_string("name"));
@@ -323,9 +342,8 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
         PREVIS_TRY(fixture, read_fixture(entry, types, rig));
         for (std::size_t j = 0; j < rig.fixtures.size(); ++j)
             if (rig.fixtures[j].name == fixture.name)
-                return std::unexpected(entry.child("name").error("name " + in_quotes(fixture.name) +
-                                                                 " is already used by rig.fixtures[" +
-                                                                 std::to_string(j) + "]"));
+                return std::unexpected(entry.child("name").error(
+                    "name " + in_quotes(fixture.name) + " is already used by rig.fixtures[" + std::to_string(j) + "]"));
         rig.fixtures.push_back(std::move(fixture));
     }
     if (auto patch = validate_patch(rig); !patch) return std::unexpected(fixtures.error(patch.error().message));
@@ -416,8 +434,7 @@ Result<void> add_gobo_library(Show& show, const std::filesystem::path& gobo_dir)
     std::vector<Gobo> added;
     for (const auto& file : files) {
         const std::string name = file.stem().string();
-        if (std::any_of(show.gobos.begin(), show.gobos.end(), [&](const Gobo& g) { return g.name == name; }))
-            continue;
+        if (std::any_of(show.gobos.begin(), show.gobos.end(), [&](const Gobo& g) { return g.name == name; })) continue;
         PREVIS_TRY(image, load_gobo_image(file));
         added.push_back({name, std::move(image)});
     }

@@ -19,8 +19,8 @@ namespace {
 Ordered slot_json(const Wheel& wheel, int slot) {
     assert(slot >= 0 && std::size_t(slot) < wheel.slots.size());
     const std::string& name = wheel.slots[std::size_t(slot)].name;
-    const auto first = std::find_if(wheel.slots.begin(), wheel.slots.end(),
-                                    [&](const WheelSlot& s) { return s.name == name; });
+    const auto first =
+        std::find_if(wheel.slots.begin(), wheel.slots.end(), [&](const WheelSlot& s) { return s.name == name; });
     if (!name.empty() && first - wheel.slots.begin() == slot) return name;
     return slot;
 }
@@ -38,8 +38,11 @@ Ordered color_json(const FixtureState& s, const FixtureType& type) {
 // hazer's output and fan only for a hazer (it refuses them elsewhere), a shake only when shaking
 // and the shutter only where strobe_hz does not imply it.
 Ordered look_json(const FixtureState& s, const FixtureType& type) {
-    Ordered look{{"pan", number(s.pan_deg)}, {"tilt", number(s.tilt_deg)}, {"zoom", number(s.zoom_deg)},
-                 {"dimmer", number(s.dimmer)}, {"color", color_json(s, type)}};
+    Ordered look{{"pan", number(s.pan_deg)},
+                 {"tilt", number(s.tilt_deg)},
+                 {"zoom", number(s.zoom_deg)},
+                 {"dimmer", number(s.dimmer)},
+                 {"color", color_json(s, type)}};
     for (std::size_t w = 0; w < type.gobo_wheels.size() && w < kGoboKeys.size(); ++w) {
         const GoboState& g = s.gobos[w];
         const auto& keys = kGoboKeys[w];
@@ -108,7 +111,9 @@ std::string show_to_json(const Show& show, const std::filesystem::path& file) {
     if (show.dmx_input != DmxInput{}) {
         Ordered artnet = Ordered::array();
         for (const ArtNetRoute& r : show.dmx_input.artnet)
-            artnet.push_back(Ordered{{"net", r.net}, {"sub_net", r.sub_net}, {"universe", r.universe},
+            artnet.push_back(Ordered{{"net", r.net},
+                                     {"sub_net", r.sub_net},
+                                     {"universe", r.universe},
                                      {"previs_universe", r.previs_universe}});
         Ordered input = Ordered::object();
         if (!show.dmx_input.artnet.empty()) input["artnet"] = artnet;

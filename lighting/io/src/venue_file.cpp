@@ -34,8 +34,7 @@ Result<Camera> read_camera(const JsonNode& node) {
 }
 
 // The object's own mesh: a primitive generated here, or a mesh file relative to the venue file.
-Result<Mesh> read_shape(const JsonNode& node, const std::string& type,
-                        const std::filesystem::path& dir) {
+Result<Mesh> read_shape(const JsonNode& node, const std::string& type, const std::filesystem::path& dir) {
     if (type == "box") {
         PREVIS_TRY(size, node.vec3("size", glm::vec3(1), kSizes));
         return make_box(size);
@@ -63,13 +62,13 @@ Result<Mesh> read_shape(const JsonNode& node, const std::string& type,
         if (!mesh) return std::unexpected(node.child("file").error(mesh.error().message));
         return mesh;
     }
-    return std::unexpected(node.child("type").error(
-        "unknown object type " + in_quotes(type) + " (box, plane, cylinder, sphere or mesh)"));
+    return std::unexpected(
+        node.child("type").error("unknown object type " + in_quotes(type) + " (box, plane, cylinder, sphere or mesh)"));
 }
 
 Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir, Venue& venue) {
-    PREVIS_CHECK(node.expect_object({"name", "type", "size", "radius", "height", "file",
-                                       "position", "rotation", "scale", "material"}));
+    PREVIS_CHECK(node.expect_object(
+        {"name", "type", "size", "radius", "height", "file", "position", "rotation", "scale", "material"}));
     PREVIS_TRY(name, node.string("name"));
     PREVIS_TRY(type, node.string("type"));
     PREVIS_TRY(mesh, read_shape(node, type, dir));
@@ -98,8 +97,7 @@ Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir,
         material = std::size_t(it - venue.materials.begin());
     }
     venue.meshes.push_back(std::move(mesh));
-    venue.objects.push_back({.name = name, .mesh = venue.meshes.size() - 1, .material = material,
-                             .model = t.matrix()});
+    venue.objects.push_back({.name = name, .mesh = venue.meshes.size() - 1, .material = material, .model = t.matrix()});
     return {};
 }
 
@@ -137,8 +135,9 @@ Result<Venue> load_venue(const std::filesystem::path& file) {
             // would make one unreachable and overwrite its stills.
             for (std::size_t j = 0; j < venue.cameras.size(); ++j)
                 if (venue.cameras[j].name == camera.name)
-                    return std::unexpected(cameras.element(i).child("name").error(
-                        "a second camera named " + in_quotes(camera.name) + " (as cameras[" + std::to_string(j) + "])"));
+                    return std::unexpected(
+                        cameras.element(i).child("name").error("a second camera named " + in_quotes(camera.name) +
+                                                               " (as cameras[" + std::to_string(j) + "])"));
             venue.cameras.push_back(camera);
         }
     }

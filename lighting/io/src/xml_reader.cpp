@@ -98,8 +98,8 @@ Result<float> XmlFile::number(const pugi::xml_node& node, const char* attribute,
     return float(v);
 }
 
-Result<long long> XmlFile::integer(const pugi::xml_node& node, const char* attribute,
-                                   std::optional<long long> fallback, long long lo, long long hi) const {
+Result<long long> XmlFile::integer(const pugi::xml_node& node, const char* attribute, std::optional<long long> fallback,
+                                   long long lo, long long hi) const {
     const auto value = text(node, attribute);
     if (!value) {
         if (fallback) return *fallback;

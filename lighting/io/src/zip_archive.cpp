@@ -56,14 +56,14 @@ ZipArchive::~ZipArchive() {
 }
 
 Result<ZipArchive> ZipArchive::open(const std::filesystem::path& file, std::string_view kind) {
-    PREVIS_TRY(bytes, read_input_file(file, kind, kMaxZipFileBytes,
-                                      "no such " + std::string(kind)));
+    PREVIS_TRY(bytes, read_input_file(file, kind, kMaxZipFileBytes, "no such " + std::string(kind)));
     return from_bytes(std::move(bytes), path_text(file), kind);
 }
 
 Result<ZipArchive> ZipArchive::from_bytes(std::string bytes, std::string label, std::string_view kind) {
     // "an MVR file", "a GDTF file": the article as the kind's first letter is spoken.
-    const bool vowel_sound = !kind.empty() && std::string_view("AEFHILMNORSXaeiou").find(kind.front()) != std::string_view::npos;
+    const bool vowel_sound =
+        !kind.empty() && std::string_view("AEFHILMNORSXaeiou").find(kind.front()) != std::string_view::npos;
     const std::string not_one = label + ": not " + (vowel_sound ? "an " : "a ") + std::string(kind) + ": ";
     auto owned = std::make_shared<const std::string>(std::move(bytes));
     zip_error_t error;
@@ -108,8 +108,7 @@ Result<std::string> ZipArchive::read(std::string_view name, std::uintmax_t max_b
     const zip_int64_t index = zip_name_locate(archive_, stored->c_str(), 0);
     zip_stat_t stat;
     zip_stat_init(&stat);
-    if (index < 0 || zip_stat_index(archive_, zip_uint64_t(index), 0, &stat) != 0 ||
-        !(stat.valid & ZIP_STAT_SIZE))
+    if (index < 0 || zip_stat_index(archive_, zip_uint64_t(index), 0, &stat) != 0 || !(stat.valid & ZIP_STAT_SIZE))
         return fail(where + ": cannot read: " + one_line(zip_strerror(archive_)));
     if (stat.size > max_bytes)
         return fail(where + ": too large: " + std::to_string(stat.size) + " bytes, more than the " +
@@ -134,8 +133,7 @@ Result<std::string> ZipArchive::read(std::string_view name, std::uintmax_t max_b
     return contents;
 }
 
-Result<std::string> zip_bytes(const std::vector<std::pair<std::string, std::string>>& entries,
-                              std::string_view label) {
+Result<std::string> zip_bytes(const std::vector<std::pair<std::string, std::string>>& entries, std::string_view label) {
     const std::string cannot = std::string(label) + ": cannot build the archive: ";
     zip_error_t error;
     zip_error_init(&error);

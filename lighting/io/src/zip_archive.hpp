@@ -57,7 +57,6 @@ private:
 // A new archive of `entries` (name, contents), in that order, deflated, each dated 2000-01-01 so
 // that the same entries give the same bytes; `label` names it in a message. The bytes come back
 // for an atomic write.
-Result<std::string> zip_bytes(const std::vector<std::pair<std::string, std::string>>& entries,
-                              std::string_view label);
+Result<std::string> zip_bytes(const std::vector<std::pair<std::string, std::string>>& entries, std::string_view label);
 
 }  // namespace previs::io

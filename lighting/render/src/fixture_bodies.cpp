@@ -69,7 +69,8 @@ void FixtureBodies::upload_models(std::vector<std::shared_ptr<const FixtureModel
     model_index_buffer_ = create_buffer();
     if (vertices.empty()) return;
     glNamedBufferStorage(model_vertex_buffer_.id(), GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), 0);
-    glNamedBufferStorage(model_index_buffer_.id(), GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(), 0);
+    glNamedBufferStorage(model_index_buffer_.id(), GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                         0);
     set_up_attributes(model_vertex_array_.id(), model_vertex_buffer_.id(), model_index_buffer_.id());
     if (instances_.id()) glVertexArrayVertexBuffer(model_vertex_array_.id(), 1, instances_.id(), 0, sizeof(Instance));
 }
@@ -111,7 +112,8 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
     const auto uploaded = [&](const FixtureModel* model) {
         return std::ranges::find_if(models_, [&](const UploadedModel& m) { return m.model.get() == model; });
     };
-    if (std::ranges::any_of(spots, [&](const Spot& s) { return s.model && uploaded(s.model.model.get()) == models_.end(); })) {
+    if (std::ranges::any_of(spots,
+                            [&](const Spot& s) { return s.model && uploaded(s.model.model.get()) == models_.end(); })) {
         std::vector<std::shared_ptr<const FixtureModel>> models;
         for (const Spot& s : spots)
             if (s.model && std::ranges::find(models, s.model.model) == models.end()) models.push_back(s.model.model);
@@ -130,7 +132,8 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
             // front cap glowing (body.frag), drawn with the simple heads.
             const float r = s.model->lens_radius, thickness = 0.005f;
             const glm::mat4 lens = pose.head * s.model->beam_in_head;
-            const int segments = circle_segments(projected_radius_px(view_projection, float(viewport_height_px), s.position, r));
+            const int segments =
+                circle_segments(projected_radius_px(view_projection, float(viewport_height_px), s.position, r));
             const auto level = std::size_t(std::ranges::find(kCircleSegments, segments) - kCircleSegments.begin());
             heads_[level].push_back({glm::scale(glm::translate(lens, {0, 0, -thickness}), {r, r, thickness}),
                                      glm::vec4(s.color * (s.intensity * kLensLuminance), 0.0f)});
@@ -156,12 +159,12 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
                                          {0.04f, 0.6f * d, 0.38f * h}),
                               glm::vec4(0)});
         // The head: a cylinder along the beam, the lens a disc on its front cap (body.frag).
-        const int segments = circle_segments(
-            projected_radius_px(view_projection, float(viewport_height_px), s.position, head_radius));
+        const int segments =
+            circle_segments(projected_radius_px(view_projection, float(viewport_height_px), s.position, head_radius));
         const auto level = std::size_t(std::ranges::find(kCircleSegments, segments) - kCircleSegments.begin());
-        heads_[level].push_back({glm::scale(glm::translate(head, {0, 0, -0.5f * head_length}),
-                                            {head_radius, head_radius, head_length}),
-                                 glm::vec4(s.color * (s.intensity * kLensLuminance), 0.0f)});
+        heads_[level].push_back(
+            {glm::scale(glm::translate(head, {0, 0, -0.5f * head_length}), {head_radius, head_radius, head_length}),
+             glm::vec4(s.color * (s.intensity * kLensLuminance), 0.0f)});
     }
     const std::size_t box_count = frame_.size();
     for (const auto& level : heads_) frame_.insert(frame_.end(), level.begin(), level.end());
@@ -199,10 +202,10 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
     std::size_t first = 0;
     const auto draw_part = [&](const Part& part, std::size_t count) {
         if (count == 0) return;
-        glDrawElementsInstancedBaseVertexBaseInstance(
-            GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT,
-            reinterpret_cast<const void*>(part.first_index * sizeof(std::uint32_t)), GLsizei(count), part.base_vertex,
-            GLuint(first));
+        glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT,
+                                                      reinterpret_cast<const void*>(part.first_index *
+                                                                                    sizeof(std::uint32_t)),
+                                                      GLsizei(count), part.base_vertex, GLuint(first));
         first += count;
     };
     draw_part(box_, box_count);

@@ -23,8 +23,8 @@ DebugErrors debug_errors;
 
 // keep (userParam): non-null where errors are kept for take_debug_errors (the tests), null for the
 // app, which only prints.
-void GLAPIENTRY print_debug_message(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
-                                    const GLchar* message, const void* keep) {
+void GLAPIENTRY print_debug_message(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* message,
+                                    const void* keep) {
     if (keep && type == GL_DEBUG_TYPE_ERROR) {
         std::lock_guard lock(debug_errors_mutex);
         if (debug_errors.messages.size() < DebugErrors::kMaxKept) debug_errors.messages.emplace_back(message);

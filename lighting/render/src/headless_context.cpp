@@ -58,13 +58,17 @@ std::unique_ptr<Context> make_context(EGLDisplay display, std::string platform) 
             return nullptr;
         }
     }
-    const EGLint context_attributes[] = {
-        EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+    const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                         4,
+                                         EGL_CONTEXT_MINOR_VERSION,
+                                         5,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
 #ifndef NDEBUG
-        EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE,
+                                         EGL_CONTEXT_OPENGL_DEBUG,
+                                         EGL_TRUE,
 #endif
-        EGL_NONE};
+                                         EGL_NONE};
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attributes);
     if (context == EGL_NO_CONTEXT) {
         eglTerminate(display);
@@ -81,8 +85,7 @@ std::unique_ptr<Context> make_context(EGLDisplay display, std::string platform) 
 // Hardware devices first; Mesa's software device is left to the surfaceless platform.
 std::unique_ptr<Context> try_device_platform() {
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    if (!has_extension(client, "EGL_EXT_device_enumeration") ||
-        !has_extension(client, "EGL_EXT_platform_device"))
+    if (!has_extension(client, "EGL_EXT_device_enumeration") || !has_extension(client, "EGL_EXT_platform_device"))
         return nullptr;
     EGLint count = 0;
     if (!eglQueryDevicesEXT(0, nullptr, &count) || count <= 0) return nullptr;
@@ -109,8 +112,9 @@ std::unique_ptr<Context> try_surfaceless_platform() {
 Result<std::unique_ptr<Context>> create_headless_context() {
     if (auto context = try_device_platform()) return context;
     if (auto context = try_surfaceless_platform()) return context;
-    return fail("no headless OpenGL 4.5 core context: neither the EGL device platform nor Mesa's "
-                "surfaceless platform gave one (is libegl-mesa0 installed?)");
+    return fail(
+        "no headless OpenGL 4.5 core context: neither the EGL device platform nor Mesa's "
+        "surfaceless platform gave one (is libegl-mesa0 installed?)");
 }
 
 }  // namespace previs::gl

@@ -38,7 +38,8 @@ Result<std::string> shader_text(std::string_view name, std::string_view source, 
         if (line.starts_with("#include \"") && line.ends_with('"')) {
             const std::string_view included = line.substr(10, line.size() - 11);
             const auto body = previs::shaders::find(included);
-            if (!body) return fail("shader " + std::string(name) + ": includes " + std::string(included) + ", not embedded");
+            if (!body)
+                return fail("shader " + std::string(name) + ": includes " + std::string(included) + ", not embedded");
             text += *body;
             text += '\n';
         } else if (line != kIncludeExtension) {
@@ -53,8 +54,7 @@ Result<std::string> shader_text(std::string_view name, std::string_view source, 
 
 }  // namespace
 
-Result<Program> build_program(std::initializer_list<std::string_view> shader_names,
-                              std::string_view defines) {
+Result<Program> build_program(std::initializer_list<std::string_view> shader_names, std::string_view defines) {
     Program program(glCreateProgram());
     std::vector<Shader> shaders;
     std::string names;

@@ -24,8 +24,8 @@ constexpr int kTile = 16;  // pixels; must match cull.comp, scene.frag and haze.
 // frame by a depth-aware upsample (haze_composite.frag). A quarter of the pixels is what makes
 // haze affordable on a CPU rasteriser; the upsample keeps beam edges and silhouettes.
 
-constexpr std::array<std::string_view, FrameStats::pass_count> kPassNames = {
-    "shadows", "prepass", "culling", "scene", "haze", "output"};
+constexpr std::array<std::string_view, FrameStats::pass_count> kPassNames = {"shadows", "prepass", "culling",
+                                                                             "scene",   "haze",    "output"};
 
 // The cosine of a dark spot's cone for cull.comp: above 1, which no real cone's is, so that the
 // spot stays out of every tile and costs the scene pass nothing. Must match cull.comp.
@@ -194,7 +194,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glDisable(GL_CULL_FACE);  // thin planes and masking are seen from both sides
     glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);  // clears obey the masks: the air pass leaves depth writes off
+    glDepthMask(GL_TRUE);                       // clears obey the masks: the air pass leaves depth writes off
     const float clear_color[4] = {0, 0, 0, 0};  // alpha: no illuminance where nothing is
     const float clear_depth = 1.0f;
     glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
@@ -406,9 +406,7 @@ DisplayImage read_display_framebuffer(GLuint framebuffer, glm::ivec2 size) {
     return image;
 }
 
-Image Renderer::read_scene() const {
-    return read_framebuffer(scene_framebuffer_.id(), target_size_);
-}
+Image Renderer::read_scene() const { return read_framebuffer(scene_framebuffer_.id(), target_size_); }
 
 std::optional<glm::vec4> Renderer::read_scene_pixel(glm::ivec2 pixel) const {
     if (glm::any(glm::lessThan(pixel, glm::ivec2(0))) || glm::any(glm::greaterThanEqual(pixel, target_size_)))

@@ -18,18 +18,15 @@ void VenueGeometry::upload(const Venue& venue) {
     objects_.clear();
     for (const VenueObject& o : venue.objects) {
         const Material& m = venue.materials[o.material];
-        objects_.push_back({o.model, glm::transpose(glm::inverse(glm::mat3(o.model))), m.albedo,
-                            m.roughness, o.mesh});
+        objects_.push_back({o.model, glm::transpose(glm::inverse(glm::mat3(o.model))), m.albedo, m.roughness, o.mesh});
     }
     bounds_ = venue.bounds();
 
     vertex_array_ = create_vertex_array();
     vertex_buffer_ = create_buffer();
     index_buffer_ = create_buffer();
-    glNamedBufferStorage(vertex_buffer_.id(), GLsizeiptr(vertices.size() * sizeof(Vertex)),
-                         vertices.data(), 0);
-    glNamedBufferStorage(index_buffer_.id(), GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
-                         indices.data(), 0);
+    glNamedBufferStorage(vertex_buffer_.id(), GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), 0);
+    glNamedBufferStorage(index_buffer_.id(), GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(), 0);
     const GLuint va = vertex_array_.id();
     glVertexArrayVertexBuffer(va, 0, vertex_buffer_.id(), 0, sizeof(Vertex));
     glVertexArrayElementBuffer(va, index_buffer_.id());
@@ -52,8 +49,7 @@ void VenueGeometry::draw(GLuint program, bool with_materials) const {
         }
         const Draw& d = mesh_draws_[o.mesh];
         glDrawElementsBaseVertex(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
-                                 reinterpret_cast<const void*>(d.first_index * sizeof(std::uint32_t)),
-                                 d.base_vertex);
+                                 reinterpret_cast<const void*>(d.first_index * sizeof(std::uint32_t)), d.base_vertex);
     }
 }
 

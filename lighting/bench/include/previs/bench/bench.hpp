@@ -20,11 +20,11 @@ struct BenchOptions {
     int fixtures = 0;      // > 0: replace the show's rig with a generated one of this many
     bool overlap = false;  // the generated rig all aimed at the stage centre
     bool shadows = true;
-    bool bodies = true;    // draw the fixtures themselves
-    bool network = false;  // --network: the control network's latency and its cost to frames
-    int clients = 4;       // with --network: console clients, each sending every universe at 44 Hz
+    bool bodies = true;               // draw the fixtures themselves
+    bool network = false;             // --network: the control network's latency and its cost to frames
+    int clients = 4;                  // with --network: console clients, each sending every universe at 44 Hz
     std::string protocol = "modbus";  // with --network: modbus, or artnet / sacn (64 universes, 2 sources)
-    bool stills = false;   // --stills: cue stills per second (headless, shadows on, as `previs stills` makes them)
+    bool stills = false;        // --stills: cue stills per second (headless, shadows on, as `previs stills` makes them)
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (as the headless commands draw it)
 };
 

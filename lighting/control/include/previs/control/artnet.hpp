@@ -54,13 +54,13 @@ Result<ArtPacket> parse_artnet(std::span<const std::uint8_t> datagram);
 // What a node says of itself in its ArtPollReply: at most 4 output ports sharing net and sub-net
 // (a node with more sends one reply per group, bind_index 1, 2, ...).
 struct PollReplyInfo {
-    std::array<std::uint8_t, 4> ip{};  // the address the reply is sent from
-    std::string short_name = "previs";  // at most 17 characters are sent
+    std::array<std::uint8_t, 4> ip{};                                  // the address the reply is sent from
+    std::string short_name = "previs";                                 // at most 17 characters are sent
     std::string long_name = "previs stage-lighting previsualisation";  // at most 63
-    std::string report;                 // NodeReport, at most 63
+    std::string report;                                                // NodeReport, at most 63
     int net = 0, sub = 0;
-    std::vector<int> universes;         // the ports' universe nibbles, at most 4
-    std::vector<bool> receiving;        // per port: data received lately (GoodOutputA bit 7)
+    std::vector<int> universes;   // the ports' universe nibbles, at most 4
+    std::vector<bool> receiving;  // per port: data received lately (GoodOutputA bit 7)
     std::uint8_t bind_index = 1;
 };
 std::vector<std::uint8_t> art_poll_reply(const PollReplyInfo& info);

@@ -40,7 +40,7 @@ struct ArtNetPort {
 // Which universes each protocol drives.
 struct UniverseMap {
     std::vector<ArtNetPort> artnet{};  // empty: no Art-Net
-    std::vector<int> sacn{};         // E1.31 universe = previs universe; empty: no sACN
+    std::vector<int> sacn{};           // E1.31 universe = previs universe; empty: no sACN
     bool operator==(const UniverseMap&) const = default;
 };
 
@@ -63,19 +63,19 @@ struct SourceInfo {
 
 struct ReceiverStats {
     std::uint64_t datagrams = 0;
-    std::uint64_t applied = 0;              // data packets merged into a universe
-    std::uint64_t malformed = 0;            // refused: not a packet of the protocol, truncated, bad field
-    std::uint64_t not_mapped = 0;           // data for a universe previs does not listen to
-    std::uint64_t out_of_sequence = 0;      // sACN: a sequence number that went back (discarded)
-    std::uint64_t preview = 0;              // sACN: preview data (ignored)
-    std::uint64_t other_start_code = 0;     // sACN: not DMX (start code != 0; ignored)
-    std::uint64_t extended = 0;             // sACN: synchronisation and discovery packets (ignored)
-    std::uint64_t terminated = 0;           // sACN: streams terminated by their source
-    std::uint64_t timed_out = 0;            // sources dropped after their timeout
-    std::uint64_t sources_refused = 0;      // data from a source past kMaxSourcesPerUniverse
-    std::uint64_t polls = 0;                // ArtPoll answered
-    std::uint64_t syncs = 0;                // ArtSync honoured
-    std::string last_refusal;               // the last malformed packet's message, with its sender
+    std::uint64_t applied = 0;           // data packets merged into a universe
+    std::uint64_t malformed = 0;         // refused: not a packet of the protocol, truncated, bad field
+    std::uint64_t not_mapped = 0;        // data for a universe previs does not listen to
+    std::uint64_t out_of_sequence = 0;   // sACN: a sequence number that went back (discarded)
+    std::uint64_t preview = 0;           // sACN: preview data (ignored)
+    std::uint64_t other_start_code = 0;  // sACN: not DMX (start code != 0; ignored)
+    std::uint64_t extended = 0;          // sACN: synchronisation and discovery packets (ignored)
+    std::uint64_t terminated = 0;        // sACN: streams terminated by their source
+    std::uint64_t timed_out = 0;         // sources dropped after their timeout
+    std::uint64_t sources_refused = 0;   // data from a source past kMaxSourcesPerUniverse
+    std::uint64_t polls = 0;             // ArtPoll answered
+    std::uint64_t syncs = 0;             // ArtSync honoured
+    std::string last_refusal;            // the last malformed packet's message, with its sender
 };
 
 class DmxReceiver {
@@ -127,7 +127,7 @@ private:
     std::array<std::uint8_t, 4> own_ip_;
     std::string name_;
     std::vector<Universe> universes_;
-    std::map<int, std::vector<Source>> sources_;  // by previs universe
+    std::map<int, std::vector<Source>> sources_;                                   // by previs universe
     std::map<std::uint32_t, std::chrono::steady_clock::time_point> synced_until_;  // Art-Net sender IP
     std::vector<PendingDmx> pending_;
     std::vector<SourceFrame> merging_;  // remerge()'s frames

@@ -34,9 +34,9 @@ PortAddress artnet_address_of(int universe);
 // look, rig order), the chosen `fixtures` at their `looks` (as chase_looks gives them), so a
 // whole universe sent changes only the chosen fixtures. Slots no fixture uses are 0.
 std::map<int, std::array<std::uint8_t, kSlotsPerUniverse>> universe_frames(const Rig& rig,
-                                                                             std::span<const FixtureState> base,
-                                                                             std::span<const std::size_t> fixtures,
-                                                                             std::span<const ChaseLook> looks);
+                                                                           std::span<const FixtureState> base,
+                                                                           std::span<const std::size_t> fixtures,
+                                                                           std::span<const ChaseLook> looks);
 
 struct DmxSenderStats {
     std::uint64_t frames = 0;

@@ -19,8 +19,8 @@
 
 namespace previs::control {
 
-inline constexpr std::size_t kMbapSize = 7;       // transaction, protocol, length, unit
-inline constexpr std::size_t kMaxAduSize = 260;   // 7 + the largest PDU (253)
+inline constexpr std::size_t kMbapSize = 7;      // transaction, protocol, length, unit
+inline constexpr std::size_t kMaxAduSize = 260;  // 7 + the largest PDU (253)
 
 enum class Coil : std::uint8_t { go = 0, back = 1, release = 2, snapshot = 3 };
 inline constexpr int kCoilCount = 4;
@@ -48,7 +48,7 @@ struct Status {
     std::uint32_t clients = 0;
     std::uint32_t requests = 0;
     std::uint32_t refused = 0;
-    std::uint32_t last_snapshot = 0;  // number of the last snapshot-NNNN.png written
+    std::uint32_t last_snapshot = 0;        // number of the last snapshot-NNNN.png written
     std::uint32_t snapshots_coalesced = 0;  // SNAPSHOT presses refused: one was pending already
 };
 inline constexpr int kStatusRegisters = 7;
@@ -62,16 +62,16 @@ struct FrameScan {
 FrameScan scan_frame(std::span<const std::uint8_t> stream);
 
 struct Handled {
-    bool malformed = false;          // the caller closes the connection; reply is empty
-    std::vector<std::uint8_t> reply; // the full reply frame
+    bool malformed = false;           // the caller closes the connection; reply is empty
+    std::vector<std::uint8_t> reply;  // the full reply frame
     Exception exception = Exception::none;
-    bool wrote = false;              // universes changed
+    bool wrote = false;                     // universes changed
     std::array<int, kCoilCount> presses{};  // coil presses in this request, by Coil
 };
 
 // Validates one whole frame and, only if all of it is acceptable, applies it to `universes`
 // (universe u at index u - 1), stamping each written universe with `now`. The unit id is ignored.
-Handled handle(std::span<const std::uint8_t> frame, std::span<Universe> universes,
-               const Status& status, std::chrono::steady_clock::time_point now);
+Handled handle(std::span<const std::uint8_t> frame, std::span<Universe> universes, const Status& status,
+               std::chrono::steady_clock::time_point now);
 
 }  // namespace previs::control

@@ -23,10 +23,10 @@ inline constexpr std::chrono::milliseconds kReconnectEvery{500};
 
 // What the sender sends.
 struct SenderStream {
-    std::string name;                   // "chase figure8", "play cues.json"
-    std::vector<std::size_t> fixtures;  // indices into the rig
+    std::string name;                                       // "chase figure8", "play cues.json"
+    std::vector<std::size_t> fixtures;                      // indices into the rig
     std::function<std::vector<ChaseLook>(double t)> looks;  // one per `fixtures`, t from the start
-    double duration_s = 0.0;            // > 0: stop then; else run until stopped
+    double duration_s = 0.0;                                // > 0: stop then; else run until stopped
 };
 
 // What a benchmark adds to a stream, each part optional: writes of its own after the looks'
@@ -49,11 +49,11 @@ inline constexpr std::array<const char*, kRefusalKinds> kRefusalNames{"illegal d
 std::optional<std::size_t> refusal_of(const std::string& message);
 
 struct SenderStats {
-    std::uint64_t frames = 0;      // sent whole
-    std::uint64_t requests = 0;    // answered, refusals included
+    std::uint64_t frames = 0;    // sent whole
+    std::uint64_t requests = 0;  // answered, refusals included
     std::uint64_t reconnects = 0;
     std::array<std::uint64_t, kRefusalKinds> refused{};
-    bool answered = false;         // the server answered at least once
+    bool answered = false;  // the server answered at least once
 
     std::uint64_t refusals() const;
 };

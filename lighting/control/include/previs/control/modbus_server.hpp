@@ -29,9 +29,9 @@ inline constexpr std::chrono::steady_clock::duration kAcceptBackoff = std::chron
 
 struct ServerOptions {
     std::string host = "127.0.0.1";
-    int port = 1502;        // 0: an ephemeral port, see Server::port()
+    int port = 1502;  // 0: an ephemeral port, see Server::port()
     int universes = 8;
-    int max_clients = 64;   // a full table makes room as kEvictableIdle says
+    int max_clients = 64;  // a full table makes room as kEvictableIdle says
     // A peer that sends no complete request for this long is closed: a dead or silent peer does
     // not keep its place for ever. 0 < idle_timeout <= 24 h.
     std::chrono::steady_clock::duration idle_timeout = std::chrono::seconds(30);
@@ -46,18 +46,18 @@ struct ServerStats {
     std::uint64_t refused_function = 0;
     std::uint64_t refused_address = 0;
     std::uint64_t refused_value = 0;
-    std::uint64_t malformed = 0;  // connections closed for a malformed frame
-    std::uint64_t not_allowed = 0;  // connections closed at once: the peer is outside `allow`
-    std::uint64_t full = 0;       // connections closed at once: the table full, no peer idle kEvictableIdle
-    std::uint64_t shed = 0;       // connections closed at once: out of file descriptors
+    std::uint64_t malformed = 0;        // connections closed for a malformed frame
+    std::uint64_t not_allowed = 0;      // connections closed at once: the peer is outside `allow`
+    std::uint64_t full = 0;             // connections closed at once: the table full, no peer idle kEvictableIdle
+    std::uint64_t shed = 0;             // connections closed at once: out of file descriptors
     std::uint64_t accept_backoffs = 0;  // out of descriptors, none spare: the listener rested kAcceptBackoff
-    std::uint64_t idle_closed = 0;  // peers closed after idle_timeout without a request
-    std::uint64_t evicted = 0;    // longest-idle peers closed to make room for a newcomer
-    std::uint64_t accepted = 0;   // connections accepted
-    int clients = 0;              // connected now
-    std::vector<std::string> peers;  // their addresses, "A.B.C.D:PORT"
+    std::uint64_t idle_closed = 0;      // peers closed after idle_timeout without a request
+    std::uint64_t evicted = 0;          // longest-idle peers closed to make room for a newcomer
+    std::uint64_t accepted = 0;         // connections accepted
+    int clients = 0;                    // connected now
+    std::vector<std::string> peers;     // their addresses, "A.B.C.D:PORT"
     std::array<std::uint64_t, kCoilCount> presses{};  // every press, coalesced ones included
-    std::uint64_t snapshots_coalesced = 0;  // SNAPSHOT presses while one was pending
+    std::uint64_t snapshots_coalesced = 0;            // SNAPSHOT presses while one was pending
     std::uint64_t refused() const {
         return refused_function + refused_address + refused_value + malformed + not_allowed + full + shed;
     }
@@ -97,7 +97,7 @@ Result<std::pair<std::string, int>> parse_endpoint(const std::string& text);
 // The server's options from their command-line spelling; the message names the option and the
 // value: "--allow: \"10.0.0.0/33\" is not an IPv4 network (A.B.C.D/N)", "--idle-timeout: nan is
 // not 1..3600 (seconds)".
-Result<ServerOptions> server_options(const std::string& listen, std::span<const std::string> allow,
-                                     int universes, double idle_timeout_s = 30.0);
+Result<ServerOptions> server_options(const std::string& listen, std::span<const std::string> allow, int universes,
+                                     double idle_timeout_s = 30.0);
 
 }  // namespace previs::control

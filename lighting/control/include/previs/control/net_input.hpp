@@ -25,7 +25,7 @@ struct NetInputOptions {
     UniverseMap map;                      // an empty side is not listened for
     int artnet_port = kArtNetPort;        // 0: an ephemeral port (the tests), see NetInput::artnet_port()
     int sacn_port = kSacnPort;
-    std::string name = "previs";          // ArtPollReply's short name
+    std::string name = "previs";  // ArtPollReply's short name
     std::function<std::chrono::steady_clock::time_point()> clock = std::chrono::steady_clock::now;
 };
 

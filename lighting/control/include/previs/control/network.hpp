@@ -19,15 +19,15 @@
 namespace previs::control {
 
 struct NetworkOptions {
-    bool enabled = true;                  // --no-network: all of it off
+    bool enabled = true;                    // --no-network: all of it off
     std::string listen = "127.0.0.1:1502";  // beyond loopback only when given explicitly
     int universes = 8;
-    std::vector<std::string> allow;       // CIDR networks; empty: any peer
-    double timeout_s = 3.0;               // a universe silent this long is silent
-    double idle_timeout_s = 30.0;         // a peer sending no request this long is closed
-    bool release_on_silence = false;      // silent: give way to the sources underneath (else hold)
-    std::vector<std::string> artnet;      // --artnet NET:SUB:UNI=U, repeatable
-    std::vector<std::string> sacn;        // --sacn U or U-V, repeatable
+    std::vector<std::string> allow;           // CIDR networks; empty: any peer
+    double timeout_s = 3.0;                   // a universe silent this long is silent
+    double idle_timeout_s = 30.0;             // a peer sending no request this long is closed
+    bool release_on_silence = false;          // silent: give way to the sources underneath (else hold)
+    std::vector<std::string> artnet;          // --artnet NET:SUB:UNI=U, repeatable
+    std::vector<std::string> sacn;            // --sacn U or U-V, repeatable
     std::string dmx_interface = "127.0.0.1";  // Art-Net and sACN: the interface's IPv4 address
 };
 
@@ -40,14 +40,13 @@ Result<std::optional<ServerOptions>> network_server_options(const NetworkOptions
 // Art-Net and sACN input as the show's dmx_input and those options describe it (the options add
 // to the show's), nullopt when neither asks for either protocol (or --no-network); a bad option
 // is one line naming it.
-Result<std::optional<NetInputOptions>> network_input_options(const NetworkOptions& options,
-                                                             const DmxInput& show_input);
+Result<std::optional<NetInputOptions>> network_input_options(const NetworkOptions& options, const DmxInput& show_input);
 
 // One frame's worth of the network.
 struct NetworkFrame {
-    std::vector<Coil> coils;          // pressed since the last poll, in order (SNAPSHOT among them)
+    std::vector<Coil> coils;             // pressed since the last poll, in order (SNAPSHOT among them)
     std::vector<PlaybackPress> presses;  // the coils that are playback's
-    std::vector<Universe> universes;  // latest_universes of both inputs
+    std::vector<Universe> universes;     // latest_universes of both inputs
 };
 
 class Network {

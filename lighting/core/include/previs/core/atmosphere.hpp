@@ -25,13 +25,13 @@ inline constexpr float kMaxHazePercent = 100.0f;
 // What a hazer of the usual class holds a venue at with output and fan at full, where its file
 // gives no figure (GDTF has none): the built-in hazer's estimate.
 inline constexpr float kTypicalHazerPercent = 40.0f;
-inline constexpr float kMaxAnisotropy = 0.95f;     // |g|; beyond it the lobe is a numerical spike
+inline constexpr float kMaxAnisotropy = 0.95f;  // |g|; beyond it the lobe is a numerical spike
 inline constexpr float kMinScatteringAlbedo = 0.05f;
 
 struct Atmosphere {
-    float haze_percent = 0.0f;       // 0 = clear air, 100 = kScatteringAtFullHaze_per_m
-    float anisotropy = 0.7f;         // Henyey-Greenstein g: glycol haze droplets scatter forward
-    float scattering_albedo = 0.95f; // scattering / extinction: haze absorbs little
+    float haze_percent = 0.0f;        // 0 = clear air, 100 = kScatteringAtFullHaze_per_m
+    float anisotropy = 0.7f;          // Henyey-Greenstein g: glycol haze droplets scatter forward
+    float scattering_albedo = 0.95f;  // scattering / extinction: haze absorbs little
 
     float scattering_per_m() const { return haze_percent / 100.0f * kScatteringAtFullHaze_per_m; }
     float extinction_per_m() const { return scattering_per_m() / scattering_albedo; }

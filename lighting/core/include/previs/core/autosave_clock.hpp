@@ -23,7 +23,7 @@ public:
     void autosave_failed(Time now);
     void saved();
 
-    bool dirty() const { return dirty_; }                 // changes not saved
+    bool dirty() const { return dirty_; }                   // changes not saved
     bool pending() const { return dirty_ && !autosaved_; }  // changes the autosave lacks
     bool due(Time now) const;
 
@@ -31,7 +31,7 @@ private:
     bool dirty_ = false;
     bool autosaved_ = false;  // the changes since the last save are all in the autosave
     bool urgent_ = false;
-    Time since_{};            // the first change the autosave lacks
+    Time since_{};  // the first change the autosave lacks
 };
 
 }  // namespace previs

@@ -20,8 +20,7 @@ int circle_segments(float radius_px);
 // The radius in pixels of a sphere's image at `centre` under `view_projection` (a perspective
 // camera's), for a viewport `viewport_height_px` tall; infinite when the camera is inside the
 // sphere or beside it (nothing smaller would do).
-float projected_radius_px(const glm::mat4& view_projection, float viewport_height_px, glm::vec3 centre,
-                          float radius);
+float projected_radius_px(const glm::mat4& view_projection, float viewport_height_px, glm::vec3 centre, float radius);
 
 // False only when the sphere lies wholly outside one of the view frustum's six planes.
 bool sphere_in_view(const glm::mat4& view_projection, glm::vec3 centre, float radius);

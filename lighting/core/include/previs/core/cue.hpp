@@ -49,13 +49,11 @@ struct Cue {
     CueNumber number;
     std::string label;
     Timing timing{3.0, 0.0};
-    std::optional<double> follow_s;  // GO on to the next cue by itself this long after this cue's GO
+    std::optional<double> follow_s;                     // GO on to the next cue by itself this long after this cue's GO
     std::array<std::optional<Timing>, 4> group_timing;  // by ParamGroup; unset: `timing`
-    std::vector<CueFixture> fixtures;  // ascending fixture index, at most one entry each
+    std::vector<CueFixture> fixtures;                   // ascending fixture index, at most one entry each
 
-    Timing timing_of(ParamGroup group) const {
-        return group_timing[static_cast<std::size_t>(group)].value_or(timing);
-    }
+    Timing timing_of(ParamGroup group) const { return group_timing[static_cast<std::size_t>(group)].value_or(timing); }
     // The longest delay + fade of its groups: when every fade of the cue is complete.
     double duration_s() const;
 
@@ -81,8 +79,8 @@ struct CueList {
 // (tracking: everything recorded in this cue or earlier ones, the latest value winning; cue-only:
 // this cue's own values). `base` (the show's look) fills what no cue recorded.
 struct Look {
-    std::vector<ParamSet> params;       // per rig fixture
-    std::vector<FixtureState> values;   // per rig fixture
+    std::vector<ParamSet> params;      // per rig fixture
+    std::vector<FixtureState> values;  // per rig fixture
     // Per rig fixture: the params held from the next cue by move-in-black (a subset of `params`).
     // Playback times them after the cue's intensity fade, so the head moves only once it is dark.
     std::vector<ParamSet> moved_in_black;
@@ -90,8 +88,7 @@ struct Look {
 Look cue_look(const CueList& list, std::size_t cue, std::span<const FixtureState> base);
 // The looks of several cues (one per entry of `cues`, in that order), in one pass over the list:
 // tracking makes each look depend on every cue before it.
-std::vector<Look> cue_looks(const CueList& list, std::span<const std::size_t> cues,
-                            std::span<const FixtureState> base);
+std::vector<Look> cue_looks(const CueList& list, std::span<const std::size_t> cues, std::span<const FixtureState> base);
 
 // One fixture's part of a look.
 struct FixtureLook {

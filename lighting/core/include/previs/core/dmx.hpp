@@ -38,8 +38,8 @@ glm::vec3 cto_filter(float amount);
 // its level to each of R, G and B, the sum held at 1) x cto_filter(CTO).
 // A gobo wheel's spin range overrides its rotate channel's spin. Haze1 and Fan1 give a hazer's
 // haze_output and fan, held in [0, 1].
-FixtureState decode(const FixtureType& type, const DmxMode& mode,
-                    std::span<const std::uint8_t> footprint, const FixtureState& defaults = {});
+FixtureState decode(const FixtureType& type, const DmxMode& mode, std::span<const std::uint8_t> footprint,
+                    const FixtureState& defaults = {});
 
 // The inverse of decode() for `params`: each channel of `mode` that drives one of them gets the
 // value (coarse, and fine for 16 bits) that decode() turns back into `state`'s, to the nearest

@@ -12,13 +12,13 @@
 namespace previs {
 
 struct FixtureModel {
-    Mesh base;                       // in the base's frame: its origin is the fixture's mount point
-    Mesh yoke;                       // in the yoke's frame; pan turns it about its own +Z
-    Mesh head;                       // in the head's frame; tilt turns it about its own +X
-    glm::mat4 yoke_in_base{1.0f};    // the yoke's frame at pan 0, in the base's
-    glm::mat4 head_in_yoke{1.0f};    // the head's frame at tilt 0, in the yoke's
-    glm::mat4 beam_in_head{1.0f};    // the lens, where the beam leaves along its -Z, in the head's
-    float lens_radius = 0.05f;       // metres: the glowing disc drawn at the lens
+    Mesh base;                     // in the base's frame: its origin is the fixture's mount point
+    Mesh yoke;                     // in the yoke's frame; pan turns it about its own +Z
+    Mesh head;                     // in the head's frame; tilt turns it about its own +X
+    glm::mat4 yoke_in_base{1.0f};  // the yoke's frame at pan 0, in the base's
+    glm::mat4 head_in_yoke{1.0f};  // the head's frame at tilt 0, in the yoke's
+    glm::mat4 beam_in_head{1.0f};  // the lens, where the beam leaves along its -Z, in the head's
+    float lens_radius = 0.05f;     // metres: the glowing disc drawn at the lens
 
     // Where the head's frame is at pan = tilt = 0, in the base's: the pivot pan and tilt turn about,
     // where Fixture::position puts the fixture.

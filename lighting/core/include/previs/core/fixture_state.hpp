@@ -8,10 +8,10 @@
 namespace previs {
 
 struct GoboState {
-    int slot = 0;                 // index into the type's gobo wheel; 0 = open
-    float rotation_deg = 0.0f;    // indexed rotation
-    float spin_rpm = 0.0f;        // continuous rotation added to rotation_deg over time
-    float shake_hz = 0.0f;        // 0 = no shake
+    int slot = 0;               // index into the type's gobo wheel; 0 = open
+    float rotation_deg = 0.0f;  // indexed rotation
+    float spin_rpm = 0.0f;      // continuous rotation added to rotation_deg over time
+    float shake_hz = 0.0f;      // 0 = no shake
 
     bool operator==(const GoboState&) const = default;
 };
@@ -21,21 +21,21 @@ enum class ShutterMode { open, closed, strobe };
 struct FixtureState {
     float pan_deg = 0.0f;
     float tilt_deg = 0.0f;
-    float zoom_deg = 25.0f;       // beam angle
-    float dimmer = 0.0f;          // after the type's dimmer curve
-    glm::vec3 color{1.0f};        // linear filter: colour wheel x CMY x CTO x RGB
+    float zoom_deg = 25.0f;  // beam angle
+    float dimmer = 0.0f;     // after the type's dimmer curve
+    glm::vec3 color{1.0f};   // linear filter: colour wheel x CMY x CTO x RGB
     int color_slot = 0;
     std::array<GoboState, 2> gobos{};
-    int prism_slot = 0;           // index into the type's prism wheel; 0 = no prism
+    int prism_slot = 0;  // index into the type's prism wheel; 0 = no prism
     float prism_rotation_deg = 0.0f;
     float prism_spin_rpm = 0.0f;
-    float focus = 0.5f;           // 0 near .. 1 far; 0.5 = sharp at the throw distance
-    float iris = 1.0f;            // 1 = fully open
+    float focus = 0.5f;  // 0 near .. 1 far; 0.5 = sharp at the throw distance
+    float iris = 1.0f;   // 1 = fully open
     float frost = 0.0f;
     ShutterMode shutter = ShutterMode::open;
     float strobe_hz = 0.0f;
-    float haze_output = 0.0f;     // a hazer's output, 0 = off .. 1 = full (frame_atmosphere)
-    float fan = 0.0f;             // a hazer's fan, 0 = off .. 1 = full
+    float haze_output = 0.0f;  // a hazer's output, 0 = off .. 1 = full (frame_atmosphere)
+    float fan = 0.0f;          // a hazer's fan, 0 = off .. 1 = full
 
     bool operator==(const FixtureState&) const = default;
 };

@@ -19,25 +19,44 @@ namespace previs {
 // are GDTF's Haze(n) and Fan(n) ("fog or hazer's haze / fan feature", Annex A) of the first
 // generator.
 enum class Attribute {
-    Pan, Tilt, Dimmer, Zoom, Focus1, Iris, Frost1,
-    Prism1, Prism1PosRotate,
-    Gobo1, Gobo1PosRotate, Gobo2, Gobo2PosRotate,
-    Color1, ColorAdd_R, ColorAdd_G, ColorAdd_B, ColorAdd_W, ColorSub_C, ColorSub_M, ColorSub_Y, CTO,
+    Pan,
+    Tilt,
+    Dimmer,
+    Zoom,
+    Focus1,
+    Iris,
+    Frost1,
+    Prism1,
+    Prism1PosRotate,
+    Gobo1,
+    Gobo1PosRotate,
+    Gobo2,
+    Gobo2PosRotate,
+    Color1,
+    ColorAdd_R,
+    ColorAdd_G,
+    ColorAdd_B,
+    ColorAdd_W,
+    ColorSub_C,
+    ColorSub_M,
+    ColorSub_Y,
+    CTO,
     Shutter1,
-    Haze1, Fan1,
+    Haze1,
+    Fan1,
 };
 std::string_view attribute_name(Attribute a);
 std::optional<Attribute> parse_attribute(std::string_view name);
 
 // What a DMX range of a channel does.
 enum class RangeKind {
-    linear,   // physical value from `from` at dmx_from to `to` at dmx_to
-    slot,     // selects wheel slot `slot` (gobo, colour, prism: 0 = open)
-    spin,     // continuous rotation, `from`..`to` in rpm (negative = counter-clockwise)
-    shake,    // wheel slot `slot` shaking, `from`..`to` in Hz
-    open,     // shutter open
-    closed,   // shutter closed
-    strobe,   // shutter strobing, `from`..`to` in Hz
+    linear,  // physical value from `from` at dmx_from to `to` at dmx_to
+    slot,    // selects wheel slot `slot` (gobo, colour, prism: 0 = open)
+    spin,    // continuous rotation, `from`..`to` in rpm (negative = counter-clockwise)
+    shake,   // wheel slot `slot` shaking, `from`..`to` in Hz
+    open,    // shutter open
+    closed,  // shutter closed
+    strobe,  // shutter strobing, `from`..`to` in Hz
 };
 
 struct DmxRange {
@@ -53,10 +72,10 @@ struct DmxRange {
 
 struct DmxChannel {
     Attribute attribute = Attribute::Dimmer;
-    int coarse = 0;                 // offset from the start address, from 0
-    std::optional<int> fine;        // 16-bit: value = coarse * 256 + fine
+    int coarse = 0;           // offset from the start address, from 0
+    std::optional<int> fine;  // 16-bit: value = coarse * 256 + fine
     std::uint32_t default_value = 0;
-    std::vector<DmxRange> ranges;   // sorted, not overlapping
+    std::vector<DmxRange> ranges;  // sorted, not overlapping
 
     std::uint32_t max_value() const { return fine ? 65535u : 255u; }
 
@@ -73,17 +92,17 @@ struct DmxMode {
 
 struct WheelSlot {
     std::string name;
-    std::string gobo;               // gobo wheels: image name (gobos/NAME.png); "" = open
-    glm::vec3 color{1.0f};          // colour wheels: linear filter colour
-    int facets = 0;                 // prism wheels: number of facets, 0 = no prism
-    bool linear_prism = false;      // facets in a row instead of a circle
+    std::string gobo;           // gobo wheels: image name (gobos/NAME.png); "" = open
+    glm::vec3 color{1.0f};      // colour wheels: linear filter colour
+    int facets = 0;             // prism wheels: number of facets, 0 = no prism
+    bool linear_prism = false;  // facets in a row instead of a circle
 
     bool operator==(const WheelSlot&) const = default;
 };
 
 struct Wheel {
     std::string name;
-    std::vector<WheelSlot> slots;   // slot 0 is open
+    std::vector<WheelSlot> slots;  // slot 0 is open
 
     bool operator==(const Wheel&) const = default;
 };
@@ -108,8 +127,8 @@ struct FixtureType {
     float tilt_speed_deg_s = 200.0f;
     float luminous_flux_lm = 20000.0f;
     float edge_softness = kSharpEdgeSoftness;  // part of the half-angle the edge fades over, 0..1
-    glm::vec3 body_size{0.4f, 0.3f, 0.6f};  // base width, depth, total height, metres
-    SharedFixtureModel model;               // its own body (GDTF models); none: the simple one
+    glm::vec3 body_size{0.4f, 0.3f, 0.6f};     // base width, depth, total height, metres
+    SharedFixtureModel model;                  // its own body (GDTF models); none: the simple one
     // A hazer's: the haze percent (Atmosphere::haze_percent) it holds a venue at with its output
     // and fan at full (frame_atmosphere). 0 for every light.
     float haze_percent = 0.0f;
@@ -120,7 +139,7 @@ struct FixtureType {
     float cto_kelvin_min = 3200.0f;  // full CTO
     DimmerCurve dimmer_curve = DimmerCurve::square;
     std::optional<Wheel> color_wheel;
-    std::vector<Wheel> gobo_wheels;   // at most two; which rotate is in their channels
+    std::vector<Wheel> gobo_wheels;  // at most two; which rotate is in their channels
     std::optional<Wheel> prism_wheel;
 
     std::vector<DmxMode> modes;

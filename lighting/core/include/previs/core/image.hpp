@@ -16,8 +16,7 @@ struct Image {
     std::vector<float> pixels;
 
     Image() = default;
-    Image(int w, int h, int c)
-        : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c, 0.0f) {}
+    Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c, 0.0f) {}
 
     float& at(int x, int y, int c) {
         assert(x >= 0 && x < width && y >= 0 && y < height && c >= 0 && c < channels);

@@ -21,10 +21,23 @@
 namespace previs {
 
 enum class Param : std::uint8_t {
-    Pan, Tilt, Zoom, Dimmer, Color,
-    Gobo1, Gobo1Pos, Gobo2, Gobo2Pos, Prism1, Prism1Pos,
-    Focus1, Iris, Frost1, Shutter1,
-    Haze1, Fan1,
+    Pan,
+    Tilt,
+    Zoom,
+    Dimmer,
+    Color,
+    Gobo1,
+    Gobo1Pos,
+    Gobo2,
+    Gobo2Pos,
+    Prism1,
+    Prism1Pos,
+    Focus1,
+    Iris,
+    Frost1,
+    Shutter1,
+    Haze1,
+    Fan1,
 };
 inline constexpr std::size_t kParamCount = 17;
 using ParamSet = std::bitset<kParamCount>;
@@ -65,9 +78,7 @@ public:
     constexpr Field(std::size_t wheel, T GoboState::*member) : gobo_member_(member), wheel_(wheel) {}
 
     T& operator()(FixtureState& s) const { return member_ ? s.*member_ : s.gobos[wheel_].*gobo_member_; }
-    const T& operator()(const FixtureState& s) const {
-        return member_ ? s.*member_ : s.gobos[wheel_].*gobo_member_;
-    }
+    const T& operator()(const FixtureState& s) const { return member_ ? s.*member_ : s.gobos[wheel_].*gobo_member_; }
     constexpr explicit operator bool() const { return member_ || gobo_member_; }
 
 private:

@@ -28,11 +28,11 @@ struct RunningCue {
 };
 
 struct PlaybackState {
-    std::optional<std::size_t> current;    // the cue last gone to; nullopt before a GO or after RELEASE
-    std::vector<ParamSet> params;          // per rig fixture: what playback holds
-    std::vector<FixtureState> values;      // per rig fixture
-    std::vector<RunningCue> running;       // oldest first
-    std::optional<double> follow_at_s;     // when the pending follow will GO
+    std::optional<std::size_t> current;  // the cue last gone to; nullopt before a GO or after RELEASE
+    std::vector<ParamSet> params;        // per rig fixture: what playback holds
+    std::vector<FixtureState> values;    // per rig fixture
+    std::vector<RunningCue> running;     // oldest first
+    std::optional<double> follow_at_s;   // when the pending follow will GO
 };
 
 // The playback at time t after `events` (in time order; those after t are ignored), with the

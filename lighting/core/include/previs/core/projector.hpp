@@ -11,8 +11,7 @@
 namespace previs {
 
 // The head's world transform (rigid). Local -Z is the beam, local +Y the gobo image's up.
-glm::mat4 head_transform(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg,
-                         float tilt_deg);
+glm::mat4 head_transform(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg, float tilt_deg);
 inline glm::mat4 head_transform(const Spot& s) {
     return head_transform(s.position, s.mounting_deg, s.pan_deg, s.tilt_deg);
 }

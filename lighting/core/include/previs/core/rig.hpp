@@ -12,14 +12,14 @@
 namespace previs {
 
 struct Fixture {
-    int number = 0;                  // fixture number, unique in the rig
+    int number = 0;  // fixture number, unique in the rig
     std::string name;
-    std::size_t type = 0;            // index into Rig::types
-    std::string mode;                // DMX mode name of the type
-    int universe = 1;                // from 1
-    int address = 1;                 // start address, 1..512
-    glm::vec3 position{0.0f};        // the point pan and tilt turn about (taken as the lens), m
-    glm::vec3 mounting_deg{0.0f};    // Euler XYZ of the base; 0 = hung
+    std::size_t type = 0;          // index into Rig::types
+    std::string mode;              // DMX mode name of the type
+    int universe = 1;              // from 1
+    int address = 1;               // start address, 1..512
+    glm::vec3 position{0.0f};      // the point pan and tilt turn about (taken as the lens), m
+    glm::vec3 mounting_deg{0.0f};  // Euler XYZ of the base; 0 = hung
 
     bool operator==(const Fixture&) const = default;
 };

@@ -46,17 +46,17 @@ Result<void> validate_rig(const Rig& rig);
 std::string short_name(const FixtureType& type);
 
 struct AddFixtures {
-    std::size_t type = 0;              // index into rig.types
-    std::string mode{};                  // empty: the type's first mode
+    std::size_t type = 0;  // index into rig.types
+    std::string mode{};    // empty: the type's first mode
     int count = 1;
-    std::optional<int> first_number{};   // then + 1 each; unset: after the highest in the rig
+    std::optional<int> first_number{};  // then + 1 each; unset: after the highest in the rig
     int universe = 1;
     // Set: the first's address in `universe`, each next one right after the one before.
     // Unset: each takes the first gap that fits its footprint, from `universe` on, spilling
     // into the next universe when one is full.
     std::optional<int> first_address{};
-    glm::vec3 position{0.0f};          // they stand in a row along X centred here...
-    float spacing_m = 0.5f;            // ...this far apart
+    glm::vec3 position{0.0f};  // they stand in a row along X centred here...
+    float spacing_m = 0.5f;    // ...this far apart
 };
 
 // The rig with `add.count` new fixtures at its end, named "<short name> <n>" (n counting on from

@@ -73,17 +73,17 @@ struct DmxInput {
 };
 
 struct Show {
-    std::string venue_file;              // as the show file names it, relative to the show file
+    std::string venue_file;  // as the show file names it, relative to the show file
     Venue venue;
-    std::vector<Gobo> gobos;             // at least "open" and every image the rig's wheels name
-    Rig rig;                             // every light of the show
+    std::vector<Gobo> gobos;                   // at least "open" and every image the rig's wheels name
+    Rig rig;                                   // every light of the show
     std::vector<FixtureState> fixture_states;  // one per rig.fixtures, in the same order
-    std::vector<TypeRef> type_refs;      // one per rig.types, in the same order
-    float exposure_ev100 = 6.0f;         // camera exposure, as on a light meter
-    float house_lux = 8.0f;              // dim house light so unlit parts stay visible
-    Atmosphere atmosphere;               // the haze in the air, before the hazers add theirs
-    std::filesystem::path cues;          // the show's cue file (read with the rig); empty: none
-    DmxInput dmx_input;                  // none: Art-Net and sACN only as the command line asks
+    std::vector<TypeRef> type_refs;            // one per rig.types, in the same order
+    float exposure_ev100 = 6.0f;               // camera exposure, as on a light meter
+    float house_lux = 8.0f;                    // dim house light so unlit parts stay visible
+    Atmosphere atmosphere;                     // the haze in the air, before the hazers add theirs
+    std::filesystem::path cues;                // the show's cue file (read with the rig); empty: none
+    DmxInput dmx_input;                        // none: Art-Net and sACN only as the command line asks
 
     std::optional<std::size_t> find_camera(const std::string& name) const;
     std::optional<std::size_t> find_gobo(const std::string& name) const;
@@ -93,7 +93,6 @@ struct Show {
 // strobe averaged over exposure_s, e.g. a frame's 1/30 s).
 std::vector<Spot> frame_spots(const Show& show, double time_s, double exposure_s);
 // The same with the fixtures in `states` instead of show.fixture_states (e.g. on their way).
-std::vector<Spot> frame_spots(const Show& show, std::span<const FixtureState> states, double time_s,
-                              double exposure_s);
+std::vector<Spot> frame_spots(const Show& show, std::span<const FixtureState> states, double time_s, double exposure_s);
 
 }  // namespace previs

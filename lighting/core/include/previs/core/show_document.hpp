@@ -15,10 +15,10 @@ namespace previs {
 
 struct ShowDocument {
     Rig rig;
-    std::vector<FixtureState> looks;      // Show::fixture_states
+    std::vector<FixtureState> looks;  // Show::fixture_states
     std::vector<TypeRef> type_refs;
     CueList cues;
-    std::vector<CueFixture> programmer;   // what it holds; the values of other params are defaults
+    std::vector<CueFixture> programmer;  // what it holds; the values of other params are defaults
 
     bool operator==(const ShowDocument&) const = default;
 };

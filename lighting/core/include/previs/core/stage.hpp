@@ -76,9 +76,7 @@ private:
         std::array<Time, kParamCount> changed{};
         Time heard{};
     };
-    const Held& held_of(Source s, std::size_t fixture) const {
-        return layers_[static_cast<std::size_t>(s)][fixture];
-    }
+    const Held& held_of(Source s, std::size_t fixture) const { return layers_[static_cast<std::size_t>(s)][fixture]; }
     bool silent(const Held& h, Source s, Time now) const;
 
     std::vector<FixtureState> base_;

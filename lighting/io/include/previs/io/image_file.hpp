@@ -16,8 +16,8 @@ enum class ImageEncoding { display8, linear_half };
 // cue stills (`previs bench --stills` prints the grid): Paeth at level 3 encodes in 34 ms against
 // 85 ms for libpng's default (every filter tried per row, level 6), for files 20 % larger.
 struct PngSettings {
-    int level = 3;       // zlib's, 0-9
-    int filter = 0x80;   // libpng's PNG_FILTER_* bits: PNG_FILTER_PAETH
+    int level = 3;      // zlib's, 0-9
+    int filter = 0x80;  // libpng's PNG_FILTER_* bits: PNG_FILTER_PAETH
 };
 inline constexpr PngSettings kPngSettings{};
 

@@ -30,7 +30,8 @@ Result<Venue> load_mvr_venue(const std::filesystem::path& file);
 // An MVR as a show: its venue (load_mvr_venue, show.venue_file naming the MVR) and its fixtures
 // imported as import_mvr does into an empty show. `notes`, where given, gets what the file holds
 // that previs does not take (one line per kind) and the fixtures it patched or numbered itself.
-Result<Show> load_mvr_show(const std::filesystem::path& file, const std::filesystem::path& gobo_dir = default_gobo_dir(),
+Result<Show> load_mvr_show(const std::filesystem::path& file,
+                           const std::filesystem::path& gobo_dir = default_gobo_dir(),
                            std::vector<std::string>* notes = nullptr);
 
 // Adds an MVR's fixtures and its venue's objects to `show`, whose file is in `show_dir`: one

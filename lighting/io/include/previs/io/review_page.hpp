@@ -21,12 +21,12 @@ namespace previs::io {
 struct ReviewFixture {
     int number = 0;
     std::string name;
-    bool from_cues = false;   // playback holds some of its parameters; else it shows the show's look
+    bool from_cues = false;  // playback holds some of its parameters; else it shows the show's look
     FixtureState state;
-    std::string color_slot;   // colour wheel slot name; empty: none (CMY or RGB only)
-    std::string gobos[2];     // gobo wheel slot names; empty: no such wheel
-    std::string prism;        // prism slot name; empty: no prism wheel
-    bool hazer = false;       // its level is its haze output and fan, not a dimmer
+    std::string color_slot;  // colour wheel slot name; empty: none (CMY or RGB only)
+    std::string gobos[2];    // gobo wheel slot names; empty: no such wheel
+    std::string prism;       // prism slot name; empty: no prism wheel
+    bool hazer = false;      // its level is its haze output and fan, not a dimmer
 };
 
 // The rows at a cue: every fixture playback holds, and the others only where they are lit, or a

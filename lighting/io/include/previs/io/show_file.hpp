@@ -21,8 +21,7 @@ std::filesystem::path default_gobo_dir();
 // (io::builtin_profile_dir()). A show with the old `spots` is refused with a message saying how
 // to write them as fixtures. Nothing is returned half-loaded. An .mvr is opened as a show
 // (load_mvr_show, mvr_file.hpp).
-Result<Show> load_show(const std::filesystem::path& file,
-                       const std::filesystem::path& gobo_dir = default_gobo_dir());
+Result<Show> load_show(const std::filesystem::path& file, const std::filesystem::path& gobo_dir = default_gobo_dir());
 
 // The text of `show` as a show file at `file`: the venue and the fixture type files as the show
 // names them (relative to the folder it was read from: save it there), the cue file relative to

@@ -25,8 +25,7 @@ public:
     // Draws every spot's body that `view_projection` can see into the bound framebuffer (depth
     // test on), each head's cylinder with as many sides as its size on screen needs
     // (body_detail.hpp): one instanced draw for the boxes, one per level of detail in use.
-    void draw(std::span<const Spot> spots, const glm::mat4& view_projection, int viewport_height_px,
-              float house_lux);
+    void draw(std::span<const Spot> spots, const glm::mat4& view_projection, int viewport_height_px, float house_lux);
 
     // One part of one body; must match the instanced attributes of shaders/body.vert.
     struct Instance {

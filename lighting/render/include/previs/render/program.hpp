@@ -11,7 +11,6 @@
 namespace previs::gl {
 
 // `defines` ("#define X\n" lines) go right after each shader's #version line.
-Result<Program> build_program(std::initializer_list<std::string_view> shader_names,
-                              std::string_view defines = {});
+Result<Program> build_program(std::initializer_list<std::string_view> shader_names, std::string_view defines = {});
 
 }  // namespace previs::gl

@@ -34,10 +34,10 @@ struct FrameSettings {
     ViewMode view = ViewMode::lit;
     std::size_t debug_spot = 0;  // the spot the uv, gobo and clip views show
     bool shadows = true;
-    bool profile = false;  // time each pass on the GPU (waits for the frame to finish)
-    bool bodies = true;    // draw the fixtures themselves
+    bool profile = false;                   // time each pass on the GPU (waits for the frame to finish)
+    bool bodies = true;                     // draw the fixtures themselves
     std::optional<float> exposure_ev100{};  // the lit view's exposure; empty: the show's
-    Atmosphere atmosphere{};  // the air the beams cross (a frame's, from the frame step); clear: none
+    Atmosphere atmosphere{};                // the air the beams cross (a frame's, from the frame step); clear: none
     // Full pixels per air pixel, a side: 2 draws the air at half resolution and brings it up with
     // a depth-aware upsample (what every command and the window use); 1 at full resolution, for
     // checking the upsample against it.
@@ -128,7 +128,7 @@ private:
     Texture scene_depth_;
     Framebuffer scene_framebuffer_;
     Framebuffer scene_color_framebuffer_;  // the colour alone, for the air's composite (it reads the depth)
-    Texture air_color_;  // the air pass's target, at FrameSettings::air_scale's resolution
+    Texture air_color_;                    // the air pass's target, at FrameSettings::air_scale's resolution
     Framebuffer air_framebuffer_;
     glm::ivec2 air_size_{0, 0};
     Texture sample_color_;  // sample_scene's grid
@@ -147,7 +147,7 @@ public:
     explicit OffscreenTarget(glm::ivec2 size);
     GLuint framebuffer() const { return framebuffer_.id(); }
     glm::ivec2 size() const { return size_; }
-    DisplayImage read_display() const;  // RGB bytes, rows top to bottom
+    DisplayImage read_display() const;                       // RGB bytes, rows top to bottom
     Image read() const { return to_image(read_display()); }  // RGB in [0, 1], rows top to bottom
 
 private:
