@@ -1,9 +1,5 @@
 // `previs replay`: the cue list played in the window in real time, or headless as an image sequence
 // (frame k at t = k / fps of replay_timeline, exact and repeatable), one moment of it, or a video.
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -21,113 +17,17 @@
 #include "previs/core/frame_step.hpp"
 #include "previs/core/exposure.hpp"
 #include "previs/core/timeline.hpp"
-#include "previs/io/atomic_file.hpp"
+#include "previs/io/frame_sequence.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/image_saver.hpp"
 #include "previs/io/show_file.hpp"
 
-extern char** environ;
-
 namespace previs::app {
 
+using io::decimal, io::encode_video, io::find_on_path, io::frame_name, io::kMaxFrames, io::make_out_folder,
+    io::remove_stale_frames;
+
 namespace {
-
-// frame-%05d.png, the pattern ffmpeg reads back.
-constexpr int kMaxFrames = 100000;
-
-
-std::string frame_name(int k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame-%05d.png", k);
-    return name;
-}
-
-// A number as a person writes it: 10, 29.97, 2.5.
-std::string decimal(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", v);
-    return text;
-}
-
-// The program as execvp would find it on PATH (unset: the default search path), or empty.
-std::filesystem::path find_on_path(const std::string& program) {
-    const char* env = std::getenv("PATH");
-    const std::string path = env ? env : "/usr/local/bin:/usr/bin:/bin";
-    std::size_t start = 0;
-    while (start <= path.size()) {
-        const std::size_t end = std::min(path.find(':', start), path.size());
-        const std::filesystem::path dir = end == start ? "." : path.substr(start, end - start);  // "" = here
-        const std::filesystem::path candidate = dir / program;
-        std::error_code ec;
-        if (std::filesystem::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
-        start = end + 1;
-    }
-    return {};
-}
-
-// A folder for the frames, made if missing.
-Result<void> make_folder(const std::filesystem::path& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) return fail("--out: cannot create the folder " + dir.string() + ": " + ec.message());
-    if (!std::filesystem::is_directory(dir, ec)) return fail("--out: " + dir.string() + " is not a folder");
-    return {};
-}
-
-// Frames a longer earlier run left past this one's end: without this the folder (and ffmpeg, which
-// reads frame-%05d.png until a number is missing) would show them as the sequence's tail.
-void remove_stale_frames(const std::filesystem::path& dir, int count) {
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-        const std::string name = entry.path().filename().string();
-        if (name.size() != 15 || !name.starts_with("frame-") || !name.ends_with(".png")) continue;
-        const std::string digits = name.substr(6, 5);
-        if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
-        if (std::stoi(digits) >= count) std::filesystem::remove(entry.path(), ec);
-    }
-}
-
-// ffmpeg run directly (no shell: paths go through untouched) into a temporary beside `video`,
-// renamed over it once ffmpeg has succeeded, so a failed or interrupted encode leaves no half file.
-Result<void> encode_video(const std::filesystem::path& ffmpeg, const std::filesystem::path& frames, int count,
-                          double fps, const std::filesystem::path& video, const StopOnSignal& stop) {
-    // Created here, exclusively; ffmpeg (-y) then writes into the file it finds.
-    auto temporary_file = io::TemporaryFile::create(video, "cannot write video");
-    if (!temporary_file) return fail("--video: " + temporary_file.error().message);
-    const std::filesystem::path temporary = temporary_file->path();
-    std::vector<std::string> args = {ffmpeg.string(), "-nostdin", "-loglevel", "error", "-y", "-framerate",
-                                     decimal(fps), "-i", (frames / "frame-%05d.png").string(), "-frames:v",
-                                     std::to_string(count),
-                                     // H.264 in 4:2:0 needs even sides; an odd --size gets a black row or column.
-                                     "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-c:v", "libx264",
-                                     temporary.string()};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    if (const int error = posix_spawn(&pid, ffmpeg.c_str(), nullptr, nullptr, argv.data(), environ); error != 0)
-        return fail("--video: cannot run " + ffmpeg.string() + ": " + std::generic_category().message(error));
-    // Polled rather than waited on, so that a stop request is seen: a terminal's Ctrl-C reaches
-    // ffmpeg by itself, a SIGTERM sent to previs alone is passed on.
-    int status = 0;
-    bool passed_on = false;
-    while (true) {
-        const pid_t done = waitpid(pid, &status, WNOHANG);
-        if (done == pid || (done == -1 && errno != EINTR)) break;
-        if (stop.requested() && !passed_on) {
-            kill(pid, SIGTERM);
-            passed_on = true;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    if (stop.requested()) return fail("--video: interrupted; " + video.string() + " was not written");
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                                  : "killed by signal " + std::to_string(WTERMSIG(status));
-        return fail("--video: ffmpeg failed (" + how + ") encoding " + video.string());
-    }
-    return temporary_file->commit();
-}
 
 // Without --out: the window, GO pressed at start. Its options apply only headless.
 int replay_in_window(const ReplayOptions& options) {
@@ -284,7 +184,8 @@ int finish_sequence(const ReplayOptions& options, const ReplayPlan& plan, const 
               << " s at " << decimal(options.fps) << " fps, cues " << list.cues[plan.from].number.text() << " to "
               << list.cues[plan.to].number.text() << "\n";
     if (!options.video.empty()) {
-        if (auto encoded = encode_video(plan.ffmpeg, options.out, plan.count, options.fps, options.video, stop);
+        if (auto encoded = encode_video(plan.ffmpeg, options.out, plan.count, options.fps, options.video,
+                                        [&] { return stop.requested(); });
             !encoded) {
             std::cerr << "previs: " << encoded.error().message << "\n";
             return stop.requested() ? stop.exit_code() : EXIT_FAILURE;
@@ -304,7 +205,7 @@ int run_replay(const ReplayOptions& options) {
     auto headless = start_renderer(plan->opened.show);
     if (!headless) return failure(headless.error().message);
     if (!options.at)
-        if (auto made = make_folder(options.out); !made) return failure(made.error().message);
+        if (auto made = make_out_folder(options.out); !made) return failure(made.error().message);
     // The timeline ends where cue `to` would follow on; without its follow the last frame (at end_s
     // itself) still shows `to`, not the first instant of the next cue.
     CueList played = plan->opened.list;

@@ -10,6 +10,7 @@ add_library(previs_io
   src/contact_sheet.cpp
   src/fixture_type_file.cpp
   src/frame_size.cpp
+  src/frame_sequence.cpp
   src/framing_cameras.cpp
   src/gdtf_common.cpp
   src/gdtf_file.cpp

@@ -1,5 +1,6 @@
 #include "previs/io/cue_show.hpp"
 
+#include <algorithm>
 #include <system_error>
 
 #include "previs/io/cue_file.hpp"
@@ -64,6 +65,75 @@ Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& 
     if (name.empty()) return 0;
     if (const auto found = show.find_camera(name)) return *found;
     return fail(show_file.string() + ": unknown camera \"" + name + "\" (cameras: " + camera_names(show) + ")");
+}
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+    const auto first = s.find_first_not_of(" \t");
+    if (first == std::string_view::npos) return {};
+    return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+}  // namespace
+
+Result<std::vector<std::size_t>> choose_cues(const CueList& list, const std::filesystem::path& cue_file,
+                                             std::string_view text) {
+    std::vector<std::size_t> all(list.cues.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    if (trim(text).empty()) return all;
+    std::vector<bool> chosen(list.cues.size(), false);
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = std::min(text.find(',', start), text.size());
+        const std::string_view item = trim(text.substr(start, end - start));
+        start = end + 1;
+        if (item.empty()) return fail("--cues: an empty entry in \"" + std::string(text) + "\"");
+        const std::size_t dash = item.find('-');
+        const auto first = cue_index(list, cue_file, "--cues", trim(item.substr(0, dash)));
+        if (!first) return std::unexpected(first.error());
+        std::size_t last = *first;
+        if (dash != std::string_view::npos) {
+            const auto to = cue_index(list, cue_file, "--cues", trim(item.substr(dash + 1)));
+            if (!to) return std::unexpected(to.error());
+            if (*to < *first)
+                return fail("--cues: \"" + std::string(item) + "\" runs backwards (cue " +
+                            list.cues[*first].number.text() + " comes after cue " + list.cues[*to].number.text() + ")");
+            last = *to;
+        }
+        for (std::size_t i = *first; i <= last; ++i) chosen[i] = true;
+    }
+    std::vector<std::size_t> cues;
+    for (std::size_t i = 0; i < chosen.size(); ++i)
+        if (chosen[i]) cues.push_back(i);
+    return cues;
+}
+
+std::string file_part(std::string_view name) {
+    std::string out(name);
+    for (char& c : out) {
+        const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                          c == '_' || c == '-';
+        if (!keep) c = '_';
+    }
+    return out.empty() ? "_" : out;
+}
+
+std::string still_file(std::string_view cue_number, std::string_view camera) {
+    return "cue-" + std::string(cue_number) + "-" + file_part(camera) + ".png";
+}
+
+Result<void> check_distinct_files(const Show& show, const std::filesystem::path& show_file,
+                                  const std::vector<std::size_t>& cameras) {
+    for (std::size_t a = 0; a < cameras.size(); ++a)
+        for (std::size_t b = a + 1; b < cameras.size(); ++b) {
+            const std::string& first = show.venue.cameras[cameras[a]].name;
+            const std::string& second = show.venue.cameras[cameras[b]].name;
+            if (file_part(first) == file_part(second))
+                return fail(show_file.string() + ": cameras \"" + first + "\" and \"" + second +
+                            "\" would write the same files (" + still_file("N", first) + "); rename one");
+        }
+    return {};
 }
 
 }  // namespace previs::io

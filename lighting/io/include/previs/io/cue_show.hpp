@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "previs/core/cue.hpp"
 #include "previs/core/result.hpp"
@@ -43,5 +44,21 @@ Result<std::size_t> cue_index(const CueList& list, const std::filesystem::path& 
 std::string camera_names(const Show& show);
 // A camera by name (empty: the first); unknown: "SHOW: unknown camera "x" (cameras: foh, side)".
 Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name);
+
+// "1, 2.5, 4-6": numbers and inclusive ranges of cue numbers (a cue number has no sign, so '-'
+// can only be a range); the cues in list order, each once. Empty: every cue. `cue_file` names the
+// list in messages (`--cues: ...`).
+Result<std::vector<std::size_t>> choose_cues(const CueList& list, const std::filesystem::path& cue_file,
+                                             std::string_view text);
+
+// A still's file name: "cue-2.5-foh.png", the camera's name with anything but letters, digits,
+// '.', '_' and '-' as '_' (file_part).
+std::string file_part(std::string_view name);
+std::string still_file(std::string_view cue_number, std::string_view camera);
+
+// Refuses two of `cameras` (indices into the venue's) whose stills would share a file name
+// ("foh 2" and "foh/2", or one name twice): one would silently overwrite the other.
+Result<void> check_distinct_files(const Show& show, const std::filesystem::path& show_file,
+                                  const std::vector<std::size_t>& cameras);
 
 }  // namespace previs::io
