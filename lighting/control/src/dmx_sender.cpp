@@ -166,23 +166,13 @@ Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::funct
         return sacn_packet(data);
     };
 
-    const auto start = start_at.value_or(clock.now());
-    const auto end =
-        stream_.duration_s > 0
-            ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stream_.duration_s))
-            : Clock::time_point::max();
-    const auto frame_time = [&](long n) {
-        return start + std::chrono::nanoseconds(n * 1'000'000'000L / kDmxRefreshHz);
-    };
-    const auto frames_by = [&](Clock::time_point t) {
-        const long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t - start).count();
-        return (ns * kDmxRefreshHz + 999'999'999L) / 1'000'000'000L;
-    };
+    const RefreshSchedule schedule(start_at.value_or(clock.now()), stream_.duration_s);
+    const auto end = schedule.end;
     std::map<int, std::array<std::uint8_t, kSlotsPerUniverse>> last;
-    for (long next = 0; !stopped() && frame_time(next) < end && clock.now() < end;) {
-        clock.sleep_until(frame_time(next));
+    for (long next = 0; !stopped() && schedule.frame_time(next) < end && clock.now() < end;) {
+        clock.sleep_until(schedule.frame_time(next));
         if (stopped()) break;
-        const double t = std::chrono::duration<double>(frame_time(next) - start).count();
+        const double t = schedule.seconds(next);
         last = universe_frames(rig_, base_, stream_.fixtures, stream_.looks(t));
         if (extras_.writes)
             for (const FootprintWrite& w : extras_.writes(t)) {
@@ -196,7 +186,7 @@ Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::funct
         }
         ++stats.frames;
         // Fallen behind by more than a frame: skip, never burst.
-        next = std::max(next + 1, frames_by(clock.now()) - 1);
+        next = std::max(next + 1, schedule.frames_by(clock.now()) - 1);
     }
     if (destination_.protocol == Protocol::sacn)
         for (int k = 0; k < kTerminatePackets; ++k)

@@ -61,21 +61,27 @@ std::string Sender::header() const {
            " at " + std::to_string(kDmxRefreshHz) + " Hz to " + where_;
 }
 
+RefreshSchedule::RefreshSchedule(Clock::time_point start_, double duration_s)
+    : start(start_),
+      end(duration_s > 0
+              ? start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s))
+              : Clock::time_point::max()) {}
+
+RefreshSchedule::Clock::time_point RefreshSchedule::frame_time(long n) const {
+    return start + std::chrono::nanoseconds(n * 1'000'000'000L / kDmxRefreshHz);
+}
+
+long RefreshSchedule::frames_by(Clock::time_point t) const {
+    const long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t - start).count();
+    return (ns * kDmxRefreshHz + 999'999'999L) / 1'000'000'000L;
+}
+
+double RefreshSchedule::seconds(long n) const { return std::chrono::duration<double>(frame_time(n) - start).count(); }
+
 SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const std::function<bool()>& stopped,
                         std::optional<SenderClock::Clock::time_point> start_at) const {
-    using Clock = SenderClock::Clock;
-    const auto start = start_at.value_or(clock.now());
-    const auto end =
-        stream_.duration_s > 0
-            ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stream_.duration_s))
-            : Clock::time_point::max();
-    const auto frame_time = [&](long n) {
-        return start + std::chrono::nanoseconds(n * 1'000'000'000L / kDmxRefreshHz);
-    };
-    const auto frames_by = [&](Clock::time_point t) {  // the first frame due at or after t
-        const long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t - start).count();
-        return (ns * kDmxRefreshHz + 999'999'999L) / 1'000'000'000L;
-    };
+    const RefreshSchedule schedule(start_at.value_or(clock.now()), stream_.duration_s);
+    const auto end = schedule.end;
 
     SenderStats stats;
     std::optional<Client> client;
@@ -96,7 +102,7 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
         stats.answered = true;
         lost = waiting = false;
     };
-    while (!stopped() && frame_time(next) < end && clock.now() < end) {
+    while (!stopped() && schedule.frame_time(next) < end && clock.now() < end) {
         if (!client) {
             if (clock.now() < next_attempt) {
                 clock.sleep_until(std::min(next_attempt, end));
@@ -112,12 +118,12 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
             client = std::move(*connected);
             // The stream's time kept running while away: go on with the frame due now, not with
             // a burst of the ones missed.
-            next = std::max(next, frames_by(clock.now()));
+            next = std::max(next, schedule.frames_by(clock.now()));
             continue;
         }
-        clock.sleep_until(frame_time(next));
+        clock.sleep_until(schedule.frame_time(next));
         if (stopped()) break;
-        const double t = std::chrono::duration<double>(frame_time(next) - start).count();
+        const double t = schedule.seconds(next);
         std::vector<FootprintWrite> writes = chase_writes(rig_, stream_.fixtures, stream_.looks(t));
         const std::size_t footprints = writes.size();
         if (extras_.writes) std::ranges::move(extras_.writes(t), std::back_inserter(writes));
@@ -149,7 +155,7 @@ SenderStats Sender::run(const SenderClock& clock, const SenderOutput& out, const
         if (sent_all) ++stats.frames;
         ++next;
         // Fallen behind by more than a frame (a stalled server): skip, never burst.
-        next = std::max(next, frames_by(clock.now()) - 1);
+        next = std::max(next, schedule.frames_by(clock.now()) - 1);
     }
     return stats;
 }

@@ -66,6 +66,21 @@ struct SenderClock {
     static SenderClock steady();  // the real clock and real sleeps
 };
 
+// The DMX refresh both console senders keep (this one and DmxSender): frame n is due at
+// start + n / kDmxRefreshHz, computed from n (not accumulated), and the stream ends duration_s
+// after its start (0: never).
+struct RefreshSchedule {
+    using Clock = SenderClock::Clock;
+
+    RefreshSchedule(Clock::time_point start, double duration_s);
+
+    Clock::time_point frame_time(long n) const;
+    long frames_by(Clock::time_point t) const;  // the first frame due at or after t
+    double seconds(long n) const;               // frame n's time since the start
+
+    Clock::time_point start, end;
+};
+
 // Lines for the operator: progress ("waiting for", "connected to", "reconnected to") and
 // problems (a lost connection, the first refusal of each kind).
 struct SenderOutput {
