@@ -21,6 +21,7 @@ add_executable(previs
   show_panel.cpp
   stills_command.cpp
   stop_signal.cpp
+  text_field.cpp
   window_app.cpp
   window_layout.cpp
 )

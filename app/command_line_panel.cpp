@@ -1,7 +1,8 @@
 #include "command_line_panel.hpp"
+#include "previs/core/text.hpp"
+#include "text_field.hpp"
 
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include <iostream>
 #include <variant>
@@ -40,9 +41,9 @@ Result<std::string> run(const Command& command, const CommandTargets& t) {
         return "patched " + std::to_string(patch->count) + " x " + patch->type;
     }
     if (const auto* select = std::get_if<SelectCommand>(&command)) {
-        if (!select_fixtures(t.session.show(), t.fixtures, select->numbers))
-            return fail("select: expected fixture numbers such as \"101-104, 201\", got \"" + select->numbers + "\"");
-        return "selected " + std::to_string(selected_fixtures(t.fixtures).size()) + " fixtures";
+        const auto selected = select_fixtures(t.session.show(), t.fixtures, select->numbers);
+        if (!selected) return fail("select: " + selected.error().message);
+        return "selected " + std::to_string(*selected) + " fixtures";
     }
     if (const auto* hang = std::get_if<HangCommand>(&command)) {
         const std::vector<std::size_t> selection = selected_fixtures(t.fixtures);
@@ -87,8 +88,8 @@ bool answer(CommandLineState& state, const std::string& line, const CommandTarge
 
 void command_line_section(CommandLineState& state, const CommandTargets& targets) {
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::InputTextWithHint("##command", "patch led_par 4 | select 1-4 | hang x,y,z x,y,z | save", &state.typed,
-                                 ImGuiInputTextFlags_EnterReturnsTrue)) {
+    if (text_field("##command", "patch led_par 4 | select 1-4 | hang x,y,z x,y,z | save", state.typed, kMaxCommandBytes,
+                   ImGuiInputTextFlags_EnterReturnsTrue)) {
         if (answer(state, state.typed, targets)) state.typed.clear();
         ImGui::SetKeyboardFocusHere(-1);  // ready for the next line
     }
@@ -106,9 +107,9 @@ void run_queued_command(CommandLineState& state, const CommandTargets& targets) 
     const std::string line = std::move(state.queued.front());
     state.queued.pop_front();
     if (answer(state, line, targets)) {
-        std::cout << "command \"" << line << "\": " << state.message << std::endl;
+        std::cout << "command " << in_quotes(line) << ": " << state.message << std::endl;
     } else {
-        std::cerr << "previs: command \"" << line << "\": " << state.message << "\n";
+        std::cerr << "previs: command " << in_quotes(line) << ": " << state.message << "\n";
         ++state.refused_queued;
     }
 }

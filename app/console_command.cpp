@@ -14,6 +14,7 @@
 #include "failure.hpp"
 #include "commands.hpp"
 #include "stop_signal.hpp"
+#include "previs/core/text.hpp"
 #include "previs/control/chase.hpp"
 #include "previs/control/dmx_sender.hpp"
 #include "previs/control/modbus_client.hpp"
@@ -50,13 +51,13 @@ Result<std::vector<SlotWrite>> parse_writes(const std::string& text) {
             !parse_int(std::string_view(item).substr(0, dot), w.universe) ||
             !parse_int(std::string_view(item).substr(dot + 1, eq - dot - 1), w.slot) ||
             !parse_int(std::string_view(item).substr(eq + 1), w.value))
-            return fail("--set: \"" + item + "\": expected UNIVERSE.SLOT=VALUE, e.g. 1.5=255");
+            return fail("--set: " + in_quotes(item) + ": expected UNIVERSE.SLOT=VALUE, e.g. 1.5=255");
         if (w.universe < 1 || w.universe > 128)
-            return fail("--set: \"" + item + "\": universe " + std::to_string(w.universe) + " is not 1..128");
+            return fail("--set: " + in_quotes(item) + ": universe " + std::to_string(w.universe) + " is not 1..128");
         if (w.slot < 1 || w.slot > 512)
-            return fail("--set: \"" + item + "\": slot " + std::to_string(w.slot) + " is not 1..512");
+            return fail("--set: " + in_quotes(item) + ": slot " + std::to_string(w.slot) + " is not 1..512");
         if (w.value < 0 || w.value > 255)
-            return fail("--set: \"" + item + "\": value " + std::to_string(w.value) + " is not 0..255");
+            return fail("--set: " + in_quotes(item) + ": value " + std::to_string(w.value) + " is not 0..255");
         writes.push_back(w);
         at = comma + 1;
     }
@@ -64,28 +65,14 @@ Result<std::vector<SlotWrite>> parse_writes(const std::string& text) {
 }
 
 // The rig fixtures --fixtures names (all of them when it is empty); a number the rig lacks is an
-// error naming it and the show.
-Result<std::vector<std::size_t>> chosen_fixtures(const Rig& rig, const std::string& text,
-                                                 const std::filesystem::path& show) {
+// error naming it.
+Result<std::vector<std::size_t>> chosen_fixtures(const Rig& rig, const std::string& text) {
     std::vector<std::size_t> all(rig.fixtures.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
     if (text.find_first_not_of(' ') == std::string::npos) return all;
-    const auto numbers = parse_fixture_numbers(text);
-    if (!numbers || numbers->empty())
-        return fail("--fixtures: \"" + text + "\" is not a list of fixture numbers (e.g. \"101-104, 201\")");
-    std::vector<int> missing;
-    for (const int n : *numbers) {
-        const bool known =
-            std::any_of(rig.fixtures.begin(), rig.fixtures.end(), [&](const Fixture& f) { return f.number == n; });
-        if (!known && std::find(missing.begin(), missing.end(), n) == missing.end()) missing.push_back(n);
-    }
-    if (!missing.empty()) {
-        std::string list;
-        for (const int n : missing) list += (list.empty() ? "" : ", ") + std::to_string(n);
-        return fail("--fixtures: no fixture" + std::string(missing.size() > 1 ? "s " : " ") + list + " in " +
-                    show.string());
-    }
-    return fixtures_numbered(rig, *numbers);
+    auto chosen = select_numbered(rig, text);
+    if (!chosen) return fail("--fixtures: " + chosen.error().message);
+    return chosen;
 }
 
 // The stream sent at 44 Hz (control::Sender), its lines on stdout and its problems on stderr.
@@ -120,11 +107,11 @@ using StreamSink = std::function<int(const Show&, control::SenderStream)>;
 
 int run_chase(const ConsoleOptions& options, const StreamSink& send_stream) {
     const std::optional<control::Chase> chase = control::parse_chase(options.chase);
-    if (!chase) return failure("--chase: \"" + options.chase + "\" is not figure8, gobo, color or wave");
+    if (!chase) return failure("--chase: " + in_quotes(options.chase) + " is not figure8, gobo, color or wave");
     auto show = io::load_show(options.show);
     if (!show) return failure(show.error().message);
     if (show->rig.fixtures.empty()) return failure(options.show.string() + ": the show has no fixtures to chase");
-    const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
+    const auto chosen = chosen_fixtures(show->rig, options.fixtures);
     if (!chosen) return failure(chosen.error().message);
     control::SenderStream stream{"chase " + std::string(control::chase_name(*chase)), *chosen,
                                  [&](double t) {
@@ -143,7 +130,7 @@ int run_play(const ConsoleOptions& options, const StreamSink& send_stream) {
     auto list = io::load_cues(options.play, show->rig);
     if (!list) return failure(list.error().message);
     if (list->cues.empty()) return failure(options.play.string() + ": the cue list is empty");
-    const auto chosen = chosen_fixtures(show->rig, options.fixtures, options.show);
+    const auto chosen = chosen_fixtures(show->rig, options.fixtures);
     if (!chosen) return failure(chosen.error().message);
     const Timeline timeline = replay_timeline(*list, 0, list->cues.size() - 1, 2.0);
     std::optional<std::size_t> shown;  // the cue last said

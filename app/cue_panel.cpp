@@ -1,7 +1,8 @@
 #include "cue_panel.hpp"
+#include "previs/core/text.hpp"
+#include "text_field.hpp"
 
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include <algorithm>
 
@@ -27,7 +28,7 @@ void record(ShowSession& session, CuePanelState& state, const PlaybackState& out
     if (!state.record_number.empty()) {
         number = CueNumber::parse(state.record_number);
         if (!number) {
-            state.message = "record: \"" + state.record_number + "\" is not a cue number (1, 1.5, 12.25)";
+            state.message = "record: " + in_quotes(state.record_number) + " is not a cue number (1, 1.5, 12.25)";
             return;
         }
     }
@@ -83,10 +84,10 @@ void cue_editor(ShowSession& show_session, CuePanelState& state, Stage::Time now
     if (!state.selected || *state.selected >= session.list().cues.size()) return;
     const std::size_t selected = *state.selected;
     ImGui::SetNextItemWidth(80);
-    if (ImGui::InputText("number", &state.number_edit, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    if (text_field("number", nullptr, state.number_edit, kNumberBytes, ImGuiInputTextFlags_EnterReturnsTrue)) {
         const auto number = CueNumber::parse(state.number_edit);
         if (!number) {
-            state.message = "renumber: \"" + state.number_edit + "\" is not a cue number";
+            state.message = "renumber: " + in_quotes(state.number_edit) + " is not a cue number";
         } else if (auto index = session.renumber(selected, *number, now); !index) {
             state.message = "renumber: " + index.error().message;
         } else {
@@ -98,7 +99,7 @@ void cue_editor(ShowSession& show_session, CuePanelState& state, Stage::Time now
     CueDetails details = details_of(cue);
     bool edited = false;
     ImGui::SameLine();
-    edited |= ImGui::InputText("label", &details.label);
+    edited |= text_field("label", nullptr, details.label, kMaxNameBytes);
     timing_editor("cue", details.timing, edited);
     bool follows = details.follow_s.has_value();
     if (ImGui::Checkbox("follow after", &follows)) {
@@ -186,7 +187,7 @@ void cue_panel(ShowSession& session, io::SessionFiles& files, CuePanelState& sta
     if (output.follow_at_s) ImGui::Text("follow in %.1f s", *output.follow_at_s - t);
 
     ImGui::SetNextItemWidth(70);
-    ImGui::InputTextWithHint("##record_number", next_cue_number(list).text().c_str(), &state.record_number);
+    text_field("##record_number", next_cue_number(list).text().c_str(), state.record_number, kNumberBytes);
     ImGui::SameLine();
     if (ImGui::Button("record")) record(session, state, output, t, now);
     ImGui::SameLine();

@@ -1,7 +1,8 @@
 #include "fixture_panel.hpp"
+#include "previs/core/text.hpp"
+#include "text_field.hpp"
 
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <array>
@@ -207,12 +208,12 @@ std::string source_tag(const Stage& stage, std::size_t fixture, Stage::Time now)
 
 }  // namespace
 
-bool select_fixtures(const Show& show, FixturePanelState& state, const std::string& text) {
-    const auto numbers = parse_fixture_numbers(text);
-    if (!numbers) return false;
-    for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i)
-        state.selected[i] = std::find(numbers->begin(), numbers->end(), show.rig.fixtures[i].number) != numbers->end();
-    return true;
+Result<std::size_t> select_fixtures(const Show& show, FixturePanelState& state, std::string_view text) {
+    const auto chosen = select_numbered(show.rig, text);
+    if (!chosen) return std::unexpected(chosen.error());
+    std::fill(state.selected.begin(), state.selected.end(), false);
+    for (const std::size_t i : *chosen) state.selected[i] = true;
+    return chosen->size();
 }
 
 void prepare_fixture_panel(FixturePanelState& state, const Show& show) {
@@ -227,14 +228,17 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
         return;
     }
     ImGui::SetNextItemWidth(150);
-    if (ImGui::InputTextWithHint("##numbers", "101-104, 201", &state.select_numbers,
-                                 ImGuiInputTextFlags_EnterReturnsTrue)) {
-        select_fixtures(show, state, state.select_numbers);
+    if (text_field("##numbers", "101-104, 201", state.select_numbers, kMaxCommandBytes,
+                   ImGuiInputTextFlags_EnterReturnsTrue)) {
+        const auto selected = select_fixtures(show, state, state.select_numbers);
+        state.select_refusal = selected ? std::string() : selected.error().message;
     }
     ImGui::SameLine();
     if (ImGui::Button("all")) std::fill(state.selected.begin(), state.selected.end(), true);
     ImGui::SameLine();
     if (ImGui::Button("none")) std::fill(state.selected.begin(), state.selected.end(), false);
+    if (!state.select_refusal.empty())
+        ImGui::TextColored({1.0f, 0.43f, 0.35f, 1.0f}, "%s", state.select_refusal.c_str());
     ImGui::Checkbox("aim at next click", &state.aiming);
     ImGui::SameLine();
     ImGui::Checkbox("instant", &state.instant_moves);

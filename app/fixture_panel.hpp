@@ -5,9 +5,11 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "previs/core/raycast.hpp"
+#include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
 #include "previs/render/gl_object.hpp"
@@ -17,6 +19,7 @@ namespace previs::app {
 struct FixturePanelState {
     std::vector<bool> selected;           // per rig fixture
     std::string select_numbers;           // "101-104, 201"
+    std::string select_refusal;           // why the numbers typed selected nothing
     bool aiming = false;                  // the next click on stage aims the selection there
     bool instant_moves = false;           // pan and tilt jump instead of moving at the fixtures' speeds
     std::vector<gl::Texture> thumbnails;  // per show gobo
@@ -31,7 +34,8 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
 // whether it used the click.
 bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, const Ray& ray, bool add);
 
-// Selects exactly the fixtures numbered in `numbers` ("101-104, 201"); false if it is no such list.
-bool select_fixtures(const Show& show, FixturePanelState& state, const std::string& numbers);
+// Selects exactly the fixtures numbered in `numbers` ("101-104, 201"); how many, or why not
+// (previs::select_numbered), changing nothing then.
+Result<std::size_t> select_fixtures(const Show& show, FixturePanelState& state, std::string_view numbers);
 
 }  // namespace previs::app

@@ -12,6 +12,7 @@
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/command_line.hpp"
 #include "previs/core/exposure.hpp"
+#include "previs/core/text.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 // Address-sanitizer builds: OpenImageIO's OpenVDB plugin, loaded when an image is first saved,
@@ -27,7 +28,7 @@ struct FrameSizeValidator : CLI::Validator {
         name_ = "WxH";
         func_ = [](std::string& text) -> std::string {
             const auto size = previs::io::parse_frame_size(text);
-            if (!size) return "expected WxH (each side 1 to 16384, e.g. 1280x720), got \"" + text + "\"";
+            if (!size) return "expected WxH (each side 1 to 16384, e.g. 1280x720), got " + previs::in_quotes(text);
             return previs::io::frame_size_problem(*size, previs::io::available_memory_bytes());
         };
     }
@@ -323,7 +324,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::Success& e) {  // --help
         return cli.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "previs: " << e.what() << "\n";  // one line, as every other error
+        // One line, as every other error; CLI11 quotes a refused value whole, which may be any length.
+        std::cerr << "previs: " << previs::excerpt(previs::excerpt_words(e.what(), previs::kQuotedBytes), 480) << "\n";
         return EXIT_FAILURE;
     }
 

@@ -1,7 +1,8 @@
 #include "patch_panel.hpp"
+#include "previs/core/text.hpp"
+#include "text_field.hpp"
 
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <charconv>
@@ -89,7 +90,7 @@ Result<std::optional<int>> typed_int(const std::string& text, const char* field)
     int value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc{} || end != text.data() + text.size())
-        return fail(std::string(field) + ": \"" + text + "\" is not a whole number");
+        return fail(std::string(field) + ": " + in_quotes(text) + " is not a whole number");
     return value;
 }
 
@@ -132,7 +133,7 @@ void mode_combo(const char* label, const FixtureType& type, int& mode, bool unch
 
 void type_list(const Show& show, PatchPanelState& state) {
     ImGui::SetNextItemWidth(-1);
-    ImGui::InputTextWithHint("##search", "search manufacturer, name", &state.search);
+    text_field("##search", "search manufacturer, name", state.search, kMaxNameBytes);
     if (!ImGui::BeginListBox("##types", ImVec2(-1, 90))) return;
     // QLC+'s library is some 1,400 types: only the visible rows are laid out.
     const std::vector<io::KnownType> known = known_types(show, state);
@@ -176,10 +177,10 @@ void add_section(Show& show, PatchPanelState& state) {
     ImGui::SetNextItemWidth(90);
     ImGui::InputInt("universe", &state.universe);
     ImGui::SetNextItemWidth(90);
-    ImGui::InputTextWithHint("first number", "next", &state.first_number);
+    text_field("first number", "next", state.first_number, kNumberBytes);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(60);
-    ImGui::InputTextWithHint("address", "free", &state.first_address);
+    text_field("address", "free", state.first_address, kNumberBytes);
 
     const Rig rig = planning_rig(show, state);
     const auto request = [&]() -> Result<AddFixtures> {
@@ -254,15 +255,15 @@ void selection_section(Show& show, PatchPanelState& state, const std::vector<std
     if (state.edit_mode >= int(mode_type.modes.size())) state.edit_mode = -1;
     mode_combo("mode##edit", mode_type, state.edit_mode, true);
     ImGui::SetNextItemWidth(70);
-    ImGui::InputTextWithHint("universe##edit", std::to_string(first.universe).c_str(), &state.edit_universe);
+    text_field("universe##edit", std::to_string(first.universe).c_str(), state.edit_universe, kNumberBytes);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(70);
-    ImGui::InputTextWithHint("address##edit", std::to_string(first.address).c_str(), &state.edit_address);
+    text_field("address##edit", std::to_string(first.address).c_str(), state.edit_address, kNumberBytes);
     ImGui::SetNextItemWidth(70);
-    ImGui::InputTextWithHint("number##edit", std::to_string(first.number).c_str(), &state.edit_number);
+    text_field("number##edit", std::to_string(first.number).c_str(), state.edit_number, kNumberBytes);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
-    ImGui::InputTextWithHint("name##edit", first.name.c_str(), &state.edit_name);
+    text_field("name##edit", first.name.c_str(), state.edit_name, kMaxNameBytes);
 
     const Result<PatchChange> change = typed_change(state, mode_type);
     const Result<RigEdit> plan = change ? plan_patch(rig, selection, *change) : std::unexpected(change.error());

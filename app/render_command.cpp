@@ -6,6 +6,7 @@
 #include "failure.hpp"
 #include "commands.hpp"
 #include "headless.hpp"
+#include "previs/core/text.hpp"
 #include "previs/core/frame_step.hpp"
 #include "previs/core/exposure.hpp"
 #include "previs/io/image_file.hpp"
@@ -44,7 +45,7 @@ int run_render(const RenderOptions& options) {
     // Check everything that can be wrong with the request before any work is done.
     if (const auto encoding = io::encoding_for(options.out); !encoding) return failure(encoding.error().message);
     const auto view = gl::parse_view_mode(options.view);
-    if (!view) return failure("--view: unknown view \"" + options.view + "\" (lit, uv, gobo, clip or haze)");
+    if (!view) return failure("--view: unknown view " + in_quotes(options.view) + " (lit, uv, gobo, clip or haze)");
     auto headless = open_headless(options.show, options.ev);
     if (!headless) return failure(headless.error().message);
     const Show& show = headless->show;
@@ -61,7 +62,7 @@ int run_render(const RenderOptions& options) {
     if (!options.spot.empty()) {
         std::size_t i = 0;
         while (i < spots.size() && spots[i].name != options.spot) ++i;
-        if (i == spots.size()) return failure(options.show.string() + ": unknown fixture \"" + options.spot + "\"");
+        if (i == spots.size()) return failure(options.show.string() + ": unknown fixture " + in_quotes(options.spot));
         settings.debug_spot = i;
     }
 

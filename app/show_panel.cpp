@@ -1,7 +1,8 @@
 #include "show_panel.hpp"
+#include "previs/core/text.hpp"
+#include "text_field.hpp"
 
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include "previs/io/mvr_file.hpp"
 #include "previs/io/show_file.hpp"
@@ -36,7 +37,7 @@ bool import_mvr_file(const Show& show, const io::SessionFiles& files, ShowPanelS
 
 bool export_mvr_file(const Show& show, const io::SessionFiles& files, ShowPanelState& state, const std::string& file) {
     if (!io::is_mvr_file(file)) {
-        state.message = "export: \"" + file + "\" is not named .mvr";
+        state.message = "export: " + in_quotes(file) + " is not named .mvr";
         return false;
     }
     const std::filesystem::path dir = files.show_file().parent_path();
@@ -64,7 +65,7 @@ void show_panel(ShowSession& session, io::SessionFiles& files, ShowPanelState& s
     ImGui::TextDisabled("%s%s", files.show_file().filename().string().c_str(),
                         session.show_clock().dirty() ? " (changed)" : "");
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
-    ImGui::InputTextWithHint("##mvr", "scene.mvr", &state.mvr);
+    text_field("##mvr", "scene.mvr", state.mvr, kPathBytes);
     ImGui::SameLine();
     ImGui::BeginDisabled(state.mvr.empty());
     if (ImGui::Button("import MVR")) import_mvr_file(session.show(), files, state, state.mvr);

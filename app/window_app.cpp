@@ -225,8 +225,9 @@ Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::Op
                                       std::move(*renderer));
     const Show& show = w->session.show();
     prepare_fixture_panel(w->fixtures, show);
-    if (!options.select.empty() && !select_fixtures(show, w->fixtures, options.select))
-        return fail("--select: expected fixture numbers such as \"101-104, 201\", got \"" + options.select + "\"");
+    if (!options.select.empty())
+        if (auto selected = select_fixtures(show, w->fixtures, options.select); !selected)
+            return fail("--select: " + selected.error().message);
     // The show's recovery is offered first (both are modals); the cue list's once it is settled.
     w->show_panel = open_show_panel(options.show, w->files);
     for (const std::string& note : opened.notes) w->show_panel.message += "; " + note;
@@ -349,10 +350,10 @@ void draw_view(Window& w, const Frame& frame, glm::ivec2 size) {
 int close_window(Window& w, int exit_code) {
     if (auto saved = w.session.autosave(w.files, std::chrono::steady_clock::now(), true); !saved)
         std::cerr << "previs: " << saved.error().message << "\n";
+    if (w.command_line.refused_queued > 0) return EXIT_FAILURE;  // its line is on stderr; the rest did not run
     if (!w.command_line.queued.empty())
         exit_code = failure("the window closed before " + std::to_string(w.command_line.queued.size()) +
                             " --command lines ran (give more --frames)");
-    if (w.command_line.refused_queued > 0) exit_code = EXIT_FAILURE;
     return exit_code;
 }
 
@@ -408,6 +409,8 @@ int run_window(const WindowOptions& options) {
         const auto frame_us =
             std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - last);
         w.network.report_frame(static_cast<std::uint32_t>(frame), static_cast<std::uint32_t>(frame_us.count()));
+        // A refused --command ends the window at once, so that a script learns of it.
+        if (w.command_line.refused_queued > 0) break;
         if (options.frames > 0 && frame >= options.frames) {
             exit_code = save_screenshot(options, size);
             break;

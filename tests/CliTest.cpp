@@ -635,6 +635,38 @@ TEST_F(CliTest, BadCommandIsRefusedBeforeTheWindowOpens) {
     EXPECT_NE(r.err.find("hang: expected two points X,Y,Z X,Y,Z (metres), the truss's ends"), std::string::npos) << r;
 }
 
+// A pasted line of any length is refused in one short line that quotes an excerpt of it.
+TEST_F(CliTest, ALongCommandIsRefusedInOneShortLine) {
+    const Outcome r = run(quote(demo_show) + " --command \"patch " + std::string(100000, 'a') + " 1\" --frames 1");
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(r.err, "previs: --command: command line: 100008 bytes \"patch " + std::string(71, 'a') +
+                         "...\": at most 1024\n");
+}
+
+// Values CLI11 refuses itself are cut to an excerpt too, keeping the words around them.
+TEST_F(CliTest, ALongOptionValueIsQuotedAsAnExcerpt) {
+    const Outcome r = run("render " + quote(demo_show) + " --out x.png --view " + std::string(5000, 'v'));
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(r.err, "previs: --view: " + std::string(77, 'v') + "... not in {lit,uv,gobo,clip,haze}\n");
+}
+
+// A --command refused while the window runs ends it at once, non-zero, with its one line: the
+// lines after it do not run (the save here), so a script learns of it before anything else happens.
+TEST_F(CliWindowTest, ARefusedCommandEndsTheWindowAtOnce) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path venue = dir() / "demo";
+    fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
+    const std::string before = read_text(venue / "show.json");
+    const Outcome r = run(quote((venue / "show.json").string()) +
+                          " --no-network --command \"select 99999\" --command \"patch led_par 2\" --command save"
+                          " --frames 200");
+    EXPECT_NE(r.status, 0) << r;
+    EXPECT_EQ(r.err, "previs: command \"select 99999\": select: no fixture 99999 in the rig\n") << r;
+    EXPECT_EQ(r.out.find("command \"save\""), std::string::npos) << r;
+    EXPECT_EQ(read_text(venue / "show.json"), before);
+}
+
 // ---------------------------------------------------------------------------------------------
 // The network benchmark (loopback, an ephemeral port)
 

@@ -374,13 +374,13 @@ TEST(ConsoleChase, BadArgumentsAreOneLine) {
     const std::string rest = " --show " + kDemoShow + " --connect 127.0.0.1:1";
     ConsoleRun run = run_console("--chase figure8 --fixtures '101, 999'" + rest);
     EXPECT_NE(run.status, 0);
-    EXPECT_EQ(run.output, "previs: --fixtures: no fixture 999 in " + kDemoShow + "\n");
+    EXPECT_EQ(run.output, "previs: --fixtures: no fixture 999 in the rig\n");
     run = run_console("--chase gobo --fixtures 998-999,101" + rest);
     EXPECT_NE(run.status, 0);
-    EXPECT_EQ(run.output, "previs: --fixtures: no fixtures 998, 999 in " + kDemoShow + "\n");
+    EXPECT_EQ(run.output, "previs: --fixtures: no fixtures 998-999 in the rig\n");
     run = run_console("--chase gobo --fixtures 101-" + rest);
     EXPECT_NE(run.status, 0);
-    EXPECT_EQ(run.output, "previs: --fixtures: \"101-\" is not a list of fixture numbers (e.g. \"101-104, 201\")\n");
+    EXPECT_EQ(run.output, "previs: --fixtures: \"101-\" is not a list of fixture numbers such as \"101-104, 201\"\n");
     run = run_console("--chase wave --go" + rest);
     EXPECT_NE(run.status, 0);
     EXPECT_EQ(run.output, "previs: console: --chase cannot be combined with --set, --go, --back or --snapshot\n");

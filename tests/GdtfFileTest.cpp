@@ -252,6 +252,15 @@ TEST_F(GdtfArchive, UnusableArchivesAreRefusedWithOneLine) {
     EXPECT_EQ(error_of(dir() / "missing.gdtf"), (dir() / "missing.gdtf").string() + ": no such GDTF file");
 }
 
+// A GDTF's names are bounded as a show's are (kMaxNameBytes): a 300-byte mode name is refused.
+TEST_F(GdtfArchive, ANameOverTheBoundIsRefused) {
+    std::string xml = minimal("1");
+    xml.replace(xml.find("Name=\"1ch\""), 10, "Name=\"" + std::string(300, 'm') + "\"");
+    EXPECT_EQ(error_of(archive({{"description.xml", xml}})),
+              (dir() / "t.gdtf").string() + ": description.xml: GDTF/FixtureType[Name=Par]: mode name: 300 bytes \"" +
+                  std::string(77, 'm') + "...\": at most 255");
+}
+
 TEST_F(GdtfArchive, BadXmlNamesTheFileAndTheElement) {
     const std::string file = (dir() / "t.gdtf").string();
     EXPECT_EQ(error_of(archive({{"description.xml", "<GDTF><FixtureType>"}})),

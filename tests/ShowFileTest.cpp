@@ -229,6 +229,30 @@ TEST_F(IoTest, MissingShowFile) {
     EXPECT_EQ(load_error(show), show.string() + ": cannot open file");
 }
 
+// Names are bounded where they are read (kMaxNameBytes), and the refusal quotes an excerpt.
+TEST_F(IoTest, ANameOverTheBoundIsRefusedWithAnExcerpt) {
+    const std::string long_name(256, 'n');
+    const std::string cut = "\"" + std::string(77, 'n') + "...\": at most 255";
+    write_text(dir() / "venue.json", minimal_venue);
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "rig": {"fixture_types": {"par": "par"},
+      "fixtures": [{"number": 1, "name": ")" +
+                                        long_name + R"(", "type": "par"}]}})");
+    EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": rig.fixtures[0].name: 256 bytes " + cut);
+    write_text(dir() / "show.json",
+               R"({"venue": "venue.json", "rig": {"fixture_types": {")" + long_name + R"(": "par"}, "fixtures": []}})");
+    EXPECT_EQ(load_error(dir() / "show.json"), show_file() + ": rig.fixture_types: a type name: 256 bytes " + cut);
+    // 255 bytes is a name.
+    write_text(dir() / "show.json", R"({"venue": "venue.json", "rig": {"fixture_types": {"par": "par"},
+      "fixtures": [{"number": 1, "name": ")" +
+                                        std::string(255, 'n') + R"(", "type": "par", "address": 1}]}})");
+    const auto loaded = io::load_show(dir() / "show.json", gobo_dir);
+    EXPECT_TRUE(loaded) << loaded.error().message;
+    // Any other string is bounded too (PATH_MAX): a 5,000-byte venue file name.
+    write_text(dir() / "show.json", R"({"venue": ")" + std::string(5000, 'v') + R"("})");
+    EXPECT_EQ(load_error(dir() / "show.json"),
+              show_file() + ": venue: 5000 bytes \"" + std::string(77, 'v') + "...\": at most 4096");
+}
+
 TEST_F(IoTest, MissingCommaNamesLineAndColumn) {
     // Line 3 holds the string "house_lux" (columns 3..13) that should have been preceded by a
     // comma. nlohmann reports where the offending token ends, so the column is its last character.

@@ -28,6 +28,7 @@ add_library(previs_core
   src/param.cpp
   src/playback.cpp
   src/show.cpp
+  src/text.cpp
   src/show_document.cpp
   src/show_session.cpp
   src/stage.cpp

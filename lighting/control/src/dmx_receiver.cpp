@@ -1,3 +1,4 @@
+#include "previs/core/text.hpp"
 #include "previs/control/dmx_receiver.hpp"
 
 #include <algorithm>
@@ -27,7 +28,7 @@ const char* protocol_name(Protocol protocol) { return protocol == Protocol::artn
 std::string endpoint_text(std::uint32_t ip, std::uint16_t port) { return ip_text(ip) + ":" + std::to_string(port); }
 
 Result<ArtNetPort> parse_artnet_port(const std::string& text) {
-    const std::string prefix = "--artnet: \"" + text + "\": ";
+    const std::string prefix = "--artnet: " + in_quotes(text) + ": ";
     const auto eq = text.find('=');
     const auto c1 = text.find(':'), c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
     int net = 0, sub = 0, uni = 0, universe = 0;
@@ -45,7 +46,7 @@ Result<ArtNetPort> parse_artnet_port(const std::string& text) {
 }
 
 Result<std::vector<int>> parse_sacn_universes(const std::string& text) {
-    const std::string prefix = "--sacn: \"" + text + "\": ";
+    const std::string prefix = "--sacn: " + in_quotes(text) + ": ";
     const auto dash = text.find('-');
     int first = 0, last = 0;
     const std::string_view t(text);

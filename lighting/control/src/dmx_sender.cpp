@@ -1,3 +1,4 @@
+#include "previs/core/text.hpp"
 #include "previs/control/dmx_sender.hpp"
 
 #include <arpa/inet.h>
@@ -118,7 +119,7 @@ Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::funct
     if (fd.get() < 0) return fail(std::string("socket: ") + std::strerror(errno));
     in_addr out{};
     if (::inet_pton(AF_INET, destination_.interface.c_str(), &out) != 1)
-        return fail("--dmx-interface: \"" + destination_.interface + "\" is not an IPv4 address");
+        return fail("--dmx-interface: " + in_quotes(destination_.interface) + " is not an IPv4 address");
     ::setsockopt(fd.get(), IPPROTO_IP, IP_MULTICAST_IF, &out, sizeof out);
     const int on = 1;
     ::setsockopt(fd.get(), SOL_SOCKET, SO_BROADCAST, &on, sizeof on);
@@ -126,14 +127,14 @@ Result<DmxSenderStats> DmxSender::run(const SenderClock& clock, const std::funct
         sockaddr_in from{};
         from.sin_family = AF_INET;
         if (::inet_pton(AF_INET, destination_.source.c_str(), &from.sin_addr) != 1)
-            return fail("source \"" + destination_.source + "\" is not an IPv4 address");
+            return fail("source " + in_quotes(destination_.source) + " is not an IPv4 address");
         if (::bind(fd.get(), reinterpret_cast<sockaddr*>(&from), sizeof from) != 0)
             return fail("cannot send from " + destination_.source + ": " + std::strerror(errno));
     }
     if (!destination_.host.empty()) {
         in_addr a{};
         if (::inet_pton(AF_INET, destination_.host.c_str(), &a) != 1)
-            return fail("--connect: host \"" + destination_.host + "\" is not an IPv4 address");
+            return fail("--connect: host " + in_quotes(destination_.host) + " is not an IPv4 address");
     }
     Cid cid;
     std::random_device random;  // a CID of its own for each run, as a console power cycle gets one

@@ -1,3 +1,4 @@
+#include "previs/core/text.hpp"
 #include "previs/control/modbus_access.hpp"
 
 #include <arpa/inet.h>
@@ -14,12 +15,12 @@ bool Ipv4Network::contains(std::uint32_t peer) const {
 
 Result<std::uint32_t> parse_ipv4_address(const std::string& text) {
     in_addr addr{};
-    if (::inet_pton(AF_INET, text.c_str(), &addr) != 1) return fail("\"" + text + "\" is not an IPv4 address");
+    if (::inet_pton(AF_INET, text.c_str(), &addr) != 1) return fail(in_quotes(text) + " is not an IPv4 address");
     return ntohl(addr.s_addr);
 }
 
 Result<Ipv4Network> parse_ipv4_network(const std::string& text) {
-    const auto bad = [&] { return fail("\"" + text + "\" is not an IPv4 network (A.B.C.D/N)"); };
+    const auto bad = [&] { return fail(in_quotes(text) + " is not an IPv4 network (A.B.C.D/N)"); };
     const auto slash = text.find('/');
     if (slash == std::string::npos) return bad();
     const std::string digits = text.substr(slash + 1);

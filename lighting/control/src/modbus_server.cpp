@@ -1,3 +1,4 @@
+#include "previs/core/text.hpp"
 #include "previs/control/modbus_server.hpp"
 
 #include <arpa/inet.h>
@@ -108,15 +109,15 @@ struct Server::Impl {
 Result<std::pair<std::string, int>> parse_endpoint(const std::string& text) {
     const auto colon = text.rfind(':');
     if (colon == std::string::npos || colon == 0)
-        return fail("\"" + text + "\": expected HOST:PORT, e.g. 127.0.0.1:1502");
+        return fail(in_quotes(text) + ": expected HOST:PORT, e.g. 127.0.0.1:1502");
     const std::string host = text.substr(0, colon), digits = text.substr(colon + 1);
     int port = 0;
     if (digits.empty() || digits.size() > 5 || digits.find_first_not_of("0123456789") != std::string::npos ||
         (port = std::stoi(digits)) > 65535)
-        return fail("\"" + text + "\": port \"" + digits + "\" is not 0..65535");
+        return fail(in_quotes(text) + ": port " + in_quotes(digits) + " is not 0..65535");
     in_addr addr{};
     if (::inet_pton(AF_INET, host.c_str(), &addr) != 1)
-        return fail("\"" + text + "\": host \"" + host + "\" is not an IPv4 address");
+        return fail(in_quotes(text) + ": host " + in_quotes(host) + " is not an IPv4 address");
     return std::pair{host, port};
 }
 

@@ -16,6 +16,7 @@
 #include <stop_token>
 #include <thread>
 
+#include "previs/core/text.hpp"
 #include "fd.hpp"
 
 namespace previs::control {
@@ -120,7 +121,7 @@ struct NetInput::Impl {
 Result<std::unique_ptr<NetInput>> NetInput::start(NetInputOptions options) {
     in_addr address{};
     if (::inet_pton(AF_INET, options.interface.c_str(), &address) != 1)
-        return fail("--dmx-interface: \"" + options.interface + "\" is not an IPv4 address");
+        return fail("--dmx-interface: " + in_quotes(options.interface) + " is not an IPv4 address");
     const unsigned ifindex = interface_index(address);
     if (ifindex == 0) return fail("--dmx-interface: no interface has the address " + options.interface);
     const std::uint32_t host = ntohl(address.s_addr);

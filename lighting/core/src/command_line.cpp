@@ -7,6 +7,7 @@
 
 #include "previs/core/dmx.hpp"
 #include "previs/core/rig_edit.hpp"
+#include "previs/core/text.hpp"
 
 namespace previs {
 
@@ -25,8 +26,6 @@ std::vector<std::string_view> words(std::string_view line) {
     }
     return out;
 }
-
-std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
 // A whole word as an integer in [lo, hi].
 std::optional<int> whole_number(std::string_view word, int lo, int hi) {
@@ -56,6 +55,7 @@ std::optional<glm::vec3> point(std::string_view word) {
 
 Result<Command> parse_patch(std::span<const std::string_view> args) {
     if (args.empty()) return fail("patch: expected a fixture type");
+    if (auto name = check_name("patch: type", args[0]); !name) return std::unexpected(name.error());
     PatchCommand patch;
     patch.type = std::string(args[0]);
     std::size_t i = 1;
@@ -63,14 +63,16 @@ Result<Command> parse_patch(std::span<const std::string_view> args) {
         const auto count = whole_number(args[i], 1, kMaxAddCount);
         if (!count)
             return fail("patch: expected a fixture count 1.." + std::to_string(kMaxAddCount) + ", got " +
-                        quoted(args[i]));
+                        in_quotes(args[i]));
         patch.count = *count;
         ++i;
     }
     while (i < args.size()) {
         const std::string_view key = args[i];
-        if (key != "at" && key != "number") return fail("patch: unexpected " + quoted(key));
-        if (i + 1 == args.size()) return fail("patch: expected a value after " + quoted(key));
+        if (key != "at" && key != "number") return fail("patch: unexpected " + in_quotes(key));
+        if (i + 1 == args.size()) return fail("patch: expected a value after " + in_quotes(key));
+        const bool given = key == "at" ? patch.universe.has_value() : patch.number.has_value();
+        if (given) return fail("patch: " + in_quotes(key) + " given twice");
         const std::string_view value = args[i + 1];
         if (key == "at") {
             const std::size_t dot = value.find('.');
@@ -81,14 +83,14 @@ Result<Command> parse_patch(std::span<const std::string_view> args) {
                                      : whole_number(value.substr(dot + 1), 1, kSlotsPerUniverse);
             if (!universe || !address)
                 return fail("patch: expected UNIVERSE.ADDRESS (1.." + std::to_string(kMaxUniverse) + " . 1.." +
-                            std::to_string(kSlotsPerUniverse) + ") after \"at\", got " + quoted(value));
+                            std::to_string(kSlotsPerUniverse) + ") after \"at\", got " + in_quotes(value));
             patch.universe = universe;
             patch.address = address;
         } else {
             const auto number = whole_number(value, 1, kMaxFixtureNumber);
             if (!number)
                 return fail("patch: expected a fixture number 1.." + std::to_string(kMaxFixtureNumber) +
-                            " after \"number\", got " + quoted(value));
+                            " after \"number\", got " + in_quotes(value));
             patch.number = number;
         }
         i += 2;
@@ -103,7 +105,7 @@ Result<Command> parse_hang(std::span<const std::string_view> args) {
         const auto p = point(args[k]);
         if (!p)
             return fail("hang: expected a point X,Y,Z within " + std::to_string(int(kMaxCoordinate)) + " m, got " +
-                        quoted(args[k]));
+                        in_quotes(args[k]));
         (k == 0 ? hang.from : hang.to) = *p;
     }
     return hang;
@@ -112,6 +114,8 @@ Result<Command> parse_hang(std::span<const std::string_view> args) {
 }  // namespace
 
 Result<Command> parse_command(std::string_view line) {
+    if (auto bounded = check_length(line, kMaxCommandBytes); !bounded)
+        return fail("command line: " + bounded.error().message);
     const std::vector<std::string_view> all = words(line);
     if (all.empty()) return fail(std::string("expected a command ") + kCommands);
     const std::string_view name = all[0];
@@ -132,12 +136,12 @@ Result<Command> parse_command(std::string_view line) {
         return ExportCommand{std::move(file)};
     }
     if (name == "save" || name == "undo" || name == "redo") {
-        if (!args.empty()) return fail(std::string(name) + ": unexpected " + quoted(args[0]));
+        if (!args.empty()) return fail(std::string(name) + ": unexpected " + in_quotes(args[0]));
         if (name == "save") return SaveCommand{};
         if (name == "undo") return UndoCommand{};
         return RedoCommand{};
     }
-    return fail("unknown command " + quoted(name) + " " + kCommands);
+    return fail("unknown command " + in_quotes(name) + " " + kCommands);
 }
 
 }  // namespace previs

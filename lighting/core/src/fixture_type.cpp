@@ -3,6 +3,9 @@
 #include <array>
 #include <cstddef>
 #include <utility>
+#include <vector>
+
+#include "previs/core/text.hpp"
 
 namespace previs {
 
@@ -60,6 +63,26 @@ const DmxMode* FixtureType::find_mode(std::string_view mode_name) const {
     for (const DmxMode& m : modes)
         if (m.name == mode_name) return &m;
     return nullptr;
+}
+
+Result<void> check_names(const FixtureType& type) {
+    std::vector<std::pair<const char*, std::string_view>> names{{"manufacturer", type.manufacturer},
+                                                                {"type name", type.name}};
+    for (const DmxMode& m : type.modes) names.emplace_back("mode name", m.name);
+    std::vector<const Wheel*> wheels;
+    if (type.color_wheel) wheels.push_back(&*type.color_wheel);
+    for (const Wheel& w : type.gobo_wheels) wheels.push_back(&w);
+    if (type.prism_wheel) wheels.push_back(&*type.prism_wheel);
+    for (const Wheel* w : wheels) {
+        names.emplace_back("wheel name", w->name);
+        for (const WheelSlot& slot : w->slots) {
+            names.emplace_back("wheel slot name", slot.name);
+            names.emplace_back("gobo name", slot.gobo);
+        }
+    }
+    for (const auto& [what, name] : names)
+        if (auto checked = check_name(what, name); !checked) return checked;
+    return {};
 }
 
 }  // namespace previs

@@ -3,19 +3,18 @@
 #include <algorithm>
 
 #include "previs/core/dmx.hpp"
+#include "previs/core/text.hpp"
 
 namespace previs {
 
 namespace {
 
-// GCC 12 has no <format>: messages are concatenated.
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
-std::string label(const Fixture& f) { return std::to_string(f.number) + " " + quoted(f.name); }
+std::string label(const Fixture& f) { return std::to_string(f.number) + " " + in_quotes(f.name); }
 std::string slots(int from, int to) { return std::to_string(from) + ".." + std::to_string(to); }
 
 std::string mode_list(const FixtureType& type) {
     std::string list;
-    for (const DmxMode& m : type.modes) list += (list.empty() ? "" : ", ") + quoted(m.name);
+    for (const DmxMode& m : type.modes) list += (list.empty() ? "" : ", ") + in_quotes(m.name);
     return list.empty() ? "none" : list;
 }
 
@@ -30,14 +29,14 @@ Result<void> validate_patch(const Rig& rig) {
         const std::string me = "fixture " + label(f) + ": ";
         for (std::size_t j = 0; j < i; ++j)
             if (rig.fixtures[j].number == f.number)
-                return fail(me + "duplicate fixture number, also used by " + quoted(rig.fixtures[j].name));
+                return fail(me + "duplicate fixture number, also used by " + in_quotes(rig.fixtures[j].name));
         if (f.type >= rig.types.size())
             return fail(me + "unknown type index " + std::to_string(f.type) + " (the rig has " +
                         std::to_string(rig.types.size()) + " types)");
         const FixtureType& type = rig.types[f.type];
         const DmxMode* mode = type.find_mode(f.mode);
         if (!mode)
-            return fail(me + "unknown mode " + quoted(f.mode) + " for type " + quoted(type.name) +
+            return fail(me + "unknown mode " + in_quotes(f.mode) + " for type " + in_quotes(type.name) +
                         " (modes: " + mode_list(type) + ")");
         if (f.universe < 1) return fail(me + "universe " + std::to_string(f.universe) + " is below 1");
         if (f.address < 1 || f.address > kSlotsPerUniverse)

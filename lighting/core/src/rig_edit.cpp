@@ -8,6 +8,7 @@
 #include <map>
 
 #include "previs/core/dmx.hpp"
+#include "previs/core/text.hpp"
 #include "previs/core/fixture_spot.hpp"
 #include "previs/core/transform.hpp"
 
@@ -24,7 +25,7 @@ std::string number_text(float v) {
 std::string vec_text(const glm::vec3& v) {
     return "[" + number_text(v.x) + ", " + number_text(v.y) + ", " + number_text(v.z) + "]";
 }
-std::string label(const Fixture& f) { return std::to_string(f.number) + " \"" + f.name + "\""; }
+std::string label(const Fixture& f) { return std::to_string(f.number) + " " + in_quotes(f.name); }
 
 bool within(const glm::vec3& v, float limit) {
     return std::abs(v.x) <= limit && std::abs(v.y) <= limit && std::abs(v.z) <= limit;
@@ -116,6 +117,7 @@ Result<void> validate_rig(const Rig& rig) {
         if (f.universe > kMaxUniverse)
             return fail(me + "universe " + std::to_string(f.universe) + " is above " + std::to_string(kMaxUniverse));
         if (f.name.empty()) return fail(me + "the name is empty");
+        if (auto name = check_name("name", f.name); !name) return fail(me + name.error().message);
         for (std::size_t j = 0; j < i; ++j)
             if (rig.fixtures[j].name == f.name)
                 return fail(me + "duplicate name, also used by fixture " + std::to_string(rig.fixtures[j].number));

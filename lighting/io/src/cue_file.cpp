@@ -262,7 +262,7 @@ Result<Cue> read_cue(const JsonNode& node, const Rig& rig) {
     PREVIS_TRY(number, read_cue_number(node.child("number")));
     cue.number = number;
     if (node.has("label")) {
-        PREVIS_TRY(label, node.string("label"));
+        PREVIS_TRY(label, node.string("label", kMaxNameBytes));
         cue.label = label;
     }
     PREVIS_TRY(timing, read_timing(node, cue.timing));

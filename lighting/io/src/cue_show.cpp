@@ -1,3 +1,4 @@
+#include "previs/core/text.hpp"
 #include "previs/io/cue_show.hpp"
 
 #include <algorithm>
@@ -47,8 +48,7 @@ Result<std::size_t> cue_index(const CueList& list, const std::filesystem::path& 
                               std::string_view number) {
     const auto parsed = CueNumber::parse(number);
     if (!parsed)
-        return fail(std::string(what) + ": \"" + std::string(number) +
-                    "\" is not a cue number (such as 1, 1.5 or 12.125)");
+        return fail(std::string(what) + ": " + in_quotes(number) + " is not a cue number (such as 1, 1.5 or 12.125)");
     if (const auto found = list.find(*parsed)) return *found;
     return fail(std::string(what) + ": no cue " + parsed->text() + " in " + cue_file.string() +
                 " (cues: " + cue_numbers(list) + ")");
@@ -64,7 +64,7 @@ Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& 
     if (show.venue.cameras.empty()) return fail(show_file.string() + ": the venue has no cameras");
     if (name.empty()) return 0;
     if (const auto found = show.find_camera(name)) return *found;
-    return fail(show_file.string() + ": unknown camera \"" + name + "\" (cameras: " + camera_names(show) + ")");
+    return fail(show_file.string() + ": unknown camera " + in_quotes(name) + " (cameras: " + camera_names(show) + ")");
 }
 
 namespace {
@@ -88,7 +88,7 @@ Result<std::vector<std::size_t>> choose_cues(const CueList& list, const std::fil
         const std::size_t end = std::min(text.find(',', start), text.size());
         const std::string_view item = trim(text.substr(start, end - start));
         start = end + 1;
-        if (item.empty()) return fail("--cues: an empty entry in \"" + std::string(text) + "\"");
+        if (item.empty()) return fail("--cues: an empty entry in " + in_quotes(text));
         const std::size_t dash = item.find('-');
         const auto first = cue_index(list, cue_file, "--cues", trim(item.substr(0, dash)));
         if (!first) return std::unexpected(first.error());
@@ -97,8 +97,8 @@ Result<std::vector<std::size_t>> choose_cues(const CueList& list, const std::fil
             const auto to = cue_index(list, cue_file, "--cues", trim(item.substr(dash + 1)));
             if (!to) return std::unexpected(to.error());
             if (*to < *first)
-                return fail("--cues: \"" + std::string(item) + "\" runs backwards (cue " +
-                            list.cues[*first].number.text() + " comes after cue " + list.cues[*to].number.text() + ")");
+                return fail("--cues: " + in_quotes(item) + " runs backwards (cue " + list.cues[*first].number.text() +
+                            " comes after cue " + list.cues[*to].number.text() + ")");
             last = *to;
         }
         for (std::size_t i = *first; i <= last; ++i) chosen[i] = true;
@@ -130,8 +130,8 @@ Result<void> check_distinct_files(const Show& show, const std::filesystem::path&
             const std::string& first = show.venue.cameras[cameras[a]].name;
             const std::string& second = show.venue.cameras[cameras[b]].name;
             if (file_part(first) == file_part(second))
-                return fail(show_file.string() + ": cameras \"" + first + "\" and \"" + second +
-                            "\" would write the same files (" + still_file("N", first) + "); rename one");
+                return fail(show_file.string() + ": cameras " + in_quotes(first) + " and " + in_quotes(second) +
+                            " would write the same files (" + still_file("N", first) + "); rename one");
         }
     return {};
 }

@@ -119,7 +119,7 @@ Result<std::size_t> add_fixture_type(Show& show, const std::string& file, const 
     const std::filesystem::path path = fixture_type_path(file, show_dir);
     std::error_code ec;
     if (file.empty() || !std::filesystem::exists(path, ec))
-        return fail("unknown fixture type \"" + file + "\" (no file " + path_text(path) + ")");
+        return fail("unknown fixture type " + in_quotes(file) + " (no file " + path_text(path) + ")");
     PREVIS_TRY(type, load_fixture_type(path, gobo_dir));
 
     std::vector<Gobo> gobos;

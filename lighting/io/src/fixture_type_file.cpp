@@ -241,7 +241,7 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind, const Go
         }
         case WheelKind::gobo: {
             PREVIS_CHECK(node.expect_object({"name", "gobo"}));
-            PREVIS_TRY(gobo, node.non_empty_string("gobo"));
+            PREVIS_TRY(gobo, node.non_empty_string("gobo", kMaxNameBytes));
             const std::filesystem::path image = gobo_file(gobo, folders.type_dir, folders.gobo_dir);
             const bool builtin = !is_gobo_path(gobo);
             // A built-in image must be one; the show that loads a type's own image says what
@@ -270,7 +270,7 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind, const Go
             break;
         }
     }
-    PREVIS_TRY(name, node.non_empty_string("name"));
+    PREVIS_TRY(name, node.non_empty_string("name", kMaxNameBytes));
     slot.name = name;
     return slot;
 }
@@ -281,7 +281,7 @@ Result<Wheel> read_wheel(const JsonNode& node, WheelKind kind, std::string name,
     Wheel wheel;
     wheel.name = std::move(name);
     if (node.has("name")) {
-        PREVIS_TRY(given, node.non_empty_string("name"));
+        PREVIS_TRY(given, node.non_empty_string("name", kMaxNameBytes));
         wheel.name = given;
     }
     WheelSlot open;
@@ -506,7 +506,7 @@ Result<DmxChannel> read_channel(const Entry& coarse, const Entry* fine, const Fi
 Result<DmxMode> read_mode(const JsonNode& node, const FixtureType& type) {
     PREVIS_CHECK(node.expect_object({"name", "channels"}));
     DmxMode mode;
-    PREVIS_TRY(name, node.non_empty_string("name"));
+    PREVIS_TRY(name, node.non_empty_string("name", kMaxNameBytes));
     mode.name = name;
     if (!node.has("channels")) return fail_at(node, "missing field \"channels\"");
     const JsonNode channels = node.child("channels");
@@ -575,8 +575,8 @@ Result<FixtureType> load_fixture_type(const std::filesystem::path& file, const s
     PREVIS_CHECK(root.expect_object(
         {"manufacturer", "name", "notes", "physical", "color", "gobo_wheels", "prism_wheel", "dimmer_curve", "modes"}));
     FixtureType type;
-    PREVIS_TRY(manufacturer, root.non_empty_string("manufacturer"));
-    PREVIS_TRY(name, root.non_empty_string("name"));
+    PREVIS_TRY(manufacturer, root.non_empty_string("manufacturer", kMaxNameBytes));
+    PREVIS_TRY(name, root.non_empty_string("name", kMaxNameBytes));
     type.manufacturer = manufacturer;
     type.name = name;
     if (root.has("notes")) PREVIS_CHECK(root.child("notes").as_string());

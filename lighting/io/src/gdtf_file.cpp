@@ -478,6 +478,7 @@ Result<FixtureType> read_gdtf_type(std::string bytes, const std::string& label) 
         type.haze_percent = kTypicalHazerPercent;
         losses.add("a hazer's haze at full output (taken as 40 %)", type.name);
     }
+    if (auto names = check_names(type); !names) return xml.fail(fixture_type, names.error().message);
     type.import_losses = losses.lines();
     return type;
 }

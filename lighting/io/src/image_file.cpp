@@ -1,3 +1,4 @@
+#include "previs/core/text.hpp"
 #include "previs/io/image_file.hpp"
 
 #include <OpenImageIO/filesystem.h>
@@ -26,7 +27,7 @@ Result<ImageEncoding> encoding_for(const std::filesystem::path& file) {
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return ImageEncoding::display8;
     if (ext == ".exr") return ImageEncoding::linear_half;
-    return fail(file.string() + ": unsupported image extension \"" + ext + "\" (use .png, .jpg or .exr)");
+    return fail(file.string() + ": unsupported image extension " + in_quotes(ext) + " (use .png, .jpg or .exr)");
 }
 
 namespace {

@@ -66,15 +66,6 @@ std::string format_number(double value) {
     return out.str();
 }
 
-std::string excerpt(std::string_view text, std::size_t max) {
-    if (text.size() <= max) return std::string(text);
-    std::size_t cut = max - 3;
-    // Not inside a character: back up over UTF-8 continuation bytes (10xxxxxx).
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
-    std::string out(text.substr(0, cut));
-    return out += "...";
-}
-
 std::string path_text(const std::filesystem::path& path) { return excerpt(path.string(), 240); }
 
 std::string one_line(std::string_view text) {

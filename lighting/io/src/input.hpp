@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "previs/core/result.hpp"
+#include "previs/core/text.hpp"
 
 namespace previs::io {
 
@@ -24,8 +25,7 @@ Result<std::string> read_input_file(const std::filesystem::path& file, std::stri
 // A number as messages show it: its shortest decimal form ("190", "0.5", "1e+30", "nan").
 std::string format_number(double value);
 
-// `text` cut to at most `max` bytes (ending "..."), at a UTF-8 character boundary.
-std::string excerpt(std::string_view text, std::size_t max);
+using previs::excerpt;  // core's: text from outside is bounded the same in every library
 
 // A path as messages show it: a name taken from a file can be any length.
 std::string path_text(const std::filesystem::path& path);

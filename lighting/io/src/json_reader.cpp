@@ -184,13 +184,6 @@ Error error_at(std::string_view file, std::string_view path, const std::string& 
 
 std::string describe(const nlohmann::json& v) { return excerpt(v.dump(), 40); }
 
-// Appended rather than concatenated from a literal: GCC 12 at -O3 warns (-Wrestrict) wrongly on
-// "x" + std::string.
-std::string in_quotes(std::string_view s) {
-    std::string out(1, '"');
-    out += excerpt(s, 80);
-    return out += '"';
-}
 
 Result<int> read_wheel_slot(const JsonNode& node, const Wheel& wheel, std::string_view wheel_name) {
     const nlohmann::json& v = node.value();
@@ -249,9 +242,11 @@ Result<void> JsonNode::expect_array() const {
     return {};
 }
 
-Result<std::string> JsonNode::as_string() const {
+Result<std::string> JsonNode::as_string(std::size_t max_bytes) const {
     if (!value_->is_string()) return std::unexpected(error("expected a string, got " + describe(*value_)));
-    return value_->get<std::string>();
+    const auto& text = value_->get_ref<const std::string&>();
+    if (auto bounded = check_length(text, max_bytes); !bounded) return std::unexpected(error(bounded.error().message));
+    return text;
 }
 
 Result<int> JsonNode::as_int(int lo, int hi) const {
@@ -304,13 +299,13 @@ Result<glm::vec3> JsonNode::vec3(const char* key, glm::vec3 fallback, Range rang
     return child(key).as_vec3(range);
 }
 
-Result<std::string> JsonNode::string(const char* key) const {
+Result<std::string> JsonNode::string(const char* key, std::size_t max_bytes) const {
     if (!has(key)) return std::unexpected(error("missing field " + in_quotes(key)));
-    return child(key).as_string();
+    return child(key).as_string(max_bytes);
 }
 
-Result<std::string> JsonNode::non_empty_string(const char* key) const {
-    PREVIS_TRY(text, string(key));
+Result<std::string> JsonNode::non_empty_string(const char* key, std::size_t max_bytes) const {
+    PREVIS_TRY(text, string(key, max_bytes));
     if (text.empty()) return std::unexpected(child(key).error("expected a non-empty string, got \"\""));
     return text;
 }

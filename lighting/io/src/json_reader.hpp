@@ -16,6 +16,7 @@
 #include "input.hpp"
 #include "previs/core/fixture_type.hpp"
 #include "previs/core/result.hpp"
+#include "previs/core/text.hpp"
 
 namespace previs::io {
 
@@ -83,7 +84,8 @@ public:
 
     Result<void> expect_object(std::initializer_list<const char*> allowed_keys) const;
     Result<void> expect_array() const;
-    Result<std::string> as_string() const;
+    // Strings hold at most max_bytes (previs/core/text.hpp): kMaxNameBytes for names.
+    Result<std::string> as_string(std::size_t max_bytes = kMaxTextBytes) const;
     Result<int> as_int(int lo, int hi) const;  // a whole number in [lo, hi]
 
     // Numbers are read as floats and must lie in their field's range.
@@ -94,8 +96,8 @@ public:
     // Optional fields keep `fallback` when absent.
     Result<float> number(const char* key, float fallback, Range range) const;
     Result<glm::vec3> vec3(const char* key, glm::vec3 fallback, Range range) const;
-    Result<std::string> string(const char* key) const;            // required
-    Result<std::string> non_empty_string(const char* key) const;  // required
+    Result<std::string> string(const char* key, std::size_t max_bytes = kMaxTextBytes) const;  // required
+    Result<std::string> non_empty_string(const char* key, std::size_t max_bytes = kMaxTextBytes) const;
 
 private:
     const nlohmann::json* value_;
@@ -105,8 +107,6 @@ private:
 
 // A value as messages show it: its JSON text, cut at 40 characters.
 std::string describe(const nlohmann::json& v);
-// "name", quoted as messages quote names, cut at 80 characters.
-std::string in_quotes(std::string_view s);
 
 // A wheel slot given by its index (0 = open) or its name: "unknown slot "Moon" of the first gobo
 // wheel ("Open", "Star", ...)", "9 is out of range [0, 8] of the first gobo wheel".

@@ -149,7 +149,7 @@ Result<std::size_t> type_of(Show& show, const OpenedMvr& mvr, const std::string&
 
 std::string mode_list(const FixtureType& type) {
     std::string out;
-    for (const DmxMode& m : type.modes) out += (out.empty() ? "" : ", ") + ("\"" + m.name + "\"");
+    for (const DmxMode& m : type.modes) out += (out.empty() ? "" : ", ") + in_quotes(m.name);
     return out.empty() ? "none" : out;
 }
 

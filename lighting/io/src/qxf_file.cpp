@@ -395,6 +395,7 @@ Result<FixtureType> load_qxf_fixture_type(const std::filesystem::path& file) {
         if (type.find_mode(mode.name)) return xml.fail(node, "a second <Mode> of this Name");
         type.modes.push_back(std::move(mode));
     }
+    if (auto names = check_names(type); !names) return xml.fail(root, names.error().message);
     type.import_losses = losses.lines();
     return type;
 }

@@ -76,6 +76,7 @@ Result<TypeNames> read_fixture_types(const JsonNode& node, const std::filesystem
     TypeNames names;
     for (const auto& [key, _] : node.value().items()) {
         const JsonNode entry = node.child(key.c_str());
+        if (auto name = check_name("a type name", key); !name) return std::unexpected(node.error(name.error().message));
         PREVIS_TRY(file, entry.as_string());
         const std::filesystem::path path = fixture_type_path(file, show_dir);
         std::error_code ec;
@@ -258,8 +259,8 @@ Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const
         node.expect_object({"number", "name", "type", "mode", "universe", "address", "position", "mounting", "look"}));
     Fixture f;
     PREVIS_TRY(number, int_field(node, "number", std::nullopt, 1, kMaxFixtureNumber));
-    PREVIS_TRY(name, node.non_empty_string("name"));
-    PREVIS_TRY(type_name, node.string("type"));
+    PREVIS_TRY(name, node.non_empty_string("name", kMaxNameBytes));
+    PREVIS_TRY(type_name, node.string("type", kMaxNameBytes));
     const auto type = types.index.find(type_name);
     if (type == types.index.end())
         return std::unexpected(node.child("type").error("unknown fixture type " + in_quotes(type_name) +
@@ -269,7 +270,7 @@ Result<Fixture> read_fixture(const JsonNode& node, const TypeNames& types, const
     f.type = type->second;
     f.mode = rig.types[f.type].modes.empty() ? "" : rig.types[f.type].modes.front().name;
     if (node.has("mode")) {
-        PREVIS_TRY(mode, node.string("mode"));
+        PREVIS_TRY(mode, node.string("mode", kMaxNameBytes));
         f.mode = mode;
     }
     PREVIS_TRY(universe, int_field(node, "universe", 1, 1, kMaxUniverse));

@@ -21,7 +21,7 @@ Result<Material> read_material(const JsonNode& node, const std::string& name) {
 Result<Camera> read_camera(const JsonNode& node) {
     PREVIS_CHECK(node.expect_object({"name", "position", "target", "fov"}));
     Camera c;
-    PREVIS_TRY(name, node.string("name"));
+    PREVIS_TRY(name, node.string("name", kMaxNameBytes));
     PREVIS_TRY(position, node.vec3("position", c.position, kCoordinates));
     PREVIS_TRY(target, node.vec3("target", c.target, kCoordinates));
     PREVIS_TRY(fov, node.number("fov", c.fov_deg, Range::open(0, 180)));
@@ -69,7 +69,7 @@ Result<Mesh> read_shape(const JsonNode& node, const std::string& type, const std
 Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir, Venue& venue) {
     PREVIS_CHECK(node.expect_object(
         {"name", "type", "size", "radius", "height", "file", "position", "rotation", "scale", "material"}));
-    PREVIS_TRY(name, node.string("name"));
+    PREVIS_TRY(name, node.string("name", kMaxNameBytes));
     PREVIS_TRY(type, node.string("type"));
     PREVIS_TRY(mesh, read_shape(node, type, dir));
     Transform t;

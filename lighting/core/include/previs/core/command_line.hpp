@@ -72,7 +72,8 @@ using Command = std::variant<PatchCommand, SelectCommand, HangCommand, SaveComma
 // The command `line` says, or why it is none: `unknown command "jump" (patch, select, hang,
 // save, undo, redo, import, export)`, `patch: expected a fixture count, got "x"`. Numbers are bounded as a show
 // file bounds them (counts 1..1000, universes 1..63999, addresses 1..512, fixture numbers
-// 1..999999, coordinates within +-1000 m).
+// 1..999999, coordinates within +-1000 m); a line holds at most kMaxCommandBytes, a type name
+// kMaxNameBytes (text.hpp); a keyword given twice ("at 1.1 at 2.1") is refused.
 Result<Command> parse_command(std::string_view line);
 
 }  // namespace previs

@@ -12,6 +12,7 @@
 
 #include "previs/core/fixture_model.hpp"
 #include "previs/core/gobo.hpp"
+#include "previs/core/result.hpp"
 
 namespace previs {
 
@@ -156,5 +157,9 @@ struct FixtureType {
 
     bool operator==(const FixtureType&) const = default;
 };
+
+// Refuses a type whose manufacturer, name, mode, wheel, slot or gobo names pass kMaxNameBytes
+// (text.hpp): what GDTF and QLC+ readers check of the type they built.
+Result<void> check_names(const FixtureType& type);
 
 }  // namespace previs
