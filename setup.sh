@@ -14,6 +14,10 @@ packages=(
   qlcplus-data  # QLC+'s fixture library: the Patch tab's search and the .qxf coverage benchmark (previs runs without it)
   glslang-tools xvfb xauth
   clang-format  # tests/check_format.sh (ctest -R format)
+  # For the job-engine recipes' tests only (deploy/, ctest -L farm): a single-node Slurm cluster
+  # (tests/slurm_farm_test.sh), ffmpeg for its merge job, the Kubernetes manifests read by
+  # tests/kubernetes_recipe_test.py. previs itself needs none of them (ffmpeg only for --video).
+  slurm-wlm munge ffmpeg python3 python3-yaml
 )
 
 missing=()

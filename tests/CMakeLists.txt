@@ -181,3 +181,19 @@ endif()
 add_custom_target(threaded_tests)
 add_dependencies(threaded_tests control_tests network_tests ola_tests image_saver_tests cli_tests)
 set_property(TEST cli_bench_network APPEND PROPERTY LABELS threaded)
+
+# The job-engine recipes of deploy/ (label "farm"): the Slurm scripts on a single-node Slurm
+# cluster started from Debian's packages (needs root; skipped, exit 77, where it cannot start),
+# and the Kubernetes manifests' previs commands through previs's own option checks. They test the
+# recipes, not previs's memory or threads (cue_cli runs the same replay options under the
+# sanitizers), so the sanitizer builds leave them out.
+if(NOT PREVIS_SANITIZE)
+  add_test(NAME slurm_farm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_farm_test.sh $<TARGET_FILE:previs>
+                                   ${PROJECT_SOURCE_DIR})
+  # Its own daemons and all the cores for its array: alone. Its own waits end well before TIMEOUT,
+  # so that its EXIT trap, not ctest's kill, stops the daemons.
+  set_tests_properties(slurm_farm PROPERTIES LABELS farm SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
+  add_test(NAME kubernetes_recipe COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kubernetes_recipe_test.py $<TARGET_FILE:previs>
+                                          ${PROJECT_SOURCE_DIR})
+  set_tests_properties(kubernetes_recipe PROPERTIES LABELS farm)
+endif()

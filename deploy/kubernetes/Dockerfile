@@ -1,0 +1,33 @@
+# previs for render nodes, built from this repository on Debian 12 (from the repository's root):
+#   docker build -f deploy/kubernetes/Dockerfile -t previs .
+# The build stage runs ./setup.sh (Debian's packages, then the whole build); the image keeps only
+# previs, the data it reads at run time and the libraries it loads (tests/kubernetes_recipe_test.py
+# checks this list against what previs links and opens). Shaders are inside the binary.
+FROM debian:12 AS build
+WORKDIR /src/previs
+COPY . .
+RUN ./setup.sh && strip build/app/previs
+
+FROM debian:12
+# The libraries previs links; libepoxy opens libEGL, libGL and Mesa's EGL vendor and drivers
+# (llvmpipe) itself; ffmpeg encodes the merge's video.
+RUN apt-get update \
+ && apt-get install -y --no-install-recommends \
+      libopenimageio2.4 librsvg2-2 libglib2.0-0 libcairo2 libzip4 libpugixml1v5 libassimp5 libglfw3 \
+      libepoxy0 libmodbus5 libstb0 \
+      libegl1 libgl1 libegl-mesa0 libgl1-mesa-dri \
+      ffmpeg \
+ && rm -rf /var/lib/apt/lists/*
+COPY --from=build /src/previs/build/app/previs /usr/local/bin/previs
+# What previs reads at run time besides the show: the built-in fixture types, the gobos and the
+# demo, found under $PREVIS_DATA_DIR.
+COPY --from=build /src/previs/lighting/profiles /opt/previs/lighting/profiles
+COPY --from=build /src/previs/gobos /opt/previs/gobos
+COPY --from=build /src/previs/venues /opt/previs/venues
+ENV PREVIS_DATA_DIR=/opt/previs
+# Headless EGL: with no GPU, Mesa's surfaceless platform (llvmpipe); on a GPU node the NVIDIA
+# container toolkit mounts the driver's EGL into the container when asked for graphics, and
+# previs takes that device first.
+ENV NVIDIA_DRIVER_CAPABILITIES=graphics,utility
+ENTRYPOINT ["previs"]
+CMD ["--gl-info"]

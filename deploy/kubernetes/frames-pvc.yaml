@@ -1,0 +1,13 @@
+# The folder every render pod writes its frames into and the merge Job encodes from. Pods on many
+# nodes write at once, so it must be ReadWriteMany: a storage class such as NFS, CephFS, Azure
+# Files or EFS. A 1920x1080 frame takes about 1-2 MB as PNG: a two-hour show at 30 fps, about 400 GB.
+apiVersion: v1
+kind: PersistentVolumeClaim
+metadata:
+  name: previs-frames
+spec:
+  accessModes: [ReadWriteMany]
+  # storageClassName: nfs-client
+  resources:
+    requests:
+      storage: 100Gi
