@@ -88,7 +88,7 @@ def loaded_libraries(previs):
 
 
 def main():
-    previs, source = sys.argv[1], Path(sys.argv[2])
+    previs, source = sys.argv[1], Path(sys.argv[2]).resolve()
     recipe = source / "deploy" / "kubernetes"
     render, merge, claim = (load(recipe / f) for f in ("render-job.yaml", "merge-job.yaml", "frames-pvc.yaml"))
     data_dir, packages = dockerfile_runtime(recipe / "Dockerfile")

@@ -32,7 +32,7 @@ slurm_cluster_start "$work/cluster" || skip "$slurm_cluster_why"
 
 fail() {
   echo "slurm_farm_test: $1" >&2
-  for log in "$work"/jobs/*.out; do
+  for log in "$work"/submit.out "$work"/jobs/*.out; do
     [[ -e $log ]] && sed "s|^|${log##*/}: |" "$log" >&2
   done
   exit 1

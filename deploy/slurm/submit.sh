@@ -2,7 +2,8 @@
 # Submits a whole replay to Slurm: an array of TASKS render tasks (render.sbatch), then the merge
 # (merge.sbatch), which starts only once every task succeeded and is cancelled if one failed.
 #   TASKS=16 FPS=30 SIZE=1920x1080 SHOW=/shared/show.json OUT=/shared/frames deploy/slurm/submit.sh [--wait]
-# Prints the two job ids. --wait: returns when the merge has ended, with its exit status.
+# Prints the two job ids. --wait: returns once the merge has ended, 0 if it completed, 1 if it
+# failed or was cancelled because a render task failed.
 # Slurm's own SBATCH_* variables (SBATCH_PARTITION, SBATCH_ACCOUNT, ...) reach both jobs.
 set -euo pipefail
 here=$(dirname "$0")
@@ -18,9 +19,9 @@ FROM=${FROM:-} TO=${TO:-} HOLD=${HOLD:-}  # the cues and hold of the timeline; e
 PREVIS=${PREVIS:-previs}                  # the previs binary, here and on the nodes
 export PREVIS
 
-wait_merge=()
+wait=0
 case ${1:-} in
-  --wait) wait_merge=(--wait) ;;
+  --wait) wait=1 ;;
   "") ;;
   *) echo "submit.sh: unknown option $1 (only --wait)" >&2; exit 2 ;;
 esac
@@ -40,6 +41,15 @@ merge=("${timeline[@]}" --merge "$OUT" --video "$VIDEO")
 array=$(sbatch --parsable --array="0-$((TASKS - 1))" "$here/render.sbatch" "${render[@]}")
 array=${array%%;*}
 echo "render: job $array ($TASKS tasks)"
-echo -n "merge: job "
-sbatch --parsable --dependency="afterok:$array" --kill-on-invalid-dep=yes "${wait_merge[@]}" \
-  "$here/merge.sbatch" "${merge[@]}"
+merge_job=$(sbatch --parsable --dependency="afterok:$array" --kill-on-invalid-dep=yes "$here/merge.sbatch" "${merge[@]}")
+merge_job=${merge_job%%;*}
+echo "merge: job $merge_job"
+((wait)) || exit 0
+
+# Not sbatch --wait: it returns 0 for a merge cancelled because a render task failed.
+state() { scontrol show job -o "$merge_job" | grep -o "$1=[^ ]*" | cut -d= -f2; }
+while [[ $(state JobState) =~ ^(PENDING|CONFIGURING|RUNNING|COMPLETING|SUSPENDED|REQUEUED|RESIZING)$ ]]; do
+  sleep 2
+done
+echo "merge: $(state JobState) ($(state Reason))"
+[[ $(state JobState) == COMPLETED ]]
