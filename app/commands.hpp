@@ -68,6 +68,13 @@ struct ReplayOptions {
     std::optional<float> ev;      // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;    // --haze, headless: the air's haze in percent, in all
     bool instant = false;         // --instant, headless: heads jump where playback puts them (no slew)
+    // A farm's share (deploy/): --frames A-B or --shard K/N of the sequence (empty: all of it),
+    // --resume past frames already written, --merge DIR to encode a finished folder, --check to
+    // check everything and render nothing.
+    std::string frames, shard;
+    bool resume = false;
+    std::filesystem::path merge;
+    bool check = false;
 };
 int run_replay(const ReplayOptions& options);
 
@@ -82,6 +89,7 @@ struct StillsOptions {
     glm::ivec2 size{1280, 720};
     std::optional<float> ev;    // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;  // --haze: the air's haze in percent, in all
+    std::string shard;          // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
 };
 int run_stills(const StillsOptions& options);
 

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "previs/io/frame_sequence.hpp"
 #include "previs/io/frame_size.hpp"
 #include "option_checks.hpp"
 #include "previs/core/atmosphere.hpp"
@@ -21,6 +22,16 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libopenvdb\n
 #endif
 
 namespace {
+
+// CLI11 validator for --shard K/N.
+CLI::Validator shard_check() {
+    return CLI::Validator(
+        [](std::string& text) {
+            auto checked = previs::io::check_shard(text);
+            return checked ? std::string() : checked.error().message;
+        },
+        "K/N");
+}
 
 // CLI11 validator for "WxH".
 struct FrameSizeValidator : CLI::Validator {
@@ -200,6 +211,15 @@ Command add_replay_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
         ->check(number_in(0, 1e6));
     cmd->add_flag("--instant", options.instant,
                   "Headless: heads jump where playback puts them instead of moving at their speeds");
+    cmd->add_option("--frames", options.frames, "Headless: only frames A-B of the sequence (from 0), e.g. 0-99");
+    cmd->add_option("--shard", options.shard,
+                    "Headless: only the K-th of N contiguous chunks of the frames (K from 0), e.g. 0/4")
+        ->check(shard_check());
+    cmd->add_flag("--resume", options.resume, "Headless: skip the frames already in --out");
+    cmd->add_option("--merge", options.merge,
+                    "Encode the frames a sharded run wrote into DIR to --video (checking none is missing); "
+                    "renders nothing");
+    cmd->add_flag("--check", options.check, "Check every option and the plan, print it, render and write nothing");
     add_network_options(cmd, options.network);
     add_exposure_option(cmd, options.ev);
     add_haze_option(cmd, options.haze);
@@ -223,6 +243,10 @@ Command add_stills_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     cmd->add_option("--camera", options.cameras, "Camera (repeatable; default: every camera)")
         ->take_all()
         ->allow_extra_args(false);
+    cmd->add_option("--shard", options.shard,
+                    "Only the K-th of N contiguous chunks of the stills, cue by cue and camera by camera (K from 0), "
+                    "e.g. 0/4; no index.html or contact sheet")
+        ->check(shard_check());
     cmd->add_option("--size", stills->size, "Image size")->check(frame_size);
     add_exposure_option(cmd, options.ev);
     add_haze_option(cmd, options.haze);

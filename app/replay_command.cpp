@@ -14,7 +14,9 @@
 #include "failure.hpp"
 #include "commands.hpp"
 #include "cue_render.hpp"
+#include "previs/core/fixture_numbers.hpp"
 #include "previs/core/frame_step.hpp"
+#include "previs/core/text.hpp"
 #include "previs/core/exposure.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/frame_sequence.hpp"
@@ -31,11 +33,10 @@ namespace {
 
 // Without --out: the window, GO pressed at start. Its options apply only headless.
 int replay_in_window(const ReplayOptions& options) {
-    const std::pair<const char*, bool> headless_only[] = {{"--from", !options.from.empty()},
-                                                          {"--to", !options.to.empty()},
-                                                          {"--camera", !options.camera.empty()},
-                                                          {"--video", !options.video.empty()},
-                                                          {"--at", options.at.has_value()}};
+    const std::pair<const char*, bool> headless_only[] = {
+        {"--from", !options.from.empty()},   {"--to", !options.to.empty()},    {"--camera", !options.camera.empty()},
+        {"--video", !options.video.empty()}, {"--at", options.at.has_value()}, {"--frames", !options.frames.empty()},
+        {"--shard", !options.shard.empty()}, {"--resume", options.resume},     {"--check", options.check}};
     for (const auto& [name, given] : headless_only)
         if (given) return failure(std::string(name) + ": only with --out (the window plays the whole list live)");
     if (options.haze) return failure("--haze: only with --out (in the window the Stage panel sets the haze)");
@@ -58,11 +59,30 @@ struct ReplayPlan {
     std::size_t from = 0, to = 0;
     Timeline timeline;
     int count = 0;                 // frames of the sequence (with --at: unused)
+    io::FrameRange range;          // the frames this run renders (--frames, --shard; else all)
     std::filesystem::path ffmpeg;  // with --video
 };
 
+// What is wrong with the outputs asked for together, before the show is read.
+Result<void> check_combination(const ReplayOptions& options) {
+    const bool part = !options.frames.empty() || !options.shard.empty();
+    if (!options.frames.empty() && !options.shard.empty()) return fail("--frames: not with --shard (one or the other)");
+    if (options.at && (part || options.resume)) return fail("--at: not with --frames, --shard or --resume");
+    if (part && !options.video.empty())
+        return fail(
+            "--video: not with --frames or --shard (a part of the frames; once every part is written, "
+            "encode them with --merge DIR --video FILE)");
+    if (!options.merge.empty()) {
+        if (!options.out.empty() || options.at || part || options.resume)
+            return fail("--merge: not with --out, --at, --frames, --shard or --resume (it renders nothing)");
+        if (options.video.empty()) return fail("--merge: needs --video FILE (what to encode the frames into)");
+    }
+    return {};
+}
+
 // What is wrong with --at, --video and their ffmpeg, before the show is read; the ffmpeg to run.
 Result<std::filesystem::path> check_outputs(const ReplayOptions& options) {
+    if (auto combined = check_combination(options); !combined) return std::unexpected(combined.error());
     if (options.at && !options.video.empty()) return fail("--video: not with --at (--at renders one image)");
     if (options.at)
         if (const auto e = io::encoding_for(options.out); !e) return fail("--out: " + e.error().message);
@@ -105,7 +125,12 @@ Result<ReplayPlan> plan_replay(const ReplayOptions& options) {
     if (!options.at && last + 1 > kMaxFrames)
         return fail("--fps: " + decimal(last + 1) + " frames are more than frame-NNNNN.png numbers (" +
                     std::to_string(kMaxFrames) + "); lower --fps or --hold");
-    return ReplayPlan{std::move(*opened), *camera, *from, *to, std::move(timeline), int(last) + 1, std::move(*ffmpeg)};
+    const int count = int(last) + 1;
+    auto range = !options.frames.empty()  ? io::frame_range(options.frames, count)
+                 : !options.shard.empty() ? io::shard_range(options.shard, count)
+                                          : Result<io::FrameRange>(io::FrameRange{0, count});
+    if (!range) return fail((options.frames.empty() ? "--shard: " : "--frames: ") + range.error().message);
+    return ReplayPlan{std::move(*opened), *camera, *from, *to, std::move(timeline), count, *range, std::move(*ffmpeg)};
 }
 
 // Renders a frame of the plan's show from its camera into the target.
@@ -140,7 +165,7 @@ int render_moment(const ReplayOptions& options, const ReplayPlan& plan, const Cu
     const Show& show = plan.opened.show;
     const double t = *options.at;
     render(options.instant ? FrameStep::at(show, played, plan.timeline.events, t)
-                           : FrameStep::replayed(show, played, plan.timeline.events, t, options.fps));
+                           : FrameStep::replayed(show, played, plan.timeline, t, options.fps));
     if (auto saved = save_frame(options.out, render.target(), render.headless().renderer, show, true); !saved)
         return failure(saved.error().message);
     std::cout << options.out.string() << "\n";
@@ -155,15 +180,22 @@ Result<std::size_t> render_sequence(const ReplayOptions& options, const ReplayPl
     const auto write_failed = [&](const Error& error) {
         return fail(error.message + " (" + std::to_string(saver.saved()) + " frames written before it)");
     };
-    ProgressBar bar("replay", std::size_t(plan.count));
-    // The heads move from frame to frame as in the window (FrameStep::replayed steps alike).
-    FrameStep step(show, {}, Playback(plan.timeline.events));
-    for (int k = 0; k < plan.count && !stop.requested(); ++k) {
+    ProgressBar bar("replay", std::size_t(plan.range.size()));
+    // The heads move from frame to frame as in the window (FrameStep::replayed steps alike); the
+    // frames before the range and those already written are stepped, not drawn, so that every
+    // frame is the one a whole run has, byte for byte.
+    FrameStep step = FrameStep::replaying(show, played, plan.timeline);
+    for (int k = 0; k < plan.range.end && !stop.requested(); ++k) {
         const double t = replay_time(k, options.fps);  // not accumulated: frame k is exact
+        const FrameInput in{.time_s = t, .instant = options.instant};
+        if (k < plan.range.first || (options.resume && io::frame_written(options.out, k))) {
+            step.advance(show, played, in);
+            continue;
+        }
         char what[48];
         std::snprintf(what, sizeof what, "t %.2f s", t);
-        bar.show(std::size_t(k), what);
-        render(step.step(show, played, {.time_s = t, .instant = options.instant}));
+        bar.show(std::size_t(k - plan.range.first), what);
+        render(step.step(show, played, in));
         if (auto queued = saver.submit(options.out / frame_name(k), render.target().read_display()); !queued) {
             bar.clear();
             return write_failed(queued.error());
@@ -176,31 +208,74 @@ Result<std::size_t> render_sequence(const ReplayOptions& options, const ReplayPl
     return saver.saved();
 }
 
-// After a whole sequence: the stale frames gone, what was written said, and the video encoded.
-int finish_sequence(const ReplayOptions& options, const ReplayPlan& plan, const StopOnSignal& stop) {
+// What a run renders, as its last line and --check say it: "DIR: 77 frames, 0 to 7.6 s at 10
+// fps, cues 1 to 3", or for a part "DIR: frames 20-39 of 77, 2 to 3.9 s at 10 fps, cues 1 to 3".
+std::string describe_run(const std::filesystem::path& dir, const ReplayOptions& options, const ReplayPlan& plan) {
     const CueList& list = plan.opened.list;
-    remove_stale_frames(options.out, plan.count);
-    std::cout << options.out.string() << ": " << plan.count << " frames, 0 to " << decimal(plan.timeline.end_s)
-              << " s at " << decimal(options.fps) << " fps, cues " << list.cues[plan.from].number.text() << " to "
-              << list.cues[plan.to].number.text() << "\n";
-    if (!options.video.empty()) {
-        if (auto encoded = encode_video(plan.ffmpeg, options.out, plan.count, options.fps, options.video,
-                                        [&] { return stop.requested(); });
-            !encoded) {
-            std::cerr << "previs: " << encoded.error().message << "\n";
-            return stop.requested() ? stop.exit_code() : EXIT_FAILURE;
-        }
-        std::cout << options.video.string() << "\n";
+    const io::FrameRange& r = plan.range;
+    const std::string cues = " at " + decimal(options.fps) + " fps, cues " + list.cues[plan.from].number.text() +
+                             " to " + list.cues[plan.to].number.text();
+    if (r == io::FrameRange{0, plan.count})
+        return dir.string() + ": " + std::to_string(plan.count) + " frames, 0 to " + decimal(plan.timeline.end_s) +
+               " s" + cues;
+    if (r.size() == 0) return dir.string() + ": no frames of " + std::to_string(plan.count) + " (an empty shard)";
+    return dir.string() + ": frames " + std::to_string(r.first) + "-" + std::to_string(r.end - 1) + " of " +
+           std::to_string(plan.count) + ", " + decimal(replay_time(r.first, options.fps)) + " to " +
+           decimal(replay_time(r.end - 1, options.fps)) + " s" + cues;
+}
+
+// Encodes the sequence's frames in `dir` into --video.
+int encode(const ReplayOptions& options, const ReplayPlan& plan, const std::filesystem::path& dir,
+           const StopOnSignal& stop) {
+    if (auto encoded =
+            encode_video(plan.ffmpeg, dir, plan.count, options.fps, options.video, [&] { return stop.requested(); });
+        !encoded) {
+        std::cerr << "previs: " << encoded.error().message << "\n";
+        return stop.requested() ? stop.exit_code() : EXIT_FAILURE;
     }
+    std::cout << options.video.string() << "\n";
+    return EXIT_SUCCESS;
+}
+
+// --merge DIR: every frame of the sequence there, encoded; nothing rendered.
+int merge_frames(const ReplayOptions& options, const ReplayPlan& plan) {
+    const auto missing = io::missing_frames(options.merge, plan.count);
+    if (!missing) return failure("--merge: " + missing.error().message);
+    if (!missing->empty()) {
+        std::vector<int> numbers(missing->begin(), missing->end());
+        return failure("--merge: " + options.merge.string() + " lacks " + std::to_string(missing->size()) + " of the " +
+                       std::to_string(plan.count) + " frames: " +
+                       excerpt(format_fixture_numbers(numbers), kQuotedBytes) + " (render them, e.g. with --resume)");
+    }
+    StopOnSignal stop;
+    return encode(options, plan, options.merge, stop);
+}
+
+// After a sequence: the stale frames gone (a whole run's), what was written said, the video encoded.
+int finish_sequence(const ReplayOptions& options, const ReplayPlan& plan, const StopOnSignal& stop) {
+    if (plan.range == io::FrameRange{0, plan.count}) remove_stale_frames(options.out, plan.count);
+    std::cout << describe_run(options.out, options, plan) << "\n";
+    return options.video.empty() ? EXIT_SUCCESS : encode(options, plan, options.out, stop);
+}
+
+// --check: what the run would do, said and nothing done.
+int check_only(const ReplayOptions& options, const ReplayPlan& plan) {
+    const std::string what = options.at ? options.out.string() + ": one image at " + decimal(*options.at) + " s"
+                             : !options.merge.empty()
+                                 ? "merge " + std::to_string(plan.count) + " frames of " + options.merge.string()
+                                 : describe_run(options.out, options, plan) + (options.resume ? ", resumed" : "");
+    std::cout << "check: " << what << (options.video.empty() ? "" : "; video " + options.video.string()) << "\n";
     return EXIT_SUCCESS;
 }
 
 }  // namespace
 
 int run_replay(const ReplayOptions& options) {
-    if (options.out.empty()) return replay_in_window(options);
+    if (options.out.empty() && options.merge.empty()) return replay_in_window(options);
     const auto plan = plan_replay(options);
     if (!plan) return failure(plan.error().message);
+    if (options.check) return check_only(options, *plan);
+    if (!options.merge.empty()) return merge_frames(options, *plan);
 
     auto headless = start_renderer(plan->opened.show);
     if (!headless) return failure(headless.error().message);
@@ -217,7 +292,7 @@ int run_replay(const ReplayOptions& options) {
     const auto written = render_sequence(options, *plan, played, render, stop);
     if (!written) return failure(written.error().message);
     if (stop.requested()) {
-        std::cerr << "previs: interrupted: " << *written << " of " << plan->count << " frames written to "
+        std::cerr << "previs: interrupted: " << *written << " of " << plan->range.size() << " frames written to "
                   << options.out.string() << (options.video.empty() ? "" : "; no video") << "\n";
         return stop.exit_code();
     }

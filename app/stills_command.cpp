@@ -49,6 +49,7 @@ struct StillsPlan {
     CueShow opened;
     std::vector<std::size_t> cues;
     std::vector<std::size_t> cameras;
+    io::FrameRange stills;  // of the cues x cameras, cue by cue: --shard's part, else all
 };
 
 Result<StillsPlan> plan_stills(const StillsOptions& options) {
@@ -58,7 +59,11 @@ Result<StillsPlan> plan_stills(const StillsOptions& options) {
     if (!cues) return std::unexpected(cues.error());
     auto cameras = choose_cameras(opened->show, options);
     if (!cameras) return std::unexpected(cameras.error());
-    return StillsPlan{std::move(*opened), std::move(*cues), std::move(*cameras)};
+    const int total = int(cues->size() * cameras->size());
+    auto stills = options.shard.empty() ? Result<io::FrameRange>(io::FrameRange{0, total})
+                                        : io::shard_range(options.shard, total);
+    if (!stills) return fail("--shard: " + stills.error().message);
+    return StillsPlan{std::move(*opened), std::move(*cues), std::move(*cameras), *stills};
 }
 
 // The review page before any still: the show, the cue file, the size and the cameras.
@@ -97,6 +102,7 @@ struct StillsRun {
     io::ImageSaver saver;  // encodes and writes a still while the next one renders
     StillsDone done;
     std::size_t rendered = 0;
+    int next = 0;  // the next (cue, camera) still's place in plan.stills's numbering
 };
 
 // A cue's stills from every camera, handed to the saver; the cue for the page.
@@ -114,6 +120,8 @@ Result<ReviewCue> render_cue_stills(StillsRun& run, std::size_t i, ProgressBar& 
     const std::vector<std::size_t>& cameras = run.plan.cameras;
     for (const std::size_t c : cameras) {
         if (run.stop.requested()) break;
+        const int place = run.next++;
+        if (place < run.plan.stills.first || place >= run.plan.stills.end) continue;
         const Camera& camera = show.venue.cameras[c];
         bar.show(run.rendered, "cue " + number + " " + camera.name);
         run.headless.renderer.render(show, still.spots, camera, settings, run.target.framebuffer());
@@ -138,7 +146,7 @@ Result<StillsDone> render_stills(const StillsOptions& options, const StillsPlan&
         return fail(error.message + " (" + std::to_string(run.saver.saved()) +
                     " stills written before it; no index.html or contact sheet)");
     };
-    ProgressBar bar("stills", plan.cues.size() * plan.cameras.size());
+    ProgressBar bar("stills", std::size_t(plan.stills.size()));
     for (const std::size_t i : plan.cues) {
         if (stop.requested()) break;
         auto review = render_cue_stills(run, i, bar);
@@ -183,8 +191,10 @@ int run_stills(const StillsOptions& options) {
     StopOnSignal stop;
     const auto done = render_stills(options, *plan, *headless, page, stop);
     if (!done) return failure(done.error().message);
-    if (auto written = write_review(options, page, done->cells, plan->cameras.size()); !written)
-        return failure(written.error().message);
+    // A shard's stills are a part: the page and the sheet are the whole run's.
+    if (options.shard.empty())
+        if (auto written = write_review(options, page, done->cells, plan->cameras.size()); !written)
+            return failure(written.error().message);
 
     const std::size_t total = plan->cues.size() * plan->cameras.size();
     if (stop.requested()) {
@@ -194,6 +204,12 @@ int run_stills(const StillsOptions& options) {
                                         : "; index.html and contact-sheet.png show those")
                   << "\n";
         return stop.exit_code();
+    }
+    if (!options.shard.empty()) {
+        std::cout << options.out.string() << ": " << done->written << " stills, " << plan->stills.first << "-"
+                  << plan->stills.end - 1 << " of " << total << " (shard " << options.shard
+                  << "; no index.html or contact sheet)\n";
+        return EXIT_SUCCESS;
     }
     std::cout << options.out.string() << ": " << done->written << " stills (" << plan->cues.size()
               << (plan->cues.size() == 1 ? " cue" : " cues") << " x " << plan->cameras.size()

@@ -269,6 +269,102 @@ TEST_F(CueCliTest, ReplayFromTo) {
     EXPECT_EQ(names_in(frames).size(), 13u);
 }
 
+// A farm's shares (deploy/): the three shards of 3 write exactly the whole run's frames, byte for
+// byte, each its contiguous part; --frames A-B writes those alone.
+TEST_F(CueCliTest, ShardsWriteTheWholeRunsFrames) {
+    const fs::path whole = dir() / "whole", shards = dir() / "shards", part = dir() / "part";
+    ASSERT_EQ(replay(whole).status, 0);
+    for (const char* shard : {"0/3", "1/3", "2/3"}) {
+        const Outcome r = replay(shards, std::string("--shard ") + shard);
+        ASSERT_EQ(r.status, 0) << r;
+        if (std::string(shard) == "1/3") {
+            EXPECT_EQ(r.out, shards.string() + ": frames 7-14 of 23, 0.7 to 1.4 s at 10 fps, cues 1 to 2.5\n") << r;
+        }
+    }
+    EXPECT_EQ(names_in(shards), names_in(whole));
+    for (int k = 0; k < kReplayFrames; ++k)
+        EXPECT_EQ(read_text(shards / frame_name(k)), read_text(whole / frame_name(k))) << "frame " << k;
+    ASSERT_EQ(replay(part, "--frames 20-22").status, 0);
+    EXPECT_EQ(names_in(part), (std::set<std::string>{frame_name(20), frame_name(21), frame_name(22)}));
+    EXPECT_EQ(read_text(part / frame_name(21)), read_text(whole / frame_name(21)));
+}
+
+// Stills split by cue and camera: the shards write the whole run's stills between them, byte
+// for byte, and no page (each would name only its own).
+TEST_F(CueCliTest, StillsShardsWriteTheWholeRunsStills) {
+    const fs::path whole = dir() / "whole", shards = dir() / "shards";
+    ASSERT_EQ(stills(whole, "--camera foh --camera side").status, 0);
+    for (const char* shard : {"0/2", "1/2"}) {
+        const Outcome r = stills(shards, std::string("--camera foh --camera side --shard ") + shard);
+        ASSERT_EQ(r.status, 0) << r;
+        if (std::string(shard) == "1/2") {
+            EXPECT_EQ(r.out, shards.string() + ": 3 stills, 3-5 of 6 (shard 1/2; no index.html or contact sheet)\n");
+        }
+    }
+    std::set<std::string> expected = names_in(whole);
+    expected.erase("index.html");
+    expected.erase("contact-sheet.png");
+    EXPECT_EQ(names_in(shards), expected);
+    for (const std::string& name : expected) EXPECT_EQ(read_text(shards / name), read_text(whole / name)) << name;
+}
+
+// A killed task resumed rewrites only what it lacks: the frames left in place are not touched.
+TEST_F(CueCliTest, ResumeRendersOnlyTheMissingFrames) {
+    const fs::path frames = dir() / "frames";
+    ASSERT_EQ(replay(frames, "--shard 1/2").status, 0);  // frames 11-22
+    const std::string frame_15 = read_text(frames / frame_name(15));
+    fs::remove(frames / frame_name(15));
+    fs::remove(frames / frame_name(22));
+    const auto old = fs::file_time_type::clock::now() - std::chrono::hours(1);
+    for (const int k : {11, 16, 21}) fs::last_write_time(frames / frame_name(k), old);
+    const Outcome r = replay(frames, "--shard 1/2 --resume");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(read_text(frames / frame_name(15)), frame_15);
+    EXPECT_TRUE(fs::exists(frames / frame_name(22)));
+    for (const int k : {11, 16, 21}) EXPECT_EQ(fs::last_write_time(frames / frame_name(k)), old) << k;
+}
+
+// --merge checks the folder holds every frame before ffmpeg runs, and renders nothing.
+TEST_F(CueCliTest, MergeEncodesAFinishedFolderOnly) {
+    const fs::path frames = dir() / "frames";
+    ASSERT_EQ(replay(frames).status, 0);
+    fs::remove(frames / frame_name(3));
+    fs::remove(frames / frame_name(4));
+    fs::remove(frames / frame_name(9));
+    const std::string merge = "replay " + quote(demo_show) + " --cues " + quote(cues_) + " --fps 10 --hold 0.25" +
+                              " --merge " + quote(frames) + " --video " + quote(dir() / "replay.mp4");
+    const Outcome r = run(merge);
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(r.err, "previs: --merge: " + frames.string() +
+                         " lacks 3 of the 23 frames: 3-4, 9 (render them, e.g. with --resume)\n");
+    EXPECT_FALSE(fs::exists(dir() / "replay.mp4"));
+    EXPECT_EQ(run(merge + " --out " + quote(frames)).err,
+              "previs: --merge: not with --out, --at, --frames, --shard or --resume (it renders nothing)\n");
+}
+
+// --check says what a run would do and does nothing: no folder, no frame.
+TEST_F(CueCliTest, CheckRendersAndWritesNothing) {
+    const fs::path frames = dir() / "frames";
+    const Outcome r = replay(frames, "--shard 3/4 --resume --check");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(r.out,
+              "check: " + frames.string() + ": frames 17-22 of 23, 1.7 to 2.2 s at 10 fps, cues 1 to 2.5, resumed\n");
+    EXPECT_FALSE(fs::exists(frames));
+    const Outcome bad = replay(frames, "--shard 4/4 --check");
+    EXPECT_EQ(bad.err, "previs: --shard: \"4/4\": K is not 0..3 (from 0)\n");
+}
+
+// A replay from cue 2 starts in cue 1's end state at the show clock cue 2 has in a run from the
+// top: its frame 0 is that run's moment, pixel for pixel (GO 2 at 0.25 s; 102 spins its gobo).
+TEST_F(CueCliTest, ReplayFromACueStartsWhereARunFromTheTopIs) {
+    const fs::path from_2 = dir() / "from-2", at = dir() / "at.png";
+    ASSERT_EQ(replay(from_2, "--from 2 --frames 0-0").status, 0);
+    const Outcome top = run("replay " + quote(demo_show) + " --cues " + quote(cues_) + " --out " + quote(at) + " " +
+                            size + " --hold 0.25 --no-network --at 0.25");
+    ASSERT_EQ(top.status, 0) << top;
+    EXPECT_EQ(differing_pixels(read_picture(at), read_picture(from_2 / frame_name(0)), 0.0f), 0);
+}
+
 TEST_F(CueCliTest, VideoWithoutFfmpegFailsBeforeRendering) {
     const fs::path empty = dir() / "no-ffmpeg";
     fs::create_directories(empty);

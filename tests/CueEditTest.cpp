@@ -109,9 +109,17 @@ TEST(Timeline, ReplayWaitsForEachCueAndHolds) {
     EXPECT_DOUBLE_EQ(t.events[1].time_s, 2.5);
     EXPECT_DOUBLE_EQ(t.events[2].time_s, 8.0);
     EXPECT_DOUBLE_EQ(t.end_s, 9.5);
+    EXPECT_EQ(t.starts_after, std::nullopt);
+    // From cue 2: cue 1's end state at once, then a GO, as a run from the top has it when 2 starts.
     const Timeline middle = replay_timeline(list, 1, 1, 0.0);
-    ASSERT_EQ(middle.events.size(), 1u);
-    EXPECT_EQ(middle.events[0].cue, CueNumber::whole(2));
+    ASSERT_EQ(middle.events.size(), 2u);
+    EXPECT_EQ(middle.events[0].action, PlaybackAction::jump_to);
+    EXPECT_EQ(middle.events[0].cue, CueNumber::whole(1));
+    EXPECT_EQ(middle.events[1].action, PlaybackAction::go);
+    EXPECT_DOUBLE_EQ(middle.events[1].time_s, 0.0);
+    EXPECT_EQ(middle.starts_after, CueNumber::whole(1));
+    EXPECT_DOUBLE_EQ(middle.clock_s, 2.5);  // when cue 2 GOes in the run from the top
+    EXPECT_DOUBLE_EQ(t.clock_s, 0.0);
     EXPECT_DOUBLE_EQ(middle.end_s, 5.0);
 }
 

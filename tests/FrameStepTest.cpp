@@ -197,15 +197,52 @@ TEST(FrameStep, ReplayedHeadsMoveAsTheReplaysFrames) {
     cues.cues[0].fixtures[0].params |= param_bit(Param::Pan);
     cues.cues[0].fixtures[0].values.pan_deg = 90.0f;
     const std::vector<PlaybackEvent> go = {{.time_s = 0.0, .action = PlaybackAction::go, .cue = {}}};
+    Timeline timeline;
+    timeline.events = go;
     FrameStep replay(show, {}, Playback(go));
     for (long long k = 0; k <= 6; ++k) {
         const double t = replay_time(k, 10.0);
         const Frame frame = replay.step(show, cues, {.time_s = t});
-        EXPECT_EQ(FrameStep::replayed(show, cues, go, t, 10.0).spots, frame.spots) << "frame " << k;
+        EXPECT_EQ(FrameStep::replayed(show, cues, timeline, t, 10.0).spots, frame.spots) << "frame " << k;
         EXPECT_FLOAT_EQ(frame.spots[0].pan_deg, std::min(90.0f, 18.0f * float(k))) << "frame " << k;
     }
     EXPECT_EQ(FrameStep::at(show, cues, go, 0.2).spots[0].pan_deg, 90.0f);
-    EXPECT_FLOAT_EQ(FrameStep::replayed(show, cues, go, 0.2, 10.0).spots[0].pan_deg, 36.0f);
+    EXPECT_FLOAT_EQ(FrameStep::replayed(show, cues, timeline, 0.2, 10.0).spots[0].pan_deg, 36.0f);
+}
+
+// A replay from cue 2 starts where a run from the top is when cue 2 starts: cue 1's end state
+// with head 101 settled at its pan 90 (not the show's look at pan 0), cue 2 then fading it to 30
+// over 1 s, tracking cue 1's dimmer. Frame k of both runs agree, the heads moving alike.
+TEST(FrameStep, AReplayFromACueStartsInThePreviousCuesEndState) {
+    const Show show = two_heads();
+    CueList cues = one_cue();
+    cues.cues[0].fixtures[0].params |= param_bit(Param::Pan);
+    cues.cues[0].fixtures[0].values.pan_deg = 90.0f;
+    Cue second;
+    second.number = CueNumber::whole(2);
+    second.timing = {1.0, 0.0};
+    FixtureState pan30;
+    pan30.pan_deg = 30.0f;
+    second.fixtures = {{0, param_bit(Param::Pan), pan30}};
+    cues.cues.push_back(second);
+
+    const Timeline top = replay_timeline(cues, 0, 1, 1.0);
+    const Timeline from_2 = replay_timeline(cues, 1, 1, 1.0);
+    const double go_2 = top.events.back().time_s;  // 1 s: cue 1 snaps, then holds 1 s
+    ASSERT_DOUBLE_EQ(go_2, 1.0);
+    const Frame first = FrameStep::replayed(show, cues, from_2, 0.0, 10.0);
+    EXPECT_FLOAT_EQ(first.spots[0].pan_deg, 90.0f);
+    EXPECT_FLOAT_EQ(first.spots[0].intensity, 1.0f);  // cue 1's dimmer, tracked
+    for (long long k = 0; k <= 12; ++k) {
+        const double t = replay_time(k, 10.0);
+        EXPECT_EQ(FrameStep::replayed(show, cues, from_2, t, 10.0).spots,
+                  FrameStep::replayed(show, cues, top, go_2 + t, 10.0).spots)
+            << "frame " << k;
+    }
+    // The step a sequence makes its frames with is the same: advance and step agree with replayed.
+    FrameStep replay = FrameStep::replaying(show, cues, from_2);
+    replay.advance(show, cues, {.time_s = 0.0});
+    EXPECT_EQ(replay.step(show, cues, {.time_s = 0.1}).spots, FrameStep::replayed(show, cues, from_2, 0.1, 10.0).spots);
 }
 
 // A hazer (30 % at full) at universe 1 address 5, beside head 101, in a show of 5 % haze: the

@@ -4,7 +4,6 @@
 #include <cassert>
 
 #include "previs/core/network_source.hpp"
-#include "previs/core/timeline.hpp"
 
 namespace previs {
 
@@ -21,7 +20,7 @@ FrameStep::FrameStep(const Show& show, StageSettings settings, Playback playback
 
 Frame FrameStep::step(const Show& show, const CueList& cues, const FrameInput& in) {
     Frame frame = move_heads(show, cues, in);
-    frame.spots = frame_spots(show, frame.states, in.time_s, kFrameExposure_s);
+    frame.spots = frame_spots(show, frame.states, clock_offset_s_ + in.time_s, kFrameExposure_s);
     frame.atmosphere = frame_atmosphere(show, frame.states);
     return frame;
 }
@@ -46,12 +45,21 @@ Frame FrameStep::at(const Show& show, const CueList& cues, std::span<const Playb
     return still.step(show, cues, {.time_s = t, .instant = true});
 }
 
-Frame FrameStep::replayed(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t,
-                          double fps) {
+FrameStep FrameStep::replaying(const Show& show, const CueList& cues, const Timeline& timeline) {
+    FrameStep replay(show, {}, Playback(timeline.events));
+    replay.clock_offset_s_ = timeline.clock_s;
+    if (timeline.starts_after) {
+        const PlaybackEvent jump{0.0, PlaybackAction::jump_to, *timeline.starts_after};
+        replay.motion_ = RigMotion(at(show, cues, {&jump, 1}, 0.0).targets);
+    }
+    return replay;
+}
+
+Frame FrameStep::replayed(const Show& show, const CueList& cues, const Timeline& timeline, double t, double fps) {
     assert(fps > 0.0 && t >= 0.0);
-    FrameStep replay(show, {}, Playback({events.begin(), events.end()}));
+    FrameStep replay = replaying(show, cues, timeline);
     // The frames before t only move the heads; their spots are not wanted.
-    for (long long k = 0; replay_time(k, fps) < t; ++k) replay.move_heads(show, cues, {.time_s = replay_time(k, fps)});
+    for (long long k = 0; replay_time(k, fps) < t; ++k) replay.advance(show, cues, {.time_s = replay_time(k, fps)});
     return replay.step(show, cues, {.time_s = t});
 }
 

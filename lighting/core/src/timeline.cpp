@@ -26,7 +26,18 @@ Timeline replay_timeline(const CueList& list, std::size_t from, std::size_t to, 
     assert(from <= to && to < list.cues.size());
     Timeline timeline;
     double at = 0.0;
-    timeline.events.push_back({at, PlaybackAction::go_to, list.cues[from].number});
+    // The run from the top up to `from`, by the rule below.
+    for (std::size_t k = 0; k < from; ++k) {
+        const Cue& cue = list.cues[k];
+        timeline.clock_s += cue.follow_s ? *cue.follow_s : complete_after(list, cue) + hold_s;
+    }
+    if (from == 0) {
+        timeline.events.push_back({at, PlaybackAction::go_to, list.cues[from].number});
+    } else {
+        timeline.starts_after = list.cues[from - 1].number;
+        timeline.events.push_back({at, PlaybackAction::jump_to, *timeline.starts_after});
+        timeline.events.push_back({at, PlaybackAction::go, {}});
+    }
     for (std::size_t k = from;; ++k) {
         const Cue& cue = list.cues[k];
         const double done = at + complete_after(list, cue) + hold_s;

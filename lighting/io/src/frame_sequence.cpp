@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
+#include <optional>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "input.hpp"
+#include "previs/core/text.hpp"
 #include "previs/io/atomic_file.hpp"
 
 extern char** environ;
@@ -53,6 +57,70 @@ Result<void> make_out_folder(const std::filesystem::path& dir) {
     if (ec) return fail("--out: cannot create the folder " + dir.string() + ": " + ec.message());
     if (!std::filesystem::is_directory(dir, ec)) return fail("--out: " + dir.string() + " is not a folder");
     return {};
+}
+
+namespace {
+
+std::optional<int> whole_number(std::string_view text) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+    return value;
+}
+
+struct Shard {
+    int k = 0, n = 1;
+};
+
+Result<Shard> parse_shard(std::string_view text) {
+    const std::size_t slash = text.find('/');
+    const auto k = slash == std::string_view::npos ? std::nullopt : whole_number(text.substr(0, slash));
+    const auto n = slash == std::string_view::npos ? std::nullopt : whole_number(text.substr(slash + 1));
+    if (!k || !n) return fail("expected K/N such as 0/4 (the K-th of N, from 0), got " + in_quotes(text));
+    if (*n < 1 || *n > kMaxFrames) return fail(in_quotes(text) + ": N is not 1.." + std::to_string(kMaxFrames));
+    if (*k < 0 || *k >= *n) return fail(in_quotes(text) + ": K is not 0.." + std::to_string(*n - 1) + " (from 0)");
+    return Shard{*k, *n};
+}
+
+}  // namespace
+
+Result<FrameRange> frame_range(std::string_view frames, int count) {
+    const std::size_t dash = frames.find('-');
+    const auto a = dash == std::string_view::npos ? std::nullopt : whole_number(frames.substr(0, dash));
+    const auto b = dash == std::string_view::npos ? std::nullopt : whole_number(frames.substr(dash + 1));
+    if (!a || !b) return fail("expected A-B such as 0-99 (frame numbers, from 0), got " + in_quotes(frames));
+    if (*a > *b) return fail(in_quotes(frames) + " runs backwards");
+    if (*a < 0 || *b >= count)
+        return fail(in_quotes(frames) + " is outside the sequence's frames 0-" + std::to_string(count - 1));
+    return FrameRange{*a, *b + 1};
+}
+
+Result<void> check_shard(std::string_view shard) {
+    if (auto parsed = parse_shard(shard); !parsed) return std::unexpected(parsed.error());
+    return {};
+}
+
+Result<FrameRange> shard_range(std::string_view shard, int count) {
+    PREVIS_TRY(s, parse_shard(shard));
+    // Chunk K is [K * count / N, (K + 1) * count / N): contiguous, covering every frame once, sizes
+    // differing by one at most. 64 bits: count * N reaches 10^10.
+    const auto bound = [&](long long k) { return int(k * count / s.n); };
+    return FrameRange{bound(s.k), bound(s.k + 1)};
+}
+
+bool frame_written(const std::filesystem::path& dir, int k) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(dir / frame_name(k), ec) &&
+           std::filesystem::file_size(dir / frame_name(k), ec) > 0;
+}
+
+Result<std::vector<int>> missing_frames(const std::filesystem::path& dir, int count) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) return fail(path_text(dir) + " is not a folder");
+    std::vector<int> missing;
+    for (int k = 0; k < count; ++k)
+        if (!frame_written(dir, k)) missing.push_back(k);
+    return missing;
 }
 
 void remove_stale_frames(const std::filesystem::path& dir, int count) {

@@ -14,6 +14,7 @@
 #include "previs/core/rig_motion.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/stage.hpp"
+#include "previs/core/timeline.hpp"
 
 namespace previs {
 
@@ -59,11 +60,18 @@ public:
     // puts it: a pure function of t (what stills and render draw: a cue's end state).
     static Frame at(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t);
 
-    // The moment t of `events` as a replay at `fps` shows it: the heads moving at their speeds,
+    // The step a replay of `timeline` makes its frames with: playing its events, the stage and
+    // every head settled in its starts_after cue's end state (the show's look from the top), the
+    // show clock at its clock_s.
+    static FrameStep replaying(const Show& show, const CueList& cues, const Timeline& timeline);
+    // The moment t of `timeline` as a replay at `fps` shows it: the heads moving at their speeds,
     // stepped at every frame k / fps from t = 0 up to t, exactly as a replay steps its frames
     // (replay_time), so that the image at t = k / fps is frame k. A pure function of t and fps.
-    static Frame replayed(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t,
-                          double fps);
+    static Frame replayed(const Show& show, const CueList& cues, const Timeline& timeline, double t, double fps);
+
+    // A frame that is not drawn, as step moves playback and the heads: what a replay's frames
+    // before its first (a shard's, --frames A-B) and those already written (--resume) cost.
+    void advance(const Show& show, const CueList& cues, const FrameInput& in) { move_heads(show, cues, in); }
 
     // The rig changed to show.rig: previous[i] is the index rig fixture i had before (nullopt: a
     // new fixture, at the show's look). Surviving fixtures keep what every source holds of them,
@@ -84,6 +92,7 @@ private:
     Playback playback_;
     RigMotion motion_;
     std::optional<double> last_s_;  // the previous step's time_s
+    double clock_offset_s_ = 0.0;   // the show clock at time_s 0 (a replay's Timeline::clock_s)
 };
 
 // The time of a replay's frame k at `fps`: k / fps, computed one way everywhere (not accumulated,

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "previs/core/result.hpp"
 
@@ -14,6 +16,29 @@ namespace previs::io {
 // frame-%05d.png, the pattern ffmpeg reads back.
 inline constexpr int kMaxFrames = 100000;
 std::string frame_name(int k);
+
+// The frames [first, end) of a sequence of `count` a run renders: all of them, `--frames A-B`
+// (inclusive, as a person counts them) or `--shard K/N`, the K-th (0-based, as Kubernetes' job
+// index and a Slurm array from 0 give it) of N contiguous chunks, sized alike to a frame. A shard
+// may be empty where N passes the frame count.
+struct FrameRange {
+    int first = 0;
+    int end = 0;
+
+    int size() const { return end - first; }
+    bool operator==(const FrameRange&) const = default;
+};
+Result<FrameRange> frame_range(std::string_view frames, int count);  // "A-B"
+Result<FrameRange> shard_range(std::string_view shard, int count);   // "K/N"
+// What is wrong with "K/N" before anything is read: K in 0..N-1, N in 1..kMaxFrames.
+Result<void> check_shard(std::string_view shard);
+
+// Whether frame k is already in `dir`, written whole: every file previs writes is renamed into
+// place once complete, so one that is there is whole (--resume).
+bool frame_written(const std::filesystem::path& dir, int k);
+
+// The frames of [0, count) that `dir` lacks, or why it cannot be read: what --merge checks.
+Result<std::vector<int>> missing_frames(const std::filesystem::path& dir, int count);
 
 // A number as a person writes it: 10, 29.97, 2.5.
 std::string decimal(double v);
