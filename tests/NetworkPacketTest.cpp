@@ -143,6 +143,54 @@ TEST(ArtNet, ArtPollAnsweredWithOneReplyPerNetAndSubNet) {
     EXPECT_EQ(receiver.stats().polls, 1u);
 }
 
+// An Art-Net 4 ArtPoll in Targeted Mode (Flags 0x20) for net 1: TargetPortAddressTop 0x01FF, then
+// TargetPortAddressBottom 0x0100 (big endian), EstaMan and Oem 0.
+const Bytes kTargetedPollNet1{'A',  'r',  't',  '-',  'N',  'e',  't',  0,    0x00, 0x20, 0x00,
+                              0x0E, 0x20, 0x00, 0x01, 0xFF, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00};
+
+Bytes targeted_poll(std::uint16_t bottom, std::uint16_t top) {
+    Bytes p = kTargetedPollNet1;
+    p[14] = static_cast<std::uint8_t>(top >> 8);
+    p[15] = static_cast<std::uint8_t>(top & 0xFF);
+    p[16] = static_cast<std::uint8_t>(bottom >> 8);
+    p[17] = static_cast<std::uint8_t>(bottom & 0xFF);
+    return p;
+}
+
+TEST(ArtNet, TargetedArtPollAnsweredOnlyForThePortsInItsRange) {
+    const auto parsed = parse_artnet(kTargetedPollNet1);
+    ASSERT_TRUE(parsed);
+    EXPECT_EQ(std::get<ArtPoll>(*parsed).target, (PortAddressRange{0x0100, 0x01FF}));
+    DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}, {{0, 0, 2}, 2}, {{1, 3, 0}, 5}}}, {127, 0, 0, 1});
+    // Net 1 only: the one reply of net 1, sub-net 3.
+    auto replies = receiver.receive(Protocol::artnet, kTargetedPollNet1, kConsoleA, 6454, kT0);
+    ASSERT_EQ(replies.size(), 1u);
+    EXPECT_EQ(replies[0][18], 1);  // NetSwitch
+    EXPECT_EQ(replies[0][19], 3);  // SubSwitch
+    EXPECT_EQ(replies[0][173], 1);
+    // Port-address 0:0:2 alone: the reply of sub-net 0 with that one port.
+    replies = receiver.receive(Protocol::artnet, targeted_poll(0x0002, 0x0002), kConsoleB, 6454, kT0);
+    ASSERT_EQ(replies.size(), 1u);
+    EXPECT_EQ(replies[0][173], 1);  // NumPorts
+    EXPECT_EQ(replies[0][190], 2);  // SwOut
+    EXPECT_EQ(replies[0][211], 1);  // BindIndex
+    EXPECT_EQ(receiver.stats().polls, 2u);
+    // None of previs's ports in range (and a range that ends before it starts): no reply.
+    EXPECT_TRUE(receiver.receive(Protocol::artnet, targeted_poll(0x0200, 0x7FFF), kConsoleA + 2, 6454, kT0).empty());
+    EXPECT_TRUE(receiver.receive(Protocol::artnet, targeted_poll(0x0002, 0x0001), kConsoleA + 3, 6454, kT0).empty());
+    EXPECT_EQ(receiver.stats().polls_for_others, 2u);
+    EXPECT_EQ(receiver.stats().polls, 2u);
+    // A 14-byte (pre-Art-Net 4) ArtPoll has no target fields: untargeted, whatever its flags.
+    Bytes short_targeted = kArtPoll;
+    short_targeted[12] = 0x20;
+    EXPECT_FALSE(std::get<ArtPoll>(*parse_artnet(short_targeted)).target);
+    EXPECT_EQ(receiver.receive(Protocol::artnet, short_targeted, kConsoleA + 4, 6454, kT0).size(), 2u);
+    // Flags bit 5 clear: the target fields are not read.
+    Bytes untargeted = targeted_poll(0x0200, 0x7FFF);
+    untargeted[12] = 0x00;
+    EXPECT_EQ(receiver.receive(Protocol::artnet, untargeted, kConsoleA + 5, 6454, kT0).size(), 2u);
+}
+
 TEST(ArtNet, ArtSyncAppliesHeldFramesTogether) {
     DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}, {{0, 0, 2}, 2}}}, {127, 0, 0, 1});
     receiver.receive(Protocol::artnet, kArtSync, kConsoleA, 6454, kT0);  // the console syncs from now on

@@ -10,7 +10,7 @@ namespace {
 
 constexpr std::array<std::uint8_t, 8> kId{'A', 'r', 't', '-', 'N', 'e', 't', 0};
 constexpr std::uint16_t kOpPoll = 0x2000, kOpPollReply = 0x2100, kOpDmx = 0x5000, kOpSync = 0x5200;
-constexpr std::size_t kPollSize = 14, kSyncSize = 14;
+constexpr std::size_t kPollSize = 14, kPollTargetedSize = 18, kSyncSize = 14;
 // ESTA's prototype manufacturer id and Art-Net's "unknown" OEM code: previs has neither assigned.
 constexpr std::uint16_t kEstaPrototype = 0x7FF0, kOemUnknown = 0x00FF;
 
@@ -60,9 +60,14 @@ Result<ArtPacket> parse_artnet(std::span<const std::uint8_t> d) {
             dmx.data.assign(d.begin() + kArtDmxHeader, d.begin() + static_cast<std::ptrdiff_t>(kArtDmxHeader + length));
             return dmx;
         }
-        case kOpPoll:
+        case kOpPoll: {
             if (d.size() < kPollSize) return fail("ArtPoll: truncated " + bytes_of(d.size(), kPollSize));
-            return ArtPoll{d[12]};
+            ArtPoll poll{d[12], std::nullopt};
+            if ((poll.flags & kArtPollTargeted) && d.size() >= kPollTargetedSize)
+                poll.target = PortAddressRange{.bottom = static_cast<std::uint16_t>(d[16] << 8 | d[17]),
+                                               .top = static_cast<std::uint16_t>(d[14] << 8 | d[15])};
+            return poll;
+        }
         case kOpSync:
             if (d.size() < kSyncSize) return fail("ArtSync: truncated " + bytes_of(d.size(), kSyncSize));
             return ArtSync{};

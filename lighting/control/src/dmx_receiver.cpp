@@ -87,9 +87,11 @@ void DmxReceiver::on_artnet(std::span<const std::uint8_t> datagram, std::uint32_
         stats_.last_refusal = endpoint_text(ip, port) + ": " + packet.error().message;
         return;
     }
-    if (std::holds_alternative<ArtPoll>(*packet)) {
-        ++stats_.polls;
-        replies = poll_replies();
+    if (const ArtPoll* poll = std::get_if<ArtPoll>(&*packet)) {
+        replies = poll_replies(poll->target);
+        // Targeted Mode: a range that holds none of previs's Port-Addresses is for other nodes.
+        if (replies.empty()) ++stats_.polls_for_others;
+        else ++stats_.polls;
         return;
     }
     if (std::holds_alternative<ArtSync>(*packet)) {
@@ -275,12 +277,14 @@ std::vector<SourceInfo> DmxReceiver::sources() const {
     return all;
 }
 
-std::vector<std::vector<std::uint8_t>> DmxReceiver::poll_replies() const {
-    // One reply per net and sub-net, at most 4 ports each (Art-Net 4's bind index).
+std::vector<std::vector<std::uint8_t>> DmxReceiver::poll_replies(const std::optional<PortAddressRange>& target) const {
+    // One reply per net and sub-net, at most 4 ports each (Art-Net 4's bind index); a targeted
+    // poll's only for the ports in its range.
     std::map<std::pair<int, int>, std::vector<const ArtNetPort*>> groups;
     std::set<std::uint16_t> seen;
     for (const ArtNetPort& p : map_.artnet)
-        if (seen.insert(p.address.value()).second) groups[{p.address.net, p.address.sub}].push_back(&p);
+        if ((!target || target->holds(p.address)) && seen.insert(p.address.value()).second)
+            groups[{p.address.net, p.address.sub}].push_back(&p);
     std::vector<std::vector<std::uint8_t>> replies;
     std::uint8_t bind_index = 1;
     for (const auto& [net_sub, ports] : groups) {
@@ -298,7 +302,7 @@ std::vector<std::vector<std::uint8_t>> DmxReceiver::poll_replies() const {
                     list != sources_.end() &&
                     std::ranges::any_of(list->second, [](const Source& s) { return s.protocol == Protocol::artnet; }));
             }
-            info.report = "#0001 [" + std::to_string(stats_.polls) + "] previs listening";
+            info.report = "#0001 [" + std::to_string(stats_.polls + 1) + "] previs listening";
             replies.push_back(art_poll_reply(info));
         }
     }

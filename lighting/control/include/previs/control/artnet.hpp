@@ -37,8 +37,19 @@ struct ArtDmx {
     PortAddress address;
     std::vector<std::uint8_t> data;  // 2..512 slots, an even count
 };
+// An inclusive range of Port-Addresses, as a targeted ArtPoll names it.
+struct PortAddressRange {
+    std::uint16_t bottom = 0, top = 0;
+    bool holds(PortAddress address) const { return address.value() >= bottom && address.value() <= top; }
+    bool operator==(const PortAddressRange&) const = default;
+};
+inline constexpr std::uint8_t kArtPollTargeted = 0x20;  // Flags bit 5: Targeted Mode (Art-Net 4)
 struct ArtPoll {
     std::uint8_t flags = 0;
+    // Targeted Mode: only nodes with a Port-Address in the range answer. Set when Flags bit 5 is
+    // and the packet holds TargetPortAddressTop and -Bottom (bytes 14-17, big endian); a shorter
+    // (pre-Art-Net 4) ArtPoll has no target fields and is untargeted, whatever its flags say.
+    std::optional<PortAddressRange> target;
 };
 struct ArtSync {};
 // Another OpCode previs does not act on (ArtPollReply of another node, ArtAddress, RDM...).

@@ -74,6 +74,7 @@ struct ReceiverStats {
     std::uint64_t timed_out = 0;         // sources dropped after their timeout
     std::uint64_t sources_refused = 0;   // data from a source past kMaxSourcesPerUniverse
     std::uint64_t polls = 0;             // ArtPoll answered
+    std::uint64_t polls_for_others = 0;  // targeted ArtPoll whose range holds none of previs's ports (unanswered)
     std::uint64_t syncs = 0;             // ArtSync honoured
     std::string last_refusal;            // the last malformed packet's message, with its sender
 };
@@ -121,7 +122,7 @@ private:
     void apply_artdmx(const PendingDmx& dmx, std::chrono::steady_clock::time_point now);
     void count_packet(Source& s, std::chrono::steady_clock::time_point now);
     void remerge(int universe, std::chrono::steady_clock::time_point now);
-    std::vector<std::vector<std::uint8_t>> poll_replies() const;
+    std::vector<std::vector<std::uint8_t>> poll_replies(const std::optional<PortAddressRange>& target) const;
 
     UniverseMap map_;
     std::array<std::uint8_t, 4> own_ip_;
