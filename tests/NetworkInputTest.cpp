@@ -80,18 +80,30 @@ TEST(NetInput, ArtDmxOverLoopbackReachesItsUniverse) {
     EXPECT_EQ(input->description(), "Art-Net on 127.0.0.1:" + std::to_string(input->artnet_port()) + " (0:0:1=2)");
 }
 
-TEST(NetInput, ArtPollAnsweredToThePoller) {
-    const auto input = test::start_input({.artnet = {{{0, 0, 1}, 1}}, .sacn = {}});
-    ASSERT_TRUE(input);
-    const Console console;
-    console.send(art_poll(), INADDR_LOOPBACK, input->artnet_port());
-    const Bytes reply = console.receive();
+TEST(NetInput, ArtPollAnsweredToThePollersAddressOnTheArtNetPort) {
+    // Art-Net 4: the reply is unicast to the poller's address on the Art-Net port, whichever port
+    // the poll came from. Here that port is another ephemeral socket's, the tests' 6454.
+    const Console poller, artnet_port;
+    sockaddr_in bound{};
+    bound.sin_family = AF_INET;
+    bound.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::bind(artnet_port.fd, reinterpret_cast<sockaddr*>(&bound), sizeof bound), 0);
+    socklen_t length = sizeof bound;
+    ASSERT_EQ(::getsockname(artnet_port.fd, reinterpret_cast<sockaddr*>(&bound), &length), 0);
+    NetInputOptions options;
+    options.map.artnet = {{{0, 0, 1}, 1}};
+    options.artnet_port = 0;
+    options.artnet_reply_port = ntohs(bound.sin_port);
+    const auto input = NetInput::start(options);
+    ASSERT_TRUE(input) << input.error().message;
+    poller.send(art_poll(), INADDR_LOOPBACK, (*input)->artnet_port());
+    const Bytes reply = artnet_port.receive();
     ASSERT_EQ(reply.size(), kArtPollReplySize);
     EXPECT_EQ(reply[8], 0x00);
     EXPECT_EQ(reply[9], 0x21);  // OpPollReply
     EXPECT_EQ(Bytes(reply.begin() + 10, reply.begin() + 14), (Bytes{127, 0, 0, 1}));
     EXPECT_EQ(reply[190], 1);  // SwOut of port 1: universe 1
-    EXPECT_EQ(input->stats().polls, 1u);
+    EXPECT_EQ((*input)->stats().polls, 1u);
 }
 
 TEST(NetInput, SacnByMulticastForTheJoinedGroupsAndByUnicast) {

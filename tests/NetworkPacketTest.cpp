@@ -11,6 +11,7 @@
 #include "previs/control/artnet.hpp"
 #include "previs/control/dmx_receiver.hpp"
 #include "previs/control/e131.hpp"
+#include "previs/control/poll_reply_limit.hpp"
 #include "previs/core/network_source.hpp"
 #include "previs/control/source_merge.hpp"
 
@@ -189,6 +190,65 @@ TEST(ArtNet, TargetedArtPollAnsweredOnlyForThePortsInItsRange) {
     Bytes untargeted = targeted_poll(0x0200, 0x7FFF);
     untargeted[12] = 0x00;
     EXPECT_EQ(receiver.receive(Protocol::artnet, untargeted, kConsoleA + 5, 6454, kT0).size(), 2u);
+}
+
+TEST(PollReplyLimit, APollerGetsOneBurstASecondAndThreeAtOnce) {
+    PollReplyLimiter limiter;
+    EXPECT_TRUE(limiter.allow(kConsoleA, kT0));
+    EXPECT_TRUE(limiter.allow(kConsoleA, kT0));
+    EXPECT_TRUE(limiter.allow(kConsoleA, kT0 + 1ms));
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 2ms));
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 999ms));
+    EXPECT_TRUE(limiter.allow(kConsoleB, kT0 + 999ms));  // another poller has its own
+    EXPECT_TRUE(limiter.allow(kConsoleA, kT0 + 1001ms));
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 1002ms));
+    // A console polling every 2.5 s (Art-Net 4 wants the reply within 3 s) is always answered.
+    for (int i = 1; i <= 24; ++i) EXPECT_TRUE(limiter.allow(kConsoleB, kT0 + 999ms + i * 2500ms)) << i;
+}
+
+TEST(PollReplyLimit, AllPollersTogetherGetThirtyTwoBurstsASecond) {
+    PollReplyLimiter limiter;
+    int answered = 0;
+    for (std::uint32_t i = 0; i < 100; ++i) answered += limiter.allow(kConsoleA + i, kT0);
+    EXPECT_EQ(answered, 32);
+    EXPECT_FALSE(limiter.allow(kConsoleA + 200, kT0 + 31ms));
+    EXPECT_TRUE(limiter.allow(kConsoleA + 200, kT0 + 31250us));  // 1/32 s later, one more
+    EXPECT_FALSE(limiter.allow(kConsoleA + 201, kT0 + 31250us));
+    EXPECT_EQ(limiter.peers(), 33u);  // a poll past the total is not remembered
+}
+
+TEST(PollReplyLimit, PollersRememberedAreBounded) {
+    PollReplyLimiter limiter({.peers = 4});
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(limiter.allow(kConsoleA, kT0));
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0));
+    for (std::uint32_t i = 1; i <= 3; ++i) EXPECT_TRUE(limiter.allow(kConsoleA + i, kT0 + i * 1ms));
+    EXPECT_EQ(limiter.peers(), 4u);
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 4ms));     // heard again: the latest now
+    EXPECT_TRUE(limiter.allow(kConsoleA + 4, kT0 + 5ms));  // a fifth forgets A + 1, heard least lately
+    EXPECT_EQ(limiter.peers(), 4u);
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 6ms));
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(limiter.allow(kConsoleA + 1, kT0 + 7ms));  // forgotten: afresh
+}
+
+TEST(ArtNet, APollFloodIsAnsweredWithinTheRateLimit) {
+    // 16 sub-nets mapped: 16 replies a poll, 239 bytes each, to a 14-byte poll.
+    UniverseMap map;
+    for (int sub = 0; sub < 16; ++sub) map.artnet.push_back({{0, sub, 0}, sub + 1});
+    DmxReceiver receiver(map, {127, 0, 0, 1});
+    std::size_t replies = 0;
+    for (int i = 0; i < 5000; ++i)  // 5,000 polls in a second from one address
+        replies += receiver.receive(Protocol::artnet, kArtPoll, kConsoleA, 6454, kT0 + i * 200us).size();
+    EXPECT_EQ(replies, 3u * 16u);
+    EXPECT_EQ(receiver.stats().polls, 3u);
+    EXPECT_EQ(receiver.stats().poll_replies_dropped, 4997u);
+    // From ever new (spoofed) addresses: 32 polls a second answered in all.
+    for (std::uint32_t i = 0; i < 5000; ++i)
+        replies += receiver.receive(Protocol::artnet, kArtPoll, kConsoleB + i, 6454, kT0 + 10s + i * 200us).size();
+    EXPECT_EQ(receiver.stats().polls, 3u + 32u + 31u);  // the burst, then one each 1/32 s
+    EXPECT_EQ(replies, receiver.stats().polls * 16u);
+    EXPECT_EQ(receiver.stats().poll_replies_dropped, 4997u + 5000u - 63u);
+    // The console polling as usual is answered again.
+    EXPECT_EQ(receiver.receive(Protocol::artnet, kArtPoll, kConsoleA, 6454, kT0 + 20s).size(), 16u);
 }
 
 TEST(ArtNet, ArtSyncAppliesHeldFramesTogether) {

@@ -14,6 +14,7 @@ add_library(previs_control
   src/modbus_server.cpp
   src/net_input.cpp
   src/network.cpp
+  src/poll_reply_limit.cpp
   src/source_merge.cpp
 )
 add_library(previs::control ALIAS previs_control)

@@ -61,8 +61,9 @@ Result<std::vector<int>> parse_sacn_universes(const std::string& text) {
     return universes;
 }
 
-DmxReceiver::DmxReceiver(UniverseMap map, std::array<std::uint8_t, 4> own_ip, std::string name)
-    : map_(std::move(map)), own_ip_(own_ip), name_(std::move(name)) {
+DmxReceiver::DmxReceiver(UniverseMap map, std::array<std::uint8_t, 4> own_ip, std::string name,
+                         PollReplyLimits poll_limits)
+    : map_(std::move(map)), own_ip_(own_ip), name_(std::move(name)), poll_limiter_(poll_limits) {
     int highest = 0;
     for (const ArtNetPort& p : map_.artnet) highest = std::max(highest, p.universe);
     for (const int u : map_.sacn) highest = std::max(highest, u);
@@ -88,10 +89,16 @@ void DmxReceiver::on_artnet(std::span<const std::uint8_t> datagram, std::uint32_
         return;
     }
     if (const ArtPoll* poll = std::get_if<ArtPoll>(&*packet)) {
-        replies = poll_replies(poll->target);
         // Targeted Mode: a range that holds none of previs's Port-Addresses is for other nodes.
-        if (replies.empty()) ++stats_.polls_for_others;
-        else ++stats_.polls;
+        const bool for_previs = std::ranges::any_of(map_.artnet, [&](const ArtNetPort& p) {
+            return !poll->target || poll->target->holds(p.address);
+        });
+        if (!for_previs) ++stats_.polls_for_others;
+        else if (!poll_limiter_.allow(ip, now)) ++stats_.poll_replies_dropped;
+        else {
+            ++stats_.polls;
+            replies = poll_replies(poll->target);
+        }
         return;
     }
     if (std::holds_alternative<ArtSync>(*packet)) {
@@ -302,7 +309,7 @@ std::vector<std::vector<std::uint8_t>> DmxReceiver::poll_replies(const std::opti
                     list != sources_.end() &&
                     std::ranges::any_of(list->second, [](const Source& s) { return s.protocol == Protocol::artnet; }));
             }
-            info.report = "#0001 [" + std::to_string(stats_.polls + 1) + "] previs listening";
+            info.report = "#0001 [" + std::to_string(stats_.polls) + "] previs listening";
             replies.push_back(art_poll_reply(info));
         }
     }

@@ -256,6 +256,7 @@ void NetInput::Impl::drain(const Socket& socket, Protocol protocol) {
             replies = receiver.receive(protocol, std::span(buffer, static_cast<std::size_t>(size)),
                                        ntohl(from.sin_addr.s_addr), ntohs(from.sin_port), now);
         }
+        from.sin_port = htons(static_cast<std::uint16_t>(options.artnet_reply_port));
         for (const auto& reply : replies)
             ::sendto(socket.fd.get(), reply.data(), reply.size(), MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from),
                      sizeof from);

@@ -14,6 +14,7 @@
 
 #include "previs/control/artnet.hpp"
 #include "previs/control/e131.hpp"
+#include "previs/control/poll_reply_limit.hpp"
 #include "previs/control/source_merge.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/show.hpp"
@@ -63,28 +64,30 @@ struct SourceInfo {
 
 struct ReceiverStats {
     std::uint64_t datagrams = 0;
-    std::uint64_t applied = 0;           // data packets merged into a universe
-    std::uint64_t malformed = 0;         // refused: not a packet of the protocol, truncated, bad field
-    std::uint64_t not_mapped = 0;        // data for a universe previs does not listen to
-    std::uint64_t out_of_sequence = 0;   // sACN: a sequence number that went back (discarded)
-    std::uint64_t preview = 0;           // sACN: preview data (ignored)
-    std::uint64_t other_start_code = 0;  // sACN: not DMX (start code != 0; ignored)
-    std::uint64_t extended = 0;          // sACN: synchronisation and discovery packets (ignored)
-    std::uint64_t terminated = 0;        // sACN: streams terminated by their source
-    std::uint64_t timed_out = 0;         // sources dropped after their timeout
-    std::uint64_t sources_refused = 0;   // data from a source past kMaxSourcesPerUniverse
-    std::uint64_t polls = 0;             // ArtPoll answered
-    std::uint64_t polls_for_others = 0;  // targeted ArtPoll whose range holds none of previs's ports (unanswered)
-    std::uint64_t syncs = 0;             // ArtSync honoured
-    std::string last_refusal;            // the last malformed packet's message, with its sender
+    std::uint64_t applied = 0;               // data packets merged into a universe
+    std::uint64_t malformed = 0;             // refused: not a packet of the protocol, truncated, bad field
+    std::uint64_t not_mapped = 0;            // data for a universe previs does not listen to
+    std::uint64_t out_of_sequence = 0;       // sACN: a sequence number that went back (discarded)
+    std::uint64_t preview = 0;               // sACN: preview data (ignored)
+    std::uint64_t other_start_code = 0;      // sACN: not DMX (start code != 0; ignored)
+    std::uint64_t extended = 0;              // sACN: synchronisation and discovery packets (ignored)
+    std::uint64_t terminated = 0;            // sACN: streams terminated by their source
+    std::uint64_t timed_out = 0;             // sources dropped after their timeout
+    std::uint64_t sources_refused = 0;       // data from a source past kMaxSourcesPerUniverse
+    std::uint64_t polls = 0;                 // ArtPoll answered
+    std::uint64_t poll_replies_dropped = 0;  // ArtPoll unanswered: past the reply rate limit (PollReplyLimits)
+    std::uint64_t polls_for_others = 0;      // targeted ArtPoll whose range holds none of previs's ports (unanswered)
+    std::uint64_t syncs = 0;                 // ArtSync honoured
+    std::string last_refusal;                // the last malformed packet's message, with its sender
 };
 
 class DmxReceiver {
 public:
-    DmxReceiver(UniverseMap map, std::array<std::uint8_t, 4> own_ip, std::string name = "previs");
+    DmxReceiver(UniverseMap map, std::array<std::uint8_t, 4> own_ip, std::string name = "previs",
+                PollReplyLimits poll_limits = {});
 
     // One datagram from `from_ip` (host byte order):`from_port`, received at `now`. Returns the
-    // datagrams to send back to it (ArtPollReplies).
+    // datagrams to send back to its address (ArtPollReplies, within the reply rate limit).
     std::vector<std::vector<std::uint8_t>> receive(Protocol protocol, std::span<const std::uint8_t> datagram,
                                                    std::uint32_t from_ip, std::uint16_t from_port,
                                                    std::chrono::steady_clock::time_point now);
@@ -132,6 +135,7 @@ private:
     std::map<std::uint32_t, std::chrono::steady_clock::time_point> synced_until_;  // Art-Net sender IP
     std::vector<PendingDmx> pending_;
     std::vector<SourceFrame> merging_;  // remerge()'s frames
+    PollReplyLimiter poll_limiter_;
     ReceiverStats stats_;
 };
 

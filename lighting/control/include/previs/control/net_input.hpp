@@ -25,6 +25,9 @@ struct NetInputOptions {
     UniverseMap map;                      // an empty side is not listened for
     int artnet_port = kArtNetPort;        // 0: an ephemeral port (the tests), see NetInput::artnet_port()
     int sacn_port = kSacnPort;
+    // ArtPollReplies go to the poller's address on this port, whichever port it polled from
+    // (Art-Net 4: unicast to the controller, on 6454 as every Art-Net packet); the tests' own socket.
+    int artnet_reply_port = kArtNetPort;
     std::string name = "previs";  // ArtPollReply's short name
     std::function<std::chrono::steady_clock::time_point()> clock = std::chrono::steady_clock::now;
 };
