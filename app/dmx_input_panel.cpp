@@ -43,8 +43,10 @@ void dmx_input_section(const control::NetInput* input) {
     ImGui::TextWrapped("%llu packets applied; ArtPoll answered %llu, ArtSync %llu; timed out %llu, terminated %llu",
                        count(stats.applied), count(stats.polls), count(stats.syncs), count(stats.timed_out),
                        count(stats.terminated));
-    ImGui::TextWrapped("poll replies dropped %llu (rate limit); targeted polls for other nodes %llu",
-                       count(stats.poll_replies_dropped), count(stats.polls_for_others));
+    ImGui::TextWrapped(
+        "poll replies dropped %llu (rate limit); targeted polls for other nodes %llu; sources that made room for a "
+        "newcomer %llu",
+        count(stats.poll_replies_dropped), count(stats.polls_for_others), count(stats.sources_evicted));
     ImGui::TextWrapped(
         "refused: malformed %llu, not listened for %llu, out of sequence %llu, too many sources %llu; "
         "ignored: preview %llu, other start codes %llu, sync and discovery %llu, other interfaces %llu",

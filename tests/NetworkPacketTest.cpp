@@ -4,8 +4,10 @@
 // data, and ArtSync. The clock is a value the tests move.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "previs/control/artnet.hpp"
@@ -276,14 +278,64 @@ TEST(ArtNet, ArtSyncAppliesHeldFramesTogether) {
     EXPECT_EQ(receiver.universes()[0].slots[0], 41);
 }
 
-TEST(ArtNet, FramesHeldForSyncAreBounded) {
+TEST(ArtNet, FramesHeldForSyncAreBoundedAndTheOneHeldLongestMakesRoom) {
     DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}}}, {127, 0, 0, 1});
     for (std::uint32_t i = 0; i <= kMaxSourcesPerUniverse; ++i) {
-        receiver.receive(Protocol::artnet, kArtSync, kConsoleA + i, 6454, kT0);
-        receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {1, 2}), kConsoleA + i, 6454, kT0);
+        const auto t = kT0 + i * 1ms;
+        receiver.receive(Protocol::artnet, kArtSync, kConsoleA + i, 6454, t);
+        receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {static_cast<std::uint8_t>(i), 2}), kConsoleA + i, 6454,
+                         t);
     }
-    EXPECT_EQ(receiver.stats().sources_refused, 1u);  // one port: as many held as it could merge
+    EXPECT_EQ(receiver.stats().sources_evicted, 1u);  // one port: as many held as it could merge
+    EXPECT_EQ(receiver.stats().sources_refused, 0u);
     EXPECT_EQ(receiver.stats().applied, 0u);
+    receiver.receive(Protocol::artnet, kArtSync, kConsoleA, 6454, kT0 + 20ms);  // its frame made room
+    EXPECT_EQ(receiver.stats().applied, 0u);
+    receiver.receive(Protocol::artnet, kArtSync, kConsoleA + 16, 6454, kT0 + 21ms);  // the newcomer's is held
+    EXPECT_EQ(receiver.stats().applied, 1u);
+    EXPECT_EQ(receiver.universes()[0].slots[0], 16);
+}
+
+TEST(ArtNet, SendersHoldingForSyncAreBounded) {
+    DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}}}, {127, 0, 0, 1});
+    receiver.receive(Protocol::artnet, kArtSync, kConsoleA, 6454, kT0);
+    receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {7, 7}), kConsoleA, 6454, kT0);
+    EXPECT_EQ(receiver.stats().applied, 0u);  // held for the next ArtSync
+    // As many more senders of ArtSync as are tracked (spoofed addresses, say): the first to have
+    // synced is asynchronous again, and what it held goes out.
+    for (std::uint32_t i = 1; i < kMaxSyncedSenders; ++i)
+        receiver.receive(Protocol::artnet, kArtSync, kConsoleB + i, 6454, kT0 + 1ms);
+    EXPECT_EQ(receiver.stats().applied, 0u);
+    receiver.receive(Protocol::artnet, kArtSync, kConsoleB + kMaxSyncedSenders, 6454, kT0 + 2ms);
+    EXPECT_EQ(receiver.stats().applied, 1u);
+    EXPECT_EQ(receiver.universes()[0].slots[0], 7);
+    receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {8, 8}), kConsoleA, 6454, kT0 + 3ms);
+    EXPECT_EQ(receiver.universes()[0].slots[0], 8);  // not held any more
+}
+
+TEST(ArtNet, AFullSourceTableNeverLocksOutANewcomer) {
+    // Art-Net has no priority: a newcomer to a full table takes the place of the source silent
+    // longest. 16 senders, each every 0.5 s (one every 31.25 ms), fill the port; a console at 44 Hz
+    // gets in and, never the one silent longest, stays.
+    DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}}}, {127, 0, 0, 1});
+    int sender = 0;
+    auto next_sender = kT0;
+    const auto senders_until = [&](Clock::time_point t) {
+        for (; next_sender <= t; next_sender += 31250us, sender = (sender + 1) % 16)
+            receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {0, 0}), kConsoleB + sender, 6454, next_sender);
+    };
+    senders_until(kT0 + 2s);
+    ASSERT_EQ(receiver.sources().size(), kMaxSourcesPerUniverse);
+    for (auto t = kT0 + 2s; t < kT0 + 4s; t += 23ms) {
+        senders_until(t);
+        receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {200, 100}), kConsoleA, 6454, t);
+        EXPECT_EQ(receiver.universes()[0].slots[0], 200);
+        EXPECT_EQ(receiver.sources().size(), kMaxSourcesPerUniverse);
+    }
+    EXPECT_EQ(receiver.stats().sources_refused, 0u);
+    EXPECT_GE(receiver.stats().sources_evicted, 1u);
+    const auto sources = receiver.sources();
+    EXPECT_EQ(std::ranges::count_if(sources, [](const SourceInfo& s) { return s.name == "Art-Net 192.168.0.100"; }), 1);
 }
 
 // An E1.31 data packet, literal: universe 7, priority 100, sequence 1, source "Console A", 4 slots.
@@ -490,9 +542,74 @@ TEST(Sacn, ArtNetAndSacnOnOneUniverseMergeAsOne) {
 TEST(Sacn, SourcesPerUniverseAreBounded) {
     DmxReceiver receiver({.sacn = {7}}, {127, 0, 0, 1});
     for (int i = 0; i <= static_cast<int>(kMaxSourcesPerUniverse); ++i)
-        receiver.receive(Protocol::sacn, sacn(static_cast<std::uint8_t>(i), 100, 1, {1}), kConsoleA, 5568, kT0);
+        receiver.receive(Protocol::sacn, sacn(static_cast<std::uint8_t>(i), 100, 1, {1}), kConsoleA, 5568,
+                         kT0 + i * 1ms);
+    ASSERT_EQ(receiver.sources().size(), kMaxSourcesPerUniverse);
+    EXPECT_EQ(receiver.stats().sources_evicted, 1u);  // equal priorities: the one silent longest made room
+    EXPECT_EQ(receiver.sources()[0].name, "source 1");
+    EXPECT_EQ(receiver.sources()[15].name, "source 16");
+}
+
+TEST(Sacn, TwentyPriorityZeroSourcesDoNotLockOutAConsole) {
+    // 20 sources at priority 0 sending zeros every 0.5 s, the I/O thread expiring every 100 ms.
+    DmxReceiver receiver({.sacn = {7}}, {127, 0, 0, 1});
+    std::uint8_t flood_sequence = 0, console_sequence = 0;
+    for (auto t = kT0; t < kT0 + 10s; t += 100ms) {
+        if ((t - kT0) % 500ms == 0ms) {
+            ++flood_sequence;
+            for (std::uint8_t i = 0; i < 20; ++i)
+                receiver.receive(Protocol::sacn, sacn(i, 0, flood_sequence, {0, 0}), kConsoleB, 5568, t + i * 1ms);
+        }
+        if (t >= kT0 + 5s)  // a console at priority 200
+            receiver.receive(Protocol::sacn, sacn(100, 200, ++console_sequence, {255, 128}), kConsoleA, 5568, t + 50ms);
+        receiver.expire(t + 99ms);
+        if (t < kT0 + 5s) continue;
+        EXPECT_EQ(receiver.universes()[6].slots[0], 255);
+        EXPECT_EQ(receiver.universes()[6].priority, 200);
+    }
+    EXPECT_EQ(receiver.stats().applied, 20u * 20u + 50u - receiver.stats().sources_refused);
     EXPECT_EQ(receiver.sources().size(), kMaxSourcesPerUniverse);
-    EXPECT_EQ(receiver.stats().sources_refused, 1u);
+}
+
+TEST(Sacn, AFullTableMakesRoomFromTheLowestPriorityThenTheLongestSilent) {
+    DmxReceiver receiver({.sacn = {7}}, {127, 0, 0, 1});
+    for (std::uint8_t i = 0; i < kMaxSourcesPerUniverse; ++i)
+        receiver.receive(Protocol::sacn, sacn(i, i == 3 || i == 9 ? 50 : 100, 1, {1}), kConsoleA, 5568, kT0 + i * 1ms);
+    receiver.receive(Protocol::sacn, sacn(3, 50, 2, {1}), kConsoleA, 5568, kT0 + 20ms);  // 3 heard after 9
+    const auto names = [&] {
+        std::vector<std::string> all;
+        for (const SourceInfo& s : receiver.sources()) all.push_back(s.name);
+        return all;
+    };
+    const auto holds = [&](const std::string& name) { return std::ranges::count(names(), name) == 1; };
+    receiver.receive(Protocol::sacn, sacn(16, 120, 1, {1}), kConsoleB, 5568, kT0 + 30ms);
+    EXPECT_FALSE(holds("source 9"));  // priority 50, silent longest of the two
+    EXPECT_TRUE(holds("source 3"));
+    EXPECT_TRUE(holds("source 16"));
+    receiver.receive(Protocol::sacn, sacn(17, 100, 1, {1}), kConsoleB, 5568, kT0 + 31ms);
+    EXPECT_FALSE(holds("source 3"));
+    receiver.receive(Protocol::sacn, sacn(18, 100, 1, {1}), kConsoleB, 5568, kT0 + 32ms);
+    EXPECT_FALSE(holds("source 0"));  // all at 100 or more now: the one at 100 silent longest
+    EXPECT_TRUE(holds("source 1"));
+    EXPECT_EQ(receiver.stats().sources_evicted, 3u);
+    EXPECT_EQ(receiver.stats().sources_refused, 0u);
+    EXPECT_EQ(names().size(), kMaxSourcesPerUniverse);
+}
+
+TEST(Sacn, ALowerPriorityNeverTakesASlotFromAHigherOne) {
+    DmxReceiver receiver({.sacn = {7}}, {127, 0, 0, 1});
+    for (std::uint8_t i = 0; i < kMaxSourcesPerUniverse; ++i)
+        receiver.receive(Protocol::sacn, sacn(i, 1, 1, {1}), kConsoleA, 5568, kT0 + i * 1ms);
+    receiver.receive(Protocol::sacn, sacn(50, 0, 1, {99}), kConsoleB, 5568, kT0 + 1s);
+    EXPECT_EQ(receiver.stats().sources_refused, 1u);  // priority 0 against a table at priority 1
+    EXPECT_EQ(receiver.stats().sources_evicted, 0u);
+    EXPECT_EQ(receiver.universes()[6].slots[0], 1);
+    EXPECT_EQ(receiver.sources()[0].name, "source 0");
+    // Past their timeout, silent sources make room first, whatever their priority.
+    receiver.receive(Protocol::sacn, sacn(50, 0, 2, {99}), kConsoleB, 5568, kT0 + 1ms + kSacnSourceTimeout);
+    EXPECT_EQ(receiver.stats().timed_out, 2u);  // sources 0 and 1
+    EXPECT_EQ(receiver.stats().sources_evicted, 0u);
+    EXPECT_EQ(receiver.universes()[6].slots[0], 1);  // the rest, still at 1, win the merge
 }
 
 TEST(SourceMerge, PureFunctionOfFramesAndTime) {

@@ -103,15 +103,15 @@ void DmxReceiver::on_artnet(std::span<const std::uint8_t> datagram, std::uint32_
     }
     if (std::holds_alternative<ArtSync>(*packet)) {
         ++stats_.syncs;
+        if (!synced_until_.contains(ip) && synced_until_.size() >= kMaxSyncedSenders) {
+            // A sender more: the one whose hold ends first is asynchronous again now.
+            const auto first = std::ranges::min_element(synced_until_, {}, [](const auto& e) { return e.second; });
+            const std::uint32_t released = first->first;
+            synced_until_.erase(first);
+            release_held(released, now);
+        }
         synced_until_[ip] = now + kArtSyncHold;
-        // The frames this sender held back go out together, in one step of the stage.
-        std::vector<PendingDmx> held;
-        std::erase_if(pending_, [&](PendingDmx& p) {
-            if (p.ip != ip) return false;
-            held.push_back(std::move(p));
-            return true;
-        });
-        for (const PendingDmx& p : held) apply_artdmx(p, now);
+        release_held(ip, now);  // the frames it held back go out together, in one step of the stage
         return;
     }
     const ArtDmx* dmx = std::get_if<ArtDmx>(&*packet);
@@ -122,23 +122,34 @@ void DmxReceiver::on_artnet(std::span<const std::uint8_t> datagram, std::uint32_
     for (const ArtNetPort& p : map_.artnet) {
         if (p.address != dmx->address) continue;
         mapped = true;
-        PendingDmx frame{ip, port, p.universe, dmx->data};
+        PendingDmx frame{ip, port, p.universe, dmx->data, now};
         if (!hold) {
             apply_artdmx(frame, now);
             continue;
         }
         const auto same =
             std::ranges::find_if(pending_, [&](const PendingDmx& q) { return q.ip == ip && q.universe == p.universe; });
-        if (same != pending_.end()) *same = std::move(frame);  // only the latest frame before the sync counts
-        else if (pending_.size() < map_.artnet.size() * kMaxSourcesPerUniverse)  // as many as could be merged
-            pending_.push_back(std::move(frame));
-        else ++stats_.sources_refused;
+        if (same != pending_.end()) {
+            *same = std::move(frame);  // only the latest frame before the sync counts
+            continue;
+        }
+        // As many held a universe as it has sources; past that the frame held longest makes room,
+        // as a source silent longest does (a console syncing at 44 Hz is never the one).
+        const auto held_here = [&](const PendingDmx& q) { return q.universe == p.universe; };
+        if (static_cast<std::size_t>(std::ranges::count_if(pending_, held_here)) >= kMaxSourcesPerUniverse) {
+            auto oldest = pending_.end();
+            for (auto q = pending_.begin(); q != pending_.end(); ++q)
+                if (held_here(*q) && (oldest == pending_.end() || q->received < oldest->received)) oldest = q;
+            pending_.erase(oldest);
+            ++stats_.sources_evicted;
+        }
+        pending_.push_back(std::move(frame));
     }
     if (!mapped) ++stats_.not_mapped;
 }
 
 void DmxReceiver::apply_artdmx(const PendingDmx& dmx, Clock::time_point now) {
-    Source* s = source(dmx.universe, Protocol::artnet, ip_text(dmx.ip), now);
+    Source* s = source(dmx.universe, Protocol::artnet, ip_text(dmx.ip), kSacnDefaultPriority, now);
     if (!s) return;
     s->info.name = "Art-Net " + ip_text(dmx.ip);
     s->info.address = endpoint_text(dmx.ip, dmx.port);
@@ -197,7 +208,7 @@ void DmxReceiver::on_sacn(std::span<const std::uint8_t> datagram, std::uint32_t 
         ++stats_.other_start_code;
         return;
     }
-    Source* s = source(data->universe, Protocol::sacn, cid, now);
+    Source* s = source(data->universe, Protocol::sacn, cid, data->priority, now);
     if (!s) return;
     s->sequence = data->sequence;
     s->info.name = data->source_name;
@@ -213,14 +224,28 @@ void DmxReceiver::on_sacn(std::span<const std::uint8_t> datagram, std::uint32_t 
     remerge(data->universe, now);
 }
 
-DmxReceiver::Source* DmxReceiver::source(int universe, Protocol protocol, const std::string& id,
+DmxReceiver::Source* DmxReceiver::source(int universe, Protocol protocol, const std::string& id, int priority,
                                          Clock::time_point now) {
     std::vector<Source>& list = sources_[universe];
     for (Source& s : list)
         if (s.protocol == protocol && s.id == id) return &s;
+    if (list.size() >= kMaxSourcesPerUniverse)  // room first from those past their timeout
+        stats_.timed_out += std::erase_if(list, [&](const Source& s) { return !s.frame.live(now); });
     if (list.size() >= kMaxSourcesPerUniverse) {
-        ++stats_.sources_refused;
-        return nullptr;
+        // Full: the lowest priority goes, of those the one silent longest, unless all are above the
+        // newcomer's (it would lose the merge to any of them). So a higher priority always gets in,
+        // a priority-0 source never holds a slot against a positive one, and at equal priority
+        // (Art-Net's 100 among them) a newcomer is never locked out; a source sending often is
+        // never the one silent longest.
+        const auto lowest = std::ranges::min_element(list, {}, [](const Source& s) {
+            return std::pair(s.frame.priority, s.frame.received);
+        });
+        if (lowest->frame.priority > priority) {
+            ++stats_.sources_refused;
+            return nullptr;
+        }
+        list.erase(lowest);
+        ++stats_.sources_evicted;
     }
     Source s{protocol, id, {}, {}, std::nullopt, now, 0};
     s.info.protocol = protocol;
@@ -267,14 +292,18 @@ void DmxReceiver::expire(Clock::time_point now) {
         }
         const std::uint32_t ip = it->first;
         it = synced_until_.erase(it);
-        std::vector<PendingDmx> held;
-        std::erase_if(pending_, [&](PendingDmx& p) {
-            if (p.ip != ip) return false;
-            held.push_back(std::move(p));
-            return true;
-        });
-        for (const PendingDmx& p : held) apply_artdmx(p, now);
+        release_held(ip, now);
     }
+}
+
+void DmxReceiver::release_held(std::uint32_t ip, Clock::time_point now) {
+    std::vector<PendingDmx> held;
+    std::erase_if(pending_, [&](PendingDmx& p) {
+        if (p.ip != ip) return false;
+        held.push_back(std::move(p));
+        return true;
+    });
+    for (const PendingDmx& p : held) apply_artdmx(p, now);
 }
 
 std::vector<SourceInfo> DmxReceiver::sources() const {

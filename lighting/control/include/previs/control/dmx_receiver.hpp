@@ -27,8 +27,13 @@ const char* protocol_name(Protocol protocol);  // "Art-Net", "sACN"
 // After an ArtSync, a source's ArtDmx waits for the next one; after this long without one the
 // source is asynchronous again (Art-Net 4).
 inline constexpr std::chrono::seconds kArtSyncHold{4};
-// Sources tracked per universe; a further one is refused (counted) until one times out.
+// Sources tracked per universe (both protocols together, Art-Net at priority 100). A newcomer to a
+// full table takes the place of the lowest priority, of those the one silent longest, unless every
+// source there has a higher priority than it: then it is refused (counted) until one goes.
 inline constexpr std::size_t kMaxSourcesPerUniverse = 16;
+// Art-Net senders holding their ArtDmx for ArtSync; a further one makes the one whose hold ends
+// first asynchronous again.
+inline constexpr std::size_t kMaxSyncedSenders = 64;
 // The previs universes a network input can drive (as the Modbus server's --universes).
 inline constexpr int kMaxNetworkUniverse = kMaxInputUniverse;
 
@@ -73,7 +78,8 @@ struct ReceiverStats {
     std::uint64_t extended = 0;              // sACN: synchronisation and discovery packets (ignored)
     std::uint64_t terminated = 0;            // sACN: streams terminated by their source
     std::uint64_t timed_out = 0;             // sources dropped after their timeout
-    std::uint64_t sources_refused = 0;       // data from a source past kMaxSourcesPerUniverse
+    std::uint64_t sources_refused = 0;       // data from a newcomer to a full table of higher priorities
+    std::uint64_t sources_evicted = 0;       // sources (and held ArtDmx) that made room for a newcomer
     std::uint64_t polls = 0;                 // ArtPoll answered
     std::uint64_t poll_replies_dropped = 0;  // ArtPoll unanswered: past the reply rate limit (PollReplyLimits)
     std::uint64_t polls_for_others = 0;      // targeted ArtPoll whose range holds none of previs's ports (unanswered)
@@ -115,14 +121,19 @@ private:
         std::uint16_t port;
         int universe;
         std::vector<std::uint8_t> data;
+        std::chrono::steady_clock::time_point received;
     };
 
     void on_artnet(std::span<const std::uint8_t> datagram, std::uint32_t ip, std::uint16_t port,
                    std::chrono::steady_clock::time_point now, std::vector<std::vector<std::uint8_t>>& replies);
     void on_sacn(std::span<const std::uint8_t> datagram, std::uint32_t ip, std::uint16_t port,
                  std::chrono::steady_clock::time_point now);
-    Source* source(int universe, Protocol protocol, const std::string& id, std::chrono::steady_clock::time_point now);
+    // The source's entry, made (room made as kMaxSourcesPerUniverse says) for a newcomer sending at
+    // `priority`; nullptr when it is refused.
+    Source* source(int universe, Protocol protocol, const std::string& id, int priority,
+                   std::chrono::steady_clock::time_point now);
     void apply_artdmx(const PendingDmx& dmx, std::chrono::steady_clock::time_point now);
+    void release_held(std::uint32_t ip, std::chrono::steady_clock::time_point now);  // its held frames applied
     void count_packet(Source& s, std::chrono::steady_clock::time_point now);
     void remerge(int universe, std::chrono::steady_clock::time_point now);
     std::vector<std::vector<std::uint8_t>> poll_replies(const std::optional<PortAddressRange>& target) const;
