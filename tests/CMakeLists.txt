@@ -130,6 +130,12 @@ add_executable(network_tests NetworkPacketTest.cpp NetworkInputTest.cpp DmxSende
 target_link_libraries(network_tests PRIVATE previs::control GTest::gtest_main)
 gtest_discover_tests(network_tests TEST_PREFIX "network." ${threaded_discovery} PROPERTIES LABELS threaded)
 
+# The Art-Net and sACN parsers and the receiver fed 200,000 mutants of a literal-packet corpus
+# (deterministic: a seeded PRNG, a count, no clock); in CI under the sanitizer build as well.
+add_executable(network_fuzz_tests NetworkFuzzTest.cpp)
+target_link_libraries(network_fuzz_tests PRIVATE previs::control GTest::gtest_main)
+gtest_discover_tests(network_fuzz_tests TEST_PREFIX "network.")
+
 # OLA's own E1.31 sender (olad, driven through libola's client) as the console over the network.
 pkg_check_modules(OLA REQUIRED IMPORTED_TARGET libola)
 add_executable(ola_tests OlaLoopbackTest.cpp)

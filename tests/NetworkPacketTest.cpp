@@ -16,6 +16,7 @@
 #include "previs/control/poll_reply_limit.hpp"
 #include "previs/core/network_source.hpp"
 #include "previs/control/source_merge.hpp"
+#include "net_packets.hpp"
 
 namespace previs::control {
 namespace {
@@ -26,12 +27,11 @@ using namespace std::chrono_literals;
 const Clock::time_point kT0 = Clock::time_point{} + 100s;
 constexpr std::uint32_t kConsoleA = 0xC0A80064;  // 192.168.0.100
 constexpr std::uint32_t kConsoleB = 0xC0A80065;
-
-// ArtDmx to port-address 1:2:1 (SubUni 0x21, Net 0x01), sequence 5, four slots.
-const Bytes kArtDmx{'A',  'r',  't',  '-',  'N',  'e',  't',  0,  0x00, 0x50, 0x00,
-                    0x0E, 0x05, 0x00, 0x21, 0x01, 0x00, 0x04, 10, 20,   30,   40};
-const Bytes kArtPoll{'A', 'r', 't', '-', 'N', 'e', 't', 0, 0x00, 0x20, 0x00, 0x0E, 0x00, 0x00};
-const Bytes kArtSync{'A', 'r', 't', '-', 'N', 'e', 't', 0, 0x00, 0x52, 0x00, 0x0E, 0x00, 0x00};
+using test::kArtDmx;
+using test::kArtPoll;
+using test::kArtSync;
+using test::kTargetedPollNet1;
+using test::sacn_literal;
 
 Bytes artdmx_to(PortAddress a, std::initializer_list<std::uint8_t> slots) {
     Bytes p = kArtDmx;
@@ -145,11 +145,6 @@ TEST(ArtNet, ArtPollAnsweredWithOneReplyPerNetAndSubNet) {
     EXPECT_EQ(replies[1][211], 2);
     EXPECT_EQ(receiver.stats().polls, 1u);
 }
-
-// An Art-Net 4 ArtPoll in Targeted Mode (Flags 0x20) for net 1: TargetPortAddressTop 0x01FF, then
-// TargetPortAddressBottom 0x0100 (big endian), EstaMan and Oem 0.
-const Bytes kTargetedPollNet1{'A',  'r',  't',  '-',  'N',  'e',  't',  0,    0x00, 0x20, 0x00,
-                              0x0E, 0x20, 0x00, 0x01, 0xFF, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00};
 
 Bytes targeted_poll(std::uint16_t bottom, std::uint16_t top) {
     Bytes p = kTargetedPollNet1;
@@ -336,27 +331,6 @@ TEST(ArtNet, AFullSourceTableNeverLocksOutANewcomer) {
     EXPECT_GE(receiver.stats().sources_evicted, 1u);
     const auto sources = receiver.sources();
     EXPECT_EQ(std::ranges::count_if(sources, [](const SourceInfo& s) { return s.name == "Art-Net 192.168.0.100"; }), 1);
-}
-
-// An E1.31 data packet, literal: universe 7, priority 100, sequence 1, source "Console A", 4 slots.
-Bytes sacn_literal() {
-    Bytes p{
-        0x00, 0x10, 0x00, 0x00, 'A',  'S',  'C',  '-',
-        'E',  '1',  '.',  '1',  '7',  0,    0,    0,  // preamble, ACN id
-        0x70, 0x72, 0x00, 0x00, 0x00, 0x04,           // root: 114 bytes, data
-        0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08,
-        0x09, 0x0A, 0x0B, 0x0C, 0x0D, 0x0E, 0x0F, 0x10,  // CID
-        0x70, 0x5C, 0x00, 0x00, 0x00, 0x02,              // framing: 92 bytes, data
-    };
-    const std::string name = "Console A";
-    Bytes source_name(64, 0);
-    std::copy(name.begin(), name.end(), source_name.begin());
-    p.insert(p.end(), source_name.begin(), source_name.end());
-    p.insert(p.end(),
-             {100, 0x00, 0x00, 0x01, 0x00, 0x00, 0x07});  // priority, sync address, sequence, options, universe
-    p.insert(p.end(), {0x70, 0x0F, 0x02, 0xA1, 0x00, 0x00, 0x00, 0x01, 0x00, 0x05,  // DMP: 15 bytes, 1 + 4 values
-                       0x00, 10, 20, 30, 40});                                      // start code, slots
-    return p;
 }
 
 Bytes sacn(std::uint8_t cid_last, int priority, std::uint8_t sequence, std::initializer_list<std::uint8_t> slots,
