@@ -4,15 +4,19 @@
 // data, and ArtSync. The clock is a value the tests move.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "previs/control/artnet.hpp"
 #include "previs/control/dmx_receiver.hpp"
 #include "previs/control/e131.hpp"
+#include "previs/control/poll_reply_limit.hpp"
 #include "previs/core/network_source.hpp"
 #include "previs/control/source_merge.hpp"
+#include "net_packets.hpp"
 
 namespace previs::control {
 namespace {
@@ -23,12 +27,11 @@ using namespace std::chrono_literals;
 const Clock::time_point kT0 = Clock::time_point{} + 100s;
 constexpr std::uint32_t kConsoleA = 0xC0A80064;  // 192.168.0.100
 constexpr std::uint32_t kConsoleB = 0xC0A80065;
-
-// ArtDmx to port-address 1:2:1 (SubUni 0x21, Net 0x01), sequence 5, four slots.
-const Bytes kArtDmx{'A',  'r',  't',  '-',  'N',  'e',  't',  0,  0x00, 0x50, 0x00,
-                    0x0E, 0x05, 0x00, 0x21, 0x01, 0x00, 0x04, 10, 20,   30,   40};
-const Bytes kArtPoll{'A', 'r', 't', '-', 'N', 'e', 't', 0, 0x00, 0x20, 0x00, 0x0E, 0x00, 0x00};
-const Bytes kArtSync{'A', 'r', 't', '-', 'N', 'e', 't', 0, 0x00, 0x52, 0x00, 0x0E, 0x00, 0x00};
+using test::kArtDmx;
+using test::kArtPoll;
+using test::kArtSync;
+using test::kTargetedPollNet1;
+using test::sacn_literal;
 
 Bytes artdmx_to(PortAddress a, std::initializer_list<std::uint8_t> slots) {
     Bytes p = kArtDmx;
@@ -143,6 +146,108 @@ TEST(ArtNet, ArtPollAnsweredWithOneReplyPerNetAndSubNet) {
     EXPECT_EQ(receiver.stats().polls, 1u);
 }
 
+Bytes targeted_poll(std::uint16_t bottom, std::uint16_t top) {
+    Bytes p = kTargetedPollNet1;
+    p[14] = static_cast<std::uint8_t>(top >> 8);
+    p[15] = static_cast<std::uint8_t>(top & 0xFF);
+    p[16] = static_cast<std::uint8_t>(bottom >> 8);
+    p[17] = static_cast<std::uint8_t>(bottom & 0xFF);
+    return p;
+}
+
+TEST(ArtNet, TargetedArtPollAnsweredOnlyForThePortsInItsRange) {
+    const auto parsed = parse_artnet(kTargetedPollNet1);
+    ASSERT_TRUE(parsed);
+    EXPECT_EQ(std::get<ArtPoll>(*parsed).target, (PortAddressRange{0x0100, 0x01FF}));
+    DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}, {{0, 0, 2}, 2}, {{1, 3, 0}, 5}}}, {127, 0, 0, 1});
+    // Net 1 only: the one reply of net 1, sub-net 3.
+    auto replies = receiver.receive(Protocol::artnet, kTargetedPollNet1, kConsoleA, 6454, kT0);
+    ASSERT_EQ(replies.size(), 1u);
+    EXPECT_EQ(replies[0][18], 1);  // NetSwitch
+    EXPECT_EQ(replies[0][19], 3);  // SubSwitch
+    EXPECT_EQ(replies[0][173], 1);
+    // Port-address 0:0:2 alone: the reply of sub-net 0 with that one port.
+    replies = receiver.receive(Protocol::artnet, targeted_poll(0x0002, 0x0002), kConsoleB, 6454, kT0);
+    ASSERT_EQ(replies.size(), 1u);
+    EXPECT_EQ(replies[0][173], 1);  // NumPorts
+    EXPECT_EQ(replies[0][190], 2);  // SwOut
+    EXPECT_EQ(replies[0][211], 1);  // BindIndex
+    EXPECT_EQ(receiver.stats().polls, 2u);
+    // None of previs's ports in range (and a range that ends before it starts): no reply.
+    EXPECT_TRUE(receiver.receive(Protocol::artnet, targeted_poll(0x0200, 0x7FFF), kConsoleA + 2, 6454, kT0).empty());
+    EXPECT_TRUE(receiver.receive(Protocol::artnet, targeted_poll(0x0002, 0x0001), kConsoleA + 3, 6454, kT0).empty());
+    EXPECT_EQ(receiver.stats().polls_for_others, 2u);
+    EXPECT_EQ(receiver.stats().polls, 2u);
+    // A 14-byte (pre-Art-Net 4) ArtPoll has no target fields: untargeted, whatever its flags.
+    Bytes short_targeted = kArtPoll;
+    short_targeted[12] = 0x20;
+    EXPECT_FALSE(std::get<ArtPoll>(*parse_artnet(short_targeted)).target);
+    EXPECT_EQ(receiver.receive(Protocol::artnet, short_targeted, kConsoleA + 4, 6454, kT0).size(), 2u);
+    // Flags bit 5 clear: the target fields are not read.
+    Bytes untargeted = targeted_poll(0x0200, 0x7FFF);
+    untargeted[12] = 0x00;
+    EXPECT_EQ(receiver.receive(Protocol::artnet, untargeted, kConsoleA + 5, 6454, kT0).size(), 2u);
+}
+
+TEST(PollReplyLimit, APollerGetsOneBurstASecondAndThreeAtOnce) {
+    PollReplyLimiter limiter;
+    EXPECT_TRUE(limiter.allow(kConsoleA, kT0));
+    EXPECT_TRUE(limiter.allow(kConsoleA, kT0));
+    EXPECT_TRUE(limiter.allow(kConsoleA, kT0 + 1ms));
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 2ms));
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 999ms));
+    EXPECT_TRUE(limiter.allow(kConsoleB, kT0 + 999ms));  // another poller has its own
+    EXPECT_TRUE(limiter.allow(kConsoleA, kT0 + 1001ms));
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 1002ms));
+    // A console polling every 2.5 s (Art-Net 4 wants the reply within 3 s) is always answered.
+    for (int i = 1; i <= 24; ++i) EXPECT_TRUE(limiter.allow(kConsoleB, kT0 + 999ms + i * 2500ms)) << i;
+}
+
+TEST(PollReplyLimit, AllPollersTogetherGetThirtyTwoBurstsASecond) {
+    PollReplyLimiter limiter;
+    int answered = 0;
+    for (std::uint32_t i = 0; i < 100; ++i) answered += limiter.allow(kConsoleA + i, kT0);
+    EXPECT_EQ(answered, 32);
+    EXPECT_FALSE(limiter.allow(kConsoleA + 200, kT0 + 31ms));
+    EXPECT_TRUE(limiter.allow(kConsoleA + 200, kT0 + 31250us));  // 1/32 s later, one more
+    EXPECT_FALSE(limiter.allow(kConsoleA + 201, kT0 + 31250us));
+    EXPECT_EQ(limiter.peers(), 33u);  // a poll past the total is not remembered
+}
+
+TEST(PollReplyLimit, PollersRememberedAreBounded) {
+    PollReplyLimiter limiter({.peers = 4});
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(limiter.allow(kConsoleA, kT0));
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0));
+    for (std::uint32_t i = 1; i <= 3; ++i) EXPECT_TRUE(limiter.allow(kConsoleA + i, kT0 + i * 1ms));
+    EXPECT_EQ(limiter.peers(), 4u);
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 4ms));     // heard again: the latest now
+    EXPECT_TRUE(limiter.allow(kConsoleA + 4, kT0 + 5ms));  // a fifth forgets A + 1, heard least lately
+    EXPECT_EQ(limiter.peers(), 4u);
+    EXPECT_FALSE(limiter.allow(kConsoleA, kT0 + 6ms));
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(limiter.allow(kConsoleA + 1, kT0 + 7ms));  // forgotten: afresh
+}
+
+TEST(ArtNet, APollFloodIsAnsweredWithinTheRateLimit) {
+    // 16 sub-nets mapped: 16 replies a poll, 239 bytes each, to a 14-byte poll.
+    UniverseMap map;
+    for (int sub = 0; sub < 16; ++sub) map.artnet.push_back({{0, sub, 0}, sub + 1});
+    DmxReceiver receiver(map, {127, 0, 0, 1});
+    std::size_t replies = 0;
+    for (int i = 0; i < 5000; ++i)  // 5,000 polls in a second from one address
+        replies += receiver.receive(Protocol::artnet, kArtPoll, kConsoleA, 6454, kT0 + i * 200us).size();
+    EXPECT_EQ(replies, 3u * 16u);
+    EXPECT_EQ(receiver.stats().polls, 3u);
+    EXPECT_EQ(receiver.stats().poll_replies_dropped, 4997u);
+    // From ever new (spoofed) addresses: 32 polls a second answered in all.
+    for (std::uint32_t i = 0; i < 5000; ++i)
+        replies += receiver.receive(Protocol::artnet, kArtPoll, kConsoleB + i, 6454, kT0 + 10s + i * 200us).size();
+    EXPECT_EQ(receiver.stats().polls, 3u + 32u + 31u);  // the burst, then one each 1/32 s
+    EXPECT_EQ(replies, receiver.stats().polls * 16u);
+    EXPECT_EQ(receiver.stats().poll_replies_dropped, 4997u + 5000u - 63u);
+    // The console polling as usual is answered again.
+    EXPECT_EQ(receiver.receive(Protocol::artnet, kArtPoll, kConsoleA, 6454, kT0 + 20s).size(), 16u);
+}
+
 TEST(ArtNet, ArtSyncAppliesHeldFramesTogether) {
     DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}, {{0, 0, 2}, 2}}}, {127, 0, 0, 1});
     receiver.receive(Protocol::artnet, kArtSync, kConsoleA, 6454, kT0);  // the console syncs from now on
@@ -168,35 +273,64 @@ TEST(ArtNet, ArtSyncAppliesHeldFramesTogether) {
     EXPECT_EQ(receiver.universes()[0].slots[0], 41);
 }
 
-TEST(ArtNet, FramesHeldForSyncAreBounded) {
+TEST(ArtNet, FramesHeldForSyncAreBoundedAndTheOneHeldLongestMakesRoom) {
     DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}}}, {127, 0, 0, 1});
     for (std::uint32_t i = 0; i <= kMaxSourcesPerUniverse; ++i) {
-        receiver.receive(Protocol::artnet, kArtSync, kConsoleA + i, 6454, kT0);
-        receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {1, 2}), kConsoleA + i, 6454, kT0);
+        const auto t = kT0 + i * 1ms;
+        receiver.receive(Protocol::artnet, kArtSync, kConsoleA + i, 6454, t);
+        receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {static_cast<std::uint8_t>(i), 2}), kConsoleA + i, 6454,
+                         t);
     }
-    EXPECT_EQ(receiver.stats().sources_refused, 1u);  // one port: as many held as it could merge
+    EXPECT_EQ(receiver.stats().sources_evicted, 1u);  // one port: as many held as it could merge
+    EXPECT_EQ(receiver.stats().sources_refused, 0u);
     EXPECT_EQ(receiver.stats().applied, 0u);
+    receiver.receive(Protocol::artnet, kArtSync, kConsoleA, 6454, kT0 + 20ms);  // its frame made room
+    EXPECT_EQ(receiver.stats().applied, 0u);
+    receiver.receive(Protocol::artnet, kArtSync, kConsoleA + 16, 6454, kT0 + 21ms);  // the newcomer's is held
+    EXPECT_EQ(receiver.stats().applied, 1u);
+    EXPECT_EQ(receiver.universes()[0].slots[0], 16);
 }
 
-// An E1.31 data packet, literal: universe 7, priority 100, sequence 1, source "Console A", 4 slots.
-Bytes sacn_literal() {
-    Bytes p{
-        0x00, 0x10, 0x00, 0x00, 'A',  'S',  'C',  '-',
-        'E',  '1',  '.',  '1',  '7',  0,    0,    0,  // preamble, ACN id
-        0x70, 0x72, 0x00, 0x00, 0x00, 0x04,           // root: 114 bytes, data
-        0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08,
-        0x09, 0x0A, 0x0B, 0x0C, 0x0D, 0x0E, 0x0F, 0x10,  // CID
-        0x70, 0x5C, 0x00, 0x00, 0x00, 0x02,              // framing: 92 bytes, data
+TEST(ArtNet, SendersHoldingForSyncAreBounded) {
+    DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}}}, {127, 0, 0, 1});
+    receiver.receive(Protocol::artnet, kArtSync, kConsoleA, 6454, kT0);
+    receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {7, 7}), kConsoleA, 6454, kT0);
+    EXPECT_EQ(receiver.stats().applied, 0u);  // held for the next ArtSync
+    // As many more senders of ArtSync as are tracked (spoofed addresses, say): the first to have
+    // synced is asynchronous again, and what it held goes out.
+    for (std::uint32_t i = 1; i < kMaxSyncedSenders; ++i)
+        receiver.receive(Protocol::artnet, kArtSync, kConsoleB + i, 6454, kT0 + 1ms);
+    EXPECT_EQ(receiver.stats().applied, 0u);
+    receiver.receive(Protocol::artnet, kArtSync, kConsoleB + kMaxSyncedSenders, 6454, kT0 + 2ms);
+    EXPECT_EQ(receiver.stats().applied, 1u);
+    EXPECT_EQ(receiver.universes()[0].slots[0], 7);
+    receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {8, 8}), kConsoleA, 6454, kT0 + 3ms);
+    EXPECT_EQ(receiver.universes()[0].slots[0], 8);  // not held any more
+}
+
+TEST(ArtNet, AFullSourceTableNeverLocksOutANewcomer) {
+    // Art-Net has no priority: a newcomer to a full table takes the place of the source silent
+    // longest. 16 senders, each every 0.5 s (one every 31.25 ms), fill the port; a console at 44 Hz
+    // gets in and, never the one silent longest, stays.
+    DmxReceiver receiver({.artnet = {{{0, 0, 1}, 1}}}, {127, 0, 0, 1});
+    int sender = 0;
+    auto next_sender = kT0;
+    const auto senders_until = [&](Clock::time_point t) {
+        for (; next_sender <= t; next_sender += 31250us, sender = (sender + 1) % 16)
+            receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {0, 0}), kConsoleB + sender, 6454, next_sender);
     };
-    const std::string name = "Console A";
-    Bytes source_name(64, 0);
-    std::copy(name.begin(), name.end(), source_name.begin());
-    p.insert(p.end(), source_name.begin(), source_name.end());
-    p.insert(p.end(),
-             {100, 0x00, 0x00, 0x01, 0x00, 0x00, 0x07});  // priority, sync address, sequence, options, universe
-    p.insert(p.end(), {0x70, 0x0F, 0x02, 0xA1, 0x00, 0x00, 0x00, 0x01, 0x00, 0x05,  // DMP: 15 bytes, 1 + 4 values
-                       0x00, 10, 20, 30, 40});                                      // start code, slots
-    return p;
+    senders_until(kT0 + 2s);
+    ASSERT_EQ(receiver.sources().size(), kMaxSourcesPerUniverse);
+    for (auto t = kT0 + 2s; t < kT0 + 4s; t += 23ms) {
+        senders_until(t);
+        receiver.receive(Protocol::artnet, artdmx_to({0, 0, 1}, {200, 100}), kConsoleA, 6454, t);
+        EXPECT_EQ(receiver.universes()[0].slots[0], 200);
+        EXPECT_EQ(receiver.sources().size(), kMaxSourcesPerUniverse);
+    }
+    EXPECT_EQ(receiver.stats().sources_refused, 0u);
+    EXPECT_GE(receiver.stats().sources_evicted, 1u);
+    const auto sources = receiver.sources();
+    EXPECT_EQ(std::ranges::count_if(sources, [](const SourceInfo& s) { return s.name == "Art-Net 192.168.0.100"; }), 1);
 }
 
 Bytes sacn(std::uint8_t cid_last, int priority, std::uint8_t sequence, std::initializer_list<std::uint8_t> slots,
@@ -382,9 +516,74 @@ TEST(Sacn, ArtNetAndSacnOnOneUniverseMergeAsOne) {
 TEST(Sacn, SourcesPerUniverseAreBounded) {
     DmxReceiver receiver({.sacn = {7}}, {127, 0, 0, 1});
     for (int i = 0; i <= static_cast<int>(kMaxSourcesPerUniverse); ++i)
-        receiver.receive(Protocol::sacn, sacn(static_cast<std::uint8_t>(i), 100, 1, {1}), kConsoleA, 5568, kT0);
+        receiver.receive(Protocol::sacn, sacn(static_cast<std::uint8_t>(i), 100, 1, {1}), kConsoleA, 5568,
+                         kT0 + i * 1ms);
+    ASSERT_EQ(receiver.sources().size(), kMaxSourcesPerUniverse);
+    EXPECT_EQ(receiver.stats().sources_evicted, 1u);  // equal priorities: the one silent longest made room
+    EXPECT_EQ(receiver.sources()[0].name, "source 1");
+    EXPECT_EQ(receiver.sources()[15].name, "source 16");
+}
+
+TEST(Sacn, TwentyPriorityZeroSourcesDoNotLockOutAConsole) {
+    // 20 sources at priority 0 sending zeros every 0.5 s, the I/O thread expiring every 100 ms.
+    DmxReceiver receiver({.sacn = {7}}, {127, 0, 0, 1});
+    std::uint8_t flood_sequence = 0, console_sequence = 0;
+    for (auto t = kT0; t < kT0 + 10s; t += 100ms) {
+        if ((t - kT0) % 500ms == 0ms) {
+            ++flood_sequence;
+            for (std::uint8_t i = 0; i < 20; ++i)
+                receiver.receive(Protocol::sacn, sacn(i, 0, flood_sequence, {0, 0}), kConsoleB, 5568, t + i * 1ms);
+        }
+        if (t >= kT0 + 5s)  // a console at priority 200
+            receiver.receive(Protocol::sacn, sacn(100, 200, ++console_sequence, {255, 128}), kConsoleA, 5568, t + 50ms);
+        receiver.expire(t + 99ms);
+        if (t < kT0 + 5s) continue;
+        EXPECT_EQ(receiver.universes()[6].slots[0], 255);
+        EXPECT_EQ(receiver.universes()[6].priority, 200);
+    }
+    EXPECT_EQ(receiver.stats().applied, 20u * 20u + 50u - receiver.stats().sources_refused);
     EXPECT_EQ(receiver.sources().size(), kMaxSourcesPerUniverse);
-    EXPECT_EQ(receiver.stats().sources_refused, 1u);
+}
+
+TEST(Sacn, AFullTableMakesRoomFromTheLowestPriorityThenTheLongestSilent) {
+    DmxReceiver receiver({.sacn = {7}}, {127, 0, 0, 1});
+    for (std::uint8_t i = 0; i < kMaxSourcesPerUniverse; ++i)
+        receiver.receive(Protocol::sacn, sacn(i, i == 3 || i == 9 ? 50 : 100, 1, {1}), kConsoleA, 5568, kT0 + i * 1ms);
+    receiver.receive(Protocol::sacn, sacn(3, 50, 2, {1}), kConsoleA, 5568, kT0 + 20ms);  // 3 heard after 9
+    const auto names = [&] {
+        std::vector<std::string> all;
+        for (const SourceInfo& s : receiver.sources()) all.push_back(s.name);
+        return all;
+    };
+    const auto holds = [&](const std::string& name) { return std::ranges::count(names(), name) == 1; };
+    receiver.receive(Protocol::sacn, sacn(16, 120, 1, {1}), kConsoleB, 5568, kT0 + 30ms);
+    EXPECT_FALSE(holds("source 9"));  // priority 50, silent longest of the two
+    EXPECT_TRUE(holds("source 3"));
+    EXPECT_TRUE(holds("source 16"));
+    receiver.receive(Protocol::sacn, sacn(17, 100, 1, {1}), kConsoleB, 5568, kT0 + 31ms);
+    EXPECT_FALSE(holds("source 3"));
+    receiver.receive(Protocol::sacn, sacn(18, 100, 1, {1}), kConsoleB, 5568, kT0 + 32ms);
+    EXPECT_FALSE(holds("source 0"));  // all at 100 or more now: the one at 100 silent longest
+    EXPECT_TRUE(holds("source 1"));
+    EXPECT_EQ(receiver.stats().sources_evicted, 3u);
+    EXPECT_EQ(receiver.stats().sources_refused, 0u);
+    EXPECT_EQ(names().size(), kMaxSourcesPerUniverse);
+}
+
+TEST(Sacn, ALowerPriorityNeverTakesASlotFromAHigherOne) {
+    DmxReceiver receiver({.sacn = {7}}, {127, 0, 0, 1});
+    for (std::uint8_t i = 0; i < kMaxSourcesPerUniverse; ++i)
+        receiver.receive(Protocol::sacn, sacn(i, 1, 1, {1}), kConsoleA, 5568, kT0 + i * 1ms);
+    receiver.receive(Protocol::sacn, sacn(50, 0, 1, {99}), kConsoleB, 5568, kT0 + 1s);
+    EXPECT_EQ(receiver.stats().sources_refused, 1u);  // priority 0 against a table at priority 1
+    EXPECT_EQ(receiver.stats().sources_evicted, 0u);
+    EXPECT_EQ(receiver.universes()[6].slots[0], 1);
+    EXPECT_EQ(receiver.sources()[0].name, "source 0");
+    // Past their timeout, silent sources make room first, whatever their priority.
+    receiver.receive(Protocol::sacn, sacn(50, 0, 2, {99}), kConsoleB, 5568, kT0 + 1ms + kSacnSourceTimeout);
+    EXPECT_EQ(receiver.stats().timed_out, 2u);  // sources 0 and 1
+    EXPECT_EQ(receiver.stats().sources_evicted, 0u);
+    EXPECT_EQ(receiver.universes()[6].slots[0], 1);  // the rest, still at 1, win the merge
 }
 
 TEST(SourceMerge, PureFunctionOfFramesAndTime) {
