@@ -64,17 +64,17 @@ encoded=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries strea
 echo "slurm_farm_test: $count frames from 4 tasks equal the unsharded run's; replay.mp4 holds them all"
 
 # A task that lost frames (its node died) and is requeued renders those and no other: a frame
-# it rewrote would be a new file (the writes are atomic renames), so every inode but theirs stays.
+# it rewrote would be a new file (the writes are renames of a new file into place), so every other
+# frame keeps its inode. (The lost frames' new inodes may reuse the old numbers: not compared.)
 # Two frames in the middle of the second quarter: task 1's, however the chunks round.
 k=$((count * 3 / 8))
 lost=("$work/frames/frame-$(printf %05d "$k").png" "$work/frames/frame-$(printf %05d $((k + 1))).png")
-stat -c '%n %i' "$work"/frames/*.png | sort >"$work/inodes-before"
+kept_inodes() { stat -c '%n %i' "$work"/frames/*.png | grep -v -F -e "${lost[0]}" -e "${lost[1]}"; }
+kept_inodes >"$work/inodes-before"
 rm "${lost[@]}"
 scontrol requeue "${array}_1"
 slurm_wait_for 120 slurm_no_jobs || fail "the requeued task did not end"
 [[ -e ${lost[0]} && -e ${lost[1]} ]] || fail "the requeued task did not render its missing frames"
 frames_equal
-stat -c '%n %i' "$work"/frames/*.png | sort >"$work/inodes-after"
-changed=$(comm -13 "$work/inodes-before" "$work/inodes-after" | cut -d' ' -f1)
-[[ $changed == "$(printf '%s\n' "${lost[@]}")" ]] || fail "the requeued task rewrote more than its missing frames: $changed"
+kept_inodes | diff "$work/inodes-before" - >&2 || fail "the requeued task rewrote frames it had not lost"
 echo "slurm_farm_test: the requeued task rendered its 2 missing frames and no other"
