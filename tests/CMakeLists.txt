@@ -140,6 +140,11 @@ gtest_discover_tests(ola_tests TEST_PREFIX "ola." ${threaded_discovery} PROPERTI
 find_package(benchmark REQUIRED)
 add_executable(playback_bench bench/playback_bench.cpp)
 target_link_libraries(playback_bench PRIVATE previs::core benchmark::benchmark_main)
+# Opening an MVR of 1,000 to 40,000 fixtures (build/tests/mvr_open_bench).
+add_executable(mvr_open_bench bench/mvr_open_bench.cpp)
+target_link_libraries(mvr_open_bench PRIVATE previs::io benchmark::benchmark_main)
+target_compile_definitions(mvr_open_bench PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(mvr_open_bench PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
 # The .qxf importer over QLC+'s whole library (build/tests/qxf_coverage [FOLDER]).
 add_executable(qxf_coverage bench/qxf_coverage.cpp)
 target_link_libraries(qxf_coverage PRIVATE previs::io)

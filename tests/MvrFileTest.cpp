@@ -473,4 +473,70 @@ TEST_F(MvrFileTest, ImportRenumbersClashesAndRefusesAClashingPatchWhole) {
     EXPECT_EQ(again.type_refs, before.type_refs);
 }
 
+
+// Fixtures without an address take the first free slots in file order once every given address
+// is taken, from universe 1 on, whatever their footprints: imported into the demo show (universe 1
+// holds slots 1..140 and 201..208, universe 2 1..156, 201..212 and 301..303), a pendant (1 slot)
+// given 1.180 and one given 1.400, Robe Vivas of 32 slots (mode 1) and 26 (mode 2) and pendants
+// unpatched between them, the last Viva spilling over into universe 2 while the pendant after it
+// still finds a slot in universe 1. (The values previs gave before the free-slot map.)
+TEST_F(MvrFileTest, UnaddressedFixturesTakeTheFirstFreeSlotsInFileOrder) {
+    auto show = io::load_show(demo_show, gobo_dir);
+    ASSERT_TRUE(show) << error_of(show);
+    const auto gdtf = io::ZipArchive::open(shared_mvr, "MVR file")->read(pendant, 1 << 20);
+    ASSERT_TRUE(gdtf) << error_of(gdtf);
+    const std::string viva_file = "Robe@Robin_Viva_CMY@libMVRgdtf-BugInChannelSetDmxJumps.gdtf";
+    const std::string viva = test::read_text(source_dir / "tests/data/exchange" / viva_file);
+    const std::string mode1 = "Mode 1 - Standard 16 bit", mode2 = "Mode 2 - Reduced 8 bit";
+    struct Placed {
+        std::string spec, mode, address;
+    };
+    const std::string p = "Custom@Light Instr Light Source Pendant 44deg";
+    const std::vector<Placed> placed = {{viva_file, mode1, "0"}, {p, "DMX Mode", "1.180"}, {viva_file, mode2, "0"},
+                                        {p, "DMX Mode", "0"},    {viva_file, mode1, "0"},  {p, "DMX Mode", "1.400"},
+                                        {viva_file, mode2, "0"}, {p, "DMX Mode", "0"},     {viva_file, mode1, "0"},
+                                        {viva_file, mode1, "0"}, {viva_file, mode1, "0"},  {viva_file, mode1, "0"},
+                                        {viva_file, mode1, "0"}, {viva_file, mode1, "0"},  {viva_file, mode1, "0"},
+                                        {p, "DMX Mode", "0"}};
+    std::string children;
+    for (std::size_t i = 0; i < placed.size(); ++i)
+        children += "<Fixture name=\"F" + std::to_string(i) + "\" uuid=\"" + std::to_string(i) +
+                    "\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{0,0,5000}</Matrix><GDTFSpec>" + placed[i].spec +
+                    "</GDTFSpec><GDTFMode>" + placed[i].mode + "</GDTFMode><Addresses><Address break=\"0\">" +
+                    placed[i].address + "</Address></Addresses><FixtureID>" + std::to_string(900 + i) +
+                    "</FixtureID></Fixture>";
+    const fs::path file =
+        archive("mixed.mvr",
+                {{"GeneralSceneDescription.xml",
+                  "<GeneralSceneDescription verMajor=\"1\" verMinor=\"6\"><Scene><Layers><Layer name=\"L\" uuid=\"L\">"
+                  "<ChildList>" +
+                      children + "</ChildList></Layer></Layers></Scene></GeneralSceneDescription>"},
+                 {pendant, *gdtf},
+                 {viva_file, viva}});
+    const std::size_t first = show->rig.fixtures.size();
+    const auto imported = io::import_mvr(*show, file, dir_, gobo_dir);
+    ASSERT_TRUE(imported) << error_of(imported);
+    ASSERT_EQ(show->rig.fixtures.size(), first + placed.size());
+    std::vector<std::pair<int, int>> patch;
+    for (std::size_t i = first; i < show->rig.fixtures.size(); ++i)
+        patch.emplace_back(show->rig.fixtures[i].universe, show->rig.fixtures[i].address);
+    // 141..172, then 173..179 is too short for 26 slots, and 181..200 too; the pendants fill 173..175.
+    EXPECT_EQ(patch, (std::vector<std::pair<int, int>>{{1, 141},
+                                                       {1, 180},
+                                                       {1, 209},
+                                                       {1, 173},
+                                                       {1, 235},
+                                                       {1, 400},
+                                                       {1, 267},
+                                                       {1, 174},
+                                                       {1, 293},
+                                                       {1, 325},
+                                                       {1, 357},
+                                                       {1, 401},
+                                                       {1, 433},
+                                                       {1, 465},
+                                                       {2, 157},
+                                                       {1, 175}}));
+}
+
 }  // namespace
