@@ -309,6 +309,26 @@ TEST_F(CliTest, PlainSpotsAreRefused) {
                          "rig.fixtures (see docs/show-format.md, \"From spots to fixtures\")\n");
 }
 
+// The demo's 27 fixtures and 16,358 dark LED PARs: one light past the limit (docs/show-format.md,
+// "Limits"), refused with one line before anything is drawn.
+TEST_F(CliTest, MoreLightsThanTheLimitAreRefused) {
+    const fs::path show = demo_copy("show.json", [](nlohmann::json& s) {
+        s["rig"]["fixture_types"]["par"] = "led_par";
+        for (int i = 0; i < 16358; ++i)
+            s["rig"]["fixtures"].push_back({{"number", 1000 + i},
+                                            {"name", "PAR " + std::to_string(i + 1)},
+                                            {"type", "par"},
+                                            {"universe", 10 + i / 128},
+                                            {"address", 1 + 4 * (i % 128)},
+                                            {"position", {0, 0, 20}}});
+    });
+    const fs::path out = dir() / "out.png";
+    const Outcome r = run(render_args(show, out));
+    expect_one_line_failure(r, out);
+    EXPECT_EQ(r.err,
+              "previs: " + show.string() + ": rig.fixtures: 16385 lights, more than the 16384 a show may have\n");
+}
+
 TEST_F(CliTest, UnknownCameraListsTheCameras) {
     const fs::path out = dir() / "out.png";
     const Outcome r = run(render_args(demo_show, out, "--camera balcony"));

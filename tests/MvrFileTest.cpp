@@ -294,6 +294,34 @@ TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
               where + fixture + "/GDTFMode: unknown DMX mode \"Mode 9\" (" + (dir_ / "scene.mvr").string() + "/" +
                   pendant + " has \"DMX Mode\")");
 
+    // Unnamed elements are named by their place among their kind (each path built as the list is
+    // read, not by counting back over the siblings again): the second group's second fixture.
+    std::string unnamed = pendant_layer(identity, "1");
+    const std::string named = "<Fixture name=\"P\"";
+    unnamed.replace(unnamed.find(named), named.size(), "<GroupObject/><GroupObject><ChildList><Fixture");
+    unnamed.replace(unnamed.find("</ChildList></Layer>"), 20, "</ChildList></GroupObject></ChildList></Layer>");
+    unnamed.replace(unnamed.find("DMX Mode"), 8, "Mode 9");
+    const std::string good = "<Fixture uuid=\"9\"><GDTFSpec>" + pendant.substr(0, pendant.size() - 5) +
+                             "</GDTFSpec><GDTFMode>DMX Mode</GDTFMode></Fixture>";
+    unnamed.insert(unnamed.find("<Fixture uuid=\"2\""), good);
+    EXPECT_EQ(error_of(io::load_show(scene(unnamed), gobo_dir)),
+              where +
+                  "GeneralSceneDescription/Scene/Layers/Layer[name=L]/ChildList/GroupObject[2]/ChildList/Fixture[2]"
+                  "/GDTFMode: unknown DMX mode \"Mode 9\" (" +
+                  (dir_ / "scene.mvr").string() + "/" + pendant + " has \"DMX Mode\")");
+    const fs::path obj =
+        archive("scene.mvr",
+                {{"GeneralSceneDescription.xml",
+                  "<GeneralSceneDescription><Scene><Layers><Layer name=\"L\"><ChildList><SceneObject/>"
+                  "<SceneObject><Geometries><Geometry3D fileName=\"a.obj\"/><Geometry3D fileName=\"b.obj\"/>"
+                  "</Geometries></SceneObject></ChildList></Layer></Layers></Scene></GeneralSceneDescription>"},
+                 {"a.obj", "o a"},
+                 {"b.obj", "o b"}});
+    EXPECT_EQ(error_of(io::load_show(obj, gobo_dir)),
+              where +
+                  "GeneralSceneDescription/Scene/Layers/Layer[name=L]/ChildList/SceneObject[2]/Geometries/"
+                  "Geometry3D[1]: fileName: \"a.obj\" is neither 3DS nor glTF");
+
     const std::string object =
         "<Layer name=\"L\" uuid=\"1\"><ChildList><SceneObject name=\"S\" uuid=\"3\"><Geometries>"
         "<Geometry3D fileName=\"gone.glb\"/></Geometries></SceneObject></ChildList></Layer>";
@@ -537,6 +565,31 @@ TEST_F(MvrFileTest, UnaddressedFixturesTakeTheFirstFreeSlotsInFileOrder) {
                                                        {1, 465},
                                                        {2, 157},
                                                        {1, 175}}));
+}
+
+
+// The light limit (docs/show-format.md, "Limits"), counted before a GDTF is read: a scene of 16,358
+// pendants opens alone (unpatched: from 1.1 on), but imported into the demo's 27 fixtures they would
+// make 16,385 lights, and the import is refused whole.
+TEST_F(MvrFileTest, MoreLightsThanTheLimitAreRefused) {
+    std::string children;
+    for (int i = 0; i < 16358; ++i)
+        children += "<Fixture name=\"P\" uuid=\"" + std::to_string(i) + "\"><GDTFSpec>" +
+                    pendant.substr(0, pendant.size() - 5) + "</GDTFSpec><GDTFMode>DMX Mode</GDTFMode></Fixture>";
+    const fs::path file = scene("<Layer name=\"L\" uuid=\"L\"><ChildList>" + children + "</ChildList></Layer>");
+    const auto alone = io::load_show(file, gobo_dir);
+    ASSERT_TRUE(alone) << error_of(alone);
+    ASSERT_EQ(alone->rig.fixtures.size(), 16358u);
+    EXPECT_EQ(alone->rig.fixtures.back().universe, 32);
+    EXPECT_EQ(alone->rig.fixtures.back().address, 486);
+
+    auto show = io::load_show(demo_show, gobo_dir);
+    ASSERT_TRUE(show) << error_of(show);
+    ASSERT_EQ(show->rig.fixtures.size(), 27u);
+    const Show before = *show;
+    EXPECT_EQ(error_of(io::import_mvr(*show, file, dir_, gobo_dir)),
+              file.string() + ": GeneralSceneDescription.xml: 16385 lights, more than the 16384 a show may have");
+    EXPECT_EQ(show->rig, before.rig);
 }
 
 }  // namespace

@@ -105,6 +105,22 @@ TEST(Patch, OverlapNamesTheOverlappingSlots) {
     EXPECT_EQ(error_of(rig), "fixtures 4 \"B\" and 9 \"C\" overlap in universe 3 at slots 24..28");
 }
 
+// The fixture a clash names is the earliest in the rig among those it overlaps, not the one at the
+// lowest slot: 5..20 meets A (rig first, slots 17..32) and B (slots 1..16).
+TEST(Patch, AnOverlapNamesTheEarliestFixtureInRigOrder) {
+    Rig rig = make_rig();
+    rig.fixtures.push_back(fixture(1, "A", "Basic", 1, 17));
+    rig.fixtures.push_back(fixture(2, "B", "Basic", 1, 1));
+    rig.fixtures.push_back(fixture(3, "C", "Basic", 1, 5));
+    EXPECT_EQ(error_of(rig), "fixtures 1 \"A\" and 3 \"C\" overlap in universe 1 at slots 17..20");
+    rig.fixtures[0].address = 33;  // now only B is met, reaching in from below
+    EXPECT_EQ(error_of(rig), "fixtures 2 \"B\" and 3 \"C\" overlap in universe 1 at slots 5..16");
+    rig.fixtures[2].address = 49;  // 49..64, after A's 33..48
+    EXPECT_EQ(error_of(rig), "(valid)");
+    rig.fixtures.push_back(fixture(4, "D", "RGBW", 1, 48, 1));  // A's last slot
+    EXPECT_EQ(error_of(rig), "fixtures 1 \"A\" and 4 \"D\" overlap in universe 1 at slots 48..48");
+}
+
 TEST(Patch, ReportsTheFirstProblemInRigOrder) {
     Rig rig = make_rig();
     rig.fixtures.push_back(fixture(1, "A", "Basic", 1, 1));

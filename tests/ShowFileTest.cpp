@@ -1459,6 +1459,24 @@ TEST_F(RigTest, DuplicateFixtureName) {
               show_file() + ": rig.fixtures[1].name: name \"S\" is already used by rig.fixtures[0]");
 }
 
+// The light limit (docs/show-format.md, "Limits"): 16,384 fixtures load, one more is refused
+// before any is read, with one line.
+TEST_F(RigTest, MoreLightsThanTheLimitAreRefused) {
+    const auto fixtures = [](int count) {
+        std::string list;
+        for (int i = 0; i < count; ++i)
+            list += std::string(i ? "," : "") + "{\"number\": " + std::to_string(i + 1) + ", \"name\": \"S" +
+                    std::to_string(i + 1) + "\", \"type\": \"spot\", \"universe\": " + std::to_string(1 + i / 16) +
+                    ", \"address\": " + std::to_string(1 + 32 * (i % 16)) + "}";
+        return list;
+    };
+    const auto show = load(write_fixtures(fixtures(16384)));
+    ASSERT_TRUE(show) << show.error().message;
+    EXPECT_EQ(show->rig.fixtures.size(), 16384u);
+    EXPECT_EQ(load_error(write_fixtures(fixtures(16385))),
+              show_file() + ": rig.fixtures: 16385 lights, more than the 16384 a show may have");
+}
+
 TEST_F(RigTest, PatchOverlap) {
     // Extended is 32 slots: 1..32 and 20..51 share 20..32.
     EXPECT_EQ(load_error(write_fixtures(R"({"number": 101, "name": "S1", "type": "spot", "address": 1},

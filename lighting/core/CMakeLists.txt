@@ -15,8 +15,10 @@ add_library(previs_core
   src/fixture_numbers.cpp
   src/fixture_spot.cpp
   src/fixture_type.cpp
+  src/free_slots.cpp
   src/frame_step.cpp
   src/image.cpp
+  src/light_count.cpp
   src/mesh.cpp
   src/network_source.cpp
   src/projector.cpp

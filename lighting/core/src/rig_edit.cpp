@@ -1,14 +1,16 @@
 #include "previs/core/rig_edit.hpp"
 
 #include <algorithm>
-#include <bitset>
 #include <cassert>
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <unordered_map>
 
 #include "previs/core/dmx.hpp"
 #include "previs/core/fixture_spot.hpp"
+#include "previs/core/free_slots.hpp"
+#include "previs/core/light_count.hpp"
 #include "previs/core/transform.hpp"
 
 namespace previs {
@@ -56,32 +58,6 @@ Result<RigEdit> checked(const Rig& rig, RigEdit edit) {
     return edit;
 }
 
-// The slots taken in each universe, to find the gaps new fixtures fit in.
-class Occupancy {
-public:
-    explicit Occupancy(const Rig& rig) {
-        for (const Fixture& f : rig.fixtures) take(f.universe, f.address, footprint_of(rig, f));
-    }
-    void take(int universe, int address, int footprint) {
-        auto& slots = used_[universe];
-        for (int a = std::max(address, 1); a < address + footprint && a <= kSlotsPerUniverse; ++a)
-            slots.set(std::size_t(a - 1));
-    }
-    // The first address in `universe` from which `footprint` slots are free, if any.
-    std::optional<int> first_gap(int universe, int footprint) const {
-        const auto it = used_.find(universe);
-        int run = 0;
-        for (int a = 1; a <= kSlotsPerUniverse; ++a) {
-            run = it != used_.end() && it->second.test(std::size_t(a - 1)) ? 0 : run + 1;
-            if (run >= footprint) return a - footprint + 1;
-        }
-        return std::nullopt;
-    }
-
-private:
-    std::map<int, std::bitset<kSlotsPerUniverse>> used_;
-};
-
 // The highest n of the fixtures named "<prefix> <n>", 0 if none.
 int highest_numbered_name(const Rig& rig, const std::string& prefix) {
     int highest = 0;
@@ -106,7 +82,9 @@ glm::vec3 along(const glm::vec3& from, const glm::vec3& to, std::size_t k, std::
 }  // namespace
 
 Result<void> validate_rig(const Rig& rig) {
+    if (auto lights = check_light_count(light_count(rig)); !lights) return lights;
     if (auto patch = validate_patch(rig); !patch) return patch;
+    std::unordered_map<std::string, int> by_name;  // name -> the number of the first fixture that has it
     for (std::size_t i = 0; i < rig.fixtures.size(); ++i) {
         const Fixture& f = rig.fixtures[i];
         const std::string me = "fixture " + label(f) + ": ";
@@ -116,9 +94,8 @@ Result<void> validate_rig(const Rig& rig) {
         if (f.universe > kMaxUniverse)
             return fail(me + "universe " + std::to_string(f.universe) + " is above " + std::to_string(kMaxUniverse));
         if (f.name.empty()) return fail(me + "the name is empty");
-        for (std::size_t j = 0; j < i; ++j)
-            if (rig.fixtures[j].name == f.name)
-                return fail(me + "duplicate name, also used by fixture " + std::to_string(rig.fixtures[j].number));
+        if (const auto [first, added] = by_name.try_emplace(f.name, f.number); !added)
+            return fail(me + "duplicate name, also used by fixture " + std::to_string(first->second));
         if (!within(f.position, kMaxCoordinate))
             return fail(me + "position " + vec_text(f.position) + " is outside -1000..1000 m");
         if (!within(f.mounting_deg, kMaxAngle))
@@ -151,7 +128,7 @@ Result<RigEdit> plan_add(const Rig& rig, const AddFixtures& add) {
     const int first_name = highest_numbered_name(rig, prefix) + 1;
 
     RigEdit edit = unchanged(rig);
-    Occupancy occupancy(rig);
+    FreeSlots occupancy(rig);
     int universe = add.universe;
     int address = add.first_address.value_or(1);
     const auto n = std::size_t(add.count);

@@ -1,7 +1,6 @@
 #include "previs/io/mvr_file.hpp"
 
 #include <algorithm>
-#include <bitset>
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <set>
@@ -10,8 +9,9 @@
 #include "input.hpp"
 #include "mvr_scene.hpp"
 #include "previs/core/aim.hpp"
-#include "previs/core/dmx.hpp"
 #include "previs/core/fixture_spot.hpp"
+#include "previs/core/free_slots.hpp"
+#include "previs/core/light_count.hpp"
 #include "previs/core/rig_edit.hpp"
 #include "previs/core/transform.hpp"
 #include "previs/io/gdtf_file.hpp"
@@ -153,24 +153,6 @@ std::string mode_list(const FixtureType& type) {
     return out.empty() ? "none" : out;
 }
 
-// The first address, from universe 1 on, where `footprint` slots are free (universe 0: none yet).
-std::pair<int, int> first_gap(const Rig& rig, int footprint) {
-    std::map<int, std::bitset<kSlotsPerUniverse>> used;
-    for (const Fixture& f : rig.fixtures)
-        if (const DmxMode* m = rig.types[f.type].find_mode(f.mode))
-            for (int a = f.address; a < f.address + m->footprint && a <= kSlotsPerUniverse; ++a)
-                used[f.universe].set(std::size_t(a - 1));
-    for (int universe = 1; universe <= kMaxUniverse; ++universe) {
-        const auto taken = used.find(universe);
-        int run = 0;
-        for (int a = 1; a <= kSlotsPerUniverse; ++a) {
-            run = taken != used.end() && taken->second.test(std::size_t(a - 1)) ? 0 : run + 1;
-            if (run >= footprint) return {universe, a - footprint + 1};
-        }
-    }
-    return {kMaxUniverse + 1, 1};  // no room: validate_rig refuses it
-}
-
 int highest_number(const Rig& rig) {
     int highest = 0;
     for (const Fixture& f : rig.fixtures) highest = std::max(highest, f.number);
@@ -180,6 +162,9 @@ int highest_number(const Rig& rig) {
 // The scene's fixtures added to `show` (a copy the caller keeps only if this succeeds).
 Result<void> add_fixtures(Show& show, const OpenedMvr& mvr, const std::string& archive_ref,
                           const std::filesystem::path& gobo_dir, std::vector<std::string>& notes) {
+    // Each fixture makes at least one light: too many are refused before a GDTF is read.
+    if (auto lights = check_light_count(light_count(show.rig) + mvr.scene.fixtures.size()); !lights)
+        return fail(mvr.xml_label + ": " + lights.error().message);
     const std::size_t first = show.rig.fixtures.size();
     std::set<int> numbers;
     for (const Fixture& f : show.rig.fixtures) numbers.insert(f.number);
@@ -189,9 +174,15 @@ Result<void> add_fixtures(Show& show, const OpenedMvr& mvr, const std::string& a
     for (const MvrFixture& m : mvr.scene.fixtures) ++name_count[m.name];
 
     std::vector<std::size_t> unpatched, unnumbered;
-    std::vector<bool> named_alike;  // by new fixture: its name says what it is, not which
+    std::vector<bool> named_alike;                    // by new fixture: its name says what it is, not which
+    std::map<std::string, std::size_t> type_by_gdtf;  // each GDTF entry looked up once
     for (const MvrFixture& m : mvr.scene.fixtures) {
-        PREVIS_TRY(t, type_of(show, mvr, m.gdtf, archive_ref + "/" + m.gdtf, gobo_dir));
+        auto known = type_by_gdtf.find(m.gdtf);
+        if (known == type_by_gdtf.end()) {
+            PREVIS_TRY(t, type_of(show, mvr, m.gdtf, archive_ref + "/" + m.gdtf, gobo_dir));
+            known = type_by_gdtf.emplace(m.gdtf, t).first;
+        }
+        const std::size_t t = known->second;
         const FixtureType& type = show.rig.types[t];
         Fixture f;
         f.type = t;
@@ -229,11 +220,15 @@ Result<void> add_fixtures(Show& show, const OpenedMvr& mvr, const std::string& a
             f.name = base + " " + std::to_string(f.number) + "-" + std::to_string(n);
         names.insert(f.name);
     }
+    // Each at the first free slots from universe 1 on, in file order: one pass over a map of the
+    // free slots (linear in the fixtures, where a search of the whole rig for each was quadratic).
+    FreeSlots free(show.rig);
     for (const std::size_t i : unpatched) {
         Fixture& f = show.rig.fixtures[i];
         // A mode of no slots (a GDTF's virtual channels only) still takes an address.
         const int footprint = std::max(show.rig.types[f.type].find_mode(f.mode)->footprint, 1);
-        const auto [universe, address] = first_gap(show.rig, footprint);
+        // No room up to kMaxUniverse: one past it, which validate_rig refuses.
+        const auto [universe, address] = free.take_first_fit(footprint).value_or(std::pair{kMaxUniverse + 1, 1});
         f.universe = universe;
         f.address = address;
     }

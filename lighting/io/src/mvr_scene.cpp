@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <string_view>
 
 #include "input.hpp"
 #include "previs/core/dmx.hpp"
@@ -151,7 +152,8 @@ public:
         if (!layers) return xml_.fail(scene, "missing element Layers");
         for (pugi::xml_node layer : layers.children("Layer")) {
             PREVIS_TRY(matrix, read_matrix(xml_, layer));
-            PREVIS_CHECK(read_children(layer.child("ChildList"), matrix));
+            const pugi::xml_node list = layer.child("ChildList");
+            if (list) PREVIS_CHECK(read_children(list, matrix, element_path(list)));
         }
         resolve_focus();
         note_losses();
@@ -159,14 +161,18 @@ public:
     }
 
 private:
-    Result<void> read_children(const pugi::xml_node& list, const glm::dmat4& parent) {
+    // The elements of `list` (whose element_path is list_path), their paths built as they come:
+    // a list may hold 100,000 fixtures, and counting each one's position again would be quadratic.
+    Result<void> read_children(const pugi::xml_node& list, const glm::dmat4& parent, const std::string& list_path) {
+        std::map<std::string_view, int> seen;  // by element name: how many so far
         for (pugi::xml_node child : list.children()) {
             if (child.type() != pugi::node_element) continue;
             const std::string_view kind = child.name();
+            const std::string path = list_path + "/" + element_step(child, ++seen[kind]);
             PREVIS_TRY(own, read_matrix(xml_, child));
             const glm::dmat4 world = parent * own;
             if (kind == "Fixture") {
-                PREVIS_CHECK(read_fixture(child, world));
+                PREVIS_CHECK(read_fixture(child, world, path));
             } else if (kind == "FocusPoint") {
                 // A marker for the designer, not a part of the venue: its geometry is not drawn.
                 const glm::dvec3 at(world[3]);
@@ -175,12 +181,13 @@ private:
                 scene_.focus_points_mm.push_back(at);
             } else if (kind == "SceneObject" || kind == "Truss" || kind == "Support" || kind == "VideoScreen" ||
                        kind == "Projector") {
-                PREVIS_CHECK(read_object(child, world));
+                PREVIS_CHECK(read_object(child, world, path));
             } else if (kind != "GroupObject") {
                 ++unknown_[std::string(kind)];
                 continue;
             }
-            PREVIS_CHECK(read_children(child.child("ChildList"), world));
+            if (const pugi::xml_node children = child.child("ChildList"))
+                PREVIS_CHECK(read_children(children, world, path + "/" + element_step(children)));
         }
         return {};
     }
@@ -192,9 +199,16 @@ private:
         return {};
     }
 
-    Result<void> read_object(const pugi::xml_node& node, const glm::dmat4& world) {
+    Result<void> read_object(const pugi::xml_node& node, const glm::dmat4& world, const std::string& path) {
         MvrObject object{.name = attribute(node, "Name", "name")};
-        for (pugi::xml_node g : node.child("Geometries").children()) PREVIS_CHECK(read_geometry(g, world, 0, object));
+        const pugi::xml_node geometries = node.child("Geometries");
+        std::map<std::string_view, int> seen;
+        for (pugi::xml_node g : geometries.children()) {
+            if (g.type() != pugi::node_element) continue;
+            const std::string where =
+                path + "/" + element_step(geometries) + "/" + element_step(g, ++seen[std::string_view(g.name())]);
+            PREVIS_CHECK(read_geometry(g, world, 0, object, where));
+        }
         if (object.geometries.empty()) {
             if (!child_text(node, "GDTFSpec").empty()) ++gdtf_objects_;
             return {};
@@ -203,8 +217,10 @@ private:
         return {};
     }
 
-    // A Geometry3D (a file) or a Symbol (a Symdef's geometry, instanced) into `object`.
-    Result<void> read_geometry(const pugi::xml_node& node, const glm::dmat4& parent, int depth, MvrObject& object) {
+    // A Geometry3D (a file) or a Symbol (a Symdef's geometry, instanced) into `object`; `where` is
+    // the node's element_path where the caller knows it.
+    Result<void> read_geometry(const pugi::xml_node& node, const glm::dmat4& parent, int depth, MvrObject& object,
+                               std::optional<std::string> where = std::nullopt) {
         const std::string_view kind = node.name();
         if (kind != "Geometry3D" && kind != "Symbol") return {};
         PREVIS_TRY(own, read_matrix(xml_, node));
@@ -216,7 +232,7 @@ private:
             auto stored = archive_.find(name);
             if (!stored && std::filesystem::path(name).extension().empty()) stored = archive_.find(name + ".3ds");
             if (!stored) return xml_.fail(node, "fileName: no file \"" + excerpt(name, 80) + "\" in the archive");
-            object.geometries.push_back({*stored, world, element_path(node)});
+            object.geometries.push_back({*stored, world, where ? std::move(*where) : element_path(node)});
             return {};
         }
         if (depth >= kMaxSymbolDepth)
@@ -232,8 +248,8 @@ private:
         return {};
     }
 
-    Result<void> read_fixture(const pugi::xml_node& node, const glm::dmat4& world) {
-        MvrFixture f{.name = attribute(node, "Name", "name"), .where = element_path(node)};
+    Result<void> read_fixture(const pugi::xml_node& node, const glm::dmat4& world, const std::string& where) {
+        MvrFixture f{.name = attribute(node, "Name", "name"), .where = where};
         const std::string spec = child_text(node, "GDTFSpec");
         if (spec.empty()) {
             ++without_gdtf_;

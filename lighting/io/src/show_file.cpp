@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "json_reader.hpp"
@@ -15,6 +16,7 @@
 #include "previs/core/aim.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/fixture_spot.hpp"
+#include "previs/core/light_count.hpp"
 #include "previs/core/rig_edit.hpp"
 #include "previs/io/fixture_library.hpp"
 #include "previs/io/fixture_type_file.hpp"
@@ -337,13 +339,17 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
 
     const JsonNode fixtures = node.child("fixtures");
     PREVIS_CHECK(fixtures.expect_array());
+    // Each fixture makes at least one light: too many are refused before one is read.
+    if (auto lights = check_light_count(fixtures.value().size()); !lights)
+        return std::unexpected(fixtures.error(lights.error().message));
+    std::unordered_map<std::string, std::size_t> by_name;  // name -> the first entry that has it
     for (std::size_t i = 0; i < fixtures.value().size(); ++i) {
         const JsonNode entry = fixtures.element(i);
         PREVIS_TRY(fixture, read_fixture(entry, types, rig));
-        for (std::size_t j = 0; j < rig.fixtures.size(); ++j)
-            if (rig.fixtures[j].name == fixture.name)
-                return std::unexpected(entry.child("name").error(
-                    "name " + in_quotes(fixture.name) + " is already used by rig.fixtures[" + std::to_string(j) + "]"));
+        if (const auto [first, added] = by_name.try_emplace(fixture.name, i); !added)
+            return std::unexpected(entry.child("name").error("name " + in_quotes(fixture.name) +
+                                                             " is already used by rig.fixtures[" +
+                                                             std::to_string(first->second) + "]"));
         rig.fixtures.push_back(std::move(fixture));
     }
     if (auto patch = validate_patch(rig); !patch) return std::unexpected(fixtures.error(patch.error().message));

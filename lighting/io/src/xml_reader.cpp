@@ -50,21 +50,26 @@ Result<XmlFile> parse_xml(std::string_view text, std::string label) {
     return XmlFile{std::move(label), std::move(document)};
 }
 
+std::string element_step(const pugi::xml_node& n, std::optional<int> position) {
+    std::string step = n.name();
+    // GDTF and QLC+ name their elements with Name, MVR with name.
+    const char* key = n.attribute("Name") ? "Name" : "name";
+    if (const char* name = n.attribute(key).as_string(nullptr); name && *name) {
+        step += "[" + std::string(key) + "=" + excerpt(name, 60) + "]";
+    } else if (position ? *position > 1 || n.next_sibling(n.name())
+                        : n.previous_sibling(n.name()) || n.next_sibling(n.name())) {
+        if (!position) {
+            position = 1;
+            for (pugi::xml_node s = n.previous_sibling(n.name()); s; s = s.previous_sibling(n.name())) ++*position;
+        }
+        step += "[" + std::to_string(*position) + "]";
+    }
+    return step;
+}
+
 std::string element_path(const pugi::xml_node& node) {
     std::vector<std::string> steps;
-    for (pugi::xml_node n = node; n && n.type() == pugi::node_element; n = n.parent()) {
-        std::string step = n.name();
-        // GDTF and QLC+ name their elements with Name, MVR with name.
-        const char* key = n.attribute("Name") ? "Name" : "name";
-        if (const char* name = n.attribute(key).as_string(nullptr); name && *name) {
-            step += "[" + std::string(key) + "=" + excerpt(name, 60) + "]";
-        } else if (n.previous_sibling(n.name()) || n.next_sibling(n.name())) {
-            int position = 1;
-            for (pugi::xml_node s = n.previous_sibling(n.name()); s; s = s.previous_sibling(n.name())) ++position;
-            step += "[" + std::to_string(position) + "]";
-        }
-        steps.push_back(std::move(step));
-    }
+    for (pugi::xml_node n = node; n && n.type() == pugi::node_element; n = n.parent()) steps.push_back(element_step(n));
     std::string path;
     for (auto it = steps.rbegin(); it != steps.rend(); ++it) path += (path.empty() ? "" : "/") + *it;
     return path;

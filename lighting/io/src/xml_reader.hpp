@@ -50,5 +50,9 @@ Result<XmlFile> parse_xml(std::string_view text, std::string label);
 // where it has one: "GDTF/FixtureType/Wheels/Wheel[Name=Gobo1]/Slot[3]" (a step without a name but with
 // siblings of its kind gets its position, from 1).
 std::string element_path(const pugi::xml_node& node);
+// The node's own step of its element_path ("Fixture[name=P]", "Fixture[3]", "ChildList"); given
+// `position` (from 1, among the parent's children of its name) it is not counted again: a reader
+// walking a list of 100,000 elements builds their paths in linear time.
+std::string element_step(const pugi::xml_node& node, std::optional<int> position = std::nullopt);
 
 }  // namespace previs::io

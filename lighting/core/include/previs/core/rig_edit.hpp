@@ -37,9 +37,10 @@ inline constexpr float kMaxCoordinate = 1000.0f;  // metres, each axis
 inline constexpr float kMaxAngle = 720.0f;        // degrees, each mounting angle
 inline constexpr int kMaxAddCount = 1000;         // fixtures one add makes
 
-// validate_patch, then what a show file needs besides: numbers in 1..kMaxFixtureNumber,
-// universes up to kMaxUniverse, non-empty names unique in the rig, positions and mountings
-// within their limits. The first problem found, naming the fixture by number and name.
+// At most kMaxLights lights (light_count.hpp), validate_patch, then what a show file needs
+// besides: numbers in 1..kMaxFixtureNumber, universes up to kMaxUniverse, non-empty names unique in
+// the rig, positions and mountings within their limits. The first problem found, naming the
+// fixture by number and name. O(n log n) in the rig's fixtures.
 Result<void> validate_rig(const Rig& rig);
 
 // A type's name without its note: "Profile 1200 (modelled on ...)" -> "Profile 1200".
