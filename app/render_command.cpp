@@ -66,7 +66,9 @@ int run_render(const RenderOptions& options) {
     }
 
     gl::OffscreenTarget target(options.size);
-    headless->renderer.render(show, spots, show.venue.cameras[camera], settings, target.framebuffer());
+    if (auto drawn = headless->renderer.render(show, spots, show.venue.cameras[camera], settings, target.framebuffer());
+        !drawn)
+        return failure(drawn.error().message);
     // The haze view's values are luminances as the lit view's are: an EXR of it is exposed too.
     const bool exposed = *view == gl::ViewMode::lit || *view == gl::ViewMode::haze;
     if (auto saved = save_frame(options.out, target, headless->renderer, show, exposed); !saved)

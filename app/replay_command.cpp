@@ -119,9 +119,11 @@ public:
           target_(options.size),
           settings_{.size = options.size} {}
 
-    void operator()(const Frame& frame) {
+    Result<void> operator()(const Frame& frame) {
         settings_.atmosphere = drawn_atmosphere(frame.atmosphere, haze_);
-        headless_.renderer.render(show_, frame.spots, view_, settings_, target_.framebuffer());
+        auto drawn = headless_.renderer.render(show_, frame.spots, view_, settings_, target_.framebuffer());
+        if (!drawn) return std::unexpected(drawn.error());
+        return {};
     }
     const gl::OffscreenTarget& target() const { return target_; }
     HeadlessRenderer& headless() { return headless_; }
@@ -139,8 +141,10 @@ private:
 int render_moment(const ReplayOptions& options, const ReplayPlan& plan, const CueList& played, ReplayRender& render) {
     const Show& show = plan.opened.show;
     const double t = *options.at;
-    render(options.instant ? FrameStep::at(show, played, plan.timeline.events, t)
-                           : FrameStep::replayed(show, played, plan.timeline.events, t, options.fps));
+    if (auto drawn = render(options.instant ? FrameStep::at(show, played, plan.timeline.events, t)
+                                            : FrameStep::replayed(show, played, plan.timeline.events, t, options.fps));
+        !drawn)
+        return failure(drawn.error().message);
     if (auto saved = save_frame(options.out, render.target(), render.headless().renderer, show, true); !saved)
         return failure(saved.error().message);
     std::cout << options.out.string() << "\n";
@@ -163,7 +167,10 @@ Result<std::size_t> render_sequence(const ReplayOptions& options, const ReplayPl
         char what[48];
         std::snprintf(what, sizeof what, "t %.2f s", t);
         bar.show(std::size_t(k), what);
-        render(step.step(show, played, {.time_s = t, .instant = options.instant}));
+        if (auto drawn = render(step.step(show, played, {.time_s = t, .instant = options.instant})); !drawn) {
+            bar.clear();
+            return write_failed(drawn.error());
+        }
         if (auto queued = saver.submit(options.out / frame_name(k), render.target().read_display()); !queued) {
             bar.clear();
             return write_failed(queued.error());

@@ -92,7 +92,10 @@ int run_serve(const ServeOptions& options) {
         // The hazers follow the network as every fixture does.
         const gl::FrameSettings settings{.size = options.size, .atmosphere = frame.atmosphere};
         const Show& show = session.show();
-        headless->renderer.render(show, frame.spots, show.venue.cameras[0], settings, target.framebuffer());
+        if (auto drawn =
+                headless->renderer.render(show, frame.spots, show.venue.cameras[0], settings, target.framebuffer());
+            !drawn)
+            return failure(drawn.error().message);
         for (const control::Coil coil : in.coils) {
             if (coil == control::Coil::snapshot) save_snapshot(options.snapshots, target, *network, snapshots);
             else say_press(coil, session.cues().list(), frame.playback);

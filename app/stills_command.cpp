@@ -116,7 +116,9 @@ Result<ReviewCue> render_cue_stills(StillsRun& run, std::size_t i, ProgressBar& 
         if (run.stop.requested()) break;
         const Camera& camera = show.venue.cameras[c];
         bar.show(run.rendered, "cue " + number + " " + camera.name);
-        run.headless.renderer.render(show, still.spots, camera, settings, run.target.framebuffer());
+        if (auto drawn = run.headless.renderer.render(show, still.spots, camera, settings, run.target.framebuffer());
+            !drawn)
+            return std::unexpected(drawn.error());
         DisplayImage image = run.target.read_display();
         const std::string file = still_file(number, camera.name);
         const std::string camera_part = cameras.size() > 1 ? " " + camera.name : "";

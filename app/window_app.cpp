@@ -338,9 +338,11 @@ void draw_view(Window& w, const Frame& frame, glm::ivec2 size) {
                                      .debug_spot = std::size_t(w.panel.debug_spot),
                                      .exposure_ev100 = w.show_panel.exposure.automatic.exposure(),
                                      .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
-    w.renderer.render(show, frame.spots, w.orbit.camera(), settings, 0);
-    after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
-                std::min(ImGui::GetIO().DeltaTime, 0.1f));
+    if (auto drawn = w.renderer.render(show, frame.spots, w.orbit.camera(), settings, 0); !drawn)
+        w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
+    else
+        after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
+                    std::min(ImGui::GetIO().DeltaTime, 0.1f));
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 

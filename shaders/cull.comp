@@ -7,9 +7,11 @@
 // per tile, no shared memory or atomics: every loop has the same trip count in all invocations,
 // which suits SIMD CPUs (llvmpipe) as well as GPUs. The result is a bit mask per tile, read in
 // index order by scene.frag, so the spots are summed in the same order every frame: stills stay
-// deterministic. Each tile's record starts with a summary word (bit w set: word w is not empty), so
-// a pixel reads only the words that hold candidates. scene.frag then tests each candidate's cone
-// per pixel before projecting anything.
+// deterministic. Each tile's record starts with summary words (bit b of summary word s set: word
+// 32 s + b is not empty), one per 32 words, so a pixel reads only the words that hold candidates:
+// the record is ceil(words / 32) + words long. scene.frag then tests each candidate's cone per
+// pixel before projecting anything. Nothing here bounds the spot count: the buffers are sized to
+// the frame's spots (Renderer::render).
 //
 // With haze (u_air), a second mask per tile for the air: the spots whose cones the tile's view
 // rays can cross before the tile's farthest depth, wherever the surfaces they light are. Any
@@ -22,13 +24,12 @@
 #extension GL_GOOGLE_include_directive : require
 #include "cone.glsl"
 
-#define TILE 16       // pixels; must match kTile in lighting/render/src/renderer.cpp
-#define MAX_WORDS 32  // 1024 spots; must match kMaxSpots in lighting/render/renderer.hpp
+#define TILE 16  // pixels; must match kTile in lighting/render/src/renderer.cpp
 
-// Two vec4 per spot: apex and cos(half-angle), axis and sin(half-angle). A uniform block, as
-// every invocation reads the same spot at the same time. Filled by Renderer::render, which gives
-// a dark spot (it lights nothing) a cosine above 1: kDarkCone in renderer.cpp.
-layout(std140, binding = 0) uniform Cones { vec4 cones[2 * 1024]; };
+// Two vec4 per spot: apex and cos(half-angle), axis and sin(half-angle). Every invocation reads
+// the same spot at the same time. Filled by Renderer::render, which gives a dark spot (it lights
+// nothing) a cosine above 1: kDarkCone in renderer.cpp.
+layout(std430, binding = 2) readonly buffer Cones { vec4 cones[]; };
 
 layout(local_size_x = 8, local_size_y = 8) in;  // 8 x 8 tiles
 layout(binding = 0) uniform sampler2D u_depth;
@@ -37,10 +38,12 @@ layout(std430, binding = 3) writeonly buffer AirMasks { uint air_masks[]; };
 
 layout(location = 0) uniform mat4 u_inverse_view_projection;
 layout(location = 1) uniform int u_spot_count;
-layout(location = 2) uniform int u_words;  // ceil(spot count / 32); a record is 1 + u_words
+layout(location = 2) uniform int u_words;  // ceil(spot count / 32); a record is summary_words() + u_words
 layout(location = 3) uniform ivec2 u_tiles;
 layout(location = 4) uniform vec3 u_eye;
 layout(location = 5) uniform bool u_air;  // fill air_masks too
+
+int summary_words() { return (u_words + 31) / 32; }
 
 vec3 unproject(vec2 ndc_xy, float depth) {
     vec4 p = u_inverse_view_projection * vec4(ndc_xy, depth * 2.0 - 1.0, 1.0);
@@ -82,6 +85,7 @@ void air_mask(int record, vec2 lo, vec2 hi, float air_depth) {
         cos_alpha = min(cos_alpha, dot(normalize(to_corner), centre));
     }
     float r = t_far * sqrt(max(1.0 - cos_alpha * cos_alpha, 0.0)) * 1.01 + 1e-3;
+    int first_word = record + summary_words();
     uint summary = 0u;
     for (int w = 0; w < u_words; ++w) {
         uint bits = 0u;
@@ -94,10 +98,13 @@ void air_mask(int record, vec2 lo, vec2 hi, float air_depth) {
             vec2 in_cone = cone_interval(u_eye, centre, apex, axis_sin.xyz, apex_cos.w, 0.0, t_far);
             if (in_cone.x < in_cone.y) bits |= 1u << uint(b);
         }
-        air_masks[record + 1 + w] = bits;
-        if (bits != 0u) summary |= 1u << uint(w);
+        air_masks[first_word + w] = bits;
+        if (bits != 0u) summary |= 1u << uint(w & 31);
+        if ((w & 31) == 31 || w == u_words - 1) {
+            air_masks[record + w / 32] = summary;
+            summary = 0u;
+        }
     }
-    air_masks[record] = summary;
 }
 
 void main() {
@@ -116,12 +123,12 @@ void main() {
                 far_depth = max(far_depth, depth);
             }
         }
-    int record = (tile.y * u_tiles.x + tile.x) * (1 + u_words);
+    int record = (tile.y * u_tiles.x + tile.x) * (summary_words() + u_words);
     vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
     vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
     if (u_air) air_mask(record, lo, hi, air_depth);
     if (near_depth > far_depth) {  // the tile sees no geometry
-        masks[record] = 0u;
+        for (int s = 0; s < summary_words(); ++s) masks[record + s] = 0u;
         return;
     }
 
@@ -140,6 +147,7 @@ void main() {
     vec4 near_sphere = bounding_sphere(lo, hi, near_depth, near_end);
     vec4 far_sphere = bounding_sphere(lo, hi, far_start, far_depth);
 
+    int first_word = record + summary_words();
     uint summary = 0u;
     for (int w = 0; w < u_words; ++w) {
         uint bits = 0u;
@@ -151,8 +159,11 @@ void main() {
             if (reaches(apex_cos, axis_sin, near_sphere) || reaches(apex_cos, axis_sin, far_sphere))
                 bits |= 1u << uint(b);
         }
-        masks[record + 1 + w] = bits;
-        if (bits != 0u) summary |= 1u << uint(w);
+        masks[first_word + w] = bits;
+        if (bits != 0u) summary |= 1u << uint(w & 31);
+        if ((w & 31) == 31 || w == u_words - 1) {
+            masks[record + w / 32] = summary;
+            summary = 0u;
+        }
     }
-    masks[record] = summary;
 }

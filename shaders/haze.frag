@@ -101,7 +101,7 @@ vec3 in_scattered(int i, vec3 origin, vec3 dir, vec2 interval, float jitter) {
         float through_air = exp(-u_extinction * (t + sqrt(d2)));
         // The sample density is 1 / (h^2 + x^2): where the lens radius holds d2, that is not d2.
         float weight = phase * through_air * cone_falloff(s, l) * (h * h + x * x) / d2;
-        sum += pr.gobo * (weight * visibility(i, pr));
+        sum += pr.gobo * (weight * visibility(s, pr));
     }
     return s.color_cone_offset.rgb *
            (u_scattering * s.position_intensity.w * (a1 - a0) / h / float(n)) * sum;
@@ -131,21 +131,24 @@ void main() {
     float jitter = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
 
     ivec2 tile = chosen / 16;
-    int record = (tile.y * u_tiles_x + tile.x) * (1 + u_words);
+    int summary_words = (u_words + 31) / 32;  // as cull.comp lays a tile's record out
+    int record = (tile.y * u_tiles_x + tile.x) * (summary_words + u_words);
     vec3 air = vec3(0.0);
-    uint words = air_masks[record];
-    while (words != 0u) {
-        int w = findLSB(words);
-        words &= words - 1u;
-        uint bits = air_masks[record + 1 + w];
-        while (bits != 0u) {
-            int i = w * 32 + findLSB(bits);
-            bits &= bits - 1u;
-            vec2 interval = cone_interval(u_eye, dir, spots[i].position_intensity.xyz,
-                                          spots[i].direction_cone_scale.xyz, spots[i].cone_cull.x,
-                                          0.0, t_end);
-            if (interval.x >= interval.y) continue;
-            air += in_scattered(i, u_eye, dir, interval, jitter);
+    for (int sw = 0; sw < summary_words; ++sw) {
+        uint words = air_masks[record + sw];
+        while (words != 0u) {
+            int w = sw * 32 + findLSB(words);
+            words &= words - 1u;
+            uint bits = air_masks[record + summary_words + w];
+            while (bits != 0u) {
+                int i = w * 32 + findLSB(bits);
+                bits &= bits - 1u;
+                vec2 interval = cone_interval(u_eye, dir, spots[i].position_intensity.xyz,
+                                              spots[i].direction_cone_scale.xyz, spots[i].cone_cull.x,
+                                              0.0, t_end);
+                if (interval.x >= interval.y) continue;
+                air += in_scattered(i, u_eye, dir, interval, jitter);
+            }
         }
     }
     o_air = vec4(air, t_end);

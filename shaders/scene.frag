@@ -71,29 +71,32 @@ void main() {
 
     // Only the spots that can reach this tile (cull.comp), in index order.
     ivec2 tile = ivec2(gl_FragCoord.xy) / 16;
-    int record = (tile.y * u_tiles_x + tile.x) * (1 + u_words);
-    uint words = masks[record];  // bit w: word w holds candidates
-    while (words != 0u) {
-        int w = findLSB(words);
-        words &= words - 1u;
-        uint bits = masks[record + 1 + w];
-        while (bits != 0u) {
-            int i = w * 32 + findLSB(bits);
-            bits &= bits - 1u;
-            // The tile's candidates are coarse: first a cheap test of this point against the
-            // cone, reading only what it needs. The branch diverges, which is safe:
-            // project() takes no implicit derivatives.
-            vec3 to_point = v_world - spots[i].position_intensity.xyz;
-            float along = dot(to_point, spots[i].direction_cone_scale.xyz);
-            if (along <= 0.0 || along < spots[i].cone_cull.x * length(to_point)) continue;
-            Spot s = spots[i];
-            vec3 l;
-            vec3 e = illuminance(s, v_world, n, l);
-            Projection p = project(s, v_world, world_dx, world_dy);
-            if (p.inside) {
-                vec3 through = e * p.gobo * visibility(i, p);
-                radiance += through * brdf(n, l, v);
-                arriving += through;
+    int summary_words = (u_words + 31) / 32;
+    int record = (tile.y * u_tiles_x + tile.x) * (summary_words + u_words);
+    for (int sw = 0; sw < summary_words; ++sw) {
+        uint words = masks[record + sw];  // bit b: word 32 sw + b holds candidates
+        while (words != 0u) {
+            int w = sw * 32 + findLSB(words);
+            words &= words - 1u;
+            uint bits = masks[record + summary_words + w];
+            while (bits != 0u) {
+                int i = w * 32 + findLSB(bits);
+                bits &= bits - 1u;
+                // The tile's candidates are coarse: first a cheap test of this point against the
+                // cone, reading only what it needs. The branch diverges, which is safe:
+                // project() takes no implicit derivatives.
+                vec3 to_point = v_world - spots[i].position_intensity.xyz;
+                float along = dot(to_point, spots[i].direction_cone_scale.xyz);
+                if (along <= 0.0 || along < spots[i].cone_cull.x * length(to_point)) continue;
+                Spot s = spots[i];
+                vec3 l;
+                vec3 e = illuminance(s, v_world, n, l);
+                Projection p = project(s, v_world, world_dx, world_dy);
+                if (p.inside) {
+                    vec3 through = e * p.gobo * visibility(s, p);
+                    radiance += through * brdf(n, l, v);
+                    arriving += through;
+                }
             }
         }
     }

@@ -15,14 +15,15 @@ struct Spot {                      // std430; must match SpotGpu in lighting/ren
     vec4 optics;                   // x prism turn (rad), y prism offset, z iris radius (gobo
                                    // heights), w blur (mip levels)
     vec4 frame;                    // x projector uv -> gobo uv scale (a prism widens the
-                                   // frustum), y the gobo's aspect (width / height)
+                                   // frustum), y the gobo's aspect (width / height), z the
+                                   // spot's layer in u_shadows or -1 (none: it casts no shadow)
     ivec4 gobo;                    // x layer in u_gobos, y second gobo's layer or -1,
                                    // z prism facets (1 = none), w 1 for a linear prism
 };
 
 layout(std430, binding = 0) readonly buffer Spots { Spot spots[]; };
 layout(binding = 0) uniform sampler2DArray u_gobos;  // clamp to a black border
-layout(binding = 1) uniform sampler2DArrayShadow u_shadows;  // layer i: spot i's depth
+layout(binding = 1) uniform sampler2DArrayShadow u_shadows;  // layer frame.z: the spot's depth
 
 layout(location = 14) uniform bool u_shadows_on;
 
@@ -126,12 +127,13 @@ Projection project(Spot s, vec3 world, vec3 world_dx, vec3 world_dy) {
     return p;
 }
 
-// 1 where spot `i` sees this point, 0 where the venue shadows it; hardware 2 x 2 comparison
+// 1 where spot `s` sees this point, 0 where the venue shadows it; hardware 2 x 2 comparison
 // filtering softens the edge. The bias against acne is the shadow pass's, slope-scaled in the
-// map's own depth (shadow_maps.cpp). No implicit derivatives: the shadow map has one level.
-float visibility(int i, Projection p) {
-    if (!u_shadows_on) return 1.0;
-    return textureGrad(u_shadows, vec4(p.uv, float(i), p.depth), vec2(0.0), vec2(0.0));
+// map's own depth (shadow_maps.cpp). No implicit derivatives: the shadow map has one level. A spot
+// without a map (past ShadowMaps' kMaxShadowMaps) lights everything in its frustum.
+float visibility(Spot s, Projection p) {
+    if (!u_shadows_on || s.frame.z < 0.0) return 1.0;
+    return textureGrad(u_shadows, vec4(p.uv, s.frame.z, p.depth), vec2(0.0), vec2(0.0));
 }
 
 // The cone's soft edge for light leaving the lens along the unit direction `from_lens`: the

@@ -45,7 +45,7 @@ protected:
         gl::FrameSettings settings{.size = kSize, .view = view, .shadows = true, .bodies = false};
         settings.atmosphere = air;
         settings.air_scale = air_scale;
-        renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer());
+        test::drawn(renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer()));
         return renderer_->read_scene();
     }
 };

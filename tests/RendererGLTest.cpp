@@ -38,8 +38,8 @@ protected:
     static Image render(const Scene& show, gl::ViewMode view) {
         renderer_->load(show);
         gl::OffscreenTarget target(kSize);
-        renderer_->render(show, show.spots, show.venue.cameras.front(), {.size = kSize, .view = view},
-                          target.framebuffer());
+        test::drawn(renderer_->render(show, show.spots, show.venue.cameras.front(), {.size = kSize, .view = view},
+                                      target.framebuffer()));
         return renderer_->read_scene();
     }
 };
@@ -361,7 +361,8 @@ TEST_F(RendererGLTest, AHeadsLensGlowsAsADiscOnItsFrontCap) {
     renderer_->load(show);
     gl::OffscreenTarget target(kSize);
     const auto frame = [&](const Spot& spot) {
-        renderer_->render(show, std::vector<Spot>{spot}, show.venue.cameras[0], {.size = kSize}, target.framebuffer());
+        test::drawn(renderer_->render(show, std::vector<Spot>{spot}, show.venue.cameras[0], {.size = kSize},
+                                      target.framebuffer()));
         return renderer_->read_scene();
     };
     const double body = 0.18 / std::numbers::pi * 5.0;
@@ -424,7 +425,7 @@ TEST_F(RendererGLTest, TheMeterReadsLuminanceAndIlluminance) {
     const MeterScene m = meter_scene();
     renderer_->load(m.show);
     gl::OffscreenTarget target(kSize);
-    renderer_->render(m.show, m.spots, m.camera, {.size = kSize}, target.framebuffer());
+    test::drawn(renderer_->render(m.show, m.spots, m.camera, {.size = kSize}, target.framebuffer()));
     const auto centre = renderer_->read_scene_pixel(kSize / 2);
     ASSERT_TRUE(centre);
     const double spot_lux = 1000.0 / 16.0, lux = spot_lux + 10.0;
@@ -448,7 +449,8 @@ TEST_F(RendererGLTest, TheFramesExposureOverridesTheShows) {
     renderer_->load(m.show);
     gl::OffscreenTarget target(kSize);
     for (const std::optional<float> ev : {std::optional<float>{}, std::optional(4.0f), std::optional(7.5f)}) {
-        renderer_->render(m.show, m.spots, m.camera, {.size = kSize, .exposure_ev100 = ev}, target.framebuffer());
+        test::drawn(
+            renderer_->render(m.show, m.spots, m.camera, {.size = kSize, .exposure_ev100 = ev}, target.framebuffer()));
         const float scene = renderer_->read_scene_pixel(kSize / 2)->x;
         const Image shown = target.read();
         const double expected = display_value(scene * exposure_from_ev100(ev.value_or(m.show.exposure_ev100)));
@@ -463,7 +465,7 @@ TEST_F(RendererGLTest, TheSampledGridIsTheScenesTexelsAtItsCentres) {
     m.spots[0].position = {0.7f, -0.4f, 3.0f};  // off centre, so the grid is not symmetric
     renderer_->load(m.show);
     gl::OffscreenTarget target(kSize);
-    renderer_->render(m.show, m.spots, m.camera, {.size = kSize}, target.framebuffer());
+    test::drawn(renderer_->render(m.show, m.spots, m.camera, {.size = kSize}, target.framebuffer()));
     const Image grid = renderer_->sample_scene({8, 6});
     ASSERT_EQ(grid.width, 8);
     ASSERT_EQ(grid.height, 6);

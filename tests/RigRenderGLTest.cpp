@@ -1,7 +1,8 @@
 // The renderer's pictures of whole rigs against CPU computations of the same pictures
 // (reference_projection.hpp): lit views of several spots (and of 64, through the tile culling),
 // shadows (of thin occluders far off too) and their caching, and the optics: gobo rotation,
-// prism, iris, second gobo wheel.
+// prism, iris, second gobo wheel; and rigs larger than the old 1,024 spots: thousands of dark
+// ones change no pixel, 2,048 lit ones all arrive, shadow maps go to the first lit spots only.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -39,7 +40,7 @@ protected:
         gl::OffscreenTarget target(size);
         gl::FrameSettings settings{.size = size, .view = view, .debug_spot = 0, .shadows = shadows};
         settings.bodies = false;  // the fixtures' own bodies would hide parts of the floor
-        renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer());
+        test::drawn(renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer()));
         return renderer_->read_scene();
     }
 };
@@ -509,7 +510,8 @@ TEST_F(RigRenderGLTest, ShadowLayersAreRedrawnOnlyWhenTheirProjectorChanges) {
     // they must not invalidate any layer either.
     gl::OffscreenTarget target(kSize);
     const auto frame = [&](const std::vector<Spot>& spots) {
-        return renderer_->render(show, spots, camera, settings, target.framebuffer()).shadow_layers_rendered;
+        return test::drawn(renderer_->render(show, spots, camera, settings, target.framebuffer()))
+            .shadow_layers_rendered;
     };
 
     renderer_->load(show);
@@ -541,7 +543,7 @@ TEST_F(RigRenderGLTest, DarkSpotsGetTheirShadowLayersDrawnOnlyOnceTheyLight) {
     gl::OffscreenTarget target(kSize);
     const gl::FrameSettings settings{.size = kSize, .view = gl::ViewMode::lit, .debug_spot = 0, .shadows = true};
     const auto frame = [&] {
-        return renderer_->render(show, spots, show.venue.cameras[0], settings, target.framebuffer())
+        return test::drawn(renderer_->render(show, spots, show.venue.cameras[0], settings, target.framebuffer()))
             .shadow_layers_rendered;
     };
 
@@ -582,7 +584,7 @@ TEST_F(RigRenderGLTest, ASpotThatLightsAfterMovingInTheDarkShadowsWhereTheRefere
     const gl::FrameSettings settings{
         .size = kSize, .view = gl::ViewMode::lit, .debug_spot = 0, .shadows = true, .bodies = false};
     const auto frame = [&] {
-        return renderer_->render(show, show.spots, show.venue.cameras[0], settings, target.framebuffer())
+        return test::drawn(renderer_->render(show, show.spots, show.venue.cameras[0], settings, target.framebuffer()))
             .shadow_layers_rendered;
     };
 
@@ -868,6 +870,161 @@ TEST_F(RigRenderGLTest, ASecondGoboMultipliesTheFirst) {
                          [&](glm::dvec2 uv) { return test::sample_bilinear_border(dots, uv); })
                   .value(),
               0.90);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 8. Large rigs: the buffers follow the spot count (once 1,024 at most, past which the culling's
+// upload overran), the shadow maps the first kMaxShadowMaps lit spots.
+
+// 3,000 dark LED PARs (dimmer 0), half of them before the box's spot in rig order, all hung
+// behind and above the camera: the lit view (shadows and bodies on) and the haze are the same,
+// value for value, as without them.
+TEST_F(RigRenderGLTest, ThousandsOfDarkSpotsOutOfViewChangeNoPixel) {
+    const Scene show = shadow_show();
+    Scene crowded = show;
+    Spot par;
+    par.name = "par";
+    par.beam_angle_deg = 25.0f;
+    par.intensity = 0.0f;
+    par.body_size = {0.3f, 0.3f, 0.3f};
+    crowded.spots.clear();
+    for (int i = 0; i < 3000; ++i) {
+        par.position = {-10.0f + 0.25f * float(i % 80), 12.0f + 0.25f * float(i / 80), 25.0f};
+        crowded.spots.push_back(par);
+        if (i == 1499) crowded.spots.push_back(show.spots[0]);
+    }
+    ASSERT_EQ(crowded.spots.size(), 3001u);
+    gl::OffscreenTarget target(kSize);
+    const auto picture = [&](const Scene& scene, const gl::FrameSettings& settings) {
+        renderer_->load(scene);
+        test::drawn(renderer_->render(scene, scene.spots, scene.venue.cameras[0], settings, target.framebuffer()));
+        return renderer_->read_scene();
+    };
+    const gl::FrameSettings lit{.size = kSize, .view = gl::ViewMode::lit, .shadows = true};
+    const Image alone = picture(show, lit);
+    EXPECT_GT(max_value(alone), 0.0);
+    EXPECT_EQ(picture(crowded, lit).pixels, alone.pixels);
+    const gl::FrameSettings air{.size = kSize, .view = gl::ViewMode::haze, .atmosphere = {.haze_percent = 30.0f}};
+    const Image air_alone = picture(show, air);
+    EXPECT_GT(max_value(air_alone), 0.0);
+    EXPECT_EQ(picture(crowded, air).pixels, air_alone.pixels);
+}
+
+// 2,048 narrow spots in a 64 x 32 grid, each its own patch of floor: every one arrives through the
+// tile culling (64 mask words a tile, two summary words), as the reference sums them; with
+// shadows, maps are drawn for the first 1,024 only, and on a bare floor the rest light it alike.
+TEST_F(RigRenderGLTest, TwoThousandLitSpotsAllArrive) {
+    constexpr glm::ivec2 size{320, 160};
+    Scene show = floor_show(above({0, 0, 0}, 5.5f, 55.0f));
+    show.gobos.push_back({"open", open_white(4)});
+    const glm::vec2 step{0.16f, 0.16f};  // 10.24 x 5.12 m
+    for (int i = 0; i < 2048; ++i) {
+        Spot s;
+        s.name = "spot" + std::to_string(i);
+        s.position = {(float(i % 64) - 31.5f) * step.x, (float(i / 64) - 15.5f) * step.y, 3.0f};
+        s.beam_angle_deg = 2.8f;  // 0.147 m across on the floor
+        s.edge_softness = 0.3f;
+        s.color = {0.3f + 0.7f * float(i % 3 == 0), 0.3f + 0.7f * float(i % 3 == 1), 0.3f + 0.7f * float(i % 3 == 2)};
+        s.candela = 20000.0f + 10.0f * float(i);
+        show.spots.push_back(s);
+    }
+    // Each floor point is lit by the spot above it at most: the reference sums only the spots
+    // within a grid step of it.
+    const auto expected = [&](glm::dvec3 p) {
+        const int column = int(std::lround(p.x / step.x + 31.5)), row = int(std::lround(p.y / step.y + 15.5));
+        if (column < 0 || column >= 64 || row < 0 || row >= 32) return glm::dvec3(0.0);
+        const Spot& s = show.spots[std::size_t(row * 64 + column)];
+        return test::reference_luminance(s, show.gobos[0].image, p, {0, 0, 1},
+                                         glm::dvec3(show.venue.cameras.front().position), glm::dvec3(1.0), 1.0);
+    };
+    gl::OffscreenTarget target(size);
+    renderer_->load(show);
+    gl::FrameSettings settings{.size = size, .view = gl::ViewMode::lit, .shadows = false, .bodies = false};
+    test::drawn(renderer_->render(show, show.spots, show.venue.cameras[0], settings, target.framebuffer()));
+    const Image unshadowed = renderer_->read_scene();
+    double peak = 0.0;
+    for (float v : unshadowed.pixels) peak = std::max(peak, double(v));
+    ASSERT_GT(peak, 0.0);
+    const Share s = lit_share(unshadowed, show, size, 2e-3 * peak, expected);
+    EXPECT_GT(s.considered, 2048 * 4);
+    EXPECT_GE(s.value(), 0.99) << s.matching << " of " << s.considered;
+    std::vector<int> seen(2048, 0);  // pixels where spot i's light is
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x)
+            if (const auto p = floor_point(show, size, x, y); p) {
+                const glm::dvec3 v = pixel(unshadowed, x, y);
+                if (std::max({v.x, v.y, v.z}) <= 0.1 * peak) continue;
+                const int column = int(std::lround(p->x / step.x + 31.5)), row = int(std::lround(p->y / step.y + 15.5));
+                if (column >= 0 && column < 64 && row >= 0 && row < 32) ++seen[std::size_t(row * 64 + column)];
+            }
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 0), 0) << "spots whose light is not in the picture";
+
+    settings.shadows = true;
+    const gl::FrameStats stats =
+        test::drawn(renderer_->render(show, show.spots, show.venue.cameras[0], settings, target.framebuffer()));
+    EXPECT_EQ(stats.shadow_layers_rendered, int(gl::kMaxShadowMaps));
+    const Share shadowed = lit_share(renderer_->read_scene(), show, size, 2e-3 * peak, expected);
+    EXPECT_GE(shadowed.value(), 0.99) << shadowed.matching << " of " << shadowed.considered;
+}
+
+// Shadow maps go to the first lit spots in rig order (FrameSettings::max_shadow_maps, here 1): a
+// lit spot before the box's takes the map and the box's spot lights the floor through the box;
+// a dark one takes none.
+TEST_F(RigRenderGLTest, ShadowMapsGoToTheFirstLitSpots) {
+    Scene show = shadow_show();
+    Spot other = show.spots[0];
+    other.name = "other";
+    other.position = {-4.0f, -4.0f, 4.0f};
+    other.tilt_deg = 180.0f;  // straight up: it lights no floor, but it lights
+    show.spots.insert(show.spots.begin(), other);
+    const BoxShadowReference reference = box_shadow_reference(show, show.spots[1]);
+    gl::OffscreenTarget target(kSize);
+    const auto frame = [&](const std::vector<Spot>& spots, std::size_t maps) {
+        renderer_->load(show);
+        const gl::FrameSettings settings{
+            .size = kSize, .view = gl::ViewMode::lit, .shadows = true, .max_shadow_maps = maps, .bodies = false};
+        return test::drawn(renderer_->render(show, spots, show.venue.cameras[0], settings, target.framebuffer()))
+            .shadow_layers_rendered;
+    };
+    // Under the box, pixels lit as if it were not there.
+    const auto lit_through = [&](const Image& picture) {
+        Share s;
+        for (std::size_t i = 0; i < reference.kind.size(); ++i)
+            if (reference.kind[i] == 2) {
+                ++s.considered;
+                s.matching += std::abs(picture.at(int(i) % kSize.x, int(i) / kSize.x, 0) - reference.expected[i]) <=
+                              0.03 * reference.expected[i];
+            }
+        return s;
+    };
+
+    EXPECT_EQ(frame(show.spots, 2), 2);
+    const BoxShadowPicture both = compare_box_shadow(renderer_->read_scene(), reference);
+    EXPECT_GT(both.shadowed, 500);
+    EXPECT_GE(both.accuracy.value(), 0.99) << both.accuracy.matching << " of " << both.accuracy.considered;
+
+    EXPECT_EQ(frame(show.spots, 1), 1);
+    const Share through = lit_through(renderer_->read_scene());
+    EXPECT_GT(through.considered, 500);
+    EXPECT_GE(through.value(), 0.99) << through.matching << " of " << through.considered;
+
+    std::vector<Spot> first_dark = show.spots;
+    first_dark[0].intensity = 0.0f;
+    EXPECT_EQ(frame(first_dark, 1), 1);
+    const BoxShadowPicture dark_first = compare_box_shadow(renderer_->read_scene(), reference);
+    EXPECT_GE(dark_first.accuracy.value(), 0.99)
+        << dark_first.accuracy.matching << " of " << dark_first.accuracy.considered;
+}
+
+// The renderer's own guard: past kMaxLights spots it draws nothing and says so in one line.
+TEST_F(RigRenderGLTest, MoreSpotsThanTheLightLimitAreRefused) {
+    Scene show = shadow_show();
+    const std::vector<Spot> spots(16385, show.spots[0]);
+    renderer_->load(show);
+    gl::OffscreenTarget target(kSize);
+    const auto refused = renderer_->render(show, spots, show.venue.cameras[0], {.size = kSize}, target.framebuffer());
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().message, "16385 spots, more than the 16384 the renderer draws");
 }
 
 }  // namespace

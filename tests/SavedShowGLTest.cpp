@@ -48,7 +48,7 @@ protected:
         renderer->load(show);
         gl::OffscreenTarget target(kSize);
         const std::vector<Spot> spots = frame_spots(show, kTime, kExposure);
-        renderer->render(show, spots, show.venue.cameras.front(), {.size = kSize}, target.framebuffer());
+        test::drawn(renderer->render(show, spots, show.venue.cameras.front(), {.size = kSize}, target.framebuffer()));
         return renderer->read_scene();
     }
 

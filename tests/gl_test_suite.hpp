@@ -24,6 +24,12 @@ inline void expect_no_gl_errors() {
         ADD_FAILURE() << "and " << errors.count - errors.messages.size() << " more GL errors";
 }
 
+// A frame's stats; a failure of the test, with the renderer's message, where it refused the frame.
+inline gl::FrameStats drawn(const Result<gl::FrameStats>& frame) {
+    EXPECT_TRUE(frame.has_value()) << frame.error().message;
+    return frame.value_or(gl::FrameStats{});
+}
+
 // A show with the spots the renderer is given: these suites test the pictures of spots placed
 // directly, as the renderer's API takes them (a rig's fixtures become spots through frame_spots,
 // which FixtureSpotTest covers).

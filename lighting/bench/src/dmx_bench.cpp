@@ -11,6 +11,7 @@
 #include <stop_token>
 #include <string>
 #include <thread>
+#include <optional>
 #include <vector>
 
 #include "bench_show.hpp"
@@ -174,20 +175,25 @@ Result<void> run_dmx(const BenchOptions& options) {
             if (measuring && sent != Clock::time_point{}) latency.push_back(ms(universes[u].updated - sent));
         }
     };
+    std::optional<Error> failed;  // the first frame's error, if it cannot be drawn
     const auto frame = [&] {
         const auto frame_start = Clock::now();
         const std::vector<Universe> universes = input->snapshot();
         const double t = ms(frame_start - start) / 1000.0;
         const Frame stepped = step.step(show, no_cues, {.universes = universes, .time_s = t, .now = frame_start});
         settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
-        opened->headless.renderer.render(show, stepped.spots, show.venue.cameras[0], settings, target.framebuffer());
+        if (auto drawn = opened->headless.renderer.render(show, stepped.spots, show.venue.cameras[0], settings,
+                                                          target.framebuffer());
+            !drawn && !failed)
+            failed = drawn.error();
         glFinish();
         const auto frame_end = Clock::now();
         spot_count = stepped.spots.size();
         observe(universes);
         return ms(frame_end - frame_start);
     };
-    for (int i = 0; i < 3; ++i) frame();  // warm-up: shader compilation, uploads, shadow maps
+    for (int i = 0; i < 3; ++i) frame();          // warm-up: shader compilation, uploads, shadow maps
+    if (failed) return std::unexpected(*failed);  // every frame would fail alike
 
     std::vector<double> idle, loaded;
     double loaded_s = 0;

@@ -36,18 +36,21 @@ Result<void> run_frames(const BenchOptions& options) {
 
     // A frame is timed from its first command until the GPU has finished it (glFinish), so the
     // figure is the whole cost of a frame, not the time to queue it.
-    auto frame = [&] {
-        renderer.render(show, spots, camera, settings, target.framebuffer());
+    auto frame = [&]() -> Result<void> {
+        const auto drawn = renderer.render(show, spots, camera, settings, target.framebuffer());
         glFinish();
+        if (!drawn) return std::unexpected(drawn.error());
+        return {};
     };
     // Then, separately, where the time goes: each pass timed on the GPU, median over the frames.
-    const auto profile_passes = [&] {
+    const auto profile_passes = [&]() -> Result<void> {
         gl::FrameSettings profiled = settings;
         profiled.profile = true;
         std::array<std::vector<double>, gl::FrameStats::pass_count> ms;
         for (int i = 0; i < std::max(3, options.frames / 4); ++i) {
-            const gl::FrameStats stats = renderer.render(show, spots, camera, profiled, target.framebuffer());
-            for (std::size_t p = 0; p < ms.size(); ++p) ms[p].push_back(stats.pass_ms[p]);
+            const auto stats = renderer.render(show, spots, camera, profiled, target.framebuffer());
+            if (!stats) return std::unexpected(stats.error());
+            for (std::size_t p = 0; p < ms.size(); ++p) ms[p].push_back(stats->pass_ms[p]);
         }
         std::printf("passes (median ms):");
         for (std::size_t p = 0; p < ms.size(); ++p) {
@@ -56,12 +59,14 @@ Result<void> run_frames(const BenchOptions& options) {
                         percentile(ms[p], 0.5));
         }
         std::printf("\n");
+        return {};
     };
-    for (int i = 0; i < 3; ++i) frame();  // warm-up: shader compilation, uploads, shadow maps
+    for (int i = 0; i < 3; ++i)  // warm-up: shader compilation, uploads, shadow maps
+        if (auto drawn = frame(); !drawn) return drawn;
     std::vector<double> ms;
     for (int i = 0; i < options.frames; ++i) {
         const auto start = std::chrono::steady_clock::now();
-        frame();
+        if (auto drawn = frame(); !drawn) return drawn;
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     std::sort(ms.begin(), ms.end());
@@ -75,8 +80,7 @@ Result<void> run_frames(const BenchOptions& options) {
                 options.shadows ? "cached" : "off", double(settings.atmosphere.haze_percent), options.size.x,
                 options.size.y, options.frames);
     std::printf("median %.3f ms\np95 %.3f ms\n", percentile(ms, 0.5), percentile(ms, 0.95));
-    profile_passes();
-    return {};
+    return profile_passes();
 }
 
 }  // namespace previs::bench

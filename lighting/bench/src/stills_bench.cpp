@@ -111,11 +111,14 @@ public:
 
     // The still of the k-th cue of the run: cue after cue, round the list, as `previs stills`
     // goes (the heads move, so shadow maps are redrawn).
-    void render(int k) { render_cue(std::size_t(k) % cue_count()); }
-    void render_cue(std::size_t cue) {
+    Result<void> render(int k) { return render_cue(std::size_t(k) % cue_count()); }
+    Result<void> render_cue(std::size_t cue) {
         const StillState state = still_state(opened_.show, opened_.list, cue);
         settings_.atmosphere = drawn_atmosphere(state.atmosphere, haze_);
-        headless_.renderer.render(opened_.show, state.spots, camera_, settings_, target_.framebuffer());
+        const auto drawn =
+            headless_.renderer.render(opened_.show, state.spots, camera_, settings_, target_.framebuffer());
+        if (!drawn) return std::unexpected(drawn.error());
+        return {};
     }
     DisplayImage read() const { return target_.read_display(); }
     std::size_t cue_count() const { return opened_.list.cues.size(); }
@@ -140,7 +143,7 @@ Result<SerialTimes> time_serial(CueStills& stills, int frames, const std::filesy
     SerialTimes times;
     for (int i = 0; i < frames; ++i) {
         const auto start = std::chrono::steady_clock::now();
-        stills.render(i);
+        if (auto drawn = stills.render(i); !drawn) return std::unexpected(drawn.error());
         glFinish();
         times.rendered.push_back(ms_since(start));
         DisplayImage image = stills.read();
@@ -158,7 +161,7 @@ Result<double> time_pipelined(CueStills& stills, int frames, const std::filesyst
     io::ImageSaver saver;
     const auto start = std::chrono::steady_clock::now();
     for (int i = 0; i < frames; ++i) {
-        stills.render(i);
+        if (auto drawn = stills.render(i); !drawn) return std::unexpected(drawn.error());
         if (auto ok = saver.submit(scratch / ("still-" + std::to_string(i % 4) + ".png"), stills.read()); !ok)
             return std::unexpected(ok.error());
     }
@@ -238,7 +241,8 @@ Result<void> run_stills(const BenchOptions& options) {
     if (!scratch) return std::unexpected(scratch.error());
 
     // Warm-up: every cue once compiles every program variant its optics need and uploads all.
-    for (std::size_t i = 0; i < stills.cue_count(); ++i) stills.render_cue(i);
+    for (std::size_t i = 0; i < stills.cue_count(); ++i)
+        if (auto drawn = stills.render_cue(i); !drawn) return drawn;
     const auto serial = time_serial(stills, options.frames, scratch->path());
     if (!serial) return std::unexpected(serial.error());
     const auto pipelined = time_pipelined(stills, options.frames, scratch->path());

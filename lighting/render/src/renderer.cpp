@@ -4,10 +4,12 @@
 #include <array>
 #include <cassert>
 #include <cstdint>
+#include <string>
 #include <vector>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "previs/core/exposure.hpp"
+#include "previs/core/light_count.hpp"
 #include "previs/render/program.hpp"
 #include "previs/render/spot_buffer.hpp"
 #include "shader_locations.hpp"
@@ -94,6 +96,7 @@ Result<Renderer> Renderer::create() {
     auto bodies = FixtureBodies::create();
     if (!bodies) return std::unexpected(bodies.error());
     r.bodies_.emplace(std::move(*bodies));
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &r.max_storage_block_);
     return r;
 }
 
@@ -148,9 +151,22 @@ void Renderer::resize_air(glm::ivec2 size) {
     glNamedFramebufferTexture(air_framebuffer_.id(), GL_COLOR_ATTACHMENT0, air_color_.id(), 0);
 }
 
-FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots, const Camera& camera,
-                            const FrameSettings& settings, GLuint target_framebuffer) {
-    assert(frame_spots.size() <= kMaxSpots);
+Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> frame_spots, const Camera& camera,
+                                    const FrameSettings& settings, GLuint target_framebuffer) {
+    // The last guard of the light limit: what the buffers below are sized for, and tested with.
+    if (frame_spots.size() > kMaxLights)
+        return fail(std::to_string(frame_spots.size()) + " spots, more than the " + std::to_string(kMaxLights) +
+                    " the renderer draws");
+    // Tile culling: per 16 x 16 tile a bit mask of the spots that can reach it, 32 a word, led by
+    // summary words (one bit a word; cull.comp).
+    const glm::ivec2 tiles = (settings.size + kTile - 1) / kTile;
+    const int words = std::max(1, int((frame_spots.size() + 31) / 32));
+    const std::size_t mask_words = std::size_t(tiles.x) * tiles.y * std::size_t((words + 31) / 32 + words);
+    if (GLint64(mask_words * sizeof(std::uint32_t)) > max_storage_block_)
+        return fail("the tile masks of " + std::to_string(frame_spots.size()) + " spots at " +
+                    std::to_string(settings.size.x) + "x" + std::to_string(settings.size.y) + " take " +
+                    std::to_string(mask_words * sizeof(std::uint32_t)) + " bytes, more than this GL's " +
+                    std::to_string(max_storage_block_) + " for a storage block");
     resize_targets(settings.size);
     FrameStats stats;
 
@@ -164,9 +180,10 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
         spot_buffer_ = create_buffer();
         glNamedBufferStorage(spot_buffer_.id(), GLsizeiptr(spot_capacity_ * sizeof(SpotGpu)), nullptr,
                              GL_DYNAMIC_STORAGE_BIT);
+        cull_cones_ = create_buffer();
+        glNamedBufferStorage(cull_cones_.id(), GLsizeiptr(2 * spot_capacity_ * sizeof(glm::vec4)), nullptr,
+                             GL_DYNAMIC_STORAGE_BIT);
     }
-    if (!spots.empty())
-        glNamedBufferSubData(spot_buffer_.id(), 0, GLsizeiptr(spots.size() * sizeof(SpotGpu)), spots.data());
 
     // Timestamps between the passes, when profiling.
     int mark = 0;
@@ -179,8 +196,11 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
 
     // The projection views show one spot's steps; the haze view is the lit picture's air alone.
     const bool debug_view = settings.view != ViewMode::lit && settings.view != ViewMode::haze && !spots.empty();
+    // The shadow maps first: they give each spot its layer (frame.z), which the upload carries.
     if (settings.shadows && !debug_view)
-        stats.shadow_layers_rendered = shadows_.update(spots, venue_, depth_program_.id());
+        stats.shadow_layers_rendered = shadows_.update(spots, venue_, depth_program_.id(), settings.max_shadow_maps);
+    if (!spots.empty())
+        glNamedBufferSubData(spot_buffer_.id(), 0, GLsizeiptr(spots.size() * sizeof(SpotGpu)), spots.data());
 
     timestamp();
 
@@ -213,10 +233,7 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     timestamp();
 
-    // Tile culling: a bit mask of the spots that can reach each tile.
-    const glm::ivec2 tiles = (settings.size + kTile - 1) / kTile;
-    const int words = std::max(1, int((spots.size() + 31) / 32));
-    const std::size_t mask_words = std::size_t(tiles.x) * tiles.y * (1 + words);  // + summary
+    // Tile culling (the masks' size is checked above).
     if (mask_words > tile_mask_words_) {
         tile_mask_words_ = mask_words;
         tile_masks_ = create_buffer();
@@ -234,14 +251,9 @@ FrameStats Renderer::render(const Show& show, std::span<const Spot> frame_spots,
         cones.emplace_back(glm::vec3(s.position_intensity), lights(s) ? s.cone_cull.x : kDarkCone);
         cones.emplace_back(glm::vec3(s.direction_cone_scale), s.cone_cull.y);
     }
-    if (!cull_cones_) {
-        cull_cones_ = create_buffer();
-        glNamedBufferStorage(cull_cones_.id(), GLsizeiptr(2 * kMaxSpots * sizeof(glm::vec4)), nullptr,
-                             GL_DYNAMIC_STORAGE_BIT);
-    }
     if (!cones.empty())
         glNamedBufferSubData(cull_cones_.id(), 0, GLsizeiptr(cones.size() * sizeof(glm::vec4)), cones.data());
-    glBindBufferBase(GL_UNIFORM_BUFFER, kConesBinding, cull_cones_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kConesBinding, cull_cones_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSpotsBinding, spot_buffer_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kTileMasksBinding, tile_masks_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kAirMasksBinding, air_masks_.id());

@@ -26,8 +26,7 @@ constexpr GLint mode = 0, exposure = 1, origin = 2;
 }
 
 // Storage buffer and texture bindings.
-constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kAirMasksBinding = 3;
-constexpr GLuint kConesBinding = 0;  // uniform block of cull.comp
+constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kConesBinding = 2, kAirMasksBinding = 3;
 constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0, kSceneDepthUnit = 2, kAirUnit = 0;
 
 }  // namespace previs::gl

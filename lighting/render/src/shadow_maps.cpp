@@ -8,20 +8,41 @@
 
 namespace previs::gl {
 
-int ShadowMaps::size_for(std::size_t spot_count) {
-    if (spot_count <= 32) return 1024;
-    if (spot_count <= 128) return 512;
+int ShadowMaps::size_for(std::size_t shadowed_count) {
+    if (shadowed_count <= 32) return 1024;
+    if (shadowed_count <= 128) return 512;
     return 256;
 }
 
-int ShadowMaps::update(const std::vector<SpotGpu>& spots, const VenueGeometry& venue, GLuint depth_program) {
-    const int size = size_for(spots.size());
-    const int layers = std::max<int>(int(spots.size()), 1);
-    if (size != size_ || layers > layers_) {
+// A zero matrix never matches a projector: the layer is drawn before it is read.
+void ShadowMaps::invalidate() { std::fill(drawn_.begin(), drawn_.end(), glm::mat4(0.0f)); }
+
+int ShadowMaps::update(std::vector<SpotGpu>& spots, const VenueGeometry& venue, GLuint depth_program,
+                       std::size_t max_maps) {
+    max_maps = std::min(max_maps, kMaxShadowMaps);
+    std::vector<std::size_t> shadowed;  // the spots that get a map this frame, in rig order
+    for (std::size_t i = 0; i < spots.size() && shadowed.size() < max_maps; ++i)
+        if (lights(spots[i])) shadowed.push_back(i);
+    for (SpotGpu& s : spots) s.frame.z = -1.0f;
+    // A blackout keeps what is there: the maps wait for the spots to light again.
+    if (shadowed.empty()) return 0;
+
+    // A spot that left the rig gives its layer back (a new spot at its index is matched by its
+    // projector, as any spot is).
+    layer_of_.resize(spots.size(), -1);
+    for (int& owner : owner_)
+        if (owner >= int(spots.size())) owner = -1;
+
+    const int size = size_for(shadowed.size());
+    if (size != size_ || shadowed.size() > owner_.size()) {
+        // The first array has as many layers as are needed; a larger one at least twice the
+        // layers, so that a rig lit a few spots at a time does not allocate every frame.
+        const std::size_t grown =
+            owner_.empty() || size != size_ ? shadowed.size() : std::max(shadowed.size(), 2 * owner_.size());
+        const auto layers = GLsizei(std::clamp<std::size_t>(grown, std::min<std::size_t>(8, max_maps), max_maps));
         size_ = size;
-        layers_ = std::max(layers, 8);
         array_ = create_texture(GL_TEXTURE_2D_ARRAY);
-        glTextureStorage3D(array_.id(), 1, GL_DEPTH_COMPONENT32F, size_, size_, layers_);
+        glTextureStorage3D(array_.id(), 1, GL_DEPTH_COMPONENT32F, size_, size_, std::max(layers, GLsizei(1)));
         glTextureParameteri(array_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         glTextureParameteri(array_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         // Outside the map nothing is shadowed (the frustum test decides there).
@@ -33,15 +54,35 @@ int ShadowMaps::update(const std::vector<SpotGpu>& spots, const VenueGeometry& v
         glTextureParameteri(array_.id(), GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL);
         framebuffer_ = create_framebuffer();
         glNamedFramebufferDrawBuffer(framebuffer_.id(), GL_NONE);
-        drawn_.clear();
+        owner_.assign(std::size_t(std::max(layers, GLsizei(1))), -1);
+        drawn_.assign(owner_.size(), glm::mat4(0.0f));
+        std::fill(layer_of_.begin(), layer_of_.end(), -1);
     }
-    drawn_.resize(spots.size(), glm::mat4(0.0f));  // a zero matrix never matches a projector
+
+    // Layers for the spots that have none: first those no spot holds, then those of spots
+    // without a map this frame (dark, or past max_maps), lowest layer first.
+    std::vector<bool> wanted(spots.size(), false);
+    for (const std::size_t i : shadowed) wanted[i] = true;
+    std::vector<int> free;
+    for (int layer = 0; layer < int(owner_.size()); ++layer)
+        if (owner_[layer] < 0) free.push_back(layer);
+    for (int layer = 0; layer < int(owner_.size()); ++layer)
+        if (owner_[layer] >= 0 && !wanted[std::size_t(owner_[layer])]) free.push_back(layer);
+    std::size_t next_free = 0;
+    for (const std::size_t i : shadowed) {
+        if (layer_of_[i] >= 0) continue;
+        const int layer = free[next_free++];  // there are as many layers as max_maps spots need
+        if (owner_[layer] >= 0) layer_of_[std::size_t(owner_[layer])] = -1;
+        owner_[layer] = int(i);
+        layer_of_[i] = layer;
+        drawn_[layer] = glm::mat4(0.0f);
+    }
 
     int rendered = 0;
-    for (std::size_t i = 0; i < spots.size(); ++i) {
-        // A dark spot's layer waits until the spot lights (nothing samples it: the tile culling
-        // leaves dark spots out), and what drawn_ says the layer holds stays true meanwhile.
-        if (!lights(spots[i]) || drawn_[i] == spots[i].view_projection) continue;
+    for (const std::size_t i : shadowed) {
+        const int layer = layer_of_[i];
+        spots[i].frame.z = float(layer);
+        if (drawn_[layer] == spots[i].view_projection) continue;
         if (rendered == 0) {
             glUseProgram(depth_program);
             // Reversed depth (reversed_depth): a float resolves the same share of the distance
@@ -61,7 +102,7 @@ int ShadowMaps::update(const std::vector<SpotGpu>& spots, const VenueGeometry& v
             glPolygonOffset(-2.0f, -16.0f);
             glViewport(0, 0, size_, size_);
         }
-        glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, array_.id(), 0, GLint(i));
+        glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, array_.id(), 0, layer);
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
         const float clear_depth = 0.0f;
         glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
@@ -69,7 +110,7 @@ int ShadowMaps::update(const std::vector<SpotGpu>& spots, const VenueGeometry& v
         glProgramUniformMatrix4fv(depth_program, scene_loc::view_projection, 1, GL_FALSE,
                                   glm::value_ptr(view_projection));
         venue.draw(depth_program, false);
-        drawn_[i] = spots[i].view_projection;
+        drawn_[layer] = spots[i].view_projection;
         ++rendered;
     }
     if (rendered > 0) {

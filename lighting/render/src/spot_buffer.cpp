@@ -32,7 +32,7 @@ SpotGpu pack_spot(const Spot& spot, float aspect, const Aabb& bounds) {
         .gobo_rotation = glm::vec4(std::cos(r1), std::sin(r1), std::cos(r2), std::sin(r2)),
         // Blur as a mip bias: 0..1 maps to up to 5 levels (a 512 gobo down to 16 texels).
         .optics = glm::vec4(radians(o.prism_rotation_deg), kPrismOffset, 0.5f * o.iris, 5.0f * o.blur),
-        .frame = glm::vec4(spread, aspect, 0.0f, 0.0f),
+        .frame = glm::vec4(spread, aspect, -1.0f, 0.0f),  // no shadow map until ShadowMaps gives it one
         .gobo = glm::ivec4(int(spot.gobo_index), o.gobo2 ? int(*o.gobo2) : -1, o.prism_facets > 1 ? o.prism_facets : 1,
                            o.prism_linear ? 1 : 0),
     };

@@ -34,6 +34,9 @@ struct FrameSettings {
     ViewMode view = ViewMode::lit;
     std::size_t debug_spot = 0;  // the spot the uv, gobo and clip views show
     bool shadows = true;
+    // The most spots with a shadow map: the first lit ones in rig order (at most kMaxShadowMaps,
+    // shadow_maps.hpp); the others light without shadows.
+    std::size_t max_shadow_maps = kMaxShadowMaps;
     bool profile = false;                   // time each pass on the GPU (waits for the frame to finish)
     bool bodies = true;                     // draw the fixtures themselves
     std::optional<float> exposure_ev100{};  // the lit view's exposure; empty: the show's
@@ -54,9 +57,6 @@ struct FrameStats {
 // The pass's name as `previs bench` prints it.
 std::string_view pass_name(FrameStats::Pass pass);
 
-// Most spots one frame can hold (the tile masks have 32 words of 32 bits).
-inline constexpr std::size_t kMaxSpots = 1024;
-
 // The largest side of a gobo layer: GDTF's largest wheel image. Larger images are resampled.
 inline constexpr int kMaxGoboLayerSize = 1024;
 
@@ -75,9 +75,12 @@ public:
 
     // Draws the show as seen by `camera` and leaves the result in `target_framebuffer`
     // (0 = the window), whose size must be settings.size. `spots` (the rig's, from frame_spots)
-    // are re-read every frame; at most kMaxSpots. Their gobo indices refer to show.gobos.
-    FrameStats render(const Show& show, std::span<const Spot> spots, const Camera& camera,
-                      const FrameSettings& settings, GLuint target_framebuffer);
+    // are re-read every frame; the buffers grow to hold them. Their gobo indices refer to
+    // show.gobos. More than kMaxLights spots (light_count.hpp: the shows, MVRs and rig edits that
+    // would make them are refused before), or tile masks larger than the GL's largest storage
+    // block (a huge frame of many spots), are refused with one line and nothing is drawn.
+    [[nodiscard]] Result<FrameStats> render(const Show& show, std::span<const Spot> spots, const Camera& camera,
+                                            const FrameSettings& settings, GLuint target_framebuffer);
 
     // The last frame's floating-point scene target: linear cd/m^2 in lit, raw values otherwise.
     Image read_scene() const;
@@ -113,11 +116,12 @@ private:
     std::optional<FixtureBodies> bodies_;
     ShadowMaps shadows_;
     Buffer spot_buffer_;
-    std::size_t spot_capacity_ = 0;
-    Buffer cull_cones_;  // the cones cull.comp tests, kMaxSpots of them
+    Buffer cull_cones_;              // the cones cull.comp tests, two vec4 a spot
+    std::size_t spot_capacity_ = 0;  // the spots both buffers hold
     Buffer tile_masks_;
     Buffer air_masks_;  // per tile, the spots whose cones the tile's view rays can cross
     std::size_t tile_mask_words_ = 0;
+    GLint64 max_storage_block_ = 0;  // GL_MAX_SHADER_STORAGE_BLOCK_SIZE, bytes
     Texture gobo_array_;
     std::vector<float> gobo_aspect_;
     float gobo_texels_ = 1.0f;  // a gobo layer's larger side

@@ -1,9 +1,13 @@
-// One depth map per spot, rendered with the spot's own projector matrices (depth reversed:
-// reversed_depth) into a layer of a float depth texture array. A layer is re-rendered only when
+// One depth map per lit spot, rendered with the spot's own projector matrices (depth reversed:
+// reversed_depth) into a layer of a float depth texture array, for at most kMaxShadowMaps spots:
+// the first lit ones in rig order (a pure function of the frame, so a still is the same whatever
+// came before it); a lit spot past them lights without a shadow. A layer is re-rendered only when
 // its projector (pose, zoom) changes or the venue does: static looks cost nothing after their
-// first frame. A dark spot's layer is drawn only once the spot lights (a blackout draws none).
+// first frame. A spot keeps its layer while it is dark (a blackout draws none) unless a spot that
+// lights needs it and no layer is free.
 #pragma once
 
+#include <cstddef>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -13,24 +17,32 @@
 
 namespace previs::gl {
 
+// The most spots with a shadow map in one frame: 1,024 layers of 256 x 256 floats are 256 MiB,
+// and GL 4.5 guarantees 2,048 layers.
+inline constexpr std::size_t kMaxShadowMaps = 1024;
+
 class ShadowMaps {
 public:
-    // Brings every lit spot's layer up to date; returns how many were re-rendered. `depth_program` is
-    // scene.vert + depth.frag.
-    int update(const std::vector<SpotGpu>& spots, const VenueGeometry& venue, GLuint depth_program);
-    void invalidate() { drawn_.clear(); }
+    // Brings the maps of the first `max_maps` (at most kMaxShadowMaps) lit spots up to date and
+    // sets each spot's frame.z to its layer, or -1; returns how many layers were re-rendered.
+    // `depth_program` is scene.vert + depth.frag.
+    int update(std::vector<SpotGpu>& spots, const VenueGeometry& venue, GLuint depth_program,
+               std::size_t max_maps = kMaxShadowMaps);
+    void invalidate();
     GLuint texture() const { return array_.id(); }
     int size() const { return size_; }
 
-    // Resolution per layer: finer for few spots, coarser for many (their beams are narrower).
-    static int size_for(std::size_t spot_count);
+    // Resolution per layer for this many spots with a map: finer for few, coarser for many
+    // (their beams are narrower).
+    static int size_for(std::size_t shadowed_count);
 
 private:
     Texture array_;
     Framebuffer framebuffer_;
     int size_ = 0;
-    int layers_ = 0;
-    std::vector<glm::mat4> drawn_;  // the projector each layer was last rendered with
+    std::vector<int> layer_of_;     // by spot: the layer holding its map, -1 none
+    std::vector<int> owner_;        // by layer: the spot whose map it holds, -1 none
+    std::vector<glm::mat4> drawn_;  // by layer: the projector it was last rendered with
 };
 
 }  // namespace previs::gl

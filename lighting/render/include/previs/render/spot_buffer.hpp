@@ -1,7 +1,6 @@
 // The per-spot record the scene shader reads from its storage buffer. Every constant is
 // computed here on the CPU (projector matrix, cone scale/offset, on-axis intensity), so that the
-// shader does a matrix product and a multiply-add. Must match `struct Spot` in shaders/scene.frag
-// and shaders/cull.comp.
+// shader does a matrix product and a multiply-add. Must match `struct Spot` in shaders/spot_light.glsl.
 #pragma once
 
 #include <cstddef>
@@ -23,7 +22,8 @@ struct SpotGpu {
     glm::vec4 optics;                // x prism turn (rad), y prism offset (gobo heights),
                                      // z iris radius (gobo heights), w blur (mip levels)
     glm::vec4 frame;                 // x projector uv -> gobo uv scale (the frustum is wider
-                                     // than the gobo where a prism spreads it), y gobo aspect
+                                     // than the gobo where a prism spreads it), y gobo aspect,
+                                     // z its shadow map's layer or -1 (ShadowMaps::update)
     glm::ivec4 gobo;                 // x layer, y second gobo's layer or -1, z prism facets,
                                      // w 1 for a linear prism
 };
