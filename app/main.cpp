@@ -12,6 +12,7 @@
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/command_line.hpp"
 #include "previs/core/exposure.hpp"
+#include "previs/core/light_count.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 // Address-sanitizer builds: OpenImageIO's OpenVDB plugin, loaded when an image is first saved,
@@ -152,7 +153,7 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
     cmd->add_option("--frames", options.frames, "Frames to time")->check(whole_number_in(1, 100000));
     cmd->add_option("--fixtures", options.fixtures,
                     "Replace the rig by N generated fixtures lighting a constant total area")
-        ->check(whole_number_in(1, 1024));
+        ->check(whole_number_in(1, int(previs::kMaxLights)));
     cmd->add_flag("--overlap", options.overlap, "With --fixtures: aim them all at the stage centre");
     cmd->add_flag("!--no-shadows", options.shadows, "Render without shadow maps");
     cmd->add_flag("!--no-bodies", options.bodies, "Draw the light but not the fixtures themselves");

@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "previs/core/show.hpp"
@@ -1025,6 +1027,31 @@ TEST_F(RigRenderGLTest, MoreSpotsThanTheLightLimitAreRefused) {
     const auto refused = renderer_->render(show, spots, show.venue.cameras[0], {.size = kSize}, target.framebuffer());
     ASSERT_FALSE(refused);
     EXPECT_EQ(refused.error().message, "16385 spots, more than the 16384 the renderer draws");
+}
+
+// The tile masks of a frame must fit one storage block (GL_MAX_SHADER_STORAGE_BLOCK_SIZE; 128 MiB
+// on llvmpipe: 16,384 spots at 4096 x 4096): a frame past it is refused, the last frame's picture
+// left as it was.
+TEST_F(RigRenderGLTest, TileMasksLargerThanAStorageBlockAreRefused) {
+    GLint64 limit = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
+    ASSERT_GT(limit, 0);
+    // 16,384 spots: 512 mask words and 16 summary words a tile, 2,112 bytes.
+    const auto tiles = std::int64_t(std::ceil(std::sqrt(double(limit / 2112 + 1))));
+    const glm::ivec2 huge(int(tiles) * 16);
+    Scene show = shadow_show();
+    renderer_->load(show);
+    gl::OffscreenTarget target(kSize);
+    test::drawn(renderer_->render(show, show.spots, show.venue.cameras[0], {.size = kSize}, target.framebuffer()));
+    const Image before = renderer_->read_scene();
+    const std::vector<Spot> spots(16384, show.spots[0]);
+    const auto refused = renderer_->render(show, spots, show.venue.cameras[0], {.size = huge}, target.framebuffer());
+    ASSERT_FALSE(refused);
+    const std::string side = std::to_string(huge.x);
+    EXPECT_EQ(refused.error().message, "the tile masks of 16384 spots at " + side + "x" + side + " take " +
+                                           std::to_string(tiles * tiles * 2112) + " bytes, more than this GL's " +
+                                           std::to_string(limit) + " for a storage block");
+    EXPECT_EQ(renderer_->read_scene().pixels, before.pixels);
 }
 
 }  // namespace

@@ -175,7 +175,7 @@ Result<void> run_dmx(const BenchOptions& options) {
             if (measuring && sent != Clock::time_point{}) latency.push_back(ms(universes[u].updated - sent));
         }
     };
-    std::optional<Error> failed;  // the first frame's error, if it cannot be drawn
+    std::optional<Error> undrawn;  // the first frame's error, if it cannot be drawn
     const auto frame = [&] {
         const auto frame_start = Clock::now();
         const std::vector<Universe> universes = input->snapshot();
@@ -184,16 +184,16 @@ Result<void> run_dmx(const BenchOptions& options) {
         settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
         if (auto drawn = opened->headless.renderer.render(show, stepped.spots, show.venue.cameras[0], settings,
                                                           target.framebuffer());
-            !drawn && !failed)
-            failed = drawn.error();
+            !drawn && !undrawn)
+            undrawn = drawn.error();
         glFinish();
         const auto frame_end = Clock::now();
         spot_count = stepped.spots.size();
         observe(universes);
         return ms(frame_end - frame_start);
     };
-    for (int i = 0; i < 3; ++i) frame();          // warm-up: shader compilation, uploads, shadow maps
-    if (failed) return std::unexpected(*failed);  // every frame would fail alike
+    for (int i = 0; i < 3; ++i) frame();            // warm-up: shader compilation, uploads, shadow maps
+    if (undrawn) return std::unexpected(*undrawn);  // every frame would fail alike
 
     std::vector<double> idle, loaded;
     double loaded_s = 0;

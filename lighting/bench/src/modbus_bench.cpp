@@ -294,7 +294,7 @@ Result<void> run_modbus(const BenchOptions& options) {
             seen[u] = refresh;
         }
     };
-    std::optional<Error> failed;  // the first frame's error, if it cannot be drawn
+    std::optional<Error> undrawn;  // the first frame's error, if it cannot be drawn
     const auto frame = [&] {
         const auto frame_start = Clock::now();
         const std::vector<PlaybackPress> presses =
@@ -307,8 +307,8 @@ Result<void> run_modbus(const BenchOptions& options) {
         settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
         if (auto drawn = opened->headless.renderer.render(show, stepped.spots, show.venue.cameras[0], settings,
                                                           target.framebuffer());
-            !drawn && !failed)
-            failed = drawn.error();
+            !drawn && !undrawn)
+            undrawn = drawn.error();
         glFinish();
         const auto frame_end = Clock::now();
         server->report_frame(
@@ -319,8 +319,8 @@ Result<void> run_modbus(const BenchOptions& options) {
         after_block = false;
         return ms(frame_end - frame_start);
     };
-    for (int i = 0; i < 3; ++i) frame();          // warm-up: shader compilation, uploads, shadow maps
-    if (failed) return std::unexpected(*failed);  // every frame would fail alike
+    for (int i = 0; i < 3; ++i) frame();            // warm-up: shader compilation, uploads, shadow maps
+    if (undrawn) return std::unexpected(*undrawn);  // every frame would fail alike
 
     Samples idle, loaded;
     long long loaded_refreshes = 0;  // refresh periods the loaded blocks lasted
