@@ -528,7 +528,7 @@ TEST_F(CueCliTest, NumericOptionsRefuseNanInfinityAndRangeAsWritten) {
     EXPECT_EQ(r.err, "previs: --frames: \"0\" is not a whole number from 1 to 100000\n");
     r = run("bench --fixtures 2.5");
     expect_one_line_failure(r);
-    EXPECT_EQ(r.err, "previs: --fixtures: \"2.5\" is not a whole number from 1 to 1024\n");
+    EXPECT_EQ(r.err, "previs: --fixtures: \"2.5\" is not a whole number from 1 to 16384\n");
     // The earlier run's frames are untouched.
     EXPECT_EQ(names_in(out), (std::set<std::string>{"frame-00000.png", "frame-00099.png"}));
     EXPECT_EQ(read_text(out / "frame-00099.png"), "an earlier run's frame");
