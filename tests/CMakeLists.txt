@@ -5,7 +5,8 @@ include(GoogleTest)
 add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp
                           FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp CommandLineTest.cpp
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
-                          AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp)
+                          AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
+                          FreeSlotsTest.cpp LightCountTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -146,6 +147,11 @@ gtest_discover_tests(ola_tests TEST_PREFIX "ola." ${threaded_discovery} PROPERTI
 find_package(benchmark REQUIRED)
 add_executable(playback_bench bench/playback_bench.cpp)
 target_link_libraries(playback_bench PRIVATE previs::core benchmark::benchmark_main)
+# Opening an MVR of 1,000 to 40,000 fixtures (build/tests/mvr_open_bench).
+add_executable(mvr_open_bench bench/mvr_open_bench.cpp)
+target_link_libraries(mvr_open_bench PRIVATE previs::io benchmark::benchmark_main)
+target_compile_definitions(mvr_open_bench PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(mvr_open_bench PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
 # The .qxf importer over QLC+'s whole library (build/tests/qxf_coverage [FOLDER]).
 add_executable(qxf_coverage bench/qxf_coverage.cpp)
 target_link_libraries(qxf_coverage PRIVATE previs::io)

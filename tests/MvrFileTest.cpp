@@ -294,6 +294,34 @@ TEST_F(MvrFileTest, BadSceneDescriptionsNameTheElement) {
               where + fixture + "/GDTFMode: unknown DMX mode \"Mode 9\" (" + (dir_ / "scene.mvr").string() + "/" +
                   pendant + " has \"DMX Mode\")");
 
+    // Unnamed elements are named by their place among their kind (each path built as the list is
+    // read, not by counting back over the siblings again): the second group's second fixture.
+    std::string unnamed = pendant_layer(identity, "1");
+    const std::string named = "<Fixture name=\"P\"";
+    unnamed.replace(unnamed.find(named), named.size(), "<GroupObject/><GroupObject><ChildList><Fixture");
+    unnamed.replace(unnamed.find("</ChildList></Layer>"), 20, "</ChildList></GroupObject></ChildList></Layer>");
+    unnamed.replace(unnamed.find("DMX Mode"), 8, "Mode 9");
+    const std::string good = "<Fixture uuid=\"9\"><GDTFSpec>" + pendant.substr(0, pendant.size() - 5) +
+                             "</GDTFSpec><GDTFMode>DMX Mode</GDTFMode></Fixture>";
+    unnamed.insert(unnamed.find("<Fixture uuid=\"2\""), good);
+    EXPECT_EQ(error_of(io::load_show(scene(unnamed), gobo_dir)),
+              where +
+                  "GeneralSceneDescription/Scene/Layers/Layer[name=L]/ChildList/GroupObject[2]/ChildList/Fixture[2]"
+                  "/GDTFMode: unknown DMX mode \"Mode 9\" (" +
+                  (dir_ / "scene.mvr").string() + "/" + pendant + " has \"DMX Mode\")");
+    const fs::path obj =
+        archive("scene.mvr",
+                {{"GeneralSceneDescription.xml",
+                  "<GeneralSceneDescription><Scene><Layers><Layer name=\"L\"><ChildList><SceneObject/>"
+                  "<SceneObject><Geometries><Geometry3D fileName=\"a.obj\"/><Geometry3D fileName=\"b.obj\"/>"
+                  "</Geometries></SceneObject></ChildList></Layer></Layers></Scene></GeneralSceneDescription>"},
+                 {"a.obj", "o a"},
+                 {"b.obj", "o b"}});
+    EXPECT_EQ(error_of(io::load_show(obj, gobo_dir)),
+              where +
+                  "GeneralSceneDescription/Scene/Layers/Layer[name=L]/ChildList/SceneObject[2]/Geometries/"
+                  "Geometry3D[1]: fileName: \"a.obj\" is neither 3DS nor glTF");
+
     const std::string object =
         "<Layer name=\"L\" uuid=\"1\"><ChildList><SceneObject name=\"S\" uuid=\"3\"><Geometries>"
         "<Geometry3D fileName=\"gone.glb\"/></Geometries></SceneObject></ChildList></Layer>";
@@ -471,6 +499,97 @@ TEST_F(MvrFileTest, ImportRenumbersClashesAndRefusesAClashingPatchWhole) {
                   "universe 1 at slots 1..1");
     EXPECT_EQ(again.rig, before.rig);
     EXPECT_EQ(again.type_refs, before.type_refs);
+}
+
+
+// Fixtures without an address take the first free slots in file order once every given address
+// is taken, from universe 1 on, whatever their footprints: imported into the demo show (universe 1
+// holds slots 1..140 and 201..208, universe 2 1..156, 201..212 and 301..303), a pendant (1 slot)
+// given 1.180 and one given 1.400, Robe Vivas of 32 slots (mode 1) and 26 (mode 2) and pendants
+// unpatched between them, the last Viva spilling over into universe 2 while the pendant after it
+// still finds a slot in universe 1. (The values previs gave before the free-slot map.)
+TEST_F(MvrFileTest, UnaddressedFixturesTakeTheFirstFreeSlotsInFileOrder) {
+    auto show = io::load_show(demo_show, gobo_dir);
+    ASSERT_TRUE(show) << error_of(show);
+    const auto gdtf = io::ZipArchive::open(shared_mvr, "MVR file")->read(pendant, 1 << 20);
+    ASSERT_TRUE(gdtf) << error_of(gdtf);
+    const std::string viva_file = "Robe@Robin_Viva_CMY@libMVRgdtf-BugInChannelSetDmxJumps.gdtf";
+    const std::string viva = test::read_text(source_dir / "tests/data/exchange" / viva_file);
+    const std::string mode1 = "Mode 1 - Standard 16 bit", mode2 = "Mode 2 - Reduced 8 bit";
+    struct Placed {
+        std::string spec, mode, address;
+    };
+    const std::string p = "Custom@Light Instr Light Source Pendant 44deg";
+    const std::vector<Placed> placed = {{viva_file, mode1, "0"}, {p, "DMX Mode", "1.180"}, {viva_file, mode2, "0"},
+                                        {p, "DMX Mode", "0"},    {viva_file, mode1, "0"},  {p, "DMX Mode", "1.400"},
+                                        {viva_file, mode2, "0"}, {p, "DMX Mode", "0"},     {viva_file, mode1, "0"},
+                                        {viva_file, mode1, "0"}, {viva_file, mode1, "0"},  {viva_file, mode1, "0"},
+                                        {viva_file, mode1, "0"}, {viva_file, mode1, "0"},  {viva_file, mode1, "0"},
+                                        {p, "DMX Mode", "0"}};
+    std::string children;
+    for (std::size_t i = 0; i < placed.size(); ++i)
+        children += "<Fixture name=\"F" + std::to_string(i) + "\" uuid=\"" + std::to_string(i) +
+                    "\"><Matrix>{1,0,0}{0,1,0}{0,0,1}{0,0,5000}</Matrix><GDTFSpec>" + placed[i].spec +
+                    "</GDTFSpec><GDTFMode>" + placed[i].mode + "</GDTFMode><Addresses><Address break=\"0\">" +
+                    placed[i].address + "</Address></Addresses><FixtureID>" + std::to_string(900 + i) +
+                    "</FixtureID></Fixture>";
+    const fs::path file =
+        archive("mixed.mvr",
+                {{"GeneralSceneDescription.xml",
+                  "<GeneralSceneDescription verMajor=\"1\" verMinor=\"6\"><Scene><Layers><Layer name=\"L\" uuid=\"L\">"
+                  "<ChildList>" +
+                      children + "</ChildList></Layer></Layers></Scene></GeneralSceneDescription>"},
+                 {pendant, *gdtf},
+                 {viva_file, viva}});
+    const std::size_t first = show->rig.fixtures.size();
+    const auto imported = io::import_mvr(*show, file, dir_, gobo_dir);
+    ASSERT_TRUE(imported) << error_of(imported);
+    ASSERT_EQ(show->rig.fixtures.size(), first + placed.size());
+    std::vector<std::pair<int, int>> patch;
+    for (std::size_t i = first; i < show->rig.fixtures.size(); ++i)
+        patch.emplace_back(show->rig.fixtures[i].universe, show->rig.fixtures[i].address);
+    // 141..172, then 173..179 is too short for 26 slots, and 181..200 too; the pendants fill 173..175.
+    EXPECT_EQ(patch, (std::vector<std::pair<int, int>>{{1, 141},
+                                                       {1, 180},
+                                                       {1, 209},
+                                                       {1, 173},
+                                                       {1, 235},
+                                                       {1, 400},
+                                                       {1, 267},
+                                                       {1, 174},
+                                                       {1, 293},
+                                                       {1, 325},
+                                                       {1, 357},
+                                                       {1, 401},
+                                                       {1, 433},
+                                                       {1, 465},
+                                                       {2, 157},
+                                                       {1, 175}}));
+}
+
+
+// The light limit (docs/show-format.md, "Limits"), counted before a GDTF is read: a scene of 16,358
+// pendants opens alone (unpatched: from 1.1 on), but imported into the demo's 27 fixtures they would
+// make 16,385 lights, and the import is refused whole.
+TEST_F(MvrFileTest, MoreLightsThanTheLimitAreRefused) {
+    std::string children;
+    for (int i = 0; i < 16358; ++i)
+        children += "<Fixture name=\"P\" uuid=\"" + std::to_string(i) + "\"><GDTFSpec>" +
+                    pendant.substr(0, pendant.size() - 5) + "</GDTFSpec><GDTFMode>DMX Mode</GDTFMode></Fixture>";
+    const fs::path file = scene("<Layer name=\"L\" uuid=\"L\"><ChildList>" + children + "</ChildList></Layer>");
+    const auto alone = io::load_show(file, gobo_dir);
+    ASSERT_TRUE(alone) << error_of(alone);
+    ASSERT_EQ(alone->rig.fixtures.size(), 16358u);
+    EXPECT_EQ(alone->rig.fixtures.back().universe, 32);
+    EXPECT_EQ(alone->rig.fixtures.back().address, 486);
+
+    auto show = io::load_show(demo_show, gobo_dir);
+    ASSERT_TRUE(show) << error_of(show);
+    ASSERT_EQ(show->rig.fixtures.size(), 27u);
+    const Show before = *show;
+    EXPECT_EQ(error_of(io::import_mvr(*show, file, dir_, gobo_dir)),
+              file.string() + ": GeneralSceneDescription.xml: 16385 lights, more than the 16384 a show may have");
+    EXPECT_EQ(show->rig, before.rig);
 }
 
 }  // namespace
