@@ -32,6 +32,8 @@ pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(pugixml CONFIG REQUIRED)
+# PNG gobos are read with libpng itself (lighting/io/src/gobo_file.cpp says why).
+find_package(PNG REQUIRED)
 # OpenImageIO through pkg-config: Debian's CMake package insists on OpenCV's headers and OIIO's
 # command-line tools, neither of which we use.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)

@@ -25,9 +25,10 @@ target_compile_definitions(render_gl_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_
                            PREVIS_TEST_IMAGES_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-images")
 gtest_discover_tests(render_gl_tests ${gl_suite_properties})
 
-# previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave (no GL).
+# previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave, the
+# path rule and archives' members (no GL).
 add_executable(io_tests ShowFileTest.cpp ShowWriteTest.cpp CueFileTest.cpp ImageWriteTest.cpp FixtureLibraryTest.cpp
-                        MvrFileTest.cpp)
+                        MvrFileTest.cpp PathRuleTest.cpp)
 target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -155,8 +156,18 @@ target_compile_definitions(cue_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SO
 add_dependencies(cue_cli_tests previs)
 add_test(NAME cue_cli COMMAND cue_cli_tests)
 
+# The `previs` binary on broken files (a corrupt PNG gobo, an archive holding a member twice): one
+# line on stderr. It builds its archives with io's own zip_bytes.
+add_executable(files_cli_tests FilesCliTest.cpp)
+target_link_libraries(files_cli_tests PRIVATE previs::io OpenImageIO::OpenImageIO GTest::gtest_main)
+target_include_directories(files_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
+target_compile_definitions(files_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_BINARY="$<TARGET_FILE:previs>")
+add_dependencies(files_cli_tests previs)
+add_test(NAME files_cli COMMAND files_cli_tests)
+
 if(PREVIS_SANITIZE)
-  set_property(TEST cli cli_bench_network cli_window cue_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
+  set_property(TEST cli cli_bench_network cli_window cue_cli files_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
 endif()
 
 # GDTF fixture types: the real files of tests/data/exchange, built archives for the refusals.

@@ -558,7 +558,8 @@ TEST_F(CueCliTest, CamerasThatWouldShareFilesAreRefused) {
         {"name": "foh/2", "position": [8, -7.5, 5], "target": [0, 0.5, 1.2], "fov": 50},
         {"name": "top", "position": [0, 0, 20], "target": [0, 0, 0], "fov": 40}])");
     write_text(dir() / "venue.json", venue.dump(2));
-    fs::create_directory_symlink(demo_venue.parent_path() / "meshes", dir() / "meshes");  // the venue's meshes
+    // The venue's meshes, copied: a link out of the venue's folder is refused (the path rule).
+    fs::copy(demo_venue.parent_path() / "meshes", dir() / "meshes", fs::copy_options::recursive);
     std::ifstream show_in(demo_show);
     nlohmann::json show = nlohmann::json::parse(show_in);
     show["venue"] = (dir() / "venue.json").string();

@@ -531,11 +531,11 @@ TEST_F(IoTest, BadDmxInputValues) {
 
 // Two types whose wheels name one image, built-in or the show's own, load it once.
 TEST_F(IoTest, TypesSharingAGoboLoadItOnce) {
-    fs::create_directories(dir() / "types");
-    fs::copy_file(gobo_dir / "dots.png", dir() / "shared.png");
+    fs::create_directories(dir() / "types/gobos");
+    fs::copy_file(gobo_dir / "dots.png", dir() / "types/gobos/shared.png");
     for (const char* name : {"a", "b"})
         write_text(dir() / "types" / (std::string(name) + ".json"), R"({"manufacturer": "Test", "name": "T",
-          "gobo_wheels": [{"slots": [{"name": "Star", "gobo": "star"}, {"name": "Mine", "gobo": "../shared.png"}]}],
+          "gobo_wheels": [{"slots": [{"name": "Star", "gobo": "star"}, {"name": "Mine", "gobo": "gobos/shared.png"}]}],
           "modes": [{"name": "Dimmer", "channels": [{"slot": 1, "attribute": "Dimmer"}]}]})");
     write_text(dir() / "venue.json", minimal_venue);
     write_text(dir() / "show.json", R"({"venue": "venue.json", "rig": {
@@ -544,7 +544,7 @@ TEST_F(IoTest, TypesSharingAGoboLoadItOnce) {
                      {"number": 2, "name": "B", "type": "b", "address": 2, "look": {"gobo1": "Mine"}}]}})");
     auto show = io::load_show(dir() / "show.json", gobo_dir);
     ASSERT_TRUE(show) << show.error().message;
-    const std::string mine = (dir() / "shared.png").string();
+    const std::string mine = (dir() / "types/gobos/shared.png").string();
     std::vector<std::string> names;
     for (const Gobo& g : show->gobos) names.push_back(g.name);
     EXPECT_EQ(names, (std::vector<std::string>{"open", "star", mine}));
@@ -746,7 +746,7 @@ TEST_F(MeshFileTest, VerticesMustBeFinitePointsOfAVenue) {
 TEST_F(MeshFileTest, ADegenerateTriangleIsNotAnError) {
     // The second triangle has no area, so no normal of its own; assimp still gives finite ones.
     write_text(dir() / "flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 2 0\nv 3 3 0\nv 4 4 0\nf 1 2 3\nf 4 5 6\n");
-    auto mesh = io::load_mesh(dir() / "flat.obj");
+    auto mesh = io::load_mesh(dir() / "flat.obj", dir());
     ASSERT_TRUE(mesh) << mesh.error().message;
     EXPECT_EQ(mesh->indices.size(), 6u);
     for (const Vertex& v : mesh->vertices)
@@ -754,8 +754,10 @@ TEST_F(MeshFileTest, ADegenerateTriangleIsNotAnError) {
 }
 
 TEST_F(MeshFileTest, FilesThatAreNotMeshes) {
-    EXPECT_EQ(mesh_error("/dev/zero"),
-              venue_file() + ": objects[0].file: /dev/zero: not a regular file (a character device)");
+    // A device is never read: a venue names files inside its folder (PathRuleTest.cpp).
+    EXPECT_EQ(mesh_error("/dev/zero"), venue_file() +
+                                           ": objects[0].file: \"/dev/zero\" is an absolute path: files are named "
+                                           "relative to the venue file's folder, inside it");
     test::make_fifo(dir() / "fifo.obj");
     EXPECT_EQ(mesh_error("fifo.obj"), at_mesh("fifo.obj", "not a regular file (a FIFO)"));
     test::make_sparse_file(dir() / "huge.obj", (std::uintmax_t(256) << 20) + 1);
@@ -814,8 +816,10 @@ protected:
 TEST_F(GoboFileTest, FilesThatAreNotGoboImages) {
     write_text(dir() / "empty.png", "");
     EXPECT_EQ(gobo_error("empty.png"), at_gobo("empty.png", "gobo image is an empty file"));
-    EXPECT_EQ(gobo_error("/dev/zero"),
-              show_file() + ": rig.fixture_types.own: /dev/zero: not a regular file (a character device)");
+    // A device is never read: a type names its images inside its folder (PathRuleTest.cpp).
+    EXPECT_EQ(gobo_error("/dev/zero"), (dir() / "own.json").string() +
+                                           ": gobo_wheels[0].slots[0].gobo: \"/dev/zero\" is an absolute path: files "
+                                           "are named relative to the type file's folder, inside it");
     test::make_fifo(dir() / "fifo.png");
     EXPECT_EQ(gobo_error("fifo.png"), at_gobo("fifo.png", "not a regular file (a FIFO)"));
     fs::create_directory(dir() / "folder.png");
@@ -826,23 +830,61 @@ TEST_F(GoboFileTest, FilesThatAreNotGoboImages) {
 }
 
 // What the image library says about a file it cannot decode is its own; previs puts it on the
-// line that names the show, the JSON path and the file.
+// line that names the show, the JSON path and the file. PNGs are read with libpng itself, which
+// says nothing on stderr (CliFilesTest.cpp runs the program on one).
 TEST_F(GoboFileTest, CorruptTruncatedAndNonImages) {
     write_text(dir() / "text.png", "this is not a PNG");
     write_text(dir() / "noise.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(200, '\x5a'));
     write_png(dir() / "whole.png", 64, 64, 3, std::vector<std::uint8_t>(64 * 64 * 3, 200));
-    write_text(dir() / "truncated.png", read_text(dir() / "whole.png").substr(0, 60));
+    const std::string whole = read_text(dir() / "whole.png");
+    write_text(dir() / "truncated.png", whole.substr(0, 60));
+    // The image data's checksum (after its type and data) changed.
+    std::string flipped = whole;
+    const std::size_t idat = whole.find("IDAT");
+    ASSERT_NE(idat, std::string::npos);
+    const auto length = std::size_t(std::uint8_t(whole[idat - 2])) << 8 | std::uint8_t(whole[idat - 1]);
+    flipped[idat + 4 + length] ^= 0x5a;
+    write_text(dir() / "flipped.png", flipped);
+    write_text(dir() / "no-end.png", whole.substr(0, whole.size() - 12));  // IEND cut off
     write_text(dir() / "text.svg", "this is not an SVG");
     write_text(dir() / "truncated.svg",
                R"(<svg xmlns="http://www.w3.org/2000/svg" width="8" height="8"><rect width=")");
-    for (const char* file : {"text.png", "noise.png", "truncated.png", "text.svg", "truncated.svg"}) {
+    const std::vector<std::pair<std::string, std::string>> table = {
+        {"text.png", "Not a PNG file"},  // no PNG signature: OpenImageIO's answer
+        {"noise.png", "the file ends early (truncated)"},
+        {"truncated.png", "the file ends early (truncated)"},
+        {"flipped.png", "IDAT: CRC error"},
+        {"no-end.png", "the file ends early (truncated)"},
+        {"text.svg",
+         "XML parse error: Error domain 1 code 4 on line 1 column 1 of data: Start tag expected, '<' not found"},
+        {"truncated.svg",
+         "XML parse error: Error domain 1 code 77 on line 1 column 75 of data: Premature end of data in tag svg line 1"},
+    };
+    for (const auto& [file, why] : table) {
         SCOPED_TRACE(file);
-        const std::string message = gobo_error(file);
-        const std::string prefix = at_gobo(file, "cannot read gobo image: ");
-        EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
-        EXPECT_GT(message.size(), prefix.size()) << "the reason is given";
-        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+        EXPECT_EQ(gobo_error(file), at_gobo(file, "cannot read gobo image: " + why));
     }
+}
+
+// OpenImageIO's JPEG reader finishes a JPEG that ends early, the rest of the picture grey, and
+// says so only as an error it keeps: the gobo is refused, not drawn half grey.
+TEST_F(GoboFileTest, AJpegThatEndsEarlyIsRefused) {
+    const fs::path whole = dir() / "whole.jpg";
+    {
+        auto out = OIIO::ImageOutput::create(whole.string());
+        ASSERT_TRUE(out) << OIIO::geterror();
+        std::vector<std::uint8_t> pixels(64 * 64 * 3);
+        for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = std::uint8_t(i * 7);
+        ASSERT_TRUE(out->open(whole.string(), OIIO::ImageSpec(64, 64, 3, OIIO::TypeDesc::UINT8)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+        ASSERT_TRUE(out->close());
+    }
+    ASSERT_EQ(gobo("whole.jpg").width, 64);
+    const std::string bytes = read_text(whole);
+    write_text(dir() / "truncated.jpg", bytes.substr(0, bytes.size() / 2));
+    EXPECT_EQ(gobo_error("truncated.jpg"),
+              at_gobo("truncated.jpg", "cannot read gobo image: JPEG error: Premature end of JPEG file (\"" +
+                                           (dir() / "truncated.jpg").string() + "\")"));
 }
 
 TEST_F(GoboFileTest, HugeImagesAreRefusedBeforeTheyAreDecoded) {
@@ -855,9 +897,7 @@ TEST_F(GoboFileTest, HugeImagesAreRefusedBeforeTheyAreDecoded) {
               at_gobo("wide.png", "gobo image of 4097 x 4096 pixels is larger than 4096 x 4096"));
     // At the bound the header passes and the missing pixels are what fails.
     write_text(dir() / "bound.png", png_header_only(4096, 4096));
-    const std::string message = gobo_error("bound.png");
-    const std::string prefix = at_gobo("bound.png", "cannot read gobo image: ");
-    EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+    EXPECT_EQ(gobo_error("bound.png"), at_gobo("bound.png", "cannot read gobo image: Not enough image data"));
 }
 
 TEST_F(GoboFileTest, AThinStripLoadsWhole) {

@@ -1,4 +1,4 @@
-# previs::io - reading show, venue, fixture type (JSON, GDTF, QLC+), gobo (OpenImageIO, librsvg),
+# previs::io - reading show, venue, fixture type (JSON, GDTF, QLC+), gobo (libpng, OpenImageIO, librsvg),
 # mesh (assimp), MVR (libzip, pugixml) and cue files; show and cue files written atomically, with
 # autosaves.
 add_library(previs_io
@@ -21,12 +21,14 @@ add_library(previs_io
   src/image_file.cpp
   src/image_saver.cpp
   src/input.cpp
+  src/inside_folder.cpp
   src/json_reader.cpp
   src/json_writer.cpp
   src/mesh_file.cpp
   src/mvr_file.cpp
   src/mvr_scene.cpp
   src/mvr_writer.cpp
+  src/png_reader.cpp
   src/qxf_channel.cpp
   src/qxf_file.cpp
   src/qxf_role.cpp
@@ -42,6 +44,6 @@ add_library(previs::io ALIAS previs_io)
 target_include_directories(previs_io PUBLIC include PRIVATE src)
 target_link_libraries(previs_io
   PUBLIC previs::core
-  PRIVATE OpenImageIO::OpenImageIO PkgConfig::RSVG PkgConfig::LIBZIP pugixml::pugixml assimp::assimp
+  PRIVATE OpenImageIO::OpenImageIO PNG::PNG PkgConfig::RSVG PkgConfig::LIBZIP pugixml::pugixml assimp::assimp
           nlohmann_json::nlohmann_json)
 target_compile_definitions(previs_io PRIVATE PREVIS_DATA_DIR="${PREVIS_DATA_DIR}")

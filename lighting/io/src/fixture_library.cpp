@@ -127,7 +127,7 @@ Result<std::size_t> add_fixture_type(Show& show, const std::string& file, const 
         const auto named = [&](const Gobo& g) { return g.name == name; };
         if (show.find_gobo(name) || std::any_of(gobos.begin(), gobos.end(), named)) return {};
         // A type's own image is named by its path (a QLC+ gobo, a JSON type's own file).
-        PREVIS_TRY(image, load_gobo_image(gobo_file(name, {}, gobo_dir)));
+        PREVIS_TRY(image, load_gobo_image(gobo_file(name, gobo_dir)));
         gobos.push_back({name, std::move(image)});
         return {};
     };

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "inside_folder.hpp"
 #include "json_reader.hpp"
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/dmx.hpp"
@@ -242,8 +243,15 @@ Result<WheelSlot> read_wheel_slot(const JsonNode& node, WheelKind kind, const Go
         case WheelKind::gobo: {
             PREVIS_CHECK(node.expect_object({"name", "gobo"}));
             PREVIS_TRY(gobo, node.non_empty_string("gobo", kMaxNameBytes));
-            const std::filesystem::path image = gobo_file(gobo, folders.type_dir, folders.gobo_dir);
             const bool builtin = !is_gobo_path(gobo);
+            // A type's own image is in its folder (or below): a type file from elsewhere cannot
+            // make the show read a file beside it.
+            std::filesystem::path image = gobo_file(gobo, folders.gobo_dir);
+            if (!builtin) {
+                const auto own = resolve_inside(folders.type_dir, gobo, "the type file's folder");
+                if (!own) return fail_at(node.child("gobo"), own.error());
+                image = *own;
+            }
             // A built-in image must be one; the show that loads a type's own image says what
             // is wrong with it (load_gobo_image), so here it need only be there.
             std::error_code ec;

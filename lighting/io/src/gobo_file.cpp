@@ -10,12 +10,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "input.hpp"
+#include "png_reader.hpp"
 
 namespace previs::io {
 
@@ -33,9 +35,83 @@ std::unexpected<Error> cannot_read(const std::string& label, std::string_view wh
     return fail(label + ": cannot read gobo image: " + one_line(why));
 }
 
-// PNG, JPEG, EXR, ... through OpenImageIO. Alpha is honoured as GDTF defines it for wheel images:
-// transparent is the gobo holder, so the light through a pixel is its colour times its alpha.
-// `name` picks the reader by its extension; `proxy`, when given, holds the bytes.
+std::unexpected<Error> too_large(const std::string& label, int width, int height) {
+    return fail(label + ": gobo image of " + std::to_string(width) + " x " + std::to_string(height) +
+                " pixels is larger than 4096 x 4096");
+}
+
+// How a raster's decoded samples are laid out and what they mean.
+struct Layout {
+    int width = 0, height = 0;
+    int channels = 0;    // 1 to 4
+    int alpha = -1;      // the alpha channel, -1 for none
+    bool decode = true;  // display-encoded (sRGB) values, else linear
+};
+
+// The light a raster lets through, in linear RGB. Alpha is honoured as GDTF defines it for wheel
+// images: transparent is the gobo holder, so the light through a pixel is its colour, decoded,
+// times its alpha. `to_unit` takes a sample to [0, 1].
+template <class Sample, class ToUnit>
+Result<Image> transmission(const std::vector<Sample>& raw, const Layout& l, ToUnit to_unit, const std::string& label) {
+    const std::size_t pixels = std::size_t(l.width) * std::size_t(l.height), n = std::size_t(l.channels);
+    const bool rgb = l.channels - (l.alpha >= 0 ? 1 : 0) >= 3;
+    // 8-bit files (nearly every gobo) through a table: a GDTF's wheels are a dozen 1024 x 1024
+    // images, and a power a channel would be most of its loading time.
+    std::array<float, 256> table;
+    for (int v = 0; v < 256; ++v)
+        table[std::size_t(v)] = l.decode ? srgb_to_linear(float(v) / 255.0f) : float(v) / 255.0f;
+    const auto to_linear = [&](Sample v) {
+        if constexpr (sizeof(Sample) == 1) {
+            return table[v];
+        } else {
+            const float unit = std::clamp(to_unit(v), 0.0f, 1.0f);
+            return l.decode ? srgb_to_linear(unit) : unit;
+        }
+    };
+    Image image(l.width, l.height, 3);
+    float brightest = 0.0f;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const Sample* in = &raw[p * n];
+        const float a = l.alpha >= 0 ? std::clamp(to_unit(in[l.alpha]), 0.0f, 1.0f) : 1.0f;
+        for (std::size_t c = 0; c < 3; ++c) {
+            const float t = to_linear(in[rgb ? c : 0]) * a;
+            image.pixels[p * 3 + c] = t;
+            brightest = std::max(brightest, t);
+        }
+    }
+    // Drawn the other way round (black shapes on transparency, as QLC+'s PNGs are), a gobo would
+    // silently project nothing.
+    if (l.alpha >= 0 && brightest == 0.0f)
+        return fail(label +
+                    ": gobo image lets no light through: its transparent pixels are the gobo holder "
+                    "(as in GDTF) and its opaque ones are black");
+    return image;
+}
+
+// PNG through libpng itself (png_reader.hpp says why not through OpenImageIO).
+Result<Image> read_png(std::string_view bytes, const std::string& label) {
+    auto png = PngReader::open(bytes);
+    if (!png) return cannot_read(label, png.error().message);
+    // The header first: nothing is decoded that could not be held.
+    if (std::size_t(png->width()) * std::size_t(png->height()) > kMaxPixels)
+        return too_large(label, png->width(), png->height());
+    const int n = png->channels();
+    const Layout layout{png->width(), png->height(), n, n == 2 || n == 4 ? n - 1 : -1, !png->linear()};
+    const std::size_t samples = std::size_t(png->width()) * std::size_t(png->height()) * std::size_t(n);
+    if (png->sixteen_bit()) {
+        std::vector<std::uint16_t> raw(samples);
+        if (auto read = png->read(raw.data()); !read) return cannot_read(label, read.error().message);
+        return transmission(
+            raw, layout, [](std::uint16_t v) { return float(v) / 65535.0f; }, label);
+    }
+    std::vector<unsigned char> raw(samples);
+    if (auto read = png->read(raw.data()); !read) return cannot_read(label, read.error().message);
+    return transmission(
+        raw, layout, [](unsigned char v) { return float(v) / 255.0f; }, label);
+}
+
+// JPEG, EXR, TIFF, ... through OpenImageIO. `name` picks the reader by its extension; `proxy`,
+// when given, holds the bytes.
 Result<Image> read_raster(const std::string& name, const std::string& label, OIIO::Filesystem::IOProxy* proxy) {
     // Unassociated: the colour as stored, so that it is decoded before alpha multiplies it.
     OIIO::ImageSpec config;
@@ -48,64 +124,48 @@ Result<Image> read_raster(const std::string& name, const std::string& label, OII
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return fail(label + ": gobo image is empty");
     if (spec.deep || spec.depth > 1) return fail(label + ": gobo image is not a flat picture");
-    const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
-    if (pixels > kMaxPixels)
-        return fail(label + ": gobo image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                    " pixels is larger than 4096 x 4096");
+    if (std::size_t(spec.width) * std::size_t(spec.height) > kMaxPixels)
+        return too_large(label, spec.width, spec.height);
     if (spec.nchannels > 4)
         return fail(label + ": gobo image has " + std::to_string(spec.nchannels) +
                     " channels (grey, grey and alpha, RGB or RGBA)");
     const int n = spec.nchannels;
-    // Integer files (PNG, JPEG) hold display-encoded values unless they say otherwise.
+    // Integer files (JPEG, TIFF) hold display-encoded values unless they say otherwise.
     const std::string space = spec.get_string_attribute("oiio:ColorSpace");
-    const bool decode = !spec.format.is_floating_point() && space != "Linear" && space != "linear";
-    const int alpha = spec.alpha_channel >= 0 && spec.alpha_channel < n ? spec.alpha_channel : -1;
-    const bool rgb = n - (alpha >= 0 ? 1 : 0) >= 3;
-
-    Image image(spec.width, spec.height, 3);
-    float brightest = 0.0f;
-    // 8-bit files (nearly every gobo) through a table: a GDTF's wheels are a dozen 1024 x 1024
-    // images, and a power a channel would be most of its loading time.
-    const auto convert = [&](const auto* raw, auto to_linear, auto to_unit) {
-        for (std::size_t p = 0; p < pixels; ++p) {
-            const auto* in_pixel = &raw[p * std::size_t(n)];
-            const float a = alpha >= 0 ? std::clamp(to_unit(in_pixel[alpha]), 0.0f, 1.0f) : 1.0f;
-            for (int c = 0; c < 3; ++c) {
-                const float t = to_linear(in_pixel[rgb ? c : 0]) * a;
-                image.pixels[p * 3 + std::size_t(c)] = t;
-                brightest = std::max(brightest, t);
-            }
-        }
-    };
+    const Layout layout{spec.width, spec.height, n,
+                        spec.alpha_channel >= 0 && spec.alpha_channel < n ? spec.alpha_channel : -1,
+                        !spec.format.is_floating_point() && space != "Linear" && space != "linear"};
+    const std::size_t samples = std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(n);
+    // A reader may finish with an error it has recorded (a JPEG that ends early, its rest grey).
+    const auto failed = [&](bool ok) { return !ok || in->has_error(); };
     if (spec.format == OIIO::TypeDesc::UINT8) {
-        std::vector<unsigned char> raw(pixels * std::size_t(n));
-        if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::UINT8, raw.data())) return cannot_read(label, in->geterror());
-        std::array<float, 256> table;
-        for (int v = 0; v < 256; ++v)
-            table[std::size_t(v)] = decode ? srgb_to_linear(float(v) / 255.0f) : float(v) / 255.0f;
-        convert(
-            raw.data(), [&](unsigned char v) { return table[v]; }, [](unsigned char v) { return float(v) / 255.0f; });
-    } else {
-        std::vector<float> raw(pixels * std::size_t(n));
-        if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data())) return cannot_read(label, in->geterror());
-        const auto to_linear = [&](float v) {
-            v = std::clamp(v, 0.0f, 1.0f);
-            return decode ? srgb_to_linear(v) : v;
-        };
-        convert(raw.data(), to_linear, [](float v) { return v; });
+        std::vector<unsigned char> raw(samples);
+        if (failed(in->read_image(0, 0, 0, n, OIIO::TypeDesc::UINT8, raw.data())))
+            return cannot_read(label, in->geterror());
+        return transmission(
+            raw, layout, [](unsigned char v) { return float(v) / 255.0f; }, label);
     }
-    // Drawn the other way round (black shapes on transparency, as QLC+'s PNGs are), a gobo would
-    // silently project nothing.
-    if (alpha >= 0 && brightest == 0.0f)
-        return fail(label +
-                    ": gobo image lets no light through: its transparent pixels are the gobo holder "
-                    "(as in GDTF) and its opaque ones are black");
-    return image;
+    std::vector<float> raw(samples);
+    if (failed(in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data())))
+        return cannot_read(label, in->geterror());
+    return transmission(
+        raw, layout, [](float v) { return v; }, label);
+}
+
+// A PNG by what the file holds, not its name, as OpenImageIO tells formats apart.
+bool holds_png(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    char head[8] = {};
+    return in.read(head, sizeof head) && is_png(std::string_view(head, sizeof head));
 }
 
 Result<Image> load_raster(const std::filesystem::path& file) {
-    PREVIS_TRY(bytes, check_input_file(file, "gobo image", kMaxImageBytes, "gobo image not found"));
-    if (bytes == 0) return fail(path_text(file) + ": gobo image is an empty file");
+    PREVIS_TRY(size, check_input_file(file, "gobo image", kMaxImageBytes, "gobo image not found"));
+    if (size == 0) return fail(path_text(file) + ": gobo image is an empty file");
+    if (holds_png(file)) {
+        PREVIS_TRY(bytes, read_input_file(file, "gobo image", kMaxImageBytes, "gobo image not found"));
+        return read_png(bytes, path_text(file));
+    }
     return read_raster(file.string(), path_text(file), nullptr);
 }
 
@@ -169,9 +229,8 @@ bool is_svg(const std::string& name) {
 
 bool is_gobo_path(std::string_view gobo) { return gobo.find_first_of("/.") != std::string_view::npos; }
 
-std::filesystem::path gobo_file(const std::string& gobo, const std::filesystem::path& base,
-                                const std::filesystem::path& gobo_dir) {
-    if (is_gobo_path(gobo)) return base / gobo;
+std::filesystem::path gobo_file(const std::string& gobo, const std::filesystem::path& gobo_dir) {
+    if (is_gobo_path(gobo)) return gobo;
     return gobo_dir / (gobo + ".png");
 }
 
@@ -186,6 +245,7 @@ Result<Image> read_gobo_image(std::string_view bytes, const std::string& name, c
     }
     if (bytes.empty()) return fail(label + ": gobo image is an empty file");
     if (bytes.size() > kMaxImageBytes) return fail(label + ": gobo image too large");
+    if (is_png(bytes)) return read_png(bytes, label);
     OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
     return read_raster(name, label, &reader);
 }

@@ -3,10 +3,12 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <cmath>
 
 #include "input.hpp"
+#include "inside_folder.hpp"
 
 namespace previs::io {
 
@@ -26,6 +28,31 @@ bool finite_within(const aiVector3D& v, float bound) {
 std::string vector_text(const aiVector3D& v) {
     return "(" + format_number(v.x) + ", " + format_number(v.y) + ", " + format_number(v.z) + ")";
 }
+
+// assimp's file access, confined by the path rule (inside_folder.hpp): the files a mesh names in
+// turn (a glTF's buffers, an OBJ's materials) open only inside `folder`; without one (a mesh from
+// an archive's bytes, which assimp reads through a wrapper of this) none do.
+class ConfinedFiles : public Assimp::DefaultIOSystem {
+public:
+    explicit ConfinedFiles(std::filesystem::path folder) : folder_(std::move(folder)) {}
+
+    bool Exists(const char* file) const override { return allowed(file) && DefaultIOSystem::Exists(file); }
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        return allowed(file) ? DefaultIOSystem::Open(file, mode) : nullptr;
+    }
+    // The first file refused, as assimp named it; empty where none was.
+    const std::string& refused() const { return refused_; }
+
+private:
+    bool allowed(const char* file) const {
+        if (!folder_.empty() && is_inside(folder_, file)) return true;
+        if (refused_.empty()) refused_ = file;
+        return false;
+    }
+
+    std::filesystem::path folder_;
+    mutable std::string refused_;
+};
 
 constexpr unsigned kSteps = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
                             aiProcess_PreTransformVertices | aiProcess_SortByPType;
@@ -69,10 +96,17 @@ Result<Mesh> flatten(const aiScene* scene, const Assimp::Importer& importer, con
 
 }  // namespace
 
-Result<Mesh> load_mesh(const std::filesystem::path& file) {
+Result<Mesh> load_mesh(const std::filesystem::path& file, const std::filesystem::path& folder) {
     PREVIS_CHECK(check_input_file(file, "mesh file", kMaxMeshBytes, "mesh file not found"));
+    const std::filesystem::path root = folder.empty() ? "." : folder;
     Assimp::Importer importer;
-    return flatten(importer.ReadFile(file.string(), kSteps), importer, path_text(file));
+    auto* files = new ConfinedFiles(root);  // the importer owns it
+    importer.SetIOHandler(files);
+    const aiScene* scene = importer.ReadFile(file.string(), kSteps);
+    if (!files->refused().empty())
+        return fail(path_text(file) + ": names the file \"" + excerpt(files->refused(), 200) +
+                    "\", outside the folder " + path_text(root));
+    return flatten(scene, importer, path_text(file));
 }
 
 Result<Mesh> load_mesh_bytes(std::string_view bytes, const std::string& format, const std::string& label) {
@@ -80,7 +114,13 @@ Result<Mesh> load_mesh_bytes(std::string_view bytes, const std::string& format, 
         return fail(label + ": too large: " + std::to_string(bytes.size()) + " bytes, more than the " +
                     std::to_string(kMaxMeshBytes) + " a mesh file may have");
     Assimp::Importer importer;
-    return flatten(importer.ReadFileFromMemory(bytes.data(), bytes.size(), kSteps, format.c_str()), importer, label);
+    auto* files = new ConfinedFiles({});  // the importer owns it
+    importer.SetIOHandler(files);
+    const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kSteps, format.c_str());
+    if (!files->refused().empty())
+        return fail(label + ": names the file \"" + excerpt(files->refused(), 200) +
+                    "\": a mesh inside an archive must hold all of its data (a .glb, a .3ds)");
+    return flatten(scene, importer, label);
 }
 
 }  // namespace previs::io

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "input.hpp"
+#include "inside_folder.hpp"
 #include "previs/io/gobo_file.hpp"
 #include "qxf_reader.hpp"
 
@@ -258,17 +259,22 @@ void map_color_wheel(Builder& b, Wheel& wheel) {
     }
 }
 
-// The image a QLC+ gobo path names: the first folder that has it; nullopt where none does.
-std::optional<std::filesystem::path> gobo_image(const std::string& res, const Wheels& wheels) {
-    const std::filesystem::path rel(res);
+// The image a QLC+ gobo name stands for: the first gobo folder that has it. QLC+ names its gobos
+// relative to its gobo folder, so a name that leads out of every folder (an absolute path, "..", a
+// link out) is refused rather than read: `refused` is set, and nullopt comes back, as it does for
+// an image in no folder.
+std::optional<std::filesystem::path> gobo_image(const std::string& res, const Wheels& wheels, bool& refused) {
     std::error_code ec;
-    if (rel.is_absolute()) {
-        if (std::filesystem::is_regular_file(rel, ec)) return rel.lexically_normal();
-        return std::nullopt;
-    }
+    refused = false;
     for (const auto& folder : wheels.gobo_folders) {
-        const std::filesystem::path p = std::filesystem::absolute(folder / rel, ec).lexically_normal();
-        if (!ec && std::filesystem::is_regular_file(p, ec)) return p;
+        const auto inside = resolve_inside(folder, res, "the gobo folders");
+        refused = refused || !inside;
+        if (!inside) continue;
+        const std::filesystem::path p = std::filesystem::absolute(*inside, ec).lexically_normal();
+        if (!ec && std::filesystem::is_regular_file(p, ec)) {
+            refused = false;
+            return p;
+        }
     }
     return std::nullopt;
 }
@@ -285,9 +291,15 @@ void map_gobo_wheel(Builder& b, Wheel& wheel, const Wheels& wheels) {
                 else b.add(k, RangeKind::slot, {}, 0);
                 continue;
             }
-            const auto image = gobo_image(k.res1, wheels);
+            bool refused = false;
+            const auto image = gobo_image(k.res1, wheels, refused);
             if (!image) {
-                b.losses.add("gobo image not found, left out", "gobo images not found, left out", excerpt(k.res1, 60));
+                if (refused)
+                    b.losses.add("gobo image named outside the gobo folders, left out",
+                                 "gobo images named outside the gobo folders, left out", excerpt(k.res1, 60));
+                else
+                    b.losses.add("gobo image not found, left out", "gobo images not found, left out",
+                                 excerpt(k.res1, 60));
                 continue;
             }
             WheelSlot slot;

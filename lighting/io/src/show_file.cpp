@@ -371,7 +371,7 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
                 if (const Gobo* own = rig.types[t].find_gobo_image(slot.gobo)) {
                     if (!show.find_gobo(own->name)) show.gobos.push_back(*own);
                 } else if (!slot.gobo.empty()) {
-                    PREVIS_CHECK(add_gobo(show, slot.gobo, gobo_file(slot.gobo, {}, gobo_dir), where));
+                    PREVIS_CHECK(add_gobo(show, slot.gobo, gobo_file(slot.gobo, gobo_dir), where));
                 }
     }
     show.rig = std::move(rig);

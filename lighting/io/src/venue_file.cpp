@@ -1,5 +1,6 @@
 #include "previs/io/venue_file.hpp"
 
+#include "inside_folder.hpp"
 #include "json_reader.hpp"
 #include "previs/io/mesh_file.hpp"
 #include "previs/io/mvr_file.hpp"
@@ -33,7 +34,7 @@ Result<Camera> read_camera(const JsonNode& node) {
     return c;
 }
 
-// The object's own mesh: a primitive generated here, or a mesh file relative to the venue file.
+// The object's own mesh: a primitive generated here, or a mesh file inside the venue file's folder.
 Result<Mesh> read_shape(const JsonNode& node, const std::string& type, const std::filesystem::path& dir) {
     if (type == "box") {
         PREVIS_TRY(size, node.vec3("size", glm::vec3(1), kSizes));
@@ -58,7 +59,10 @@ Result<Mesh> read_shape(const JsonNode& node, const std::string& type, const std
     }
     if (type == "mesh") {
         PREVIS_TRY(file, node.string("file"));
-        auto mesh = load_mesh(dir / file);
+        // A venue's meshes, and the files they name, are in its folder (or below).
+        const auto path = resolve_inside(dir, file, "the venue file's folder");
+        if (!path) return std::unexpected(node.child("file").error(path.error()));
+        auto mesh = load_mesh(*path, dir);
         if (!mesh) return std::unexpected(node.child("file").error(mesh.error().message));
         return mesh;
     }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string_view>
+#include <unordered_set>
 
 #include "input.hpp"
 
@@ -90,6 +92,14 @@ Result<ZipArchive> ZipArchive::from_bytes(std::string bytes, std::string label, 
         const char* name = zip_get_name(archive, zip_uint64_t(i), 0);
         names.emplace_back(name ? name : "");
     }
+    // libzip finds the first of two members of one name; a reader that finds it another way (or
+    // another program) would take the second, so which one the archive means cannot be told.
+    std::unordered_set<std::string_view> seen;
+    for (const std::string& name : names)
+        if (!seen.insert(name).second) {
+            zip_discard(archive);
+            return fail(not_one + "the member \"" + excerpt(name, 200) + "\" is in the archive twice");
+        }
     return ZipArchive(std::move(owned), archive, std::move(label), std::move(names));
 }
 

@@ -3,7 +3,8 @@
 // archives built in memory so that a writer can save them atomically. Reading is tolerant as the
 // field's files need (no consistency check: two real 2019 GDTFs have overlapping entries that
 // strict readers refuse), but bounded: at most kMaxZipEntries entries, each read at most
-// `max_bytes` uncompressed.
+// `max_bytes` uncompressed; and unambiguous: an archive with two members of one name is refused.
+// Members are only ever read into memory by name, never extracted to disk.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
-// Gobo images as linear RGB transmission: PNG, JPEG, EXR, ... through OpenImageIO, SVG through
-// librsvg. The conventions are in gobos/README.md.
+// Gobo images as linear RGB transmission: PNG through libpng, JPEG, EXR, ... through OpenImageIO,
+// SVG through librsvg. The conventions are in gobos/README.md.
 #pragma once
 
 #include <filesystem>
@@ -28,9 +28,9 @@ Result<Image> read_gobo_image(std::string_view bytes, const std::string& name, c
 // built-in image ("star").
 bool is_gobo_path(std::string_view gobo);
 
-// The file a gobo name stands for: a bare name is the built-in gobo_dir/NAME.png; a path is taken
-// relative to `base` (the folder of the file that names it; an absolute path stays as it is).
-std::filesystem::path gobo_file(const std::string& gobo, const std::filesystem::path& base,
-                                const std::filesystem::path& gobo_dir);
+// The file a wheel slot's gobo stands for: a bare name is the built-in gobo_dir/NAME.png; a path
+// is the image as the type's reader found it, inside the folder the path rule allows it
+// (inside_folder.hpp: a JSON type's own folder, QLC+'s gobo folders).
+std::filesystem::path gobo_file(const std::string& gobo, const std::filesystem::path& gobo_dir);
 
 }  // namespace previs::io
