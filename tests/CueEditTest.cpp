@@ -118,7 +118,7 @@ TEST(Timeline, ReplayWaitsForEachCueAndHolds) {
     EXPECT_EQ(middle.events[1].action, PlaybackAction::go);
     EXPECT_DOUBLE_EQ(middle.events[1].time_s, 0.0);
     EXPECT_EQ(middle.starts_after, CueNumber::whole(1));
-    EXPECT_DOUBLE_EQ(middle.clock_s, 2.5);  // when cue 2 GOes in the run from the top
+    EXPECT_DOUBLE_EQ(middle.clock_s, 2.0);  // when cue 2 GOes in a run from the top with hold 0
     EXPECT_DOUBLE_EQ(t.clock_s, 0.0);
     EXPECT_DOUBLE_EQ(middle.end_s, 5.0);
 }
