@@ -5,7 +5,8 @@ include(GoogleTest)
 add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp
                           FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp CommandLineTest.cpp
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
-                          AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp)
+                          AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
+                          FreeSlotsTest.cpp LightCountTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -25,9 +26,10 @@ target_compile_definitions(render_gl_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_
                            PREVIS_TEST_IMAGES_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-images")
 gtest_discover_tests(render_gl_tests ${gl_suite_properties})
 
-# previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave (no GL).
+# previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave, the
+# path rule and archives' members (no GL).
 add_executable(io_tests ShowFileTest.cpp ShowWriteTest.cpp CueFileTest.cpp ImageWriteTest.cpp FixtureLibraryTest.cpp
-                        MvrFileTest.cpp)
+                        MvrFileTest.cpp PathRuleTest.cpp)
 target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -146,6 +148,11 @@ gtest_discover_tests(ola_tests TEST_PREFIX "ola." ${threaded_discovery} PROPERTI
 find_package(benchmark REQUIRED)
 add_executable(playback_bench bench/playback_bench.cpp)
 target_link_libraries(playback_bench PRIVATE previs::core benchmark::benchmark_main)
+# Opening an MVR of 1,000 to 40,000 fixtures (build/tests/mvr_open_bench).
+add_executable(mvr_open_bench bench/mvr_open_bench.cpp)
+target_link_libraries(mvr_open_bench PRIVATE previs::io benchmark::benchmark_main)
+target_compile_definitions(mvr_open_bench PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(mvr_open_bench PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
 # The .qxf importer over QLC+'s whole library (build/tests/qxf_coverage [FOLDER]).
 add_executable(qxf_coverage bench/qxf_coverage.cpp)
 target_link_libraries(qxf_coverage PRIVATE previs::io)
@@ -161,8 +168,18 @@ target_compile_definitions(cue_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SO
 add_dependencies(cue_cli_tests previs)
 add_test(NAME cue_cli COMMAND cue_cli_tests)
 
+# The `previs` binary on broken files (a corrupt PNG gobo, an archive holding a member twice): one
+# line on stderr. It builds its archives with io's own zip_bytes.
+add_executable(files_cli_tests FilesCliTest.cpp)
+target_link_libraries(files_cli_tests PRIVATE previs::io OpenImageIO::OpenImageIO GTest::gtest_main)
+target_include_directories(files_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
+target_compile_definitions(files_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_BINARY="$<TARGET_FILE:previs>")
+add_dependencies(files_cli_tests previs)
+add_test(NAME files_cli COMMAND files_cli_tests)
+
 if(PREVIS_SANITIZE)
-  set_property(TEST cli cli_bench_network cli_window cue_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
+  set_property(TEST cli cli_bench_network cli_window cue_cli files_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
 endif()
 
 # GDTF fixture types: the real files of tests/data/exchange, built archives for the refusals.

@@ -624,7 +624,7 @@ TEST_F(CueCliTest, NumericOptionsRefuseNanInfinityAndRangeAsWritten) {
     EXPECT_EQ(r.err, "previs: --frames: \"0\" is not a whole number from 1 to 100000\n");
     r = run("bench --fixtures 2.5");
     expect_one_line_failure(r);
-    EXPECT_EQ(r.err, "previs: --fixtures: \"2.5\" is not a whole number from 1 to 1024\n");
+    EXPECT_EQ(r.err, "previs: --fixtures: \"2.5\" is not a whole number from 1 to 16384\n");
     // The earlier run's frames are untouched.
     EXPECT_EQ(names_in(out), (std::set<std::string>{"frame-00000.png", "frame-00099.png"}));
     EXPECT_EQ(read_text(out / "frame-00099.png"), "an earlier run's frame");
@@ -654,7 +654,8 @@ TEST_F(CueCliTest, CamerasThatWouldShareFilesAreRefused) {
         {"name": "foh/2", "position": [8, -7.5, 5], "target": [0, 0.5, 1.2], "fov": 50},
         {"name": "top", "position": [0, 0, 20], "target": [0, 0, 0], "fov": 40}])");
     write_text(dir() / "venue.json", venue.dump(2));
-    fs::create_directory_symlink(demo_venue.parent_path() / "meshes", dir() / "meshes");  // the venue's meshes
+    // The venue's meshes, copied: a link out of the venue's folder is refused (the path rule).
+    fs::copy(demo_venue.parent_path() / "meshes", dir() / "meshes", fs::copy_options::recursive);
     std::ifstream show_in(demo_show);
     nlohmann::json show = nlohmann::json::parse(show_in);
     show["venue"] = (dir() / "venue.json").string();
