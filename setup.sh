@@ -16,8 +16,9 @@ packages=(
   glslang-tools xvfb xauth
   clang-format  # tests/check_format.sh (ctest -R format)
   # For the job-engine recipes' tests only (deploy/, ctest -L farm): a single-node Slurm cluster
-  # (tests/slurm_farm_test.sh), ffmpeg for its merge job, the Kubernetes manifests read by
-  # tests/kubernetes_recipe_test.py. previs itself needs none of them (ffmpeg only for --video).
+  # (tests/slurm_farm_test.sh; iproute2's ss finds it free ports), ffmpeg for its merge job, the
+  # Kubernetes manifests read by tests/kubernetes_recipe_test.py. previs itself needs none of them
+  # (ffmpeg only for --video).
   slurm-wlm munge ffmpeg python3 python3-yaml
 )
 
