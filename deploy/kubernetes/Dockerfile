@@ -14,7 +14,7 @@ FROM debian:12
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \
       libopenimageio2.4 librsvg2-2 libglib2.0-0 libcairo2 libzip4 libpugixml1v5 libassimp5 libglfw3 \
-      libepoxy0 libmodbus5 libstb0 \
+      libepoxy0 libmodbus5 libstb0 libpng16-16 \
       libegl1 libgl1 libegl-mesa0 libgl1-mesa-dri \
       ffmpeg \
  && rm -rf /var/lib/apt/lists/*
