@@ -281,6 +281,67 @@ TEST_F(GdtfArchive, BadXmlNamesTheFileAndTheElement) {
               file + ": description.xml: GDTF/FixtureType[Name=Par]: no <DMXMode>");
 }
 
+// A par whose modes are `modes` (each a <DMXMode> element), as kMinimal's.
+std::string with_modes(const std::string& modes) {
+    std::string xml = minimal("1");
+    const std::size_t from = xml.find("<DMXModes>") + 10;
+    xml.replace(from, xml.find("</DMXModes>") - from, modes);
+    return xml;
+}
+
+const std::string kEmptyMode = R"(<DMXMode Name="9 CH" Geometry="Body"><DMXChannels/></DMXMode>)";
+// Dimmer and Zoom both on slot 1.
+const std::string kTwinMode = R"(<DMXMode Name="Twin" Geometry="Body"><DMXChannels>
+<DMXChannel DMXBreak="1" Offset="1" Geometry="Beam"><LogicalChannel Attribute="Dimmer"><ChannelFunction Name="Dimmer" Attribute="Dimmer" DMXFrom="0/1" PhysicalFrom="0" PhysicalTo="1"/></LogicalChannel></DMXChannel>
+<DMXChannel DMXBreak="1" Offset="1" Geometry="Beam"><LogicalChannel Attribute="Zoom"><ChannelFunction Name="Zoom" Attribute="Zoom" DMXFrom="0/1" PhysicalFrom="10" PhysicalTo="30"/></LogicalChannel></DMXChannel>
+</DMXChannels></DMXMode>)";
+
+// An ADJ Mega TriPar Profile Plus ships a "9 CH" mode with no channels beside its good ones:
+// that mode is left out with a loss line, the others load.
+TEST_F(GdtfArchive, AnUnusableModeIsLeftOutWithALossLine) {
+    std::string good = minimal("1");
+    good = good.substr(good.find("<DMXMode "), good.find("</DMXMode>") + 10 - good.find("<DMXMode "));
+    const FixtureType t = load(archive({{"description.xml", with_modes(kEmptyMode + good + kTwinMode)}}));
+    ASSERT_EQ(t.modes.size(), 1u);
+    EXPECT_EQ(t.modes[0].name, "1ch");
+    EXPECT_EQ(t.import_losses, (std::vector<std::string>{
+                                   "DMX modes previs cannot patch (left out) (2): 9 CH: no DMX channel, Twin: slot 1 "
+                                   "used by two channels, Dimmer and Zoom",
+                               }));
+}
+
+// With no mode left, the file is refused in one line naming each mode and why.
+TEST_F(GdtfArchive, AFileWithNoUsableModeNamesEachModeAndWhy) {
+    EXPECT_EQ(error_of(archive({{"description.xml", with_modes(kEmptyMode + kTwinMode)}})),
+              (dir() / "t.gdtf").string() +
+                  ": description.xml: GDTF/FixtureType[Name=Par]: no DMX mode previs can patch: \"9 CH\" (no DMX "
+                  "channel), \"Twin\" (slot 1 used by two channels, Dimmer and Zoom)");
+}
+
+// Capture writes stub GDTFs into its MVRs: one Base geometry, no beam, channels Dimmer1..N. The
+// first loss line says so, and what to do.
+constexpr const char* kCaptureStub = R"(<?xml version="1.0" encoding="UTF-8"?>
+<GDTF DataVersion="1.1"><FixtureType Name="Stub" Manufacturer="Generic">
+<Geometries><Geometry Name="Base"/></Geometries>
+<DMXModes><DMXMode Name="Mode 1" Geometry="Base"><DMXChannels>
+<DMXChannel DMXBreak="1" Offset="1" Geometry="Base"><LogicalChannel Attribute="Dimmer1"><ChannelFunction Attribute="Dimmer1" DMXFrom="0/1"/></LogicalChannel></DMXChannel>
+<DMXChannel DMXBreak="1" Offset="2" Geometry="Base"><LogicalChannel Attribute="Dimmer2"><ChannelFunction Attribute="Dimmer2" DMXFrom="0/1"/></LogicalChannel></DMXChannel>
+<DMXChannel DMXBreak="1" Offset="3" Geometry="Base"><LogicalChannel Attribute="Dimmer3"><ChannelFunction Attribute="Dimmer3" DMXFrom="0/1"/></LogicalChannel></DMXChannel>
+</DMXChannels></DMXMode></DMXModes></FixtureType></GDTF>)";
+
+TEST_F(GdtfArchive, ACaptureStubSaysToReplaceItWithTheManufacturersFile) {
+    const FixtureType t = load(archive({{"description.xml", kCaptureStub}}));
+    ASSERT_EQ(t.modes.size(), 1u);
+    EXPECT_EQ(t.modes[0].footprint, 3);  // patched as the MVR says, ready for the swap
+    EXPECT_EQ(t.import_losses, (std::vector<std::string>{
+                                   "a stub GDTF without beam or attributes: replace it with the manufacturer's file",
+                                   "channels not modelled (3): Dimmer1, Dimmer2, Dimmer3",
+                                   "no beam geometry (the fixture throws no light) (1): Stub",
+                               }));
+    // A par with its beam is no stub, though its one channel is a dimmer.
+    EXPECT_EQ(load(archive({{"description.xml", minimal("1")}})).import_losses, std::vector<std::string>{});
+}
+
 TEST(GdtfValues, DmxValuesMirrorOrShiftIntoTheChannelsResolution) {
     using io::gdtf::parse_dmx_value;
     EXPECT_EQ(parse_dmx_value("255/1", 2), 65535u);

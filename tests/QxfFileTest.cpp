@@ -359,6 +359,25 @@ TEST_F(Qxf, NoChannels) {
     EXPECT_EQ(error(file), file.string() + ": FixtureDefinition: no <Channel>");
 }
 
+// A mode listing no channel takes no slot: left out with a loss line, the others load (as a
+// GDTF's); the file is refused only when every mode is so, naming them.
+TEST_F(Qxf, AModeWithNoChannelIsLeftOut) {
+    const fs::path file = write_qxf(R"(
+ <Channel Name="Dimmer" Preset="IntensityDimmer"/>
+ <Mode Name="9 CH"/><Mode Name="1"><Channel Number="0">Dimmer</Channel></Mode>)");
+    const FixtureType type = load(file);
+    ASSERT_EQ(type.modes.size(), 1u);
+    EXPECT_EQ(type.modes[0].name, "1");
+    EXPECT_EQ(type.import_losses,
+              (std::vector<std::string>{"1 physical data not in the file, previs's defaults used: <Physical>",
+                                        "1 mode with no <Channel> (left out): 9 CH"}));
+
+    const fs::path none = write_qxf(R"(
+ <Channel Name="Dimmer" Preset="IntensityDimmer"/><Mode Name="9 CH"/><Mode Name="Other"></Mode>)",
+                                    "none.qxf");
+    EXPECT_EQ(error(none), none.string() + ": FixtureDefinition: no <Mode> lists a <Channel>: \"9 CH\", \"Other\"");
+}
+
 TEST_F(Qxf, ACapabilityRunningBackwards) {
     const fs::path file = write_qxf(R"(
  <Channel Name="Gobo"><Group Byte="0">Gobo</Group>

@@ -4,6 +4,7 @@
 #include "previs/io/gdtf_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
@@ -422,6 +423,31 @@ Result<void> read_geometry(ReadContext& c, const ZipArchive& zip, const pugi::xm
     return {};
 }
 
+// Whether the type is a stub as Capture writes into its MVRs: one geometry (its Base) with no beam
+// and nothing under it, and channels that are all dimmers by name (Dimmer, Dimmer1..N), whatever
+// the fixture is. Its fixtures open dark: the designer is told to swap in the real file.
+bool is_stub(const pugi::xml_node& fixture_type) {
+    std::size_t geometries = 0;
+    for (const pugi::xml_node g : fixture_type.child("Geometries").children())
+        if (is_geometry(g))
+            geometries += 1 + std::size_t(std::count_if(g.children().begin(), g.children().end(),
+                                                        [](const pugi::xml_node& n) { return is_geometry(n); }));
+    if (geometries != 1) return false;
+    const auto dimmer_by_name = [](std::string_view a) {
+        if (a.substr(0, 6) != "Dimmer") return false;
+        return std::all_of(a.begin() + 6, a.end(),
+                           [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); });
+    };
+    bool any = false;
+    for (const pugi::xml_node mode : fixture_type.child("DMXModes").children("DMXMode"))
+        for (const pugi::xml_node channel : mode.child("DMXChannels").children("DMXChannel"))
+            for (const pugi::xml_node logical : channel.children("LogicalChannel")) {
+                if (!dimmer_by_name(logical.attribute("Attribute").as_string())) return false;
+                any = true;
+            }
+    return any;
+}
+
 // An archive through which `file` runs ("scene.mvr/Robe.gdtf"), and the entry's name in it.
 std::optional<std::pair<std::filesystem::path, std::string>> inside_archive(const std::filesystem::path& file) {
     std::error_code ec;
@@ -480,6 +506,10 @@ Result<FixtureType> read_gdtf_type(std::string bytes, const std::string& label) 
     }
     if (auto names = check_names(type); !names) return xml.fail(fixture_type, names.error().message);
     type.import_losses = losses.lines();
+    // First, so that the one line a type the commands print (import_loss_report) says it.
+    if (is_stub(fixture_type))
+        type.import_losses.insert(type.import_losses.begin(),
+                                  "a stub GDTF without beam or attributes: replace it with the manufacturer's file");
     return type;
 }
 

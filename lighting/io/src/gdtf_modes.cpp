@@ -14,6 +14,7 @@
 #include "json_reader.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/param.hpp"
+#include "previs/core/text.hpp"
 
 namespace previs::io::gdtf {
 
@@ -465,19 +466,25 @@ Result<DmxMode> read_mode(ReadContext& c, const pugi::xml_node& mode) {
     }
     std::sort(out.channels.begin(), out.channels.end(),
               [](const DmxChannel& x, const DmxChannel& y) { return x.coarse < y.coarse; });
-    // Two channels on one slot would decode one slot twice.
-    for (std::size_t i = 0; i < out.channels.size(); ++i)
+    return out;
+}
+
+// Why a mode read without error still cannot be patched, or nullopt where it can: a mode with no
+// DMX channel takes no slot (an ADJ Mega TriPar Profile Plus ships a "9 CH" mode so), and two
+// channels on one slot would decode one slot twice.
+std::optional<std::string> why_unusable(const DmxMode& mode) {
+    if (mode.footprint == 0) return "no DMX channel";
+    for (std::size_t i = 0; i < mode.channels.size(); ++i)
         for (std::size_t j = 0; j < i; ++j) {
             const auto slots = [](const DmxChannel& d) { return std::vector<int>{d.coarse, d.fine.value_or(-1)}; };
-            for (int s : slots(out.channels[i]))
-                for (int t : slots(out.channels[j]))
+            for (int s : slots(mode.channels[i]))
+                for (int t : slots(mode.channels[j]))
                     if (s >= 0 && s == t)
-                        return c.xml.fail(mode, "slot " + std::to_string(s + 1) + " is used by two channels (" +
-                                                    std::string(attribute_name(out.channels[j].attribute)) + " and " +
-                                                    std::string(attribute_name(out.channels[i].attribute)) + ")");
+                        return "slot " + std::to_string(s + 1) + " used by two channels, " +
+                               std::string(attribute_name(mode.channels[j].attribute)) + " and " +
+                               std::string(attribute_name(mode.channels[i].attribute));
         }
-    if (out.footprint == 0) return c.xml.fail(mode, "a DMX mode needs at least one DMX channel");
-    return out;
+    return std::nullopt;
 }
 
 // Pan and tilt travel and the zoom range as the channels give them; ranges re-centred on 0 where
@@ -560,19 +567,31 @@ std::map<std::string, WheelRole> wheel_roles(const pugi::xml_node& fixture_type)
 }
 
 Result<void> read_modes(ReadContext& c, const pugi::xml_node& fixture_type) {
+    // One unusable mode costs that mode, not the fixture: the others patch as the file says.
+    std::vector<std::string> unusable;
     for (pugi::xml_node mode : fixture_type.child("DMXModes").children("DMXMode")) {
         if (c.type.modes.size() >= 64) {
             c.losses.add("DMX modes past the 64th", mode.attribute("Name").as_string());
             continue;
         }
         PREVIS_TRY(m, read_mode(c, mode));
+        if (const auto why = why_unusable(m)) {
+            c.losses.add("DMX modes previs cannot patch (left out)", m.name + ": " + *why);
+            unusable.push_back(in_quotes(m.name) + " (" + *why + ")");
+            continue;
+        }
         if (c.type.find_mode(m.name)) {
             c.losses.add("DMX modes with a repeated name (the first kept)", m.name);
             continue;
         }
         c.type.modes.push_back(std::move(m));
     }
-    if (c.type.modes.empty()) return c.xml.fail(fixture_type, "no <DMXMode>");
+    if (c.type.modes.empty() && unusable.empty()) return c.xml.fail(fixture_type, "no <DMXMode>");
+    if (c.type.modes.empty()) {
+        std::string modes;
+        for (const std::string& u : unusable) modes += (modes.empty() ? "" : ", ") + u;
+        return c.xml.fail(fixture_type, "no DMX mode previs can patch: " + modes);
+    }
     physical_from_channels(c.type, c.losses, c.virtual_travel);
     return {};
 }

@@ -390,10 +390,24 @@ Result<FixtureType> load_qxf_fixture_type(const std::filesystem::path& file) {
 
     qxf::Wheels wheels{type, {file.parent_path() / "gobos", qlcplus_dir() / "gobos"}, nullptr, {}, nullptr};
     const std::vector<qxf::Mapped> mapped = qxf::map_channels(channels, wheels, losses);
+    // A mode listing no channel takes no slot: it is left out, and costs the fixture only when it
+    // is the fixture's every mode (as the GDTF reader does).
+    std::vector<std::string> empty_modes;
     for (const pugi::xml_node node : modes) {
+        if (!node.child("Channel") && !node.attribute("Name").empty()) {
+            const std::string name = node.attribute("Name").as_string();
+            losses.add("mode with no <Channel> (left out)", "modes with no <Channel> (left out)", name);
+            empty_modes.push_back(in_quotes(name));
+            continue;
+        }
         PREVIS_TRY(mode, read_mode(xml, node, channels, mapped, losses));
         if (type.find_mode(mode.name)) return xml.fail(node, "a second <Mode> of this Name");
         type.modes.push_back(std::move(mode));
+    }
+    if (type.modes.empty()) {
+        std::string names;
+        for (const std::string& m : empty_modes) names += (names.empty() ? "" : ", ") + m;
+        return xml.fail(root, "no <Mode> lists a <Channel>: " + names);
     }
     if (auto names = check_names(type); !names) return xml.fail(root, names.error().message);
     type.import_losses = losses.lines();
