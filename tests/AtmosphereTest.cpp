@@ -119,5 +119,33 @@ TEST(FrameAtmosphere, TheSumIsHeldAtOneHundredPercent) {
     EXPECT_FLOAT_EQ(frame_atmosphere(show, states).haze_percent, 90.0f);
 }
 
+// The air holds the venue, every lens and the floor under it: a plot's floor plane at z = 0 with
+// fixtures 6 m above it gives a box from the floor up to the lenses.
+TEST(AirBounds, TheVenueGrownToEveryLensAndTheFloorUnderIt) {
+    const Aabb floor_plane{glm::vec3(-10.0f, -8.0f, 0.0f), glm::vec3(10.0f, 8.0f, 0.0f)};
+    std::vector<Spot> spots(2);
+    spots[0].position = {-3.0f, 2.0f, 6.0f};
+    spots[1].position = {12.0f, -1.0f, 6.5f};  // a truss beyond the floor's edge
+    const Aabb air = air_bounds(floor_plane, spots);
+    EXPECT_EQ(air.min, glm::vec3(-10.0f, -8.0f, 0.0f));
+    EXPECT_EQ(air.max, glm::vec3(12.0f, 8.0f, 6.5f));
+
+    // A pit below the stage keeps its depth; no venue at all: the floor is z = 0.
+    const Aabb pit{glm::vec3(-1.0f, -1.0f, -2.0f), glm::vec3(1.0f, 1.0f, 1.0f)};
+    const Aabb with_pit = air_bounds(pit, std::span(spots).first(1));
+    EXPECT_EQ(with_pit.min, glm::vec3(-3.0f, -1.0f, -2.0f));
+    EXPECT_EQ(with_pit.max, glm::vec3(1.0f, 2.0f, 6.0f));
+    const Aabb bare = air_bounds(Aabb{}, std::span(spots).first(1));
+    EXPECT_EQ(bare.min, glm::vec3(-3.0f, 2.0f, 0.0f));
+    EXPECT_EQ(bare.max, glm::vec3(-3.0f, 2.0f, 6.0f));
+    // Nothing at all: no box (cameras keep their default planes).
+    EXPECT_TRUE(air_bounds(Aabb{}, {}).empty());
+    // A venue holding the rig already is the air's box as it is.
+    const Aabb hall{glm::vec3(-20.0f, -20.0f, -1.0f), glm::vec3(20.0f, 20.0f, 15.0f)};
+    const Aabb same = air_bounds(hall, spots);
+    EXPECT_EQ(same.min, hall.min);
+    EXPECT_EQ(same.max, hall.max);
+}
+
 }  // namespace
 }  // namespace previs

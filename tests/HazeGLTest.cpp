@@ -112,8 +112,9 @@ Ray pixel_ray(const Scene& show, double x, double y) {
     return {eye, glm::normalize(glm::dvec3(b) / b.w - eye)};
 }
 
-// Where the ray meets the floor, the wall or a box first; nullopt if it meets none of them.
-std::optional<double> ray_end(const Ray& r, const std::vector<test::ReferenceBox>& boxes) {
+// Where the ray meets the floor, the wall (where the room has one) or a box first; nullopt if it
+// meets none of them.
+std::optional<double> ray_end(const Ray& r, const std::vector<test::ReferenceBox>& boxes, bool wall) {
     std::optional<double> best;
     const auto keep = [&](double t) {
         if (t > 0.0 && (!best || t < *best)) best = t;
@@ -123,7 +124,7 @@ std::optional<double> ray_end(const Ray& r, const std::vector<test::ReferenceBox
         const glm::dvec3 p = r.origin + t * r.dir;
         if (std::abs(p.x) <= kHalf && std::abs(p.y) <= kHalf) keep(t);
     }
-    if (r.dir.y > 0.0) {
+    if (wall && r.dir.y > 0.0) {
         const double t = (kWallY - r.origin.y) / r.dir.y;
         const glm::dvec3 p = r.origin + t * r.dir;
         if (std::abs(p.x) <= kHalf && p.z >= 0.0 && p.z <= kWallTop) keep(t);
@@ -148,7 +149,7 @@ std::optional<double> ray_end(const Ray& r, const std::vector<test::ReferenceBox
 // The CPU reference of the haze view, per pixel: the mean of 2 x 2 rays over the pixel, as a
 // picture's pixel is its area's light (nullopt where a ray meets nothing).
 std::vector<std::optional<glm::dvec3>> reference_view(const Scene& show, const Atmosphere& air,
-                                                      const std::vector<test::ReferenceBox>& boxes) {
+                                                      const std::vector<test::ReferenceBox>& boxes, bool wall = true) {
     std::vector<test::AirSpot> spots;
     for (const Spot& s : show.spots) spots.push_back({s, &show.gobos[s.gobo_index].image});
     std::vector<std::optional<glm::dvec3>> out(std::size_t(kSize.x) * kSize.y);
@@ -158,7 +159,7 @@ std::vector<std::optional<glm::dvec3>> reference_view(const Scene& show, const A
             bool all_end = true;
             for (int k = 0; k < 4; ++k) {
                 const Ray r = pixel_ray(show, x + 0.25 + 0.5 * (k & 1), y + 0.25 + 0.5 * (k >> 1));
-                const auto t = ray_end(r, boxes);
+                const auto t = ray_end(r, boxes, wall);
                 all_end = all_end && t.has_value();
                 if (t) sum += test::reference_in_scattering(spots, air, boxes, r.origin, r.dir, *t);
             }
@@ -292,6 +293,39 @@ TEST_F(HazeGLTest, ABoardHalfInTheBeamCastsADarkShaftThatMatchesTheCpuIntegral) 
     const double lit = luminance_at(picture, screen_of(show, {-0.25f, 0.0f, 1.5f}));
     EXPECT_GT(lit, 0.0);
     EXPECT_LT(shaft, 0.05 * lit) << "shaft " << shaft << ", lit half " << lit;
+}
+
+// A rig with no venue around it (an MVR of a lighting plot: the floor plane previs lays under
+// it and the fixtures 5 m above, seen from above the rig, so that every ray in the beam ends on
+// the floor): the air fills the box of the floor and the lenses, so the beam
+// shows in haze from the lens down, as the reference says, not only in the floor's last few
+// centimetres (the venue's flat box alone put the beam's near plane at 4.95 m).
+TEST_F(HazeGLTest, ARigWithoutAVenueShowsItsBeamInHazeFromTheLensDown) {
+    Scene show;
+    show.house_lux = 0.0f;
+    show.venue.materials.push_back({.name = "grey", .albedo = glm::vec3(0.2f), .roughness = 1.0f});
+    show.venue.meshes.push_back(make_plane({float(2 * kHalf), float(2 * kHalf)}));
+    show.venue.objects.push_back({.name = "floor", .mesh = 0, .material = 0});
+    show.venue.cameras.push_back(
+        {.name = "above", .position = {0.0f, -7.0f, 6.5f}, .target = {0.0f, 0.0f, 1.5f}, .fov_deg = 60.0f});
+    show.gobos.push_back({"open", open_white(64)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    const Atmosphere air = haze(50.0f);
+    const Image picture = render(show, air);
+    const auto expected = reference_view(show, air, {}, false);
+    const Share s = air_share(picture, expected);
+    write_for_a_look("haze_rig_without_venue", picture, expected, s.value() < 0.97);
+    EXPECT_GT(s.considered, 1000);
+    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered << " (" << s.edges << " edge pixels left out)";
+    // Halfway down and near the lens, the beam's air as bright as the reference's there.
+    for (const float z : {2.5f, 4.0f}) {
+        const glm::ivec2 p = screen_of(show, {0.0f, 0.0f, z});
+        const auto& e = expected[std::size_t(p.y) * kSize.x + p.x];
+        const double reference = e ? 0.2126 * e->x + 0.7152 * e->y + 0.0722 * e->z : 0.0;
+        SCOPED_TRACE(z);
+        EXPECT_GT(reference, 0.0);
+        EXPECT_NEAR(luminance_at(picture, p), reference, 0.04 * reference);
+    }
 }
 
 // Haze scatters forward (g = 0.7): a beam coming towards the camera is far brighter than the

@@ -30,4 +30,14 @@ Atmosphere drawn_atmosphere(const Atmosphere& frame, std::optional<float> haze_p
     return air;
 }
 
+Aabb air_bounds(const Aabb& venue, std::span<const Spot> spots) {
+    Aabb box = venue;
+    const float floor = venue.empty() ? 0.0f : std::min(venue.min.z, 0.0f);
+    for (const Spot& s : spots) {
+        box.extend(s.position);
+        box.extend(glm::vec3(s.position.x, s.position.y, floor));
+    }
+    return box;
+}
+
 }  // namespace previs

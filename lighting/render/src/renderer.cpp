@@ -170,11 +170,13 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     resize_targets(settings.size);
     FrameStats stats;
 
-    // Spots: re-packed every frame, they are what the UI, cues and the network change.
+    // Spots: re-packed every frame, they are what the UI, cues and the network change. Their
+    // frusta and the camera's span the air's box, not the venue's alone: a rig hung above a
+    // plot's floor plane keeps its beams from the lens down.
+    const Aabb air_box = air_bounds(venue_.bounds(), frame_spots);
     std::vector<SpotGpu> spots;
     spots.reserve(frame_spots.size());
-    for (const Spot& spot : frame_spots)
-        spots.push_back(pack_spot(spot, gobo_aspect_[spot.gobo_index], venue_.bounds()));
+    for (const Spot& spot : frame_spots) spots.push_back(pack_spot(spot, gobo_aspect_[spot.gobo_index], air_box));
     if (spots.size() > spot_capacity_ || !spot_buffer_) {
         spot_capacity_ = std::max<std::size_t>(spots.size(), 8);
         spot_buffer_ = create_buffer();
@@ -206,7 +208,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
 
     // Every pass sets all the state it relies on (ImGui shares the window's context).
     const float aspect = float(settings.size.x) / float(settings.size.y);
-    const glm::mat4 view_projection = camera_projection(camera, aspect, venue_.bounds()) * camera_view(camera);
+    const glm::mat4 view_projection = camera_projection(camera, aspect, air_box) * camera_view(camera);
     glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_.id());
     glViewport(0, 0, settings.size.x, settings.size.y);
     glDisable(GL_BLEND);

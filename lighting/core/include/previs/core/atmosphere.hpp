@@ -8,8 +8,10 @@
 #include <optional>
 #include <span>
 
+#include "previs/core/bounds.hpp"
 #include "previs/core/fixture_state.hpp"
 #include "previs/core/fixture_type.hpp"
+#include "previs/core/spot.hpp"
 
 namespace previs {
 
@@ -66,5 +68,11 @@ Atmosphere frame_atmosphere(const Show& show, std::span<const FixtureState> stat
 // hold (--haze: a reviewer asking for 30 % sees 30 %; the window's haze unticked: 0, clear air).
 // The show's phase function stays.
 Atmosphere drawn_atmosphere(const Atmosphere& frame, std::optional<float> haze_percent);
+
+// The box the air fills, and the beams' and the cameras' near and far planes with it: the venue's
+// bounds grown to hold every spot's lens and the floor under it (z = 0, or the venue's bottom
+// where that is lower). A rig without a venue around it (an MVR of a lighting plot: a floor
+// plane and the fixtures above it) keeps its beams in the air from the lens down.
+Aabb air_bounds(const Aabb& venue, std::span<const Spot> spots);
 
 }  // namespace previs
