@@ -9,6 +9,7 @@ add_executable(previs
   dmx_input_panel.cpp
   exposure_panel.cpp
   export_command.cpp
+  fixture_command.cpp
   fixture_panel.cpp
   haze_panel.cpp
   option_checks.cpp

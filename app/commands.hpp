@@ -26,6 +26,7 @@ struct RenderOptions {
     std::filesystem::path out;
     std::optional<float> ev;    // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (drawn_atmosphere)
+    bool verbose = false;       // --verbose: every import loss of the show's types, not a line a type
 };
 int run_render(const RenderOptions& options);
 
@@ -75,6 +76,7 @@ struct ReplayOptions {
     bool resume = false;
     std::filesystem::path merge;
     bool check = false;
+    bool verbose = false;  // --verbose: every import loss of the show's types
 };
 int run_replay(const ReplayOptions& options);
 
@@ -90,6 +92,7 @@ struct StillsOptions {
     std::optional<float> ev;    // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;  // --haze: the air's haze in percent, in all
     std::string shard;          // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
+    bool verbose = false;       // --verbose: every import loss of the show's types
 };
 int run_stills(const StillsOptions& options);
 
@@ -101,6 +104,7 @@ struct ServeOptions {
     glm::ivec2 size{1280, 720};
     int frames = 0;           // > 0: stop after this many frames
     std::optional<float> ev;  // --ev: the exposure (EV100) instead of the show's
+    bool verbose = false;     // --verbose: every import loss of the show's types
 };
 int run_serve(const ServeOptions& options);
 
@@ -125,6 +129,17 @@ struct ExportMvrOptions {
     std::filesystem::path out;  // FILE.mvr
 };
 int run_export_mvr(const ExportMvrOptions& options);
+
+// `previs fixture FILE [--mode NAME]`: what previs makes of a fixture type file (describe_type).
+struct FixtureOptions {
+    std::filesystem::path file;       // .gdtf, .qxf or a previs type (JSON)
+    std::optional<std::string> mode;  // only this mode's channels; none: every mode's
+};
+int run_fixture(const FixtureOptions& options);
+
+// What the show's imported types lost, once on stderr: a line a type, or every loss when
+// `verbose` (--verbose of render, stills, replay and serve; import_loss_report).
+void print_import_losses(const Show& show, bool verbose);
 
 int print_gl_info();
 

@@ -88,6 +88,12 @@ void add_haze_option(CLI::App* app, std::optional<float>& haze) {
         ->check(previs::app::number_in(0, previs::kMaxHazePercent));
 }
 
+// --verbose, the same on every command that loads a show to draw it: every import loss of its
+// types on stderr, not a line a type.
+void add_verbose_option(CLI::App* app, bool& verbose) {
+    app->add_flag("--verbose", verbose, "List every import loss of the show's fixture types, not a line a type");
+}
+
 // A subcommand added to the command line: what it runs once the line is parsed and it was chosen.
 struct Command {
     CLI::App* app;
@@ -149,6 +155,7 @@ Command add_render_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     cmd->add_option("--out", render->options.out, "Output image: .png, .jpg or .exr")->required();
     add_exposure_option(cmd, render->options.ev);
     add_haze_option(cmd, render->options.haze);
+    add_verbose_option(cmd, render->options.verbose);
     return {cmd, [render] {
                 render->options.size = *previs::io::parse_frame_size(render->size);
                 return previs::app::run_render(render->options);
@@ -224,6 +231,7 @@ Command add_replay_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     add_network_options(cmd, options.network);
     add_exposure_option(cmd, options.ev);
     add_haze_option(cmd, options.haze);
+    add_verbose_option(cmd, options.verbose);
     return {cmd, [replay] {
                 replay->options.size = *previs::io::parse_frame_size(replay->size);
                 if (replay->options.show.empty()) replay->options.show = demo_show();
@@ -251,6 +259,7 @@ Command add_stills_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     cmd->add_option("--size", stills->size, "Image size")->check(frame_size);
     add_exposure_option(cmd, options.ev);
     add_haze_option(cmd, options.haze);
+    add_verbose_option(cmd, options.verbose);
     return {cmd, [stills] {
                 stills->options.size = *previs::io::parse_frame_size(stills->size);
                 if (stills->options.show.empty()) stills->options.show = demo_show();
@@ -271,6 +280,7 @@ Command add_serve_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
     cmd->add_option("--size", serve->size, "Frame size")->check(frame_size);
     cmd->add_option("--frames", options.frames, "Stop after this many frames")->check(whole_number_in(1, 1000000000));
     add_exposure_option(cmd, options.ev);
+    add_verbose_option(cmd, options.verbose);
     return {cmd, [serve] {
                 serve->options.size = *previs::io::parse_frame_size(serve->size);
                 if (serve->options.show.empty()) serve->options.show = demo_show();
@@ -289,6 +299,16 @@ Command add_export_mvr_command(CLI::App& cli) {
                 if (export_mvr->show.empty()) export_mvr->show = demo_show();
                 return run_export_mvr(*export_mvr);
             }};
+}
+
+Command add_fixture_command(CLI::App& cli) {
+    using namespace previs::app;
+    const auto fixture = std::make_shared<FixtureOptions>();
+    CLI::App* cmd = cli.add_subcommand(
+        "fixture", "What previs makes of a fixture type file (.gdtf, .qxf or JSON): modes, channels, wheels, losses");
+    cmd->add_option("file", fixture->file, "The fixture type file")->required();
+    cmd->add_option("--mode", fixture->mode, "Only this DMX mode's channels (default: every mode's)");
+    return {cmd, [fixture] { return run_fixture(*fixture); }};
 }
 
 Command add_console_command(CLI::App& cli) {
@@ -341,6 +361,7 @@ int main(int argc, char** argv) {
         add_stills_command(cli, frame_size),
         add_serve_command(cli, frame_size),
         add_export_mvr_command(cli),
+        add_fixture_command(cli),
         add_console_command(cli),
     };
 

@@ -65,6 +65,7 @@ int run_render(const RenderOptions& options) {
         if (i == spots.size()) return failure(options.show.string() + ": unknown fixture " + in_quotes(options.spot));
         settings.debug_spot = i;
     }
+    print_import_losses(show, options.verbose);
 
     gl::OffscreenTarget target(options.size);
     if (auto drawn = headless->renderer.render(show, spots, show.venue.cameras[camera], settings, target.framebuffer());

@@ -41,8 +41,9 @@ int replay_in_window(const ReplayOptions& options) {
         if (given) return failure(std::string(name) + ": only with --out (the window plays the whole list live)");
     if (options.haze) return failure("--haze: only with --out (in the window the Stage panel sets the haze)");
     // The list checked here, so that a missing or bad cue file is the same one line as headless.
-    if (auto opened = open_cue_show(options.show, options.cues, "--cues"); !opened)
-        return failure(opened.error().message);
+    auto opened = open_cue_show(options.show, options.cues, "--cues");
+    if (!opened) return failure(opened.error().message);
+    print_import_losses(opened->show, options.verbose);
     WindowOptions window;
     window.show = options.show;
     window.cues = options.cues;
@@ -281,6 +282,7 @@ int run_replay(const ReplayOptions& options) {
     if (options.out.empty() && options.merge.empty()) return replay_in_window(options);
     const auto plan = plan_replay(options);
     if (!plan) return failure(plan.error().message);
+    if (options.merge.empty()) print_import_losses(plan->opened.show, options.verbose);
     if (options.check) return check_only(options, *plan);
     if (!options.merge.empty()) return merge_frames(options, *plan);
 

@@ -64,6 +64,7 @@ int run_serve(const ServeOptions& options) {
     if (!opened) return failure(opened.error().message);
     if (options.ev) opened->show.exposure_ev100 = *options.ev;
     if (opened->show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
+    print_import_losses(opened->show, options.verbose);
     auto headless = start_renderer(opened->show);
     if (!headless) return failure(headless.error().message);
     // Before the first "listening" line: whoever waits for it may interrupt at once.

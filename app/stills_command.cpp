@@ -185,6 +185,7 @@ Result<void> write_review(const StillsOptions& options, const ReviewPage& page, 
 int run_stills(const StillsOptions& options) {
     const auto plan = plan_stills(options);
     if (!plan) return failure(plan.error().message);
+    print_import_losses(plan->opened.show, options.verbose);
     auto headless = start_renderer(plan->opened.show);
     if (!headless) return failure(headless.error().message);
     if (auto made = make_out_folder(options.out); !made) return failure(made.error().message);

@@ -6,7 +6,7 @@ add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp Patch
                           FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp CommandLineTest.cpp
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
                           AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
-                          FreeSlotsTest.cpp LightCountTest.cpp)
+                          FreeSlotsTest.cpp LightCountTest.cpp TypeReportTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -168,6 +168,16 @@ target_compile_definitions(cue_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SO
 add_dependencies(cue_cli_tests previs)
 add_test(NAME cue_cli COMMAND cue_cli_tests)
 
+# `previs fixture` and the import losses the headless commands print, through the real binary;
+# it builds its GDTFs with io's own zip_bytes.
+add_executable(fixture_cli_tests FixtureCliTest.cpp)
+target_link_libraries(fixture_cli_tests PRIVATE previs::io OpenImageIO::OpenImageIO GTest::gtest_main)
+target_include_directories(fixture_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
+target_compile_definitions(fixture_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_BINARY="$<TARGET_FILE:previs>")
+add_dependencies(fixture_cli_tests previs)
+add_test(NAME fixture_cli COMMAND fixture_cli_tests)
+
 # The `previs` binary on broken files (a corrupt PNG gobo, an archive holding a member twice): one
 # line on stderr. It builds its archives with io's own zip_bytes.
 add_executable(files_cli_tests FilesCliTest.cpp)
@@ -179,7 +189,7 @@ add_dependencies(files_cli_tests previs)
 add_test(NAME files_cli COMMAND files_cli_tests)
 
 if(PREVIS_SANITIZE)
-  set_property(TEST cli cli_bench_network cli_window cue_cli files_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
+  set_property(TEST cli cli_bench_network cli_window cue_cli files_cli fixture_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
 endif()
 
 # GDTF fixture types: the real files of tests/data/exchange, built archives for the refusals.

@@ -31,6 +31,7 @@ add_library(previs_core
   src/playback.cpp
   src/show.cpp
   src/text.cpp
+  src/type_report.cpp
   src/show_document.cpp
   src/show_session.cpp
   src/stage.cpp
