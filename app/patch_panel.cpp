@@ -303,6 +303,20 @@ void plan_or_refuse(PatchPanelState& state, const Result<RigEdit>& plan, const c
     }
 }
 
+// The picked type in place of the selection's, in its mode of the same channel count, patch and
+// mount point kept (plan_swap_type): how a stub GDTF gives way to the manufacturer's file.
+void swap_row(Show& show, PatchPanelState& state, const std::vector<std::size_t>& selection) {
+    const auto type = picked(show, state);
+    if (selection.empty() || !type) return;
+    const Result<RigEdit> plan = plan_swap_type(planning_rig(show, state), selection, type->index);
+    ImGui::BeginDisabled(!plan);
+    if (ImGui::Button(("swap to " + short_name(*type->type)).c_str()) && load_picked(show, state))
+        plan_or_refuse(state, plan_swap_type(show.rig, selection, type->index), "swap");
+    ImGui::EndDisabled();
+    if (!plan && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("%s", plan.error().message.c_str());
+}
+
 void hang_section(const Show& show, PatchPanelState& state, const std::vector<std::size_t>& selection) {
     const HangMode before = state.hang;
     for (const auto& [mode, label] : {std::pair{HangMode::off, "off"}, std::pair{HangMode::truss, "on a truss"},
@@ -357,8 +371,10 @@ Result<void> prepare_patch_panel(PatchPanelState& state, const std::filesystem::
 
 void patch_sections(Show& show, PatchPanelState& state, const std::vector<std::size_t>& selection) {
     if (ImGui::CollapsingHeader("Add fixtures", ImGuiTreeNodeFlags_DefaultOpen)) add_section(show, state);
-    if (ImGui::CollapsingHeader("Patch the selection", ImGuiTreeNodeFlags_DefaultOpen))
+    if (ImGui::CollapsingHeader("Patch the selection", ImGuiTreeNodeFlags_DefaultOpen)) {
         selection_section(show, state, selection);
+        swap_row(show, state, selection);
+    }
     if (ImGui::CollapsingHeader("Hang", ImGuiTreeNodeFlags_DefaultOpen)) hang_section(show, state, selection);
     if (!state.message.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, kConflict);

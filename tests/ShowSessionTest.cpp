@@ -145,6 +145,46 @@ TEST(ShowSession, UndoAcrossAnImportAndRedo) {
     EXPECT_FALSE(session.redo(kT0 + 5s).rig);
 }
 
+// A stub type swapped for a library type of the same channel count: the patch, number and name
+// stay, the lens moves with the new body under the same mount point; one undo brings the stub back.
+TEST(ShowSession, ATypeSwapKeepsThePatchAndTheMountPointAndUndoes) {
+    Show show = two_dimmers();
+    show.rig.types[0].body_size = {0.4f, 0.3f, 0.5f};
+    show.rig.fixtures[0].position = {1.0f, 2.0f, 5.75f};  // a 0.5 m body, its lens halfway: mounted at z = 6
+    FixtureType par = test::make_type("Par (a test type)", {{"3ch", 3}, {"Dimmer", 1}});
+    par.body_size = {0.3f, 0.3f, 0.25f};
+    show.rig.types.push_back(par);
+    show.type_refs.push_back({"par", "par.gdtf"});
+    ShowSession session(show, one_cue(), {}, kT0);
+    const std::size_t first[] = {0};
+    const auto edit = plan_swap_type(session.show().rig, first, 1);
+    ASSERT_TRUE(edit) << edit.error().message;
+    const SessionChange change = session.apply(*edit, kT0 + 1s);
+    EXPECT_TRUE(change.rig);
+    EXPECT_EQ(change.previous, (FixtureMapping{std::nullopt, 1}));
+    const Fixture& swapped = session.show().rig.fixtures[0];
+    EXPECT_EQ(swapped.type, 1u);
+    EXPECT_EQ(swapped.mode, "Dimmer");
+    EXPECT_EQ(swapped.number, 101);
+    EXPECT_EQ(swapped.name, "Dimmer 1");
+    EXPECT_EQ(swapped.universe, 1);
+    EXPECT_EQ(swapped.address, 1);
+    EXPECT_EQ(swapped.position, glm::vec3(1.0f, 2.0f, 5.875f));  // 6 less half the par's 0.25 m
+    EXPECT_EQ(session.show().rig.fixtures[1], two_dimmers().rig.fixtures[1]);
+    session.commit(kT0 + 2s);
+
+    session.undo(kT0 + 3s);
+    EXPECT_EQ(session.show().rig.fixtures, show.rig.fixtures);
+
+    // A type without a mode of the fixture's one slot is refused, naming its modes.
+    Rig rig = session.show().rig;
+    rig.types.push_back(test::make_type("Wash", {{"13ch", 13}, {"16ch", 16}}));
+    const auto refused = plan_swap_type(rig, first, 2);
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().message,
+              "fixture 101 \"Dimmer 1\": \"Wash\" has no mode of 1 slot (its modes: \"13ch\" 13, \"16ch\" 16)");
+}
+
 TEST(ShowSession, AnImportThatDoesNotKeepTheRigIsRefused) {
     ShowSession session(two_dimmers(), one_cue(), {}, kT0);
     Show other = session.show();

@@ -185,6 +185,33 @@ Result<RigEdit> plan_patch(const Rig& rig, std::span<const std::size_t> selectio
     return checked(rig, std::move(edit));
 }
 
+Result<RigEdit> plan_swap_type(const Rig& rig, std::span<const std::size_t> selection, std::size_t type) {
+    const std::vector<std::size_t> chosen = ordered(selection);
+    assert(!chosen.empty() && chosen.back() < rig.fixtures.size() && type < rig.types.size());
+    const FixtureType& to = rig.types[type];
+    RigEdit edit = unchanged(rig);
+    for (const std::size_t i : chosen) {
+        Fixture& f = edit.fixtures[i];
+        if (f.type == type) continue;
+        const int slots = footprint_of(rig, f);
+        const auto same =
+            std::find_if(to.modes.begin(), to.modes.end(), [&](const DmxMode& m) { return m.footprint == slots; });
+        if (same == to.modes.end()) {
+            std::string modes;
+            for (const DmxMode& m : to.modes)
+                modes += (modes.empty() ? "" : ", ") + in_quotes(m.name) + " " + std::to_string(m.footprint);
+            return fail("fixture " + label(f) + ": " + in_quotes(short_name(to)) + " has no mode of " +
+                        std::to_string(slots) + (slots == 1 ? " slot" : " slots") + " (its modes: " + modes + ")");
+        }
+        const glm::vec3 mount = mount_point(rig.types[f.type], f.mounting_deg, f.position);
+        f.type = type;
+        f.mode = same->name;
+        f.position = lens_position(to, f.mounting_deg, mount);
+        edit.previous[i] = std::nullopt;
+    }
+    return checked(rig, std::move(edit));
+}
+
 RigEdit plan_delete(const Rig& rig, std::span<const std::size_t> selection) {
     const std::vector<std::size_t> chosen = ordered(selection);
     RigEdit edit;

@@ -78,6 +78,13 @@ struct PatchChange {
 Result<RigEdit> plan_patch(const Rig& rig, std::span<const std::size_t> selection, const PatchChange& change);
 RigEdit plan_delete(const Rig& rig, std::span<const std::size_t> selection);
 
+// Each selected fixture given type `type` (an index into rig.types) in that type's first mode of
+// the same footprint as its own, keeping its number, name, patch and mount point (the lens moves
+// with the new body): a stub GDTF (Capture's: no beam, Dimmer1..N) swapped for the
+// manufacturer's file. Refused, naming the fixture and the type's modes, where the type has no
+// mode of that many slots. The swapped fixtures start over (FixtureMapping).
+Result<RigEdit> plan_swap_type(const Rig& rig, std::span<const std::size_t> selection, std::size_t type);
+
 // Mounting presets (Fixture::mounting_deg, Euler XYZ): hung from a truss (the beam down at
 // pan = tilt = 0), standing on the floor (the beam up), on its side (the beam along +Y).
 enum class Mounting { hung, standing, on_its_side };
