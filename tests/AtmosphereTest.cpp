@@ -119,13 +119,15 @@ TEST(FrameAtmosphere, TheSumIsHeldAtOneHundredPercent) {
     EXPECT_FLOAT_EQ(frame_atmosphere(show, states).haze_percent, 90.0f);
 }
 
-// The air holds the venue, every lens and the floor under it: a plot's floor plane at z = 0 with
-// fixtures 6 m above it gives a box from the floor up to the lenses.
+// The air holds the venue, every lit lens and the floor under it: a plot's floor plane at z = 0
+// with fixtures 6 m above it gives a box from the floor up to the lenses; a dark one adds nothing.
 TEST(AirBounds, TheVenueGrownToEveryLensAndTheFloorUnderIt) {
     const Aabb floor_plane{glm::vec3(-10.0f, -8.0f, 0.0f), glm::vec3(10.0f, 8.0f, 0.0f)};
-    std::vector<Spot> spots(2);
+    std::vector<Spot> spots(3);
     spots[0].position = {-3.0f, 2.0f, 6.0f};
     spots[1].position = {12.0f, -1.0f, 6.5f};  // a truss beyond the floor's edge
+    spots[2].position = {40.0f, 40.0f, 25.0f};
+    spots[2].intensity = 0.0f;  // dark
     const Aabb air = air_bounds(floor_plane, spots);
     EXPECT_EQ(air.min, glm::vec3(-10.0f, -8.0f, 0.0f));
     EXPECT_EQ(air.max, glm::vec3(12.0f, 8.0f, 6.5f));

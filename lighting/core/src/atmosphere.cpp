@@ -34,6 +34,7 @@ Aabb air_bounds(const Aabb& venue, std::span<const Spot> spots) {
     Aabb box = venue;
     const float floor = venue.empty() ? 0.0f : std::min(venue.min.z, 0.0f);
     for (const Spot& s : spots) {
+        if (!(s.intensity * s.candela > 0.0f)) continue;
         box.extend(s.position);
         box.extend(glm::vec3(s.position.x, s.position.y, floor));
     }

@@ -70,9 +70,10 @@ Atmosphere frame_atmosphere(const Show& show, std::span<const FixtureState> stat
 Atmosphere drawn_atmosphere(const Atmosphere& frame, std::optional<float> haze_percent);
 
 // The box the air fills, and the beams' and the cameras' near and far planes with it: the venue's
-// bounds grown to hold every spot's lens and the floor under it (z = 0, or the venue's bottom
+// bounds grown to hold every lit spot's lens and the floor under it (z = 0, or the venue's bottom
 // where that is lower). A rig without a venue around it (an MVR of a lighting plot: a floor
-// plane and the fixtures above it) keeps its beams in the air from the lens down.
+// plane and the fixtures above it) keeps its beams in the air from the lens down. A dark spot
+// has no beam to hold: it changes nothing (a rig of thousands out of view draws as without them).
 Aabb air_bounds(const Aabb& venue, std::span<const Spot> spots);
 
 }  // namespace previs
