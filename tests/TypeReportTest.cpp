@@ -46,7 +46,7 @@ TEST(TypeReport, DescribesTheBeamWheelsModesChannelsAndLosses) {
                   "Spot by Test",
                   "beam: 10 to 30 degrees, edge softness 0.15, 12000 lm",
                   "pan: 540 degrees at 240 degrees/s, tilt: 270 degrees at 200 degrees/s",
-                  "colour mixing: CMY, full CTO 3200 K",
+                  "colour mixing: CMY",
                   "colour wheel \"Colours\": 2 slots",
                   "  0 Open",
                   "  1 Red: colour 1, 0, 0",
@@ -63,16 +63,24 @@ TEST(TypeReport, DescribesTheBeamWheelsModesChannelsAndLosses) {
                   "losses (1):",
                   "  channels not modelled (1): Control1",
               }));
-    // Without a mode, every mode's channels; a type that throws no light says so.
+    // Without a mode, every mode's channels; a type that throws no light says so; a CTO channel
+    // brings the CTO's warmest.
     FixtureType dark = t;
+    dark.cto_kelvin_min = 2700.0f;
+    dark.modes[1].footprint = 2;
+    dark.modes[1].channels.push_back(
+        {Attribute::CTO, 1, std::nullopt, 0, {{0, 255, RangeKind::linear, 0.0f, 1.0f, 0}}});
     dark.luminous_flux_lm = 0.0f;
     dark.import_losses.clear();
     const std::vector<std::string> all = describe_type(dark);
-    ASSERT_EQ(all.size(), 21u);
+    ASSERT_EQ(all.size(), 23u);
     EXPECT_EQ(all[1], "beam: none (the type throws no light)");
-    EXPECT_EQ(all[17], "mode \"Dimmer only\": 1 slot, 1 channel previs drives");
+    EXPECT_EQ(all[3], "colour mixing: CMY, full CTO 2700 K");
+    EXPECT_EQ(all[17], "mode \"Dimmer only\": 2 slots, 2 channels previs drives");
     EXPECT_EQ(all[18], "  slot 1: Dimmer, default 0");
-    EXPECT_EQ(all[20], "losses: none");
+    EXPECT_EQ(all[20], "  slot 2: CTO, default 0");
+    EXPECT_EQ(all[21], "    0-255: CTO 0 to 100 %");
+    EXPECT_EQ(all[22], "losses: none");
 }
 
 TEST(TypeReport, ImportLossesOneLineATypeOrInFull) {

@@ -1,5 +1,6 @@
 #include "previs/core/type_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "previs/core/param.hpp"
@@ -105,7 +106,12 @@ std::vector<std::string> describe_type(const FixtureType& type, const DmxMode* m
                   " degrees/s, tilt: " + number(type.tilt_range_deg) + " degrees at " + number(type.tilt_speed_deg_s) +
                   " degrees/s");
     std::string mixing = type.cmy && type.rgb ? "CMY and RGB" : type.cmy ? "CMY" : type.rgb ? "RGB" : "none";
-    out.push_back("colour mixing: " + mixing + ", full CTO " + number(type.cto_kelvin_min) + " K");
+    // The CTO's warmest only where a channel reaches it.
+    const bool cto = std::any_of(type.modes.begin(), type.modes.end(), [](const DmxMode& m) {
+        return std::any_of(m.channels.begin(), m.channels.end(),
+                           [](const DmxChannel& c) { return c.attribute == Attribute::CTO; });
+    });
+    out.push_back("colour mixing: " + mixing + (cto ? ", full CTO " + number(type.cto_kelvin_min) + " K" : ""));
     if (type.haze_percent > 0.0f) out.push_back("haze: " + number(type.haze_percent) + " % at full output and fan");
     if (type.color_wheel) describe_wheel("colour wheel", *type.color_wheel, out);
     for (std::size_t i = 0; i < type.gobo_wheels.size(); ++i)
