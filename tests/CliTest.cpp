@@ -215,14 +215,19 @@ TEST_F(CliTest, EvReplacesTheShowsExposure) {
 // MVR scenes open as shows; a show exports as one
 
 // The 72 pendants of the shared MVR, dark as a plot opens, then lit by a cue list beside it:
-// `render` and `stills` take the MVR as they take a show, from its three framing cameras.
+// `render` and `stills` take the MVR as they take a show, from its three framing cameras, and
+// each says once what the pendants' GDTF lost in the import (its first loss of three).
 TEST_F(CliTest, AnMvrRendersAndGivesStillsAsAShowDoes) {
     const fs::path scene = dir() / "scene.mvr";
     fs::copy_file(shared_mvr, scene);
     const fs::path dark_file = dir() / "dark.png";
     const Outcome dark = run(render_args(scene, dark_file));
     ASSERT_EQ(dark.status, 0) << dark;
-    EXPECT_EQ(dark.err, "") << dark;
+    const std::string losses =
+        "previs: type \"Custom@Light Instr Light Source Pendant 44deg\" (scene.mvr/Custom@Light Instr Light Source "
+        "Pendant 44deg.gdtf): the lamp's colour temperature (white light drawn) (1): 6000.000000 K; and 2 more "
+        "(--verbose lists them)\n";
+    EXPECT_EQ(dark.err, losses) << dark;
     const Picture dark_picture = read_picture(dark_file);
     EXPECT_EQ(dark_picture.width, 320);
     EXPECT_GT(mean(dark_picture.brightness()), 0.01f) << "the house light shows the room";
@@ -233,6 +238,7 @@ TEST_F(CliTest, AnMvrRendersAndGivesStillsAsAShowDoes) {
     const fs::path out = dir() / "stills";
     const Outcome stills = run("stills " + quote(scene) + " --size 320x180 --out " + quote(out));
     ASSERT_EQ(stills.status, 0) << stills;
+    EXPECT_EQ(stills.err, losses) << stills;
     for (const char* camera : {"foh", "top", "side"})
         EXPECT_TRUE(fs::exists(out / ("cue-1-" + std::string(camera) + ".png"))) << camera;
     // foh is the first camera, as render's default: the lit pendants add light to the room.
