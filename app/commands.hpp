@@ -12,6 +12,7 @@
 #include "previs/bench/bench.hpp"
 #include "previs/control/network.hpp"
 #include "previs/core/show.hpp"
+#include "previs/render/renderer.hpp"
 
 namespace previs::app {
 
@@ -24,8 +25,9 @@ struct RenderOptions {
     std::string view = "lit";
     std::string spot;  // a fixture's name, for the uv, gobo and clip views; empty: the first
     std::filesystem::path out;
-    std::optional<float> ev;    // --ev: the exposure (EV100) instead of the show's
-    std::optional<float> haze;  // --haze: the air's haze in percent, in all (drawn_atmosphere)
+    std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;                         // --haze: the air's haze in percent, in all (drawn_atmosphere)
+    gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform
 };
 int run_render(const RenderOptions& options);
 
@@ -62,12 +64,13 @@ struct ReplayOptions {
     double hold_s = 2.0;   // how long each cue stays once its fades are complete
     std::string camera;    // empty: the show's first
     glm::ivec2 size{1280, 720};
-    std::filesystem::path video;  // FILE.mp4: encode the sequence with ffmpeg
-    std::optional<double> at;     // one still of the timeline at this time, into --out FILE
-    NetworkOptions network;       // the window's server
-    std::optional<float> ev;      // --ev: the exposure (EV100) instead of the show's
-    std::optional<float> haze;    // --haze, headless: the air's haze in percent, in all
-    bool instant = false;         // --instant, headless: heads jump where playback puts them (no slew)
+    std::filesystem::path video;                       // FILE.mp4: encode the sequence with ffmpeg
+    std::optional<double> at;                          // one still of the timeline at this time, into --out FILE
+    NetworkOptions network;                            // the window's server
+    std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;                         // --haze, headless: the air's haze in percent, in all
+    gl::DisplayLook look = gl::DisplayLook::standard;  // --look, headless: the display transform
+    bool instant = false;  // --instant, headless: heads jump where playback puts them (no slew)
     // A farm's share (deploy/): --frames A-B or --shard K/N of the sequence (empty: all of it),
     // --resume past frames already written, --merge DIR to encode a finished folder, --check to
     // check everything and render nothing.
@@ -87,9 +90,10 @@ struct StillsOptions {
     std::string cues;                  // cue numbers, "1, 2.5, 4-6"; empty: all
     std::vector<std::string> cameras;  // empty: every camera of the venue
     glm::ivec2 size{1280, 720};
-    std::optional<float> ev;    // --ev: the exposure (EV100) instead of the show's
-    std::optional<float> haze;  // --haze: the air's haze in percent, in all
-    std::string shard;          // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
+    std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;                         // --haze: the air's haze in percent, in all
+    gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform
+    std::string shard;  // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
 };
 int run_stills(const StillsOptions& options);
 

@@ -88,6 +88,15 @@ void add_haze_option(CLI::App* app, std::optional<float>& haze) {
         ->check(previs::app::number_in(0, previs::kMaxHazePercent));
 }
 
+// --look, the same on every headless command that renders: the display transform.
+void add_look_option(CLI::App* app, previs::gl::DisplayLook& look) {
+    app->add_option_function<std::string>(
+           "--look", [&look](const std::string& name) { look = *previs::gl::parse_display_look(name); },
+           "Display transform: standard (keeps a light's hue as it brightens) or aces (the per-channel ACES fit, "
+           "for comparison)")
+        ->check(CLI::IsMember({"standard", "aces"}));
+}
+
 // A subcommand added to the command line: what it runs once the line is parsed and it was chosen.
 struct Command {
     CLI::App* app;
@@ -149,6 +158,7 @@ Command add_render_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     cmd->add_option("--out", render->options.out, "Output image: .png, .jpg or .exr")->required();
     add_exposure_option(cmd, render->options.ev);
     add_haze_option(cmd, render->options.haze);
+    add_look_option(cmd, render->options.look);
     return {cmd, [render] {
                 render->options.size = *previs::io::parse_frame_size(render->size);
                 return previs::app::run_render(render->options);
@@ -179,6 +189,7 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
     cmd->add_flag("--stills", options.stills,
                   "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
     add_haze_option(cmd, options.haze);
+    add_look_option(cmd, options.look);
     return {cmd, [bench, cmd] {
                 BenchOptions& options = bench->options;
                 // Stills are for review: measured at 1920x1080 unless asked otherwise.
@@ -224,6 +235,7 @@ Command add_replay_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     add_network_options(cmd, options.network);
     add_exposure_option(cmd, options.ev);
     add_haze_option(cmd, options.haze);
+    add_look_option(cmd, options.look);
     return {cmd, [replay] {
                 replay->options.size = *previs::io::parse_frame_size(replay->size);
                 if (replay->options.show.empty()) replay->options.show = demo_show();
@@ -251,6 +263,7 @@ Command add_stills_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     cmd->add_option("--size", stills->size, "Image size")->check(frame_size);
     add_exposure_option(cmd, options.ev);
     add_haze_option(cmd, options.haze);
+    add_look_option(cmd, options.look);
     return {cmd, [stills] {
                 stills->options.size = *previs::io::parse_frame_size(stills->size);
                 if (stills->options.show.empty()) stills->options.show = demo_show();

@@ -58,6 +58,7 @@ int run_render(const RenderOptions& options) {
     const std::vector<Spot>& spots = frame.spots;
     gl::FrameSettings settings{.size = options.size,
                                .view = *view,
+                               .look = options.look,
                                .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze)};
     if (!options.spot.empty()) {
         std::size_t i = 0;

@@ -142,7 +142,7 @@ public:
           haze_(options.haze),
           headless_(headless),
           target_(options.size),
-          settings_{.size = options.size} {}
+          settings_{.size = options.size, .look = options.look} {}
 
     Result<void> operator()(const Frame& frame) {
         settings_.atmosphere = drawn_atmosphere(frame.atmosphere, haze_);

@@ -112,6 +112,7 @@ Result<ReviewCue> render_cue_stills(StillsRun& run, std::size_t i, ProgressBar& 
     const std::string number = cue.number.text();
     const StillState still = still_state(show, run.plan.opened.list, i);
     const gl::FrameSettings settings{.size = run.options.size,
+                                     .look = run.options.look,
                                      .atmosphere = drawn_atmosphere(still.atmosphere, run.options.haze)};
     ReviewCue review;
     review.cue = cue;

@@ -10,6 +10,8 @@
 #include <numbers>
 #include <vector>
 #include <functional>
+#include <iostream>
+#include <string_view>
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 #include <optional>
@@ -456,6 +458,85 @@ TEST_F(RendererGLTest, TheFramesExposureOverridesTheShows) {
         const double expected = display_value(scene * exposure_from_ev100(ev.value_or(m.show.exposure_ev100)));
         EXPECT_NEAR(shown.at(kSize.x / 2, kSize.y / 2, 0), expected, 1.0 / 255.0) << ev.value_or(-99);
     }
+}
+
+// CIELAB hue (degrees) of a displayed sRGB colour or of a linear Rec. 709 one, as the CIE defines
+// it (D65 white): what the standard look keeps and the per-channel fit does not.
+double lab_hue(glm::dvec3 linear) {
+    const glm::dmat3 to_xyz(0.4124564, 0.2126729, 0.0193339, 0.3575761, 0.7151522, 0.1191920, 0.1804375, 0.0721750,
+                            0.9503041);
+    const glm::dvec3 xyz = to_xyz * linear / glm::dvec3(0.95047, 1.0, 1.08883);
+    const auto f = [](double t) { return t > 216.0 / 24389.0 ? std::cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0; };
+    const double a = 500.0 * (f(xyz.x) - f(xyz.y)), b = 200.0 * (f(xyz.y) - f(xyz.z));
+    const double h = std::atan2(b, a) * 180.0 / std::numbers::pi;
+    return h < 0.0 ? h + 360.0 : h;
+}
+double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+double hue_difference(double a, double b) {
+    const double d = std::abs(a - b);
+    return std::min(d, 360.0 - d);
+}
+
+// A saturated light on a white floor (no house light) exposed from a tenth of display white to ten
+// times it (its luminance as a white light of the same level would have): the standard look keeps
+// its CIELAB hue within 5 degrees; the per-channel ACES fit turns amber yellow and deep blue cyan.
+TEST_F(RendererGLTest, TheStandardLookKeepsASaturatedLightsHue) {
+    MeterScene m = meter_scene();
+    m.show.house_lux = 0.0f;
+    struct Light {
+        const char* name;
+        glm::dvec3 srgb;  // 0..255, as a designer picks it
+    };
+    const Light lights[] = {{"red", {255, 0, 0}},
+                            {"amber", {255, 110, 0}},
+                            {"green", {0, 255, 0}},
+                            {"deep blue", {0, 40, 255}}};
+    double worst_standard = 0.0, worst_aces_amber = 0.0, worst_aces_blue = 0.0;
+    for (const Light& light : lights) {
+        const glm::dvec3 filter(srgb_decode(light.srgb.x / 255), srgb_decode(light.srgb.y / 255),
+                                srgb_decode(light.srgb.z / 255));
+        m.spots[0].color = glm::vec3(filter);
+        const double hue = lab_hue(filter);
+        renderer_->load(m.show);
+        gl::OffscreenTarget target(kSize);
+        test::drawn(renderer_->render(m.show, m.spots, m.camera, {.size = kSize}, target.framebuffer()));
+        // The level of white light the floor's centre would show: its luminance through this filter.
+        const double white =
+            luminance(glm::vec3(*renderer_->read_scene_pixel(kSize / 2))) / luminance(glm::vec3(filter));
+        for (const double times_white : {0.1, 0.3, 1.0, 3.0, 10.0}) {
+            const float ev = float(std::log2(white / (1.2 * times_white)));
+            for (const gl::DisplayLook look : {gl::DisplayLook::standard, gl::DisplayLook::aces}) {
+                test::drawn(renderer_->render(m.show, m.spots, m.camera,
+                                              {.size = kSize, .exposure_ev100 = ev, .look = look},
+                                              target.framebuffer()));
+                const Image shown = target.read();
+                glm::dvec3 linear(0.0);
+                for (int c = 0; c < 3; ++c) linear[c] = srgb_decode(shown.at(kSize.x / 2, kSize.y / 2, c));
+                const double off = hue_difference(lab_hue(linear), hue);
+                if (look == gl::DisplayLook::standard) {
+                    EXPECT_LE(off, 5.0) << light.name << " at " << times_white << "x display white";
+                    worst_standard = std::max(worst_standard, off);
+                } else if (std::string_view(light.name) == "amber") {
+                    worst_aces_amber = std::max(worst_aces_amber, off);
+                } else if (std::string_view(light.name) == "deep blue") {
+                    worst_aces_blue = std::max(worst_aces_blue, off);
+                }
+            }
+        }
+    }
+    // The old look fails the same measure, so the measure can tell them apart.
+    EXPECT_GT(worst_aces_amber, 10.0);
+    EXPECT_GT(worst_aces_blue, 10.0);
+    std::cout << "hue shift: standard at most " << worst_standard << " deg, aces amber " << worst_aces_amber
+              << " deg, deep blue " << worst_aces_blue << " deg\n";
+}
+
+// The display transform's names, as --look takes them.
+TEST(DisplayLookTest, NamesRoundTrip) {
+    EXPECT_EQ(gl::parse_display_look("standard"), gl::DisplayLook::standard);
+    EXPECT_EQ(gl::parse_display_look("aces"), gl::DisplayLook::aces);
+    EXPECT_EQ(gl::parse_display_look("agx"), std::nullopt);
+    EXPECT_EQ(gl::display_look_name(gl::DisplayLook::aces), "aces");
 }
 
 // The sampled grid holds the scene's texels (luminance and illuminance) at the grid's pixel

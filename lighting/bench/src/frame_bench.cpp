@@ -31,6 +31,7 @@ Result<void> run_frames(const BenchOptions& options) {
     const gl::FrameSettings settings{.size = options.size,
                                      .shadows = options.shadows,
                                      .bodies = options.bodies,
+                                     .look = options.look,
                                      .atmosphere = drawn_atmosphere(look.atmosphere, options.haze)};
     const Camera& camera = show.venue.cameras.front();
 
@@ -72,13 +73,14 @@ Result<void> run_frames(const BenchOptions& options) {
     std::sort(ms.begin(), ms.end());
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
-    std::printf("show: %s, %zu spots%s, shadows %s, haze %g %%, %dx%d, %d frames\n", options.show.string().c_str(),
-                spots.size(),
+    std::printf("show: %s, %zu spots%s, shadows %s, haze %g %%, look %s, %dx%d, %d frames\n",
+                options.show.string().c_str(), spots.size(),
                 options.fixtures == 0 ? ""
                 : options.overlap     ? " (generated, overlapping)"
                                       : " (generated, spread)",
-                options.shadows ? "cached" : "off", double(settings.atmosphere.haze_percent), options.size.x,
-                options.size.y, options.frames);
+                options.shadows ? "cached" : "off", double(settings.atmosphere.haze_percent),
+                std::string(gl::display_look_name(options.look)).c_str(), options.size.x, options.size.y,
+                options.frames);
     std::printf("median %.3f ms\np95 %.3f ms\n", percentile(ms, 0.5), percentile(ms, 0.95));
     return profile_passes();
 }

@@ -19,6 +19,7 @@ namespace previs::gl {
 namespace {
 
 constexpr std::array<std::string_view, 5> kViewNames = {"lit", "uv", "gobo", "clip", "haze"};
+constexpr std::array<std::string_view, 2> kLookNames = {"standard", "aces"};
 
 constexpr int kTile = 16;  // pixels; must match cull.comp, scene.frag and haze.frag
 
@@ -63,6 +64,14 @@ std::optional<ViewMode> parse_view_mode(std::string_view name) {
 }
 
 std::string_view view_mode_name(ViewMode mode) { return kViewNames[std::size_t(mode)]; }
+
+std::optional<DisplayLook> parse_display_look(std::string_view name) {
+    for (std::size_t i = 0; i < kLookNames.size(); ++i)
+        if (kLookNames[i] == name) return DisplayLook(i);
+    return std::nullopt;
+}
+
+std::string_view display_look_name(DisplayLook look) { return kLookNames[std::size_t(look)]; }
 
 std::string_view pass_name(FrameStats::Pass pass) { return kPassNames[std::size_t(pass)]; }
 
@@ -315,6 +324,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     const GLint mode = !debug_view ? 0 : settings.view == ViewMode::uv ? 1 : 2;
     glProgramUniform1i(o, output_loc::mode, mode);
     glProgramUniform2i(o, output_loc::origin, settings.origin.x, settings.origin.y);
+    glProgramUniform1i(o, output_loc::look, settings.look == DisplayLook::aces ? 1 : 0);
     glProgramUniform1f(o, output_loc::exposure,
                        exposure_from_ev100(settings.exposure_ev100.value_or(show.exposure_ev100)));
     glBindTextureUnit(0, scene_color_.id());

@@ -22,7 +22,7 @@ constexpr GLint inverse_view_projection = 0, eye = 1, scale = 2, tiles_x = 3, wo
                 anisotropy = 7, pixel_angle = 8, gobo_texels = 9, shadows_on = 14;
 }
 namespace output_loc {
-constexpr GLint mode = 0, exposure = 1, origin = 2;
+constexpr GLint mode = 0, exposure = 1, origin = 2, look = 3;
 }
 
 // Storage buffer and texture bindings.

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "previs/core/result.hpp"
+#include "previs/render/renderer.hpp"
 
 namespace previs::bench {
 
@@ -26,6 +27,7 @@ struct BenchOptions {
     std::string protocol = "modbus";  // with --network: modbus, or artnet / sacn (64 universes, 2 sources)
     bool stills = false;        // --stills: cue stills per second (headless, shadows on, as `previs stills` makes them)
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (as the headless commands draw it)
+    gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform the frames use
 };
 
 // `previs bench [--fixtures N]`: the median and p95 frame time, then each pass's GPU time.

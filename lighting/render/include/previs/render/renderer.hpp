@@ -28,6 +28,14 @@ enum class ViewMode { lit, uv, gobo, clip, haze };
 std::optional<ViewMode> parse_view_mode(std::string_view name);
 std::string_view view_mode_name(ViewMode mode);
 
+// The display transform of the lit view (shaders/tonemap.frag): standard keeps a light's hue as it
+// brightens (the tone curve on luminance, chroma given up at the same CIELAB hue where the display
+// cannot show it); aces is the per-channel ACES fit previs used before, for comparison. Greys are
+// the same in both.
+enum class DisplayLook { standard, aces };
+std::optional<DisplayLook> parse_display_look(std::string_view name);
+std::string_view display_look_name(DisplayLook look);
+
 struct FrameSettings {
     glm::ivec2 size{1280, 720};
     glm::ivec2 origin{0, 0};  // where the picture goes in the target framebuffer (the window's view)
@@ -40,7 +48,8 @@ struct FrameSettings {
     bool profile = false;                   // time each pass on the GPU (waits for the frame to finish)
     bool bodies = true;                     // draw the fixtures themselves
     std::optional<float> exposure_ev100{};  // the lit view's exposure; empty: the show's
-    Atmosphere atmosphere{};                // the air the beams cross (a frame's, from the frame step); clear: none
+    DisplayLook look = DisplayLook::standard;
+    Atmosphere atmosphere{};  // the air the beams cross (a frame's, from the frame step); clear: none
     // Full pixels per air pixel, a side: 2 draws the air at half resolution and brings it up with
     // a depth-aware upsample (what every command and the window use); 1 at full resolution, for
     // checking the upsample against it.
