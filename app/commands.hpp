@@ -28,6 +28,7 @@ struct RenderOptions {
     std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;                         // --haze: the air's haze in percent, in all (drawn_atmosphere)
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform
+    int samples = 1;  // --samples: anti-aliasing samples a picture (FrameSettings::samples)
 };
 int run_render(const RenderOptions& options);
 
@@ -70,6 +71,7 @@ struct ReplayOptions {
     std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;                         // --haze, headless: the air's haze in percent, in all
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look, headless: the display transform
+    int samples = 1;       // --samples, headless: anti-aliasing samples a frame (FrameSettings::samples)
     bool instant = false;  // --instant, headless: heads jump where playback puts them (no slew)
     // A farm's share (deploy/): --frames A-B or --shard K/N of the sequence (empty: all of it),
     // --resume past frames already written, --merge DIR to encode a finished folder, --check to
@@ -93,6 +95,7 @@ struct StillsOptions {
     std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;                         // --haze: the air's haze in percent, in all
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform
+    int samples = 1;    // --samples: anti-aliasing samples a picture (FrameSettings::samples)
     std::string shard;  // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
 };
 int run_stills(const StillsOptions& options);

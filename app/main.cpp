@@ -97,6 +97,13 @@ void add_look_option(CLI::App* app, previs::gl::DisplayLook& look) {
         ->check(CLI::IsMember({"standard", "aces"}));
 }
 
+// --samples, the same on every headless command that renders: anti-aliasing.
+void add_samples_option(CLI::App* app, int& samples) {
+    app->add_option("--samples", samples,
+                    "Anti-aliasing: pictures of the same instant a part of a pixel apart, averaged in linear light")
+        ->check(previs::app::whole_number_in(1, previs::gl::kMaxSamples));
+}
+
 // A subcommand added to the command line: what it runs once the line is parsed and it was chosen.
 struct Command {
     CLI::App* app;
@@ -159,6 +166,7 @@ Command add_render_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     add_exposure_option(cmd, render->options.ev);
     add_haze_option(cmd, render->options.haze);
     add_look_option(cmd, render->options.look);
+    add_samples_option(cmd, render->options.samples);
     return {cmd, [render] {
                 render->options.size = *previs::io::parse_frame_size(render->size);
                 return previs::app::run_render(render->options);
@@ -190,6 +198,7 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
                   "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
     add_haze_option(cmd, options.haze);
     add_look_option(cmd, options.look);
+    add_samples_option(cmd, options.samples);
     return {cmd, [bench, cmd] {
                 BenchOptions& options = bench->options;
                 // Stills are for review: measured at 1920x1080 unless asked otherwise.
@@ -236,6 +245,7 @@ Command add_replay_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     add_exposure_option(cmd, options.ev);
     add_haze_option(cmd, options.haze);
     add_look_option(cmd, options.look);
+    add_samples_option(cmd, options.samples);
     return {cmd, [replay] {
                 replay->options.size = *previs::io::parse_frame_size(replay->size);
                 if (replay->options.show.empty()) replay->options.show = demo_show();
@@ -264,6 +274,7 @@ Command add_stills_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
     add_exposure_option(cmd, options.ev);
     add_haze_option(cmd, options.haze);
     add_look_option(cmd, options.look);
+    add_samples_option(cmd, options.samples);
     return {cmd, [stills] {
                 stills->options.size = *previs::io::parse_frame_size(stills->size);
                 if (stills->options.show.empty()) stills->options.show = demo_show();

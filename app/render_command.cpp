@@ -59,7 +59,8 @@ int run_render(const RenderOptions& options) {
     gl::FrameSettings settings{.size = options.size,
                                .view = *view,
                                .look = options.look,
-                               .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze)};
+                               .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze),
+                               .samples = options.samples};
     if (!options.spot.empty()) {
         std::size_t i = 0;
         while (i < spots.size() && spots[i].name != options.spot) ++i;

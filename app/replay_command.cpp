@@ -142,10 +142,13 @@ public:
           haze_(options.haze),
           headless_(headless),
           target_(options.size),
-          settings_{.size = options.size, .look = options.look} {}
+          settings_{.size = options.size, .look = options.look, .samples = options.samples} {}
 
-    Result<void> operator()(const Frame& frame) {
+    // Frame `k` of the sequence: its number seeds the air's sampling, so frames differ and the
+    // same frame is the same in a whole run, a shard and --at.
+    Result<void> operator()(const Frame& frame, int k) {
         settings_.atmosphere = drawn_atmosphere(frame.atmosphere, haze_);
+        settings_.noise_seed = std::uint32_t(k);
         auto drawn = headless_.renderer.render(show_, frame.spots, view_, settings_, target_.framebuffer());
         if (!drawn) return std::unexpected(drawn.error());
         return {};
@@ -166,8 +169,10 @@ private:
 int render_moment(const ReplayOptions& options, const ReplayPlan& plan, const CueList& played, ReplayRender& render) {
     const Show& show = plan.opened.show;
     const double t = *options.at;
+    const int k = int(std::lround(t * options.fps));
     if (auto drawn = render(options.instant ? FrameStep::at(show, played, plan.timeline.events, t)
-                                            : FrameStep::replayed(show, played, plan.timeline, t, options.fps));
+                                            : FrameStep::replayed(show, played, plan.timeline, t, options.fps),
+                            k);
         !drawn)
         return failure(drawn.error().message);
     if (auto saved = save_frame(options.out, render.target(), render.headless().renderer, show, true); !saved)
@@ -199,7 +204,7 @@ Result<std::size_t> render_sequence(const ReplayOptions& options, const ReplayPl
         char what[48];
         std::snprintf(what, sizeof what, "t %.2f s", t);
         bar.show(std::size_t(k - plan.range.first), what);
-        if (auto drawn = render(step.step(show, played, in)); !drawn) {
+        if (auto drawn = render(step.step(show, played, in), k); !drawn) {
             bar.clear();
             return write_failed(drawn.error());
         }

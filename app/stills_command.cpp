@@ -113,7 +113,8 @@ Result<ReviewCue> render_cue_stills(StillsRun& run, std::size_t i, ProgressBar& 
     const StillState still = still_state(show, run.plan.opened.list, i);
     const gl::FrameSettings settings{.size = run.options.size,
                                      .look = run.options.look,
-                                     .atmosphere = drawn_atmosphere(still.atmosphere, run.options.haze)};
+                                     .atmosphere = drawn_atmosphere(still.atmosphere, run.options.haze),
+                                     .samples = run.options.samples};
     ReviewCue review;
     review.cue = cue;
     review.cue.fixtures.clear();  // the page shows the resulting state, not what was recorded

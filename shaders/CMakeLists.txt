@@ -4,6 +4,7 @@ set(PREVIS_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/scene.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/tonemap.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/accumulate.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/depth.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/body.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/body.frag

@@ -12,7 +12,8 @@
 // beam's own gobo texels at the detail the pixel can show (the texels one pixel covers there),
 // from kMinSamples to kMaxSamples; each sample reads the gobo prefiltered over the pixel's
 // footprint (textureGrad), so few samples still integrate the pattern. The samples are offset by a
-// fixed per-pixel pattern (interleaved gradient noise): two stills of one frame are identical.
+// per-pixel hash of the pixel and the frame's noise seed and sample (sample_jitter): two stills
+// of one frame are identical, and the samples of an anti-aliased frame or of a sequence differ.
 //
 // Drawn at a reduced resolution (u_scale full pixels a side); each pixel takes one of its full
 // pixels' depths, the nearest and the farthest in a checkerboard, so that the depth-aware
@@ -38,6 +39,8 @@ layout(location = 6) uniform float u_extinction;   // 1/m
 layout(location = 7) uniform float u_anisotropy;   // Henyey-Greenstein g
 layout(location = 8) uniform float u_pixel_angle;  // radians an air pixel spans (vertically)
 layout(location = 9) uniform float u_gobo_texels;  // texels across a gobo layer
+layout(location = 10) uniform uint u_noise;        // the sampling pattern: the frame's seed
+layout(location = 11) uniform float u_stratum;     // this sample's share of the pattern, sample / samples
 
 layout(location = 0) out vec4 o_air;
 
@@ -49,6 +52,20 @@ const float kLensRadius = 0.05;
 float henyey_greenstein(float g, float cos_theta) {
     float d = 1.0 + g * g - 2.0 * g * cos_theta;
     return (1.0 - g * g) / (4.0 * PI * d * sqrt(d));
+}
+
+// The samples' offset along the ray, in [0, 1): a hash of the pixel and the frame's seed (PCG,
+// Jarzynski and Olano 2020), white noise without a spatial period that differs from frame to frame
+// (FrameSettings::noise_seed), shifted by the sample's stratum, so that the samples of one
+// anti-aliased frame fall evenly between each other along the ray (a rotated lattice: N samples
+// integrate as one of N times the steps).
+uint pcg(uint v) {
+    uint state = v * 747796405u + 2891336453u;
+    uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+float sample_jitter(uvec2 pixel, uint noise) {
+    return float(pcg(pixel.x + pcg(pixel.y + pcg(noise))) >> 8) * (1.0 / 16777216.0);
 }
 
 vec3 unproject(vec2 ndc, float depth) {
@@ -127,8 +144,7 @@ void main() {
     float t_end = length(dir);
     dir /= t_end;
 
-    // Interleaved gradient noise (Jimenez 2014): a fixed pattern, even in its statistics.
-    float jitter = fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
+    float jitter = fract(sample_jitter(uvec2(pixel), u_noise) + u_stratum);
 
     ivec2 tile = chosen / 16;
     int summary_words = (u_words + 31) / 32;  // as cull.comp lays a tile's record out

@@ -22,6 +22,9 @@ layout(location = 11) uniform float u_house_lux;
 layout(location = 12) uniform int u_tiles_x;    // tiles per row (16 x 16 pixels each)
 layout(location = 13) uniform int u_words;      // mask words per tile
 layout(location = 15) uniform float u_extinction;  // the haze's, 1/m; 0 in clear air
+// The part of a pixel's side a sample covers (1 / sqrt(samples)): the gobo is prefiltered over
+// the sample's footprint, not the pixel's, so that the samples' mean is as sharp as one large frame.
+layout(location = 16) uniform float u_footprint;
 
 in vec3 v_world;
 in vec3 v_normal;
@@ -52,7 +55,8 @@ void main() {
     vec3 n = normalize(v_normal);
     if (!gl_FrontFacing) n = -n;
     vec3 v = normalize(u_eye - v_world);
-    vec3 world_dx = dFdx(v_world), world_dy = dFdy(v_world);  // in uniform control flow
+    // In uniform control flow.
+    vec3 world_dx = dFdx(v_world) * u_footprint, world_dy = dFdy(v_world) * u_footprint;
 
     if (u_view != 0) {
         Projection p = project(spots[u_debug_spot], v_world, world_dx, world_dy);

@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <iostream>
+#include <numbers>
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 #include <vector>
@@ -39,12 +42,14 @@ class HazeGLTest : public test::GlTestSuite {
 protected:
     // The air at full resolution unless asked (the integral, not the upsample, is checked).
     static Image render(const Scene& show, const Atmosphere& air, gl::ViewMode view = gl::ViewMode::haze,
-                        int air_scale = 1) {
+                        int air_scale = 1, int samples = 1, std::uint32_t noise_seed = 0) {
         renderer_->load(show);
         gl::OffscreenTarget target(kSize);
         gl::FrameSettings settings{.size = kSize, .view = view, .shadows = true, .bodies = false};
         settings.atmosphere = air;
         settings.air_scale = air_scale;
+        settings.samples = samples;
+        settings.noise_seed = noise_seed;
         test::drawn(renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer()));
         return renderer_->read_scene();
     }
@@ -419,6 +424,86 @@ TEST_F(HazeGLTest, ClearAirIsUntouchedAndHazyStillsAreDeterministic) {
     const Image after_clear = render(moved, haze(30.0f), gl::ViewMode::lit);
     render(show, haze(30.0f), gl::ViewMode::lit);
     EXPECT_EQ(after_clear.pixels, render(moved, haze(30.0f), gl::ViewMode::lit).pixels);
+}
+
+// The air's sampling noise: the difference between a frame and the converged one, relative to the
+// converged air (RMS), over the pixels between `top` and `bottom` (corners, pixels).
+struct AirNoise {
+    double relative_rms = 0.0;
+    int pixels = 0;
+};
+AirNoise air_noise(const Image& frame, const Image& converged, glm::ivec2 top, glm::ivec2 bottom) {
+    double error = 0.0, level = 0.0;
+    AirNoise n;
+    for (int y = top.y; y <= bottom.y; ++y)
+        for (int x = top.x; x <= bottom.x; ++x) {
+            const double c = luminance_at(converged, {x, y});
+            const double d = luminance_at(frame, {x, y}) - c;
+            error += d * d;
+            level += c * c;
+            ++n.pixels;
+        }
+    n.relative_rms = std::sqrt(error / level);
+    return n;
+}
+
+// The strongest spatial frequency of the noise `frame - converged` over a square of `side` pixels
+// at `corner`, as a multiple of the mean of all (a discrete Fourier transform, the constant term
+// left out): white noise peaks at about 3 for this many frequencies; a repeating pattern, such as
+// interleaved gradient noise's diagonal ramps, many times that.
+double noise_peak(const Image& frame, const Image& converged, glm::ivec2 corner, int side) {
+    std::vector<double> noise;
+    for (int y = 0; y < side; ++y)
+        for (int x = 0; x < side; ++x)
+            noise.push_back(luminance_at(frame, corner + glm::ivec2(x, y)) -
+                            luminance_at(converged, corner + glm::ivec2(x, y)));
+    double sum = 0.0, peak = 0.0;
+    int count = 0;
+    for (int v = 0; v < side; ++v)
+        for (int u = 0; u < side; ++u) {
+            if (u == 0 && v == 0) continue;
+            double re = 0.0, im = 0.0;
+            for (int y = 0; y < side; ++y)
+                for (int x = 0; x < side; ++x) {
+                    const double a = -2.0 * std::numbers::pi * double(u * x + v * y) / side;
+                    re += noise[std::size_t(y * side + x)] * std::cos(a);
+                    im += noise[std::size_t(y * side + x)] * std::sin(a);
+                }
+            const double magnitude = std::hypot(re, im);
+            sum += magnitude;
+            peak = std::max(peak, magnitude);
+            ++count;
+        }
+    return peak / (sum / count);
+}
+
+// The air's samples differ from frame to frame and from sample to sample (the noise seed), the
+// same seed giving the same frame: at 8 samples a frame the air is within 2 % (RMS, in the beam)
+// of 64, a single frame's noise has no spatial period, and the seeds' frames average out.
+TEST_F(HazeGLTest, TheAirsSamplingVariesPerFrameAndSampleAndConverges) {
+    Scene show = dark_room();
+    show.gobos.push_back({"open", open_white(16)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    const Atmosphere air = haze(30.0f);
+    const Image converged = render(show, air, gl::ViewMode::haze, 1, 64);
+    const Image one = render(show, air, gl::ViewMode::haze, 1, 1, 0);
+    EXPECT_EQ(one.pixels, render(show, air, gl::ViewMode::haze, 1, 1, 0).pixels);
+    EXPECT_NE(one.pixels, render(show, air, gl::ViewMode::haze, 1, 1, 1).pixels);
+    // The beam's core from 1.5 m under the lens to 1 m above the floor, a third of its width there.
+    const glm::ivec2 top = screen_of(show, {0.0f, 0.0f, 3.5f}), bottom = screen_of(show, {0.0f, 0.0f, 1.0f});
+    const int half_width = (screen_of(show, {0.2f, 0.0f, 3.5f}) - top).x;
+    const glm::ivec2 from = top - glm::ivec2(half_width, 0), to = bottom + glm::ivec2(half_width, 0);
+    const AirNoise single = air_noise(one, converged, from, to);
+    const AirNoise eight = air_noise(render(show, air, gl::ViewMode::haze, 1, 8), converged, from, to);
+    EXPECT_GT(single.pixels, 500);
+    EXPECT_LE(eight.relative_rms, 0.02);
+    EXPECT_LT(eight.relative_rms, single.relative_rms);
+    // A square inside the beam, below the lens.
+    const glm::ivec2 centre = screen_of(show, {0.0f, 0.0f, 2.6f});
+    const double peak = noise_peak(one, converged, centre - glm::ivec2(16), 32);
+    EXPECT_LT(peak, 6.0);
+    std::cout << "air noise over " << single.pixels << " pixels: 1 sample " << single.relative_rms << ", 8 samples "
+              << eight.relative_rms << " (RMS, relative); strongest frequency " << peak << "x the mean\n";
 }
 
 }  // namespace

@@ -531,6 +531,49 @@ TEST_F(RendererGLTest, TheStandardLookKeepsASaturatedLightsHue) {
               << " deg, deep blue " << worst_aces_blue << " deg\n";
 }
 
+// Anti-aliasing: a small frame of a turned plate under house light and a gobo's straight edge
+// across it, at one sample and at 8, against the same frame drawn at 4x the size and box-filtered
+// down (linear luminance): 8 samples come within a quarter of one sample's mean error.
+TEST_F(RendererGLTest, SamplesAntiAliasAsALargerFrameBoxFiltered) {
+    MeterScene m = meter_scene();
+    m.show.venue.meshes[0] = make_plane({5, 4});
+    m.show.venue.objects[0].model = glm::rotate(glm::mat4(1.0f), glm::radians(20.0f), glm::vec3(0, 0, 1));
+    Image half(64, 64, 3);  // white left of the middle, opaque right of it
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 3; ++c) half.pixels[(std::size_t(y) * 64 + x) * 3 + c] = 1.0f;
+    m.show.gobos.push_back({"half", half});
+    m.spots[0].gobo_index = 1;
+    m.spots[0].optics.gobo_rotation_deg = 35.0f;
+    renderer_->load(m.show);
+    const auto draw = [&](glm::ivec2 size, int samples) {
+        gl::OffscreenTarget target(size);
+        test::drawn(
+            renderer_->render(m.show, m.spots, m.camera, {.size = size, .samples = samples}, target.framebuffer()));
+        return renderer_->read_scene();
+    };
+    constexpr glm::ivec2 kSmall{64, 48};
+    constexpr int kScale = 4;
+    const Image large = draw(kSmall * kScale, 1);
+    const auto pixel_luminance = [](const Image& image, int x, int y) {
+        return luminance(glm::vec3(image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)));
+    };
+    const auto mean_error = [&](const Image& small) {
+        double error = 0.0;
+        for (int y = 0; y < kSmall.y; ++y)
+            for (int x = 0; x < kSmall.x; ++x) {
+                double box = 0.0;
+                for (int j = 0; j < kScale; ++j)
+                    for (int i = 0; i < kScale; ++i) box += pixel_luminance(large, x * kScale + i, y * kScale + j);
+                error += std::abs(pixel_luminance(small, x, y) - box / (kScale * kScale));
+            }
+        return error / (kSmall.x * kSmall.y);
+    };
+    const double one = mean_error(draw(kSmall, 1)), eight = mean_error(draw(kSmall, 8));
+    EXPECT_LE(eight, one / 4.0);
+    std::cout << "mean error against 4x box-filtered: 1 sample " << one << " cd/m^2, 8 samples " << eight << "\n";
+}
+
 // The display transform's names, as --look takes them.
 TEST(DisplayLookTest, NamesRoundTrip) {
     EXPECT_EQ(gl::parse_display_look("standard"), gl::DisplayLook::standard);

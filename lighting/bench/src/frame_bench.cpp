@@ -32,7 +32,8 @@ Result<void> run_frames(const BenchOptions& options) {
                                      .shadows = options.shadows,
                                      .bodies = options.bodies,
                                      .look = options.look,
-                                     .atmosphere = drawn_atmosphere(look.atmosphere, options.haze)};
+                                     .atmosphere = drawn_atmosphere(look.atmosphere, options.haze),
+                                     .samples = options.samples};
     const Camera& camera = show.venue.cameras.front();
 
     // A frame is timed from its first command until the GPU has finished it (glFinish), so the

@@ -107,7 +107,7 @@ public:
           haze_(options.haze),
           headless_(headless),
           target_(options.size),
-          settings_{.size = options.size, .shadows = true} {}
+          settings_{.size = options.size, .shadows = true, .samples = options.samples} {}
 
     // The still of the k-th cue of the run: cue after cue, round the list, as `previs stills`
     // goes (the heads move, so shadow maps are redrawn).
@@ -188,10 +188,10 @@ void print_timings(const BenchOptions& options, const io::CueShow& opened, const
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), headless.context->platform().c_str());
     char haze[32] = "each cue's";  // the show's and what the cue's hazers add
     if (options.haze) std::snprintf(haze, sizeof haze, "%g %%", double(*options.haze));
-    std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, haze %s, %dx%d, %d stills\n",
+    std::printf("show: %s, %zu spots, %zu cues (%s), camera %s, shadows on, haze %s, %dx%d, %d stills, %d sample%s\n",
                 options.show.string().c_str(), opened.show.rig.fixtures.size(), opened.list.cues.size(),
                 opened.cue_file.string().c_str(), camera.name.c_str(), haze, options.size.x, options.size.y,
-                options.frames);
+                options.frames, options.samples, options.samples == 1 ? "" : "s");
     std::printf("rendered (no readback):        median %8.1f ms per still, %.2f stills/s\n", rendered_ms,
                 1000.0 / rendered_ms);
     std::printf("with readback to an image:     median %8.1f ms per still, %.2f stills/s\n", read_ms, 1000.0 / read_ms);
@@ -251,6 +251,17 @@ Result<void> run_stills(const BenchOptions& options) {
     if (!process_ms) return std::unexpected(process_ms.error());
 
     print_timings(options, *opened, camera, *headless, *serial, *pipelined, *process_ms);
+    if (options.samples > 1) {
+        // The same stills at one sample, for the cost of anti-aliasing side by side.
+        BenchOptions single = options;
+        single.samples = 1;
+        CueStills one(single, *opened, camera, *headless);
+        const auto one_serial = time_serial(one, options.frames, scratch->path());
+        if (!one_serial) return std::unexpected(one_serial.error());
+        const double one_ms = median(one_serial->rendered), many_ms = median(serial->rendered);
+        std::printf("anti-aliasing: rendered at 1 sample median %.1f ms, at %d samples %.1f ms: ratio %.2f%s\n", one_ms,
+                    options.samples, many_ms, many_ms / one_ms, options.samples == 8 ? " (goal: at most 4)" : "");
+    }
     return print_png_settings(serial->samples);
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,6 +34,47 @@ constexpr std::array<std::string_view, FrameStats::pass_count> kPassNames = {"sh
 // The cosine of a dark spot's cone for cull.comp: above 1, which no real cone's is, so that the
 // spot stays out of every tile and costs the scene pass nothing. Must match cull.comp.
 constexpr float kDarkCone = 2.0f;
+
+// The radical inverse of i in `base` (Halton): low-discrepancy points in [0, 1).
+float radical_inverse(int i, int base) {
+    float inverse = 1.0f / float(base), f = inverse, r = 0.0f;
+    for (; i > 0; i /= base, f *= inverse) r += f * float(i % base);
+    return r;
+}
+
+// The standard multisample positions of Direct3D (and of most GL drivers) for 2, 4 and 8 samples,
+// in sixteenths of a pixel from its centre: each row and column of the pixel holds one (n-rooks),
+// which resolves edges at every angle better than Halton points do at these counts (measured:
+// 8 samples' mean error against a box-filtered 4x frame 0.0066 against Halton's 0.0098; at 16 the
+// standard pattern did worse, 0.0108 against 0.0072).
+constexpr std::array<glm::ivec2, 2> kTwoSamples{{{4, 4}, {-4, -4}}};
+constexpr std::array<glm::ivec2, 4> kFourSamples{{{-2, -6}, {6, -2}, {-6, 2}, {2, 6}}};
+constexpr std::array<glm::ivec2, 8> kEightSamples{
+    {{1, -3}, {-1, 3}, {5, 1}, {-3, -5}, {-5, 5}, {-7, -1}, {3, 7}, {7, -7}}};
+// Sample `sample` of `samples`' offset from the pixel's centre, in pixels: the standard positions
+// where there are some, else Halton (2, 3) from its second point, the set moved so that its mean is
+// the centre. Either way the samples' mean is the pixel's box-filtered picture.
+glm::vec2 sample_offset(int sample, int samples) {
+    const auto standard = [&](const auto& positions) { return glm::vec2(positions[std::size_t(sample)]) / 16.0f; };
+    switch (samples) {
+        case 1: return glm::vec2(0.0f);
+        case 2: return standard(kTwoSamples);
+        case 4: return standard(kFourSamples);
+        case 8: return standard(kEightSamples);
+        default: break;
+    }
+    const auto point = [](int i) { return glm::vec2(radical_inverse(i + 1, 2), radical_inverse(i + 1, 3)); };
+    glm::vec2 mean(0.0f);
+    for (int i = 0; i < samples; ++i) mean += point(i) / float(samples);
+    return point(sample) - mean;
+}
+
+// The same as a clip-space translation of a frame of `size` pixels.
+glm::mat4 sample_jitter(int sample, int samples, glm::ivec2 size) {
+    glm::mat4 m(1.0f);
+    m[3] = glm::vec4(2.0f * sample_offset(sample, samples) / glm::vec2(size), 0.0f, 1.0f);
+    return m;
+}
 
 // An image resampled over a whole layer (gobo_layer_size). Rows are flipped on upload because GL
 // puts v = 0 at the bottom while images start at the top: the image's top stays the gobo's up.
@@ -93,6 +135,8 @@ Result<Renderer> Renderer::create() {
     if (!composite) return std::unexpected(composite.error());
     auto output = build_program({"fullscreen.vert", "tonemap.frag"});
     if (!output) return std::unexpected(output.error());
+    auto accumulate = build_program({"fullscreen.vert", "accumulate.frag"});
+    if (!accumulate) return std::unexpected(accumulate.error());
     r.scene_program_ = std::move(*scene);
     r.scene_full_optics_program_ = std::move(*full);
     r.depth_program_ = std::move(*depth);
@@ -101,6 +145,7 @@ Result<Renderer> Renderer::create() {
     r.haze_full_optics_program_ = std::move(*haze_full);
     r.haze_composite_program_ = std::move(*composite);
     r.output_program_ = std::move(*output);
+    r.accumulate_program_ = std::move(*accumulate);
     r.empty_vertex_array_ = create_vertex_array();
     auto bodies = FixtureBodies::create();
     if (!bodies) return std::unexpected(bodies.error());
@@ -149,6 +194,41 @@ void Renderer::resize_targets(glm::ivec2 size) {
     glNamedFramebufferTexture(scene_framebuffer_.id(), GL_DEPTH_ATTACHMENT, scene_depth_.id(), 0);
     scene_color_framebuffer_ = create_framebuffer();
     glNamedFramebufferTexture(scene_color_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
+    sum_color_ = {};  // made at the size when a frame of several samples needs it
+    sum_framebuffer_ = {};
+}
+
+void Renderer::add_sample(float weight, bool first) {
+    if (!sum_color_) {
+        sum_color_ = create_texture(GL_TEXTURE_2D);
+        glTextureStorage2D(sum_color_.id(), 1, GL_RGBA32F, target_size_.x, target_size_.y);
+        sum_framebuffer_ = create_framebuffer();
+        glNamedFramebufferTexture(sum_framebuffer_.id(), GL_COLOR_ATTACHMENT0, sum_color_.id(), 0);
+    }
+    copy_color(scene_color_.id(), sum_framebuffer_.id(), weight, !first);
+}
+
+void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool add) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, target_size_.x, target_size_.y);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    if (add) {
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE, GL_ONE);
+    } else {
+        glDisable(GL_BLEND);
+    }
+    const GLuint a = accumulate_program_.id();
+    glUseProgram(a);
+    glBindVertexArray(empty_vertex_array_.id());
+    glProgramUniform1f(a, accumulate_loc::weight, weight);
+    glBindTextureUnit(0, source);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_BLEND);
 }
 
 void Renderer::resize_air(glm::ivec2 size) {
@@ -196,8 +276,9 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
 
     // Timestamps between the passes, when profiling.
     int mark = 0;
+    bool sampling = true;  // false past the first sample: the later ones' time falls to the output pass
     const auto timestamp = [&] {
-        if (!settings.profile) return;
+        if (!settings.profile || !sampling) return;
         if (!timestamps_[mark]) timestamps_[mark] = create_query(GL_TIMESTAMP);
         glQueryCounter(timestamps_[mark++].id(), GL_TIMESTAMP);
     };
@@ -213,36 +294,9 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
 
     timestamp();
 
-    // Every pass sets all the state it relies on (ImGui shares the window's context).
     const float aspect = float(settings.size.x) / float(settings.size.y);
-    const glm::mat4 view_projection = camera_projection(camera, aspect, venue_.bounds()) * camera_view(camera);
-    glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_.id());
-    glViewport(0, 0, settings.size.x, settings.size.y);
-    glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_CULL_FACE);  // thin planes and masking are seen from both sides
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);                       // clears obey the masks: the air pass leaves depth writes off
-    const float clear_color[4] = {0, 0, 0, 0};  // alpha: no illuminance where nothing is
-    const float clear_depth = 1.0f;
-    glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
-    glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
-
-    // Depth prepass: the scene pass then shades each pixel once, and the culling sees depths.
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glUseProgram(depth_program_.id());
-    glProgramUniformMatrix4fv(depth_program_.id(), scene_loc::view_projection, 1, GL_FALSE,
-                              glm::value_ptr(view_projection));
-    venue_.draw(depth_program_.id(), false);
-
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    timestamp();
-
-    // Tile culling (the masks' size is checked above).
+    const glm::mat4 unjittered = camera_projection(camera, aspect, venue_.bounds()) * camera_view(camera);
+    // Tile culling's buffers (the masks' size is checked above).
     if (mask_words > tile_mask_words_) {
         tile_mask_words_ = mask_words;
         tile_masks_ = create_buffer();
@@ -262,56 +316,99 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     }
     if (!cones.empty())
         glNamedBufferSubData(cull_cones_.id(), 0, GLsizeiptr(cones.size() * sizeof(glm::vec4)), cones.data());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kConesBinding, cull_cones_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSpotsBinding, spot_buffer_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kTileMasksBinding, tile_masks_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kAirMasksBinding, air_masks_.id());
-    const GLuint c = cull_program_.id();
-    glUseProgram(c);
-    const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
-    glProgramUniformMatrix4fv(c, cull_loc::inverse_view_projection, 1, GL_FALSE,
-                              glm::value_ptr(inverse_view_projection));
-    glProgramUniform1i(c, cull_loc::spot_count, debug_view ? 0 : GLint(spots.size()));
-    glProgramUniform1i(c, cull_loc::words, words);
-    glProgramUniform2i(c, cull_loc::tiles, tiles.x, tiles.y);
-    glProgramUniform3fv(c, cull_loc::eye, 1, glm::value_ptr(camera.position));
-    glProgramUniform1i(c, cull_loc::air, hazy);
-    glBindTextureUnit(kDepthUnit, scene_depth_.id());
-    glDispatchCompute(GLuint(tiles.x + 7) / 8, GLuint(tiles.y + 7) / 8, 1);  // 8 x 8 tiles a group
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    timestamp();
 
-    // Scene pass. The fixtures first, on the prepass's depths: where one stands in front of the
-    // venue, the venue then fails its depth test and is not shaded. They skip the prepass and the
-    // culling, as they are shaded by house light and their own glow only (body.frag).
-    if (settings.bodies) bodies_->draw(frame_spots, view_projection, settings.size.y, show.house_lux);
-    glDepthFunc(GL_EQUAL);
-    glDepthMask(GL_FALSE);
-    const bool full_optics = std::any_of(frame_spots.begin(), frame_spots.end(), [](const Spot& s) {
-        return s.optics.gobo2.has_value() || s.optics.prism_facets > 1;
-    });
-    const GLuint p = full_optics ? scene_full_optics_program_.id() : scene_program_.id();
-    glUseProgram(p);
-    glBindTextureUnit(kGoboUnit, gobo_array_.id());
-    glBindTextureUnit(kShadowUnit, shadows_.texture());
-    glProgramUniformMatrix4fv(p, scene_loc::view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-    glProgramUniform3fv(p, scene_loc::eye, 1, glm::value_ptr(camera.position));
-    glProgramUniform1i(p, scene_loc::spot_count, GLint(spots.size()));
-    glProgramUniform1i(p, scene_loc::view, debug_view ? GLint(settings.view) : 0);
-    glProgramUniform1i(p, scene_loc::debug_spot,
-                       GLint(std::min(settings.debug_spot, std::max<std::size_t>(spots.size(), 1) - 1)));
-    glProgramUniform1f(p, scene_loc::house_lux, show.house_lux);
-    glProgramUniform1i(p, scene_loc::tiles_x, tiles.x);
-    glProgramUniform1i(p, scene_loc::words, words);
-    glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
-    glProgramUniform1f(p, scene_loc::extinction, hazy ? air.extinction_per_m() : 0.0f);
-    venue_.draw(p, true);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-    timestamp();
+    // Each sample a whole picture of the same instant, moved by a part of a pixel; the shadow maps,
+    // the spots and the cones are the frame's. Several are summed in linear light (sum_color_) and
+    // their mean is put back in the scene target, where the output pass and the readbacks find it.
+    const int samples = std::clamp(settings.samples, 1, kMaxSamples);
+    const float footprint = 1.0f / std::sqrt(float(samples));
+    for (int sample = 0; sample < samples; ++sample) {
+        // Every pass sets all the state it relies on (ImGui shares the window's context).
+        const glm::mat4 view_projection = sample_jitter(sample, samples, settings.size) * unjittered;
+        glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_.id());
+        glViewport(0, 0, settings.size.x, settings.size.y);
+        glDisable(GL_BLEND);
+        glDisable(GL_SCISSOR_TEST);
+        glDisable(GL_CULL_FACE);  // thin planes and masking are seen from both sides
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_TRUE);                       // clears obey the masks: the air pass leaves depth writes off
+        const float clear_color[4] = {0, 0, 0, 0};  // alpha: no illuminance where nothing is
+        const float clear_depth = 1.0f;
+        glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
+        glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
 
-    if (hazy) draw_air(camera, view_projection, settings, full_optics, tiles.x, words);
-    timestamp();
+        // Depth prepass: the scene pass then shades each pixel once, and the culling sees depths.
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glUseProgram(depth_program_.id());
+        glProgramUniformMatrix4fv(depth_program_.id(), scene_loc::view_projection, 1, GL_FALSE,
+                                  glm::value_ptr(view_projection));
+        venue_.draw(depth_program_.id(), false);
+
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        timestamp();
+
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kConesBinding, cull_cones_.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSpotsBinding, spot_buffer_.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kTileMasksBinding, tile_masks_.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kAirMasksBinding, air_masks_.id());
+        const GLuint c = cull_program_.id();
+        glUseProgram(c);
+        const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
+        glProgramUniformMatrix4fv(c, cull_loc::inverse_view_projection, 1, GL_FALSE,
+                                  glm::value_ptr(inverse_view_projection));
+        glProgramUniform1i(c, cull_loc::spot_count, debug_view ? 0 : GLint(spots.size()));
+        glProgramUniform1i(c, cull_loc::words, words);
+        glProgramUniform2i(c, cull_loc::tiles, tiles.x, tiles.y);
+        glProgramUniform3fv(c, cull_loc::eye, 1, glm::value_ptr(camera.position));
+        glProgramUniform1i(c, cull_loc::air, hazy);
+        glBindTextureUnit(kDepthUnit, scene_depth_.id());
+        glDispatchCompute(GLuint(tiles.x + 7) / 8, GLuint(tiles.y + 7) / 8, 1);  // 8 x 8 tiles a group
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        timestamp();
+
+        // Scene pass. The fixtures first, on the prepass's depths: where one stands in front of the
+        // venue, the venue then fails its depth test and is not shaded. They skip the prepass and the
+        // culling, as they are shaded by house light and their own glow only (body.frag).
+        if (settings.bodies) bodies_->draw(frame_spots, view_projection, settings.size.y, show.house_lux);
+        glDepthFunc(GL_EQUAL);
+        glDepthMask(GL_FALSE);
+        const bool full_optics = std::any_of(frame_spots.begin(), frame_spots.end(), [](const Spot& s) {
+            return s.optics.gobo2.has_value() || s.optics.prism_facets > 1;
+        });
+        const GLuint p = full_optics ? scene_full_optics_program_.id() : scene_program_.id();
+        glUseProgram(p);
+        glBindTextureUnit(kGoboUnit, gobo_array_.id());
+        glBindTextureUnit(kShadowUnit, shadows_.texture());
+        glProgramUniformMatrix4fv(p, scene_loc::view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+        glProgramUniform3fv(p, scene_loc::eye, 1, glm::value_ptr(camera.position));
+        glProgramUniform1i(p, scene_loc::spot_count, GLint(spots.size()));
+        glProgramUniform1i(p, scene_loc::view, debug_view ? GLint(settings.view) : 0);
+        glProgramUniform1i(p, scene_loc::debug_spot,
+                           GLint(std::min(settings.debug_spot, std::max<std::size_t>(spots.size(), 1) - 1)));
+        glProgramUniform1f(p, scene_loc::house_lux, show.house_lux);
+        glProgramUniform1i(p, scene_loc::tiles_x, tiles.x);
+        glProgramUniform1i(p, scene_loc::words, words);
+        glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
+        glProgramUniform1f(p, scene_loc::extinction, hazy ? air.extinction_per_m() : 0.0f);
+        glProgramUniform1f(p, scene_loc::footprint, footprint);
+        venue_.draw(p, true);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(GL_LESS);
+        timestamp();
+
+        if (hazy)
+            draw_air(camera, view_projection, settings, full_optics, tiles.x, words, float(sample) / float(samples));
+        timestamp();
+
+        if (samples > 1) add_sample(1.0f / float(samples), sample == 0);
+        sampling = false;  // the passes' timestamps are the first sample's
+    }
+    if (samples > 1) copy_color(sum_color_.id(), scene_color_framebuffer_.id(), 1.0f, false);
+    sampling = true;
 
     // Output pass.
     glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
@@ -339,7 +436,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
 }
 
 void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                        bool full_optics, int tiles_x, int words) {
+                        bool full_optics, int tiles_x, int words, float stratum) {
     const Atmosphere& air = settings.atmosphere;
     const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
     assert(settings.air_scale >= 1);
@@ -372,6 +469,8 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glProgramUniform1f(h, haze_loc::pixel_angle,
                        2.0f * std::tan(0.5f * glm::radians(camera.fov_deg)) / float(air_size.y));
     glProgramUniform1f(h, haze_loc::gobo_texels, gobo_texels_);
+    glProgramUniform1ui(h, haze_loc::noise, settings.noise_seed);
+    glProgramUniform1f(h, haze_loc::stratum, stratum);
     glProgramUniform1i(h, haze_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 

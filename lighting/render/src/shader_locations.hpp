@@ -1,5 +1,5 @@
 // Uniform locations as the shaders declare them (layout(location = N)); keep in step with
-// shaders/scene.vert, scene.frag, body.vert, body.frag, cull.comp and tonemap.frag.
+// shaders/scene.vert, scene.frag, body.vert, body.frag, cull.comp, haze.frag, accumulate.frag and tonemap.frag.
 #pragma once
 
 #include <epoxy/gl.h>
@@ -8,7 +8,8 @@ namespace previs::gl {
 
 namespace scene_loc {
 constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, roughness = 6, eye = 7, spot_count = 8,
-                view = 9, debug_spot = 10, house_lux = 11, tiles_x = 12, words = 13, shadows_on = 14, extinction = 15;
+                view = 9, debug_spot = 10, house_lux = 11, tiles_x = 12, words = 13, shadows_on = 14, extinction = 15,
+                footprint = 16;
 }
 namespace body_loc {
 constexpr GLint view_projection = 0, albedo = 1, house_lux = 2;
@@ -19,7 +20,10 @@ constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 
 // haze.frag; haze_composite.frag uses the same locations for the uniforms they share.
 namespace haze_loc {
 constexpr GLint inverse_view_projection = 0, eye = 1, scale = 2, tiles_x = 3, words = 4, scattering = 5, extinction = 6,
-                anisotropy = 7, pixel_angle = 8, gobo_texels = 9, shadows_on = 14;
+                anisotropy = 7, pixel_angle = 8, gobo_texels = 9, noise = 10, stratum = 11, shadows_on = 14;
+}
+namespace accumulate_loc {
+constexpr GLint weight = 0;
 }
 namespace output_loc {
 constexpr GLint mode = 0, exposure = 1, origin = 2, look = 3;

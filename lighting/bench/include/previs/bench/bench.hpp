@@ -28,6 +28,7 @@ struct BenchOptions {
     bool stills = false;        // --stills: cue stills per second (headless, shadows on, as `previs stills` makes them)
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (as the headless commands draw it)
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform the frames use
+    int samples = 1;  // --samples: anti-aliasing samples a frame or still (FrameSettings::samples)
 };
 
 // `previs bench [--fixtures N]`: the median and p95 frame time, then each pass's GPU time.

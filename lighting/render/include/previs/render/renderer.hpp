@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <cstddef>
 #include <glm/glm.hpp>
 #include <optional>
@@ -54,7 +55,17 @@ struct FrameSettings {
     // a depth-aware upsample (what every command and the window use); 1 at full resolution, for
     // checking the upsample against it.
     int air_scale = 2;
+    // Anti-aliasing: this many pictures of the same instant, each moved by a part of a pixel (and
+    // each with its own air sampling), averaged in linear light; 1 to kMaxSamples. The shadow
+    // maps and the spots are drawn once.
+    int samples = 1;
+    // The air's sampling pattern: a frame number, so that consecutive frames (and each of their
+    // samples) sample the air differently and accumulate; a still at 0 is the same every time.
+    std::uint32_t noise_seed = 0;
 };
+
+// The most samples a frame takes (FrameSettings::samples, --samples).
+inline constexpr int kMaxSamples = 64;
 
 struct FrameStats {
     int shadow_layers_rendered = 0;  // shadow maps redrawn this frame (the rest were cached)
@@ -110,7 +121,11 @@ private:
     // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
     // air masks), composited over the scene target (haze_composite.frag).
     void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                  bool full_optics, int tiles_x, int words);
+                  bool full_optics, int tiles_x, int words, float stratum);
+    // Adds the scene target times `weight` to sum_color_ (replaces it for the first sample).
+    void add_sample(float weight, bool first);
+    // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not.
+    void copy_color(GLuint source, GLuint framebuffer, float weight, bool add);
 
     Program scene_program_;
     Program scene_full_optics_program_;  // with the second gobo wheel and the prism
@@ -120,6 +135,7 @@ private:
     Program haze_full_optics_program_;
     Program haze_composite_program_;
     Program output_program_;
+    Program accumulate_program_;
     VertexArray empty_vertex_array_;  // the output pass's triangle needs no attributes
     VenueGeometry venue_;
     std::optional<FixtureBodies> bodies_;
@@ -141,7 +157,9 @@ private:
     Texture scene_depth_;
     Framebuffer scene_framebuffer_;
     Framebuffer scene_color_framebuffer_;  // the colour alone, for the air's composite (it reads the depth)
-    Texture air_color_;                    // the air pass's target, at FrameSettings::air_scale's resolution
+    Texture sum_color_;                    // the sum of a frame's samples (FrameSettings::samples)
+    Framebuffer sum_framebuffer_;
+    Texture air_color_;  // the air pass's target, at FrameSettings::air_scale's resolution
     Framebuffer air_framebuffer_;
     glm::ivec2 air_size_{0, 0};
     Texture sample_color_;  // sample_scene's grid
