@@ -12,6 +12,7 @@
 #include "previs/bench/bench.hpp"
 #include "previs/control/network.hpp"
 #include "previs/core/show.hpp"
+#include "previs/render/renderer.hpp"
 
 namespace previs::app {
 
@@ -24,9 +25,11 @@ struct RenderOptions {
     std::string view = "lit";
     std::string spot;  // a fixture's name, for the uv, gobo and clip views; empty: the first
     std::filesystem::path out;
-    std::optional<float> ev;    // --ev: the exposure (EV100) instead of the show's
-    std::optional<float> haze;  // --haze: the air's haze in percent, in all (drawn_atmosphere)
-    bool verbose = false;       // --verbose: every import loss of the show's types, not a line a type
+    std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;                         // --haze: the air's haze in percent, in all (drawn_atmosphere)
+    gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform
+    int samples = 1;       // --samples: anti-aliasing samples a picture (FrameSettings::samples)
+    bool verbose = false;  // --verbose: every import loss of the show's types, not a line a type
 };
 int run_render(const RenderOptions& options);
 
@@ -63,12 +66,14 @@ struct ReplayOptions {
     double hold_s = 2.0;   // how long each cue stays once its fades are complete
     std::string camera;    // empty: the show's first
     glm::ivec2 size{1280, 720};
-    std::filesystem::path video;  // FILE.mp4: encode the sequence with ffmpeg
-    std::optional<double> at;     // one still of the timeline at this time, into --out FILE
-    NetworkOptions network;       // the window's server
-    std::optional<float> ev;      // --ev: the exposure (EV100) instead of the show's
-    std::optional<float> haze;    // --haze, headless: the air's haze in percent, in all
-    bool instant = false;         // --instant, headless: heads jump where playback puts them (no slew)
+    std::filesystem::path video;                       // FILE.mp4: encode the sequence with ffmpeg
+    std::optional<double> at;                          // one still of the timeline at this time, into --out FILE
+    NetworkOptions network;                            // the window's server
+    std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;                         // --haze, headless: the air's haze in percent, in all
+    gl::DisplayLook look = gl::DisplayLook::standard;  // --look, headless: the display transform
+    int samples = 1;       // --samples, headless: anti-aliasing samples a frame (FrameSettings::samples)
+    bool instant = false;  // --instant, headless: heads jump where playback puts them (no slew)
     // A farm's share (deploy/): --frames A-B or --shard K/N of the sequence (empty: all of it),
     // --resume past frames already written, --merge DIR to encode a finished folder, --check to
     // check everything and render nothing.
@@ -89,10 +94,12 @@ struct StillsOptions {
     std::string cues;                  // cue numbers, "1, 2.5, 4-6"; empty: all
     std::vector<std::string> cameras;  // empty: every camera of the venue
     glm::ivec2 size{1280, 720};
-    std::optional<float> ev;    // --ev: the exposure (EV100) instead of the show's
-    std::optional<float> haze;  // --haze: the air's haze in percent, in all
-    std::string shard;          // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
-    bool verbose = false;       // --verbose: every import loss of the show's types
+    std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
+    std::optional<float> haze;                         // --haze: the air's haze in percent, in all
+    gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform
+    int samples = 1;       // --samples: anti-aliasing samples a picture (FrameSettings::samples)
+    std::string shard;     // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
+    bool verbose = false;  // --verbose: every import loss of the show's types
 };
 int run_stills(const StillsOptions& options);
 

@@ -58,7 +58,9 @@ int run_render(const RenderOptions& options) {
     const std::vector<Spot>& spots = frame.spots;
     gl::FrameSettings settings{.size = options.size,
                                .view = *view,
-                               .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze)};
+                               .look = options.look,
+                               .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze),
+                               .samples = options.samples};
     if (!options.spot.empty()) {
         std::size_t i = 0;
         while (i < spots.size() && spots[i].name != options.spot) ++i;

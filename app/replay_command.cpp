@@ -143,10 +143,13 @@ public:
           haze_(options.haze),
           headless_(headless),
           target_(options.size),
-          settings_{.size = options.size} {}
+          settings_{.size = options.size, .look = options.look, .samples = options.samples} {}
 
-    Result<void> operator()(const Frame& frame) {
+    // The frame at `show_clock_s`: the time (in ms) seeds the air's sampling, so frames differ and
+    // the same moment is the same in a whole run, a shard, a run from a later cue and --at.
+    Result<void> operator()(const Frame& frame, double show_clock_s) {
         settings_.atmosphere = drawn_atmosphere(frame.atmosphere, haze_);
+        settings_.noise_seed = std::uint32_t(std::llround(show_clock_s * 1000.0));
         auto drawn = headless_.renderer.render(show_, frame.spots, view_, settings_, target_.framebuffer());
         if (!drawn) return std::unexpected(drawn.error());
         return {};
@@ -168,7 +171,8 @@ int render_moment(const ReplayOptions& options, const ReplayPlan& plan, const Cu
     const Show& show = plan.opened.show;
     const double t = *options.at;
     if (auto drawn = render(options.instant ? FrameStep::at(show, played, plan.timeline.events, t)
-                                            : FrameStep::replayed(show, played, plan.timeline, t, options.fps));
+                                            : FrameStep::replayed(show, played, plan.timeline, t, options.fps),
+                            plan.timeline.clock_s + t);
         !drawn)
         return failure(drawn.error().message);
     if (auto saved = save_frame(options.out, render.target(), render.headless().renderer, show, true); !saved)
@@ -200,7 +204,7 @@ Result<std::size_t> render_sequence(const ReplayOptions& options, const ReplayPl
         char what[48];
         std::snprintf(what, sizeof what, "t %.2f s", t);
         bar.show(std::size_t(k - plan.range.first), what);
-        if (auto drawn = render(step.step(show, played, in)); !drawn) {
+        if (auto drawn = render(step.step(show, played, in), plan.timeline.clock_s + t); !drawn) {
             bar.clear();
             return write_failed(drawn.error());
         }

@@ -112,7 +112,9 @@ Result<ReviewCue> render_cue_stills(StillsRun& run, std::size_t i, ProgressBar& 
     const std::string number = cue.number.text();
     const StillState still = still_state(show, run.plan.opened.list, i);
     const gl::FrameSettings settings{.size = run.options.size,
-                                     .atmosphere = drawn_atmosphere(still.atmosphere, run.options.haze)};
+                                     .look = run.options.look,
+                                     .atmosphere = drawn_atmosphere(still.atmosphere, run.options.haze),
+                                     .samples = run.options.samples};
     ReviewCue review;
     review.cue = cue;
     review.cue.fixtures.clear();  // the page shows the resulting state, not what was recorded

@@ -31,7 +31,9 @@ Result<void> run_frames(const BenchOptions& options) {
     const gl::FrameSettings settings{.size = options.size,
                                      .shadows = options.shadows,
                                      .bodies = options.bodies,
-                                     .atmosphere = drawn_atmosphere(look.atmosphere, options.haze)};
+                                     .look = options.look,
+                                     .atmosphere = drawn_atmosphere(look.atmosphere, options.haze),
+                                     .samples = options.samples};
     const Camera& camera = show.venue.cameras.front();
 
     // A frame is timed from its first command until the GPU has finished it (glFinish), so the
@@ -72,13 +74,18 @@ Result<void> run_frames(const BenchOptions& options) {
     std::sort(ms.begin(), ms.end());
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
-    std::printf("show: %s, %zu spots%s, shadows %s, haze %g %%, %dx%d, %d frames\n", options.show.string().c_str(),
+    // The display transform and the samples only where they are not the defaults.
+    std::string extras;
+    if (options.look != gl::DisplayLook::standard)
+        extras += ", look " + std::string(gl::display_look_name(options.look));
+    if (options.samples > 1) extras += ", " + std::to_string(options.samples) + " samples";
+    std::printf("show: %s, %zu spots%s, shadows %s, haze %g %%, %dx%d, %d frames%s\n", options.show.string().c_str(),
                 spots.size(),
                 options.fixtures == 0 ? ""
                 : options.overlap     ? " (generated, overlapping)"
                                       : " (generated, spread)",
                 options.shadows ? "cached" : "off", double(settings.atmosphere.haze_percent), options.size.x,
-                options.size.y, options.frames);
+                options.size.y, options.frames, extras.c_str());
     std::printf("median %.3f ms\np95 %.3f ms\n", percentile(ms, 0.5), percentile(ms, 0.95));
     return profile_passes();
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <cstddef>
 #include <glm/glm.hpp>
 #include <optional>
@@ -28,6 +29,14 @@ enum class ViewMode { lit, uv, gobo, clip, haze };
 std::optional<ViewMode> parse_view_mode(std::string_view name);
 std::string_view view_mode_name(ViewMode mode);
 
+// The display transform of the lit view (shaders/tonemap.frag): standard keeps a light's hue as it
+// brightens (the tone curve on luminance, chroma given up at the same CIELAB hue where the display
+// cannot show it); aces is the per-channel ACES fit previs used before, for comparison. Greys are
+// the same in both.
+enum class DisplayLook { standard, aces };
+std::optional<DisplayLook> parse_display_look(std::string_view name);
+std::string_view display_look_name(DisplayLook look);
+
 struct FrameSettings {
     glm::ivec2 size{1280, 720};
     glm::ivec2 origin{0, 0};  // where the picture goes in the target framebuffer (the window's view)
@@ -40,12 +49,23 @@ struct FrameSettings {
     bool profile = false;                   // time each pass on the GPU (waits for the frame to finish)
     bool bodies = true;                     // draw the fixtures themselves
     std::optional<float> exposure_ev100{};  // the lit view's exposure; empty: the show's
-    Atmosphere atmosphere{};                // the air the beams cross (a frame's, from the frame step); clear: none
+    DisplayLook look = DisplayLook::standard;
+    Atmosphere atmosphere{};  // the air the beams cross (a frame's, from the frame step); clear: none
     // Full pixels per air pixel, a side: 2 draws the air at half resolution and brings it up with
     // a depth-aware upsample (what every command and the window use); 1 at full resolution, for
     // checking the upsample against it.
     int air_scale = 2;
+    // Anti-aliasing: this many pictures of the same instant, each moved by a part of a pixel (and
+    // each with its own air sampling), averaged in linear light; 1 to kMaxSamples. The shadow
+    // maps and the spots are drawn once.
+    int samples = 1;
+    // The air's sampling pattern: a frame number, so that consecutive frames (and each of their
+    // samples) sample the air differently and accumulate; a still at 0 is the same every time.
+    std::uint32_t noise_seed = 0;
 };
+
+// The most samples a frame takes (FrameSettings::samples, --samples).
+inline constexpr int kMaxSamples = 64;
 
 struct FrameStats {
     int shadow_layers_rendered = 0;  // shadow maps redrawn this frame (the rest were cached)
@@ -101,7 +121,11 @@ private:
     // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
     // air masks), composited over the scene target (haze_composite.frag).
     void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                  bool full_optics, int tiles_x, int words);
+                  bool full_optics, int tiles_x, int words, float stratum);
+    // Adds the scene target times `weight` to sum_color_ (replaces it for the first sample).
+    void add_sample(float weight, bool first);
+    // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not.
+    void copy_color(GLuint source, GLuint framebuffer, float weight, bool add);
 
     Program scene_program_;
     Program scene_full_optics_program_;  // with the second gobo wheel and the prism
@@ -111,6 +135,7 @@ private:
     Program haze_full_optics_program_;
     Program haze_composite_program_;
     Program output_program_;
+    Program accumulate_program_;
     VertexArray empty_vertex_array_;  // the output pass's triangle needs no attributes
     VenueGeometry venue_;
     std::optional<FixtureBodies> bodies_;
@@ -132,7 +157,9 @@ private:
     Texture scene_depth_;
     Framebuffer scene_framebuffer_;
     Framebuffer scene_color_framebuffer_;  // the colour alone, for the air's composite (it reads the depth)
-    Texture air_color_;                    // the air pass's target, at FrameSettings::air_scale's resolution
+    Texture sum_color_;                    // the sum of a frame's samples (FrameSettings::samples)
+    Framebuffer sum_framebuffer_;
+    Texture air_color_;  // the air pass's target, at FrameSettings::air_scale's resolution
     Framebuffer air_framebuffer_;
     glm::ivec2 air_size_{0, 0};
     Texture sample_color_;  // sample_scene's grid
