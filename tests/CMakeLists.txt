@@ -10,6 +10,13 @@ add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp Patch
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
+# The window's policy (previs::core, no window needed): the input queue, what to redraw, the
+# render scale.
+add_executable(window_tests InputQueueTest.cpp ViewRedrawTest.cpp RenderScaleTest.cpp CommandVerbsTest.cpp
+                            SelectNewFixturesTest.cpp)
+target_link_libraries(window_tests PRIVATE previs::core GTest::gtest_main)
+gtest_discover_tests(window_tests TEST_PREFIX "window.")
+
 # Sanitizer builds: in a process that opened a GL context, LeakSanitizer reports two blocks that
 # GStreamer (loaded with OpenCV by OpenImageIO) allocates and by exit it can no longer name the
 # frames of, so no suppression matches them. The processes with a context (the GL suites and the

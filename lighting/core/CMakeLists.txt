@@ -18,11 +18,13 @@ add_library(previs_core
   src/free_slots.cpp
   src/frame_step.cpp
   src/image.cpp
+  src/input_queue.cpp
   src/light_count.cpp
   src/mesh.cpp
   src/network_source.cpp
   src/projector.cpp
   src/raycast.cpp
+  src/render_scale.cpp
   src/rig.cpp
   src/rig_edit.cpp
   src/rig_motion.cpp
@@ -37,6 +39,7 @@ add_library(previs_core
   src/timeline.cpp
   src/transform.cpp
   src/view_pick.cpp
+  src/view_redraw.cpp
 )
 add_library(previs::core ALIAS previs_core)
 target_include_directories(previs_core PUBLIC include)

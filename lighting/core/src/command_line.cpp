@@ -13,7 +13,23 @@ namespace previs {
 
 namespace {
 
-constexpr const char* kCommands = "(patch, select, hang, save, undo, redo, import, export)";
+constexpr CommandVerb kVerbs[] = {
+    {"patch", "TYPE [COUNT] [at UNIVERSE.ADDRESS] [number N]", "add COUNT fixtures of TYPE (e.g. led_par)"},
+    {"select", "NUMBERS", "select exactly these fixtures (101-104, 201)"},
+    {"hang", "X,Y,Z X,Y,Z", "spread the selection on a truss between two points (m)"},
+    {"save", "", "save the show and its cue list"},
+    {"undo", "", "undo the last edit"},
+    {"redo", "", "redo the edit undone"},
+    {"import", "FILE.mvr", "add an MVR's fixtures and venue objects"},
+    {"export", "FILE.mvr", "write the show as an MVR"},
+};
+
+// "(patch, select, ...)": what a refusal offers.
+std::string verb_list() {
+    std::string list = "(";
+    for (const CommandVerb& v : kVerbs) list += (list.size() > 1 ? ", " : "") + std::string(v.name);
+    return list + ")";
+}
 
 std::vector<std::string_view> words(std::string_view line) {
     std::vector<std::string_view> out;
@@ -117,7 +133,7 @@ Result<Command> parse_command(std::string_view line) {
     if (auto bounded = check_length(line, kMaxCommandBytes); !bounded)
         return fail("command line: " + bounded.error().message);
     const std::vector<std::string_view> all = words(line);
-    if (all.empty()) return fail(std::string("expected a command ") + kCommands);
+    if (all.empty()) return fail("expected a command " + verb_list());
     const std::string_view name = all[0];
     const std::span<const std::string_view> args(all.data() + 1, all.size() - 1);
     if (name == "patch") return parse_patch(args);
@@ -141,7 +157,9 @@ Result<Command> parse_command(std::string_view line) {
         if (name == "undo") return UndoCommand{};
         return RedoCommand{};
     }
-    return fail("unknown command " + in_quotes(name) + " " + kCommands);
+    return fail("unknown command " + in_quotes(name) + " " + verb_list());
 }
+
+std::span<const CommandVerb> command_verbs() { return kVerbs; }
 
 }  // namespace previs

@@ -16,6 +16,14 @@ std::vector<bool> follow_selection(const std::vector<bool>& selected, const Sess
     return next;
 }
 
+std::vector<bool> select_new_fixtures(const std::vector<bool>& selected, const SessionChange& change) {
+    if (!change.rig || change.reopened) return follow_selection(selected, change);
+    std::vector<bool> fresh(change.previous.size());
+    bool any = false;
+    for (std::size_t i = 0; i < fresh.size(); ++i) any |= fresh[i] = !change.previous[i].has_value();
+    return any ? fresh : follow_selection(selected, change);
+}
+
 ShowSession::ShowSession(Show show, CueList cues, StageSettings settings, Time now)
     : show_(std::move(show)),
       cues_(std::move(cues)),

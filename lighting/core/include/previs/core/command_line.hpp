@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -68,6 +69,15 @@ struct ExportCommand {
 
 using Command = std::variant<PatchCommand, SelectCommand, HangCommand, SaveCommand, UndoCommand, RedoCommand,
                              ImportCommand, ExportCommand>;
+
+// A verb of the command line, as the window's help lists it and a refusal names it.
+struct CommandVerb {
+    std::string_view name;
+    std::string_view usage;  // the words it takes
+    std::string_view does;
+};
+// Every verb parse_command knows, in the order a refusal lists them.
+std::span<const CommandVerb> command_verbs();
 
 // The command `line` says, or why it is none: `unknown command "jump" (patch, select, hang,
 // save, undo, redo, import, export)`, `patch: expected a fixture count, got "x"`. Numbers are bounded as a show

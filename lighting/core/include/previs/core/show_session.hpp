@@ -37,6 +37,10 @@ struct SessionChange {
 // (added, retyped or brought back) are selected too; after a recovery none. Unchanged when the rig
 // did not change.
 std::vector<bool> follow_selection(const std::vector<bool>& selected, const SessionChange& change);
+// The window's selection after `change`: fixtures new to the rig (patched, retyped or brought back)
+// become the selection, to hang or set next, instead of joining it; without new ones (and after a
+// recovery) as follow_selection.
+std::vector<bool> select_new_fixtures(const std::vector<bool>& selected, const SessionChange& change);
 
 // Where a session's show and cue list are kept: previs::io's files, or a test's memory. Saving
 // discards the autosave; each call is all or nothing.

@@ -1,0 +1,34 @@
+#include "previs/core/render_scale.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace previs {
+
+std::string_view view_quality_name(ViewQuality quality) {
+    switch (quality) {
+        case ViewQuality::adaptive: return "adaptive";
+        case ViewQuality::full: return "full";
+        case ViewQuality::fast: return "fast";
+    }
+    return "adaptive";
+}
+
+float RenderScale::scale(ViewQuality quality, bool moving, Time now) {
+    if (moving) last_motion_ = now;
+    switch (quality) {
+        case ViewQuality::full: return 1.0f;
+        case ViewQuality::fast: return moving_scale_;
+        case ViewQuality::adaptive: break;
+    }
+    const bool settled = !last_motion_ || now - *last_motion_ >= settings_.settle;
+    return settled ? 1.0f : moving_scale_;
+}
+
+void RenderScale::drawn(float scale, double frame_ms) {
+    if (!(frame_ms > 0.0) || !(scale > 0.0f)) return;
+    const float fit = scale * float(std::sqrt(settings_.target_ms / frame_ms));
+    moving_scale_ = std::clamp(std::min(fit, moving_scale_ * settings_.max_rise), settings_.min_scale, 1.0f);
+}
+
+}  // namespace previs

@@ -1,0 +1,65 @@
+// The window's render scale: lower while the picture moves, to hold the target frame time; full
+// resolution once it has been still for the settle time. The clock is jumped, never waited on.
+#include <gtest/gtest.h>
+
+#include "previs/core/render_scale.hpp"
+
+namespace previs {
+namespace {
+
+using namespace std::chrono_literals;
+const RenderScale::Time t0{};
+
+// A full frame of 200 ms is four times the pixels 50 ms allow: half the side.
+TEST(RenderScale, AMovingPictureDropsToTheScaleThatHoldsTheTarget) {
+    RenderScale s;
+    EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, true, t0), 1.0f);
+    s.drawn(1.0f, 200.0);
+    EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, true, t0 + 200ms), 0.5f);
+    // 40 ms at 0.5: a little more fits (0.5 * sqrt(50 / 40)).
+    s.drawn(0.5f, 40.0);
+    EXPECT_NEAR(s.scale(ViewQuality::adaptive, true, t0 + 240ms), 0.5590f, 1e-4f);
+}
+
+// A quick frame raises the scale by at most a quarter; a slow one lowers it at once; never below
+// the floor nor above full.
+TEST(RenderScale, TheScaleRisesSlowlyAndStaysInItsRange) {
+    RenderScale s;
+    s.drawn(1.0f, 200.0);  // 0.5
+    s.drawn(0.5f, 5.0);    // would fit 1.58: 0.5 * 1.25
+    EXPECT_FLOAT_EQ(s.moving_scale(), 0.625f);
+    s.drawn(0.625f, 10000.0);
+    EXPECT_FLOAT_EQ(s.moving_scale(), 0.25f);
+    for (int i = 0; i < 20; ++i) s.drawn(s.moving_scale(), 1.0);
+    EXPECT_FLOAT_EQ(s.moving_scale(), 1.0f);
+}
+
+// Motion stops at 1 s: the moving scale holds through the settle time (a pause in a drag), then
+// the still picture is drawn at full resolution.
+TEST(RenderScale, FullResolutionOnceStillForTheSettleTime) {
+    RenderScale s;
+    s.drawn(1.0f, 200.0);
+    EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, true, t0 + 1s), 0.5f);
+    EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, false, t0 + 1s + 150ms), 0.5f);
+    EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, false, t0 + 1s + 200ms), 1.0f);
+    EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, true, t0 + 2s), 0.5f);  // moving again
+}
+
+// A still picture from the start is drawn at full resolution.
+TEST(RenderScale, NeverMovedIsFull) {
+    RenderScale s;
+    s.drawn(1.0f, 400.0);
+    EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, false, t0 + 5s), 1.0f);
+}
+
+// The Stage panel's choices: always full, or always the moving scale.
+TEST(RenderScale, FullAndFastIgnoreTheMotion) {
+    RenderScale s;
+    s.drawn(1.0f, 200.0);
+    EXPECT_FLOAT_EQ(s.scale(ViewQuality::full, true, t0), 1.0f);
+    EXPECT_FLOAT_EQ(s.scale(ViewQuality::fast, false, t0 + 10s), 0.5f);
+    EXPECT_EQ(view_quality_name(ViewQuality::fast), "fast");
+}
+
+}  // namespace
+}  // namespace previs
