@@ -14,6 +14,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   qlcplus-data  # QLC+'s fixture library: the Patch tab's search and the .qxf coverage benchmark (previs runs without it)
   glslang-tools xvfb xauth
+  xdotool  # the window tests type into the window under Xvfb (ctest -R cli_window)
+  fonts-dejavu-core  # the window's font with Latin-1 and symbols (previs falls back to ImGui's ASCII font)
   clang-format  # tests/check_format.sh (ctest -R format)
   # For the job-engine recipes' tests only (deploy/, ctest -L farm): a single-node Slurm cluster
   # (tests/slurm_farm_test.sh; iproute2's ss finds it free ports), ffmpeg for its merge job, the

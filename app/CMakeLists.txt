@@ -11,6 +11,7 @@ add_executable(previs
   export_command.cpp
   fixture_panel.cpp
   haze_panel.cpp
+  help_panel.cpp
   option_checks.cpp
   recovery_prompt.cpp
   patch_panel.cpp
@@ -23,6 +24,9 @@ add_executable(previs
   stop_signal.cpp
   text_field.cpp
   window_app.cpp
+  window_font.cpp
+  window_input.cpp
+  window_view.cpp
   window_layout.cpp
 )
 target_link_libraries(previs PRIVATE previs::core previs::io previs::render previs::control previs::bench CLI11::CLI11 glfw

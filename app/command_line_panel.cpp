@@ -84,15 +84,29 @@ bool answer(CommandLineState& state, const std::string& line, const CommandTarge
     return bool(done);
 }
 
+// The line's answer on stdout, or on stderr when refused; whether it was carried out.
+bool report(const CommandLineState& state, const std::string& line, bool done) {
+    if (done) std::cout << "command " << in_quotes(line) << ": " << state.message << std::endl;
+    else std::cerr << "previs: command " << in_quotes(line) << ": " << state.message << std::endl;
+    return done;
+}
+
 }  // namespace
 
 void command_line_section(CommandLineState& state, const CommandTargets& targets) {
+    // Long enough for the request to reach the field (one frame, two when the focus changes window).
+    constexpr int kFocusFrames = 4;
+    if (ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('L', false)) state.focusing = kFocusFrames;
+    if (state.focusing > 0) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(-1);
-    if (text_field("##command", "patch led_par 4 | select 1-4 | hang x,y,z x,y,z | save", state.typed, kMaxCommandBytes,
-                   ImGuiInputTextFlags_EnterReturnsTrue)) {
-        if (answer(state, state.typed, targets)) state.typed.clear();
+    if (text_field("##command", "patch led_par 4 | select 1-4 | hang x,y,z x,y,z | save   (ctrl+L)", state.typed,
+                   kMaxCommandBytes, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        const std::string line = state.typed;
+        if (report(state, line, answer(state, line, targets))) state.typed.clear();
         ImGui::SetKeyboardFocusHere(-1);  // ready for the next line
     }
+    if (ImGui::IsItemActive()) state.focusing = 0;
+    else if (state.focusing > 0) --state.focusing;
     if (!state.message.empty()) {
         if (state.failed) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 90, 255));
         ImGui::TextWrapped("%s", state.message.c_str());
@@ -106,12 +120,7 @@ void run_queued_command(CommandLineState& state, const CommandTargets& targets) 
         return;
     const std::string line = std::move(state.queued.front());
     state.queued.pop_front();
-    if (answer(state, line, targets)) {
-        std::cout << "command " << in_quotes(line) << ": " << state.message << std::endl;
-    } else {
-        std::cerr << "previs: command " << in_quotes(line) << ": " << state.message << "\n";
-        ++state.refused_queued;
-    }
+    if (!report(state, line, answer(state, line, targets))) ++state.refused_queued;
 }
 
 }  // namespace previs::app

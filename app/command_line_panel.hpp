@@ -19,6 +19,9 @@ struct CommandLineState {
     std::string message;             // what the last line did, or why not
     bool failed = false;             // the last line was refused
     int refused_queued = 0;          // queued lines refused: the window then exits non-zero
+    // Frames left to wait for the field to take the keyboard focus (ctrl+L): the window holds its
+    // input meanwhile, so that what is typed right after the shortcut reaches the field.
+    int focusing = 0;
 };
 
 // What the command line works on: the window's show and the panels' states.
@@ -31,7 +34,9 @@ struct CommandTargets {
     CuePanelState& cues;
 };
 
-// The input field and the last line's answer, inside a window the caller opened.
+// The input field and the last line's answer, inside a window the caller opened; ctrl+L puts the
+// keyboard focus in the field. A line typed there is reported on stdout (a refused one on stderr)
+// as a queued one is, so that a script driving the window sees what it typed.
 void command_line_section(CommandLineState& state, const CommandTargets& targets);
 
 // The next queued line, once the rig has no edit waiting to go in (call once a frame). A refused

@@ -59,11 +59,12 @@ bool meter_click(ExposureState& state, glm::ivec2 pixel, bool alt) {
     return true;
 }
 
-void after_frame(ExposureState& state, gl::Renderer& renderer, const Show& show, bool lit_view, float dt_s) {
+void after_frame(ExposureState& state, gl::Renderer& renderer, const Show& show, bool lit_view, float dt_s,
+                 glm::vec2 picture_scale) {
     state.reading.reset();
     if (!lit_view) return;
     if (state.meter_pixel)
-        if (const auto texel = renderer.read_scene_pixel(*state.meter_pixel))
+        if (const auto texel = renderer.read_scene_pixel(glm::ivec2(glm::vec2(*state.meter_pixel) * picture_scale)))
             state.reading = MeterReading{luminance(glm::vec3(*texel)), texel->w};
     if (!state.automatic.on || state.automatic.locked) return;  // no readback then
     const Image grid = renderer.sample_scene(kMeterGrid);

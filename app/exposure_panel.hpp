@@ -32,8 +32,10 @@ bool exposure_section(Show& show, ExposureState& state);
 // Returns whether the click was the meter's.
 bool meter_click(ExposureState& state, glm::ivec2 pixel, bool alt);
 
-// After a frame of `show` is rendered: the meter read at its pixel, and the automatic exposure
-// following the frame `dt_s` on (only in the lit view, whose scene values are luminances).
-void after_frame(ExposureState& state, gl::Renderer& renderer, const Show& show, bool lit_view, float dt_s);
+// After a frame of `show` is rendered (or kept): the meter read at its pixel, and the automatic
+// exposure following the frame `dt_s` on (only in the lit view, whose scene values are
+// luminances). `picture_scale`: the scene target's pixels per view pixel (the render scale).
+void after_frame(ExposureState& state, gl::Renderer& renderer, const Show& show, bool lit_view, float dt_s,
+                 glm::vec2 picture_scale = glm::vec2(1.0f));
 
 }  // namespace previs::app

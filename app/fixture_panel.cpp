@@ -112,7 +112,11 @@ void source_line(const Editing& e) {
         if (!line.empty()) line += "\n";
         line += std::string(source ? source_name(*source) : "show") + ":" + params;
     }
-    ImGui::TextWrapped("%s", line.c_str());
+    // A box of fixed height (a line per source; more scrolls), so the controls below stay where
+    // they are as parameters move from source to source.
+    const float height = 4.0f * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().WindowPadding.y;
+    if (ImGui::BeginChild("sources", ImVec2(-1, height))) ImGui::TextWrapped("%s", line.c_str());
+    ImGui::EndChild();
 }
 
 // Whether a DMX mode of the type drives `param` (a strobe needs a shutter channel to flash).
@@ -120,8 +124,9 @@ bool drives(const FixtureType& type, Param param) {
     return std::ranges::any_of(type.modes, [&](const DmxMode& m) { return mode_params(m).test(std::size_t(param)); });
 }
 
-// The controls of a light's beam: no zoom for a fixed beam, no gobo or prism rotation without
-// the wheel, no strobe without a shutter.
+// The controls of a light's beam: no zoom for a fixed beam; gobo and prism rotation, focus, iris,
+// frost and strobe only where a DMX mode of the type has the channel (a PAR has none of them, a
+// beam light's gobo wheel may not turn).
 void beam_controls(const Editing& e, const FixtureType& type) {
     if (type.zoom_max_deg > type.zoom_min_deg)
         attribute_slider(
@@ -142,7 +147,7 @@ void beam_controls(const Editing& e, const FixtureType& type) {
                     s.color = w.slots[slot].color;
                 });
     gobo_picker(e, 0);
-    if (!type.gobo_wheels.empty()) {
+    if (!type.gobo_wheels.empty() && drives(type, Param::Gobo1Pos)) {
         attribute_slider(
             e, Param::Gobo1Pos, "gobo 1 rotation", [](FixtureState& s) -> float& { return s.gobos[0].rotation_deg; },
             -180, 180, "%.0f deg");
@@ -153,16 +158,19 @@ void beam_controls(const Editing& e, const FixtureType& type) {
     gobo_picker(e, 1);
     wheel_combo(e, "prism", &FixtureType::prism_wheel, e.shown.prism_slot, Param::Prism1,
                 [](FixtureState& s, const Wheel&, std::size_t slot) { s.prism_slot = int(slot); });
-    if (type.prism_wheel)
+    if (type.prism_wheel && drives(type, Param::Prism1Pos))
         attribute_slider(
             e, Param::Prism1Pos, "prism rotation", [](FixtureState& s) -> float& { return s.prism_rotation_deg; }, -180,
             180, "%.0f deg");
-    attribute_slider(
-        e, Param::Focus1, "focus", [](FixtureState& s) -> float& { return s.focus; }, 0, 1, "%.2f");
-    attribute_slider(
-        e, Param::Iris, "iris", [](FixtureState& s) -> float& { return s.iris; }, 0.05f, 1, "%.2f");
-    attribute_slider(
-        e, Param::Frost1, "frost", [](FixtureState& s) -> float& { return s.frost; }, 0, 1, "%.2f");
+    if (drives(type, Param::Focus1))
+        attribute_slider(
+            e, Param::Focus1, "focus", [](FixtureState& s) -> float& { return s.focus; }, 0, 1, "%.2f");
+    if (drives(type, Param::Iris))
+        attribute_slider(
+            e, Param::Iris, "iris", [](FixtureState& s) -> float& { return s.iris; }, 0.05f, 1, "%.2f");
+    if (drives(type, Param::Frost1))
+        attribute_slider(
+            e, Param::Frost1, "frost", [](FixtureState& s) -> float& { return s.frost; }, 0, 1, "%.2f");
     float strobe = e.shown.shutter == ShutterMode::strobe ? e.shown.strobe_hz : 0.0f;
     if (drives(type, Param::Shutter1) && ImGui::SliderFloat("strobe", &strobe, 0, 25, strobe > 0 ? "%.1f Hz" : "off"))
         e.apply(Param::Shutter1, [&](FixtureState& s, const FixtureType&) {

@@ -11,7 +11,8 @@ bool haze_section(Show& show, HazeState& state, const Atmosphere& frame) {
     // of the frame's haze is the hazers' (less where the total is held at 100 %).
     const float show_percent = show.atmosphere.haze_percent;
     const float hazers_percent = std::max(0.0f, frame.haze_percent - show_percent);
-    ImGui::Checkbox("haze", &state.shown);
+    // Its own ID: the View section's "haze" mode is in the same window.
+    ImGui::Checkbox("haze##shown", &state.shown);
     ImGui::SameLine();
     if (state.shown)
         ImGui::TextDisabled("air %.3g %% (show %.3g %%, hazers %.3g %%)", frame.haze_percent, show_percent,

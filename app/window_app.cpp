@@ -22,6 +22,7 @@
 #include "cue_panel.hpp"
 #include "dmx_input_panel.hpp"
 #include "fixture_panel.hpp"
+#include "help_panel.hpp"
 #include "previs/core/orbit_camera.hpp"
 #include "previs/control/network.hpp"
 #include "previs/core/show_session.hpp"
@@ -33,6 +34,9 @@
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
 #include "rig_view.hpp"
+#include "window_font.hpp"
+#include "window_input.hpp"
+#include "window_view.hpp"
 
 namespace previs::app {
 
@@ -87,7 +91,7 @@ struct RequestRate {
 struct PanelState {
     gl::ViewMode view = gl::ViewMode::lit;
     int debug_spot = 0;
-    float frame_ms = 0.0f;  // smoothed
+    float frame_ms = 0.0f;  // every frame's, smoothed
     RequestRate rate;
 };
 
@@ -139,9 +143,29 @@ void network_section(const control::Server* server, const control::NetInput* inp
     universe_ages(universes, stage);
 }
 
-void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
-           const control::Network& network, std::span<const Universe> universes, const Stage& stage) {
-    ImGui::Text("%.2f ms / frame (%.0f fps)", state.frame_ms, state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f);
+// The status line: every frame's time (what the panels cost when the view is kept), the last
+// frame that drew the view and the scale it drew at.
+void status_line(const PanelState& state, const ViewStatus& view) {
+    ImGui::Text("%.1f ms / frame (%.0f fps); view %.1f ms at scale %.2f", state.frame_ms,
+                state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f, view.frame_ms, view.scale);
+}
+
+// The render scale while things move: adaptive (lower to hold the frame time, full when still),
+// always full, always fast.
+void quality_control(ViewQuality& quality) {
+    ImGui::PushID("quality");
+    ImGui::TextUnformatted("quality");
+    for (ViewQuality q : {ViewQuality::adaptive, ViewQuality::full, ViewQuality::fast}) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(std::string(view_quality_name(q)).c_str(), quality == q)) quality = q;
+    }
+    ImGui::PopID();
+}
+
+void panel(const Show& show, PanelState& state, WindowView& view_picture, OrbitCamera& orbit,
+           const std::string& renderer_name, const control::Network& network, std::span<const Universe> universes,
+           const Stage& stage) {
+    status_line(state, view_picture.status());
     ImGui::TextDisabled("%s", renderer_name.c_str());
     section("Camera");
     for (const Camera& c : show.venue.cameras) {
@@ -151,12 +175,16 @@ void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::s
     ImGui::NewLine();
     ImGui::SliderFloat("field of view", &orbit.fov_deg, 10.0f, 90.0f, "%.0f deg");
     section("View");
+    // Its own ID space: the "haze" mode beside the Show section's "haze" checkbox.
+    ImGui::PushID("view mode");
     for (gl::ViewMode mode :
          {gl::ViewMode::lit, gl::ViewMode::uv, gl::ViewMode::gobo, gl::ViewMode::clip, gl::ViewMode::haze}) {
         if (ImGui::RadioButton(std::string(gl::view_mode_name(mode)).c_str(), state.view == mode)) state.view = mode;
         ImGui::SameLine();
     }
+    ImGui::PopID();
     ImGui::NewLine();
+    quality_control(view_picture.quality);
     // The projection views pick among the spots the renderer gets: one per fixture, in rig order.
     // The haze view, as the lit one, shows them all.
     const std::size_t spot_count = show.rig.fixtures.size();
@@ -185,12 +213,15 @@ struct Window {
     std::string renderer_name = gl::info().renderer;
     OrbitCamera orbit;
     PanelState panel;
+    WindowView view;  // the 3D view's kept picture and its render scale
+    HelpState help;
     FixturePanelState fixtures;
     ShowPanelState show_panel;
     CuePanelState cues;
     std::optional<std::filesystem::path> cue_recovery;  // offered once the show's prompt is settled
     RigEditor rig;
     CommandLineState command_line;
+    InputQueue input;  // GLFW's events, a frame's worth at a time
     WindowLayout layout;
     std::vector<Universe> universes;  // the network's, this frame
 };
@@ -238,6 +269,8 @@ Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::Op
     for (const std::string& line : w->network.started()) std::cout << line << std::endl;
     for (const std::string& line : w->network.warnings()) std::cerr << "previs: " << line << "\n";
     if (options.go) w->session.playback().go(0.0);
+    // A screenshot is the picture at full resolution, as a headless render is.
+    if (!options.screenshot.empty()) w->view.quality = ViewQuality::full;
     return w;
 }
 
@@ -245,9 +278,10 @@ Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::Op
 // gobo thumbnails reloaded, the selection following the fixtures.
 void react(Window& w, const SessionChange& change) {
     if (change.reopened) w.cues.selected.reset();
-    const std::vector<bool> selected = follow_selection(w.fixtures.selected, change);
+    const std::vector<bool> selected = select_new_fixtures(w.fixtures.selected, change);
     if (change.reload()) {
         w.renderer.load(w.session.show());
+        ++w.view.loads;
         prepare_fixture_panel(w.fixtures, w.session.show());
     }
     w.fixtures.selected = selected;
@@ -278,11 +312,15 @@ Frame step_window(Window& w, double time_s, Stage::Time now) {
 void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) {
     Show& show = w.session.edit_show();
     if (w.layout.begin(Dock::left, "previs")) {
-        panel(show, w.panel, w.orbit, w.renderer_name, w.network, w.universes, w.session.stage());
+        help_button(w.help);
+        ImGui::SameLine();
+        panel(show, w.panel, w.view, w.orbit, w.renderer_name, w.network, w.universes, w.session.stage());
         section("Show");
         show_panel(w.session, w.files, w.show_panel, frame.atmosphere, now);
         section("Command");
         command_line_section(w.command_line, targets(w));
+    } else {
+        w.command_line.focusing = 0;  // no field to wait for: the input flows on
     }
     ImGui::End();
     if (w.layout.begin(Dock::right, "Rig")) {
@@ -301,6 +339,7 @@ void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) 
     ImGui::End();
     if (!w.show_panel.recovery && w.cue_recovery) w.cues.recovery = std::exchange(w.cue_recovery, std::nullopt);
     cue_panel(w.session, w.files, w.cues, frame.playback, time_s, now, w.layout);
+    help_window(w.help);
     const ViewRect view = w.layout.view();
     handle_mouse(w.orbit, show, w.session.stage(), now, w.fixtures, w.rig, w.show_panel.exposure, view);
     rig_overlay(show, w.rig, w.fixtures, w.orbit.camera(), view);
@@ -322,28 +361,30 @@ void offer_recovery(Window& w, Stage::Time now) {
     if (recovered) react(w, w.session.recover(std::move(*recovered), std::move(cues), now));
 }
 
-// The 3D view in its rectangle of the framebuffer, then the panels over it; the auto exposure and
-// the meter read from what was drawn.
-void draw_view(Window& w, const Frame& frame, glm::ivec2 size) {
+// The 3D view in its rectangle of the framebuffer (drawn again only when what it shows changed),
+// then the panels over it; the auto exposure and the meter read from what was drawn.
+void draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now) {
     const PixelRect pixels =
         framebuffer_rect(w.layout.view(), {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y}, size);
-    if (pixels.size.x <= 0 || pixels.size.y <= 0) return;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, size.x, size.y);
+    glDisable(GL_SCISSOR_TEST);
     glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    const Show& show = w.session.show();
-    const gl::FrameSettings settings{.size = pixels.size,
-                                     .origin = pixels.origin,
-                                     .view = w.panel.view,
-                                     .debug_spot = std::size_t(w.panel.debug_spot),
-                                     .exposure_ev100 = w.show_panel.exposure.automatic.exposure(),
-                                     .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
-    if (auto drawn = w.renderer.render(show, frame.spots, w.orbit.camera(), settings, 0); !drawn)
-        w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
-    else
-        after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
-                    std::min(ImGui::GetIO().DeltaTime, 0.1f));
+    if (pixels.size.x > 0 && pixels.size.y > 0) {
+        const Show& show = w.session.show();
+        const gl::FrameSettings settings{.view = w.panel.view,
+                                         .debug_spot = std::size_t(w.panel.debug_spot),
+                                         .exposure_ev100 = w.show_panel.exposure.automatic.exposure(),
+                                         .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
+        if (auto drawn = w.view.draw(w.renderer, show, frame.spots, w.orbit.camera(), settings, pixels, now); !drawn)
+            w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
+        else
+            after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
+                        std::min(ImGui::GetIO().DeltaTime, 0.1f), w.view.picture_scale());
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, size.x, size.y);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
@@ -388,7 +429,9 @@ int run_window(const WindowOptions& options) {
     const std::string ini_name = ini ? ini->string() : std::string();
     ImGui::GetIO().IniFilename = ini ? ini_name.c_str() : nullptr;
     ImGui::StyleColorsDark();
-    ImGui_ImplGlfw_InitForOpenGL((*context)->window(), true);
+    if (const auto note = load_window_font(ImGui::GetIO())) std::cerr << "previs: " << *note << "\n";
+    ImGui_ImplGlfw_InitForOpenGL((*context)->window(), false);
+    install_input_callbacks((*context)->window(), w.input);
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
     int frame = 0, exit_code = EXIT_SUCCESS;
@@ -397,6 +440,7 @@ int run_window(const WindowOptions& options) {
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        feed_imgui(w.command_line.focusing > 0 ? w.input.unchanged() : w.input.next_frame(), ImGui::GetIO());
         ImGui::NewFrame();
         w.layout.new_frame();
         const auto now = std::chrono::steady_clock::now();
@@ -404,9 +448,11 @@ int run_window(const WindowOptions& options) {
         const Frame stepped = step_window(w, time_s, now);
         draw_panels(w, stepped, time_s, now);
         offer_recovery(w, now);
+        if (ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('Q', false))
+            glfwSetWindowShouldClose((*context)->window(), GLFW_TRUE);
         ImGui::Render();
         const glm::ivec2 size = (*context)->framebuffer_size();
-        draw_view(w, stepped, size);
+        draw_view(w, stepped, size, now);
         ++frame;
         const auto frame_us =
             std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - last);
@@ -421,6 +467,7 @@ int run_window(const WindowOptions& options) {
         const auto end = std::chrono::steady_clock::now();
         const float ms = std::chrono::duration<float, std::milli>(end - last).count();
         last = end;
+        w.view.frame_took(ms);
         w.panel.frame_ms = w.panel.frame_ms == 0.0f ? ms : 0.9f * w.panel.frame_ms + 0.1f * ms;
     }
     exit_code = close_window(w, exit_code);

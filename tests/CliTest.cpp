@@ -648,6 +648,39 @@ TEST_F(CliWindowTest, ImportsAnMvrIntoTheDemoAndExportsIt) {
     ASSERT_EQ(rendered.status, 0) << rendered;
 }
 
+// Keys pressed and released faster than a frame (xdotool sends each press and release at once,
+// the demo's frames take longer on llvmpipe): every one reaches the window's command line, in
+// order, with a typo mended by Backspace. ctrl+L puts the focus in the command line; ctrl+Q
+// closes the window; each line typed is reported on stdout as a --command line is.
+TEST_F(CliWindowTest, KeysShorterThanAFrameReachTheCommandLine) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path venue = dir() / "demo";
+    fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
+    // The guard ends a window that never shows or never closes; it times nothing the test checks.
+    const fs::path script = dir() / "type.sh";
+    write_text(script, "set -e\n" + quote(binary) + " " + quote(venue / "show.json") +
+                           " --no-network &\n"
+                           "previs=$!\n"
+                           "window=$(xdotool search --sync --onlyvisible --name '^previs - show.json$')\n"
+                           "xdotool windowfocus --sync \"$window\"\n"
+                           "xdotool key --delay 0 ctrl+l\n"
+                           "xdotool type --delay 0 'selecx'\n"
+                           "xdotool key --delay 0 BackSpace\n"
+                           "xdotool type --delay 0 't 101-104'\n"
+                           "xdotool key --delay 0 Return\n"
+                           "xdotool type --delay 0 'select 201'\n"
+                           "xdotool key --delay 0 Return ctrl+q\n"
+                           "wait $previs\n");
+    const Outcome r = run_binary("timeout", "60 sh " + quote(script), dir());
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(r.out,
+              "network off\n"
+              "command \"select 101-104\": selected 4 fixtures\n"
+              "command \"select 201\": selected 1 fixtures\n")
+        << r;
+}
+
 // A line the command line cannot read is refused before the window opens.
 TEST_F(CliTest, BadCommandIsRefusedBeforeTheWindowOpens) {
     const Outcome r = run(quote(demo_show) + " --command \"hang 0,0,6\" --frames 1");

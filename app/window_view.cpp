@@ -1,0 +1,71 @@
+#include "window_view.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace previs::app {
+
+namespace {
+
+ViewKey key_for(std::span<const Spot> spots, const Camera& camera, const gl::FrameSettings& settings, const Show& show,
+                const PixelRect& pixels, std::uint64_t loads) {
+    return {.spots = {spots.begin(), spots.end()},
+            .air = settings.atmosphere,
+            .camera = camera,
+            .origin = pixels.origin,
+            .size = pixels.size,
+            .render_size = pixels.size,
+            .mode = int(settings.view),
+            .debug_spot = settings.debug_spot,
+            .exposure_ev100 = settings.exposure_ev100.value_or(show.exposure_ev100),
+            .loads = loads};
+}
+
+}  // namespace
+
+Result<bool> WindowView::draw(gl::Renderer& renderer, const Show& show, std::span<const Spot> spots,
+                              const Camera& camera, gl::FrameSettings settings, const PixelRect& pixels,
+                              RenderScale::Time now) {
+    status_.drawn = false;
+    ViewKey key = key_for(spots, camera, settings, show, pixels, loads);
+    const bool moving = last_ && view_moved(*last_, key);
+    const float scale = scale_.scale(quality, moving, now);
+    key.render_size = glm::max(glm::ivec2(glm::round(glm::vec2(pixels.size) * scale)), glm::ivec2(1));
+    if (view_changed(drawn_, key)) {
+        if (!picture_ || picture_->size() != key.render_size) picture_.emplace(key.render_size);
+        settings.size = key.render_size;
+        settings.origin = {0, 0};
+        if (auto drawn = renderer.render(show, spots, camera, settings, picture_->framebuffer()); !drawn) {
+            drawn_.reset();
+            last_ = std::move(key);
+            return std::unexpected(drawn.error());
+        }
+        status_.drawn = true;
+        status_.scale = float(key.render_size.x) / float(std::max(pixels.size.x, 1));
+        ++status_.draws;
+        drawn_ = key;
+    }
+    last_ = std::move(key);
+    if (!picture_) return false;
+    // Under the panels: the kept picture, brought up to the view's rectangle.
+    glDisable(GL_SCISSOR_TEST);
+    const glm::ivec2 from = picture_->size(), lo = pixels.origin, hi = pixels.origin + pixels.size;
+    glBlitNamedFramebuffer(picture_->framebuffer(), 0, 0, 0, from.x, from.y, lo.x, lo.y, hi.x, hi.y,
+                           GL_COLOR_BUFFER_BIT, from == pixels.size ? GL_NEAREST : GL_LINEAR);
+    return status_.drawn;
+}
+
+void WindowView::frame_took(double ms) {
+    if (!status_.drawn) return;
+    status_.frame_ms = float(ms);
+    scale_.drawn(status_.scale, ms);
+}
+
+glm::vec2 WindowView::picture_scale() const {
+    if (!drawn_ || drawn_->size.x <= 0 || drawn_->size.y <= 0) return glm::vec2(1.0f);
+    return glm::vec2(drawn_->render_size) / glm::vec2(drawn_->size);
+}
+
+}  // namespace previs::app

@@ -1,0 +1,54 @@
+// The window's 3D view as a kept picture: drawn into its own framebuffer only when what it shows
+// changed (view_redraw.hpp), at the render scale that holds the target frame time while it moves
+// (render_scale.hpp), then brought up to the view's rectangle of the window every frame, under
+// the panels. Typing, hovering and opening panels then cost what ImGui costs.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "previs/core/render_scale.hpp"
+#include "previs/core/result.hpp"
+#include "previs/core/view_redraw.hpp"
+#include "previs/render/renderer.hpp"
+#include "window_layout.hpp"
+
+namespace previs::app {
+
+// What the status line shows of the last frames.
+struct ViewStatus {
+    float scale = 1.0f;       // of the picture shown
+    float frame_ms = 0.0f;    // the last frame that drew the view
+    bool drawn = false;       // this frame drew it
+    std::uint64_t draws = 0;  // frames that drew it
+};
+
+class WindowView {
+public:
+    ViewQuality quality = ViewQuality::adaptive;
+    std::uint64_t loads = 0;  // the caller counts the renderer's loads of the show here
+
+    // The view of `show` in `pixels` of the window's framebuffer: drawn again (at this frame's
+    // render scale) when `settings` (its view mode, exposure and air; size and origin are set
+    // here), the spots or the camera changed since the picture was drawn, then the picture into
+    // the window's framebuffer. Whether it was drawn; a renderer's failure is its message.
+    Result<bool> draw(gl::Renderer& renderer, const Show& show, std::span<const Spot> spots, const Camera& camera,
+                      gl::FrameSettings settings, const PixelRect& pixels, RenderScale::Time now);
+    // The frame took `ms` from its start to its swap: for the render scale, when it drew the view.
+    void frame_took(double ms);
+
+    const ViewStatus& status() const { return status_; }
+    // The picture's pixels per view pixel (the scale it was drawn at, per axis): for reading the
+    // renderer's scene target at a view pixel.
+    glm::vec2 picture_scale() const;
+
+private:
+    RenderScale scale_;
+    std::optional<ViewKey> drawn_;  // what the picture shows
+    std::optional<ViewKey> last_;   // what the last frame would have shown (for the motion)
+    std::optional<gl::OffscreenTarget> picture_;
+    ViewStatus status_;
+};
+
+}  // namespace previs::app
