@@ -48,6 +48,7 @@ struct WindowOptions {
     std::optional<float> ev;            // --ev: the show's exposure replaced (EV100)
     std::vector<std::string> commands;  // command lines (command_line.hpp) run at start, in order
     std::filesystem::path fixture_dir;  // --fixture-dir: GDTF and QLC+ files for the Patch tab's search
+    bool bench = false;                 // `bench --window`: driven through window_bench's script, then its report
 };
 int run_window(const WindowOptions& options);
 

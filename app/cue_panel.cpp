@@ -164,9 +164,11 @@ void cue_panel(ShowSession& session, io::SessionFiles& files, CuePanelState& sta
     const bool selected = state.selected && *state.selected < list.cues.size();
     // Keys go to the stage only while no text field has focus: there they type.
     if (!io.WantTextInput) {
-        if (ImGui::IsKeyPressed(ImGuiKey_Space, false)) playback.go(t);
-        if (ImGui::IsKeyPressed(ImGuiKey_Backspace, false)) playback.back(t);
-        if (ImGui::IsKeyPressed(ImGuiKey_Enter, false) && selected)
+        // ImGui 1.86's IsKeyPressed takes the backend's key index (GetKeyIndex maps its named
+        // keys there): ImGuiKey_Space itself is an index into io.KeyMap, no key's state.
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) playback.go(t);
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace), false)) playback.back(t);
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) && selected)
             playback.go_to(list.cues[*state.selected].number, t);
         // ImGui 1.86 names only a few letter keys; its GLFW backend indexes the others by GLFW
         // key code, which for letters is the upper-case ASCII code. (The Show panel saves the

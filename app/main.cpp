@@ -176,15 +176,27 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
                     "With --network: Modbus TCP, or Art-Net or sACN (64 universes from two sources)")
         ->check(CLI::IsMember({"modbus", "artnet", "sacn"}));
 
+    const auto window = std::make_shared<bool>(false);
+    cmd->add_flag(
+        "--window", *window,
+        "Drive the real window (an X display, e.g. xvfb-run -s \"-screen 0 1600x900x24\") through orbit, fade, "
+        "typing and idle with xdotool: frame times, render scale and lost input per phase");
     cmd->add_flag("--stills", options.stills,
                   "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
     add_haze_option(cmd, options.haze);
-    return {cmd, [bench, cmd] {
+    return {cmd, [bench, cmd, window] {
                 BenchOptions& options = bench->options;
                 // Stills are for review: measured at 1920x1080 unless asked otherwise.
                 if (options.stills && cmd->count("--size") == 0) bench->size = "1920x1080";
                 options.size = *previs::io::parse_frame_size(bench->size);
                 if (options.show.empty()) options.show = demo_show();
+                if (*window) {
+                    WindowOptions window_options;
+                    window_options.show = options.show;
+                    window_options.bench = true;
+                    window_options.network.enabled = false;
+                    return run_window(window_options);
+                }
                 if (options.network)
                     return options.protocol == "modbus" ? run_bench_network(options) : run_bench_dmx(options);
                 return options.stills ? run_bench_stills(options) : run_bench(options);

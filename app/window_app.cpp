@@ -34,6 +34,7 @@
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
 #include "rig_view.hpp"
+#include "window_bench.hpp"
 #include "window_font.hpp"
 #include "window_input.hpp"
 #include "window_view.hpp"
@@ -221,7 +222,8 @@ struct Window {
     std::optional<std::filesystem::path> cue_recovery;  // offered once the show's prompt is settled
     RigEditor rig;
     CommandLineState command_line;
-    InputQueue input;  // GLFW's events, a frame's worth at a time
+    InputQueue input;                // GLFW's events, a frame's worth at a time
+    std::uint64_t presses_seen = 0;  // key, button and wheel events handed to ImGui (not characters)
     WindowLayout layout;
     std::vector<Universe> universes;  // the network's, this frame
 };
@@ -409,12 +411,21 @@ int save_screenshot(const WindowOptions& options, glm::ivec2 size) {
     return EXIT_SUCCESS;
 }
 
+// `bench --window`'s report: what was measured, then a line per phase.
+int bench_report(const WindowBench& bench, const Window& w, glm::ivec2 size) {
+    std::cout << "window bench: " << w.files.show_file().filename().string() << ", " << size.x << "x" << size.y << ", "
+              << w.renderer_name << ", " << w.session.show().rig.fixtures.size() << " fixtures\n";
+    for (const std::string& line : bench.report()) std::cout << line << "\n";
+    return bench.failed() ? EXIT_FAILURE : EXIT_SUCCESS;
+}
+
 }  // namespace
 
 int run_window(const WindowOptions& options) {
     auto show = open_window_show(options);
     if (!show) return failure(show.error().message);
-    auto context = gl::WindowContext::create("previs - " + options.show.filename().string());
+    const std::string title = "previs - " + options.show.filename().string();
+    auto context = gl::WindowContext::create(title);
     if (!context) return failure(context.error().message);
     gl::enable_debug_output();
     const auto start = std::chrono::steady_clock::now();
@@ -434,13 +445,22 @@ int run_window(const WindowOptions& options) {
     install_input_callbacks((*context)->window(), w.input);
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
+    std::unique_ptr<WindowBench> bench;
+    if (options.bench) {
+        auto started = WindowBench::start(title);
+        if (!started) return failure(started.error().message);
+        bench = std::move(*started);
+    }
+
     int frame = 0, exit_code = EXIT_SUCCESS;
     auto last = start;
     while (!(*context)->should_close()) {
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
-        feed_imgui(w.command_line.focusing > 0 ? w.input.unchanged() : w.input.next_frame(), ImGui::GetIO());
+        const InputFrame input = w.command_line.focusing > 0 ? w.input.unchanged() : w.input.next_frame();
+        w.presses_seen += input.events - input.text.size();
+        feed_imgui(input, ImGui::GetIO());
         ImGui::NewFrame();
         w.layout.new_frame();
         const auto now = std::chrono::steady_clock::now();
@@ -468,8 +488,15 @@ int run_window(const WindowOptions& options) {
         const float ms = std::chrono::duration<float, std::milli>(end - last).count();
         last = end;
         w.view.frame_took(ms);
+        if (bench) {
+            const ViewRect view = w.layout.view();
+            const ViewStatus& status = w.view.status();
+            bench->frame(ms, status.scale, status.moving, status.drawn, w.presses_seen, view.origin + 0.5f * view.size);
+            if (bench->done()) break;
+        }
         w.panel.frame_ms = w.panel.frame_ms == 0.0f ? ms : 0.9f * w.panel.frame_ms + 0.1f * ms;
     }
+    if (bench) exit_code = bench_report(*bench, w, (*context)->framebuffer_size());
     exit_code = close_window(w, exit_code);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

@@ -31,6 +31,7 @@ Result<bool> WindowView::draw(gl::Renderer& renderer, const Show& show, std::spa
     status_.drawn = false;
     ViewKey key = key_for(spots, camera, settings, show, pixels, loads);
     const bool moving = last_ && view_moved(*last_, key);
+    status_.moving = moving;
     const float scale = scale_.scale(quality, moving, now);
     key.render_size = glm::max(glm::ivec2(glm::round(glm::vec2(pixels.size) * scale)), glm::ivec2(1));
     if (view_changed(drawn_, key)) {

@@ -21,6 +21,7 @@ struct ViewStatus {
     float scale = 1.0f;       // of the picture shown
     float frame_ms = 0.0f;    // the last frame that drew the view
     bool drawn = false;       // this frame drew it
+    bool moving = false;      // its picture changed since the last frame (not only its scale)
     std::uint64_t draws = 0;  // frames that drew it
 };
 

@@ -13,8 +13,8 @@ gtest_discover_tests(core_tests)
 # The window's policy (previs::core, no window needed): the input queue, what to redraw, the
 # render scale.
 add_executable(window_tests InputQueueTest.cpp ViewRedrawTest.cpp RenderScaleTest.cpp CommandVerbsTest.cpp
-                            SelectNewFixturesTest.cpp)
-target_link_libraries(window_tests PRIVATE previs::core GTest::gtest_main)
+                            SelectNewFixturesTest.cpp WindowPhasesTest.cpp)
+target_link_libraries(window_tests PRIVATE previs::core previs::bench GTest::gtest_main)
 gtest_discover_tests(window_tests TEST_PREFIX "window.")
 
 # Sanitizer builds: in a process that opened a GL context, LeakSanitizer reports two blocks that

@@ -29,7 +29,7 @@ TEST(RenderScale, TheScaleRisesSlowlyAndStaysInItsRange) {
     s.drawn(0.5f, 5.0);    // would fit 1.58: 0.5 * 1.25
     EXPECT_FLOAT_EQ(s.moving_scale(), 0.625f);
     s.drawn(0.625f, 10000.0);
-    EXPECT_FLOAT_EQ(s.moving_scale(), 0.25f);
+    EXPECT_FLOAT_EQ(s.moving_scale(), 0.1f);
     for (int i = 0; i < 20; ++i) s.drawn(s.moving_scale(), 1.0);
     EXPECT_FLOAT_EQ(s.moving_scale(), 1.0f);
 }

@@ -23,7 +23,7 @@ public:
 
     struct Settings {
         double target_ms = 50.0;  // the frame time held while moving (20 fps)
-        float min_scale = 0.25f;  // a sixteenth of the pixels: below it the picture is mush
+        float min_scale = 0.1f;   // a hundredth of the pixels: grandMA3's 3D view goes as low
         // Still this long, the view is drawn at full resolution; with that frame's own time it is
         // sharp within half a second of the motion stopping. A pause in a drag shorter than this
         // does not cost a full frame.
