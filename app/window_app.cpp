@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -53,15 +54,16 @@ void section(const char* label) {
 // Drags move the camera; a left click (pressed and released in place) meters the light there
 // (in meter mode or with alt), hangs the selection when hanging, else picks a fixture or, when
 // aiming, the point on stage the selection aims at.
+// Only the first view meters (the renderer's scene target holds the view drawn last, the first).
 void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures,
-                  RigEditor& rig, ExposureState& exposure, const ViewRect& view) {
+                  RigEditor& rig, ExposureState& exposure, const ViewRect& view, bool meters) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureMouse || !view.contains({io.MouseClickedPos[0].x, io.MouseClickedPos[0].y})) return;
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
         // The meter reads the scene target, which is the view's size: pixels from its top left.
         const glm::vec2 in_view = glm::vec2(io.MousePos.x, io.MousePos.y) - view.origin;
         const glm::ivec2 pixel(in_view.x * io.DisplayFramebufferScale.x, in_view.y * io.DisplayFramebufferScale.y);
-        if (meter_click(exposure, pixel, io.KeyAlt)) return;
+        if (meters && meter_click(exposure, pixel, io.KeyAlt)) return;
         const glm::vec2 ndc = view.ndc({io.MousePos.x, io.MousePos.y});
         const Ray ray = camera_ray(orbit.camera(), view.size.x / view.size.y, ndc);
         if (rig_click(show, rig, fixtures, ray) || fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
@@ -91,6 +93,9 @@ struct RequestRate {
 // Panel state, kept apart from the show it edits.
 struct PanelState {
     gl::ViewMode view = gl::ViewMode::lit;
+    ViewQuality quality = ViewQuality::adaptive;
+    int views = 1;   // 1, 2 side by side, 4
+    int active = 0;  // the view the camera presets and the field of view act on: the last clicked
     int debug_spot = 0;
     float frame_ms = 0.0f;  // every frame's, smoothed
     RequestRate rate;
@@ -147,8 +152,8 @@ void network_section(const control::Server* server, const control::NetInput* inp
 // The status line: every frame's time (what the panels cost when the view is kept), the last
 // frame that drew the view and the scale it drew at.
 void status_line(const PanelState& state, const ViewStatus& view) {
-    ImGui::Text("%.1f ms / frame (%.0f fps); view %.1f ms at scale %.2f", state.frame_ms,
-                state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f, view.frame_ms, view.scale);
+    ImGui::Text("%.1f ms / frame (%.0f fps)", state.frame_ms, state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f);
+    ImGui::Text("view %.1f ms at scale %.2f", view.frame_ms, view.scale);
 }
 
 // The render scale while things move: adaptive (lower to hold the frame time, full when still),
@@ -163,12 +168,25 @@ void quality_control(ViewQuality& quality) {
     ImGui::PopID();
 }
 
-void panel(const Show& show, PanelState& state, WindowView& view_picture, OrbitCamera& orbit,
+// How many views, each with its own camera.
+void views_control(PanelState& state) {
+    ImGui::PushID("views");
+    ImGui::TextUnformatted("views");
+    for (int n : {1, 2, 4}) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(std::to_string(n).c_str(), state.views == n)) state.views = n;
+    }
+    ImGui::PopID();
+    state.active = std::min(state.active, state.views - 1);
+}
+
+void panel(const Show& show, PanelState& state, const ViewStatus& view_status, OrbitCamera& orbit,
            const std::string& renderer_name, const control::Network& network, std::span<const Universe> universes,
            const Stage& stage) {
-    status_line(state, view_picture.status());
+    status_line(state, view_status);
     ImGui::TextDisabled("%s", renderer_name.c_str());
-    section("Camera");
+    if (state.views > 1) section(("Camera of view " + std::to_string(state.active + 1) + " (click a view)").c_str());
+    else section("Camera");
     for (const Camera& c : show.venue.cameras) {
         if (ImGui::Button(c.name.c_str())) orbit = OrbitCamera::from(c);
         ImGui::SameLine();
@@ -185,7 +203,8 @@ void panel(const Show& show, PanelState& state, WindowView& view_picture, OrbitC
     }
     ImGui::PopID();
     ImGui::NewLine();
-    quality_control(view_picture.quality);
+    quality_control(state.quality);
+    views_control(state);
     // The projection views pick among the spots the renderer gets: one per fixture, in rig order.
     // The haze view, as the lit one, shows them all.
     const std::size_t spot_count = show.rig.fixtures.size();
@@ -197,6 +216,20 @@ void panel(const Show& show, PanelState& state, WindowView& view_picture, OrbitC
     network_section(network.server(), network.input(), universes, stage, state.rate);
 }
 
+// One of the 3D views: its camera and its kept picture (with its render scale).
+struct ViewPane {
+    OrbitCamera orbit;
+    WindowView picture;
+};
+constexpr int kMaxViews = 4;
+
+// The views start at the venue's cameras in turn.
+std::array<ViewPane, kMaxViews> first_panes(const std::vector<Camera>& cameras) {
+    std::array<ViewPane, kMaxViews> panes;
+    for (std::size_t k = 0; k < panes.size(); ++k) panes[k].orbit = OrbitCamera::from(cameras[k % cameras.size()]);
+    return panes;
+}
+
 // Everything the window keeps from frame to frame: the session and its files, the network, the
 // renderer, and the panels' states.
 struct Window {
@@ -205,16 +238,16 @@ struct Window {
           files(std::move(files_)),
           network(std::move(network_)),
           renderer(std::move(renderer_)),
-          orbit(OrbitCamera::from(session.show().venue.cameras.front())) {}
+          panes(first_panes(session.show().venue.cameras)) {}
 
     ShowSession session;
     io::SessionFiles files;
     control::Network network;
     gl::Renderer renderer;
     std::string renderer_name = gl::info().renderer;
-    OrbitCamera orbit;
+    std::array<ViewPane, kMaxViews> panes;
+    bool scene_is_first_view = false;  // the renderer's scene target holds the first view's picture
     PanelState panel;
-    WindowView view;  // the 3D view's kept picture and its render scale
     HelpState help;
     FixturePanelState fixtures;
     ShowPanelState show_panel;
@@ -272,7 +305,7 @@ Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::Op
     for (const std::string& line : w->network.warnings()) std::cerr << "previs: " << line << "\n";
     if (options.go) w->session.playback().go(0.0);
     // A screenshot is the picture at full resolution, as a headless render is.
-    if (!options.screenshot.empty()) w->view.quality = ViewQuality::full;
+    if (!options.screenshot.empty()) w->panel.quality = ViewQuality::full;
     return w;
 }
 
@@ -283,7 +316,7 @@ void react(Window& w, const SessionChange& change) {
     const std::vector<bool> selected = select_new_fixtures(w.fixtures.selected, change);
     if (change.reload()) {
         w.renderer.load(w.session.show());
-        ++w.view.loads;
+        for (ViewPane& pane : w.panes) ++pane.picture.loads;
         prepare_fixture_panel(w.fixtures, w.session.show());
     }
     w.fixtures.selected = selected;
@@ -316,7 +349,9 @@ void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) 
     if (w.layout.begin(Dock::left, "previs")) {
         help_button(w.help);
         ImGui::SameLine();
-        panel(show, w.panel, w.view, w.orbit, w.renderer_name, w.network, w.universes, w.session.stage());
+        ViewPane& active = w.panes[std::size_t(w.panel.active)];
+        panel(show, w.panel, active.picture.status(), active.orbit, w.renderer_name, w.network, w.universes,
+              w.session.stage());
         section("Show");
         show_panel(w.session, w.files, w.show_panel, frame.atmosphere, now);
         section("Command");
@@ -342,9 +377,17 @@ void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) 
     if (!w.show_panel.recovery && w.cue_recovery) w.cues.recovery = std::exchange(w.cue_recovery, std::nullopt);
     cue_panel(w.session, w.files, w.cues, frame.playback, time_s, now, w.layout);
     help_window(w.help);
-    const ViewRect view = w.layout.view();
-    handle_mouse(w.orbit, show, w.session.stage(), now, w.fixtures, w.rig, w.show_panel.exposure, view);
-    rig_overlay(show, w.rig, w.fixtures, w.orbit.camera(), view);
+    const std::vector<ViewRect> views = split_view(w.layout.view(), w.panel.views);
+    const ImGuiIO& io = ImGui::GetIO();
+    for (std::size_t k = 0; k < views.size(); ++k) {
+        ViewPane& pane = w.panes[k];
+        if (!io.WantCaptureMouse && views[k].contains({io.MouseClickedPos[0].x, io.MouseClickedPos[0].y}) &&
+            (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
+            w.panel.active = int(k);
+        handle_mouse(pane.orbit, show, w.session.stage(), now, w.fixtures, w.rig, w.show_panel.exposure, views[k],
+                     k == 0);
+        rig_overlay(show, w.rig, w.fixtures, pane.orbit.camera(), views[k]);
+    }
     if (auto saved = w.session.autosave(w.files, now); !saved) w.show_panel.message = saved.error().message;
     run_queued_command(w.command_line, targets(w));
 }
@@ -366,25 +409,37 @@ void offer_recovery(Window& w, Stage::Time now) {
 // The 3D view in its rectangle of the framebuffer (drawn again only when what it shows changed),
 // then the panels over it; the auto exposure and the meter read from what was drawn.
 void draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now) {
-    const PixelRect pixels =
-        framebuffer_rect(w.layout.view(), {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y}, size);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, size.x, size.y);
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    if (pixels.size.x > 0 && pixels.size.y > 0) {
-        const Show& show = w.session.show();
-        const gl::FrameSettings settings{.view = w.panel.view,
-                                         .debug_spot = std::size_t(w.panel.debug_spot),
-                                         .exposure_ev100 = w.show_panel.exposure.automatic.exposure(),
-                                         .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
-        if (auto drawn = w.view.draw(w.renderer, show, frame.spots, w.orbit.camera(), settings, pixels, now); !drawn)
-            w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
-        else
-            after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
-                        std::min(ImGui::GetIO().DeltaTime, 0.1f), w.view.picture_scale());
+    const Show& show = w.session.show();
+    const gl::FrameSettings settings{.view = w.panel.view,
+                                     .debug_spot = std::size_t(w.panel.debug_spot),
+                                     .exposure_ev100 = w.show_panel.exposure.automatic.exposure(),
+                                     .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
+    const std::vector<ViewRect> views = split_view(w.layout.view(), w.panel.views);
+    // The first view last, so that the renderer's scene target, which the meter and the
+    // automatic exposure read, is its picture.
+    bool others_drawn = false, first_ok = false;
+    for (std::size_t k = views.size(); k-- > 0;) {
+        const PixelRect pixels =
+            framebuffer_rect(views[k], {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y}, size);
+        if (pixels.size.x <= 0 || pixels.size.y <= 0) continue;
+        WindowView& picture = w.panes[k].picture;
+        picture.quality = w.panel.quality;
+        const auto drawn =
+            picture.draw(w.renderer, show, frame.spots, w.panes[k].orbit.camera(), settings, pixels, now);
+        if (!drawn) w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
+        else if (k > 0) others_drawn |= *drawn;
+        else first_ok = true;
+        if (k == 0 && drawn && *drawn) w.scene_is_first_view = true;
     }
+    if (others_drawn && !w.panes[0].picture.status().drawn) w.scene_is_first_view = false;
+    if (first_ok && w.scene_is_first_view)
+        after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
+                    std::min(ImGui::GetIO().DeltaTime, 0.1f), w.panes[0].picture.picture_scale());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, size.x, size.y);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -487,10 +542,10 @@ int run_window(const WindowOptions& options) {
         const auto end = std::chrono::steady_clock::now();
         const float ms = std::chrono::duration<float, std::milli>(end - last).count();
         last = end;
-        w.view.frame_took(ms);
+        for (int k = 0; k < w.panel.views; ++k) w.panes[std::size_t(k)].picture.frame_took(ms);
         if (bench) {
-            const ViewRect view = w.layout.view();
-            const ViewStatus& status = w.view.status();
+            const ViewRect view = split_view(w.layout.view(), w.panel.views).front();
+            const ViewStatus& status = w.panes[0].picture.status();
             bench->frame(ms, status.scale, status.moving, status.drawn, w.presses_seen, view.origin + 0.5f * view.size);
             if (bench->done()) break;
         }

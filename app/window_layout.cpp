@@ -70,6 +70,16 @@ PixelRect framebuffer_rect(const ViewRect& view, glm::vec2 display, glm::ivec2 f
     return {{lo.x, framebuffer.y - hi.y}, hi - lo};
 }
 
+std::vector<ViewRect> split_view(const ViewRect& view, int count) {
+    const glm::vec2 o = view.origin, s = view.size;
+    if (count == 2) return {{o, {s.x * 0.5f, s.y}}, {{o.x + s.x * 0.5f, o.y}, {s.x * 0.5f, s.y}}};
+    if (count == 4) {
+        const glm::vec2 half = s * 0.5f;
+        return {{o, half}, {{o.x + half.x, o.y}, half}, {{o.x, o.y + half.y}, half}, {o + half, half}};
+    }
+    return {view};
+}
+
 std::optional<std::filesystem::path> layout_file() {
     std::filesystem::path dir;
     if (const char* config = std::getenv("XDG_CONFIG_HOME"); config && *config) dir = config;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <glm/glm.hpp>
 #include <optional>
+#include <vector>
 
 namespace previs::app {
 
@@ -31,6 +32,10 @@ struct PixelRect {
     glm::ivec2 size{0};
 };
 PixelRect framebuffer_rect(const ViewRect& view, glm::vec2 display, glm::ivec2 framebuffer);
+
+// The 3D view split into `count` views, each drawn at its own size: 1 the whole; 2 side by side;
+// 4 in two rows of two (left to right, top to bottom). Other counts: the whole.
+std::vector<ViewRect> split_view(const ViewRect& view, int count);
 
 enum class Dock { left, right, bottom };
 
