@@ -14,7 +14,10 @@ gtest_discover_tests(core_tests)
 # render scale.
 add_executable(window_tests InputQueueTest.cpp ViewRedrawTest.cpp RenderScaleTest.cpp CommandVerbsTest.cpp
                             SelectNewFixturesTest.cpp WindowPhasesTest.cpp)
-target_link_libraries(window_tests PRIVATE previs::core previs::bench GTest::gtest_main)
+target_link_libraries(window_tests PRIVATE previs::core GTest::gtest_main)
+# The window benchmark's report lines (window_phases.hpp) are a header of previs::bench: its
+# include folder alone, so these tests need no GL, no files and no network.
+target_include_directories(window_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/bench/include)
 gtest_discover_tests(window_tests TEST_PREFIX "window.")
 
 # Sanitizer builds: in a process that opened a GL context, LeakSanitizer reports two blocks that
