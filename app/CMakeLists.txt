@@ -14,6 +14,7 @@ add_executable(previs
   help_panel.cpp
   option_checks.cpp
   recovery_prompt.cpp
+  panel_digest.cpp
   patch_panel.cpp
   render_command.cpp
   replay_command.cpp

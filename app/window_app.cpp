@@ -24,6 +24,7 @@
 #include "dmx_input_panel.hpp"
 #include "fixture_panel.hpp"
 #include "help_panel.hpp"
+#include "panel_digest.hpp"
 #include "previs/core/orbit_camera.hpp"
 #include "previs/control/network.hpp"
 #include "previs/core/show_session.hpp"
@@ -98,6 +99,10 @@ struct PanelState {
     int active = 0;  // the view the camera presets and the field of view act on: the last clicked
     int debug_spot = 0;
     float frame_ms = 0.0f;  // every frame's, smoothed
+    // What the status line shows, and since when.
+    float shown_frame_ms = 0.0f;
+    ViewStatus shown_view;
+    std::chrono::steady_clock::time_point status_at{};
     RequestRate rate;
 };
 
@@ -151,9 +156,17 @@ void network_section(const control::Server* server, const control::NetInput* inp
 
 // The status line: every frame's time (what the panels cost when the view is kept), the last
 // frame that drew the view and the scale it drew at.
-void status_line(const PanelState& state, const ViewStatus& view) {
-    ImGui::Text("%.1f ms / frame (%.0f fps)", state.frame_ms, state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f);
-    ImGui::Text("view %.1f ms at scale %.2f", view.frame_ms, view.scale);
+void status_line(PanelState& state, const ViewStatus& view) {
+    // Refreshed twice a second: figures changing every frame would repaint the panels every frame.
+    const auto now = std::chrono::steady_clock::now();
+    if (now - state.status_at > std::chrono::milliseconds(500)) {
+        state.status_at = now;
+        state.shown_frame_ms = state.frame_ms;
+        state.shown_view = view;
+    }
+    const float ms = state.shown_frame_ms;
+    ImGui::Text("%.1f ms / frame (%.0f fps)", ms, ms > 0 ? 1000.0f / ms : 0.0f);
+    ImGui::Text("view %.1f ms at scale %.2f", state.shown_view.frame_ms, state.shown_view.scale);
 }
 
 // The render scale while things move: adaptive (lower to hold the frame time, full when still),
@@ -247,6 +260,7 @@ struct Window {
     std::string renderer_name = gl::info().renderer;
     std::array<ViewPane, kMaxViews> panes;
     bool scene_is_first_view = false;  // the renderer's scene target holds the first view's picture
+    PanelDigest panel_digest;          // the panels as last painted
     PanelState panel;
     HelpState help;
     FixturePanelState fixtures;
@@ -408,41 +422,51 @@ void offer_recovery(Window& w, Stage::Time now) {
 
 // The 3D view in its rectangle of the framebuffer (drawn again only when what it shows changed),
 // then the panels over it; the auto exposure and the meter read from what was drawn.
-void draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, size.x, size.y);
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+// Returns whether anything was painted: not when neither the views nor the panels changed (nor
+// `repaint` asks for it), the window's framebuffer then keeping its last picture.
+bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, bool repaint) {
     const Show& show = w.session.show();
     const gl::FrameSettings settings{.view = w.panel.view,
                                      .debug_spot = std::size_t(w.panel.debug_spot),
                                      .exposure_ev100 = w.show_panel.exposure.automatic.exposure(),
                                      .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
     const std::vector<ViewRect> views = split_view(w.layout.view(), w.panel.views);
+    const glm::vec2 display(ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y);
     // The first view last, so that the renderer's scene target, which the meter and the
     // automatic exposure read, is its picture.
-    bool others_drawn = false, first_ok = false;
+    bool any_drawn = false, first_ok = false;
     for (std::size_t k = views.size(); k-- > 0;) {
-        const PixelRect pixels =
-            framebuffer_rect(views[k], {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y}, size);
+        const PixelRect pixels = framebuffer_rect(views[k], display, size);
         if (pixels.size.x <= 0 || pixels.size.y <= 0) continue;
         WindowView& picture = w.panes[k].picture;
         picture.quality = w.panel.quality;
         const auto drawn =
             picture.draw(w.renderer, show, frame.spots, w.panes[k].orbit.camera(), settings, pixels, now);
         if (!drawn) w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
-        else if (k > 0) others_drawn |= *drawn;
-        else first_ok = true;
-        if (k == 0 && drawn && *drawn) w.scene_is_first_view = true;
+        any_drawn |= drawn && *drawn;
+        if (k == 0 && drawn) {
+            first_ok = true;
+            if (*drawn) w.scene_is_first_view = true;
+        } else if (drawn && *drawn) {
+            w.scene_is_first_view = false;  // until the first view draws again, after it
+        }
     }
-    if (others_drawn && !w.panes[0].picture.status().drawn) w.scene_is_first_view = false;
     if (first_ok && w.scene_is_first_view)
         after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
                     std::min(ImGui::GetIO().DeltaTime, 0.1f), w.panes[0].picture.picture_scale());
+    const bool panels_changed = w.panel_digest.changed(*ImGui::GetDrawData());
+    if (!any_drawn && !panels_changed && !repaint) return false;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, size.x, size.y);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (std::size_t k = 0; k < views.size(); ++k)
+        w.panes[k].picture.present(framebuffer_rect(views[k], display, size));
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, size.x, size.y);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    return true;
 }
 
 // When the window closes: unsaved changes go into the autosaves (the next start offers them), and
@@ -527,7 +551,8 @@ int run_window(const WindowOptions& options) {
             glfwSetWindowShouldClose((*context)->window(), GLFW_TRUE);
         ImGui::Render();
         const glm::ivec2 size = (*context)->framebuffer_size();
-        draw_view(w, stepped, size, now);
+        // A screenshot's frames are all painted: the last is read back from the framebuffer.
+        const bool painted = draw_view(w, stepped, size, now, !options.screenshot.empty());
         ++frame;
         const auto frame_us =
             std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - last);
@@ -538,7 +563,13 @@ int run_window(const WindowOptions& options) {
             exit_code = save_screenshot(options, size);
             break;
         }
-        (*context)->swap_buffers();
+        if (painted) {
+            (*context)->swap_buffers();
+        } else {
+            // Nothing new to show: wait for input, or for the next frame's time (60 a second).
+            const double spent_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count();
+            glfwWaitEventsTimeout(std::max(0.0, 1.0 / 60.0 - spent_s));
+        }
         const auto end = std::chrono::steady_clock::now();
         const float ms = std::chrono::duration<float, std::milli>(end - last).count();
         last = end;

@@ -49,13 +49,15 @@ Result<bool> WindowView::draw(gl::Renderer& renderer, const Show& show, std::spa
         drawn_ = key;
     }
     last_ = std::move(key);
-    if (!picture_) return false;
-    // Under the panels: the kept picture, brought up to the view's rectangle.
+    return status_.drawn;
+}
+
+void WindowView::present(const PixelRect& pixels) const {
+    if (!picture_) return;
     glDisable(GL_SCISSOR_TEST);
     const glm::ivec2 from = picture_->size(), lo = pixels.origin, hi = pixels.origin + pixels.size;
     glBlitNamedFramebuffer(picture_->framebuffer(), 0, 0, 0, from.x, from.y, lo.x, lo.y, hi.x, hi.y,
                            GL_COLOR_BUFFER_BIT, from == pixels.size ? GL_NEAREST : GL_LINEAR);
-    return status_.drawn;
 }
 
 void WindowView::frame_took(double ms) {

@@ -30,12 +30,14 @@ public:
     ViewQuality quality = ViewQuality::adaptive;
     std::uint64_t loads = 0;  // the caller counts the renderer's loads of the show here
 
-    // The view of `show` in `pixels` of the window's framebuffer: drawn again (at this frame's
-    // render scale) when `settings` (its view mode, exposure and air; size and origin are set
-    // here), the spots or the camera changed since the picture was drawn, then the picture into
-    // the window's framebuffer. Whether it was drawn; a renderer's failure is its message.
+    // The view of `show` in `pixels` of the window's framebuffer, drawn again into the kept
+    // picture (at this frame's render scale) when `settings` (its view mode, exposure and air;
+    // size and origin are set here), the spots or the camera changed since it was drawn. Whether
+    // it was drawn; a renderer's failure is its message.
     Result<bool> draw(gl::Renderer& renderer, const Show& show, std::span<const Spot> spots, const Camera& camera,
                       gl::FrameSettings settings, const PixelRect& pixels, RenderScale::Time now);
+    // The kept picture into the window's framebuffer at `pixels` (brought up to its size).
+    void present(const PixelRect& pixels) const;
     // The frame took `ms` from its start to its swap: for the render scale, when it drew the view.
     void frame_took(double ms);
 
