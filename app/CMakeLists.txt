@@ -12,8 +12,10 @@ add_executable(previs
   fixture_command.cpp
   fixture_panel.cpp
   haze_panel.cpp
+  help_panel.cpp
   option_checks.cpp
   recovery_prompt.cpp
+  panel_digest.cpp
   patch_panel.cpp
   render_command.cpp
   replay_command.cpp
@@ -24,6 +26,10 @@ add_executable(previs
   stop_signal.cpp
   text_field.cpp
   window_app.cpp
+  window_bench.cpp
+  window_font.cpp
+  window_input.cpp
+  window_view.cpp
   window_layout.cpp
 )
 target_link_libraries(previs PRIVATE previs::core previs::io previs::render previs::control previs::bench CLI11::CLI11 glfw

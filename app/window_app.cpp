@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -22,6 +23,8 @@
 #include "cue_panel.hpp"
 #include "dmx_input_panel.hpp"
 #include "fixture_panel.hpp"
+#include "help_panel.hpp"
+#include "panel_digest.hpp"
 #include "previs/core/orbit_camera.hpp"
 #include "previs/control/network.hpp"
 #include "previs/core/show_session.hpp"
@@ -33,6 +36,10 @@
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
 #include "rig_view.hpp"
+#include "window_bench.hpp"
+#include "window_font.hpp"
+#include "window_input.hpp"
+#include "window_view.hpp"
 
 namespace previs::app {
 
@@ -48,15 +55,16 @@ void section(const char* label) {
 // Drags move the camera; a left click (pressed and released in place) meters the light there
 // (in meter mode or with alt), hangs the selection when hanging, else picks a fixture or, when
 // aiming, the point on stage the selection aims at.
+// Only the first view meters (the renderer's scene target holds the view drawn last, the first).
 void handle_mouse(OrbitCamera& orbit, const Show& show, Stage& stage, Stage::Time now, FixturePanelState& fixtures,
-                  RigEditor& rig, ExposureState& exposure, const ViewRect& view) {
+                  RigEditor& rig, ExposureState& exposure, const ViewRect& view, bool meters) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureMouse || !view.contains({io.MouseClickedPos[0].x, io.MouseClickedPos[0].y})) return;
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
         // The meter reads the scene target, which is the view's size: pixels from its top left.
         const glm::vec2 in_view = glm::vec2(io.MousePos.x, io.MousePos.y) - view.origin;
         const glm::ivec2 pixel(in_view.x * io.DisplayFramebufferScale.x, in_view.y * io.DisplayFramebufferScale.y);
-        if (meter_click(exposure, pixel, io.KeyAlt)) return;
+        if (meters && meter_click(exposure, pixel, io.KeyAlt)) return;
         const glm::vec2 ndc = view.ndc({io.MousePos.x, io.MousePos.y});
         const Ray ray = camera_ray(orbit.camera(), view.size.x / view.size.y, ndc);
         if (rig_click(show, rig, fixtures, ray) || fixture_click(show, stage, now, fixtures, ray, io.KeyCtrl)) return;
@@ -86,8 +94,15 @@ struct RequestRate {
 // Panel state, kept apart from the show it edits.
 struct PanelState {
     gl::ViewMode view = gl::ViewMode::lit;
+    ViewQuality quality = ViewQuality::adaptive;
+    int views = 1;   // 1, 2 side by side, 4
+    int active = 0;  // the view the camera presets and the field of view act on: the last clicked
     int debug_spot = 0;
-    float frame_ms = 0.0f;  // smoothed
+    float frame_ms = 0.0f;  // every frame's, smoothed
+    // What the status line shows, and since when.
+    float shown_frame_ms = 0.0f;
+    ViewStatus shown_view;
+    std::chrono::steady_clock::time_point status_at{};
     RequestRate rate;
 };
 
@@ -139,11 +154,52 @@ void network_section(const control::Server* server, const control::NetInput* inp
     universe_ages(universes, stage);
 }
 
-void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::string& renderer_name,
-           const control::Network& network, std::span<const Universe> universes, const Stage& stage) {
-    ImGui::Text("%.2f ms / frame (%.0f fps)", state.frame_ms, state.frame_ms > 0 ? 1000.0f / state.frame_ms : 0.0f);
+// The status line: every frame's time (what the panels cost when the view is kept), the last
+// frame that drew the view and the scale it drew at.
+void status_line(PanelState& state, const ViewStatus& view) {
+    // Refreshed twice a second: figures changing every frame would repaint the panels every frame.
+    const auto now = std::chrono::steady_clock::now();
+    if (now - state.status_at > std::chrono::milliseconds(500)) {
+        state.status_at = now;
+        state.shown_frame_ms = state.frame_ms;
+        state.shown_view = view;
+    }
+    const float ms = state.shown_frame_ms;
+    ImGui::Text("%.1f ms / frame (%.0f fps)", ms, ms > 0 ? 1000.0f / ms : 0.0f);
+    ImGui::Text("view %.1f ms at scale %.2f", state.shown_view.frame_ms, state.shown_view.scale);
+}
+
+// The render scale while things move: adaptive (lower to hold the frame time, full when still),
+// always full, always fast.
+void quality_control(ViewQuality& quality) {
+    ImGui::PushID("quality");
+    ImGui::TextUnformatted("quality");
+    for (ViewQuality q : {ViewQuality::adaptive, ViewQuality::full, ViewQuality::fast}) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(std::string(view_quality_name(q)).c_str(), quality == q)) quality = q;
+    }
+    ImGui::PopID();
+}
+
+// How many views, each with its own camera.
+void views_control(PanelState& state) {
+    ImGui::PushID("views");
+    ImGui::TextUnformatted("views");
+    for (int n : {1, 2, 4}) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(std::to_string(n).c_str(), state.views == n)) state.views = n;
+    }
+    ImGui::PopID();
+    state.active = std::min(state.active, state.views - 1);
+}
+
+void panel(const Show& show, PanelState& state, const ViewStatus& view_status, OrbitCamera& orbit,
+           const std::string& renderer_name, const control::Network& network, std::span<const Universe> universes,
+           const Stage& stage) {
+    status_line(state, view_status);
     ImGui::TextDisabled("%s", renderer_name.c_str());
-    section("Camera");
+    if (state.views > 1) section(("Camera of view " + std::to_string(state.active + 1) + " (click a view)").c_str());
+    else section("Camera");
     for (const Camera& c : show.venue.cameras) {
         if (ImGui::Button(c.name.c_str())) orbit = OrbitCamera::from(c);
         ImGui::SameLine();
@@ -151,12 +207,17 @@ void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::s
     ImGui::NewLine();
     ImGui::SliderFloat("field of view", &orbit.fov_deg, 10.0f, 90.0f, "%.0f deg");
     section("View");
+    // Its own ID space: the "haze" mode beside the Show section's "haze" checkbox.
+    ImGui::PushID("view mode");
     for (gl::ViewMode mode :
          {gl::ViewMode::lit, gl::ViewMode::uv, gl::ViewMode::gobo, gl::ViewMode::clip, gl::ViewMode::haze}) {
         if (ImGui::RadioButton(std::string(gl::view_mode_name(mode)).c_str(), state.view == mode)) state.view = mode;
         ImGui::SameLine();
     }
+    ImGui::PopID();
     ImGui::NewLine();
+    quality_control(state.quality);
+    views_control(state);
     // The projection views pick among the spots the renderer gets: one per fixture, in rig order.
     // The haze view, as the lit one, shows them all.
     const std::size_t spot_count = show.rig.fixtures.size();
@@ -168,6 +229,20 @@ void panel(const Show& show, PanelState& state, OrbitCamera& orbit, const std::s
     network_section(network.server(), network.input(), universes, stage, state.rate);
 }
 
+// One of the 3D views: its camera and its kept picture (with its render scale).
+struct ViewPane {
+    OrbitCamera orbit;
+    WindowView picture;
+};
+constexpr int kMaxViews = 4;
+
+// The views start at the venue's cameras in turn.
+std::array<ViewPane, kMaxViews> first_panes(const std::vector<Camera>& cameras) {
+    std::array<ViewPane, kMaxViews> panes;
+    for (std::size_t k = 0; k < panes.size(); ++k) panes[k].orbit = OrbitCamera::from(cameras[k % cameras.size()]);
+    return panes;
+}
+
 // Everything the window keeps from frame to frame: the session and its files, the network, the
 // renderer, and the panels' states.
 struct Window {
@@ -176,21 +251,26 @@ struct Window {
           files(std::move(files_)),
           network(std::move(network_)),
           renderer(std::move(renderer_)),
-          orbit(OrbitCamera::from(session.show().venue.cameras.front())) {}
+          panes(first_panes(session.show().venue.cameras)) {}
 
     ShowSession session;
     io::SessionFiles files;
     control::Network network;
     gl::Renderer renderer;
     std::string renderer_name = gl::info().renderer;
-    OrbitCamera orbit;
+    std::array<ViewPane, kMaxViews> panes;
+    bool scene_is_first_view = false;  // the renderer's scene target holds the first view's picture
+    PanelDigest panel_digest;          // the panels as last painted
     PanelState panel;
+    HelpState help;
     FixturePanelState fixtures;
     ShowPanelState show_panel;
     CuePanelState cues;
     std::optional<std::filesystem::path> cue_recovery;  // offered once the show's prompt is settled
     RigEditor rig;
     CommandLineState command_line;
+    InputQueue input;                // GLFW's events, a frame's worth at a time
+    std::uint64_t presses_seen = 0;  // key, button and wheel events handed to ImGui (not characters)
     WindowLayout layout;
     std::vector<Universe> universes;  // the network's, this frame
 };
@@ -238,6 +318,8 @@ Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::Op
     for (const std::string& line : w->network.started()) std::cout << line << std::endl;
     for (const std::string& line : w->network.warnings()) std::cerr << "previs: " << line << "\n";
     if (options.go) w->session.playback().go(0.0);
+    // A screenshot is the picture at full resolution, as a headless render is.
+    if (!options.screenshot.empty()) w->panel.quality = ViewQuality::full;
     return w;
 }
 
@@ -245,9 +327,10 @@ Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::Op
 // gobo thumbnails reloaded, the selection following the fixtures.
 void react(Window& w, const SessionChange& change) {
     if (change.reopened) w.cues.selected.reset();
-    const std::vector<bool> selected = follow_selection(w.fixtures.selected, change);
+    const std::vector<bool> selected = select_new_fixtures(w.fixtures.selected, change);
     if (change.reload()) {
         w.renderer.load(w.session.show());
+        for (ViewPane& pane : w.panes) ++pane.picture.loads;
         prepare_fixture_panel(w.fixtures, w.session.show());
     }
     w.fixtures.selected = selected;
@@ -278,11 +361,17 @@ Frame step_window(Window& w, double time_s, Stage::Time now) {
 void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) {
     Show& show = w.session.edit_show();
     if (w.layout.begin(Dock::left, "previs")) {
-        panel(show, w.panel, w.orbit, w.renderer_name, w.network, w.universes, w.session.stage());
+        help_button(w.help);
+        ImGui::SameLine();
+        ViewPane& active = w.panes[std::size_t(w.panel.active)];
+        panel(show, w.panel, active.picture.status(), active.orbit, w.renderer_name, w.network, w.universes,
+              w.session.stage());
         section("Show");
         show_panel(w.session, w.files, w.show_panel, frame.atmosphere, now);
         section("Command");
         command_line_section(w.command_line, targets(w));
+    } else {
+        w.command_line.focusing = 0;  // no field to wait for: the input flows on
     }
     ImGui::End();
     if (w.layout.begin(Dock::right, "Rig")) {
@@ -301,9 +390,18 @@ void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) 
     ImGui::End();
     if (!w.show_panel.recovery && w.cue_recovery) w.cues.recovery = std::exchange(w.cue_recovery, std::nullopt);
     cue_panel(w.session, w.files, w.cues, frame.playback, time_s, now, w.layout);
-    const ViewRect view = w.layout.view();
-    handle_mouse(w.orbit, show, w.session.stage(), now, w.fixtures, w.rig, w.show_panel.exposure, view);
-    rig_overlay(show, w.rig, w.fixtures, w.orbit.camera(), view);
+    help_window(w.help);
+    const std::vector<ViewRect> views = split_view(w.layout.view(), w.panel.views);
+    const ImGuiIO& io = ImGui::GetIO();
+    for (std::size_t k = 0; k < views.size(); ++k) {
+        ViewPane& pane = w.panes[k];
+        if (!io.WantCaptureMouse && views[k].contains({io.MouseClickedPos[0].x, io.MouseClickedPos[0].y}) &&
+            (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)))
+            w.panel.active = int(k);
+        handle_mouse(pane.orbit, show, w.session.stage(), now, w.fixtures, w.rig, w.show_panel.exposure, views[k],
+                     k == 0);
+        rig_overlay(show, w.rig, w.fixtures, pane.orbit.camera(), views[k]);
+    }
     if (auto saved = w.session.autosave(w.files, now); !saved) w.show_panel.message = saved.error().message;
     run_queued_command(w.command_line, targets(w));
 }
@@ -322,29 +420,53 @@ void offer_recovery(Window& w, Stage::Time now) {
     if (recovered) react(w, w.session.recover(std::move(*recovered), std::move(cues), now));
 }
 
-// The 3D view in its rectangle of the framebuffer, then the panels over it; the auto exposure and
-// the meter read from what was drawn.
-void draw_view(Window& w, const Frame& frame, glm::ivec2 size) {
-    const PixelRect pixels =
-        framebuffer_rect(w.layout.view(), {ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y}, size);
-    if (pixels.size.x <= 0 || pixels.size.y <= 0) return;
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, size.x, size.y);
-    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+// The 3D view in its rectangle of the framebuffer (drawn again only when what it shows changed),
+// then the panels over it; the auto exposure and the meter read from what was drawn.
+// Returns whether anything was painted: not when neither the views nor the panels changed (nor
+// `repaint` asks for it), the window's framebuffer then keeping its last picture.
+bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, bool repaint) {
     const Show& show = w.session.show();
-    const gl::FrameSettings settings{.size = pixels.size,
-                                     .origin = pixels.origin,
-                                     .view = w.panel.view,
+    const gl::FrameSettings settings{.view = w.panel.view,
                                      .debug_spot = std::size_t(w.panel.debug_spot),
                                      .exposure_ev100 = w.show_panel.exposure.automatic.exposure(),
                                      .atmosphere = frame_air(w.show_panel.haze, frame.atmosphere)};
-    if (auto drawn = w.renderer.render(show, frame.spots, w.orbit.camera(), settings, 0); !drawn)
-        w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
-    else
+    const std::vector<ViewRect> views = split_view(w.layout.view(), w.panel.views);
+    const glm::vec2 display(ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y);
+    // The first view last, so that the renderer's scene target, which the meter and the
+    // automatic exposure read, is its picture.
+    bool any_drawn = false, first_ok = false;
+    for (std::size_t k = views.size(); k-- > 0;) {
+        const PixelRect pixels = framebuffer_rect(views[k], display, size);
+        if (pixels.size.x <= 0 || pixels.size.y <= 0) continue;
+        WindowView& picture = w.panes[k].picture;
+        picture.quality = w.panel.quality;
+        const auto drawn =
+            picture.draw(w.renderer, show, frame.spots, w.panes[k].orbit.camera(), settings, pixels, now);
+        if (!drawn) w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
+        any_drawn |= drawn && *drawn;
+        if (k == 0 && drawn) {
+            first_ok = true;
+            if (*drawn) w.scene_is_first_view = true;
+        } else if (drawn && *drawn) {
+            w.scene_is_first_view = false;  // until the first view draws again, after it
+        }
+    }
+    if (first_ok && w.scene_is_first_view)
         after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
-                    std::min(ImGui::GetIO().DeltaTime, 0.1f));
+                    std::min(ImGui::GetIO().DeltaTime, 0.1f), w.panes[0].picture.picture_scale());
+    const bool panels_changed = w.panel_digest.changed(*ImGui::GetDrawData());
+    if (!any_drawn && !panels_changed && !repaint) return false;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, size.x, size.y);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (std::size_t k = 0; k < views.size(); ++k)
+        w.panes[k].picture.present(framebuffer_rect(views[k], display, size));
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, size.x, size.y);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    return true;
 }
 
 // When the window closes: unsaved changes go into the autosaves (the next start offers them), and
@@ -368,12 +490,21 @@ int save_screenshot(const WindowOptions& options, glm::ivec2 size) {
     return EXIT_SUCCESS;
 }
 
+// `bench --window`'s report: what was measured, then a line per phase.
+int bench_report(const WindowBench& bench, const Window& w, glm::ivec2 size) {
+    std::cout << "window bench: " << w.files.show_file().filename().string() << ", " << size.x << "x" << size.y << ", "
+              << w.renderer_name << ", " << w.session.show().rig.fixtures.size() << " fixtures\n";
+    for (const std::string& line : bench.report()) std::cout << line << "\n";
+    return bench.failed() ? EXIT_FAILURE : EXIT_SUCCESS;
+}
+
 }  // namespace
 
 int run_window(const WindowOptions& options) {
     auto show = open_window_show(options);
     if (!show) return failure(show.error().message);
-    auto context = gl::WindowContext::create("previs - " + options.show.filename().string());
+    const std::string title = "previs - " + options.show.filename().string();
+    auto context = gl::WindowContext::create(title);
     if (!context) return failure(context.error().message);
     gl::enable_debug_output();
     const auto start = std::chrono::steady_clock::now();
@@ -388,8 +519,17 @@ int run_window(const WindowOptions& options) {
     const std::string ini_name = ini ? ini->string() : std::string();
     ImGui::GetIO().IniFilename = ini ? ini_name.c_str() : nullptr;
     ImGui::StyleColorsDark();
-    ImGui_ImplGlfw_InitForOpenGL((*context)->window(), true);
+    if (const auto note = load_window_font(ImGui::GetIO())) std::cerr << "previs: " << *note << "\n";
+    ImGui_ImplGlfw_InitForOpenGL((*context)->window(), false);
+    install_input_callbacks((*context)->window(), w.input);
     ImGui_ImplOpenGL3_Init("#version 450 core");
+
+    std::unique_ptr<WindowBench> bench;
+    if (options.bench) {
+        auto started = WindowBench::start(title);
+        if (!started) return failure(started.error().message);
+        bench = std::move(*started);
+    }
 
     int frame = 0, exit_code = EXIT_SUCCESS;
     auto last = start;
@@ -397,6 +537,9 @@ int run_window(const WindowOptions& options) {
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        const InputFrame input = w.command_line.focusing > 0 ? w.input.unchanged() : w.input.next_frame();
+        w.presses_seen += input.events - input.text.size();
+        feed_imgui(input, ImGui::GetIO());
         ImGui::NewFrame();
         w.layout.new_frame();
         const auto now = std::chrono::steady_clock::now();
@@ -404,9 +547,12 @@ int run_window(const WindowOptions& options) {
         const Frame stepped = step_window(w, time_s, now);
         draw_panels(w, stepped, time_s, now);
         offer_recovery(w, now);
+        if (ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('Q', false))
+            glfwSetWindowShouldClose((*context)->window(), GLFW_TRUE);
         ImGui::Render();
         const glm::ivec2 size = (*context)->framebuffer_size();
-        draw_view(w, stepped, size);
+        // A screenshot's frames are all painted: the last is read back from the framebuffer.
+        const bool painted = draw_view(w, stepped, size, now, !options.screenshot.empty());
         ++frame;
         const auto frame_us =
             std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - last);
@@ -417,12 +563,26 @@ int run_window(const WindowOptions& options) {
             exit_code = save_screenshot(options, size);
             break;
         }
-        (*context)->swap_buffers();
+        if (painted) {
+            (*context)->swap_buffers();
+        } else {
+            // Nothing new to show: wait for input, or for the next frame's time (60 a second).
+            const double spent_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count();
+            glfwWaitEventsTimeout(std::max(0.0, 1.0 / 60.0 - spent_s));
+        }
         const auto end = std::chrono::steady_clock::now();
         const float ms = std::chrono::duration<float, std::milli>(end - last).count();
         last = end;
+        for (int k = 0; k < w.panel.views; ++k) w.panes[std::size_t(k)].picture.frame_took(ms);
+        if (bench) {
+            const ViewRect view = split_view(w.layout.view(), w.panel.views).front();
+            const ViewStatus& status = w.panes[0].picture.status();
+            bench->frame(ms, status.scale, status.moving, status.drawn, w.presses_seen, view.origin + 0.5f * view.size);
+            if (bench->done()) break;
+        }
         w.panel.frame_ms = w.panel.frame_ms == 0.0f ? ms : 0.9f * w.panel.frame_ms + 0.1f * ms;
     }
+    if (bench) exit_code = bench_report(*bench, w, (*context)->framebuffer_size());
     exit_code = close_window(w, exit_code);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
