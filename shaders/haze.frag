@@ -100,10 +100,10 @@ vec3 in_scattered(int i, vec3 origin, vec3 dir, vec2 interval, float jitter) {
         float phase = henyey_greenstein(u_anisotropy, dot(l, -dir));
         float through_air = exp(-u_extinction * (t + sqrt(d2)));
         // The sample density is 1 / (h^2 + x^2): where the lens radius holds d2, that is not d2.
-        float weight = phase * through_air * cone_falloff(s, l) * (h * h + x * x) / d2;
+        float weight = phase * through_air * beam_profile(s, l) * (h * h + x * x) / d2;
         sum += pr.gobo * (weight * visibility(s, pr));
     }
-    return s.color_cone_offset.rgb *
+    return s.color_exponent.rgb *
            (u_scattering * s.position_intensity.w * (a1 - a0) / h / float(n)) * sum;
 }
 
@@ -144,7 +144,7 @@ void main() {
                 int i = w * 32 + findLSB(bits);
                 bits &= bits - 1u;
                 vec2 interval = cone_interval(u_eye, dir, spots[i].position_intensity.xyz,
-                                              spots[i].direction_cone_scale.xyz, spots[i].cone_cull.x,
+                                              spots[i].direction_inv_scale.xyz, spots[i].cone_cull.x,
                                               0.0, t_end);
                 if (interval.x >= interval.y) continue;
                 air += in_scattered(i, u_eye, dir, interval, jitter);

@@ -35,8 +35,8 @@ vec3 illuminance(Spot s, vec3 world, vec3 n, out vec3 l) {
     l = to_light * inversesqrt(d2);
     // The haze between the lens and the surface takes its share on the way (none in clear air).
     float through_air = exp(-u_extinction * sqrt(d2));
-    return s.color_cone_offset.rgb *
-           (s.position_intensity.w * cone_falloff(s, -l) * max(dot(n, l), 0.0) / d2 * through_air);
+    return s.color_exponent.rgb *
+           (s.position_intensity.w * beam_profile(s, -l) * max(dot(n, l), 0.0) / d2 * through_air);
 }
 
 // Lambert plus an energy-normalised Blinn-Phong lobe with a dielectric's 4 % reflectance.
@@ -86,7 +86,7 @@ void main() {
                 // cone, reading only what it needs. The branch diverges, which is safe:
                 // project() takes no implicit derivatives.
                 vec3 to_point = v_world - spots[i].position_intensity.xyz;
-                float along = dot(to_point, spots[i].direction_cone_scale.xyz);
+                float along = dot(to_point, spots[i].direction_inv_scale.xyz);
                 if (along <= 0.0 || along < spots[i].cone_cull.x * length(to_point)) continue;
                 Spot s = spots[i];
                 vec3 l;

@@ -7,8 +7,8 @@
 struct Spot {                      // std430; must match SpotGpu in lighting/render/spot_buffer.hpp
     mat4 view_projection;          // the projector camera
     vec4 position_intensity;       // xyz lens position (m), w on-axis luminous intensity (cd)
-    vec4 direction_cone_scale;     // xyz beam axis (unit), w cone scale
-    vec4 color_cone_offset;        // rgb linear filter colour, w cone offset
+    vec4 direction_inv_scale;      // xyz beam axis (unit), w the profile's 1 / s (per radian)
+    vec4 color_exponent;           // rgb linear filter colour, w the profile's exponent p
     vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z far plane (m), w near
                                    // plane (m)
     vec4 gobo_rotation;            // cos, sin of the first gobo's turn, then of the second's
@@ -16,7 +16,8 @@ struct Spot {                      // std430; must match SpotGpu in lighting/ren
                                    // heights), w blur (mip levels)
     vec4 frame;                    // x projector uv -> gobo uv scale (a prism widens the
                                    // frustum), y the gobo's aspect (width / height), z the
-                                   // spot's layer in u_shadows or -1 (none: it casts no shadow)
+                                   // spot's layer in u_shadows or -1 (none: it casts no shadow),
+                                   // w the profile's floor gain
     ivec4 gobo;                    // x layer in u_gobos, y second gobo's layer or -1,
                                    // z prism facets (1 = none), w 1 for a linear prism
 };
@@ -136,10 +137,13 @@ float visibility(Spot s, Projection p) {
     return textureGrad(u_shadows, vec4(p.uv, s.frame.z, p.depth), vec2(0.0), vec2(0.0));
 }
 
-// The cone's soft edge for light leaving the lens along the unit direction `from_lens`: the
-// multiply-add of spot_buffer.hpp's cone constants, squared.
-float cone_falloff(Spot s, vec3 from_lens) {
-    float cone = clamp(dot(from_lens, s.direction_cone_scale.xyz) * s.direction_cone_scale.w +
-                       s.color_cone_offset.w, 0.0, 1.0);
-    return cone * cone;
+// The beam's intensity profile, I(theta) / I(0), for light leaving the lens along the unit
+// direction `from_lens` (core photometry.hpp, whose constants spot_buffer.cpp packs):
+// max(1 - gain (1 - exp2(-(theta / s)^p)), 0). The angle from the axis comes from atan2 of the
+// cross and dot products, precise at the small angles of a 1 degree beam where acos is not.
+float beam_profile(Spot s, vec3 from_lens) {
+    vec3 axis = s.direction_inv_scale.xyz;
+    float theta = atan(length(cross(from_lens, axis)), dot(from_lens, axis));
+    float g = exp2(-pow(max(theta * s.direction_inv_scale.w, 0.0), s.color_exponent.w));
+    return max(1.0 - s.frame.w * (1.0 - g), 0.0);
 }

@@ -6,7 +6,7 @@ add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp Patch
                           FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp CommandLineTest.cpp
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
                           AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
-                          FreeSlotsTest.cpp LightCountTest.cpp)
+                          FreeSlotsTest.cpp LightCountTest.cpp PhotometryTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -20,7 +20,7 @@ if(PREVIS_SANITIZE)
   set(gl_suite_properties PROPERTIES ENVIRONMENT "${no_leak_check}")
 endif()
 
-add_executable(render_gl_tests RendererGLTest.cpp)
+add_executable(render_gl_tests RendererGLTest.cpp BeamPhotometryGLTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE previs::render previs::io GTest::gtest_main)
 target_compile_definitions(render_gl_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PREVIS_TEST_IMAGES_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-images")

@@ -164,34 +164,29 @@ TEST(FixtureSpot, StrobeScalesTheIntensity) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Candela
+// Candela and the profile's angles
 
-TEST(BeamCandela, FluxOverTheConesSolidAngle) {
-    // 20 deg: 2 pi (1 - cos 10 deg) = 0.095456 sr.
-    const double omega20 = 2.0 * kPi * (1.0 - std::cos(10.0 * kPi / 180.0));
-    EXPECT_NEAR(beam_candela(20000.0f, 20.0f), float(20000.0 / omega20), 1.0f);
-    EXPECT_NEAR(beam_candela(20000.0f, 20.0f), 209521.0f, 2.0f);
-    // Near a hemisphere (held at 179 deg): about flux / 2 pi.
-    EXPECT_NEAR(beam_candela(6283.0f, 179.99f), 1009.0f, 1.0f);
-    // Halving the angle about quadruples the intensity.
-    EXPECT_NEAR(beam_candela(1000.0f, 10.0f) / beam_candela(1000.0f, 20.0f), 4.0f, 0.02f);
-}
-
-TEST(BeamCandela, StaysSane) {
-    EXPECT_EQ(beam_candela(0.0f, 20.0f), 0.0f);
-    EXPECT_EQ(beam_candela(-5.0f, 20.0f), 0.0f);
-    EXPECT_EQ(beam_candela(1e9f, 1.0f), kMaxFixtureCandela);
-    EXPECT_TRUE(std::isfinite(beam_candela(20000.0f, 0.0f)));
-    EXPECT_LE(beam_candela(20000.0f, 0.0f), kMaxFixtureCandela);
-    EXPECT_EQ(beam_candela(1000.0f, 0.0f), beam_candela(1000.0f, 0.5f));
-}
-
-TEST(FixtureSpot, CandelaFollowsTheZoom) {
+// The type's field/beam ratio is 1 / 0.925 (the default) at both zoom ends: zoom 20 gives a
+// field of 21.62 deg, and 20,000 lm over that profile (photometry.hpp) 213,353 cd on axis.
+TEST(FixtureSpot, CandelaAndAnglesFollowTheZoom) {
     FixtureState s;
     s.zoom_deg = 20.0f;
-    EXPECT_FLOAT_EQ(spot_at(s).candela, beam_candela(20000.0f, 20.0f));
+    EXPECT_FLOAT_EQ(spot_at(s).beam_angle_deg, 20.0f);
+    EXPECT_FLOAT_EQ(spot_at(s).field_angle_deg, 20.0f / 0.925f);
+    EXPECT_FLOAT_EQ(spot_at(s).candela, beam_candela(20000.0f, {20.0f, 20.0f / 0.925f}));
+    EXPECT_NEAR(spot_at(s).candela, 213353.0f, 5.0f);
     s.zoom_deg = 40.0f;
-    EXPECT_FLOAT_EQ(spot_at(s).candela, beam_candela(20000.0f, 40.0f));
+    EXPECT_FLOAT_EQ(spot_at(s).candela, beam_candela(20000.0f, {40.0f, 40.0f / 0.925f}));
+    EXPECT_NEAR(spot_at(s).candela / beam_candela(20000.0f, {20.0f, 20.0f / 0.925f}), 0.25f, 0.01f);
+}
+
+// The candela is linear in the type's flux (a multi-cell fixture scales it by a cell's share).
+TEST(FixtureSpot, CandelaIsLinearInTheTypesFlux) {
+    FixtureType t = make_type();
+    FixtureState s;
+    const float full = fixture_spot(make_fixture(), t, s, 0.0, 0.0, lookup).candela;
+    t.luminous_flux_lm = 5000.0f;
+    EXPECT_FLOAT_EQ(fixture_spot(make_fixture(), t, s, 0.0, 0.0, lookup).candela, 0.25f * full);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -217,7 +212,7 @@ TEST(FixtureSpot, CopiesTheFixtureAndTheState) {
     EXPECT_FLOAT_EQ(spot.intensity, 0.6f);
     EXPECT_EQ(spot.optics.iris, 0.4f);
     EXPECT_EQ(spot.optics.blur, 0.0f);  // focus 0.5, no frost: sharp
-    EXPECT_EQ(spot.edge_softness, kSharpEdgeSoftness);
+    EXPECT_FLOAT_EQ(spot.field_angle_deg, 18.0f / 0.925f);
 }
 
 // A type that throws no light (a hazer): its spot is dark at any dimmer and its body one box; a
@@ -247,34 +242,37 @@ TEST(FixtureSpot, BlurFromFocusAndFrost) {
     EXPECT_FLOAT_EQ(spot_at(s).optics.blur, 0.8f);
     s.frost = 0.2f;  // less: focus wins
     EXPECT_FLOAT_EQ(spot_at(s).optics.blur, 0.5f);
-    // Frost widens the soft edge, up to the whole half-angle.
-    s.frost = 0.0f;
-    const float sharp = spot_at(s).edge_softness;
-    s.frost = 0.5f;
-    const float half = spot_at(s).edge_softness;
-    s.frost = 1.0f;
-    EXPECT_GT(half, sharp);
-    EXPECT_FLOAT_EQ(spot_at(s).edge_softness, 1.0f);
-    EXPECT_FLOAT_EQ(half, kSharpEdgeSoftness + 0.5f * (1.0f - kSharpEdgeSoftness));
 }
 
-// A PAR or a wash: the type's own edge, which frost softens from there up to the whole cone.
-TEST(FixtureSpot, EdgeSoftnessFromTheType) {
+// Frost widens the profile (photometry.hpp, frosted) and keeps the flux: at full frost the
+// 20 deg beam is 25 deg in a 50 deg field, a wash's, its candela the flux over that profile.
+TEST(FixtureSpot, FrostWidensTheProfileAndKeepsTheFlux) {
+    FixtureState s;
+    s.zoom_deg = 20.0f;
+    s.frost = 1.0f;
+    const Spot full = spot_at(s);
+    EXPECT_FLOAT_EQ(full.beam_angle_deg, 25.0f);
+    EXPECT_FLOAT_EQ(full.field_angle_deg, 50.0f);
+    EXPECT_NEAR(full.candela, 20000.0 / 0.2322242, 5.0);
+    s.frost = 0.5f;
+    EXPECT_FLOAT_EQ(spot_at(s).beam_angle_deg, 22.5f);
+    EXPECT_NEAR(spot_at(s).field_angle_deg, 22.5f * (1.0f / 0.925f + 0.5f * (2.0f - 1.0f / 0.925f)), 1e-4f);
+}
+
+// A PAR or a wash: the type's own field angles, which the zoom scales.
+TEST(FixtureSpot, FieldAnglesFromTheType) {
     FixtureType soft = make_type();
-    soft.edge_softness = 0.6f;
-    const auto spot = [&](float frost) {
+    soft.field_to_beam_narrow = 2.0f;  // at the 10 deg beam: a 20 deg field
+    soft.field_to_beam_wide = 1.5f;    // at 40 deg: 60 deg
+    const auto spot = [&](float zoom) {
         FixtureState s;
-        s.frost = frost;
+        s.zoom_deg = zoom;
         return fixture_spot(make_fixture(), soft, s, 0.0, 0.0, lookup);
     };
-    EXPECT_FLOAT_EQ(spot(0.0f).edge_softness, 0.6f);
-    EXPECT_FLOAT_EQ(spot(0.5f).edge_softness, 0.8f);  // half of the way from 0.6 to 1
-    EXPECT_FLOAT_EQ(spot(1.0f).edge_softness, 1.0f);
-    EXPECT_FLOAT_EQ(spot(0.0f).optics.blur, 0.0f);  // a soft edge is no blurred gobo
-    soft.edge_softness = 1.0f;                      // a strobe's: the whole half-angle, frost or not
-    EXPECT_FLOAT_EQ(spot(0.0f).edge_softness, 1.0f);
-    EXPECT_FLOAT_EQ(spot(0.3f).edge_softness, 1.0f);
-    EXPECT_EQ(FixtureType{}.edge_softness, kSharpEdgeSoftness);
+    EXPECT_FLOAT_EQ(spot(10.0f).field_angle_deg, 20.0f);
+    EXPECT_FLOAT_EQ(spot(40.0f).field_angle_deg, 60.0f);
+    EXPECT_FLOAT_EQ(spot(25.0f).field_angle_deg, 25.0f * 1.75f);
+    EXPECT_FLOAT_EQ(spot(10.0f).optics.blur, 0.0f);  // a soft profile is no blurred gobo
 }
 
 // ---------------------------------------------------------------------------------------------

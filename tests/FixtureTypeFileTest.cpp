@@ -370,9 +370,12 @@ TEST(BuiltinProfiles, FixedProfile) {
     EXPECT_FLOAT_EQ(t.zoom_min_deg, 14.0f);  // a manual zoom: the look sets it
     EXPECT_FLOAT_EQ(t.zoom_max_deg, 35.0f);
     EXPECT_FLOAT_EQ(t.luminous_flux_lm, 6000.0f);
-    // About the demo's old 40,000 cd spots at 25 deg: 6,000 lm over 0.149 sr.
-    EXPECT_NEAR(beam_candela(t.luminous_flux_lm, 25.0f), 40290.0f, 10.0f);
-    EXPECT_FLOAT_EQ(t.edge_softness, kSharpEdgeSoftness);
+    // Fields of 18 and 44 deg at the zoom's ends; 6,000 lm give 125,276 cd at 14 deg and
+    // 20,413 cd at 35 (photometry.hpp).
+    EXPECT_NEAR(t.field_to_beam_narrow, 18.0f / 14.0f, 1e-6f);
+    EXPECT_NEAR(t.field_to_beam_wide, 44.0f / 35.0f, 1e-6f);
+    EXPECT_NEAR(beam_candela(t.luminous_flux_lm, zoom_angles(t, 14.0f)), 125276.0f, 10.0f);
+    EXPECT_NEAR(beam_candela(t.luminous_flux_lm, zoom_angles(t, 35.0f)), 20413.1f, 2.0f);
     EXPECT_EQ(t.dimmer_curve, DimmerCurve::square);
     EXPECT_FALSE(t.color_wheel);
     EXPECT_FALSE(t.prism_wheel);
@@ -404,7 +407,8 @@ TEST(BuiltinProfiles, Par) {
     EXPECT_FLOAT_EQ(t.zoom_min_deg, 20.0f);  // a fixed beam
     EXPECT_FLOAT_EQ(t.zoom_max_deg, 20.0f);
     EXPECT_FLOAT_EQ(t.luminous_flux_lm, 12000.0f);
-    EXPECT_FLOAT_EQ(t.edge_softness, 0.6f);
+    EXPECT_FLOAT_EQ(zoom_angles(t, 20.0f).field_deg, 32.0f);  // a soft profile
+    EXPECT_NEAR(beam_candela(t.luminous_flux_lm, zoom_angles(t, 20.0f)), 104224.0f, 10.0f);
     EXPECT_TRUE(t.gobo_wheels.empty());
     EXPECT_FALSE(t.color_wheel);
     ASSERT_EQ(t.modes.size(), 1u);
@@ -421,7 +425,8 @@ TEST(BuiltinProfiles, LedPar) {
     EXPECT_FLOAT_EQ(t.zoom_min_deg, 25.0f);
     EXPECT_FLOAT_EQ(t.zoom_max_deg, 25.0f);
     EXPECT_FLOAT_EQ(t.luminous_flux_lm, 1800.0f);
-    EXPECT_FLOAT_EQ(t.edge_softness, 0.8f);
+    EXPECT_FLOAT_EQ(zoom_angles(t, 25.0f).field_deg, 50.0f);  // a wash's, near-Gaussian
+    EXPECT_NEAR(beam_candela(t.luminous_flux_lm, zoom_angles(t, 25.0f)), 7751.13f, 1.0f);
     EXPECT_TRUE(t.rgb);
     EXPECT_EQ(t.dimmer_curve, DimmerCurve::linear);
     ASSERT_EQ(t.modes.size(), 2u);
@@ -458,7 +463,8 @@ TEST(BuiltinProfiles, Strobe) {
     EXPECT_FLOAT_EQ(t.zoom_min_deg, 90.0f);
     EXPECT_FLOAT_EQ(t.zoom_max_deg, 90.0f);
     EXPECT_FLOAT_EQ(t.luminous_flux_lm, 60000.0f);
-    EXPECT_FLOAT_EQ(t.edge_softness, 1.0f);
+    EXPECT_FLOAT_EQ(zoom_angles(t, 90.0f).field_deg, 140.0f);
+    EXPECT_NEAR(beam_candela(t.luminous_flux_lm, zoom_angles(t, 90.0f)), 28826.3f, 3.0f);
     ASSERT_EQ(t.modes.size(), 2u);
     const DmxMode& four = mode_of(t, "4-channel");
     EXPECT_EQ(four.footprint, 4);
@@ -798,7 +804,7 @@ TEST_F(FixtureTypeFile, BaseLoads) {
     EXPECT_EQ(t.gobo_wheels[0].slots[1].gobo, "star");
     // Model defaults where the file says nothing.
     EXPECT_FLOAT_EQ(t.pan_speed_deg_s, FixtureType{}.pan_speed_deg_s);
-    EXPECT_FLOAT_EQ(t.edge_softness, kSharpEdgeSoftness);
+    EXPECT_FLOAT_EQ(t.field_to_beam_narrow, kDefaultFieldToBeam);
     EXPECT_EQ(t.dimmer_curve, DimmerCurve::square);
     EXPECT_FALSE(t.prism_wheel);
 }
@@ -968,16 +974,35 @@ TEST_F(FixtureTypeFile, HazerChannelsNeedTheHazeFigure) {
     EXPECT_EQ(load(base).haze_percent, 0.0f) << "a light's default";
 }
 
-TEST_F(FixtureTypeFile, EdgeSoftness) {
-    EXPECT_FLOAT_EQ(load(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": 0.6)")).edge_softness,
-                    0.6f);
-    EXPECT_FLOAT_EQ(load(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": 1)")).edge_softness,
-                    1.0f);
-    EXPECT_EQ(error_of(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": 1.5)")),
+// The field angles at the zoom's ends, kept as ratios to the beam angle; the older
+// edge_softness maps onto one (field = beam / (1 - edge / 2)), the default 0.15.
+TEST_F(FixtureTypeFile, FieldAnglesOrTheirLegacyEdgeSoftness) {
+    const auto with_physical = [&](const std::string& fields) {
+        return with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], )" + fields);
+    };
+    const FixtureType field = load(with_physical(R"("field": [15, 36])"));
+    EXPECT_FLOAT_EQ(field.field_to_beam_narrow, 1.5f);
+    EXPECT_FLOAT_EQ(field.field_to_beam_wide, 1.2f);
+    const FixtureType soft = load(with_physical(R"("edge_softness": 0.6)"));
+    EXPECT_FLOAT_EQ(soft.field_to_beam_narrow, 1.0f / 0.7f);
+    EXPECT_FLOAT_EQ(soft.field_to_beam_wide, 1.0f / 0.7f);
+    EXPECT_FLOAT_EQ(load(with_physical(R"("edge_softness": 1)")).field_to_beam_wide, 2.0f);
+    EXPECT_FLOAT_EQ(load(base).field_to_beam_narrow, 1.0f / 0.925f);
+
+    EXPECT_EQ(error_of(with_physical(R"("field": [15, 36], "edge_softness": 0.6)")),
+              at("physical.edge_softness: give \"field\" or the older \"edge_softness\", not both"));
+    EXPECT_EQ(error_of(with_physical(R"("field": [10, 36])")),
+              at("physical.field: expected field angles 1.05 to 3 times the zoom's beam angles [10, 30], got [10, "
+                 "36]"));
+    EXPECT_EQ(error_of(with_physical(R"("field": [15, 95])")),
+              at("physical.field: expected field angles 1.05 to 3 times the zoom's beam angles [10, 30], got [15, "
+                 "95]"));
+    EXPECT_EQ(error_of(with_physical(R"("field": [15])")), at("physical.field: expected [x, y], got [15]"));
+    EXPECT_EQ(error_of(with_physical(R"("edge_softness": 1.5)")),
               at("physical.edge_softness: 1.5 is out of range [0, 1]"));
-    EXPECT_EQ(error_of(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": -0.1)")),
+    EXPECT_EQ(error_of(with_physical(R"("edge_softness": -0.1)")),
               at("physical.edge_softness: -0.1 is out of range [0, 1]"));
-    EXPECT_EQ(error_of(with(base, R"("zoom": [10, 30])", R"("zoom": [10, 30], "edge_softness": "soft")")),
+    EXPECT_EQ(error_of(with_physical(R"("edge_softness": "soft")")),
               at("physical.edge_softness: expected a number, got \"soft\""));
 }
 

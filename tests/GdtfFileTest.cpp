@@ -230,9 +230,12 @@ TEST_F(GdtfArchive, AMinimalParLoads) {
     ASSERT_EQ(t.modes.size(), 1u);
     EXPECT_EQ(t.modes[0].footprint, 1);
     EXPECT_FLOAT_EQ(t.pan_range_deg, 0.0f);
-    EXPECT_FLOAT_EQ(t.zoom_min_deg, 30.0f);  // the field angle: where the light ends
+    // BeamAngle and FieldAngle are the 50 % and 10 % angles: a fixed 20 deg beam in a 30 deg field.
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 20.0f);
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 20.0f);
+    EXPECT_FLOAT_EQ(t.field_to_beam_narrow, 1.5f);
+    EXPECT_FLOAT_EQ(t.field_to_beam_wide, 1.5f);
     EXPECT_FLOAT_EQ(t.luminous_flux_lm, 5000.0f);
-    EXPECT_GT(t.edge_softness, kSharpEdgeSoftness);  // a beam angle inside the field angle
     EXPECT_FLOAT_EQ(decode(t, t.modes[0], std::vector<std::uint8_t>{255}).dimmer, 1.0f);
 }
 
@@ -312,7 +315,8 @@ TEST(GdtfWriter, BuiltInTypesReadBackTheSame) {
         EXPECT_EQ(back->manufacturer, original->manufacturer);
         EXPECT_EQ(back->name, original->name);
         EXPECT_NEAR(back->luminous_flux_lm, original->luminous_flux_lm, 1e-3f * original->luminous_flux_lm);
-        EXPECT_NEAR(back->edge_softness, original->edge_softness, 1e-4f);
+        // One Beam holds one ratio of field to beam: the widest zoom's.
+        EXPECT_NEAR(back->field_to_beam_wide, original->field_to_beam_wide, 1e-4f);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(back->body_size[k], original->body_size[k], 1e-5f);
         EXPECT_EQ(back->cmy, original->cmy);
         EXPECT_EQ(back->rgb, original->rgb);

@@ -92,7 +92,7 @@ Spot hung_spot(const char* name, glm::vec3 position, float beam_deg, std::size_t
     s.beam_angle_deg = beam_deg;
     s.gobo_index = gobo;
     s.candela = 40000.0f;
-    s.edge_softness = 0.15f;
+    s.field_angle_deg = beam_deg * 1.3f;
     return s;
 }
 
@@ -348,7 +348,9 @@ TEST_F(HazeGLTest, TwoOverlappingColouredBeamsAddAsTheCpuIntegralSays) {
 TEST_F(HazeGLTest, TheHalfResolutionAirAgreesWithTheFullAwayFromEdges) {
     Scene show = dark_room();
     show.gobos.push_back({"bars", bars(64)});
-    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    // A sharp 28 deg beam: its cutoff at 30 deg passes beside the board's lower edge.
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 28.0f, 0));
+    show.spots.back().field_angle_deg = 29.4f;
     add_box(show, {0.8f, -1.0f, 2.0f}, {1.6f, 0.1f, 0.8f});  // upright, between the camera and the beam
     const Atmosphere air = haze(50.0f);
     const Image full = render(show, air, gl::ViewMode::haze, 1);

@@ -137,6 +137,7 @@ TEST(Projector, PointsOutsideOrBehindFailTheFrustumTest) {
     Spot s;
     s.position = {0, 0, 3};
     s.beam_angle_deg = 20;
+    s.field_angle_deg = 21;  // the sharpest profile: its frustum is 21.48 deg
     const Projector p = make_projector(s, 1.0f, kVenue);
     const auto inside = [&](glm::vec3 point) {
         const glm::vec4 c = p.view_projection * glm::vec4(point, 1.0f);
@@ -144,7 +145,8 @@ TEST(Projector, PointsOutsideOrBehindFailTheFrustumTest) {
         return std::abs(ndc.x) <= 1 && std::abs(ndc.y) <= 1 && std::abs(ndc.z) <= 1;
     };
     EXPECT_TRUE(inside({0, 0, 0}));
-    EXPECT_TRUE(inside({0.4f, 0.4f, 0}));  // tan(10 deg) * 3 = 0.53
+    EXPECT_NEAR(frustum_angle_deg(s), 21.48f, 0.01f);
+    EXPECT_TRUE(inside({0.4f, 0.4f, 0}));  // tan(10.74 deg) * 3 = 0.57
     EXPECT_FALSE(inside({0.7f, 0, 0}));    // beside the beam
     EXPECT_FALSE(inside({0, 0, 6}));       // behind the lens, where the mirror image would be
     EXPECT_FALSE(inside({0.4f, 0.4f, 6}));
@@ -195,19 +197,6 @@ TEST(ClipRange, CoversTheWholeBounds) {
             EXPECT_LE(glm::dot(corner - eye, forward), r.far);
         }
     }
-}
-
-TEST(ConeConstants, FullInsideInnerAngleAndZeroAtTheEdge) {
-    const ConeConstants c = cone_constants(30.0f, 0.2f);  // half-angle 15, fade from 12
-    const auto attenuation = [&](float deg) {
-        return std::clamp(std::cos(radians(deg)) * c.scale + c.offset, 0.0f, 1.0f);
-    };
-    EXPECT_FLOAT_EQ(attenuation(0.0f), 1.0f);
-    EXPECT_NEAR(attenuation(12.0f), 1.0f, 1e-4);
-    EXPECT_GT(attenuation(13.5f), 0.3f);
-    EXPECT_LT(attenuation(13.5f), 0.7f);
-    EXPECT_NEAR(attenuation(15.0f), 0.0f, 1e-4);
-    EXPECT_EQ(attenuation(20.0f), 0.0f);
 }
 
 TEST(Camera, LookingStraightDownHasAFiniteView) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "previs/core/photometry.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/fixture_spot.hpp"
 #include "previs/io/fixture_type_file.hpp"
@@ -244,7 +245,13 @@ TEST_F(Qxf, AnLedParMixesRgbWithAStrobeChannel) {
     EXPECT_EQ(type.pan_range_deg, 0.0f);
     EXPECT_EQ(type.zoom_min_deg, 25.0f);
     EXPECT_EQ(type.zoom_max_deg, 25.0f);
-    EXPECT_EQ(type.edge_softness, 0.15f);
+    // QLC+'s lens degrees are beam angles, in a sharp lens's field; a Color Changer's is a wash's.
+    EXPECT_EQ(type.field_to_beam_narrow, kDefaultFieldToBeam);
+    EXPECT_EQ(type.field_to_beam_wide, kDefaultFieldToBeam);
+    std::string wash = test::read_text(dir() / "t.qxf");
+    wash.replace(wash.find("<Type>Moving Head</Type>"), 24, "<Type>Color Changer</Type>");
+    write_text(dir() / "wash.qxf", wash);
+    EXPECT_EQ(load(dir() / "wash.qxf").field_to_beam_wide, kWashFieldToBeam);
     EXPECT_EQ(type.import_losses,
               (std::vector<std::string>{
                   "2 physical values not in the file, assumed: luminous flux 20000 lm, beam angle 25 degrees",

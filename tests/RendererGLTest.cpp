@@ -221,7 +221,7 @@ TEST_F(RendererGLTest, GeometryBehindTheSpotOrOutsideItsFrustumIsUnlit) {
     s.body_size = glm::vec3(0.0f);  // the pictures are of the light, not the fixture
     s.position = {0, 0, 1};
     s.beam_angle_deg = 50.0f;
-    s.edge_softness = 0.0f;
+    s.field_angle_deg = 52.5f;  // the sharpest profile
     show.spots.push_back(s);
 
     struct Counts {

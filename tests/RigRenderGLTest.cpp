@@ -677,18 +677,21 @@ TEST_F(RigRenderGLTest, ANonSquareGoboTurnsRigidly) {
 }
 
 // A moving head's aperture is round: a gobo image twice as wide as high fills the projector's
-// frustum (beam angle high, twice as wide), but the lit view keeps only the round cone of the
-// beam angle, as the reference's cone does. The debug views show the whole frustum.
-TEST_F(RigRenderGLTest, AWideGoboIsCutToTheRoundBeamOfTheBeamAngle) {
+// frustum (the profile's cutoff high, twice as wide), but the lit view keeps only the round cone
+// of the cutoff, as the reference's profile does. The debug views show the whole frustum.
+TEST_F(RigRenderGLTest, AWideGoboIsCutToTheRoundCutoffOfItsProfile) {
     Scene show = floor_show(above({0, 0, 0}, 7.0f, 60.0f));
     show.gobos.push_back({"wide", filled(16, 8, [](double, double) { return glm::vec3(1.0f); })});
     Spot s;
     s.name = "down";
     s.position = {0.0f, 0.0f, 4.0f};
     s.beam_angle_deg = 40.0f;
+    s.field_angle_deg = 42.0f;  // the sharpest profile: cut off at 21.5 deg from the axis
     show.spots.push_back(s);
     const Image lit = render(show, gl::ViewMode::lit);
     const Image clip = render(show, gl::ViewMode::clip);
+    const double cutoff = test::ReferenceProfile(s).frustum_half();
+    EXPECT_NEAR(glm::degrees(cutoff), 21.48, 0.01);
 
     double peak = 0.0;
     int outside_cone = 0, dark = 0, clipped_open = 0;  // in the frustum, off the cone
@@ -701,7 +704,7 @@ TEST_F(RigRenderGLTest, AWideGoboIsCutToTheRoundBeamOfTheBeamAngle) {
                 // Clear of the border by a texel (the bilinear lookup blends it in).
                 const bool in_frustum =
                     glm::all(glm::greaterThan(uv, glm::dvec2(0.07))) && glm::all(glm::lessThan(uv, glm::dvec2(0.93)));
-                if (!in_frustum || -to_point.z > std::cos(glm::radians(21.0))) continue;
+                if (!in_frustum || -to_point.z > std::cos(cutoff + glm::radians(0.5))) continue;
                 ++outside_cone;
                 dark += lit.at(x, y, 0) == 0.0f;
                 clipped_open += clip.at(x, y, 0) > 0.99f;
@@ -924,8 +927,8 @@ TEST_F(RigRenderGLTest, TwoThousandLitSpotsAllArrive) {
         Spot s;
         s.name = "spot" + std::to_string(i);
         s.position = {(float(i % 64) - 31.5f) * step.x, (float(i / 64) - 15.5f) * step.y, 3.0f};
-        s.beam_angle_deg = 2.8f;  // 0.147 m across on the floor
-        s.edge_softness = 0.3f;
+        s.beam_angle_deg = 2.2f;  // in a 2.6 deg field, cut off at 2.81 deg: 0.147 m across on the floor
+        s.field_angle_deg = 2.6f;
         s.color = {0.3f + 0.7f * float(i % 3 == 0), 0.3f + 0.7f * float(i % 3 == 1), 0.3f + 0.7f * float(i % 3 == 2)};
         s.candela = 20000.0f + 10.0f * float(i);
         show.spots.push_back(s);

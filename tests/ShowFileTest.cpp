@@ -333,7 +333,8 @@ TEST_F(IoTest, TheDocsSpotAsAFixtureDrawsTheSpot) {
     EXPECT_EQ(show->gobos[s.gobo_index].name, "letter_f");
     EXPECT_EQ(s.color, glm::vec3(1.0f));
     EXPECT_FLOAT_EQ(s.intensity, 0.25f);
-    EXPECT_FLOAT_EQ(s.edge_softness, 0.15f);
+    // fixed_profile's field: 18 deg at its 14 deg end, 44 at 35, the ratio linear between.
+    EXPECT_NEAR(s.field_angle_deg, 25.551f, 1e-3f);
     EXPECT_EQ(show->rig.fixtures[0].number, 114);
 }
 
@@ -1183,8 +1184,9 @@ TEST(DemoShow, TheOldSpotsAreFixedProfiles) {
     EXPECT_EQ(spot.gobo, "star");
     EXPECT_EQ(spot.color, glm::vec3(1.0f, 0.75f, 0.45f));
     EXPECT_FLOAT_EQ(spot.intensity, 0.25f);
-    EXPECT_FLOAT_EQ(spot.candela, beam_candela(6000.0f, 22.0f));
-    EXPECT_FLOAT_EQ(spot.edge_softness, kSharpEdgeSoftness);
+    // 6,000 lm in a 22 deg beam of a 28.05 deg field (photometry.hpp).
+    EXPECT_NEAR(spot.field_angle_deg, 28.046f, 1e-3f);
+    EXPECT_NEAR(spot.candela, 51054.8f, 1.0f);
 }
 
 // Every fixture of the demo hangs from its truss with its base 5 mm under the truss's underside:

@@ -1,7 +1,7 @@
 // An independent CPU model of the light haze scatters towards a camera, for tests: the single-
 // scattering integral along a view ray in many small even steps (none of the shader's
 // equiangular sampling, interval finding or culling), each point lit by a prism-free spot
-// through its gobo (reference_projection.hpp's ray-to-image-plane lookup), its cone, the inverse
+// through its gobo (reference_projection.hpp's ray-to-image-plane lookup), its profile, the inverse
 // square, a Henyey-Greenstein phase function, the haze's transmittance on both legs, and boxes
 // that shadow it.
 #pragma once
@@ -50,9 +50,9 @@ inline glm::dvec3 reference_in_scattering(const std::vector<AirSpot>& spots, con
     for (const AirSpot& a : spots) {
         const Spot& s = a.spot;
         const HeadAxes axes = reference_axes(s);
-        const ConeConstants cone = cone_constants(s.beam_angle_deg, s.edge_softness);
-        const double half_height = std::tan(glm::radians(double(s.beam_angle_deg)) / 2.0);
-        const double cos_half = std::cos(glm::radians(double(s.beam_angle_deg)) / 2.0);
+        const ReferenceProfile profile(s);
+        const double half_height = std::tan(profile.frustum_half());
+        const double cos_half = std::cos(profile.frustum_half());
         const double aspect = a.gobo->aspect();
         const glm::dvec3 lens(s.position);
         const double intensity = double(s.candela) * double(s.intensity);
@@ -86,8 +86,7 @@ inline glm::dvec3 reference_in_scattering(const std::vector<AirSpot>& spots, con
             bool shadowed = false;
             for (const ReferenceBox& b : occluders) shadowed = shadowed || segment_hits_box(lens, p, b.lo, b.hi);
             if (shadowed) continue;
-            double falloff = std::clamp(along * cone.scale + cone.offset, 0.0, 1.0);
-            falloff *= falloff;
+            const double falloff = profile.at(std::acos(std::min(along, 1.0)));
             const double d2 = std::max(d * d, kReferenceLensRadius * kReferenceLensRadius);
             const double weight = sigma_s * reference_phase(air.anisotropy, glm::dot(l, -dir)) * intensity * falloff /
                                   d2 * std::exp(-sigma_t * (t + d)) * dt;

@@ -30,19 +30,46 @@ inline HeadAxes reference_axes(const Spot& s) {
     return {q * glm::dvec3(1, 0, 0), q * glm::dvec3(0, 1, 0), q * glm::dvec3(0, 0, -1)};
 }
 
+// The beam profile from its definition, solved here on its own (not photometry.cpp's code):
+// I / I0 = max((g - e) / (1 - e), 0), g = 2^-((theta / s)^p), e = 1/32, I / I0 = 1/2 at half the
+// beam angle and 1/10 at half the field angle; the field held to [1.05, 3] times the beam and
+// below 179 degrees, the beam to [0.5, 160].
+struct ReferenceProfile {
+    double s = 1.0, p = 2.0, cutoff = 1.0;  // radians; cutoff: where g = e
+
+    explicit ReferenceProfile(const Spot& spot) {
+        const double beam = std::clamp(double(spot.beam_angle_deg), 0.5, 160.0);
+        const double field = std::clamp(double(spot.field_angle_deg), double(float(beam) * 1.05f),
+                                        std::min(double(float(beam) * 3.0f), 179.0));
+        const double e = 1.0 / 32.0;
+        const auto level = [&](double i) { return -std::log2(i * (1.0 - e) + e); };
+        const double b = glm::radians(beam) / 2.0, f = glm::radians(field) / 2.0;
+        // (b / s)^p = level(0.5), (f / s)^p = level(0.1).
+        p = std::log(level(0.1) / level(0.5)) / std::log(f / b);
+        s = b / std::pow(level(0.5), 1.0 / p);
+        cutoff = s * std::pow(-std::log2(e), 1.0 / p);
+    }
+    double at(double theta) const {
+        const double e = 1.0 / 32.0;
+        return std::max((std::exp2(-std::pow(theta / s, p)) - e) / (1.0 - e), 0.0);
+    }
+    // The projector's half-angle: the cutoff, at most 85 degrees.
+    double frustum_half() const { return std::min(cutoff, glm::radians(85.0)); }
+};
+
 struct ReferenceUv {
     glm::dvec2 uv;
     bool in_front;  // the point lies in front of the lens
 };
 
-// `aspect` = gobo width / height; the vertical field of view is the beam angle.
+// `aspect` = gobo width / height; the vertical field of view is the profile's frustum.
 inline ReferenceUv reference_uv(const Spot& s, double aspect, glm::dvec3 point) {
     const HeadAxes a = reference_axes(s);
     const glm::dvec3 lens(s.position);
     const glm::dvec3 ray = point - lens;
     const double depth = glm::dot(ray, a.beam);
     const glm::dvec3 hit = ray / depth;  // on the plane at distance 1, relative to the lens
-    const double half_height = std::tan(glm::radians(double(s.beam_angle_deg)) / 2.0);
+    const double half_height = std::tan(ReferenceProfile(s).frustum_half());
     return {{0.5 + glm::dot(hit, a.right) / (2.0 * aspect * half_height),
              0.5 + glm::dot(hit, a.up) / (2.0 * half_height)},
             depth > 0.0};
@@ -92,18 +119,18 @@ inline std::vector<glm::dvec2> reference_prism_centres(int facets, bool linear, 
 }
 
 // Illuminance (lux, per colour channel) a prism-free spot throws on a surface at `point` with
-// unit normal `normal`, before its gobo: colour * I / d^2 * cone^2 * max(N.L, 0), the cone
-// from cone_constants on the angle to the beam's axis (reference_axes). `to_light` is set to
-// the unit vector from the point to the lens.
+// unit normal `normal`, before its gobo: colour * I / d^2 * profile(theta) * max(N.L, 0), theta
+// the angle to the beam's axis (reference_axes), nothing past the frustum's half-angle. `to_light`
+// is set to the unit vector from the point to the lens.
 inline glm::dvec3 reference_illuminance(const Spot& s, glm::dvec3 point, glm::dvec3 normal, glm::dvec3& to_light) {
     const glm::dvec3 d = glm::dvec3(s.position) - point;
     const double d2 = std::max(glm::dot(d, d), 1e-4);
     to_light = d / std::sqrt(d2);
-    const ConeConstants c = cone_constants(s.beam_angle_deg, s.edge_softness);
-    double cone = std::clamp(glm::dot(-to_light, reference_axes(s).beam) * c.scale + c.offset, 0.0, 1.0);
-    cone *= cone;
+    const ReferenceProfile profile(s);
+    const double theta = std::acos(std::clamp(glm::dot(-to_light, reference_axes(s).beam), -1.0, 1.0));
+    const double falloff = theta <= profile.frustum_half() ? profile.at(theta) : 0.0;
     const double intensity = double(s.candela) * double(s.intensity);
-    return glm::dvec3(s.color) * (intensity * cone * std::max(glm::dot(normal, to_light), 0.0) / d2);
+    return glm::dvec3(s.color) * (intensity * falloff * std::max(glm::dot(normal, to_light), 0.0) / d2);
 }
 
 // Lambert plus the energy-normalised Blinn-Phong lobe of a dielectric (4 %), exponent

@@ -28,6 +28,7 @@ add_library(previs_core
   src/rig_motion.cpp
   src/orbit_camera.cpp
   src/param.cpp
+  src/photometry.cpp
   src/playback.cpp
   src/show.cpp
   src/text.cpp

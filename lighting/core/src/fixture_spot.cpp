@@ -69,13 +69,6 @@ float shutter_transmission(ShutterMode mode, float strobe_hz, double time_s, dou
     return float(std::clamp(mean, 0.0, 1.0));
 }
 
-float beam_candela(float flux_lm, float beam_angle_deg) {
-    if (!(flux_lm > 0.0f)) return 0.0f;
-    const double half = 0.5 * std::clamp(double(beam_angle_deg), 0.5, 179.0) * std::numbers::pi / 180.0;
-    const double solid_angle = 2.0 * std::numbers::pi * (1.0 - std::cos(half));
-    return float(std::min(double(flux_lm) / solid_angle, double(kMaxFixtureCandela)));
-}
-
 Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState& state, double time_s,
                   double exposure_s, const GoboLookup& gobo_index) {
     const auto index_of = [&](const std::string& name) -> std::size_t {
@@ -99,9 +92,13 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
         const ModelPose pose = model_pose(*type.model, f.position, f.mounting_deg, s.pan_deg, s.tilt_deg);
         s.position = glm::vec3(pose.head * glm::vec4(type.model->lens_in_head(), 1.0f));
     }
-    s.beam_angle_deg = std::clamp(state.zoom_deg, 0.5f, 179.0f);
+    // Frost widens the profile and keeps the flux: the candela follows the frosted angles.
+    const float frost = std::clamp(state.frost, 0.0f, 1.0f);
+    const BeamAngles angles = frosted(zoom_angles(type, state.zoom_deg), frost);
+    s.beam_angle_deg = angles.beam_deg;
+    s.field_angle_deg = angles.field_deg;
     s.color = glm::clamp(state.color, glm::vec3(0.0f), glm::vec3(1.0f));
-    s.candela = beam_candela(type.luminous_flux_lm, s.beam_angle_deg);
+    s.candela = beam_candela(type.luminous_flux_lm, angles);
     // A type that throws no light is dark at any dimmer (a hazer, whose home state has the
     // dimmer at full for want of a Dimmer channel).
     s.intensity = type.luminous_flux_lm > 0.0f
@@ -125,11 +122,8 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
     s.optics.prism_rotation_deg =
         wrap_degrees(double(state.prism_rotation_deg) + double(state.prism_spin_rpm) * 6.0 * time_s);
 
-    const float frost = std::clamp(state.frost, 0.0f, 1.0f);
     s.optics.iris = std::clamp(state.iris, 0.0f, 1.0f);
     s.optics.blur = std::clamp(std::max(std::abs(state.focus - 0.5f) * 2.0f, frost), 0.0f, 1.0f);
-    const float edge = std::clamp(type.edge_softness, 0.0f, 1.0f);
-    s.edge_softness = edge + (1.0f - edge) * frost;
     return s;
 }
 

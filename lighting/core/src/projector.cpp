@@ -4,8 +4,9 @@
 #include <cassert>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <numbers>
 
-#include "previs/core/units.hpp"
+#include "previs/core/photometry.hpp"
 
 namespace previs {
 
@@ -46,8 +47,17 @@ ClipRange clip_range(const glm::vec3& eye, const glm::vec3& forward, const Aabb&
     return r;
 }
 
+float frustum_angle_deg(const Spot& spot) {
+    const BeamProfile profile = beam_profile({spot.beam_angle_deg, spot.field_angle_deg});
+    return float(2.0 * frustum_half_angle_rad(profile) * 180.0 / std::numbers::pi);
+}
+
 Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds) {
-    assert(spot.beam_angle_deg > 0.0f && spot.beam_angle_deg < 180.0f);
+    return make_projector(spot, frustum_angle_deg(spot), aspect, bounds);
+}
+
+Projector make_projector(const Spot& spot, float frustum_deg, float aspect, const Aabb& bounds) {
+    assert(frustum_deg > 0.0f && frustum_deg < 180.0f);
     assert(aspect > 0.0f);
     const glm::dmat4 head = head_transform_d(spot.position, spot.mounting_deg, spot.pan_deg, spot.tilt_deg);
     Projector p;
@@ -56,8 +66,8 @@ Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds) {
     p.up = glm::vec3(glm::normalize(glm::dvec3(head[1])));
     p.range = clip_range(p.position, p.direction, bounds);
     const glm::dmat4 view = glm::inverse(head);
-    const glm::dmat4 projection = glm::perspective(glm::radians(double(spot.beam_angle_deg)), double(aspect),
-                                                   double(p.range.near), double(p.range.far));
+    const glm::dmat4 projection =
+        glm::perspective(glm::radians(double(frustum_deg)), double(aspect), double(p.range.near), double(p.range.far));
     p.view = glm::mat4(view);
     p.projection = glm::mat4(projection);
     p.view_projection = glm::mat4(projection * view);
@@ -68,17 +78,6 @@ glm::mat4 reversed_depth(const glm::mat4& view_projection, float near) {
     glm::mat4 m = view_projection;
     for (int column = 0; column < 4; ++column) m[column][2] = column == 3 ? near : 0.0f;  // row z
     return m;
-}
-
-ConeConstants cone_constants(float beam_angle_deg, float edge_softness) {
-    const float outer = radians(beam_angle_deg) * 0.5f;
-    const float inner = outer * (1.0f - std::clamp(edge_softness, 0.0f, 1.0f));
-    const float cos_outer = std::cos(outer);
-    const float cos_inner = std::cos(inner);
-    ConeConstants c;
-    c.scale = 1.0f / std::max(1.0f / 1024.0f, cos_inner - cos_outer);
-    c.offset = -cos_outer * c.scale;
-    return c;
 }
 
 }  // namespace previs

@@ -15,6 +15,7 @@
 #include "previs/core/atmosphere.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/param.hpp"
+#include "previs/core/photometry.hpp"
 #include "previs/io/gdtf_file.hpp"
 #include "previs/io/gobo_file.hpp"
 #include "previs/io/qxf_file.hpp"
@@ -189,9 +190,28 @@ bool is_hazer(Attribute a) { return a == Attribute::Haze1 || a == Attribute::Fan
 // ---------------------------------------------------------------------------------------------
 // Physical data, colour system, wheels
 
+// The field angles at the zoom's ends: `field` as given, else the legacy `edge_softness`'s mapping
+// (photometry.hpp, field_from_edge_softness; 0.15 when neither is there).
+Result<glm::vec2> read_field(const JsonNode& node, glm::vec2 zoom) {
+    if (node.has("field") && node.has("edge_softness"))
+        return fail_at(node.child("edge_softness"), "give \"field\" or the older \"edge_softness\", not both");
+    if (!node.has("field")) {
+        PREVIS_TRY(edge, node.number("edge_softness", kLegacyEdgeSoftness, kLevels));
+        return glm::vec2(field_from_edge_softness(zoom.x, edge), field_from_edge_softness(zoom.y, edge));
+    }
+    PREVIS_TRY(field, node.child("field").as_vec2(Range::open(0, 180)));
+    const auto ratio_ok = [](float f, float b) { return f >= b * kMinFieldToBeam && f <= b * kMaxFieldToBeam; };
+    if (!ratio_ok(field.x, zoom.x) || !ratio_ok(field.y, zoom.y))
+        return fail_at(node.child("field"), "expected field angles " + format_number(kMinFieldToBeam) + " to " +
+                                                format_number(kMaxFieldToBeam) + " times the zoom's beam angles [" +
+                                                format_number(zoom.x) + ", " + format_number(zoom.y) + "], got [" +
+                                                format_number(field.x) + ", " + format_number(field.y) + "]");
+    return field;
+}
+
 Result<void> read_physical(const JsonNode& node, FixtureType& type) {
-    PREVIS_CHECK(node.expect_object({"pan_range", "tilt_range", "zoom", "pan_speed", "tilt_speed", "luminous_flux",
-                                     "edge_softness", "body", "haze"}));
+    PREVIS_CHECK(node.expect_object({"pan_range", "tilt_range", "zoom", "field", "pan_speed", "tilt_speed",
+                                     "luminous_flux", "edge_softness", "body", "haze"}));
     PREVIS_TRY(pan, node.number("pan_range", type.pan_range_deg, Range::closed(0, 720)));
     PREVIS_TRY(tilt, node.number("tilt_range", type.tilt_range_deg, Range::closed(0, 360)));
     glm::vec2 zoom{type.zoom_min_deg, type.zoom_max_deg};
@@ -202,21 +222,22 @@ Result<void> read_physical(const JsonNode& node, FixtureType& type) {
                                                    format_number(z.x) + ", " + format_number(z.y) + "]");
         zoom = z;
     }
+    PREVIS_TRY(field, read_field(node, zoom));
     PREVIS_TRY(pan_speed, node.number("pan_speed", type.pan_speed_deg_s, Range::open(0, 1e4f)));
     PREVIS_TRY(tilt_speed, node.number("tilt_speed", type.tilt_speed_deg_s, Range::open(0, 1e4f)));
     // 0: a fixture that throws no light (a hazer).
     PREVIS_TRY(flux, node.number("luminous_flux", type.luminous_flux_lm, Range::closed(0, 1e7f)));
-    PREVIS_TRY(edge, node.number("edge_softness", type.edge_softness, kLevels));
     PREVIS_TRY(body, node.vec3("body", type.body_size, Range::above(0, 10)));
     PREVIS_TRY(haze, node.number("haze", type.haze_percent, Range::closed(0, kMaxHazePercent)));
     type.pan_range_deg = pan;
     type.tilt_range_deg = tilt;
     type.zoom_min_deg = zoom.x;
     type.zoom_max_deg = zoom.y;
+    type.field_to_beam_narrow = field.x / zoom.x;
+    type.field_to_beam_wide = field.y / zoom.y;
     type.pan_speed_deg_s = pan_speed;
     type.tilt_speed_deg_s = tilt_speed;
     type.luminous_flux_lm = flux;
-    type.edge_softness = edge;
     type.body_size = body;
     type.haze_percent = haze;
     return {};

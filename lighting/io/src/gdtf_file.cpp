@@ -11,6 +11,7 @@
 #include "gdtf_reader.hpp"
 #include "input.hpp"
 #include "previs/core/atmosphere.hpp"
+#include "previs/core/photometry.hpp"
 #include "previs/io/gobo_file.hpp"
 #include "previs/io/mesh_file.hpp"
 #include "zip_archive.hpp"
@@ -345,6 +346,26 @@ float angle_attribute(const ReadContext& c, const pugi::xml_node& beam, const ch
     return *v;
 }
 
+}  // namespace
+
+Result<void> gdtf::read_beam_photometry(ReadContext& c, const pugi::xml_node& beam) {
+    const float field = angle_attribute(c, beam, "FieldAngle", 25.0f);
+    // BeamAngle 0: the light fades over the whole field, a wash's profile; absent: a sharp lens's.
+    float beam_angle = angle_attribute(c, beam, "BeamAngle", field / kDefaultFieldToBeam);
+    if (!(beam_angle > 0.0f)) beam_angle = field / kWashFieldToBeam;
+    const BeamAngles angles = held_angles({std::min(beam_angle, field), field});
+    c.type.zoom_min_deg = c.type.zoom_max_deg = angles.beam_deg;
+    c.type.field_to_beam_narrow = c.type.field_to_beam_wide = angles.field_deg / angles.beam_deg;
+    auto flux = c.xml.number(beam, "LuminousFlux", 10000.0f, Range::closed(0, 1e7f));
+    if (!flux) return std::unexpected(flux.error());
+    c.type.luminous_flux_lm = *flux;
+    if (const char* kelvin = beam.attribute("ColorTemperature").as_string(nullptr))
+        c.losses.add("the lamp's colour temperature (white light drawn)", std::string(kelvin) + " K");
+    return {};
+}
+
+namespace {
+
 Result<void> read_geometry(ReadContext& c, const ZipArchive& zip, const pugi::xml_node& fixture_type) {
     PREVIS_TRY(placed, place_geometries(c, fixture_type.child("Geometries")));
     int yoke = find_geometry(placed, geometry_of(fixture_type, "Pan"));
@@ -364,18 +385,7 @@ Result<void> read_geometry(ReadContext& c, const ZipArchive& zip, const pugi::xm
     if (beams > 1) c.losses.add("beams past the first (one light a fixture)", std::to_string(beams - 1) + " more");
 
     if (beam >= 0) {
-        const pugi::xml_node b = placed[std::size_t(beam)].node;
-        const float field = angle_attribute(c, b, "FieldAngle", 25.0f);
-        const float beam_angle = std::min(angle_attribute(c, b, "BeamAngle", field), field);
-        c.type.zoom_min_deg = c.type.zoom_max_deg = field;
-        // The beam angle (half intensity) inside the field angle (a tenth) sets how soft the edge is.
-        const float soft = 1.0f - std::tan(glm::radians(0.5f * beam_angle)) / std::tan(glm::radians(0.5f * field));
-        c.type.edge_softness = std::clamp(soft, kSharpEdgeSoftness, 1.0f);
-        auto flux = c.xml.number(b, "LuminousFlux", 10000.0f, Range::closed(0, 1e7f));
-        if (!flux) return std::unexpected(flux.error());
-        c.type.luminous_flux_lm = *flux;
-        if (const char* kelvin = b.attribute("ColorTemperature").as_string(nullptr))
-            c.losses.add("the lamp's colour temperature (white light drawn)", std::string(kelvin) + " K");
+        PREVIS_CHECK(read_beam_photometry(c, placed[std::size_t(beam)].node));
     } else {
         c.type.luminous_flux_lm = 0.0f;
         c.losses.add("no beam geometry (the fixture throws no light)", name_of(fixture_type));

@@ -40,6 +40,11 @@ std::optional<Attribute> channel_attribute(std::string_view gdtf_attribute);
 // first named first.
 std::map<std::string, WheelRole> wheel_roles(const pugi::xml_node& fixture_type);
 
+// A Beam geometry's photometry into the type: BeamAngle and FieldAngle (GDTF's 50 % and 10 %
+// angles) as a fixed beam (a Zoom channel's physical range widens it later, read_modes), and the
+// LuminousFlux. A missing BeamAngle is a sharp lens's (kDefaultFieldToBeam), 0 a wash's.
+Result<void> read_beam_photometry(ReadContext& context, const pugi::xml_node& beam);
+
 // Reads the fixture type's <DMXModes> into type.modes, with the physical ranges the channels give (pan and tilt
 // travel, zoom range, CTO) into the type.
 Result<void> read_modes(ReadContext& context, const pugi::xml_node& fixture_type);

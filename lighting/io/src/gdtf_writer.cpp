@@ -313,10 +313,10 @@ Result<std::string> gdtf_bytes(const FixtureType& type, std::span<const Gobo> go
     head.append_attribute("Model") = "Head";
     head.append_attribute("Position") = matrix_text(at_height(-0.4f * size.z)).c_str();
     if (type.luminous_flux_lm > 0.0f) {
-        // The field angle where the light ends; the beam angle inside it sets the edge's softness.
-        const float field = type.zoom_max_deg;
-        const float beam =
-            glm::degrees(2.0f * std::atan((1.0f - type.edge_softness) * std::tan(glm::radians(0.5f * field))));
+        // The angles at the widest zoom (a Zoom channel's range gives the others, read back with
+        // this ratio of field to beam).
+        const float field = type.zoom_max_deg * type.field_to_beam_wide;
+        const float beam = type.zoom_max_deg;
         pugi::xml_node b = head.append_child("Beam");
         b.append_attribute("Name") = "Beam";
         b.append_attribute("Position") = matrix_text(at_height(-0.45f * size.z)).c_str();

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "input.hpp"
+#include "previs/core/photometry.hpp"
 #include "previs/core/dmx.hpp"
 #include "qxf_reader.hpp"
 #include "xml_reader.hpp"
@@ -166,8 +167,10 @@ Result<void> read_physical(const XmlFile& xml, const pugi::xml_node& physical, c
     if (std::string_view(focus.attribute("Type").as_string()) == "Mirror")
         losses.add("moving mirror (a scanner) drawn as a moving head", "moving mirrors drawn as moving heads",
                    "Focus Type Mirror");
-    // A wash's beam fades out over much of its half-angle (fixture-type-format.md, edge_softness).
-    if (kind == "Color Changer" || kind.starts_with("LED Bar")) type.edge_softness = 0.6f;
+    // QLC+'s lens degrees are beam angles; the field is a sharp lens's, or a wash's soft profile
+    // (fixture-type-format.md, "Photometry").
+    const bool wash = kind == "Color Changer" || kind.starts_with("LED Bar");
+    type.field_to_beam_narrow = type.field_to_beam_wide = wash ? kWashFieldToBeam : kDefaultFieldToBeam;
     return {};
 }
 

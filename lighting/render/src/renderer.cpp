@@ -249,7 +249,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     cones.reserve(2 * spots.size());
     for (const SpotGpu& s : spots) {
         cones.emplace_back(glm::vec3(s.position_intensity), lights(s) ? s.cone_cull.x : kDarkCone);
-        cones.emplace_back(glm::vec3(s.direction_cone_scale), s.cone_cull.y);
+        cones.emplace_back(glm::vec3(s.direction_inv_scale), s.cone_cull.y);
     }
     if (!cones.empty())
         glNamedBufferSubData(cull_cones_.id(), 0, GLsizeiptr(cones.size() * sizeof(glm::vec4)), cones.data());

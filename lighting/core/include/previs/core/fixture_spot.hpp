@@ -9,6 +9,7 @@
 
 #include "previs/core/fixture_state.hpp"
 #include "previs/core/fixture_type.hpp"
+#include "previs/core/photometry.hpp"
 #include "previs/core/rig.hpp"
 #include "previs/core/spot.hpp"
 
@@ -18,24 +19,18 @@ namespace previs {
 inline constexpr double kStrobeDuty = 0.1;
 // A shaking gobo swings this far either side of its indexed rotation.
 inline constexpr float kShakeAmplitudeDeg = 8.0f;
-// The on-axis intensity fixture_spot gives never exceeds this (the show file's candela limit).
-inline constexpr float kMaxFixtureCandela = 1e7f;
 
 // The shutter's mean transmission over the exposure [time_s, time_s + exposure_s]: open 1,
 // closed 0, strobe the exact integral of flashes of kStrobeDuty at strobe_hz divided by the
 // exposure (exposure_s = 0: the value at time_s). A strobe at 0 Hz or less stays open.
 float shutter_transmission(ShutterMode mode, float strobe_hz, double time_s, double exposure_s);
 
-// On-axis luminous intensity of `flux_lm` spread evenly over a cone of full angle
-// `beam_angle_deg`: I = flux / (2 pi (1 - cos(beam / 2))), the angle held in [0.5, 179] deg
-// and the result in [0, kMaxFixtureCandela].
-float beam_candela(float flux_lm, float beam_angle_deg);
-
 // Finds a gobo image (gobos/NAME.png) by name in the show's gobos.
 using GoboLookup = std::function<std::optional<std::size_t>(const std::string&)>;
 
 // The spot a fixture of `type` in `state` draws at time_s, averaged over exposure_s for the
-// strobe. Its edge is the type's edge_softness, frost softening it further up to 1. The open
+// strobe. Its beam and field angles are the type's at the state's zoom (zoom_angles), widened by
+// frost (frosted), its candela the type's flux over that profile (beam_candela). The open
 // gobo slot is the image "open"; a name the lookup lacks falls back to "open", then to index 0.
 // Rotations include spin and shake at time_s. A type of no luminous flux (a hazer) gives a dark
 // spot (candela and intensity 0) whose body is a box.

@@ -110,10 +110,11 @@ struct Wheel {
 
 enum class DimmerCurve { linear, square, s_curve };
 
-// A beam's edge softness without frost, as a profile's lens gives it: the part of the cone's
-// half-angle over which the light fades out. A PAR or a wash is softer
-// (FixtureType::edge_softness); full frost fades the cone over its whole half-angle.
-inline constexpr float kSharpEdgeSoftness = 0.15f;
+// Type files before field angles gave an edge softness, 0.15 unless said (a profile's sharp lens);
+// a type's field angle over its beam angle when its file gives none is what that default maps
+// onto (photometry.hpp, field_from_edge_softness).
+inline constexpr float kLegacyEdgeSoftness = 0.15f;
+inline constexpr float kDefaultFieldToBeam = 1.0f / (1.0f - 0.5f * kLegacyEdgeSoftness);
 
 struct FixtureType {
     std::string manufacturer;
@@ -122,14 +123,17 @@ struct FixtureType {
     // Physical data.
     float pan_range_deg = 540.0f;   // centred on 0: -270..270
     float tilt_range_deg = 270.0f;  // centred on 0
-    float zoom_min_deg = 8.0f;      // beam angle range
+    float zoom_min_deg = 8.0f;      // beam angle (full angle at 50 % of the peak) range
     float zoom_max_deg = 36.0f;
+    // The field angle (full angle at 10 % of the peak) over the beam angle at zoom_min_deg and at
+    // zoom_max_deg; between, linear in the beam angle (photometry.hpp, zoom_angles).
+    float field_to_beam_narrow = kDefaultFieldToBeam;
+    float field_to_beam_wide = kDefaultFieldToBeam;
     float pan_speed_deg_s = 240.0f;
     float tilt_speed_deg_s = 200.0f;
     float luminous_flux_lm = 20000.0f;
-    float edge_softness = kSharpEdgeSoftness;  // part of the half-angle the edge fades over, 0..1
-    glm::vec3 body_size{0.4f, 0.3f, 0.6f};     // base width, depth, total height, metres
-    SharedFixtureModel model;                  // its own body (GDTF models); none: the simple one
+    glm::vec3 body_size{0.4f, 0.3f, 0.6f};  // base width, depth, total height, metres
+    SharedFixtureModel model;               // its own body (GDTF models); none: the simple one
     // A hazer's: the haze percent (Atmosphere::haze_percent) it holds a venue at with its output
     // and fan at full (frame_atmosphere). 0 for every light.
     float haze_percent = 0.0f;

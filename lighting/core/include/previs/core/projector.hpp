@@ -36,8 +36,13 @@ struct Projector {
     ClipRange range;
 };
 
-// `aspect` = gobo width / height.
+// The projector frustum's full (vertical) angle: twice the beam profile's cutoff, at most
+// kMaxFrustumDeg (photometry.hpp). The gobo image fills it.
+float frustum_angle_deg(const Spot& spot);
+
+// `aspect` = gobo width / height; the frustum is frustum_angle_deg(spot), or `frustum_deg`.
 Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds);
+Projector make_projector(const Spot& spot, float frustum_deg, float aspect, const Aabb& bounds);
 
 // `view_projection` with reversed depth, for the shadow maps: clip z = `near`, so that depth =
 // near / distance along the axis, 1 at the near plane falling towards 0 at infinity (with
@@ -45,12 +50,5 @@ Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds);
 // share of the distance everywhere (about 1e-7), where OpenGL's depth from a near plane a
 // centimetre out resolves about a millimetre at 12 m and rounds off several.
 glm::mat4 reversed_depth(const glm::mat4& view_projection, float near);
-
-// Filament-style cone constants: attenuation = saturate(cos(angle) * scale + offset), squared.
-struct ConeConstants {
-    float scale = 1.0f;
-    float offset = 0.0f;
-};
-ConeConstants cone_constants(float beam_angle_deg, float edge_softness);
 
 }  // namespace previs

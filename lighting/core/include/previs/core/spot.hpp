@@ -29,17 +29,17 @@ struct SpotOptics {
 
 struct Spot {
     std::string name;
-    glm::vec3 position{0.0f};      // lens centre, metres
-    glm::vec3 mounting_deg{0.0f};  // Euler XYZ of the base; 0 = hung, beam down at pan = tilt = 0
-    float pan_deg = 0.0f;          // about the base's Z axis
-    float tilt_deg = 0.0f;         // about the yoke's X axis
-    float beam_angle_deg = 25.0f;  // full angle, in (0, 180)
-    std::string gobo = "open";     // gobo name (gobos/NAME.png) or image path
-    std::size_t gobo_index = 0;    // the gobo's image in Show::gobos
-    glm::vec3 color{1.0f};         // linear RGB filter, 0..1
-    float intensity = 1.0f;        // dimmer, 0..1
-    float candela = 20000.0f;      // luminous intensity on the beam axis at full
-    float edge_softness = 0.15f;   // part of the half-angle over which the cone fades, 0..1
+    glm::vec3 position{0.0f};       // lens centre, metres
+    glm::vec3 mounting_deg{0.0f};   // Euler XYZ of the base; 0 = hung, beam down at pan = tilt = 0
+    float pan_deg = 0.0f;           // about the base's Z axis
+    float tilt_deg = 0.0f;          // about the yoke's X axis
+    float beam_angle_deg = 25.0f;   // full angle at 50 % of the peak intensity (photometry.hpp)
+    float field_angle_deg = 27.0f;  // full angle at 10 %; the frustum spans the profile's cutoff
+    std::string gobo = "open";      // gobo name (gobos/NAME.png) or image path
+    std::size_t gobo_index = 0;     // the gobo's image in Show::gobos
+    glm::vec3 color{1.0f};          // linear RGB filter, 0..1
+    float intensity = 1.0f;         // dimmer, 0..1
+    float candela = 20000.0f;       // luminous intensity on the beam axis at full
     SpotOptics optics;
     glm::vec3 body_size{0.35f, 0.3f, 0.5f};  // base width, depth, total height (m); 0 = no body
     // The body is one box of body_size centred on `position` (a fixture without a lens, such as a
