@@ -239,6 +239,48 @@ TEST_F(GdtfArchive, AMinimalParLoads) {
     EXPECT_FLOAT_EQ(decode(t, t.modes[0], std::vector<std::uint8_t>{255}).dimmer, 1.0f);
 }
 
+// A spot with a Zoom channel whose function gives PHYSICAL (its physical range, or nothing).
+std::string zoom_spot(const std::string& physical) {
+    return R"(<?xml version="1.0" encoding="UTF-8"?>
+<GDTF DataVersion="1.2"><FixtureType Name="Spot" Manufacturer="Test">
+<Geometries><Geometry Name="Body"><Beam Name="Beam" BeamAngle="25" FieldAngle="32" LuminousFlux="8000"/></Geometry></Geometries>
+<DMXModes><DMXMode Name="2ch" Geometry="Body"><DMXChannels>
+<DMXChannel DMXBreak="1" Offset="1" Geometry="Beam" InitialFunction="Beam_Dimmer.Dimmer.Dimmer">
+<LogicalChannel Attribute="Dimmer"><ChannelFunction Name="Dimmer" Attribute="Dimmer" DMXFrom="0/1" Default="0/1" PhysicalFrom="0" PhysicalTo="1"/></LogicalChannel>
+</DMXChannel>
+<DMXChannel DMXBreak="1" Offset="2" Geometry="Beam" InitialFunction="Beam_Zoom.Zoom.Zoom">
+<LogicalChannel Attribute="Zoom"><ChannelFunction Name="Zoom" Attribute="Zoom" DMXFrom="0/1" Default="0/1" )" +
+           physical + R"(/></LogicalChannel>
+</DMXChannel></DMXChannels></DMXMode></DMXModes></FixtureType></GDTF>)";
+}
+
+// A Zoom channel left at the spec's default physical range (0..1, absent or written) was a 0.1 to
+// 1 degree pin-spot (Vectorworks' "Custom@" GDTFs, an SGM G-7 Spot): it is a zoom of unknown
+// range, so the Beam's 25 deg beam in its 32 deg field stays, and a loss line says so. A Zoom
+// with a range zooms the beam over it, the field keeping the Beam's ratio.
+TEST_F(GdtfArchive, AZoomWithoutAPhysicalRangeKeepsTheBeamsAngles) {
+    for (const std::string physical : {"", R"(PhysicalFrom="0" PhysicalTo="1")"}) {
+        SCOPED_TRACE(physical);
+        const FixtureType t = load(archive({{"description.xml", zoom_spot(physical)}}));
+        EXPECT_FLOAT_EQ(t.zoom_min_deg, 25.0f);
+        EXPECT_FLOAT_EQ(t.zoom_max_deg, 25.0f);
+        EXPECT_FLOAT_EQ(t.field_to_beam_narrow, 1.28f);
+        EXPECT_FLOAT_EQ(t.field_to_beam_wide, 1.28f);
+        const DmxMode& mode = t.modes.at(0);
+        EXPECT_FLOAT_EQ(decode(t, mode, std::vector<std::uint8_t>{255, 0}).zoom_deg, 25.0f);
+        EXPECT_FLOAT_EQ(decode(t, mode, std::vector<std::uint8_t>{255, 255}).zoom_deg, 25.0f);
+        EXPECT_EQ(t.import_losses,
+                  (std::vector<std::string>{
+                      "Zoom without a physical range (the Beam's BeamAngle and FieldAngle used) (1): Zoom"}));
+    }
+    const FixtureType t = load(archive({{"description.xml", zoom_spot(R"(PhysicalFrom="10" PhysicalTo="40")")}}));
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 10.0f);
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 40.0f);
+    EXPECT_FLOAT_EQ(t.field_to_beam_wide, 1.28f);
+    EXPECT_FLOAT_EQ(decode(t, t.modes.at(0), std::vector<std::uint8_t>{255, 255}).zoom_deg, 40.0f);
+    EXPECT_TRUE(t.import_losses.empty());
+}
+
 TEST_F(GdtfArchive, UnusableArchivesAreRefusedWithOneLine) {
     const fs::path not_zip = dir() / "t.gdtf";
     test::write_text(not_zip, "<GDTF/>");

@@ -206,6 +206,13 @@ Result<void> read_functions(ReadContext& c, const pugi::xml_node& logical, Attri
             }
             r.from = f.physical_from;
             r.to = f.physical_to;
+            // A Zoom left at the spec's default physical range (0..1, written or not) is no zoom
+            // of 0.1 to 1 degree but one whose range the file does not know: the Beam's angles
+            // stay (read_beam_photometry put them in the type).
+            if (a == Attribute::Zoom && r.from == 0.0f && r.to == 1.0f) {
+                c.losses.add("Zoom without a physical range (the Beam's BeamAngle and FieldAngle used)", fa);
+                r.from = r.to = c.type.zoom_min_deg;
+            }
             add(r);
         } else if (is_level(a)) {
             if (fa != main) {
@@ -516,6 +523,7 @@ void physical_from_channels(FixtureType& type, Losses& losses, const std::map<At
     centre(Attribute::Pan, pan, type.pan_range_deg, 720.0f);
     centre(Attribute::Tilt, tilt, type.tilt_range_deg, 360.0f);
     if (zoom) {
+        // The Zoom's physical values are beam angles; the field keeps the Beam's ratio to them.
         const float lo = std::clamp(zoom->x, 0.1f, 179.0f), hi = std::clamp(zoom->y, 0.1f, 179.0f);
         type.zoom_min_deg = lo;
         type.zoom_max_deg = std::max(lo, hi);
