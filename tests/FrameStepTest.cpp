@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "previs/control/modbus_protocol.hpp"
 #include "previs/core/frame_step.hpp"
@@ -103,12 +102,6 @@ CueList one_cue() {
     return list;
 }
 
-// The on-axis candela of 20,000 lm in a cone of full angle `beam_deg`, worked out here.
-double candela(double beam_deg) {
-    const double half = beam_deg / 2 * std::numbers::pi / 180;
-    return 20000 / (2 * std::numbers::pi * (1 - std::cos(half)));
-}
-
 TEST(FrameStep, LiteralInputsGiveExactSpots) {
     const Show show = two_heads();
     FrameStep step(show);
@@ -122,7 +115,9 @@ TEST(FrameStep, LiteralInputsGiveExactSpots) {
     EXPECT_EQ(a.pan_deg, 90.0f);
     EXPECT_EQ(a.tilt_deg, 30.0f);
     EXPECT_EQ(a.beam_angle_deg, 20.0f);
-    EXPECT_FLOAT_EQ(a.candela, float(candela(20)));
+    // 20,000 lm in a 20 deg beam of the default type's 21.62 deg field (photometry.hpp; the figure
+    // from PhotometryTest's independent integration).
+    EXPECT_NEAR(a.candela, 213352.8f, 1.0f);
     // A 10 Hz strobe is open for its first 10 ms of every 100: over the frame's 1/30 s exposure
     // from t = 0 that is 10 ms of 33.3, 0.3 of the light.
     EXPECT_FLOAT_EQ(a.intensity, 0.2f * 0.3f);
