@@ -230,10 +230,55 @@ TEST_F(GdtfArchive, AMinimalParLoads) {
     ASSERT_EQ(t.modes.size(), 1u);
     EXPECT_EQ(t.modes[0].footprint, 1);
     EXPECT_FLOAT_EQ(t.pan_range_deg, 0.0f);
-    EXPECT_FLOAT_EQ(t.zoom_min_deg, 30.0f);  // the field angle: where the light ends
+    // BeamAngle and FieldAngle are the 50 % and 10 % angles: a fixed 20 deg beam in a 30 deg field.
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 20.0f);
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 20.0f);
+    EXPECT_FLOAT_EQ(t.field_to_beam_narrow, 1.5f);
+    EXPECT_FLOAT_EQ(t.field_to_beam_wide, 1.5f);
     EXPECT_FLOAT_EQ(t.luminous_flux_lm, 5000.0f);
-    EXPECT_GT(t.edge_softness, kSharpEdgeSoftness);  // a beam angle inside the field angle
     EXPECT_FLOAT_EQ(decode(t, t.modes[0], std::vector<std::uint8_t>{255}).dimmer, 1.0f);
+}
+
+// A spot with a Zoom channel whose function gives PHYSICAL (its physical range, or nothing).
+std::string zoom_spot(const std::string& physical) {
+    return R"(<?xml version="1.0" encoding="UTF-8"?>
+<GDTF DataVersion="1.2"><FixtureType Name="Spot" Manufacturer="Test">
+<Geometries><Geometry Name="Body"><Beam Name="Beam" BeamAngle="25" FieldAngle="32" LuminousFlux="8000"/></Geometry></Geometries>
+<DMXModes><DMXMode Name="2ch" Geometry="Body"><DMXChannels>
+<DMXChannel DMXBreak="1" Offset="1" Geometry="Beam" InitialFunction="Beam_Dimmer.Dimmer.Dimmer">
+<LogicalChannel Attribute="Dimmer"><ChannelFunction Name="Dimmer" Attribute="Dimmer" DMXFrom="0/1" Default="0/1" PhysicalFrom="0" PhysicalTo="1"/></LogicalChannel>
+</DMXChannel>
+<DMXChannel DMXBreak="1" Offset="2" Geometry="Beam" InitialFunction="Beam_Zoom.Zoom.Zoom">
+<LogicalChannel Attribute="Zoom"><ChannelFunction Name="Zoom" Attribute="Zoom" DMXFrom="0/1" Default="0/1" )" +
+           physical + R"(/></LogicalChannel>
+</DMXChannel></DMXChannels></DMXMode></DMXModes></FixtureType></GDTF>)";
+}
+
+// A Zoom channel left at the spec's default physical range (0..1, absent or written) was a 0.1 to
+// 1 degree pin-spot (Vectorworks' "Custom@" GDTFs, an SGM G-7 Spot): it is a zoom of unknown
+// range, so the Beam's 25 deg beam in its 32 deg field stays, and a loss line says so. A Zoom
+// with a range zooms the beam over it, the field keeping the Beam's ratio.
+TEST_F(GdtfArchive, AZoomWithoutAPhysicalRangeKeepsTheBeamsAngles) {
+    for (const std::string physical : {"", R"(PhysicalFrom="0" PhysicalTo="1")"}) {
+        SCOPED_TRACE(physical);
+        const FixtureType t = load(archive({{"description.xml", zoom_spot(physical)}}));
+        EXPECT_FLOAT_EQ(t.zoom_min_deg, 25.0f);
+        EXPECT_FLOAT_EQ(t.zoom_max_deg, 25.0f);
+        EXPECT_FLOAT_EQ(t.field_to_beam_narrow, 1.28f);
+        EXPECT_FLOAT_EQ(t.field_to_beam_wide, 1.28f);
+        const DmxMode& mode = t.modes.at(0);
+        EXPECT_FLOAT_EQ(decode(t, mode, std::vector<std::uint8_t>{255, 0}).zoom_deg, 25.0f);
+        EXPECT_FLOAT_EQ(decode(t, mode, std::vector<std::uint8_t>{255, 255}).zoom_deg, 25.0f);
+        EXPECT_EQ(t.import_losses,
+                  (std::vector<std::string>{
+                      "Zoom without a physical range (the Beam's BeamAngle and FieldAngle used) (1): Zoom"}));
+    }
+    const FixtureType t = load(archive({{"description.xml", zoom_spot(R"(PhysicalFrom="10" PhysicalTo="40")")}}));
+    EXPECT_FLOAT_EQ(t.zoom_min_deg, 10.0f);
+    EXPECT_FLOAT_EQ(t.zoom_max_deg, 40.0f);
+    EXPECT_FLOAT_EQ(t.field_to_beam_wide, 1.28f);
+    EXPECT_FLOAT_EQ(decode(t, t.modes.at(0), std::vector<std::uint8_t>{255, 255}).zoom_deg, 40.0f);
+    EXPECT_TRUE(t.import_losses.empty());
 }
 
 TEST_F(GdtfArchive, UnusableArchivesAreRefusedWithOneLine) {
@@ -373,7 +418,8 @@ TEST(GdtfWriter, BuiltInTypesReadBackTheSame) {
         EXPECT_EQ(back->manufacturer, original->manufacturer);
         EXPECT_EQ(back->name, original->name);
         EXPECT_NEAR(back->luminous_flux_lm, original->luminous_flux_lm, 1e-3f * original->luminous_flux_lm);
-        EXPECT_NEAR(back->edge_softness, original->edge_softness, 1e-4f);
+        // One Beam holds one ratio of field to beam: the widest zoom's.
+        EXPECT_NEAR(back->field_to_beam_wide, original->field_to_beam_wide, 1e-4f);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(back->body_size[k], original->body_size[k], 1e-5f);
         EXPECT_EQ(back->cmy, original->cmy);
         EXPECT_EQ(back->rgb, original->rgb);
