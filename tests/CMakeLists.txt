@@ -6,7 +6,7 @@ add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp Patch
                           FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp CommandLineTest.cpp
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
                           AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
-                          FreeSlotsTest.cpp LightCountTest.cpp)
+                          FreeSlotsTest.cpp LightCountTest.cpp CellsTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -183,7 +183,7 @@ if(PREVIS_SANITIZE)
 endif()
 
 # GDTF fixture types: the real files of tests/data/exchange, built archives for the refusals.
-add_executable(gdtf_tests GdtfFileTest.cpp)
+add_executable(gdtf_tests GdtfFileTest.cpp GdtfCellsTest.cpp)
 target_link_libraries(gdtf_tests PRIVATE previs::io GTest::gtest_main)
 target_include_directories(gdtf_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/io/src)
 target_compile_definitions(gdtf_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -354,6 +354,50 @@ TEST_F(CueFileTest, HazerOutputAndFan) {
               name() + ": cues[0].fixtures.301.Haze1: expected a number, got \"on\"");
 }
 
+// A fixture's cells are keyed "N.k": each a level and a colour. Cells and fields a cue leaves out
+// carry what the last cue naming one of the fixture's cells gave them (tracking), else are dark.
+TEST_F(CueFileTest, CellsAreKeyedByFixtureDotCell) {
+    FixtureType bar = builtin_type("led_par");
+    bar.name = "Bar";
+    bar.cells.resize(3);
+    rig_.types.push_back(bar);
+    rig_.fixtures.push_back(Fixture{301, "Bar", 3, bar.modes[0].name, 2, 1, {0, 0, 6}, {}});
+    const CueList list = load_ok(R"({"version": 1, "cues": [
+        {"number": 1, "fixtures": {"301": {"Dimmer": 1}, "301.2": {"Dimmer": 0.5, "Color": [1, 0, 0]}}},
+        {"number": 2, "fixtures": {"301.3": {"Color": [0, 0, 1]}}}]})");
+    ASSERT_EQ(list.cues.size(), 2u);
+    ASSERT_EQ(list.cues[0].fixtures.size(), 1u);
+    const CueFixture& one = list.cues[0].fixtures[0];
+    EXPECT_EQ(one.fixture, 3u);
+    EXPECT_EQ(one.params, param_bit(Param::Dimmer) | param_bit(Param::Cells));
+    EXPECT_EQ(one.values.dimmer, 1.0f);
+    EXPECT_EQ(one.values.cells, (std::vector<CellState>{{0, {1, 1, 1}}, {0.5f, {1, 0, 0}}, {0, {1, 1, 1}}}));
+    EXPECT_EQ(list.cues[1].fixtures[0].params, param_bit(Param::Cells));
+    EXPECT_EQ(list.cues[1].fixtures[0].values.cells,
+              (std::vector<CellState>{{0, {1, 1, 1}}, {0.5f, {1, 0, 0}}, {0, {0, 0, 1}}}));
+
+    const std::string text = io::cues_to_json(list, rig_);
+    EXPECT_NE(text.find("\"301\": {\"Dimmer\": 1},\n       \"301.1\": {\"Dimmer\": 0, \"Color\": [1, 1, 1]},\n"
+                        "       \"301.2\": {\"Dimmer\": 0.5, \"Color\": [1, 0, 0]},"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("\"fixtures\": {\n       \"301.1\": {\"Dimmer\": 0"), std::string::npos) << text;
+    ASSERT_TRUE(io::save_cues(file(), list, rig_));
+    auto back = io::load_cues(file(), rig_);
+    ASSERT_TRUE(back) << back.error().message;
+    expect_same_list(list, *back);
+
+    EXPECT_EQ(value_error("301.4", R"({"Dimmer": 1})"),
+              name() + ": cues[0].fixtures.301.4: fixture 301 has no cell 4 (cells 1-3)");
+    EXPECT_EQ(value_error("101.1", R"({"Dimmer": 1})"), name() + ": cues[0].fixtures.101.1: fixture 101 has no cells");
+    EXPECT_EQ(value_error("301.1", R"({"Zoom": 10})"), name() + ": cues[0].fixtures.301.1: unknown field \"Zoom\"");
+    EXPECT_EQ(value_error("301.1", R"({"Dimmer": 2})"),
+              name() + ": cues[0].fixtures.301.1.Dimmer: 2 is out of range [0, 1]");
+    EXPECT_EQ(value_error("301.x", R"({"Dimmer": 1})"),
+              name() + ": cues[0].fixtures.301.x: \"301.x\" is not a fixture number");
+    EXPECT_EQ(value_error("999.1", R"({"Dimmer": 1})"), name() + ": cues[0].fixtures.999.1: no fixture 999 in the rig");
+}
+
 TEST_F(CueFileTest, AnEmptyListSavesAndLoads) {
     CueList list;
     ASSERT_TRUE(io::save_cues(file(), list, rig_));

@@ -21,7 +21,7 @@ std::vector<Param> all_params() {
 TEST(ParamTable, NamesAreTheGdtfAttributesInEnumOrderAndParseBack) {
     const std::vector<std::string> expected{"Pan",      "Tilt",   "Zoom",     "Dimmer", "Color",     "Gobo1",
                                             "Gobo1Pos", "Gobo2",  "Gobo2Pos", "Prism1", "Prism1Pos", "Focus1",
-                                            "Iris",     "Frost1", "Shutter1", "Haze1",  "Fan1"};
+                                            "Iris",     "Frost1", "Shutter1", "Haze1",  "Fan1",      "Cells"};
     ASSERT_EQ(expected.size(), kParamCount);
     std::set<std::string> seen;
     for (const Param p : all_params()) {
@@ -39,7 +39,7 @@ TEST(ParamTable, Groups) {
     EXPECT_EQ(param_group(Param::Pan), ParamGroup::position);
     EXPECT_EQ(param_group(Param::Tilt), ParamGroup::position);
     EXPECT_EQ(param_group(Param::Color), ParamGroup::color);
-    for (const Param p : {Param::Dimmer, Param::Shutter1, Param::Haze1, Param::Fan1})
+    for (const Param p : {Param::Dimmer, Param::Shutter1, Param::Haze1, Param::Fan1, Param::Cells})
         EXPECT_EQ(param_group(p), ParamGroup::intensity) << param_name(p);
     for (const Param p : {Param::Zoom, Param::Gobo1, Param::Gobo1Pos, Param::Gobo2, Param::Gobo2Pos, Param::Prism1,
                           Param::Prism1Pos, Param::Focus1, Param::Iris, Param::Frost1})
@@ -80,6 +80,10 @@ const std::vector<FieldChange>& field_changes() {
         {Param::Shutter1, "strobe_hz", [](FixtureState& s) { s.strobe_hz = 8.0f; }},
         {Param::Haze1, "haze_output", [](FixtureState& s) { s.haze_output = 0.6f; }},
         {Param::Fan1, "fan", [](FixtureState& s) { s.fan = 0.7f; }},
+        {Param::Cells, "cells",
+         [](FixtureState& s) {
+             s.cells = {CellState{0.5f, glm::vec3(1, 0, 0)}};
+         }},
     };
     return changes;
 }

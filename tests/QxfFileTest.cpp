@@ -288,22 +288,42 @@ TEST_F(Qxf, CmyAndSixteenBitPairs) {
     EXPECT_EQ(type.import_losses, std::vector<std::string>{"1 capability not modelled: Dimmer: Random"});
 }
 
-// Every head of a bar repeats the same attributes; the model takes the first of each.
-TEST_F(Qxf, FurtherHeadsAreLosses) {
+// Every head of a bar is a cell, spread along the fixture's width, driven by its own channels;
+// a channel outside the heads (the master dimmer) drives the whole bar.
+TEST_F(Qxf, EachHeadIsACellAlongTheWidth) {
     const FixtureType type = load(write_qxf(R"(
+ <Channel Name="Dimmer" Preset="IntensityMasterDimmer"/>
  <Channel Name="Red 1" Preset="IntensityRed"/><Channel Name="Red 2" Preset="IntensityRed"/>
- <Channel Name="Red 3" Preset="IntensityRed"/>
+ <Channel Name="Red 3" Preset="IntensityRed"/><Channel Name="Green 3" Preset="IntensityGreen"/>
  <Mode Name="3 heads">
-  <Channel Number="0">Red 1</Channel><Channel Number="1">Red 2</Channel><Channel Number="2">Red 3</Channel>
-  <Head><Channel>0</Channel></Head><Head><Channel>1</Channel></Head><Head><Channel>2</Channel></Head>
- </Mode>)"));
-    ASSERT_EQ(type.modes[0].channels.size(), 1u);
-    EXPECT_EQ(type.modes[0].channels[0].coarse, 0);
-    EXPECT_EQ(type.import_losses,
-              (std::vector<std::string>{
-                  "1 physical data not in the file, previs's defaults used: <Physical>",
-                  "2 repeated channels not modelled (another head's, or a second of a kind): Red 2, Red 3",
-                  "1 mode with several heads, modelled as one light: 3 heads (3 heads)"}));
+  <Channel Number="0">Dimmer</Channel><Channel Number="1">Red 1</Channel><Channel Number="2">Red 2</Channel>
+  <Channel Number="3">Red 3</Channel><Channel Number="4">Green 3</Channel>
+  <Head><Channel>1</Channel></Head><Head><Channel>2</Channel></Head><Head><Channel>3</Channel><Channel>4</Channel></Head>
+ </Mode>
+ <Physical><Bulb Type="LED" Lumens="3000" ColourTemperature="0"/><Dimensions Weight="5" Width="900" Height="100" Depth="150"/>
+  <Lens Name="Other" DegreesMin="20" DegreesMax="20"/><Focus Type="Fixed" PanMax="0" TiltMax="0"/></Physical>)"));
+    ASSERT_EQ(type.cells.size(), 3u);
+    EXPECT_EQ(type.cells[0].name, "Head 1");
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(type.cells[std::size_t(k)].position.x, -0.3f + 0.3f * float(k), 1e-6f) << k;
+        EXPECT_EQ(type.cells[std::size_t(k)].position.y, 0.0f);
+        EXPECT_EQ(type.cells[std::size_t(k)].position.z, 0.0f);
+    }
+    EXPECT_FLOAT_EQ(type.cells[2].flux_share, 1.0f / 3.0f);
+    const DmxMode& mode = type.modes[0];
+    ASSERT_EQ(mode.channels.size(), 5u);
+    EXPECT_EQ(mode.channels[0].cell, std::nullopt);
+    EXPECT_EQ(mode.channels[1].cell, 0);
+    EXPECT_EQ(mode.channels[2].cell, 1);
+    EXPECT_EQ(mode.channels[3].cell, 2);
+    EXPECT_EQ(mode.channels[4].cell, 2);
+    const FixtureState state = decode(type, mode, footprint_with(mode, {{0, 255}, {1, 255}, {3, 255}, {4, 255}}));
+    EXPECT_EQ(state.dimmer, 1.0f);
+    ASSERT_EQ(state.cells.size(), 3u);
+    EXPECT_EQ(state.cells[0].color, glm::vec3(1.0f, 0.0f, 0.0f));
+    EXPECT_EQ(state.cells[1].color, glm::vec3(0.0f, 0.0f, 0.0f));
+    EXPECT_EQ(state.cells[2].color, glm::vec3(1.0f, 1.0f, 0.0f));
+    EXPECT_EQ(type.import_losses, std::vector<std::string>{});
 }
 
 // A hazer throws no light; its output and fan, which QLC+ has no presets for, are found by name.

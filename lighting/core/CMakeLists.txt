@@ -5,6 +5,7 @@ add_library(previs_core
   src/autosave_clock.cpp
   src/body_detail.cpp
   src/camera.cpp
+  src/cell_spots.cpp
   src/cue.cpp
   src/cue_edit.cpp
   src/command_line.cpp

@@ -305,56 +305,148 @@ std::uint32_t channel_value(const DmxChannel& channel, std::span<const std::uint
     return coarse * 256u + footprint[std::size_t(*channel.fine)];
 }
 
+namespace {
+
+// The filter that a mode's colour channels make: wheel slot x (1 - CMY) x RGB x CTO.
+glm::vec3 composed_color(const FixtureType& type, int color_slot, const ColorParts& color) {
+    glm::vec3 wheel{1.0f};
+    if (type.color_wheel && color_slot >= 0 && std::size_t(color_slot) < type.color_wheel->slots.size())
+        wheel = type.color_wheel->slots[std::size_t(color_slot)].color;
+    // White light adds to every primary; full white is the type's output whichever
+    // emitters make it, so the sum stays a filter of at most 1.
+    const glm::vec3 rgb = color.additive ? glm::min(color.rgb + color.white, glm::vec3(1.0f)) : glm::vec3(1.0f);
+    return wheel * (glm::vec3(1.0f) - color.cmy) * rgb * cto_filter(color.cto);
+}
+
+bool valid_cell(const FixtureType& type, const DmxChannel& c) {
+    assert(!c.cell || (*c.cell >= 0 && std::size_t(*c.cell) < type.cells.size()));
+    return c.cell && *c.cell >= 0 && std::size_t(*c.cell) < type.cells.size();
+}
+
+// Each cell's channels decoded as a small fixture of their own, at full and white where it has
+// no dimmer or colour channel: only its level and colour are kept.
+std::vector<CellState> decode_cells(const FixtureType& type, const DmxMode& mode,
+                                    std::span<const std::uint8_t> footprint) {
+    FixtureState full;
+    full.dimmer = 1.0f;
+    std::vector<FixtureState> states(type.cells.size(), full);
+    std::vector<ColorParts> colors(type.cells.size());
+    for (const DmxChannel& c : mode.channels)
+        if (valid_cell(type, c)) note_color_channel(c.attribute, colors[std::size_t(*c.cell)]);
+    for (const DmxChannel& c : mode.channels) {
+        if (!valid_cell(type, c)) continue;
+        const auto k = std::size_t(*c.cell);
+        const std::uint32_t value = channel_value(c, footprint);
+        if (const DmxRange* r = find_range(c, value)) apply(type, c.attribute, *r, value, states[k], colors[k]);
+    }
+    std::vector<CellState> cells(type.cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        cells[k].dimmer = states[k].dimmer;
+        if (colors[k].any) cells[k].color = composed_color(type, states[k].color_slot, colors[k]);
+    }
+    return cells;
+}
+
+}  // namespace
+
 FixtureState decode(const FixtureType& type, const DmxMode& mode, std::span<const std::uint8_t> footprint,
                     const FixtureState& defaults) {
     FixtureState s = defaults;
     ColorParts color;
-    for (const DmxChannel& c : mode.channels) note_color_channel(c.attribute, color);
+    bool per_cell = false;
+    for (const DmxChannel& c : mode.channels) {
+        per_cell = per_cell || c.cell.has_value();
+        if (!c.cell) note_color_channel(c.attribute, color);
+    }
     // Gobo wheel channels last, so that a wheel spin wins over the rotate channel's index
     // whatever order the mode lists them in.
     for (const bool wheels : {false, true}) {
         for (const DmxChannel& c : mode.channels) {
-            if (is_gobo_wheel(c.attribute) != wheels) continue;
+            if (c.cell || is_gobo_wheel(c.attribute) != wheels) continue;
             const std::uint32_t value = channel_value(c, footprint);
             if (const DmxRange* r = find_range(c, value)) apply(type, c.attribute, *r, value, s, color);
         }
     }
-    if (color.any) {
-        glm::vec3 wheel{1.0f};
-        if (type.color_wheel && s.color_slot >= 0 && std::size_t(s.color_slot) < type.color_wheel->slots.size())
-            wheel = type.color_wheel->slots[std::size_t(s.color_slot)].color;
-        // White light adds to every primary; full white is the type's output whichever
-        // emitters make it, so the sum stays a filter of at most 1.
-        const glm::vec3 rgb = color.additive ? glm::min(color.rgb + color.white, glm::vec3(1.0f)) : glm::vec3(1.0f);
-        s.color = wheel * (glm::vec3(1.0f) - color.cmy) * rgb * cto_filter(color.cto);
-    }
+    if (color.any) s.color = composed_color(type, s.color_slot, color);
+    if (per_cell) s.cells = decode_cells(type, mode, footprint);
     return s;
 }
 
-void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& state, ParamSet params,
-            std::span<std::uint8_t> footprint) {
-    const auto wants = [&](Param p) { return (params & param_bit(p)).any(); };
+namespace {
 
+// The levels a mode's colour channels (of the whole fixture, or of one cell) take to make
+// `color` through the colour wheel's slot `color_slot`.
+struct ColorLevels {
+    glm::vec3 cmy{0.0f};
+    glm::vec3 primaries{0.0f};
+    float white = 0.0f;
+};
+
+ColorLevels color_levels(const FixtureType& type, const DmxMode& mode, std::optional<int> cell, const glm::vec3& color,
+                         int color_slot) {
     // The filter CMY or the emitters must make, given what the colour wheel's slot lets through.
     bool additive = false, white_emitter = false;
     for (const DmxChannel& c : mode.channels) {
+        if (c.cell != cell) continue;
         ColorParts parts;
         note_color_channel(c.attribute, parts);
         additive = additive || parts.additive;
         white_emitter = white_emitter || c.attribute == Attribute::ColorAdd_W;
     }
     glm::vec3 wheel{1.0f};
-    if (type.color_wheel && state.color_slot >= 0 && std::size_t(state.color_slot) < type.color_wheel->slots.size())
-        wheel = type.color_wheel->slots[std::size_t(state.color_slot)].color;
+    if (type.color_wheel && color_slot >= 0 && std::size_t(color_slot) < type.color_wheel->slots.size())
+        wheel = type.color_wheel->slots[std::size_t(color_slot)].color;
     glm::vec3 filter{1.0f};
     for (int i = 0; i < 3; ++i)
-        if (wheel[i] > 1e-6f) filter[i] = unit(state.color[i] / wheel[i]);
-    const glm::vec3 cmy = additive ? glm::vec3(0.0f) : glm::vec3(1.0f) - filter;
+        if (wheel[i] > 1e-6f) filter[i] = unit(color[i] / wheel[i]);
+    ColorLevels out;
+    out.cmy = additive ? glm::vec3(0.0f) : glm::vec3(1.0f) - filter;
     // A white emitter gives what the three primaries share; they give the rest.
-    const float white = white_emitter ? std::min({filter.x, filter.y, filter.z}) : 0.0f;
-    const glm::vec3 primaries = filter - white;
+    out.white = white_emitter ? std::min({filter.x, filter.y, filter.z}) : 0.0f;
+    out.primaries = filter - out.white;
+    return out;
+}
+
+// The level a mixing channel of attribute `a` takes; nullopt for the other attributes.
+std::optional<float> mixing_level(Attribute a, const ColorLevels& l) {
+    switch (a) {
+        case Attribute::ColorSub_C: return l.cmy.x;
+        case Attribute::ColorSub_M: return l.cmy.y;
+        case Attribute::ColorSub_Y: return l.cmy.z;
+        case Attribute::ColorAdd_R: return l.primaries.x;
+        case Attribute::ColorAdd_G: return l.primaries.y;
+        case Attribute::ColorAdd_B: return l.primaries.z;
+        case Attribute::ColorAdd_W: return l.white;
+        case Attribute::CTO: return 0.0f;
+        default: return std::nullopt;
+    }
+}
+
+// A cell's channel: its dimmer and its colour's mixing channels (a cell has no wheel of its own).
+std::optional<std::uint32_t> cell_value(const FixtureType& type, const DmxMode& mode, const DmxChannel& c,
+                                        const FixtureState& state) {
+    const auto k = std::size_t(*c.cell);
+    const CellState cell = k < state.cells.size() ? state.cells[k] : CellState{};
+    if (c.attribute == Attribute::Dimmer)
+        return value_for(c, RangeKind::linear, invert_curve(type.dimmer_curve, cell.dimmer));
+    if (const auto level = mixing_level(c.attribute, color_levels(type, mode, c.cell, cell.color, 0)))
+        return value_for(c, RangeKind::linear, *level);
+    return std::nullopt;
+}
+
+}  // namespace
+
+void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& state, ParamSet params,
+            std::span<std::uint8_t> footprint) {
+    const auto wants = [&](Param p) { return (params & param_bit(p)).any(); };
+    const ColorLevels levels = color_levels(type, mode, std::nullopt, state.color, state.color_slot);
 
     for (const DmxChannel& c : mode.channels) {
+        if (c.cell) {
+            if (wants(Param::Cells) && valid_cell(type, c))
+                if (const auto v = cell_value(type, mode, c, state)) put(c, *v, footprint);
+            continue;
+        }
         std::optional<std::uint32_t> v;
         const auto linear_if = [&](Param p, float value) {
             if (wants(p)) v = value_for(c, RangeKind::linear, value);
@@ -399,14 +491,14 @@ void encode(const FixtureType& type, const DmxMode& mode, const FixtureState& st
             case Attribute::Color1:
                 if (wants(Param::Color)) v = select(c, RangeKind::slot, state.color_slot);
                 break;
-            case Attribute::ColorSub_C: linear_if(Param::Color, cmy.x); break;
-            case Attribute::ColorSub_M: linear_if(Param::Color, cmy.y); break;
-            case Attribute::ColorSub_Y: linear_if(Param::Color, cmy.z); break;
-            case Attribute::ColorAdd_R: linear_if(Param::Color, primaries.x); break;
-            case Attribute::ColorAdd_G: linear_if(Param::Color, primaries.y); break;
-            case Attribute::ColorAdd_B: linear_if(Param::Color, primaries.z); break;
-            case Attribute::ColorAdd_W: linear_if(Param::Color, white); break;
-            case Attribute::CTO: linear_if(Param::Color, 0.0f); break;
+            case Attribute::ColorSub_C:
+            case Attribute::ColorSub_M:
+            case Attribute::ColorSub_Y:
+            case Attribute::ColorAdd_R:
+            case Attribute::ColorAdd_G:
+            case Attribute::ColorAdd_B:
+            case Attribute::ColorAdd_W:
+            case Attribute::CTO: linear_if(Param::Color, *mixing_level(c.attribute, levels)); break;
 
             case Attribute::Shutter1:
                 if (!wants(Param::Shutter1)) break;

@@ -138,7 +138,8 @@ FixtureState home_state(const FixtureType& type, const DmxMode& mode) {
     bool has_zoom = false, has_dimmer = false;
     for (const DmxChannel& c : mode.channels) {
         has_zoom = has_zoom || c.attribute == Attribute::Zoom;
-        has_dimmer = has_dimmer || c.attribute == Attribute::Dimmer;
+        // A cell's dimmer is its own level: without a master the fixture is at full.
+        has_dimmer = has_dimmer || (c.attribute == Attribute::Dimmer && !c.cell);
         const std::uint32_t v = std::min(c.default_value, c.max_value());
         assert(c.coarse >= 0 && std::size_t(c.coarse) < footprint.size());
         if (c.fine) {

@@ -59,6 +59,21 @@ std::optional<Attribute> parse_attribute(std::string_view name) {
     return std::nullopt;
 }
 
+bool cell_attribute(Attribute a) {
+    switch (a) {
+        case Attribute::Dimmer:
+        case Attribute::ColorAdd_R:
+        case Attribute::ColorAdd_G:
+        case Attribute::ColorAdd_B:
+        case Attribute::ColorAdd_W:
+        case Attribute::ColorSub_C:
+        case Attribute::ColorSub_M:
+        case Attribute::ColorSub_Y:
+        case Attribute::CTO: return true;
+        default: return false;
+    }
+}
+
 const DmxMode* FixtureType::find_mode(std::string_view mode_name) const {
     for (const DmxMode& m : modes)
         if (m.name == mode_name) return &m;

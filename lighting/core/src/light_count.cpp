@@ -4,7 +4,11 @@
 
 namespace previs {
 
-std::size_t light_count(const Rig& rig) { return rig.fixtures.size(); }
+std::size_t light_count(const Rig& rig) {
+    std::size_t lights = 0;
+    for (const Fixture& f : rig.fixtures) lights += rig.types[f.type].cell_count();
+    return lights;
+}
 
 Result<void> check_light_count(std::size_t lights) {
     if (lights <= kMaxLights) return {};

@@ -135,6 +135,11 @@ constexpr std::array<ParamTraits, kParamCount> kParams{{
      .attribute = Attribute::Fan1,
      .hazer_only = true,
      .value = &FixtureState::fan},
+    {.name = "Cells",
+     .group = intensity,
+     .blend = cells,
+     .attribute = Attribute::Dimmer,
+     .cells = &FixtureState::cells},
 }};
 
 namespace {
@@ -148,6 +153,7 @@ constexpr bool fits_blend(const ParamTraits& t) {
         case slot: return t.slot && t.wheel != TypeWheel::none && !t.value && !t.rgb && !t.mode;
         case rotation: return t.value && t.rate && t.wheel != TypeWheel::none && !t.slot;
         case shutter: return t.mode && t.rate && !t.value && !t.slot && !t.rgb;
+        case cells: return t.cells && !t.value && !t.rate && !t.slot && !t.rgb && !t.mode;
     }
     return false;
 }
@@ -171,6 +177,7 @@ void for_each_field(F&& f) {
     if constexpr (bool(t.slot)) f(t.slot);
     if constexpr (bool(t.rgb)) f(t.rgb);
     if constexpr (bool(t.mode)) f(t.mode);
+    if constexpr (bool(t.cells)) f(t.cells);
 }
 
 template <std::size_t I>
@@ -197,6 +204,19 @@ void blend_row(const FixtureState& to, float progress, FixtureState& out) {
                 v = mix(v, field(to), progress);
             } else if constexpr (std::is_same_v<T, glm::vec3>) {
                 for (int i = 0; i < 3; ++i) v[i] = mix(v[i], field(to)[i], progress);
+            } else if constexpr (std::is_same_v<T, std::vector<CellState>>) {
+                // Cells fade one by one; a fade from a look without them starts at the defaults,
+                // and where the counts differ (another type) the target's cells snap.
+                const std::vector<CellState>& target = field(to);
+                if (v.empty()) v.resize(target.size());
+                if (v.size() != target.size()) {
+                    v = target;
+                } else {
+                    for (std::size_t k = 0; k < v.size(); ++k) {
+                        v[k].dimmer = mix(v[k].dimmer, target[k].dimmer, progress);
+                        for (int i = 0; i < 3; ++i) v[k].color[i] = mix(v[k].color[i], target[k].color[i], progress);
+                    }
+                }
             } else {
                 v = field(to);  // slots and modes snap
             }
@@ -274,6 +294,10 @@ TypeWheel attribute_wheel(Attribute a) {
 ParamSet mode_params(const DmxMode& mode) {
     ParamSet set;
     for (const DmxChannel& c : mode.channels) {
+        if (c.cell) {
+            set |= param_bit(Param::Cells);
+            continue;
+        }
         switch (c.attribute) {
             case Attribute::Pan: set |= param_bit(Param::Pan); break;
             case Attribute::Tilt: set |= param_bit(Param::Tilt); break;

@@ -29,6 +29,14 @@ glm::mat4 head_transform(const glm::vec3& position, const glm::vec3& mounting_de
     return glm::mat4(head_transform_d(position, mounting_deg, pan_deg, tilt_deg));
 }
 
+namespace {
+glm::dmat4 spot_frame_d(const Spot& s) {
+    return head_transform_d(s.position, s.mounting_deg, s.pan_deg, s.tilt_deg) * glm::dmat4(glm::dmat3(s.beam_turn));
+}
+}  // namespace
+
+glm::mat4 head_transform(const Spot& s) { return glm::mat4(spot_frame_d(s)); }
+
 ClipRange clip_range(const glm::vec3& eye, const glm::vec3& forward, const Aabb& bounds) {
     if (bounds.empty()) return {};
     float nearest = std::numeric_limits<float>::max();
@@ -49,7 +57,7 @@ ClipRange clip_range(const glm::vec3& eye, const glm::vec3& forward, const Aabb&
 Projector make_projector(const Spot& spot, float aspect, const Aabb& bounds) {
     assert(spot.beam_angle_deg > 0.0f && spot.beam_angle_deg < 180.0f);
     assert(aspect > 0.0f);
-    const glm::dmat4 head = head_transform_d(spot.position, spot.mounting_deg, spot.pan_deg, spot.tilt_deg);
+    const glm::dmat4 head = spot_frame_d(spot);
     Projector p;
     p.position = glm::vec3(head[3]);
     p.direction = glm::vec3(-glm::normalize(glm::dvec3(head[2])));

@@ -2,7 +2,9 @@
 
 #include <cassert>
 
+#include "previs/core/cell_spots.hpp"
 #include "previs/core/fixture_spot.hpp"
+#include "previs/core/light_count.hpp"
 
 namespace previs {
 
@@ -32,11 +34,12 @@ std::vector<Spot> frame_spots(const Show& show, std::span<const FixtureState> st
                               double exposure_s) {
     assert(states.size() == show.rig.fixtures.size());
     std::vector<Spot> spots;
-    spots.reserve(show.rig.fixtures.size());
+    spots.reserve(light_count(show.rig));
     const GoboLookup lookup = [&show](const std::string& name) { return show.find_gobo(name); };
     for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
         const Fixture& f = show.rig.fixtures[i];
-        spots.push_back(fixture_spot(f, show.rig.types[f.type], states[i], time_s, exposure_s, lookup));
+        const FixtureType& type = show.rig.types[f.type];
+        append_cell_spots(fixture_spot(f, type, states[i], time_s, exposure_s, lookup), f, type, states[i], spots);
     }
     return spots;
 }

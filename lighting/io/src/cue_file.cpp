@@ -7,6 +7,7 @@
 #include <cassert>
 #include <charconv>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -23,10 +24,12 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kGroupNames{"position", "color", "beam", "intensity"};
 
+// The attributes a fixture's entry may give: every parameter but Cells, which its cells' entries
+// ("101.3") give.
 std::string param_list() {
     std::string out;
     for (std::size_t i = 0; i < kParamCount; ++i)
-        out += (i ? ", " : "") + std::string(param_name(static_cast<Param>(i)));
+        if (static_cast<Param>(i) != Param::Cells) out += (out.empty() ? "" : ", ") + std::string(param_name(Param(i)));
     return out;
 }
 
@@ -179,6 +182,7 @@ Result<void> read_param(Param p, const JsonNode& node, const Target& target, Fix
             return {};
         }
         case Blend::shutter: return read_shutter(node, t, s);
+        case Blend::cells: break;  // read_cue_fixtures refuses it: cells have entries of their own
     }
     return {};
 }
@@ -193,7 +197,8 @@ Result<CueFixture> read_cue_fixture(const JsonNode& node, std::size_t index, con
     for (const auto& [key, _] : node.value().items()) {
         const JsonNode value = node.child(key.c_str());
         const auto param = parse_param(key);
-        if (!param) return std::unexpected(value.error("unknown attribute; expected one of " + param_list()));
+        if (!param || *param == Param::Cells)
+            return std::unexpected(value.error("unknown attribute; expected one of " + param_list()));
         PREVIS_CHECK(read_param(*param, value, target, entry.values));
         entry.params |= param_bit(*param);
     }
@@ -202,7 +207,7 @@ Result<CueFixture> read_cue_fixture(const JsonNode& node, std::size_t index, con
 
 // Keys are fixture numbers as written ("101"): a leading zero or sign would let two keys name one
 // fixture.
-std::optional<int> fixture_number(const std::string& key) {
+std::optional<int> fixture_number(std::string_view key) {
     if (key.empty() || key.size() > 9 || key[0] == '0') return std::nullopt;
     int number = 0;
     const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), number);
@@ -210,23 +215,83 @@ std::optional<int> fixture_number(const std::string& key) {
     return number;
 }
 
-Result<std::vector<CueFixture>> read_cue_fixtures(const JsonNode& node, const Rig& rig) {
+// A key "101" names the fixture, "101.3" its third cell (from 1).
+struct FixtureKey {
+    int number = 0;
+    std::optional<int> cell;
+};
+std::optional<FixtureKey> fixture_key(const std::string& key) {
+    const std::size_t dot = key.find('.');
+    const auto number = fixture_number(std::string_view(key).substr(0, dot));
+    if (!number) return std::nullopt;
+    if (dot == std::string::npos) return FixtureKey{*number, std::nullopt};
+    const auto cell = fixture_number(std::string_view(key).substr(dot + 1));
+    if (!cell) return std::nullopt;
+    return FixtureKey{*number, *cell};
+}
+
+// A cell's entry, {"Dimmer": level, "Color": [r, g, b]}, into cell `k` (from 0) of `entry`. The
+// cells it does not name take `carried` (what the list's last cue naming a cell of the fixture
+// gave them, in tracking) or stay dark.
+Result<void> read_cue_cell(const JsonNode& node, const Target& target, int cell, const std::vector<CellState>& carried,
+                           CueFixture& entry) {
+    const std::size_t cells = target.type.cells.size();
+    if (cells == 0) return std::unexpected(target.lacks(node, "cells"));
+    if (cell < 1 || std::size_t(cell) > cells)
+        return std::unexpected(node.error("fixture " + std::to_string(target.fixture.number) + " has no cell " +
+                                          std::to_string(cell) + " (cells 1-" + std::to_string(cells) + ")"));
+    if (!node.value().is_object())
+        return std::unexpected(node.error("expected an object, got " + describe(node.value())));
+    PREVIS_CHECK(node.expect_object({"Dimmer", "Color"}));
+    if (!entry.params.test(std::size_t(Param::Cells))) {
+        entry.values.cells = carried.size() == cells ? carried : std::vector<CellState>(cells, CellState{0.0f});
+        entry.params |= param_bit(Param::Cells);
+    }
+    CellState& state = entry.values.cells[std::size_t(cell - 1)];
+    if (node.has("Dimmer")) {
+        PREVIS_TRY(dimmer, node.child("Dimmer").as_number(kLevels));
+        state.dimmer = dimmer;
+    }
+    if (node.has("Color")) {
+        PREVIS_TRY(color, node.child("Color").as_vec3(kLevels));
+        state.color = color;
+    }
+    return {};
+}
+
+// What the list's cues so far gave each fixture's cells (tracking carries them on).
+using TrackedCells = std::map<std::size_t, std::vector<CellState>>;
+
+Result<std::vector<CueFixture>> read_cue_fixtures(const JsonNode& node, const Rig& rig, TrackedCells& tracked) {
     if (!node.value().is_object())
         return std::unexpected(node.error("expected an object of fixture numbers, got " + describe(node.value())));
-    std::vector<CueFixture> fixtures;
+    std::map<std::size_t, CueFixture> by_fixture;  // rig order; a fixture's and its cells' entries in one
     for (const auto& [key, _] : node.value().items()) {
         const JsonNode entry = node.child(key.c_str());
-        const auto number = fixture_number(key);
-        if (!number) return std::unexpected(entry.error(in_quotes(key) + " is not a fixture number"));
+        const auto named = fixture_key(key);
+        if (!named) return std::unexpected(entry.error(in_quotes(key) + " is not a fixture number"));
         const auto found = std::find_if(rig.fixtures.begin(), rig.fixtures.end(),
-                                        [&](const Fixture& f) { return f.number == *number; });
-        if (found == rig.fixtures.end()) return std::unexpected(entry.error("no fixture " + key + " in the rig"));
-        PREVIS_TRY(fixture, read_cue_fixture(entry, std::size_t(found - rig.fixtures.begin()), rig));
-        fixtures.push_back(std::move(fixture));
+                                        [&](const Fixture& f) { return f.number == named->number; });
+        if (found == rig.fixtures.end())
+            return std::unexpected(entry.error("no fixture " + std::to_string(named->number) + " in the rig"));
+        const auto index = std::size_t(found - rig.fixtures.begin());
+        CueFixture& merged = by_fixture[index];
+        merged.fixture = index;
+        if (named->cell) {
+            const Target target{*found, rig.types[found->type]};
+            PREVIS_CHECK(read_cue_cell(entry, target, *named->cell, tracked[index], merged));
+            continue;
+        }
+        PREVIS_TRY(fixture, read_cue_fixture(entry, index, rig));
+        merged.params |= fixture.params;
+        for (std::size_t p = 0; p < kParamCount; ++p)
+            if (fixture.params.test(p)) copy_param(Param(p), fixture.values, merged.values);
     }
-    // The object's keys come sorted as text ("1001" before "201"); the model wants rig order.
-    std::sort(fixtures.begin(), fixtures.end(),
-              [](const CueFixture& a, const CueFixture& b) { return a.fixture < b.fixture; });
+    std::vector<CueFixture> fixtures;
+    for (auto& [index, entry] : by_fixture) {
+        if (entry.params.test(std::size_t(Param::Cells))) tracked[index] = entry.values.cells;
+        fixtures.push_back(std::move(entry));
+    }
     return fixtures;
 }
 
@@ -255,7 +320,7 @@ Result<Timing> read_timing(const JsonNode& node, Timing fallback) {
     return t;
 }
 
-Result<Cue> read_cue(const JsonNode& node, const Rig& rig) {
+Result<Cue> read_cue(const JsonNode& node, const Rig& rig, TrackedCells& tracked) {
     PREVIS_CHECK(node.expect_object({"number", "label", "fade", "delay", "follow", "times", "fixtures"}));
     Cue cue;
     if (!node.has("number")) return std::unexpected(node.error("missing field \"number\""));
@@ -287,7 +352,7 @@ Result<Cue> read_cue(const JsonNode& node, const Rig& rig) {
         }
     }
     if (node.has("fixtures")) {
-        PREVIS_TRY(fixtures, read_cue_fixtures(node.child("fixtures"), rig));
+        PREVIS_TRY(fixtures, read_cue_fixtures(node.child("fixtures"), rig, tracked));
         cue.fixtures = std::move(fixtures);
     }
     return cue;
@@ -328,8 +393,13 @@ Ordered param_json(Param p, const FixtureState& s, const FixtureType& type) {
                 case ShutterMode::strobe: return Ordered{{"strobe", number(t.rate(s))}};
             }
             break;
+        case Blend::cells: break;  // written as the cells' own entries (cell_json)
     }
     return nullptr;
+}
+
+Ordered cell_json(const CellState& cell) {
+    return Ordered{{"Dimmer", number(cell.dimmer)}, {"Color", vec3_json(cell.color)}};
 }
 
 Ordered timing_json(const Timing& t) { return Ordered{{"fade", number(t.fade_s)}, {"delay", number(t.delay_s)}}; }
@@ -374,9 +444,12 @@ Result<CueList> load_cues(const std::filesystem::path& file, const Rig& rig) {
     if (!root.has("cues")) return std::unexpected(root.error("missing field \"cues\""));
     const JsonNode cues = root.child("cues");
     PREVIS_CHECK(cues.expect_array());
+    TrackedCells tracked;
     for (std::size_t i = 0; i < cues.value().size(); ++i) {
         const JsonNode node = cues.element(i);
-        PREVIS_TRY(cue, read_cue(node, rig));
+        // Cue-only: a cue is its own values, nothing carried from the one before.
+        if (list.mode == CueMode::cue_only) tracked.clear();
+        PREVIS_TRY(cue, read_cue(node, rig, tracked));
         if (!list.cues.empty() && !(list.cues.back().number < cue.number)) {
             const std::string previous = "cues[" + std::to_string(i - 1) + "]";
             const std::string what = list.cues.back().number == cue.number
@@ -420,12 +493,20 @@ std::string cues_to_json(const CueList& list, const Rig& rig) {
             const Fixture& fixture = rig.fixtures[entry.fixture];
             Ordered values = Ordered::object();
             for (std::size_t p = 0; p < kParamCount; ++p)
-                if (entry.params.test(p)) {
+                if (entry.params.test(p) && Param(p) != Param::Cells) {
                     const Param param = static_cast<Param>(p);
                     values[std::string(param_name(param))] = param_json(param, entry.values, rig.types[fixture.type]);
                 }
-            out += std::string(f ? "," : "") + "\n       \"" + std::to_string(fixture.number) + "\": ";
-            out += compact(values);
+            const std::string key = std::to_string(fixture.number);
+            std::vector<std::pair<std::string, Ordered>> lines;
+            if (!values.empty() || !entry.params.test(std::size_t(Param::Cells))) lines.emplace_back(key, values);
+            if (entry.params.test(std::size_t(Param::Cells)))
+                for (std::size_t k = 0; k < entry.values.cells.size(); ++k)
+                    lines.emplace_back(key + "." + std::to_string(k + 1), cell_json(entry.values.cells[k]));
+            for (std::size_t l = 0; l < lines.size(); ++l) {
+                out += std::string(f || l ? "," : "") + "\n       \"" + lines[l].first + "\": ";
+                out += compact(lines[l].second);
+            }
         }
         out += cue.fixtures.empty() ? "}}" : "\n     }}";
     }

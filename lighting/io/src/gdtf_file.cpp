@@ -27,6 +27,7 @@ constexpr std::uintmax_t kMaxDescriptionBytes = kMaxXmlBytes;
 constexpr std::uintmax_t kMaxResourceBytes = std::uintmax_t(64) << 20;
 constexpr std::size_t kMaxWheelSlots = 256;
 constexpr std::size_t kMaxGoboImages = 256;
+constexpr std::size_t kMaxCells = 1024;
 
 std::string name_of(const pugi::xml_node& n) { return n.attribute("Name").as_string(); }
 
@@ -217,34 +218,71 @@ bool is_geometry(const pugi::xml_node& n) {
     return std::find(std::begin(kKinds), std::end(kKinds), std::string_view(n.name())) != std::end(kKinds);
 }
 
-// Every geometry with its transform in the fixture's frame, parents before children.
+// Every geometry with its transform in the fixture's frame, parents before children. A
+// GeometryReference is followed into the geometry it names, placed by the reference: its
+// instances are entries of their own (the same node, another transform).
 struct Placed {
     pugi::xml_node node;
     glm::mat4 world;
     int parent = -1;
+    int reference = -1;  // the GeometryReference entry this one is an instance through
 };
+
+// How deep references may nest: a pixel inside a panel inside a fixture is two.
+constexpr int kMaxReferenceDepth = 4;
 
 Result<std::vector<Placed>> place_geometries(const ReadContext& c, const pugi::xml_node& geometries) {
     std::vector<Placed> out;
-    std::function<Result<void>(const pugi::xml_node&, const glm::mat4&, int)> walk =
-        [&](const pugi::xml_node& parent, const glm::mat4& frame, int parent_index) -> Result<void> {
+    const auto top_level = [&](const std::string& name) -> pugi::xml_node {
+        for (pugi::xml_node g : geometries.children())
+            if (is_geometry(g) && name_of(g) == name) return g;
+        return {};
+    };
+    const auto local_of = [&](const pugi::xml_node& g) -> Result<glm::mat4> {
+        const char* text = g.attribute("Position").as_string(nullptr);
+        if (!text) return glm::mat4(1.0f);
+        const auto m = gdtf::parse_matrix(text);
+        if (!m || std::abs((*m)[3][0]) > 100 || std::abs((*m)[3][1]) > 100 || std::abs((*m)[3][2]) > 100)
+            return c.xml.fail(g, "Position: expected a 4 x 4 matrix of finite numbers within 100 m, got \"" +
+                                     excerpt(text, 60) + "\"");
+        return *m;
+    };
+    std::function<Result<void>(const pugi::xml_node&, const glm::mat4&, int, int, int)> walk =
+        [&](const pugi::xml_node& parent, const glm::mat4& frame, int parent_index, int reference,
+            int depth) -> Result<void> {
         for (pugi::xml_node g : parent.children()) {
             if (!is_geometry(g)) continue;
             if (out.size() >= 4096) return c.xml.fail(g, "more than 4096 geometries");
-            glm::mat4 local(1.0f);
-            if (const char* text = g.attribute("Position").as_string(nullptr)) {
-                const auto m = gdtf::parse_matrix(text);
-                if (!m || std::abs((*m)[3][0]) > 100 || std::abs((*m)[3][1]) > 100 || std::abs((*m)[3][2]) > 100)
-                    return c.xml.fail(g, "Position: expected a 4 x 4 matrix of finite numbers within 100 m, got \"" +
-                                             excerpt(text, 60) + "\"");
-                local = *m;
+            PREVIS_TRY(local, local_of(g));
+            out.push_back({g, frame * local, parent_index, reference});
+            const int index = int(out.size() - 1);
+            if (std::string_view(g.name()) == "GeometryReference") {
+                const std::string target = g.attribute("Geometry").as_string();
+                const pugi::xml_node referenced = top_level(target);
+                if (!referenced)
+                    return c.xml.fail(g, "Geometry: no top-level geometry \"" + excerpt(target, 40) + "\"");
+                if (depth >= kMaxReferenceDepth) return c.xml.fail(g, "GeometryReference nested more than 4 deep");
+                // The instance stands where the reference puts it: the referenced geometry's own
+                // Position places the template, not its instances.
+                out.push_back({referenced, frame * local, index, index});
+                PREVIS_CHECK(walk(referenced, frame * local, int(out.size() - 1), index, depth + 1));
+                continue;
             }
-            out.push_back({g, frame * local, parent_index});
-            PREVIS_CHECK(walk(g, frame * local, int(out.size() - 1)));
+            PREVIS_CHECK(walk(g, frame * local, index, reference, depth));
         }
         return {};
     };
-    PREVIS_CHECK(walk(geometries, glm::mat4(1.0f), -1));
+    // The fixture is the top-level geometries no reference names; those others name are templates.
+    std::vector<std::string> templates;
+    for (const pugi::xpath_node& r : geometries.select_nodes(".//GeometryReference"))
+        templates.push_back(r.node().attribute("Geometry").as_string());
+    for (pugi::xml_node g : geometries.children()) {
+        if (!is_geometry(g) || std::find(templates.begin(), templates.end(), name_of(g)) != templates.end()) continue;
+        if (out.size() >= 4096) return c.xml.fail(g, "more than 4096 geometries");
+        PREVIS_TRY(local, local_of(g));
+        out.push_back({g, local, -1, -1});
+        PREVIS_CHECK(walk(g, local, int(out.size() - 1), -1, 0));
+    }
     return out;
 }
 
@@ -345,6 +383,76 @@ float angle_attribute(const ReadContext& c, const pugi::xml_node& beam, const ch
     return *v;
 }
 
+// The geometries from `i` up to the top, as instanced (a GeometryReference's name included).
+std::vector<std::string> path_of(const std::vector<Placed>& placed, int i) {
+    std::vector<std::string> path;
+    for (; i >= 0; i = placed[std::size_t(i)].parent) path.push_back(name_of(placed[std::size_t(i)].node));
+    return path;
+}
+
+// A matrix's rotation with any scale taken out: cells are turned, not stretched.
+glm::mat3 rotation_of(const glm::mat4& m) {
+    glm::mat3 r(m);
+    for (int k = 0; k < 3; ++k)
+        if (glm::length(r[k]) > 1e-9f) r[k] = glm::normalize(r[k]);
+    return r;
+}
+
+bool is_identity(const glm::mat3& r) {
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (std::abs(r[i][j] - (i == j ? 1.0f : 0.0f)) > 1e-4f) return false;
+    return true;
+}
+
+// Every Beam instance a cell, at its place and direction in the head's frame (the fixture's where
+// it has no head), its part of the flux its own LuminousFlux; a type of one beam along the head's
+// -Z keeps none (its lens is the model's).
+Result<void> read_cells(ReadContext& c, const std::vector<Placed>& placed, const std::vector<int>& beams, int head) {
+    if (beams.empty()) return {};
+    const glm::mat4 head_world = head >= 0 ? placed[std::size_t(head)].world : glm::mat4(1.0f);
+    const auto in_head = [&](int b) { return glm::inverse(head_world) * placed[std::size_t(b)].world; };
+    if (beams.size() == 1 && is_identity(rotation_of(in_head(beams[0])))) return {};
+    const pugi::xml_node first = placed[std::size_t(beams[0])].node;
+    float total = 0.0f;
+    std::vector<float> fluxes;
+    for (const int b : beams) {
+        const Placed& p = placed[std::size_t(b)];
+        PREVIS_TRY(flux, c.xml.number(p.node, "LuminousFlux", 10000.0f, Range::closed(0, 1e7f)));
+        fluxes.push_back(flux);
+        total += flux;
+        for (const char* angle : {"BeamAngle", "FieldAngle"})
+            if (std::string_view(p.node.attribute(angle).as_string("25")) != first.attribute(angle).as_string("25"))
+                c.losses.add("beams of other angles than the first (drawn at the first's)",
+                             name_of(p.node) + " " + angle + " " + p.node.attribute(angle).as_string("25"));
+        const glm::mat4 m = in_head(b);
+        FixtureCell cell;
+        // A referenced pixel is known by its reference's name ("Pixel 3"), a plain beam by its own.
+        cell.name = p.reference >= 0 ? name_of(placed[std::size_t(p.reference)].node) : name_of(p.node);
+        cell.position = glm::vec3(m[3]);
+        cell.orientation = rotation_of(m);
+        c.type.cells.push_back(std::move(cell));
+
+        gdtf::CellGeometry where;
+        where.path = path_of(placed, b);
+        if (p.reference >= 0) {
+            const pugi::xml_node reference = placed[std::size_t(p.reference)].node;
+            where.referenced = reference.attribute("Geometry").as_string();
+            // The names between the beam and the reference: the referenced geometry's own.
+            for (int i = b; i >= 0 && i != p.reference; i = placed[std::size_t(i)].parent)
+                where.referenced_names.push_back(name_of(placed[std::size_t(i)].node));
+            for (pugi::xml_node br : reference.children("Break"))
+                where.breaks[br.attribute("DMXBreak").as_int(1)] = br.attribute("DMXOffset").as_int(1);
+        }
+        c.cells.push_back(std::move(where));
+    }
+    if (c.type.cells.size() > kMaxCells) return c.xml.fail(first, "more than 1024 beams");
+    for (std::size_t k = 0; k < c.type.cells.size(); ++k)
+        c.type.cells[k].flux_share = total > 0.0f ? fluxes[k] / total : 1.0f / float(fluxes.size());
+    c.type.luminous_flux_lm = total;
+    return {};
+}
+
 Result<void> read_geometry(ReadContext& c, const ZipArchive& zip, const pugi::xml_node& fixture_type) {
     PREVIS_TRY(placed, place_geometries(c, fixture_type.child("Geometries")));
     int yoke = find_geometry(placed, geometry_of(fixture_type, "Pan"));
@@ -359,9 +467,9 @@ Result<void> read_geometry(ReadContext& c, const ZipArchive& zip, const pugi::xm
     for (std::size_t i = 0; i < placed.size() && beam < 0; ++i)
         if (std::string_view(placed[i].node.name()) == "Beam" && (head < 0 || descends_from(placed, int(i), head)))
             beam = int(i);
-    std::size_t beams = 0;
-    for (const Placed& p : placed) beams += std::string_view(p.node.name()) == "Beam";
-    if (beams > 1) c.losses.add("beams past the first (one light a fixture)", std::to_string(beams - 1) + " more");
+    std::vector<int> beams;
+    for (std::size_t i = 0; i < placed.size(); ++i)
+        if (std::string_view(placed[i].node.name()) == "Beam") beams.push_back(int(i));
 
     if (beam >= 0) {
         const pugi::xml_node b = placed[std::size_t(beam)].node;
@@ -380,6 +488,7 @@ Result<void> read_geometry(ReadContext& c, const ZipArchive& zip, const pugi::xm
         c.type.luminous_flux_lm = 0.0f;
         c.losses.add("no beam geometry (the fixture throws no light)", name_of(fixture_type));
     }
+    PREVIS_CHECK(read_cells(c, placed, beams, head));
 
     // The body: base, yoke and head sizes from their models; meshes where the archive has them.
     const auto size_of = [&](int i) -> std::optional<ModelSize> {
@@ -449,7 +558,7 @@ Result<FixtureType> read_gdtf_type(std::string bytes, const std::string& label) 
 
     FixtureType type;
     Losses losses;
-    ReadContext c{xml, type, losses, gdtf::wheel_roles(fixture_type), {}, {}};
+    ReadContext c{xml, type, losses, gdtf::wheel_roles(fixture_type), {}, {}, {}};
     type.manufacturer = fixture_type.attribute("Manufacturer").as_string();
     type.name = fixture_type.attribute("LongName").as_string();
     if (type.name.empty()) type.name = name_of(fixture_type);

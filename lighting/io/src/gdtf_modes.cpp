@@ -418,7 +418,15 @@ Result<DmxMode> read_mode(ReadContext& c, const pugi::xml_node& mode) {
                          channel.child("LogicalChannel").attribute("Attribute").as_string());
             continue;
         }
-        out.footprint = std::max(out.footprint, *std::max_element(bytes_at.begin(), bytes_at.end()));
+        const std::vector<CellChannel> targets =
+            channel_cells(c, channel.attribute("Geometry").as_string(), channel.attribute("DMXBreak").as_int(1));
+        const int last_byte = *std::max_element(bytes_at.begin(), bytes_at.end());
+        for (const CellChannel& t : targets) {
+            if (last_byte + t.shift > kSlotsPerUniverse)
+                return c.xml.fail(channel, "Offset: " + std::to_string(last_byte) +
+                                               " past slot 512 with its Break's offset " + std::to_string(t.shift + 1));
+            out.footprint = std::max(out.footprint, last_byte + t.shift);
+        }
         const pugi::xml_node logical = channel.child("LogicalChannel");
         const std::string gdtf_attribute = attribute_of(logical);
         if (logical.next_sibling("LogicalChannel"))
@@ -428,8 +436,16 @@ Result<DmxMode> read_mode(ReadContext& c, const pugi::xml_node& mode) {
             c.losses.add("channels not modelled", gdtf_attribute.empty() ? "(no attribute)" : gdtf_attribute);
             continue;
         }
-        if (std::any_of(out.channels.begin(), out.channels.end(),
-                        [&](const DmxChannel& d) { return d.attribute == *a; })) {
+        // A cell has its own level and colour; its other channels (a pixel's own pan) are not
+        // modelled: the first drives the whole fixture.
+        const bool per_cell = cell_attribute(*a);
+        const auto taken = [&](std::optional<int> cell) {
+            return std::any_of(out.channels.begin(), out.channels.end(),
+                               [&](const DmxChannel& d) { return d.attribute == *a && d.cell == cell; });
+        };
+        if (!per_cell && targets.front().cell)
+            c.losses.add("per-cell channels drawn for the whole fixture", gdtf_attribute);
+        if (taken(per_cell ? targets.front().cell : std::nullopt)) {
             c.losses.add("channels of further geometries (the first kept)", gdtf_attribute);
             continue;
         }
@@ -461,7 +477,14 @@ Result<DmxMode> read_mode(ReadContext& c, const pugi::xml_node& mode) {
                         break;
                     }
         }
-        out.channels.push_back(std::move(d));
+        for (const CellChannel& t : per_cell ? targets : std::vector<CellChannel>{targets.front()}) {
+            if (per_cell && taken(t.cell)) continue;
+            DmxChannel instance = d;
+            if (per_cell) instance.cell = t.cell;
+            instance.coarse += t.shift;
+            if (instance.fine) *instance.fine += t.shift;
+            out.channels.push_back(std::move(instance));
+        }
     }
     std::sort(out.channels.begin(), out.channels.end(),
               [](const DmxChannel& x, const DmxChannel& y) { return x.coarse < y.coarse; });
@@ -530,6 +553,28 @@ void physical_from_channels(FixtureType& type, Losses& losses, const std::map<At
 }
 
 }  // namespace
+
+std::vector<CellChannel> channel_cells(const ReadContext& c, const std::string& geometry, int dmx_break) {
+    const auto has = [&](const std::vector<std::string>& names) {
+        return std::find(names.begin(), names.end(), geometry) != names.end();
+    };
+    // A referenced geometry's channel: one instance a reference, moved by its Break's offset.
+    std::vector<CellChannel> out;
+    for (std::size_t k = 0; k < c.cells.size(); ++k) {
+        const CellGeometry& cell = c.cells[k];
+        if (cell.referenced.empty() || !has(cell.referenced_names)) continue;
+        const auto offset = cell.breaks.find(dmx_break);
+        out.push_back({int(k), offset == cell.breaks.end() ? 0 : offset->second - 1});
+    }
+    if (!out.empty()) return out;
+    std::optional<int> only;
+    for (std::size_t k = 0; k < c.cells.size(); ++k) {
+        if (!has(c.cells[k].path)) continue;
+        if (only) return {CellChannel{}};  // shared by several cells: the whole fixture's
+        only = int(k);
+    }
+    return {CellChannel{only, 0}};
+}
 
 std::optional<Attribute> channel_attribute(std::string_view a) {
     if (a == "Gobo1Pos") return Attribute::Gobo1PosRotate;

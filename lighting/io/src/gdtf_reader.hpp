@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gdtf_common.hpp"
 #include "previs/core/fixture_type.hpp"
@@ -23,6 +24,24 @@ struct WheelNumbering {
     int offset = 0;  // GDTF number - previs slot
 };
 
+// Where a cell of the type (FixtureType::cells, one a Beam instance) sits in the geometry tree, so
+// that the modes' channels can be given to it.
+struct CellGeometry {
+    std::vector<std::string> path;  // the geometries from the Beam up to the top, as instanced
+    // Through a GeometryReference: the referenced geometry's name, the names inside it, and the
+    // reference's DMX offsets by DMX break (its <Break>s).
+    std::string referenced;
+    std::vector<std::string> referenced_names;
+    std::map<int, int> breaks;
+};
+
+// A mode's channel given to a cell, with the DMX offset its instance adds (a GeometryReference's
+// Break); cell none: the whole fixture.
+struct CellChannel {
+    std::optional<int> cell;
+    int shift = 0;
+};
+
 struct ReadContext {
     const XmlFile& xml;
     FixtureType& type;
@@ -31,7 +50,13 @@ struct ReadContext {
     std::map<std::string, WheelNumbering> numbering;  // GDTF wheel name -> its slots' numbers
     // The travel of virtual Pan and Tilt channels (no DMX offset): a fixture focused by hand.
     std::map<Attribute, glm::vec2> virtual_travel;
+    std::vector<CellGeometry> cells;  // as type.cells; empty for a type of one beam
 };
+
+// The cells a channel of `geometry` on DMX break `dmx_break` drives: one instance a cell where it
+// names a referenced geometry (or one inside it), the one cell whose path it lies on where only
+// one has it; else (a geometry every cell shares, the base) the whole fixture.
+std::vector<CellChannel> channel_cells(const ReadContext& c, const std::string& geometry, int dmx_break);
 
 // The previs attribute a GDTF logical channel drives, or nullopt where previs has none.
 std::optional<Attribute> channel_attribute(std::string_view gdtf_attribute);

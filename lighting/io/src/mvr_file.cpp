@@ -208,6 +208,9 @@ Result<void> add_fixtures(Show& show, const OpenedMvr& mvr, const std::string& a
         named_alike.push_back(m.name.empty() || name_count[m.name] > 1);
         show.rig.fixtures.push_back(std::move(f));
     }
+    // Now that the types are known: a fixture of several cells is that many lights.
+    if (auto lights = check_light_count(light_count(show.rig)); !lights)
+        return fail(mvr.xml_label + ": " + lights.error().message);
     // Numbers, names and addresses once every given one is known, so that none is taken twice.
     int next = highest_number(show.rig);
     for (const std::size_t i : unnumbered) show.rig.fixtures[i].number = ++next;

@@ -4,6 +4,7 @@
 #include "previs/io/qxf_file.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdlib>
 #include <fstream>
 
@@ -187,6 +188,26 @@ bool same_physical(const pugi::xml_node& a, const pugi::xml_node& b) {
     return true;
 }
 
+// The heads the modes' channels drive (DmxChannel::cell), as cells in a row along the fixture's
+// width (its <Dimensions> Width, else previs's default body), each at the centre of its share of
+// it, facing as the fixture does, with an even share of the flux: QLC+ says no more of where
+// they are.
+void place_heads(FixtureType& type) {
+    int cells = 0;
+    for (const DmxMode& m : type.modes)
+        for (const DmxChannel& c : m.channels)
+            if (c.cell) cells = std::max(cells, *c.cell + 1);
+    if (cells < 2) return;
+    const float width = type.body_size.x;
+    for (int k = 0; k < cells; ++k) {
+        FixtureCell cell;
+        cell.name = "Head " + std::to_string(k + 1);
+        cell.position = glm::vec3(width * ((float(k) + 0.5f) / float(cells) - 0.5f), 0.0f, 0.0f);
+        cell.flux_share = 1.0f / float(cells);
+        type.cells.push_back(std::move(cell));
+    }
+}
+
 Result<DmxMode> read_mode(const XmlFile& xml, const pugi::xml_node& node, const std::vector<Channel>& channels,
                           const std::vector<qxf::Mapped>& mapped, Losses& losses) {
     DmxMode mode;
@@ -228,6 +249,25 @@ Result<DmxMode> read_mode(const XmlFile& xml, const pugi::xml_node& node, const 
     const auto not_modelled = [&](const std::string& name) {
         losses.add("channel not modelled", "channels not modelled", name);
     };
+    // A mode of several <Head>s: head h's level and colour channels drive cell h (the fixture's
+    // cells, read_qxf_type); channels outside every head drive the whole fixture.
+    std::vector<std::optional<int>> head_of(at.size());
+    int heads = 0;
+    for (const pugi::xml_node head : node.children("Head")) {
+        for (const pugi::xml_node entry : head.children("Channel")) {
+            const std::string text = trimmed_text(entry);
+            int number = -1;
+            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), number);
+            if (ec != std::errc() || end != text.data() + text.size() || number < 0 || number >= kSlotsPerUniverse)
+                return xml.fail(entry, "expected a channel Number 0..511, got " + in_quotes(excerpt(text, 40)));
+            if (std::size_t(number) < head_of.size()) head_of[std::size_t(number)] = heads;
+        }
+        ++heads;
+    }
+    if (heads < 2) std::fill(head_of.begin(), head_of.end(), std::nullopt);
+    const auto cell_at = [&](std::size_t offset, Attribute a) {
+        return cell_attribute(a) ? head_of[offset] : std::nullopt;
+    };
     // Coarse channels first, so that a fine one finds its pair wherever it comes.
     for (std::size_t offset = 0; offset < at.size(); ++offset) {
         if (*at[offset] == kMissing) continue;
@@ -238,20 +278,23 @@ Result<DmxMode> read_mode(const XmlFile& xml, const pugi::xml_node& node, const 
             continue;
         }
         if (m.fine) continue;
+        const std::optional<int> cell = cell_at(offset, *m.attribute);
         if (std::any_of(mode.channels.begin(), mode.channels.end(),
-                        [&](const DmxChannel& c) { return c.attribute == *m.attribute; })) {
+                        [&](const DmxChannel& c) { return c.attribute == *m.attribute && c.cell == cell; })) {
             losses.add("repeated channel not modelled (another head's, or a second of a kind)",
                        "repeated channels not modelled (another head's, or a second of a kind)", name);
             continue;
         }
-        mode.channels.push_back({*m.attribute, int(offset), std::nullopt, m.default_value, m.ranges});
+        mode.channels.push_back({*m.attribute, int(offset), std::nullopt, m.default_value, m.ranges, cell});
     }
     for (std::size_t offset = 0; offset < at.size(); ++offset) {
         if (*at[offset] == kMissing) continue;
         const qxf::Mapped& m = mapped[*at[offset]];
         if (!m.attribute || !m.fine) continue;
-        const auto coarse = std::find_if(mode.channels.begin(), mode.channels.end(),
-                                         [&](const DmxChannel& c) { return c.attribute == *m.attribute; });
+        const std::optional<int> cell = cell_at(offset, *m.attribute);
+        const auto coarse = std::find_if(mode.channels.begin(), mode.channels.end(), [&](const DmxChannel& c) {
+            return c.attribute == *m.attribute && c.cell == cell;
+        });
         if (coarse == mode.channels.end() || coarse->fine) {
             not_modelled(channels[*at[offset]].name);
             continue;
@@ -267,10 +310,6 @@ Result<DmxMode> read_mode(const XmlFile& xml, const pugi::xml_node& node, const 
     std::sort(mode.channels.begin(), mode.channels.end(),
               [](const DmxChannel& a, const DmxChannel& b) { return a.coarse < b.coarse; });
 
-    const auto heads = std::distance(node.children("Head").begin(), node.children("Head").end());
-    if (heads > 1)
-        losses.add("mode with several heads, modelled as one light", "modes with several heads, modelled as one light",
-                   mode.name + " (" + std::to_string(heads) + " heads)");
     return mode;
 }
 
@@ -395,6 +434,7 @@ Result<FixtureType> load_qxf_fixture_type(const std::filesystem::path& file) {
         if (type.find_mode(mode.name)) return xml.fail(node, "a second <Mode> of this Name");
         type.modes.push_back(std::move(mode));
     }
+    place_heads(type);
     if (auto names = check_names(type); !names) return xml.fail(root, names.error().message);
     type.import_losses = losses.lines();
     return type;

@@ -354,6 +354,9 @@ Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_di
         rig.fixtures.push_back(std::move(fixture));
     }
     if (auto patch = validate_patch(rig); !patch) return std::unexpected(fixtures.error(patch.error().message));
+    // Now that the types are known: a fixture of several cells is that many lights.
+    if (auto lights = check_light_count(light_count(rig)); !lights)
+        return std::unexpected(fixtures.error(lights.error().message));
 
     std::vector<FixtureState> states;
     for (std::size_t i = 0; i < rig.fixtures.size(); ++i) {

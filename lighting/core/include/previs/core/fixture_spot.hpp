@@ -43,8 +43,8 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
                   double exposure_s, const GoboLookup& gobo_index);
 
 // The state the mode's channel defaults decode to; zoom_deg is the type's narrowest when the
-// mode has no Zoom channel, and the dimmer at full when it has no Dimmer channel (an RGB mode of
-// an LED PAR, a strobe's rate-only mode).
+// mode has no Zoom channel, and the dimmer at full when it has no Dimmer channel of the whole
+// fixture (an RGB mode of an LED PAR, a strobe's rate-only mode, a pixel bar of per-cell dimmers).
 FixtureState home_state(const FixtureType& type, const DmxMode& mode);
 
 }  // namespace previs

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <glm/glm.hpp>
+#include <vector>
 
 namespace previs {
 
@@ -17,6 +18,15 @@ struct GoboState {
 };
 
 enum class ShutterMode { open, closed, strobe };
+
+// What a cell's own channels set (FixtureType::cells, DmxChannel::cell): its level, multiplied by
+// the fixture's dimmer, and its colour, multiplied by the fixture's.
+struct CellState {
+    float dimmer = 1.0f;
+    glm::vec3 color{1.0f};
+
+    bool operator==(const CellState&) const = default;
+};
 
 struct FixtureState {
     float pan_deg = 0.0f;
@@ -36,6 +46,9 @@ struct FixtureState {
     float strobe_hz = 0.0f;
     float haze_output = 0.0f;  // a hazer's output, 0 = off .. 1 = full (frame_atmosphere)
     float fan = 0.0f;          // a hazer's fan, 0 = off .. 1 = full
+    // One per type cell where the fixture's mode has per-cell channels (decode), or a cue or the
+    // programmer set cells; empty: every cell follows the fixture alone (CellState's defaults).
+    std::vector<CellState> cells{};
 
     bool operator==(const FixtureState&) const = default;
 };

@@ -48,6 +48,9 @@ enum class Attribute {
 };
 std::string_view attribute_name(Attribute a);
 std::optional<Attribute> parse_attribute(std::string_view name);
+// The attributes a cell has of its own (CellState): its level and its colour's mixing. A channel
+// of any other attribute drives the whole fixture.
+bool cell_attribute(Attribute a);
 
 // What a DMX range of a channel does.
 enum class RangeKind {
@@ -77,6 +80,9 @@ struct DmxChannel {
     std::optional<int> fine;  // 16-bit: value = coarse * 256 + fine
     std::uint32_t default_value = 0;
     std::vector<DmxRange> ranges;  // sorted, not overlapping
+    // The cell it drives (an index into FixtureType::cells), for a cell_attribute: a pixel's dimmer
+    // or colour. None: the whole fixture (a master dimmer multiplies every cell's level).
+    std::optional<int> cell{};
 
     std::uint32_t max_value() const { return fine ? 65535u : 255u; }
 
@@ -115,6 +121,20 @@ enum class DimmerCurve { linear, square, s_curve };
 // (FixtureType::edge_softness); full frost fades the cone over its whole half-angle.
 inline constexpr float kSharpEdgeSoftness = 0.15f;
 
+// One light of a fixture of several (a pixel bar's LED, a cluster's lens, a QLC+ head): where it
+// sits and where it points in the head's frame (the frame pan and tilt turn; for a type without
+// its own model, the lens's), its beam leaving along its own -Z, and its part of the type's flux.
+// The cells share the type's optics; their channels (DmxChannel::cell) give each its dimmer and
+// colour.
+struct FixtureCell {
+    std::string name;
+    glm::vec3 position{0.0f};     // metres, in the head's frame
+    glm::mat3 orientation{1.0f};  // the cell's axes in the head's frame (rigid)
+    float flux_share = 1.0f;      // part of FixtureType::luminous_flux_lm; the cells' shares sum to 1
+
+    bool operator==(const FixtureCell&) const = default;
+};
+
 struct FixtureType {
     std::string manufacturer;
     std::string name;
@@ -144,6 +164,9 @@ struct FixtureType {
     std::optional<Wheel> prism_wheel;
 
     std::vector<DmxMode> modes;
+    // Its lights, each one spot (cell_spots, fixture_spot.hpp). None: one light at the lens along
+    // the head's -Z, the whole flux (every single-beam type).
+    std::vector<FixtureCell> cells{};
 
     // Gobo images that the type's own file holds (a GDTF archive's wheels/), under the names its
     // wheel slots give them; a show takes them from here instead of from a file.
@@ -153,6 +176,8 @@ struct FixtureType {
     std::vector<std::string> import_losses;
 
     const DmxMode* find_mode(std::string_view name) const;
+    // The spots a fixture of this type makes: one a cell, at least one.
+    std::size_t cell_count() const { return cells.empty() ? 1 : cells.size(); }
     const Gobo* find_gobo_image(const std::string& name) const { return gobo_images.find(name); }
 
     bool operator==(const FixtureType&) const = default;

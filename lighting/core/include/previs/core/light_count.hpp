@@ -12,9 +12,10 @@ namespace previs {
 
 inline constexpr std::size_t kMaxLights = 16384;
 
-// The spots frame_spots makes of `rig` (show.hpp): one per fixture, a hazer's dark one included.
-// Every fixture makes at least one, so a file of more fixtures than kMaxLights can be refused
-// before they are read.
+// The spots frame_spots makes of `rig` (show.hpp): one per cell of every fixture (one for a type
+// without cells, a hazer's dark one included). Every fixture makes at least one, so a file of more
+// fixtures than kMaxLights can be refused before they are read, and the whole count checked once
+// their types are known.
 std::size_t light_count(const Rig& rig);
 
 // "16385 lights, more than the 16384 a show may have" past kMaxLights.

@@ -1,6 +1,8 @@
 // A fixture's parameters as the stage merges, records and fades them: each is one independent part
 // of a FixtureState, named after the GDTF attribute that drives it (Gobo1Pos holds the indexed
 // rotation and the spin; Color holds the filter colour and the colour wheel slot it came from).
+// Cells holds every cell's level and colour of a multi-cell fixture at once: a source that sets
+// one cell holds them all, so the merge and the fades stay per parameter.
 //
 // One table (kParams, in param.cpp) says all there is to know about a parameter: its name, group,
 // blend, range, wheel and the FixtureState fields it owns. Copying, comparing and fading
@@ -38,8 +40,9 @@ enum class Param : std::uint8_t {
     Shutter1,
     Haze1,
     Fan1,
+    Cells,
 };
-inline constexpr std::size_t kParamCount = 17;
+inline constexpr std::size_t kParamCount = 18;
 using ParamSet = std::bitset<kParamCount>;
 inline constexpr ParamSet kAllParams{(1u << kParamCount) - 1};
 
@@ -57,6 +60,7 @@ enum class Blend : std::uint8_t {
     slot,      // a wheel slot, and a gobo's shake rate, which snaps with it
     rotation,  // a wheel's indexed angle (value) and spin in rpm (rate)
     shutter,   // open, closed or strobing, and the strobe's rate, which snaps with it
+    cells,     // every cell's level and colour (FixtureState::cells), each interpolating
 };
 // Whether the parameter's numbers snap too: a rate only means something with its slot or mode.
 constexpr bool snaps(Blend b) { return b == Blend::slot || b == Blend::shutter; }
@@ -106,6 +110,7 @@ struct ParamTraits {
     Field<int> slot{};
     Field<glm::vec3> rgb{};
     Field<ShutterMode> mode{};
+    Field<std::vector<CellState>> cells{};
 };
 
 // The table, in the enum's order (param.cpp).

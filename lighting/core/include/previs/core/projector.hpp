@@ -12,9 +12,8 @@ namespace previs {
 
 // The head's world transform (rigid). Local -Z is the beam, local +Y the gobo image's up.
 glm::mat4 head_transform(const glm::vec3& position, const glm::vec3& mounting_deg, float pan_deg, float tilt_deg);
-inline glm::mat4 head_transform(const Spot& s) {
-    return head_transform(s.position, s.mounting_deg, s.pan_deg, s.tilt_deg);
-}
+// A spot's beam frame: its head's, turned by the spot's beam_turn (a cell's own direction).
+glm::mat4 head_transform(const Spot& s);
 
 struct ClipRange {
     float near = 0.01f;

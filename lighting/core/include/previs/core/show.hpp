@@ -89,8 +89,9 @@ struct Show {
     std::optional<std::size_t> find_gobo(const std::string& name) const;
 };
 
-// What the renderer draws at time_s: one spot per rig fixture, in rig order (fixture_spot, its
-// strobe averaged over exposure_s, e.g. a frame's 1/30 s).
+// What the renderer draws at time_s: one spot per cell of every rig fixture, in rig order and
+// each fixture's cells in its type's order (fixture_spot, its strobe averaged over exposure_s,
+// e.g. a frame's 1/30 s; append_cell_spots), light_count(rig) in all.
 std::vector<Spot> frame_spots(const Show& show, double time_s, double exposure_s);
 // The same with the fixtures in `states` instead of show.fixture_states (e.g. on their way).
 std::vector<Spot> frame_spots(const Show& show, std::span<const FixtureState> states, double time_s, double exposure_s);

@@ -1,5 +1,5 @@
 // One light as the renderer draws it at one instant, in physical units: made from a rig fixture,
-// its type and its state by fixture_spot (frame_spots, show.hpp, one per fixture each frame);
+// its type and its state by fixture_spot (frame_spots, show.hpp, one per cell each frame);
 // the show holds fixtures and their states, not spots.
 #pragma once
 
@@ -33,6 +33,9 @@ struct Spot {
     glm::vec3 mounting_deg{0.0f};  // Euler XYZ of the base; 0 = hung, beam down at pan = tilt = 0
     float pan_deg = 0.0f;          // about the base's Z axis
     float tilt_deg = 0.0f;         // about the yoke's X axis
+    // The beam's axes in the head's frame: a cell of a multi-cell fixture turned as its file says
+    // (cell_spots). Identity: the beam along the head's -Z.
+    glm::mat3 beam_turn{1.0f};
     float beam_angle_deg = 25.0f;  // full angle, in (0, 180)
     std::string gobo = "open";     // gobo name (gobos/NAME.png) or image path
     std::size_t gobo_index = 0;    // the gobo's image in Show::gobos
