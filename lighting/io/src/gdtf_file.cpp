@@ -516,8 +516,12 @@ Result<void> read_geometry(ReadContext& c, const ZipArchive& zip, const pugi::xm
     }
     bool any_mesh = false;
     for (std::size_t i = 0; i < placed.size(); ++i) {
+        // A reference's own Model replaces its template's (the spec's GeometryReference Model).
+        const int reference = placed[i].reference;
+        const bool replaced = reference >= 0 && placed[i].parent == reference &&
+                              model_of(c, fixture_type, placed[std::size_t(reference)].node);
         const auto size = model_of(c, fixture_type, placed[i].node);
-        if (!size || std::string_view(placed[i].node.name()) == "Beam") continue;
+        if (!size || replaced || std::string_view(placed[i].node.name()) == "Beam") continue;
         PREVIS_TRY(mesh, model_mesh(c, zip, *size));
         if (!mesh) continue;
         any_mesh = true;
