@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "failure.hpp"
 #include "previs/io/frame_sequence.hpp"
 #include "previs/io/frame_size.hpp"
 #include "option_checks.hpp"
@@ -166,6 +167,8 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
     cmd->add_option("--fixtures", options.fixtures,
                     "Replace the rig by N generated fixtures lighting a constant total area")
         ->check(whole_number_in(1, int(previs::kMaxLights)));
+    cmd->add_option("--cells", options.cells, "With --fixtures: each fixture a bar of C cells, C lights")
+        ->check(whole_number_in(1, int(previs::kMaxLights)));
     cmd->add_flag("--overlap", options.overlap, "With --fixtures: aim them all at the stage centre");
     cmd->add_flag("!--no-shadows", options.shadows, "Render without shadow maps");
     cmd->add_flag("!--no-bodies", options.bodies, "Draw the light but not the fixtures themselves");
@@ -185,6 +188,13 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
                 if (options.stills && cmd->count("--size") == 0) bench->size = "1920x1080";
                 options.size = *previs::io::parse_frame_size(bench->size);
                 if (options.show.empty()) options.show = demo_show();
+                if (cmd->count("--cells") > 0 && options.fixtures == 0)
+                    return failure("bench: --cells needs --fixtures");
+                if (std::size_t(options.fixtures) * std::size_t(options.cells) > previs::kMaxLights)
+                    return failure("bench: --fixtures " + std::to_string(options.fixtures) + " --cells " +
+                                   std::to_string(options.cells) + ": " +
+                                   std::to_string(std::size_t(options.fixtures) * std::size_t(options.cells)) +
+                                   " lights, more than the " + std::to_string(previs::kMaxLights) + " a show may have");
                 if (options.network)
                     return options.protocol == "modbus" ? run_bench_network(options) : run_bench_dmx(options);
                 return options.stills ? run_bench_stills(options) : run_bench(options);

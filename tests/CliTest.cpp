@@ -435,6 +435,21 @@ TEST_F(CliTest, BenchDrawsInTheHazeAskedFor) {
     EXPECT_NE(r.out.find(", shadows off, haze 12.5 %, 160x90, 1 frames\n"), std::string::npos) << r;
 }
 
+// --cells makes each generated fixture a bar of C cells: C spots a fixture, counted as lights.
+TEST_F(CliTest, BenchCellsAreLights) {
+    const Outcome r = run("bench --frames 1 --size 160x90 --fixtures 3 --cells 4");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find(", 12 spots (generated, spread: 3 fixtures of 4 cells), "), std::string::npos) << r;
+    const Outcome alone = run("bench --frames 1 --cells 4");
+    expect_one_line_failure(alone);
+    EXPECT_EQ(alone.err, "previs: bench: --cells needs --fixtures\n") << alone;
+    const Outcome many = run("bench --frames 1 --fixtures 1025 --cells 16");
+    expect_one_line_failure(many);
+    EXPECT_EQ(many.err,
+              "previs: bench: --fixtures 1025 --cells 16: 16400 lights, more than the 16384 a show may have\n")
+        << many;
+}
+
 // The window's replay has the haze of its Stage panel; --haze is for the image sequences.
 TEST_F(CliTest, HazeIsRefusedForTheWindowsReplay) {
     const Outcome r = run("replay " + quote(demo_show) + " --haze 30");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "previs/core/dmx.hpp"
 #include "previs/core/units.hpp"
 
 namespace previs::bench {
@@ -19,8 +20,9 @@ glm::vec2 cell_centre(int i, glm::ivec2 g, glm::vec2 lo, glm::vec2 hi) {
     return lo + f * (hi - lo);
 }
 
-// One dimmer channel, a fixed wide range of zoom, and a gobo wheel of every image the show has.
-FixtureType bench_type(const Show& show, float flux_lm) {
+// One dimmer channel (and one a cell), a fixed wide range of zoom, and a gobo wheel of every
+// image the show has.
+FixtureType bench_type(const Show& show, float flux_lm, int cells) {
     FixtureType type;
     type.manufacturer = "previs";
     type.name = "bench";
@@ -35,13 +37,29 @@ FixtureType bench_type(const Show& show, float flux_lm) {
     DmxChannel dimmer;
     dimmer.attribute = Attribute::Dimmer;
     dimmer.ranges = {DmxRange{}};
-    type.modes.push_back(DmxMode{"Dimmer", 1, {dimmer}});
+    DmxMode mode{"Dimmer", 1, {dimmer}};
+    if (cells > 1) {
+        constexpr float kBarLength = 1.0f;
+        for (int k = 0; k < cells; ++k) {
+            FixtureCell cell;
+            cell.name = "Pixel " + std::to_string(k + 1);
+            cell.position = {kBarLength * ((float(k) + 0.5f) / float(cells) - 0.5f), 0.0f, 0.0f};
+            cell.flux_share = 1.0f / float(cells);
+            type.cells.push_back(std::move(cell));
+            DmxChannel own = dimmer;
+            own.coarse = 1 + k;
+            own.cell = k;
+            mode.channels.push_back(std::move(own));
+        }
+        mode.footprint = 1 + cells;
+    }
+    type.modes.push_back(std::move(mode));
     return type;
 }
 
 }  // namespace
 
-void generate_bench_rig(Show& show, int count, bool overlap) {
+void generate_bench_rig(Show& show, int count, bool overlap, int cells) {
     constexpr float kHeight = 6.2f;
     const glm::vec2 stage_lo{-5.0f, -3.5f}, stage_hi{5.0f, 3.5f};
     const float area = (stage_hi.x - stage_lo.x) * (stage_hi.y - stage_lo.y);
@@ -55,7 +73,9 @@ void generate_bench_rig(Show& show, int count, bool overlap) {
     const float flux = candela * 2.0f * kPi * (1.0f - std::cos(0.5f * beam_from_above));
 
     show.rig = Rig{};
-    show.rig.types.push_back(bench_type(show, flux));
+    show.rig.types.push_back(bench_type(show, flux, cells));
+    const int footprint = show.rig.types[0].modes[0].footprint;
+    const int per_universe = kSlotsPerUniverse / footprint;
     show.fixture_states.clear();
     show.type_refs.clear();
     for (int i = 0; i < count; ++i) {
@@ -63,8 +83,8 @@ void generate_bench_rig(Show& show, int count, bool overlap) {
         f.number = i + 1;
         f.name = "bench " + std::to_string(i + 1);
         f.mode = "Dimmer";
-        f.universe = 1 + i / 512;
-        f.address = 1 + i % 512;
+        f.universe = 1 + i / per_universe;
+        f.address = 1 + (i % per_universe) * footprint;
         const glm::vec2 over = cell_centre(i, g, stage_lo - glm::vec2(0.5f), stage_hi + glm::vec2(0.5f));
         f.position = {over, kHeight};
         const glm::vec2 aim = overlap ? glm::vec2(0.0f) : cell_centre(i, g, stage_lo, stage_hi);
@@ -79,6 +99,7 @@ void generate_bench_rig(Show& show, int count, bool overlap) {
                             0.6f + 0.4f * float(i % 3 == 2));
         s.dimmer = 1.0f;
         s.gobos[0].slot = 1 + i % int(show.gobos.size());
+        if (cells > 1) s.cells.assign(std::size_t(cells), CellState{});
         show.rig.fixtures.push_back(f);
         show.fixture_states.push_back(s);
     }

@@ -11,7 +11,9 @@ namespace previs::bench {
 
 // Replaces the show's rig with the generated one: N fixtures of one generated type whose gobo
 // wheel holds every image of show.gobos, each fixture showing the next, at full, patched one
-// DMX slot each from universe 1 address 1.
-void generate_bench_rig(Show& show, int count, bool overlap);
+// DMX slot each from universe 1 address 1. With `cells` > 1 the type is a pixel bar of that many
+// cells along 1 m (a master dimmer and one dimmer a cell, patched back to back): each fixture's
+// light split evenly among its cells, so that N x C lights draw the light of N.
+void generate_bench_rig(Show& show, int count, bool overlap, int cells = 1);
 
 }  // namespace previs::bench

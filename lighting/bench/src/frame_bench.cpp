@@ -2,6 +2,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "bench_rig.hpp"
@@ -21,7 +22,7 @@ Result<void> run_frames(const BenchOptions& options) {
     if (options.fixtures > 0) {
         if (auto library = io::add_gobo_library(opened->show); !library) return library;
         // The generated rig replaces the show's, so that N means N spots.
-        generate_bench_rig(opened->show, options.fixtures, options.overlap);
+        generate_bench_rig(opened->show, options.fixtures, options.overlap, options.cells);
         renderer.load(opened->show);
     }
     const Show& show = opened->show;
@@ -72,13 +73,17 @@ Result<void> run_frames(const BenchOptions& options) {
     std::sort(ms.begin(), ms.end());
     const gl::Info info = gl::info();
     std::printf("renderer: %s (%s)\n", info.renderer.c_str(), opened->headless.context->platform().c_str());
-    std::printf("show: %s, %zu spots%s, shadows %s, haze %g %%, %dx%d, %d frames\n", options.show.string().c_str(),
+    const std::string bars =
+        options.fixtures > 0 && options.cells > 1
+            ? ": " + std::to_string(options.fixtures) + " fixtures of " + std::to_string(options.cells) + " cells"
+            : "";
+    std::printf("show: %s, %zu spots%s%s, shadows %s, haze %g %%, %dx%d, %d frames\n", options.show.string().c_str(),
                 spots.size(),
                 options.fixtures == 0 ? ""
-                : options.overlap     ? " (generated, overlapping)"
-                                      : " (generated, spread)",
-                options.shadows ? "cached" : "off", double(settings.atmosphere.haze_percent), options.size.x,
-                options.size.y, options.frames);
+                : options.overlap     ? " (generated, overlapping"
+                                      : " (generated, spread",
+                options.fixtures == 0 ? "" : (bars + ")").c_str(), options.shadows ? "cached" : "off",
+                double(settings.atmosphere.haze_percent), options.size.x, options.size.y, options.frames);
     std::printf("median %.3f ms\np95 %.3f ms\n", percentile(ms, 0.5), percentile(ms, 0.95));
     return profile_passes();
 }

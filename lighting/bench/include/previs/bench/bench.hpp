@@ -18,6 +18,7 @@ struct BenchOptions {
     glm::ivec2 size{1280, 720};
     int frames = 100;
     int fixtures = 0;      // > 0: replace the show's rig with a generated one of this many
+    int cells = 1;         // with fixtures: each a bar of this many cells (fixtures x cells lights)
     bool overlap = false;  // the generated rig all aimed at the stage centre
     bool shadows = true;
     bool bodies = true;               // draw the fixtures themselves
@@ -28,7 +29,7 @@ struct BenchOptions {
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (as the headless commands draw it)
 };
 
-// `previs bench [--fixtures N]`: the median and p95 frame time, then each pass's GPU time.
+// `previs bench [--fixtures N [--cells C]]`: the median and p95 frame time, then each pass's GPU time.
 Result<void> run_frames(const BenchOptions& options);
 // `--network`: console clients over Modbus TCP into the server while frames render.
 Result<void> run_modbus(const BenchOptions& options);
