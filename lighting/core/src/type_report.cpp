@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "previs/core/param.hpp"
+#include "previs/core/photometry.hpp"
 #include "previs/core/show.hpp"
 #include "previs/core/text.hpp"
 
@@ -98,10 +99,22 @@ void describe_wheel(const char* what, const Wheel& wheel, std::vector<std::strin
 std::vector<std::string> describe_type(const FixtureType& type, const DmxMode* mode) {
     std::vector<std::string> out;
     out.push_back(type.name + " by " + type.manufacturer);
-    out.push_back(type.luminous_flux_lm > 0.0f
-                      ? "beam: " + span(type.zoom_min_deg, type.zoom_max_deg, " degrees") + ", edge softness " +
-                            number(type.edge_softness) + ", " + number(type.luminous_flux_lm) + " lm"
-                      : "beam: none (the type throws no light)");
+    // The beam and field angles (50 % and 10 % of the peak, photometry.hpp) at the zoom's ends.
+    const BeamAngles narrow = zoom_angles(type, type.zoom_min_deg), wide = zoom_angles(type, type.zoom_max_deg);
+    out.push_back(type.luminous_flux_lm > 0.0f ? "beam: " + span(narrow.beam_deg, wide.beam_deg, " degrees") +
+                                                     ", field " + span(narrow.field_deg, wide.field_deg, " degrees") +
+                                                     ", " + number(type.luminous_flux_lm) + " lm"
+                                               : "beam: none (the type throws no light)");
+    // Each cell's place and direction in the head's frame (hung, the beam down its -Z) and share.
+    if (!type.cells.empty()) out.push_back("cells: " + std::to_string(type.cells.size()));
+    for (std::size_t k = 0; k < type.cells.size(); ++k) {
+        const FixtureCell& cell = type.cells[k];
+        const glm::vec3 towards = cell.orientation * glm::vec3(0.0f, 0.0f, -1.0f);
+        out.push_back("  cell " + std::to_string(k + 1) + " \"" + cell.name + "\": at " + number(cell.position.x) +
+                      ", " + number(cell.position.y) + ", " + number(cell.position.z) + " m, beam towards " +
+                      number(towards.x) + ", " + number(towards.y) + ", " + number(towards.z) + ", " +
+                      number(100.0 * cell.flux_share) + " % of the flux");
+    }
     out.push_back("pan: " + number(type.pan_range_deg) + " degrees at " + number(type.pan_speed_deg_s) +
                   " degrees/s, tilt: " + number(type.tilt_range_deg) + " degrees at " + number(type.tilt_speed_deg_s) +
                   " degrees/s");
