@@ -57,7 +57,7 @@ TEST_F(FixtureCliTest, DescribesATypeFileItsModesChannelsAndWheels) {
     EXPECT_EQ(r.err, "");
     EXPECT_EQ(r.out,
               "Own by Test\n"
-              "beam: 12 to 30 degrees, edge softness 0.15, 9000 lm\n"
+              "beam: 12 to 30 degrees, field 12.973 to 32.432 degrees, 9000 lm\n"
               "pan: 540 degrees at 240 degrees/s, tilt: 270 degrees at 200 degrees/s\n"
               "colour mixing: none\n"
               "colour wheel \"Colours\": 2 slots\n"

@@ -2,6 +2,8 @@
 // described line by line, and a show's import losses one line a type or in full.
 #include <gtest/gtest.h>
 
+#include <glm/glm.hpp>
+
 #include <string>
 #include <vector>
 
@@ -44,7 +46,7 @@ TEST(TypeReport, DescribesTheBeamWheelsModesChannelsAndLosses) {
     EXPECT_EQ(describe_type(t, &t.modes[0]),
               (std::vector<std::string>{
                   "Spot by Test",
-                  "beam: 10 to 30 degrees, edge softness 0.15, 12000 lm",
+                  "beam: 10 to 30 degrees, field 10.811 to 32.432 degrees, 12000 lm",
                   "pan: 540 degrees at 240 degrees/s, tilt: 270 degrees at 200 degrees/s",
                   "colour mixing: CMY",
                   "colour wheel \"Colours\": 2 slots",
@@ -81,6 +83,16 @@ TEST(TypeReport, DescribesTheBeamWheelsModesChannelsAndLosses) {
     EXPECT_EQ(all[20], "  slot 2: CTO, default 0");
     EXPECT_EQ(all[21], "    0-255: CTO 0 to 100 %");
     EXPECT_EQ(all[22], "losses: none");
+    // A type of cells lists each: its place and beam direction in the head's frame, its share.
+    FixtureType bar = t;
+    bar.cells = {
+        {"Pixel 1", {-0.25f, 0.0f, 0.0f}, glm::mat3(1.0f), 0.5f},
+        {"Pixel 2", {0.25f, 0.0f, 0.0f}, glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), glm::vec3(0, -1, 0)), 0.5f}};
+    const std::vector<std::string> cells = describe_type(bar, &bar.modes[0]);
+    ASSERT_GE(cells.size(), 5u);
+    EXPECT_EQ(cells[2], "cells: 2");
+    EXPECT_EQ(cells[3], "  cell 1 \"Pixel 1\": at -0.25, 0, 0 m, beam towards 0, 0, -1, 50 % of the flux");
+    EXPECT_EQ(cells[4], "  cell 2 \"Pixel 2\": at 0.25, 0, 0 m, beam towards 0, 1, 0, 50 % of the flux");
 }
 
 TEST(TypeReport, ImportLossesOneLineATypeOrInFull) {
