@@ -26,7 +26,6 @@ add_executable(previs
   stop_signal.cpp
   text_field.cpp
   window_app.cpp
-  window_bench.cpp
   window_font.cpp
   window_input.cpp
   window_view.cpp

@@ -36,10 +36,10 @@
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
 #include "rig_view.hpp"
-#include "window_bench.hpp"
 #include "window_font.hpp"
 #include "window_input.hpp"
 #include "window_view.hpp"
+#include "previs/bench/window_bench.hpp"
 
 namespace previs::app {
 
@@ -491,7 +491,7 @@ int save_screenshot(const WindowOptions& options, glm::ivec2 size) {
 }
 
 // `bench --window`'s report: what was measured, then a line per phase.
-int bench_report(const WindowBench& bench, const Window& w, glm::ivec2 size) {
+int bench_report(const bench::WindowBench& bench, const Window& w, glm::ivec2 size) {
     std::cout << "window bench: " << w.files.show_file().filename().string() << ", " << size.x << "x" << size.y << ", "
               << w.renderer_name << ", " << w.session.show().rig.fixtures.size() << " fixtures\n";
     for (const std::string& line : bench.report()) std::cout << line << "\n";
@@ -524,9 +524,9 @@ int run_window(const WindowOptions& options) {
     install_input_callbacks((*context)->window(), w.input);
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
-    std::unique_ptr<WindowBench> bench;
+    std::unique_ptr<bench::WindowBench> bench;
     if (options.bench) {
-        auto started = WindowBench::start(title);
+        auto started = bench::WindowBench::start(title);
         if (!started) return failure(started.error().message);
         bench = std::move(*started);
     }

@@ -8,6 +8,7 @@ add_library(previs_bench
   src/load_blocks.cpp
   src/modbus_bench.cpp
   src/stills_bench.cpp
+  src/window_bench.cpp
 )
 add_library(previs::bench ALIAS previs_bench)
 target_include_directories(previs_bench PUBLIC include)

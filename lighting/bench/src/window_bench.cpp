@@ -1,10 +1,10 @@
-#include "window_bench.hpp"
+#include "previs/bench/window_bench.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
-namespace previs::app {
+namespace previs::bench {
 
 namespace {
 
@@ -117,9 +117,9 @@ void WindowBench::frame(double ms, float scale, bool moving, bool drawn, std::ui
 std::vector<std::string> WindowBench::report() const {
     std::vector<std::string> lines;
     for (int p = 0; p < kPhaseCount; ++p) {
-        bench::WindowPhase phase = phases_[std::size_t(p)];
+        WindowPhase phase = phases_[std::size_t(p)];
         phase.seen = seen_at_start_[std::size_t(p) + 1] - seen_at_start_[std::size_t(p)];
-        lines.push_back(bench::phase_line(phase));
+        lines.push_back(phase_line(phase));
     }
     char settle[96];
     std::snprintf(settle, sizeof settle, "full resolution %.2f s after the motion stopped (the longest wait)",
@@ -129,4 +129,4 @@ std::vector<std::string> WindowBench::report() const {
     return lines;
 }
 
-}  // namespace previs::app
+}  // namespace previs::bench

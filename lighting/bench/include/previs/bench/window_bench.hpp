@@ -18,7 +18,7 @@
 #include "previs/bench/window_phases.hpp"
 #include "previs/core/result.hpp"
 
-namespace previs::app {
+namespace previs::bench {
 
 class WindowBench {
 public:
@@ -45,8 +45,8 @@ private:
     void xdotool(const std::string& args, std::uint64_t events);
     void wait_for_input();  // until the window has seen what was sent (or a few seconds passed)
 
-    std::vector<bench::WindowPhase> phases_;  // the main thread writes frames; the script sent
-    std::atomic<int> phase_{-1};              // the phase running; -1 before the window shows
+    std::vector<WindowPhase> phases_;  // the main thread writes frames; the script sent
+    std::atomic<int> phase_{-1};       // the phase running; -1 before the window shows
     std::atomic<std::uint64_t> sent_{0}, seen_{0};
     std::atomic<float> centre_x_{0.0f}, centre_y_{0.0f};
     std::atomic<bool> done_{false};
@@ -59,4 +59,4 @@ private:
     std::jthread script_;
 };
 
-}  // namespace previs::app
+}  // namespace previs::bench
