@@ -441,6 +441,22 @@ TEST_F(CliTest, BenchDrawsInTheHazeAskedFor) {
     EXPECT_NE(r.out.find(", shadows off, haze 12.5 %, 160x90, 1 frames\n"), std::string::npos) << r;
 }
 
+// The bench's first line names the air: the show's for the demo, clear for the generated rig unless
+// --haze asks (the demo's 10 % used to go with the generated rig unseen).
+TEST_F(CliTest, BenchSaysItsAirFirst) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"", "air: 10 % haze (the show's and its hazers')\n"},
+        {" --fixtures 4", "air: clear (the generated rig's; --haze P for haze)\n"},
+        {" --fixtures 4 --haze 20", "air: 20 % haze (--haze)\n"},
+    };
+    for (const auto& [extra, first] : cases) {
+        SCOPED_TRACE(extra);
+        const Outcome r = run(std::string("bench --frames 1 --size 160x90") + extra);
+        ASSERT_EQ(r.status, 0) << r;
+        EXPECT_EQ(r.out.substr(0, r.out.find('\n') + 1), first) << r;
+    }
+}
+
 // --cells makes each generated fixture a bar of C cells: C spots a fixture, counted as lights.
 TEST_F(CliTest, BenchCellsAreLights) {
     const Outcome r = run("bench --frames 1 --size 160x90 --fixtures 3 --cells 4");

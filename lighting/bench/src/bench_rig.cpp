@@ -73,6 +73,9 @@ void generate_bench_rig(Show& show, int count, bool overlap, int cells) {
     const float flux = candela * 2.0f * kPi * (1.0f - std::cos(0.5f * beam_from_above));
 
     show.rig = Rig{};
+    // Clear air unless --haze asks for haze: the generated rig measures the lights, and the demo
+    // show's 10 % would otherwise go with it unseen.
+    show.atmosphere.haze_percent = 0.0f;
     show.rig.types.push_back(bench_type(show, flux, cells));
     const int footprint = show.rig.types[0].modes[0].footprint;
     const int per_universe = kSlotsPerUniverse / footprint;

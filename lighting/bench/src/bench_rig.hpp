@@ -13,7 +13,8 @@ namespace previs::bench {
 // wheel holds every image of show.gobos, each fixture showing the next, at full, patched one
 // DMX slot each from universe 1 address 1. With `cells` > 1 the type is a pixel bar of that many
 // cells along 1 m (a master dimmer and one dimmer a cell, patched back to back): each fixture's
-// light split evenly among its cells, so that N x C lights draw the light of N.
+// light split evenly among its cells, so that N x C lights draw the light of N. The show's air
+// becomes clear (haze 0 %).
 void generate_bench_rig(Show& show, int count, bool overlap, int cells = 1);
 
 }  // namespace previs::bench

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <optional>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -14,6 +15,19 @@
 #include "previs/render/renderer.hpp"
 
 namespace previs::bench {
+
+namespace {
+
+// "clear (the generated rig's)", "10 % haze (the show's)", "30 % haze (--haze)".
+std::string air_description(const Atmosphere& drawn, std::optional<float> haze, bool generated) {
+    char percent[32];
+    std::snprintf(percent, sizeof percent, "%g %% haze", double(drawn.haze_percent));
+    const std::string amount = drawn.clear() ? "clear" : percent;
+    if (haze) return amount + " (--haze)";
+    return amount + (generated ? " (the generated rig's; --haze P for haze)" : " (the show's and its hazers')");
+}
+
+}  // namespace
 
 Result<void> run_frames(const BenchOptions& options) {
     auto opened = open_show(options.show);
@@ -36,6 +50,9 @@ Result<void> run_frames(const BenchOptions& options) {
                                      .atmosphere = drawn_atmosphere(look.atmosphere, options.haze),
                                      .samples = options.samples};
     const Camera& camera = show.venue.cameras.front();
+    // First, so that no figure is read without the air it was measured in.
+    std::printf("air: %s\n", air_description(settings.atmosphere, options.haze, options.fixtures > 0).c_str());
+    std::fflush(stdout);
 
     // A frame is timed from its first command until the GPU has finished it (glFinish), so the
     // figure is the whole cost of a frame, not the time to queue it.
