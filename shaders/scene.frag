@@ -97,7 +97,7 @@ void main() {
                 vec3 e = illuminance(s, v_world, n, l);
                 Projection p = project(s, v_world, world_dx, world_dy);
                 if (p.inside) {
-                    vec3 through = e * p.gobo * visibility(s, p);
+                    vec3 through = e * p.gobo * surface_visibility(s, v_world, n, l);
                     radiance += through * brdf(n, l, v);
                     arriving += through;
                 }

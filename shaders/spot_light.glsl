@@ -128,13 +128,37 @@ Projection project(Spot s, vec3 world, vec3 world_dx, vec3 world_dy) {
     return p;
 }
 
-// 1 where spot `s` sees this point, 0 where the venue shadows it; hardware 2 x 2 comparison
-// filtering softens the edge. The bias against acne is the shadow pass's, slope-scaled in the
-// map's own depth (shadow_maps.cpp). No implicit derivatives: the shadow map has one level. A spot
-// without a map (past ShadowMaps' kMaxShadowMaps) lights everything in its frustum.
+// 1 where spot `s` sees this point of the air, 0 where the venue shadows it; hardware 2 x 2
+// comparison filtering softens the edge. No implicit derivatives: the shadow map has one level. A
+// spot without a map (past ShadowMaps' kMaxShadowMaps) lights everything in its frustum.
 float visibility(Spot s, Projection p) {
     if (!u_shadows_on || s.frame.z < 0.0) return 1.0;
     return textureGrad(u_shadows, vec4(p.uv, s.frame.z, p.depth), vec2(0.0), vec2(0.0));
+}
+
+// The same for a point `world` of a surface whose unit normal is `n`, `l` the unit direction from
+// it to the lens. Against acne the point is looked up lifted off its surface along the normal
+// (normal offset, as Filament's normal bias) by one and a half of the map's texels at its
+// distance, times how far the surface's depth changes across a texel: the depth is the distance
+// along the beam's axis, whose slope over the surface is the tangent of the normal's angle to the
+// axis, and the lifted point slides across the map by the sine of its angle to the light (the 2 x 2
+// filter reads texels up to one away). The map itself holds the true depths, so an occluder's foot
+// shadows the floor right up to it: a slope bias on the map's depths pushed the grazed floor in
+// front of a wall behind the floor past it, lighting a strip there up to a texel wide.
+float surface_visibility(Spot s, vec3 world, vec3 n, vec3 l) {
+    if (!u_shadows_on || s.frame.z < 0.0) return 1.0;
+    mat4 m = s.view_projection;
+    // The projection's x focal length: view_projection's first row is it times the view's unit row.
+    float focal = length(vec3(m[0][0], m[1][0], m[2][0]));
+    float along_axis = (m * vec4(world, 1.0)).w;
+    float texel = 2.0 * along_axis / (focal * float(textureSize(u_shadows, 0).x));
+    float cos_light = clamp(dot(n, l), 0.0, 1.0);
+    float cos_axis = clamp(-dot(n, s.direction_inv_scale.xyz), 0.05, 1.0);
+    float slide = sqrt(1.0 - cos_light * cos_light), slope = sqrt(1.0 - cos_axis * cos_axis) / cos_axis;
+    vec3 lifted = world + n * (1.5 * texel * (slide + slope));
+    vec4 clip = m * vec4(lifted, 1.0);
+    vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
+    return textureGrad(u_shadows, vec4(uv, s.frame.z, s.cone_cull.w / clip.w), vec2(0.0), vec2(0.0));
 }
 
 // The beam's intensity profile, I(theta) / I(0), for light leaving the lens along the unit

@@ -492,6 +492,41 @@ TEST_F(RigRenderGLTest, AThinFlatShadowsTheFloorPastItsFootAndLightsBesideItAtAn
     }
 }
 
+// The junction of a thin wall and the floor seen from close by, behind the wall: the floor past its
+// foot is in its shadow right up to it. (A slope bias on the floor's own depths in the map pushed
+// the grazed floor in front of the wall behind the floor past it, lighting a strip there up to a
+// shadow texel wide, about 1 mm a metre from the lens.) No floor pixel past the foot may show more
+// than 2 % of the open beam's light there.
+TEST_F(RigRenderGLTest, TheFloorIsShadowedRightUpToTheFootOfAWall) {
+    const glm::dvec3 wall(16.0, 0.005, 5.0);  // a 5 mm flat
+    for (const double distance : {2.0, 4.0, 8.0, 12.0}) {
+        SCOPED_TRACE(testing::Message() << "wall " << distance << " m from the spot");
+        Scene show = occluder_show(distance, wall);
+        const auto foot = float(distance + wall.y);
+        show.venue.cameras[0] = {.name = "foot",
+                                 .position = {0.1f, foot + 0.3f, 0.25f},
+                                 .target = {0.0f, foot + 0.02f, 0.0f},
+                                 .fov_deg = 20};
+        const Image picture = render(show, gl::ViewMode::lit);
+        const Camera& camera = show.venue.cameras[0];
+        const glm::dvec3 lo(-wall.x / 2, distance, 0.0), hi(wall.x / 2, foot, wall.z);
+        int floor = 0;
+        double worst = 0.0, worst_past = 0.0;  // the brightest share of the open beam, and where
+        for (int y = 0; y < kSize.y; ++y)
+            for (int x = 0; x < kSize.x; ++x) {
+                const auto p = test::pixel_on_plane(camera, kSize, x, y, 0.0, show.venue.bounds());
+                if (!p || p->y <= hi.y || test::segment_hits_box(*p, glm::dvec3(camera.position), lo, hi)) continue;
+                const double open = expected_luminance(show, *p).x;
+                if (open <= 0.0) continue;
+                ++floor;
+                const double share = picture.at(x, y, 0) / open;
+                if (share > worst) worst = share, worst_past = p->y - hi.y;
+            }
+        EXPECT_GT(floor, kSize.x * kSize.y / 4);
+        EXPECT_LE(worst, 0.02) << "at " << worst_past * 1000.0 << " mm past the foot";
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // 3. Shadow caching: a layer is redrawn only when its projector changes or the venue is loaded.
 

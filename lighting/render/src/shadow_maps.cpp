@@ -94,12 +94,12 @@ int ShadowMaps::update(std::vector<SpotGpu>& spots, const VenueGeometry& venue, 
             glDisable(GL_CULL_FACE);
             glDisable(GL_BLEND);
             glDisable(GL_SCISSOR_TEST);
-            // Slope-scaled bias against acne, away from the lens (towards 0): scene.frag's
-            // 2 x 2 comparison filter reads texels up to one away in x and in y, where a
-            // plane's depth differs by up to twice its steepest slope. The units are relative
-            // to each primitive's depth in a float buffer.
+            // The map holds the surfaces' true depths, but for a few units of rounding: the
+            // receivers lift their lookups off their surfaces against acne (surface_visibility in
+            // spot_light.glsl), so an occluder's foot shadows the floor right up to it. The units
+            // are relative to each primitive's depth in a float buffer.
             glEnable(GL_POLYGON_OFFSET_FILL);
-            glPolygonOffset(-2.0f, -16.0f);
+            glPolygonOffset(0.0f, -16.0f);
             glViewport(0, 0, size_, size_);
         }
         glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, array_.id(), 0, layer);
