@@ -14,7 +14,8 @@ layout(location = 0) out vec4 o_color;
 
 const float PI = 3.14159265358979;
 // The lens: a disc of this radius (of the head's) on the head's front cap, z = 0 of the unit
-// cylinder. The side lies farther out (no polygon of 6 or more sides comes nearer than 0.87).
+// cylinder (fixture_bodies.cpp kLensShare: the glow is sized by it). The side lies farther out (no
+// polygon of 6 or more sides comes nearer than 0.87).
 const float LENS_RADIUS = 0.8;
 
 void main() {

@@ -15,6 +15,8 @@ layout(location = 0) uniform int u_mode;        // 0 tonemap, 1 data, 2 colour
 layout(location = 1) uniform float u_exposure;  // display value per cd/m^2
 layout(location = 2) uniform ivec2 u_origin;    // the viewport's corner in the target framebuffer
 layout(location = 3) uniform int u_look;        // 0 standard, 1 aces (render's DisplayLook)
+layout(binding = 1) uniform sampler2D u_glare;  // what over-exposes, blurred (render/glare.hpp), half size
+layout(location = 4) uniform float u_glare_gain;  // 0: none
 
 layout(location = 0) out vec4 o_color;
 
@@ -86,8 +88,14 @@ vec3 srgb_encode(vec3 c) {
 }
 
 void main() {
-    vec3 c = texelFetch(u_hdr, ivec2(gl_FragCoord.xy) - u_origin, 0).rgb;
-    if (u_mode == 0) c = srgb_encode(u_look == 1 ? aces(c * u_exposure) : standard_look(c * u_exposure));
+    ivec2 texel = ivec2(gl_FragCoord.xy) - u_origin;
+    vec3 c = texelFetch(u_hdr, texel, 0).rgb;
+    if (u_mode == 0) {
+        c *= u_exposure;
+        if (u_glare_gain > 0.0)
+            c += u_glare_gain * texture(u_glare, (vec2(texel) + 0.5) / vec2(textureSize(u_hdr, 0))).rgb;
+        c = srgb_encode(u_look == 1 ? aces(c) : standard_look(c));
+    }
     else if (u_mode == 2) c = srgb_encode(c);
     o_color = vec4(clamp(c, 0.0, 1.0), 1.0);
 }

@@ -7,7 +7,7 @@ add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp Patch
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
                           AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
                           FreeSlotsTest.cpp LightCountTest.cpp TypeReportTest.cpp
-                          PhotometryTest.cpp CellsTest.cpp)
+                          PhotometryTest.cpp CellsTest.cpp LensGlowTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -31,7 +31,7 @@ if(PREVIS_SANITIZE)
   set(gl_suite_properties PROPERTIES ENVIRONMENT "${no_leak_check}")
 endif()
 
-add_executable(render_gl_tests RendererGLTest.cpp BeamPhotometryGLTest.cpp)
+add_executable(render_gl_tests RendererGLTest.cpp BeamPhotometryGLTest.cpp GlareGLTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE previs::render previs::io GTest::gtest_main)
 target_compile_definitions(render_gl_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PREVIS_TEST_IMAGES_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-images")

@@ -376,13 +376,16 @@ TEST_F(RendererGLTest, AHeadsLensGlowsAsADiscOnItsFrontCap) {
 
     // Pixel centres 0.5, 12.5, 18.5, 26.5 and 40.5 px from the axis: the lens reaches 16.1 px,
     // the cap 20.1, the base (0.15 m, farther up) 30.6.
+    // On the beam's axis the lens (0.8 of the head's radius: 0.072 m) is its 16,000 cd over its
+    // area: 982,446 cd/m^2, times the filter.
+    const double lens = 16000.0 / (std::numbers::pi * 0.072 * 0.072);
     const Image lit = frame(s);
-    for (int row : {0, 12}) expect_pixel(lit, row, glm::dvec3(120, 60, 30) + body);
+    for (int row : {0, 12}) expect_pixel(lit, row, lens * glm::dvec3(1.0, 0.5, 0.25) + body);
     for (int row : {18, 26}) expect_pixel(lit, row, glm::dvec3(body));
     expect_pixel(lit, 40, glm::dvec3(0.0));
 
     s.color = {0.0f, 1.0f, 0.0f};
-    expect_pixel(frame(s), 0, glm::dvec3(0, 120, 0) + body);
+    expect_pixel(frame(s), 0, lens * glm::dvec3(0, 1, 0) + body);
     s.tilt_deg = 90.0f;  // the lens faces sideways: from below, the head's side
     expect_pixel(frame(s), 0, glm::dvec3(body));
 }

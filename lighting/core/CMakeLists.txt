@@ -32,6 +32,7 @@ add_library(previs_core
   src/orbit_camera.cpp
   src/param.cpp
   src/photometry.cpp
+  src/lens_glow.cpp
   src/playback.cpp
   src/show.cpp
   src/text.cpp

@@ -8,6 +8,7 @@ add_library(previs_render
   src/image_texture.cpp
   src/program.cpp
   src/shadow_maps.cpp
+  src/glare.cpp
   src/venue_geometry.cpp
   src/renderer.cpp
   src/spot_buffer.cpp

@@ -6,6 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "previs/core/fixture_model.hpp"
+#include "previs/core/lens_glow.hpp"
 #include "previs/core/mesh.hpp"
 #include "previs/core/projector.hpp"
 #include "previs/core/transform.hpp"
@@ -17,8 +18,9 @@ namespace previs::gl {
 namespace {
 
 constexpr glm::vec3 kBodyAlbedo{0.18f};
-// Luminance of a lens at full, cd/m^2: bright enough to read as a light source on screen.
-constexpr float kLensLuminance = 150.0f;
+// The glowing part of a lens disc or a head's front cap, as a share of its radius: body.frag's
+// LENS_RADIUS.
+constexpr float kLensShare = 0.8f;
 // How much farther from the lens than half the body's diagonal a part may reach: the yoke's
 // arms stand 3 cm off the head and are 4 cm thick, whatever the body's size.
 constexpr float kYokeReach = 0.07f;
@@ -102,8 +104,8 @@ Result<FixtureBodies> FixtureBodies::create() {
     return bodies;
 }
 
-void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_projection, int viewport_height_px,
-                         float house_lux) {
+void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_projection, const glm::vec3& eye,
+                         int viewport_height_px, float house_lux) {
     frame_.clear();  // the boxes, then the heads level by level, then the models part by part
     for (auto& level : heads_) level.clear();
     for (UploadedModel& m : models_)
@@ -136,7 +138,7 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
                 circle_segments(projected_radius_px(view_projection, float(viewport_height_px), s.position, r));
             const auto level = std::size_t(std::ranges::find(kCircleSegments, segments) - kCircleSegments.begin());
             heads_[level].push_back({glm::scale(glm::translate(lens, {0, 0, -thickness}), {r, r, thickness}),
-                                     glm::vec4(s.color * (s.intensity * kLensLuminance), 0.0f)});
+                                     glm::vec4(lens_luminance(s, kLensShare * r, eye), 0.0f)});
             continue;
         }
         if (size.z <= 0.0f || !sphere_in_view(view_projection, s.position, 0.5f * glm::length(size) + kYokeReach))
@@ -164,7 +166,7 @@ void FixtureBodies::draw(std::span<const Spot> spots, const glm::mat4& view_proj
         const auto level = std::size_t(std::ranges::find(kCircleSegments, segments) - kCircleSegments.begin());
         heads_[level].push_back(
             {glm::scale(glm::translate(head, {0, 0, -0.5f * head_length}), {head_radius, head_radius, head_length}),
-             glm::vec4(s.color * (s.intensity * kLensLuminance), 0.0f)});
+             glm::vec4(lens_luminance(s, kLensShare * head_radius, eye), 0.0f)});
     }
     const std::size_t box_count = frame_.size();
     for (const auto& level : heads_) frame_.insert(frame_.end(), level.begin(), level.end());

@@ -150,6 +150,9 @@ Result<Renderer> Renderer::create() {
     auto bodies = FixtureBodies::create();
     if (!bodies) return std::unexpected(bodies.error());
     r.bodies_.emplace(std::move(*bodies));
+    auto glare = Glare::create();
+    if (!glare) return std::unexpected(glare.error());
+    r.glare_.emplace(std::move(*glare));
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &r.max_storage_block_);
     return r;
 }
@@ -375,7 +378,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         // Scene pass. The fixtures first, on the prepass's depths: where one stands in front of the
         // venue, the venue then fails its depth test and is not shaded. They skip the prepass and the
         // culling, as they are shaded by house light and their own glow only (body.frag).
-        if (settings.bodies) bodies_->draw(frame_spots, view_projection, settings.size.y, show.house_lux);
+        if (settings.bodies)
+            bodies_->draw(frame_spots, view_projection, camera.position, settings.size.y, show.house_lux);
         glDepthFunc(GL_EQUAL);
         glDepthMask(GL_FALSE);
         const bool full_optics = std::any_of(frame_spots.begin(), frame_spots.end(), [](const Spot& s) {
@@ -412,7 +416,10 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     if (samples > 1) copy_color(sum_color_.id(), scene_color_framebuffer_.id(), 1.0f, false);
     sampling = true;
 
-    // Output pass.
+    // Output pass, with the glare of what over-exposes in the lit view.
+    const float exposure = exposure_from_ev100(settings.exposure_ev100.value_or(show.exposure_ev100));
+    const bool glare = settings.glare && settings.view == ViewMode::lit && !debug_view;
+    if (glare) glare_->build(scene_color_.id(), settings.size, exposure, empty_vertex_array_.id());
     glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
     glViewport(settings.origin.x, settings.origin.y, settings.size.x, settings.size.y);
     glDisable(GL_DEPTH_TEST);
@@ -424,9 +431,11 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     glProgramUniform1i(o, output_loc::mode, mode);
     glProgramUniform2i(o, output_loc::origin, settings.origin.x, settings.origin.y);
     glProgramUniform1i(o, output_loc::look, settings.look == DisplayLook::aces ? 1 : 0);
-    glProgramUniform1f(o, output_loc::exposure,
-                       exposure_from_ev100(settings.exposure_ev100.value_or(show.exposure_ev100)));
+    glProgramUniform1f(o, output_loc::exposure, exposure);
+    // The finest level holds the sum of the levels' blurs: their mean, times the share spread.
+    glProgramUniform1f(o, output_loc::glare_gain, glare ? kGlareShare / float(kGlareLevels) : 0.0f);
     glBindTextureUnit(0, scene_color_.id());
+    glBindTextureUnit(1, glare ? glare_->texture() : 0);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     timestamp();
     if (settings.profile) {

@@ -1,5 +1,6 @@
 // Uniform locations as the shaders declare them (layout(location = N)); keep in step with
-// shaders/scene.vert, scene.frag, body.vert, body.frag, cull.comp, haze.frag, accumulate.frag and tonemap.frag.
+// shaders/scene.vert, scene.frag, body.vert, body.frag, cull.comp, haze.frag, accumulate.frag,
+// glare_down.frag, glare_up.frag and tonemap.frag.
 #pragma once
 
 #include <epoxy/gl.h>
@@ -26,7 +27,11 @@ namespace accumulate_loc {
 constexpr GLint weight = 0;
 }
 namespace output_loc {
-constexpr GLint mode = 0, exposure = 1, origin = 2, look = 3;
+constexpr GLint mode = 0, exposure = 1, origin = 2, look = 3, glare_gain = 4;
+}
+// glare_down.frag's exposure, glare_up.frag's target_texel.
+namespace glare_loc {
+constexpr GLint exposure = 0, target_texel = 0;
 }
 
 // Storage buffer and texture bindings.

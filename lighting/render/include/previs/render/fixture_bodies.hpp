@@ -1,5 +1,5 @@
 // The moving heads themselves: base, yoke and head drawn as simple shapes that follow pan and
-// tilt, with the lens glowing in the beam's colour; a fixture without a lens (a hazer) as a box;
+// tilt, with the lens glowing with the light it sends towards the camera; a fixture without a lens (a hazer) as a box;
 // a type with its own model (GDTF) as its meshes, turned about the model's axes.
 // They take part in the scene pass only, first, on the venue's prepass depths: they cast no
 // shadows, so that a moving head never invalidates the cached maps, and the culling does not
@@ -24,8 +24,10 @@ public:
 
     // Draws every spot's body that `view_projection` can see into the bound framebuffer (depth
     // test on), each head's cylinder with as many sides as its size on screen needs
-    // (body_detail.hpp): one instanced draw for the boxes, one per level of detail in use.
-    void draw(std::span<const Spot> spots, const glm::mat4& view_projection, int viewport_height_px, float house_lux);
+    // (body_detail.hpp): one instanced draw for the boxes, one per level of detail in use. Each
+    // lens glows with the luminance the beam gives it towards `eye` (lens_luminance).
+    void draw(std::span<const Spot> spots, const glm::mat4& view_projection, const glm::vec3& eye,
+              int viewport_height_px, float house_lux);
 
     // One part of one body; must match the instanced attributes of shaders/body.vert.
     struct Instance {

@@ -43,6 +43,7 @@ inline void delete_vertex_array(GLuint id) { glDeleteVertexArrays(1, &id); }
 inline void delete_program(GLuint id) { glDeleteProgram(id); }
 inline void delete_shader(GLuint id) { glDeleteShader(id); }
 inline void delete_query(GLuint id) { glDeleteQueries(1, &id); }
+inline void delete_sampler(GLuint id) { glDeleteSamplers(1, &id); }
 }  // namespace detail
 
 using Buffer = Object<detail::delete_buffer>;
@@ -52,6 +53,7 @@ using VertexArray = Object<detail::delete_vertex_array>;
 using Program = Object<detail::delete_program>;
 using Shader = Object<detail::delete_shader>;
 using Query = Object<detail::delete_query>;
+using Sampler = Object<detail::delete_sampler>;
 
 // DSA creation (GL 4.5).
 inline Buffer create_buffer() {
@@ -73,6 +75,11 @@ inline Query create_query(GLenum target) {
     GLuint id = 0;
     glCreateQueries(target, 1, &id);
     return Query(id);
+}
+inline Sampler create_sampler() {
+    GLuint id = 0;
+    glCreateSamplers(1, &id);
+    return Sampler(id);
 }
 inline VertexArray create_vertex_array() {
     GLuint id = 0;

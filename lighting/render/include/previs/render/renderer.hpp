@@ -17,6 +17,7 @@
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
 #include "previs/render/fixture_bodies.hpp"
+#include "previs/render/glare.hpp"
 #include "previs/render/gl_object.hpp"
 #include "previs/render/shadow_maps.hpp"
 #include "previs/render/venue_geometry.hpp"
@@ -48,6 +49,7 @@ struct FrameSettings {
     std::size_t max_shadow_maps = kMaxShadowMaps;
     bool profile = false;                   // time each pass on the GPU (waits for the frame to finish)
     bool bodies = true;                     // draw the fixtures themselves
+    bool glare = true;                      // the lit view's output glows where it over-exposes (glare.hpp)
     std::optional<float> exposure_ev100{};  // the lit view's exposure; empty: the show's
     DisplayLook look = DisplayLook::standard;
     Atmosphere atmosphere{};  // the air the beams cross (a frame's, from the frame step); clear: none
@@ -139,6 +141,7 @@ private:
     VertexArray empty_vertex_array_;  // the output pass's triangle needs no attributes
     VenueGeometry venue_;
     std::optional<FixtureBodies> bodies_;
+    std::optional<Glare> glare_;
     ShadowMaps shadows_;
     Buffer spot_buffer_;
     Buffer cull_cones_;              // the cones cull.comp tests, two vec4 a spot
