@@ -7,7 +7,7 @@ add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp Patch
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
                           AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
                           FreeSlotsTest.cpp LightCountTest.cpp TypeReportTest.cpp
-                          PhotometryTest.cpp CellsTest.cpp)
+                          PhotometryTest.cpp CellsTest.cpp GroupTest.cpp PresetTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -39,7 +39,7 @@ gtest_discover_tests(render_gl_tests ${gl_suite_properties})
 
 # previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave, the
 # path rule and archives' members (no GL).
-add_executable(io_tests ShowFileTest.cpp ShowWriteTest.cpp CueFileTest.cpp ImageWriteTest.cpp FixtureLibraryTest.cpp
+add_executable(io_tests ShowFileTest.cpp ShowWriteTest.cpp CueFileTest.cpp PresetFileTest.cpp ImageWriteTest.cpp FixtureLibraryTest.cpp
                         MvrFileTest.cpp PathRuleTest.cpp)
 target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                       GTest::gtest_main)

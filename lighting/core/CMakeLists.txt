@@ -17,6 +17,7 @@ add_library(previs_core
   src/fixture_spot.cpp
   src/fixture_type.cpp
   src/free_slots.cpp
+  src/group.cpp
   src/frame_step.cpp
   src/image.cpp
   src/input_queue.cpp
@@ -32,6 +33,8 @@ add_library(previs_core
   src/orbit_camera.cpp
   src/param.cpp
   src/photometry.cpp
+  src/preset.cpp
+  src/preset_feature.cpp
   src/playback.cpp
   src/show.cpp
   src/text.cpp

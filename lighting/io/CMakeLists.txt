@@ -29,6 +29,7 @@ add_library(previs_io
   src/mvr_scene.cpp
   src/mvr_writer.cpp
   src/png_reader.cpp
+  src/pool_fields.cpp
   src/qxf_channel.cpp
   src/qxf_file.cpp
   src/qxf_role.cpp

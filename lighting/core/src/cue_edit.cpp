@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "previs/core/rig_edit.hpp"  // fixtures_after
+
 namespace previs {
 
 namespace {
@@ -12,6 +14,13 @@ void merge_into(std::vector<CueFixture>& fixtures, const CueFixture& v) {
     auto it = std::lower_bound(fixtures.begin(), fixtures.end(), v.fixture,
                                [](const CueFixture& a, std::size_t f) { return a.fixture < f; });
     if (it == fixtures.end() || it->fixture != v.fixture) it = fixtures.insert(it, CueFixture{v.fixture, {}, {}});
+    // A feature `v` gives takes its reference to a preset, or none: what it had of the feature
+    // from a preset gives way to the preset's values (a feature is a preset's or values, wholly).
+    for (const Feature f : kFeatures) {
+        if (!v.presets[f] && (v.params & feature_params(f)).none()) continue;
+        if (v.presets[f]) it->params &= ~feature_params(f);
+        it->presets[f] = v.presets[f];
+    }
     for (std::size_t p = 0; p < kParamCount; ++p)
         if (v.params.test(p)) copy_param(Param(p), v.values, it->values);
     it->params |= v.params;
@@ -57,16 +66,19 @@ Result<std::size_t> record_cue(CueList& list, CueNumber number, std::span<const 
         before = cue_look(recorded, index - 1, base);
     }
     for (const CueFixture& v : values) {
-        CueFixture changed{v.fixture, {}, {}};
+        CueFixture changed{v.fixture, {}, {}, v.presets};
         for (std::size_t p = 0; p < kParamCount; ++p) {
             if (!v.params.test(p)) continue;
-            if (before && before->params[v.fixture].test(p) &&
+            // A preset's values are recorded with their reference, even where they track in.
+            const std::optional<Feature> feature = feature_of(Param(p));
+            const bool by_preset = feature && v.presets[*feature];
+            if (!by_preset && before && before->params[v.fixture].test(p) &&
                 same_param(Param(p), before->values[v.fixture], v.values))
                 continue;
             changed.params.set(p);
         }
         changed.values = v.values;
-        if (changed.params.any()) merge_into(cue.fixtures, changed);
+        if (changed.params.any() || changed.presets.any()) merge_into(cue.fixtures, changed);
     }
     list.cues.insert(list.cues.begin() + std::ptrdiff_t(index), std::move(cue));
     return index;
@@ -90,12 +102,7 @@ Result<std::size_t> renumber_cue(CueList& list, std::size_t cue, CueNumber numbe
 }
 
 bool remap_cue_fixtures(std::vector<CueFixture>& fixtures, std::span<const std::optional<std::size_t>> previous) {
-    std::vector<std::optional<std::size_t>> now_at;  // by old index
-    for (std::size_t i = 0; i < previous.size(); ++i) {
-        if (!previous[i]) continue;
-        if (*previous[i] >= now_at.size()) now_at.resize(*previous[i] + 1);
-        now_at[*previous[i]] = i;
-    }
+    const FixtureMapping now_at = fixtures_after(previous);
     std::vector<CueFixture> kept;
     kept.reserve(fixtures.size());
     for (CueFixture& v : fixtures) {

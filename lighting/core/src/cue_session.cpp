@@ -9,8 +9,10 @@ namespace previs {
 
 CueDetails details_of(const Cue& cue) { return {cue.label, cue.timing, cue.follow_s, cue.group_timing}; }
 
-std::vector<CueFixture> CueSession::recordable(const Stage& stage, const PlaybackState& output, Time now) const {
+std::vector<CueFixture> CueSession::recordable(const Stage& stage, const PlaybackState& output, Time now,
+                                               std::span<const CueFixture> presets) const {
     std::vector<CueFixture> programmer = held_values(stage, Source::programmer, now);
+    carry_presets(programmer, presets);
     if (list_.mode == CueMode::tracking) return programmer;
     std::vector<CueFixture> all;
     auto p = programmer.begin();  // both ascend by fixture
@@ -24,12 +26,15 @@ std::vector<CueFixture> CueSession::recordable(const Stage& stage, const Playbac
         }
         if (v.params.any()) all.push_back(v);
     }
+    // Playback's values of a feature beside a preset's make that feature values.
+    carry_presets(all, presets);
     return all;
 }
 
 Result<std::size_t> CueSession::record(std::optional<CueNumber> number, Stage& stage, Playback& playback,
-                                       const PlaybackState& output, Time now, double t) {
-    const std::vector<CueFixture> values = recordable(stage, output, now);
+                                       const PlaybackState& output, Time now, double t,
+                                       std::span<const CueFixture> presets) {
+    const std::vector<CueFixture> values = recordable(stage, output, now, presets);
     if (values.empty()) return fail("the programmer is empty");
     const CueNumber n = number.value_or(next_cue_number(list_));
     auto index = record_cue(list_, n, values, stage.base());
@@ -40,9 +45,10 @@ Result<std::size_t> CueSession::record(std::optional<CueNumber> number, Stage& s
     return index;
 }
 
-Result<void> CueSession::update(std::size_t cue, Stage& stage, Time now) {
+Result<void> CueSession::update(std::size_t cue, Stage& stage, Time now, std::span<const CueFixture> presets) {
     assert(cue < list_.cues.size());
-    const std::vector<CueFixture> values = held_values(stage, Source::programmer, now);
+    std::vector<CueFixture> values = held_values(stage, Source::programmer, now);
+    carry_presets(values, presets);
     if (values.empty()) return fail("the programmer is empty");
     update_cue(list_, cue, values);
     stage.release(Source::programmer);
@@ -90,6 +96,14 @@ void CueSession::set_move_in_black(bool on, Time now) {
 void CueSession::replace(CueList list, Time now) {
     list_ = std::move(list);
     autosave_.changed(now);
+}
+
+void CueSession::resolve_presets(const Rig& rig, std::span<const Preset> presets) {
+    previs::resolve_presets(list_, rig, presets);
+}
+
+void CueSession::unlink_preset(Feature feature, int number, Time now) {
+    if (previs::unlink_preset(list_, feature, number)) autosave_.changed(now, AutosaveClock::Urgency::now);
 }
 
 void CueSession::rig_changed(std::span<const std::optional<std::size_t>> previous, Time now) {

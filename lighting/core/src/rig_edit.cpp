@@ -275,6 +275,16 @@ Result<RigEdit> plan_mount(const Rig& rig, std::span<const std::size_t> selectio
     return checked(rig, std::move(edit));
 }
 
+FixtureMapping fixtures_after(std::span<const std::optional<std::size_t>> previous) {
+    FixtureMapping after;
+    for (std::size_t i = 0; i < previous.size(); ++i) {
+        if (!previous[i]) continue;
+        if (*previous[i] >= after.size()) after.resize(*previous[i] + 1);
+        after[*previous[i]] = i;
+    }
+    return after;
+}
+
 FixtureMapping apply_rig_edit(Show& show, RigEdit edit) {
     assert(edit.fixtures.size() == edit.previous.size());
     std::vector<FixtureState> looks;
@@ -290,6 +300,9 @@ FixtureMapping apply_rig_edit(Show& show, RigEdit edit) {
     }
     show.rig.fixtures = std::move(edit.fixtures);
     show.fixture_states = std::move(looks);
+    // Groups and presets hold fixture indices: they follow, as the cue list does (ShowSession).
+    remap_groups(show.groups, edit.previous);
+    remap_presets(show.presets, edit.previous);
     return std::move(edit.previous);
 }
 

@@ -5,7 +5,7 @@
 namespace previs {
 
 ShowDocument capture(const Show& show, const CueList& cues, const Stage& stage, Stage::Time now) {
-    ShowDocument d{show.rig, show.fixture_states, show.type_refs, cues, {}};
+    ShowDocument d{show.rig, show.fixture_states, show.type_refs, cues, {}, show.groups, show.presets};
     for (std::size_t f = 0; f < stage.size(); ++f) {
         const ParamSet held = stage.held(Source::programmer, f);
         if (held.none()) continue;
@@ -25,6 +25,8 @@ FixtureMapping restore(const ShowDocument& document, Show& show, CueList& cues) 
     show.rig = document.rig;
     show.fixture_states = document.looks;
     show.type_refs = document.type_refs;
+    show.groups = document.groups;
+    show.presets = document.presets;
     cues = document.cues;
     return previous;
 }

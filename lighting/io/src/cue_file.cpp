@@ -14,9 +14,11 @@
 #include <utility>
 #include <vector>
 
+#include "attribute_values.hpp"
 #include "json_reader.hpp"
 #include "json_writer.hpp"
 #include "previs/io/atomic_file.hpp"
+#include "previs/core/preset.hpp"
 
 namespace previs::io {
 
@@ -51,18 +53,17 @@ Result<double> seconds(const JsonNode& node) {
     return s;
 }
 
-// The fixture a cue's values are for, as messages name it.
+// The fixture (or, in a show's preset, the fixture type) values are for, as messages name it.
 struct Target {
-    const Fixture& fixture;
+    std::string owner;  // "fixture 101"
     const FixtureType& type;
 
     Error lacks(const JsonNode& node, std::string_view what) const {
-        return node.error("fixture " + std::to_string(fixture.number) + " has no " + std::string(what));
+        return node.error(owner + " has no " + std::string(what));
     }
-    Error not_a_hazer(const JsonNode& node) const {
-        return node.error("fixture " + std::to_string(fixture.number) + " is not a hazer");
-    }
+    Error not_a_hazer(const JsonNode& node) const { return node.error(owner + " is not a hazer"); }
 };
+std::string fixture_owner(const Fixture& f) { return "fixture " + std::to_string(f.number); }
 
 // A wheel as messages name it.
 std::string_view wheel_name(TypeWheel w) {
@@ -187,21 +188,51 @@ Result<void> read_param(Param p, const JsonNode& node, const Target& target, Fix
     return {};
 }
 
-Result<CueFixture> read_cue_fixture(const JsonNode& node, std::size_t index, const Rig& rig) {
+// A fixture's "presets": {"position": 3, ...}, each a preset of the show.
+Result<PresetRefs> read_preset_refs(const JsonNode& node, std::span<const Preset> presets) {
+    if (!node.value().is_object())
+        return std::unexpected(
+            node.error("expected an object of features and preset numbers, got " + describe(node.value())));
+    PresetRefs refs;
+    for (const auto& [key, _] : node.value().items()) {
+        const JsonNode ref = node.child(key.c_str());
+        const auto feature = parse_feature(key);
+        if (!feature)
+            return std::unexpected(
+                ref.error("unknown feature; expected one of intensity, position, color, beam, focus"));
+        PREVIS_TRY(number, ref.as_int(1, kMaxPresetNumber));
+        if (!find_preset(presets, *feature, number))
+            return std::unexpected(ref.error("no " + preset_text(*feature, number) + " in the show"));
+        refs[*feature] = number;
+    }
+    return refs;
+}
+
+Result<CueFixture> read_cue_fixture(const JsonNode& node, std::size_t index, const Rig& rig,
+                                    std::span<const Preset> presets) {
     if (!node.value().is_object())
         return std::unexpected(node.error("expected an object, got " + describe(node.value())));
     const Fixture& fixture = rig.fixtures[index];
-    const Target target{fixture, rig.types[fixture.type]};
+    const Target target{fixture_owner(fixture), rig.types[fixture.type]};
     CueFixture entry;
     entry.fixture = index;
+    if (node.has("presets")) {
+        PREVIS_TRY(refs, read_preset_refs(node.child("presets"), presets));
+        entry.presets = refs;
+    }
     for (const auto& [key, _] : node.value().items()) {
+        if (key == "presets") continue;
         const JsonNode value = node.child(key.c_str());
         const auto param = parse_param(key);
         if (!param || *param == Param::Cells)
             return std::unexpected(value.error("unknown attribute; expected one of " + param_list()));
+        if (const auto feature = feature_of(*param); feature && entry.presets[*feature])
+            return std::unexpected(value.error("given with " + preset_text(*feature, *entry.presets[*feature]) +
+                                               " (a feature comes from a preset or from values)"));
         PREVIS_CHECK(read_param(*param, value, target, entry.values));
         entry.params |= param_bit(*param);
     }
+    resolve_presets(entry, rig, presets);
     return entry;
 }
 
@@ -238,8 +269,8 @@ Result<void> read_cue_cell(const JsonNode& node, const Target& target, int cell,
     const std::size_t cells = target.type.cells.size();
     if (cells == 0) return std::unexpected(target.lacks(node, "cells"));
     if (cell < 1 || std::size_t(cell) > cells)
-        return std::unexpected(node.error("fixture " + std::to_string(target.fixture.number) + " has no cell " +
-                                          std::to_string(cell) + " (cells 1-" + std::to_string(cells) + ")"));
+        return std::unexpected(node.error(target.owner + " has no cell " + std::to_string(cell) + " (cells 1-" +
+                                          std::to_string(cells) + ")"));
     if (!node.value().is_object())
         return std::unexpected(node.error("expected an object, got " + describe(node.value())));
     PREVIS_CHECK(node.expect_object({"Dimmer", "Color"}));
@@ -262,7 +293,8 @@ Result<void> read_cue_cell(const JsonNode& node, const Target& target, int cell,
 // What the list's cues so far gave each fixture's cells (tracking carries them on).
 using TrackedCells = std::map<std::size_t, std::vector<CellState>>;
 
-Result<std::vector<CueFixture>> read_cue_fixtures(const JsonNode& node, const Rig& rig, TrackedCells& tracked) {
+Result<std::vector<CueFixture>> read_cue_fixtures(const JsonNode& node, const Rig& rig, std::span<const Preset> presets,
+                                                  TrackedCells& tracked) {
     if (!node.value().is_object())
         return std::unexpected(node.error("expected an object of fixture numbers, got " + describe(node.value())));
     std::map<std::size_t, CueFixture> by_fixture;  // rig order; a fixture's and its cells' entries in one
@@ -278,12 +310,13 @@ Result<std::vector<CueFixture>> read_cue_fixtures(const JsonNode& node, const Ri
         CueFixture& merged = by_fixture[index];
         merged.fixture = index;
         if (named->cell) {
-            const Target target{*found, rig.types[found->type]};
+            const Target target{fixture_owner(*found), rig.types[found->type]};
             PREVIS_CHECK(read_cue_cell(entry, target, *named->cell, tracked[index], merged));
             continue;
         }
-        PREVIS_TRY(fixture, read_cue_fixture(entry, index, rig));
+        PREVIS_TRY(fixture, read_cue_fixture(entry, index, rig, presets));
         merged.params |= fixture.params;
+        merged.presets = fixture.presets;
         for (std::size_t p = 0; p < kParamCount; ++p)
             if (fixture.params.test(p)) copy_param(Param(p), fixture.values, merged.values);
     }
@@ -320,7 +353,7 @@ Result<Timing> read_timing(const JsonNode& node, Timing fallback) {
     return t;
 }
 
-Result<Cue> read_cue(const JsonNode& node, const Rig& rig, TrackedCells& tracked) {
+Result<Cue> read_cue(const JsonNode& node, const Rig& rig, std::span<const Preset> presets, TrackedCells& tracked) {
     PREVIS_CHECK(node.expect_object({"number", "label", "fade", "delay", "follow", "times", "fixtures"}));
     Cue cue;
     if (!node.has("number")) return std::unexpected(node.error("missing field \"number\""));
@@ -352,7 +385,7 @@ Result<Cue> read_cue(const JsonNode& node, const Rig& rig, TrackedCells& tracked
         }
     }
     if (node.has("fixtures")) {
-        PREVIS_TRY(fixtures, read_cue_fixtures(node.child("fixtures"), rig, tracked));
+        PREVIS_TRY(fixtures, read_cue_fixtures(node.child("fixtures"), rig, presets, tracked));
         cue.fixtures = std::move(fixtures);
     }
     return cue;
@@ -406,7 +439,14 @@ Ordered timing_json(const Timing& t) { return Ordered{{"fade", number(t.fade_s)}
 
 }  // namespace
 
-Result<CueList> load_cues(const std::filesystem::path& file, const Rig& rig) {
+Result<void> read_attribute(Param p, const JsonNode& node, std::string owner, const FixtureType& type,
+                            FixtureState& s) {
+    return read_param(p, node, Target{std::move(owner), type}, s);
+}
+
+Ordered attribute_json(Param p, const FixtureState& s, const FixtureType& type) { return param_json(p, s, type); }
+
+Result<CueList> load_cues(const std::filesystem::path& file, const Rig& rig, std::span<const Preset> presets) {
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
     if (!json.is_object()) return std::unexpected(root.error("expected an object, got " + describe(json)));
@@ -449,7 +489,7 @@ Result<CueList> load_cues(const std::filesystem::path& file, const Rig& rig) {
         const JsonNode node = cues.element(i);
         // Cue-only: a cue is its own values, nothing carried from the one before.
         if (list.mode == CueMode::cue_only) tracked.clear();
-        PREVIS_TRY(cue, read_cue(node, rig, tracked));
+        PREVIS_TRY(cue, read_cue(node, rig, presets, tracked));
         if (!list.cues.empty() && !(list.cues.back().number < cue.number)) {
             const std::string previous = "cues[" + std::to_string(i - 1) + "]";
             const std::string what = list.cues.back().number == cue.number
@@ -492,8 +532,17 @@ std::string cues_to_json(const CueList& list, const Rig& rig) {
             assert(entry.fixture < rig.fixtures.size());
             const Fixture& fixture = rig.fixtures[entry.fixture];
             Ordered values = Ordered::object();
+            // A feature from a preset is its reference alone: the preset gives the values.
+            ParamSet by_value = entry.params;
+            Ordered refs = Ordered::object();
+            for (const Feature feature : kFeatures)
+                if (entry.presets[feature]) {
+                    refs[std::string(feature_name(feature))] = *entry.presets[feature];
+                    by_value &= ~feature_params(feature);
+                }
+            if (!refs.empty()) values["presets"] = refs;
             for (std::size_t p = 0; p < kParamCount; ++p)
-                if (entry.params.test(p) && Param(p) != Param::Cells) {
+                if (by_value.test(p) && Param(p) != Param::Cells) {
                     const Param param = static_cast<Param>(p);
                     values[std::string(param_name(param))] = param_json(param, entry.values, rig.types[fixture.type]);
                 }
@@ -523,8 +572,8 @@ Result<void> autosave_cues(const std::filesystem::path& file, const CueList& lis
 }
 
 Result<void> recover_session(CueSession& session, const std::filesystem::path& recovery, const Rig& rig,
-                             CueSession::Time now) {
-    auto list = load_cues(recovery, rig);
+                             CueSession::Time now, std::span<const Preset> presets) {
+    auto list = load_cues(recovery, rig, presets);
     if (!list) return std::unexpected(list.error());
     session.replace(std::move(*list), now);
     return {};

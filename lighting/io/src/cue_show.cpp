@@ -28,7 +28,7 @@ Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std:
     if (ev) show->exposure_ev100 = *ev;
     auto file = existing_cue_file(*show, show_file, cue_option, option_name);
     if (!file) return std::unexpected(file.error());
-    auto list = load_cues(*file, show->rig);
+    auto list = load_cues(*file, show->rig, show->presets);
     if (!list) return std::unexpected(list.error());
     if (list->cues.empty()) return fail(file->string() + ": the cue list has no cues");
     return CueShow{std::move(*show), std::move(*file), std::move(*list)};

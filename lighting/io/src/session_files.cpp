@@ -49,7 +49,7 @@ Result<OpenedShow> open_show(const std::filesystem::path& file, const std::files
     const std::filesystem::path cue_file = cue_file_of(*show, file, cue_option);
     CueList cues;
     if (std::filesystem::exists(cue_file)) {
-        auto list = load_cues(cue_file, show->rig);
+        auto list = load_cues(cue_file, show->rig, show->presets);
         if (!list) return std::unexpected(list.error());
         cues = std::move(*list);
     } else if (!cue_option.empty()) {

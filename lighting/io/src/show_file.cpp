@@ -13,6 +13,7 @@
 
 #include "json_reader.hpp"
 #include "look_fields.hpp"
+#include "pool_fields.hpp"
 #include "previs/core/aim.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/fixture_spot.hpp"
@@ -396,8 +397,8 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     PREVIS_TRY(json, parse_json_file(file));
     const JsonNode root(json, file.string(), "");
     // "spots" is known only to say where they went (docs/show-format.md, "From spots to fixtures").
-    PREVIS_CHECK(root.expect_object(
-        {"venue", "exposure_ev100", "house_lux", "atmosphere", "spots", "rig", "cues", "dmx_input"}));
+    PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "atmosphere", "spots", "rig", "cues",
+                                     "dmx_input", "groups", "presets"}));
     if (root.has("spots"))
         return std::unexpected(root.child("spots").error(
             "plain spots are gone: hang each as a fixture of type \"fixed_profile\" in rig.fixtures "
@@ -426,6 +427,14 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     if (root.has("dmx_input")) {
         PREVIS_TRY(dmx_input, read_dmx_input(root.child("dmx_input")));
         show.dmx_input = std::move(dmx_input);
+    }
+    if (root.has("groups")) {
+        PREVIS_TRY(groups, read_groups(root.child("groups"), show.rig));
+        show.groups = std::move(groups);
+    }
+    if (root.has("presets")) {
+        PREVIS_TRY(presets, read_presets(root.child("presets"), show.rig, show.type_refs));
+        show.presets = std::move(presets);
     }
     return show;
 }

@@ -7,6 +7,7 @@
 
 #include "json_writer.hpp"
 #include "look_fields.hpp"
+#include "pool_fields.hpp"
 #include "previs/io/atomic_file.hpp"
 #include "previs/io/show_file.hpp"
 
@@ -129,8 +130,9 @@ std::string show_to_json(const Show& show, const std::filesystem::path& file) {
     for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i)
         out += std::string(i ? "," : "") + "\n      " +
                fixture_json(show.rig.fixtures[i], show.fixture_states[i], show.rig, show.type_refs);
-    out += show.rig.fixtures.empty() ? "]\n  }\n}\n" : "\n    ]\n  }\n}\n";
-    return out;
+    out += show.rig.fixtures.empty() ? "]\n  }" : "\n    ]\n  }";
+    out += groups_json(show.groups, show.rig) + presets_json(show.presets, show.rig, show.type_refs);
+    return out + "\n}\n";
 }
 
 Result<void> save_show(const std::filesystem::path& file, const Show& show) {

@@ -13,6 +13,7 @@
 
 #include "previs/core/fixture_state.hpp"
 #include "previs/core/param.hpp"
+#include "previs/core/preset_feature.hpp"
 
 namespace previs {
 
@@ -41,6 +42,9 @@ struct CueFixture {
     std::size_t fixture = 0;  // index into rig.fixtures
     ParamSet params;          // the parameters it records
     FixtureState values;      // their values (the others are unused)
+    // The features whose values come from presets: `params` holds of such a feature exactly what
+    // the preset gives the fixture (resolve_presets, preset.hpp), and a preset's edit changes them.
+    PresetRefs presets{};
 
     bool operator==(const CueFixture&) const = default;
 };

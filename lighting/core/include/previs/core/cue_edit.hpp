@@ -24,7 +24,9 @@ CueNumber next_cue_number(const CueList& list);
 Result<std::size_t> record_cue(CueList& list, CueNumber number, std::span<const CueFixture> values,
                                std::span<const FixtureState> base);
 
-// Merges `values` into cue `cue`: recorded parameters take the new values, others are added.
+// Merges `values` into cue `cue`: recorded parameters take the new values, others are added. A
+// feature the values give takes their preset reference or none (CueFixture::presets); a tracking
+// record keeps a referenced feature's values even where they track in.
 void update_cue(CueList& list, std::size_t cue, std::span<const CueFixture> values);
 
 // Gives cue `cue` a new number, keeping the list in order; the cue's new index, or "cue 3 exists".

@@ -14,6 +14,7 @@
 #include "previs/core/autosave_clock.hpp"
 #include "previs/core/cue.hpp"
 #include "previs/core/playback.hpp"
+#include "previs/core/preset.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/stage.hpp"
 
@@ -43,16 +44,20 @@ public:
 
     // What "record" puts into a new cue: what the programmer holds; a cue-only list must hold each
     // cue's whole look, so there also the playback's `output` of this frame, the programmer on top.
-    std::vector<CueFixture> recordable(const Stage& stage, const PlaybackState& output, Time now) const;
+    // `presets`: what the programmer took from presets (carry_presets, preset.hpp): the values it
+    // still holds of them record as references (here, in record and in update).
+    std::vector<CueFixture> recordable(const Stage& stage, const PlaybackState& output, Time now,
+                                       std::span<const CueFixture> presets = {}) const;
 
     // A new cue numbered `number` (nullopt: next_cue_number) recording `recordable`. As on a
     // console the new cue becomes the active one: the programmer is released and playback jumps
     // to the cue at `t` (the show clock), so the stage goes on showing what was recorded. The new
     // cue's index, or "the programmer is empty", "cue 2 exists". Autosaved at once.
     Result<std::size_t> record(std::optional<CueNumber> number, Stage& stage, Playback& playback,
-                               const PlaybackState& output, Time now, double t);
+                               const PlaybackState& output, Time now, double t,
+                               std::span<const CueFixture> presets = {});
     // Merges the programmer into cue `cue` and releases it; "the programmer is empty".
-    Result<void> update(std::size_t cue, Stage& stage, Time now);
+    Result<void> update(std::size_t cue, Stage& stage, Time now, std::span<const CueFixture> presets = {});
     void remove(std::size_t cue, Time now);
     // Cue `cue`'s new index, or "cue 3 exists".
     Result<std::size_t> renumber(std::size_t cue, CueNumber number, Time now);
@@ -62,6 +67,12 @@ public:
     void set_move_in_black(bool on, Time now);
     // Another list in its place, not saved yet (an autosave recovered).
     void replace(CueList list, Time now);
+    // The presets changed (or the rig, which points in position presets depend on): the values of
+    // references follow (resolve_presets). The file names the presets, not their values: this is
+    // no change to autosave.
+    void resolve_presets(const Rig& rig, std::span<const Preset> presets);
+    // Preset `number` of `feature` is gone: references to it keep their values, as values.
+    void unlink_preset(Feature feature, int number, Time now);
     // The rig changed: previous[i] is the index rig fixture i had before (nullopt: new). Values of
     // fixtures that are gone are dropped (an edit, autosaved at once); the others follow theirs.
     void rig_changed(std::span<const std::optional<std::size_t>> previous, Time now);

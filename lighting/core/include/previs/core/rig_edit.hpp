@@ -24,6 +24,10 @@ namespace previs {
 // stage values were in the old type's ranges, so it keeps none of them).
 using FixtureMapping = std::vector<std::optional<std::size_t>>;
 
+// The inverse of `previous`: by the index a fixture had before the edit, the index it has after
+// it (nullopt: gone; indices past the end are gone too).
+FixtureMapping fixtures_after(std::span<const std::optional<std::size_t>> previous);
+
 struct RigEdit {
     std::vector<Fixture> fixtures;  // the rig's fixtures after the edit
     FixtureMapping previous;        // one per fixture

@@ -17,7 +17,9 @@
 #include "previs/core/image.hpp"
 #include "previs/core/fixture_state.hpp"
 #include "previs/core/gobo.hpp"
+#include "previs/core/group.hpp"
 #include "previs/core/mesh.hpp"
+#include "previs/core/preset.hpp"
 #include "previs/core/rig.hpp"
 #include "previs/core/spot.hpp"
 #include "previs/core/transform.hpp"
@@ -84,6 +86,8 @@ struct Show {
     Atmosphere atmosphere;                     // the haze in the air, before the hazers add theirs
     std::filesystem::path cues;                // the show's cue file (read with the rig); empty: none
     DmxInput dmx_input;                        // none: Art-Net and sACN only as the command line asks
+    std::vector<Group> groups;                 // ascending number (group.hpp)
+    std::vector<Preset> presets;               // by feature, then ascending number (preset.hpp)
 
     std::optional<std::size_t> find_camera(const std::string& name) const;
     std::optional<std::size_t> find_gobo(const std::string& name) const;

@@ -6,11 +6,16 @@
 #pragma once
 
 #include <optional>
+#include <span>
+#include <string>
 
 #include "previs/core/autosave_clock.hpp"
 #include "previs/core/cue_session.hpp"
+#include "previs/core/fixture_numbers.hpp"
 #include "previs/core/frame_step.hpp"
+#include "previs/core/group.hpp"
 #include "previs/core/history.hpp"
+#include "previs/core/preset.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/rig_edit.hpp"
 #include "previs/core/show.hpp"
@@ -51,6 +56,12 @@ public:
     virtual Result<void> autosave_show(const Show& show) = 0;
     virtual Result<void> save_cues(const CueList& cues, const Rig& rig) = 0;
     virtual Result<void> autosave_cues(const CueList& cues, const Rig& rig) = 0;
+};
+
+// How ShowSession::store_preset stores the programmer's values.
+struct PresetStore {
+    bool merge = true;      // into an existing preset, its other fixtures and types kept; false: replacing it
+    bool per_type = false;  // one value per fixture type instead of per fixture
 };
 
 class ShowSession {
@@ -99,6 +110,47 @@ public:
     // then (not saved yet) that the autosave already holds.
     SessionChange recover(Show show, std::optional<CueList> cues, Time now);
 
+    // Record and update (CueSession's) with the programmer's preset references carried into the
+    // cue: what the programmer still holds of an applied preset records as the reference.
+    Result<std::size_t> record(std::optional<CueNumber> number, const PlaybackState& output, Time now, double t);
+    Result<void> update(std::size_t cue, Time now);
+
+    // Groups (group.hpp): edits of the show, undoable (commit) and saved with the show; each is
+    // refused as one line, changing nothing. store makes group `number` of `members`, in their
+    // order, or gives an existing one these members.
+    Result<void> store_group(int number, std::span<const CellRef> members, Time now);
+    Result<void> delete_group(int number, Time now);
+    Result<void> rename_group(int number, std::string name, Time now);
+    // Member `from` of the group moves to `to` (indices into its members): the order fans follow.
+    Result<void> move_group_member(int number, std::size_t from, std::size_t to, Time now);
+
+    // Presets (preset.hpp), edits of the show as groups are. Every change of a preset changes every
+    // cue that refers to it (and the programmer's values taken from it) at once.
+    //
+    // The programmer takes what preset `number` of `feature` gives each fixture of `selection` (a
+    // cell stands for its fixture) and remembers the reference, so that record stores it. Refused
+    // when the preset is missing or gives none of them anything.
+    Result<void> apply_preset(Feature feature, int number, std::span<const CellRef> selection, Time now);
+    // What the programmer holds of `feature` for each fixture of `selection`, stored as preset
+    // `number`: per fixture, or with `per_type` per fixture type (the first fixture of each type
+    // in the selection's order gives its type's value); merged into an existing preset (its other
+    // fixtures and types kept) or, with `merge` false, replacing it. Refused when the programmer
+    // holds nothing of the feature for the selection.
+    Result<void> store_preset(Feature feature, int number, std::span<const CellRef> selection, Time now,
+                              PresetStore how = {});
+    // Position preset `number` with points on stage: `points` one per fixture of `selection`, or
+    // one for them all; with an empty selection and one point, the point for every fixture.
+    // Merged into an existing preset as store_preset is.
+    Result<void> store_position_points(int number, std::span<const CellRef> selection,
+                                       std::span<const glm::vec3> points, Time now);
+    // `preset` in place of the one of its feature and number, or added (check_preset).
+    Result<void> set_preset(Preset preset, Time now);
+    // A deleted preset's references keep their values, as values, in the cues and the programmer.
+    Result<void> delete_preset(Feature feature, int number, Time now);
+    Result<void> rename_preset(Feature feature, int number, std::string name, Time now);
+    // What the programmer took from presets: per fixture, the references and the values they gave.
+    const std::vector<CueFixture>& programmer_presets() const { return applied_presets_; }
+
     // Saves through `store`; the document is clean then. The message names the file and why.
     Result<void> save_show(SessionStore& store);
     Result<void> save_cues(SessionStore& store);
@@ -111,14 +163,20 @@ private:
     SessionChange follow(FixtureMapping previous, const Rig& before, Time now);
     SessionChange step_history(bool undo, Time now);
     bool new_gobos();
+    ShowDocument document(Time now) const;
+    // Whether `result` succeeded; then the show changed: autosave it.
+    Result<void> edited(Result<void> result, Time now);
+    // The presets or the rig changed: the cue list's and the programmer's values of presets follow.
+    void presets_changed(Time now);
 
     Show show_;
     CueSession cues_;
     StageSettings settings_;
     FrameStep step_;
     History<ShowDocument> history_;
-    AutosaveClock show_clock_;  // the cue list's is cues_.autosave()
-    std::size_t loaded_gobos_;  // the show's gobos that callers were told of
+    AutosaveClock show_clock_;                 // the cue list's is cues_.autosave()
+    std::size_t loaded_gobos_;                 // the show's gobos that callers were told of
+    std::vector<CueFixture> applied_presets_;  // programmer_presets()
 };
 
 }  // namespace previs

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string>
 
 #include "previs/core/cue.hpp"
 #include "previs/core/cue_session.hpp"
+#include "previs/core/preset.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/rig.hpp"
 #include "previs/io/autosave.hpp"
@@ -17,11 +19,13 @@ namespace previs::io {
 inline constexpr int kCueFileVersion = 1;
 
 // Reads a cue list for `rig`: fixture numbers, attributes and their ranges are checked against
-// it. Errors name the file, the JSON path and the value, e.g.
-// "cues.json: cues[2].fixtures.999: no fixture 999 in the rig".
-Result<CueList> load_cues(const std::filesystem::path& file, const Rig& rig);
+// it, and references to presets against `presets` (the show's), whose values they take
+// (resolve_presets). Errors name the file, the JSON path and the value, e.g.
+// "cues.json: cues[2].fixtures.999: no fixture 999 in the rig",
+// "cues.json: cues[0].fixtures.101.presets.position: no position preset 3 in the show".
+Result<CueList> load_cues(const std::filesystem::path& file, const Rig& rig, std::span<const Preset> presets = {});
 
-// The file's text. Precondition: every CueFixture::fixture indexes rig.fixtures.
+// The file's text: a feature a fixture takes from a preset as the reference alone. Precondition: every CueFixture::fixture indexes rig.fixtures.
 std::string cues_to_json(const CueList& list, const Rig& rig);
 
 // Writes cues_to_json atomically: a failed save leaves the previous file intact.
@@ -33,6 +37,6 @@ Result<void> autosave_cues(const std::filesystem::path& file, const CueList& lis
 
 // The autosave `recovery` (as newer_autosave finds it) in the session's place, not saved yet.
 Result<void> recover_session(CueSession& session, const std::filesystem::path& recovery, const Rig& rig,
-                             CueSession::Time now);
+                             CueSession::Time now, std::span<const Preset> presets = {});
 
 }  // namespace previs::io
