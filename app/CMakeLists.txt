@@ -11,12 +11,14 @@ add_executable(previs
   export_command.cpp
   fixture_command.cpp
   fixture_panel.cpp
+  group_panel.cpp
   haze_panel.cpp
   help_panel.cpp
   option_checks.cpp
   recovery_prompt.cpp
   panel_digest.cpp
   patch_panel.cpp
+  preset_panel.cpp
   render_command.cpp
   replay_command.cpp
   rig_view.cpp

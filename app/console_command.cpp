@@ -127,7 +127,7 @@ int run_chase(const ConsoleOptions& options, const StreamSink& send_stream) {
 int run_play(const ConsoleOptions& options, const StreamSink& send_stream) {
     auto show = io::load_show(options.show);
     if (!show) return failure(show.error().message);
-    auto list = io::load_cues(options.play, show->rig);
+    auto list = io::load_cues(options.play, show->rig, show->presets);
     if (!list) return failure(list.error().message);
     if (list->cues.empty()) return failure(options.play.string() + ": the cue list is empty");
     const auto chosen = chosen_fixtures(show->rig, options.fixtures);

@@ -32,7 +32,7 @@ void record(ShowSession& session, CuePanelState& state, const PlaybackState& out
             return;
         }
     }
-    const auto index = session.cues().record(number, session.stage(), session.playback(), output, now, t);
+    const auto index = session.record(number, output, now, t);
     if (!index) {
         state.message = "record: " + index.error().message;
         return;
@@ -80,7 +80,6 @@ void timing_editor(const char* label, Timing& timing, bool& edited) {
 // The selected cue: number, label, times (and per group), follow; update with the programmer, delete.
 void cue_editor(ShowSession& show_session, CuePanelState& state, Stage::Time now) {
     CueSession& session = show_session.cues();
-    Stage& stage = show_session.stage();
     if (!state.selected || *state.selected >= session.list().cues.size()) return;
     const std::size_t selected = *state.selected;
     ImGui::SetNextItemWidth(80);
@@ -132,7 +131,7 @@ void cue_editor(ShowSession& show_session, CuePanelState& state, Stage::Time now
     if (edited) session.set_details(selected, std::move(details), now);
     const std::string number = cue.number.text();
     if (ImGui::Button("update with programmer")) {
-        if (auto updated = session.update(selected, stage, now); !updated)
+        if (auto updated = show_session.update(selected, now); !updated)
             state.message = "update: " + updated.error().message;
         else state.message = "updated cue " + number;
     }
@@ -148,7 +147,7 @@ void cue_recovery_prompt(ShowSession& session, io::SessionFiles& files, CuePanel
     const auto chosen =
         recovery_prompt("Recover cues?", "the cue list", files.cue_file(), state.recovery, state.message);
     if (!chosen) return;
-    if (auto recovered = io::recover_session(session.cues(), *chosen, session.show().rig, now))
+    if (auto recovered = io::recover_session(session.cues(), *chosen, session.show().rig, now, session.show().presets))
         state.message = "recovered " + chosen->filename().string() + " (not saved yet)";
     else state.message = recovered.error().message;
 }

@@ -33,6 +33,8 @@
 #include "previs/io/session_files.hpp"
 #include "show_panel.hpp"
 #include "window_layout.hpp"
+#include "group_panel.hpp"
+#include "preset_panel.hpp"
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
 #include "rig_view.hpp"
@@ -264,6 +266,8 @@ struct Window {
     PanelState panel;
     HelpState help;
     FixturePanelState fixtures;
+    GroupPanelState groups;
+    PresetPanelState presets;
     ShowPanelState show_panel;
     CuePanelState cues;
     std::optional<std::filesystem::path> cue_recovery;  // offered once the show's prompt is settled
@@ -384,6 +388,14 @@ void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) 
                 rig_panel(w.session, w.rig, w.fixtures);
                 ImGui::EndTabItem();
             }
+            if (ImGui::BeginTabItem("Groups")) {
+                group_panel(w.session, w.fixtures, w.groups, now);
+                ImGui::EndTabItem();
+            }
+            if (ImGui::BeginTabItem("Presets")) {
+                preset_panel(w.session, w.fixtures, w.presets, now);
+                ImGui::EndTabItem();
+            }
             ImGui::EndTabBar();
         }
     }
@@ -412,7 +424,7 @@ void offer_recovery(Window& w, Stage::Time now) {
     std::optional<CueList> cues;
     auto recovered = show_recovery_prompt(w.show_panel, w.files, [&](const Show& candidate) -> Result<void> {
         if (!std::filesystem::exists(w.files.cue_file())) return {};
-        auto list = io::load_cues(w.files.cue_file(), candidate.rig);
+        auto list = io::load_cues(w.files.cue_file(), candidate.rig, candidate.presets);
         if (!list) return fail("the cue list does not fit the recovered rig: " + list.error().message);
         cues = std::move(*list);
         return {};
