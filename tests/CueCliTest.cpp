@@ -718,4 +718,47 @@ TEST_F(CueCliTest, AFullDiskStopsAtTheFirstFailedWrite) {
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Presets
+
+// The demo show with intensity preset 1 (fixture 101 at `level`), and cues 1 and 3 referring to
+// it while cue 2 gives 101 its level by value: editing the preset changes the stills of cues 1
+// and 3 and not cue 2's, byte for byte.
+TEST_F(CueCliTest, EditingAPresetChangesTheStillsOfTheCuesThatReferToItAndOfNoOther) {
+    fs::copy(source_dir / "venues/demo", dir() / "demo", fs::copy_options::recursive);
+    const std::string show = read_text(demo_show);
+    const auto with_preset = [&](const std::string& level) {
+        const std::size_t end = show.rfind('}');
+        write_text(dir() / "demo/show.json",
+                   show.substr(0, end) +
+                       R"(, "presets": [{"feature": "intensity", "number": 1, "fixtures": {"101": {"Dimmer": )" +
+                       level + "}}}]}\n");
+    };
+    write_text(cues_, R"({"version": 1, "cues": [
+        {"number": 1, "fade": 0, "fixtures": {"101": {"presets": {"intensity": 1}, "Gobo1": 0, "Color": [1, 1, 1]}}},
+        {"number": 2, "fade": 0, "fixtures": {"101": {"Dimmer": 0.3}}},
+        {"number": 3, "fade": 0, "fixtures": {"101": {"presets": {"intensity": 1}}}}]})");
+    const auto stills_at = [&](const std::string& level, const fs::path& out) {
+        with_preset(level);
+        const Outcome r = run("stills " + quote(dir() / "demo/show.json") + " --cue-file " + quote(cues_) + " --out " +
+                              quote(out) + " " + size + " --camera foh");
+        EXPECT_EQ(r.status, 0) << r;
+    };
+    stills_at("1", dir() / "full");
+    stills_at("0.1", dir() / "dim");
+    EXPECT_NE(read_text(dir() / "full/cue-1-foh.png"), read_text(dir() / "dim/cue-1-foh.png"));
+    EXPECT_EQ(read_text(dir() / "full/cue-2-foh.png"), read_text(dir() / "dim/cue-2-foh.png"));
+    EXPECT_NE(read_text(dir() / "full/cue-3-foh.png"), read_text(dir() / "dim/cue-3-foh.png"));
+    // Cue 3 refers to what cue 1 does: the same still.
+    EXPECT_EQ(read_text(dir() / "dim/cue-1-foh.png"), read_text(dir() / "dim/cue-3-foh.png"));
+
+    // A cue list that refers to a preset the show lacks: one line, nothing written.
+    write_text(cues_, R"({"version": 1, "cues": [{"number": 1, "fixtures": {"101": {"presets": {"color": 4}}}}]})");
+    const Outcome refused = run("stills " + quote(dir() / "demo/show.json") + " --cue-file " + quote(cues_) +
+                                " --out " + quote(dir() / "none") + " " + size);
+    expect_one_line_failure(refused);
+    EXPECT_EQ(refused.err,
+              "previs: " + cues_.string() + ": cues[0].fixtures.101.presets.color: no color preset 4 in the show\n");
+}
+
 }  // namespace
