@@ -1,6 +1,7 @@
-// `previs stills`: per chosen cue and camera the still at the cue's end state, index.html and a
-// contact sheet, all deterministic (`previs bench --stills`, how many such stills a second, is
-// previs::bench's run_stills).
+// `previs stills`: per chosen cue and camera the still at the cue's end state (a show without a
+// cue list: the show's look, one still per camera), index.html and a contact sheet, all
+// deterministic (`previs bench --stills`, how many such stills a second, is previs::bench's
+// run_stills).
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
@@ -18,12 +19,13 @@
 #include "previs/io/image_file.hpp"
 #include "previs/io/image_saver.hpp"
 #include "previs/io/review_page.hpp"
+#include "previs/io/session_files.hpp"
 
 namespace previs::app {
 
-using io::check_distinct_files, io::choose_cues, io::contact_sheet, io::make_out_folder, io::still_file,
-    io::review_fixtures, io::review_page_html, io::thumbnail, io::ReviewCue, io::ReviewPage, io::ReviewStill,
-    io::SheetCell;
+using io::check_distinct_files, io::choose_cues, io::contact_sheet, io::look_still_file, io::make_out_folder,
+    io::still_file, io::review_fixtures, io::review_page_html, io::thumbnail, io::ReviewCue, io::ReviewPage,
+    io::ReviewStill, io::SheetCell;
 
 namespace {
 
@@ -47,19 +49,31 @@ Result<std::vector<std::size_t>> choose_cameras(const Show& show, const StillsOp
 // A checked request: the show and its list, the cues and cameras chosen.
 struct StillsPlan {
     CueShow opened;
-    std::vector<std::size_t> cues;
+    std::vector<std::size_t> cues;  // none: the show has no cue list, its look is the one still a camera
     std::vector<std::size_t> cameras;
-    io::FrameRange stills;  // of the cues x cameras, cue by cue: --shard's part, else all
+    io::FrameRange stills;  // of the cues (or the look) x cameras, cue by cue: --shard's part, else all
+
+    bool look() const { return opened.cue_file.empty(); }
 };
 
+// The cues chosen; none for a show without a cue list, which --cues cannot choose from.
+Result<std::vector<std::size_t>> chosen_cues(const StillsOptions& options, const CueShow& opened) {
+    if (!opened.cue_file.empty()) return choose_cues(opened.list, opened.cue_file, options.cues);
+    if (options.cues.empty()) return std::vector<std::size_t>{};
+    return fail("--cues: " + options.show.string() + " has no cue file (" +
+                io::cue_file_of(opened.show, options.show, {}).string() +
+                " does not exist): its stills are the show's look; give a cue list with --cue-file FILE");
+}
+
 Result<StillsPlan> plan_stills(const StillsOptions& options) {
-    auto opened = open_cue_show(options.show, options.cue_file, "--cue-file", options.ev);
+    auto opened = io::open_show_for_stills(options.show, options.cue_file, "--cue-file", options.ev);
     if (!opened) return std::unexpected(opened.error());
-    auto cues = choose_cues(opened->list, opened->cue_file, options.cues);
+    auto cues = chosen_cues(options, *opened);
     if (!cues) return std::unexpected(cues.error());
     auto cameras = choose_cameras(opened->show, options);
     if (!cameras) return std::unexpected(cameras.error());
-    const int total = int(cues->size() * cameras->size());
+    const std::size_t rows = opened->cue_file.empty() ? 1 : cues->size();  // the look is one row
+    const int total = int(rows * cameras->size());
     auto stills = options.shard.empty() ? Result<io::FrameRange>(io::FrameRange{0, total})
                                         : io::shard_range(options.shard, total);
     if (!stills) return fail("--shard: " + stills.error().message);
@@ -78,7 +92,7 @@ ReviewPage page_header(const StillsOptions& options, const StillsPlan& plan) {
     page.cue_file = short_name(plan.opened.cue_file);
     page.size = options.size;
     for (std::size_t c : plan.cameras) page.cameras.push_back(plan.opened.show.venue.cameras[c].name);
-    page.asked = plan.cues.size();
+    page.asked = plan.look() ? 1 : plan.cues.size();
     return page;
 }
 
@@ -105,19 +119,46 @@ struct StillsRun {
     int next = 0;  // the next (cue, camera) still's place in plan.stills's numbering
 };
 
-// A cue's stills from every camera, handed to the saver; the cue for the page.
-Result<ReviewCue> render_cue_stills(StillsRun& run, std::size_t i, ProgressBar& bar) {
+// What one row of stills shows: a cue's end state, or the show's look.
+struct StillSubject {
+    StillState still;
+    ReviewCue review;  // its entry on the page, without stills yet
+    std::string name;  // "cue 5", "look": the progress bar's
+    std::string tag;   // "5", "look": the contact sheet's
+};
+
+StillSubject cue_subject(const StillsPlan& plan, std::size_t i) {
+    const Cue& cue = plan.opened.list.cues[i];
+    StillSubject subject{still_state(plan.opened.show, plan.opened.list, i),
+                         {},
+                         "cue " + cue.number.text(),
+                         cue.number.text()};
+    subject.review.cue = cue;
+    subject.review.cue.fixtures.clear();  // the page shows the resulting state, not what was recorded
+    return subject;
+}
+
+// The show's look as `render` draws it: no cue, nothing on stage but the show.
+StillSubject look_subject(const Show& show) {
+    Frame frame = FrameStep::at(show, {}, {}, 0.0);
+    StillSubject subject{{std::move(frame.states), {}, std::move(frame.spots), frame.atmosphere}, {}, "look", "look"};
+    subject.review.look = true;
+    return subject;
+}
+
+std::string still_file_of(const ReviewCue& entry, const std::string& camera) {
+    return entry.look ? look_still_file(camera) : still_file(entry.cue.number.text(), camera);
+}
+
+// A subject's stills from every camera, handed to the saver; its entry for the page.
+Result<ReviewCue> render_subject_stills(StillsRun& run, StillSubject subject, ProgressBar& bar) {
     const Show& show = run.plan.opened.show;
-    const Cue& cue = run.plan.opened.list.cues[i];
-    const std::string number = cue.number.text();
-    const StillState still = still_state(show, run.plan.opened.list, i);
+    const StillState& still = subject.still;
     const gl::FrameSettings settings{.size = run.options.size,
                                      .look = run.options.look,
                                      .atmosphere = drawn_atmosphere(still.atmosphere, run.options.haze),
                                      .samples = run.options.samples};
-    ReviewCue review;
-    review.cue = cue;
-    review.cue.fixtures.clear();  // the page shows the resulting state, not what was recorded
+    ReviewCue review = std::move(subject.review);
     review.fixtures = review_fixtures(show, still.states, still.held);
     const std::vector<std::size_t>& cameras = run.plan.cameras;
     for (const std::size_t c : cameras) {
@@ -125,15 +166,15 @@ Result<ReviewCue> render_cue_stills(StillsRun& run, std::size_t i, ProgressBar& 
         const int place = run.next++;
         if (place < run.plan.stills.first || place >= run.plan.stills.end) continue;
         const Camera& camera = show.venue.cameras[c];
-        bar.show(run.rendered, "cue " + number + " " + camera.name);
+        bar.show(run.rendered, subject.name + " " + camera.name);
         if (auto drawn = run.headless.renderer.render(show, still.spots, camera, settings, run.target.framebuffer());
             !drawn)
             return std::unexpected(drawn.error());
         DisplayImage image = run.target.read_display();
-        const std::string file = still_file(number, camera.name);
+        const std::string file = still_file_of(review, camera.name);
         const std::string camera_part = cameras.size() > 1 ? " " + camera.name : "";
-        run.done.cells.push_back(
-            {thumbnail(image), number + camera_part + (cue.label.empty() ? "" : "  " + cue.label)});
+        const std::string& label = review.cue.label;
+        run.done.cells.push_back({thumbnail(image), subject.tag + camera_part + (label.empty() ? "" : "  " + label)});
         if (auto queued = run.saver.submit(run.options.out / file, std::move(image)); !queued)
             return std::unexpected(queued.error());
         ++run.rendered;
@@ -151,14 +192,24 @@ Result<StillsDone> render_stills(const StillsOptions& options, const StillsPlan&
                     " stills written before it; no index.html or contact sheet)");
     };
     ProgressBar bar("stills", std::size_t(plan.stills.size()));
+    const auto render = [&](StillSubject subject) -> Result<void> {
+        auto review = render_subject_stills(run, std::move(subject), bar);
+        if (!review) return std::unexpected(review.error());
+        if (!review->stills.empty()) page.cues.push_back(std::move(*review));
+        return {};
+    };
+    if (plan.look()) {
+        if (auto rendered = render(look_subject(plan.opened.show)); !rendered) {
+            bar.clear();
+            return write_failed(rendered.error());
+        }
+    }
     for (const std::size_t i : plan.cues) {
         if (stop.requested()) break;
-        auto review = render_cue_stills(run, i, bar);
-        if (!review) {
+        if (auto rendered = render(cue_subject(plan, i)); !rendered) {
             bar.clear();
-            return write_failed(review.error());
+            return write_failed(rendered.error());
         }
-        if (!review->stills.empty()) page.cues.push_back(std::move(*review));
     }
     if (auto finished = run.saver.finish(); !finished) {
         bar.clear();
@@ -174,8 +225,9 @@ Result<void> write_review(const StillsOptions& options, const ReviewPage& page, 
                           std::size_t camera_count) {
     if (page.cues.empty()) return {};
     if (auto saved = io::write_file_atomic(options.out / "index.html", review_page_html(page)); !saved) return saved;
-    std::string title =
-        page.show + "  " + std::to_string(page.cues.size()) + (page.cues.size() == 1 ? " cue" : " cues");
+    std::string title = page.cue_file.empty() ? page.show + "  the show's look"
+                                              : page.show + "  " + std::to_string(page.cues.size()) +
+                                                    (page.cues.size() == 1 ? " cue" : " cues");
     if (page.cues.size() < page.asked) title += " (stopped: " + std::to_string(page.asked) + " asked)";
     const int columns = camera_count > 1 ? int(camera_count) : 4;
     const Image sheet = contact_sheet(title, cells, columns);
@@ -201,7 +253,7 @@ int run_stills(const StillsOptions& options) {
         if (auto written = write_review(options, page, done->cells, plan->cameras.size()); !written)
             return failure(written.error().message);
 
-    const std::size_t total = plan->cues.size() * plan->cameras.size();
+    const std::size_t total = (plan->look() ? 1 : plan->cues.size()) * plan->cameras.size();
     if (stop.requested()) {
         std::cerr << "previs: interrupted: " << done->written << " of " << total << " stills written to "
                   << options.out.string()
@@ -216,8 +268,10 @@ int run_stills(const StillsOptions& options) {
                   << "; no index.html or contact sheet)\n";
         return EXIT_SUCCESS;
     }
-    std::cout << options.out.string() << ": " << done->written << " stills (" << plan->cues.size()
-              << (plan->cues.size() == 1 ? " cue" : " cues") << " x " << plan->cameras.size()
+    const std::string rows = plan->look()
+                                 ? std::string("the show's look")
+                                 : std::to_string(plan->cues.size()) + (plan->cues.size() == 1 ? " cue" : " cues");
+    std::cout << options.out.string() << ": " << done->written << " stills (" << rows << " x " << plan->cameras.size()
               << (plan->cameras.size() == 1 ? " camera" : " cameras") << "), index.html, contact-sheet.png\n";
     return EXIT_SUCCESS;
 }

@@ -214,7 +214,8 @@ TEST_F(CliTest, EvReplacesTheShowsExposure) {
 // ---------------------------------------------------------------------------------------------
 // MVR scenes open as shows; a show exports as one
 
-// The 72 pendants of the shared MVR, dark as a plot opens, then lit by a cue list beside it:
+// The 72 pendants of the shared MVR, dark as a plot opens (its stills without a cue list are that
+// look), then lit by a cue list beside it:
 // `render` and `stills` take the MVR as they take a show, from its three framing cameras, and
 // each says once what the pendants' GDTF lost in the import (its first loss of three).
 TEST_F(CliTest, AnMvrRendersAndGivesStillsAsAShowDoes) {
@@ -231,6 +232,15 @@ TEST_F(CliTest, AnMvrRendersAndGivesStillsAsAShowDoes) {
     const Picture dark_picture = read_picture(dark_file);
     EXPECT_EQ(dark_picture.width, 320);
     EXPECT_GT(mean(dark_picture.brightness()), 0.01f) << "the house light shows the room";
+
+    // Alone, with no cue list, its stills are its look from each camera: foh's is render's picture.
+    const fs::path looks = dir() / "looks";
+    const Outcome look = run("stills " + quote(scene) + " --size 320x180 --out " + quote(looks));
+    ASSERT_EQ(look.status, 0) << look;
+    EXPECT_EQ(look.out, looks.string() + ": 3 stills (the show's look x 3 cameras), index.html, contact-sheet.png\n");
+    EXPECT_TRUE(read_picture(looks / "look-foh.png").pixels == dark_picture.pixels);
+    for (const char* camera : {"top", "side"})
+        EXPECT_TRUE(fs::exists(looks / ("look-" + std::string(camera) + ".png")));
 
     std::string cue = R"({"version": 1, "cues": [{"number": "1", "fade": 0, "fixtures": {)";
     for (int n = 1; n <= 72; ++n) cue += (n > 1 ? ", " : "") + ("\"" + std::to_string(n) + "\": {\"Dimmer\": 1}");

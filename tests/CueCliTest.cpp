@@ -533,8 +533,10 @@ TEST_F(CueCliTest, AtPastTheEnd) {
     EXPECT_FALSE(fs::exists(at));
 }
 
-TEST_F(CueCliTest, ShowWithoutACueFile) {
-    // The demo show beside no cue file: SHOW_STEM.cues.json is where one would be.
+// The demo show beside no cue file (SHOW_STEM.cues.json is where one would be), as an MVR or a
+// show just made is: stills renders the show's look, one still per camera, each the picture
+// `render` makes from that camera, and the page and the sheet list them. A replay needs a list.
+TEST_F(CueCliTest, ShowWithoutACueFileGivesStillsOfItsLook) {
     std::ifstream in(demo_show);
     nlohmann::json show = nlohmann::json::parse(in);
     show["venue"] = demo_venue.string();
@@ -542,15 +544,45 @@ TEST_F(CueCliTest, ShowWithoutACueFile) {
     const fs::path file = dir() / "bare.json";
     write_text(file, show.dump(2));
     const fs::path out = dir() / "out";
-    const std::string expected = "previs: " + file.string() + ": the show has no cue file (" +
-                                 (dir() / "bare.cues.json").string() + " does not exist); give one with ";
     Outcome r = run("stills " + quote(file) + " --out " + quote(out) + " " + size);
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_EQ(r.out, out.string() + ": 3 stills (the show's look x 3 cameras), index.html, contact-sheet.png\n");
+    EXPECT_EQ(names_in(out), (std::set<std::string>{"look-foh.png", "look-side.png", "look-top.png", "index.html",
+                                                    "contact-sheet.png"}));
+    for (const char* camera : {"foh", "side"}) {
+        const fs::path rendered = dir() / (std::string(camera) + ".png");
+        ASSERT_EQ(
+            run("render " + quote(file) + " --camera " + camera + " --out " + quote(rendered) + " " + size).status, 0);
+        EXPECT_TRUE(read_picture(out / ("look-" + std::string(camera) + ".png")).pixels ==
+                    read_picture(rendered).pixels)
+            << camera;
+    }
+    const std::string html = read_text(out / "index.html");
+    EXPECT_NE(html.find("<p class=\"meta\">no cue file &middot; cameras foh, side, top &middot; 160&times;90 &middot; "
+                        "each still shows the show's look</p>"),
+              std::string::npos)
+        << html;
+    EXPECT_NE(html.find("<nav><a href=\"#look\">look</a></nav>"), std::string::npos) << html;
+    EXPECT_NE(html.find("<section id=\"look\">\n<h2>The show's look</h2>\n<div class=\"stills\">"), std::string::npos)
+        << html;
+    for (const char* camera : {"foh", "side", "top"})
+        EXPECT_NE(html.find("<img src=\"look-" + std::string(camera) + ".png\""), std::string::npos) << camera;
+    // One row of three cameras: 320 px thumbnails, 12 px margins, 8 px gaps, a title line.
+    const Picture sheet = read_picture(out / "contact-sheet.png");
+    EXPECT_EQ(sheet.width, 2 * 12 + 3 * 320 + 2 * 8);
+    EXPECT_EQ(sheet.height, 2 * 12 + 24 + 180);
+
+    // --cues has nothing to choose from; a replay has nothing to play.
+    r = run("stills " + quote(file) + " --cues 1 --out " + quote(dir() / "none") + " " + size);
     expect_one_line_failure(r);
-    EXPECT_EQ(r.err, expected + "--cue-file FILE\n");
-    r = run("replay " + quote(file) + " --out " + quote(out) + " " + size);
+    EXPECT_EQ(r.err, "previs: --cues: " + file.string() + " has no cue file (" + (dir() / "bare.cues.json").string() +
+                         " does not exist): its stills are the show's look; give a cue list with --cue-file FILE\n");
+    EXPECT_FALSE(fs::exists(dir() / "none"));
+    r = run("replay " + quote(file) + " --out " + quote(dir() / "none") + " " + size);
     expect_one_line_failure(r);
-    EXPECT_EQ(r.err, expected + "--cues FILE\n");
-    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(r.err, "previs: " + file.string() + ": the show has no cue file (" + (dir() / "bare.cues.json").string() +
+                         " does not exist); give one with --cues FILE\n");
+    EXPECT_FALSE(fs::exists(dir() / "none"));
 }
 
 // The demo's own cue list, once it has one: every cue still renders.

@@ -21,17 +21,37 @@ Result<std::filesystem::path> existing_cue_file(const Show& show, const std::fil
     return fail(option_name.empty() ? missing : missing + "; give one with " + std::string(option_name) + " FILE");
 }
 
-Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
-                              std::string_view option_name, std::optional<float> ev) {
+namespace {
+
+// The show with its exposure as asked; without_cue_file: a show that has no cue file (and was
+// given none) opens with no list.
+Result<CueShow> open_show_and_list(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
+                                   std::string_view option_name, std::optional<float> ev, bool without_cue_file) {
     auto show = load_show(show_file);
     if (!show) return std::unexpected(show.error());
     if (ev) show->exposure_ev100 = *ev;
+    std::error_code ec;
+    if (without_cue_file && cue_option.empty() &&
+        !std::filesystem::is_regular_file(cue_file_of(*show, show_file, cue_option), ec))
+        return CueShow{std::move(*show), {}, {}};
     auto file = existing_cue_file(*show, show_file, cue_option, option_name);
     if (!file) return std::unexpected(file.error());
     auto list = load_cues(*file, show->rig);
     if (!list) return std::unexpected(list.error());
     if (list->cues.empty()) return fail(file->string() + ": the cue list has no cues");
     return CueShow{std::move(*show), std::move(*file), std::move(*list)};
+}
+
+}  // namespace
+
+Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
+                              std::string_view option_name, std::optional<float> ev) {
+    return open_show_and_list(show_file, cue_option, option_name, ev, false);
+}
+
+Result<CueShow> open_show_for_stills(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
+                                     std::string_view option_name, std::optional<float> ev) {
+    return open_show_and_list(show_file, cue_option, option_name, ev, true);
 }
 
 std::string cue_numbers(const CueList& list) {
@@ -122,6 +142,8 @@ std::string file_part(std::string_view name) {
 std::string still_file(std::string_view cue_number, std::string_view camera) {
     return "cue-" + std::string(cue_number) + "-" + file_part(camera) + ".png";
 }
+
+std::string look_still_file(std::string_view camera) { return "look-" + file_part(camera) + ".png"; }
 
 Result<void> check_distinct_files(const Show& show, const std::filesystem::path& show_file,
                                   const std::vector<std::size_t>& cameras) {

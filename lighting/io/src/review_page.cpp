@@ -2,6 +2,7 @@
 #include "previs/io/review_page.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -85,6 +86,10 @@ std::string fixture_row(const ReviewFixture& f) {
            "</td></tr>\n";
 }
 
+// The entry's anchor and heading: a cue's by its number, the show's look as such.
+std::string entry_id(const ReviewCue& c) { return c.look ? "look" : "cue-" + c.cue.number.text(); }
+std::string entry_name(const ReviewCue& c) { return c.look ? "the show's look" : "cue " + c.cue.number.text(); }
+
 constexpr const char* kStyle = R"(
 body { background: #15171b; color: #d8dade; font: 14px/1.4 system-ui, sans-serif; margin: 24px; }
 h1 { font-size: 22px; margin: 0 0 4px; }
@@ -160,33 +165,36 @@ std::string review_page_html(const ReviewPage& page) {
     out += "<h1>Cue stills: " + show + "</h1>\n";
     std::string cameras;
     for (const std::string& c : page.cameras) cameras += (cameras.empty() ? "" : ", ") + html_escape(c);
-    out += "<p class=\"meta\">cue file " + html_escape(page.cue_file) + " &middot; " +
-           std::to_string(page.cues.size()) + (page.cues.size() == 1 ? " cue" : " cues") + " &middot; cameras " +
-           cameras + " &middot; " + std::to_string(page.size.x) + "&times;" + std::to_string(page.size.y) +
-           " &middot; each still shows its cue once every fade is complete</p>\n";
+    const std::string what = page.cue_file.empty()
+                                 ? std::string("no cue file")
+                                 : "cue file " + html_escape(page.cue_file) + " &middot; " +
+                                       std::to_string(page.cues.size()) + (page.cues.size() == 1 ? " cue" : " cues");
+    out += "<p class=\"meta\">" + what + " &middot; cameras " + cameras + " &middot; " + std::to_string(page.size.x) +
+           "&times;" + std::to_string(page.size.y) +
+           (page.cue_file.empty() ? " &middot; each still shows the show's look</p>\n"
+                                  : " &middot; each still shows its cue once every fade is complete</p>\n");
     if (page.cues.size() < page.asked)
         out += "<p class=\"warning\">Stopped early: " + std::to_string(page.cues.size()) + " of " +
                std::to_string(page.asked) + " cues were rendered.</p>\n";
     out += "<nav>";
     for (const ReviewCue& c : page.cues) {
-        const std::string number = c.cue.number.text();
-        out += "<a href=\"#cue-" + number + "\">" + number;
+        out += "<a href=\"#" + entry_id(c) + "\">" + (c.look ? std::string("look") : c.cue.number.text());
         if (!c.cue.label.empty()) out.append(" ").append(html_escape(c.cue.label));
         out += "</a>";
     }
     out += "</nav>\n";
 
     for (const ReviewCue& c : page.cues) {
-        const std::string number = c.cue.number.text();
-        out += "<section id=\"cue-" + number + "\">\n<h2>Cue " + number;
+        const std::string name = entry_name(c);
+        out += "<section id=\"" + entry_id(c) + "\">\n<h2>" + char(std::toupper(name[0])) + name.substr(1);
         if (!c.cue.label.empty()) out += "<span class=\"label\">" + html_escape(c.cue.label) + "</span>";
-        out += "</h2>\n" + times_html(c.cue) + "<div class=\"stills\">\n";
+        out += "</h2>\n" + (c.look ? std::string() : times_html(c.cue)) + "<div class=\"stills\">\n";
         for (const ReviewStill& s : c.stills) {
             const std::string camera = html_escape(s.camera);
             const std::string file = html_escape(s.file);
-            out += "<figure><a href=\"" + file + "\"><img src=\"" + file + "\" alt=\"cue " + number + ", camera " +
-                   camera + "\" width=\"" + std::to_string(page.size.x) + "\" height=\"" + std::to_string(page.size.y) +
-                   "\"></a><figcaption>" + camera + "</figcaption></figure>\n";
+            out += "<figure><a href=\"" + file + "\"><img src=\"" + file + "\" alt=\"" + html_escape(name) +
+                   ", camera " + camera + "\" width=\"" + std::to_string(page.size.x) + "\" height=\"" +
+                   std::to_string(page.size.y) + "\"></a><figcaption>" + camera + "</figcaption></figure>\n";
         }
         out += "</div>\n";
         if (c.fixtures.empty()) {

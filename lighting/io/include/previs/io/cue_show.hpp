@@ -34,6 +34,12 @@ struct CueShow {
 Result<CueShow> open_cue_show(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
                               std::string_view option_name, std::optional<float> ev = {});
 
+// For `previs stills`: as open_cue_show, except that a show with no cue file of its own (and none
+// given as `cue_option`) opens with an empty list and an empty cue_file: an MVR or a show just
+// made, whose stills are the show's look.
+Result<CueShow> open_show_for_stills(const std::filesystem::path& show_file, const std::filesystem::path& cue_option,
+                                     std::string_view option_name, std::optional<float> ev = {});
+
 // "1, 2, 2.5, ..." for messages: the first cues of the list, then how many in all.
 std::string cue_numbers(const CueList& list);
 // A cue by its number as written on the command line; `what` names the option in the message.
@@ -55,6 +61,8 @@ Result<std::vector<std::size_t>> choose_cues(const CueList& list, const std::fil
 // '.', '_' and '-' as '_' (file_part).
 std::string file_part(std::string_view name);
 std::string still_file(std::string_view cue_number, std::string_view camera);
+// The still of the show's look (a show without a cue list): "look-foh.png".
+std::string look_still_file(std::string_view camera);
 
 // Refuses two of `cameras` (indices into the venue's) whose stills would share a file name
 // ("foh 2" and "foh/2", or one name twice): one would silently overwrite the other.

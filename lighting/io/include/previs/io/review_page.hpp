@@ -41,13 +41,15 @@ struct ReviewStill {
 
 struct ReviewCue {
     Cue cue;  // number, label and times (its recorded values are not shown: the rows are the result)
+    // The show's look instead of a cue (stills of a show without a cue list): no number, no times.
+    bool look = false;
     std::vector<ReviewStill> stills;
     std::vector<ReviewFixture> fixtures;
 };
 
 struct ReviewPage {
     std::string show;      // the show file as named on the command line
-    std::string cue_file;  // the same for the cue file
+    std::string cue_file;  // the same for the cue file; empty: none (the page shows the show's look)
     glm::ivec2 size{0};
     std::vector<std::string> cameras;
     std::vector<ReviewCue> cues;
