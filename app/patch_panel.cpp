@@ -8,6 +8,7 @@
 #include <charconv>
 #include <tuple>
 
+#include "previs/core/manual_focus.hpp"
 #include "previs/io/fixture_type_file.hpp"
 
 namespace previs::app {
@@ -353,6 +354,34 @@ void hang_section(const Show& show, PatchPanelState& state, const std::vector<st
     ImGui::NewLine();
 }
 
+// The selection's manual focus (plan_focus): pan and tilt typed for the lights focused by hand,
+// Enter sets the look of every selected one; shown when the first selected is one.
+void focus_section(const Show& show, PatchPanelState& state, const std::vector<std::size_t>& selection) {
+    if (selection.empty()) return;
+    const Fixture& first = show.rig.fixtures[selection.front()];
+    const FixtureType& type = show.rig.types[first.type];
+    const DmxMode* mode = type.find_mode(first.mode);
+    if (!mode || !focused_by_hand(type, *mode)) return;
+    ImGui::TextDisabled("focused by hand: pan and tilt are the look's, no channel drives them");
+    const FixtureState& look = show.fixture_states[selection.front()];
+    // The first's look: ImGui keeps what is being typed, Enter (or a step) gives it to the selection.
+    for (const auto& [label, shown, range, pan] :
+         {std::tuple{"focus pan", look.pan_deg, type.pan_range_deg, true},
+          std::tuple{"focus tilt", look.tilt_deg, type.tilt_range_deg, false}}) {
+        if (range <= 0.0f) continue;
+        float typed = shown;
+        ImGui::SetNextItemWidth(120);
+        if (!ImGui::InputFloat(label, &typed, 1.0f, 10.0f, "%.1f deg", ImGuiInputTextFlags_EnterReturnsTrue)) continue;
+        const ManualFocus focus = pan ? ManualFocus{typed, std::nullopt} : ManualFocus{std::nullopt, typed};
+        if (auto looks = plan_focus(show, selection, focus)) {
+            state.pending_looks = std::move(*looks);
+            state.message.clear();
+        } else {
+            state.message = looks.error().message;
+        }
+    }
+}
+
 }  // namespace
 
 Result<void> prepare_patch_panel(PatchPanelState& state, const std::filesystem::path& show_file,
@@ -375,7 +404,10 @@ void patch_sections(Show& show, PatchPanelState& state, const std::vector<std::s
         selection_section(show, state, selection);
         swap_row(show, state, selection);
     }
-    if (ImGui::CollapsingHeader("Hang", ImGuiTreeNodeFlags_DefaultOpen)) hang_section(show, state, selection);
+    if (ImGui::CollapsingHeader("Hang", ImGuiTreeNodeFlags_DefaultOpen)) {
+        hang_section(show, state, selection);
+        focus_section(show, state, selection);
+    }
     if (!state.message.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, kConflict);
         ImGui::TextWrapped("%s", state.message.c_str());

@@ -1,7 +1,8 @@
 // The window's patch and hang controls: find a fixture type by manufacturer and name, add a
 // count of it at the next free numbers and addresses (or typed ones), change the selection's
 // type, mode, universe, address, number and name, delete it, hang it on a truss or at a point
-// (by clicks in the view, see rig_view.hpp), move and turn it by typed values. Every edit is
+// (by clicks in the view, see rig_view.hpp), move and turn it by typed values, and focus a light
+// that no channel points (a PAR, a fixed profile) by typed pan and tilt in its look. Every edit is
 // previewed as it is typed, a conflict in red with the edit's button disabled; what the panel
 // decides becomes PatchPanelState::pending, which the window applies between frames.
 #pragma once
@@ -49,7 +50,8 @@ struct PatchPanelState {
 
     // What the panel asks the window for this frame.
     std::optional<RigEdit> pending;
-    std::string message;  // the last refusal, shown in red
+    std::optional<std::vector<FixtureState>> pending_looks;  // the show's looks with a focus given
+    std::string message;                                     // the last refusal, shown in red
 };
 
 // Lists the built-in types (an error if one does not load), QLC+'s library where it is installed

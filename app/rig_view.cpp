@@ -84,9 +84,13 @@ SessionChange edit_rig(ShowSession& session, RigEditor& editor, Stage::Time now)
         editor.undo = editor.redo = false;
         editor.patch.pending.reset();
         editor.patch.truss_start.reset();
+        editor.patch.pending_looks.reset();
     } else if (editor.patch.pending) {
         change = session.apply(std::move(*editor.patch.pending), now);
         editor.patch.pending.reset();
+    } else if (editor.patch.pending_looks) {
+        session.set_looks(std::move(*editor.patch.pending_looks), now);
+        editor.patch.pending_looks.reset();
     }
     if (!ImGui::IsAnyItemActive()) session.commit(now);
     return change;

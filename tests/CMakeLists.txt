@@ -7,7 +7,7 @@ add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp Patch
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
                           AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
                           FreeSlotsTest.cpp LightCountTest.cpp TypeReportTest.cpp
-                          PhotometryTest.cpp CellsTest.cpp)
+                          PhotometryTest.cpp CellsTest.cpp ManualFocusTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 

@@ -13,9 +13,11 @@
 #include "previs/core/photometry.hpp"
 #include "previs/core/dmx.hpp"
 #include "previs/core/fixture_spot.hpp"
+#include "previs/core/manual_focus.hpp"
 #include "previs/io/fixture_type_file.hpp"
 #include "previs/io/gobo_file.hpp"
 #include "previs/io/qxf_file.hpp"
+#include "previs/io/show_file.hpp"
 #include "qlcplus_dir.hpp"
 #include "temp_dir_test.hpp"
 #include "test_files.hpp"
@@ -242,7 +244,10 @@ TEST_F(Qxf, AnLedParMixesRgbWithAStrobeChannel) {
                                                   Attribute::ColorAdd_B, Attribute::Shutter1}));
     EXPECT_EQ(mode.channels[4].ranges, (std::vector<DmxRange>{{0, 9, RangeKind::open, 0.0f, 1.0f, 0},
                                                               {10, 255, RangeKind::strobe, 1.0f, 20.0f, 0}}));
-    EXPECT_EQ(type.pan_range_deg, 0.0f);
+    // Fixed, PanMax 0, no Pan or Tilt channel: a PAR focused by hand in a yoke of the built-in
+    // par's travel.
+    EXPECT_EQ(type.pan_range_deg, 360.0f);
+    EXPECT_EQ(type.tilt_range_deg, 270.0f);
     EXPECT_EQ(type.zoom_min_deg, 25.0f);
     EXPECT_EQ(type.zoom_max_deg, 25.0f);
     // QLC+'s lens degrees are beam angles, in a sharp lens's field; a Color Changer's is a wash's.
@@ -258,6 +263,48 @@ TEST_F(Qxf, AnLedParMixesRgbWithAStrobeChannel) {
                   "1 rate not in the file, previs's assumed (strobe 1-20 Hz, shake 1-10 Hz, rotation 1-60 rpm): "
                   "Strobe",
                   "1 channel not modelled: Amber"}));
+}
+
+// A fixed light's pan and tilt are a focus by hand within its yoke's travel: the file's where it
+// gives one, else the built-in par's; a show's look sets it (once refused: "look.tilt: -30 is out
+// of range [-0, 0]"), within that travel.
+TEST_F(Qxf, AFixedLightIsFocusedByHandInItsYoke) {
+    const std::string par = R"(
+ <Channel Name="Dimmer" Preset="IntensityMasterDimmer"/>
+ <Mode Name="1 channel"><Channel Number="0">Dimmer</Channel></Mode>
+ <Physical><Bulb Type="PAR64" Lumens="12000" ColourTemperature="3200"/><Dimensions Weight="2" Width="270" Height="450" Depth="270"/>
+  <Lens Name="PAR" DegreesMin="20" DegreesMax="20"/><Focus Type="Fixed" PanMax="PAN" TiltMax="TILT"/></Physical>)";
+    const auto with_travel = [&](const std::string& pan, const std::string& tilt) {
+        std::string body = par;
+        body.replace(body.find("PAN"), 3, pan);
+        body.replace(body.find("TILT"), 4, tilt);
+        return body;
+    };
+    const fs::path file = write_qxf(with_travel("0", "0"), "par.qxf");
+    const FixtureType type = load(file);
+    EXPECT_EQ(type.pan_range_deg, 360.0f);
+    EXPECT_EQ(type.tilt_range_deg, 270.0f);
+    EXPECT_TRUE(focused_by_hand(type, type.modes[0]));
+    const FixtureType given = load(write_qxf(with_travel("180", "90"), "given.qxf"));
+    EXPECT_EQ(given.pan_range_deg, 180.0f);
+    EXPECT_EQ(given.tilt_range_deg, 90.0f);
+
+    write_text(dir() / "venue.json", R"({"objects": [{"name": "deck", "type": "box", "size": [4, 4, 1]}],
+  "cameras": [{"name": "foh", "position": [0, -10, 3], "target": [0, 0, 1]}]})");
+    const auto show_with_tilt = [&](const std::string& tilt) {
+        write_text(dir() / "show.json", R"({"venue": "venue.json", "rig": {"fixture_types": {"par": "par.qxf"},
+  "fixtures": [{"number": 1, "name": "PAR", "type": "par", "address": 1, "look": {"pan": 90, "tilt": )" +
+                                            tilt + R"(, "dimmer": 1}}]}})");
+        return io::load_show(dir() / "show.json");
+    };
+    const auto focused = show_with_tilt("-30");
+    ASSERT_TRUE(focused) << focused.error().message;
+    EXPECT_EQ(focused->fixture_states[0].pan_deg, 90.0f);
+    EXPECT_EQ(focused->fixture_states[0].tilt_deg, -30.0f);
+    const auto beyond = show_with_tilt("-150");
+    ASSERT_FALSE(beyond);
+    EXPECT_EQ(beyond.error().message,
+              (dir() / "show.json").string() + ": rig.fixtures[0].look.tilt: -150 is out of range [-135, 135]");
 }
 
 // Cyan, magenta and yellow without emitters are CMY flags; a fine channel (by preset or by its
@@ -348,6 +395,8 @@ TEST_F(Qxf, AHazersOutputAndFan) {
     const FixtureType type = load(file);
     EXPECT_EQ(type.luminous_flux_lm, 0.0f);
     EXPECT_EQ(type.haze_percent, 40.0f);
+    EXPECT_EQ(type.pan_range_deg, 0.0f);  // no yoke to focus
+    EXPECT_EQ(type.tilt_range_deg, 0.0f);
     const DmxMode& mode = type.modes[0];
     ASSERT_EQ(mode.channels.size(), 2u);
     EXPECT_EQ(mode.channels[0].attribute, Attribute::Haze1);

@@ -21,6 +21,7 @@ add_library(previs_core
   src/image.cpp
   src/input_queue.cpp
   src/light_count.cpp
+  src/manual_focus.cpp
   src/mesh.cpp
   src/network_source.cpp
   src/projector.cpp

@@ -57,6 +57,15 @@ SessionChange ShowSession::apply(RigEdit edit, Time now) {
     return follow(std::move(previous), before, now);
 }
 
+void ShowSession::set_looks(std::vector<FixtureState> looks, Time now) {
+    assert(looks.size() == show_.rig.fixtures.size());
+    show_.fixture_states = std::move(looks);
+    FixtureMapping same(show_.rig.fixtures.size());
+    for (std::size_t i = 0; i < same.size(); ++i) same[i] = i;
+    step_.rig_changed(show_, same);
+    show_clock_.changed(now);
+}
+
 SessionChange ShowSession::step_history(bool undo, Time now) {
     commit(now);
     const std::optional<ShowDocument> document = undo ? history_.undo() : history_.redo();

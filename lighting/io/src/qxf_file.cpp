@@ -160,11 +160,16 @@ Result<void> read_physical(const XmlFile& xml, const pugi::xml_node& physical, c
         type.zoom_min_deg = type.zoom_max_deg = float(kAssumedFixedBeamDeg);
         assumed("beam angle " + std::to_string(kAssumedFixedBeamDeg) + " degrees");
     }
-    // A travel of 0 is a fixture that does not move, unless it has the channel.
-    if (pan > 0.0f || !drives("Pan")) type.pan_range_deg = pan;
-    else assumed("pan range " + format_number(type.pan_range_deg) + " degrees");
-    if (tilt > 0.0f || !drives("Tilt")) type.tilt_range_deg = tilt;
-    else assumed("tilt range " + format_number(type.tilt_range_deg) + " degrees");
+    // A travel of 0 with the channel is one the file does not know (a moving head's is assumed);
+    // without it, a light focused by hand in its yoke (a PAR): the yoke's travel, which the look
+    // sets and DMX never drives. A hazer has no yoke.
+    const auto travel = [&](float given, std::string_view channel, std::string_view name, float yoke, float& range) {
+        if (given > 0.0f) range = given;
+        else if (drives(channel)) assumed(std::string(name) + " range " + format_number(range) + " degrees");
+        else range = smoke ? 0.0f : yoke;
+    };
+    travel(pan, "Pan", "pan", kHandFocusPanRangeDeg, type.pan_range_deg);
+    travel(tilt, "Tilt", "tilt", kHandFocusTiltRangeDeg, type.tilt_range_deg);
     if (std::string_view(focus.attribute("Type").as_string()) == "Mirror")
         losses.add("moving mirror (a scanner) drawn as a moving head", "moving mirrors drawn as moving heads",
                    "Focus Type Mirror");

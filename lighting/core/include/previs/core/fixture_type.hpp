@@ -122,6 +122,12 @@ enum class DimmerCurve { linear, square, s_curve };
 inline constexpr float kLegacyEdgeSoftness = 0.15f;
 inline constexpr float kDefaultFieldToBeam = 1.0f / (1.0f - 0.5f * kLegacyEdgeSoftness);
 
+// The yoke of a light whose type has no Pan and Tilt channels and whose file gives no travel (a
+// QLC+ PAR: Focus Type="Fixed" PanMax="0"): it is focused by hand within this travel, the built-in
+// par's and fixed_profile's (manual_focus.hpp).
+inline constexpr float kHandFocusPanRangeDeg = 360.0f;
+inline constexpr float kHandFocusTiltRangeDeg = 270.0f;
+
 // One light of a fixture of several (a pixel bar's LED, a cluster's lens, a QLC+ head): where it
 // sits and where it points in the head's frame (the frame pan and tilt turn; for a type without
 // its own model, the lens's), its beam leaving along its own -Z, and its part of the type's flux.

@@ -82,6 +82,9 @@ public:
     // follow the fixtures (values of fixtures gone are dropped). A renumbering autosaves the cue
     // list at once: its file names fixtures by number.
     SessionChange apply(RigEdit edit, Time now);
+    // The show's looks (Show::fixture_states, one per rig fixture) replaced, e.g. a manual focus
+    // (plan_focus, manual_focus.hpp): the stage and the heads follow; an undo step at the next commit.
+    void set_looks(std::vector<FixtureState> looks, Time now);
     // The state before the last edit, or the one the last undo left; an edit still being dragged
     // or typed is committed first, so it is a step of its own. Nothing to undo: no change.
     SessionChange undo(Time now);
