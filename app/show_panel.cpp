@@ -6,6 +6,7 @@
 
 #include "previs/io/mvr_file.hpp"
 #include "previs/io/show_file.hpp"
+#include "previs/io/show_save_as.hpp"
 #include "recovery_prompt.hpp"
 
 namespace previs::app {
@@ -16,6 +17,30 @@ bool save_show_file(ShowSession& session, io::SessionFiles& files, ShowPanelStat
         return false;
     }
     state.message = "saved " + files.show_file().filename().string();
+    return true;
+}
+
+bool save_show_as_file(ShowSession& session, io::SessionFiles& files, ShowPanelState& state, const std::string& file) {
+    const std::filesystem::path target = files.show_file().parent_path() / file;
+    const auto cue_file = io::save_show_as(session.show(), files.show_file(), session.cues().list(), target);
+    if (!cue_file) {
+        state.message = cue_file.error().message;
+        return false;
+    }
+    // The show is there now: the session goes on in its files. Both are written; saving them
+    // through the session again (the same bytes) marks it saved.
+    session.edit_show().cues = *cue_file;
+    files = io::SessionFiles(target, *cue_file);
+    if (auto show = session.save_show(files); !show) {
+        state.message = show.error().message;
+        return false;
+    }
+    if (auto cues = session.save_cues(files); !cues) {
+        state.message = cues.error().message;
+        return false;
+    }
+    state.message = "saved as " + target.filename().string() + " and " + cue_file->filename().string() + " in " +
+                    target.parent_path().string();
     return true;
 }
 
@@ -31,7 +56,7 @@ bool import_mvr_file(const Show& show, const io::SessionFiles& files, ShowPanelS
                     " fixtures and " + std::to_string(next.venue.objects.size() - show.venue.objects.size()) +
                     " venue objects from " + file;
     for (const std::string& note : notes) state.message += "; " + note;
-    state.imported = std::move(next);
+    state.imported = io::with_absolute_names(std::move(next), files.show_file());  // as the session's names
     return true;
 }
 
@@ -72,6 +97,12 @@ void show_panel(ShowSession& session, io::SessionFiles& files, ShowPanelState& s
     ImGui::SameLine();
     if (ImGui::Button("export MVR")) export_mvr_file(session.show(), files, state, state.mvr);
     ImGui::EndDisabled();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+    text_field("##save_as", "elsewhere/show.json", state.save_as, kPathBytes);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(state.save_as.empty());
+    if (ImGui::Button("save as")) save_show_as_file(session, files, state, state.save_as);
+    ImGui::EndDisabled();
     if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
     ImGui::Separator();
     if (exposure_section(session.edit_show(), state.exposure)) session.show_changed(now);
@@ -86,6 +117,7 @@ std::optional<Show> show_recovery_prompt(ShowPanelState& state, const io::Sessio
     auto show = io::load_show(*chosen);
     if (show)
         if (auto library = io::add_gobo_library(*show); !library) show = std::unexpected(library.error());
+    if (show) show = io::with_absolute_names(std::move(*show), files.show_file());  // as the session's names
     if (show)
         if (auto accepted = accept(*show); !accepted) show = std::unexpected(accepted.error());
     if (!show) {

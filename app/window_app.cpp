@@ -31,6 +31,7 @@
 #include "previs/io/cue_file.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/session_files.hpp"
+#include "previs/io/show_save_as.hpp"
 #include "show_panel.hpp"
 #include "window_layout.hpp"
 #include "previs/render/renderer.hpp"
@@ -283,6 +284,9 @@ Result<io::OpenedShow> open_window_show(const WindowOptions& options) {
     auto opened = io::open_show(options.show, options.cues, true);
     if (!opened) return std::unexpected(opened.error());
     if (options.ev) opened->show.exposure_ev100 = *options.ev;
+    // Names that mean the same from every folder: a save as changes where the show is, not what
+    // its history holds.
+    opened->show = io::with_absolute_names(std::move(opened->show), options.show);
     if (auto checked = control::network_server_options(options.network); !checked)
         return std::unexpected(checked.error());
     if (auto checked = control::network_input_options(options.network, opened->show.dmx_input); !checked)
@@ -368,6 +372,7 @@ void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) 
               w.session.stage());
         section("Show");
         show_panel(w.session, w.files, w.show_panel, frame.atmosphere, now);
+        w.rig.patch.show_dir = w.files.show_file().parent_path();  // after a save as, the new folder
         section("Command");
         command_line_section(w.command_line, targets(w));
     } else {

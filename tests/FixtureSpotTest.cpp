@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "previs/core/dmx.hpp"
 #include "previs/core/fixture_spot.hpp"
 #include "previs/core/show.hpp"
 
@@ -415,13 +416,30 @@ TEST(FixtureSpot, PrismRotationAndSpin) {
 TEST(HomeState, DecodesTheChannelDefaults) {
     const FixtureType type = make_type();
     const FixtureState home = home_state(type, type.modes[0]);
-    // Pan 49152 of 0..65535 over -270..270; tilt 64 of 0..255 over -135..135.
-    EXPECT_NEAR(home.pan_deg, -270.0f + 540.0f * 49152.0f / 65535.0f, 1e-3f);
-    EXPECT_NEAR(home.tilt_deg, -135.0f + 270.0f * 64.0f / 255.0f, 1e-3f);
+    // Pan 49152 of 0..65535 over -270..270 (135.0041 degrees) and tilt 64 of 0..255 over
+    // -135..135 (-67.2353) as the shortest decimals that encode to the same values: 135.01, -67.
+    EXPECT_EQ(home.pan_deg, 135.01f);
+    EXPECT_EQ(home.tilt_deg, -67.0f);
     EXPECT_FLOAT_EQ(home.zoom_deg, 40.0f);
     EXPECT_EQ(home.shutter, ShutterMode::strobe);
     EXPECT_FLOAT_EQ(home.strobe_hz, 5.0f);
     EXPECT_FLOAT_EQ(home.dimmer, 1.0f);
+}
+
+// The centre of a 16-bit pan over 540 degrees, 32768, decodes to 0.004119936 degrees: the look
+// holds 0, which encodes to 32768 too, so a show saved from it reads as a designer writes one.
+TEST(HomeState, ACentredPanIsZeroWhereDmxGivesTheSameValue) {
+    FixtureType type = make_type();
+    type.modes[0].channels[0].default_value = 32768;
+    const DmxMode& mode = type.modes[0];
+    const std::vector<std::uint8_t> slots{128, 0, 64, 255, 200, 255};
+    EXPECT_NEAR(decode(type, mode, slots).pan_deg, 0.004119936f, 1e-7f);
+    const FixtureState home = home_state(type, mode);
+    EXPECT_EQ(home.pan_deg, 0.0f);
+    std::vector<std::uint8_t> encoded(6, 0);
+    encode(type, mode, home, kAllParams, encoded);
+    EXPECT_EQ(encoded[0], 128);
+    EXPECT_EQ(encoded[1], 0);
 }
 
 TEST(HomeState, NoZoomChannelGivesTheNarrowestBeam) {

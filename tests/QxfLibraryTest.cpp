@@ -48,21 +48,40 @@ protected:
     }
 };
 
-std::vector<std::string> described(const std::vector<io::KnownType>& types, const fs::path& base) {
+// Each type as "manufacturer | name | file", a file below `base` relative to it (none: as named).
+std::vector<std::string> described(const std::vector<io::KnownType>& types, const fs::path& base = {}) {
     std::vector<std::string> out;
     for (const io::KnownType& t : types)
-        out.push_back(t.manufacturer + " | " + t.name + " | " + fs::relative(t.file, base).string());
+        out.push_back(t.manufacturer + " | " + t.name + " | " +
+                      (base.empty() ? t.file : fs::relative(t.file, base).string()));
     return out;
 }
 
+// Named by their library names, which a show keeps wherever QLC+ is installed.
 TEST_F(QxfLibrary, ListsQlcplusLibraryByTheFilesHeaders) {
     const fs::path library = make_library();
     const QlcplusDir qlcplus(library);
-    EXPECT_EQ(described(io::qlcplus_fixture_types(), library / "fixtures"),
-              (std::vector<std::string>{"Acme | Wash 7 | Acme/Acme-Wash.qxf",
-                                        "Futurelight | LED PAR & Co | Futurelight/Futurelight-PAR.qxf",
-                                        "Other | Odd-One | Other/Odd-One.qxf"}));
-    for (const io::KnownType& t : io::qlcplus_fixture_types()) EXPECT_TRUE(fs::path(t.file).is_absolute()) << t.file;
+    EXPECT_EQ(described(io::qlcplus_fixture_types()),
+              (std::vector<std::string>{"Acme | Wash 7 | qlcplus:Acme/Acme-Wash.qxf",
+                                        "Futurelight | LED PAR & Co | qlcplus:Futurelight/Futurelight-PAR.qxf",
+                                        "Other | Odd-One | qlcplus:Other/Odd-One.qxf"}));
+    EXPECT_EQ(io::fixture_type_path("qlcplus:Acme/Acme-Wash.qxf", dir() / "show"),
+              library / "fixtures/Acme/Acme-Wash.qxf");
+}
+
+// Picked from the library, a type keeps its library name in the show, and a saved show names it so.
+TEST_F(QxfLibrary, AQlcplusTypeIsAddedByItsLibraryName) {
+    const fs::path library = make_library();
+    const QlcplusDir qlcplus(library);
+    Show show;
+    const auto added = io::add_fixture_type(show, "qlcplus:Acme/Acme-Wash.qxf", dir() / "show");
+    ASSERT_TRUE(added) << added.error().message;
+    ASSERT_EQ(show.type_refs.size(), 1u);
+    EXPECT_EQ(show.type_refs[0].name, "Acme-Wash");
+    EXPECT_EQ(show.type_refs[0].file, "qlcplus:Acme/Acme-Wash.qxf");
+    EXPECT_EQ(show.rig.types[0].name, "Wash 7");
+    const std::string text = io::show_to_json(show, dir() / "show/show.json");
+    EXPECT_NE(text.find(R"("fixture_types": {"Acme-Wash": "qlcplus:Acme/Acme-Wash.qxf"})"), std::string::npos) << text;
 }
 
 TEST_F(QxfLibrary, NoQlcplusNoEntries) {

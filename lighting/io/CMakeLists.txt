@@ -35,6 +35,7 @@ add_library(previs_io
   src/show_file.cpp
   src/review_page.cpp
   src/session_files.cpp
+  src/show_save_as.cpp
   src/show_writer.cpp
   src/venue_file.cpp
   src/xml_reader.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "previs/core/dmx.hpp"
@@ -127,6 +128,37 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
     return s;
 }
 
+namespace {
+
+// Each number the mode's defaults decode to (an angle, a level, a rotation or its rate) as the
+// shortest decimal that encodes to the same DMX value: the centre of a 16-bit pan over 540
+// degrees, 32768, decodes to 0.004119936 degrees, a look as no designer types it; 0 gives the
+// same DMX. A value that no decimal of up to six places encodes back to it stays as decoded.
+void as_typed(const FixtureType& type, const DmxMode& mode, std::span<const std::uint8_t> footprint, FixtureState& s) {
+    const ParamSet driven = mode_params(mode);
+    std::vector<std::uint8_t> encoded(footprint.size());
+    for (std::size_t p = 0; p < kParamCount; ++p) {
+        if (!driven.test(p)) continue;
+        for (const Field<float>& field : {kParams[p].value, kParams[p].rate}) {
+            if (!field) continue;
+            const double decoded = field(s);
+            for (int decimals = 0; decimals <= 6; ++decimals) {
+                const double scale = std::pow(10.0, decimals);
+                FixtureState typed = s;
+                field(typed) = float(std::round(decoded * scale) / scale) + 0.0f;  // + 0: never -0
+                std::copy(footprint.begin(), footprint.end(), encoded.begin());
+                encode(type, mode, typed, param_bit(Param(p)), encoded);
+                if (std::equal(encoded.begin(), encoded.end(), footprint.begin())) {
+                    field(s) = field(typed);
+                    break;
+                }
+            }
+        }
+    }
+}
+
+}  // namespace
+
 FixtureState home_state(const FixtureType& type, const DmxMode& mode) {
     std::vector<std::uint8_t> footprint(std::size_t(std::max(mode.footprint, 0)), 0);
     bool has_zoom = false, has_dimmer = false;
@@ -148,7 +180,9 @@ FixtureState home_state(const FixtureType& type, const DmxMode& mode) {
     if (!has_zoom) defaults.zoom_deg = type.zoom_min_deg;
     // Without a dimmer the light is at full, and its emitters or shutter say how much comes out.
     if (!has_dimmer) defaults.dimmer = 1.0f;
-    return decode(type, mode, footprint, defaults);
+    FixtureState home = decode(type, mode, footprint, defaults);
+    as_typed(type, mode, footprint, home);
+    return home;
 }
 
 }  // namespace previs

@@ -91,7 +91,11 @@ std::vector<KnownType> library_fixture_types(const std::filesystem::path& dir) {
     return types;
 }
 
-std::vector<KnownType> qlcplus_fixture_types() { return library_fixture_types(qlcplus_dir() / "fixtures"); }
+std::vector<KnownType> qlcplus_fixture_types() {
+    std::vector<KnownType> types = library_fixture_types(qlcplus_dir() / "fixtures");
+    for (KnownType& t : types) t.file = portable_type_name(t.file, {});
+    return types;
+}
 
 std::filesystem::path user_fixture_dir(const std::filesystem::path& given) {
     if (!given.empty()) return given;
@@ -108,15 +112,56 @@ bool matches(const KnownType& type, std::string_view query) {
 }
 
 std::filesystem::path fixture_type_path(const std::string& file, const std::filesystem::path& show_dir) {
+    if (file.starts_with(kQlcplusName)) return qlcplus_dir() / "fixtures" / file.substr(kQlcplusName.size());
     if (file.find_first_of("/.") != std::string::npos) return show_dir / file;
     return builtin_profile_dir() / (file + ".json");
 }
 
+std::filesystem::path relative_to(const std::filesystem::path& path, const std::filesystem::path& folder) {
+    const std::filesystem::path from = std::filesystem::absolute(folder.empty() ? "." : folder).lexically_normal();
+    const std::filesystem::path relative = std::filesystem::absolute(path).lexically_normal().lexically_relative(from);
+    return relative.empty() ? path : relative;
+}
+
+namespace {
+
+// `path` (absolute, normal) inside `folder`: the part below it; else empty.
+std::filesystem::path below(const std::filesystem::path& path, const std::filesystem::path& folder) {
+    std::error_code ec;
+    const std::filesystem::path root = std::filesystem::absolute(folder, ec).lexically_normal();
+    if (ec) return {};
+    const std::filesystem::path part = path.lexically_relative(root);
+    if (part.empty() || *part.begin() == "..") return {};
+    return part;
+}
+
+}  // namespace
+
+bool is_named_type(const std::string& file) {
+    return file.starts_with(kQlcplusName) || file.find_first_of("/.") == std::string::npos;
+}
+
+std::string portable_type_name(const std::string& file, const std::filesystem::path& show_dir) {
+    const std::filesystem::path path(file);
+    if (!path.is_absolute()) return file;
+    const std::filesystem::path normal = path.lexically_normal();
+    if (const auto builtin = below(normal, builtin_profile_dir());
+        !builtin.empty() && builtin.parent_path().empty() && builtin.extension() == ".json")
+        return builtin.stem().string();
+    if (const auto library = below(normal, qlcplus_dir() / "fixtures"); !library.empty())
+        return std::string(kQlcplusName) + library.generic_string();
+    const std::string relative = relative_to(normal, show_dir).generic_string();
+    // A name without a slash or a dot would read as a built-in type's.
+    return relative.find_first_of("/.") == std::string::npos ? "./" + relative : relative;
+}
+
 Result<std::size_t> add_fixture_type(Show& show, const std::string& file, const std::filesystem::path& show_dir,
                                      const std::filesystem::path& gobo_dir) {
-    for (std::size_t t = 0; t < show.type_refs.size(); ++t)
-        if (show.type_refs[t].file == file) return t;
     const std::filesystem::path path = fixture_type_path(file, show_dir);
+    // A path by where it is: the same file whichever folder the show is saved in next.
+    const std::string name = is_named_type(file) ? file : std::filesystem::absolute(path).lexically_normal().string();
+    for (std::size_t t = 0; t < show.type_refs.size(); ++t)
+        if (show.type_refs[t].file == file || show.type_refs[t].file == name) return t;
     std::error_code ec;
     if (file.empty() || !std::filesystem::exists(path, ec))
         return fail("unknown fixture type " + in_quotes(file) + " (no file " + path_text(path) + ")");
@@ -143,7 +188,7 @@ Result<std::size_t> add_fixture_type(Show& show, const std::string& file, const 
             }
         }
 
-    show.type_refs.push_back({type_ref_name(show, file), file});
+    show.type_refs.push_back({type_ref_name(show, file), name});
     show.rig.types.push_back(std::move(type));
     for (Gobo& g : gobos) show.gobos.push_back(std::move(g));
     return show.rig.types.size() - 1;

@@ -8,6 +8,7 @@
 #include "json_writer.hpp"
 #include "look_fields.hpp"
 #include "previs/io/atomic_file.hpp"
+#include "previs/io/fixture_library.hpp"
 #include "previs/io/show_file.hpp"
 
 namespace previs::io {
@@ -86,20 +87,18 @@ std::string fixture_json(const Fixture& f, const FixtureState& state, const Rig&
     return text + ",\n       \"look\": " + compact(look_json(state, rig.types[f.type])) + "}";
 }
 
-// `path` relative to `folder`, both taken from the current directory when relative.
-std::filesystem::path relative_to(const std::filesystem::path& path, const std::filesystem::path& folder) {
-    const std::filesystem::path from = std::filesystem::absolute(folder.empty() ? "." : folder).lexically_normal();
-    const std::filesystem::path relative = std::filesystem::absolute(path).lexically_normal().lexically_relative(from);
-    return relative.empty() ? path : relative;
-}
-
 }  // namespace
 
 std::string show_to_json(const Show& show, const std::filesystem::path& file) {
     assert(show.type_refs.size() == show.rig.types.size());
     assert(show.fixture_states.size() == show.rig.fixtures.size());
     std::string out = "{\n";
-    out += "  \"venue\": " + compact(show.venue_file) + ",\n";
+    // An absolute venue or type file is named from the show's folder, so that the show can be
+    // taken elsewhere with what it names (portable_type_name).
+    const std::filesystem::path venue(show.venue_file);
+    out += "  \"venue\": " +
+           compact(venue.is_absolute() ? relative_to(venue, file.parent_path()).generic_string() : show.venue_file) +
+           ",\n";
     out += "  \"exposure_ev100\": " + compact(number(show.exposure_ev100)) + ",\n";
     out += "  \"house_lux\": " + compact(number(show.house_lux)) + ",\n";
     const Ordered atmosphere{{"haze", number(show.atmosphere.haze_percent)},
@@ -124,7 +123,7 @@ std::string show_to_json(const Show& show, const std::filesystem::path& file) {
     std::vector<TypeRef> types = show.type_refs;
     std::sort(types.begin(), types.end(), [](const TypeRef& a, const TypeRef& b) { return a.name < b.name; });
     Ordered type_files = Ordered::object();
-    for (const TypeRef& t : types) type_files[t.name] = t.file;
+    for (const TypeRef& t : types) type_files[t.name] = portable_type_name(t.file, file.parent_path());
     out += "  \"rig\": {\n    \"fixture_types\": " + compact(type_files) + ",\n    \"fixtures\": [";
     for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i)
         out += std::string(i ? "," : "") + "\n      " +

@@ -40,6 +40,8 @@ Spot fixture_spot(const Fixture& f, const FixtureType& type, const FixtureState&
 // The state the mode's channel defaults decode to; zoom_deg is the type's narrowest when the
 // mode has no Zoom channel, and the dimmer at full when it has no Dimmer channel of the whole
 // fixture (an RGB mode of an LED PAR, a strobe's rate-only mode, a pixel bar of per-cell dimmers).
+// Its numbers are the shortest decimals of the same DMX values (a 16-bit pan's centre is 0, not
+// 0.004119936 degrees), so that a look saved from it reads as a designer writes one.
 FixtureState home_state(const FixtureType& type, const DmxMode& mode);
 
 }  // namespace previs
