@@ -8,6 +8,8 @@
 #include <variant>
 
 #include "previs/core/command_line.hpp"
+#include "previs/core/command_run.hpp"
+#include "previs/core/selection.hpp"
 #include "previs/io/fixture_library.hpp"
 
 namespace previs::app {
@@ -23,8 +25,9 @@ Result<std::size_t> patch_type(const std::string& name, const CommandTargets& t)
     return io::add_fixture_type(t.session.edit_show(), name, t.rig.patch.show_dir);
 }
 
-// What the line did, or why not; an edit goes in at the start of the next frame (RigEditor).
-Result<std::string> run(const Command& command, const CommandTargets& t) {
+// What a window verb did, or why not; an edit goes in at the start of the next frame (RigEditor).
+Result<std::string> run_window_verb(const Command& command, std::span<const CellRef> selected,
+                                    const CommandTargets& t) {
     if (const auto* patch = std::get_if<PatchCommand>(&command)) {
         const auto type = patch_type(patch->type, t);
         if (!type) return std::unexpected(type.error());
@@ -40,13 +43,8 @@ Result<std::string> run(const Command& command, const CommandTargets& t) {
         t.rig.patch.pending = std::move(*edit);
         return "patched " + std::to_string(patch->count) + " x " + patch->type;
     }
-    if (const auto* select = std::get_if<SelectCommand>(&command)) {
-        const auto selected = select_fixtures(t.session.show(), t.fixtures, select->numbers);
-        if (!selected) return fail("select: " + selected.error().message);
-        return "selected " + std::to_string(*selected) + " fixtures";
-    }
     if (const auto* hang = std::get_if<HangCommand>(&command)) {
-        const std::vector<std::size_t> selection = selected_fixtures(t.fixtures);
+        const std::vector<std::size_t> selection = fixtures_of(selected);
         if (selection.empty()) return fail("hang: no fixture is selected");
         auto edit = plan_hang(t.session.show().rig, selection, hang->from, hang->to);
         if (!edit) return std::unexpected(edit.error());
@@ -77,8 +75,16 @@ Result<std::string> run(const Command& command, const CommandTargets& t) {
 
 // Parses and runs `line`, leaving its answer in the state; whether it was carried out.
 bool answer(CommandLineState& state, const std::string& line, const CommandTargets& targets) {
-    auto command = parse_command(line);
-    auto done = command ? run(*command, targets) : std::unexpected(command.error());
+    const auto parsed = parse_command(line);
+    CommandContext context{.session = targets.session,
+                           .selection = targets.fixtures.selection,
+                           .output = targets.output,
+                           .t = targets.t,
+                           .now = targets.now};
+    const auto window = [&](const Command& command, std::span<const CellRef> selection) {
+        return run_window_verb(command, selection, targets);
+    };
+    auto done = parsed ? run_command(*parsed, context, window) : std::unexpected(parsed.error());
     state.failed = !done;
     state.message = done ? *done : done.error().message;
     return bool(done);
@@ -99,8 +105,8 @@ void command_line_section(CommandLineState& state, const CommandTargets& targets
     if (ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed('L', false)) state.focusing = kFocusFrames;
     if (state.focusing > 0) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(-1);
-    if (text_field("##command", "patch led_par 4 | select 1-4 | hang x,y,z x,y,z | save   (ctrl+L)", state.typed,
-                   kMaxCommandBytes, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    if (text_field("##command", "101 thru 104 at 50 | fan pan -30 30 | aim line x,y,z x,y,z | record | go  (ctrl+L)",
+                   state.typed, kMaxCommandBytes, ImGuiInputTextFlags_EnterReturnsTrue)) {
         const std::string line = state.typed;
         if (report(state, line, answer(state, line, targets))) state.typed.clear();
         ImGui::SetKeyboardFocusHere(-1);  // ready for the next line

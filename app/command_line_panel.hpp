@@ -1,6 +1,8 @@
 // The window's command line (previs::parse_command): typed in the Stage panel, or queued from
-// `--command` at start. Each line is carried out through the same rig edits, selection and saves
-// as the panels, one line a frame once the edit before it is in the show.
+// `--command` at start. The selection, values, fans, aim and cue verbs run in core
+// (previs::run_command, on the show session and the Fixtures panel's selection); the rig edits and
+// the files (patch, hang, save, undo, redo, import, export) here, through the same rig edits and
+// saves as the panels, one line a frame once the edit before it is in the show.
 #pragma once
 
 #include <deque>
@@ -32,6 +34,9 @@ struct CommandTargets {
     FixturePanelState& fixtures;
     ShowPanelState& show_panel;
     CuePanelState& cues;
+    const PlaybackState& output;  // this frame's playback (record, update)
+    double t = 0.0;               // the show clock
+    Stage::Time now{};
 };
 
 // The input field and the last line's answer, inside a window the caller opened; ctrl+L puts the

@@ -7,8 +7,9 @@
 #include <algorithm>
 #include <array>
 
+#include "previs/core/command_line.hpp"
+#include "previs/core/selection.hpp"
 #include "previs/core/view_pick.hpp"
-#include "previs/core/fixture_numbers.hpp"
 #include "previs/render/image_texture.hpp"
 
 namespace previs::app {
@@ -30,8 +31,7 @@ struct Editing {
     // Applies `edit` to each selected fixture's state and records `param` in its programmer.
     template <class Edit>
     void apply(Param param, Edit edit) const {
-        for (std::size_t i = 0; i < state.selected.size(); ++i) {
-            if (!state.selected[i]) continue;
+        for (const std::size_t i : fixtures_of(state.selection)) {
             FixtureState s = stage.resolve(i, now);
             edit(s, type_of(i));
             stage.set(Source::programmer, i, param_bit(param), s, now);
@@ -214,18 +214,36 @@ std::string source_tag(const Stage& stage, std::size_t fixture, Stage::Time now)
     return tag;
 }
 
+// A click on fixture i: it alone becomes the selection, or with `add` (ctrl) it joins the end of
+// the selection or leaves it.
+void toggle(FixturePanelState& state, std::size_t i, bool add) {
+    const CellRef whole{i, std::nullopt};
+    if (!add) {
+        state.selection = {whole};
+        return;
+    }
+    const auto had = std::erase_if(state.selection, [&](const CellRef& c) { return c.fixture == i; });
+    if (had == 0) state.selection.push_back(whole);
+}
+
 }  // namespace
 
 Result<std::size_t> select_fixtures(const Show& show, FixturePanelState& state, std::string_view text) {
-    const auto chosen = select_numbered(show.rig, text);
+    auto chosen = typed_selection(show.rig, text, state.selection);
     if (!chosen) return std::unexpected(chosen.error());
-    std::fill(state.selected.begin(), state.selected.end(), false);
-    for (const std::size_t i : *chosen) state.selected[i] = true;
-    return chosen->size();
+    state.selection = std::move(*chosen);
+    return state.selection.size();
+}
+
+std::vector<bool> selected_flags(const FixturePanelState& state, std::size_t fixtures) {
+    std::vector<bool> flags(fixtures, false);
+    for (const CellRef& c : state.selection)
+        if (c.fixture < fixtures) flags[c.fixture] = true;
+    return flags;
 }
 
 void prepare_fixture_panel(FixturePanelState& state, const Show& show) {
-    state.selected.assign(show.rig.fixtures.size(), false);
+    state.selection.clear();
     state.thumbnails.clear();
     for (const Gobo& g : show.gobos) state.thumbnails.push_back(gl::upload_display_texture(g.image));
 }
@@ -242,9 +260,12 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
         state.select_refusal = selected ? std::string() : selected.error().message;
     }
     ImGui::SameLine();
-    if (ImGui::Button("all")) std::fill(state.selected.begin(), state.selected.end(), true);
+    if (ImGui::Button("all")) {
+        state.selection.clear();
+        for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) state.selection.push_back({i, std::nullopt});
+    }
     ImGui::SameLine();
-    if (ImGui::Button("none")) std::fill(state.selected.begin(), state.selected.end(), false);
+    if (ImGui::Button("none")) state.selection.clear();
     if (!state.select_refusal.empty())
         ImGui::TextColored({1.0f, 0.43f, 0.35f, 1.0f}, "%s", state.select_refusal.c_str());
     ImGui::Checkbox("aim at next click", &state.aiming);
@@ -252,28 +273,24 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
     ImGui::Checkbox("instant", &state.instant_moves);
     // The programmer sits on top of the network and playback until it is cleared.
     if (ImGui::Button("clear selected"))
-        for (std::size_t i = 0; i < state.selected.size(); ++i)
-            if (state.selected[i]) stage.release(Source::programmer, i);
+        for (const std::size_t i : fixtures_of(state.selection)) stage.release(Source::programmer, i);
     ImGui::SameLine();
     if (ImGui::Button("clear programmer")) stage.release(Source::programmer);
 
     if (ImGui::BeginListBox("##fixtures", ImVec2(-1, 160))) {
+        const std::vector<bool> selected = selected_flags(state, show.rig.fixtures.size());
         for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
             const Fixture& f = show.rig.fixtures[i];
             const std::string tag = source_tag(stage, i, now);
             const std::string label = std::to_string(f.number) + "  " + f.name + (tag.empty() ? "" : "  [" + tag + "]");
-            const bool clicked = ImGui::Selectable(label.c_str(), state.selected[i]);
+            const bool clicked = ImGui::Selectable(label.c_str(), selected[i]);
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", show.rig.types[f.type].name.c_str());
-            if (clicked) {
-                if (!ImGui::GetIO().KeyCtrl) std::fill(state.selected.begin(), state.selected.end(), false);
-                state.selected[i] = !state.selected[i] || !ImGui::GetIO().KeyCtrl;
-            }
+            if (clicked) toggle(state, i, ImGui::GetIO().KeyCtrl);
         }
         ImGui::EndListBox();
     }
-    const auto first = std::find(state.selected.begin(), state.selected.end(), true);
-    if (first != state.selected.end()) {
-        const auto i = std::size_t(first - state.selected.begin());
+    if (!state.selection.empty()) {
+        const std::size_t i = state.selection.front().fixture;
         attribute_controls(Editing{show, stage, now, state, i, stage.resolve(i, now)});
     } else {
         ImGui::TextDisabled("select fixtures (ctrl adds) or click one in the view");
@@ -285,17 +302,13 @@ bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanel
     if (state.aiming) {
         const auto hit = raycast(show.venue, ray);
         if (!hit) return false;
-        std::vector<std::size_t> selection;
-        for (std::size_t i = 0; i < state.selected.size(); ++i)
-            if (state.selected[i]) selection.push_back(i);
-        aim_programmer(show, stage, selection, hit->point, now);
+        aim_programmer(show, stage, fixtures_of(state.selection), hit->point, now);
         state.aiming = false;
         return true;
     }
     const std::optional<std::size_t> picked = pick_fixture(show.rig, ray);
     if (!picked) return false;
-    if (!add) std::fill(state.selected.begin(), state.selected.end(), false);
-    state.selected[*picked] = !add || !state.selected[*picked];
+    toggle(state, *picked, add);
     return true;
 }
 

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "previs/core/fixture_numbers.hpp"
 #include "previs/core/raycast.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
@@ -17,8 +18,9 @@
 namespace previs::app {
 
 struct FixturePanelState {
-    std::vector<bool> selected;           // per rig fixture
-    std::string select_numbers;           // "101-104, 201"
+    // In the order it was made (typed, clicked, ctrl+clicked): fans and effects follow it.
+    std::vector<CellRef> selection;
+    std::string select_numbers;           // "101 thru 104", "101-104, 201"
     std::string select_refusal;           // why the numbers typed selected nothing
     bool aiming = false;                  // the next click on stage aims the selection there
     bool instant_moves = false;           // pan and tilt jump instead of moving at the fixtures' speeds
@@ -34,8 +36,11 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
 // whether it used the click.
 bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, const Ray& ray, bool add);
 
-// Selects exactly the fixtures numbered in `numbers` ("101-104, 201"); how many, or why not
-// (previs::select_numbered), changing nothing then.
-Result<std::size_t> select_fixtures(const Show& show, FixturePanelState& state, std::string_view numbers);
+// Selects what `text` names ("101 thru 104", "101-104, 201", "+ 105"); how many members, or why
+// not (previs::typed_selection), changing nothing then.
+Result<std::size_t> select_fixtures(const Show& show, FixturePanelState& state, std::string_view text);
+
+// Per rig fixture, whether the selection holds it or one of its cells (for highlighting).
+std::vector<bool> selected_flags(const FixturePanelState& state, std::size_t fixtures);
 
 }  // namespace previs::app

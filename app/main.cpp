@@ -137,8 +137,9 @@ std::function<int()> add_window_options(CLI::App& cli) {
     cli.add_option("--fixture-dir", window->fixture_dir,
                    "Folder of GDTF and QLC+ fixture files the Patch tab finds (default: $PREVIS_FIXTURE_DIR)")
         ->check(CLI::ExistingDirectory);
-    cli.add_option("--command", window->commands,
-                   "A command line to run at start, e.g. \"patch led_par 4\" (again for more, in order)")
+    cli.add_option(
+           "--command", window->commands,
+           "A command line to run at start, e.g. \"patch led_par 4\" or \"101 thru 104 at 50\" (again for more, in order)")
         ->check(CLI::Validator(
             [](std::string& line) {
                 auto command = previs::parse_command(line);

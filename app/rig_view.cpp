@@ -1,4 +1,5 @@
 #include "rig_view.hpp"
+#include "previs/core/selection.hpp"
 
 #include <imgui.h>
 
@@ -53,10 +54,7 @@ void label(ImDrawList& draw, const ImVec2& at, const std::string& text, ImU32 co
 }  // namespace
 
 std::vector<std::size_t> selected_fixtures(const FixturePanelState& fixtures) {
-    std::vector<std::size_t> selection;
-    for (std::size_t i = 0; i < fixtures.selected.size(); ++i)
-        if (fixtures.selected[i]) selection.push_back(i);
-    return selection;
+    return fixtures_of(fixtures.selection);
 }
 
 void rig_panel(ShowSession& session, RigEditor& editor, const FixturePanelState& fixtures) {
@@ -105,9 +103,10 @@ void rig_overlay(const Show& show, const RigEditor& editor, const FixturePanelSt
     const glm::mat4 view_projection =
         camera_projection(camera, size.size.x / size.size.y, show.venue.bounds()) * camera_view(camera);
     ImDrawList& draw = *ImGui::GetBackgroundDrawList();
+    const std::vector<bool> flags = selected_flags(fixtures, show.rig.fixtures.size());
     for (std::size_t i = 0; i < show.rig.fixtures.size(); ++i) {
         const Fixture& f = show.rig.fixtures[i];
-        const bool selected = i < fixtures.selected.size() && fixtures.selected[i];
+        const bool selected = flags[i];
         if (selected) outline(draw, view_projection, size, f, show.rig.types[f.type]);
         if (!editor.patch.labels) continue;
         if (const auto at = to_screen(view_projection, f.position, size))

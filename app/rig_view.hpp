@@ -38,7 +38,7 @@ bool rig_click(const Show& show, RigEditor& editor, const FixturePanelState& fix
 void rig_overlay(const Show& show, const RigEditor& editor, const FixturePanelState& fixtures, const Camera& camera,
                  const ViewRect& view);
 
-// The selected fixtures' indices, in rig order.
+// The selected fixtures' indices, in the selection's order (a cell's fixture once).
 std::vector<std::size_t> selected_fixtures(const FixturePanelState& fixtures);
 
 }  // namespace previs::app

@@ -19,6 +19,7 @@
 
 #include "failure.hpp"
 #include "command_line_panel.hpp"
+#include "previs/core/selection.hpp"
 #include "commands.hpp"
 #include "cue_panel.hpp"
 #include "dmx_input_panel.hpp"
@@ -327,16 +328,21 @@ Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::Op
 // gobo thumbnails reloaded, the selection following the fixtures.
 void react(Window& w, const SessionChange& change) {
     if (change.reopened) w.cues.selected.reset();
-    const std::vector<bool> selected = select_new_fixtures(w.fixtures.selected, change);
+    // Fixtures new to the rig (patched, retyped, brought back) become the selection, to hang or set next.
+    std::vector<CellRef> selection = change.reopened ? std::vector<CellRef>{}
+                                     : change.rig    ? follow_rig(w.fixtures.selection, change.previous, true)
+                                                     : w.fixtures.selection;
     if (change.reload()) {
         w.renderer.load(w.session.show());
         for (ViewPane& pane : w.panes) ++pane.picture.loads;
         prepare_fixture_panel(w.fixtures, w.session.show());
     }
-    w.fixtures.selected = selected;
+    w.fixtures.selection = std::move(selection);
 }
 
-CommandTargets targets(Window& w) { return {w.session, w.files, w.rig, w.fixtures, w.show_panel, w.cues}; }
+CommandTargets targets(Window& w, const Frame& frame, double time_s, Stage::Time now) {
+    return {w.session, w.files, w.rig, w.fixtures, w.show_panel, w.cues, frame.playback, time_s, now};
+}
 
 // Before anything reads the rig: an imported MVR, then an edit, an undo or a redo, put in; then
 // the network read and the frame stepped. Playback, spin, shake and strobe run on the window's
@@ -369,7 +375,7 @@ void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) 
         section("Show");
         show_panel(w.session, w.files, w.show_panel, frame.atmosphere, now);
         section("Command");
-        command_line_section(w.command_line, targets(w));
+        command_line_section(w.command_line, targets(w, frame, time_s, now));
     } else {
         w.command_line.focusing = 0;  // no field to wait for: the input flows on
     }
@@ -403,7 +409,7 @@ void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) 
         rig_overlay(show, w.rig, w.fixtures, pane.orbit.camera(), views[k]);
     }
     if (auto saved = w.session.autosave(w.files, now); !saved) w.show_panel.message = saved.error().message;
-    run_queued_command(w.command_line, targets(w));
+    run_queued_command(w.command_line, targets(w, frame, time_s, now));
 }
 
 // A recovered show replaces the one opened, with everything built on its rig; the cue list (not

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # FooTest: needs nothing. FooGLTest: needs a GL context (EGL; llvmpipe without a GPU).
 add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp PatchTest.cpp AimTest.cpp
-                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp CommandLineTest.cpp
+                          FixtureSpotTest.cpp RaycastTest.cpp StageTest.cpp CueEditTest.cpp CueSessionTest.cpp CommandLineTest.cpp CommandRunTest.cpp SpreadTest.cpp
                           PlaybackTest.cpp ImageTest.cpp RigEditTest.cpp HistoryTest.cpp ExposureTest.cpp
                           AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
                           FreeSlotsTest.cpp LightCountTest.cpp TypeReportTest.cpp

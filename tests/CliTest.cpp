@@ -698,8 +698,38 @@ TEST_F(CliWindowTest, KeysShorterThanAFrameReachTheCommandLine) {
     EXPECT_EQ(r.out,
               "network off\n"
               "command \"select 101-104\": selected 4 fixtures\n"
-              "command \"select 201\": selected 1 fixtures\n")
+              "command \"select 201\": selected 1 fixture\n")
         << r;
+}
+
+// A look programmed with command lines only: a selection and a level on one line, a fan over the
+// selection in its order, recorded as a new cue and saved; the cue file holds the literal values.
+TEST_F(CliWindowTest, ProgramsACueWithCommandLines) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path venue = dir() / "demo";
+    fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
+    const Outcome r = run(quote((venue / "show.json").string()) +
+                          " --no-network --command \"204 thru 201 at 50\" --command \"fan pan -30 30\""
+                          " --command \"+ 101 tilt 20\" --command \"record cue 20\" --command save --frames 12");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find("command \"204 thru 201 at 50\": set Dimmer on 4 fixtures\n"
+                         "command \"fan pan -30 30\": fanned Pan -30..30 over 4 members\n"
+                         "command \"+ 101 tilt 20\": set Tilt on 5 fixtures\n"
+                         "command \"record cue 20\": recorded cue 20\n"),
+              std::string::npos)
+        << r;
+    const nlohmann::json cues = nlohmann::json::parse(read_text(venue / "cues.json"));
+    const nlohmann::json& cue = cues["cues"].back();
+    EXPECT_EQ(cue["number"], "20");
+    // 204 first: the fan runs from 204 at -30 to 201 at 30.
+    const std::pair<const char*, int> pans[] = {{"204", -30}, {"203", -10}, {"202", 10}, {"201", 30}};
+    for (const auto& [number, pan] : pans) {
+        EXPECT_EQ(cue["fixtures"][number]["Pan"], pan) << number;
+        EXPECT_EQ(cue["fixtures"][number]["Dimmer"], 0.5) << number;
+        EXPECT_EQ(cue["fixtures"][number]["Tilt"], 20) << number;
+    }
+    EXPECT_EQ(cue["fixtures"]["101"]["Tilt"], 20);
 }
 
 // A line the command line cannot read is refused before the window opens.

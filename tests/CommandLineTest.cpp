@@ -8,10 +8,20 @@
 namespace previs {
 namespace {
 
+// The command of a line that has one.
 Command parsed(std::string_view line) {
     auto command = parse_command(line);
     EXPECT_TRUE(command) << line << ": " << command.error().message;
-    return command ? *command : Command{};
+    EXPECT_TRUE(command && command->command) << line;
+    return command && command->command ? *command->command : Command{};
+}
+
+// The selection of a line.
+SelectionExpr selected(std::string_view line) {
+    auto command = parse_command(line);
+    EXPECT_TRUE(command) << line << ": " << command.error().message;
+    EXPECT_TRUE(command && command->selection) << line;
+    return command && command->selection ? *command->selection : SelectionExpr{};
 }
 
 std::string refusal(std::string_view line) {
@@ -20,16 +30,117 @@ std::string refusal(std::string_view line) {
     return command ? std::string() : command.error().message;
 }
 
+SelectionStep add(int first, int last) { return {false, FixtureRange{first, last}}; }
+SelectionStep remove(int first, int last) { return {true, FixtureRange{first, last}}; }
+
+const std::string kVerbList =
+    "(select, at, pan, tilt, colour, gobo, zoom, focus, iris, frost, prism, fan, aim, effect, store, record, update, "
+    "go, back, goto, release, clear, patch, hang, save, undo, redo, import, export)";
+
 TEST(CommandLine, Patch) {
     EXPECT_EQ(parsed("patch led_par"), Command(PatchCommand{.type = "led_par"}));
     EXPECT_EQ(parsed("  patch   led_par 4  "), Command(PatchCommand{.type = "led_par", .count = 4}));
     EXPECT_EQ(parsed("patch profile 2 at 3.101 number 301"),
               Command(PatchCommand{.type = "profile", .count = 2, .universe = 3, .address = 101, .number = 301}));
     EXPECT_EQ(parsed("patch par number 7"), Command(PatchCommand{.type = "par", .number = 7}));
+    // A type file relative to the show's folder.
+    EXPECT_EQ(parsed("patch fixtures/Robe@Spot.gdtf 8"),
+              Command(PatchCommand{.type = "fixtures/Robe@Spot.gdtf", .count = 8}));
+    EXPECT_EQ(parsed("patch qlc/Generic-Spot.qxf"), Command(PatchCommand{.type = "qlc/Generic-Spot.qxf"}));
 }
 
-TEST(CommandLine, SelectKeepsTheNumbersAsTyped) {
-    EXPECT_EQ(parsed("select 101-104, 201 "), Command(SelectCommand{"101-104, 201"}));
+TEST(CommandLine, SelectionsAsConsolesTypeThem) {
+    EXPECT_EQ(selected("101 thru 108"), (SelectionExpr{false, {add(101, 108)}}));
+    EXPECT_EQ(selected("108 thru 101"), (SelectionExpr{false, {add(108, 101)}}));
+    EXPECT_EQ(selected("101 + 103 - 105"), (SelectionExpr{false, {add(101, 101), add(103, 103), remove(105, 105)}}));
+    EXPECT_EQ(selected("101 thru 108 - 104"), (SelectionExpr{false, {add(101, 108), remove(104, 104)}}));
+    EXPECT_EQ(selected("301.2"), (SelectionExpr{false, {{false, CellRange{301, 2, 2}}}}));
+    EXPECT_EQ(selected("301.1-8 + 302.4"),
+              (SelectionExpr{false, {{false, CellRange{301, 1, 8}}, {false, CellRange{302, 4, 4}}}}));
+    EXPECT_EQ(selected("group 2"), (SelectionExpr{false, {{false, GroupSelection{2}}}}));
+    EXPECT_EQ(selected("group 2 - 104"), (SelectionExpr{false, {{false, GroupSelection{2}}, remove(104, 104)}}));
+    // The older lists, with or without "select", with or without spaces.
+    EXPECT_EQ(selected("select 101-104, 201 "), (SelectionExpr{false, {add(101, 104), add(201, 201)}}));
+    EXPECT_EQ(selected("101-104,201"), (SelectionExpr{false, {add(101, 104), add(201, 201)}}));
+    EXPECT_EQ(selected("101+103-105"), (SelectionExpr{false, {add(101, 101), add(103, 105)}}));
+    // + or - at the start: from the current selection.
+    EXPECT_EQ(selected("+ 105"), (SelectionExpr{true, {add(105, 105)}}));
+    EXPECT_EQ(selected("-103"), (SelectionExpr{true, {remove(103, 103)}}));
+    EXPECT_EQ(selected("- 103 + 110 thru 112"), (SelectionExpr{true, {remove(103, 103), add(110, 112)}}));
+    EXPECT_EQ(parse_command("101 thru 104"), (CommandLine{SelectionExpr{false, {add(101, 104)}}, std::nullopt}));
+}
+
+TEST(CommandLine, ASelectionAndWhatToDoWithItOnOneLine) {
+    EXPECT_EQ(parse_command("101 thru 104 at 50"),
+              (CommandLine{SelectionExpr{false, {add(101, 104)}},
+                           ValuesCommand{{{.param = Param::Dimmer, .number = 0.5f}}}}));
+    EXPECT_EQ(parse_command("101 thru 104 fan pan -30 30"),
+              (CommandLine{SelectionExpr{false, {add(101, 104)}}, FanCommand{Param::Pan, -30.0f, 30.0f}}));
+    EXPECT_EQ(parse_command("+ 105 tilt -20"),
+              (CommandLine{SelectionExpr{true, {add(105, 105)}},
+                           ValuesCommand{{{.param = Param::Tilt, .number = -20.0f}}}}));
+    EXPECT_EQ(parse_command("group 1 effect circle size 20 rate 0.5 spread 360"),
+              (CommandLine{SelectionExpr{false, {{false, GroupSelection{1}}}},
+                           EffectCommand{{"circle", "size", "20", "rate", "0.5", "spread", "360"}}}));
+    EXPECT_EQ(parse_command("101 thru 104 hang -3,-1.5,6.4 3,-1.5,6.4"),
+              (CommandLine{SelectionExpr{false, {add(101, 104)}},
+                           HangCommand{{-3.0f, -1.5f, 6.4f}, {3.0f, -1.5f, 6.4f}}}));
+}
+
+TEST(CommandLine, Values) {
+    EXPECT_EQ(parsed("at 50"), Command(ValuesCommand{{{.param = Param::Dimmer, .number = 0.5f}}}));
+    EXPECT_EQ(parsed("at full"), Command(ValuesCommand{{{.param = Param::Dimmer, .number = 1.0f}}}));
+    EXPECT_EQ(parsed("at out"), Command(ValuesCommand{{{.param = Param::Dimmer, .number = 0.0f}}}));
+    EXPECT_EQ(parsed("pan 30 tilt -20"), Command(ValuesCommand{{{.param = Param::Pan, .number = 30.0f},
+                                                                {.param = Param::Tilt, .number = -20.0f}}}));
+    EXPECT_EQ(parsed("colour red"), Command(ValuesCommand{{{.param = Param::Color, .slot_name = "red"}}}));
+    EXPECT_EQ(parsed("color 3"), Command(ValuesCommand{{{.param = Param::Color, .slot = 3}}}));
+    EXPECT_EQ(parsed("colour 1,0.5,0"),
+              Command(ValuesCommand{{{.param = Param::Color, .rgb = glm::vec3(1.0f, 0.5f, 0.0f)}}}));
+    EXPECT_EQ(parsed("gobo 3"), Command(ValuesCommand{{{.param = Param::Gobo1, .slot = 3}}}));
+    EXPECT_EQ(parsed("gobo Star"), Command(ValuesCommand{{{.param = Param::Gobo1, .slot_name = "Star"}}}));
+    EXPECT_EQ(parsed("zoom 20 focus 0.5 iris 0.8 frost 0.2 prism 1"),
+              Command(ValuesCommand{{{.param = Param::Zoom, .number = 20.0f},
+                                     {.param = Param::Focus1, .number = 0.5f},
+                                     {.param = Param::Iris, .number = 0.8f},
+                                     {.param = Param::Frost1, .number = 0.2f},
+                                     {.param = Param::Prism1, .slot = 1}}}));
+    EXPECT_EQ(parsed("at 75 colour blue gobo 0"), Command(ValuesCommand{{{.param = Param::Dimmer, .number = 0.75f},
+                                                                         {.param = Param::Color, .slot_name = "blue"},
+                                                                         {.param = Param::Gobo1, .slot = 0}}}));
+}
+
+TEST(CommandLine, FansAndAim) {
+    EXPECT_EQ(parsed("fan pan -30 30"), Command(FanCommand{Param::Pan, -30.0f, 30.0f, FanShape::linear}));
+    EXPECT_EQ(parsed("fan pan -30 30 centre"), Command(FanCommand{Param::Pan, -30.0f, 30.0f, FanShape::centre}));
+    EXPECT_EQ(parsed("fan tilt 10 40 mirror"), Command(FanCommand{Param::Tilt, 10.0f, 40.0f, FanShape::mirror}));
+    EXPECT_EQ(parsed("fan dimmer 0 100"), Command(FanCommand{Param::Dimmer, 0.0f, 1.0f, FanShape::linear}));
+    EXPECT_EQ(parsed("aim at 0,2,1"), Command(AimCommand{AimShape::point, {0.0f, 2.0f, 1.0f}}));
+    EXPECT_EQ(parsed("aim line -3,0,0 3,0,0"), Command(AimCommand{AimShape::line, {-3.0f, 0, 0}, {3.0f, 0, 0}}));
+    EXPECT_EQ(parsed("aim area -2,-1,0 2,1,0"),
+              Command(AimCommand{AimShape::area, {-2.0f, -1.0f, 0}, {2.0f, 1.0f, 0}}));
+    EXPECT_EQ(parsed("aim under"), Command(AimCommand{AimShape::under}));
+}
+
+TEST(CommandLine, PresetsGroupsAndEffects) {
+    EXPECT_EQ(parsed("at position 3"), Command(PresetCommand{"position", 3}));
+    EXPECT_EQ(parsed("at focus 12"), Command(PresetCommand{"focus", 12}));
+    EXPECT_EQ(parsed("store colour 2"), Command(StorePresetCommand{"colour", 2}));
+    EXPECT_EQ(parsed("store group 2"), Command(StoreGroupCommand{2}));
+    EXPECT_EQ(parsed("effect circle size 20"), Command(EffectCommand{{"circle", "size", "20"}}));
+}
+
+TEST(CommandLine, Cues) {
+    EXPECT_EQ(parsed("record"), Command(RecordCommand{}));
+    EXPECT_EQ(parsed("record cue 5"), Command(RecordCommand{CueNumber::whole(5)}));
+    EXPECT_EQ(parsed("record 5.5"), Command(RecordCommand{CueNumber{5500}}));
+    EXPECT_EQ(parsed("update"), Command(UpdateCommand{}));
+    EXPECT_EQ(parsed("go"), Command(GoCommand{}));
+    EXPECT_EQ(parsed("back"), Command(BackCommand{}));
+    EXPECT_EQ(parsed("goto 3"), Command(GotoCommand{CueNumber::whole(3)}));
+    EXPECT_EQ(parsed("goto cue 3"), Command(GotoCommand{CueNumber::whole(3)}));
+    EXPECT_EQ(parsed("release"), Command(ReleaseCommand{}));
+    EXPECT_EQ(parsed("clear"), Command(ClearCommand{}));
 }
 
 TEST(CommandLine, HangBetweenTwoPoints) {
@@ -48,8 +159,8 @@ TEST(CommandLine, ImportAndExportTakeTheRestOfTheLine) {
 }
 
 TEST(CommandLine, Refusals) {
-    EXPECT_EQ(refusal(""), "expected a command (patch, select, hang, save, undo, redo, import, export)");
-    EXPECT_EQ(refusal("jump 3"), "unknown command \"jump\" (patch, select, hang, save, undo, redo, import, export)");
+    EXPECT_EQ(refusal(""), "expected a command or a selection " + kVerbList);
+    EXPECT_EQ(refusal("jump 3"), "unknown command \"jump\" " + kVerbList);
     EXPECT_EQ(refusal("import"), "import: expected an MVR file");
     EXPECT_EQ(refusal("export  "), "export: expected an MVR file");
     EXPECT_EQ(refusal("patch"), "patch: expected a fixture type");
@@ -63,13 +174,75 @@ TEST(CommandLine, Refusals) {
     EXPECT_EQ(refusal("patch par at"), "patch: expected a value after \"at\"");
     EXPECT_EQ(refusal("patch par number 0"), "patch: expected a fixture number 1..999999 after \"number\", got \"0\"");
     EXPECT_EQ(refusal("patch par 2 3"), "patch: unexpected \"3\"");
-    EXPECT_EQ(refusal("select"), "select: expected fixture numbers such as \"101-104, 201\"");
+    EXPECT_EQ(refusal("select"),
+              "select: expected a selection such as \"101 thru 108\" or \"101-104, 201\", got the end of the line");
     EXPECT_EQ(refusal("hang 0,0,6"), "hang: expected two points X,Y,Z X,Y,Z (metres), the truss's ends");
     EXPECT_EQ(refusal("hang 0,0 1,1,1"), "hang: expected a point X,Y,Z within 1000 m, got \"0,0\"");
     EXPECT_EQ(refusal("hang 0,0,6 1e9,0,6"), "hang: expected a point X,Y,Z within 1000 m, got \"1e9,0,6\"");
     EXPECT_EQ(refusal("hang 0,0,6 nan,0,6"), "hang: expected a point X,Y,Z within 1000 m, got \"nan,0,6\"");
     EXPECT_EQ(refusal("hang 0,0,6 1,1,1,"), "hang: expected a point X,Y,Z within 1000 m, got \"1,1,1,\"");
     EXPECT_EQ(refusal("save now"), "save: unexpected \"now\"");
+}
+
+// Each refusal names the word it could not take.
+TEST(CommandLine, RefusalsOfTheProgrammersWords) {
+    EXPECT_EQ(refusal("101 thru at 50"), "select: expected a fixture number after \"thru\", got \"at\"");
+    EXPECT_EQ(refusal("101 thru"), "select: expected a fixture number after \"thru\", got the end of the line");
+    EXPECT_EQ(refusal("101 +"), "select: expected a fixture number after \"+\", got the end of the line");
+    EXPECT_EQ(refusal("101 - at 50"), "select: expected a fixture number after \"-\", got \"at\"");
+    EXPECT_EQ(refusal("+"), "select: expected a fixture number after \"+\", got the end of the line");
+    EXPECT_EQ(refusal("101-104 thru 108"),
+              "select: \"thru\" must follow one fixture number, as in \"101 thru 108\", not \"101-104\"");
+    EXPECT_EQ(refusal("group x"), "select: expected a group number after \"group\", got \"x\"");
+    EXPECT_EQ(refusal("101.x at 50"), "select: expected a fixture number such as 101, 101-104 or 301.2, got \"101.x\"");
+    EXPECT_EQ(refusal("1 thru 20000"), "select: \"1\" thru \"20000\" spans more than 10000 fixtures");
+    EXPECT_EQ(refusal("select 101 at 50"), "select: unexpected \"at\"");
+    EXPECT_EQ(refusal("101 go"), "\"go\" takes no selection (a line of its own)");
+    EXPECT_EQ(refusal("101 thru 104 jump"), "unknown command \"jump\" " + kVerbList);
+    EXPECT_EQ(refusal("at"),
+              "at: expected a level 0..100, full or out, or a preset (intensity, position, colour, beam, focus) N, "
+              "got the end of the line");
+    EXPECT_EQ(refusal("at 150"),
+              "at: expected a level 0..100, full or out, or a preset (intensity, position, colour, beam, focus) N, "
+              "got \"150\"");
+    EXPECT_EQ(refusal("pan thirty"), "pan: expected degrees, got \"thirty\"");
+    EXPECT_EQ(refusal("pan 30 tilt"), "tilt: expected degrees, got the end of the line");
+    EXPECT_EQ(refusal("pan 30 pan 40"), "\"pan\" given twice");
+    EXPECT_EQ(refusal("pan 30 wobble 2"),
+              "unexpected \"wobble\" (values: at, pan, tilt, colour, gobo, zoom, focus, iris, frost, prism)");
+    EXPECT_EQ(refusal("zoom 0"), "zoom: expected a beam angle in degrees (0..180], got \"0\"");
+    EXPECT_EQ(refusal("focus 2"), "focus: expected 0..1, got \"2\"");
+    EXPECT_EQ(refusal("colour 1,2,0"),
+              "colour: expected a slot name or number, or a filter R,G,B (0..1), got \"1,2,0\"");
+    EXPECT_EQ(refusal("colour 1,0"), "colour: expected a slot name or number, or a filter R,G,B (0..1), got \"1,0\"");
+    EXPECT_EQ(refusal("gobo"), "gobo: expected a slot name or number, got the end of the line");
+    EXPECT_EQ(refusal("fan wobble 1 2"),
+              "fan: expected what to fan (pan, tilt, zoom, dimmer, focus, iris, frost), got \"wobble\"");
+    EXPECT_EQ(refusal("fan pan -30"), "fan: expected two values FROM TO (pan degrees), got the end of the line");
+    EXPECT_EQ(refusal("fan dimmer 0 200"), "fan: expected two values FROM TO (dimmer 0..100 %), got \"200\"");
+    EXPECT_EQ(refusal("fan iris 0 x"), "fan: expected two values FROM TO (iris 0..1), got \"x\"");
+    EXPECT_EQ(refusal("fan pan -30 30 wide"), "fan: expected a shape (centre, mirror), got \"wide\"");
+    EXPECT_EQ(refusal("fan pan -30 30 centre now"), "fan: unexpected \"now\"");
+    EXPECT_EQ(refusal("aim"),
+              "aim: expected at X,Y,Z, line X,Y,Z X,Y,Z, area X,Y,Z X,Y,Z or under, got the end of the line");
+    EXPECT_EQ(refusal("aim line 0,0,0"), "aim line: expected a point X,Y,Z within 1000 m, got the end of the line");
+    EXPECT_EQ(refusal("aim at 0,2"), "aim at: expected a point X,Y,Z within 1000 m, got \"0,2\"");
+    EXPECT_EQ(refusal("aim under 1,1,1"), "aim under: unexpected \"1,1,1\"");
+    EXPECT_EQ(
+        refusal("store"),
+        "store: expected group N or a preset (intensity, position, colour, beam, focus) N, got the end of the line");
+    EXPECT_EQ(refusal("store gobo 2"),
+              "store: expected group N or a preset (intensity, position, colour, beam, focus) N, got \"gobo\"");
+    EXPECT_EQ(refusal("store group 0"), "store: expected a group number 1..9999, got \"0\"");
+    EXPECT_EQ(refusal("at position x"), "at: expected a preset number 1..9999, got \"x\"");
+    EXPECT_EQ(refusal("at position 3 pan 20"), "at: unexpected \"pan\"");
+    EXPECT_EQ(refusal("effect"), "effect: expected the effect's words, as in \"effect circle size 20 rate 0.5\"");
+    EXPECT_EQ(refusal("record cue x"), "record: expected a cue number (1, 1.5, 12.25), got \"x\"");
+    EXPECT_EQ(refusal("record cue"), "record: expected a cue number (1, 1.5, 12.25), got the end of the line");
+    EXPECT_EQ(refusal("record 5 now"), "record: unexpected \"now\"");
+    EXPECT_EQ(refusal("goto"), "goto: expected a cue number (1, 1.5, 12.25), got the end of the line");
+    EXPECT_EQ(refusal("go 3"), "go: unexpected \"3\"");
+    EXPECT_EQ(refusal("clear all"), "clear: unexpected \"all\"");
 }
 
 TEST(CommandLine, AKeywordGivenTwiceIsRefused) {
@@ -85,10 +258,12 @@ TEST(CommandLine, LongLinesAndNamesAreRefusedWithAnExcerpt) {
     EXPECT_EQ(refusal("patch " + std::string(256, 'b')),
               "patch: type: 256 bytes \"" + std::string(77, 'b') + "...\": at most 255");
     EXPECT_TRUE(parse_command("patch " + std::string(255, 'b')));
-    EXPECT_TRUE(parse_command("select " + std::string(1017, '1')));  // 1024 bytes in all
-    EXPECT_FALSE(parse_command("select " + std::string(1018, '1')));
+    std::string list = "select 1";
+    for (int k = 0; k < 508; ++k) list += ",1";
+    EXPECT_TRUE(parse_command(list));  // 1024 bytes in all
+    EXPECT_FALSE(parse_command(list + ","));
     // Every quoted word is an excerpt: a long word gives a short message.
-    EXPECT_LT(refusal(std::string(1000, 'j')).size(), 200u);
+    EXPECT_LT(refusal(std::string(1000, 'j')).size(), 400u);  // with the list of verbs
     EXPECT_LT(refusal("patch par " + std::string(1000, '9')).size(), 200u);
     EXPECT_LT(refusal("hang " + std::string(1000, '9') + " 0,0,0").size(), 200u);
 }

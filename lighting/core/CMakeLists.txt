@@ -9,6 +9,7 @@ add_library(previs_core
   src/cue.cpp
   src/cue_edit.cpp
   src/command_line.cpp
+  src/command_run.cpp
   src/cue_session.cpp
   src/dmx.cpp
   src/exposure.cpp
@@ -29,6 +30,8 @@ add_library(previs_core
   src/rig.cpp
   src/rig_edit.cpp
   src/rig_motion.cpp
+  src/selection.cpp
+  src/spread.cpp
   src/orbit_camera.cpp
   src/param.cpp
   src/photometry.cpp

@@ -1,5 +1,6 @@
 #include "previs/core/command_line.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <span>
@@ -14,15 +15,49 @@ namespace previs {
 namespace {
 
 constexpr CommandVerb kVerbs[] = {
-    {"patch", "TYPE [COUNT] [at UNIVERSE.ADDRESS] [number N]", "add COUNT fixtures of TYPE (e.g. led_par)"},
-    {"select", "NUMBERS", "select exactly these fixtures (101-104, 201)"},
-    {"hang", "X,Y,Z X,Y,Z", "spread the selection on a truss between two points (m)"},
+    {"select", "SELECTION", "select exactly these: 101 thru 108, 101 + 103 - 105, 301.2, group 2, 101-104, 201", true},
+    {"at", "LEVEL | full | out | FEATURE N", "dimmer in percent (at 50), or preset N of a feature (at position 3)",
+     true},
+    {"pan", "DEGREES", "pan (several values on one line: pan 30 tilt -20)", true},
+    {"tilt", "DEGREES", "tilt", true},
+    {"colour", "NAME | SLOT | R,G,B", "a colour wheel slot by name or number, or a filter (colour 1,0.5,0)", true},
+    {"gobo", "NAME | SLOT", "a slot of the first gobo wheel (gobo 3, gobo Star)", true},
+    {"zoom", "DEGREES", "the beam angle", true},
+    {"focus", "0..1", "focus", true},
+    {"iris", "0..1", "iris (1 = open)", true},
+    {"frost", "0..1", "frost", true},
+    {"prism", "NAME | SLOT", "a prism wheel slot (0 = none)", true},
+    {"fan", "WHAT FROM TO [centre | mirror]",
+     "spread pan, tilt, zoom, dimmer, focus, iris or frost over the selection in its order", true},
+    {"aim", "at X,Y,Z | line X,Y,Z X,Y,Z | area X,Y,Z X,Y,Z | under",
+     "aim the selection at a point, each at its own point along a line or over an area, or straight down", true},
+    {"effect", "WORDS", "run an effect on the selection (effect circle size 20 rate 0.5 spread 360)", true},
+    {"store", "group N | FEATURE N", "store the selection as group N, or its values as preset N", true},
+    {"record", "[[cue] N]", "record the programmer into a new cue (the next number if none)"},
+    {"update", "", "merge the programmer into the current cue"},
+    {"go", "", "the next cue"},
+    {"back", "", "the previous cue"},
+    {"goto", "[cue] N", "go to cue N"},
+    {"release", "", "release playback"},
+    {"clear", "", "empty the programmer"},
+    {"patch", "TYPE|FILE [COUNT] [at UNIVERSE.ADDRESS] [number N]",
+     "add COUNT fixtures of TYPE (led_par) or of a .gdtf or .qxf file"},
+    {"hang", "X,Y,Z X,Y,Z", "spread the selection on a truss between two points (m)", true},
     {"save", "", "save the show and its cue list"},
     {"undo", "", "undo the last edit"},
     {"redo", "", "redo the edit undone"},
     {"import", "FILE.mvr", "add an MVR's fixtures and venue objects"},
     {"export", "FILE.mvr", "write the show as an MVR"},
 };
+
+constexpr std::string_view kFeatures[] = {"intensity", "position", "colour", "beam", "focus"};
+constexpr int kMaxPoolNumber = 9999;  // groups and presets
+
+const CommandVerb* find_verb(std::string_view name) {
+    for (const CommandVerb& v : kVerbs)
+        if (v.name == name) return &v;
+    return nullptr;
+}
 
 // "(patch, select, ...)": what a refusal offers.
 std::string verb_list() {
@@ -127,39 +162,301 @@ Result<Command> parse_hang(std::span<const std::string_view> args) {
     return hang;
 }
 
-}  // namespace
+// What follows args[i - 1], for a refusal: the word, or the line's end.
+std::string got(std::span<const std::string_view> args, std::size_t i) {
+    return i < args.size() ? in_quotes(args[i]) : std::string("the end of the line");
+}
 
-Result<Command> parse_command(std::string_view line) {
-    if (auto bounded = check_length(line, kMaxCommandBytes); !bounded)
-        return fail("command line: " + bounded.error().message);
-    const std::vector<std::string_view> all = words(line);
-    if (all.empty()) return fail("expected a command " + verb_list());
+// A whole word as a finite number within +-limit.
+std::optional<float> number(std::string_view word, float lo, float hi) {
+    float value = 0.0f;
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value) || value < lo || value > hi)
+        return std::nullopt;
+    return value;
+}
+
+bool is_feature(std::string_view word) { return std::ranges::find(kFeatures, word) != std::end(kFeatures); }
+
+std::string feature_list() {
+    std::string list;
+    for (const std::string_view f : kFeatures) list += (list.empty() ? "" : ", ") + std::string(f);
+    return list;
+}
+
+// "FEATURE N" or "group N" after `verb`; the pool number, or why not.
+Result<int> pool_number(std::string_view verb, std::string_view what, std::span<const std::string_view> args,
+                        std::size_t i) {
+    const auto n = i < args.size() ? whole_number(args[i], 1, kMaxPoolNumber) : std::nullopt;
+    if (!n)
+        return fail(std::string(verb) + ": expected a " + std::string(what) + " number 1.." +
+                    std::to_string(kMaxPoolNumber) + ", got " + got(args, i));
+    if (i + 1 < args.size()) return fail(std::string(verb) + ": unexpected " + in_quotes(args[i + 1]));
+    return *n;
+}
+
+// A wheel slot's word: its number (0 = open) or its name.
+void slot_value(std::string_view word, ValueSet& value) {
+    if (const auto slot = whole_number(word, 0, 255)) value.slot = slot;
+    else value.slot_name = std::string(word);
+}
+
+// "R,G,B", each 0..1.
+std::optional<glm::vec3> filter(std::string_view word) {
+    glm::vec3 rgb{0.0f};
+    std::size_t at = 0;
+    for (int c = 0; c < 3; ++c) {
+        const std::size_t comma = c < 2 ? word.find(',', at) : word.size();
+        if (comma == std::string_view::npos) return std::nullopt;
+        const auto v = number(word.substr(at, comma - at), 0.0f, 1.0f);
+        if (!v) return std::nullopt;
+        rgb[c] = *v;
+        at = comma + 1;
+    }
+    return rgb;
+}
+
+// "at 50 pan 30 tilt -20 colour red ..." (or "at position 3", a preset, alone).
+Result<Command> parse_values(std::span<const std::string_view> words) {
+    if (words.size() >= 2 && words[0] == "at" && is_feature(words[1])) {
+        const auto n = pool_number("at", "preset", words, 2);
+        if (!n) return std::unexpected(n.error());
+        return PresetCommand{std::string(words[1]), *n};
+    }
+    ValuesCommand values;
+    std::size_t i = 0;
+    while (i < words.size()) {
+        const std::string_view key = words[i];
+        const std::string name = key == "color" ? "colour" : std::string(key);
+        const auto expected = [&](std::string_view what) {
+            return fail(name + ": expected " + std::string(what) + ", got " + got(words, i + 1));
+        };
+        ValueSet value;
+        const std::string_view word = i + 1 < words.size() ? words[i + 1] : std::string_view();
+        const bool has = i + 1 < words.size();
+        if (key == "at") {
+            value.param = Param::Dimmer;
+            const auto level = has ? number(word, 0.0f, 100.0f) : std::nullopt;
+            if (word == "full") value.number = 1.0f;
+            else if (word == "out") value.number = 0.0f;
+            else if (level) value.number = *level / 100.0f;
+            else return expected("a level 0..100, full or out, or a preset (" + feature_list() + ") N");
+        } else if (key == "pan" || key == "tilt") {
+            value.param = key == "pan" ? Param::Pan : Param::Tilt;
+            const auto deg = has ? number(word, -kMaxCoordinate, kMaxCoordinate) : std::nullopt;
+            if (!deg) return expected("degrees");
+            value.number = *deg;
+        } else if (key == "zoom") {
+            value.param = Param::Zoom;
+            const auto deg = has ? number(word, 0.0f, 180.0f) : std::nullopt;
+            if (!deg || *deg <= 0.0f) return expected("a beam angle in degrees (0..180]");
+            value.number = *deg;
+        } else if (key == "focus" || key == "iris" || key == "frost") {
+            value.param = key == "focus" ? Param::Focus1 : key == "iris" ? Param::Iris : Param::Frost1;
+            const auto level = has ? number(word, 0.0f, 1.0f) : std::nullopt;
+            if (!level) return expected("0..1");
+            value.number = *level;
+        } else if (key == "colour" || key == "color") {
+            value.param = Param::Color;
+            if (!has) return expected("a slot name or number, or a filter R,G,B (0..1)");
+            if (word.find(',') != std::string_view::npos) {
+                value.rgb = filter(word);
+                if (!value.rgb) return expected("a slot name or number, or a filter R,G,B (0..1)");
+            } else {
+                slot_value(word, value);
+            }
+        } else if (key == "gobo" || key == "prism") {
+            value.param = key == "gobo" ? Param::Gobo1 : Param::Prism1;
+            if (!has) return expected("a slot name or number");
+            slot_value(word, value);
+        } else {
+            return fail("unexpected " + in_quotes(key) +
+                        " (values: at, pan, tilt, colour, gobo, zoom, focus, iris, "
+                        "frost, prism)");
+        }
+        if (std::ranges::any_of(values.values, [&](const ValueSet& v) { return v.param == value.param; }))
+            return fail(in_quotes(name) + " given twice");
+        values.values.push_back(std::move(value));
+        i += 2;
+    }
+    return values;
+}
+
+Result<Command> parse_fan(std::span<const std::string_view> args) {
+    struct Fannable {
+        std::string_view name;
+        Param param;
+        float lo, hi, scale;  // the typed values' bounds, and what turns them into the parameter's
+    };
+    static constexpr Fannable kFannable[] = {
+        {"pan", Param::Pan, -kMaxCoordinate, kMaxCoordinate, 1.0f},
+        {"tilt", Param::Tilt, -kMaxCoordinate, kMaxCoordinate, 1.0f},
+        {"zoom", Param::Zoom, 0.0f, 180.0f, 1.0f},
+        {"dimmer", Param::Dimmer, 0.0f, 100.0f, 0.01f},
+        {"focus", Param::Focus1, 0.0f, 1.0f, 1.0f},
+        {"iris", Param::Iris, 0.0f, 1.0f, 1.0f},
+        {"frost", Param::Frost1, 0.0f, 1.0f, 1.0f},
+    };
+    const Fannable* what = nullptr;
+    for (const Fannable& f : kFannable)
+        if (!args.empty() && args[0] == f.name) what = &f;
+    if (!what)
+        return fail("fan: expected what to fan (pan, tilt, zoom, dimmer, focus, iris, frost), got " + got(args, 0));
+    FanCommand fan{.param = what->param};
+    for (std::size_t k = 1; k <= 2; ++k) {
+        const auto v = k < args.size() ? number(args[k], what->lo, what->hi) : std::nullopt;
+        if (!v)
+            return fail("fan: expected two values FROM TO (" + std::string(what->name) + " " +
+                        (what->scale == 1.0f && what->hi == 1.0f ? "0..1"
+                         : what->hi == 100.0f                    ? "0..100 %"
+                                                                 : "degrees") +
+                        "), got " + got(args, k));
+        (k == 1 ? fan.from : fan.to) = *v * what->scale;
+    }
+    if (args.size() > 3) {
+        if (args[3] == "centre" || args[3] == "center") fan.shape = FanShape::centre;
+        else if (args[3] == "mirror") fan.shape = FanShape::mirror;
+        else return fail("fan: expected a shape (centre, mirror), got " + in_quotes(args[3]));
+    }
+    if (args.size() > 4) return fail("fan: unexpected " + in_quotes(args[4]));
+    return fan;
+}
+
+Result<Command> parse_aim(std::span<const std::string_view> args) {
+    AimCommand aim;
+    std::size_t points = 0;
+    if (!args.empty() && args[0] == "at") aim.shape = AimShape::point, points = 1;
+    else if (!args.empty() && args[0] == "line") aim.shape = AimShape::line, points = 2;
+    else if (!args.empty() && args[0] == "area") aim.shape = AimShape::area, points = 2;
+    else if (!args.empty() && args[0] == "under") aim.shape = AimShape::under;
+    else return fail("aim: expected at X,Y,Z, line X,Y,Z X,Y,Z, area X,Y,Z X,Y,Z or under, got " + got(args, 0));
+    for (std::size_t k = 1; k <= points; ++k) {
+        const auto p = k < args.size() ? point(args[k]) : std::nullopt;
+        if (!p)
+            return fail("aim " + std::string(args[0]) + ": expected a point X,Y,Z within " +
+                        std::to_string(int(kMaxCoordinate)) + " m, got " + got(args, k));
+        (k == 1 ? aim.a : aim.b) = *p;
+    }
+    if (args.size() > points + 1)
+        return fail("aim " + std::string(args[0]) + ": unexpected " + in_quotes(args[points + 1]));
+    return aim;
+}
+
+Result<Command> parse_store(std::span<const std::string_view> args) {
+    if (!args.empty() && args[0] == "group") {
+        const auto n = pool_number("store", "group", args, 1);
+        if (!n) return std::unexpected(n.error());
+        return StoreGroupCommand{*n};
+    }
+    if (args.empty() || !is_feature(args[0]))
+        return fail("store: expected group N or a preset (" + feature_list() + ") N, got " + got(args, 0));
+    const auto n = pool_number("store", "preset", args, 1);
+    if (!n) return std::unexpected(n.error());
+    return StorePresetCommand{std::string(args[0]), *n};
+}
+
+// "[cue] N" after `verb` (record: optional).
+Result<std::optional<CueNumber>> cue_words(std::string_view verb, std::span<const std::string_view> args,
+                                           bool optional) {
+    std::size_t i = !args.empty() && args[0] == "cue" ? 1 : 0;
+    if (i == args.size() && optional && i == 0) return std::optional<CueNumber>{};
+    const auto cue = i < args.size() ? CueNumber::parse(args[i]) : std::nullopt;
+    if (!cue) return fail(std::string(verb) + ": expected a cue number (1, 1.5, 12.25), got " + got(args, i));
+    if (i + 1 < args.size()) return fail(std::string(verb) + ": unexpected " + in_quotes(args[i + 1]));
+    return cue;
+}
+
+// The rest of the line from `args`'s first word: a file name may have spaces.
+std::string rest_of(std::string_view line, std::span<const std::string_view> args) {
+    const std::size_t from = std::size_t(args.front().data() - line.data());
+    return std::string(line.substr(from, line.find_last_not_of(" \t") + 1 - from));
+}
+
+Result<Command> parse_verb(std::string_view line, std::span<const std::string_view> all) {
     const std::string_view name = all[0];
-    const std::span<const std::string_view> args(all.data() + 1, all.size() - 1);
+    const std::span<const std::string_view> args = all.subspan(1);
     if (name == "patch") return parse_patch(args);
     if (name == "hang") return parse_hang(args);
-    if (name == "select") {
-        if (args.empty()) return fail("select: expected fixture numbers such as \"101-104, 201\"");
-        const std::size_t from = line.find(args.front());
-        return SelectCommand{std::string(line.substr(from, line.find_last_not_of(" \t") + 1 - from))};
+    if (name == "fan") return parse_fan(args);
+    if (name == "aim") return parse_aim(args);
+    if (name == "store") return parse_store(args);
+    if (name == "at" || name == "pan" || name == "tilt" || name == "colour" || name == "color" || name == "gobo" ||
+        name == "zoom" || name == "focus" || name == "iris" || name == "frost" || name == "prism")
+        return parse_values(all);
+    if (name == "effect") {
+        if (args.empty()) return fail("effect: expected the effect's words, as in \"effect circle size 20 rate 0.5\"");
+        return EffectCommand{std::vector<std::string>(args.begin(), args.end())};
+    }
+    if (name == "record") {
+        auto cue = cue_words(name, args, true);
+        if (!cue) return std::unexpected(cue.error());
+        return RecordCommand{*cue};
+    }
+    if (name == "goto") {
+        auto cue = cue_words(name, args, false);
+        if (!cue) return std::unexpected(cue.error());
+        return GotoCommand{**cue};
     }
     if (name == "import" || name == "export") {
         if (args.empty()) return fail(std::string(name) + ": expected an MVR file");
-        // The rest of the line: a file name may have spaces.
-        const std::size_t from = line.find(args.front());
-        std::string file(line.substr(from, line.find_last_not_of(" \t") + 1 - from));
-        if (name == "import") return ImportCommand{std::move(file)};
-        return ExportCommand{std::move(file)};
+        if (name == "import") return ImportCommand{rest_of(line, args)};
+        return ExportCommand{rest_of(line, args)};
     }
-    if (name == "save" || name == "undo" || name == "redo") {
+    if (find_verb(name) && !find_verb(name)->takes_selection) {
         if (!args.empty()) return fail(std::string(name) + ": unexpected " + in_quotes(args[0]));
         if (name == "save") return SaveCommand{};
         if (name == "undo") return UndoCommand{};
-        return RedoCommand{};
+        if (name == "redo") return RedoCommand{};
+        if (name == "update") return UpdateCommand{};
+        if (name == "go") return GoCommand{};
+        if (name == "back") return BackCommand{};
+        if (name == "release") return ReleaseCommand{};
+        return ClearCommand{};
     }
     return fail("unknown command " + in_quotes(name) + " " + verb_list());
 }
 
+}  // namespace
+
+Result<CommandLine> parse_command(std::string_view line) {
+    if (auto bounded = check_length(line, kMaxCommandBytes); !bounded)
+        return fail("command line: " + bounded.error().message);
+    const std::vector<std::string_view> all = words(line);
+    if (all.empty()) return fail("expected a command or a selection " + verb_list());
+    // "select SELECTION" says it in a word; a line may also begin with one.
+    const bool select = all[0] == "select";
+    const std::span<const std::string_view> rest = std::span(all).subspan(select ? 1 : 0);
+    auto selection = parse_selection(rest);
+    if (!selection) return fail("select: " + selection.error().message);
+    CommandLine parsed{.selection = std::move(selection->selection)};
+    const std::span<const std::string_view> verb = rest.subspan(selection->words);
+    if (select && !parsed.selection)
+        return fail("select: expected a selection such as \"101 thru 108\" or \"101-104, 201\", got " + got(rest, 0));
+    if (select && !verb.empty()) return fail("select: unexpected " + in_quotes(verb[0]));
+    if (verb.empty()) return parsed;
+    const CommandVerb* known = find_verb(verb[0] == "color" ? "colour" : verb[0]);
+    if (parsed.selection && known && !known->takes_selection)
+        return fail(in_quotes(verb[0]) + " takes no selection (a line of its own)");
+    auto command = parse_verb(line, verb);
+    if (!command) return std::unexpected(command.error());
+    parsed.command = std::move(*command);
+    return parsed;
+}
+
+Result<std::vector<CellRef>> typed_selection(const Rig& rig, std::string_view text, std::span<const CellRef> current,
+                                             const GroupMembers& groups) {
+    if (auto bounded = check_length(text, kMaxCommandBytes); !bounded) return std::unexpected(bounded.error());
+    const std::vector<std::string_view> all = words(text);
+    auto parsed = parse_selection(all);
+    if (!parsed) return std::unexpected(parsed.error());
+    if (!parsed->selection)
+        return fail(in_quotes(text) + " is not a selection such as \"101 thru 108\" or \"101-104, 201\"");
+    if (parsed->words < all.size()) return fail("unexpected " + in_quotes(all[parsed->words]));
+    return resolve_selection(rig, *parsed->selection, current, groups);
+}
+
 std::span<const CommandVerb> command_verbs() { return kVerbs; }
+
+std::span<const std::string_view> preset_features() { return kFeatures; }
 
 }  // namespace previs

@@ -1,7 +1,10 @@
-// The window's command line, as consoles have one: a typed line builds the rig as the Patch panel
-// does ("patch led_par 4 at 2.101", "select 301-304", "hang -3,-1.5,6.4 3,-1.5,6.4", "save",
-// "undo", "redo", "import scene.mvr", "export scene.mvr"). Parsed here into a command; the window carries it out through the same rig
-// edits and saves as its panels, so typing and clicking cannot differ.
+// The window's command line and `--command`, as consoles have one. A line is a selection, a
+// command, or both ("101 thru 104 at 50"): the rig ("patch led_par 4 at 2.101", "hang -3,-1.5,6.4
+// 3,-1.5,6.4"), values ("at full", "pan 30 tilt -20", "colour red"), fans ("fan pan -30 30"), aim
+// ("aim line -3,0,0 3,0,0"), presets, groups and effects, cues ("record cue 5", "go") and files
+// ("save", "import scene.mvr"). Parsed here into a CommandLine; core's executor (command_run.hpp)
+// carries out the programming, the window the rig edits and the files, so typing and clicking
+// cannot differ.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -10,14 +13,20 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
+#include "previs/core/cue.hpp"
+#include "previs/core/param.hpp"
 #include "previs/core/result.hpp"
+#include "previs/core/selection.hpp"
+#include "previs/core/spread.hpp"
 
 namespace previs {
 
 // `patch TYPE [COUNT] [at UNIVERSE.ADDRESS] [number N]`: COUNT fixtures of TYPE (the show's name
-// for a type, or a built-in type's file name such as "led_par"), from that address (default: the
-// first gaps that fit) and fixture number (default: after the highest).
+// for a type, a built-in type's file name such as "led_par", or a .gdtf, .qxf or .json file
+// relative to the show's folder), from that address (default: the first gaps that fit) and fixture
+// number (default: after the highest).
 struct PatchCommand {
     std::string type{};
     int count = 1;
@@ -26,13 +35,6 @@ struct PatchCommand {
     std::optional<int> number{};
 
     bool operator==(const PatchCommand&) const = default;
-};
-
-// `select NUMBERS`: exactly these fixtures ("101-104, 201").
-struct SelectCommand {
-    std::string numbers;
-
-    bool operator==(const SelectCommand&) const = default;
 };
 
 // `hang X,Y,Z X,Y,Z`: the selection spread evenly on a truss between two points (metres).
@@ -67,23 +69,149 @@ struct ExportCommand {
     bool operator==(const ExportCommand&) const = default;
 };
 
-using Command = std::variant<PatchCommand, SelectCommand, HangCommand, SaveCommand, UndoCommand, RedoCommand,
-                             ImportCommand, ExportCommand>;
+// One value a line sets on the selection: `number` for Dimmer (0..1; typed as a percent, "at 50",
+// "at full", "at out"), Pan, Tilt, Zoom (degrees), Focus1, Iris, Frost1 (0..1); a wheel slot for
+// Color, Gobo1 and Prism1, by number (`slot`, 0 = open) or by the slot's name (`slot_name`, "red",
+// "Star"); or a colour filter for Color (`rgb`, "colour 1,0.5,0").
+struct ValueSet {
+    Param param = Param::Dimmer;
+    float number = 0.0f;
+    std::optional<int> slot{};
+    std::string slot_name{};
+    std::optional<glm::vec3> rgb{};
+
+    bool operator==(const ValueSet&) const = default;
+};
+
+// "at 50 pan 30 colour red": values in the programmer of every selected fixture.
+struct ValuesCommand {
+    std::vector<ValueSet> values;
+
+    bool operator==(const ValuesCommand&) const = default;
+};
+
+// "fan pan -30 30 [centre|mirror]": Pan, Tilt, Zoom, Dimmer, Focus1, Iris or Frost1 spread from
+// `from` to `to` over the selection in its order (fan_values).
+struct FanCommand {
+    Param param = Param::Pan;
+    float from = 0.0f;
+    float to = 0.0f;
+    FanShape shape = FanShape::linear;
+
+    bool operator==(const FanCommand&) const = default;
+};
+
+// "aim at X,Y,Z": every selected fixture at the point; "aim line A B": each at its own point along
+// the line (points_along_line); "aim area A B": over the rectangle (points_over_area); "aim under":
+// each at the floor point (z = 0) straight under it.
+enum class AimShape : std::uint8_t { point, line, area, under };
+struct AimCommand {
+    AimShape shape = AimShape::point;
+    glm::vec3 a{0.0f};
+    glm::vec3 b{0.0f};
+
+    bool operator==(const AimCommand&) const = default;
+};
+
+// The features a preset belongs to, as the line names them: "intensity", "position", "colour",
+// "beam", "focus".
+std::span<const std::string_view> preset_features();
+
+// "at position 3": preset 3 of a feature applied to the selection.
+struct PresetCommand {
+    std::string feature;
+    int number = 0;
+
+    bool operator==(const PresetCommand&) const = default;
+};
+// "store colour 2": the selection's programmer values of a feature stored as its preset 2.
+struct StorePresetCommand {
+    std::string feature;
+    int number = 0;
+
+    bool operator==(const StorePresetCommand&) const = default;
+};
+// "store group 2": the selection, in its order, stored as group 2.
+struct StoreGroupCommand {
+    int number = 0;
+
+    bool operator==(const StoreGroupCommand&) const = default;
+};
+// "effect circle size 20 rate 0.5 spread 360": the words after "effect", for the effects engine's
+// parser (parse_effect).
+struct EffectCommand {
+    std::vector<std::string> words;
+
+    bool operator==(const EffectCommand&) const = default;
+};
+
+// "record", "record 5", "record cue 5": the programmer into a new cue (none: the next number).
+struct RecordCommand {
+    std::optional<CueNumber> cue{};
+
+    bool operator==(const RecordCommand&) const = default;
+};
+// "update": the programmer merged into the current cue.
+struct UpdateCommand {
+    bool operator==(const UpdateCommand&) const = default;
+};
+// "goto 3", "goto cue 3".
+struct GotoCommand {
+    CueNumber cue;
+
+    bool operator==(const GotoCommand&) const = default;
+};
+// "go", "back", "release": as the cue panel's buttons.
+struct GoCommand {
+    bool operator==(const GoCommand&) const = default;
+};
+struct BackCommand {
+    bool operator==(const BackCommand&) const = default;
+};
+struct ReleaseCommand {
+    bool operator==(const ReleaseCommand&) const = default;
+};
+// "clear": the programmer emptied (every fixture back to playback, the network and the show).
+struct ClearCommand {
+    bool operator==(const ClearCommand&) const = default;
+};
+
+using Command = std::variant<PatchCommand, HangCommand, SaveCommand, UndoCommand, RedoCommand, ImportCommand,
+                             ExportCommand, ValuesCommand, FanCommand, AimCommand, PresetCommand, StorePresetCommand,
+                             StoreGroupCommand, EffectCommand, RecordCommand, UpdateCommand, GotoCommand, GoCommand,
+                             BackCommand, ReleaseCommand, ClearCommand>;
+
+// What a line says: a selection ("101 thru 104", "+ 105", "select 101-104, 201"), a command, or a
+// selection and what to do with it ("101 thru 104 fan pan -30 30"); at least one of the two.
+struct CommandLine {
+    std::optional<SelectionExpr> selection{};
+    std::optional<Command> command{};
+
+    bool operator==(const CommandLine&) const = default;
+};
 
 // A verb of the command line, as the window's help lists it and a refusal names it.
 struct CommandVerb {
     std::string_view name;
     std::string_view usage;  // the words it takes
     std::string_view does;
+    bool takes_selection = false;  // a selection may come before it on the line
 };
 // Every verb parse_command knows, in the order a refusal lists them.
 std::span<const CommandVerb> command_verbs();
 
-// The command `line` says, or why it is none: `unknown command "jump" (patch, select, hang,
-// save, undo, redo, import, export)`, `patch: expected a fixture count, got "x"`. Numbers are bounded as a show
-// file bounds them (counts 1..1000, universes 1..63999, addresses 1..512, fixture numbers
-// 1..999999, coordinates within +-1000 m); a line holds at most kMaxCommandBytes, a type name
-// kMaxNameBytes (text.hpp); a keyword given twice ("at 1.1 at 2.1") is refused.
-Result<Command> parse_command(std::string_view line);
+// What `line` says, or why it is nothing, in one line naming the word it could not take:
+// `unknown command "jump" (patch, select, ...)`, `patch: expected a fixture count 1..1000, got
+// "x"`, `fan: expected a shape (centre, mirror), got "wide"`. Numbers are bounded as a show file
+// bounds them (counts 1..1000, universes 1..63999, addresses 1..512, fixture numbers 1..999999,
+// coordinates within +-1000 m); a line holds at most kMaxCommandBytes, a type name kMaxNameBytes
+// (text.hpp); a keyword given twice ("at 1.1 at 2.1", "pan 1 pan 2") is refused. A selection
+// before a verb that takes none ("101 go") is refused.
+Result<CommandLine> parse_command(std::string_view line);
+
+// A selection typed in a field of its own (the Fixtures panel's, --select): `text` as a line's
+// selection ("101 thru 104", "101-104, 201", "+ 105") made of `current`, refused as one is.
+Result<std::vector<CellRef>> typed_selection(const Rig& rig, std::string_view text, std::span<const CellRef> current,
+                                             const GroupMembers& groups = {});
 
 }  // namespace previs
