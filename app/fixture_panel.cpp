@@ -8,6 +8,7 @@
 #include <array>
 
 #include "previs/core/command_line.hpp"
+#include "previs/core/command_run.hpp"
 #include "previs/core/selection.hpp"
 #include "previs/core/view_pick.hpp"
 #include "previs/render/image_texture.hpp"
@@ -214,6 +215,33 @@ std::string source_tag(const Stage& stage, std::size_t fixture, Stage::Time now)
     return tag;
 }
 
+// Fan: a parameter from a first to a last value over the selection in its order (as the command
+// line's "fan"), in one row.
+void fan_controls(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state) {
+    static constexpr Param kFanned[] = {Param::Pan, Param::Tilt, Param::Zoom, Param::Dimmer};
+    const auto at = std::ranges::find(kFanned, state.fan.param);
+    int which = at == std::end(kFanned) ? 0 : int(at - std::begin(kFanned));
+    ImGui::SetNextItemWidth(60);
+    if (ImGui::Combo("##fan_param", &which, "pan\0tilt\0zoom\0dimmer\0")) state.fan.param = kFanned[which];
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(100);
+    float values[2] = {state.fan.from, state.fan.to};
+    if (ImGui::InputFloat2("##fan_values", values, "%.1f")) state.fan.from = values[0], state.fan.to = values[1];
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(75);
+    int shape = int(state.fan.shape);
+    if (ImGui::Combo("##fan_shape", &shape, "linear\0centre\0mirror\0")) state.fan.shape = FanShape(shape);
+    ImGui::SameLine();
+    if (ImGui::Button("fan")) {
+        FanCommand fan = state.fan;
+        if (fan.param == Param::Dimmer) fan.from /= 100.0f, fan.to /= 100.0f;  // typed in percent
+        const auto done = program(show, stage, state.selection, fan, now);
+        state.programmer_message = done ? *done : done.error().message;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("from the first selected to the last (dimmer in percent)");
+    if (!state.programmer_message.empty()) ImGui::TextWrapped("%s", state.programmer_message.c_str());
+}
+
 // A click on fixture i: it alone becomes the selection, or with `add` (ctrl) it joins the end of
 // the selection or leaves it.
 void toggle(FixturePanelState& state, std::size_t i, bool add) {
@@ -254,7 +282,7 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
         return;
     }
     ImGui::SetNextItemWidth(150);
-    if (text_field("##numbers", "101-104, 201", state.select_numbers, kMaxCommandBytes,
+    if (text_field("##numbers", "101 thru 104, 201", state.select_numbers, kMaxCommandBytes,
                    ImGuiInputTextFlags_EnterReturnsTrue)) {
         const auto selected = select_fixtures(show, state, state.select_numbers);
         state.select_refusal = selected ? std::string() : selected.error().message;
@@ -268,9 +296,21 @@ void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanel
     if (ImGui::Button("none")) state.selection.clear();
     if (!state.select_refusal.empty())
         ImGui::TextColored({1.0f, 0.43f, 0.35f, 1.0f}, "%s", state.select_refusal.c_str());
-    ImGui::Checkbox("aim at next click", &state.aiming);
+    if (ImGui::Checkbox("aim at next click", &state.aiming)) state.aim_first.reset();
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110);
+    int shape = int(state.aim_shape);
+    if (ImGui::Combo("##aim_shape", &shape, "at one point\0along a line\0over an area\0")) {
+        state.aim_shape = AimShape(shape);
+        state.aim_first.reset();
+    }
+    if (state.aiming && state.aim_first) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("click the other end");
+    }
     ImGui::SameLine();
     ImGui::Checkbox("instant", &state.instant_moves);
+    fan_controls(show, stage, now, state);
     // The programmer sits on top of the network and playback until it is cleared.
     if (ImGui::Button("clear selected"))
         for (const std::size_t i : fixtures_of(state.selection)) stage.release(Source::programmer, i);
@@ -302,7 +342,17 @@ bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanel
     if (state.aiming) {
         const auto hit = raycast(show.venue, ray);
         if (!hit) return false;
-        aim_programmer(show, stage, fixtures_of(state.selection), hit->point, now);
+        if (state.aim_shape == AimShape::point) {
+            aim_programmer(show, stage, fixtures_of(state.selection), hit->point, now);
+        } else if (!state.aim_first) {
+            state.aim_first = hit->point;  // the line's or the area's other end comes next
+            return true;
+        } else {
+            const AimCommand aim{state.aim_shape, *state.aim_first, hit->point};
+            const auto done = program(show, stage, state.selection, aim, now);
+            state.programmer_message = done ? *done : done.error().message;
+            state.aim_first.reset();
+        }
         state.aiming = false;
         return true;
     }

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "previs/core/command_line.hpp"
 #include "previs/core/fixture_numbers.hpp"
 #include "previs/core/raycast.hpp"
 #include "previs/core/result.hpp"
@@ -20,9 +21,13 @@ namespace previs::app {
 struct FixturePanelState {
     // In the order it was made (typed, clicked, ctrl+clicked): fans and effects follow it.
     std::vector<CellRef> selection;
-    std::string select_numbers;           // "101 thru 104", "101-104, 201"
-    std::string select_refusal;           // why the numbers typed selected nothing
-    bool aiming = false;                  // the next click on stage aims the selection there
+    std::string select_numbers;            // "101 thru 104", "101-104, 201"
+    std::string select_refusal;            // why the numbers typed selected nothing
+    bool aiming = false;                   // the next click on stage aims the selection there
+    AimShape aim_shape = AimShape::point;  // point: one click; line, area: two (aim_first, then the end)
+    std::optional<glm::vec3> aim_first;    // a line's or an area's first click
+    FanCommand fan{.param = Param::Pan, .from = -30.0f, .to = 30.0f};
+    std::string programmer_message;       // what the last fan or aim did, or why not
     bool instant_moves = false;           // pan and tilt jump instead of moving at the fixtures' speeds
     std::vector<gl::Texture> thumbnails;  // per show gobo
 };
@@ -32,8 +37,9 @@ void prepare_fixture_panel(FixturePanelState& state, const Show& show);
 void fixture_panel(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state);
 
 // A click in the viewport along `ray`: aims the selection at the stage point it meets when
-// aiming, else selects the fixture it meets (adding to the selection with `add`). Returns
-// whether it used the click.
+// aiming (with a line or an area, each fixture at its own point between this click and the one
+// before: previs::program), else selects the fixture it meets (adding to the end of the selection
+// with `add`). Returns whether it used the click.
 bool fixture_click(const Show& show, Stage& stage, Stage::Time now, FixturePanelState& state, const Ray& ray, bool add);
 
 // Selects what `text` names ("101 thru 104", "101-104, 201", "+ 105"); how many members, or why

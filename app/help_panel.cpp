@@ -33,7 +33,9 @@ constexpr Binding kMouse[] = {
     {"left drag", "orbit the camera"},
     {"right or middle drag", "pan"},
     {"wheel", "zoom"},
-    {"click", "select a fixture (ctrl+click adds); with \"aim\", aim the selection there"},
+    {"click",
+     "select a fixture (ctrl+click adds at the end); with \"aim\", aim the selection there (a line or an "
+     "area: two clicks)"},
     {"alt+click", "read the light meter there"},
 };
 
@@ -68,6 +70,10 @@ void help_window(HelpState& state) {
         bindings("mouse", kMouse);
         ImGui::Separator();
         ImGui::TextUnformatted("Command line (ctrl+L; also --command LINE)");
+        ImGui::TextWrapped(
+            "A line may begin with a selection, in the order it is typed: 101 thru 108, 101 + 103 - 105, 301.2, "
+            "group 2; + or - first adds to or takes from the selection. Then what to do with it: "
+            "101 thru 104 at 50, 101 thru 104 fan pan -30 30.");
         if (ImGui::BeginTable("verbs", 2, ImGuiTableFlags_SizingFixedFit)) {
             for (const CommandVerb& v : command_verbs()) {
                 ImGui::TableNextRow();

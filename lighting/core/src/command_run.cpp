@@ -274,20 +274,18 @@ std::string selection_text(std::span<const CellRef> selection) {
     return "selected " + count_text(fixtures, "fixture") + " and " + count_text(cells, "cell");
 }
 
-// A programming command on `selection`: what it did, or why not (nothing changed then).
-Result<std::string> run_programming(const Command& command, std::span<const CellRef> selection, CommandContext& ctx) {
-    ShowSession& s = ctx.session;
-    Edits edits(s.show(), s.stage(), ctx.now);
-    Result<std::string> done = fail("");
+}  // namespace
+
+Result<std::string> program(const Show& show, Stage& stage, std::span<const CellRef> selection, const Command& command,
+                            Stage::Time now) {
+    Edits edits(show, stage, now);
+    Result<std::string> done = fail("only values, fans and aim go into the programmer this way");
     if (const auto* values = std::get_if<ValuesCommand>(&command)) done = run_values(*values, selection, edits);
     else if (const auto* fan = std::get_if<FanCommand>(&command)) done = run_fan(*fan, selection, edits);
-    else if (const auto* aim = std::get_if<AimCommand>(&command)) done = run_aim(*aim, selection, s.show(), edits);
-    if (!done) return done;
-    edits.apply(s.stage());
+    else if (const auto* aim = std::get_if<AimCommand>(&command)) done = run_aim(*aim, selection, show, edits);
+    if (done) edits.apply(stage);
     return done;
 }
-
-}  // namespace
 
 bool runs_in_core(const Command& command) {
     return !std::holds_alternative<PatchCommand>(command) && !std::holds_alternative<HangCommand>(command) &&
@@ -325,7 +323,7 @@ Result<std::string> run_command(const CommandLine& line, CommandContext& ctx, co
                 done = std::string("cleared the programmer");
             } else if (std::holds_alternative<ValuesCommand>(command) || std::holds_alternative<FanCommand>(command) ||
                        std::holds_alternative<AimCommand>(command)) {
-                done = run_programming(command, selection, ctx);
+                done = program(ctx.session.show(), ctx.session.stage(), selection, command, ctx.now);
             } else {
                 done = run_cue_verb(command, ctx);
             }

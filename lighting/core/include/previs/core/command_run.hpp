@@ -43,4 +43,10 @@ using WindowVerbs = std::function<Result<std::string>(const Command& command, st
 // \"Star\"").
 Result<std::string> run_command(const CommandLine& line, CommandContext& context, const WindowVerbs& window = {});
 
+// A values, fan or aim command on `selection` through the programmer at `now`, as run_command
+// carries it out, without the undo step (the panels' edits are committed by the window): what it
+// did, or why not, changing nothing. Other commands are refused.
+Result<std::string> program(const Show& show, Stage& stage, std::span<const CellRef> selection, const Command& command,
+                            Stage::Time now);
+
 }  // namespace previs
