@@ -702,18 +702,25 @@ TEST_F(CliWindowTest, KeysShorterThanAFrameReachTheCommandLine) {
         << r;
 }
 
-// A look programmed with command lines only: a selection and a level on one line, a fan over the
-// selection in its order, recorded as a new cue and saved; the cue file holds the literal values.
+// A look programmed with command lines only: a GDTF patched by its path, a selection and a level
+// on one line, a fan over the selection in its order, recorded as a new cue and saved; the cue
+// file holds the literal values.
 TEST_F(CliWindowTest, ProgramsACueWithCommandLines) {
     if (!std::getenv("PREVIS_XVFB"))
         GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
     const fs::path venue = dir() / "demo";
     fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
+    // A GDTF file beside the show, patched by its path.
+    fs::create_directories(venue / "fixtures");
+    fs::copy_file(source_dir / "tests/data/exchange/Robe@Robin_Viva_CMY@libMVRgdtf-BugInChannelSetDmxJumps.gdtf",
+                  venue / "fixtures/viva.gdtf");
     const Outcome r = run(quote((venue / "show.json").string()) +
-                          " --no-network --command \"204 thru 201 at 50\" --command \"fan pan -30 30\""
+                          " --no-network --command \"patch fixtures/viva.gdtf 2 number 401\""
+                          " --command \"204 thru 201 at 50\" --command \"fan pan -30 30\""
                           " --command \"+ 101 tilt 20\" --command \"record cue 20\" --command save --frames 12");
     ASSERT_EQ(r.status, 0) << r;
-    EXPECT_NE(r.out.find("command \"204 thru 201 at 50\": set Dimmer on 4 fixtures\n"
+    EXPECT_NE(r.out.find("command \"patch fixtures/viva.gdtf 2 number 401\": patched 2 x fixtures/viva.gdtf\n"
+                         "command \"204 thru 201 at 50\": set Dimmer on 4 fixtures\n"
                          "command \"fan pan -30 30\": fanned Pan -30..30 over 4 members\n"
                          "command \"+ 101 tilt 20\": set Tilt on 5 fixtures\n"
                          "command \"record cue 20\": recorded cue 20\n"),
@@ -730,6 +737,10 @@ TEST_F(CliWindowTest, ProgramsACueWithCommandLines) {
         EXPECT_EQ(cue["fixtures"][number]["Tilt"], 20) << number;
     }
     EXPECT_EQ(cue["fixtures"]["101"]["Tilt"], 20);
+    const nlohmann::json show = nlohmann::json::parse(read_text(venue / "show.json"));
+    EXPECT_EQ(show["rig"]["fixture_types"]["viva"], "fixtures/viva.gdtf") << show["rig"]["fixture_types"];
+    EXPECT_EQ(show["rig"]["fixtures"][27]["number"], 401);
+    EXPECT_EQ(show["rig"]["fixtures"][28]["number"], 402);
 }
 
 // A line the command line cannot read is refused before the window opens.
