@@ -9,13 +9,6 @@
 
 namespace previs::app {
 
-std::vector<CellRef> selected_cells(const std::vector<bool>& selected) {
-    std::vector<CellRef> cells;
-    for (std::size_t i = 0; i < selected.size(); ++i)
-        if (selected[i]) cells.push_back({i});
-    return cells;
-}
-
 namespace {
 
 // The members of the open group, each with up and down buttons.
@@ -48,7 +41,7 @@ void group_panel(ShowSession& session, FixturePanelState& fixtures, GroupPanelSt
     state.number = std::clamp(state.number, 1, kMaxGroupNumber);
     ImGui::SameLine();
     if (ImGui::Button("store selection")) {
-        if (auto stored = session.store_group(state.number, selected_cells(fixtures.selected), now); !stored)
+        if (auto stored = session.store_group(state.number, fixtures.selection, now); !stored)
             state.message = "store group: " + stored.error().message;
         else {
             state.message = "stored group " + std::to_string(state.number);
@@ -63,11 +56,10 @@ void group_panel(ShowSession& session, FixturePanelState& fixtures, GroupPanelSt
         const std::string label = std::to_string(g.number) + (g.name.empty() ? "" : "  " + g.name) + "  (" +
                                   std::to_string(g.members.size()) + ")##" + std::to_string(g.number);
         if (ImGui::Selectable(label.c_str(), state.open == g.number)) {
-            // Selecting a group selects its fixtures (the window's selection has no order yet).
+            // Selecting a group selects its members, in its order.
             state.open = g.number;
             state.name = g.name;
-            fixtures.selected.assign(session.show().rig.fixtures.size(), false);
-            for (const CellRef& m : g.members) fixtures.selected[m.fixture] = true;
+            fixtures.selection = g.members;
         }
     }
     const Group* open = state.open ? find_group(groups, *state.open) : nullptr;

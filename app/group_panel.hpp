@@ -12,10 +12,6 @@
 
 namespace previs::app {
 
-// The window's selection (one flag per rig fixture) as the session's calls take it: whole
-// fixtures, in rig order.
-std::vector<CellRef> selected_cells(const std::vector<bool>& selected);
-
 struct GroupPanelState {
     int number = 1;           // the group "store" stores
     std::optional<int> open;  // the group whose members are listed

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 
-#include "group_panel.hpp"  // selected_cells
 #include "previs/core/text.hpp"
 #include "text_field.hpp"
 
@@ -27,8 +26,7 @@ void pool(ShowSession& session, const FixturePanelState& fixtures, PresetPanelSt
         if (ImGui::Button(label.c_str(), size)) {
             state.number = p.number;
             state.name = p.name;
-            if (auto applied = session.apply_preset(p.feature, p.number, selected_cells(fixtures.selected), now);
-                !applied)
+            if (auto applied = session.apply_preset(p.feature, p.number, fixtures.selection, now); !applied)
                 state.message = applied.error().message;
             else state.message = "applied " + preset_text(p.feature, p.number);
         }
@@ -50,9 +48,7 @@ void preset_panel(ShowSession& session, const FixturePanelState& fixtures, Prese
     ImGui::SameLine();
     if (ImGui::Button("store")) {
         const PresetStore how{.merge = true, .per_type = state.per_type};
-        if (auto stored =
-                session.store_preset(state.feature, state.number, selected_cells(fixtures.selected), now, how);
-            !stored)
+        if (auto stored = session.store_preset(state.feature, state.number, fixtures.selection, now, how); !stored)
             state.message = "store: " + stored.error().message;
         else state.message = "stored " + preset_text(state.feature, state.number);
     }

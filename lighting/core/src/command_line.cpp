@@ -50,7 +50,7 @@ constexpr CommandVerb kVerbs[] = {
     {"export", "FILE.mvr", "write the show as an MVR"},
 };
 
-constexpr std::string_view kFeatures[] = {"intensity", "position", "colour", "beam", "focus"};
+constexpr std::string_view kFeatureWords[] = {"intensity", "position", "colour", "beam", "focus"};
 constexpr int kMaxPoolNumber = 9999;  // groups and presets
 
 const CommandVerb* find_verb(std::string_view name) {
@@ -176,11 +176,11 @@ std::optional<float> number(std::string_view word, float lo, float hi) {
     return value;
 }
 
-bool is_feature(std::string_view word) { return std::ranges::find(kFeatures, word) != std::end(kFeatures); }
+bool is_feature(std::string_view word) { return std::ranges::find(kFeatureWords, word) != std::end(kFeatureWords); }
 
 std::string feature_list() {
     std::string list;
-    for (const std::string_view f : kFeatures) list += (list.empty() ? "" : ", ") + std::string(f);
+    for (const std::string_view f : kFeatureWords) list += (list.empty() ? "" : ", ") + std::string(f);
     return list;
 }
 
@@ -457,6 +457,6 @@ Result<std::vector<CellRef>> typed_selection(const Rig& rig, std::string_view te
 
 std::span<const CommandVerb> command_verbs() { return kVerbs; }
 
-std::span<const std::string_view> preset_features() { return kFeatures; }
+std::span<const std::string_view> preset_features() { return kFeatureWords; }
 
 }  // namespace previs
