@@ -32,7 +32,7 @@ void record(ShowSession& session, CuePanelState& state, const PlaybackState& out
             return;
         }
     }
-    const auto index = session.cues().record(number, session.stage(), session.playback(), output, now, t);
+    const auto index = session.record(number, output, now, t);
     if (!index) {
         state.message = "record: " + index.error().message;
         return;

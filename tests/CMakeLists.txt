@@ -241,3 +241,9 @@ if(NOT PREVIS_SANITIZE)
                                           ${PROJECT_SOURCE_DIR})
   set_tests_properties(kubernetes_recipe PROPERTIES LABELS farm)
 endif()
+
+# The effects engine (previs::core): waveforms, shapes, phases and fades at literal times; effects
+# in playback, the frame step and the programmer.
+add_executable(effect_tests EffectTest.cpp EffectPlaybackTest.cpp EffectSyntaxTest.cpp)
+target_link_libraries(effect_tests PRIVATE previs::core GTest::gtest_main)
+gtest_discover_tests(effect_tests TEST_PREFIX "effect.")

@@ -11,6 +11,8 @@ add_library(previs_core
   src/command_line.cpp
   src/cue_session.cpp
   src/dmx.cpp
+  src/effect.cpp
+  src/effect_syntax.cpp
   src/exposure.cpp
   src/fixture_model.cpp
   src/fixture_numbers.cpp

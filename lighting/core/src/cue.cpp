@@ -176,3 +176,27 @@ Look cue_look(const CueList& list, std::size_t cue, std::span<const FixtureState
 }
 
 }  // namespace previs
+
+namespace previs {
+
+std::vector<CueEffectRef> cue_effects(const CueList& list, std::size_t cue) {
+    assert(cue < list.cues.size());
+    std::vector<CueEffectRef> running;
+    const auto stop = [&](int number) {
+        std::erase_if(running,
+                      [&](const CueEffectRef& r) { return list.cues[r.cue].effects[r.effect].number == number; });
+    };
+    const std::size_t first = list.mode == CueMode::tracking ? 0 : cue;
+    for (std::size_t k = first; k <= cue; ++k) {
+        const Cue& c = list.cues[k];
+        for (const int n : c.stop_effects) stop(n);
+        for (std::size_t e = 0; e < c.effects.size(); ++e) {
+            stop(c.effects[e].number);
+            running.push_back({k, e});
+        }
+    }
+    std::ranges::sort(running, {}, [&](const CueEffectRef& r) { return list.cues[r.cue].effects[r.effect].number; });
+    return running;
+}
+
+}  // namespace previs

@@ -112,7 +112,10 @@ bool remap_cue_fixtures(std::vector<CueFixture>& fixtures, std::span<const std::
 
 bool remap_cue_fixtures(CueList& list, std::span<const std::optional<std::size_t>> previous) {
     bool dropped = false;
-    for (Cue& cue : list.cues) dropped = remap_cue_fixtures(cue.fixtures, previous) || dropped;
+    for (Cue& cue : list.cues) {
+        dropped = remap_cue_fixtures(cue.fixtures, previous) || dropped;
+        for (Effect& e : cue.effects) dropped = remap_effect_members(e, previous) || dropped;
+    }
     return dropped;
 }
 

@@ -28,12 +28,13 @@ std::vector<CueFixture> CueSession::recordable(const Stage& stage, const Playbac
 }
 
 Result<std::size_t> CueSession::record(std::optional<CueNumber> number, Stage& stage, Playback& playback,
-                                       const PlaybackState& output, Time now, double t) {
+                                       const PlaybackState& output, Time now, double t, std::vector<Effect> effects) {
     const std::vector<CueFixture> values = recordable(stage, output, now);
-    if (values.empty()) return fail("the programmer is empty");
+    if (values.empty() && effects.empty()) return fail("the programmer is empty");
     const CueNumber n = number.value_or(next_cue_number(list_));
     auto index = record_cue(list_, n, values, stage.base());
     if (!index) return index;
+    list_.cues[*index].effects = std::move(effects);
     stage.release(Source::programmer);
     playback.jump_to(n, t);
     autosave_.changed(now, AutosaveClock::Urgency::now);

@@ -30,9 +30,15 @@ Frame FrameStep::move_heads(const Show& show, const CueList& cues, const FrameIn
     for (const PlaybackPress p : in.presses) press(playback_, p, in.time_s);
     Frame frame;
     frame.playback = playback_.state(cues, show.fixture_states, in.time_s);
+    const EffectClock clock{in.time_s, effect_phase_};
+    // The cues' effects are part of what playback gives: the network and the programmer may take
+    // their parameters over as they take over cue values.
+    apply_effects(show.rig, frame.playback.effects, clock, frame.playback.values, frame.playback.params);
     stage_.hold(Source::playback, frame.playback.params, frame.playback.values, in.now);
     follow_network(show.rig, in.universes, stage_);
     frame.targets = stage_.resolve(in.now);
+    std::erase_if(effects_, [&](const RunningEffect& r) { return effect_ended(r, in.time_s); });
+    apply_effects(show.rig, effects_, clock, frame.targets);
     const double dt = last_s_ ? std::max(0.0, in.time_s - *last_s_) : 0.0;
     last_s_ = in.time_s;
     motion_.step(show.rig, frame.targets, static_cast<float>(dt), in.instant);
@@ -40,8 +46,10 @@ Frame FrameStep::move_heads(const Show& show, const CueList& cues, const FrameIn
     return frame;
 }
 
-Frame FrameStep::at(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t) {
+Frame FrameStep::at(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t,
+                    std::optional<double> effect_phase) {
     FrameStep still(show, {}, Playback({events.begin(), events.end()}));
+    still.effect_phase_ = effect_phase;
     return still.step(show, cues, {.time_s = t, .instant = true});
 }
 
@@ -67,11 +75,39 @@ void FrameStep::rig_changed(const Show& show, std::span<const std::optional<std:
     assert(previous.size() == show.rig.fixtures.size());
     stage_.remap(show.fixture_states, previous);
     motion_.remap(previous, show.fixture_states);
+    for (RunningEffect& r : effects_) remap_effect_members(r.effect, previous);
 }
 
-StillState still_state(const Show& show, const CueList& list, std::size_t cue) {
+void FrameStep::start_effect(Effect effect, double t) {
+    std::erase_if(effects_, [&](const RunningEffect& r) { return r.effect.number == effect.number; });
+    effects_.push_back({std::move(effect), t, std::nullopt, std::nullopt});
+}
+
+bool FrameStep::stop_effect(int number, double t) {
+    bool stopped = false;
+    for (RunningEffect& r : effects_) {
+        if (r.effect.number != number || r.stop_s) continue;
+        r.stop_s = t;
+        stopped = true;
+    }
+    return stopped;
+}
+
+void FrameStep::stop_effects(double t) {
+    for (RunningEffect& r : effects_)
+        if (!r.stop_s) r.stop_s = t;
+}
+
+std::vector<Effect> FrameStep::recordable_effects() const {
+    std::vector<Effect> running;
+    for (const RunningEffect& r : effects_)
+        if (!r.stop_s) running.push_back(r.effect);
+    return running;
+}
+
+StillState still_state(const Show& show, const CueList& list, std::size_t cue, double effect_phase) {
     const StillMoment moment = still_moment(list, cue);
-    Frame frame = FrameStep::at(show, moment.list, moment.events, moment.time_s);
+    Frame frame = FrameStep::at(show, moment.list, moment.events, moment.time_s, effect_phase);
     return {std::move(frame.states), std::move(frame.playback.params), std::move(frame.spots), frame.atmosphere};
 }
 

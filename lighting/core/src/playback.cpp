@@ -50,6 +50,11 @@
 //   (t - tg) / duration; duration = cue.duration_s() (the longest delay + fade of its four groups),
 //   extended to the end of its move-in-black moves if it has any, or back_fade_s for a back.
 //   A release ends every transition before it.
+// Effects. Each transition to cue k at tg sets the effects on stage to cue_effects(list, k): one
+//   already running from the same cue with the same number runs on with its start time (a
+//   tracking list carries it through the cues after); one newly wanted starts at tg; one no longer
+//   wanted stops at tg and fades out in its fade_out_s. A release stops every effect at once,
+//   without a fade. state.effects lists those running or fading out at t (effect.hpp evaluates them).
 // Purity and cost. The result depends only on the arguments. The output of a transition equals
 //   its target once its own fades are complete and the transition before it had settled, so
 //   evaluation starts from the latest transition settled by t and steps through the few after it.
@@ -189,6 +194,34 @@ struct Stepper {
     std::array<std::array<Step, 2>, kGroups> steps{};  // [group][moved in black]
 };
 
+// The effects on stage at t after `transitions` (all those up to t).
+std::vector<RunningEffect> effects_at(const CueList& list, const std::vector<Transition>& transitions, double t) {
+    std::vector<RunningEffect> on;
+    for (const Transition& tr : transitions) {
+        std::erase_if(on, [&](const RunningEffect& r) { return effect_ended(r, tr.start_s); });
+        const std::vector<CueEffectRef> wanted = tr.cue ? cue_effects(list, *tr.cue) : std::vector<CueEffectRef>{};
+        const auto is_wanted = [&](const RunningEffect& r) {
+            return std::ranges::any_of(wanted, [&](const CueEffectRef& w) {
+                return r.cue == w.cue && list.cues[w.cue].effects[w.effect].number == r.effect.number;
+            });
+        };
+        for (RunningEffect& r : on) {
+            if (r.stop_s || is_wanted(r)) continue;
+            r.stop_s = tr.start_s;
+            if (!tr.cue) r.effect.fade_out_s = 0.0;  // a release lets go at once
+        }
+        for (const CueEffectRef& w : wanted) {
+            const Effect& e = list.cues[w.cue].effects[w.effect];
+            const bool running = std::ranges::any_of(on, [&](const RunningEffect& r) {
+                return !r.stop_s && r.cue == w.cue && r.effect.number == e.number;
+            });
+            if (!running) on.push_back({e, tr.start_s, std::nullopt, w.cue});
+        }
+    }
+    std::erase_if(on, [&](const RunningEffect& r) { return effect_ended(r, t); });
+    return on;
+}
+
 }  // namespace
 
 PlaybackState evaluate_playback(const CueList& list, std::span<const PlaybackEvent> events,
@@ -236,6 +269,7 @@ PlaybackState evaluate_playback(const CueList& list, std::span<const PlaybackEve
     PlaybackState state;
     state.current = h.current;
     state.follow_at_s = h.follow_at_s;
+    state.effects = effects_at(list, all, t);
     state.params.assign(base.size(), {});
     state.values.assign(base.begin(), base.end());
 

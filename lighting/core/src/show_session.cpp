@@ -143,4 +143,11 @@ Result<void> ShowSession::autosave(SessionStore& store, Time now, bool closing) 
     return show ? cues : show;
 }
 
+Result<std::size_t> ShowSession::record(std::optional<CueNumber> number, const PlaybackState& output, Time now,
+                                        double t) {
+    auto index = cues_.record(number, step_.stage(), step_.playback(), output, now, t, step_.recordable_effects());
+    if (index) step_.clear_effects();
+    return index;
+}
+
 }  // namespace previs

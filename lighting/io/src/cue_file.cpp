@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "cue_effects.hpp"
+#include "cue_seconds.hpp"
 #include "json_reader.hpp"
 #include "json_writer.hpp"
 #include "previs/io/atomic_file.hpp"
@@ -35,21 +37,6 @@ std::string param_list() {
 
 // ---------------------------------------------------------------------------------------------
 // Reading
-
-// The longest time a cue file gives (fade, delay, follow, back fade): a day.
-constexpr double kMaxSeconds = 86400.0;
-
-// Times are read as double, as Timing holds them: through float, 0.1 would come back 0.10000000149.
-Result<double> seconds(const JsonNode& node) {
-    const nlohmann::json& v = node.value();
-    if (!v.is_number()) return std::unexpected(node.error("expected a number of seconds, got " + describe(v)));
-    const double s = v.get<double>();
-    if (s < 0.0) return std::unexpected(node.error(format_number(s) + " is negative (times are seconds, >= 0)"));
-    if (s > kMaxSeconds)
-        return std::unexpected(node.error(format_number(s) + " is longer than a day (times are seconds, at most " +
-                                          format_number(kMaxSeconds) + ")"));
-    return s;
-}
 
 // The fixture a cue's values are for, as messages name it.
 struct Target {
@@ -321,7 +308,8 @@ Result<Timing> read_timing(const JsonNode& node, Timing fallback) {
 }
 
 Result<Cue> read_cue(const JsonNode& node, const Rig& rig, TrackedCells& tracked) {
-    PREVIS_CHECK(node.expect_object({"number", "label", "fade", "delay", "follow", "times", "fixtures"}));
+    PREVIS_CHECK(node.expect_object(
+        {"number", "label", "fade", "delay", "follow", "times", "fixtures", "effects", "stop_effects"}));
     Cue cue;
     if (!node.has("number")) return std::unexpected(node.error("missing field \"number\""));
     PREVIS_TRY(number, read_cue_number(node.child("number")));
@@ -355,6 +343,7 @@ Result<Cue> read_cue(const JsonNode& node, const Rig& rig, TrackedCells& tracked
         PREVIS_TRY(fixtures, read_cue_fixtures(node.child("fixtures"), rig, tracked));
         cue.fixtures = std::move(fixtures);
     }
+    PREVIS_CHECK(read_cue_effects(node, rig, cue));
     return cue;
 }
 
@@ -508,7 +497,9 @@ std::string cues_to_json(const CueList& list, const Rig& rig) {
                 out += compact(lines[l].second);
             }
         }
-        out += cue.fixtures.empty() ? "}}" : "\n     }}";
+        out += cue.fixtures.empty() ? "}" : "\n     }";
+        out += cue_effects_json(cue, rig);
+        out += "}";
     }
     out += list.cues.empty() ? "]\n}\n" : "\n  ]\n}\n";
     return out;

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "previs/core/effect.hpp"
 #include "previs/core/fixture_state.hpp"
 #include "previs/core/param.hpp"
 
@@ -52,6 +53,10 @@ struct Cue {
     std::optional<double> follow_s;                     // GO on to the next cue by itself this long after this cue's GO
     std::array<std::optional<Timing>, 4> group_timing;  // by ParamGroup; unset: `timing`
     std::vector<CueFixture> fixtures;                   // ascending fixture index, at most one entry each
+    // Effects the cue starts (each number once) and the numbers it stops; which run at a cue is
+    // cue_effects'. Empty in files written before effects.
+    std::vector<Effect> effects;
+    std::vector<int> stop_effects;
 
     Timing timing_of(ParamGroup group) const { return group_timing[static_cast<std::size_t>(group)].value_or(timing); }
     // The longest delay + fade of its groups: when every fade of the cue is complete.
@@ -101,5 +106,15 @@ struct FixtureLook {
 // every frame, without building whole looks.
 void fixture_looks(const CueList& list, std::span<const std::size_t> cues, std::size_t fixture,
                    const FixtureState& base, std::span<FixtureLook> out);
+
+// The effects running at cue `cue` (cue index, index into its effects), by ascending number:
+// tracking, for each number the latest cue up to `cue` that starts or stops it, if it starts it;
+// cue-only, the cue's own effects.
+struct CueEffectRef {
+    std::size_t cue = 0;
+    std::size_t effect = 0;
+    bool operator==(const CueEffectRef&) const = default;
+};
+std::vector<CueEffectRef> cue_effects(const CueList& list, std::size_t cue);
 
 }  // namespace previs

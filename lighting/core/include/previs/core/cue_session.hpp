@@ -48,9 +48,10 @@ public:
     // A new cue numbered `number` (nullopt: next_cue_number) recording `recordable`. As on a
     // console the new cue becomes the active one: the programmer is released and playback jumps
     // to the cue at `t` (the show clock), so the stage goes on showing what was recorded. The new
-    // cue's index, or "the programmer is empty", "cue 2 exists". Autosaved at once.
+    // cue's index, or "the programmer is empty", "cue 2 exists". Autosaved at once. `effects` (the
+    // programmer's, ShowSession::record) are recorded into the cue as the effects it starts.
     Result<std::size_t> record(std::optional<CueNumber> number, Stage& stage, Playback& playback,
-                               const PlaybackState& output, Time now, double t);
+                               const PlaybackState& output, Time now, double t, std::vector<Effect> effects = {});
     // Merges the programmer into cue `cue` and releases it; "the programmer is empty".
     Result<void> update(std::size_t cue, Stage& stage, Time now);
     void remove(std::size_t cue, Time now);

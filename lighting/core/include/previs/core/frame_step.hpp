@@ -1,6 +1,7 @@
 // One frame of the stage, the same for the window, `previs serve`, the replays, the stills and the
-// benches: the presses drive cue playback, playback and the network's universes are merged on the
-// stage with the programmer on top, the heads move towards what the stage resolves at their
+// benches: the presses drive cue playback, the cues' effects run on playback's values, playback and
+// the network's universes are merged on the stage with the programmer on top, the programmer's
+// effects run on what the stage resolves, the heads move towards what the stage resolves at their
 // types' speeds, and the frame's spots come out with the strobes averaged over one exposure.
 #pragma once
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "previs/core/dmx.hpp"
+#include "previs/core/effect.hpp"
 #include "previs/core/playback.hpp"
 #include "previs/core/rig_motion.hpp"
 #include "previs/core/show.hpp"
@@ -57,8 +59,11 @@ public:
     Frame step(const Show& show, const CueList& cues, const FrameInput& in);
 
     // The moment t of `events` on `cues` with nothing else on stage and every head where playback
-    // puts it: a pure function of t (what stills and render draw: a cue's end state).
-    static Frame at(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t);
+    // puts it: a pure function of t (what stills and render draw: a cue's end state). With
+    // `effect_phase` every running effect is at that phase (0..1 of a period since it started,
+    // fades complete: EffectClock) rather than at t.
+    static Frame at(const Show& show, const CueList& cues, std::span<const PlaybackEvent> events, double t,
+                    std::optional<double> effect_phase = std::nullopt);
 
     // The step a replay of `timeline` makes its frames with: playing its events, the stage and
     // every head settled in its starts_after cue's end state (the show's look from the top), the
@@ -84,6 +89,17 @@ public:
     Playback& playback() { return playback_; }
     const Playback& playback() const { return playback_; }
 
+    // The programmer's effects, run on top of everything at the show clock (FrameInput::time_s).
+    // Starting one whose number runs already replaces it; stopping fades it out from t.
+    void start_effect(Effect effect, double t);
+    bool stop_effect(int number, double t);  // whether one of that number was running
+    void stop_effects(double t);
+    // Those running (stopped ones fading out included) at the last step.
+    const std::vector<RunningEffect>& programmer_effects() const { return effects_; }
+    // Those not stopped, without their start: what record copies into a cue.
+    std::vector<Effect> recordable_effects() const;
+    void clear_effects() { effects_.clear(); }
+
 private:
     // A step without the spots and the air: the frame's playback, targets and head states.
     Frame move_heads(const Show& show, const CueList& cues, const FrameInput& in);
@@ -91,8 +107,10 @@ private:
     Stage stage_;
     Playback playback_;
     RigMotion motion_;
-    std::optional<double> last_s_;  // the previous step's time_s
-    double clock_offset_s_ = 0.0;   // the show clock at time_s 0 (a replay's Timeline::clock_s)
+    std::optional<double> last_s_;        // the previous step's time_s
+    double clock_offset_s_ = 0.0;         // the show clock at time_s 0 (a replay's Timeline::clock_s)
+    std::optional<double> effect_phase_;  // at(): effects at a phase instead of at time_s
+    std::vector<RunningEffect> effects_;  // the programmer's
 };
 
 // The time of a replay's frame k at `fps`: k / fps, computed one way everywhere (not accumulated,
@@ -100,13 +118,15 @@ private:
 inline double replay_time(long long k, double fps) { return double(k) / fps; }
 
 // One cue's still (`previs stills`, `bench --stills`): the frame of its end state (still_moment):
-// its playback state (for the review page), the spots to draw and the air they cross.
+// its playback state (for the review page), the spots to draw and the air they cross. The cue's
+// effects are at `effect_phase` (0..1 of a period; 0, the default: the moment each started).
 struct StillState {
     std::vector<FixtureState> states;
     std::vector<ParamSet> held;
     std::vector<Spot> spots;
     Atmosphere atmosphere;
 };
-StillState still_state(const Show& show, const CueList& list, std::size_t cue);
+inline constexpr double kStillEffectPhase = 0.0;
+StillState still_state(const Show& show, const CueList& list, std::size_t cue, double effect_phase = kStillEffectPhase);
 
 }  // namespace previs

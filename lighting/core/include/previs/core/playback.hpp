@@ -33,6 +33,9 @@ struct PlaybackState {
     std::vector<FixtureState> values;    // per rig fixture
     std::vector<RunningCue> running;     // oldest first
     std::optional<double> follow_at_s;   // when the pending follow will GO
+    // The cues' effects on stage at t, by when they started: those the current cue runs
+    // (cue_effects) and those still fading out. FrameStep applies them (apply_effects).
+    std::vector<RunningEffect> effects;
 };
 
 // The playback at time t after `events` (in time order; those after t are ignored), with the

@@ -75,6 +75,15 @@ public:
     const History<ShowDocument>& history() const { return history_; }
     const AutosaveClock& show_clock() const { return show_clock_; }
 
+    // Record as CueSession::record does, the programmer's effects too: the new cue starts them, and
+    // the programmer lets go of them as it does of its values (playback runs them from the cue).
+    Result<std::size_t> record(std::optional<CueNumber> number, const PlaybackState& output, Time now, double t);
+    // The programmer's effects (FrameStep's), at the show clock t.
+    void start_effect(Effect effect, double t) { step_.start_effect(std::move(effect), t); }
+    bool stop_effect(int number, double t) { return step_.stop_effect(number, t); }
+    void stop_effects(double t) { step_.stop_effects(t); }
+    const std::vector<RunningEffect>& programmer_effects() const { return step_.programmer_effects(); }
+
     // The frame at in.time_s: presses, the network's universes, the stage, the heads, the spots.
     Frame frame(const FrameInput& in) { return step_.step(show_, cues_.list(), in); }
 
