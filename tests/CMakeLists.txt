@@ -247,3 +247,8 @@ endif()
 add_executable(effect_tests EffectTest.cpp EffectPlaybackTest.cpp EffectSyntaxTest.cpp)
 target_link_libraries(effect_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(effect_tests TEST_PREFIX "effect.")
+
+# Cue files with effects (previs::io; no GL).
+add_executable(cue_effect_file_tests CueEffectFileTest.cpp)
+target_link_libraries(cue_effect_file_tests PRIVATE previs::io GTest::gtest_main)
+gtest_discover_tests(cue_effect_file_tests TEST_PREFIX "io.")
