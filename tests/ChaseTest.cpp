@@ -96,7 +96,9 @@ TEST_F(DemoChase, GoboStepsAtHalfSecondBoundaries) {
     EXPECT_EQ(slots(1.0), (std::array<int, 2>{3, 3}));
     EXPECT_EQ(slots(3.0), (std::array<int, 2>{7, 7}));
     EXPECT_EQ(slots(3.5), (std::array<int, 2>{8, 1}));  // the profile's wheel comes round first
-    EXPECT_EQ(slots(4.0), (std::array<int, 2>{1, 2}));
+    // The chase is an eight-step effect: each pass starts again at slot 1 on every wheel (the
+    // profile's seven gobos wrap within a pass rather than running on to 2).
+    EXPECT_EQ(slots(4.0), (std::array<int, 2>{1, 1}));
     const std::vector<ChaseLook> at = looks(Chase::gobo, chosen, 0.0);
     EXPECT_EQ(at[0].params, param_bit(Param::Gobo1) | param_bit(Param::Dimmer) | param_bit(Param::Shutter1));
     EXPECT_EQ(at[1].state.dimmer, 1.0f);

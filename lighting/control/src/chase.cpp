@@ -4,10 +4,9 @@
 #include <array>
 #include <cassert>
 #include <cmath>
-#include <limits>
-#include <numbers>
 
 #include "previs/core/dmx.hpp"
+#include "previs/core/effect.hpp"
 
 namespace previs::control {
 
@@ -16,107 +15,57 @@ namespace {
 constexpr std::array<std::string_view, 4> kNames{"figure8", "gobo", "color", "wave"};
 
 // Saturated linear colours, in hue order so that each step is a clear change.
-constexpr std::array<glm::vec3, 6> kPalette{{
-    {1.0f, 0.0f, 0.0f},
-    {1.0f, 1.0f, 0.0f},
-    {0.0f, 1.0f, 0.0f},
-    {0.0f, 1.0f, 1.0f},
-    {0.0f, 0.0f, 1.0f},
-    {1.0f, 0.0f, 1.0f},
-}};
+const std::vector<glm::vec3> kPalette{
+    {1.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f},
+    {0.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 1.0f}, {1.0f, 0.0f, 1.0f},
+};
+constexpr int kGobos = 8;  // the gobo chase's steps: slots 1-8, wrapping on a wheel of fewer
 
-bool has_channel(const DmxMode& mode, Attribute a) {
-    return std::any_of(mode.channels.begin(), mode.channels.end(),
-                       [&](const DmxChannel& c) { return c.attribute == a; });
-}
-
-bool mixes_colour(const DmxMode& mode) {
-    for (const Attribute a :
-         {Attribute::ColorSub_C, Attribute::ColorSub_M, Attribute::ColorSub_Y, Attribute::ColorAdd_R,
-          Attribute::ColorAdd_G, Attribute::ColorAdd_B, Attribute::ColorAdd_W})
-        if (has_channel(mode, a)) return true;
-    return false;
-}
-
-// The step a chase that changes every kChaseStepS is on at t, counted from 0.
-long step_at(double t) { return static_cast<long>(std::floor(t / kChaseStepS)); }
-
-// i mod n, for a negative i too.
-std::size_t wrap(long i, std::size_t n) {
-    const long m = static_cast<long>(n);
-    return static_cast<std::size_t>(((i % m) + m) % m);
-}
-
-// The wheel slot (past the open slot 0) whose colour is nearest `wanted` in hue and saturation:
-// both scaled to a brightest component of 1, since a deep filter is still the colour asked for.
-int nearest_slot(const Wheel& wheel, glm::vec3 wanted) {
-    const auto normalised = [](glm::vec3 c) {
-        const float m = std::max({c.x, c.y, c.z});
-        return m > 0.0f ? c / m : c;
-    };
-    int best = 0;
-    float best_distance = std::numeric_limits<float>::infinity();
-    for (std::size_t i = 1; i < wheel.slots.size(); ++i) {
-        const glm::vec3 d = normalised(wheel.slots[i].color) - normalised(wanted);
-        if (const float distance = glm::dot(d, d); distance < best_distance) {
-            best_distance = distance;
-            best = static_cast<int>(i);
-        }
+// The chase as an effect of the engine (effect.hpp) on `fixtures`, in their order.
+Effect chase_effect(Chase chase, std::span<const std::size_t> fixtures) {
+    Effect e;
+    e.number = static_cast<int>(chase) + 1;
+    e.name = std::string(chase_name(chase));
+    for (const std::size_t f : fixtures) e.members.push_back({f, std::nullopt});
+    switch (chase) {
+        case Chase::figure8:
+            e.shape = Shape::figure8;
+            e.size = kFigure8PanDeg;
+            e.height = kFigure8TiltDeg;
+            e.rate_hz = 1.0 / kFigure8PeriodS;
+            e.spread_deg = 360.0;  // fixture k of n a k/n period behind
+            break;
+        case Chase::gobo:
+            e.param = Param::Gobo1;
+            e.waveform = Waveform::steps;
+            for (int slot = 1; slot <= kGobos; ++slot) e.steps.push_back(float(slot));
+            e.rate_hz = 1.0 / (kChaseStepS * kGobos);
+            break;
+        case Chase::color:
+            e.param = Param::Color;
+            e.waveform = Waveform::steps;
+            e.colours = kPalette;
+            e.rate_hz = 1.0 / (kChaseStepS * double(kPalette.size()));
+            break;
+        case Chase::wave:
+            e.param = Param::Dimmer;
+            e.waveform = Waveform::sine;
+            e.size = 0.5f;  // about the 0.5 the chase sets underneath
+            e.rate_hz = 1.0 / kWavePeriodS;
+            e.spread_deg = 360.0;
+            break;
     }
-    return best;
+    return e;
 }
 
-ChaseLook look_of(Chase chase, const FixtureType& type, const DmxMode& mode, const FixtureState& base, std::size_t k,
-                  std::size_t n, double t) {
-    ChaseLook look{base, param_bit(Param::Shutter1)};
-    FixtureState& s = look.state;
+// What the chase sets underneath its effect: the shutter open, the dimmer at full (the wave's
+// centre at half), the gobo's shake stopped.
+ParamSet set_underneath(Chase chase, FixtureState& s) {
     s.shutter = ShutterMode::open;
     s.strobe_hz = 0.0f;
-    if (chase != Chase::wave) {
-        s.dimmer = 1.0f;
-        look.params |= param_bit(Param::Dimmer);
-    }
-    const double lag = static_cast<double>(k) / static_cast<double>(n);  // of a period
-    switch (chase) {
-        case Chase::figure8: {
-            const double theta = 2.0 * std::numbers::pi * (t / kFigure8PeriodS - lag);
-            s.pan_deg = std::clamp(base.pan_deg + kFigure8PanDeg * float(std::sin(theta)), -type.pan_range_deg / 2.0f,
-                                   type.pan_range_deg / 2.0f);
-            s.tilt_deg = std::clamp(base.tilt_deg + kFigure8TiltDeg * float(std::sin(2.0 * theta)),
-                                    -type.tilt_range_deg / 2.0f, type.tilt_range_deg / 2.0f);
-            look.params |= param_bit(Param::Pan) | param_bit(Param::Tilt);
-            break;
-        }
-        case Chase::gobo:
-            if (!type.gobo_wheels.empty() && type.gobo_wheels[0].slots.size() > 1) {
-                const std::size_t gobos = type.gobo_wheels[0].slots.size() - 1;  // past the open slot
-                s.gobos[0].slot = 1 + static_cast<int>(wrap(step_at(t), gobos));
-                s.gobos[0].shake_hz = 0.0f;
-                look.params |= param_bit(Param::Gobo1);
-            }
-            break;
-        case Chase::color: {
-            const glm::vec3 wanted = kPalette[wrap(step_at(t), kPalette.size())];
-            if (type.color_wheel && type.color_wheel->slots.size() > 1 && has_channel(mode, Attribute::Color1)) {
-                s.color_slot = nearest_slot(*type.color_wheel, wanted);
-                s.color = type.color_wheel->slots[static_cast<std::size_t>(s.color_slot)].color;
-                look.params |= param_bit(Param::Color);
-            } else if (mixes_colour(mode)) {
-                s.color_slot = 0;
-                s.color = wanted;
-                look.params |= param_bit(Param::Color);
-            }
-            break;
-        }
-        case Chase::wave: {
-            const double theta = 2.0 * std::numbers::pi * (t / kWavePeriodS - lag);
-            s.dimmer = float(0.5 + 0.5 * std::sin(theta));
-            look.params |= param_bit(Param::Dimmer);
-            break;
-        }
-    }
-    look.params &= mode_params(mode);
-    return look;
+    s.dimmer = chase == Chase::wave ? 0.5f : 1.0f;
+    s.gobos[0].shake_hz = 0.0f;
+    return param_bit(Param::Shutter1) | param_bit(Param::Dimmer);
 }
 
 }  // namespace
@@ -133,6 +82,7 @@ std::vector<ChaseLook> playback_looks(const Rig& rig, const CueList& list, std::
                                       std::span<const FixtureState> base, std::span<const std::size_t> fixtures,
                                       double t, PlaybackState& state) {
     state = evaluate_playback(list, events, base, t);
+    apply_effects(rig, state.effects, {t, std::nullopt}, state.values, state.params);  // as FrameStep does
     const std::vector<FixtureState> states = apply_playback(state, base);
     std::vector<ChaseLook> looks;
     looks.reserve(fixtures.size());
@@ -148,17 +98,21 @@ std::vector<ChaseLook> playback_looks(const Rig& rig, const CueList& list, std::
 std::vector<ChaseLook> chase_looks(Chase chase, const Rig& rig, std::span<const FixtureState> base,
                                    std::span<const std::size_t> fixtures, double t) {
     assert(base.size() == rig.fixtures.size());
+    std::vector<FixtureState> states(base.begin(), base.end());
+    std::vector<ParamSet> params(states.size());
+    for (const std::size_t f : fixtures) params[f] = set_underneath(chase, states[f]);
+    apply_effect(rig, {chase_effect(chase, fixtures), 0.0, std::nullopt, std::nullopt}, {t, std::nullopt}, states,
+                 params);
     std::vector<ChaseLook> looks;
     looks.reserve(fixtures.size());
-    for (std::size_t k = 0; k < fixtures.size(); ++k) {
-        const Fixture& f = rig.fixtures[fixtures[k]];
-        const FixtureType& type = rig.types[f.type];
-        const DmxMode* mode = type.find_mode(f.mode);
+    for (const std::size_t f : fixtures) {
+        const Fixture& fixture = rig.fixtures[f];
+        const DmxMode* mode = rig.types[fixture.type].find_mode(fixture.mode);
         if (!mode) {  // validate_patch refuses such a rig; nothing to drive
-            looks.push_back({base[fixtures[k]], ParamSet{}});
+            looks.push_back({base[f], ParamSet{}});
             continue;
         }
-        looks.push_back(look_of(chase, type, *mode, base[fixtures[k]], k, fixtures.size(), t));
+        looks.push_back({states[f], params[f] & mode_params(*mode)});
     }
     return looks;
 }

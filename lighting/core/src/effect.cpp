@@ -28,6 +28,14 @@ std::size_t ceil_div(std::size_t a, std::size_t b) { return (a + b - 1) / b; }
 
 double fraction(double c) { return c - std::floor(c); }
 
+// The step of `k` that cycles c is on. A boundary within 1e-9 of a period counts as reached: a
+// rate such as 1/3 Hz is not exact in binary, and a step due at t = 0.5 s must not come late.
+std::size_t step_index(double c, std::size_t k) {
+    const double n = double(k);
+    const double at = std::floor(c * n + 1e-9);
+    return std::min(k - 1, static_cast<std::size_t>(at - n * std::floor(at / n)));
+}
+
 // The phase member `i` of `n` is at, in periods, at the clock.
 double member_cycles(const RunningEffect& r, std::size_t i, std::size_t n, EffectClock clock) {
     const Effect& e = r.effect;
@@ -88,7 +96,7 @@ void waveform_into(const Effect& e, Param p, const FixtureType& type, double c, 
     if (e.waveform == Waveform::steps) {
         const std::size_t k = p == Param::Color ? e.colours.size() : e.steps.size();
         if (k == 0) return;
-        const auto step = std::min(k - 1, static_cast<std::size_t>(fraction(c) * double(k)));
+        const std::size_t step = step_index(c, k);
         if (p == Param::Color) {
             const glm::vec3 wanted = e.colours[step];
             if (type.color_wheel && type.color_wheel->slots.size() > 1) {
@@ -199,7 +207,7 @@ float waveform_value(const Effect& e, double cycles) {
         case Waveform::ramp_down: return float(1.0 - 2.0 * x);
         case Waveform::steps: {
             const std::size_t k = std::max(e.steps.size(), e.colours.size());
-            return k == 0 ? 0.0f : float(std::min(k - 1, static_cast<std::size_t>(x * double(k))));
+            return k == 0 ? 0.0f : float(step_index(cycles, k));
         }
     }
     return 0.0f;

@@ -1,5 +1,6 @@
-// The simulated console's built-in chases: pure functions of time from the show's looks to what
-// the chosen fixtures do, and the slot writes (through encode()) that make them do it.
+// The simulated console's built-in chases: effects of the one engine (previs/core/effect.hpp) on the
+// chosen fixtures, so pure functions of time from the show's looks to what they do, and the slot
+// writes (through encode()) that make them do it.
 #pragma once
 
 #include <cstddef>
@@ -20,9 +21,11 @@ enum class Chase { figure8, gobo, color, wave };
 std::optional<Chase> parse_chase(std::string_view name);
 std::string_view chase_name(Chase chase);
 
-// figure8: pan and tilt trace a 1:2 Lissajous figure about the base look, fixture k of n a k/n
-// period behind the first. gobo, color: a step every kChaseStepS, all fixtures together. wave:
-// the dimmer a sine travelling across the fixtures, fixture k of n a k/n period behind.
+// figure8: a figure8 shape (pan and tilt a 1:2 Lissajous figure about the base look) with spread
+// 360, so fixture k of n runs a k/n period behind the first. gobo: steps on Gobo1 through slots 1-8
+// (a wheel of fewer wraps round within each pass), color: steps on Color through six colours, a
+// step every kChaseStepS, all fixtures together. wave: a sine on the dimmer about 0.5 with spread
+// 360, travelling across the fixtures.
 inline constexpr double kFigure8PeriodS = 4.0;
 inline constexpr float kFigure8PanDeg = 25.0f;  // amplitudes
 inline constexpr float kFigure8TiltDeg = 12.0f;
@@ -30,7 +33,7 @@ inline constexpr double kChaseStepS = 0.5;
 inline constexpr double kWavePeriodS = 2.0;
 
 // What a chase gives one fixture: its base look with the chase's parameters changed, and which
-// parameters those are (only those its mode drives).
+// parameters those are (only those its mode drives: the effect's and what it sets underneath).
 struct ChaseLook {
     FixtureState state;
     ParamSet params;
