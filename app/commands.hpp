@@ -101,6 +101,7 @@ struct StillsOptions {
     int samples = 1;       // --samples: anti-aliasing samples a picture (FrameSettings::samples)
     std::string shard;     // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
     bool verbose = false;  // --verbose: every import loss of the show's types
+    double at_phase = 0.0;  // --at-phase: the cues' effects at this phase (0..1 of a period)
 };
 int run_stills(const StillsOptions& options);
 

@@ -300,6 +300,10 @@ Command add_stills_command(CLI::App& cli, const FrameSizeValidator& frame_size) 
                     "Only the K-th of N contiguous chunks of the stills, cue by cue and camera by camera (K from 0), "
                     "e.g. 0/4; no index.html or contact sheet")
         ->check(shard_check());
+    cmd->add_option("--at-phase", options.at_phase,
+                    "The cues' effects at this phase, 0..1 of a period since each started (default 0: the moment "
+                    "it starts)")
+        ->check(number_in(0, 1));
     cmd->add_option("--size", stills->size, "Image size")->check(frame_size);
     add_exposure_option(cmd, options.ev);
     add_haze_option(cmd, options.haze);

@@ -110,7 +110,7 @@ Result<ReviewCue> render_cue_stills(StillsRun& run, std::size_t i, ProgressBar& 
     const Show& show = run.plan.opened.show;
     const Cue& cue = run.plan.opened.list.cues[i];
     const std::string number = cue.number.text();
-    const StillState still = still_state(show, run.plan.opened.list, i);
+    const StillState still = still_state(show, run.plan.opened.list, i, run.options.at_phase);
     const gl::FrameSettings settings{.size = run.options.size,
                                      .look = run.options.look,
                                      .atmosphere = drawn_atmosphere(still.atmosphere, run.options.haze),

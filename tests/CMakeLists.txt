@@ -159,6 +159,9 @@ gtest_discover_tests(ola_tests TEST_PREFIX "ola." ${threaded_discovery} PROPERTI
 find_package(benchmark REQUIRED)
 add_executable(playback_bench bench/playback_bench.cpp)
 target_link_libraries(playback_bench PRIVATE previs::core benchmark::benchmark_main)
+# The frame step with 1,000 fixtures each running three effects, beside it without (build/tests/effect_bench).
+add_executable(effect_bench bench/effect_bench.cpp)
+target_link_libraries(effect_bench PRIVATE previs::core benchmark::benchmark_main)
 # Opening an MVR of 1,000 to 40,000 fixtures (build/tests/mvr_open_bench).
 add_executable(mvr_open_bench bench/mvr_open_bench.cpp)
 target_link_libraries(mvr_open_bench PRIVATE previs::io benchmark::benchmark_main)
