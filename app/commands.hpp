@@ -98,9 +98,9 @@ struct StillsOptions {
     std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;                         // --haze: the air's haze in percent, in all
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform
-    int samples = 1;       // --samples: anti-aliasing samples a picture (FrameSettings::samples)
-    std::string shard;     // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
-    bool verbose = false;  // --verbose: every import loss of the show's types
+    int samples = 1;        // --samples: anti-aliasing samples a picture (FrameSettings::samples)
+    std::string shard;      // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
+    bool verbose = false;   // --verbose: every import loss of the show's types
     double at_phase = 0.0;  // --at-phase: the cues' effects at this phase (0..1 of a period)
 };
 int run_stills(const StillsOptions& options);
