@@ -5,6 +5,7 @@ add_executable(previs
   console_command.cpp
   command_line_panel.cpp
   cue_panel.cpp
+  effects_list.cpp
   cue_render.cpp
   dmx_input_panel.cpp
   exposure_panel.cpp

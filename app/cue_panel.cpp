@@ -1,4 +1,6 @@
 #include "cue_panel.hpp"
+
+#include "effects_list.hpp"
 #include "previs/core/text.hpp"
 #include "text_field.hpp"
 
@@ -201,6 +203,7 @@ void cue_panel(ShowSession& session, io::SessionFiles& files, CuePanelState& sta
     ImGui::SameLine();
     bool move_in_black = list.move_in_black;
     if (ImGui::Checkbox("move in black", &move_in_black)) session.cues().set_move_in_black(move_in_black, now);
+    effects_list(session, output, t);
 
     if (ImGui::BeginTable("cues", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV,
                           ImVec2(0, 130))) {

@@ -1,6 +1,7 @@
 // The window's cue list: playback (GO with the space bar, BACK with backspace, GOTO the selected
 // cue with enter, RELEASE), fade progress, and editing (record the programmer into a new cue,
-// update, delete, renumber, label, times), saved atomically and autosaved while it has changes.
+// update, delete, renumber, label, times), saved atomically and autosaved while it has changes,
+// and the effects on stage (effects_list.hpp).
 // The widgets only: what an edit does and when it is autosaved is previs::CueSession's, and the
 // session (ShowSession) saves it.
 #pragma once

@@ -255,3 +255,11 @@ gtest_discover_tests(effect_tests TEST_PREFIX "effect.")
 add_executable(cue_effect_file_tests CueEffectFileTest.cpp)
 target_link_libraries(cue_effect_file_tests PRIVATE previs::io GTest::gtest_main)
 gtest_discover_tests(cue_effect_file_tests TEST_PREFIX "io.")
+
+# Effects through the real binary: replay --at T equals frame k, stills --at-phase.
+add_executable(cue_effect_cli_tests CueEffectCliTest.cpp)
+target_link_libraries(cue_effect_cli_tests PRIVATE OpenImageIO::OpenImageIO GTest::gtest_main)
+target_compile_definitions(cue_effect_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_BINARY="$<TARGET_FILE:previs>")
+add_dependencies(cue_effect_cli_tests previs)
+add_test(NAME cue_effect_cli COMMAND cue_effect_cli_tests)

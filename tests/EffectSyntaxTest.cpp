@@ -110,5 +110,16 @@ TEST(EffectSyntax, RefusalsNameTheWord) {
               "groups, wings, forward, reverse, bounce, fade, metres, degrees, number, name)");
 }
 
+TEST(EffectSyntax, WordsGiveTheEffectBack) {
+    for (const std::string line :
+         {"circle size 20 rate 0.5 spread 360", "square Dimmer size 0.5 rate 2 duty 25 blocks 2 groups 3 wings 2",
+          "steps Dimmer 0,1,0.5 fade 1", "steps Color 1,0,0 0,0.5,1 bounce fade in 2 fade out 0.5",
+          "figure8 size 1.5 height 0.5 phase 90 reverse metres around 0,2,0 number 3 name ballyhoo"}) {
+        const auto e = parse(line);
+        ASSERT_TRUE(e) << line << ": " << e.error().message;
+        EXPECT_EQ(effect_words(*e), line);
+    }
+}
+
 }  // namespace
 }  // namespace previs

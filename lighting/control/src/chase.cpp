@@ -59,12 +59,12 @@ Effect chase_effect(Chase chase, std::span<const std::size_t> fixtures) {
 }
 
 // What the chase sets underneath its effect: the shutter open, the dimmer at full (the wave's
-// centre at half), the gobo's shake stopped.
+// centre at half), and for the gobo chase the gobo's shake stopped.
 ParamSet set_underneath(Chase chase, FixtureState& s) {
     s.shutter = ShutterMode::open;
     s.strobe_hz = 0.0f;
     s.dimmer = chase == Chase::wave ? 0.5f : 1.0f;
-    s.gobos[0].shake_hz = 0.0f;
+    if (chase == Chase::gobo) s.gobos[0].shake_hz = 0.0f;
     return param_bit(Param::Shutter1) | param_bit(Param::Dimmer);
 }
 

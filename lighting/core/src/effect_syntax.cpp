@@ -240,4 +240,43 @@ Result<Effect> parse_effect(std::span<const std::string_view> list) {
     return e;
 }
 
+std::string effect_words(const Effect& e) {
+    std::string out;
+    const auto add = [&](std::string_view key, double v) { out += " " + std::string(key) + " " + decimal(v); };
+    if (e.shape != Shape::none) {
+        out = std::string(shape_name(e.shape));
+    } else {
+        out = std::string(waveform_name(e.waveform)) + " " + std::string(param_name(e.param));
+        if (e.waveform == Waveform::steps && e.param == Param::Color) {
+            for (const glm::vec3& c : e.colours) out += " " + decimal(c.x) + "," + decimal(c.y) + "," + decimal(c.z);
+        } else if (e.waveform == Waveform::steps) {
+            out += " ";
+            for (std::size_t i = 0; i < e.steps.size(); ++i) out += (i ? "," : "") + decimal(e.steps[i]);
+        }
+    }
+    const Effect defaults;
+    if (e.size != defaults.size) add("size", e.size);
+    if (e.height) add("height", *e.height);
+    if (e.rate_hz != defaults.rate_hz) add("rate", e.rate_hz);
+    if (e.waveform == Waveform::square && e.shape == Shape::none && e.duty != defaults.duty)
+        add("duty", double(e.duty) * 100.0);
+    if (e.phase_deg != 0.0) add("phase", e.phase_deg);
+    if (e.spread_deg != 0.0) add("spread", e.spread_deg);
+    if (e.blocks != 1) add("blocks", e.blocks);
+    if (e.groups != 0) add("groups", e.groups);
+    if (e.wings != 1) add("wings", e.wings);
+    if (e.direction != Direction::forward) out += " " + std::string(direction_name(e.direction));
+    if (e.fade_in_s == e.fade_out_s && e.fade_in_s != 0.0) {
+        add("fade", e.fade_in_s);
+    } else {
+        if (e.fade_in_s != 0.0) add("fade in", e.fade_in_s);
+        if (e.fade_out_s != 0.0) add("fade out", e.fade_out_s);
+    }
+    if (e.space == ShapeSpace::metres && e.shape != Shape::none)
+        out += " metres around " + decimal(e.around.x) + "," + decimal(e.around.y) + "," + decimal(e.around.z);
+    if (e.number != defaults.number) add("number", e.number);
+    if (!e.name.empty() && e.name.find(' ') == std::string::npos) out += " name " + e.name;
+    return out;
+}
+
 }  // namespace previs

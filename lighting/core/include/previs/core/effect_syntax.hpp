@@ -15,6 +15,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "previs/core/effect.hpp"
@@ -23,5 +24,9 @@
 namespace previs {
 
 Result<Effect> parse_effect(std::span<const std::string_view> words);
+
+// The words that give `e` back (members aside): "circle size 20 rate 0.5 spread 360 number 2",
+// only what differs from the defaults after the shape or waveform; what the window lists.
+std::string effect_words(const Effect& e);
 
 }  // namespace previs
