@@ -124,6 +124,11 @@ TEST(EffectPlayback, ReleaseEndsEveryEffectAtOnce) {
     const std::vector<PlaybackEvent> events{{0.0, PlaybackAction::go, {}}, {4.0, PlaybackAction::release, {}}};
     EXPECT_EQ(at(list, 3.9, events).effects.size(), 1u);
     EXPECT_TRUE(at(list, 4.0, events).effects.empty());
+    // One fading out (cue 3 stopped it at 20, a second's fade) ends at the release too.
+    std::vector<PlaybackEvent> later(kGoes);
+    later.push_back({20.4, PlaybackAction::release, {}});
+    EXPECT_EQ(at(list, 20.3, later).effects.size(), 1u);
+    EXPECT_TRUE(at(list, 20.4, later).effects.empty());
 }
 
 std::vector<float> dimmers(const Frame& f) {

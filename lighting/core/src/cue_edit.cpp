@@ -89,13 +89,18 @@ Result<std::size_t> renumber_cue(CueList& list, std::size_t cue, CueNumber numbe
     return index;
 }
 
-bool remap_cue_fixtures(std::vector<CueFixture>& fixtures, std::span<const std::optional<std::size_t>> previous) {
+std::vector<std::optional<std::size_t>> indices_now(std::span<const std::optional<std::size_t>> previous) {
     std::vector<std::optional<std::size_t>> now_at;  // by old index
     for (std::size_t i = 0; i < previous.size(); ++i) {
         if (!previous[i]) continue;
         if (*previous[i] >= now_at.size()) now_at.resize(*previous[i] + 1);
         now_at[*previous[i]] = i;
     }
+    return now_at;
+}
+
+bool remap_cue_fixtures(std::vector<CueFixture>& fixtures, std::span<const std::optional<std::size_t>> previous) {
+    const std::vector<std::optional<std::size_t>> now_at = indices_now(previous);
     std::vector<CueFixture> kept;
     kept.reserve(fixtures.size());
     for (CueFixture& v : fixtures) {

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "previs/core/aim.hpp"
+#include "previs/core/cue_edit.hpp"  // indices_now
 
 namespace previs {
 
@@ -261,12 +262,7 @@ void apply_effects(const Rig& rig, std::span<const RunningEffect> effects, Effec
 }
 
 bool remap_effect_members(Effect& e, std::span<const std::optional<std::size_t>> previous) {
-    std::vector<std::optional<std::size_t>> now_at;  // by old index
-    for (std::size_t i = 0; i < previous.size(); ++i) {
-        if (!previous[i]) continue;
-        if (*previous[i] >= now_at.size()) now_at.resize(*previous[i] + 1);
-        now_at[*previous[i]] = i;
-    }
+    const std::vector<std::optional<std::size_t>> now_at = indices_now(previous);
     std::vector<CellRef> kept;
     kept.reserve(e.members.size());
     for (CellRef m : e.members) {

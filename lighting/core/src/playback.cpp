@@ -53,8 +53,8 @@
 // Effects. Each transition to cue k at tg sets the effects on stage to cue_effects(list, k): one
 //   already running from the same cue with the same number runs on with its start time (a
 //   tracking list carries it through the cues after); one newly wanted starts at tg; one no longer
-//   wanted stops at tg and fades out in its fade_out_s. A release stops every effect at once,
-//   without a fade. state.effects lists those running or fading out at t (effect.hpp evaluates them).
+//   wanted stops at tg and fades out in its fade_out_s. A release ends every effect at once
+//   (those fading out too), without a fade. state.effects lists those running or fading out at t (effect.hpp evaluates them).
 // Purity and cost. The result depends only on the arguments. The output of a transition equals
 //   its target once its own fades are complete and the transition before it had settled, so
 //   evaluation starts from the latest transition settled by t and steps through the few after it.
@@ -198,17 +198,19 @@ struct Stepper {
 std::vector<RunningEffect> effects_at(const CueList& list, const std::vector<Transition>& transitions, double t) {
     std::vector<RunningEffect> on;
     for (const Transition& tr : transitions) {
+        if (!tr.cue) {  // a release lets go of every effect at once, those fading out too
+            on.clear();
+            continue;
+        }
         std::erase_if(on, [&](const RunningEffect& r) { return effect_ended(r, tr.start_s); });
-        const std::vector<CueEffectRef> wanted = tr.cue ? cue_effects(list, *tr.cue) : std::vector<CueEffectRef>{};
+        const std::vector<CueEffectRef> wanted = cue_effects(list, *tr.cue);
         const auto is_wanted = [&](const RunningEffect& r) {
             return std::ranges::any_of(wanted, [&](const CueEffectRef& w) {
                 return r.cue == w.cue && list.cues[w.cue].effects[w.effect].number == r.effect.number;
             });
         };
         for (RunningEffect& r : on) {
-            if (r.stop_s || is_wanted(r)) continue;
-            r.stop_s = tr.start_s;
-            if (!tr.cue) r.effect.fade_out_s = 0.0;  // a release lets go at once
+            if (!r.stop_s && !is_wanted(r)) r.stop_s = tr.start_s;
         }
         for (const CueEffectRef& w : wanted) {
             const Effect& e = list.cues[w.cue].effects[w.effect];

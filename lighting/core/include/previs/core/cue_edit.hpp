@@ -34,6 +34,8 @@ Result<std::size_t> renumber_cue(CueList& list, std::size_t cue, CueNumber numbe
 // Values per fixture (a cue's, the programmer's as capture takes them) follow their fixtures, in
 // fixture order; those of fixtures no longer in the rig are dropped. Whether any was dropped.
 bool remap_cue_fixtures(std::vector<CueFixture>& fixtures, std::span<const std::optional<std::size_t>> previous);
+// The other way round: by index before the edit, the index the fixture has now (nullopt: gone).
+std::vector<std::optional<std::size_t>> indices_now(std::span<const std::optional<std::size_t>> previous);
 // The same for every cue of the list, its effects' members too (the cue file, written by fixture
 // number, changes only when a value or a member is dropped).
 bool remap_cue_fixtures(CueList& list, std::span<const std::optional<std::size_t>> previous);
