@@ -127,9 +127,9 @@ struct StillSubject {
     std::string tag;   // "5", "look": the contact sheet's
 };
 
-StillSubject cue_subject(const StillsPlan& plan, std::size_t i) {
+StillSubject cue_subject(const StillsPlan& plan, std::size_t i, double at_phase) {
     const Cue& cue = plan.opened.list.cues[i];
-    StillSubject subject{still_state(plan.opened.show, plan.opened.list, i),
+    StillSubject subject{still_state(plan.opened.show, plan.opened.list, i, at_phase),
                          {},
                          "cue " + cue.number.text(),
                          cue.number.text()};
@@ -206,7 +206,7 @@ Result<StillsDone> render_stills(const StillsOptions& options, const StillsPlan&
     }
     for (const std::size_t i : plan.cues) {
         if (stop.requested()) break;
-        if (auto rendered = render(cue_subject(plan, i)); !rendered) {
+        if (auto rendered = render(cue_subject(plan, i, options.at_phase)); !rendered) {
             bar.clear();
             return write_failed(rendered.error());
         }

@@ -160,6 +160,9 @@ gtest_discover_tests(ola_tests TEST_PREFIX "ola." ${threaded_discovery} PROPERTI
 find_package(benchmark REQUIRED)
 add_executable(playback_bench bench/playback_bench.cpp)
 target_link_libraries(playback_bench PRIVATE previs::core benchmark::benchmark_main)
+# The frame step with 1,000 fixtures each running three effects, beside it without (build/tests/effect_bench).
+add_executable(effect_bench bench/effect_bench.cpp)
+target_link_libraries(effect_bench PRIVATE previs::core benchmark::benchmark_main)
 # Opening an MVR of 1,000 to 40,000 fixtures (build/tests/mvr_open_bench).
 add_executable(mvr_open_bench bench/mvr_open_bench.cpp)
 target_link_libraries(mvr_open_bench PRIVATE previs::io benchmark::benchmark_main)
@@ -242,3 +245,22 @@ if(NOT PREVIS_SANITIZE)
                                           ${PROJECT_SOURCE_DIR})
   set_tests_properties(kubernetes_recipe PROPERTIES LABELS farm)
 endif()
+
+# The effects engine (previs::core): waveforms, shapes, phases and fades at literal times; effects
+# in playback, the frame step and the programmer.
+add_executable(effect_tests EffectTest.cpp EffectPlaybackTest.cpp EffectSyntaxTest.cpp)
+target_link_libraries(effect_tests PRIVATE previs::core GTest::gtest_main)
+gtest_discover_tests(effect_tests TEST_PREFIX "effect.")
+
+# Cue files with effects (previs::io; no GL).
+add_executable(cue_effect_file_tests CueEffectFileTest.cpp)
+target_link_libraries(cue_effect_file_tests PRIVATE previs::io GTest::gtest_main)
+gtest_discover_tests(cue_effect_file_tests TEST_PREFIX "io.")
+
+# Effects through the real binary: replay --at T equals frame k, stills --at-phase.
+add_executable(cue_effect_cli_tests CueEffectCliTest.cpp)
+target_link_libraries(cue_effect_cli_tests PRIVATE OpenImageIO::OpenImageIO GTest::gtest_main)
+target_compile_definitions(cue_effect_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_BINARY="$<TARGET_FILE:previs>")
+add_dependencies(cue_effect_cli_tests previs)
+add_test(NAME cue_effect_cli COMMAND cue_effect_cli_tests)

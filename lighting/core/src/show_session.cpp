@@ -179,14 +179,18 @@ Result<void> ShowSession::autosave(SessionStore& store, Time now, bool closing) 
     return show ? cues : show;
 }
 
+
 }  // namespace previs
 
 namespace previs {
 
 Result<std::size_t> ShowSession::record(std::optional<CueNumber> number, const PlaybackState& output, Time now,
                                         double t) {
-    auto index = cues_.record(number, stage(), playback(), output, now, t, applied_presets_);
-    if (index) applied_presets_.clear();  // the programmer is released
+    auto index = cues_.record(number, stage(), playback(), output, now, t, applied_presets_, step_.recordable_effects());
+    if (index) {
+        applied_presets_.clear();  // the programmer is released: its values, references and effects
+        step_.clear_effects();
+    }
     return index;
 }
 
