@@ -769,6 +769,77 @@ TEST_F(CliWindowTest, ProgramsACueWithCommandLines) {
     EXPECT_EQ(show["rig"]["fixtures"][28]["number"], 402);
 }
 
+// Issue 22's goal: cues programmed from an empty cue list with command lines only (a group, a
+// stored position preset, a fan, an effect) give the same stills, byte for byte, as the same cues
+// written by hand as JSON with plain values.
+TEST_F(CliWindowTest, CuesProgrammedWithCommandLinesRenderAsTheirHandWrittenFile) {
+    if (!std::getenv("PREVIS_XVFB"))
+        GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path venue = dir() / "demo";
+    fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
+    write_text(venue / "cues.json", R"({"version": 1, "cues": []})");
+    const char* lines[] = {"101 thru 107 store group 1",
+                           "group 1 at full",
+                           "fan pan -30 30",
+                           "tilt 25",
+                           "store position 1",
+                           "record cue 1",
+                           "group 1 at 40",
+                           "record cue 2",
+                           "group 1 effect circle size 20 rate 0.5 spread 360",
+                           "record cue 3",
+                           "save"};
+    std::string args = quote((venue / "show.json").string()) + " --no-network";
+    for (const char* line : lines) args += " --command \"" + std::string(line) + "\"";
+    const Outcome r = run(args + " --frames 24");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find("command \"101 thru 107 store group 1\": stored 7 members as group 1\n"), std::string::npos)
+        << r;
+    EXPECT_NE(r.out.find("command \"store position 1\": stored position preset 1 from 7 fixtures\n"), std::string::npos)
+        << r;
+    EXPECT_NE(r.out.find("command \"group 1 effect circle size 20 rate 0.5 spread 360\": started effect 1 on 7 "
+                         "members\n"),
+              std::string::npos)
+        << r;
+    // Cue 1 keeps the preset's reference; cue 3 starts the effect.
+    const nlohmann::json cues = nlohmann::json::parse(read_text(venue / "cues.json"));
+    ASSERT_EQ(cues["cues"].size(), 3u) << cues;
+    EXPECT_EQ(cues["cues"][0]["fixtures"]["104"]["presets"]["position"], 1) << cues["cues"][0];
+    EXPECT_EQ(cues["cues"][2]["effects"][0]["shape"], "circle") << cues["cues"][2];
+
+    // The same three cues by hand: pan fanned -30..30 in 10s from 101 to 107, tilt 25, at full;
+    // then at 40 %; then a circle of 20 degrees, half a period a second, spread over the seven.
+    std::string first, second, members;
+    for (int k = 0; k < 7; ++k) {
+        const std::string n = "\"" + std::to_string(101 + k) + "\"";
+        first += std::string(k ? ", " : "") + n + ": {\"Pan\": " + std::to_string(-30 + 10 * k) +
+                 ", \"Tilt\": 25, \"Dimmer\": 1}";
+        second += std::string(k ? ", " : "") + n + ": {\"Dimmer\": 0.4}";
+        members += std::string(k ? ", " : "") + std::to_string(101 + k);
+    }
+    const fs::path by_hand = dir() / "by-hand.cues.json";
+    write_text(by_hand, R"({"version": 1, "cues": [
+        {"number": "1", "fixtures": {)" +
+                            first + R"(}},
+        {"number": "2", "fixtures": {)" +
+                            second + R"(}},
+        {"number": "3", "effects": [{"number": 1, "shape": "circle", "size": 20, "rate": 0.5, "spread": 360,
+                                     "members": [)" +
+                            members + R"(]}]}]})");
+    const std::string stills = "stills " + quote((venue / "show.json").string()) + " --size 320x180 --camera foh";
+    const Outcome programmed = run(stills + " --out " + quote(dir() / "programmed"));
+    ASSERT_EQ(programmed.status, 0) << programmed;
+    const Outcome written = run(stills + " --cue-file " + quote(by_hand) + " --out " + quote(dir() / "written"));
+    ASSERT_EQ(written.status, 0) << written;
+    for (const char* cue : {"1", "2", "3"}) {
+        SCOPED_TRACE(cue);
+        const std::string file = "cue-" + std::string(cue) + "-foh.png";
+        EXPECT_EQ(read_text(dir() / "programmed" / file), read_text(dir() / "written" / file));
+    }
+    // The effect shows: cue 3's still is not cue 2's.
+    EXPECT_NE(read_text(dir() / "written/cue-3-foh.png"), read_text(dir() / "written/cue-2-foh.png"));
+}
+
 // A line the command line cannot read is refused before the window opens.
 TEST_F(CliTest, BadCommandIsRefusedBeforeTheWindowOpens) {
     const Outcome r = run(quote(demo_show) + " --command \"hang 0,0,6\" --frames 1");

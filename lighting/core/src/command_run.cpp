@@ -1,11 +1,15 @@
 #include "previs/core/command_run.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cctype>
 #include <map>
 #include <sstream>
 
 #include "previs/core/aim.hpp"
+#include "previs/core/effect_syntax.hpp"
+#include "previs/core/group.hpp"
+#include "previs/core/preset.hpp"
 #include "previs/core/text.hpp"
 
 namespace previs {
@@ -236,14 +240,14 @@ Result<std::string> run_cue_verb(const Command& command, CommandContext& ctx) {
     ShowSession& s = ctx.session;
     const CueList& list = s.cues().list();
     if (const auto* record = std::get_if<RecordCommand>(&command)) {
-        const auto index = s.cues().record(record->cue, s.stage(), s.playback(), ctx.output, ctx.now, ctx.t);
+        const auto index = s.record(record->cue, ctx.output, ctx.now, ctx.t);
         if (!index) return fail("record: " + index.error().message);
         return "recorded cue " + s.cues().list().cues[*index].number.text();
     }
     if (std::holds_alternative<UpdateCommand>(command)) {
         if (!ctx.output.current) return fail("update: no cue is current (go to one first)");
         const std::string number = list.cues[*ctx.output.current].number.text();
-        if (auto updated = s.cues().update(*ctx.output.current, s.stage(), ctx.now); !updated)
+        if (auto updated = s.update(*ctx.output.current, ctx.now); !updated)
             return fail("update: " + updated.error().message);
         return "updated cue " + number;
     }
@@ -263,6 +267,69 @@ Result<std::string> run_cue_verb(const Command& command, CommandContext& ctx) {
     }
     s.playback().release(ctx.t);
     return std::string("released playback");
+}
+
+// "at position 3", "store colour 2", "store group 2" on the selection, through the session.
+Result<std::string> run_pool_verb(const Command& command, std::span<const CellRef> selection, CommandContext& ctx) {
+    ShowSession& s = ctx.session;
+    if (const auto* group = std::get_if<StoreGroupCommand>(&command)) {
+        if (auto stored = s.store_group(group->number, selection, ctx.now); !stored)
+            return fail("store group: " + stored.error().message);
+        return "stored " + count_text(selection.size(), "member") + " as group " + std::to_string(group->number);
+    }
+    const bool apply = std::holds_alternative<PresetCommand>(command);
+    const auto& [name, number] =
+        apply ? std::pair(std::get<PresetCommand>(command).feature, std::get<PresetCommand>(command).number)
+              : std::pair(std::get<StorePresetCommand>(command).feature, std::get<StorePresetCommand>(command).number);
+    const Feature feature = *parse_feature(name);  // the parser took only a feature's name
+    const std::string preset = preset_text(feature, number);
+    if (apply) {
+        if (auto applied = s.apply_preset(feature, number, selection, ctx.now); !applied)
+            return fail("at: " + applied.error().message);
+        return "applied " + preset + " to " + count_text(fixtures_of(selection).size(), "fixture");
+    }
+    if (auto stored = s.store_preset(feature, number, selection, ctx.now); !stored)
+        return fail("store: " + stored.error().message);
+    return "stored " + preset + " from " + count_text(fixtures_of(selection).size(), "fixture");
+}
+
+// The lowest effect number nothing uses: neither the programmer's effects nor the cues'.
+int free_effect_number(const ShowSession& s) {
+    std::vector<int> used;
+    for (const RunningEffect& r : s.programmer_effects()) used.push_back(r.effect.number);
+    for (const Cue& c : s.cues().list().cues)
+        for (const Effect& e : c.effects) used.push_back(e.number);
+    int n = 1;
+    while (std::ranges::find(used, n) != used.end()) ++n;
+    return n;
+}
+
+// "effect circle size 20 ...": an effect on the selection, in its order, started from the
+// programmer at the show clock; "effect stop [N]" stops the programmer's (all, or number N).
+Result<std::string> run_effect(const EffectCommand& command, std::span<const CellRef> selection, CommandContext& ctx) {
+    ShowSession& s = ctx.session;
+    const std::vector<std::string_view> words(command.words.begin(), command.words.end());
+    if (!words.empty() && words[0] == "stop") {
+        if (words.size() == 1) {
+            s.stop_effects(ctx.t);
+            return std::string("stopped the programmer's effects");
+        }
+        int number = 0;
+        const auto [end, ec] = std::from_chars(words[1].data(), words[1].data() + words[1].size(), number);
+        if (ec != std::errc() || end != words[1].data() + words[1].size() || words.size() > 2)
+            return fail("effect stop: expected an effect number, got " + in_quotes(words[1]));
+        if (!s.stop_effect(number, ctx.t))
+            return fail("effect stop: no effect " + std::string(words[1]) + " runs in the programmer");
+        return "stopped effect " + std::string(words[1]);
+    }
+    auto effect = parse_effect(words);
+    if (!effect) return std::unexpected(effect.error());
+    if (selection.empty()) return fail("effect: no fixture is selected");
+    if (std::ranges::find(words, std::string_view("number")) == words.end()) effect->number = free_effect_number(s);
+    effect->members.assign(selection.begin(), selection.end());
+    const int number = effect->number;
+    s.start_effect(std::move(*effect), ctx.t);
+    return "started effect " + std::to_string(number) + " on " + count_text(selection.size(), "member");
 }
 
 std::string selection_text(std::span<const CellRef> selection) {
@@ -297,7 +364,13 @@ bool runs_in_core(const Command& command) {
 Result<std::string> run_command(const CommandLine& line, CommandContext& ctx, const WindowVerbs& window) {
     std::vector<CellRef> selection = ctx.selection;
     if (line.selection) {
-        auto resolved = resolve_selection(ctx.session.show().rig, *line.selection, ctx.selection, ctx.groups);
+        const Show& show = ctx.session.show();
+        const GroupMembers groups = [&show](int number) -> Result<std::vector<CellRef>> {
+            const Group* group = find_group(show.groups, number);
+            if (!group) return fail("no group " + std::to_string(number));
+            return group->members;
+        };
+        auto resolved = resolve_selection(show.rig, *line.selection, ctx.selection, groups);
         if (!resolved) return fail("select: " + resolved.error().message);
         selection = std::move(*resolved);
     }
@@ -307,15 +380,15 @@ Result<std::string> run_command(const CommandLine& line, CommandContext& ctx, co
         if (!runs_in_core(command)) {
             if (!window) return fail("this command needs the window (patch, hang, save, undo, redo, import, export)");
             done = window(command, selection);
+        } else if (const auto* effect = std::get_if<EffectCommand>(&command)) {
+            ctx.session.commit(ctx.now);
+            done = run_effect(*effect, selection, ctx);
         } else if (std::holds_alternative<PresetCommand>(command) ||
                    std::holds_alternative<StorePresetCommand>(command) ||
-                   std::holds_alternative<StoreGroupCommand>(command) ||
-                   std::holds_alternative<EffectCommand>(command)) {
-            // Parsed now; groups, presets and effects are the show session's once they are in it.
-            const char* what = std::holds_alternative<EffectCommand>(command)       ? "effects"
-                               : std::holds_alternative<StoreGroupCommand>(command) ? "groups"
-                                                                                    : "presets";
-            done = fail(std::string(what) + " are not in this version of previs yet");
+                   std::holds_alternative<StoreGroupCommand>(command)) {
+            ctx.session.commit(ctx.now);  // what was being done before is an undo step of its own
+            done = run_pool_verb(command, selection, ctx);
+            if (done) ctx.session.commit(ctx.now);
         } else {
             ctx.session.commit(ctx.now);  // what was being done before is an undo step of its own
             if (std::holds_alternative<ClearCommand>(command)) {

@@ -23,7 +23,6 @@ struct CommandContext {
     const PlaybackState& output;      // this frame's playback (what record adds to, what update updates)
     double t = 0.0;                   // the show clock (playback's events)
     Stage::Time now{};                // the stage's clock
-    GroupMembers groups{};            // "group 2"; none: no groups
 };
 
 // Whether `command` runs in core (run_command), or is the window's.
