@@ -79,14 +79,6 @@ std::vector<std::string_view> words(std::string_view line) {
     return out;
 }
 
-// A whole word as an integer in [lo, hi].
-std::optional<int> whole_number(std::string_view word, int lo, int hi) {
-    int value = 0;
-    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-    if (ec != std::errc() || end != word.data() + word.size() || value < lo || value > hi) return std::nullopt;
-    return value;
-}
-
 // "X,Y,Z" in metres, each finite and within the show file's coordinates.
 std::optional<glm::vec3> point(std::string_view word) {
     glm::vec3 p{0.0f};

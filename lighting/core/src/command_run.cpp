@@ -1,7 +1,6 @@
 #include "previs/core/command_run.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cctype>
 #include <map>
 #include <sstream>
@@ -314,11 +313,10 @@ Result<std::string> run_effect(const EffectCommand& command, std::span<const Cel
             s.stop_effects(ctx.t);
             return std::string("stopped the programmer's effects");
         }
-        int number = 0;
-        const auto [end, ec] = std::from_chars(words[1].data(), words[1].data() + words[1].size(), number);
-        if (ec != std::errc() || end != words[1].data() + words[1].size() || words.size() > 2)
+        const auto number = whole_number(words[1], 1, kMaxEffectNumber);
+        if (!number || words.size() > 2)
             return fail("effect stop: expected an effect number, got " + in_quotes(words[1]));
-        if (!s.stop_effect(number, ctx.t))
+        if (!s.stop_effect(*number, ctx.t))
             return fail("effect stop: no effect " + std::string(words[1]) + " runs in the programmer");
         return "stopped effect " + std::string(words[1]);
     }

@@ -59,14 +59,7 @@ std::vector<Token> selection_tokens(std::span<const std::string_view> words) {
     return tokens;
 }
 
-std::optional<int> bounded(std::string_view s, int lo, int hi) {
-    int v = 0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size() || v < lo || v > hi) return std::nullopt;
-    return v;
-}
-
-std::optional<int> fixture_number(std::string_view s) { return bounded(s, 1, kMaxFixtureNumber); }
+std::optional<int> fixture_number(std::string_view s) { return whole_number(s, 1, kMaxFixtureNumber); }
 
 // "101", "101-104", "301.2", "301.1-8" as a term.
 Result<SelectionTerm> number_term(std::string_view text) {
@@ -87,8 +80,9 @@ Result<SelectionTerm> number_term(std::string_view text) {
     const auto fixture = fixture_number(text.substr(0, dot));
     const std::string_view cells = text.substr(dot + 1);
     const std::size_t cell_dash = cells.find('-');
-    const auto first = bounded(cells.substr(0, cell_dash), 1, kMaxSpan);
-    const auto last = cell_dash == std::string_view::npos ? first : bounded(cells.substr(cell_dash + 1), 1, kMaxSpan);
+    const auto first = whole_number(cells.substr(0, cell_dash), 1, kMaxSpan);
+    const auto last =
+        cell_dash == std::string_view::npos ? first : whole_number(cells.substr(cell_dash + 1), 1, kMaxSpan);
     if (!fixture || !first || !last || *last < *first) return refused();
     return CellRange{*fixture, *first, *last};
 }
@@ -174,7 +168,7 @@ Result<ParsedSelection> parse_selection(std::span<const std::string_view> words)
         const std::string_view t = tokens[k].text;
         if (t == "group") {
             const auto number =
-                k + 1 < tokens.size() ? bounded(tokens[k + 1].text, 1, kMaxFixtureNumber) : std::nullopt;
+                k + 1 < tokens.size() ? whole_number(tokens[k + 1].text, 1, kMaxFixtureNumber) : std::nullopt;
             if (!number) return fail("expected a group number after \"group\", got " + after(k));
             expr.steps.push_back({remove, GroupSelection{*number}});
             k += 2;

@@ -1,5 +1,7 @@
 #include "previs/core/text.hpp"
 
+#include <charconv>
+
 #include <algorithm>
 
 namespace previs {
@@ -42,6 +44,13 @@ Result<void> check_name(std::string_view what, std::string_view name) {
     auto checked = check_length(name, kMaxNameBytes);
     if (!checked) return fail(std::string(what) + ": " + checked.error().message);
     return checked;
+}
+
+std::optional<int> whole_number(std::string_view word, int lo, int hi) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (ec != std::errc() || end != word.data() + word.size() || value < lo || value > hi) return std::nullopt;
+    return value;
 }
 
 }  // namespace previs

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -35,5 +36,9 @@ Result<void> check_length(std::string_view text, std::size_t max);
 
 // Refuses a name longer than kMaxNameBytes: `WHAT: 300 bytes "Spot...": at most 255`.
 Result<void> check_name(std::string_view what, std::string_view name);
+
+// A whole word as an integer in [lo, hi] ("12"; not "12x", "+3", " 4" or out of range), as command
+// lines and selections read numbers.
+std::optional<int> whole_number(std::string_view word, int lo, int hi);
 
 }  // namespace previs
