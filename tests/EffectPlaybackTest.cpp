@@ -256,5 +256,30 @@ TEST(EffectPlayback, RecordMovesTheProgrammersEffectsIntoTheCue) {
     EXPECT_EQ(session.record(std::nullopt, next.playback, now, 3.0).error().message, "the programmer is empty");
 }
 
+// UPDATE merges the programmer's effects into the cue as it merges values: one of the same number
+// takes the place of the cue's, a new number joins it.
+TEST(EffectPlayback, UpdateMergesTheProgrammersEffectsIntoTheCue) {
+    const Stage::Time now{};
+    ShowSession session(four_heads(), {}, {}, now);
+    Effect first = chase();
+    first.number = 5;
+    session.start_effect(first, 1.0);
+    const auto index = session.record(std::nullopt, session.frame({.time_s = 1.0, .now = now}).playback, now, 1.0);
+    ASSERT_TRUE(index) << index.error().message;
+    Effect faster = first;
+    faster.rate_hz = 4.0;
+    Effect other = chase();
+    other.number = 7;
+    session.start_effect(faster, 2.0);
+    session.start_effect(other, 2.0);
+    ASSERT_TRUE(session.update(*index, now));
+    const Cue& updated = session.cues().list().cues[*index];
+    ASSERT_EQ(updated.effects.size(), 2u);
+    EXPECT_EQ(updated.effects[0], faster);
+    EXPECT_EQ(updated.effects[1], other);
+    EXPECT_TRUE(session.programmer_effects().empty());
+    EXPECT_EQ(session.update(*index, now).error().message, "the programmer is empty");
+}
+
 }  // namespace
 }  // namespace previs

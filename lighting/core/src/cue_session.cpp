@@ -46,12 +46,19 @@ Result<std::size_t> CueSession::record(std::optional<CueNumber> number, Stage& s
     return index;
 }
 
-Result<void> CueSession::update(std::size_t cue, Stage& stage, Time now, std::span<const CueFixture> presets) {
+Result<void> CueSession::update(std::size_t cue, Stage& stage, Time now, std::span<const CueFixture> presets,
+                                std::span<const Effect> effects) {
     assert(cue < list_.cues.size());
     std::vector<CueFixture> values = held_values(stage, Source::programmer, now);
     carry_presets(values, presets);
-    if (values.empty()) return fail("the programmer is empty");
-    update_cue(list_, cue, values);
+    if (values.empty() && effects.empty()) return fail("the programmer is empty");
+    if (!values.empty()) update_cue(list_, cue, values);
+    std::vector<Effect>& started = list_.cues[cue].effects;
+    for (const Effect& e : effects) {
+        const auto same = std::ranges::find(started, e.number, &Effect::number);
+        if (same != started.end()) *same = e;
+        else started.push_back(e);
+    }
     stage.release(Source::programmer);
     autosave_.changed(now, AutosaveClock::Urgency::now);
     return {};

@@ -195,8 +195,11 @@ Result<std::size_t> ShowSession::record(std::optional<CueNumber> number, const P
 }
 
 Result<void> ShowSession::update(std::size_t cue, Time now) {
-    auto updated = cues_.update(cue, stage(), now, applied_presets_);
-    if (updated) applied_presets_.clear();
+    auto updated = cues_.update(cue, stage(), now, applied_presets_, step_.recordable_effects());
+    if (updated) {
+        applied_presets_.clear();
+        step_.clear_effects();
+    }
     return updated;
 }
 

@@ -57,8 +57,11 @@ public:
     Result<std::size_t> record(std::optional<CueNumber> number, Stage& stage, Playback& playback,
                                const PlaybackState& output, Time now, double t,
                                std::span<const CueFixture> presets = {}, std::vector<Effect> effects = {});
-    // Merges the programmer into cue `cue` and releases it; "the programmer is empty".
-    Result<void> update(std::size_t cue, Stage& stage, Time now, std::span<const CueFixture> presets = {});
+    // Merges the programmer into cue `cue` and releases it; "the programmer is empty". `effects` (the
+    // programmer's, ShowSession::update) join the effects the cue starts, one of the same number
+    // taking the place of the cue's.
+    Result<void> update(std::size_t cue, Stage& stage, Time now, std::span<const CueFixture> presets = {},
+                        std::span<const Effect> effects = {});
     void remove(std::size_t cue, Time now);
     // Cue `cue`'s new index, or "cue 3 exists".
     Result<std::size_t> renumber(std::size_t cue, CueNumber number, Time now);

@@ -122,7 +122,7 @@ public:
     // Record and update (CueSession's) with the programmer's preset references carried into the
     // cue: what the programmer still holds of an applied preset records as the reference. Record
     // takes the programmer's effects too: the new cue starts them, and the programmer lets go of
-    // them as it does of its values (playback runs them from the cue).
+    // them as it does of its values (playback runs them from the cue); update adds them to the cue.
     Result<std::size_t> record(std::optional<CueNumber> number, const PlaybackState& output, Time now, double t);
     Result<void> update(std::size_t cue, Time now);
 
