@@ -186,7 +186,8 @@ namespace previs {
 
 Result<std::size_t> ShowSession::record(std::optional<CueNumber> number, const PlaybackState& output, Time now,
                                         double t) {
-    auto index = cues_.record(number, stage(), playback(), output, now, t, applied_presets_, step_.recordable_effects());
+    auto index =
+        cues_.record(number, stage(), playback(), output, now, t, applied_presets_, step_.recordable_effects());
     if (index) {
         applied_presets_.clear();  // the programmer is released: its values, references and effects
         step_.clear_effects();
