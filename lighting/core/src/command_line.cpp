@@ -450,6 +450,4 @@ Result<std::vector<CellRef>> typed_selection(const Rig& rig, std::string_view te
 
 std::span<const CommandVerb> command_verbs() { return kVerbs; }
 
-std::span<const std::string_view> preset_features() { return kFeatureWords; }
-
 }  // namespace previs

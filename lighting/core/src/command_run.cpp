@@ -276,18 +276,18 @@ Result<std::string> run_pool_verb(const Command& command, std::span<const CellRe
             return fail("store group: " + stored.error().message);
         return "stored " + count_text(selection.size(), "member") + " as group " + std::to_string(group->number);
     }
-    const bool apply = std::holds_alternative<PresetCommand>(command);
-    const auto& [name, number] =
-        apply ? std::pair(std::get<PresetCommand>(command).feature, std::get<PresetCommand>(command).number)
-              : std::pair(std::get<StorePresetCommand>(command).feature, std::get<StorePresetCommand>(command).number);
-    const Feature feature = *parse_feature(name);  // the parser took only a feature's name
-    const std::string preset = preset_text(feature, number);
-    if (apply) {
-        if (auto applied = s.apply_preset(feature, number, selection, ctx.now); !applied)
+    // The parser took only a feature's name.
+    if (const auto* apply = std::get_if<PresetCommand>(&command)) {
+        const Feature feature = *parse_feature(apply->feature);
+        if (auto applied = s.apply_preset(feature, apply->number, selection, ctx.now); !applied)
             return fail("at: " + applied.error().message);
-        return "applied " + preset + " to " + count_text(fixtures_of(selection).size(), "fixture");
+        return "applied " + preset_text(feature, apply->number) + " to " +
+               count_text(fixtures_of(selection).size(), "fixture");
     }
-    if (auto stored = s.store_preset(feature, number, selection, ctx.now); !stored)
+    const auto& store = std::get<StorePresetCommand>(command);
+    const Feature feature = *parse_feature(store.feature);
+    const std::string preset = preset_text(feature, store.number);
+    if (auto stored = s.store_preset(feature, store.number, selection, ctx.now); !stored)
         return fail("store: " + stored.error().message);
     return "stored " + preset + " from " + count_text(fixtures_of(selection).size(), "fixture");
 }

@@ -113,10 +113,6 @@ struct AimCommand {
     bool operator==(const AimCommand&) const = default;
 };
 
-// The features a preset belongs to, as the line names them: "intensity", "position", "colour",
-// "beam", "focus".
-std::span<const std::string_view> preset_features();
-
 // "at position 3": preset 3 of a feature applied to the selection.
 struct PresetCommand {
     std::string feature;
