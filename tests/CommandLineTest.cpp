@@ -34,8 +34,9 @@ SelectionStep add(int first, int last) { return {false, FixtureRange{first, last
 SelectionStep remove(int first, int last) { return {true, FixtureRange{first, last}}; }
 
 const std::string kVerbList =
-    "(select, at, pan, tilt, colour, gobo, zoom, focus, iris, frost, prism, fan, aim, effect, store, record, update, "
-    "go, back, goto, release, clear, patch, hang, save, undo, redo, import, export)";
+    "(select, at, pan, tilt, colour, gobo, gobo2, zoom, focus, iris, frost, prism, shutter, strobe, haze, fan, aim, "
+    "effect, store, record, cue, update, go, back, goto, release, clear, patch, hang, save, undo, redo, import, "
+    "export)";
 
 TEST(CommandLine, Patch) {
     EXPECT_EQ(parsed("patch led_par"), Command(PatchCommand{.type = "led_par"}));
@@ -105,6 +106,22 @@ TEST(CommandLine, Values) {
                                      {.param = Param::Iris, .number = 0.8f},
                                      {.param = Param::Frost1, .number = 0.2f},
                                      {.param = Param::Prism1, .slot = 1}}}));
+    EXPECT_EQ(parsed("gobo 3 shake 2.5 gobo2 Dots"),
+              Command(ValuesCommand{
+                  {{.param = Param::Gobo1, .slot = 3, .rate = 2.5f}, {.param = Param::Gobo2, .slot_name = "Dots"}}}));
+    EXPECT_EQ(parsed("gobo rotate 30 gobo2 spin -4 prism spin 12"),
+              Command(ValuesCommand{{{.param = Param::Gobo1Pos, .number = 30.0f},
+                                     {.param = Param::Gobo2Pos, .rate = -4.0f},
+                                     {.param = Param::Prism1Pos, .rate = 12.0f}}}));
+    EXPECT_EQ(parsed("prism 1 prism rotate 30"),
+              Command(
+                  ValuesCommand{{{.param = Param::Prism1, .slot = 1}, {.param = Param::Prism1Pos, .number = 30.0f}}}));
+    EXPECT_EQ(parsed("shutter closed"),
+              Command(ValuesCommand{{{.param = Param::Shutter1, .mode = ShutterMode::closed}}}));
+    EXPECT_EQ(parsed("strobe 12"),
+              Command(ValuesCommand{{{.param = Param::Shutter1, .rate = 12.0f, .mode = ShutterMode::strobe}}}));
+    EXPECT_EQ(parsed("haze 60 fan 50"), Command(ValuesCommand{{{.param = Param::Haze1, .number = 0.6f},
+                                                               {.param = Param::Fan1, .number = 0.5f}}}));
     EXPECT_EQ(parsed("at 75 colour blue gobo 0"), Command(ValuesCommand{{{.param = Param::Dimmer, .number = 0.75f},
                                                                          {.param = Param::Color, .slot_name = "blue"},
                                                                          {.param = Param::Gobo1, .slot = 0}}}));
@@ -134,6 +151,20 @@ TEST(CommandLine, Cues) {
     EXPECT_EQ(parsed("record"), Command(RecordCommand{}));
     EXPECT_EQ(parsed("record cue 5"), Command(RecordCommand{CueNumber::whole(5)}));
     EXPECT_EQ(parsed("record 5.5"), Command(RecordCommand{CueNumber{5500}}));
+    // Times and a label: a group's fade and delay after its word, the label the rest of the line.
+    CueEdit edit{.fade_s = 4.0, .delay_s = 0.5, .follow_s = std::optional(3.0)};
+    edit.group_fade_s[std::size_t(ParamGroup::position)] = 3.0;
+    edit.group_fade_s[std::size_t(ParamGroup::color)] = 4.0;
+    edit.group_delay_s[std::size_t(ParamGroup::color)] = 1.0;
+    edit.label = "gobo breakup: on the cyc";
+    EXPECT_EQ(parsed("record cue 2 fade 4 delay 0.5 follow 3 position fade 3 colour fade 4 delay 1 label gobo breakup: "
+                     "on the cyc  "),
+              Command(RecordCommand{CueNumber::whole(2), edit}));
+    EXPECT_EQ(parsed("record fade 0"), Command(RecordCommand{{}, CueEdit{.fade_s = 0.0}}));
+    CueEdit later{.follow_s = std::optional<double>()};
+    later.group_delay_s[std::size_t(ParamGroup::intensity)] = 0.5;
+    EXPECT_EQ(parsed("cue 5.5 follow off intensity delay 0.5"), Command(CueCommand{CueNumber{5500}, later}));
+    EXPECT_EQ(parsed("cue 3 label fade"), Command(CueCommand{CueNumber::whole(3), CueEdit{.label = "fade"}}));
     EXPECT_EQ(parsed("update"), Command(UpdateCommand{}));
     EXPECT_EQ(parsed("go"), Command(GoCommand{}));
     EXPECT_EQ(parsed("back"), Command(BackCommand{}));
@@ -209,13 +240,26 @@ TEST(CommandLine, RefusalsOfTheProgrammersWords) {
     EXPECT_EQ(refusal("pan 30 tilt"), "tilt: expected degrees, got the end of the line");
     EXPECT_EQ(refusal("pan 30 pan 40"), "\"pan\" given twice");
     EXPECT_EQ(refusal("pan 30 wobble 2"),
-              "unexpected \"wobble\" (values: at, pan, tilt, colour, gobo, zoom, focus, iris, frost, prism)");
+              "unexpected \"wobble\" (values: at, pan, tilt, colour, gobo, gobo2, prism, zoom, focus, iris, frost, "
+              "shutter, strobe, haze)");
     EXPECT_EQ(refusal("zoom 0"), "zoom: expected a beam angle in degrees (0..180], got \"0\"");
     EXPECT_EQ(refusal("focus 2"), "focus: expected 0..1, got \"2\"");
     EXPECT_EQ(refusal("colour 1,2,0"),
               "colour: expected a slot name or number, or a filter R,G,B (0..1), got \"1,2,0\"");
     EXPECT_EQ(refusal("colour 1,0"), "colour: expected a slot name or number, or a filter R,G,B (0..1), got \"1,0\"");
-    EXPECT_EQ(refusal("gobo"), "gobo: expected a slot name or number, got the end of the line");
+    EXPECT_EQ(refusal("gobo"),
+              "gobo: expected a slot name or number, rotate DEGREES or spin RPM, got the end of the line");
+    EXPECT_EQ(refusal("gobo spin fast"), "gobo spin: expected rpm -1000..1000, got \"fast\"");
+    EXPECT_EQ(refusal("prism rotate 800"), "prism rotate: expected degrees -720..720, got \"800\"");
+    EXPECT_EQ(refusal("gobo2 3 shake"), "gobo2 shake: expected Hz 0..100, got the end of the line");
+    EXPECT_EQ(refusal("prism 1 shake 2"),
+              "unexpected \"shake\" (values: at, pan, tilt, colour, gobo, gobo2, prism, "
+              "zoom, focus, iris, frost, shutter, strobe, haze)");
+    EXPECT_EQ(refusal("shutter half"), "shutter: expected open or closed (strobe HZ for a strobe), got \"half\"");
+    EXPECT_EQ(refusal("strobe 0"), "strobe: expected a rate in Hz (0..100], got \"0\"");
+    EXPECT_EQ(refusal("shutter open strobe 4"), "\"strobe\" given twice");
+    EXPECT_EQ(refusal("haze 60 fan"), "haze fan: expected a speed 0..100 %, got the end of the line");
+    EXPECT_EQ(refusal("haze lots"), "haze: expected an output 0..100 %, full or out, got \"lots\"");
     EXPECT_EQ(refusal("fan wobble 1 2"),
               "fan: expected what to fan (pan, tilt, zoom, dimmer, focus, iris, frost), got \"wobble\"");
     EXPECT_EQ(refusal("fan pan -30"), "fan: expected two values FROM TO (pan degrees), got the end of the line");
@@ -239,7 +283,21 @@ TEST(CommandLine, RefusalsOfTheProgrammersWords) {
     EXPECT_EQ(refusal("effect"), "effect: expected the effect's words, as in \"effect circle size 20 rate 0.5\"");
     EXPECT_EQ(refusal("record cue x"), "record: expected a cue number (1, 1.5, 12.25), got \"x\"");
     EXPECT_EQ(refusal("record cue"), "record: expected a cue number (1, 1.5, 12.25), got the end of the line");
-    EXPECT_EQ(refusal("record 5 now"), "record: unexpected \"now\"");
+    EXPECT_EQ(refusal("record 5 now"),
+              "record: unexpected \"now\" (fade, delay, follow, position, colour, beam, intensity, label)");
+    EXPECT_EQ(refusal("record 5 fade"), "record: expected seconds 0..86400 after \"fade\", got the end of the line");
+    EXPECT_EQ(refusal("record 5 fade -1"), "record: expected seconds 0..86400 after \"fade\", got \"-1\"");
+    EXPECT_EQ(refusal("record 5 fade 2 fade 3"), "record: \"fade\" given twice");
+    EXPECT_EQ(refusal("record 5 colour fade 2 delay 1 delay 2"), "record: \"colour delay\" given twice");
+    EXPECT_EQ(refusal("record 5 position 3"), "record: expected fade or delay after \"position\", got \"3\"");
+    EXPECT_EQ(refusal("record 5 follow soon"),
+              "record: expected seconds 0..86400 or off after \"follow\", got \"soon\"");
+    EXPECT_EQ(refusal("record 5 label"), "record: expected a label after \"label\"");
+    EXPECT_EQ(refusal("cue 5"),
+              "cue: expected fade, delay, follow, position, colour, beam, intensity or label after \"5\", got the end "
+              "of the line");
+    EXPECT_EQ(refusal("cue fade 3"), "cue: expected a cue number (1, 1.5, 12.25), got \"fade\"");
+    EXPECT_EQ(refusal("101 cue 5 fade 3"), "\"cue\" takes no selection (a line of its own)");
     EXPECT_EQ(refusal("goto"), "goto: expected a cue number (1, 1.5, 12.25), got the end of the line");
     EXPECT_EQ(refusal("go 3"), "go: unexpected \"3\"");
     EXPECT_EQ(refusal("clear all"), "clear: unexpected \"all\"");

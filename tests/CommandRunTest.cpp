@@ -195,16 +195,57 @@ TEST(CommandRun, AimPutsEachFixtureOnItsPoint) {
     EXPECT_EQ(p.refused("201 aim at 0,0,0"), "aim: no selected fixture pans or tilts");
 }
 
+// A gobo's shake and spin, the shutter and the hazer's words as a cue file's values give them: a
+// slot without shake does not shake, a rotation does not spin, a spin turns from 0.
+TEST(CommandRun, WheelTurnsShakesAndTheShutter) {
+    Programmer p;
+    EXPECT_EQ(p.ok("101 thru 102 gobo 1 shake 2 gobo spin -4 strobe 12"),
+              "set Gobo1, Gobo1Pos, Shutter1 on 2 fixtures");
+    for (std::size_t i = 0; i < 2; ++i) {
+        const FixtureState s = p.programmer(i);
+        EXPECT_EQ(s.gobos[0].slot, 1);
+        EXPECT_EQ(s.gobos[0].shake_hz, 2.0f);
+        EXPECT_EQ(s.gobos[0].rotation_deg, 0.0f);
+        EXPECT_EQ(s.gobos[0].spin_rpm, -4.0f);
+        EXPECT_EQ(s.shutter, ShutterMode::strobe);
+        EXPECT_EQ(s.strobe_hz, 12.0f);
+    }
+    p.ok("gobo Star gobo rotate 30 shutter closed");
+    const FixtureState s = p.programmer(1);
+    EXPECT_EQ(s.gobos[0].shake_hz, 0.0f);
+    EXPECT_EQ(s.gobos[0].rotation_deg, 30.0f);
+    EXPECT_EQ(s.gobos[0].spin_rpm, 0.0f);
+    EXPECT_EQ(s.shutter, ShutterMode::closed);
+    EXPECT_EQ(s.strobe_hz, 0.0f);
+    EXPECT_EQ(p.refused("gobo2 1"), "gobo2: no selected fixture has a slot 1");
+    EXPECT_EQ(p.refused("prism spin 3"), "prism rotation: no selected fixture has a prism wheel");
+    EXPECT_EQ(p.refused("haze 50 fan 20"), "haze: no selected fixture is a hazer");
+    EXPECT_EQ(p.programmer(1), s);  // a refused line changes nothing
+}
+
 TEST(CommandRun, CueVerbsDrivePlayback) {
     Programmer p;
     EXPECT_EQ(p.refused("record"), "record: the programmer is empty");
     p.ok("101 at full");
-    EXPECT_EQ(p.ok("record"), "recorded cue 1");
+    EXPECT_EQ(p.ok("record"), "recorded cue 1 (fade 3)");
     EXPECT_EQ(p.held(0), ParamSet{});  // recording releases the programmer
     p.ok("102 at 50");
-    EXPECT_EQ(p.ok("record cue 5"), "recorded cue 5");
+    EXPECT_EQ(p.ok("record cue 5 fade 2 follow 4 colour delay 1 label swing"),
+              "recorded cue 5 (fade 2, follow 4, colour fade 2 delay 1, label \"swing\")");
     ASSERT_EQ(p.session.cues().list().cues.size(), 2u);
-    EXPECT_EQ(p.session.cues().list().cues[1].number, CueNumber::whole(5));
+    const Cue& five = p.session.cues().list().cues[1];
+    EXPECT_EQ(five.number, CueNumber::whole(5));
+    EXPECT_EQ(five.timing, (Timing{2.0, 0.0}));
+    EXPECT_EQ(five.follow_s, 4.0);
+    EXPECT_EQ(five.group_timing[std::size_t(ParamGroup::color)], (Timing{2.0, 1.0}));
+    EXPECT_FALSE(five.group_timing[std::size_t(ParamGroup::position)]);
+    EXPECT_EQ(five.label, "swing");
+    // A cue's times changed later: the group's time keeps its own fade; one undo step.
+    EXPECT_EQ(p.ok("cue 5 fade 3 follow off"), "cue 5: fade 3, colour fade 2 delay 1, label \"swing\"");
+    EXPECT_FALSE(p.session.cues().list().cues[1].follow_s);
+    EXPECT_EQ(p.refused("cue 7 fade 1"), "cue: no cue 7");
+    p.session.undo(p.now);
+    EXPECT_EQ(p.session.cues().list().cues[1].follow_s, 4.0);
     p.t = 10.0;
     EXPECT_EQ(p.ok("goto 1"), "goto: cue 1");
     EXPECT_EQ(p.refused("goto 3"), "goto: no cue 3");

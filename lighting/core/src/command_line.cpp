@@ -21,12 +21,18 @@ constexpr CommandVerb kVerbs[] = {
     {"pan", "DEGREES", "pan (several values on one line: pan 30 tilt -20)", true},
     {"tilt", "DEGREES", "tilt", true},
     {"colour", "NAME | SLOT | R,G,B", "a colour wheel slot by name or number, or a filter (colour 1,0.5,0)", true},
-    {"gobo", "NAME | SLOT", "a slot of the first gobo wheel (gobo 3, gobo Star)", true},
+    {"gobo", "NAME | SLOT [shake HZ] | rotate DEGREES | spin RPM",
+     "a slot of the first gobo wheel (gobo 3, gobo Star, gobo 3 shake 2), its indexed rotation or its spin", true},
+    {"gobo2", "NAME | SLOT [shake HZ] | rotate DEGREES | spin RPM", "the same on the second gobo wheel", true},
     {"zoom", "DEGREES", "the beam angle", true},
     {"focus", "0..1", "focus", true},
     {"iris", "0..1", "iris (1 = open)", true},
     {"frost", "0..1", "frost", true},
-    {"prism", "NAME | SLOT", "a prism wheel slot (0 = none)", true},
+    {"prism", "NAME | SLOT | rotate DEGREES | spin RPM", "a prism wheel slot (0 = none), its rotation or its spin",
+     true},
+    {"shutter", "open | closed", "open or close the shutter", true},
+    {"strobe", "HZ", "strobe the shutter", true},
+    {"haze", "LEVEL [fan LEVEL]", "a hazer's output and fan in percent (haze 60 fan 50)", true},
     {"fan", "WHAT FROM TO [centre | mirror]",
      "spread pan, tilt, zoom, dimmer, focus, iris or frost over the selection in its order", true},
     {"aim", "at X,Y,Z | line X,Y,Z X,Y,Z | area X,Y,Z X,Y,Z | under",
@@ -34,7 +40,10 @@ constexpr CommandVerb kVerbs[] = {
     {"effect", "WORDS | stop [N]",
      "run an effect on the selection (effect circle size 20 rate 0.5 spread 360), or stop the programmer's", true},
     {"store", "group N | FEATURE N", "store the selection as group N, or its values as preset N", true},
-    {"record", "[[cue] N]", "record the programmer into a new cue (the next number if none)"},
+    {"record", "[[cue] N] [TIMES] [label TEXT]",
+     "record the programmer into a new cue (the next number if none) with its times: fade S, delay S, follow S, a "
+     "group's (position, colour, beam, intensity) fade S and delay S"},
+    {"cue", "N TIMES | N label TEXT", "change a cue's times or label (cue 5 fade 3 colour delay 1 label ballyhoo)"},
     {"update", "", "merge the programmer into the current cue"},
     {"go", "", "the next cue"},
     {"back", "", "the previous cue"},
@@ -209,6 +218,117 @@ std::optional<glm::vec3> filter(std::string_view word) {
     return rgb;
 }
 
+// The words a value may begin with, as a refusal lists them.
+constexpr std::string_view kValueWords =
+    "at, pan, tilt, colour, gobo, gobo2, prism, zoom, focus, iris, frost, shutter, "
+    "strobe, haze";
+
+// "gobo 3 [shake HZ]", "gobo rotate DEG", "gobo spin RPM" (and gobo2's, prism's without shake) from
+// words[i]: the values and how many words they took, or why not.
+Result<std::size_t> parse_wheel_value(std::span<const std::string_view> words, std::size_t i,
+                                      std::vector<ValueSet>& out) {
+    const std::string_view key = words[i];
+    const Param slot_param = key == "gobo" ? Param::Gobo1 : key == "gobo2" ? Param::Gobo2 : Param::Prism1;
+    const Param turn_param = key == "gobo" ? Param::Gobo1Pos : key == "gobo2" ? Param::Gobo2Pos : Param::Prism1Pos;
+    const bool shakes = key != "prism";
+    const auto expected = [&](std::size_t at, std::string_view what) {
+        return fail(std::string(key) + ": expected " + std::string(what) + ", got " + got(words, at));
+    };
+    if (i + 1 >= words.size()) return expected(i + 1, "a slot name or number, rotate DEGREES or spin RPM");
+    const std::string_view word = words[i + 1];
+    if (word == "rotate" || word == "spin") {
+        const bool spin = word == "spin";
+        const float limit = spin ? kMaxSpinRpm : kMaxRotationDeg;
+        const auto v = i + 2 < words.size() ? number(words[i + 2], -limit, limit) : std::nullopt;
+        if (!v)
+            return fail(std::string(key) + " " + std::string(word) + ": expected " +
+                        (spin ? "rpm -1000..1000" : "degrees -720..720") + ", got " + got(words, i + 2));
+        out.push_back(spin ? ValueSet{.param = turn_param, .rate = *v} : ValueSet{.param = turn_param, .number = *v});
+        return 3;
+    }
+    ValueSet value{.param = slot_param};
+    slot_value(word, value);
+    if (shakes && i + 2 < words.size() && words[i + 2] == "shake") {
+        const auto hz = i + 3 < words.size() ? number(words[i + 3], 0.0f, kMaxRateHz) : std::nullopt;
+        if (!hz) return fail(std::string(key) + " shake: expected Hz 0..100, got " + got(words, i + 3));
+        value.rate = *hz;
+        out.push_back(std::move(value));
+        return 4;
+    }
+    out.push_back(std::move(value));
+    return 2;
+}
+
+// One value's words from words[i] ("at 50", "gobo 3 shake 2", "haze 60 fan 50"): the values and
+// how many words they took, or why not.
+Result<std::size_t> parse_value(std::span<const std::string_view> words, std::size_t i, std::vector<ValueSet>& out) {
+    const std::string_view key = words[i];
+    const std::string name = key == "color" ? "colour" : std::string(key);
+    const auto expected = [&](std::string_view what) {
+        return fail(name + ": expected " + std::string(what) + ", got " + got(words, i + 1));
+    };
+    const std::string_view word = i + 1 < words.size() ? words[i + 1] : std::string_view();
+    const bool has = i + 1 < words.size();
+    ValueSet value;
+    if (key == "at" || key == "haze") {
+        value.param = key == "at" ? Param::Dimmer : Param::Haze1;
+        const auto level = has ? number(word, 0.0f, 100.0f) : std::nullopt;
+        if (word == "full") value.number = 1.0f;
+        else if (word == "out") value.number = 0.0f;
+        else if (level) value.number = *level / 100.0f;
+        else if (key == "at") return expected("a level 0..100, full or out, or a preset (" + feature_list() + ") N");
+        else return expected("an output 0..100 %, full or out");
+        out.push_back(value);
+        if (key == "haze" && i + 2 < words.size() && words[i + 2] == "fan") {
+            const auto fan = i + 3 < words.size() ? number(words[i + 3], 0.0f, 100.0f) : std::nullopt;
+            if (!fan) return fail("haze fan: expected a speed 0..100 %, got " + got(words, i + 3));
+            out.push_back({.param = Param::Fan1, .number = *fan / 100.0f});
+            return 4;
+        }
+        return 2;
+    }
+    if (key == "gobo" || key == "gobo2" || key == "prism") return parse_wheel_value(words, i, out);
+    if (key == "pan" || key == "tilt") {
+        value.param = key == "pan" ? Param::Pan : Param::Tilt;
+        const auto deg = has ? number(word, -kMaxCoordinate, kMaxCoordinate) : std::nullopt;
+        if (!deg) return expected("degrees");
+        value.number = *deg;
+    } else if (key == "zoom") {
+        value.param = Param::Zoom;
+        const auto deg = has ? number(word, 0.0f, 180.0f) : std::nullopt;
+        if (!deg || *deg <= 0.0f) return expected("a beam angle in degrees (0..180]");
+        value.number = *deg;
+    } else if (key == "focus" || key == "iris" || key == "frost") {
+        value.param = key == "focus" ? Param::Focus1 : key == "iris" ? Param::Iris : Param::Frost1;
+        const auto level = has ? number(word, 0.0f, 1.0f) : std::nullopt;
+        if (!level) return expected("0..1");
+        value.number = *level;
+    } else if (key == "colour" || key == "color") {
+        value.param = Param::Color;
+        if (!has) return expected("a slot name or number, or a filter R,G,B (0..1)");
+        if (word.find(',') != std::string_view::npos) {
+            value.rgb = filter(word);
+            if (!value.rgb) return expected("a slot name or number, or a filter R,G,B (0..1)");
+        } else {
+            slot_value(word, value);
+        }
+    } else if (key == "shutter") {
+        value.param = Param::Shutter1;
+        if (word != "open" && word != "closed") return expected("open or closed (strobe HZ for a strobe)");
+        value.mode = word == "open" ? ShutterMode::open : ShutterMode::closed;
+    } else if (key == "strobe") {
+        value.param = Param::Shutter1;
+        const auto hz = has ? number(word, 0.0f, kMaxRateHz) : std::nullopt;
+        if (!hz || *hz <= 0.0f) return expected("a rate in Hz (0..100]");
+        value.mode = ShutterMode::strobe;
+        value.rate = *hz;
+    } else {
+        return fail("unexpected " + in_quotes(key) + " (values: " + std::string(kValueWords) + ")");
+    }
+    out.push_back(std::move(value));
+    return 2;
+}
+
 // "at 50 pan 30 tilt -20 colour red ..." (or "at position 3", a preset, alone).
 Result<Command> parse_values(std::span<const std::string_view> words) {
     if (words.size() >= 2 && words[0] == "at" && is_feature(words[1])) {
@@ -219,58 +339,15 @@ Result<Command> parse_values(std::span<const std::string_view> words) {
     ValuesCommand values;
     std::size_t i = 0;
     while (i < words.size()) {
-        const std::string_view key = words[i];
-        const std::string name = key == "color" ? "colour" : std::string(key);
-        const auto expected = [&](std::string_view what) {
-            return fail(name + ": expected " + std::string(what) + ", got " + got(words, i + 1));
-        };
-        ValueSet value;
-        const std::string_view word = i + 1 < words.size() ? words[i + 1] : std::string_view();
-        const bool has = i + 1 < words.size();
-        if (key == "at") {
-            value.param = Param::Dimmer;
-            const auto level = has ? number(word, 0.0f, 100.0f) : std::nullopt;
-            if (word == "full") value.number = 1.0f;
-            else if (word == "out") value.number = 0.0f;
-            else if (level) value.number = *level / 100.0f;
-            else return expected("a level 0..100, full or out, or a preset (" + feature_list() + ") N");
-        } else if (key == "pan" || key == "tilt") {
-            value.param = key == "pan" ? Param::Pan : Param::Tilt;
-            const auto deg = has ? number(word, -kMaxCoordinate, kMaxCoordinate) : std::nullopt;
-            if (!deg) return expected("degrees");
-            value.number = *deg;
-        } else if (key == "zoom") {
-            value.param = Param::Zoom;
-            const auto deg = has ? number(word, 0.0f, 180.0f) : std::nullopt;
-            if (!deg || *deg <= 0.0f) return expected("a beam angle in degrees (0..180]");
-            value.number = *deg;
-        } else if (key == "focus" || key == "iris" || key == "frost") {
-            value.param = key == "focus" ? Param::Focus1 : key == "iris" ? Param::Iris : Param::Frost1;
-            const auto level = has ? number(word, 0.0f, 1.0f) : std::nullopt;
-            if (!level) return expected("0..1");
-            value.number = *level;
-        } else if (key == "colour" || key == "color") {
-            value.param = Param::Color;
-            if (!has) return expected("a slot name or number, or a filter R,G,B (0..1)");
-            if (word.find(',') != std::string_view::npos) {
-                value.rgb = filter(word);
-                if (!value.rgb) return expected("a slot name or number, or a filter R,G,B (0..1)");
-            } else {
-                slot_value(word, value);
-            }
-        } else if (key == "gobo" || key == "prism") {
-            value.param = key == "gobo" ? Param::Gobo1 : Param::Prism1;
-            if (!has) return expected("a slot name or number");
-            slot_value(word, value);
-        } else {
-            return fail("unexpected " + in_quotes(key) +
-                        " (values: at, pan, tilt, colour, gobo, zoom, focus, iris, "
-                        "frost, prism)");
+        std::vector<ValueSet> parsed;
+        const auto took = parse_value(words, i, parsed);
+        if (!took) return std::unexpected(took.error());
+        for (ValueSet& value : parsed) {
+            if (std::ranges::any_of(values.values, [&](const ValueSet& v) { return v.param == value.param; }))
+                return fail(in_quotes(words[i] == "color" ? "colour" : words[i]) + " given twice");
+            values.values.push_back(std::move(value));
         }
-        if (std::ranges::any_of(values.values, [&](const ValueSet& v) { return v.param == value.param; }))
-            return fail(in_quotes(name) + " given twice");
-        values.values.push_back(std::move(value));
-        i += 2;
+        i += *took;
     }
     return values;
 }
@@ -348,21 +425,91 @@ Result<Command> parse_store(std::span<const std::string_view> args) {
     return StorePresetCommand{std::string(args[0]), *n};
 }
 
-// "[cue] N" after `verb` (record: optional).
-Result<std::optional<CueNumber>> cue_words(std::string_view verb, std::span<const std::string_view> args,
-                                           bool optional) {
-    std::size_t i = !args.empty() && args[0] == "cue" ? 1 : 0;
-    if (i == args.size() && optional && i == 0) return std::optional<CueNumber>{};
-    const auto cue = i < args.size() ? CueNumber::parse(args[i]) : std::nullopt;
-    if (!cue) return fail(std::string(verb) + ": expected a cue number (1, 1.5, 12.25), got " + got(args, i));
-    if (i + 1 < args.size()) return fail(std::string(verb) + ": unexpected " + in_quotes(args[i + 1]));
-    return cue;
-}
-
-// The rest of the line from `args`'s first word: a file name may have spaces.
+// The rest of the line from `args`'s first word: a file name or a label may have spaces.
 std::string rest_of(std::string_view line, std::span<const std::string_view> args) {
     const std::size_t from = std::size_t(args.front().data() - line.data());
     return std::string(line.substr(from, line.find_last_not_of(" \t") + 1 - from));
+}
+
+// A cue's seconds: 0..kMaxCueSeconds, read as a double as cue files read them.
+std::optional<double> seconds(std::string_view word) {
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (ec != std::errc() || end != word.data() + word.size() || !(value >= 0.0 && value <= kMaxCueSeconds))
+        return std::nullopt;
+    return value;
+}
+
+// The group a cue's times name: position, colour (color), beam, intensity.
+std::optional<std::size_t> time_group(std::string_view word) {
+    constexpr std::string_view kGroups[] = {"position", "colour", "beam", "intensity"};
+    static_assert(std::size(kGroups) == std::tuple_size_v<decltype(CueEdit::group_fade_s)>);
+    if (word == "color") return std::size_t(ParamGroup::color);
+    const auto at = std::ranges::find(kGroups, word);
+    return at == std::end(kGroups) ? std::nullopt : std::optional(std::size_t(at - std::begin(kGroups)));
+}
+
+// A cue's times and label (CueEdit) from args[i] to the line's end.
+Result<CueEdit> cue_edit(std::string_view verb, std::string_view line, std::span<const std::string_view> args,
+                         std::size_t i) {
+    CueEdit edit;
+    std::optional<std::size_t> group;  // the group whose times the words give; none: the cue's
+    std::string_view group_word;
+    const std::string who = std::string(verb) + ": ";
+    while (i < args.size()) {
+        const std::string_view key = args[i];
+        if (key == "label") {
+            if (i + 1 == args.size()) return fail(who + "expected a label after \"label\"");
+            const std::string label = rest_of(line, args.subspan(i + 1));
+            if (auto ok = check_name(who + "label", label); !ok) return std::unexpected(ok.error());
+            edit.label = label;
+            return edit;
+        }
+        if (const auto g = time_group(key)) {
+            if (i + 1 == args.size() || (args[i + 1] != "fade" && args[i + 1] != "delay"))
+                return fail(who + "expected fade or delay after " + in_quotes(key) + ", got " + got(args, i + 1));
+            group = g;
+            group_word = key;
+            ++i;
+            continue;
+        }
+        if (key != "fade" && key != "delay" && key != "follow")
+            return fail(who + "unexpected " + in_quotes(key) +
+                        " (fade, delay, follow, position, colour, beam, intensity, label)");
+        if (key == "follow") {
+            if (edit.follow_s) return fail(who + "\"follow\" given twice");
+            const bool off = i + 1 < args.size() && args[i + 1] == "off";
+            const auto s = off || i + 1 == args.size() ? std::nullopt : seconds(args[i + 1]);
+            if (!off && !s)
+                return fail(who + "expected seconds 0..86400 or off after \"follow\", got " + got(args, i + 1));
+            edit.follow_s.emplace(s);
+            i += 2;
+            continue;
+        }
+        const std::string what = (group ? std::string(group_word) + " " : "") + std::string(key);
+        std::optional<double>& field = !group          ? (key == "fade" ? edit.fade_s : edit.delay_s)
+                                       : key == "fade" ? edit.group_fade_s[*group]
+                                                       : edit.group_delay_s[*group];
+        if (field) return fail(who + in_quotes(what) + " given twice");
+        field = i + 1 < args.size() ? seconds(args[i + 1]) : std::nullopt;
+        if (!field)
+            return fail(who + "expected seconds 0..86400 after " + in_quotes(what) + ", got " + got(args, i + 1));
+        i += 2;
+    }
+    return edit;
+}
+
+// "[cue] N" after `verb` (record: optional), then the cue's times and label.
+Result<std::pair<std::optional<CueNumber>, CueEdit>> cue_words(std::string_view verb, std::string_view line,
+                                                               std::span<const std::string_view> args, bool optional) {
+    std::size_t i = !args.empty() && args[0] == "cue" ? 1 : 0;
+    std::optional<CueNumber> cue = i < args.size() ? CueNumber::parse(args[i]) : std::nullopt;
+    if (cue) ++i;
+    else if (!optional || i == 1)
+        return fail(std::string(verb) + ": expected a cue number (1, 1.5, 12.25), got " + got(args, i));
+    auto edit = cue_edit(verb, line, args, i);
+    if (!edit) return std::unexpected(edit.error());
+    return std::pair{cue, std::move(*edit)};
 }
 
 Result<Command> parse_verb(std::string_view line, std::span<const std::string_view> all) {
@@ -374,21 +521,28 @@ Result<Command> parse_verb(std::string_view line, std::span<const std::string_vi
     if (name == "aim") return parse_aim(args);
     if (name == "store") return parse_store(args);
     if (name == "at" || name == "pan" || name == "tilt" || name == "colour" || name == "color" || name == "gobo" ||
-        name == "zoom" || name == "focus" || name == "iris" || name == "frost" || name == "prism")
+        name == "gobo2" || name == "zoom" || name == "focus" || name == "iris" || name == "frost" || name == "prism" ||
+        name == "shutter" || name == "strobe" || name == "haze")
         return parse_values(all);
     if (name == "effect") {
         if (args.empty()) return fail("effect: expected the effect's words, as in \"effect circle size 20 rate 0.5\"");
         return EffectCommand{std::vector<std::string>(args.begin(), args.end())};
     }
-    if (name == "record") {
-        auto cue = cue_words(name, args, true);
+    if (name == "record" || name == "cue") {
+        auto cue = cue_words(name, line, args, name == "record");
         if (!cue) return std::unexpected(cue.error());
-        return RecordCommand{*cue};
+        if (name == "record") return RecordCommand{cue->first, std::move(cue->second)};
+        if (cue->second.empty())
+            return fail("cue: expected fade, delay, follow, position, colour, beam, intensity or label after " +
+                        in_quotes(cue->first->text()) + ", got the end of the line");
+        return CueCommand{*cue->first, std::move(cue->second)};
     }
     if (name == "goto") {
-        auto cue = cue_words(name, args, false);
-        if (!cue) return std::unexpected(cue.error());
-        return GotoCommand{**cue};
+        const std::size_t i = !args.empty() && args[0] == "cue" ? 1 : 0;
+        const auto cue = i < args.size() ? CueNumber::parse(args[i]) : std::nullopt;
+        if (!cue) return fail("goto: expected a cue number (1, 1.5, 12.25), got " + got(args, i));
+        if (i + 1 < args.size()) return fail("goto: unexpected " + in_quotes(args[i + 1]));
+        return GotoCommand{*cue};
     }
     if (name == "import" || name == "export") {
         if (args.empty()) return fail(std::string(name) + ": expected an MVR file");

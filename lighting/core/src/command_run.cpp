@@ -27,7 +27,7 @@ std::string point_text(const glm::vec3& p) {
 
 std::string count_text(std::size_t n, const char* one) { return std::to_string(n) + " " + one + (n == 1 ? "" : "s"); }
 
-// The word a value is typed with, for its messages.
+// The words a value is typed with, for its messages.
 std::string value_word(Param p) {
     switch (p) {
         case Param::Dimmer: return "at";
@@ -39,9 +39,17 @@ std::string value_word(Param p) {
         case Param::Frost1: return "frost";
         case Param::Color: return "colour";
         case Param::Gobo1: return "gobo";
+        case Param::Gobo1Pos: return "gobo rotation";
+        case Param::Gobo2: return "gobo2";
+        case Param::Gobo2Pos: return "gobo2 rotation";
         case Param::Prism1: return "prism";
-        default: return std::string(param_name(p));
+        case Param::Prism1Pos: return "prism rotation";
+        case Param::Shutter1: return "shutter";
+        case Param::Haze1: return "haze";
+        case Param::Fan1: return "haze fan";
+        case Param::Cells: break;
     }
+    return std::string(param_name(p));
 }
 
 bool same_name(std::string_view a, std::string_view b) {
@@ -113,44 +121,68 @@ std::optional<std::size_t> wheel_slot(const Wheel* wheel, const ValueSet& v) {
     return std::nullopt;
 }
 
-// One value on member `m`: whether it took it.
+// One value on member `m`: whether it took it (a type without the wheel, the hazer's output or
+// the travel passes it over), or why not.
 Result<bool> set_value(Edits& edits, const CellRef& m, const ValueSet& v) {
     const FixtureType& type = edits.type(m.fixture);
-    if (v.param == Param::Color && v.rgb) {
-        if (m.cell) {
-            edits.cell(m.fixture, *m.cell).color = *v.rgb;
-        } else {
-            FixtureState& s = edits.state(m.fixture, Param::Color);
-            s.color = *v.rgb;
-            s.color_slot = 0;  // a mixed colour, not a wheel slot
+    const ParamTraits& t = param_traits(v.param);
+    switch (t.blend) {
+        case Blend::rgb:
+            if (v.rgb) {
+                if (m.cell) {
+                    edits.cell(m.fixture, *m.cell).color = *v.rgb;
+                } else {
+                    FixtureState& s = edits.state(m.fixture, Param::Color);
+                    t.rgb(s) = *v.rgb;
+                    t.slot(s) = 0;  // a mixed colour, not a wheel slot
+                }
+                return true;
+            }
+            [[fallthrough]];
+        case Blend::slot: {
+            const Wheel* wheel = type_wheel(type, t.wheel);
+            const auto slot = wheel_slot(wheel, v);
+            if (!slot) return false;
+            FixtureState& s = edits.state(m.fixture, v.param);
+            t.slot(s) = int(*slot);
+            if (t.rgb) t.rgb(s) = wheel->slots[*slot].color;
+            if (t.rate) t.rate(s) = v.rate;  // a gobo's shake
+            return true;
         }
-        return true;
-    }
-    if (v.param == Param::Color || v.param == Param::Gobo1 || v.param == Param::Prism1) {
-        const Wheel* wheel = type_wheel(type, param_traits(v.param).wheel);
-        const auto slot = wheel_slot(wheel, v);
-        if (!slot) return false;
-        FixtureState& s = edits.state(m.fixture, v.param);
-        if (v.param == Param::Color) {
-            s.color_slot = int(*slot);
-            s.color = wheel->slots[*slot].color;
-        } else if (v.param == Param::Gobo1) {
-            s.gobos[0].slot = int(*slot);
-        } else {
-            s.prism_slot = int(*slot);
+        case Blend::rotation: {
+            if (!type_wheel(type, t.wheel)) return false;
+            FixtureState& s = edits.state(m.fixture, v.param);
+            t.value(s) = v.number;
+            t.rate(s) = v.rate;
+            return true;
         }
-        return true;
+        case Blend::shutter: {
+            FixtureState& s = edits.state(m.fixture, v.param);
+            t.mode(s) = v.mode;
+            t.rate(s) = v.rate;
+            return true;
+        }
+        case Blend::degrees:
+        case Blend::level:
+            if (t.hazer_only && !(type.haze_percent > 0.0f)) return false;
+            return set_number(edits, m, v.param, v.number);
+        case Blend::cells: break;  // the parser gives no such value
     }
-    return set_number(edits, m, v.param, v.number);
+    return false;
 }
 
 std::string not_taken(const ValueSet& v) {
     const std::string word = value_word(v.param);
-    if (v.param == Param::Color && !v.rgb)
-        return word + ": no selected fixture has a colour slot " +
-               (v.slot ? std::to_string(*v.slot) : in_quotes(v.slot_name));
-    if (v.param == Param::Gobo1 || v.param == Param::Prism1 || v.param == Param::Color)
-        return word + ": no selected fixture has a slot " + (v.slot ? std::to_string(*v.slot) : in_quotes(v.slot_name));
+    const ParamTraits& t = param_traits(v.param);
+    const std::string slot = v.slot ? std::to_string(*v.slot) : in_quotes(v.slot_name);
+    if (v.param == Param::Color && !v.rgb) return word + ": no selected fixture has a colour slot " + slot;
+    if (t.blend == Blend::slot) return word + ": no selected fixture has a slot " + slot;
+    if (t.blend == Blend::rotation)
+        return word + ": no selected fixture has a " +
+               (t.wheel == TypeWheel::prism   ? "prism wheel"
+                : t.wheel == TypeWheel::gobo2 ? "second gobo wheel"
+                                              : "gobo wheel");
+    if (t.hazer_only) return word + ": no selected fixture is a hazer";
     return word + ": no selected fixture has " + (v.param == Param::Dimmer ? std::string("a dimmer") : word);
 }
 
@@ -235,13 +267,53 @@ std::string current_cue(const CommandContext& ctx) {
     return "cue " + s.cues().list().cues[*state.current].number.text();
 }
 
+// `details` with what `edit` gives: a group's times it names take what they leave out from the
+// cue's times as edited, as a cue file's "times" do.
+CueDetails edited(CueDetails details, const CueEdit& edit) {
+    details.timing.fade_s = edit.fade_s.value_or(details.timing.fade_s);
+    details.timing.delay_s = edit.delay_s.value_or(details.timing.delay_s);
+    if (edit.follow_s) details.follow_s = *edit.follow_s;
+    for (std::size_t g = 0; g < details.group_timing.size(); ++g) {
+        if (!edit.group_fade_s[g] && !edit.group_delay_s[g]) continue;
+        Timing timing = details.group_timing[g].value_or(details.timing);
+        timing.fade_s = edit.group_fade_s[g].value_or(timing.fade_s);
+        timing.delay_s = edit.group_delay_s[g].value_or(timing.delay_s);
+        details.group_timing[g] = timing;
+    }
+    if (edit.label) details.label = *edit.label;
+    return details;
+}
+
+// "recorded cue 5 (fade 2, follow 3, label \"ballyhoo\")": what a cue's details became.
+std::string details_text(const Cue& cue) {
+    std::string text = "fade " + number_text(float(cue.timing.fade_s));
+    if (cue.timing.delay_s > 0.0) text += ", delay " + number_text(float(cue.timing.delay_s));
+    if (cue.follow_s) text += ", follow " + number_text(float(*cue.follow_s));
+    constexpr const char* kGroups[] = {"position", "colour", "beam", "intensity"};
+    for (std::size_t g = 0; g < cue.group_timing.size(); ++g)
+        if (const auto& t = cue.group_timing[g])
+            text += std::string(", ") + kGroups[g] + " fade " + number_text(float(t->fade_s)) +
+                    (t->delay_s > 0.0 ? " delay " + number_text(float(t->delay_s)) : "");
+    if (!cue.label.empty()) text += ", label " + in_quotes(cue.label);
+    return text;
+}
+
 Result<std::string> run_cue_verb(const Command& command, CommandContext& ctx) {
     ShowSession& s = ctx.session;
     const CueList& list = s.cues().list();
     if (const auto* record = std::get_if<RecordCommand>(&command)) {
         const auto index = s.record(record->cue, ctx.output, ctx.now, ctx.t);
         if (!index) return fail("record: " + index.error().message);
-        return "recorded cue " + s.cues().list().cues[*index].number.text();
+        const Cue& cue = s.cues().list().cues[*index];
+        if (!record->edit.empty()) s.cues().set_details(*index, edited(details_of(cue), record->edit), ctx.now);
+        return "recorded cue " + cue.number.text() + " (" + details_text(cue) + ")";
+    }
+    if (const auto* edit = std::get_if<CueCommand>(&command)) {
+        const auto at = std::ranges::find(list.cues, edit->cue, &Cue::number);
+        if (at == list.cues.end()) return fail("cue: no cue " + edit->cue.text());
+        const std::size_t index = std::size_t(at - list.cues.begin());
+        s.cues().set_details(index, edited(details_of(*at), edit->edit), ctx.now);
+        return "cue " + at->number.text() + ": " + details_text(list.cues[index]);
     }
     if (std::holds_alternative<UpdateCommand>(command)) {
         if (!ctx.output.current) return fail("update: no cue is current (go to one first)");

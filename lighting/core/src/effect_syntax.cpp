@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "previs/core/cue.hpp"
 #include "previs/core/text.hpp"
 
 namespace previs {
@@ -206,7 +207,7 @@ Result<Effect> parse_effect(std::span<const std::string_view> list) {
             const auto which = words.peek();
             const bool in = which && *which == "in", out = which && *which == "out";
             if (in || out) words.next();
-            PREVIS_EFFECT_TRY(v, words.value(in ? "fade in" : out ? "fade out" : "fade", 0.0, 86400.0));
+            PREVIS_EFFECT_TRY(v, words.value(in ? "fade in" : out ? "fade out" : "fade", 0.0, kMaxCueSeconds));
             if (!out) e.fade_in_s = v;
             if (!in) e.fade_out_s = v;
         } else if (w == "metres" || w == "meters") {

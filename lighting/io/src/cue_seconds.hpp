@@ -3,11 +3,11 @@
 #pragma once
 
 #include "json_reader.hpp"
+#include "previs/core/cue.hpp"
 
 namespace previs::io {
 
-// The longest time a cue file gives: a day.
-inline constexpr double kMaxSeconds = 86400.0;
+inline constexpr double kMaxSeconds = kMaxCueSeconds;
 
 inline Result<double> seconds(const JsonNode& node) {
     const nlohmann::json& v = node.value();

@@ -7,6 +7,7 @@
 // cannot differ.
 #pragma once
 
+#include <array>
 #include <glm/glm.hpp>
 #include <optional>
 #include <span>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "previs/core/cue.hpp"
+#include "previs/core/fixture_state.hpp"
 #include "previs/core/param.hpp"
 #include "previs/core/result.hpp"
 #include "previs/core/selection.hpp"
@@ -70,15 +72,22 @@ struct ExportCommand {
 };
 
 // One value a line sets on the selection: `number` for Dimmer (0..1; typed as a percent, "at 50",
-// "at full", "at out"), Pan, Tilt, Zoom (degrees), Focus1, Iris, Frost1 (0..1); a wheel slot for
-// Color, Gobo1 and Prism1, by number (`slot`, 0 = open) or by the slot's name (`slot_name`, "red",
-// "Star"); or a colour filter for Color (`rgb`, "colour 1,0.5,0").
+// "at full", "at out"), a hazer's Haze1 and Fan1 (0..1, typed as percents: "haze 60 fan 50"), Pan,
+// Tilt, Zoom (degrees), Focus1, Iris, Frost1 (0..1); a wheel's indexed rotation (Gobo1Pos,
+// Gobo2Pos, Prism1Pos: "gobo rotate 30") with its spin in `rate` ("gobo spin -4", rpm); a wheel slot
+// for Color, Gobo1, Gobo2 and Prism1, by number (`slot`, 0 = open) or by the slot's name
+// (`slot_name`, "red", "Star"), a gobo's shake in `rate` ("gobo 3 shake 2", Hz); a colour filter for
+// Color (`rgb`, "colour 1,0.5,0"); the shutter's `mode` ("shutter open", "shutter closed") or its
+// strobe ("strobe 12", Hz in `rate`). What a word leaves out is as a cue file's value leaves it: a
+// slot without shake does not shake, a spin starts from rotation 0.
 struct ValueSet {
     Param param = Param::Dimmer;
     float number = 0.0f;
     std::optional<int> slot{};
     std::string slot_name{};
     std::optional<glm::vec3> rgb{};
+    float rate = 0.0f;
+    ShutterMode mode = ShutterMode::open;
 
     bool operator==(const ValueSet&) const = default;
 };
@@ -141,11 +150,38 @@ struct EffectCommand {
     bool operator==(const EffectCommand&) const = default;
 };
 
-// "record", "record 5", "record cue 5": the programmer into a new cue (none: the next number).
+// A cue's times and label, as `record` and `cue` take them after the cue's number: "fade 3 delay 1
+// follow 2 position fade 2.5 colour delay 1 label warm wash". A group's word (position, colour,
+// beam, intensity) opens its times: the fade and delay after it are that group's, and what it leaves
+// out is the cue's, as in a cue file's "times". "follow off" removes a follow; "label" takes the rest
+// of the line. Seconds are 0..86400, as cue files bound them. Unset: what the cue has (a new cue: a
+// 3 s fade, no delay, no follow, no label).
+struct CueEdit {
+    std::optional<double> fade_s{};
+    std::optional<double> delay_s{};
+    std::optional<std::optional<double>> follow_s{};      // set: the follow, or none for "follow off"
+    std::array<std::optional<double>, 4> group_fade_s{};  // by ParamGroup
+    std::array<std::optional<double>, 4> group_delay_s{};
+    std::optional<std::string> label{};
+
+    bool empty() const { return *this == CueEdit{}; }
+    bool operator==(const CueEdit&) const = default;
+};
+
+// "record", "record 5", "record cue 5 fade 2 label ...": the programmer into a new cue (none: the
+// next number), with the times and label given.
 struct RecordCommand {
     std::optional<CueNumber> cue{};
+    CueEdit edit{};
 
     bool operator==(const RecordCommand&) const = default;
+};
+// "cue 5 fade 3 label ballyhoo": an existing cue's times and label changed.
+struct CueCommand {
+    CueNumber cue;
+    CueEdit edit;
+
+    bool operator==(const CueCommand&) const = default;
 };
 // "update": the programmer merged into the current cue.
 struct UpdateCommand {
@@ -174,8 +210,8 @@ struct ClearCommand {
 
 using Command = std::variant<PatchCommand, HangCommand, SaveCommand, UndoCommand, RedoCommand, ImportCommand,
                              ExportCommand, ValuesCommand, FanCommand, AimCommand, PresetCommand, StorePresetCommand,
-                             StoreGroupCommand, EffectCommand, RecordCommand, UpdateCommand, GotoCommand, GoCommand,
-                             BackCommand, ReleaseCommand, ClearCommand>;
+                             StoreGroupCommand, EffectCommand, RecordCommand, CueCommand, UpdateCommand, GotoCommand,
+                             GoCommand, BackCommand, ReleaseCommand, ClearCommand>;
 
 // What a line says: a selection ("101 thru 104", "+ 105", "select 101-104, 201"), a command, or a
 // selection and what to do with it ("101 thru 104 fan pan -30 30"); at least one of the two.

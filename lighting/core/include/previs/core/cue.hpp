@@ -30,6 +30,9 @@ struct CueNumber {
     auto operator<=>(const CueNumber&) const = default;
 };
 
+// The longest time a cue gives (a fade, a delay, a follow, an effect's fade): a day.
+inline constexpr double kMaxCueSeconds = 86400.0;
+
 struct Timing {
     double fade_s = 0.0;
     double delay_s = 0.0;

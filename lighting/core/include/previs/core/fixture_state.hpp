@@ -19,6 +19,11 @@ struct GoboState {
 
 enum class ShutterMode { open, closed, strobe };
 
+// The bounds cue files and the command line put on a state's turning and repeating numbers.
+inline constexpr float kMaxRotationDeg = 720.0f;  // an indexed rotation: two turns either way
+inline constexpr float kMaxSpinRpm = 1000.0f;
+inline constexpr float kMaxRateHz = 100.0f;  // a strobe or a shake
+
 // What a cell's own channels set (FixtureType::cells, DmxChannel::cell): its level, multiplied by
 // the fixture's dimmer, and its colour, multiplied by the fixture's.
 struct CellState {
