@@ -47,12 +47,13 @@ struct WindowOptions {
     std::filesystem::path screenshot;
     std::string select;  // fixture numbers selected at start, "101-104, 201"
     NetworkOptions network;
-    std::filesystem::path cues;         // the cue list; empty: the show's own (see io::cue_file_of)
-    bool go = false;                    // GO at start (`previs replay`)
-    std::optional<float> ev;            // --ev: the show's exposure replaced (EV100)
-    std::vector<std::string> commands;  // command lines (command_line.hpp) run at start, in order
-    std::filesystem::path fixture_dir;  // --fixture-dir: GDTF and QLC+ files for the Patch tab's search
-    bool bench = false;                 // `bench --window`: driven through window_bench's script, then its report
+    std::filesystem::path cues;          // the cue list; empty: the show's own (see io::cue_file_of)
+    bool go = false;                     // GO at start (`previs replay`)
+    std::optional<float> ev;             // --ev: the show's exposure replaced (EV100)
+    std::vector<std::string> commands;   // command lines (command_line.hpp) run at start, in order
+    std::filesystem::path command_file;  // --command-file: more of them, run first (io/command_file.hpp)
+    std::filesystem::path fixture_dir;   // --fixture-dir: GDTF and QLC+ files for the Patch tab's search
+    bool bench = false;                  // `bench --window`: driven through window_bench's script, then its report
 };
 int run_window(const WindowOptions& options);
 

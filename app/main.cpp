@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "failure.hpp"
+#include "previs/io/command_file.hpp"
 #include "previs/io/frame_sequence.hpp"
 #include "previs/io/frame_size.hpp"
 #include "option_checks.hpp"
@@ -146,6 +147,9 @@ std::function<int()> add_window_options(CLI::App& cli) {
                 return command ? std::string() : command.error().message;
             },
             "COMMAND"));
+    cli.add_option("--command-file", window->command_file,
+                   "A file of command lines, one a line (# comments), run at start before the --command lines")
+        ->check(CLI::ExistingFile);
     add_network_options(&cli, window->network);
     add_exposure_option(&cli, window->ev);
     return [window] {
@@ -154,6 +158,11 @@ std::function<int()> add_window_options(CLI::App& cli) {
             return EXIT_FAILURE;
         }
         if (window->show.empty()) window->show = previs::app::demo_show();
+        if (!window->command_file.empty()) {
+            auto lines = previs::io::read_command_file(window->command_file);
+            if (!lines) return previs::app::failure("--command-file: " + lines.error().message);
+            window->commands.insert(window->commands.begin(), lines->begin(), lines->end());
+        }
         return previs::app::run_window(*window);
     };
 }

@@ -769,75 +769,70 @@ TEST_F(CliWindowTest, ProgramsACueWithCommandLines) {
     EXPECT_EQ(show["rig"]["fixtures"][28]["number"], 402);
 }
 
-// Issue 22's goal: cues programmed from an empty cue list with command lines only (a group, a
-// stored position preset, a fan, an effect) give the same stills, byte for byte, as the same cues
-// written by hand as JSON with plain values.
-TEST_F(CliWindowTest, CuesProgrammedWithCommandLinesRenderAsTheirHandWrittenFile) {
+// Issue 22's goal: the demo's ten cues programmed from an empty cue list with command lines only
+// (venues/demo/cues.commands: groups, a stored and applied position preset, fans, every kind of
+// value, cue times, a follow, an effect for the ballyhoo and a cue that stops it) give the same
+// stills, byte for byte, as the demo's cue file written by hand.
+TEST_F(CliWindowTest, TheDemosCuesProgrammedFromTheCommandLineRenderAsItsCueFile) {
     if (!std::getenv("PREVIS_XVFB"))
         GTEST_SKIP() << "needs an X server: set PREVIS_XVFB and run under xvfb-run (ctest -R cli_window)";
+    const fs::path demo = fs::path(demo_show).parent_path();
     const fs::path venue = dir() / "demo";
-    fs::copy(fs::path(demo_show).parent_path(), venue, fs::copy_options::recursive);
-    write_text(venue / "cues.json", R"({"version": 1, "cues": []})");
-    const char* lines[] = {"101 thru 107 store group 1",
-                           "group 1 at full",
-                           "fan pan -30 30",
-                           "tilt 25",
-                           "store position 1",
-                           "record cue 1",
-                           "group 1 at 40",
-                           "record cue 2",
-                           "group 1 effect circle size 20 rate 0.5 spread 360",
-                           "record cue 3",
-                           "save"};
-    std::string args = quote((venue / "show.json").string()) + " --no-network";
-    for (const char* line : lines) args += " --command \"" + std::string(line) + "\"";
-    const Outcome r = run(args + " --frames 24");
+    fs::copy(demo, venue, fs::copy_options::recursive);
+    write_text(venue / "cues.json", R"({"version": 1, "mode": "tracking", "move_in_black": false, "back_fade": 1,
+                                        "cues": []})");
+    const Outcome r = run(quote(venue / "show.json") + " --no-network --command-file " + quote(demo / "cues.commands") +
+                          " --command save --frames 160");
     ASSERT_EQ(r.status, 0) << r;
-    EXPECT_NE(r.out.find("command \"101 thru 107 store group 1\": stored 7 members as group 1\n"), std::string::npos)
+    EXPECT_NE(r.out.find("command \"group 1 + group 2 + group 3 store position 1\": stored position preset 1 from 16 "
+                         "fixtures\n"),
+              std::string::npos)
         << r;
-    EXPECT_NE(r.out.find("command \"store position 1\": stored position preset 1 from 7 fixtures\n"), std::string::npos)
+    EXPECT_NE(r.out.find("command \"record cue 5 fade 2 follow 3 position fade 2.5 label ballyhoo start\": recorded "
+                         "cue 5 (fade 2, follow 3, position fade 2.5, label \"ballyhoo start\")\n"),
+              std::string::npos)
         << r;
-    EXPECT_NE(r.out.find("command \"group 1 effect circle size 20 rate 0.5 spread 360\": started effect 1 on 7 "
+    EXPECT_NE(r.out.find("command \"group 5 effect figure8 size 12 rate 0.4 spread 360\": started effect 1 on 10 "
                          "members\n"),
               std::string::npos)
         << r;
-    // Cue 1 keeps the preset's reference; cue 3 starts the effect.
+    // The saved list keeps the preset's reference, the times, the effect and its stop.
     const nlohmann::json cues = nlohmann::json::parse(read_text(venue / "cues.json"));
-    ASSERT_EQ(cues["cues"].size(), 3u) << cues;
+    ASSERT_EQ(cues["cues"].size(), 10u) << cues;
     EXPECT_EQ(cues["cues"][0]["fixtures"]["104"]["presets"]["position"], 1) << cues["cues"][0];
-    EXPECT_EQ(cues["cues"][2]["effects"][0]["shape"], "circle") << cues["cues"][2];
+    EXPECT_EQ(cues["cues"][1]["times"]["color"], nlohmann::json::parse(R"({"fade": 4, "delay": 1})"));
+    EXPECT_EQ(cues["cues"][5]["effects"][0]["shape"], "figure8") << cues["cues"][5];
+    EXPECT_EQ(cues["cues"][6]["stop_effects"], nlohmann::json::parse("[1]")) << cues["cues"][6];
 
-    // The same three cues by hand: pan fanned -30..30 in 10s from 101 to 107, tilt 25, at full;
-    // then at 40 %; then a circle of 20 degrees, half a period a second, spread over the seven.
-    std::string first, second, members;
-    for (int k = 0; k < 7; ++k) {
-        const std::string n = "\"" + std::to_string(101 + k) + "\"";
-        first += std::string(k ? ", " : "") + n + ": {\"Pan\": " + std::to_string(-30 + 10 * k) +
-                 ", \"Tilt\": 25, \"Dimmer\": 1}";
-        second += std::string(k ? ", " : "") + n + ": {\"Dimmer\": 0.4}";
-        members += std::string(k ? ", " : "") + std::to_string(101 + k);
-    }
-    const fs::path by_hand = dir() / "by-hand.cues.json";
-    write_text(by_hand, R"({"version": 1, "cues": [
-        {"number": "1", "fixtures": {)" +
-                            first + R"(}},
-        {"number": "2", "fixtures": {)" +
-                            second + R"(}},
-        {"number": "3", "effects": [{"number": 1, "shape": "circle", "size": 20, "rate": 0.5, "spread": 360,
-                                     "members": [)" +
-                            members + R"(]}]}]})");
-    const std::string stills = "stills " + quote((venue / "show.json").string()) + " --size 320x180 --camera foh";
+    const std::string stills = "stills " + quote(venue / "show.json") + " --size 320x180 --camera foh";
     const Outcome programmed = run(stills + " --out " + quote(dir() / "programmed"));
     ASSERT_EQ(programmed.status, 0) << programmed;
-    const Outcome written = run(stills + " --cue-file " + quote(by_hand) + " --out " + quote(dir() / "written"));
+    const Outcome written =
+        run(stills + " --cue-file " + quote(demo / "cues.json") + " --out " + quote(dir() / "written"));
     ASSERT_EQ(written.status, 0) << written;
-    for (const char* cue : {"1", "2", "3"}) {
+    for (const char* cue : {"1", "2", "3", "4", "5", "5.5", "6", "7", "7.5", "8"}) {
         SCOPED_TRACE(cue);
         const std::string file = "cue-" + std::string(cue) + "-foh.png";
+        ASSERT_TRUE(fs::exists(dir() / "written" / file));
         EXPECT_EQ(read_text(dir() / "programmed" / file), read_text(dir() / "written" / file));
     }
-    // The effect shows: cue 3's still is not cue 2's.
-    EXPECT_NE(read_text(dir() / "written/cue-3-foh.png"), read_text(dir() / "written/cue-2-foh.png"));
+    // The ballyhoo shows: without its effect cue 5.5 is another picture.
+    nlohmann::json still = nlohmann::json::parse(read_text(demo / "cues.json"));
+    still["cues"][5].erase("effects");
+    write_text(dir() / "still.cues.json", still.dump());
+    const Outcome unmoved = run(stills + " --cues 5.5 --cue-file " + quote(dir() / "still.cues.json") + " --out " +
+                                quote(dir() / "unmoved"));
+    ASSERT_EQ(unmoved.status, 0) << unmoved;
+    EXPECT_NE(read_text(dir() / "unmoved/cue-5.5-foh.png"), read_text(dir() / "written/cue-5.5-foh.png"));
+}
+
+// A command file's bad line is refused before the window opens, naming the file and the line.
+TEST_F(CliTest, ABadCommandFileLineIsRefusedBeforeTheWindowOpens) {
+    write_text(dir() / "bad.commands", "# programming\n101 at 50\nrecord cue 2 fade soon\n");
+    const Outcome r = run(quote(demo_show) + " --command-file " + quote(dir() / "bad.commands") + " --frames 1");
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(r.err, "previs: --command-file: " + (dir() / "bad.commands").string() +
+                         ":3: record: expected seconds 0..86400 after \"fade\", got \"soon\"\n");
 }
 
 // A line the command line cannot read is refused before the window opens.

@@ -165,6 +165,8 @@ TEST(CommandLine, Cues) {
     later.group_delay_s[std::size_t(ParamGroup::intensity)] = 0.5;
     EXPECT_EQ(parsed("cue 5.5 follow off intensity delay 0.5"), Command(CueCommand{CueNumber{5500}, later}));
     EXPECT_EQ(parsed("cue 3 label fade"), Command(CueCommand{CueNumber::whole(3), CueEdit{.label = "fade"}}));
+    EXPECT_EQ(parsed("cue 6 stop effect 1,12"),
+              Command(CueCommand{CueNumber::whole(6), CueEdit{.stop_effects = std::vector{1, 12}}}));
     EXPECT_EQ(parsed("update"), Command(UpdateCommand{}));
     EXPECT_EQ(parsed("go"), Command(GoCommand{}));
     EXPECT_EQ(parsed("back"), Command(BackCommand{}));
@@ -284,7 +286,12 @@ TEST(CommandLine, RefusalsOfTheProgrammersWords) {
     EXPECT_EQ(refusal("record cue x"), "record: expected a cue number (1, 1.5, 12.25), got \"x\"");
     EXPECT_EQ(refusal("record cue"), "record: expected a cue number (1, 1.5, 12.25), got the end of the line");
     EXPECT_EQ(refusal("record 5 now"),
-              "record: unexpected \"now\" (fade, delay, follow, position, colour, beam, intensity, label)");
+              "record: unexpected \"now\" (fade, delay, follow, position, colour, beam, intensity, stop, label)");
+    EXPECT_EQ(refusal("record 5 stop 1"), "record: expected \"effect\" after \"stop\", got \"1\"");
+    EXPECT_EQ(refusal("record 5 stop effect 1,1"),
+              "record: expected effect numbers 1..9999 (stop effect 1,2), got \"1,1\"");
+    EXPECT_EQ(refusal("record 5 stop effect 2,"),
+              "record: expected effect numbers 1..9999 (stop effect 1,2), got \"2,\"");
     EXPECT_EQ(refusal("record 5 fade"), "record: expected seconds 0..86400 after \"fade\", got the end of the line");
     EXPECT_EQ(refusal("record 5 fade -1"), "record: expected seconds 0..86400 after \"fade\", got \"-1\"");
     EXPECT_EQ(refusal("record 5 fade 2 fade 3"), "record: \"fade\" given twice");
@@ -293,9 +300,11 @@ TEST(CommandLine, RefusalsOfTheProgrammersWords) {
     EXPECT_EQ(refusal("record 5 follow soon"),
               "record: expected seconds 0..86400 or off after \"follow\", got \"soon\"");
     EXPECT_EQ(refusal("record 5 label"), "record: expected a label after \"label\"");
-    EXPECT_EQ(refusal("cue 5"),
-              "cue: expected fade, delay, follow, position, colour, beam, intensity or label after \"5\", got the end "
-              "of the line");
+    EXPECT_EQ(
+        refusal("cue 5"),
+        "cue: expected fade, delay, follow, position, colour, beam, intensity, stop or label after \"5\", got the "
+        "end "
+        "of the line");
     EXPECT_EQ(refusal("cue fade 3"), "cue: expected a cue number (1, 1.5, 12.25), got \"fade\"");
     EXPECT_EQ(refusal("101 cue 5 fade 3"), "\"cue\" takes no selection (a line of its own)");
     EXPECT_EQ(refusal("goto"), "goto: expected a cue number (1, 1.5, 12.25), got the end of the line");

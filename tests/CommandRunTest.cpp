@@ -241,8 +241,10 @@ TEST(CommandRun, CueVerbsDrivePlayback) {
     EXPECT_FALSE(five.group_timing[std::size_t(ParamGroup::position)]);
     EXPECT_EQ(five.label, "swing");
     // A cue's times changed later: the group's time keeps its own fade; one undo step.
-    EXPECT_EQ(p.ok("cue 5 fade 3 follow off"), "cue 5: fade 3, colour fade 2 delay 1, label \"swing\"");
+    EXPECT_EQ(p.ok("cue 5 fade 3 follow off stop effect 2"),
+              "cue 5: fade 3, colour fade 2 delay 1, stop effect 2, label \"swing\"");
     EXPECT_FALSE(p.session.cues().list().cues[1].follow_s);
+    EXPECT_EQ(p.session.cues().list().cues[1].stop_effects, std::vector{2});
     EXPECT_EQ(p.refused("cue 7 fade 1"), "cue: no cue 7");
     p.session.undo(p.now);
     EXPECT_EQ(p.session.cues().list().cues[1].follow_s, 4.0);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "previs/core/dmx.hpp"
+#include "previs/core/effect.hpp"
 #include "previs/core/rig_edit.hpp"
 #include "previs/core/text.hpp"
 
@@ -41,9 +42,9 @@ constexpr CommandVerb kVerbs[] = {
      "run an effect on the selection (effect circle size 20 rate 0.5 spread 360), or stop the programmer's", true},
     {"store", "group N | FEATURE N", "store the selection as group N, or its values as preset N", true},
     {"record", "[[cue] N] [TIMES] [label TEXT]",
-     "record the programmer into a new cue (the next number if none) with its times: fade S, delay S, follow S, a "
-     "group's (position, colour, beam, intensity) fade S and delay S"},
-    {"cue", "N TIMES | N label TEXT", "change a cue's times or label (cue 5 fade 3 colour delay 1 label ballyhoo)"},
+     "record the programmer into a new cue (the next number if none) with its times: fade S, delay S, follow S "
+     "(or off), a group's (position, colour, beam, intensity) fade S and delay S, stop effect N,N"},
+    {"cue", "N TIMES [label TEXT]", "change a cue's times or label (cue 5 fade 3 colour delay 1 label ballyhoo)"},
     {"update", "", "merge the programmer into the current cue"},
     {"go", "", "the next cue"},
     {"back", "", "the previous cue"},
@@ -449,6 +450,20 @@ std::optional<std::size_t> time_group(std::string_view word) {
     return at == std::end(kGroups) ? std::nullopt : std::optional(std::size_t(at - std::begin(kGroups)));
 }
 
+// "1,2": effect numbers, each once.
+std::optional<std::vector<int>> effect_numbers(std::string_view word) {
+    std::vector<int> numbers;
+    std::size_t at = 0;
+    while (at <= word.size()) {
+        const std::size_t comma = std::min(word.find(',', at), word.size());
+        const auto n = whole_number(word.substr(at, comma - at), 1, kMaxEffectNumber);
+        if (!n || std::ranges::find(numbers, *n) != numbers.end()) return std::nullopt;
+        numbers.push_back(*n);
+        at = comma + 1;
+    }
+    return numbers;
+}
+
 // A cue's times and label (CueEdit) from args[i] to the line's end.
 Result<CueEdit> cue_edit(std::string_view verb, std::string_view line, std::span<const std::string_view> args,
                          std::size_t i) {
@@ -473,9 +488,20 @@ Result<CueEdit> cue_edit(std::string_view verb, std::string_view line, std::span
             ++i;
             continue;
         }
+        if (key == "stop") {
+            if (edit.stop_effects) return fail(who + "\"stop\" given twice");
+            if (i + 1 == args.size() || args[i + 1] != "effect")
+                return fail(who + "expected \"effect\" after \"stop\", got " + got(args, i + 1));
+            const auto numbers = i + 2 < args.size() ? effect_numbers(args[i + 2]) : std::nullopt;
+            if (!numbers)
+                return fail(who + "expected effect numbers 1..9999 (stop effect 1,2), got " + got(args, i + 2));
+            edit.stop_effects = *numbers;
+            i += 3;
+            continue;
+        }
         if (key != "fade" && key != "delay" && key != "follow")
             return fail(who + "unexpected " + in_quotes(key) +
-                        " (fade, delay, follow, position, colour, beam, intensity, label)");
+                        " (fade, delay, follow, position, colour, beam, intensity, stop, label)");
         if (key == "follow") {
             if (edit.follow_s) return fail(who + "\"follow\" given twice");
             const bool off = i + 1 < args.size() && args[i + 1] == "off";
@@ -533,7 +559,7 @@ Result<Command> parse_verb(std::string_view line, std::span<const std::string_vi
         if (!cue) return std::unexpected(cue.error());
         if (name == "record") return RecordCommand{cue->first, std::move(cue->second)};
         if (cue->second.empty())
-            return fail("cue: expected fade, delay, follow, position, colour, beam, intensity or label after " +
+            return fail("cue: expected fade, delay, follow, position, colour, beam, intensity, stop or label after " +
                         in_quotes(cue->first->text()) + ", got the end of the line");
         return CueCommand{*cue->first, std::move(cue->second)};
     }

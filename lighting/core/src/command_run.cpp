@@ -280,6 +280,7 @@ CueDetails edited(CueDetails details, const CueEdit& edit) {
         timing.delay_s = edit.group_delay_s[g].value_or(timing.delay_s);
         details.group_timing[g] = timing;
     }
+    if (edit.stop_effects) details.stop_effects = *edit.stop_effects;
     if (edit.label) details.label = *edit.label;
     return details;
 }
@@ -294,6 +295,8 @@ std::string details_text(const Cue& cue) {
         if (const auto& t = cue.group_timing[g])
             text += std::string(", ") + kGroups[g] + " fade " + number_text(float(t->fade_s)) +
                     (t->delay_s > 0.0 ? " delay " + number_text(float(t->delay_s)) : "");
+    for (std::size_t k = 0; k < cue.stop_effects.size(); ++k)
+        text += (k == 0 ? ", stop effect " : ",") + std::to_string(cue.stop_effects[k]);
     if (!cue.label.empty()) text += ", label " + in_quotes(cue.label);
     return text;
 }

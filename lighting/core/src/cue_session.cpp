@@ -7,7 +7,9 @@
 
 namespace previs {
 
-CueDetails details_of(const Cue& cue) { return {cue.label, cue.timing, cue.follow_s, cue.group_timing}; }
+CueDetails details_of(const Cue& cue) {
+    return {cue.label, cue.timing, cue.follow_s, cue.group_timing, cue.stop_effects};
+}
 
 std::vector<CueFixture> CueSession::recordable(const Stage& stage, const PlaybackState& output, Time now,
                                                std::span<const CueFixture> presets) const {
@@ -86,6 +88,7 @@ void CueSession::set_details(std::size_t cue, CueDetails details, Time now) {
     c.timing = details.timing;
     c.follow_s = details.follow_s;
     c.group_timing = details.group_timing;
+    c.stop_effects = std::move(details.stop_effects);
     autosave_.changed(now);
 }
 

@@ -153,15 +153,16 @@ struct EffectCommand {
 // A cue's times and label, as `record` and `cue` take them after the cue's number: "fade 3 delay 1
 // follow 2 position fade 2.5 colour delay 1 label warm wash". A group's word (position, colour,
 // beam, intensity) opens its times: the fade and delay after it are that group's, and what it leaves
-// out is the cue's, as in a cue file's "times". "follow off" removes a follow; "label" takes the rest
-// of the line. Seconds are 0..86400, as cue files bound them. Unset: what the cue has (a new cue: a
-// 3 s fade, no delay, no follow, no label).
+// out is the cue's, as in a cue file's "times". "follow off" removes a follow; "stop effect 1,2"
+// gives the effects the cue stops; "label" takes the rest of the line. Seconds are 0..86400, as cue
+// files bound them. Unset: what the cue has (a new cue: a 3 s fade, no delay, no follow, no label).
 struct CueEdit {
     std::optional<double> fade_s{};
     std::optional<double> delay_s{};
     std::optional<std::optional<double>> follow_s{};      // set: the follow, or none for "follow off"
     std::array<std::optional<double>, 4> group_fade_s{};  // by ParamGroup
     std::array<std::optional<double>, 4> group_delay_s{};
+    std::optional<std::vector<int>> stop_effects{};
     std::optional<std::string> label{};
 
     bool empty() const { return *this == CueEdit{}; }

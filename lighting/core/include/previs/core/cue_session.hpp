@@ -26,6 +26,7 @@ struct CueDetails {
     Timing timing;
     std::optional<double> follow_s;
     std::array<std::optional<Timing>, 4> group_timing;
+    std::vector<int> stop_effects;  // the effects the cue stops
 
     bool operator==(const CueDetails&) const = default;
 };
