@@ -186,6 +186,15 @@ TEST(CommandLine, SaveUndoRedo) {
     EXPECT_EQ(parsed("redo"), Command(RedoCommand{}));
 }
 
+// A word in double quotes may hold spaces: a type file's path, a label.
+TEST(CommandLine, QuotedWordsHoldSpaces) {
+    EXPECT_EQ(parsed("patch \"My Types/Spot 575.gdtf\" 4"),
+              Command(PatchCommand{.type = "My Types/Spot 575.gdtf", .count = 4}));
+    EXPECT_EQ(parsed("import \"old scene.mvr\""), Command(ImportCommand{"old scene.mvr"}));
+    EXPECT_EQ(parsed("cue 3 label \"a  b\""), Command(CueCommand{CueNumber::whole(3), CueEdit{.label = "a  b"}}));
+    EXPECT_EQ(refusal("patch \"My Types/Spot.gdtf 4"), "command line: the quote at byte 7 is not closed");
+}
+
 TEST(CommandLine, ImportAndExportTakeTheRestOfTheLine) {
     EXPECT_EQ(parsed("import  plots/Light Plot.mvr "), Command(ImportCommand{"plots/Light Plot.mvr"}));
     EXPECT_EQ(parsed("export out.mvr"), Command(ExportCommand{"out.mvr"}));

@@ -640,7 +640,8 @@ TEST_F(CueFileTest, UnknownAttribute) {
         value_error("101", R"({"Dimmer": 1, "Gobo3": 2})"),
         name() +
             ": cues[0].fixtures.101.Gobo3: unknown attribute; expected one of Pan, Tilt, Zoom, Dimmer, "
-            "Color, Gobo1, Gobo1Pos, Gobo2, Gobo2Pos, Prism1, Prism1Pos, Focus1, Iris, Frost1, Shutter1, Haze1, Fan1");
+            "Color, Gobo1, Gobo1Pos, Gobo2, Gobo2Pos, Prism1, Prism1Pos, Focus1, Iris, Frost1, Shutter1, Haze1, Fan1 "
+            "or presets");
 }
 
 TEST_F(CueFileTest, AttributeNamesAreCaseSensitive) {

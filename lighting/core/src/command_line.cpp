@@ -77,11 +77,21 @@ std::string verb_list() {
     return list + ")";
 }
 
-std::vector<std::string_view> words(std::string_view line) {
+// The line's words, split at spaces and tabs; a word in double quotes may hold them ("patch
+// \"My Types/Spot.gdtf\" 4"), the quotes left out. Refused where a quote is not closed.
+Result<std::vector<std::string_view>> words(std::string_view line) {
     std::vector<std::string_view> out;
     std::size_t i = 0;
     while (i < line.size()) {
         while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        if (i < line.size() && line[i] == '"') {
+            const std::size_t close = line.find('"', i + 1);
+            if (close == std::string_view::npos)
+                return fail("command line: the quote at byte " + std::to_string(i + 1) + " is not closed");
+            out.push_back(line.substr(i + 1, close - i - 1));
+            i = close + 1;
+            continue;
+        }
         const std::size_t start = i;
         while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
         if (i > start) out.push_back(line.substr(start, i - start));
@@ -426,9 +436,11 @@ Result<Command> parse_store(std::span<const std::string_view> args) {
     return StorePresetCommand{std::string(args[0]), *n};
 }
 
-// The rest of the line from `args`'s first word: a file name or a label may have spaces.
+// The rest of the line from `args`'s first word: a file name or a label may have spaces (or be
+// one word in quotes).
 std::string rest_of(std::string_view line, std::span<const std::string_view> args) {
     const std::size_t from = std::size_t(args.front().data() - line.data());
+    if (args.size() == 1 && from > 0 && line[from - 1] == '"') return std::string(args.front());
     return std::string(line.substr(from, line.find_last_not_of(" \t") + 1 - from));
 }
 
@@ -594,7 +606,9 @@ Result<Command> parse_verb(std::string_view line, std::span<const std::string_vi
 Result<CommandLine> parse_command(std::string_view line) {
     if (auto bounded = check_length(line, kMaxCommandBytes); !bounded)
         return fail("command line: " + bounded.error().message);
-    const std::vector<std::string_view> all = words(line);
+    const auto split = words(line);
+    if (!split) return std::unexpected(split.error());
+    const std::vector<std::string_view>& all = *split;
     if (all.empty()) return fail("expected a command or a selection " + verb_list());
     // "select SELECTION" says it in a word; a line may also begin with one.
     const bool select = all[0] == "select";
@@ -619,7 +633,9 @@ Result<CommandLine> parse_command(std::string_view line) {
 Result<std::vector<CellRef>> typed_selection(const Rig& rig, std::string_view text, std::span<const CellRef> current,
                                              const GroupMembers& groups) {
     if (auto bounded = check_length(text, kMaxCommandBytes); !bounded) return std::unexpected(bounded.error());
-    const std::vector<std::string_view> all = words(text);
+    const auto split = words(text);
+    if (!split) return std::unexpected(split.error());
+    const std::vector<std::string_view>& all = *split;
     auto parsed = parse_selection(all);
     if (!parsed) return std::unexpected(parsed.error());
     if (!parsed->selection)

@@ -212,7 +212,7 @@ Result<CueFixture> read_cue_fixture(const JsonNode& node, std::size_t index, con
         const JsonNode value = node.child(key.c_str());
         const auto param = parse_param(key);
         if (!param || *param == Param::Cells)
-            return std::unexpected(value.error("unknown attribute; expected one of " + param_list()));
+            return std::unexpected(value.error("unknown attribute; expected one of " + param_list() + " or presets"));
         if (const auto feature = feature_of(*param); feature && entry.presets[*feature])
             return std::unexpected(value.error("given with " + preset_text(*feature, *entry.presets[*feature]) +
                                                " (a feature comes from a preset or from values)"));
