@@ -223,6 +223,18 @@ TEST(CommandRun, WheelTurnsShakesAndTheShutter) {
     EXPECT_EQ(p.programmer(1), s);  // a refused line changes nothing
 }
 
+// An effect around a position preset needs the preset: refused without it, started with it.
+TEST(CommandRun, AnEffectAroundAPresetNeedsThePreset) {
+    Programmer p;
+    EXPECT_EQ(p.refused("101 thru 104 effect circle size 0.5 metres around preset 2"),
+              "effect: no position preset 2 in the show");
+    p.ok("101 thru 104 aim at 0,2,0");
+    p.ok("store position 2");
+    EXPECT_EQ(p.ok("effect circle size 0.5 metres around preset 2"), "started effect 1 on 4 members");
+    ASSERT_EQ(p.session.programmer_effects().size(), 1u);
+    EXPECT_EQ(p.session.programmer_effects()[0].effect.around_preset, 2);
+}
+
 TEST(CommandRun, CueVerbsDrivePlayback) {
     Programmer p;
     EXPECT_EQ(p.refused("record"), "record: the programmer is empty");

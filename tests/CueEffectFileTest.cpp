@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "previs/core/preset.hpp"
 #include "previs/io/cue_file.hpp"
 
 #include "temp_dir_test.hpp"
@@ -171,7 +172,9 @@ TEST_F(CueEffectFile, RefusalsNameThePathAndTheValue) {
     EXPECT_EQ(refusal(effect(R"("param": "Dimmer", "waveform": "steps", "steps": [], "members": [101])")),
               f + "cues[0].effects[0].steps: 0 steps; expected 1 to 256");
     EXPECT_EQ(refusal(effect(R"("param": "Dimmer", "height": 1, "members": [101])")),
-              f + "cues[0].effects[0]: a waveform takes no \"space\", \"around\" or \"height\"");
+              f + "cues[0].effects[0]: a waveform takes no \"space\", \"around\", \"around_preset\" or \"height\"");
+    EXPECT_EQ(refusal(effect(R"("shape": "circle", "around_preset": 3, "members": [101])")),
+              f + "cues[0].effects[0].around_preset: no position preset 3 in the show");
     EXPECT_EQ(refusal(effect(R"("shape": "circle", "around": [0, 0, 0], "members": [101])")),
               f + "cues[0].effects[0]: \"around\" needs \"space\": \"metres\"");
     EXPECT_EQ(refusal(effect(R"("shape": "circle", "spin": 3, "members": [101])")),
@@ -181,6 +184,21 @@ TEST_F(CueEffectFile, RefusalsNameThePathAndTheValue) {
               f + "cues[0].effects[1].number: effect 1 is started twice by this cue");
     EXPECT_EQ(refusal(R"({"number": "1", "stop_effects": [0]})"),
               f + "cues[0].stop_effects[0]: 0 is out of range [1, 9999]");
+}
+
+// An effect around a position preset keeps its reference through load and save.
+TEST_F(CueEffectFile, AnEffectAroundAPositionPresetKeepsItsReference) {
+    const std::vector<Preset> presets{Preset{.feature = Feature::position, .number = 3, .point = glm::vec3(0, 2, 0)}};
+    const auto file = write(R"({"number": "1", "effects": [{"number": 1, "shape": "circle", "space": "metres",
+                                "around": [0, 0, 0], "around_preset": 3, "members": [101, 102]}]})");
+    const auto list = io::load_cues(file, rig(), presets);
+    ASSERT_TRUE(list) << list.error().message;
+    EXPECT_EQ(list->cues[0].effects[0].around_preset, 3);
+    const auto saved = dir() / "saved.json";
+    ASSERT_TRUE(io::save_cues(saved, *list, rig()));
+    const auto again = io::load_cues(saved, rig(), presets);
+    ASSERT_TRUE(again) << again.error().message;
+    EXPECT_EQ(*again, *list);
 }
 
 }  // namespace

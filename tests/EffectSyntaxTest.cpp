@@ -107,14 +107,19 @@ TEST(EffectSyntax, RefusalsNameTheWord) {
     EXPECT_EQ(refusal("steps Color 1,0"), "effect: \"1,0\" is not a colour step R,G,B (each 0..1)");
     EXPECT_EQ(refusal("circle wobble 3"),
               "effect: \"wobble\" is not a word an effect takes (size, height, rate, duty, phase, spread, blocks, "
-              "groups, wings, forward, reverse, bounce, fade, metres, degrees, number, name)");
+              "groups, wings, forward, reverse, bounce, fade, metres, degrees, around, number, name)");
+    EXPECT_EQ(refusal("circle around 0,2,0"),
+              "effect: \"around\" takes preset N, or a point after metres (metres around X,Y,Z)");
+    EXPECT_EQ(refusal("circle around preset 0"), "effect: \"0\" is out of range for around preset [1, 9999]");
+    EXPECT_EQ(refusal("sine Dimmer around preset 2"), "effect: \"around\" is for a shape (circle, figure8, line)");
 }
 
 TEST(EffectSyntax, WordsGiveTheEffectBack) {
     for (const std::string line :
          {"circle size 20 rate 0.5 spread 360", "square Dimmer size 0.5 rate 2 duty 25 blocks 2 groups 3 wings 2",
           "steps Dimmer 0,1,0.5 fade 1", "steps Color 1,0,0 0,0.5,1 bounce fade in 2 fade out 0.5",
-          "figure8 size 1.5 height 0.5 phase 90 reverse metres around 0,2,0 number 3 name ballyhoo"}) {
+          "figure8 size 1.5 height 0.5 phase 90 reverse metres around 0,2,0 number 3 name ballyhoo",
+          "circle size 0.5 metres around 0,0,0 around preset 3", "line size 10 around preset 2"}) {
         const auto e = parse(line);
         ASSERT_TRUE(e) << line << ": " << e.error().message;
         EXPECT_EQ(effect_words(*e), line);

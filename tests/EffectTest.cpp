@@ -7,6 +7,7 @@
 
 #include "previs/core/aim.hpp"
 #include "previs/core/effect.hpp"
+#include "previs/core/preset.hpp"
 
 namespace previs {
 namespace {
@@ -241,6 +242,55 @@ TEST(Effect, MetresAimEachMemberAtThePoint) {
         EXPECT_EQ(h.states[i].tilt_deg, want->tilt_deg) << i;
     }
     EXPECT_NE(h.states[0].pan_deg, h.states[1].pan_deg);
+}
+
+// A shape around a position preset: in metres each member goes round the point the preset gives
+// it (its own, else the one for all), in degrees round the preset's pan and tilt; without the
+// preset, round `around` and the underlying value.
+TEST(Effect, AShapeGoesRoundAPositionPreset) {
+    Heads h = heads(2);
+    Preset focus{.feature = Feature::position, .number = 3, .point = glm::vec3(0.0f, 3.0f, 0.0f)};
+    focus.fixtures = {{1, PresetValue{.point = glm::vec3(2.0f, 1.0f, 0.0f)}}};
+    const std::vector<Preset> presets{focus};
+    Effect e;
+    e.shape = Shape::line;
+    e.space = ShapeSpace::metres;
+    e.around = {9.0f, 9.0f, 0.0f};
+    e.around_preset = 3;
+    e.size = 1.0f;
+    e.rate_hz = 1.0;
+    e.members = members(2);
+    const auto aimed_at = [&](const std::vector<FixtureState>& s, std::size_t i, glm::vec3 point) {
+        const auto want = aim_at(h.rig.fixtures[i], h.rig.types[0], point, {0.0f, 0.0f});
+        ASSERT_TRUE(want);
+        EXPECT_EQ(s[i].pan_deg, want->pan_deg) << i;
+        EXPECT_EQ(s[i].tilt_deg, want->tilt_deg) << i;
+    };
+    std::vector<FixtureState> s = h.states;
+    apply_effect(h.rig, {e, 0.0, std::nullopt, std::nullopt}, {0.25, std::nullopt}, s, {}, &presets);
+    aimed_at(s, 0, {1.0f, 3.0f, 0.0f});  // the point for all, 1 m along X at a quarter period
+    aimed_at(s, 1, {3.0f, 1.0f, 0.0f});  // its own
+    const std::vector<Preset> none;
+    s = h.states;
+    apply_effect(h.rig, {e, 0.0, std::nullopt, std::nullopt}, {0.25, std::nullopt}, s, {}, &none);
+    aimed_at(s, 0, {10.0f, 9.0f, 0.0f});
+    aimed_at(s, 1, {10.0f, 9.0f, 0.0f});
+
+    Preset values{.feature = Feature::position, .number = 3};
+    FixtureState at{};
+    at.pan_deg = 10.0f;
+    at.tilt_deg = 20.0f;
+    values.types = {{0, PresetValue{.params = param_bit(Param::Pan) | param_bit(Param::Tilt), .values = at}}};
+    const std::vector<Preset> in_degrees{values};
+    e.shape = Shape::circle;
+    e.space = ShapeSpace::degrees;
+    e.size = 5.0f;
+    s = h.states;
+    apply_effect(h.rig, {e, 0.0, std::nullopt, std::nullopt}, {0.0, std::nullopt}, s, {}, &in_degrees);
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_FLOAT_EQ(s[i].pan_deg, 10.0f) << i;   // sin 0
+        EXPECT_FLOAT_EQ(s[i].tilt_deg, 25.0f) << i;  // 20 + 5 cos 0
+    }
 }
 
 TEST(Effect, ACellMemberMovesItsCell) {

@@ -398,6 +398,8 @@ Result<std::string> run_effect(const EffectCommand& command, std::span<const Cel
     auto effect = parse_effect(words);
     if (!effect) return std::unexpected(effect.error());
     if (selection.empty()) return fail("effect: no fixture is selected");
+    if (effect->around_preset && !find_preset(s.show().presets, Feature::position, *effect->around_preset))
+        return fail("effect: no " + preset_text(Feature::position, *effect->around_preset) + " in the show");
     if (std::ranges::find(words, std::string_view("number")) == words.end()) effect->number = free_effect_number(s);
     effect->members.assign(selection.begin(), selection.end());
     const int number = effect->number;

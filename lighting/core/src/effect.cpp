@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "previs/core/aim.hpp"
+#include "previs/core/preset.hpp"
 #include "previs/core/rig_edit.hpp"  // fixtures_after
 
 namespace previs {
@@ -130,6 +131,12 @@ void cell_into(const Effect& e, std::size_t cell, const FixtureType& type, doubl
     s.color = as_fixture.color;
 }
 
+template <typename F>
+void for_each_param(ParamSet set, F&& f) {
+    for (std::size_t p = 0; p < kParamCount; ++p)
+        if (set.test(p)) f(static_cast<Param>(p));
+}
+
 glm::vec2 shape_point(Shape shape, double c) {
     const double a = 2.0 * std::numbers::pi * fraction(c);
     switch (shape) {
@@ -141,24 +148,26 @@ glm::vec2 shape_point(Shape shape, double c) {
     return {0.0f, 0.0f};
 }
 
-void shape_into(const Effect& e, const Fixture& fixture, const FixtureType& type, double c, FixtureState& out) {
+// `around`: the position preset the shape goes round, if the effect names one and the show has it.
+void shape_into(const Effect& e, const Rig& rig, std::size_t member, const Preset* around, double c,
+                FixtureState& out) {
+    const Fixture& fixture = rig.fixtures[member];
+    const FixtureType& type = rig.types[fixture.type];
     const glm::vec2 xy = shape_point(e.shape, c);
     if (e.space == ShapeSpace::degrees) {
+        if (around)
+            if (const auto centre = preset_values(*around, rig, member))
+                for_each_param(centre->params, [&](Param p) { copy_param(p, centre->values, out); });
         out.pan_deg = clamp_to(Param::Pan, type, out.pan_deg + e.size * xy.x);
         out.tilt_deg = clamp_to(Param::Tilt, type, out.tilt_deg + e.shape_height() * xy.y);
         return;
     }
-    const glm::vec3 target = e.around + glm::vec3(e.size * xy.x, e.shape_height() * xy.y, 0.0f);
+    const std::optional<glm::vec3> point = around ? preset_point(*around, rig, member) : std::nullopt;
+    const glm::vec3 target = point.value_or(e.around) + glm::vec3(e.size * xy.x, e.shape_height() * xy.y, 0.0f);
     if (const auto aimed = aim_at(fixture, type, target, {out.pan_deg, out.tilt_deg})) {
         out.pan_deg = aimed->pan_deg;
         out.tilt_deg = aimed->tilt_deg;
     }
-}
-
-template <typename F>
-void for_each_param(ParamSet set, F&& f) {
-    for (std::size_t p = 0; p < kParamCount; ++p)
-        if (set.test(p)) f(static_cast<Param>(p));
 }
 
 }  // namespace
@@ -225,13 +234,16 @@ float effect_amount(const RunningEffect& r, double t) {
 bool effect_ended(const RunningEffect& r, double t) { return r.stop_s && t >= *r.stop_s + r.effect.fade_out_s; }
 
 void apply_effect(const Rig& rig, const RunningEffect& r, EffectClock clock, std::span<FixtureState> states,
-                  std::span<ParamSet> held) {
+                  std::span<ParamSet> held, const std::vector<Preset>* presets) {
     assert(states.size() == rig.fixtures.size() && (held.empty() || held.size() == states.size()));
     const Effect& e = r.effect;
     // A still's phase shows the effect whole, unless it has been stopped.
     const float amount = clock.at_phase ? (r.stop_s && clock.t >= *r.stop_s ? 0.0f : 1.0f) : effect_amount(r, clock.t);
     if (amount <= 0.0f || e.rate_hz <= 0.0) return;
     const ParamSet params = e.params();
+    const Preset* around = presets && e.around_preset && e.shape != Shape::none
+                               ? find_preset(*presets, Feature::position, *e.around_preset)
+                               : nullptr;
     const std::size_t n = e.members.size();
     for (std::size_t i = 0; i < n; ++i) {
         const CellRef& member = e.members[i];
@@ -244,7 +256,7 @@ void apply_effect(const Rig& rig, const RunningEffect& r, EffectClock clock, std
         const bool on_cell = member.cell && *member.cell < type.cells.size() && e.shape == Shape::none &&
                              (e.param == Param::Dimmer || e.param == Param::Color);
         if (e.shape != Shape::none) {
-            shape_into(e, fixture, type, c, target);
+            shape_into(e, rig, member.fixture, around, c, target);
         } else if (on_cell) {
             cell_into(e, *member.cell, type, c, target);
         } else {
@@ -257,8 +269,8 @@ void apply_effect(const Rig& rig, const RunningEffect& r, EffectClock clock, std
 }
 
 void apply_effects(const Rig& rig, std::span<const RunningEffect> effects, EffectClock clock,
-                   std::span<FixtureState> states, std::span<ParamSet> held) {
-    for (const RunningEffect& r : effects) apply_effect(rig, r, clock, states, held);
+                   std::span<FixtureState> states, std::span<ParamSet> held, const std::vector<Preset>* presets) {
+    for (const RunningEffect& r : effects) apply_effect(rig, r, clock, states, held, presets);
 }
 
 bool remap_effect_members(Effect& e, std::span<const std::optional<std::size_t>> previous) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "previs/core/cue.hpp"
+#include "previs/core/preset.hpp"
 #include "previs/core/text.hpp"
 
 namespace previs {
@@ -56,8 +57,9 @@ public:
     explicit Words(std::span<const std::string_view> words) : words_(words) {}
     bool done() const { return at_ == words_.size(); }
     std::string_view next() { return words_[at_++]; }
-    std::optional<std::string_view> peek() const {
-        return done() ? std::nullopt : std::optional<std::string_view>(words_[at_]);
+    // The word `ahead` words on, if the list has it.
+    std::optional<std::string_view> peek(std::size_t ahead = 0) const {
+        return at_ + ahead < words_.size() ? std::optional<std::string_view>(words_[at_ + ahead]) : std::nullopt;
     }
 
     // The number after `key`, in [lo, hi].
@@ -213,7 +215,7 @@ Result<Effect> parse_effect(std::span<const std::string_view> list) {
         } else if (w == "metres" || w == "meters") {
             if (auto ok = only_shape(w); !ok) return std::unexpected(ok.error());
             e.space = ShapeSpace::metres;
-            if (words.peek() == "around") {
+            if (words.peek() == "around" && words.peek(1) != "preset") {
                 words.next();
                 const std::string_view p = words.done() ? std::string_view{} : words.next();
                 const auto xyz = numbers(p);
@@ -222,6 +224,16 @@ Result<Effect> parse_effect(std::span<const std::string_view> list) {
                     return std::unexpected(refuse(in_quotes(p) + " is not a point X,Y,Z in metres"));
                 e.around = {float((*xyz)[0]), float((*xyz)[1]), float((*xyz)[2])};
             }
+        } else if (w == "around") {
+            // "around preset 3": a position preset's points (metres) or pan and tilt (degrees).
+            if (auto ok = only_shape(w); !ok) return std::unexpected(ok.error());
+            if (words.peek() != "preset")
+                return std::unexpected(
+                    refuse("\"around\" takes preset N, or a point after metres (metres around "
+                           "X,Y,Z)"));
+            words.next();
+            PREVIS_EFFECT_TRY(v, words.whole("around preset", 1, kMaxPresetNumber));
+            e.around_preset = v;
         } else if (w == "degrees") {
             if (auto ok = only_shape(w); !ok) return std::unexpected(ok.error());
             e.space = ShapeSpace::degrees;
@@ -234,7 +246,7 @@ Result<Effect> parse_effect(std::span<const std::string_view> list) {
         } else {
             return std::unexpected(refuse(in_quotes(w) + " is not a word an effect takes (size, height, rate, duty, "
                                                          "phase, spread, blocks, groups, wings, forward, reverse, "
-                                                         "bounce, fade, metres, degrees, number, name)"));
+                                                         "bounce, fade, metres, degrees, around, number, name)"));
         }
     }
 #undef PREVIS_EFFECT_TRY
@@ -275,6 +287,7 @@ std::string effect_words(const Effect& e) {
     }
     if (e.space == ShapeSpace::metres && e.shape != Shape::none)
         out += " metres around " + decimal(e.around.x) + "," + decimal(e.around.y) + "," + decimal(e.around.z);
+    if (e.around_preset && e.shape != Shape::none) add("around preset", *e.around_preset);
     if (e.number != defaults.number) add("number", e.number);
     if (!e.name.empty() && e.name.find(' ') == std::string::npos) out += " name " + e.name;
     return out;

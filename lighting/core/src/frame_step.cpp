@@ -33,12 +33,12 @@ Frame FrameStep::move_heads(const Show& show, const CueList& cues, const FrameIn
     const EffectClock clock{in.time_s, effect_phase_};
     // The cues' effects are part of what playback gives: the network and the programmer may take
     // their parameters over as they take over cue values.
-    apply_effects(show.rig, frame.playback.effects, clock, frame.playback.values, frame.playback.params);
+    apply_effects(show.rig, frame.playback.effects, clock, frame.playback.values, frame.playback.params, &show.presets);
     stage_.hold(Source::playback, frame.playback.params, frame.playback.values, in.now);
     follow_network(show.rig, in.universes, stage_);
     frame.targets = stage_.resolve(in.now);
     std::erase_if(effects_, [&](const RunningEffect& r) { return effect_ended(r, in.time_s); });
-    apply_effects(show.rig, effects_, clock, frame.targets);
+    apply_effects(show.rig, effects_, clock, frame.targets, {}, &show.presets);
     const double dt = last_s_ ? std::max(0.0, in.time_s - *last_s_) : 0.0;
     last_s_ = in.time_s;
     motion_.step(show.rig, frame.targets, static_cast<float>(dt), in.instant);

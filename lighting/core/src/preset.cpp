@@ -121,6 +121,16 @@ std::optional<PresetValues> preset_values(const Preset& preset, const Rig& rig, 
     return std::nullopt;
 }
 
+std::optional<glm::vec3> preset_point(const Preset& preset, const Rig& rig, std::size_t fixture) {
+    assert(fixture < rig.fixtures.size());
+    for (const FixturePresetValue& v : preset.fixtures)
+        if (v.fixture == fixture) return v.value.point;
+    const std::size_t type = rig.fixtures[fixture].type;
+    for (const TypePresetValue& v : preset.types)
+        if (v.type == type) return v.value.point;
+    return preset.point;
+}
+
 Result<void> check_preset(const Preset& preset, const Rig& rig) {
     const std::string name = preset_text(preset.feature, preset.number);
     if (preset.number < 1 || preset.number > kMaxPresetNumber)
@@ -253,12 +263,19 @@ bool resolve_presets(CueList& list, const Rig& rig, std::span<const Preset> pres
 
 bool unlink_preset(CueList& list, Feature feature, int number) {
     bool any = false;
-    for (Cue& cue : list.cues)
+    for (Cue& cue : list.cues) {
         for (CueFixture& entry : cue.fixtures)
             if (entry.presets[feature] == number) {
                 entry.presets[feature].reset();
                 any = true;
             }
+        if (feature == Feature::position)
+            for (Effect& e : cue.effects)
+                if (e.around_preset == number) {
+                    e.around_preset.reset();
+                    any = true;
+                }
+    }
     return any;
 }
 

@@ -363,6 +363,7 @@ Result<void> ShowSession::set_preset(Preset preset, Time now) {
 Result<void> ShowSession::delete_preset(Feature feature, int number, Time now) {
     if (auto ok = previs::delete_preset(show_.presets, feature, number); !ok) return ok;
     cues_.unlink_preset(feature, number, now);
+    if (feature == Feature::position) step_.unlink_preset(number);
     for (CueFixture& a : applied_presets_)
         if (a.presets[feature] == number) {
             a.presets[feature].reset();

@@ -65,10 +65,11 @@ Result<void> read_steps(const JsonNode& node, Effect& e) {
     return {};
 }
 
-Result<Effect> read_effect(const JsonNode& node, const Rig& rig) {
-    PREVIS_CHECK(node.expect_object({"number", "name",   "shape", "param",     "waveform", "rate",     "size",
-                                     "height", "duty",   "steps", "space",     "around",   "phase",    "spread",
-                                     "blocks", "groups", "wings", "direction", "fade_in",  "fade_out", "members"}));
+Result<Effect> read_effect(const JsonNode& node, const Rig& rig, std::span<const Preset> presets) {
+    PREVIS_CHECK(
+        node.expect_object({"number", "name",  "shape",     "param",   "waveform",      "rate",   "size",   "height",
+                            "duty",   "steps", "space",     "around",  "around_preset", "phase",  "spread", "blocks",
+                            "groups", "wings", "direction", "fade_in", "fade_out",      "members"}));
     Effect e;
     if (!node.has("number")) return std::unexpected(node.error("missing field \"number\""));
     PREVIS_TRY(number, node.child("number").as_int(1, kMaxEffectNumber));
@@ -112,8 +113,9 @@ Result<Effect> read_effect(const JsonNode& node, const Rig& rig) {
             PREVIS_TRY(duty, node.child("duty").as_number(kLevels));
             e.duty = duty;
         }
-        if (node.has("space") || node.has("around") || node.has("height"))
-            return std::unexpected(node.error("a waveform takes no \"space\", \"around\" or \"height\""));
+        if (node.has("space") || node.has("around") || node.has("around_preset") || node.has("height"))
+            return std::unexpected(
+                node.error("a waveform takes no \"space\", \"around\", \"around_preset\" or \"height\""));
     }
     if (node.has("rate")) {
         PREVIS_TRY(rate, read_double(node.child("rate"), 0.0, kMaxEffectRateHz, true));
@@ -136,6 +138,13 @@ Result<Effect> read_effect(const JsonNode& node, const Rig& rig) {
         if (e.space != ShapeSpace::metres) return std::unexpected(node.error("\"around\" needs \"space\": \"metres\""));
         PREVIS_TRY(around, node.child("around").as_vec3(kCoordinates));
         e.around = around;
+    }
+    if (node.has("around_preset")) {
+        const JsonNode ref = node.child("around_preset");
+        PREVIS_TRY(preset, ref.as_int(1, kMaxPresetNumber));
+        if (!find_preset(presets, Feature::position, preset))
+            return std::unexpected(ref.error("no " + preset_text(Feature::position, preset) + " in the show"));
+        e.around_preset = preset;
     }
     if (node.has("phase")) {
         PREVIS_TRY(phase, read_double(node.child("phase"), -kMaxEffectPhaseDeg, kMaxEffectPhaseDeg));
@@ -216,6 +225,7 @@ Ordered effect_json(const Effect& e, const Rig& rig) {
         j["space"] = "metres";
         j["around"] = vec3_json(e.around);
     }
+    if (e.around_preset) j["around_preset"] = *e.around_preset;
     if (e.phase_deg != 0.0) j["phase"] = number(e.phase_deg);
     if (e.spread_deg != 0.0) j["spread"] = number(e.spread_deg);
     if (e.blocks != 1) j["blocks"] = e.blocks;
@@ -232,12 +242,12 @@ Ordered effect_json(const Effect& e, const Rig& rig) {
 
 }  // namespace
 
-Result<void> read_cue_effects(const JsonNode& node, const Rig& rig, Cue& cue) {
+Result<void> read_cue_effects(const JsonNode& node, const Rig& rig, std::span<const Preset> presets, Cue& cue) {
     if (node.has("effects")) {
         const JsonNode effects = node.child("effects");
         PREVIS_CHECK(effects.expect_array());
         for (std::size_t i = 0; i < effects.value().size(); ++i) {
-            PREVIS_TRY(effect, read_effect(effects.element(i), rig));
+            PREVIS_TRY(effect, read_effect(effects.element(i), rig, presets));
             const bool twice =
                 std::ranges::any_of(cue.effects, [&](const Effect& e) { return e.number == effect.number; });
             if (twice)

@@ -376,7 +376,7 @@ Result<Cue> read_cue(const JsonNode& node, const Rig& rig, std::span<const Prese
         PREVIS_TRY(fixtures, read_cue_fixtures(node.child("fixtures"), rig, presets, tracked));
         cue.fixtures = std::move(fixtures);
     }
-    PREVIS_CHECK(read_cue_effects(node, rig, cue));
+    PREVIS_CHECK(read_cue_effects(node, rig, presets, cue));
     return cue;
 }
 

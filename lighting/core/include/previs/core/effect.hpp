@@ -51,6 +51,10 @@
 #include "previs/core/rig.hpp"
 
 namespace previs {
+struct Preset;  // preset.hpp, which needs cue.hpp and so this
+}
+
+namespace previs {
 
 enum class Waveform : std::uint8_t { sine, triangle, square, ramp_up, ramp_down, steps };
 enum class Shape : std::uint8_t { none, circle, figure8, line };  // none: a waveform on `param`
@@ -92,8 +96,10 @@ struct Effect {
     std::vector<glm::vec3> colours;  // steps on Color, linear RGB
     ShapeSpace space = ShapeSpace::degrees;
     glm::vec3 around{0.0f};  // metres: the shape's centre on stage
-    // Hook for position presets (h-preset): when set, a metres shape goes round the point the preset
-    // gives each member instead of `around`. Not resolved by the engine yet.
+    // A position preset the shape goes round: in metres the point it gives each member (its own,
+    // its type's or the one for all), in degrees its pan and tilt for the member instead of the
+    // underlying value. A member it gives nothing (a metres shape: no point) goes round `around`
+    // or its underlying value; so does every member once the preset is gone.
     std::optional<int> around_preset;
     double phase_deg = 0.0;   // offset of the whole effect
     double spread_deg = 0.0;  // over the members' slots (see above)
@@ -141,11 +147,12 @@ struct EffectClock {
 
 // Applies `r` to `states` (one per rig fixture): every member's parameters move from what they
 // are to the effect's value at the clock. `held`, when given, gets the effect's params set for each
-// member it moves (playback then holds them).
+// member it moves (playback then holds them). `presets`: the show's, for shapes around one.
 void apply_effect(const Rig& rig, const RunningEffect& r, EffectClock clock, std::span<FixtureState> states,
-                  std::span<ParamSet> held = {});
+                  std::span<ParamSet> held = {}, const std::vector<Preset>* presets = nullptr);
 void apply_effects(const Rig& rig, std::span<const RunningEffect> effects, EffectClock clock,
-                   std::span<FixtureState> states, std::span<ParamSet> held = {});
+                   std::span<FixtureState> states, std::span<ParamSet> held = {},
+                   const std::vector<Preset>* presets = nullptr);
 
 // The rig changed (previous[i]: the index fixture i had before): members follow their fixtures;
 // those gone are dropped. Whether any was dropped.

@@ -99,6 +99,11 @@ public:
     // Those not stopped, without their start: what record copies into a cue.
     std::vector<Effect> recordable_effects() const;
     void clear_effects() { effects_.clear(); }
+    // Position preset `number` is gone: the effects around it go round their own centre.
+    void unlink_preset(int number) {
+        for (RunningEffect& r : effects_)
+            if (r.effect.around_preset == number) r.effect.around_preset.reset();
+    }
 
 private:
     // A step without the spots and the air: the frame's playback, targets and head states.

@@ -77,6 +77,10 @@ struct PresetValues {
 // gives the fixture nothing or the fixture cannot reach the point.
 std::optional<PresetValues> preset_values(const Preset& preset, const Rig& rig, std::size_t fixture);
 
+// The point on stage a position preset gives rig fixture `fixture` (its own, its type's, else the
+// one for all); nullopt where it gives pan and tilt values or nothing.
+std::optional<glm::vec3> preset_point(const Preset& preset, const Rig& rig, std::size_t fixture);
+
 // A preset as the rig can hold it: a number in range, fixtures and types in the rig, each once
 // and in order, params of its feature only (never Cells), values within each type's ranges and
 // wheels, points only in a position preset and never beside Pan or Tilt. The first problem, as
@@ -109,7 +113,8 @@ bool resolve_presets(std::vector<CueFixture>& fixtures, const Rig& rig, std::spa
 bool resolve_presets(CueList& list, const Rig& rig, std::span<const Preset> presets);
 
 // References to preset `number` of `feature` are dropped: the values they gave stay, as values
-// (a deleted preset leaves its cues looking as they did). Whether there were any.
+// (a deleted preset leaves its cues looking as they did); a cue's effect around a deleted
+// position preset goes round its own `around` then. Whether there were any.
 bool unlink_preset(CueList& list, Feature feature, int number);
 
 // What the programmer took from presets: per fixture, the references and the values they gave
