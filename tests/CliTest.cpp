@@ -749,7 +749,7 @@ TEST_F(CliWindowTest, ProgramsACueWithCommandLines) {
                          "command \"204 thru 201 at 50\": set Dimmer on 4 fixtures\n"
                          "command \"fan pan -30 30\": fanned Pan -30..30 over 4 members\n"
                          "command \"+ 101 tilt 20\": set Tilt on 5 fixtures\n"
-                         "command \"record cue 20\": recorded cue 20\n"),
+                         "command \"record cue 20\": recorded cue 20 (fade 3)\n"),
               std::string::npos)
         << r;
     const nlohmann::json cues = nlohmann::json::parse(read_text(venue / "cues.json"));
