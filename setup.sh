@@ -8,7 +8,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0
   libglfw3-dev libimgui-dev libstb-dev
-  libpng-dev  # PNG gobos read by libpng itself (png_reader.cpp), silent on a corrupt file
+  libpng-dev  # PNG gobos read (png_reader.cpp, silent on a corrupt file) and PNG frames written by libpng itself
   libopenimageio-dev librsvg2-dev libassimp-dev libzip-dev libpugixml-dev nlohmann-json3-dev libcli11-dev libmodbus-dev
   libola-dev ola util-linux iproute2  # util-linux: setpriv; iproute2: ip, the OLA tests' network namespace
   libgtest-dev libgmock-dev libbenchmark-dev

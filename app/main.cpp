@@ -18,7 +18,7 @@
 #include "previs/core/text.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
-// Address-sanitizer builds: OpenImageIO's OpenVDB plugin, loaded when an image is first saved,
+// Address-sanitizer builds: OpenImageIO's OpenVDB plugin, loaded when a JPEG or EXR is first saved,
 // leaks a little at exit. Not ours; without this every `previs serve` test fails there.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libopenvdb\n"; }
 #endif

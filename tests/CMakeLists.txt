@@ -41,7 +41,7 @@ gtest_discover_tests(render_gl_tests ${gl_suite_properties})
 # previs::io: show, venue, gobo, image and cue files read and written, atomic saves and autosave, the
 # path rule and archives' members (no GL).
 add_executable(io_tests ShowFileTest.cpp ShowWriteTest.cpp CueFileTest.cpp PresetFileTest.cpp ImageWriteTest.cpp FixtureLibraryTest.cpp
-                        MvrFileTest.cpp PathRuleTest.cpp ShowSaveAsTest.cpp)
+                        MvrFileTest.cpp PathRuleTest.cpp ShowSaveAsTest.cpp PngWriteTest.cpp)
 target_link_libraries(io_tests PRIVATE previs::io OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

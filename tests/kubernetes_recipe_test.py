@@ -75,10 +75,15 @@ def package_of(library):
 
 
 def loaded_libraries(previs):
-    """The libraries previs links (NEEDED) and those opened with dlopen while it starts Mesa's
-    headless EGL (--gl-info; only Mesa's vendor, as on a node without a GPU), as resolved paths."""
-    needed = subprocess.run(["objdump", "-p", previs], capture_output=True, text=True, check=True).stdout
-    names = set(re.findall(r"^\s+NEEDED\s+(\S+)$", needed, re.M))
+    """The libraries previs and its OpenImageIO module beside it link (NEEDED) and those opened
+    with dlopen while it starts Mesa's headless EGL (--gl-info; only Mesa's vendor, as on a node
+    without a GPU), as resolved paths."""
+    module = Path(previs).parent / "previs_oiio.so"
+    check(module.is_file(), f"{module}: OpenImageIO's module is not beside previs")
+    names = set()
+    for linked in (previs, module) if module.is_file() else (previs,):
+        needed = subprocess.run(["objdump", "-p", linked], capture_output=True, text=True, check=True).stdout
+        names |= set(re.findall(r"^\s+NEEDED\s+(\S+)$", needed, re.M))
     env = dict(os.environ, LD_DEBUG="files", __EGL_VENDOR_LIBRARY_FILENAMES="/usr/share/glvnd/egl_vendor.d/50_mesa.json")
     trace = subprocess.run([previs, "--gl-info"], capture_output=True, text=True, env=env)
     check(trace.returncode == 0, f"previs --gl-info on Mesa's EGL failed: {trace.stdout}{trace.stderr}")
@@ -143,6 +148,8 @@ def main():
         check(not written, f"--check wrote {[str(f) for f in written]} into the volumes")
 
     check("ffmpeg" in packages, "Dockerfile: the runtime stage does not install ffmpeg, which the merge runs")
+    check(re.search(r"^COPY --from=build \S+/previs_oiio\.so /usr/local/bin/", (recipe / "Dockerfile").read_text(), re.M),
+          "Dockerfile: the runtime stage does not copy previs_oiio.so beside previs")
     for name, path in sorted(loaded_libraries(previs).items()):
         if path is None:
             continue  # a library previs tries and does without (Mesa's optional d3d12)

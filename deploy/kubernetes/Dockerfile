@@ -6,10 +6,10 @@
 FROM debian:12 AS build
 WORKDIR /src/previs
 COPY . .
-RUN ./setup.sh && strip build/app/previs
+RUN ./setup.sh && strip build/app/previs build/app/previs_oiio.so
 
 FROM debian:12
-# The libraries previs links; libepoxy opens libEGL, libGL and Mesa's EGL vendor and drivers
+# The libraries previs and its OpenImageIO module link; libepoxy opens libEGL, libGL and Mesa's EGL vendor and drivers
 # (llvmpipe) itself; ffmpeg encodes the merge's video.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \
@@ -19,6 +19,9 @@ RUN apt-get update \
       ffmpeg \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /src/previs/build/app/previs /usr/local/bin/previs
+# OpenImageIO's module (JPEG and EXR frames, gobos other than PNG and SVG), which previs opens
+# beside itself only when one is asked for.
+COPY --from=build /src/previs/build/app/previs_oiio.so /usr/local/bin/previs_oiio.so
 # What previs reads at run time besides the show: the built-in fixture types, the gobos and the
 # demo, found under $PREVIS_DATA_DIR.
 COPY --from=build /src/previs/lighting/profiles /opt/previs/lighting/profiles

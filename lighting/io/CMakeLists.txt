@@ -1,6 +1,7 @@
 # previs::io - reading show, venue, fixture type (JSON, GDTF, QLC+), gobo (libpng, OpenImageIO, librsvg),
 # mesh (assimp), MVR (libzip, pugixml) and cue files; show and cue files written atomically, with
-# autosaves.
+# autosaves. PNG goes through libpng; OpenImageIO (JPEG, EXR, ...) through the module previs_oiio,
+# opened with dlopen when first needed (src/oiio_module.hpp says why).
 add_library(previs_io
   src/atomic_file.cpp
   src/autosave.cpp
@@ -29,7 +30,9 @@ add_library(previs_io
   src/mvr_file.cpp
   src/mvr_scene.cpp
   src/mvr_writer.cpp
+  src/oiio_module.cpp
   src/png_reader.cpp
+  src/png_writer.cpp
   src/pool_fields.cpp
   src/qxf_channel.cpp
   src/qxf_file.cpp
@@ -47,6 +50,17 @@ add_library(previs::io ALIAS previs_io)
 target_include_directories(previs_io PUBLIC include PRIVATE src)
 target_link_libraries(previs_io
   PUBLIC previs::core
-  PRIVATE OpenImageIO::OpenImageIO PNG::PNG PkgConfig::RSVG PkgConfig::LIBZIP pugixml::pugixml assimp::assimp
+  PRIVATE PNG::PNG PkgConfig::RSVG PkgConfig::LIBZIP pugixml::pugixml assimp::assimp
           nlohmann_json::nlohmann_json)
-target_compile_definitions(previs_io PRIVATE PREVIS_DATA_DIR="${PREVIS_DATA_DIR}")
+target_compile_definitions(previs_io PRIVATE PREVIS_DATA_DIR="${PREVIS_DATA_DIR}"
+                                             PREVIS_OIIO_MODULE="$<TARGET_FILE:previs_oiio>")
+
+# The module, beside the previs executable (where an installed previs looks first), built with
+# everything that links io. Only its entry point is exported.
+add_library(previs_oiio MODULE src/oiio_codec.cpp)
+set_target_properties(previs_oiio PROPERTIES PREFIX "" OUTPUT_NAME previs_oiio LIBRARY_OUTPUT_DIRECTORY
+                                             "${CMAKE_BINARY_DIR}/app" CXX_VISIBILITY_PRESET hidden)
+target_include_directories(previs_oiio PRIVATE src $<TARGET_PROPERTY:previs_core,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(previs_oiio PRIVATE OpenImageIO::OpenImageIO)
+add_dependencies(previs_io previs_oiio)
+target_link_libraries(previs_io PRIVATE ${CMAKE_DL_LIBS})

@@ -1,7 +1,5 @@
 #include "previs/io/gobo_file.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <librsvg/rsvg.h>
 
 #include <algorithm>
@@ -17,6 +15,7 @@
 #include <vector>
 
 #include "input.hpp"
+#include "oiio_module.hpp"
 #include "png_reader.hpp"
 
 namespace previs::io {
@@ -110,44 +109,37 @@ Result<Image> read_png(std::string_view bytes, const std::string& label) {
         raw, layout, [](unsigned char v) { return float(v) / 255.0f; }, label);
 }
 
-// JPEG, EXR, TIFF, ... through OpenImageIO. `name` picks the reader by its extension; `proxy`,
-// when given, holds the bytes.
-Result<Image> read_raster(const std::string& name, const std::string& label, OIIO::Filesystem::IOProxy* proxy) {
-    // Unassociated: the colour as stored, so that it is decoded before alpha multiplies it.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    // Some readers take the proxy only from the configuration.
-    if (proxy) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::open(name, &config, proxy);
-    if (!in) return cannot_read(label, OIIO::geterror());
+// JPEG, EXR, TIFF, ... through OpenImageIO's module. `name` picks the reader by its extension;
+// `bytes`, when given, hold the file.
+Result<Image> read_raster(const std::string& name, const std::string& label, const std::string_view* bytes) {
+    const auto codec = oiio_codec();
+    if (!codec) return cannot_read(label, codec.error().message);
+    auto in = (*codec)->open(name, bytes);
+    if (!in) return cannot_read(label, in.error().message);
     // The header first: nothing is decoded that could not be held.
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return fail(label + ": gobo image is empty");
+    const RasterHeader& spec = (*in)->header();
+    if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0) return fail(label + ": gobo image is empty");
     if (spec.deep || spec.depth > 1) return fail(label + ": gobo image is not a flat picture");
     if (std::size_t(spec.width) * std::size_t(spec.height) > kMaxPixels)
         return too_large(label, spec.width, spec.height);
-    if (spec.nchannels > 4)
-        return fail(label + ": gobo image has " + std::to_string(spec.nchannels) +
+    if (spec.channels > 4)
+        return fail(label + ": gobo image has " + std::to_string(spec.channels) +
                     " channels (grey, grey and alpha, RGB or RGBA)");
-    const int n = spec.nchannels;
+    const int n = spec.channels;
     // Integer files (JPEG, TIFF) hold display-encoded values unless they say otherwise.
-    const std::string space = spec.get_string_attribute("oiio:ColorSpace");
+    const std::string& space = spec.color_space;
     const Layout layout{spec.width, spec.height, n,
                         spec.alpha_channel >= 0 && spec.alpha_channel < n ? spec.alpha_channel : -1,
-                        !spec.format.is_floating_point() && space != "Linear" && space != "linear"};
+                        !spec.floating_point && space != "Linear" && space != "linear"};
     const std::size_t samples = std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(n);
-    // A reader may finish with an error it has recorded (a JPEG that ends early, its rest grey).
-    const auto failed = [&](bool ok) { return !ok || in->has_error(); };
-    if (spec.format == OIIO::TypeDesc::UINT8) {
+    if (spec.eight_bit) {
         std::vector<unsigned char> raw(samples);
-        if (failed(in->read_image(0, 0, 0, n, OIIO::TypeDesc::UINT8, raw.data())))
-            return cannot_read(label, in->geterror());
+        if (auto read = (*in)->read(true, raw.data()); !read) return cannot_read(label, read.error().message);
         return transmission(
             raw, layout, [](unsigned char v) { return float(v) / 255.0f; }, label);
     }
     std::vector<float> raw(samples);
-    if (failed(in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, raw.data())))
-        return cannot_read(label, in->geterror());
+    if (auto read = (*in)->read(false, raw.data()); !read) return cannot_read(label, read.error().message);
     return transmission(
         raw, layout, [](float v) { return v; }, label);
 }
@@ -246,8 +238,7 @@ Result<Image> read_gobo_image(std::string_view bytes, const std::string& name, c
     if (bytes.empty()) return fail(label + ": gobo image is an empty file");
     if (bytes.size() > kMaxImageBytes) return fail(label + ": gobo image too large");
     if (is_png(bytes)) return read_png(bytes, label);
-    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-    return read_raster(name, label, &reader);
+    return read_raster(name, label, &bytes);
 }
 
 }  // namespace previs::io
