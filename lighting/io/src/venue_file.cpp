@@ -1,5 +1,7 @@
 #include "previs/io/venue_file.hpp"
 
+#include <map>
+
 #include "inside_folder.hpp"
 #include "json_reader.hpp"
 #include "previs/io/mesh_file.hpp"
@@ -34,11 +36,21 @@ Result<Camera> read_camera(const JsonNode& node) {
     return c;
 }
 
-// The object's own mesh: a primitive generated here, or a mesh file inside the venue file's folder.
-Result<Mesh> read_shape(const JsonNode& node, const std::string& type, const std::filesystem::path& dir) {
+// A venue's mesh files by path: each is read once, however many objects stand it in the venue (the
+// demo's two performers are one file).
+using LoadedMeshes = std::map<std::filesystem::path, std::size_t>;
+
+// The object's own mesh, as its index in venue.meshes: a primitive generated here, or a mesh file
+// inside the venue file's folder (one `loaded` already, or read now).
+Result<std::size_t> read_shape(const JsonNode& node, const std::string& type, const std::filesystem::path& dir,
+                               Venue& venue, LoadedMeshes& loaded) {
+    const auto add = [&](Mesh mesh) {
+        venue.meshes.push_back(std::move(mesh));
+        return venue.meshes.size() - 1;
+    };
     if (type == "box") {
         PREVIS_TRY(size, node.vec3("size", glm::vec3(1), kSizes));
-        return make_box(size);
+        return add(make_box(size));
     }
     if (type == "plane") {
         glm::vec2 size{1.0f};
@@ -46,36 +58,37 @@ Result<Mesh> read_shape(const JsonNode& node, const std::string& type, const std
             PREVIS_TRY(s, node.child("size").as_vec2(kSizes));
             size = s;
         }
-        return make_plane(size);
+        return add(make_plane(size));
     }
     if (type == "cylinder") {
         PREVIS_TRY(radius, node.number("radius", 0.5f, kSizes));
         PREVIS_TRY(height, node.number("height", 1.0f, kSizes));
-        return make_cylinder(radius, height);
+        return add(make_cylinder(radius, height));
     }
     if (type == "sphere") {
         PREVIS_TRY(radius, node.number("radius", 0.5f, kSizes));
-        return make_sphere(radius);
+        return add(make_sphere(radius));
     }
     if (type == "mesh") {
         PREVIS_TRY(file, node.string("file"));
         // A venue's meshes, and the files they name, are in its folder (or below).
         const auto path = resolve_inside(dir, file, "the venue file's folder");
         if (!path) return std::unexpected(node.child("file").error(path.error()));
+        if (const auto found = loaded.find(*path); found != loaded.end()) return found->second;
         auto mesh = load_mesh(*path, dir);
         if (!mesh) return std::unexpected(node.child("file").error(mesh.error().message));
-        return mesh;
+        return loaded[*path] = add(std::move(*mesh));
     }
     return std::unexpected(
         node.child("type").error("unknown object type " + in_quotes(type) + " (box, plane, cylinder, sphere or mesh)"));
 }
 
-Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir, Venue& venue) {
+Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir, Venue& venue, LoadedMeshes& loaded) {
     PREVIS_CHECK(node.expect_object(
         {"name", "type", "size", "radius", "height", "file", "position", "rotation", "scale", "material"}));
     PREVIS_TRY(name, node.string("name", kMaxNameBytes));
     PREVIS_TRY(type, node.string("type"));
-    PREVIS_TRY(mesh, read_shape(node, type, dir));
+    PREVIS_TRY(mesh, read_shape(node, type, dir, venue, loaded));
     Transform t;
     PREVIS_TRY(position, node.vec3("position", t.position, kCoordinates));
     PREVIS_TRY(rotation, node.vec3("rotation", t.rotation_deg, kAngles));
@@ -100,8 +113,7 @@ Result<void> read_object(const JsonNode& node, const std::filesystem::path& dir,
             return std::unexpected(node.child("material").error("unknown material " + in_quotes(material_name)));
         material = std::size_t(it - venue.materials.begin());
     }
-    venue.meshes.push_back(std::move(mesh));
-    venue.objects.push_back({.name = name, .mesh = venue.meshes.size() - 1, .material = material, .model = t.matrix()});
+    venue.objects.push_back({.name = name, .mesh = mesh, .material = material, .model = t.matrix()});
     return {};
 }
 
@@ -126,8 +138,9 @@ Result<Venue> load_venue(const std::filesystem::path& file) {
     if (root.has("objects")) {
         const JsonNode objects = root.child("objects");
         PREVIS_CHECK(objects.expect_array());
+        LoadedMeshes loaded;
         for (std::size_t i = 0; i < objects.value().size(); ++i) {
-            PREVIS_CHECK(read_object(objects.element(i), file.parent_path(), venue));
+            PREVIS_CHECK(read_object(objects.element(i), file.parent_path(), venue, loaded));
         }
     }
     if (root.has("cameras")) {
