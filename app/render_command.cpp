@@ -8,6 +8,7 @@
 #include "headless.hpp"
 #include "previs/core/text.hpp"
 #include "previs/core/frame_step.hpp"
+#include "previs/bench/startup_trace.hpp"
 #include "previs/core/exposure.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/show_file.hpp"
@@ -22,8 +23,9 @@ std::filesystem::path demo_show() {
 Result<Headless> open_headless(const std::filesystem::path& show_file, std::optional<float> ev) {
     auto show = io::load_show(show_file);
     if (!show) return std::unexpected(show.error());
+    bench::mark_startup("show read");
     if (ev) show->exposure_ev100 = *ev;
-    auto started = start_renderer(*show);
+    auto started = start_renderer(*show, bench::mark_startup);
     if (!started) return std::unexpected(started.error());
     return Headless{std::move(*show), std::move(started->context), std::move(started->renderer)};
 }
@@ -32,7 +34,11 @@ Result<void> save_frame(const std::filesystem::path& file, const gl::OffscreenTa
                         const gl::Renderer& renderer, const Show& show, bool exposed) {
     const auto encoding = io::encoding_for(file);
     if (!encoding) return std::unexpected(encoding.error());
-    if (*encoding == io::ImageEncoding::display8) return io::save_image(file, target.read_display());
+    if (*encoding == io::ImageEncoding::display8) {
+        const DisplayImage image = target.read_display();
+        bench::mark_startup("frame drawn and read back");
+        return io::save_image(file, image);
+    }
     Image image = renderer.read_scene();
     if (exposed) {
         const float exposure = exposure_from_ev100(show.exposure_ev100);
@@ -42,6 +48,7 @@ Result<void> save_frame(const std::filesystem::path& file, const gl::OffscreenTa
 }
 
 int run_render(const RenderOptions& options) {
+    bench::mark_startup("command started (loader, options)");
     // Check everything that can be wrong with the request before any work is done.
     if (const auto encoding = io::encoding_for(options.out); !encoding) return failure(encoding.error().message);
     const auto view = gl::parse_view_mode(options.view);
@@ -73,10 +80,12 @@ int run_render(const RenderOptions& options) {
     if (auto drawn = headless->renderer.render(show, spots, show.venue.cameras[camera], settings, target.framebuffer());
         !drawn)
         return failure(drawn.error().message);
+    bench::mark_startup("frame submitted");
     // The haze view's values are luminances as the lit view's are: an EXR of it is exposed too.
     const bool exposed = *view == gl::ViewMode::lit || *view == gl::ViewMode::haze;
     if (auto saved = save_frame(options.out, target, headless->renderer, show, exposed); !saved)
         return failure(saved.error().message);
+    bench::mark_startup("saved");
     std::cout << options.out.string() << "\n";
     return EXIT_SUCCESS;
 }

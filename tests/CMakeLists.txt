@@ -60,8 +60,8 @@ gtest_discover_tests(image_saver_tests TEST_PREFIX "io." ${threaded_discovery} P
 
 # The `previs` command line, run as a program. The window test needs an X server: it runs
 # under xvfb-run and is skipped elsewhere.
-add_executable(cli_tests CliTest.cpp)
-target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+add_executable(cli_tests CliTest.cpp StartupCliTest.cpp)
+target_link_libraries(cli_tests PRIVATE previs::bench OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PREVIS_BINARY="$<TARGET_FILE:previs>")

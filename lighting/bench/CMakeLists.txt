@@ -1,5 +1,5 @@
 # previs::bench - the benchmarks of `previs bench`: headless frame times, and the control network's
-# latency and cost to frames, its consoles previs::control's own senders, and cue stills per second.
+# latency and cost to frames, its consoles previs::control's own senders, cue stills per second, and start-up.
 add_library(previs_bench
   src/bench_rig.cpp
   src/bench_show.cpp
@@ -7,6 +7,9 @@ add_library(previs_bench
   src/frame_bench.cpp
   src/load_blocks.cpp
   src/modbus_bench.cpp
+  src/render_process.cpp
+  src/startup_bench.cpp
+  src/startup_trace.cpp
   src/stills_bench.cpp
   src/window_bench.cpp
 )

@@ -1,16 +1,7 @@
 // `previs bench --stills`: how many cue stills a second, as `previs stills` renders and saves them.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <string>
-#include <system_error>
-#include <utility>
 #include <vector>
 
 #include "previs/bench/bench.hpp"
@@ -21,8 +12,8 @@
 #include "previs/io/image_saver.hpp"
 #include "previs/render/headless_renderer.hpp"
 #include "previs/render/renderer.hpp"
-
-extern char** environ;
+#include "render_process.hpp"
+#include "scratch_folder.hpp"
 
 namespace previs::bench {
 
@@ -31,71 +22,6 @@ namespace {
 double ms_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
-
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    return percentile(values, 0.5);
-}
-
-// A whole `previs render` of the show at `size` (in `haze`, when given) as a user runs it, from
-// exec to exit, in ms.
-Result<double> time_render_process(const std::filesystem::path& show, glm::ivec2 size, std::optional<float> haze,
-                                   const std::filesystem::path& out) {
-    std::vector<std::string> args = {"previs",
-                                     "render",
-                                     show.string(),
-                                     "--out",
-                                     out.string(),
-                                     "--size",
-                                     std::to_string(size.x) + "x" + std::to_string(size.y)};
-    if (haze) {
-        char percent[32];
-        std::snprintf(percent, sizeof percent, "%.9g", double(*haze));  // reads back as the same float
-        args.insert(args.end(), {"--haze", percent});
-    }
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    const auto start = std::chrono::steady_clock::now();
-    pid_t pid = 0;
-    const int error = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (error != 0) return fail("cannot run previs render: " + std::generic_category().message(error));
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    const double elapsed = ms_since(start);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return fail("previs render failed");
-    return elapsed;
-}
-
-// A folder for the bench's files, removed with everything in it when done.
-class ScratchFolder {
-public:
-    static Result<ScratchFolder> create() {
-        std::error_code ec;
-        const std::filesystem::path dir =
-            std::filesystem::temp_directory_path() / ("previs-bench-" + std::to_string(::getpid()));
-        std::filesystem::create_directories(dir, ec);
-        if (ec) return fail(dir.string() + ": cannot create the folder: " + ec.message());
-        return ScratchFolder(dir);
-    }
-    ScratchFolder(ScratchFolder&& other) noexcept : dir_(std::exchange(other.dir_, {})) {}
-    ScratchFolder& operator=(ScratchFolder&&) = delete;
-    ~ScratchFolder() {
-        if (dir_.empty()) return;
-        std::error_code ignored;
-        std::filesystem::remove_all(dir_, ignored);
-    }
-    const std::filesystem::path& path() const { return dir_; }
-
-private:
-    explicit ScratchFolder(std::filesystem::path dir) : dir_(std::move(dir)) {}
-    std::filesystem::path dir_;
-};
 
 // The show's cues as stills from its first camera, shadows on, one after another.
 class CueStills {
@@ -173,9 +99,9 @@ Result<double> time_pipelined(CueStills& stills, int frames, const std::filesyst
 Result<double> time_processes(const BenchOptions& options, const std::filesystem::path& scratch) {
     std::vector<double> process;
     for (int i = 0; i < 3; ++i) {
-        auto ms = time_render_process(options.show, options.size, options.haze, scratch / "process.png");
-        if (!ms) return std::unexpected(ms.error());
-        process.push_back(*ms);
+        auto run = run_render_process(options.show, options.size, options.haze, scratch / "process.png");
+        if (!run) return std::unexpected(run.error());
+        process.push_back(run->wall_ms);
     }
     return median(process);
 }

@@ -2,13 +2,19 @@
 
 namespace previs::gl {
 
-Result<HeadlessRenderer> start_renderer(const Show& show) {
+Result<HeadlessRenderer> start_renderer(const Show& show, const std::function<void(std::string_view)>& phase_done) {
+    const auto done = [&](std::string_view phase) {
+        if (phase_done) phase_done(phase);
+    };
     auto context = create_headless_context();
     if (!context) return std::unexpected(context.error());
     enable_debug_output();
+    done("GL context");
     auto renderer = Renderer::create();
     if (!renderer) return std::unexpected(renderer.error());
+    done("programs built");
     renderer->load(show);
+    done("venue and gobos uploaded");
     return HeadlessRenderer{std::move(*context), std::move(*renderer)};
 }
 

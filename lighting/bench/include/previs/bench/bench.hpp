@@ -27,6 +27,7 @@ struct BenchOptions {
     int clients = 4;                  // with --network: console clients, each sending every universe at 44 Hz
     std::string protocol = "modbus";  // with --network: modbus, or artnet / sacn (64 universes, 2 sources)
     bool stills = false;        // --stills: cue stills per second (headless, shadows on, as `previs stills` makes them)
+    bool startup = false;       // --startup: a whole `previs render` process phase by phase against its still
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (as the headless commands draw it)
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform the frames use
     int samples = 1;  // --samples: anti-aliasing samples a frame or still (FrameSettings::samples)
@@ -41,5 +42,8 @@ Result<void> run_dmx(const BenchOptions& options);
 // `--stills`: the show's cue stills rendered, read back and saved, serially and as `previs stills`
 // does (encoding beside rendering), against a whole `previs render` process; then the PNG settings.
 Result<void> run_stills(const BenchOptions& options);
+// `--startup`: `previs render` processes (traced: startup_trace.hpp) phase by phase, then the whole
+// process against the same still rendered and saved in-process, as a ratio (the goal: at most 2).
+Result<void> run_startup(const BenchOptions& options);
 
 }  // namespace previs::bench

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <span>
+#include <vector>
 
 namespace previs::bench {
 
@@ -11,6 +12,12 @@ namespace previs::bench {
 inline double percentile(std::span<const double> sorted, double p) {
     assert(!sorted.empty());
     return sorted[std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5))];
+}
+
+// The median of `values`, in any order (not empty).
+inline double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return percentile(values, 0.5);
 }
 
 }  // namespace previs::bench

@@ -2,7 +2,9 @@
 // benchmark starts.
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <string_view>
 
 #include "previs/core/result.hpp"
 #include "previs/core/show.hpp"
@@ -16,7 +18,8 @@ struct HeadlessRenderer {
     Renderer renderer;
 };
 
-// For a show read (and checked) already.
-Result<HeadlessRenderer> start_renderer(const Show& show);
+// For a show read (and checked) already. `phase_done`, when given, is told as each step ends
+// ("GL context", "programs built", "venue and gobos uploaded"): `previs bench --startup`'s marks.
+Result<HeadlessRenderer> start_renderer(const Show& show, const std::function<void(std::string_view)>& phase_done = {});
 
 }  // namespace previs::gl
