@@ -39,10 +39,9 @@ Result<StillTimes> time_still(const BenchOptions& options, const std::filesystem
     auto headless = gl::start_renderer(*show);
     if (!headless) return std::unexpected(headless.error());
     const Frame frame = FrameStep::at(*show, {}, {}, 0.0);
+    // As the processes render it: --haze is passed on to them, the look and the samples are theirs.
     const gl::FrameSettings settings{.size = options.size,
-                                     .look = options.look,
-                                     .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze),
-                                     .samples = options.samples};
+                                     .atmosphere = drawn_atmosphere(frame.atmosphere, options.haze)};
     gl::OffscreenTarget target(options.size);
     StillTimes times;
     times.renderer = gl::info().renderer;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <mutex>
 #include <system_error>
+#include <vector>
 
 namespace previs::io {
 
@@ -20,11 +21,14 @@ std::filesystem::path executable_dir() {
 }
 
 Result<const OiioCodec*> load() {
+    // Never a relative path: a module in the working folder is not previs's.
+    std::vector<std::filesystem::path> candidates;
+    if (const auto dir = executable_dir(); !dir.empty()) candidates.push_back(dir / kModuleName);
+    candidates.emplace_back(PREVIS_OIIO_MODULE);
     std::string tried;
-    for (const std::filesystem::path& file :
-         {executable_dir() / kModuleName, std::filesystem::path(PREVIS_OIIO_MODULE)}) {
+    for (const std::filesystem::path& file : candidates) {
         std::error_code ec;
-        if (file.empty() || !std::filesystem::exists(file, ec)) {
+        if (!std::filesystem::exists(file, ec)) {
             tried += (tried.empty() ? "" : ", ") + file.string();
             continue;
         }
