@@ -31,7 +31,7 @@ ENV PREVIS_DATA_DIR=/opt/previs
 # glibc's large allocations on transparent huge pages where the kernel gives them on request
 # (madvise, the usual setting): llvmpipe zero-fills every new texture (a 1080p still's 104 MB of
 # shadow maps, its targets, the gobo array), and on virtual machines each 4 KiB page fault costs
-# microseconds. `previs bench --startup`: a whole render's CPU time 17 % lower (README, Benchmarks).
+# microseconds. `previs bench --startup`: a whole render's CPU time 17 to 23 % lower (README, Benchmarks).
 ENV GLIBC_TUNABLES=glibc.malloc.hugetlb=1
 # Headless EGL: with no GPU, Mesa's surfaceless platform (llvmpipe); on a GPU node the NVIDIA
 # container toolkit mounts the driver's EGL into the container when asked for graphics, and
