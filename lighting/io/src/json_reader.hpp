@@ -52,13 +52,13 @@ struct Range {
 
 // The physical ranges the file formats share (docs/show-format.md, cue-format.md,
 // fixture-type-format.md). Every bound is well inside a float, so a value in range is finite.
-inline constexpr Range kCoordinates = Range::closed(-1000, 1000);  // metres: a venue 2 km across
-inline constexpr Range kSizes = Range::above(0, 1000);             // metres: above zero
+inline constexpr Range kCoordinates = Range::closed(-1000, 1000);                   // metres: a venue 2 km across
+inline constexpr Range kSizes = Range::above(0, 1000);                              // metres: above zero
 inline constexpr Range kAngles = Range::closed(-kMaxRotationDeg, kMaxRotationDeg);  // degrees: two turns either way
-inline constexpr Range kScales = Range::closed(1e-4f, 1e4f);       // a factor: mm to km and back
-inline constexpr Range kSpins = Range::closed(-kMaxSpinRpm, kMaxSpinRpm);  // rpm
-inline constexpr Range kRates = Range::closed(0, kMaxRateHz);  // Hz: strobe and shake
-inline constexpr Range kLevels = Range::closed(0, 1);              // levels, colour components
+inline constexpr Range kScales = Range::closed(1e-4f, 1e4f);                        // a factor: mm to km and back
+inline constexpr Range kSpins = Range::closed(-kMaxSpinRpm, kMaxSpinRpm);           // rpm
+inline constexpr Range kRates = Range::closed(0, kMaxRateHz);                       // Hz: strobe and shake
+inline constexpr Range kLevels = Range::closed(0, 1);                               // levels, colour components
 
 // JSON paths as messages show them: "spots[2].gobo". A long key is cut.
 std::string member_path(std::string_view parent, std::string_view key);
