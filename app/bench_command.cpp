@@ -17,5 +17,6 @@ int run_bench(const BenchOptions& options) { return exit_code(bench::run_frames(
 int run_bench_network(const BenchOptions& options) { return exit_code(bench::run_modbus(options)); }
 int run_bench_dmx(const BenchOptions& options) { return exit_code(bench::run_dmx(options)); }
 int run_bench_stills(const BenchOptions& options) { return exit_code(bench::run_stills(options)); }
+int run_bench_antialiasing(const BenchOptions& options) { return exit_code(bench::run_antialiasing(options)); }
 
 }  // namespace previs::app

@@ -38,6 +38,7 @@ int run_bench(const BenchOptions& options);
 int run_bench_network(const BenchOptions& options);
 int run_bench_dmx(const BenchOptions& options);
 int run_bench_stills(const BenchOptions& options);
+int run_bench_antialiasing(const BenchOptions& options);
 
 using control::NetworkOptions;
 

@@ -212,13 +212,16 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
         "typing and idle with xdotool: frame times, render scale and lost input per phase");
     cmd->add_flag("--stills", options.stills,
                   "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
+    cmd->add_flag("--aa", options.antialiasing,
+                  "Anti-aliasing error: cue 4 from FOH and a gobo close-up (1920x1080 unless --size) at 1 and "
+                  "--samples (default 8) samples against the frame at 4x the size, box-filtered");
     add_haze_option(cmd, options.haze);
     add_look_option(cmd, options.look);
     add_samples_option(cmd, options.samples);
     return {cmd, [bench, cmd, window] {
                 BenchOptions& options = bench->options;
                 // Stills are for review: measured at 1920x1080 unless asked otherwise.
-                if (options.stills && cmd->count("--size") == 0) bench->size = "1920x1080";
+                if ((options.stills || options.antialiasing) && cmd->count("--size") == 0) bench->size = "1920x1080";
                 options.size = *previs::io::parse_frame_size(bench->size);
                 if (options.show.empty()) options.show = demo_show();
                 if (*window) {
@@ -237,6 +240,7 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
                                    " lights, more than the " + std::to_string(previs::kMaxLights) + " a show may have");
                 if (options.network)
                     return options.protocol == "modbus" ? run_bench_network(options) : run_bench_dmx(options);
+                if (options.antialiasing) return run_bench_antialiasing(options);
                 return options.stills ? run_bench_stills(options) : run_bench(options);
             }};
 }

@@ -451,6 +451,29 @@ TEST_F(CliTest, BenchDrawsInTheHazeAskedFor) {
     EXPECT_NE(r.out.find(", shadows off, haze 12.5 %, 160x90, 1 frames\n"), std::string::npos) << r;
 }
 
+// bench --aa measures the anti-aliasing goal on the demo's cue 4: from FOH and on a gobo close-up,
+// 8 samples come closer than one to the frame drawn at 4x the size and box-filtered down, and the
+// ratio printed is the two errors'.
+TEST_F(CliTest, BenchAntialiasingComparesSamplesWithALargerFrame) {
+    const Outcome r = run("bench --aa --size 64x36");
+    ASSERT_EQ(r.status, 0) << r;
+    EXPECT_NE(r.out.find("cue 4, 64x36 against 256x144 box-filtered, linear luminance\n"), std::string::npos) << r;
+    for (const char* view : {"foh: ", "close-up of "}) {
+        SCOPED_TRACE(view);
+        const auto at = r.out.find(view);
+        ASSERT_NE(at, std::string::npos) << r;
+        const std::string line = r.out.substr(r.out.find("mean error", at));
+        double one = 0, eight = 0, ratio = 0;
+        ASSERT_EQ(std::sscanf(line.c_str(), "mean error 1 sample %lf cd/m^2, 8 samples %lf: ratio %lf", &one, &eight,
+                              &ratio),
+                  3)
+            << line;
+        EXPECT_GT(one, 0.0);
+        EXPECT_LT(eight, one);
+        EXPECT_NEAR(ratio, eight / one, 0.001);
+    }
+}
+
 // The bench's first line names the air: the show's for the demo, clear for the generated rig unless
 // --haze asks (the demo's 10 % used to go with the generated rig unseen).
 TEST_F(CliTest, BenchSaysItsAirFirst) {

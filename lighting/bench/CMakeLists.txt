@@ -1,6 +1,7 @@
 # previs::bench - the benchmarks of `previs bench`: headless frame times, and the control network's
 # latency and cost to frames, its consoles previs::control's own senders, and cue stills per second.
 add_library(previs_bench
+  src/antialiasing_bench.cpp
   src/bench_rig.cpp
   src/bench_show.cpp
   src/dmx_bench.cpp

@@ -27,6 +27,7 @@ struct BenchOptions {
     int clients = 4;                  // with --network: console clients, each sending every universe at 44 Hz
     std::string protocol = "modbus";  // with --network: modbus, or artnet / sacn (64 universes, 2 sources)
     bool stills = false;        // --stills: cue stills per second (headless, shadows on, as `previs stills` makes them)
+    bool antialiasing = false;  // --aa: the anti-aliasing goal's error ratios on the show (against a 4x frame)
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (as the headless commands draw it)
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform the frames use
     int samples = 1;  // --samples: anti-aliasing samples a frame or still (FrameSettings::samples)
@@ -41,5 +42,8 @@ Result<void> run_dmx(const BenchOptions& options);
 // `--stills`: the show's cue stills rendered, read back and saved, serially and as `previs stills`
 // does (encoding beside rendering), against a whole `previs render` process; then the PNG settings.
 Result<void> run_stills(const BenchOptions& options);
+// `--aa`: a cue from FOH and a gobo close-up at 1 and --samples (8 unless given) samples against the
+// frame drawn at 4x the size and box-filtered down: the mean absolute error of each and their ratio.
+Result<void> run_antialiasing(const BenchOptions& options);
 
 }  // namespace previs::bench
