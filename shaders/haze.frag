@@ -10,10 +10,11 @@
 // between the interval's ends, which cancels the inverse square exactly, so a ray grazing a lens
 // is as well resolved as one far from it. Their number follows the interval's length in the
 // beam's own gobo texels at the detail the pixel can show (the texels one pixel covers there),
-// from kMinSamples to kMaxSamples; each sample reads the gobo prefiltered over the pixel's
-// footprint (textureGrad), so few samples still integrate the pattern. The samples are offset by a
-// per-pixel hash of the pixel and the frame's noise seed and sample (sample_jitter): two stills
-// of one frame are identical, and the samples of an anti-aliased frame or of a sequence differ.
+// from kMinSamples to kMaxSamples, times u_step_share (a share of them at several samples a frame);
+// each sample reads the gobo prefiltered over the pixel's footprint (textureGrad), so few samples
+// still integrate the pattern. The samples are offset by a per-pixel hash of the pixel and the
+// frame's noise seed and sample (sample_jitter): two stills of one frame are identical, and the
+// samples of an anti-aliased frame or of a sequence differ.
 //
 // Drawn at a reduced resolution (u_scale full pixels a side); each pixel takes one of its full
 // pixels' depths, the nearest and the farthest in a checkerboard, so that the depth-aware
@@ -41,6 +42,11 @@ layout(location = 8) uniform float u_pixel_angle;  // radians an air pixel spans
 layout(location = 9) uniform float u_gobo_texels;  // texels across a gobo layer
 layout(location = 10) uniform uint u_noise;        // the sampling pattern: the frame's seed
 layout(location = 11) uniform float u_stratum;     // this sample's share of the pattern, sample / samples
+// The share of the step count below that a ray takes in this sample: a frame of several samples
+// (FrameSettings::samples) spreads its steps over them, each sample at its own stratum, so that
+// its samples walk the ray as finely in all as four single frames do while each still moves the
+// air's pixels by its own part of a pixel (which anti-aliases the air). 1 at one sample.
+layout(location = 12) uniform float u_step_share;
 
 layout(location = 0) out vec4 o_air;
 
@@ -91,7 +97,7 @@ vec3 in_scattered(int i, vec3 origin, vec3 dir, vec2 interval, float jitter) {
     float tan_half = s.cone_cull.y / s.cone_cull.x;
     float footprint = t_mid * u_pixel_angle / (2.0 * from_lens * tan_half);  // in uv
     float cells = length(uv1 - uv0) / max(footprint, 1.0 / u_gobo_texels);
-    int n = clamp(int(ceil(cells)), kMinSamples, kMaxSamples);
+    int n = max(int(ceil(float(clamp(int(ceil(cells)), kMinSamples, kMaxSamples)) * u_step_share)), 1);
 
     // The gobo is read prefiltered over the pixel's footprint, across the path and along it (the
     // filter is isotropic): prefiltering over a whole step along it would blur sheets of light

@@ -69,6 +69,14 @@ glm::vec2 sample_offset(int sample, int samples) {
     return point(sample) - mean;
 }
 
+// The share of haze.frag's steps each of a frame's `samples` takes along its rays: together as many
+// as four single frames take, half the air's cost at 8 samples. Measured on the demo's cue 4 at
+// 960x540 against a 4x frame (`previs bench --aa`), 8 samples' error ratio from FOH and on a gobo
+// close-up: all the steps 0.276 and 0.160, half 0.277 and 0.164, a quarter 0.280 and 0.182 (the
+// close-up's beam, seen across, needs its steps), a quarter at full resolution 0.234 and 0.211 at
+// more time than all the steps: the air's error is both across the pixel and along the ray.
+float air_step_share_of(int samples) { return std::min(1.0f, 4.0f / float(samples)); }
+
 // The same as a clip-space translation of a frame of `size` pixels.
 glm::mat4 sample_jitter(int sample, int samples, glm::ivec2 size) {
     glm::mat4 m(1.0f);
@@ -327,6 +335,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     // their mean is put back in the scene target, where the output pass and the readbacks find it.
     const int samples = std::clamp(settings.samples, 1, kMaxSamples);
     const float footprint = 1.0f / std::sqrt(float(samples));
+    const float air_step_share = air_step_share_of(samples);
     for (int sample = 0; sample < samples; ++sample) {
         // Every pass sets all the state it relies on (ImGui shares the window's context).
         const glm::mat4 view_projection = sample_jitter(sample, samples, settings.size) * unjittered;
@@ -407,7 +416,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         timestamp();
 
         if (hazy)
-            draw_air(camera, view_projection, settings, full_optics, tiles.x, words, float(sample) / float(samples));
+            draw_air(camera, view_projection, settings, full_optics, tiles.x, words, float(sample) / float(samples),
+                     air_step_share);
         timestamp();
 
         if (samples > 1) add_sample(1.0f / float(samples), sample == 0);
@@ -447,7 +457,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
 }
 
 void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                        bool full_optics, int tiles_x, int words, float stratum) {
+                        bool full_optics, int tiles_x, int words, float stratum, float step_share) {
     const Atmosphere& air = settings.atmosphere;
     const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
     assert(settings.air_scale >= 1);
@@ -482,6 +492,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glProgramUniform1f(h, haze_loc::gobo_texels, gobo_texels_);
     glProgramUniform1ui(h, haze_loc::noise, settings.noise_seed);
     glProgramUniform1f(h, haze_loc::stratum, stratum);
+    glProgramUniform1f(h, haze_loc::step_share, step_share);
     glProgramUniform1i(h, haze_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 

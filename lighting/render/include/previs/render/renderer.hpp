@@ -58,8 +58,9 @@ struct FrameSettings {
     // checking the upsample against it.
     int air_scale = 2;
     // Anti-aliasing: this many pictures of the same instant, each moved by a part of a pixel (and
-    // each with its own air sampling), averaged in linear light; 1 to kMaxSamples. The shadow
-    // maps and the spots are drawn once.
+    // each with its own air sampling, at a share of the steps along the ray: together as many as
+    // four single frames'), averaged in linear light; 1 to kMaxSamples. The shadow maps and the
+    // spots are drawn once.
     int samples = 1;
     // The air's sampling pattern: a frame number, so that consecutive frames (and each of their
     // samples) sample the air differently and accumulate; a still at 0 is the same every time.
@@ -123,7 +124,7 @@ private:
     // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
     // air masks), composited over the scene target (haze_composite.frag).
     void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                  bool full_optics, int tiles_x, int words, float stratum);
+                  bool full_optics, int tiles_x, int words, float stratum, float step_share);
     // Adds the scene target times `weight` to sum_color_ (replaces it for the first sample).
     void add_sample(float weight, bool first);
     // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not.
