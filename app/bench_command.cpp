@@ -18,5 +18,6 @@ int run_bench_network(const BenchOptions& options) { return exit_code(bench::run
 int run_bench_dmx(const BenchOptions& options) { return exit_code(bench::run_dmx(options)); }
 int run_bench_stills(const BenchOptions& options) { return exit_code(bench::run_stills(options)); }
 int run_bench_startup(const BenchOptions& options) { return exit_code(bench::run_startup(options)); }
+int run_bench_antialiasing(const BenchOptions& options) { return exit_code(bench::run_antialiasing(options)); }
 
 }  // namespace previs::app

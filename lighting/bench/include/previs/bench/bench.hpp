@@ -28,6 +28,7 @@ struct BenchOptions {
     std::string protocol = "modbus";  // with --network: modbus, or artnet / sacn (64 universes, 2 sources)
     bool stills = false;        // --stills: cue stills per second (headless, shadows on, as `previs stills` makes them)
     bool startup = false;       // --startup: a whole `previs render` process phase by phase against its still
+    bool antialiasing = false;  // --aa: the anti-aliasing goal's error ratios on the show (against a 4x frame)
     std::optional<float> haze;  // --haze: the air's haze in percent, in all (as the headless commands draw it)
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform the frames use
     int samples = 1;  // --samples: anti-aliasing samples a frame or still (FrameSettings::samples)
@@ -45,5 +46,8 @@ Result<void> run_stills(const BenchOptions& options);
 // `--startup`: `previs render` processes (traced: startup_trace.hpp) phase by phase, then the whole
 // process against the same still rendered and saved in-process, as a ratio (the goal: at most 2).
 Result<void> run_startup(const BenchOptions& options);
+// `--aa`: a cue from FOH and a gobo close-up at 1 and --samples (8 unless given) samples against the
+// frame drawn at 4x the size and box-filtered down: the mean absolute error of each and their ratio.
+Result<void> run_antialiasing(const BenchOptions& options);
 
 }  // namespace previs::bench
