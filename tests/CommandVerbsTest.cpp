@@ -19,13 +19,14 @@ TEST(CommandVerbs, TheHelpListsTheVerbsTheParserKnows) {
         EXPECT_EQ(refusal.find("unknown command"), std::string::npos) << v.name;
         EXPECT_FALSE(v.does.empty()) << v.name;
     }
-    EXPECT_EQ(names,
-              "select at pan tilt colour gobo zoom focus iris frost prism fan aim effect store record update go back "
-              "goto release clear patch hang save undo redo import export");
+    EXPECT_EQ(
+        names,
+        "select at pan tilt colour gobo gobo2 zoom focus iris frost prism shutter strobe haze fan aim effect store "
+        "record cue update go back goto release clear patch hang save undo redo import export");
     EXPECT_EQ(parse_command("jump").error().message,
-              "unknown command \"jump\" (select, at, pan, tilt, colour, gobo, zoom, focus, iris, frost, prism, fan, "
-              "aim, effect, store, record, update, go, back, goto, release, clear, patch, hang, save, undo, redo, "
-              "import, export)");
+              "unknown command \"jump\" (select, at, pan, tilt, colour, gobo, gobo2, zoom, focus, iris, frost, prism, "
+              "shutter, strobe, haze, fan, aim, effect, store, record, cue, update, go, back, goto, release, clear, "
+              "patch, hang, save, undo, redo, import, export)");
 }
 
 }  // namespace
