@@ -1,6 +1,7 @@
 // previs: stage-lighting previsualisation. Parses the command line and hands over to a command.
 #include <CLI/CLI.hpp>
 #include <cstdlib>
+#include <unistd.h>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -413,7 +414,20 @@ Command add_console_command(CLI::App& cli) {
 
 }  // namespace
 
+// Mesa's llvmpipe allocates and fills about 100 MB of new textures (the shadow maps) for a show's
+// first frame; with glibc's huge-page malloc their page faults fall from about 77,000 to 7,300 and
+// a whole `previs render` from 1.6x to 1.3x its still (README, "Start-up"). glibc reads the tunable
+// only as a process starts, so previs starts itself again once with it set, unless the caller set
+// GLIBC_TUNABLES (or the exec fails: then it goes on as it is).
+void restart_with_huge_pages(char** argv) {
+    if (std::getenv("GLIBC_TUNABLES")) return;
+    if (::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+    ::execv("/proc/self/exe", argv);
+    ::unsetenv("GLIBC_TUNABLES");
+}
+
 int main(int argc, char** argv) {
+    restart_with_huge_pages(argv);
     CLI::App cli{
         "previs: stage-lighting previsualisation. Without a command, opens the window on "
         "SHOW (the demo show when none is given)."};
