@@ -2,6 +2,7 @@
 add_executable(previs
   main.cpp
   bench_command.cpp
+  camera_presets_panel.cpp
   console_command.cpp
   command_line_panel.cpp
   cue_panel.cpp

@@ -65,6 +65,8 @@ Result<std::string> run_window_verb(const Command& command, std::span<const Cell
         if (!export_mvr_file(t.session.show(), t.files, t.show_panel, export_->file)) return fail(t.show_panel.message);
         return t.show_panel.message;
     }
+    if (const auto* camera = std::get_if<SaveCameraCommand>(&command))
+        return save_view_camera(t.session, camera->name, t.view, t.now);
     if (std::holds_alternative<UndoCommand>(command)) {
         t.rig.undo = true;
         return std::string("undo");

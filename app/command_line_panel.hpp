@@ -1,13 +1,14 @@
 // The window's command line (previs::parse_command): typed in the Stage panel, or queued from
 // `--command` at start. The selection, values, fans, aim and cue verbs run in core
 // (previs::run_command, on the show session and the Fixtures panel's selection); the rig edits and
-// the files (patch, hang, save, undo, redo, import, export) here, through the same rig edits and
+// the files (patch, hang, save, save camera, undo, redo, import, export) here, through the same rig edits and
 // saves as the panels, one line a frame once the edit before it is in the show.
 #pragma once
 
 #include <deque>
 #include <string>
 
+#include "camera_presets_panel.hpp"
 #include "cue_panel.hpp"
 #include "fixture_panel.hpp"
 #include "rig_view.hpp"
@@ -37,6 +38,7 @@ struct CommandTargets {
     const PlaybackState& output;  // this frame's playback (record, update)
     double t = 0.0;               // the show clock
     Stage::Time now{};
+    Camera view{};  // the active view's camera, for `save camera NAME`
 };
 
 // The input field and the last line's answer, inside a window the caller opened; ctrl+L puts the

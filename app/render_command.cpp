@@ -70,7 +70,7 @@ int run_render(const RenderOptions& options) {
     print_import_losses(show, options.verbose);
 
     gl::OffscreenTarget target(options.size);
-    if (auto drawn = headless->renderer.render(show, spots, show.venue.cameras[camera], settings, target.framebuffer());
+    if (auto drawn = headless->renderer.render(show, spots, show.camera(camera), settings, target.framebuffer());
         !drawn)
         return failure(drawn.error().message);
     // The haze view's values are luminances as the lit view's are: an EXR of it is exposed too.

@@ -139,7 +139,7 @@ class ReplayRender {
 public:
     ReplayRender(const ReplayOptions& options, const ReplayPlan& plan, HeadlessRenderer& headless)
         : show_(plan.opened.show),
-          view_(show_.venue.cameras[plan.camera]),
+          view_(show_.camera(plan.camera)),
           haze_(options.haze),
           headless_(headless),
           target_(options.size),

@@ -63,7 +63,7 @@ int run_serve(const ServeOptions& options) {
     auto opened = io::open_show(options.show, options.cues, false);
     if (!opened) return failure(opened.error().message);
     if (options.ev) opened->show.exposure_ev100 = *options.ev;
-    if (opened->show.venue.cameras.empty()) return failure(options.show.string() + ": the show has no camera");
+    if (opened->show.camera_count() == 0) return failure(options.show.string() + ": the show has no camera");
     print_import_losses(opened->show, options.verbose);
     auto headless = start_renderer(opened->show);
     if (!headless) return failure(headless.error().message);
@@ -93,8 +93,7 @@ int run_serve(const ServeOptions& options) {
         // The hazers follow the network as every fixture does.
         const gl::FrameSettings settings{.size = options.size, .atmosphere = frame.atmosphere};
         const Show& show = session.show();
-        if (auto drawn =
-                headless->renderer.render(show, frame.spots, show.venue.cameras[0], settings, target.framebuffer());
+        if (auto drawn = headless->renderer.render(show, frame.spots, show.camera(0), settings, target.framebuffer());
             !drawn)
             return failure(drawn.error().message);
         for (const control::Coil coil : in.coils) {

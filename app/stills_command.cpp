@@ -29,11 +29,12 @@ using io::check_distinct_files, io::choose_cues, io::contact_sheet, io::look_sti
 
 namespace {
 
-// The cameras asked for, each once, in the order given (none: every camera of the venue).
+// The cameras asked for, each once, in the order given (none: every camera of the show, the
+// venue's then the saved ones).
 Result<std::vector<std::size_t>> choose_cameras(const Show& show, const StillsOptions& options) {
     std::vector<std::size_t> cameras;
     if (options.cameras.empty()) {
-        for (std::size_t c = 0; c < show.venue.cameras.size(); ++c) cameras.push_back(c);
+        for (std::size_t c = 0; c < show.camera_count(); ++c) cameras.push_back(c);
         if (cameras.empty()) return fail(options.show.string() + ": the venue has no cameras");
     }
     for (const std::string& name : options.cameras) {
@@ -91,7 +92,7 @@ ReviewPage page_header(const StillsOptions& options, const StillsPlan& plan) {
     page.show = short_name(options.show);
     page.cue_file = short_name(plan.opened.cue_file);
     page.size = options.size;
-    for (std::size_t c : plan.cameras) page.cameras.push_back(plan.opened.show.venue.cameras[c].name);
+    for (std::size_t c : plan.cameras) page.cameras.push_back(plan.opened.show.camera(c).name);
     page.asked = plan.look() ? 1 : plan.cues.size();
     return page;
 }
@@ -165,7 +166,7 @@ Result<ReviewCue> render_subject_stills(StillsRun& run, StillSubject subject, Pr
         if (run.stop.requested()) break;
         const int place = run.next++;
         if (place < run.plan.stills.first || place >= run.plan.stills.end) continue;
-        const Camera& camera = show.venue.cameras[c];
+        const Camera& camera = show.camera(c);
         bar.show(run.rendered, subject.name + " " + camera.name);
         if (auto drawn = run.headless.renderer.render(show, still.spots, camera, settings, run.target.framebuffer());
             !drawn)

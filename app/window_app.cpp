@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "failure.hpp"
+#include "camera_presets_panel.hpp"
 #include "command_line_panel.hpp"
 #include "previs/core/selection.hpp"
 #include "commands.hpp"
@@ -197,18 +198,15 @@ void views_control(PanelState& state) {
     state.active = std::min(state.active, state.views - 1);
 }
 
-void panel(const Show& show, PanelState& state, const ViewStatus& view_status, OrbitCamera& orbit,
-           const std::string& renderer_name, const control::Network& network, std::span<const Universe> universes,
-           const Stage& stage) {
+void panel(ShowSession& session, PanelState& state, CameraPresetsState& presets, const ViewStatus& view_status,
+           OrbitCamera& orbit, const std::string& renderer_name, const control::Network& network,
+           std::span<const Universe> universes, Stage::Time now) {
+    const Show& show = session.show();
     status_line(state, view_status);
     ImGui::TextDisabled("%s", renderer_name.c_str());
     if (state.views > 1) section(("Camera of view " + std::to_string(state.active + 1) + " (click a view)").c_str());
     else section("Camera");
-    for (const Camera& c : show.venue.cameras) {
-        if (ImGui::Button(c.name.c_str())) orbit = OrbitCamera::from(c);
-        ImGui::SameLine();
-    }
-    ImGui::NewLine();
+    camera_presets(session, presets, orbit, now);
     ImGui::SliderFloat("field of view", &orbit.fov_deg, 10.0f, 90.0f, "%.0f deg");
     section("View");
     // Its own ID space: the "haze" mode beside the Show section's "haze" checkbox.
@@ -230,7 +228,7 @@ void panel(const Show& show, PanelState& state, const ViewStatus& view_status, O
         const std::size_t i = std::min(std::size_t(state.debug_spot), spot_count - 1);
         ImGui::SliderInt("of fixture", &state.debug_spot, 0, int(spot_count) - 1, show.rig.fixtures[i].name.c_str());
     }
-    network_section(network.server(), network.input(), universes, stage, state.rate);
+    network_section(network.server(), network.input(), universes, session.stage(), state.rate);
 }
 
 // One of the 3D views: its camera and its kept picture (with its render scale).
@@ -240,7 +238,7 @@ struct ViewPane {
 };
 constexpr int kMaxViews = 4;
 
-// The views start at the venue's cameras in turn.
+// The views start at the show's cameras in turn.
 std::array<ViewPane, kMaxViews> first_panes(const std::vector<Camera>& cameras) {
     std::array<ViewPane, kMaxViews> panes;
     for (std::size_t k = 0; k < panes.size(); ++k) panes[k].orbit = OrbitCamera::from(cameras[k % cameras.size()]);
@@ -255,7 +253,7 @@ struct Window {
           files(std::move(files_)),
           network(std::move(network_)),
           renderer(std::move(renderer_)),
-          panes(first_panes(session.show().venue.cameras)) {}
+          panes(first_panes(session.show().cameras())) {}
 
     ShowSession session;
     io::SessionFiles files;
@@ -266,6 +264,7 @@ struct Window {
     bool scene_is_first_view = false;  // the renderer's scene target holds the first view's picture
     PanelDigest panel_digest;          // the panels as last painted
     PanelState panel;
+    CameraPresetsState camera_presets;
     HelpState help;
     FixturePanelState fixtures;
     GroupPanelState groups;
@@ -349,7 +348,8 @@ void react(Window& w, const SessionChange& change) {
 }
 
 CommandTargets targets(Window& w, const Frame& frame, double time_s, Stage::Time now) {
-    return {w.session, w.files, w.rig, w.fixtures, w.show_panel, w.cues, frame.playback, time_s, now};
+    return {w.session, w.files,        w.rig,  w.fixtures, w.show_panel,
+            w.cues,    frame.playback, time_s, now,        w.panes[std::size_t(w.panel.active)].orbit.camera()};
 }
 
 // Before anything reads the rig: an imported MVR, then an edit, an undo or a redo, put in; then
@@ -378,8 +378,8 @@ void draw_panels(Window& w, const Frame& frame, double time_s, Stage::Time now) 
         help_button(w.help);
         ImGui::SameLine();
         ViewPane& active = w.panes[std::size_t(w.panel.active)];
-        panel(show, w.panel, active.picture.status(), active.orbit, w.renderer_name, w.network, w.universes,
-              w.session.stage());
+        panel(w.session, w.panel, w.camera_presets, active.picture.status(), active.orbit, w.renderer_name, w.network,
+              w.universes, now);
         section("Show");
         show_panel(w.session, w.files, w.show_panel, frame.atmosphere, now);
         w.rig.patch.show_dir = w.files.show_file().parent_path();  // after a save as, the new folder

@@ -8,7 +8,7 @@ add_executable(core_tests ProjectorTest.cpp MeshTest.cpp DmxDecodeTest.cpp Patch
                           AutosaveClockTest.cpp AtmosphereTest.cpp BodyDetailTest.cpp ParamTest.cpp ShowSessionTest.cpp
                           FreeSlotsTest.cpp LightCountTest.cpp TypeReportTest.cpp
                           PhotometryTest.cpp CellsTest.cpp LensGlowTest.cpp GroupTest.cpp PresetTest.cpp
-                          ManualFocusTest.cpp)
+                          ManualFocusTest.cpp SavedCameraTest.cpp)
 target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
@@ -205,6 +205,23 @@ add_test(NAME files_cli COMMAND files_cli_tests)
 
 if(PREVIS_SANITIZE)
   set_property(TEST cli cli_bench_network cli_window cue_cli files_cli fixture_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
+endif()
+
+# Cameras saved with the show, through the binary: stills, render and replay --camera of a saved
+# camera against the same camera in the venue file (byte-identical PNGs); the window's `save camera`
+# under Xvfb.
+add_executable(camera_cli_tests CameraCliTest.cpp)
+target_link_libraries(camera_cli_tests PRIVATE nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO GTest::gtest_main)
+target_compile_definitions(camera_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           PREVIS_BINARY="$<TARGET_FILE:previs>")
+add_dependencies(camera_cli_tests previs)
+add_test(NAME camera_cli COMMAND camera_cli_tests --gtest_filter=-*Window*)
+add_test(NAME camera_cli_window
+         COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:camera_cli_tests> --gtest_filter=*Window*)
+set_tests_properties(camera_cli_window PROPERTIES ENVIRONMENT
+                     "PREVIS_XVFB=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config")
+if(PREVIS_SANITIZE)
+  set_property(TEST camera_cli camera_cli_window APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
 endif()
 
 # GDTF fixture types: the real files of tests/data/exchange, built archives for the refusals.

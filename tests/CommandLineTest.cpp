@@ -153,6 +153,17 @@ TEST(CommandLine, SaveUndoRedo) {
     EXPECT_EQ(parsed("redo"), Command(RedoCommand{}));
 }
 
+// "save camera NAME": the rest of the line is the name, spaces and all; without one, refused.
+TEST(CommandLine, SaveCameraTakesTheRestOfTheLineAsItsName) {
+    EXPECT_EQ(parsed("save camera balcony"), Command(SaveCameraCommand{"balcony"}));
+    EXPECT_EQ(parsed("save  camera  stage left wing "), Command(SaveCameraCommand{"stage left wing"}));
+    EXPECT_EQ(refusal("save camera"), "save camera: expected a camera name, as in \"save camera balcony\"");
+    EXPECT_EQ(refusal("save camera   "), "save camera: expected a camera name, as in \"save camera balcony\"");
+    EXPECT_EQ(refusal("save camera " + std::string(256, 'c')),
+              "save camera: name: 256 bytes \"" + std::string(77, 'c') + "...\": at most 255");
+    EXPECT_EQ(refusal("101 save camera x"), "\"save\" takes no selection (a line of its own)");
+}
+
 TEST(CommandLine, ImportAndExportTakeTheRestOfTheLine) {
     EXPECT_EQ(parsed("import  plots/Light Plot.mvr "), Command(ImportCommand{"plots/Light Plot.mvr"}));
     EXPECT_EQ(parsed("export out.mvr"), Command(ExportCommand{"out.mvr"}));

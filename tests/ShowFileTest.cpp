@@ -713,6 +713,29 @@ TEST_F(IoTest, BadCameraAndMaterialNumbers) {
               venue_file() + ": materials: duplicate field \"m\"");
 }
 
+// A show file's own cameras are refused as the venue file's are, naming the show file; and a
+// name a venue camera has is refused, since --camera and the stills choose cameras by name.
+TEST_F(IoTest, BadSavedCameras) {
+    const std::vector<BadInput> table = {
+        {R"({"name": "foh", "position": [0, -9, 3]})",
+         "cameras[0].name: \"foh\" is a camera of the venue file \"venue.json\" too; a saved camera needs a name of "
+         "its own"},
+        {R"({"name": "c", "fov": 180})", "cameras[0].fov: 180 is out of range (0, 180)"},
+        {R"({"name": "c", "position": [0, 0, 1]})", "cameras[0]: position and target are the same point"},
+        {R"({"name": "c", "position": [0, -2000, 1]})",
+         "cameras[0].position: [0,-2000,1] has a component outside [-1000, 1000]"},
+        {R"({"name": "c", "zoom": 2})", "cameras[0]: unknown field \"zoom\""},
+        {R"({"name": "b"}, {"name": "b", "position": [1, -9, 3]})",
+         "cameras[1].name: a second camera named \"b\" (as cameras[0])"},
+    };
+    for (const BadInput& bad : table) {
+        SCOPED_TRACE(bad.json);
+        write_show();
+        write_text(dir_ / "show.json", R"({"venue": "venue.json", "cameras": [)" + bad.json + "]}");
+        EXPECT_EQ(load_error(dir_ / "show.json"), show_file() + ": " + bad.expected);
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Meshes
 

@@ -107,6 +107,7 @@ void expect_same_show(const Show& a, const Show& b) {
     }
     ASSERT_EQ(a.gobos.size(), b.gobos.size());
     for (std::size_t i = 0; i < a.gobos.size(); ++i) EXPECT_EQ(a.gobos[i].name, b.gobos[i].name);
+    EXPECT_EQ(a.saved_cameras, b.saved_cameras);
 }
 
 class ShowWriteTest : public test::TempDirTest {
@@ -281,6 +282,41 @@ TEST_F(ShowWriteTest, AnEmptyRigAndNoCueFile) {
 )");
     ASSERT_TRUE(io::save_show(dir() / "show.json", show));
     expect_same_show(show, load(dir() / "show.json"));
+}
+
+// Cameras saved with the show: read after the venue's, written one a line as a venue file lists
+// them (the fov always, defaults too), read back the same, saved again the same bytes.
+TEST_F(ShowWriteTest, SavedCamerasRoundTripExactly) {
+    Show show = load(write_show(R"({"venue": "venue.json", "cameras": [
+      {"name": "balcony", "position": [1.5, -12.25, 6], "target": [0, 0.5, 1], "fov": 35.5},
+      {"name": "wings", "position": [9, 0, 3]}]})"));
+    ASSERT_EQ(show.saved_cameras.size(), 2u);
+    EXPECT_EQ(show.saved_cameras[0],
+              (Camera{.name = "balcony", .position = {1.5f, -12.25f, 6}, .target = {0, 0.5f, 1}, .fov_deg = 35.5f}));
+    EXPECT_EQ(show.saved_cameras[1],
+              (Camera{.name = "wings", .position = {9, 0, 3}, .target = {0, 0, 1}, .fov_deg = 45}));
+    EXPECT_EQ(show.find_camera("wings"), std::optional<std::size_t>(2));  // after the venue's foh
+    show.saved_cameras[1].fov_deg = 0.1f;
+    EXPECT_EQ(io::show_to_json(show, dir() / "show.json"), R"({
+  "venue": "venue.json",
+  "exposure_ev100": 6,
+  "house_lux": 8,
+  "atmosphere": {"haze": 0, "anisotropy": 0.7, "scattering_albedo": 0.95},
+  "rig": {
+    "fixture_types": {},
+    "fixtures": []
+  },
+  "cameras": [
+    {"name": "balcony", "position": [1.5, -12.25, 6], "target": [0, 0.5, 1], "fov": 35.5},
+    {"name": "wings", "position": [9, 0, 3], "target": [0, 0, 1], "fov": 0.1}
+  ]
+}
+)");
+    ASSERT_TRUE(io::save_show(dir() / "saved.json", show));
+    const Show back = load(dir() / "saved.json");
+    expect_same_show(show, back);
+    ASSERT_TRUE(io::save_show(dir() / "again.json", back));
+    EXPECT_EQ(read_text(dir() / "again.json"), read_text(dir() / "saved.json"));
 }
 
 // The demo's rig, looks given by aim points and wheel slot names, saved beside it: the same

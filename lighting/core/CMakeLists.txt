@@ -34,6 +34,7 @@ add_library(previs_core
   src/rig.cpp
   src/rig_edit.cpp
   src/rig_motion.cpp
+  src/saved_camera.cpp
   src/selection.cpp
   src/spread.cpp
   src/orbit_camera.cpp

@@ -4,6 +4,7 @@
 add_library(previs_io
   src/atomic_file.cpp
   src/autosave.cpp
+  src/camera_fields.cpp
   src/cue_effects.cpp
   src/cue_file.cpp
   src/cue_show.cpp

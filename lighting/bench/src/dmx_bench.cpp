@@ -55,7 +55,7 @@ Result<void> run_dmx(const BenchOptions& options) {
     auto opened = open_show(options.show);
     if (!opened) return std::unexpected(opened.error());
     const Show& show = opened->show;
-    if (show.venue.cameras.empty()) return fail(options.show.string() + ": the show has no camera");
+    if (show.camera_count() == 0) return fail(options.show.string() + ": the show has no camera");
     const bool artnet = options.protocol == "artnet";
     const control::Protocol protocol = artnet ? control::Protocol::artnet : control::Protocol::sacn;
 
@@ -182,8 +182,8 @@ Result<void> run_dmx(const BenchOptions& options) {
         const double t = ms(frame_start - start) / 1000.0;
         const Frame stepped = step.step(show, no_cues, {.universes = universes, .time_s = t, .now = frame_start});
         settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
-        if (auto drawn = opened->headless.renderer.render(show, stepped.spots, show.venue.cameras[0], settings,
-                                                          target.framebuffer());
+        if (auto drawn =
+                opened->headless.renderer.render(show, stepped.spots, show.camera(0), settings, target.framebuffer());
             !drawn && !undrawn)
             undrawn = drawn.error();
         glFinish();

@@ -49,7 +49,7 @@ Result<void> run_frames(const BenchOptions& options) {
                                      .look = options.look,
                                      .atmosphere = drawn_atmosphere(look.atmosphere, options.haze),
                                      .samples = options.samples};
-    const Camera& camera = show.venue.cameras.front();
+    const Camera& camera = show.camera(0);
     // First, so that no figure is read without the air it was measured in.
     std::printf("air: %s\n", air_description(settings.atmosphere, options.haze, options.fixtures > 0).c_str());
     std::fflush(stdout);

@@ -179,7 +179,7 @@ Result<void> run_modbus(const BenchOptions& options) {
     auto opened = open_show(options.show);
     if (!opened) return std::unexpected(opened.error());
     const Show& show = opened->show;
-    if (show.venue.cameras.empty()) return fail(options.show.string() + ": the show has no camera");
+    if (show.camera_count() == 0) return fail(options.show.string() + ": the show has no camera");
 
     // Each console owns whole universes, round-robin, so that together they send 8 at 44 Hz and
     // every universe has one writer. More consoles than 8 get one universe each.
@@ -305,8 +305,8 @@ Result<void> run_modbus(const BenchOptions& options) {
         const Frame stepped =
             step.step(show, no_cues, {.presses = presses, .universes = universes, .time_s = t, .now = frame_start});
         settings.atmosphere = drawn_atmosphere(stepped.atmosphere, options.haze);
-        if (auto drawn = opened->headless.renderer.render(show, stepped.spots, show.venue.cameras[0], settings,
-                                                          target.framebuffer());
+        if (auto drawn =
+                opened->headless.renderer.render(show, stepped.spots, show.camera(0), settings, target.framebuffer());
             !drawn && !undrawn)
             undrawn = drawn.error();
         glFinish();

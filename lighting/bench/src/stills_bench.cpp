@@ -233,7 +233,7 @@ Result<void> run_stills(const BenchOptions& options) {
     if (!opened) return std::unexpected(opened.error());
     const auto first_camera = io::camera_index(opened->show, options.show, "");
     if (!first_camera) return std::unexpected(first_camera.error());
-    const Camera& camera = opened->show.venue.cameras[*first_camera];
+    const Camera& camera = opened->show.camera(*first_camera);
     auto headless = gl::start_renderer(opened->show);
     if (!headless) return std::unexpected(headless.error());
     CueStills stills(options, *opened, camera, *headless);

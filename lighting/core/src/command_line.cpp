@@ -44,7 +44,7 @@ constexpr CommandVerb kVerbs[] = {
     {"patch", "TYPE|FILE [COUNT] [at UNIVERSE.ADDRESS] [number N]",
      "add COUNT fixtures of TYPE (led_par) or of a .gdtf or .qxf file"},
     {"hang", "X,Y,Z X,Y,Z", "spread the selection on a truss between two points (m)", true},
-    {"save", "", "save the show and its cue list"},
+    {"save", "[camera NAME]", "save the show and its cue list, or keep the view's camera with the show as NAME"},
     {"undo", "", "undo the last edit"},
     {"redo", "", "redo the edit undone"},
     {"import", "FILE.mvr", "add an MVR's fixtures and venue objects"},
@@ -394,6 +394,12 @@ Result<Command> parse_verb(std::string_view line, std::span<const std::string_vi
         if (args.empty()) return fail(std::string(name) + ": expected an MVR file");
         if (name == "import") return ImportCommand{rest_of(line, args)};
         return ExportCommand{rest_of(line, args)};
+    }
+    if (name == "save" && !args.empty() && args[0] == "camera") {
+        if (args.size() == 1) return fail("save camera: expected a camera name, as in \"save camera balcony\"");
+        const std::string camera = rest_of(line, args.subspan(1));
+        if (auto bounded = check_name("save camera: name", camera); !bounded) return std::unexpected(bounded.error());
+        return SaveCameraCommand{camera};
     }
     if (find_verb(name) && !find_verb(name)->takes_selection) {
         if (!args.empty()) return fail(std::string(name) + ": unexpected " + in_quotes(args[0]));

@@ -14,9 +14,20 @@ Aabb Venue::bounds() const {
     return b;
 }
 
+std::vector<Camera> Show::cameras() const {
+    std::vector<Camera> all = venue.cameras;
+    all.insert(all.end(), saved_cameras.begin(), saved_cameras.end());
+    return all;
+}
+
+const Camera& Show::camera(std::size_t index) const {
+    assert(index < camera_count());
+    return index < venue.cameras.size() ? venue.cameras[index] : saved_cameras[index - venue.cameras.size()];
+}
+
 std::optional<std::size_t> Show::find_camera(const std::string& name) const {
-    for (std::size_t i = 0; i < venue.cameras.size(); ++i)
-        if (venue.cameras[i].name == name) return i;
+    for (std::size_t i = 0; i < camera_count(); ++i)
+        if (camera(i).name == name) return i;
     return std::nullopt;
 }
 

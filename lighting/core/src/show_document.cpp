@@ -5,7 +5,8 @@
 namespace previs {
 
 ShowDocument capture(const Show& show, const CueList& cues, const Stage& stage, Stage::Time now) {
-    ShowDocument d{show.rig, show.fixture_states, show.type_refs, cues, {}, show.groups, show.presets};
+    ShowDocument d{show.rig, show.fixture_states, show.type_refs, cues,
+                   {},       show.groups,         show.presets,   show.saved_cameras};
     for (std::size_t f = 0; f < stage.size(); ++f) {
         const ParamSet held = stage.held(Source::programmer, f);
         if (held.none()) continue;
@@ -27,6 +28,7 @@ FixtureMapping restore(const ShowDocument& document, Show& show, CueList& cues) 
     show.type_refs = document.type_refs;
     show.groups = document.groups;
     show.presets = document.presets;
+    show.saved_cameras = document.cameras;
     cues = document.cues;
     return previous;
 }

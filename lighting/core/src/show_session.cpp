@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "previs/core/cue_edit.hpp"  // held_values, remap_cue_fixtures
+#include "previs/core/saved_camera.hpp"
 #include "previs/core/text.hpp"
 
 namespace previs {
@@ -220,6 +221,14 @@ Result<void> ShowSession::delete_group(int number, Time now) {
 Result<void> ShowSession::rename_group(int number, std::string name, Time now) {
     if (auto ok = check_name("a group name", name); !ok) return ok;
     return edited(previs::rename_group(show_.groups, number, std::move(name)), now);
+}
+
+Result<void> ShowSession::save_camera(Camera camera, Time now) {
+    return edited(previs::save_camera(show_, std::move(camera)), now);
+}
+
+Result<void> ShowSession::delete_saved_camera(const std::string& name, Time now) {
+    return edited(previs::delete_saved_camera(show_, name), now);
 }
 
 Result<void> ShowSession::move_group_member(int number, std::size_t from, std::size_t to, Time now) {

@@ -76,12 +76,12 @@ Result<std::size_t> cue_index(const CueList& list, const std::filesystem::path& 
 
 std::string camera_names(const Show& show) {
     std::string names;
-    for (const Camera& c : show.venue.cameras) names += (names.empty() ? "" : ", ") + c.name;
+    for (const Camera& c : show.cameras()) names += (names.empty() ? "" : ", ") + c.name;
     return names;
 }
 
 Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name) {
-    if (show.venue.cameras.empty()) return fail(show_file.string() + ": the venue has no cameras");
+    if (show.camera_count() == 0) return fail(show_file.string() + ": the venue has no cameras");
     if (name.empty()) return 0;
     if (const auto found = show.find_camera(name)) return *found;
     return fail(show_file.string() + ": unknown camera " + in_quotes(name) + " (cameras: " + camera_names(show) + ")");
@@ -149,8 +149,8 @@ Result<void> check_distinct_files(const Show& show, const std::filesystem::path&
                                   const std::vector<std::size_t>& cameras) {
     for (std::size_t a = 0; a < cameras.size(); ++a)
         for (std::size_t b = a + 1; b < cameras.size(); ++b) {
-            const std::string& first = show.venue.cameras[cameras[a]].name;
-            const std::string& second = show.venue.cameras[cameras[b]].name;
+            const std::string& first = show.camera(cameras[a]).name;
+            const std::string& second = show.camera(cameras[b]).name;
             if (file_part(first) == file_part(second))
                 return fail(show_file.string() + ": cameras " + in_quotes(first) + " and " + in_quotes(second) +
                             " would write the same files (" + still_file("N", first) + "); rename one");

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "camera_fields.hpp"
 #include "json_reader.hpp"
 #include "look_fields.hpp"
 #include "pool_fields.hpp"
@@ -330,6 +331,19 @@ Result<DmxInput> read_dmx_input(const JsonNode& node) {
     return input;
 }
 
+// The show's own cameras ("save camera"), after the venue's: one name is one camera across both
+// (--camera and the stills choose by name), so a saved camera of a venue camera's name is refused.
+Result<void> read_saved_cameras(const JsonNode& node, Show& show) {
+    PREVIS_TRY(cameras, read_cameras(node));
+    for (std::size_t i = 0; i < cameras.size(); ++i)
+        if (show.find_camera(cameras[i].name))
+            return std::unexpected(node.element(i).child("name").error(
+                in_quotes(cameras[i].name) + " is a camera of the venue file " + in_quotes(show.venue_file) +
+                " too; a saved camera needs a name of its own"));
+    show.saved_cameras = std::move(cameras);
+    return {};
+}
+
 // Reads "rig" into show.rig and show.fixture_states, and loads every gobo its types' wheels name.
 Result<void> read_rig(const JsonNode& node, const std::filesystem::path& show_dir,
                       const std::filesystem::path& gobo_dir, Show& show) {
@@ -398,7 +412,7 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
     const JsonNode root(json, file.string(), "");
     // "spots" is known only to say where they went (docs/show-format.md, "From spots to fixtures").
     PREVIS_CHECK(root.expect_object({"venue", "exposure_ev100", "house_lux", "atmosphere", "spots", "rig", "cues",
-                                     "dmx_input", "groups", "presets"}));
+                                     "dmx_input", "groups", "presets", "cameras"}));
     if (root.has("spots"))
         return std::unexpected(root.child("spots").error(
             "plain spots are gone: hang each as a fixture of type \"fixed_profile\" in rig.fixtures "
@@ -436,6 +450,7 @@ Result<Show> load_show(const std::filesystem::path& file, const std::filesystem:
         PREVIS_TRY(presets, read_presets(root.child("presets"), show.rig, show.type_refs));
         show.presets = std::move(presets);
     }
+    if (root.has("cameras")) PREVIS_CHECK(read_saved_cameras(root.child("cameras"), show));
     return show;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "camera_fields.hpp"
 #include "json_writer.hpp"
 #include "look_fields.hpp"
 #include "pool_fields.hpp"
@@ -131,6 +132,13 @@ std::string show_to_json(const Show& show, const std::filesystem::path& file) {
                fixture_json(show.rig.fixtures[i], show.fixture_states[i], show.rig, show.type_refs);
     out += show.rig.fixtures.empty() ? "]\n  }" : "\n    ]\n  }";
     out += groups_json(show.groups, show.rig) + presets_json(show.presets, show.rig, show.type_refs);
+    // The saved cameras, one a line, as a venue file lists its cameras; none: no field.
+    if (!show.saved_cameras.empty()) {
+        out += ",\n  \"cameras\": [";
+        for (std::size_t i = 0; i < show.saved_cameras.size(); ++i)
+            out += std::string(i ? "," : "") + "\n    " + compact(camera_json(show.saved_cameras[i]));
+        out += "\n  ]";
+    }
     return out + "\n}\n";
 }
 

@@ -1,5 +1,6 @@
 #include "previs/io/venue_file.hpp"
 
+#include "camera_fields.hpp"
 #include "inside_folder.hpp"
 #include "json_reader.hpp"
 #include "previs/io/mesh_file.hpp"
@@ -17,21 +18,6 @@ Result<Material> read_material(const JsonNode& node, const std::string& name) {
     m.albedo = albedo;
     m.roughness = roughness;
     return m;
-}
-
-Result<Camera> read_camera(const JsonNode& node) {
-    PREVIS_CHECK(node.expect_object({"name", "position", "target", "fov"}));
-    Camera c;
-    PREVIS_TRY(name, node.string("name", kMaxNameBytes));
-    PREVIS_TRY(position, node.vec3("position", c.position, kCoordinates));
-    PREVIS_TRY(target, node.vec3("target", c.target, kCoordinates));
-    PREVIS_TRY(fov, node.number("fov", c.fov_deg, Range::open(0, 180)));
-    if (position == target) return std::unexpected(node.error("position and target are the same point"));
-    c.name = name;
-    c.position = position;
-    c.target = target;
-    c.fov_deg = fov;
-    return c;
 }
 
 // The object's own mesh: a primitive generated here, or a mesh file inside the venue file's folder.
@@ -131,19 +117,8 @@ Result<Venue> load_venue(const std::filesystem::path& file) {
         }
     }
     if (root.has("cameras")) {
-        const JsonNode cameras = root.child("cameras");
-        PREVIS_CHECK(cameras.expect_array());
-        for (std::size_t i = 0; i < cameras.value().size(); ++i) {
-            PREVIS_TRY(camera, read_camera(cameras.element(i)));
-            // Cameras are chosen by name (--camera, file names of stills): two of one name
-            // would make one unreachable and overwrite its stills.
-            for (std::size_t j = 0; j < venue.cameras.size(); ++j)
-                if (venue.cameras[j].name == camera.name)
-                    return std::unexpected(
-                        cameras.element(i).child("name").error("a second camera named " + in_quotes(camera.name) +
-                                                               " (as cameras[" + std::to_string(j) + "])"));
-            venue.cameras.push_back(camera);
-        }
+        PREVIS_TRY(cameras, read_cameras(root.child("cameras")));
+        venue.cameras = std::move(cameras);
     }
     if (venue.cameras.empty()) return std::unexpected(root.error("the venue has no cameras"));
     if (venue.objects.empty()) return std::unexpected(root.error("the venue has no objects"));

@@ -13,6 +13,8 @@ struct Camera {
     glm::vec3 position{0.0f, -15.0f, 5.0f};
     glm::vec3 target{0.0f, 0.0f, 1.0f};
     float fov_deg = 45.0f;  // vertical
+
+    bool operator==(const Camera&) const = default;
 };
 
 // World Z is up; a camera looking straight down uses +Y as its up instead.

@@ -48,6 +48,13 @@ struct HangCommand {
 struct SaveCommand {
     bool operator==(const SaveCommand&) const = default;
 };
+// `save camera NAME`: the window's view (the active view's camera) kept with the show as camera
+// NAME (saved_camera.hpp). NAME is the rest of the line: a camera's name may have spaces.
+struct SaveCameraCommand {
+    std::string name;
+
+    bool operator==(const SaveCameraCommand&) const = default;
+};
 struct UndoCommand {
     bool operator==(const UndoCommand&) const = default;
 };
@@ -175,7 +182,7 @@ struct ClearCommand {
 using Command = std::variant<PatchCommand, HangCommand, SaveCommand, UndoCommand, RedoCommand, ImportCommand,
                              ExportCommand, ValuesCommand, FanCommand, AimCommand, PresetCommand, StorePresetCommand,
                              StoreGroupCommand, EffectCommand, RecordCommand, UpdateCommand, GotoCommand, GoCommand,
-                             BackCommand, ReleaseCommand, ClearCommand>;
+                             BackCommand, ReleaseCommand, ClearCommand, SaveCameraCommand>;
 
 // What a line says: a selection ("101 thru 104", "+ 105", "select 101-104, 201"), a command, or a
 // selection and what to do with it ("101 thru 104 fan pan -30 30"); at least one of the two.

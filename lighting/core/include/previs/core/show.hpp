@@ -88,7 +88,16 @@ struct Show {
     DmxInput dmx_input;                        // none: Art-Net and sACN only as the command line asks
     std::vector<Group> groups;                 // ascending number (group.hpp)
     std::vector<Preset> presets;               // by feature, then ascending number (preset.hpp)
+    // The show file's own "cameras" ("save camera"): views the designer kept, named apart from the
+    // venue's (saved_camera.hpp). The venue's stay in the venue file, which other shows share.
+    std::vector<Camera> saved_cameras;
 
+    // Every camera of the show, the venue's then the saved ones: what --camera, the stills, the
+    // review page and the window's presets choose from. camera(i) is cameras()[i].
+    std::vector<Camera> cameras() const;
+    const Camera& camera(std::size_t index) const;
+    std::size_t camera_count() const { return venue.cameras.size() + saved_cameras.size(); }
+    // An index into cameras().
     std::optional<std::size_t> find_camera(const std::string& name) const;
     std::optional<std::size_t> find_gobo(const std::string& name) const;
 };

@@ -135,6 +135,11 @@ public:
     // Member `from` of the group moves to `to` (indices into its members): the order fans follow.
     Result<void> move_group_member(int number, std::size_t from, std::size_t to, Time now);
 
+    // Saved cameras (saved_camera.hpp), edits of the show as groups are: `camera` kept under its
+    // name (a view of the window: OrbitCamera::camera), or the saved camera `name` deleted.
+    Result<void> save_camera(Camera camera, Time now);
+    Result<void> delete_saved_camera(const std::string& name, Time now);
+
     // Presets (preset.hpp), edits of the show as groups are. Every change of a preset changes every
     // cue that refers to it (and the programmer's values taken from it) at once.
     //

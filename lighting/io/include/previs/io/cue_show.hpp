@@ -46,9 +46,10 @@ std::string cue_numbers(const CueList& list);
 Result<std::size_t> cue_index(const CueList& list, const std::filesystem::path& cue_file, std::string_view what,
                               std::string_view number);
 
-// "foh, side, top"
+// "foh, side, top": the show's cameras (Show::cameras), the venue's then the saved ones.
 std::string camera_names(const Show& show);
-// A camera by name (empty: the first); unknown: "SHOW: unknown camera "x" (cameras: foh, side)".
+// A camera of Show::cameras by name (empty: the first); unknown: "SHOW: unknown camera "x"
+// (cameras: foh, side)".
 Result<std::size_t> camera_index(const Show& show, const std::filesystem::path& show_file, const std::string& name);
 
 // "1, 2.5, 4-6": numbers and inclusive ranges of cue numbers (a cue number has no sign, so '-'
@@ -64,7 +65,7 @@ std::string still_file(std::string_view cue_number, std::string_view camera);
 // The still of the show's look (a show without a cue list): "look-foh.png".
 std::string look_still_file(std::string_view camera);
 
-// Refuses two of `cameras` (indices into the venue's) whose stills would share a file name
+// Refuses two of `cameras` (indices into Show::cameras) whose stills would share a file name
 // ("foh 2" and "foh/2", or one name twice): one would silently overwrite the other.
 Result<void> check_distinct_files(const Show& show, const std::filesystem::path& show_file,
                                   const std::vector<std::size_t>& cameras);
