@@ -51,7 +51,8 @@ Result<std::string> run_window_verb(const Command& command, std::span<const Cell
         t.rig.patch.pending = std::move(*edit);
         return "hung " + std::to_string(selection.size()) + " fixtures";
     }
-    if (std::holds_alternative<SaveCommand>(command)) {
+    if (const auto* save = std::get_if<SaveCommand>(&command)) {
+        if (save->camera) return save_view_camera(t.session, *save->camera, t.view, t.now);
         // As ctrl+S: the show and its cue list.
         if (!save_show_file(t.session, t.files, t.show_panel)) return fail(t.show_panel.message);
         if (!save_cue_list(t.session, t.files, t.cues)) return fail(t.cues.message);
@@ -65,8 +66,6 @@ Result<std::string> run_window_verb(const Command& command, std::span<const Cell
         if (!export_mvr_file(t.session.show(), t.files, t.show_panel, export_->file)) return fail(t.show_panel.message);
         return t.show_panel.message;
     }
-    if (const auto* camera = std::get_if<SaveCameraCommand>(&command))
-        return save_view_camera(t.session, camera->name, t.view, t.now);
     if (std::holds_alternative<UndoCommand>(command)) {
         t.rig.undo = true;
         return std::string("undo");

@@ -155,8 +155,8 @@ TEST(CommandLine, SaveUndoRedo) {
 
 // "save camera NAME": the rest of the line is the name, spaces and all; without one, refused.
 TEST(CommandLine, SaveCameraTakesTheRestOfTheLineAsItsName) {
-    EXPECT_EQ(parsed("save camera balcony"), Command(SaveCameraCommand{"balcony"}));
-    EXPECT_EQ(parsed("save  camera  stage left wing "), Command(SaveCameraCommand{"stage left wing"}));
+    EXPECT_EQ(parsed("save camera balcony"), Command(SaveCommand{"balcony"}));
+    EXPECT_EQ(parsed("save  camera  stage left wing "), Command(SaveCommand{"stage left wing"}));
     EXPECT_EQ(refusal("save camera"), "save camera: expected a camera name, as in \"save camera balcony\"");
     EXPECT_EQ(refusal("save camera   "), "save camera: expected a camera name, as in \"save camera balcony\"");
     EXPECT_EQ(refusal("save camera " + std::string(256, 'c')),

@@ -399,7 +399,7 @@ Result<Command> parse_verb(std::string_view line, std::span<const std::string_vi
         if (args.size() == 1) return fail("save camera: expected a camera name, as in \"save camera balcony\"");
         const std::string camera = rest_of(line, args.subspan(1));
         if (auto bounded = check_name("save camera: name", camera); !bounded) return std::unexpected(bounded.error());
-        return SaveCameraCommand{camera};
+        return SaveCommand{camera};
     }
     if (find_verb(name) && !find_verb(name)->takes_selection) {
         if (!args.empty()) return fail(std::string(name) + ": unexpected " + in_quotes(args[0]));

@@ -356,7 +356,7 @@ bool runs_in_core(const Command& command) {
     return !std::holds_alternative<PatchCommand>(command) && !std::holds_alternative<HangCommand>(command) &&
            !std::holds_alternative<SaveCommand>(command) && !std::holds_alternative<UndoCommand>(command) &&
            !std::holds_alternative<RedoCommand>(command) && !std::holds_alternative<ImportCommand>(command) &&
-           !std::holds_alternative<ExportCommand>(command) && !std::holds_alternative<SaveCameraCommand>(command);
+           !std::holds_alternative<ExportCommand>(command);
 }
 
 Result<std::string> run_command(const CommandLine& line, CommandContext& ctx, const WindowVerbs& window) {

@@ -45,15 +45,13 @@ struct HangCommand {
     bool operator==(const HangCommand&) const = default;
 };
 
+// `save`: the show and its cue list. `save camera NAME`: instead, the window's view (the active
+// view's camera) kept with the show as camera NAME (saved_camera.hpp); NAME is the rest of the
+// line, since a camera's name may have spaces.
 struct SaveCommand {
-    bool operator==(const SaveCommand&) const = default;
-};
-// `save camera NAME`: the window's view (the active view's camera) kept with the show as camera
-// NAME (saved_camera.hpp). NAME is the rest of the line: a camera's name may have spaces.
-struct SaveCameraCommand {
-    std::string name;
+    std::optional<std::string> camera{};
 
-    bool operator==(const SaveCameraCommand&) const = default;
+    bool operator==(const SaveCommand&) const = default;
 };
 struct UndoCommand {
     bool operator==(const UndoCommand&) const = default;
@@ -182,7 +180,7 @@ struct ClearCommand {
 using Command = std::variant<PatchCommand, HangCommand, SaveCommand, UndoCommand, RedoCommand, ImportCommand,
                              ExportCommand, ValuesCommand, FanCommand, AimCommand, PresetCommand, StorePresetCommand,
                              StoreGroupCommand, EffectCommand, RecordCommand, UpdateCommand, GotoCommand, GoCommand,
-                             BackCommand, ReleaseCommand, ClearCommand, SaveCameraCommand>;
+                             BackCommand, ReleaseCommand, ClearCommand>;
 
 // What a line says: a selection ("101 thru 104", "+ 105", "select 101-104, 201"), a command, or a
 // selection and what to do with it ("101 thru 104 fan pan -30 30"); at least one of the two.
