@@ -1,8 +1,8 @@
 // The window's command line (previs::parse_command): typed in the Stage panel, or queued from
 // `--command` at start. The selection, values, fans, aim and cue verbs run in core
-// (previs::run_command, on the show session and the Fixtures panel's selection); the rig edits and
-// the files (patch, hang, save, save camera, undo, redo, import, export) here, through the same rig edits and
-// saves as the panels, one line a frame once the edit before it is in the show.
+// (previs::run_command, on the show session and the Fixtures panel's selection); the rig edits, the
+// files and the view (patch, hang, save, save camera, undo, redo, import, export) here, through the
+// same rig edits and saves as the panels, one line a frame once the edit before it is in the show.
 #pragma once
 
 #include <deque>
