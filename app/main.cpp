@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "failure.hpp"
+#include "previs/io/command_file.hpp"
 #include "previs/io/frame_sequence.hpp"
 #include "previs/io/frame_size.hpp"
 #include "option_checks.hpp"
@@ -18,7 +19,7 @@
 #include "previs/core/text.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
-// Address-sanitizer builds: OpenImageIO's OpenVDB plugin, loaded when an image is first saved,
+// Address-sanitizer builds: OpenImageIO's OpenVDB plugin, loaded when a JPEG or EXR is first saved,
 // leaks a little at exit. Not ours; without this every `previs serve` test fails there.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libopenvdb\n"; }
 #endif
@@ -146,6 +147,9 @@ std::function<int()> add_window_options(CLI::App& cli) {
                 return command ? std::string() : command.error().message;
             },
             "COMMAND"));
+    cli.add_option("--command-file", window->command_file,
+                   "A file of command lines, one a line (# comments), run at start before the --command lines")
+        ->check(CLI::ExistingFile);
     add_network_options(&cli, window->network);
     add_exposure_option(&cli, window->ev);
     return [window] {
@@ -154,6 +158,11 @@ std::function<int()> add_window_options(CLI::App& cli) {
             return EXIT_FAILURE;
         }
         if (window->show.empty()) window->show = previs::app::demo_show();
+        if (!window->command_file.empty()) {
+            auto lines = previs::io::read_command_file(window->command_file);
+            if (!lines) return previs::app::failure("--command-file: " + lines.error().message);
+            window->commands.insert(window->commands.begin(), lines->begin(), lines->end());
+        }
         return previs::app::run_window(*window);
     };
 }
@@ -212,13 +221,16 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
         "typing and idle with xdotool: frame times, render scale and lost input per phase");
     cmd->add_flag("--stills", options.stills,
                   "Time cue stills (headless, shadows on, 1920x1080 unless --size): stills per second");
+    cmd->add_flag(
+        "--startup", options.startup,
+        "Time a whole `previs render` (1920x1080 unless --size) phase by phase, against its still in-process");
     add_haze_option(cmd, options.haze);
     add_look_option(cmd, options.look);
     add_samples_option(cmd, options.samples);
     return {cmd, [bench, cmd, window] {
                 BenchOptions& options = bench->options;
                 // Stills are for review: measured at 1920x1080 unless asked otherwise.
-                if (options.stills && cmd->count("--size") == 0) bench->size = "1920x1080";
+                if ((options.stills || options.startup) && cmd->count("--size") == 0) bench->size = "1920x1080";
                 options.size = *previs::io::parse_frame_size(bench->size);
                 if (options.show.empty()) options.show = demo_show();
                 if (*window) {
@@ -237,6 +249,7 @@ Command add_bench_command(CLI::App& cli, const FrameSizeValidator& frame_size) {
                                    " lights, more than the " + std::to_string(previs::kMaxLights) + " a show may have");
                 if (options.network)
                     return options.protocol == "modbus" ? run_bench_network(options) : run_bench_dmx(options);
+                if (options.startup) return run_bench_startup(options);
                 return options.stills ? run_bench_stills(options) : run_bench(options);
             }};
 }

@@ -6,10 +6,10 @@
 FROM debian:12 AS build
 WORKDIR /src/previs
 COPY . .
-RUN ./setup.sh && strip build/app/previs
+RUN ./setup.sh && strip build/app/previs build/app/previs_oiio.so
 
 FROM debian:12
-# The libraries previs links; libepoxy opens libEGL, libGL and Mesa's EGL vendor and drivers
+# The libraries previs and its OpenImageIO module link; libepoxy opens libEGL, libGL and Mesa's EGL vendor and drivers
 # (llvmpipe) itself; ffmpeg encodes the merge's video.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \
@@ -19,12 +19,20 @@ RUN apt-get update \
       ffmpeg \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /src/previs/build/app/previs /usr/local/bin/previs
+# OpenImageIO's module (JPEG and EXR frames, gobos other than PNG and SVG), which previs opens
+# beside itself only when one is asked for.
+COPY --from=build /src/previs/build/app/previs_oiio.so /usr/local/bin/previs_oiio.so
 # What previs reads at run time besides the show: the built-in fixture types, the gobos and the
 # demo, found under $PREVIS_DATA_DIR.
 COPY --from=build /src/previs/lighting/profiles /opt/previs/lighting/profiles
 COPY --from=build /src/previs/gobos /opt/previs/gobos
 COPY --from=build /src/previs/venues /opt/previs/venues
 ENV PREVIS_DATA_DIR=/opt/previs
+# glibc's large allocations on transparent huge pages where the kernel gives them on request
+# (madvise, the usual setting): llvmpipe zero-fills every new texture (a 1080p still's 104 MB of
+# shadow maps, its targets, the gobo array), and on virtual machines each 4 KiB page fault costs
+# microseconds. `previs bench --startup`: a whole render's CPU time 17 to 23 % lower (README, Benchmarks).
+ENV GLIBC_TUNABLES=glibc.malloc.hugetlb=1
 # Headless EGL: with no GPU, Mesa's surfaceless platform (llvmpipe); on a GPU node the NVIDIA
 # container toolkit mounts the driver's EGL into the container when asked for graphics, and
 # previs takes that device first.
