@@ -186,6 +186,17 @@ TEST(CommandLine, SaveUndoRedo) {
     EXPECT_EQ(parsed("redo"), Command(RedoCommand{}));
 }
 
+// "save camera NAME": the rest of the line is the name, spaces and all; without one, refused.
+TEST(CommandLine, SaveCameraTakesTheRestOfTheLineAsItsName) {
+    EXPECT_EQ(parsed("save camera balcony"), Command(SaveCommand{"balcony"}));
+    EXPECT_EQ(parsed("save  camera  stage left wing "), Command(SaveCommand{"stage left wing"}));
+    EXPECT_EQ(refusal("save camera"), "save camera: expected a camera name, as in \"save camera balcony\"");
+    EXPECT_EQ(refusal("save camera   "), "save camera: expected a camera name, as in \"save camera balcony\"");
+    EXPECT_EQ(refusal("save camera " + std::string(256, 'c')),
+              "save camera: name: 256 bytes \"" + std::string(77, 'c') + "...\": at most 255");
+    EXPECT_EQ(refusal("101 save camera x"), "\"save\" takes no selection (a line of its own)");
+}
+
 // A word in double quotes may hold spaces: a type file's path, a label.
 TEST(CommandLine, QuotedWordsHoldSpaces) {
     EXPECT_EQ(parsed("patch \"My Types/Spot 575.gdtf\" 4"),

@@ -47,7 +47,12 @@ struct HangCommand {
     bool operator==(const HangCommand&) const = default;
 };
 
+// `save`: the show and its cue list. `save camera NAME`: instead, the window's view (the active
+// view's camera) kept with the show as camera NAME (saved_camera.hpp); NAME is the rest of the
+// line, since a camera's name may have spaces.
 struct SaveCommand {
+    std::optional<std::string> camera{};
+
     bool operator==(const SaveCommand&) const = default;
 };
 struct UndoCommand {
