@@ -191,11 +191,14 @@ std::optional<float> number(std::string_view word, float lo, float hi) {
 
 bool is_feature(std::string_view word) { return std::ranges::find(kFeatureWords, word) != std::end(kFeatureWords); }
 
-std::string feature_list() {
+// "a, b, c": words as a refusal lists them.
+std::string comma_list(std::span<const std::string_view> words) {
     std::string list;
-    for (const std::string_view f : kFeatureWords) list += (list.empty() ? "" : ", ") + std::string(f);
+    for (const std::string_view w : words) list += (list.empty() ? "" : ", ") + std::string(w);
     return list;
 }
+
+std::string feature_list() { return comma_list(kFeatureWords); }
 
 // "FEATURE N" or "group N" after `verb`; the pool number, or why not.
 Result<int> pool_number(std::string_view verb, std::string_view what, std::span<const std::string_view> args,
@@ -229,10 +232,13 @@ std::optional<glm::vec3> filter(std::string_view word) {
     return rgb;
 }
 
-// The words a value may begin with, as a refusal lists them.
-constexpr std::string_view kValueWords =
-    "at, pan, tilt, colour, gobo, gobo2, prism, zoom, focus, iris, frost, shutter, "
-    "strobe, haze";
+// The words a value may begin with ("color" is colour too), in the order a refusal lists them.
+constexpr std::string_view kValueWords[] = {"at",   "pan",   "tilt", "colour", "gobo",    "gobo2",  "prism",
+                                            "zoom", "focus", "iris", "frost",  "shutter", "strobe", "haze"};
+
+bool is_value_word(std::string_view word) {
+    return word == "color" || std::ranges::find(kValueWords, word) != std::end(kValueWords);
+}
 
 // "gobo 3 [shake HZ]", "gobo rotate DEG", "gobo spin RPM" (and gobo2's, prism's without shake) from
 // words[i]: the values and how many words they took, or why not.
@@ -334,7 +340,7 @@ Result<std::size_t> parse_value(std::span<const std::string_view> words, std::si
         value.mode = ShutterMode::strobe;
         value.rate = *hz;
     } else {
-        return fail("unexpected " + in_quotes(key) + " (values: " + std::string(kValueWords) + ")");
+        return fail("unexpected " + in_quotes(key) + " (values: " + comma_list(kValueWords) + ")");
     }
     out.push_back(std::move(value));
     return 2;
@@ -455,11 +461,9 @@ std::optional<double> seconds(std::string_view word) {
 
 // The group a cue's times name: position, colour (color), beam, intensity.
 std::optional<std::size_t> time_group(std::string_view word) {
-    constexpr std::string_view kGroups[] = {"position", "colour", "beam", "intensity"};
-    static_assert(std::size(kGroups) == std::tuple_size_v<decltype(CueEdit::group_fade_s)>);
     if (word == "color") return std::size_t(ParamGroup::color);
-    const auto at = std::ranges::find(kGroups, word);
-    return at == std::end(kGroups) ? std::nullopt : std::optional(std::size_t(at - std::begin(kGroups)));
+    const auto at = std::ranges::find(kTimeGroupWords, word);
+    return at == kTimeGroupWords.end() ? std::nullopt : std::optional(std::size_t(at - kTimeGroupWords.begin()));
 }
 
 // "1,2": effect numbers, each once.
@@ -558,10 +562,7 @@ Result<Command> parse_verb(std::string_view line, std::span<const std::string_vi
     if (name == "fan") return parse_fan(args);
     if (name == "aim") return parse_aim(args);
     if (name == "store") return parse_store(args);
-    if (name == "at" || name == "pan" || name == "tilt" || name == "colour" || name == "color" || name == "gobo" ||
-        name == "gobo2" || name == "zoom" || name == "focus" || name == "iris" || name == "frost" || name == "prism" ||
-        name == "shutter" || name == "strobe" || name == "haze")
-        return parse_values(all);
+    if (is_value_word(name)) return parse_values(all);
     if (name == "effect") {
         if (args.empty()) return fail("effect: expected the effect's words, as in \"effect circle size 20 rate 0.5\"");
         return EffectCommand{std::vector<std::string>(args.begin(), args.end())};

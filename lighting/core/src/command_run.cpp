@@ -290,10 +290,9 @@ std::string details_text(const Cue& cue) {
     std::string text = "fade " + number_text(float(cue.timing.fade_s));
     if (cue.timing.delay_s > 0.0) text += ", delay " + number_text(float(cue.timing.delay_s));
     if (cue.follow_s) text += ", follow " + number_text(float(*cue.follow_s));
-    constexpr const char* kGroups[] = {"position", "colour", "beam", "intensity"};
     for (std::size_t g = 0; g < cue.group_timing.size(); ++g)
         if (const auto& t = cue.group_timing[g])
-            text += std::string(", ") + kGroups[g] + " fade " + number_text(float(t->fade_s)) +
+            text += ", " + std::string(kTimeGroupWords[g]) + " fade " + number_text(float(t->fade_s)) +
                     (t->delay_s > 0.0 ? " delay " + number_text(float(t->delay_s)) : "");
     for (std::size_t k = 0; k < cue.stop_effects.size(); ++k)
         text += (k == 0 ? ", stop effect " : ",") + std::to_string(cue.stop_effects[k]);

@@ -161,6 +161,9 @@ struct EffectCommand {
 // out is the cue's, as in a cue file's "times". "follow off" removes a follow; "stop effect 1,2"
 // gives the effects the cue stops; "label" takes the rest of the line. Seconds are 0..86400, as cue
 // files bound them. Unset: what the cue has (a new cue: a 3 s fade, no delay, no follow, no label).
+// The words a cue's time groups go by, in ParamGroup's order.
+inline constexpr std::array<std::string_view, 4> kTimeGroupWords{"position", "colour", "beam", "intensity"};
+
 struct CueEdit {
     std::optional<double> fade_s{};
     std::optional<double> delay_s{};
