@@ -203,10 +203,6 @@ target_compile_definitions(files_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_
 add_dependencies(files_cli_tests previs)
 add_test(NAME files_cli COMMAND files_cli_tests)
 
-if(PREVIS_SANITIZE)
-  set_property(TEST cli cli_bench_network cli_window cue_cli files_cli fixture_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
-endif()
-
 # Cameras saved with the show, through the binary: stills, render and replay --camera of a saved
 # camera against the same camera in the venue file (byte-identical PNGs); the window's `save camera`
 # under Xvfb.
@@ -220,10 +216,6 @@ add_test(NAME camera_cli_window
          COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:camera_cli_tests> --gtest_filter=*Window*)
 set_tests_properties(camera_cli_window PROPERTIES ENVIRONMENT
                      "PREVIS_XVFB=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config")
-if(PREVIS_SANITIZE)
-  set_property(TEST camera_cli camera_cli_window APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
-endif()
-
 # GDTF fixture types: the real files of tests/data/exchange, built archives for the refusals.
 add_executable(gdtf_tests GdtfFileTest.cpp GdtfCellsTest.cpp)
 target_link_libraries(gdtf_tests PRIVATE previs::io GTest::gtest_main)
@@ -281,3 +273,10 @@ target_compile_definitions(cue_effect_cli_tests PRIVATE PREVIS_SOURCE_DIR="${PRO
                            PREVIS_BINARY="$<TARGET_FILE:previs>")
 add_dependencies(cue_effect_cli_tests previs)
 add_test(NAME cue_effect_cli COMMAND cue_effect_cli_tests)
+
+# Every suite that runs the `previs` binary (which opens a GL context): addresses and undefined
+# behaviour, not leaks (see no_leak_check above). One list, so that a new suite cannot be missed.
+if(PREVIS_SANITIZE)
+  set_property(TEST cli cli_bench_network cli_window cue_cli files_cli fixture_cli camera_cli camera_cli_window
+                    cue_effect_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
+endif()
