@@ -50,18 +50,23 @@ vec2 turned_uv(Spot s, vec2 g, vec2 turn) {
 
 // One copy of the gobo (turned), a second wheel's gobo stacked on it, and the iris, at `g`
 // gobo heights from the copy's centre; dx, dy are g's steps to the neighbouring pixels.
+//
+// Work that only some spots need runs in a loop of as many turns as the spot needs, not under an
+// `if`: llvmpipe runs both sides of an `if` for all its lanes (masked) but leaves a loop as soon as
+// no lane goes on, so a second wheel's texture read costs only the spots that have one.
 vec3 gobo_copy(Spot s, vec2 g, vec2 dx, vec2 dy) {
-    // Turning the image counter-clockwise means sampling it turned clockwise.
-    vec2 turn = s.gobo_rotation.xy * vec2(1.0, -1.0);
-    vec3 t = textureGrad(u_gobos, vec3(turned_uv(s, g, turn) + 0.5, float(s.gobo.x)),
-                         turned_uv(s, dx, turn), turned_uv(s, dy, turn)).rgb;
+    int wheels = 1;
 #ifdef FULL_OPTICS
-    if (s.gobo.y >= 0) {
-        turn = s.gobo_rotation.zw * vec2(1.0, -1.0);
-        t *= textureGrad(u_gobos, vec3(turned_uv(s, g, turn) + 0.5, float(s.gobo.y)),
-                         turned_uv(s, dx, turn), turned_uv(s, dy, turn)).rgb;
-    }
+    if (s.gobo.y >= 0) wheels = 2;
 #endif
+    vec3 t = vec3(1.0);
+    for (int w = 0; w < wheels; ++w) {
+        // Turning the image counter-clockwise means sampling it turned clockwise.
+        vec2 turn = (w == 0 ? s.gobo_rotation.xy : s.gobo_rotation.zw) * vec2(1.0, -1.0);
+        float layer = float(w == 0 ? s.gobo.x : s.gobo.y);
+        t *= textureGrad(u_gobos, vec3(turned_uv(s, g, turn) + 0.5, layer), turned_uv(s, dx, turn),
+                         turned_uv(s, dy, turn)).rgb;
+    }
     if (s.optics.z < 0.5) t *= 1.0 - smoothstep(s.optics.z - 0.005, s.optics.z + 0.005, length(g));
     return t;
 }
@@ -77,19 +82,33 @@ vec3 through_optics(Spot s, vec2 uv, vec2 uv_dx, vec2 uv_dy) {
 #ifndef FULL_OPTICS
     return gobo_copy(s, centred, dx, dy);
 #else
+    // One loop for a prism's copies and for the one image without a prism, so that gobo_copy's
+    // texture reads are compiled once (a second copy made llvmpipe's air pass some 10 % slower).
     int facets = s.gobo.z;
-    if (facets == 1) return gobo_copy(s, centred, dx, dy);
+    // A copy whose image, with every texel the filter reads round it, lies wholly away from this
+    // point gives exactly the black border, so it is passed over (most of a prism's widened
+    // frustum is outside most of its copies). `reach` bounds that distance in gobo heights: the
+    // image's half diagonal, plus three times the farthest a trilinear read reaches, a texel of
+    // the coarser level it reads (at most twice the footprint in texels of the layer's longer
+    // side, or a texel of level 0 when magnified), widened by the aspect both ways.
+    vec2 texels = vec2(textureSize(u_gobos, 0).xy);
+    float aspect_spread = max(s.frame.y, 1.0) / min(s.frame.y, 1.0);
+    float footprint = max(length(dx), length(dy)) * max(texels.x, texels.y);  // texels, at most
+    float reach = 0.5 * length(vec2(s.frame.y, 1.0)) +
+                  6.0 * aspect_spread * max(footprint, 1.0) / min(texels.x, texels.y);
     vec3 sum = vec3(0.0);
     for (int k = 0; k < facets; ++k) {
+        vec2 offset = vec2(0.0);  // no prism: the one image on the axis
         float a = s.optics.x;
-        vec2 offset;
-        if (s.gobo.w == 1) {  // in a row through the axis, turned with the prism
+        if (facets > 1 && s.gobo.w == 1) {  // in a row through the axis, turned with the prism
             offset = (float(k) / float(facets - 1) * 2.0 - 1.0) * s.optics.y * vec2(cos(a), sin(a));
-        } else {              // around a circle
+        } else if (facets > 1) {            // around a circle
             a += 6.2831853 * float(k) / float(facets);
             offset = s.optics.y * vec2(cos(a), sin(a));
         }
-        sum += gobo_copy(s, centred - offset, dx, dy);
+        vec2 g = centred - offset;
+        if (dot(g, g) > reach * reach) continue;
+        sum += gobo_copy(s, g, dx, dy);
     }
     return sum / float(facets);
 #endif
