@@ -42,7 +42,7 @@ std::vector<std::string> read_lines(int fd) {
 }  // namespace
 
 Result<RenderProcess> run_render_process(const std::filesystem::path& show, glm::ivec2 size, std::optional<float> haze,
-                                         const std::filesystem::path& out, bool traced) {
+                                         int samples, const std::filesystem::path& out, bool traced) {
     std::vector<std::string> args = {"previs",
                                      "render",
                                      show.string(),
@@ -55,6 +55,7 @@ Result<RenderProcess> run_render_process(const std::filesystem::path& show, glm:
         std::snprintf(percent, sizeof percent, "%.9g", double(*haze));  // reads back as the same float
         args.insert(args.end(), {"--haze", percent});
     }
+    if (samples > 1) args.insert(args.end(), {"--samples", std::to_string(samples)});
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

@@ -19,9 +19,10 @@ struct RenderProcess {
     std::vector<StartupMark> marks;  // with `traced`: its start-up phases (startup_trace.hpp)
 };
 
-// `previs render SHOW --out OUT --size WxH [--haze H]`, run by this executable; with `traced`,
-// under PREVIS_STARTUP_TRACE, its marks read from its stderr.
+// `previs render SHOW --out OUT --size WxH [--haze H] [--samples N]` (N above 1), run by this
+// executable, so that it renders what the in-process still it is set against renders; with
+// `traced`, under PREVIS_STARTUP_TRACE, its marks read from its stderr.
 Result<RenderProcess> run_render_process(const std::filesystem::path& show, glm::ivec2 size, std::optional<float> haze,
-                                         const std::filesystem::path& out, bool traced = false);
+                                         int samples, const std::filesystem::path& out, bool traced = false);
 
 }  // namespace previs::bench

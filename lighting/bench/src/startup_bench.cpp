@@ -73,7 +73,8 @@ Result<void> run_startup(const BenchOptions& options) {
     std::map<std::string, std::vector<double>> at, own, own_cpu;
     std::vector<double> exit_ms, exit_cpu;  // the last mark to the end of the process
     for (int i = 0; i < kRuns; ++i) {
-        auto run = run_render_process(options.show, options.size, options.haze, scratch->path() / "process.png", true);
+        auto run = run_render_process(options.show, options.size, options.haze, options.samples,
+                                      scratch->path() / "process.png", true);
         if (!run) return std::unexpected(run.error());
         wall.push_back(run->wall_ms);
         cpu.push_back(run->cpu_ms);

@@ -99,7 +99,8 @@ Result<double> time_pipelined(CueStills& stills, int frames, const std::filesyst
 Result<double> time_processes(const BenchOptions& options, const std::filesystem::path& scratch) {
     std::vector<double> process;
     for (int i = 0; i < 3; ++i) {
-        auto run = run_render_process(options.show, options.size, options.haze, scratch / "process.png");
+        auto run =
+            run_render_process(options.show, options.size, options.haze, options.samples, scratch / "process.png");
         if (!run) return std::unexpected(run.error());
         process.push_back(run->wall_ms);
     }
