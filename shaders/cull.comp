@@ -25,6 +25,7 @@
 #include "cone.glsl"
 
 #define TILE 16  // pixels; must match kTile in lighting/render/src/renderer.cpp
+#define SUB 8    // the surfaces' parts of a tile, pixels; must match kSurfaceTile there and scene.frag
 
 // Two vec4 per spot: apex and cos(half-angle), axis and sin(half-angle). Every invocation reads
 // the same spot at the same time. Filled by Renderer::render, which gives a dark spot (it lights
@@ -107,48 +108,99 @@ void air_mask(int record, vec2 lo, vec2 hi, float air_depth) {
     }
 }
 
+// A tile and its four 8 x 8 parts (SUB): each one's depths are split at the middle of their range
+// into a near and a far part, each bounded by a sphere. Part p is the tile's quarter p & 1 across,
+// p >> 1 up. A part that sees no geometry (or lies past the frame's edge) gets spheres no cone
+// reaches.
+struct Spheres {
+    vec4 near_sphere;
+    vec4 far_sphere;
+};
+
+Spheres spheres_of(ivec2 origin, int pixels, ivec2 size, float near_depth, float near_end, float far_start,
+                   float far_depth) {
+    const vec4 none = vec4(0.0, 0.0, 0.0, -1e30);
+    if (near_depth > far_depth) return Spheres(none, none);  // no geometry
+    vec2 lo = vec2(origin) / vec2(size) * 2.0 - 1.0;
+    vec2 hi = vec2(min(origin + pixels, size)) / vec2(size) * 2.0 - 1.0;
+    return Spheres(bounding_sphere(lo, hi, near_depth, near_end), bounding_sphere(lo, hi, far_start, far_depth));
+}
+
+bool reaches_either(vec4 apex_cos, vec4 axis_sin, Spheres s) {
+    return reaches(apex_cos, axis_sin, s.near_sphere) || reaches(apex_cos, axis_sin, s.far_sphere);
+}
+
 void main() {
     ivec2 tile = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(tile, u_tiles))) return;
     ivec2 size = textureSize(u_depth, 0);
+    int record_words = summary_words() + u_words;
 
-    float near_depth = 1.0, far_depth = 0.0, air_depth = 0.0;
-    for (int y = 0; y < TILE; ++y)
-        for (int x = 0; x < TILE; ++x) {
-            ivec2 pixel = min(tile * TILE + ivec2(x, y), size - 1);
-            float depth = texelFetch(u_depth, pixel, 0).r;
-            air_depth = max(air_depth, depth);
-            if (depth < 1.0) {  // 1.0: nothing drawn here
-                near_depth = min(near_depth, depth);
-                far_depth = max(far_depth, depth);
+    // First look at the depths: each part's nearest and farthest (1.0: nothing drawn there).
+    float near_depth[4], far_depth[4];
+    float air_depth = 0.0;
+    for (int p = 0; p < 4; ++p) {
+        ivec2 origin = tile * TILE + SUB * ivec2(p & 1, p >> 1);
+        near_depth[p] = 1.0;
+        far_depth[p] = 0.0;
+        for (int y = 0; y < SUB; ++y)
+            for (int x = 0; x < SUB; ++x) {
+                float depth = texelFetch(u_depth, min(origin + ivec2(x, y), size - 1), 0).r;
+                air_depth = max(air_depth, depth);
+                if (depth < 1.0 && all(lessThan(origin + ivec2(x, y), size))) {
+                    near_depth[p] = min(near_depth[p], depth);
+                    far_depth[p] = max(far_depth[p], depth);
+                }
             }
-        }
-    int record = (tile.y * u_tiles.x + tile.x) * (summary_words() + u_words);
-    vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
-    vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
-    if (u_air) air_mask(record, lo, hi, air_depth);
-    if (near_depth > far_depth) {  // the tile sees no geometry
-        for (int s = 0; s < summary_words(); ++s) masks[record + s] = 0u;
+    }
+    if (u_air) {
+        vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
+        vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
+        air_mask((tile.y * u_tiles.x + tile.x) * record_words, lo, hi, air_depth);
+    }
+    float tile_near = min(min(near_depth[0], near_depth[1]), min(near_depth[2], near_depth[3]));
+    float tile_far = max(max(far_depth[0], far_depth[1]), max(far_depth[2], far_depth[3]));
+    int records[4];
+    for (int p = 0; p < 4; ++p) {
+        ivec2 part = tile * 2 + ivec2(p & 1, p >> 1);
+        records[p] = (part.y * 2 * u_tiles.x + part.x) * record_words;
+    }
+    if (tile_near > tile_far) {  // the tile sees no geometry
+        for (int p = 0; p < 4; ++p)
+            for (int s = 0; s < summary_words(); ++s) masks[records[p] + s] = 0u;
         return;
     }
 
-    // Second look at the depths: the near part ends at the deepest depth before the middle,
-    // the far part starts at the shallowest after it.
-    float middle = 0.5 * (near_depth + far_depth);
-    float near_end = near_depth, far_start = far_depth;
-    for (int y = 0; y < TILE; ++y)
-        for (int x = 0; x < TILE; ++x) {
-            float depth = texelFetch(u_depth, min(tile * TILE + ivec2(x, y), size - 1), 0).r;
-            if (depth < 1.0) {
-                if (depth <= middle) near_end = max(near_end, depth);
-                else far_start = min(far_start, depth);
+    // Second look: each near part ends at the deepest depth before the middle, each far part
+    // starts at the shallowest after it, for the tile and for each of its parts.
+    float tile_middle = 0.5 * (tile_near + tile_far);
+    float tile_near_end = tile_near, tile_far_start = tile_far;
+    float near_end[4], far_start[4];
+    for (int p = 0; p < 4; ++p) {
+        ivec2 origin = tile * TILE + SUB * ivec2(p & 1, p >> 1);
+        float middle = 0.5 * (near_depth[p] + far_depth[p]);
+        near_end[p] = near_depth[p];
+        far_start[p] = far_depth[p];
+        for (int y = 0; y < SUB; ++y)
+            for (int x = 0; x < SUB; ++x) {
+                float depth = texelFetch(u_depth, min(origin + ivec2(x, y), size - 1), 0).r;
+                if (depth < 1.0) {
+                    if (depth <= tile_middle) tile_near_end = max(tile_near_end, depth);
+                    else tile_far_start = min(tile_far_start, depth);
+                    if (all(lessThan(origin + ivec2(x, y), size))) {
+                        if (depth <= middle) near_end[p] = max(near_end[p], depth);
+                        else far_start[p] = min(far_start[p], depth);
+                    }
+                }
             }
-        }
-    vec4 near_sphere = bounding_sphere(lo, hi, near_depth, near_end);
-    vec4 far_sphere = bounding_sphere(lo, hi, far_start, far_depth);
+    }
+    Spheres whole = spheres_of(tile * TILE, TILE, size, tile_near, tile_near_end, tile_far_start, tile_far);
+    Spheres parts[4];
+    for (int p = 0; p < 4; ++p)
+        parts[p] = spheres_of(tile * TILE + SUB * ivec2(p & 1, p >> 1), SUB, size, near_depth[p], near_end[p],
+                              far_start[p], far_depth[p]);
 
-    int first_word = record + summary_words();
-    uint summary = 0u;
+    uint summaries[4] = uint[4](0u, 0u, 0u, 0u);
     for (int w = 0; w < u_words; ++w) {
         uint bits = 0u;
         for (int b = 0; b < 32; ++b) {
@@ -156,14 +208,25 @@ void main() {
             if (i >= u_spot_count) break;
             vec4 apex_cos = cones[2 * i], axis_sin = cones[2 * i + 1];
             if (apex_cos.w > 1.0) continue;  // dark
-            if (reaches(apex_cos, axis_sin, near_sphere) || reaches(apex_cos, axis_sin, far_sphere))
-                bits |= 1u << uint(b);
+            if (reaches_either(apex_cos, axis_sin, whole)) bits |= 1u << uint(b);
         }
-        masks[first_word + w] = bits;
-        if (bits != 0u) summary |= 1u << uint(w & 31);
+        uint part_bits[4] = uint[4](0u, 0u, 0u, 0u);
+        while (bits != 0u) {
+            int b = findLSB(bits);
+            bits &= bits - 1u;
+            vec4 apex_cos = cones[2 * (w * 32 + b)], axis_sin = cones[2 * (w * 32 + b) + 1];
+            for (int p = 0; p < 4; ++p)
+                if (reaches_either(apex_cos, axis_sin, parts[p])) part_bits[p] |= 1u << uint(b);
+        }
+        for (int p = 0; p < 4; ++p) {
+            masks[records[p] + summary_words() + w] = part_bits[p];
+            if (part_bits[p] != 0u) summaries[p] |= 1u << uint(w & 31);
+        }
         if ((w & 31) == 31 || w == u_words - 1) {
-            masks[record + w / 32] = summary;
-            summary = 0u;
+            for (int p = 0; p < 4; ++p) {
+                masks[records[p] + w / 32] = summaries[p];
+                summaries[p] = 0u;
+            }
         }
     }
 }

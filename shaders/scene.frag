@@ -19,7 +19,7 @@ layout(location = 8) uniform int u_spot_count;
 layout(location = 9) uniform int u_view;        // 0 lit, 1 uv, 2 gobo, 3 clip
 layout(location = 10) uniform int u_debug_spot;  // the spot the uv/gobo/clip views show
 layout(location = 11) uniform float u_house_lux;
-layout(location = 12) uniform int u_tiles_x;    // tiles per row (16 x 16 pixels each)
+layout(location = 12) uniform int u_tiles_x;    // cull.comp's surface parts per row (8 x 8 pixels each)
 layout(location = 13) uniform int u_words;      // mask words per tile
 layout(location = 15) uniform float u_extinction;  // the haze's, 1/m; 0 in clear air
 // The part of a pixel's side a sample covers (1 / sqrt(samples)): the gobo is prefiltered over
@@ -73,8 +73,8 @@ void main() {
     vec3 radiance = u_albedo / PI * house;
     vec3 arriving = vec3(house);
 
-    // Only the spots that can reach this tile (cull.comp), in index order.
-    ivec2 tile = ivec2(gl_FragCoord.xy) / 16;
+    // Only the spots that can reach this 8 x 8 part of a tile (cull.comp), in index order.
+    ivec2 tile = ivec2(gl_FragCoord.xy) / 8;
     int summary_words = (u_words + 31) / 32;
     int record = (tile.y * u_tiles_x + tile.x) * (summary_words + u_words);
     for (int sw = 0; sw < summary_words; ++sw) {

@@ -1068,14 +1068,15 @@ TEST_F(RigRenderGLTest, MoreSpotsThanTheLightLimitAreRefused) {
 }
 
 // The tile masks of a frame must fit one storage block (GL_MAX_SHADER_STORAGE_BLOCK_SIZE; 128 MiB
-// on llvmpipe: 16,384 spots at 4096 x 4096): a frame past it is refused, the last frame's picture
+// on llvmpipe: 16,384 spots at 2048 x 2048): a frame past it is refused, the last frame's picture
 // left as it was.
 TEST_F(RigRenderGLTest, TileMasksLargerThanAStorageBlockAreRefused) {
     GLint64 limit = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
     ASSERT_GT(limit, 0);
-    // 16,384 spots: 512 mask words and 16 summary words a tile, 2,112 bytes.
-    const auto tiles = std::int64_t(std::ceil(std::sqrt(double(limit / 2112 + 1))));
+    // 16,384 spots: 512 mask words and 16 summary words for each 8 x 8 part of a 16 x 16 tile (the
+    // surfaces' masks), 4 x 2,112 bytes a tile.
+    const auto tiles = std::int64_t(std::ceil(std::sqrt(double(limit / 8448 + 1))));
     const glm::ivec2 huge(int(tiles) * 16);
     Scene show = shadow_show();
     renderer_->load(show);
@@ -1087,7 +1088,7 @@ TEST_F(RigRenderGLTest, TileMasksLargerThanAStorageBlockAreRefused) {
     ASSERT_FALSE(refused);
     const std::string side = std::to_string(huge.x);
     EXPECT_EQ(refused.error().message, "the tile masks of 16384 spots at " + side + "x" + side + " take " +
-                                           std::to_string(tiles * tiles * 2112) + " bytes, more than this GL's " +
+                                           std::to_string(tiles * tiles * 8448) + " bytes, more than this GL's " +
                                            std::to_string(limit) + " for a storage block");
     EXPECT_EQ(renderer_->read_scene().pixels, before.pixels);
 }

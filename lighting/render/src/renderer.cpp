@@ -22,7 +22,10 @@ namespace {
 constexpr std::array<std::string_view, 5> kViewNames = {"lit", "uv", "gobo", "clip", "haze"};
 constexpr std::array<std::string_view, 2> kLookNames = {"standard", "aces"};
 
-constexpr int kTile = 16;  // pixels; must match cull.comp, scene.frag and haze.frag
+constexpr int kTile = 16;  // pixels; must match cull.comp and haze.frag
+// The surfaces' masks are per 8 x 8 part of a tile (cull.comp SUB, scene.frag): llvmpipe pays a
+// whole light's shading for every candidate of the part a pixel is in.
+constexpr int kSurfaceTile = 8;
 
 // FrameSettings::air_scale is 2 by default: the air at half resolution a side, brought up to the
 // frame by a depth-aware upsample (haze_composite.frag). A quarter of the pixels is what makes
@@ -257,15 +260,17 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     if (frame_spots.size() > kMaxLights)
         return fail(std::to_string(frame_spots.size()) + " spots, more than the " + std::to_string(kMaxLights) +
                     " the renderer draws");
-    // Tile culling: per 16 x 16 tile a bit mask of the spots that can reach it, 32 a word, led by
-    // summary words (one bit a word; cull.comp).
+    // Tile culling: per 16 x 16 tile (the air's) and per 8 x 8 part of one (the surfaces') a bit
+    // mask of the spots that can reach it, 32 a word, led by summary words (one bit a word; cull.comp).
     const glm::ivec2 tiles = (settings.size + kTile - 1) / kTile;
     const int words = std::max(1, int((frame_spots.size() + 31) / 32));
     const std::size_t mask_words = std::size_t(tiles.x) * tiles.y * std::size_t((words + 31) / 32 + words);
-    if (GLint64(mask_words * sizeof(std::uint32_t)) > max_storage_block_)
+    constexpr int kParts = (kTile / kSurfaceTile) * (kTile / kSurfaceTile);  // surface masks a tile
+    const std::size_t surface_mask_words = kParts * mask_words;
+    if (GLint64(surface_mask_words * sizeof(std::uint32_t)) > max_storage_block_)
         return fail("the tile masks of " + std::to_string(frame_spots.size()) + " spots at " +
                     std::to_string(settings.size.x) + "x" + std::to_string(settings.size.y) + " take " +
-                    std::to_string(mask_words * sizeof(std::uint32_t)) + " bytes, more than this GL's " +
+                    std::to_string(surface_mask_words * sizeof(std::uint32_t)) + " bytes, more than this GL's " +
                     std::to_string(max_storage_block_) + " for a storage block");
     resize_targets(settings.size);
     FrameStats stats;
@@ -313,7 +318,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     if (mask_words > tile_mask_words_) {
         tile_mask_words_ = mask_words;
         tile_masks_ = create_buffer();
-        glNamedBufferStorage(tile_masks_.id(), GLsizeiptr(mask_words * sizeof(std::uint32_t)), nullptr, 0);
+        glNamedBufferStorage(tile_masks_.id(), GLsizeiptr(surface_mask_words * sizeof(std::uint32_t)), nullptr, 0);
         air_masks_ = create_buffer();
         glNamedBufferStorage(air_masks_.id(), GLsizeiptr(mask_words * sizeof(std::uint32_t)), nullptr, 0);
     }
@@ -405,7 +410,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glProgramUniform1i(p, scene_loc::debug_spot,
                            GLint(std::min(settings.debug_spot, std::max<std::size_t>(spots.size(), 1) - 1)));
         glProgramUniform1f(p, scene_loc::house_lux, show.house_lux);
-        glProgramUniform1i(p, scene_loc::tiles_x, tiles.x);
+        glProgramUniform1i(p, scene_loc::tiles_x, tiles.x * (kTile / kSurfaceTile));
         glProgramUniform1i(p, scene_loc::words, words);
         glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
         glProgramUniform1f(p, scene_loc::extinction, hazy ? air.extinction_per_m() : 0.0f);
