@@ -130,36 +130,59 @@ bool reaches_either(vec4 apex_cos, vec4 axis_sin, Spheres s) {
     return reaches(apex_cos, axis_sin, s.near_sphere) || reaches(apex_cos, axis_sin, s.far_sphere);
 }
 
+// The nearest and farthest depth (x, y) an 8 x 8 part at `origin` sees, and the farthest depth of
+// all its pixels' (z; 1.0 where nothing is drawn). Past the frame's edge nothing is seen.
+vec3 part_depths(ivec2 origin, ivec2 size) {
+    vec3 depths = vec3(1.0, 0.0, 0.0);
+    for (int y = 0; y < SUB; ++y)
+        for (int x = 0; x < SUB; ++x) {
+            ivec2 pixel = origin + ivec2(x, y);
+            float depth = texelFetch(u_depth, min(pixel, size - 1), 0).r;
+            depths.z = max(depths.z, depth);
+            if (depth < 1.0 && all(lessThan(pixel, size))) {  // 1.0: nothing drawn here
+                depths.x = min(depths.x, depth);
+                depths.y = max(depths.y, depth);
+            }
+        }
+    return depths;
+}
+
+// Second look at a part's depths: the deepest before `middle` and the shallowest after it (x, y),
+// for the part's own middle and (zw, updated) the tile's.
+void part_split(ivec2 origin, ivec2 size, vec2 range, float tile_middle, out vec2 part, inout vec2 tile) {
+    float middle = 0.5 * (range.x + range.y);
+    part = range;
+    for (int y = 0; y < SUB; ++y)
+        for (int x = 0; x < SUB; ++x) {
+            ivec2 pixel = origin + ivec2(x, y);
+            float depth = texelFetch(u_depth, min(pixel, size - 1), 0).r;
+            if (depth < 1.0 && all(lessThan(pixel, size))) {
+                if (depth <= middle) part.x = max(part.x, depth);
+                else part.y = min(part.y, depth);
+                if (depth <= tile_middle) tile.x = max(tile.x, depth);
+                else tile.y = min(tile.y, depth);
+            }
+        }
+}
+
 void main() {
     ivec2 tile = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(tile, u_tiles))) return;
     ivec2 size = textureSize(u_depth, 0);
     int record_words = summary_words() + u_words;
 
-    // First look at the depths: each part's nearest and farthest (1.0: nothing drawn there).
-    float near_depth[4], far_depth[4];
-    float air_depth = 0.0;
-    for (int p = 0; p < 4; ++p) {
-        ivec2 origin = tile * TILE + SUB * ivec2(p & 1, p >> 1);
-        near_depth[p] = 1.0;
-        far_depth[p] = 0.0;
-        for (int y = 0; y < SUB; ++y)
-            for (int x = 0; x < SUB; ++x) {
-                float depth = texelFetch(u_depth, min(origin + ivec2(x, y), size - 1), 0).r;
-                air_depth = max(air_depth, depth);
-                if (depth < 1.0 && all(lessThan(origin + ivec2(x, y), size))) {
-                    near_depth[p] = min(near_depth[p], depth);
-                    far_depth[p] = max(far_depth[p], depth);
-                }
-            }
-    }
+    // First look at the depths: each part's nearest and farthest.
+    ivec2 origins[4] = ivec2[4](tile * TILE, tile * TILE + ivec2(SUB, 0), tile * TILE + ivec2(0, SUB),
+                                tile * TILE + ivec2(SUB));
+    vec3 d0 = part_depths(origins[0], size), d1 = part_depths(origins[1], size);
+    vec3 d2 = part_depths(origins[2], size), d3 = part_depths(origins[3], size);
     if (u_air) {
         vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
         vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
-        air_mask((tile.y * u_tiles.x + tile.x) * record_words, lo, hi, air_depth);
+        air_mask((tile.y * u_tiles.x + tile.x) * record_words, lo, hi, max(max(d0.z, d1.z), max(d2.z, d3.z)));
     }
-    float tile_near = min(min(near_depth[0], near_depth[1]), min(near_depth[2], near_depth[3]));
-    float tile_far = max(max(far_depth[0], far_depth[1]), max(far_depth[2], far_depth[3]));
+    float tile_near = min(min(d0.x, d1.x), min(d2.x, d3.x));
+    float tile_far = max(max(d0.y, d1.y), max(d2.y, d3.y));
     int records[4];
     for (int p = 0; p < 4; ++p) {
         ivec2 part = tile * 2 + ivec2(p & 1, p >> 1);
@@ -174,31 +197,17 @@ void main() {
     // Second look: each near part ends at the deepest depth before the middle, each far part
     // starts at the shallowest after it, for the tile and for each of its parts.
     float tile_middle = 0.5 * (tile_near + tile_far);
-    float tile_near_end = tile_near, tile_far_start = tile_far;
-    float near_end[4], far_start[4];
-    for (int p = 0; p < 4; ++p) {
-        ivec2 origin = tile * TILE + SUB * ivec2(p & 1, p >> 1);
-        float middle = 0.5 * (near_depth[p] + far_depth[p]);
-        near_end[p] = near_depth[p];
-        far_start[p] = far_depth[p];
-        for (int y = 0; y < SUB; ++y)
-            for (int x = 0; x < SUB; ++x) {
-                float depth = texelFetch(u_depth, min(origin + ivec2(x, y), size - 1), 0).r;
-                if (depth < 1.0) {
-                    if (depth <= tile_middle) tile_near_end = max(tile_near_end, depth);
-                    else tile_far_start = min(tile_far_start, depth);
-                    if (all(lessThan(origin + ivec2(x, y), size))) {
-                        if (depth <= middle) near_end[p] = max(near_end[p], depth);
-                        else far_start[p] = min(far_start[p], depth);
-                    }
-                }
-            }
-    }
-    Spheres whole = spheres_of(tile * TILE, TILE, size, tile_near, tile_near_end, tile_far_start, tile_far);
-    Spheres parts[4];
-    for (int p = 0; p < 4; ++p)
-        parts[p] = spheres_of(tile * TILE + SUB * ivec2(p & 1, p >> 1), SUB, size, near_depth[p], near_end[p],
-                              far_start[p], far_depth[p]);
+    vec2 tile_split = vec2(tile_near, tile_far);
+    vec2 s0, s1, s2, s3;
+    part_split(origins[0], size, d0.xy, tile_middle, s0, tile_split);
+    part_split(origins[1], size, d1.xy, tile_middle, s1, tile_split);
+    part_split(origins[2], size, d2.xy, tile_middle, s2, tile_split);
+    part_split(origins[3], size, d3.xy, tile_middle, s3, tile_split);
+    Spheres whole = spheres_of(tile * TILE, TILE, size, tile_near, tile_split.x, tile_split.y, tile_far);
+    Spheres parts[4] = Spheres[4](spheres_of(origins[0], SUB, size, d0.x, s0.x, s0.y, d0.y),
+                                  spheres_of(origins[1], SUB, size, d1.x, s1.x, s1.y, d1.y),
+                                  spheres_of(origins[2], SUB, size, d2.x, s2.x, s2.y, d2.y),
+                                  spheres_of(origins[3], SUB, size, d3.x, s3.x, s3.y, d3.y));
 
     uint summaries[4] = uint[4](0u, 0u, 0u, 0u);
     for (int w = 0; w < u_words; ++w) {
