@@ -25,6 +25,7 @@
 #include "cone.glsl"
 
 #define TILE 16  // pixels; must match kTile in lighting/render/src/renderer.cpp
+#define SUB 8    // the surfaces' parts of a tile, pixels; must match kSurfaceTile there and scene.frag
 
 // Two vec4 per spot: apex and cos(half-angle), axis and sin(half-angle). Every invocation reads
 // the same spot at the same time. Filled by Renderer::render, which gives a dark spot (it lights
@@ -107,48 +108,108 @@ void air_mask(int record, vec2 lo, vec2 hi, float air_depth) {
     }
 }
 
+// A tile and its four 8 x 8 parts (SUB): each one's depths are split at the middle of their range
+// into a near and a far part, each bounded by a sphere. Part p is the tile's quarter p & 1 across,
+// p >> 1 up. A part that sees no geometry (or lies past the frame's edge) gets spheres no cone
+// reaches.
+struct Spheres {
+    vec4 near_sphere;
+    vec4 far_sphere;
+};
+
+Spheres spheres_of(ivec2 origin, int pixels, ivec2 size, float near_depth, float near_end, float far_start,
+                   float far_depth) {
+    const vec4 none = vec4(0.0, 0.0, 0.0, -1e30);
+    if (near_depth > far_depth) return Spheres(none, none);  // no geometry
+    vec2 lo = vec2(origin) / vec2(size) * 2.0 - 1.0;
+    vec2 hi = vec2(min(origin + pixels, size)) / vec2(size) * 2.0 - 1.0;
+    return Spheres(bounding_sphere(lo, hi, near_depth, near_end), bounding_sphere(lo, hi, far_start, far_depth));
+}
+
+bool reaches_either(vec4 apex_cos, vec4 axis_sin, Spheres s) {
+    return reaches(apex_cos, axis_sin, s.near_sphere) || reaches(apex_cos, axis_sin, s.far_sphere);
+}
+
+// The nearest and farthest depth (x, y) an 8 x 8 part at `origin` sees, and the farthest depth of
+// all its pixels' (z; 1.0 where nothing is drawn). Past the frame's edge nothing is seen.
+vec3 part_depths(ivec2 origin, ivec2 size) {
+    vec3 depths = vec3(1.0, 0.0, 0.0);
+    for (int y = 0; y < SUB; ++y)
+        for (int x = 0; x < SUB; ++x) {
+            ivec2 pixel = origin + ivec2(x, y);
+            float depth = texelFetch(u_depth, min(pixel, size - 1), 0).r;
+            depths.z = max(depths.z, depth);
+            if (depth < 1.0 && all(lessThan(pixel, size))) {  // 1.0: nothing drawn here
+                depths.x = min(depths.x, depth);
+                depths.y = max(depths.y, depth);
+            }
+        }
+    return depths;
+}
+
+// Second look at a part's depths: the deepest before `middle` and the shallowest after it (x, y),
+// for the part's own middle and (zw, updated) the tile's.
+void part_split(ivec2 origin, ivec2 size, vec2 range, float tile_middle, out vec2 part, inout vec2 tile) {
+    float middle = 0.5 * (range.x + range.y);
+    part = range;
+    for (int y = 0; y < SUB; ++y)
+        for (int x = 0; x < SUB; ++x) {
+            ivec2 pixel = origin + ivec2(x, y);
+            float depth = texelFetch(u_depth, min(pixel, size - 1), 0).r;
+            if (depth < 1.0 && all(lessThan(pixel, size))) {
+                if (depth <= middle) part.x = max(part.x, depth);
+                else part.y = min(part.y, depth);
+                if (depth <= tile_middle) tile.x = max(tile.x, depth);
+                else tile.y = min(tile.y, depth);
+            }
+        }
+}
+
 void main() {
     ivec2 tile = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(tile, u_tiles))) return;
     ivec2 size = textureSize(u_depth, 0);
+    int record_words = summary_words() + u_words;
 
-    float near_depth = 1.0, far_depth = 0.0, air_depth = 0.0;
-    for (int y = 0; y < TILE; ++y)
-        for (int x = 0; x < TILE; ++x) {
-            ivec2 pixel = min(tile * TILE + ivec2(x, y), size - 1);
-            float depth = texelFetch(u_depth, pixel, 0).r;
-            air_depth = max(air_depth, depth);
-            if (depth < 1.0) {  // 1.0: nothing drawn here
-                near_depth = min(near_depth, depth);
-                far_depth = max(far_depth, depth);
-            }
-        }
-    int record = (tile.y * u_tiles.x + tile.x) * (summary_words() + u_words);
-    vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
-    vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
-    if (u_air) air_mask(record, lo, hi, air_depth);
-    if (near_depth > far_depth) {  // the tile sees no geometry
-        for (int s = 0; s < summary_words(); ++s) masks[record + s] = 0u;
+    // First look at the depths: each part's nearest and farthest.
+    ivec2 origins[4] = ivec2[4](tile * TILE, tile * TILE + ivec2(SUB, 0), tile * TILE + ivec2(0, SUB),
+                                tile * TILE + ivec2(SUB));
+    vec3 d0 = part_depths(origins[0], size), d1 = part_depths(origins[1], size);
+    vec3 d2 = part_depths(origins[2], size), d3 = part_depths(origins[3], size);
+    if (u_air) {
+        vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
+        vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
+        air_mask((tile.y * u_tiles.x + tile.x) * record_words, lo, hi, max(max(d0.z, d1.z), max(d2.z, d3.z)));
+    }
+    float tile_near = min(min(d0.x, d1.x), min(d2.x, d3.x));
+    float tile_far = max(max(d0.y, d1.y), max(d2.y, d3.y));
+    int records[4];
+    for (int p = 0; p < 4; ++p) {
+        ivec2 part = tile * 2 + ivec2(p & 1, p >> 1);
+        records[p] = (part.y * 2 * u_tiles.x + part.x) * record_words;
+    }
+    if (tile_near > tile_far) {  // the tile sees no geometry
+        for (int p = 0; p < 4; ++p)
+            for (int s = 0; s < summary_words(); ++s) masks[records[p] + s] = 0u;
         return;
     }
 
-    // Second look at the depths: the near part ends at the deepest depth before the middle,
-    // the far part starts at the shallowest after it.
-    float middle = 0.5 * (near_depth + far_depth);
-    float near_end = near_depth, far_start = far_depth;
-    for (int y = 0; y < TILE; ++y)
-        for (int x = 0; x < TILE; ++x) {
-            float depth = texelFetch(u_depth, min(tile * TILE + ivec2(x, y), size - 1), 0).r;
-            if (depth < 1.0) {
-                if (depth <= middle) near_end = max(near_end, depth);
-                else far_start = min(far_start, depth);
-            }
-        }
-    vec4 near_sphere = bounding_sphere(lo, hi, near_depth, near_end);
-    vec4 far_sphere = bounding_sphere(lo, hi, far_start, far_depth);
+    // Second look: each near part ends at the deepest depth before the middle, each far part
+    // starts at the shallowest after it, for the tile and for each of its parts.
+    float tile_middle = 0.5 * (tile_near + tile_far);
+    vec2 tile_split = vec2(tile_near, tile_far);
+    vec2 s0, s1, s2, s3;
+    part_split(origins[0], size, d0.xy, tile_middle, s0, tile_split);
+    part_split(origins[1], size, d1.xy, tile_middle, s1, tile_split);
+    part_split(origins[2], size, d2.xy, tile_middle, s2, tile_split);
+    part_split(origins[3], size, d3.xy, tile_middle, s3, tile_split);
+    Spheres whole = spheres_of(tile * TILE, TILE, size, tile_near, tile_split.x, tile_split.y, tile_far);
+    Spheres parts[4] = Spheres[4](spheres_of(origins[0], SUB, size, d0.x, s0.x, s0.y, d0.y),
+                                  spheres_of(origins[1], SUB, size, d1.x, s1.x, s1.y, d1.y),
+                                  spheres_of(origins[2], SUB, size, d2.x, s2.x, s2.y, d2.y),
+                                  spheres_of(origins[3], SUB, size, d3.x, s3.x, s3.y, d3.y));
 
-    int first_word = record + summary_words();
-    uint summary = 0u;
+    uint summaries[4] = uint[4](0u, 0u, 0u, 0u);
     for (int w = 0; w < u_words; ++w) {
         uint bits = 0u;
         for (int b = 0; b < 32; ++b) {
@@ -156,14 +217,25 @@ void main() {
             if (i >= u_spot_count) break;
             vec4 apex_cos = cones[2 * i], axis_sin = cones[2 * i + 1];
             if (apex_cos.w > 1.0) continue;  // dark
-            if (reaches(apex_cos, axis_sin, near_sphere) || reaches(apex_cos, axis_sin, far_sphere))
-                bits |= 1u << uint(b);
+            if (reaches_either(apex_cos, axis_sin, whole)) bits |= 1u << uint(b);
         }
-        masks[first_word + w] = bits;
-        if (bits != 0u) summary |= 1u << uint(w & 31);
+        uint part_bits[4] = uint[4](0u, 0u, 0u, 0u);
+        while (bits != 0u) {
+            int b = findLSB(bits);
+            bits &= bits - 1u;
+            vec4 apex_cos = cones[2 * (w * 32 + b)], axis_sin = cones[2 * (w * 32 + b) + 1];
+            for (int p = 0; p < 4; ++p)
+                if (reaches_either(apex_cos, axis_sin, parts[p])) part_bits[p] |= 1u << uint(b);
+        }
+        for (int p = 0; p < 4; ++p) {
+            masks[records[p] + summary_words() + w] = part_bits[p];
+            if (part_bits[p] != 0u) summaries[p] |= 1u << uint(w & 31);
+        }
         if ((w & 31) == 31 || w == u_words - 1) {
-            masks[record + w / 32] = summary;
-            summary = 0u;
+            for (int p = 0; p < 4; ++p) {
+                masks[records[p] + w / 32] = summaries[p];
+                summaries[p] = 0u;
+            }
         }
     }
 }
