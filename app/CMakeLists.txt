@@ -30,6 +30,7 @@ add_executable(previs
   stop_signal.cpp
   text_field.cpp
   window_app.cpp
+  window_canvas.cpp
   window_font.cpp
   window_input.cpp
   window_view.cpp

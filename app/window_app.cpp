@@ -41,6 +41,7 @@
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
 #include "rig_view.hpp"
+#include "window_canvas.hpp"
 #include "window_font.hpp"
 #include "window_input.hpp"
 #include "window_view.hpp"
@@ -263,6 +264,8 @@ struct Window {
     std::array<ViewPane, kMaxViews> panes;
     bool scene_is_first_view = false;  // the renderer's scene target holds the first view's picture
     PanelDigest panel_digest;          // the panels as last painted
+    PanelDigest overlay_digest;        // the overlay over the views as last painted
+    WindowCanvas canvas;               // the window's picture, kept: the panels painted only when they change
     PanelState panel;
     CameraPresetsState camera_presets;
     HelpState help;
@@ -443,10 +446,50 @@ void offer_recovery(Window& w, Stage::Time now) {
     if (recovered) react(w, w.session.recover(std::move(*recovered), std::move(cues), now));
 }
 
+// The views' kept pictures into their rectangles of the canvas, inside `area` (ImGui's
+// coordinates), which is cleared first (the gaps between the views).
+void present_views(Window& w, const std::vector<ViewRect>& views, glm::vec2 display, glm::ivec2 size,
+                   const ViewRect& area) {
+    const PixelRect inside = framebuffer_rect(area, display, size);
+    glBindFramebuffer(GL_FRAMEBUFFER, w.canvas.framebuffer());
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(inside.origin.x, inside.origin.y, std::max(inside.size.x, 0), std::max(inside.size.y, 0));
+    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (std::size_t k = 0; k < views.size(); ++k)
+        w.panes[k].picture.present(framebuffer_rect(views[k], display, size), w.canvas.framebuffer());
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, w.canvas.framebuffer());
+    glViewport(0, 0, size.x, size.y);
+}
+
+// The overlay (the rig's markers, ImGui's background list) over the views alone: drawn with the
+// panels it lies behind them, so here it is clipped to the views' area.
+void paint_overlay(const ImDrawList& overlay, const ViewRect& area) {
+    if (overlay.CmdBuffer.empty() || overlay.IdxBuffer.empty()) return;
+    ImDrawList* clipped = overlay.CloneOutput();
+    for (ImDrawCmd& cmd : clipped->CmdBuffer) {
+        cmd.ClipRect.x = std::max(cmd.ClipRect.x, area.origin.x);
+        cmd.ClipRect.y = std::max(cmd.ClipRect.y, area.origin.y);
+        cmd.ClipRect.z = std::min(cmd.ClipRect.z, area.origin.x + area.size.x);
+        cmd.ClipRect.w = std::min(cmd.ClipRect.w, area.origin.y + area.size.y);
+    }
+    ImDrawData data = *ImGui::GetDrawData();
+    ImDrawList* lists[] = {clipped};
+    data.CmdLists = lists;
+    data.CmdListsCount = 1;
+    data.TotalVtxCount = clipped->VtxBuffer.Size;
+    data.TotalIdxCount = clipped->IdxBuffer.Size;
+    ImGui_ImplOpenGL3_RenderDrawData(&data);
+    IM_DELETE(clipped);
+}
+
 // The 3D view in its rectangle of the framebuffer (drawn again only when what it shows changed),
-// then the panels over it; the auto exposure and the meter read from what was drawn.
-// Returns whether anything was painted: not when neither the views nor the panels changed (nor
-// `repaint` asks for it), the window's framebuffer then keeping its last picture.
+// then the panels over it; the auto exposure and the meter read from what was drawn. The canvas
+// keeps the panels: when only the views or their overlay changed, and no panel floats over them,
+// only the views are painted again. Returns whether anything was painted: not when neither the
+// views nor the panels changed (nor `repaint` asks for it), the window's framebuffer then
+// keeping its last picture.
 bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, bool repaint) {
     const Show& show = w.session.show();
     const gl::FrameSettings settings{.view = w.panel.view,
@@ -477,18 +520,25 @@ bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, 
     if (first_ok && w.scene_is_first_view)
         after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
                     std::min(ImGui::GetIO().DeltaTime, 0.1f), w.panes[0].picture.picture_scale());
-    const bool panels_changed = w.panel_digest.changed(*ImGui::GetDrawData());
-    if (!any_drawn && !panels_changed && !repaint) return false;
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, size.x, size.y);
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    for (std::size_t k = 0; k < views.size(); ++k)
-        w.panes[k].picture.present(framebuffer_rect(views[k], display, size));
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, size.x, size.y);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    const ImDrawData& panels = *ImGui::GetDrawData();
+    const ImDrawList* overlay = ImGui::GetBackgroundDrawList();
+    const bool panels_changed = w.panel_digest.changed(panels, overlay);
+    const bool overlay_changed = w.overlay_digest.changed(*overlay);
+    if (!any_drawn && !panels_changed && !overlay_changed && !repaint) return false;
+    const bool fresh = w.canvas.begin(size);
+    const ViewRect area = unfringed(w.layout.view(), display);
+    if (fresh || panels_changed || draws_into(panels, overlay, area)) {
+        glDisable(GL_SCISSOR_TEST);
+        glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        present_views(w, views, display, size, w.layout.view());
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    } else {
+        // The panels are as painted: only the views again, and the overlay over them.
+        present_views(w, views, display, size, area);
+        paint_overlay(*overlay, area);
+    }
+    w.canvas.show();
     return true;
 }
 

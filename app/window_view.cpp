@@ -52,11 +52,10 @@ Result<bool> WindowView::draw(gl::Renderer& renderer, const Show& show, std::spa
     return status_.drawn;
 }
 
-void WindowView::present(const PixelRect& pixels) const {
-    if (!picture_) return;
-    glDisable(GL_SCISSOR_TEST);
+void WindowView::present(const PixelRect& pixels, GLuint framebuffer) const {
+    if (!picture_) return;  // the caller's scissor test holds
     const glm::ivec2 from = picture_->size(), lo = pixels.origin, hi = pixels.origin + pixels.size;
-    glBlitNamedFramebuffer(picture_->framebuffer(), 0, 0, 0, from.x, from.y, lo.x, lo.y, hi.x, hi.y,
+    glBlitNamedFramebuffer(picture_->framebuffer(), framebuffer, 0, 0, from.x, from.y, lo.x, lo.y, hi.x, hi.y,
                            GL_COLOR_BUFFER_BIT, from == pixels.size ? GL_NEAREST : GL_LINEAR);
 }
 

@@ -36,8 +36,8 @@ public:
     // it was drawn; a renderer's failure is its message.
     Result<bool> draw(gl::Renderer& renderer, const Show& show, std::span<const Spot> spots, const Camera& camera,
                       gl::FrameSettings settings, const PixelRect& pixels, RenderScale::Time now);
-    // The kept picture into the window's framebuffer at `pixels` (brought up to its size).
-    void present(const PixelRect& pixels) const;
+    // The kept picture into `framebuffer` (the window's canvas) at `pixels` (brought up to its size).
+    void present(const PixelRect& pixels, GLuint framebuffer) const;
     // The frame took `ms` from its start to its swap: for the render scale, when it drew the view.
     void frame_took(double ms);
 
