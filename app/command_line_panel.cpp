@@ -110,7 +110,11 @@ void command_line_section(CommandLineState& state, const CommandTargets& targets
                    state.typed, kMaxCommandBytes, ImGuiInputTextFlags_EnterReturnsTrue)) {
         const std::string line = state.typed;
         if (report(state, line, answer(state, line, targets))) state.typed.clear();
-        ImGui::SetKeyboardFocusHere(-1);  // ready for the next line
+        // Ready for the next line: Return leaves the field, and until the focus is back the input
+        // waits in the queue (a slow frame would otherwise give the next line's first keys, its
+        // space a GO, to the window).
+        ImGui::SetKeyboardFocusHere(-1);
+        state.focusing = kFocusFrames;
     }
     if (ImGui::IsItemActive()) state.focusing = 0;
     else if (state.focusing > 0) --state.focusing;
