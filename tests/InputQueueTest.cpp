@@ -93,6 +93,40 @@ TEST(InputQueue, AClickWithCtrlHeldAndAKeyAfterIt) {
     EXPECT_TRUE(f3.keys[kA]);
 }
 
+// xdotool's ctrl+L, its ctrl pressed a frame before: L down and ctrl's release must not share a
+// frame (ImGui would see an L without ctrl), nor L up and ctrl up; ctrl down and L down may.
+TEST(InputQueue, AModifiersChangeWaitsBehindAnotherKeys) {
+    constexpr int kL = 76;
+    InputQueue q;
+    q.push(InputEvent::key(kLeftCtrl, true));
+    EXPECT_TRUE(q.next_frame().keys[kLeftCtrl]);
+    q.push(InputEvent::key(kL, true));
+    q.push(InputEvent::key(kL, false));
+    q.push(InputEvent::key(kLeftCtrl, false));
+    const InputFrame f1 = q.next_frame();
+    EXPECT_TRUE(f1.keys[kL]);
+    EXPECT_TRUE(f1.keys[kLeftCtrl]);
+    EXPECT_EQ(f1.events, 1u);
+    const InputFrame f2 = q.next_frame();  // L's release; ctrl's waits behind it
+    EXPECT_FALSE(f2.keys[kL]);
+    EXPECT_TRUE(f2.keys[kLeftCtrl]);
+    EXPECT_EQ(f2.events, 1u);
+    EXPECT_FALSE(q.next_frame().keys[kLeftCtrl]);
+    // Pressed together, ctrl first: one frame. Released ctrl first (as the window saw it once):
+    // ctrl's release still waits behind L's press.
+    q.push(InputEvent::key(kLeftCtrl, true));
+    q.push(InputEvent::key(kL, true));
+    EXPECT_EQ(q.next_frame().events, 2u);
+    q.push(InputEvent::key(kL, false));
+    EXPECT_EQ(q.next_frame().events, 1u);
+    q.push(InputEvent::key(kL, true));
+    q.push(InputEvent::key(kLeftCtrl, false));
+    q.push(InputEvent::key(kL, false));
+    const InputFrame f3 = q.next_frame();
+    EXPECT_TRUE(f3.keys[kL]);
+    EXPECT_TRUE(f3.keys[kLeftCtrl]);
+}
+
 // Wheel steps in one frame add up; a click after them waits, as does a step after a click.
 TEST(InputQueue, WheelStepsAddUpAndClicksSplitThem) {
     InputQueue q;

@@ -9,6 +9,7 @@ struct FrameChanges {
     std::bitset<kInputKeys> keys;
     std::bitset<kInputButtons> buttons;
     bool editing_key = false;
+    bool plain_key = false;  // a key other than a modifier
     bool wheeled = false;
 };
 
@@ -33,11 +34,15 @@ InputFrame InputQueue::next_frame() {
         switch (e.kind) {
             case InputEvent::Kind::key:
                 if (keys_[e.code] == e.down) return true;  // no change (a repeat): nothing to order
-                if (changed.keys[e.code] || changed.buttons.any()) return false;
-                changed.keys[e.code] = true;
-                changed.editing_key |= e.code >= kFirstEditingKey;
-                keys_[e.code] = e.down;
-                return true;
+                {
+                    const bool modifier = e.code >= kFirstModifierKey && e.code <= kLastModifierKey;
+                    if (changed.keys[e.code] || changed.buttons.any() || (modifier && changed.plain_key)) return false;
+                    changed.keys[e.code] = true;
+                    changed.editing_key |= e.code >= kFirstEditingKey;
+                    changed.plain_key |= !modifier;
+                    keys_[e.code] = e.down;
+                    return true;
+                }
             case InputEvent::Kind::button:
                 if (buttons_[e.code] == e.down) return true;
                 if (changed.buttons[e.code] || changed.wheeled) return false;

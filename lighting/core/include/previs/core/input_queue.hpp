@@ -7,7 +7,10 @@
 //   - a character after an editing key changed (1.86's text field reads the frame's characters
 //     before its keys, so Backspace then "y" would delete the "y"), or after a click or a wheel
 //     step (the click may move the focus first);
-//   - a key after a click; a click after a wheel step; a wheel step after a click.
+//   - a key after a click; a click after a wheel step; a wheel step after a click;
+//   - a modifier (shift, ctrl, alt, super) changing after another key changed (xdotool's ctrl+L
+//     is ctrl down, L down, L up, ctrl up: with L down and ctrl up in one frame, ImGui saw an L
+//     without ctrl).
 // Codes are GLFW's (the queue needs no GLFW): keys below kFirstEditingKey are printable, those
 // from it on (Escape, Enter, Tab, Backspace, the arrows, the modifiers...) edit text or move.
 #pragma once
@@ -22,9 +25,11 @@
 
 namespace previs {
 
-inline constexpr int kInputKeys = 512;        // as ImGui 1.86's io.KeysDown
-inline constexpr int kInputButtons = 5;       // as ImGui's io.MouseDown
-inline constexpr int kFirstEditingKey = 256;  // GLFW_KEY_ESCAPE
+inline constexpr int kInputKeys = 512;         // as ImGui 1.86's io.KeysDown
+inline constexpr int kInputButtons = 5;        // as ImGui's io.MouseDown
+inline constexpr int kFirstEditingKey = 256;   // GLFW_KEY_ESCAPE
+inline constexpr int kFirstModifierKey = 340;  // GLFW_KEY_LEFT_SHIFT
+inline constexpr int kLastModifierKey = 347;   // GLFW_KEY_RIGHT_SUPER
 
 struct InputEvent {
     enum class Kind : std::uint8_t { key, button, text, scroll };
