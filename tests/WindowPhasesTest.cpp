@@ -22,5 +22,13 @@ TEST(WindowPhases, EventsNotSeenAreLost) {
     EXPECT_EQ(phase_line(WindowPhase{.name = "idle", .sent = 3}), "idle: no frames, lost 3");
 }
 
+TEST(WindowPhases, TheDetailCountsTheSlowFramesAndThoseAtFullResolution) {
+    const WindowPhase orbit{.name = "orbit",
+                            .frame_ms = {40.0, 61.5, 60.0, 612.3, 70.0},
+                            .scales = {0.2, 0.2, 0.2, 1.0, 0.3}};
+    EXPECT_EQ(phase_detail(orbit, 60.0),
+              "orbit: 5 frames, 3 over 60 ms (1 of them at full resolution), slowest 612.3 ms");
+}
+
 }  // namespace
 }  // namespace previs::bench

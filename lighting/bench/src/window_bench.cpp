@@ -121,6 +121,8 @@ std::vector<std::string> WindowBench::report() const {
         phase.seen = seen_at_start_[std::size_t(p) + 1] - seen_at_start_[std::size_t(p)];
         lines.push_back(phase_line(phase));
     }
+    // The p95 goal is 60 ms a frame.
+    for (int p = 0; p < kPhaseCount; ++p) lines.push_back(phase_detail(phases_[std::size_t(p)], 60.0));
     char settle[96];
     std::snprintf(settle, sizeof settle, "full resolution %.2f s after the motion stopped (the longest wait)",
                   worst_settle_s_);

@@ -37,4 +37,22 @@ inline std::string phase_line(const WindowPhase& phase) {
     return line;
 }
 
+// What the p95 is made of: "orbit: 265 frames, 12 over 60 ms (3 of them at full resolution),
+// slowest 612.3 ms". A full-resolution frame among moving ones is a pause the scale settled in.
+inline std::string phase_detail(const WindowPhase& phase, double over_ms) {
+    std::size_t over = 0, full = 0;
+    double slowest = 0.0;
+    for (std::size_t i = 0; i < phase.frame_ms.size(); ++i) {
+        slowest = std::max(slowest, phase.frame_ms[i]);
+        if (phase.frame_ms[i] <= over_ms) continue;
+        ++over;
+        if (i < phase.scales.size() && phase.scales[i] >= 1.0) ++full;
+    }
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "%s: %zu frames, %zu over %.0f ms (%zu of them at full resolution), slowest %.1f ms",
+                  phase.name.c_str(), phase.frame_ms.size(), over, over_ms, full, slowest);
+    return line;
+}
+
 }  // namespace previs::bench
