@@ -9,10 +9,12 @@ namespace {
 
 using namespace std::chrono_literals;
 const RenderScale::Time t0{};
+// Aiming at the target itself, for round figures; the default aims below it (AimsBelowTheTarget).
+const RenderScale::Settings kAtTarget{.aim = 1.0};
 
 // A full frame of 200 ms is four times the pixels 50 ms allow: half the side.
 TEST(RenderScale, AMovingPictureDropsToTheScaleThatHoldsTheTarget) {
-    RenderScale s;
+    RenderScale s(kAtTarget);
     EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, true, t0), 1.0f);
     s.drawn(1.0f, 200.0);
     EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, true, t0 + 200ms), 0.5f);
@@ -24,7 +26,7 @@ TEST(RenderScale, AMovingPictureDropsToTheScaleThatHoldsTheTarget) {
 // A quick frame raises the scale by at most a quarter; a slow one lowers it at once; never below
 // the floor nor above full.
 TEST(RenderScale, TheScaleRisesSlowlyAndStaysInItsRange) {
-    RenderScale s;
+    RenderScale s(kAtTarget);
     s.drawn(1.0f, 200.0);  // 0.5
     s.drawn(0.5f, 5.0);    // would fit 1.58: 0.5 * 1.25
     EXPECT_FLOAT_EQ(s.moving_scale(), 0.625f);
@@ -37,7 +39,7 @@ TEST(RenderScale, TheScaleRisesSlowlyAndStaysInItsRange) {
 // Motion stops at 1 s: the moving scale holds through the settle time (a pause in a drag), then
 // the still picture is drawn at full resolution.
 TEST(RenderScale, FullResolutionOnceStillForTheSettleTime) {
-    RenderScale s;
+    RenderScale s(kAtTarget);
     s.drawn(1.0f, 200.0);
     EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, true, t0 + 1s), 0.5f);
     EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, false, t0 + 1s + 150ms), 0.5f);
@@ -45,16 +47,45 @@ TEST(RenderScale, FullResolutionOnceStillForTheSettleTime) {
     EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, true, t0 + 2s), 0.5f);  // moving again
 }
 
+// By default the moving frames aim at 0.8 of the target, so that a loaded machine's scatter stays
+// under it: a full frame of 200 ms gives sqrt(40 / 200) of the side.
+TEST(RenderScale, AimsBelowTheTarget) {
+    RenderScale s;
+    s.drawn(1.0f, 200.0);
+    EXPECT_NEAR(s.moving_scale(), 0.4472f, 1e-4f);
+}
+
+// Settled: never moved, or still for the settle time.
+TEST(RenderScale, SettledOnceStillForTheSettleTime) {
+    RenderScale s;
+    EXPECT_TRUE(s.settled(t0));
+    s.scale(ViewQuality::full, true, t0 + 1s);  // the motion counts whatever the quality
+    EXPECT_FALSE(s.settled(t0 + 1s + 199ms));
+    EXPECT_TRUE(s.settled(t0 + 1s + 200ms));
+}
+
+// The air: at full resolution half a side as every still; below, cut first, to a quarter a side,
+// while it keeps a twentieth of the view's side.
+TEST(RenderScale, TheAirDropsBeforeTheSurfaces) {
+    EXPECT_EQ(air_scale_for(1.0f), 2);
+    EXPECT_EQ(air_scale_for(0.99f), 4);
+    EXPECT_EQ(air_scale_for(0.2f), 4);
+    EXPECT_EQ(air_scale_for(0.19f), 3);
+    EXPECT_EQ(air_scale_for(0.15f), 3);
+    EXPECT_EQ(air_scale_for(0.14f), 2);
+    EXPECT_EQ(air_scale_for(0.1f), 2);
+}
+
 // A still picture from the start is drawn at full resolution.
 TEST(RenderScale, NeverMovedIsFull) {
-    RenderScale s;
+    RenderScale s(kAtTarget);
     s.drawn(1.0f, 400.0);
     EXPECT_FLOAT_EQ(s.scale(ViewQuality::adaptive, false, t0 + 5s), 1.0f);
 }
 
 // The Stage panel's choices: always full, or always the moving scale.
 TEST(RenderScale, FullAndFastIgnoreTheMotion) {
-    RenderScale s;
+    RenderScale s(kAtTarget);
     s.drawn(1.0f, 200.0);
     EXPECT_FLOAT_EQ(s.scale(ViewQuality::full, true, t0), 1.0f);
     EXPECT_FLOAT_EQ(s.scale(ViewQuality::fast, false, t0 + 10s), 0.5f);

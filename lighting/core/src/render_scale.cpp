@@ -21,14 +21,20 @@ float RenderScale::scale(ViewQuality quality, bool moving, Time now) {
         case ViewQuality::fast: return moving_scale_;
         case ViewQuality::adaptive: break;
     }
-    const bool settled = !last_motion_ || now - *last_motion_ >= settings_.settle;
-    return settled ? 1.0f : moving_scale_;
+    return settled(now) ? 1.0f : moving_scale_;
 }
+
+bool RenderScale::settled(Time now) const { return !last_motion_ || now - *last_motion_ >= settings_.settle; }
 
 void RenderScale::drawn(float scale, double frame_ms) {
     if (!(frame_ms > 0.0) || !(scale > 0.0f)) return;
-    const float fit = scale * float(std::sqrt(settings_.target_ms / frame_ms));
+    const float fit = scale * float(std::sqrt(settings_.aim * settings_.target_ms / frame_ms));
     moving_scale_ = std::clamp(std::min(fit, moving_scale_ * settings_.max_rise), settings_.min_scale, 1.0f);
+}
+
+int air_scale_for(float scale) {
+    if (!(scale < 1.0f)) return 2;
+    return std::clamp(int(std::floor(scale / kMinAirShare + 1e-4f)), 2, 4);
 }
 
 }  // namespace previs

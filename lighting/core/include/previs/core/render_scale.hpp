@@ -1,8 +1,8 @@
 // The render scale of the window's 3D view: while its picture moves (the camera, a fade, an
 // effect, heads slewing, the network), the share of the view's resolution (per side) that holds a
-// target frame time; once the motion has stopped for a moment, full resolution again, so the
-// still picture is sharp within half a second. Frame times are what the frames drawn took; the
-// clock is injected, so a test jumps it.
+// target frame time, and the air (haze) at a lower scale of its own; once the motion has stopped
+// for a moment, full resolution again, so the still picture is sharp within half a second. Frame
+// times are what the frames drawn took; the clock is injected, so a test jumps it.
 #pragma once
 
 #include <chrono>
@@ -23,7 +23,11 @@ public:
 
     struct Settings {
         double target_ms = 50.0;  // the frame time held while moving (20 fps)
-        float min_scale = 0.1f;   // a hundredth of the pixels: grandMA3's 3D view goes as low
+        // The share of the target the moving frames aim at: on a shared machine the frames scatter
+        // about their mean (bench --window: p95 1.3-1.5x the median on 2 loaded cores), and the
+        // target is what most of them must hold.
+        double aim = 0.8;
+        float min_scale = 0.1f;  // a hundredth of the pixels: grandMA3's 3D view goes as low
         // Still this long, the view is drawn at full resolution; with that frame's own time it is
         // sharp within half a second of the motion stopping. A pause in a drag shorter than this
         // does not cost a full frame.
@@ -41,11 +45,21 @@ public:
     void drawn(float scale, double frame_ms);
 
     float moving_scale() const { return moving_scale_; }
+    // Whether the picture has been still for the settle time at `now` (or never moved): what
+    // adaptive quality draws at full resolution, and where anti-aliasing may add samples.
+    bool settled(Time now) const;
 
 private:
     Settings settings_;
     float moving_scale_ = 1.0f;
     std::optional<Time> last_motion_;
 };
+
+// Full pixels per air pixel, a side (gl::FrameSettings::air_scale), for a frame at `scale`: at
+// full resolution 2, as every headless command draws it; below, the air's pixels are cut before
+// the surfaces' (the beams in haze are soft, and the haze pass's cost goes with its pixels), down
+// to a quarter a side, while the air keeps at least kMinAirShare of the view's side.
+inline constexpr float kMinAirShare = 0.05f;
+int air_scale_for(float scale);
 
 }  // namespace previs
