@@ -277,8 +277,9 @@ struct Window {
     std::optional<std::filesystem::path> cue_recovery;  // offered once the show's prompt is settled
     RigEditor rig;
     CommandLineState command_line;
-    InputQueue input;                // GLFW's events, a frame's worth at a time
-    std::uint64_t presses_seen = 0;  // key, button and wheel events handed to ImGui (not characters)
+    InputQueue input;                       // GLFW's events, a frame's worth at a time
+    std::uint64_t presses_seen = 0;         // key, button and wheel events handed to ImGui (not characters)
+    std::optional<Stage::Time> last_input;  // the last frame with input (anti-aliasing waits for rest)
     WindowLayout layout;
     std::vector<Universe> universes;  // the network's, this frame
 };
@@ -500,14 +501,15 @@ bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, 
     const glm::vec2 display(ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y);
     // The first view last, so that the renderer's scene target, which the meter and the
     // automatic exposure read, is its picture.
-    bool any_drawn = false, first_ok = false;
+    bool any_drawn = false, first_ok = false, sampling = false;
     for (std::size_t k = views.size(); k-- > 0;) {
         const PixelRect pixels = framebuffer_rect(views[k], display, size);
         if (pixels.size.x <= 0 || pixels.size.y <= 0) continue;
         WindowView& picture = w.panes[k].picture;
         picture.quality = w.panel.quality;
-        const auto drawn =
-            picture.draw(w.renderer, show, frame.spots, w.panes[k].orbit.camera(), settings, pixels, now);
+        const auto drawn = picture.draw(w.renderer, show, frame.spots, w.panes[k].orbit.camera(), settings, pixels, now,
+                                        w.last_input, !sampling);
+        sampling |= picture.sampling();                            // the renderer keeps one sum: the other views wait
         if (!drawn) w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
         any_drawn |= drawn && *drawn;
         if (k == 0 && drawn) {
@@ -617,6 +619,8 @@ int run_window(const WindowOptions& options) {
         w.layout.new_frame();
         const auto now = std::chrono::steady_clock::now();
         const double time_s = std::chrono::duration<double>(now - start).count();
+        const ImVec2 mouse_moved = ImGui::GetIO().MouseDelta;
+        if (input.events > 0 || mouse_moved.x != 0.0f || mouse_moved.y != 0.0f) w.last_input = now;
         const Frame stepped = step_window(w, time_s, now);
         draw_panels(w, stepped, time_s, now);
         offer_recovery(w, now);

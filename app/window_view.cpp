@@ -27,24 +27,36 @@ ViewKey key_for(std::span<const Spot> spots, const Camera& camera, const gl::Fra
 
 Result<bool> WindowView::draw(gl::Renderer& renderer, const Show& show, std::span<const Spot> spots,
                               const Camera& camera, gl::FrameSettings settings, const PixelRect& pixels,
-                              RenderScale::Time now) {
+                              RenderScale::Time now, std::optional<RenderScale::Time> last_input, bool may_sample) {
     status_.drawn = false;
     ViewKey key = key_for(spots, camera, settings, show, pixels, loads);
     const bool moving = last_ && view_moved(*last_, key);
     status_.moving = moving;
     const float scale = scale_.scale(quality, moving, now);
     key.render_size = glm::max(glm::ivec2(glm::round(glm::vec2(pixels.size) * scale)), glm::ivec2(1));
-    if (view_changed(drawn_, key)) {
+    const bool changed = view_changed(drawn_, key);
+    // Samples gather on the full-resolution still picture only.
+    wanted_ = scale == 1.0f ? still_samples(quality, scale_.settled(now)) : 1;
+    const bool sample =
+        wanted_ > 1 && (changed || (may_sample && add_still_sample(status_.samples, wanted_, last_input, now)));
+    if (changed || sample) {
         if (!picture_ || picture_->size() != key.render_size) picture_.emplace(key.render_size);
         settings.size = key.render_size;
         settings.origin = {0, 0};
-        if (auto drawn = renderer.render(show, spots, camera, settings, picture_->framebuffer()); !drawn) {
+        settings.air_scale = air_scale_for(scale);
+        if (sample) {
+            settings.samples = wanted_;
+            settings.progressive_sample = changed ? 0 : status_.samples;
+        }
+        const auto drawn = renderer.render(show, spots, camera, settings, picture_->framebuffer());
+        if (!drawn) {
             drawn_.reset();
             last_ = std::move(key);
             return std::unexpected(drawn.error());
         }
         status_.drawn = true;
         status_.scale = float(key.render_size.x) / float(std::max(pixels.size.x, 1));
+        status_.samples = drawn->samples_in_picture;
         ++status_.draws;
         drawn_ = key;
     }

@@ -577,6 +577,38 @@ TEST_F(RendererGLTest, SamplesAntiAliasAsALargerFrameBoxFiltered) {
     std::cout << "mean error against 4x box-filtered: 1 sample " << one << " cd/m^2, 8 samples " << eight << "\n";
 }
 
+// Progressive anti-aliasing (the window's still picture): 4 samples one a frame end as the
+// 4-sample frame, texel for texel; after 2 the picture is their mean (between the first sample's
+// and the whole); a frame of one sample between them leaves the sum alone; a resize starts again.
+TEST_F(RendererGLTest, ProgressiveSamplesEndAsTheWholeFrame) {
+    MeterScene m = meter_scene();
+    m.show.venue.objects[0].model = glm::rotate(glm::mat4(1.0f), glm::radians(20.0f), glm::vec3(0, 0, 1));
+    renderer_->load(m.show);
+    constexpr glm::ivec2 kSmall{64, 48};
+    gl::OffscreenTarget target(kSmall), other(kSmall * 2);
+    const auto draw = [&](gl::FrameSettings settings, gl::OffscreenTarget& into) {
+        auto stats = renderer_->render(m.show, m.spots, m.camera, settings, into.framebuffer());
+        EXPECT_TRUE(stats.has_value());
+        return stats ? stats->samples_in_picture : 0;
+    };
+    EXPECT_EQ(draw({.size = kSmall, .samples = 4}, target), 4);
+    const Image whole = renderer_->read_scene();
+    EXPECT_EQ(draw({.size = kSmall, .samples = 4, .progressive_sample = 0}, target), 1);
+    const Image first = renderer_->read_scene();
+    EXPECT_EQ(draw({.size = kSmall}, target), 1);  // a plain frame in between
+    EXPECT_EQ(draw({.size = kSmall, .samples = 4, .progressive_sample = 1}, target), 2);
+    EXPECT_EQ(draw({.size = kSmall, .samples = 4, .progressive_sample = 2}, target), 3);
+    EXPECT_EQ(draw({.size = kSmall, .samples = 4, .progressive_sample = 3}, target), 4);
+    const Image last = renderer_->read_scene();
+    ASSERT_EQ(last.pixels.size(), whole.pixels.size());
+    EXPECT_EQ(last.pixels, whole.pixels);
+    EXPECT_NE(first.pixels, whole.pixels);  // one sample is not the anti-aliased picture
+    // A resize loses the sum: asked for sample 1, the renderer starts again at 0.
+    EXPECT_EQ(draw({.size = kSmall * 2}, other), 1);
+    EXPECT_EQ(draw({.size = kSmall, .samples = 4, .progressive_sample = 1}, target), 1);
+    EXPECT_EQ(renderer_->read_scene().pixels, first.pixels);
+}
+
 // The display transform's names, as --look takes them.
 TEST(DisplayLookTest, NamesRoundTrip) {
     EXPECT_EQ(gl::parse_display_look("standard"), gl::DisplayLook::standard);

@@ -31,6 +31,7 @@ add_library(previs_core
   src/projector.cpp
   src/raycast.cpp
   src/render_scale.cpp
+  src/still_samples.cpp
   src/rig.cpp
   src/rig_edit.cpp
   src/rig_motion.cpp

@@ -207,6 +207,7 @@ void Renderer::resize_targets(glm::ivec2 size) {
     glNamedFramebufferTexture(scene_color_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
     sum_color_ = {};  // made at the size when a frame of several samples needs it
     sum_framebuffer_ = {};
+    progressive_samples_ = 0;
 }
 
 void Renderer::add_sample(float weight, bool first) {
@@ -336,7 +337,12 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     const int samples = std::clamp(settings.samples, 1, kMaxSamples);
     const float footprint = 1.0f / std::sqrt(float(samples));
     const float air_step_share = air_step_share_of(samples);
-    for (int sample = 0; sample < samples; ++sample) {
+    // Progressively one sample: the next of the sum kept, or the first when it is not that one.
+    const bool progressive = samples > 1 && settings.progressive_sample >= 0;
+    const bool continued = settings.progressive_sample == progressive_samples_ && progressive_samples_ < samples;
+    const int first = progressive && continued ? progressive_samples_ : 0;
+    const int end = progressive ? first + 1 : samples;
+    for (int sample = first; sample < end; ++sample) {
         // Every pass sets all the state it relies on (ImGui shares the window's context).
         const glm::mat4 view_projection = sample_jitter(sample, samples, settings.size) * unjittered;
         glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_.id());
@@ -423,7 +429,10 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         if (samples > 1) add_sample(1.0f / float(samples), sample == 0);
         sampling = false;  // the passes' timestamps are the first sample's
     }
-    if (samples > 1) copy_color(sum_color_.id(), scene_color_framebuffer_.id(), 1.0f, false);
+    // The mean of the samples summed so far: exactly the whole frame's once all are in.
+    if (samples > 1) copy_color(sum_color_.id(), scene_color_framebuffer_.id(), float(samples) / float(end), false);
+    if (samples > 1) progressive_samples_ = progressive ? end : 0;
+    stats.samples_in_picture = progressive ? end : samples;
     sampling = true;
 
     // Output pass, with the glare of what over-exposes in the lit view.

@@ -62,6 +62,12 @@ struct FrameSettings {
     // four single frames'), averaged in linear light; 1 to kMaxSamples. The shadow maps and the
     // spots are drawn once.
     int samples = 1;
+    // Progressive anti-aliasing (the window's still picture, still_samples.hpp): with `samples` N
+    // above 1, only sample `progressive_sample` of the N is drawn and added to the sum the
+    // renderer keeps of the earlier ones (0 starts it; one progressive picture at a time), and the
+    // picture is the mean of the samples so far; after the Nth it is the N-sample frame's. A sum
+    // lost since (a resize, a frame of several samples) starts again at 0. -1: all N at once.
+    int progressive_sample = -1;
     // The air's sampling pattern: a frame number, so that consecutive frames (and each of their
     // samples) sample the air differently and accumulate; a still at 0 is the same every time.
     std::uint32_t noise_seed = 0;
@@ -72,6 +78,7 @@ inline constexpr int kMaxSamples = 64;
 
 struct FrameStats {
     int shadow_layers_rendered = 0;  // shadow maps redrawn this frame (the rest were cached)
+    int samples_in_picture = 1;      // the samples the picture is the mean of (progressive_sample)
     // With FrameSettings::profile: GPU time of each pass, ms.
     enum Pass { shadows, prepass, culling, scene, haze, output, pass_count };
     std::array<double, pass_count> pass_ms{};
@@ -162,6 +169,7 @@ private:
     Framebuffer scene_framebuffer_;
     Framebuffer scene_color_framebuffer_;  // the colour alone, for the air's composite (it reads the depth)
     Texture sum_color_;                    // the sum of a frame's samples (FrameSettings::samples)
+    int progressive_samples_ = 0;          // of them in sum_color_ by progressive_sample, in order
     Framebuffer sum_framebuffer_;
     Texture air_color_;  // the air pass's target, at FrameSettings::air_scale's resolution
     Framebuffer air_framebuffer_;
