@@ -279,6 +279,7 @@ struct Window {
     CommandLineState command_line;
     InputQueue input;                       // GLFW's events, a frame's worth at a time
     std::uint64_t presses_seen = 0;         // key, button and wheel events handed to ImGui (not characters)
+    bool antialias = true;                  // the still views gather samples (not a screenshot's)
     std::optional<Stage::Time> last_input;  // the last frame with input (anti-aliasing waits for rest)
     WindowLayout layout;
     std::vector<Universe> universes;  // the network's, this frame
@@ -330,8 +331,11 @@ Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::Op
     for (const std::string& line : w->network.started()) std::cout << line << std::endl;
     for (const std::string& line : w->network.warnings()) std::cerr << "previs: " << line << "\n";
     if (options.go) w->session.playback().go(0.0);
-    // A screenshot is the picture at full resolution, as a headless render is.
-    if (!options.screenshot.empty()) w->panel.quality = ViewQuality::full;
+    // A screenshot is the picture at full resolution and one sample, as a headless render is.
+    if (!options.screenshot.empty()) {
+        w->panel.quality = ViewQuality::full;
+        w->antialias = false;
+    }
     return w;
 }
 
@@ -507,6 +511,7 @@ bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, 
         if (pixels.size.x <= 0 || pixels.size.y <= 0) continue;
         WindowView& picture = w.panes[k].picture;
         picture.quality = w.panel.quality;
+        picture.antialias = w.antialias;
         const auto drawn = picture.draw(w.renderer, show, frame.spots, w.panes[k].orbit.camera(), settings, pixels, now,
                                         w.last_input, !sampling);
         sampling |= picture.sampling();                            // the renderer keeps one sum: the other views wait

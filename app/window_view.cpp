@@ -36,7 +36,7 @@ Result<bool> WindowView::draw(gl::Renderer& renderer, const Show& show, std::spa
     key.render_size = glm::max(glm::ivec2(glm::round(glm::vec2(pixels.size) * scale)), glm::ivec2(1));
     const bool changed = view_changed(drawn_, key);
     // Samples gather on the full-resolution still picture only.
-    wanted_ = scale == 1.0f ? still_samples(quality, scale_.settled(now)) : 1;
+    wanted_ = antialias && scale == 1.0f ? still_samples(quality, scale_.settled(now)) : 1;
     const bool sample =
         wanted_ > 1 && (changed || (may_sample && add_still_sample(status_.samples, wanted_, last_input, now)));
     if (changed || sample) {

@@ -32,6 +32,7 @@ struct ViewStatus {
 class WindowView {
 public:
     ViewQuality quality = ViewQuality::adaptive;
+    bool antialias = true;    // the still picture gathers samples (a screenshot's, as a headless render's, does not)
     std::uint64_t loads = 0;  // the caller counts the renderer's loads of the show here
 
     // The view of `show` in `pixels` of the window's framebuffer, drawn again into the kept
