@@ -41,6 +41,7 @@
 #include "previs/render/renderer.hpp"
 #include "previs/render/window_context.hpp"
 #include "rig_view.hpp"
+#include "window_canvas.hpp"
 #include "window_font.hpp"
 #include "window_input.hpp"
 #include "window_view.hpp"
@@ -263,6 +264,8 @@ struct Window {
     std::array<ViewPane, kMaxViews> panes;
     bool scene_is_first_view = false;  // the renderer's scene target holds the first view's picture
     PanelDigest panel_digest;          // the panels as last painted
+    PanelDigest overlay_digest;        // the overlay over the views as last painted
+    WindowCanvas canvas;               // the window's picture, kept: the panels painted only when they change
     PanelState panel;
     CameraPresetsState camera_presets;
     HelpState help;
@@ -274,8 +277,10 @@ struct Window {
     std::optional<std::filesystem::path> cue_recovery;  // offered once the show's prompt is settled
     RigEditor rig;
     CommandLineState command_line;
-    InputQueue input;                // GLFW's events, a frame's worth at a time
-    std::uint64_t presses_seen = 0;  // key, button and wheel events handed to ImGui (not characters)
+    InputQueue input;                       // GLFW's events, a frame's worth at a time
+    std::uint64_t presses_seen = 0;         // key, button and wheel events handed to ImGui (not characters)
+    bool antialias = true;                  // the still views gather samples (not a screenshot's)
+    std::optional<Stage::Time> last_input;  // the last frame with input (anti-aliasing waits for rest)
     WindowLayout layout;
     std::vector<Universe> universes;  // the network's, this frame
 };
@@ -326,8 +331,11 @@ Result<std::unique_ptr<Window>> open_window(const WindowOptions& options, io::Op
     for (const std::string& line : w->network.started()) std::cout << line << std::endl;
     for (const std::string& line : w->network.warnings()) std::cerr << "previs: " << line << "\n";
     if (options.go) w->session.playback().go(0.0);
-    // A screenshot is the picture at full resolution, as a headless render is.
-    if (!options.screenshot.empty()) w->panel.quality = ViewQuality::full;
+    // A screenshot is the picture at full resolution and one sample, as a headless render is.
+    if (!options.screenshot.empty()) {
+        w->panel.quality = ViewQuality::full;
+        w->antialias = false;
+    }
     return w;
 }
 
@@ -443,10 +451,50 @@ void offer_recovery(Window& w, Stage::Time now) {
     if (recovered) react(w, w.session.recover(std::move(*recovered), std::move(cues), now));
 }
 
+// The views' kept pictures into their rectangles of the canvas, inside `area` (ImGui's
+// coordinates), which is cleared first (the gaps between the views).
+void present_views(Window& w, const std::vector<ViewRect>& views, glm::vec2 display, glm::ivec2 size,
+                   const ViewRect& area) {
+    const PixelRect inside = framebuffer_rect(area, display, size);
+    glBindFramebuffer(GL_FRAMEBUFFER, w.canvas.framebuffer());
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(inside.origin.x, inside.origin.y, std::max(inside.size.x, 0), std::max(inside.size.y, 0));
+    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (std::size_t k = 0; k < views.size(); ++k)
+        w.panes[k].picture.present(framebuffer_rect(views[k], display, size), w.canvas.framebuffer());
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, w.canvas.framebuffer());
+    glViewport(0, 0, size.x, size.y);
+}
+
+// The overlay (the rig's markers, ImGui's background list) over the views alone: drawn with the
+// panels it lies behind them, so here it is clipped to the views' area.
+void paint_overlay(const ImDrawList& overlay, const ViewRect& area) {
+    if (overlay.CmdBuffer.empty() || overlay.IdxBuffer.empty()) return;
+    ImDrawList* clipped = overlay.CloneOutput();
+    for (ImDrawCmd& cmd : clipped->CmdBuffer) {
+        cmd.ClipRect.x = std::max(cmd.ClipRect.x, area.origin.x);
+        cmd.ClipRect.y = std::max(cmd.ClipRect.y, area.origin.y);
+        cmd.ClipRect.z = std::min(cmd.ClipRect.z, area.origin.x + area.size.x);
+        cmd.ClipRect.w = std::min(cmd.ClipRect.w, area.origin.y + area.size.y);
+    }
+    ImDrawData data = *ImGui::GetDrawData();
+    ImDrawList* lists[] = {clipped};
+    data.CmdLists = lists;
+    data.CmdListsCount = 1;
+    data.TotalVtxCount = clipped->VtxBuffer.Size;
+    data.TotalIdxCount = clipped->IdxBuffer.Size;
+    ImGui_ImplOpenGL3_RenderDrawData(&data);
+    IM_DELETE(clipped);
+}
+
 // The 3D view in its rectangle of the framebuffer (drawn again only when what it shows changed),
-// then the panels over it; the auto exposure and the meter read from what was drawn.
-// Returns whether anything was painted: not when neither the views nor the panels changed (nor
-// `repaint` asks for it), the window's framebuffer then keeping its last picture.
+// then the panels over it; the auto exposure and the meter read from what was drawn. The canvas
+// keeps the panels: when only the views or their overlay changed, and no panel floats over them,
+// only the views are painted again. Returns whether anything was painted: not when neither the
+// views nor the panels changed (nor `repaint` asks for it), the window's framebuffer then
+// keeping its last picture.
 bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, bool repaint) {
     const Show& show = w.session.show();
     const gl::FrameSettings settings{.view = w.panel.view,
@@ -457,14 +505,16 @@ bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, 
     const glm::vec2 display(ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y);
     // The first view last, so that the renderer's scene target, which the meter and the
     // automatic exposure read, is its picture.
-    bool any_drawn = false, first_ok = false;
+    bool any_drawn = false, first_ok = false, sampling = false;
     for (std::size_t k = views.size(); k-- > 0;) {
         const PixelRect pixels = framebuffer_rect(views[k], display, size);
         if (pixels.size.x <= 0 || pixels.size.y <= 0) continue;
         WindowView& picture = w.panes[k].picture;
         picture.quality = w.panel.quality;
-        const auto drawn =
-            picture.draw(w.renderer, show, frame.spots, w.panes[k].orbit.camera(), settings, pixels, now);
+        picture.antialias = w.antialias;
+        const auto drawn = picture.draw(w.renderer, show, frame.spots, w.panes[k].orbit.camera(), settings, pixels, now,
+                                        w.last_input, !sampling);
+        sampling |= picture.sampling();                            // the renderer keeps one sum: the other views wait
         if (!drawn) w.show_panel.message = drawn.error().message;  // nothing drawn: nothing to meter
         any_drawn |= drawn && *drawn;
         if (k == 0 && drawn) {
@@ -477,18 +527,25 @@ bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, 
     if (first_ok && w.scene_is_first_view)
         after_frame(w.show_panel.exposure, w.renderer, show, w.panel.view == gl::ViewMode::lit,
                     std::min(ImGui::GetIO().DeltaTime, 0.1f), w.panes[0].picture.picture_scale());
-    const bool panels_changed = w.panel_digest.changed(*ImGui::GetDrawData());
-    if (!any_drawn && !panels_changed && !repaint) return false;
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, size.x, size.y);
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    for (std::size_t k = 0; k < views.size(); ++k)
-        w.panes[k].picture.present(framebuffer_rect(views[k], display, size));
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, size.x, size.y);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    const ImDrawData& panels = *ImGui::GetDrawData();
+    const ImDrawList* overlay = ImGui::GetBackgroundDrawList();
+    const bool panels_changed = w.panel_digest.changed(panels, overlay);
+    const bool overlay_changed = w.overlay_digest.changed(*overlay);
+    if (!any_drawn && !panels_changed && !overlay_changed && !repaint) return false;
+    const bool fresh = w.canvas.begin(size);
+    const ViewRect area = unfringed(w.layout.view(), display);
+    if (fresh || panels_changed || draws_into(panels, overlay, area)) {
+        glDisable(GL_SCISSOR_TEST);
+        glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        present_views(w, views, display, size, w.layout.view());
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    } else {
+        // The panels are as painted: only the views again, and the overlay over them.
+        present_views(w, views, display, size, area);
+        paint_overlay(*overlay, area);
+    }
+    w.canvas.show();
     return true;
 }
 
@@ -567,6 +624,8 @@ int run_window(const WindowOptions& options) {
         w.layout.new_frame();
         const auto now = std::chrono::steady_clock::now();
         const double time_s = std::chrono::duration<double>(now - start).count();
+        const ImVec2 mouse_moved = ImGui::GetIO().MouseDelta;
+        if (input.events > 0 || mouse_moved.x != 0.0f || mouse_moved.y != 0.0f) w.last_input = now;
         const Frame stepped = step_window(w, time_s, now);
         draw_panels(w, stepped, time_s, now);
         offer_recovery(w, now);
