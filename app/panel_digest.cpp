@@ -1,7 +1,5 @@
 #include "panel_digest.hpp"
 
-#include <cstring>
-
 namespace previs::app {
 
 namespace {
@@ -29,7 +27,7 @@ void PanelDigest::append_list(const ImDrawList& list) {
 }
 
 bool PanelDigest::settle() {
-    const bool differs = next_.size() != last_.size() || std::memcmp(next_.data(), last_.data(), next_.size()) != 0;
+    const bool differs = next_ != last_;  // not memcmp: an empty vector's data() may be null
     std::swap(last_, next_);
     return differs;
 }
