@@ -7,7 +7,6 @@ add_executable(previs
   command_line_panel.cpp
   cue_panel.cpp
   effects_list.cpp
-  cue_render.cpp
   dmx_input_panel.cpp
   exposure_panel.cpp
   export_command.cpp
@@ -30,7 +29,6 @@ add_executable(previs
   stop_signal.cpp
   text_field.cpp
   window_app.cpp
-  window_canvas.cpp
   window_font.cpp
   window_input.cpp
   window_view.cpp

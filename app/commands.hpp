@@ -12,6 +12,8 @@
 #include "previs/bench/bench.hpp"
 #include "previs/control/network.hpp"
 #include "previs/core/show.hpp"
+#include "previs/io/replay_plan.hpp"
+#include "previs/io/stills_plan.hpp"
 #include "previs/render/renderer.hpp"
 
 namespace previs::app {
@@ -60,49 +62,26 @@ struct WindowOptions {
 int run_window(const WindowOptions& options);
 
 // `previs replay`: without --out the window plays the list in real time; with --out, headless,
-// the timeline (replay_timeline) as an image sequence, frame k at t = k / fps.
-struct ReplayOptions {
-    std::filesystem::path show;
-    std::filesystem::path cues;  // the cue file; empty: the show's own
-    std::filesystem::path out;   // a folder for frame-NNNNN.png; with --at, one image file
-    double fps = 30.0;
-    std::string from, to;  // cue numbers; empty: the first, the last
-    double hold_s = 2.0;   // how long each cue stays once its fades are complete
-    std::string camera;    // empty: the show's first
+// the timeline (replay_timeline) as an image sequence, frame k at t = k / fps: the request
+// io::plan_replay checks, and how its frames are drawn.
+struct ReplayOptions : io::ReplayRequest {
     glm::ivec2 size{1280, 720};
-    std::filesystem::path video;                       // FILE.mp4: encode the sequence with ffmpeg
-    std::optional<double> at;                          // one still of the timeline at this time, into --out FILE
     NetworkOptions network;                            // the window's server
-    std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
     std::optional<float> haze;                         // --haze, headless: the air's haze in percent, in all
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look, headless: the display transform
     int samples = 1;       // --samples, headless: anti-aliasing samples a frame (FrameSettings::samples)
     bool instant = false;  // --instant, headless: heads jump where playback puts them (no slew)
-    // A farm's share (deploy/): --frames A-B or --shard K/N of the sequence (empty: all of it),
-    // --resume past frames already written, --merge DIR to encode a finished folder, --check to
-    // check everything and render nothing.
-    std::string frames, shard;
-    bool resume = false;
-    std::filesystem::path merge;
-    bool check = false;
+    bool check = false;    // --check: check everything and render nothing
     bool verbose = false;  // --verbose: every import loss of the show's types
 };
 int run_replay(const ReplayOptions& options);
 
 // `previs stills`: one image per cue and camera at the cue's end state, index.html and a
-// contact sheet; deterministic.
-struct StillsOptions {
-    std::filesystem::path show;
-    std::filesystem::path cue_file;  // empty: the show's own
-    std::filesystem::path out;
-    std::string cues;                  // cue numbers, "1, 2.5, 4-6"; empty: all
-    std::vector<std::string> cameras;  // empty: every camera of the venue
-    glm::ivec2 size{1280, 720};
-    std::optional<float> ev;                           // --ev: the exposure (EV100) instead of the show's
+// contact sheet; deterministic: the request io::plan_stills checks, and how the stills are drawn.
+struct StillsOptions : io::StillsRequest {
     std::optional<float> haze;                         // --haze: the air's haze in percent, in all
     gl::DisplayLook look = gl::DisplayLook::standard;  // --look: the display transform
     int samples = 1;        // --samples: anti-aliasing samples a picture (FrameSettings::samples)
-    std::string shard;      // --shard K/N: the K-th of N chunks of the (cue, camera) stills, no page
     bool verbose = false;   // --verbose: every import loss of the show's types
     double at_phase = 0.0;  // --at-phase: the cues' effects at this phase (0..1 of a period)
 };

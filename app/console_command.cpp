@@ -3,7 +3,6 @@
 // list over a show's patch at 44 Hz that counts refusals and rides out the server going away.
 // With --protocol artnet or sacn the chase or cue list goes out as whole universes over UDP.
 #include <algorithm>
-#include <charconv>
 #include <csignal>
 #include <functional>
 #include <cstdlib>
@@ -20,6 +19,7 @@
 #include "previs/control/modbus_client.hpp"
 #include "previs/control/modbus_sender.hpp"
 #include "previs/control/modbus_server.hpp"
+#include "previs/control/slot_writes.hpp"
 #include "previs/core/fixture_numbers.hpp"
 #include "previs/core/timeline.hpp"
 #include "previs/io/cue_file.hpp"
@@ -28,41 +28,6 @@
 namespace previs::app {
 
 namespace {
-
-struct SlotWrite {
-    int universe = 0, slot = 0, value = 0;
-};
-
-bool parse_int(std::string_view text, int& out) {
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc{} && end == text.data() + text.size();
-}
-
-// "U.S=V[,U.S=V...]"; the range of each is checked here, the universe count by the server.
-Result<std::vector<SlotWrite>> parse_writes(const std::string& text) {
-    std::vector<SlotWrite> writes;
-    std::size_t at = 0;
-    while (at <= text.size()) {
-        const std::size_t comma = std::min(text.find(',', at), text.size());
-        const std::string item = text.substr(at, comma - at);
-        const auto dot = item.find('.'), eq = item.find('=');
-        SlotWrite w;
-        if (dot == std::string::npos || eq == std::string::npos || eq < dot ||
-            !parse_int(std::string_view(item).substr(0, dot), w.universe) ||
-            !parse_int(std::string_view(item).substr(dot + 1, eq - dot - 1), w.slot) ||
-            !parse_int(std::string_view(item).substr(eq + 1), w.value))
-            return fail("--set: " + in_quotes(item) + ": expected UNIVERSE.SLOT=VALUE, e.g. 1.5=255");
-        if (w.universe < 1 || w.universe > 128)
-            return fail("--set: " + in_quotes(item) + ": universe " + std::to_string(w.universe) + " is not 1..128");
-        if (w.slot < 1 || w.slot > 512)
-            return fail("--set: " + in_quotes(item) + ": slot " + std::to_string(w.slot) + " is not 1..512");
-        if (w.value < 0 || w.value > 255)
-            return fail("--set: " + in_quotes(item) + ": value " + std::to_string(w.value) + " is not 0..255");
-        writes.push_back(w);
-        at = comma + 1;
-    }
-    return writes;
-}
 
 // The rig fixtures --fixtures names (all of them when it is empty); a number the rig lacks is an
 // error naming it.
@@ -192,9 +157,9 @@ int run_console(const ConsoleOptions& options) {
     }
     if (!options.fixtures.empty() || options.seconds > 0)
         return failure("console: --fixtures and --seconds need --chase or --play");
-    std::vector<SlotWrite> writes;
+    std::vector<control::SlotWrite> writes;
     if (!options.set.empty()) {
-        auto parsed = parse_writes(options.set);
+        auto parsed = control::parse_slot_writes(options.set);
         if (!parsed) return failure(parsed.error().message);
         writes = std::move(*parsed);
     }
@@ -204,7 +169,7 @@ int run_console(const ConsoleOptions& options) {
     auto client = control::Client::connect(endpoint->first, endpoint->second);
     if (!client) return failure(client.error().message);
     int refused = 0;
-    for (const SlotWrite& w : writes) {
+    for (const control::SlotWrite& w : writes) {
         const auto sent = client->write_register(control::Client::register_of(w.universe, w.slot),
                                                  static_cast<std::uint16_t>(w.value));
         if (!sent) {

@@ -1,7 +1,7 @@
 // Whether ImGui's panels look as they did last frame: their draw data (vertices, indices, clip
 // rectangles, textures) compared with the last frame's. When neither they nor the 3D view changed,
 // the window draws and swaps nothing and waits for input or the next frame's time instead; when
-// only the view changed, the panels are not painted again (window_canvas.hpp).
+// only the view changed, the panels are not painted again (previs/render/window_canvas.hpp).
 #pragma once
 
 #include <imgui.h>

@@ -1,33 +1,25 @@
 // `previs replay`: the cue list played in the window in real time, or headless as an image sequence
 // (frame k at t = k / fps of replay_timeline, exact and repeatable), one moment of it, or a video.
-#include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
-#include <system_error>
-#include <thread>
-#include <vector>
 
 #include "failure.hpp"
 #include "commands.hpp"
 #include "cue_render.hpp"
-#include "previs/core/fixture_numbers.hpp"
 #include "previs/core/frame_step.hpp"
-#include "previs/core/text.hpp"
-#include "previs/core/exposure.hpp"
-#include "previs/core/timeline.hpp"
 #include "previs/io/frame_sequence.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/image_saver.hpp"
+#include "previs/io/replay_plan.hpp"
 #include "previs/io/show_file.hpp"
 
 namespace previs::app {
 
-using io::decimal, io::encode_video, io::find_on_path, io::frame_name, io::kMaxFrames, io::make_out_folder,
-    io::remove_stale_frames;
+using io::describe_run, io::encode_video, io::frame_name, io::make_out_folder, io::plan_replay, io::remove_stale_frames,
+    io::ReplayPlan;
 
 namespace {
 
@@ -51,87 +43,6 @@ int replay_in_window(const ReplayOptions& options) {
     window.go = true;
     window.ev = options.ev;
     return run_window(window);
-}
-
-// A checked headless request: the show and its list, the camera, the cues played and the timeline.
-struct ReplayPlan {
-    CueShow opened;
-    std::size_t camera = 0;
-    std::size_t from = 0, to = 0;
-    Timeline timeline;
-    int count = 0;                 // frames of the sequence (with --at: unused)
-    io::FrameRange range;          // the frames this run renders (--frames, --shard; else all)
-    std::filesystem::path ffmpeg;  // with --video
-};
-
-// What is wrong with the outputs asked for together, before the show is read.
-Result<void> check_combination(const ReplayOptions& options) {
-    const bool part = !options.frames.empty() || !options.shard.empty();
-    if (!options.frames.empty() && !options.shard.empty()) return fail("--frames: not with --shard (one or the other)");
-    if (options.at && (part || options.resume)) return fail("--at: not with --frames, --shard or --resume");
-    if (part && !options.video.empty())
-        return fail(
-            "--video: not with --frames or --shard (a part of the frames; once every part is written, "
-            "encode them with --merge DIR --video FILE)");
-    if (!options.merge.empty()) {
-        if (!options.out.empty() || options.at || part || options.resume)
-            return fail("--merge: not with --out, --at, --frames, --shard or --resume (it renders nothing)");
-        if (options.video.empty()) return fail("--merge: needs --video FILE (what to encode the frames into)");
-    }
-    return {};
-}
-
-// What is wrong with --at, --video and their ffmpeg, before the show is read; the ffmpeg to run.
-Result<std::filesystem::path> check_outputs(const ReplayOptions& options) {
-    if (auto combined = check_combination(options); !combined) return std::unexpected(combined.error());
-    if (options.at && !options.video.empty()) return fail("--video: not with --at (--at renders one image)");
-    if (options.at)
-        if (const auto e = io::encoding_for(options.out); !e) return fail("--out: " + e.error().message);
-    std::filesystem::path ffmpeg;
-    if (!options.video.empty()) {
-        ffmpeg = find_on_path("ffmpeg");
-        if (ffmpeg.empty()) return fail("--video: ffmpeg is not installed (apt-get install ffmpeg)");
-        if (!options.video.has_extension())
-            return fail("--video: " + options.video.string() +
-                        " has no extension (ffmpeg picks the format by it: .mp4)");
-    }
-    return ffmpeg;
-}
-
-// Everything that can be wrong with the request, found before the first frame.
-Result<ReplayPlan> plan_replay(const ReplayOptions& options) {
-    auto ffmpeg = check_outputs(options);
-    if (!ffmpeg) return std::unexpected(ffmpeg.error());
-    auto opened = open_cue_show(options.show, options.cues, "--cues", options.ev);
-    if (!opened) return std::unexpected(opened.error());
-    const CueList& list = opened->list;
-    const auto camera = camera_index(opened->show, options.show, options.camera);
-    if (!camera) return std::unexpected(camera.error());
-    const auto from =
-        options.from.empty() ? Result<std::size_t>(0) : cue_index(list, opened->cue_file, "--from", options.from);
-    if (!from) return std::unexpected(from.error());
-    const auto to = options.to.empty() ? Result<std::size_t>(list.cues.size() - 1)
-                                       : cue_index(list, opened->cue_file, "--to", options.to);
-    if (!to) return std::unexpected(to.error());
-    if (*from > *to)
-        return fail("--from: cue " + list.cues[*from].number.text() + " comes after --to cue " +
-                    list.cues[*to].number.text());
-
-    Timeline timeline = replay_timeline(list, *from, *to, options.hold_s);
-    if (options.at && *options.at > timeline.end_s)
-        return fail("--at: " + decimal(*options.at) + " s is past the end of the timeline (" + decimal(timeline.end_s) +
-                    " s)");
-    // A small epsilon: 6.0 s at 10 fps is 60 frames past the first even if end_s came out 5.9999999.
-    const double last = std::floor(timeline.end_s * options.fps + 1e-9);
-    if (!options.at && last + 1 > kMaxFrames)
-        return fail("--fps: " + decimal(last + 1) + " frames are more than frame-NNNNN.png numbers (" +
-                    std::to_string(kMaxFrames) + "); lower --fps or --hold");
-    const int count = int(last) + 1;
-    auto range = !options.frames.empty()  ? io::frame_range(options.frames, count)
-                 : !options.shard.empty() ? io::shard_range(options.shard, count)
-                                          : Result<io::FrameRange>(io::FrameRange{0, count});
-    if (!range) return fail((options.frames.empty() ? "--shard: " : "--frames: ") + range.error().message);
-    return ReplayPlan{std::move(*opened), *camera, *from, *to, std::move(timeline), count, *range, std::move(*ffmpeg)};
 }
 
 // Renders a frame of the plan's show from its camera into the target.
@@ -220,22 +131,6 @@ Result<std::size_t> render_sequence(const ReplayOptions& options, const ReplayPl
     return saver.saved();
 }
 
-// What a run renders, as its last line and --check say it: "DIR: 77 frames, 0 to 7.6 s at 10
-// fps, cues 1 to 3", or for a part "DIR: frames 20-39 of 77, 2 to 3.9 s at 10 fps, cues 1 to 3".
-std::string describe_run(const std::filesystem::path& dir, const ReplayOptions& options, const ReplayPlan& plan) {
-    const CueList& list = plan.opened.list;
-    const io::FrameRange& r = plan.range;
-    const std::string cues = " at " + decimal(options.fps) + " fps, cues " + list.cues[plan.from].number.text() +
-                             " to " + list.cues[plan.to].number.text();
-    if (r == io::FrameRange{0, plan.count})
-        return dir.string() + ": " + std::to_string(plan.count) + " frames, 0 to " + decimal(plan.timeline.end_s) +
-               " s" + cues;
-    if (r.size() == 0) return dir.string() + ": no frames of " + std::to_string(plan.count) + " (an empty shard)";
-    return dir.string() + ": frames " + std::to_string(r.first) + "-" + std::to_string(r.end - 1) + " of " +
-           std::to_string(plan.count) + ", " + decimal(replay_time(r.first, options.fps)) + " to " +
-           decimal(replay_time(r.end - 1, options.fps)) + " s" + cues;
-}
-
 // Encodes the sequence's frames in `dir` into --video.
 int encode(const ReplayOptions& options, const ReplayPlan& plan, const std::filesystem::path& dir,
            const StopOnSignal& stop) {
@@ -251,14 +146,7 @@ int encode(const ReplayOptions& options, const ReplayPlan& plan, const std::file
 
 // --merge DIR: every frame of the sequence there, encoded; nothing rendered.
 int merge_frames(const ReplayOptions& options, const ReplayPlan& plan) {
-    const auto missing = io::missing_frames(options.merge, plan.count);
-    if (!missing) return failure("--merge: " + missing.error().message);
-    if (!missing->empty()) {
-        std::vector<int> numbers(missing->begin(), missing->end());
-        return failure("--merge: " + options.merge.string() + " lacks " + std::to_string(missing->size()) + " of the " +
-                       std::to_string(plan.count) + " frames: " +
-                       excerpt(format_fixture_numbers(numbers), kQuotedBytes) + " (render them, e.g. with --resume)");
-    }
+    if (auto complete = io::check_merge(options, plan); !complete) return failure(complete.error().message);
     StopOnSignal stop;
     return encode(options, plan, options.merge, stop);
 }
@@ -270,16 +158,6 @@ int finish_sequence(const ReplayOptions& options, const ReplayPlan& plan, const 
     return options.video.empty() ? EXIT_SUCCESS : encode(options, plan, options.out, stop);
 }
 
-// --check: what the run would do, said and nothing done.
-int check_only(const ReplayOptions& options, const ReplayPlan& plan) {
-    const std::string what = options.at ? options.out.string() + ": one image at " + decimal(*options.at) + " s"
-                             : !options.merge.empty()
-                                 ? "merge " + std::to_string(plan.count) + " frames of " + options.merge.string()
-                                 : describe_run(options.out, options, plan) + (options.resume ? ", resumed" : "");
-    std::cout << "check: " << what << (options.video.empty() ? "" : "; video " + options.video.string()) << "\n";
-    return EXIT_SUCCESS;
-}
-
 }  // namespace
 
 int run_replay(const ReplayOptions& options) {
@@ -287,7 +165,10 @@ int run_replay(const ReplayOptions& options) {
     const auto plan = plan_replay(options);
     if (!plan) return failure(plan.error().message);
     if (options.merge.empty()) print_import_losses(plan->opened.show, options.verbose);
-    if (options.check) return check_only(options, *plan);
+    if (options.check) {
+        std::cout << io::describe_check(options, *plan) << "\n";
+        return EXIT_SUCCESS;
+    }
     if (!options.merge.empty()) return merge_frames(options, *plan);
 
     auto headless = start_renderer(plan->opened.show);

@@ -2,100 +2,29 @@
 // cue list: the show's look, one still per camera), index.html and a contact sheet, all
 // deterministic (`previs bench --stills`, how many such stills a second, is previs::bench's
 // run_stills).
-#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "failure.hpp"
 #include "commands.hpp"
 #include "cue_render.hpp"
 #include "previs/core/frame_step.hpp"
-#include "previs/io/atomic_file.hpp"
 #include "previs/io/contact_sheet.hpp"
 #include "previs/io/frame_sequence.hpp"
 #include "previs/io/image_file.hpp"
 #include "previs/io/image_saver.hpp"
 #include "previs/io/review_page.hpp"
 #include "previs/io/session_files.hpp"
+#include "previs/io/stills_plan.hpp"
 
 namespace previs::app {
 
-using io::check_distinct_files, io::choose_cues, io::contact_sheet, io::look_still_file, io::make_out_folder,
-    io::still_file, io::review_fixtures, io::review_page_html, io::thumbnail, io::ReviewCue, io::ReviewPage,
-    io::ReviewStill, io::SheetCell;
+using io::look_still_file, io::make_out_folder, io::page_header, io::plan_stills, io::review_fixtures, io::still_file,
+    io::thumbnail, io::write_review, io::ReviewCue, io::ReviewPage, io::SheetCell, io::StillsPlan;
 
 namespace {
-
-// The cameras asked for, each once, in the order given (none: every camera of the show, the
-// venue's then the saved ones).
-Result<std::vector<std::size_t>> choose_cameras(const Show& show, const StillsOptions& options) {
-    std::vector<std::size_t> cameras;
-    if (options.cameras.empty()) {
-        for (std::size_t c = 0; c < show.camera_count(); ++c) cameras.push_back(c);
-        if (cameras.empty()) return fail(options.show.string() + ": the venue has no cameras");
-    }
-    for (const std::string& name : options.cameras) {
-        const auto camera = camera_index(show, options.show, name);
-        if (!camera) return std::unexpected(camera.error());
-        if (std::find(cameras.begin(), cameras.end(), *camera) == cameras.end()) cameras.push_back(*camera);
-    }
-    if (auto distinct = check_distinct_files(show, options.show, cameras); !distinct)
-        return std::unexpected(distinct.error());
-    return cameras;
-}
-
-// A checked request: the show and its list, the cues and cameras chosen.
-struct StillsPlan {
-    CueShow opened;
-    std::vector<std::size_t> cues;  // none: the show has no cue list, its look is the one still a camera
-    std::vector<std::size_t> cameras;
-    io::FrameRange stills;  // of the cues (or the look) x cameras, cue by cue: --shard's part, else all
-
-    bool look() const { return opened.cue_file.empty(); }
-};
-
-// The cues chosen; none for a show without a cue list, which --cues cannot choose from.
-Result<std::vector<std::size_t>> chosen_cues(const StillsOptions& options, const CueShow& opened) {
-    if (!opened.cue_file.empty()) return choose_cues(opened.list, opened.cue_file, options.cues);
-    if (options.cues.empty()) return std::vector<std::size_t>{};
-    return fail("--cues: " + options.show.string() + " has no cue file (" +
-                io::cue_file_of(opened.show, options.show, {}).string() +
-                " does not exist): its stills are the show's look; give a cue list with --cue-file FILE");
-}
-
-Result<StillsPlan> plan_stills(const StillsOptions& options) {
-    auto opened = io::open_show_for_stills(options.show, options.cue_file, "--cue-file", options.ev);
-    if (!opened) return std::unexpected(opened.error());
-    auto cues = chosen_cues(options, *opened);
-    if (!cues) return std::unexpected(cues.error());
-    auto cameras = choose_cameras(opened->show, options);
-    if (!cameras) return std::unexpected(cameras.error());
-    const std::size_t rows = opened->cue_file.empty() ? 1 : cues->size();  // the look is one row
-    const int total = int(rows * cameras->size());
-    auto stills = options.shard.empty() ? Result<io::FrameRange>(io::FrameRange{0, total})
-                                        : io::shard_range(options.shard, total);
-    if (!stills) return fail("--shard: " + stills.error().message);
-    return StillsPlan{std::move(*opened), std::move(*cues), std::move(*cameras), *stills};
-}
-
-// The review page before any still: the show, the cue file, the size and the cameras.
-ReviewPage page_header(const StillsOptions& options, const StillsPlan& plan) {
-    // Names as the designer knows them ("demo/show.json"), not where this machine keeps them, so
-    // the page and the sheet are the same wherever they are made.
-    const auto short_name = [](const std::filesystem::path& p) {
-        return (p.parent_path().filename() / p.filename()).string();
-    };
-    ReviewPage page;
-    page.show = short_name(options.show);
-    page.cue_file = short_name(plan.opened.cue_file);
-    page.size = options.size;
-    for (std::size_t c : plan.cameras) page.cameras.push_back(plan.opened.show.camera(c).name);
-    page.asked = plan.look() ? 1 : plan.cues.size();
-    return page;
-}
 
 // What rendering the stills made: the sheet's cells for what was done, the stills written.
 struct StillsDone {
@@ -220,21 +149,6 @@ Result<StillsDone> render_stills(const StillsOptions& options, const StillsPlan&
     return std::move(run.done);
 }
 
-// The page and the sheet for what was done, interrupted or not: a stopped run still leaves a
-// consistent, reviewable folder (the page says it is partial). Nothing when no cue was rendered.
-Result<void> write_review(const StillsOptions& options, const ReviewPage& page, const std::vector<SheetCell>& cells,
-                          std::size_t camera_count) {
-    if (page.cues.empty()) return {};
-    if (auto saved = io::write_file_atomic(options.out / "index.html", review_page_html(page)); !saved) return saved;
-    std::string title = page.cue_file.empty() ? page.show + "  the show's look"
-                                              : page.show + "  " + std::to_string(page.cues.size()) +
-                                                    (page.cues.size() == 1 ? " cue" : " cues");
-    if (page.cues.size() < page.asked) title += " (stopped: " + std::to_string(page.asked) + " asked)";
-    const int columns = camera_count > 1 ? int(camera_count) : 4;
-    const Image sheet = contact_sheet(title, cells, columns);
-    return io::save_image(options.out / "contact-sheet.png", sheet);
-}
-
 }  // namespace
 
 int run_stills(const StillsOptions& options) {
@@ -251,7 +165,7 @@ int run_stills(const StillsOptions& options) {
     if (!done) return failure(done.error().message);
     // A shard's stills are a part: the page and the sheet are the whole run's.
     if (options.shard.empty())
-        if (auto written = write_review(options, page, done->cells, plan->cameras.size()); !written)
+        if (auto written = write_review(options.out, page, done->cells, plan->cameras.size()); !written)
             return failure(written.error().message);
 
     const std::size_t total = (plan->look() ? 1 : plan->cues.size()) * plan->cameras.size();
@@ -263,17 +177,7 @@ int run_stills(const StillsOptions& options) {
                   << "\n";
         return stop.exit_code();
     }
-    if (!options.shard.empty()) {
-        std::cout << options.out.string() << ": " << done->written << " stills, " << plan->stills.first << "-"
-                  << plan->stills.end - 1 << " of " << total << " (shard " << options.shard
-                  << "; no index.html or contact sheet)\n";
-        return EXIT_SUCCESS;
-    }
-    const std::string rows = plan->look()
-                                 ? std::string("the show's look")
-                                 : std::to_string(plan->cues.size()) + (plan->cues.size() == 1 ? " cue" : " cues");
-    std::cout << options.out.string() << ": " << done->written << " stills (" << rows << " x " << plan->cameras.size()
-              << (plan->cameras.size() == 1 ? " camera" : " cameras") << "), index.html, contact-sheet.png\n";
+    std::cout << io::describe_stills(options, *plan, done->written) << "\n";
     return EXIT_SUCCESS;
 }
 

@@ -39,9 +39,9 @@
 #include "group_panel.hpp"
 #include "preset_panel.hpp"
 #include "previs/render/renderer.hpp"
+#include "previs/render/window_canvas.hpp"
 #include "previs/render/window_context.hpp"
 #include "rig_view.hpp"
-#include "window_canvas.hpp"
 #include "window_font.hpp"
 #include "window_input.hpp"
 #include "window_view.hpp"
@@ -265,7 +265,7 @@ struct Window {
     bool scene_is_first_view = false;  // the renderer's scene target holds the first view's picture
     PanelDigest panel_digest;          // the panels as last painted
     PanelDigest overlay_digest;        // the overlay over the views as last painted
-    WindowCanvas canvas;               // the window's picture, kept: the panels painted only when they change
+    gl::WindowCanvas canvas;           // the window's picture, kept: the panels painted only when they change
     PanelState panel;
     CameraPresetsState camera_presets;
     HelpState help;

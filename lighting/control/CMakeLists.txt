@@ -15,6 +15,7 @@ add_library(previs_control
   src/net_input.cpp
   src/network.cpp
   src/poll_reply_limit.cpp
+  src/slot_writes.cpp
   src/source_merge.cpp
 )
 add_library(previs::control ALIAS previs_control)

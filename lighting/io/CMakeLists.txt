@@ -35,9 +35,12 @@ add_library(previs_io
   src/oiio_module.cpp
   src/png_reader.cpp
   src/png_writer.cpp
+  src/progress_bar.cpp
   src/pool_fields.cpp
   src/qxf_channel.cpp
   src/qxf_file.cpp
+  src/replay_plan.cpp
+  src/stills_plan.cpp
   src/qxf_role.cpp
   src/show_file.cpp
   src/review_page.cpp

@@ -12,6 +12,7 @@ add_library(previs_render
   src/venue_geometry.cpp
   src/renderer.cpp
   src/spot_buffer.cpp
+  src/window_canvas.cpp
   src/window_context.cpp
 )
 add_library(previs::render ALIAS previs_render)

@@ -1,8 +1,8 @@
-#include "window_canvas.hpp"
+#include "previs/render/window_canvas.hpp"
 
 #include <epoxy/gl.h>
 
-namespace previs::app {
+namespace previs::gl {
 
 bool WindowCanvas::begin(glm::ivec2 size) {
     const bool fresh = !target_ || target_->size() != size;
@@ -22,4 +22,4 @@ void WindowCanvas::show() const {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-}  // namespace previs::app
+}  // namespace previs::gl

@@ -10,7 +10,7 @@
 
 #include "previs/render/renderer.hpp"
 
-namespace previs::app {
+namespace previs::gl {
 
 class WindowCanvas {
 public:
@@ -22,7 +22,7 @@ public:
     void show() const;
 
 private:
-    std::optional<gl::OffscreenTarget> target_;
+    std::optional<OffscreenTarget> target_;
 };
 
-}  // namespace previs::app
+}  // namespace previs::gl

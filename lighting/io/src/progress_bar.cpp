@@ -1,12 +1,11 @@
-// The pieces the headless cue commands share (cue_render.hpp).
-#include "cue_render.hpp"
+#include "previs/io/progress_bar.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 
-namespace previs::app {
+namespace previs::io {
 
 ProgressBar::ProgressBar(std::string title, std::size_t total)
     : title_(std::move(title)), total_(std::max<std::size_t>(total, 1)), terminal_(isatty(STDERR_FILENO) == 1) {}
@@ -30,4 +29,4 @@ void ProgressBar::clear() {
     drawn_ = false;
 }
 
-}  // namespace previs::app
+}  // namespace previs::io
