@@ -44,6 +44,7 @@ Result<bool> WindowView::draw(gl::Renderer& renderer, const Show& show, std::spa
         settings.size = key.render_size;
         settings.origin = {0, 0};
         settings.air_scale = air_scale_for(scale);
+        settings.shadow_share = shadow_share_for(scale);
         if (sample) {
             settings.samples = wanted_;
             settings.progressive_sample = changed ? 0 : status_.samples;

@@ -4,26 +4,28 @@
 // defines; it declares the spot buffer, the gobo and shadow textures and u_shadows_on
 // (location 14), so an includer keeps those bindings and that location free.
 
-struct Spot {                      // std430; must match SpotGpu in lighting/render/spot_buffer.hpp
-    mat4 view_projection;          // the projector camera
-    vec4 position_intensity;       // xyz lens position (m), w on-axis luminous intensity (cd)
-    vec4 direction_inv_scale;      // xyz beam axis (unit), w the profile's 1 / s (per radian)
-    vec4 color_exponent;           // rgb linear filter colour, w the profile's exponent p
-    vec4 cone_cull;                // x cos(half-angle), y sin(half-angle), z far plane (m), w near
-                                   // plane (m)
-    vec4 gobo_rotation;            // cos, sin of the first gobo's turn, then of the second's
-    vec4 optics;                   // x prism turn (rad), y prism offset, z iris radius (gobo
-                                   // heights), w blur (mip levels)
-    vec4 frame;                    // x projector uv -> gobo uv scale (a prism widens the
-                                   // frustum), y the gobo's aspect (width / height), z the
-                                   // spot's layer in u_shadows or -1 (none: it casts no shadow),
-                                   // w the profile's floor gain
-    ivec4 gobo;                    // x layer in u_gobos, y second gobo's layer or -1,
-                                   // z prism facets (1 = none), w 1 for a linear prism
+struct Spot {                  // std430; must match SpotGpu in lighting/render/spot_buffer.hpp
+    mat4 view_projection;      // the projector camera
+    vec4 position_intensity;   // xyz lens position (m), w on-axis luminous intensity (cd)
+    vec4 direction_inv_scale;  // xyz beam axis (unit), w the profile's 1 / s (per radian)
+    vec4 color_exponent;       // rgb linear filter colour, w the profile's exponent p
+    vec4 cone_cull;            // x cos(half-angle), y sin(half-angle), z far plane (m), w near
+                               // plane (m)
+    vec4 gobo_rotation;        // cos, sin of the first gobo's turn, then of the second's
+    vec4 optics;               // x prism turn (rad), y prism offset, z iris radius (gobo
+                               // heights), w blur (mip levels)
+    vec4 frame;                // x projector uv -> gobo uv scale (a prism widens the
+                               // frustum), y the gobo's aspect (width / height), z the
+                               // spot's layer in u_shadows or -1 (none: it casts no shadow),
+                               // w the profile's floor gain
+    ivec4 gobo;                // x layer in u_gobos, y second gobo's layer or -1,
+                               // z prism facets (1 = none), w 1 for a linear prism
+    vec4 shadow_map;           // x the share of its layer's side the map fills, y the map's
+                               // texels across
 };
 
 layout(std430, binding = 0) readonly buffer Spots { Spot spots[]; };
-layout(binding = 0) uniform sampler2DArray u_gobos;  // clamp to a black border
+layout(binding = 0) uniform sampler2DArray u_gobos;          // clamp to a black border
 layout(binding = 1) uniform sampler2DArrayShadow u_shadows;  // layer frame.z: the spot's depth
 
 layout(location = 14) uniform bool u_shadows_on;
@@ -37,9 +39,7 @@ struct Projection {
     bool inside;  // within the projector frustum in x, y and z
 };
 
-vec2 rotate(vec2 v, vec2 cos_sin) {
-    return vec2(cos_sin.x * v.x - cos_sin.y * v.y, cos_sin.y * v.x + cos_sin.x * v.y);
-}
+vec2 rotate(vec2 v, vec2 cos_sin) { return vec2(cos_sin.x * v.x - cos_sin.y * v.y, cos_sin.y * v.x + cos_sin.x * v.y); }
 
 // Gobo texture coordinates of a point `g` gobo heights from the image's centre, turned by
 // `turn` (cos, sin): rigid also for an image that is not square (frame.y is its aspect).
@@ -65,7 +65,8 @@ vec3 gobo_copy(Spot s, vec2 g, vec2 dx, vec2 dy) {
         vec2 turn = (w == 0 ? s.gobo_rotation.xy : s.gobo_rotation.zw) * vec2(1.0, -1.0);
         float layer = float(w == 0 ? s.gobo.x : s.gobo.y);
         t *= textureGrad(u_gobos, vec3(turned_uv(s, g, turn) + 0.5, layer), turned_uv(s, dx, turn),
-                         turned_uv(s, dy, turn)).rgb;
+                         turned_uv(s, dy, turn))
+                 .rgb;
     }
     if (s.optics.z < 0.5) t *= 1.0 - smoothstep(s.optics.z - 0.005, s.optics.z + 0.005, length(g));
     return t;
@@ -76,7 +77,7 @@ vec3 gobo_copy(Spot s, vec2 g, vec2 dx, vec2 dy) {
 vec3 through_optics(Spot s, vec2 uv, vec2 uv_dx, vec2 uv_dy) {
     float spread = s.frame.x;
     vec2 to_height = vec2(s.frame.y, 1.0) * spread;  // uv -> gobo heights
-    vec2 centred = (uv - 0.5) * to_height;          // from the beam's axis
+    vec2 centred = (uv - 0.5) * to_height;           // from the beam's axis
     float blur = exp2(s.optics.w);
     vec2 dx = uv_dx * to_height * blur, dy = uv_dy * to_height * blur;
 #ifndef FULL_OPTICS
@@ -94,15 +95,15 @@ vec3 through_optics(Spot s, vec2 uv, vec2 uv_dx, vec2 uv_dy) {
     vec2 texels = vec2(textureSize(u_gobos, 0).xy);
     float aspect_spread = max(s.frame.y, 1.0) / min(s.frame.y, 1.0);
     float footprint = max(length(dx), length(dy)) * max(texels.x, texels.y);  // texels, at most
-    float reach = 0.5 * length(vec2(s.frame.y, 1.0)) +
-                  6.0 * aspect_spread * max(footprint, 1.0) / min(texels.x, texels.y);
+    float reach =
+        0.5 * length(vec2(s.frame.y, 1.0)) + 6.0 * aspect_spread * max(footprint, 1.0) / min(texels.x, texels.y);
     vec3 sum = vec3(0.0);
     for (int k = 0; k < facets; ++k) {
         vec2 offset = vec2(0.0);  // no prism: the one image on the axis
         float a = s.optics.x;
         if (facets > 1 && s.gobo.w == 1) {  // in a row through the axis, turned with the prism
             offset = (float(k) / float(facets - 1) * 2.0 - 1.0) * s.optics.y * vec2(cos(a), sin(a));
-        } else if (facets > 1) {            // around a circle
+        } else if (facets > 1) {  // around a circle
             a += 6.2831853 * float(k) / float(facets);
             offset = s.optics.y * vec2(cos(a), sin(a));
         }
@@ -147,12 +148,21 @@ Projection project(Spot s, vec3 world, vec3 world_dx, vec3 world_dy) {
     return p;
 }
 
+// Where the map's uv (0 to 1 across the spot's frustum) lies in its layer: a moving spot's map,
+// drawn coarser while the window's view moves, fills a corner of it (ShadowMaps::update), and is
+// read no nearer its edge than half a texel, so that the 2 x 2 filter does not reach the layer's
+// older texels beyond.
+vec2 shadow_uv(Spot s, vec2 uv) {
+    if (s.shadow_map.x == 1.0) return uv;
+    return min(uv, vec2(1.0 - 0.5 / s.shadow_map.y)) * s.shadow_map.x;
+}
+
 // 1 where spot `s` sees this point of the air, 0 where the venue shadows it; hardware 2 x 2
 // comparison filtering softens the edge. No implicit derivatives: the shadow map has one level. A
 // spot without a map (past ShadowMaps' kMaxShadowMaps) lights everything in its frustum.
 float visibility(Spot s, Projection p) {
     if (!u_shadows_on || s.frame.z < 0.0) return 1.0;
-    return textureGrad(u_shadows, vec4(p.uv, s.frame.z, p.depth), vec2(0.0), vec2(0.0));
+    return textureGrad(u_shadows, vec4(shadow_uv(s, p.uv), s.frame.z, p.depth), vec2(0.0), vec2(0.0));
 }
 
 // The same for a point `world` of a surface whose unit normal is `n`, `l` the unit direction from
@@ -170,14 +180,14 @@ float surface_visibility(Spot s, vec3 world, vec3 n, vec3 l) {
     // The projection's x focal length: view_projection's first row is it times the view's unit row.
     float focal = length(vec3(m[0][0], m[1][0], m[2][0]));
     float along_axis = (m * vec4(world, 1.0)).w;
-    float texel = 2.0 * along_axis / (focal * float(textureSize(u_shadows, 0).x));
+    float texel = 2.0 * along_axis / (focal * s.shadow_map.y);
     float cos_light = clamp(dot(n, l), 0.0, 1.0);
     float cos_axis = clamp(-dot(n, s.direction_inv_scale.xyz), 0.05, 1.0);
     float slide = sqrt(1.0 - cos_light * cos_light), slope = sqrt(1.0 - cos_axis * cos_axis) / cos_axis;
     vec3 lifted = world + n * (1.5 * texel * (slide + slope));
     vec4 clip = m * vec4(lifted, 1.0);
     vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
-    return textureGrad(u_shadows, vec4(uv, s.frame.z, s.cone_cull.w / clip.w), vec2(0.0), vec2(0.0));
+    return textureGrad(u_shadows, vec4(shadow_uv(s, uv), s.frame.z, s.cone_cull.w / clip.w), vec2(0.0), vec2(0.0));
 }
 
 // The beam's intensity profile, I(theta) / I(0), for light leaving the lens along the unit

@@ -2,6 +2,8 @@
 // resolution once it has been still for the settle time. The clock is jumped, never waited on.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "previs/core/render_scale.hpp"
 
 namespace previs {
@@ -74,6 +76,20 @@ TEST(RenderScale, TheAirDropsBeforeTheSurfaces) {
     EXPECT_EQ(air_scale_for(0.15f), 3);
     EXPECT_EQ(air_scale_for(0.14f), 2);
     EXPECT_EQ(air_scale_for(0.1f), 2);
+}
+
+// Moving heads' shadow maps: the render scale rounded up to a power of two, a quarter at least;
+// whole at full resolution (and for anything not a scale below 1).
+TEST(RenderScale, MovingShadowMapsFollowTheScaleDownToAQuarter) {
+    EXPECT_EQ(shadow_share_for(1.0f), 1.0f);
+    EXPECT_EQ(shadow_share_for(std::nanf("")), 1.0f);
+    EXPECT_EQ(shadow_share_for(0.99f), 1.0f);
+    EXPECT_EQ(shadow_share_for(0.51f), 1.0f);
+    EXPECT_EQ(shadow_share_for(0.5f), 0.5f);
+    EXPECT_EQ(shadow_share_for(0.31f), 0.5f);
+    EXPECT_EQ(shadow_share_for(0.25f), 0.25f);
+    EXPECT_EQ(shadow_share_for(0.1f), 0.25f);
+    EXPECT_EQ(shadow_share_for(0.0f), 0.25f);
 }
 
 // A still picture from the start is drawn at full resolution.

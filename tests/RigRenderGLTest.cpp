@@ -566,6 +566,48 @@ TEST_F(RigRenderGLTest, ShadowLayersAreRedrawnOnlyWhenTheirProjectorChanges) {
     EXPECT_EQ(frame(spots), 0);
 }
 
+// While the window's view moves, a moving spot's map is drawn into a corner of its layer, a share
+// of its side (FrameSettings::shadow_share): the box's shadow is still where the reference puts
+// it, also where the layer held the spot's whole map from another pose before (texels the coarse
+// map's reads must not reach). A frame at a larger share draws the map again, a smaller one keeps
+// it, and at 1 the picture is the one a whole map gives from the start, byte for byte.
+TEST_F(RigRenderGLTest, AMovingSpotsCoarseShadowMapShadowsWhereTheReferenceDoes) {
+    Scene show = shadow_show();
+    Spot& spot = show.spots[0];
+    const Spot home = spot;
+    gl::OffscreenTarget target(kSize);
+    gl::FrameSettings settings{
+        .size = kSize, .view = gl::ViewMode::lit, .debug_spot = 0, .shadows = true, .bodies = false};
+    const auto frame = [&](float share) {
+        settings.shadow_share = share;
+        return test::drawn(renderer_->render(show, show.spots, show.venue.cameras[0], settings, target.framebuffer()))
+            .shadow_layers_rendered;
+    };
+
+    renderer_->load(show);
+    spot.pan_deg = 40.0f;  // the whole map from elsewhere first
+    spot.tilt_deg = 25.0f;
+    EXPECT_EQ(frame(1.0f), 1);
+    spot.pan_deg = home.pan_deg;
+    spot.tilt_deg = home.tilt_deg;
+    EXPECT_EQ(frame(0.25f), 1);
+    const Image coarse = renderer_->read_scene();
+    const BoxShadowPicture r = compare_box_shadow(coarse, box_shadow_reference(show, spot));
+    EXPECT_GT(r.shadowed, 500);
+    EXPECT_GT(r.lit, 5000);
+    EXPECT_GE(r.accuracy.value(), 0.98) << r.accuracy.matching << " of " << r.accuracy.considered;
+
+    EXPECT_EQ(frame(0.25f), 0);  // unmoved: kept
+    EXPECT_EQ(frame(0.5f), 1);   // finer asked for: drawn again
+    EXPECT_EQ(frame(0.25f), 0);  // a finer map than asked for is kept
+    EXPECT_EQ(frame(1.0f), 1);
+    const Image whole = renderer_->read_scene();
+    EXPECT_NE(whole.pixels, coarse.pixels);  // the coarse map's edge is its own
+    renderer_->load(show);
+    EXPECT_EQ(frame(1.0f), 1);
+    EXPECT_EQ(renderer_->read_scene().pixels, whole.pixels);
+}
+
 // A dark spot (dimmer, luminous intensity or colour 0) gets no layer drawn until it lights; then
 // its layer is drawn unless it still holds the spot's projector from before it went dark.
 TEST_F(RigRenderGLTest, DarkSpotsGetTheirShadowLayersDrawnOnlyOnceTheyLight) {

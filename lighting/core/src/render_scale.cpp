@@ -37,4 +37,11 @@ int air_scale_for(float scale) {
     return std::clamp(int(std::floor(scale / kMinAirShare + 1e-4f)), 2, 4);
 }
 
+float shadow_share_for(float scale) {
+    if (!(scale < 1.0f)) return 1.0f;
+    float share = 1.0f;
+    while (share * 0.5f >= scale && share * 0.5f >= kMinShadowShare) share *= 0.5f;
+    return share;
+}
+
 }  // namespace previs

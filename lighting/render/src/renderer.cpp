@@ -307,7 +307,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     const bool debug_view = settings.view != ViewMode::lit && settings.view != ViewMode::haze && !spots.empty();
     // The shadow maps first: they give each spot its layer (frame.z), which the upload carries.
     if (settings.shadows && !debug_view)
-        stats.shadow_layers_rendered = shadows_.update(spots, venue_, depth_program_.id(), settings.max_shadow_maps);
+        stats.shadow_layers_rendered =
+            shadows_.update(spots, venue_, depth_program_.id(), settings.max_shadow_maps, settings.shadow_share);
     if (!spots.empty())
         glNamedBufferSubData(spot_buffer_.id(), 0, GLsizeiptr(spots.size() * sizeof(SpotGpu)), spots.data());
 

@@ -1,6 +1,7 @@
 #include "previs/render/shadow_maps.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "previs/core/projector.hpp"
@@ -18,7 +19,7 @@ int ShadowMaps::size_for(std::size_t shadowed_count) {
 void ShadowMaps::invalidate() { std::fill(drawn_.begin(), drawn_.end(), glm::mat4(0.0f)); }
 
 int ShadowMaps::update(std::vector<SpotGpu>& spots, const VenueGeometry& venue, GLuint depth_program,
-                       std::size_t max_maps) {
+                       std::size_t max_maps, float share) {
     max_maps = std::min(max_maps, kMaxShadowMaps);
     std::vector<std::size_t> shadowed;  // the spots that get a map this frame, in rig order
     for (std::size_t i = 0; i < spots.size() && shadowed.size() < max_maps; ++i)
@@ -56,6 +57,7 @@ int ShadowMaps::update(std::vector<SpotGpu>& spots, const VenueGeometry& venue, 
         glNamedFramebufferDrawBuffer(framebuffer_.id(), GL_NONE);
         owner_.assign(std::size_t(std::max(layers, GLsizei(1))), -1);
         drawn_.assign(owner_.size(), glm::mat4(0.0f));
+        drawn_side_.assign(owner_.size(), 0);
         std::fill(layer_of_.begin(), layer_of_.end(), -1);
     }
 
@@ -78,46 +80,61 @@ int ShadowMaps::update(std::vector<SpotGpu>& spots, const VenueGeometry& venue, 
         drawn_[layer] = glm::mat4(0.0f);
     }
 
+    // The texels across a map drawn at `share`: at least 16, and the whole layer at 1.
+    const int side = !(share < 1.0f)
+                         ? size_
+                         : std::clamp(int(std::ceil(float(size_) * std::max(share, 0.0f))), std::min(16, size_), size_);
     int rendered = 0;
     for (const std::size_t i : shadowed) {
         const int layer = layer_of_[i];
         spots[i].frame.z = float(layer);
-        if (drawn_[layer] == spots[i].view_projection) continue;
-        if (rendered == 0) {
-            glUseProgram(depth_program);
-            // Reversed depth (reversed_depth): a float resolves the same share of the distance
-            // everywhere, so neither the rounding nor the bias grows with the distance.
-            glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-            glEnable(GL_DEPTH_TEST);
-            glDepthFunc(GL_GREATER);
-            glDepthMask(GL_TRUE);
-            glDisable(GL_CULL_FACE);
-            glDisable(GL_BLEND);
-            glDisable(GL_SCISSOR_TEST);
-            // The map holds the surfaces' true depths, but for a few units of rounding: the
-            // receivers lift their lookups off their surfaces against acne (surface_visibility in
-            // spot_light.glsl), so an occluder's foot shadows the floor right up to it. The units
-            // are relative to each primitive's depth in a float buffer.
-            glEnable(GL_POLYGON_OFFSET_FILL);
-            glPolygonOffset(0.0f, -16.0f);
-            glViewport(0, 0, size_, size_);
+        const bool current = drawn_[layer] == spots[i].view_projection;
+        if (!current || drawn_side_[layer] < side) {
+            draw_layer(layer, spots[i], venue, depth_program, side, rendered == 0);
+            drawn_[layer] = spots[i].view_projection;
+            drawn_side_[layer] = side;
+            ++rendered;
         }
-        glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, array_.id(), 0, layer);
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-        const float clear_depth = 0.0f;
-        glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
-        const glm::mat4 view_projection = reversed_depth(spots[i].view_projection, spots[i].cone_cull.w);
-        glProgramUniformMatrix4fv(depth_program, scene_loc::view_projection, 1, GL_FALSE,
-                                  glm::value_ptr(view_projection));
-        venue.draw(depth_program, false);
-        drawn_[layer] = spots[i].view_projection;
-        ++rendered;
+        spots[i].shadow_map =
+            glm::vec4(float(drawn_side_[layer]) / float(size_), float(drawn_side_[layer]), 0.0f, 0.0f);
     }
     if (rendered > 0) {
         glDisable(GL_POLYGON_OFFSET_FILL);
+        glDisable(GL_SCISSOR_TEST);
         glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the default, for the other passes
     }
     return rendered;
+}
+
+void ShadowMaps::draw_layer(int layer, const SpotGpu& spot, const VenueGeometry& venue, GLuint depth_program, int side,
+                            bool first) {
+    if (first) {
+        glUseProgram(depth_program);
+        // Reversed depth (reversed_depth): a float resolves the same share of the distance
+        // everywhere, so neither the rounding nor the bias grows with the distance.
+        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_BLEND);
+        glEnable(GL_SCISSOR_TEST);  // the clear too: a coarse map fills a corner of its layer
+        // The map holds the surfaces' true depths, but for a few units of rounding: the
+        // receivers lift their lookups off their surfaces against acne (surface_visibility in
+        // spot_light.glsl), so an occluder's foot shadows the floor right up to it. The units
+        // are relative to each primitive's depth in a float buffer.
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(0.0f, -16.0f);
+    }
+    glViewport(0, 0, side, side);
+    glScissor(0, 0, side, side);
+    glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, array_.id(), 0, layer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    const float clear_depth = 0.0f;
+    glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
+    const glm::mat4 view_projection = reversed_depth(spot.view_projection, spot.cone_cull.w);
+    glProgramUniformMatrix4fv(depth_program, scene_loc::view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+    venue.draw(depth_program, false);
 }
 
 }  // namespace previs::gl

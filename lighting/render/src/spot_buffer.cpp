@@ -39,6 +39,7 @@ SpotGpu pack_spot(const Spot& spot, float aspect, const Aabb& bounds) {
         .frame = glm::vec4(spread, aspect, -1.0f, float(profile.floor_gain)),
         .gobo = glm::ivec4(int(spot.gobo_index), o.gobo2 ? int(*o.gobo2) : -1, o.prism_facets > 1 ? o.prism_facets : 1,
                            o.prism_linear ? 1 : 0),
+        .shadow_map = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f),
     };
 }
 

@@ -47,6 +47,11 @@ struct FrameSettings {
     // The most spots with a shadow map: the first lit ones in rig order (at most kMaxShadowMaps,
     // shadow_maps.hpp); the others light without shadows.
     std::size_t max_shadow_maps = kMaxShadowMaps;
+    // The share of a shadow map's side that the maps of spots whose projector changed are drawn
+    // at (ShadowMaps::update): 1 in every headless command; the window's moving frames take less
+    // (shadow_share_for in core render_scale.hpp), and its still frame 1 again, which redraws
+    // them whole.
+    float shadow_share = 1.0f;
     bool profile = false;                   // time each pass on the GPU (waits for the frame to finish)
     bool bodies = true;                     // draw the fixtures themselves
     bool glare = true;                      // the lit view's output glows where it over-exposes (glare.hpp)

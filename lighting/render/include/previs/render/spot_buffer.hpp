@@ -27,10 +27,14 @@ struct SpotGpu {
                                     // w the profile's floor gain 1 / (1 - e)
     glm::ivec4 gobo;                // x layer, y second gobo's layer or -1, z prism facets,
                                     // w 1 for a linear prism
+    glm::vec4 shadow_map;           // x the share of its layer's side the map fills (less than
+                                    // 1 for a moving spot's while the window moves:
+                                    // FrameSettings::shadow_share), y the map's texels across,
+                                    // zw unused (ShadowMaps::update)
 };
 
 // std430 layout of the array element, as the GLSL declares it.
-static_assert(sizeof(SpotGpu) == 192);
+static_assert(sizeof(SpotGpu) == 208);
 static_assert(sizeof(SpotGpu) % 16 == 0);
 static_assert(offsetof(SpotGpu, view_projection) == 0);
 static_assert(offsetof(SpotGpu, position_intensity) == 64);
@@ -41,6 +45,7 @@ static_assert(offsetof(SpotGpu, gobo_rotation) == 128);
 static_assert(offsetof(SpotGpu, optics) == 144);
 static_assert(offsetof(SpotGpu, frame) == 160);
 static_assert(offsetof(SpotGpu, gobo) == 176);
+static_assert(offsetof(SpotGpu, shadow_map) == 192);
 
 // How far a prism moves each copy of the gobo from the beam's axis, in gobo heights.
 inline constexpr float kPrismOffset = 0.32f;
