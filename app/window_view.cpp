@@ -60,6 +60,10 @@ Result<bool> WindowView::draw(gl::Renderer& renderer, const Show& show, std::spa
         status_.samples = drawn->samples_in_picture;
         ++status_.draws;
         drawn_ = key;
+    } else if (!moving) {
+        // Still, not yet settled: the maps the moving frames drew coarse are made whole, a few a
+        // frame, before the still frame needs them.
+        renderer.refine_shadows(spots, settings, kShadowRefineTexels);
     }
     last_ = std::move(key);
     return status_.drawn;

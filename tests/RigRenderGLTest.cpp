@@ -18,6 +18,7 @@
 #include "previs/core/show.hpp"
 #include "previs/render/context.hpp"
 #include "previs/render/renderer.hpp"
+#include "previs/render/shadow_maps.hpp"
 #include "previs/render/spot_buffer.hpp"
 #include "gl_test_suite.hpp"
 #include "test_pictures.hpp"
@@ -600,7 +601,11 @@ TEST_F(RigRenderGLTest, AMovingSpotsCoarseShadowMapShadowsWhereTheReferenceDoes)
     EXPECT_EQ(frame(0.25f), 0);  // unmoved: kept
     EXPECT_EQ(frame(0.5f), 1);   // finer asked for: drawn again
     EXPECT_EQ(frame(0.25f), 0);  // a finer map than asked for is kept
-    EXPECT_EQ(frame(1.0f), 1);
+    // Refined whole between frames (the window, waiting to settle), within the texels given.
+    const auto side = std::size_t(gl::ShadowMaps::size_for(1));
+    EXPECT_EQ(renderer_->refine_shadows(show.spots, settings, side * side - 1), 1);
+    EXPECT_EQ(renderer_->refine_shadows(show.spots, settings, side * side), 0);
+    EXPECT_EQ(frame(1.0f), 0);
     const Image whole = renderer_->read_scene();
     EXPECT_NE(whole.pixels, coarse.pixels);  // the coarse map's edge is its own
     renderer_->load(show);

@@ -19,6 +19,12 @@ namespace previs::gl {
 
 namespace {
 
+// The projection views show one spot's steps, without shadows; the haze view is the lit
+// picture's air alone.
+bool shows_one_spot(const FrameSettings& settings, std::size_t spots) {
+    return settings.view != ViewMode::lit && settings.view != ViewMode::haze && spots > 0;
+}
+
 constexpr std::array<std::string_view, 5> kViewNames = {"lit", "uv", "gobo", "clip", "haze"};
 constexpr std::array<std::string_view, 2> kLookNames = {"standard", "aces"};
 
@@ -255,6 +261,22 @@ void Renderer::resize_air(glm::ivec2 size) {
     glNamedFramebufferTexture(air_framebuffer_.id(), GL_COLOR_ATTACHMENT0, air_color_.id(), 0);
 }
 
+std::vector<SpotGpu> Renderer::pack_spots(std::span<const Spot> frame_spots, const Aabb& air_box) const {
+    std::vector<SpotGpu> spots;
+    spots.reserve(frame_spots.size());
+    for (const Spot& spot : frame_spots) spots.push_back(pack_spot(spot, gobo_aspect_[spot.gobo_index], air_box));
+    return spots;
+}
+
+int Renderer::refine_shadows(std::span<const Spot> frame_spots, const FrameSettings& settings, std::size_t texels) {
+    if (shadows_.coarse_maps() == 0 || !settings.shadows || shows_one_spot(settings, frame_spots.size()) ||
+        frame_spots.size() > kMaxLights)
+        return shadows_.coarse_maps();
+    std::vector<SpotGpu> spots = pack_spots(frame_spots, air_bounds(venue_.bounds(), frame_spots));
+    shadows_.update(spots, venue_, depth_program_.id(), settings.max_shadow_maps, 1.0f, texels);
+    return shadows_.coarse_maps();
+}
+
 Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> frame_spots, const Camera& camera,
                                     const FrameSettings& settings, GLuint target_framebuffer) {
     // The last guard of the light limit: what the buffers below are sized for, and tested with.
@@ -280,9 +302,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     // frusta and the camera's span the air's box, not the venue's alone: a rig hung above a
     // plot's floor plane keeps its beams from the lens down.
     const Aabb air_box = air_bounds(venue_.bounds(), frame_spots);
-    std::vector<SpotGpu> spots;
-    spots.reserve(frame_spots.size());
-    for (const Spot& spot : frame_spots) spots.push_back(pack_spot(spot, gobo_aspect_[spot.gobo_index], air_box));
+    std::vector<SpotGpu> spots = pack_spots(frame_spots, air_box);
     if (spots.size() > spot_capacity_ || !spot_buffer_) {
         spot_capacity_ = std::max<std::size_t>(spots.size(), 8);
         spot_buffer_ = create_buffer();
@@ -303,8 +323,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     };
     timestamp();
 
-    // The projection views show one spot's steps; the haze view is the lit picture's air alone.
-    const bool debug_view = settings.view != ViewMode::lit && settings.view != ViewMode::haze && !spots.empty();
+    const bool debug_view = shows_one_spot(settings, spots.size());
     // The shadow maps first: they give each spot its layer (frame.z), which the upload carries.
     if (settings.shadows && !debug_view)
         stats.shadow_layers_rendered =

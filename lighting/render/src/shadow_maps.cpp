@@ -19,13 +19,14 @@ int ShadowMaps::size_for(std::size_t shadowed_count) {
 void ShadowMaps::invalidate() { std::fill(drawn_.begin(), drawn_.end(), glm::mat4(0.0f)); }
 
 int ShadowMaps::update(std::vector<SpotGpu>& spots, const VenueGeometry& venue, GLuint depth_program,
-                       std::size_t max_maps, float share) {
+                       std::size_t max_maps, float share, std::size_t texels) {
     max_maps = std::min(max_maps, kMaxShadowMaps);
     std::vector<std::size_t> shadowed;  // the spots that get a map this frame, in rig order
     for (std::size_t i = 0; i < spots.size() && shadowed.size() < max_maps; ++i)
         if (lights(spots[i])) shadowed.push_back(i);
     for (SpotGpu& s : spots) s.frame.z = -1.0f;
     // A blackout keeps what is there: the maps wait for the spots to light again.
+    coarse_ = 0;
     if (shadowed.empty()) return 0;
 
     // A spot that left the rig gives its layer back (a new spot at its index is matched by its
@@ -89,12 +90,15 @@ int ShadowMaps::update(std::vector<SpotGpu>& spots, const VenueGeometry& venue, 
         const int layer = layer_of_[i];
         spots[i].frame.z = float(layer);
         const bool current = drawn_[layer] == spots[i].view_projection;
-        if (!current || drawn_side_[layer] < side) {
+        const std::size_t cost = std::size_t(side) * std::size_t(side);
+        if ((!current || drawn_side_[layer] < side) && cost <= texels) {
             draw_layer(layer, spots[i], venue, depth_program, side, rendered == 0);
             drawn_[layer] = spots[i].view_projection;
             drawn_side_[layer] = side;
+            texels -= cost;
             ++rendered;
         }
+        coarse_ += drawn_side_[layer] < size_;
         spots[i].shadow_map =
             glm::vec4(float(drawn_side_[layer]) / float(size_), float(drawn_side_[layer]), 0.0f, 0.0f);
     }

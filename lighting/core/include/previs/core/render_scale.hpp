@@ -6,6 +6,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <optional>
 #include <string_view>
 
@@ -70,5 +71,11 @@ int air_scale_for(float scale);
 // full resolution 1, so the still picture's maps are whole again.
 inline constexpr float kMinShadowShare = 0.25f;
 float shadow_share_for(float scale);
+
+// The texels of whole shadow maps redrawn a frame while the picture, still, waits for the settle
+// time (gl::Renderer::refine_shadows): four of the demo's 1024 x 1024 maps, ~18 ms on llvmpipe, so
+// that the 27 a fade left coarse are whole again in the settle time's frames, and the still frame
+// costs no more than before.
+inline constexpr std::size_t kShadowRefineTexels = std::size_t(4) * 1024 * 1024;
 
 }  // namespace previs

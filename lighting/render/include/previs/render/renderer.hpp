@@ -116,6 +116,10 @@ public:
     // block (a huge frame of many spots), are refused with one line and nothing is drawn.
     [[nodiscard]] Result<FrameStats> render(const Show& show, std::span<const Spot> spots, const Camera& camera,
                                             const FrameSettings& settings, GLuint target_framebuffer);
+    // Redraws whole, up to `texels` of them, the shadow maps that frames at a shadow_share below 1
+    // left coarse, and returns how many are still coarse; draws no picture. The window calls it
+    // while its picture waits to settle, so that the still frame finds the maps whole.
+    int refine_shadows(std::span<const Spot> spots, const FrameSettings& settings, std::size_t texels);
 
     // The last frame's floating-point scene target: linear cd/m^2 in lit, raw values otherwise.
     Image read_scene() const;
@@ -133,6 +137,8 @@ private:
     Renderer() = default;
     void resize_targets(glm::ivec2 size);
     void resize_air(glm::ivec2 size);
+    // The spots as the shaders read them, their projectors spanning `air_box`.
+    std::vector<SpotGpu> pack_spots(std::span<const Spot> spots, const Aabb& air_box) const;
     // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
     // air masks), composited over the scene target (haze_composite.frag).
     void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,

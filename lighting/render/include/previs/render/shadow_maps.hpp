@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -30,9 +31,13 @@ public:
     // whose projector changed at `share` (0 to 1) of the layer's side, those drawn coarser than
     // `share` before at `share`, and sets each spot's frame.z to its layer, or -1, and its
     // shadow_map to the share and texels its map has; returns how many layers were re-rendered.
-    // `depth_program` is scene.vert + depth.frag.
+    // `depth_program` is scene.vert + depth.frag. At most `texels` are drawn (maps past them are
+    // left as they are: for refining coarse maps a few a frame, Renderer::refine_shadows).
     int update(std::vector<SpotGpu>& spots, const VenueGeometry& venue, GLuint depth_program,
-               std::size_t max_maps = kMaxShadowMaps, float share = 1.0f);
+               std::size_t max_maps = kMaxShadowMaps, float share = 1.0f,
+               std::size_t texels = std::numeric_limits<std::size_t>::max());
+    // How many of the lit spots' maps the last update left coarser than their layer's side.
+    int coarse_maps() const { return coarse_; }
     void invalidate();
     GLuint texture() const { return array_.id(); }
     int size() const { return size_; }
@@ -54,6 +59,7 @@ private:
     std::vector<int> owner_;        // by layer: the spot whose map it holds, -1 none
     std::vector<glm::mat4> drawn_;  // by layer: the projector it was last rendered with
     std::vector<int> drawn_side_;   // by layer: the texels across it was rendered with
+    int coarse_ = 0;
 };
 
 }  // namespace previs::gl
