@@ -78,7 +78,7 @@ TEST(RenderScale, TheAirDropsBeforeTheSurfaces) {
     EXPECT_EQ(air_scale_for(0.1f), 2);
 }
 
-// Moving heads' shadow maps: the render scale rounded up to a power of two, a quarter at least;
+// Moving heads' shadow maps: the render scale rounded up to a power of two, an eighth at least;
 // whole at full resolution (and for anything not a scale below 1).
 TEST(RenderScale, MovingShadowMapsFollowTheScaleDownToAQuarter) {
     EXPECT_EQ(shadow_share_for(1.0f), 1.0f);
@@ -88,8 +88,10 @@ TEST(RenderScale, MovingShadowMapsFollowTheScaleDownToAQuarter) {
     EXPECT_EQ(shadow_share_for(0.5f), 0.5f);
     EXPECT_EQ(shadow_share_for(0.31f), 0.5f);
     EXPECT_EQ(shadow_share_for(0.25f), 0.25f);
-    EXPECT_EQ(shadow_share_for(0.1f), 0.25f);
-    EXPECT_EQ(shadow_share_for(0.0f), 0.25f);
+    EXPECT_EQ(shadow_share_for(0.2f), 0.25f);
+    EXPECT_EQ(shadow_share_for(0.125f), 0.125f);
+    EXPECT_EQ(shadow_share_for(0.1f), 0.125f);
+    EXPECT_EQ(shadow_share_for(0.0f), 0.125f);
 }
 
 // A still picture from the start is drawn at full resolution.

@@ -66,10 +66,10 @@ int air_scale_for(float scale);
 // The share of a shadow map's side (gl::FrameSettings::shadow_share) that the maps of moving
 // heads are drawn at in a frame at `scale`: grandMA3's "light scale". A fade's heads move every
 // frame, and at full size their maps cost more than the rest of a small frame (the demo's 27 at
-// 1024 x 1024: ~120 ms on llvmpipe, ~14 ms at 256). The render scale rounded up to a power of
-// two, from a quarter: a moving shadow's edge stays about as fine as the picture's pixels; at
-// full resolution 1, so the still picture's maps are whole again.
-inline constexpr float kMinShadowShare = 0.25f;
+// 1024 x 1024: ~120 ms on llvmpipe, ~42 at 512, ~14 at 256, ~8 at 128). The render scale rounded
+// up to a power of two, from an eighth: a moving shadow's edge stays about as fine as the
+// picture's pixels; at full resolution 1, so the still picture's maps are whole again.
+inline constexpr float kMinShadowShare = 0.125f;
 float shadow_share_for(float scale);
 
 // The texels of whole shadow maps redrawn a frame while the picture, still, waits for the settle
