@@ -28,6 +28,7 @@
 #include "help_panel.hpp"
 #include "panel_digest.hpp"
 #include "previs/core/orbit_camera.hpp"
+#include "previs/core/panel_refresh.hpp"
 #include "previs/control/network.hpp"
 #include "previs/core/show_session.hpp"
 #include "previs/io/cue_file.hpp"
@@ -281,6 +282,7 @@ struct Window {
     std::uint64_t presses_seen = 0;         // key, button and wheel events handed to ImGui (not characters)
     bool antialias = true;                  // the still views gather samples (not a screenshot's)
     std::optional<Stage::Time> last_input;  // the last frame with input (anti-aliasing waits for rest)
+    PanelRefresh panel_refresh;
     WindowLayout layout;
     std::vector<Universe> universes;  // the network's, this frame
 };
@@ -531,10 +533,14 @@ bool draw_view(Window& w, const Frame& frame, glm::ivec2 size, Stage::Time now, 
     const ImDrawList* overlay = ImGui::GetBackgroundDrawList();
     const bool panels_changed = w.panel_digest.changed(panels, overlay);
     const bool overlay_changed = w.overlay_digest.changed(*overlay);
-    if (!any_drawn && !panels_changed && !overlay_changed && !repaint) return false;
+    if (!any_drawn && !panels_changed && !overlay_changed && !repaint && !w.panel_refresh.stale()) return false;
     const bool fresh = w.canvas.begin(size);
     const ViewRect area = unfringed(w.layout.view(), display);
-    if (fresh || panels_changed || draws_into(panels, overlay, area)) {
+    // The panels' live figures (a fade's progress, the fixtures' values) are painted ten times a
+    // second while the views move; a panel over a view is painted with it.
+    const bool must = fresh || repaint || draws_into(panels, overlay, area);
+    if (must) w.panel_refresh.painted(now);
+    if (must || w.panel_refresh.paint(now, panels_changed, any_drawn, w.last_input)) {
         glDisable(GL_SCISSOR_TEST);
         glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);

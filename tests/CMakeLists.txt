@@ -13,8 +13,9 @@ target_link_libraries(core_tests PRIVATE previs::core GTest::gtest_main)
 gtest_discover_tests(core_tests)
 
 # The window's policy (previs::core, no window needed): the input queue, what to redraw, the
-# render scale, the still picture's samples.
+# render scale, the still picture's samples, how often the panels are painted.
 add_executable(window_tests InputQueueTest.cpp ViewRedrawTest.cpp RenderScaleTest.cpp StillSamplesTest.cpp
+                            PanelRefreshTest.cpp
                             CommandVerbsTest.cpp
                             SelectNewFixturesTest.cpp WindowPhasesTest.cpp)
 target_link_libraries(window_tests PRIVATE previs::core GTest::gtest_main)

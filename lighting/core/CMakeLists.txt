@@ -30,6 +30,7 @@ add_library(previs_core
   src/network_source.cpp
   src/projector.cpp
   src/raycast.cpp
+  src/panel_refresh.cpp
   src/render_scale.cpp
   src/still_samples.cpp
   src/rig.cpp
