@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "previs/core/command_run.hpp"
 #include "previs/core/cue_edit.hpp"  // next_cue_number
 #include "previs/io/cue_file.hpp"
 #include "recovery_prompt.hpp"
@@ -25,25 +26,30 @@ bool save_cue_list(ShowSession& session, io::SessionFiles& files, CuePanelState&
 
 namespace {
 
+// The field takes what the command line's record takes after its verb ("5", "5 fade 3 label
+// wash"; empty, the next number), run by the same command (run_command), so both record alike.
 void record(ShowSession& session, CuePanelState& state, const PlaybackState& output, double t, Stage::Time now) {
-    std::optional<CueNumber> number;
-    if (!state.record_number.empty()) {
-        number = CueNumber::parse(state.record_number);
-        if (!number) {
-            state.message = "record: " + in_quotes(state.record_number) + " is not a cue number (1, 1.5, 12.25)";
-            return;
-        }
-    }
-    const auto index = session.record(number, output, now, t);
-    if (!index) {
-        state.message = "record: " + index.error().message;
+    const auto parsed = parse_command("record " + state.record_number);
+    if (!parsed) {
+        state.message = parsed.error().message;
         return;
     }
-    const std::string text = session.cues().list().cues[*index].number.text();
-    state.selected = *index;
-    state.number_edit = text;
+    // The verb leads the line, so it is a record command with nothing selected.
+    const RecordCommand& command = std::get<RecordCommand>(*parsed->command);
+    const CueNumber number = command.cue.value_or(next_cue_number(session.cues().list()));
+    std::vector<CellRef> selection;  // record takes the programmer, whatever is selected
+    CommandContext context{.session = session, .selection = selection, .output = output, .t = t, .now = now};
+    const auto done = run_command(*parsed, context);
+    if (!done) {
+        state.message = done.error().message;
+        return;
+    }
+    const auto& cues = session.cues().list().cues;
+    if (const auto at = std::ranges::find(cues, number, &Cue::number); at != cues.end())
+        state.selected = std::size_t(at - cues.begin());
+    state.number_edit = number.text();
     state.record_number.clear();
-    state.message = "recorded cue " + text;
+    state.message = *done;
 }
 
 void cue_row(const CueList& list, CuePanelState& state, std::size_t i, const PlaybackState& output) {

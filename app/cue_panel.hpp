@@ -18,7 +18,7 @@ namespace previs::app {
 
 struct CuePanelState {
     std::optional<std::size_t> selected;
-    std::string record_number;                      // empty: the next whole number after the last cue
+    std::string record_number;                      // what record takes: "5 fade 3"; empty: the next number
     std::string number_edit;                        // the selected cue's number, being edited
     std::string message;                            // the last save, refusal or error, shown in the panel
     std::optional<std::filesystem::path> recovery;  // a newer autosave, offered at start
