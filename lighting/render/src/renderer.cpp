@@ -273,7 +273,11 @@ int Renderer::refine_shadows(std::span<const Spot> frame_spots, const FrameSetti
         frame_spots.size() > kMaxLights)
         return shadows_.coarse_maps();
     std::vector<SpotGpu> spots = pack_spots(frame_spots, air_bounds(venue_.bounds(), frame_spots));
-    shadows_.update(spots, venue_, depth_program_.id(), settings.max_shadow_maps, 1.0f, texels);
+    if (shadows_.update(spots, venue_, depth_program_.id(), settings.max_shadow_maps, 1.0f, texels) > 0) {
+        // As the output pass leaves it for what the window draws next (ImGui shares the context).
+        glDisable(GL_DEPTH_TEST);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
     return shadows_.coarse_maps();
 }
 
