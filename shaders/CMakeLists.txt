@@ -17,6 +17,7 @@ set(PREVIS_SHADERS ${PREVIS_SHADERS} PARENT_SCOPE)  # for the glslangValidator t
 # Included by the shaders above (#include "NAME", expanded by build_program); not shaders alone.
 set(PREVIS_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/spot_light.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/spot_texels.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/cone.glsl)
 
 string(REPLACE ";" "|" shader_list "${PREVIS_SHADERS};${PREVIS_SHADER_INCLUDES}")  # a ;-list would split the command

@@ -13,13 +13,13 @@
 // pixel before projecting anything. Nothing here bounds the spot count: the buffers are sized to
 // the frame's spots (Renderer::render).
 //
-// With haze (u_air), a second mask per tile for the air: the spots whose cones the tile's view
-// rays can cross before the tile's farthest depth, wherever the surfaces they light are. Any
-// point of the tile's frustum up to that distance t_far lies within r = t_far sin(alpha) of the
-// tile's central ray (alpha: the angle from it to the tile's corners), so the frustum can meet a
-// cone only where the central ray meets the cone widened by r, which is contained in the same
-// cone with its apex moved back along the axis by r / sin(half-angle): one exact ray-cone test
-// (cone_interval, as haze.frag uses per pixel) per tile and spot.
+// With haze (u_air), a second mask per 8 x 8 part for the air: the spots whose cones the part's
+// view rays can cross before its farthest depth, wherever the surfaces they light are. Any point
+// of a frustum up to that distance t_far lies within r = t_far sin(alpha) of its central ray
+// (alpha: the angle from it to the corners), so the frustum can meet a cone only where the
+// central ray meets the cone widened by r, which is contained in the same cone with its apex
+// moved back along the axis by r / sin(half-angle): one exact ray-cone test (cone_interval, as
+// haze.frag uses per pixel) per spot for the tile's frustum, then one per part for the tile's.
 
 #extension GL_GOOGLE_include_directive : require
 #include "cone.glsl"
@@ -43,6 +43,7 @@ layout(location = 2) uniform int u_words;  // ceil(spot count / 32); a record is
 layout(location = 3) uniform ivec2 u_tiles;
 layout(location = 4) uniform vec3 u_eye;
 layout(location = 5) uniform bool u_air;  // fill air_masks too
+layout(location = 6) uniform bool u_air_every_spot;  // every lit spot in every air mask (FrameSettings::air_masks)
 
 int summary_words() { return (u_words + 31) / 32; }
 
@@ -50,6 +51,10 @@ vec3 unproject(vec2 ndc_xy, float depth) {
     vec4 p = u_inverse_view_projection * vec4(ndc_xy, depth * 2.0 - 1.0, 1.0);
     return p.xyz / p.w;
 }
+
+// The NDC corners of the square of `pixels` a side at `origin`, clipped to the frame.
+vec2 ndc_lo(ivec2 origin, ivec2 size) { return vec2(origin) / vec2(size) * 2.0 - 1.0; }
+vec2 ndc_hi(ivec2 origin, int pixels, ivec2 size) { return vec2(min(origin + pixels, size)) / vec2(size) * 2.0 - 1.0; }
 
 // The sphere (xyz centre, w radius) around the part of the tile's frustum between two depths.
 vec4 bounding_sphere(vec2 lo, vec2 hi, float near_depth, float far_depth) {
@@ -75,8 +80,16 @@ bool reaches(vec4 apex_cos, vec4 axis_sin, vec4 sphere) {
     return !(closest > sphere.w || v1_len < -sphere.w);
 }
 
-// The air mask of a tile whose view rays run at most to `air_depth` (1.0: the far plane).
-void air_mask(int record, vec2 lo, vec2 hi, float air_depth) {
+// The view rays of a rectangle of the frame ([lo, hi] in NDC) up to `air_depth` (1.0: the far
+// plane), bounded for the air's cone tests: the central ray, the distance t_far the rays run at
+// most, and r, how far from the central ray any point of them up to t_far lies.
+struct AirFrustum {
+    vec3 centre;
+    float r;
+    float t_far;
+};
+
+AirFrustum air_frustum(vec2 lo, vec2 hi, float air_depth) {
     vec3 centre = normalize(unproject(0.5 * (lo + hi), air_depth) - u_eye);
     vec2 corners[4] = vec2[4](lo, vec2(hi.x, lo.y), vec2(lo.x, hi.y), hi);
     float t_far = 0.0, cos_alpha = 1.0;
@@ -86,8 +99,22 @@ void air_mask(int record, vec2 lo, vec2 hi, float air_depth) {
         cos_alpha = min(cos_alpha, dot(normalize(to_corner), centre));
     }
     float r = t_far * sqrt(max(1.0 - cos_alpha * cos_alpha, 0.0)) * 1.01 + 1e-3;
-    int first_word = record + summary_words();
-    uint summary = 0u;
+    return AirFrustum(centre, r, t_far);
+}
+
+// Whether the frustum's rays can cross the cone (apex_cos, axis_sin as in `cones`).
+bool air_reaches(vec4 apex_cos, vec4 axis_sin, AirFrustum f) {
+    vec3 apex = apex_cos.xyz - axis_sin.xyz * (f.r / max(axis_sin.w, 1e-4));
+    vec2 in_cone = cone_interval(u_eye, f.centre, apex, axis_sin.xyz, apex_cos.w, 0.0, f.t_far);
+    return in_cone.x < in_cone.y || u_air_every_spot;
+}
+
+// The air masks of a tile's four 8 x 8 parts (records as the surfaces'): of the spots whose cones
+// the tile's rays can cross, those the part's own rays can, each part up to its own farthest
+// depth. haze.frag runs 8 lanes as 4 x 2 air pixels, which at the air's scale 2 lie in one part:
+// a part's rays passing a beam the rest of the tile misses no longer cost the whole tile.
+void air_masks_of(AirFrustum whole, AirFrustum parts[4], int records[4]) {
+    uint summaries[4] = uint[4](0u, 0u, 0u, 0u);
     for (int w = 0; w < u_words; ++w) {
         uint bits = 0u;
         for (int b = 0; b < 32; ++b) {
@@ -95,15 +122,25 @@ void air_mask(int record, vec2 lo, vec2 hi, float air_depth) {
             if (i >= u_spot_count) break;
             vec4 apex_cos = cones[2 * i], axis_sin = cones[2 * i + 1];
             if (apex_cos.w > 1.0) continue;  // dark
-            vec3 apex = apex_cos.xyz - axis_sin.xyz * (r / max(axis_sin.w, 1e-4));
-            vec2 in_cone = cone_interval(u_eye, centre, apex, axis_sin.xyz, apex_cos.w, 0.0, t_far);
-            if (in_cone.x < in_cone.y) bits |= 1u << uint(b);
+            if (air_reaches(apex_cos, axis_sin, whole)) bits |= 1u << uint(b);
         }
-        air_masks[first_word + w] = bits;
-        if (bits != 0u) summary |= 1u << uint(w & 31);
+        uint part_bits[4] = uint[4](0u, 0u, 0u, 0u);
+        while (bits != 0u) {
+            int b = findLSB(bits);
+            bits &= bits - 1u;
+            vec4 apex_cos = cones[2 * (w * 32 + b)], axis_sin = cones[2 * (w * 32 + b) + 1];
+            for (int p = 0; p < 4; ++p)
+                if (air_reaches(apex_cos, axis_sin, parts[p])) part_bits[p] |= 1u << uint(b);
+        }
+        for (int p = 0; p < 4; ++p) {
+            air_masks[records[p] + summary_words() + w] = part_bits[p];
+            if (part_bits[p] != 0u) summaries[p] |= 1u << uint(w & 31);
+        }
         if ((w & 31) == 31 || w == u_words - 1) {
-            air_masks[record + w / 32] = summary;
-            summary = 0u;
+            for (int p = 0; p < 4; ++p) {
+                air_masks[records[p] + w / 32] = summaries[p];
+                summaries[p] = 0u;
+            }
         }
     }
 }
@@ -121,8 +158,7 @@ Spheres spheres_of(ivec2 origin, int pixels, ivec2 size, float near_depth, float
                    float far_depth) {
     const vec4 none = vec4(0.0, 0.0, 0.0, -1e30);
     if (near_depth > far_depth) return Spheres(none, none);  // no geometry
-    vec2 lo = vec2(origin) / vec2(size) * 2.0 - 1.0;
-    vec2 hi = vec2(min(origin + pixels, size)) / vec2(size) * 2.0 - 1.0;
+    vec2 lo = ndc_lo(origin, size), hi = ndc_hi(origin, pixels, size);
     return Spheres(bounding_sphere(lo, hi, near_depth, near_end), bounding_sphere(lo, hi, far_start, far_depth));
 }
 
@@ -176,18 +212,23 @@ void main() {
                                 tile * TILE + ivec2(SUB));
     vec3 d0 = part_depths(origins[0], size), d1 = part_depths(origins[1], size);
     vec3 d2 = part_depths(origins[2], size), d3 = part_depths(origins[3], size);
-    if (u_air) {
-        vec2 lo = vec2(tile * TILE) / vec2(size) * 2.0 - 1.0;
-        vec2 hi = vec2(min((tile + 1) * TILE, size)) / vec2(size) * 2.0 - 1.0;
-        air_mask((tile.y * u_tiles.x + tile.x) * record_words, lo, hi, max(max(d0.z, d1.z), max(d2.z, d3.z)));
-    }
-    float tile_near = min(min(d0.x, d1.x), min(d2.x, d3.x));
-    float tile_far = max(max(d0.y, d1.y), max(d2.y, d3.y));
     int records[4];
     for (int p = 0; p < 4; ++p) {
         ivec2 part = tile * 2 + ivec2(p & 1, p >> 1);
         records[p] = (part.y * 2 * u_tiles.x + part.x) * record_words;
     }
+    if (u_air) {
+        AirFrustum whole = air_frustum(ndc_lo(tile * TILE, size), ndc_hi(tile * TILE, TILE, size),
+                                       max(max(d0.z, d1.z), max(d2.z, d3.z)));
+        AirFrustum parts[4] = AirFrustum[4](
+            air_frustum(ndc_lo(origins[0], size), ndc_hi(origins[0], SUB, size), d0.z),
+            air_frustum(ndc_lo(origins[1], size), ndc_hi(origins[1], SUB, size), d1.z),
+            air_frustum(ndc_lo(origins[2], size), ndc_hi(origins[2], SUB, size), d2.z),
+            air_frustum(ndc_lo(origins[3], size), ndc_hi(origins[3], SUB, size), d3.z));
+        air_masks_of(whole, parts, records);
+    }
+    float tile_near = min(min(d0.x, d1.x), min(d2.x, d3.x));
+    float tile_far = max(max(d0.y, d1.y), max(d2.y, d3.y));
     if (tile_near > tile_far) {  // the tile sees no geometry
         for (int p = 0; p < 4; ++p)
             for (int s = 0; s < summary_words(); ++s) masks[records[p] + s] = 0u;

@@ -4,7 +4,7 @@
 // point in the air inside a beam takes the gobo (both wheels, prism, iris, blur) and the shadow
 // map exactly as a surface point does, so gobos show as shafts and occluders cast dark shafts.
 //
-// Per pixel and candidate spot (the tile's air mask from cull.comp), only the part of the ray
+// Per pixel and candidate spot (its 8 x 8 part's air mask from cull.comp), only the part of the ray
 // inside the cone is integrated (cone_interval), up to the surface seen there. Its samples are
 // equiangular as seen from the lens (Kulla and Fajardo 2012): t = tc + h tan(theta), theta even
 // between the interval's ends, which cancels the inverse square exactly, so a ray grazing a lens
@@ -25,6 +25,7 @@
 
 #extension GL_GOOGLE_include_directive : require
 #include "spot_light.glsl"
+#include "spot_texels.glsl"
 #include "cone.glsl"
 
 layout(std430, binding = 3) readonly buffer AirMasks { uint air_masks[]; };  // from cull.comp
@@ -33,7 +34,7 @@ layout(binding = 2) uniform sampler2D u_depth;  // the scene's, full resolution
 layout(location = 0) uniform mat4 u_inverse_view_projection;
 layout(location = 1) uniform vec3 u_eye;
 layout(location = 2) uniform int u_scale;          // full pixels per air pixel, a side
-layout(location = 3) uniform int u_tiles_x;        // cull.comp's 16 x 16 full-pixel tiles per row
+layout(location = 3) uniform int u_parts_x;        // cull.comp's 8 x 8 full-pixel parts per row
 layout(location = 4) uniform int u_words;
 layout(location = 5) uniform float u_scattering;   // 1/m
 layout(location = 6) uniform float u_extinction;   // 1/m
@@ -81,7 +82,7 @@ vec3 unproject(vec2 ndc, float depth) {
 
 // Spot i's light scattered towards the eye along origin + t dir, t in `interval`.
 vec3 in_scattered(int i, vec3 origin, vec3 dir, vec2 interval, float jitter) {
-    Spot s = spots[i];
+    Spot s = spot_texels(i);
     vec3 lens = s.position_intensity.xyz;
     float tc = dot(lens - origin, dir);  // where the ray passes the lens closest
     float h = max(length(origin + tc * dir - lens), kLensRadius);
@@ -152,9 +153,9 @@ void main() {
 
     float jitter = fract(sample_jitter(uvec2(pixel), u_noise) + u_stratum);
 
-    ivec2 tile = chosen / 16;
-    int summary_words = (u_words + 31) / 32;  // as cull.comp lays a tile's record out
-    int record = (tile.y * u_tiles_x + tile.x) * (summary_words + u_words);
+    ivec2 part = chosen / 8;  // cull.comp's 8 x 8 parts, as the surfaces' (scene.frag)
+    int summary_words = (u_words + 31) / 32;  // as cull.comp lays a part's record out
+    int record = (part.y * u_parts_x + part.x) * (summary_words + u_words);
     vec3 air = vec3(0.0);
     for (int sw = 0; sw < summary_words; ++sw) {
         uint words = air_masks[record + sw];
@@ -165,9 +166,9 @@ void main() {
             while (bits != 0u) {
                 int i = w * 32 + findLSB(bits);
                 bits &= bits - 1u;
-                vec2 interval = cone_interval(u_eye, dir, spots[i].position_intensity.xyz,
-                                              spots[i].direction_inv_scale.xyz, spots[i].cone_cull.x,
-                                              0.0, t_end);
+                Spot s = spot_texels(i);
+                vec2 interval = cone_interval(u_eye, dir, s.position_intensity.xyz, s.direction_inv_scale.xyz,
+                                              s.cone_cull.x, 0.0, t_end);
                 if (interval.x >= interval.y) continue;
                 air += in_scattered(i, u_eye, dir, interval, jitter);
             }

@@ -42,7 +42,7 @@ class HazeGLTest : public test::GlTestSuite {
 protected:
     // The air at full resolution unless asked (the integral, not the upsample, is checked).
     static Image render(const Scene& show, const Atmosphere& air, gl::ViewMode view = gl::ViewMode::haze,
-                        int air_scale = 1, int samples = 1, std::uint32_t noise_seed = 0) {
+                        int air_scale = 1, int samples = 1, std::uint32_t noise_seed = 0, bool air_masks = true) {
         renderer_->load(show);
         gl::OffscreenTarget target(kSize);
         gl::FrameSettings settings{.size = kSize, .view = view, .shadows = true, .bodies = false};
@@ -50,6 +50,7 @@ protected:
         settings.air_scale = air_scale;
         settings.samples = samples;
         settings.noise_seed = noise_seed;
+        settings.air_masks = air_masks;
         test::drawn(renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer()));
         return renderer_->read_scene();
     }
@@ -355,6 +356,88 @@ TEST_F(HazeGLTest, ABeamTowardsTheCameraIsBrighterThanOneGoingAwayAsThePhaseFunc
         sums[towards] = total(picture);
     }
     EXPECT_GT(sums[1], 5.0 * sums[0]) << "towards " << sums[1] << ", away " << sums[0];
+}
+
+// The air's masks are per 8 x 8 part of cull.comp's 16 x 16 tiles: a narrow beam straight down,
+// which the view sees through one column of parts only (the left parts of one column of tiles),
+// is lit there as the CPU integral says, with nothing lost to a part whose mask missed it and
+// nothing drawn in the parts beside it.
+TEST_F(HazeGLTest, ANarrowBeamSeenThroughOnePartOfItsTilesMatchesTheCpuIntegral) {
+    Scene show = dark_room();
+    show.gobos.push_back({"open", open_white(64)});
+    Spot narrow = hung_spot("narrow", {0.98f, 0.0f, 5.0f}, 1.6f, 0);
+    narrow.field_angle_deg = 2.0f;
+    show.spots.push_back(narrow);
+    const Atmosphere air = haze(50.0f);
+    const Image picture = render(show, air);
+    const auto expected = reference_view(show, air, {});
+
+    // The scene is as meant: the reference's beam lies in the columns of one part, the left one
+    // of its tiles, from near the top of the picture to the floor.
+    double peak = 0.0;
+    for (const auto& e : expected)
+        if (e) peak = std::max({peak, e->x, e->y, e->z});
+    int left = kSize.x, right = -1, top = kSize.y, bottom = -1;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const auto& e = expected[std::size_t(y) * kSize.x + x];
+            if (!e) continue;
+            if (std::max({e->x, e->y, e->z}) < 0.01 * peak) continue;
+            left = std::min(left, x), right = std::max(right, x), top = std::min(top, y), bottom = std::max(bottom, y);
+        }
+    ASSERT_GT(peak, 0.0);
+    EXPECT_EQ(left / 8, right / 8) << "the beam spans columns " << left << " to " << right;
+    EXPECT_EQ(left / 8 % 2, 0) << "the beam's part is the right one of its tile: columns " << left << " to " << right;
+    EXPECT_GT(bottom - top, 100) << "rows " << top << " to " << bottom;
+
+    const Share s = air_share(picture, expected);
+    write_for_a_look("haze_narrow_beam_one_part", picture, expected, s.value() < 0.97);
+    EXPECT_GT(s.considered, 150);
+    EXPECT_GE(s.value(), 0.97) << s.matching << " of " << s.considered << " (" << s.edges << " edge pixels left out)";
+    // Each tile's row of the beam (16 rows) holds the reference's light, summed across the beam
+    // (a pixel's own value is the two filters' where the beam is a few pixels wide). From the
+    // fourth tile row below the beam's top: within about a metre of the lens this narrow beam's air
+    // falls 10 to 25 % short of the reference with the masks or without them (not what this test
+    // is about).
+    for (int row = (top / 16 + 4) * 16; row + 16 <= bottom; row += 16) {
+        double rendered = 0.0, reference = 0.0;
+        for (int y = row; y < row + 16; ++y)
+            for (int x = left - 4; x <= right + 4; ++x) {
+                const auto& e = expected[std::size_t(y) * kSize.x + x];
+                rendered += luminance_at(picture, {x, y});
+                reference += e ? 0.2126 * e->x + 0.7152 * e->y + 0.0722 * e->z : 0.0;
+            }
+        SCOPED_TRACE(row);
+        EXPECT_GT(reference, 0.0);
+        EXPECT_NEAR(rendered, reference, 0.05 * reference);
+    }
+    // And exactly what the air pass draws walking every spot for every pixel.
+    EXPECT_EQ(picture.pixels, render(show, air, gl::ViewMode::haze, 1, 1, 0, false).pixels);
+}
+
+// A fan of narrow beams in every direction, some seen end on, some across the view, a board in
+// front of a few: the air drawn through the parts' masks is byte for byte the air drawn walking
+// every spot for every pixel (a part's mask holds every spot whose cone its rays cross before
+// the surface they meet), at full and at half resolution.
+TEST_F(HazeGLTest, TheAirsMasksLoseNoBeamOfAFanOfNarrowOnes) {
+    Scene show = dark_room();
+    show.gobos.push_back({"bars", bars(64)});
+    for (int i = 0; i < 40; ++i) {
+        Spot s = hung_spot("fan", {-3.0f + 0.15f * float(i), float(i % 5) - 1.0f, 4.0f + 0.05f * float(i % 7)},
+                           2.0f + float(i % 4), 0);
+        s.pan_deg = float(i * 37 % 360);
+        s.tilt_deg = float(i * 23 % 110) - 20.0f;
+        show.spots.push_back(s);
+    }
+    add_box(show, {0.5f, -2.0f, 2.4f}, {1.2f, 0.1f, 0.8f});
+    const Atmosphere air = haze(50.0f);
+    for (const int scale : {1, 2}) {
+        const Image masked = render(show, air, gl::ViewMode::haze, scale);
+        const Image every_spot = render(show, air, gl::ViewMode::haze, scale, 1, 0, false);
+        SCOPED_TRACE(scale);
+        EXPECT_GT(total(masked), 0.0);
+        EXPECT_EQ(masked.pixels, every_spot.pixels);
+    }
 }
 
 // A red and a blue beam crossing: their light adds in the air where they overlap.

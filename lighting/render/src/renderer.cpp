@@ -22,9 +22,10 @@ namespace {
 constexpr std::array<std::string_view, 5> kViewNames = {"lit", "uv", "gobo", "clip", "haze"};
 constexpr std::array<std::string_view, 2> kLookNames = {"standard", "aces"};
 
-constexpr int kTile = 16;  // pixels; must match cull.comp and haze.frag
-// The surfaces' masks are per 8 x 8 part of a tile (cull.comp SUB, scene.frag): llvmpipe pays a
-// whole light's shading for every candidate of the part a pixel is in.
+constexpr int kTile = 16;  // pixels; must match cull.comp
+// The surfaces' and the air's masks are per 8 x 8 part of a tile (cull.comp SUB, scene.frag,
+// haze.frag): llvmpipe pays a whole light's shading, or a beam's whole walk through the air, for
+// every candidate of the part a pixel is in.
 constexpr int kSurfaceTile = 8;
 
 // FrameSettings::air_scale is 2 by default: the air at half resolution a side, brought up to the
@@ -165,6 +166,14 @@ Result<Renderer> Renderer::create() {
     if (!glare) return std::unexpected(glare.error());
     r.glare_.emplace(std::move(*glare));
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &r.max_storage_block_);
+    // The air pass reads the spots as texels (spot_texels.glsl): all kMaxLights of them must fit.
+    GLint texels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+    constexpr std::size_t kSpotTexels = sizeof(SpotGpu) / sizeof(glm::vec4);
+    if (std::size_t(texels) < kMaxLights * kSpotTexels)
+        return fail("this GL's buffer textures hold " + std::to_string(texels) + " texels, fewer than the " +
+                    std::to_string(kMaxLights * kSpotTexels) + " the air pass reads " + std::to_string(kMaxLights) +
+                    " spots from");
     return r;
 }
 
@@ -261,8 +270,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     if (frame_spots.size() > kMaxLights)
         return fail(std::to_string(frame_spots.size()) + " spots, more than the " + std::to_string(kMaxLights) +
                     " the renderer draws");
-    // Tile culling: per 16 x 16 tile (the air's) and per 8 x 8 part of one (the surfaces') a bit
-    // mask of the spots that can reach it, 32 a word, led by summary words (one bit a word; cull.comp).
+    // Tile culling: per 8 x 8 part of a 16 x 16 tile a bit mask of the spots that can reach it (the
+    // surfaces' and, in haze, the air's), 32 a word, led by summary words (one bit a word; cull.comp).
     const glm::ivec2 tiles = (settings.size + kTile - 1) / kTile;
     const int words = std::max(1, int((frame_spots.size() + 31) / 32));
     const std::size_t mask_words = std::size_t(tiles.x) * tiles.y * std::size_t((words + 31) / 32 + words);
@@ -288,6 +297,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         spot_buffer_ = create_buffer();
         glNamedBufferStorage(spot_buffer_.id(), GLsizeiptr(spot_capacity_ * sizeof(SpotGpu)), nullptr,
                              GL_DYNAMIC_STORAGE_BIT);
+        spot_texels_ = create_texture(GL_TEXTURE_BUFFER);
+        glTextureBuffer(spot_texels_.id(), GL_RGBA32F, spot_buffer_.id());
         cull_cones_ = create_buffer();
         glNamedBufferStorage(cull_cones_.id(), GLsizeiptr(2 * spot_capacity_ * sizeof(glm::vec4)), nullptr,
                              GL_DYNAMIC_STORAGE_BIT);
@@ -321,7 +332,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         tile_masks_ = create_buffer();
         glNamedBufferStorage(tile_masks_.id(), GLsizeiptr(surface_mask_words * sizeof(std::uint32_t)), nullptr, 0);
         air_masks_ = create_buffer();
-        glNamedBufferStorage(air_masks_.id(), GLsizeiptr(mask_words * sizeof(std::uint32_t)), nullptr, 0);
+        glNamedBufferStorage(air_masks_.id(), GLsizeiptr(surface_mask_words * sizeof(std::uint32_t)), nullptr, 0);
     }
     // The air is drawn in the lit view when there is haze (clear air costs nothing), and always in
     // the haze view, which shows it alone.
@@ -390,6 +401,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glProgramUniform2i(c, cull_loc::tiles, tiles.x, tiles.y);
         glProgramUniform3fv(c, cull_loc::eye, 1, glm::value_ptr(camera.position));
         glProgramUniform1i(c, cull_loc::air, hazy);
+        glProgramUniform1i(c, cull_loc::air_every_spot, !settings.air_masks);
         glBindTextureUnit(kDepthUnit, scene_depth_.id());
         glDispatchCompute(GLuint(tiles.x + 7) / 8, GLuint(tiles.y + 7) / 8, 1);  // 8 x 8 tiles a group
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -427,8 +439,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         timestamp();
 
         if (hazy)
-            draw_air(camera, view_projection, settings, full_optics, tiles.x, words, float(sample) / float(samples),
-                     air_step_share);
+            draw_air(camera, view_projection, settings, full_optics, tiles.x * (kTile / kSurfaceTile), words,
+                     float(sample) / float(samples), air_step_share);
         timestamp();
 
         if (samples > 1) add_sample(1.0f / float(samples), sample == 0);
@@ -471,7 +483,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
 }
 
 void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                        bool full_optics, int tiles_x, int words, float stratum, float step_share) {
+                        bool full_optics, int parts_x, int words, float stratum, float step_share) {
     const Atmosphere& air = settings.atmosphere;
     const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
     assert(settings.air_scale >= 1);
@@ -485,6 +497,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glBindTextureUnit(kGoboUnit, gobo_array_.id());
     glBindTextureUnit(kShadowUnit, shadows_.texture());
     glBindTextureUnit(kSceneDepthUnit, scene_depth_.id());
+    glBindTextureUnit(kSpotTexelsUnit, spot_texels_.id());
 
     // The air pass, at its reduced resolution.
     glBindFramebuffer(GL_FRAMEBUFFER, air_framebuffer_.id());
@@ -495,7 +508,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
                               glm::value_ptr(inverse_view_projection));
     glProgramUniform3fv(h, haze_loc::eye, 1, glm::value_ptr(camera.position));
     glProgramUniform1i(h, haze_loc::scale, scale);
-    glProgramUniform1i(h, haze_loc::tiles_x, tiles_x);
+    glProgramUniform1i(h, haze_loc::parts_x, parts_x);
     glProgramUniform1i(h, haze_loc::words, words);
     glProgramUniform1f(h, haze_loc::scattering, air.scattering_per_m());
     glProgramUniform1f(h, haze_loc::extinction, air.extinction_per_m());

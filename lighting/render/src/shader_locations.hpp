@@ -16,11 +16,11 @@ namespace body_loc {
 constexpr GLint view_projection = 0, albedo = 1, house_lux = 2;
 }
 namespace cull_loc {
-constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3, eye = 4, air = 5;
+constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3, eye = 4, air = 5, air_every_spot = 6;
 }
 // haze.frag; haze_composite.frag uses the same locations for the uniforms they share.
 namespace haze_loc {
-constexpr GLint inverse_view_projection = 0, eye = 1, scale = 2, tiles_x = 3, words = 4, scattering = 5, extinction = 6,
+constexpr GLint inverse_view_projection = 0, eye = 1, scale = 2, parts_x = 3, words = 4, scattering = 5, extinction = 6,
                 anisotropy = 7, pixel_angle = 8, gobo_texels = 9, noise = 10, stratum = 11, step_share = 12,
                 shadows_on = 14;
 }
@@ -37,6 +37,6 @@ constexpr GLint exposure = 0, target_texel = 0;
 
 // Storage buffer and texture bindings.
 constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kConesBinding = 2, kAirMasksBinding = 3;
-constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0, kSceneDepthUnit = 2, kAirUnit = 0;
+constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0, kSceneDepthUnit = 2, kAirUnit = 0, kSpotTexelsUnit = 3;
 
 }  // namespace previs::gl

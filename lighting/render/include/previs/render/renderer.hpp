@@ -57,6 +57,9 @@ struct FrameSettings {
     // a depth-aware upsample (what every command and the window use); 1 at full resolution, for
     // checking the upsample against it.
     int air_scale = 2;
+    // The air pass walks only the spots whose cones its pixel's 8 x 8 part can see (cull.comp);
+    // false: every lit spot, each tested per pixel, for checking that the masks lose nothing.
+    bool air_masks = true;
     // Anti-aliasing: this many pictures of the same instant, each moved by a part of a pixel (and
     // each with its own air sampling, at a share of the steps along the ray: together as many as
     // four single frames'), averaged in linear light; 1 to kMaxSamples. The shadow maps and the
@@ -131,7 +134,7 @@ private:
     // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
     // air masks), composited over the scene target (haze_composite.frag).
     void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                  bool full_optics, int tiles_x, int words, float stratum, float step_share);
+                  bool full_optics, int parts_x, int words, float stratum, float step_share);
     // Adds the scene target times `weight` to sum_color_ (replaces it for the first sample).
     void add_sample(float weight, bool first);
     // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not.
@@ -152,10 +155,11 @@ private:
     std::optional<Glare> glare_;
     ShadowMaps shadows_;
     Buffer spot_buffer_;
+    Texture spot_texels_;            // spot_buffer_ as RGBA32F texels, as the air pass reads it (spot_texels.glsl)
     Buffer cull_cones_;              // the cones cull.comp tests, two vec4 a spot
-    std::size_t spot_capacity_ = 0;  // the spots both buffers hold
+    std::size_t spot_capacity_ = 0;  // the spots the buffers hold
     Buffer tile_masks_;
-    Buffer air_masks_;  // per tile, the spots whose cones the tile's view rays can cross
+    Buffer air_masks_;  // per 8 x 8 part, the spots whose cones the part's view rays can cross
     std::size_t tile_mask_words_ = 0;
     GLint64 max_storage_block_ = 0;  // GL_MAX_SHADER_STORAGE_BLOCK_SIZE, bytes
     Texture gobo_array_;
