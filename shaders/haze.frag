@@ -157,13 +157,17 @@ void main() {
     int summary_words = (u_words + 31) / 32;  // as cull.comp lays a part's record out
     int record = (part.y * u_parts_x + part.x) * (summary_words + u_words);
     vec3 air = vec3(0.0);
-    for (int sw = 0; sw < summary_words; ++sw) {
+    // The loops test at their ends (do ... while, after an `if` for the first turn): llvmpipe runs
+    // a loop's body for all 8 lanes until no lane goes on, and a `while` that tests first runs one
+    // more turn, masked, to find that none does: one more walk through the air at each level.
+    int sw = 0;
+    do {
         uint words = air_masks[record + sw];
-        while (words != 0u) {
+        if (words != 0u) do {
             int w = sw * 32 + findLSB(words);
             words &= words - 1u;
-            uint bits = air_masks[record + summary_words + w];
-            while (bits != 0u) {
+            uint bits = air_masks[record + summary_words + w];  // not empty: the summary says so
+            do {
                 int i = w * 32 + findLSB(bits);
                 bits &= bits - 1u;
                 Spot s = spot_texels(i);
@@ -171,8 +175,8 @@ void main() {
                                               s.cone_cull.x, 0.0, t_end);
                 if (interval.x >= interval.y) continue;
                 air += in_scattered(i, u_eye, dir, interval, jitter);
-            }
-        }
-    }
+            } while (bits != 0u);
+        } while (words != 0u);
+    } while (++sw < summary_words);
     o_air = vec4(air, t_end);
 }
