@@ -111,7 +111,8 @@ vec3 in_scattered(int i, vec3 origin, vec3 dir, vec2 interval, float jitter) {
     vec2 across = vec2(-path.y, path.x) * footprint;
 
     vec3 sum = vec3(0.0);
-    for (int k = 0; k < n; ++k) {
+    int k = 0;
+    do {  // n >= 1; tested at the end, as main()'s loops are, for no masked turn past the last
         float angle = mix(a0, a1, (float(k) + jitter) / float(n));
         float x = h * tan(angle);
         float t = tc + x;
@@ -126,7 +127,7 @@ vec3 in_scattered(int i, vec3 origin, vec3 dir, vec2 interval, float jitter) {
         // The sample density is 1 / (h^2 + x^2): where the lens radius holds d2, that is not d2.
         float weight = phase * through_air * beam_profile(s, l) * (h * h + x * x) / d2;
         sum += pr.gobo * (weight * visibility(s, pr));
-    }
+    } while (++k < n);
     return s.color_exponent.rgb *
            (u_scattering * s.position_intensity.w * (a1 - a0) / h / float(n)) * sum;
 }
