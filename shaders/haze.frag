@@ -139,12 +139,15 @@ void main() {
     bool nearest = ((pixel.x + pixel.y) & 1) == 0;
     ivec2 chosen = min(pixel * u_scale, size - 1);
     float depth = texelFetch(u_depth, chosen, 0).r;
-    for (int y = 0; y < u_scale; ++y)
-        for (int x = 0; x < u_scale; ++x) {
+    int y = 0;  // u_scale >= 1; tested at the end, as the candidate loops below are
+    do {
+        int x = 0;
+        do {
             ivec2 q = min(pixel * u_scale + ivec2(x, y), size - 1);
             float d = texelFetch(u_depth, q, 0).r;
             if (nearest ? d < depth : d > depth) { depth = d; chosen = q; }
-        }
+        } while (++x < u_scale);
+    } while (++y < u_scale);
 
     vec2 ndc = (vec2(chosen) + 0.5) / vec2(size) * 2.0 - 1.0;
     vec3 far_point = unproject(ndc, depth);  // depth 1: the far plane, where nothing is drawn
