@@ -60,13 +60,16 @@ vec3 gobo_copy(Spot s, vec2 g, vec2 dx, vec2 dy) {
     if (s.gobo.y >= 0) wheels = 2;
 #endif
     vec3 t = vec3(1.0);
-    for (int w = 0; w < wheels; ++w) {
+    // Tested at the end (wheels >= 1): a loop that tests first runs one more turn, masked, to find
+    // that no lane goes on, which here would be one more texture read.
+    int w = 0;
+    do {
         // Turning the image counter-clockwise means sampling it turned clockwise.
         vec2 turn = (w == 0 ? s.gobo_rotation.xy : s.gobo_rotation.zw) * vec2(1.0, -1.0);
         float layer = float(w == 0 ? s.gobo.x : s.gobo.y);
         t *= textureGrad(u_gobos, vec3(turned_uv(s, g, turn) + 0.5, layer), turned_uv(s, dx, turn),
                          turned_uv(s, dy, turn)).rgb;
-    }
+    } while (++w < wheels);
     if (s.optics.z < 0.5) t *= 1.0 - smoothstep(s.optics.z - 0.005, s.optics.z + 0.005, length(g));
     return t;
 }
@@ -97,7 +100,8 @@ vec3 through_optics(Spot s, vec2 uv, vec2 uv_dx, vec2 uv_dy) {
     float reach = 0.5 * length(vec2(s.frame.y, 1.0)) +
                   6.0 * aspect_spread * max(footprint, 1.0) / min(texels.x, texels.y);
     vec3 sum = vec3(0.0);
-    for (int k = 0; k < facets; ++k) {
+    int k = 0;
+    do {  // facets >= 1; tested at the end, as gobo_copy's wheels
         vec2 offset = vec2(0.0);  // no prism: the one image on the axis
         float a = s.optics.x;
         if (facets > 1 && s.gobo.w == 1) {  // in a row through the axis, turned with the prism
@@ -109,7 +113,7 @@ vec3 through_optics(Spot s, vec2 uv, vec2 uv_dx, vec2 uv_dy) {
         vec2 g = centred - offset;
         if (dot(g, g) > reach * reach) continue;
         sum += gobo_copy(s, g, dx, dy);
-    }
+    } while (++k < facets);
     return sum / float(facets);
 #endif
 }
