@@ -16,11 +16,11 @@ layout(location = 5) uniform vec3 u_albedo;
 layout(location = 6) uniform float u_roughness;
 layout(location = 7) uniform vec3 u_eye;
 layout(location = 8) uniform int u_spot_count;
-layout(location = 9) uniform int u_view;        // 0 lit, 1 uv, 2 gobo, 3 clip
+layout(location = 9) uniform int u_view;         // 0 lit, 1 uv, 2 gobo, 3 clip
 layout(location = 10) uniform int u_debug_spot;  // the spot the uv/gobo/clip views show
 layout(location = 11) uniform float u_house_lux;
-layout(location = 12) uniform int u_tiles_x;    // cull.comp's surface parts per row (8 x 8 pixels each)
-layout(location = 13) uniform int u_words;      // mask words per tile
+layout(location = 12) uniform int u_tiles_x;       // cull.comp's surface parts per row (8 x 8 pixels each)
+layout(location = 13) uniform int u_words;         // mask words per tile
 layout(location = 15) uniform float u_extinction;  // the haze's, 1/m; 0 in clear air
 // The part of a pixel's side a sample covers (1 / sqrt(samples)): the gobo is prefiltered over
 // the sample's footprint, not the pixel's, so that the samples' mean is as sharp as one large frame.
@@ -77,13 +77,17 @@ void main() {
     ivec2 tile = ivec2(gl_FragCoord.xy) / 8;
     int summary_words = (u_words + 31) / 32;
     int record = (tile.y * u_tiles_x + tile.x) * (summary_words + u_words);
-    for (int sw = 0; sw < summary_words; ++sw) {
+    // The loops test at their ends, as haze.frag's: a loop that tests first runs one more turn,
+    // masked, to find that no lane goes on, a whole light's shading at the innermost level.
+    int sw = 0;
+    do {
         uint words = masks[record + sw];  // bit b: word 32 sw + b holds candidates
-        while (words != 0u) {
+        if (words == 0u) continue;
+        do {
             int w = sw * 32 + findLSB(words);
             words &= words - 1u;
-            uint bits = masks[record + summary_words + w];
-            while (bits != 0u) {
+            uint bits = masks[record + summary_words + w];  // not empty: the summary says so
+            do {
                 int i = w * 32 + findLSB(bits);
                 bits &= bits - 1u;
                 // The tile's candidates are coarse: first a cheap test of this point against the
@@ -101,9 +105,9 @@ void main() {
                     radiance += through * brdf(n, l, v);
                     arriving += through;
                 }
-            }
-        }
-    }
+            } while (bits != 0u);
+        } while (words != 0u);
+    } while (++sw < summary_words);
     // Luminance in cd/m^2; illuminance in lux (Rec. 709 luminance weights, as core's luminance()).
     o_color = vec4(radiance, dot(arriving, vec3(0.2126, 0.7152, 0.0722)));
 }
