@@ -47,6 +47,14 @@ layout(location = 11) uniform float u_stratum;     // this sample's share of the
 // its samples walk the ray as finely in all as four single frames do while each still moves the
 // air's pixels by its own part of a pixel (which anti-aliases the air). 1 at one sample.
 layout(location = 12) uniform float u_step_share;
+// Whether the rays go through the air pixels' centres (a frame of several samples) rather than
+// through the full pixel whose depth each takes. haze_composite.frag puts an air pixel's value at
+// its centre; the chosen pixel is its lower left one wherever the depth is even (the open air up to
+// the far plane), so a single sample's air sits half a full pixel off, and the 4x frame it is
+// measured against an eighth: the samples' mean missed the reference by that shift at every beam's
+// edge (`previs bench --aa` from FOH, 960x540: 8 samples' error ratio 0.279 -> 0.268). A single
+// sample keeps its rays, and its picture, as they were.
+layout(location = 15) uniform bool u_centred;
 
 layout(location = 0) out vec4 o_air;
 
@@ -144,7 +152,8 @@ void main() {
             if (nearest ? d < depth : d > depth) { depth = d; chosen = q; }
         }
 
-    vec2 ndc = (vec2(chosen) + 0.5) / vec2(size) * 2.0 - 1.0;
+    vec2 through = u_centred ? (vec2(pixel) + 0.5) * float(u_scale) : vec2(chosen) + 0.5;
+    vec2 ndc = through / vec2(size) * 2.0 - 1.0;
     vec3 far_point = unproject(ndc, depth);  // depth 1: the far plane, where nothing is drawn
     vec3 dir = far_point - u_eye;
     float t_end = length(dir);

@@ -410,6 +410,53 @@ TEST_F(HazeGLTest, TheHalfResolutionAirAgreesWithTheFullAwayFromEdges) {
     EXPECT_GE(s.value(), 0.88) << s.matching << " of " << s.considered << " (" << s.edges << " edge pixels left out)";
 }
 
+// A frame of several samples puts each air pixel's light where its rays went: a beam in front of
+// the back wall, at 8 samples, has its air's centre across the view on the beam's axis. A single
+// sample's rays go through an air pixel's lower left full pixel wherever its depths are even (as
+// here), which sets its air half a full pixel off to the right, and the 4x frame's an eighth.
+TEST_F(HazeGLTest, TheAirOfSeveralSamplesIsCentredOnTheBeam) {
+    Scene show = dark_room();
+    show.gobos.push_back({"open", open_white(16)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 12.0f, 0));
+    const Atmosphere air = haze(30.0f);
+    renderer_->load(show);
+    const auto draw = [&](glm::ivec2 size, int samples) {
+        gl::OffscreenTarget target(size);
+        gl::FrameSettings settings{.size = size, .view = gl::ViewMode::haze, .shadows = true, .bodies = false};
+        settings.atmosphere = air;
+        settings.samples = samples;
+        test::drawn(renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer()));
+        return renderer_->read_scene();
+    };
+    constexpr int kScale = 4;
+    const Image large = draw(kSize * kScale, 1);
+    // The luminance-weighted mean x of the rows between 1.5 m under the lens and 1 m above the
+    // floor, in the small frame's pixels (a large frame's pixel x is (x + 0.5) / 4 of them).
+    const int top = screen_of(show, {0.0f, 0.0f, 3.5f}).y, bottom = screen_of(show, {0.0f, 0.0f, 1.0f}).y;
+    const auto centre_x = [&](const Image& image, int scale) {
+        double sum = 0.0, weighted = 0.0;
+        for (int y = top * scale; y < bottom * scale; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const double l = luminance_at(image, {x, y});
+                sum += l;
+                weighted += l * (double(x) + 0.5) / scale;
+            }
+        return weighted / sum;
+    };
+    // The beam's axis, x = 0, where the camera looks: the frame's middle.
+    const Camera& camera = show.venue.cameras.front();
+    const glm::vec4 clip = camera_projection(camera, float(kSize.x) / float(kSize.y), show.venue.bounds()) *
+                           camera_view(camera) * glm::vec4(0.0f, 0.0f, 2.5f, 1.0f);
+    const double axis = (clip.x / clip.w * 0.5 + 0.5) * kSize.x;
+    const double eight = centre_x(draw(kSize, 8), 1), larger = centre_x(large, kScale);
+    const double single = centre_x(draw(kSize, 1), 1);
+    EXPECT_NEAR(eight, axis, 0.05);
+    EXPECT_NEAR(larger - axis, 0.125, 0.05);  // its own rays' half pixel, a quarter of ours
+    EXPECT_NEAR(single - axis, 0.5, 0.05);    // the measure tells the shift apart
+    std::cout << "air centre off the beam's axis: 8 samples " << eight - axis << " px, 4x frame " << larger - axis
+              << ", 1 sample " << single - axis << "\n";
+}
+
 // In the lit view the surfaces behind the haze lose its share: the light on the way to the
 // floor and from the floor to the eye, exp(-extinction (d_light + d_eye)), and the air adds its
 // own light on top.

@@ -575,6 +575,16 @@ TEST_F(RendererGLTest, SamplesAntiAliasAsALargerFrameBoxFiltered) {
     const double one = mean_error(draw(kSmall, 1)), eight = mean_error(draw(kSmall, 8));
     EXPECT_LE(eight, one / 4.0);
     std::cout << "mean error against 4x box-filtered: 1 sample " << one << " cd/m^2, 8 samples " << eight << "\n";
+
+    // The later samples shade again only at the first one's edges (edge_mask.frag): as near the
+    // larger frame as shading every pixel at every sample (an edge pixel that a later sample does not
+    // draw is empty there, as at the first: missing that, 8 samples' error was 0.0149, not 0.0061).
+    gl::OffscreenTarget target(kSmall);
+    test::drawn(renderer_->render(m.show, m.spots, m.camera, {.size = kSmall, .samples = 8, .shade_every_sample = true},
+                                  target.framebuffer()));
+    const double every = mean_error(renderer_->read_scene());
+    EXPECT_LE(eight, every * 1.05 + 1e-6);
+    std::cout << "shading every pixel at every sample: " << every << " cd/m^2\n";
 }
 
 // Progressive anti-aliasing (the window's still picture): 4 samples one a frame end as the

@@ -2,9 +2,13 @@
 // cue drawn at the frame's size at one sample and at --samples (8 unless given), against the same
 // frame drawn at 4x the size and box-filtered down; the mean absolute error of the linear luminance
 // of each, and their ratio (issue 23's goal: at most a quarter). Two views: the cue from its
-// camera, and a close-up of a gobo that cue projects on the floor.
+// camera, and a close-up of a gobo that cue projects on the floor. Beside them: the same samples
+// shading every pixel at every sample (FrameSettings::shade_every_sample), and how far the 4x frame
+// is from itself: a second one whose air is sampled with another seed, the noise of the reference's
+// own air, under which no picture's error can go.
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <span>
@@ -66,9 +70,12 @@ struct Drawn {
     double ms = 0.0;
 };
 Result<Drawn> draw(gl::HeadlessRenderer& headless, const Show& show, const StillState& state, const Camera& camera,
-                   gl::FrameSettings settings, glm::ivec2 size, int samples) {
+                   gl::FrameSettings settings, glm::ivec2 size, int samples, bool shade_every_sample = false,
+                   std::uint32_t noise_seed = 0) {
     settings.size = size;
     settings.samples = samples;
+    settings.shade_every_sample = shade_every_sample;
+    settings.noise_seed = noise_seed;
     gl::OffscreenTarget target(size);
     const auto start = std::chrono::steady_clock::now();
     const auto drawn = headless.renderer.render(show, state.spots, camera, settings, target.framebuffer());
@@ -86,13 +93,25 @@ Result<void> measure(gl::HeadlessRenderer& headless, const Show& show, const Sti
     if (!one) return std::unexpected(one.error());
     const auto many = draw(headless, show, state, camera, settings, options.size, samples);
     if (!many) return std::unexpected(many.error());
+    const auto every = draw(headless, show, state, camera, settings, options.size, samples, true);
+    if (!every) return std::unexpected(every.error());
+    const auto other = draw(headless, show, state, camera, settings, options.size * kReferenceScale, 1, false, 1);
+    if (!other) return std::unexpected(other.error());
     const double one_error = mean_luminance_error(one->scene, reference->scene);
     const double many_error = mean_luminance_error(many->scene, reference->scene);
+    const double every_error = mean_luminance_error(every->scene, reference->scene);
+    // Two independent noises' difference is sqrt(2) times either's (for normal noise, in the mean too).
+    const double floor =
+        mean_luminance_error(resample(other->scene, options.size.x, options.size.y), reference->scene) / std::sqrt(2.0);
     std::printf(
         "%s: mean error 1 sample %.5f cd/m^2, %d samples %.5f: ratio %.3f%s; render %.0f ms and %.0f ms "
         "(%.2fx)\n",
         camera.name.c_str(), one_error, samples, many_error, many_error / one_error,
         samples == 8 ? " (goal: at most 0.25)" : "", one->ms, many->ms, many->ms / one->ms);
+    std::printf("  every sample shading every pixel: %.5f, ratio %.3f, render %.0f ms (%.2fx)\n", every_error,
+                every_error / one_error, every->ms, every->ms / one->ms);
+    std::printf("  the 4x frame's own air noise (against its air at another seed, / sqrt 2): %.5f, ratio %.3f\n", floor,
+                floor / one_error);
     return {};
 }
 

@@ -148,6 +148,8 @@ Result<Renderer> Renderer::create() {
     if (!output) return std::unexpected(output.error());
     auto accumulate = build_program({"fullscreen.vert", "accumulate.frag"});
     if (!accumulate) return std::unexpected(accumulate.error());
+    auto edge_mask = build_program({"fullscreen.vert", "edge_mask.frag"});
+    if (!edge_mask) return std::unexpected(edge_mask.error());
     r.scene_program_ = std::move(*scene);
     r.scene_full_optics_program_ = std::move(*full);
     r.depth_program_ = std::move(*depth);
@@ -157,6 +159,7 @@ Result<Renderer> Renderer::create() {
     r.haze_composite_program_ = std::move(*composite);
     r.output_program_ = std::move(*output);
     r.accumulate_program_ = std::move(*accumulate);
+    r.edge_mask_program_ = std::move(*edge_mask);
     r.empty_vertex_array_ = create_vertex_array();
     auto bodies = FixtureBodies::create();
     if (!bodies) return std::unexpected(bodies.error());
@@ -210,6 +213,10 @@ void Renderer::resize_targets(glm::ivec2 size) {
     glNamedFramebufferTexture(scene_color_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
     sum_color_ = {};  // made at the size when a frame of several samples needs it
     sum_framebuffer_ = {};
+    surfaces_ = {};
+    surfaces_framebuffer_ = {};
+    edges_ = {};
+    edges_framebuffer_ = {};
     progressive_samples_ = 0;
 }
 
@@ -223,7 +230,27 @@ void Renderer::add_sample(float weight, bool first) {
     copy_color(scene_color_.id(), sum_framebuffer_.id(), weight, !first);
 }
 
-void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool add) {
+void Renderer::keep_first_surfaces(float exposure) {
+    if (!surfaces_) {
+        surfaces_ = create_texture(GL_TEXTURE_2D);
+        glTextureStorage2D(surfaces_.id(), 1, GL_RGBA32F, target_size_.x, target_size_.y);
+        surfaces_framebuffer_ = create_framebuffer();
+        glNamedFramebufferTexture(surfaces_framebuffer_.id(), GL_COLOR_ATTACHMENT0, surfaces_.id(), 0);
+        edges_ = create_texture(GL_TEXTURE_2D);
+        glTextureStorage2D(edges_.id(), 1, GL_R8, target_size_.x, target_size_.y);
+        edges_framebuffer_ = create_framebuffer();
+        glNamedFramebufferTexture(edges_framebuffer_.id(), GL_COLOR_ATTACHMENT0, edges_.id(), 0);
+    }
+    copy_color(scene_color_.id(), surfaces_framebuffer_.id(), 1.0f, false);
+    glBindFramebuffer(GL_FRAMEBUFFER, edges_framebuffer_.id());  // copy_color left the rest of the state so
+    const GLuint e = edge_mask_program_.id();
+    glUseProgram(e);
+    glProgramUniform1f(e, edge_mask_loc::exposure, exposure);
+    glBindTextureUnit(0, surfaces_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool add, bool clear_edges) {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, target_size_.x, target_size_.y);
     glDisable(GL_DEPTH_TEST);
@@ -241,6 +268,8 @@ void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool 
     glUseProgram(a);
     glBindVertexArray(empty_vertex_array_.id());
     glProgramUniform1f(a, accumulate_loc::weight, weight);
+    glProgramUniform1i(a, accumulate_loc::clear_edges, clear_edges);
+    glBindTextureUnit(kEdgesUnit, clear_edges ? edges_.id() : 0);
     glBindTextureUnit(0, source);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_BLEND);
@@ -347,7 +376,15 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     const bool continued = settings.progressive_sample == progressive_samples_ && progressive_samples_ < samples;
     const int first = progressive && continued ? progressive_samples_ : 0;
     const int end = progressive ? first + 1 : samples;
+    // The samples after the first shade the surfaces again only at the first one's edges
+    // (edge_mask.frag): the scene pass is about 40 % of a frame in haze, and most pixels are smooth
+    // over their area. The air is drawn again at every sample: its noise is what the samples
+    // average. A progressive sum keeps its first sample's surfaces between its frames.
+    const bool adaptive = samples > 1 && !settings.shade_every_sample;
+    const float exposure = exposure_from_ev100(settings.exposure_ev100.value_or(show.exposure_ev100));
     for (int sample = first; sample < end; ++sample) {
+        const bool edges_only = adaptive && sample > 0 && surfaces_;
+        if (edges_only) copy_color(surfaces_.id(), scene_color_framebuffer_.id(), 1.0f, false, true);
         // Every pass sets all the state it relies on (ImGui shares the window's context).
         const glm::mat4 view_projection = sample_jitter(sample, samples, settings.size) * unjittered;
         glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_.id());
@@ -360,7 +397,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glDepthMask(GL_TRUE);                       // clears obey the masks: the air pass leaves depth writes off
         const float clear_color[4] = {0, 0, 0, 0};  // alpha: no illuminance where nothing is
         const float clear_depth = 1.0f;
-        glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
+        if (!edges_only) glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
         glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
 
         // Depth prepass: the scene pass then shades each pixel once, and the culling sees depths.
@@ -421,9 +458,12 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
         glProgramUniform1f(p, scene_loc::extinction, hazy ? air.extinction_per_m() : 0.0f);
         glProgramUniform1f(p, scene_loc::footprint, footprint);
+        glProgramUniform1i(p, scene_loc::edges_only, edges_only);
+        glBindTextureUnit(kEdgesUnit, edges_only ? edges_.id() : 0);
         venue_.draw(p, true);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
+        if (adaptive && sample == 0) keep_first_surfaces(exposure);
         timestamp();
 
         if (hazy)
@@ -441,7 +481,6 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     sampling = true;
 
     // Output pass, with the glare of what over-exposes in the lit view.
-    const float exposure = exposure_from_ev100(settings.exposure_ev100.value_or(show.exposure_ev100));
     const bool glare = settings.glare && settings.view == ViewMode::lit && !debug_view;
     if (glare) glare_->build(scene_color_.id(), settings.size, exposure, empty_vertex_array_.id());
     glBindFramebuffer(GL_FRAMEBUFFER, target_framebuffer);
@@ -508,6 +547,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glProgramUniform1f(h, haze_loc::stratum, stratum);
     glProgramUniform1f(h, haze_loc::step_share, step_share);
     glProgramUniform1i(h, haze_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
+    glProgramUniform1i(h, haze_loc::centred, settings.samples > 1);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 
     // Its composite over the surfaces: dst * a + src (the alpha, the illuminance, kept). The

@@ -10,7 +10,10 @@ namespace previs::gl {
 namespace scene_loc {
 constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, roughness = 6, eye = 7, spot_count = 8,
                 view = 9, debug_spot = 10, house_lux = 11, tiles_x = 12, words = 13, shadows_on = 14, extinction = 15,
-                footprint = 16;
+                footprint = 16, edges_only = 17;
+}
+namespace edge_mask_loc {
+constexpr GLint exposure = 0;
 }
 namespace body_loc {
 constexpr GLint view_projection = 0, albedo = 1, house_lux = 2;
@@ -22,10 +25,10 @@ constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 
 namespace haze_loc {
 constexpr GLint inverse_view_projection = 0, eye = 1, scale = 2, tiles_x = 3, words = 4, scattering = 5, extinction = 6,
                 anisotropy = 7, pixel_angle = 8, gobo_texels = 9, noise = 10, stratum = 11, step_share = 12,
-                shadows_on = 14;
+                shadows_on = 14, centred = 15;
 }
 namespace accumulate_loc {
-constexpr GLint weight = 0;
+constexpr GLint weight = 0, clear_edges = 1;
 }
 namespace output_loc {
 constexpr GLint mode = 0, exposure = 1, origin = 2, look = 3, glare_gain = 4;
@@ -37,6 +40,6 @@ constexpr GLint exposure = 0, target_texel = 0;
 
 // Storage buffer and texture bindings.
 constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kConesBinding = 2, kAirMasksBinding = 3;
-constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0, kSceneDepthUnit = 2, kAirUnit = 0;
+constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0, kSceneDepthUnit = 2, kAirUnit = 0, kEdgesUnit = 3;
 
 }  // namespace previs::gl

@@ -62,6 +62,10 @@ struct FrameSettings {
     // four single frames'), averaged in linear light; 1 to kMaxSamples. The shadow maps and the
     // spots are drawn once.
     int samples = 1;
+    // At several samples, the samples after the first shade the surfaces again only at the first
+    // one's edges (edge_mask.frag); true shades every pixel at every sample, for comparison
+    // (`previs bench --aa`).
+    bool shade_every_sample = false;
     // Progressive anti-aliasing (the window's still picture, still_samples.hpp): with `samples` N
     // above 1, only sample `progressive_sample` of the N is drawn and added to the sum the
     // renderer keeps of the earlier ones (0 starts it; one progressive picture at a time), and the
@@ -134,8 +138,12 @@ private:
                   bool full_optics, int tiles_x, int words, float stratum, float step_share);
     // Adds the scene target times `weight` to sum_color_ (replaces it for the first sample).
     void add_sample(float weight, bool first);
-    // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not.
-    void copy_color(GLuint source, GLuint framebuffer, float weight, bool add);
+    // Keeps the first sample's surfaces (surfaces_) and marks their edges (edges_), which the
+    // later samples of the frame shade again.
+    void keep_first_surfaces(float exposure);
+    // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not;
+    // cleared where edges_ marks the pixel, with `clear_edges`.
+    void copy_color(GLuint source, GLuint framebuffer, float weight, bool add, bool clear_edges = false);
 
     Program scene_program_;
     Program scene_full_optics_program_;  // with the second gobo wheel and the prism
@@ -146,6 +154,7 @@ private:
     Program haze_composite_program_;
     Program output_program_;
     Program accumulate_program_;
+    Program edge_mask_program_;
     VertexArray empty_vertex_array_;  // the output pass's triangle needs no attributes
     VenueGeometry venue_;
     std::optional<FixtureBodies> bodies_;
@@ -171,6 +180,10 @@ private:
     Texture sum_color_;                    // the sum of a frame's samples (FrameSettings::samples)
     int progressive_samples_ = 0;          // of them in sum_color_ by progressive_sample, in order
     Framebuffer sum_framebuffer_;
+    Texture surfaces_;  // the first sample's scene target, before the air (keep_first_surfaces)
+    Framebuffer surfaces_framebuffer_;
+    Texture edges_;  // where the later samples shade again: edge_mask.frag's
+    Framebuffer edges_framebuffer_;
     Texture air_color_;  // the air pass's target, at FrameSettings::air_scale's resolution
     Framebuffer air_framebuffer_;
     glm::ivec2 air_size_{0, 0};
