@@ -32,7 +32,7 @@ constexpr int kTile = 16;  // pixels; must match cull.comp
 // The surfaces' and the air's masks are per 8 x 8 part of a tile (cull.comp SUB, scene.frag,
 // haze.frag): llvmpipe pays a whole light's shading, or a beam's whole walk through the air, for
 // every candidate of the part a pixel is in.
-constexpr int kSurfaceTile = 8;
+constexpr int kPart = 8;
 
 // FrameSettings::air_scale is 2 by default: the air at half resolution a side, brought up to the
 // frame by a depth-aware upsample (haze_composite.frag). A quarter of the pixels is what makes
@@ -330,7 +330,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     const glm::ivec2 tiles = (settings.size + kTile - 1) / kTile;
     const int words = std::max(1, int((frame_spots.size() + 31) / 32));
     const std::size_t mask_words = std::size_t(tiles.x) * tiles.y * std::size_t((words + 31) / 32 + words);
-    constexpr int kParts = (kTile / kSurfaceTile) * (kTile / kSurfaceTile);  // surface masks a tile
+    constexpr int kParts = (kTile / kPart) * (kTile / kPart);  // masks a tile, of each kind
+    const int parts_x = tiles.x * (kTile / kPart);             // parts a row, as scene.frag and haze.frag count them
     const std::size_t surface_mask_words = kParts * mask_words;
     if (GLint64(surface_mask_words * sizeof(std::uint32_t)) > max_storage_block_)
         return fail("the tile masks of " + std::to_string(frame_spots.size()) + " spots at " +
@@ -489,7 +490,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glProgramUniform1i(p, scene_loc::debug_spot,
                            GLint(std::min(settings.debug_spot, std::max<std::size_t>(spots.size(), 1) - 1)));
         glProgramUniform1f(p, scene_loc::house_lux, show.house_lux);
-        glProgramUniform1i(p, scene_loc::tiles_x, tiles.x * (kTile / kSurfaceTile));
+        glProgramUniform1i(p, scene_loc::tiles_x, parts_x);
         glProgramUniform1i(p, scene_loc::words, words);
         glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
         glProgramUniform1f(p, scene_loc::extinction, hazy ? air.extinction_per_m() : 0.0f);
@@ -503,8 +504,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         timestamp();
 
         if (hazy)
-            draw_air(camera, view_projection, settings, full_optics, tiles.x * (kTile / kSurfaceTile), words,
-                     float(sample) / float(samples), air_step_share);
+            draw_air(camera, view_projection, settings, full_optics, parts_x, words, float(sample) / float(samples),
+                     air_step_share);
         timestamp();
 
         if (samples > 1) add_sample(1.0f / float(samples), sample == 0);
