@@ -94,15 +94,14 @@ glm::mat4 sample_jitter(int sample, int samples, glm::ivec2 size) {
     return m;
 }
 
-// An image resampled over a whole layer (gobo_layer_size). Rows are flipped on upload because GL
-// puts v = 0 at the bottom while images start at the top: the image's top stays the gobo's up.
-std::vector<float> gobo_layer_texels(const Image& image, glm::ivec2 size) {
-    const Image layer = resample(image, size.x, size.y);
-    std::vector<float> texels(std::size_t(size.x) * size.y * 4);
-    for (int y = 0; y < size.y; ++y) {
-        for (int x = 0; x < size.x; ++x) {
-            float* t = &texels[(std::size_t(y) * size.x + x) * 4];
-            for (int c = 0; c < 3; ++c) t[c] = layer.at(x, size.y - 1 - y, c);
+// A level of a gobo's layer as RGBA texels. Rows are flipped on upload because GL puts v = 0 at the
+// bottom while images start at the top: the image's top stays the gobo's up.
+std::vector<float> gobo_level_texels(const Image& level) {
+    std::vector<float> texels(std::size_t(level.width) * level.height * 4);
+    for (int y = 0; y < level.height; ++y) {
+        for (int x = 0; x < level.width; ++x) {
+            float* t = &texels[(std::size_t(y) * level.width + x) * 4];
+            for (int c = 0; c < 3; ++c) t[c] = level.at(x, level.height - 1 - y, c);
             t[3] = 1.0f;
         }
     }
@@ -201,11 +200,17 @@ void Renderer::load(const Show& show) {
     gobo_texels_ = float(std::max(size.x, size.y));
     for (std::size_t i = 0; i < show.gobos.size(); ++i) {
         const Image& image = show.gobos[i].image;
-        const auto texels = gobo_layer_texels(image, size);
-        glTextureSubImage3D(t, 0, 0, 0, GLint(i), size.x, size.y, 1, GL_RGBA, GL_FLOAT, texels.data());
+        // The image resampled over the whole layer, then each mip level box-filtered from the one
+        // above (GL's sizes). Made here rather than by glGenerateTextureMipmap, whose blits llvmpipe
+        // compiles anew in every process: 75 of the 90 ms the gobos took in a `previs render`.
+        Image level = resample(image, size.x, size.y);
+        for (GLint l = 0; l < levels; ++l) {
+            if (l > 0) level = resample(level, std::max(level.width / 2, 1), std::max(level.height / 2, 1));
+            glTextureSubImage3D(t, l, 0, 0, GLint(i), level.width, level.height, 1, GL_RGBA, GL_FLOAT,
+                                gobo_level_texels(level).data());
+        }
         gobo_aspect_.push_back(image.aspect());
     }
-    glGenerateTextureMipmap(t);
     const float black[4] = {0, 0, 0, 0};
     glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
     glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
@@ -356,6 +361,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         cull_cones_ = create_buffer();
         glNamedBufferStorage(cull_cones_.id(), GLsizeiptr(2 * spot_capacity_ * sizeof(glm::vec4)), nullptr,
                              GL_DYNAMIC_STORAGE_BIT);
+        cull_cone_texels_ = create_texture(GL_TEXTURE_BUFFER);
+        glTextureBuffer(cull_cone_texels_.id(), GL_RGBA32F, cull_cones_.id());
     }
 
     // Timestamps between the passes, when profiling.
@@ -449,7 +456,6 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         timestamp();
 
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kConesBinding, cull_cones_.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSpotsBinding, spot_buffer_.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kTileMasksBinding, tile_masks_.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kAirMasksBinding, air_masks_.id());
@@ -465,6 +471,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glProgramUniform1i(c, cull_loc::air, hazy);
         glProgramUniform1i(c, cull_loc::air_every_spot, !settings.air_masks);
         glBindTextureUnit(kDepthUnit, scene_depth_.id());
+        glBindTextureUnit(kConeTexelsUnit, cull_cone_texels_.id());
         glDispatchCompute(GLuint(tiles.x + 7) / 8, GLuint(tiles.y + 7) / 8, 1);  // 8 x 8 tiles a group
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         timestamp();

@@ -39,8 +39,8 @@ constexpr GLint exposure = 0, target_texel = 0;
 }
 
 // Storage buffer and texture bindings.
-constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kConesBinding = 2, kAirMasksBinding = 3;
+constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kAirMasksBinding = 3;
 constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0, kSceneDepthUnit = 2, kAirUnit = 0, kSpotTexelsUnit = 3,
-                 kEdgesUnit = 4;
+                 kEdgesUnit = 4, kConeTexelsUnit = 1;
 
 }  // namespace previs::gl

@@ -177,6 +177,7 @@ private:
     Buffer spot_buffer_;
     Texture spot_texels_;            // spot_buffer_ as RGBA32F texels, as the air pass reads it (spot_texels.glsl)
     Buffer cull_cones_;              // the cones cull.comp tests, two vec4 a spot
+    Texture cull_cone_texels_;       // cull_cones_ as RGBA32F texels, as cull.comp reads them
     std::size_t spot_capacity_ = 0;  // the spots the buffers hold
     Buffer tile_masks_;
     Buffer air_masks_;  // per 8 x 8 part, the spots whose cones the part's view rays can cross
