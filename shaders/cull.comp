@@ -46,7 +46,7 @@ layout(location = 1) uniform int u_spot_count;
 layout(location = 2) uniform int u_words;  // ceil(spot count / 32); a record is summary_words() + u_words
 layout(location = 3) uniform ivec2 u_tiles;
 layout(location = 4) uniform vec3 u_eye;
-layout(location = 5) uniform bool u_air;             // fill air_masks too
+layout(location = 5) uniform bool u_air;  // fill air_masks too
 layout(location = 6) uniform bool u_air_every_spot;  // every lit spot in every air mask (FrameSettings::air_masks)
 
 int summary_words() { return (u_words + 31) / 32; }
@@ -62,10 +62,11 @@ vec2 ndc_hi(ivec2 origin, int pixels, ivec2 size) { return vec2(min(origin + pix
 
 // The sphere (xyz centre, w radius) around the part of the tile's frustum between two depths.
 vec4 bounding_sphere(vec2 lo, vec2 hi, float near_depth, float far_depth) {
-    vec3 corners[8] = vec3[8](unproject(vec2(lo.x, lo.y), near_depth), unproject(vec2(hi.x, lo.y), near_depth),
-                              unproject(vec2(lo.x, hi.y), near_depth), unproject(vec2(hi.x, hi.y), near_depth),
-                              unproject(vec2(lo.x, lo.y), far_depth), unproject(vec2(hi.x, lo.y), far_depth),
-                              unproject(vec2(lo.x, hi.y), far_depth), unproject(vec2(hi.x, hi.y), far_depth));
+    vec3 corners[8] = vec3[8](
+        unproject(vec2(lo.x, lo.y), near_depth), unproject(vec2(hi.x, lo.y), near_depth),
+        unproject(vec2(lo.x, hi.y), near_depth), unproject(vec2(hi.x, hi.y), near_depth),
+        unproject(vec2(lo.x, lo.y), far_depth), unproject(vec2(hi.x, lo.y), far_depth),
+        unproject(vec2(lo.x, hi.y), far_depth), unproject(vec2(hi.x, hi.y), far_depth));
     vec3 centre = vec3(0.0);
     for (int c = 0; c < 8; ++c) centre += corners[c];
     centre /= 8.0;
@@ -128,13 +129,13 @@ void air_masks_of(AirFrustum whole, AirFrustum parts[4], int records[4]) {
             if (air_reaches(apex_cos, axis_sin, whole)) bits |= 1u << uint(b);
         }
         uint part_bits[4] = uint[4](0u, 0u, 0u, 0u);
-        if (bits != 0u) do {
-                int b = findLSB(bits);
-                bits &= bits - 1u;
-                vec4 apex_cos = cone_texel(2 * (w * 32 + b)), axis_sin = cone_texel(2 * (w * 32 + b) + 1);
-                for (int p = 0; p < 4; ++p)
-                    if (air_reaches(apex_cos, axis_sin, parts[p])) part_bits[p] |= 1u << uint(b);
-            } while (bits != 0u);
+        if (bits != 0u) do {  // tested at the end, as haze.frag's loops: no masked turn past the last
+            int b = findLSB(bits);
+            bits &= bits - 1u;
+            vec4 apex_cos = cone_texel(2 * (w * 32 + b)), axis_sin = cone_texel(2 * (w * 32 + b) + 1);
+            for (int p = 0; p < 4; ++p)
+                if (air_reaches(apex_cos, axis_sin, parts[p])) part_bits[p] |= 1u << uint(b);
+        } while (bits != 0u);
         for (int p = 0; p < 4; ++p) {
             air_masks[records[p] + summary_words() + w] = part_bits[p];
             if (part_bits[p] != 0u) summaries[p] |= 1u << uint(w & 31);
@@ -211,8 +212,8 @@ void main() {
     int record_words = summary_words() + u_words;
 
     // First look at the depths: each part's nearest and farthest.
-    ivec2 origins[4] =
-        ivec2[4](tile * TILE, tile * TILE + ivec2(SUB, 0), tile * TILE + ivec2(0, SUB), tile * TILE + ivec2(SUB));
+    ivec2 origins[4] = ivec2[4](tile * TILE, tile * TILE + ivec2(SUB, 0), tile * TILE + ivec2(0, SUB),
+                                tile * TILE + ivec2(SUB));
     vec3 d0 = part_depths(origins[0], size), d1 = part_depths(origins[1], size);
     vec3 d2 = part_depths(origins[2], size), d3 = part_depths(origins[3], size);
     int records[4];
@@ -223,10 +224,11 @@ void main() {
     if (u_air) {
         AirFrustum whole = air_frustum(ndc_lo(tile * TILE, size), ndc_hi(tile * TILE, TILE, size),
                                        max(max(d0.z, d1.z), max(d2.z, d3.z)));
-        AirFrustum parts[4] = AirFrustum[4](air_frustum(ndc_lo(origins[0], size), ndc_hi(origins[0], SUB, size), d0.z),
-                                            air_frustum(ndc_lo(origins[1], size), ndc_hi(origins[1], SUB, size), d1.z),
-                                            air_frustum(ndc_lo(origins[2], size), ndc_hi(origins[2], SUB, size), d2.z),
-                                            air_frustum(ndc_lo(origins[3], size), ndc_hi(origins[3], SUB, size), d3.z));
+        AirFrustum parts[4] = AirFrustum[4](
+            air_frustum(ndc_lo(origins[0], size), ndc_hi(origins[0], SUB, size), d0.z),
+            air_frustum(ndc_lo(origins[1], size), ndc_hi(origins[1], SUB, size), d1.z),
+            air_frustum(ndc_lo(origins[2], size), ndc_hi(origins[2], SUB, size), d2.z),
+            air_frustum(ndc_lo(origins[3], size), ndc_hi(origins[3], SUB, size), d3.z));
         air_masks_of(whole, parts, records);
     }
     float tile_near = min(min(d0.x, d1.x), min(d2.x, d3.x));
@@ -263,13 +265,13 @@ void main() {
             if (reaches_either(apex_cos, axis_sin, whole)) bits |= 1u << uint(b);
         }
         uint part_bits[4] = uint[4](0u, 0u, 0u, 0u);
-        if (bits != 0u) do {
-                int b = findLSB(bits);
-                bits &= bits - 1u;
-                vec4 apex_cos = cone_texel(2 * (w * 32 + b)), axis_sin = cone_texel(2 * (w * 32 + b) + 1);
-                for (int p = 0; p < 4; ++p)
-                    if (reaches_either(apex_cos, axis_sin, parts[p])) part_bits[p] |= 1u << uint(b);
-            } while (bits != 0u);
+        if (bits != 0u) do {  // tested at the end, as haze.frag's loops: no masked turn past the last
+            int b = findLSB(bits);
+            bits &= bits - 1u;
+            vec4 apex_cos = cone_texel(2 * (w * 32 + b)), axis_sin = cone_texel(2 * (w * 32 + b) + 1);
+            for (int p = 0; p < 4; ++p)
+                if (reaches_either(apex_cos, axis_sin, parts[p])) part_bits[p] |= 1u << uint(b);
+        } while (bits != 0u);
         for (int p = 0; p < 4; ++p) {
             masks[records[p] + summary_words() + w] = part_bits[p];
             if (part_bits[p] != 0u) summaries[p] |= 1u << uint(w & 31);

@@ -29,12 +29,12 @@
 #include "cone.glsl"
 
 layout(std430, binding = 3) readonly buffer AirMasks { uint air_masks[]; };  // from cull.comp
-layout(binding = 2) uniform sampler2D u_depth;                               // the scene's, full resolution
+layout(binding = 2) uniform sampler2D u_depth;  // the scene's, full resolution
 
 layout(location = 0) uniform mat4 u_inverse_view_projection;
 layout(location = 1) uniform vec3 u_eye;
-layout(location = 2) uniform int u_scale;    // full pixels per air pixel, a side
-layout(location = 3) uniform int u_parts_x;  // cull.comp's 8 x 8 full-pixel parts per row
+layout(location = 2) uniform int u_scale;          // full pixels per air pixel, a side
+layout(location = 3) uniform int u_parts_x;        // cull.comp's 8 x 8 full-pixel parts per row
 layout(location = 4) uniform int u_words;
 layout(location = 5) uniform float u_scattering;   // 1/m
 layout(location = 6) uniform float u_extinction;   // 1/m
@@ -135,7 +135,8 @@ vec3 in_scattered(Spot s, vec3 origin, vec3 dir, vec2 interval, float jitter) {
         float weight = phase * through_air * beam_profile(s, l) * (h * h + x * x) / d2;
         sum += pr.gobo * (weight * visibility(s, pr));
     } while (++k < n);
-    return s.color_exponent.rgb * (u_scattering * s.position_intensity.w * (a1 - a0) / h / float(n)) * sum;
+    return s.color_exponent.rgb *
+           (u_scattering * s.position_intensity.w * (a1 - a0) / h / float(n)) * sum;
 }
 
 void main() {
@@ -151,10 +152,7 @@ void main() {
         do {
             ivec2 q = min(pixel * u_scale + ivec2(x, y), size - 1);
             float d = texelFetch(u_depth, q, 0).r;
-            if (nearest ? d < depth : d > depth) {
-                depth = d;
-                chosen = q;
-            }
+            if (nearest ? d < depth : d > depth) { depth = d; chosen = q; }
         } while (++x < u_scale);
     } while (++y < u_scale);
 
@@ -167,7 +165,7 @@ void main() {
 
     float jitter = fract(sample_jitter(uvec2(pixel), u_noise) + u_stratum);
 
-    ivec2 part = chosen / 8;                  // cull.comp's 8 x 8 parts, as the surfaces' (scene.frag)
+    ivec2 part = chosen / 8;  // cull.comp's 8 x 8 parts, as the surfaces' (scene.frag)
     int summary_words = (u_words + 31) / 32;  // as cull.comp lays a part's record out
     int record = (part.y * u_parts_x + part.x) * (summary_words + u_words);
     vec3 air = vec3(0.0);
@@ -178,19 +176,19 @@ void main() {
     do {
         uint words = air_masks[record + sw];
         if (words != 0u) do {
-                int w = sw * 32 + findLSB(words);
-                words &= words - 1u;
-                uint bits = air_masks[record + summary_words + w];  // not empty: the summary says so
-                do {
-                    int i = w * 32 + findLSB(bits);
-                    bits &= bits - 1u;
-                    Spot s = spot_texels(i);
-                    vec2 interval = cone_interval(u_eye, dir, s.position_intensity.xyz, s.direction_inv_scale.xyz,
-                                                  s.cone_cull.x, 0.0, t_end);
-                    if (interval.x >= interval.y) continue;
-                    air += in_scattered(s, u_eye, dir, interval, jitter);
-                } while (bits != 0u);
-            } while (words != 0u);
+            int w = sw * 32 + findLSB(words);
+            words &= words - 1u;
+            uint bits = air_masks[record + summary_words + w];  // not empty: the summary says so
+            do {
+                int i = w * 32 + findLSB(bits);
+                bits &= bits - 1u;
+                Spot s = spot_texels(i);
+                vec2 interval = cone_interval(u_eye, dir, s.position_intensity.xyz, s.direction_inv_scale.xyz,
+                                              s.cone_cull.x, 0.0, t_end);
+                if (interval.x >= interval.y) continue;
+                air += in_scattered(s, u_eye, dir, interval, jitter);
+            } while (bits != 0u);
+        } while (words != 0u);
     } while (++sw < summary_words);
     o_air = vec4(air, t_end);
 }
