@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace previs {
@@ -48,6 +49,12 @@ Image resample(const Image& image, int width, int height) {
             for (int x = 0; x < width; ++x)
                 for (int c = 0; c < channels; ++c) out.at(x, y, c) += t.weight * wide.at(x, t.source, c);
     return out;
+}
+
+std::uint8_t srgb_byte(float linear) {
+    const float c = std::clamp(linear, 0.0f, 1.0f);
+    const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+    return std::uint8_t(std::lround(s * 255.0f));
 }
 
 }  // namespace previs

@@ -12,6 +12,7 @@
 
 #include "gdtf_common.hpp"
 #include "input.hpp"
+#include "previs/core/image.hpp"
 #include "previs/core/param.hpp"
 #include "previs/io/gdtf_file.hpp"
 #include "previs/io/image_file.hpp"
@@ -62,18 +63,13 @@ std::string function_attribute(Attribute a, RangeKind kind) {
 
 std::string wheel_name(const Wheel& w, const char* fallback) { return w.name.empty() ? fallback : w.name; }
 
-float srgb_encode(float c) {
-    c = std::clamp(c, 0.0f, 1.0f);
-    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
 Result<std::string> png_of(const Image& image, const std::string& label) {
     DisplayImage display(image.width, image.height, 3);
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
             for (int c = 0; c < 3; ++c)
                 display.pixels[(std::size_t(y) * image.width + x) * 3 + c] =
-                    std::uint8_t(std::lround(255.0f * srgb_encode(image.at(x, y, std::min(c, image.channels - 1)))));
+                    srgb_byte(image.at(x, y, std::min(c, image.channels - 1)));
     PREVIS_TRY(bytes, encode_image(label + ".png", display));
     return std::string(bytes.begin(), bytes.end());
 }

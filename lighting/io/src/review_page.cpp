@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "previs/core/image.hpp"
+
 namespace previs::io {
 
 namespace {
@@ -26,13 +28,8 @@ std::string seconds(double s) { return decimal(s) + "&nbsp;s"; }
 
 // The filter colour as the display shows it (sRGB), for the swatch and its hex.
 std::string hex_color(glm::vec3 linear) {
-    const auto encode = [](float c) {
-        c = std::clamp(c, 0.0f, 1.0f);
-        const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-        return int(std::lround(s * 255.0f));
-    };
     char text[8];
-    std::snprintf(text, sizeof text, "#%02x%02x%02x", encode(linear.x), encode(linear.y), encode(linear.z));
+    std::snprintf(text, sizeof text, "#%02x%02x%02x", srgb_byte(linear.x), srgb_byte(linear.y), srgb_byte(linear.z));
     return text;
 }
 

@@ -12,27 +12,35 @@ namespace {
 // Beyond what a UI shows, and within every GL's largest texture (a gobo may be 1 x 20000).
 constexpr int kMaxSide = 1024;
 
+// The level's linear values sRGB-encoded, as a UI draws them without conversion.
+std::vector<std::uint8_t> srgb_bytes(const Image& level) {
+    std::vector<std::uint8_t> rgba(std::size_t(level.width) * level.height * 4, 255);
+    for (int y = 0; y < level.height; ++y)
+        for (int x = 0; x < level.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                rgba[(std::size_t(y) * level.width + x) * 4 + c] =
+                    srgb_byte(level.at(x, y, std::min(c, level.channels - 1)));
+    return rgba;
+}
+
 }  // namespace
 
 Texture upload_display_texture(const Image& picture) {
     const float shrink = float(kMaxSide) / float(std::max(picture.width, picture.height));
-    const Image shrunk = shrink >= 1.0f ? Image{}
-                                        : resample(picture, std::max(1, int(std::lround(picture.width * shrink))),
-                                                   std::max(1, int(std::lround(picture.height * shrink))));
-    const Image& image = shrink >= 1.0f ? picture : shrunk;
-    std::vector<std::uint8_t> rgba(std::size_t(image.width) * image.height * 4, 255);
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < 3; ++c) {
-                const float v = std::clamp(image.at(x, y, std::min(c, image.channels - 1)), 0.0f, 1.0f);
-                const float s = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-                rgba[(std::size_t(y) * image.width + x) * 4 + c] = std::uint8_t(std::lround(s * 255.0f));
-            }
+    Image level = shrink >= 1.0f ? picture
+                                 : resample(picture, std::max(1, int(std::lround(picture.width * shrink))),
+                                            std::max(1, int(std::lround(picture.height * shrink))));
     Texture t = create_texture(GL_TEXTURE_2D);
-    const int levels = 1 + int(std::floor(std::log2(float(std::max(image.width, image.height)))));
-    glTextureStorage2D(t.id(), levels, GL_RGBA8, image.width, image.height);
-    glTextureSubImage2D(t.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    glGenerateTextureMipmap(t.id());
+    const int levels = 1 + int(std::floor(std::log2(float(std::max(level.width, level.height)))));
+    glTextureStorage2D(t.id(), levels, GL_RGBA8, level.width, level.height);
+    // Each level box-filtered in linear light from the one above, then encoded (glGenerateTextureMipmap
+    // would average the encoded bytes, and llvmpipe compiles its blits anew in every process: a
+    // hitch of about 75 ms the first time the fixture panel shows the gobos).
+    for (int l = 0; l < levels; ++l) {
+        if (l > 0) level = resample(level, std::max(level.width / 2, 1), std::max(level.height / 2, 1));
+        glTextureSubImage2D(t.id(), l, 0, 0, level.width, level.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                            srgb_bytes(level).data());
+    }
     glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     return t;

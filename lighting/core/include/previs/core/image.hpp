@@ -61,4 +61,8 @@ inline Image to_image(const DisplayImage& display) {
 // size gives a copy. Precondition: both sizes at least 1 x 1.
 Image resample(const Image& image, int width, int height);
 
+// A linear value sRGB-encoded (IEC 61966-2-1) as a display byte, clamped to [0, 1] first: for
+// pictures a UI or a file shows without conversion.
+std::uint8_t srgb_byte(float linear);
+
 }  // namespace previs
