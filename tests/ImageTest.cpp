@@ -90,11 +90,11 @@ TEST(Resample, AThinStripIntoASquareLayer) {
 
 // IEC 61966-2-1's curve: linear below 0.0031308, the 2.4 power above, clamped to [0, 1].
 TEST(SrgbByte, EncodesLinearValuesAsTheStandardCurve) {
-    EXPECT_EQ(srgb_byte(0.0f), 0);
-    EXPECT_EQ(srgb_byte(1.0f), 255);
-    EXPECT_EQ(srgb_byte(0.5f), 188);   // 0.7354 of 255
-    EXPECT_EQ(srgb_byte(0.18f), 118);  // mid grey: 0.4614
-    EXPECT_EQ(srgb_byte(0.002f), 7);   // the linear part: 12.92 x 0.002 = 0.0258
-    EXPECT_EQ(srgb_byte(-1.0f), 0);
-    EXPECT_EQ(srgb_byte(3.0f), 255);
+    EXPECT_EQ(previs::srgb_byte(0.0f), 0);
+    EXPECT_EQ(previs::srgb_byte(1.0f), 255);
+    EXPECT_EQ(previs::srgb_byte(0.5f), 188);   // 0.7354 of 255
+    EXPECT_EQ(previs::srgb_byte(0.18f), 118);  // mid grey: 0.4614
+    EXPECT_EQ(previs::srgb_byte(0.002f), 7);   // the linear part: 12.92 x 0.002 = 0.0258
+    EXPECT_EQ(previs::srgb_byte(-1.0f), 0);
+    EXPECT_EQ(previs::srgb_byte(3.0f), 255);
 }
