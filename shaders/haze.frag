@@ -10,7 +10,8 @@
 // between the interval's ends, which cancels the inverse square exactly, so a ray grazing a lens
 // is as well resolved as one far from it. Their number follows the interval's length in the
 // beam's own gobo texels at the detail the pixel can show (the texels one pixel covers there),
-// from kMinSamples to kMaxSamples, times u_step_share (a share of them at several samples a frame);
+// from kMinSamples to kMaxSamples, times u_step_share (at several samples a frame, the steps shared
+// out between the samples that draw the air, or gathered into the few that do);
 // each sample reads the gobo prefiltered over the pixel's footprint (textureGrad), so few samples
 // still integrate the pattern. The samples are offset by a per-pixel hash of the pixel and the
 // frame's noise seed and sample (sample_jitter): two stills of one frame are identical, and the
@@ -44,9 +45,10 @@ layout(location = 9) uniform float u_gobo_texels;  // texels across a gobo layer
 layout(location = 10) uniform uint u_noise;        // the sampling pattern: the frame's seed
 layout(location = 11) uniform float u_stratum;     // this sample's share of the pattern, sample / samples
 // The share of the step count below that a ray takes in this sample: a frame of several samples
-// (FrameSettings::samples) spreads its steps over them, each sample at its own stratum, so that
-// its samples walk the ray as finely in all as four single frames do while each still moves the
-// air's pixels by its own part of a pixel (which anti-aliases the air). 1 at one sample.
+// (FrameSettings::samples) spreads its steps over those that draw the air (air_sampling_of,
+// renderer.cpp), each at its own stratum, so that together they walk the ray as finely as several
+// single frames do, while each moves the air's pixels by its own part of a pixel. Above 1 where
+// two of a frame's 4 or 8 samples draw the air. 1 at one sample.
 layout(location = 12) uniform float u_step_share;
 // Whether the rays go through the air pixels' centres (a frame of several samples) rather than
 // through the full pixel whose depth each takes. haze_composite.frag puts an air pixel's value at

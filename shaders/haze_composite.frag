@@ -14,6 +14,10 @@ layout(location = 0) uniform mat4 u_inverse_view_projection;
 layout(location = 1) uniform vec3 u_eye;
 layout(location = 2) uniform int u_scale;
 layout(location = 6) uniform float u_extinction;  // 1/m
+// The weight of the air added: 1 in a frame of one sample; in a frame of several, the samples over
+// those that draw the air (air_sample_count, renderer.cpp) in those, so that the samples' mean holds
+// the air's mean, and 0 in the others, which attenuate their surfaces only.
+layout(location = 16) uniform float u_air_weight;
 
 layout(location = 0) out vec4 o_color;
 
@@ -28,6 +32,10 @@ void main() {
     float depth = texelFetch(u_depth, pixel, 0).r;
     vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
     float t = distance(unproject(ndc, depth), u_eye);
+    if (u_air_weight == 0.0) {  // a sample that draws no air: its surfaces attenuated only
+        o_color = vec4(0.0, 0.0, 0.0, exp(-u_extinction * t));
+        return;
+    }
 
     // The four air pixels whose centres surround this pixel's, and the bilinear weights.
     ivec2 air_size = textureSize(u_air, 0);
@@ -52,5 +60,5 @@ void main() {
         if (gap < closest_gap) { closest_gap = gap; closest = air.rgb; }
     }
     vec3 air = total > 0.05 ? sum / total : closest;
-    o_color = vec4(air, exp(-u_extinction * t));
+    o_color = vec4(air * u_air_weight, exp(-u_extinction * t));
 }

@@ -540,6 +540,60 @@ TEST_F(HazeGLTest, TheAirOfSeveralSamplesIsCentredOnTheBeam) {
               << ", 1 sample " << single - axis << "\n";
 }
 
+// A frame of 8 samples draws the air in 2 of them, each with the steps of three single frames and
+// its light counted four times, and only attenuates the surfaces in the others: it holds the light
+// of the frame that draws the air at every sample (its weight missing, it would hold a quarter of
+// the air; the surfaces left unattenuated, more), and comes as near as that frame to a 4x frame
+// box-filtered down (its air the mean of 4 samples) in the lit picture of a barred beam in haze.
+// (Nearer than one sample, but not by a quarter here: the gobo's sheets seen edge on are
+// prefiltered over a pixel's footprint, which differs at 4x the size, a difference no sampling
+// removes.)
+TEST_F(HazeGLTest, TheAirOfTwoSamplesHoldsTheWholeLightAndAntiAliases) {
+    Scene show = dark_room();
+    show.gobos.push_back({"bars", bars(64)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    const Atmosphere air = haze(30.0f);
+    renderer_->load(show);
+    const auto draw = [&](glm::ivec2 size, gl::ViewMode view, int samples, bool air_every_sample) {
+        gl::OffscreenTarget target(size);
+        gl::FrameSettings settings{.size = size, .view = view, .shadows = true, .bodies = false};
+        settings.atmosphere = air;
+        settings.samples = samples;
+        settings.air_every_sample = air_every_sample;
+        test::drawn(renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer()));
+        return renderer_->read_scene();
+    };
+    const auto total = [](const Image& image) {
+        double sum = 0.0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) sum += luminance_at(image, {x, y});
+        return sum;
+    };
+    const double air_ratio =
+        total(draw(kSize, gl::ViewMode::haze, 8, false)) / total(draw(kSize, gl::ViewMode::haze, 8, true));
+    const Image half = draw(kSize, gl::ViewMode::lit, 8, false), every = draw(kSize, gl::ViewMode::lit, 8, true);
+    const double lit_ratio = total(half) / total(every);
+    EXPECT_NEAR(air_ratio, 1.0, 0.01);
+    EXPECT_NEAR(lit_ratio, 1.0, 0.01);
+
+    constexpr int kScale = 4;
+    const Image reference = resample(draw(kSize * kScale, gl::ViewMode::lit, 4, true), kSize.x, kSize.y);
+    const auto mean_error = [&](const Image& image) {
+        double error = 0.0;
+        for (int y = 0; y < kSize.y; ++y)
+            for (int x = 0; x < kSize.x; ++x)
+                error += std::abs(luminance_at(image, {x, y}) - luminance_at(reference, {x, y}));
+        return error / (kSize.x * kSize.y);
+    };
+    const double one = mean_error(draw(kSize, gl::ViewMode::lit, 1, false));
+    const double eight = mean_error(half), eight_every = mean_error(every);
+    EXPECT_LT(eight, one);
+    EXPECT_LE(eight, eight_every * 1.05);
+    std::cout << "8 samples, the air in 2 against at all 8: air " << air_ratio << "x, lit picture " << lit_ratio
+              << "x; mean error against 4x box-filtered: 1 sample " << one << " cd/m^2, 8 samples " << eight
+              << " (ratio " << eight / one << "), the air at every sample " << eight_every << "\n";
+}
+
 // In the lit view the surfaces behind the haze lose its share: the light on the way to the
 // floor and from the floor to the eye, exp(-extinction (d_light + d_eye)), and the air adds its
 // own light on top.

@@ -2,10 +2,13 @@
 // cue drawn at the frame's size at one sample and at --samples (8 unless given), against the same
 // frame drawn at 4x the size and box-filtered down; the mean absolute error of the linear luminance
 // of each, and their ratio (issue 23's goal: at most a quarter). Two views: the cue from its
-// camera, and a close-up of a gobo that cue projects on the floor. Beside them: the same samples
-// shading every pixel at every sample (FrameSettings::shade_every_sample), and how far the 4x frame
-// is from itself: a second one whose air is sampled with another seed, the noise of the reference's
-// own air, under which no picture's error can go.
+// camera, and a close-up of a gobo that cue projects on the floor. The 4x frame is drawn at
+// kReferenceSamples, its air the mean of that many: a single-sample 4x frame's air is as noisy as
+// a picture's, and no picture's error can go under its reference's own noise. Beside them: the
+// samples drawing the air at every sample (FrameSettings::air_every_sample, as before), each
+// reference's own noise (a second one whose air is sampled with another seed), and the ratios
+// against the single-sample 4x frame, the yardstick before.
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -29,7 +32,9 @@ namespace previs::bench {
 namespace {
 
 constexpr int kReferenceScale = 4;  // the reference frame's size, in frames a side
-constexpr const char* kCue = "4";   // the demo's cue of purple beams and gobos in haze
+// The reference frame's samples (its air's, averaged): its own noise well under what it measures.
+constexpr int kReferenceSamples = 4;
+constexpr const char* kCue = "4";  // the demo's cue of purple beams and gobos in haze
 constexpr const char* kCamera = "foh";
 
 // The mean over the pixels of |luminance(small) - luminance(reference box-filtered to small's size)|,
@@ -69,13 +74,19 @@ struct Drawn {
     Image scene;
     double ms = 0.0;
 };
+struct Sampling {
+    int samples = 1;
+    bool shade_every_sample = false;
+    bool air_every_sample = false;
+    std::uint32_t noise_seed = 0;
+};
 Result<Drawn> draw(gl::HeadlessRenderer& headless, const Show& show, const StillState& state, const Camera& camera,
-                   gl::FrameSettings settings, glm::ivec2 size, int samples, bool shade_every_sample = false,
-                   std::uint32_t noise_seed = 0) {
+                   gl::FrameSettings settings, glm::ivec2 size, Sampling sampling) {
     settings.size = size;
-    settings.samples = samples;
-    settings.shade_every_sample = shade_every_sample;
-    settings.noise_seed = noise_seed;
+    settings.samples = sampling.samples;
+    settings.shade_every_sample = sampling.shade_every_sample;
+    settings.air_every_sample = sampling.air_every_sample;
+    settings.noise_seed = sampling.noise_seed;
     gl::OffscreenTarget target(size);
     const auto start = std::chrono::steady_clock::now();
     const auto drawn = headless.renderer.render(show, state.spots, camera, settings, target.framebuffer());
@@ -85,33 +96,74 @@ Result<Drawn> draw(gl::HeadlessRenderer& headless, const Show& show, const Still
     return Drawn{headless.renderer.read_scene(), ms};
 }
 
+// A reference: the frame drawn at kReferenceScale times the size with `sampling`, box-filtered
+// down to the size (kept small: a 4x frame's floats are 400 MB at 1080p).
+Result<Image> draw_reference(gl::HeadlessRenderer& headless, const Show& show, const StillState& state,
+                             const Camera& camera, const gl::FrameSettings& settings, glm::ivec2 size,
+                             Sampling sampling) {
+    const auto drawn = draw(headless, show, state, camera, settings, size * kReferenceScale, sampling);
+    if (!drawn) return std::unexpected(drawn.error());
+    return resample(drawn->scene, size.x, size.y);
+}
+
+// A reference's own noise: how far it is from itself drawn with the air at another seed, over
+// sqrt 2 (two independent noises' difference is sqrt 2 times either's, for normal noise, in the
+// mean too).
+double noise_floor(const Image& reference, const Image& other) {
+    return mean_luminance_error(other, reference) / std::sqrt(2.0);
+}
+
 Result<void> measure(gl::HeadlessRenderer& headless, const Show& show, const StillState& state, const Camera& camera,
                      const gl::FrameSettings& settings, const BenchOptions& options, int samples) {
-    const auto reference = draw(headless, show, state, camera, settings, options.size * kReferenceScale, 1);
+    const auto started = std::chrono::steady_clock::now();
+    // The fair reference: the 4x frame's air is itself one noisy sample, so it is drawn at
+    // kReferenceSamples, every sample shading every pixel and drawing the air (the mean of that
+    // many air samples; their sub-pixel offsets vanish in the box filter), quieter than what it
+    // measures. The single-sample 4x frame, the yardstick before, beside it.
+    const Sampling fair{.samples = kReferenceSamples, .shade_every_sample = true, .air_every_sample = true};
+    const auto reference = draw_reference(headless, show, state, camera, settings, options.size, fair);
     if (!reference) return std::unexpected(reference.error());
-    const auto one = draw(headless, show, state, camera, settings, options.size, 1);
+    auto fair_other = fair;
+    fair_other.noise_seed = 1;
+    const auto reference_other = draw_reference(headless, show, state, camera, settings, options.size, fair_other);
+    if (!reference_other) return std::unexpected(reference_other.error());
+    const auto single = draw_reference(headless, show, state, camera, settings, options.size, {});
+    if (!single) return std::unexpected(single.error());
+    const auto single_other = draw_reference(headless, show, state, camera, settings, options.size, {.noise_seed = 1});
+    if (!single_other) return std::unexpected(single_other.error());
+    const double reference_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+    const auto one = draw(headless, show, state, camera, settings, options.size, {});
     if (!one) return std::unexpected(one.error());
-    const auto many = draw(headless, show, state, camera, settings, options.size, samples);
+    const auto many = draw(headless, show, state, camera, settings, options.size, {.samples = samples});
     if (!many) return std::unexpected(many.error());
-    const auto every = draw(headless, show, state, camera, settings, options.size, samples, true);
+    const auto every =
+        draw(headless, show, state, camera, settings, options.size, {.samples = samples, .air_every_sample = true});
     if (!every) return std::unexpected(every.error());
-    const auto other = draw(headless, show, state, camera, settings, options.size * kReferenceScale, 1, false, 1);
-    if (!other) return std::unexpected(other.error());
-    const double one_error = mean_luminance_error(one->scene, reference->scene);
-    const double many_error = mean_luminance_error(many->scene, reference->scene);
-    const double every_error = mean_luminance_error(every->scene, reference->scene);
-    // Two independent noises' difference is sqrt(2) times either's (for normal noise, in the mean too).
-    const double floor =
-        mean_luminance_error(resample(other->scene, options.size.x, options.size.y), reference->scene) / std::sqrt(2.0);
+    const auto errors = [&](const Image& against) {
+        return std::array<double, 3>{mean_luminance_error(one->scene, against),
+                                     mean_luminance_error(many->scene, against),
+                                     mean_luminance_error(every->scene, against)};
+    };
+    const auto e = errors(*reference);
+    const auto old = errors(*single);
     std::printf(
         "%s: mean error 1 sample %.5f cd/m^2, %d samples %.5f: ratio %.3f%s; render %.0f ms and %.0f ms "
         "(%.2fx)\n",
-        camera.name.c_str(), one_error, samples, many_error, many_error / one_error,
-        samples == 8 ? " (goal: at most 0.25)" : "", one->ms, many->ms, many->ms / one->ms);
-    std::printf("  every sample shading every pixel: %.5f, ratio %.3f, render %.0f ms (%.2fx)\n", every_error,
-                every_error / one_error, every->ms, every->ms / one->ms);
-    std::printf("  the 4x frame's own air noise (against its air at another seed, / sqrt 2): %.5f, ratio %.3f\n", floor,
-                floor / one_error);
+        camera.name.c_str(), e[0], samples, e[1], e[1] / e[0], samples == 8 ? " (goal: at most 0.25)" : "", one->ms,
+        many->ms, many->ms / one->ms);
+    std::printf("  every sample drawing the air (as before): %.5f, ratio %.3f, render %.0f ms (%.2fx)\n", e[2],
+                e[2] / e[0], every->ms, every->ms / one->ms);
+    std::printf(
+        "  the reference's own air noise (the 4x frame at %d samples against its air at another seed, / sqrt 2): "
+        "%.5f, ratio %.3f\n",
+        kReferenceSamples, noise_floor(*reference, *reference_other), noise_floor(*reference, *reference_other) / e[0]);
+    std::printf(
+        "  against the single-sample 4x frame (the yardstick before): 1 sample %.5f, %d samples %.5f: ratio %.3f; "
+        "the air every sample ratio %.3f; its own air noise %.5f, ratio %.3f\n",
+        old[0], samples, old[1], old[1] / old[0], old[2] / old[0], noise_floor(*single, *single_other),
+        noise_floor(*single, *single_other) / old[0]);
+    std::printf("  the four 4x frames took %.0f s\n", reference_s);
     return {};
 }
 

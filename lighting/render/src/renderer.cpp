@@ -79,13 +79,40 @@ glm::vec2 sample_offset(int sample, int samples) {
     return point(sample) - mean;
 }
 
-// The share of haze.frag's steps each of a frame's `samples` takes along its rays: together as many
-// as four single frames take, half the air's cost at 8 samples. Measured on the demo's cue 4 at
-// 960x540 against a 4x frame (`previs bench --aa`), 8 samples' error ratio from FOH and on a gobo
-// close-up: all the steps 0.276 and 0.160, half 0.277 and 0.164, a quarter 0.280 and 0.182 (the
-// close-up's beam, seen across, needs its steps), a quarter at full resolution 0.234 and 0.211 at
-// more time than all the steps: the air's error is both across the pixel and along the ray.
-float air_step_share_of(int samples) { return std::min(1.0f, 4.0f / float(samples)); }
+// How a frame of `samples` samples the air: in how many of them, each taking what share of
+// haze.frag's steps along its rays (u_step_share). Against a reference quiet enough to tell (the 4x
+// frame at 4 samples, `previs bench --aa`) the air's error is along its rays more than across the
+// pixel (it is drawn at half resolution and brought up smoothly), and a ray costs its steps as well
+// as its candidate cones, so at 4 and 8 samples two of them draw it, each with the steps of several
+// single frames (2 at 4 samples: in all as many as four single frames, as before; 3 at 8: six), and
+// the other samples only attenuate their surfaces. Measured on the demo's cue 4 at 1920x1080, 8
+// samples' error ratio from FOH and on a gobo close-up (goal 0.25), and the CPU time of an 8-sample
+// FOH still (`previs stills`, alternated, load about 2): the air at every sample, half the steps
+// each (before) 0.252 and 0.205, 4143 ms; in 4 samples, all the steps each, 0.253 and 0.205; in 4,
+// twice the steps, 0.249 and 0.179 (6.4x one sample's time in-process, before 3.9x: steps cost); in
+// 2, twice, 0.250 and 0.205, 3804 ms; in 2, three times (now), 0.248 and 0.187, 4124 ms; in 2, four
+// times, 0.247 and 0.179 (0.96x before's time, under load). Other counts (Halton's points, whose
+// halves are not centred on the pixel) draw the air at every sample, together with as many steps as
+// four single frames; so do the progressive sum and FrameSettings::air_every_sample.
+struct AirSampling {
+    int samples = 1;          // that draw the air
+    float step_share = 1.0f;  // of haze.frag's steps each of them takes
+};
+AirSampling air_sampling_of(int samples, bool every_sample) {
+    if (!every_sample && samples == 4) return {2, 2.0f};
+    if (!every_sample && samples == 8) return {2, 3.0f};
+    return {samples, std::min(1.0f, 4.0f / float(samples))};
+}
+
+// Sample `sample`'s place among the `air` samples of a frame of `samples` that draw the air, or -1
+// where it draws none: of 4 and of 8 the two standard positions whose mean is the pixel's centre
+// ((-2, -6) and (2, 6) sixteenths; (1, -3) and (-1, 3)), so that the air is where the surfaces are.
+int air_index_of(int sample, int samples, int air) {
+    if (air >= samples) return sample;
+    assert(air == 2 && (samples == 4 || samples == 8));
+    const int second = samples == 4 ? 3 : 1;
+    return sample == 0 ? 0 : sample == second ? 1 : -1;
+}
 
 // The same as a clip-space translation of a frame of `size` pixels.
 glm::mat4 sample_jitter(int sample, int samples, glm::ivec2 size) {
@@ -406,7 +433,10 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     // their mean is put back in the scene target, where the output pass and the readbacks find it.
     const int samples = std::clamp(settings.samples, 1, kMaxSamples);
     const float footprint = 1.0f / std::sqrt(float(samples));
-    const float air_step_share = air_step_share_of(samples);
+    // The air in only some of the samples (air_sampling_of), its light weighted by samples over
+    // them; a progressive sum draws it at every sample, so that each of its pictures is a mean.
+    const AirSampling air_sampling =
+        air_sampling_of(samples, settings.air_every_sample || settings.progressive_sample >= 0);
     // Progressively one sample: the next of the sum kept, or the first when it is not that one.
     const bool progressive = samples > 1 && settings.progressive_sample >= 0;
     const bool continued = settings.progressive_sample == progressive_samples_ && progressive_samples_ < samples;
@@ -503,9 +533,12 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         if (adaptive && sample == 0) keep_first_surfaces(exposure);
         timestamp();
 
-        if (hazy)
-            draw_air(camera, view_projection, settings, full_optics, parts_x, words, float(sample) / float(samples),
-                     air_step_share);
+        if (hazy) {
+            const int air_index = air_index_of(sample, samples, air_sampling.samples);
+            draw_air(camera, view_projection, settings, full_optics, parts_x, words,
+                     float(std::max(air_index, 0)) / float(air_sampling.samples), air_sampling.step_share,
+                     air_index < 0 ? 0.0f : float(samples) / float(air_sampling.samples));
+        }
         timestamp();
 
         if (samples > 1) add_sample(1.0f / float(samples), sample == 0);
@@ -547,7 +580,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
 }
 
 void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                        bool full_optics, int parts_x, int words, float stratum, float step_share) {
+                        bool full_optics, int parts_x, int words, float stratum, float step_share, float air_weight) {
     const Atmosphere& air = settings.atmosphere;
     const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
     assert(settings.air_scale >= 1);
@@ -563,7 +596,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glBindTextureUnit(kSceneDepthUnit, scene_depth_.id());
     glBindTextureUnit(kSpotTexelsUnit, spot_texels_.id());
 
-    // The air pass, at its reduced resolution.
+    // The air pass, at its reduced resolution (none in a sample that draws no air: its weight 0).
     glBindFramebuffer(GL_FRAMEBUFFER, air_framebuffer_.id());
     glViewport(0, 0, air_size.x, air_size.y);
     const GLuint h = full_optics ? haze_full_optics_program_.id() : haze_program_.id();
@@ -586,7 +619,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glProgramUniform1f(h, haze_loc::step_share, step_share);
     glProgramUniform1i(h, haze_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
     glProgramUniform1i(h, haze_loc::centred, settings.samples > 1);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (air_weight > 0.0f) glDrawArrays(GL_TRIANGLES, 0, 3);
 
     // Its composite over the surfaces: dst * a + src (the alpha, the illuminance, kept). The
     // haze view replaces the surfaces with the air alone.
@@ -603,6 +636,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glProgramUniform3fv(k, haze_loc::eye, 1, glm::value_ptr(camera.position));
     glProgramUniform1i(k, haze_loc::scale, scale);
     glProgramUniform1f(k, haze_loc::extinction, air.extinction_per_m());
+    glProgramUniform1f(k, haze_loc::air_weight, air_weight);
     glBindTextureUnit(kAirUnit, air_color_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_BLEND);

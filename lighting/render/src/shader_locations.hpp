@@ -25,7 +25,7 @@ constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 
 namespace haze_loc {
 constexpr GLint inverse_view_projection = 0, eye = 1, scale = 2, parts_x = 3, words = 4, scattering = 5, extinction = 6,
                 anisotropy = 7, pixel_angle = 8, gobo_texels = 9, noise = 10, stratum = 11, step_share = 12,
-                shadows_on = 14, centred = 15;
+                shadows_on = 14, centred = 15, air_weight = 16;
 }
 namespace accumulate_loc {
 constexpr GLint weight = 0, clear_edges = 1;

@@ -65,15 +65,20 @@ struct FrameSettings {
     // The air pass walks only the spots whose cones its pixel's 8 x 8 part can see (cull.comp);
     // false: every lit spot, each tested per pixel, for checking that the masks lose nothing.
     bool air_masks = true;
-    // Anti-aliasing: this many pictures of the same instant, each moved by a part of a pixel (and
-    // each with its own air sampling, at a share of the steps along the ray: together as many as
-    // four single frames'), averaged in linear light; 1 to kMaxSamples. The shadow maps and the
-    // spots are drawn once.
+    // Anti-aliasing: this many pictures of the same instant, each moved by a part of a pixel,
+    // averaged in linear light; 1 to kMaxSamples. The shadow maps and the spots are drawn once. The
+    // air is sampled afresh in each sample that draws it: at 4 and 8 samples two of them (their
+    // offsets centred on the pixel), each walking its rays with the steps of several single frames,
+    // their air weighted to the frame's mean; at other counts every sample, at a share of the steps.
     int samples = 1;
     // At several samples, the samples after the first shade the surfaces again only at the first
     // one's edges (edge_mask.frag); true shades every pixel at every sample, for comparison
     // (`previs bench --aa`).
     bool shade_every_sample = false;
+    // True: every sample draws the air, together with as many steps as four single frames take (as
+    // a progressive sum does, and as every frame did before), for the reference frame of `previs
+    // bench --aa` and for comparison.
+    bool air_every_sample = false;
     // Progressive anti-aliasing (the window's still picture, still_samples.hpp): with `samples` N
     // above 1, only sample `progressive_sample` of the N is drawn and added to the sum the
     // renderer keeps of the earlier ones (0 starts it; one progressive picture at a time), and the
@@ -149,7 +154,7 @@ private:
     // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
     // air masks), composited over the scene target (haze_composite.frag).
     void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                  bool full_optics, int parts_x, int words, float stratum, float step_share);
+                  bool full_optics, int parts_x, int words, float stratum, float step_share, float air_weight);
     // Adds the scene target times `weight` to sum_color_ (replaces it for the first sample).
     void add_sample(float weight, bool first);
     // Keeps the first sample's surfaces (surfaces_) and marks their edges (edges_), which the
