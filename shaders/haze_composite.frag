@@ -15,7 +15,7 @@ layout(location = 1) uniform vec3 u_eye;
 layout(location = 2) uniform int u_scale;
 layout(location = 6) uniform float u_extinction;  // 1/m
 // The weight of the air added: 1 in a frame of one sample; in a frame of several, the samples over
-// those that draw the air (air_sample_count, renderer.cpp) in those, so that the samples' mean holds
+// those that draw the air (air_sampling_of, renderer.cpp) in those, so that the samples' mean holds
 // the air's mean, and 0 in the others, which attenuate their surfaces only.
 layout(location = 16) uniform float u_air_weight;
 
