@@ -21,13 +21,12 @@ std::filesystem::path demo_show() {
 }
 
 Result<Headless> open_headless(const std::filesystem::path& show_file, std::optional<float> ev) {
-    auto [show, started] = gl::start_renderer_while([&] { return io::load_show(show_file); }, bench::mark_startup);
+    auto show = io::load_show(show_file);
     if (!show) return std::unexpected(show.error());
     bench::mark_startup("show read");
-    if (!started) return std::unexpected(started.error());
     if (ev) show->exposure_ev100 = *ev;
-    started->renderer.load(*show);
-    bench::mark_startup("venue and gobos uploaded");
+    auto started = start_renderer(*show, bench::mark_startup);
+    if (!started) return std::unexpected(started.error());
     return Headless{std::move(*show), std::move(started->context), std::move(started->renderer)};
 }
 

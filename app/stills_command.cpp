@@ -152,13 +152,11 @@ Result<StillsDone> render_stills(const StillsOptions& options, const StillsPlan&
 }  // namespace
 
 int run_stills(const StillsOptions& options) {
-    auto started = gl::start_renderer_while([&] { return plan_stills(options); });
-    const auto& plan = started.first;
+    const auto plan = plan_stills(options);
     if (!plan) return failure(plan.error().message);
     print_import_losses(plan->opened.show, options.verbose);
-    auto& headless = started.second;
+    auto headless = start_renderer(plan->opened.show);
     if (!headless) return failure(headless.error().message);
-    headless->renderer.load(plan->opened.show);
     if (auto made = make_out_folder(options.out); !made) return failure(made.error().message);
 
     ReviewPage page = page_header(options, *plan);
