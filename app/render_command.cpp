@@ -21,12 +21,13 @@ std::filesystem::path demo_show() {
 }
 
 Result<Headless> open_headless(const std::filesystem::path& show_file, std::optional<float> ev) {
-    auto show = io::load_show(show_file);
+    auto [show, started] = gl::start_renderer_while([&] { return io::load_show(show_file); }, bench::mark_startup);
     if (!show) return std::unexpected(show.error());
     bench::mark_startup("show read");
-    if (ev) show->exposure_ev100 = *ev;
-    auto started = start_renderer(*show, bench::mark_startup);
     if (!started) return std::unexpected(started.error());
+    if (ev) show->exposure_ev100 = *ev;
+    started->renderer.load(*show);
+    bench::mark_startup("venue and gobos uploaded");
     return Headless{std::move(*show), std::move(started->context), std::move(started->renderer)};
 }
 

@@ -162,17 +162,22 @@ int finish_sequence(const ReplayOptions& options, const ReplayPlan& plan, const 
 
 int run_replay(const ReplayOptions& options) {
     if (options.out.empty() && options.merge.empty()) return replay_in_window(options);
-    const auto plan = plan_replay(options);
-    if (!plan) return failure(plan.error().message);
-    if (options.merge.empty()) print_import_losses(plan->opened.show, options.verbose);
-    if (options.check) {
+    if (options.check || !options.merge.empty()) {  // nothing rendered
+        const auto plan = plan_replay(options);
+        if (!plan) return failure(plan.error().message);
+        if (options.merge.empty()) print_import_losses(plan->opened.show, options.verbose);
+        if (!options.check) return merge_frames(options, *plan);
         std::cout << io::describe_check(options, *plan) << "\n";
         return EXIT_SUCCESS;
     }
-    if (!options.merge.empty()) return merge_frames(options, *plan);
 
-    auto headless = start_renderer(plan->opened.show);
+    auto started = gl::start_renderer_while([&] { return plan_replay(options); });
+    const auto& plan = started.first;
+    if (!plan) return failure(plan.error().message);
+    print_import_losses(plan->opened.show, options.verbose);
+    auto& headless = started.second;
     if (!headless) return failure(headless.error().message);
+    headless->renderer.load(plan->opened.show);
     if (!options.at)
         if (auto made = make_out_folder(options.out); !made) return failure(made.error().message);
     // The timeline ends where cue `to` would follow on; without its follow the last frame (at end_s

@@ -152,11 +152,13 @@ Result<StillsDone> render_stills(const StillsOptions& options, const StillsPlan&
 }  // namespace
 
 int run_stills(const StillsOptions& options) {
-    const auto plan = plan_stills(options);
+    auto started = gl::start_renderer_while([&] { return plan_stills(options); });
+    const auto& plan = started.first;
     if (!plan) return failure(plan.error().message);
     print_import_losses(plan->opened.show, options.verbose);
-    auto headless = start_renderer(plan->opened.show);
+    auto& headless = started.second;
     if (!headless) return failure(headless.error().message);
+    headless->renderer.load(plan->opened.show);
     if (auto made = make_out_folder(options.out); !made) return failure(made.error().message);
 
     ReviewPage page = page_header(options, *plan);

@@ -68,10 +68,12 @@ target_link_libraries(cli_tests PRIVATE previs::bench OpenImageIO::OpenImageIO n
 target_compile_definitions(cli_tests PRIVATE PREVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PREVIS_BINARY="$<TARGET_FILE:previs>")
 add_dependencies(cli_tests previs)
-add_test(NAME cli COMMAND cli_tests --gtest_filter=-*Window*:*BenchNetwork*)
-# The network benchmark's client threads against the Modbus server: a test of its own, so that the
-# ThreadSanitizer build runs it (label "threaded", below) without the rest of the command line.
+add_test(NAME cli COMMAND cli_tests --gtest_filter=-*Window*:*BenchNetwork*:StartupCliTest.*)
+# The network benchmark's client threads against the Modbus server, and a render's start-up (the
+# show read on another thread while the GL context starts): tests of their own, so that the
+# ThreadSanitizer build runs them (label "threaded", below) without the rest of the command line.
 add_test(NAME cli_bench_network COMMAND cli_tests --gtest_filter=*BenchNetwork*)
+add_test(NAME cli_startup COMMAND cli_tests --gtest_filter=StartupCliTest.*)
 add_test(NAME cli_window
          COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:cli_tests> --gtest_filter=*Window*)
 # The window's layout persists in a folder of the build, not the user's ~/.config.
@@ -233,13 +235,14 @@ if(CLANG_FORMAT_EXECUTABLE)
   set_tests_properties(format PROPERTIES ENVIRONMENT "CLANG_FORMAT=${CLANG_FORMAT_EXECUTABLE}")
 endif()
 # The tests of the threaded parts (the Modbus server, the Art-Net and sACN input, the console's
-# senders, the image saver, the network benchmark's threads), label "threaded": what the
-# ThreadSanitizer build (PREVIS_SANITIZE=thread ./test.sh, into build-tsan/) builds, through the
-# target threaded_tests, and runs (ctest -L threaded). Discovered tests get their labels when ctest
-# reads the list, so the label goes through gtest_discover_tests' PROPERTIES; the others here.
+# senders, the image saver, the network benchmark's threads, the headless start-up), label
+# "threaded": what the ThreadSanitizer build (PREVIS_SANITIZE=thread ./test.sh, into build-tsan/)
+# builds, through the target threaded_tests, and runs (ctest -L threaded). Discovered tests get
+# their labels when ctest reads the list, so the label goes through gtest_discover_tests'
+# PROPERTIES; the others here.
 add_custom_target(threaded_tests)
 add_dependencies(threaded_tests control_tests network_tests ola_tests image_saver_tests cli_tests)
-set_property(TEST cli_bench_network APPEND PROPERTY LABELS threaded)
+set_property(TEST cli_bench_network cli_startup APPEND PROPERTY LABELS threaded)
 
 # The job-engine recipes of deploy/ (label "farm"): the Slurm scripts on a single-node Slurm
 # cluster started from Debian's packages (needs root; skipped, exit 77, where it cannot start),

@@ -47,8 +47,9 @@ TEST_F(StartupCliTest, RenderMarksEveryPhaseInOrder) {
     const auto marks = marks_in(r.err);
     std::vector<std::string> phases;
     for (const auto& mark : marks) phases.push_back(mark.phase);
-    EXPECT_EQ(phases, (std::vector<std::string>{"command started (loader, options)", "show read", "GL context",
-                                                "programs built", "venue and gobos uploaded", "frame submitted",
+    // The show is read on another thread while the context starts: its mark is where this one has it.
+    EXPECT_EQ(phases, (std::vector<std::string>{"command started (loader, options)", "GL context", "programs built",
+                                                "show read", "venue and gobos uploaded", "frame submitted",
                                                 "frame drawn and read back", "saved"}));
     for (std::size_t i = 1; i < marks.size(); ++i) {
         EXPECT_GE(marks[i].ms, marks[i - 1].ms) << marks[i].phase;
