@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "previs/core/image.hpp"
+#include "previs/core/mip_chain.hpp"
 
 namespace previs {
 namespace {
@@ -97,4 +98,23 @@ TEST(SrgbByte, EncodesLinearValuesAsTheStandardCurve) {
     EXPECT_EQ(previs::srgb_byte(0.002f), 7);   // the linear part: 12.92 x 0.002 = 0.0258
     EXPECT_EQ(previs::srgb_byte(-1.0f), 0);
     EXPECT_EQ(previs::srgb_byte(3.0f), 255);
+}
+
+// GL's chain: down to 1 x 1, each level half the one above (an odd side rounds down), the mean of
+// the texels it covers.
+TEST(MipChain, HalvesEachSideDownToOnePixel) {
+    EXPECT_EQ(previs::mip_levels(512, 512), 10);
+    EXPECT_EQ(previs::mip_levels(1, 20), 5);
+    EXPECT_EQ(previs::mip_levels(1, 1), 1);
+    previs::Image level(4, 2, 1);
+    for (int x = 0; x < 4; ++x) level.at(x, 0, 0) = level.at(x, 1, 0) = float(x);
+    const previs::Image next = previs::next_mip_level(level);
+    ASSERT_EQ(next.width, 2);
+    ASSERT_EQ(next.height, 1);
+    EXPECT_FLOAT_EQ(next.at(0, 0, 0), 0.5f);
+    EXPECT_FLOAT_EQ(next.at(1, 0, 0), 2.5f);
+    const previs::Image last = previs::next_mip_level(next);
+    EXPECT_EQ(last.width, 1);
+    EXPECT_EQ(last.height, 1);
+    EXPECT_FLOAT_EQ(last.at(0, 0, 0), 1.5f);
 }

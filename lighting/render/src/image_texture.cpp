@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "previs/core/mip_chain.hpp"
+
 namespace previs::gl {
 
 namespace {
@@ -31,13 +33,13 @@ Texture upload_display_texture(const Image& picture) {
                                  : resample(picture, std::max(1, int(std::lround(picture.width * shrink))),
                                             std::max(1, int(std::lround(picture.height * shrink))));
     Texture t = create_texture(GL_TEXTURE_2D);
-    const int levels = 1 + int(std::floor(std::log2(float(std::max(level.width, level.height)))));
+    const int levels = mip_levels(level.width, level.height);
     glTextureStorage2D(t.id(), levels, GL_RGBA8, level.width, level.height);
-    // Each level box-filtered in linear light from the one above, then encoded (glGenerateTextureMipmap
-    // would average the encoded bytes, and llvmpipe compiles its blits anew in every process: a
-    // hitch of about 75 ms the first time the fixture panel shows the gobos).
+    // The mip chain filtered in linear light, each level then encoded (core mip_chain.hpp; GL's
+    // generated levels would average the encoded bytes, and cost a ~75 ms hitch the first time the
+    // fixture panel shows the gobos).
     for (int l = 0; l < levels; ++l) {
-        if (l > 0) level = resample(level, std::max(level.width / 2, 1), std::max(level.height / 2, 1));
+        if (l > 0) level = next_mip_level(level);
         glTextureSubImage2D(t.id(), l, 0, 0, level.width, level.height, GL_RGBA, GL_UNSIGNED_BYTE,
                             srgb_bytes(level).data());
     }

@@ -11,6 +11,7 @@
 
 #include "previs/core/exposure.hpp"
 #include "previs/core/light_count.hpp"
+#include "previs/core/mip_chain.hpp"
 #include "previs/render/program.hpp"
 #include "previs/render/spot_buffer.hpp"
 #include "shader_locations.hpp"
@@ -219,7 +220,7 @@ void Renderer::load(const Show& show) {
     // Gobos: one texture array, mipmapped, clamped to a black border (outside is only metal).
     const glm::ivec2 size = gobo_layer_size(show.gobos);
     const auto layers = GLsizei(std::max<std::size_t>(show.gobos.size(), 1));
-    const auto levels = GLsizei(1 + std::floor(std::log2(float(std::max(size.x, size.y)))));
+    const auto levels = GLsizei(mip_levels(size.x, size.y));
     gobo_array_ = create_texture(GL_TEXTURE_2D_ARRAY);
     const GLuint t = gobo_array_.id();
     glTextureStorage3D(t, levels, GL_RGBA16F, size.x, size.y, layers);
@@ -227,12 +228,11 @@ void Renderer::load(const Show& show) {
     gobo_texels_ = float(std::max(size.x, size.y));
     for (std::size_t i = 0; i < show.gobos.size(); ++i) {
         const Image& image = show.gobos[i].image;
-        // The image resampled over the whole layer, then each mip level box-filtered from the one
-        // above (GL's sizes). Made here rather than by glGenerateTextureMipmap, whose blits llvmpipe
-        // compiles anew in every process: 75 of the 90 ms the gobos took in a `previs render`.
+        // The image resampled over the whole layer, then its mip chain (core mip_chain.hpp: not
+        // glGenerateTextureMipmap, whose blits took 75 of the 90 ms the gobos took in a `previs render`).
         Image level = resample(image, size.x, size.y);
         for (GLint l = 0; l < levels; ++l) {
-            if (l > 0) level = resample(level, std::max(level.width / 2, 1), std::max(level.height / 2, 1));
+            if (l > 0) level = next_mip_level(level);
             glTextureSubImage3D(t, l, 0, 0, GLint(i), level.width, level.height, 1, GL_RGBA, GL_FLOAT,
                                 gobo_level_texels(level).data());
         }

@@ -26,7 +26,7 @@ struct HeadlessRenderer {
 Result<HeadlessRenderer> start_renderer(const Show& show, const std::function<void(std::string_view)>& phase_done = {});
 
 // The context and the programs with no show loaded yet (Renderer::load), for a command that reads
-// its show on another thread meanwhile (app/headless.hpp); `phase_done` as above, without the last.
+// its show on another thread meanwhile (start_renderer_while, below); `phase_done` as above, without the last.
 Result<HeadlessRenderer> start_empty_renderer(const std::function<void(std::string_view)>& phase_done = {});
 
 // `read()` (the show's files read and checked) run on another thread while this one starts the
