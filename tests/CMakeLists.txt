@@ -24,9 +24,9 @@ target_link_libraries(window_tests PRIVATE previs::core GTest::gtest_main)
 target_include_directories(window_tests PRIVATE ${PROJECT_SOURCE_DIR}/lighting/bench/include)
 gtest_discover_tests(window_tests TEST_PREFIX "window.")
 
-# Sanitizer builds: in a process that opened a GL context, LeakSanitizer reports two blocks that
-# GStreamer (loaded with OpenCV by OpenImageIO) allocates and by exit it can no longer name the
-# frames of, so no suppression matches them. The processes with a context (the GL suites and the
+# Sanitizer builds: in a process that opened a GL context, LeakSanitizer reports blocks that it can
+# no longer name the frames of by exit, so no suppression matches them: GStreamer's (loaded with
+# OpenCV by OpenImageIO), and Mesa's, kept in its driver's globals until eglTerminate unloads it. The processes with a context (the GL suites and the
 # `previs` the command-line suites run) are checked for addresses and undefined behaviour, not
 # for leaks; the suites without GL check leaks too.
 set(no_leak_check "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
@@ -280,8 +280,11 @@ add_dependencies(cue_effect_cli_tests previs)
 add_test(NAME cue_effect_cli COMMAND cue_effect_cli_tests)
 
 # Every suite that runs the `previs` binary (which opens a GL context): addresses and undefined
-# behaviour, not leaks (see no_leak_check above). One list, so that a new suite cannot be missed.
+# behaviour, not leaks (see no_leak_check above). The tests added by name in this file (the
+# library suites are discovered by gtest_discover_tests, and say for themselves) run the binary or
+# tools that are not ours, so all of them, read from the folder's list: a new one cannot be missed
+# (cli_startup was, when it was split from cli, and failed CI's leak check on Mesa's blocks).
 if(PREVIS_SANITIZE)
-  set_property(TEST cli cli_bench_network cli_window cue_cli files_cli fixture_cli camera_cli camera_cli_window
-                    cue_effect_cli APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
+  get_property(named_tests DIRECTORY PROPERTY TESTS)
+  set_property(TEST ${named_tests} APPEND PROPERTY ENVIRONMENT "${no_leak_check}")
 endif()
