@@ -4,7 +4,8 @@
 // eye tells apart, in any channel, so that sub-pixel moves can change them: the edges of surfaces,
 // gobos, shadows and beams. Elsewhere the picture is smooth over the pixel, the first sample is the
 // pixel's mean as well as the samples' would be, and the scene pass need not run again there.
-// Output: 1 to shade again, 0 to keep the first sample's surfaces.
+// Output: 1, and the stencil's reference, where the pixel is shaded again; elsewhere nothing (the
+// target is cleared to 0: the first sample's surfaces are kept there).
 
 layout(binding = 0) uniform sampler2D u_surfaces;  // the first sample's scene target, before the air
 layout(location = 0) uniform float u_exposure;     // display value per cd/m^2, as the output pass's
@@ -25,5 +26,6 @@ void main() {
             vec3 n = texelFetch(u_surfaces, clamp(pixel + ivec2(x, y), ivec2(0), last), 0).rgb * u_exposure;
             edge = edge || any(greaterThan(abs(n - c), kRelative * max(n, c) + kFloor));
         }
-    o_edge = edge ? 1.0 : 0.0;
+    if (!edge) discard;
+    o_edge = 1.0;
 }

@@ -25,10 +25,6 @@ layout(location = 15) uniform float u_extinction;  // the haze's, 1/m; 0 in clea
 // The part of a pixel's side a sample covers (1 / sqrt(samples)): the gobo is prefiltered over
 // the sample's footprint, not the pixel's, so that the samples' mean is as sharp as one large frame.
 layout(location = 16) uniform float u_footprint;
-// A later sample of an anti-aliased frame shades only where u_edges holds 1 (edge_mask.frag); the
-// first sample's surfaces stay elsewhere.
-layout(location = 17) uniform bool u_edges_only;
-layout(binding = 4) uniform sampler2D u_edges;
 
 in vec3 v_world;
 in vec3 v_normal;
@@ -61,7 +57,6 @@ void main() {
     vec3 v = normalize(u_eye - v_world);
     // In uniform control flow.
     vec3 world_dx = dFdx(v_world) * u_footprint, world_dy = dFdy(v_world) * u_footprint;
-    if (u_edges_only && texelFetch(u_edges, ivec2(gl_FragCoord.xy), 0).r == 0.0) discard;
 
     if (u_view != 0) {
         Projection p = project(spots[u_debug_spot], v_world, world_dx, world_dy);

@@ -1,4 +1,5 @@
 // `previs bench --stills`: how many cue stills a second, as `previs stills` renders and saves them.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -39,17 +40,24 @@ public:
     // goes (the heads move, so shadow maps are redrawn).
     Result<void> render(int k) { return render_cue(std::size_t(k) % cue_count()); }
     Result<void> render_cue(std::size_t cue) {
-        const StillState state = still_state(opened_.show, opened_.list, cue);
-        settings_.atmosphere = drawn_atmosphere(state.atmosphere, haze_);
-        const auto drawn =
-            headless_.renderer.render(opened_.show, state.spots, camera_, settings_, target_.framebuffer());
+        const auto drawn = draw_cue(cue, false);
         if (!drawn) return std::unexpected(drawn.error());
         return {};
     }
+    // The same, its passes profiled (FrameStats::edge_share among them).
+    Result<gl::FrameStats> profile_cue(std::size_t cue) { return draw_cue(cue, true); }
     DisplayImage read() const { return target_.read_display(); }
     std::size_t cue_count() const { return opened_.list.cues.size(); }
 
 private:
+    Result<gl::FrameStats> draw_cue(std::size_t cue, bool profile) {
+        const StillState state = still_state(opened_.show, opened_.list, cue);
+        settings_.atmosphere = drawn_atmosphere(state.atmosphere, haze_);
+        gl::FrameSettings settings = settings_;
+        settings.profile = profile;
+        return headless_.renderer.render(opened_.show, state.spots, camera_, settings, target_.framebuffer());
+    }
+
     const io::CueShow& opened_;
     const Camera& camera_;
     std::optional<float> haze_;
@@ -188,6 +196,16 @@ Result<void> run_stills(const BenchOptions& options) {
         const double one_ms = median(one_serial->rendered), many_ms = median(serial->rendered);
         std::printf("anti-aliasing: rendered at 1 sample median %.1f ms, at %d samples %.1f ms: ratio %.2f%s\n", one_ms,
                     options.samples, many_ms, many_ms / one_ms, options.samples == 8 ? " (goal: at most 4)" : "");
+        // What the later samples cost follows the share of the picture they shade again.
+        std::vector<double> edges;
+        for (std::size_t i = 0; i < stills.cue_count(); ++i) {
+            const auto stats = stills.profile_cue(i);
+            if (!stats) return std::unexpected(stats.error());
+            edges.push_back(100.0 * stats->edge_share);
+        }
+        std::sort(edges.begin(), edges.end());
+        std::printf("  the later samples shade again %.1f %% of the pixels (median of the cues; %.1f to %.1f %%)\n",
+                    median(edges), edges.front(), edges.back());
     }
     return print_png_settings(serial->samples);
 }

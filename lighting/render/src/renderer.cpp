@@ -252,10 +252,11 @@ void Renderer::resize_targets(glm::ivec2 size) {
     scene_color_ = create_texture(GL_TEXTURE_2D);
     scene_depth_ = create_texture(GL_TEXTURE_2D);
     glTextureStorage2D(scene_color_.id(), 1, GL_RGBA32F, size.x, size.y);
-    glTextureStorage2D(scene_depth_.id(), 1, GL_DEPTH_COMPONENT32F, size.x, size.y);
+    // With a stencil: the later samples of an anti-aliased frame shade only where it marks an edge.
+    glTextureStorage2D(scene_depth_.id(), 1, GL_DEPTH32F_STENCIL8, size.x, size.y);
     scene_framebuffer_ = create_framebuffer();
     glNamedFramebufferTexture(scene_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
-    glNamedFramebufferTexture(scene_framebuffer_.id(), GL_DEPTH_ATTACHMENT, scene_depth_.id(), 0);
+    glNamedFramebufferTexture(scene_framebuffer_.id(), GL_DEPTH_STENCIL_ATTACHMENT, scene_depth_.id(), 0);
     scene_color_framebuffer_ = create_framebuffer();
     glNamedFramebufferTexture(scene_color_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
     sum_color_ = {};  // made at the size when a frame of several samples needs it
@@ -277,7 +278,7 @@ void Renderer::add_sample(float weight, bool first) {
     copy_color(scene_color_.id(), sum_framebuffer_.id(), weight, !first);
 }
 
-void Renderer::keep_first_surfaces(float exposure) {
+void Renderer::keep_first_surfaces(float exposure, bool count_edges) {
     if (!surfaces_) {
         surfaces_ = create_texture(GL_TEXTURE_2D);
         glTextureStorage2D(surfaces_.id(), 1, GL_RGBA32F, target_size_.x, target_size_.y);
@@ -287,14 +288,33 @@ void Renderer::keep_first_surfaces(float exposure) {
         glTextureStorage2D(edges_.id(), 1, GL_R8, target_size_.x, target_size_.y);
         edges_framebuffer_ = create_framebuffer();
         glNamedFramebufferTexture(edges_framebuffer_.id(), GL_COLOR_ATTACHMENT0, edges_.id(), 0);
+        glNamedFramebufferTexture(edges_framebuffer_.id(), GL_STENCIL_ATTACHMENT, scene_depth_.id(), 0);
     }
     copy_color(scene_color_.id(), surfaces_framebuffer_.id(), 1.0f, false);
+    // The edges as 1 in edges_ (for accumulate.frag) and in the scene target's stencil, which the
+    // later samples' scene pass tests before it shades: llvmpipe then skips the pixels between the
+    // edges, which a discard in the shader did not (its lanes ran the lights' loops all the same).
+    // The depth clears of the later samples leave the stencil as it is.
+    const float none[4] = {0, 0, 0, 0};
+    const GLint no_edge = 0;
+    glStencilMask(0xFF);
+    glClearNamedFramebufferfv(edges_framebuffer_.id(), GL_COLOR, 0, none);
+    glClearNamedFramebufferiv(edges_framebuffer_.id(), GL_STENCIL, 0, &no_edge);
     glBindFramebuffer(GL_FRAMEBUFFER, edges_framebuffer_.id());  // copy_color left the rest of the state so
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     const GLuint e = edge_mask_program_.id();
     glUseProgram(e);
     glProgramUniform1f(e, edge_mask_loc::exposure, exposure);
     glBindTextureUnit(0, surfaces_.id());
+    if (count_edges) {
+        if (!edge_count_) edge_count_ = create_query(GL_SAMPLES_PASSED);
+        glBeginQuery(GL_SAMPLES_PASSED, edge_count_.id());
+    }
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (count_edges) glEndQuery(GL_SAMPLES_PASSED);
+    glDisable(GL_STENCIL_TEST);
 }
 
 void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool add, bool clear_edges) {
@@ -466,6 +486,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glDisable(GL_SCISSOR_TEST);
         glDisable(GL_CULL_FACE);  // thin planes and masking are seen from both sides
         glDisable(GL_POLYGON_OFFSET_FILL);
+        glDisable(GL_STENCIL_TEST);
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDepthMask(GL_TRUE);                       // clears obey the masks: the air pass leaves depth writes off
         const float clear_color[4] = {0, 0, 0, 0};  // alpha: no illuminance where nothing is
@@ -532,12 +553,16 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
         glProgramUniform1f(p, scene_loc::extinction, hazy ? air.extinction_per_m() : 0.0f);
         glProgramUniform1f(p, scene_loc::footprint, footprint);
-        glProgramUniform1i(p, scene_loc::edges_only, edges_only);
-        glBindTextureUnit(kEdgesUnit, edges_only ? edges_.id() : 0);
+        if (edges_only) {  // the first sample's edges (keep_first_surfaces)
+            glEnable(GL_STENCIL_TEST);
+            glStencilFunc(GL_EQUAL, 1, 0xFF);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        }
         venue_.draw(p, true);
+        glDisable(GL_STENCIL_TEST);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
-        if (adaptive && sample == 0) keep_first_surfaces(exposure);
+        if (adaptive && sample == 0) keep_first_surfaces(exposure, settings.profile);
         timestamp();
 
         if (hazy) {
@@ -582,6 +607,11 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         std::array<GLuint64, FrameStats::pass_count + 1> t{};
         for (std::size_t i = 0; i < t.size(); ++i) glGetQueryObjectui64v(timestamps_[i].id(), GL_QUERY_RESULT, &t[i]);
         for (std::size_t i = 0; i < FrameStats::pass_count; ++i) stats.pass_ms[i] = double(t[i + 1] - t[i]) * 1e-6;
+        if (adaptive && first == 0) {
+            GLuint64 edges = 0;
+            glGetQueryObjectui64v(edge_count_.id(), GL_QUERY_RESULT, &edges);
+            stats.edge_share = double(edges) / (double(settings.size.x) * double(settings.size.y));
+        }
     }
     return stats;
 }

@@ -10,7 +10,7 @@ namespace previs::gl {
 namespace scene_loc {
 constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, roughness = 6, eye = 7, spot_count = 8,
                 view = 9, debug_spot = 10, house_lux = 11, tiles_x = 12, words = 13, shadows_on = 14, extinction = 15,
-                footprint = 16, edges_only = 17;
+                footprint = 16;
 }
 namespace edge_mask_loc {
 constexpr GLint exposure = 0;

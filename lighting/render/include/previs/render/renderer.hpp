@@ -99,6 +99,9 @@ struct FrameStats {
     // With FrameSettings::profile: GPU time of each pass, ms.
     enum Pass { shadows, prepass, culling, scene, haze, output, pass_count };
     std::array<double, pass_count> pass_ms{};
+    // With FrameSettings::profile, at several samples: the share of the picture's pixels that the
+    // later samples shade again (edge_mask.frag's edges of the first sample); 0 otherwise.
+    double edge_share = 0.0;
 };
 
 // The pass's name as `previs bench` prints it.
@@ -157,9 +160,10 @@ private:
                   bool full_optics, int parts_x, int words, float stratum, float step_share, float air_weight);
     // Adds the scene target times `weight` to sum_color_ (replaces it for the first sample).
     void add_sample(float weight, bool first);
-    // Keeps the first sample's surfaces (surfaces_) and marks their edges (edges_), which the
-    // later samples of the frame shade again.
-    void keep_first_surfaces(float exposure);
+    // Keeps the first sample's surfaces (surfaces_) and marks their edges (edges_ and the scene
+    // target's stencil), which the later samples of the frame shade again; counted with `count_edges`
+    // (FrameStats::edge_share).
+    void keep_first_surfaces(float exposure, bool count_edges);
     // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not;
     // cleared where edges_ marks the pixel, with `clear_edges`.
     void copy_color(GLuint source, GLuint framebuffer, float weight, bool add, bool clear_edges = false);
@@ -192,6 +196,7 @@ private:
     std::vector<float> gobo_aspect_;
     float gobo_texels_ = 1.0f;  // a gobo layer's larger side
     std::array<Query, FrameStats::pass_count + 1> timestamps_;
+    Query edge_count_;  // the edge mask's pixels, when profiling
 
     glm::ivec2 target_size_{0, 0};
     Texture scene_color_;
