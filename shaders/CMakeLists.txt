@@ -6,6 +6,7 @@ set(PREVIS_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/tonemap.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/accumulate.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/edge_mask.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/recentre.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/glare_down.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/glare_up.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/depth.frag

@@ -1,12 +1,15 @@
 #version 450 core
 // The pixels that the later samples of an anti-aliased frame shade again (FrameSettings::samples):
-// those whose first sample differs from a neighbour's (of the eight round it) by more than the
-// eye tells apart, in any channel, so that sub-pixel moves can change them: the edges of surfaces,
-// gobos, shadows and beams. Elsewhere the picture is smooth over the pixel, the first sample is the
-// pixel's mean as well as the samples' would be, and the scene pass need not run again there.
+// those where the first sample bends, in any channel, across the pixel along a row, a column or a
+// diagonal (the second difference of its two neighbours on that line) by more than the eye tells
+// apart: the edges of surfaces, gobos, shadows and beams, thin lines and corners. Sub-pixel moves
+// average a gradient that is straight across the pixel to its value at the centre, to which
+// recentre.frag moves the first sample back (the samples' mean differs from it by about a 24th of
+// the bend), so a smooth falloff of light needs no more samples: a first difference marked the
+// whole of every lit area (a fifth of the demo's pixels at 1080p, against a twelfth), and the scene
+// pass ran again over most of it.
 // Output: 1, and the stencil's reference, where the pixel is shaded again; elsewhere nothing (the
 // target is cleared to 0: the first sample's surfaces are kept there).
-
 layout(binding = 0) uniform sampler2D u_surfaces;  // the first sample's scene target, before the air
 layout(location = 0) uniform float u_exposure;     // display value per cd/m^2, as the output pass's
 
@@ -16,16 +19,21 @@ layout(location = 0) out float o_edge;
 const float kRelative = 0.005;
 const float kFloor = 1e-4;
 
+vec3 display(ivec2 pixel) { return texelFetch(u_surfaces, pixel, 0).rgb * u_exposure; }
+
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(u_surfaces, 0) - 1;
-    vec3 c = texelFetch(u_surfaces, pixel, 0).rgb * u_exposure;
+    vec3 c = display(pixel);
     bool edge = false;
-    for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x) {
-            vec3 n = texelFetch(u_surfaces, clamp(pixel + ivec2(x, y), ivec2(0), last), 0).rgb * u_exposure;
-            edge = edge || any(greaterThan(abs(n - c), kRelative * max(n, c) + kFloor));
-        }
+    const ivec2 across[4] = ivec2[4](ivec2(1, 0), ivec2(0, 1), ivec2(1, 1), ivec2(1, -1));
+    for (int i = 0; i < 4; ++i) {
+        ivec2 before = pixel - across[i], after = pixel + across[i];
+        // A line that leaves the picture tells nothing (a clamped neighbour would make any slope a bend).
+        if (any(lessThan(min(before, after), ivec2(0))) || any(greaterThan(max(before, after), last))) continue;
+        vec3 a = display(before), b = display(after);
+        edge = edge || any(greaterThan(abs(a + b - 2.0 * c), kRelative * max(max(a, b), c) + kFloor));
+    }
     if (!edge) discard;
     o_edge = 1.0;
 }

@@ -587,6 +587,71 @@ TEST_F(RendererGLTest, SamplesAntiAliasAsALargerFrameBoxFiltered) {
     std::cout << "shading every pixel at every sample: " << every << " cd/m^2\n";
 }
 
+// The later samples shade again where the first one bends (edge_mask.frag), not where it only
+// slopes: inside a beam whose light falls off smoothly across the whole view no pixel is marked,
+// and a gobo's straight edge across it marks a band along the edge, a few pixels wide.
+TEST_F(RendererGLTest, LaterSamplesShadeAgainAtEdgesNotAlongASmoothFalloff) {
+    MeterScene m = meter_scene();
+    m.camera = {.name = "close", .position = {0, 0.001f, 2}, .target = {0, 0, 0}, .fov_deg = 30};
+    m.show.venue.cameras[0] = m.camera;
+    Image half(64, 64, 3);  // white left of the middle, opaque right of it
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 3; ++c) half.pixels[(std::size_t(y) * 64 + x) * 3 + c] = 1.0f;
+    m.show.gobos.push_back({"half", half});
+    m.spots[0].beam_angle_deg = 20.0f;
+    m.spots[0].field_angle_deg = 40.0f;
+    renderer_->load(m.show);
+    constexpr glm::ivec2 kSmall{64, 48};
+    gl::OffscreenTarget target(kSmall);
+    const auto edge_share = [&](const std::vector<Spot>& spots) {
+        auto stats = renderer_->render(m.show, spots, m.camera, {.size = kSmall, .profile = true, .samples = 8},
+                                       target.framebuffer());
+        EXPECT_TRUE(stats.has_value());
+        return stats ? stats->edge_share : -1.0;
+    };
+    // The view, 1.4 m across the floor 4 m below the lens, spans 10 degrees either side of the
+    // axis of a beam of 20 degrees (field 40): the light falls to under half at its sides, by up to
+    // about 4 % a pixel, and bends by less than 0.4 % across one (a first difference marked most of it).
+    const double smooth = edge_share(m.spots);
+    EXPECT_LT(smooth, 0.02);  // a few pixels at the profile's pointed peak on the axis (first differences: all)
+    // There the kept first sample, seen a fifth of a pixel off the centre, is moved back to it
+    // (recentre.frag): 8 samples come as near the 4x frame box-filtered as one sample at the centre.
+    const auto draw = [&](glm::ivec2 size, int samples) {
+        gl::OffscreenTarget into(size);
+        test::drawn(
+            renderer_->render(m.show, m.spots, m.camera, {.size = size, .samples = samples}, into.framebuffer()));
+        return renderer_->read_scene();
+    };
+    const Image large = draw(kSmall * 4, 1);
+    const auto mean_error = [&](const Image& small) {
+        double error = 0.0;
+        for (int y = 0; y < kSmall.y; ++y)
+            for (int x = 0; x < kSmall.x; ++x) {
+                double box = 0.0;
+                for (int j = 0; j < 4; ++j)
+                    for (int i = 0; i < 4; ++i) {
+                        const int lx = x * 4 + i, ly = y * 4 + j;
+                        box += luminance(glm::vec3(large.at(lx, ly, 0), large.at(lx, ly, 1), large.at(lx, ly, 2)));
+                    }
+                error += std::abs(luminance(glm::vec3(small.at(x, y, 0), small.at(x, y, 1), small.at(x, y, 2))) -
+                                  box / 16.0);
+            }
+        return error / (kSmall.x * kSmall.y);
+    };
+    const double one = mean_error(draw(kSmall, 1)), eight = mean_error(draw(kSmall, 8));
+    EXPECT_LE(eight, one * 1.5);  // kept as the first sample saw it: 0.044 cd/m^2 off, one sample 0.0009
+    std::vector<Spot> cut = m.spots;
+    cut[0].gobo_index = 1;
+    cut[0].optics.gobo_rotation_deg = 35.0f;
+    const double edge = edge_share(cut);
+    EXPECT_GT(edge, 0.03);  // at least a pixel either side of a line about 60 pixels long
+    EXPECT_LT(edge, 0.3);   // first differences: 0.55, the beam's whole lit half
+    std::cout << "edge share: smooth falloff " << smooth << ", a gobo's edge across the view " << edge
+              << "; along the falloff, mean error against 4x box-filtered: 1 sample " << one << " cd/m^2, 8 samples "
+              << eight << "\n";
+}
+
 // Progressive anti-aliasing (the window's still picture): 4 samples one a frame end as the
 // 4-sample frame, texel for texel; after 2 the picture is their mean (between the first sample's
 // and the whole); a frame of one sample between them leaves the sum alone; a resize starts again.

@@ -184,6 +184,8 @@ Result<Renderer> Renderer::create() {
     if (!accumulate) return std::unexpected(accumulate.error());
     auto edge_mask = build_program({"fullscreen.vert", "edge_mask.frag"});
     if (!edge_mask) return std::unexpected(edge_mask.error());
+    auto recentre = build_program({"fullscreen.vert", "recentre.frag"});
+    if (!recentre) return std::unexpected(recentre.error());
     r.scene_program_ = std::move(*scene);
     r.scene_full_optics_program_ = std::move(*full);
     r.depth_program_ = std::move(*depth);
@@ -194,6 +196,7 @@ Result<Renderer> Renderer::create() {
     r.output_program_ = std::move(*output);
     r.accumulate_program_ = std::move(*accumulate);
     r.edge_mask_program_ = std::move(*edge_mask);
+    r.recentre_program_ = std::move(*recentre);
     r.empty_vertex_array_ = create_vertex_array();
     auto bodies = FixtureBodies::create();
     if (!bodies) return std::unexpected(bodies.error());
@@ -278,7 +281,7 @@ void Renderer::add_sample(float weight, bool first) {
     copy_color(scene_color_.id(), sum_framebuffer_.id(), weight, !first);
 }
 
-void Renderer::keep_first_surfaces(float exposure, bool count_edges) {
+void Renderer::keep_first_surfaces(float exposure, glm::vec2 offset, int samples, bool count_edges) {
     if (!surfaces_) {
         surfaces_ = create_texture(GL_TEXTURE_2D);
         glTextureStorage2D(surfaces_.id(), 1, GL_RGBA32F, target_size_.x, target_size_.y);
@@ -290,7 +293,13 @@ void Renderer::keep_first_surfaces(float exposure, bool count_edges) {
         glNamedFramebufferTexture(edges_framebuffer_.id(), GL_COLOR_ATTACHMENT0, edges_.id(), 0);
         glNamedFramebufferTexture(edges_framebuffer_.id(), GL_STENCIL_ATTACHMENT, scene_depth_.id(), 0);
     }
-    copy_color(scene_color_.id(), surfaces_framebuffer_.id(), 1.0f, false);
+    fullscreen_into(surfaces_framebuffer_.id(), false);
+    const GLuint k = recentre_program_.id();
+    glUseProgram(k);
+    const glm::vec2 shift = offset * float(samples) / float(samples - 1);
+    glProgramUniform2f(k, recentre_loc::shift, shift.x, shift.y);
+    glBindTextureUnit(0, scene_color_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
     // The edges as 1 in edges_ (for accumulate.frag) and in the scene target's stencil, which the
     // later samples' scene pass tests before it shades: llvmpipe then skips the pixels between the
     // edges, which a discard in the shader did not (its lanes ran the lights' loops all the same).
@@ -300,14 +309,14 @@ void Renderer::keep_first_surfaces(float exposure, bool count_edges) {
     glStencilMask(0xFF);
     glClearNamedFramebufferfv(edges_framebuffer_.id(), GL_COLOR, 0, none);
     glClearNamedFramebufferiv(edges_framebuffer_.id(), GL_STENCIL, 0, &no_edge);
-    glBindFramebuffer(GL_FRAMEBUFFER, edges_framebuffer_.id());  // copy_color left the rest of the state so
+    glBindFramebuffer(GL_FRAMEBUFFER, edges_framebuffer_.id());  // fullscreen_into set the rest of the state
     glEnable(GL_STENCIL_TEST);
     glStencilFunc(GL_ALWAYS, 1, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     const GLuint e = edge_mask_program_.id();
     glUseProgram(e);
     glProgramUniform1f(e, edge_mask_loc::exposure, exposure);
-    glBindTextureUnit(0, surfaces_.id());
+    glBindTextureUnit(0, scene_color_.id());
     if (count_edges) {
         if (!edge_count_) edge_count_ = create_query(GL_SAMPLES_PASSED);
         glBeginQuery(GL_SAMPLES_PASSED, edge_count_.id());
@@ -317,7 +326,7 @@ void Renderer::keep_first_surfaces(float exposure, bool count_edges) {
     glDisable(GL_STENCIL_TEST);
 }
 
-void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool add, bool clear_edges) {
+void Renderer::fullscreen_into(GLuint framebuffer, bool add) {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, target_size_.x, target_size_.y);
     glDisable(GL_DEPTH_TEST);
@@ -331,9 +340,13 @@ void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool 
     } else {
         glDisable(GL_BLEND);
     }
+    glBindVertexArray(empty_vertex_array_.id());
+}
+
+void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool add, bool clear_edges) {
+    fullscreen_into(framebuffer, add);
     const GLuint a = accumulate_program_.id();
     glUseProgram(a);
-    glBindVertexArray(empty_vertex_array_.id());
     glProgramUniform1f(a, accumulate_loc::weight, weight);
     glProgramUniform1i(a, accumulate_loc::clear_edges, clear_edges);
     glBindTextureUnit(kEdgesUnit, clear_edges ? edges_.id() : 0);
@@ -562,7 +575,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glDisable(GL_STENCIL_TEST);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
-        if (adaptive && sample == 0) keep_first_surfaces(exposure, settings.profile);
+        if (adaptive && sample == 0)
+            keep_first_surfaces(exposure, sample_offset(0, samples), samples, settings.profile);
         timestamp();
 
         if (hazy) {

@@ -15,6 +15,9 @@ constexpr GLint model = 0, view_projection = 1, normal_matrix = 2, albedo = 5, r
 namespace edge_mask_loc {
 constexpr GLint exposure = 0;
 }
+namespace recentre_loc {
+constexpr GLint shift = 0;
+}
 namespace body_loc {
 constexpr GLint view_projection = 0, albedo = 1, house_lux = 2;
 }

@@ -160,10 +160,14 @@ private:
                   bool full_optics, int parts_x, int words, float stratum, float step_share, float air_weight);
     // Adds the scene target times `weight` to sum_color_ (replaces it for the first sample).
     void add_sample(float weight, bool first);
-    // Keeps the first sample's surfaces (surfaces_) and marks their edges (edges_ and the scene
-    // target's stencil), which the later samples of the frame shade again; counted with `count_edges`
+    // Keeps the first sample's surfaces (surfaces_, moved to the pixels' centres from `offset`,
+    // the first of `samples`: recentre.frag) and marks their edges (edges_ and the scene target's
+    // stencil), which the later samples of the frame shade again; counted with `count_edges`
     // (FrameStats::edge_share).
-    void keep_first_surfaces(float exposure, bool count_edges);
+    void keep_first_surfaces(float exposure, glm::vec2 offset, int samples, bool count_edges);
+    // Binds `framebuffer` at the targets' size for a full-screen triangle, no depth test, blending
+    // added or off.
+    void fullscreen_into(GLuint framebuffer, bool add);
     // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not;
     // cleared where edges_ marks the pixel, with `clear_edges`.
     void copy_color(GLuint source, GLuint framebuffer, float weight, bool add, bool clear_edges = false);
@@ -178,6 +182,7 @@ private:
     Program output_program_;
     Program accumulate_program_;
     Program edge_mask_program_;
+    Program recentre_program_;
     VertexArray empty_vertex_array_;  // the output pass's triangle needs no attributes
     VenueGeometry venue_;
     std::optional<FixtureBodies> bodies_;
