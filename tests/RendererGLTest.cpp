@@ -534,6 +534,32 @@ TEST_F(RendererGLTest, TheStandardLookKeepsASaturatedLightsHue) {
               << " deg, deep blue " << worst_aces_blue << " deg\n";
 }
 
+// A gobo white left of the middle, opaque right of it: a straight edge through the beam's axis.
+Image half_gobo() {
+    Image half(64, 64, 3);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 3; ++c) half.pixels[(std::size_t(y) * 64 + x) * 3 + c] = 1.0f;
+    return half;
+}
+
+// The mean absolute difference of linear luminance between `small` and `large` box-filtered down
+// by `scale` to its size.
+double error_against_box_filtered(const Image& small, const Image& large, int scale) {
+    const auto pixel_luminance = [](const Image& image, int x, int y) {
+        return luminance(glm::vec3(image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)));
+    };
+    double error = 0.0;
+    for (int y = 0; y < small.height; ++y)
+        for (int x = 0; x < small.width; ++x) {
+            double box = 0.0;
+            for (int j = 0; j < scale; ++j)
+                for (int i = 0; i < scale; ++i) box += pixel_luminance(large, x * scale + i, y * scale + j);
+            error += std::abs(pixel_luminance(small, x, y) - box / (scale * scale));
+        }
+    return error / (small.width * small.height);
+}
+
 // Anti-aliasing: a small frame of a turned plate under house light and a gobo's straight edge
 // across it, at one sample and at 8, against the same frame drawn at 4x the size and box-filtered
 // down (linear luminance): 8 samples come within a quarter of one sample's mean error.
@@ -541,11 +567,7 @@ TEST_F(RendererGLTest, SamplesAntiAliasAsALargerFrameBoxFiltered) {
     MeterScene m = meter_scene();
     m.show.venue.meshes[0] = make_plane({5, 4});
     m.show.venue.objects[0].model = glm::rotate(glm::mat4(1.0f), glm::radians(20.0f), glm::vec3(0, 0, 1));
-    Image half(64, 64, 3);  // white left of the middle, opaque right of it
-    for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 32; ++x)
-            for (int c = 0; c < 3; ++c) half.pixels[(std::size_t(y) * 64 + x) * 3 + c] = 1.0f;
-    m.show.gobos.push_back({"half", half});
+    m.show.gobos.push_back({"half", half_gobo()});
     m.spots[0].gobo_index = 1;
     m.spots[0].optics.gobo_rotation_deg = 35.0f;
     renderer_->load(m.show);
@@ -558,20 +580,7 @@ TEST_F(RendererGLTest, SamplesAntiAliasAsALargerFrameBoxFiltered) {
     constexpr glm::ivec2 kSmall{64, 48};
     constexpr int kScale = 4;
     const Image large = draw(kSmall * kScale, 1);
-    const auto pixel_luminance = [](const Image& image, int x, int y) {
-        return luminance(glm::vec3(image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)));
-    };
-    const auto mean_error = [&](const Image& small) {
-        double error = 0.0;
-        for (int y = 0; y < kSmall.y; ++y)
-            for (int x = 0; x < kSmall.x; ++x) {
-                double box = 0.0;
-                for (int j = 0; j < kScale; ++j)
-                    for (int i = 0; i < kScale; ++i) box += pixel_luminance(large, x * kScale + i, y * kScale + j);
-                error += std::abs(pixel_luminance(small, x, y) - box / (kScale * kScale));
-            }
-        return error / (kSmall.x * kSmall.y);
-    };
+    const auto mean_error = [&](const Image& small) { return error_against_box_filtered(small, large, kScale); };
     const double one = mean_error(draw(kSmall, 1)), eight = mean_error(draw(kSmall, 8));
     EXPECT_LE(eight, one / 4.0);
     std::cout << "mean error against 4x box-filtered: 1 sample " << one << " cd/m^2, 8 samples " << eight << "\n";
@@ -594,11 +603,7 @@ TEST_F(RendererGLTest, LaterSamplesShadeAgainAtEdgesNotAlongASmoothFalloff) {
     MeterScene m = meter_scene();
     m.camera = {.name = "close", .position = {0, 0.001f, 2}, .target = {0, 0, 0}, .fov_deg = 30};
     m.show.venue.cameras[0] = m.camera;
-    Image half(64, 64, 3);  // white left of the middle, opaque right of it
-    for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 32; ++x)
-            for (int c = 0; c < 3; ++c) half.pixels[(std::size_t(y) * 64 + x) * 3 + c] = 1.0f;
-    m.show.gobos.push_back({"half", half});
+    m.show.gobos.push_back({"half", half_gobo()});
     m.spots[0].beam_angle_deg = 20.0f;
     m.spots[0].field_angle_deg = 40.0f;
     renderer_->load(m.show);
@@ -624,21 +629,7 @@ TEST_F(RendererGLTest, LaterSamplesShadeAgainAtEdgesNotAlongASmoothFalloff) {
         return renderer_->read_scene();
     };
     const Image large = draw(kSmall * 4, 1);
-    const auto mean_error = [&](const Image& small) {
-        double error = 0.0;
-        for (int y = 0; y < kSmall.y; ++y)
-            for (int x = 0; x < kSmall.x; ++x) {
-                double box = 0.0;
-                for (int j = 0; j < 4; ++j)
-                    for (int i = 0; i < 4; ++i) {
-                        const int lx = x * 4 + i, ly = y * 4 + j;
-                        box += luminance(glm::vec3(large.at(lx, ly, 0), large.at(lx, ly, 1), large.at(lx, ly, 2)));
-                    }
-                error += std::abs(luminance(glm::vec3(small.at(x, y, 0), small.at(x, y, 1), small.at(x, y, 2))) -
-                                  box / 16.0);
-            }
-        return error / (kSmall.x * kSmall.y);
-    };
+    const auto mean_error = [&](const Image& small) { return error_against_box_filtered(small, large, 4); };
     const double one = mean_error(draw(kSmall, 1)), eight = mean_error(draw(kSmall, 8));
     EXPECT_LE(eight, one * 1.5);  // kept as the first sample saw it: 0.044 cd/m^2 off, one sample 0.0009
     std::vector<Spot> cut = m.spots;
