@@ -26,9 +26,9 @@ gtest_discover_tests(window_tests TEST_PREFIX "window.")
 
 # Sanitizer builds: in a process that opened a GL context, LeakSanitizer reports blocks that it can
 # no longer name the frames of by exit, so no suppression matches them: GStreamer's (loaded with
-# OpenCV by OpenImageIO), and Mesa's, kept in its driver's globals until eglTerminate unloads it. The processes with a context (the GL suites and the
-# `previs` the command-line suites run) are checked for addresses and undefined behaviour, not
-# for leaks; the suites without GL check leaks too.
+# OpenCV by OpenImageIO), and Mesa's, kept in its driver's globals until eglTerminate unloads it.
+# The processes with a context (the GL suites and the `previs` the command-line suites run) are
+# checked for addresses and undefined behaviour, not for leaks; the suites without GL check leaks too.
 set(no_leak_check "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 if(PREVIS_SANITIZE)
   set(gl_suite_properties PROPERTIES ENVIRONMENT "${no_leak_check}")

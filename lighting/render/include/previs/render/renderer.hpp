@@ -211,7 +211,7 @@ private:
     Texture sum_color_;                    // the sum of a frame's samples (FrameSettings::samples)
     int progressive_samples_ = 0;          // of them in sum_color_ by progressive_sample, in order
     Framebuffer sum_framebuffer_;
-    Texture surfaces_;  // the first sample's scene target, before the air (keep_first_surfaces)
+    Texture surfaces_;  // the first sample's scene target, before the air, recentred (keep_first_surfaces)
     Framebuffer surfaces_framebuffer_;
     Texture edges_;  // where the later samples shade again: edge_mask.frag's
     Framebuffer edges_framebuffer_;
