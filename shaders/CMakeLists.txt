@@ -7,6 +7,7 @@ set(PREVIS_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/accumulate.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/edge_mask.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/recentre.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/edge_stencil.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/glare_down.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/glare_up.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/depth.frag
@@ -20,7 +21,8 @@ set(PREVIS_SHADERS ${PREVIS_SHADERS} PARENT_SCOPE)  # for the glslangValidator t
 set(PREVIS_SHADER_INCLUDES
   ${CMAKE_CURRENT_SOURCE_DIR}/spot_light.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/spot_texels.glsl
-  ${CMAKE_CURRENT_SOURCE_DIR}/cone.glsl)
+  ${CMAKE_CURRENT_SOURCE_DIR}/cone.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/unproject.glsl)
 
 string(REPLACE ";" "|" shader_list "${PREVIS_SHADERS};${PREVIS_SHADER_INCLUDES}")  # a ;-list would split the command
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)

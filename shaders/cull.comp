@@ -51,10 +51,7 @@ layout(location = 6) uniform bool u_air_every_spot;  // every lit spot in every 
 
 int summary_words() { return (u_words + 31) / 32; }
 
-vec3 unproject(vec2 ndc_xy, float depth) {
-    vec4 p = u_inverse_view_projection * vec4(ndc_xy, depth * 2.0 - 1.0, 1.0);
-    return p.xyz / p.w;
-}
+#include "unproject.glsl"
 
 // The NDC corners of the square of `pixels` a side at `origin`, clipped to the frame.
 vec2 ndc_lo(ivec2 origin, ivec2 size) { return vec2(origin) / vec2(size) * 2.0 - 1.0; }

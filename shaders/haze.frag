@@ -85,10 +85,7 @@ float sample_jitter(uvec2 pixel, uint noise) {
     return float(pcg(pixel.x + pcg(pixel.y + pcg(noise))) >> 8) * (1.0 / 16777216.0);
 }
 
-vec3 unproject(vec2 ndc, float depth) {
-    vec4 p = u_inverse_view_projection * vec4(ndc, depth * 2.0 - 1.0, 1.0);
-    return p.xyz / p.w;
-}
+#include "unproject.glsl"
 
 // Spot s's light scattered towards the eye along origin + t dir, t in `interval`.
 vec3 in_scattered(Spot s, vec3 origin, vec3 dir, vec2 interval, float jitter) {

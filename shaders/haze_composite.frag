@@ -1,11 +1,17 @@
 #version 450 core
+#extension GL_GOOGLE_include_directive : require
 // The air over the surfaces: each full pixel's surface radiance is attenuated by the haze
-// between it and the eye (blended: dst * a), and the air pass's scattered light is added (src
-// rgb), brought up from the air's reduced resolution by a depth-aware upsample: of the four air
-// pixels around, those whose rays ran about as far as this pixel's are weighted bilinearly, so
-// a silhouette in front of a beam keeps its own air and the beam's edge stays sharp; where none
-// ran about as far (a thin object), the one that ran nearest to this pixel's distance is taken.
-// The alpha channel (the surface's illuminance) is left as it is by the blend.
+// between it and the eye, and the air pass's scattered light is added, brought up from the air's
+// reduced resolution by a depth-aware upsample: of the four air pixels around, those whose rays
+// ran about as far as this pixel's are weighted bilinearly, so a silhouette in front of a beam
+// keeps its own air and the beam's edge stays sharp; where none ran about as far (a thin
+// object), the one that ran nearest to this pixel's distance is taken.
+// In a frame of one sample it is blended over the scene target (dst * a + src rgb; the alpha
+// channel, the surface's illuminance, left as it is). With SAMPLE_SUM, in a frame of several, it
+// reads a sample's surfaces and adds them, seen through the air, times a weight to the samples'
+// sum, or the first sample's kept surfaces to their mean (FrameSettings::samples, renderer.cpp's
+// add_seen; in clear air, with no extinction and no air, a weighted copy): one pass a sample where
+// a composite, a copy and an addition were.
 
 layout(binding = 0) uniform sampler2D u_air;    // rgb cd/m^2, a the distance its ray ran (m)
 layout(binding = 2) uniform sampler2D u_depth;  // the scene's, full resolution
@@ -19,24 +25,23 @@ layout(location = 6) uniform float u_extinction;  // 1/m
 // the air's mean, and 0 in the others, which attenuate their surfaces only.
 layout(location = 16) uniform float u_air_weight;
 
+#ifdef SAMPLE_SUM
+layout(binding = 1) uniform sampler2D u_surfaces;  // the sample's scene target, or the kept surfaces
+layout(binding = 4) uniform sampler2D u_edges;     // edge_mask.frag's
+layout(location = 17) uniform float u_weight;      // the sample's share of the frame
+// A later sample that draws the air: its surfaces at edge_mask.frag's edges, and between them its
+// air alone, as there the first sample's surfaces, kept, stand for the later samples' and are added
+// once for all of them (the passes without air are held to their pixels by the stencil).
+layout(location = 18) uniform bool u_edges_only;
+layout(location = 19) uniform bool u_air_alone;  // the haze view: the air without the surfaces
+#endif
+
 layout(location = 0) out vec4 o_color;
 
-vec3 unproject(vec2 ndc, float depth) {
-    vec4 p = u_inverse_view_projection * vec4(ndc, depth * 2.0 - 1.0, 1.0);
-    return p.xyz / p.w;
-}
+#include "unproject.glsl"
 
-void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);  // the scene target: its own origin
-    ivec2 size = textureSize(u_depth, 0);
-    float depth = texelFetch(u_depth, pixel, 0).r;
-    vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-    float t = distance(unproject(ndc, depth), u_eye);
-    if (u_air_weight == 0.0) {  // a sample that draws no air: its surfaces attenuated only
-        o_color = vec4(0.0, 0.0, 0.0, exp(-u_extinction * t));
-        return;
-    }
-
+// The air at this pixel, whose surface is `t` metres from the eye.
+vec3 upsampled_air(ivec2 pixel, float t) {
     // The four air pixels whose centres surround this pixel's, and the bilinear weights.
     ivec2 air_size = textureSize(u_air, 0);
     vec2 at = (vec2(pixel) + 0.5) / float(u_scale) - 0.5;
@@ -59,6 +64,26 @@ void main() {
         total += w;
         if (gap < closest_gap) { closest_gap = gap; closest = air.rgb; }
     }
-    vec3 air = total > 0.05 ? sum / total : closest;
-    o_color = vec4(air * u_air_weight, exp(-u_extinction * t));
+    return total > 0.05 ? sum / total : closest;
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);  // the scene target: its own origin
+    float t = 0.0;
+    if (u_extinction > 0.0 || u_air_weight > 0.0) {
+        ivec2 size = textureSize(u_depth, 0);
+        float depth = texelFetch(u_depth, pixel, 0).r;
+        vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
+        t = distance(unproject(ndc, depth), u_eye);
+    }
+    vec3 air = u_air_weight == 0.0 ? vec3(0.0) : upsampled_air(pixel, t) * u_air_weight;
+    float transmittance = exp(-u_extinction * t);
+#ifdef SAMPLE_SUM
+    vec4 surfaces = texelFetch(u_surfaces, pixel, 0);
+    if (u_edges_only && texelFetch(u_edges, pixel, 0).r == 0.0) surfaces = vec4(0.0);
+    vec3 seen = u_air_alone ? air : surfaces.rgb * transmittance + air;
+    o_color = vec4(seen, surfaces.a) * u_weight;
+#else
+    o_color = vec4(air, transmittance);
+#endif
 }

@@ -594,6 +594,51 @@ TEST_F(HazeGLTest, TheAirOfTwoSamplesHoldsTheWholeLightAndAntiAliases) {
               << " (ratio " << eight / one << "), the air at every sample " << eight_every << "\n";
 }
 
+// Between the first sample's edges the later samples of an anti-aliased frame keep its surfaces
+// (edge_mask.frag), added once for all of them with the frame's mean and seen through the air from
+// the last sample's depths: in heavy haze the lit picture of a room under house light and a barred
+// beam comes within half a per cent of shading every pixel at every sample (0.11 %; the kept
+// surfaces left unattenuated, 65 % over), and its haze view, the air alone, is the same (with the
+// kept surfaces in it, four times over).
+TEST_F(HazeGLTest, TheKeptSurfacesOfLaterSamplesAreSeenThroughTheAir) {
+    Scene show = dark_room();
+    show.house_lux = 50.0f;  // every surface lit, so that most of the picture is kept
+    show.gobos.push_back({"bars", bars(64)});
+    show.spots.push_back(hung_spot("down", {0.0f, 0.0f, 5.0f}, 30.0f, 0));
+    const Atmosphere air = haze(80.0f);
+    renderer_->load(show);
+    double edges = 0.0;
+    const auto draw = [&](gl::ViewMode view, bool shade_every_sample) {
+        gl::OffscreenTarget target(kSize);
+        gl::FrameSettings settings{.size = kSize, .view = view, .shadows = true, .profile = true, .bodies = false};
+        settings.atmosphere = air;
+        settings.samples = 8;
+        settings.shade_every_sample = shade_every_sample;
+        auto stats = renderer_->render(show, show.spots, show.venue.cameras.front(), settings, target.framebuffer());
+        EXPECT_TRUE(stats.has_value());
+        if (stats && !shade_every_sample) edges = stats->edge_share;
+        return renderer_->read_scene();
+    };
+    // The mean absolute difference of luminance over the mean luminance of `every`.
+    const auto difference = [](const Image& kept, const Image& every) {
+        double off = 0.0, total = 0.0;
+        for (int y = 0; y < kSize.y; ++y)
+            for (int x = 0; x < kSize.x; ++x) {
+                off += std::abs(luminance_at(kept, {x, y}) - luminance_at(every, {x, y}));
+                total += luminance_at(every, {x, y});
+            }
+        return off / total;
+    };
+    const double lit = difference(draw(gl::ViewMode::lit, false), draw(gl::ViewMode::lit, true));
+    EXPECT_LT(edges, 0.3);  // most pixels kept: the test looks at them
+    EXPECT_LT(lit, 0.005);
+    const double air_alone = difference(draw(gl::ViewMode::haze, false), draw(gl::ViewMode::haze, true));
+    EXPECT_LT(air_alone, 1e-5);
+    std::cout << "8 samples keeping the first one's surfaces between its edges (" << 100.0 * edges
+              << " % of pixels shaded again) against shading every pixel at every sample: lit picture " << 100.0 * lit
+              << " % off, the air alone " << 100.0 * air_alone << " %\n";
+}
+
 // In the lit view the surfaces behind the haze lose its share: the light on the way to the
 // floor and from the floor to the eye, exp(-extinction (d_light + d_eye)), and the air adds its
 // own light on top.

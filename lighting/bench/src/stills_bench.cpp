@@ -89,6 +89,24 @@ Result<SerialTimes> time_serial(CueStills& stills, int frames, const std::filesy
     return times;
 }
 
+// The same stills at `many` and at one sample, rendered in turns (each timed to glFinish), so that
+// both see the same minutes of a shared machine: its speed drifts by more than a phase of the one
+// apart from a phase of the other would show. The ms of each, per still.
+struct SampleTimes {
+    std::vector<double> one, many;
+};
+Result<SampleTimes> time_samples_in_turns(CueStills& many, CueStills& one, int frames) {
+    SampleTimes times;
+    for (int i = 0; i < frames; ++i)
+        for (CueStills* stills : {&many, &one}) {
+            const auto start = std::chrono::steady_clock::now();
+            if (auto drawn = stills->render(i); !drawn) return std::unexpected(drawn.error());
+            glFinish();
+            (stills == &one ? times.one : times.many).push_back(ms_since(start));
+        }
+    return times;
+}
+
 // As `previs stills` runs: each still handed to the image saver, encoded and written while the
 // next renders; the ms per still over the whole run.
 Result<double> time_pipelined(CueStills& stills, int frames, const std::filesystem::path& scratch) {
@@ -191,11 +209,13 @@ Result<void> run_stills(const BenchOptions& options) {
         BenchOptions single = options;
         single.samples = 1;
         CueStills one(single, *opened, camera, *headless);
-        const auto one_serial = time_serial(one, options.frames, scratch->path());
-        if (!one_serial) return std::unexpected(one_serial.error());
-        const double one_ms = median(one_serial->rendered), many_ms = median(serial->rendered);
-        std::printf("anti-aliasing: rendered at 1 sample median %.1f ms, at %d samples %.1f ms: ratio %.2f%s\n", one_ms,
-                    options.samples, many_ms, many_ms / one_ms, options.samples == 8 ? " (goal: at most 4)" : "");
+        const auto turns = time_samples_in_turns(stills, one, options.frames);
+        if (!turns) return std::unexpected(turns.error());
+        const double one_ms = median(turns->one), many_ms = median(turns->many);
+        std::printf(
+            "anti-aliasing, the two rendered in turns: at 1 sample median %.1f ms, at %d samples %.1f ms: "
+            "ratio %.2f%s\n",
+            one_ms, options.samples, many_ms, many_ms / one_ms, options.samples == 8 ? " (goal: at most 4)" : "");
         // What the later samples cost follows the share of the picture they shade again.
         std::vector<double> edges;
         for (std::size_t i = 0; i < stills.cue_count(); ++i) {

@@ -92,9 +92,12 @@ glm::vec2 sample_offset(int sample, int samples) {
 // each (before) 0.252 and 0.205, 4143 ms; in 4 samples, all the steps each, 0.253 and 0.205; in 4,
 // twice the steps, 0.249 and 0.179 (6.4x one sample's time in-process, before 3.9x: steps cost); in
 // 2, twice, 0.250 and 0.205, 3804 ms; in 2, three times (now), 0.248 and 0.187, 4124 ms; in 2, four
-// times, 0.247 and 0.179 (0.96x before's time, under load). Other counts (Halton's points, whose
-// halves are not centred on the pixel) draw the air at every sample, together with as many steps as
-// four single frames; so do the progressive sum and FrameSettings::air_every_sample.
+// times, 0.247 and 0.179 (0.96x before's time, under load). One sample with six times the steps,
+// its rays moved back to the pixels' centres (tried), 0.2500 and 0.170 for no time the noise let
+// through, and the air's edges in front of a silhouette as one sample's depths draw them (a beam's
+// edge along a wall's top lost in a row of pixels: 205 of 255 off). Other counts (Halton's points,
+// whose halves are not centred on the pixel) draw the air at every sample, together with as many
+// steps as four single frames; so do the progressive sum and FrameSettings::air_every_sample.
 struct AirSampling {
     int samples = 1;          // that draw the air
     float step_share = 1.0f;  // of haze.frag's steps each of them takes
@@ -178,6 +181,8 @@ Result<Renderer> Renderer::create() {
     if (!haze_full) return std::unexpected(haze_full.error());
     auto composite = build_program({"fullscreen.vert", "haze_composite.frag"});
     if (!composite) return std::unexpected(composite.error());
+    auto sample_sum = build_program({"fullscreen.vert", "haze_composite.frag"}, "#define SAMPLE_SUM\n");
+    if (!sample_sum) return std::unexpected(sample_sum.error());
     auto output = build_program({"fullscreen.vert", "tonemap.frag"});
     if (!output) return std::unexpected(output.error());
     auto accumulate = build_program({"fullscreen.vert", "accumulate.frag"});
@@ -186,6 +191,8 @@ Result<Renderer> Renderer::create() {
     if (!edge_mask) return std::unexpected(edge_mask.error());
     auto recentre = build_program({"fullscreen.vert", "recentre.frag"});
     if (!recentre) return std::unexpected(recentre.error());
+    auto edge_stencil = build_program({"fullscreen.vert", "edge_stencil.frag"});
+    if (!edge_stencil) return std::unexpected(edge_stencil.error());
     r.scene_program_ = std::move(*scene);
     r.scene_full_optics_program_ = std::move(*full);
     r.depth_program_ = std::move(*depth);
@@ -193,10 +200,12 @@ Result<Renderer> Renderer::create() {
     r.haze_program_ = std::move(*haze);
     r.haze_full_optics_program_ = std::move(*haze_full);
     r.haze_composite_program_ = std::move(*composite);
+    r.sample_sum_program_ = std::move(*sample_sum);
     r.output_program_ = std::move(*output);
     r.accumulate_program_ = std::move(*accumulate);
     r.edge_mask_program_ = std::move(*edge_mask);
     r.recentre_program_ = std::move(*recentre);
+    r.edge_stencil_program_ = std::move(*edge_stencil);
     r.empty_vertex_array_ = create_vertex_array();
     auto bodies = FixtureBodies::create();
     if (!bodies) return std::unexpected(bodies.error());
@@ -262,7 +271,8 @@ void Renderer::resize_targets(glm::ivec2 size) {
     glNamedFramebufferTexture(scene_framebuffer_.id(), GL_DEPTH_STENCIL_ATTACHMENT, scene_depth_.id(), 0);
     scene_color_framebuffer_ = create_framebuffer();
     glNamedFramebufferTexture(scene_color_framebuffer_.id(), GL_COLOR_ATTACHMENT0, scene_color_.id(), 0);
-    sum_color_ = {};  // made at the size when a frame of several samples needs it
+    sum_color_ = {};  // made at the size when a frame of several samples needs it (make_sum_target)
+    sum_stencil_ = {};
     sum_framebuffer_ = {};
     surfaces_ = {};
     surfaces_framebuffer_ = {};
@@ -271,14 +281,41 @@ void Renderer::resize_targets(glm::ivec2 size) {
     progressive_samples_ = 0;
 }
 
-void Renderer::add_sample(float weight, bool first) {
-    if (!sum_color_) {
-        sum_color_ = create_texture(GL_TEXTURE_2D);
-        glTextureStorage2D(sum_color_.id(), 1, GL_RGBA32F, target_size_.x, target_size_.y);
-        sum_framebuffer_ = create_framebuffer();
-        glNamedFramebufferTexture(sum_framebuffer_.id(), GL_COLOR_ATTACHMENT0, sum_color_.id(), 0);
+void Renderer::make_sum_target() {
+    if (sum_color_) return;
+    sum_color_ = create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(sum_color_.id(), 1, GL_RGBA32F, target_size_.x, target_size_.y);
+    sum_stencil_ = create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(sum_stencil_.id(), 1, GL_STENCIL_INDEX8, target_size_.x, target_size_.y);
+    sum_framebuffer_ = create_framebuffer();
+    glNamedFramebufferTexture(sum_framebuffer_.id(), GL_COLOR_ATTACHMENT0, sum_color_.id(), 0);
+    glNamedFramebufferTexture(sum_framebuffer_.id(), GL_STENCIL_ATTACHMENT, sum_stencil_.id(), 0);
+    glNamedFramebufferTexture(scene_color_framebuffer_.id(), GL_STENCIL_ATTACHMENT, sum_stencil_.id(), 0);
+}
+
+void Renderer::add_seen(GLuint source, GLuint framebuffer, SumPixels pixels, float weight, const AirView& seen,
+                        bool add) {
+    fullscreen_into(framebuffer, add);
+    // A pass that adds surfaces alone tells the pixels apart by the stencil (edge_stencil.frag's), which
+    // llvmpipe tests before it runs the shader; one that adds the air too runs at every pixel.
+    const bool air = seen.air_weight > 0.0f;
+    const bool stencilled = pixels == SumPixels::between_edges || (pixels == SumPixels::edges && !air);
+    if (stencilled) {
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(pixels == SumPixels::edges ? GL_EQUAL : GL_NOTEQUAL, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     }
-    copy_color(scene_color_.id(), sum_framebuffer_.id(), weight, !first);
+    const GLuint k = sample_sum_program_.id();
+    glUseProgram(k);
+    set_air_view(k, seen);
+    glProgramUniform1f(k, haze_loc::weight, weight);
+    glProgramUniform1i(k, haze_loc::edges_only, pixels == SumPixels::edges && air);
+    glProgramUniform1i(k, haze_loc::air_alone, seen.air_alone);
+    glBindTextureUnit(kSurfacesUnit, source);
+    glBindTextureUnit(kEdgesUnit, pixels == SumPixels::edges && air ? edges_.id() : 0);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_BLEND);
 }
 
 void Renderer::keep_first_surfaces(float exposure, glm::vec2 offset, int samples, bool count_edges) {
@@ -300,10 +337,10 @@ void Renderer::keep_first_surfaces(float exposure, glm::vec2 offset, int samples
     glProgramUniform2f(k, recentre_loc::shift, shift.x, shift.y);
     glBindTextureUnit(0, scene_color_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    // The edges as 1 in edges_ (for accumulate.frag) and in the scene target's stencil, which the
-    // later samples' scene pass tests before it shades: llvmpipe then skips the pixels between the
-    // edges, which a discard in the shader did not (its lanes ran the lights' loops all the same).
-    // The depth clears of the later samples leave the stencil as it is.
+    // The edges as 1 in edges_ and in the scene target's stencil, which the later samples' scene
+    // pass tests before it shades: llvmpipe then skips the pixels between the edges, which a discard
+    // in the shader did not (its lanes ran the lights' loops all the same). The depth clears of the
+    // later samples leave the stencil as it is.
     const float none[4] = {0, 0, 0, 0};
     const GLint no_edge = 0;
     glStencilMask(0xFF);
@@ -323,6 +360,37 @@ void Renderer::keep_first_surfaces(float exposure, glm::vec2 offset, int samples
     }
     glDrawArrays(GL_TRIANGLES, 0, 3);
     if (count_edges) glEndQuery(GL_SAMPLES_PASSED);
+
+    // The same edges in the sum's stencil, for the passes that add the later samples' surfaces
+    // (the sum's own: a depth texture's stencil cannot be tested by a pass that reads its depths).
+    make_sum_target();
+    glClearNamedFramebufferiv(sum_framebuffer_.id(), GL_STENCIL, 0, &no_edge);
+    glBindFramebuffer(GL_FRAMEBUFFER, sum_framebuffer_.id());
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glUseProgram(edge_stencil_program_.id());
+    glBindTextureUnit(kEdgesUnit, edges_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_STENCIL_TEST);
+}
+
+void Renderer::clear_edge_depths() {
+    // The far plane's depth wherever the stencil marks an edge: a full-screen triangle whose depth
+    // the depth range puts at 1 (edge_stencil.frag keeps the edges' fragments and writes no colour).
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glDepthMask(GL_TRUE);
+    glDepthRangef(1.0f, 1.0f);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glUseProgram(edge_stencil_program_.id());
+    glBindTextureUnit(kEdgesUnit, edges_.id());
+    glBindVertexArray(empty_vertex_array_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthRangef(0.0f, 1.0f);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_STENCIL_TEST);
 }
 
@@ -343,13 +411,11 @@ void Renderer::fullscreen_into(GLuint framebuffer, bool add) {
     glBindVertexArray(empty_vertex_array_.id());
 }
 
-void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool add, bool clear_edges) {
+void Renderer::copy_color(GLuint source, GLuint framebuffer, float weight, bool add) {
     fullscreen_into(framebuffer, add);
     const GLuint a = accumulate_program_.id();
     glUseProgram(a);
     glProgramUniform1f(a, accumulate_loc::weight, weight);
-    glProgramUniform1i(a, accumulate_loc::clear_edges, clear_edges);
-    glBindTextureUnit(kEdgesUnit, clear_edges ? edges_.id() : 0);
     glBindTextureUnit(0, source);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_BLEND);
@@ -484,15 +550,20 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     const int end = progressive ? first + 1 : samples;
     // The samples after the first shade the surfaces again only at the first one's edges
     // (edge_mask.frag): the scene pass is about 40 % of a frame in haze, and most pixels are smooth
-    // over their area. The air is drawn again at every sample: its noise is what the samples
-    // average. A progressive sum keeps its first sample's surfaces between its frames.
+    // over their area; between the edges the first sample's surfaces, kept, stand for theirs (the
+    // haze's attenuation is as smooth there). A progressive sum keeps its first sample's surfaces
+    // between its frames.
     const bool adaptive = samples > 1 && !settings.shade_every_sample;
     const float exposure = exposure_from_ev100(settings.exposure_ev100.value_or(show.exposure_ev100));
+    glm::mat4 view_projection = unjittered;
     for (int sample = first; sample < end; ++sample) {
         const bool edges_only = adaptive && sample > 0 && surfaces_;
-        if (edges_only) copy_color(surfaces_.id(), scene_color_framebuffer_.id(), 1.0f, false, true);
+        const int air_index = hazy ? air_index_of(sample, samples, air_sampling.samples) : -1;
+        // A later sample that draws no air needs its depths at the edges alone: between them the
+        // earlier ones stand (for the culling, and for the air the kept surfaces are seen through).
+        const bool edge_depths = edges_only && air_index < 0;
         // Every pass sets all the state it relies on (ImGui shares the window's context).
-        const glm::mat4 view_projection = sample_jitter(sample, samples, settings.size) * unjittered;
+        view_projection = sample_jitter(sample, samples, settings.size) * unjittered;
         glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer_.id());
         glViewport(0, 0, settings.size.x, settings.size.y);
         glDisable(GL_BLEND);
@@ -504,10 +575,19 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glDepthMask(GL_TRUE);                       // clears obey the masks: the air pass leaves depth writes off
         const float clear_color[4] = {0, 0, 0, 0};  // alpha: no illuminance where nothing is
         const float clear_depth = 1.0f;
-        if (!edges_only) glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
-        glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
+        glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
+        if (edge_depths) clear_edge_depths();
+        else glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
 
         // Depth prepass: the scene pass then shades each pixel once, and the culling sees depths.
+        // A later sample's passes only at the edges (the stencil's test): its prepass and bodies
+        // with its depths there alone, its scene pass in every later sample.
+        const auto edges_by_stencil = [] {
+            glEnable(GL_STENCIL_TEST);
+            glStencilFunc(GL_EQUAL, 1, 0xFF);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        };
+        if (edge_depths) edges_by_stencil();
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
@@ -547,6 +627,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
             bodies_->draw(frame_spots, view_projection, camera.position, settings.size.y, show.house_lux);
         glDepthFunc(GL_EQUAL);
         glDepthMask(GL_FALSE);
+        if (edges_only) edges_by_stencil();
         const bool full_optics = std::any_of(frame_spots.begin(), frame_spots.end(), [](const Spot& s) {
             return s.optics.gobo2.has_value() || s.optics.prism_facets > 1;
         });
@@ -566,32 +647,51 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glProgramUniform1i(p, scene_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
         glProgramUniform1f(p, scene_loc::extinction, hazy ? air.extinction_per_m() : 0.0f);
         glProgramUniform1f(p, scene_loc::footprint, footprint);
-        if (edges_only) {  // the first sample's edges (keep_first_surfaces)
-            glEnable(GL_STENCIL_TEST);
-            glStencilFunc(GL_EQUAL, 1, 0xFF);
-            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-        }
         venue_.draw(p, true);
         glDisable(GL_STENCIL_TEST);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
+        // The sample's surfaces seen through the air: over the scene target in a frame of one sample,
+        // added to the samples' sum in a frame of several.
+        const AirView seen{glm::inverse(view_projection),
+                           camera.position,
+                           settings.air_scale,
+                           hazy ? air.extinction_per_m() : 0.0f,
+                           air_index < 0 ? 0.0f : float(samples) / float(air_sampling.samples),
+                           settings.view == ViewMode::haze};
         if (adaptive && sample == 0)
             keep_first_surfaces(exposure, sample_offset(0, samples), samples, settings.profile);
         timestamp();
 
-        if (hazy) {
-            const int air_index = air_index_of(sample, samples, air_sampling.samples);
+        if (air_index >= 0)
             draw_air(camera, view_projection, settings, full_optics, parts_x, words,
-                     float(std::max(air_index, 0)) / float(air_sampling.samples), air_sampling.step_share,
-                     air_index < 0 ? 0.0f : float(samples) / float(air_sampling.samples));
+                     float(air_index) / float(air_sampling.samples), air_sampling.step_share);
+        if (samples == 1 && hazy) composite_air(seen);
+        if (samples > 1) {
+            make_sum_target();
+            add_seen(scene_color_.id(), sum_framebuffer_.id(), edges_only ? SumPixels::edges : SumPixels::all,
+                     1.0f / float(samples), seen, sample > 0);
         }
         timestamp();
-
-        if (samples > 1) add_sample(1.0f / float(samples), sample == 0);
         sampling = false;  // the passes' timestamps are the first sample's
     }
-    // The mean of the samples summed so far: exactly the whole frame's once all are in.
-    if (samples > 1) copy_color(sum_color_.id(), scene_color_framebuffer_.id(), float(samples) / float(end), false);
+    // The mean of the samples summed so far: exactly the whole frame's once all are in. Between the
+    // edges the kept surfaces stand for every sample after the first, added here (not in the sum, so
+    // that a progressive sum ends as the whole frame, texel for texel), seen through the air from
+    // the last sample's depths.
+    if (samples > 1) {
+        copy_color(sum_color_.id(), scene_color_framebuffer_.id(), float(samples) / float(end), false);
+        if (adaptive && end > 1) {
+            const AirView seen{glm::inverse(view_projection),
+                               camera.position,
+                               settings.air_scale,
+                               hazy ? air.extinction_per_m() : 0.0f,
+                               0.0f,
+                               settings.view == ViewMode::haze};
+            add_seen(surfaces_.id(), scene_color_framebuffer_.id(), SumPixels::between_edges,
+                     float(end - 1) / float(end), seen, true);
+        }
+    }
     if (samples > 1) progressive_samples_ = progressive ? end : 0;
     stats.samples_in_picture = progressive ? end : samples;
     sampling = true;
@@ -631,7 +731,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
 }
 
 void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                        bool full_optics, int parts_x, int words, float stratum, float step_share, float air_weight) {
+                        bool full_optics, int parts_x, int words, float stratum, float step_share) {
     const Atmosphere& air = settings.atmosphere;
     const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
     assert(settings.air_scale >= 1);
@@ -647,7 +747,7 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glBindTextureUnit(kSceneDepthUnit, scene_depth_.id());
     glBindTextureUnit(kSpotTexelsUnit, spot_texels_.id());
 
-    // The air pass, at its reduced resolution (none in a sample that draws no air: its weight 0).
+    // The air pass, at its reduced resolution.
     glBindFramebuffer(GL_FRAMEBUFFER, air_framebuffer_.id());
     glViewport(0, 0, air_size.x, air_size.y);
     const GLuint h = full_optics ? haze_full_optics_program_.id() : haze_program_.id();
@@ -670,25 +770,31 @@ void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, 
     glProgramUniform1f(h, haze_loc::step_share, step_share);
     glProgramUniform1i(h, haze_loc::shadows_on, settings.shadows && shadows_.texture() != 0);
     glProgramUniform1i(h, haze_loc::centred, settings.samples > 1);
-    if (air_weight > 0.0f) glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
 
-    // Its composite over the surfaces: dst * a + src (the alpha, the illuminance, kept). The
-    // haze view replaces the surfaces with the air alone.
-    glBindFramebuffer(GL_FRAMEBUFFER, scene_color_framebuffer_.id());
-    glViewport(0, 0, settings.size.x, settings.size.y);
+void Renderer::set_air_view(GLuint program, const AirView& seen) {
+    glProgramUniformMatrix4fv(program, haze_loc::inverse_view_projection, 1, GL_FALSE,
+                              glm::value_ptr(seen.inverse_view_projection));
+    glProgramUniform3fv(program, haze_loc::eye, 1, glm::value_ptr(seen.eye));
+    glProgramUniform1i(program, haze_loc::scale, seen.scale);
+    glProgramUniform1f(program, haze_loc::extinction, seen.extinction);
+    glProgramUniform1f(program, haze_loc::air_weight, seen.air_weight);
+    glBindTextureUnit(kAirUnit, seen.air_weight > 0.0f ? air_color_.id() : 0);
+    glBindTextureUnit(kSceneDepthUnit, scene_depth_.id());
+}
+
+void Renderer::composite_air(const AirView& seen) {
+    // dst * a + src (the alpha, the illuminance, kept); the haze view replaces the surfaces with
+    // the air alone.
+    fullscreen_into(scene_color_framebuffer_.id(), false);
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
-    if (settings.view == ViewMode::haze) glBlendFuncSeparate(GL_ONE, GL_ZERO, GL_ZERO, GL_ONE);
+    if (seen.air_alone) glBlendFuncSeparate(GL_ONE, GL_ZERO, GL_ZERO, GL_ONE);
     else glBlendFuncSeparate(GL_ONE, GL_SRC_ALPHA, GL_ZERO, GL_ONE);
     const GLuint k = haze_composite_program_.id();
     glUseProgram(k);
-    glProgramUniformMatrix4fv(k, haze_loc::inverse_view_projection, 1, GL_FALSE,
-                              glm::value_ptr(inverse_view_projection));
-    glProgramUniform3fv(k, haze_loc::eye, 1, glm::value_ptr(camera.position));
-    glProgramUniform1i(k, haze_loc::scale, scale);
-    glProgramUniform1f(k, haze_loc::extinction, air.extinction_per_m());
-    glProgramUniform1f(k, haze_loc::air_weight, air_weight);
-    glBindTextureUnit(kAirUnit, air_color_.id());
+    set_air_view(k, seen);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisable(GL_BLEND);
 }

@@ -24,14 +24,15 @@ constexpr GLint view_projection = 0, albedo = 1, house_lux = 2;
 namespace cull_loc {
 constexpr GLint inverse_view_projection = 0, spot_count = 1, words = 2, tiles = 3, eye = 4, air = 5, air_every_spot = 6;
 }
-// haze.frag; haze_composite.frag uses the same locations for the uniforms they share.
+// haze.frag; haze_composite.frag uses the same locations for the uniforms they share, and its
+// SAMPLE_SUM variant weight, edges_only and air_alone too.
 namespace haze_loc {
 constexpr GLint inverse_view_projection = 0, eye = 1, scale = 2, parts_x = 3, words = 4, scattering = 5, extinction = 6,
                 anisotropy = 7, pixel_angle = 8, gobo_texels = 9, noise = 10, stratum = 11, step_share = 12,
-                shadows_on = 14, centred = 15, air_weight = 16;
+                shadows_on = 14, centred = 15, air_weight = 16, weight = 17, edges_only = 18, air_alone = 19;
 }
 namespace accumulate_loc {
-constexpr GLint weight = 0, clear_edges = 1;
+constexpr GLint weight = 0;
 }
 namespace output_loc {
 constexpr GLint mode = 0, exposure = 1, origin = 2, look = 3, glare_gain = 4;
@@ -44,6 +45,6 @@ constexpr GLint exposure = 0, target_texel = 0;
 // Storage buffer and texture bindings.
 constexpr GLuint kSpotsBinding = 0, kTileMasksBinding = 1, kAirMasksBinding = 3;
 constexpr GLuint kGoboUnit = 0, kShadowUnit = 1, kDepthUnit = 0, kSceneDepthUnit = 2, kAirUnit = 0, kSpotTexelsUnit = 3,
-                 kEdgesUnit = 4, kConeTexelsUnit = 1;
+                 kEdgesUnit = 4, kConeTexelsUnit = 1, kSurfacesUnit = 1;
 
 }  // namespace previs::gl

@@ -155,22 +155,43 @@ private:
     // The spots as the shaders read them, their projectors spanning `air_box`.
     std::vector<SpotGpu> pack_spots(std::span<const Spot> spots, const Aabb& air_box) const;
     // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
-    // air masks), composited over the scene target (haze_composite.frag).
+    // air masks) into air_color_.
     void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
-                  bool full_optics, int parts_x, int words, float stratum, float step_share, float air_weight);
-    // Adds the scene target times `weight` to sum_color_ (replaces it for the first sample).
-    void add_sample(float weight, bool first);
+                  bool full_optics, int parts_x, int words, float stratum, float step_share);
+    // How a sample's surfaces are seen through the air (haze_composite.frag).
+    struct AirView {
+        glm::mat4 inverse_view_projection;  // the sample's, whose depths the scene target holds
+        glm::vec3 eye;
+        int scale;         // FrameSettings::air_scale
+        float extinction;  // 1/m; 0 in clear air
+        float air_weight;  // of air_color_ added; 0: none (the sample drew no air)
+        bool air_alone;    // the haze view: the air without the surfaces
+    };
+    // `seen`'s uniforms and textures, for a program of haze_composite.frag.
+    void set_air_view(GLuint program, const AirView& seen);
+    // A frame of one sample: the air over the scene target, its surfaces attenuated.
+    void composite_air(const AirView& seen);
+    // Which pixels add_seen adds: every one; a later sample's surfaces at the first sample's edges
+    // only (its air, if it draws some, everywhere); the kept surfaces between them.
+    enum class SumPixels { all, edges, between_edges };
+    // sum_color_ and its stencil (the first sample's edges, as the scene target's), at the targets' size.
+    void make_sum_target();
+    // Draws texture `source` (a sample's surfaces, or the kept ones), seen through the air, times
+    // `weight` into `framebuffer` (sum_color_'s or the scene target's colour) at `pixels`, added or
+    // replacing what is there.
+    void add_seen(GLuint source, GLuint framebuffer, SumPixels pixels, float weight, const AirView& seen, bool add);
     // Keeps the first sample's surfaces (surfaces_, moved to the pixels' centres from `offset`,
     // the first of `samples`: recentre.frag) and marks their edges (edges_ and the scene target's
     // stencil), which the later samples of the frame shade again; counted with `count_edges`
     // (FrameStats::edge_share).
     void keep_first_surfaces(float exposure, glm::vec2 offset, int samples, bool count_edges);
+    // Clears the bound scene target's depths to the far plane at the first sample's edges only.
+    void clear_edge_depths();
     // Binds `framebuffer` at the targets' size for a full-screen triangle, no depth test, blending
     // added or off.
     void fullscreen_into(GLuint framebuffer, bool add);
-    // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not;
-    // cleared where edges_ marks the pixel, with `clear_edges`.
-    void copy_color(GLuint source, GLuint framebuffer, float weight, bool add, bool clear_edges = false);
+    // Draws texture `source` times `weight` into `framebuffer` at the targets' size, added or not.
+    void copy_color(GLuint source, GLuint framebuffer, float weight, bool add);
 
     Program scene_program_;
     Program scene_full_optics_program_;  // with the second gobo wheel and the prism
@@ -179,10 +200,12 @@ private:
     Program haze_program_;
     Program haze_full_optics_program_;
     Program haze_composite_program_;
+    Program sample_sum_program_;  // haze_composite.frag into the samples' sum
     Program output_program_;
     Program accumulate_program_;
     Program edge_mask_program_;
     Program recentre_program_;
+    Program edge_stencil_program_;
     VertexArray empty_vertex_array_;  // the output pass's triangle needs no attributes
     VenueGeometry venue_;
     std::optional<FixtureBodies> bodies_;
@@ -207,9 +230,11 @@ private:
     Texture scene_color_;
     Texture scene_depth_;
     Framebuffer scene_framebuffer_;
-    Framebuffer scene_color_framebuffer_;  // the colour alone, for the air's composite (it reads the depth)
-    Texture sum_color_;                    // the sum of a frame's samples (FrameSettings::samples)
-    int progressive_samples_ = 0;          // of them in sum_color_ by progressive_sample, in order
+    // The colour without the depth, for the passes that read the depth: the air's composite, add_seen.
+    Framebuffer scene_color_framebuffer_;
+    Texture sum_color_;            // the sum of a frame's samples (FrameSettings::samples)
+    int progressive_samples_ = 0;  // of them in sum_color_ by progressive_sample, in order
+    Texture sum_stencil_;          // the edges of keep_first_surfaces, for add_seen (also the scene colour's stencil)
     Framebuffer sum_framebuffer_;
     Texture surfaces_;  // the first sample's scene target, before the air, recentred (keep_first_surfaces)
     Framebuffer surfaces_framebuffer_;
