@@ -125,6 +125,14 @@ glm::mat4 sample_jitter(int sample, int samples, glm::ivec2 size) {
     return m;
 }
 
+// The stencil test of a pass held to the first sample's edges (stencil 1, keep_first_surfaces), or
+// with GL_NOTEQUAL to the pixels between them; it writes no stencil.
+void test_stencil_against_edges(GLenum func) {
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(func, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+}
+
 // A level of a gobo's layer as RGBA texels. Rows are flipped on upload because GL puts v = 0 at the
 // bottom while images start at the top: the image's top stays the gobo's up.
 std::vector<float> gobo_level_texels(const Image& level) {
@@ -300,11 +308,7 @@ void Renderer::add_seen(GLuint source, GLuint framebuffer, SumPixels pixels, flo
     // llvmpipe tests before it runs the shader; one that adds the air too runs at every pixel.
     const bool air = seen.air_weight > 0.0f;
     const bool stencilled = pixels == SumPixels::between_edges || (pixels == SumPixels::edges && !air);
-    if (stencilled) {
-        glEnable(GL_STENCIL_TEST);
-        glStencilFunc(pixels == SumPixels::edges ? GL_EQUAL : GL_NOTEQUAL, 1, 0xFF);
-        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    }
+    if (stencilled) test_stencil_against_edges(pixels == SumPixels::edges ? GL_EQUAL : GL_NOTEQUAL);
     const GLuint k = sample_sum_program_.id();
     glUseProgram(k);
     set_air_view(k, seen);
@@ -377,9 +381,7 @@ void Renderer::keep_first_surfaces(float exposure, glm::vec2 offset, int samples
 void Renderer::clear_edge_depths() {
     // The far plane's depth wherever the stencil marks an edge: a full-screen triangle whose depth
     // the depth range puts at 1 (edge_stencil.frag keeps the edges' fragments and writes no colour).
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_EQUAL, 1, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    test_stencil_against_edges(GL_EQUAL);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_ALWAYS);
     glDepthMask(GL_TRUE);
@@ -555,6 +557,16 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     // between its frames.
     const bool adaptive = samples > 1 && !settings.shade_every_sample;
     const float exposure = exposure_from_ev100(settings.exposure_ev100.value_or(show.exposure_ev100));
+    // A sample's surfaces seen through the air: over the scene target in a frame of one sample,
+    // added to the samples' sum in a frame of several.
+    const auto seen_through_air = [&](const glm::mat4& inverse_view_projection, float air_weight) {
+        return AirView{inverse_view_projection,
+                       camera.position,
+                       settings.air_scale,
+                       hazy ? air.extinction_per_m() : 0.0f,
+                       air_weight,
+                       settings.view == ViewMode::haze};
+    };
     glm::mat4 view_projection = unjittered;
     for (int sample = first; sample < end; ++sample) {
         const bool edges_only = adaptive && sample > 0 && surfaces_;
@@ -582,12 +594,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         // Depth prepass: the scene pass then shades each pixel once, and the culling sees depths.
         // A later sample's passes only at the edges (the stencil's test): its prepass and bodies
         // with its depths there alone, its scene pass in every later sample.
-        const auto edges_by_stencil = [] {
-            glEnable(GL_STENCIL_TEST);
-            glStencilFunc(GL_EQUAL, 1, 0xFF);
-            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-        };
-        if (edge_depths) edges_by_stencil();
+        if (edge_depths) test_stencil_against_edges(GL_EQUAL);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
@@ -627,7 +634,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
             bodies_->draw(frame_spots, view_projection, camera.position, settings.size.y, show.house_lux);
         glDepthFunc(GL_EQUAL);
         glDepthMask(GL_FALSE);
-        if (edges_only) edges_by_stencil();
+        if (edges_only) test_stencil_against_edges(GL_EQUAL);
         const bool full_optics = std::any_of(frame_spots.begin(), frame_spots.end(), [](const Spot& s) {
             return s.optics.gobo2.has_value() || s.optics.prism_facets > 1;
         });
@@ -651,20 +658,14 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glDisable(GL_STENCIL_TEST);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
-        // The sample's surfaces seen through the air: over the scene target in a frame of one sample,
-        // added to the samples' sum in a frame of several.
-        const AirView seen{glm::inverse(view_projection),
-                           camera.position,
-                           settings.air_scale,
-                           hazy ? air.extinction_per_m() : 0.0f,
-                           air_index < 0 ? 0.0f : float(samples) / float(air_sampling.samples),
-                           settings.view == ViewMode::haze};
+        const AirView seen = seen_through_air(inverse_view_projection,
+                                              air_index < 0 ? 0.0f : float(samples) / float(air_sampling.samples));
         if (adaptive && sample == 0)
             keep_first_surfaces(exposure, sample_offset(0, samples), samples, settings.profile);
         timestamp();
 
         if (air_index >= 0)
-            draw_air(camera, view_projection, settings, full_optics, parts_x, words,
+            draw_air(camera, inverse_view_projection, settings, full_optics, parts_x, words,
                      float(air_index) / float(air_sampling.samples), air_sampling.step_share);
         if (samples == 1 && hazy) composite_air(seen);
         if (samples > 1) {
@@ -682,14 +683,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     if (samples > 1) {
         copy_color(sum_color_.id(), scene_color_framebuffer_.id(), float(samples) / float(end), false);
         if (adaptive && end > 1) {
-            const AirView seen{glm::inverse(view_projection),
-                               camera.position,
-                               settings.air_scale,
-                               hazy ? air.extinction_per_m() : 0.0f,
-                               0.0f,
-                               settings.view == ViewMode::haze};
             add_seen(surfaces_.id(), scene_color_framebuffer_.id(), SumPixels::between_edges,
-                     float(end - 1) / float(end), seen, true);
+                     float(end - 1) / float(end), seen_through_air(glm::inverse(view_projection), 0.0f), true);
         }
     }
     if (samples > 1) progressive_samples_ = progressive ? end : 0;
@@ -730,10 +725,9 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
     return stats;
 }
 
-void Renderer::draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
+void Renderer::draw_air(const Camera& camera, const glm::mat4& inverse_view_projection, const FrameSettings& settings,
                         bool full_optics, int parts_x, int words, float stratum, float step_share) {
     const Atmosphere& air = settings.atmosphere;
-    const glm::mat4 inverse_view_projection = glm::inverse(view_projection);
     assert(settings.air_scale >= 1);
     const int scale = settings.air_scale;
     const glm::ivec2 air_size = (settings.size + scale - 1) / scale;

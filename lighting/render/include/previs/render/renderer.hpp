@@ -155,8 +155,8 @@ private:
     // The spots as the shaders read them, their projectors spanning `air_box`.
     std::vector<SpotGpu> pack_spots(std::span<const Spot> spots, const Aabb& air_box) const;
     // The haze: the light the air scatters (haze.frag, on the prepass's depths and the tiles'
-    // air masks) into air_color_.
-    void draw_air(const Camera& camera, const glm::mat4& view_projection, const FrameSettings& settings,
+    // air masks) into air_color_, seen through the sample's `inverse_view_projection`.
+    void draw_air(const Camera& camera, const glm::mat4& inverse_view_projection, const FrameSettings& settings,
                   bool full_optics, int parts_x, int words, float stratum, float step_share);
     // How a sample's surfaces are seen through the air (haze_composite.frag).
     struct AirView {
