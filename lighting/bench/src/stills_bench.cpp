@@ -24,15 +24,16 @@ double ms_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The show's cues as stills from its first camera, shadows on, one after another.
+// The show's cues as stills from its first camera, shadows on, one after another, in a renderer of
+// their own: what it keeps from one still to the next (the shadow maps of the heads that did not
+// move) is what `previs stills` keeps.
 class CueStills {
 public:
-    CueStills(const BenchOptions& options, const io::CueShow& opened, const Camera& camera,
-              gl::HeadlessRenderer& headless)
+    CueStills(const BenchOptions& options, const io::CueShow& opened, const Camera& camera, gl::Renderer& renderer)
         : opened_(opened),
           camera_(camera),
           haze_(options.haze),
-          headless_(headless),
+          renderer_(renderer),
           target_(options.size),
           settings_{.size = options.size, .shadows = true, .samples = options.samples} {}
 
@@ -46,6 +47,12 @@ public:
     }
     // The same, its passes profiled (FrameStats::edge_share among them).
     Result<gl::FrameStats> profile_cue(std::size_t cue) { return draw_cue(cue, true); }
+    // Every cue once, untimed: compiles every program variant its optics need and uploads all.
+    Result<void> warm_up() {
+        for (std::size_t i = 0; i < cue_count(); ++i)
+            if (auto drawn = render_cue(i); !drawn) return drawn;
+        return {};
+    }
     DisplayImage read() const { return target_.read_display(); }
     std::size_t cue_count() const { return opened_.list.cues.size(); }
 
@@ -55,13 +62,13 @@ private:
         settings_.atmosphere = drawn_atmosphere(state.atmosphere, haze_);
         gl::FrameSettings settings = settings_;
         settings.profile = profile;
-        return headless_.renderer.render(opened_.show, state.spots, camera_, settings, target_.framebuffer());
+        return renderer_.render(opened_.show, state.spots, camera_, settings, target_.framebuffer());
     }
 
     const io::CueShow& opened_;
     const Camera& camera_;
     std::optional<float> haze_;
-    gl::HeadlessRenderer& headless_;
+    gl::Renderer& renderer_;
     gl::OffscreenTarget target_;
     gl::FrameSettings settings_;
 };
@@ -91,7 +98,9 @@ Result<SerialTimes> time_serial(CueStills& stills, int frames, const std::filesy
 
 // The same stills at `many` and at one sample, rendered in turns (each timed to glFinish), so that
 // both see the same minutes of a shared machine: its speed drifts by more than a phase of the one
-// apart from a phase of the other would show. The ms of each, per still.
+// apart from a phase of the other would show. Each in its own renderer, so that each redraws the
+// shadow maps of the heads that moved since its last still, as `previs stills` does (in one
+// renderer the second of a turn found them drawn by the first). The ms of each, per still.
 struct SampleTimes {
     std::vector<double> one, many;
 };
@@ -189,13 +198,11 @@ Result<void> run_stills(const BenchOptions& options) {
     const Camera& camera = opened->show.camera(*first_camera);
     auto headless = gl::start_renderer(opened->show);
     if (!headless) return std::unexpected(headless.error());
-    CueStills stills(options, *opened, camera, *headless);
+    CueStills stills(options, *opened, camera, headless->renderer);
     const auto scratch = ScratchFolder::create();
     if (!scratch) return std::unexpected(scratch.error());
 
-    // Warm-up: every cue once compiles every program variant its optics need and uploads all.
-    for (std::size_t i = 0; i < stills.cue_count(); ++i)
-        if (auto drawn = stills.render_cue(i); !drawn) return drawn;
+    if (auto warm = stills.warm_up(); !warm) return warm;
     const auto serial = time_serial(stills, options.frames, scratch->path());
     if (!serial) return std::unexpected(serial.error());
     const auto pipelined = time_pipelined(stills, options.frames, scratch->path());
@@ -208,7 +215,11 @@ Result<void> run_stills(const BenchOptions& options) {
         // The same stills at one sample, for the cost of anti-aliasing side by side.
         BenchOptions single = options;
         single.samples = 1;
-        CueStills one(single, *opened, camera, *headless);
+        auto single_renderer = gl::Renderer::create();
+        if (!single_renderer) return std::unexpected(single_renderer.error());
+        single_renderer->load(opened->show);
+        CueStills one(single, *opened, camera, *single_renderer);
+        if (auto warm = one.warm_up(); !warm) return warm;
         const auto turns = time_samples_in_turns(stills, one, options.frames);
         if (!turns) return std::unexpected(turns.error());
         const double one_ms = median(turns->one), many_ms = median(turns->many);
