@@ -32,22 +32,21 @@ bool bends(vec3 a, vec3 m, vec3 b) {
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(u_surfaces, 0) - 1;
-    vec3 c = display(pixel);
     bool edge = false;
     const ivec2 across[4] = ivec2[4](ivec2(1, 0), ivec2(0, 1), ivec2(1, 1), ivec2(1, -1));
     for (int i = 0; i < 4; ++i) {
+        // The line's three pixels: the pixel between its two neighbours, or where the line leaves
+        // the picture, the pixel and the two inside it (a clamped neighbour would make any slope a
+        // bend, and skipping the line missed the picture's top row crossing an edge along it).
+        // Chosen, not branched to: llvmpipe runs both sides of a branch its lanes differ on.
         ivec2 d = across[i];
         bool back = inside(pixel - d, last), ahead = inside(pixel + d, last);
-        if (back && ahead) {
-            edge = edge || bends(display(pixel - d), c, display(pixel + d));
-        } else if (back || ahead) {
-            // A line that leaves the picture: the bend of this pixel and the two inside it (a
-            // clamped neighbour would make any slope a bend, and skipping the line missed the
-            // picture's top row crossing an edge along it).
-            ivec2 inward = back ? -d : d;
-            if (inside(pixel + 2 * inward, last))
-                edge = edge || bends(c, display(pixel + inward), display(pixel + 2 * inward));
-        }
+        ivec2 inward = back ? -d : d;
+        bool both = back && ahead;
+        ivec2 a = both ? pixel - d : pixel, m = both ? pixel : pixel + inward, b = both ? pixel + d : pixel + 2 * inward;
+        bool judged = both || ((back || ahead) && inside(pixel + 2 * inward, last));
+        edge = edge || (judged && bends(display(clamp(a, ivec2(0), last)), display(clamp(m, ivec2(0), last)),
+                                        display(clamp(b, ivec2(0), last))));
     }
     if (!edge) discard;
     o_edge = 1.0;

@@ -3,8 +3,7 @@
 // of the samples' sum (the draw's stencil operation writes its reference where this keeps the
 // fragment), which the passes adding the later samples' surfaces test: they read the scene
 // target's depths, whose stencil holds the same edges for the scene pass, and a texture may not be
-// sampled while it is attached to the target drawn into. And clears the depths at the edges
-// (renderer.cpp's clear_edge_depths).
+// sampled while it is attached to the target drawn into.
 layout(binding = 4) uniform sampler2D u_edges;
 
 void main() {

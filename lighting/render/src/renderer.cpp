@@ -85,14 +85,17 @@ glm::vec2 sample_offset(int sample, int samples) {
 // frame at 4 samples, `previs bench --aa`) the air's error is along its rays more than across the
 // pixel (it is drawn at half resolution and brought up smoothly), and a ray costs its steps as well
 // as its candidate cones, so at 4 and 8 samples two of them draw it, each with the steps of several
-// single frames (2 at 4 samples: in all as many as four single frames, as before; 3 at 8: six), and
+// single frames (2 at 4 samples: in all as many as four single frames, as before; 2.5 at 8: five), and
 // the other samples only attenuate their surfaces. Measured on the demo's cue 4 at 1920x1080, 8
 // samples' error ratio from FOH and on a gobo close-up (goal 0.25), and the CPU time of an 8-sample
 // FOH still (`previs stills`, alternated, load about 2): the air at every sample, half the steps
 // each (before) 0.252 and 0.205, 4143 ms; in 4 samples, all the steps each, 0.253 and 0.205; in 4,
 // twice the steps, 0.249 and 0.179 (6.4x one sample's time in-process, before 3.9x: steps cost); in
-// 2, twice, 0.250 and 0.205, 3804 ms; in 2, three times (now), 0.248 and 0.187, 4124 ms; in 2, four
-// times, 0.247 and 0.179 (0.96x before's time, under load). One sample with six times the steps,
+// 2, twice, 0.250 and 0.205, 3804 ms; in 2, three times, 0.248 and 0.187, 4124 ms; in 2, four
+// times, 0.247 and 0.179 (0.96x before's time, under load). With the later samples' edges as now
+// (the bend, the sums in one pass): in 2, twice, 0.2500 and 0.190; three times, 0.248 and 0.167;
+// two and a half (now), 0.249 and 0.176, a sixth of the two air passes' steps less (the air was
+// 42 % of an 8-sample still). One sample with six times the steps,
 // its rays moved back to the pixels' centres (tried), 0.2500 and 0.170 for no time the noise let
 // through, and the air's edges in front of a silhouette as one sample's depths draw them (a beam's
 // edge along a wall's top lost in a row of pixels: 205 of 255 off). Other counts (Halton's points,
@@ -104,18 +107,28 @@ struct AirSampling {
 };
 AirSampling air_sampling_of(int samples, bool every_sample) {
     if (!every_sample && samples == 4) return {2, 2.0f};
-    if (!every_sample && samples == 8) return {2, 3.0f};
+    if (!every_sample && samples == 8) return {2, 2.5f};
     return {samples, std::min(1.0f, 4.0f / float(samples))};
 }
 
 // Sample `sample`'s place among the `air` samples of a frame of `samples` that draw the air, or -1
 // where it draws none: of 4 and of 8 the two standard positions whose mean is the pixel's centre
 // ((-2, -6) and (2, 6) sixteenths; (1, -3) and (-1, 3)), so that the air is where the surfaces are.
+int second_air_sample(int samples) { return samples == 4 ? 3 : 1; }
 int air_index_of(int sample, int samples, int air) {
     if (air >= samples) return sample;
     assert(air == 2 && (samples == 4 || samples == 8));
-    const int second = samples == 4 ? 3 : 1;
-    return sample == 0 ? 0 : sample == second ? 1 : -1;
+    return sample == 0 ? 0 : sample == second_air_sample(samples) ? 1 : -1;
+}
+
+// The sample drawn k-th: in index order, but where only two samples draw the air the second of
+// them is drawn last. The samples between draw their depths at the first one's edges alone (far
+// elsewhere), so the frame's last depths, through which the kept surfaces are seen, are a whole
+// sample's.
+int sample_drawn(int k, int samples, int air) {
+    if (air >= samples) return k;
+    const int second = second_air_sample(samples);
+    return k < second ? k : k == samples - 1 ? second : k + 1;
 }
 
 // The same as a clip-space translation of a frame of `size` pixels.
@@ -133,10 +146,12 @@ void test_stencil_against_edges(GLenum func) {
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
 }
 
-// A level of a gobo's layer as RGBA texels. Rows are flipped on upload because GL puts v = 0 at the
-// bottom while images start at the top: the image's top stays the gobo's up.
-std::vector<float> gobo_level_texels(const Image& level) {
-    std::vector<float> texels(std::size_t(level.width) * level.height * 4);
+// A level of a gobo's layer as RGBA texels, into `texels` (one buffer for all the levels: a process
+// pays the first touch of fresh memory, and the gobos' levels came to 86 MB). Rows are flipped on
+// upload because GL puts v = 0 at the bottom while images start at the top: the image's top stays
+// the gobo's up.
+void gobo_level_texels(const Image& level, std::vector<float>& texels) {
+    texels.resize(std::size_t(level.width) * level.height * 4);
     for (int y = 0; y < level.height; ++y) {
         for (int x = 0; x < level.width; ++x) {
             float* t = &texels[(std::size_t(y) * level.width + x) * 4];
@@ -144,7 +159,6 @@ std::vector<float> gobo_level_texels(const Image& level) {
             t[3] = 1.0f;
         }
     }
-    return texels;
 }
 
 }  // namespace
@@ -246,15 +260,20 @@ void Renderer::load(const Show& show) {
     glTextureStorage3D(t, levels, GL_RGBA16F, size.x, size.y, layers);
     gobo_aspect_.clear();
     gobo_texels_ = float(std::max(size.x, size.y));
+    std::vector<float> texels;
     for (std::size_t i = 0; i < show.gobos.size(); ++i) {
         const Image& image = show.gobos[i].image;
-        // The image resampled over the whole layer, then its mip chain (core mip_chain.hpp: not
-        // glGenerateTextureMipmap, whose blits took 75 of the 90 ms the gobos took in a `previs render`).
-        Image level = resample(image, size.x, size.y);
+        // The image resampled over the whole layer (where it is not the layer's size), then its mip
+        // chain (core mip_chain.hpp: not glGenerateTextureMipmap, whose blits took 75 of the 90 ms
+        // the gobos took in a `previs render`).
+        Image level;
+        const Image* source = &image;
+        if (image.width != size.x || image.height != size.y) source = &(level = resample(image, size.x, size.y));
         for (GLint l = 0; l < levels; ++l) {
-            if (l > 0) level = next_mip_level(level);
-            glTextureSubImage3D(t, l, 0, 0, GLint(i), level.width, level.height, 1, GL_RGBA, GL_FLOAT,
-                                gobo_level_texels(level).data());
+            if (l > 0) source = &(level = next_mip_level(*source));
+            gobo_level_texels(*source, texels);
+            glTextureSubImage3D(t, l, 0, 0, GLint(i), source->width, source->height, 1, GL_RGBA, GL_FLOAT,
+                                texels.data());
         }
         gobo_aspect_.push_back(image.aspect());
     }
@@ -374,24 +393,6 @@ void Renderer::keep_first_surfaces(float exposure, glm::vec2 offset, int samples
     glUseProgram(edge_stencil_program_.id());
     glBindTextureUnit(kEdgesUnit, edges_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDisable(GL_STENCIL_TEST);
-}
-
-void Renderer::clear_edge_depths() {
-    // The far plane's depth wherever the stencil marks an edge: a full-screen triangle whose depth
-    // the depth range puts at 1 (edge_stencil.frag keeps the edges' fragments and writes no colour).
-    test_stencil_against_edges(GL_EQUAL);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
-    glDepthMask(GL_TRUE);
-    glDepthRangef(1.0f, 1.0f);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glUseProgram(edge_stencil_program_.id());
-    glBindTextureUnit(kEdgesUnit, edges_.id());
-    glBindVertexArray(empty_vertex_array_.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthRangef(0.0f, 1.0f);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_STENCIL_TEST);
 }
@@ -568,11 +569,13 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
                        settings.view == ViewMode::haze};
     };
     glm::mat4 view_projection = unjittered;
-    for (int sample = first; sample < end; ++sample) {
+    for (int k = first; k < end; ++k) {
+        const int sample = sample_drawn(k, samples, air_sampling.samples);
         const bool edges_only = adaptive && sample > 0 && surfaces_;
         const int air_index = hazy ? air_index_of(sample, samples, air_sampling.samples) : -1;
-        // A later sample that draws no air needs its depths at the edges alone: between them the
-        // earlier ones stand (for the culling, and for the air the kept surfaces are seen through).
+        // A later sample that draws no air needs its depths at the edges alone: it shades nothing
+        // between them, so its culling need not see them there, and no air is drawn through them
+        // (sample_drawn draws the last sample whole).
         const bool edge_depths = edges_only && air_index < 0;
         // Every pass sets all the state it relies on (ImGui shares the window's context).
         view_projection = sample_jitter(sample, samples, settings.size) * unjittered;
@@ -588,8 +591,7 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         const float clear_color[4] = {0, 0, 0, 0};  // alpha: no illuminance where nothing is
         const float clear_depth = 1.0f;
         glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_COLOR, 0, clear_color);
-        if (edge_depths) clear_edge_depths();
-        else glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);
+        glClearNamedFramebufferfv(scene_framebuffer_.id(), GL_DEPTH, 0, &clear_depth);  // the stencil kept
 
         // Depth prepass: the scene pass then shades each pixel once, and the culling sees depths.
         // A later sample's passes only at the edges (the stencil's test): its prepass and bodies
@@ -619,7 +621,8 @@ Result<FrameStats> Renderer::render(const Show& show, std::span<const Spot> fram
         glProgramUniform1i(c, cull_loc::words, words);
         glProgramUniform2i(c, cull_loc::tiles, tiles.x, tiles.y);
         glProgramUniform3fv(c, cull_loc::eye, 1, glm::value_ptr(camera.position));
-        glProgramUniform1i(c, cull_loc::air, hazy);
+        // The air's masks only for a sample that draws the air (the others read none).
+        glProgramUniform1i(c, cull_loc::air, air_index >= 0);
         glProgramUniform1i(c, cull_loc::air_every_spot, !settings.air_masks);
         glBindTextureUnit(kDepthUnit, scene_depth_.id());
         glBindTextureUnit(kConeTexelsUnit, cull_cone_texels_.id());

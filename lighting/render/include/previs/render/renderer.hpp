@@ -185,8 +185,6 @@ private:
     // stencil), which the later samples of the frame shade again; counted with `count_edges`
     // (FrameStats::edge_share).
     void keep_first_surfaces(float exposure, glm::vec2 offset, int samples, bool count_edges);
-    // Clears the bound scene target's depths to the far plane at the first sample's edges only.
-    void clear_edge_depths();
     // Binds `framebuffer` at the targets' size for a full-screen triangle, no depth test, blending
     // added or off.
     void fullscreen_into(GLuint framebuffer, bool add);
