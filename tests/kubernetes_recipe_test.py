@@ -53,10 +53,15 @@ def run_check(previs, args, where):
     return result, f"{where}: previs {' '.join(args)} --check"
 
 
+def runtime_stage(dockerfile):
+    """The Dockerfile's last stage, from its FROM on."""
+    text = dockerfile.read_text()
+    return text[text.rindex("\nFROM ") :]
+
+
 def dockerfile_runtime(dockerfile):
     """The runtime stage's PREVIS_DATA_DIR and the packages its apt-get install names."""
-    text = dockerfile.read_text()
-    runtime = text[text.rindex("\nFROM ") :]
+    runtime = runtime_stage(dockerfile)
     data_dir = re.search(r"^ENV PREVIS_DATA_DIR=(\S+)$", runtime, re.M).group(1)
     install = re.search(r"apt-get install -y --no-install-recommends((?:[^&]|&(?!&))*)", runtime).group(1)
     packages = set(re.findall(r"[a-z0-9][a-z0-9.+-]+", install.replace("\\\n", " ")))
@@ -150,6 +155,15 @@ def main():
     check("ffmpeg" in packages, "Dockerfile: the runtime stage does not install ffmpeg, which the merge runs")
     check(re.search(r"^COPY --from=build \S+/previs_oiio\.so /usr/local/bin/", (recipe / "Dockerfile").read_text(), re.M),
           "Dockerfile: the runtime stage does not copy previs_oiio.so beside previs")
+    # A fresh pod renders with Mesa's shader cache warm from the image's build (llvmpipe's LLVM
+    # compiles were most of a shard's first frame): the runtime stage names the cache, makes its
+    # folder (Mesa creates only the last component) and fills it with previs.
+    runtime = runtime_stage(recipe / "Dockerfile")
+    cache = re.search(r"^ENV MESA_SHADER_CACHE_DIR=(\S+)$", runtime, re.M)
+    warm = cache and runtime[cache.end() :]
+    check(cache and re.search(r'^RUN mkdir -p "\$MESA_SHADER_CACHE_DIR"(?:[^\n]|\\\n)*&& previs (replay|stills) ', warm, re.M),
+          "Dockerfile: the runtime stage does not fill Mesa's shader cache (ENV MESA_SHADER_CACHE_DIR, then a RUN "
+          "that makes it and runs previs)")
     for name, path in sorted(loaded_libraries(previs).items()):
         if path is None:
             continue  # a library previs tries and does without (Mesa's optional d3d12)

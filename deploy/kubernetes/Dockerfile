@@ -33,6 +33,17 @@ ENV PREVIS_DATA_DIR=/opt/previs
 # shadow maps, its targets, the gobo array), and on virtual machines each 4 KiB page fault costs
 # microseconds. `previs bench --startup`: a whole render's CPU time 17 to 23 % lower (README, Benchmarks).
 ENV GLIBC_TUNABLES=glibc.malloc.hugetlb=1
+# Mesa's shader cache, filled here by a small replay and anti-aliased stills of the demo: llvmpipe
+# compiles each program variant with LLVM when it first draws it, and a fresh container would pay
+# that in its first frame (a 960x540 shard's first frame 3.8 s after the start with an empty
+# cache, 0.4 to 0.7 s with this one; tests/bench/shard_first_frame.sh). Mesa keys its cache by its
+# own build and the CPU's features: on nodes whose CPU differs from the build machine's it misses
+# and compiles as before.
+ENV MESA_SHADER_CACHE_DIR=/var/cache/previs/mesa
+RUN mkdir -p "$MESA_SHADER_CACHE_DIR" \
+ && previs replay /opt/previs/venues/demo/show.json --out /tmp/warm --size 320x180 --fps 2 --no-network \
+ && previs stills /opt/previs/venues/demo/show.json --out /tmp/warm-stills --size 320x180 --samples 8 \
+ && rm -rf /tmp/warm /tmp/warm-stills
 # Headless EGL: with no GPU, Mesa's surfaceless platform (llvmpipe); on a GPU node the NVIDIA
 # container toolkit mounts the driver's EGL into the container when asked for graphics, and
 # previs takes that device first.
